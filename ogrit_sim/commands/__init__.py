@@ -1,0 +1,1 @@
+"""Subcommands of ``ogrit-sim``; each module defines ``register(subparsers)``."""

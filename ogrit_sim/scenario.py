@@ -1,0 +1,325 @@
+"""Scenario files: typed, frozen configuration loaded from ``scenarios/NAME.toml``.
+
+A scenario names its dataset kind (``ind``, ``round`` or ``opendd``), its coordinate
+frame, its SUMO network, the goals with their possible goal types, the building
+polygons (static occluders), the recording split and the traffic demand. Every
+table rejects unknown keys; a bad file raises :class:`ScenarioError` naming the
+file, the key and the problem.
+
+>>> s = load_scenario("heckstrasse")
+>>> s.dataset, len(s.goals), s.goals[0].types
+('ind', 3, ('enter-right', 'straight-on'))
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+from dataclasses import dataclass, field, fields
+from pathlib import Path
+from typing import Any, Mapping
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover
+    import tomli as tomllib
+
+from ogrit_sim.paths import networks_dir, scenarios_dir
+
+DATASET_KINDS = ("ind", "round", "opendd")
+GOAL_TYPES = (
+    "straight-on",
+    "cross-road",
+    "exit-left",
+    "enter-left",
+    "exit-right",
+    "enter-right",
+    "exit-roundabout",
+    "u-turn",
+)
+
+
+class ScenarioError(ValueError):
+    """A scenario file is missing, unknown or malformed."""
+
+
+@dataclass(frozen=True)
+class Frame:
+    """Coordinate frame of the scenario's recordings and network.
+
+    inD / rounD: local metres of the drone recording (y negative in the scene),
+    with the geographic origin ``lat_origin``/``lon_origin`` [deg].
+    openDD: UTM [m] minus ``map_center_utm``.
+    """
+
+    frame_rate: float  # [Hz]
+    lat_origin: float | None = None  # [deg]
+    lon_origin: float | None = None  # [deg]
+    location_id: int | None = None
+    map_center_utm: tuple[float, float] | None = None  # [m]
+
+
+@dataclass(frozen=True)
+class ScenarioGoal:
+    """A goal location of the scenario: a point [m] and the goal types it can have."""
+
+    x: float
+    y: float
+    types: tuple[str, ...]
+    prior: float | None = None
+
+
+@dataclass(frozen=True)
+class Split:
+    """Recording ids held out for training, validation and test."""
+
+    train: tuple[str, ...] = ()
+    valid: tuple[str, ...] = ()
+    test: tuple[str, ...] = ()
+
+    def of(self, part: str) -> tuple[str, ...]:
+        if part not in ("train", "valid", "test"):
+            raise ValueError(f"unknown split part {part!r} (train, valid, test)")
+        return getattr(self, part)
+
+    @property
+    def all(self) -> tuple[str, ...]:
+        return tuple(sorted(set(self.train) | set(self.valid) | set(self.test)))
+
+
+@dataclass(frozen=True)
+class ReachablePair:
+    """A start point and a goal point [m] that the real place connects."""
+
+    start: tuple[float, float]
+    goal: tuple[float, float]
+
+
+@dataclass(frozen=True)
+class ParkedVehicle:
+    """A static vehicle used as an occluder: box centre [m], heading [rad], size [m]."""
+
+    x: float
+    y: float
+    heading: float
+    length: float = 4.5
+    width: float = 1.8
+
+
+@dataclass(frozen=True)
+class DemandConfig:
+    """Traffic demand of a scenario (see :mod:`ogrit_sim.demand`).
+
+    Every field has a default so that an empty ``[demand]`` table is valid.
+    """
+
+    insertion_rate: float = 900.0  # [veh/h] summed over all entries
+    truck_share: float = 0.05  # fraction of trucks/buses
+    speed_factor_mean: float = 1.0
+    speed_factor_std: float = 0.1
+    sigma: float = 0.5  # driver imperfection (Krauss sigma)
+    impatience: float = 0.3
+    lat_variation: float = 0.3  # [m] std of the lateral offset in the lane
+    late_lane_change_share: float = 0.2  # fraction of drivers that change lane late
+    speed_limit: float = 13.89  # [m/s]
+    parked_vehicles: tuple[ParkedVehicle, ...] = ()
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One of the paper's scenarios (or a user's own)."""
+
+    name: str
+    dataset: str
+    network: str
+    goal_threshold: float  # [m]
+    frame: Frame
+    split: Split
+    goals: tuple[ScenarioGoal, ...]
+    buildings: tuple[tuple[tuple[float, float], ...], ...] = ()
+    reachable_pairs: tuple[ReachablePair, ...] = ()
+    slip_road_goals: tuple[int, ...] = ()  # indices of goals reached through a slip road
+    demand: DemandConfig = field(default_factory=DemandConfig)
+    source: str = ""  # the file it was loaded from
+
+    @property
+    def network_path(self) -> Path:
+        """Path of the scenario's ``.net.xml``."""
+        p = Path(self.network)
+        if p.is_absolute():
+            return p
+        if self.source:
+            local = Path(self.source).parent / p
+            if local.exists():
+                return local
+        return networks_dir() / p
+
+    @property
+    def goal_points(self):
+        """Goal positions as an (n, 2) numpy array [m]."""
+        import numpy as np
+
+        return np.array([(g.x, g.y) for g in self.goals], dtype=float)
+
+    @property
+    def priors(self) -> tuple[float, ...] | None:
+        """Per-goal prior probabilities, or None when the file gives none."""
+        if all(g.prior is not None for g in self.goals):
+            return tuple(float(g.prior) for g in self.goals)
+        return None
+
+
+# --------------------------------------------------------------------------- loading
+
+def _err(src: str, key: str, problem: str) -> ScenarioError:
+    return ScenarioError(f"{src}: key {key!r}: {problem}")
+
+
+def _number(src: str, key: str, v: Any) -> float:
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise _err(src, key, f"expected a number, got {type(v).__name__} {v!r}")
+    if not math.isfinite(float(v)):
+        raise _err(src, key, f"expected a finite number, got {v!r}")
+    return float(v)
+
+
+def _point(src: str, key: str, v: Any) -> tuple[float, float]:
+    if not isinstance(v, (list, tuple)) or len(v) != 2:
+        raise _err(src, key, f"expected a point [x, y], got {v!r}")
+    return (_number(src, key, v[0]), _number(src, key, v[1]))
+
+
+def _build(cls, src: str, prefix: str, table: Any, convert: Mapping[str, Any] | None = None):
+    """Build frozen dataclass ``cls`` from a TOML table, rejecting unknown and missing keys."""
+    if not isinstance(table, Mapping):
+        raise _err(src, prefix, f"expected a table, got {type(table).__name__}")
+    known = {f.name: f for f in fields(cls)}
+    unknown = sorted(set(table) - set(known) - {"source"})
+    if unknown:
+        raise _err(src, f"{prefix}.{unknown[0]}" if prefix else unknown[0],
+                   f"unknown key (allowed: {', '.join(sorted(known))})")
+    kwargs = {}
+    for name, f in known.items():
+        key = f"{prefix}.{name}" if prefix else name
+        if name not in table:
+            if f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
+                raise _err(src, key, "missing required key")
+            continue
+        v = table[name]
+        conv = (convert or {}).get(name)
+        if conv is not None:
+            v = conv(src, key, v)
+        elif f.type in ("float", "float | None"):
+            v = _number(src, key, v)
+        elif f.type in ("int | None", "int"):
+            if isinstance(v, bool) or not isinstance(v, int):
+                raise _err(src, key, f"expected an integer, got {v!r}")
+        elif f.type == "str":
+            if not isinstance(v, str):
+                raise _err(src, key, f"expected a string, got {v!r}")
+        kwargs[name] = v
+    return cls(**kwargs)
+
+
+def _str_tuple(src, key, v):
+    if not isinstance(v, (list, tuple)) or not all(isinstance(x, (str, int)) and not isinstance(x, bool) for x in v):
+        raise _err(src, key, f"expected a list of recording ids, got {v!r}")
+    return tuple(str(x) for x in v)
+
+
+def _goal_types(src, key, v):
+    if not isinstance(v, (list, tuple)) or not v:
+        raise _err(src, key, f"expected a non-empty list of goal types, got {v!r}")
+    for t in v:
+        if t not in GOAL_TYPES:
+            raise _err(src, key, f"unknown goal type {t!r} (known: {', '.join(GOAL_TYPES)})")
+    return tuple(v)
+
+
+def _polygon(src, key, v):
+    if not isinstance(v, (list, tuple)) or len(v) < 3:
+        raise _err(src, key, f"expected a polygon of at least 3 points, got {v!r}")
+    return tuple(_point(src, key, p) for p in v)
+
+
+def _list_of(cls, convert=None):
+    def conv(src, key, v):
+        if not isinstance(v, (list, tuple)):
+            raise _err(src, key, f"expected an array of tables, got {type(v).__name__}")
+        return tuple(_build(cls, src, f"{key}[{i}]", t, convert) for i, t in enumerate(v))
+    return conv
+
+
+def _utm(src, key, v):
+    return _point(src, key, v)
+
+
+def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scenario:
+    """Build a :class:`Scenario` from an already-parsed TOML/JSON mapping."""
+    convert = {
+        "frame": lambda s, k, v: _build(Frame, s, k, v, {"map_center_utm": _utm}),
+        "split": lambda s, k, v: _build(Split, s, k, v, {p: _str_tuple for p in ("train", "valid", "test")}),
+        "goals": _list_of(ScenarioGoal, {"types": _goal_types}),
+        "buildings": lambda s, k, v: tuple(
+            _polygon(s, f"{k}[{i}].polygon", _build_polygon_table(s, f"{k}[{i}]", t)) for i, t in enumerate(v)
+        ),
+        "reachable_pairs": _list_of(ReachablePair, {"start": _point, "goal": _point}),
+        "slip_road_goals": lambda s, k, v: tuple(int(x) for x in v),
+        "demand": lambda s, k, v: _build(DemandConfig, s, k, v, {"parked_vehicles": _list_of(ParkedVehicle)}),
+    }
+    sc = _build(Scenario, source, "", data, convert)
+    if sc.dataset not in DATASET_KINDS:
+        raise _err(source, "dataset", f"unknown dataset kind {sc.dataset!r} (known: {', '.join(DATASET_KINDS)})")
+    if not sc.goals:
+        raise _err(source, "goals", "a scenario needs at least one goal")
+    if sc.goal_threshold <= 0:
+        raise _err(source, "goal_threshold", "must be positive")
+    if sc.dataset == "opendd" and sc.frame.map_center_utm is None:
+        raise _err(source, "frame.map_center_utm", "required for openDD scenarios")
+    for i in sc.slip_road_goals:
+        if not 0 <= i < len(sc.goals):
+            raise _err(source, "slip_road_goals", f"goal index {i} out of range")
+    return dataclasses.replace(sc, source=source)
+
+
+def _build_polygon_table(src, key, t):
+    if not isinstance(t, Mapping) or set(t) != {"polygon"}:
+        raise _err(src, key, "expected a table with exactly one key 'polygon'")
+    return t["polygon"]
+
+
+def scenario_path(name_or_path: str | Path) -> Path:
+    """Resolve a scenario name (``heckstrasse``) or a path to a ``.toml`` file."""
+    p = Path(name_or_path)
+    if p.suffix == ".toml" or p.exists():
+        if not p.exists():
+            raise ScenarioError(f"{p}: scenario file does not exist")
+        return p
+    cand = scenarios_dir() / f"{name_or_path}.toml"
+    if not cand.exists():
+        raise ScenarioError(
+            f"unknown scenario {str(name_or_path)!r}; known: {', '.join(scenario_names())}"
+        )
+    return cand
+
+
+def load_scenario(name_or_path: str | Path) -> Scenario:
+    """Load a scenario by name (``heckstrasse``) or from a ``.toml`` path."""
+    path = scenario_path(name_or_path)
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"{path}: not valid TOML: {e}") from None
+    return parse_scenario(data, str(path))
+
+
+def scenario_names() -> tuple[str, ...]:
+    """Names of the shipped scenarios, sorted."""
+    return tuple(sorted(p.stem for p in scenarios_dir().glob("*.toml")))
+
+
+PAPER_SCENARIOS = (
+    "heckstrasse", "bendplatz", "frankenburg", "neuweiler",
+    "rdb1", "rdb2", "rdb3", "rdb4", "rdb5", "rdb6", "rdb7",
+)

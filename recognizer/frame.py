@@ -1,0 +1,85 @@
+"""One snapshot of every vehicle's state, as parallel arrays: the stream that joins
+SUMO, recordings and the recognizer.
+
+Positions are box centres in the scenario's frame [m]; headings are mathematical
+[rad], counter-clockwise from +x, in (-pi, pi].
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+VEHICLE_CLASSES = ("car", "truck_bus", "bicycle", "pedestrian", "parked")
+TARGET_CLASSES = ("car", "truck_bus")
+
+
+@dataclass(frozen=True, eq=False)
+class Frame:
+    """State of all vehicles at time ``time`` [s].
+
+    Attributes (all arrays of shape (n,)):
+        ids: vehicle ids (str).
+        x, y: box centre [m].  heading: [rad], CCW from +x.  speed: [m/s].
+        acceleration: longitudinal acceleration [m/s^2] (signed).
+        length, width: box size [m].  cls: one of ``VEHICLE_CLASSES``.
+        lane: SUMO lane id or '' when unknown / off the network.
+    """
+
+    time: float
+    ids: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    acceleration: np.ndarray
+    length: np.ndarray
+    width: np.ndarray
+    cls: np.ndarray
+    lane: np.ndarray
+    frame: int = -1  # frame number in the recording, -1 when not from a recording
+
+    def __post_init__(self):
+        n = len(self.ids)
+        for name in ("x", "y", "heading", "speed", "acceleration", "length", "width", "cls", "lane"):
+            a = getattr(self, name)
+            if len(a) != n:
+                raise ValueError(f"Frame.{name} has {len(a)} entries, ids has {n}")
+        for name in ("x", "y", "heading", "speed", "length", "width"):
+            a = getattr(self, name)
+            if n and not np.all(np.isfinite(a)):
+                bad = self.ids[~np.isfinite(a)][0]
+                raise ValueError(f"Frame at t={self.time}: {name} of vehicle {bad!r} is not finite")
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    @classmethod
+    def empty(cls, time: float = 0.0) -> "Frame":
+        z = np.zeros(0)
+        s = np.zeros(0, dtype=object)
+        return cls(time, s, z, z, z, z, z, z, z, s, s)
+
+    def index(self, vid: str) -> int:
+        """Row of vehicle ``vid``; KeyError if absent."""
+        hits = np.flatnonzero(self.ids == vid)
+        if not len(hits):
+            raise KeyError(f"vehicle {vid!r} not in frame at t={self.time}")
+        return int(hits[0])
+
+    def subset(self, mask: np.ndarray) -> "Frame":
+        """Frame with only the rows where ``mask`` is true (or the given indices)."""
+        return Frame(self.time, self.ids[mask], self.x[mask], self.y[mask], self.heading[mask],
+                     self.speed[mask], self.acceleration[mask], self.length[mask], self.width[mask],
+                     self.cls[mask], self.lane[mask], self.frame)
+
+    def corners(self) -> np.ndarray:
+        """Box corners, shape (n, 4, 2) [m], counter-clockwise from rear-right."""
+        c, s = np.cos(self.heading), np.sin(self.heading)
+        hl, hw = self.length / 2, self.width / 2
+        local = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], dtype=float)
+        dx = local[None, :, 0] * hl[:, None]
+        dy = local[None, :, 1] * hw[:, None]
+        return np.stack([self.x[:, None] + c[:, None] * dx - s[:, None] * dy,
+                         self.y[:, None] + s[:, None] * dx + c[:, None] * dy], axis=-1)

@@ -1,0 +1,178 @@
+"""The samples table: one row per (query, goal), columnar, shared by the dataset
+extractor, every model and the metrics.
+
+A *query* is one (scenario, recording, ego, target, time); its rows are the goals
+generated for the target, and they share a ``sample_id``. ``predict_proba`` of every
+model returns one probability per row, normalised within each ``sample_id``.
+
+Columns (numpy arrays of equal length):
+
+==================  =======  ===================================================
+sample_id           int64    query id; rows of one query are contiguous
+scenario            str      scenario name
+recording           str      recording id
+ego_id, target_id   str      vehicle ids
+time                float64  [s] time in the recording
+fraction            float64  fraction of the target's trajectory completed [0, 1]
+goal_index          int64    index of this goal among the scenario's goals
+goal_type           str      goal type of this goal for this target
+goal_x, goal_y      float64  [m] goal point
+label               bool     this goal is the target's true goal
+<feature>           float64  every name in ``recognizer.schema.ALL_FEATURES``
+==================  =======  ===================================================
+
+Binary features are stored as 0.0 / 1.0. Base features hold their ground-truth
+value even when the ego cannot see it; the indicators say when that is the case.
+Stored as Parquet (pyarrow) so that a data person can open it with pandas/polars.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+
+from recognizer.schema import ALL_FEATURES
+
+META_COLUMNS: dict[str, str] = {
+    "sample_id": "int64",
+    "scenario": "str",
+    "recording": "str",
+    "ego_id": "str",
+    "target_id": "str",
+    "time": "float64",
+    "fraction": "float64",
+    "goal_index": "int64",
+    "goal_type": "str",
+    "goal_x": "float64",
+    "goal_y": "float64",
+    "label": "bool",
+}
+COLUMNS: dict[str, str] = {**META_COLUMNS, **{f: "float64" for f in ALL_FEATURES}}
+
+
+class SamplesError(ValueError):
+    """A samples table is malformed (missing column, NaN where not allowed, ...)."""
+
+
+def _as(col: str, kind: str, v) -> np.ndarray:
+    if kind == "str":
+        return np.asarray(v, dtype=object).astype(str).astype(object)
+    return np.asarray(v, dtype=kind)
+
+
+class Samples:
+    """A validated, immutable-by-convention columnar table (see module docstring)."""
+
+    def __init__(self, columns: Mapping[str, Sequence], *, source: str = "<samples>"):
+        missing = [c for c in COLUMNS if c not in columns]
+        if missing:
+            raise SamplesError(f"{source}: missing column(s): {', '.join(missing)}")
+        cols = {}
+        n = None
+        for c, kind in COLUMNS.items():
+            try:
+                a = _as(c, kind, columns[c])
+            except (TypeError, ValueError) as e:
+                raise SamplesError(f"{source}: column {c!r} cannot be read as {kind}: {e}") from None
+            if a.ndim != 1:
+                raise SamplesError(f"{source}: column {c!r} must be one-dimensional")
+            if n is None:
+                n = len(a)
+            elif len(a) != n:
+                raise SamplesError(f"{source}: column {c!r} has {len(a)} rows, expected {n}")
+            cols[c] = a
+        for c in ALL_FEATURES + ("time", "fraction", "goal_x", "goal_y"):
+            bad = ~np.isfinite(cols[c])
+            if bad.any():
+                raise SamplesError(f"{source}: column {c!r} has a NaN/inf at row {int(np.flatnonzero(bad)[0])}")
+        self._cols = cols
+        self.source = source
+
+    # ----------------------------------------------------------------- access
+    def __len__(self) -> int:
+        return len(self._cols["sample_id"])
+
+    def __getitem__(self, col: str) -> np.ndarray:
+        return self._cols[col]
+
+    def __contains__(self, col: str) -> bool:
+        return col in self._cols
+
+    @property
+    def columns(self) -> dict[str, np.ndarray]:
+        return dict(self._cols)
+
+    def matrix(self, features: Sequence[str]) -> np.ndarray:
+        """Feature matrix of shape (n_rows, len(features)), float64."""
+        return np.column_stack([self._cols[f] for f in features]) if features else np.zeros((len(self), 0))
+
+    def select(self, mask) -> "Samples":
+        """Rows where ``mask`` (bool array or indices) holds."""
+        return Samples({c: a[mask] for c, a in self._cols.items()}, source=self.source)
+
+    def group_index(self) -> tuple[np.ndarray, np.ndarray]:
+        """(unique sample ids, inverse index mapping each row to its group)."""
+        return np.unique(self._cols["sample_id"], return_inverse=True)
+
+    @classmethod
+    def concat(cls, parts: Iterable["Samples"], *, renumber: bool = True) -> "Samples":
+        """Concatenate tables; with ``renumber`` sample ids are made unique across parts."""
+        parts = [p for p in parts if len(p)]
+        if not parts:
+            return cls.empty()
+        cols = {c: [] for c in COLUMNS}
+        offset = 0
+        for p in parts:
+            for c in COLUMNS:
+                a = p[c]
+                if c == "sample_id" and renumber:
+                    _, inv = np.unique(a, return_inverse=True)
+                    a = inv.astype(np.int64) + offset
+                    offset = int(a.max()) + 1
+                cols[c].append(a)
+        return cls({c: np.concatenate(v) for c, v in cols.items()})
+
+    @classmethod
+    def empty(cls) -> "Samples":
+        return cls({c: np.zeros(0, dtype=object if k == "str" else k) for c, k in COLUMNS.items()})
+
+    # ----------------------------------------------------------------- files
+    def to_arrow(self):
+        import pyarrow as pa
+
+        return pa.table({c: pa.array(list(a) if COLUMNS[c] == "str" else a) for c, a in self._cols.items()})
+
+    def write_parquet(self, path: str | Path) -> Path:
+        """Write atomically (temporary file + rename) to ``path``."""
+        import pyarrow.parquet as pq
+
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
+        os.close(fd)
+        try:
+            pq.write_table(self.to_arrow(), tmp, compression="zstd")
+            os.replace(tmp, path)
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+        return path
+
+    @classmethod
+    def read_parquet(cls, path: str | Path) -> "Samples":
+        """Read a table written by :meth:`write_parquet` (clear error if it is not one)."""
+        import pyarrow.parquet as pq
+        import pyarrow as pa
+
+        path = Path(path)
+        if not path.exists():
+            raise SamplesError(f"{path}: no such samples file")
+        try:
+            t = pq.read_table(path)
+        except (pa.ArrowInvalid, OSError) as e:
+            raise SamplesError(f"{path}: not a readable Parquet samples file: {e}") from None
+        return cls({c: t.column(c).to_numpy(zero_copy_only=False) for c in t.column_names}, source=str(path))
