@@ -1,520 +1,375 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T13:49:02.205037+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:08:10.530887+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <opendrive-files value="/work/shared/reference/ogrit_maps/rdb3.xodr"/>
+        <node-files value="/work/main/networks/src/rdb3/rdb3.nod.xml"/>
+        <edge-files value="/work/main/networks/src/rdb3/rdb3.edg.xml"/>
+        <connection-files value="/work/main/networks/src/rdb3/rdb3.con.xml"/>
     </input>
 
     <output>
-        <output-file value="rdb3.net.xml"/>
-        <output.original-names value="true"/>
+        <output-file value="/work/main/networks/.rdb3.6j24l9mm.net.xml"/>
+        <output.original-names value="false"/>
     </output>
 
     <processing>
         <offset.disable-normalization value="true"/>
     </processing>
 
+    <building_defaults>
+        <default.junctions.keep-clear value="true"/>
+    </building_defaults>
+
     <junctions>
-        <no-turnarounds.except-deadend value="true"/>
+        <no-turnarounds value="true"/>
+        <junctions.corner-detail value="5"/>
+        <junctions.limit-turn-speed value="5.5"/>
     </junctions>
 
-    <formats>
-        <opendrive.curve-resolution value="0.5"/>
-        <opendrive.internal-shapes value="true"/>
-    </formats>
-
     <report>
-        <ignore-errors value="true"/>
+        <no-warnings value="true"/>
     </report>
 
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" rectangularLaneCut="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-49.79,-68.85,50.57,27.14" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.394037927318 +lon_0=10.73642971457371 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m  +vunits=m +no_defs "/>
+    <location netOffset="0.00,0.00" convBoundary="-49.79,-68.85,50.57,27.14" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.394037927318 +lon_0=10.73642971457371 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
-    <type id="driving" priority="1" speed="13.89" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" width="3.65"/>
-
-    <edge id=":10.1_0" function="internal">
-        <lane id=":10.1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.30" width="3.20" shape="-44.38,-11.60 -44.67,-11.67"/>
+    <edge id=":j0_0" function="internal">
+        <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.96" width="3.28" shape="7.68,4.81 4.81,4.11"/>
     </edge>
-    <edge id=":10.1_1" function="internal">
-        <lane id=":10.1_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.30" width="3.20" shape="-43.84,-14.76 -43.55,-14.69"/>
+    <edge id=":j10_0" function="internal">
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.50" shape="-29.19,17.82 -29.24,17.88"/>
     </edge>
-    <edge id=":2.14_0" function="internal">
-        <lane id=":2.14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.82" width="3.28" shape="8.30,4.94 5.56,4.26"/>
+    <edge id=":j11_0" function="internal">
+        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.66" width="3.29" shape="-7.75,-24.93 -7.56,-24.86 -7.47,-24.77 -7.50,-24.64 -7.63,-24.49"/>
     </edge>
-    <edge id=":20.16_0" function="internal">
-        <lane id=":20.16_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.05" width="3.85" shape="7.16,-1.85 10.11,-1.08"/>
+    <edge id=":j12_0" function="internal">
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="2.90" shape="-7.03,-28.57 -7.62,-25.65"/>
     </edge>
-    <edge id=":24.17_0" function="internal">
-        <lane id=":24.17_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.68" width="3.08" shape="-6.24,-34.35 -6.61,-31.70"/>
+    <edge id=":j13_0" function="internal">
+        <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.69" width="3.32" shape="-14.88,-23.64 -14.08,-25.13 -13.57,-26.17 -13.19,-27.26 -12.77,-28.89"/>
     </edge>
-    <edge id=":25.11_0" function="internal">
-        <lane id=":25.11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.64" width="3.32" shape="-12.07,-32.23 -11.46,-34.79"/>
+    <edge id=":j14_0" function="internal">
+        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.80" width="3.08" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.25,-34.22"/>
     </edge>
-    <edge id=":26.19_0" function="internal">
-        <lane id=":26.19_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.88" length="3.11" width="3.50" shape="-26.17,14.82 -28.41,16.97"/>
+    <edge id=":j14_1" function="internal">
+        <lane id=":j14_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.26" width="3.50" shape="-11.42,-34.95 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21"/>
     </edge>
-    <edge id=":26.21_0" function="internal">
-        <lane id=":26.21_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.50" shape="-29.19,17.82 -29.24,17.88"/>
+    <edge id=":j15_0" function="internal">
+        <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.34" width="3.33" shape="33.53,11.53 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.02,5.58"/>
     </edge>
-    <edge id=":27.12_0" function="internal">
-        <lane id=":27.12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="2.95" length="2.46" width="3.29" shape="-7.58,-25.92 -7.78,-23.47"/>
+    <edge id=":j15_1" function="internal">
+        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.11" width="4.05" shape="13.05,0.02 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90"/>
     </edge>
-    <edge id=":27.24_0" function="internal">
-        <lane id=":27.24_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.51" width="2.90" shape="-7.03,-28.58 -7.54,-26.12"/>
+    <edge id=":j16_0" function="internal">
+        <lane id=":j16_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.23" length="6.63" width="3.50" shape="-39.84,28.47 -41.82,28.99 -43.04,28.66 -43.51,27.48 -43.22,25.45"/>
     </edge>
-    <edge id=":28.11_0" function="internal">
-        <lane id=":28.11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.95" width="3.32" shape="-13.49,-26.78 -12.60,-29.59"/>
+    <edge id=":j4_0" function="internal">
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.12" width="3.50" shape="-31.97,11.69 -31.90,11.59"/>
     </edge>
-    <edge id=":29_0" function="internal">
-        <lane id=":29_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="29.80" width="3.08" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.25,-34.22">
-            <param key="origId" value="32_1"/>
-        </lane>
+    <edge id=":j5_0" function="internal">
+        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.15" width="3.20" shape="-44.38,-11.60 -44.52,-11.63"/>
     </edge>
-    <edge id=":29_1" function="internal">
-        <lane id=":29_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="30.13" width="3.50" shape="-11.39,-35.08 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21">
-            <param key="origId" value="37_1"/>
-        </lane>
+    <edge id=":j5_1" function="internal">
+        <lane id=":j5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.15" width="3.20" shape="-43.70,-14.73 -43.55,-14.69"/>
     </edge>
-    <edge id=":3.10_0" function="internal">
-        <lane id=":3.10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.65" length="4.67" width="3.20" shape="-50.20,-13.15 -51.16,-14.24 -51.34,-15.11 -50.74,-15.78 -49.38,-16.25"/>
+    <edge id=":j6_0" function="internal">
+        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.15" length="4.21" width="3.85" shape="5.99,-3.61 6.35,-2.95 7.03,-2.35 8.03,-1.81 9.35,-1.32"/>
     </edge>
-    <edge id=":40_0" function="internal">
-        <lane id=":40_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="22.34" width="3.33" shape="33.53,11.53 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.02,5.58">
-            <param key="origId" value="43_-1"/>
-        </lane>
+    <edge id=":j7_0" function="internal">
+        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.08" shape="-6.38,-33.34 -6.42,-33.04"/>
     </edge>
-    <edge id=":40_1" function="internal">
-        <lane id=":40_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="23.52" width="4.05" shape="12.67,-0.13 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90">
-            <param key="origId" value="48_1"/>
-        </lane>
+    <edge id=":j8_0" function="internal">
+        <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.32" shape="-11.75,-33.62 -11.74,-33.64"/>
     </edge>
-    <edge id=":51_0" function="internal">
-        <lane id=":51_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.23" length="6.63" width="3.50" shape="-39.84,28.47 -41.82,28.99 -43.04,28.66 -43.51,27.48 -43.22,25.45"/>
+    <edge id=":j9_0" function="internal">
+        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.18" width="3.50" shape="-26.17,14.82 -27.79,16.28"/>
     </edge>
-    <edge id=":6.18_0" function="internal">
-        <lane id=":6.18_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.10" length="5.87" width="3.99" shape="51.25,13.43 52.33,14.88 52.47,16.00 51.66,16.78 49.90,17.22"/>
+    <edge id=":ring0_0" function="internal">
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.56" width="4.00" shape="0.33,4.63 -2.40,5.38 -4.23,6.04 -6.00,6.86 -8.55,8.10"/>
     </edge>
-    <edge id=":63_0" function="internal">
-        <lane id=":63_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="16.41" length="29.53" width="3.84" shape="2.22,4.27 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.14 -8.68,8.33 -9.04,8.48 -10.55,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.85 -13.42,9.99 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.39 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.36,11.98 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.00 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47">
-            <param key="origId" value="2658_-1"/>
-        </lane>
+    <edge id=":ring0_1" function="internal">
+        <lane id=":ring0_1_0" index="0" speed="8.33" length="10.24" width="4.00" shape="-2.17,0.64 -3.28,3.45 -4.35,5.31 -5.93,6.70 -8.55,8.10"/>
     </edge>
-    <edge id=":63_1" function="internal">
-        <lane id=":63_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="56.17" width="3.20" shape="2.22,4.27 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.14 -8.68,8.33 -9.04,8.48 -10.57,9.07 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.55,7.67 -23.54,7.01 -24.06,6.64 -24.58,6.23 -25.08,5.79 -25.55,5.34 -26.01,4.86 -26.44,4.36 -26.85,3.85 -27.23,3.32 -27.59,2.78 -27.92,2.22 -28.23,1.65 -28.51,1.07 -28.77,0.48 -29.00,-0.11 -29.20,-0.72 -29.39,-1.33 -29.54,-1.93 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.83,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.62,-8.21 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.14,-10.12 -41.15,-10.73 -42.13,-10.99 -43.17,-11.27">
-            <param key="origId" value="1605_-1"/>
-        </lane>
+    <edge id=":ring1_0" function="internal">
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.42" width="3.84" shape="-11.72,9.32 -14.65,10.12 -16.76,10.66 -18.83,11.32 -21.64,12.46"/>
     </edge>
-    <edge id=":63_2" function="internal">
-        <lane id=":63_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.68" length="4.44" width="3.63" shape="2.22,4.27 2.04,4.29 1.59,4.36 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.78 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.04,5.45">
-            <param key="origId" value="2378_-1"/>
-        </lane>
+    <edge id=":ring1_1" function="internal">
+        <lane id=":ring1_1_0" index="0" speed="8.33" length="4.69" width="4.00" shape="-11.72,9.32 -13.06,9.66 -14.00,9.78 -14.97,9.76 -16.36,9.70"/>
     </edge>
-    <edge id=":63_3" function="internal">
-        <lane id=":63_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.52" length="50.06" width="3.63" shape="2.22,4.27 2.04,4.29 1.59,4.36 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.78 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.15 -8.68,8.33 -9.04,8.48 -10.57,9.07 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.97 -15.51,9.97 -16.24,9.93 -16.97,9.85 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.32,7.82 -22.59,7.64 -22.98,7.36 -23.54,6.93 -24.08,6.46 -24.57,5.98 -24.84,5.67 -25.09,5.38 -25.50,4.84 -25.90,4.25 -26.26,3.64 -26.59,3.01 -26.90,2.38 -27.17,1.73 -27.43,1.08 -27.67,0.42 -27.88,-0.25 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.63 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.66,-13.14 -24.52,-13.29">
-            <param key="origId" value="2883_-1"/>
-        </lane>
+    <edge id=":ring2_0" function="internal">
+        <lane id=":ring2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.90" width="3.20" shape="-22.47,7.59 -25.20,5.24 -27.14,2.12 -28.71,-1.36 -30.36,-4.79"/>
     </edge>
-    <edge id=":63_16" function="internal">
-        <lane id=":63_16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.68" length="61.48" width="3.63" shape="-2.04,5.45 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.15 -8.68,8.33 -9.04,8.48 -10.57,9.07 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.62,7.62 -23.14,7.25 -23.70,6.79 -24.24,6.31 -24.68,5.85 -24.91,5.61 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.18,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.67,-13.12 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11">
-            <param key="origId" value="2378_-1"/>
-        </lane>
+    <edge id=":ring2_1" function="internal">
+        <lane id=":ring2_1_0" index="0" speed="8.33" length="13.42" width="4.00" shape="-22.47,7.59 -25.34,5.52 -27.36,3.00 -28.52,0.01 -28.82,-3.42"/>
     </edge>
-    <edge id=":63_17" function="internal">
-        <lane id=":63_17_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.52" length="36.62" width="3.63" shape="-24.52,-13.29 -24.18,-13.64 -23.68,-14.12 -23.15,-14.58 -22.60,-15.01 -22.03,-15.41 -21.43,-15.79 -20.82,-16.13 -20.19,-16.45 -19.54,-16.73 -18.86,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.15,-14.33 -5.70,-13.89 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.31 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 4.94,-2.83">
-            <param key="origId" value="2883_-1"/>
-        </lane>
+    <edge id=":ring2_2" function="internal">
+        <lane id=":ring2_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.65" length="13.75" width="3.20" shape="-30.01,8.41 -28.82,5.04 -28.47,1.72 -28.99,-1.56 -30.36,-4.79"/>
     </edge>
-    <edge id=":63_4" function="internal">
-        <lane id=":63_4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="108.54" width="3.63" shape="-7.58,-22.63 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.64 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.65,-13.14 -24.18,-13.64 -23.67,-14.12 -23.15,-14.58 -22.60,-15.01 -22.02,-15.41 -21.43,-15.79 -20.82,-16.13 -20.19,-16.45 -19.53,-16.73 -18.86,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.15,-14.33 -5.70,-13.89 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.31 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 4.94,-2.83">
-            <param key="origId" value="3123_-1"/>
-        </lane>
+    <edge id=":ring2_3" function="internal">
+        <lane id=":ring2_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="12.03" width="4.00" shape="-30.01,8.41 -28.94,5.36 -28.67,2.68 -28.77,-0.10 -28.82,-3.42"/>
     </edge>
-    <edge id=":63_5" function="internal">
-        <lane id=":63_5_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="136.75" width="3.84" shape="-7.58,-22.63 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.33,8.98 -10.56,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.86 -13.42,10.00 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.39 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47">
-            <param key="origId" value="2878_-1"/>
-        </lane>
+    <edge id=":ring3_0" function="internal">
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.45" length="15.87" width="3.63" shape="-30.45,-13.19 -23.06,-13.77 -18.64,-14.64 -17.20,-15.79 -18.73,-17.24"/>
     </edge>
-    <edge id=":63_6" function="internal">
-        <lane id=":63_6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="163.39" width="3.20" shape="-7.58,-22.63 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.32,8.98 -10.63,9.09 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.55,7.67 -23.54,7.01 -24.06,6.64 -24.58,6.23 -25.08,5.79 -25.55,5.34 -26.01,4.86 -26.44,4.37 -26.85,3.85 -27.23,3.32 -27.59,2.78 -27.92,2.22 -28.23,1.65 -28.51,1.07 -28.77,0.48 -29.00,-0.11 -29.21,-0.72 -29.39,-1.33 -29.54,-1.92 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.84,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27">
-            <param key="origId" value="2174_-1"/>
-        </lane>
+    <edge id=":ring3_1" function="internal">
+        <lane id=":ring3_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="16.56" width="4.00" shape="-30.45,-13.19 -26.57,-14.08 -22.53,-15.75 -18.49,-17.27 -14.63,-17.72"/>
     </edge>
-    <edge id=":63_7" function="internal">
-        <lane id=":63_7_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.61" length="88.74" width="3.63" shape="-7.58,-22.63 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.15 -1.93,-1.46 -2.07,-0.77 -2.24,-0.09 -2.45,0.58 -2.68,1.24 -2.95,1.89 -3.25,2.53 -3.58,3.15 -3.95,3.76 -4.34,4.34 -4.77,4.91 -5.23,5.46 -5.71,5.98 -6.23,6.48 -6.77,6.94 -7.34,7.38 -7.93,7.79 -8.55,8.16 -9.19,8.49 -9.84,8.79 -10.52,9.05 -11.23,9.28 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.62,7.62 -23.14,7.25 -23.70,6.79 -24.24,6.31 -24.68,5.85 -24.91,5.61 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.18,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.67,-13.12 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11">
-            <param key="origId" value="2540_-1"/>
-        </lane>
+    <edge id=":ring3_2" function="internal">
+        <lane id=":ring3_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.39" length="15.10" width="3.63" shape="-28.67,-5.88 -18.73,-17.24"/>
     </edge>
-    <edge id=":63_8" function="internal">
-        <lane id=":63_8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="118.52" width="3.63" shape="-42.35,-14.36 -40.31,-13.81 -40.13,-13.77 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.26 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -32.51,-13.28 -32.03,-13.33 -31.56,-13.39 -31.09,-13.46 -30.62,-13.53 -30.15,-13.61 -29.88,-13.66 -29.42,-13.75 -28.96,-13.85 -28.51,-13.95 -28.07,-14.05 -27.62,-14.17 -27.18,-14.28 -26.74,-14.40 -26.31,-14.53 -25.88,-14.66 -25.45,-14.79 -25.02,-14.92 -24.59,-15.06 -24.17,-15.19 -23.75,-15.33 -23.33,-15.47 -22.91,-15.62 -22.49,-15.76 -22.07,-15.90 -21.66,-16.04 -21.24,-16.18 -20.84,-16.32 -19.48,-16.75 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.14,-14.33 -5.64,-13.82 -5.16,-13.29 -4.71,-12.74 -4.29,-12.17 -3.90,-11.58 -3.54,-10.97 -3.21,-10.35 -2.91,-9.71 -2.63,-9.07 -2.38,-8.40 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.15 -1.93,-1.46 -2.07,-0.77 -2.24,-0.09 -2.45,0.58 -2.68,1.24 -2.95,1.89 -3.25,2.53 -3.58,3.15 -3.95,3.76 -4.34,4.34 -4.77,4.91 -5.23,5.46 -5.71,5.98 -6.23,6.48 -6.77,6.94 -7.34,7.38 -7.93,7.79 -8.55,8.16 -9.19,8.49 -9.84,8.79 -10.52,9.05 -11.23,9.28 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.32,7.82 -22.59,7.64 -22.98,7.36 -23.54,6.93 -24.08,6.46 -24.57,5.98 -24.85,5.67 -25.09,5.38 -25.50,4.84 -25.90,4.25 -26.26,3.64 -26.59,3.01 -26.90,2.38 -27.17,1.73 -27.43,1.08 -27.67,0.42 -27.88,-0.25 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.64 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.69,-13.11 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11">
-            <param key="origId" value="982_-1"/>
-        </lane>
+    <edge id=":ring3_3" function="internal">
+        <lane id=":ring3_3_0" index="0" speed="8.33" length="20.61" width="4.00" shape="-28.67,-5.88 -26.89,-11.54 -23.96,-15.39 -19.87,-17.46 -14.63,-17.72"/>
     </edge>
-    <edge id=":63_9" function="internal">
-        <lane id=":63_9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="54.42" width="3.63" shape="-42.35,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.49,-13.19 -30.07,-13.22 -29.64,-13.26 -29.21,-13.33 -28.79,-13.41 -28.38,-13.51 -27.97,-13.62 -27.56,-13.75 -27.16,-13.89 -26.77,-14.04 -26.39,-14.21 -26.01,-14.39 -25.64,-14.59 -25.28,-14.79 -24.92,-15.01 -24.58,-15.23 -24.24,-15.47 -23.86,-15.74 -23.37,-16.06 -22.80,-16.39 -22.22,-16.70 -21.62,-16.97 -21.01,-17.23 -20.38,-17.45 -19.74,-17.64 -19.09,-17.81 -18.43,-17.94 -17.76,-18.04 -17.09,-18.11 -16.41,-18.15 -15.73,-18.16 -15.04,-18.13 -14.36,-18.06 -13.68,-17.96 -13.01,-17.83 -12.39,-17.68 -12.06,-17.58 -10.67,-17.14 -10.02,-16.89 -9.36,-16.59 -8.73,-16.25 -8.11,-15.87 -7.51,-15.47 -6.94,-15.03 -6.40,-14.56 -5.92,-14.11 -5.67,-13.85 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 4.94,-2.83">
-            <param key="origId" value="2322_-1"/>
-        </lane>
+    <edge id=":ring4_0" function="internal">
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="12.81" length="21.92" width="3.63" shape="-7.34,-20.85 5.05,-2.76"/>
     </edge>
-    <edge id=":63_10" function="internal">
-        <lane id=":63_10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="15.67" width="3.84" shape="-42.35,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.49,-13.19 -30.07,-13.22 -29.64,-13.26 -29.21,-13.33 -28.79,-13.41 -28.38,-13.51 -27.97,-13.62 -27.56,-13.75 -27.16,-13.89 -26.92,-13.98">
-            <param key="origId" value="1458_-1"/>
-        </lane>
+    <edge id=":ring4_1" function="internal">
+        <lane id=":ring4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="22.14" width="4.00" shape="-7.34,-20.85 -5.89,-16.10 -3.72,-10.11 -2.05,-4.15 -2.10,0.46"/>
     </edge>
-    <edge id=":63_11" function="internal">
-        <lane id=":63_11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.10" width="3.20" shape="-42.35,-14.37 -42.25,-14.34">
-            <param key="origId" value="854_-1"/>
-        </lane>
+    <edge id=":ring4_2" function="internal">
+        <lane id=":ring4_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.57" length="31.87" width="3.63" shape="-13.27,-17.57 -0.50,-15.38 6.81,-12.18 8.66,-7.97 5.05,-2.76"/>
     </edge>
-    <edge id=":63_18" function="internal">
-        <lane id=":63_18_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="151.34" width="3.84" shape="-26.92,-13.98 -26.77,-14.04 -26.39,-14.21 -26.01,-14.39 -25.64,-14.59 -25.28,-14.79 -24.92,-15.01 -24.58,-15.23 -24.24,-15.47 -23.86,-15.74 -23.37,-16.06 -22.80,-16.39 -22.22,-16.70 -21.62,-16.97 -21.01,-17.23 -20.38,-17.45 -19.74,-17.64 -19.09,-17.81 -18.43,-17.94 -17.76,-18.04 -17.09,-18.11 -16.41,-18.15 -15.73,-18.16 -15.04,-18.13 -14.36,-18.06 -13.68,-17.96 -13.01,-17.83 -12.39,-17.68 -12.06,-17.58 -10.67,-17.14 -10.02,-16.89 -9.36,-16.59 -8.73,-16.25 -8.11,-15.87 -7.51,-15.47 -6.94,-15.03 -6.40,-14.56 -5.91,-14.10 -5.66,-13.84 -5.37,-13.53 -4.93,-13.01 -4.49,-12.44 -4.09,-11.86 -3.71,-11.26 -3.37,-10.65 -3.05,-10.02 -2.76,-9.38 -2.52,-8.77 -2.36,-8.33 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.64 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.65,-13.14 -24.18,-13.64 -23.67,-14.12 -23.15,-14.58 -22.60,-15.01 -22.02,-15.41 -21.43,-15.79 -20.82,-16.13 -20.19,-16.45 -19.53,-16.73 -18.86,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.33,8.98 -10.56,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.86 -13.42,10.00 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.40 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47">
-            <param key="origId" value="1458_-1"/>
-        </lane>
-    </edge>
-    <edge id=":63_12" function="internal">
-        <lane id=":63_12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="114.75" width="3.20" shape="-30.20,8.79 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.32,8.98 -10.63,9.09 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.55,7.67 -23.54,7.01 -24.06,6.64 -24.58,6.23 -25.08,5.79 -25.55,5.34 -26.01,4.86 -26.44,4.37 -26.85,3.85 -27.23,3.32 -27.59,2.78 -27.92,2.22 -28.23,1.65 -28.51,1.07 -28.77,0.48 -29.00,-0.11 -29.21,-0.72 -29.39,-1.33 -29.54,-1.92 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.83,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.62,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.14,-10.12 -41.15,-10.73 -42.13,-10.99 -43.17,-11.27">
-            <param key="origId" value="1994_-1"/>
-        </lane>
-    </edge>
-    <edge id=":63_13" function="internal">
-        <lane id=":63_13_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="39.15" width="3.63" shape="-30.20,8.79 -30.04,8.47 -29.87,8.05 -29.70,7.63 -29.55,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.55,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.18,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.67,-13.12 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11">
-            <param key="origId" value="2460_-1"/>
-        </lane>
-    </edge>
-    <edge id=":63_14" function="internal">
-        <lane id=":63_14_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="59.90" width="3.63" shape="-30.20,8.79 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.23 -28.00,-6.58 -27.91,-6.96 -27.74,-7.60 -27.53,-8.26 -27.29,-8.90 -27.02,-9.54 -26.73,-10.13 -26.54,-10.48 -26.37,-10.79 -26.03,-11.35 -25.64,-11.92 -25.22,-12.47 -24.81,-12.97 -24.61,-13.18 -24.29,-13.53 -23.81,-14.00 -23.29,-14.46 -22.74,-14.90 -22.18,-15.31 -21.59,-15.69 -20.98,-16.05 -20.35,-16.37 -19.78,-16.63 -19.44,-16.76 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.15,-14.33 -5.70,-13.89 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 4.94,-2.83">
-            <param key="origId" value="2975_-1"/>
-        </lane>
-    </edge>
-    <edge id=":63_15" function="internal">
-        <lane id=":63_15_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.62" length="88.12" width="3.84" shape="-30.20,8.79 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.33,8.98 -10.55,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.85 -13.42,9.99 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.39 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47">
-            <param key="origId" value="2797_-1"/>
-        </lane>
-    </edge>
-    <edge id=":8.15_0" function="internal">
-        <lane id=":8.15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.82" length="5.11" width="3.50" shape="-2.55,-69.23 -1.41,-70.32 -0.46,-70.56 0.30,-69.94 0.87,-68.47"/>
-    </edge>
-    <edge id=":9.4_0" function="internal">
-        <lane id=":9.4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.28" width="3.50" shape="-32.07,11.81 -31.90,11.59"/>
+    <edge id=":ring4_3" function="internal">
+        <lane id=":ring4_3_0" index="0" speed="8.33" length="25.90" width="4.00" shape="-13.27,-17.57 -6.10,-15.74 -1.85,-12.12 -0.52,-6.72 -2.10,0.46"/>
     </edge>
 
-    <edge id="-1" from="10.1" to="63" priority="1" type="driving" shape="-44.11,-13.18 -42.76,-12.82">
-        <lane id="-1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="1.25" width="3.20" shape="-43.55,-14.69 -42.35,-14.37" type="driving">
-            <param key="origId" value="1_-1"/>
-        </lane>
+    <edge id="e1" from="ring2" to="j5" priority="1" spreadType="center" shape="-28.03,0.63 -28.77,0.48 -29.00,-0.11 -29.21,-0.72 -29.39,-1.33 -29.54,-1.92 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.84,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60">
+        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.95" width="3.20" shape="-30.36,-4.79 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60"/>
     </edge>
-    <edge id="-10" from="3.10" to="10.1" priority="1" type="driving">
-        <lane id="-10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="5.73" width="3.20" shape="-49.38,-16.25 -43.84,-14.76" type="driving">
-            <param key="origId" value="10_-1"/>
-        </lane>
+    <edge id="e10" from="j5" to="j1" priority="1">
+        <lane id="e10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.88" width="3.20" shape="-44.52,-11.63 -50.20,-13.15"/>
     </edge>
-    <edge id="-12" from="27.12" to="63" priority="1" type="driving" shape="-9.18,-25.18 -9.24,-24.85 -9.32,-24.36 -9.39,-23.86">
-        <lane id="-12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.04" width="3.29" shape="-7.78,-23.47 -7.62,-24.57 -7.69,-24.11 -7.90,-22.67" type="driving">
-            <param key="origId" value="12_-1"/>
-        </lane>
+    <edge id="e10r" from="j1" to="j5" priority="1">
+        <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.88" width="3.20" shape="-49.38,-16.25 -43.70,-14.73"/>
     </edge>
-    <edge id="-14" from="2.14" to="63" priority="1" type="driving" shape="7.36,3.02 7.00,2.92 6.51,2.79 6.03,2.68 5.54,2.57 5.05,2.48 4.55,2.40 4.06,2.34 3.60,2.28">
-        <lane id="-14_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.31" width="3.28" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 2.29,3.77" type="driving">
-            <param key="origId" value="14_-1"/>
-        </lane>
+    <edge id="e11" from="j13" to="j8" priority="1" shape="-11.34,-27.76 -11.28,-27.99 -11.16,-28.47 -11.04,-28.96 -10.93,-29.44 -10.83,-29.93 -10.74,-30.43 -10.67,-30.78 -10.58,-31.27 -10.47,-31.76 -10.37,-32.25 -10.26,-32.73 -10.14,-33.22">
+        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.84" width="3.32" shape="-12.77,-28.89 -12.66,-29.34 -12.55,-29.79 -12.46,-30.24 -12.37,-30.74 -12.30,-31.09 -12.21,-31.60 -12.09,-32.11 -11.99,-32.60 -11.88,-33.11 -11.75,-33.62"/>
     </edge>
-    <edge id="-17" from="29" to="24.17" priority="1" type="driving" shape="-7.78,-34.44 -7.92,-33.45">
-        <lane id="-17_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.20" width="3.08" shape="-6.21,-34.55 -6.24,-34.35" type="driving">
-            <param key="origId" value="17_-1"/>
-        </lane>
+    <edge id="e12r" from="j11" to="ring4" priority="1" spreadType="center" shape="-7.78,-23.47 -7.62,-24.57 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -5.28,-13.62">
+        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.69" width="3.29" shape="-7.63,-24.49 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.34,-20.85"/>
     </edge>
-    <edge id="-18" from="6.18" to="40" priority="1" type="driving" shape="50.57,15.34 49.16,14.84 48.21,14.51 46.80,14.01 45.38,13.53 44.43,13.21 43.01,12.73 42.06,12.41 38.72,11.31 37.29,10.83 35.87,10.35 34.13,9.76">
-        <lane id="-18_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="17.33" width="3.99" shape="49.90,17.22 48.50,16.72 47.55,16.39 46.15,15.90 44.74,15.42 43.79,15.10 42.37,14.62 41.43,14.30 38.09,13.20 36.65,12.72 35.23,12.24 33.49,11.65" type="driving">
-            <param key="origId" value="18_-1"/>
-        </lane>
+    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.49,6.76">
+        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.89" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.33,4.63"/>
     </edge>
-    <edge id="-2" from="40" to="2.14" priority="1" type="driving" shape="12.34,3.95 11.84,3.86 11.35,3.77 10.86,3.69 9.25,3.43 8.76,3.34 8.27,3.24 7.78,3.13 7.36,3.02">
-        <lane id="-2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.81" width="3.33" shape="12.05,5.59 11.54,5.50 11.07,5.41 10.59,5.33 8.98,5.07 8.44,4.97 8.30,4.94" type="driving">
-            <param key="origId" value="2_-1"/>
-        </lane>
+    <edge id="e16" from="ring4" to="j6" priority="1" spreadType="center" shape="-5.28,-13.62 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 7.16,-1.85">
+        <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.55" width="3.63" shape="5.05,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 5.99,-3.61"/>
     </edge>
-    <edge id="-24" from="24.17" to="27.24" priority="1" type="driving" shape="-7.93,-33.35 -8.11,-32.04 -8.25,-31.05 -8.40,-29.87 -8.47,-29.38 -8.54,-28.88 -8.62,-28.39 -8.70,-27.90 -8.78,-27.40">
-        <lane id="-24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.15" width="3.08" shape="-6.61,-31.70 -6.73,-30.85 -6.88,-29.67 -6.95,-29.16 -7.03,-28.58" type="driving">
-            <param key="origId" value="24_-1"/>
-        </lane>
+    <edge id="e17r" from="j14" to="j7" priority="1" shape="-7.78,-34.44 -7.92,-33.45">
+        <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.90" width="3.08" shape="-6.26,-34.22 -6.38,-33.34"/>
     </edge>
-    <edge id="-27" from="27.24" to="27.12" priority="1" type="driving" shape="-8.80,-27.31 -9.18,-25.18">
-        <lane id="-27_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.20" width="2.90" shape="-7.54,-26.12 -7.58,-25.92" type="driving">
-            <param key="origId" value="27_-1"/>
-        </lane>
+    <edge id="e18" from="j15" to="j2" priority="1" shape="34.13,9.76 35.87,10.35 37.29,10.83 38.72,11.31 42.06,12.41 43.01,12.73 44.43,13.21 45.38,13.53 46.80,14.01 48.21,14.51 49.16,14.84 50.57,15.34">
+        <lane id="e18_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.39" width="4.05" shape="34.78,7.84 36.52,8.43 37.94,8.91 39.36,9.39 42.70,10.49 43.66,10.81 45.08,11.29 46.03,11.61 47.46,12.10 48.88,12.60 49.83,12.93 51.25,13.43"/>
     </edge>
-    <edge id="-4" from="9.4" to="63" priority="1" type="driving" shape="-30.60,12.77 -29.48,11.30 -29.18,10.90 -29.10,10.79">
-        <lane id="-4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.26" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97" type="driving">
-            <param key="origId" value="4_-1"/>
-        </lane>
+    <edge id="e18r" from="j2" to="j15" priority="1" shape="50.57,15.34 49.16,14.84 48.21,14.51 46.80,14.01 45.38,13.53 44.43,13.21 43.01,12.73 42.06,12.41 38.72,11.31 37.29,10.83 35.87,10.35 34.13,9.76">
+        <lane id="e18r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.33" width="3.99" shape="49.90,17.22 48.50,16.72 47.55,16.39 46.15,15.90 44.74,15.42 43.79,15.10 42.37,14.62 41.43,14.30 38.09,13.20 36.65,12.72 35.23,12.24 33.49,11.65"/>
     </edge>
-    <edge id="-8" from="29" to="8.15" priority="1" type="driving" shape="-2.01,-63.81 -1.39,-66.45 -1.05,-67.91 -0.84,-68.85">
-        <lane id="-8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="5.16" width="3.50" shape="-3.71,-64.21 -3.09,-66.85 -2.76,-68.30 -2.55,-69.23" type="driving">
-            <param key="origId" value="8_-1"/>
-        </lane>
+    <edge id="e19" from="ring1" to="j9" priority="1" spreadType="center" shape="-14.35,9.75 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.40 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82">
+        <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.39" width="3.84" shape="-21.64,12.46 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82"/>
     </edge>
-    <edge id="-9" from="51" to="9.4" priority="1" type="driving" shape="-32.48,15.12 -32.16,14.73 -31.84,14.35 -31.53,13.96 -31.22,13.57 -30.91,13.17 -30.60,12.78">
-        <lane id="-9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="17.63" width="3.50" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81" type="driving">
-            <param key="origId" value="9_-1"/>
-        </lane>
+    <edge id="e1r" from="j5" to="ring3" priority="1" spreadType="center" shape="-43.55,-14.69 -42.34,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.49,-13.19 -30.07,-13.22 -29.64,-13.26 -29.21,-13.33 -28.79,-13.41 -28.38,-13.51 -27.97,-13.62 -27.56,-13.75 -27.16,-13.89 -26.77,-14.04 -26.39,-14.21 -26.01,-14.39 -25.64,-14.59 -25.28,-14.79 -24.92,-15.01 -24.58,-15.23 -24.24,-15.47 -23.86,-15.74 -23.37,-16.06 -22.80,-16.39 -22.22,-16.70 -21.62,-16.97 -21.01,-17.23 -20.38,-17.45 -19.74,-17.64 -19.09,-17.81 -18.43,-17.94 -18.73,-17.24">
+        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="13.28" width="3.20" shape="-43.55,-14.69 -42.34,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.45,-13.19"/>
     </edge>
-    <edge id="1" from="63" to="10.1" priority="1" type="driving" shape="-42.76,-12.82 -44.11,-13.18">
-        <lane id="1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="1.25" width="3.20" shape="-43.17,-11.27 -44.38,-11.60" type="driving">
-            <param key="origId" value="1_1"/>
-        </lane>
+    <edge id="e20" from="j6" to="j15" priority="1" shape="8.11,0.32 8.59,0.46 9.07,0.61 9.54,0.76 10.02,0.92 10.49,1.09 10.96,1.26 11.42,1.44 11.89,1.63 12.90,2.04">
+        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.93" width="3.85" shape="9.35,-1.32 9.65,-1.23 10.14,-1.07 10.65,-0.90 11.14,-0.72 11.64,-0.54 12.13,-0.35 12.61,-0.15 13.05,0.02"/>
     </edge>
-    <edge id="10" from="10.1" to="3.10" priority="1" type="driving">
-        <lane id="10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="5.73" width="3.20" shape="-44.67,-11.67 -50.20,-13.15" type="driving">
-            <param key="origId" value="10_1"/>
-        </lane>
+    <edge id="e21" from="j10" to="j16" priority="1" shape="-30.48,16.64 -30.61,16.77">
+        <lane id="e21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.98" width="3.50" shape="-29.24,17.88 -39.84,28.47"/>
     </edge>
-    <edge id="11" from="28.11" to="25.11" priority="1" type="driving" shape="-11.34,-27.76 -11.28,-27.99 -11.16,-28.47 -11.04,-28.96 -10.93,-29.44 -10.83,-29.93 -10.74,-30.43 -10.67,-30.78 -10.58,-31.27 -10.47,-31.76 -10.37,-32.25 -10.26,-32.73 -10.14,-33.22">
-        <lane id="11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.69" width="3.32" shape="-12.60,-29.59 -12.55,-29.79 -12.46,-30.24 -12.37,-30.74 -12.30,-31.09 -12.21,-31.60 -12.09,-32.11 -12.07,-32.23" type="driving">
-            <param key="origId" value="11_1"/>
-        </lane>
+    <edge id="e24r" from="j7" to="j12" priority="1" shape="-7.93,-33.35 -8.11,-32.04 -8.25,-31.05 -8.40,-29.87 -8.47,-29.38 -8.54,-28.88 -8.62,-28.39 -8.70,-27.90 -8.78,-27.40">
+        <lane id="e24r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.51" width="3.08" shape="-6.42,-33.04 -6.58,-31.83 -6.72,-30.85 -6.87,-29.67 -6.95,-29.16 -7.03,-28.57"/>
     </edge>
-    <edge id="16" from="63" to="20.16" priority="1" type="driving" shape="4.28,-0.87 4.51,-0.79 4.98,-0.61 5.45,-0.46 5.93,-0.31 8.09,0.31">
-        <lane id="16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.43" width="3.63" shape="4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 7.16,-1.85" type="driving">
-            <param key="origId" value="16_1"/>
-        </lane>
+    <edge id="e25" from="j8" to="j14" priority="1" shape="-10.13,-33.24 -9.74,-34.83">
+        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.36" width="3.32" shape="-11.74,-33.64 -11.42,-34.95"/>
     </edge>
-    <edge id="18" from="40" to="6.18" priority="1" type="driving" shape="34.13,9.76 35.87,10.35 37.29,10.83 38.72,11.31 42.06,12.41 43.01,12.73 44.43,13.21 45.38,13.53 46.80,14.01 48.21,14.51 49.16,14.84 50.57,15.34">
-        <lane id="18_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="17.39" width="4.05" shape="34.78,7.84 36.52,8.43 37.94,8.91 39.36,9.39 42.70,10.49 43.66,10.81 45.08,11.29 46.03,11.61 47.46,12.09 48.88,12.60 49.83,12.93 51.25,13.43" type="driving">
-            <param key="origId" value="18_1"/>
-        </lane>
+    <edge id="e26" from="j9" to="j10" priority="1">
+        <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.08" width="3.50" shape="-27.79,16.28 -29.19,17.82"/>
     </edge>
-    <edge id="19" from="63" to="26.19" priority="1" type="driving" shape="-26.85,12.83 -27.11,13.07 -27.47,13.41 -27.83,13.77 -28.18,14.13 -28.52,14.49 -28.70,14.69">
-        <lane id="19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.85" width="3.84" shape="-25.54,14.24 -25.80,14.47 -26.17,14.82" type="driving">
-            <param key="origId" value="19_1"/>
-        </lane>
+    <edge id="e27r" from="j12" to="j11" priority="1" shape="-8.80,-27.31 -9.18,-25.18">
+        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.73" width="2.90" shape="-7.62,-25.65 -7.75,-24.93"/>
     </edge>
-    <edge id="20" from="20.16" to="40" priority="1" type="driving" shape="8.11,0.32 8.59,0.46 9.07,0.61 9.54,0.76 10.02,0.92 10.49,1.09 10.96,1.26 11.42,1.44 11.89,1.63 12.90,2.04">
-        <lane id="20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.73" width="3.85" shape="10.11,-1.08 10.65,-0.90 11.14,-0.72 11.64,-0.54 12.13,-0.35 12.67,-0.13" type="driving">
-            <param key="origId" value="20_1"/>
-        </lane>
+    <edge id="e28" from="ring3" to="j13" priority="1" spreadType="center" shape="-18.73,-17.24 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11 -14.02,-25.02 -13.93,-25.28 -13.78,-25.75 -13.64,-26.20 -13.52,-26.64 -13.49,-26.78">
+        <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.66" width="3.63" shape="-18.73,-17.24 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.88,-23.64"/>
     </edge>
-    <edge id="21" from="26.21" to="51" priority="1" type="driving" shape="-30.48,16.64 -30.61,16.77">
-        <lane id="21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.98" width="3.50" shape="-29.24,17.88 -39.84,28.47" type="driving">
-            <param key="origId" value="21_2"/>
-        </lane>
+    <edge id="e2r" from="j15" to="j0" priority="1" shape="12.34,3.95 11.84,3.86 11.35,3.77 10.86,3.69 9.25,3.43 8.76,3.34 8.27,3.24 7.78,3.13 7.36,3.02">
+        <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.43" width="3.33" shape="12.05,5.59 11.54,5.50 11.07,5.41 10.59,5.33 8.98,5.07 8.44,4.97 7.92,4.87 7.68,4.81"/>
     </edge>
-    <edge id="25" from="25.11" to="29" priority="1" type="driving" shape="-10.13,-33.24 -9.74,-34.83">
-        <lane id="25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.30" width="3.32" shape="-11.46,-34.79 -11.39,-35.08" type="driving">
-            <param key="origId" value="25_1"/>
-        </lane>
+    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.03,0.63">
+        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.77" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.01,8.41"/>
     </edge>
-    <edge id="26" from="26.19" to="26.21" priority="1" type="driving">
-        <lane id="26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.15" width="3.50" shape="-28.41,16.97 -29.19,17.82" type="driving">
-            <param key="origId" value="26_2"/>
-        </lane>
+    <edge id="e8" from="j3" to="j14" priority="1" shape="-0.84,-68.85 -1.05,-67.91 -1.39,-66.45 -2.01,-63.81">
+        <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.19" width="3.50" shape="0.87,-68.47 0.66,-67.52 0.31,-66.05 -0.31,-63.41"/>
     </edge>
-    <edge id="28" from="63" to="28.11" priority="1" type="driving" shape="-12.29,-24.46 -12.20,-24.73 -12.05,-25.21 -11.90,-25.69 -11.77,-26.17 -11.34,-27.76">
-        <lane id="28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="1.83" width="3.63" shape="-14.02,-25.02 -13.93,-25.28 -13.78,-25.75 -13.64,-26.20 -13.52,-26.64 -13.49,-26.78" type="driving">
-            <param key="origId" value="28_1"/>
-        </lane>
+    <edge id="e8r" from="j14" to="j3" priority="1" shape="-2.01,-63.81 -1.39,-66.45 -1.05,-67.91 -0.84,-68.85">
+        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.16" width="3.50" shape="-3.71,-64.21 -3.09,-66.85 -2.76,-68.30 -2.55,-69.23"/>
     </edge>
-    <edge id="8" from="8.15" to="29" priority="1" type="driving" shape="-0.84,-68.85 -1.05,-67.91 -1.39,-66.45 -2.01,-63.81">
-        <lane id="8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="5.19" width="3.50" shape="0.87,-68.47 0.66,-67.52 0.31,-66.05 -0.31,-63.41" type="driving">
-            <param key="origId" value="8_1"/>
-        </lane>
+    <edge id="e9r" from="j16" to="j4" priority="1" shape="-32.48,15.12 -32.16,14.73 -31.84,14.35 -31.53,13.96 -31.22,13.57 -30.91,13.17 -30.60,12.78">
+        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.78" width="3.50" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -31.97,11.69"/>
+    </edge>
+    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="-6.49,6.76 -8.26,7.96 -10.19,8.87 -12.23,9.47 -14.35,9.75">
+        <lane id="ring0_1_0" index="0" speed="8.33" length="3.41" width="4.00" shape="-8.55,8.10 -10.19,8.87 -11.72,9.32"/>
+    </edge>
+    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="-14.35,9.75 -16.55,9.69 -18.71,9.28 -20.78,8.53 -22.70,7.46 -24.43,6.10 -25.92,4.48 -27.13,2.64 -28.03,0.63">
+        <lane id="ring1_2_0" index="0" speed="8.33" length="6.53" width="4.00" shape="-16.36,9.70 -16.55,9.69 -18.71,9.28 -20.78,8.53 -22.47,7.59"/>
+    </edge>
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-28.03,0.63 -28.58,-1.35 -28.82,-3.39 -28.75,-5.44 -28.38,-7.46 -27.72,-9.40 -26.77,-11.22 -25.56,-12.88 -24.12,-14.35 -22.47,-15.58 -20.66,-16.55 -18.73,-17.24">
+        <lane id="ring2_3_0" index="0" speed="8.33" length="2.46" width="4.00" shape="-28.82,-3.42 -28.75,-5.44 -28.67,-5.88"/>
+    </edge>
+    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-18.73,-17.24 -16.68,-17.64 -14.60,-17.72 -12.53,-17.49 -10.51,-16.95 -8.60,-16.11 -6.85,-14.99 -5.28,-13.62">
+        <lane id="ring3_4_0" index="0" speed="8.33" length="1.36" width="4.00" shape="-14.63,-17.72 -13.27,-17.57"/>
+    </edge>
+    <edge id="ring4_0" from="ring4" to="ring0" priority="3" spreadType="center" shape="-5.28,-13.62 -3.93,-12.02 -2.84,-10.24 -2.03,-8.31 -1.53,-6.28 -1.33,-4.20 -1.46,-2.12 -1.90,-0.08 -2.64,1.88 -3.67,3.69 -4.97,5.33 -6.49,6.76">
+        <lane id="ring4_0_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-2.10,0.46 -2.17,0.64"/>
     </edge>
 
-    <junction id="10.1" type="priority" x="-44.11" y="-13.18" incLanes="1_0 -10_0" intLanes=":10.1_0_0 :10.1_1_0" shape="-44.79,-10.05 -43.14,-16.23 -43.43,-16.31 -45.08,-10.13">
+    <junction id="j0" type="priority" x="7.36" y="3.02" incLanes="e2r_0" intLanes=":j0_0_0" shape="7.26,6.43 8.10,3.20 5.17,2.51 4.44,5.71 5.53,5.93 5.89,6.04 6.24,6.15 6.67,6.28">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="j1" type="dead_end" x="-49.79" y="-14.70" incLanes="e10_0" intLanes="" shape="-49.79,-14.70 -50.62,-11.61 -49.79,-14.70"/>
+    <junction id="j10" type="priority" x="-30.48" y="16.64" incLanes="e26_0" intLanes=":j10_0_0" shape="-27.86,18.96 -30.44,16.60 -30.52,16.68 -28.05,19.16">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="j11" type="priority" x="-9.18" y="-25.18" incLanes="e27r_0" intLanes=":j11_0_0" shape="-8.81,-24.32 -6.33,-24.67 -9.18,-25.18">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="j12" type="priority" x="-8.78" y="-27.40" incLanes="e24r_0" intLanes=":j12_0_0" shape="-5.51,-28.33 -8.55,-28.81 -9.05,-25.90 -6.20,-25.39">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="j13" type="priority" x="-11.34" y="-27.76" incLanes="e28_0" intLanes=":j13_0_0" shape="-11.16,-28.47 -14.37,-29.31 -14.63,-28.44 -14.76,-28.16 -15.07,-27.55 -15.27,-27.09 -14.55,-20.73 -12.83,-23.37 -12.33,-24.37 -11.95,-25.41 -11.59,-26.71">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="j14" type="priority" x="-5.87" y="-49.12" incLanes="e8_0 e25_0" intLanes=":j14_0_0 :j14_1_0" shape="1.40,-63.01 -5.42,-64.61 -13.07,-35.19 -4.73,-34.01 -3.79,-40.25 -2.97,-44.84 -2.16,-48.60 -1.24,-52.34 -0.09,-56.87">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="2.14" type="priority" x="7.36" y="3.02" incLanes="-2_0" intLanes=":2.14_0_0" shape="7.96,6.58 8.81,3.35 5.92,2.66 5.04,5.82">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="20.16" type="priority" x="8.09" y="0.31" incLanes="16_0" intLanes=":20.16_0_0" shape="9.53,0.76 10.61,-2.94 9.53,-3.22 9.14,-3.28 8.75,-3.34 8.29,-3.43 7.67,-3.59 6.66,-0.10">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="24.17" type="priority" x="-7.92" y="-33.45" incLanes="-17_0" intLanes=":24.17_0_0" shape="-4.67,-34.46 -7.72,-34.89 -8.13,-31.91 -5.08,-31.49">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="25.11" type="priority" x="-10.14" y="-33.22" incLanes="11_0" intLanes=":25.11_0_0" shape="-9.78,-34.69 -13.00,-35.48 -13.69,-32.56 -10.47,-31.77">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="26.19" type="priority" x="-28.70" y="14.69" incLanes="19_0" intLanes=":26.19_0_0" shape="-24.81,16.18 -27.67,13.61 -29.71,15.79 -27.12,18.15 -26.31,17.37 -25.99,17.13 -25.66,16.90 -25.28,16.60">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="26.21" type="priority" x="-30.48" y="16.64" incLanes="26_0" intLanes=":26.21_0_0" shape="-27.86,18.96 -30.44,16.60 -30.52,16.68 -28.05,19.16">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="27.12" type="priority" x="-9.18" y="-25.18" incLanes="-27_0" intLanes=":27.12_0_0" shape="-6.07,-26.15 -8.92,-26.65 -9.41,-23.70 -6.17,-23.11">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="27.24" type="priority" x="-8.78" y="-27.40" incLanes="-24_0" intLanes=":27.24_0_0" shape="-5.51,-28.33 -8.55,-28.81 -9.05,-25.90 -6.20,-25.39">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="28.11" type="priority" x="-11.34" y="-27.76" incLanes="28_0" intLanes=":28.11_0_0" shape="-10.98,-29.22 -14.19,-30.06 -14.50,-29.05 -14.67,-28.69 -14.85,-28.33 -15.04,-27.88 -15.24,-27.26 -11.73,-26.31">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="29" type="priority" x="-5.87" y="-49.12" incLanes="8_0 25_0" intLanes=":29_0_0 :29_1_0" shape="1.40,-63.01 -5.42,-64.61 -13.07,-35.19 -4.73,-34.01 -3.79,-40.25 -2.97,-44.84 -2.16,-48.60 -1.24,-52.34 -0.09,-56.87">
+    <junction id="j15" type="priority" x="23.23" y="5.90" incLanes="e18r_0 e20_0" intLanes=":j15_0_0 :j15_1_0" shape="32.85,13.54 35.43,5.92 13.40,-1.91 11.75,7.23 16.35,8.13 19.72,8.94 22.45,9.79 25.15,10.76 28.42,11.98">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="3.10" type="priority" x="-49.79" y="-14.70" incLanes="10_0" intLanes=":3.10_0_0" shape="-49.79,-14.70 -50.62,-11.61 -49.79,-14.70">
+    <junction id="j16" type="priority" x="-41.17" y="27.14" incLanes="e21_0" intLanes=":j16_0_0" shape="-41.87,26.57 -44.58,24.34 -38.60,29.71 -41.07,27.23">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="40" type="priority" x="23.23" y="5.90" incLanes="-18_0 20_0" intLanes=":40_0_0 :40_1_0" shape="32.85,13.54 35.43,5.92 13.40,-1.91 11.75,7.23 16.35,8.13 19.72,8.94 22.45,9.79 25.15,10.76 28.42,11.98">
+    <junction id="j2" type="dead_end" x="50.57" y="15.34" incLanes="e18_0" intLanes="" shape="50.57,15.34 51.92,11.52 50.57,15.34"/>
+    <junction id="j3" type="dead_end" x="-0.84" y="-68.85" incLanes="e8r_0" intLanes="" shape="-0.84,-68.85 -4.26,-69.61 -0.84,-68.85"/>
+    <junction id="j4" type="priority" x="-30.60" y="12.77" incLanes="e9r_0" intLanes=":j4_0_0" shape="-30.46,12.59 -33.24,10.47 -33.39,10.66 -30.65,12.84">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="j5" type="priority" x="-44.11" y="-13.18" incLanes="e1_0 e10r_0" intLanes=":j5_0_0 :j5_1_0" shape="-44.74,-10.04 -43.05,-16.21 -43.36,-16.29 -45.01,-10.11">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="51" type="priority" x="-41.17" y="27.14" incLanes="21_0" intLanes=":51_0_0" shape="-41.87,26.57 -44.58,24.34 -38.60,29.71 -41.07,27.23">
+    <junction id="j6" type="priority" x="8.09" y="0.31" incLanes="e16_0" intLanes=":j6_0_0" shape="8.82,0.53 9.89,-3.17 8.96,-3.29 8.61,-3.26 8.27,-3.25 7.88,-3.32 7.39,-3.54 0.66,-3.86 3.27,-1.60 4.33,-0.98 5.48,-0.51 6.91,-0.05">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="6.18" type="priority" x="50.57" y="15.34" incLanes="18_0" intLanes=":6.18_0_0" shape="50.57,15.34 51.93,11.52 50.57,15.34">
+    <junction id="j7" type="priority" x="-7.92" y="-33.45" incLanes="e17r_0" intLanes=":j7_0_0" shape="-4.86,-33.12 -7.91,-33.55 -7.94,-33.25 -4.89,-32.83">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="63" type="priority" x="-19.24" y="-5.82" incLanes="-14_0 -12_0 -1_0 -4_0" intLanes=":63_0_0 :63_1_0 :63_16_0 :63_17_0 :63_4_0 :63_5_0 :63_6_0 :63_7_0 :63_8_0 :63_9_0 :63_18_0 :63_11_0 :63_12_0 :63_13_0 :63_14_0 :63_15_0" shape="2.08,5.39 5.48,-4.30 1.37,-6.13 -1.88,-8.44 -4.26,-11.22 -5.79,-14.48 -6.46,-18.22 -6.27,-22.44 -15.74,-25.61 -17.89,-21.09 -20.93,-17.72 -24.85,-15.53 -29.66,-14.49 -35.35,-14.62 -41.94,-15.91 -43.58,-9.73 -38.18,-8.01 -33.70,-5.90 -30.46,-3.33 -28.78,-0.20 -28.98,3.53 -31.35,7.95 -24.24,15.65 -19.90,12.04 -15.54,9.18 -11.16,7.09 -6.77,5.76 -2.35,5.20">
-        <request index="0"  response="0000000000000000" foes="1000010000100000" cont="0"/>
-        <request index="1"  response="0000000000000000" foes="0111110001100000" cont="0"/>
-        <request index="2"  response="0000001100000000" foes="0110011111100000" cont="1"/>
-        <request index="3"  response="0100001000010000" foes="0100001000010000" cont="1"/>
-        <request index="4"  response="0000001000000000" foes="0100001000001000" cont="0"/>
-        <request index="5"  response="0000011000000111" foes="1100011000000111" cont="0"/>
-        <request index="6"  response="0111011000000110" foes="0111111000000110" cont="0"/>
-        <request index="7"  response="0010000100000100" foes="0010000100000100" cont="0"/>
-        <request index="8"  response="0000000000000000" foes="0010000010000100" cont="0"/>
-        <request index="9"  response="0000000000000000" foes="0110000001111100" cont="0"/>
-        <request index="10" response="0000000000000111" foes="1110000001100111" cont="1"/>
-        <request index="11" response="0001000001000010" foes="0001000001000010" cont="0"/>
-        <request index="12" response="0000000000000010" foes="0000100001000010" cont="0"/>
-        <request index="13" response="0000011100000110" foes="0000011111000110" cont="0"/>
-        <request index="14" response="0000011000110110" foes="0000011001111110" cont="0"/>
-        <request index="15" response="0000010000100001" foes="0000010000100001" cont="0"/>
-    </junction>
-    <junction id="8.15" type="priority" x="-0.84" y="-68.85" incLanes="-8_0" intLanes=":8.15_0_0" shape="-0.84,-68.85 -4.26,-69.61 -0.84,-68.85">
+    <junction id="j8" type="priority" x="-10.14" y="-33.22" incLanes="e11_0" intLanes=":j8_0_0" shape="-10.13,-33.24 -13.35,-34.03 -10.14,-33.23">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="9.4" type="priority" x="-30.60" y="12.77" incLanes="-9_0" intLanes=":9.4_0_0" shape="-30.51,12.65 -33.29,10.53 -33.44,10.72 -30.70,12.90">
+    <junction id="j9" type="priority" x="-28.70" y="14.69" incLanes="e19_0" intLanes=":j9_0_0" shape="-25.62,14.14 -20.51,10.02 -22.57,10.67 -24.10,11.20 -25.32,11.76 -26.42,12.49 -27.61,13.56 -29.08,15.10 -26.49,17.46 -25.57,16.19 -25.35,15.61 -25.28,15.08 -25.37,14.59">
         <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="ring0" type="priority" x="-6.49" y="6.76" incLanes="e14r_0 ring4_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="-0.01,6.44 0.67,2.82 -0.32,3.19 -0.58,3.08 -0.67,2.79 -0.62,2.29 -0.40,1.61 -3.63,-1.55 -4.85,1.87 -5.76,3.29 -6.87,4.52 -8.18,5.57 -9.69,6.42 -7.42,9.77 -4.74,8.44 -3.81,7.96 -2.87,7.51 -1.69,7.03">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
+    </junction>
+    <junction id="ring1" type="priority" x="-14.35" y="9.75" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="-11.46,11.33 -11.99,7.31 -13.57,7.78 -14.14,7.89 -14.72,7.91 -15.41,7.85 -16.30,7.70 -16.41,11.69 -23.27,11.08 -19.96,13.88">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="ring2" type="priority" x="-28.03" y="0.63" incLanes="ring1_2_0 e4r_0" intLanes=":ring2_0_0 :ring2_1_0 :ring2_2_0 :ring2_3_0" shape="-24.46,8.62 -20.34,6.48 -22.38,5.16 -24.03,3.67 -25.30,2.01 -26.18,0.18 -26.68,-1.81 -26.80,-3.97 -30.78,-2.89 -29.51,-6.46 -31.34,-2.87 -30.78,-0.77 -30.40,0.84 -30.22,2.20 -30.31,3.55 -30.68,5.12 -31.39,7.15 -28.66,9.64 -27.51,8.15 -26.84,7.84 -26.11,7.81 -25.32,8.07">
+        <request index="0" response="0000" foes="1100" cont="0"/>
+        <request index="1" response="0000" foes="1000" cont="0"/>
+        <request index="2" response="0001" foes="0001" cont="0"/>
+        <request index="3" response="0011" foes="0011" cont="0"/>
+    </junction>
+    <junction id="ring3" type="priority" x="-18.73" y="-17.24" incLanes="e1r_0 ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0 :ring3_2_0 :ring3_3_0" shape="-14.24,-15.67 -15.01,-19.71 -15.93,-19.36 -16.15,-19.02 -16.34,-18.60 -16.60,-18.14 -17.01,-17.65 -21.57,-16.68 -25.92,-16.27 -32.71,-11.65 -30.85,-11.17 -30.31,-10.67 -30.04,-9.99 -30.02,-9.14 -30.27,-8.12 -26.79,-3.25 -26.90,-7.48 -26.13,-10.85 -24.47,-13.35 -21.94,-14.99 -18.53,-15.76">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
+    </junction>
+    <junction id="ring4" type="priority" x="-5.28" y="-13.62" incLanes="e12r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0 :ring4_2_0 :ring4_3_0" shape="-5.22,2.37 0.16,-0.12 0.83,-1.64 1.35,-2.00 1.98,-2.10 2.73,-1.93 3.60,-1.50 6.49,-4.01 2.90,-6.29 0.33,-8.25 -1.50,-10.24 -2.87,-12.58 -4.05,-15.62 -5.36,-19.78 -9.16,-21.84 -9.30,-20.11 -9.65,-19.59 -10.20,-19.29 -10.94,-19.22 -11.87,-19.38 -14.72,-15.71 -9.65,-15.21 -5.94,-13.41 -3.60,-10.53 -2.66,-6.80 -3.19,-2.42">
+        <request index="0" response="0100" foes="0100" cont="0"/>
+        <request index="1" response="1100" foes="1100" cont="0"/>
+        <request index="2" response="0000" foes="0011" cont="0"/>
+        <request index="3" response="0000" foes="0010" cont="0"/>
     </junction>
 
-    <junction id=":63_16_0" type="internal" x="-2.04" y="5.45" incLanes=":63_2_0 -1_0" intLanes=":63_5_0 :63_6_0 :63_7_0 :63_8_0 :63_9_0 :63_10_0 :63_13_0 :63_14_0"/>
-    <junction id=":63_17_0" type="internal" x="-24.52" y="-13.29" incLanes=":63_3_0 -12_0 -1_0 -4_0" intLanes=":63_4_0 :63_9_0 :63_14_0"/>
-    <junction id=":63_18_0" type="internal" x="-26.92" y="-13.98" incLanes=":63_10_0 -14_0 :63_2_0" intLanes=":63_16_0 :63_0_0 :63_1_0 :63_2_0 :63_5_0 :63_6_0 :63_13_0 :63_14_0 :63_15_0"/>
+    <connection from="e1" to="e10" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
+    <connection from="e10r" to="e1r" fromLane="0" toLane="0" via=":j5_1_0" dir="s" state="M"/>
+    <connection from="e11" to="e25" fromLane="0" toLane="0" via=":j8_0_0" dir="s" state="M"/>
+    <connection from="e12r" to="e16" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m"/>
+    <connection from="e12r" to="ring4_0" fromLane="0" toLane="0" via=":ring4_1_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e14r" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e16" to="e20" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
+    <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
+    <connection from="e18r" to="e2r" fromLane="0" toLane="0" shape="33.53,11.53 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.02,5.58" via=":j15_0_0" dir="s" state="M"/>
+    <connection from="e19" to="e26" fromLane="0" toLane="0" via=":j9_0_0" dir="s" state="M"/>
+    <connection from="e1r" to="e28" fromLane="0" toLane="0" via=":ring3_0_0" dir="l" state="m"/>
+    <connection from="e1r" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90" via=":j15_1_0" dir="s" state="M"/>
+    <connection from="e21" to="e9r" fromLane="0" toLane="0" via=":j16_0_0" dir="t" state="M"/>
+    <connection from="e24r" to="e27r" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
+    <connection from="e25" to="e8r" fromLane="0" toLane="0" shape="-11.34,-35.24 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.20" via=":j14_1_0" dir="s" state="M"/>
+    <connection from="e26" to="e21" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="t" state="M"/>
+    <connection from="e28" to="e11" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
+    <connection from="e2r" to="e14r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
+    <connection from="e4r" to="e1" fromLane="0" toLane="0" via=":ring2_2_0" dir="r" state="m"/>
+    <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_3_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e8" to="e17r" fromLane="0" toLane="0" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.25,-34.22" via=":j14_0_0" dir="s" state="M"/>
+    <connection from="e9r" to="e4r" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
+    <connection from="ring0_1" to="e19" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
+    <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
+    <connection from="ring1_2" to="e1" fromLane="0" toLane="0" via=":ring2_0_0" dir="r" state="M"/>
+    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="e28" fromLane="0" toLane="0" via=":ring3_2_0" dir="r" state="M"/>
+    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_3_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="e16" fromLane="0" toLane="0" via=":ring4_2_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_0" fromLane="0" toLane="0" via=":ring4_3_0" dir="s" state="M"/>
+    <connection from="ring4_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
 
-    <connection from="-1" to="28" fromLane="0" toLane="0" shape="-42.34,-14.36 -40.31,-13.81 -40.13,-13.77 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.26 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -32.51,-13.28 -32.03,-13.33 -31.56,-13.39 -31.09,-13.46 -30.62,-13.53 -30.15,-13.61 -29.88,-13.66 -29.42,-13.75 -28.96,-13.85 -28.51,-13.95 -28.07,-14.05 -27.62,-14.17 -27.18,-14.28 -26.74,-14.40 -26.31,-14.53 -25.88,-14.66 -25.45,-14.79 -25.02,-14.92 -24.59,-15.06 -24.17,-15.19 -23.75,-15.33 -23.33,-15.47 -22.91,-15.62 -22.49,-15.76 -22.07,-15.90 -21.66,-16.04 -21.24,-16.18 -20.84,-16.32 -19.48,-16.75 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.14,-14.33 -5.64,-13.82 -5.16,-13.29 -4.71,-12.74 -4.29,-12.17 -3.90,-11.58 -3.54,-10.97 -3.21,-10.35 -2.91,-9.71 -2.63,-9.07 -2.38,-8.40 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.15 -1.93,-1.46 -2.07,-0.77 -2.24,-0.09 -2.45,0.58 -2.68,1.24 -2.95,1.89 -3.25,2.53 -3.58,3.15 -3.95,3.76 -4.34,4.34 -4.77,4.91 -5.23,5.46 -5.71,5.98 -6.23,6.48 -6.77,6.94 -7.34,7.38 -7.93,7.79 -8.55,8.16 -9.19,8.49 -9.84,8.79 -10.52,9.05 -11.23,9.28 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.32,7.82 -22.59,7.64 -22.98,7.36 -23.54,6.93 -24.08,6.46 -24.57,5.98 -24.85,5.67 -25.09,5.38 -25.50,4.84 -25.90,4.25 -26.26,3.64 -26.59,3.01 -26.90,2.38 -27.17,1.73 -27.43,1.08 -27.67,0.42 -27.88,-0.25 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.64 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.69,-13.11 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11" via=":63_8_0" dir="r" state="M">
-        <param key="origId" value="982_-1"/>
-    </connection>
-    <connection from="-1" to="16" fromLane="0" toLane="0" shape="-42.34,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.49,-13.19 -30.07,-13.22 -29.64,-13.26 -29.21,-13.33 -28.79,-13.41 -28.38,-13.51 -27.97,-13.62 -27.56,-13.75 -27.16,-13.89 -26.77,-14.04 -26.39,-14.21 -26.01,-14.39 -25.64,-14.59 -25.28,-14.79 -24.92,-15.01 -24.58,-15.23 -24.24,-15.47 -23.86,-15.74 -23.37,-16.06 -22.80,-16.39 -22.22,-16.70 -21.62,-16.97 -21.01,-17.23 -20.38,-17.45 -19.74,-17.64 -19.09,-17.81 -18.43,-17.94 -17.76,-18.04 -17.09,-18.11 -16.41,-18.15 -15.73,-18.16 -15.04,-18.13 -14.36,-18.06 -13.68,-17.96 -13.01,-17.83 -12.39,-17.68 -12.06,-17.58 -10.67,-17.14 -10.02,-16.89 -9.36,-16.59 -8.73,-16.25 -8.11,-15.87 -7.51,-15.47 -6.94,-15.03 -6.40,-14.56 -5.92,-14.11 -5.67,-13.85 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76" via=":63_9_0" dir="s" state="M">
-        <param key="origId" value="2322_-1"/>
-    </connection>
-    <connection from="-1" to="19" fromLane="0" toLane="0" shape="-42.34,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.49,-13.19 -30.07,-13.22 -29.64,-13.26 -29.21,-13.33 -28.79,-13.41 -28.38,-13.51 -27.97,-13.62 -27.56,-13.75 -27.16,-13.89 -26.77,-14.04 -26.39,-14.21 -26.01,-14.39 -25.64,-14.59 -25.28,-14.79 -24.92,-15.01 -24.58,-15.23 -24.24,-15.47 -23.86,-15.74 -23.37,-16.06 -22.80,-16.39 -22.22,-16.70 -21.62,-16.97 -21.01,-17.23 -20.38,-17.45 -19.74,-17.64 -19.09,-17.81 -18.43,-17.94 -17.76,-18.04 -17.09,-18.11 -16.41,-18.15 -15.73,-18.16 -15.04,-18.13 -14.36,-18.06 -13.68,-17.96 -13.01,-17.83 -12.39,-17.68 -12.06,-17.58 -10.67,-17.14 -10.02,-16.89 -9.36,-16.59 -8.73,-16.25 -8.11,-15.87 -7.51,-15.47 -6.94,-15.03 -6.40,-14.56 -5.91,-14.10 -5.66,-13.84 -5.37,-13.53 -4.93,-13.01 -4.49,-12.44 -4.09,-11.86 -3.71,-11.26 -3.37,-10.65 -3.05,-10.02 -2.76,-9.38 -2.52,-8.77 -2.36,-8.33 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.64 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.65,-13.14 -24.18,-13.64 -23.67,-14.12 -23.15,-14.58 -22.60,-15.01 -22.02,-15.41 -21.43,-15.79 -20.82,-16.13 -20.19,-16.45 -19.53,-16.73 -18.86,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.33,8.98 -10.56,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.86 -13.42,10.00 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.40 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47" via=":63_10_0" dir="l" state="m">
-        <param key="origId" value="1458_-1"/>
-    </connection>
-    <connection from="-1" to="1" fromLane="0" toLane="0" shape="-42.34,-14.36 -41.45,-14.13 -40.96,-14.00 -40.30,-13.84 -39.83,-13.72 -39.37,-13.62 -38.91,-13.51 -38.34,-13.39 -37.86,-13.32 -37.38,-13.26 -36.90,-13.22 -36.42,-13.19 -35.94,-13.16 -35.47,-13.15 -34.99,-13.15 -34.51,-13.15 -34.03,-13.17 -33.55,-13.20 -33.07,-13.23 -32.77,-13.26 -32.60,-13.27 -32.12,-13.32 -31.65,-13.38 -31.18,-13.45 -30.70,-13.52 -30.54,-13.55 -30.24,-13.60 -29.88,-13.66 -29.42,-13.75 -28.96,-13.85 -28.51,-13.95 -28.07,-14.05 -27.62,-14.17 -27.18,-14.28 -26.74,-14.40 -26.31,-14.53 -25.88,-14.66 -25.45,-14.79 -25.02,-14.92 -24.59,-15.06 -24.17,-15.19 -23.75,-15.33 -23.33,-15.47 -22.91,-15.62 -22.49,-15.76 -22.07,-15.90 -21.66,-16.04 -21.24,-16.18 -20.84,-16.32 -19.48,-16.75 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.32,8.98 -10.63,9.09 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.55,7.67 -23.54,7.01 -24.06,6.64 -24.58,6.23 -25.08,5.79 -25.55,5.34 -26.01,4.86 -26.44,4.37 -26.85,3.85 -27.23,3.32 -27.59,2.78 -27.92,2.22 -28.23,1.65 -28.51,1.07 -28.77,0.48 -29.00,-0.11 -29.20,-0.72 -29.39,-1.33 -29.54,-1.92 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.83,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -33.16,-7.50 -34.22,-7.97 -34.62,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -42.13,-10.99 -43.17,-11.27" via=":63_11_0" dir="t" state="m">
-        <param key="origId" value="854_-1"/>
-    </connection>
-    <connection from="-10" to="-1" fromLane="0" toLane="0" via=":10.1_1_0" dir="s" state="M"/>
-    <connection from="-12" to="16" fromLane="0" toLane="0" shape="-7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.64 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.65,-13.14 -24.18,-13.64 -23.67,-14.12 -23.15,-14.58 -22.60,-15.01 -22.02,-15.41 -21.43,-15.79 -20.82,-16.13 -20.19,-16.45 -19.53,-16.73 -18.86,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.15,-14.33 -5.70,-13.89 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.31 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76" via=":63_4_0" dir="r" state="m">
-        <param key="origId" value="3123_-1"/>
-    </connection>
-    <connection from="-12" to="19" fromLane="0" toLane="0" shape="-7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.33,8.98 -10.56,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.86 -13.42,10.00 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.39 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47" via=":63_5_0" dir="s" state="m">
-        <param key="origId" value="2878_-1"/>
-    </connection>
-    <connection from="-12" to="1" fromLane="0" toLane="0" shape="-7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.13 -1.96,-1.35 -2.13,-0.62 -2.34,0.08 -2.59,0.76 -2.88,1.43 -3.20,2.08 -3.57,2.72 -3.98,3.33 -4.42,3.91 -4.89,4.47 -5.40,5.00 -5.94,5.50 -6.50,5.97 -7.10,6.40 -7.72,6.79 -8.36,7.15 -9.03,7.47 -9.64,7.73 -9.99,7.85 -12.16,8.63 -12.85,8.84 -13.57,9.02 -14.30,9.16 -15.04,9.25 -15.79,9.29 -16.53,9.29 -17.28,9.25 -18.02,9.16 -18.76,9.02 -19.48,8.84 -20.20,8.61 -20.89,8.34 -21.58,8.03 -22.24,7.68 -22.88,7.29 -23.49,6.85 -24.08,6.39 -24.58,5.93 -24.89,5.62 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.32,8.98 -10.63,9.09 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.55,7.67 -23.54,7.01 -24.06,6.64 -24.58,6.23 -25.08,5.79 -25.55,5.34 -26.01,4.86 -26.44,4.37 -26.85,3.85 -27.23,3.32 -27.59,2.78 -27.92,2.22 -28.23,1.65 -28.51,1.07 -28.77,0.48 -29.00,-0.11 -29.21,-0.72 -29.39,-1.33 -29.54,-1.92 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.84,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -33.16,-7.50 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27" via=":63_6_0" dir="l" state="m">
-        <param key="origId" value="2174_-1"/>
-    </connection>
-    <connection from="-12" to="28" fromLane="0" toLane="0" shape="-7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -4.55,-13.68 -4.35,-13.23 -4.16,-12.79 -3.96,-12.34 -3.77,-11.90 -3.58,-11.45 -3.39,-11.01 -3.21,-10.56 -3.03,-10.13 -2.37,-8.35 -2.16,-7.71 -1.99,-7.02 -1.86,-6.33 -1.76,-5.64 -1.70,-4.94 -1.68,-4.24 -1.69,-3.54 -1.74,-2.84 -1.82,-2.15 -1.93,-1.46 -2.07,-0.77 -2.24,-0.09 -2.45,0.58 -2.68,1.24 -2.95,1.89 -3.25,2.53 -3.58,3.15 -3.95,3.76 -4.34,4.34 -4.77,4.91 -5.23,5.46 -5.71,5.98 -6.23,6.48 -6.77,6.94 -7.34,7.38 -7.93,7.79 -8.55,8.16 -9.19,8.49 -9.84,8.79 -10.52,9.05 -11.23,9.28 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.62,7.62 -23.14,7.25 -23.70,6.79 -24.24,6.31 -24.68,5.85 -24.91,5.61 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.18,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.67,-13.12 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11" via=":63_7_0" dir="t" state="m">
-        <param key="origId" value="2540_-1"/>
-    </connection>
-    <connection from="-14" to="19" fromLane="0" toLane="0" shape="3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.14 -8.68,8.33 -9.04,8.48 -10.55,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.85 -13.42,9.99 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.39 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.36,11.98 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.00 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47" via=":63_0_0" dir="r" state="M">
-        <param key="origId" value="2658_-1"/>
-    </connection>
-    <connection from="-14" to="1" fromLane="0" toLane="0" shape="3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.14 -8.68,8.33 -9.04,8.48 -10.57,9.07 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.55,7.67 -23.54,7.01 -24.06,6.64 -24.58,6.23 -25.08,5.79 -25.55,5.34 -26.01,4.86 -26.44,4.36 -26.85,3.85 -27.23,3.32 -27.59,2.78 -27.92,2.22 -28.23,1.65 -28.51,1.07 -28.77,0.48 -29.00,-0.11 -29.20,-0.72 -29.39,-1.33 -29.54,-1.93 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.83,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -33.16,-7.50 -34.22,-7.97 -34.62,-8.21 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.14,-10.12 -41.15,-10.73 -42.13,-10.99 -43.17,-11.27" via=":63_1_0" dir="s" state="M">
-        <param key="origId" value="1605_-1"/>
-    </connection>
-    <connection from="-14" to="28" fromLane="0" toLane="0" shape="3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.36 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.78 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.15 -8.68,8.33 -9.04,8.48 -10.57,9.07 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.62,7.62 -23.14,7.25 -23.70,6.79 -24.24,6.31 -24.68,5.85 -24.91,5.61 -25.30,5.11 -25.72,4.53 -26.10,3.92 -26.44,3.30 -26.76,2.67 -27.05,2.03 -27.31,1.38 -27.54,0.78 -27.69,0.36 -27.88,-0.26 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.05 -28.18,-5.61 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.18,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.67,-13.12 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11" via=":63_2_0" dir="l" state="m">
-        <param key="origId" value="2378_-1"/>
-    </connection>
-    <connection from="-14" to="16" fromLane="0" toLane="0" shape="3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.36 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.78 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.14,7.20 -6.56,7.39 -6.99,7.58 -7.41,7.77 -7.83,7.96 -8.25,8.15 -8.68,8.33 -9.04,8.48 -10.57,9.07 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.97 -15.51,9.97 -16.24,9.93 -16.97,9.85 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.32,7.82 -22.59,7.64 -22.98,7.36 -23.54,6.93 -24.08,6.46 -24.57,5.98 -24.84,5.67 -25.09,5.38 -25.50,4.84 -25.90,4.25 -26.26,3.64 -26.59,3.01 -26.90,2.38 -27.17,1.73 -27.43,1.08 -27.67,0.42 -27.88,-0.25 -28.05,-0.93 -28.18,-1.62 -28.27,-2.31 -28.32,-3.00 -28.33,-3.69 -28.31,-4.39 -28.25,-5.06 -28.19,-5.54 -28.15,-5.82 -28.05,-6.38 -27.99,-6.63 -27.87,-7.12 -27.69,-7.77 -27.47,-8.43 -27.22,-9.07 -26.94,-9.70 -26.66,-10.27 -26.52,-10.52 -26.29,-10.93 -25.93,-11.50 -25.53,-12.07 -25.11,-12.61 -24.66,-13.14 -24.18,-13.64 -23.68,-14.12 -23.15,-14.58 -22.60,-15.01 -22.03,-15.41 -21.43,-15.79 -20.82,-16.13 -20.19,-16.45 -19.54,-16.73 -18.86,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.15,-14.33 -5.70,-13.89 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.31 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76" via=":63_3_0" dir="t" state="m">
-        <param key="origId" value="2883_-1"/>
-    </connection>
-    <connection from="-17" to="-24" fromLane="0" toLane="0" via=":24.17_0_0" dir="s" state="M"/>
-    <connection from="-18" to="-2" fromLane="0" toLane="0" shape="33.53,11.53 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.02,5.58" via=":40_0_0" dir="s" state="M">
-        <param key="origId" value="43_-1"/>
-    </connection>
-    <connection from="-2" to="-14" fromLane="0" toLane="0" via=":2.14_0_0" dir="s" state="M"/>
-    <connection from="-24" to="-27" fromLane="0" toLane="0" via=":27.24_0_0" dir="s" state="M"/>
-    <connection from="-27" to="-12" fromLane="0" toLane="0" via=":27.12_0_0" dir="s" state="M"/>
-    <connection from="-4" to="1" fromLane="0" toLane="0" shape="-30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -29.05,5.43 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.32,8.98 -10.63,9.09 -11.23,9.29 -11.93,9.49 -12.63,9.67 -13.34,9.81 -14.06,9.91 -14.79,9.96 -15.51,9.97 -16.24,9.93 -16.97,9.84 -17.68,9.72 -18.39,9.56 -19.09,9.36 -19.78,9.12 -20.45,8.84 -21.11,8.52 -21.75,8.17 -22.31,7.83 -22.55,7.67 -23.54,7.01 -24.06,6.64 -24.58,6.23 -25.08,5.79 -25.55,5.34 -26.01,4.86 -26.44,4.37 -26.85,3.85 -27.23,3.32 -27.59,2.78 -27.92,2.22 -28.23,1.65 -28.51,1.07 -28.77,0.48 -29.00,-0.11 -29.21,-0.72 -29.39,-1.33 -29.54,-1.92 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.83,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -33.16,-7.50 -34.22,-7.97 -34.62,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.14,-10.12 -41.15,-10.73 -42.13,-10.99 -43.17,-11.27" via=":63_12_0" dir="r" state="m">
-        <param key="origId" value="1994_-1"/>
-    </connection>
-    <connection from="-4" to="28" fromLane="0" toLane="0" shape="-30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.87,8.05 -29.70,7.63 -29.55,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -29.05,5.42 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.55,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.18,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.67,-13.12 -20.64,-16.87 -20.30,-17.15 -19.97,-17.43 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11" via=":63_13_0" dir="s" state="m">
-        <param key="origId" value="2460_-1"/>
-    </connection>
-    <connection from="-4" to="16" fromLane="0" toLane="0" shape="-30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -29.05,5.43 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.23 -28.00,-6.58 -27.91,-6.96 -27.74,-7.60 -27.53,-8.26 -27.29,-8.90 -27.02,-9.54 -26.73,-10.13 -26.54,-10.48 -26.37,-10.79 -26.03,-11.35 -25.64,-11.92 -25.22,-12.47 -24.81,-12.97 -24.61,-13.18 -24.29,-13.53 -23.81,-14.00 -23.29,-14.46 -22.74,-14.90 -22.18,-15.31 -21.59,-15.69 -20.98,-16.05 -20.35,-16.37 -19.78,-16.63 -19.44,-16.76 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.91,-17.81 -13.18,-17.75 -12.46,-17.63 -11.75,-17.48 -11.09,-17.28 -10.70,-17.15 -10.33,-17.02 -9.70,-16.75 -9.05,-16.43 -8.42,-16.07 -7.82,-15.68 -7.23,-15.26 -6.68,-14.81 -6.15,-14.33 -5.70,-13.89 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76" via=":63_14_0" dir="l" state="m">
-        <param key="origId" value="2975_-1"/>
-    </connection>
-    <connection from="-4" to="19" fromLane="0" toLane="0" shape="-30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -29.05,5.43 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.54,0.55 -28.54,0.36 -28.19,-5.59 -28.08,-6.21 -27.99,-6.63 -27.84,-7.25 -27.65,-7.91 -27.42,-8.56 -27.17,-9.18 -26.93,-9.73 -26.66,-10.27 -26.51,-10.54 -26.20,-11.08 -25.82,-11.66 -25.42,-12.22 -25.00,-12.74 -24.63,-13.17 -24.17,-13.65 -23.66,-14.13 -23.14,-14.59 -22.59,-15.02 -22.01,-15.42 -21.42,-15.79 -20.81,-16.14 -20.17,-16.45 -19.52,-16.73 -18.85,-17.01 -18.18,-17.25 -17.49,-17.45 -16.79,-17.61 -16.08,-17.72 -15.36,-17.80 -14.63,-17.83 -13.89,-17.81 -13.10,-17.72 -12.36,-17.59 -11.65,-17.42 -10.95,-17.21 -10.26,-16.96 -9.58,-16.67 -8.93,-16.35 -8.29,-15.99 -7.68,-15.60 -7.09,-15.17 -6.52,-14.71 -5.98,-14.22 -5.47,-13.70 -4.99,-13.16 -4.54,-12.59 -4.14,-12.02 -3.83,-11.53 -3.54,-11.04 -3.21,-10.46 -2.89,-9.82 -2.61,-9.16 -2.36,-8.49 -2.14,-7.81 -1.97,-7.11 -1.83,-6.41 -1.73,-5.71 -1.66,-5.00 -1.63,-4.29 -1.64,-3.58 -1.69,-2.87 -1.77,-2.17 -1.89,-1.47 -2.04,-0.78 -2.22,-0.11 -2.42,0.48 -2.64,1.13 -2.91,1.78 -3.20,2.42 -3.53,3.05 -3.89,3.66 -4.28,4.25 -4.70,4.82 -5.15,5.37 -5.63,5.90 -6.14,6.40 -6.68,6.87 -7.25,7.31 -7.84,7.72 -8.45,8.10 -9.08,8.44 -9.74,8.74 -10.33,8.98 -10.55,9.06 -11.63,9.42 -12.08,9.57 -12.52,9.71 -12.97,9.85 -13.42,9.99 -13.87,10.13 -14.32,10.27 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.39 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47" via=":63_15_0" dir="t" state="m">
-        <param key="origId" value="2797_-1"/>
-    </connection>
-    <connection from="-8" to="8" fromLane="0" toLane="0" via=":8.15_0_0" dir="t" state="M"/>
-    <connection from="-9" to="-4" fromLane="0" toLane="0" via=":9.4_0_0" dir="s" state="M"/>
-    <connection from="1" to="10" fromLane="0" toLane="0" via=":10.1_0_0" dir="s" state="M"/>
-    <connection from="10" to="-10" fromLane="0" toLane="0" via=":3.10_0_0" dir="t" state="M"/>
-    <connection from="11" to="25" fromLane="0" toLane="0" via=":25.11_0_0" dir="s" state="M"/>
-    <connection from="16" to="20" fromLane="0" toLane="0" via=":20.16_0_0" dir="s" state="M"/>
-    <connection from="18" to="-18" fromLane="0" toLane="0" via=":6.18_0_0" dir="t" state="M"/>
-    <connection from="19" to="26" fromLane="0" toLane="0" via=":26.19_0_0" dir="s" state="M"/>
-    <connection from="20" to="18" fromLane="0" toLane="0" shape="13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90" via=":40_1_0" dir="s" state="M">
-        <param key="origId" value="48_1"/>
-    </connection>
-    <connection from="21" to="-9" fromLane="0" toLane="0" via=":51_0_0" dir="t" state="M"/>
-    <connection from="25" to="-8" fromLane="0" toLane="0" shape="-11.34,-35.24 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.20" via=":29_1_0" dir="s" state="M">
-        <param key="origId" value="37_1"/>
-    </connection>
-    <connection from="26" to="21" fromLane="0" toLane="0" via=":26.21_0_0" dir="s" state="M"/>
-    <connection from="28" to="11" fromLane="0" toLane="0" via=":28.11_0_0" dir="s" state="M"/>
-    <connection from="8" to="-17" fromLane="0" toLane="0" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.25,-34.22" via=":29_0_0" dir="s" state="M">
-        <param key="origId" value="32_1"/>
-    </connection>
+    <connection from=":j0_0" to="e14r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j10_0" to="e21" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j11_0" to="e12r" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":j12_0" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j13_0" to="e11" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j14_0" to="e17r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j14_1" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j15_0" to="e2r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j15_1" to="e18" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j16_0" to="e9r" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":j4_0" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j5_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j5_1" to="e1r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j6_0" to="e20" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j7_0" to="e24r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j8_0" to="e25" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j9_0" to="e26" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring0_0" to="ring0_1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring1_0" to="e19" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring1_1" to="ring1_2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_0" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_2" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring2_3" to="ring2_3" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring3_0" to="e28" fromLane="0" toLane="0" dir="l" state="M"/>
+    <connection from=":ring3_1" to="ring3_4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_2" to="e28" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_3" to="ring3_4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring4_0" to="e16" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring4_1" to="ring4_0" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring4_2" to="e16" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring4_3" to="ring4_0" fromLane="0" toLane="0" dir="s" state="M"/>
 
-    <connection from=":10.1_0" to="10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":10.1_1" to="-1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":2.14_0" to="-14" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":20.16_0" to="20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":24.17_0" to="-24" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":25.11_0" to="25" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":26.19_0" to="26" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":26.21_0" to="21" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":27.12_0" to="-12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":27.24_0" to="-27" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":28.11_0" to="11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":29_0" to="-17" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":29_1" to="-8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":3.10_0" to="-10" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":40_0" to="-2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":40_1" to="18" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":51_0" to="-9" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":6.18_0" to="-18" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":63_0" to="19" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":63_1" to="1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":63_2" to="28" fromLane="0" toLane="0" via=":63_16_0" dir="l" state="m"/>
-    <connection from=":63_16" to="28" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":63_3" to="16" fromLane="0" toLane="0" via=":63_17_0" dir="t" state="m"/>
-    <connection from=":63_17" to="16" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":63_4" to="16" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":63_5" to="19" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":63_6" to="1" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":63_7" to="28" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":63_8" to="28" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":63_9" to="16" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":63_10" to="19" fromLane="0" toLane="0" via=":63_18_0" dir="l" state="m"/>
-    <connection from=":63_18" to="19" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":63_11" to="1" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":63_12" to="1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":63_13" to="28" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":63_14" to="16" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":63_15" to="19" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":8.15_0" to="8" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":9.4_0" to="-4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <roundabout nodes="ring0 ring1 ring2 ring3 ring4" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_0"/>
 
 </net>

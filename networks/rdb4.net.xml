@@ -1,490 +1,348 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T13:49:02.022310+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:08:11.181734+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <opendrive-files value="/work/shared/reference/ogrit_maps/rdb4.xodr"/>
+        <node-files value="/work/main/networks/src/rdb4/rdb4.nod.xml"/>
+        <edge-files value="/work/main/networks/src/rdb4/rdb4.edg.xml"/>
+        <connection-files value="/work/main/networks/src/rdb4/rdb4.con.xml"/>
     </input>
 
     <output>
-        <output-file value="rdb4.net.xml"/>
-        <output.original-names value="true"/>
+        <output-file value="/work/main/networks/.rdb4.oyron3du.net.xml"/>
+        <output.original-names value="false"/>
     </output>
 
     <processing>
         <offset.disable-normalization value="true"/>
     </processing>
 
+    <building_defaults>
+        <default.junctions.keep-clear value="true"/>
+    </building_defaults>
+
     <junctions>
-        <no-turnarounds.except-deadend value="true"/>
+        <no-turnarounds value="true"/>
+        <junctions.corner-detail value="5"/>
+        <junctions.limit-turn-speed value="5.5"/>
     </junctions>
 
-    <formats>
-        <opendrive.curve-resolution value="0.5"/>
-        <opendrive.internal-shapes value="true"/>
-    </formats>
-
     <report>
-        <ignore-errors value="true"/>
+        <no-warnings value="true"/>
     </report>
 
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" rectangularLaneCut="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-42.22,-74.67,76.68,73.55" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.42175972920298 +lon_0=10.83009199220038 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m  +vunits=m +no_defs "/>
+    <location netOffset="0.00,0.00" convBoundary="-42.22,-74.67,76.68,73.55" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.42175972920298 +lon_0=10.83009199220038 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
-    <type id="driving" priority="1" speed="13.89" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" width="3.65"/>
-
-    <edge id=":17.1_0" function="internal">
-        <lane id=":17.1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.82" length="5.11" width="3.50" shape="8.09,-74.87,0.06 9.11,-76.07,0.06 10.03,-76.41,0.06 10.85,-75.87,0.06 11.57,-74.47,0.06"/>
+    <edge id=":j10_0" function="internal">
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.94" width="3.61" shape="7.87,-30.20,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.52,-22.37,0.06"/>
     </edge>
-    <edge id=":24.17_0" function="internal">
-        <lane id=":24.17_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.00" width="3.15" shape="8.24,-34.14,0.06 7.88,-31.16,0.06"/>
+    <edge id=":j10_1" function="internal">
+        <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.06" width="3.50" shape="2.88,-22.56,0.07 3.06,-23.00,0.06 3.22,-23.42,0.06 3.37,-23.84,0.06 3.51,-24.27,0.06 3.64,-24.71,0.06 3.76,-25.14,0.06 3.88,-25.58,0.06 3.98,-26.03,0.06 4.05,-26.35,0.06 4.07,-26.46,0.06 4.16,-26.92,0.06 4.23,-27.38,0.06 4.36,-28.32,0.06 4.40,-28.88,0.06 4.50,-30.41,0.06"/>
     </edge>
-    <edge id=":24.17_1" function="internal">
-        <lane id=":24.17_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="3.00" width="3.50" shape="4.56,-31.36,0.06 4.75,-34.36,0.06"/>
+    <edge id=":j11_0" function="internal">
+        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.63" width="3.30" shape="-22.02,3.06,0.12 -22.20,3.02,0.12 -22.68,2.91,0.12 -23.15,2.82,0.12 -23.63,2.72,0.12 -24.11,2.64,0.12 -24.59,2.56,0.12 -25.07,2.49,0.12 -25.46,2.44,0.12 -26.03,2.37,0.12 -26.52,2.32,0.12 -27.00,2.28,0.12 -27.49,2.25,0.12 -29.58,2.12,0.12"/>
     </edge>
-    <edge id=":26.16_0" function="internal">
-        <lane id=":26.16_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.82" length="5.11" width="3.50" shape="76.80,4.68,0.14 78.05,5.65,0.14 78.43,6.55,0.14 77.93,7.39,0.14 76.56,8.18,0.14"/>
+    <edge id=":j11_1" function="internal">
+        <lane id=":j11_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.47" width="3.50" shape="-29.39,-1.16,0.12 -27.29,-1.05,0.12 -26.58,-0.99,0.12 -26.11,-0.97,0.12 -25.65,-0.95,0.12 -25.32,-0.95,0.12 -24.85,-0.97,0.12 -24.40,-0.99,0.12 -23.94,-1.03,0.12 -23.49,-1.09,0.12 -23.04,-1.16,0.12 -22.59,-1.24,0.12 -22.14,-1.33,0.12 -21.70,-1.44,0.12 -21.26,-1.56,0.12 -20.82,-1.70,0.12 -20.38,-1.84,0.12 -20.05,-1.97,0.12"/>
     </edge>
-    <edge id=":28_0" function="internal">
-        <lane id=":28_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="11.25" width="2.98" shape="3.66,26.86,0.14 3.33,27.57,0.14 3.13,28.01,0.14 2.93,28.46,0.14 2.73,28.91,0.13 2.54,29.37,0.13 2.35,29.82,0.13 2.16,30.28,0.13 1.98,30.73,0.13 1.80,31.19,0.13 1.63,31.65,0.13 1.46,32.12,0.13 1.29,32.58,0.13 1.13,33.05,0.13 1.01,33.42,0.13 0.83,33.99,0.13 0.69,34.46,0.13 0.55,34.93,0.13 0.42,35.41,0.13 -0.12,37.44,0.13">
-            <param key="origId" value="34_1"/>
-        </lane>
+    <edge id=":j2_0" function="internal">
+        <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="3.16" shape="61.75,7.16,0.14 58.76,6.78,0.14"/>
     </edge>
-    <edge id=":28_1" function="internal">
-        <lane id=":28_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="10.68" width="3.96" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.07,26.55,0.14 -2.13,26.07,0.14">
-            <param key="origId" value="29_1"/>
-        </lane>
+    <edge id=":j2_1" function="internal">
+        <lane id=":j2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="3.50" shape="59.00,3.46,0.14 61.98,3.67,0.14"/>
     </edge>
-    <edge id=":3.12_0" function="internal">
-        <lane id=":3.12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.62" length="4.73" width="3.50" shape="-10.16,73.97,0.13 -11.28,74.91,0.13 -12.17,75.07,0.13 -12.83,74.45,0.13 -13.27,73.06,0.13"/>
+    <edge id=":j4_0" function="internal">
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="3.42" shape="43.29,5.38,0.14 40.28,5.31,0.14"/>
     </edge>
-    <edge id=":39_0" function="internal">
-        <lane id=":39_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.40" length="7.94" width="3.61" shape="7.87,-30.20,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.52,-22.37,0.06">
-            <param key="origId" value="47_-1"/>
-        </lane>
+    <edge id=":j4_1" function="internal">
+        <lane id=":j4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.50" shape="40.51,1.86,0.14 43.49,2.06,0.14"/>
     </edge>
-    <edge id=":39_1" function="internal">
-        <lane id=":39_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="8.06" width="3.50" shape="2.88,-22.56,0.07 3.06,-23.00,0.06 3.22,-23.42,0.06 3.37,-23.84,0.06 3.51,-24.27,0.06 3.64,-24.71,0.06 3.76,-25.14,0.06 3.88,-25.58,0.06 3.98,-26.03,0.06 4.05,-26.35,0.06 4.07,-26.46,0.06 4.16,-26.92,0.06 4.23,-27.38,0.06 4.36,-28.32,0.06 4.40,-28.88,0.06 4.50,-30.41,0.06">
-            <param key="origId" value="42_1"/>
-        </lane>
+    <edge id=":j5_0" function="internal">
+        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.14" width="3.50" shape="36.87,1.69 36.87,1.67,0.14"/>
     </edge>
-    <edge id=":5#1_0" function="internal">
-        <lane id=":5#1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="8.64" width="3.87" shape="27.06,6.77,0.14 35.04,3.46,0.14"/>
+    <edge id=":j7_0" function="internal">
+        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.15" shape="8.24,-34.14,0.06 7.88,-31.16,0.06"/>
     </edge>
-    <edge id=":50_0" function="internal">
-        <lane id=":50_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="18.92" width="4.94" shape="-2.09,26.47,0.14 -2.31,24.92,0.14 -2.33,24.84,0.14 -2.42,24.39,0.14 -2.52,23.97,0.14 -2.64,23.55,0.14 -2.77,23.14,0.14 -2.91,22.73,0.15 -3.06,22.32,0.15 -3.23,21.93,0.15 -3.41,21.53,0.15 -3.60,21.15,0.15 -3.80,20.77,0.15 -4.01,20.39,0.15 -4.23,20.03,0.15 -4.47,19.67,0.15 -4.71,19.32,0.15 -4.96,18.98,0.15 -5.23,18.64,0.15 -5.50,18.31,0.15 -5.78,18.00,0.15 -6.07,17.69,0.15 -6.37,17.39,0.15 -8.52,15.22,0.15 -6.60,12.69,0.15 -5.83,11.40,0.15 -6.10,11.06,0.15 -6.41,10.67,0.15">
-            <param key="origId" value="65_-1"/>
-        </lane>
+    <edge id=":j7_1" function="internal">
+        <lane id=":j7_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.50" shape="4.56,-31.36,0.06 4.75,-34.36,0.06"/>
     </edge>
-    <edge id=":50_1" function="internal">
-        <lane id=":50_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="12.93" length="13.08" width="3.98" shape="13.94,18.53,0.15 13.43,18.80,0.15 12.92,19.06,0.15 12.40,19.30,0.15 11.89,19.51,0.15 11.76,19.57,0.15 10.22,20.26,0.15 9.85,20.43,0.15 9.49,20.61,0.15 9.14,20.79,0.15 8.79,20.99,0.15 8.45,21.20,0.15 8.11,21.41,0.15 7.78,21.64,0.15 7.46,21.88,0.15 7.15,22.13,0.15 6.84,22.38,0.15 6.54,22.65,0.15 6.25,22.93,0.15 5.97,23.23,0.15 5.69,23.53,0.15 5.43,23.84,0.15 5.18,24.16,0.15 4.94,24.50,0.15 4.71,24.84,0.14 4.49,25.20,0.14 4.28,25.56,0.14 4.09,25.95,0.14 3.89,26.34,0.14">
-            <param key="origId" value="52_-1"/>
-        </lane>
+    <edge id=":j9_0" function="internal">
+        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.25" width="2.98" shape="3.66,26.86,0.14 3.33,27.57,0.14 3.13,28.01,0.14 2.93,28.46,0.14 2.73,28.91,0.13 2.54,29.37,0.13 2.35,29.82,0.13 2.16,30.28,0.13 1.98,30.73,0.13 1.80,31.19,0.13 1.63,31.65,0.13 1.46,32.12,0.13 1.29,32.58,0.13 1.13,33.05,0.13 1.01,33.42,0.13 0.83,33.99,0.13 0.69,34.46,0.13 0.55,34.93,0.13 0.42,35.41,0.13 -0.12,37.44,0.13"/>
     </edge>
-    <edge id=":50_2" function="internal">
-        <lane id=":50_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.54" length="15.85" width="4.94" shape="13.94,18.53,0.15 13.43,18.80,0.15 12.92,19.06,0.15 12.40,19.30,0.15 11.89,19.52,0.15 11.74,19.58,0.15 11.33,19.74,0.15 10.79,19.93,0.15 10.24,20.10,0.15 9.69,20.26,0.15 9.13,20.40,0.15 8.57,20.52,0.15 8.00,20.63,0.15 7.43,20.72,0.15 6.86,20.79,0.15 6.29,20.85,0.15 5.71,20.88,0.15 5.14,20.90,0.15 4.61,20.90,0.15 4.04,20.89,0.15 3.46,20.85,0.15 2.89,20.80,0.15 2.46,20.75,0.15 2.29,20.73,0.15 1.75,20.65,0.15 1.19,20.54,0.15 0.81,20.46,0.15 0.60,20.41,0.15 0.06,20.28,0.15 -0.49,20.12,0.15 -1.04,19.95,0.15 -1.38,19.83,0.15">
-            <param key="origId" value="60_-4"/>
-        </lane>
+    <edge id=":j9_1" function="internal">
+        <lane id=":j9_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.08" width="3.96" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.06,26.67,0.14"/>
     </edge>
-    <edge id=":50_3" function="internal">
-        <lane id=":50_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.54" length="11.43" width="4.94" shape="-1.38,19.83,0.15 -1.59,19.76,0.15 -2.12,19.55,0.15 -2.66,19.33,0.15 -3.18,19.09,0.15 -3.69,18.83,0.15 -4.20,18.56,0.15 -4.70,18.27,0.15 -5.19,17.97,0.15 -5.67,17.65,0.15 -6.14,17.31,0.15 -6.60,16.96,0.15 -7.04,16.60,0.15 -7.48,16.23,0.15 -7.90,15.84,0.15 -8.30,15.45,0.15 -8.53,15.21,0.15 -8.92,14.81,0.15 -9.30,14.38,0.15 -9.68,13.95,0.15 -9.03,14.88,0.15">
-            <param key="origId" value="60_-4"/>
-        </lane>
+    <edge id=":ring0_0" function="internal">
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.44" width="4.00" shape="27.21,6.94 24.76,8.75 23.05,10.10 21.47,11.61 19.45,13.87"/>
     </edge>
-    <edge id=":6.26_0" function="internal">
-        <lane id=":6.26_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.88" length="3.00" width="3.16" shape="61.75,7.16,0.14 58.77,6.78,0.14"/>
+    <edge id=":ring0_1" function="internal">
+        <lane id=":ring0_1_0" index="0" speed="8.33" length="11.75" width="4.00" shape="23.53,3.19 23.30,6.44 22.67,8.98 21.44,11.30 19.45,13.87"/>
     </edge>
-    <edge id=":6.26_1" function="internal">
-        <lane id=":6.26_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.88" length="2.99" width="3.50" shape="59.01,3.46,0.14 61.98,3.67,0.14"/>
+    <edge id=":ring1_0" function="internal">
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.66" width="3.98" shape="11.66,19.61 9.02,20.70 7.26,21.68 5.87,23.08 4.34,25.45"/>
     </edge>
-    <edge id=":68_0" function="internal">
-        <lane id=":68_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="9.96" width="3.30" shape="-19.77,3.64,0.12 -20.32,3.49,0.12 -20.79,3.36,0.12 -21.26,3.24,0.12 -21.73,3.13,0.12 -22.20,3.02,0.12 -22.68,2.91,0.12 -23.15,2.82,0.12 -23.63,2.72,0.12 -24.11,2.64,0.12 -24.59,2.56,0.12 -25.07,2.49,0.12 -25.54,2.43,0.12 -26.03,2.37,0.12 -26.52,2.32,0.12 -27.00,2.28,0.12 -27.49,2.25,0.12 -29.58,2.12,0.12">
-            <param key="origId" value="74_1"/>
-        </lane>
+    <edge id=":ring1_1" function="internal">
+        <lane id=":ring1_1_0" index="0" speed="8.33" length="5.34" width="4.00" shape="11.66,19.61 10.19,20.21 9.16,20.56 8.09,20.75 6.52,20.85"/>
     </edge>
-    <edge id=":68_1" function="internal">
-        <lane id=":68_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="9.47" width="3.50" shape="-29.39,-1.16,0.12 -27.29,-1.05,0.12 -26.58,-0.99,0.12 -26.11,-0.97,0.12 -25.65,-0.95,0.12 -25.32,-0.95,0.12 -24.85,-0.97,0.12 -24.40,-0.99,0.12 -23.94,-1.03,0.12 -23.49,-1.09,0.12 -23.04,-1.16,0.12 -22.59,-1.24,0.12 -22.14,-1.33,0.12 -21.70,-1.44,0.12 -21.26,-1.56,0.12 -20.82,-1.70,0.12 -20.38,-1.84,0.12 -20.05,-1.97,0.12">
-            <param key="origId" value="69_-1"/>
-        </lane>
+    <edge id=":ring2_0" function="internal">
+        <lane id=":ring2_0_0" index="0" speed="8.33" length="10.67" width="4.00" shape="1.99,20.69 -1.05,20.12 -3.20,19.43 -5.12,18.27 -7.48,16.29"/>
     </edge>
-    <edge id=":7.10_0" function="internal">
-        <lane id=":7.10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.62" length="4.49" width="2.85" shape="-42.32,1.38,0.12 -43.42,0.54,0.12 -43.76,-0.25,0.12 -43.33,-0.99,0.12 -42.14,-1.69,0.12"/>
+    <edge id=":ring2_1" function="internal">
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.65" width="4.00" shape="-2.46,24.23 -3.21,21.50 -4.07,19.72 -5.37,18.21 -7.48,16.29"/>
     </edge>
-    <edge id=":79_0" function="internal">
-        <lane id=":79_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.12" length="19.66" width="4.10" shape="-9.15,14.72,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.96,0.15 -11.78,10.84,0.15 -12.98,8.72,0.15 -13.17,8.38,0.15 -13.37,8.06,0.15 -13.58,7.74,0.15 -13.80,7.43,0.15 -14.03,7.13,0.15 -14.27,6.84,0.15 -14.53,6.55,0.15 -14.80,6.28,0.15 -15.07,6.01,0.15 -15.36,5.76,0.15 -15.66,5.51,0.14 -15.97,5.28,0.14 -16.30,5.06,0.14 -16.63,4.85,0.14 -16.97,4.66,0.14 -17.32,4.48,0.14 -17.69,4.32,0.13 -18.06,4.17,0.13 -18.44,4.04,0.13 -23.49,2.93,0.12">
-            <param key="origId" value="109_-1"/>
-        </lane>
+    <edge id=":ring3_0" function="internal">
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.15" length="9.62" width="4.10" shape="-11.90,10.58 -13.36,8.14 -14.96,6.23 -16.70,4.85 -18.57,4.00"/>
     </edge>
-    <edge id=":79_1" function="internal">
-        <lane id=":79_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="44.54" width="4.39" shape="-9.15,14.72,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.97,0.15 -11.79,10.81,0.15 -12.04,10.32,0.15 -12.30,9.80,0.15 -12.53,9.28,0.15 -12.75,8.74,0.15 -12.95,8.20,0.15 -13.14,7.65,0.15 -13.30,7.09,0.15 -13.45,6.53,0.15 -13.59,5.97,0.15 -13.70,5.40,0.15 -13.80,4.83,0.15 -13.88,4.25,0.15 -13.94,3.68,0.15 -13.99,3.10,0.15 -14.01,2.52,0.15 -14.02,1.95,0.15 -14.01,1.45,0.15 -13.99,0.88,0.15 -13.94,0.31,0.15 -13.89,-0.19,0.15 -13.82,-0.76,0.15 -13.72,-1.33,0.15 -13.61,-1.90,0.15 -13.47,-2.47,0.15 -13.32,-3.03,0.15 -13.15,-3.59,0.15 -12.97,-4.14,0.15 -12.76,-4.69,0.15 -12.54,-5.23,0.15 -12.30,-5.76,0.15 -12.04,-6.28,0.15 -11.77,-6.79,0.15 -11.48,-7.30,0.15 -11.18,-7.80,0.15 -10.85,-8.28,0.15 -10.52,-8.75,0.15 -10.16,-9.22,0.15 -9.80,-9.67,0.15 -9.41,-10.10,0.15 -9.02,-10.53,0.15 -8.61,-10.94,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.48,-12.78,0.15 -4.08,-14.62,0.15 -2.11,-16.07,0.15 -1.77,-16.33,0.14 -1.45,-16.59,0.14 -1.13,-16.86,0.14 -0.81,-17.13,0.14 -0.51,-17.42,0.13 -0.22,-17.72,0.13 0.07,-18.02,0.12 0.35,-18.34,0.12 0.62,-18.66,0.12 0.88,-18.99,0.11 1.13,-19.33,0.11 1.37,-19.68,0.10 1.60,-20.04,0.09 1.82,-20.40,0.09 2.02,-20.77,0.08 2.27,-21.24,0.08 2.47,-21.63,0.07 2.66,-22.05,0.07 2.74,-22.24,0.07">
-            <param key="origId" value="80_-1"/>
-        </lane>
+    <edge id=":ring3_1" function="internal">
+        <lane id=":ring3_1_0" index="0" speed="8.33" length="5.49" width="4.00" shape="-11.90,10.58 -12.65,9.14 -13.11,8.11 -13.40,7.03 -13.63,5.43"/>
     </edge>
-    <edge id=":79_2" function="internal">
-        <lane id=":79_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.19" length="81.43" width="3.50" shape="-9.15,14.72,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.96,0.15 -11.79,10.82,0.15 -11.99,10.42,0.15 -12.25,9.91,0.15 -12.48,9.38,0.15 -12.71,8.85,0.15 -12.91,8.31,0.15 -13.10,7.76,0.15 -13.27,7.21,0.15 -13.43,6.65,0.15 -13.56,6.08,0.15 -13.68,5.52,0.15 -13.78,4.94,0.15 -13.87,4.37,0.15 -13.93,3.79,0.15 -13.98,3.21,0.15 -14.01,2.63,0.15 -14.02,2.05,0.15 -14.01,1.47,0.15 -13.99,0.89,0.15 -13.95,0.31,0.15 -13.88,-0.27,0.15 -13.80,-0.85,0.15 -13.70,-1.42,0.15 -13.59,-1.99,0.15 -13.45,-2.56,0.15 -13.30,-3.12,0.15 -13.12,-3.68,0.15 -12.93,-4.23,0.15 -12.73,-4.77,0.15 -12.50,-5.31,0.15 -12.26,-5.84,0.15 -12.00,-6.36,0.15 -11.73,-6.88,0.15 -11.43,-7.38,0.15 -11.13,-7.87,0.15 -10.80,-8.36,0.15 -10.46,-8.83,0.15 -10.11,-9.29,0.15 -9.74,-9.74,0.15 -9.35,-10.17,0.15 -8.96,-10.59,0.15 -8.55,-10.99,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.51,-12.77,0.15 -6.37,-12.86,0.15 -6.01,-13.12,0.15 -5.54,-13.45,0.15 -5.05,-13.76,0.15 -4.56,-14.06,0.15 -4.05,-14.34,0.15 -3.54,-14.60,0.15 -3.02,-14.86,0.15 -2.49,-15.09,0.15 -1.95,-15.31,0.15 -1.41,-15.51,0.15 -0.86,-15.69,0.15 -0.31,-15.86,0.15 0.25,-16.01,0.15 0.81,-16.15,0.15 1.38,-16.26,0.15 1.95,-16.36,0.15 2.52,-16.45,0.15 3.10,-16.51,0.15 3.67,-16.56,0.15 4.25,-16.58,0.15 4.82,-16.60,0.15 5.17,-16.59,0.15 5.43,-16.59,0.15 5.99,-16.56,0.15 6.56,-16.52,0.15 7.14,-16.46,0.15 7.71,-16.38,0.15 8.28,-16.29,0.15 8.85,-16.17,0.15 9.42,-16.04,0.15 9.97,-15.89,0.15 10.53,-15.72,0.15 11.08,-15.54,0.15 11.62,-15.34,0.15 12.16,-15.12,0.15 12.69,-14.89,0.15 13.21,-14.64,0.15 13.72,-14.37,0.15 14.22,-14.09,0.15 14.72,-13.79,0.15 15.21,-13.48,0.15 15.68,-13.15,0.15 16.15,-12.81,0.15 16.60,-12.45,0.15 17.04,-12.08,0.15 17.47,-11.69,0.15 17.89,-11.29,0.15 18.29,-10.88,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.23,0.15 20.69,-7.95,0.15 22.82,-4.78,0.15 23.03,-4.44,0.15 23.26,-4.12,0.15 23.49,-3.81,0.15 23.74,-3.50,0.15 23.99,-3.20,0.15 24.26,-2.92,0.15 24.54,-2.64,0.15 24.83,-2.37,0.15 25.13,-2.11,0.15 25.44,-1.86,0.15 25.76,-1.62,0.15 26.09,-1.39,0.15 26.43,-1.18,0.15 26.78,-0.98,0.15 27.14,-0.79,0.15 27.52,-0.62,0.14 28.00,-0.41,0.14 28.44,-0.24,0.14 28.89,-0.07,0.14 29.12,0.02,0.14 29.32,0.10,0.14 29.77,0.25,0.14 30.22,0.41,0.14 30.68,0.55,0.14 31.13,0.69,0.14 31.59,0.82,0.14 32.05,0.94,0.14 32.51,1.05,0.14 32.97,1.16,0.14 33.44,1.26,0.14 33.91,1.35,0.14 34.38,1.43,0.14 34.85,1.51,0.14 35.40,1.58,0.14 35.65,0.87,0.14 35.83,0.88,0.14">
-            <param key="origId" value="424_-1"/>
-        </lane>
+    <edge id=":ring4_0" function="internal">
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.84" width="4.00" shape="-17.38,-3.28 -14.85,-4.73 -13.19,-5.86 -11.74,-7.24 -9.85,-9.45"/>
     </edge>
-    <edge id=":79_3" function="internal">
-        <lane id=":79_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="90.29" width="4.87" shape="-9.15,14.72,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.96,0.15 -11.79,10.82,0.15 -11.99,10.42,0.15 -12.25,9.91,0.15 -12.48,9.38,0.15 -12.71,8.85,0.15 -12.91,8.31,0.15 -13.10,7.76,0.15 -13.27,7.21,0.15 -13.43,6.65,0.15 -13.56,6.08,0.15 -13.68,5.52,0.15 -13.78,4.94,0.15 -13.87,4.37,0.15 -13.93,3.79,0.15 -13.98,3.21,0.15 -14.01,2.63,0.15 -14.02,2.05,0.15 -14.01,1.47,0.15 -13.99,0.89,0.15 -13.95,0.31,0.15 -13.88,-0.27,0.15 -13.80,-0.85,0.15 -13.70,-1.42,0.15 -13.59,-1.99,0.15 -13.45,-2.56,0.15 -13.30,-3.12,0.15 -13.12,-3.68,0.15 -12.93,-4.23,0.15 -12.73,-4.77,0.15 -12.50,-5.31,0.15 -12.26,-5.84,0.15 -12.00,-6.36,0.15 -11.73,-6.88,0.15 -11.43,-7.38,0.15 -11.13,-7.87,0.15 -10.80,-8.36,0.15 -10.46,-8.83,0.15 -10.11,-9.29,0.15 -9.74,-9.74,0.15 -9.35,-10.17,0.15 -8.96,-10.59,0.15 -8.55,-11.00,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.51,-12.77,0.15 -6.37,-12.86,0.15 -6.01,-13.12,0.15 -5.54,-13.45,0.15 -5.05,-13.76,0.15 -4.56,-14.06,0.15 -4.05,-14.34,0.15 -3.54,-14.60,0.15 -3.02,-14.85,0.15 -2.49,-15.09,0.15 -1.95,-15.31,0.15 -1.41,-15.51,0.15 -0.86,-15.69,0.15 -0.31,-15.86,0.15 0.25,-16.01,0.15 0.81,-16.15,0.15 1.38,-16.26,0.15 1.95,-16.36,0.15 2.52,-16.45,0.15 3.10,-16.51,0.15 3.67,-16.56,0.15 4.25,-16.58,0.15 4.82,-16.60,0.15 5.17,-16.59,0.15 5.43,-16.59,0.15 5.99,-16.56,0.15 6.56,-16.52,0.15 7.14,-16.46,0.15 7.71,-16.38,0.15 8.28,-16.28,0.15 8.85,-16.17,0.15 9.42,-16.04,0.15 9.97,-15.89,0.15 10.53,-15.72,0.15 11.08,-15.54,0.15 11.62,-15.34,0.15 12.16,-15.12,0.15 12.69,-14.89,0.15 13.21,-14.64,0.15 13.72,-14.37,0.15 14.22,-14.09,0.15 14.72,-13.79,0.15 15.21,-13.48,0.15 15.68,-13.15,0.15 16.15,-12.81,0.15 16.60,-12.45,0.15 17.04,-12.08,0.15 17.47,-11.69,0.15 17.89,-11.29,0.15 18.29,-10.88,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.22,0.15 20.69,-7.95,0.15 20.85,-7.72,0.15 21.14,-7.24,0.15 21.43,-6.73,0.15 21.70,-6.22,0.15 21.96,-5.70,0.15 22.20,-5.17,0.15 22.42,-4.64,0.15 22.62,-4.09,0.15 22.81,-3.55,0.15 22.98,-2.99,0.15 23.13,-2.43,0.15 23.27,-1.87,0.15 23.39,-1.30,0.15 23.49,-0.73,0.15 23.57,-0.15,0.15 23.63,0.42,0.15 23.68,1.00,0.15 23.70,1.58,0.15 23.71,2.16,0.15 23.70,2.74,0.15 23.67,3.32,0.15 23.63,3.90,0.15 23.56,4.47,0.15 23.48,5.05,0.15 23.38,5.62,0.15 23.26,6.19,0.15 23.12,6.75,0.15 22.97,7.31,0.15 22.80,7.86,0.15 22.61,8.41,0.15 22.40,8.95,0.15 22.18,9.48,0.15 21.94,10.01,0.15 21.69,10.53,0.15 21.42,11.04,0.15 21.13,11.54,0.15 20.83,12.03,0.15 20.51,12.51,0.15 20.18,12.99,0.15 19.84,13.45,0.15 19.47,13.90,0.15 19.10,14.34,0.15 18.71,14.76,0.15 18.31,15.17,0.15 17.90,15.58,0.15 17.47,15.98,0.15 17.04,16.36,0.15 16.60,16.73,0.15 16.03,17.17,0.15">
-            <param key="origId" value="153_-4"/>
-        </lane>
+    <edge id=":ring4_1" function="internal">
+        <lane id=":ring4_1_0" index="0" speed="8.33" length="10.89" width="4.00" shape="-13.81,0.44 -13.40,-2.66 -12.81,-4.92 -11.73,-6.98 -9.85,-9.45"/>
     </edge>
-    <edge id=":79_4" function="internal">
-        <lane id=":79_4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="23.57" width="4.87" shape="34.85,3.53,0.14 28.74,6.01,0.14 28.37,6.20,0.14 28.01,6.41,0.14 27.66,6.63,0.14 27.30,6.87,0.14 26.90,7.17,0.14 26.51,7.45,0.15 26.13,7.74,0.15 25.75,8.03,0.15 25.38,8.33,0.15 25.01,8.64,0.15 24.64,8.94,0.15 24.27,9.25,0.15 23.91,9.57,0.15 23.55,9.89,0.15 23.20,10.21,0.15 22.85,10.54,0.15 22.51,10.87,0.15 22.17,11.20,0.15 21.83,11.54,0.15 21.50,11.89,0.15 21.18,12.22,0.15 17.89,15.59,0.15 17.47,15.98,0.15 17.04,16.36,0.15 16.60,16.73,0.15 16.03,17.17,0.15">
-            <param key="origId" value="1005_-1"/>
-        </lane>
+    <edge id=":ring5_0" function="internal">
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="12.29" width="4.39" shape="-6.25,-12.92 -3.55,-14.92 -1.30,-16.67 0.63,-18.68 2.39,-21.47"/>
     </edge>
-    <edge id=":79_5" function="internal">
-        <lane id=":79_5_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="14.72" length="8.66" width="3.87" shape="35.57,5.20,0.14 35.28,5.09,0.14 35.03,5.06,0.14 34.00,4.99,0.14 33.88,4.98,0.14 33.42,4.96,0.14 33.07,4.96,0.14 32.58,4.98,0.14 32.15,5.02,0.14 31.73,5.08,0.14 31.32,5.15,0.14 30.90,5.23,0.14 30.50,5.34,0.14 30.09,5.46,0.14 29.70,5.60,0.14 27.24,6.69,0.14">
-            <param key="origId" value="1079_1"/>
-        </lane>
+    <edge id=":ring5_1" function="internal">
+        <lane id=":ring5_1_0" index="0" speed="8.33" length="12.64" width="4.00" shape="-6.25,-12.92 -3.43,-14.78 -0.74,-15.91 2.16,-16.44 5.55,-16.53"/>
     </edge>
-    <edge id=":79_6" function="internal">
-        <lane id=":79_6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.25" length="37.32" width="3.50" shape="8.70,-21.95,0.07 8.90,-21.53,0.07 9.10,-21.14,0.07 9.32,-20.77,0.08 9.55,-20.41,0.08 9.80,-20.04,0.09 10.10,-19.63,0.09 10.39,-19.24,0.10 10.67,-18.86,0.10 10.97,-18.48,0.11 11.27,-18.11,0.11 11.57,-17.74,0.12 11.87,-17.37,0.12 12.18,-17.01,0.13 12.50,-16.65,0.13 12.81,-16.30,0.13 13.14,-15.94,0.14 13.46,-15.60,0.14 13.79,-15.25,0.14 14.12,-14.91,0.14 14.45,-14.57,0.15 14.79,-14.24,0.15 15.13,-13.91,0.15 15.48,-13.58,0.15 18.31,-10.87,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.23,0.15 20.69,-7.95,0.15 22.82,-4.78,0.15 23.03,-4.44,0.15 23.26,-4.12,0.15 23.49,-3.81,0.15 23.74,-3.50,0.15 23.99,-3.20,0.15 24.26,-2.92,0.15 24.54,-2.64,0.15 24.83,-2.37,0.15 25.13,-2.11,0.15 25.44,-1.86,0.15 25.76,-1.62,0.15 26.09,-1.39,0.15 26.43,-1.18,0.15 26.78,-0.98,0.15 27.14,-0.79,0.15 27.52,-0.62,0.14 28.00,-0.41,0.14 28.44,-0.24,0.14 28.89,-0.07,0.14 29.12,0.02,0.14 29.32,0.10,0.14 29.77,0.25,0.14 30.22,0.41,0.14 30.68,0.55,0.14 31.13,0.69,0.14 31.59,0.82,0.14 32.05,0.94,0.14 32.51,1.05,0.14 32.97,1.16,0.14 33.44,1.26,0.14 33.91,1.35,0.14 34.38,1.43,0.14 34.85,1.51,0.14 35.40,1.58,0.14 35.59,1.52,0.14 35.79,1.52,0.14">
-            <param key="origId" value="1060_-1"/>
-        </lane>
+    <edge id=":ring6_0" function="internal">
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.23" width="4.00" shape="9.73,-20.14 11.43,-17.65 12.70,-15.97 14.18,-14.46 16.45,-12.50"/>
     </edge>
-    <edge id=":79_7" function="internal">
-        <lane id=":79_7_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="14.94" length="40.83" width="4.87" shape="8.70,-21.95,0.07 8.90,-21.53,0.07 9.10,-21.14,0.07 9.32,-20.77,0.08 9.55,-20.41,0.08 9.80,-20.04,0.09 10.10,-19.63,0.09 10.39,-19.24,0.10 10.67,-18.86,0.10 10.97,-18.48,0.11 11.27,-18.11,0.11 11.57,-17.74,0.12 11.87,-17.37,0.12 12.18,-17.01,0.13 12.50,-16.65,0.13 12.81,-16.30,0.13 13.14,-15.94,0.14 13.46,-15.60,0.14 13.79,-15.25,0.14 14.12,-14.91,0.14 14.45,-14.57,0.15 14.79,-14.24,0.15 15.13,-13.91,0.15 15.48,-13.58,0.15 16.06,-8.69,0.15 15.28,-7.32,0.15 15.58,-6.98,0.15 15.65,-6.89,0.15 15.84,-6.67,0.15 16.12,-6.30,0.15 16.37,-5.97,0.15 16.62,-5.60,0.15 16.74,-5.41,0.15 16.84,-5.26,0.15 17.07,-4.88,0.15 17.28,-4.50,0.15 17.48,-4.11,0.15 17.67,-3.72,0.15 17.85,-3.32,0.15 18.01,-2.92,0.15 18.16,-2.51,0.15 18.30,-2.10,0.15 18.43,-1.69,0.15 18.54,-1.27,0.15 18.64,-0.84,0.15 18.73,-0.42,0.15 18.80,0.01,0.15 18.86,0.44,0.15 18.91,0.87,0.15 18.95,1.30,0.15 18.97,1.74,0.15 18.97,2.17,0.15 18.97,2.61,0.15 18.95,3.04,0.15 18.92,3.47,0.15 18.87,3.90,0.15 18.81,4.33,0.15 18.74,4.76,0.15 18.65,5.19,0.15 18.56,5.61,0.15 18.44,6.03,0.15 18.32,6.45,0.15 18.18,6.86,0.15 18.03,7.27,0.15 17.87,7.67,0.15 17.70,8.07,0.15 17.51,8.46,0.15 17.31,8.84,0.15 17.10,9.22,0.15 16.88,9.60,0.15 16.65,9.96,0.15 16.40,10.32,0.15 16.15,10.67,0.15 15.88,11.02,0.15 15.60,11.35,0.15 15.32,11.68,0.15 15.02,11.99,0.15 14.71,12.30,0.15 14.39,12.61,0.15 14.07,12.90,0.15 13.73,13.17,0.15 13.35,13.47,0.15">
-            <param key="origId" value="1023_-1"/>
-        </lane>
+    <edge id=":ring6_1" function="internal">
+        <lane id=":ring6_1_0" index="0" speed="8.33" length="11.46" width="4.00" shape="6.06,-16.52 9.25,-16.30 11.69,-15.68 13.91,-14.47 16.45,-12.50"/>
     </edge>
-    <edge id=":79_8" function="internal">
-        <lane id=":79_8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="16.79" length="30.23" width="4.39" shape="-19.42,-2.23,0.12 -18.98,-2.42,0.12 -18.58,-2.62,0.12 -18.17,-2.83,0.13 -17.87,-3.00,0.13 -17.46,-3.23,0.13 -17.06,-3.47,0.13 -16.66,-3.72,0.13 -16.27,-3.98,0.14 -15.87,-4.24,0.14 -15.49,-4.51,0.14 -15.11,-4.78,0.14 -14.73,-5.06,0.14 -14.36,-5.34,0.14 -13.99,-5.63,0.15 -13.63,-5.93,0.15 -13.27,-6.23,0.15 -12.92,-6.54,0.15 -12.57,-6.85,0.15 -12.23,-7.16,0.15 -11.89,-7.48,0.15 -11.56,-7.81,0.15 -11.23,-8.14,0.15 -10.91,-8.47,0.15 -10.60,-8.80,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.48,-12.78,0.15 -4.08,-14.62,0.15 -2.11,-16.07,0.15 -1.77,-16.33,0.14 -1.45,-16.59,0.14 -1.13,-16.86,0.14 -0.81,-17.13,0.14 -0.51,-17.42,0.13 -0.22,-17.72,0.13 0.07,-18.02,0.12 0.35,-18.34,0.12 0.62,-18.66,0.12 0.88,-18.99,0.11 1.13,-19.33,0.11 1.37,-19.68,0.10 1.60,-20.04,0.09 1.82,-20.40,0.09 2.02,-20.77,0.08 2.27,-21.24,0.08 2.47,-21.63,0.07 2.66,-22.05,0.07 2.74,-22.24,0.07">
-            <param key="origId" value="102_-1"/>
-        </lane>
+    <edge id=":ring7_0" function="internal">
+        <lane id=":ring7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.73" width="3.50" shape="21.09,-7.10 22.56,-4.62 23.75,-2.98 25.30,-1.74 27.84,-0.48"/>
     </edge>
-    <edge id=":79_9" function="internal">
-        <lane id=":79_9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.88" length="66.57" width="3.50" shape="-19.42,-2.23,0.12 -18.98,-2.42,0.12 -18.58,-2.62,0.12 -18.17,-2.83,0.13 -17.87,-3.00,0.13 -17.46,-3.23,0.13 -17.06,-3.47,0.13 -16.66,-3.72,0.13 -16.27,-3.98,0.14 -15.87,-4.24,0.14 -15.49,-4.51,0.14 -15.11,-4.78,0.14 -14.73,-5.06,0.14 -14.36,-5.34,0.14 -13.99,-5.63,0.15 -13.63,-5.93,0.15 -13.27,-6.23,0.15 -12.92,-6.54,0.15 -12.57,-6.85,0.15 -12.23,-7.16,0.15 -11.89,-7.48,0.15 -11.56,-7.81,0.15 -11.23,-8.14,0.15 -10.91,-8.47,0.15 -10.60,-8.80,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.51,-12.77,0.15 -6.37,-12.86,0.15 -6.01,-13.12,0.15 -5.54,-13.45,0.15 -5.05,-13.76,0.15 -4.56,-14.06,0.15 -4.05,-14.34,0.15 -3.54,-14.60,0.15 -3.02,-14.86,0.15 -2.49,-15.09,0.15 -1.95,-15.31,0.15 -1.41,-15.51,0.15 -0.86,-15.69,0.15 -0.31,-15.86,0.15 0.25,-16.01,0.15 0.81,-16.15,0.15 1.38,-16.26,0.15 1.95,-16.36,0.15 2.52,-16.45,0.15 3.10,-16.51,0.15 3.67,-16.56,0.15 4.25,-16.58,0.15 4.82,-16.60,0.15 5.17,-16.59,0.15 5.43,-16.59,0.15 5.99,-16.56,0.15 6.56,-16.52,0.15 7.14,-16.46,0.15 7.71,-16.38,0.15 8.28,-16.29,0.15 8.85,-16.17,0.15 9.42,-16.04,0.15 9.97,-15.89,0.15 10.53,-15.72,0.15 11.08,-15.54,0.15 11.62,-15.34,0.15 12.16,-15.12,0.15 12.69,-14.89,0.15 13.21,-14.64,0.15 13.72,-14.37,0.15 14.22,-14.09,0.15 14.72,-13.79,0.15 15.21,-13.48,0.15 15.68,-13.15,0.15 16.15,-12.81,0.15 16.60,-12.45,0.15 17.04,-12.08,0.15 17.47,-11.69,0.15 17.89,-11.29,0.15 18.29,-10.88,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.23,0.15 20.69,-7.95,0.15 22.82,-4.78,0.15 23.03,-4.44,0.15 23.26,-4.12,0.15 23.49,-3.81,0.15 23.74,-3.50,0.15 23.99,-3.20,0.15 24.26,-2.92,0.15 24.54,-2.64,0.15 24.83,-2.37,0.15 25.13,-2.11,0.15 25.44,-1.86,0.15 25.76,-1.62,0.15 26.09,-1.39,0.15 26.43,-1.18,0.15 26.78,-0.98,0.15 27.14,-0.79,0.15 27.52,-0.62,0.14 28.00,-0.41,0.14 28.44,-0.24,0.14 28.89,-0.07,0.14 29.12,0.02,0.14 29.32,0.10,0.14 29.77,0.25,0.14 30.22,0.41,0.14 30.68,0.55,0.14 31.13,0.69,0.14 31.59,0.82,0.14 32.05,0.94,0.14 32.51,1.05,0.14 32.97,1.16,0.14 33.44,1.26,0.14 33.91,1.35,0.14 34.38,1.43,0.14 34.85,1.51,0.14 35.40,1.58,0.14 35.59,1.56,0.14 35.79,1.56,0.14">
-            <param key="origId" value="878_-1"/>
-        </lane>
-    </edge>
-    <edge id=":79_10" function="internal">
-        <lane id=":79_10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.82" length="64.54" width="4.87" shape="-19.42,-2.23,0.12 -18.98,-2.42,0.12 -18.58,-2.62,0.12 -18.17,-2.83,0.13 -17.87,-3.00,0.13 -17.46,-3.23,0.13 -17.06,-3.47,0.13 -16.66,-3.72,0.13 -16.27,-3.98,0.14 -15.87,-4.24,0.14 -15.49,-4.51,0.14 -15.11,-4.78,0.14 -14.73,-5.06,0.14 -14.36,-5.34,0.14 -13.99,-5.63,0.15 -13.63,-5.93,0.15 -13.27,-6.23,0.15 -12.92,-6.54,0.15 -12.57,-6.85,0.15 -12.23,-7.16,0.15 -11.89,-7.48,0.15 -11.56,-7.81,0.15 -11.23,-8.14,0.15 -10.91,-8.47,0.15 -10.60,-8.80,0.15 -8.24,-11.29,0.15 -5.72,-9.38,0.15 -4.33,-8.50,0.15 -3.99,-8.77,0.15 -3.63,-9.06,0.15 -3.30,-9.30,0.15 -2.94,-9.55,0.15 -2.58,-9.78,0.15 -2.21,-10.00,0.15 -1.83,-10.22,0.15 -1.44,-10.42,0.15 -1.05,-10.60,0.15 -0.65,-10.78,0.15 -0.25,-10.94,0.15 0.16,-11.10,0.15 0.57,-11.23,0.15 0.98,-11.36,0.15 1.40,-11.47,0.15 1.82,-11.57,0.15 2.25,-11.66,0.15 2.68,-11.74,0.15 3.11,-11.80,0.15 3.54,-11.84,0.15 3.97,-11.88,0.15 4.41,-11.90,0.15 4.85,-11.91,0.15 5.10,-11.90,0.15 5.26,-11.90,0.15 5.71,-11.88,0.15 6.14,-11.85,0.15 6.57,-11.80,0.15 7.00,-11.74,0.15 7.43,-11.67,0.15 7.86,-11.59,0.15 8.28,-11.49,0.15 8.70,-11.38,0.15 9.12,-11.25,0.15 9.53,-11.11,0.15 9.94,-10.96,0.15 10.34,-10.80,0.15 10.74,-10.63,0.15 11.13,-10.44,0.15 11.51,-10.24,0.15 11.89,-10.03,0.15 12.27,-9.81,0.15 12.63,-9.58,0.15 12.99,-9.33,0.15 13.34,-9.08,0.15 13.69,-8.81,0.15 14.02,-8.53,0.15 14.35,-8.25,0.15 14.66,-7.95,0.15 14.97,-7.64,0.15 15.28,-7.32,0.15 15.58,-6.98,0.15 15.65,-6.89,0.15 15.84,-6.67,0.15 16.12,-6.30,0.15 16.37,-5.97,0.15 16.62,-5.60,0.15 16.74,-5.41,0.15 16.84,-5.26,0.15 17.07,-4.88,0.15 17.28,-4.50,0.15 17.48,-4.11,0.15 17.67,-3.72,0.15 17.85,-3.32,0.15 18.01,-2.92,0.15 18.16,-2.51,0.15 18.30,-2.10,0.15 18.43,-1.69,0.15 18.54,-1.27,0.15 18.64,-0.84,0.15 18.73,-0.42,0.15 18.80,0.01,0.15 18.86,0.44,0.15 18.91,0.87,0.15 18.95,1.30,0.15 18.97,1.74,0.15 18.97,2.17,0.15 18.97,2.61,0.15 18.95,3.04,0.15 18.92,3.47,0.15 18.87,3.90,0.15 18.81,4.33,0.15 18.74,4.76,0.15 18.65,5.19,0.15 18.56,5.61,0.15 18.44,6.03,0.15 18.32,6.45,0.15 18.18,6.86,0.15 18.03,7.27,0.15 17.87,7.67,0.15 17.70,8.07,0.15 17.51,8.46,0.15 17.31,8.84,0.15 17.10,9.22,0.15 16.88,9.60,0.15 16.65,9.96,0.15 16.40,10.32,0.15 16.15,10.67,0.15 15.88,11.02,0.15 15.60,11.35,0.15 15.32,11.68,0.15 15.02,11.99,0.15 14.71,12.30,0.15 14.39,12.61,0.15 14.07,12.90,0.15 13.73,13.17,0.15 13.35,13.47,0.15">
-            <param key="origId" value="737_-1"/>
-        </lane>
-    </edge>
-    <edge id=":8.20_0" function="internal">
-        <lane id=":8.20_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.58" width="3.46" shape="38.16,5.20,0.14 35.58,5.08,0.14"/>
-    </edge>
-    <edge id=":8.20_1" function="internal">
-        <lane id=":8.20_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.53" width="3.50" shape="35.78,1.61,0.14 38.31,1.74,0.14"/>
-    </edge>
-    <edge id=":8.6_0" function="internal">
-        <lane id=":8.6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.88" length="2.99" width="3.42" shape="43.29,5.38,0.14 40.31,5.31,0.14"/>
-    </edge>
-    <edge id=":8.6_1" function="internal">
-        <lane id=":8.6_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="15.88" length="2.99" width="3.50" shape="40.51,1.86,0.14 43.50,2.06,0.14"/>
+    <edge id=":ring7_1" function="internal">
+        <lane id=":ring7_1_0" index="0" speed="8.33" length="5.02" width="4.00" shape="21.09,-7.10 21.85,-5.83 22.33,-4.92 22.65,-3.95 22.98,-2.50"/>
     </edge>
 
-    <edge id="-0" from="28" to="50" priority="1" type="driving" shape="-0.15,25.92,0.14 -0.20,25.43,0.14 -0.23,25.16,0.14">
-        <lane id="-0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.20" width="3.96" shape="-2.06,26.67,0.14 -2.09,26.47,0.14" type="driving">
-            <param key="origId" value="0_-1"/>
-        </lane>
+    <edge id="e0r" from="j9" to="ring2" priority="1" spreadType="center" shape="-2.06,26.67 -2.09,26.47 -2.23,25.41 -2.33,24.84 -2.42,24.39 -2.52,23.97 -2.64,23.55 -2.77,23.14 -2.91,22.73 -3.06,22.32 -3.23,21.93 -3.41,21.53 -3.60,21.15 -3.80,20.77 -4.01,20.39 -4.23,20.03 -4.47,19.67 -4.71,19.32 -4.96,18.98 -4.95,18.18">
+        <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.47" width="3.96" shape="-2.06,26.67 -2.09,26.47 -2.23,25.41 -2.33,24.84 -2.42,24.39 -2.46,24.23"/>
     </edge>
-    <edge id="-10" from="7.10" to="68" priority="1" type="driving" shape="-42.22,-0.27,0.12 -38.31,-0.04,0.12 -29.48,0.48,0.12">
-        <lane id="-10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="12.76" width="2.85" shape="-42.14,-1.69,0.12 -38.23,-1.46,0.12 -29.40,-0.94,0.12" type="driving">
-            <param key="origId" value="10_-1"/>
-        </lane>
+    <edge id="e10" from="j11" to="j3" priority="1" shape="-29.48,0.48,0.12 -38.31,-0.04,0.12 -42.22,-0.27,0.12">
+        <lane id="e10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.76" width="3.30" shape="-29.58,2.13,0.12 -38.41,1.61,0.12 -42.32,1.38,0.12"/>
     </edge>
-    <edge id="-12" from="28" to="3.12" priority="1" type="driving" shape="-1.56,37.05,0.13 -3.74,45.18,0.13 -8.01,60.97,0.13 -8.54,62.90,0.13 -8.81,63.86,0.13 -9.35,65.79,0.13 -9.76,67.23,0.13 -10.31,69.16,0.13 -11.59,73.55,0.13">
-        <lane id="-12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="37.89" width="2.98" shape="-0.12,37.44,0.13 -2.30,45.57,0.13 -6.57,61.36,0.13 -7.10,63.30,0.13 -7.37,64.26,0.13 -7.92,66.19,0.13 -8.33,67.64,0.13 -8.88,69.57,0.13 -10.16,73.97,0.13" type="driving">
-            <param key="origId" value="12_-1"/>
-        </lane>
+    <edge id="e10r" from="j3" to="j11" priority="1" shape="-42.22,-0.27,0.12 -38.31,-0.04,0.12 -29.48,0.48,0.12">
+        <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.76" width="2.85" shape="-42.14,-1.69,0.12 -38.23,-1.46,0.12 -29.40,-0.94,0.12"/>
     </edge>
-    <edge id="-17" from="17.1" to="24.17" priority="1" type="driving" shape="9.83,-74.67,0.06 9.63,-72.95,0.06 9.51,-71.96,0.06 9.35,-70.47,0.06 9.13,-68.48,0.06 8.97,-66.99,0.06 8.77,-65.00,0.06 8.62,-63.51,0.06 8.43,-61.51,0.06 8.24,-59.36,0.06 8.15,-58.37,0.06 8.02,-56.87,0.06 7.90,-55.38,0.06 7.78,-53.88,0.06 7.70,-52.89,0.06 7.62,-51.89,0.06 7.52,-50.39,0.06 7.41,-48.90,0.06 7.34,-47.90,0.06 7.22,-45.90,0.06 6.40,-32.75,0.06">
-        <lane id="-17_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="40.47" width="3.50" shape="11.57,-74.47,0.06 11.37,-72.74,0.06 11.25,-71.76,0.06 11.09,-70.28,0.06 10.87,-68.29,0.06 10.71,-66.81,0.06 10.51,-64.82,0.06 10.36,-63.34,0.06 10.17,-61.35,0.06 9.98,-59.20,0.06 9.89,-58.22,0.06 9.76,-56.72,0.06 9.64,-55.24,0.06 9.52,-53.74,0.06 9.44,-52.75,0.06 9.37,-51.76,0.06 9.27,-50.27,0.06 9.16,-48.77,0.06 9.09,-47.79,0.06 8.97,-45.79,0.06 8.24,-34.14,0.06" type="driving">
-            <param key="origId" value="17_-1"/>
-        </lane>
+    <edge id="e11" from="ring5" to="j10" priority="1" spreadType="center" shape="-3.96,-14.39 -2.11,-16.07 -1.77,-16.33 -1.45,-16.59 -1.13,-16.86 -0.81,-17.13 -0.51,-17.42 -0.22,-17.72 0.07,-18.02 0.35,-18.34 0.62,-18.66 0.88,-18.99 1.13,-19.33 1.37,-19.68 1.60,-20.04 1.82,-20.40 2.02,-20.77 2.27,-21.24 2.47,-21.63 2.66,-22.05 2.74,-22.24 2.84,-22.48">
+        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.11" width="4.39" shape="2.39,-21.47 2.47,-21.63 2.66,-22.05 2.74,-22.24 2.84,-22.48"/>
     </edge>
-    <edge id="-2" from="50" to="79" priority="1" type="driving" shape="-8.13,11.93,0.15 -8.43,11.52,0.15">
-        <lane id="-2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.20" width="4.94" shape="-9.03,14.88,0.15 -9.15,14.72,0.15" type="driving">
-            <param key="origId" value="2_-4"/>
-        </lane>
+    <edge id="e12" from="j0" to="j9" priority="1" shape="-11.59,73.55,0.13 -10.31,69.16,0.13 -9.76,67.23,0.13 -9.35,65.79,0.13 -8.81,63.86,0.13 -8.54,62.90,0.13 -8.01,60.97,0.13 -3.74,45.18,0.13 -1.56,37.05,0.13">
+        <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.82" width="3.50" shape="-13.27,73.06,0.13 -11.99,68.67,0.13 -11.44,66.75,0.13 -11.03,65.32,0.13 -10.50,63.39,0.13 -10.23,62.43,0.13 -9.70,60.51,0.13 -5.43,44.72,0.13 -3.25,36.60,0.13"/>
     </edge>
-    <edge id="-20" from="79" to="8.20" priority="1" type="driving" shape="36.27,3.39,0.14 36.77,3.42,0.14">
-        <lane id="-20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.39" width="3.50" shape="35.39,1.58,0.14 35.78,1.61,0.14" type="driving">
-            <param key="origId" value="20_-1"/>
-        </lane>
+    <edge id="e12r" from="j9" to="j0" priority="1" shape="-1.56,37.05,0.13 -3.74,45.18,0.13 -8.01,60.97,0.13 -8.54,62.90,0.13 -8.81,63.86,0.13 -9.35,65.79,0.13 -9.76,67.23,0.13 -10.31,69.16,0.13 -11.59,73.55,0.13">
+        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.89" width="2.98" shape="-0.12,37.44,0.13 -2.30,45.57,0.13 -6.57,61.36,0.13 -7.10,63.30,0.13 -7.38,64.26,0.13 -7.92,66.19,0.13 -8.33,67.64,0.13 -8.88,69.57,0.13 -10.16,73.97,0.13"/>
     </edge>
-    <edge id="-21" from="79" to="50" priority="1" type="driving" shape="14.60,15.20,0.15 14.20,15.49,0.15 13.78,15.78,0.15 13.36,16.05,0.15 12.93,16.30,0.15 12.75,16.40,0.15">
-        <lane id="-21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="2.50" width="4.87" shape="16.03,17.17,0.15 15.61,17.48,0.15 15.13,17.81,0.15 14.63,18.13,0.15 14.14,18.41,0.15 13.93,18.53,0.15" type="driving">
-            <param key="origId" value="21_-4"/>
-        </lane>
+    <edge id="e17" from="j7" to="j6" priority="1" shape="6.40,-32.75,0.06 7.22,-45.90,0.06 7.34,-47.90,0.06 7.41,-48.90,0.06 7.52,-50.39,0.06 7.62,-51.89,0.06 7.70,-52.89,0.06 7.78,-53.88,0.06 7.90,-55.38,0.06 8.02,-56.87,0.06 8.15,-58.37,0.06 8.24,-59.36,0.06 8.43,-61.51,0.06 8.62,-63.51,0.06 8.77,-65.00,0.06 8.97,-66.99,0.06 9.13,-68.48,0.06 9.35,-70.47,0.06 9.51,-71.96,0.06 9.63,-72.95,0.06 9.83,-74.67,0.06">
+        <lane id="e17_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="40.66" width="3.50" shape="4.75,-34.36,0.06 5.47,-46.01,0.06 5.59,-48.01,0.06 5.66,-49.03,0.06 5.77,-50.51,0.06 5.87,-52.02,0.06 5.96,-53.03,0.06 6.04,-54.02,0.06 6.16,-55.52,0.06 6.28,-57.02,0.06 6.41,-58.52,0.06 6.50,-59.52,0.06 6.69,-61.67,0.06 6.88,-63.68,0.06 7.03,-65.18,0.06 7.23,-67.17,0.06 7.39,-68.67,0.06 7.61,-70.66,0.06 7.77,-72.16,0.06 7.89,-73.16,0.06 8.09,-74.87,0.06"/>
     </edge>
-    <edge id="-24" from="24.17" to="39" priority="1" type="driving" shape="6.40,-32.75,0.06 6.25,-30.30,0.06">
-        <lane id="-24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.95" width="3.15" shape="7.88,-31.16,0.06 7.82,-30.20,0.06" type="driving">
-            <param key="origId" value="24_-1"/>
-        </lane>
+    <edge id="e17r" from="j6" to="j7" priority="1" shape="9.83,-74.67,0.06 9.63,-72.95,0.06 9.51,-71.96,0.06 9.35,-70.47,0.06 9.13,-68.48,0.06 8.97,-66.99,0.06 8.77,-65.00,0.06 8.62,-63.51,0.06 8.43,-61.51,0.06 8.24,-59.36,0.06 8.15,-58.37,0.06 8.02,-56.87,0.06 7.90,-55.38,0.06 7.78,-53.88,0.06 7.70,-52.89,0.06 7.62,-51.89,0.06 7.52,-50.39,0.06 7.41,-48.90,0.06 7.34,-47.90,0.06 7.22,-45.90,0.06 6.40,-32.75,0.06">
+        <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="40.47" width="3.50" shape="11.57,-74.47,0.06 11.37,-72.74,0.06 11.25,-71.76,0.06 11.09,-70.28,0.06 10.87,-68.29,0.06 10.71,-66.81,0.06 10.51,-64.82,0.06 10.36,-63.34,0.06 10.17,-61.35,0.06 9.98,-59.20,0.06 9.89,-58.22,0.06 9.76,-56.72,0.06 9.64,-55.24,0.06 9.52,-53.74,0.06 9.44,-52.75,0.06 9.37,-51.76,0.06 9.27,-50.27,0.06 9.16,-48.77,0.06 9.09,-47.79,0.06 8.97,-45.79,0.06 8.24,-34.14,0.06"/>
     </edge>
-    <edge id="-25" from="39" to="79" priority="1" type="driving" shape="6.82,-21.77,0.06 6.99,-21.30,0.07">
-        <lane id="-25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.50" width="3.61" shape="8.52,-22.38,0.06 8.69,-21.91,0.07" type="driving">
-            <param key="origId" value="25_-1"/>
-        </lane>
+    <edge id="e20r" from="ring7" to="j5" priority="1" spreadType="center" shape="22.31,-4.58 23.03,-4.44 23.26,-4.12 23.49,-3.81 23.74,-3.50 23.99,-3.20 24.26,-2.92 24.54,-2.64 24.83,-2.37 25.13,-2.11 25.44,-1.86 25.76,-1.62 26.09,-1.39 26.43,-1.18 26.78,-0.98 27.14,-0.79 27.52,-0.62 28.00,-0.41 28.44,-0.24 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 35.78,1.61">
+        <lane id="e20r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.00" width="3.50" shape="27.84,-0.48 28.00,-0.41 28.44,-0.24 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 36.87,1.69"/>
     </edge>
-    <edge id="-26" from="6.26" to="26.16" priority="1" type="driving" shape="60.37,5.31,0.14 62.88,5.48,0.14 67.53,5.79,0.14 76.68,6.43,0.14">
-        <lane id="-26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.85" width="3.50" shape="61.98,3.67,0.14 63.00,3.73,0.14 67.65,4.04,0.14 76.80,4.68,0.14" type="driving">
-            <param key="origId" value="26_-1"/>
-        </lane>
+    <edge id="e23" from="ring1" to="j9" priority="1" spreadType="center" shape="8.69,20.53 8.45,21.20 8.11,21.41 7.78,21.64 7.46,21.88 7.15,22.13 6.84,22.38 6.54,22.65 6.25,22.93 5.97,23.23 5.69,23.53 5.43,23.84 5.18,24.16 4.94,24.50 4.71,24.84 4.49,25.20 4.28,25.56 4.09,25.95 3.91,26.31 3.66,26.87">
+        <lane id="e23_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.58" width="3.98" shape="4.34,25.45 4.28,25.56 4.09,25.95 3.91,26.31 3.66,26.87"/>
     </edge>
-    <edge id="-4" from="68" to="79" priority="1" type="driving" shape="-19.51,-0.30,0.12 -19.04,-0.46,0.12 -18.76,-0.57,0.12">
-        <lane id="-4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.72" width="3.50" shape="-20.08,-1.96,0.12 -19.63,-2.11,0.12 -19.40,-2.20,0.12" type="driving">
-            <param key="origId" value="4_-1"/>
-        </lane>
+    <edge id="e24" from="j10" to="j7" priority="1" shape="6.25,-30.30,0.06 6.40,-32.75,0.06">
+        <lane id="e24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.95" width="3.50" shape="4.50,-30.41,0.06 4.56,-31.36,0.06"/>
     </edge>
-    <edge id="-5#0" from="79" to="5#1" priority="1" type="driving" shape="28.61,3.94,0.14 28.50,3.99,0.14">
-        <lane id="-5#0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.20" width="3.87" shape="27.24,6.69,0.14 27.06,6.77,0.14" type="driving">
-            <param key="origId" value="5_-1"/>
-        </lane>
+    <edge id="e24r" from="j7" to="j10" priority="1" shape="6.40,-32.75,0.06 6.25,-30.30,0.06">
+        <lane id="e24r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.95" width="3.15" shape="7.88,-31.16,0.06 7.82,-30.20,0.06"/>
     </edge>
-    <edge id="-5#1" from="5#1" to="79" priority="1" type="driving" shape="28.50,3.99,0.14 28.40,4.03,0.14">
-        <lane id="-5#1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.20" width="3.87" shape="35.04,3.46,0.14 34.85,3.53,0.14" type="driving">
-            <param key="origId" value="5_-1"/>
-        </lane>
+    <edge id="e25r" from="j10" to="ring6" priority="1" spreadType="center" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.32,-20.77 9.55,-20.41 9.80,-20.04 10.10,-19.63 10.39,-19.24 10.67,-18.86 10.97,-18.48 11.27,-18.11 11.57,-17.74 11.87,-17.37 12.18,-17.01 12.50,-16.65 12.81,-16.30 13.14,-15.94 13.46,-15.60 13.79,-15.25 14.12,-14.91 14.17,-14.08">
+        <lane id="e25r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.56" width="3.61" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.32,-20.77 9.55,-20.41 9.73,-20.14"/>
     </edge>
-    <edge id="-6" from="8.6" to="6.26" priority="1" type="driving" shape="41.89,3.70,0.14 42.39,3.73,0.14 43.39,3.81,0.14 43.88,3.84,0.14 44.88,3.92,0.14 45.88,4.00,0.14 46.38,4.05,0.14 47.37,4.14,0.14 48.37,4.23,0.14 48.87,4.27,0.14 49.86,4.37,0.14 51.71,4.56,0.14 52.70,4.67,0.14 53.20,4.71,0.14 54.19,4.81,0.14 55.19,4.90,0.14 56.19,4.99,0.14 57.18,5.07,0.14 58.18,5.15,0.14 58.68,5.19,0.14 59.68,5.26,0.14 60.37,5.31,0.14">
-        <lane id="-6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="15.57" width="3.50" shape="43.50,2.06,0.14 44.01,2.09,0.14 45.02,2.18,0.14 46.03,2.26,0.14 46.54,2.31,0.14 47.53,2.40,0.14 48.52,2.49,0.14 49.03,2.53,0.14 50.04,2.63,0.14 51.89,2.82,0.14 52.88,2.93,0.14 53.36,2.97,0.14 54.36,3.07,0.14 55.35,3.16,0.14 56.34,3.25,0.14 57.32,3.33,0.14 58.32,3.41,0.14 58.81,3.44,0.14 59.01,3.46,0.14" type="driving">
-            <param key="origId" value="6_-1"/>
-        </lane>
+    <edge id="e26" from="j8" to="j2" priority="1" shape="76.68,6.43,0.14 67.53,5.79,0.14 62.88,5.48,0.14 60.37,5.31,0.14">
+        <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.84" width="3.50" shape="76.56,8.18,0.14 67.41,7.54,0.14 62.76,7.23,0.14 61.75,7.16,0.14"/>
     </edge>
-    <edge id="-8" from="8.20" to="8.6" priority="1" type="driving" shape="36.80,3.42,0.14 37.30,3.45,0.14 37.80,3.47,0.14 39.15,3.53,0.14 39.65,3.56,0.14 40.15,3.59,0.14 40.65,3.62,0.14 41.89,3.70,0.14">
-        <lane id="-8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.21" width="3.50" shape="38.31,1.74,0.14 39.24,1.78,0.14 39.75,1.81,0.14 40.25,1.84,0.14 40.51,1.86,0.14" type="driving">
-            <param key="origId" value="8_-1"/>
-        </lane>
+    <edge id="e26r" from="j2" to="j8" priority="1" shape="60.37,5.31,0.14 62.88,5.48,0.14 67.53,5.79,0.14 76.68,6.43,0.14">
+        <lane id="e26r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.85" width="3.50" shape="61.98,3.67,0.14 63.00,3.73,0.14 67.65,4.04,0.14 76.80,4.68,0.14"/>
     </edge>
-    <edge id="10" from="68" to="7.10" priority="1" type="driving" shape="-29.48,0.48,0.12 -38.31,-0.04,0.12 -42.22,-0.27,0.12">
-        <lane id="10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="12.76" width="3.30" shape="-29.58,2.13,0.12 -38.41,1.61,0.12 -42.32,1.38,0.12" type="driving">
-            <param key="origId" value="10_1"/>
-        </lane>
+    <edge id="e4r" from="j11" to="ring4" priority="1" spreadType="center" shape="-20.08,-1.96 -19.63,-2.11 -19.42,-2.23 -18.98,-2.42 -18.58,-2.62 -18.17,-2.83 -17.87,-3.00 -17.46,-3.23 -17.06,-3.47 -16.66,-3.72 -16.27,-3.98 -15.87,-4.24 -15.49,-4.51 -15.11,-4.78 -14.73,-5.06 -14.36,-5.34 -13.99,-5.63 -13.63,-5.93 -13.27,-6.23 -12.92,-6.54 -12.57,-6.85 -12.23,-7.16 -11.41,-7.20">
+        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="3.50" shape="-20.08,-1.96 -19.63,-2.11 -19.42,-2.23 -18.98,-2.42 -18.58,-2.62 -18.17,-2.83 -17.87,-3.00 -17.38,-3.28"/>
     </edge>
-    <edge id="11" from="79" to="39" priority="1" type="driving" shape="4.82,-21.47,0.07 4.92,-21.76,0.07">
-        <lane id="11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.31" width="4.39" shape="2.74,-22.19,0.07 2.84,-22.48,0.07" type="driving">
-            <param key="origId" value="11_1"/>
-        </lane>
+    <edge id="e5r_1" from="j1" to="ring0" priority="1" spreadType="center" shape="35.04,3.46 34.85,3.53 29.16,5.81 28.74,6.01 28.37,6.20 28.01,6.41 27.66,6.63 27.30,6.87 26.90,7.17 26.51,7.45 26.13,7.74 25.75,8.03 25.38,8.33 25.01,8.64 24.64,8.94 24.27,9.25 23.91,9.57 23.55,9.89 23.20,10.21 22.85,10.54 22.51,10.87 22.17,11.20 21.83,11.54 21.03,11.62">
+        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.27" width="3.87" shape="29.17,5.81 28.74,6.01 28.37,6.20 28.01,6.41 27.66,6.63 27.30,6.87 27.21,6.94"/>
     </edge>
-    <edge id="12" from="3.12" to="28" priority="1" type="driving" shape="-11.59,73.55,0.13 -10.31,69.16,0.13 -9.76,67.23,0.13 -9.35,65.79,0.13 -8.81,63.86,0.13 -8.54,62.90,0.13 -8.01,60.97,0.13 -3.74,45.18,0.13 -1.56,37.05,0.13">
-        <lane id="12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="37.82" width="3.50" shape="-13.27,73.06,0.13 -11.99,68.67,0.13 -11.44,66.75,0.13 -11.03,65.32,0.13 -10.50,63.39,0.13 -10.23,62.43,0.13 -9.70,60.51,0.13 -5.43,44.72,0.13 -3.25,36.60,0.13" type="driving">
-            <param key="origId" value="12_1"/>
-        </lane>
+    <edge id="e6" from="j2" to="j4" priority="1" shape="60.37,5.31,0.14 58.68,5.19,0.14 58.18,5.15,0.14 57.18,5.07,0.14 56.19,4.99,0.14 55.19,4.90,0.14 54.19,4.81,0.14 53.20,4.71,0.14 52.70,4.67,0.14 51.71,4.56,0.14 49.86,4.37,0.14 48.87,4.27,0.14 48.37,4.23,0.14 47.37,4.14,0.14 46.38,4.05,0.14 45.88,4.00,0.14 44.88,3.92,0.14 43.88,3.84,0.14 41.89,3.70,0.14">
+        <lane id="e6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.53" width="3.16" shape="58.76,6.78,0.14 58.56,6.77,0.14 58.05,6.72,0.14 57.05,6.64,0.14 56.06,6.56,0.14 55.05,6.47,0.14 54.04,6.38,0.14 53.05,6.28,0.14 52.54,6.24,0.14 51.54,6.13,0.14 49.70,5.94,0.14 48.72,5.84,0.14 48.23,5.80,0.14 47.23,5.71,0.14 46.23,5.62,0.14 45.74,5.57,0.14 44.75,5.49,0.14 43.76,5.42,0.14 43.29,5.38,0.14"/>
     </edge>
-    <edge id="17" from="24.17" to="17.1" priority="1" type="driving" shape="6.40,-32.75,0.06 7.22,-45.90,0.06 7.34,-47.90,0.06 7.41,-48.90,0.06 7.52,-50.39,0.06 7.62,-51.89,0.06 7.70,-52.89,0.06 7.78,-53.88,0.06 7.90,-55.38,0.06 8.02,-56.87,0.06 8.15,-58.37,0.06 8.24,-59.36,0.06 8.43,-61.51,0.06 8.62,-63.51,0.06 8.77,-65.00,0.06 8.97,-66.99,0.06 9.13,-68.48,0.06 9.35,-70.47,0.06 9.51,-71.96,0.06 9.63,-72.95,0.06 9.83,-74.67,0.06">
-        <lane id="17_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="40.66" width="3.50" shape="4.75,-34.36,0.06 5.47,-46.01,0.06 5.59,-48.01,0.06 5.66,-49.03,0.06 5.77,-50.51,0.06 5.87,-52.02,0.06 5.96,-53.03,0.06 6.04,-54.02,0.06 6.16,-55.52,0.06 6.28,-57.02,0.06 6.41,-58.52,0.06 6.50,-59.52,0.06 6.69,-61.67,0.06 6.88,-63.68,0.06 7.03,-65.18,0.06 7.23,-67.17,0.06 7.39,-68.67,0.06 7.61,-70.66,0.06 7.77,-72.16,0.06 7.89,-73.16,0.06 8.09,-74.87,0.06" type="driving">
-            <param key="origId" value="17_1"/>
-        </lane>
+    <edge id="e6r" from="j4" to="j2" priority="1" shape="41.89,3.70,0.14 43.88,3.84,0.14 44.88,3.92,0.14 45.88,4.00,0.14 46.38,4.05,0.14 47.37,4.14,0.14 48.37,4.23,0.14 48.87,4.27,0.14 49.86,4.37,0.14 51.71,4.56,0.14 52.70,4.67,0.14 53.20,4.71,0.14 54.19,4.81,0.14 55.19,4.90,0.14 56.19,4.99,0.14 57.18,5.07,0.14 58.18,5.15,0.14 58.68,5.19,0.14 60.37,5.31,0.14">
+        <lane id="e6r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.57" width="3.50" shape="43.49,2.06,0.14 44.01,2.09,0.14 45.02,2.18,0.14 46.03,2.26,0.14 46.54,2.31,0.14 47.53,2.40,0.14 48.52,2.49,0.14 49.03,2.53,0.14 50.04,2.63,0.14 51.89,2.82,0.14 52.88,2.93,0.14 53.36,2.97,0.14 54.36,3.07,0.14 55.35,3.16,0.14 56.34,3.25,0.14 57.32,3.33,0.14 58.32,3.41,0.14 58.81,3.44,0.14 59.00,3.46,0.14"/>
     </edge>
-    <edge id="20" from="8.20" to="79" priority="1" type="driving" shape="36.77,3.42,0.14 36.27,3.39,0.14">
-        <lane id="20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.39" width="3.46" shape="35.58,5.08,0.14 35.18,5.06,0.14" type="driving">
-            <param key="origId" value="20_1"/>
-        </lane>
+    <edge id="e8" from="j4" to="j5" priority="1" shape="41.89,3.70,0.14 40.15,3.59,0.14 39.65,3.56,0.14 39.15,3.53,0.14 37.80,3.47,0.14 37.30,3.45,0.14 36.80,3.42,0.14">
+        <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.62" width="3.42" shape="40.28,5.31,0.14 40.04,5.30,0.14 39.55,5.27,0.14 39.07,5.24,0.14 37.73,5.18,0.14 37.21,5.16,0.14 36.67,5.13,0.14"/>
     </edge>
-    <edge id="23" from="50" to="28" priority="1" type="driving" shape="2.00,25.61,0.14 1.79,26.18,0.14">
-        <lane id="23_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.61" width="3.98" shape="3.87,26.30,0.14 3.66,26.87,0.14" type="driving">
-            <param key="origId" value="23_1"/>
-        </lane>
+    <edge id="e8r" from="j5" to="j4" priority="1" shape="36.80,3.42,0.14 37.30,3.45,0.14 37.80,3.47,0.14 39.15,3.53,0.14 39.65,3.56,0.14 40.15,3.59,0.14 41.89,3.70,0.14">
+        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.64" width="3.50" shape="36.87,1.67,0.14 37.39,1.70,0.14 37.88,1.72,0.14 39.24,1.78,0.14 39.75,1.81,0.14 40.26,1.84,0.14 40.51,1.86,0.14"/>
     </edge>
-    <edge id="24" from="39" to="24.17" priority="1" type="driving" shape="6.25,-30.30,0.06 6.40,-32.75,0.06">
-        <lane id="24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.95" width="3.50" shape="4.50,-30.41,0.06 4.56,-31.36,0.06" type="driving">
-            <param key="origId" value="24_1"/>
-        </lane>
+    <edge id="e9" from="ring3" to="j11" priority="1" spreadType="center" shape="-13.12,7.60 -13.80,7.43 -14.03,7.13 -14.27,6.84 -14.53,6.55 -14.80,6.28 -15.07,6.01 -15.36,5.76 -15.66,5.51 -15.97,5.28 -16.30,5.06 -16.63,4.85 -16.97,4.66 -17.32,4.48 -17.69,4.32 -18.06,4.17 -18.44,4.04 -19.54,3.71 -23.49,2.93 -23.68,2.89">
+        <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.57" width="4.10" shape="-18.57,4.00 -19.54,3.71 -22.05,3.21"/>
     </edge>
-    <edge id="26" from="26.16" to="6.26" priority="1" type="driving" shape="76.68,6.43,0.14 67.53,5.79,0.14 62.88,5.48,0.14 60.37,5.31,0.14">
-        <lane id="26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.84" width="3.50" shape="76.56,8.18,0.14 67.41,7.54,0.14 62.76,7.23,0.14 61.75,7.16,0.14" type="driving">
-            <param key="origId" value="26_1"/>
-        </lane>
+    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="21.03,11.62 19.79,13.48 18.34,15.18 16.69,16.70 14.88,18.01 12.92,19.09 10.85,19.94 8.69,20.53">
+        <lane id="ring0_1_0" index="0" speed="8.33" length="9.80" width="4.00" shape="19.45,13.87 18.34,15.18 16.69,16.70 14.88,18.01 12.92,19.09 11.66,19.61"/>
     </edge>
-    <edge id="6" from="6.26" to="8.6" priority="1" type="driving" shape="60.37,5.31,0.14 59.68,5.26,0.14 58.68,5.19,0.14 58.18,5.15,0.14 57.18,5.07,0.14 56.19,4.99,0.14 55.19,4.90,0.14 54.19,4.81,0.14 53.20,4.71,0.14 52.70,4.67,0.14 51.71,4.56,0.14 49.86,4.37,0.14 48.87,4.27,0.14 48.37,4.23,0.14 47.37,4.14,0.14 46.38,4.05,0.14 45.88,4.00,0.14 44.88,3.92,0.14 43.88,3.84,0.14 43.39,3.81,0.14 42.39,3.73,0.14 41.89,3.70,0.14">
-        <lane id="6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="15.54" width="3.16" shape="58.77,6.78,0.14 58.56,6.76,0.14 58.05,6.72,0.14 57.05,6.64,0.14 56.06,6.56,0.14 55.05,6.47,0.14 54.04,6.38,0.14 53.05,6.28,0.14 52.54,6.24,0.14 51.54,6.13,0.14 49.70,5.94,0.14 48.72,5.84,0.14 48.23,5.80,0.14 47.23,5.71,0.14 46.23,5.62,0.14 45.74,5.57,0.14 44.75,5.49,0.14 43.76,5.41,0.14 43.29,5.38,0.14" type="driving">
-            <param key="origId" value="6_1"/>
-        </lane>
+    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="8.69,20.53 6.69,20.84 4.67,20.93 2.65,20.80 0.65,20.46 -1.29,19.90 -3.17,19.14 -4.95,18.18">
+        <lane id="ring1_2_0" index="0" speed="8.33" length="4.55" width="4.00" shape="6.52,20.85 4.67,20.93 2.65,20.80 1.99,20.69"/>
     </edge>
-    <edge id="8" from="8.6" to="8.20" priority="1" type="driving" shape="41.89,3.70,0.14 40.65,3.62,0.14 40.15,3.59,0.14 39.65,3.56,0.14 39.15,3.53,0.14 37.80,3.47,0.14 37.30,3.45,0.14 36.80,3.42,0.14">
-        <lane id="8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.15" width="3.42" shape="40.31,5.31,0.14 40.05,5.30,0.14 39.55,5.27,0.14 39.07,5.24,0.14 38.16,5.20,0.14" type="driving">
-            <param key="origId" value="8_1"/>
-        </lane>
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-4.95,18.18 -6.82,16.88 -8.51,15.36 -10.01,13.64 -11.29,11.76 -12.33,9.74 -13.12,7.60">
+        <lane id="ring2_3_0" index="0" speed="8.33" length="7.27" width="4.00" shape="-7.48,16.29 -8.51,15.36 -10.01,13.64 -11.29,11.76 -11.90,10.58"/>
     </edge>
-    <edge id="9" from="79" to="68" priority="1" type="driving" shape="-19.12,1.68,0.12 -19.38,1.63,0.12">
-        <lane id="9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="17.88" length="0.20" width="4.10" shape="-23.49,2.93,0.12 -23.68,2.89,0.12" type="driving">
-            <param key="origId" value="9_1"/>
-        </lane>
+    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-13.12,7.60 -13.63,5.47 -13.89,3.30 -13.89,1.11 -13.64,-1.06 -13.14,-3.19 -12.39,-5.25 -11.41,-7.20">
+        <lane id="ring3_4_0" index="0" speed="8.33" length="5.01" width="4.00" shape="-13.63,5.43 -13.89,3.30 -13.89,1.11 -13.81,0.44"/>
+    </edge>
+    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-11.41,-7.20 -10.26,-8.95 -8.92,-10.57 -7.41,-12.02 -5.75,-13.30 -3.96,-14.39">
+        <lane id="ring4_5_0" index="0" speed="8.33" length="5.02" width="4.00" shape="-9.85,-9.45 -8.92,-10.57 -7.41,-12.02 -6.25,-12.92"/>
+    </edge>
+    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-3.96,-14.39 -2.05,-15.26 -0.05,-15.92 2.00,-16.36 4.09,-16.56 6.20,-16.52 8.28,-16.25 10.32,-15.75 12.29,-15.02 14.17,-14.08">
+        <lane id="ring5_6_0" index="0" speed="8.33" length="0.50" width="4.00" shape="5.55,-16.53 6.06,-16.52"/>
+    </edge>
+    <edge id="ring6_7" from="ring6" to="ring7" priority="3" spreadType="center" shape="14.17,-14.08 15.95,-12.92 17.58,-11.56 19.06,-10.03 20.35,-8.34 21.44,-6.52 22.31,-4.58">
+        <lane id="ring6_7_0" index="0" speed="8.33" length="7.16" width="4.00" shape="16.45,-12.50 17.58,-11.56 19.06,-10.03 20.35,-8.34 21.09,-7.10"/>
+    </edge>
+    <edge id="ring7_0" from="ring7" to="ring0" priority="3" spreadType="center" shape="22.31,-4.58 22.96,-2.59 23.38,-0.53 23.57,1.56 23.52,3.66 23.24,5.74 22.72,7.78 21.98,9.75 21.03,11.62">
+        <lane id="ring7_0_0" index="0" speed="8.33" length="5.75" width="4.00" shape="22.98,-2.50 23.38,-0.53 23.57,1.56 23.53,3.19"/>
     </edge>
 
-    <junction id="17.1" type="priority" x="9.83" y="-74.67" z="0.06" incLanes="17_0" intLanes=":17.1_0_0" shape="9.83,-74.67,0.06 6.35,-75.07,0.06 9.83,-74.67,0.06">
+    <junction id="j0" type="dead_end" x="-11.59" y="73.55" z="0.13" incLanes="e12r_0" intLanes="" shape="-11.59,73.55,0.13 -8.73,74.38,0.13 -11.59,73.55,0.13"/>
+    <junction id="j1" type="dead_end" x="28.50" y="3.99" z="0.14" incLanes="" intLanes="" shape="28.44,3.83,0.14 29.78,7.46,0.14"/>
+    <junction id="j10" type="priority" x="5.87" y="-26.03" z="0.06" incLanes="e24r_0 e11_0" intLanes=":j10_0_0 :j10_1_0" shape="6.85,-21.68,0.06 10.19,-23.08,0.06 9.33,-25.57,0.06 9.20,-26.49,0.06 9.20,-27.44,0.06 9.39,-30.11,0.06 2.76,-30.51,0.06 2.47,-27.76,0.06 2.24,-26.81,0.06 1.90,-25.89,0.06 1.44,-24.79,0.06 0.81,-23.32,0.06 4.87,-21.64,0.06 5.53,-22.71,0.06 5.86,-22.85,0.06 6.19,-22.72,0.06 6.53,-22.34,0.06">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="j11" type="priority" x="-24.47" y="0.66" z="0.12" incLanes="e9_0 e10r_0" intLanes=":j11_0_0 :j11_1_0" shape="-22.47,5.22,0.12 -21.63,1.21,0.12 -22.05,0.91,0.12 -21.84,0.69,0.12 -21.35,0.41,0.12 -20.58,0.08,0.12 -19.53,-0.30,0.12 -20.63,-3.62,0.12 -23.77,-2.64,0.12 -24.90,-2.39,0.12 -26.04,-2.28,0.12 -27.44,-2.28,0.12 -29.31,-2.37,0.12 -29.67,3.77,0.12 -26.98,4.09,0.12 -26.05,4.31,0.12 -25.13,4.58,0.12 -24.00,4.88,0.12">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="j2" type="priority" x="60.37" y="5.31" z="0.14" incLanes="e26_0 e6r_0" intLanes=":j2_0_0 :j2_1_0" shape="61.63,8.90,0.14 62.10,1.92,0.14 59.13,1.71,0.14 58.65,8.36,0.14 59.76,8.52,0.14 60.52,8.74,0.14 60.99,8.83,0.14">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="j3" type="dead_end" x="-42.22" y="-0.27" z="0.12" incLanes="e10_0" intLanes="" shape="-42.22,-0.27,0.12 -42.41,3.02,0.12 -42.22,-0.27,0.12"/>
+    <junction id="j4" type="priority" x="41.89" y="3.70" z="0.14" incLanes="e6_0 e8r_0" intLanes=":j4_0_0 :j4_1_0" shape="43.20,6.96,0.14 43.60,0.32,0.14 40.62,0.11,0.14 40.17,7.02,0.14">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="j5" type="priority" x="36.77" y="3.42" z="0.14" incLanes="e8_0 e20r_0" intLanes=":j5_0_0" shape="36.57,6.83,0.14 36.98,-0.08,0.14 36.77,3.44,0.14">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="24.17" type="priority" x="6.40" y="-32.75" z="0.06" incLanes="-17_0 24_0" intLanes=":24.17_0_0 :24.17_1_0" shape="9.99,-34.03,0.06 3.00,-34.46,0.06 2.81,-31.47,0.06 9.45,-31.06,0.06 9.61,-32.16,0.06 9.83,-32.92,0.06 9.92,-33.39,0.06">
+    <junction id="j6" type="dead_end" x="9.83" y="-74.67" z="0.06" incLanes="e17_0" intLanes="" shape="9.83,-74.67,0.06 6.35,-75.07,0.06 9.83,-74.67,0.06"/>
+    <junction id="j7" type="priority" x="6.40" y="-32.75" z="0.06" incLanes="e17r_0 e24_0" intLanes=":j7_0_0 :j7_1_0" shape="9.99,-34.03,0.06 3.00,-34.46,0.06 2.81,-31.47,0.06 9.45,-31.06,0.06 9.61,-32.16,0.06 9.83,-32.92,0.06 9.92,-33.39,0.06">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="26.16" type="priority" x="76.68" y="6.43" z="0.14" incLanes="-26_0" intLanes=":26.16_0_0" shape="76.68,6.43,0.14 76.92,2.94,0.14 76.68,6.43,0.14">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="28" type="priority" x="0.11" y="31.49" z="0.14" incLanes="23_0 12_0" intLanes=":28_0_0 :28_1_0" shape="5.53,27.56,0.14 1.79,26.18,0.14 -0.15,25.92,0.14 -4.09,26.32,0.14 -3.89,28.42,0.14 -3.81,29.99,0.14 -3.85,31.29,0.14 -4.04,32.57,0.14 -4.40,34.10,0.14 -4.94,36.14,0.14 1.32,37.82,0.14 2.00,35.56,0.14 2.62,33.94,0.14 3.24,32.63,0.14 3.90,31.34,0.14 4.65,29.75,0.14">
+    <junction id="j8" type="dead_end" x="76.68" y="6.43" z="0.14" incLanes="e26r_0" intLanes="" shape="76.68,6.43,0.14 76.92,2.94,0.14 76.68,6.43,0.14"/>
+    <junction id="j9" type="priority" x="0.11" y="31.49" z="0.14" incLanes="e23_0 e12_0" intLanes=":j9_0_0 :j9_1_0" shape="5.48,27.68,0.14 1.84,26.06,0.14 0.97,27.57,0.14 0.61,27.80,0.14 0.32,27.68,0.14 0.08,27.20,0.14 -0.10,26.38,0.14 -4.02,26.96,0.14 -3.69,30.38,0.14 -3.78,31.59,0.14 -4.02,32.80,0.14 -4.41,34.23,0.14 -4.94,36.14,0.14 1.32,37.82,0.14 1.96,35.58,0.14 2.53,33.95,0.14 3.09,32.64,0.14 3.72,31.36,0.14 4.49,29.80,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="3.12" type="priority" x="-11.59" y="73.55" z="0.13" incLanes="-12_0" intLanes=":3.12_0_0" shape="-11.59,73.55,0.13 -8.73,74.38,0.13 -11.59,73.55,0.13">
-        <request index="0" response="0" foes="0" cont="0"/>
+    <junction id="ring0" type="priority" x="21.03" y="11.62" incLanes="e5r_1_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="27.66,9.01 26.77,4.91 25.95,5.25 25.68,5.19 25.51,4.98 25.45,4.63 25.48,4.12 21.55,2.25 21.48,4.67 21.32,6.51 20.98,8.00 20.34,9.38 19.31,10.89 17.78,12.76 21.13,14.99 23.30,12.52 24.12,11.70 25.01,10.96 26.13,10.11">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="39" type="priority" x="5.87" y="-26.03" z="0.06" incLanes="-24_0 11_0" intLanes=":39_0_0 :39_1_0" shape="6.82,-21.77,0.06 10.21,-23.00,0.06 9.41,-25.54,0.06 9.26,-26.47,0.06 9.24,-27.42,0.06 9.29,-28.57,0.06 9.39,-30.11,0.06 2.76,-30.51,0.06 2.41,-27.73,0.06 2.14,-26.78,0.06 1.78,-25.84,0.06 1.33,-24.72,0.06 0.77,-23.19,0.06 4.92,-21.76,0.06 5.54,-22.96,0.06 5.86,-23.11,0.06 6.18,-22.96,0.06 6.50,-22.52,0.06">
+    <junction id="ring1" type="priority" x="8.69" y="20.53" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="12.19,21.55 11.13,17.66 9.37,18.38 8.74,18.58 8.09,18.71 7.29,18.80 6.21,18.86 6.83,22.84 2.53,24.61 6.16,26.29 7.83,23.88 8.60,23.20 9.50,22.68 10.66,22.17">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="5#1" type="priority" x="28.50" y="3.99" z="0.14" incLanes="-5#0_0" intLanes=":5#1_0_0" shape="30.15,7.49,0.14 28.55,3.97,0.14 28.45,4.01,0.14 29.89,7.61,0.14">
-        <request index="0" response="0" foes="0" cont="0"/>
+    <junction id="ring2" type="priority" x="-4.95" y="18.18" incLanes="ring1_2_0 e0r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="1.01,22.55 2.97,18.82 0.71,18.62 -0.91,18.34 -2.20,17.87 -3.39,17.15 -4.69,16.10 -6.32,14.64 -8.63,17.94 -6.52,19.93 -5.87,20.74 -5.38,21.64 -4.94,22.79 -4.46,24.37 -0.46,24.09 -0.46,23.09 -0.28,22.78 0.03,22.58 0.46,22.51">
+        <request index="0" response="00" foes="10" cont="0"/>
+        <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="50" type="priority" x="2.34" y="18.81" z="0.15" incLanes="-0_0 -21_0" intLanes=":50_0_0 :50_1_0 :50_3_0" shape="1.99,25.64,0.15 5.72,27.02,0.15 6.76,24.89,0.15 7.93,23.62,0.15 9.30,22.88,0.15 10.92,22.35,0.15 12.84,21.72,0.15 15.12,20.66,0.15 12.75,16.40,0.15 8.69,18.21,0.15 4.86,18.99,0.15 1.27,18.76,0.15 -2.10,17.50,0.15 -5.23,15.23,0.15 -8.13,11.93,0.15 -12.11,14.84,0.15 -4.00,27.21,0.15 -0.06,26.78,0.15">
-        <request index="0" response="000" foes="100" cont="0"/>
-        <request index="1" response="000" foes="000" cont="0"/>
-        <request index="2" response="001" foes="001" cont="1"/>
-    </junction>
-    <junction id="6.26" type="priority" x="60.37" y="5.31" z="0.14" incLanes="26_0 -6_0" intLanes=":6.26_0_0 :6.26_1_0" shape="61.63,8.90,0.14 62.10,1.92,0.14 59.13,1.71,0.14 58.65,8.35,0.14 59.76,8.52,0.14 60.52,8.74,0.14 60.99,8.83,0.14">
+    <junction id="ring3" type="priority" x="-13.12" y="7.60" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-13.79,11.28 -10.01,9.89 -10.90,8.15 -11.17,7.52 -11.37,6.87 -11.53,6.06 -11.68,4.96 -15.58,5.89 -17.83,2.08 -19.32,5.92 -17.25,6.95 -16.30,7.75 -15.40,8.74 -14.57,9.92">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="68" type="priority" x="-24.47" y="0.66" z="0.12" incLanes="9_0 -10_0" intLanes=":68_0_0 :68_1_0" shape="-20.15,5.65,0.12 -19.38,1.63,0.12 -19.51,-0.30,0.12 -20.64,-3.62,0.12 -23.76,-2.61,0.12 -24.89,-2.36,0.12 -26.04,-2.26,0.12 -27.44,-2.27,0.12 -29.31,-2.36,0.12 -29.67,3.77,0.12 -27.62,3.95,0.12 -26.11,4.18,0.12 -24.88,4.48,0.12 -23.66,4.82,0.12 -22.18,5.22,0.12">
+    <junction id="ring4" type="priority" x="-11.41" y="-7.20" incLanes="e4r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-8.17,-8.34 -11.53,-10.55 -13.49,-8.25 -14.25,-7.51 -15.08,-6.84 -16.14,-6.12 -17.67,-5.15 -17.10,-1.43 -16.20,-1.74 -15.94,-1.65 -15.77,-1.41 -15.70,-1.02 -15.72,-0.49 -11.89,1.37 -11.84,-0.88 -11.66,-2.57 -11.27,-3.93 -10.61,-5.20 -9.59,-6.59">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
+    </junction>
+    <junction id="ring5" type="priority" x="-3.96" y="-14.39" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="6.42,-14.48 4.71,-18.55 4.02,-18.69 3.83,-18.86 3.76,-19.09 3.80,-19.38 3.98,-19.77 0.76,-23.20 -0.30,-20.93 -1.30,-19.36 -2.37,-18.23 -3.64,-17.24 -5.24,-16.14 -7.29,-14.64 -5.20,-11.20 -3.40,-12.43 -1.55,-13.38 0.36,-14.07 2.32,-14.48 4.34,-14.61">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="7.10" type="priority" x="-42.22" y="-0.27" z="0.12" incLanes="10_0" intLanes=":7.10_0_0" shape="-42.22,-0.27,0.12 -42.41,3.02,0.12 -42.22,-0.27,0.12">
-        <request index="0" response="0" foes="0" cont="0"/>
+    <junction id="ring6" type="priority" x="14.17" y="-14.08" incLanes="e25r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="15.35,-10.81 17.55,-14.19 15.14,-16.28 14.36,-17.08 13.63,-17.93 12.81,-19.02 11.71,-20.49 7.80,-19.79 8.12,-18.95 8.06,-18.67 7.85,-18.49 7.48,-18.41 6.96,-18.44 5.11,-14.54 7.47,-14.47 9.26,-14.30 10.71,-13.95 12.05,-13.31 13.52,-12.29">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="79" type="priority" x="8.58" y="-3.16" z="0.11" incLanes="-2_0 -5#1_0 20_0 -25_0 -4_0" intLanes=":79_0_0 :79_1_0 :79_2_0 :79_3_0 :79_4_0 :79_5_0 :79_6_0 :79_7_0 :79_8_0 :79_9_0 :79_10_0" shape="-10.05,17.66,0.11 -6.07,14.75,0.11 14.60,15.20,0.11 17.46,19.14,0.11 41.44,2.99,0.11 40.00,-0.61,0.11 35.47,6.81,0.11 35.89,-0.14,0.11 30.24,-1.06,0.11 25.15,-3.10,0.11 20.62,-6.27,0.11 16.64,-10.56,0.11 13.23,-15.98,0.11 10.38,-22.53,0.11 6.99,-21.30,0.11 4.82,-21.47,0.11 0.67,-22.90,0.11 -1.11,-18.91,0.11 -3.55,-15.23,0.11 -6.66,-11.89,0.11 -10.45,-8.88,0.11 -14.91,-6.19,0.11 -20.05,-3.83,0.11 -18.76,-0.57,0.11 -27.01,0.16,0.11 -27.79,4.19,0.11 24.15,5.97,0.11 25.75,9.49,0.11">
-        <request index="0"  response="00000000000" foes="00000100000" cont="0"/>
-        <request index="1"  response="11100000000" foes="11100100000" cont="0"/>
-        <request index="2"  response="11011000000" foes="11011100000" cont="0"/>
-        <request index="3"  response="10010010000" foes="10010010000" cont="0"/>
-        <request index="4"  response="00000000000" foes="10010001000" cont="0"/>
-        <request index="5"  response="10000000111" foes="10010000111" cont="0"/>
-        <request index="6"  response="01000000000" foes="01000000100" cont="0"/>
-        <request index="7"  response="11000110000" foes="11000111100" cont="0"/>
-        <request index="8"  response="00000000000" foes="00000000010" cont="0"/>
-        <request index="9"  response="00000000000" foes="00011000110" cont="0"/>
-        <request index="10" response="00000010000" foes="00010111110" cont="0"/>
-    </junction>
-    <junction id="8.20" type="priority" x="36.77" y="3.42" z="0.14" incLanes="8_0 -20_0" intLanes=":8.20_0_0 :8.20_1_0" shape="38.08,6.90,0.14 38.50,-0.00,0.14 35.50,-0.16,0.14 35.08,6.79,0.14">
-        <request index="0" response="00" foes="00" cont="0"/>
-        <request index="1" response="00" foes="00" cont="0"/>
-    </junction>
-    <junction id="8.6" type="priority" x="41.89" y="3.70" z="0.14" incLanes="6_0 -8_0" intLanes=":8.6_0_0 :8.6_1_0" shape="43.20,6.96,0.14 43.60,0.32,0.14 40.62,0.11,0.14 40.17,7.01,0.14">
+    <junction id="ring7" type="priority" x="22.31" y="-4.58" incLanes="ring6_7_0" intLanes=":ring7_0_0 :ring7_1_0" shape="21.06,-1.88 24.89,-3.13 27.32,1.20 28.36,-2.16 25.79,-3.61 25.05,-4.37 24.43,-5.28 23.78,-6.43 22.93,-7.93 19.25,-6.28 20.16,-4.75 20.44,-4.19 20.65,-3.60 20.85,-2.87">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <junction id=":50_3_0" type="internal" x="-1.38" y="19.83" z="0.15" incLanes=":50_2_0 -0_0" intLanes=":50_0_0"/>
+    <connection from="e0r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e10r" to="e4r" fromLane="0" toLane="0" shape="-29.39,-1.16,0.12 -27.29,-1.05,0.12 -26.58,-0.99,0.12 -26.11,-0.97,0.12 -25.65,-0.95,0.12 -25.32,-0.95,0.12 -24.85,-0.97,0.12 -24.40,-0.99,0.12 -23.94,-1.03,0.12 -23.49,-1.09,0.12 -23.04,-1.16,0.12 -22.59,-1.24,0.12 -22.14,-1.33,0.12 -21.70,-1.44,0.12 -21.26,-1.56,0.12 -20.82,-1.70,0.12 -20.38,-1.84,0.12 -20.05,-1.97,0.12" via=":j11_1_0" dir="s" state="M"/>
+    <connection from="e11" to="e24" fromLane="0" toLane="0" shape="2.85,-22.48,0.07 2.88,-22.56,0.07 3.06,-23.00,0.06 3.22,-23.42,0.06 3.37,-23.84,0.06 3.51,-24.27,0.06 3.64,-24.71,0.06 3.76,-25.14,0.06 3.88,-25.58,0.06 3.98,-26.03,0.06 4.05,-26.35,0.06 4.07,-26.46,0.06 4.16,-26.92,0.06 4.23,-27.38,0.06 4.36,-28.32,0.06 4.40,-28.88,0.06 4.50,-30.41,0.06" via=":j10_1_0" dir="s" state="M"/>
+    <connection from="e12" to="e0r" fromLane="0" toLane="0" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.07,26.55,0.14 -2.13,26.07,0.14" via=":j9_1_0" dir="s" state="M"/>
+    <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
+    <connection from="e20r" to="e8r" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
+    <connection from="e23" to="e12r" fromLane="0" toLane="0" shape="3.66,26.86,0.14 3.33,27.57,0.14 3.13,28.01,0.14 2.93,28.46,0.14 2.73,28.91,0.13 2.54,29.37,0.13 2.35,29.82,0.13 2.16,30.28,0.13 1.98,30.73,0.13 1.80,31.19,0.13 1.63,31.65,0.13 1.46,32.12,0.13 1.29,32.58,0.13 1.13,33.05,0.13 1.01,33.42,0.13 0.98,33.51,0.13 0.83,33.99,0.13 0.69,34.46,0.13 0.55,34.93,0.13 0.42,35.41,0.13 -0.12,37.43,0.13" via=":j9_0_0" dir="s" state="M"/>
+    <connection from="e24" to="e17" fromLane="0" toLane="0" via=":j7_1_0" dir="s" state="M"/>
+    <connection from="e24r" to="e25r" fromLane="0" toLane="0" shape="7.87,-30.19,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.48,-22.45,0.06 8.52,-22.37,0.06" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e25r" to="ring6_7" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e26" to="e6" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
+    <connection from="e4r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e5r_1" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e6" to="e8" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
+    <connection from="e6r" to="e26r" fromLane="0" toLane="0" via=":j2_1_0" dir="s" state="M"/>
+    <connection from="e8r" to="e6r" fromLane="0" toLane="0" via=":j4_1_0" dir="s" state="M"/>
+    <connection from="e9" to="e10" fromLane="0" toLane="0" shape="-19.85,3.62,0.12 -20.32,3.49,0.12 -20.79,3.36,0.12 -21.26,3.24,0.12 -21.73,3.13,0.12 -22.20,3.02,0.12 -22.68,2.91,0.12 -23.15,2.82,0.12 -23.63,2.72,0.12 -24.11,2.64,0.12 -24.59,2.56,0.12 -25.07,2.49,0.12 -25.46,2.44,0.12 -25.54,2.43,0.12 -26.03,2.37,0.12 -26.52,2.32,0.12 -27.00,2.28,0.12 -27.49,2.25,0.12 -29.58,2.12,0.12" via=":j11_0_0" dir="s" state="M"/>
+    <connection from="ring0_1" to="e23" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
+    <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
+    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="e9" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="M"/>
+    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="M"/>
+    <connection from="ring4_5" to="e11" fromLane="0" toLane="0" via=":ring5_0_0" dir="R" state="M"/>
+    <connection from="ring4_5" to="ring5_6" fromLane="0" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
+    <connection from="ring5_6" to="ring6_7" fromLane="0" toLane="0" via=":ring6_1_0" dir="s" state="M"/>
+    <connection from="ring6_7" to="e20r" fromLane="0" toLane="0" via=":ring7_0_0" dir="r" state="M"/>
+    <connection from="ring6_7" to="ring7_0" fromLane="0" toLane="0" via=":ring7_1_0" dir="s" state="M"/>
+    <connection from="ring7_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
 
-    <connection from="-0" to="-2" fromLane="0" toLane="0" shape="-2.23,25.41,0.14 -2.31,24.92,0.14 -2.33,24.84,0.14 -2.42,24.39,0.14 -2.52,23.97,0.14 -2.64,23.55,0.14 -2.77,23.14,0.14 -2.91,22.73,0.15 -3.06,22.32,0.15 -3.23,21.93,0.15 -3.41,21.53,0.15 -3.60,21.15,0.15 -3.80,20.77,0.15 -4.01,20.39,0.15 -4.23,20.03,0.15 -4.47,19.67,0.15 -4.71,19.32,0.15 -4.96,18.98,0.15 -5.23,18.64,0.15 -5.50,18.31,0.15 -5.78,18.00,0.15 -6.07,17.69,0.15 -6.37,17.39,0.15 -8.52,15.22,0.15 -6.60,12.69,0.15 -5.83,11.40,0.15 -6.10,11.06,0.15 -6.39,10.69,0.15" via=":50_0_0" dir="s" state="M">
-        <param key="origId" value="65_-1"/>
-    </connection>
-    <connection from="-10" to="-4" fromLane="0" toLane="0" shape="-29.39,-1.16,0.12 -27.29,-1.05,0.12 -26.58,-0.99,0.12 -26.11,-0.97,0.12 -25.65,-0.95,0.12 -25.32,-0.95,0.12 -24.85,-0.97,0.12 -24.40,-0.99,0.12 -23.94,-1.03,0.12 -23.49,-1.09,0.12 -23.04,-1.16,0.12 -22.59,-1.24,0.12 -22.14,-1.33,0.12 -21.70,-1.44,0.12 -21.26,-1.56,0.12 -20.82,-1.70,0.12 -20.38,-1.84,0.12 -20.05,-1.97,0.12" via=":68_1_0" dir="s" state="M">
-        <param key="origId" value="69_-1"/>
-    </connection>
-    <connection from="-12" to="12" fromLane="0" toLane="0" via=":3.12_0_0" dir="t" state="M"/>
-    <connection from="-17" to="-24" fromLane="0" toLane="0" via=":24.17_0_0" dir="s" state="M"/>
-    <connection from="-2" to="9" fromLane="0" toLane="0" shape="-10.52,12.86,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.96,0.15 -11.78,10.84,0.15 -12.98,8.72,0.15 -13.17,8.38,0.15 -13.37,8.06,0.15 -13.58,7.74,0.15 -13.80,7.43,0.15 -14.03,7.13,0.15 -14.27,6.84,0.15 -14.53,6.55,0.15 -14.80,6.28,0.15 -15.07,6.01,0.15 -15.36,5.76,0.15 -15.66,5.51,0.14 -15.97,5.28,0.14 -16.30,5.06,0.14 -16.63,4.85,0.14 -16.97,4.66,0.14 -17.32,4.48,0.14 -17.69,4.32,0.13 -18.06,4.17,0.13 -18.44,4.04,0.13 -19.54,3.71,0.12" via=":79_0_0" dir="s" state="M">
-        <param key="origId" value="109_-1"/>
-    </connection>
-    <connection from="-2" to="11" fromLane="0" toLane="0" shape="-10.52,12.86,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.97,0.15 -11.79,10.81,0.15 -12.04,10.32,0.15 -12.30,9.80,0.15 -12.53,9.28,0.15 -12.75,8.74,0.15 -12.95,8.20,0.15 -13.14,7.65,0.15 -13.30,7.09,0.15 -13.45,6.53,0.15 -13.59,5.97,0.15 -13.70,5.40,0.15 -13.80,4.83,0.15 -13.88,4.25,0.15 -13.94,3.68,0.15 -13.99,3.10,0.15 -14.01,2.52,0.15 -14.02,1.95,0.15 -14.01,1.45,0.15 -13.99,0.88,0.15 -13.94,0.31,0.15 -13.89,-0.19,0.15 -13.82,-0.76,0.15 -13.72,-1.33,0.15 -13.61,-1.90,0.15 -13.47,-2.47,0.15 -13.32,-3.03,0.15 -13.15,-3.59,0.15 -12.97,-4.14,0.15 -12.76,-4.69,0.15 -12.54,-5.23,0.15 -12.30,-5.76,0.15 -12.04,-6.28,0.15 -11.77,-6.79,0.15 -11.48,-7.30,0.15 -11.18,-7.80,0.15 -10.85,-8.28,0.15 -10.52,-8.75,0.15 -10.16,-9.22,0.15 -9.80,-9.67,0.15 -9.41,-10.10,0.15 -9.02,-10.53,0.15 -8.61,-10.94,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.48,-12.78,0.15 -4.08,-14.62,0.15 -2.11,-16.07,0.15 -1.77,-16.33,0.14 -1.45,-16.59,0.14 -1.13,-16.86,0.14 -0.81,-17.13,0.14 -0.51,-17.42,0.13 -0.22,-17.72,0.13 0.07,-18.02,0.12 0.35,-18.34,0.12 0.62,-18.66,0.12 0.88,-18.99,0.11 1.13,-19.33,0.11 1.37,-19.68,0.10 1.60,-20.04,0.09 1.82,-20.40,0.09 2.02,-20.77,0.08 2.27,-21.24,0.08 2.47,-21.63,0.07 2.66,-22.05,0.07 2.74,-22.24,0.07" via=":79_1_0" dir="L" state="m">
-        <param key="origId" value="80_-1"/>
-    </connection>
-    <connection from="-2" to="-20" fromLane="0" toLane="0" shape="-10.52,12.86,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.96,0.15 -11.79,10.82,0.15 -11.99,10.42,0.15 -12.25,9.91,0.15 -12.48,9.38,0.15 -12.71,8.85,0.15 -12.91,8.31,0.15 -13.10,7.76,0.15 -13.27,7.21,0.15 -13.43,6.65,0.15 -13.56,6.08,0.15 -13.68,5.52,0.15 -13.78,4.94,0.15 -13.87,4.37,0.15 -13.93,3.79,0.15 -13.98,3.21,0.15 -14.01,2.63,0.15 -14.02,2.05,0.15 -14.01,1.47,0.15 -13.99,0.89,0.15 -13.95,0.31,0.15 -13.88,-0.27,0.15 -13.80,-0.85,0.15 -13.70,-1.42,0.15 -13.59,-1.99,0.15 -13.45,-2.56,0.15 -13.30,-3.12,0.15 -13.12,-3.68,0.15 -12.93,-4.23,0.15 -12.73,-4.77,0.15 -12.50,-5.31,0.15 -12.26,-5.84,0.15 -12.00,-6.36,0.15 -11.73,-6.88,0.15 -11.43,-7.38,0.15 -11.13,-7.87,0.15 -10.80,-8.36,0.15 -10.46,-8.83,0.15 -10.11,-9.29,0.15 -9.74,-9.74,0.15 -9.35,-10.17,0.15 -8.96,-10.59,0.15 -8.55,-10.99,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.51,-12.77,0.15 -6.37,-12.86,0.15 -6.01,-13.12,0.15 -5.54,-13.45,0.15 -5.05,-13.76,0.15 -4.56,-14.06,0.15 -4.05,-14.34,0.15 -3.54,-14.60,0.15 -3.02,-14.86,0.15 -2.49,-15.09,0.15 -1.95,-15.31,0.15 -1.41,-15.51,0.15 -0.86,-15.69,0.15 -0.31,-15.86,0.15 0.25,-16.01,0.15 0.81,-16.15,0.15 1.38,-16.26,0.15 1.95,-16.36,0.15 2.52,-16.45,0.15 3.10,-16.51,0.15 3.67,-16.56,0.15 4.25,-16.58,0.15 4.82,-16.60,0.15 5.17,-16.59,0.15 5.43,-16.59,0.15 5.99,-16.56,0.15 6.56,-16.52,0.15 7.14,-16.46,0.15 7.71,-16.38,0.15 8.28,-16.29,0.15 8.85,-16.17,0.15 9.42,-16.04,0.15 9.97,-15.89,0.15 10.53,-15.72,0.15 11.08,-15.54,0.15 11.62,-15.34,0.15 12.16,-15.12,0.15 12.69,-14.89,0.15 13.21,-14.64,0.15 13.72,-14.37,0.15 14.22,-14.09,0.15 14.72,-13.79,0.15 15.21,-13.48,0.15 15.68,-13.15,0.15 16.15,-12.81,0.15 16.60,-12.45,0.15 17.04,-12.08,0.15 17.47,-11.69,0.15 17.89,-11.29,0.15 18.29,-10.88,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.23,0.15 20.69,-7.95,0.15 22.82,-4.78,0.15 23.03,-4.44,0.15 23.26,-4.12,0.15 23.49,-3.81,0.15 23.74,-3.50,0.15 23.99,-3.20,0.15 24.26,-2.92,0.15 24.54,-2.64,0.15 24.83,-2.37,0.15 25.13,-2.11,0.15 25.44,-1.86,0.15 25.76,-1.62,0.15 26.09,-1.39,0.15 26.43,-1.18,0.15 26.78,-0.98,0.15 27.14,-0.79,0.15 27.52,-0.62,0.14 28.00,-0.41,0.14 28.44,-0.24,0.14 28.89,-0.07,0.14 29.12,0.02,0.14 29.32,0.10,0.14 29.77,0.25,0.14 30.22,0.41,0.14 30.68,0.55,0.14 31.13,0.69,0.14 31.59,0.82,0.14 32.05,0.94,0.14 32.51,1.05,0.14 32.97,1.16,0.14 33.44,1.26,0.14 33.91,1.35,0.14 34.38,1.43,0.14 34.85,1.51,0.14 35.40,1.58,0.14 35.65,0.87,0.14 36.08,0.90,0.14 36.36,0.90,0.14" via=":79_2_0" dir="l" state="m">
-        <param key="origId" value="424_-1"/>
-    </connection>
-    <connection from="-2" to="-21" fromLane="0" toLane="0" shape="-10.52,12.86,0.15 -10.82,12.42,0.15 -11.14,11.93,0.15 -11.44,11.44,0.15 -11.71,10.96,0.15 -11.79,10.82,0.15 -11.99,10.42,0.15 -12.25,9.91,0.15 -12.48,9.38,0.15 -12.71,8.85,0.15 -12.91,8.31,0.15 -13.10,7.76,0.15 -13.27,7.21,0.15 -13.43,6.65,0.15 -13.56,6.08,0.15 -13.68,5.52,0.15 -13.78,4.94,0.15 -13.87,4.37,0.15 -13.93,3.79,0.15 -13.98,3.21,0.15 -14.01,2.63,0.15 -14.02,2.05,0.15 -14.01,1.47,0.15 -13.99,0.89,0.15 -13.95,0.31,0.15 -13.88,-0.27,0.15 -13.80,-0.85,0.15 -13.70,-1.42,0.15 -13.59,-1.99,0.15 -13.45,-2.56,0.15 -13.30,-3.12,0.15 -13.12,-3.68,0.15 -12.93,-4.23,0.15 -12.73,-4.77,0.15 -12.50,-5.31,0.15 -12.26,-5.84,0.15 -12.00,-6.36,0.15 -11.73,-6.88,0.15 -11.43,-7.38,0.15 -11.13,-7.87,0.15 -10.80,-8.36,0.15 -10.46,-8.83,0.15 -10.11,-9.29,0.15 -9.74,-9.74,0.15 -9.35,-10.17,0.15 -8.96,-10.59,0.15 -8.55,-11.00,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.51,-12.77,0.15 -6.37,-12.86,0.15 -6.01,-13.12,0.15 -5.54,-13.45,0.15 -5.05,-13.76,0.15 -4.56,-14.06,0.15 -4.05,-14.34,0.15 -3.54,-14.60,0.15 -3.02,-14.85,0.15 -2.49,-15.09,0.15 -1.95,-15.31,0.15 -1.41,-15.51,0.15 -0.86,-15.69,0.15 -0.31,-15.86,0.15 0.25,-16.01,0.15 0.81,-16.15,0.15 1.38,-16.26,0.15 1.95,-16.36,0.15 2.52,-16.45,0.15 3.10,-16.51,0.15 3.67,-16.56,0.15 4.25,-16.58,0.15 4.82,-16.60,0.15 5.17,-16.59,0.15 5.43,-16.59,0.15 5.99,-16.56,0.15 6.56,-16.52,0.15 7.14,-16.46,0.15 7.71,-16.38,0.15 8.28,-16.28,0.15 8.85,-16.17,0.15 9.42,-16.04,0.15 9.97,-15.89,0.15 10.53,-15.72,0.15 11.08,-15.54,0.15 11.62,-15.34,0.15 12.16,-15.12,0.15 12.69,-14.89,0.15 13.21,-14.64,0.15 13.72,-14.37,0.15 14.22,-14.09,0.15 14.72,-13.79,0.15 15.21,-13.48,0.15 15.68,-13.15,0.15 16.15,-12.81,0.15 16.60,-12.45,0.15 17.04,-12.08,0.15 17.47,-11.69,0.15 17.89,-11.29,0.15 18.29,-10.88,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.22,0.15 20.69,-7.95,0.15 20.85,-7.72,0.15 21.14,-7.24,0.15 21.43,-6.73,0.15 21.70,-6.22,0.15 21.96,-5.70,0.15 22.20,-5.17,0.15 22.42,-4.64,0.15 22.62,-4.09,0.15 22.81,-3.55,0.15 22.98,-2.99,0.15 23.13,-2.43,0.15 23.27,-1.87,0.15 23.39,-1.30,0.15 23.49,-0.73,0.15 23.57,-0.15,0.15 23.63,0.42,0.15 23.68,1.00,0.15 23.70,1.58,0.15 23.71,2.16,0.15 23.70,2.74,0.15 23.67,3.32,0.15 23.63,3.90,0.15 23.56,4.47,0.15 23.48,5.05,0.15 23.38,5.62,0.15 23.26,6.19,0.15 23.12,6.75,0.15 22.97,7.31,0.15 22.80,7.86,0.15 22.61,8.41,0.15 22.40,8.95,0.15 22.18,9.48,0.15 21.94,10.01,0.15 21.69,10.53,0.15 21.42,11.04,0.15 21.13,11.54,0.15 20.83,12.03,0.15 20.51,12.51,0.15 20.18,12.99,0.15 19.84,13.45,0.15 19.47,13.90,0.15 19.10,14.34,0.15 18.71,14.76,0.15 18.31,15.17,0.15 17.90,15.58,0.15 17.47,15.98,0.15 17.04,16.36,0.15 16.60,16.73,0.15 16.18,17.06,0.15" via=":79_3_0" dir="R" state="m">
-        <param key="origId" value="153_-4"/>
-    </connection>
-    <connection from="-20" to="-8" fromLane="0" toLane="0" via=":8.20_1_0" dir="s" state="M"/>
-    <connection from="-21" to="23" fromLane="0" toLane="0" shape="13.91,18.55,0.15 13.43,18.80,0.15 12.92,19.06,0.15 12.40,19.30,0.15 11.89,19.51,0.15 11.76,19.57,0.15 10.22,20.26,0.15 9.85,20.43,0.15 9.49,20.61,0.15 9.14,20.79,0.15 8.79,20.99,0.15 8.45,21.20,0.15 8.11,21.41,0.15 7.78,21.64,0.15 7.46,21.88,0.15 7.15,22.13,0.15 6.84,22.38,0.15 6.54,22.65,0.15 6.25,22.93,0.15 5.97,23.23,0.15 5.69,23.53,0.15 5.43,23.84,0.15 5.18,24.16,0.15 4.94,24.50,0.15 4.71,24.84,0.14 4.49,25.20,0.14 4.28,25.56,0.14 4.09,25.95,0.14 3.91,26.31,0.14" via=":50_1_0" dir="s" state="M">
-        <param key="origId" value="52_-1"/>
-    </connection>
-    <connection from="-21" to="-2" fromLane="0" toLane="0" shape="13.91,18.55,0.15 13.43,18.80,0.15 12.92,19.06,0.15 12.40,19.30,0.15 11.89,19.52,0.15 11.74,19.58,0.15 11.33,19.74,0.15 10.79,19.93,0.15 10.24,20.10,0.15 9.69,20.26,0.15 9.13,20.40,0.15 8.57,20.52,0.15 8.00,20.63,0.15 7.43,20.72,0.15 6.86,20.79,0.15 6.29,20.85,0.15 5.71,20.88,0.15 5.14,20.90,0.15 4.61,20.90,0.15 4.04,20.89,0.15 3.46,20.85,0.15 2.89,20.80,0.15 2.46,20.75,0.15 2.29,20.73,0.15 1.75,20.65,0.15 1.19,20.54,0.15 0.81,20.46,0.15 0.60,20.41,0.15 0.06,20.28,0.15 -0.49,20.12,0.15 -1.04,19.95,0.15 -1.59,19.76,0.15 -2.12,19.55,0.15 -2.66,19.33,0.15 -3.18,19.09,0.15 -3.69,18.83,0.15 -4.20,18.56,0.15 -4.70,18.27,0.15 -5.19,17.97,0.15 -5.67,17.65,0.15 -6.14,17.31,0.15 -6.60,16.96,0.15 -7.04,16.60,0.15 -7.48,16.23,0.15 -7.90,15.84,0.15 -8.30,15.45,0.15 -8.53,15.21,0.15 -8.92,14.81,0.15 -9.30,14.38,0.15 -9.68,13.95,0.15 -10.02,13.53,0.15" via=":50_2_0" dir="l" state="m">
-        <param key="origId" value="60_-4"/>
-    </connection>
-    <connection from="-24" to="-25" fromLane="0" toLane="0" shape="7.87,-30.19,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.48,-22.45,0.06 8.52,-22.37,0.06" via=":39_0_0" dir="s" state="M">
-        <param key="origId" value="47_-1"/>
-    </connection>
-    <connection from="-25" to="-20" fromLane="0" toLane="0" shape="8.70,-21.95,0.07 8.90,-21.53,0.07 9.10,-21.14,0.07 9.32,-20.77,0.08 9.55,-20.41,0.08 9.80,-20.04,0.09 10.10,-19.63,0.09 10.39,-19.24,0.10 10.67,-18.86,0.10 10.97,-18.48,0.11 11.27,-18.11,0.11 11.57,-17.74,0.12 11.87,-17.37,0.12 12.18,-17.01,0.13 12.50,-16.65,0.13 12.81,-16.30,0.13 13.14,-15.94,0.14 13.46,-15.60,0.14 13.79,-15.25,0.14 14.12,-14.91,0.14 14.45,-14.57,0.15 14.79,-14.24,0.15 15.13,-13.91,0.15 15.48,-13.58,0.15 18.31,-10.87,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.23,0.15 20.69,-7.95,0.15 22.82,-4.78,0.15 23.03,-4.44,0.15 23.26,-4.12,0.15 23.49,-3.81,0.15 23.74,-3.50,0.15 23.99,-3.20,0.15 24.26,-2.92,0.15 24.54,-2.64,0.15 24.83,-2.37,0.15 25.13,-2.11,0.15 25.44,-1.86,0.15 25.76,-1.62,0.15 26.09,-1.39,0.15 26.43,-1.18,0.15 26.78,-0.98,0.15 27.14,-0.79,0.15 27.52,-0.62,0.14 28.00,-0.41,0.14 28.44,-0.24,0.14 28.89,-0.07,0.14 29.12,0.02,0.14 29.32,0.10,0.14 29.77,0.25,0.14 30.22,0.41,0.14 30.68,0.55,0.14 31.13,0.69,0.14 31.59,0.82,0.14 32.05,0.94,0.14 32.51,1.05,0.14 32.97,1.16,0.14 33.44,1.26,0.14 33.91,1.35,0.14 34.38,1.43,0.14 34.85,1.51,0.14 35.40,1.58,0.14 35.59,1.52,0.14 36.05,1.53,0.14 36.34,1.53,0.14" via=":79_6_0" dir="r" state="m">
-        <param key="origId" value="1060_-1"/>
-    </connection>
-    <connection from="-25" to="-21" fromLane="0" toLane="0" shape="8.70,-21.95,0.07 8.90,-21.53,0.07 9.10,-21.14,0.07 9.32,-20.77,0.08 9.55,-20.41,0.08 9.80,-20.04,0.09 10.10,-19.63,0.09 10.39,-19.24,0.10 10.67,-18.86,0.10 10.97,-18.48,0.11 11.27,-18.11,0.11 11.57,-17.74,0.12 11.87,-17.37,0.12 12.18,-17.01,0.13 12.50,-16.65,0.13 12.81,-16.30,0.13 13.14,-15.94,0.14 13.46,-15.60,0.14 13.79,-15.25,0.14 14.12,-14.91,0.14 14.45,-14.57,0.15 14.79,-14.24,0.15 15.13,-13.91,0.15 15.48,-13.58,0.15 16.06,-8.69,0.15 15.28,-7.32,0.15 15.58,-6.98,0.15 15.65,-6.89,0.15 15.84,-6.67,0.15 16.12,-6.30,0.15 16.15,-6.27,0.15 16.37,-5.97,0.15 16.62,-5.60,0.15 16.74,-5.41,0.15 16.84,-5.26,0.15 17.07,-4.88,0.15 17.28,-4.50,0.15 17.48,-4.11,0.15 17.67,-3.72,0.15 17.85,-3.32,0.15 18.01,-2.92,0.15 18.16,-2.51,0.15 18.30,-2.10,0.15 18.43,-1.69,0.15 18.54,-1.27,0.15 18.64,-0.84,0.15 18.73,-0.42,0.15 18.80,0.01,0.15 18.86,0.44,0.15 18.91,0.87,0.15 18.95,1.30,0.15 18.97,1.74,0.15 18.97,2.17,0.15 18.97,2.61,0.15 18.95,3.04,0.15 18.92,3.47,0.15 18.87,3.90,0.15 18.81,4.33,0.15 18.74,4.76,0.15 18.65,5.19,0.15 18.56,5.61,0.15 18.44,6.03,0.15 18.32,6.45,0.15 18.18,6.86,0.15 18.03,7.27,0.15 17.87,7.67,0.15 17.70,8.07,0.15 17.51,8.46,0.15 17.31,8.84,0.15 17.10,9.22,0.15 16.88,9.60,0.15 16.65,9.96,0.15 16.40,10.32,0.15 16.15,10.67,0.15 15.88,11.02,0.15 15.60,11.35,0.15 15.32,11.68,0.15 15.02,11.99,0.15 14.71,12.30,0.15 14.39,12.61,0.15 14.07,12.90,0.15 13.73,13.17,0.15 13.36,13.46,0.15" via=":79_7_0" dir="L" state="m">
-        <param key="origId" value="1023_-1"/>
-    </connection>
-    <connection from="-26" to="26" fromLane="0" toLane="0" via=":26.16_0_0" dir="t" state="M"/>
-    <connection from="-4" to="11" fromLane="0" toLane="0" shape="-19.42,-2.23,0.12 -18.98,-2.42,0.12 -18.58,-2.62,0.12 -18.17,-2.83,0.13 -17.87,-3.00,0.13 -17.46,-3.23,0.13 -17.06,-3.47,0.13 -16.66,-3.72,0.13 -16.27,-3.98,0.14 -15.87,-4.24,0.14 -15.49,-4.51,0.14 -15.11,-4.78,0.14 -14.73,-5.06,0.14 -14.36,-5.34,0.14 -13.99,-5.63,0.15 -13.63,-5.93,0.15 -13.27,-6.23,0.15 -12.92,-6.54,0.15 -12.57,-6.85,0.15 -12.23,-7.16,0.15 -11.89,-7.48,0.15 -11.56,-7.81,0.15 -11.23,-8.14,0.15 -10.91,-8.47,0.15 -10.60,-8.80,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.48,-12.78,0.15 -4.08,-14.62,0.15 -2.11,-16.07,0.15 -1.77,-16.33,0.14 -1.45,-16.59,0.14 -1.13,-16.86,0.14 -0.81,-17.13,0.14 -0.51,-17.42,0.13 -0.22,-17.72,0.13 0.07,-18.02,0.12 0.35,-18.34,0.12 0.62,-18.66,0.12 0.88,-18.99,0.11 1.13,-19.33,0.11 1.37,-19.68,0.10 1.60,-20.04,0.09 1.82,-20.40,0.09 2.02,-20.77,0.08 2.27,-21.24,0.08 2.47,-21.63,0.07 2.66,-22.05,0.07 2.74,-22.24,0.07" via=":79_8_0" dir="r" state="M">
-        <param key="origId" value="102_-1"/>
-    </connection>
-    <connection from="-4" to="-20" fromLane="0" toLane="0" shape="-19.42,-2.23,0.12 -18.98,-2.42,0.12 -18.58,-2.62,0.12 -18.17,-2.83,0.13 -17.87,-3.00,0.13 -17.46,-3.23,0.13 -17.06,-3.47,0.13 -16.66,-3.72,0.13 -16.27,-3.98,0.14 -15.87,-4.24,0.14 -15.49,-4.51,0.14 -15.11,-4.78,0.14 -14.73,-5.06,0.14 -14.36,-5.34,0.14 -13.99,-5.63,0.15 -13.63,-5.93,0.15 -13.27,-6.23,0.15 -12.92,-6.54,0.15 -12.57,-6.85,0.15 -12.23,-7.16,0.15 -11.89,-7.48,0.15 -11.56,-7.81,0.15 -11.23,-8.14,0.15 -10.91,-8.47,0.15 -10.60,-8.80,0.15 -8.24,-11.29,0.15 -7.82,-11.68,0.15 -7.39,-12.06,0.15 -6.94,-12.43,0.15 -6.51,-12.77,0.15 -6.37,-12.86,0.15 -6.01,-13.12,0.15 -5.54,-13.45,0.15 -5.05,-13.76,0.15 -4.56,-14.06,0.15 -4.05,-14.34,0.15 -3.54,-14.60,0.15 -3.02,-14.86,0.15 -2.49,-15.09,0.15 -1.95,-15.31,0.15 -1.41,-15.51,0.15 -0.86,-15.69,0.15 -0.31,-15.86,0.15 0.25,-16.01,0.15 0.81,-16.15,0.15 1.38,-16.26,0.15 1.95,-16.36,0.15 2.52,-16.45,0.15 3.10,-16.51,0.15 3.67,-16.56,0.15 4.25,-16.58,0.15 4.82,-16.60,0.15 5.17,-16.59,0.15 5.43,-16.59,0.15 5.99,-16.56,0.15 6.56,-16.52,0.15 7.14,-16.46,0.15 7.71,-16.38,0.15 8.28,-16.29,0.15 8.85,-16.17,0.15 9.42,-16.04,0.15 9.97,-15.89,0.15 10.53,-15.72,0.15 11.08,-15.54,0.15 11.62,-15.34,0.15 12.16,-15.12,0.15 12.69,-14.89,0.15 13.21,-14.64,0.15 13.72,-14.37,0.15 14.22,-14.09,0.15 14.72,-13.79,0.15 15.21,-13.48,0.15 15.68,-13.15,0.15 16.15,-12.81,0.15 16.60,-12.45,0.15 17.04,-12.08,0.15 17.47,-11.69,0.15 17.89,-11.29,0.15 18.29,-10.88,0.15 18.71,-10.46,0.15 19.08,-10.05,0.15 19.23,-9.87,0.15 19.48,-9.59,0.15 19.82,-9.17,0.15 19.92,-9.03,0.15 20.19,-8.68,0.15 20.51,-8.23,0.15 20.69,-7.95,0.15 22.82,-4.78,0.15 23.03,-4.44,0.15 23.26,-4.12,0.15 23.49,-3.81,0.15 23.74,-3.50,0.15 23.99,-3.20,0.15 24.26,-2.92,0.15 24.54,-2.64,0.15 24.83,-2.37,0.15 25.13,-2.11,0.15 25.44,-1.86,0.15 25.76,-1.62,0.15 26.09,-1.39,0.15 26.43,-1.18,0.15 26.78,-0.98,0.15 27.14,-0.79,0.15 27.52,-0.62,0.14 28.00,-0.41,0.14 28.44,-0.24,0.14 28.89,-0.07,0.14 29.12,0.02,0.14 29.32,0.10,0.14 29.77,0.25,0.14 30.22,0.41,0.14 30.68,0.55,0.14 31.13,0.69,0.14 31.59,0.82,0.14 32.05,0.94,0.14 32.51,1.05,0.14 32.97,1.16,0.14 33.44,1.26,0.14 33.91,1.35,0.14 34.38,1.43,0.14 34.85,1.51,0.14 35.40,1.58,0.14 35.59,1.56,0.14 36.04,1.57,0.14 36.34,1.56,0.14" via=":79_9_0" dir="s" state="M">
-        <param key="origId" value="878_-1"/>
-    </connection>
-    <connection from="-4" to="-21" fromLane="0" toLane="0" shape="-19.42,-2.23,0.12 -18.98,-2.42,0.12 -18.58,-2.62,0.12 -18.17,-2.83,0.13 -17.87,-3.00,0.13 -17.46,-3.23,0.13 -17.06,-3.47,0.13 -16.66,-3.72,0.13 -16.27,-3.98,0.14 -15.87,-4.24,0.14 -15.49,-4.51,0.14 -15.11,-4.78,0.14 -14.73,-5.06,0.14 -14.36,-5.34,0.14 -13.99,-5.63,0.15 -13.63,-5.93,0.15 -13.27,-6.23,0.15 -12.92,-6.54,0.15 -12.57,-6.85,0.15 -12.23,-7.16,0.15 -11.89,-7.48,0.15 -11.56,-7.81,0.15 -11.23,-8.14,0.15 -10.91,-8.47,0.15 -10.60,-8.80,0.15 -8.24,-11.29,0.15 -5.72,-9.38,0.15 -4.33,-8.50,0.15 -3.99,-8.77,0.15 -3.63,-9.06,0.15 -3.60,-9.08,0.15 -3.30,-9.30,0.15 -2.94,-9.55,0.15 -2.58,-9.78,0.15 -2.21,-10.00,0.15 -1.83,-10.22,0.15 -1.44,-10.42,0.15 -1.05,-10.60,0.15 -0.65,-10.78,0.15 -0.25,-10.94,0.15 0.16,-11.10,0.15 0.57,-11.23,0.15 0.98,-11.36,0.15 1.40,-11.47,0.15 1.82,-11.57,0.15 2.25,-11.66,0.15 2.68,-11.74,0.15 3.11,-11.80,0.15 3.54,-11.84,0.15 3.97,-11.88,0.15 4.41,-11.90,0.15 4.85,-11.91,0.15 5.10,-11.90,0.15 5.26,-11.90,0.15 5.71,-11.88,0.15 6.14,-11.85,0.15 6.57,-11.80,0.15 7.00,-11.74,0.15 7.43,-11.67,0.15 7.86,-11.59,0.15 8.28,-11.49,0.15 8.70,-11.38,0.15 9.12,-11.25,0.15 9.53,-11.11,0.15 9.94,-10.96,0.15 10.34,-10.80,0.15 10.74,-10.63,0.15 11.13,-10.44,0.15 11.51,-10.24,0.15 11.89,-10.03,0.15 12.27,-9.81,0.15 12.63,-9.58,0.15 12.99,-9.33,0.15 13.34,-9.08,0.15 13.69,-8.81,0.15 14.02,-8.53,0.15 14.35,-8.25,0.15 14.66,-7.95,0.15 14.97,-7.64,0.15 15.28,-7.32,0.15 15.58,-6.98,0.15 15.65,-6.89,0.15 15.84,-6.67,0.15 16.12,-6.30,0.15 16.15,-6.27,0.15 16.37,-5.97,0.15 16.62,-5.60,0.15 16.74,-5.41,0.15 16.84,-5.26,0.15 17.07,-4.88,0.15 17.28,-4.50,0.15 17.48,-4.11,0.15 17.67,-3.72,0.15 17.85,-3.32,0.15 18.01,-2.92,0.15 18.16,-2.51,0.15 18.30,-2.10,0.15 18.43,-1.69,0.15 18.54,-1.27,0.15 18.64,-0.84,0.15 18.73,-0.42,0.15 18.80,0.01,0.15 18.86,0.44,0.15 18.91,0.87,0.15 18.95,1.30,0.15 18.97,1.74,0.15 18.97,2.17,0.15 18.97,2.61,0.15 18.95,3.04,0.15 18.92,3.47,0.15 18.87,3.90,0.15 18.81,4.33,0.15 18.74,4.76,0.15 18.65,5.19,0.15 18.56,5.61,0.15 18.44,6.03,0.15 18.32,6.45,0.15 18.18,6.86,0.15 18.03,7.27,0.15 17.87,7.67,0.15 17.70,8.07,0.15 17.51,8.46,0.15 17.31,8.84,0.15 17.10,9.22,0.15 16.88,9.60,0.15 16.65,9.96,0.15 16.40,10.32,0.15 16.15,10.67,0.15 15.88,11.02,0.15 15.60,11.35,0.15 15.32,11.68,0.15 15.02,11.99,0.15 14.71,12.30,0.15 14.39,12.61,0.15 14.07,12.90,0.15 13.73,13.17,0.15 13.36,13.46,0.15" via=":79_10_0" dir="l" state="m">
-        <param key="origId" value="737_-1"/>
-    </connection>
-    <connection from="-5#0" to="-5#1" fromLane="0" toLane="0" via=":5#1_0_0" dir="s" state="M"/>
-    <connection from="-5#1" to="-21" fromLane="0" toLane="0" shape="29.16,5.81,0.14 28.74,6.01,0.14 28.37,6.20,0.14 28.01,6.41,0.14 27.66,6.63,0.14 27.30,6.87,0.14 26.90,7.17,0.14 26.51,7.45,0.15 26.13,7.74,0.15 25.75,8.03,0.15 25.38,8.33,0.15 25.01,8.64,0.15 24.64,8.94,0.15 24.27,9.25,0.15 23.91,9.57,0.15 23.55,9.89,0.15 23.20,10.21,0.15 22.85,10.54,0.15 22.51,10.87,0.15 22.17,11.20,0.15 21.83,11.54,0.15 21.50,11.89,0.15 21.18,12.22,0.15 17.89,15.59,0.15 17.47,15.98,0.15 17.04,16.36,0.15 16.60,16.73,0.15 16.18,17.06,0.15" via=":79_4_0" dir="R" state="M">
-        <param key="origId" value="1005_-1"/>
-    </connection>
-    <connection from="-6" to="-26" fromLane="0" toLane="0" via=":6.26_1_0" dir="s" state="M"/>
-    <connection from="-8" to="-6" fromLane="0" toLane="0" via=":8.6_1_0" dir="s" state="M"/>
-    <connection from="10" to="-10" fromLane="0" toLane="0" via=":7.10_0_0" dir="t" state="M"/>
-    <connection from="11" to="24" fromLane="0" toLane="0" shape="2.85,-22.48,0.07 2.88,-22.56,0.07 3.06,-23.00,0.06 3.22,-23.42,0.06 3.37,-23.84,0.06 3.51,-24.27,0.06 3.64,-24.71,0.06 3.76,-25.14,0.06 3.88,-25.58,0.06 3.98,-26.03,0.06 4.05,-26.35,0.06 4.07,-26.46,0.06 4.16,-26.92,0.06 4.23,-27.38,0.06 4.36,-28.32,0.06 4.40,-28.88,0.06 4.50,-30.41,0.06" via=":39_1_0" dir="s" state="M">
-        <param key="origId" value="42_1"/>
-    </connection>
-    <connection from="12" to="-0" fromLane="0" toLane="0" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.07,26.55,0.14 -2.13,26.07,0.14" via=":28_1_0" dir="s" state="M">
-        <param key="origId" value="29_1"/>
-    </connection>
-    <connection from="17" to="-17" fromLane="0" toLane="0" via=":17.1_0_0" dir="t" state="M"/>
-    <connection from="20" to="-5#0" fromLane="0" toLane="0" shape="36.20,5.31,0.14 35.82,5.30,0.14 35.28,5.09,0.14 35.03,5.06,0.14 34.00,4.99,0.14 33.88,4.98,0.14 33.42,4.96,0.14 33.07,4.96,0.14 33.03,4.96,0.14 32.58,4.98,0.14 32.15,5.02,0.14 31.73,5.08,0.14 31.32,5.15,0.14 30.90,5.23,0.14 30.50,5.34,0.14 30.09,5.46,0.14 29.70,5.60,0.14 29.27,5.77,0.14" via=":79_5_0" dir="R" state="m">
-        <param key="origId" value="1079_1"/>
-    </connection>
-    <connection from="23" to="-12" fromLane="0" toLane="0" shape="3.66,26.86,0.14 3.33,27.57,0.14 3.13,28.01,0.14 2.93,28.46,0.14 2.73,28.91,0.13 2.54,29.37,0.13 2.35,29.82,0.13 2.16,30.28,0.13 1.98,30.73,0.13 1.80,31.19,0.13 1.63,31.65,0.13 1.46,32.12,0.13 1.29,32.58,0.13 1.13,33.05,0.13 1.01,33.42,0.13 0.98,33.51,0.13 0.83,33.99,0.13 0.69,34.46,0.13 0.55,34.93,0.13 0.42,35.41,0.13 -0.12,37.43,0.13" via=":28_0_0" dir="s" state="M">
-        <param key="origId" value="34_1"/>
-    </connection>
-    <connection from="24" to="17" fromLane="0" toLane="0" via=":24.17_1_0" dir="s" state="M"/>
-    <connection from="26" to="6" fromLane="0" toLane="0" via=":6.26_0_0" dir="s" state="M"/>
-    <connection from="6" to="8" fromLane="0" toLane="0" via=":8.6_0_0" dir="s" state="M"/>
-    <connection from="8" to="20" fromLane="0" toLane="0" via=":8.20_0_0" dir="s" state="M"/>
-    <connection from="9" to="10" fromLane="0" toLane="0" shape="-19.85,3.62,0.12 -20.32,3.49,0.12 -20.79,3.36,0.12 -21.26,3.24,0.12 -21.73,3.13,0.12 -22.20,3.02,0.12 -22.68,2.91,0.12 -23.15,2.82,0.12 -23.63,2.72,0.12 -24.11,2.64,0.12 -24.59,2.56,0.12 -25.07,2.49,0.12 -25.46,2.44,0.12 -25.54,2.43,0.12 -26.03,2.37,0.12 -26.52,2.32,0.12 -27.00,2.28,0.12 -27.49,2.25,0.12 -29.58,2.12,0.12" via=":68_0_0" dir="s" state="M">
-        <param key="origId" value="74_1"/>
-    </connection>
+    <connection from=":j10_0" to="e25r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j10_1" to="e24" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j11_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j11_1" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j2_0" to="e6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j2_1" to="e26r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j4_0" to="e8" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j4_1" to="e6r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j5_0" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j7_0" to="e24r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j7_1" to="e17" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j9_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j9_1" to="e0r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring0_0" to="ring0_1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring1_0" to="e23" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring1_1" to="ring1_2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_0" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_0" to="e9" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_1" to="ring3_4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring4_0" to="ring4_5" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring4_1" to="ring4_5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring5_0" to="e11" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring5_1" to="ring5_6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring6_0" to="ring6_7" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring6_1" to="ring6_7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring7_0" to="e20r" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring7_1" to="ring7_0" fromLane="0" toLane="0" dir="s" state="M"/>
 
-    <connection from=":17.1_0" to="-17" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":24.17_0" to="-24" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":24.17_1" to="17" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":26.16_0" to="26" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":28_0" to="-12" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":28_1" to="-0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":3.12_0" to="12" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":39_0" to="-25" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":39_1" to="24" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":5#1_0" to="-5#1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":50_0" to="-2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":50_1" to="23" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":50_2" to="-2" fromLane="0" toLane="0" via=":50_3_0" dir="l" state="m"/>
-    <connection from=":50_3" to="-2" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":6.26_0" to="6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":6.26_1" to="-26" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":68_0" to="10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":68_1" to="-4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":7.10_0" to="-10" fromLane="0" toLane="0" dir="t" state="M"/>
-    <connection from=":79_0" to="9" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":79_1" to="11" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":79_2" to="-20" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":79_3" to="-21" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":79_4" to="-21" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":79_5" to="-5#0" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":79_6" to="-20" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":79_7" to="-21" fromLane="0" toLane="0" dir="L" state="M"/>
-    <connection from=":79_8" to="11" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":79_9" to="-20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":79_10" to="-21" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":8.20_0" to="20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":8.20_1" to="-8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":8.6_0" to="8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":8.6_1" to="-6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5 ring6 ring7" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_6 ring6_7 ring7_0"/>
 
 </net>

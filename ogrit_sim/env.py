@@ -39,6 +39,9 @@ truncated after ``max_episode_seconds`` of ego driving.
 libsumo runs one simulation per process: one environment per process (use
 gymnasium's ``AsyncVectorEnv`` for several).
 
+Registered as ``ogrit_sim/GoalRecognition-v0`` on import: ``import ogrit_sim.env`` then
+``gymnasium.make("ogrit_sim/GoalRecognition-v0", scenario="bendplatz")``.
+
 **Version history**: v0, first release.
 
 >>> env = GoalRecognitionEnv("heckstrasse", warmup=5.0, max_episode_seconds=4.0)
@@ -248,6 +251,9 @@ def _render(env: GoalRecognitionEnv) -> np.ndarray:
 
 
 def register() -> None:
-    """Register ``ogrit_sim/GoalRecognition-v0`` with gymnasium (idempotent)."""
+    """Register ``ogrit_sim/GoalRecognition-v0`` with gymnasium (idempotent; done on import)."""
     if "ogrit_sim/GoalRecognition-v0" not in gym.registry:
         gym.register(id="ogrit_sim/GoalRecognition-v0", entry_point="ogrit_sim.env:GoalRecognitionEnv")
+
+
+register()
