@@ -1,0 +1,505 @@
+"""The road map: lanes, the lane graph through junctions, roundabouts, right of way
+and fast nearest-lane queries, read from a SUMO ``.net.xml`` with sumolib (no SUMO
+process is started).
+
+Lanes are polylines in the scenario frame [m]. The lane graph runs through the
+junction-internal lanes (``:J_0_0``): a normal lane's successors are the internal
+lanes it feeds, an internal lane's successor is the next internal lane or the normal
+lane after the junction. Lane changes stay within an edge (a *section*).
+
+>>> m = RoadMap.from_scenario("heckstrasse")
+>>> lane = m.locate(86.2, -56.4, 2.5)       # south-east arm, driving towards the junction
+>>> s, lateral, heading = m.project(lane, (86.2, -56.4))
+>>> round(lateral, 1), round(heading, 2), m.lane(lane).allows_cars
+(0.0, 2.5, True)
+>>> all(m.lane(n).is_internal for n in m.successors(lane))
+True
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+from recognizer.map_index import (SegmentIndex, ShapeData, heading_along, point_along, project_point,
+                                  project_polyline, simplified)
+
+class MapError(ValueError):
+    """A network file is missing or corrupt, a lane id is unknown, or a point is off the network."""
+
+
+@dataclass(frozen=True, eq=False)
+class Lane:
+    """One SUMO lane.
+
+    Attributes:
+        id: SUMO lane id.  edge: SUMO edge id.  index: 0 = rightmost lane of the edge.
+        shape: (n, 2) centreline [m].  length: length of ``shape`` [m].  width: [m].
+        is_internal: inside a junction.  junction: junction id of an internal lane, else None.
+        allows_cars: passenger cars may drive on it (a *driving lane*).
+        section: lane-change group: the edge id for normal lanes, the lane id itself for
+            internal lanes (lanes of different junction connections share nothing).
+        speed: speed limit [m/s].  from_junction, to_junction: junctions at either end
+            (for an internal lane both are its own junction).
+    """
+
+    id: str
+    edge: str
+    index: int
+    shape: np.ndarray
+    length: float
+    width: float
+    is_internal: bool
+    junction: str | None
+    allows_cars: bool
+    section: str
+    speed: float
+    from_junction: str | None
+    to_junction: str | None
+
+
+@dataclass(frozen=True)
+class Connection:
+    """A junction connection from one normal lane to another.
+
+    ``via``: the internal lanes crossed, in order (may be empty); ``state``: SUMO link
+    state ('M' major, 'm' minor, '=' equal, 's' stop, 'w' allway stop, ...);
+    ``direction``: SUMO direction ('s', 'l', 'r', 't', 'L', 'R'); ``index``: link index
+    within the junction (-1 when unknown).
+    """
+
+    from_lane: str
+    to_lane: str
+    via: tuple[str, ...]
+    state: str
+    direction: str
+    junction: str
+    index: int
+
+    @property
+    def is_major(self) -> bool:
+        return self.state == "M"
+
+
+MINOR_STATES = frozenset("msw")
+
+
+def _junction_of_internal(edge_id: str) -> str:
+    """``:cluster_0_9.0_3`` -> ``cluster_0_9.0`` (internal edge ids are ``:JUNCTION_INDEX``)."""
+    return edge_id[1:].rsplit("_", 1)[0]
+
+
+def _read_net(path: Path):
+    import sumolib
+
+    if not path.exists():
+        raise MapError(f"{path}: network file does not exist")
+    try:
+        return sumolib.net.readNet(str(path), withInternal=True)
+    except Exception as e:  # sumolib raises xml.sax / ValueError / KeyError on bad files
+        raise MapError(f"{path}: not a readable SUMO network: {type(e).__name__}: {e}") from None
+
+
+class RoadMap:
+    """Static road map of one network. Build with :meth:`from_net` / :meth:`from_scenario` (cached)."""
+
+    def __init__(self, net, path: str = "<net>"):
+        self.path = path
+        self._lanes: dict[str, Lane] = {}
+        self._edge_lanes: dict[str, list[str]] = {}
+        self._edge_priority: dict[str, int] = {}
+        self._succ: dict[str, list[str]] = {}
+        self._pred: dict[str, list[str]] = {}
+        self._conns: list[Connection] = []
+        self._conn_by_lane: dict[str, Connection] = {}   # internal lane -> its connection
+        self._conns_from: dict[str, list[Connection]] = {}
+        self._link_state: dict[tuple[str, str], str] = {}
+        self._read_junctions(net)
+        self._memo: dict[str, dict] = {}
+        self._single_junction_rings: frozenset[str] = frozenset()
+        self._read_lanes(net)
+        self._read_connections(net)
+        if not self._lanes:
+            raise MapError(f"{path}: the network has no lanes")
+        self.lane_ids: tuple[str, ...] = tuple(self._lanes)
+        self._roundabout_edges, self._roundabout_junctions = self._find_roundabouts(net)
+        self._index = SegmentIndex([simplified(self._lanes[i].shape) for i in self.lane_ids])
+        self._cars = np.array([self._lanes[i].allows_cars for i in self.lane_ids], dtype=bool)
+        self._seg_cars = self._cars[self._index.lane]
+        b = self._index.bounds
+        self.bounds: tuple[float, float, float, float] = (float(b[0]), float(b[1]), float(b[2]), float(b[3]))
+
+    # ------------------------------------------------------------------ building
+    @classmethod
+    def from_net(cls, path: str | os.PathLike) -> "RoadMap":
+        """Read ``path`` (a ``.net.xml``); cached per resolved path and modification time."""
+        p = Path(path).resolve()
+        if not p.exists():
+            raise MapError(f"{p}: network file does not exist")
+        return _cached_map(str(p), p.stat().st_mtime_ns)
+
+    @classmethod
+    def from_scenario(cls, scenario) -> "RoadMap":
+        """Map of a :class:`~ogrit_sim.scenario.Scenario` (or a scenario name)."""
+        if isinstance(scenario, (str, os.PathLike)):
+            from ogrit_sim.scenario import load_scenario
+
+            scenario = load_scenario(scenario)
+        return cls.from_net(scenario.network_path)
+
+    def _read_junctions(self, net) -> None:
+        """Junction types, positions, neighbours and SUMO response matrices (no sumolib objects are kept)."""
+        self._junction_type: dict[str, str] = {}
+        self._junction_xy: dict[str, tuple[float, float]] = {}
+        self._junction_neighbours: dict[str, frozenset[str]] = {}
+        self._junction_n_incoming: dict[str, int] = {}
+        self._response: dict[str, dict[int, str]] = {}
+        for n in net.getNodes():
+            j = n.getID()
+            self._junction_type[j] = str(n.getType())
+            self._junction_xy[j] = (float(n.getCoord()[0]), float(n.getCoord()[1]))
+            nb = {e.getFromNode().getID() for e in n.getIncoming()} | {e.getToNode().getID() for e in n.getOutgoing()}
+            self._junction_neighbours[j] = frozenset(nb - {j})
+            self._junction_n_incoming[j] = len(n.getIncoming())
+            self._response[j] = dict(getattr(n, "_prohibits", {}) or {})
+
+    def memo(self, name: str) -> dict:
+        """A dict for derived data that the static map allows to cache (e.g. goal searches per lane)."""
+        return self._memo.setdefault(name, {})
+
+    def _read_lanes(self, net) -> None:
+        for edge in net.getEdges(withInternal=True):
+            fn = edge.getFunction()
+            if fn not in ("", "normal", "internal"):
+                continue  # walking areas, crossings
+            internal = fn == "internal"
+            eid = edge.getID()
+            junction = _junction_of_internal(eid) if internal else None
+            fj = junction if internal else edge.getFromNode().getID()
+            tj = junction if internal else edge.getToNode().getID()
+            self._edge_priority[eid] = int(edge.getPriority())
+            ids = []
+            for lane in edge.getLanes():
+                shape = np.asarray(lane.getShape(), dtype=float)[:, :2]
+                if len(shape) < 2:
+                    continue
+                lid = lane.getID()
+                self._lanes[lid] = Lane(
+                    id=lid, edge=eid, index=int(lane.getIndex()), shape=shape,
+                    length=float(np.hypot(*np.diff(shape, axis=0).T).sum()), width=float(lane.getWidth()),
+                    is_internal=internal, junction=junction, allows_cars=bool(lane.allows("passenger")),
+                    section=lid if internal else eid, speed=float(lane.getSpeed()),
+                    from_junction=fj, to_junction=tj)
+                ids.append(lid)
+            self._edge_lanes[eid] = sorted(ids, key=lambda i: self._lanes[i].index)
+
+    def _add_edge(self, a: str, b: str) -> None:
+        if a in self._lanes and b in self._lanes and b not in self._succ.setdefault(a, []):
+            self._succ[a].append(b)
+            self._pred.setdefault(b, []).append(a)
+
+    def _read_connections(self, net) -> None:
+        for lid, lane in self._lanes.items():
+            for c in net.getLane(lid).getOutgoing():
+                to = c.getToLane().getID()
+                via = c.getViaLaneID() or ""
+                nxt = via if via else to
+                self._add_edge(lid, nxt)
+                self._link_state[(lid, nxt)] = c.getState()
+                if not lane.is_internal:
+                    self._link_state[(lid, to)] = c.getState()
+                    self._record_connection(net, c, lid, to, via)
+
+    def _record_connection(self, net, c, lid: str, to: str, via: str) -> None:
+        chain: list[str] = []
+        while via and via in self._lanes and via not in chain:
+            chain.append(via)
+            nxt = [o.getViaLaneID() for o in net.getLane(via).getOutgoing()]
+            via = nxt[0] if nxt else ""
+        junction = self._lanes[chain[0]].junction if chain else self._lanes[lid].to_junction
+        conn = Connection(lid, to, tuple(chain), c.getState(), c.getDirection(), junction or "",
+                          int(c.getJunctionIndex()))
+        self._conns.append(conn)
+        self._conns_from.setdefault(lid, []).append(conn)
+        for v in chain:
+            self._conn_by_lane.setdefault(v, conn)
+
+    # ------------------------------------------------------------------ lanes
+    def lane(self, lane_id: str) -> Lane:
+        """The :class:`Lane` ``lane_id``; :class:`MapError` if unknown."""
+        try:
+            return self._lanes[lane_id]
+        except KeyError:
+            raise MapError(f"{self.path}: unknown lane id {lane_id!r}") from None
+
+    def __contains__(self, lane_id: str) -> bool:
+        return lane_id in self._lanes
+
+    def edge_lanes(self, edge_id: str) -> list[str]:
+        """Lanes of an edge, rightmost first."""
+        if edge_id not in self._edge_lanes:
+            raise MapError(f"{self.path}: unknown edge id {edge_id!r}")
+        return list(self._edge_lanes[edge_id])
+
+    def edge_priority(self, lane_id: str) -> int:
+        """SUMO priority of the lane's road; for an internal lane, of the road it comes from."""
+        lane = self.lane(lane_id)
+        if lane.is_internal and lane_id in self._conn_by_lane:
+            return self._edge_priority[self._lanes[self._conn_by_lane[lane_id].from_lane].edge]
+        return self._edge_priority[lane.edge]
+
+    # ------------------------------------------------------------------ graph
+    def successors(self, lane_id: str) -> list[str]:
+        """Lanes entered from the end of ``lane_id`` (through junction-internal lanes)."""
+        self.lane(lane_id)
+        return list(self._succ.get(lane_id, ()))
+
+    def predecessors(self, lane_id: str) -> list[str]:
+        """Lanes whose end leads into ``lane_id``."""
+        self.lane(lane_id)
+        return list(self._pred.get(lane_id, ()))
+
+    def _neighbour(self, lane_id: str, step: int) -> str | None:
+        lane = self.lane(lane_id)
+        if lane.is_internal:
+            return None
+        lanes = self._edge_lanes[lane.edge]
+        j = lane.index + step
+        for other in lanes:
+            if self._lanes[other].index == j:
+                return other
+        return None
+
+    def left_neighbour(self, lane_id: str) -> str | None:
+        """The lane to the left on the same edge, or None."""
+        return self._neighbour(lane_id, +1)
+
+    def right_neighbour(self, lane_id: str) -> str | None:
+        """The lane to the right on the same edge, or None."""
+        return self._neighbour(lane_id, -1)
+
+    def connections(self, from_lane: str | None = None) -> list[Connection]:
+        """All junction connections, or those leaving normal lane ``from_lane``."""
+        if from_lane is None:
+            return list(self._conns)
+        self.lane(from_lane)
+        return list(self._conns_from.get(from_lane, ()))
+
+    def junction_type(self, junction: str) -> str:
+        """SUMO junction type ('priority', 'right_before_left', 'traffic_light', ...)."""
+        try:
+            return self._junction_type[junction]
+        except KeyError:
+            raise MapError(f"{self.path}: unknown junction id {junction!r}") from None
+
+    def connections_at(self, junction: str) -> list[Connection]:
+        """All connections through ``junction`` (empty for an unknown id)."""
+        by_j = self.memo("connections_at")
+        if not by_j:
+            for c in self._conns:
+                by_j.setdefault(c.junction, []).append(c)
+        return list(by_j.get(junction, ()))
+
+    def connection_of(self, internal_lane: str) -> Connection | None:
+        """The connection an internal lane belongs to (None for normal lanes)."""
+        self.lane(internal_lane)
+        return self._conn_by_lane.get(internal_lane)
+
+    def is_dead_end_turn(self, internal_lane: str) -> bool:
+        """True for a turnaround inside a dead-end junction (the map's edge): a junction
+        whose roads all lead to one neighbouring junction."""
+        conn = self.connection_of(internal_lane)
+        if conn is None or conn.direction not in ("t", "T"):
+            return False
+        return len(self._junction_neighbours.get(conn.junction, ())) <= 1
+
+    def shortest_path(self, start: str, goal: str, *, lane_changes: bool = True,
+                      lane_change_cost: float = 5.0) -> list[str] | None:
+        """Cheapest lane sequence from ``start`` to ``goal`` (cost = lane length [m];
+        a lane change costs ``lane_change_cost`` [m]), or None when unreachable."""
+        import heapq
+
+        self.lane(start), self.lane(goal)
+        best = {start: 0.0}
+        prev: dict[str, str] = {}
+        heap = [(0.0, start)]
+        while heap:
+            d, cur = heapq.heappop(heap)
+            if cur == goal:
+                path = [cur]
+                while path[-1] in prev:
+                    path.append(prev[path[-1]])
+                return path[::-1]
+            if d > best.get(cur, math.inf):
+                continue
+            steps = [(n, self._lanes[cur].length) for n in self._succ.get(cur, ())]
+            if lane_changes:
+                steps += [(n, lane_change_cost) for n in (self.left_neighbour(cur), self.right_neighbour(cur)) if n]
+            for n, w in steps:
+                if d + w < best.get(n, math.inf):
+                    best[n] = d + w
+                    prev[n] = cur
+                    heapq.heappush(heap, (d + w, n))
+        return None
+
+    # ------------------------------------------------------------------ right of way
+    def link_state(self, from_lane: str, via_lane: str) -> str:
+        """SUMO link state of the connection ``from_lane`` -> ``via_lane`` (the first
+        internal lane, or the next normal lane): 'M' major, 'm' minor, '=' equal,
+        's' stop, 'w' allway stop, 'o'/'O' off; MapError when not connected."""
+        self.lane(from_lane), self.lane(via_lane)
+        try:
+            return self._link_state[(from_lane, via_lane)]
+        except KeyError:
+            raise MapError(f"{self.path}: lane {from_lane!r} is not connected to {via_lane!r}") from None
+
+    def is_minor(self, internal_lane: str) -> bool:
+        """The connection through ``internal_lane`` has to yield (link state m/s/w)."""
+        conn = self.connection_of(internal_lane)
+        return conn is not None and conn.state in MINOR_STATES
+
+    def has_priority_over(self, lane_a: str, lane_b: str) -> bool:
+        """True if the connection through internal lane ``lane_a`` has right of way over
+        the one through ``lane_b`` (same junction: SUMO's request/response matrix; else
+        by road priority). For normal lanes the edge priorities are compared."""
+        ca, cb = self._conn_by_lane.get(self.lane(lane_a).id), self._conn_by_lane.get(self.lane(lane_b).id)
+        if ca is not None and cb is not None and ca.junction == cb.junction:
+            if ca.index >= 0 and cb.index >= 0:
+                prohibits = self._response.get(ca.junction, {}).get(cb.index, "")
+                if prohibits and len(prohibits) > ca.index and prohibits[-(ca.index + 1)] == "1":
+                    return True
+                return ca.state == "M" and cb.state in MINOR_STATES
+        return self.edge_priority(lane_a) > self.edge_priority(lane_b)
+
+    # ------------------------------------------------------------------ roundabouts
+    def _find_roundabouts(self, net) -> tuple[frozenset[str], frozenset[str]]:
+        edges: set[str] = set()
+        junctions: set[str] = set()
+        for r in net.getRoundabouts():
+            edges.update(r.getEdges())
+            junctions.update(r.getNodes())
+        if not junctions:
+            junctions.update(j for j in self._junction_type if self._is_ring_junction(j))
+            self._single_junction_rings = frozenset(junctions)
+        return frozenset(edges), frozenset(junctions)
+
+    def _is_ring_junction(self, junction: str) -> bool:
+        """An rdb-style roundabout modelled as one junction: its internal lanes keep
+        clear of the junction centre (the island) and some sweep more than pi around it."""
+        internal = [lid for lid, ln in self._lanes.items() if ln.junction == junction]
+        if self._junction_n_incoming[junction] < 3 or len(internal) < 3:
+            return False
+        c = np.asarray(self._junction_xy[junction], dtype=float)
+        sweeps, clear = [], []
+        for lid in internal:
+            rel = self._lanes[lid].shape - c
+            ang = np.unwrap(np.arctan2(rel[:, 1], rel[:, 0]))
+            sweeps.append(abs(ang[-1] - ang[0]))
+            clear.append(np.hypot(rel[:, 0], rel[:, 1]).min())
+        return min(clear) > 3.0 and max(sweeps) > math.pi
+
+    def in_roundabout(self, lane_id: str) -> bool:
+        """The lane is on a roundabout ring or inside one of its junctions."""
+        lane = self.lane(lane_id)
+        if lane.is_internal:
+            return lane.junction in self._roundabout_junctions
+        return lane.edge in self._roundabout_edges
+
+    @property
+    def roundabout_junctions(self) -> frozenset[str]:
+        return self._roundabout_junctions
+
+    def roundabout_exits(self, lane_id: str | None = None) -> list[Connection]:
+        """Connections that leave a roundabout: at a roundabout junction, from a ring lane
+        to a road off the ring (for a roundabout modelled as one junction, every
+        connection through it). With ``lane_id``, only those leaving from that lane."""
+        out = []
+        for c in (self._conns if lane_id is None else self.connections(lane_id)):
+            if c.junction not in self._roundabout_junctions or self.in_roundabout(c.to_lane):
+                continue
+            if self.in_roundabout(c.from_lane) or c.junction in self._single_junction_rings:
+                out.append(c)
+        return out
+
+    # ------------------------------------------------------------------ geometry
+    def nearest_lanes(self, xy, heading=None, max_dist: float = 3.0, max_angle: float = math.pi / 4,
+                      *, cars_only: bool = True) -> list[list[str]]:
+        """For each point of ``xy`` (n, 2) [m], the lanes whose centreline is within
+        ``max_dist`` [m], nearest first; with ``heading`` (n,) [rad], only lanes whose
+        direction at the closest point is within ``max_angle`` [rad]. Points farther from
+        every lane get an empty list."""
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        if xy.ndim != 2 or xy.shape[1] != 2:
+            raise MapError(f"{self.path}: nearest_lanes: xy must have shape (n, 2), got {xy.shape}")
+        hd = None if heading is None else np.broadcast_to(np.asarray(heading, dtype=float), (len(xy),))
+        pts, lanes, dist, _ = self._index.nearest(xy, hd, max_dist, max_angle,
+                                                  self._seg_cars if cars_only else None)
+        out: list[list[str]] = [[] for _ in range(len(xy))]
+        for p, li in zip(pts.tolist(), lanes.tolist()):
+            out[p].append(self.lane_ids[li])
+        return out
+
+    def locate(self, x: float, y: float, heading: float | None = None, max_dist: float = 3.0,
+               max_angle: float = math.pi / 4) -> str:
+        """The best lane at (x, y) [m] with ``heading`` [rad]; MapError with the distance
+        to the nearest lane when none is within ``max_dist``/``max_angle``."""
+        found = self.nearest_lanes([(x, y)], None if heading is None else [heading], max_dist, max_angle)[0]
+        if found:
+            return found[0]
+        d = self.distance_to_network(x, y)
+        raise MapError(f"{self.path}: point ({x:.2f}, {y:.2f})"
+                       + ("" if heading is None else f" heading {math.degrees(heading):.1f} deg")
+                       + f" is off the network: nearest driving lane is {d:.2f} m away "
+                       + f"(limit {max_dist} m, {math.degrees(max_angle):.0f} deg)")
+
+    def distance_to_network(self, x: float, y: float) -> float:
+        """Distance [m] from (x, y) to the nearest driving-lane centreline."""
+        return float(self._index.min_distance(np.array([x, y], dtype=float), self._seg_cars))
+
+    def project(self, lane_id: str, xy) -> tuple[float, float, float]:
+        """Project a point (2,) [m] on ``lane_id``: (s along the lane [m] clamped to
+        [0, length], lateral offset [m, + = left of the driving direction], lane heading [rad])."""
+        return project_point(self._shape_data(lane_id), np.asarray(xy, dtype=float).reshape(2))
+
+    def project_many(self, lane_id: str, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Vectorised :meth:`project` for points (n, 2); returns three (n,) arrays."""
+        return project_polyline(self._shape_data(lane_id), np.asarray(xy, dtype=float).reshape(-1, 2))
+
+    def point_at(self, lane_id: str, s: float) -> tuple[float, float]:
+        """Point [m] at distance ``s`` [m] along the lane (clamped to the lane)."""
+        x, y = point_along(self._shape_data(lane_id), s)
+        return float(x), float(y)
+
+    def heading_at(self, lane_id: str, s: float) -> float:
+        """Lane direction [rad] at distance ``s`` [m] along the lane."""
+        return float(heading_along(self._shape_data(lane_id), s))
+
+    def _shape_data(self, lane_id: str) -> ShapeData:
+        return _shape_data(self, lane_id)
+
+
+def _shape_data(m: RoadMap, lane_id: str) -> ShapeData:
+    cache = m.memo("shape_data")
+    sd = cache.get(lane_id)
+    if sd is None:
+        sd = cache[lane_id] = ShapeData.of(m.lane(lane_id).shape)
+    return sd
+
+
+@lru_cache(maxsize=32)
+def _cached_map(path: str, mtime_ns: int) -> RoadMap:
+    return RoadMap(_read_net(Path(path)), path)
+
+
+def angle_diff(a, b):
+    """Signed difference ``b - a`` wrapped to (-pi, pi] [rad] (numpy-friendly)."""
+    d = (np.asarray(b, dtype=float) - np.asarray(a, dtype=float) + np.pi) % (2 * np.pi) - np.pi
+    return np.where(d == -np.pi, np.pi, d) if np.ndim(d) else (math.pi if d == -math.pi else float(d))
+
+
+__all__ = ["RoadMap", "Lane", "Connection", "MapError", "angle_diff", "MINOR_STATES"]
