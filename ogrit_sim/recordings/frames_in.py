@@ -1,0 +1,97 @@
+"""Frames -> tracks: the vectorised half of :meth:`Recording.from_frames`."""
+
+from __future__ import annotations
+
+from typing import Iterable
+
+import numpy as np
+
+from ogrit_sim.recordings.model import TRACK_CLASSES, RecordingError, Track
+from recognizer.frame import Frame
+
+_FIELDS = ("x", "y", "heading", "speed", "acceleration", "length", "width")
+
+
+def _collect(frames: Iterable[Frame], rate: float, numbering: str) -> dict[str, np.ndarray]:
+    if numbering not in ("auto", "count"):
+        raise RecordingError(f"numbering must be 'auto' or 'count', got {numbering!r}")
+    parts: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "ids", "cls", *_FIELDS)}
+    prev = None
+    for k, fr in enumerate(frames):
+        if numbering == "count":
+            num = k
+        else:
+            num = fr.frame if fr.frame >= 0 else int(round(fr.time * rate))
+            if prev is not None and num <= prev:
+                raise RecordingError(
+                    f"frame stream: the Frame at t={fr.time:.4f} s has frame number {num}, not after {prev}; "
+                    f"frames must be numbered 1/{rate:g} s apart (SUMO counts time in whole ms: a step "
+                    f"length that is not, e.g. 1/29.97 s, repeats numbers) - or pass numbering='count'")
+            prev = num
+        n = len(fr)
+        if not n:
+            continue
+        parts["frame"].append(np.full(n, num, dtype=np.int64))
+        parts["ids"].append(np.asarray(fr.ids, dtype=object))
+        parts["cls"].append(np.asarray(fr.cls, dtype=object))
+        for key in _FIELDS:
+            parts[key].append(np.asarray(getattr(fr, key), dtype=float))
+    if not parts["frame"]:
+        return {}
+    return {key: np.concatenate(v) for key, v in parts.items()}
+
+
+def _heading_rate(frame: np.ndarray, heading: np.ndarray, rate: float) -> np.ndarray:
+    """d(heading)/dt [rad/s] from the unwrapped heading, central differences."""
+    if len(frame) < 2:
+        return np.zeros(len(frame))
+    return np.gradient(np.unwrap(heading), frame / rate)
+
+
+def tracks_from_frames(frames: Iterable[Frame], rate: float, numbering: str = "auto") -> list[Track]:
+    """Group the rows of a Frame stream into tracks (see :meth:`Recording.from_frames`).
+
+    ``rate`` [Hz] converts ``Frame.time`` to a frame number when ``Frame.frame`` is -1;
+    ``numbering="count"`` numbers the Frames 0, 1, 2, ... in stream order instead.
+    """
+    c = _collect(frames, rate, numbering)
+    if not c:
+        return []
+    ids = c["ids"].astype(str)
+    uniq, first, inv = np.unique(ids, return_index=True, return_inverse=True)
+    rank = np.empty(len(uniq), dtype=np.int64)
+    rank[np.argsort(first, kind="stable")] = np.arange(len(uniq))
+    code = rank[inv]
+    order = np.lexsort((c["frame"], code))
+    code, fnum = code[order], c["frame"][order]
+    dup = np.flatnonzero((np.diff(code) == 0) & (np.diff(fnum) == 0))
+    if len(dup):
+        i = order[dup[0]]
+        raise RecordingError(f"vehicle {ids[i]!r} appears twice in frame {c['frame'][i]}")
+    starts = np.concatenate(([0], np.flatnonzero(np.diff(code)) + 1, [len(code)]))
+    tracks = []
+    for tid, (a, b) in enumerate(zip(starts[:-1], starts[1:])):
+        rows = order[a:b]
+        tracks.append(_track(tid, str(ids[rows[0]]), fnum[a:b], {k: c[k][rows] for k in ("cls", *_FIELDS)}, rate))
+    return tracks
+
+
+def _track(tid: int, name: str, frame: np.ndarray, r: dict[str, np.ndarray], rate: float) -> Track:
+    cls = str(r["cls"][0])
+    parked = cls == "parked"
+    if parked:
+        cls = "car"
+    if cls not in TRACK_CLASSES:
+        raise RecordingError(f"vehicle {name!r}: unknown class {cls!r} (known: parked, {', '.join(TRACK_CLASSES)})")
+    h = r["heading"]
+    v = np.zeros(len(h)) if parked else r["speed"]
+    a_lon = np.zeros(len(h)) if parked else np.nan_to_num(r["acceleration"])
+    a_lat = v * _heading_rate(frame, h, rate)
+    c, s = np.cos(h), np.sin(h)
+    return Track(
+        id=tid, cls=cls, width=float(np.median(r["width"])), length=float(np.median(r["length"])),
+        frame=frame, x=r["x"], y=r["y"], heading=h, vx=v * c, vy=v * s,
+        ax=a_lon * c - a_lat * s, ay=a_lon * s + a_lat * c,
+        lon_velocity=v, lat_velocity=np.zeros(len(h)), lon_acceleration=a_lon, lat_acceleration=a_lat,
+        parked=parked, source_class="", name=name,
+    )

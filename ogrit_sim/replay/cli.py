@@ -1,0 +1,67 @@
+"""``ogrit-sim replay SCENARIO RECORDING``: drive a recording through SUMO and report fidelity."""
+
+from __future__ import annotations
+
+import argparse
+import os
+import tempfile
+from pathlib import Path
+
+
+def register_replay(sub) -> argparse.ArgumentParser:
+    """Add the ``replay`` subcommand to ``sub`` (an argparse subparsers object)."""
+    p = sub.add_parser("replay", help="drive a recorded inD/rounD/openDD recording through SUMO",
+                       description="Replay every recorded road user through SUMO (moveToXY each frame) "
+                                   "and report the fidelity: position error, lane mismatches, vehicles "
+                                   "SUMO could not place.")
+    p.add_argument("scenario", help="scenario name (heckstrasse, rdb1, ...) or .toml path")
+    p.add_argument("recording", help="folder with NN_*.csv, an NN_tracks.csv file, or an openDD .sqlite")
+    p.add_argument("--take", default=None, help="recording id in a folder, or the openDD table (take) name")
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--drop-vru", dest="vru", action="store_const", const="drop",
+                   help="leave pedestrians and bicycles out")
+    g.add_argument("--vru-as-obstacles", dest="vru", action="store_const", const="obstacles",
+                   help="replay pedestrians and bicycles as obstacles (default)")
+    p.set_defaults(vru="obstacles")
+    p.add_argument("--duration", type=float, default=None, metavar="S", help="replay at most S seconds")
+    p.add_argument("--keep-route", type=int, choices=(1, 2), default=2,
+                   help="moveToXY keepRoute: 2 exact position (default), 1 mapped onto the track's route")
+    p.add_argument("--sumo-driven", type=int, action="append", default=[], metavar="TRACK_ID",
+                   help="let SUMO drive this recorded track after inserting it (repeatable)")
+    p.add_argument("--ego", type=float, nargs=4, metavar=("X0", "Y0", "X1", "Y1"), default=None,
+                   help="add an extra SUMO-driven vehicle 'ego' from (X0, Y0) to (X1, Y1) [m]")
+    p.add_argument("--ego-depart", type=float, default=0.0, metavar="S", help="ego insertion time [s]")
+    p.add_argument("--seed", type=int, default=0, help="SUMO seed")
+    p.add_argument("--gui", action="store_true", help="show sumo-gui (TraCI)")
+    p.add_argument("--no-lane-check", action="store_true", help="skip the lane comparison (faster)")
+    p.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the report as JSON")
+    p.set_defaults(handler=_replay)
+    return p
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    with os.fdopen(fd, "w", encoding="utf-8") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def _replay(args) -> int:
+    from ogrit_sim.recordings import read_recording
+    from ogrit_sim.replay.replayer import EgoSpec, replay
+    from ogrit_sim.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    rec = read_recording(args.recording, scenario, recording_id=args.take)
+    ego = None
+    if args.ego is not None:
+        x0, y0, x1, y1 = args.ego
+        ego = EgoSpec((x0, y0), (x1, y1), depart=args.ego_depart)
+    report = replay(scenario, rec, vru=args.vru, keep_route=args.keep_route, duration=args.duration,
+                    sumo_driven=args.sumo_driven, ego=ego, seed=args.seed, gui=args.gui,
+                    check_lanes=not args.no_lane_check)
+    print(report.format())
+    if args.json is not None:
+        _write_atomic(args.json, report.to_json() + "\n")
+    return 0
