@@ -42,15 +42,20 @@ class Frame:
 
     def __post_init__(self):
         n = len(self.ids)
-        for name in ("x", "y", "heading", "speed", "acceleration", "length", "width", "cls", "lane"):
-            a = getattr(self, name)
-            if len(a) != n:
-                raise ValueError(f"Frame.{name} has {len(a)} entries, ids has {n}")
-        for name in ("x", "y", "heading", "speed", "length", "width"):
-            a = getattr(self, name)
-            if n and not np.all(np.isfinite(a)):
-                bad = self.ids[~np.isfinite(a)][0]
-                raise ValueError(f"Frame at t={self.time}: {name} of vehicle {bad!r} is not finite")
+        arrays = (self.x, self.y, self.heading, self.speed, self.acceleration, self.length, self.width,
+                  self.cls, self.lane)
+        if any(len(a) != n for a in arrays):
+            names = ("x", "y", "heading", "speed", "acceleration", "length", "width", "cls", "lane")
+            bad = next(nm for nm, a in zip(names, arrays) if len(a) != n)
+            raise ValueError(f"Frame.{bad} has {len(getattr(self, bad))} entries, ids has {n}")
+        # one cheap test on the hot path (a sum is finite iff every term is, barring overflow)
+        if n and not np.isfinite(self.x.sum() + self.y.sum() + self.heading.sum() + self.speed.sum()
+                                 + self.length.sum() + self.width.sum()):
+            for name in ("x", "y", "heading", "speed", "length", "width"):
+                a = getattr(self, name)
+                if not np.all(np.isfinite(a)):
+                    raise ValueError(f"Frame at t={self.time}: {name} of vehicle "
+                                     f"{self.ids[~np.isfinite(a)][0]!r} is not finite")
 
     def __len__(self) -> int:
         return len(self.ids)
