@@ -1,0 +1,523 @@
+"""The paper's LSTM baseline: one binary LSTM per goal type over OGRIT's features.
+
+As in the paper (LSTM 64 -> fully connected 725, missing feature = -1) and the
+authors' dev code (BCE, Adam lr 1e-3 halved on plateau, batch 10, <= 100 epochs,
+dropout 0.2, early stopping on a validation part).
+
+The input of a row is its sequence: the rows with the same (scenario, recording,
+ego_id, target_id, goal_index) at times <= its time, in time order
+(:func:`sequence_index`). Features are standardised with the training mean/std; a
+possibly-missing feature whose indicator (``schema.POSSIBLY_MISSING``) is 1 is then
+set to :data:`MISSING_VALUE` (-1). The network runs once over a whole sequence and
+the sigmoid of its output at step k is L(o|g) of the k-th row, so one pass trains on
+(and predicts) every prefix. Network: LSTM -> dropout -> Linear(fc_size) -> ReLU ->
+dropout -> Linear(1). An unseen goal type gets ``model.UNSEEN_LIKELIHOOD``. Files:
+the project's versioned JSON (``"model": "lstm"``), tensors as base64 float32.
+PyTorch is imported lazily (the optional ``lstm`` extra): without it the module
+imports, and fit/predict/load raise :class:`LSTMError`.
+
+>>> model = LSTMModel(epochs=20, seed=1).fit(train)        # doctest: +SKIP
+>>> model.predict_proba(test)                              # doctest: +SKIP
+>>> model.save("lstm.json"); LSTMModel.load("lstm.json")   # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+import json
+import zlib
+from contextlib import contextmanager
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Iterator, Mapping, Sequence
+
+import numpy as np
+
+from recognizer.model import (FILE_FORMAT, FILE_VERSION, UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError,
+                              ModelFileError, normalise_groups, row_priors)
+from recognizer.samples import Samples
+from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
+
+MISSING_VALUE = -1.0  # network input of a missing feature (after standardisation)
+SEQUENCE_KEY: tuple[str, ...] = ("scenario", "recording", "ego_id", "target_id", "goal_index")
+_PREDICT_CHUNK = 256  # sequences per inference batch
+
+
+class LSTMError(ModelError):
+    """The LSTM baseline is misused (bad parameter, no torch, bad sequence, not fitted)."""
+
+
+def _torch():
+    try:
+        import torch
+    except ImportError:
+        raise LSTMError("the lstm model needs PyTorch: pip install 'ogrit-sim[lstm]' (torch==2.13.0)") from None
+    return torch
+
+
+@contextmanager
+def _torch_session(seed: int, num_threads: int | None) -> Iterator[Any]:
+    """torch with a private RNG seeded by ``seed`` and ``num_threads`` intra-op
+    threads; the global RNG state and thread count are restored afterwards."""
+    torch = _torch()
+    previous = torch.get_num_threads()
+    if num_threads is not None:
+        torch.set_num_threads(num_threads)
+    try:
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed)
+            yield torch
+    finally:
+        torch.set_num_threads(previous)
+
+
+@lru_cache(maxsize=1)
+def _network_class():
+    nn = _torch().nn
+
+    class GoalLSTM(nn.Module):
+        """(batch, steps, n_in) standardised inputs -> (batch, steps) logits."""
+
+        def __init__(self, n_in: int, hidden: int, fc: int, dropout: float):
+            super().__init__()
+            self.lstm = nn.LSTM(n_in, hidden, num_layers=1, batch_first=True)
+            self.drop = nn.Dropout(dropout)
+            self.fc = nn.Linear(hidden, fc)
+            self.out = nn.Linear(fc, 1)
+
+        def forward(self, x):
+            h, _ = self.lstm(x)
+            h = self.drop(self.fc(self.drop(h)).relu())
+            return self.out(h).squeeze(-1)
+
+    return GoalLSTM
+
+
+# ------------------------------------------------------------------ sequences
+@dataclass(frozen=True)
+class SequenceIndex:
+    """Rows of a samples table grouped into time-ordered sequences.
+
+    ``order[p]`` is the table row at sorted position ``p``; positions
+    ``starts[s] .. starts[s] + lengths[s] - 1`` are sequence ``s`` in time order;
+    ``sequence[p]`` is the sequence of position ``p``.
+    """
+
+    order: np.ndarray  # (n_rows,) int
+    starts: np.ndarray  # (n_sequences,) int
+    lengths: np.ndarray  # (n_sequences,) int
+    sequence: np.ndarray  # (n_rows,) int
+
+
+def sequence_index(samples: Samples) -> SequenceIndex:
+    """Group rows by :data:`SEQUENCE_KEY` and sort each group by time. Goals that are no
+    scenario goal (``goal_index`` < 0, e.g. online) are told apart by type and position
+    (rounded to 0.1 m). Raises :class:`LSTMError` when a sequence has two rows at one time.
+    """
+    codes = [np.unique(samples[c].astype(str), return_inverse=True)[1].ravel() for c in SEQUENCE_KEY[:-1]]
+    codes.append(np.unique(samples["goal_index"], return_inverse=True)[1].ravel())
+    extra, um = np.zeros(len(samples), dtype=np.int64), np.flatnonzero(samples["goal_index"] < 0)
+    if len(um):
+        tags = [f"{g}@{x:.1f},{y:.1f}" for g, x, y in zip(samples["goal_type"][um], samples["goal_x"][um],
+                                                        samples["goal_y"][um])]
+        extra[um] = np.unique(tags, return_inverse=True)[1].ravel() + 1
+    codes.append(extra)
+    time = samples["time"]
+    order = np.lexsort((time, *reversed(codes)))
+    key = np.column_stack([c[order] for c in codes])
+    new = np.ones(len(order), dtype=bool)
+    new[1:] = np.any(key[1:] != key[:-1], axis=1)
+    dup = np.flatnonzero(~new & np.r_[False, time[order][1:] == time[order][:-1]])
+    if len(dup):
+        r = int(order[dup[0]])
+        who = ", ".join(f"{c}={samples[c][r]!r}" for c in SEQUENCE_KEY)
+        raise LSTMError(f"{samples.source}: rows {int(order[dup[0] - 1])} and {r} are both at time "
+                        f"{samples['time'][r]} s in the sequence {who}; each sequence needs one row per time")
+    starts = np.flatnonzero(new)
+    return SequenceIndex(order, starts, np.diff(np.r_[starts, len(order)]), np.cumsum(new) - 1)
+
+
+def _pad(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Sequences (``starts``, ``lengths``) of ``values`` (n, ...) padded to (b, L, ...) and
+    the (b, L) validity mask; padding is zero (it follows the data, so a causal network's
+    outputs at valid steps do not see it)."""
+    steps = np.arange(int(lengths.max()))
+    valid = steps[None, :] < lengths[:, None]
+    out = values[np.where(valid, starts[:, None] + steps[None, :], 0)]
+    out[~valid] = 0
+    return out, valid
+
+
+# ------------------------------------------------------------------ the model
+class LSTMModel(GoalRecognitionModel):
+    """The LSTM baseline (see the module docstring).
+
+    Args:
+        features: input features (default ``schema.ALL_FEATURES``, as OGRIT).
+        hidden_size: LSTM cell size (paper: 64).
+        fc_size: hidden units of the fully connected layer (paper: 725).
+        dropout: dropout probability before and after the fully connected layer.
+        epochs: most epochs per goal type; ``patience`` epochs without a better
+            monitored loss stop training and the best epoch's weights are kept.
+        batch_size: sequences per Adam step; ``lr`` Adam's learning rate, halved when
+            the monitored loss has not improved for ``lr_patience`` epochs.
+        valid_fraction: fraction of the target trajectories (scenario, recording,
+            target) held out to monitor (validation BCE); 0, or too few
+            trajectories, monitors the training loss instead.
+        seed: seeds weights, dropout, shuffling and the validation split.
+        num_threads: torch intra-op threads inside fit/predict (None: leave as is).
+        priors: per-scenario goal priors, as for every model.
+    """
+
+    name = "lstm"
+
+    def __init__(self, *, features: Sequence[str] | None = None, hidden_size: int = 64, fc_size: int = 725,
+                 dropout: float = 0.2, epochs: int = 100, batch_size: int = 10, lr: float = 1e-3,
+                 patience: int = 10, lr_patience: int = 5, valid_fraction: float = 0.1, seed: int = 0,
+                 num_threads: int | None = 1, priors: Mapping[str, Sequence[float]] | None = None):
+        super().__init__(priors=priors)
+        feats = list(ALL_FEATURES if features is None else features)
+        unknown = [f for f in feats if f not in ALL_FEATURES]
+        if unknown or not feats or len(set(feats)) != len(feats):
+            raise LSTMError(f"lstm: features must be distinct names from schema.ALL_FEATURES; bad: {unknown or feats}")
+        self.features = feats
+        ints = dict(hidden_size=hidden_size, fc_size=fc_size, epochs=epochs, batch_size=batch_size, seed=seed,
+                    patience=patience, lr_patience=lr_patience, num_threads=1 if num_threads is None else num_threads)
+        for pname, v in ints.items():
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < (pname != "seed"):
+                raise LSTMError(f"lstm: {pname} must be an integer >= {int(pname != 'seed')}, got {v!r}")
+            setattr(self, pname, int(v))
+        for pname, v, lo, hi in (("dropout", dropout, 0.0, 1.0), ("valid_fraction", valid_fraction, 0.0, 1.0),
+                                 ("lr", lr, 1e-12, 1e3)):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo <= v < hi:
+                raise LSTMError(f"lstm: {pname} must be a number in [{lo:g}, {hi:g}), got {v!r}")
+            setattr(self, pname, float(v))
+        self.num_threads = None if num_threads is None else int(num_threads)
+        self.mean_: np.ndarray | None = None  # (n_features,) training mean
+        self.std_: np.ndarray | None = None  # (n_features,) training std (1 where constant)
+        self.networks_: dict[str, Any] = {}  # goal type -> torch module
+        self.history_: dict[str, dict[str, Any]] = {}  # goal type -> epochs, best loss, monitor
+
+    # ------------------------------------------------------------ inputs
+    def missing_mask(self, samples: Samples) -> np.ndarray:
+        """(n_rows, n_features) bool: the feature is possibly missing and its indicator is 1."""
+        out = np.zeros((len(samples), len(self.features)), dtype=bool)
+        for j, f in enumerate(self.features):
+            if f in POSSIBLY_MISSING:
+                out[:, j] = samples[POSSIBLY_MISSING[f]] > 0.5
+        return out
+
+    def inputs(self, samples: Samples) -> np.ndarray:
+        """Network input of every row (n_rows, n_features) float32: standardised, missing = -1."""
+        if self.mean_ is None:
+            raise LSTMError("lstm: the model is not fitted (call fit or load first)")
+        z = (samples.matrix(self.features) - self.mean_) / self.std_
+        z[self.missing_mask(samples)] = MISSING_VALUE
+        return z.astype(np.float32)
+
+    def input_sequence(self, samples: Samples, row: int) -> np.ndarray:
+        """The input sequence (steps, n_features) the network reads for row ``row``:
+        that row's sequence up to and including it, in time order."""
+        self._check_row(samples, row)
+        idx = sequence_index(samples)
+        p = int(np.flatnonzero(idx.order == row)[0])
+        return self.inputs(samples)[idx.order[idx.starts[idx.sequence[p]]:p + 1]]
+
+    def _standardisation(self, samples: Samples) -> tuple[np.ndarray, np.ndarray]:
+        X = samples.matrix(self.features)
+        present = ~self.missing_mask(samples)
+        n = np.maximum(present.sum(0), 1)
+        mean = np.where(present, X, 0.0).sum(0) / n
+        std = np.sqrt(np.where(present, (X - mean) ** 2, 0.0).sum(0) / n)
+        return mean, np.where(std > 1e-9, std, 1.0)
+
+    # ------------------------------------------------------------ training
+    def fit(self, samples: Samples, *, valid: Samples | None = None) -> "LSTMModel":
+        """Train one network per goal type on ``samples``; early stopping monitors ``valid``
+        when given, else a held-out ``valid_fraction`` of the training trajectories."""
+        if not len(samples):
+            raise LSTMError(f"lstm: cannot fit on an empty samples table ({samples.source})")
+        if valid is not None and not len(valid):
+            valid = None
+        if valid is None:
+            samples, valid = self._split(samples)
+        self.mean_, self.std_ = self._standardisation(samples)
+        train_data = _Data.build(self, samples)
+        valid_data = _Data.build(self, valid) if valid is not None else None
+        networks, history = {}, {}
+        for gtype in sorted(set(train_data.types.tolist())):
+            seed = int(np.random.SeedSequence([self.seed, zlib.crc32(gtype.encode())]).generate_state(1)[0])
+            with _torch_session(seed, self.num_threads) as torch:
+                net = _network_class()(len(self.features), self.hidden_size, self.fc_size, self.dropout)
+                history[gtype] = self._train_one(torch, net, train_data, valid_data, gtype,
+                                                 np.random.default_rng(seed))
+            networks[gtype] = net.eval()
+        self.networks_, self.history_ = networks, history
+        return self
+
+    def _split(self, samples: Samples) -> tuple[Samples, Samples | None]:
+        """Hold out ``valid_fraction`` of the (scenario, recording, target) trajectories."""
+        traj = [samples[c].astype(str).astype(object) for c in ("scenario", "recording", "target_id")]
+        names, inv = np.unique(traj[0] + "\x1f" + traj[1] + "\x1f" + traj[2], return_inverse=True)
+        if self.valid_fraction == 0 or len(names) < 2:
+            return samples, None
+        n_valid = min(max(int(round(self.valid_fraction * len(names))), 1), len(names) - 1)
+        held = np.zeros(len(names), dtype=bool)
+        held[np.random.default_rng(self.seed).choice(len(names), n_valid, replace=False)] = True
+        return samples.select(~held[inv.ravel()]), samples.select(held[inv.ravel()])
+
+    def _train_one(self, torch, net, train: "_Data", valid: "_Data | None", gtype: str,
+                   rng: np.random.Generator) -> dict[str, Any]:
+        """Adam on masked per-step BCE; returns the training history of ``gtype``."""
+        seqs = train.sequences_of(gtype)
+        vseqs = valid.sequences_of(gtype) if valid is not None else np.zeros(0, dtype=np.int64)
+        monitor = "valid" if len(vseqs) else "train"
+        opt = torch.optim.Adam(net.parameters(), lr=self.lr)
+        sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=0.5, patience=self.lr_patience)
+        best, best_epoch, best_state, stale, epoch = np.inf, 0, None, 0, 0
+        for epoch in range(1, self.epochs + 1):
+            net.train()
+            perm = seqs[rng.permutation(len(seqs))]
+            total, count = 0.0, 0
+            for b in range(0, len(perm), self.batch_size):
+                x, y, m = train.batch(torch, perm[b:b + self.batch_size], gtype)
+                opt.zero_grad()
+                loss_sum = _bce_sum(torch, net(x), y, m)
+                (loss_sum / m.sum()).backward()
+                opt.step()
+                total, count = total + float(loss_sum.detach()), count + int(m.sum())
+            loss = valid.loss(torch, net, vseqs, gtype) if monitor == "valid" else total / max(count, 1)
+            sched.step(loss)
+            if loss < best - 1e-7:
+                best, best_epoch, stale = loss, epoch, 0
+                best_state = {k: v.detach().clone() for k, v in net.state_dict().items()}
+            else:
+                stale += 1
+                if stale >= self.patience:
+                    break
+        if best_state is not None:
+            net.load_state_dict(best_state)
+        if not all(bool(torch.isfinite(w).all()) for w in net.parameters()):
+            raise LSTMError(f"lstm: training the network of goal type {gtype!r} diverged (non-finite weights); "
+                            f"use a smaller lr than {self.lr:g}")
+        return {"epochs": epoch, "best_epoch": best_epoch, "best_loss": float(best) if np.isfinite(best) else None,
+                "monitor": monitor, "n_sequences": int(len(seqs)), "n_valid_sequences": int(len(vseqs))}
+
+    # ------------------------------------------------------------ prediction
+    def _check_fitted(self) -> None:
+        if not self.networks_ or self.mean_ is None:
+            raise LSTMError("lstm: the model is not fitted (call fit or load first)")
+
+    def _check_row(self, samples: Samples, row: int) -> None:
+        if not isinstance(row, (int, np.integer)) or isinstance(row, bool) or not 0 <= row < len(samples):
+            raise LSTMError(f"row {row!r} is not a row of {samples.source} ({len(samples)} rows)")
+
+    def logits(self, samples: Samples) -> np.ndarray:
+        """Network output (logit) of every row (n_rows,) float64; NaN for unseen goal types."""
+        self._check_fitted()
+        if not len(samples):
+            return np.zeros(0)
+        data, sorted_out, out = _Data.build(self, samples), np.full(len(samples), np.nan), np.empty(len(samples))
+        with _torch_session(self.seed, self.num_threads) as torch, torch.no_grad():
+            for gtype, net in self.networks_.items():
+                seqs = data.sequences_of(gtype)
+                seqs = seqs[np.argsort(data.index.lengths[seqs], kind="stable")]  # less padding
+                for b in range(0, len(seqs), _PREDICT_CHUNK):
+                    chunk = seqs[b:b + _PREDICT_CHUNK]
+                    x, _, m = data.batch(torch, chunk, gtype)
+                    pos, _ = _pad(np.arange(len(samples)), data.index.starts[chunk], data.index.lengths[chunk])
+                    sel = m.numpy()
+                    sorted_out[pos[sel]] = net.eval()(x).double().numpy()[sel]
+        out[data.index.order] = sorted_out
+        return out
+
+    def likelihood(self, samples: Samples) -> np.ndarray:
+        """L(o|g) of every row (n_rows,): sigmoid of the network output at the row's step."""
+        z = self.logits(samples)
+        with np.errstate(over="ignore"):
+            lik = 1.0 / (1.0 + np.exp(-z))
+        return np.where(np.isnan(z), UNSEEN_LIKELIHOOD, lik)
+
+    # ------------------------------------------------------------ explanation
+    def attributions(self, samples: Samples, row: int, *, steps: int = 32) -> np.ndarray:
+        """Integrated gradients of row ``row``'s logit per input feature, summed over the
+        steps of its sequence (n_features,). The baseline is the all-zero input (every
+        feature at its training mean, none missing), so the attributions add up to
+        logit(row) - logit(baseline) (up to the ``steps``-point quadrature)."""
+        x = self.input_sequence(samples, row)
+        net = self.networks_[str(samples["goal_type"][row])]
+        with _torch_session(self.seed, self.num_threads) as torch:
+            alphas = (torch.arange(steps, dtype=torch.float32) + 0.5) / steps
+            path = (alphas[:, None, None] * torch.from_numpy(x)[None]).requires_grad_(True)
+            net.eval()(path)[:, -1].sum().backward()
+            grad = path.grad.mean(dim=0).double().numpy()
+        return (grad * x).sum(axis=0)
+
+    def explain(self, samples: Samples, row: int, *, top: int = 3) -> str:
+        """Likelihood and posterior of row ``row`` and the inputs that moved the logit most."""
+        self._check_fitted()
+        self._check_row(samples, row)
+        row, sid, t, gtype = int(row), samples["sample_id"][row], samples["time"][row], str(samples["goal_type"][row])
+        keep = samples["sample_id"] == sid  # the query, plus the history its sequences read
+        same = samples["time"] <= t
+        for c in SEQUENCE_KEY[:-1]:
+            same &= samples[c] == samples[c][row]
+        sub = samples.select(keep | same)  # rows stay in table order
+        r = int(np.flatnonzero(np.flatnonzero(keep | same) == row)[0])
+        in_query = sub["sample_id"] == sid
+        query = sub.select(in_query)
+        prior = row_priors(query, self.priors)
+        lik = self.likelihood(sub)[in_query]
+        prob, fallback = normalise_groups(lik * prior, np.zeros(len(query), dtype=np.int64))
+        q = int(np.flatnonzero(np.flatnonzero(keep) == row)[0])
+        goal = f"{gtype} (goal {samples['goal_index'][row]}) has likelihood {lik[q]:.4g}"
+        if gtype not in self.networks_:
+            head = f"{goal} because no LSTM was trained for goal type {gtype}"
+        else:
+            attr = self.attributions(sub, r)
+            order = [j for j in np.argsort(-np.abs(attr), kind="stable")[:top] if abs(attr[j]) > 5e-4]
+            parts = ", ".join(f"{self.features[j].replace('_', '-')} ({attr[j]:+.3g})" for j in order)
+            head = (f"{goal} from the LSTM of goal type {gtype} over {len(self.input_sequence(sub, r))} "
+                    f"observation(s) up to t = {t:.4g} s; an LSTM is not interpretable: " +
+                    (f"the inputs that moved its logit most from the training-mean input (integrated gradients) "
+                     f"are {parts}" if parts else "no input moved its logit from the training-mean input"))
+        tail = (f"posterior probability {prob[q]:.4g} among the {len(query)} goals of sample {sid} "
+                f"(prior weight {prior[q]:.4g})")
+        if fallback[q]:
+            tail += "; every goal of this sample has likelihood x prior 0, so the posterior is uniform"
+        return f"{head}; {tail}."
+
+    # ------------------------------------------------------------ files
+    def _state(self) -> dict[str, Any]:
+        self._check_fitted()
+        nets = {}
+        for gtype, net in self.networks_.items():
+            tensors = {k: {"shape": list(v.shape), "data": base64.b64encode(
+                v.detach().numpy().astype("<f4").tobytes()).decode("ascii")} for k, v in net.state_dict().items()}
+            nets[gtype] = {"tensors": tensors, "history": self.history_.get(gtype, {})}
+        return {"mean": self.mean_.tolist(), "std": self.std_.tolist(), "networks": nets}
+
+    def _set_state(self, state: Mapping[str, Any], source: str) -> None:
+        if not isinstance(state, Mapping) or not {"mean", "std", "networks"} <= set(state):
+            raise ModelFileError(f"{source}: the lstm state must be an object with 'mean', 'std' and 'networks'")
+        n = len(self.features)
+        try:
+            mean, std = np.asarray(state["mean"], dtype=float), np.asarray(state["std"], dtype=float)
+        except (TypeError, ValueError):
+            raise ModelFileError(f"{source}: lstm 'mean'/'std' are not lists of numbers") from None
+        if mean.shape != (n,) or std.shape != (n,) or not np.all(np.isfinite(mean)) or not np.all(std > 0):
+            raise ModelFileError(f"{source}: lstm 'mean'/'std' must be {n} finite numbers (std > 0), one per "
+                                 "feature")
+        nets = state["networks"]
+        if not isinstance(nets, Mapping) or not nets:
+            raise ModelFileError(f"{source}: lstm 'networks' must be a non-empty object")
+        networks, history = {}, {}
+        with _torch_session(self.seed, self.num_threads) as torch:
+            for gtype, d in nets.items():
+                net = _network_class()(n, self.hidden_size, self.fc_size, self.dropout)
+                net.load_state_dict(_decode_tensors(torch, net, d, f"{source}: network {gtype!r}"))
+                networks[str(gtype)] = net.eval()
+                history[str(gtype)] = dict(d["history"]) if isinstance(d.get("history"), Mapping) else {}
+        self.mean_, self.std_, self.networks_, self.history_ = mean, std, networks, history
+
+    @classmethod
+    def load(cls, path: str | Path) -> "LSTMModel":
+        """Read an LSTM written by :meth:`save` (works without the model registry)."""
+        path = Path(path)
+        if not path.is_file():
+            raise ModelFileError(f"{path}: no such model file")
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise ModelFileError(f"{path}: corrupt or truncated model file (not valid JSON: {e})") from None
+        return cls.from_dict(data, str(path))
+
+    @classmethod
+    def from_dict(cls, data: Any, source: str = "<model>") -> "LSTMModel":
+        """Rebuild from :meth:`to_dict` output (the project's versioned envelope)."""
+        if not isinstance(data, dict) or data.get("format") != FILE_FORMAT:
+            raise ModelFileError(f'{source}: not an ogrit-sim model file (no "format": "{FILE_FORMAT}")')
+        if data.get("version") != FILE_VERSION:
+            raise ModelFileError(f"{source}: model file version {data.get('version')!r} is not supported "
+                                 f"(this ogrit-sim reads version {FILE_VERSION})")
+        if data.get("model") != cls.name:
+            raise ModelFileError(f"{source}: a {data.get('model')!r} model file, not an lstm one")
+        if not isinstance(data.get("params"), dict) or "trees" not in data:
+            raise ModelFileError(f"{source}: model file lacks an object 'params' or the key 'trees'")
+        try:
+            model = cls(**data["params"])
+        except (ModelError, TypeError, ValueError) as e:
+            raise ModelFileError(f"{source}: bad lstm parameters: {e}") from None
+        model._set_state(data["trees"], source)
+        return model
+
+
+def _bce_sum(torch, logits, y, m):
+    """Sum over the steps where ``m`` of the BCE of ``logits`` against ``y``."""
+    loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, y, reduction="none")
+    return (loss * m).sum()
+
+
+def _decode_tensors(torch, net, d: Any, where: str) -> dict[str, Any]:
+    """State dict of ``net`` from ``d["tensors"]`` (base64 float32), checked name by name."""
+    tensors = d.get("tensors") if isinstance(d, Mapping) else None
+    expected, out = net.state_dict(), {}
+    if not isinstance(tensors, Mapping) or set(tensors) != set(expected):
+        got = sorted(tensors) if isinstance(tensors, Mapping) else tensors
+        raise ModelFileError(f"{where}: tensors must be {sorted(expected)}, got {got!r}")
+    for k, ref in expected.items():
+        item, shape = tensors[k], list(ref.shape)
+        if not isinstance(item, Mapping) or item.get("shape") != shape or not isinstance(item.get("data"), str):
+            raise ModelFileError(f"{where}: tensor {k!r} must have shape {shape} and base64 'data' "
+                                 "(do the file's params match its tensors?)")
+        try:
+            raw = base64.b64decode(item["data"], validate=True)
+        except (binascii.Error, ValueError):
+            raise ModelFileError(f"{where}: tensor {k!r} is not valid base64") from None
+        a = np.frombuffer(raw, dtype="<f4") if len(raw) == 4 * ref.numel() else None
+        if a is None or not np.all(np.isfinite(a)):
+            raise ModelFileError(f"{where}: tensor {k!r} holds {len(raw)} bytes, expected {ref.numel()} finite "
+                                 "float32 values (truncated or corrupt)")
+        out[k] = torch.from_numpy(a.astype(np.float32).reshape(shape))
+    return out
+
+
+@dataclass(frozen=True)
+class _Data:
+    """A samples table as network inputs, ordered by :func:`sequence_index`."""
+
+    index: SequenceIndex
+    x: np.ndarray  # (n_rows, n_features) float32, sorted positions
+    y: np.ndarray  # (n_rows,) float32 labels
+    types: np.ndarray  # (n_rows,) goal type (str)
+
+    @classmethod
+    def build(cls, model: LSTMModel, samples: Samples) -> "_Data":
+        idx = sequence_index(samples)
+        o = idx.order
+        return cls(idx, model.inputs(samples)[o], samples["label"][o].astype(np.float32),
+                   samples["goal_type"].astype(str)[o])
+
+    def sequences_of(self, gtype: str) -> np.ndarray:
+        """Sequences with at least one row of goal type ``gtype`` (sorted ids)."""
+        return np.unique(self.index.sequence[self.types == gtype])
+
+    def batch(self, torch, seqs: np.ndarray, gtype: str):
+        """(x (b, L, F), y (b, L), mask (b, L)) tensors; the mask selects ``gtype``'s rows."""
+        starts, lengths = self.index.starts[seqs], self.index.lengths[seqs]
+        x, valid = _pad(self.x, starts, lengths)
+        y, _ = _pad(self.y, starts, lengths)
+        t, _ = _pad(self.types, starts, lengths)
+        m = valid & (t == gtype)
+        return torch.from_numpy(x), torch.from_numpy(y), torch.from_numpy(m)
+
+    def loss(self, torch, net, seqs: np.ndarray, gtype: str) -> float:
+        """Mean per-step BCE of ``net`` over ``seqs`` (evaluation mode, no gradient)."""
+        total, count = 0.0, 0
+        with torch.no_grad():
+            for b in range(0, len(seqs), _PREDICT_CHUNK):
+                x, y, m = self.batch(torch, seqs[b:b + _PREDICT_CHUNK], gtype)
+                total, count = total + float(_bce_sum(torch, net.eval()(x), y, m)), count + int(m.sum())
+        return total / max(count, 1)

@@ -1,0 +1,253 @@
+"""The LSTM baseline: sequences built from a samples table (grouping, time order,
+missing = -1), learning a separable toy problem, posteriors, determinism, files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from recognizer.model import GoalRecognitionModel, ModelFileError, UNSEEN_LIKELIHOOD
+from recognizer.samples import COLUMNS, Samples
+from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
+
+torch = pytest.importorskip("torch")
+
+from recognizer.baselines.lstm import MISSING_VALUE, LSTMError, LSTMModel, sequence_index  # noqa: E402
+
+TINY = dict(hidden_size=8, fc_size=16, epochs=30, lr=1e-2, batch_size=10, seed=3)
+
+
+# ----------------------------------------------------------------- tables
+def table(rows: list[dict]) -> Samples:
+    """A valid Samples table; every column a row does not name gets a constant."""
+    defaults = {"sample_id": 0, "scenario": "toyville", "recording": "00", "ego_id": "ego", "target_id": "t0",
+                "time": 0.0, "fraction": 0.5, "goal_index": 0, "goal_type": "straight-on", "goal_x": 0.0,
+                "goal_y": 0.0, "label": False, **{f: 0.0 for f in ALL_FEATURES}, "speed": 8.0}
+    cols = {c: [{**defaults, **r}[c] for r in rows] for c in COLUMNS}
+    return Samples(cols, source="<lstm test>")
+
+
+def toy(n_targets: int, seed: int, steps: int = 4, gtype: str = "straight-on", prefix: str = "t") -> Samples:
+    """Two goals per query; the true goal has angle_to_goal ~ 0, the other ~ 1 rad."""
+    rng = np.random.default_rng(seed)
+    rows, sid = [], 0
+    for k in range(n_targets):
+        true = k % 2
+        for step in range(steps):
+            for g in range(2):
+                angle = rng.normal(0.0, 0.1) + (0.0 if g == true else 1.0)
+                rows.append({"sample_id": sid, "target_id": f"{prefix}{k}", "time": float(step), "goal_index": g,
+                             "goal_type": gtype, "label": g == true, "angle_to_goal": angle,
+                             "speed": rng.uniform(5.0, 10.0)})
+            sid += 1
+    return table(rows)
+
+
+@pytest.fixture(scope="module")
+def toy_model() -> LSTMModel:
+    return LSTMModel(**TINY).fit(toy(30, seed=0))
+
+
+# ----------------------------------------------------------------- interface
+def test_module_imports_without_torch():
+    code = ("import sys; sys.modules['torch'] = None\n"
+            "from recognizer.baselines import LSTMModel, LSTMError\n"
+            "m = LSTMModel(hidden_size=4)\n"
+            "try:\n    m.likelihood(None)\nexcept LSTMError as e:\n    print('refused:', e)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert "refused" in out.stdout and "not fitted" in out.stdout
+    code = ("import sys; sys.modules['torch'] = None\n"
+            "from recognizer.baselines.lstm import _torch\n_torch()\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode != 0 and "ogrit-sim[lstm]" in out.stderr
+
+
+def test_is_a_goal_recognition_model_with_paper_defaults():
+    m = LSTMModel()
+    assert isinstance(m, GoalRecognitionModel) and m.name == "lstm"
+    p = m.get_params()
+    assert (p["hidden_size"], p["fc_size"], p["batch_size"], p["lr"], p["dropout"], p["epochs"]) == \
+        (64, 725, 10, 1e-3, 0.2, 100)
+    assert p["features"] == list(ALL_FEATURES)
+
+
+@pytest.mark.parametrize("params, word", [({"hidden_size": 0}, "hidden_size"), ({"lr": -1.0}, "lr"),
+                                          ({"dropout": 1.0}, "dropout"), ({"seed": -2}, "seed"),
+                                          ({"features": ["speed", "wingspan"]}, "wingspan"),
+                                          ({"epochs": 2.5}, "epochs")])
+def test_bad_parameters_are_named(params, word):
+    with pytest.raises(LSTMError, match=word):
+        LSTMModel(**params)
+
+
+def test_not_fitted_and_bad_row(toy_model):
+    s = toy(2, seed=1)
+    with pytest.raises(LSTMError, match="not fitted"):
+        LSTMModel().predict_proba(s)
+    with pytest.raises(LSTMError, match="row 999 is not a row"):
+        toy_model.explain(s, 999)
+
+
+# ----------------------------------------------------------------- sequences
+def test_sequences_are_grouped_by_key_and_ordered_by_time():
+    # speed encodes (target, goal, time) so each input row can be traced back
+    rows = [{"sample_id": 10 * t + 100 * k, "target_id": f"v{k}", "ego_id": "e", "goal_index": g,
+             "time": float(t), "speed": 100.0 * k + 10.0 * g + t, "label": g == 0}
+            for k in range(2) for t in range(4) for g in range(2)]
+    rows.append({"sample_id": 999, "target_id": "v0", "ego_id": "other-ego", "time": 9.0, "speed": 7.0})
+    perm = np.random.default_rng(5).permutation(len(rows))
+    s = table([rows[i] for i in perm])
+    idx = sequence_index(s)
+    assert sorted(idx.lengths.tolist()) == [1, 4, 4, 4, 4]
+    for start, n in zip(idx.starts, idx.lengths):
+        rows_of = idx.order[start:start + n]
+        assert len({(s["target_id"][r], s["ego_id"][r], s["goal_index"][r]) for r in rows_of}) == 1
+        assert np.all(np.diff(s["time"][rows_of]) > 0)
+    m = LSTMModel(features=["speed"], **TINY).fit(s)
+    row = int(np.flatnonzero((s["target_id"] == "v1") & (s["goal_index"] == 1) & (s["time"] == 2.0))[0])
+    seq = m.input_sequence(s, row)[:, 0]
+    np.testing.assert_allclose(seq * m.std_[0] + m.mean_[0], [110.0, 111.0, 112.0], rtol=1e-5)
+    lone = int(np.flatnonzero(s["ego_id"] == "other-ego")[0])
+    assert m.input_sequence(s, lone).shape == (1, 1)  # another ego's view is another sequence
+
+
+def test_duplicate_time_in_a_sequence_is_a_clear_error():
+    s = table([{"target_id": "v7", "time": 1.0}, {"target_id": "v7", "time": 1.0, "sample_id": 1}])
+    with pytest.raises(LSTMError, match=r"rows 0 and 1 are both at time 1.0 s.*target_id='v7'"):
+        sequence_index(s)
+    # goals that are no scenario goal (goal_index -1, as online) are told apart by type and position
+    unmatched = [{"goal_index": -1, "goal_x": x, "time": t} for t in (0.0, 1.0) for x in (5.0, 40.0)]
+    assert sorted(sequence_index(table(unmatched)).lengths.tolist()) == [2, 2]
+    with pytest.raises(LSTMError, match="both at time 0.0 s"):
+        sequence_index(table(unmatched + [{"goal_index": -1, "goal_x": 5.0, "time": 0.0}]))
+
+
+def test_missing_features_are_fed_as_minus_one():
+    rows = [{"sample_id": i, "time": float(i), "vehicle_in_front_dist": 10.0 + i, "vehicle_in_front_speed": 5.0,
+             "label": i % 2 == 0} for i in range(4)]
+    # hidden ground truth: a huge value the ego cannot see must not reach the network
+    rows.append({"sample_id": 4, "time": 4.0, "vehicle_in_front_missing": 1.0, "vehicle_in_front_dist": 1000.0,
+                 "vehicle_in_front_speed": 99.0, "label": True})
+    s = table(rows)
+    m = LSTMModel(**{**TINY, "epochs": 1}).fit(s, valid=s)
+    x = m.input_sequence(s, 4)
+    assert x.shape == (5, len(ALL_FEATURES))
+    col = {f: j for j, f in enumerate(m.features)}
+    hidden = [f for f, ind in POSSIBLY_MISSING.items() if ind == "vehicle_in_front_missing"]
+    assert sorted(hidden) == ["vehicle_in_front_dist", "vehicle_in_front_speed"]
+    for f in hidden:
+        assert x[-1, col[f]] == MISSING_VALUE
+        assert np.all(x[:-1, col[f]] != MISSING_VALUE)
+    assert x[-1, col["vehicle_in_front_missing"]] > 0  # the indicator itself is an ordinary input
+    assert m.mean_[col["vehicle_in_front_dist"]] == pytest.approx(11.5)  # statistics ignore missing values
+    np.testing.assert_allclose(x[:-1, col["vehicle_in_front_dist"]] * m.std_[col["vehicle_in_front_dist"]] + 11.5,
+                               [10.0, 11.0, 12.0, 13.0], rtol=1e-5)
+
+
+# ----------------------------------------------------------------- learning
+def test_learns_a_separable_toy_problem(toy_model):
+    test = toy(10, seed=42, prefix="test")
+    p = toy_model.predict_proba(test)
+    assert p[test["label"]].mean() > 0.9
+    assert toy_model.history_["straight-on"]["monitor"] == "valid"
+    assert set(toy_model.networks_) == {"straight-on"}
+
+
+def test_prediction_of_a_row_only_depends_on_its_past(toy_model):
+    s = toy(6, seed=7)
+    full = toy_model.likelihood(s)
+    early = s["time"] <= 1.0
+    np.testing.assert_allclose(toy_model.likelihood(s.select(early)), full[early], rtol=1e-6, atol=1e-9)
+    perm = np.random.default_rng(0).permutation(len(s))
+    np.testing.assert_allclose(toy_model.likelihood(s.select(perm)), full[perm], rtol=1e-6, atol=1e-9)
+
+
+def test_predict_proba_sums_to_one_per_query_with_unseen_goal_type(toy_model):
+    s = toy(4, seed=3)
+    rows = [{k: s[k][r] for k in COLUMNS} for r in range(len(s))]
+    extra = [{**r, "goal_index": 2, "goal_type": "u-turn", "label": False} for r in rows if r["goal_index"] == 0]
+    s3 = table(rows + extra)
+    lik = toy_model.likelihood(s3)
+    assert np.all(lik[s3["goal_type"] == "u-turn"] == UNSEEN_LIKELIHOOD)
+    p = toy_model.predict_proba(s3)
+    sums = np.bincount(s3.group_index()[1], weights=p)
+    np.testing.assert_allclose(sums, 1.0, atol=1e-12)
+    assert np.all(np.isfinite(p)) and np.all(p >= 0)
+
+
+def test_one_network_per_goal_type():
+    parts = [toy(6, seed=1, gtype="exit-left", prefix="a"), toy(6, seed=2, gtype="exit-right", prefix="b")]
+    m = LSTMModel(**{**TINY, "epochs": 2}).fit(Samples.concat(parts))
+    assert sorted(m.networks_) == ["exit-left", "exit-right"]
+    assert all(h["epochs"] == 2 for h in m.history_.values())
+
+
+def test_same_seed_same_predictions_and_global_torch_state_untouched():
+    s = toy(8, seed=11)
+    threads, rng_state = torch.get_num_threads(), torch.get_rng_state()
+    params = {**TINY, "epochs": 5}
+    a = LSTMModel(**params).fit(s).likelihood(s)
+    assert torch.get_num_threads() == threads and torch.equal(torch.get_rng_state(), rng_state)
+    b = LSTMModel(**params).fit(s).likelihood(s)
+    c = LSTMModel(**{**params, "seed": 4}).fit(s).likelihood(s)
+    np.testing.assert_array_equal(a, b)
+    assert not np.allclose(a, c)
+
+
+def test_explain_names_the_deciding_input(toy_model):
+    s = toy(2, seed=9)
+    row = int(np.flatnonzero((s["time"] == 3.0) & ~s["label"])[0])
+    text = toy_model.explain(s, row)
+    lik = toy_model.likelihood(s)[row]
+    assert "not interpretable" in text and f"likelihood {lik:.4g}" in text and "4 observation(s)" in text
+    assert "angle-to-goal (-" in text  # a wrong goal's large angle lowered its likelihood
+    attr = toy_model.attributions(s, row, steps=256)
+    x = toy_model.input_sequence(s, row)
+    with torch.no_grad():
+        base = float(toy_model.networks_["straight-on"](torch.zeros((1,) + x.shape))[0, -1])
+    assert attr.sum() == pytest.approx(toy_model.logits(s)[row] - base, rel=0.05, abs=0.05)  # completeness
+
+
+# ----------------------------------------------------------------- files
+def test_save_load_round_trip(toy_model, tmp_path):
+    s = toy(4, seed=5)
+    path = toy_model.save(tmp_path / "sub" / "lstm.json")
+    doc = json.loads(path.read_text())
+    assert (doc["format"], doc["version"], doc["model"]) == ("ogrit-sim-model", 1, "lstm")
+    assert doc["params"]["hidden_size"] == 8
+    back = LSTMModel.load(path)
+    np.testing.assert_array_equal(back.predict_proba(s), toy_model.predict_proba(s))
+    assert back.history_ == toy_model.history_
+    assert not list(path.parent.glob("*.tmp"))
+
+
+def test_corrupt_files_are_clear_errors(toy_model, tmp_path):
+    good = json.loads(toy_model.save(tmp_path / "good.json").read_text())
+    (tmp_path / "trunc.json").write_text(json.dumps(good)[:500])
+    with pytest.raises(ModelFileError, match="trunc.json: corrupt or truncated"):
+        LSTMModel.load(tmp_path / "trunc.json")
+    with pytest.raises(ModelFileError, match="no such model file"):
+        LSTMModel.load(tmp_path / "absent.json")
+    cases = {
+        "other.json": ({**good, "model": "ogrit"}, "'ogrit' model file, not an lstm"),
+        "version.json": ({**good, "version": 7}, "version 7 is not supported"),
+        "params.json": ({**good, "params": {**good["params"], "hidden_size": 9}}, "must have shape"),
+        "unknown.json": ({**good, "params": {**good["params"], "depth": 3}}, "bad lstm parameters"),
+        "stats.json": ({**good, "trees": {**good["trees"], "mean": [0.0]}}, "'mean'/'std' must be 19"),
+    }
+    net = good["trees"]["networks"]["straight-on"]["tensors"]
+    cut = {**net, "fc.bias": {**net["fc.bias"], "data": net["fc.bias"]["data"][:8]}}
+    bad64 = {**net, "fc.bias": {**net["fc.bias"], "data": "@@@@"}}
+    for name, tensors, word in (("cut.json", cut, "'fc.bias' holds 6 bytes, expected 16"),
+                                ("b64.json", bad64, "not valid base64")):
+        trees = {**good["trees"], "networks": {"straight-on": {"tensors": tensors}}}
+        cases[name] = ({**good, "trees": trees}, word)
+    for name, (doc, word) in cases.items():
+        (tmp_path / name).write_text(json.dumps(doc))
+        with pytest.raises(ModelFileError, match=word):
+            LSTMModel.load(tmp_path / name)
