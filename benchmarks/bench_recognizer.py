@@ -1,0 +1,171 @@
+"""Speed of the online recognizer: ms per target vehicle, with the breakdown.
+
+For each scenario (heckstrasse, bendplatz, neuweiler by default) 30 vehicles drive along
+random lane routes (seeded) at 25 Hz; once per second several egos call
+``Recognizer.infer`` (the ego's occlusion computation included). The time of one call
+divided by its number of targets is one measurement; the static caches of the map (goal
+search, lane paths, crossings) are warmed first. The first ego at a time also pays
+for the goals and base features of every target (they are shared by the later egos), so
+both the "first ego" and the "all egos" figures are printed. The occlusion detector is
+also timed alone (ms per ego). Target: <= 2.6 ms median per target (the paper's Python:
+26 ms); occlusion <= 1 ms per ego.
+
+    python benchmarks/bench_recognizer.py [--model MODEL.json] [--seconds 6] [--egos 3] [--cpu]
+
+Without ``--model`` an OGRIT model trained on synthetic samples (seeded) is used.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from ogrit_sim.scenario import GOAL_TYPES, load_scenario
+from recognizer.frame import Frame
+from recognizer.map import RoadMap
+from recognizer.pipeline import STAGES, Recognizer
+from recognizer.samples import Samples
+from recognizer.schema import ALL_FEATURES, FEATURE_KIND
+
+
+def synthetic_model(seed: int = 0):
+    """An OGRIT model fitted on random samples whose true goal has a small angle_to_goal."""
+    from recognizer.model import make_model
+
+    rng = np.random.default_rng(seed)
+    nq, k = 600, 3
+    n = nq * k
+    cols = {}
+    for f in ALL_FEATURES:
+        kind = FEATURE_KIND[f]
+        cols[f] = ((rng.random(n) < 0.4).astype(float) if kind == "binary" else
+                   rng.integers(0, 5, n).astype(float) if kind == "integer" else rng.normal(0, 1, n) * 10)
+    label = np.tile(np.arange(k), nq) == np.repeat(rng.integers(0, k, nq), k)
+    cols["angle_to_goal"] = np.where(label, rng.normal(0, 0.2, n), rng.normal(0, 1.5, n))
+    cols.update(sample_id=np.repeat(np.arange(nq), k), label=label, goal_type=rng.choice(GOAL_TYPES, n),
+                scenario=np.full(n, "synthetic"), recording=np.full(n, "0"), ego_id=np.full(n, "e"),
+                target_id=np.full(n, "t"), time=np.zeros(n), fraction=np.zeros(n),
+                goal_index=np.tile(np.arange(k), nq), goal_x=np.zeros(n), goal_y=np.zeros(n))
+    return make_model("ogrit").fit(Samples(cols))
+
+
+class Traffic:
+    """Vehicles driving at constant speed along random lane routes of a map (seeded)."""
+
+    def __init__(self, road_map: RoadMap, n: int, seed: int):
+        rng = np.random.default_rng(seed)
+        lanes = [i for i in road_map.lane_ids if road_map.lane(i).allows_cars and not road_map.lane(i).is_internal
+                 and road_map.lane(i).length > 10]
+        self.m = road_map
+        self.routes, self.s0, self.v = [], [], []
+        for k in range(n):
+            route = [lanes[int(rng.integers(len(lanes)))]]
+            for _ in range(8):
+                succ = road_map.successors(route[-1])
+                if not succ:
+                    break
+                route.append(succ[int(rng.integers(len(succ)))])
+            self.routes.append(route)
+            self.s0.append(float(rng.uniform(0, road_map.lane(route[0]).length)))
+            self.v.append(float(rng.uniform(4, 12)))
+        self.cls = np.array(["truck_bus" if k % 10 == 9 else "car" for k in range(n)], dtype=object)
+
+    def _pose(self, k: int, t: float) -> tuple[float, float, float, str]:
+        s = self.s0[k] + self.v[k] * t
+        route = self.routes[k]
+        for i, lane in enumerate(route):
+            length = self.m.lane(lane).length
+            if s <= length or i == len(route) - 1:
+                s = min(s, length)
+                x, y = self.m.point_at(lane, s)
+                return x, y, self.m.heading_at(lane, s), lane
+            s -= length
+        raise AssertionError("unreachable")
+
+    def frame(self, t: float) -> Frame:
+        n = len(self.routes)
+        poses = [self._pose(k, t) for k in range(n)]
+        x, y, h, lane = (np.array(c) for c in zip(*poses))
+        big = self.cls == "truck_bus"
+        return Frame(t, np.array([f"v{k}" for k in range(n)], dtype=object), x.astype(float), y.astype(float),
+                     h.astype(float), np.array(self.v), np.zeros(n), np.where(big, 10.0, 4.5),
+                     np.where(big, 2.5, 1.8), self.cls, lane.astype(object))
+
+
+def bench_scenario(name: str, model, *, seconds: float, egos: int, seed: int, clock=time.perf_counter) -> dict:
+    sc = load_scenario(name)
+    m = RoadMap.from_scenario(sc)
+    traffic = Traffic(m, 30, seed)
+    rec = Recognizer(model, m, sc, clock=clock)
+    rng = np.random.default_rng(seed)
+    first, every, occ_ms, stages = [], [], [], {k: [] for k in STAGES}
+    # warm the static caches (goal search, lane paths, crossings: the map is static) as after the
+    # first seconds of a run; the per-time work (occlusion, features, trees) is what gets timed
+    warm = Recognizer(model, m, sc, clock=clock)
+    for i in range(0, int(seconds * 25) + 1, 25):
+        warm.observe(traffic.frame(i / 25.0))
+        for e in range(0, 30, 10):
+            warm.infer(f"v{e}")
+    for i in range(int(seconds * 25) + 1):
+        t = i / 25.0
+        frame = traffic.frame(t)
+        rec.observe(frame)
+        if i % 25 or t < 1.0:
+            continue
+        for j, ego in enumerate(rng.choice(len(frame), size=egos, replace=False)):
+            ego = f"v{ego}"
+            t0 = clock()
+            rec.detector.for_frame(frame, ego).region  # occlusion alone, region included
+            occ_ms.append((clock() - t0) * 1e3)
+            t0 = clock()
+            res = rec.infer(ego)
+            dt = (clock() - t0) * 1e3
+            if not res:
+                continue
+            per = dt / len(res)
+            (first if j == 0 else every).append(per)
+            for k in STAGES:
+                stages[k].append(rec.last_timing_ms[k] / len(res))
+    every = first + every
+    return {"scenario": name, "first": np.array(first), "all": np.array(every), "occ": np.array(occ_ms),
+            "stages": {k: np.array(v) for k, v in stages.items()}, "targets": len(res) if res else 0}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenarios", nargs="+", default=["heckstrasse", "bendplatz", "neuweiler"])
+    ap.add_argument("--model", help="a model file (default: OGRIT trained on synthetic samples)")
+    ap.add_argument("--seconds", type=float, default=6.0)
+    ap.add_argument("--egos", type=int, default=3)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--cpu", action="store_true", help="CPU time of this process instead of wall time "
+                    "(steadier on a busy machine)")
+    args = ap.parse_args(argv)
+    clock = time.process_time if args.cpu else time.perf_counter
+    if args.model:
+        from recognizer.model import load_model
+
+        model = load_model(args.model)
+    else:
+        model = synthetic_model(args.seed)
+    print(f"model: {args.model or 'ogrit on synthetic samples'}; 30 vehicles, {args.egos} egos per second; "
+          f"{'CPU' if args.cpu else 'wall'} time")
+    print(f"{'scenario':12s} {'first ego ms/target':>22s} {'all egos ms/target':>22s} {'occlusion ms/ego':>20s}"
+          f"   breakdown per target, median ms ({', '.join(STAGES)})")
+    everything = []
+    for name in args.scenarios:
+        r = bench_scenario(name, model, seconds=args.seconds, egos=args.egos, seed=args.seed, clock=clock)
+        everything.append(r["all"])
+        fmt = lambda a: f"{np.median(a):6.2f} (p95 {np.percentile(a, 95):5.2f})" if len(a) else "     -"  # noqa: E731
+        br = ", ".join(f"{np.median(r['stages'][k]):.3f}" for k in STAGES)
+        print(f"{name:12s} {fmt(r['first']):>22s} {fmt(r['all']):>22s} {fmt(r['occ']):>20s}   {br}")
+    a = np.concatenate(everything)
+    print(f"overall: median {np.median(a):.2f} ms per target, p95 {np.percentile(a, 95):.2f} ms "
+          f"({len(a)} inferences; target <= 2.6 ms)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,341 @@
+"""Static lane geometry for feature extraction, cached per map: lane polygons, goal-path
+midlines, the lanes crossing a junction path (for oncoming vehicles), and the traffic of
+one frame placed on its lanes.
+
+Built on the public data of :class:`~recognizer.map.RoadMap` (lane shapes, widths, the
+lane graph, connections and right of way); nothing here depends on SUMO lane id formats.
+"""
+
+from __future__ import annotations
+
+import weakref
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import shapely
+import shapely.ops
+
+from recognizer.frame import Frame
+from recognizer.map import RoadMap, angle_diff
+
+_SHARED: "weakref.WeakKeyDictionary[RoadMap, LaneGeometry]" = weakref.WeakKeyDictionary()
+IGNORED_CLASSES = ("pedestrian", "parked")  # not traffic for the base features (as in the reference)
+UPSTREAM_RANGE = 100.0  # [m] how far oncoming lanes are traced back from the crossing point
+MIN_CROSSING_AREA = 1.0  # [m^2] overlap that makes two junction paths cross
+
+
+# --------------------------------------------------------------------------- traffic of one frame
+
+@dataclass(frozen=True, eq=False)
+class Scene:
+    """Vehicles of one frame (pedestrians and parked vehicles left out): ``ids`` (n,),
+    ``xy`` (n, 2) [m], ``heading`` [rad], ``speed`` [m/s], best ``lane`` ('' if none) and the
+    position ``s`` [m] along it."""
+
+    time: float
+    ids: np.ndarray
+    xy: np.ndarray
+    heading: np.ndarray
+    speed: np.ndarray
+    lane: np.ndarray
+    s: np.ndarray
+
+
+def build_scene(road_map: RoadMap, frame: Frame) -> Scene:
+    """Place the frame's vehicles on lanes: the frame's lane id when the map knows it, else the
+    nearest driving lane within 3 m and pi/4 of the heading."""
+    keep = ~np.isin(frame.cls.astype(str), IGNORED_CLASSES)
+    f = frame.subset(keep)
+    xy = np.stack([f.x, f.y], axis=1) if len(f) else np.zeros((0, 2))
+    lane = np.array([ln if ln and ln in road_map else "" for ln in f.lane.astype(str)], dtype=object)
+    miss = np.flatnonzero(lane == "")
+    if len(miss):
+        found = road_map.nearest_lanes(xy[miss], f.heading[miss])
+        for i, cand in zip(miss, found):
+            lane[i] = cand[0] if cand else ""
+    s = np.zeros(len(f))
+    for ln in set(lane.tolist()) - {""}:
+        idx = np.flatnonzero(lane == ln)
+        s[idx] = road_map.project_many(ln, xy[idx])[0]
+    return Scene(float(frame.time), f.ids.astype(str).astype(object), xy, f.heading.copy(),
+                 f.speed.copy(), lane, s)
+
+
+# --------------------------------------------------------------------------- goal paths
+
+@dataclass(frozen=True, eq=False)
+class PathInfo:
+    """A goal's lane path as one midline.
+
+    ``midline_lanes``: the path without lanes left by a lane change; ``lane_offset``: for every
+    path lane, where its start lies along the midline [m] (a lane left by a lane change gets
+    the offset of the lane it changes to); ``polygon``: union of the path lanes' areas.
+    """
+
+    lane_path: tuple[str, ...]
+    midline_lanes: tuple[str, ...]
+    has_lane_change: bool
+    lane_offset: dict
+    midline: shapely.LineString
+    polygon: shapely.Geometry
+    midline_lengths: tuple[float, ...] = ()
+
+    def goal_s(self, road_map: RoadMap, goal_xy) -> float:
+        """Position [m] of the goal point along the midline (projected on the last lane)."""
+        last = self.midline_lanes[-1]
+        return self.lane_offset[last] + road_map.project(last, goal_xy)[0]
+
+    def lanes_between(self, s0: float, s1: float) -> tuple[str, ...]:
+        """Midline lanes overlapping the stretch [s0, s1] [m] of the midline."""
+        out = []
+        for lid, length in zip(self.midline_lanes, self.midline_lengths):
+            a = self.lane_offset[lid]
+            if a < s1 and a + length > s0:
+                out.append(lid)
+        return tuple(out)
+
+    @cached_property
+    def _cum(self) -> tuple[np.ndarray, np.ndarray]:
+        xy = shapely.get_coordinates(self.midline)
+        return xy, np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+
+    def midline_between(self, s0: float, s1: float) -> shapely.LineString | None:
+        """The midline from ``s0`` to ``s1`` [m], or None when empty."""
+        xy, cum = self._cum
+        s0, s1 = max(s0, 0.0), min(s1, float(cum[-1]))
+        if s1 - s0 <= 1e-6:
+            return None
+        inner = (cum > s0) & (cum < s1)
+        ends = np.stack([np.interp([s0, s1], cum, xy[:, 0]), np.interp([s0, s1], cum, xy[:, 1])], axis=1)
+        return shapely.LineString(np.vstack([ends[:1], xy[inner], ends[1:]]))
+
+
+@dataclass(frozen=True, eq=False)
+class Crossing:
+    """A junction path that crosses or merges into the target's and does not yield to it.
+
+    ``point``: centroid of the overlap [m]; ``offsets``: lane -> distance [m] from the lane's
+    start to ``point`` along the lanes leading there (traced back ``UPSTREAM_RANGE``), so a
+    vehicle at ``s`` on such a lane is ``offsets[lane] - s`` from the crossing point;
+    ``polygon``/``midline``: area and centrelines of those lanes up to the crossing point.
+    """
+
+    via: tuple[str, ...]
+    point: tuple[float, float]
+    offsets: dict
+    polygon: shapely.Geometry
+    midline: shapely.Geometry
+
+
+class LaneGeometry:
+    """Cached geometry queries on one :class:`RoadMap` (use :meth:`of` to share one per map)."""
+
+    @classmethod
+    def of(cls, road_map: RoadMap) -> "LaneGeometry":
+        """The shared instance for ``road_map`` (the map is static, so are its caches)."""
+        geo = _SHARED.get(road_map)
+        if geo is None:
+            geo = _SHARED[road_map] = cls(road_map)
+        return geo
+
+    def __init__(self, road_map: RoadMap):
+        self.road_map = road_map
+        self._poly: dict[str, shapely.Geometry] = {}
+        self._paths: dict[tuple[str, ...], PathInfo] = {}
+        self._crossings: dict[tuple[str, ...], tuple[Crossing, ...]] = {}
+        self._bypass: dict[tuple, bool] = {}
+        self._bounds: dict[str, tuple[float, float, float, float]] = {}
+        self._cum: dict[str, np.ndarray] = {}
+
+    @cached_property
+    def driving_lanes(self) -> tuple[str, ...]:
+        """Every lane passenger cars may use."""
+        return tuple(lid for lid in self.road_map.lane_ids if self.road_map.lane(lid).allows_cars)
+
+    def lane_polygon(self, lane_id: str) -> shapely.Geometry:
+        """Area of a lane: its centreline buffered by half its width (flat ends) [m]."""
+        p = self._poly.get(lane_id)
+        if p is None:
+            lane = self.road_map.lane(lane_id)
+            p = shapely.buffer(shapely.LineString(lane.shape), lane.width / 2, cap_style="flat")
+            self._poly[lane_id] = p
+        return p
+
+    def lane_cum(self, lane_id: str) -> np.ndarray:
+        """Distance [m] of each vertex of the lane's centreline from its start."""
+        c = self._cum.get(lane_id)
+        if c is None:
+            shape = self.road_map.lane(lane_id).shape
+            c = self._cum[lane_id] = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
+        return c
+
+    def lane_bounds(self, lane_id: str) -> tuple[float, float, float, float]:
+        """Bounding box (minx, miny, maxx, maxy) of a lane's area [m]."""
+        b = self._bounds.get(lane_id)
+        if b is None:
+            b = self._bounds[lane_id] = tuple(float(v) for v in self.lane_polygon(lane_id).bounds)
+        return b
+
+    def lanes_in_box(self, lanes: tuple[str, ...], box: tuple[float, float, float, float]) -> tuple[str, ...]:
+        """The lanes among ``lanes`` whose bounding box meets ``box`` (minx, miny, maxx, maxy)."""
+        out = []
+        for lid in lanes:
+            b = self.lane_bounds(lid)
+            if b[0] <= box[2] and b[2] >= box[0] and b[1] <= box[3] and b[3] >= box[1]:
+                out.append(lid)
+        return tuple(out)
+
+    def path(self, lane_path: tuple[str, ...]) -> PathInfo:
+        """The :class:`PathInfo` of a goal's lane path (cached)."""
+        info = self._paths.get(lane_path)
+        if info is None:
+            info = self._paths[lane_path] = self._build_path(tuple(lane_path))
+        return info
+
+    def _build_path(self, lane_path: tuple[str, ...]) -> PathInfo:
+        rm = self.road_map
+        sections = [rm.lane(lid).section for lid in lane_path]
+        change = [False] + [a == b for a, b in zip(sections, sections[1:])]
+        left_by_change = [change[i + 1] if i + 1 < len(lane_path) else False for i in range(len(lane_path))]
+        mid = [lid for lid, c in zip(lane_path, left_by_change) if not c]
+        coords, offset, lengths = [], {}, []
+        total = 0.0
+        for lid in mid:
+            shape = rm.lane(lid).shape
+            if coords:
+                total += float(np.hypot(*(shape[0] - coords[-1][-1])))
+            offset[lid] = total
+            lengths.append(float(np.hypot(*np.diff(shape, axis=0).T).sum()))
+            total += lengths[-1]
+            coords.append(shape)
+        pending: list[str] = []
+        for lid, c in zip(lane_path, left_by_change):  # lanes left by a change take the next lane's offset
+            if c:
+                pending.append(lid)
+            else:
+                for p in pending:
+                    offset[p] = offset[lid]
+                pending = []
+        line = shapely.LineString(np.concatenate(coords))
+        polygon = shapely.union_all([self.lane_polygon(lid) for lid in lane_path])
+        shapely.prepare(polygon)
+        return PathInfo(lane_path, tuple(mid), any(change), offset, line, polygon, tuple(lengths))
+
+    def junction_heading_change(self, junction_lanes: tuple[str, ...]) -> float:
+        """wrap(heading at the end of the last - at the start of the first junction lane) [rad]."""
+        if not junction_lanes:
+            return 0.0
+        rm = self.road_map
+        first, last = junction_lanes[0], junction_lanes[-1]
+        return float(angle_diff(rm.heading_at(first, 0.0), rm.heading_at(last, rm.lane(last).length)))
+
+    # ------------------------------------------------------------------ oncoming lanes
+    def crossings(self, lane_path: tuple[str, ...]) -> tuple[Crossing, ...]:
+        """Paths crossing the first junction connection of ``lane_path`` that do not yield to it."""
+        rm = self.road_map
+        jl = next((lid for lid in lane_path if rm.lane(lid).is_internal), None)
+        if jl is None:
+            return ()
+        conn = rm.connection_of(jl)
+        if conn is None or not conn.via:
+            return ()
+        key = conn.via
+        hit = self._crossings.get(key)
+        if hit is None:
+            hit = self._crossings[key] = self._build_crossings(conn)
+        return hit
+
+    def _build_crossings(self, conn) -> tuple[Crossing, ...]:
+        rm = self.road_map
+        mine = shapely.union_all([self.lane_polygon(v) for v in conn.via])
+        in_edge = rm.lane(conn.from_lane).edge
+        out = []
+        for other in rm.connections_at(conn.junction):
+            if not other.via or other.via == conn.via or rm.lane(other.from_lane).edge == in_edge:
+                continue
+            if not rm.lane(other.from_lane).allows_cars:
+                continue
+            # the target's road or its connection has right of way: the other one yields
+            if rm.edge_priority(conn.from_lane) > rm.edge_priority(other.from_lane) or \
+                    rm.has_priority_over(conn.via[0], other.via[0]):
+                continue
+            theirs = shapely.union_all([self.lane_polygon(v) for v in other.via])
+            overlap = shapely.intersection(mine, theirs)
+            if overlap.area <= MIN_CROSSING_AREA:
+                continue
+            c = overlap.centroid
+            out.append(self._trace_upstream(other, (float(c.x), float(c.y))))
+        return tuple(out)
+
+    def _trace_upstream(self, conn, point: tuple[float, float]) -> Crossing:
+        rm = self.road_map
+        via_line = shapely.LineString(np.concatenate([rm.lane(v).shape for v in conn.via]))
+        s_p = float(shapely.line_locate_point(via_line, shapely.Point(point)))
+        offsets: dict[str, float] = {}
+        acc = 0.0
+        for v in conn.via:
+            offsets[v] = s_p - acc
+            acc += rm.lane(v).length
+        lines = [shapely.ops.substring(via_line, 0.0, s_p)] if s_p > 1e-6 else []
+        polys = [self.lane_polygon(v) for v in conn.via if offsets[v] > 0]
+        frontier = [(conn.from_lane, rm.lane(conn.from_lane).length + s_p)]
+        while frontier:
+            lid, off = frontier.pop()
+            if off >= offsets.get(lid, np.inf) or off - rm.lane(lid).length >= UPSTREAM_RANGE:
+                continue
+            if lid not in offsets:
+                lines.append(shapely.LineString(rm.lane(lid).shape))
+                polys.append(self.lane_polygon(lid))
+            offsets[lid] = off
+            for p in rm.predecessors(lid):
+                if rm.lane(p).allows_cars:
+                    frontier.append((p, off + rm.lane(p).length))
+        return Crossing(conn.via, point, offsets, shapely.union_all(polys), shapely.multilinestrings(lines))
+
+    # ------------------------------------------------------------------ roundabouts
+    @cached_property
+    def _ring_exit_edges(self) -> frozenset[str]:
+        rm = self.road_map
+        return frozenset(rm.lane(c.to_lane).edge for c in rm.roundabout_exits())
+
+    def _downstream_edges(self, lane_id: str, steps: int) -> set[str]:
+        rm, seen, edges = self.road_map, {lane_id}, set()
+        frontier = [lane_id]
+        for _ in range(steps):
+            nxt = []
+            for lid in frontier:
+                for s in rm.successors(lid):
+                    if s not in seen:
+                        seen.add(s)
+                        nxt.append(s)
+                        if not rm.lane(s).is_internal:
+                            edges.add(rm.lane(s).edge)
+            frontier = nxt
+        return edges
+
+    def _reaches_ring(self, lane_id: str, steps: int) -> bool:
+        rm, seen, frontier = self.road_map, {lane_id}, [lane_id]
+        for _ in range(steps):
+            frontier = [s for lid in frontier for s in rm.successors(lid) if s not in seen]
+            if any(rm.in_roundabout(s) for s in frontier):
+                return True
+            seen.update(frontier)
+        return False
+
+    def bypasses_ring(self, lane_path: tuple[str, ...], exit_lane: str | None) -> bool:
+        """The path approaches a roundabout but leaves before the ring onto a road that joins a
+        road leaving the ring (a slip road)."""
+        key = (lane_path, exit_lane)
+        hit = self._bypass.get(key)
+        if hit is None:
+            hit = self._bypass[key] = self._bypasses(lane_path, exit_lane)
+        return hit
+
+    def _bypasses(self, lane_path: tuple[str, ...], exit_lane: str | None) -> bool:
+        rm = self.road_map
+        if exit_lane is None or not self._ring_exit_edges or any(rm.in_roundabout(lid) for lid in lane_path):
+            return False
+        if not self._reaches_ring(lane_path[0], 4):
+            return False
+        return bool(({rm.lane(exit_lane).edge} | self._downstream_edges(exit_lane, 6)) & self._ring_exit_edges)

@@ -1,0 +1,187 @@
+"""Occlusion detection: known geometries, the hidden-vehicle rule, range, and the skip rule."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import shapely
+
+from recognizer.frame import Frame
+from recognizer.occlusion import OcclusionDetector, OcclusionError
+
+SQUARE = [(10.0, -2.0), (14.0, -2.0), (14.0, 2.0), (10.0, 2.0)]  # a 4 m building straight ahead
+
+
+def box(x: float, y: float, length: float = 4.0, width: float = 2.0, heading: float = 0.0) -> np.ndarray:
+    """Corners (4, 2) of a box centred at (x, y) [m]."""
+    c, s = math.cos(heading), math.sin(heading)
+    local = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], float) * [length / 2, width / 2]
+    return np.array([[x + c * u - s * v, y + s * u + c * v] for u, v in local])
+
+
+def random_boxes(rng: np.random.Generator, n: int) -> np.ndarray:
+    xy = rng.uniform(-60, 60, size=(n, 2))
+    h = rng.uniform(-np.pi, np.pi, n)
+    return np.stack([box(x, y, 4.5, 1.8, a) for (x, y), a in zip(xy, h)])
+
+
+def test_square_building_shadow_vertices_and_points():
+    det = OcclusionDetector([SQUARE])
+    res = det.occluded((0.0, 0.0), np.zeros((0, 4, 2)))
+    assert len(res.shadows) == 1
+    # the widest pair seen from the origin is the near face (10, -2), (10, 2)
+    np.testing.assert_allclose(res.shadows.v1[0], (10.0, -2.0))
+    np.testing.assert_allclose(res.shadows.v2[0], (10.0, 2.0))
+    pts = np.array([[20.0, 0.0], [50.0, 9.9], [12.0, 0.0], [20.0, 5.0], [50.0, 10.5], [5.0, 0.0], [-20.0, 0.0]])
+    np.testing.assert_array_equal(res.contains_points(pts), [True, True, True, False, False, False, False])
+
+
+def test_square_building_region_area_is_the_wedge_within_range():
+    res = OcclusionDetector([SQUARE]).occluded((3.0, 1.0), np.zeros((0, 4, 2)))
+    # same scene shifted: ego at (3, 1), building relative (7..11, -3..1)
+    half_lo, half_hi = math.atan2(-3, 7), math.atan2(1, 7)
+    sector = 0.5 * 100.0 ** 2 * (half_hi - half_lo)
+    triangle = 0.5 * 7 * 4  # ego and the near face
+    assert res.region.area == pytest.approx(sector - triangle, rel=2e-3)
+    assert res.region.contains(shapely.Point(60.0, 0.0))
+    assert not res.region.contains(shapely.Point(60.0, 20.0))
+
+
+def test_vehicle_fully_behind_is_hidden_partly_visible_is_visible():
+    det = OcclusionDetector([SQUARE])
+    cars = np.stack([box(30.0, 0.0), box(30.0, 5.0), box(30.0, 6.5)])  # behind, half out, fully out
+    res = det.occluded((0.0, 0.0), cars)
+    # wedge half-width at x=28..32 is 5.6..6.4 m: the second car (y 4..6) reaches out of the
+    # wedge at its near end only; that part is visible, so it counts as visible
+    np.testing.assert_array_equal(res.hidden, [True, False, False])
+    assert not res.contains_box(cars[1:2])[0]
+    assert res.contains_box(cars[:1])[0]
+
+
+def test_everything_beyond_range_is_occluded():
+    det = OcclusionDetector([], radius=100.0)
+    cars = np.stack([box(150.0, 0.0), box(0.0, -101.5), box(100.5, 0.0), box(0.0, 90.0)])
+    res = det.occluded((0.0, 0.0), cars)
+    # the third box straddles the 100 m circle (x 98.5..102.5): its near part is visible
+    np.testing.assert_array_equal(res.hidden, [True, True, False, False])
+    assert det.occluded((0.0, 0.0), np.zeros((0, 4, 2))).region.is_empty
+    assert res.as_geometry((-200, -200, 200, 200)).contains(shapely.Point(150.0, 0.0))
+    assert not res.as_geometry((-200, -200, 200, 200)).contains(shapely.Point(50.0, 0.0))
+    np.testing.assert_array_equal(res.contains_points(np.array([[-100.1, 0.0], [-99.9, 0.0]])), [True, False])
+
+
+def test_vehicle_hidden_behind_another_vehicle():
+    truck = box(10.0, 0.0, length=10.0, width=3.0, heading=math.pi / 2)  # broadside, 10 m wide
+    car = box(30.0, 0.0, 4.5, 1.8)
+    res = OcclusionDetector([]).occluded((0.0, 0.0), np.stack([truck, car]))
+    # the truck is not hidden by its own shadow; the car is
+    np.testing.assert_array_equal(res.hidden, [False, True])
+
+
+def test_hidden_by_two_overlapping_shadows_but_neither_alone():
+    b1 = box(10.0, 1.0, length=2.0, width=2.4)   # covers y ~ -0.2..2.2 at x=10
+    b2 = box(10.0, -1.0, length=2.0, width=2.4)  # covers y ~ -2.2..0.2
+    car = box(30.0, 0.0, 2.0, 5.0)               # needs both shadows
+    res = OcclusionDetector([]).occluded((0.0, 0.0), np.stack([b1, b2, car]))
+    assert res.hidden[2]
+    res1 = OcclusionDetector([]).occluded((0.0, 0.0), np.stack([b1, car]))
+    assert not res1.hidden[1]
+
+
+def _brute_force_hidden(ego, obstacles, res) -> np.ndarray:
+    """Reference rule with shapely: box covered by the union of the others' shadow quads plus
+    everything beyond range."""
+    ego = np.asarray(ego)
+    out = []
+    far = shapely.box(-1e4, -1e4, 1e4, 1e4).difference(shapely.Point(ego).buffer(res.radius, quad_segs=128))
+    for i, corners in enumerate(obstacles):
+        sel = res.shadows.owner != i
+        quads = []
+        for a, b in zip(res.shadows.v1[sel] + ego, res.shadows.v2[sel] + ego):
+            ua, ub = (a - ego) / np.linalg.norm(a - ego), (b - ego) / np.linalg.norm(b - ego)
+            quads.append(shapely.Polygon([a, b, ego + ub * 1e4, ego + ua * 1e4]))
+        occl = shapely.union_all(quads + [far])
+        out.append(occl.buffer(1e-6).covers(shapely.Polygon(corners)))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_matches_brute_force_shapely_and_skip_rule_changes_nothing(seed):
+    rng = np.random.default_rng(seed)
+    det = OcclusionDetector([SQUARE, [(-30, 20), (-10, 25), (-20, 40)]])
+    cars = random_boxes(rng, 30)
+    ego = (1.0, -3.0)
+    full = det.occluded(ego, cars, skip=False)
+    fast = det.occluded(ego, cars, skip=True)
+    np.testing.assert_array_equal(full.hidden, fast.hidden)
+    assert full.region.symmetric_difference(fast.region).area < 1e-6
+    np.testing.assert_array_equal(full.hidden, _brute_force_hidden(ego, cars, full))
+    assert len(fast.shadows) <= len(full.shadows)
+
+
+def test_skip_rule_drops_shadows_of_hidden_vehicles():
+    truck = box(10.0, 0.0, length=10.0, width=3.0, heading=math.pi / 2)
+    cars = np.stack([truck, box(30.0, 0.0), box(40.0, 1.0)])
+    full = OcclusionDetector([]).occluded((0.0, 0.0), cars, skip=False)
+    fast = OcclusionDetector([]).occluded((0.0, 0.0), cars, skip=True)
+    assert len(full.shadows) == 3 and len(fast.shadows) == 1
+    assert full.region.symmetric_difference(fast.region).area < 1e-6
+
+
+def _frame(rows) -> Frame:
+    ids, x, y, h, ln, wd, cls = zip(*rows)
+    n = len(ids)
+    return Frame(0.0, np.array(ids, object), np.array(x, float), np.array(y, float), np.array(h, float),
+                 np.zeros(n), np.zeros(n), np.array(ln, float), np.array(wd, float),
+                 np.array(cls, object), np.array([""] * n, object))
+
+
+def test_for_frame_pedestrians_are_not_obstacles_parked_cars_are():
+    det = OcclusionDetector([])
+    # a pedestrian group (wide box) right in front of the ego would hide the car if it were an obstacle
+    f = _frame([("ego", 0, 0, 0, 4.5, 1.8, "car"), ("ped", 5, 0, math.pi / 2, 6.0, 1.0, "pedestrian"),
+                ("car", 30, 0, 0, 4.5, 1.8, "car")])
+    res = det.for_frame(f, "ego")
+    np.testing.assert_array_equal(res.hidden, [False, False, False])
+    f2 = _frame([("ego", 0, 0, 0, 4.5, 1.8, "car"), ("van", 6, 0, math.pi / 2, 6.0, 2.0, "parked"),
+                 ("car", 30, 0, 0, 4.5, 1.8, "car")])
+    res2 = det.for_frame(f2, "ego")
+    np.testing.assert_array_equal(res2.hidden, [False, False, True])
+    assert res2.hidden_ids(f2.ids) == ["car"]
+    assert set(res2.shadows.owner.tolist()) == {1}  # shadow owners are frame rows
+
+
+def test_scenario_buildings_hide_what_is_behind_them():
+    from ogrit_sim.scenario import load_scenario
+
+    sc = load_scenario("heckstrasse")
+    det = OcclusionDetector.from_scenario(sc)
+    poly = shapely.Polygon(sc.buildings[0])
+    c = np.array(poly.centroid.coords[0])
+    ego = c + np.array([-15.0, 25.0])  # NW of the SW building, outside it
+    assert not poly.contains(shapely.Point(ego))
+    behind = c + (c - ego) * 0.6
+    res = det.occluded(ego, np.zeros((0, 4, 2)))
+    assert res.contains_points(behind[None])[0]
+    assert not res.contains_points((ego + np.array([0.0, 5.0]))[None])[0]
+
+
+def test_ego_inside_an_obstacle_gets_no_shadow_from_it():
+    res = OcclusionDetector([SQUARE]).occluded((12.0, 0.0), np.stack([box(0.0, 0.0)]))
+    assert len(res.shadows) == 1 and res.shadows.owner[0] == 0
+
+
+def test_bad_input_raises_clear_errors():
+    det = OcclusionDetector([])
+    with pytest.raises(OcclusionError, match="shape"):
+        det.occluded((0, 0), np.zeros((3, 2)))
+    with pytest.raises(OcclusionError, match="box 1"):
+        det.occluded((0, 0), np.stack([box(5, 0), np.full((4, 2), np.nan)]))
+    with pytest.raises(OcclusionError, match="building 0"):
+        OcclusionDetector([[(0, 0), (1, 1)]])
+    with pytest.raises(OcclusionError, match="ego"):
+        det.occluded((0, np.inf), np.zeros((0, 4, 2)))
+    with pytest.raises(OcclusionError, match="'nobody'"):
+        det.for_frame(_frame([("a", 0, 0, 0, 4.5, 1.8, "car")]), "nobody")
