@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:08:09.640899+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:26:44.324919+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb2.k2zxgic7.net.xml"/>
+        <output-file value="/work/main/networks/.rdb2.r3hfi3cc.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -145,49 +145,49 @@
         <lane id=":j9_1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.29" width="3.50" shape="-68.10,-73.90,0.08 -67.91,-73.67,0.08"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="6.39" width="4.90" shape="19.58,0.28 19.61,2.18 19.69,3.49 19.99,4.75 20.63,6.53"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.53" width="4.90" shape="19.33,0.52 19.50,3.57 19.99,5.70 20.97,7.69 22.59,10.30"/>
     </edge>
     <edge id=":ring0_1" function="internal">
-        <lane id=":ring0_1_0" index="0" speed="8.33" length="6.35" width="4.00" shape="19.58,0.28 19.63,2.17 19.61,3.47 19.37,4.74 18.79,6.52"/>
+        <lane id=":ring0_1_0" index="0" speed="8.33" length="11.94" width="4.00" shape="19.33,0.52 19.24,3.81 18.73,6.47 17.61,8.90 15.67,11.53"/>
     </edge>
     <edge id=":ring1_0" function="internal">
-        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="16.50" width="4.00" shape="13.30,19.22 9.31,18.95 5.02,18.79 0.78,18.43 -3.08,17.58"/>
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.72" width="4.00" shape="12.67,19.17 8.97,18.95 5.33,18.62 1.71,18.11 -1.93,17.40"/>
     </edge>
     <edge id=":ring1_1" function="internal">
-        <lane id=":ring1_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="20.41" width="4.00" shape="16.24,11.52 13.06,14.72 8.45,17.91 3.64,20.93 -0.14,23.59"/>
+        <lane id=":ring1_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="19.79" width="4.00" shape="15.60,11.61 12.33,14.64 7.96,17.82 3.49,20.88 -0.12,23.58"/>
     </edge>
     <edge id=":ring1_2" function="internal">
-        <lane id=":ring1_2_0" index="0" speed="8.33" length="22.01" width="4.00" shape="16.24,11.52 12.50,15.76 8.04,18.19 2.84,18.79 -3.08,17.58"/>
+        <lane id=":ring1_2_0" index="0" speed="8.33" length="19.49" width="4.00" shape="15.60,11.61 11.93,15.05 7.78,17.16 3.16,17.95 -1.93,17.40"/>
     </edge>
     <edge id=":ring2_0" function="internal">
-        <lane id=":ring2_0_0" index="0" speed="8.33" length="10.37" width="4.00" shape="-5.66,16.49 -8.33,15.07 -10.01,13.74 -11.30,12.01 -12.81,9.36"/>
+        <lane id=":ring2_0_0" index="0" speed="8.33" length="10.90" width="4.00" shape="-4.96,16.30 -7.72,14.81 -9.63,13.46 -11.12,11.68 -12.62,8.96"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.97" length="9.48" width="4.00" shape="-11.04,18.42 -10.70,16.46 -10.88,14.29 -11.59,11.92 -12.81,9.36"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.75" length="9.98" width="4.00" shape="-11.03,18.39 -10.37,15.60 -10.49,13.58 -11.28,11.61 -12.62,8.96"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="6.22" width="4.80" shape="-14.82,0.25 -14.63,-1.59 -14.57,-2.86 -14.71,-4.11 -15.15,-5.89"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.49" width="4.80" shape="-14.55,-0.23 -14.43,-3.29 -14.65,-5.47 -15.44,-7.51 -17.02,-10.12"/>
     </edge>
     <edge id=":ring3_1" function="internal">
-        <lane id=":ring3_1_0" index="0" speed="8.33" length="6.10" width="4.00" shape="-14.82,0.25 -14.67,-1.56 -14.51,-2.80 -14.16,-3.99 -13.42,-5.63"/>
+        <lane id=":ring3_1_0" index="0" speed="8.33" length="10.71" width="4.00" shape="-14.55,-0.23 -14.35,-3.35 -13.94,-5.61 -12.91,-7.59 -10.85,-9.85"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.00" length="16.75" width="4.30" shape="-13.02,-16.10 -10.62,-15.48 -7.20,-15.97 -2.77,-17.59 2.68,-20.34"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.65" length="7.87" width="4.00" shape="-12.13,-15.54 -10.26,-14.60 -8.37,-14.12 -6.49,-14.10 -4.59,-14.53"/>
     </edge>
     <edge id=":ring4_1" function="internal">
-        <lane id=":ring4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="18.92" width="4.00" shape="-13.02,-16.10 -9.00,-15.05 -3.90,-15.24 1.32,-15.74 5.73,-15.63"/>
-    </edge>
-    <edge id=":ring4_2" function="internal">
-        <lane id=":ring4_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="17.94" width="4.30" shape="-11.30,-9.22 -8.40,-12.25 -4.77,-15.32 -0.91,-18.12 2.68,-20.34"/>
-    </edge>
-    <edge id=":ring4_3" function="internal">
-        <lane id=":ring4_3_0" index="0" speed="8.33" length="19.18" width="4.00" shape="-11.30,-9.22 -7.67,-12.78 -3.62,-15.03 0.85,-15.98 5.73,-15.63"/>
+        <lane id=":ring4_1_0" index="0" speed="8.33" length="7.74" width="4.00" shape="-10.71,-9.99 -9.10,-11.63 -7.97,-12.78 -6.67,-13.66 -4.59,-14.53"/>
     </edge>
     <edge id=":ring5_0" function="internal">
-        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.81" length="9.74" width="4.00" shape="15.74,-16.10 15.25,-13.31 15.38,-11.33 16.14,-9.43 17.54,-6.92"/>
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.57" width="4.30" shape="-4.40,-14.60 -1.94,-15.86 -0.58,-17.28 0.71,-18.83 2.98,-20.51"/>
     </edge>
     <edge id=":ring5_1" function="internal">
-        <lane id=":ring5_1_0" index="0" speed="8.33" length="10.79" width="4.00" shape="9.96,-14.21 12.71,-12.78 14.53,-11.39 15.96,-9.59 17.54,-6.92"/>
+        <lane id=":ring5_1_0" index="0" speed="8.33" length="11.03" width="4.00" shape="-4.40,-14.60 -1.41,-15.58 0.93,-16.04 3.30,-16.02 6.38,-15.52"/>
+    </edge>
+    <edge id=":ring6_0" function="internal">
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.93" length="9.89" width="4.00" shape="15.31,-16.71 14.94,-14.78 15.14,-12.56 15.89,-10.06 17.20,-7.27"/>
+    </edge>
+    <edge id=":ring6_1" function="internal">
+        <lane id=":ring6_1_0" index="0" speed="8.33" length="10.95" width="4.00" shape="9.34,-14.49 12.13,-13.06 14.06,-11.70 15.60,-9.94 17.20,-7.27"/>
     </edge>
 
     <edge id="e0" from="j21" to="j9" priority="1" shape="-47.57,-48.96,0.08 -47.88,-49.36,0.08 -48.19,-49.75,0.08 -48.51,-50.14,0.08 -48.82,-50.52,0.08 -49.14,-50.91,0.08 -49.46,-51.29,0.08 -49.78,-51.68,0.08 -50.10,-52.06,0.08 -50.43,-52.44,0.08 -50.76,-52.82,0.08 -51.08,-53.19,0.08 -51.42,-53.57,0.08 -51.75,-53.94,0.08 -52.08,-54.31,0.08 -52.42,-54.68,0.08 -52.76,-55.05,0.08 -53.10,-55.42,0.08 -53.44,-55.79,0.08 -53.78,-56.15,0.08 -54.12,-56.51,0.08 -54.47,-56.87,0.08 -54.82,-57.23,0.08 -55.17,-57.59,0.08 -55.52,-57.94,0.08 -55.88,-58.30,0.08 -56.23,-58.65,0.08 -56.59,-59.00,0.08 -56.95,-59.35,0.08 -57.31,-59.69,0.08 -58.20,-60.54,0.08 -58.92,-61.24,0.08 -59.63,-61.94,0.08 -59.99,-62.29,0.08 -60.69,-63.00,0.08 -61.39,-63.71,0.08 -62.09,-64.43,0.08 -62.78,-65.16,0.08 -63.12,-65.52,0.08 -63.80,-66.25,0.08 -64.48,-66.99,0.08 -65.15,-67.73,0.08 -65.81,-68.48,0.08 -66.14,-68.86,0.08 -66.80,-69.61,0.08 -67.12,-69.99,0.08 -67.77,-70.75,0.08 -68.41,-71.52,0.08 -69.04,-72.29,0.08 -69.36,-72.68,0.08">
@@ -201,8 +201,8 @@
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.01" width="3.50" shape="-40.80,-48.74,0.08 -39.78,-47.39,0.08 -38.89,-46.22,0.08 -38.27,-45.42,0.08 -36.06,-42.53,0.08 -35.47,-41.78,0.08 -34.86,-41.00,0.08 -34.26,-40.24,0.08 -33.96,-39.87,0.08 -33.34,-39.09,0.08 -33.05,-38.74,0.08 -32.42,-37.97,0.08 -32.13,-37.61,0.08 -31.61,-37.00,0.08"/>
         <lane id="e10r_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.01" width="3.50" shape="-43.59,-46.63,0.08 -42.57,-45.27,0.08 -41.66,-44.09,0.08 -41.05,-43.29,0.08 -38.83,-40.40,0.08 -38.22,-39.62,0.08 -37.61,-38.84,0.08 -37.00,-38.06,0.08 -36.69,-37.68,0.08 -36.07,-36.90,0.08 -35.76,-36.52,0.08 -35.13,-35.75,0.08 -34.82,-35.37,0.08 -34.28,-34.74,0.08"/>
     </edge>
-    <edge id="e11r" from="j4" to="ring4" priority="1" spreadType="center" shape="-13.83,-16.62 -13.65,-16.50 -13.26,-16.25 -11.66,-15.25 -13.04,-16.18 -12.61,-15.98 -12.20,-15.82 -11.79,-15.67 -11.37,-15.53 -10.95,-15.41 -10.52,-15.30 -10.10,-15.19 -9.68,-15.10 -9.25,-15.01 -8.84,-14.94 -8.41,-14.87 -8.02,-14.81 -7.63,-14.77 -7.24,-14.73 -6.85,-14.70 -6.46,-14.68 -6.07,-14.67 -3.68,-14.90">
-        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.25" width="4.60" shape="-13.23,-16.23 -13.02,-16.10"/>
+    <edge id="e11r" from="j4" to="ring4" priority="1" spreadType="center" shape="-13.83,-16.62 -13.65,-16.50 -13.26,-16.25 -11.66,-15.25 -13.04,-16.18 -12.61,-15.98 -12.20,-15.82 -11.79,-15.67 -11.37,-15.53 -10.95,-15.41 -10.52,-15.30 -10.10,-15.19 -9.68,-15.10 -9.25,-15.01 -8.84,-14.94 -8.41,-14.87 -6.97,-13.22">
+        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.30" width="4.60" shape="-13.23,-16.23 -12.13,-15.54"/>
     </edge>
     <edge id="e12" from="j13" to="j22" priority="1" shape="58.69,55.52,0.08 57.18,53.48,0.08 56.88,53.08,0.08 56.28,52.28,0.08 55.68,51.48,0.08 55.37,51.09,0.08 54.76,50.29,0.08 54.15,49.50,0.08 53.53,48.72,0.08 53.22,48.32,0.08 51.84,46.58,0.08 50.59,45.01,0.08 49.97,44.23,0.08 49.03,43.07,0.08 48.40,42.29,0.08">
         <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.16" width="4.00" shape="56.18,55.49,0.08 55.57,54.67,0.08 55.28,54.28,0.08 54.68,53.48,0.08 54.09,52.69,0.08 53.79,52.31,0.08 53.17,51.51,0.08 52.58,50.73,0.08 51.96,49.96,0.08 51.65,49.56,0.08 50.27,47.82,0.08 49.03,46.26,0.08 48.41,45.48,0.08 47.48,44.33,0.08 46.84,43.55,0.08"/>
@@ -238,8 +238,8 @@
     <edge id="e18r" from="j20" to="j17" priority="1" shape="-4.42,-23.72,0.08 -2.45,-24.08,0.08 -1.97,-24.20,0.08 -1.48,-24.32,0.08 -1.00,-24.45,0.08 -0.52,-24.59,0.08 -0.04,-24.74,0.08 0.43,-24.89,0.08 0.91,-25.06,0.08 1.38,-25.23,0.08 2.27,-25.58,0.08 2.73,-25.76,0.08 3.19,-25.95,0.08 3.66,-26.13,0.08 4.12,-26.33,0.08 4.58,-26.52,0.08 5.04,-26.72,0.08 5.50,-26.91,0.08 5.96,-27.12,0.08 6.41,-27.32,0.08 7.88,-27.99,0.08">
         <lane id="e18r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.32" width="5.31" shape="-3.36,-26.61,0.08 -2.96,-26.69,0.08 -2.61,-26.78,0.08 -2.14,-26.89,0.08 -1.72,-27.01,0.08 -1.29,-27.13,0.08 -0.84,-27.27,0.08 -0.42,-27.41,0.08 0.02,-27.56,0.08 0.43,-27.71,0.08 1.30,-28.05,0.08 1.74,-28.22,0.08 2.21,-28.42,0.08 2.66,-28.59,0.08 3.08,-28.77,0.08 3.54,-28.96,0.08 4.00,-29.16,0.08 4.44,-29.34,0.08 4.87,-29.54,0.08 5.39,-29.77,0.08"/>
     </edge>
-    <edge id="e19" from="j15" to="ring1" priority="1" spreadType="center" shape="22.61,20.77 21.50,19.91 19.97,18.72 17.53,16.82 16.69,19.76 16.31,19.65 16.01,19.60 15.72,19.55 15.43,19.51 15.16,19.47 14.89,19.43 14.62,19.39 14.37,19.35 14.11,19.32 13.86,19.28 13.61,19.25 13.36,19.22 13.11,19.20 12.93,19.18 12.71,19.17 12.49,19.16 12.28,19.16 12.07,19.16 11.86,19.17 11.65,19.19 11.44,19.21 11.23,19.25 11.02,19.29 10.81,19.34 10.61,19.40 10.34,19.50 9.69,19.56 9.44,19.66 8.83,19.88 8.13,20.11 7.43,20.31 6.28,18.06">
-        <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.18" width="5.74" shape="22.01,20.31 21.50,19.91 19.97,18.72 17.53,16.82 16.69,19.76 16.31,19.65 16.01,19.60 15.72,19.55 15.43,19.51 15.16,19.47 14.89,19.43 14.62,19.39 14.37,19.35 14.11,19.32 13.86,19.28 13.61,19.25 13.30,19.22"/>
+    <edge id="e19" from="j15" to="ring1" priority="1" spreadType="center" shape="22.61,20.77 21.50,19.91 19.97,18.72 17.53,16.82 16.69,19.76 16.31,19.65 16.01,19.60 15.72,19.55 15.43,19.51 15.16,19.47 14.89,19.43 14.62,19.39 14.37,19.35 14.11,19.32 13.86,19.28 13.61,19.25 13.36,19.22 13.11,19.20 12.93,19.18 12.71,19.17 12.49,19.16 12.28,19.16 12.07,19.16 11.86,19.17 11.65,19.19 11.44,19.21 11.23,19.25 11.02,19.29 10.81,19.34 10.61,19.40 10.34,19.50 9.69,19.56 9.44,19.66 8.83,19.88 8.13,20.11 7.43,20.31 6.16,17.56">
+        <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.80" width="5.74" shape="22.01,20.31 21.50,19.91 19.97,18.72 17.53,16.82 16.69,19.76 16.31,19.65 16.01,19.60 15.72,19.55 15.43,19.51 15.16,19.47 14.89,19.43 14.62,19.39 14.37,19.35 14.11,19.32 13.86,19.28 13.61,19.25 13.36,19.22 13.11,19.20 12.93,19.18 12.67,19.17"/>
     </edge>
     <edge id="e1r" from="j2" to="j22" priority="1" shape="37.97,29.13,0.08 38.30,29.51,0.08 38.62,29.89,0.08 38.95,30.27,0.08 39.27,30.65,0.08 39.59,31.04,0.08 39.90,31.43,0.08 40.22,31.81,0.08 40.53,32.21,0.08 40.84,32.60,0.08 41.14,32.99,0.08 41.45,33.39,0.08 41.75,33.79,0.08 43.47,36.07,0.08 44.07,36.87,0.08 44.38,37.26,0.08 44.99,38.05,0.08 45.30,38.45,0.08 45.75,39.02,0.08">
         <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.55" width="4.50" shape="39.77,27.77,0.08 40.01,28.05,0.08 40.33,28.43,0.08 40.66,28.81,0.08 41.00,29.21,0.08 41.34,29.63,0.08 41.64,30.01,0.08 41.97,30.40,0.08 42.30,30.82,0.08 42.61,31.21,0.08 42.92,31.61,0.08 43.24,32.03,0.08 43.55,32.44,0.08 45.27,34.72,0.08 45.86,35.50,0.08 46.15,35.88,0.08 46.77,36.67,0.08 47.07,37.06,0.08 47.52,37.63,0.08"/>
@@ -250,8 +250,8 @@
     <edge id="e21r" from="j23" to="j12" priority="1" shape="35.66,-67.41,0.04 34.90,-65.91,0.04 34.24,-64.56,0.04 33.80,-63.67,0.04 32.92,-61.87,0.04 32.49,-60.97,0.04 31.62,-59.16,0.04 31.19,-58.26,0.04 30.55,-56.91,0.04 29.70,-55.10,0.04 29.28,-54.19,0.04 28.44,-52.37,0.04 28.02,-51.46,0.04 27.61,-50.55,0.04 23.76,-42.08,0.04 23.34,-41.17,0.04 22.53,-39.34,0.04 22.12,-38.43,0.04 21.51,-37.06,0.04 21.01,-35.91,0.04">
         <lane id="e21r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="34.63" width="4.00" shape="37.44,-66.51,0.04 36.69,-65.02,0.04 36.04,-63.68,0.04 35.60,-62.79,0.04 34.72,-61.00,0.04 34.29,-60.10,0.04 33.42,-58.29,0.04 33.00,-57.40,0.04 32.36,-56.06,0.04 31.51,-54.25,0.04 31.10,-53.35,0.04 30.26,-51.53,0.04 29.84,-50.63,0.04 29.43,-49.72,0.04 25.58,-41.25,0.04 25.16,-40.35,0.04 24.36,-38.53,0.04 23.95,-37.61,0.04 23.34,-36.25,0.04 22.84,-35.11,0.04"/>
     </edge>
-    <edge id="e22" from="ring1" to="j3" priority="1" spreadType="center" shape="6.28,18.06 6.72,20.52 5.98,21.11 5.66,21.17 5.39,21.22 5.12,21.27 4.84,21.33 4.56,21.40 4.29,21.46 4.01,21.53 3.73,21.61 3.44,21.70 3.16,21.79 2.88,21.89 2.59,21.99 2.31,22.11 2.03,22.23 1.74,22.36 1.46,22.50 1.18,22.65 0.91,22.82 0.63,22.99 0.35,23.19 -0.11,23.57 -0.45,23.86 -0.79,24.16 -1.12,24.46 -1.59,24.91 -4.13,22.99 -4.38,23.32 -4.66,23.71 -4.94,24.11 -5.21,24.51 -5.48,24.91 -5.75,25.31 -6.01,25.71 -6.26,26.11 -6.51,26.52 -6.77,26.93 -7.00,27.33 -7.20,27.69">
-        <lane id="e22_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.76" width="4.00" shape="-0.14,23.59 -0.45,23.86 -0.79,24.16 -1.12,24.46 -1.59,24.91 -4.13,22.99 -4.38,23.32 -4.66,23.71 -4.94,24.11 -5.21,24.51 -5.48,24.91 -5.75,25.31 -6.01,25.71 -6.26,26.11 -6.51,26.52 -6.77,26.93 -7.00,27.33 -7.20,27.69"/>
+    <edge id="e22" from="ring1" to="j3" priority="1" spreadType="center" shape="6.16,17.56 6.72,20.52 5.98,21.11 5.66,21.17 5.39,21.22 5.12,21.27 4.84,21.33 4.56,21.40 4.29,21.46 4.01,21.53 3.73,21.61 3.44,21.70 3.16,21.79 2.88,21.89 2.59,21.99 2.31,22.11 2.03,22.23 1.74,22.36 1.46,22.50 1.18,22.65 0.91,22.82 0.63,22.99 0.35,23.19 -0.11,23.57 -0.45,23.86 -0.79,24.16 -1.12,24.46 -1.59,24.91 -4.13,22.99 -4.38,23.32 -4.66,23.71 -4.94,24.11 -5.21,24.51 -5.48,24.91 -5.75,25.31 -6.01,25.71 -6.26,26.11 -6.51,26.52 -6.77,26.93 -7.00,27.33 -7.20,27.69">
+        <lane id="e22_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.78" width="4.00" shape="-0.12,23.58 -0.45,23.86 -0.79,24.16 -1.12,24.46 -1.59,24.91 -4.13,22.99 -4.38,23.32 -4.66,23.71 -4.94,24.11 -5.21,24.51 -5.48,24.91 -5.75,25.31 -6.01,25.71 -6.26,26.11 -6.51,26.52 -6.77,26.93 -7.00,27.33 -7.20,27.69"/>
     </edge>
     <edge id="e23" from="j11" to="j10" priority="1">
         <lane id="e23_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.47" width="3.50" shape="-294.72,-334.75,0.08 -291.08,-330.66,0.08"/>
@@ -278,8 +278,8 @@
     <edge id="e28r" from="j19" to="j26" priority="1" shape="14.37,-26.06,0.04 14.85,-26.94,0.04">
         <lane id="e28r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.40" width="4.30" shape="12.48,-27.09,0.04 12.67,-27.44,0.04"/>
     </edge>
-    <edge id="e29r" from="j16" to="ring5" priority="1" spreadType="center" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 15.18,-16.34 16.07,-17.55 15.96,-17.06 15.85,-16.58 15.74,-16.11 15.65,-15.65 15.57,-15.20 15.52,-14.80 15.48,-14.40 15.46,-14.01 15.46,-13.61 15.47,-13.22 15.49,-12.83 15.53,-12.44 15.59,-12.06 15.65,-11.68 15.73,-11.30 15.82,-10.93 15.92,-10.57 15.59,-9.84">
-        <lane id="e29r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.72" width="4.00" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 15.18,-16.34 16.07,-17.55 15.96,-17.06 15.85,-16.58 15.74,-16.10"/>
+    <edge id="e29r" from="j16" to="ring6" priority="1" spreadType="center" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 15.18,-16.34 16.07,-17.55 15.96,-17.06 15.85,-16.58 15.74,-16.11 15.65,-15.65 15.57,-15.20 15.52,-14.80 15.48,-14.40 15.46,-14.01 15.46,-13.61 15.47,-13.22 15.49,-12.83 14.27,-11.16">
+        <lane id="e29r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.33" width="4.00" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 15.31,-16.71"/>
     </edge>
     <edge id="e2r" from="j1" to="j0" priority="1" shape="-172.07,307.80 -163.86,294.72 -163.59,294.30 -163.07,293.45 -162.81,293.02 -162.29,292.16 -162.03,291.74 -161.53,290.87 -161.12,290.18">
         <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="20.56" width="3.50" shape="-173.55,306.87 -165.34,293.79 -165.08,293.38 -164.56,292.54 -164.31,292.11 -163.78,291.25 -163.54,290.85 -163.04,289.99 -162.70,289.41"/>
@@ -290,14 +290,14 @@
     <edge id="e30r" from="j17" to="j26" priority="1" shape="7.88,-27.99,0.08 9.71,-28.87,0.08 9.84,-28.94,0.08">
         <lane id="e30r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.54" width="4.96" shape="8.18,-30.89,0.08 8.67,-31.12,0.08"/>
     </edge>
-    <edge id="e32r" from="ring3" to="j18" priority="1" spreadType="center" shape="-14.21,-3.46 -14.75,-4.00 -14.81,-4.41 -14.89,-4.81 -14.98,-5.21 -15.07,-5.61 -15.18,-6.01 -15.31,-6.43 -15.36,-6.59 -15.51,-7.01 -15.66,-7.41 -15.82,-7.81 -16.00,-8.21 -16.18,-8.60 -16.37,-8.99 -16.58,-9.38 -16.79,-9.76 -17.02,-10.13 -17.26,-10.50 -17.52,-10.88 -17.62,-11.03 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -21.40,-14.74">
-        <lane id="e32r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.28" width="4.80" shape="-15.15,-5.89 -15.18,-6.01 -15.31,-6.43 -15.36,-6.59 -15.51,-7.01 -15.66,-7.41 -15.82,-7.81 -16.00,-8.21 -16.18,-8.60 -16.37,-8.99 -16.58,-9.38 -16.79,-9.76 -17.02,-10.13 -17.26,-10.50 -17.52,-10.88 -17.62,-11.03 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -20.86,-14.22"/>
+    <edge id="e32r" from="ring3" to="j18" priority="1" spreadType="center" shape="-13.42,-5.31 -15.31,-6.43 -15.36,-6.59 -15.51,-7.01 -15.66,-7.41 -15.82,-7.81 -16.00,-8.21 -16.18,-8.60 -16.37,-8.99 -16.58,-9.38 -16.79,-9.76 -17.02,-10.13 -17.26,-10.50 -17.52,-10.88 -17.62,-11.03 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -21.40,-14.74">
+        <lane id="e32r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.64" width="4.80" shape="-17.02,-10.12 -17.26,-10.50 -17.52,-10.88 -17.62,-11.03 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -20.86,-14.22"/>
     </edge>
     <edge id="e33r" from="j23" to="j5" priority="1" shape="106.81,-214.86,0.04 107.68,-216.73,0.04">
         <lane id="e33r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.91" width="3.80" shape="105.09,-215.66,0.04 105.89,-217.40,0.04"/>
     </edge>
-    <edge id="e35" from="ring4" to="j19" priority="1" spreadType="center" shape="-3.68,-14.90 -2.29,-18.35 -1.37,-19.03 -1.05,-19.09 -0.77,-19.15 -0.49,-19.21 -0.21,-19.28 0.08,-19.35 0.36,-19.43 0.64,-19.51 0.92,-19.60 1.20,-19.70 1.49,-19.80 1.77,-19.92 2.05,-20.04 2.33,-20.17 2.61,-20.30 2.88,-20.45 3.15,-20.60 3.42,-20.77 3.69,-20.94 3.96,-21.13 4.22,-21.33 4.54,-21.61 4.87,-21.92 5.20,-22.22 5.53,-22.53 5.86,-22.86 6.03,-23.02 6.45,-23.46 8.92,-21.56 9.14,-21.87 9.42,-22.24 9.68,-22.63 9.97,-23.03 10.24,-23.43 10.51,-23.83 10.76,-24.22 11.02,-24.62 11.27,-25.03 11.53,-25.45 11.77,-25.86 12.01,-26.26 12.26,-26.70 12.43,-27.00">
-        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.52" width="4.30" shape="2.68,-20.34 2.88,-20.45 3.15,-20.60 3.42,-20.77 3.69,-20.94 3.96,-21.13 4.22,-21.33 4.54,-21.61 4.87,-21.92 5.20,-22.22 5.53,-22.53 5.86,-22.86 6.03,-23.02 6.45,-23.46 8.92,-21.56 9.14,-21.87 9.42,-22.24 9.68,-22.63 9.97,-23.03 10.24,-23.43 10.51,-23.83 10.76,-24.22 11.02,-24.62 11.27,-25.03 11.53,-25.45 11.77,-25.86 12.01,-26.26 12.26,-26.70 12.43,-27.00"/>
+    <edge id="e35" from="ring5" to="j19" priority="1" spreadType="center" shape="-1.87,-15.48 -2.29,-18.35 -1.37,-19.03 -1.05,-19.09 -0.77,-19.15 -0.49,-19.21 -0.21,-19.28 0.08,-19.35 0.36,-19.43 0.64,-19.51 0.92,-19.60 1.20,-19.70 1.49,-19.80 1.77,-19.92 2.05,-20.04 2.33,-20.17 2.61,-20.30 2.88,-20.45 3.15,-20.60 3.42,-20.77 3.69,-20.94 3.96,-21.13 4.22,-21.33 4.54,-21.61 4.87,-21.92 5.20,-22.22 5.53,-22.53 5.86,-22.86 6.03,-23.02 6.45,-23.46 8.92,-21.56 9.14,-21.87 9.42,-22.24 9.68,-22.63 9.97,-23.03 10.24,-23.43 10.51,-23.83 10.76,-24.22 11.02,-24.62 11.27,-25.03 11.53,-25.45 11.77,-25.86 12.01,-26.26 12.26,-26.70 12.43,-27.00">
+        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.17" width="4.30" shape="2.98,-20.51 3.15,-20.60 3.42,-20.77 3.69,-20.94 3.96,-21.13 4.22,-21.33 4.54,-21.61 4.87,-21.92 5.20,-22.22 5.53,-22.53 5.86,-22.86 6.03,-23.02 6.45,-23.46 8.92,-21.56 9.14,-21.87 9.42,-22.24 9.68,-22.63 9.97,-23.03 10.24,-23.43 10.51,-23.83 10.76,-24.22 11.02,-24.62 11.27,-25.03 11.53,-25.45 11.77,-25.86 12.01,-26.26 12.26,-26.70 12.43,-27.00"/>
     </edge>
     <edge id="e36r" from="j24" to="j20" priority="1" shape="-15.25,-23.20,0.08 -14.76,-23.12,0.08 -14.27,-23.04,0.08 -13.77,-22.98,0.08 -13.27,-22.93,0.08 -12.77,-22.89,0.08 -12.27,-22.87,0.08 -11.77,-22.86,0.08 -11.27,-22.86,0.08 -10.78,-22.88,0.08 -10.28,-22.91,0.08 -9.78,-22.95,0.08 -9.28,-23.01,0.08 -8.82,-23.07,0.08 -4.42,-23.72,0.08">
         <lane id="e36r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.56" width="5.43" shape="-14.81,-25.88,0.08 -14.32,-25.80,0.08 -13.89,-25.73,0.08 -13.47,-25.68,0.08 -13.03,-25.63,0.08 -12.61,-25.60,0.08 -12.19,-25.58,0.08 -11.74,-25.57,0.08 -11.32,-25.57,0.08 -10.92,-25.59,0.08 -10.47,-25.62,0.08 -10.05,-25.65,0.08 -9.62,-25.70,0.08 -9.21,-25.76,0.08 -6.31,-26.18,0.08"/>
@@ -311,29 +311,32 @@
     <edge id="e7r" from="j5" to="j23" priority="1" shape="107.68,-216.73,0.04 108.61,-213.99,0.04">
         <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.05" width="3.80" shape="110.00,-215.81,0.04 110.98,-212.92,0.04"/>
     </edge>
-    <edge id="e8r" from="ring0" to="j6" priority="1" spreadType="center" shape="19.38,4.20 20.03,4.69 20.14,5.09 20.26,5.48 20.39,5.88 20.53,6.27 20.69,6.68 20.77,6.89 20.95,7.30 21.13,7.70 21.33,8.10 21.53,8.49 21.74,8.88 21.95,9.27 22.18,9.65 22.42,10.03 22.66,10.41 22.92,10.78 23.18,11.14 23.47,11.52 23.85,11.91 24.15,12.21 24.47,12.50 24.82,12.82 24.98,12.96 26.39,14.17 27.38,15.01">
-        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.26" width="4.90" shape="20.63,6.53 20.69,6.68 20.77,6.89 20.95,7.30 21.13,7.70 21.33,8.10 21.53,8.49 21.74,8.88 21.95,9.27 22.18,9.65 22.42,10.03 22.66,10.41 22.92,10.78 23.18,11.14 23.47,11.52 23.85,11.91 24.15,12.21 24.47,12.50 24.82,12.82 24.98,12.96 26.39,14.17 26.81,14.52"/>
+    <edge id="e8r" from="ring0" to="j6" priority="1" spreadType="center" shape="18.69,5.73 20.69,6.68 20.77,6.89 20.95,7.30 21.13,7.70 21.33,8.10 21.53,8.49 21.74,8.88 21.95,9.27 22.18,9.65 22.42,10.03 22.66,10.41 22.92,10.78 23.18,11.14 23.47,11.52 23.85,11.91 24.15,12.21 24.47,12.50 24.82,12.82 24.98,12.96 26.39,14.17 27.38,15.01">
+        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.00" width="4.90" shape="22.59,10.30 22.66,10.41 22.92,10.78 23.18,11.14 23.47,11.52 23.85,11.91 24.15,12.21 24.47,12.50 24.82,12.82 24.98,12.96 26.39,14.17 26.81,14.52"/>
     </edge>
-    <edge id="e9r" from="j7" to="ring2" priority="1" spreadType="center" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -10.68,17.31 -11.66,19.29 -11.54,18.81 -11.43,18.33 -11.33,17.85 -11.22,17.34 -11.14,16.92 -11.09,16.51 -11.05,16.11 -11.02,15.70 -11.01,15.30 -11.02,14.90 -11.04,14.50 -11.07,14.10 -11.12,13.71 -11.18,13.32 -11.25,12.93 -10.94,12.22">
-        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.19" width="4.00" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -11.04,18.42"/>
+    <edge id="e9r" from="j7" to="ring2" priority="1" spreadType="center" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -10.68,17.31 -11.66,19.29 -11.54,18.81 -11.43,18.33 -11.33,17.85 -11.22,17.34 -11.14,16.92 -11.09,16.51 -11.05,16.11 -11.02,15.70 -11.01,15.30 -11.02,14.90 -11.04,14.50 -9.80,12.86">
+        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.22" width="4.00" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -11.03,18.39"/>
     </edge>
-    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="19.38,4.20 18.92,6.16 18.23,8.06 17.32,9.87 16.22,11.55 14.92,13.10 13.45,14.49 11.82,15.69 10.07,16.69 8.21,17.49 6.28,18.06">
-        <lane id="ring0_1_0" index="0" speed="8.33" length="5.64" width="4.00" shape="18.79,6.52 18.23,8.06 17.32,9.87 16.24,11.52"/>
+    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="18.69,5.73 18.02,7.62 17.13,9.42 16.03,11.10 14.74,12.64 13.28,14.02 11.67,15.21 9.93,16.21 8.09,16.99 6.16,17.56">
+        <lane id="ring0_1_0" index="0" speed="8.33" length="0.10" width="4.00" shape="15.67,11.53 15.60,11.61"/>
     </edge>
-    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="6.28,18.06 4.18,18.41 2.06,18.50 -0.06,18.33 -2.14,17.90 -4.16,17.22 -6.07,16.29 -7.86,15.14 -9.49,13.77 -10.94,12.22">
-        <lane id="ring1_2_0" index="0" speed="8.33" length="2.81" width="4.00" shape="-3.08,17.58 -4.16,17.22 -5.66,16.49"/>
+    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="6.16,17.56 4.02,17.90 1.85,17.98 -0.31,17.77 -2.43,17.29 -4.47,16.55 -6.40,15.55 -8.18,14.31 -9.80,12.86">
+        <lane id="ring1_2_0" index="0" speed="8.33" length="3.24" width="4.00" shape="-1.93,17.40 -2.43,17.29 -4.47,16.55 -4.96,16.30"/>
     </edge>
-    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-10.94,12.22 -12.16,10.53 -13.17,8.72 -13.96,6.79 -14.51,4.78 -14.81,2.72 -14.86,0.64 -14.66,-1.43 -14.21,-3.46">
-        <lane id="ring2_3_0" index="0" speed="8.33" length="9.46" width="4.00" shape="-12.81,9.36 -13.17,8.72 -13.96,6.79 -14.51,4.78 -14.81,2.72 -14.86,0.64 -14.82,0.25"/>
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-9.80,12.86 -11.21,11.21 -12.41,9.39 -13.36,7.43 -14.06,5.37 -14.48,3.24 -14.63,1.07 -14.50,-1.10 -14.10,-3.24 -13.42,-5.31">
+        <lane id="ring2_3_0" index="0" speed="8.33" length="9.53" width="4.00" shape="-12.62,8.96 -13.36,7.43 -14.06,5.37 -14.48,3.24 -14.63,1.07 -14.55,-0.23"/>
     </edge>
-    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-14.21,-3.46 -13.55,-5.37 -12.67,-7.18 -11.58,-8.88 -10.31,-10.44 -8.86,-11.84 -7.25,-13.06 -5.52,-14.08 -3.68,-14.90">
-        <lane id="ring3_4_0" index="0" speed="8.33" length="4.18" width="4.00" shape="-13.42,-5.63 -12.67,-7.18 -11.58,-8.88 -11.30,-9.22"/>
+    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-13.42,-5.31 -12.54,-7.18 -11.44,-8.94 -10.13,-10.54 -8.63,-11.98 -6.97,-13.22">
+        <lane id="ring3_4_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-10.85,-9.85 -10.71,-9.99"/>
     </edge>
-    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-3.68,-14.90 -1.65,-15.52 0.44,-15.89 2.56,-16.00 4.68,-15.84 6.76,-15.43 8.78,-14.77 10.70,-13.86 12.49,-12.72 14.13,-11.38 15.59,-9.84">
-        <lane id="ring4_5_0" index="0" speed="8.33" length="4.49" width="4.00" shape="5.73,-15.63 6.76,-15.43 8.78,-14.77 9.96,-14.21"/>
+    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-6.97,-13.22 -4.51,-14.56 -1.87,-15.48">
+        <lane id="ring4_5_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-4.59,-14.53 -4.40,-14.60"/>
     </edge>
-    <edge id="ring5_0" from="ring5" to="ring0" priority="3" spreadType="center" shape="15.59,-9.84 16.87,-8.11 17.92,-6.25 18.72,-4.26 19.28,-2.20 19.58,-0.07 19.61,2.07 19.38,4.20">
-        <lane id="ring5_0_0" index="0" speed="8.33" length="7.55" width="4.00" shape="17.54,-6.92 17.92,-6.25 18.72,-4.26 19.28,-2.20 19.58,-0.07 19.58,0.28"/>
+    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-1.87,-15.48 0.27,-15.89 2.45,-16.02 4.63,-15.87 6.77,-15.44 8.84,-14.74 10.80,-13.78 12.62,-12.58 14.27,-11.16">
+        <lane id="ring5_6_0" index="0" speed="8.33" length="3.14" width="4.00" shape="6.38,-15.52 6.77,-15.44 8.84,-14.74 9.34,-14.49"/>
+    </edge>
+    <edge id="ring6_0" from="ring6" to="ring0" priority="3" spreadType="center" shape="14.27,-11.16 15.64,-9.65 16.81,-7.98 17.78,-6.19 18.53,-4.30 19.04,-2.33 19.32,-0.31 19.35,1.72 19.14,3.75 18.69,5.73">
+        <lane id="ring6_0_0" index="0" speed="8.33" length="8.16" width="4.00" shape="17.20,-7.27 17.78,-6.19 18.53,-4.30 19.04,-2.33 19.32,-0.31 19.33,0.52"/>
     </edge>
 
     <junction id="j0" type="priority" x="-161.12" y="290.18" incLanes="e16_0 e2r_0" intLanes=":j0_0_0 :j0_1_0" shape="-158.02,291.81 -164.07,288.29 -164.20,288.52 -158.19,292.10">
@@ -423,30 +426,32 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="19.38" y="4.20" incLanes="ring5_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="18.73,8.34 22.57,4.67 22.04,3.20 21.85,2.66 21.71,2.11 21.63,1.43 21.59,0.50 17.58,0.07 17.80,2.33 17.75,3.13 17.57,3.91 17.27,4.84 16.83,6.06 20.75,6.98">
+    <junction id="ring0" type="priority" x="18.69" y="5.73" incLanes="ring6_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="20.97,12.26 24.23,8.31 22.58,5.84 22.03,4.90 21.65,3.91 21.43,2.67 21.34,0.97 17.33,0.08 17.34,2.53 17.22,4.41 16.90,5.93 16.26,7.35 15.21,8.89 13.68,10.80 17.66,12.27 18.80,11.33 19.36,11.20 19.90,11.30 20.42,11.63">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring1" type="priority" x="6.28" y="18.06" incLanes="e19_0 ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0 :ring1_2_0" shape="-2.15,22.68 1.94,24.54 3.85,23.49 5.32,22.89 6.61,22.59 7.96,22.45 9.60,22.32 11.85,22.06 15.61,14.68 15.55,14.81 15.86,14.64 16.27,14.36 16.70,14.02 17.05,13.67 15.36,9.21 12.73,12.60 9.90,15.05 6.88,16.55 3.65,17.10 0.22,16.71 -3.37,15.37 -2.79,19.79">
+    <junction id="ring1" type="priority" x="6.16" y="17.56" incLanes="e19_0 ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0 :ring1_2_0" shape="-2.08,22.61 1.87,24.57 4.97,23.23 6.18,23.06 7.42,22.97 8.91,22.79 10.81,22.33 15.06,15.12 14.93,15.20 15.23,14.93 15.64,14.54 16.08,14.11 16.47,13.69 14.84,9.27 12.58,12.17 10.08,14.30 7.36,15.67 4.40,16.29 1.20,16.14 -2.22,15.24 -1.64,19.52">
         <request index="0" response="110" foes="110" cont="0"/>
         <request index="1" response="000" foes="001" cont="0"/>
         <request index="2" response="000" foes="001" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-10.94" y="12.22" incLanes="ring1_2_0 e9r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="-7.19,17.95 -4.13,15.01 -6.02,14.06 -7.39,13.24 -8.41,12.40 -9.27,11.38 -10.13,10.03 -11.18,8.18 -14.45,10.54 -13.22,12.99 -12.96,13.94 -12.90,14.92 -13.03,16.10 -13.33,17.63 -9.52,18.95 -9.32,17.71 -9.01,17.42 -8.54,17.36 -7.94,17.54">
+    <junction id="ring2" type="priority" x="-9.80" y="12.86" incLanes="ring1_2_0 e9r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="-6.32,17.84 -3.58,14.74 -5.73,13.90 -7.22,13.13 -8.32,12.24 -9.21,11.12 -10.05,9.63 -11.04,7.63 -14.19,10.30 -13.09,12.73 -12.86,13.62 -12.81,14.54 -12.93,15.63 -13.21,17.06 -9.51,19.32 -9.23,17.73 -8.79,17.34 -8.16,17.24 -7.34,17.40">
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="ring3" type="priority" x="-14.21" y="-3.46" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-11.52,-4.97 -15.33,-6.29 -13.11,-7.42 -17.24,-4.32 -16.87,-2.80 -16.77,-2.26 -16.72,-1.72 -16.72,-1.07 -16.79,-0.19 -12.85,0.68 -12.83,-1.47 -12.69,-2.24 -12.45,-2.98 -12.07,-3.84">
+    <junction id="ring3" type="priority" x="-13.42" y="-5.31" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-8.04,-9.77 -11.84,-11.61 -13.01,-10.67 -13.59,-10.58 -14.15,-10.74 -14.71,-11.16 -15.28,-11.85 -18.77,-8.38 -17.29,-5.77 -16.85,-4.80 -16.58,-3.79 -16.47,-2.54 -16.52,-0.86 -12.59,0.41 -12.41,-2.01 -12.15,-3.85 -11.70,-5.32 -10.93,-6.66 -9.75,-8.07">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-3.68" y="-14.90" incLanes="e11r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0 :ring4_2_0 :ring4_3_0" shape="6.31,-13.47 5.15,-17.79 4.35,-18.09 4.22,-18.30 4.26,-18.54 4.49,-18.83 4.87,-19.14 0.27,-21.65 -13.14,-18.92 -12.92,-13.64 -12.00,-13.03 -11.78,-12.64 -11.76,-12.21 -11.92,-11.72 -12.28,-11.19 -10.30,-7.17 -8.11,-10.04 -5.70,-12.18 -3.05,-13.60 -0.18,-14.29 2.92,-14.25">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring4" type="priority" x="-6.97" y="-13.22" incLanes="e11r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-1.35,-13.54 -3.29,-17.10 -5.85,-16.51 -6.80,-16.57 -7.75,-16.80 -8.88,-17.17 -10.30,-17.62 -13.58,-13.89 -12.29,-13.02 -12.02,-12.50 -11.99,-11.91 -12.22,-11.27 -12.69,-10.57 -10.15,-7.23 -8.86,-9.17 -7.73,-10.51 -6.59,-11.44 -5.27,-12.14 -3.58,-12.78">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring5" type="priority" x="15.59" y="-9.84" incLanes="e29r_0 ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="15.92,-5.72 19.16,-8.12 17.74,-10.74 17.39,-11.75 17.26,-12.80 17.37,-14.06 17.68,-15.60 13.20,-16.75 12.75,-15.93 12.48,-15.69 12.18,-15.58 11.85,-15.58 11.49,-15.70 8.44,-12.72 10.43,-11.75 11.88,-10.92 12.97,-10.07 13.89,-9.03 14.82,-7.63">
+    <junction id="ring5" type="priority" x="-1.87" y="-15.48" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="6.75,-13.34 6.03,-17.63 4.98,-18.06 4.79,-18.37 4.83,-18.74 5.10,-19.17 5.59,-19.68 -0.18,-21.51 -3.12,-19.84 -3.87,-18.79 -4.58,-17.66 -5.59,-16.50 -7.21,-15.37 -5.87,-11.54 -3.61,-12.63 -1.42,-13.40 0.72,-13.86 2.79,-14.00 4.80,-13.83">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="ring6" type="priority" x="14.27" y="-11.16" incLanes="e29r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="15.67,-5.89 18.73,-8.64 17.52,-11.09 17.27,-12.04 17.22,-13.02 17.37,-14.18 17.68,-15.61 13.49,-17.56 12.79,-16.31 12.35,-15.97 11.85,-15.81 11.29,-15.85 10.68,-16.07 8.00,-12.91 10.17,-12.11 11.67,-11.35 12.78,-10.47 13.69,-9.35 14.59,-7.87">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -456,8 +461,7 @@
     <connection from="e0r" to="e10r" fromLane="1" toLane="1" shape="-46.15,-49.99,0.08 -45.84,-49.60,0.08 -45.53,-49.19,0.08 -45.22,-48.79,0.08 -44.92,-48.39,0.08 -44.85,-48.30,0.08 -43.59,-46.63,0.08" via=":j21_1_1" dir="s" state="M"/>
     <connection from="e10r" to="e36r" fromLane="0" toLane="0" shape="-31.59,-36.97,0.08 -30.95,-36.21,0.08 -30.58,-35.77,0.08 -30.26,-35.39,0.08 -29.44,-34.44,0.08 -29.12,-34.08,0.08 -28.80,-33.74,0.08 -28.47,-33.40,0.08 -28.13,-33.06,0.08 -27.78,-32.74,0.08 -27.43,-32.42,0.08 -27.08,-32.10,0.08 -26.72,-31.80,0.08 -26.35,-31.50,0.08 -25.98,-31.20,0.08 -25.61,-30.92,0.08 -25.23,-30.64,0.08 -24.84,-30.36,0.08 -24.45,-30.09,0.08 -24.06,-29.83,0.08 -23.67,-29.58,0.08 -23.27,-29.33,0.08 -22.86,-29.09,0.08 -22.46,-28.85,0.08 -22.05,-28.62,0.08 -21.86,-28.51,0.08 -21.65,-28.40,0.08 -21.23,-28.17,0.08 -20.82,-27.96,0.08 -20.40,-27.75,0.08 -19.98,-27.54,0.08 -19.73,-27.42,0.08 -19.32,-27.24,0.08 -18.92,-27.06,0.08 -18.52,-26.90,0.08 -18.11,-26.75,0.08 -17.70,-26.60,0.08 -17.29,-26.46,0.08 -16.88,-26.34,0.08 -16.46,-26.22,0.08 -16.05,-26.11,0.08 -15.63,-26.01,0.08 -15.21,-25.92,0.08 -14.75,-25.84,0.08" via=":j24_0_0" dir="R" state="M"/>
     <connection from="e10r" to="e6r" fromLane="1" toLane="0" shape="-34.28,-34.73,0.08 -33.64,-33.97,0.08 -32.93,-33.13,0.08 -32.61,-32.76,0.08 -32.29,-32.39,0.08 -31.97,-32.03,0.08 -31.64,-31.67,0.08 -31.31,-31.31,0.08 -30.98,-30.96,0.08 -30.64,-30.61,0.08 -30.30,-30.27,0.08 -29.95,-29.93,0.08 -29.61,-29.59,0.08 -29.23,-29.22,0.08 -28.87,-28.89,0.08 -28.52,-28.55,0.08 -28.16,-28.22,0.08 -27.80,-27.89,0.08 -27.44,-27.57,0.08 -27.08,-27.24,0.08 -26.71,-26.92,0.08 -26.35,-26.60,0.08 -25.98,-26.28,0.08 -25.71,-26.06,0.08 -24.12,-24.69,0.08 -21.17,-22.23,0.08 -20.63,-21.79,0.08 -19.85,-21.16,0.08 -17.71,-19.45,0.08" via=":j24_1_0" dir="s" state="M"/>
-    <connection from="e11r" to="e35" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m"/>
-    <connection from="e11r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="m" visibility="9.00"/>
+    <connection from="e11r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e12" to="e26" fromLane="0" toLane="0" shape="46.84,43.55,0.08 45.52,41.92,0.08 45.46,41.85,0.08 44.83,41.08,0.08 44.19,40.32,0.08" via=":j22_0_0" dir="s" state="M"/>
     <connection from="e12r" to="e25r" fromLane="0" toLane="0" via=":j13_1_0" dir="s" state="M"/>
     <connection from="e13" to="e25" fromLane="0" toLane="0" via=":j14_0_0" dir="s" state="M"/>
@@ -481,7 +485,7 @@
     <connection from="e26" to="e19" fromLane="0" toLane="0" via=":j15_0_0" dir="s" state="M"/>
     <connection from="e27r" to="e9r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
     <connection from="e28r" to="e15r" fromLane="0" toLane="0" shape="12.97,-27.98,0.04 16.93,-35.10,0.04 17.67,-36.42,0.04 18.59,-38.04,0.04 19.09,-38.91,0.04 19.52,-39.65,0.04 20.02,-40.52,0.04 20.90,-42.03,0.04 21.14,-42.45,0.04 21.38,-42.87,0.04 21.61,-43.29,0.04 21.84,-43.71,0.04 22.06,-44.14,0.04 22.29,-44.57,0.04 22.50,-45.00,0.04 22.71,-45.42,0.04 24.75,-49.61,0.04 25.65,-51.46,0.04" via=":j26_1_0" dir="s" state="m"/>
-    <connection from="e29r" to="ring5_0" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e29r" to="ring6_0" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e2r" to="e16r" fromLane="0" toLane="0" via=":j0_1_0" dir="s" state="M"/>
     <connection from="e3" to="e1r" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
     <connection from="e30r" to="e15r" fromLane="0" toLane="0" shape="8.68,-31.12,0.08 9.11,-31.35,0.08 9.52,-31.56,0.08 9.92,-31.79,0.08 10.32,-32.01,0.08 10.71,-32.25,0.08 11.11,-32.49,0.08 11.49,-32.74,0.08 11.88,-32.99,0.08 12.26,-33.25,0.08 12.64,-33.51,0.08 13.01,-33.78,0.08 13.38,-34.06,0.08 13.75,-34.34,0.08 14.11,-34.63,0.07 14.46,-34.92,0.07 14.82,-35.22,0.07 15.16,-35.53,0.07 15.51,-35.84,0.07 15.85,-36.15,0.07 16.18,-36.48,0.07 16.35,-36.64,0.07 16.69,-36.98,0.06 17.02,-37.32,0.06 17.34,-37.66,0.06 17.66,-38.01,0.06 17.97,-38.36,0.06 18.28,-38.71,0.05 18.58,-39.07,0.05 18.88,-39.43,0.05 19.17,-39.80,0.05 19.46,-40.17,0.04 19.74,-40.55,0.04 20.02,-40.93,0.04 20.29,-41.31,0.04 20.55,-41.70,0.04 20.81,-42.09,0.04 21.07,-42.49,0.04 21.32,-42.89,0.04 21.56,-43.29,0.04 21.80,-43.70,0.04 22.03,-44.11,0.04 22.25,-44.52,0.04 22.48,-44.94,0.04 22.60,-45.19,0.04 24.39,-49.78,0.04 25.31,-51.62,0.04" via=":j26_0_0" dir="s" state="M"/>
@@ -498,11 +502,12 @@
     <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="s" state="M"/>
     <connection from="ring2_3" to="e32r" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="M"/>
     <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="s" state="M"/>
-    <connection from="ring3_4" to="e35" fromLane="0" toLane="0" via=":ring4_2_0" dir="r" state="M"/>
-    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_3_0" dir="s" state="M"/>
-    <connection from="ring4_5" to="ring5_0" fromLane="0" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
-    <connection from="ring5_0" to="e8r" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="M"/>
-    <connection from="ring5_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="M"/>
+    <connection from="ring4_5" to="e35" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="M"/>
+    <connection from="ring4_5" to="ring5_6" fromLane="0" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
+    <connection from="ring5_6" to="ring6_0" fromLane="0" toLane="0" via=":ring6_1_0" dir="s" state="M"/>
+    <connection from="ring6_0" to="e8r" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="M"/>
+    <connection from="ring6_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
 
     <connection from=":j0_0" to="e2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j0_1" to="e16r" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -550,13 +555,13 @@
     <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring3_0" to="e32r" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring3_1" to="ring3_4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring4_0" to="e35" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring4_0" to="ring4_5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring4_1" to="ring4_5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring4_2" to="e35" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring4_3" to="ring4_5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring5_0" to="ring5_0" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring5_1" to="ring5_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring5_0" to="e35" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring5_1" to="ring5_6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring6_0" to="ring6_0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring6_1" to="ring6_0" fromLane="0" toLane="0" dir="s" state="M"/>
 
-    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_0"/>
+    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5 ring6" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_6 ring6_0"/>
 
 </net>

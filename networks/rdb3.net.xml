@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:08:10.530887+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:26:44.431650+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb3.6j24l9mm.net.xml"/>
+        <output-file value="/work/main/networks/.rdb3.qzomvfkd.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -37,7 +37,7 @@
 
 <net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-49.79,-68.85,50.57,27.14" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.394037927318 +lon_0=10.73642971457371 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
+    <location netOffset="0.00,0.00" convBoundary="-49.79,-68.85,50.57,16.77" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.394037927318 +lon_0=10.73642971457371 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
     <edge id=":j0_0" function="internal">
         <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.96" width="3.28" shape="7.68,4.81 4.81,4.11"/>
@@ -66,9 +66,6 @@
     <edge id=":j15_1" function="internal">
         <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.11" width="4.05" shape="13.05,0.02 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90"/>
     </edge>
-    <edge id=":j16_0" function="internal">
-        <lane id=":j16_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.23" length="6.63" width="3.50" shape="-39.84,28.47 -41.82,28.99 -43.04,28.66 -43.51,27.48 -43.22,25.45"/>
-    </edge>
     <edge id=":j4_0" function="internal">
         <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.12" width="3.50" shape="-31.97,11.69 -31.90,11.59"/>
     </edge>
@@ -79,7 +76,7 @@
         <lane id=":j5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.15" width="3.20" shape="-43.70,-14.73 -43.55,-14.69"/>
     </edge>
     <edge id=":j6_0" function="internal">
-        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.15" length="4.21" width="3.85" shape="5.99,-3.61 6.35,-2.95 7.03,-2.35 8.03,-1.81 9.35,-1.32"/>
+        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.34" width="3.85" shape="3.56,-3.72 5.09,-2.67 6.27,-2.15 7.53,-1.82 9.35,-1.32"/>
     </edge>
     <edge id=":j7_0" function="internal">
         <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.08" shape="-6.38,-33.34 -6.42,-33.04"/>
@@ -91,56 +88,56 @@
         <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.18" width="3.50" shape="-26.17,14.82 -27.79,16.28"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.56" width="4.00" shape="0.33,4.63 -2.40,5.38 -4.23,6.04 -6.00,6.86 -8.55,8.10"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.05" width="4.00" shape="1.08,4.45 -1.58,4.90 -3.44,5.22 -5.14,5.89 -7.31,7.39"/>
     </edge>
     <edge id=":ring0_1" function="internal">
-        <lane id=":ring0_1_0" index="0" speed="8.33" length="10.24" width="4.00" shape="-2.17,0.64 -3.28,3.45 -4.35,5.31 -5.93,6.70 -8.55,8.10"/>
+        <lane id=":ring0_1_0" index="0" speed="8.33" length="10.00" width="4.00" shape="-1.83,-0.58 -2.62,2.23 -3.56,4.04 -5.01,5.54 -7.31,7.39"/>
     </edge>
     <edge id=":ring1_0" function="internal">
-        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.42" width="3.84" shape="-11.72,9.32 -14.65,10.12 -16.76,10.66 -18.83,11.32 -21.64,12.46"/>
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.40" width="3.84" shape="-14.00,9.88 -16.72,10.42 -18.55,10.97 -20.30,11.75 -22.81,12.99"/>
     </edge>
     <edge id=":ring1_1" function="internal">
-        <lane id=":ring1_1_0" index="0" speed="8.33" length="4.69" width="4.00" shape="-11.72,9.32 -13.06,9.66 -14.00,9.78 -14.97,9.76 -16.36,9.70"/>
+        <lane id=":ring1_1_0" index="0" speed="8.33" length="10.26" width="4.00" shape="-14.00,9.88 -16.38,10.03 -18.77,9.63 -21.19,8.68 -23.62,7.19"/>
     </edge>
     <edge id=":ring2_0" function="internal">
-        <lane id=":ring2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.90" width="3.20" shape="-22.47,7.59 -25.20,5.24 -27.14,2.12 -28.71,-1.36 -30.36,-4.79"/>
+        <lane id=":ring2_0_0" index="0" speed="8.33" length="9.80" width="4.00" shape="-23.78,7.07 -26.02,5.29 -27.29,3.75 -28.11,1.88 -28.97,-0.89"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" speed="8.33" length="13.42" width="4.00" shape="-22.47,7.59 -25.34,5.52 -27.36,3.00 -28.52,0.01 -28.82,-3.42"/>
-    </edge>
-    <edge id=":ring2_2" function="internal">
-        <lane id=":ring2_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.65" length="13.75" width="3.20" shape="-30.01,8.41 -28.82,5.04 -28.47,1.72 -28.99,-1.56 -30.36,-4.79"/>
-    </edge>
-    <edge id=":ring2_3" function="internal">
-        <lane id=":ring2_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="12.03" width="4.00" shape="-30.01,8.41 -28.94,5.36 -28.67,2.68 -28.77,-0.10 -28.82,-3.42"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.02" length="9.26" width="4.00" shape="-29.84,8.00 -28.78,5.48 -28.26,3.61 -28.31,1.72 -28.97,-0.89"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.45" length="15.87" width="3.63" shape="-30.45,-13.19 -23.06,-13.77 -18.64,-14.64 -17.20,-15.79 -18.73,-17.24"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.35" length="8.77" width="3.20" shape="-29.03,-1.16 -29.59,-3.37 -30.61,-5.23 -32.09,-6.74 -34.03,-7.88"/>
     </edge>
     <edge id=":ring3_1" function="internal">
-        <lane id=":ring3_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="16.56" width="4.00" shape="-30.45,-13.19 -26.57,-14.08 -22.53,-15.75 -18.49,-17.27 -14.63,-17.72"/>
-    </edge>
-    <edge id=":ring3_2" function="internal">
-        <lane id=":ring3_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.39" length="15.10" width="3.63" shape="-28.67,-5.88 -18.73,-17.24"/>
-    </edge>
-    <edge id=":ring3_3" function="internal">
-        <lane id=":ring3_3_0" index="0" speed="8.33" length="20.61" width="4.00" shape="-28.67,-5.88 -26.89,-11.54 -23.96,-15.39 -19.87,-17.46 -14.63,-17.72"/>
+        <lane id=":ring3_1_0" index="0" speed="8.33" length="8.40" width="4.00" shape="-29.03,-1.16 -29.42,-3.63 -29.58,-5.38 -29.30,-7.06 -28.33,-9.30"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="12.81" length="21.92" width="3.63" shape="-7.34,-20.85 5.05,-2.76"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.00" width="4.00" shape="-31.51,-13.40 -28.86,-13.74 -27.03,-14.01 -25.29,-14.58 -22.94,-15.79"/>
     </edge>
     <edge id=":ring4_1" function="internal">
-        <lane id=":ring4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="22.14" width="4.00" shape="-7.34,-20.85 -5.89,-16.10 -3.72,-10.11 -2.05,-4.15 -2.10,0.46"/>
+        <lane id=":ring4_1_0" index="0" speed="8.33" length="8.46" width="4.00" shape="-28.24,-9.48 -27.13,-11.73 -26.23,-13.25 -25.02,-14.46 -22.94,-15.79"/>
     </edge>
-    <edge id=":ring4_2" function="internal">
-        <lane id=":ring4_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.57" length="31.87" width="3.63" shape="-13.27,-17.57 -0.50,-15.38 6.81,-12.18 8.66,-7.97 5.05,-2.76"/>
+    <edge id=":ring5_0" function="internal">
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.31" width="3.63" shape="-21.76,-16.46 -19.41,-17.87 -17.92,-19.07 -16.74,-20.57 -15.30,-22.91"/>
     </edge>
-    <edge id=":ring4_3" function="internal">
-        <lane id=":ring4_3_0" index="0" speed="8.33" length="25.90" width="4.00" shape="-13.27,-17.57 -6.10,-15.74 -1.85,-12.12 -0.52,-6.72 -2.10,0.46"/>
+    <edge id=":ring5_1" function="internal">
+        <lane id=":ring5_1_0" index="0" speed="8.33" length="10.09" width="4.00" shape="-21.76,-16.46 -19.15,-17.82 -17.14,-18.37 -15.04,-18.27 -12.15,-17.63"/>
+    </edge>
+    <edge id=":ring6_0" function="internal">
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.13" width="4.00" shape="-7.33,-20.81 -6.78,-18.16 -6.28,-16.36 -5.49,-14.68 -4.09,-12.37"/>
+    </edge>
+    <edge id=":ring6_1" function="internal">
+        <lane id=":ring6_1_0" index="0" speed="8.33" length="9.84" width="4.00" shape="-11.95,-17.58 -9.15,-16.86 -7.25,-16.05 -5.74,-14.71 -4.09,-12.37"/>
+    </edge>
+    <edge id=":ring7_0" function="internal">
+        <lane id=":ring7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.46" width="3.63" shape="-3.08,-10.78 -1.54,-8.44 -0.33,-6.94 1.10,-5.64 3.31,-3.92"/>
+    </edge>
+    <edge id=":ring7_1" function="internal">
+        <lane id=":ring7_1_0" index="0" speed="8.33" length="10.46" width="4.00" shape="-3.08,-10.78 -2.00,-8.58 -1.43,-6.16 -1.36,-3.53 -1.80,-0.68"/>
     </edge>
 
-    <edge id="e1" from="ring2" to="j5" priority="1" spreadType="center" shape="-28.03,0.63 -28.77,0.48 -29.00,-0.11 -29.21,-0.72 -29.39,-1.33 -29.54,-1.92 -29.62,-2.35 -29.69,-2.76 -29.75,-3.10 -29.84,-3.45 -29.94,-3.80 -30.06,-4.14 -30.20,-4.48 -30.37,-4.81 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60">
-        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.95" width="3.20" shape="-30.36,-4.79 -30.55,-5.13 -30.75,-5.45 -30.98,-5.75 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60"/>
+    <edge id="e1" from="ring3" to="j5" priority="1" spreadType="center" shape="-29.26,-5.56 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60">
+        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.04" width="3.20" shape="-34.03,-7.88 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60"/>
     </edge>
     <edge id="e10" from="j5" to="j1" priority="1">
         <lane id="e10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.88" width="3.20" shape="-44.52,-11.63 -50.20,-13.15"/>
@@ -151,14 +148,14 @@
     <edge id="e11" from="j13" to="j8" priority="1" shape="-11.34,-27.76 -11.28,-27.99 -11.16,-28.47 -11.04,-28.96 -10.93,-29.44 -10.83,-29.93 -10.74,-30.43 -10.67,-30.78 -10.58,-31.27 -10.47,-31.76 -10.37,-32.25 -10.26,-32.73 -10.14,-33.22">
         <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.84" width="3.32" shape="-12.77,-28.89 -12.66,-29.34 -12.55,-29.79 -12.46,-30.24 -12.37,-30.74 -12.30,-31.09 -12.21,-31.60 -12.09,-32.11 -11.99,-32.60 -11.88,-33.11 -11.75,-33.62"/>
     </edge>
-    <edge id="e12r" from="j11" to="ring4" priority="1" spreadType="center" shape="-7.78,-23.47 -7.62,-24.57 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -5.94,-16.81 -5.75,-16.36 -5.55,-15.91 -5.35,-15.46 -5.15,-15.01 -4.95,-14.57 -4.75,-14.12 -5.28,-13.62">
-        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.69" width="3.29" shape="-7.63,-24.49 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.34,-20.85"/>
+    <edge id="e12r" from="j11" to="ring6" priority="1" spreadType="center" shape="-7.78,-23.47 -7.62,-24.57 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32">
+        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.74" width="3.29" shape="-7.63,-24.49 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.33,-20.81"/>
     </edge>
-    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -2.67,5.69 -3.11,5.88 -3.55,6.06 -3.99,6.25 -4.42,6.44 -4.85,6.63 -5.28,6.82 -5.71,7.01 -6.49,6.76">
-        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.89" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.33,4.63"/>
+    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48">
+        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.12" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.08,4.45"/>
     </edge>
-    <edge id="e16" from="ring4" to="j6" priority="1" spreadType="center" shape="-5.28,-13.62 -1.21,-8.82 -0.93,-8.45 -0.65,-8.09 -0.37,-7.73 -0.08,-7.38 0.22,-7.02 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 7.16,-1.85">
-        <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.55" width="3.63" shape="5.05,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 5.99,-3.61"/>
+    <edge id="e16" from="ring7" to="j6" priority="1" spreadType="center" shape="-1.59,-6.67 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 7.16,-1.85">
+        <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.32" width="3.63" shape="3.31,-3.92 3.56,-3.72"/>
     </edge>
     <edge id="e17r" from="j14" to="j7" priority="1" shape="-7.78,-34.44 -7.92,-33.45">
         <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.90" width="3.08" shape="-6.26,-34.22 -6.38,-33.34"/>
@@ -169,17 +166,17 @@
     <edge id="e18r" from="j2" to="j15" priority="1" shape="50.57,15.34 49.16,14.84 48.21,14.51 46.80,14.01 45.38,13.53 44.43,13.21 43.01,12.73 42.06,12.41 38.72,11.31 37.29,10.83 35.87,10.35 34.13,9.76">
         <lane id="e18r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.33" width="3.99" shape="49.90,17.22 48.50,16.72 47.55,16.39 46.15,15.90 44.74,15.42 43.79,15.10 42.37,14.62 41.43,14.30 38.09,13.20 36.65,12.72 35.23,12.24 33.49,11.65"/>
     </edge>
-    <edge id="e19" from="ring1" to="j9" priority="1" spreadType="center" shape="-14.35,9.75 -14.77,10.40 -15.22,10.53 -15.68,10.65 -16.14,10.77 -16.60,10.89 -17.06,11.01 -17.53,11.13 -17.99,11.26 -18.45,11.40 -18.91,11.53 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82">
-        <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.39" width="3.84" shape="-21.64,12.46 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82"/>
+    <edge id="e19" from="ring1" to="j9" priority="1" spreadType="center" shape="-18.47,9.60 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82">
+        <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.11" width="3.84" shape="-22.81,12.99 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82"/>
     </edge>
-    <edge id="e1r" from="j5" to="ring3" priority="1" spreadType="center" shape="-43.55,-14.69 -42.34,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.49,-13.19 -30.07,-13.22 -29.64,-13.26 -29.21,-13.33 -28.79,-13.41 -28.38,-13.51 -27.97,-13.62 -27.56,-13.75 -27.16,-13.89 -26.77,-14.04 -26.39,-14.21 -26.01,-14.39 -25.64,-14.59 -25.28,-14.79 -24.92,-15.01 -24.58,-15.23 -24.24,-15.47 -23.86,-15.74 -23.37,-16.06 -22.80,-16.39 -22.22,-16.70 -21.62,-16.97 -21.01,-17.23 -20.38,-17.45 -19.74,-17.64 -19.09,-17.81 -18.43,-17.94 -18.73,-17.24">
-        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="13.28" width="3.20" shape="-43.55,-14.69 -42.34,-14.36 -40.31,-13.81 -40.13,-13.76 -39.65,-13.65 -39.18,-13.54 -38.71,-13.45 -38.24,-13.38 -37.76,-13.31 -37.29,-13.25 -36.81,-13.21 -36.33,-13.18 -35.85,-13.16 -35.37,-13.15 -34.89,-13.15 -34.41,-13.16 -33.93,-13.18 -33.46,-13.20 -32.97,-13.24 -32.77,-13.26 -31.36,-13.18 -30.92,-13.17 -30.45,-13.19"/>
+    <edge id="e1r" from="j5" to="ring4" priority="1" spreadType="center" shape="-43.55,-14.69 -42.34,-14.36 -41.45,-14.13 -40.96,-14.00 -40.30,-13.84 -39.83,-13.72 -39.37,-13.62 -38.91,-13.51 -38.34,-13.39 -37.86,-13.32 -37.38,-13.26 -36.90,-13.22 -36.42,-13.19 -35.94,-13.16 -35.47,-13.15 -34.99,-13.15 -34.51,-13.15 -34.03,-13.17 -33.55,-13.20 -33.07,-13.23 -32.77,-13.26 -32.60,-13.27 -32.12,-13.32 -31.65,-13.38 -31.18,-13.45 -30.70,-13.52 -30.54,-13.55 -30.24,-13.60 -29.88,-13.66 -29.42,-13.75 -28.96,-13.85 -28.51,-13.95 -28.07,-14.05 -26.14,-12.95">
+        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.22" width="3.20" shape="-43.55,-14.69 -42.34,-14.36 -41.45,-14.13 -40.96,-14.00 -40.30,-13.84 -39.83,-13.72 -39.37,-13.62 -38.91,-13.51 -38.34,-13.39 -37.86,-13.32 -37.38,-13.26 -36.90,-13.22 -36.42,-13.19 -35.94,-13.16 -35.47,-13.15 -34.99,-13.15 -34.51,-13.15 -34.03,-13.17 -33.55,-13.20 -33.07,-13.23 -32.77,-13.26 -32.60,-13.27 -32.12,-13.32 -31.65,-13.38 -31.51,-13.40"/>
     </edge>
     <edge id="e20" from="j6" to="j15" priority="1" shape="8.11,0.32 8.59,0.46 9.07,0.61 9.54,0.76 10.02,0.92 10.49,1.09 10.96,1.26 11.42,1.44 11.89,1.63 12.90,2.04">
         <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.93" width="3.85" shape="9.35,-1.32 9.65,-1.23 10.14,-1.07 10.65,-0.90 11.14,-0.72 11.64,-0.54 12.13,-0.35 12.61,-0.15 13.05,0.02"/>
     </edge>
-    <edge id="e21" from="j10" to="j16" priority="1" shape="-30.48,16.64 -30.61,16.77">
-        <lane id="e21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.98" width="3.50" shape="-29.24,17.88 -39.84,28.47"/>
+    <edge id="e21" from="j10" to="j17" priority="1">
+        <lane id="e21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.18" width="3.50" shape="-29.24,17.88 -29.37,18.01"/>
     </edge>
     <edge id="e24r" from="j7" to="j12" priority="1" shape="-7.93,-33.35 -8.11,-32.04 -8.25,-31.05 -8.40,-29.87 -8.47,-29.38 -8.54,-28.88 -8.62,-28.39 -8.70,-27.90 -8.78,-27.40">
         <lane id="e24r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.51" width="3.08" shape="-6.42,-33.04 -6.58,-31.83 -6.72,-30.85 -6.87,-29.67 -6.95,-29.16 -7.03,-28.57"/>
@@ -193,14 +190,14 @@
     <edge id="e27r" from="j12" to="j11" priority="1" shape="-8.80,-27.31 -9.18,-25.18">
         <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.73" width="2.90" shape="-7.62,-25.65 -7.75,-24.93"/>
     </edge>
-    <edge id="e28" from="ring3" to="j13" priority="1" spreadType="center" shape="-18.73,-17.24 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11 -14.02,-25.02 -13.93,-25.28 -13.78,-25.75 -13.64,-26.20 -13.52,-26.64 -13.49,-26.78">
-        <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.66" width="3.63" shape="-18.73,-17.24 -19.64,-17.72 -19.31,-18.02 -18.99,-18.32 -18.67,-18.63 -18.36,-18.95 -18.05,-19.27 -17.75,-19.60 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.88,-23.64"/>
+    <edge id="e28" from="ring5" to="j13" priority="1" spreadType="center" shape="-17.48,-17.88 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11 -14.02,-25.02 -13.93,-25.28 -13.78,-25.75 -13.64,-26.20 -13.52,-26.64 -13.49,-26.78">
+        <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.84" width="3.63" shape="-15.30,-22.91 -15.20,-23.07 -14.97,-23.47 -14.88,-23.64"/>
     </edge>
     <edge id="e2r" from="j15" to="j0" priority="1" shape="12.34,3.95 11.84,3.86 11.35,3.77 10.86,3.69 9.25,3.43 8.76,3.34 8.27,3.24 7.78,3.13 7.36,3.02">
         <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.43" width="3.33" shape="12.05,5.59 11.54,5.50 11.07,5.41 10.59,5.33 8.98,5.07 8.44,4.97 7.92,4.87 7.68,4.81"/>
     </edge>
-    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -28.79,4.08 -28.73,3.64 -28.68,3.20 -28.64,2.76 -28.60,2.32 -28.57,1.88 -28.56,1.44 -28.54,1.00 -28.03,0.63">
-        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.77" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.01,8.41"/>
+    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19">
+        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.21" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.84,8.00"/>
     </edge>
     <edge id="e8" from="j3" to="j14" priority="1" shape="-0.84,-68.85 -1.05,-67.91 -1.39,-66.45 -2.01,-63.81">
         <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.19" width="3.50" shape="0.87,-68.47 0.66,-67.52 0.31,-66.05 -0.31,-63.41"/>
@@ -209,22 +206,31 @@
         <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.16" width="3.50" shape="-3.71,-64.21 -3.09,-66.85 -2.76,-68.30 -2.55,-69.23"/>
     </edge>
     <edge id="e9r" from="j16" to="j4" priority="1" shape="-32.48,15.12 -32.16,14.73 -31.84,14.35 -31.53,13.96 -31.22,13.57 -30.91,13.17 -30.60,12.78">
-        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.78" width="3.50" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -31.97,11.69"/>
+        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.97" width="3.50" shape="-33.83,14.01 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -31.97,11.69"/>
     </edge>
-    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="-6.49,6.76 -8.26,7.96 -10.19,8.87 -12.23,9.47 -14.35,9.75">
-        <lane id="ring0_1_0" index="0" speed="8.33" length="3.41" width="4.00" shape="-8.55,8.10 -10.19,8.87 -11.72,9.32"/>
+    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="-4.24,4.48 -5.77,6.17 -7.56,7.59 -9.55,8.70 -11.69,9.47 -13.93,9.88 -16.21,9.93 -18.47,9.60">
+        <lane id="ring0_1_0" index="0" speed="8.33" length="7.22" width="4.00" shape="-7.31,7.39 -7.56,7.59 -9.55,8.70 -11.69,9.47 -14.00,9.88"/>
     </edge>
-    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="-14.35,9.75 -16.55,9.69 -18.71,9.28 -20.78,8.53 -22.70,7.46 -24.43,6.10 -25.92,4.48 -27.13,2.64 -28.03,0.63">
-        <lane id="ring1_2_0" index="0" speed="8.33" length="6.53" width="4.00" shape="-16.36,9.70 -16.55,9.69 -18.71,9.28 -20.78,8.53 -22.47,7.59"/>
+    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="-18.47,9.60 -20.61,8.93 -22.61,7.92 -24.43,6.60 -26.01,5.02 -27.32,3.19">
+        <lane id="ring1_2_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-23.62,7.19 -23.78,7.07"/>
     </edge>
-    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-28.03,0.63 -28.58,-1.35 -28.82,-3.39 -28.75,-5.44 -28.38,-7.46 -27.72,-9.40 -26.77,-11.22 -25.56,-12.88 -24.12,-14.35 -22.47,-15.58 -20.66,-16.55 -18.73,-17.24">
-        <lane id="ring2_3_0" index="0" speed="8.33" length="2.46" width="4.00" shape="-28.82,-3.42 -28.75,-5.44 -28.67,-5.88"/>
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-27.32,3.19 -28.34,1.15 -29.01,-1.03 -29.32,-3.28 -29.26,-5.56">
+        <lane id="ring2_3_0" index="0" speed="8.33" length="0.28" width="4.00" shape="-28.97,-0.89 -29.01,-1.03 -29.03,-1.16"/>
     </edge>
-    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-18.73,-17.24 -16.68,-17.64 -14.60,-17.72 -12.53,-17.49 -10.51,-16.95 -8.60,-16.11 -6.85,-14.99 -5.28,-13.62">
-        <lane id="ring3_4_0" index="0" speed="8.33" length="1.36" width="4.00" shape="-14.63,-17.72 -13.27,-17.57"/>
+    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-29.26,-5.56 -28.89,-7.56 -28.24,-9.49 -27.32,-11.30 -26.14,-12.95">
+        <lane id="ring3_4_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-28.33,-9.30 -28.24,-9.48"/>
     </edge>
-    <edge id="ring4_0" from="ring4" to="ring0" priority="3" spreadType="center" shape="-5.28,-13.62 -3.93,-12.02 -2.84,-10.24 -2.03,-8.31 -1.53,-6.28 -1.33,-4.20 -1.46,-2.12 -1.90,-0.08 -2.64,1.88 -3.67,3.69 -4.97,5.33 -6.49,6.76">
-        <lane id="ring4_0_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-2.10,0.46 -2.17,0.64"/>
+    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-26.14,-12.95 -24.74,-14.43 -23.13,-15.68 -21.36,-16.69 -19.47,-17.43 -17.48,-17.88">
+        <lane id="ring4_5_0" index="0" speed="8.33" length="1.36" width="4.00" shape="-22.94,-15.79 -21.76,-16.46"/>
+    </edge>
+    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-17.48,-17.88 -15.28,-18.05 -13.09,-17.86 -10.94,-17.34 -8.91,-16.48 -7.04,-15.32">
+        <lane id="ring5_6_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-12.15,-17.63 -11.95,-17.58"/>
+    </edge>
+    <edge id="ring6_7" from="ring6" to="ring7" priority="3" spreadType="center" shape="-7.04,-15.32 -5.45,-13.96 -4.09,-12.37 -2.97,-10.61 -2.14,-8.69 -1.59,-6.67">
+        <lane id="ring6_7_0" index="0" speed="8.33" length="1.88" width="4.00" shape="-4.09,-12.37 -3.08,-10.78"/>
+    </edge>
+    <edge id="ring7_0" from="ring7" to="ring0" priority="3" spreadType="center" shape="-1.59,-6.67 -1.35,-4.33 -1.50,-1.97 -2.04,0.32 -2.97,2.50 -4.24,4.48">
+        <lane id="ring7_0_0" index="0" speed="8.33" length="0.10" width="4.00" shape="-1.80,-0.68 -1.83,-0.58"/>
     </edge>
 
     <junction id="j0" type="priority" x="7.36" y="3.02" incLanes="e2r_0" intLanes=":j0_0_0" shape="7.26,6.43 8.10,3.20 5.17,2.51 4.44,5.71 5.53,5.93 5.89,6.04 6.24,6.15 6.67,6.28">
@@ -251,9 +257,8 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j16" type="priority" x="-41.17" y="27.14" incLanes="e21_0" intLanes=":j16_0_0" shape="-41.87,26.57 -44.58,24.34 -38.60,29.71 -41.07,27.23">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
+    <junction id="j16" type="dead_end" x="-32.48" y="15.12" incLanes="" intLanes="" shape="-32.48,15.12 -35.19,12.90"/>
+    <junction id="j17" type="dead_end" x="-30.61" y="16.77" incLanes="e21_0" intLanes="" shape="-28.14,19.24 -30.61,16.77"/>
     <junction id="j2" type="dead_end" x="50.57" y="15.34" incLanes="e18_0" intLanes="" shape="50.57,15.34 51.92,11.52 50.57,15.34"/>
     <junction id="j3" type="dead_end" x="-0.84" y="-68.85" incLanes="e8r_0" intLanes="" shape="-0.84,-68.85 -4.26,-69.61 -0.84,-68.85"/>
     <junction id="j4" type="priority" x="-30.60" y="12.77" incLanes="e9r_0" intLanes=":j4_0_0" shape="-30.46,12.59 -33.24,10.47 -33.39,10.66 -30.65,12.84">
@@ -272,69 +277,74 @@
     <junction id="j8" type="priority" x="-10.14" y="-33.22" incLanes="e11_0" intLanes=":j8_0_0" shape="-10.13,-33.24 -13.35,-34.03 -10.14,-33.23">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j9" type="priority" x="-28.70" y="14.69" incLanes="e19_0" intLanes=":j9_0_0" shape="-25.62,14.14 -20.51,10.02 -22.57,10.67 -24.10,11.20 -25.32,11.76 -26.42,12.49 -27.61,13.56 -29.08,15.10 -26.49,17.46 -25.57,16.19 -25.35,15.61 -25.28,15.08 -25.37,14.59">
+    <junction id="j9" type="priority" x="-28.70" y="14.69" incLanes="e19_0" intLanes=":j9_0_0" shape="-25.62,14.14 -21.05,10.05 -23.57,12.35 -24.83,12.75 -26.15,13.12 -27.55,13.79 -29.08,15.10 -26.49,17.46 -25.57,16.19 -25.35,15.61 -25.28,15.08 -25.37,14.59">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="-6.49" y="6.76" incLanes="e14r_0 ring4_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="-0.01,6.44 0.67,2.82 -0.32,3.19 -0.58,3.08 -0.67,2.79 -0.62,2.29 -0.40,1.61 -3.63,-1.55 -4.85,1.87 -5.76,3.29 -6.87,4.52 -8.18,5.57 -9.69,6.42 -7.42,9.77 -4.74,8.44 -3.81,7.96 -2.87,7.51 -1.69,7.03">
+    <junction id="ring0" type="priority" x="-4.24" y="4.48" incLanes="e14r_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="0.61,6.25 1.67,2.23 0.40,2.67 0.02,2.51 -0.17,2.10 -0.19,1.43 -0.03,0.51 -3.61,-1.73 -4.77,1.60 -5.57,2.98 -6.51,4.18 -7.60,5.19 -8.83,6.01 -5.81,8.76 -3.67,7.33 -2.81,7.00 -1.90,6.78 -0.79,6.57">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring1" type="priority" x="-14.35" y="9.75" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="-11.46,11.33 -11.99,7.31 -13.57,7.78 -14.14,7.89 -14.72,7.91 -15.41,7.85 -16.30,7.70 -16.41,11.69 -23.27,11.08 -19.96,13.88">
+    <junction id="ring1" type="priority" x="-18.47" y="9.60" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="-14.28,11.89 -13.71,7.81 -17.28,7.95 -18.92,7.61 -20.46,7.00 -21.90,6.12 -23.24,4.96 -24.56,8.98 -23.63,9.97 -23.53,10.45 -23.68,10.91 -24.06,11.36 -24.69,11.80 -20.86,14.22 -18.53,13.01 -17.70,12.56 -16.84,12.21 -15.76,11.99">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-28.03" y="0.63" incLanes="ring1_2_0 e4r_0" intLanes=":ring2_0_0 :ring2_1_0 :ring2_2_0 :ring2_3_0" shape="-24.46,8.62 -20.34,6.48 -22.38,5.16 -24.03,3.67 -25.30,2.01 -26.18,0.18 -26.68,-1.81 -26.80,-3.97 -30.78,-2.89 -29.51,-6.46 -31.34,-2.87 -30.78,-0.77 -30.40,0.84 -30.22,2.20 -30.31,3.55 -30.68,5.12 -31.39,7.15 -28.66,9.64 -27.51,8.15 -26.84,7.84 -26.11,7.81 -25.32,8.07">
-        <request index="0" response="0000" foes="1100" cont="0"/>
-        <request index="1" response="0000" foes="1000" cont="0"/>
-        <request index="2" response="0001" foes="0001" cont="0"/>
-        <request index="3" response="0011" foes="0011" cont="0"/>
+    <junction id="ring2" type="priority" x="-27.32" y="3.19" incLanes="ring1_2_0 e4r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="-25.20,8.51 -21.80,6.03 -24.47,3.65 -25.47,2.37 -26.24,1.04 -26.78,-0.36 -27.10,-1.82 -30.78,0.01 -30.19,2.44 -30.18,3.34 -30.34,4.23 -30.68,5.28 -31.20,6.65 -28.51,9.33 -27.63,8.18 -27.10,7.93 -26.52,7.91 -25.89,8.10">
+        <request index="0" response="00" foes="10" cont="0"/>
+        <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="ring3" type="priority" x="-18.73" y="-17.24" incLanes="e1r_0 ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0 :ring3_2_0 :ring3_3_0" shape="-14.24,-15.67 -15.01,-19.71 -15.93,-19.36 -16.15,-19.02 -16.34,-18.60 -16.60,-18.14 -17.01,-17.65 -21.57,-16.68 -25.92,-16.27 -32.71,-11.65 -30.85,-11.17 -30.31,-10.67 -30.04,-9.99 -30.02,-9.14 -30.27,-8.12 -26.79,-3.25 -26.90,-7.48 -26.13,-10.85 -24.47,-13.35 -21.94,-14.99 -18.53,-15.76">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring3" type="priority" x="-29.26" y="-5.56" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-25.66,-10.14 -29.75,-10.93 -30.83,-9.50 -31.45,-9.14 -32.13,-9.02 -32.87,-9.14 -33.66,-9.49 -34.39,-6.29 -32.77,-5.17 -32.15,-4.39 -31.66,-3.47 -31.29,-2.41 -31.05,-1.20 -26.94,-1.11 -27.67,-4.49 -27.58,-5.74 -27.21,-6.97 -26.57,-8.37">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-5.28" y="-13.62" incLanes="e12r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0 :ring4_2_0 :ring4_3_0" shape="-5.22,2.37 0.16,-0.12 0.83,-1.64 1.35,-2.00 1.98,-2.10 2.73,-1.93 3.60,-1.50 6.49,-4.01 2.90,-6.29 0.33,-8.25 -1.50,-10.24 -2.87,-12.58 -4.05,-15.62 -5.36,-19.78 -9.16,-21.84 -9.30,-20.11 -9.65,-19.59 -10.20,-19.29 -10.94,-19.22 -11.87,-19.38 -14.72,-15.71 -9.65,-15.21 -5.94,-13.41 -3.60,-10.53 -2.66,-6.80 -3.19,-2.42">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring4" type="priority" x="-26.14" y="-12.95" incLanes="e1r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-21.43,-14.35 -24.42,-17.21 -26.53,-15.89 -27.38,-15.63 -28.28,-15.49 -29.38,-15.36 -30.80,-15.13 -32.22,-11.70 -30.81,-11.56 -30.41,-11.25 -30.21,-10.77 -30.21,-10.13 -30.41,-9.32 -26.97,-6.92 -25.97,-9.86 -25.15,-11.16 -24.12,-12.34 -22.88,-13.40">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
+    </junction>
+    <junction id="ring5" type="priority" x="-17.48" y="-17.88" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="-11.64,-15.45 -11.93,-19.64 -13.28,-20.26 -13.62,-20.72 -13.75,-21.28 -13.65,-21.93 -13.33,-22.68 -17.29,-23.15 -18.75,-21.06 -19.36,-20.40 -20.06,-19.82 -20.97,-19.23 -22.24,-18.49 -21.29,-14.43 -17.92,-15.85 -16.28,-16.15 -14.68,-16.18 -13.11,-15.94">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="ring6" type="priority" x="-7.04" y="-15.32" incLanes="e12r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="-5.46,-10.79 -2.77,-13.90 -4.26,-15.97 -4.62,-16.80 -4.87,-17.69 -5.12,-18.78 -5.49,-20.22 -9.10,-21.38 -9.16,-20.04 -9.43,-19.64 -9.87,-19.41 -10.46,-19.35 -11.23,-19.47 -13.41,-15.88 -10.31,-15.12 -8.93,-14.39 -7.66,-13.43 -6.50,-12.23">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
+    </junction>
+    <junction id="ring7" type="priority" x="-1.59" y="-6.67" incLanes="ring6_7_0" intLanes=":ring7_0_0 :ring7_1_0" shape="-3.90,-0.49 0.30,-0.87 0.84,-2.08 1.24,-2.37 1.72,-2.44 2.27,-2.30 2.95,-1.92 3.68,-5.99 0.83,-8.33 0.18,-9.02 -0.44,-9.96 -1.10,-11.33 -5.09,-10.22 -3.83,-7.36 -3.52,-5.79 -3.44,-4.12 -3.56,-2.35">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
     <connection from="e1" to="e10" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
     <connection from="e10r" to="e1r" fromLane="0" toLane="0" via=":j5_1_0" dir="s" state="M"/>
     <connection from="e11" to="e25" fromLane="0" toLane="0" via=":j8_0_0" dir="s" state="M"/>
-    <connection from="e12r" to="e16" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m"/>
-    <connection from="e12r" to="ring4_0" fromLane="0" toLane="0" via=":ring4_1_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e12r" to="ring6_7" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e14r" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e16" to="e20" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
     <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
     <connection from="e18r" to="e2r" fromLane="0" toLane="0" shape="33.53,11.53 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.02,5.58" via=":j15_0_0" dir="s" state="M"/>
     <connection from="e19" to="e26" fromLane="0" toLane="0" via=":j9_0_0" dir="s" state="M"/>
-    <connection from="e1r" to="e28" fromLane="0" toLane="0" via=":ring3_0_0" dir="l" state="m"/>
-    <connection from="e1r" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e1r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90" via=":j15_1_0" dir="s" state="M"/>
-    <connection from="e21" to="e9r" fromLane="0" toLane="0" via=":j16_0_0" dir="t" state="M"/>
     <connection from="e24r" to="e27r" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
     <connection from="e25" to="e8r" fromLane="0" toLane="0" shape="-11.34,-35.24 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.20" via=":j14_1_0" dir="s" state="M"/>
     <connection from="e26" to="e21" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
     <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="t" state="M"/>
     <connection from="e28" to="e11" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e2r" to="e14r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
-    <connection from="e4r" to="e1" fromLane="0" toLane="0" via=":ring2_2_0" dir="r" state="m"/>
-    <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_3_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e8" to="e17r" fromLane="0" toLane="0" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.25,-34.22" via=":j14_0_0" dir="s" state="M"/>
     <connection from="e9r" to="e4r" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
     <connection from="ring0_1" to="e19" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
     <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
-    <connection from="ring1_2" to="e1" fromLane="0" toLane="0" via=":ring2_0_0" dir="r" state="M"/>
-    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="s" state="M"/>
-    <connection from="ring2_3" to="e28" fromLane="0" toLane="0" via=":ring3_2_0" dir="r" state="M"/>
-    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_3_0" dir="s" state="M"/>
-    <connection from="ring3_4" to="e16" fromLane="0" toLane="0" via=":ring4_2_0" dir="s" state="M"/>
-    <connection from="ring3_4" to="ring4_0" fromLane="0" toLane="0" via=":ring4_3_0" dir="s" state="M"/>
-    <connection from="ring4_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
+    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="e1" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="M"/>
+    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="M"/>
+    <connection from="ring4_5" to="e28" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="M"/>
+    <connection from="ring4_5" to="ring5_6" fromLane="0" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
+    <connection from="ring5_6" to="ring6_7" fromLane="0" toLane="0" via=":ring6_1_0" dir="s" state="M"/>
+    <connection from="ring6_7" to="e16" fromLane="0" toLane="0" via=":ring7_0_0" dir="r" state="M"/>
+    <connection from="ring6_7" to="ring7_0" fromLane="0" toLane="0" via=":ring7_1_0" dir="s" state="M"/>
+    <connection from="ring7_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
 
     <connection from=":j0_0" to="e14r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j10_0" to="e21" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -345,7 +355,6 @@
     <connection from=":j14_1" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j15_0" to="e2r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j15_1" to="e18" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j16_0" to="e9r" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":j4_0" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j5_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j5_1" to="e1r" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -357,19 +366,19 @@
     <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_0" to="e19" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring1_1" to="ring1_2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring2_0" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring2_2" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring2_3" to="ring2_3" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring3_0" to="e28" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":ring3_1" to="ring3_4" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring3_2" to="e28" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring3_3" to="ring3_4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring4_0" to="e16" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring4_1" to="ring4_0" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring4_2" to="e16" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring4_3" to="ring4_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_0" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_0" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_1" to="ring3_4" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring4_0" to="ring4_5" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring4_1" to="ring4_5" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring5_0" to="e28" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring5_1" to="ring5_6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring6_0" to="ring6_7" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring6_1" to="ring6_7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring7_0" to="e16" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring7_1" to="ring7_0" fromLane="0" toLane="0" dir="s" state="M"/>
 
-    <roundabout nodes="ring0 ring1 ring2 ring3 ring4" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_0"/>
+    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5 ring6 ring7" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_6 ring6_7 ring7_0"/>
 
 </net>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:08:11.181734+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:26:44.535015+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb4.oyron3du.net.xml"/>
+        <output-file value="/work/main/networks/.rdb4.7w3zr3gc.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -39,6 +39,9 @@
 
     <location netOffset="0.00,0.00" convBoundary="-42.22,-74.67,76.68,73.55" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.42175972920298 +lon_0=10.83009199220038 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
+    <edge id=":j1_0" function="internal">
+        <lane id=":j1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.12" width="3.87" shape="27.74,6.47 29.69,5.60"/>
+    </edge>
     <edge id=":j10_0" function="internal">
         <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.94" width="3.61" shape="7.87,-30.20,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.52,-22.37,0.06"/>
     </edge>
@@ -51,6 +54,12 @@
     <edge id=":j11_1" function="internal">
         <lane id=":j11_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.47" width="3.50" shape="-29.39,-1.16,0.12 -27.29,-1.05,0.12 -26.58,-0.99,0.12 -26.11,-0.97,0.12 -25.65,-0.95,0.12 -25.32,-0.95,0.12 -24.85,-0.97,0.12 -24.40,-0.99,0.12 -23.94,-1.03,0.12 -23.49,-1.09,0.12 -23.04,-1.16,0.12 -22.59,-1.24,0.12 -22.14,-1.33,0.12 -21.70,-1.44,0.12 -21.26,-1.56,0.12 -20.82,-1.70,0.12 -20.38,-1.84,0.12 -20.05,-1.97,0.12"/>
     </edge>
+    <edge id=":j12_0" function="internal">
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.53" shape="36.54,5.13 34.90,5.01 33.77,4.92 32.64,4.96 31.03,5.21"/>
+    </edge>
+    <edge id=":j13_0" function="internal">
+        <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.75" width="3.87" shape="28.61,6.07 27.93,6.38"/>
+    </edge>
     <edge id=":j2_0" function="internal">
         <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="3.16" shape="61.75,7.16,0.14 58.76,6.78,0.14"/>
     </edge>
@@ -58,13 +67,16 @@
         <lane id=":j2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="3.50" shape="59.00,3.46,0.14 61.98,3.67,0.14"/>
     </edge>
     <edge id=":j4_0" function="internal">
-        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="3.42" shape="43.29,5.38,0.14 40.28,5.31,0.14"/>
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.29" width="3.42" shape="43.29,5.38,0.14 42.91,5.37,0.14 42.65,5.40,0.14 42.39,5.42,0.14 42.01,5.42,0.14"/>
     </edge>
     <edge id=":j4_1" function="internal">
-        <lane id=":j4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.50" shape="40.51,1.86,0.14 43.49,2.06,0.14"/>
+        <lane id=":j4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.28" width="3.50" shape="42.22,1.97,0.14 43.49,2.06,0.14"/>
     </edge>
     <edge id=":j5_0" function="internal">
-        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.14" width="3.50" shape="36.87,1.69 36.87,1.67,0.14"/>
+        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.08" width="3.46" shape="41.81,5.41,0.14 36.74,5.14"/>
+    </edge>
+    <edge id=":j5_1" function="internal">
+        <lane id=":j5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.25" width="3.50" shape="35.78,1.61 42.02,1.95,0.14"/>
     </edge>
     <edge id=":j7_0" function="internal">
         <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.15" shape="8.24,-34.14,0.06 7.88,-31.16,0.06"/>
@@ -79,56 +91,56 @@
         <lane id=":j9_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.08" width="3.96" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.06,26.67,0.14"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.44" width="4.00" shape="27.21,6.94 24.76,8.75 23.05,10.10 21.47,11.61 19.45,13.87"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.79" width="4.00" shape="27.82,6.53 25.33,8.03 23.62,9.11 22.15,10.43 20.34,12.67"/>
     </edge>
     <edge id=":ring0_1" function="internal">
-        <lane id=":ring0_1_0" index="0" speed="8.33" length="11.75" width="4.00" shape="23.53,3.19 23.30,6.44 22.67,8.98 21.44,11.30 19.45,13.87"/>
+        <lane id=":ring0_1_0" index="0" speed="8.33" length="10.20" width="4.00" shape="23.53,3.23 23.29,6.24 22.90,8.31 22.03,10.20 20.34,12.67"/>
     </edge>
     <edge id=":ring1_0" function="internal">
-        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.66" width="3.98" shape="11.66,19.61 9.02,20.70 7.26,21.68 5.87,23.08 4.34,25.45"/>
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.88" length="9.86" width="3.98" shape="11.14,19.77 8.46,20.87 6.73,21.95 5.42,23.52 4.04,26.05"/>
     </edge>
     <edge id=":ring1_1" function="internal">
-        <lane id=":ring1_1_0" index="0" speed="8.33" length="5.34" width="4.00" shape="11.66,19.61 10.19,20.21 9.16,20.56 8.09,20.75 6.52,20.85"/>
+        <lane id=":ring1_1_0" index="0" speed="8.33" length="9.77" width="4.00" shape="11.14,19.77 8.44,20.78 6.47,21.26 4.47,21.21 1.67,20.63"/>
     </edge>
     <edge id=":ring2_0" function="internal">
-        <lane id=":ring2_0_0" index="0" speed="8.33" length="10.67" width="4.00" shape="1.99,20.69 -1.05,20.12 -3.20,19.43 -5.12,18.27 -7.48,16.29"/>
+        <lane id=":ring2_0_0" index="0" speed="8.33" length="9.58" width="4.00" shape="1.47,20.58 -1.29,19.93 -3.19,19.36 -4.89,18.41 -7.05,16.62"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.65" width="4.00" shape="-2.46,24.23 -3.21,21.50 -4.07,19.72 -5.37,18.21 -7.48,16.29"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.66" width="4.00" shape="-2.35,24.73 -2.99,21.96 -3.74,20.13 -4.98,18.56 -7.05,16.62"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.15" length="9.62" width="4.10" shape="-11.90,10.58 -13.36,8.14 -14.96,6.23 -16.70,4.85 -18.57,4.00"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.17" length="9.61" width="4.10" shape="-12.11,10.11 -13.50,7.87 -15.13,6.08 -16.98,4.74 -19.06,3.85"/>
     </edge>
     <edge id=":ring3_1" function="internal">
-        <lane id=":ring3_1_0" index="0" speed="8.33" length="5.49" width="4.00" shape="-11.90,10.58 -12.65,9.14 -13.11,8.11 -13.40,7.03 -13.63,5.43"/>
+        <lane id=":ring3_1_0" index="0" speed="8.33" length="10.06" width="4.00" shape="-12.11,10.11 -13.39,7.45 -13.98,5.47 -14.06,3.40 -13.81,0.44"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.84" width="4.00" shape="-17.38,-3.28 -14.85,-4.73 -13.19,-5.86 -11.74,-7.24 -9.85,-9.45"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.53" width="4.00" shape="-18.03,-2.91 -15.53,-4.24 -13.80,-5.20 -12.31,-6.42 -10.53,-8.57"/>
     </edge>
     <edge id=":ring4_1" function="internal">
-        <lane id=":ring4_1_0" index="0" speed="8.33" length="10.89" width="4.00" shape="-13.81,0.44 -13.40,-2.66 -12.81,-4.92 -11.73,-6.98 -9.85,-9.45"/>
+        <lane id=":ring4_1_0" index="0" speed="8.33" length="9.61" width="4.00" shape="-13.79,0.24 -13.49,-2.58 -13.04,-4.51 -12.16,-6.26 -10.53,-8.57"/>
     </edge>
     <edge id=":ring5_0" function="internal">
-        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="12.29" width="4.39" shape="-6.25,-12.92 -3.55,-14.92 -1.30,-16.67 0.63,-18.68 2.39,-21.47"/>
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.17" width="4.39" shape="-4.17,-14.28 -1.60,-15.79 -0.00,-17.14 1.16,-18.89 2.45,-21.60"/>
     </edge>
     <edge id=":ring5_1" function="internal">
-        <lane id=":ring5_1_0" index="0" speed="8.33" length="12.64" width="4.00" shape="-6.25,-12.92 -3.43,-14.78 -0.74,-15.91 2.16,-16.44 5.55,-16.53"/>
+        <lane id=":ring5_1_0" index="0" speed="8.33" length="10.56" width="4.00" shape="-4.17,-14.28 -1.45,-15.69 0.65,-16.42 2.85,-16.65 5.92,-16.55"/>
     </edge>
     <edge id=":ring6_0" function="internal">
-        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.23" width="4.00" shape="9.73,-20.14 11.43,-17.65 12.70,-15.97 14.18,-14.46 16.45,-12.50"/>
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.63" width="4.00" shape="9.26,-20.87 10.67,-18.38 11.70,-16.67 13.00,-15.21 15.21,-13.46"/>
     </edge>
     <edge id=":ring6_1" function="internal">
-        <lane id=":ring6_1_0" index="0" speed="8.33" length="11.46" width="4.00" shape="6.06,-16.52 9.25,-16.30 11.69,-15.68 13.91,-14.47 16.45,-12.50"/>
+        <lane id=":ring6_1_0" index="0" speed="8.33" length="9.84" width="4.00" shape="6.12,-16.54 9.01,-16.34 11.00,-15.95 12.82,-15.09 15.21,-13.46"/>
     </edge>
     <edge id=":ring7_0" function="internal">
-        <lane id=":ring7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.73" width="3.50" shape="21.09,-7.10 22.56,-4.62 23.75,-2.98 25.30,-1.74 27.84,-0.48"/>
+        <lane id=":ring7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.91" length="9.47" width="3.50" shape="21.65,-6.12 23.03,-3.72 24.31,-2.25 25.99,-1.23 28.57,-0.19"/>
     </edge>
     <edge id=":ring7_1" function="internal">
-        <lane id=":ring7_1_0" index="0" speed="8.33" length="5.02" width="4.00" shape="21.09,-7.10 21.85,-5.83 22.33,-4.92 22.65,-3.95 22.98,-2.50"/>
+        <lane id=":ring7_1_0" index="0" speed="8.33" length="9.57" width="4.00" shape="21.65,-6.12 22.92,-3.61 23.55,-1.75 23.71,0.21 23.55,3.03"/>
     </edge>
 
-    <edge id="e0r" from="j9" to="ring2" priority="1" spreadType="center" shape="-2.06,26.67 -2.09,26.47 -2.23,25.41 -2.33,24.84 -2.42,24.39 -2.52,23.97 -2.64,23.55 -2.77,23.14 -2.91,22.73 -3.06,22.32 -3.23,21.93 -3.41,21.53 -3.60,21.15 -3.80,20.77 -4.01,20.39 -4.23,20.03 -4.47,19.67 -4.71,19.32 -4.96,18.98 -4.95,18.18">
-        <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.47" width="3.96" shape="-2.06,26.67 -2.09,26.47 -2.23,25.41 -2.33,24.84 -2.42,24.39 -2.46,24.23"/>
+    <edge id="e0r" from="j9" to="ring2" priority="1" spreadType="center" shape="-2.06,26.67 -2.09,26.47 -2.23,25.41 -2.33,24.84 -2.42,24.39 -2.52,23.97 -2.64,23.55 -2.77,23.14 -2.91,22.73 -3.06,22.32 -3.23,21.93 -3.41,21.53 -3.60,21.15 -3.05,19.15">
+        <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.96" width="3.96" shape="-2.06,26.67 -2.09,26.47 -2.23,25.41 -2.33,24.84 -2.35,24.73"/>
     </edge>
     <edge id="e10" from="j11" to="j3" priority="1" shape="-29.48,0.48,0.12 -38.31,-0.04,0.12 -42.22,-0.27,0.12">
         <lane id="e10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.76" width="3.30" shape="-29.58,2.13,0.12 -38.41,1.61,0.12 -42.32,1.38,0.12"/>
@@ -136,8 +148,8 @@
     <edge id="e10r" from="j3" to="j11" priority="1" shape="-42.22,-0.27,0.12 -38.31,-0.04,0.12 -29.48,0.48,0.12">
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.76" width="2.85" shape="-42.14,-1.69,0.12 -38.23,-1.46,0.12 -29.40,-0.94,0.12"/>
     </edge>
-    <edge id="e11" from="ring5" to="j10" priority="1" spreadType="center" shape="-3.96,-14.39 -2.11,-16.07 -1.77,-16.33 -1.45,-16.59 -1.13,-16.86 -0.81,-17.13 -0.51,-17.42 -0.22,-17.72 0.07,-18.02 0.35,-18.34 0.62,-18.66 0.88,-18.99 1.13,-19.33 1.37,-19.68 1.60,-20.04 1.82,-20.40 2.02,-20.77 2.27,-21.24 2.47,-21.63 2.66,-22.05 2.74,-22.24 2.84,-22.48">
-        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.11" width="4.39" shape="2.39,-21.47 2.47,-21.63 2.66,-22.05 2.74,-22.24 2.84,-22.48"/>
+    <edge id="e11" from="ring5" to="j10" priority="1" spreadType="center" shape="0.52,-16.11 0.35,-18.34 0.62,-18.66 0.88,-18.99 1.13,-19.33 1.37,-19.68 1.60,-20.04 1.82,-20.40 2.02,-20.77 2.27,-21.24 2.47,-21.63 2.66,-22.05 2.74,-22.24 2.84,-22.48">
+        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.96" width="4.39" shape="2.45,-21.60 2.66,-22.05 2.74,-22.24 2.84,-22.48"/>
     </edge>
     <edge id="e12" from="j0" to="j9" priority="1" shape="-11.59,73.55,0.13 -10.31,69.16,0.13 -9.76,67.23,0.13 -9.35,65.79,0.13 -8.81,63.86,0.13 -8.54,62.90,0.13 -8.01,60.97,0.13 -3.74,45.18,0.13 -1.56,37.05,0.13">
         <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.82" width="3.50" shape="-13.27,73.06,0.13 -11.99,68.67,0.13 -11.44,66.75,0.13 -11.03,65.32,0.13 -10.50,63.39,0.13 -10.23,62.43,0.13 -9.70,60.51,0.13 -5.43,44.72,0.13 -3.25,36.60,0.13"/>
@@ -151,11 +163,17 @@
     <edge id="e17r" from="j6" to="j7" priority="1" shape="9.83,-74.67,0.06 9.63,-72.95,0.06 9.51,-71.96,0.06 9.35,-70.47,0.06 9.13,-68.48,0.06 8.97,-66.99,0.06 8.77,-65.00,0.06 8.62,-63.51,0.06 8.43,-61.51,0.06 8.24,-59.36,0.06 8.15,-58.37,0.06 8.02,-56.87,0.06 7.90,-55.38,0.06 7.78,-53.88,0.06 7.70,-52.89,0.06 7.62,-51.89,0.06 7.52,-50.39,0.06 7.41,-48.90,0.06 7.34,-47.90,0.06 7.22,-45.90,0.06 6.40,-32.75,0.06">
         <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="40.47" width="3.50" shape="11.57,-74.47,0.06 11.37,-72.74,0.06 11.25,-71.76,0.06 11.09,-70.28,0.06 10.87,-68.29,0.06 10.71,-66.81,0.06 10.51,-64.82,0.06 10.36,-63.34,0.06 10.17,-61.35,0.06 9.98,-59.20,0.06 9.89,-58.22,0.06 9.76,-56.72,0.06 9.64,-55.24,0.06 9.52,-53.74,0.06 9.44,-52.75,0.06 9.37,-51.76,0.06 9.27,-50.27,0.06 9.16,-48.77,0.06 9.09,-47.79,0.06 8.97,-45.79,0.06 8.24,-34.14,0.06"/>
     </edge>
-    <edge id="e20r" from="ring7" to="j5" priority="1" spreadType="center" shape="22.31,-4.58 23.03,-4.44 23.26,-4.12 23.49,-3.81 23.74,-3.50 23.99,-3.20 24.26,-2.92 24.54,-2.64 24.83,-2.37 25.13,-2.11 25.44,-1.86 25.76,-1.62 26.09,-1.39 26.43,-1.18 26.78,-0.98 27.14,-0.79 27.52,-0.62 28.00,-0.41 28.44,-0.24 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 35.78,1.61">
-        <lane id="e20r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.00" width="3.50" shape="27.84,-0.48 28.00,-0.41 28.44,-0.24 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 36.87,1.69"/>
+    <edge id="e20" from="j5" to="j12" priority="1" spreadType="center" shape="35.58,5.08 35.18,5.06">
+        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.46" shape="36.74,5.14 36.54,5.13"/>
     </edge>
-    <edge id="e23" from="ring1" to="j9" priority="1" spreadType="center" shape="8.69,20.53 8.45,21.20 8.11,21.41 7.78,21.64 7.46,21.88 7.15,22.13 6.84,22.38 6.54,22.65 6.25,22.93 5.97,23.23 5.69,23.53 5.43,23.84 5.18,24.16 4.94,24.50 4.71,24.84 4.49,25.20 4.28,25.56 4.09,25.95 3.91,26.31 3.66,26.87">
-        <lane id="e23_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.58" width="3.98" shape="4.34,25.45 4.28,25.56 4.09,25.95 3.91,26.31 3.66,26.87"/>
+    <edge id="e20_to_e5r_0" from="j12" to="j13" priority="1" spreadType="center" shape="35.18,5.06 36.20,5.31 35.82,5.30 35.28,5.09 35.03,5.06 34.00,4.99 33.88,4.98 33.42,4.96 33.03,4.96 32.58,4.98 32.15,5.02 31.73,5.08 31.32,5.15 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 27.24,6.69">
+        <lane id="e20_to_e5r_0_0" index="0" speed="13.89" length="2.58" shape="31.03,5.21 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 28.61,6.07"/>
+    </edge>
+    <edge id="e20r" from="ring7" to="j5" priority="1" spreadType="center" shape="23.19,-1.70 25.44,-1.86 25.76,-1.62 26.09,-1.39 26.43,-1.18 26.78,-0.98 27.14,-0.79 27.52,-0.62 28.00,-0.41 28.44,-0.24 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 35.78,1.61">
+        <lane id="e20r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.11" width="3.50" shape="28.57,-0.19 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 35.78,1.61"/>
+    </edge>
+    <edge id="e23" from="ring1" to="j9" priority="1" spreadType="center" shape="6.39,20.82 6.25,22.93 5.97,23.23 5.69,23.53 5.43,23.84 5.18,24.16 4.94,24.50 4.71,24.84 4.49,25.20 4.28,25.56 4.09,25.95 3.91,26.31 3.66,26.87">
+        <lane id="e23_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.91" width="3.98" shape="4.04,26.05 3.91,26.31 3.66,26.87"/>
     </edge>
     <edge id="e24" from="j10" to="j7" priority="1" shape="6.25,-30.30,0.06 6.40,-32.75,0.06">
         <lane id="e24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.95" width="3.50" shape="4.50,-30.41,0.06 4.56,-31.36,0.06"/>
@@ -163,8 +181,8 @@
     <edge id="e24r" from="j7" to="j10" priority="1" shape="6.40,-32.75,0.06 6.25,-30.30,0.06">
         <lane id="e24r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.95" width="3.15" shape="7.88,-31.16,0.06 7.82,-30.20,0.06"/>
     </edge>
-    <edge id="e25r" from="j10" to="ring6" priority="1" spreadType="center" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.32,-20.77 9.55,-20.41 9.80,-20.04 10.10,-19.63 10.39,-19.24 10.67,-18.86 10.97,-18.48 11.27,-18.11 11.57,-17.74 11.87,-17.37 12.18,-17.01 12.50,-16.65 12.81,-16.30 13.14,-15.94 13.46,-15.60 13.79,-15.25 14.12,-14.91 14.17,-14.08">
-        <lane id="e25r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.56" width="3.61" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.32,-20.77 9.55,-20.41 9.73,-20.14"/>
+    <edge id="e25r" from="j10" to="ring6" priority="1" spreadType="center" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.32,-20.77 9.55,-20.41 9.80,-20.04 10.10,-19.63 10.39,-19.24 10.67,-18.86 10.97,-18.48 11.27,-18.11 11.57,-17.74 11.20,-15.50">
+        <lane id="e25r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.68" width="3.61" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.26,-20.87"/>
     </edge>
     <edge id="e26" from="j8" to="j2" priority="1" shape="76.68,6.43,0.14 67.53,5.79,0.14 62.88,5.48,0.14 60.37,5.31,0.14">
         <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.84" width="3.50" shape="76.56,8.18,0.14 67.41,7.54,0.14 62.76,7.23,0.14 61.75,7.16,0.14"/>
@@ -172,11 +190,14 @@
     <edge id="e26r" from="j2" to="j8" priority="1" shape="60.37,5.31,0.14 62.88,5.48,0.14 67.53,5.79,0.14 76.68,6.43,0.14">
         <lane id="e26r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.85" width="3.50" shape="61.98,3.67,0.14 63.00,3.73,0.14 67.65,4.04,0.14 76.80,4.68,0.14"/>
     </edge>
-    <edge id="e4r" from="j11" to="ring4" priority="1" spreadType="center" shape="-20.08,-1.96 -19.63,-2.11 -19.42,-2.23 -18.98,-2.42 -18.58,-2.62 -18.17,-2.83 -17.87,-3.00 -17.46,-3.23 -17.06,-3.47 -16.66,-3.72 -16.27,-3.98 -15.87,-4.24 -15.49,-4.51 -15.11,-4.78 -14.73,-5.06 -14.36,-5.34 -13.99,-5.63 -13.63,-5.93 -13.27,-6.23 -12.92,-6.54 -12.57,-6.85 -12.23,-7.16 -11.41,-7.20">
-        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="3.50" shape="-20.08,-1.96 -19.63,-2.11 -19.42,-2.23 -18.98,-2.42 -18.58,-2.62 -18.17,-2.83 -17.87,-3.00 -17.38,-3.28"/>
+    <edge id="e4r" from="j11" to="ring4" priority="1" spreadType="center" shape="-20.08,-1.96 -19.63,-2.11 -19.42,-2.23 -18.98,-2.42 -18.58,-2.62 -18.17,-2.83 -17.87,-3.00 -17.46,-3.23 -17.06,-3.47 -16.66,-3.72 -16.27,-3.98 -15.87,-4.24 -15.49,-4.51 -15.11,-4.78 -14.73,-5.06 -12.63,-4.67">
+        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.27" width="3.50" shape="-20.08,-1.96 -19.63,-2.11 -19.42,-2.23 -18.98,-2.42 -18.58,-2.62 -18.17,-2.83 -18.03,-2.91"/>
     </edge>
-    <edge id="e5r_1" from="j1" to="ring0" priority="1" spreadType="center" shape="35.04,3.46 34.85,3.53 29.16,5.81 28.74,6.01 28.37,6.20 28.01,6.41 27.66,6.63 27.30,6.87 26.90,7.17 26.51,7.45 26.13,7.74 25.75,8.03 25.38,8.33 25.01,8.64 24.64,8.94 24.27,9.25 23.91,9.57 23.55,9.89 23.20,10.21 22.85,10.54 22.51,10.87 22.17,11.20 21.83,11.54 21.03,11.62">
-        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.27" width="3.87" shape="29.17,5.81 28.74,6.01 28.37,6.20 28.01,6.41 27.66,6.63 27.30,6.87 27.21,6.94"/>
+    <edge id="e5r_0" from="j13" to="j1" priority="1" spreadType="center" shape="27.24,6.69 27.06,6.77">
+        <lane id="e5r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.87" shape="27.93,6.38 27.74,6.47"/>
+    </edge>
+    <edge id="e5r_1" from="j1" to="ring0" priority="1" spreadType="center" shape="35.04,3.46 34.85,3.53 29.16,5.81 28.74,6.01 28.37,6.20 28.01,6.41 27.66,6.63 27.30,6.87 26.90,7.17 26.51,7.45 26.13,7.74 25.75,8.03 25.38,8.33 25.01,8.64 24.64,8.94 22.45,8.58">
+        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.09" width="3.87" shape="29.69,5.60 29.16,5.81 28.74,6.01 28.37,6.20 28.01,6.41 27.82,6.53"/>
     </edge>
     <edge id="e6" from="j2" to="j4" priority="1" shape="60.37,5.31,0.14 58.68,5.19,0.14 58.18,5.15,0.14 57.18,5.07,0.14 56.19,4.99,0.14 55.19,4.90,0.14 54.19,4.81,0.14 53.20,4.71,0.14 52.70,4.67,0.14 51.71,4.56,0.14 49.86,4.37,0.14 48.87,4.27,0.14 48.37,4.23,0.14 47.37,4.14,0.14 46.38,4.05,0.14 45.88,4.00,0.14 44.88,3.92,0.14 43.88,3.84,0.14 41.89,3.70,0.14">
         <lane id="e6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.53" width="3.16" shape="58.76,6.78,0.14 58.56,6.77,0.14 58.05,6.72,0.14 57.05,6.64,0.14 56.06,6.56,0.14 55.05,6.47,0.14 54.04,6.38,0.14 53.05,6.28,0.14 52.54,6.24,0.14 51.54,6.13,0.14 49.70,5.94,0.14 48.72,5.84,0.14 48.23,5.80,0.14 47.23,5.71,0.14 46.23,5.62,0.14 45.74,5.57,0.14 44.75,5.49,0.14 43.76,5.42,0.14 43.29,5.38,0.14"/>
@@ -184,42 +205,44 @@
     <edge id="e6r" from="j4" to="j2" priority="1" shape="41.89,3.70,0.14 43.88,3.84,0.14 44.88,3.92,0.14 45.88,4.00,0.14 46.38,4.05,0.14 47.37,4.14,0.14 48.37,4.23,0.14 48.87,4.27,0.14 49.86,4.37,0.14 51.71,4.56,0.14 52.70,4.67,0.14 53.20,4.71,0.14 54.19,4.81,0.14 55.19,4.90,0.14 56.19,4.99,0.14 57.18,5.07,0.14 58.18,5.15,0.14 58.68,5.19,0.14 60.37,5.31,0.14">
         <lane id="e6r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.57" width="3.50" shape="43.49,2.06,0.14 44.01,2.09,0.14 45.02,2.18,0.14 46.03,2.26,0.14 46.54,2.31,0.14 47.53,2.40,0.14 48.52,2.49,0.14 49.03,2.53,0.14 50.04,2.63,0.14 51.89,2.82,0.14 52.88,2.93,0.14 53.36,2.97,0.14 54.36,3.07,0.14 55.35,3.16,0.14 56.34,3.25,0.14 57.32,3.33,0.14 58.32,3.41,0.14 58.81,3.44,0.14 59.00,3.46,0.14"/>
     </edge>
-    <edge id="e8" from="j4" to="j5" priority="1" shape="41.89,3.70,0.14 40.15,3.59,0.14 39.65,3.56,0.14 39.15,3.53,0.14 37.80,3.47,0.14 37.30,3.45,0.14 36.80,3.42,0.14">
-        <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.62" width="3.42" shape="40.28,5.31,0.14 40.04,5.30,0.14 39.55,5.27,0.14 39.07,5.24,0.14 37.73,5.18,0.14 37.21,5.16,0.14 36.67,5.13,0.14"/>
+    <edge id="e8" from="j4" to="j5" priority="1" shape="41.89,3.70,0.14 36.80,3.42,0.14">
+        <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.42" shape="42.01,5.42,0.14 41.81,5.41,0.14"/>
     </edge>
-    <edge id="e8r" from="j5" to="j4" priority="1" shape="36.80,3.42,0.14 37.30,3.45,0.14 37.80,3.47,0.14 39.15,3.53,0.14 39.65,3.56,0.14 40.15,3.59,0.14 41.89,3.70,0.14">
-        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.64" width="3.50" shape="36.87,1.67,0.14 37.39,1.70,0.14 37.88,1.72,0.14 39.24,1.78,0.14 39.75,1.81,0.14 40.26,1.84,0.14 40.51,1.86,0.14"/>
+    <edge id="e8r" from="j5" to="j4" priority="1" shape="36.80,3.42,0.14 41.89,3.70,0.14">
+        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.50" shape="42.02,1.95,0.14 42.22,1.97,0.14"/>
     </edge>
-    <edge id="e9" from="ring3" to="j11" priority="1" spreadType="center" shape="-13.12,7.60 -13.80,7.43 -14.03,7.13 -14.27,6.84 -14.53,6.55 -14.80,6.28 -15.07,6.01 -15.36,5.76 -15.66,5.51 -15.97,5.28 -16.30,5.06 -16.63,4.85 -16.97,4.66 -17.32,4.48 -17.69,4.32 -18.06,4.17 -18.44,4.04 -19.54,3.71 -23.49,2.93 -23.68,2.89">
-        <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.57" width="4.10" shape="-18.57,4.00 -19.54,3.71 -22.05,3.21"/>
+    <edge id="e9" from="ring3" to="j11" priority="1" spreadType="center" shape="-13.62,5.45 -15.66,5.51 -15.97,5.28 -16.30,5.06 -16.63,4.85 -16.97,4.66 -17.32,4.48 -17.69,4.32 -18.06,4.17 -18.44,4.04 -19.54,3.71 -23.49,2.93 -23.68,2.89">
+        <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.06" width="4.10" shape="-19.06,3.85 -19.54,3.71 -22.05,3.21"/>
     </edge>
-    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="21.03,11.62 19.79,13.48 18.34,15.18 16.69,16.70 14.88,18.01 12.92,19.09 10.85,19.94 8.69,20.53">
-        <lane id="ring0_1_0" index="0" speed="8.33" length="9.80" width="4.00" shape="19.45,13.87 18.34,15.18 16.69,16.70 14.88,18.01 12.92,19.09 11.66,19.61"/>
+    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="22.45,8.58 21.60,10.54 20.54,12.39 19.27,14.10 17.82,15.66 16.21,17.05 14.44,18.24 12.55,19.23 10.56,19.99 8.50,20.53 6.39,20.82">
+        <lane id="ring0_1_0" index="0" speed="8.33" length="11.82" width="4.00" shape="20.34,12.67 19.27,14.10 17.82,15.66 16.21,17.05 14.44,18.24 12.55,19.23 11.14,19.77"/>
     </edge>
-    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="8.69,20.53 6.69,20.84 4.67,20.93 2.65,20.80 0.65,20.46 -1.29,19.90 -3.17,19.14 -4.95,18.18">
-        <lane id="ring1_2_0" index="0" speed="8.33" length="4.55" width="4.00" shape="6.52,20.85 4.67,20.93 2.65,20.80 1.99,20.69"/>
+    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="6.39,20.82 3.97,20.87 1.56,20.60 -0.79,20.02 -3.05,19.15">
+        <lane id="ring1_2_0" index="0" speed="8.33" length="0.20" width="4.00" shape="1.67,20.63 1.47,20.58"/>
     </edge>
-    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-4.95,18.18 -6.82,16.88 -8.51,15.36 -10.01,13.64 -11.29,11.76 -12.33,9.74 -13.12,7.60">
-        <lane id="ring2_3_0" index="0" speed="8.33" length="7.27" width="4.00" shape="-7.48,16.29 -8.51,15.36 -10.01,13.64 -11.29,11.76 -11.90,10.58"/>
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-3.05,19.15 -5.03,18.08 -6.86,16.79 -8.53,15.28 -10.01,13.59 -11.27,11.73 -12.30,9.74 -13.09,7.63 -13.62,5.45">
+        <lane id="ring2_3_0" index="0" speed="8.33" length="8.31" width="4.00" shape="-7.05,16.62 -8.53,15.28 -10.01,13.59 -11.27,11.73 -12.11,10.11"/>
     </edge>
-    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-13.12,7.60 -13.63,5.47 -13.89,3.30 -13.89,1.11 -13.64,-1.06 -13.14,-3.19 -12.39,-5.25 -11.41,-7.20">
-        <lane id="ring3_4_0" index="0" speed="8.33" length="5.01" width="4.00" shape="-13.63,5.43 -13.89,3.30 -13.89,1.11 -13.81,0.44"/>
+    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-13.62,5.45 -13.87,3.41 -13.90,1.35 -13.70,-0.70 -13.27,-2.71 -12.63,-4.67">
+        <lane id="ring3_4_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-13.81,0.44 -13.79,0.24"/>
     </edge>
-    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-11.41,-7.20 -10.26,-8.95 -8.92,-10.57 -7.41,-12.02 -5.75,-13.30 -3.96,-14.39">
-        <lane id="ring4_5_0" index="0" speed="8.33" length="5.02" width="4.00" shape="-9.85,-9.45 -8.92,-10.57 -7.41,-12.02 -6.25,-12.92"/>
+    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-12.63,-4.67 -11.80,-6.50 -10.78,-8.24 -9.58,-9.85 -8.21,-11.33 -6.69,-12.65 -5.04,-13.80 -3.27,-14.77 -1.41,-15.54 0.52,-16.11">
+        <lane id="ring4_5_0" index="0" speed="8.33" length="8.63" width="4.00" shape="-10.53,-8.57 -9.58,-9.85 -8.21,-11.33 -6.69,-12.65 -5.04,-13.80 -4.17,-14.28"/>
     </edge>
-    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-3.96,-14.39 -2.05,-15.26 -0.05,-15.92 2.00,-16.36 4.09,-16.56 6.20,-16.52 8.28,-16.25 10.32,-15.75 12.29,-15.02 14.17,-14.08">
-        <lane id="ring5_6_0" index="0" speed="8.33" length="0.50" width="4.00" shape="5.55,-16.53 6.06,-16.52"/>
+    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="0.52,-16.11 2.66,-16.48 4.82,-16.61 6.98,-16.49 9.12,-16.12 11.20,-15.50">
+        <lane id="ring5_6_0" index="0" speed="8.33" length="0.20" width="4.00" shape="5.92,-16.55 6.12,-16.54"/>
     </edge>
-    <edge id="ring6_7" from="ring6" to="ring7" priority="3" spreadType="center" shape="14.17,-14.08 15.95,-12.92 17.58,-11.56 19.06,-10.03 20.35,-8.34 21.44,-6.52 22.31,-4.58">
-        <lane id="ring6_7_0" index="0" speed="8.33" length="7.16" width="4.00" shape="16.45,-12.50 17.58,-11.56 19.06,-10.03 20.35,-8.34 21.09,-7.10"/>
+    <edge id="ring6_7" from="ring6" to="ring7" priority="3" spreadType="center" shape="11.20,-15.50 13.15,-14.67 14.99,-13.62 16.71,-12.38 18.27,-10.94 19.66,-9.34 20.86,-7.60 21.86,-5.72 22.64,-3.75 23.19,-1.70">
+        <lane id="ring6_7_0" index="0" speed="8.33" length="9.88" width="4.00" shape="15.21,-13.46 16.71,-12.38 18.27,-10.94 19.66,-9.34 20.86,-7.60 21.65,-6.12"/>
     </edge>
-    <edge id="ring7_0" from="ring7" to="ring0" priority="3" spreadType="center" shape="22.31,-4.58 22.96,-2.59 23.38,-0.53 23.57,1.56 23.52,3.66 23.24,5.74 22.72,7.78 21.98,9.75 21.03,11.62">
-        <lane id="ring7_0_0" index="0" speed="8.33" length="5.75" width="4.00" shape="22.98,-2.50 23.38,-0.53 23.57,1.56 23.53,3.19"/>
+    <edge id="ring7_0" from="ring7" to="ring0" priority="3" spreadType="center" shape="23.19,-1.70 23.50,0.36 23.59,2.45 23.43,4.53 23.05,6.58 22.45,8.58">
+        <lane id="ring7_0_0" index="0" speed="8.33" length="0.20" width="4.00" shape="23.55,3.03 23.53,3.23"/>
     </edge>
 
     <junction id="j0" type="dead_end" x="-11.59" y="73.55" z="0.13" incLanes="e12r_0" intLanes="" shape="-11.59,73.55,0.13 -8.73,74.38,0.13 -11.59,73.55,0.13"/>
-    <junction id="j1" type="dead_end" x="28.50" y="3.99" z="0.14" incLanes="" intLanes="" shape="28.44,3.83,0.14 29.78,7.46,0.14"/>
+    <junction id="j1" type="priority" x="28.50" y="3.99" z="0.14" incLanes="e5r_0_0" intLanes=":j1_0_0" shape="30.59,7.32,0.14 29.02,3.78,0.14 30.35,7.42,0.14">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
     <junction id="j10" type="priority" x="5.87" y="-26.03" z="0.06" incLanes="e24r_0 e11_0" intLanes=":j10_0_0 :j10_1_0" shape="6.85,-21.68,0.06 10.19,-23.08,0.06 9.33,-25.57,0.06 9.20,-26.49,0.06 9.20,-27.44,0.06 9.39,-30.11,0.06 2.76,-30.51,0.06 2.47,-27.76,0.06 2.24,-26.81,0.06 1.90,-25.89,0.06 1.44,-24.79,0.06 0.81,-23.32,0.06 4.87,-21.64,0.06 5.53,-22.71,0.06 5.86,-22.85,0.06 6.19,-22.72,0.06 6.53,-22.34,0.06">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
@@ -227,6 +250,12 @@
     <junction id="j11" type="priority" x="-24.47" y="0.66" z="0.12" incLanes="e9_0 e10r_0" intLanes=":j11_0_0 :j11_1_0" shape="-22.47,5.22,0.12 -21.63,1.21,0.12 -22.05,0.91,0.12 -21.84,0.69,0.12 -21.35,0.41,0.12 -20.58,0.08,0.12 -19.53,-0.30,0.12 -20.63,-3.62,0.12 -23.77,-2.64,0.12 -24.90,-2.39,0.12 -26.04,-2.28,0.12 -27.44,-2.28,0.12 -29.31,-2.37,0.12 -29.67,3.77,0.12 -26.98,4.09,0.12 -26.05,4.31,0.12 -25.13,4.58,0.12 -24.00,4.88,0.12">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="j12" type="priority" x="35.18" y="5.06" incLanes="e20_0" intLanes=":j12_0_0" shape="30.34,3.72 31.73,6.70 39.25,7.00 39.42,3.54">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="j13" type="priority" x="27.24" y="6.69" incLanes="e20_to_e5r_0_0" intLanes=":j13_0_0" shape="29.27,7.53 27.94,4.61 25.08,5.53 26.66,9.07">
+        <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j2" type="priority" x="60.37" y="5.31" z="0.14" incLanes="e26_0 e6r_0" intLanes=":j2_0_0 :j2_1_0" shape="61.63,8.90,0.14 62.10,1.92,0.14 59.13,1.71,0.14 58.65,8.36,0.14 59.76,8.52,0.14 60.52,8.74,0.14 60.99,8.83,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
@@ -237,8 +266,9 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j5" type="priority" x="36.77" y="3.42" z="0.14" incLanes="e8_0 e20r_0" intLanes=":j5_0_0" shape="36.57,6.83,0.14 36.98,-0.08,0.14 36.77,3.44,0.14">
-        <request index="0" response="0" foes="0" cont="0"/>
+    <junction id="j5" type="priority" x="36.77" y="3.42" z="0.14" incLanes="e8_0 e20r_0" intLanes=":j5_0_0 :j5_1_0" shape="43.42,7.23,0.14 43.84,0.32,0.14 37.54,-0.01,0.14 34.03,3.15,0.14 34.02,3.27,0.14 33.85,6.73,0.14">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="j6" type="dead_end" x="9.83" y="-74.67" z="0.06" incLanes="e17_0" intLanes="" shape="9.83,-74.67,0.06 6.35,-75.07,0.06 9.83,-74.67,0.06"/>
     <junction id="j7" type="priority" x="6.40" y="-32.75" z="0.06" incLanes="e17r_0 e24_0" intLanes=":j7_0_0 :j7_1_0" shape="9.99,-34.03,0.06 3.00,-34.46,0.06 2.81,-31.47,0.06 9.45,-31.06,0.06 9.61,-32.16,0.06 9.83,-32.92,0.06 9.92,-33.39,0.06">
@@ -250,35 +280,35 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="21.03" y="11.62" incLanes="e5r_1_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="27.66,9.01 26.77,4.91 25.95,5.25 25.68,5.19 25.51,4.98 25.45,4.63 25.48,4.12 21.55,2.25 21.48,4.67 21.32,6.51 20.98,8.00 20.34,9.38 19.31,10.89 17.78,12.76 21.13,14.99 23.30,12.52 24.12,11.70 25.01,10.96 26.13,10.11">
+    <junction id="ring0" type="priority" x="22.45" y="8.58" incLanes="e5r_1_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="27.85,8.87 27.79,4.32 26.46,4.72 26.02,4.60 25.72,4.26 25.56,3.71 25.56,2.93 21.56,1.77 21.63,4.05 21.55,5.78 21.27,7.19 20.71,8.52 19.79,9.99 18.46,11.84 22.22,13.49 23.99,11.46 24.74,10.88 25.56,10.36 26.56,9.74">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring1" type="priority" x="8.69" y="20.53" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="12.19,21.55 11.13,17.66 9.37,18.38 8.74,18.58 8.09,18.71 7.29,18.80 6.21,18.86 6.83,22.84 2.53,24.61 6.16,26.29 7.83,23.88 8.60,23.20 9.50,22.68 10.66,22.17">
+    <junction id="ring1" type="priority" x="6.39" y="20.82" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="11.43,21.80 10.85,17.74 8.73,18.51 7.10,18.98 5.70,19.17 4.28,19.09 2.59,18.78 0.39,18.25 0.46,22.39 1.84,23.05 2.21,23.54 2.37,24.14 2.30,24.84 2.02,25.65 6.07,26.45 7.38,24.13 8.06,23.42 8.89,22.87 9.98,22.37">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-4.95" y="18.18" incLanes="ring1_2_0 e0r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="1.01,22.55 2.97,18.82 0.71,18.62 -0.91,18.34 -2.20,17.87 -3.39,17.15 -4.69,16.10 -6.32,14.64 -8.63,17.94 -6.52,19.93 -5.87,20.74 -5.38,21.64 -4.94,22.79 -4.46,24.37 -0.46,24.09 -0.46,23.09 -0.28,22.78 0.03,22.58 0.46,22.51">
+    <junction id="ring2" type="priority" x="-3.05" y="19.15" incLanes="ring1_2_0 e0r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="2.04,22.67 3.51,18.81 1.27,18.55 -0.41,18.29 -1.77,17.90 -3.02,17.26 -4.38,16.27 -6.07,14.81 -8.03,18.41 -6.22,20.21 -5.68,20.97 -5.26,21.83 -4.89,22.91 -4.47,24.36 -0.28,25.09 -0.18,23.62 0.13,23.13 0.60,22.81 1.23,22.65">
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="ring3" type="priority" x="-13.12" y="7.60" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-13.79,11.28 -10.01,9.89 -10.90,8.15 -11.17,7.52 -11.37,6.87 -11.53,6.06 -11.68,4.96 -15.58,5.89 -17.83,2.08 -19.32,5.92 -17.25,6.95 -16.30,7.75 -15.40,8.74 -14.57,9.92">
+    <junction id="ring3" type="priority" x="-13.62" y="5.45" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-14.11,10.60 -10.11,9.61 -11.14,7.58 -11.83,5.99 -12.19,4.59 -12.27,3.16 -12.07,1.44 -11.64,-0.79 -15.75,-0.31 -16.22,1.22 -16.68,1.67 -17.27,1.91 -18.01,1.94 -18.89,1.76 -19.23,5.94 -17.24,6.88 -16.35,7.58 -15.54,8.42 -14.80,9.41">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-11.41" y="-7.20" incLanes="e4r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-8.17,-8.34 -11.53,-10.55 -13.49,-8.25 -14.25,-7.51 -15.08,-6.84 -16.14,-6.12 -17.67,-5.15 -17.10,-1.43 -16.20,-1.74 -15.94,-1.65 -15.77,-1.41 -15.70,-1.02 -15.72,-0.49 -11.89,1.37 -11.84,-0.88 -11.66,-2.57 -11.27,-3.93 -10.61,-5.20 -9.59,-6.59">
+    <junction id="ring4" type="priority" x="-12.63" y="-4.67" incLanes="e4r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-8.67,-7.72 -12.39,-9.42 -14.15,-7.36 -14.87,-6.77 -15.67,-6.28 -16.66,-5.72 -17.98,-4.96 -18.08,-0.92 -16.71,-1.30 -16.26,-1.16 -15.97,-0.79 -15.82,-0.20 -15.84,0.61 -11.89,1.87 -11.89,-0.31 -11.76,-1.96 -11.44,-3.30 -10.87,-4.56 -9.97,-5.95">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring5" type="priority" x="-3.96" y="-14.39" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="6.42,-14.48 4.71,-18.55 4.02,-18.69 3.83,-18.86 3.76,-19.09 3.80,-19.38 3.98,-19.77 0.76,-23.20 -0.30,-20.93 -1.30,-19.36 -2.37,-18.23 -3.64,-17.24 -5.24,-16.14 -7.29,-14.64 -5.20,-11.20 -3.40,-12.43 -1.55,-13.38 0.36,-14.07 2.32,-14.48 4.34,-14.61">
+    <junction id="ring5" type="priority" x="0.52" y="-16.11" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="7.14,-14.43 6.46,-18.52 5.02,-18.91 4.62,-19.32 4.45,-19.87 4.50,-20.56 4.75,-21.37 0.10,-21.83 -1.22,-19.31 -1.77,-18.47 -2.45,-17.75 -3.39,-17.04 -4.75,-16.24 -3.58,-12.32 -1.50,-13.45 0.13,-14.24 1.56,-14.71 3.03,-14.88 4.81,-14.78">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring6" type="priority" x="14.17" y="-14.08" incLanes="e25r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="15.35,-10.81 17.55,-14.19 15.14,-16.28 14.36,-17.08 13.63,-17.93 12.81,-19.02 11.71,-20.49 7.80,-19.79 8.12,-18.95 8.06,-18.67 7.85,-18.49 7.48,-18.41 6.96,-18.44 5.11,-14.54 7.47,-14.47 9.26,-14.30 10.71,-13.95 12.05,-13.31 13.52,-12.29">
+    <junction id="ring6" type="priority" x="11.20" y="-15.50" incLanes="e25r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="14.41,-11.58 16.02,-15.34 14.02,-17.05 13.43,-17.81 12.91,-18.63 12.29,-19.62 11.40,-20.92 7.24,-20.83 7.59,-19.50 7.45,-19.05 7.11,-18.75 6.56,-18.58 5.81,-18.56 4.65,-14.60 6.86,-14.69 8.53,-14.61 9.89,-14.32 11.17,-13.75 12.60,-12.86">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring7" type="priority" x="22.31" y="-4.58" incLanes="ring6_7_0" intLanes=":ring7_0_0 :ring7_1_0" shape="21.06,-1.88 24.89,-3.13 27.32,1.20 28.36,-2.16 25.79,-3.61 25.05,-4.37 24.43,-5.28 23.78,-6.43 22.93,-7.93 19.25,-6.28 20.16,-4.75 20.44,-4.19 20.65,-3.60 20.85,-2.87">
+    <junction id="ring7" type="priority" x="23.19" y="-1.70" incLanes="ring6_7_0" intLanes=":ring7_0_0 :ring7_1_0" shape="21.45,4.19 25.51,3.60 25.94,2.03 26.37,1.60 26.93,1.38 27.63,1.40 28.50,1.66 28.64,-2.04 26.30,-3.10 25.55,-3.67 24.94,-4.39 24.34,-5.35 23.63,-6.66 19.67,-5.58 20.68,-3.66 21.38,-2.16 21.78,-0.84 21.91,0.51 21.79,2.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
@@ -288,16 +318,20 @@
     <connection from="e11" to="e24" fromLane="0" toLane="0" shape="2.85,-22.48,0.07 2.88,-22.56,0.07 3.06,-23.00,0.06 3.22,-23.42,0.06 3.37,-23.84,0.06 3.51,-24.27,0.06 3.64,-24.71,0.06 3.76,-25.14,0.06 3.88,-25.58,0.06 3.98,-26.03,0.06 4.05,-26.35,0.06 4.07,-26.46,0.06 4.16,-26.92,0.06 4.23,-27.38,0.06 4.36,-28.32,0.06 4.40,-28.88,0.06 4.50,-30.41,0.06" via=":j10_1_0" dir="s" state="M"/>
     <connection from="e12" to="e0r" fromLane="0" toLane="0" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.07,26.55,0.14 -2.13,26.07,0.14" via=":j9_1_0" dir="s" state="M"/>
     <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
-    <connection from="e20r" to="e8r" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
+    <connection from="e20" to="e20_to_e5r_0" fromLane="0" toLane="0" via=":j12_0_0" dir="r" state="M"/>
+    <connection from="e20_to_e5r_0" to="e5r_0" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
+    <connection from="e20r" to="e8r" fromLane="0" toLane="0" via=":j5_1_0" dir="s" state="M"/>
     <connection from="e23" to="e12r" fromLane="0" toLane="0" shape="3.66,26.86,0.14 3.33,27.57,0.14 3.13,28.01,0.14 2.93,28.46,0.14 2.73,28.91,0.13 2.54,29.37,0.13 2.35,29.82,0.13 2.16,30.28,0.13 1.98,30.73,0.13 1.80,31.19,0.13 1.63,31.65,0.13 1.46,32.12,0.13 1.29,32.58,0.13 1.13,33.05,0.13 1.01,33.42,0.13 0.98,33.51,0.13 0.83,33.99,0.13 0.69,34.46,0.13 0.55,34.93,0.13 0.42,35.41,0.13 -0.12,37.43,0.13" via=":j9_0_0" dir="s" state="M"/>
     <connection from="e24" to="e17" fromLane="0" toLane="0" via=":j7_1_0" dir="s" state="M"/>
     <connection from="e24r" to="e25r" fromLane="0" toLane="0" shape="7.87,-30.19,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.48,-22.45,0.06 8.52,-22.37,0.06" via=":j10_0_0" dir="s" state="M"/>
     <connection from="e25r" to="ring6_7" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e26" to="e6" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
     <connection from="e4r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e5r_0" to="e5r_1" fromLane="0" toLane="0" via=":j1_0_0" dir="s" state="M"/>
     <connection from="e5r_1" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e6" to="e8" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
     <connection from="e6r" to="e26r" fromLane="0" toLane="0" via=":j2_1_0" dir="s" state="M"/>
+    <connection from="e8" to="e20" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
     <connection from="e8r" to="e6r" fromLane="0" toLane="0" via=":j4_1_0" dir="s" state="M"/>
     <connection from="e9" to="e10" fromLane="0" toLane="0" shape="-19.85,3.62,0.12 -20.32,3.49,0.12 -20.79,3.36,0.12 -21.26,3.24,0.12 -21.73,3.13,0.12 -22.20,3.02,0.12 -22.68,2.91,0.12 -23.15,2.82,0.12 -23.63,2.72,0.12 -24.11,2.64,0.12 -24.59,2.56,0.12 -25.07,2.49,0.12 -25.46,2.44,0.12 -25.54,2.43,0.12 -26.03,2.37,0.12 -26.52,2.32,0.12 -27.00,2.28,0.12 -27.49,2.25,0.12 -29.58,2.12,0.12" via=":j11_0_0" dir="s" state="M"/>
     <connection from="ring0_1" to="e23" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
@@ -306,22 +340,26 @@
     <connection from="ring2_3" to="e9" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="M"/>
     <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="s" state="M"/>
     <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="M"/>
-    <connection from="ring4_5" to="e11" fromLane="0" toLane="0" via=":ring5_0_0" dir="R" state="M"/>
+    <connection from="ring4_5" to="e11" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="M"/>
     <connection from="ring4_5" to="ring5_6" fromLane="0" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
     <connection from="ring5_6" to="ring6_7" fromLane="0" toLane="0" via=":ring6_1_0" dir="s" state="M"/>
     <connection from="ring6_7" to="e20r" fromLane="0" toLane="0" via=":ring7_0_0" dir="r" state="M"/>
     <connection from="ring6_7" to="ring7_0" fromLane="0" toLane="0" via=":ring7_1_0" dir="s" state="M"/>
     <connection from="ring7_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
 
+    <connection from=":j1_0" to="e5r_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j10_0" to="e25r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j10_1" to="e24" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j11_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j11_1" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j12_0" to="e20_to_e5r_0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":j13_0" to="e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j2_0" to="e6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j2_1" to="e26r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j4_0" to="e8" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j4_1" to="e6r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j5_0" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j5_0" to="e20" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j5_1" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j7_0" to="e24r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j7_1" to="e17" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j9_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -336,7 +374,7 @@
     <connection from=":ring3_1" to="ring3_4" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring4_0" to="ring4_5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring4_1" to="ring4_5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring5_0" to="e11" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring5_0" to="e11" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring5_1" to="ring5_6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring6_0" to="ring6_7" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring6_1" to="ring6_7" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:08:12.011070+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:26:44.641846+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb5.6jx4ok3n.net.xml"/>
+        <output-file value="/work/main/networks/.rdb5.imx7lkmf.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -91,16 +91,13 @@
         <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.90" width="3.50" shape="24.48,8.42,0.10 21.85,7.20"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.86" width="4.79" shape="14.92,5.95 11.84,6.07 9.61,6.62 7.51,7.66 4.80,9.23"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="15.12" width="4.00" shape="14.92,5.95 11.18,5.59 7.47,4.83 3.79,3.89 0.12,2.98"/>
     </edge>
     <edge id=":ring0_1" function="internal">
-        <lane id=":ring0_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="15.12" width="4.00" shape="14.92,5.95 11.18,5.59 7.47,4.83 3.79,3.89 0.12,2.98"/>
+        <lane id=":ring0_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="11.24" width="4.79" shape="9.82,-0.50 8.35,2.35 7.79,4.93 6.99,7.23 4.80,9.23"/>
     </edge>
     <edge id=":ring0_2" function="internal">
-        <lane id=":ring0_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="11.24" width="4.79" shape="9.82,-0.50 8.35,2.35 7.79,4.93 6.99,7.23 4.80,9.23"/>
-    </edge>
-    <edge id=":ring0_3" function="internal">
-        <lane id=":ring0_3_0" index="0" speed="8.33" length="10.93" width="4.00" shape="9.82,-0.50 7.82,1.53 5.53,2.78 2.97,3.27 0.12,2.98"/>
+        <lane id=":ring0_2_0" index="0" speed="8.33" length="10.93" width="4.00" shape="9.82,-0.50 7.82,1.53 5.53,2.78 2.97,3.27 0.12,2.98"/>
     </edge>
     <edge id=":ring1_0" function="internal">
         <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.93" length="8.25" width="4.00" shape="-2.75,1.71 -5.23,-0.12 -7.24,-1.39 -8.79,-2.07 -9.88,-2.18"/>
@@ -112,31 +109,25 @@
         <lane id=":ring1_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.33" length="8.16" width="4.00" shape="-9.54,-1.39 -8.68,-2.25 -7.86,-3.77 -7.10,-5.94 -6.39,-8.77"/>
     </edge>
     <edge id=":ring2_0" function="internal">
-        <lane id=":ring2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.77" width="4.33" shape="-9.58,-17.40 -6.56,-18.04 -4.39,-18.76 -2.32,-19.76 0.39,-21.25"/>
+        <lane id=":ring2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.36" width="4.00" shape="-9.58,-17.40 -6.00,-17.54 -2.56,-16.89 0.88,-15.86 4.44,-14.89"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.36" width="4.00" shape="-9.58,-17.40 -6.00,-17.54 -2.56,-16.89 0.88,-15.86 4.44,-14.89"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="11.56" width="4.33" shape="-5.02,-11.36 -3.49,-14.22 -2.79,-16.87 -1.86,-19.24 0.39,-21.25"/>
     </edge>
     <edge id=":ring2_2" function="internal">
-        <lane id=":ring2_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="11.56" width="4.33" shape="-5.02,-11.36 -3.49,-14.22 -2.79,-16.87 -1.86,-19.24 0.39,-21.25"/>
-    </edge>
-    <edge id=":ring2_3" function="internal">
-        <lane id=":ring2_3_0" index="0" speed="8.33" length="10.68" width="4.00" shape="-5.02,-11.36 -3.02,-13.37 -0.78,-14.63 1.71,-15.14 4.44,-14.89"/>
+        <lane id=":ring2_2_0" index="0" speed="8.33" length="10.68" width="4.00" shape="-5.02,-11.36 -3.02,-13.37 -0.78,-14.63 1.71,-15.14 4.44,-14.89"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="13.07" width="3.50" shape="14.10,-16.92 14.98,-13.59 16.06,-10.71 17.41,-7.93 19.09,-4.91"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.63" width="4.00" shape="14.10,-16.93 14.38,-13.31 13.80,-9.76 12.62,-6.29 11.11,-2.87"/>
     </edge>
     <edge id=":ring3_1" function="internal">
-        <lane id=":ring3_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.62" width="4.00" shape="14.10,-16.92 14.38,-13.30 13.80,-9.77 12.63,-6.29 11.12,-2.87"/>
+        <lane id=":ring3_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.54" width="3.50" shape="7.57,-13.55 10.68,-11.52 13.87,-9.70 16.79,-7.66 19.09,-4.91"/>
     </edge>
     <edge id=":ring3_2" function="internal">
-        <lane id=":ring3_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="14.53" width="3.50" shape="7.57,-13.55 10.69,-11.51 13.88,-9.70 16.79,-7.65 19.09,-4.91"/>
-    </edge>
-    <edge id=":ring3_3" function="internal">
-        <lane id=":ring3_3_0" index="0" speed="8.22" length="12.27" width="4.00" shape="7.57,-13.55 10.14,-11.06 11.59,-8.45 11.92,-5.72 11.12,-2.87"/>
+        <lane id=":ring3_2_0" index="0" speed="8.22" length="12.28" width="4.00" shape="7.57,-13.55 10.14,-11.06 11.59,-8.45 11.91,-5.72 11.11,-2.87"/>
     </edge>
 
-    <edge id="e1" from="ring3" to="j6" priority="1" spreadType="center" shape="11.10,-9.08 14.68,-8.93 16.93,-9.38 17.10,-8.98 17.27,-8.58 17.45,-8.18 17.63,-7.78 17.81,-7.38 18.00,-6.98 18.19,-6.59 18.39,-6.19 18.60,-5.80 18.81,-5.41 19.03,-5.02 19.25,-4.64 19.48,-4.25 19.71,-3.87 19.96,-3.49 20.21,-3.11 20.33,-2.93 20.60,-2.56 20.87,-2.20 21.14,-1.85 21.42,-1.50 21.72,-1.16 22.02,-0.83 22.35,-0.48 21.98,-0.15 22.17,0.00 22.56,0.29 22.93,0.57 23.30,0.82 23.70,1.09 24.09,1.34 24.48,1.57 24.87,1.80 25.26,2.01 25.69,2.22 26.12,2.43 26.30,2.52">
+    <edge id="e1" from="ring3" to="j6" priority="1" spreadType="center" shape="11.09,-9.08 14.68,-8.93 16.93,-9.38 17.10,-8.98 17.27,-8.58 17.45,-8.18 17.63,-7.78 17.81,-7.38 18.00,-6.98 18.19,-6.59 18.39,-6.19 18.60,-5.80 18.81,-5.41 19.03,-5.02 19.25,-4.64 19.48,-4.25 19.71,-3.87 19.96,-3.49 20.21,-3.11 20.33,-2.93 20.60,-2.56 20.87,-2.20 21.14,-1.85 21.42,-1.50 21.72,-1.16 22.02,-0.83 22.35,-0.48 21.98,-0.15 22.17,0.00 22.56,0.29 22.93,0.57 23.30,0.82 23.70,1.09 24.09,1.34 24.48,1.57 24.87,1.80 25.26,2.01 25.69,2.22 26.12,2.43 26.30,2.52">
         <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.10" width="3.50" shape="19.09,-4.91 19.25,-4.64 19.48,-4.25 19.71,-3.87 19.96,-3.49 20.21,-3.11 20.33,-2.93 20.60,-2.56 20.87,-2.20 21.14,-1.85 21.42,-1.50 21.72,-1.16 22.02,-0.83 22.35,-0.48 21.98,-0.15 22.17,0.00 22.56,0.29 22.93,0.57 23.30,0.82 23.70,1.09 24.09,1.34 24.48,1.57 24.87,1.80 25.26,2.01 25.69,2.22 26.12,2.43 26.30,2.52"/>
     </edge>
     <edge id="e10r" from="j16" to="j8" priority="1" shape="-23.32,-17.67,0.07 -20.36,-16.59,0.07">
@@ -208,8 +199,8 @@
     <edge id="e7r" from="j3" to="j14" priority="1" shape="-25.94,66.31 -25.35,64.72 -24.65,62.85 -24.29,61.92 -23.76,60.51 -23.26,59.23 -22.72,57.83 -22.17,56.43 -21.81,55.50">
         <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.60" width="4.00" shape="-27.82,65.61 -27.22,64.02 -26.52,62.14 -26.16,61.21 -25.63,59.79 -25.12,58.51 -24.58,57.10 -24.03,55.70 -23.68,54.78"/>
     </edge>
-    <edge id="e8r" from="j4" to="ring3" priority="1" spreadType="center" shape="14.53,-26.32 14.45,-26.10 14.30,-25.67 14.17,-25.23 14.03,-24.77 13.90,-24.33 13.80,-23.89 13.44,-22.38 13.91,-23.59 13.84,-23.12 13.79,-22.66 13.75,-22.21 13.72,-21.75 13.70,-21.29 13.70,-20.84 13.70,-20.38 13.71,-19.91 13.72,-19.77 13.74,-19.31 13.78,-18.88 13.83,-18.46 13.89,-18.03 13.96,-17.61 14.04,-17.19 14.13,-16.78 14.23,-16.37 14.34,-15.96 14.46,-15.56 14.59,-15.16 14.72,-14.76 14.86,-14.37 15.01,-13.98 15.16,-13.59 15.33,-13.21 15.48,-12.87 16.06,-11.50 13.33,-9.86 11.10,-9.08">
-        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.33" width="4.06" shape="14.28,-25.59 14.17,-25.23 14.03,-24.77 13.90,-24.33 13.80,-23.89 13.44,-22.38 13.91,-23.59 13.84,-23.12 13.79,-22.66 13.75,-22.21 13.72,-21.75 13.70,-21.29 13.70,-20.84 13.70,-20.38 13.71,-19.91 13.72,-19.77 13.74,-19.31 13.78,-18.88 13.83,-18.46 13.89,-18.03 13.96,-17.61 14.04,-17.19 14.10,-16.92"/>
+    <edge id="e8r" from="j4" to="ring3" priority="1" spreadType="center" shape="14.53,-26.32 14.45,-26.10 14.30,-25.67 14.17,-25.23 14.03,-24.77 13.90,-24.33 13.80,-23.89 13.44,-22.38 13.91,-23.59 13.84,-23.12 13.79,-22.66 13.75,-22.21 13.72,-21.75 13.70,-21.29 13.70,-20.84 13.70,-20.38 13.71,-19.91 13.72,-19.77 13.74,-19.31 13.78,-18.88 13.83,-18.46 13.89,-18.03 13.96,-17.61 14.04,-17.19 14.13,-16.78 14.23,-16.37 14.34,-15.96 14.46,-15.56 14.59,-15.16 14.72,-14.76 14.86,-14.37 15.01,-13.98 15.16,-13.59 15.33,-13.21 15.48,-12.87 16.06,-11.50 13.33,-9.86 11.09,-9.08">
+        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.32" width="4.06" shape="14.28,-25.59 14.17,-25.23 14.03,-24.77 13.90,-24.33 13.80,-23.89 13.44,-22.38 13.91,-23.59 13.84,-23.12 13.79,-22.66 13.75,-22.21 13.72,-21.75 13.70,-21.29 13.70,-20.84 13.70,-20.38 13.71,-19.91 13.72,-19.77 13.74,-19.31 13.78,-18.88 13.83,-18.46 13.89,-18.03 13.96,-17.61 14.04,-17.19 14.10,-16.93"/>
     </edge>
     <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="5.54,2.77 3.53,3.26 1.45,3.28 -0.57,2.83 -2.45,1.95 -4.08,0.67 -5.39,-0.94 -6.31,-2.80">
         <lane id="ring0_1_0" index="0" speed="8.33" length="3.16" width="4.00" shape="0.12,2.98 -0.57,2.83 -2.45,1.95 -2.75,1.71"/>
@@ -217,11 +208,11 @@
     <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="-6.31,-2.80 -6.78,-4.81 -6.80,-6.88 -6.36,-8.90 -5.48,-10.77 -4.20,-12.40 -2.60,-13.71 -0.74,-14.62">
         <lane id="ring1_2_0" index="0" speed="8.33" length="2.95" width="4.00" shape="-6.39,-8.77 -6.36,-8.90 -5.48,-10.77 -5.02,-11.36"/>
     </edge>
-    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-0.74,-14.62 1.27,-15.11 3.34,-15.13 5.36,-14.69 7.23,-13.81 8.87,-12.54 10.18,-10.94 11.10,-9.08">
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-0.74,-14.62 1.27,-15.11 3.34,-15.13 5.36,-14.69 7.23,-13.81 8.87,-12.54 10.18,-10.94 11.09,-9.08">
         <lane id="ring2_3_0" index="0" speed="8.33" length="3.44" width="4.00" shape="4.44,-14.89 5.36,-14.69 7.23,-13.81 7.57,-13.55"/>
     </edge>
-    <edge id="ring3_0" from="ring3" to="ring0" priority="3" spreadType="center" shape="11.10,-9.08 11.58,-7.07 11.60,-4.99 11.16,-2.97 10.28,-1.09 9.01,0.55 7.40,1.86 5.54,2.77">
-        <lane id="ring3_0_0" index="0" speed="8.33" length="2.72" width="4.00" shape="11.12,-2.87 10.28,-1.09 9.82,-0.50"/>
+    <edge id="ring3_0" from="ring3" to="ring0" priority="3" spreadType="center" shape="11.09,-9.08 11.58,-7.07 11.60,-4.99 11.16,-2.97 10.28,-1.09 9.01,0.55 7.40,1.86 5.54,2.77">
+        <lane id="ring3_0_0" index="0" speed="8.33" length="2.71" width="4.00" shape="11.11,-2.87 10.28,-1.09 9.82,-0.50"/>
     </edge>
 
     <junction id="j0" type="priority" x="14.96" y="-33.04" incLanes="e15r_0" intLanes=":j0_0_0" shape="18.74,-31.74 15.01,-33.18 14.91,-32.90 18.64,-31.46">
@@ -271,28 +262,25 @@
     <junction id="j9" type="priority" x="24.61" y="6.53" z="0.10" incLanes="e2r_0" intLanes=":j9_0_0" shape="23.70,9.99,0.10 25.27,6.84,0.10 22.56,5.60,0.10 21.14,8.81,0.10">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="5.54" y="2.77" incLanes="e24r_0 ring3_0_0" intLanes=":ring0_0_0 :ring0_1_0 :ring0_2_0 :ring0_3_0" shape="13.72,7.76 16.04,4.26 14.01,3.98 12.44,3.63 11.34,3.20 10.71,2.69 10.54,2.10 10.85,1.44 8.74,-2.51 7.69,-0.72 6.45,0.58 5.03,1.37 3.42,1.66 1.63,1.45 -0.34,0.73 0.55,5.13 2.80,5.87 3.34,6.29 3.49,6.74 3.25,7.22 2.67,7.70 6.97,10.80 9.40,9.32 10.24,8.75 11.12,8.29 12.24,7.96">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring0" type="priority" x="5.54" y="2.77" incLanes="e24r_0 ring3_0_0" intLanes=":ring0_0_0 :ring0_1_0 :ring0_2_0" shape="13.72,7.76 16.04,4.26 14.01,3.98 12.44,3.63 11.34,3.20 10.71,2.69 10.54,2.10 10.85,1.44 8.74,-2.51 7.69,-0.72 6.45,0.58 5.03,1.37 3.42,1.66 1.63,1.45 -0.34,0.73 0.55,5.13 2.80,5.87 3.34,6.29 3.49,6.74 3.25,7.22 2.67,7.70 6.97,10.80 9.40,9.32 10.24,8.75 11.12,8.29 12.24,7.96">
+        <request index="0" response="110" foes="110" cont="0"/>
+        <request index="1" response="000" foes="001" cont="0"/>
+        <request index="2" response="000" foes="001" cont="0"/>
     </junction>
     <junction id="ring1" type="priority" x="-6.31" y="-2.80" incLanes="ring0_1_0 e4r_0" intLanes=":ring1_0_0 :ring1_1_0 :ring1_2_0" shape="-4.65,2.76 -0.68,0.57 -2.58,-0.55 -3.94,-1.87 -4.76,-3.39 -5.05,-5.12 -4.80,-7.06 -4.01,-9.20 -8.52,-8.38 -9.33,-5.17 -9.69,-4.19 -10.01,-3.63 -10.30,-3.49 -10.57,-3.78 -8.01,2.21 -8.09,1.00 -7.68,0.91 -6.97,1.18 -5.96,1.80">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="000" foes="100" cont="0"/>
         <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-0.74" y="-14.62" incLanes="e21r_0 ring1_2_0" intLanes=":ring2_0_0 :ring2_1_0 :ring2_2_0 :ring2_3_0" shape="4.90,-12.70 3.98,-17.04 1.77,-17.80 1.31,-18.26 1.26,-18.77 1.65,-19.33 2.47,-19.95 -1.73,-22.59 -4.24,-21.25 -5.10,-20.73 -5.98,-20.27 -7.09,-19.83 -8.65,-19.39 -10.47,-15.49 -8.47,-15.64 -6.98,-15.58 -5.99,-15.32 -5.50,-14.85 -5.52,-14.17 -6.05,-13.28 -3.94,-9.34 -2.89,-11.14 -1.67,-12.45 -0.28,-13.26 1.27,-13.57 3.00,-13.38">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring2" type="priority" x="-0.74" y="-14.62" incLanes="e21r_0 ring1_2_0" intLanes=":ring2_0_0 :ring2_1_0 :ring2_2_0" shape="4.90,-12.70 3.98,-17.04 1.77,-17.80 1.31,-18.26 1.26,-18.77 1.65,-19.33 2.47,-19.95 -1.73,-22.59 -4.24,-21.25 -5.10,-20.73 -5.98,-20.27 -7.09,-19.83 -8.65,-19.39 -10.47,-15.49 -8.47,-15.64 -6.98,-15.58 -5.99,-15.32 -5.50,-14.85 -5.52,-14.17 -6.05,-13.28 -3.94,-9.34 -2.89,-11.14 -1.67,-12.45 -0.28,-13.26 1.27,-13.57 3.00,-13.38">
+        <request index="0" response="110" foes="110" cont="0"/>
+        <request index="1" response="000" foes="001" cont="0"/>
+        <request index="2" response="000" foes="001" cont="0"/>
     </junction>
-    <junction id="ring3" type="priority" x="11.10" y="-9.08" incLanes="e8r_0 ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0 :ring3_2_0 :ring3_3_0" shape="8.70,-2.44 13.27,-3.26 14.35,-5.64 15.10,-5.89 16.00,-5.53 17.04,-4.54 18.20,-2.99 20.01,-6.87 18.82,-9.45 18.51,-10.41 18.21,-11.37 17.82,-12.52 17.17,-14.06 11.72,-19.14 11.60,-15.76 11.30,-14.76 10.85,-14.24 10.24,-14.18 9.48,-14.60 5.51,-12.41 7.39,-11.29 8.73,-9.95 9.53,-8.40 9.79,-6.63 9.52,-4.65">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring3" type="priority" x="11.09" y="-9.08" incLanes="e8r_0 ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0 :ring3_2_0" shape="8.70,-2.43 13.27,-3.26 14.35,-5.64 15.10,-5.89 16.00,-5.53 17.04,-4.54 18.20,-2.99 20.01,-6.87 18.82,-9.45 18.51,-10.41 18.21,-11.37 17.82,-12.52 17.17,-14.06 11.72,-19.14 11.60,-15.76 11.30,-14.76 10.85,-14.24 10.24,-14.18 9.48,-14.60 5.49,-12.42 7.38,-11.29 8.72,-9.96 9.52,-8.40 9.79,-6.63 9.51,-4.63">
+        <request index="0" response="110" foes="110" cont="0"/>
+        <request index="1" response="000" foes="001" cont="0"/>
+        <request index="2" response="000" foes="001" cont="0"/>
     </junction>
 
     <connection from="e1" to="e17" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
@@ -305,10 +293,8 @@
     <connection from="e17" to="e25" fromLane="0" toLane="0" shape="31.72,5.46,0.10 33.91,6.71,0.10 34.77,7.19,0.10 35.20,7.43,0.10 36.07,7.92,0.10 36.50,8.15,0.10 37.38,8.63,0.10 38.25,9.10,0.10 38.68,9.33,0.10 39.56,9.79,0.10 40.44,10.25,0.10 41.32,10.71,0.10 42.21,11.16,0.10 42.65,11.38,0.10 43.53,11.83,0.10 44.42,12.27,0.10 67.26,23.45,0.10 69.15,24.37,0.10 70.13,24.85,0.10 71.03,25.28,0.10" via=":j13_1_0" dir="s" state="M"/>
     <connection from="e18r" to="e10r" fromLane="0" toLane="0" shape="-69.11,-36.83,0.07 -67.14,-36.10,0.07 -65.18,-35.35,0.07 -56.06,-31.88,0.07 -54.66,-31.35,0.07 -32.41,-22.91,0.07 -31.02,-22.39,0.07 -22.72,-19.32,0.07" via=":j16_1_0" dir="s" state="M"/>
     <connection from="e19" to="e18" fromLane="0" toLane="0" shape="-24.98,-14.03,0.07 -26.33,-14.66,0.07 -27.69,-15.29,0.07 -29.50,-16.12,0.07 -30.86,-16.73,0.07 -31.77,-17.14,0.07 -33.14,-17.74,0.07 -34.50,-18.34,0.07 -36.33,-19.14,0.07 -38.16,-19.93,0.07 -39.54,-20.51,0.07 -41.37,-21.28,0.07 -42.29,-21.67,0.07 -48.07,-24.06,0.07 -48.99,-24.44,0.07 -49.91,-24.82,0.07 -51.29,-25.38,0.07 -52.21,-25.76,0.07 -53.60,-26.32,0.07 -54.52,-26.68,0.07 -56.37,-27.42,0.07 -57.76,-27.97,0.07 -59.62,-28.69,0.07 -60.55,-29.05,0.07 -61.47,-29.41,0.07 -63.34,-30.12,0.07 -64.73,-30.65,0.07 -65.66,-31.00,0.07 -66.68,-31.38,0.07 -68.64,-32.12,0.07 -70.60,-32.87,0.07" via=":j16_0_0" dir="s" state="M"/>
-    <connection from="e21r" to="e13r" fromLane="0" toLane="0" via=":ring2_0_0" dir="r" state="m"/>
-    <connection from="e21r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="R" state="m" visibility="9.00"/>
-    <connection from="e24r" to="e29r" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m"/>
-    <connection from="e24r" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e21r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e24r" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="R" state="m" visibility="9.00"/>
     <connection from="e25r" to="e2r" fromLane="0" toLane="0" shape="69.40,28.65,0.10 68.50,28.22,0.10 67.50,27.74,0.10 65.62,26.81,0.10 55.75,21.94,0.10 54.86,21.50,0.10 53.97,21.06,0.10 53.08,20.63,0.10 52.19,20.20,0.10 50.84,19.56,0.10 49.49,18.93,0.10 48.59,18.51,0.10 47.69,18.10,0.10 46.78,17.68,0.10 45.88,17.28,0.10 44.97,16.87,0.10 43.60,16.27,0.10 42.70,15.87,0.10 41.78,15.48,0.10 40.87,15.09,0.10 39.50,14.51,0.10 38.58,14.13,0.10 37.66,13.75,0.10 36.28,13.19,0.10 29.35,10.42,0.10" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e26r" to="e4r" fromLane="0" toLane="0" via=":j1_0_0" dir="s" state="M"/>
     <connection from="e29r" to="e6" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
@@ -317,16 +303,15 @@
     <connection from="e4r" to="ring1_2" fromLane="0" toLane="0" via=":ring1_2_0" dir="R" state="m" visibility="9.00"/>
     <connection from="e6" to="e7" fromLane="0" toLane="0" shape="-6.13,24.03 -8.26,28.83 -8.66,29.74 -9.45,31.57 -9.85,32.48 -10.63,34.31 -11.22,35.68 -14.42,43.28 -14.80,44.20 -15.38,45.58 -15.76,46.50 -16.13,47.42 -16.70,48.80 -17.44,50.65 -18.13,52.36 -18.91,54.31 -19.13,54.86 -19.68,56.25" via=":j14_0_0" dir="s" state="M"/>
     <connection from="e7r" to="e26r" fromLane="0" toLane="0" shape="-23.63,54.68 -22.86,52.73 -22.49,51.81 -22.09,50.79 -21.94,50.42 -21.40,49.03 -21.05,48.10 -20.70,47.17 -20.35,46.25 -19.83,44.84 -19.49,43.91 -18.99,42.51 -18.49,41.11 -18.17,40.17 -17.68,38.76 -17.36,37.82 -16.89,36.41 -16.58,35.47 -14.54,29.20 -14.22,28.24 -14.06,27.76 -13.74,26.81 -13.41,25.85 -13.25,25.37 -12.91,24.42 -12.57,23.47 -12.23,22.52 -11.92,21.68" via=":j14_1_0" dir="s" state="M"/>
-    <connection from="e8r" to="e1" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="m"/>
-    <connection from="e8r" to="ring3_0" fromLane="0" toLane="0" via=":ring3_1_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e8r" to="ring3_0" fromLane="0" toLane="0" via=":ring3_0_0" dir="R" state="m" visibility="9.00"/>
     <connection from="ring0_1" to="e11" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
     <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
-    <connection from="ring1_2" to="e13r" fromLane="0" toLane="0" via=":ring2_2_0" dir="r" state="M"/>
-    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_3_0" dir="s" state="M"/>
-    <connection from="ring2_3" to="e1" fromLane="0" toLane="0" via=":ring3_2_0" dir="r" state="M"/>
-    <connection from="ring2_3" to="ring3_0" fromLane="0" toLane="0" via=":ring3_3_0" dir="s" state="M"/>
-    <connection from="ring3_0" to="e29r" fromLane="0" toLane="0" via=":ring0_2_0" dir="r" state="M"/>
-    <connection from="ring3_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_3_0" dir="s" state="M"/>
+    <connection from="ring1_2" to="e13r" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="M"/>
+    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_2_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="e1" fromLane="0" toLane="0" via=":ring3_1_0" dir="r" state="M"/>
+    <connection from="ring2_3" to="ring3_0" fromLane="0" toLane="0" via=":ring3_2_0" dir="s" state="M"/>
+    <connection from="ring3_0" to="e29r" fromLane="0" toLane="0" via=":ring0_1_0" dir="r" state="M"/>
+    <connection from="ring3_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_2_0" dir="s" state="M"/>
 
     <connection from=":j0_0" to="e3r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j1_0" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -345,21 +330,18 @@
     <connection from=":j7_0" to="e19" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j8_0" to="e21r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j9_0" to="e24r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring0_0" to="e29r" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring0_2" to="e29r" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring0_3" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring0_0" to="ring0_1" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring0_1" to="e29r" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring0_2" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_0" to="e11" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring1_1" to="ring1_2" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_2" to="ring1_2" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring2_0" to="e13r" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring2_2" to="e13r" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring2_3" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring3_0" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring3_1" to="ring3_0" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring3_2" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring3_3" to="ring3_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_0" to="ring2_3" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring2_1" to="e13r" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring2_2" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring3_0" to="ring3_0" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring3_1" to="e1" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_2" to="ring3_0" fromLane="0" toLane="0" dir="s" state="M"/>
 
     <roundabout nodes="ring0 ring1 ring2 ring3" edges="ring0_1 ring1_2 ring2_3 ring3_0"/>
 

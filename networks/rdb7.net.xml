@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:08:13.981763+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:26:44.853459+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb7.o8rfju4g.net.xml"/>
+        <output-file value="/work/main/networks/.rdb7.pw77zbvi.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -94,62 +94,61 @@
         <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.02" width="4.34" shape="1.14,-29.74 1.28,-30.62 1.46,-31.21 1.64,-31.80 1.78,-32.69"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.02" width="4.00" shape="23.57,-1.53 21.13,0.06 19.73,1.54 18.76,3.40 17.62,6.14"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.82" length="9.91" width="4.00" shape="23.90,-2.30 22.24,-1.37 20.70,0.22 19.28,2.45 17.99,5.32"/>
     </edge>
     <edge id=":ring0_1" function="internal">
-        <lane id=":ring0_1_0" index="0" speed="8.33" length="11.11" width="4.00" shape="18.49,-4.64 19.13,-1.55 19.23,0.85 18.75,3.20 17.62,6.14"/>
+        <lane id=":ring0_1_0" index="0" speed="8.33" length="11.06" width="4.00" shape="18.32,-5.46 19.05,-2.39 19.30,-0.00 18.98,2.35 17.99,5.32"/>
     </edge>
     <edge id=":ring1_0" function="internal">
-        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="5.56" width="4.22" shape="12.39,12.79 11.08,13.80 10.21,14.52 9.41,15.32 8.32,16.56"/>
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.99" width="4.22" shape="11.62,13.38 9.23,15.09 7.76,16.53 6.73,18.31 5.69,21.06"/>
     </edge>
     <edge id=":ring1_1" function="internal">
-        <lane id=":ring1_1_0" index="0" speed="8.33" length="5.43" width="4.00" shape="12.39,12.79 11.11,13.78 10.20,14.41 9.19,14.87 7.66,15.34"/>
+        <lane id=":ring1_1_0" index="0" speed="8.33" length="10.87" width="4.00" shape="11.62,13.38 8.98,15.04 6.84,15.92 4.54,16.24 1.43,16.17"/>
     </edge>
     <edge id=":ring2_0" function="internal">
-        <lane id=":ring2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.84" length="13.52" width="4.50" shape="-3.34,20.97 -3.97,19.07 -5.96,17.22 -9.30,15.42 -13.99,13.69"/>
+        <lane id=":ring2_0_0" index="0" speed="8.33" length="9.99" width="4.00" shape="1.07,16.15 -1.84,15.87 -3.79,15.32 -5.60,14.30 -8.06,12.65"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="15.12" width="4.00" shape="-3.34,20.97 -4.20,17.53 -6.41,14.52 -9.17,11.67 -11.66,8.70"/>
-    </edge>
-    <edge id=":ring2_2" function="internal">
-        <lane id=":ring2_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="15.55" width="4.50" shape="1.30,16.19 -2.53,16.03 -6.43,15.52 -10.29,14.72 -13.99,13.69"/>
-    </edge>
-    <edge id=":ring2_3" function="internal">
-        <lane id=":ring2_3_0" index="0" speed="8.33" length="15.62" width="4.00" shape="1.30,16.19 -2.48,15.74 -5.90,14.34 -8.96,11.99 -11.66,8.70"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.81" length="8.86" width="4.00" shape="-4.06,20.33 -4.73,17.68 -5.61,15.52 -6.73,13.85 -8.06,12.65"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.46" width="4.00" shape="-18.88,0.40 -16.58,-1.14 -15.21,-2.51 -14.25,-4.22 -13.20,-6.81"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.72" length="3.21" width="4.50" shape="-8.23,12.54 -10.20,15.07"/>
     </edge>
     <edge id=":ring3_1" function="internal">
-        <lane id=":ring3_1_0" index="0" speed="8.33" length="10.53" width="4.00" shape="-13.96,3.42 -14.59,0.42 -14.70,-1.78 -14.26,-3.94 -13.20,-6.81"/>
+        <lane id=":ring3_1_0" index="0" speed="8.33" length="6.31" width="4.16" shape="-8.23,12.54 -9.43,11.67 -10.14,10.92 -10.72,10.06 -11.56,8.80"/>
+        <lane id=":ring3_1_1" index="1" speed="8.33" length="6.31" width="4.16" shape="-8.23,12.54 -9.30,11.06 -8.93,9.47 -8.33,7.65 -8.69,5.52"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="6.22" width="5.04" shape="-7.28,-14.26 -5.71,-15.23 -4.66,-15.95 -3.73,-16.80 -2.51,-18.18"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.54" width="4.16" shape="-19.43,0.73 -17.05,-0.76 -15.57,-2.05 -14.51,-3.71 -13.39,-6.28"/>
     </edge>
     <edge id=":ring4_1" function="internal">
-        <lane id=":ring4_1_0" index="0" speed="8.33" length="6.39" width="4.00" shape="-7.28,-14.26 -5.68,-15.28 -4.55,-15.95 -3.34,-16.42 -1.50,-16.82"/>
+        <lane id=":ring4_1_0" index="0" speed="8.33" length="10.44" width="4.16" shape="-13.76,4.10 -14.49,1.03 -14.76,-1.18 -14.44,-3.33 -13.39,-6.28"/>
+        <lane id=":ring4_1_1" index="1" speed="8.33" length="10.44" width="4.16" shape="-9.36,4.09 -10.32,1.27 -10.59,-0.81 -10.19,-2.89 -9.13,-5.68"/>
     </edge>
     <edge id=":ring5_0" function="internal">
-        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.51" length="6.63" width="4.20" shape="11.93,-20.83 12.38,-19.51 13.21,-18.23 14.43,-17.01 16.03,-15.84"/>
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.50" width="5.04" shape="-6.66,-14.62 -4.07,-16.33 -2.42,-17.77 -1.22,-19.56 0.02,-22.34"/>
     </edge>
     <edge id=":ring5_1" function="internal">
-        <lane id=":ring5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="12.47" width="4.00" shape="11.93,-20.83 12.71,-17.58 13.70,-14.88 14.96,-12.28 16.55,-9.31"/>
+        <lane id=":ring5_1_0" index="0" speed="8.33" length="16.03" width="4.00" shape="-5.30,-10.51 -0.64,-13.96 3.28,-16.05 6.46,-16.78 8.91,-16.15"/>
     </edge>
-    <edge id=":ring5_2" function="internal">
-        <lane id=":ring5_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.29" width="4.20" shape="6.01,-16.83 9.05,-16.65 11.28,-16.99 13.38,-17.00 16.03,-15.84"/>
+    <edge id=":ring6_0" function="internal">
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="12.48" width="4.00" shape="11.93,-20.83 12.71,-17.57 13.69,-14.87 14.96,-12.27 16.57,-9.32"/>
     </edge>
-    <edge id=":ring5_3" function="internal">
-        <lane id=":ring5_3_0" index="0" speed="8.33" length="13.39" width="4.00" shape="6.01,-16.83 9.39,-15.83 12.28,-14.25 14.66,-12.07 16.55,-9.31"/>
+    <edge id=":ring6_1" function="internal">
+        <lane id=":ring6_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="7.27" width="4.20" shape="9.08,-16.04 11.00,-15.48 12.57,-15.93 14.14,-16.39 16.06,-15.83"/>
+    </edge>
+    <edge id=":ring6_2" function="internal">
+        <lane id=":ring6_2_0" index="0" speed="8.33" length="10.27" width="4.00" shape="9.08,-16.04 11.69,-14.47 13.50,-13.32 14.98,-11.84 16.57,-9.32"/>
     </edge>
 
     <edge id="e10r" from="j7" to="j6" priority="1" shape="6.74,-31.75,0.14 6.72,-31.25,0.14 6.70,-30.75,0.14 6.68,-30.25,0.14 6.65,-29.75,0.14 6.62,-29.25,0.14 6.59,-28.76,0.13 6.56,-28.26,0.10 6.53,-27.76,0.08 6.49,-27.25,0.06 6.45,-26.76,0.04 6.14,-23.77">
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.25" width="3.50" shape="8.48,-31.54,0.14 8.47,-31.18,0.14 8.45,-30.68,0.14 8.43,-30.16,0.14 8.40,-29.65,0.14 8.37,-29.14,0.14 8.34,-28.65,0.13 8.31,-28.16,0.10 8.28,-27.64,0.08 8.23,-27.11,0.06 8.19,-26.58,0.04 8.16,-26.30,0.04"/>
     </edge>
-    <edge id="e11r" from="ring4" to="j8" priority="1" spreadType="center" shape="-3.78,-16.14 -3.69,-16.95 -3.39,-17.24 -3.10,-17.53 -2.82,-17.83 -2.55,-18.13 -2.28,-18.45 -2.02,-18.77 -1.76,-19.13 -1.45,-19.56 -1.22,-19.90 -1.00,-20.26 -0.79,-20.62 -0.59,-20.99 -0.41,-21.37 -0.23,-21.75 -0.06,-22.14 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.47,-23.65 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.21,-30.48">
-        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.41" width="5.04" shape="-2.51,-18.18 -2.28,-18.45 -2.02,-18.77 -1.76,-19.13 -1.45,-19.56 -1.22,-19.90 -1.00,-20.26 -0.79,-20.62 -0.59,-20.99 -0.41,-21.37 -0.23,-21.75 -0.06,-22.14 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.47,-23.65 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.14,-29.74"/>
+    <edge id="e11r" from="ring5" to="j8" priority="1" spreadType="center" shape="-1.84,-16.74 -2.02,-18.77 -1.76,-19.13 -1.45,-19.56 -1.22,-19.90 -1.00,-20.26 -0.79,-20.62 -0.59,-20.99 -0.41,-21.37 -0.23,-21.75 -0.06,-22.14 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.47,-23.65 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.21,-30.48">
+        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.52" width="5.04" shape="0.02,-22.34 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.47,-23.65 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.14,-29.74"/>
     </edge>
-    <edge id="e12" from="ring5" to="j13" priority="1" spreadType="center" shape="12.20,-14.03 14.81,-16.03 15.38,-16.30 15.59,-16.15 15.81,-16.00 16.02,-15.85 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.26,-11.73">
-        <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.89" width="4.20" shape="16.03,-15.84 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.39,-11.76"/>
+    <edge id="e12" from="ring6" to="j13" priority="1" spreadType="center" shape="12.21,-14.05 14.81,-16.03 15.38,-16.30 15.59,-16.15 15.81,-16.00 16.02,-15.85 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.26,-11.73">
+        <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.86" width="4.20" shape="16.06,-15.83 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.39,-11.76"/>
     </edge>
     <edge id="e15r" from="j15" to="j3" priority="1" shape="-31.28,7.65,0.14 -30.34,7.33,0.14 -26.35,5.99,0.14">
         <lane id="e15r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.45" width="3.72" shape="-31.88,5.89,0.14 -30.93,5.57,0.14 -27.66,4.47,0.14"/>
@@ -169,11 +168,11 @@
     <edge id="e18_0" from="j5" to="j14" priority="1" shape="1.37,28.95,0.15 1.24,29.66,0.15">
         <lane id="e18_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.11" width="4.17" shape="3.56,28.58,0.15 3.36,29.67,0.15"/>
     </edge>
-    <edge id="e18_1" from="ring1" to="j5" priority="1" spreadType="center" shape="9.68,14.51 9.61,15.21 9.32,15.49 9.03,15.77 8.76,16.06 8.49,16.36 8.22,16.67 7.97,16.98 7.72,17.30 7.48,17.63 7.25,17.97 7.02,18.32 6.81,18.67 6.61,19.03 6.41,19.40 6.23,19.77 6.05,20.15 5.89,20.54 5.74,20.93 5.61,21.30 5.42,21.89 5.13,22.84 4.69,22.81 4.51,23.70 4.31,24.67 4.26,24.91">
-        <lane id="e18_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.69" width="4.22" shape="8.32,16.56 8.22,16.67 7.97,16.98 7.72,17.30 7.48,17.63 7.25,17.97 7.02,18.32 6.81,18.67 6.61,19.03 6.41,19.40 6.23,19.77 6.05,20.15 5.89,20.54 5.74,20.93 5.61,21.30 5.42,21.89 5.13,22.84 4.69,22.81 4.51,23.70 4.31,24.67 4.26,24.91"/>
+    <edge id="e18_1" from="ring1" to="j5" priority="1" spreadType="center" shape="7.18,15.51 7.48,17.63 7.25,17.97 7.02,18.32 6.81,18.67 6.61,19.03 6.41,19.40 6.23,19.77 6.05,20.15 5.89,20.54 5.74,20.93 5.61,21.30 5.42,21.89 5.13,22.84 4.69,22.81 4.51,23.70 4.31,24.67 4.26,24.91">
+        <lane id="e18_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.45" width="4.22" shape="5.69,21.06 5.61,21.30 5.42,21.89 5.13,22.84 4.69,22.81 4.51,23.70 4.31,24.67 4.26,24.91"/>
     </edge>
-    <edge id="e20" from="j6" to="ring5" priority="1" spreadType="center" shape="8.47,-22.06 8.46,-21.96 11.70,-22.06 11.97,-20.62 12.07,-20.40 12.18,-20.19 12.28,-20.00 12.38,-19.82 12.48,-19.65 12.58,-19.49 12.67,-19.33 12.76,-19.18 12.85,-19.03 12.93,-18.88 13.02,-18.73 13.09,-18.62 13.18,-18.47 13.26,-18.33 13.35,-18.20 13.44,-18.06 13.53,-17.93 13.63,-17.80 13.73,-17.67 13.83,-17.54 13.94,-17.41 13.48,-16.39 12.20,-14.03">
-        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.61" width="5.07" shape="8.47,-22.07 8.46,-21.96 11.70,-22.06 11.93,-20.83"/>
+    <edge id="e20" from="j6" to="ring6" priority="1" spreadType="center" shape="8.47,-22.06 8.46,-21.96 11.70,-22.06 11.97,-20.62 12.07,-20.40 12.18,-20.19 12.28,-20.00 12.38,-19.82 12.48,-19.65 12.58,-19.49 12.67,-19.33 12.76,-19.18 12.85,-19.03 12.93,-18.88 13.02,-18.73 13.09,-18.62 13.18,-18.47 13.26,-18.33 13.35,-18.20 13.44,-18.06 13.53,-17.93 13.63,-17.80 13.73,-17.67 13.83,-17.54 13.94,-17.41 13.48,-16.39 12.21,-14.05">
+        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.60" width="5.07" shape="8.47,-22.07 8.46,-21.96 11.70,-22.06 11.93,-20.83"/>
     </edge>
     <edge id="e21r" from="j14" to="j0" priority="1" shape="-1.90,29.34,0.15 -1.84,28.39,0.15 -1.80,27.89,0.15 -1.76,27.39,0.15 -1.71,26.89,0.15 -1.63,26.11,0.15">
         <lane id="e21r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.32" width="4.00" shape="-3.90,29.21,0.15 -3.84,28.25,0.15 -3.79,27.73,0.15 -3.75,27.21,0.15 -3.70,26.69,0.15 -3.62,25.91,0.15"/>
@@ -184,8 +183,8 @@
     <edge id="e24" from="j8" to="j16" priority="1" shape="3.86,-31.72 3.94,-32.48 3.99,-32.98 4.05,-33.47 4.11,-33.97 4.28,-35.29 4.41,-36.28">
         <lane id="e24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.61" width="4.34" shape="1.78,-32.69 1.83,-33.22 1.90,-33.73 1.96,-34.24 2.13,-35.57 2.22,-36.27"/>
     </edge>
-    <edge id="e25" from="ring2" to="j1" priority="1" spreadType="center" shape="-6.70,13.61 -9.74,14.66 -10.78,15.59 -10.95,15.46 -11.13,15.33 -11.31,15.19 -11.49,15.06 -11.67,14.93 -11.86,14.80 -12.06,14.67 -12.26,14.55 -12.46,14.42 -12.67,14.30 -12.88,14.18 -13.11,14.06 -13.34,13.95 -13.57,13.85 -13.81,13.75 -14.06,13.66 -14.32,13.58 -14.58,13.50 -14.88,13.44 -15.62,13.38 -16.08,13.35 -16.56,13.32 -17.03,13.29 -17.50,13.27 -17.99,13.26 -18.51,9.80 -18.97,9.88 -19.46,9.95 -19.93,10.04 -20.42,10.12 -20.89,10.20 -21.39,10.29 -21.85,10.38 -22.34,10.48 -22.81,10.56 -23.28,10.67 -23.69,10.75">
-        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.11" width="4.50" shape="-13.99,13.69 -14.32,13.58 -14.58,13.50 -14.88,13.44 -15.62,13.38 -16.08,13.35 -16.56,13.32 -17.03,13.29 -17.50,13.27 -17.99,13.26 -18.51,9.80 -18.97,9.88 -19.46,9.95 -19.93,10.04 -20.42,10.12 -20.89,10.20 -21.39,10.29 -21.85,10.38 -22.34,10.48 -22.81,10.56 -23.00,10.61"/>
+    <edge id="e25" from="ring3" to="j1" priority="1" spreadType="center" shape="-7.73,12.87 -9.74,14.66 -10.78,15.59 -10.95,15.46 -11.13,15.33 -11.31,15.19 -11.49,15.06 -11.67,14.93 -11.86,14.80 -12.06,14.67 -12.26,14.55 -12.46,14.42 -12.67,14.30 -12.88,14.18 -13.11,14.06 -13.34,13.95 -13.57,13.85 -13.81,13.75 -14.06,13.66 -14.32,13.58 -14.58,13.50 -14.88,13.44 -15.62,13.38 -16.08,13.35 -16.56,13.32 -17.03,13.29 -17.50,13.27 -17.99,13.26 -18.51,9.80 -18.97,9.88 -19.46,9.95 -19.93,10.04 -20.42,10.12 -20.89,10.20 -21.39,10.29 -21.85,10.38 -22.34,10.48 -22.81,10.56 -23.28,10.67 -23.69,10.75">
+        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.63" width="4.50" shape="-10.20,15.07 -10.78,15.59 -10.95,15.46 -11.13,15.33 -11.31,15.19 -11.49,15.06 -11.67,14.93 -11.86,14.80 -12.06,14.67 -12.26,14.55 -12.46,14.42 -12.67,14.30 -12.88,14.18 -13.11,14.06 -13.34,13.95 -13.57,13.85 -13.81,13.75 -14.06,13.66 -14.32,13.58 -14.58,13.50 -14.88,13.44 -15.62,13.38 -16.08,13.35 -16.56,13.32 -17.03,13.29 -17.50,13.27 -17.99,13.26 -18.51,9.80 -18.97,9.88 -19.46,9.95 -19.93,10.04 -20.42,10.12 -20.89,10.20 -21.39,10.29 -21.85,10.38 -22.34,10.48 -22.81,10.56 -23.00,10.61"/>
     </edge>
     <edge id="e27" from="j10" to="j11" priority="1" shape="486.54,-134.56,0.14 116.19,-32.64,0.14 115.22,-32.37,0.14 113.78,-31.97,0.14 93.73,-26.31,0.14 92.76,-26.04,0.14 91.80,-25.76,0.14 81.89,-22.90,0.14">
         <lane id="e27_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="419.60" width="3.50" shape="487.00,-132.87,0.14 116.65,-30.95,0.14 115.69,-30.68,0.14 114.25,-30.29,0.14 94.21,-24.63,0.14 93.24,-24.36,0.14 92.29,-24.08,0.14 82.52,-21.26,0.14"/>
@@ -199,8 +198,8 @@
     <edge id="e28r" from="j12" to="j15" priority="1" shape="-73.24,22.21,0.14 -71.84,21.68,0.14 -70.90,21.34,0.14 -69.96,20.99,0.14 -69.02,20.65,0.14 -67.61,20.14,0.14 -66.20,19.64,0.14 -65.26,19.30,0.14 -63.84,18.81,0.14 -62.89,18.48,0.14 -61.95,18.16,0.14 -61.00,17.84,0.14 -60.05,17.52,0.14 -59.15,17.22,0.14">
         <lane id="e28r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.02" width="3.50" shape="-73.86,20.57,0.14 -72.45,20.04,0.14 -71.50,19.70,0.14 -70.56,19.35,0.14 -69.62,19.00,0.14 -68.20,18.49,0.14 -66.79,17.99,0.14 -65.84,17.65,0.14 -64.41,17.16,0.14 -63.46,16.83,0.14 -62.51,16.50,0.14 -61.56,16.18,0.14 -60.61,15.86,0.14 -59.70,15.56,0.14"/>
     </edge>
-    <edge id="e3r" from="j0" to="ring2" priority="1" spreadType="center" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.33,20.73 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.02,20.55 -4.11,20.08 -4.21,19.60 -4.31,19.13 -4.41,18.66 -4.51,18.19 -4.61,17.71 -4.70,17.35 -4.80,17.03 -4.90,16.73 -5.01,16.43 -5.13,16.13 -5.26,15.84 -5.40,15.56 -5.54,15.28 -5.70,15.01 -6.70,13.61">
-        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.80" width="4.00" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.34,20.97"/>
+    <edge id="e3r" from="j0" to="ring2" priority="1" spreadType="center" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.33,20.73 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.02,20.55 -4.11,20.08 -4.21,19.60 -4.31,19.13 -4.41,18.66 -4.51,18.19 -4.61,17.71 -4.70,17.35 -4.80,17.03 -4.14,14.93">
+        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.27" width="4.00" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.33,20.73 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.02,20.55 -4.06,20.33"/>
     </edge>
     <edge id="e4" from="j1" to="j15" priority="1" shape="-25.70,8.90,0.14 -30.57,10.04,0.14">
         <lane id="e4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.98" width="4.51" shape="-25.87,11.25,0.14 -29.74,12.16,0.14"/>
@@ -208,11 +207,11 @@
     <edge id="e5r_0" from="j13" to="j2" priority="1" shape="30.94,-6.89,0.14 29.78,-6.52,0.14">
         <lane id="e5r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.01" width="4.07" shape="31.56,-4.95,0.14 30.60,-4.64,0.14"/>
     </edge>
-    <edge id="e5r_1" from="j2" to="ring0" priority="1" spreadType="center" shape="27.97,-3.73 27.34,-3.52 26.87,-3.36 25.94,-3.03 23.86,-2.29 25.42,-2.44 24.52,-2.01 24.07,-1.80 23.69,-1.60 23.34,-1.40 23.00,-1.18 22.67,-0.95 22.34,-0.72 22.03,-0.47 21.73,-0.21 21.45,0.06 21.17,0.33 20.90,0.62 20.64,0.91 20.40,1.21 20.17,1.52 19.94,1.83 19.73,2.15 19.53,2.47 19.34,2.80 18.66,3.02">
-        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.78" width="4.16" shape="27.77,-3.66 27.34,-3.52 26.87,-3.36 25.94,-3.03 23.86,-2.29 25.42,-2.44 24.52,-2.01 24.07,-1.80 23.69,-1.60 23.57,-1.53"/>
+    <edge id="e5r_1" from="j2" to="ring0" priority="1" spreadType="center" shape="27.97,-3.73 27.34,-3.52 26.87,-3.36 25.94,-3.03 23.86,-2.29 25.42,-2.44 24.52,-2.01 24.07,-1.80 23.69,-1.60 23.34,-1.40 23.00,-1.18 22.67,-0.95 22.34,-0.72 22.03,-0.47 21.73,-0.21 21.45,0.06 21.17,0.33 19.05,0.51">
+        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.10" width="4.16" shape="27.77,-3.66 27.34,-3.52 26.87,-3.36 25.94,-3.03 23.90,-2.30"/>
     </edge>
-    <edge id="e7r" from="j3" to="ring3" priority="1" spreadType="center" shape="-25.56,3.76 -25.31,3.67 -24.86,3.51 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -19.53,1.27 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.19,0.59 -18.67,0.27 -18.31,0.03 -17.97,-0.21 -17.64,-0.46 -17.32,-0.72 -17.01,-1.00 -16.72,-1.28 -16.43,-1.57 -16.16,-1.87 -15.89,-2.18 -15.64,-2.50 -15.40,-2.82 -15.17,-3.15 -14.95,-3.48 -14.15,-3.71">
-        <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.46" width="3.70" shape="-24.85,3.50 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -19.53,1.27 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.19,0.59 -18.88,0.40"/>
+    <edge id="e7r" from="j3" to="ring4" priority="1" spreadType="center" shape="-25.56,3.76 -25.31,3.67 -24.86,3.51 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -19.53,1.27 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.19,0.59 -18.67,0.27 -18.31,0.03 -17.97,-0.21 -17.64,-0.46 -17.32,-0.72 -17.01,-1.00 -16.72,-1.28 -16.43,-1.57 -14.38,-1.74">
+        <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.82" width="3.70" shape="-24.85,3.50 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -19.53,1.27 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.43,0.73"/>
     </edge>
     <edge id="e9" from="j16" to="j4" priority="1" shape="9.21,-73.29,0.14 9.32,-74.65,0.14 9.88,-81.78,0.14 54.91,-662.26,0.14">
         <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="590.73" width="3.50" shape="7.47,-73.43,0.14 7.58,-74.79,0.14 8.14,-81.92,0.14 53.17,-662.40,0.14"/>
@@ -220,23 +219,28 @@
     <edge id="e9r" from="j4" to="j16" priority="1" shape="54.91,-662.26,0.14 9.88,-81.78,0.14 9.32,-74.65,0.14 9.21,-73.29,0.14">
         <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="590.75" width="3.50" shape="56.65,-662.12,0.14 11.62,-81.64,0.14 11.06,-74.51,0.14 10.95,-73.15,0.14"/>
     </edge>
-    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="18.66,3.02 18.07,5.09 17.22,7.07 16.12,8.92 14.80,10.62 13.26,12.13 11.55,13.43 9.68,14.51">
-        <lane id="ring0_1_0" index="0" speed="8.33" length="8.57" width="4.00" shape="17.62,6.14 17.22,7.07 16.12,8.92 14.80,10.62 13.26,12.13 12.39,12.79"/>
+    <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="19.05,0.51 18.80,2.53 18.31,4.50 17.58,6.40 16.63,8.20 15.47,9.87 14.11,11.39 12.58,12.73 10.90,13.87 9.09,14.80 7.18,15.51">
+        <lane id="ring0_1_0" index="0" speed="8.33" length="10.46" width="4.00" shape="17.99,5.32 17.58,6.40 16.63,8.20 15.47,9.87 14.11,11.39 12.58,12.73 11.62,13.38"/>
     </edge>
-    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="9.68,14.51 7.70,15.33 5.64,15.89 3.51,16.18 1.37,16.20 -0.75,15.95 -2.83,15.42 -4.82,14.64 -6.70,13.61">
-        <lane id="ring1_2_0" index="0" speed="8.33" length="6.45" width="4.00" shape="7.66,15.34 5.64,15.89 3.51,16.18 1.30,16.19"/>
+    <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="7.18,15.51 4.93,16.03 2.62,16.23 0.31,16.11 -1.96,15.67 -4.14,14.93">
+        <lane id="ring1_2_0" index="0" speed="8.33" length="0.35" width="4.00" shape="1.43,16.17 1.07,16.15"/>
     </edge>
-    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-6.70,13.61 -8.32,12.43 -9.79,11.08 -11.09,9.55 -12.20,7.89 -13.09,6.10 -13.77,4.22 -14.23,2.27 -14.44,0.28 -14.42,-1.72 -14.15,-3.71">
-        <lane id="ring2_3_0" index="0" speed="8.33" length="5.80" width="4.00" shape="-11.66,8.70 -12.20,7.89 -13.09,6.10 -13.77,4.22 -13.96,3.42"/>
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-4.14,14.93 -6.00,14.01 -7.73,12.87">
+        <lane id="ring2_3_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-8.06,12.65 -8.23,12.54"/>
     </edge>
-    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-14.15,-3.71 -13.62,-5.75 -12.84,-7.71 -11.82,-9.56 -10.57,-11.26 -9.12,-12.79 -7.48,-14.13 -5.69,-15.25 -3.78,-16.14">
-        <lane id="ring3_4_0" index="0" speed="8.33" length="9.66" width="4.00" shape="-13.20,-6.81 -12.84,-7.71 -11.82,-9.56 -10.57,-11.26 -9.12,-12.79 -7.48,-14.13 -7.28,-14.26"/>
+    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-6.48,11.21 -7.87,10.02 -9.11,8.67 -10.16,7.17 -11.03,5.55 -11.68,3.84 -12.11,2.06 -12.32,0.24 -12.30,-1.59">
+        <lane id="ring3_4_0" index="0" speed="8.33" length="3.40" width="4.16" shape="-11.56,8.80 -11.93,8.26 -12.93,6.42 -13.67,4.46 -13.76,4.10"/>
+        <lane id="ring3_4_1" index="1" speed="8.33" length="3.40" width="4.16" shape="-8.69,5.52 -9.13,4.68 -9.36,4.09"/>
     </edge>
-    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-3.78,-16.14 -1.78,-16.77 0.29,-17.15 2.38,-17.27 4.48,-17.13 6.54,-16.73 8.53,-16.07 10.43,-15.16 12.20,-14.03">
-        <lane id="ring4_5_0" index="0" speed="8.33" length="7.58" width="4.00" shape="-1.50,-16.82 0.29,-17.15 2.38,-17.27 4.48,-17.13 6.01,-16.83"/>
+    <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-12.30,-1.59 -12.06,-3.40 -11.59,-5.17 -10.90,-6.86 -10.01,-8.46 -8.93,-9.93 -7.67,-11.25 -6.26,-12.41 -4.72,-13.39 -3.06,-14.17 -1.32,-14.73">
+        <lane id="ring4_5_0" index="0" speed="8.33" length="8.57" width="4.16" shape="-13.39,-6.28 -12.78,-7.76 -11.76,-9.59 -10.53,-11.27 -9.09,-12.78 -7.48,-14.10 -6.66,-14.62"/>
+        <lane id="ring4_5_1" index="1" speed="8.33" length="8.57" width="4.16" shape="-9.13,-5.68 -9.02,-5.96 -8.26,-7.33 -7.33,-8.59 -6.25,-9.72 -5.30,-10.51"/>
     </edge>
-    <edge id="ring5_0" from="ring5" to="ring0" priority="3" spreadType="center" shape="12.20,-14.03 13.84,-12.66 15.29,-11.08 16.53,-9.34 17.54,-7.45 18.30,-5.45 18.80,-3.36 19.02,-1.24 18.98,0.90 18.66,3.02">
-        <lane id="ring5_0_0" index="0" speed="8.33" length="5.08" width="4.00" shape="16.55,-9.31 17.54,-7.45 18.30,-5.45 18.49,-4.64"/>
+    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-1.84,-16.74 0.23,-17.14 2.34,-17.27 4.44,-17.14 6.52,-16.74 8.52,-16.08 10.43,-15.18 12.21,-14.05">
+        <lane id="ring5_6_0" index="0" speed="8.33" length="0.20" width="4.00" shape="8.91,-16.15 9.08,-16.04"/>
+    </edge>
+    <edge id="ring6_0" from="ring6" to="ring0" priority="3" spreadType="center" shape="12.21,-14.05 13.82,-12.71 15.25,-11.18 16.48,-9.48 17.49,-7.64 18.26,-5.70 18.78,-3.67 19.05,-1.59 19.05,0.51">
+        <lane id="ring6_0_0" index="0" speed="8.33" length="4.25" width="4.00" shape="16.57,-9.32 17.49,-7.64 18.26,-5.70 18.32,-5.46"/>
     </edge>
 
     <junction id="j0" type="priority" x="-1.63" y="26.11" z="0.15" incLanes="e21r_0" intLanes=":j0_0_0" shape="-1.60,25.86,0.15 -5.59,25.52,0.15 -5.62,25.77,0.15 -1.64,26.18,0.15">
@@ -287,33 +291,36 @@
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j9" type="dead_end" x="-72.75" y="531.77" z="0.15" incLanes="e16_0" intLanes="" shape="-72.75,531.77,0.15 -68.79,532.34,0.15 -72.75,531.77,0.15"/>
-    <junction id="ring0" type="priority" x="18.66" y="3.02" incLanes="e5r_1_0 ring5_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="24.54,0.31 22.38,-3.79 21.63,-3.15 21.32,-3.14 21.04,-3.34 20.81,-3.75 20.62,-4.36 16.36,-4.92 17.12,-2.72 17.49,-1.04 17.50,0.40 17.19,1.83 16.58,3.48 15.68,5.59 19.56,6.70 20.78,3.83 21.33,2.86 22.04,2.03 23.06,1.22">
+    <junction id="ring0" type="priority" x="19.05" y="0.51" incLanes="e5r_1_0 ring6_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="24.56,0.30 23.38,-4.33 21.95,-4.06 21.39,-4.17 20.95,-4.45 20.61,-4.88 20.38,-5.47 16.21,-5.44 17.00,-3.31 17.42,-1.64 17.51,-0.20 17.29,1.25 16.76,2.92 15.95,5.06 20.04,5.59 21.09,3.15 21.63,2.37 22.32,1.71 23.26,1.06">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring1" type="priority" x="9.68" y="14.51" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="13.40,14.54 11.38,11.05 9.86,12.22 9.30,12.59 8.70,12.89 7.94,13.17 6.89,13.48 8.43,17.19 6.15,15.89 10.54,17.24 11.52,16.17 11.88,15.80 12.26,15.45 12.73,15.05">
+    <junction id="ring1" type="priority" x="7.18" y="15.51" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="3.49,21.01 7.94,21.10 9.02,18.56 9.53,17.71 10.17,16.97 11.07,16.21 12.34,15.31 10.89,11.46 9.12,12.54 7.37,13.37 5.63,13.94 3.92,14.25 2.23,14.31 0.62,14.12 1.53,18.18 3.00,18.56 3.43,18.96 3.65,19.50 3.67,20.19">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-6.70" y="13.61" incLanes="e3r_0 ring1_2_0" intLanes=":ring2_0_0 :ring2_1_0 :ring2_2_0 :ring2_3_0" shape="-5.37,21.80 -1.32,20.15 -1.11,18.88 -0.88,18.49 -0.56,18.23 -0.16,18.09 0.33,18.09 2.33,14.19 -0.21,14.01 -2.58,13.43 -4.78,12.43 -6.82,11.03 -8.68,9.22 -10.39,7.00 -12.93,10.40 -12.55,11.21 -12.59,11.44 -12.79,11.55 -13.15,11.55 -13.70,11.42 -14.28,15.99 -11.25,17.36 -8.84,18.56 -7.05,19.61 -5.88,20.50 -5.32,21.23">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring2" type="priority" x="-4.14" y="14.93" incLanes="ring1_2_0 e3r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="0.77,18.14 2.08,14.20 -7.66,10.52 -9.45,14.13 -6.15,20.11 -1.33,20.61 -1.07,19.19 -0.77,18.70 -0.37,18.36 0.15,18.18">
+        <request index="0" response="00" foes="10" cont="0"/>
+        <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="ring3" type="priority" x="-14.15" y="-3.71" incLanes="e7r_0 ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-11.25,-6.30 -15.15,-7.32 -16.23,-4.64 -16.73,-3.73 -17.38,-2.95 -18.31,-2.18 -19.58,-1.34 -18.07,2.41 -17.22,1.76 -16.86,1.77 -16.55,2.01 -16.29,2.47 -16.07,3.16 -11.84,3.67 -12.52,1.61 -12.86,0.01 -12.88,-1.35 -12.60,-2.71 -12.05,-4.28">
-        <request index="0" response="10" foes="10" cont="0"/>
-        <request index="1" response="00" foes="01" cont="0"/>
+    <junction id="ring3" type="priority" x="-7.73" y="12.87" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0 :ring3_1_1" shape="-4.60,16.93 -2.39,13.57 -7.22,3.84 -12.97,10.42 -10.15,13.25 -10.29,18.17">
+        <request index="0" response="000" foes="000" cont="0"/>
+        <request index="1" response="000" foes="000" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-3.78" y="-16.14" incLanes="ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-0.90,-14.90 -2.11,-18.74 0.04,-17.32 -5.14,-19.06 -6.19,-17.86 -6.53,-17.42 -6.90,-17.01 -7.40,-16.58 -8.13,-16.08 -6.42,-12.42 -4.61,-13.79 -3.89,-14.17 -3.13,-14.44 -2.18,-14.66">
+    <junction id="ring4" type="priority" x="-14.38" y="-1.74" incLanes="e7r_0 ring3_4_0 ring3_4_1" intLanes=":ring4_0_0 :ring4_1_0 :ring4_1_1" shape="-6.96,-5.38 -15.51,-6.57 -16.60,-4.09 -17.11,-3.30 -17.76,-2.62 -18.65,-1.94 -19.91,-1.14 -18.85,2.99 -17.45,2.63 -16.90,2.72 -16.46,3.00 -16.13,3.46 -15.89,4.11 -7.09,4.09 -8.20,0.95 -8.32,-0.63 -8.16,-2.21 -7.70,-3.79">
+        <request index="0" response="010" foes="010" cont="0"/>
+        <request index="1" response="000" foes="001" cont="0"/>
+        <request index="2" response="000" foes="000" cont="0"/>
+    </junction>
+    <junction id="ring5" type="priority" x="-1.84" y="-16.74" incLanes="ring4_5_0 ring4_5_1" intLanes=":ring5_0_0 :ring5_1_0" shape="11.68,-12.02 11.26,-17.00 8.55,-18.30 6.48,-19.36 4.52,-20.46 3.09,-21.44 2.62,-22.11 -2.63,-22.56 -3.86,-19.97 -4.40,-19.09 -5.06,-18.33 -6.00,-17.56 -7.34,-16.65 -4.60,-8.39">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring5" type="priority" x="12.20" y="-14.03" incLanes="e20_0 ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0 :ring5_2_0 :ring5_3_0" shape="15.15,-7.68 17.89,-10.88 15.76,-13.54 16.31,-18.22 15.48,-19.04 15.29,-19.42 15.15,-19.84 14.96,-20.34 14.60,-21.04 8.29,-20.54 9.23,-19.18 9.20,-18.78 8.82,-18.56 8.10,-18.52 7.12,-18.64 4.88,-15.01 7.14,-14.43 9.17,-13.59 10.99,-12.49 12.59,-11.14 13.98,-9.54">
-        <request index="0" response="0100" foes="0100" cont="0"/>
-        <request index="1" response="1100" foes="1100" cont="0"/>
-        <request index="2" response="0000" foes="0011" cont="0"/>
-        <request index="3" response="0000" foes="0010" cont="0"/>
+    <junction id="ring6" type="priority" x="12.21" y="-14.05" incLanes="e20_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0 :ring6_2_0" shape="15.18,-7.69 17.92,-10.90 15.78,-13.53 16.34,-18.20 15.50,-19.02 15.31,-19.41 15.16,-19.83 14.97,-20.34 14.60,-21.04 8.29,-20.54 9.22,-19.19 9.18,-18.79 8.80,-18.57 8.08,-18.53 7.12,-18.65 4.89,-15.02 7.12,-14.44 9.15,-13.60 10.97,-12.51 12.58,-11.16 13.98,-9.55">
+        <request index="0" response="110" foes="110" cont="0"/>
+        <request index="1" response="000" foes="001" cont="0"/>
+        <request index="2" response="000" foes="001" cont="0"/>
     </junction>
 
     <connection from="e10r" to="e20" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
@@ -325,31 +332,32 @@
     <connection from="e17r" to="e5r_0" fromLane="0" toLane="0" shape="60.47,-14.33,0.14 58.47,-13.68,0.14 50.39,-11.10,0.14 49.45,-10.80,0.14 48.50,-10.49,0.14 46.60,-9.87,0.14 45.66,-9.56,0.14 43.77,-8.93,0.14 42.36,-8.45,0.14 39.88,-7.61,0.14 39.40,-7.45,0.14 38.45,-7.13,0.14 37.96,-6.97,0.14 37.00,-6.66,0.14 36.04,-6.36,0.14 35.55,-6.21,0.14 34.59,-5.91,0.14 34.10,-5.76,0.14 33.52,-5.59,0.14 33.04,-5.44,0.14 32.58,-5.29,0.14 31.63,-4.98,0.14" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e18_0" to="e16" fromLane="0" toLane="0" shape="3.26,30.09,0.15 3.18,30.58,0.15 3.02,31.56,0.15 2.94,32.05,0.15 2.83,32.73,0.15 2.67,33.73,0.15 2.50,34.72,0.15 2.33,35.72,0.15 2.15,36.72,0.15 1.96,37.71,0.15 1.77,38.71,0.15 0.01,47.57,0.15 -0.18,48.55,0.15 -0.47,50.02,0.15 -0.84,51.97,0.15 -1.03,52.95,0.15 -3.71,67.49,0.15 -4.09,69.56,0.15" via=":j14_0_0" dir="s" state="M"/>
     <connection from="e18_1" to="e18_0" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
-    <connection from="e20" to="e12" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="m"/>
-    <connection from="e20" to="ring5_0" fromLane="0" toLane="0" via=":ring5_1_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e20" to="ring6_0" fromLane="0" toLane="0" via=":ring6_0_0" dir="R" state="m" visibility="9.00"/>
     <connection from="e21r" to="e3r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
     <connection from="e22" to="e10r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
     <connection from="e24" to="e9" fromLane="0" toLane="0" shape="2.28,-36.58 2.41,-37.41 2.56,-38.40 2.64,-38.91 3.04,-41.30 3.36,-43.20,0.01 3.69,-45.10,0.02 4.01,-46.99,0.03 4.33,-48.89,0.04 4.66,-50.78,0.06 4.89,-52.12,0.08 5.05,-53.10,0.09 5.29,-54.58,0.10 5.38,-55.15,0.11 5.44,-55.55,0.11 5.59,-56.54,0.12 5.74,-57.52,0.12 5.88,-58.50,0.13 6.08,-59.98,0.14 6.21,-60.97,0.14 6.34,-61.95,0.14 6.52,-63.43,0.14 6.69,-64.91,0.14 6.79,-65.90,0.14 6.95,-67.38,0.14 7.04,-68.37,0.14 7.13,-69.36,0.14 7.26,-70.85,0.14 7.30,-71.34,0.14 7.46,-73.43,0.14" via=":j16_1_0" dir="s" state="M"/>
     <connection from="e25" to="e4" fromLane="0" toLane="0" via=":j1_0_0" dir="s" state="M"/>
     <connection from="e27" to="e17r" fromLane="0" toLane="0" via=":j11_0_0" dir="s" state="M"/>
     <connection from="e28r" to="e15r" fromLane="0" toLane="0" shape="-59.78,15.33,0.14 -58.35,14.86,0.14 -57.78,14.67,0.14 -55.58,14.49,0.14 -53.61,15.67,0.14 -51.71,15.04,0.14 -50.29,14.56,0.14 -48.87,14.08,0.14 -47.92,13.75,0.14 -47.74,13.69,0.14 -46.50,13.26,0.14 -45.56,12.93,0.14 -44.62,12.60,0.14 -43.20,12.10,0.14 -37.71,10.15,0.14 -36.77,9.81,0.14 -35.35,9.32,0.14 -34.41,8.99,0.14 -32.52,8.34,0.14 -31.20,7.89,0.14" via=":j15_1_0" dir="s" state="M"/>
-    <connection from="e3r" to="e25" fromLane="0" toLane="0" via=":ring2_0_0" dir="r" state="m"/>
-    <connection from="e3r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="s" state="m" visibility="9.00"/>
+    <connection from="e3r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e4" to="e28" fromLane="0" toLane="0" shape="-30.05,12.24,0.14 -39.28,14.43,0.14 -40.25,14.66,0.14 -41.70,15.01,0.14 -47.07,16.34,0.14 -53.24,17.86,0.14 -53.70,17.97,0.14 -54.16,18.09,0.14 -54.62,18.22,0.14 -55.08,18.35,0.14 -55.53,18.49,0.14 -55.99,18.63,0.14 -56.45,18.77,0.14 -57.01,18.96,0.14 -58.43,19.42,0.14" via=":j15_0_0" dir="s" state="M"/>
     <connection from="e5r_0" to="e5r_1" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
     <connection from="e5r_1" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e7r" to="ring3_4" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e7r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e9r" to="e22" fromLane="0" toLane="0" shape="10.95,-73.15,0.14 10.78,-71.06,0.14 9.97,-67.17,0.14 8.36,-65.80,0.14 8.28,-64.80,0.14 8.21,-63.80,0.14 8.07,-61.80,0.14 7.97,-60.31,0.14 7.87,-58.81,0.14 7.75,-56.81,0.14 7.66,-55.31,0.14 7.64,-54.86,0.14 6.87,-40.83,0.14 6.82,-39.83,0.14 6.77,-38.83,0.14 6.72,-37.83,0.14 6.68,-36.83,0.14 6.65,-36.10,0.14" via=":j16_0_0" dir="s" state="M"/>
     <connection from="ring0_1" to="e18_1" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
     <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
-    <connection from="ring1_2" to="e25" fromLane="0" toLane="0" via=":ring2_2_0" dir="r" state="M"/>
-    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_3_0" dir="s" state="M"/>
+    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="e25" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="M"/>
     <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="s" state="M"/>
-    <connection from="ring3_4" to="e11r" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="M"/>
+    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="1" via=":ring3_1_1" dir="s" state="M"/>
     <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="M"/>
-    <connection from="ring4_5" to="e12" fromLane="0" toLane="0" via=":ring5_2_0" dir="r" state="M"/>
-    <connection from="ring4_5" to="ring5_0" fromLane="0" toLane="0" via=":ring5_3_0" dir="s" state="M"/>
-    <connection from="ring5_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_5" fromLane="1" toLane="1" via=":ring4_1_1" dir="s" state="M"/>
+    <connection from="ring4_5" to="e11r" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="M"/>
+    <connection from="ring4_5" to="ring5_6" fromLane="1" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
+    <connection from="ring5_6" to="e12" fromLane="0" toLane="0" via=":ring6_1_0" dir="r" state="M"/>
+    <connection from="ring5_6" to="ring6_0" fromLane="0" toLane="0" via=":ring6_2_0" dir="s" state="M"/>
+    <connection from="ring6_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
 
     <connection from=":j0_0" to="e3r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j1_0" to="e4" fromLane="0" toLane="0" dir="s" state="M"/>
@@ -373,19 +381,20 @@
     <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_0" to="e18_1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring1_1" to="ring1_2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring2_0" to="e25" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring2_2" to="e25" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring2_3" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring3_0" to="ring3_4" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring2_0" to="ring2_3" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring2_1" to="ring2_3" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_0" to="e25" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring3_1" to="ring3_4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring4_0" to="e11r" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring3_1" to="ring3_4" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":ring4_0" to="ring4_5" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring4_1" to="ring4_5" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring5_0" to="e12" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring5_1" to="ring5_0" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring5_2" to="e12" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring5_3" to="ring5_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring4_1" to="ring4_5" fromLane="1" toLane="1" dir="s" state="M"/>
+    <connection from=":ring5_0" to="e11r" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring5_1" to="ring5_6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring6_0" to="ring6_0" fromLane="0" toLane="0" dir="R" state="M"/>
+    <connection from=":ring6_1" to="e12" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring6_2" to="ring6_0" fromLane="0" toLane="0" dir="s" state="M"/>
 
-    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_0"/>
+    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5 ring6" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_6 ring6_0"/>
 
 </net>
