@@ -184,7 +184,8 @@ def test_exit_numbers_from_a_known_roundabout_entry():
     np.testing.assert_array_equal(numbers, np.arange(1, len(goals) + 1))
     assert len(goals) == 4
     np.testing.assert_array_equal(X[order, F["roundabout_uturn"]], [0, 0, 0, 1])
-    np.testing.assert_array_equal(X[:, F["roundabout_slip_road"]], 0)
+    # neuweiler lists every goal in slip_road_goals: only the first exit has the slip-road alternative
+    np.testing.assert_array_equal(X[order, F["roundabout_slip_road"]], [1, 0, 0, 0])
 
     # the target is seen entering, later on the ring: the exit numbers stay those from the entry
     g1 = goals[order[0]]
