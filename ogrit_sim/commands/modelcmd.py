@@ -1,0 +1,204 @@
+"""``ogrit-sim train``, ``explain``, ``draw-tree`` and ``verify``: the models on the command line.
+
+    ogrit-sim train --samples train.parquet --model ogrit --out ogrit.json
+    ogrit-sim explain ogrit.json --samples test.parquet --row 12
+    ogrit-sim draw-tree ogrit.json --goal-type exit-roundabout --out tree.png   (.png/.pdf/.svg/.dot/.txt)
+    ogrit-sim verify ogrit.json [--proposition NAME|FILE ...] [--json verify.json]
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+import time
+from contextlib import contextmanager
+from pathlib import Path
+from typing import Iterator
+
+
+def register(sub) -> None:
+    from recognizer.model import MODELS
+
+    p = sub.add_parser("train", help="train a model on a samples file and save it as JSON")
+    p.add_argument("--samples", required=True, nargs="+", metavar="FILE.parquet", help="samples file(s)")
+    p.add_argument("--model", default="ogrit", choices=sorted(MODELS), help="model (default: ogrit)")
+    p.add_argument("--ccp-alpha", type=float, help="pruning penalty lambda (GRIT default: per scenario)")
+    p.add_argument("--max-depth", type=int, help="deepest node depth (default 7)")
+    p.add_argument("--min-samples-leaf", type=int, help="fewest training rows in a leaf")
+    p.add_argument("--alpha", type=float, help="Laplace pseudo-count (default 1)")
+    p.add_argument("--features", help="comma-separated feature names (default: the model's)")
+    p.add_argument("--no-balance", action="store_true", help="do not balance the scenarios' weights")
+    p.add_argument("--scenario-priors", action="store_true",
+                   help="use the goal priors of the scenario files (default: uniform)")
+    p.add_argument("--out", required=True, metavar="MODEL.json")
+    p.set_defaults(handler=_train)
+
+    p = sub.add_parser("explain", help="explain a model's likelihoods for rows of a samples file")
+    p.add_argument("model", metavar="MODEL.json")
+    p.add_argument("--samples", required=True, metavar="FILE.parquet")
+    g = p.add_mutually_exclusive_group(required=True)
+    g.add_argument("--row", type=int, help="row number")
+    g.add_argument("--sample-id", type=int, help="explain every goal of this query")
+    p.set_defaults(handler=_explain)
+
+    p = sub.add_parser("draw-tree", help="draw one tree of a model (format by suffix: png/pdf/svg/dot/txt)")
+    p.add_argument("model", metavar="MODEL.json")
+    p.add_argument("--goal-type", "--tree", dest="tree", required=True,
+                   help="goal type (OGRIT), or scenario:goal_index (GRIT)")
+    p.add_argument("--out", required=True, metavar="FILE")
+    p.set_defaults(handler=_draw)
+
+    p = sub.add_parser("verify", help="prove propositions about a model with z3")
+    p.add_argument("model", metavar="MODEL.json")
+    p.add_argument("--proposition", action="append", metavar="NAME|FILE",
+                   help="a paper proposition's name or a .json/.toml file (repeatable; default: the paper's three)")
+    p.add_argument("--timeout", type=float, default=60.0, help="seconds per proposition (default 60)")
+    p.add_argument("--json", metavar="OUT", help="write the results as JSON")
+    p.set_defaults(handler=_verify)
+
+
+@contextmanager
+def _user_errors() -> Iterator[None]:
+    """Turn the model/proposition errors into the CLI's one-line user errors (exit 2)."""
+    from ogrit_sim.cli import UserError
+    from recognizer.model import ModelError
+    from recognizer.tree import TreeError
+    from recognizer.verify import PropositionError
+
+    try:
+        yield
+    except (ModelError, PropositionError, TreeError) as e:
+        raise UserError(str(e)) from None
+
+
+def _atomic(path: Path, write) -> None:
+    """Write ``path`` via ``write(tmp_path)`` + ``os.replace``."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp" + path.suffix, dir=path.parent)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def _read_samples(paths):
+    from recognizer.samples import Samples
+
+    parts = [Samples.read_parquet(p) for p in paths]
+    return parts[0] if len(parts) == 1 else Samples.concat(parts)
+
+
+def _train(args) -> int:
+    from recognizer.model import make_model, scenario_priors
+
+    samples = _read_samples(args.samples)
+    params = {k: v for k, v in (("ccp_alpha", args.ccp_alpha), ("max_depth", args.max_depth),
+                                ("min_samples_leaf", args.min_samples_leaf), ("alpha", args.alpha)) if v is not None}
+    if args.features:
+        params["features"] = [f.strip() for f in args.features.split(",") if f.strip()]
+    if args.no_balance:
+        params["balance_scenarios"] = False
+    if args.scenario_priors:
+        params["priors"] = scenario_priors(sorted(set(samples["scenario"].tolist())))
+    with _user_errors():
+        start = time.perf_counter()
+        model = make_model(args.model, **params).fit(samples)
+        seconds = time.perf_counter() - start
+        model.save(args.out)
+    n_queries = len(set(samples['sample_id'].tolist()))
+    trees = getattr(model, "trees_", None)
+    if trees is None:  # a neural baseline
+        print(f"trained {args.model} on {len(samples)} rows ({n_queries} queries) in {seconds:.1f} s -> {args.out}")
+        return 0
+    print(f"trained {args.model} on {len(samples)} rows ({n_queries} queries) "
+          f"in {seconds:.1f} s: {len(trees)} trees -> {args.out}")
+    for key, tree in sorted(trees.items()):
+        t = tree.tree_
+        print(f"  {key:<24} {len(t.feature):>4} nodes, depth {int(t.depth.max())}")
+    return 0
+
+
+def _require_trees(model, path) -> None:
+    from recognizer.model import ModelError
+
+    if not hasattr(model, "trees_"):
+        raise ModelError(f"{path}: model {model.name!r} has no trees (only ogrit, grit and ogrit_oracle do)")
+
+
+def _explain(args) -> int:
+    import numpy as np
+
+    from recognizer.model import load_model
+
+    model = load_model(args.model)
+    samples = _read_samples([args.samples])
+    with _user_errors():
+        if args.row is not None:
+            rows = [args.row]
+        else:
+            rows = np.flatnonzero(samples["sample_id"] == args.sample_id).tolist()
+            if not rows:
+                from recognizer.model import ModelError
+
+                raise ModelError(f"{args.samples}: no rows with sample_id {args.sample_id}")
+        for r in rows:
+            print(f"row {r}: {model.explain(samples, r)}")
+    return 0
+
+
+def _draw(args) -> int:
+    from recognizer.model import ModelError, load_model
+    from recognizer.tree import export_dot, export_text, plot_tree
+
+    model = load_model(args.model)
+    out = Path(args.out)
+    with _user_errors():
+        _require_trees(model, args.model)
+        tree = model.trees_.get(args.tree)
+        if tree is None:
+            raise ModelError(f"{args.model}: no tree {args.tree!r}; trees: {', '.join(sorted(model.trees_))}")
+        suffix = out.suffix.lower()
+        if suffix in (".txt", ".dot"):
+            text = export_text(tree) if suffix == ".txt" else export_dot(tree)
+            _atomic(out, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+        elif suffix in (".png", ".pdf", ".svg"):
+            import matplotlib
+
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+
+            ax = plot_tree(tree)
+            ax.set_title(f"{model.name}: {args.tree}")
+            fig = ax.figure
+            _atomic(out, lambda tmp: fig.savefig(tmp, format=suffix[1:], bbox_inches="tight", dpi=150))
+            plt.close(fig)
+        else:
+            raise ModelError(f"{out}: unknown output format {suffix!r} (use .png, .pdf, .svg, .dot or .txt)")
+    print(f"wrote {out}")
+    return 0
+
+
+def _verify(args) -> int:
+    from recognizer.model import load_model
+    from recognizer.verify import PAPER_PROPOSITIONS, load_propositions, proposition_by_name, verify
+
+    model = load_model(args.model)
+    with _user_errors():
+        _require_trees(model, args.model)
+        props = []
+        for item in args.proposition or []:
+            props += load_propositions(item) if Path(item).suffix.lower() in (".json", ".toml") \
+                else [proposition_by_name(item)]
+        props = props or list(PAPER_PROPOSITIONS)
+        results = [verify(model, p, timeout_s=args.timeout) for p in props]
+    for r in results:
+        print(r.summary())
+    if args.json:
+        doc = {"model": str(args.model), "propositions": [r.to_dict() for r in results]}
+        text = json.dumps(doc, indent=1)
+        _atomic(Path(args.json), lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+    return 0

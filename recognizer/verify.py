@@ -1,0 +1,623 @@
+"""Formal verification of trained tree models with z3 (the paper's Verification section).
+
+A model and a :class:`Proposition` are encoded as one z3 problem and the
+proposition is proved by showing that its negation is unsatisfiable:
+
+* two situations ``t1`` and ``t2`` of one query, each with one copy of every feature
+  per goal: ``Real`` for scalar features, ``Bool`` for binary features and indicators,
+  ``Int`` for ``exit_number``. Features shared by a query's goals
+  (:data:`SHARED_FEATURES`) are one variable per situation;
+* each goal's tree as implications, one per leaf: path condition => L == leaf value
+  (leaf values as exact rationals of their float64 values; a scalar test at the
+  float64 rounding midpoint, see :func:`_tests`, so counterexamples replay exactly;
+  tests on a feature the premises fix decided before encoding), plus the same tree
+  as one nested ``If`` term, ``L == If(test, right, left)`` (redundant, but it makes
+  z3 10-30x faster);
+* posteriors in real arithmetic: ``P_i * sum_j L_j prior_j == L_i prior_i`` (uniform
+  when the sum can be 0, as the model does), for the goals the claim reads (the
+  counterexample's other probabilities are computed from its exact likelihoods);
+* the proposition's premises (given values, all other features equal between t1 and
+  t2) and the negation of its claim.
+
+A probability claim is first tried in a linear relaxation (cross-multiplied, see
+``_Encoding.relaxed_negation``) whose unsatisfiability already proves it; otherwise
+the exact encoding decides and gives the counterexample.
+
+``unsat`` -> "verified"; ``sat`` -> "counterexample" with every feature value,
+likelihood and probability of the model (as floats); timeout -> "unknown".
+
+With ``domain=True`` (default) feature values are kept physical: speeds, distances
+and path lengths >= 0, exit numbers >= 0, angles in [-pi, pi] (the authors' encoding
+has no range constraints: ``domain=False``).
+
+>>> from recognizer.model import load_model                      # doctest: +SKIP
+>>> for prop in PAPER_PROPOSITIONS:                             # doctest: +SKIP
+...     print(verify(load_model("ogrit.json"), prop).status)
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from fractions import Fraction
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import z3
+
+from recognizer.schema import ALL_FEATURES, FEATURE_KIND, FEATURE_UNIT
+
+CLAIMS = ("probability_geq", "likelihood_geq", "entropy_not_lower")
+SITUATIONS = ("t1", "t2")
+# Features that describe the target, not a goal: equal across a query's goals.
+# target_1s_occluded depends only on the target's visibility, so it is shared too.
+SHARED_FEATURES = ("speed", "acceleration", "angle_in_lane", "vehicle_in_front_dist", "vehicle_in_front_speed",
+                   "heading_change_1s", "target_1s_occluded")
+_NONNEGATIVE = ("speed", "vehicle_in_front_speed", "oncoming_vehicle_speed", "path_to_goal_length",
+                "vehicle_in_front_dist", "oncoming_vehicle_dist", "exit_number")
+
+
+class PropositionError(ValueError):
+    """A proposition (dict, JSON or TOML file) is malformed: names the key and the problem."""
+
+
+@dataclass(frozen=True)
+class GoalSpec:
+    """One goal of a proposition: its type and, for per-goal models (GRIT), its
+    scenario and goal index; ``prior`` is its prior weight (uniform by default)."""
+
+    type: str
+    scenario: str | None = None
+    goal_index: int | None = None
+    prior: float = 1.0
+
+    @property
+    def label(self) -> str:
+        where = f"@{self.scenario}:{self.goal_index}" if self.scenario is not None else ""
+        return f"{self.type}{where}"
+
+
+@dataclass(frozen=True)
+class Proposition:
+    """A claim about two situations t1, t2 of one query.
+
+    Attributes:
+        name: identifier (used by ``--proposition NAME``).
+        goals: the query's goals; ``goal`` indexes the one the claim is about (G1).
+        claim: ``probability_geq`` (P(G|order[0]) >= P(G|order[1])),
+            ``likelihood_geq`` (same with L), ``entropy_not_lower`` (entropy at
+            order[0] >= entropy at order[1], in the paper's form: the goal most
+            probable at order[0] is at least as probable at order[1]).
+        given: situation -> {feature: value}, fixed for every goal of that situation.
+        equal_except: features that may differ between t1 and t2 (all others are
+            equal, per goal); None: no equality constraint at all.
+        order: the two situations in the claim's ``>=`` order.
+        domain: keep feature values physical (see the module docstring).
+        tolerance: a claim fails only by more than this (float64 rounding makes
+            leaves of mathematically equal likelihood differ by ~1e-16).
+    """
+
+    name: str
+    goals: tuple[GoalSpec, ...]
+    claim: str
+    given: Mapping[str, Mapping[str, float | bool | int]] = field(default_factory=dict)
+    equal_except: tuple[str, ...] | None = ()
+    goal: int = 0
+    order: tuple[str, str] = ("t1", "t2")
+    domain: bool = True
+    tolerance: float = 1e-9
+    description: str = ""
+
+    def __post_init__(self) -> None:
+        _validate(self)
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any], source: str = "<proposition>") -> "Proposition":
+        """Build from the declarative form (strict: unknown keys are errors)."""
+        if not isinstance(d, Mapping):
+            raise PropositionError(f"{source}: a proposition must be an object, got {type(d).__name__}")
+        keys = {"name", "goals", "claim", "given", "equal_except", "goal", "order", "domain", "tolerance",
+                "description"}
+        unknown = sorted(set(d) - keys)
+        if unknown:
+            raise PropositionError(f"{source}: unknown key(s) {unknown}; known: {sorted(keys)}")
+        for k in ("name", "goals", "claim"):
+            if k not in d:
+                raise PropositionError(f"{source}: missing key {k!r}")
+        src = f"{source} ({d['name']})"
+        goals = d["goals"]
+        if isinstance(goals, (str, bytes)) or not isinstance(goals, Sequence):
+            raise PropositionError(f"{src}: 'goals' must be a list of goal types or goal objects")
+        specs = []
+        for i, g in enumerate(goals):
+            if isinstance(g, str):
+                specs.append(GoalSpec(g))
+            elif isinstance(g, Mapping) and "type" in g and set(g) <= {"type", "scenario", "goal_index", "prior"}:
+                specs.append(GoalSpec(**g))
+            else:
+                raise PropositionError(f"{src}: goals[{i}] must be a goal type or an object with 'type' "
+                                       "(and optional 'scenario', 'goal_index', 'prior')")
+        ee = d.get("equal_except", ())
+        try:
+            return cls(name=str(d["name"]), goals=tuple(specs), claim=d["claim"], given=d.get("given", {}),
+                       equal_except=None if ee is None else tuple(ee), goal=d.get("goal", 0),
+                       order=tuple(d.get("order", ("t1", "t2"))), domain=d.get("domain", True),
+                       tolerance=d.get("tolerance", 1e-9),
+                       description=str(d.get("description", "")))
+        except PropositionError as e:
+            raise PropositionError(f"{source}: {e}") from None
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["goals"] = [asdict(g) for g in self.goals]
+        d["given"] = {s: dict(v) for s, v in self.given.items()}
+        return d
+
+
+def _validate(p: Proposition) -> None:
+    from ogrit_sim.scenario import GOAL_TYPES
+
+    src = f"proposition {p.name!r}"
+    if p.claim not in CLAIMS:
+        raise PropositionError(f"{src}: claim {p.claim!r} is not one of {', '.join(CLAIMS)}")
+    if not p.goals:
+        raise PropositionError(f"{src}: 'goals' is empty")
+    for g in p.goals:
+        if g.type not in GOAL_TYPES:
+            raise PropositionError(f"{src}: unknown goal type {g.type!r} (known: {', '.join(GOAL_TYPES)})")
+        if not (isinstance(g.prior, (int, float)) and math.isfinite(g.prior) and g.prior > 0):
+            raise PropositionError(f"{src}: goal {g.type!r} has prior {g.prior!r}, expected a number > 0")
+    if not isinstance(p.goal, int) or not 0 <= p.goal < len(p.goals):
+        raise PropositionError(f"{src}: 'goal' = {p.goal!r} is not an index into its {len(p.goals)} goals")
+    if not isinstance(p.tolerance, (int, float)) or not 0 <= p.tolerance < 1:
+        raise PropositionError(f"{src}: tolerance {p.tolerance!r} must be a number in [0, 1)")
+    if sorted(p.order) != sorted(SITUATIONS):
+        raise PropositionError(f"{src}: 'order' must be ['t1', 't2'] or ['t2', 't1'], got {list(p.order)}")
+    if not isinstance(p.given, Mapping) or set(p.given) - set(SITUATIONS):
+        raise PropositionError(f"{src}: 'given' must map 't1'/'t2' to feature values")
+    for sit, values in p.given.items():
+        if not isinstance(values, Mapping):
+            raise PropositionError(f"{src}: given.{sit} must be an object of feature values")
+        for f, v in values.items():
+            _check_value(src, f"given.{sit}.{f}", f, v)
+    for f in p.equal_except or ():
+        if f not in ALL_FEATURES:
+            raise PropositionError(f"{src}: equal_except names unknown feature {f!r}")
+    if p.equal_except is not None:
+        t1, t2 = p.given.get("t1", {}), p.given.get("t2", {})
+        clash = [f for f in set(t1) & set(t2) if f not in p.equal_except and float(t1[f]) != float(t2[f])]
+        if clash:
+            raise PropositionError(f"{src}: {clash} differ between t1 and t2 but are not in equal_except "
+                                   "(the premises would be contradictory and the claim vacuously true)")
+
+
+def _check_value(src: str, key: str, feature: str, v: Any) -> None:
+    if feature not in ALL_FEATURES:
+        raise PropositionError(f"{src}: {key}: unknown feature {feature!r}")
+    kind = FEATURE_KIND[feature]
+    if not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise PropositionError(f"{src}: {key} = {v!r} is not a finite number")
+    if kind == "binary" and not (isinstance(v, bool) or v in (0, 1)):
+        raise PropositionError(f"{src}: {key} = {v!r}: a binary feature takes true/false")
+    if kind != "binary" and isinstance(v, bool):
+        raise PropositionError(f"{src}: {key} = {v!r}: a {kind} feature takes a number, not true/false")
+    if kind == "integer" and not float(v).is_integer():
+        raise PropositionError(f"{src}: {key} = {v!r}: an integer feature takes a whole number")
+
+
+def load_propositions(path: str | Path) -> list[Proposition]:
+    """Propositions from a JSON (one object or a list) or TOML file (``[[proposition]]`` tables)."""
+    path = Path(path)
+    if not path.is_file():
+        raise PropositionError(f"{path}: no such proposition file")
+    text = path.read_text(encoding="utf-8")
+    try:
+        if path.suffix.lower() == ".toml":
+            import tomllib
+
+            data = tomllib.loads(text)
+            data = data.get("proposition", data)
+        else:
+            data = json.loads(text)
+    except ValueError as e:  # JSONDecodeError and TOMLDecodeError are ValueErrors
+        raise PropositionError(f"{path}: cannot parse: {e}") from None
+    items = data if isinstance(data, list) else [data]
+    return [Proposition.from_dict(d, f"{path}[{i}]") for i, d in enumerate(items)]
+
+
+# --------------------------------------------------------------------- results
+@dataclass(frozen=True)
+class VerificationResult:
+    """``status``: "verified" (negation unsat), "counterexample" or "unknown" (timeout).
+
+    ``counterexample``: situation -> goal label ("G1 enter-right") -> feature values,
+    ``likelihood`` and ``probability`` (floats; binary features as bool).
+    """
+
+    name: str
+    status: str
+    counterexample: dict[str, dict[str, dict[str, Any]]]
+    seconds: float
+    claim: str = ""
+    reason: str = ""
+    features_used: tuple[str, ...] = ()  # features the goals' trees test (or the premises fix)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["features_used"] = list(self.features_used)
+        return d
+
+    def summary(self) -> str:
+        """A few lines for humans: the status and, for a counterexample, the values of
+        the features that matter (``features_used``), likelihoods and probabilities."""
+        lines = [f"{self.name}: {self.status} ({self.seconds:.2f} s){' - ' + self.reason if self.reason else ''}"]
+        if self.status == "counterexample":
+            keep = set(self.features_used) | {"likelihood", "probability"}
+            for sit, goals in self.counterexample.items():
+                for label, vals in goals.items():
+                    feats = ", ".join(f"{k}={_fmt(v)}" for k, v in vals.items() if k in keep)
+                    lines.append(f"  {sit} {label}: {feats}")
+        return "\n".join(lines)
+
+
+def _fmt(v: Any) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return f"{v:.6g}"
+    return str(v)
+
+
+# --------------------------------------------------------------------- encoding
+def _exact(x: float) -> z3.ArithRef:
+    """The exact rational of a float64 (so z3 compares exactly as numpy does)."""
+    f = Fraction(float(x))
+    return z3.RatVal(f.numerator, f.denominator)
+
+
+def _variable(name: str, feature: str) -> z3.ExprRef:
+    kind = FEATURE_KIND[feature]
+    return z3.Bool(name) if kind == "binary" else z3.Int(name) if kind == "integer" else z3.Real(name)
+
+
+def _literal(feature: str, value: float | bool | int) -> z3.ExprRef:
+    kind = FEATURE_KIND[feature]
+    if kind == "binary":
+        return z3.BoolVal(bool(value))
+    return z3.IntVal(int(value)) if kind == "integer" else _exact(value)
+
+
+def _tests(var: z3.ExprRef, feature: str, threshold: float) -> tuple[z3.BoolRef, z3.BoolRef]:
+    """z3 forms of the tree test ``x > threshold`` (right, "true" child) and of its
+    negation (left). The model only sees float64 values, so a scalar's test is placed
+    at the exact midpoint between the threshold and the next float64, on the side that
+    round-to-nearest gives the midpoint: every real value z3 picks then takes the
+    branch its float64 takes, and counterexamples replay exactly through the model."""
+    kind = FEATURE_KIND[feature]
+    if kind == "binary":
+        right = z3.BoolVal(True) if threshold < 0 else var if threshold < 1 else z3.BoolVal(False)
+    elif kind == "integer":
+        right = var >= int(math.floor(threshold)) + 1
+    else:
+        mid = (Fraction(threshold) + Fraction(float(np.nextafter(threshold, np.inf)))) / 2
+        bound = z3.RatVal(mid.numerator, mid.denominator)
+        right = var > bound if float(mid) == threshold else var >= bound
+    return right, z3.Not(right)
+
+
+def _domain(var: z3.ExprRef, feature: str) -> list[z3.BoolRef]:
+    out = []
+    if feature in _NONNEGATIVE:
+        out.append(var >= 0)
+    if FEATURE_UNIT.get(feature) == "rad":
+        out += [var >= _exact(-math.pi), var <= _exact(math.pi)]
+    return out
+
+
+def leaves(tree, features: Mapping[str, z3.ExprRef],
+           known: Mapping[str, float | bool | int] | None = None) -> list[tuple[z3.BoolRef, float]]:
+    """(path condition, leaf value) of every leaf of a fitted ``OcclusionAwareTree``;
+    ``features`` maps the tree's feature names to z3 variables.
+
+    A test on a feature of ``known`` value (one the premises fix) is decided here, so
+    only the leaves that value can reach are listed (the same constraints, smaller).
+    """
+    t = tree.tree_
+    names = tree.feature_names_in_
+    known = known or {}
+    out = []
+    stack: list[tuple[int, list[z3.BoolRef]]] = [(0, [])]
+    while stack:
+        node, conds = stack.pop()
+        f = int(t.feature[node])
+        if f < 0:
+            out.append((z3.And(*conds) if conds else z3.BoolVal(True), float(t.value[node])))
+            continue
+        name, thr = names[f], float(t.threshold[node])
+        right, left = int(t.children_right[node]), int(t.children_left[node])
+        if name in known:
+            stack.append((right if float(known[name]) > thr else left, conds))
+            continue
+        go_right, go_left = _tests(features[name], name, thr)
+        stack.append((right, conds + [go_right]))
+        stack.append((left, conds + [go_left]))
+    return out
+
+
+def tree_term(tree, features: Mapping[str, z3.ExprRef],
+              known: Mapping[str, float | bool | int] | None = None) -> z3.ArithRef:
+    """The tree as one nested ``If`` term (one ``If`` per decision node, following the
+    tree): equivalent to the leaf implications, and what lets z3 propagate fast."""
+    t = tree.tree_
+    names = tree.feature_names_in_
+    known = known or {}
+
+    def term(node: int) -> z3.ArithRef:
+        f = int(t.feature[node])
+        if f < 0:
+            return _exact(t.value[node])
+        name, thr = names[f], float(t.threshold[node])
+        right, left = int(t.children_right[node]), int(t.children_left[node])
+        if name in known:
+            return term(right if float(known[name]) > thr else left)
+        return z3.If(_tests(features[name], name, thr)[0], term(right), term(left))
+
+    return term(0)
+
+
+class _Encoding:
+    """The z3 variables and constraints of one (model, proposition) pair."""
+
+    def __init__(self, model, prop: Proposition):
+        from recognizer.model import UNSEEN_LIKELIHOOD, TreeModel
+
+        if not isinstance(model, TreeModel):
+            raise PropositionError(f"verification needs a tree model, got {type(model).__name__}")
+        self.prop = prop
+        self.constraints: list[z3.BoolRef] = []
+        self.x: dict[str, list[dict[str, z3.ExprRef]]] = {}
+        self.L: dict[str, list[z3.ArithRef]] = {}
+        self.P: dict[str, list[z3.ArithRef]] = {}
+        self.posterior_constraints: list[z3.BoolRef] = []
+        self.leaves: dict[str, list[list[tuple[z3.BoolRef, float]]]] = {s: [] for s in SITUATIONS}
+        trees = [model.tree_for(model.key_for(g.type, g.scenario, g.goal_index)) for g in prop.goals]
+        used = {tree.feature_names_in_[f] for tree in trees if tree is not None for f in tree.tree_.feature if f >= 0}
+        used |= {f for values in prop.given.values() for f in values}
+        self.features_used = tuple(f for f in ALL_FEATURES if f in used)
+        self.positive = all(t is None or bool(np.all(t.tree_.value[t.tree_.feature < 0] > 0)) for t in trees)
+        for sit in SITUATIONS:
+            shared = {f: _variable(f"{sit}.{f}", f) for f in SHARED_FEATURES}
+            self.x[sit] = [{f: shared.get(f) if f in shared else _variable(f"{sit}.G{i + 1}.{f}", f)
+                            for f in ALL_FEATURES} for i in range(len(prop.goals))]
+            self.L[sit] = [z3.Real(f"{sit}.G{i + 1}.L") for i in range(len(prop.goals))]
+            self.P[sit] = [z3.Real(f"{sit}.G{i + 1}.P") for i in range(len(prop.goals))]
+            known = self._known(sit)
+            for i, tree in enumerate(trees):
+                found = ([(z3.BoolVal(True), UNSEEN_LIKELIHOOD)] if tree is None
+                         else leaves(tree, self.x[sit][i], known))
+                self.leaves[sit].append(found)
+                self.constraints += [z3.Implies(c, self.L[sit][i] == _exact(v)) for c, v in found]
+                if tree is not None:  # the same function as one term: redundant, 10-30x faster
+                    self.constraints.append(self.L[sit][i] == tree_term(tree, self.x[sit][i], known))
+            self._posterior(sit)
+        self._premises()
+
+    def _known(self, sit: str) -> dict[str, float | bool | int]:
+        """Feature values the premises fix in ``sit``: its given values and, through the
+        t1 = t2 equalities, the other situation's."""
+        p = self.prop
+        other = "t2" if sit == "t1" else "t1"
+        known = {} if p.equal_except is None else {
+            f: v for f, v in p.given.get(other, {}).items() if f not in p.equal_except}
+        return {**known, **p.given.get(sit, {})}
+
+    def _posterior(self, sit: str) -> None:
+        priors = [_exact(g.prior) for g in self.prop.goals]
+        total = z3.Sum([lik * p for lik, p in zip(self.L[sit], priors)])
+        n = len(self.prop.goals)
+        for i in self._claimed_goals():
+            lik, p, post = self.L[sit][i], priors[i], self.P[sit][i]
+            if self.positive:  # every leaf value > 0: the sum is never 0
+                self.posterior_constraints.append(post * total == lik * p)
+            else:
+                self.posterior_constraints.append(
+                    z3.If(total == 0, post == z3.RatVal(1, n), post * total == lik * p))
+
+    def _claimed_goals(self) -> list[int]:
+        """Goals whose posterior the claim reads (only those get the nonlinear P equation)."""
+        claim = self.prop.claim
+        return (list(range(len(self.prop.goals))) if claim == "entropy_not_lower"
+                else [self.prop.goal] if claim == "probability_geq" else [])
+
+    def _premises(self) -> None:
+        p = self.prop
+        for sit in SITUATIONS:
+            for xs in self.x[sit]:
+                for f, v in p.given.get(sit, {}).items():
+                    self.constraints.append(xs[f] == _literal(f, v))
+                if p.domain:
+                    for f, var in xs.items():
+                        self.constraints += _domain(var, f)
+        if p.equal_except is not None:
+            for a, b in zip(self.x["t1"], self.x["t2"]):
+                self.constraints += [a[f] == b[f] for f in ALL_FEATURES if f not in p.equal_except]
+
+    def negated_claim(self) -> z3.BoolRef:
+        p = self.prop
+        a, b = p.order
+        g = p.goal
+        tol = _exact(p.tolerance)
+        if p.claim == "likelihood_geq":
+            return self.L[a][g] < self.L[b][g] - tol
+        if p.claim == "probability_geq":
+            return self.P[a][g] < self.P[b][g] - tol
+        # entropy_not_lower: the goal most probable at a must not be less probable at b
+        cases = []
+        for i, pa in enumerate(self.P[a]):
+            leads = [pa > q for j, q in enumerate(self.P[a]) if j != i]
+            cases.append(z3.And(*leads, self.P[b][i] < pa - tol))
+        return z3.Or(*cases)
+
+    def _times_total(self, i: int, sit: str, other: str, out: list[z3.BoolRef]) -> z3.ArithRef:
+        """A variable equal to L_i(sit) * sum_j L_j(other) prior_j, defined leaf by leaf
+        (linear: on each leaf L_i is a constant)."""
+        term = z3.Real(f"{sit}.G{i + 1}.L*S_{other}")
+        total = z3.Sum([lik * _exact(g.prior) for lik, g in zip(self.L[other], self.prop.goals)])
+        out += [z3.Implies(c, term == _exact(v) * total) for c, v in self.leaves[sit][i]]
+        return term
+
+    def relaxed_negation(self) -> list[z3.BoolRef] | None:
+        """The negated claim without P variables: cross-multiplied (P_a < P_b <=> L_a S_b <
+        L_b S_a, as the sums are > 0) and linear leaf by leaf. The negated claim implies
+        it (the tolerance dropped), so its unsatisfiability proves the proposition, and
+        linear arithmetic is often much faster. None when it does not apply (a
+        likelihood claim is linear already; a leaf value 0 could make a sum 0)."""
+        p = self.prop
+        if p.claim == "likelihood_geq" or not self.positive:
+            return None
+        a, b = p.order
+        out: list[z3.BoolRef] = []
+        if p.claim == "probability_geq":
+            out.append(self._times_total(p.goal, a, b, out) < self._times_total(p.goal, b, a, out))
+            return out
+        cases = []
+        for i, gi in enumerate(p.goals):
+            leads = [self.L[a][i] * _exact(gi.prior) > self.L[a][j] * _exact(gj.prior)
+                     for j, gj in enumerate(p.goals) if j != i]
+            cases.append(z3.And(*leads, self._times_total(i, b, a, out) < self._times_total(i, a, b, out)))
+        out.append(z3.Or(*cases))
+        return out
+
+    def counterexample(self, m: z3.ModelRef) -> dict[str, dict[str, dict[str, Any]]]:
+        out: dict[str, dict[str, dict[str, Any]]] = {}
+        for sit in SITUATIONS:
+            out[sit] = {}
+            for i, g in enumerate(self.prop.goals):
+                vals = {f: _value(m.eval(v, model_completion=True)) for f, v in self.x[sit][i].items()}
+                vals["likelihood"] = _value(m.eval(self.L[sit][i], model_completion=True))
+                out[sit][f"G{i + 1} {g.label}"] = vals
+            self._probabilities(m, sit, list(out[sit].values()))
+        return out
+
+    def _probabilities(self, m: z3.ModelRef, sit: str, goals: list[dict[str, Any]]) -> None:
+        """Posterior of every goal from the model's exact likelihoods (as the model computes it)."""
+        lik = [_fraction(m.eval(v, model_completion=True)) for v in self.L[sit]]
+        w = [x * Fraction(g.prior) for x, g in zip(lik, self.prop.goals)]
+        total = sum(w)
+        for vals, wi in zip(goals, w):
+            vals["probability"] = float(wi / total) if total > 0 else 1.0 / len(goals)
+
+
+def _fraction(v: z3.ExprRef) -> Fraction:
+    if z3.is_rational_value(v):
+        return v.as_fraction()
+    return Fraction(_value(v))
+
+
+def _value(v: z3.ExprRef) -> float | bool | int:
+    if z3.is_true(v) or z3.is_false(v):
+        return z3.is_true(v)
+    if z3.is_int_value(v):
+        return v.as_long()
+    if z3.is_rational_value(v):
+        return float(v.as_fraction())
+    if z3.is_algebraic_value(v):
+        return float(v.approx(20).as_fraction())
+    raise PropositionError(f"z3 returned a non-numeric value {v}")
+
+
+def verify(model, proposition: Proposition | Mapping[str, Any], *, timeout_s: float = 60.0) -> VerificationResult:
+    """Prove ``proposition`` on a fitted tree model (see the module docstring)."""
+    prop = proposition if isinstance(proposition, Proposition) else Proposition.from_dict(proposition)
+    start = time.perf_counter()
+    enc = _Encoding(model, prop)
+
+
+    def solve(*constraints: z3.BoolRef) -> tuple[z3.CheckSatResult, z3.Solver]:
+        solver = z3.Solver()
+        solver.set("timeout", max(1, int((timeout_s - (time.perf_counter() - start)) * 1000)))
+        solver.add(*enc.constraints, *constraints)
+        return solver.check(), solver
+
+    # first the linear relaxation (a quick proof when the proposition holds), then the
+    # exact encoding with the posteriors (the verdict and the counterexample)
+    relaxed = enc.relaxed_negation()
+    if relaxed is not None and solve(*relaxed)[0] == z3.unsat:
+        res, solver = z3.unsat, None
+    else:
+        res, solver = solve(*enc.posterior_constraints, enc.negated_claim())
+    seconds = time.perf_counter() - start
+    if res == z3.unsat:
+        return VerificationResult(prop.name, "verified", {}, seconds, prop.claim, "", enc.features_used)
+    if res == z3.sat:
+        return VerificationResult(prop.name, "counterexample", enc.counterexample(solver.model()), seconds,
+                                  prop.claim, "", enc.features_used)
+    return VerificationResult(prop.name, "unknown", {}, seconds, prop.claim, solver.reason_unknown(),
+                              enc.features_used)
+
+
+def counterexample_samples(result: VerificationResult, proposition: Proposition):
+    """The counterexample as a :class:`Samples` table (sample 0 = t1, 1 = t2) to replay
+    through ``model.predict_proba`` / ``model.explain``."""
+    from recognizer.samples import COLUMNS, Samples
+
+    if result.status != "counterexample":
+        raise PropositionError(f"{result.name}: status is {result.status}, there is no counterexample")
+    cols: dict[str, list] = {c: [] for c in COLUMNS}
+    for sid, sit in enumerate(SITUATIONS):
+        for i, (g, vals) in enumerate(zip(proposition.goals, result.counterexample[sit].values())):
+            row = {"sample_id": sid, "scenario": g.scenario or "verify", "recording": "verify",
+                   "ego_id": "ego", "target_id": "target", "time": float(sid), "fraction": 0.0,
+                   "goal_index": i if g.goal_index is None else g.goal_index, "goal_type": g.type,
+                   "goal_x": 0.0, "goal_y": 0.0, "label": i == proposition.goal,
+                   **{f: float(vals[f]) for f in ALL_FEATURES}}
+            for c in COLUMNS:
+                cols[c].append(row[c])
+    return Samples(cols, source=f"counterexample of {result.name}")
+
+
+# --------------------------------------------------------------------- the paper's
+PAPER_PROPOSITIONS: tuple[Proposition, ...] = (
+    Proposition(
+        name="entropy_oncoming_occluded",
+        description=("straight-on vs exit-left: if oncoming-vehicle-missing is true, the goal entropy is not "
+                     "lower than when it is false, all other features equal"),
+        goals=(GoalSpec("straight-on"), GoalSpec("exit-left")), claim="entropy_not_lower",
+        given={"t1": {"oncoming_vehicle_missing": True}, "t2": {"oncoming_vehicle_missing": False}},
+        equal_except=("oncoming_vehicle_missing",)),
+    Proposition(
+        # The paper's text: enter-right is at least as probable when the oncoming lanes are
+        # occluded (t1) as when they are visible and empty (t2); its printed formula has the
+        # inequality the other way round. We implement the text (order t1 >= t2).
+        name="enter_right_oncoming_occluded",
+        description=("a vehicle stopped at a junction, straight in its lane: enter-right is at least as probable "
+                     "with the oncoming lanes occluded as with them visible and empty"),
+        goals=(GoalSpec("enter-right"), GoalSpec("enter-left"), GoalSpec("straight-on")),
+        claim="probability_geq",
+        given={"t1": {"speed": 0.0, "angle_in_lane": 0.0, "target_1s_occluded": False,
+                      "oncoming_vehicle_missing": True},
+               "t2": {"speed": 0.0, "angle_in_lane": 0.0, "target_1s_occluded": False,
+                      "oncoming_vehicle_missing": False, "oncoming_vehicle_dist": 100.0,
+                      "oncoming_vehicle_speed": 20.0}},
+        equal_except=("oncoming_vehicle_missing", "oncoming_vehicle_dist", "oncoming_vehicle_speed")),
+    Proposition(
+        name="exit_number_occluded",
+        description=("exit-roundabout at path-to-goal-length 50 m and angle-in-lane 0: the likelihood with the "
+                     "exit number missing is not lower than with exit number 4 known"),
+        goals=(GoalSpec("exit-roundabout"),), claim="likelihood_geq",
+        given={"t1": {"path_to_goal_length": 50.0, "angle_in_lane": 0.0, "exit_number_missing": True},
+               "t2": {"path_to_goal_length": 50.0, "angle_in_lane": 0.0, "exit_number": 4,
+                      "exit_number_missing": False}},
+        equal_except=("exit_number_missing",)),
+)
+
+
+def proposition_by_name(name: str) -> Proposition:
+    for p in PAPER_PROPOSITIONS:
+        if p.name == name:
+            return p
+    raise PropositionError(f"unknown proposition {name!r}; the paper's are: "
+                           f"{', '.join(p.name for p in PAPER_PROPOSITIONS)} (or give a .json/.toml file)")

@@ -1,0 +1,44 @@
+"""Hand-made samples tables for the model and verification tests.
+
+``make_samples(rows)`` builds a valid :class:`Samples` from a list of row dicts that
+name only what matters; every other column gets a constant default, so a tree
+trained on the table can only split on the columns a test varies.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Iterable, Mapping
+
+from recognizer.samples import COLUMNS, Samples
+from recognizer.schema import ALL_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
+
+FEATURE_DEFAULTS: dict[str, float] = {f: 0.0 for f in ALL_FEATURES} | {
+    "speed": 8.0, "path_to_goal_length": 40.0,
+    "vehicle_in_front_dist": NO_VEHICLE_DIST, "vehicle_in_front_speed": NO_VEHICLE_SPEED,
+    "oncoming_vehicle_dist": NO_VEHICLE_DIST, "oncoming_vehicle_speed": NO_VEHICLE_SPEED,
+}
+
+
+def make_samples(rows: Iterable[Mapping[str, Any]]) -> Samples:
+    """A Samples table; each row defaults to its own query (``sample_id`` = row number)."""
+    cols: dict[str, list] = {c: [] for c in COLUMNS}
+    for i, r in enumerate(rows):
+        unknown = set(r) - set(COLUMNS)
+        assert not unknown, f"unknown columns {unknown}"
+        full = {"sample_id": i, "scenario": "testville", "recording": "00", "ego_id": "ego",
+                "target_id": f"t{i}", "time": 0.0, "fraction": 0.5, "goal_index": 0,
+                "goal_type": "straight-on", "goal_x": 0.0, "goal_y": 0.0, "label": False,
+                **FEATURE_DEFAULTS, **r}
+        for c in COLUMNS:
+            cols[c].append(full[c])
+    return Samples(cols, source="<test samples>")
+
+
+def cells(goal_type: str, spec: Iterable[tuple[Mapping[str, Any], int, int]], **common) -> list[dict]:
+    """Rows of one goal type: for each (feature values, n_true, n_false), that many
+    rows labelled True and False."""
+    out = []
+    for values, n_true, n_false in spec:
+        for k in range(n_true + n_false):
+            out.append({"goal_type": goal_type, "label": k < n_true, **common, **values})
+    return out

@@ -1,0 +1,284 @@
+"""z3 verification: hand-built models where a proposition holds or fails (with the
+right counterexample), the paper's three propositions, the declarative form, the CLI."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from model_testdata import cells, make_samples
+
+from ogrit_sim.cli import main
+from recognizer.model import GRIT, OGRIT, ModelError
+from recognizer.verify import (PAPER_PROPOSITIONS, GoalSpec, Proposition, PropositionError, VerificationResult,
+                               counterexample_samples, load_propositions, proposition_by_name, verify)
+
+ENTROPY, ENTER_RIGHT, EXIT_NUMBER = PAPER_PROPOSITIONS
+
+
+# ----------------------------------------------------------------- models
+def entropy_rows(seen_strong: bool) -> list[dict]:
+    """straight-on / exit-left trees over angle_in_lane (shared) and oncoming_vehicle_missing.
+
+    seen_strong: the angle is more telling when the oncoming lanes are visible (18/2)
+    than when they are occluded (12/8) - occlusion makes the model less certain.
+    """
+    strong, weak = (18, 2), (12, 8)
+    seen, hidden = (strong, weak) if seen_strong else (weak, strong)
+    rows = []
+    for goal_type, sign in (("straight-on", 1.0), ("exit-left", -1.0)):
+        for onm, (hi, lo) in ((0.0, seen), (1.0, hidden)):
+            rows += cells(goal_type, [({"angle_in_lane": 0.3 * sign, "oncoming_vehicle_missing": onm}, hi, lo),
+                                      ({"angle_in_lane": -0.3 * sign, "oncoming_vehicle_missing": onm}, lo, hi)])
+    return rows
+
+
+def exit_rows(four_unlikely: bool) -> list[dict]:
+    """exit-roundabout: exit number missing 20/20; exit 4 known 4/36 (or 36/4), exit 2 the opposite."""
+    four, two = ((4, 36), (36, 4)) if four_unlikely else ((36, 4), (4, 36))
+    return cells("exit-roundabout", [({"exit_number_missing": 1.0, "exit_number": 0.0}, 20, 20),
+                                     ({"exit_number": 4.0}, *four), ({"exit_number": 2.0}, *two)])
+
+
+def enter_right_rows() -> list[dict]:
+    """enter-right while stopped: with the oncoming lanes visible, likely behind a close
+    vehicle in front (18/2) and unlikely with the way free (2/18); with them occluded
+    the vehicle in front says nothing (10/10)."""
+    stopped = {"speed": 0.0}
+    return cells("enter-right", [
+        ({**stopped, "oncoming_vehicle_missing": 0.0, "vehicle_in_front_dist": 8.0}, 18, 2),
+        ({**stopped, "oncoming_vehicle_missing": 0.0, "vehicle_in_front_dist": 100.0}, 2, 18),
+        ({**stopped, "oncoming_vehicle_missing": 0.0, "vehicle_in_front_missing": 1.0}, 10, 10),
+        ({**stopped, "oncoming_vehicle_missing": 1.0, "vehicle_in_front_dist": 8.0}, 10, 10),
+        ({**stopped, "oncoming_vehicle_missing": 1.0, "vehicle_in_front_dist": 100.0}, 10, 10)])
+
+
+def fit(rows, **kw) -> OGRIT:
+    return OGRIT(**kw).fit(make_samples(rows))
+
+
+def replay(model, prop: Proposition, result: VerificationResult):
+    """(likelihoods, probabilities) of the counterexample per situation, from the model itself."""
+    s = counterexample_samples(result, prop)
+    post = model.posterior(s, priors={})
+    n = len(prop.goals)
+    return ({"t1": post.likelihood[:n], "t2": post.likelihood[n:]},
+            {"t1": post.probability[:n], "t2": post.probability[n:]})
+
+
+def claim_holds(prop: Proposition, lik, prob) -> bool:
+    a, b = prop.order
+    g = prop.goal
+    if prop.claim == "likelihood_geq":
+        return lik[a][g] >= lik[b][g]
+    if prop.claim == "probability_geq":
+        return prob[a][g] >= prob[b][g]
+    lead = int(np.argmax(prob[a]))
+    strict = all(prob[a][lead] > q for j, q in enumerate(prob[a]) if j != lead)
+    return not strict or prob[b][lead] >= prob[a][lead]
+
+
+# ----------------------------------------------------------------- hand-built
+def test_entropy_proposition_verified_when_occlusion_adds_uncertainty():
+    r = verify(fit(entropy_rows(seen_strong=True)), ENTROPY)
+    assert (r.name, r.status, r.counterexample) == ("entropy_oncoming_occluded", "verified", {})
+    assert r.seconds > 0
+
+
+def test_entropy_proposition_counterexample_when_occlusion_makes_it_surer():
+    model = fit(entropy_rows(seen_strong=False))
+    r = verify(model, ENTROPY)
+    assert r.status == "counterexample"
+    t1, t2 = r.counterexample["t1"], r.counterexample["t2"]
+    assert set(t1) == {"G1 straight-on", "G2 exit-left"}
+    for label in t1:
+        assert t1[label]["oncoming_vehicle_missing"] is True and t2[label]["oncoming_vehicle_missing"] is False
+        assert t1[label]["angle_in_lane"] == t2[label]["angle_in_lane"]
+    # the leader at t1 has 19/22 vs 3/22 (P = 19/22), at t2 13/22 vs 9/22 (P = 13/22)
+    lead = max(t1, key=lambda k: t1[k]["probability"])
+    assert t1[lead]["probability"] == pytest.approx(19 / 22) and t2[lead]["probability"] == pytest.approx(13 / 22)
+    lik, prob = replay(model, ENTROPY, r)
+    assert not claim_holds(ENTROPY, lik, prob)
+    np.testing.assert_allclose(prob["t1"], [t1[k]["probability"] for k in t1])
+
+
+def test_exit_number_proposition_verified_and_counterexample():
+    assert verify(fit(exit_rows(four_unlikely=True)), EXIT_NUMBER).status == "verified"
+    model = fit(exit_rows(four_unlikely=False))
+    r = verify(model, EXIT_NUMBER)
+    assert r.status == "counterexample"
+    t1, t2 = r.counterexample["t1"]["G1 exit-roundabout"], r.counterexample["t2"]["G1 exit-roundabout"]
+    assert (t2["exit_number"], t2["exit_number_missing"], t1["exit_number_missing"]) == (4, False, True)
+    assert t1["path_to_goal_length"] == t2["path_to_goal_length"] == 50.0 and t1["angle_in_lane"] == 0.0
+    assert (t1["likelihood"], t2["likelihood"]) == (pytest.approx(0.5), pytest.approx(37 / 42))
+    lik, prob = replay(model, EXIT_NUMBER, r)
+    np.testing.assert_allclose([lik["t1"][0], lik["t2"][0]], [0.5, 37 / 42])
+
+
+def test_enter_right_counterexample_is_a_close_vehicle_in_front():
+    model = fit(enter_right_rows())
+    r = verify(model, ENTER_RIGHT)
+    assert r.status == "counterexample"
+    g1 = r.counterexample["t2"]["G1 enter-right"]
+    assert g1["speed"] == 0.0 and g1["oncoming_vehicle_dist"] == 100.0 and g1["oncoming_vehicle_missing"] is False
+    # the paper's finding: a stopped vehicle close in front explains the stop without oncoming traffic
+    assert g1["vehicle_in_front_missing"] is False and 0.0 <= g1["vehicle_in_front_dist"] <= 54.0
+    lik, prob = replay(model, ENTER_RIGHT, r)
+    assert prob["t2"][0] > prob["t1"][0]
+
+
+def test_priors_and_unseen_goal_types_enter_the_encoding():
+    model = fit(exit_rows(four_unlikely=True))
+    # two exit-roundabout goals sharing one tree, uneven priors; straight-on has no tree (L = 0.5)
+    prop = Proposition(name="p", goals=(GoalSpec("exit-roundabout", prior=3.0), GoalSpec("straight-on")),
+                       claim="probability_geq", given={"t1": {"exit_number_missing": True},
+                                                       "t2": {"exit_number_missing": False, "exit_number": 2}},
+                       equal_except=("exit_number_missing",))
+    r = verify(model, prop)
+    # t1: 3 * 0.5 / (1.5 + 0.5) = 0.75 ; t2: 3 * 37/42 / (3 * 37/42 + 0.5) = 0.8409 > 0.75
+    assert r.status == "counterexample"
+    assert r.counterexample["t1"]["G1 exit-roundabout"]["probability"] == pytest.approx(0.75)
+    assert r.counterexample["t2"]["G1 exit-roundabout"]["probability"] == pytest.approx(111 / 132)
+    assert r.counterexample["t2"]["G2 straight-on"]["likelihood"] == 0.5
+
+
+def test_paper_propositions_on_a_small_trained_model():
+    rows = entropy_rows(True) + exit_rows(True) + enter_right_rows()
+    model = fit(rows)
+    for prop in PAPER_PROPOSITIONS:
+        r = verify(model, prop, timeout_s=30)
+        assert r.status in ("verified", "counterexample"), r.reason
+        if r.status == "counterexample":
+            assert not claim_holds(prop, *replay(model, prop, r))
+    assert [verify(model, p).status for p in PAPER_PROPOSITIONS] == ["verified", "counterexample", "verified"]
+
+
+def test_grit_needs_scenario_goals():
+    model = GRIT(ccp_alpha=0.0).fit(make_samples(exit_rows(True)))
+    with pytest.raises(ModelError, match="needs a scenario"):
+        verify(model, EXIT_NUMBER)
+    prop = Proposition(name="grit", goals=(GoalSpec("exit-roundabout", scenario="testville", goal_index=0),),
+                       claim="likelihood_geq", given={"t1": {"path_to_goal_length": 50.0}}, equal_except=None)
+    assert verify(model, prop).status == "verified"  # GRIT's tree is constant: it sees no exit number
+
+
+# ----------------------------------------------------------------- declarative form
+def test_declarative_form_and_errors(tmp_path):
+    d = {"name": "mine", "goals": ["straight-on", "exit-left"],
+         "given": {"t1": {"oncoming_vehicle_missing": True}, "t2": {"oncoming_vehicle_missing": False}},
+         "equal_except": ["oncoming_vehicle_missing"], "claim": "entropy_not_lower"}
+    p = Proposition.from_dict(d)
+    assert p.goals == (GoalSpec("straight-on"), GoalSpec("exit-left")) and p.order == ("t1", "t2")
+    assert Proposition.from_dict(p.to_dict()) == p
+    (tmp_path / "p.json").write_text(json.dumps([d, {**d, "name": "two"}]))
+    assert [q.name for q in load_propositions(tmp_path / "p.json")] == ["mine", "two"]
+    (tmp_path / "p.toml").write_text('[[proposition]]\nname = "t"\ngoals = ["exit-roundabout"]\n'
+                                     'claim = "likelihood_geq"\n[proposition.given.t2]\nexit_number = 4\n')
+    assert load_propositions(tmp_path / "p.toml")[0].given == {"t2": {"exit_number": 4}}
+    bad = {"typo": ({**d, "claims": "x"}, "unknown key"),
+           "claim": ({**d, "claim": "better"}, "claim 'better'"),
+           "feature": ({**d, "given": {"t1": {"speeed": 1}}}, "unknown feature 'speeed'"),
+           "binary": ({**d, "given": {"t1": {"in_correct_lane": 0.5}}}, "binary feature"),
+           "integer": ({**d, "given": {"t1": {"exit_number": 2.5}}}, "integer feature"),
+           "goal": ({**d, "goals": ["left-ish"]}, "unknown goal type"),
+           "contradiction": ({**d, "given": {"t1": {"speed": 1.0}, "t2": {"speed": 2.0}}}, "contradictory"),
+           "situation": ({**d, "given": {"t3": {}}}, "'t1'/'t2'")}
+    for case, (dd, msg) in bad.items():
+        with pytest.raises(PropositionError, match=msg):
+            Proposition.from_dict(dd)
+    with pytest.raises(PropositionError, match="unknown proposition"):
+        proposition_by_name("nope")
+    (tmp_path / "broken.json").write_text("{")
+    with pytest.raises(PropositionError, match="cannot parse"):
+        load_propositions(tmp_path / "broken.json")
+
+
+def test_cli_verify(tmp_path, capsys):
+    model_path = fit(exit_rows(four_unlikely=False)).save(tmp_path / "m.json")
+    out = tmp_path / "verify.json"
+    assert main(["verify", str(model_path), "--proposition", "exit_number_occluded", "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "exit_number_occluded: counterexample" in text and "exit_number=4" in text
+    doc = json.loads(out.read_text())
+    assert doc["propositions"][0]["status"] == "counterexample"
+    assert doc["propositions"][0]["counterexample"]["t2"]["G1 exit-roundabout"]["exit_number"] == 4
+    assert main(["verify", str(model_path), "--proposition", "nope"]) == 2
+
+
+# ----------------------------------------------------------------- exactness
+def test_scalar_tests_follow_float64_rounding():
+    import z3
+
+    from recognizer.verify import _tests
+
+    x = z3.Real("x")
+    for thr in (0.1, 84.73, -0.61, 1e-300):
+        nxt = float(np.nextafter(thr, np.inf))
+        right, left = _tests(x, "path_to_goal_length", thr)
+        for cond, between in ((right, x < z3.RealVal(repr(nxt))), (left, x > z3.RealVal(repr(thr)))):
+            s = z3.Solver()
+            s.add(cond, between)
+            if s.check() == z3.sat:  # a real strictly between thr and the next float
+                v = float(s.model()[x].as_fraction())
+                assert (v > thr) == (cond is right)
+
+
+def test_counterexamples_replay_exactly_on_a_random_model():
+    rng = np.random.default_rng(11)
+    rows = []
+    for q in range(150):
+        shared = {"speed": float(rng.uniform(0, 10)), "angle_in_lane": float(rng.normal(0, 0.2)),
+                  "vehicle_in_front_dist": float(rng.uniform(5, 100)),
+                  "vehicle_in_front_missing": float(rng.random() < .3)}
+        true = int(rng.integers(0, 3))
+        for g, gtype in enumerate(("straight-on", "exit-left", "enter-right")):
+            rows.append({"sample_id": q, "goal_index": g, "goal_type": gtype, "label": g == true, **shared,
+                         "path_to_goal_length": float(rng.uniform(5, 80)) * (0.6 if g == true else 1.0),
+                         "oncoming_vehicle_missing": float(rng.random() < .4),
+                         "oncoming_vehicle_dist": float(rng.uniform(5, 100))})
+        rows.append({"sample_id": 1000 + q, "goal_type": "exit-roundabout", "label": bool(rng.random() < .5),
+                     "exit_number": float(rng.integers(1, 5)), "exit_number_missing": float(rng.random() < .3),
+                     "path_to_goal_length": float(rng.uniform(5, 80)), "angle_in_lane": float(rng.normal(0, .2))})
+    model = fit(rows, min_samples_leaf=5, ccp_alpha=0.0)
+    found = 0
+    for prop in PAPER_PROPOSITIONS:
+        r = verify(model, prop)
+        if r.status == "counterexample":
+            found += 1
+            lik, prob = replay(model, prop, r)
+            z3_lik = [v["likelihood"] for sit in ("t1", "t2") for v in r.counterexample[sit].values()]
+            assert np.r_[lik["t1"], lik["t2"]].tolist() == z3_lik  # exactly the model's floats
+            assert not claim_holds(prop, lik, prob)
+    assert found >= 1
+
+
+def test_tolerance_and_summary():
+    model = fit(exit_rows(four_unlikely=False))  # L(t1) = 0.5, L(t2) = 37/42
+    lenient = Proposition.from_dict({**EXIT_NUMBER.to_dict(), "tolerance": 0.4})
+    assert verify(model, lenient).status == "verified"
+    r = verify(model, EXIT_NUMBER)
+    text = r.summary()
+    assert text.startswith("exit_number_occluded: counterexample (")
+    assert "exit_number=4" in text and "exit_number_missing=true" in text and "likelihood=0.880952" in text
+    assert "speed=" not in text  # not used by the tree, nor fixed by the proposition
+    assert set(r.features_used) == {"angle_in_lane", "path_to_goal_length", "exit_number", "exit_number_missing"}
+    with pytest.raises(PropositionError, match="no counterexample"):
+        counterexample_samples(verify(fit(exit_rows(True)), EXIT_NUMBER), EXIT_NUMBER)
+
+
+def test_linear_relaxation_agrees_with_the_exact_encoding():
+    import z3
+
+    from recognizer.verify import _Encoding
+
+    models = [fit(entropy_rows(True)), fit(entropy_rows(False)), fit(enter_right_rows())]
+    for model in models:
+        for prop in (ENTROPY, ENTER_RIGHT):
+            enc = _Encoding(model, prop)
+            verdicts = []
+            for extra in (enc.relaxed_negation(), [*enc.posterior_constraints, enc.negated_claim()]):
+                s = z3.Solver()
+                s.add(*enc.constraints, *extra)
+                verdicts.append(s.check())
+            assert verdicts[0] == verdicts[1]  # tolerance 1e-9 never matters on these leaves
