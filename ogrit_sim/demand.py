@@ -28,8 +28,6 @@ from __future__ import annotations
 
 import functools
 import math
-import os
-import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,6 +35,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from ogrit_sim.atomic import write_text
 from ogrit_sim.scenario import DemandConfig, Scenario, load_scenario
 
 BOUNDARY_TOLERANCE = 12.0  # [m] a dead-end node this close to the network's hull is an entry/exit
@@ -341,15 +340,7 @@ def write_routes(scenario: Scenario | str, out_dir: str | Path, *, duration: flo
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"{scenario.name}_{seed}.rou.xml"
-    fd, tmp = tempfile.mkstemp(dir=out, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as f:
-            f.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return write_text(path, text)
 
 
 # --------------------------------------------------------------------------- flow check

@@ -21,13 +21,13 @@ import math
 import os
 import re
 import subprocess
-import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from ogrit_sim.atomic import atomic_path
 from ogrit_sim.sumo_home import sumo_binary
 
 #: netconvert options used for every scenario network.
@@ -122,24 +122,17 @@ def build_network(name: str, *, src_root: Path | None = None, out_dir: Path | No
     out_dir = Path(out_dir) if out_dir is not None else networks_dir()
     out_dir.mkdir(parents=True, exist_ok=True)
     out = out_dir / f"{name}.net.xml"
-    fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".net.xml", dir=out_dir)
-    os.close(fd)
     args = ["--node-files", str(files["nod"]), "--edge-files", str(files["edg"])]
     if "con" in files:
         args += ["--connection-files", str(files["con"])]
-    args += [*BUILD_OPTIONS, "--output-file", tmp]
-    try:
-        proc = _run_netconvert(args)
+    with atomic_path(out, suffix=".net.xml") as tmp:
+        proc = _run_netconvert([*args, *BUILD_OPTIONS, "--output-file", str(tmp)])
         if proc.returncode != 0:
             errs = _errors(proc.stderr) or proc.stderr.strip().splitlines()[-3:]
             raise NetworkBuildError(f"network {name!r} ({source_dir(name, src_root)}): netconvert failed: "
                                     + "; ".join(errs))
-        _check_frame(Path(tmp), name)
+        _check_frame(tmp, name)
         os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return out
 
 
@@ -163,11 +156,8 @@ def import_opendrive(xodr: Path, out: Path, *, extra_args: tuple[str, ...] = ())
     xodr, out = Path(xodr), Path(out)
     if not xodr.is_file():
         raise FileNotFoundError(f"{xodr}: OpenDRIVE file does not exist")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".net.xml", dir=out.parent)
-    os.close(fd)
-    base = ["--opendrive-files", str(xodr), *IMPORT_OPTIONS, *extra_args, "--output-file", tmp]
-    try:
+    with atomic_path(out, suffix=".net.xml") as tmp:
+        base = ["--opendrive-files", str(xodr), *IMPORT_OPTIONS, *extra_args, "--output-file", str(tmp)]
         proc = _run_netconvert(base)
         if proc.returncode != 0:
             errs = _errors(proc.stderr)
@@ -185,12 +175,8 @@ def import_opendrive(xodr: Path, out: Path, *, extra_args: tuple[str, ...] = ())
         if dropped:
             warnings.warn(f"{xodr}: dropped links to roads that are not in the file: {', '.join(dropped)}",
                           DanglingLinkWarning, stacklevel=2)
-        _check_frame(Path(tmp), str(xodr))
+        _check_frame(tmp, str(xodr))
         os.chmod(tmp, 0o644)
-        os.replace(tmp, out)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     msgs = tuple(ln.strip() for ln in proc.stderr.splitlines() if ln.strip().startswith(("Error", "Warning")))
     return ImportResult(out, dropped, msgs)
 

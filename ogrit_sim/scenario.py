@@ -26,18 +26,9 @@ else:  # pragma: no cover
     import tomli as tomllib
 
 from ogrit_sim.paths import networks_dir, scenarios_dir
+from recognizer.schema import GOAL_TYPES  # noqa: F401  (re-exported: ogrit_sim.scenario.GOAL_TYPES)
 
 DATASET_KINDS = ("ind", "round", "opendd")
-GOAL_TYPES = (
-    "straight-on",
-    "cross-road",
-    "exit-left",
-    "enter-left",
-    "exit-right",
-    "enter-right",
-    "exit-roundabout",
-    "u-turn",
-)
 
 
 class ScenarioError(ValueError):

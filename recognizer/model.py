@@ -29,8 +29,6 @@ from __future__ import annotations
 
 import inspect
 import json
-import os
-import tempfile
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
 from pathlib import Path
@@ -38,8 +36,10 @@ from typing import Any, ClassVar, Mapping, Sequence
 
 import numpy as np
 
+from ogrit_sim.atomic import write_text
+from recognizer.explain import INDICATOR_MEANING, describe_condition, describe_path, feature_label  # noqa: F401
 from recognizer.samples import Samples
-from recognizer.schema import ALL_FEATURES, FEATURE_KIND, FEATURE_UNIT, NEVER_MISSING, POSSIBLY_MISSING
+from recognizer.schema import ALL_FEATURES, NEVER_MISSING, POSSIBLY_MISSING
 from recognizer.tree import OcclusionAwareTree
 
 FILE_FORMAT = "ogrit-sim-model"
@@ -125,52 +125,6 @@ def normalise_groups(weights: np.ndarray, group: np.ndarray) -> tuple[np.ndarray
     return prob, zero
 
 
-# ------------------------------------------------------------------ explanations
-INDICATOR_MEANING: Mapping[str, tuple[str, str]] = {  # indicator -> (when true, when false)
-    "vehicle_in_front_missing": ("the area ahead is occluded", "the area ahead is visible"),
-    "oncoming_vehicle_missing": ("the oncoming lanes are occluded", "the oncoming lanes are visible"),
-    "exit_number_missing": ("the target's roundabout entry was not seen", "the target's roundabout entry was seen"),
-    "target_1s_occluded": ("the target was occluded now or 1 s ago", "the target was visible now and 1 s ago"),
-}
-
-
-def feature_label(feature: str) -> str:
-    """The paper's spelling of a feature name: ``in_correct_lane`` -> ``in-correct-lane``."""
-    return feature.replace("_", "-")
-
-
-def describe_condition(feature: str, threshold: float, greater: bool) -> str:
-    """Words for the test ``x > threshold`` (``greater``) or ``x <= threshold`` on ``feature``.
-
-    Binary features read "is true/false" (indicators add what that means), the exit
-    number is an integer bound, signed angles [rad] say left (positive, CCW) or right.
-    """
-    name, thr = feature_label(feature), float(threshold)
-    kind = FEATURE_KIND.get(feature, "scalar")
-    if kind == "binary" and 0.0 <= thr < 1.0:
-        text = f"{name} is {'true' if greater else 'false'}"
-        if feature in INDICATOR_MEANING:
-            text += f" ({INDICATOR_MEANING[feature][0 if greater else 1]})"
-        return text
-    if kind == "integer":
-        k = int(np.floor(thr))
-        return f"{name} >= {k + 1}" if greater else f"{name} <= {k}"
-    unit = FEATURE_UNIT.get(feature, "")
-    if unit == "rad":
-        side, mag = ("left", thr) if thr >= 0 else ("right", -thr)
-        if greater == (thr >= 0):  # further to that side than the threshold
-            return f"{name} {'>' if greater else '>='} {mag:.4g} rad to the {side}"
-        return f"{name} is {'not more' if not greater else 'less'} than {mag:.4g} rad to the {side}"
-    suffix = f" {unit}" if unit else ""
-    return f"{name} {'>' if greater else '<='} {thr:.4g}{suffix}"
-
-
-def describe_path(tree: OcclusionAwareTree, x: np.ndarray) -> list[str]:
-    """One phrase per decision on the path of row ``x`` (n_features,): condition and edge weight."""
-    return [f"{describe_condition(step.feature, step.threshold, step.went_right)} "
-            f"(weight {step.edge_weight:.3g})" for step in tree.decision_path(x)]
-
-
 class GoalRecognitionModel(ABC):
     """The estimator interface every goal-recognition model shares.
 
@@ -231,18 +185,8 @@ class GoalRecognitionModel(ABC):
 
     def save(self, path: str | Path) -> Path:
         """Write the model as versioned JSON to ``path``, atomically."""
-        path = Path(path)
         text = json.dumps(self.to_dict(), indent=1, allow_nan=False)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(text)
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-        return path
+        return write_text(path, text)
 
 
 class TreeModel(GoalRecognitionModel):
@@ -495,13 +439,29 @@ def make_model(name: str, **params: Any) -> GoalRecognitionModel:
     return cls(**params)
 
 
-def model_from_dict(data: Any, source: str = "<model>") -> GoalRecognitionModel:
-    """Rebuild a model from :meth:`GoalRecognitionModel.to_dict` output (strictly checked)."""
+def check_file_header(data: Any, source: str) -> None:
+    """Raise :class:`ModelFileError` unless ``data`` is an object with this project's
+    ``format`` and a supported ``version`` (``source`` names the file in the message)."""
     if not isinstance(data, dict) or data.get("format") != FILE_FORMAT:
         raise ModelFileError(f"{source}: not an ogrit-sim model file (no \"format\": \"{FILE_FORMAT}\")")
     if data.get("version") != FILE_VERSION:
         raise ModelFileError(f"{source}: model file version {data.get('version')!r} is not supported "
                              f"(this ogrit-sim reads version {FILE_VERSION})")
+
+
+def read_model_json(path: Path) -> Any:
+    """The JSON content of model file ``path`` (ModelFileError if absent or not valid JSON)."""
+    if not path.is_file():
+        raise ModelFileError(f"{path}: no such model file")
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise ModelFileError(f"{path}: corrupt or truncated model file (not valid JSON: {e})") from None
+
+
+def model_from_dict(data: Any, source: str = "<model>") -> GoalRecognitionModel:
+    """Rebuild a model from :meth:`GoalRecognitionModel.to_dict` output (strictly checked)."""
+    check_file_header(data, source)
     missing = [k for k in ("model", "params", "trees") if k not in data]
     if missing or not isinstance(data["params"], dict):
         raise ModelFileError(f"{source}: model file lacks key(s) {missing} or 'params' is not an object")
@@ -518,13 +478,7 @@ def model_from_dict(data: Any, source: str = "<model>") -> GoalRecognitionModel:
 def load_model(path: str | Path) -> GoalRecognitionModel:
     """Read a model written by :meth:`GoalRecognitionModel.save`."""
     path = Path(path)
-    if not path.is_file():
-        raise ModelFileError(f"{path}: no such model file")
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (UnicodeDecodeError, json.JSONDecodeError) as e:
-        raise ModelFileError(f"{path}: corrupt or truncated model file (not valid JSON: {e})") from None
-    return model_from_dict(data, str(path))
+    return model_from_dict(read_model_json(path), str(path))
 
 
 # Baselines register by name (torch is imported lazily inside the LSTM, so this stays cheap).

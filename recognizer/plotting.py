@@ -11,12 +11,12 @@ optionally generated goals.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 from typing import Sequence
 
 import numpy as np
 
+from ogrit_sim.atomic import atomic_path
 from recognizer.map import RoadMap
 
 NORMAL_COLOUR = "0.35"
@@ -106,13 +106,9 @@ def save_map(road_map: RoadMap, out: str | os.PathLike, *, scenario=None, goals=
         raise FileNotFoundError(f"{out.parent}: output folder does not exist")
     ax = draw_map(road_map, scenario=scenario, goals=goals)
     fig = ax.figure
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
-    os.close(fd)
     try:
-        fig.savefig(tmp, format=out.suffix.lstrip(".") or "png", dpi=dpi, bbox_inches="tight")
-        os.replace(tmp, out)
+        with atomic_path(out) as tmp:
+            fig.savefig(str(tmp), format=out.suffix.lstrip(".") or "png", dpi=dpi, bbox_inches="tight")
     finally:
         plt.close(fig)
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return out

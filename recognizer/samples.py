@@ -28,13 +28,12 @@ Stored as Parquet (pyarrow) so that a data person can open it with pandas/polars
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
+from ogrit_sim.atomic import atomic_path
 from recognizer.schema import ALL_FEATURES
 
 META_COLUMNS: dict[str, str] = {
@@ -151,15 +150,8 @@ class Samples:
         import pyarrow.parquet as pq
 
         path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp", dir=path.parent)
-        os.close(fd)
-        try:
-            pq.write_table(self.to_arrow(), tmp, compression="zstd")
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
+        with atomic_path(path) as tmp:
+            pq.write_table(self.to_arrow(), str(tmp), compression="zstd")
         return path
 
     @classmethod

@@ -70,6 +70,18 @@ FEATURE_UNIT = MappingProxyType({
     "oncoming_vehicle_dist": "m", "oncoming_vehicle_speed": "m/s",
 })
 
+# The goal types a scenario's goals may have (``ogrit_sim.scenario`` re-exports this).
+GOAL_TYPES: tuple[str, ...] = (
+    "straight-on",
+    "cross-road",
+    "exit-left",
+    "enter-left",
+    "exit-right",
+    "enter-right",
+    "exit-roundabout",
+    "u-turn",
+)
+
 # Values used when there is no such vehicle (as in the authors' code).
 NO_VEHICLE_DIST = 100.0  # [m]
 NO_VEHICLE_SPEED = 20.0  # [m/s]

@@ -9,12 +9,12 @@
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 import time
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterator
+
+from ogrit_sim.atomic import atomic_path, write_text
 
 
 def register(sub) -> None:
@@ -70,19 +70,6 @@ def _user_errors() -> Iterator[None]:
         yield
     except (ModelError, PropositionError, TreeError) as e:
         raise UserError(str(e)) from None
-
-
-def _atomic(path: Path, write) -> None:
-    """Write ``path`` via ``write(tmp_path)`` + ``os.replace``."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp" + path.suffix, dir=path.parent)
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 def _read_samples(paths):
@@ -164,7 +151,7 @@ def _draw(args) -> int:
         suffix = out.suffix.lower()
         if suffix in (".txt", ".dot"):
             text = export_text(tree) if suffix == ".txt" else export_dot(tree)
-            _atomic(out, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+            write_text(out, text)
         elif suffix in (".png", ".pdf", ".svg"):
             import matplotlib
 
@@ -174,7 +161,8 @@ def _draw(args) -> int:
             ax = plot_tree(tree)
             ax.set_title(f"{model.name}: {args.tree}")
             fig = ax.figure
-            _atomic(out, lambda tmp: fig.savefig(tmp, format=suffix[1:], bbox_inches="tight", dpi=150))
+            with atomic_path(out, suffix=".tmp" + out.suffix) as tmp:
+                fig.savefig(str(tmp), format=suffix[1:], bbox_inches="tight", dpi=150)
             plt.close(fig)
         else:
             raise ModelError(f"{out}: unknown output format {suffix!r} (use .png, .pdf, .svg, .dot or .txt)")
@@ -200,5 +188,5 @@ def _verify(args) -> int:
     if args.json:
         doc = {"model": str(args.model), "propositions": [r.to_dict() for r in results]}
         text = json.dumps(doc, indent=1)
-        _atomic(Path(args.json), lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+        write_text(Path(args.json), text)
     return 0

@@ -13,15 +13,14 @@ whether ACC is signed, so this is our choice).
 
 from __future__ import annotations
 
-import os
 import re
 import shutil
 import sqlite3
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from ogrit_sim.atomic import atomic_path
 from ogrit_sim.recordings.model import (CLASS_MAP, OPENDD_FRAME_PERIOD, Recording, RecordingError, Track,
                                         looks_parked)
 from ogrit_sim.recordings.table import header_check
@@ -227,12 +226,10 @@ def write_opendd(rec: Recording, out_dir: Path, scenario=None) -> list[Path]:
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / opendd_file_name(name)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=out_dir)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         if path.exists():
             shutil.copyfile(path, tmp)
-        con = sqlite3.connect(tmp)
+        con = sqlite3.connect(str(tmp))
         try:
             con.execute(f"DROP TABLE IF EXISTS {table}")
             con.execute(f"CREATE TABLE {table} (OBJID INTEGER, CLASS TEXT, TIMESTAMP REAL, UTM_X REAL, "
@@ -242,8 +239,4 @@ def write_opendd(rec: Recording, out_dir: Path, scenario=None) -> list[Path]:
             con.commit()
         finally:
             con.close()
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
     return [path]

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import csv
 import difflib
-import os
-import tempfile
 from pathlib import Path
 from typing import Mapping
 
@@ -18,6 +16,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.csv as pacsv
 
+from ogrit_sim.atomic import atomic_path
 from ogrit_sim.recordings.model import RecordingError
 
 _ARROW = {"int": pa.int64(), "float": pa.float64(), "str": pa.string()}
@@ -107,13 +106,7 @@ def write_csv_atomic(path: Path, columns: Mapping[str, np.ndarray | list]) -> Pa
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     table = pa.table({k: pa.array(v) for k, v in columns.items()})
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        pacsv.write_csv(table, tmp, write_options=pacsv.WriteOptions(quoting_style="none",
-                                                                     quoting_header="none"))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    with atomic_path(path) as tmp:
+        pacsv.write_csv(table, str(tmp), write_options=pacsv.WriteOptions(quoting_style="none",
+                                                                          quoting_header="none"))
     return path

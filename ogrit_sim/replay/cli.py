@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import argparse
-import os
-import tempfile
 from pathlib import Path
+
+from ogrit_sim.atomic import write_text
 
 
 def register_replay(sub) -> argparse.ArgumentParser:
@@ -39,14 +39,6 @@ def register_replay(sub) -> argparse.ArgumentParser:
     return p
 
 
-def _write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.replace(tmp, path)
-
-
 def _replay(args) -> int:
     from ogrit_sim.recordings import read_recording
     from ogrit_sim.replay.replayer import EgoSpec, replay
@@ -63,5 +55,5 @@ def _replay(args) -> int:
                     check_lanes=not args.no_lane_check)
     print(report.format())
     if args.json is not None:
-        _write_atomic(args.json, report.to_json() + "\n")
+        write_text(args.json, report.to_json() + "\n")
     return 0

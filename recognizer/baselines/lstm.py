@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import base64
 import binascii
-import json
 import zlib
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -35,18 +34,14 @@ from typing import Any, Iterator, Mapping, Sequence
 
 import numpy as np
 
-from recognizer.model import (FILE_FORMAT, FILE_VERSION, UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError,
-                              ModelFileError, normalise_groups, row_priors)
+from recognizer.baselines.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, _pad, sequence_index  # noqa: F401
+from recognizer.model import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError, check_file_header,
+                              normalise_groups, read_model_json, row_priors)
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
 
 MISSING_VALUE = -1.0  # network input of a missing feature (after standardisation)
-SEQUENCE_KEY: tuple[str, ...] = ("scenario", "recording", "ego_id", "target_id", "goal_index")
 _PREDICT_CHUNK = 256  # sequences per inference batch
-
-
-class LSTMError(ModelError):
-    """The LSTM baseline is misused (bad parameter, no torch, bad sequence, not fitted)."""
 
 
 def _torch():
@@ -93,61 +88,6 @@ def _network_class():
             return self.out(h).squeeze(-1)
 
     return GoalLSTM
-
-
-# ------------------------------------------------------------------ sequences
-@dataclass(frozen=True)
-class SequenceIndex:
-    """Rows of a samples table grouped into time-ordered sequences.
-
-    ``order[p]`` is the table row at sorted position ``p``; positions
-    ``starts[s] .. starts[s] + lengths[s] - 1`` are sequence ``s`` in time order;
-    ``sequence[p]`` is the sequence of position ``p``.
-    """
-
-    order: np.ndarray  # (n_rows,) int
-    starts: np.ndarray  # (n_sequences,) int
-    lengths: np.ndarray  # (n_sequences,) int
-    sequence: np.ndarray  # (n_rows,) int
-
-
-def sequence_index(samples: Samples) -> SequenceIndex:
-    """Group rows by :data:`SEQUENCE_KEY` and sort each group by time. Goals that are no
-    scenario goal (``goal_index`` < 0, e.g. online) are told apart by type and position
-    (rounded to 0.1 m). Raises :class:`LSTMError` when a sequence has two rows at one time.
-    """
-    codes = [np.unique(samples[c].astype(str), return_inverse=True)[1].ravel() for c in SEQUENCE_KEY[:-1]]
-    codes.append(np.unique(samples["goal_index"], return_inverse=True)[1].ravel())
-    extra, um = np.zeros(len(samples), dtype=np.int64), np.flatnonzero(samples["goal_index"] < 0)
-    if len(um):
-        tags = [f"{g}@{x:.1f},{y:.1f}" for g, x, y in zip(samples["goal_type"][um], samples["goal_x"][um],
-                                                        samples["goal_y"][um])]
-        extra[um] = np.unique(tags, return_inverse=True)[1].ravel() + 1
-    codes.append(extra)
-    time = samples["time"]
-    order = np.lexsort((time, *reversed(codes)))
-    key = np.column_stack([c[order] for c in codes])
-    new = np.ones(len(order), dtype=bool)
-    new[1:] = np.any(key[1:] != key[:-1], axis=1)
-    dup = np.flatnonzero(~new & np.r_[False, time[order][1:] == time[order][:-1]])
-    if len(dup):
-        r = int(order[dup[0]])
-        who = ", ".join(f"{c}={samples[c][r]!r}" for c in SEQUENCE_KEY)
-        raise LSTMError(f"{samples.source}: rows {int(order[dup[0] - 1])} and {r} are both at time "
-                        f"{samples['time'][r]} s in the sequence {who}; each sequence needs one row per time")
-    starts = np.flatnonzero(new)
-    return SequenceIndex(order, starts, np.diff(np.r_[starts, len(order)]), np.cumsum(new) - 1)
-
-
-def _pad(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Sequences (``starts``, ``lengths``) of ``values`` (n, ...) padded to (b, L, ...) and
-    the (b, L) validity mask; padding is zero (it follows the data, so a causal network's
-    outputs at valid steps do not see it)."""
-    steps = np.arange(int(lengths.max()))
-    valid = steps[None, :] < lengths[:, None]
-    out = values[np.where(valid, starts[:, None] + steps[None, :], 0)]
-    out[~valid] = 0
-    return out, valid
 
 
 # ------------------------------------------------------------------ the model
@@ -426,22 +366,12 @@ class LSTMModel(GoalRecognitionModel):
     def load(cls, path: str | Path) -> "LSTMModel":
         """Read an LSTM written by :meth:`save` (works without the model registry)."""
         path = Path(path)
-        if not path.is_file():
-            raise ModelFileError(f"{path}: no such model file")
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise ModelFileError(f"{path}: corrupt or truncated model file (not valid JSON: {e})") from None
-        return cls.from_dict(data, str(path))
+        return cls.from_dict(read_model_json(path), str(path))
 
     @classmethod
     def from_dict(cls, data: Any, source: str = "<model>") -> "LSTMModel":
         """Rebuild from :meth:`to_dict` output (the project's versioned envelope)."""
-        if not isinstance(data, dict) or data.get("format") != FILE_FORMAT:
-            raise ModelFileError(f'{source}: not an ogrit-sim model file (no "format": "{FILE_FORMAT}")')
-        if data.get("version") != FILE_VERSION:
-            raise ModelFileError(f"{source}: model file version {data.get('version')!r} is not supported "
-                                 f"(this ogrit-sim reads version {FILE_VERSION})")
+        check_file_header(data, source)
         if data.get("model") != cls.name:
             raise ModelFileError(f"{source}: a {data.get('model')!r} model file, not an lstm one")
         if not isinstance(data.get("params"), dict) or "trees" not in data:

@@ -282,3 +282,21 @@ def test_linear_relaxation_agrees_with_the_exact_encoding():
                 s.add(*enc.constraints, *extra)
                 verdicts.append(s.check())
             assert verdicts[0] == verdicts[1]  # tolerance 1e-9 never matters on these leaves
+
+
+@pytest.mark.parametrize("patch, words", [
+    ({"equal_except": "speed"}, "'equal_except' must be a list of names"),
+    ({"equal_except": 5}, "'equal_except' must be a list of names"),
+    ({"order": 5}, "'order' must be a list of names"),
+    ({"goal": True}, "'goal' must be an integer"),
+    ({"goals": [{"type": "straight-on", "goal_index": "1"}, "exit-left"]}, "goal_index must be an integer"),
+])
+def test_malformed_propositions_get_clear_errors(patch, words):
+    from recognizer.propositions import Proposition, PropositionError
+
+    d = {"name": "mine", "goals": ["straight-on", "exit-left"], "claim": "entropy_not_lower",
+         "given": {"t1": {"oncoming_vehicle_missing": True}, "t2": {"oncoming_vehicle_missing": False}},
+         "equal_except": ["oncoming_vehicle_missing"]}
+    d.update(patch)
+    with pytest.raises(PropositionError, match=words):
+        Proposition.from_dict(d, "mine.json")
