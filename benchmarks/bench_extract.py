@@ -1,0 +1,47 @@
+"""Dataset extraction speed on one simulated recording per scenario.
+
+Usage: python benchmarks/bench_extract.py [--scenarios heckstrasse neuweiler] [--duration 60]
+                                          [--max-egos N] [--seed 0]
+
+Simulates ``--duration`` seconds (after 20 s warm-up) of each scenario's demand,
+then extracts samples (the paper's protocol, or at most ``--max-egos`` egos per
+second). Prints per scenario: simulation time, extraction time, queries, rows,
+queries per second and the time per stage (goals, base features, occlusion,
+indicators).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from experiments.extract import DatasetExtractor, ExtractionConfig
+from experiments.sources import SimulatedSource, simulation_seed
+from ogrit_sim.scenario import load_scenario
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenarios", nargs="+", default=["heckstrasse", "bendplatz", "frankenburg", "neuweiler"])
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--max-egos", type=int, default=None)
+    ap.add_argument("--seed", type=int, default=0)
+    a = ap.parse_args()
+    print(f"{'scenario':<12} {'sim s':>6} {'extract s':>9} {'queries':>7} {'rows':>6} {'q/s':>7}  stages [s]")
+    for name in a.scenarios:
+        sc = load_scenario(name)
+        t0 = time.perf_counter()
+        frames = list(SimulatedSource(name, "bench", simulation_seed(name, "bench", a.seed), a.duration, 20.0).frames())
+        t_sim = time.perf_counter() - t0
+        ex = DatasetExtractor(sc, config=ExtractionConfig(max_egos_per_step=a.max_egos, seed=a.seed))
+        t0 = time.perf_counter()
+        s = ex.extract(frames, "bench")
+        t_ex = time.perf_counter() - t0
+        st = ex.stats
+        stages = ", ".join(f"{k} {v:.2f}" for k, v in st.seconds.items())
+        rate = st.queries / max(t_ex, 1e-9)
+        print(f"{name:<12} {t_sim:>6.2f} {t_ex:>9.2f} {st.queries:>7} {len(s):>6} {rate:>7.0f}  {stages}")
+
+
+if __name__ == "__main__":
+    main()

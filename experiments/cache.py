@@ -1,0 +1,227 @@
+"""Resumable per-recording cache of extracted samples, and the parallel job runner.
+
+Layout under the cache root (normally ``OUT/cache``)::
+
+    SCENARIO/RECORDING.parquet   the recording's samples (recognizer.samples.Samples)
+    SCENARIO/RECORDING.json      manifest: the inputs' hash and the inputs themselves
+
+A cached entry is used only when its manifest's hash equals the hash of the job's
+inputs (scenario file contents, recording file size/mtime or simulation seed and
+duration, extraction settings and the code version), so a changed input is redone
+and an interrupted run resumes where it stopped. Both files are written atomically
+and the manifest last, so a crash never leaves an entry that looks finished.
+
+Jobs run on a local process pool with the ``spawn`` start method (libsumo allows one
+simulation per process), with a tqdm progress bar.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import hashlib
+import json
+import multiprocessing
+import time
+from pathlib import Path
+from typing import Any, Callable, Mapping, Protocol, Sequence
+
+from experiments.atomic import write_json
+from recognizer.samples import Samples, SamplesError
+
+# Source files whose contents define the extracted samples; their hash is part of
+# every cache key (missing files are skipped, so the key also changes when they land).
+_CODE_FILES = (
+    "experiments/extract.py", "experiments/labels.py", "experiments/sources.py",
+    "recognizer/frame.py", "recognizer/samples.py", "recognizer/schema.py", "recognizer/map.py",
+    "recognizer/goals.py", "recognizer/occlusion.py", "recognizer/features.py", "recognizer/history.py",
+    "ogrit_sim/sim.py", "ogrit_sim/demand.py", "ogrit_sim/recordings.py",
+)
+
+
+class CacheError(RuntimeError):
+    """A cache entry cannot be written or a job failed (names the scenario/recording)."""
+
+
+class Job(Protocol):
+    """What the runner needs from a job: where its result goes and what it depends on."""
+
+    scenario: str
+    recording: str
+
+    def inputs(self) -> dict[str, Any]: ...
+
+
+def code_version() -> str:
+    """Package version plus a short hash of the sources that shape the samples."""
+    import ogrit_sim
+
+    root = Path(ogrit_sim.__file__).resolve().parent.parent
+    h = hashlib.sha256()
+    for rel in _CODE_FILES:
+        p = root / rel
+        if p.exists():
+            h.update(rel.encode())
+            h.update(p.read_bytes())
+    return f"{ogrit_sim.__version__}+{h.hexdigest()[:12]}"
+
+
+def file_fingerprint(path: str | Path) -> dict[str, Any]:
+    """Identity of an input file without reading it: resolved path, size [bytes], mtime [ns]."""
+    p = Path(path)
+    st = p.stat()
+    return {"path": str(p.resolve()), "size": st.st_size, "mtime_ns": st.st_mtime_ns}
+
+
+def file_digest(path: str | Path) -> str:
+    """sha256 of a (small) file's contents, e.g. a scenario file."""
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def inputs_hash(inputs: Mapping[str, Any]) -> str:
+    """Stable sha256 of a JSON-serialisable mapping (keys sorted)."""
+    blob = json.dumps(inputs, sort_keys=True, default=str, separators=(",", ":"))
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+class RecordingCache:
+    """Samples of finished recordings, keyed by scenario and recording id."""
+
+    def __init__(self, root: str | Path):
+        self.root = Path(root)
+
+    def paths(self, scenario: str, recording: str) -> tuple[Path, Path]:
+        """(parquet, manifest) paths of one entry."""
+        safe = str(recording).replace("/", "_").replace("\\", "_")
+        d = self.root / scenario
+        return d / f"{safe}.parquet", d / f"{safe}.json"
+
+    def load(self, scenario: str, recording: str, inputs: Mapping[str, Any]) -> Samples | None:
+        """The cached samples when the entry exists and matches ``inputs``, else None."""
+        parquet, manifest = self.paths(scenario, recording)
+        if not (parquet.exists() and manifest.exists()):
+            return None
+        try:
+            meta = json.loads(manifest.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError):
+            return None
+        if meta.get("hash") != inputs_hash(inputs):
+            return None
+        try:
+            return Samples.read_parquet(parquet)
+        except SamplesError:
+            return None
+
+    def is_done(self, job: Job, inputs: Mapping[str, Any] | None = None) -> bool:
+        """True when the job's entry exists, matches its inputs and its Parquet footer is readable."""
+        parquet, manifest = self.paths(job.scenario, job.recording)
+        if not (parquet.exists() and manifest.exists()):
+            return False
+        try:
+            meta = json.loads(manifest.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError):
+            return False
+        if meta.get("hash") != inputs_hash(job.inputs() if inputs is None else inputs):
+            return False
+        try:  # cheap footer read: a truncated/corrupt file is redone
+            import pyarrow.parquet as pq
+
+            return pq.read_metadata(parquet).num_rows == meta.get("n_rows")
+        except Exception:
+            return False
+
+    def store(self, scenario: str, recording: str, inputs: Mapping[str, Any], samples: Samples,
+              extra: Mapping[str, Any] | None = None) -> Path:
+        """Write the samples, then the manifest (both atomically); return the parquet path."""
+        parquet, manifest = self.paths(scenario, recording)
+        samples.write_parquet(parquet)
+        write_json(manifest, {"scenario": scenario, "recording": recording, "hash": inputs_hash(inputs),
+                              "n_rows": len(samples), "inputs": dict(inputs), **(extra or {})})
+        return parquet
+
+
+def _run_one(compute: Callable[[Any], Samples], job: Job, root: str,
+             inputs: Mapping[str, Any]) -> tuple[str, str, float]:
+    """Worker: compute one job and store it under ``inputs`` (runs in a pool process or inline)."""
+    t0 = time.perf_counter()
+    result = compute(job)
+    seconds = time.perf_counter() - t0
+    samples, extra = result if isinstance(result, tuple) else (result, {})
+    RecordingCache(root).store(job.scenario, job.recording, inputs, samples,
+                               {"seconds": round(seconds, 3), **extra})
+    return job.scenario, job.recording, seconds
+
+
+def _progress(total: int, desc: str, enabled: bool):
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=desc, unit="rec", disable=not enabled, leave=True)
+
+
+def run_jobs(jobs: Sequence[Job], cache: RecordingCache, compute: Callable[[Any], Samples], *,
+             n_jobs: int = 1, progress: bool = True, desc: str = "extract") -> list[Samples]:
+    """Results of every job, in order: cached ones are loaded, the rest computed and stored.
+
+    ``compute(job) -> Samples`` (or ``(Samples, dict)``: the dict is kept in the manifest)
+    must be a module-level function when ``n_jobs > 1``
+    (pool processes are spawned). A failing job raises :class:`CacheError` naming it;
+    jobs that finished before are kept in the cache.
+    """
+    keys = [j.inputs() for j in jobs]  # once: inputs must not drift during the run
+    todo = [(j, k) for j, k in zip(jobs, keys) if not cache.is_done(j, k)]
+    bar = _progress(len(jobs), desc, progress)
+    bar.update(len(jobs) - len(todo))
+    try:
+        if n_jobs <= 1 or len(todo) <= 1:
+            for j, k in todo:
+                _guarded(lambda: _run_one(compute, j, str(cache.root), k), j)
+                bar.update(1)
+        else:
+            _run_pool(compute, todo, str(cache.root), min(n_jobs, len(todo)), bar)
+    finally:
+        bar.close()
+    out = []
+    for j, k in zip(jobs, keys):
+        s = cache.load(j.scenario, j.recording, k)
+        if s is None:
+            raise CacheError(f"{j.scenario}/{j.recording}: finished but the cache entry cannot be read")
+        out.append(s)
+    return out
+
+
+def _run_pool(compute, todo, root: str, workers: int, bar) -> None:
+    """Run ``todo`` on a spawn pool. On an error or Ctrl-C the workers are stopped at once
+    (a plain ``with`` pool waits for queued jobs and can hang on KeyboardInterrupt);
+    finished jobs are already in the cache and every file is written atomically."""
+    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+    try:
+        futures = {pool.submit(_run_one, compute, j, root, k): j for j, k in todo}
+        for fut in cf.as_completed(futures):
+            _guarded(fut.result, futures[fut])
+            bar.update(1)
+    except BaseException:
+        procs = list(getattr(pool, "_processes", {}).values())  # private, but the only handle on the workers
+        pool.shutdown(wait=False, cancel_futures=True)
+        for proc in procs:
+            if proc.is_alive():
+                proc.terminate()
+        for proc in procs:
+            proc.join(timeout=5)
+        raise
+    pool.shutdown(wait=True)
+
+
+def _guarded(fn: Callable[[], Any], job: Job) -> Any:
+    try:
+        return fn()
+    except (KeyboardInterrupt, CacheError):
+        raise
+    except Exception as e:
+        msg = f"{job.scenario}/{job.recording}: {e}"
+        if isinstance(e, (ValueError, FileNotFoundError)):  # user errors keep their type (CLI exit code 2)
+            try:
+                new = type(e)(msg)
+            except Exception:
+                new = None
+            if new is not None:
+                raise new from e
+        raise CacheError(f"{job.scenario}/{job.recording}: {type(e).__name__}: {e}") from e

@@ -1,0 +1,52 @@
+"""``ogrit-sim demo``: the whole pipeline in a few minutes on a laptop.
+
+Simulates the four default scenarios (heckstrasse, bendplatz, frankenburg,
+neuweiler) with SUMO, extracts samples, trains OGRIT, GRIT and OGRIT-Oracle with the
+paper's hyper-parameter selection, evaluates on the test recordings and writes one
+``metrics.json`` per scenario, ``true_goal_prob.png/.svg`` and ``report.md`` under
+``out``. To fit in minutes it shortens the data (said in the report): at most
+:data:`DEMO_RECORDINGS` recordings per split part, :data:`DEMO_DURATION` seconds of
+traffic each (the paper's recordings last about 20 minutes); the sampling protocol
+itself is the paper's (every vehicle is the ego, :data:`DEMO_EGOS` = None; set it to
+subsample egos on a slow machine). Everything is cached under ``out/cache``: an
+interrupted demo resumes where it stopped.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+from experiments.dataset import Traffic
+from experiments.extract import ExtractionConfig
+from experiments.runners import DEFAULT_MODELS, WITHIN_SCENARIOS, RunConfig, run_within
+
+DEMO_DURATION = 300.0  # [s] of traffic per recording
+DEMO_WARMUP = 20.0  # [s] to fill the network first
+DEMO_EGOS: int | None = None  # egos per sample time (None: every vehicle, the paper's protocol)
+DEMO_RECORDINGS = 2  # per split part
+
+
+def demo_config(out: str | Path, *, n_jobs: int = 2, seed: int = 0, progress: bool = True,
+                command: str = "ogrit-sim demo", log=print) -> RunConfig:
+    """The demo's shortened within-dataset run (see the module docstring)."""
+    return RunConfig(
+        out=Path(out),
+        traffic=Traffic("simulated", None, DEMO_DURATION, DEMO_WARMUP, seed),
+        extraction=ExtractionConfig(max_egos_per_step=DEMO_EGOS, seed=seed),
+        n_jobs=n_jobs, max_recordings=DEMO_RECORDINGS, models=DEFAULT_MODELS, scenarios=WITHIN_SCENARIOS,
+        progress=progress, command=command, log=log)
+
+
+def run_demo(out: str | Path = "ogrit-demo", *, n_jobs: int = 2, seed: int = 0, progress: bool = True,
+             command: str = "ogrit-sim demo", log=print) -> dict[str, Any]:
+    """Run the demo; returns the within summary plus ``seconds`` (wall time)."""
+    t0 = time.perf_counter()
+    cfg = demo_config(out, n_jobs=n_jobs, seed=seed, progress=progress, command=command, log=log)
+    egos = "every vehicle as ego" if DEMO_EGOS is None else f"<= {DEMO_EGOS} egos per second"
+    log(f"ogrit-sim demo: {', '.join(cfg.scenarios)}; <= {cfg.max_recordings} simulated recording(s) of "
+        f"{DEMO_DURATION:g} s per split part, {egos}; output in {cfg.out}")
+    res = run_within(cfg)
+    res["seconds"] = time.perf_counter() - t0
+    return res

@@ -1,0 +1,171 @@
+"""Goal-recognition metrics over a samples table and one probability per row.
+
+A *query* is one ``sample_id`` of :class:`recognizer.samples.Samples` (one ego,
+target and time); its rows are the target's goals and ``probs`` holds the model's
+posterior over them. Per query:
+
+==================  ===============================================================
+true_goal_prob      probability of the row whose ``label`` is true (0 when the true
+                    goal was not among the generated goals)
+accuracy            1 when the true goal is the arg-max (first maximal row, as
+                    ``numpy.argmax``), else 0
+entropy             -sum p ln p [nats]
+norm_entropy        entropy / ln(number of goals); 0 for a single goal
+cross_entropy       -ln(max(true_goal_prob, 1e-12)) [nats]; *not* divided by the
+                    number of goals (the authors' code divides, we keep the plain
+                    cross-entropy so that it is comparable across scenarios)
+==================  ===============================================================
+
+Aggregates are the mean over queries with standard errors ``std(ddof=1)/sqrt(n)``
+(``None`` when n < 2), overall and in the 11 bins ``round(fraction, 1)`` of the
+fraction of trajectory completed. Everything is vectorised with ``np.bincount``.
+
+>>> import numpy as np
+>>> q = per_query(np.array([0, 0, 1, 1]), np.array([True, False, False, True]),
+...               np.array([0.75, 0.25, 0.5, 0.5]), np.array([0.0, 0.0, 0.5, 0.5]))
+>>> q.true_goal_prob.tolist(), q.accuracy.tolist()
+([0.75, 0.5], [1.0, 0.0])
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from recognizer.samples import Samples
+
+METRIC_NAMES = ("true_goal_prob", "accuracy", "entropy", "norm_entropy", "cross_entropy")
+N_BINS = 11  # fractions 0.0, 0.1, ..., 1.0
+CE_CLIP = 1e-12
+
+
+class MetricsError(ValueError):
+    """Predictions do not fit the samples table (wrong length, NaN, negative, ...)."""
+
+
+@dataclass(frozen=True)
+class QueryMetrics:
+    """Per-query metric arrays, each of shape (n_queries,), plus the query's fraction."""
+
+    sample_id: np.ndarray
+    fraction: np.ndarray
+    n_goals: np.ndarray
+    true_goal_prob: np.ndarray
+    accuracy: np.ndarray
+    entropy: np.ndarray
+    norm_entropy: np.ndarray
+    cross_entropy: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.sample_id)
+
+    def metric(self, name: str) -> np.ndarray:
+        if name not in METRIC_NAMES:
+            raise KeyError(f"unknown metric {name!r} (known: {', '.join(METRIC_NAMES)})")
+        return getattr(self, name)
+
+
+def _check(n: int, probs: np.ndarray, model: str) -> np.ndarray:
+    p = np.asarray(probs, dtype=float)
+    if p.shape != (n,):
+        raise MetricsError(f"{model}: {p.shape[0] if p.ndim else 0} probabilities for {n} sample rows")
+    bad = ~np.isfinite(p) | (p < 0) | (p > 1 + 1e-9)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise MetricsError(f"{model}: probability at row {i} is {p[i]!r} (must be finite, in [0, 1])")
+    return p
+
+
+def per_query(sample_id: np.ndarray, label: np.ndarray, probs: np.ndarray, fraction: np.ndarray,
+              *, model: str = "model") -> QueryMetrics:
+    """Per-query metrics from row arrays (see the module docstring)."""
+    sample_id = np.asarray(sample_id)
+    label = np.asarray(label, dtype=bool)
+    p = _check(len(sample_id), probs, model)
+    ids, inv = np.unique(sample_id, return_inverse=True)
+    g = len(ids)
+    n_goals = np.bincount(inv, minlength=g)
+    p_true = np.bincount(inv, weights=np.where(label, p, 0.0), minlength=g)
+    plogp = np.where(p > 0, p * np.log(np.where(p > 0, p, 1.0)), 0.0)
+    entropy = np.maximum(-np.bincount(inv, weights=plogp, minlength=g), 0.0)
+    log_n = np.log(np.maximum(n_goals, 1))
+    norm_entropy = np.where(n_goals > 1, entropy / np.where(n_goals > 1, log_n, 1.0), 0.0)
+    gmax = np.full(g, -np.inf)
+    np.maximum.at(gmax, inv, p)
+    rows = np.arange(len(p))
+    first = np.full(g, len(p))
+    at_max = p == gmax[inv]
+    np.minimum.at(first, inv[at_max], rows[at_max])
+    accuracy = label[first].astype(float) if len(p) else np.zeros(0)
+    frac = np.zeros(g)
+    frac[inv] = np.asarray(fraction, dtype=float)  # rows of one query share the fraction
+    return QueryMetrics(ids, frac, n_goals, p_true, accuracy, entropy, norm_entropy,
+                        -np.log(np.maximum(p_true, CE_CLIP)))
+
+
+def query_metrics(samples: Samples, probs: np.ndarray, *, model: str = "model") -> QueryMetrics:
+    """Per-query metrics of ``probs`` (one per row of ``samples``)."""
+    return per_query(samples["sample_id"], samples["label"], probs, samples["fraction"], model=model)
+
+
+def _mean_sem(values: np.ndarray) -> tuple[float | None, float | None]:
+    n = len(values)
+    if n == 0:
+        return None, None
+    mean = float(values.mean())
+    sem = float(values.std(ddof=1) / math.sqrt(n)) if n > 1 else None
+    return mean, sem
+
+
+def fraction_bins(fraction: np.ndarray) -> np.ndarray:
+    """Bin index 0..10 of each fraction: ``round(fraction, 1) * 10``."""
+    return np.clip(np.rint(np.round(np.asarray(fraction, dtype=float), 1) * 10), 0, N_BINS - 1).astype(int)
+
+
+def by_fraction(values: np.ndarray, fraction: np.ndarray) -> list[dict]:
+    """Mean, standard error and count of ``values`` in each non-empty fraction bin."""
+    b = fraction_bins(fraction)
+    n = np.bincount(b, minlength=N_BINS)
+    s = np.bincount(b, weights=values, minlength=N_BINS)
+    s2 = np.bincount(b, weights=values * values, minlength=N_BINS)
+    out = []
+    for k in range(N_BINS):
+        if n[k] == 0:
+            continue
+        mean = s[k] / n[k]
+        sem = None
+        if n[k] > 1:
+            var = max(s2[k] - n[k] * mean * mean, 0.0) / (n[k] - 1)
+            sem = math.sqrt(var / n[k])
+        out.append({"fraction": round(k / 10, 1), "true_goal_prob": float(mean), "sem": sem, "n": int(n[k])})
+    return out
+
+
+def summarize(q: QueryMetrics) -> dict:
+    """Named aggregate metrics of one model (the ``metrics.json`` model entry)."""
+    out: dict = {}
+    for name in METRIC_NAMES:
+        mean, sem = _mean_sem(q.metric(name))
+        out[name] = mean
+        out[f"{name}_sem"] = sem
+    out["n_samples"] = len(q)
+    out["by_fraction"] = by_fraction(q.true_goal_prob, q.fraction)
+    return out
+
+
+def evaluate(samples: Samples, probs: np.ndarray, *, model: str = "model") -> dict:
+    """``summarize(query_metrics(samples, probs))``."""
+    return summarize(query_metrics(samples, probs, model=model))
+
+
+def scenario_metrics(scenario: str, samples: Samples, probs_by_model: dict[str, np.ndarray]) -> dict:
+    """The ``metrics.json`` document of one scenario: ``{"scenario": ..., "models": {...}}``.
+
+    ``samples`` may hold several scenarios; only rows of ``scenario`` are used.
+    """
+    mask = samples["scenario"] == scenario
+    sub = samples.select(mask)
+    return {"scenario": scenario,
+            "models": {m: evaluate(sub, np.asarray(p)[mask], model=m) for m, p in probs_by_model.items()}}

@@ -1,0 +1,124 @@
+"""``experiment speed``: inference time per target vehicle of each model.
+
+The online pipeline (:class:`recognizer.pipeline.Recognizer`) observes every frame of
+one test recording per scenario; once per second, for up to ``SPEED_EGOS`` egos (a
+seeded random subset, each kept while it lives), ``infer(ego)`` computes the posterior over goals of every
+target the ego sees. The time of one call divided by its number of targets is one
+measurement [ms per target]; its breakdown (goals, occlusions, features, trees)
+comes from the recognizer's own timing. Written to ``speed.json``::
+
+    {"models": {"ogrit": {"median_ms": ..., "p95_ms": ..., "mean_ms": ..., "n": ...,
+                          "breakdown_ms": {"goals": ..., ...}}, ...}, "machine": {...}}
+"""
+
+from __future__ import annotations
+
+import platform
+import time
+from typing import Any, Mapping
+
+import numpy as np
+
+from experiments.atomic import write_json
+from experiments.extract import sample_frame_indices
+from experiments.report import text_table
+
+SPEED_EGOS = 3  # egos per second whose inference is timed
+SPEED_DURATION = 60.0  # [s] of each test recording used at most
+
+
+def _stage_times(rec, result) -> dict[str, float]:
+    """Breakdown [s] of the last ``infer`` call, whatever form the recognizer gives it."""
+    for obj, names in ((result, ("timing", "timings")), (rec, ("last_timing", "timing", "timings"))):
+        for n in names:
+            t = getattr(obj, n, None)
+            if isinstance(t, Mapping):
+                return {str(k): float(v) for k, v in t.items()}
+    return {}
+
+
+def _n_targets(result) -> int:
+    try:
+        return len(result)
+    except TypeError:
+        return 0
+
+
+def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS) -> tuple[list[float], list[dict]]:
+    """Per-target inference times [s] and their per-stage breakdowns [s] over ``frames``."""
+    from recognizer.map import RoadMap
+    from recognizer.pipeline import Recognizer
+
+    frames = list(frames)
+    rec = Recognizer(model, RoadMap.from_scenario(scenario), scenario)
+    rng = np.random.default_rng(seed)
+    at = set(sample_frame_indices(np.array([f.time for f in frames]), 1.0).tolist())
+    per_target, stages = [], []
+    chosen: list[str] = []
+    for i, f in enumerate(frames):
+        rec.observe(f)
+        if i not in at or len(f) < 2:  # an ego alone in the frame has no target
+            continue
+        cand = [str(v) for v, c in zip(f.ids, f.cls) if c in ("car", "truck_bus")]
+        # keep the egos of the last second while they live (their sightings give target_1s_occluded)
+        chosen = [e for e in chosen if e in cand]
+        rest = [v for v in cand if v not in chosen]
+        if rest and len(chosen) < egos:
+            chosen += rng.choice(rest, size=min(egos - len(chosen), len(rest)), replace=False).tolist()
+        for ego in chosen:
+            t0 = time.perf_counter()
+            res = rec.infer(str(ego))
+            dt = time.perf_counter() - t0
+            n = _n_targets(res)
+            if n:
+                per_target.append(dt / n)
+                stages.append({k: v / n for k, v in _stage_times(rec, res).items()})
+    return per_target, stages
+
+
+def summarize_times(per_target: list[float], stages: list[dict]) -> dict[str, Any]:
+    """median / p95 / mean [ms] per target and the median breakdown [ms] per stage."""
+    a = np.asarray(per_target) * 1e3
+    if not len(a):
+        return {"median_ms": None, "p95_ms": None, "mean_ms": None, "n": 0, "breakdown_ms": {}}
+    keys = sorted({k for s in stages for k in s})
+    return {"median_ms": float(np.median(a)), "p95_ms": float(np.percentile(a, 95)), "mean_ms": float(a.mean()),
+            "n": int(len(a)),
+            "breakdown_ms": {k: float(np.median([s.get(k, 0.0) for s in stages]) * 1e3) for k in keys}}
+
+
+def run_speed(cfg) -> dict[str, Any]:
+    """Time every model of ``cfg.models`` (trained by ``within``, trained first if missing)."""
+    from experiments.dataset import jobs_for
+    from experiments.runners import within_model
+    from ogrit_sim.scenario import load_scenario
+
+    models = {name: within_model(cfg, name) for name in cfg.models}
+    scs = [load_scenario(n) for n in cfg.scenarios]
+    jobs = jobs_for(scs, cfg.traffic, cfg.out, cfg.extraction, parts=("test",), limit=1)
+    frames_of = {}
+    for sc in scs:
+        src = jobs[(sc.name, "test")][0].source
+        frames_of[sc.name] = [f for f in src.frames() if f.time <= SPEED_DURATION]
+    doc: dict[str, Any] = {"models": {}, "scenarios": list(cfg.scenarios),
+                           "machine": {"python": platform.python_version(), "processor": platform.processor(),
+                                       "platform": platform.platform()},
+                           "protocol": f"{SPEED_EGOS} random egos per second, first {SPEED_DURATION:g} s of one "
+                                       "test recording per scenario; time per target = infer() time / targets"}
+    for name, model in models.items():
+        cfg.log(f"timing {name} ...")
+        times, stages = [], []
+        for sc in scs:
+            t, s = time_model(model, sc, frames_of[sc.name], seed=cfg.traffic.seed)
+            times += t
+            stages += s
+        doc["models"][name] = summarize_times(times, stages)
+    write_json(cfg.out / "speed.json", doc)
+    rows = [[n, _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),
+             ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())] for n, m in doc["models"].items()]
+    return {"document": doc, "table": text_table(["model", "median ms", "p95 ms", "targets", "breakdown (median ms)"],
+                                                 rows)}
+
+
+def _ms(v) -> str:
+    return "-" if v is None else f"{v:.2f}"

@@ -1,0 +1,57 @@
+"""A tiny run of the whole pipeline: SUMO -> extraction -> training -> metrics -> report."""
+
+import json
+
+import pytest
+
+import experiments.dataset as dataset
+from experiments.dataset import Traffic
+from experiments.extract import ExtractionConfig
+from experiments.runners import RunConfig, run_within
+
+
+@pytest.mark.sumo
+def test_within_on_one_short_episode_per_part_and_resume(tmp_path, monkeypatch):
+    cfg = RunConfig(out=tmp_path, traffic=Traffic("simulated", None, duration=45.0, warmup=10.0, seed=1),
+                    extraction=ExtractionConfig(max_egos_per_step=2, seed=1), n_jobs=1, max_recordings=1,
+                    scenarios=("heckstrasse",), progress=False, command="pytest e2e", log=lambda s: None)
+    res = run_within(cfg)
+    doc = json.loads((tmp_path / "heckstrasse" / "metrics.json").read_text())
+    assert doc["scenario"] == "heckstrasse" and set(doc["models"]) == {"ogrit", "ogrit_oracle", "grit"}
+    for m in doc["models"].values():
+        assert m["n_samples"] > 0 and 0.0 <= m["true_goal_prob"] <= 1.0 and 0.0 <= m["accuracy"] <= 1.0
+        assert sum(b["n"] for b in m["by_fraction"]) == m["n_samples"]
+        assert all(0.0 <= b["fraction"] <= 1.0 for b in m["by_fraction"])
+    assert (tmp_path / "true_goal_prob.png").exists() and (tmp_path / "true_goal_prob.svg").exists()
+    report = (tmp_path / "report.md").read_text()
+    assert "pytest e2e" in report and "`seed=1`" in report and "| heckstrasse | OGRIT |" in report
+    assert {p.name for p in (tmp_path / "models").iterdir()} == {"ogrit.json", "ogrit_oracle.json", "grit.json"}
+    assert len(list((tmp_path / "cache" / "heckstrasse").glob("*.parquet"))) == 3
+    test_id = __import__("ogrit_sim.scenario", fromlist=["x"]).load_scenario("heckstrasse").split.test[0]
+    manifest = json.loads((tmp_path / "cache" / "heckstrasse" / f"{test_id}.json").read_text())
+    assert manifest["stats"]["queries"] == doc["models"]["ogrit"]["n_samples"]
+    assert manifest["inputs"]["source"]["kind"] == "simulated" and manifest["inputs"]["source"]["seed"] >= 0
+    assert res["checks"] and all(c.startswith(("PASS", "FAIL")) for c in res["checks"])
+
+    calls = []
+    monkeypatch.setattr(dataset, "run_extraction", lambda job: calls.append(job) or None)
+    again = run_within(cfg)  # everything cached: no simulation, no extraction
+    assert calls == []
+    assert again["documents"][0]["models"]["ogrit"]["n_samples"] == doc["models"]["ogrit"]["n_samples"]
+
+
+@pytest.mark.sumo
+def test_process_pool_gives_the_serial_result(tmp_path):
+    from ogrit_sim.scenario import load_scenario
+
+    sc = load_scenario("heckstrasse")
+    traffic = Traffic("simulated", None, duration=25.0, warmup=10.0, seed=3)
+    jobs = dataset.jobs_for([sc], traffic, tmp_path, ExtractionConfig(), parts=("train", "test"))
+    serial = dataset.build(jobs, tmp_path / "serial", n_jobs=1, progress=False)
+    pooled = dataset.build(jobs, tmp_path / "pool", n_jobs=2, progress=False)
+    assert set(serial) == set(pooled) == {("heckstrasse", "train"), ("heckstrasse", "test")}
+    for key in serial:
+        a, b = serial[key], pooled[key]
+        assert len(a) == len(b) > 0
+        for col in ("sample_id", "target_id", "time", "label", "speed", "path_to_goal_length"):
+            assert (a[col] == b[col]).all(), col

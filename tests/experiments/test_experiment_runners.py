@@ -1,0 +1,90 @@
+import json
+
+import numpy as np
+import pytest
+
+from experiments.runners import RunConfig, expectations, run_verify
+from experiments.speed import summarize_times
+from experiments.training import fit_grit, fit_ogrit, mean_true_goal_prob
+from recognizer.samples import COLUMNS, Samples
+
+
+def _table(n_queries: int, seed: int = 0, scenarios=("heckstrasse", "bendplatz")) -> Samples:
+    """Two-goal queries whose true goal has angle_to_goal near 0 (noisy), the other near +-1 rad."""
+    rng = np.random.default_rng(seed)
+    rows = 2 * n_queries
+    cols = {c: np.zeros(rows) for c, k in COLUMNS.items() if k == "float64"}
+    label = np.tile([True, False], n_queries)
+    swap = rng.random(n_queries) < 0.5
+    label = np.where(np.repeat(swap, 2), ~label, label)
+    angle = np.where(label, rng.normal(0, 0.3, rows), rng.choice([-1.0, 1.0], rows) + rng.normal(0, 0.3, rows))
+    cols.update(sample_id=np.repeat(np.arange(n_queries), 2), label=label,
+                fraction=np.repeat(rng.random(n_queries), 2), goal_index=np.tile([0, 1], n_queries),
+                scenario=np.repeat(np.array(scenarios)[np.arange(n_queries) % len(scenarios)], 2),
+                recording=["r"] * rows, ego_id=["e"] * rows, target_id=["t"] * rows,
+                goal_type=np.where(np.tile([True, False], n_queries), "straight-on", "exit-left"))
+    cols["angle_to_goal"] = angle
+    cols["speed"] = rng.normal(8, 1, rows)
+    return Samples(cols)
+
+
+def test_ogrit_grid_search_picks_the_best_validation_lambda():
+    train, valid = _table(300, 1), _table(200, 2)
+    model, sel = fit_ogrit(train, valid, grid=(0.5, 1e-4))
+    assert set(sel.scores) == {"0.5", "0.0001"}
+    assert sel.params["ccp_alpha"] == 1e-4 and sel.scores["0.0001"] > sel.scores["0.5"]
+    # lambda 0.5 prunes everything back to the root: uniform posterior, true-goal prob 0.5
+    assert sel.scores["0.5"] == pytest.approx(0.5)
+    assert mean_true_goal_prob(valid, model.predict_proba(valid)) == pytest.approx(sel.scores["0.0001"])
+    _, none = fit_ogrit(train, Samples.empty())
+    assert none.params["ccp_alpha"] == 1e-4 and "no validation" in none.note
+
+
+def test_grit_lambda_per_scenario():
+    model, sel = fit_grit(_table(300, 3), _table(200, 4), grid=(0.5, 1e-3))
+    assert set(sel.params["ccp_alpha"]) == {"heckstrasse", "bendplatz"}
+    assert all(v == 1e-3 for v in sel.params["ccp_alpha"].values())
+    assert set(sel.scores["heckstrasse"]) == {"0.5", "0.001"}
+
+
+def test_expectation_checks():
+    docs = [{"scenario": "a", "models": {"ogrit": {"true_goal_prob": 0.8}, "grit": {"true_goal_prob": 0.7},
+                                         "ogrit_oracle": {"true_goal_prob": 0.9}}}]
+    assert expectations(docs) == ["PASS a: OGRIT 0.800 > GRIT 0.700",
+                                  "FAIL a: OGRIT-Oracle - OGRIT = +0.100 (<= 0.05)"]
+
+
+def test_speed_summary_in_milliseconds():
+    s = summarize_times([0.001, 0.002, 0.003, 0.010], [{"trees": 0.0005, "goals": 0.001}] * 4)
+    assert s["median_ms"] == pytest.approx(2.5) and s["n"] == 4
+    assert s["p95_ms"] == pytest.approx(np.percentile([1, 2, 3, 10], 95))
+    assert s["breakdown_ms"] == {"goals": pytest.approx(1.0), "trees": pytest.approx(0.5)}
+    assert summarize_times([], [])["median_ms"] is None
+
+
+def test_verify_writes_one_result_per_paper_proposition(tmp_path):
+    from recognizer.model import make_model
+    from recognizer.verify import PAPER_PROPOSITIONS
+
+    make_model("ogrit").fit(_table(200, 5)).save(tmp_path / "models" / "ogrit.json")
+    res = run_verify(RunConfig(out=tmp_path, log=lambda s: None), timeout_s=20)
+    doc = json.loads((tmp_path / "verify.json").read_text())
+    assert [p["name"] for p in doc["propositions"]] == [p.name for p in PAPER_PROPOSITIONS]
+    for p in doc["propositions"]:
+        assert p["status"] in ("verified", "counterexample", "unknown") and p["seconds"] >= 0
+        assert (p["status"] == "counterexample") == bool(p["counterexample"])
+    assert "proposition" in res["table"]
+
+
+def test_time_model_measures_every_visible_target_on_handmade_traffic():
+    from experiments.speed import time_model
+    from handmade import heck_map, traffic
+    from recognizer.model import make_model
+
+    sc, m = heck_map()
+    model = make_model("ogrit").fit(_table(200, 6))
+    times, stages = time_model(model, sc, traffic((sc, m)), seed=0, egos=3)
+    assert times and len(times) == len(stages)
+    assert all(0 < t < 1.0 for t in times)  # [s] per target
+    assert {"goals", "occlusions", "features", "trees"} <= set(stages[0])
+    assert sum(stages[0][k] for k in ("goals", "occlusions", "features", "trees")) <= stages[0]["total"] + 1e-9
