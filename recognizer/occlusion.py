@@ -331,5 +331,7 @@ class OcclusionDetector:
         # re-index shadow owners to frame rows
         rows = np.flatnonzero(others)
         own = res.shadows.owner
-        owner = np.where(own >= 0, rows[np.maximum(own, 0)], -1)
+        owner = np.full(len(own), -1, dtype=np.int64)  # -1: a building's shadow
+        m = own >= 0
+        owner[m] = rows[own[m]]
         return OcclusionResult(res.ego_xy, res.radius, hidden, Shadows(res.shadows.v1, res.shadows.v2, owner))

@@ -185,3 +185,18 @@ def test_bad_input_raises_clear_errors():
         det.occluded((0, np.inf), np.zeros((0, 4, 2)))
     with pytest.raises(OcclusionError, match="'nobody'"):
         det.for_frame(_frame([("a", 0, 0, 0, 4.5, 1.8, "car")]), "nobody")
+
+
+def test_for_frame_with_only_the_ego_and_buildings():
+    import numpy as np
+
+    from recognizer.frame import Frame
+    from recognizer.occlusion import OcclusionDetector
+
+    det = OcclusionDetector([[(10, -2), (14, -2), (14, 2), (10, 2)]])
+    obj = lambda *v: np.array(v, dtype=object)  # noqa: E731
+    f = Frame(0.0, obj("ego"), np.r_[0.0], np.r_[0.0], np.r_[0.0], np.r_[1.0], np.r_[0.0], np.r_[4.0], np.r_[2.0],
+              obj("car"), obj(""))
+    res = det.for_frame(f, "ego")
+    assert res.hidden.tolist() == [False]
+    assert bool(res.contains_points(np.array([[20.0, 0.0]]))[0])  # behind the building
