@@ -140,6 +140,9 @@ class DatasetExtractor:
         self.scenario = scenario
         self.config = config
         self.road_map = road_map if road_map is not None else RoadMap.from_scenario(scenario)
+        from experiments.labels import goal_gates
+
+        self._gates = goal_gates(self.road_map, scenario)
         if features is None:
             from recognizer.features import FeatureExtractor
 
@@ -163,7 +166,7 @@ class DatasetExtractor:
             raise ExtractionError(f"recording {recording!r}: frame times not increasing at frame {i + 1} "
                                   f"(t={times[i]} then t={times[i + 1]})")
         tracks = collect_tracks(frames)
-        goals = true_goals(tracks, self.scenario.goal_points, self.scenario.goal_threshold)
+        goals = true_goals(tracks, self.scenario.goal_points, self.scenario.goal_threshold, self._gates)
         egos = {v for v, tr in tracks.items() if tr.cls in TARGET_CLASSES and not tr.is_parked
                 and tr.lifetime >= self.config.min_ego_lifetime - 1e-9}
         self.stats.targets = len(goals)

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:26:44.431650+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T15:02:52.746464+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb3.qzomvfkd.net.xml"/>
+        <output-file value="/work/main/networks/.rdb3.net.xml.8gok8a26.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -55,16 +55,16 @@
         <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.69" width="3.32" shape="-14.88,-23.64 -14.08,-25.13 -13.57,-26.17 -13.19,-27.26 -12.77,-28.89"/>
     </edge>
     <edge id=":j14_0" function="internal">
-        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.80" width="3.08" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.25,-34.22"/>
+        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.80" width="3.08" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.26,-34.22"/>
     </edge>
     <edge id=":j14_1" function="internal">
         <lane id=":j14_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.26" width="3.50" shape="-11.42,-34.95 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21"/>
     </edge>
     <edge id=":j15_0" function="internal">
-        <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.34" width="3.33" shape="33.53,11.53 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.02,5.58"/>
+        <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.31" width="3.33" shape="33.49,11.65 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.04,5.59"/>
     </edge>
     <edge id=":j15_1" function="internal">
-        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.11" width="4.05" shape="13.05,0.02 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90"/>
+        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.11" width="4.05" shape="13.05,0.02 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84"/>
     </edge>
     <edge id=":j4_0" function="internal">
         <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.12" width="3.50" shape="-31.97,11.69 -31.90,11.59"/>
@@ -320,18 +320,18 @@
     <connection from="e14r" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e16" to="e20" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
     <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
-    <connection from="e18r" to="e2r" fromLane="0" toLane="0" shape="33.53,11.53 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.02,5.58" via=":j15_0_0" dir="s" state="M"/>
+    <connection from="e18r" to="e2r" fromLane="0" toLane="0" shape="33.49,11.65 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.05,5.59" via=":j15_0_0" dir="s" state="M"/>
     <connection from="e19" to="e26" fromLane="0" toLane="0" via=":j9_0_0" dir="s" state="M"/>
     <connection from="e1r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.77,7.90" via=":j15_1_0" dir="s" state="M"/>
+    <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.05,0.02 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84" via=":j15_1_0" dir="s" state="M"/>
     <connection from="e24r" to="e27r" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
-    <connection from="e25" to="e8r" fromLane="0" toLane="0" shape="-11.34,-35.24 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.20" via=":j14_1_0" dir="s" state="M"/>
+    <connection from="e25" to="e8r" fromLane="0" toLane="0" shape="-11.42,-34.95 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21" via=":j14_1_0" dir="s" state="M"/>
     <connection from="e26" to="e21" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
     <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="t" state="M"/>
     <connection from="e28" to="e11" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e2r" to="e14r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
     <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e8" to="e17r" fromLane="0" toLane="0" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.25,-34.22" via=":j14_0_0" dir="s" state="M"/>
+    <connection from="e8" to="e17r" fromLane="0" toLane="0" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.26,-34.22" via=":j14_0_0" dir="s" state="M"/>
     <connection from="e9r" to="e4r" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
     <connection from="ring0_1" to="e19" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
     <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:26:44.535015+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T15:02:52.865623+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb4.7w3zr3gc.net.xml"/>
+        <output-file value="/work/main/networks/.rdb4.net.xml.iepjl35m.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -43,16 +43,16 @@
         <lane id=":j1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.12" width="3.87" shape="27.74,6.47 29.69,5.60"/>
     </edge>
     <edge id=":j10_0" function="internal">
-        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.94" width="3.61" shape="7.87,-30.20,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.52,-22.37,0.06"/>
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.93" width="3.61" shape="7.82,-30.20 7.81,-28.65 7.78,-28.09 7.72,-27.20 7.70,-26.75 7.70,-26.30 7.71,-26.14 7.72,-25.88 7.75,-25.44 7.81,-25.00 7.88,-24.57 7.96,-24.14 8.07,-23.72 8.19,-23.30 8.32,-22.88 8.52,-22.38"/>
     </edge>
     <edge id=":j10_1" function="internal">
-        <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.06" width="3.50" shape="2.88,-22.56,0.07 3.06,-23.00,0.06 3.22,-23.42,0.06 3.37,-23.84,0.06 3.51,-24.27,0.06 3.64,-24.71,0.06 3.76,-25.14,0.06 3.88,-25.58,0.06 3.98,-26.03,0.06 4.05,-26.35,0.06 4.07,-26.46,0.06 4.16,-26.92,0.06 4.23,-27.38,0.06 4.36,-28.32,0.06 4.40,-28.88,0.06 4.50,-30.41,0.06"/>
+        <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.15" width="3.50" shape="2.84,-22.48 3.06,-23.00 3.22,-23.42 3.37,-23.84 3.51,-24.27 3.64,-24.71 3.76,-25.14 3.88,-25.58 3.98,-26.03 4.05,-26.35 4.07,-26.46 4.16,-26.92 4.23,-27.38 4.36,-28.32 4.40,-28.88 4.50,-30.41"/>
     </edge>
     <edge id=":j11_0" function="internal">
-        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.63" width="3.30" shape="-22.02,3.06,0.12 -22.20,3.02,0.12 -22.68,2.91,0.12 -23.15,2.82,0.12 -23.63,2.72,0.12 -24.11,2.64,0.12 -24.59,2.56,0.12 -25.07,2.49,0.12 -25.46,2.44,0.12 -26.03,2.37,0.12 -26.52,2.32,0.12 -27.00,2.28,0.12 -27.49,2.25,0.12 -29.58,2.12,0.12"/>
+        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.63" width="3.30" shape="-22.02,3.06 -22.20,3.02 -22.68,2.91 -23.15,2.82 -23.63,2.72 -24.11,2.64 -24.59,2.56 -25.07,2.49 -25.46,2.44 -26.03,2.37 -26.52,2.32 -27.00,2.28 -27.49,2.25 -29.58,2.13"/>
     </edge>
     <edge id=":j11_1" function="internal">
-        <lane id=":j11_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.47" width="3.50" shape="-29.39,-1.16,0.12 -27.29,-1.05,0.12 -26.58,-0.99,0.12 -26.11,-0.97,0.12 -25.65,-0.95,0.12 -25.32,-0.95,0.12 -24.85,-0.97,0.12 -24.40,-0.99,0.12 -23.94,-1.03,0.12 -23.49,-1.09,0.12 -23.04,-1.16,0.12 -22.59,-1.24,0.12 -22.14,-1.33,0.12 -21.70,-1.44,0.12 -21.26,-1.56,0.12 -20.82,-1.70,0.12 -20.38,-1.84,0.12 -20.05,-1.97,0.12"/>
+        <lane id=":j11_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.45" width="3.50" shape="-29.40,-0.94 -27.29,-1.05 -26.58,-0.99 -26.11,-0.97 -25.65,-0.95 -25.32,-0.95 -24.85,-0.97 -24.40,-0.99 -23.94,-1.03 -23.49,-1.09 -23.04,-1.16 -22.59,-1.24 -22.14,-1.33 -21.70,-1.44 -21.26,-1.56 -20.82,-1.70 -20.38,-1.84 -20.08,-1.96"/>
     </edge>
     <edge id=":j12_0" function="internal">
         <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.53" shape="36.54,5.13 34.90,5.01 33.77,4.92 32.64,4.96 31.03,5.21"/>
@@ -85,10 +85,10 @@
         <lane id=":j7_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.50" shape="4.56,-31.36,0.06 4.75,-34.36,0.06"/>
     </edge>
     <edge id=":j9_0" function="internal">
-        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.25" width="2.98" shape="3.66,26.86,0.14 3.33,27.57,0.14 3.13,28.01,0.14 2.93,28.46,0.14 2.73,28.91,0.13 2.54,29.37,0.13 2.35,29.82,0.13 2.16,30.28,0.13 1.98,30.73,0.13 1.80,31.19,0.13 1.63,31.65,0.13 1.46,32.12,0.13 1.29,32.58,0.13 1.13,33.05,0.13 1.01,33.42,0.13 0.83,33.99,0.13 0.69,34.46,0.13 0.55,34.93,0.13 0.42,35.41,0.13 -0.12,37.44,0.13"/>
+        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.25" width="2.98" shape="3.66,26.87 3.33,27.57 3.13,28.01 2.93,28.46 2.73,28.91 2.54,29.37 2.35,29.82 2.16,30.28 1.98,30.73 1.80,31.19 1.63,31.65 1.46,32.12 1.29,32.58 1.13,33.05 0.98,33.51 0.83,33.99 0.69,34.46 0.55,34.93 0.42,35.41 -0.12,37.44"/>
     </edge>
     <edge id=":j9_1" function="internal">
-        <lane id=":j9_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.08" width="3.96" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.06,26.67,0.14"/>
+        <lane id=":j9_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.08" width="3.96" shape="-3.25,36.60 -2.71,34.57 -2.61,34.19 -2.54,33.93 -2.43,33.47 -2.34,33.01 -2.25,32.56 -2.17,32.10 -2.11,31.64 -2.05,31.18 -2.01,30.71 -1.98,30.25 -1.95,29.79 -1.94,29.32 -1.94,28.86 -1.94,28.40 -1.96,27.93 -1.99,27.47 -2.02,27.01 -2.06,26.67"/>
     </edge>
     <edge id=":ring0_0" function="internal">
         <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.79" width="4.00" shape="27.82,6.53 25.33,8.03 23.62,9.11 22.15,10.43 20.34,12.67"/>
@@ -314,16 +314,16 @@
     </junction>
 
     <connection from="e0r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e10r" to="e4r" fromLane="0" toLane="0" shape="-29.39,-1.16,0.12 -27.29,-1.05,0.12 -26.58,-0.99,0.12 -26.11,-0.97,0.12 -25.65,-0.95,0.12 -25.32,-0.95,0.12 -24.85,-0.97,0.12 -24.40,-0.99,0.12 -23.94,-1.03,0.12 -23.49,-1.09,0.12 -23.04,-1.16,0.12 -22.59,-1.24,0.12 -22.14,-1.33,0.12 -21.70,-1.44,0.12 -21.26,-1.56,0.12 -20.82,-1.70,0.12 -20.38,-1.84,0.12 -20.05,-1.97,0.12" via=":j11_1_0" dir="s" state="M"/>
-    <connection from="e11" to="e24" fromLane="0" toLane="0" shape="2.85,-22.48,0.07 2.88,-22.56,0.07 3.06,-23.00,0.06 3.22,-23.42,0.06 3.37,-23.84,0.06 3.51,-24.27,0.06 3.64,-24.71,0.06 3.76,-25.14,0.06 3.88,-25.58,0.06 3.98,-26.03,0.06 4.05,-26.35,0.06 4.07,-26.46,0.06 4.16,-26.92,0.06 4.23,-27.38,0.06 4.36,-28.32,0.06 4.40,-28.88,0.06 4.50,-30.41,0.06" via=":j10_1_0" dir="s" state="M"/>
-    <connection from="e12" to="e0r" fromLane="0" toLane="0" shape="-3.25,36.60,0.13 -2.71,34.57,0.13 -2.61,34.19,0.13 -2.54,33.93,0.13 -2.43,33.47,0.13 -2.34,33.01,0.13 -2.25,32.56,0.13 -2.17,32.10,0.13 -2.11,31.64,0.13 -2.05,31.18,0.13 -2.01,30.71,0.13 -1.98,30.25,0.13 -1.95,29.79,0.13 -1.94,29.32,0.13 -1.94,28.86,0.13 -1.94,28.40,0.13 -1.96,27.93,0.14 -1.99,27.47,0.14 -2.02,27.01,0.14 -2.07,26.55,0.14 -2.13,26.07,0.14" via=":j9_1_0" dir="s" state="M"/>
+    <connection from="e10r" to="e4r" fromLane="0" toLane="0" shape="-29.40,-0.94 -27.29,-1.05 -26.58,-0.99 -26.11,-0.97 -25.65,-0.95 -25.32,-0.95 -24.85,-0.97 -24.40,-0.99 -23.94,-1.03 -23.49,-1.09 -23.04,-1.16 -22.59,-1.24 -22.14,-1.33 -21.70,-1.44 -21.26,-1.56 -20.82,-1.70 -20.38,-1.84 -20.08,-1.96" via=":j11_1_0" dir="s" state="M"/>
+    <connection from="e11" to="e24" fromLane="0" toLane="0" shape="2.84,-22.48 2.88,-22.56 3.06,-23.00 3.22,-23.42 3.37,-23.84 3.51,-24.27 3.64,-24.71 3.76,-25.14 3.88,-25.58 3.98,-26.03 4.05,-26.35 4.07,-26.46 4.16,-26.92 4.23,-27.38 4.36,-28.32 4.40,-28.88 4.50,-30.41" via=":j10_1_0" dir="s" state="M"/>
+    <connection from="e12" to="e0r" fromLane="0" toLane="0" shape="-3.25,36.60 -2.71,34.57 -2.61,34.19 -2.54,33.93 -2.43,33.47 -2.34,33.01 -2.25,32.56 -2.17,32.10 -2.11,31.64 -2.05,31.18 -2.01,30.71 -1.98,30.25 -1.95,29.79 -1.94,29.32 -1.94,28.86 -1.94,28.40 -1.96,27.93 -1.99,27.47 -2.02,27.01 -2.07,26.55 -2.13,26.07 -2.06,26.67" via=":j9_1_0" dir="s" state="M"/>
     <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
     <connection from="e20" to="e20_to_e5r_0" fromLane="0" toLane="0" via=":j12_0_0" dir="r" state="M"/>
     <connection from="e20_to_e5r_0" to="e5r_0" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e20r" to="e8r" fromLane="0" toLane="0" via=":j5_1_0" dir="s" state="M"/>
-    <connection from="e23" to="e12r" fromLane="0" toLane="0" shape="3.66,26.86,0.14 3.33,27.57,0.14 3.13,28.01,0.14 2.93,28.46,0.14 2.73,28.91,0.13 2.54,29.37,0.13 2.35,29.82,0.13 2.16,30.28,0.13 1.98,30.73,0.13 1.80,31.19,0.13 1.63,31.65,0.13 1.46,32.12,0.13 1.29,32.58,0.13 1.13,33.05,0.13 1.01,33.42,0.13 0.98,33.51,0.13 0.83,33.99,0.13 0.69,34.46,0.13 0.55,34.93,0.13 0.42,35.41,0.13 -0.12,37.43,0.13" via=":j9_0_0" dir="s" state="M"/>
+    <connection from="e23" to="e12r" fromLane="0" toLane="0" shape="3.66,26.87 3.33,27.57 3.13,28.01 2.93,28.46 2.73,28.91 2.54,29.37 2.35,29.82 2.16,30.28 1.98,30.73 1.80,31.19 1.63,31.65 1.46,32.12 1.29,32.58 1.13,33.05 1.01,33.42 0.98,33.51 0.83,33.99 0.69,34.46 0.55,34.93 0.42,35.41 -0.12,37.44" via=":j9_0_0" dir="s" state="M"/>
     <connection from="e24" to="e17" fromLane="0" toLane="0" via=":j7_1_0" dir="s" state="M"/>
-    <connection from="e24r" to="e25r" fromLane="0" toLane="0" shape="7.87,-30.19,0.06 7.81,-28.65,0.06 7.78,-28.09,0.06 7.72,-27.20,0.06 7.70,-26.75,0.06 7.70,-26.30,0.06 7.71,-26.14,0.06 7.72,-25.88,0.06 7.75,-25.44,0.06 7.81,-25.00,0.06 7.88,-24.57,0.06 7.96,-24.14,0.06 8.07,-23.72,0.06 8.19,-23.30,0.06 8.32,-22.88,0.06 8.48,-22.45,0.06 8.52,-22.37,0.06" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e24r" to="e25r" fromLane="0" toLane="0" shape="7.82,-30.20 7.81,-28.65 7.78,-28.09 7.72,-27.20 7.70,-26.75 7.70,-26.30 7.71,-26.14 7.72,-25.88 7.75,-25.44 7.81,-25.00 7.88,-24.57 7.96,-24.14 8.07,-23.72 8.19,-23.30 8.32,-22.88 8.48,-22.45 8.52,-22.38" via=":j10_0_0" dir="s" state="M"/>
     <connection from="e25r" to="ring6_7" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e26" to="e6" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
     <connection from="e4r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
@@ -333,7 +333,7 @@
     <connection from="e6r" to="e26r" fromLane="0" toLane="0" via=":j2_1_0" dir="s" state="M"/>
     <connection from="e8" to="e20" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
     <connection from="e8r" to="e6r" fromLane="0" toLane="0" via=":j4_1_0" dir="s" state="M"/>
-    <connection from="e9" to="e10" fromLane="0" toLane="0" shape="-19.85,3.62,0.12 -20.32,3.49,0.12 -20.79,3.36,0.12 -21.26,3.24,0.12 -21.73,3.13,0.12 -22.20,3.02,0.12 -22.68,2.91,0.12 -23.15,2.82,0.12 -23.63,2.72,0.12 -24.11,2.64,0.12 -24.59,2.56,0.12 -25.07,2.49,0.12 -25.46,2.44,0.12 -25.54,2.43,0.12 -26.03,2.37,0.12 -26.52,2.32,0.12 -27.00,2.28,0.12 -27.49,2.25,0.12 -29.58,2.12,0.12" via=":j11_0_0" dir="s" state="M"/>
+    <connection from="e9" to="e10" fromLane="0" toLane="0" shape="-22.05,3.21 -19.85,3.62 -20.32,3.49 -20.79,3.36 -21.26,3.24 -21.73,3.13 -22.20,3.02 -22.68,2.91 -23.15,2.82 -23.63,2.72 -24.11,2.64 -24.59,2.56 -25.07,2.49 -25.46,2.44 -25.54,2.43 -26.03,2.37 -26.52,2.32 -27.00,2.28 -27.49,2.25 -29.58,2.13" via=":j11_0_0" dir="s" state="M"/>
     <connection from="ring0_1" to="e23" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
     <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
     <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="s" state="M"/>

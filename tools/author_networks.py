@@ -351,6 +351,45 @@ def right_before_left(p: Plain) -> None:
 
 # --------------------------------------------------------------------------- driver
 
+DETACHED_SHAPE = 6.0  # [m] a custom connection shape whose end is farther from its lane is dropped
+
+
+def _fix_connection_shape(tag: str, net) -> str:
+    """One ``<connection .../>`` of a source, its custom shape made to run from the incoming
+    lane's end to the outgoing lane's start (see :func:`attach_connection_shapes`)."""
+    sh = re.search(r' shape="([^"]+)"', tag)
+    if not sh:
+        return tag
+    attr = dict(re.findall(r'(\w+)="([^"]*)"', tag))
+    end_in = np.asarray(net.getEdge(attr["from"]).getLanes()[int(attr["fromLane"])].getShape()[-1][:2])
+    start_out = np.asarray(net.getEdge(attr["to"]).getLanes()[int(attr["toLane"])].getShape()[0][:2])
+    pts = np.array([[float(v) for v in q.split(",")[:2]] for q in sh.group(1).split()])
+    fwd = (np.hypot(*(pts[0] - end_in)), np.hypot(*(pts[-1] - start_out)))
+    rev = (np.hypot(*(pts[-1] - end_in)), np.hypot(*(pts[0] - start_out)))
+    if sum(rev) < sum(fwd):
+        pts, fwd = pts[::-1], rev
+    if max(fwd) > DETACHED_SHAPE:
+        return tag.replace(sh.group(0), "")
+    body = pts[1:] if fwd[0] < 0.5 else pts
+    body = body[:-1] if fwd[1] < 0.5 else body
+    return tag.replace(sh.group(1), fmt_shape(np.vstack([end_in[None], body, start_out[None]])))
+
+
+def attach_connection_shapes(out_root: Path, name: str, tmp: Path) -> None:
+    """netconvert's plain output of an OpenDRIVE import gives some custom junction shapes
+    backwards (lanes left of a road's reference line) or detached from their lanes, which
+    makes vehicles jump metres. Build the sources once, then reverse backwards shapes, add
+    the exact lane ends, and drop shapes detached by more than ``DETACHED_SHAPE`` (netconvert
+    then computes that junction lane)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)))
+    con = out_root / name / f"{name}.con.xml"
+    text = re.sub(r"<connection [^>]*/>", lambda m: _fix_connection_shape(m.group(0), net),
+                  con.read_text(encoding="utf-8"))
+    con.write_text(text, encoding="utf-8")
+
+
 def author(name: str, out_root: Path, tmp: Path) -> Path:
     """Write ``out_root/NAME/NAME.{nod,edg,con}.xml`` for scenario ``name``."""
     ref_net, p = reference_plain(name, tmp)
@@ -375,6 +414,7 @@ def author(name: str, out_root: Path, tmp: Path) -> Path:
                 p.edges()[eid].set("speed", f"{RING_SPEED:.2f}")
     rename(p)
     p.write(out_root / name, name)
+    attach_connection_shapes(out_root, name, tmp)
     return out_root / name
 
 

@@ -64,3 +64,32 @@ def test_tracks_from_frames_and_target_filter():
     assert goals["car1"].goal_index == 1
     # bus: x = 25 - k, passes goal 2 (x=20) then goal 1 (x=10)
     assert goals["bus"].goal_index == 1 and goals["bus"].goal_time == pytest.approx(7.0)  # x = 11 at k = 14
+
+
+def test_gate_counts_a_crossing_off_the_goal_point_in_the_road_direction_only():
+    from experiments.labels import GoalGate
+
+    gate = GoalGate(np.array([10.0, -4.0]), np.array([10.0, 4.0]), np.array([1.0, 0.0]))
+    goals = np.array([[10.0, 0.0]])
+    xs = np.linspace(0.0, 20.0, 41)
+    east = np.column_stack([xs, np.full_like(xs, 2.5)])  # 2.5 m from the point: outside the 1.5 m circle
+    t = np.arange(len(xs)) * 0.1
+    assert true_goal(t, east, goals, 1.5) is None
+    g = true_goal(t, east, goals, 1.5, [gate])
+    assert g is not None and g.goal_index == 0 and g.goal_time == pytest.approx(t[np.argmax(xs >= 10.0)])
+    assert true_goal(t, east[::-1], goals, 1.5, [gate]) is None  # the other way: entering, not leaving
+
+
+def test_frankenburg_gates_lie_across_the_exit_roads():
+    from experiments.labels import goal_gates
+    from ogrit_sim.scenario import load_scenario
+    from recognizer.map import RoadMap
+
+    sc = load_scenario("frankenburg")
+    m = RoadMap.from_scenario(sc)
+    gates = goal_gates(m, sc)
+    centre = sc.goal_points.mean(axis=0)
+    for g, p in zip(gates, sc.goal_points):
+        assert g is not None
+        assert np.dot(g.direction, p - centre) > 0  # pointing away from the junction: an exit
+        assert 3.0 < np.hypot(*(g.b - g.a)) < 12.0

@@ -263,3 +263,25 @@ def test_fidelity_known_offset(tmp_path):
     assert f.ref_to_ours_median == pytest.approx(1.0, abs=1e-6) and f.ours_to_ref_p95 == pytest.approx(1.0, abs=1e-6)
     assert f.ref_samples == 121 and 118 <= f.our_samples <= 120  # ~60 m of lane inside the circle, every 0.5 m
     assert not f.within(0.5, 1.5) and f.within(1.0, 1.0)
+
+
+@pytest.mark.parametrize("name", PAPER_SCENARIOS)
+def test_custom_junction_shapes_run_from_the_incoming_to_the_outgoing_road(name):
+    """A connection shape given backwards puts vehicles metres off their lanes after the junction."""
+    import xml.etree.ElementTree as ET
+
+    import numpy as np
+    import sumolib
+
+    from ogrit_sim.paths import networks_dir
+
+    net = sumolib.net.readNet(str(networks_dir() / f"{name}.net.xml"))
+    root = ET.parse(networks_dir() / "src" / name / f"{name}.con.xml").getroot()
+    for c in root.iter("connection"):
+        if "shape" not in c.attrib:
+            continue
+        pts = np.array([[float(v) for v in p.split(",")[:2]] for p in c.attrib["shape"].split()])
+        end_in = np.array(net.getEdge(c.attrib["from"]).getLanes()[int(c.attrib["fromLane"])].getShape()[-1][:2])
+        start_out = np.array(net.getEdge(c.attrib["to"]).getLanes()[int(c.attrib["toLane"])].getShape()[0][:2])
+        assert np.hypot(*(pts[0] - end_in)) < 0.5 and np.hypot(*(pts[-1] - start_out)) < 0.5, \
+            f"{name}: connection {c.attrib['from']} -> {c.attrib['to']} has its shape backwards or detached"
