@@ -184,6 +184,8 @@ def _routes_cached(scenario: Scenario, mtime: float) -> dict[str, tuple[DemandRo
         for eid, key in hits.items():
             slot = found[eid].setdefault(key, [gi, 0.0])  # a route shared by two goals keeps the first
             slot[1] += max(float(priors[gi]), 1e-3)
+    if scenario.slip_road_goals:
+        _add_slip_roads(net, scenario, found, exit_objs)
     routes: dict[str, tuple[DemandRoute, ...]] = {}
     for eid, rs in found.items():
         if rs:
@@ -192,6 +194,63 @@ def _routes_cached(scenario: Scenario, mtime: float) -> dict[str, tuple[DemandRo
     if not routes:
         raise DemandError(f"scenario {scenario.name!r}: no entry of {scenario.network_path.name} reaches a goal")
     return routes
+
+
+def _path_avoiding(net, a, b, avoid: set[str]) -> list | None:
+    """Shortest edge path from edge ``a`` to edge ``b`` that uses none of the edges in ``avoid``."""
+    import heapq
+
+    best = {a.getID(): 0.0}
+    prev: dict[str, object] = {}
+    heap = [(0.0, a.getID(), a)]
+    while heap:
+        d, eid, e = heapq.heappop(heap)
+        if e is b:
+            path = [e]
+            while path[-1].getID() in prev:
+                path.append(prev[path[-1].getID()])
+            return path[::-1]
+        if d > best.get(eid, math.inf):
+            continue
+        for nxt in e.getOutgoing():
+            nid = nxt.getID()
+            if nid in avoid or not nxt.allows("passenger"):
+                continue
+            nd = d + e.getLength()
+            if nd < best.get(nid, math.inf):
+                best[nid], prev[nid] = nd, e
+                heapq.heappush(heap, (nd, nid, nxt))
+    return None
+
+
+def _add_slip_roads(net, scenario: Scenario, found: dict[str, dict[tuple[str, ...], list]],
+                    exits: list) -> None:
+    """Right-turners at a roundabout with slip roads rarely take the first exit through the
+    ring: where an entry's route to its first exit (the route through the ring with the
+    fewest ring edges, to a goal listed in ``slip_road_goals``) has a ring-free alternative
+    to the map's edge (the slip road), ``demand.slip_road_share`` of its drivers take that.
+    A slip-road route keeps the goal only if it passes the goal's edge (else goal None: such
+    vehicles are traffic and occluders, not targets)."""
+    ring = {e for r in net.getRoundabouts() for e in r.getEdges()}
+    if not ring:
+        return
+    share = float(scenario.demand.slip_road_share)
+    for eid, rs in found.items():
+        via_ring = [(sum(e in ring for e in key), key) for key, (gi, _) in rs.items()
+                    if gi in scenario.slip_road_goals and ring.intersection(key)]
+        if not via_ring:
+            continue
+        _, first_exit = min(via_ring)
+        alts = [p for p in (_path_avoiding(net, net.getEdge(eid), x, ring) for x in exits) if p]
+        if not alts:
+            continue
+        alt = min(alts, key=lambda p: sum(e.getLength() for e in p))
+        alt_key = tuple(e.getID() for e in alt)
+        if alt_key in rs:
+            continue
+        gi, w = rs[first_exit]
+        rs[first_exit][1] = w * (1.0 - share)
+        rs[alt_key] = [gi if first_exit[-1] in alt_key else None, w * share]
 
 
 def scenario_routes(scenario: Scenario) -> dict[str, tuple[DemandRoute, ...]]:

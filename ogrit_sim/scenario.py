@@ -113,6 +113,7 @@ class DemandConfig:
     impatience: float = 0.3
     lat_variation: float = 0.3  # [m] std of the lateral offset in the lane
     late_lane_change_share: float = 0.2  # fraction of drivers that change lane late
+    slip_road_share: float = 0.85  # of the drivers turning to a slip-road goal, those using the slip road
     speed_limit: float = 13.89  # [m/s]
     parked_vehicles: tuple[ParkedVehicle, ...] = ()
 

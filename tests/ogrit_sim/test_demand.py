@@ -173,3 +173,23 @@ def test_demand_flows_without_gridlock():
     assert r.ok and r.teleports == 0 and r.backlog == 0
     assert r.departed == r.loaded > 50
     assert r.arrived >= 0.9 * r.departed  # the rest are still driving at the end
+
+
+def test_neuweiler_right_turners_mostly_take_the_slip_roads():
+    import sumolib
+
+    sc = load_scenario("neuweiler")
+    net = sumolib.net.readNet(str(sc.network_path))
+    ring = {e for r in net.getRoundabouts() for e in r.getEdges()}
+    routes = scenario_routes(sc)
+    with_slip = 0
+    for entry, rs in routes.items():
+        slip = [r for r in rs if not ring.intersection(r.edges)]
+        if not slip:
+            continue
+        with_slip += 1
+        first_exit = min((r for r in rs if ring.intersection(r.edges)), key=lambda r: len(ring.intersection(r.edges)))
+        share = sc.demand.slip_road_share
+        assert slip[0].share == pytest.approx(share / (1 - share) * first_exit.share)
+        assert slip[0].goal is None  # leaves the map without passing a scenario goal: not a target
+    assert with_slip >= 2
