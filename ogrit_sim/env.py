@@ -12,7 +12,8 @@ visible vehicles in ``info["goals"]``.
 held for ``decision_period`` seconds (SUMO's safe-speed and right-of-way checks stay
 on, so the ego cannot drive into another vehicle).
 
-**Observation space** ``Box(-inf, inf, (max_vehicles + 1, 6), float32)``:
+**Observation space** ``Box(low, high, (max_vehicles + 1, 6), float32)`` with the bounds
+``[0, -100, -100, -1, -1, 0]`` to ``[1, 100, 100, 1, 1, 70]`` per row:
 
 ======  ====================================================================
 row 0   the ego: ``[1, 0, 0, cos h, sin h, speed]`` (h = heading [rad], speed [m/s])
@@ -64,6 +65,8 @@ from ogrit_sim.scenario import Scenario, load_scenario
 
 EGO_ID = "ego"
 N_FEATURES = 6
+OBS_RANGE = 100.0  # [m] the sensor range of the occlusion model: nothing farther is visible
+MAX_SPEED = 70.0  # [m/s]
 
 
 class GoalRecognitionEnv(gym.Env):
@@ -89,7 +92,9 @@ class GoalRecognitionEnv(gym.Env):
         self.model = model
         self.render_mode = render_mode
         self.action_space = spaces.Box(-4.0, 2.0, (1,), dtype=np.float32)
-        self.observation_space = spaces.Box(-np.inf, np.inf, (self.max_vehicles + 1, N_FEATURES), dtype=np.float32)
+        lo = np.tile(np.array([0.0, -OBS_RANGE, -OBS_RANGE, -1.0, -1.0, 0.0], np.float32), (self.max_vehicles + 1, 1))
+        hi = np.tile(np.array([1.0, OBS_RANGE, OBS_RANGE, 1.0, 1.0, MAX_SPEED], np.float32), (self.max_vehicles + 1, 1))
+        self.observation_space = spaces.Box(lo, hi, dtype=np.float32)
         self._sim = None
         self._frame = None
         self._occlusion = None
@@ -202,7 +207,7 @@ class GoalRecognitionEnv(gym.Env):
         dh = f.heading[rows] - h
         obs[1:1 + len(rows)] = np.column_stack([np.ones(len(rows)), c * dx + s * dy, -s * dx + c * dy,
                                                 np.cos(dh), np.sin(dh), f.speed[rows]])
-        return obs
+        return np.clip(obs, self.observation_space.low, self.observation_space.high)
 
     def _info(self, rewards: dict[str, float]) -> dict[str, Any]:
         f = self._frame

@@ -269,9 +269,12 @@ def _condition(est: "OcclusionAwareTree", node: int, decimals: int) -> str:
 def export_text(est: "OcclusionAwareTree", *, decimals: int = 3) -> str:
     """Indented text; right ("true", x > threshold) branch first, each edge with its weight.
 
-    >>> # doctest: +SKIP
+    >>> import numpy as np
+    >>> from recognizer.tree import OcclusionAwareTree
+    >>> x = np.r_[np.zeros(20), np.ones(20)][:, None]
+    >>> tree = OcclusionAwareTree(possibly_missing={}).fit(x, x[:, 0] > 0.5, feature_names=["a"])
     >>> print(export_text(tree))
-    a > 0.500  [L=0.500 n=40]
+    a > 0.500  [L=0.500 n=40 goal=20]
     |-- T x1.909: leaf L=0.955 n=20 goal=20
     |-- F x0.091: leaf L=0.045 n=20 goal=0
     """
