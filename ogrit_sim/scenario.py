@@ -296,8 +296,10 @@ def scenario_path(name_or_path: str | Path) -> Path:
     return cand
 
 
-def load_scenario(name_or_path: str | Path) -> Scenario:
-    """Load a scenario by name (``heckstrasse``) or from a ``.toml`` path."""
+def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
+    """Load a scenario by name (``heckstrasse``) or from a ``.toml`` path (a Scenario is returned as is)."""
+    if isinstance(name_or_path, Scenario):
+        return name_or_path
     path = scenario_path(name_or_path)
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
