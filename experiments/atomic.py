@@ -1,4 +1,4 @@
-"""Atomic file writes: write to a temporary file in the target folder, then ``os.replace``.
+"""Atomic writes for the experiments (on :mod:`ogrit_sim.atomic`), plus JSON output.
 
 A reader (or a resumed run) therefore sees either the old file or the complete new
 one, never a half-written file.
@@ -6,35 +6,19 @@ one, never a half-written file.
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
+
+from ogrit_sim.atomic import atomic_path as _atomic_path
+from ogrit_sim.atomic import write_text
 
 
-@contextlib.contextmanager
-def atomic_path(path: str | Path) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; on success it is renamed to ``path``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=path.name + ".", suffix=".tmp" + path.suffix, dir=path.parent)
-    os.close(fd)
-    try:
-        yield Path(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-
-
-def write_text(path: str | Path, text: str) -> Path:
-    """Write ``text`` (UTF-8) atomically to ``path``."""
-    with atomic_path(path) as tmp:
-        tmp.write_text(text, encoding="utf-8")
-    return Path(path)
+def atomic_path(path: str | Path):
+    """Temporary path beside ``path``, renamed to it on success (see :mod:`ogrit_sim.atomic`); the
+    temporary name keeps ``path``'s extension so that writers that infer the format still work."""
+    return _atomic_path(path, suffix=".tmp" + Path(path).suffix)
 
 
 def _clean(obj: Any) -> Any:
