@@ -282,18 +282,24 @@ def _build_polygon_table(src, key, t):
 
 
 def scenario_path(name_or_path: str | Path) -> Path:
-    """Resolve a scenario name (``heckstrasse``) or a path to a ``.toml`` file."""
+    """Resolve a scenario name (``heckstrasse``) or a path to a ``.toml`` file.
+
+    A bare name is looked up among the shipped scenarios even when the working folder
+    holds a file or folder of that name; anything with a suffix or a folder part is a path.
+    """
+    text = str(name_or_path)
     p = Path(name_or_path)
-    if p.suffix == ".toml" or p.exists():
-        if not p.exists():
-            raise ScenarioError(f"{p}: scenario file does not exist")
-        return p
-    cand = scenarios_dir() / f"{name_or_path}.toml"
-    if not cand.exists():
-        raise ScenarioError(
-            f"unknown scenario {str(name_or_path)!r}; known: {', '.join(scenario_names())}"
-        )
-    return cand
+    is_name = p.suffix == "" and p.name == text and text not in (".", "..")
+    if is_name:
+        cand = scenarios_dir() / f"{text}.toml"
+        if cand.is_file():
+            return cand
+        raise ScenarioError(f"unknown scenario {text!r}; known: {', '.join(scenario_names())}")
+    if not p.exists():
+        raise ScenarioError(f"{p}: scenario file does not exist")
+    if not p.is_file():
+        raise ScenarioError(f"{p}: is a folder, not a scenario file (.toml)")
+    return p
 
 
 def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:

@@ -62,3 +62,11 @@ def test_bad_toml_names_file(tmp_path):
     p.write_text("name = ")
     with pytest.raises(ScenarioError, match="bad.toml: not valid TOML"):
         load_scenario(p)
+
+
+def test_name_wins_over_a_folder_of_that_name(tmp_path, monkeypatch):
+    (tmp_path / "heckstrasse").mkdir()  # e.g. made by `ogrit-sim simulate heckstrasse --out heckstrasse`
+    monkeypatch.chdir(tmp_path)
+    assert load_scenario("heckstrasse").name == "heckstrasse"
+    with pytest.raises(ScenarioError, match="is a folder"):
+        load_scenario("./heckstrasse")
