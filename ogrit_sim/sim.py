@@ -44,6 +44,12 @@ from recognizer.frame import Frame
 
 DEFAULT_STEP_LENGTH = 0.04  # [s]: one frame of inD/rounD (25 Hz)
 DEFAULT_LATERAL_RESOLUTION = 0.8  # [m] sublane width when lateral variation is wanted
+# Deadlocks at SUMO's roundabout junctions (vehicles on the ring and at an entry waiting for
+# each other) are broken first by letting vehicles ignore a junction blocker that has stood
+# for 10 s, then by teleporting a vehicle stuck for 60 s (rdb6: 8 of 479 vehicles in 30 min,
+# the other scenarios none). Pass time_to_teleport=-1 to forbid teleports.
+DEFAULT_TIME_TO_TELEPORT = 60.0  # [s]
+IGNORE_JUNCTION_BLOCKER = 10.0  # [s]
 
 _VCLASS_TO_CLS = {"truck": "truck_bus", "trailer": "truck_bus", "bus": "truck_bus", "coach": "truck_bus",
                   "bicycle": "bicycle", "scooter": "bicycle", "pedestrian": "pedestrian"}  # others: car
@@ -116,12 +122,13 @@ def net_offset(net_file: str | Path) -> tuple[float, float]:
 
 def sumo_command(net_file: str | Path, *, seed: int, step_length: float = DEFAULT_STEP_LENGTH,
                  gui: bool = False, route_files: Sequence[str | Path] = (),
-                 additional_files: Sequence[str | Path] = (), time_to_teleport: float = -1,
+                 additional_files: Sequence[str | Path] = (), time_to_teleport: float = DEFAULT_TIME_TO_TELEPORT,
                  lateral_resolution: float | None = None, no_warnings: bool = False,
                  extra_args: Sequence[str] = ()) -> list[str]:
     """The SUMO command line (binary from :func:`ogrit_sim.sumo_home.sumo_binary`).
 
-    Always passes ``--seed``; ``--time-to-teleport -1`` disables teleports [s];
+    Always passes ``--seed``; ``time_to_teleport=-1`` disables teleports [s] (default
+    ``DEFAULT_TIME_TO_TELEPORT``, with ``--ignore-junction-blocker`` to break junction deadlocks);
     ``lateral_resolution`` [m] turns on the sublane model. SUMO writes no files.
     """
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
@@ -135,6 +142,8 @@ def sumo_command(net_file: str | Path, *, seed: int, step_length: float = DEFAUL
            "--seed", str(int(seed)), "--step-length", repr(float(step_length)),
            "--no-step-log", "true", "--duration-log.disable", "true",
            "--time-to-teleport", repr(float(time_to_teleport)), "--collision.action", "warn"]
+    if "--ignore-junction-blocker" not in extra_args:  # the caller's value wins
+        cmd += ["--ignore-junction-blocker", repr(IGNORE_JUNCTION_BLOCKER)]
     for p in route_files:
         if not Path(p).exists():
             raise FileNotFoundError(f"{p}: route file does not exist")
@@ -175,7 +184,8 @@ class Simulation:
         parked: add the scenario's parked vehicles to every frame with class ``parked``.
         lateral_resolution: sublane width [m]; ``"auto"`` = 0.8 m with a scenario whose demand
             has lateral variation, else off.
-        time_to_teleport: [s], -1 = never teleport.
+        time_to_teleport: [s] a vehicle stuck this long is teleported (default 60 s, see
+            ``DEFAULT_TIME_TO_TELEPORT``); -1 = never teleport.
         num_clients: TraCI only: total clients; this one gets order 1, others connect to :attr:`port`.
         label: TraCI connection label (default: unique per instance).
 
@@ -194,7 +204,8 @@ class Simulation:
                  backend: str = "libsumo", route_files: Sequence[str | Path] = (),
                  extra_args: Sequence[str] = (), label: str | None = None,
                  demand: float | None = None, rate: float | None = None, parked: bool = True,
-                 lateral_resolution: float | str | None = "auto", time_to_teleport: float = -1,
+                 lateral_resolution: float | str | None = "auto",
+                 time_to_teleport: float = DEFAULT_TIME_TO_TELEPORT,
                  no_warnings: bool = True, num_clients: int = 1, stream: str = "auto") -> None:
         if backend not in ("libsumo", "traci"):
             raise SimulationError(f"unknown backend {backend!r} (libsumo, traci)")

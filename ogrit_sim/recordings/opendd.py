@@ -29,7 +29,7 @@ COLUMNS = {"OBJID": "int", "CLASS": "str", "TIMESTAMP": "float", "UTM_X": "float
            "UTM_ANGLE": "float", "V": "float", "ACC": "float", "ACC_TAN": "float", "ACC_LAT": "float",
            "WIDTH": "float", "LENGTH": "float"}
 OPTIONAL = {"TRAILER_ID": "int"}
-MAX_GOAL_DISTANCE = 300.0  # [m] a position farther than this from every scenario goal is the wrong place
+MAX_GOAL_DISTANCE = 300.0  # [m] a take whose median position is farther than this from every goal is the wrong place
 _WRITE_CLASS = {"car": "Car", "truck_bus": "Heavy Vehicle", "bicycle": "Bicycle", "pedestrian": "Pedestrian"}
 _FILE_RE = re.compile(r"trajectories_(rdb\d+)_v3\.sqlite$")
 
@@ -100,14 +100,17 @@ def _is_number(v) -> bool:
 
 
 def _check_location(where: str, d: dict[str, np.ndarray], x: np.ndarray, y: np.ndarray, scenario) -> None:
+    """A take of another roundabout lies far from every goal of this one. Single rows may lie far
+    out on a long arm (rdb2 and rdb7 reach 400-600 m from their goals), so the test is on the
+    median position distance; the error names the first far row."""
     goals = scenario.goal_points
     dist = np.min(np.hypot(x[:, None] - goals[None, :, 0], y[:, None] - goals[None, :, 1]), axis=1)
-    bad = np.flatnonzero(dist > MAX_GOAL_DISTANCE)
-    if len(bad):
-        i = int(bad[0])
-        raise RecordingError(f"{where}: row {d['rowid'][i]}: position ({x[i]:.1f}, {y[i]:.1f}) m after subtracting "
-                             f"map_center_utm is {dist[i]:.0f} m from every goal of {scenario.name} "
-                             f"(limit {MAX_GOAL_DISTANCE:.0f} m): a recording of another roundabout?")
+    if not len(dist) or np.median(dist) <= MAX_GOAL_DISTANCE:
+        return
+    i = int(np.flatnonzero(dist > MAX_GOAL_DISTANCE)[0])
+    raise RecordingError(f"{where}: row {d['rowid'][i]}: position ({x[i]:.1f}, {y[i]:.1f}) m after subtracting "
+                         f"map_center_utm is {dist[i]:.0f} m from every goal of {scenario.name}, and half the "
+                         f"positions are farther than {MAX_GOAL_DISTANCE:.0f} m: a recording of another roundabout?")
 
 
 def read_opendd(path: Path, scenario=None, *, recording_id: str | None = None,

@@ -193,3 +193,19 @@ def test_neuweiler_right_turners_mostly_take_the_slip_roads():
         assert slip[0].share == pytest.approx(share / (1 - share) * first_exit.share)
         assert slip[0].goal is None  # leaves the map without passing a scenario goal: not a target
     assert with_slip >= 2
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_rdb6_ring_does_not_gridlock():
+    """With seed 1, rdb6's ring used to lock up for good after ~5 min (over 110 vehicles
+    standing); the bridge's default junction-blocker and teleport settings clear it."""
+    from ogrit_sim.sim import Simulation
+
+    with Simulation("rdb6", seed=1, demand=600.0) as sim:
+        stopped = []
+        for f in sim.frames(600.0):
+            if f.frame % 250 == 0:
+                moving = f.cls != "parked"
+                stopped.append(int((f.speed[moving] < 0.1).sum()))
+    assert max(stopped[-5:]) < 15, stopped

@@ -74,9 +74,13 @@ def test_command_line(tmp_path):
     cmd = sumo_command(net, seed=7, lateral_resolution=0.8, no_warnings=True)
     joined = " ".join(cmd)
     assert cmd[0].endswith("sumo") or cmd[0].endswith("sumo.exe")
-    for opt in ("--seed 7", "--step-length 0.04", "--no-step-log true", "--time-to-teleport -1.0",
-                "--collision.action warn", "--lateral-resolution 0.8", "--no-warnings true"):
+    for opt in ("--seed 7", "--step-length 0.04", "--no-step-log true", "--time-to-teleport 60.0",
+                "--collision.action warn", "--lateral-resolution 0.8", "--no-warnings true",
+                "--ignore-junction-blocker 10.0"):
         assert opt in joined
+    assert "--time-to-teleport -1.0" in " ".join(sumo_command(net, seed=1, time_to_teleport=-1))
+    own = sumo_command(net, seed=1, extra_args=("--ignore-junction-blocker", "3"))
+    assert own.count("--ignore-junction-blocker") == 1  # the caller's value wins
     assert "output" not in joined  # SUMO writes no files
     assert "--lateral-resolution" not in sumo_command(net, seed=1)
     with pytest.raises(SimulationError, match="seed"):
