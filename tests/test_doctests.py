@@ -5,7 +5,7 @@ import importlib
 
 import pytest
 
-PURE = ["recognizer.explain", "recognizer.goals", "recognizer.history", "recognizer.map", "recognizer.model",
+PURE = ["recognizer.explain", "recognizer.synthetic", "recognizer.goals", "recognizer.history", "recognizer.map", "recognizer.model",
         "recognizer.occlusion", "recognizer.pipeline", "recognizer.plotting", "recognizer.propositions",
         "recognizer.tree", "recognizer.tree_export", "recognizer.verify", "ogrit_sim.atomic", "ogrit_sim.demand",
         "ogrit_sim.scenario", "ogrit_sim.recordings", "experiments", "experiments.metrics"]

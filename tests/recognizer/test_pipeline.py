@@ -5,35 +5,21 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ogrit_sim.scenario import GOAL_TYPES, load_scenario
+from ogrit_sim.scenario import load_scenario
 from recognizer.features import FeatureExtractor
 from recognizer.frame import Frame
 from recognizer.goals import generate_goals
 from recognizer.map import RoadMap
-from recognizer.model import make_model
 from recognizer.occlusion import OcclusionDetector
 from recognizer.pipeline import STAGES, Recognizer, RecognizerError, build_samples
 from recognizer.samples import Samples
-from recognizer.schema import ALL_FEATURES, FEATURE_KIND, INDICATOR_FEATURES
+from recognizer.synthetic import synthetic_model as _synthetic_model
+from recognizer.schema import ALL_FEATURES, INDICATOR_FEATURES
 
 
 def synthetic_model(seed: int = 0):
     """OGRIT fitted on random samples whose true goal has a small angle_to_goal (seeded)."""
-    rng = np.random.default_rng(seed)
-    nq, k = 300, 3
-    n = nq * k
-    cols = {}
-    for f in ALL_FEATURES:
-        kind = FEATURE_KIND[f]
-        cols[f] = ((rng.random(n) < 0.4).astype(float) if kind == "binary" else
-                   rng.integers(0, 5, n).astype(float) if kind == "integer" else rng.normal(0, 10, n))
-    label = np.tile(np.arange(k), nq) == np.repeat(rng.integers(0, k, nq), k)
-    cols["angle_to_goal"] = np.where(label, rng.normal(0, 0.2, n), rng.normal(0, 1.5, n))
-    cols.update(sample_id=np.repeat(np.arange(nq), k), label=label, goal_type=rng.choice(GOAL_TYPES, n),
-                scenario=np.full(n, "synthetic"), recording=np.full(n, "0"), ego_id=np.full(n, "e"),
-                target_id=np.full(n, "t"), time=np.zeros(n), fraction=np.zeros(n),
-                goal_index=np.tile(np.arange(k), nq), goal_x=np.zeros(n), goal_y=np.zeros(n))
-    return make_model("ogrit").fit(Samples(cols))
+    return _synthetic_model(n_queries=300, seed=seed)
 
 
 class Capture:
