@@ -18,6 +18,7 @@ from __future__ import annotations
 import concurrent.futures as cf
 import functools
 import multiprocessing
+import dataclasses
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
@@ -44,10 +45,13 @@ class Traffic:
     warmup: float = 20.0
     seed: int = 0
     rate: float | None = None
+    replay: bool = False  # recorded traffic driven through SUMO (see RecordedSource)
 
     def __post_init__(self):
         if self.kind not in ("simulated", "recorded"):
             raise SourceError(f"unknown traffic {self.kind!r} (simulated, recorded)")
+        if self.replay and self.kind != "recorded":
+            raise SourceError("replay needs recorded traffic")
 
     def simulated(self, scenario: str, recording: str) -> SimulatedSource:
         return SimulatedSource(scenario, recording, simulation_seed(scenario, recording, self.seed),
@@ -113,7 +117,7 @@ def jobs_for(scenarios: Sequence, traffic: Traffic, out: Path, config: Extractio
                         raise SourceError(f"{sc.name}: recording {rid} ({part}) not found under {folder} "
                                           f"(expected {folder}/{sc.name}/{rid.zfill(2)}_tracks.csv or the "
                                           f"openDD trajectories_{sc.name}_v3.sqlite)")
-                    src = found
+                    src = dataclasses.replace(found, replay=traffic.replay)
                 lst.append(ExtractionJob(sc.name, rid, src, config))
             jobs[(sc.name, part)] = lst
     return jobs

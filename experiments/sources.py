@@ -101,6 +101,7 @@ class RecordedSource:
     scenario: str
     recording: str
     path: str
+    replay: bool = False  # drive the recording through SUMO and take the Frames from SUMO
 
     def files(self) -> list[Path]:
         p = Path(self.path)
@@ -116,7 +117,7 @@ class RecordedSource:
         if missing:
             raise SourceError(f"{self.scenario} recording {self.recording}: missing file(s) {', '.join(missing)}")
         return {"kind": "recorded", "scenario": self.scenario, "recording": self.recording,
-                "files": [file_fingerprint(f) for f in self.files()]}
+                "files": [file_fingerprint(f) for f in self.files()], "replay": self.replay}
 
     def read(self):
         """The :class:`ogrit_sim.recordings.Recording`."""
@@ -129,7 +130,15 @@ class RecordedSource:
         return read_recording(p, self.scenario, recording_id=rid)
 
     def frames(self) -> Iterator[Frame]:
-        return self.read().frames()
+        """The recording's Frames; with ``replay``, the same traffic driven through SUMO
+        (:class:`ogrit_sim.replay.Replayer`, keepRoute 2, pedestrians and bicycles dropped),
+        so positions, headings and lanes come from the simulator."""
+        if not self.replay:
+            return self.read().frames()
+        from ogrit_sim.replay import Replayer
+        from ogrit_sim.scenario import load_scenario
+
+        return Replayer(load_scenario(self.scenario), self.read(), vru="drop", check_lanes=False).frames()
 
 
 def _opendd_table(path: Path, recording: str) -> str:

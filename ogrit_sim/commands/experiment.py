@@ -50,6 +50,9 @@ def register(sub) -> None:
     p.add_argument("--recordings", type=Path, default=None,
                    help="folder of inD/rounD/openDD recordings (SCENARIO/NN_tracks.csv, ...); with --traffic "
                         "recorded and no folder, the project's recordings are simulated into OUT/recordings")
+    p.add_argument("--replay", action="store_true",
+                   help="with --traffic recorded: drive the recordings through SUMO (moveToXY every frame) "
+                        "and extract from the simulator's Frames")
     p.add_argument("--out", type=Path, required=True, help="output folder (results, cache, models)")
     p.add_argument("--jobs", type=_positive_int, default=_default_jobs(), help="parallel processes")
     p.add_argument("--seed", type=int, default=0, help="base seed of the simulations and the ego subsampling")
@@ -140,8 +143,10 @@ def _experiment(args) -> int:
         raise UserError("--recordings needs --traffic recorded")
     if args.recordings is not None and not args.recordings.is_dir():
         raise UserError(f"--recordings {args.recordings}: no such folder")
+    if args.replay and args.traffic != "recorded":
+        raise UserError("--replay needs --traffic recorded")
     traffic = Traffic(args.traffic, str(args.recordings) if args.recordings else None, args.duration,
-                      args.warmup, args.seed, args.rate)
+                      args.warmup, args.seed, args.rate, replay=args.replay)
     cfg = RunConfig(out=args.out, traffic=traffic,
                     extraction=ExtractionConfig(max_egos_per_step=args.max_egos, seed=args.seed),
                     n_jobs=args.jobs, max_recordings=args.max_recordings, models=_models(args.models),

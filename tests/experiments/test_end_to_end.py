@@ -55,3 +55,34 @@ def test_process_pool_gives_the_serial_result(tmp_path):
         assert len(a) == len(b) > 0
         for col in ("sample_id", "target_id", "time", "label", "speed", "path_to_goal_length"):
             assert (a[col] == b[col]).all(), col
+
+
+@pytest.mark.sumo
+def test_recorded_traffic_replayed_through_sumo_gives_the_same_samples(tmp_path):
+    """A recording written in the inD format, extracted from the files directly and from the
+    Frames SUMO streams while replaying it (moveToXY, exact positions): the same samples."""
+    import numpy as np
+
+    from experiments.extract import extract_samples
+    from experiments.sources import RecordedSource, SimulatedSource
+    from ogrit_sim.recordings import Recording, write_recording
+    from ogrit_sim.scenario import load_scenario
+    from recognizer.schema import ALL_FEATURES
+
+    sc = load_scenario("heckstrasse")
+    frames = list(SimulatedSource("heckstrasse", "30", seed=4, duration=100.0, warmup=20.0).frames())
+    write_recording(Recording.from_frames(frames, sc, "30"), tmp_path)
+    direct = extract_samples(sc, RecordedSource("heckstrasse", "30", str(tmp_path)).frames(), recording="30")
+    replayed = extract_samples(sc, RecordedSource("heckstrasse", "30", str(tmp_path), replay=True).frames(),
+                               recording="30")
+    assert len(direct) > 20
+    assert len(replayed) == len(direct)
+    np.testing.assert_array_equal(replayed["label"], direct["label"])
+    a, b = replayed.matrix(ALL_FEATURES), direct.matrix(ALL_FEATURES)
+    same = np.isclose(a, b, atol=1e-3)
+    # Replayed Frames carry SUMO's lane of each vehicle, files none (the map is asked instead):
+    # at junction boundaries that can change which vehicle counts as in front / oncoming.
+    lane_free = [ALL_FEATURES.index(f) for f in ("speed", "angle_in_lane", "angle_to_goal", "path_to_goal_length",
+                                                "heading_change_1s", "exit_number")]
+    assert same[:, lane_free].all()
+    assert same.mean() > 0.98
