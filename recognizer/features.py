@@ -373,8 +373,8 @@ class FeatureExtractor:
             near = far | (shapely.intersects(occlusion.region, polys) if not occlusion.region.is_empty else False)
             for lid in np.array(todo, dtype=object)[~near]:
                 cache[lid] = np.zeros(0, dtype=object)
-            for lid, poly in zip(np.array(todo, dtype=object)[near], polys[near]):
-                occ = occlusion.occluded_part(poly)
+            ids_near, polys_near = np.array(todo, dtype=object)[near], polys[near]
+            for lid, occ in zip(ids_near, occlusion.occluded_parts(polys_near)):
                 cache[lid] = shapely.get_parts(occ) if not occ.is_empty else np.zeros(0, dtype=object)
         return [cache[lid] for lid in lanes]
 

@@ -166,6 +166,20 @@ class OcclusionResult:
         it = iter(out)
         return [next(it) if k else np.zeros((0, 2)) for k in keep]
 
+    def occluded_parts(self, geoms: np.ndarray) -> np.ndarray:
+        """:meth:`occluded_part` of each geometry of an array (n,), as shapely array operations."""
+        geoms = np.asarray(geoms, dtype=object)
+        if not len(geoms):
+            return geoms
+        inside = (np.full(len(geoms), shapely.Polygon(), dtype=object) if self.region.is_empty
+                  else shapely.intersection(geoms, self.region))
+        far = np.array([not self.within_range(g) for g in geoms], dtype=bool)
+        out = inside.copy()
+        if far.any():
+            beyond = shapely.difference(geoms[far], self.disc)
+            out[far] = np.where(shapely.is_empty(inside[far]), beyond, shapely.union(inside[far], beyond))
+        return out
+
     def occluded_part(self, geom: shapely.Geometry) -> shapely.Geometry:
         """The occluded part of ``geom``: its part in the shadows plus its part beyond range."""
         if geom.is_empty:
