@@ -164,6 +164,11 @@ def _route_through(net, entry, goal_edge, exits) -> list | None:
 
 @functools.lru_cache(maxsize=32)
 def _routes_cached(scenario: Scenario, mtime: float) -> dict[str, tuple[DemandRoute, ...]]:
+    return _demand_cached(scenario, mtime)[0]
+
+
+@functools.lru_cache(maxsize=32)
+def _demand_cached(scenario: Scenario, mtime: float) -> tuple[dict[str, tuple[DemandRoute, ...]], dict[str, float]]:
     net = load_net(scenario)
     entries, exits = boundary_edges(net)
     if not entries or not exits:
@@ -184,8 +189,10 @@ def _routes_cached(scenario: Scenario, mtime: float) -> dict[str, tuple[DemandRo
         for eid, key in hits.items():
             slot = found[eid].setdefault(key, [gi, 0.0])  # a route shared by two goals keeps the first
             slot[1] += max(float(priors[gi]), 1e-3)
+    weights = {eid: 1.0 for eid, rs in found.items() if rs}  # relative arrival rate of each entry
     if scenario.slip_road_goals:
         _add_slip_roads(net, scenario, found, exit_objs)
+        weights.update(_add_slip_entries(net, scenario, found))
     routes: dict[str, tuple[DemandRoute, ...]] = {}
     for eid, rs in found.items():
         if rs:
@@ -193,7 +200,53 @@ def _routes_cached(scenario: Scenario, mtime: float) -> dict[str, tuple[DemandRo
             routes[eid] = tuple(DemandRoute(eid, k, gi, w / total) for k, (gi, w) in rs.items())
     if not routes:
         raise DemandError(f"scenario {scenario.name!r}: no entry of {scenario.network_path.name} reaches a goal")
-    return routes
+    return routes, weights
+
+
+def _ring_edges(net) -> set[str]:
+    return {e for r in net.getRoundabouts() for e in r.getEdges()}
+
+
+def _first_exit(rs: dict[tuple[str, ...], list], ring: set[str], goals) -> tuple[str, ...] | None:
+    """The route through the ring with the fewest ring edges to a goal listed in ``goals``."""
+    via_ring = [(sum(e in ring for e in key), key) for key, (gi, _) in rs.items()
+                if gi in goals and ring.intersection(key)]
+    return min(via_ring)[1] if via_ring else None
+
+
+def _add_slip_entries(net, scenario: Scenario, found: dict[str, dict[tuple[str, ...], list]]) -> dict[str, float]:
+    """Where the slip road to an entry's first exit is a road of its own that starts at the
+    map's edge (an entry that reaches no goal through the ring), ``slip_road_share`` of that
+    entry's first-exit drivers arrive on the slip road instead. Returns the changed entry
+    weights (relative arrival rates: the entry keeps ``1 - f``, the slip road gets ``f``)."""
+    ring = _ring_edges(net)
+    share = float(scenario.demand.slip_road_share)
+    weights: dict[str, float] = {}
+    idle = [e for e, rs in found.items() if not rs]
+    for eid, rs in list(found.items()):
+        first = _first_exit(rs, ring, scenario.slip_road_goals) if rs else None
+        if first is None or any(not ring.intersection(k) for k in rs):  # none, or it has its own slip road
+            continue
+        for other in idle:
+            alt = _path_avoiding(net, net.getEdge(other), net.getEdge(first[-1]), ring)
+            if alt is None or found[other]:
+                continue
+            gi, w = rs[first]
+            total = sum(v for _, v in rs.values())
+            moved = w * share / total  # fraction of the entry's drivers
+            rs[first][1] = w * (1.0 - share)
+            found[other][tuple(e.getID() for e in alt)] = [gi, 1.0]
+            weights[eid], weights[other] = 1.0 - moved, moved
+            break
+    return weights
+
+
+def entry_weights(scenario: Scenario) -> dict[str, float]:
+    """Relative arrival rate of each entry of :func:`scenario_routes` (1 for plain entries)."""
+    p = scenario.network_path
+    if not p.exists():
+        raise FileNotFoundError(f"{p}: network of scenario {scenario.name!r} does not exist")
+    return dict(_demand_cached(scenario, p.stat().st_mtime)[1])
 
 
 def _path_avoiding(net, a, b, avoid: set[str]) -> list | None:
@@ -314,16 +367,18 @@ def sample_vehicles(scenario: Scenario, *, duration: float, seed: int, rate: flo
     if not (duration >= 0 and math.isfinite(duration)):
         raise DemandError(f"scenario {scenario.name!r}: duration must be >= 0 s, got {duration!r}")
     routes = scenario_routes(scenario)
+    weights = entry_weights(scenario)
     flat = [r for e in sorted(routes) for r in routes[e]]
-    per_entry = rate / 3600.0 / len(routes)  # [veh/s]
+    per_entry = rate / 3600.0 / sum(weights.values())  # [veh/s] for an entry of weight 1
     rng = np.random.default_rng(seed)
     events: list[tuple[float, int, int]] = []
     for ei, entry in enumerate(sorted(routes)):
         idx = [i for i, r in enumerate(flat) if r.entry == entry]
         p = np.array([flat[i].share for i in idx])
         t = 0.0
-        while per_entry > 0:
-            t += float(rng.exponential(1.0 / per_entry))
+        entry_rate = per_entry * weights[entry]
+        while entry_rate > 0:
+            t += float(rng.exponential(1.0 / entry_rate))
             if t >= duration:
                 break
             events.append((round(t, 2), ei, int(idx[rng.choice(len(idx), p=p / p.sum())])))

@@ -176,23 +176,32 @@ def test_demand_flows_without_gridlock():
 
 
 def test_neuweiler_right_turners_mostly_take_the_slip_roads():
+    """Two kinds of slip road at Neuweiler: a branch off the entry road (e.g. west), and a road
+    of its own from the map's edge (e.g. east). Either way only 1 - slip_road_share of the
+    drivers bound for the first exit go through the ring."""
     import sumolib
+
+    from ogrit_sim.demand import entry_weights
 
     sc = load_scenario("neuweiler")
     net = sumolib.net.readNet(str(sc.network_path))
     ring = {e for r in net.getRoundabouts() for e in r.getEdges()}
-    routes = scenario_routes(sc)
-    with_slip = 0
+    routes, weights = scenario_routes(sc), entry_weights(sc)
+    share = sc.demand.slip_road_share
+    branch, own = 0, 0
     for entry, rs in routes.items():
         slip = [r for r in rs if not ring.intersection(r.edges)]
-        if not slip:
-            continue
-        with_slip += 1
-        first_exit = min((r for r in rs if ring.intersection(r.edges)), key=lambda r: len(ring.intersection(r.edges)))
-        share = sc.demand.slip_road_share
-        assert slip[0].share == pytest.approx(share / (1 - share) * first_exit.share)
-        assert slip[0].goal is None  # leaves the map without passing a scenario goal: not a target
-    assert with_slip >= 2
+        through = [r for r in rs if ring.intersection(r.edges)]
+        if slip and through:  # a branch: its drivers leave the map without passing a goal
+            branch += 1
+            first_exit = min(through, key=lambda r: len(ring.intersection(r.edges)))
+            assert slip[0].share == pytest.approx(share / (1 - share) * first_exit.share)
+            assert slip[0].goal is None and weights[entry] == 1.0
+        elif slip:  # a slip road of its own: a share of another entry's drivers arrive here
+            own += 1
+            assert len(rs) == 1 and 0.0 < weights[entry] < 1.0
+    assert branch == 2 and own == 2
+    assert sum(weights.values()) == pytest.approx(4.0)  # the four arms' traffic, redistributed
 
 
 @pytest.mark.sumo
