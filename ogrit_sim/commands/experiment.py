@@ -161,11 +161,16 @@ def _experiment(args) -> int:
         from experiments.speed import run_speed
 
         res = run_speed(cfg)
+    return _print_result(res, f"results in {args.out}")
+
+
+def _print_result(res: dict, last: str) -> int:
+    """The run's table, its expected-result checks, then ``last``."""
     print()
     print(res["table"])
     for line in res.get("checks", []):
         print(line)
-    print(f"\nresults in {args.out}")
+    print(f"\n{last}")
     return 0
 
 
@@ -175,9 +180,4 @@ def _demo(args) -> int:
     from experiments.runners import command_line
 
     res = run_demo(args.out, n_jobs=args.jobs, seed=args.seed, progress=not args.quiet, command=command_line())
-    print()
-    print(res["table"])
-    for line in res.get("checks", []):
-        print(line)
-    print(f"\n{res['seconds']:.0f} s; report: {args.out / 'report.md'}")
-    return 0
+    return _print_result(res, f"{res['seconds']:.0f} s; report: {args.out / 'report.md'}")
