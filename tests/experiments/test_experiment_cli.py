@@ -28,3 +28,14 @@ def test_unknown_model(tmp_path, capsys):
 def test_unknown_scenario(tmp_path, capsys):
     assert main(["experiment", "within", "--out", str(tmp_path), "--scenarios", "heckstrasse,atlantis"]) == 2
     assert "unknown scenario 'atlantis'" in capsys.readouterr().err
+
+
+def test_replay_needs_recorded_traffic(tmp_path, capsys):
+    from experiments.dataset import Traffic
+    from experiments.sources import SourceError
+    from ogrit_sim.cli import main
+
+    assert main(["experiment", "within", "--replay", "--out", str(tmp_path)]) == 2
+    assert "--replay needs --traffic recorded" in capsys.readouterr().err
+    with pytest.raises(SourceError, match="replay needs recorded traffic"):
+        Traffic("simulated", replay=True)
