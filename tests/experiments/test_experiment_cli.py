@@ -1,3 +1,5 @@
+import pytest
+
 from ogrit_sim.cli import main
 
 
