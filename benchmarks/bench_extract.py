@@ -17,7 +17,7 @@ import time
 
 from experiments.extract import DatasetExtractor, ExtractionConfig
 from experiments.sources import SimulatedSource, simulation_seed
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 
 
 def main() -> None:

@@ -14,7 +14,7 @@ import time
 
 import numpy as np
 
-from ogrit_sim.scenario import PAPER_SCENARIOS, load_scenario
+from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 from recognizer.goals import generate_goals
 from recognizer.map import RoadMap, _read_net
 

@@ -22,7 +22,7 @@ import time
 
 import numpy as np
 
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 from recognizer.frame import Frame
 from recognizer.map import RoadMap
 from recognizer.pipeline import STAGES, Recognizer

@@ -21,7 +21,7 @@ import numpy as np
 
 from ogrit_sim.recordings import Recording, Track, read_recording, write_recording
 from ogrit_sim.recordings.model import simulated_meta
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 
 
 def synthetic(scenario, minutes: float, vehicles: int, seed: int = 0) -> Recording:

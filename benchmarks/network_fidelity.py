@@ -30,8 +30,8 @@ def main(argv: list[str]) -> int:
 
     from ogrit_sim.netbuild import (fidelity, goal_lane_distances, import_opendrive, lane_crossings,
                                     route_exists, unmatched_crossings)
-    from ogrit_sim.paths import shared_reference_dir
-    from ogrit_sim.scenario import PAPER_SCENARIOS, load_scenario
+    from recognizer.paths import shared_reference_dir
+    from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 
     ref_dir = shared_reference_dir()
     if ref_dir is None:

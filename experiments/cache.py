@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 from typing import Any, Callable, Mapping, Protocol, Sequence
 
-from experiments.atomic import write_json
+from recognizer.atomic import write_json
 from recognizer.samples import Samples, SamplesError
 
 # Source files whose contents define the extracted samples; their hash is part of

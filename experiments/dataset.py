@@ -68,7 +68,7 @@ class ExtractionJob:
     config: ExtractionConfig = field(default_factory=ExtractionConfig)
 
     def inputs(self) -> dict[str, Any]:
-        from ogrit_sim.scenario import load_scenario
+        from recognizer.scenario import load_scenario
 
         sc = load_scenario(self.scenario)
         return {"scenario_file": _digest(sc.source), "network": _digest(str(sc.network_path)),
@@ -88,7 +88,7 @@ def _digest_cached(path: str, mtime_ns: int, size: int) -> str:
 
 def run_extraction(job: ExtractionJob) -> tuple[Samples, dict[str, Any]]:
     """Compute one job (module level: runs in spawned pool processes); (samples, {"stats": ...})."""
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     ex = DatasetExtractor(load_scenario(job.scenario), config=job.config)
     samples = ex.extract(job.source.frames(), job.recording)
@@ -148,7 +148,7 @@ def default_recordings_dir(out: Path) -> Path:
 def _write_simulated_recordings(scenario: str, sources: Sequence[SimulatedSource], folder: str) -> list[str]:
     """Simulate and write recordings of one scenario (sequential: openDD files hold every take)."""
     from ogrit_sim.recordings import Recording, write_recording
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     sc = load_scenario(scenario)
     written = []

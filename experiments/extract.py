@@ -341,7 +341,7 @@ def extract_samples(scenario, frames: Iterable[Frame], *, recording: str = "0",
                     config: ExtractionConfig = ExtractionConfig(), road_map=None) -> Samples:
     """Samples of one recording of ``scenario`` (a :class:`Scenario` or its name)."""
     if isinstance(scenario, str):
-        from ogrit_sim.scenario import load_scenario
+        from recognizer.scenario import load_scenario
 
         scenario = load_scenario(scenario)
     ex = DatasetExtractor(scenario, road_map=road_map, config=config)

@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Sequence
 
-from experiments.atomic import atomic_path
+from recognizer.atomic import atomic_path
 
 # Line style per model name: OGRIT solid, OGRIT-Oracle dashed, GRIT, baselines...
 MODEL_STYLE: dict[str, dict] = {

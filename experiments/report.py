@@ -10,7 +10,7 @@ import datetime as _dt
 from pathlib import Path
 from typing import Mapping, Sequence
 
-from experiments.atomic import write_text
+from recognizer.atomic import write_text
 from experiments.plots import model_style
 
 _COLUMNS = (("true_goal_prob", "P(true goal)"), ("accuracy", "accuracy"), ("entropy", "entropy"),

@@ -24,7 +24,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from experiments.atomic import write_json
+from recognizer.atomic import write_json
 from experiments.dataset import Traffic, build, generate_recordings, jobs_for, part_samples
 from experiments.extract import ExtractionConfig
 from experiments.plots import save_figure
@@ -70,7 +70,7 @@ def command_line() -> str:
 def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("train", "valid", "test")
               ) -> dict[tuple[str, str], Samples]:
     """Samples per (scenario, part), simulating / reading / extracting what is not cached."""
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     scs = [load_scenario(n) for n in names]
     if cfg.traffic.kind == "recorded" and not cfg.traffic.recordings:

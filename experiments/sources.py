@@ -58,7 +58,7 @@ class SimulatedSource:
                 "step_length": self.step_length}
 
     def frames(self) -> Iterator[Frame]:
-        from ogrit_sim.scenario import load_scenario
+        from recognizer.scenario import load_scenario
         from ogrit_sim.sim import Simulation
 
         sc = load_scenario(self.scenario)
@@ -136,7 +136,7 @@ class RecordedSource:
         if not self.replay:
             return self.read().frames()
         from ogrit_sim.replay import Replayer
-        from ogrit_sim.scenario import load_scenario
+        from recognizer.scenario import load_scenario
 
         return Replayer(load_scenario(self.scenario), self.read(), vru="drop", check_lanes=False).frames()
 

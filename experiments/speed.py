@@ -19,7 +19,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from experiments.atomic import write_json
+from recognizer.atomic import write_json
 from experiments.extract import sample_frame_indices
 from experiments.report import text_table
 
@@ -91,7 +91,7 @@ def run_speed(cfg) -> dict[str, Any]:
     """Time every model of ``cfg.models`` (trained by ``within``, trained first if missing)."""
     from experiments.dataset import jobs_for
     from experiments.runners import within_model
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     models = {name: within_model(cfg, name) for name in cfg.models}
     scs = [load_scenario(n) for n in cfg.scenarios]

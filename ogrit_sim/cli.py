@@ -45,7 +45,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _user_errors() -> tuple[type[BaseException], ...]:
     errs: list[type[BaseException]] = [UserError, FileNotFoundError]
-    from ogrit_sim.scenario import ScenarioError
+    from recognizer.scenario import ScenarioError
     from ogrit_sim.sumo_home import SumoNotFoundError
     from recognizer.samples import SamplesError
 

@@ -16,9 +16,9 @@ lane late (low ``lcStrategic``, high ``lcAssertive``), so the goal is not readab
 the lane alone (``lcPushy``/``lcImpatience`` keep sublane changers from deadlocking).
 Same seed -> byte-identical file. Parked vehicles (``DemandConfig.parked_vehicles``) are
 not SUMO vehicles: :class:`ogrit_sim.sim.Simulation` adds them to every Frame.
-:func:`check_flow` is the gridlock check (teleports, backlog, throughput).
+:func:`ogrit_sim.flow.check_flow` is the gridlock check (teleports, backlog, throughput).
 
->>> from ogrit_sim.scenario import load_scenario
+>>> from recognizer.scenario import load_scenario
 >>> routes = scenario_routes(load_scenario("heckstrasse"))
 >>> sorted({r.goal for rs in routes.values() for r in rs})
 [0, 1, 2]
@@ -35,8 +35,8 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from ogrit_sim.atomic import write_text
-from ogrit_sim.scenario import DemandConfig, Scenario, load_scenario
+from recognizer.atomic import write_text
+from recognizer.scenario import DemandConfig, Scenario, load_scenario
 
 BOUNDARY_TOLERANCE = 12.0  # [m] a dead-end node this close to the network's hull is an entry/exit
 GOAL_EDGE_RADIUS = 5.0  # [m] search radius for the edge of a goal point
@@ -455,59 +455,3 @@ def write_routes(scenario: Scenario | str, out_dir: str | Path, *, duration: flo
     out.mkdir(parents=True, exist_ok=True)
     path = out / f"{scenario.name}_{seed}.rou.xml"
     return write_text(path, text)
-
-
-# --------------------------------------------------------------------------- flow check
-
-@dataclass(frozen=True)
-class FlowReport:
-    """Outcome of :func:`check_flow`: counts over the run and derived rates."""
-
-    scenario: str
-    duration: float  # [s]
-    rate: float  # [veh/h] requested
-    loaded: int
-    departed: int
-    arrived: int
-    teleports: int
-    collisions: int
-    backlog: int  # vehicles due to depart but still waiting at the end
-    max_running: int
-
-    @property
-    def throughput(self) -> float:
-        """Arrivals per hour [veh/h]."""
-        return self.arrived / self.duration * 3600.0 if self.duration else 0.0
-
-    @property
-    def ok(self) -> bool:
-        """No teleports and at most 5 % (or 5 vehicles) of the loaded demand left waiting."""
-        return self.teleports == 0 and self.backlog <= max(5, 0.05 * self.loaded)
-
-
-def check_flow(scenario: Scenario | str, *, duration: float = 600.0, seed: int = 0, rate: float | None = None,
-               step_length: float = 0.04, time_to_teleport: float = 300.0, backend: str = "libsumo",
-               lateral_resolution: float | str | None = "auto") -> FlowReport:
-    """Simulate ``duration`` [s] of the scenario's demand and count what flows (gridlock check).
-
-    Uses SUMO's teleport detector (``time_to_teleport`` [s]): a jam makes vehicles teleport.
-    """
-    from ogrit_sim.sim import Simulation
-
-    sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-    rate = sc.demand.insertion_rate if rate is None else float(rate)
-    loaded = len(sample_vehicles(sc, duration=duration, seed=seed, rate=rate)[1])
-    n = dict(departed=0, arrived=0, teleports=0, collisions=0, max_running=0)
-    with Simulation(sc, seed=seed, step_length=step_length, demand=duration, rate=rate, parked=False,
-                    time_to_teleport=time_to_teleport, backend=backend,
-                    lateral_resolution=lateral_resolution) as sim:
-        api = sim.traci
-        for _ in range(int(round(duration / step_length))):
-            api.simulationStep()
-            n["departed"] += api.simulation.getDepartedNumber()
-            n["arrived"] += api.simulation.getArrivedNumber()
-            n["teleports"] += api.simulation.getStartingTeleportNumber()
-            n["collisions"] += api.simulation.getCollidingVehiclesNumber()
-            n["max_running"] = max(n["max_running"], api.vehicle.getIDCount())
-        backlog = loaded - n["departed"]
-    return FlowReport(sc.name, float(duration), rate, loaded, backlog=backlog, **n)

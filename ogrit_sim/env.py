@@ -32,7 +32,7 @@ on a route drawn from the scenario's demand routes (seeded by ``reset(seed=...)`
 **Episode end**: terminated when the ego leaves the network at the end of its route;
 truncated after ``max_episode_seconds`` of ego driving.
 
-**Arguments**: ``scenario`` (name or :class:`~ogrit_sim.scenario.Scenario`),
+**Arguments**: ``scenario`` (name or :class:`~recognizer.scenario.Scenario`),
 ``max_vehicles`` (rows of the observation), ``decision_period`` [s], ``warmup`` [s],
 ``max_episode_seconds`` [s], ``rate`` [veh/h] (default: the scenario's), ``model``
 (optional recognizer model), ``render_mode`` (``None`` or ``"rgb_array"``).
@@ -61,7 +61,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from ogrit_sim.scenario import Scenario, load_scenario
+from recognizer.scenario import Scenario, load_scenario
 
 EGO_ID = "ego"
 N_FEATURES = 6

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ogrit_sim.atomic import atomic_path
+from recognizer.atomic import atomic_path
 from ogrit_sim.sumo_home import sumo_binary
 
 #: netconvert options used for every scenario network.
@@ -73,7 +73,7 @@ class ImportResult:
 
 def source_dir(name: str, src_root: Path | None = None) -> Path:
     """Folder of a network's sources: ``networks/src/NAME`` by default."""
-    from ogrit_sim.paths import networks_dir
+    from recognizer.paths import networks_dir
 
     root = Path(src_root) if src_root is not None else networks_dir() / "src"
     return root / name
@@ -116,7 +116,7 @@ def build_network(name: str, *, src_root: Path | None = None, out_dir: Path | No
 
     The output is written atomically. Returns its path.
     """
-    from ogrit_sim.paths import networks_dir
+    from recognizer.paths import networks_dir
 
     files = source_files(name, src_root)
     out_dir = Path(out_dir) if out_dir is not None else networks_dir()

@@ -38,7 +38,7 @@ from typing import Any, Iterator, Sequence
 
 import numpy as np
 
-from ogrit_sim.scenario import Scenario, load_scenario
+from recognizer.scenario import Scenario, load_scenario
 from ogrit_sim.sumo_home import sumo_binary
 from recognizer.frame import Frame
 

@@ -105,7 +105,7 @@ class FeatureExtractor:
 
     Args:
         road_map: the scenario's :class:`~recognizer.map.RoadMap`.
-        scenario: the :class:`~ogrit_sim.scenario.Scenario` (for ``slip_road_goals``), or None.
+        scenario: the :class:`~recognizer.scenario.Scenario` (for ``slip_road_goals``), or None.
     """
 
     def __init__(self, road_map: RoadMap, scenario=None):

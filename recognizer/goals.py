@@ -28,7 +28,7 @@ centreline; the nearest such scenario goal wins.
 The search from a lane depends only on the lane (the map is static), so it is cached
 per lane; per vehicle only the projection on the start lanes is computed.
 
->>> from ogrit_sim.scenario import load_scenario
+>>> from recognizer.scenario import load_scenario
 >>> sc = load_scenario("heckstrasse")
 >>> goals = generate_goals(RoadMap.from_scenario(sc), 86.2, -56.4, 2.5, scenario=sc)
 >>> sorted((g.scenario_goal, g.type) for g in goals)

@@ -7,7 +7,8 @@ junction-internal lanes (``:J_0_0``): a normal lane's successors are the interna
 lanes it feeds, an internal lane's successor is the next internal lane or the normal
 lane after the junction. Lane changes stay within an edge (a *section*).
 
->>> m = RoadMap.from_scenario("heckstrasse")
+>>> from recognizer.scenario import load_scenario
+>>> m = RoadMap.from_scenario(load_scenario("heckstrasse"))
 >>> lane = m.locate(86.2, -56.4, 2.5)       # south-east arm, driving towards the junction
 >>> s, lateral, heading = m.project(lane, (86.2, -56.4))
 >>> round(lateral, 1), round(heading, 2), m.lane(lane).allows_cars
@@ -145,11 +146,10 @@ class RoadMap:
 
     @classmethod
     def from_scenario(cls, scenario) -> "RoadMap":
-        """Map of a :class:`~ogrit_sim.scenario.Scenario` (or a scenario name)."""
-        if isinstance(scenario, (str, os.PathLike)):
-            from ogrit_sim.scenario import load_scenario
-
-            scenario = load_scenario(scenario)
+        """Map of a :class:`~recognizer.scenario.Scenario` (its ``network_path``)."""
+        if not hasattr(scenario, "network_path"):
+            raise TypeError(f"RoadMap.from_scenario takes a Scenario (recognizer.scenario.load_scenario(name)), "
+                            f"got {type(scenario).__name__} {scenario!r}")
         return cls.from_net(scenario.network_path)
 
     def _read_junctions(self, net) -> None:

@@ -36,7 +36,7 @@ from typing import Any, ClassVar, Mapping, Sequence
 
 import numpy as np
 
-from ogrit_sim.atomic import write_text
+from recognizer.atomic import write_text
 from recognizer.explain import INDICATOR_MEANING, describe_condition, describe_path, feature_label  # noqa: F401
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, NEVER_MISSING, POSSIBLY_MISSING
@@ -71,12 +71,10 @@ class Posterior:
     uniform_fallback: np.ndarray  # (n_rows,) bool
 
 
-def scenario_priors(names: Sequence[str]) -> dict[str, tuple[float, ...]]:
-    """Goal priors of the named scenarios that give them (``Scenario.priors``)."""
-    from ogrit_sim.scenario import load_scenario
-
-    priors = {name: load_scenario(name).priors for name in names}
-    return {name: p for name, p in priors.items() if p is not None}
+def scenario_priors(scenarios: Sequence) -> dict[str, tuple[float, ...]]:
+    """Goal priors (``Scenario.priors``) of the given :class:`~recognizer.scenario.Scenario` objects that
+    give them, by scenario name."""
+    return {sc.name: sc.priors for sc in scenarios if sc.priors is not None}
 
 
 def _check_priors(priors: Mapping[str, Sequence[float]] | None) -> dict[str, tuple[float, ...]] | None:

@@ -83,7 +83,7 @@ class Recognizer:
     Args:
         model: a fitted :class:`~recognizer.model.GoalRecognitionModel`.
         road_map: the scenario's :class:`RoadMap`.
-        scenario: the :class:`~ogrit_sim.scenario.Scenario` (buildings, goals, name).
+        scenario: the :class:`~recognizer.scenario.Scenario` (buildings, goals, name).
         history_seconds: how much history to keep [s] (at least 1 s is needed).
         detector: an :class:`OcclusionDetector` (default: the scenario's buildings, 100 m range).
         scenario_goals_only: keep only generated goals matched to a scenario goal (one per

@@ -5,7 +5,7 @@ optionally generated goals.
 
 >>> from recognizer.map import RoadMap
 >>> from recognizer.plotting import save_map
->>> save_map(RoadMap.from_scenario("heckstrasse"), "/tmp/heck.png", scenario="heckstrasse")  # doctest: +SKIP
+>>> save_map(RoadMap.from_scenario(sc), "/tmp/heck.png", scenario=sc)  # doctest: +SKIP
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ogrit_sim.atomic import atomic_path
+from recognizer.atomic import atomic_path
 from recognizer.map import RoadMap
 
 NORMAL_COLOUR = "0.35"
@@ -46,17 +46,15 @@ def lane_polygons(road_map: RoadMap, lane_ids: Sequence[str]) -> list[np.ndarray
 def draw_map(road_map: RoadMap, ax=None, *, scenario=None, goals=None, centre_lines: bool = True):
     """Draw ``road_map`` on ``ax`` (a new figure when None); returns the axes.
 
-    ``scenario``: a Scenario (or name) whose buildings and goals are drawn;
+    ``scenario``: a :class:`~recognizer.scenario.Scenario` whose buildings and goals are drawn;
     ``goals``: generated :class:`~recognizer.goals.Goal` objects drawn as blue crosses.
     """
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection, PolyCollection
     from matplotlib.patches import Polygon
 
-    if isinstance(scenario, (str, os.PathLike)):
-        from ogrit_sim.scenario import load_scenario
-
-        scenario = load_scenario(scenario)
+    if scenario is not None and not hasattr(scenario, "buildings"):
+        raise TypeError(f"draw_map takes a Scenario, got {type(scenario).__name__} {scenario!r}")
     if ax is None:
         _, ax = plt.subplots(figsize=(10, 10))
     groups = {

@@ -33,7 +33,7 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from ogrit_sim.atomic import atomic_path
+from recognizer.atomic import atomic_path
 from recognizer.schema import ALL_FEATURES
 
 META_COLUMNS: dict[str, str] = {

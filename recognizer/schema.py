@@ -70,7 +70,7 @@ FEATURE_UNIT = MappingProxyType({
     "oncoming_vehicle_dist": "m", "oncoming_vehicle_speed": "m/s",
 })
 
-# The goal types a scenario's goals may have (``ogrit_sim.scenario`` re-exports this).
+# The goal types a scenario's goals may have (``recognizer.scenario`` re-exports this).
 GOAL_TYPES: tuple[str, ...] = (
     "straight-on",
     "cross-road",

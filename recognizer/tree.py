@@ -53,84 +53,18 @@ nats); the split fraction includes the class weights.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 from typing import Any, Mapping, NamedTuple, Sequence
 
 import numpy as np
 
-from recognizer.tree_export import (as_labels, as_matrix, as_weights, check_names, check_values, export_dot,
-                                    export_text, plot_tree, resolve_allowed, resolve_missing,
-                                    tree_from_dict, tree_to_dict)
+from recognizer.tree_arrays import (ARRAYS_FLOAT, ARRAYS_INT, FORMAT, FORMAT_VERSION, LEAF, UNDEFINED,  # noqa: F401
+                                    TreeArrays, TreeError, as_labels, as_matrix, as_weights, check_names,
+                                    check_values, resolve_allowed, resolve_missing, fitted_arrays, tree_from_dict, tree_to_dict)
 
-__all__ = ["OcclusionAwareTree", "TreeArrays", "TreeError", "PathStep",
-           "export_text", "export_dot", "plot_tree"]
-
-FORMAT = "ogrit-sim/occlusion-aware-tree"
-FORMAT_VERSION = 1
-LEAF = -1          # children_* and feature at a leaf
-UNDEFINED = -2.0   # threshold at a leaf
 _EPS = 1e-12       # a split must decrease the cost by more than this
-_ARRAYS_INT = ("children_left", "children_right", "feature", "n_node_samples", "n_node_goal", "depth")
-_ARRAYS_FLOAT = ("threshold", "value", "impurity", "weighted_n_node_samples", "weighted_n_node_goal")
 
+__all__ = ["OcclusionAwareTree", "TreeArrays", "TreeError", "PathStep"]
 
-class TreeError(ValueError):
-    """Bad input to the tree learner (shapes, NaN, labels, params) or a corrupt tree dict."""
-
-
-@dataclass(frozen=True, eq=False)
-class TreeArrays:
-    """The fitted tree as parallel node arrays (node 0 is the root, pre-order).
-
-    ``children_left[n]`` is the child for ``x[feature[n]] <= threshold[n]`` (the paper's
-    "false" child), ``children_right[n]`` for ``x > threshold`` ("true"); both are -1 and
-    ``feature`` is -1 at a leaf. ``value`` is the node likelihood L_n, ``impurity`` the
-    entropy [bit] of L_n; ``n_node_samples`` / ``n_node_goal`` count training rows (all /
-    true goal), ``weighted_*`` the same with sample weights.
-    """
-
-    children_left: np.ndarray
-    children_right: np.ndarray
-    feature: np.ndarray
-    threshold: np.ndarray
-    value: np.ndarray
-    n_node_samples: np.ndarray
-    n_node_goal: np.ndarray
-    weighted_n_node_samples: np.ndarray
-    weighted_n_node_goal: np.ndarray
-    impurity: np.ndarray
-    depth: np.ndarray
-
-    @property
-    def node_count(self) -> int:
-        return int(self.feature.shape[0])
-
-    @property
-    def max_depth(self) -> int:
-        return int(self.depth.max())
-
-    @property
-    def is_leaf(self) -> np.ndarray:
-        return self.feature < 0
-
-    @cached_property
-    def parent(self) -> np.ndarray:
-        """Parent of each node (-1 for the root)."""
-        parent = np.full(self.node_count, -1, dtype=np.intp)
-        inner = np.flatnonzero(~self.is_leaf)
-        parent[self.children_left[inner]] = inner
-        parent[self.children_right[inner]] = inner
-        return parent
-
-    def edge_weight(self, node: int) -> float:
-        """``L_node / L_parent`` of the edge into ``node`` (1.0 for the root)."""
-        if not 0 <= node < self.node_count:
-            raise TreeError(f"node {node} is not in 0..{self.node_count - 1}")
-        p = self.parent[node]
-        return 1.0 if p < 0 else float(self.value[node] / self.value[p])
-
-
-# ---------------------------------------------------------------- likelihood
 @dataclass(frozen=True)
 class Weights:
     """Class weights and the Laplace pseudo-count of one training set."""
@@ -214,7 +148,7 @@ class _Grower:
         self.groups = {i: cs for i, cs in sorted(groups.items()) if cs}
         self.max_depth, self.msl = max_depth, min_samples_leaf
         self.ccp, self.lookahead = ccp_alpha, lookahead
-        self.cols: dict[str, list] = {k: [] for k in _ARRAYS_INT + _ARRAYS_FLOAT}
+        self.cols: dict[str, list] = {k: [] for k in ARRAYS_INT + ARRAYS_FLOAT}
 
     def _add(self, rows: np.ndarray, depth: int) -> int:
         c = self.cols
@@ -306,7 +240,7 @@ class _Grower:
             if c["children_left"][node] != LEAF:
                 stack += [c["children_right"][node], c["children_left"][node]]
         new = {old: i for i, old in enumerate(order)}
-        out = {k: np.asarray([c[k][o] for o in order], dtype=np.intp if k in _ARRAYS_INT else float)
+        out = {k: np.asarray([c[k][o] for o in order], dtype=np.intp if k in ARRAYS_INT else float)
                for k in c}
         for k in ("children_left", "children_right"):
             out[k] = np.asarray([new.get(int(x), LEAF) for x in out[k]], dtype=np.intp)
@@ -377,7 +311,7 @@ class OcclusionAwareTree:
             sample_weight: (n,) non-negative weights (e.g. scenario balancing); the
                 class weights are applied on top.
         """
-        self._check_params()
+        self.validate_params()
         names = check_names(feature_names)
         X = as_matrix(X, len(names), "X")
         n = X.shape[0]
@@ -405,7 +339,7 @@ class OcclusionAwareTree:
         self.alpha_ = weights.alpha
         return self
 
-    def _check_params(self) -> None:
+    def validate_params(self) -> None:
         def bad(name: str, why: str) -> TreeError:
             return TreeError(f"OcclusionAwareTree: {name}={getattr(self, name)!r} {why}")
         if not isinstance(self.max_depth, (int, np.integer)) or self.max_depth < 0:
@@ -420,10 +354,7 @@ class OcclusionAwareTree:
 
     # -------------------------------------------------------------- predict
     def _fitted(self) -> TreeArrays:
-        tree = getattr(self, "tree_", None)
-        if tree is None:
-            raise TreeError("this OcclusionAwareTree is not fitted yet; call fit() or from_dict()")
-        return tree
+        return fitted_arrays(self)
 
     def apply(self, X) -> np.ndarray:
         """Leaf index reached by each row of X (n, f) -> (n,) int.
@@ -476,7 +407,7 @@ class OcclusionAwareTree:
     # ------------------------------------------------------------ to / from
     def to_dict(self) -> dict[str, Any]:
         """Plain JSON-able dict: params, feature names and all node arrays."""
-        return tree_to_dict(self, FORMAT, FORMAT_VERSION, _ARRAYS_INT + _ARRAYS_FLOAT)
+        return tree_to_dict(self, FORMAT, FORMAT_VERSION, ARRAYS_INT + ARRAYS_FLOAT)
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> "OcclusionAwareTree":

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import pytest
 
-from ogrit_sim.paths import shared_reference_dir
+from recognizer.paths import shared_reference_dir
 
 
 @pytest.fixture(scope="session")

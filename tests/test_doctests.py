@@ -7,8 +7,8 @@ import pytest
 
 PURE = ["recognizer.explain", "recognizer.synthetic", "recognizer.goals", "recognizer.history", "recognizer.map", "recognizer.model",
         "recognizer.occlusion", "recognizer.pipeline", "recognizer.plotting", "recognizer.propositions",
-        "recognizer.tree", "recognizer.tree_export", "recognizer.verify", "ogrit_sim.atomic", "ogrit_sim.demand",
-        "ogrit_sim.scenario", "ogrit_sim.recordings", "experiments", "experiments.metrics"]
+        "recognizer.tree", "recognizer.tree_arrays", "recognizer.tree_export", "recognizer.verify", "recognizer.atomic", "ogrit_sim.demand",
+        "recognizer.scenario", "ogrit_sim.recordings", "experiments", "experiments.metrics"]
 WITH_SUMO = ["ogrit_sim.sim", "ogrit_sim.env", "ogrit_sim.replay"]
 
 

@@ -42,8 +42,8 @@ from pathlib import Path
 import numpy as np
 
 from ogrit_sim.netbuild import build_network, import_opendrive
-from ogrit_sim.paths import networks_dir, shared_reference_dir
-from ogrit_sim.scenario import PAPER_SCENARIOS, load_scenario
+from recognizer.paths import networks_dir, shared_reference_dir
+from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 from ogrit_sim.sumo_home import sumo_binary
 
 SPEED = 13.89  # [m/s] 50 km/h

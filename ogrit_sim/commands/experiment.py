@@ -101,7 +101,7 @@ def _models(text: str) -> tuple[str, ...]:
 
 def _scenarios(text: str | None) -> tuple[str, ...]:
     from experiments.runners import WITHIN_SCENARIOS
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     if text is None:
         return WITHIN_SCENARIOS

@@ -28,7 +28,7 @@ def _map(args) -> int:
     import matplotlib
 
     matplotlib.use("Agg")
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
     from recognizer.map import RoadMap
     from recognizer.plotting import save_map
 
@@ -50,7 +50,7 @@ def goals_as_dicts(goals) -> list[dict]:
 
 
 def _goals(args) -> int:
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
     from recognizer.goals import DEFAULT_MAX_DEPTH, generate_goals
     from recognizer.map import RoadMap
 

@@ -14,7 +14,8 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Iterator
 
-from ogrit_sim.atomic import atomic_path, write_text
+from recognizer.scenario import load_scenario
+from recognizer.atomic import atomic_path, write_text
 
 
 def register(sub) -> None:
@@ -90,7 +91,7 @@ def _train(args) -> int:
     if args.no_balance:
         params["balance_scenarios"] = False
     if args.scenario_priors:
-        params["priors"] = scenario_priors(sorted(set(samples["scenario"].tolist())))
+        params["priors"] = scenario_priors([load_scenario(n) for n in sorted(set(samples["scenario"].tolist()))])
     with _user_errors():
         start = time.perf_counter()
         model = make_model(args.model, **params).fit(samples)
@@ -139,7 +140,7 @@ def _explain(args) -> int:
 
 def _draw(args) -> int:
     from recognizer.model import ModelError, load_model
-    from recognizer.tree import export_dot, export_text, plot_tree
+    from recognizer.tree_export import export_dot, export_text, plot_tree
 
     model = load_model(args.model)
     out = Path(args.out)

@@ -12,7 +12,7 @@ def register(sub) -> None:
 
 
 def _list(args) -> int:
-    from ogrit_sim.scenario import load_scenario, scenario_names
+    from recognizer.scenario import load_scenario, scenario_names
 
     print(f"{'scenario':<12} {'dataset':<7} {'goals':>5} {'buildings':>9}  {'network':<20} split (train/valid/test)")
     for name in scenario_names():

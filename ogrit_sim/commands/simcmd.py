@@ -81,7 +81,7 @@ class _Progress:
 def _simulate(args: argparse.Namespace) -> int:
     from ogrit_sim.cli import UserError
     from ogrit_sim.recordings import OPENDD_FRAME_PERIOD, Recording, write_recording
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
     from ogrit_sim.sim import Simulation
 
     sc = load_scenario(args.scenario)

@@ -37,14 +37,14 @@ def read_recording(path: str | Path, scenario=None, *, recording_id: str | int |
                    detect_parked: bool = True) -> Recording:
     """Read a recording in any supported format (see the module docstring).
 
-    ``scenario`` (a :class:`~ogrit_sim.scenario.Scenario` or its name): when given, the
+    ``scenario`` (a :class:`~recognizer.scenario.Scenario` or its name): when given, the
     recording must be of that place (inD/rounD: locationId and lat/lon; openDD: positions
     near the goals). Without it, inD/rounD files are matched to a shipped scenario by
     lat/lon when possible, and openDD files by their name (``trajectories_rdbN_v3``).
     ``detect_parked``: flag vehicle tracks that never move as parked.
     """
     if isinstance(scenario, (str, Path)):
-        from ogrit_sim.scenario import load_scenario
+        from recognizer.scenario import load_scenario
 
         scenario = load_scenario(scenario)
     path = Path(path)

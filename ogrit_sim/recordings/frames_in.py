@@ -6,7 +6,7 @@ from typing import Iterable
 
 import numpy as np
 
-from ogrit_sim.recordings.model import TRACK_CLASSES, RecordingError, Track
+from ogrit_sim.recordings.track import TRACK_CLASSES, RecordingError, Track
 from recognizer.frame import Frame
 
 _FIELDS = ("x", "y", "heading", "speed", "acceleration", "length", "width")

@@ -78,7 +78,7 @@ def check_location(path: Path, meta: dict[str, Any], scenario) -> None:
 
 def _guess_scenario(meta: dict[str, Any]):
     """The shipped inD/rounD scenario at this lat/lon, or None."""
-    from ogrit_sim.scenario import load_scenario, scenario_names
+    from recognizer.scenario import load_scenario, scenario_names
 
     for name in scenario_names():
         s = load_scenario(name)

@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ogrit_sim.atomic import atomic_path
+from recognizer.atomic import atomic_path
 from ogrit_sim.recordings.model import (CLASS_MAP, OPENDD_FRAME_PERIOD, Recording, RecordingError, Track,
                                         looks_parked)
 from ogrit_sim.recordings.table import header_check
@@ -53,7 +53,7 @@ def _scenario_for(path: Path, scenario):
         m = _FILE_RE.search(path.name)
         if not m:
             raise RecordingError(f"{path}: cannot tell the roundabout from the file name; pass the scenario")
-        from ogrit_sim.scenario import load_scenario
+        from recognizer.scenario import load_scenario
 
         scenario = load_scenario(m.group(1))
     if scenario.dataset != "opendd" or scenario.frame.map_center_utm is None:

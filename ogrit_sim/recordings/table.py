@@ -16,7 +16,7 @@ import numpy as np
 import pyarrow as pa
 import pyarrow.csv as pacsv
 
-from ogrit_sim.atomic import atomic_path
+from recognizer.atomic import atomic_path
 from ogrit_sim.recordings.model import RecordingError
 
 _ARROW = {"int": pa.int64(), "float": pa.float64(), "str": pa.string()}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ogrit_sim.atomic import write_text
+from recognizer.atomic import write_text
 
 
 def register_replay(sub) -> argparse.ArgumentParser:
@@ -42,7 +42,7 @@ def register_replay(sub) -> argparse.ArgumentParser:
 def _replay(args) -> int:
     from ogrit_sim.recordings import read_recording
     from ogrit_sim.replay.replayer import EgoSpec, replay
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     rec = read_recording(args.recording, scenario, recording_id=args.take)

@@ -100,7 +100,7 @@ class Replayer:
     """Drive ``recording`` through SUMO on ``scenario``'s network; iterate :meth:`frames`.
 
     Args:
-        scenario: the :class:`~ogrit_sim.scenario.Scenario` the recording belongs to.
+        scenario: the :class:`~recognizer.scenario.Scenario` the recording belongs to.
         recording: a :class:`~ogrit_sim.recordings.Recording`.
         vru: ``"obstacles"`` or ``"drop"`` (pedestrians and bicycles).
         keep_route: 2 or 1 (see the module docstring).

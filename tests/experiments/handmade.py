@@ -4,7 +4,7 @@ a pedestrian."""
 
 import numpy as np
 
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 from recognizer.frame import Frame
 from recognizer.goals import generate_goals
 from recognizer.map import RoadMap

@@ -27,7 +27,7 @@ def test_within_on_one_short_episode_per_part_and_resume(tmp_path, monkeypatch):
     assert "pytest e2e" in report and "`seed=1`" in report and "| heckstrasse | OGRIT |" in report
     assert {p.name for p in (tmp_path / "models").iterdir()} == {"ogrit.json", "ogrit_oracle.json", "grit.json"}
     assert len(list((tmp_path / "cache" / "heckstrasse").glob("*.parquet"))) == 3
-    test_id = __import__("ogrit_sim.scenario", fromlist=["x"]).load_scenario("heckstrasse").split.test[0]
+    test_id = __import__("recognizer.scenario", fromlist=["x"]).load_scenario("heckstrasse").split.test[0]
     manifest = json.loads((tmp_path / "cache" / "heckstrasse" / f"{test_id}.json").read_text())
     assert manifest["stats"]["queries"] == doc["models"]["ogrit"]["n_samples"]
     assert manifest["inputs"]["source"]["kind"] == "simulated" and manifest["inputs"]["source"]["seed"] >= 0
@@ -42,7 +42,7 @@ def test_within_on_one_short_episode_per_part_and_resume(tmp_path, monkeypatch):
 
 @pytest.mark.sumo
 def test_process_pool_gives_the_serial_result(tmp_path):
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     sc = load_scenario("heckstrasse")
     traffic = Traffic("simulated", None, duration=25.0, warmup=10.0, seed=3)
@@ -66,7 +66,7 @@ def test_recorded_traffic_replayed_through_sumo_gives_the_same_samples(tmp_path)
     from experiments.extract import extract_samples
     from experiments.sources import RecordedSource, SimulatedSource
     from ogrit_sim.recordings import Recording, write_recording
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
     from recognizer.schema import ALL_FEATURES
 
     sc = load_scenario("heckstrasse")

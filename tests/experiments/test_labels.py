@@ -82,7 +82,7 @@ def test_gate_counts_a_crossing_off_the_goal_point_in_the_road_direction_only():
 
 def test_frankenburg_gates_lie_across_the_exit_roads():
     from experiments.labels import goal_gates
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
     from recognizer.map import RoadMap
 
     sc = load_scenario("frankenburg")

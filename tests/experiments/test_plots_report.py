@@ -2,7 +2,7 @@ import json
 
 import numpy as np
 
-from experiments.atomic import write_json
+from recognizer.atomic import write_json
 from experiments.metrics import scenario_metrics
 from experiments.plots import draw_figure, save_figure
 from experiments.report import overall_text, render_report, write_report

@@ -10,8 +10,9 @@ import warnings
 import numpy as np
 import pytest
 
-from ogrit_sim.demand import (DemandError, check_flow, sample_vehicles, scenario_routes, write_routes)
-from ogrit_sim.scenario import PAPER_SCENARIOS, ScenarioError, load_scenario
+from ogrit_sim.demand import DemandError, sample_vehicles, scenario_routes, write_routes
+from ogrit_sim.flow import check_flow
+from recognizer.scenario import PAPER_SCENARIOS, ScenarioError, load_scenario
 
 
 def _net(scenario):

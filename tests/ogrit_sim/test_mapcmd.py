@@ -10,6 +10,7 @@ import shapely
 
 from ogrit_sim.cli import main
 from recognizer.map import RoadMap
+from recognizer.scenario import load_scenario
 from recognizer.plotting import lane_polygons
 
 HECK_SE_IN = (86.2, -56.4, 2.50)  # heckstrasse, south-east arm towards the junction
@@ -56,7 +57,7 @@ def test_map_missing_folder_exit_2(tmp_path, capsys):
 
 
 def test_lane_polygon_area_is_length_times_width():
-    m = RoadMap.from_scenario("heckstrasse")
+    m = RoadMap.from_scenario(load_scenario("heckstrasse"))
     lid = m.locate(*HECK_SE_IN)
     lane = m.lane(lid)
     (poly,) = lane_polygons(m, [lid])

@@ -11,8 +11,8 @@ import pytest
 from ogrit_sim.netbuild import (DanglingLinkWarning, NetworkBuildError, build_network, fidelity,
                                 goal_lane_distances, import_opendrive, lane_crossings, lanes_near,
                                 roundabout_arms, route_exists, sample_lines, unmatched_crossings)
-from ogrit_sim.paths import networks_dir
-from ogrit_sim.scenario import PAPER_SCENARIOS, load_scenario
+from recognizer.paths import networks_dir
+from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 
 sumolib = pytest.importorskip("sumolib")
 ROUNDABOUTS = ("neuweiler", "rdb1", "rdb2", "rdb3", "rdb4", "rdb5", "rdb6", "rdb7")
@@ -273,7 +273,7 @@ def test_custom_junction_shapes_run_from_the_incoming_to_the_outgoing_road(name)
     import numpy as np
     import sumolib
 
-    from ogrit_sim.paths import networks_dir
+    from recognizer.paths import networks_dir
 
     net = sumolib.net.readNet(str(networks_dir() / f"{name}.net.xml"))
     root = ET.parse(networks_dir() / "src" / name / f"{name}.con.xml").getroot()

@@ -13,7 +13,7 @@ import pytest
 from ogrit_sim.recordings import Recording, RecordingError, read_recording, write_recording
 from ogrit_sim.recordings.ind import RECORDING_META, TRACKS, TRACKS_META
 from ogrit_sim.recordings.utm import latlon_to_utm
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 from recognizer.frame import Frame
 
 RATE = 25.0

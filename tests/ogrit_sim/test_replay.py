@@ -9,7 +9,7 @@ import pytest
 
 from ogrit_sim.recordings import Recording, read_recording, write_recording
 from ogrit_sim.replay import EgoSpec, Replayer, ReplayError, replay
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 from recognizer.frame import Frame
 
 pytestmark = pytest.mark.sumo

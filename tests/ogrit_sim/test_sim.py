@@ -9,7 +9,7 @@ import warnings
 import numpy as np
 import pytest
 
-from ogrit_sim.scenario import ParkedVehicle, ScenarioError, load_scenario
+from recognizer.scenario import ParkedVehicle, ScenarioError, load_scenario
 from ogrit_sim.sim import (Simulation, SimulationError, from_sumo_pose, net_offset, sumo_command,
                            to_sumo_pose, vclass_to_cls, wrap_angle)
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from ogrit_sim.cli import main
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 
 
 @pytest.mark.sumo

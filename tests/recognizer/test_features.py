@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 from recognizer.features import FeatureError, FeatureExtractor
 from recognizer.frame import Frame
 from recognizer.goals import generate_goals

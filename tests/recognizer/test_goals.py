@@ -11,7 +11,7 @@ import math
 
 import pytest
 
-from ogrit_sim.scenario import ScenarioGoal, load_scenario
+from recognizer.scenario import ScenarioGoal, load_scenario
 from recognizer.goals import (MATCH_ALONG, direction, generate_goals, match_scenario_goal,
                               roundabout_exit_number, search_lane)
 from recognizer.map import MapError, RoadMap
@@ -119,7 +119,7 @@ def test_roundabout_entries_reach_every_exit_in_order(name):
 
 
 def test_exit_number_is_zero_when_first_seen_in_the_ring():
-    m = RoadMap.from_scenario("neuweiler")
+    m = RoadMap.from_scenario(load_scenario("neuweiler"))
     (cx, cy), r = (80.8, -46.8), 21.0
     pose = (cx + r, cy, math.pi / 2)                      # on the ring, driving counter-clockwise
     goals = generate_goals(m, *pose)
@@ -129,7 +129,7 @@ def test_exit_number_is_zero_when_first_seen_in_the_ring():
 
 
 def test_off_network_raises():
-    m = RoadMap.from_scenario("heckstrasse")
+    m = RoadMap.from_scenario(load_scenario("heckstrasse"))
     with pytest.raises(MapError, match="off the network"):
         generate_goals(m, 500.0, 500.0, 0.0)
     with pytest.raises(MapError, match="off the network"):      # on a road, but driving sideways
@@ -170,7 +170,7 @@ def test_inside_junction_only_the_current_move():
 
 
 def test_past_the_junction_dead_end_goal():
-    m = RoadMap.from_scenario("heckstrasse")
+    m = RoadMap.from_scenario(load_scenario("heckstrasse"))
     goals = generate_goals(m, *HECK_WEST_OUT)
     assert [g.type for g in goals] == ["straight-on"]
     lane = m.lane(goals[0].lane_path[-1])
@@ -179,7 +179,7 @@ def test_past_the_junction_dead_end_goal():
 
 
 def test_goals_of_parallel_lanes_are_merged():
-    m = RoadMap.from_scenario("bendplatz")
+    m = RoadMap.from_scenario(load_scenario("bendplatz"))
     sc = load_scenario("bendplatz")
     for pose in entry_poses(m):
         goals = generate_goals(m, *pose, scenario=sc)
@@ -189,7 +189,7 @@ def test_goals_of_parallel_lanes_are_merged():
 
 
 def test_search_is_cached_per_lane():
-    m = RoadMap.from_scenario("heckstrasse")
+    m = RoadMap.from_scenario(load_scenario("heckstrasse"))
     lane = m.locate(*HECK_SE_IN)
     assert search_lane(m, lane) is search_lane(m, lane)
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 from recognizer.map import MapError, RoadMap, angle_diff
 
 # heckstrasse, west arm, driving towards the junction: a straight 50 m road.
@@ -22,7 +22,7 @@ RINGS = {"neuweiler": ((80.8, -46.8), 21.0), "rdb1": ((4.2, -1.8), 14.0)}
 
 @pytest.fixture(scope="module")
 def heck() -> RoadMap:
-    return RoadMap.from_scenario("heckstrasse")
+    return RoadMap.from_scenario(load_scenario("heckstrasse"))
 
 
 def test_cached_per_path(heck):
@@ -114,7 +114,7 @@ def test_successors_predecessors_consistent(heck):
 
 def test_neighbours_lie_left_and_right():
     for name in ("heckstrasse", "neuweiler"):
-        m = RoadMap.from_scenario(name)
+        m = RoadMap.from_scenario(load_scenario(name))
         seen = 0
         for lid in m.lane_ids:
             left = m.left_neighbour(lid)
@@ -151,7 +151,7 @@ def test_right_of_way_heckstrasse(heck):
 
 @pytest.mark.parametrize("name", sorted(RINGS))
 def test_roundabout_membership(name):
-    m = RoadMap.from_scenario(name)
+    m = RoadMap.from_scenario(load_scenario(name))
     (cx, cy), r = RINGS[name]
     for a in np.linspace(0, 2 * math.pi, 8, endpoint=False):
         p = (cx + r * math.cos(a), cy + r * math.sin(a))
@@ -167,13 +167,13 @@ def test_roundabout_membership(name):
 
 
 def test_roads_far_from_rings_are_not_roundabout():
-    m = RoadMap.from_scenario("neuweiler")
+    m = RoadMap.from_scenario(load_scenario("neuweiler"))
     (cx, cy), r = RINGS["neuweiler"]
     far = [lid for lid in m.lane_ids
            if np.hypot(*(m.lane(lid).shape - (cx, cy)).T).min() > r + 15]
     assert far and not any(m.in_roundabout(lid) for lid in far)
-    assert not any(RoadMap.from_scenario("heckstrasse").in_roundabout(lid)
-                   for lid in RoadMap.from_scenario("heckstrasse").lane_ids)
+    assert not any(RoadMap.from_scenario(load_scenario("heckstrasse")).in_roundabout(lid)
+                   for lid in RoadMap.from_scenario(load_scenario("heckstrasse")).lane_ids)
 
 
 @pytest.mark.parametrize("name", ["heckstrasse", "bendplatz", "neuweiler"])

@@ -154,7 +154,7 @@ def test_for_frame_pedestrians_are_not_obstacles_parked_cars_are():
 
 
 def test_scenario_buildings_hide_what_is_behind_them():
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     sc = load_scenario("heckstrasse")
     det = OcclusionDetector.from_scenario(sc)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ogrit_sim.scenario import load_scenario
+from recognizer.scenario import load_scenario
 from recognizer.features import FeatureExtractor
 from recognizer.frame import Frame
 from recognizer.goals import generate_goals

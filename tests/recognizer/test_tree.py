@@ -9,9 +9,8 @@ import math
 import numpy as np
 import pytest
 
-from recognizer.tree import (OcclusionAwareTree, TreeError, best_splits, export_dot, export_text,
-                             plot_tree)
-from recognizer.tree_export import node_kinds
+from recognizer.tree import OcclusionAwareTree, TreeError, best_splits
+from recognizer.tree_export import export_dot, export_text, node_kinds, plot_tree
 
 
 def H(p: float) -> float:

@@ -1,6 +1,6 @@
 import pytest
 
-from ogrit_sim.scenario import PAPER_SCENARIOS, ScenarioError, load_scenario, parse_scenario, scenario_names
+from recognizer.scenario import PAPER_SCENARIOS, ScenarioError, load_scenario, parse_scenario, scenario_names
 
 
 def test_all_paper_scenarios_load():

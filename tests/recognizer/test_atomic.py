@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from ogrit_sim.atomic import atomic_path, write_text
+from recognizer.atomic import atomic_path, write_text
 
 
 def test_write_text_creates_folders_and_replaces(tmp_path):

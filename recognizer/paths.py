@@ -2,7 +2,7 @@
 
 From a source checkout or an editable install they are the top-level ``networks/``
 and ``scenarios/`` folders of the repository; a built wheel carries copies under
-``ogrit_sim/_data/``. The environment variables ``OGRIT_SIM_NETWORKS`` and
+``recognizer/_data/``. The environment variables ``OGRIT_SIM_NETWORKS`` and
 ``OGRIT_SIM_SCENARIOS`` override both.
 """
 

@@ -25,8 +25,8 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-from ogrit_sim.paths import networks_dir, scenarios_dir
-from recognizer.schema import GOAL_TYPES  # noqa: F401  (re-exported: ogrit_sim.scenario.GOAL_TYPES)
+from recognizer.paths import networks_dir, scenarios_dir
+from recognizer.schema import GOAL_TYPES  # noqa: F401  (re-exported: recognizer.scenario.GOAL_TYPES)
 
 DATASET_KINDS = ("ind", "round", "opendd")
 
@@ -36,7 +36,7 @@ class ScenarioError(ValueError):
 
 
 @dataclass(frozen=True)
-class Frame:
+class CoordinateFrame:
     """Coordinate frame of the scenario's recordings and network.
 
     inD / rounD: local metres of the drone recording (y negative in the scene),
@@ -126,7 +126,7 @@ class Scenario:
     dataset: str
     network: str
     goal_threshold: float  # [m]
-    frame: Frame
+    frame: CoordinateFrame
     split: Split
     goals: tuple[ScenarioGoal, ...]
     buildings: tuple[tuple[tuple[float, float], ...], ...] = ()
@@ -250,7 +250,7 @@ def _utm(src, key, v):
 def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scenario:
     """Build a :class:`Scenario` from an already-parsed TOML/JSON mapping."""
     convert = {
-        "frame": lambda s, k, v: _build(Frame, s, k, v, {"map_center_utm": _utm}),
+        "frame": lambda s, k, v: _build(CoordinateFrame, s, k, v, {"map_center_utm": _utm}),
         "split": lambda s, k, v: _build(Split, s, k, v, {p: _str_tuple for p in ("train", "valid", "test")}),
         "goals": _list_of(ScenarioGoal, {"types": _goal_types}),
         "buildings": lambda s, k, v: tuple(

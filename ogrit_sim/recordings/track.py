@@ -1,0 +1,112 @@
+"""One road user's track in a recording (:class:`Track`), the classes and constants of the
+recording model, and :class:`RecordingError`.
+
+The bottom of :mod:`ogrit_sim.recordings`: :mod:`~ogrit_sim.recordings.model` (the
+:class:`~ogrit_sim.recordings.model.Recording`) and :mod:`~ogrit_sim.recordings.frames_in`
+(Frames to tracks) both build on it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+TRACK_CLASSES = ("car", "truck_bus", "bicycle", "pedestrian")
+VEHICLE_TRACK_CLASSES = ("car", "truck_bus")
+CLASS_MAP: dict[str, str] = {
+    # inD / rounD (lower case)
+    "car": "car", "truck_bus": "truck_bus", "truck": "truck_bus", "bus": "truck_bus",
+    "trailer": "truck_bus", "van": "truck_bus", "motorcycle": "car", "bicycle": "bicycle",
+    "pedestrian": "pedestrian",
+    # openDD
+    "Car": "car", "Medium Vehicle": "truck_bus", "Heavy Vehicle": "truck_bus", "Bus": "truck_bus",
+    "Trailer": "truck_bus", "Motorcycle": "car", "Bicycle": "bicycle", "Pedestrian": "pedestrian",
+}
+DATASETS = ("ind", "round", "opendd")
+PARKED_SPEED = 0.1  # [m/s]
+PARKED_DISPLACEMENT = 0.5  # [m]
+OPENDD_FRAME_PERIOD = 0.033366  # [s] frame = round(TIMESTAMP / period), as the OGRIT authors do
+
+TRACK_ARRAYS = ("frame", "x", "y", "heading", "vx", "vy", "ax", "ay",
+                "lon_velocity", "lat_velocity", "lon_acceleration", "lat_acceleration")
+
+
+class RecordingError(ValueError):
+    """A recording file is malformed or does not belong to the scenario (names file and row)."""
+
+
+@dataclass(eq=False)
+class Track:
+    """One road user's trajectory: per-frame arrays of equal length, frames strictly increasing.
+
+    ``frame`` int64; ``x, y`` box centre [m]; ``heading`` [rad]; ``vx, vy`` [m/s];
+    ``ax, ay`` [m/s^2]; ``lon_velocity, lat_velocity`` [m/s];
+    ``lon_acceleration, lat_acceleration`` [m/s^2]. ``width, length`` [m].
+    """
+
+    id: int
+    cls: str
+    width: float
+    length: float
+    frame: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    heading: np.ndarray
+    vx: np.ndarray
+    vy: np.ndarray
+    ax: np.ndarray
+    ay: np.ndarray
+    lon_velocity: np.ndarray
+    lat_velocity: np.ndarray
+    lon_acceleration: np.ndarray
+    lat_acceleration: np.ndarray
+    parked: bool = False
+    source_class: str = ""
+    name: str = ""  # the id the track had where it came from (e.g. the SUMO vehicle id)
+    trailer_id: int | None = None  # openDD TRAILER_ID (the track towing/towed by this one)
+
+    def __post_init__(self) -> None:
+        if self.cls not in TRACK_CLASSES:
+            raise RecordingError(f"track {self.id}: unknown class {self.cls!r} (known: {', '.join(TRACK_CLASSES)})")
+        self.frame = np.asarray(self.frame, dtype=np.int64)
+        n = len(self.frame)
+        for name in TRACK_ARRAYS[1:]:
+            a = np.asarray(getattr(self, name), dtype=float)
+            if a.shape != (n,):
+                raise RecordingError(f"track {self.id}: {name} has shape {a.shape}, frame has ({n},)")
+            setattr(self, name, a)
+        if n == 0:
+            raise RecordingError(f"track {self.id}: no frames")
+        if n > 1 and np.any(np.diff(self.frame) <= 0):
+            i = int(np.flatnonzero(np.diff(self.frame) <= 0)[0]) + 1
+            raise RecordingError(f"track {self.id}: frame {self.frame[i]} at index {i} does not increase "
+                                 f"(previous {self.frame[i - 1]})")
+
+    def __len__(self) -> int:
+        return len(self.frame)
+
+    @property
+    def speed(self) -> np.ndarray:
+        """Speed [m/s]: norm of (vx, vy)."""
+        return np.hypot(self.vx, self.vy)
+
+    @property
+    def initial_frame(self) -> int:
+        return int(self.frame[0])
+
+    @property
+    def final_frame(self) -> int:
+        return int(self.frame[-1])
+
+    @property
+    def is_vehicle(self) -> bool:
+        return self.cls in VEHICLE_TRACK_CLASSES
+
+
+def looks_parked(cls: str, x: np.ndarray, y: np.ndarray, vx: np.ndarray, vy: np.ndarray) -> bool:
+    """True for a vehicle track that never moves (see module docstring)."""
+    if cls not in VEHICLE_TRACK_CLASSES:
+        return False
+    moved = np.hypot(x - x[0], y - y[0]).max()
+    return bool(np.hypot(vx, vy).max() <= PARKED_SPEED and moved <= PARKED_DISPLACEMENT)
