@@ -19,7 +19,7 @@ import time
 
 import numpy as np
 
-from recognizer.baselines.lstm import LSTMModel, sequence_index
+from recognizer.models.lstm import LSTMModel, sequence_index
 from recognizer.samples import COLUMNS, Samples
 from recognizer.schema import ALL_FEATURES, FEATURE_KIND, POSSIBLY_MISSING
 

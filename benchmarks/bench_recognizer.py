@@ -128,7 +128,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     clock = time.process_time if args.cpu else time.perf_counter
     if args.model:
-        from recognizer.model import load_model
+        from recognizer.models import load_model
 
         model = load_model(args.model)
     else:

@@ -17,7 +17,7 @@ import time
 
 import numpy as np
 
-from recognizer.model import OGRIT
+from recognizer.models.ogrit import OGRIT
 from recognizer.samples import COLUMNS, Samples
 from recognizer.schema import ALL_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
 from recognizer.verify import PAPER_PROPOSITIONS, verify

@@ -185,7 +185,7 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
     train, valid = part_samples(train_data, "train"), part_samples(train_data, "valid")
     test = part_samples(test_data, "test")
     names = [m for m in cfg.models if m != "grit"]  # GRIT's per-scenario trees cannot transfer
-    models, sel = fit_models(names, train, valid, ogrit_params={"features": ("angle_to_goal",)}, log=cfg.log)
+    models, sel = fit_models(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}}, log=cfg.log)
     _save_models(models, cfg.out / "models")
     docs = evaluate(models, test, (CROSS_TEST,))
     notes = _traffic_notes(cfg) + ["OGRIT trained on angle_to_goal only (as in the paper); OGRIT-Oracle on every "
@@ -199,7 +199,7 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
 
 def within_model(cfg: RunConfig, name: str = "ogrit"):
     """The trained ``within`` model ``OUT/models/NAME.json``, training it first if missing."""
-    from recognizer.model import load_model
+    from recognizer.models import load_model
 
     path = cfg.out / "models" / f"{name}.json"
     if not path.exists():

@@ -1,34 +1,36 @@
 """Training with the paper's hyper-parameter selection, and evaluation per scenario.
 
-* OGRIT: one set of trees for all training scenarios; lambda (``ccp_alpha``) from the
-  grid {1e-3, 3e-4, 1e-4} chosen by the mean validation true-goal probability (mean of
-  the per-scenario means, so every scenario counts the same).
-* OGRIT-Oracle: the same hyper-parameters as the chosen OGRIT (as in the paper).
-* GRIT: per-scenario trees; lambda per scenario from :data:`GRIT_GRID` by that
-  scenario's validation true-goal probability.
-* any other registered model (``recognizer.model.make_model(name)``) is fitted with
-  its defaults.
+Each model declares its own search (:meth:`~recognizer.models.base.GoalRecognitionModel.search_space`);
+this module never switches on model names:
 
-Without validation samples the paper's values are used (OGRIT lambda = 1e-4, GRIT
+* a grid (OGRIT: lambda = ``ccp_alpha`` in {1e-3, 3e-4, 1e-4}) is searched by the mean
+  validation true-goal probability (mean of the per-scenario means, so every scenario counts
+  the same);
+* ``per_scenario`` (GRIT): the value is chosen per scenario on that scenario's validation queries;
+* ``share_from`` (OGRIT-Oracle): the parameters chosen for that model in the same run (as in
+  the paper), searched like a grid when that model is not trained;
+* no grid: the model's defaults. Models that monitor validation data themselves (the LSTM's
+  early stopping) get the validation samples in ``fit(train, valid=valid)``.
+
+Without validation samples the search space's defaults are used (OGRIT lambda = 1e-4, GRIT
 the authors' per-scenario values) and the selection says so.
 """
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
-from typing import Any, Mapping, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
 from experiments.metrics import query_metrics, scenario_metrics
+from recognizer.errors import OgritSimError
+from recognizer.models import make_model, model_class
 from recognizer.samples import Samples
 
-OGRIT_GRID = (1e-3, 3e-4, 1e-4)
-GRIT_GRID = (1e-2, 3e-3, 1e-3, 3e-4, 1e-4)
-PAPER_LAMBDA = 1e-4
 
-
-class TrainingError(ValueError):
+class TrainingError(OgritSimError, ValueError):
     """Training cannot run (no training samples for a model, unknown model, ...)."""
 
 
@@ -56,93 +58,109 @@ def mean_true_goal_prob(samples: Samples, probs: np.ndarray, scenarios: Sequence
     return float(np.mean(vals)) if vals else float("nan")
 
 
-def _make(name: str, **params):
-    from recognizer.model import make_model
-
-    return make_model(name, **params)
-
-
 def _check_train(name: str, train: Samples) -> None:
     if not len(train):
         raise TrainingError(f"{name}: no training samples (the training recordings gave no queries: "
                             "longer recordings or more traffic are needed)")
 
 
-def fit_ogrit(train: Samples, valid: Samples, *, name: str = "ogrit", grid: Sequence[float] = OGRIT_GRID,
-              params: Mapping[str, Any] | None = None):
-    """Fit OGRIT (or any model with ``ccp_alpha``) with lambda chosen on ``valid``; (model, Selection)."""
-    _check_train(name, train)
-    params = dict(params or {})
-    if not len(valid):
-        model = _make(name, **params, ccp_alpha=PAPER_LAMBDA).fit(train)
-        return model, Selection(name, {**params, "ccp_alpha": PAPER_LAMBDA}, {},
-                                "no validation samples: the paper's lambda = 1e-4")
-    best, scores = None, {}
-    for lam in grid:
-        model = _make(name, **params, ccp_alpha=lam).fit(train)
-        score = mean_true_goal_prob(valid, model.predict_proba(valid))
-        scores[repr(lam)] = score
-        if best is None or score > best[0] + 1e-12:
-            best = (score, lam, model)
-    return best[2], Selection(name, {**params, "ccp_alpha": best[1]}, scores, "chosen by validation true-goal prob")
+def _fit(name: str, params: Mapping[str, Any], train: Samples, valid: Samples):
+    return make_model(name, **params).fit(train, valid=valid if len(valid) else None)
 
 
-def fit_grit(train: Samples, valid: Samples, *, grid: Sequence[float] = GRIT_GRID,
+def _combinations(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
+    keys = list(grid)
+    return [dict(zip(keys, vals)) for vals in itertools.product(*(grid[k] for k in keys))]
+
+
+def _label(combo: Mapping[str, Any]) -> str:
+    return repr(next(iter(combo.values()))) if len(combo) == 1 else repr(dict(combo))
+
+
+def fit_grid(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Sequence[Any]] | None = None,
              params: Mapping[str, Any] | None = None):
-    """Fit GRIT with lambda chosen per scenario on ``valid``; (model, Selection)."""
-    from recognizer.model import GRIT_CCP_ALPHA, GRIT_DEFAULT_CCP_ALPHA
+    """Fit ``name`` with its search-space grid (or ``grid``) searched on ``valid``; (model, Selection)."""
+    _check_train(name, train)
+    space = model_class(name).search_space()
+    grid = dict(space.grid if grid is None else grid)
+    params = dict(params or {})
+    if not len(valid) or not grid:
+        chosen = {**params, **space.default} if grid else params
+        note = space.note if grid else "defaults"
+        return _fit(name, chosen, train, valid), Selection(name, chosen, {}, note)
+    best, scores = None, {}
+    for combo in _combinations(grid):
+        model = _fit(name, {**params, **combo}, train, valid)
+        score = mean_true_goal_prob(valid, model.predict_proba(valid))
+        scores[_label(combo)] = score
+        if best is None or score > best[0] + 1e-12:
+            best = (score, combo, model)
+    return best[2], Selection(name, {**params, **best[1]}, scores, "chosen by validation true-goal prob")
 
-    _check_train("grit", train)
+
+def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Sequence[Any]] | None = None,
+                     params: Mapping[str, Any] | None = None):
+    """Fit ``name`` with each grid parameter chosen per scenario on that scenario's validation
+    queries (the parameter becomes a dict scenario -> value); (model, Selection)."""
+    _check_train(name, train)
+    space = model_class(name).search_space()
+    grid = dict(space.grid if grid is None else grid)
     params = dict(params or {})
     scenarios = sorted(set(train["scenario"].tolist()))
-    chosen: dict[str, float] = {}
+    combos = _combinations(grid)
+    fitted = [(c, _fit(name, {**params, **c}, train, valid)) for c in combos] if len(valid) else []
+    chosen: dict[str, dict[str, Any]] = {k: {} for k in grid}
     scores: dict[str, dict[str, float]] = {sc: {} for sc in scenarios}
-    fitted = {lam: _make("grit", **params, ccp_alpha=lam).fit(train) for lam in grid} if len(valid) else {}
     for sc in scenarios:
         mask = valid["scenario"] == sc if len(valid) else np.zeros(0, bool)
         if not mask.any():
-            chosen[sc] = float(GRIT_CCP_ALPHA.get(sc, GRIT_DEFAULT_CCP_ALPHA))
-            continue
-        sub = valid.select(mask)
-        best = None
-        for lam, model in fitted.items():
+            continue  # the model's own default for this scenario (e.g. the authors' value)
+        sub, best = valid.select(mask), None
+        for combo, model in fitted:
             s = mean_true_goal_prob(sub, model.predict_proba(sub))
-            scores[sc][repr(lam)] = s
+            scores[sc][_label(combo)] = s
             if best is None or s > best[0] + 1e-12:
-                best = (s, lam)
-        chosen[sc] = best[1]
-    model = _make("grit", **params, ccp_alpha=chosen).fit(train)
+                best = (s, combo)
+        for k, v in best[1].items():
+            chosen[k][sc] = v
+    final = {**params, **{k: (v or space.default.get(k)) for k, v in chosen.items()}}
+    model = _fit(name, final, train, valid)
     note = "per scenario, chosen by validation true-goal prob"
     if any(not scores[sc] for sc in scenarios):
-        note += "; scenarios without validation samples use the authors' values"
-    return model, Selection("grit", {**params, "ccp_alpha": chosen}, scores, note)
+        note += "; " + (space.note or "scenarios without validation samples use the model's defaults")
+    return model, Selection(name, final, scores, note)
+
+
+def fit_model(name: str, train: Samples, valid: Samples, *, chosen: Mapping[str, Selection] | None = None,
+              params: Mapping[str, Any] | None = None, grid: Mapping[str, Sequence[Any]] | None = None):
+    """Fit one registered model with the search its class declares; (model, Selection)."""
+    space = model_class(name).search_space()
+    chosen = chosen or {}
+    if space.share_from and space.share_from in chosen:
+        src = chosen[space.share_from]
+        shared = {k: src.params[k] for k in space.grid if k in src.params}
+        _check_train(name, train)
+        all_params = {**(params or {}), **shared}
+        return _fit(name, all_params, train, valid), Selection(
+            name, all_params, {}, f"{space.share_from}'s hyper-parameters (as in the paper)")
+    if space.per_scenario:
+        return fit_per_scenario(name, train, valid, grid=grid, params=params)
+    return fit_grid(name, train, valid, grid=grid, params=params)
 
 
 def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
-               ogrit_params: Mapping[str, Any] | None = None,
-               ogrit_grid: Sequence[float] = OGRIT_GRID, grit_grid: Sequence[float] = GRIT_GRID,
-               log=print) -> tuple[dict[str, Any], dict[str, Selection]]:
-    """Fit every named model; OGRIT-Oracle reuses OGRIT's chosen lambda when OGRIT is fitted first."""
+               params: Mapping[str, Mapping[str, Any]] | None = None,
+               log: Callable[[str], Any] = print) -> tuple[dict[str, Any], dict[str, Selection]]:
+    """Fit every named model (``params``: extra constructor parameters per model name); a model that
+    shares another's parameters is fitted after it."""
     models: dict[str, Any] = {}
     sel: dict[str, Selection] = {}
-    order = sorted(names, key=lambda n: (n != "ogrit", n != "grit", n != "ogrit_oracle"))
+    names = list(names)
+    order = sorted(names, key=lambda n: model_class(n).search_space().share_from in names)
+    params = params or {}
     for name in order:
         log(f"training {name} on {len(np.unique(train['sample_id'])) if len(train) else 0} queries ...")
-        if name == "ogrit":
-            models[name], sel[name] = fit_ogrit(train, valid, grid=ogrit_grid, params=ogrit_params)
-        elif name == "ogrit_oracle" and "ogrit" in sel:
-            lam = sel["ogrit"].params["ccp_alpha"]
-            _check_train(name, train)
-            models[name] = _make(name, ccp_alpha=lam).fit(train)
-            sel[name] = Selection(name, {"ccp_alpha": lam}, {}, "OGRIT's hyper-parameters (as in the paper)")
-        elif name == "ogrit_oracle":
-            models[name], sel[name] = fit_ogrit(train, valid, name=name, grid=ogrit_grid)
-        elif name == "grit":
-            models[name], sel[name] = fit_grit(train, valid, grid=grit_grid)
-        else:
-            _check_train(name, train)
-            models[name] = _make(name).fit(train)
-            sel[name] = Selection(name, {}, {}, "defaults")
+        models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name))
     return {n: models[n] for n in names}, sel
 
 

@@ -50,7 +50,7 @@ def _user_errors() -> tuple[type[BaseException], ...]:
     from recognizer.samples import SamplesError
 
     errs += [ScenarioError, SumoNotFoundError, SamplesError]
-    for modname, cls in (("recognizer.model", "ModelFileError"), ("ogrit_sim.recordings", "RecordingError"),
+    for modname, cls in (("recognizer.models", "ModelFileError"), ("ogrit_sim.recordings", "RecordingError"),
                          ("recognizer.map", "MapError")):
         try:
             errs.append(getattr(importlib.import_module(modname), cls))

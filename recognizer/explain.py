@@ -1,4 +1,4 @@
-"""Words for tree decisions: what :meth:`recognizer.model.TreeModel.explain` says.
+"""Words for tree decisions: what :meth:`recognizer.models.trees.TreeModel.explain` says.
 
 :func:`describe_condition` turns one tree test into a phrase in the paper's feature
 spelling (binary features as true/false with what an indicator means, integer

@@ -81,7 +81,7 @@ class Recognizer:
     """Online OGRIT: ``observe(frame)`` every frame, ``infer(ego_id)`` when a posterior is wanted.
 
     Args:
-        model: a fitted :class:`~recognizer.model.GoalRecognitionModel`.
+        model: a fitted :class:`~recognizer.models.base.GoalRecognitionModel`.
         road_map: the scenario's :class:`RoadMap`.
         scenario: the :class:`~recognizer.scenario.Scenario` (buildings, goals, name).
         history_seconds: how much history to keep [s] (at least 1 s is needed).

@@ -38,6 +38,6 @@ def synthetic_samples(*, n_queries: int = 600, goals_per_query: int = 3, seed: i
 
 def synthetic_model(*, n_queries: int = 600, seed: int = 0):
     """An OGRIT model fitted on :func:`synthetic_samples`."""
-    from recognizer.model import make_model
+    from recognizer.models import make_model
 
     return make_model("ogrit").fit(synthetic_samples(n_queries=n_queries, seed=seed))

@@ -30,7 +30,7 @@ With ``domain=True`` (default) feature values are kept physical: speeds, distanc
 and path lengths >= 0, exit numbers >= 0, angles in [-pi, pi] (the authors' encoding
 has no range constraints: ``domain=False``).
 
->>> from recognizer.model import load_model                      # doctest: +SKIP
+>>> from recognizer.models import load_model                      # doctest: +SKIP
 >>> for prop in PAPER_PROPOSITIONS:                             # doctest: +SKIP
 ...     print(verify(load_model("ogrit.json"), prop).status)
 """
@@ -202,7 +202,8 @@ class _Encoding:
     """The z3 variables and constraints of one (model, proposition) pair."""
 
     def __init__(self, model, prop: Proposition):
-        from recognizer.model import UNSEEN_LIKELIHOOD, TreeModel
+        from recognizer.models.base import UNSEEN_LIKELIHOOD
+        from recognizer.models.trees import TreeModel
 
         if not isinstance(model, TreeModel):
             raise PropositionError(f"verification needs a tree model, got {type(model).__name__}")

@@ -5,7 +5,7 @@ import importlib
 
 import pytest
 
-PURE = ["recognizer.explain", "recognizer.synthetic", "recognizer.goals", "recognizer.history", "recognizer.map", "recognizer.model",
+PURE = ["recognizer.explain", "recognizer.synthetic", "recognizer.goals", "recognizer.history", "recognizer.map", "recognizer.models", "recognizer.models.registry",
         "recognizer.occlusion", "recognizer.pipeline", "recognizer.plotting", "recognizer.propositions",
         "recognizer.tree", "recognizer.tree_arrays", "recognizer.tree_export", "recognizer.verify", "recognizer.atomic", "ogrit_sim.demand",
         "recognizer.scenario", "ogrit_sim.recordings", "experiments", "experiments.metrics"]

@@ -65,7 +65,7 @@ def register(sub) -> None:
     p.add_argument("--max-egos", type=_positive_int, default=None,
                    help="at most N random egos per sample time (default: every vehicle, the paper's protocol)")
     p.add_argument("--models", default="ogrit,ogrit_oracle,grit",
-                   help="comma-separated model names (recognizer.model.MODELS)")
+                   help="comma-separated model names (recognizer.models.available_models())")
     p.add_argument("--scenarios", default=None,
                    help="comma-separated scenarios of within / speed (default: heckstrasse,bendplatz,"
                         "frankenburg,neuweiler)")
@@ -90,12 +90,12 @@ def _models(text: str) -> tuple[str, ...]:
     if not names:
         raise UserError("--models: give at least one model name")
     try:
-        from recognizer.model import MODELS
+        from recognizer.models import available_models
     except ImportError:
         return names
-    unknown = [m for m in names if m not in MODELS]
+    unknown = [m for m in names if m not in available_models()]
     if unknown:
-        raise UserError(f"--models: unknown model(s) {', '.join(unknown)}; known: {', '.join(sorted(MODELS))}")
+        raise UserError(f"--models: unknown model(s) {', '.join(unknown)}; known: {', '.join(available_models())}")
     return names
 
 
@@ -123,7 +123,7 @@ def _user_facing(fn):
         from experiments.training import TrainingError
         from ogrit_sim.cli import UserError
 
-        from recognizer.model import ModelError
+        from recognizer.models import ModelError
 
         try:
             return fn(args)

@@ -19,11 +19,11 @@ from recognizer.atomic import atomic_path, write_text
 
 
 def register(sub) -> None:
-    from recognizer.model import MODELS
+    from recognizer.models import available_models
 
     p = sub.add_parser("train", help="train a model on a samples file and save it as JSON")
     p.add_argument("--samples", required=True, nargs="+", metavar="FILE.parquet", help="samples file(s)")
-    p.add_argument("--model", default="ogrit", choices=sorted(MODELS), help="model (default: ogrit)")
+    p.add_argument("--model", default="ogrit", choices=available_models(), help="model (default: ogrit)")
     p.add_argument("--ccp-alpha", type=float, help="pruning penalty lambda (GRIT default: per scenario)")
     p.add_argument("--max-depth", type=int, help="deepest node depth (default 7)")
     p.add_argument("--min-samples-leaf", type=int, help="fewest training rows in a leaf")
@@ -63,7 +63,7 @@ def register(sub) -> None:
 def _user_errors() -> Iterator[None]:
     """Turn the model/proposition errors into the CLI's one-line user errors (exit 2)."""
     from ogrit_sim.cli import UserError
-    from recognizer.model import ModelError
+    from recognizer.models import ModelError
     from recognizer.tree import TreeError
     from recognizer.verify import PropositionError
 
@@ -81,7 +81,7 @@ def _read_samples(paths):
 
 
 def _train(args) -> int:
-    from recognizer.model import make_model, scenario_priors
+    from recognizer.models import make_model, scenario_priors
 
     samples = _read_samples(args.samples)
     params = {k: v for k, v in (("ccp_alpha", args.ccp_alpha), ("max_depth", args.max_depth),
@@ -111,7 +111,7 @@ def _train(args) -> int:
 
 
 def _require_trees(model, path) -> None:
-    from recognizer.model import ModelError
+    from recognizer.models import ModelError
 
     if not hasattr(model, "trees_"):
         raise ModelError(f"{path}: model {model.name!r} has no trees (only ogrit, grit and ogrit_oracle do)")
@@ -120,7 +120,7 @@ def _require_trees(model, path) -> None:
 def _explain(args) -> int:
     import numpy as np
 
-    from recognizer.model import load_model
+    from recognizer.models import load_model
 
     model = load_model(args.model)
     samples = _read_samples([args.samples])
@@ -130,7 +130,7 @@ def _explain(args) -> int:
         else:
             rows = np.flatnonzero(samples["sample_id"] == args.sample_id).tolist()
             if not rows:
-                from recognizer.model import ModelError
+                from recognizer.models import ModelError
 
                 raise ModelError(f"{args.samples}: no rows with sample_id {args.sample_id}")
         for r in rows:
@@ -139,7 +139,7 @@ def _explain(args) -> int:
 
 
 def _draw(args) -> int:
-    from recognizer.model import ModelError, load_model
+    from recognizer.models import ModelError, load_model
     from recognizer.tree_export import export_dot, export_text, plot_tree
 
     model = load_model(args.model)
@@ -172,7 +172,7 @@ def _draw(args) -> int:
 
 
 def _verify(args) -> int:
-    from recognizer.model import load_model
+    from recognizer.models import load_model
     from recognizer.verify import PAPER_PROPOSITIONS, load_propositions, proposition_by_name, verify
 
     model = load_model(args.model)

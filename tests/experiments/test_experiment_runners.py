@@ -5,7 +5,7 @@ import pytest
 
 from experiments.runners import RunConfig, expectations, run_verify
 from experiments.speed import summarize_times
-from experiments.training import fit_grit, fit_ogrit, mean_true_goal_prob
+from experiments.training import fit_grid, fit_per_scenario, mean_true_goal_prob
 from recognizer.samples import COLUMNS, Samples
 
 
@@ -30,18 +30,18 @@ def _table(n_queries: int, seed: int = 0, scenarios=("heckstrasse", "bendplatz")
 
 def test_ogrit_grid_search_picks_the_best_validation_lambda():
     train, valid = _table(300, 1), _table(200, 2)
-    model, sel = fit_ogrit(train, valid, grid=(0.5, 1e-4))
+    model, sel = fit_grid("ogrit", train, valid, grid={"ccp_alpha": (0.5, 1e-4)})
     assert set(sel.scores) == {"0.5", "0.0001"}
     assert sel.params["ccp_alpha"] == 1e-4 and sel.scores["0.0001"] > sel.scores["0.5"]
     # lambda 0.5 prunes everything back to the root: uniform posterior, true-goal prob 0.5
     assert sel.scores["0.5"] == pytest.approx(0.5)
     assert mean_true_goal_prob(valid, model.predict_proba(valid)) == pytest.approx(sel.scores["0.0001"])
-    _, none = fit_ogrit(train, Samples.empty())
+    _, none = fit_grid("ogrit", train, Samples.empty())
     assert none.params["ccp_alpha"] == 1e-4 and "no validation" in none.note
 
 
 def test_grit_lambda_per_scenario():
-    model, sel = fit_grit(_table(300, 3), _table(200, 4), grid=(0.5, 1e-3))
+    model, sel = fit_per_scenario("grit", _table(300, 3), _table(200, 4), grid={"ccp_alpha": (0.5, 1e-3)})
     assert set(sel.params["ccp_alpha"]) == {"heckstrasse", "bendplatz"}
     assert all(v == 1e-3 for v in sel.params["ccp_alpha"].values())
     assert set(sel.scores["heckstrasse"]) == {"0.5", "0.001"}
@@ -63,7 +63,7 @@ def test_speed_summary_in_milliseconds():
 
 
 def test_verify_writes_one_result_per_paper_proposition(tmp_path):
-    from recognizer.model import make_model
+    from recognizer.models import make_model
     from recognizer.verify import PAPER_PROPOSITIONS
 
     make_model("ogrit").fit(_table(200, 5)).save(tmp_path / "models" / "ogrit.json")
@@ -79,7 +79,7 @@ def test_verify_writes_one_result_per_paper_proposition(tmp_path):
 def test_time_model_measures_every_visible_target_on_handmade_traffic():
     from experiments.speed import time_model
     from handmade import heck_map, traffic
-    from recognizer.model import make_model
+    from recognizer.models import make_model
 
     sc, m = heck_map()
     model = make_model("ogrit").fit(_table(200, 6))

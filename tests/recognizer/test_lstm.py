@@ -10,13 +10,13 @@ import sys
 import numpy as np
 import pytest
 
-from recognizer.model import GoalRecognitionModel, ModelFileError, UNSEEN_LIKELIHOOD
+from recognizer.models import GoalRecognitionModel, ModelFileError, UNSEEN_LIKELIHOOD
 from recognizer.samples import COLUMNS, Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
 
 torch = pytest.importorskip("torch")
 
-from recognizer.baselines.lstm import MISSING_VALUE, LSTMError, LSTMModel, sequence_index  # noqa: E402
+from recognizer.models.lstm import MISSING_VALUE, LSTMError, LSTMModel, sequence_index  # noqa: E402
 
 TINY = dict(hidden_size=8, fc_size=16, epochs=30, lr=1e-2, batch_size=10, seed=3)
 
@@ -55,14 +55,14 @@ def toy_model() -> LSTMModel:
 # ----------------------------------------------------------------- interface
 def test_module_imports_without_torch():
     code = ("import sys; sys.modules['torch'] = None\n"
-            "from recognizer.baselines import LSTMModel, LSTMError\n"
+            "from recognizer.models.lstm import LSTMModel, LSTMError\n"
             "m = LSTMModel(hidden_size=4)\n"
             "try:\n    m.likelihood(None)\nexcept LSTMError as e:\n    print('refused:', e)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.returncode == 0, out.stderr
     assert "refused" in out.stdout and "not fitted" in out.stdout
     code = ("import sys; sys.modules['torch'] = None\n"
-            "from recognizer.baselines.lstm import _torch\n_torch()\n")
+            "from recognizer.models.lstm import _torch\n_torch()\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.returncode != 0 and "ogrit-sim[lstm]" in out.stderr
 
@@ -73,7 +73,7 @@ def test_is_a_goal_recognition_model_with_paper_defaults():
     p = m.get_params()
     assert (p["hidden_size"], p["fc_size"], p["batch_size"], p["lr"], p["dropout"], p["epochs"]) == \
         (64, 725, 10, 1e-3, 0.2, 100)
-    assert p["features"] == list(ALL_FEATURES)
+    assert p["features"] is None and m.feature_list == list(ALL_FEATURES)  # the constructor only stores
 
 
 @pytest.mark.parametrize("params, word", [({"hidden_size": 0}, "hidden_size"), ({"lr": -1.0}, "lr"),
@@ -81,8 +81,9 @@ def test_is_a_goal_recognition_model_with_paper_defaults():
                                           ({"features": ["speed", "wingspan"]}, "wingspan"),
                                           ({"epochs": 2.5}, "epochs")])
 def test_bad_parameters_are_named(params, word):
+    m = LSTMModel(**params)  # scikit-learn's convention: the constructor only stores ...
     with pytest.raises(LSTMError, match=word):
-        LSTMModel(**params)
+        m.fit(toy(2, seed=1))  # ... fit validates
 
 
 def test_not_fitted_and_bad_row(toy_model):
@@ -137,7 +138,7 @@ def test_missing_features_are_fed_as_minus_one():
     m = LSTMModel(**{**TINY, "epochs": 1}).fit(s, valid=s)
     x = m.input_sequence(s, 4)
     assert x.shape == (5, len(ALL_FEATURES))
-    col = {f: j for j, f in enumerate(m.features)}
+    col = {f: j for j, f in enumerate(m.feature_list)}
     hidden = [f for f, ind in POSSIBLY_MISSING.items() if ind == "vehicle_in_front_missing"]
     assert sorted(hidden) == ["vehicle_in_front_dist", "vehicle_in_front_speed"]
     for f in hidden:

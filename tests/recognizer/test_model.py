@@ -10,8 +10,14 @@ import pytest
 from model_testdata import cells, make_samples
 
 from ogrit_sim.cli import main
-from recognizer.model import (GRIT, MODELS, TREE_MODELS, OGRIT, GoalRecognitionModel, ModelError, ModelFileError, OGRITOracle,
-                              describe_condition, load_model, make_model, normalise_groups, scenario_weights)
+from recognizer.explain import describe_condition
+from recognizer.models import (GoalRecognitionModel, ModelError, ModelFileError, NotFittedError, available_models,
+                               load_model, make_model, normalise_groups)
+from recognizer.models.grit import GRIT
+from recognizer.models.ogrit import OGRIT, OGRITOracle
+from recognizer.models.trees import scenario_weights
+
+TREE_MODELS = ("ogrit", "grit", "ogrit_oracle")
 from recognizer.schema import NEVER_MISSING
 
 
@@ -51,11 +57,14 @@ def test_base_class_is_abstract():
 
 
 def test_registry_and_make_model():
-    from recognizer.baselines.lstm import LSTMModel
+    from recognizer.models import model_class
+    from recognizer.models.lstm import LSTMModel
 
-    assert MODELS == {"ogrit": OGRIT, "grit": GRIT, "ogrit_oracle": OGRITOracle, "lstm": LSTMModel}
+    assert {n: model_class(n) for n in ("ogrit", "grit", "ogrit_oracle", "lstm")} == {
+        "ogrit": OGRIT, "grit": GRIT, "ogrit_oracle": OGRITOracle, "lstm": LSTMModel}
+    assert set(available_models()) >= {"ogrit", "grit", "ogrit_oracle", "lstm"}
     assert isinstance(make_model("grit", ccp_alpha=0.01), GRIT)
-    with pytest.raises(ModelError, match="unknown model 'igp3'.*grit, lstm, ogrit, ogrit_oracle"):
+    with pytest.raises(ModelError, match="unknown model 'igp3'.*ogrit.*grit"):
         make_model("igp3")
     with pytest.raises(ModelError, match="no parameter.*depth"):
         make_model("ogrit", depth=3)
@@ -108,8 +117,9 @@ def test_bad_priors_are_rejected(icl_model):
     s = make_samples(icl_rows())
     with pytest.raises(ModelError, match="testville"):
         icl_model.predict_proba(s, priors={"testville": [0.5, -1.0]})
+    bad = OGRIT(priors={"testville": []})  # the constructor only stores (scikit-learn's convention) ...
     with pytest.raises(ModelError, match="testville"):
-        OGRIT(priors={"testville": []})
+        bad.fit(s)  # ... fit validates
 
 
 def test_probabilities_are_finite_and_normalised_per_query():
@@ -139,10 +149,10 @@ def test_ogrit_never_reads_an_occluded_feature(vif_samples):
                       for vm in (0.0, 1.0) for d in (20.0, 80.0)])
     # seen: the distance decides; occluded: the distance is masked, the 20/20 leaf (21/42)
     np.testing.assert_allclose(m.likelihood(q), [19 / 22, 3 / 22, 0.5, 0.5], rtol=1e-12)
-    X = m.mask(q.matrix(m.features))
-    col = m.features.index("vehicle_in_front_dist")
+    X = m.mask(q.matrix(m.feature_list))
+    col = m.feature_list.index("vehicle_in_front_dist")
     assert np.isnan(X[2:, col]).all() and not np.isnan(X[:2, col]).any()
-    assert np.isnan(X[2:, m.features.index("vehicle_in_front_speed")]).all()
+    assert np.isnan(X[2:, m.feature_list.index("vehicle_in_front_speed")]).all()
 
 
 def test_a_tree_that_reads_an_occluded_feature_is_caught(vif_samples):
@@ -159,22 +169,24 @@ def test_oracle_uses_occluded_values_and_grit_ignores_them(vif_samples):
     # one split on the distance over all 80 rows: (36 + 1) / 42 and (4 + 1) / 42
     np.testing.assert_allclose(oracle.likelihood(q), [37 / 42, 5 / 42], rtol=1e-12)
     grit = GRIT().fit(vif_samples)
-    assert set(grit.trees_) == {"testville:0"}
-    assert set(grit.trees_["testville:0"].feature_names_in_) <= set(NEVER_MISSING)
+    assert set(grit.trees_) == {"testville:0:straight-on"}
+    assert set(grit.trees_["testville:0:straight-on"].feature_names_in_) <= set(NEVER_MISSING)
     np.testing.assert_array_equal(grit.likelihood(q), [0.5, 0.5])
     with pytest.raises(ModelError, match="cannot use"):
-        GRIT(features=["speed", "angle_in_lane"])
+        GRIT(features=["speed", "angle_in_lane"]).fit(vif_samples)
 
 
 def test_grit_trees_per_scenario_goal_and_ccp_per_scenario():
     rows = icl_rows(scenario="a", goal_index=0) + icl_rows(scenario="b", goal_index=1)
     m = GRIT(ccp_alpha={"a": 0.0, "b": 10.0}).fit(make_samples(rows))
-    assert sorted(m.trees_) == ["a:0", "b:1"]
-    assert m.trees_["a:0"].ccp_alpha == 0.0 and m.trees_["b:1"].tree_.feature[0] == -1  # pruned to the root
-    q = make_samples([{"scenario": "a", "goal_index": 0, "in_correct_lane": 1.0},
-                      {"scenario": "b", "goal_index": 1, "in_correct_lane": 1.0},
-                      {"scenario": "c", "goal_index": 0, "in_correct_lane": 1.0}])
-    np.testing.assert_allclose(m.likelihood(q), [19 / 22, 0.5, 0.5], rtol=1e-12)
+    assert sorted(m.trees_) == ["a:0:exit-left", "b:1:exit-left"]  # one tree per scenario goal and goal type
+    assert m.trees_["a:0:exit-left"].ccp_alpha == 0.0 and m.trees_["b:1:exit-left"].tree_.feature[0] == -1
+    q = make_samples([{"scenario": "a", "goal_index": 0, "goal_type": "exit-left", "in_correct_lane": 1.0},
+                      {"scenario": "b", "goal_index": 1, "goal_type": "exit-left", "in_correct_lane": 1.0},
+                      {"scenario": "c", "goal_index": 0, "goal_type": "exit-left", "in_correct_lane": 1.0},
+                      {"scenario": "a", "goal_index": 0, "goal_type": "exit-right", "in_correct_lane": 1.0}])
+    # scenario a's goal 0 as exit-left has its tree; as exit-right (another type of the same goal) it has none
+    np.testing.assert_allclose(m.likelihood(q), [19 / 22, 0.5, 0.5, 0.5], rtol=1e-12)
 
 
 def test_feature_restriction():
@@ -182,9 +194,9 @@ def test_feature_restriction():
     assert m.trees_["exit-left"].feature_names_in_ == ("angle_to_goal",)
     assert m.trees_["exit-left"].tree_.feature[0] == -1  # in_correct_lane is not available
     with pytest.raises(ModelError, match="exit_number .needs exit_number_missing"):
-        OGRIT(features=["exit_number", "angle_in_lane"])
+        OGRIT(features=["exit_number", "angle_in_lane"]).fit(make_samples(icl_rows()))
     with pytest.raises(ModelError, match="bogus"):
-        OGRIT(features=["bogus"])
+        OGRIT(features=["bogus"]).fit(make_samples(icl_rows()))
 
 
 def test_scenario_balancing():

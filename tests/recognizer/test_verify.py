@@ -10,7 +10,9 @@ import pytest
 from model_testdata import cells, make_samples
 
 from ogrit_sim.cli import main
-from recognizer.model import GRIT, OGRIT, ModelError
+from recognizer.models import ModelError
+from recognizer.models.grit import GRIT
+from recognizer.models.ogrit import OGRIT
 from recognizer.verify import (PAPER_PROPOSITIONS, GoalSpec, Proposition, PropositionError, VerificationResult,
                                counterexample_samples, load_propositions, proposition_by_name, verify)
 

@@ -1,7 +1,7 @@
 """Sequences of a samples table for the LSTM baseline.
 
 The rows with the same :data:`SEQUENCE_KEY` (scenario, recording, ego_id, target_id,
-goal_index) form one sequence in time order (:func:`sequence_index`); :func:`_pad`
+goal_index) form one sequence in time order (:func:`sequence_index`); :func:`pad_sequences`
 turns sequences of per-row values into padded (batch, steps, ...) arrays and their
 validity mask.
 """
@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from recognizer.model import ModelError
+from recognizer.models.base import ModelError
 from recognizer.samples import Samples
 
 SEQUENCE_KEY: tuple[str, ...] = ("scenario", "recording", "ego_id", "target_id", "goal_index")
@@ -65,7 +65,7 @@ def sequence_index(samples: Samples) -> SequenceIndex:
     return SequenceIndex(order, starts, np.diff(np.r_[starts, len(order)]), np.cumsum(new) - 1)
 
 
-def _pad(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def pad_sequences(values: np.ndarray, starts: np.ndarray, lengths: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Sequences (``starts``, ``lengths``) of ``values`` (n, ...) padded to (b, L, ...) and
     the (b, L) validity mask; padding is zero (it follows the data, so a causal network's
     outputs at valid steps do not see it)."""

@@ -34,9 +34,11 @@ from typing import Any, Iterator, Mapping, Sequence
 
 import numpy as np
 
-from recognizer.baselines.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, _pad, sequence_index  # noqa: F401
-from recognizer.model import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError, check_file_header,
-                              normalise_groups, read_model_json, row_priors)
+from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError,
+                                    check_features, normalise_groups, row_priors)
+from recognizer.models.files import check_file_header, read_model_json
+from recognizer.models.registry import register_model
+from recognizer.models.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, pad_sequences, sequence_index  # noqa: F401
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
 
@@ -91,6 +93,7 @@ def _network_class():
 
 
 # ------------------------------------------------------------------ the model
+@register_model("lstm")
 class LSTMModel(GoalRecognitionModel):
     """The LSTM baseline (see the module docstring).
 
@@ -111,49 +114,66 @@ class LSTMModel(GoalRecognitionModel):
         priors: per-scenario goal priors, as for every model.
     """
 
-    name = "lstm"
+    supports = frozenset({"explain"})
 
     def __init__(self, *, features: Sequence[str] | None = None, hidden_size: int = 64, fc_size: int = 725,
                  dropout: float = 0.2, epochs: int = 100, batch_size: int = 10, lr: float = 1e-3,
                  patience: int = 10, lr_patience: int = 5, valid_fraction: float = 0.1, seed: int = 0,
                  num_threads: int | None = 1, priors: Mapping[str, Sequence[float]] | None = None):
         super().__init__(priors=priors)
-        feats = list(ALL_FEATURES if features is None else features)
-        unknown = [f for f in feats if f not in ALL_FEATURES]
-        if unknown or not feats or len(set(feats)) != len(feats):
-            raise LSTMError(f"lstm: features must be distinct names from schema.ALL_FEATURES; bad: {unknown or feats}")
-        self.features = feats
-        ints = dict(hidden_size=hidden_size, fc_size=fc_size, epochs=epochs, batch_size=batch_size, seed=seed,
-                    patience=patience, lr_patience=lr_patience, num_threads=1 if num_threads is None else num_threads)
+        self.features = features
+        self.hidden_size = hidden_size
+        self.fc_size = fc_size
+        self.dropout = dropout
+        self.epochs = epochs
+        self.batch_size = batch_size
+        self.lr = lr
+        self.patience = patience
+        self.lr_patience = lr_patience
+        self.valid_fraction = valid_fraction
+        self.seed = seed
+        self.num_threads = num_threads
+
+    @property
+    def feature_list(self) -> list[str]:
+        """The input features (``features`` or ``schema.ALL_FEATURES``), checked."""
+        try:
+            return check_features(self.name, self.features, ALL_FEATURES)
+        except ModelError as e:
+            raise LSTMError(str(e)) from None
+
+    def validate_params(self) -> None:
+        """Check every parameter (LSTMError naming the bad one)."""
+        super().validate_params()
+        _ = self.feature_list
+        ints = dict(hidden_size=self.hidden_size, fc_size=self.fc_size, epochs=self.epochs,
+                    batch_size=self.batch_size, seed=self.seed, patience=self.patience, lr_patience=self.lr_patience,
+                    num_threads=1 if self.num_threads is None else self.num_threads)
         for pname, v in ints.items():
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < (pname != "seed"):
                 raise LSTMError(f"lstm: {pname} must be an integer >= {int(pname != 'seed')}, got {v!r}")
-            setattr(self, pname, int(v))
-        for pname, v, lo, hi in (("dropout", dropout, 0.0, 1.0), ("valid_fraction", valid_fraction, 0.0, 1.0),
-                                 ("lr", lr, 1e-12, 1e3)):
+        for pname, lo, hi in (("dropout", 0.0, 1.0), ("valid_fraction", 0.0, 1.0), ("lr", 1e-12, 1e3)):
+            v = getattr(self, pname)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo <= v < hi:
                 raise LSTMError(f"lstm: {pname} must be a number in [{lo:g}, {hi:g}), got {v!r}")
-            setattr(self, pname, float(v))
-        self.num_threads = None if num_threads is None else int(num_threads)
-        self.mean_: np.ndarray | None = None  # (n_features,) training mean
-        self.std_: np.ndarray | None = None  # (n_features,) training std (1 where constant)
-        self.networks_: dict[str, Any] = {}  # goal type -> torch module
-        self.history_: dict[str, dict[str, Any]] = {}  # goal type -> epochs, best loss, monitor
+
+    def is_fitted(self) -> bool:
+        return bool(getattr(self, "networks_", None)) and getattr(self, "mean_", None) is not None
 
     # ------------------------------------------------------------ inputs
     def missing_mask(self, samples: Samples) -> np.ndarray:
         """(n_rows, n_features) bool: the feature is possibly missing and its indicator is 1."""
-        out = np.zeros((len(samples), len(self.features)), dtype=bool)
-        for j, f in enumerate(self.features):
+        out = np.zeros((len(samples), len(self.feature_list)), dtype=bool)
+        for j, f in enumerate(self.feature_list):
             if f in POSSIBLY_MISSING:
                 out[:, j] = samples[POSSIBLY_MISSING[f]] > 0.5
         return out
 
     def inputs(self, samples: Samples) -> np.ndarray:
         """Network input of every row (n_rows, n_features) float32: standardised, missing = -1."""
-        if self.mean_ is None:
+        if getattr(self, "mean_", None) is None:
             raise LSTMError("lstm: the model is not fitted (call fit or load first)")
-        z = (samples.matrix(self.features) - self.mean_) / self.std_
+        z = (samples.matrix(self.feature_list) - self.mean_) / self.std_
         z[self.missing_mask(samples)] = MISSING_VALUE
         return z.astype(np.float32)
 
@@ -166,7 +186,7 @@ class LSTMModel(GoalRecognitionModel):
         return self.inputs(samples)[idx.order[idx.starts[idx.sequence[p]]:p + 1]]
 
     def _standardisation(self, samples: Samples) -> tuple[np.ndarray, np.ndarray]:
-        X = samples.matrix(self.features)
+        X = samples.matrix(self.feature_list)
         present = ~self.missing_mask(samples)
         n = np.maximum(present.sum(0), 1)
         mean = np.where(present, X, 0.0).sum(0) / n
@@ -177,6 +197,7 @@ class LSTMModel(GoalRecognitionModel):
     def fit(self, samples: Samples, *, valid: Samples | None = None) -> "LSTMModel":
         """Train one network per goal type on ``samples``; early stopping monitors ``valid``
         when given, else a held-out ``valid_fraction`` of the training trajectories."""
+        self.validate_params()
         if not len(samples):
             raise LSTMError(f"lstm: cannot fit on an empty samples table ({samples.source})")
         if valid is not None and not len(valid):
@@ -190,7 +211,7 @@ class LSTMModel(GoalRecognitionModel):
         for gtype in sorted(set(train_data.types.tolist())):
             seed = int(np.random.SeedSequence([self.seed, zlib.crc32(gtype.encode())]).generate_state(1)[0])
             with _torch_session(seed, self.num_threads) as torch:
-                net = _network_class()(len(self.features), self.hidden_size, self.fc_size, self.dropout)
+                net = _network_class()(len(self.feature_list), self.hidden_size, self.fc_size, self.dropout)
                 history[gtype] = self._train_one(torch, net, train_data, valid_data, gtype,
                                                  np.random.default_rng(seed))
             networks[gtype] = net.eval()
@@ -247,7 +268,7 @@ class LSTMModel(GoalRecognitionModel):
 
     # ------------------------------------------------------------ prediction
     def _check_fitted(self) -> None:
-        if not self.networks_ or self.mean_ is None:
+        if not self.is_fitted():
             raise LSTMError("lstm: the model is not fitted (call fit or load first)")
 
     def _check_row(self, samples: Samples, row: int) -> None:
@@ -267,13 +288,13 @@ class LSTMModel(GoalRecognitionModel):
                 for b in range(0, len(seqs), _PREDICT_CHUNK):
                     chunk = seqs[b:b + _PREDICT_CHUNK]
                     x, _, m = data.batch(torch, chunk, gtype)
-                    pos, _ = _pad(np.arange(len(samples)), data.index.starts[chunk], data.index.lengths[chunk])
+                    pos, _ = pad_sequences(np.arange(len(samples)), data.index.starts[chunk], data.index.lengths[chunk])
                     sel = m.numpy()
                     sorted_out[pos[sel]] = net.eval()(x).double().numpy()[sel]
         out[data.index.order] = sorted_out
         return out
 
-    def likelihood(self, samples: Samples) -> np.ndarray:
+    def likelihood(self, samples: Samples, context=None) -> np.ndarray:
         """L(o|g) of every row (n_rows,): sigmoid of the network output at the row's step."""
         z = self.logits(samples)
         with np.errstate(over="ignore"):
@@ -295,7 +316,7 @@ class LSTMModel(GoalRecognitionModel):
             grad = path.grad.mean(dim=0).double().numpy()
         return (grad * x).sum(axis=0)
 
-    def explain(self, samples: Samples, row: int, *, top: int = 3) -> str:
+    def explain(self, samples: Samples, row: int, context=None, *, top: int = 3) -> str:
         """Likelihood and posterior of row ``row`` and the inputs that moved the logit most."""
         self._check_fitted()
         self._check_row(samples, row)
@@ -318,7 +339,7 @@ class LSTMModel(GoalRecognitionModel):
         else:
             attr = self.attributions(sub, r)
             order = [j for j in np.argsort(-np.abs(attr), kind="stable")[:top] if abs(attr[j]) > 5e-4]
-            parts = ", ".join(f"{self.features[j].replace('_', '-')} ({attr[j]:+.3g})" for j in order)
+            parts = ", ".join(f"{self.feature_list[j].replace('_', '-')} ({attr[j]:+.3g})" for j in order)
             head = (f"{goal} from the LSTM of goal type {gtype} over {len(self.input_sequence(sub, r))} "
                     f"observation(s) up to t = {t:.4g} s; an LSTM is not interpretable: " +
                     (f"the inputs that moved its logit most from the training-mean input (integrated gradients) "
@@ -342,7 +363,7 @@ class LSTMModel(GoalRecognitionModel):
     def _set_state(self, state: Mapping[str, Any], source: str) -> None:
         if not isinstance(state, Mapping) or not {"mean", "std", "networks"} <= set(state):
             raise ModelFileError(f"{source}: the lstm state must be an object with 'mean', 'std' and 'networks'")
-        n = len(self.features)
+        n = len(self.feature_list)
         try:
             mean, std = np.asarray(state["mean"], dtype=float), np.asarray(state["std"], dtype=float)
         except (TypeError, ValueError):
@@ -378,6 +399,7 @@ class LSTMModel(GoalRecognitionModel):
             raise ModelFileError(f"{source}: model file lacks an object 'params' or the key 'trees'")
         try:
             model = cls(**data["params"])
+            model.validate_params()
         except (ModelError, TypeError, ValueError) as e:
             raise ModelFileError(f"{source}: bad lstm parameters: {e}") from None
         model._set_state(data["trees"], source)
@@ -437,9 +459,9 @@ class _Data:
     def batch(self, torch, seqs: np.ndarray, gtype: str):
         """(x (b, L, F), y (b, L), mask (b, L)) tensors; the mask selects ``gtype``'s rows."""
         starts, lengths = self.index.starts[seqs], self.index.lengths[seqs]
-        x, valid = _pad(self.x, starts, lengths)
-        y, _ = _pad(self.y, starts, lengths)
-        t, _ = _pad(self.types, starts, lengths)
+        x, valid = pad_sequences(self.x, starts, lengths)
+        y, _ = pad_sequences(self.y, starts, lengths)
+        t, _ = pad_sequences(self.types, starts, lengths)
         m = valid & (t == gtype)
         return torch.from_numpy(x), torch.from_numpy(y), torch.from_numpy(m)
 

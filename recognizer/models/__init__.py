@@ -1,0 +1,25 @@
+"""Goal-recognition models as plugins: one file a model, one decorator to register it.
+
+Built in: ``ogrit``, ``ogrit_oracle`` (:mod:`~recognizer.models.ogrit`), ``grit``
+(:mod:`~recognizer.models.grit`), ``lstm`` (:mod:`~recognizer.models.lstm`, needs torch to fit
+or predict) and ``igp2`` (:mod:`~recognizer.models.igp2`, inverse planning). Every model
+implements :class:`~recognizer.models.base.GoalRecognitionModel`; see
+:mod:`~recognizer.models.registry` for registering your own.
+
+>>> model = make_model("ogrit", ccp_alpha=1e-4)          # doctest: +SKIP
+>>> model.fit(train).save("ogrit.json")                   # doctest: +SKIP
+>>> load_model("ogrit.json").predict_proba(test)          # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+from recognizer.models import grit, lstm, ogrit  # noqa: F401  (built-in models register on import)
+from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError,
+                                    NotFittedError, Posterior, SearchSpace, normalise_groups, row_priors,
+                                    scenario_priors)
+from recognizer.models.files import load_model, model_from_dict, read_model_json
+from recognizer.models.registry import available_models, make_model, model_class, register_model
+
+__all__ = ["GoalRecognitionModel", "ModelError", "ModelFileError", "NotFittedError", "Posterior", "SearchSpace",
+           "UNSEEN_LIKELIHOOD", "available_models", "load_model", "make_model", "model_class", "model_from_dict",
+           "normalise_groups", "read_model_json", "register_model", "row_priors", "scenario_priors"]
