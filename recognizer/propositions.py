@@ -5,7 +5,7 @@ A :class:`Proposition` is a claim about two situations ``t1`` and ``t2`` of one 
 file (``[[proposition]]`` tables, see :func:`load_propositions`); a malformed one
 raises :class:`PropositionError` naming the key and the problem.
 :data:`PAPER_PROPOSITIONS` are the paper's three propositions
-(:func:`proposition_by_name` finds one by name).
+(:func:`proposition_by_name` finds one by name), :data:`PAPER_VERDICTS` the paper's results.
 
 >>> proposition_by_name("exit_number_occluded").claim
 'likelihood_geq'
@@ -234,6 +234,11 @@ PAPER_PROPOSITIONS: tuple[Proposition, ...] = (
                       "exit_number_missing": False}},
         equal_except=("exit_number_missing",)),
 )
+
+# The paper's verdicts on its trained OGRIT model (its Verification section).
+PAPER_VERDICTS: Mapping[str, str] = {"entropy_oncoming_occluded": "verified",
+                                     "enter_right_oncoming_occluded": "counterexample",
+                                     "exit_number_occluded": "verified"}
 
 
 def proposition_by_name(name: str) -> Proposition:

@@ -1,30 +1,25 @@
 """Formal verification of trained tree models with z3 (the paper's Verification section).
 
-A model and a :class:`Proposition` are encoded as one z3 problem and the
-proposition is proved by showing that its negation is unsatisfiable:
+A model and a :class:`Proposition` are encoded as one z3 problem (see
+:mod:`recognizer.verify_encode`) and the proposition is proved by showing that its
+negation is unsatisfiable. The result has one of four statuses:
 
-* two situations ``t1`` and ``t2`` of one query, each with one copy of every feature
-  per goal: ``Real`` for scalar features, ``Bool`` for binary features and indicators,
-  ``Int`` for ``exit_number``. Features shared by a query's goals
-  (:data:`SHARED_FEATURES`) are one variable per situation;
-* each goal's tree as implications, one per leaf: path condition => L == leaf value
-  (leaf values as exact rationals of their float64 values; a scalar test at the
-  float64 rounding midpoint, see :func:`_tests`, so counterexamples replay exactly;
-  tests on a feature the premises fix decided before encoding), plus the same tree
-  as one nested ``If`` term, ``L == If(test, right, left)`` (redundant, but it makes
-  z3 10-30x faster);
-* posteriors in real arithmetic: ``P_i * sum_j L_j prior_j == L_i prior_i`` (uniform
-  when the sum can be 0, as the model does), for the goals the claim reads (the
-  counterexample's other probabilities are computed from its exact likelihoods);
-* the proposition's premises (given values, all other features equal between t1 and
-  t2) and the negation of its claim.
+* ``"vacuous"``: no decision node reachable under the premises tests a feature that
+  differs between the two situations (or the premises are contradictory), so both
+  situations get the same likelihoods and the claim holds whatever the model learned
+  (:mod:`recognizer.verify_scope`); ``reason`` names what the trees test instead. Not
+  a proof about the model, and never to be read as one;
+* ``"verified"``: the negated claim is unsatisfiable and the trees do test the varied
+  features under the premises;
+* ``"counterexample"``: z3 found situations that violate the claim: every feature
+  value, likelihood and probability (as floats). Each counterexample is replayed
+  through ``model.predict_proba``; if the model's own numbers do not violate the
+  claim (or its values break the premises), the encoding is wrong and
+  :class:`CounterexampleError` is raised;
+* ``"unknown"``: z3 timed out (``reason`` gives z3's reason).
 
-A probability claim is first tried in a linear relaxation (cross-multiplied, see
-``_Encoding.relaxed_negation``) whose unsatisfiability already proves it; otherwise
-the exact encoding decides and gives the counterexample.
-
-``unsat`` -> "verified"; ``sat`` -> "counterexample" with every feature value,
-likelihood and probability of the model (as floats); timeout -> "unknown".
+``features_used`` lists the features the trees that the claim reads test at nodes the
+premises let some situation reach.
 
 With ``domain=True`` (default) feature values are kept physical: speeds, distances
 and path lengths >= 0, exit numbers >= 0, angles in [-pi, pi] (the authors' encoding
@@ -37,34 +32,38 @@ has no range constraints: ``domain=False``).
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import asdict, dataclass
-from fractions import Fraction
 from typing import Any, Mapping
 
 import numpy as np
 import z3
 
-from recognizer.propositions import (CLAIMS, PAPER_PROPOSITIONS, SITUATIONS, GoalSpec, Proposition,  # noqa: F401
-                                     PropositionError, load_propositions, proposition_by_name)
-from recognizer.schema import ALL_FEATURES, FEATURE_KIND, FEATURE_UNIT
+from recognizer.propositions import (CLAIMS, PAPER_PROPOSITIONS, PAPER_VERDICTS, SITUATIONS,  # noqa: F401
+                                     GoalSpec, Proposition, PropositionError, load_propositions,
+                                     proposition_by_name)
+from recognizer.schema import ALL_FEATURES
+from recognizer.verify_encode import SHARED_FEATURES, _Encoding, _tests, leaves, tree_term  # noqa: F401
+from recognizer.verify_scope import scope
 
-# Features that describe the target, not a goal: equal across a query's goals.
-# target_1s_occluded depends only on the target's visibility, so it is shared too.
-SHARED_FEATURES = ("speed", "acceleration", "angle_in_lane", "vehicle_in_front_dist", "vehicle_in_front_speed",
-                   "heading_change_1s", "target_1s_occluded")
-_NONNEGATIVE = ("speed", "vehicle_in_front_speed", "oncoming_vehicle_speed", "path_to_goal_length",
-                "vehicle_in_front_dist", "oncoming_vehicle_dist", "exit_number")
+STATUSES = ("verified", "counterexample", "vacuous", "unknown")
+_SLACK = 1e-12  # float64 rounding allowed when a counterexample is replayed through the model
+
+
+class CounterexampleError(RuntimeError):
+    """A counterexample that the model itself does not confirm: an encoding bug."""
 
 
 # --------------------------------------------------------------------- results
 @dataclass(frozen=True)
 class VerificationResult:
-    """``status``: "verified" (negation unsat), "counterexample" or "unknown" (timeout).
+    """``status``: one of :data:`STATUSES` (see the module docstring).
 
     ``counterexample``: situation -> goal label ("G1 enter-right") -> feature values,
     ``likelihood`` and ``probability`` (floats; binary features as bool).
+    ``reason``: why a result is vacuous, what the trees test (verified), the model's
+    replayed numbers (counterexample) or z3's reason (unknown).
+    ``varied_features``: the features that may differ between t1 and t2.
     """
 
     name: str
@@ -73,19 +72,24 @@ class VerificationResult:
     seconds: float
     claim: str = ""
     reason: str = ""
-    features_used: tuple[str, ...] = ()  # features the goals' trees test (or the premises fix)
+    features_used: tuple[str, ...] = ()  # features the trees test at nodes the premises reach
+    varied_features: tuple[str, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         d["features_used"] = list(self.features_used)
+        d["varied_features"] = list(self.varied_features)
         return d
 
     def summary(self) -> str:
-        """A few lines for humans: the status and, for a counterexample, the values of
-        the features that matter (``features_used``), likelihoods and probabilities."""
-        lines = [f"{self.name}: {self.status} ({self.seconds:.2f} s){' - ' + self.reason if self.reason else ''}"]
+        """A few lines for humans: the status and its reason and, for a counterexample,
+        the values of the features that matter (``features_used``, the varied ones),
+        likelihoods and probabilities."""
+        lines = [f"{self.name}: {self.status} ({self.seconds:.2f} s)"]
+        if self.reason:
+            lines.append(f"  {self.reason}")
         if self.status == "counterexample":
-            keep = set(self.features_used) | {"likelihood", "probability"}
+            keep = set(self.features_used) | set(self.varied_features) | {"likelihood", "probability"}
             for sit, goals in self.counterexample.items():
                 for label, vals in goals.items():
                     feats = ", ".join(f"{k}={_fmt(v)}" for k, v in vals.items() if k in keep)
@@ -101,274 +105,28 @@ def _fmt(v: Any) -> str:
     return str(v)
 
 
-# --------------------------------------------------------------------- encoding
-def _exact(x: float) -> z3.ArithRef:
-    """The exact rational of a float64 (so z3 compares exactly as numpy does)."""
-    f = Fraction(float(x))
-    return z3.RatVal(f.numerator, f.denominator)
-
-
-def _variable(name: str, feature: str) -> z3.ExprRef:
-    kind = FEATURE_KIND[feature]
-    return z3.Bool(name) if kind == "binary" else z3.Int(name) if kind == "integer" else z3.Real(name)
-
-
-def _literal(feature: str, value: float | bool | int) -> z3.ExprRef:
-    kind = FEATURE_KIND[feature]
-    if kind == "binary":
-        return z3.BoolVal(bool(value))
-    return z3.IntVal(int(value)) if kind == "integer" else _exact(value)
-
-
-def _tests(var: z3.ExprRef, feature: str, threshold: float) -> tuple[z3.BoolRef, z3.BoolRef]:
-    """z3 forms of the tree test ``x > threshold`` (right, "true" child) and of its
-    negation (left). The model only sees float64 values, so a scalar's test is placed
-    at the exact midpoint between the threshold and the next float64, on the side that
-    round-to-nearest gives the midpoint: every real value z3 picks then takes the
-    branch its float64 takes, and counterexamples replay exactly through the model."""
-    kind = FEATURE_KIND[feature]
-    if kind == "binary":
-        right = z3.BoolVal(True) if threshold < 0 else var if threshold < 1 else z3.BoolVal(False)
-    elif kind == "integer":
-        right = var >= int(math.floor(threshold)) + 1
-    else:
-        mid = (Fraction(threshold) + Fraction(float(np.nextafter(threshold, np.inf)))) / 2
-        bound = z3.RatVal(mid.numerator, mid.denominator)
-        right = var > bound if float(mid) == threshold else var >= bound
-    return right, z3.Not(right)
-
-
-def _domain(var: z3.ExprRef, feature: str) -> list[z3.BoolRef]:
-    out = []
-    if feature in _NONNEGATIVE:
-        out.append(var >= 0)
-    if FEATURE_UNIT.get(feature) == "rad":
-        out += [var >= _exact(-math.pi), var <= _exact(math.pi)]
-    return out
-
-
-def leaves(tree, features: Mapping[str, z3.ExprRef],
-           known: Mapping[str, float | bool | int] | None = None) -> list[tuple[z3.BoolRef, float]]:
-    """(path condition, leaf value) of every leaf of a fitted ``OcclusionAwareTree``;
-    ``features`` maps the tree's feature names to z3 variables.
-
-    A test on a feature of ``known`` value (one the premises fix) is decided here, so
-    only the leaves that value can reach are listed (the same constraints, smaller).
-    """
-    t = tree.tree_
-    names = tree.feature_names_in_
-    known = known or {}
-    out = []
-    stack: list[tuple[int, list[z3.BoolRef]]] = [(0, [])]
-    while stack:
-        node, conds = stack.pop()
-        f = int(t.feature[node])
-        if f < 0:
-            out.append((z3.And(*conds) if conds else z3.BoolVal(True), float(t.value[node])))
-            continue
-        name, thr = names[f], float(t.threshold[node])
-        right, left = int(t.children_right[node]), int(t.children_left[node])
-        if name in known:
-            stack.append((right if float(known[name]) > thr else left, conds))
-            continue
-        go_right, go_left = _tests(features[name], name, thr)
-        stack.append((right, conds + [go_right]))
-        stack.append((left, conds + [go_left]))
-    return out
-
-
-def tree_term(tree, features: Mapping[str, z3.ExprRef],
-              known: Mapping[str, float | bool | int] | None = None) -> z3.ArithRef:
-    """The tree as one nested ``If`` term (one ``If`` per decision node, following the
-    tree): equivalent to the leaf implications, and what lets z3 propagate fast."""
-    t = tree.tree_
-    names = tree.feature_names_in_
-    known = known or {}
-
-    def term(node: int) -> z3.ArithRef:
-        f = int(t.feature[node])
-        if f < 0:
-            return _exact(t.value[node])
-        name, thr = names[f], float(t.threshold[node])
-        right, left = int(t.children_right[node]), int(t.children_left[node])
-        if name in known:
-            return term(right if float(known[name]) > thr else left)
-        return z3.If(_tests(features[name], name, thr)[0], term(right), term(left))
-
-    return term(0)
-
-
-class _Encoding:
-    """The z3 variables and constraints of one (model, proposition) pair."""
-
-    def __init__(self, model, prop: Proposition):
-        from recognizer.model import UNSEEN_LIKELIHOOD, TreeModel
-
-        if not isinstance(model, TreeModel):
-            raise PropositionError(f"verification needs a tree model, got {type(model).__name__}")
-        self.prop = prop
-        self.constraints: list[z3.BoolRef] = []
-        self.x: dict[str, list[dict[str, z3.ExprRef]]] = {}
-        self.L: dict[str, list[z3.ArithRef]] = {}
-        self.P: dict[str, list[z3.ArithRef]] = {}
-        self.posterior_constraints: list[z3.BoolRef] = []
-        self.leaves: dict[str, list[list[tuple[z3.BoolRef, float]]]] = {s: [] for s in SITUATIONS}
-        trees = [model.tree_for(model.key_for(g.type, g.scenario, g.goal_index)) for g in prop.goals]
-        used = {tree.feature_names_in_[f] for tree in trees if tree is not None for f in tree.tree_.feature if f >= 0}
-        used |= {f for values in prop.given.values() for f in values}
-        self.features_used = tuple(f for f in ALL_FEATURES if f in used)
-        self.positive = all(t is None or bool(np.all(t.tree_.value[t.tree_.feature < 0] > 0)) for t in trees)
-        for sit in SITUATIONS:
-            shared = {f: _variable(f"{sit}.{f}", f) for f in SHARED_FEATURES}
-            self.x[sit] = [{f: shared.get(f) if f in shared else _variable(f"{sit}.G{i + 1}.{f}", f)
-                            for f in ALL_FEATURES} for i in range(len(prop.goals))]
-            self.L[sit] = [z3.Real(f"{sit}.G{i + 1}.L") for i in range(len(prop.goals))]
-            self.P[sit] = [z3.Real(f"{sit}.G{i + 1}.P") for i in range(len(prop.goals))]
-            known = self._known(sit)
-            for i, tree in enumerate(trees):
-                found = ([(z3.BoolVal(True), UNSEEN_LIKELIHOOD)] if tree is None
-                         else leaves(tree, self.x[sit][i], known))
-                self.leaves[sit].append(found)
-                self.constraints += [z3.Implies(c, self.L[sit][i] == _exact(v)) for c, v in found]
-                if tree is not None:  # the same function as one term: redundant, 10-30x faster
-                    self.constraints.append(self.L[sit][i] == tree_term(tree, self.x[sit][i], known))
-            self._posterior(sit)
-        self._premises()
-
-    def _known(self, sit: str) -> dict[str, float | bool | int]:
-        """Feature values the premises fix in ``sit``: its given values and, through the
-        t1 = t2 equalities, the other situation's."""
-        p = self.prop
-        other = "t2" if sit == "t1" else "t1"
-        known = {} if p.equal_except is None else {
-            f: v for f, v in p.given.get(other, {}).items() if f not in p.equal_except}
-        return {**known, **p.given.get(sit, {})}
-
-    def _posterior(self, sit: str) -> None:
-        priors = [_exact(g.prior) for g in self.prop.goals]
-        total = z3.Sum([lik * p for lik, p in zip(self.L[sit], priors)])
-        n = len(self.prop.goals)
-        for i in self._claimed_goals():
-            lik, p, post = self.L[sit][i], priors[i], self.P[sit][i]
-            if self.positive:  # every leaf value > 0: the sum is never 0
-                self.posterior_constraints.append(post * total == lik * p)
-            else:
-                self.posterior_constraints.append(
-                    z3.If(total == 0, post == z3.RatVal(1, n), post * total == lik * p))
-
-    def _claimed_goals(self) -> list[int]:
-        """Goals whose posterior the claim reads (only those get the nonlinear P equation)."""
-        claim = self.prop.claim
-        return (list(range(len(self.prop.goals))) if claim == "entropy_not_lower"
-                else [self.prop.goal] if claim == "probability_geq" else [])
-
-    def _premises(self) -> None:
-        p = self.prop
-        for sit in SITUATIONS:
-            for xs in self.x[sit]:
-                for f, v in p.given.get(sit, {}).items():
-                    self.constraints.append(xs[f] == _literal(f, v))
-                if p.domain:
-                    for f, var in xs.items():
-                        self.constraints += _domain(var, f)
-        if p.equal_except is not None:
-            for a, b in zip(self.x["t1"], self.x["t2"]):
-                self.constraints += [a[f] == b[f] for f in ALL_FEATURES if f not in p.equal_except]
-
-    def negated_claim(self) -> z3.BoolRef:
-        p = self.prop
-        a, b = p.order
-        g = p.goal
-        tol = _exact(p.tolerance)
-        if p.claim == "likelihood_geq":
-            return self.L[a][g] < self.L[b][g] - tol
-        if p.claim == "probability_geq":
-            return self.P[a][g] < self.P[b][g] - tol
-        # entropy_not_lower: the goal most probable at a must not be less probable at b
-        cases = []
-        for i, pa in enumerate(self.P[a]):
-            leads = [pa > q for j, q in enumerate(self.P[a]) if j != i]
-            cases.append(z3.And(*leads, self.P[b][i] < pa - tol))
-        return z3.Or(*cases)
-
-    def _times_total(self, i: int, sit: str, other: str, out: list[z3.BoolRef]) -> z3.ArithRef:
-        """A variable equal to L_i(sit) * sum_j L_j(other) prior_j, defined leaf by leaf
-        (linear: on each leaf L_i is a constant)."""
-        term = z3.Real(f"{sit}.G{i + 1}.L*S_{other}")
-        total = z3.Sum([lik * _exact(g.prior) for lik, g in zip(self.L[other], self.prop.goals)])
-        out += [z3.Implies(c, term == _exact(v) * total) for c, v in self.leaves[sit][i]]
-        return term
-
-    def relaxed_negation(self) -> list[z3.BoolRef] | None:
-        """The negated claim without P variables: cross-multiplied (P_a < P_b <=> L_a S_b <
-        L_b S_a, as the sums are > 0) and linear leaf by leaf. The negated claim implies
-        it (the tolerance dropped), so its unsatisfiability proves the proposition, and
-        linear arithmetic is often much faster. None when it does not apply (a
-        likelihood claim is linear already; a leaf value 0 could make a sum 0)."""
-        p = self.prop
-        if p.claim == "likelihood_geq" or not self.positive:
-            return None
-        a, b = p.order
-        out: list[z3.BoolRef] = []
-        if p.claim == "probability_geq":
-            out.append(self._times_total(p.goal, a, b, out) < self._times_total(p.goal, b, a, out))
-            return out
-        cases = []
-        for i, gi in enumerate(p.goals):
-            leads = [self.L[a][i] * _exact(gi.prior) > self.L[a][j] * _exact(gj.prior)
-                     for j, gj in enumerate(p.goals) if j != i]
-            cases.append(z3.And(*leads, self._times_total(i, b, a, out) < self._times_total(i, a, b, out)))
-        out.append(z3.Or(*cases))
-        return out
-
-    def counterexample(self, m: z3.ModelRef) -> dict[str, dict[str, dict[str, Any]]]:
-        out: dict[str, dict[str, dict[str, Any]]] = {}
-        for sit in SITUATIONS:
-            out[sit] = {}
-            for i, g in enumerate(self.prop.goals):
-                vals = {f: _value(m.eval(v, model_completion=True)) for f, v in self.x[sit][i].items()}
-                vals["likelihood"] = _value(m.eval(self.L[sit][i], model_completion=True))
-                out[sit][f"G{i + 1} {g.label}"] = vals
-            self._probabilities(m, sit, list(out[sit].values()))
-        return out
-
-    def _probabilities(self, m: z3.ModelRef, sit: str, goals: list[dict[str, Any]]) -> None:
-        """Posterior of every goal from the model's exact likelihoods (as the model computes it)."""
-        lik = [_fraction(m.eval(v, model_completion=True)) for v in self.L[sit]]
-        w = [x * Fraction(g.prior) for x, g in zip(lik, self.prop.goals)]
-        total = sum(w)
-        for vals, wi in zip(goals, w):
-            vals["probability"] = float(wi / total) if total > 0 else 1.0 / len(goals)
-
-
-def _fraction(v: z3.ExprRef) -> Fraction:
-    if z3.is_rational_value(v):
-        return v.as_fraction()
-    return Fraction(_value(v))
-
-
-def _value(v: z3.ExprRef) -> float | bool | int:
-    if z3.is_true(v) or z3.is_false(v):
-        return z3.is_true(v)
-    if z3.is_int_value(v):
-        return v.as_long()
-    if z3.is_rational_value(v):
-        return float(v.as_fraction())
-    if z3.is_algebraic_value(v):
-        return float(v.approx(20).as_fraction())
-    raise PropositionError(f"z3 returned a non-numeric value {v}")
-
-
+# --------------------------------------------------------------------- verify
 def verify(model, proposition: Proposition | Mapping[str, Any], *, timeout_s: float = 60.0) -> VerificationResult:
     """Prove ``proposition`` on a fitted tree model (see the module docstring)."""
     prop = proposition if isinstance(proposition, Proposition) else Proposition.from_dict(proposition)
     start = time.perf_counter()
     enc = _Encoding(model, prop)
 
+    def remaining_ms() -> int:
+        return max(1, int((timeout_s - (time.perf_counter() - start)) * 1000))
+
+    sc = scope(enc, timeout_ms=remaining_ms())
+
+    def result(status: str, reason: str, counterexample=None) -> VerificationResult:
+        return VerificationResult(prop.name, status, counterexample or {}, time.perf_counter() - start,
+                                  prop.claim, reason, sc.features_used, sc.varied)
+
+    if sc.vacuous:
+        return result("vacuous", sc.reason)
 
     def solve(*constraints: z3.BoolRef) -> tuple[z3.CheckSatResult, z3.Solver]:
         solver = z3.Solver()
-        solver.set("timeout", max(1, int((timeout_s - (time.perf_counter() - start)) * 1000)))
+        solver.set("timeout", remaining_ms())
         solver.add(*enc.constraints, *constraints)
         return solver.check(), solver
 
@@ -376,19 +134,17 @@ def verify(model, proposition: Proposition | Mapping[str, Any], *, timeout_s: fl
     # exact encoding with the posteriors (the verdict and the counterexample)
     relaxed = enc.relaxed_negation()
     if relaxed is not None and solve(*relaxed)[0] == z3.unsat:
-        res, solver = z3.unsat, None
-    else:
-        res, solver = solve(*enc.posterior_constraints, enc.negated_claim())
-    seconds = time.perf_counter() - start
+        return result("verified", sc.reason)
+    res, solver = solve(*enc.posterior_constraints, enc.negated_claim())
     if res == z3.unsat:
-        return VerificationResult(prop.name, "verified", {}, seconds, prop.claim, "", enc.features_used)
+        return result("verified", sc.reason)
     if res == z3.sat:
-        return VerificationResult(prop.name, "counterexample", enc.counterexample(solver.model()), seconds,
-                                  prop.claim, "", enc.features_used)
-    return VerificationResult(prop.name, "unknown", {}, seconds, prop.claim, solver.reason_unknown(),
-                              enc.features_used)
+        found = result("counterexample", "", enc.counterexample(solver.model()))
+        return result("counterexample", check_counterexample(model, prop, found), found.counterexample)
+    return result("unknown", solver.reason_unknown())
 
 
+# --------------------------------------------------------------------- counterexamples
 def counterexample_samples(result: VerificationResult, proposition: Proposition):
     """The counterexample as a :class:`Samples` table (sample 0 = t1, 1 = t2) to replay
     through ``model.predict_proba`` / ``model.explain``."""
@@ -407,3 +163,84 @@ def counterexample_samples(result: VerificationResult, proposition: Proposition)
             for c in COLUMNS:
                 cols[c].append(row[c])
     return Samples(cols, source=f"counterexample of {result.name}")
+
+
+def _priors(samples, proposition: Proposition) -> dict[str, tuple[float, ...]] | None:
+    """The proposition's goal priors as ``predict_proba``'s scenario -> per-goal-index
+    priors, or None when two goals of one scenario and index have different priors."""
+    n = len(proposition.goals)
+    by_scenario: dict[str, dict[int, float]] = {}
+    for sc, gi, g in zip(samples["scenario"][:n], samples["goal_index"][:n], proposition.goals):
+        seen = by_scenario.setdefault(str(sc), {})
+        if gi < 0 or seen.setdefault(int(gi), float(g.prior)) != float(g.prior):
+            return None
+    return {sc: tuple(d.get(k, 1.0) for k in range(max(d) + 1)) for sc, d in by_scenario.items()}
+
+
+def replay(model, proposition: Proposition, result: VerificationResult) -> tuple[dict, dict]:
+    """(likelihoods, probabilities) of a counterexample, situation -> array per goal,
+    computed by the model itself (``likelihood`` and ``predict_proba``)."""
+    s = counterexample_samples(result, proposition)
+    n = len(proposition.goals)
+    lik = np.asarray(model.likelihood(s), dtype=float)
+    priors = _priors(s, proposition)
+    if priors is not None:
+        prob = np.asarray(model.predict_proba(s, priors=priors), dtype=float)
+    else:  # the same normalisation by hand
+        w = lik * np.tile([g.prior for g in proposition.goals], 2)
+        prob = np.concatenate([w[:n] / w[:n].sum(), w[n:] / w[n:].sum()])
+    return ({"t1": lik[:n], "t2": lik[n:]}, {"t1": prob[:n], "t2": prob[n:]})
+
+
+def claim_violation(proposition: Proposition, lik: Mapping[str, np.ndarray],
+                    prob: Mapping[str, np.ndarray]) -> str | None:
+    """How the numbers violate the proposition's claim (a short text), or None when they
+    satisfy it (the claim fails only by more than its tolerance; float64 rounding of
+    ``_SLACK`` is allowed)."""
+    p = proposition
+    a, b = p.order
+    g, tol = p.goal, p.tolerance
+    if p.claim in ("likelihood_geq", "probability_geq"):
+        v, sym = (lik, "L") if p.claim == "likelihood_geq" else (prob, "P")
+        if v[a][g] < v[b][g] - tol + _SLACK:
+            return f"{sym}(G{g + 1}|{a}) = {v[a][g]:.6g} < {sym}(G{g + 1}|{b}) = {v[b][g]:.6g}"
+        return None
+    for i, pa in enumerate(prob[a]):  # entropy_not_lower: the leader at a loses probability at b
+        leads = all(pa > q - _SLACK for j, q in enumerate(prob[a]) if j != i)
+        if leads and prob[b][i] < pa - tol + _SLACK:
+            return (f"G{i + 1} leads at {a} with P = {pa:.6g} and has P = {prob[b][i]:.6g} at {b}: "
+                    "the goal distribution is surer at " + a)
+    return None
+
+
+def _premise_errors(proposition: Proposition, result: VerificationResult) -> list[str]:
+    """The premises (given values, t1 = t2 equalities) the counterexample's values break."""
+    p, ce = proposition, result.counterexample
+    bad = []
+    for sit in SITUATIONS:
+        for label, vals in ce[sit].items():
+            bad += [f"{sit} {label}: {f} = {vals[f]} but given {v}" for f, v in p.given.get(sit, {}).items()
+                    if float(vals[f]) != float(v)]
+    if p.equal_except is not None:
+        for (label, v1), v2 in zip(ce["t1"].items(), ce["t2"].values()):
+            bad += [f"{label}: {f} differs ({v1[f]} at t1, {v2[f]} at t2)" for f in ALL_FEATURES
+                    if f not in p.equal_except and float(v1[f]) != float(v2[f])]
+    return bad
+
+
+def check_counterexample(model, proposition: Proposition, result: VerificationResult) -> str:
+    """Replay ``result``'s counterexample through ``model``: returns how the model's own
+    numbers violate the claim; raises :class:`CounterexampleError` when its values break
+    the premises or the model's numbers satisfy the claim (an encoding bug)."""
+    broken = _premise_errors(proposition, result)
+    if broken:
+        raise CounterexampleError(f"{result.name}: the counterexample breaks the premises ({'; '.join(broken[:3])})"
+                                  " - an encoding bug")
+    lik, prob = replay(model, proposition, result)
+    violation = claim_violation(proposition, lik, prob)
+    if violation is None:
+        raise CounterexampleError(
+            f"{result.name}: the counterexample does not violate the claim when replayed through the model "
+            f"(likelihoods t1 {lik['t1'].tolist()}, t2 {lik['t2'].tolist()}; probabilities t1 "
+            f"{prob['t1'].tolist()}, t2 {prob['t2'].tolist()}) - an encoding bug")
+    return f"replayed through the model: {violation}"

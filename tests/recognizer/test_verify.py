@@ -11,8 +11,11 @@ from model_testdata import cells, make_samples
 
 from ogrit_sim.cli import main
 from recognizer.model import GRIT, OGRIT, ModelError
-from recognizer.verify import (PAPER_PROPOSITIONS, GoalSpec, Proposition, PropositionError, VerificationResult,
-                               counterexample_samples, load_propositions, proposition_by_name, verify)
+from recognizer.schema import ALL_FEATURES
+from recognizer.tree import OcclusionAwareTree
+from recognizer.verify import (PAPER_PROPOSITIONS, CounterexampleError, GoalSpec, Proposition, PropositionError,
+                               VerificationResult, check_counterexample, counterexample_samples,
+                               load_propositions, proposition_by_name, verify)
 
 ENTROPY, ENTER_RIGHT, EXIT_NUMBER = PAPER_PROPOSITIONS
 
@@ -52,6 +55,43 @@ def enter_right_rows() -> list[dict]:
         ({**stopped, "oncoming_vehicle_missing": 0.0, "vehicle_in_front_missing": 1.0}, 10, 10),
         ({**stopped, "oncoming_vehicle_missing": 1.0, "vehicle_in_front_dist": 8.0}, 10, 10),
         ({**stopped, "oncoming_vehicle_missing": 1.0, "vehicle_in_front_dist": 100.0}, 10, 10)])
+
+
+def hand_tree(spec) -> OcclusionAwareTree:
+    """A tree over every feature from a nested spec: a leaf is its likelihood, a
+    decision node ``(feature, threshold, left, right)`` (left: x <= threshold)."""
+    nodes: dict[str, list] = {k: [] for k in ("children_left", "children_right", "feature", "threshold", "value",
+                                             "n_node_samples", "n_node_goal", "weighted_n_node_samples",
+                                             "weighted_n_node_goal", "impurity", "depth")}
+
+    def add(node, depth: int) -> tuple[int, int]:
+        i = len(nodes["feature"])
+        for k in nodes:
+            nodes[k].append(0)
+        nodes["depth"][i] = depth
+        if isinstance(node, float):
+            vals = dict(children_left=-1, children_right=-1, feature=-1, threshold=-2.0, value=node, n=1)
+        else:
+            f, thr, left, right = node
+            (li, ln), (ri, rn) = add(left, depth + 1), add(right, depth + 1)
+            vals = dict(children_left=li, children_right=ri, feature=ALL_FEATURES.index(f), threshold=thr,
+                        value=0.5, n=ln + rn)
+        for k, v in vals.items():
+            if k != "n":
+                nodes[k][i] = v
+        nodes["n_node_samples"][i] = nodes["weighted_n_node_samples"][i] = vals["n"]
+        return i, vals["n"]
+
+    add(spec, 0)
+    d = OGRIT().fit(make_samples(cells("straight-on", [({}, 10, 10)]))).trees_["straight-on"].to_dict()
+    return OcclusionAwareTree.from_dict({**d, "nodes": nodes})
+
+
+def hand_model(**trees) -> OGRIT:
+    """An OGRIT model whose trees (goal type with "_" for "-") are hand-made."""
+    model = OGRIT().fit(make_samples(cells("straight-on", [({}, 10, 10)])))
+    model.trees_ = {k.replace("_", "-"): hand_tree(spec) for k, spec in trees.items()}
+    return model
 
 
 def fit(rows, **kw) -> OGRIT:
@@ -146,12 +186,13 @@ def test_priors_and_unseen_goal_types_enter_the_encoding():
 def test_paper_propositions_on_a_small_trained_model():
     rows = entropy_rows(True) + exit_rows(True) + enter_right_rows()
     model = fit(rows)
-    for prop in PAPER_PROPOSITIONS:
-        r = verify(model, prop, timeout_s=30)
-        assert r.status in ("verified", "counterexample"), r.reason
-        if r.status == "counterexample":
-            assert not claim_holds(prop, *replay(model, prop, r))
-    assert [verify(model, p).status for p in PAPER_PROPOSITIONS] == ["verified", "counterexample", "verified"]
+    results = [verify(model, prop, timeout_s=30) for prop in PAPER_PROPOSITIONS]
+    assert [r.status for r in results] == ["verified", "counterexample", "verified"]
+    assert not claim_holds(ENTER_RIGHT, *replay(model, ENTER_RIGHT, results[1]))
+    # proved because the trees do look at the indicators, not vacuously
+    assert results[0].reason == ("the trees test the varied features: G1 straight-on tests oncoming_vehicle_missing; "
+                                 "G2 exit-left tests oncoming_vehicle_missing")
+    assert results[2].features_used == ("exit_number", "exit_number_missing")
 
 
 def test_grit_needs_scenario_goals():
@@ -160,7 +201,94 @@ def test_grit_needs_scenario_goals():
         verify(model, EXIT_NUMBER)
     prop = Proposition(name="grit", goals=(GoalSpec("exit-roundabout", scenario="testville", goal_index=0),),
                        claim="likelihood_geq", given={"t1": {"path_to_goal_length": 50.0}}, equal_except=None)
-    assert verify(model, prop).status == "verified"  # GRIT's tree is constant: it sees no exit number
+    r = verify(model, prop)  # GRIT's tree is constant: it sees no exit number
+    assert (r.status, r.features_used) == ("vacuous", ())
+    assert "G1 exit-roundabout@testville:0 tests nothing (a single leaf)" in r.reason
+
+
+# ----------------------------------------------------------------- vacuous / non-trivial
+def no_indicator_rows() -> list[dict]:
+    """The rows of the models above with every indicator false: no tree can split one."""
+    rows = entropy_rows(True) + exit_rows(True) + enter_right_rows()
+    return [{**r, "oncoming_vehicle_missing": 0.0, "exit_number_missing": 0.0, "vehicle_in_front_missing": 0.0}
+            for r in rows]
+
+
+def test_a_model_without_indicator_splits_proves_nothing():
+    model = fit(no_indicator_rows())
+    results = [verify(model, p) for p in PAPER_PROPOSITIONS]
+    assert [r.status for r in results] == ["vacuous"] * 3
+    entropy, enter_right, exit_number = results
+    assert entropy.reason.startswith("no tree reachable under the premises tests oncoming_vehicle_missing "
+                                     "(G1 straight-on tests angle_in_lane; G2 exit-left tests angle_in_lane)")
+    assert "G2 enter-left has no tree (constant likelihood 0.5)" in enter_right.reason
+    assert entropy.features_used == ("angle_in_lane",) and exit_number.features_used == ()
+    assert exit_number.varied_features == ("exit_number_missing",) and entropy.counterexample == {}
+
+
+# exit-roundabout: exit number missing -> 0.55; known: 0.2 at exit 4, 0.7 at 5+, 0.6 below 4
+EXIT_TREE = ("exit_number_missing", 0.5, ("exit_number", 3.5, 0.6, ("exit_number", 4.5, 0.2, 0.7)), 0.55)
+
+
+def test_hand_made_tree_where_the_claim_holds_is_verified():
+    r = verify(hand_model(exit_roundabout=EXIT_TREE), EXIT_NUMBER)
+    assert (r.status, r.counterexample) == ("verified", {})
+    assert r.reason == "the trees test the varied features: G1 exit-roundabout tests exit_number_missing"
+    assert r.features_used == ("exit_number", "exit_number_missing")
+    # the same claim at exit 5 (L = 0.7 > 0.55) fails: the premises matter
+    at5 = Proposition.from_dict({**EXIT_NUMBER.to_dict(), "given": {
+        "t1": {**EXIT_NUMBER.given["t1"]}, "t2": {**EXIT_NUMBER.given["t2"], "exit_number": 5}}})
+    assert verify(hand_model(exit_roundabout=EXIT_TREE), at5).status == "counterexample"
+
+
+def test_hand_made_tree_where_the_claim_fails_gives_a_checked_counterexample():
+    failing = ("exit_number_missing", 0.5, ("exit_number", 3.5, 0.6, ("exit_number", 4.5, 0.2, 0.7)), 0.1)
+    model = hand_model(exit_roundabout=failing)
+    r = verify(model, EXIT_NUMBER)
+    assert r.status == "counterexample"
+    assert r.reason == "replayed through the model: L(G1|t1) = 0.1 < L(G1|t2) = 0.2"
+    t1, t2 = r.counterexample["t1"]["G1 exit-roundabout"], r.counterexample["t2"]["G1 exit-roundabout"]
+    assert (t1["likelihood"], t2["likelihood"], t2["exit_number"]) == (0.1, 0.2, 4)
+    lik, _ = replay(model, EXIT_NUMBER, r)
+    assert (lik["t1"][0], lik["t2"][0]) == (0.1, 0.2)
+    # the same counterexample replayed through a model where the claim holds is an encoding bug
+    with pytest.raises(CounterexampleError, match="does not violate the claim"):
+        check_counterexample(hand_model(exit_roundabout=EXIT_TREE), EXIT_NUMBER, r)
+    # and so is one whose values break the premises
+    bad = {**r.counterexample, "t2": {"G1 exit-roundabout": {**t2, "exit_number": 3}}}
+    with pytest.raises(CounterexampleError, match="breaks the premises.*exit_number = 3 but given 4"):
+        check_counterexample(model, EXIT_NUMBER, VerificationResult(r.name, r.status, bad, 0.0))
+
+
+def test_a_test_of_the_varied_feature_that_the_premises_cannot_reach_is_vacuous():
+    # pth is fixed at 50 m: the exit_number_missing node below pth > 60 is never reached
+    r = verify(hand_model(exit_roundabout=("path_to_goal_length", 60.0, 0.3, EXIT_TREE)), EXIT_NUMBER)
+    assert (r.status, r.features_used) == ("vacuous", ("path_to_goal_length",))
+    # speed > 5 and speed <= 3 together: the oncoming_vehicle_missing node is unreachable (z3 path condition)
+    onm = ("oncoming_vehicle_missing", 0.5, 0.9, 0.3)
+    r = verify(hand_model(straight_on=("speed", 5.0, 0.4, ("speed", 3.0, onm, 0.6))), ENTROPY)
+    assert (r.status, r.features_used) == ("vacuous", ("speed",))
+    assert "G2 exit-left has no tree" in r.reason
+    # angle_in_lane > 3.5 rad is outside [-pi, pi]: unreachable with the physical domain only
+    model = hand_model(straight_on=("angle_in_lane", 3.5, 0.4, onm))
+    assert verify(model, ENTROPY).status == "vacuous"
+    anywhere = Proposition.from_dict({**ENTROPY.to_dict(), "domain": False})
+    r = verify(model, anywhere)
+    # t1 (occluded): straight-on 0.3 vs 0.5 -> exit-left leads with 0.625; t2: 0.9 vs 0.5 -> exit-left 5/14
+    assert r.status == "counterexample" and r.counterexample["t1"]["G1 straight-on"]["angle_in_lane"] > 3.5
+    assert r.reason == ("replayed through the model: G2 leads at t1 with P = 0.625 and has P = 0.357143 at t2: "
+                        "the goal distribution is surer at t1")
+
+
+def test_the_vehicle_in_front_is_per_goal_and_the_target_is_shared():
+    from recognizer.verify import _Encoding
+
+    enc = _Encoding(fit(enter_right_rows()), ENTER_RIGHT)
+    g1, g2 = enc.x["t1"][0], enc.x["t1"][1]
+    for f in ("vehicle_in_front_dist", "vehicle_in_front_speed", "vehicle_in_front_missing"):
+        assert not g1[f].eq(g2[f]), f  # measured along each goal's path
+    for f in ("speed", "acceleration", "angle_in_lane", "heading_change_1s", "target_1s_occluded"):
+        assert g1[f].eq(g2[f]), f
 
 
 # ----------------------------------------------------------------- declarative form
@@ -261,8 +389,9 @@ def test_tolerance_and_summary():
     text = r.summary()
     assert text.startswith("exit_number_occluded: counterexample (")
     assert "exit_number=4" in text and "exit_number_missing=true" in text and "likelihood=0.880952" in text
-    assert "speed=" not in text  # not used by the tree, nor fixed by the proposition
-    assert set(r.features_used) == {"angle_in_lane", "path_to_goal_length", "exit_number", "exit_number_missing"}
+    assert "replayed through the model: L(G1|t1) = 0.5 < L(G1|t2) = 0.880952" in text
+    assert "speed=" not in text and "angle_in_lane=" not in text  # not tested by the tree
+    assert r.features_used == ("exit_number", "exit_number_missing")  # only what the tree tests
     with pytest.raises(PropositionError, match="no counterexample"):
         counterexample_samples(verify(fit(exit_rows(True)), EXIT_NUMBER), EXIT_NUMBER)
 
