@@ -75,6 +75,24 @@ def fraction_markdown(doc: Mapping) -> str:
     return markdown_table(["fraction"] + [model_style(m)["label"] for m in models], rows)
 
 
+def verify_comparison(status: str, paper_status: str | None) -> str:
+    """How one verification result stands to the paper's: a vacuous (or timed-out) result
+    is never a reproduction, whatever the paper found."""
+    if status in ("vacuous", "unknown"):
+        return f"{status}: not a reproduction"
+    if paper_status is None:
+        return "-"
+    return "reproduces the paper" if status == paper_status else f"differs from the paper ({paper_status})"
+
+
+def verify_text(propositions: Sequence[Mapping]) -> str:
+    """The verification table (``verify.json``'s propositions) for the console, each
+    result set against the paper's verdict."""
+    rows = [[p["name"], p["status"], p.get("paper_status") or "-",
+             verify_comparison(p["status"], p.get("paper_status")), f"{p['seconds']:.2f}"] for p in propositions]
+    return text_table(["proposition", "status", "paper", "reproduction", "seconds"], rows)
+
+
 def render_report(title: str, documents: Sequence[Mapping], *, command: str, seeds: Mapping[str, object],
                   figure: str | None = None, notes: Sequence[str] = (),
                   sections: Sequence[tuple[str, str]] = ()) -> str:

@@ -11,7 +11,8 @@ a summary dict (and the console table in ``summary["table"]``).
 * ``cross-dataset``: train on rdb1..rdb7, evaluate on neuweiler; OGRIT on
   ``angle_to_goal`` only, as in the paper.
 * ``speed``: inference time per target vehicle (:mod:`experiments.speed`).
-* ``verify``: the paper's three propositions on the ``within`` OGRIT model.
+* ``verify``: the paper's three propositions on the ``within`` OGRIT model (a vacuous
+  result is reported as such, never as a reproduction).
 """
 
 from __future__ import annotations
@@ -209,20 +210,22 @@ def within_model(cfg: RunConfig, name: str = "ogrit"):
 
 
 def run_verify(cfg: RunConfig, *, timeout_s: float = 60.0) -> dict[str, Any]:
-    """The paper's three propositions on the trained within OGRIT model; writes verify.json."""
-    from recognizer.verify import PAPER_PROPOSITIONS, verify
+    """The paper's three propositions on the trained within OGRIT model; writes verify.json
+    (each result with the paper's verdict and whether it reproduces it: a vacuous result never does)."""
+    from experiments.report import verify_text
+    from recognizer.verify import PAPER_PROPOSITIONS, PAPER_VERDICTS, verify
 
     model = within_model(cfg, "ogrit")
     results = []
     for prop in PAPER_PROPOSITIONS:
         cfg.log(f"verifying {prop.name} ...")
         results.append(verify(model, prop, timeout_s=timeout_s))
-    doc = {"model": str(cfg.out / "models" / "ogrit.json"),
-           "propositions": [r.to_dict() for r in results]}
+    props = []
+    for r in results:
+        paper = PAPER_VERDICTS.get(r.name)
+        props.append({**r.to_dict(), "paper_status": paper,
+                      "reproduces": r.status == paper and r.status not in ("vacuous", "unknown")})
+    doc = {"model": str(cfg.out / "models" / "ogrit.json"), "propositions": props}
     write_json(cfg.out / "verify.json", doc)
-    rows = [[r.name, r.status, f"{r.seconds:.2f}"] for r in results]
-    from experiments.report import text_table
-
-    table = text_table(["proposition", "status", "seconds"], rows)
-    details = "\n".join(r.summary() for r in results if r.status == "counterexample")
-    return {"document": doc, "table": table + ("\n\n" + details if details else "")}
+    details = "\n".join(r.summary() for r in results if r.status in ("counterexample", "vacuous", "unknown"))
+    return {"document": doc, "table": verify_text(props) + ("\n\n" + details if details else "")}

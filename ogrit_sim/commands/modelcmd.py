@@ -185,6 +185,9 @@ def _verify(args) -> int:
         results = [verify(model, p, timeout_s=args.timeout) for p in props]
     for r in results:
         print(r.summary())
+    vacuous = [r.name for r in results if r.status == "vacuous"]
+    if vacuous:
+        print(f"vacuous (holds whatever the model learned, not a proof about it): {', '.join(vacuous)}")
     if args.json:
         doc = {"model": str(args.model), "propositions": [r.to_dict() for r in results]}
         text = json.dumps(doc, indent=1)

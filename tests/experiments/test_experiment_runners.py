@@ -66,14 +66,31 @@ def test_verify_writes_one_result_per_paper_proposition(tmp_path):
     from recognizer.model import make_model
     from recognizer.verify import PAPER_PROPOSITIONS
 
+    # trained on angle_to_goal and speed only: no tree tests an indicator, so every proposition is vacuous
     make_model("ogrit").fit(_table(200, 5)).save(tmp_path / "models" / "ogrit.json")
     res = run_verify(RunConfig(out=tmp_path, log=lambda s: None), timeout_s=20)
     doc = json.loads((tmp_path / "verify.json").read_text())
     assert [p["name"] for p in doc["propositions"]] == [p.name for p in PAPER_PROPOSITIONS]
     for p in doc["propositions"]:
-        assert p["status"] in ("verified", "counterexample", "unknown") and p["seconds"] >= 0
-        assert (p["status"] == "counterexample") == bool(p["counterexample"])
-    assert "proposition" in res["table"]
+        assert (p["status"], p["reproduces"], p["counterexample"]) == ("vacuous", False, {})
+        assert p["reason"].startswith("no tree reachable under the premises") and p["seconds"] >= 0
+    assert [p["paper_status"] for p in doc["propositions"]] == ["verified", "counterexample", "verified"]
+    rows = [line for line in res["table"].splitlines() if line.startswith(("entropy", "enter_right", "exit_number"))]
+    assert len(rows) == 6  # three table rows, three explanations
+    assert all("vacuous: not a reproduction" in r for r in rows[:3])
+    assert "reproduces the paper" not in res["table"]
+
+
+def test_verify_report_sets_results_against_the_paper():
+    from experiments.report import verify_comparison, verify_text
+
+    assert verify_comparison("verified", "verified") == "reproduces the paper"
+    assert verify_comparison("counterexample", "verified") == "differs from the paper (verified)"
+    assert verify_comparison("vacuous", "verified") == "vacuous: not a reproduction"
+    assert verify_comparison("unknown", "counterexample") == "unknown: not a reproduction"
+    text = verify_text([{"name": "p", "status": "verified", "paper_status": "verified", "seconds": 0.5}])
+    assert text.splitlines()[0].split() == ["proposition", "status", "paper", "reproduction", "seconds"]
+    assert "reproduces the paper" in text and "0.50" in text
 
 
 def test_time_model_measures_every_visible_target_on_handmade_traffic():

@@ -334,6 +334,21 @@ def test_cli_verify(tmp_path, capsys):
     assert main(["verify", str(model_path), "--proposition", "nope"]) == 2
 
 
+def test_cli_verify_reports_vacuous_results(tmp_path, capsys):
+    model_path = fit(no_indicator_rows()).save(tmp_path / "m.json")
+    out = tmp_path / "verify.json"
+    assert main(["verify", str(model_path), "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "entropy_oncoming_occluded: vacuous (" in text and "no tree reachable under the premises" in text
+    assert ("vacuous (holds whatever the model learned, not a proof about it): entropy_oncoming_occluded, "
+            "enter_right_oncoming_occluded, exit_number_occluded") in text
+    doc = json.loads(out.read_text())
+    entropy = doc["propositions"][0]
+    assert (entropy["status"], entropy["features_used"], entropy["varied_features"]) == (
+        "vacuous", ["angle_in_lane"], ["oncoming_vehicle_missing"])
+    assert entropy["reason"].startswith("no tree reachable under the premises tests oncoming_vehicle_missing")
+
+
 # ----------------------------------------------------------------- exactness
 def test_scalar_tests_follow_float64_rounding():
     import z3
