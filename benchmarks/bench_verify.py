@@ -5,9 +5,12 @@ samples with realistic structure (about 100k rows by default).
 
 The samples imitate the real tables: queries of 2-4 goals in four scenarios (three
 junctions, one roundabout), features shared by a query's goals, true goals that are
-closer, better aligned and in the correct lane more often, exit numbers for the
-roundabout, and occlusion indicators that are true about 30 % of the time (with the
-ground-truth base values kept, as the extractor does).
+closer, better aligned and in the correct lane more often, with fewer oncoming vehicles
+(a target stopped to turn right has one close), exit numbers for the roundabout (the
+u-turn, exit 4, rarely taken), and occlusion indicators that are true about 30 % of the
+time (with the ground-truth base values kept, as the extractor does). The features the
+indicators guard are informative, so the trees split the indicators and the
+propositions are not vacuous (the script reports it if they are).
 """
 
 from __future__ import annotations
@@ -49,6 +52,8 @@ def synthetic_samples(n_rows: int, seed: int) -> Samples:
                         for s in scen_names])[scen_q]
     waits = stopped & (right_k >= 0) & (right_k < n_goals) & (rng.random(n_q) < 0.6)
     true_k = np.where(waits, right_k, true_k)  # stopped at the junction: often waiting to turn right
+    uturn = (scen_names[scen_q] == "roundabout") & (true_k == 3) & (rng.random(n_q) < 0.85)
+    true_k = np.where(uturn, rng.integers(0, 3, n_q), true_k)  # back the way it came: rare
     label = k == true_k[q]
 
     def shared(values):
@@ -68,8 +73,12 @@ def synthetic_samples(n_rows: int, seed: int) -> Samples:
     f["angle_to_goal"] = rng.normal(0, np.where(label, 0.3, 0.9))
     f["junction_heading_change"] = rng.normal(0, 0.5, n) + np.where(np.char.find(types.astype(str), "left") >= 0,
                                                                     1.2, 0.0)
-    oncoming = rng.random(n) < 0.3
-    f["oncoming_vehicle_dist"] = np.where(oncoming, rng.uniform(5, 99, n), NO_VEHICLE_DIST)
+    # the way is free more often on the path the target takes; one waiting to turn right
+    # has a close oncoming vehicle on that path
+    waiting = waits[q] & label
+    oncoming = (rng.random(n) < np.where(label, 0.15, 0.45)) | waiting
+    f["oncoming_vehicle_dist"] = np.where(oncoming, np.where(waiting, rng.uniform(5, 25, n), rng.uniform(5, 99, n)),
+                                          NO_VEHICLE_DIST)
     f["oncoming_vehicle_speed"] = np.where(oncoming, rng.uniform(2, 14, n), NO_VEHICLE_SPEED)
     roundabout = types == "exit-roundabout"
     f["exit_number"] = np.where(roundabout, k + 1, 0).astype(float)
@@ -98,7 +107,9 @@ def main() -> None:
     print(f"trained OGRIT on {len(samples)} rows in {train_s:.1f} s; nodes per tree: {nodes}")
     for prop in PAPER_PROPOSITIONS:
         r = verify(model, prop, timeout_s=args.timeout)
-        print(f"{prop.name:<32} {r.status:<15} {r.seconds:6.2f} s")
+        print(f"{prop.name:<32} {r.status:<15} {r.seconds:6.2f} s  tests {', '.join(r.features_used) or '-'}")
+        if r.status == "vacuous":
+            print(f"  {r.reason}")
 
 
 if __name__ == "__main__":
