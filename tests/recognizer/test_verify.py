@@ -70,17 +70,18 @@ def hand_tree(spec) -> OcclusionAwareTree:
             nodes[k].append(0)
         nodes["depth"][i] = depth
         if isinstance(node, float):
-            vals = dict(children_left=-1, children_right=-1, feature=-1, threshold=-2.0, value=node, n=1)
+            n = 1
+            vals = {"children_left": -1, "children_right": -1, "feature": -1, "threshold": -2.0, "value": node}
         else:
             f, thr, left, right = node
             (li, ln), (ri, rn) = add(left, depth + 1), add(right, depth + 1)
-            vals = dict(children_left=li, children_right=ri, feature=ALL_FEATURES.index(f), threshold=thr,
-                        value=0.5, n=ln + rn)
+            n = ln + rn
+            vals = {"children_left": li, "children_right": ri, "feature": ALL_FEATURES.index(f),
+                    "threshold": thr, "value": 0.5}
         for k, v in vals.items():
-            if k != "n":
-                nodes[k][i] = v
-        nodes["n_node_samples"][i] = nodes["weighted_n_node_samples"][i] = vals["n"]
-        return i, vals["n"]
+            nodes[k][i] = v
+        nodes["n_node_samples"][i] = nodes["weighted_n_node_samples"][i] = n
+        return i, n
 
     add(spec, 0)
     d = OGRIT().fit(make_samples(cells("straight-on", [({}, 10, 10)]))).trees_["straight-on"].to_dict()
@@ -249,7 +250,7 @@ def test_hand_made_tree_where_the_claim_fails_gives_a_checked_counterexample():
     assert r.reason == "replayed through the model: L(G1|t1) = 0.1 < L(G1|t2) = 0.2"
     t1, t2 = r.counterexample["t1"]["G1 exit-roundabout"], r.counterexample["t2"]["G1 exit-roundabout"]
     assert (t1["likelihood"], t2["likelihood"], t2["exit_number"]) == (0.1, 0.2, 4)
-    lik, _ = replay(model, EXIT_NUMBER, r)
+    lik = replay(model, EXIT_NUMBER, r)[0]
     assert (lik["t1"][0], lik["t2"][0]) == (0.1, 0.2)
     # the same counterexample replayed through a model where the claim holds is an encoding bug
     with pytest.raises(CounterexampleError, match="does not violate the claim"):
