@@ -22,19 +22,19 @@ the shapely region is built only when an indicator needs it), and indicators per
 from __future__ import annotations
 
 import dataclasses
-import time as _time
 from dataclasses import dataclass, field
 from typing import Any, Iterable
 
 import numpy as np
 
-from experiments.labels import TrueGoal, collect_tracks, true_goals
+from experiments.labels import TrueGoal, collect_tracks, goal_gates, true_goals
+from recognizer.errors import OgritSimError
 from recognizer.frame import TARGET_CLASSES, Frame
-from recognizer.samples import COLUMNS, Samples
-from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES
+from recognizer.queries import QueryBuilder, query_samples
+from recognizer.samples import Samples
 
 
-class ExtractionError(ValueError):
+class ExtractionError(OgritSimError, ValueError):
     """The frame stream cannot be turned into samples (names the recording and the problem)."""
 
 
@@ -104,28 +104,11 @@ def sample_frame_indices(times: np.ndarray, interval: float) -> np.ndarray:
     return idx[np.sort(first)]
 
 
-def _skippable() -> tuple[type[Exception], ...]:
-    """Errors that skip one (target, time) instead of failing the recording: the target is
-    off the network or off its goal path (``MapError``, ``FeatureError``)."""
-    from recognizer.map import MapError
-
-    try:
-        from recognizer.features import FeatureError
-    except ImportError:  # pragma: no cover
-        return (MapError,)
-    return (MapError, FeatureError)
-
-
-@dataclass
-class _TargetAtTime:
-    goals: list  # generated goals matched to scenario goals (recognizer.goals.Goal)
-    goal_index: np.ndarray
-    base: np.ndarray  # (n_goals, len(BASE_FEATURES))
-
-
 class DatasetExtractor:
     """Extract samples for one scenario. Build once, call :meth:`extract` per recording.
 
+    The queries come from the one :class:`~recognizer.queries.QueryBuilder` that the online
+    recognizer uses too; this class adds the sample times, the egos and the labels.
     ``road_map`` defaults to the scenario's network (``RoadMap.from_scenario``),
     ``features`` to ``recognizer.features.FeatureExtractor(road_map, scenario)`` and
     ``detector`` to an ``OcclusionDetector`` with the scenario's buildings (both can be
@@ -140,22 +123,19 @@ class DatasetExtractor:
         self.scenario = scenario
         self.config = config
         self.road_map = road_map if road_map is not None else RoadMap.from_scenario(scenario)
-        from experiments.labels import goal_gates
-
         self._gates = goal_gates(self.road_map, scenario)
-        if features is None:
-            from recognizer.features import FeatureExtractor
-
-            features = FeatureExtractor(self.road_map, scenario)
         self.features = features
         self.detector = detector or OcclusionDetector(scenario.buildings, radius=config.occlusion_radius)
         self.stats = ExtractionStats()
+        self.builder: QueryBuilder | None = None  # the last recording's builder (its sightings, history)
 
     # ------------------------------------------------------------------ driver
-    def extract(self, frames: Iterable[Frame], recording: str) -> Samples:
-        """All samples of one recording (the frames are buffered: labels need whole trajectories)."""
-        from recognizer.history import History
+    def extract(self, frames: Iterable[Frame], recording: str, *, on_sample=None) -> Samples:
+        """All samples of one recording (the frames are buffered: labels need whole trajectories).
 
+        ``on_sample(builder, time, egos, queries)``, if given, is called at each sample time with
+        the egos whose view was recorded there and the queries kept (e.g. to collect the query
+        contexts of models that need them, or to replay the same queries online)."""
         frames = list(frames)
         self.stats = ExtractionStats(frames=len(frames))
         if not frames:
@@ -172,54 +152,55 @@ class DatasetExtractor:
         self.stats.targets = len(goals)
         rng = np.random.default_rng(self.config.seed)
         sample_at = set(sample_frame_indices(times, self.config.sample_interval).tolist())
-        state = _RunState(scenario=self.scenario.name, recording=str(recording))
-        history = History()
+        rows = _Rows(scenario=self.scenario.name, recording=str(recording))
+        self.builder = qb = QueryBuilder(self.road_map, self.scenario, detector=self.detector,
+                                         features=self.features)
         for i, frame in enumerate(frames):
-            history.add(frame)
+            qb.observe(frame)
             if i in sample_at:
                 self.stats.sample_times += 1
-                self._sample_time(history, frame, goals, egos, rng, state)
-        out = state.samples()
-        self.stats.queries, self.stats.rows = state.n_queries, len(out)
+                viewed, kept = self._sample_time(qb, frame, goals, egos, rng, rows)
+                if on_sample is not None:
+                    on_sample(qb, float(frame.time), viewed, kept)
+        out = rows.samples()
+        self.stats.queries, self.stats.rows = rows.n_queries, len(out)
+        for stage, key in (("goals", "goals"), ("base", "base"), ("occlusions", "occlusion"),
+                           ("indicators", "indicators")):
+            self.stats.seconds[key] = qb.timing[stage]
         return out
 
     # ------------------------------------------------------------------ one sample time
-    def _sample_time(self, history, frame: Frame, goals: dict[str, TrueGoal], egos: set[str],
-                     rng: np.random.Generator, st: "_RunState") -> None:
+    def _sample_time(self, qb: QueryBuilder, frame: Frame, goals: dict[str, TrueGoal], egos: set[str],
+                     rng: np.random.Generator, rows: "_Rows") -> tuple[list[str], list]:
         t = float(frame.time)
         ids = np.asarray(frame.ids).astype(str)
         targets = [v for v in ids if v in goals and goals[v].first_time <= t < goals[v].goal_time]
         # an ego with no possible target needs no occlusion (and a frame holding only the ego has none)
         ego_list = [v for v in ids if v in egos and any(u != v for u in targets)]
-        occ, visible = self._visibility(frame, ids, ego_list, targets)
-        for e, seen in visible.items():
-            for v in seen:
-                st.first_seen.setdefault((e, v), t)
-        one_step = st.prev_time is not None and \
-            abs(t - st.prev_time - self.config.sample_interval) < 0.5 * self.config.sample_interval
-        prev_vis = st.prev_visible if one_step else {}
-        cache: dict[str, _TargetAtTime | None] = {}
+        for e in ego_list:  # every ego's view is recorded (the visibility memory), chosen or not
+            qb.view(e)
+        kept = []
         for e in self._choose_egos(ego_list, rng):
-            for v in targets:
-                if v == e:
-                    continue
-                if v not in visible[e]:
-                    self.stats.hidden += 1
-                    continue
-                if v not in cache:
-                    cache[v] = self._target_at(history, frame, v, t)
-                if cache[v] is not None:
-                    self._query(history, st, e, v, t, goals[v], cache[v], occ[e], v in prev_vis.get(e, ()))
-        st.prev_time, st.prev_visible = t, visible
+            queries, skipped = qb.queries(e, [v for v in targets if v != e])
+            for why in skipped.values():
+                self._count_skip(why)
+            for q in queries:
+                tg = goals[q.target]
+                label = q.goal_index == tg.goal_index
+                if not label.any():
+                    self.stats.true_goal_missing += 1
+                rows.add(q, label, float(tg.fraction(t)))
+            kept += queries
+        return ego_list, kept
 
-    def _visibility(self, frame: Frame, ids: np.ndarray, ego_list: list[str], targets: list[str]):
-        """Occlusion of each ego and the set of targets it sees (not fully hidden)."""
-        t0 = _time.perf_counter()
-        row_of = {v: k for k, v in enumerate(ids)}
-        occ = {e: self.detector.for_frame(frame, e) for e in ego_list}
-        visible = {e: {v for v in targets if v != e and not occ[e].hidden[row_of[v]]} for e in ego_list}
-        self.stats.seconds["occlusion"] += _time.perf_counter() - t0
-        return occ, visible
+    def _count_skip(self, why) -> None:
+        if why.kind == "hidden":
+            self.stats.hidden += 1
+        elif why.kind == "no_goal":
+            self.stats.no_goal += 1
+        elif why.kind == "off_map":
+            self.stats.off_map += 1
+            self.stats.last_skip = why.message
 
     def _choose_egos(self, ego_list: list[str], rng: np.random.Generator) -> list[str]:
         """Every ego, or a seeded random subset of ``max_egos_per_step`` (in frame order)."""
@@ -229,112 +210,31 @@ class DatasetExtractor:
         pick = set(rng.choice(ego_list, size=k, replace=False).tolist())
         return [e for e in ego_list if e in pick]
 
-    def _query(self, history, st: "_RunState", ego: str, target: str, t: float, tg: TrueGoal,
-               info: "_TargetAtTime", occlusion, visible_1s_ago: bool) -> None:
-        """Indicators of one (ego, target, time) and its rows."""
-        t0 = _time.perf_counter()
-        first = history.state(target, st.first_seen[(ego, target)])
-        try:
-            ind = self.features.indicators(history, target, t, info.goals, occlusion, True, bool(visible_1s_ago),
-                                           first, base=info.base)
-        except _skippable() as err:
-            self.stats.off_map += 1
-            self.stats.last_skip = f"{target} seen by {ego} at t={t}: {err}"
-            return
-        finally:
-            self.stats.seconds["indicators"] += _time.perf_counter() - t0
-        self._add_query(st, ego, target, t, tg, info, np.asarray(ind, dtype=float))
-
-    def _target_at(self, history, frame: Frame, vid: str, t: float) -> _TargetAtTime | None:
-        """Goals (matched to scenario goals) and base features of one target at one time."""
-        from recognizer.goals import generate_goals
-        from recognizer.map import MapError
-
-        r = frame.index(vid)
-        t0 = _time.perf_counter()
-        try:
-            gen = generate_goals(self.road_map, float(frame.x[r]), float(frame.y[r]), float(frame.heading[r]),
-                                 scenario=self.scenario)
-        except MapError as err:
-            self.stats.off_map += 1
-            self.stats.last_skip = f"{vid} at t={t}: {err}"
-            return None
-        finally:
-            self.stats.seconds["goals"] += _time.perf_counter() - t0
-        kept, idx = [], []
-        for g in gen:
-            if g.scenario_goal is not None and g.scenario_goal not in idx:
-                kept.append(g)
-                idx.append(int(g.scenario_goal))
-        if not kept:
-            self.stats.no_goal += 1
-            return None
-        t0 = _time.perf_counter()
-        try:
-            base = np.asarray(self.features.base(history, vid, t, kept), dtype=float)
-        except _skippable() as err:  # e.g. the target is off its goal path
-            self.stats.off_map += 1
-            self.stats.last_skip = f"{vid} at t={t}: {err}"
-            return None
-        finally:
-            self.stats.seconds["base"] += _time.perf_counter() - t0
-        if base.shape != (len(kept), len(BASE_FEATURES)):
-            raise ExtractionError(f"vehicle {vid!r} at t={t}: base features have shape {base.shape}, "
-                                  f"expected {(len(kept), len(BASE_FEATURES))}")
-        return _TargetAtTime(kept, np.array(idx, dtype=np.int64), base)
-
-    def _add_query(self, st: "_RunState", ego: str, target: str, t: float, tg: TrueGoal,
-                   info: _TargetAtTime, ind: np.ndarray) -> None:
-        n = len(info.goals)
-        if ind.shape != (n, len(INDICATOR_FEATURES)):
-            raise ExtractionError(f"vehicle {target!r} seen by {ego!r} at t={t}: indicators have shape "
-                                  f"{ind.shape}, expected {(n, len(INDICATOR_FEATURES))}")
-        label = info.goal_index == tg.goal_index
-        if not label.any():
-            self.stats.true_goal_missing += 1
-        st.add(ego, target, t, float(tg.fraction(t)), info, label, np.hstack([info.base, ind]))
-
 
 @dataclass
-class _RunState:
-    """Rows accumulated during one recording, plus the per-ego visibility memory."""
+class _Rows:
+    """Queries accumulated during one recording, with their labels and fractions."""
 
     scenario: str
     recording: str
-    first_seen: dict[tuple[str, str], float] = field(default_factory=dict)
-    prev_time: float | None = None
-    prev_visible: dict[str, set[str]] = field(default_factory=dict)
-    parts: list[dict[str, np.ndarray]] = field(default_factory=list)
-    n_queries: int = 0
+    queries: list = field(default_factory=list)
+    labels: list = field(default_factory=list)
+    fractions: list = field(default_factory=list)
 
-    def add(self, ego: str, target: str, t: float, fraction: float, info: _TargetAtTime,
-            label: np.ndarray, feats: np.ndarray) -> None:
-        n = len(info.goals)
-        rep = lambda v: np.full(n, v, dtype=object)  # noqa: E731
-        self.parts.append({
-            "sample_id": np.full(n, self.n_queries, dtype=np.int64), "ego_id": rep(ego), "target_id": rep(target),
-            "time": np.full(n, t), "fraction": np.full(n, fraction), "goal_index": info.goal_index,
-            "goal_type": np.array([g.type for g in info.goals], dtype=object),
-            "goal_x": np.array([g.x for g in info.goals], dtype=float),
-            "goal_y": np.array([g.y for g in info.goals], dtype=float), "label": label, "features": feats,
-        })
-        self.n_queries += 1
+    @property
+    def n_queries(self) -> int:
+        return len(self.queries)
+
+    def add(self, query, label: np.ndarray, fraction: float) -> None:
+        self.queries.append(query)
+        self.labels.append(label)
+        self.fractions.append(fraction)
 
     def samples(self) -> Samples:
-        if not self.parts:
+        if not self.queries:
             return Samples.empty()
-        cols: dict[str, Any] = {c: np.concatenate([p[c] for p in self.parts])
-                                for c in self.parts[0] if c != "features"}
-        feats = np.vstack([p["features"] for p in self.parts])
-        for j, f in enumerate(ALL_FEATURES):
-            cols[f] = feats[:, j]
-        n = len(cols["sample_id"])
-        cols["scenario"] = np.full(n, self.scenario, dtype=object)
-        cols["recording"] = np.full(n, self.recording, dtype=object)
-        missing = [c for c in COLUMNS if c not in cols]
-        if missing:  # pragma: no cover - guards the column list above against schema changes
-            raise ExtractionError(f"internal: columns not filled: {missing}")
-        return Samples(cols, source=f"{self.scenario}/{self.recording}")
+        return query_samples(self.queries, self.scenario, recording=self.recording, labels=self.labels,
+                             fractions=self.fractions)
 
 
 def extract_samples(scenario, frames: Iterable[Frame], *, recording: str = "0",

@@ -11,7 +11,8 @@ from recognizer.frame import Frame
 from recognizer.goals import generate_goals
 from recognizer.map import RoadMap
 from recognizer.occlusion import OcclusionDetector
-from recognizer.pipeline import STAGES, Recognizer, RecognizerError, build_samples
+from recognizer.pipeline import STAGES, Recognizer, RecognizerError
+from recognizer.queries import Query, query_samples
 from recognizer.samples import Samples
 from recognizer.synthetic import synthetic_model as _synthetic_model
 from recognizer.schema import ALL_FEATURES, INDICATOR_FEATURES
@@ -109,7 +110,8 @@ def test_same_posterior_as_the_offline_path(scene):
     base = fx.base(rec.history, "hidden", t, goals)
     occ = OcclusionDetector.from_scenario(sc).for_frame(frames[-1], "ego")
     ind = fx.indicators(rec.history, "hidden", t, goals, occ, True, True, rec.history.first_state("hidden"))
-    samples = build_samples(sc.name, "ego", t, [("hidden", goals, np.hstack([base, ind]))])
+    idx = np.array([-1 if g.scenario_goal is None else g.scenario_goal for g in goals])
+    samples = query_samples([Query("ego", "hidden", t, tuple(goals), idx, np.hstack([base, ind]))], sc.name)
     np.testing.assert_allclose([p for _, p in out["hidden"]], model.predict_proba(samples))
 
 
@@ -130,7 +132,7 @@ def test_visibility_memory_drives_target_1s_occluded_and_first_visible_state(sce
             assert cap.seen[-1].matrix(INDICATOR_FEATURES)[:, col].min() == 1.0, t
         elif t > 2.01:
             assert cap.seen[-1].matrix(INDICATOR_FEATURES)[:, col].max() == 0.0, t
-    first = rec._sightings[("ego", "hidden")].first_visible
+    first = rec.queries.sightings[("ego", "hidden")].first_visible
     assert first is not None and first.time == pytest.approx(1.0)
 
 
@@ -145,12 +147,14 @@ def test_observe_with_egos_records_visibility_without_inference(scene):
     assert cap.seen[-1].matrix(ALL_FEATURES)[:, col].max() == 0.0
 
 
-def test_build_samples_is_a_valid_table(scene):
+def test_query_samples_is_a_valid_table(scene):
     sc, m, rows = scene
     x, y, h = rows(False, 0)[1][1:4]
     goals = generate_goals(m, x, y, h, scenario=sc)
     feats = np.zeros((len(goals), len(ALL_FEATURES)))
-    s = build_samples("heckstrasse", "ego", 1.0, [("a", goals, feats), ("b", goals[:1], feats[:1])])
+    idx = np.array([-1 if g.scenario_goal is None else g.scenario_goal for g in goals])
+    s = query_samples([Query("ego", "a", 1.0, tuple(goals), idx, feats),
+                       Query("ego", "b", 1.0, tuple(goals[:1]), idx[:1], feats[:1])], "heckstrasse")
     assert len(s) == len(goals) + 1
     np.testing.assert_array_equal(s["sample_id"], [0] * len(goals) + [1])
     assert list(s["goal_type"][:len(goals)]) == [g.type for g in goals]

@@ -1,0 +1,326 @@
+"""The one query builder: frames in, query rows out, for the online recognizer and offline extraction.
+
+A *query* is one (ego, target, time): the target's generated goals (one per scenario goal,
+nearest first, unless ``scenario_goals_only=False``), its base features (computed once per
+target and time, shared by every ego) and the indicator features from that ego's view. The
+online :class:`~recognizer.pipeline.Recognizer` and the offline extraction
+(:mod:`experiments.extract`) both use :class:`QueryBuilder`; extraction only adds the sample
+times, the choice of egos and the labels.
+
+**Visibility memory.** Each time an ego's view is computed (:meth:`QueryBuilder.view`: at an
+inference, at a sample time, or every frame with ``observe(frame, egos=...)``), the builder
+records for every car / truck-bus in the frame whether that ego sees it. From these records:
+
+* ``target_1s_occluded`` is true when the target is hidden now, or was hidden at the record
+  1 s earlier, or there is no such record: the latest record at or before ``t - 1 s`` counts
+  if it is no older than ``t - 1.5 s`` (the reference's "occluded now or at the previous 1 s
+  sample"; at 1 s sampling this is exactly the previous sample); also when the target has been
+  observed for less than 1 s;
+* the *first visible state* (for ``exit_number_missing``) is the target's state at the first
+  record where the ego saw it.
+
+Records older than :data:`VISIBILITY_MEMORY` are dropped (the first visible state is kept).
+
+Timing of the stages is accumulated in :attr:`QueryBuilder.timing` [s]: ``goals``,
+``occlusions``, ``base`` and ``indicators``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Sequence
+
+import numpy as np
+
+from recognizer.features import FeatureError, FeatureExtractor
+from recognizer.frame import TARGET_CLASSES, Frame
+from recognizer.goals import Goal, generate_goals
+from recognizer.history import History, HistoryError, VehicleState
+from recognizer.map import MapError, RoadMap
+from recognizer.occlusion import OcclusionDetector, OcclusionResult
+from recognizer.samples import Samples
+from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES
+
+VISIBILITY_MEMORY = 5.0
+"""[s] of per-(ego, target) visibility records kept."""
+ONE_SECOND = 1.0
+"""[s] the look-back of ``target_1s_occluded``."""
+RECORD_MAX_AGE = 0.5
+"""[s] how much older than ``t - 1 s`` the record used for ``target_1s_occluded`` may be."""
+STAGES = ("goals", "occlusions", "base", "indicators")
+_TOL = 1e-6  # [s] two times this close are the same
+
+
+class QueryError(ValueError):
+    """The builder is misused: no frame observed yet, or the ego is not in the newest frame."""
+
+
+@dataclass
+class Sighting:
+    """What one ego saw of one target: record times [s] with visibility, and the first visible state."""
+
+    times: deque = field(default_factory=deque)
+    visible: deque = field(default_factory=deque)
+    first_visible: VehicleState | None = None
+
+    def record(self, t: float, vis: bool) -> None:
+        if self.times and t <= self.times[-1] + _TOL:
+            return
+        self.times.append(t)
+        self.visible.append(vis)
+        while self.times and self.times[0] < t - VISIBILITY_MEMORY:
+            self.times.popleft()
+            self.visible.popleft()
+
+    def visible_1s_before(self, t: float) -> bool:
+        """Visible at the latest record in [t - 1.5 s, t - 1 s] (False when there is none)."""
+        best = None
+        for ti, v in zip(self.times, self.visible):
+            if ti <= t - ONE_SECOND + _TOL:
+                best = (ti, v)
+        return bool(best is not None and best[0] >= t - ONE_SECOND - RECORD_MAX_AGE - _TOL and best[1])
+
+    def visible_at(self, times: np.ndarray) -> np.ndarray:
+        """Per time [s]: the visibility of the latest record at or before it (False before the first)."""
+        if not self.times:
+            return np.zeros(len(times), bool)
+        rt, rv = np.asarray(self.times), np.asarray(self.visible, bool)
+        k = np.searchsorted(rt, np.asarray(times) + _TOL, side="right") - 1
+        return np.where(k >= 0, rv[np.clip(k, 0, None)], False)
+
+
+@dataclass(frozen=True)
+class TargetGoals:
+    """A target at one time: its goals, their scenario-goal indices (-1: none) and base features."""
+
+    goals: tuple[Goal, ...]
+    goal_index: np.ndarray  # (n_goals,) int64
+    base: np.ndarray  # (n_goals, len(BASE_FEATURES))
+
+
+@dataclass(frozen=True)
+class Query:
+    """One (ego, target, time) with a row per goal: ``features`` (n_goals, len(ALL_FEATURES))."""
+
+    ego: str
+    target: str
+    time: float  # [s]
+    goals: tuple[Goal, ...]
+    goal_index: np.ndarray
+    features: np.ndarray
+
+
+@dataclass(frozen=True)
+class Skip:
+    """Why a (ego, target) got no query: ``kind`` is ``hidden``, ``no_goal``, ``off_map``, ``absent``."""
+
+    kind: str
+    message: str
+
+
+def scenario_goals(goals: Sequence[Goal]) -> list[Goal]:
+    """The first generated goal matched to each scenario goal (goals come nearest first)."""
+    seen, out = set(), []
+    for g in goals:
+        if g.scenario_goal is not None and g.scenario_goal not in seen:
+            seen.add(g.scenario_goal)
+            out.append(g)
+    return out
+
+
+class QueryBuilder:
+    """Visibility memory, goals, base and indicator features, query rows (see the module docstring).
+
+    Args:
+        road_map: the scenario's :class:`RoadMap`.
+        scenario: the :class:`~recognizer.scenario.Scenario` (buildings, goals).
+        detector: an :class:`OcclusionDetector` (default: the scenario's buildings, 100 m range).
+        features: a :class:`FeatureExtractor` (default: on ``road_map``).
+        history_seconds: keep this much history [s] (None: everything, as offline extraction needs).
+        scenario_goals_only: keep only generated goals matched to a scenario goal (one per
+            scenario goal, as in the datasets); False: every generated goal.
+        clock: the timer of :attr:`timing` [s].
+    """
+
+    def __init__(self, road_map: RoadMap, scenario, *, detector: OcclusionDetector | None = None,
+                 features: FeatureExtractor | None = None, history_seconds: float | None = None,
+                 scenario_goals_only: bool = True, clock: Callable[[], float] = time.perf_counter):
+        if history_seconds is not None and not history_seconds >= ONE_SECOND:
+            raise QueryError(f"history_seconds must be at least 1 s, got {history_seconds!r}")
+        self.road_map = road_map
+        self.scenario = scenario
+        self.detector = detector if detector is not None else OcclusionDetector.from_scenario(scenario)
+        self.features = features if features is not None else FeatureExtractor(road_map, scenario)
+        self.history = History(max_age=history_seconds)
+        self.scenario_goals_only = scenario_goals_only
+        self.clock = clock
+        self.timing: dict[str, float] = dict.fromkeys(STAGES, 0.0)
+        self.sightings: dict[tuple[str, str], Sighting] = {}
+        self._t: float | None = None
+        self._views: dict[str, OcclusionResult] = {}
+        self._targets: dict[str, TargetGoals | Skip] = {}
+
+    # ------------------------------------------------------------------ input
+    def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:
+        """Add a frame (the newest); for each of ``egos`` also record what it sees."""
+        self.history.add(frame)
+        for ego in egos:
+            self.view(str(ego))
+
+    @property
+    def frame(self) -> Frame:
+        """The newest frame (QueryError before the first :meth:`observe`)."""
+        try:
+            frame = self.history.latest_frame
+        except LookupError:
+            raise QueryError("no frame observed yet: call observe(frame) first") from None
+        if self._t != frame.time:
+            self._t, self._views, self._targets = frame.time, {}, {}
+        return frame
+
+    def reset_timing(self) -> None:
+        self.timing = dict.fromkeys(STAGES, 0.0)
+
+    # ------------------------------------------------------------------ views
+    def view(self, ego: str) -> OcclusionResult:
+        """The occluded region of ``ego`` at the newest frame (cached), its sightings recorded."""
+        frame = self.frame
+        occ = self._views.get(ego)
+        if occ is not None:
+            return occ
+        t0 = self.clock()
+        ids = frame.ids.tolist()
+        if ego not in ids:
+            raise QueryError(f"ego {ego!r} is not in the frame at t={frame.time} s")
+        occ = self._views[ego] = self.detector.for_frame(frame, ego)
+        t = float(frame.time)
+        for k, vid in enumerate(ids):
+            if vid == ego or frame.cls[k] not in TARGET_CLASSES:
+                continue
+            s = self.sightings.get((ego, vid))
+            if s is None:
+                s = self.sightings[(ego, vid)] = Sighting()
+            vis = not bool(occ.hidden[k])
+            s.record(t, vis)
+            if vis and s.first_visible is None:
+                s.first_visible = self.history.state(vid, t)
+        self.timing["occlusions"] += self.clock() - t0
+        return occ
+
+    def sees(self, ego: str, vid: str) -> bool:
+        """Whether ``ego`` sees ``vid`` at the newest frame (computes the view if needed)."""
+        occ = self.view(ego)
+        return not bool(occ.hidden[self.frame.index(vid)])
+
+    # ------------------------------------------------------------------ targets
+    def target(self, vid: str) -> TargetGoals | Skip:
+        """Goals and base features of ``vid`` at the newest frame (cached per time; shared by every ego)."""
+        frame = self.frame
+        hit = self._targets.get(vid)
+        if hit is not None:
+            return hit
+        t = float(frame.time)
+        t0 = self.clock()
+        try:
+            st = self.history.state(vid, t)
+            goals = generate_goals(self.road_map, st.x, st.y, st.heading, scenario=self.scenario)
+        except (MapError, HistoryError) as e:
+            hit = Skip("off_map", f"{vid} at t={t}: {e}")
+        else:
+            if self.scenario_goals_only:
+                goals = scenario_goals(goals)
+            hit = Skip("no_goal", f"{vid} at t={t}: no goal ahead") if not goals else None
+        t1 = self.clock()
+        self.timing["goals"] += t1 - t0
+        if hit is None:
+            try:
+                base = np.asarray(self.features.base(self.history, vid, t, goals), dtype=float)
+            except (MapError, FeatureError) as e:  # e.g. off its goal path
+                hit = Skip("off_map", f"{vid} at t={t}: {e}")
+            else:
+                if base.shape != (len(goals), len(BASE_FEATURES)):
+                    raise QueryError(f"vehicle {vid!r} at t={t}: base features have shape {base.shape}, "
+                                     f"expected {(len(goals), len(BASE_FEATURES))}")
+                idx = np.array([-1 if g.scenario_goal is None else g.scenario_goal for g in goals], dtype=np.int64)
+                hit = TargetGoals(tuple(goals), idx, base)
+            self.timing["base"] += self.clock() - t1
+        self._targets[vid] = hit
+        return hit
+
+    # ------------------------------------------------------------------ queries
+    def query(self, ego: str, vid: str) -> Query | Skip:
+        """The query of ``vid`` as ``ego`` sees it at the newest frame, or why there is none."""
+        frame = self.frame
+        if vid == ego:
+            return Skip("absent", "is the ego")
+        if vid not in set(frame.ids.tolist()):
+            return Skip("absent", "not in the frame")
+        occ = self.view(ego)
+        if occ.hidden[frame.index(vid)]:
+            return Skip("hidden", "hidden from the ego")
+        info = self.target(vid)
+        if isinstance(info, Skip):
+            return info
+        t = float(frame.time)
+        s = self.sightings[(ego, vid)]
+        t0 = self.clock()
+        try:
+            ind = np.asarray(self.features.indicators(self.history, vid, t, info.goals, occ, True,
+                                                      s.visible_1s_before(t), s.first_visible, base=info.base),
+                             dtype=float)
+        except (MapError, FeatureError) as e:
+            return Skip("off_map", f"{vid} seen by {ego} at t={t}: {e}")
+        finally:
+            self.timing["indicators"] += self.clock() - t0
+        if ind.shape != (len(info.goals), len(INDICATOR_FEATURES)):
+            raise QueryError(f"vehicle {vid!r} seen by {ego!r} at t={t}: indicators have shape {ind.shape}, "
+                             f"expected {(len(info.goals), len(INDICATOR_FEATURES))}")
+        return Query(ego, vid, t, info.goals, info.goal_index, np.hstack([info.base, ind]))
+
+    def queries(self, ego: str, targets: Sequence[str] | None = None) -> tuple[list[Query], dict[str, Skip]]:
+        """Queries of every target ``ego`` sees (default: every car / truck-bus but the ego), in
+        frame order, and the skipped targets with the reason."""
+        frame = self.frame
+        if targets is None:
+            targets = [v for v, c in zip(frame.ids.tolist(), frame.cls.tolist()) if v != ego and c in TARGET_CLASSES]
+        out, skipped = [], {}
+        for vid in targets:
+            q = self.query(ego, str(vid))
+            if isinstance(q, Skip):
+                skipped[str(vid)] = q
+            else:
+                out.append(q)
+        return out, skipped
+
+
+def query_samples(queries: Sequence[Query], scenario: str, *, recording: str = "online",
+                  labels: Sequence[np.ndarray] | None = None, fractions: Sequence[float] | None = None,
+                  first_sample_id: int = 0) -> Samples:
+    """One :class:`Samples` table: one ``sample_id`` per query, rows in goal order. ``labels`` (one
+    bool array per query) and ``fractions`` (one per query) default to False and 0 (unknown online)."""
+    sizes = [len(q.goals) for q in queries]
+    n = int(sum(sizes))
+    feats = np.vstack([q.features for q in queries]) if queries else np.zeros((0, len(ALL_FEATURES)))
+    goals = [g for q in queries for g in q.goals]
+    rep = lambda vals, dtype: np.repeat(np.asarray(vals, dtype=dtype), sizes)  # noqa: E731
+    cols = {
+        "sample_id": np.repeat(np.arange(first_sample_id, first_sample_id + len(queries), dtype=np.int64), sizes),
+        "scenario": np.full(n, scenario, dtype=object), "recording": np.full(n, recording, dtype=object),
+        "ego_id": rep([q.ego for q in queries], object), "target_id": rep([q.target for q in queries], object),
+        "time": rep([q.time for q in queries], float),
+        "fraction": rep(np.zeros(len(queries)) if fractions is None else fractions, float),
+        "goal_index": np.concatenate([q.goal_index for q in queries]).astype(np.int64) if queries
+        else np.zeros(0, np.int64),
+        "goal_type": np.array([g.type for g in goals], dtype=object),
+        "goal_x": np.array([g.x for g in goals], dtype=float), "goal_y": np.array([g.y for g in goals], dtype=float),
+        "label": np.concatenate(labels).astype(bool) if labels is not None and queries else np.zeros(n, bool),
+    }
+    for j, f in enumerate(ALL_FEATURES):
+        cols[f] = feats[:, j]
+    return Samples(cols, source=f"{scenario}/{recording}")
+
+
+__all__ = ["Query", "QueryBuilder", "QueryError", "Sighting", "Skip", "TargetGoals", "query_samples",
+           "scenario_goals", "STAGES", "VISIBILITY_MEMORY"]
