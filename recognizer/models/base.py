@@ -223,8 +223,9 @@ class GoalRecognitionModel(ABC):
 
     # -------------------------------------------------------------- shared
     def is_fitted(self) -> bool:
-        """True when the model has learned state (attributes ending in ``_`` set by ``fit`` or a file)."""
-        return bool(getattr(self, "fitted_", False))
+        """True when the model has learned state: an attribute ending in ``_`` (set by ``fit`` or a file),
+        as scikit-learn's ``check_is_fitted`` looks for."""
+        return any(k.endswith("_") and not k.startswith("_") for k in vars(self))
 
     def check_is_fitted(self) -> None:
         """Raise :class:`NotFittedError` unless the model is fitted."""

@@ -11,18 +11,28 @@ group :data:`ENTRY_POINT_GROUP` (``ogrit_sim.models``) of its ``pyproject.toml``
     [project.entry-points."ogrit_sim.models"]
     my_model = "my_package.my_module:MyModel"
 
-Entry points are loaded the first time a name is looked up, so the model is then usable by
-name from ``ogrit-sim train --model``, every experiment's ``--models`` and the figures.
+Without packaging, name the module in the environment variable ``OGRIT_SIM_PLUGINS``
+(comma-separated module names, importable from the working folder or ``PYTHONPATH``)::
+
+    OGRIT_SIM_PLUGINS=my_models ogrit-sim experiment within --models ogrit,speed_only --out runs/mine
+
+Entry points and plugin modules are loaded the first time a name is looked up, so the model is
+then usable by name from ``ogrit-sim train --model``, every experiment's ``--models`` and the
+figures.
 """
 
 from __future__ import annotations
 
+import importlib
 import inspect
+import os
+import sys
 from typing import Any, Callable
 
 from recognizer.models.base import GoalRecognitionModel, ModelError
 
 ENTRY_POINT_GROUP = "ogrit_sim.models"
+PLUGINS_VARIABLE = "OGRIT_SIM_PLUGINS"
 _MODELS: dict[str, type[GoalRecognitionModel]] = {}
 _entry_points_loaded = False
 
@@ -55,6 +65,14 @@ def _load_entry_points() -> None:
     _entry_points_loaded = True
     from importlib.metadata import entry_points
 
+    for mod in filter(None, (m.strip() for m in os.environ.get(PLUGINS_VARIABLE, "").split(","))):
+        if "" not in sys.path:
+            sys.path.insert(0, "")  # the working folder, as `python -m` has it
+        try:
+            importlib.import_module(mod)  # its @register_model decorators register its models
+        except Exception as e:
+            raise ModelError(f"{PLUGINS_VARIABLE}: plugin module {mod!r} failed to import: {e}") from None
+
     for ep in entry_points(group=ENTRY_POINT_GROUP):
         if ep.name in _MODELS:
             continue
@@ -63,6 +81,13 @@ def _load_entry_points() -> None:
         except Exception as e:  # a broken plugin must not break the built-in models
             raise ModelError(f"model plugin {ep.name!r} ({ep.value}) failed to load: {e}") from None
         register_model(ep.name)(cls)
+
+
+def reload_plugins() -> None:
+    """Look at the entry points and ``OGRIT_SIM_PLUGINS`` again (e.g. after changing the variable)."""
+    global _entry_points_loaded
+    _entry_points_loaded = False
+    _load_entry_points()
 
 
 def available_models() -> tuple[str, ...]:

@@ -86,3 +86,26 @@ def test_recorded_traffic_replayed_through_sumo_gives_the_same_samples(tmp_path)
                                                 "heading_change_1s", "exit_number")]
     assert same[:, lane_free].all()
     assert same.mean() > 0.98
+
+
+@pytest.mark.sumo
+def test_a_users_model_joins_every_result_with_no_other_edit(tmp_path, monkeypatch):
+    """The README's example model (examples/my_models.py), registered by OGRIT_SIM_PLUGINS, is
+    trained, evaluated, drawn and reported by `experiment within` like the built-in ones."""
+    from pathlib import Path
+
+    from recognizer.models.registry import PLUGINS_VARIABLE, reload_plugins
+
+    monkeypatch.syspath_prepend(str(Path(__file__).resolve().parents[2] / "examples"))
+    monkeypatch.setenv(PLUGINS_VARIABLE, "my_models")
+    reload_plugins()
+    cfg = RunConfig(out=tmp_path, traffic=Traffic("simulated", None, duration=45.0, warmup=10.0, seed=1),
+                    extraction=ExtractionConfig(max_egos_per_step=2, seed=1), n_jobs=1, max_recordings=1,
+                    scenarios=("heckstrasse",), models=("ogrit", "heading_only"), progress=False,
+                    command="pytest plugin", log=lambda s: None)
+    run_within(cfg)
+    doc = json.loads((tmp_path / "heckstrasse" / "metrics.json").read_text())
+    assert set(doc["models"]) == {"ogrit", "heading_only"}
+    assert doc["models"]["heading_only"]["n_samples"] == doc["models"]["ogrit"]["n_samples"] > 0
+    assert "heading_only" in (tmp_path / "report.md").read_text()
+    assert (tmp_path / "models" / "heading_only.json").exists()
