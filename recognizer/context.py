@@ -6,8 +6,9 @@ time with the frames where the ego could not see it (:class:`ObservedTrack`), an
 view (the :class:`~recognizer.occlusion.OcclusionResult`). An inverse-planning model (IGP2)
 and a trajectory model need these; tree models ignore them.
 
-Queries are found by their key ``(recording, ego_id, target_id, time)``, so a context stays
-valid when samples tables are concatenated or their ``sample_id`` renumbered.
+Queries are found by their key ``(scenario, recording, ego_id, target_id, time)``, so a context
+stays valid when samples tables (of several scenarios) are concatenated or their ``sample_id``
+renumbered; each scenario has its road map in the context.
 
 Visibility along the track comes from the builder's visibility memory
 (:class:`~recognizer.queries.Sighting`): a frame counts as seen when the latest record at or
@@ -28,16 +29,16 @@ if TYPE_CHECKING:  # pragma: no cover
     from recognizer.occlusion import OcclusionResult
     from recognizer.queries import Query, QueryBuilder
 
-Key = tuple[str, str, str, float]
-"""A query's key: (recording, ego id, target id, time [s] rounded to 1 ms)."""
+Key = tuple[str, str, str, str, float]
+"""A query's key: (scenario, recording, ego id, target id, time [s] rounded to 1 ms)."""
 
 
 class ContextError(OgritSimError, ValueError):
     """A query of a samples table has no entry in the context, or a track is malformed."""
 
 
-def query_key(recording: str, ego: str, target: str, t: float) -> Key:
-    return (str(recording), str(ego), str(target), round(float(t), 3))
+def query_key(scenario: str, recording: str, ego: str, target: str, t: float) -> Key:
+    return (str(scenario), str(recording), str(ego), str(target), round(float(t), 3))
 
 
 @dataclass(frozen=True)
@@ -77,22 +78,33 @@ class QueryInfo:
 
 @dataclass
 class QueryContext:
-    """The context of many queries (see the module docstring)."""
+    """The context of many queries (see the module docstring): ``maps`` scenario name ->
+    (RoadMap, Scenario), ``entries`` query key -> :class:`QueryInfo`."""
 
-    road_map: object
-    scenario: object
+    maps: dict[str, tuple[object, object]] = field(default_factory=dict)
     entries: dict[Key, QueryInfo] = field(default_factory=dict)
 
-    def add(self, recording: str, info: QueryInfo) -> None:
+    def add(self, road_map, scenario, recording: str, info: QueryInfo) -> None:
+        self.maps.setdefault(scenario.name, (road_map, scenario))
         q = info.query
-        self.entries[query_key(recording, q.ego, q.target, q.time)] = info
+        self.entries[query_key(scenario.name, recording, q.ego, q.target, q.time)] = info
 
-    def get(self, recording: str, ego: str, target: str, t: float) -> QueryInfo:
+    def road_map(self, scenario: str):
+        """The RoadMap of scenario ``scenario`` (ContextError if the context has none)."""
         try:
-            return self.entries[query_key(recording, ego, target, t)]
+            return self.maps[str(scenario)][0]
+        except KeyError:
+            raise ContextError(f"the query context has no road map of scenario {scenario!r}") from None
+
+    def get(self, scenario: str, recording: str, ego: str, target: str, t: float) -> QueryInfo:
+        try:
+            return self.entries[query_key(scenario, recording, ego, target, t)]
         except KeyError:
             raise ContextError(f"no context for the query of target {target!r} seen by {ego!r} at t={t} s in "
-                               f"recording {recording!r}") from None
+                               f"recording {recording!r} of {scenario!r}") from None
+
+    def __len__(self) -> int:
+        return len(self.entries)
 
     def for_samples(self, samples) -> Iterator[tuple[np.ndarray, QueryInfo]]:
         """(row indices of one query, its context) for every query of ``samples``, in sample order."""
@@ -102,10 +114,12 @@ class QueryContext:
         for k, s in enumerate(starts):
             rows = order[s:starts[k + 1] if k + 1 < len(starts) else len(order)]
             r = int(rows[0])
-            yield rows, self.get(samples["recording"][r], samples["ego_id"][r], samples["target_id"][r],
-                                 float(samples["time"][r]))
+            yield rows, self.get(samples["scenario"][r], samples["recording"][r], samples["ego_id"][r],
+                                 samples["target_id"][r], float(samples["time"][r]))
 
     def merge(self, other: "QueryContext") -> "QueryContext":
+        for k, v in other.maps.items():
+            self.maps.setdefault(k, v)
         self.entries.update(other.entries)
         return self
 
@@ -113,10 +127,10 @@ class QueryContext:
     def from_builder(cls, qb: "QueryBuilder", queries: Sequence["Query"], *, recording: str = "online",
                      with_views: bool = True) -> "QueryContext":
         """The context of ``queries`` made by ``qb`` at its newest frame."""
-        ctx = cls(qb.road_map, qb.scenario)
+        ctx = cls()
         for q in queries:
-            ctx.add(recording, QueryInfo(q, observed_track(qb, q.ego, q.target, q.time),
-                                         qb.view(q.ego) if with_views else None))
+            ctx.add(qb.road_map, qb.scenario, recording, QueryInfo(q, observed_track(qb, q.ego, q.target, q.time),
+                                                                   qb.view(q.ego) if with_views else None))
         return ctx
 
 

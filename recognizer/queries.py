@@ -19,7 +19,9 @@ records for every car / truck-bus in the frame whether that ego sees it. From th
 * the *first visible state* (for ``exit_number_missing``) is the target's state at the first
   record where the ego saw it.
 
-Records older than :data:`VISIBILITY_MEMORY` are dropped (the first visible state is kept).
+Records older than the kept history (at least :data:`VISIBILITY_MEMORY`) are dropped; the
+first visible state is kept. A :class:`~recognizer.context.QueryContext` reads the records
+as the target's visibility along its observed trajectory.
 
 Timing of the stages is accumulated in :attr:`QueryBuilder.timing` [s]: ``goals``,
 ``occlusions``, ``base`` and ``indicators``.
@@ -44,7 +46,7 @@ from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES
 
 VISIBILITY_MEMORY = 5.0
-"""[s] of per-(ego, target) visibility records kept."""
+"""[s] of per-(ego, target) visibility records kept at least (as long as the history when it is longer)."""
 ONE_SECOND = 1.0
 """[s] the look-back of ``target_1s_occluded``."""
 RECORD_MAX_AGE = 0.5
@@ -64,31 +66,37 @@ class Sighting:
     times: deque = field(default_factory=deque)
     visible: deque = field(default_factory=deque)
     first_visible: VehicleState | None = None
+    memory: float | None = VISIBILITY_MEMORY  # [s] records kept (None: all)
 
     def record(self, t: float, vis: bool) -> None:
         if self.times and t <= self.times[-1] + _TOL:
             return
         self.times.append(t)
         self.visible.append(vis)
-        while self.times and self.times[0] < t - VISIBILITY_MEMORY:
+        while self.memory is not None and self.times and self.times[0] < t - self.memory:
             self.times.popleft()
             self.visible.popleft()
 
     def visible_1s_before(self, t: float) -> bool:
         """Visible at the latest record in [t - 1.5 s, t - 1 s] (False when there is none)."""
-        best = None
-        for ti, v in zip(self.times, self.visible):
+        for ti, v in zip(reversed(self.times), reversed(self.visible)):  # newest first
             if ti <= t - ONE_SECOND + _TOL:
-                best = (ti, v)
-        return bool(best is not None and best[0] >= t - ONE_SECOND - RECORD_MAX_AGE - _TOL and best[1])
+                return bool(v and ti >= t - ONE_SECOND - RECORD_MAX_AGE - _TOL)
+        return False
 
     def visible_at(self, times: np.ndarray) -> np.ndarray:
         """Per time [s]: the visibility of the latest record at or before it (False before the first)."""
-        if not self.times:
-            return np.zeros(len(times), bool)
-        rt, rv = np.asarray(self.times), np.asarray(self.visible, bool)
-        k = np.searchsorted(rt, np.asarray(times) + _TOL, side="right") - 1
-        return np.where(k >= 0, rv[np.clip(k, 0, None)], False)
+        return visible_at(np.asarray(self.times, float), np.asarray(self.visible, bool), times)
+
+
+def visible_at(record_times: np.ndarray, record_visible: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """Per time in ``times`` [s]: ``record_visible`` of the latest record at or before it (False before
+    the first record); ``record_times`` [s] increasing."""
+    times = np.asarray(times, float)
+    if not len(record_times):
+        return np.zeros(len(times), bool)
+    k = np.searchsorted(record_times, times + _TOL, side="right") - 1
+    return np.where(k >= 0, record_visible[np.clip(k, 0, None)], False)
 
 
 @dataclass(frozen=True)
@@ -158,6 +166,7 @@ class QueryBuilder:
         self.clock = clock
         self.timing: dict[str, float] = dict.fromkeys(STAGES, 0.0)
         self.sightings: dict[tuple[str, str], Sighting] = {}
+        self._memory = None if history_seconds is None else max(VISIBILITY_MEMORY, float(history_seconds))
         self._t: float | None = None
         self._views: dict[str, OcclusionResult] = {}
         self._targets: dict[str, TargetGoals | Skip] = {}
@@ -201,7 +210,7 @@ class QueryBuilder:
                 continue
             s = self.sightings.get((ego, vid))
             if s is None:
-                s = self.sightings[(ego, vid)] = Sighting()
+                s = self.sightings[(ego, vid)] = Sighting(memory=self._memory)
             vis = not bool(occ.hidden[k])
             s.record(t, vis)
             if vis and s.first_visible is None:
@@ -323,4 +332,4 @@ def query_samples(queries: Sequence[Query], scenario: str, *, recording: str = "
 
 
 __all__ = ["Query", "QueryBuilder", "QueryError", "Sighting", "Skip", "TargetGoals", "query_samples",
-           "scenario_goals", "STAGES", "VISIBILITY_MEMORY"]
+           "scenario_goals", "visible_at", "STAGES", "VISIBILITY_MEMORY"]

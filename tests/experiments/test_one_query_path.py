@@ -58,3 +58,46 @@ def test_extraction_and_online_recognizer_give_identical_rows():
     np.testing.assert_array_equal(on, offline.matrix(ALL_FEATURES))
     for col in ("ego_id", "target_id", "goal_index", "goal_type", "time"):
         np.testing.assert_array_equal(np.concatenate([s[col] for s in online]), offline[col])
+
+
+class NeedsContext:
+    """A model that needs the query context: likelihood = share of the track the ego saw."""
+
+    needs_context = True
+
+    def __init__(self):
+        self.infos = []
+
+    def predict_proba(self, samples, *, context=None):
+        out = np.zeros(len(samples))
+        for rows, info in context.for_samples(samples):
+            self.infos.append(info)
+            out[rows] = 1.0 / len(rows)
+        return out
+
+
+@pytest.mark.sumo
+def test_query_context_online_and_offline_agree():
+    from experiments.contexts import extract_with_context
+    from ogrit_sim.sim import Simulation
+
+    sc = load_scenario("heckstrasse")
+    with Simulation(sc, seed=3, demand=60.0, rate=900.0) as sim:
+        frames = list(sim.frames(30.0))
+    road_map = RoadMap.from_scenario(sc)
+    samples, ctx = extract_with_context(sc, frames, "r", road_map=road_map)
+    assert len(ctx) == len(np.unique(samples["sample_id"])) > 0
+    model = NeedsContext()
+    rec = Recognizer(model, road_map, sc, history_seconds=60.0)
+    r = int(np.flatnonzero(samples["time"] == samples["time"].max())[0])
+    ego, target, t = samples["ego_id"][r], samples["target_id"][r], float(samples["time"][r])
+    for f in frames:
+        rec.observe(f)
+        if f.time >= t - 1e-9:
+            break
+    rec.infer(ego, targets=[target])
+    online = model.infos[-1].track
+    offline = ctx.get(sc.name, "r", ego, target, t).track
+    np.testing.assert_array_equal(online.times, offline.times)
+    np.testing.assert_array_equal(online.x, offline.x)
+    assert offline.visible[-1] and len(offline) == len(online)  # seen at the query (else no query)
