@@ -164,9 +164,19 @@ def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
     return {n: models[n] for n in names}, sel
 
 
-def evaluate(models: Mapping[str, Any], test: Samples, scenarios: Sequence[str]) -> list[dict]:
-    """One ``metrics.json`` document per scenario with every model's metrics on ``test``."""
-    probs = {name: np.asarray(m.predict_proba(test)) for name, m in models.items()} if len(test) else {}
+def evaluate(models: Mapping[str, Any], test: Samples, scenarios: Sequence[str], *, context=None) -> list[dict]:
+    """One ``metrics.json`` document per scenario with every model's metrics on ``test``; models
+    that need a query context (``needs_context``) get ``context``."""
+    probs = {}
+    for name, m in models.items():
+        if not len(test):
+            break
+        if getattr(m, "needs_context", False):
+            if context is None:
+                raise TrainingError(f"{name}: this model needs query contexts of the test recordings")
+            probs[name] = np.asarray(m.predict_proba(test, context=context))
+        else:
+            probs[name] = np.asarray(m.predict_proba(test))
     docs = []
     for sc in scenarios:
         if len(test) and (test["scenario"] == sc).any():
