@@ -232,7 +232,9 @@ class History:
         return self._frames[-1]
 
     def frame_at(self, t: float) -> Frame:
-        """The frame observed at time ``t`` [s]."""
+        """The frame observed at time ``t`` [s] (the newest one in O(1), others by binary search)."""
+        if self._frames and abs(self._frames[-1].time - t) <= _TIME_TOL:
+            return self._frames[-1]
         times = np.fromiter((f.time for f in self._frames), float, len(self._frames))
         k = int(np.searchsorted(times, t - _TIME_TOL))
         if k >= len(times) or abs(times[k] - t) > _TIME_TOL:

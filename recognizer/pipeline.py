@@ -31,7 +31,7 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-from recognizer.frame import Frame
+from recognizer.frame import TARGET_CLASSES, Frame
 from recognizer.goals import Goal
 from recognizer.map import RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
@@ -124,13 +124,41 @@ class Recognizer:
                             "total": self.clock() - t_start}
         return out
 
+    def infer_all(self, egos: Sequence[str] | None = None) -> dict[str, dict[str, list[tuple[Goal, float]]]]:
+        """:meth:`infer` for every ego of the newest frame at once (default: every car / truck-bus):
+        ``{ego: {target: [(Goal, probability), ...]}}``. Shared work is done once per frame (each
+        target's goals and base features, the scene), each ego's view once, and the model is called
+        once on one samples table of all egos' queries. ``last_timing`` covers the whole call."""
+        t_start = self.clock()
+        qb = self.queries
+        qb.reset_timing()
+        frame = qb.frame
+        if egos is None:
+            egos = [v for v, c in zip(frame.ids.tolist(), frame.cls.tolist()) if c in TARGET_CLASSES]
+        per_ego: list[tuple[str, list[Query]]] = []
+        self.skipped = {}
+        for ego in map(str, egos):
+            self.occlusion(ego)
+            queries, skipped = qb.queries(ego)
+            per_ego.append((ego, queries))
+            self.skipped.update({f"{ego}->{v}": s.message for v, s in skipped.items()})
+        t2 = self.clock()
+        flat = [q for _, qs in per_ego for q in qs]
+        post = self._posteriors(flat, by="pair")
+        out = {ego: {q.target: post[(ego, q.target)] for q in qs} for ego, qs in per_ego}
+        tm = qb.timing
+        self.last_timing = {"goals": tm["goals"], "occlusions": tm["occlusions"],
+                            "features": tm["base"] + tm["indicators"], "trees": self.clock() - t2,
+                            "total": self.clock() - t_start}
+        return out
+
     def context(self, queries: Sequence[Query]):
         """The :class:`~recognizer.context.QueryContext` of ``queries`` (for models that need one)."""
         from recognizer.context import QueryContext
 
         return QueryContext.from_builder(self.queries, queries)
 
-    def _posteriors(self, queries: Sequence[Query]) -> dict[str, list[tuple[Goal, float]]]:
+    def _posteriors(self, queries: Sequence[Query], by: str = "target") -> dict:
         if not queries:
             return {}
         samples = query_samples(queries, self.scenario.name)
@@ -139,10 +167,11 @@ class Recognizer:
         else:  # a duck-typed model needs only predict_proba(samples)
             prob = self.model.predict_proba(samples)
         prob = np.asarray(prob, dtype=float)
-        out: dict[str, list[tuple[Goal, float]]] = {}
+        out: dict = {}
         i = 0
         for q in queries:
-            out[q.target] = [(g, float(p)) for g, p in zip(q.goals, prob[i:i + len(q.goals)])]
+            out[q.target if by == "target" else (q.ego, q.target)] = [
+                (g, float(p)) for g, p in zip(q.goals, prob[i:i + len(q.goals)])]
             i += len(q.goals)
         return out
 

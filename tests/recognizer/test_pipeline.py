@@ -159,3 +159,20 @@ def test_query_samples_is_a_valid_table(scene):
     np.testing.assert_array_equal(s["sample_id"], [0] * len(goals) + [1])
     assert list(s["goal_type"][:len(goals)]) == [g.type for g in goals]
     assert set(s["goal_index"].tolist()) <= set(range(-1, len(sc.goals)))
+
+
+def test_infer_all_equals_infer_per_ego(scene):
+    sc, m, rows = scene
+    cap1, cap2 = Capture(), Capture()
+    one, batch = Recognizer(cap1, m, sc), Recognizer(cap2, m, sc)
+    for k in range(40):
+        f = frame(k / 25, rows(False, k / 25))
+        one.observe(f)
+        batch.observe(f)
+    egos = [str(v) for v in f.ids if str(v) != "parked"]
+    each = {e: one.infer(e) for e in egos}
+    every = batch.infer_all(egos)
+    assert set(every) == set(egos) and any(every.values())
+    for e in egos:
+        assert {v: [p for _, p in gp] for v, gp in every[e].items()} == {v: [p for _, p in gp] for v, gp in each[e].items()}
+    assert len(cap2.seen) == 1  # one model call for all egos
