@@ -81,6 +81,10 @@ class Recognizer:
     def features(self):
         return self.queries.features
 
+    @property
+    def detector(self):
+        return self.queries.detector
+
     # ------------------------------------------------------------------ input
     def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:
         """Add a frame; for each of ``egos`` also record which vehicles it sees."""
