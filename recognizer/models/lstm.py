@@ -24,75 +24,24 @@ imports, and fit/predict/load raise :class:`LSTMError`.
 from __future__ import annotations
 
 import base64
-import binascii
 import zlib
-from contextlib import contextmanager
-from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
-from typing import Any, Iterator, Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
 from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError,
                                     check_features, normalise_groups, row_priors)
-from recognizer.models.files import check_file_header, read_model_json
+from recognizer.models.files import load_model
 from recognizer.models.registry import register_model
+from recognizer.models.lstm_net import PREDICT_CHUNK, SequenceData, bce_sum, decode_tensors, network_class, torch_session
 from recognizer.models.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, pad_sequences, sequence_index  # noqa: F401
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
 
 MISSING_VALUE = -1.0  # network input of a missing feature (after standardisation)
-_PREDICT_CHUNK = 256  # sequences per inference batch
 
 
-def _torch():
-    try:
-        import torch
-    except ImportError:
-        raise LSTMError("the lstm model needs PyTorch: pip install 'ogrit-sim[lstm]' (torch==2.13.0)") from None
-    return torch
-
-
-@contextmanager
-def _torch_session(seed: int, num_threads: int | None) -> Iterator[Any]:
-    """torch with a private RNG seeded by ``seed`` and ``num_threads`` intra-op
-    threads; the global RNG state and thread count are restored afterwards."""
-    torch = _torch()
-    previous = torch.get_num_threads()
-    if num_threads is not None:
-        torch.set_num_threads(num_threads)
-    try:
-        with torch.random.fork_rng(devices=[]):
-            torch.manual_seed(seed)
-            yield torch
-    finally:
-        torch.set_num_threads(previous)
-
-
-@lru_cache(maxsize=1)
-def _network_class():
-    nn = _torch().nn
-
-    class GoalLSTM(nn.Module):
-        """(batch, steps, n_in) standardised inputs -> (batch, steps) logits."""
-
-        def __init__(self, n_in: int, hidden: int, fc: int, dropout: float):
-            super().__init__()
-            self.lstm = nn.LSTM(n_in, hidden, num_layers=1, batch_first=True)
-            self.drop = nn.Dropout(dropout)
-            self.fc = nn.Linear(hidden, fc)
-            self.out = nn.Linear(fc, 1)
-
-        def forward(self, x):
-            h, _ = self.lstm(x)
-            h = self.drop(self.fc(self.drop(h)).relu())
-            return self.out(h).squeeze(-1)
-
-    return GoalLSTM
-
-
-# ------------------------------------------------------------------ the model
 @register_model("lstm")
 class LSTMModel(GoalRecognitionModel):
     """The LSTM baseline (see the module docstring).
@@ -205,13 +154,13 @@ class LSTMModel(GoalRecognitionModel):
         if valid is None:
             samples, valid = self._split(samples)
         self.mean_, self.std_ = self._standardisation(samples)
-        train_data = _Data.build(self, samples)
-        valid_data = _Data.build(self, valid) if valid is not None else None
+        train_data = SequenceData.build(self, samples)
+        valid_data = SequenceData.build(self, valid) if valid is not None else None
         networks, history = {}, {}
         for gtype in sorted(set(train_data.types.tolist())):
             seed = int(np.random.SeedSequence([self.seed, zlib.crc32(gtype.encode())]).generate_state(1)[0])
-            with _torch_session(seed, self.num_threads) as torch:
-                net = _network_class()(len(self.feature_list), self.hidden_size, self.fc_size, self.dropout)
+            with torch_session(seed, self.num_threads) as torch:
+                net = network_class()(len(self.feature_list), self.hidden_size, self.fc_size, self.dropout)
                 history[gtype] = self._train_one(torch, net, train_data, valid_data, gtype,
                                                  np.random.default_rng(seed))
             networks[gtype] = net.eval()
@@ -229,7 +178,7 @@ class LSTMModel(GoalRecognitionModel):
         held[np.random.default_rng(self.seed).choice(len(names), n_valid, replace=False)] = True
         return samples.select(~held[inv.ravel()]), samples.select(held[inv.ravel()])
 
-    def _train_one(self, torch, net, train: "_Data", valid: "_Data | None", gtype: str,
+    def _train_one(self, torch, net, train: "SequenceData", valid: "SequenceData | None", gtype: str,
                    rng: np.random.Generator) -> dict[str, Any]:
         """Adam on masked per-step BCE; returns the training history of ``gtype``."""
         seqs = train.sequences_of(gtype)
@@ -245,7 +194,7 @@ class LSTMModel(GoalRecognitionModel):
             for b in range(0, len(perm), self.batch_size):
                 x, y, m = train.batch(torch, perm[b:b + self.batch_size], gtype)
                 opt.zero_grad()
-                loss_sum = _bce_sum(torch, net(x), y, m)
+                loss_sum = bce_sum(torch, net(x), y, m)
                 (loss_sum / m.sum()).backward()
                 opt.step()
                 total, count = total + float(loss_sum.detach()), count + int(m.sum())
@@ -280,13 +229,13 @@ class LSTMModel(GoalRecognitionModel):
         self._check_fitted()
         if not len(samples):
             return np.zeros(0)
-        data, sorted_out, out = _Data.build(self, samples), np.full(len(samples), np.nan), np.empty(len(samples))
-        with _torch_session(self.seed, self.num_threads) as torch, torch.no_grad():
+        data, sorted_out, out = SequenceData.build(self, samples), np.full(len(samples), np.nan), np.empty(len(samples))
+        with torch_session(self.seed, self.num_threads) as torch, torch.no_grad():
             for gtype, net in self.networks_.items():
                 seqs = data.sequences_of(gtype)
                 seqs = seqs[np.argsort(data.index.lengths[seqs], kind="stable")]  # less padding
-                for b in range(0, len(seqs), _PREDICT_CHUNK):
-                    chunk = seqs[b:b + _PREDICT_CHUNK]
+                for b in range(0, len(seqs), PREDICT_CHUNK):
+                    chunk = seqs[b:b + PREDICT_CHUNK]
                     x, _, m = data.batch(torch, chunk, gtype)
                     pos, _ = pad_sequences(np.arange(len(samples)), data.index.starts[chunk], data.index.lengths[chunk])
                     sel = m.numpy()
@@ -309,7 +258,7 @@ class LSTMModel(GoalRecognitionModel):
         logit(row) - logit(baseline) (up to the ``steps``-point quadrature)."""
         x = self.input_sequence(samples, row)
         net = self.networks_[str(samples["goal_type"][row])]
-        with _torch_session(self.seed, self.num_threads) as torch:
+        with torch_session(self.seed, self.num_threads) as torch:
             alphas = (torch.arange(steps, dtype=torch.float32) + 0.5) / steps
             path = (alphas[:, None, None] * torch.from_numpy(x)[None]).requires_grad_(True)
             net.eval()(path)[:, -1].sum().backward()
@@ -375,101 +324,18 @@ class LSTMModel(GoalRecognitionModel):
         if not isinstance(nets, Mapping) or not nets:
             raise ModelFileError(f"{source}: lstm 'networks' must be a non-empty object")
         networks, history = {}, {}
-        with _torch_session(self.seed, self.num_threads) as torch:
+        with torch_session(self.seed, self.num_threads) as torch:
             for gtype, d in nets.items():
-                net = _network_class()(n, self.hidden_size, self.fc_size, self.dropout)
-                net.load_state_dict(_decode_tensors(torch, net, d, f"{source}: network {gtype!r}"))
+                net = network_class()(n, self.hidden_size, self.fc_size, self.dropout)
+                net.load_state_dict(decode_tensors(torch, net, d, f"{source}: network {gtype!r}"))
                 networks[str(gtype)] = net.eval()
                 history[str(gtype)] = dict(d["history"]) if isinstance(d.get("history"), Mapping) else {}
         self.mean_, self.std_, self.networks_, self.history_ = mean, std, networks, history
 
     @classmethod
     def load(cls, path: str | Path) -> "LSTMModel":
-        """Read an LSTM written by :meth:`save` (works without the model registry)."""
-        path = Path(path)
-        return cls.from_dict(read_model_json(path), str(path))
-
-    @classmethod
-    def from_dict(cls, data: Any, source: str = "<model>") -> "LSTMModel":
-        """Rebuild from :meth:`to_dict` output (the project's versioned envelope)."""
-        check_file_header(data, source)
-        if data.get("model") != cls.name:
-            raise ModelFileError(f"{source}: a {data.get('model')!r} model file, not an lstm one")
-        if not isinstance(data.get("params"), dict) or "trees" not in data:
-            raise ModelFileError(f"{source}: model file lacks an object 'params' or the key 'trees'")
-        try:
-            model = cls(**data["params"])
-            model.validate_params()
-        except (ModelError, TypeError, ValueError) as e:
-            raise ModelFileError(f"{source}: bad lstm parameters: {e}") from None
-        model._set_state(data["trees"], source)
+        """Read an LSTM written by :meth:`save` (ModelFileError for any other model's file)."""
+        model = load_model(path)
+        if not isinstance(model, cls):
+            raise ModelFileError(f"{path}: a {model.name!r} model file, not an lstm one")
         return model
-
-
-def _bce_sum(torch, logits, y, m):
-    """Sum over the steps where ``m`` of the BCE of ``logits`` against ``y``."""
-    loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, y, reduction="none")
-    return (loss * m).sum()
-
-
-def _decode_tensors(torch, net, d: Any, where: str) -> dict[str, Any]:
-    """State dict of ``net`` from ``d["tensors"]`` (base64 float32), checked name by name."""
-    tensors = d.get("tensors") if isinstance(d, Mapping) else None
-    expected, out = net.state_dict(), {}
-    if not isinstance(tensors, Mapping) or set(tensors) != set(expected):
-        got = sorted(tensors) if isinstance(tensors, Mapping) else tensors
-        raise ModelFileError(f"{where}: tensors must be {sorted(expected)}, got {got!r}")
-    for k, ref in expected.items():
-        item, shape = tensors[k], list(ref.shape)
-        if not isinstance(item, Mapping) or item.get("shape") != shape or not isinstance(item.get("data"), str):
-            raise ModelFileError(f"{where}: tensor {k!r} must have shape {shape} and base64 'data' "
-                                 "(do the file's params match its tensors?)")
-        try:
-            raw = base64.b64decode(item["data"], validate=True)
-        except (binascii.Error, ValueError):
-            raise ModelFileError(f"{where}: tensor {k!r} is not valid base64") from None
-        a = np.frombuffer(raw, dtype="<f4") if len(raw) == 4 * ref.numel() else None
-        if a is None or not np.all(np.isfinite(a)):
-            raise ModelFileError(f"{where}: tensor {k!r} holds {len(raw)} bytes, expected {ref.numel()} finite "
-                                 "float32 values (truncated or corrupt)")
-        out[k] = torch.from_numpy(a.astype(np.float32).reshape(shape))
-    return out
-
-
-@dataclass(frozen=True)
-class _Data:
-    """A samples table as network inputs, ordered by :func:`sequence_index`."""
-
-    index: SequenceIndex
-    x: np.ndarray  # (n_rows, n_features) float32, sorted positions
-    y: np.ndarray  # (n_rows,) float32 labels
-    types: np.ndarray  # (n_rows,) goal type (str)
-
-    @classmethod
-    def build(cls, model: LSTMModel, samples: Samples) -> "_Data":
-        idx = sequence_index(samples)
-        o = idx.order
-        return cls(idx, model.inputs(samples)[o], samples["label"][o].astype(np.float32),
-                   samples["goal_type"].astype(str)[o])
-
-    def sequences_of(self, gtype: str) -> np.ndarray:
-        """Sequences with at least one row of goal type ``gtype`` (sorted ids)."""
-        return np.unique(self.index.sequence[self.types == gtype])
-
-    def batch(self, torch, seqs: np.ndarray, gtype: str):
-        """(x (b, L, F), y (b, L), mask (b, L)) tensors; the mask selects ``gtype``'s rows."""
-        starts, lengths = self.index.starts[seqs], self.index.lengths[seqs]
-        x, valid = pad_sequences(self.x, starts, lengths)
-        y, _ = pad_sequences(self.y, starts, lengths)
-        t, _ = pad_sequences(self.types, starts, lengths)
-        m = valid & (t == gtype)
-        return torch.from_numpy(x), torch.from_numpy(y), torch.from_numpy(m)
-
-    def loss(self, torch, net, seqs: np.ndarray, gtype: str) -> float:
-        """Mean per-step BCE of ``net`` over ``seqs`` (evaluation mode, no gradient)."""
-        total, count = 0.0, 0
-        with torch.no_grad():
-            for b in range(0, len(seqs), _PREDICT_CHUNK):
-                x, y, m = self.batch(torch, seqs[b:b + _PREDICT_CHUNK], gtype)
-                total, count = total + float(_bce_sum(torch, net.eval()(x), y, m)), count + int(m.sum())
-        return total / max(count, 1)

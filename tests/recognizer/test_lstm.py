@@ -62,7 +62,7 @@ def test_module_imports_without_torch():
     assert out.returncode == 0, out.stderr
     assert "refused" in out.stdout and "not fitted" in out.stdout
     code = ("import sys; sys.modules['torch'] = None\n"
-            "from recognizer.models.lstm import _torch\n_torch()\n")
+            "from recognizer.models.lstm_net import torch_module\ntorch_module()\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.returncode != 0 and "ogrit-sim[lstm]" in out.stderr
 
@@ -235,10 +235,11 @@ def test_corrupt_files_are_clear_errors(toy_model, tmp_path):
     with pytest.raises(ModelFileError, match="no such model file"):
         LSTMModel.load(tmp_path / "absent.json")
     cases = {
-        "other.json": ({**good, "model": "ogrit"}, "'ogrit' model file, not an lstm"),
+        "other.json": ({**good, "model": "ogrit"}, "model 'ogrit' has no parameter"),
         "version.json": ({**good, "version": 7}, "version 7 is not supported"),
         "params.json": ({**good, "params": {**good["params"], "hidden_size": 9}}, "must have shape"),
-        "unknown.json": ({**good, "params": {**good["params"], "depth": 3}}, "bad lstm parameters"),
+        "unknown.json": ({**good, "params": {**good["params"], "depth": 3}}, "has no parameter.*depth"),
+        "badvalue.json": ({**good, "params": {**good["params"], "lr": "fast"}}, "lr must be a number"),
         "stats.json": ({**good, "trees": {**good["trees"], "mean": [0.0]}}, "'mean'/'std' must be 19"),
     }
     net = good["trees"]["networks"]["straight-on"]["tensors"]

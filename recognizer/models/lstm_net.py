@@ -1,0 +1,146 @@
+"""The LSTM baseline's network and data plumbing (PyTorch, imported lazily).
+
+:func:`torch_module` imports torch or raises :class:`~recognizer.models.sequences.LSTMError`
+naming the extra to install; :func:`torch_session` seeds and limits torch inside a block
+without touching the global state; :func:`network_class` is the paper's network (LSTM, then a
+fully connected layer); :class:`SequenceData` holds a samples table as padded sequences.
+"""
+
+from __future__ import annotations
+
+import base64
+import binascii
+from contextlib import contextmanager
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import TYPE_CHECKING, Any, Iterator, Mapping
+
+import numpy as np
+
+from recognizer.models.base import ModelFileError
+from recognizer.models.sequences import LSTMError, SequenceIndex, pad_sequences, sequence_index
+from recognizer.samples import Samples
+
+if TYPE_CHECKING:  # pragma: no cover
+    from recognizer.models.lstm import LSTMModel
+
+PREDICT_CHUNK = 256
+"""Sequences per inference batch."""
+
+
+def torch_module():
+    try:
+        import torch
+    except ImportError:
+        raise LSTMError("the lstm model needs PyTorch: pip install 'ogrit-sim[lstm]' (torch==2.13.0)") from None
+    return torch
+
+
+@contextmanager
+def torch_session(seed: int, num_threads: int | None) -> Iterator[Any]:
+    """torch with a private RNG seeded by ``seed`` and ``num_threads`` intra-op
+    threads; the global RNG state and thread count are restored afterwards."""
+    torch = torch_module()
+    previous = torch.get_num_threads()
+    if num_threads is not None:
+        torch.set_num_threads(num_threads)
+    try:
+        with torch.random.fork_rng(devices=[]):
+            torch.manual_seed(seed)
+            yield torch
+    finally:
+        torch.set_num_threads(previous)
+
+
+@lru_cache(maxsize=1)
+def network_class():
+    nn = torch_module().nn
+
+    class GoalLSTM(nn.Module):
+        """(batch, steps, n_in) standardised inputs -> (batch, steps) logits."""
+
+        def __init__(self, n_in: int, hidden: int, fc: int, dropout: float):
+            super().__init__()
+            self.lstm = nn.LSTM(n_in, hidden, num_layers=1, batch_first=True)
+            self.drop = nn.Dropout(dropout)
+            self.fc = nn.Linear(hidden, fc)
+            self.out = nn.Linear(fc, 1)
+
+        def forward(self, x):
+            h, _ = self.lstm(x)
+            h = self.drop(self.fc(self.drop(h)).relu())
+            return self.out(h).squeeze(-1)
+
+    return GoalLSTM
+
+
+# ------------------------------------------------------------------ the model
+
+
+def bce_sum(torch, logits, y, m):
+    """Sum over the steps where ``m`` of the BCE of ``logits`` against ``y``."""
+    loss = torch.nn.functional.binary_cross_entropy_with_logits(logits, y, reduction="none")
+    return (loss * m).sum()
+
+
+def decode_tensors(torch, net, d: Any, where: str) -> dict[str, Any]:
+    """State dict of ``net`` from ``d["tensors"]`` (base64 float32), checked name by name."""
+    tensors = d.get("tensors") if isinstance(d, Mapping) else None
+    expected, out = net.state_dict(), {}
+    if not isinstance(tensors, Mapping) or set(tensors) != set(expected):
+        got = sorted(tensors) if isinstance(tensors, Mapping) else tensors
+        raise ModelFileError(f"{where}: tensors must be {sorted(expected)}, got {got!r}")
+    for k, ref in expected.items():
+        item, shape = tensors[k], list(ref.shape)
+        if not isinstance(item, Mapping) or item.get("shape") != shape or not isinstance(item.get("data"), str):
+            raise ModelFileError(f"{where}: tensor {k!r} must have shape {shape} and base64 'data' "
+                                 "(do the file's params match its tensors?)")
+        try:
+            raw = base64.b64decode(item["data"], validate=True)
+        except (binascii.Error, ValueError):
+            raise ModelFileError(f"{where}: tensor {k!r} is not valid base64") from None
+        a = np.frombuffer(raw, dtype="<f4") if len(raw) == 4 * ref.numel() else None
+        if a is None or not np.all(np.isfinite(a)):
+            raise ModelFileError(f"{where}: tensor {k!r} holds {len(raw)} bytes, expected {ref.numel()} finite "
+                                 "float32 values (truncated or corrupt)")
+        out[k] = torch.from_numpy(a.astype(np.float32).reshape(shape))
+    return out
+
+
+@dataclass(frozen=True)
+class SequenceData:
+    """A samples table as network inputs, ordered by :func:`sequence_index`."""
+
+    index: SequenceIndex
+    x: np.ndarray  # (n_rows, n_features) float32, sorted positions
+    y: np.ndarray  # (n_rows,) float32 labels
+    types: np.ndarray  # (n_rows,) goal type (str)
+
+    @classmethod
+    def build(cls, model: "LSTMModel", samples: Samples) -> "SequenceData":
+        idx = sequence_index(samples)
+        o = idx.order
+        return cls(idx, model.inputs(samples)[o], samples["label"][o].astype(np.float32),
+                   samples["goal_type"].astype(str)[o])
+
+    def sequences_of(self, gtype: str) -> np.ndarray:
+        """Sequences with at least one row of goal type ``gtype`` (sorted ids)."""
+        return np.unique(self.index.sequence[self.types == gtype])
+
+    def batch(self, torch, seqs: np.ndarray, gtype: str):
+        """(x (b, L, F), y (b, L), mask (b, L)) tensors; the mask selects ``gtype``'s rows."""
+        starts, lengths = self.index.starts[seqs], self.index.lengths[seqs]
+        x, valid = pad_sequences(self.x, starts, lengths)
+        y, _ = pad_sequences(self.y, starts, lengths)
+        t, _ = pad_sequences(self.types, starts, lengths)
+        m = valid & (t == gtype)
+        return torch.from_numpy(x), torch.from_numpy(y), torch.from_numpy(m)
+
+    def loss(self, torch, net, seqs: np.ndarray, gtype: str) -> float:
+        """Mean per-step BCE of ``net`` over ``seqs`` (evaluation mode, no gradient)."""
+        total, count = 0.0, 0
+        with torch.no_grad():
+            for b in range(0, len(seqs), PREDICT_CHUNK):
+                x, y, m = self.batch(torch, seqs[b:b + PREDICT_CHUNK], gtype)
+                total, count = total + float(bce_sum(torch, net.eval()(x), y, m)), count + int(m.sum())
+        return total / max(count, 1)
