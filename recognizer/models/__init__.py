@@ -13,7 +13,7 @@ implements :class:`~recognizer.models.base.GoalRecognitionModel`; see
 
 from __future__ import annotations
 
-from recognizer.models import grit, igp2, lstm, ogrit  # noqa: F401  (built-in models register on import)
+from recognizer.models import ogrit, grit, lstm, igp2  # noqa: F401, I001  (built-in models register on import, in this order)
 from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError,
                                     NotFittedError, Posterior, SearchSpace, normalise_groups, row_priors,
                                     scenario_priors)
