@@ -239,6 +239,9 @@ class Simulation:
         self._static = _parked_arrays(self.scenario) if (parked and self.scenario) else None
         self.port: int | None = None
         self._dt = self.step_length
+        # (time, vehicle id -> heading [rad]) of the current and of the last earlier frame (yaw rates)
+        self._heading_now: tuple[float, dict[str, float]] | None = None
+        self._heading_before: tuple[float, dict[str, float]] | None = None
 
     # ------------------------------------------------------------------ lifecycle
     def start(self) -> "Simulation":
@@ -461,9 +464,27 @@ class Simulation:
         else:
             z, s = np.zeros(0), np.zeros(0, dtype=object)
             parts = [s, z, z, z, z, z, z, z, s, s]
+            h = z
+        lat = self._lat_acceleration(t, ids, h, parts[4])
         if self._static is not None:
+            lat = np.concatenate([lat, np.zeros(len(self._static[0]))])
             parts = [np.concatenate([a, b]) for a, b in zip(parts, self._static)]
-        return Frame(t, *parts, frame=int(round(t / self._dt)))
+        return Frame(t, *parts, frame=int(round(t / self._dt)), lat_acceleration=lat)
+
+    def _lat_acceleration(self, t: float, ids: list, heading: np.ndarray, speed: np.ndarray) -> np.ndarray:
+        """Lateral acceleration [m/s^2] = speed * yaw rate, the yaw rate from this frame's heading and
+        that of the last earlier frame (backward difference, wrapped); 0 for a vehicle new in this frame.
+        Asking for the frame twice at one time gives the same values."""
+        now = (t, dict(zip(ids, heading.tolist())))
+        if self._heading_now is None or t > self._heading_now[0]:
+            self._heading_before = self._heading_now
+        self._heading_now = now
+        prev = self._heading_before
+        if prev is None or not len(ids) or not t > prev[0]:
+            return np.zeros(len(ids))
+        h0 = np.fromiter((prev[1].get(v, np.nan) for v in ids), float, len(ids))
+        rate = wrap_angle(heading - h0) / (t - prev[0])
+        return np.where(np.isnan(h0), 0.0, speed * np.nan_to_num(rate))
 
     # ------------------------------------------------------------------ ego helpers
     def add_vehicle(self, vid: str, edges: Sequence[str], *, type_id: str = "DEFAULT_VEHTYPE",

@@ -25,6 +25,9 @@ class Frame:
         acceleration: longitudinal acceleration [m/s^2] (signed).
         length, width: box size [m].  cls: one of ``VEHICLE_CLASSES``.
         lane: SUMO lane id or '' when unknown / off the network.
+        lat_acceleration: lateral acceleration in the vehicle frame [m/s^2], positive to the
+            left of the heading (speed * yaw rate when the producer computes it; zeros when it
+            does not know it, e.g. a Frame built without it).
     """
 
     time: float
@@ -39,9 +42,14 @@ class Frame:
     cls: np.ndarray
     lane: np.ndarray
     frame: int = -1  # frame number in the recording, -1 when not from a recording
+    lat_acceleration: np.ndarray | None = None  # [m/s^2]; None -> zeros
 
     def __post_init__(self):
         n = len(self.ids)
+        if self.lat_acceleration is None:
+            object.__setattr__(self, "lat_acceleration", np.zeros(n))
+        elif len(self.lat_acceleration) != n:
+            raise ValueError(f"Frame.lat_acceleration has {len(self.lat_acceleration)} entries, ids has {n}")
         arrays = (self.x, self.y, self.heading, self.speed, self.acceleration, self.length, self.width,
                   self.cls, self.lane)
         if any(len(a) != n for a in arrays):
@@ -77,7 +85,7 @@ class Frame:
         """Frame with only the rows where ``mask`` is true (or the given indices)."""
         return Frame(self.time, self.ids[mask], self.x[mask], self.y[mask], self.heading[mask],
                      self.speed[mask], self.acceleration[mask], self.length[mask], self.width[mask],
-                     self.cls[mask], self.lane[mask], self.frame)
+                     self.cls[mask], self.lane[mask], self.frame, self.lat_acceleration[mask])
 
     def corners(self) -> np.ndarray:
         """Box corners, shape (n, 4, 2) [m], counter-clockwise from rear-right."""

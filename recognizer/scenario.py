@@ -247,6 +247,54 @@ def _utm(src, key, v):
     return _point(src, key, v)
 
 
+def _array(src, key, v):
+    if not isinstance(v, (list, tuple)):
+        raise _err(src, key, f"expected an array, got {type(v).__name__} {v!r}")
+    return v
+
+
+def _int_tuple(src, key, v):
+    if not all(isinstance(x, int) and not isinstance(x, bool) for x in _array(src, key, v)):
+        raise _err(src, key, f"expected a list of goal indices (integers), got {v!r}")
+    return tuple(v)
+
+
+# (key, lower bound, lower bound inclusive?, upper bound or None): the checked values of a scenario
+_RANGES = (
+    ("frame.frame_rate", 0.0, False, 1000.0), ("frame.lat_origin", -90.0, True, 90.0),
+    ("frame.lon_origin", -180.0, True, 180.0), ("goal_threshold", 0.0, False, None),
+    ("demand.insertion_rate", 0.0, True, 1e5), ("demand.truck_share", 0.0, True, 1.0),
+    ("demand.speed_factor_mean", 0.0, False, 10.0), ("demand.speed_factor_std", 0.0, True, 10.0),
+    ("demand.sigma", 0.0, True, 1.0), ("demand.impatience", 0.0, True, 1.0),
+    ("demand.lat_variation", 0.0, True, 10.0), ("demand.late_lane_change_share", 0.0, True, 1.0),
+    ("demand.slip_road_share", 0.0, True, 1.0), ("demand.speed_limit", 0.0, False, 100.0),
+)
+
+
+def _check_range(src: str, key: str, v: float | None, lo: float, lo_incl: bool, hi: float | None) -> None:
+    if v is None:
+        return
+    if (v < lo if lo_incl else v <= lo) or (hi is not None and v > hi):
+        rng = f"{'[' if lo_incl else '('}{lo:g}, {'inf)' if hi is None else f'{hi:g}]'}"
+        raise _err(src, key, f"{v!r} is outside {rng}")
+
+
+def _check_values(sc: "Scenario", src: str) -> None:
+    """Ranges of the numbers a simulation divides by or samples from (see ``_RANGES``)."""
+    for key, lo, lo_incl, hi in _RANGES:
+        obj: Any = sc
+        for part in key.split("."):
+            obj = getattr(obj, part)
+        _check_range(src, key, obj, lo, lo_incl, hi)
+    for i, g in enumerate(sc.goals):
+        _check_range(src, f"goals[{i}].prior", g.prior, 0.0, True, None)
+    if sc.priors is not None and not sum(sc.priors) > 0:
+        raise _err(src, "goals[].prior", "the goal priors sum to 0")
+    for i, pv in enumerate(sc.demand.parked_vehicles):
+        for attr in ("length", "width"):
+            _check_range(src, f"demand.parked_vehicles[{i}].{attr}", getattr(pv, attr), 0.0, False, 50.0)
+
+
 def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scenario:
     """Build a :class:`Scenario` from an already-parsed TOML/JSON mapping."""
     convert = {
@@ -254,10 +302,11 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scena
         "split": lambda s, k, v: _build(Split, s, k, v, {p: _str_tuple for p in ("train", "valid", "test")}),
         "goals": _list_of(ScenarioGoal, {"types": _goal_types}),
         "buildings": lambda s, k, v: tuple(
-            _polygon(s, f"{k}[{i}].polygon", _build_polygon_table(s, f"{k}[{i}]", t)) for i, t in enumerate(v)
+            _polygon(s, f"{k}[{i}].polygon", _build_polygon_table(s, f"{k}[{i}]", t))
+            for i, t in enumerate(_array(s, k, v))
         ),
         "reachable_pairs": _list_of(ReachablePair, {"start": _point, "goal": _point}),
-        "slip_road_goals": lambda s, k, v: tuple(int(x) for x in v),
+        "slip_road_goals": _int_tuple,
         "demand": lambda s, k, v: _build(DemandConfig, s, k, v, {"parked_vehicles": _list_of(ParkedVehicle)}),
     }
     sc = _build(Scenario, source, "", data, convert)
@@ -265,8 +314,9 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scena
         raise _err(source, "dataset", f"unknown dataset kind {sc.dataset!r} (known: {', '.join(DATASET_KINDS)})")
     if not sc.goals:
         raise _err(source, "goals", "a scenario needs at least one goal")
-    if sc.goal_threshold <= 0:
-        raise _err(source, "goal_threshold", "must be positive")
+    if not sc.network.strip():
+        raise _err(source, "network", "empty network path")
+    _check_values(sc, source)
     if sc.dataset == "opendd" and sc.frame.map_center_utm is None:
         raise _err(source, "frame.map_center_utm", "required for openDD scenarios")
     for i in sc.slip_road_goals:
@@ -311,7 +361,29 @@ def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{path}: not valid TOML: {e}") from None
-    return parse_scenario(data, str(path))
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{path}: not a UTF-8 text file ({e})") from None
+    sc = parse_scenario(data, str(path))
+    check_network(sc)
+    return sc
+
+
+def check_network(sc: Scenario) -> None:
+    """The network file must exist and be a SUMO network, and every goal must lie within
+    ``MAX_GOAL_OFF_NETWORK`` m of its boundary (see :mod:`recognizer.scenario_net`)."""
+    from recognizer.scenario_net import MAX_GOAL_OFF_NETWORK, NetworkFileError, goal_off_network, network_extent
+
+    try:
+        extent = network_extent(sc.network_path)
+    except NetworkFileError as e:
+        raise _err(sc.source, "network", str(e)) from None
+    if extent is None:
+        return
+    for i, g in enumerate(sc.goals):
+        d = goal_off_network(extent, g.x, g.y)
+        if d > MAX_GOAL_OFF_NETWORK:
+            raise _err(sc.source, f"goals[{i}]", f"goal ({g.x:g}, {g.y:g}) m is {d:.0f} m outside the network "
+                       f"{sc.network_path.name} (x {extent[0]:.0f}..{extent[2]:.0f}, y {extent[1]:.0f}..{extent[3]:.0f} m)")
 
 
 def scenario_names() -> tuple[str, ...]:

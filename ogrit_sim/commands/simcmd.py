@@ -29,8 +29,8 @@ def register(sub) -> None:
     p.add_argument("--rate", type=float, default=None, metavar="VEH_PER_H",
                    help="insertion rate [veh/h] summed over all entries (default: the scenario's)")
     p.add_argument("--recording-id", default=None, metavar="ID",
-                   help="recording id (inD/rounD file prefix, openDD table name; default 90 + seed %% 10, "
-                        "openDD 'sim_<seed>')")
+                   help="recording id: 1 to 64 of A-Z a-z 0-9 _ - (inD/rounD file prefix, openDD table "
+                        "name; default 90 + seed %% 10, openDD 'sim_<seed>')")
     p.add_argument("--gui", action="store_true", help="show sumo-gui (TraCI backend)")
     p.add_argument("--no-parked", action="store_true", help="leave the scenario's parked vehicles out")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
@@ -80,7 +80,7 @@ class _Progress:
 
 def _simulate(args: argparse.Namespace) -> int:
     from ogrit_sim.cli import UserError
-    from ogrit_sim.recordings import OPENDD_FRAME_PERIOD, Recording, write_recording
+    from ogrit_sim.recordings import OPENDD_FRAME_PERIOD, SAFE_RECORDING_ID, Recording, write_recording
     from recognizer.scenario import load_scenario
     from ogrit_sim.sim import Simulation
 
@@ -91,6 +91,8 @@ def _simulate(args: argparse.Namespace) -> int:
         raise UserError(f"--rate must be >= 0 veh/h, got {args.rate}")
     step = OPENDD_FRAME_PERIOD if sc.dataset == "opendd" else 1.0 / sc.frame.frame_rate
     rid = args.recording_id or default_recording_id(sc.dataset, args.seed)
+    if not SAFE_RECORDING_ID.fullmatch(rid):  # the id becomes a file name / table name inside --out
+        raise UserError(f"--recording-id {rid!r} is not a safe name: use 1 to 64 of A-Z a-z 0-9 _ -")
     rate = sc.demand.insertion_rate if args.rate is None else args.rate
     if not args.quiet:
         print(f"simulating {sc.name} ({sc.dataset}) for {args.duration:g} s at {rate:g} veh/h, seed {args.seed}, "

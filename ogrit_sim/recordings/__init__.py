@@ -19,9 +19,12 @@ from ogrit_sim.recordings.ind import read_ind, write_ind
 from ogrit_sim.recordings.model import (CLASS_MAP, DATASETS, OPENDD_FRAME_PERIOD, TRACK_CLASSES, Recording,
                                         RecordingError, Track)
 from ogrit_sim.recordings.opendd import opendd_file_name, read_opendd, write_opendd
+from ogrit_sim.recordings.track import SAFE_ID as SAFE_RECORDING_ID
+from ogrit_sim.recordings.track import check_recording_id
 
 __all__ = ["Recording", "Track", "RecordingError", "read_recording", "write_recording", "CLASS_MAP",
-           "TRACK_CLASSES", "DATASETS", "OPENDD_FRAME_PERIOD", "opendd_file_name"]
+           "TRACK_CLASSES", "DATASETS", "OPENDD_FRAME_PERIOD", "opendd_file_name", "SAFE_RECORDING_ID",
+           "check_recording_id"]
 
 
 def _is_sqlite(path: Path) -> bool:

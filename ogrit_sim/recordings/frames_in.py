@@ -10,13 +10,14 @@ from ogrit_sim.recordings.track import TRACK_CLASSES, RecordingError, Track
 from recognizer.frame import Frame
 
 _FIELDS = ("x", "y", "heading", "speed", "acceleration", "length", "width")
+NUMBERINGS = ("auto", "keep", "count")
 
 
 def _collect(frames: Iterable[Frame], rate: float, numbering: str) -> dict[str, np.ndarray]:
-    if numbering not in ("auto", "count"):
-        raise RecordingError(f"numbering must be 'auto' or 'count', got {numbering!r}")
+    if numbering not in NUMBERINGS:
+        raise RecordingError(f"numbering must be one of {', '.join(NUMBERINGS)}, got {numbering!r}")
     parts: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "ids", "cls", *_FIELDS)}
-    prev = None
+    prev = first = None
     for k, fr in enumerate(frames):
         if numbering == "count":
             num = k
@@ -28,6 +29,9 @@ def _collect(frames: Iterable[Frame], rate: float, numbering: str) -> dict[str, 
                     f"frames must be numbered 1/{rate:g} s apart (SUMO counts time in whole ms: a step "
                     f"length that is not, e.g. 1/29.97 s, repeats numbers) - or pass numbering='count'")
             prev = num
+            first = num if first is None else first
+            if numbering == "auto":
+                num -= first
         n = len(fr)
         if not n:
             continue
@@ -41,18 +45,30 @@ def _collect(frames: Iterable[Frame], rate: float, numbering: str) -> dict[str, 
     return {key: np.concatenate(v) for key, v in parts.items()}
 
 
-def _heading_rate(frame: np.ndarray, heading: np.ndarray, rate: float) -> np.ndarray:
-    """d(heading)/dt [rad/s] from the unwrapped heading, central differences."""
+def _derivative(frame: np.ndarray, values: np.ndarray, rate: float) -> np.ndarray:
+    """d(values)/dt per frame time ``frame / rate`` [s]: central differences inside, second-order
+    one-sided at the ends (first order for two frames); zeros for a single frame."""
     if len(frame) < 2:
         return np.zeros(len(frame))
-    return np.gradient(np.unwrap(heading), frame / rate)
+    return np.gradient(values, frame / rate, edge_order=2 if len(frame) > 2 else 1)
+
+
+def lateral_velocity(frame: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray,
+                     rate: float) -> np.ndarray:
+    """Lateral velocity [m/s] in the vehicle frame: the component of the box-centre velocity
+    (position differences over the frame times) perpendicular to the heading, positive to the
+    left (``-sin h * dx/dt + cos h * dy/dt``). Non-zero in lane changes and, for SUMO whose
+    vehicles turn about the front bumper, in turns (about ``-yaw rate * length / 2``)."""
+    return -np.sin(heading) * _derivative(frame, x, rate) + np.cos(heading) * _derivative(frame, y, rate)
 
 
 def tracks_from_frames(frames: Iterable[Frame], rate: float, numbering: str = "auto") -> list[Track]:
     """Group the rows of a Frame stream into tracks (see :meth:`Recording.from_frames`).
 
-    ``rate`` [Hz] converts ``Frame.time`` to a frame number when ``Frame.frame`` is -1;
-    ``numbering="count"`` numbers the Frames 0, 1, 2, ... in stream order instead.
+    ``rate`` [Hz] converts ``Frame.time`` to a frame number when ``Frame.frame`` is -1.
+    ``numbering``: ``"auto"`` shifts those numbers so that the stream's first Frame is frame 0
+    (as the datasets number frames); ``"keep"`` keeps them; ``"count"`` numbers the Frames
+    0, 1, 2, ... in stream order.
     """
     c = _collect(frames, rate, numbering)
     if not c:
@@ -86,12 +102,13 @@ def _track(tid: int, name: str, frame: np.ndarray, r: dict[str, np.ndarray], rat
     h = r["heading"]
     v = np.zeros(len(h)) if parked else r["speed"]
     a_lon = np.zeros(len(h)) if parked else np.nan_to_num(r["acceleration"])
-    a_lat = v * _heading_rate(frame, h, rate)
+    a_lat = v * _derivative(frame, np.unwrap(h), rate)
+    v_lat = np.zeros(len(h)) if parked else lateral_velocity(frame, r["x"], r["y"], h, rate)
     c, s = np.cos(h), np.sin(h)
     return Track(
         id=tid, cls=cls, width=float(np.median(r["width"])), length=float(np.median(r["length"])),
-        frame=frame, x=r["x"], y=r["y"], heading=h, vx=v * c, vy=v * s,
+        frame=frame, x=r["x"], y=r["y"], heading=h, vx=v * c - v_lat * s, vy=v * s + v_lat * c,
         ax=a_lon * c - a_lat * s, ay=a_lon * s + a_lat * c,
-        lon_velocity=v, lat_velocity=np.zeros(len(h)), lon_acceleration=a_lon, lat_acceleration=a_lat,
+        lon_velocity=v, lat_velocity=v_lat, lon_acceleration=a_lon, lat_acceleration=a_lat,
         parked=parked, source_class="", name=name,
     )

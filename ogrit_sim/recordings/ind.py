@@ -1,12 +1,29 @@
 """inD / rounD recordings: ``NN_recordingMeta.csv``, ``NN_tracksMeta.csv``, ``NN_tracks.csv``.
 
-Every column of the published format is read and written, in its published units
-(heading in degrees CCW from +x in [0, 360), 25 Hz frames, metres, m/s, m/s^2).
-Extra columns are ignored; a missing or misspelt column, an empty cell or NaN, a
-frame that does not increase within a track, a track whose rows are split, a class
-outside :data:`~ogrit_sim.recordings.model.CLASS_MAP`, a track missing from
-tracksMeta or inconsistent with it, and a recording made at another location than
-the scenario's each raise :class:`RecordingError` with the file and row.
+Every column of the published format is read and written, in its published units and
+conventions (checked against the column list of the ika drone-dataset tools):
+
+* ``frame``: frame index, counted from 0 at the recording's first image (``1/frameRate`` s
+  apart, 25 Hz); ``trackLifetime = frame - initialFrame`` (0 at a track's first frame);
+  tracksMeta ``initialFrame``/``finalFrame`` inclusive, ``numFrames`` the track's rows.
+  recordingMeta ``duration`` [s] = (last frame + 1) / frameRate: the frames 0..last, so a
+  loader that makes one slot per frame number (IGP2) finds every frame.
+* ``xCenter, yCenter`` [m] box centre in the local frame (origin at xUtmOrigin/yUtmOrigin);
+  ``heading`` [deg] CCW from +x in [0, 360); ``width, length`` [m].
+* ``xVelocity, yVelocity`` [m/s], ``xAcceleration, yAcceleration`` [m/s^2] in the local frame.
+* ``lonVelocity, latVelocity`` [m/s], ``lonAcceleration, latAcceleration`` [m/s^2] in the
+  vehicle frame: lon along the heading, lat perpendicular to it, positive to the left (the
+  right-handed vehicle frame; the format description gives no sign, this is ours). Written
+  from a simulation (see :meth:`~ogrit_sim.recordings.model.Recording.from_frames`):
+  latVelocity from the box-centre position differences, latAcceleration = speed * yaw rate.
+
+Extra columns are ignored; a missing or misspelt column, an empty cell or NaN, a value
+outside a plausible range (e.g. ``|xCenter| > 1e5`` m, a negative size, a zero vehicle
+size in tracksMeta), a header line over 64 KiB or a row over 1 MiB, a frame that does not
+increase within a track, a track whose rows are split, a class outside
+:data:`~ogrit_sim.recordings.model.CLASS_MAP`, a track missing from tracksMeta or listed
+there without rows, a track inconsistent with tracksMeta, and a recording made at another
+location than the scenario's each raise :class:`RecordingError` with the file and row.
 """
 
 from __future__ import annotations
@@ -16,8 +33,10 @@ from typing import Any
 
 import numpy as np
 
-from ogrit_sim.recordings.model import CLASS_MAP, Recording, RecordingError, Track, looks_parked
+from ogrit_sim.recordings.model import (CLASS_MAP, VEHICLE_TRACK_CLASSES, Recording, RecordingError, Track,
+                                        looks_parked)
 from ogrit_sim.recordings.table import read_table, write_csv_atomic
+from ogrit_sim.recordings.track import check_recording_id
 
 RECORDING_META = {
     "recordingId": "int", "locationId": "int", "frameRate": "float", "speedLimit": "float",
@@ -36,6 +55,23 @@ TRACKS = {
     "lonVelocity": "float", "latVelocity": "float", "lonAcceleration": "float", "latAcceleration": "float",
 }
 LOCATION_TOLERANCE_DEG = 0.01
+# plausible ranges (inclusive) of the numeric columns: a value outside is an error naming file, row and column
+MAX_COORD = 1e5  # [m] local positions (a recording covers a few hundred metres)
+MAX_SIZE = 50.0  # [m] box width/length
+MAX_SPEED = 200.0  # [m/s]
+MAX_ACC = 500.0  # [m/s^2] (differentiated tracks are noisy; real values stay under ~20)
+MAX_FRAME = 10 ** 9
+TRACKS_LIMITS = {
+    "frame": (0, MAX_FRAME), "trackLifetime": (0, MAX_FRAME), "trackId": (0, MAX_FRAME),
+    "xCenter": (-MAX_COORD, MAX_COORD), "yCenter": (-MAX_COORD, MAX_COORD), "heading": (-720.0, 720.0),
+    "width": (0.0, MAX_SIZE), "length": (0.0, MAX_SIZE),
+    **{k: (-MAX_SPEED, MAX_SPEED) for k in ("xVelocity", "yVelocity", "lonVelocity", "latVelocity")},
+    **{k: (-MAX_ACC, MAX_ACC) for k in ("xAcceleration", "yAcceleration", "lonAcceleration", "latAcceleration")},
+}
+TRACKS_META_LIMITS = {"trackId": (0, MAX_FRAME), "initialFrame": (0, MAX_FRAME), "finalFrame": (0, MAX_FRAME),
+                      "numFrames": (1, MAX_FRAME), "width": (0.0, MAX_SIZE), "length": (0.0, MAX_SIZE)}
+RECORDING_META_LIMITS = {"frameRate": (1e-3, 1e4), "duration": (0.0, 1e8), "latLocation": (-90.0, 90.0),
+                         "lonLocation": (-180.0, 180.0), "numTracks": (0, MAX_FRAME)}
 _ROUND_CLASS = {"truck_bus": "truck"}  # what rounD calls a class-less truck_bus when writing
 
 
@@ -90,7 +126,7 @@ def _guess_scenario(meta: dict[str, Any]):
 
 
 def _read_meta(path: Path) -> dict[str, Any]:
-    m = read_table(path, RECORDING_META)
+    m = read_table(path, RECORDING_META, limits=RECORDING_META_LIMITS)
     if len(m["recordingId"]) != 1:
         raise RecordingError(f"{path}: expected exactly one data row, found {len(m['recordingId'])}")
     return {k: (v[0].item() if hasattr(v[0], "item") else v[0]) for k, v in m.items()}
@@ -98,13 +134,17 @@ def _read_meta(path: Path) -> dict[str, Any]:
 
 def _read_tracks_meta(path: Path) -> dict[int, tuple[int, str, float, float, tuple[int, int, int]]]:
     """trackId -> (row, class name, width, length, (initialFrame, finalFrame, numFrames))."""
-    tm = read_table(path, TRACKS_META)
+    tm = read_table(path, TRACKS_META, limits=TRACKS_META_LIMITS)
     out = {}
     for i, tid in enumerate(tm["trackId"]):
         row, name = i + 2, str(tm["class"][i]).strip()
         if name not in CLASS_MAP:
             raise RecordingError(f"{path}: row {row}: track {tid}: unknown class {name!r} "
                                  f"(known: {', '.join(sorted(set(CLASS_MAP)))})")
+        for col in ("width", "length"):  # VRUs may have no box (0) in inD; vehicles need one
+            if CLASS_MAP[name] in VEHICLE_TRACK_CLASSES and not tm[col][i] > 0:
+                raise RecordingError(f"{path}: row {row}: column {col!r} is {tm[col][i]:g}: a {name} "
+                                     "needs a positive size [m]")
         if int(tid) in out:
             raise RecordingError(f"{path}: row {row}: track {tid} listed twice (first at row {out[int(tid)][0]})")
         out[int(tid)] = (row, name, float(tm["width"][i]), float(tm["length"][i]),
@@ -145,7 +185,7 @@ def read_ind(path: Path, scenario=None, *, recording_id: str | None = None,
     else:
         scenario = _guess_scenario(meta)
     tmeta = _read_tracks_meta(tmeta_p)
-    t = read_table(tracks_p, TRACKS)
+    t = read_table(tracks_p, TRACKS, limits=TRACKS_LIMITS)
     rid = meta["recordingId"]
     if np.any(t["recordingId"] != rid):
         i = int(np.flatnonzero(t["recordingId"] != rid)[0])
@@ -156,8 +196,13 @@ def read_ind(path: Path, scenario=None, *, recording_id: str | None = None,
         starts = _check_order(tracks_p, t["trackId"], t["frame"])
         ends = np.concatenate((starts[1:], [len(t["trackId"])]))
         tracks = [_track(tracks_p, tmeta_p, tmeta, t, a, b, detect_parked) for a, b in zip(starts, ends)]
+    absent = sorted(set(tmeta) - {tr.id for tr in tracks}, key=lambda k: tmeta[k][0])
+    if absent:
+        raise RecordingError(f"{tmeta_p}: row {tmeta[absent[0]][0]}: track {absent[0]} has no rows in "
+                             f"{tracks_p.name} ({len(absent)} of {len(tmeta)} listed tracks missing)")
     tracks.sort(key=lambda tr: tr.id)
     dataset = scenario.dataset if scenario is not None else "ind"
+    meta["file"] = tracks_p.name
     return Recording(dataset, prefix, float(meta["frameRate"]), tracks, meta,
                      scenario.name if scenario is not None else None)
 
@@ -200,7 +245,7 @@ def _meta_row(rec: Recording) -> dict[str, Any]:
                              "needed for the inD/rounD format")
     n_veh = sum(t.is_vehicle for t in rec.tracks)
     m.update(recordingId=int(rec.recording_id) if rec.recording_id.isdigit() else rec.recording_id,
-             frameRate=rec.frame_rate, duration=rec.duration, numTracks=len(rec.tracks),
+             frameRate=rec.frame_rate, duration=(rec.last_frame + 1) / rec.frame_rate, numTracks=len(rec.tracks),
              numVehicles=n_veh, numVRUs=len(rec.tracks) - n_veh)
     return {k: [m[k]] for k in RECORDING_META}
 
@@ -208,7 +253,11 @@ def _meta_row(rec: Recording) -> dict[str, Any]:
 def write_ind(rec: Recording, out_dir: Path) -> list[Path]:
     """Write the three CSV files of ``rec`` into ``out_dir`` (atomically); return their paths."""
     out_dir = Path(out_dir)
-    prefix = rec.recording_id.zfill(2) if rec.recording_id.isdigit() else rec.recording_id
+    prefix = check_recording_id(rec.recording_id)
+    prefix = prefix.zfill(2) if prefix.isdigit() else prefix
+    if rec.tracks and rec.first_frame < 0:
+        raise RecordingError(f"recording {rec.recording_id}: frame {rec.first_frame} < 0; inD/rounD number "
+                             "frames from 0")
     meta = _meta_row(rec)
     rid = meta["recordingId"][0]
     tr = sorted(rec.tracks, key=lambda x: x.id)

@@ -96,7 +96,8 @@ class Recording:
 
         ``start``/``stop`` bound the frame numbers (``start <= frame < stop``).
         ``Frame.time = frame / frame_rate`` [s]; ``Frame.ids`` are the track ids as
-        strings; ``lane`` is '' (recordings carry no lanes).
+        strings; ``speed = |(vx, vy)|``; ``acceleration`` the longitudinal and
+        ``lat_acceleration`` the lateral acceleration; ``lane`` is '' (recordings carry no lanes).
         """
         c = self.columns()
         fr = c["frame"]
@@ -113,7 +114,7 @@ class Recording:
             f = int(fr[a])
             yield Frame(f / self.frame_rate, c["ids"][a:b], c["x"][a:b], c["y"][a:b], c["heading"][a:b],
                         c["speed"][a:b], c["acceleration"][a:b], c["length"][a:b], c["width"][a:b],
-                        c["cls"][a:b], c["lane"][a:b], f)
+                        c["cls"][a:b], c["lane"][a:b], f, c["lat_acceleration"][a:b])
 
     # ------------------------------------------------------------------ building
     @classmethod
@@ -124,13 +125,18 @@ class Recording:
 
         Frame numbers are ``Frame.frame`` when >= 0, else ``round(time * frame_rate)``
         (openDD: ``round(time / OPENDD_FRAME_PERIOD)``); they must increase along the stream.
-        ``numbering="count"`` numbers the Frames 0, 1, 2, ... in stream order instead (for a
-        SUMO run at step length 1/frame_rate whose times are rounded to whole ms). Track ids are 0, 1, ... in order
-        of first appearance; the original id is kept in ``Track.name``. From each row's
-        heading ``h`` [rad], speed ``v`` [m/s] and longitudinal acceleration ``a``:
-        ``vx = v cos h, vy = v sin h``, ``lon_velocity = v, lat_velocity = 0``,
-        ``lon_acceleration = a``, ``lat_acceleration = v * dh/dt`` (centripetal, from the
-        unwrapped heading), and ``ax, ay`` the rotation of (lon, lat) acceleration.
+        ``numbering="auto"`` (default) shifts them so that the first Frame of the stream is
+        frame 0, as inD/rounD number frames (a SUMO run's first Frame, after one step, has
+        ``Frame.frame`` 1); ``"keep"`` keeps them; ``"count"`` numbers the Frames 0, 1, 2, ...
+        in stream order (for a SUMO run at a step length that is not a whole number of ms).
+        Track ids are 0, 1, ... in order of first appearance; the original id is kept in
+        ``Track.name``. From each row's heading ``h`` [rad], speed ``v`` [m/s] and longitudinal
+        acceleration ``a``: ``lon_velocity = v``; ``lat_velocity`` = the component of the
+        box-centre velocity (central position differences) perpendicular to ``h``, positive to
+        the left (see :func:`~ogrit_sim.recordings.frames_in.lateral_velocity`); ``vx, vy`` the
+        rotation of (lon, lat) velocity into the map frame; ``lon_acceleration = a``,
+        ``lat_acceleration = v * dh/dt`` (centripetal, positive to the left, from the unwrapped
+        heading), and ``ax, ay`` the rotation of (lon, lat) acceleration.
         Rows with class ``parked`` become class-``car`` tracks with ``parked=True`` and
         zero speed. ``weekday``, ``start_time`` [h] and ``ortho_px_to_meter`` [m/px]
         only fill the inD/rounD recordingMeta (simulations have no background image).
@@ -153,7 +159,7 @@ def _stack_columns(tracks: list[Track]) -> dict[str, np.ndarray]:
     if not tracks:
         z, s = np.zeros(0), np.zeros(0, dtype=object)
         return {"frame": np.zeros(0, np.int64), "ids": s, "x": z, "y": z, "heading": z, "speed": z,
-                "acceleration": z, "length": z, "width": z, "cls": s, "lane": s}
+                "acceleration": z, "lat_acceleration": z, "length": z, "width": z, "cls": s, "lane": s}
     frame = np.concatenate([t.frame for t in tracks])
     order = np.argsort(frame, kind="stable")
     rep = lambda vals, dtype=float: np.repeat(np.asarray(vals, dtype=dtype), n)[order]  # noqa: E731
@@ -161,11 +167,13 @@ def _stack_columns(tracks: list[Track]) -> dict[str, np.ndarray]:
     speed = np.hypot(cat("vx"), cat("vy"))
     parked_row = rep([t.parked for t in tracks], bool)
     speed[parked_row] = 0.0
+    lat_acc = cat("lat_acceleration")
+    lat_acc[parked_row] = 0.0
     return {
         "frame": frame[order],
         "ids": rep([str(t.id) for t in tracks], object),
         "x": cat("x"), "y": cat("y"), "heading": cat("heading"), "speed": speed,
-        "acceleration": cat("lon_acceleration"),
+        "acceleration": cat("lon_acceleration"), "lat_acceleration": lat_acc,
         "length": rep([t.length for t in tracks]), "width": rep([t.width for t in tracks]),
         "cls": rep(["parked" if t.parked else t.cls for t in tracks], object),
         "lane": np.full(len(frame), "", dtype=object),
@@ -190,7 +198,7 @@ def simulated_meta(scenario, rid: str, tracks: list[Track], rate: float, speed_l
         "frameRate": rate,
         "speedLimit": float(scenario.demand.speed_limit if speed_limit is None else speed_limit),
         "weekday": weekday, "startTime": int(start_time),
-        "duration": (last - first + 1) / rate,
+        "duration": (last + 1) / rate if first >= 0 else (last - first + 1) / rate,
         "numTracks": len(tracks), "numVehicles": n_veh, "numVRUs": len(tracks) - n_veh,
         "latLocation": lat, "lonLocation": lon, "xUtmOrigin": ux, "yUtmOrigin": uy,
         "orthoPxToMeter": ortho,

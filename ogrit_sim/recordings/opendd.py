@@ -24,6 +24,7 @@ from recognizer.atomic import atomic_path
 from ogrit_sim.recordings.model import (CLASS_MAP, OPENDD_FRAME_PERIOD, Recording, RecordingError, Track,
                                         looks_parked)
 from ogrit_sim.recordings.table import header_check
+from ogrit_sim.recordings.track import check_recording_id
 
 COLUMNS = {"OBJID": "int", "CLASS": "str", "TIMESTAMP": "float", "UTM_X": "float", "UTM_Y": "float",
            "UTM_ANGLE": "float", "V": "float", "ACC": "float", "ACC_TAN": "float", "ACC_LAT": "float",
@@ -91,6 +92,23 @@ def _fetch(path: Path, con: sqlite3.Connection, table: str) -> dict[str, np.ndar
     return out
 
 
+LIMITS = {"TIMESTAMP": (0.0, 1e7), "V": (-200.0, 200.0), "ACC": (-500.0, 500.0), "ACC_TAN": (-500.0, 500.0),
+          "ACC_LAT": (-500.0, 500.0), "WIDTH": (0.0, 50.0), "LENGTH": (0.0, 50.0), "UTM_ANGLE": (-20.0, 20.0)}
+MAX_COORD = 1e5  # [m] from map_center_utm
+
+
+def _check_ranges(where: str, d: dict[str, np.ndarray], x: np.ndarray, y: np.ndarray) -> None:
+    """A value outside a plausible range (inclusive) is an error naming the row (rowid) and column."""
+    cols = {**{c: d[c] for c in LIMITS}, "UTM_X": x, "UTM_Y": y}
+    for c, a in cols.items():
+        lo, hi = LIMITS.get(c, (-MAX_COORD, MAX_COORD))
+        bad = (a < lo) | (a > hi)
+        if bad.any():
+            i = int(np.flatnonzero(bad)[0])
+            extra = " after subtracting map_center_utm" if c in ("UTM_X", "UTM_Y") else ""
+            raise RecordingError(f"{where}: row {d['rowid'][i]}: {c} is {a[i]:.6g}{extra}, outside [{lo:g}, {hi:g}]")
+
+
 def _is_number(v) -> bool:
     try:
         float(v)
@@ -121,7 +139,8 @@ def read_opendd(path: Path, scenario=None, *, recording_id: str | None = None,
         raise RecordingError(f"{path}: file does not exist")
     scenario = _scenario_for(path, scenario)
     try:
-        con = sqlite3.connect(f"file:{path}?mode=ro", uri=True)
+        # a URI from the quoted absolute path ('#', '?' and '%' in folder names), read-only: never creates a file
+        con = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
         try:
             tables = _tables(con)
             if recording_id is None:
@@ -138,6 +157,7 @@ def read_opendd(path: Path, scenario=None, *, recording_id: str | None = None,
     where = f"{path} table {recording_id}"
     cx, cy = scenario.frame.map_center_utm
     x, y = d["UTM_X"] - cx, d["UTM_Y"] - cy
+    _check_ranges(where, d, x, y)
     _check_location(where, d, x, y, scenario)
     frame = np.round(d["TIMESTAMP"] / OPENDD_FRAME_PERIOD).astype(np.int64)
     tracks = _tracks(where, d, frame, x, y, detect_parked)
@@ -225,7 +245,7 @@ def write_opendd(rec: Recording, out_dir: Path, scenario=None) -> list[Path]:
         cx, cy = scenario.frame.map_center_utm
     else:
         raise RecordingError(f"recording {rec.recording_id}: no UTM origin (meta xUtmOrigin/yUtmOrigin)")
-    table = _quote(str(rec.meta.get("table", rec.recording_id)))
+    table = _quote(check_recording_id(str(rec.meta.get("table", rec.recording_id)), "openDD table name"))
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     path = out_dir / opendd_file_name(name)

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import difflib
+import re
 from pathlib import Path
 from typing import Mapping
 
@@ -35,14 +36,30 @@ def header_check(path: Path, header: list[str], spec: Mapping[str, str]) -> None
     raise RecordingError(f"{path}: row 1 (header): {'; '.join(parts)}")
 
 
+MAX_HEADER_BYTES = 64 * 1024  # a real header is under 300 bytes
+BLOCK_SIZE = 1 << 20  # [bytes] pyarrow block; a row longer than this is an error (real rows: < 300 bytes)
+_NAN_WORDS = ("", "nan", "null", "na", "n/a", "none", "-nan")
+
+
 def _read_header(path: Path) -> list[str]:
+    """Row 1, read with a length limit (a huge first line fails at once, in bounded memory)."""
     try:
-        with open(path, newline="", encoding="utf-8") as f:
-            header = next(csv.reader(f), None)
+        with open(path, "rb") as f:
+            raw = f.readline(MAX_HEADER_BYTES + 1)
     except FileNotFoundError:
         raise RecordingError(f"{path}: file does not exist") from None
+    except IsADirectoryError:
+        raise RecordingError(f"{path}: is a folder, not a CSV file") from None
+    if len(raw) > MAX_HEADER_BYTES:
+        raise RecordingError(f"{path}: row 1 (header) is longer than {MAX_HEADER_BYTES} bytes: "
+                             "not an inD/rounD CSV file")
+    try:
+        text = raw.decode("utf-8-sig")
     except UnicodeDecodeError as e:
         raise RecordingError(f"{path}: not a UTF-8 text file ({e})") from None
+    if "\x00" in text:
+        raise RecordingError(f"{path}: row 1 (header) holds NUL bytes: not a CSV text file")
+    header = next(csv.reader([text]), None)
     if not header:
         raise RecordingError(f"{path}: empty file (no header row)")
     return [h.strip() for h in header]
@@ -50,37 +67,55 @@ def _read_header(path: Path) -> list[str]:
 
 def _locate_bad(path: Path, col: str, kind: str) -> str | None:
     """Find the first cell of ``col`` that does not parse as ``kind`` (slow path, errors only)."""
+    try:
+        table = pacsv.read_csv(path, read_options=pacsv.ReadOptions(block_size=BLOCK_SIZE),
+                               convert_options=pacsv.ConvertOptions(column_types={col: pa.string()},
+                                                                    include_columns=[col]))
+    except pa.ArrowInvalid:
+        return None
     conv = int if kind == "int" else float
-    with open(path, newline="", encoding="utf-8") as f:
-        for row, rec in enumerate(csv.DictReader(f), start=2):
-            v = (rec.get(col) or "").strip()
-            if v.lower() in ("", "nan", "null", "na", "n/a", "none", "-nan"):
-                continue  # reported later as empty/NaN
-            try:
-                conv(v)
-            except ValueError:
-                return f"{path}: row {row}: column {col!r}: {v!r} is not {'an integer' if kind == 'int' else 'a number'}"
+    for row, cell in enumerate(table.column(col).to_pylist(), start=2):
+        v = (cell or "").strip()
+        if v.lower() in _NAN_WORDS:
+            continue  # reported later as empty/NaN
+        try:
+            conv(v)
+        except ValueError:
+            what = "an integer" if kind == "int" else "a number"
+            return f"{path}: row {row}: column {col!r}: {v[:40]!r} is not {what}"
     return None
 
 
-def read_table(path: Path, spec: Mapping[str, str], *, allow_nan: tuple[str, ...] = ()) -> dict[str, np.ndarray]:
+def _arrow_problem(path: Path, e: Exception) -> str:
+    """pyarrow's parse error as one line naming the file (and the row when pyarrow gives it)."""
+    msg = " ".join(str(e).split())
+    m = re.search(r"[Rr]ow #(\d+)", msg)
+    where = f"row {int(m.group(1)) + 1}: " if m else ""
+    if "straddling" in msg or "block size" in msg:
+        return f"{path}: {where}a row longer than {BLOCK_SIZE} bytes: not an inD/rounD CSV file"
+    return f"{path}: {where}{msg[:300]}"
+
+
+def read_table(path: Path, spec: Mapping[str, str], *, allow_nan: tuple[str, ...] = (),
+               limits: Mapping[str, tuple[float, float]] | None = None) -> dict[str, np.ndarray]:
     """Read the columns of ``spec`` (name -> 'int' | 'float' | 'str') as numpy arrays.
 
-    Empty cells and NaN in numeric columns are errors unless the column is in ``allow_nan``.
+    Empty cells and NaN in numeric columns are errors unless the column is in ``allow_nan``;
+    ``limits`` (column -> (lo, hi), inclusive) rejects values outside the range.
     """
     path = Path(path)
     header_check(path, _read_header(path), spec)
     opts = pacsv.ConvertOptions(column_types={c: _ARROW[k] for c, k in spec.items()},
                                 include_columns=list(spec), strings_can_be_null=False)
     try:
-        table = pacsv.read_csv(path, convert_options=opts)
-    except pa.ArrowInvalid as e:
+        table = pacsv.read_csv(path, read_options=pacsv.ReadOptions(block_size=BLOCK_SIZE), convert_options=opts)
+    except (pa.ArrowInvalid, pa.ArrowNotImplementedError) as e:
         for c, k in spec.items():
             if k != "str":
                 where = _locate_bad(path, c, k)
                 if where:
                     raise RecordingError(where) from None
-        raise RecordingError(f"{path}: {e}") from None
+        raise RecordingError(_arrow_problem(path, e)) from None
     out: dict[str, np.ndarray] = {}
     for c, k in spec.items():
         col = table.column(c)
@@ -97,8 +132,19 @@ def read_table(path: Path, spec: Mapping[str, str], *, allow_nan: tuple[str, ...
             if bad.any() and c not in allow_nan:
                 first = int(np.flatnonzero(bad)[0])
                 raise RecordingError(f"{path}: row {first + 2}: column {c!r} is {a[first]} (not finite)")
+        if limits and c in limits:
+            check_range(path, c, a, *limits[c])
         out[c] = a
     return out
+
+
+def check_range(path: Path | str, col: str, a: np.ndarray, lo: float, hi: float, first_row: int = 2) -> None:
+    """Raise naming the first row whose ``col`` is outside [lo, hi] (NaN passes: checked elsewhere)."""
+    bad = (a < lo) | (a > hi)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise RecordingError(f"{path}: row {i + first_row}: column {col!r} is {a[i]:.6g}, "
+                             f"outside [{lo:g}, {hi:g}]")
 
 
 def write_csv_atomic(path: Path, columns: Mapping[str, np.ndarray | list]) -> Path:

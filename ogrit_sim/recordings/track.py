@@ -8,6 +8,7 @@ The bottom of :mod:`ogrit_sim.recordings`: :mod:`~ogrit_sim.recordings.model` (t
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,8 +33,18 @@ TRACK_ARRAYS = ("frame", "x", "y", "heading", "vx", "vy", "ax", "ay",
                 "lon_velocity", "lat_velocity", "lon_acceleration", "lat_acceleration")
 
 
+SAFE_ID = re.compile(r"[A-Za-z0-9_-]{1,64}")
+
+
 class RecordingError(ValueError):
     """A recording file is malformed or does not belong to the scenario (names file and row)."""
+
+
+def check_recording_id(rid: str, what: str = "recording id") -> str:
+    """``rid`` if it is a safe file-name part (``[A-Za-z0-9_-]{1,64}``), else RecordingError."""
+    if not isinstance(rid, str) or not SAFE_ID.fullmatch(rid):
+        raise RecordingError(f"{what} {rid!r} is not a safe name: use 1 to 64 of A-Z a-z 0-9 _ -")
+    return rid
 
 
 @dataclass(eq=False)

@@ -120,6 +120,7 @@ class Replayer:
             raise ReplayError(f"keep_route must be 1 or 2, got {keep_route!r}")
         if recording.scenario is not None and recording.scenario != scenario.name:
             raise ReplayError(f"recording {recording.recording_id} is of {recording.scenario}, not {scenario.name}")
+        _check_replayable(recording, duration)
         known = {t.id for t in recording.tracks}
         bad = [i for i in sumo_driven if i not in known]
         if bad:
@@ -130,6 +131,9 @@ class Replayer:
         self.seed, self.gui, self.backend, self.check_lanes = seed, gui, backend, check_lanes
         self.tracks = [t for t in recording.tracks if vru == "obstacles" or t.cls not in VRU_CLASSES]
         self.dropped = [str(t.id) for t in recording.tracks if vru == "drop" and t.cls in VRU_CLASSES]
+        if not self.tracks:
+            raise ReplayError(f"recording {recording.recording_id}: every track is a pedestrian or bicycle and "
+                              "vru='drop' leaves nothing to replay")
         first = recording.first_frame
         self.stop = recording.last_frame + 1
         if duration is not None:
@@ -374,6 +378,21 @@ class Replayer:
     def _add_ego(self, sim) -> None:
         sim.add_vehicle(self.ego.vid, self._ego_edges)
         self.report.sumo_driven.append(self.ego.vid)
+
+
+def _check_replayable(recording: Recording, duration: float | None) -> None:
+    """A recording without tracks, or a duration that is not a positive number of frames, would
+    replay 0 steps and report NaN statistics: refuse them instead."""
+    where = recording.meta.get("file") or f"recording {recording.recording_id}"
+    if not recording.tracks:
+        raise ReplayError(f"{where}: recording {recording.recording_id} has no tracks (no data rows): "
+                          "nothing to replay")
+    if duration is not None:
+        if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
+            raise ReplayError(f"replay duration must be a positive number of seconds, got {duration!r}")
+        if int(round(duration * recording.frame_rate)) < 1:
+            raise ReplayError(f"replay duration {duration:g} s is shorter than one frame "
+                              f"({1 / recording.frame_rate:.4g} s)")
 
 
 def _append_recorded(frame: Frame, tracks: Sequence[Track], dense: dict[str, np.ndarray], rows: list[int]) -> Frame:

@@ -73,8 +73,11 @@ def test_from_frames_tracks_and_kinematics(heck):
         (0, "veh0", "car", False, 50), (1, "ped1", "pedestrian", False, 44), (2, "p2", "car", True, 44)]
     car = rec.tracks[0]
     np.testing.assert_array_equal(car.frame, np.arange(50))
-    np.testing.assert_allclose(car.vx, 5 * np.cos(car.heading))
-    np.testing.assert_allclose(car.vy, 5 * np.sin(car.heading))
+    # the box centre moves along the heading: no lateral velocity (to the differentiation error)
+    np.testing.assert_allclose(car.lat_velocity, 0.0, atol=1e-4)
+    np.testing.assert_allclose(car.lon_velocity, 5.0)
+    np.testing.assert_allclose(car.vx, 5 * np.cos(car.heading), atol=1e-4)
+    np.testing.assert_allclose(car.vy, 5 * np.sin(car.heading), atol=1e-4)
     # centripetal acceleration of the circle: v * yaw rate = 5 * 0.5
     np.testing.assert_allclose(car.lat_acceleration, 2.5, atol=1e-9)
     np.testing.assert_allclose(car.lon_acceleration, 0.3)
