@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import csv
 import difflib
-import re
 from pathlib import Path
 from typing import Mapping
 
@@ -86,14 +85,18 @@ def _locate_bad(path: Path, col: str, kind: str) -> str | None:
     return None
 
 
-def _arrow_problem(path: Path, e: Exception) -> str:
-    """pyarrow's parse error as one line naming the file (and the row when pyarrow gives it)."""
-    msg = " ".join(str(e).split())
-    m = re.search(r"[Rr]ow #(\d+)", msg)
-    where = f"row {int(m.group(1)) + 1}: " if m else ""
-    if "straddling" in msg or "block size" in msg:
-        return f"{path}: {where}a row longer than {BLOCK_SIZE} bytes: not an inD/rounD CSV file"
-    return f"{path}: {where}{msg[:300]}"
+def _locate_row(path: Path, n_header: int) -> str | None:
+    """The first row with another number of cells than the header, or longer than BLOCK_SIZE
+    (unquoted CSV as the datasets write it; reads one bounded line at a time)."""
+    with open(path, "rb") as f:
+        f.readline(MAX_HEADER_BYTES + 1)
+        for row, line in enumerate(iter(lambda: f.readline(BLOCK_SIZE + 1), b""), start=2):
+            if len(line) > BLOCK_SIZE:
+                return f"{path}: row {row}: longer than {BLOCK_SIZE} bytes: not an inD/rounD CSV file"
+            cells = line.rstrip(b"\r\n").count(b",") + 1
+            if line.strip() and cells != n_header:
+                return f"{path}: row {row}: {cells} cells, the header has {n_header} (truncated or extra cells?)"
+    return None
 
 
 def read_table(path: Path, spec: Mapping[str, str], *, allow_nan: tuple[str, ...] = (),
@@ -110,12 +113,15 @@ def read_table(path: Path, spec: Mapping[str, str], *, allow_nan: tuple[str, ...
     try:
         table = pacsv.read_csv(path, read_options=pacsv.ReadOptions(block_size=BLOCK_SIZE), convert_options=opts)
     except (pa.ArrowInvalid, pa.ArrowNotImplementedError) as e:
+        where = _locate_row(path, len(_read_header(path)))
+        if where:
+            raise RecordingError(where) from None
         for c, k in spec.items():
             if k != "str":
                 where = _locate_bad(path, c, k)
                 if where:
                     raise RecordingError(where) from None
-        raise RecordingError(_arrow_problem(path, e)) from None
+        raise RecordingError(f"{path}: {' '.join(str(e).split())[:200]}") from None
     out: dict[str, np.ndarray] = {}
     for c, k in spec.items():
         col = table.column(c)
