@@ -90,7 +90,7 @@ def _simulate(args: argparse.Namespace) -> int:
     if args.rate is not None and not args.rate >= 0:
         raise UserError(f"--rate must be >= 0 veh/h, got {args.rate}")
     step = OPENDD_FRAME_PERIOD if sc.dataset == "opendd" else 1.0 / sc.frame.frame_rate
-    rid = args.recording_id or default_recording_id(sc.dataset, args.seed)
+    rid = default_recording_id(sc.dataset, args.seed) if args.recording_id is None else args.recording_id
     if not SAFE_RECORDING_ID.fullmatch(rid):  # the id becomes a file name / table name inside --out
         raise UserError(f"--recording-id {rid!r} is not a safe name: use 1 to 64 of A-Z a-z 0-9 _ -")
     rate = sc.demand.insertion_rate if args.rate is None else args.rate
