@@ -87,7 +87,7 @@ def _shift(f: Frame, warmup: float, step: float) -> Frame:
         return f
     t = round(f.time - warmup, 9)
     return Frame(t, f.ids, f.x, f.y, f.heading, f.speed, f.acceleration, f.length, f.width, f.cls, f.lane,
-                 frame=int(round(t / step)))
+                 frame=int(round(t / step)), lat_acceleration=f.lat_acceleration)
 
 
 @dataclass(frozen=True)

@@ -377,6 +377,8 @@ def check_network(sc: Scenario) -> None:
         extent = network_extent(sc.network_path)
     except NetworkFileError as e:
         raise _err(sc.source, "network", str(e)) from None
+    except (OSError, ValueError) as e:  # e.g. a NUL byte or an over-long name
+        raise _err(sc.source, "network", f"cannot open {sc.network!r}: {e}") from None
     if extent is None:
         return
     for i, g in enumerate(sc.goals):

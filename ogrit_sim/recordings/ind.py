@@ -128,7 +128,7 @@ def _guess_scenario(meta: dict[str, Any]):
 def _read_meta(path: Path) -> dict[str, Any]:
     m = read_table(path, RECORDING_META, limits=RECORDING_META_LIMITS)
     if len(m["recordingId"]) != 1:
-        raise RecordingError(f"{path}: expected exactly one data row, found {len(m['recordingId'])}")
+        raise RecordingError(f"{path}: expected exactly one data row (row 2), found {len(m['recordingId'])}")
     return {k: (v[0].item() if hasattr(v[0], "item") else v[0]) for k, v in m.items()}
 
 

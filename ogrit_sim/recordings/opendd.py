@@ -88,7 +88,13 @@ def _fetch(path: Path, con: sqlite3.Connection, table: str) -> dict[str, np.ndar
         if bad.any():
             i = int(np.flatnonzero(bad)[0])
             raise RecordingError(f"{where}: row {out['rowid'][i]}: {c} is {a[i]!r} (NULL or NaN)")
-        out[c] = num.astype(np.int64) if kind == "int" else num
+        if kind == "int":
+            bad = (num != np.round(num)) | (np.abs(num) > 2 ** 53)
+            if bad.any():
+                i = int(np.flatnonzero(bad)[0])
+                raise RecordingError(f"{where}: row {out['rowid'][i]}: {c} is {a[i]!r}, not an integer id")
+            num = num.astype(np.int64)
+        out[c] = num
     return out
 
 

@@ -7,7 +7,6 @@ row is row 2. Every problem raises :class:`RecordingError` naming the file, the 
 
 from __future__ import annotations
 
-import csv
 import difflib
 from pathlib import Path
 from typing import Mapping
@@ -37,6 +36,9 @@ def header_check(path: Path, header: list[str], spec: Mapping[str, str]) -> None
 
 MAX_HEADER_BYTES = 64 * 1024  # a real header is under 300 bytes
 BLOCK_SIZE = 1 << 20  # [bytes] pyarrow block; a row longer than this is an error (real rows: < 300 bytes)
+# the datasets write plain unquoted CSV: a '"' is an ordinary (bad) character, not a quote
+_READ = pacsv.ReadOptions(block_size=BLOCK_SIZE)
+_PARSE = pacsv.ParseOptions(quote_char=False)
 _NAN_WORDS = ("", "nan", "null", "na", "n/a", "none", "-nan")
 
 
@@ -58,16 +60,16 @@ def _read_header(path: Path) -> list[str]:
         raise RecordingError(f"{path}: not a UTF-8 text file ({e})") from None
     if "\x00" in text:
         raise RecordingError(f"{path}: row 1 (header) holds NUL bytes: not a CSV text file")
-    header = next(csv.reader([text]), None)
-    if not header:
+    text = text.rstrip("\r\n")
+    if not text.strip():
         raise RecordingError(f"{path}: empty file (no header row)")
-    return [h.strip() for h in header]
+    return [h.strip() for h in text.split(",")]
 
 
-def _locate_bad(path: Path, col: str, kind: str) -> str | None:
+def _locate_bad(path: Path, col: str, kind: str, allow_nan: bool = False) -> str | None:
     """Find the first cell of ``col`` that does not parse as ``kind`` (slow path, errors only)."""
     try:
-        table = pacsv.read_csv(path, read_options=pacsv.ReadOptions(block_size=BLOCK_SIZE),
+        table = pacsv.read_csv(path, read_options=_READ, parse_options=_PARSE,
                                convert_options=pacsv.ConvertOptions(column_types={col: pa.string()},
                                                                     include_columns=[col]))
     except pa.ArrowInvalid:
@@ -76,12 +78,16 @@ def _locate_bad(path: Path, col: str, kind: str) -> str | None:
     for row, cell in enumerate(table.column(col).to_pylist(), start=2):
         v = (cell or "").strip()
         if v.lower() in _NAN_WORDS:
-            continue  # reported later as empty/NaN
+            if allow_nan:
+                continue
+            return f"{path}: row {row}: column {col!r} is empty or NaN"
         try:
-            conv(v)
+            num = conv(v)
         except ValueError:
             what = "an integer" if kind == "int" else "a number"
             return f"{path}: row {row}: column {col!r}: {v[:40]!r} is not {what}"
+        if kind == "int" and not -(2 ** 63) <= num < 2 ** 63:
+            return f"{path}: row {row}: column {col!r}: {v[:40]!r} is out of the 64-bit integer range"
     return None
 
 
@@ -111,14 +117,14 @@ def read_table(path: Path, spec: Mapping[str, str], *, allow_nan: tuple[str, ...
     opts = pacsv.ConvertOptions(column_types={c: _ARROW[k] for c, k in spec.items()},
                                 include_columns=list(spec), strings_can_be_null=False)
     try:
-        table = pacsv.read_csv(path, read_options=pacsv.ReadOptions(block_size=BLOCK_SIZE), convert_options=opts)
+        table = pacsv.read_csv(path, read_options=_READ, parse_options=_PARSE, convert_options=opts)
     except (pa.ArrowInvalid, pa.ArrowNotImplementedError) as e:
         where = _locate_row(path, len(_read_header(path)))
         if where:
             raise RecordingError(where) from None
         for c, k in spec.items():
             if k != "str":
-                where = _locate_bad(path, c, k)
+                where = _locate_bad(path, c, k, c in allow_nan)
                 if where:
                     raise RecordingError(where) from None
         raise RecordingError(f"{path}: {' '.join(str(e).split())[:200]}") from None

@@ -76,7 +76,7 @@ class EgoSpec:
 def _dense(tracks: Sequence[Track]) -> dict[str, np.ndarray]:
     """Every track on every frame of its life (gaps interpolated), sorted by frame."""
     parts: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "track", "x", "y", "heading", "speed",
-                                                          "acceleration", "recorded")}
+                                                          "acceleration", "lat_acceleration", "recorded")}
     for i, t in enumerate(tracks):
         fr = np.arange(t.initial_frame, t.final_frame + 1)
         parts["frame"].append(fr)
@@ -86,6 +86,7 @@ def _dense(tracks: Sequence[Track]) -> dict[str, np.ndarray]:
         parts["heading"].append(np.interp(fr, t.frame, np.unwrap(t.heading)))
         parts["speed"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.speed))
         parts["acceleration"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.lon_acceleration))
+        parts["lat_acceleration"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.lat_acceleration))
         rec = np.zeros(len(fr), bool)
         rec[t.frame - t.initial_frame] = True
         parts["recorded"].append(rec)
@@ -237,7 +238,7 @@ class Replayer:
         """Run the replay, yielding one Frame per recording frame (see the module docstring).
 
         Rows of replayed vehicles carry the recorded class (``parked`` included), length,
-        width, speed and acceleration, and SUMO's position, heading and lane. A vehicle SUMO could not place is streamed at its
+        width, speed, acceleration and lateral acceleration, and SUMO's position, heading and lane. A vehicle SUMO could not place is streamed at its
         recorded pose with lane ''. The report is in :attr:`report` (complete when the
         iteration ends).
         """
@@ -341,7 +342,7 @@ class Replayer:
         by_id = {str(self.tracks[dense["track"][r]].id): r for r in rows.tolist()}
         keep = np.ones(len(sf), bool)
         cls, length, width = sf.cls.copy(), sf.length.copy(), sf.width.copy()
-        speed, acc = sf.speed.copy(), sf.acceleration.copy()
+        speed, acc, lat_acc = sf.speed.copy(), sf.acceleration.copy(), sf.lat_acceleration.copy()
         for j, vid in enumerate(sf.ids.tolist()):
             r = by_id.get(vid)
             if r is None or self.tracks[dense["track"][r]].id in self.sumo_driven:
@@ -349,7 +350,7 @@ class Replayer:
             tr = self.tracks[dense["track"][r]]
             cls[j] = "parked" if tr.parked else tr.cls
             length[j], width[j] = tr.length, tr.width
-            speed[j], acc[j] = dense["speed"][r], dense["acceleration"][r]
+            speed[j], acc[j], lat_acc[j] = dense["speed"][r], dense["acceleration"][r], dense["lat_acceleration"][r]
             keep[j] = bool(dense["recorded"][r])
             if self._keep.get(vid) == 1 and math.hypot(sf.x[j] - dense["x"][r], sf.y[j] - dense["y"][r]) > \
                     ROUTE_FALLBACK_ERROR:
@@ -359,7 +360,8 @@ class Replayer:
         for vid in moved - present:
             self.report.unplaced.setdefault(vid, "placed by moveToXY but absent from SUMO after the step")
         meter.add_speed(sf, dense, by_id, moved & present)
-        frame = Frame(t, sf.ids, sf.x, sf.y, sf.heading, speed, acc, length, width, cls, sf.lane, fnum).subset(keep)
+        frame = Frame(t, sf.ids, sf.x, sf.y, sf.heading, speed, acc, length, width, cls, sf.lane, fnum,
+                      lat_acc).subset(keep)
         missing = [r for vid, r in by_id.items() if vid not in present and dense["recorded"][r]
                    and self.tracks[dense["track"][r]].id not in self.sumo_driven]
         frame = _append_recorded(frame, self.tracks, dense, missing)
@@ -406,7 +408,8 @@ def _append_recorded(frame: Frame, tracks: Sequence[Track], dense: dict[str, np.
              obj(["parked" if t.parked else t.cls for t in tr]), obj([""] * len(rows))]
     cols = [frame.ids, frame.x, frame.y, frame.heading, frame.speed, frame.acceleration, frame.length,
             frame.width, frame.cls, frame.lane]
-    return Frame(frame.time, *[np.concatenate([a, b]) for a, b in zip(cols, extra)], frame.frame)
+    return Frame(frame.time, *[np.concatenate([a, b]) for a, b in zip(cols, extra)], frame.frame,
+                 np.concatenate([frame.lat_acceleration, dense["lat_acceleration"][rows]]))
 
 
 def replay(scenario, recording: Recording, **kwargs: Any) -> ReplayReport:
