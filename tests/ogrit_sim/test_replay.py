@@ -91,6 +91,10 @@ def test_replay_on_lanes_is_exact_with_gaps_vru_and_removal(heck, lane_rec, road
     assert f20.cls[f20.index(b)] == "truck_bus" and f20.length[f20.index(b)] == 10.0
     assert f20.cls[f20.index(p)] == "pedestrian" and f20.length[f20.index(p)] == 0.0
     assert f20.speed[f20.index(a)] == pytest.approx(8.0)
+    # the recorded lateral acceleration (speed * yaw rate along the lane), not SUMO's
+    tb = _track(lane_rec, "b")
+    assert f20.lat_acceleration[f20.index(b)] == pytest.approx(tb.lat_acceleration[20 - tb.initial_frame])
+    assert f20.lat_acceleration[f20.index(p)] == 0.0
     # 'b' is removed after its last frame
     last_b = _track(lane_rec, "b").final_frame
     assert b in out[last_b].ids and all(b not in f.ids for f in out[last_b + 1:])
