@@ -80,7 +80,8 @@ def ind_paths(path: Path, recording_id: str | None = None) -> tuple[str, Path, P
     path = Path(path)
     if path.is_dir():
         if recording_id is not None:
-            prefix = str(recording_id).zfill(2) if str(recording_id).isdigit() else str(recording_id)
+            rid = check_recording_id(str(recording_id))
+            prefix = rid.zfill(2) if rid.isdigit() else rid
         else:
             found = sorted(p.name[: -len("_tracks.csv")] for p in path.glob("*_tracks.csv"))
             if not found:

@@ -34,7 +34,9 @@ from typing import Any, Iterator, Sequence
 
 import numpy as np
 
-from ogrit_sim.recordings import Recording, RecordingError, Track
+from ogrit_sim.recordings import Recording, Track
+from ogrit_sim.replay.dense import append_recorded, check_replayable, dense_tracks
+from ogrit_sim.replay.errors import ReplayError
 from ogrit_sim.replay.report import FidelityMeter, ReplayReport
 from recognizer.frame import Frame
 
@@ -58,10 +60,6 @@ def sumo_size(t: Track) -> tuple[float, float]:
     return max(float(t.length), lo_l), max(float(t.width), lo_w)
 
 
-class ReplayError(RecordingError):
-    """A replay request is invalid (unknown track id, bad option, unreachable ego route)."""
-
-
 @dataclass(frozen=True)
 class EgoSpec:
     """An extra vehicle driven by SUMO from ``start`` to ``goal`` (points [m]), inserted at
@@ -71,30 +69,6 @@ class EgoSpec:
     goal: tuple[float, float]
     depart: float = 0.0
     vid: str = "ego"
-
-
-def _dense(tracks: Sequence[Track]) -> dict[str, np.ndarray]:
-    """Every track on every frame of its life (gaps interpolated), sorted by frame."""
-    parts: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "track", "x", "y", "heading", "speed",
-                                                          "acceleration", "lat_acceleration", "recorded")}
-    for i, t in enumerate(tracks):
-        fr = np.arange(t.initial_frame, t.final_frame + 1)
-        parts["frame"].append(fr)
-        parts["track"].append(np.full(len(fr), i))
-        parts["x"].append(np.interp(fr, t.frame, t.x))
-        parts["y"].append(np.interp(fr, t.frame, t.y))
-        parts["heading"].append(np.interp(fr, t.frame, np.unwrap(t.heading)))
-        parts["speed"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.speed))
-        parts["acceleration"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.lon_acceleration))
-        parts["lat_acceleration"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.lat_acceleration))
-        rec = np.zeros(len(fr), bool)
-        rec[t.frame - t.initial_frame] = True
-        parts["recorded"].append(rec)
-    if not tracks:
-        return {k: np.zeros(0) for k in parts}
-    c = {k: np.concatenate(v) for k, v in parts.items()}
-    order = np.argsort(c["frame"], kind="stable")
-    return {k: v[order] for k, v in c.items()}
 
 
 class Replayer:
@@ -121,7 +95,7 @@ class Replayer:
             raise ReplayError(f"keep_route must be 1 or 2, got {keep_route!r}")
         if recording.scenario is not None and recording.scenario != scenario.name:
             raise ReplayError(f"recording {recording.recording_id} is of {recording.scenario}, not {scenario.name}")
-        _check_replayable(recording, duration)
+        check_replayable(recording, duration)
         known = {t.id for t in recording.tracks}
         bad = [i for i in sumo_driven if i not in known]
         if bad:
@@ -245,7 +219,7 @@ class Replayer:
         from ogrit_sim.sim import Simulation
 
         rec, rate = self.recording, self.recording.frame_rate
-        dense = _dense(self.tracks)
+        dense = dense_tracks(self.tracks)
         fr = dense["frame"]
         cuts = np.searchsorted(fr, np.arange(self.first, self.stop + 1))
         last_of = {i: t.final_frame for i, t in enumerate(self.tracks)}
@@ -364,7 +338,7 @@ class Replayer:
                       lat_acc).subset(keep)
         missing = [r for vid, r in by_id.items() if vid not in present and dense["recorded"][r]
                    and self.tracks[dense["track"][r]].id not in self.sumo_driven]
-        frame = _append_recorded(frame, self.tracks, dense, missing)
+        frame = append_recorded(frame, self.tracks, dense, missing)
         meter.add(frame, self.tracks, dense, by_id, moved & present, self.sumo_driven)
         return frame
 
@@ -380,36 +354,6 @@ class Replayer:
     def _add_ego(self, sim) -> None:
         sim.add_vehicle(self.ego.vid, self._ego_edges)
         self.report.sumo_driven.append(self.ego.vid)
-
-
-def _check_replayable(recording: Recording, duration: float | None) -> None:
-    """A recording without tracks, or a duration that is not a positive number of frames, would
-    replay 0 steps and report NaN statistics: refuse them instead."""
-    where = recording.meta.get("file") or f"recording {recording.recording_id}"
-    if not recording.tracks:
-        raise ReplayError(f"{where}: recording {recording.recording_id} has no tracks (no data rows): "
-                          "nothing to replay")
-    if duration is not None:
-        if not (isinstance(duration, (int, float)) and math.isfinite(duration) and duration > 0):
-            raise ReplayError(f"replay duration must be a positive number of seconds, got {duration!r}")
-        if int(round(duration * recording.frame_rate)) < 1:
-            raise ReplayError(f"replay duration {duration:g} s is shorter than one frame "
-                              f"({1 / recording.frame_rate:.4g} s)")
-
-
-def _append_recorded(frame: Frame, tracks: Sequence[Track], dense: dict[str, np.ndarray], rows: list[int]) -> Frame:
-    if not rows:
-        return frame
-    tr = [tracks[dense["track"][r]] for r in rows]
-    obj = lambda v: np.array(v, dtype=object)  # noqa: E731
-    extra = [obj([str(t.id) for t in tr]), dense["x"][rows], dense["y"][rows],
-             np.arctan2(np.sin(dense["heading"][rows]), np.cos(dense["heading"][rows])), dense["speed"][rows],
-             dense["acceleration"][rows], np.array([t.length for t in tr]), np.array([t.width for t in tr]),
-             obj(["parked" if t.parked else t.cls for t in tr]), obj([""] * len(rows))]
-    cols = [frame.ids, frame.x, frame.y, frame.heading, frame.speed, frame.acceleration, frame.length,
-            frame.width, frame.cls, frame.lane]
-    return Frame(frame.time, *[np.concatenate([a, b]) for a, b in zip(cols, extra)], frame.frame,
-                 np.concatenate([frame.lat_acceleration, dense["lat_acceleration"][rows]]))
 
 
 def replay(scenario, recording: Recording, **kwargs: Any) -> ReplayReport:

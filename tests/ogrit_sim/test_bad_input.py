@@ -218,6 +218,11 @@ def test_writers_reject_unsafe_ids(tmp_path, heck, rid):
     assert not any((tmp_path / "o").glob("*")) if (tmp_path / "o").exists() else True
 
 
+def test_reading_with_an_unsafe_take_is_refused(ind_dir, heck):
+    with pytest.raises(RecordingError, match=r"recording id '\.\./rec/07' is not a safe name"):
+        read_recording(ind_dir, heck, recording_id="../rec/07")
+
+
 @pytest.mark.parametrize("folder", ["a#b", "q?x=1", "pc%41", "sp ace"])
 def test_opendd_in_a_folder_with_uri_characters(tmp_path, folder, capsys):
     rdb1 = load_scenario("rdb1")
