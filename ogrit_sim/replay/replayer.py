@@ -34,7 +34,9 @@ from typing import Any, Iterator, Sequence
 
 import numpy as np
 
-from ogrit_sim.recordings import Recording, RecordingError, Track
+from ogrit_sim.recordings import Recording, Track
+from ogrit_sim.replay.dense import append_recorded, check_replayable, dense_tracks
+from ogrit_sim.replay.errors import ReplayError
 from ogrit_sim.replay.report import FidelityMeter, ReplayReport
 from recognizer.frame import Frame
 
@@ -58,10 +60,6 @@ def sumo_size(t: Track) -> tuple[float, float]:
     return max(float(t.length), lo_l), max(float(t.width), lo_w)
 
 
-class ReplayError(RecordingError):
-    """A replay request is invalid (unknown track id, bad option, unreachable ego route)."""
-
-
 @dataclass(frozen=True)
 class EgoSpec:
     """An extra vehicle driven by SUMO from ``start`` to ``goal`` (points [m]), inserted at
@@ -71,29 +69,6 @@ class EgoSpec:
     goal: tuple[float, float]
     depart: float = 0.0
     vid: str = "ego"
-
-
-def _dense(tracks: Sequence[Track]) -> dict[str, np.ndarray]:
-    """Every track on every frame of its life (gaps interpolated), sorted by frame."""
-    parts: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "track", "x", "y", "heading", "speed",
-                                                          "acceleration", "recorded")}
-    for i, t in enumerate(tracks):
-        fr = np.arange(t.initial_frame, t.final_frame + 1)
-        parts["frame"].append(fr)
-        parts["track"].append(np.full(len(fr), i))
-        parts["x"].append(np.interp(fr, t.frame, t.x))
-        parts["y"].append(np.interp(fr, t.frame, t.y))
-        parts["heading"].append(np.interp(fr, t.frame, np.unwrap(t.heading)))
-        parts["speed"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.speed))
-        parts["acceleration"].append(np.zeros(len(fr)) if t.parked else np.interp(fr, t.frame, t.lon_acceleration))
-        rec = np.zeros(len(fr), bool)
-        rec[t.frame - t.initial_frame] = True
-        parts["recorded"].append(rec)
-    if not tracks:
-        return {k: np.zeros(0) for k in parts}
-    c = {k: np.concatenate(v) for k, v in parts.items()}
-    order = np.argsort(c["frame"], kind="stable")
-    return {k: v[order] for k, v in c.items()}
 
 
 class Replayer:
@@ -120,6 +95,7 @@ class Replayer:
             raise ReplayError(f"keep_route must be 1 or 2, got {keep_route!r}")
         if recording.scenario is not None and recording.scenario != scenario.name:
             raise ReplayError(f"recording {recording.recording_id} is of {recording.scenario}, not {scenario.name}")
+        check_replayable(recording, duration)
         known = {t.id for t in recording.tracks}
         bad = [i for i in sumo_driven if i not in known]
         if bad:
@@ -130,6 +106,9 @@ class Replayer:
         self.seed, self.gui, self.backend, self.check_lanes = seed, gui, backend, check_lanes
         self.tracks = [t for t in recording.tracks if vru == "obstacles" or t.cls not in VRU_CLASSES]
         self.dropped = [str(t.id) for t in recording.tracks if vru == "drop" and t.cls in VRU_CLASSES]
+        if not self.tracks:
+            raise ReplayError(f"recording {recording.recording_id}: every track is a pedestrian or bicycle and "
+                              "vru='drop' leaves nothing to replay")
         first = recording.first_frame
         self.stop = recording.last_frame + 1
         if duration is not None:
@@ -233,14 +212,14 @@ class Replayer:
         """Run the replay, yielding one Frame per recording frame (see the module docstring).
 
         Rows of replayed vehicles carry the recorded class (``parked`` included), length,
-        width, speed and acceleration, and SUMO's position, heading and lane. A vehicle SUMO could not place is streamed at its
+        width, speed, acceleration and lateral acceleration, and SUMO's position, heading and lane. A vehicle SUMO could not place is streamed at its
         recorded pose with lane ''. The report is in :attr:`report` (complete when the
         iteration ends).
         """
         from ogrit_sim.sim import Simulation
 
         rec, rate = self.recording, self.recording.frame_rate
-        dense = _dense(self.tracks)
+        dense = dense_tracks(self.tracks)
         fr = dense["frame"]
         cuts = np.searchsorted(fr, np.arange(self.first, self.stop + 1))
         last_of = {i: t.final_frame for i, t in enumerate(self.tracks)}
@@ -337,7 +316,7 @@ class Replayer:
         by_id = {str(self.tracks[dense["track"][r]].id): r for r in rows.tolist()}
         keep = np.ones(len(sf), bool)
         cls, length, width = sf.cls.copy(), sf.length.copy(), sf.width.copy()
-        speed, acc = sf.speed.copy(), sf.acceleration.copy()
+        speed, acc, lat_acc = sf.speed.copy(), sf.acceleration.copy(), sf.lat_acceleration.copy()
         for j, vid in enumerate(sf.ids.tolist()):
             r = by_id.get(vid)
             if r is None or self.tracks[dense["track"][r]].id in self.sumo_driven:
@@ -345,7 +324,7 @@ class Replayer:
             tr = self.tracks[dense["track"][r]]
             cls[j] = "parked" if tr.parked else tr.cls
             length[j], width[j] = tr.length, tr.width
-            speed[j], acc[j] = dense["speed"][r], dense["acceleration"][r]
+            speed[j], acc[j], lat_acc[j] = dense["speed"][r], dense["acceleration"][r], dense["lat_acceleration"][r]
             keep[j] = bool(dense["recorded"][r])
             if self._keep.get(vid) == 1 and math.hypot(sf.x[j] - dense["x"][r], sf.y[j] - dense["y"][r]) > \
                     ROUTE_FALLBACK_ERROR:
@@ -355,10 +334,11 @@ class Replayer:
         for vid in moved - present:
             self.report.unplaced.setdefault(vid, "placed by moveToXY but absent from SUMO after the step")
         meter.add_speed(sf, dense, by_id, moved & present)
-        frame = Frame(t, sf.ids, sf.x, sf.y, sf.heading, speed, acc, length, width, cls, sf.lane, fnum).subset(keep)
+        frame = Frame(t, sf.ids, sf.x, sf.y, sf.heading, speed, acc, length, width, cls, sf.lane, fnum,
+                      lat_acc).subset(keep)
         missing = [r for vid, r in by_id.items() if vid not in present and dense["recorded"][r]
                    and self.tracks[dense["track"][r]].id not in self.sumo_driven]
-        frame = _append_recorded(frame, self.tracks, dense, missing)
+        frame = append_recorded(frame, self.tracks, dense, missing)
         meter.add(frame, self.tracks, dense, by_id, moved & present, self.sumo_driven)
         return frame
 
@@ -374,20 +354,6 @@ class Replayer:
     def _add_ego(self, sim) -> None:
         sim.add_vehicle(self.ego.vid, self._ego_edges)
         self.report.sumo_driven.append(self.ego.vid)
-
-
-def _append_recorded(frame: Frame, tracks: Sequence[Track], dense: dict[str, np.ndarray], rows: list[int]) -> Frame:
-    if not rows:
-        return frame
-    tr = [tracks[dense["track"][r]] for r in rows]
-    obj = lambda v: np.array(v, dtype=object)  # noqa: E731
-    extra = [obj([str(t.id) for t in tr]), dense["x"][rows], dense["y"][rows],
-             np.arctan2(np.sin(dense["heading"][rows]), np.cos(dense["heading"][rows])), dense["speed"][rows],
-             dense["acceleration"][rows], np.array([t.length for t in tr]), np.array([t.width for t in tr]),
-             obj(["parked" if t.parked else t.cls for t in tr]), obj([""] * len(rows))]
-    cols = [frame.ids, frame.x, frame.y, frame.heading, frame.speed, frame.acceleration, frame.length,
-            frame.width, frame.cls, frame.lane]
-    return Frame(frame.time, *[np.concatenate([a, b]) for a, b in zip(cols, extra)], frame.frame)
 
 
 def replay(scenario, recording: Recording, **kwargs: Any) -> ReplayReport:
