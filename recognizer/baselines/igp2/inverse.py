@@ -1,0 +1,274 @@
+"""IGP2 goal recognition by inverse planning: likelihoods and the posterior over goals.
+
+For each goal g (a :class:`recognizer.goals.Goal`) and the target's observed trajectory
+o (first visible state s_1 ... current state s_t, gaps filled, see
+:mod:`~recognizer.baselines.igp2.observed`)::
+
+    L(o | g) = exp(beta * (R(o + optimal plan from s_t to g) - R(optimal plan from s_1 to g)))
+    P(g | o) = L(o | g) P(g) / sum_g' L(o | g') P(g')          R = -cost, beta = 1
+
+Choices (the OGRIT paper's description of its IGP2 baseline wins over the reference code):
+
+- one optimal trajectory per start state (the reference's dataset experiments use
+  ``n_trajectories`` = 1) and the plain reward difference (the paper's scheme);
+- a goal is reached within ``goal_radius`` = 2 m (the reference's experiments); a goal
+  already reached at the first observed position gets likelihood 0, as in the
+  reference; a goal without a plan from either state gets likelihood 0 and a reason;
+- the start lane of a plan is the nearest car lane within 3 m and pi/4 of the state's
+  heading that can reach the goal's last lane;
+- the posterior is computed in log space (softmax of beta * Delta + log prior), so it
+  is exact where the reference's clip of L to [1e-305, 1e305] would tie goals; the
+  reported ``likelihood`` is that clipped exp(beta * Delta) (0 without a plan);
+- if every L * P is 0 the posterior is uniform over the goals and ``uniform_fallback``
+  is set (the project's models' rule; the reference leaves all zeros); never NaN;
+- timing of planned parts is recomputed after smoothing (the reference keeps the
+  unsmoothed time steps, see the notes' timing caveat);
+- optimal plans from the first state are cached per (``cache_key``, goal, first
+  state), gap fills per (``cache_key``, gap), so repeated inferences on one target
+  only plan from the current state.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import OrderedDict
+from dataclasses import dataclass, field
+from typing import Hashable, Sequence
+
+import numpy as np
+
+from recognizer.baselines.igp2.cost import cost_terms, dataset_weights, goal_index, total_cost
+from recognizer.baselines.igp2.observed import observed_trajectory, start_lanes
+from recognizer.baselines.igp2.planner import NoPlan, Plan, Planner, Target, reaching_lanes
+from recognizer.baselines.igp2.smoothing import A_MAX, smooth_velocity
+from recognizer.baselines.igp2.trajectory import IGP2Error, ObservedTrajectory, Trajectory
+from recognizer.goals import Goal
+from recognizer.map import RoadMap
+
+STAGES = ("goals", "planning", "smoothing", "likelihood")
+SWITCH_LENGTH = {"ind": 20.0, "round": 10.0, "opendd": 10.0, "default": 20.0}  # [m] target lane-change length
+L_MIN, L_MAX = 1e-305, 1e305
+CACHE_SIZE = 4096
+
+
+@dataclass(frozen=True, eq=False)
+class IGP2Result:
+    """Result of :meth:`InversePlanner.infer` for one target; arrays are per goal, in input order.
+
+    ``probability`` P(g|o); ``likelihood`` clip(exp(beta Delta)) (0 without a plan);
+    ``log_likelihood`` beta Delta (-inf without a plan); ``prior`` the normalised priors;
+    ``optimal_cost`` cost of the optimal plan from the first state and ``observed_cost``
+    of the observed part + optimal plan from the current state (inf without a plan);
+    ``optimal_terms`` / ``observed_terms`` the unweighted cost terms (None without a
+    plan); ``weights`` the cost weights; ``actions`` the macro actions of the plan from
+    the current state; ``reasons`` goal index -> why it has no plan; ``gap_fallbacks``
+    gaps bridged by interpolation; ``timing_ms`` per stage and ``total``.
+    """
+
+    goals: tuple[Goal, ...]
+    probability: np.ndarray
+    likelihood: np.ndarray
+    log_likelihood: np.ndarray
+    prior: np.ndarray
+    optimal_cost: np.ndarray
+    observed_cost: np.ndarray
+    optimal_terms: tuple
+    observed_terms: tuple
+    weights: dict
+    actions: tuple
+    reasons: dict
+    uniform_fallback: bool
+    gap_fallbacks: int
+    timing_ms: dict
+    optimal_trajectories: tuple = field(repr=False, default=())
+    current_trajectories: tuple = field(repr=False, default=())
+
+    def pairs(self) -> list[tuple[Goal, float]]:
+        """(goal, probability) in input order."""
+        return [(g, float(p)) for g, p in zip(self.goals, self.probability)]
+
+
+def _check_priors(priors, n: int) -> np.ndarray:
+    if priors is None:
+        return np.full(n, 1.0 / max(n, 1))
+    try:
+        p = np.asarray(priors, dtype=float)
+    except (TypeError, ValueError):
+        raise IGP2Error(f"priors must be numbers, got {priors!r:.80}") from None
+    if p.shape != (n,) or not np.all(np.isfinite(p)) or np.any(p < 0) or (n and p.sum() <= 0):
+        raise IGP2Error(f"priors must be {n} finite numbers >= 0 with a positive sum, got {priors!r:.80}")
+    return p / p.sum() if n else p
+
+
+def _posterior(loglik: np.ndarray, prior: np.ndarray) -> tuple[np.ndarray, bool]:
+    with np.errstate(divide="ignore"):
+        w = loglik + np.log(prior)
+    ok = np.isfinite(w)
+    if not ok.any():
+        return np.full(len(w), 1.0 / max(len(w), 1)), len(w) > 0
+    e = np.where(ok, np.exp(np.where(ok, w, 0.0) - w[ok].max()), 0.0)
+    return e / e.sum(), False
+
+
+class InversePlanner:
+    """IGP2's goal recognizer on one :class:`RoadMap`.
+
+    Args:
+        road_map: the map.  dataset: 'ind', 'round', 'opendd' (or 'default', every
+            weight 1): selects the cost weights and the lane-change length.
+        beta: likelihood temperature (1).  weights: per-term overrides of the weights.
+        goal_radius: [m] (2).  max_expansions: A* pops per search (100).
+        a_max: smoother acceleration limit [m/s^2] (5).
+    """
+
+    def __init__(self, road_map: RoadMap, *, dataset: str = "ind", beta: float = 1.0, weights=None,
+                 goal_radius: float = 2.0, max_expansions: int = 100, a_max: float = A_MAX):
+        if not isinstance(road_map, RoadMap):
+            raise IGP2Error(f"road_map must be a RoadMap, got {type(road_map).__name__}")
+        self.weights = dataset_weights(dataset, weights)
+        for name, v in (("beta", beta), ("goal_radius", goal_radius), ("a_max", a_max)):
+            if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
+                raise IGP2Error(f"{name} must be a finite number > 0, got {v!r}")
+        if int(max_expansions) < 1:
+            raise IGP2Error(f"max_expansions must be >= 1, got {max_expansions!r}")
+        self.road_map, self.dataset, self.beta = road_map, dataset, float(beta)
+        self.goal_radius, self.a_max = float(goal_radius), float(a_max)
+        self.planner = Planner(road_map, switch_length=SWITCH_LENGTH[dataset], max_expansions=int(max_expansions))
+        self._first_cache: OrderedDict = OrderedDict()
+        self._gap_cache: OrderedDict = OrderedDict()
+
+    # ------------------------------------------------------------------ planning
+    def plan(self, state: tuple[float, float, float, float], goal: Goal,
+             timing: dict | None = None) -> tuple[Trajectory | None, Plan | None, str]:
+        """Smoothed optimal trajectory from ``state`` (x [m], y [m], heading [rad], speed [m/s])
+        to ``goal``: (trajectory, plan, '') or (None, None, reason)."""
+        timing = timing if timing is not None else {s: 0.0 for s in STAGES}
+        rm = self.road_map
+        t0 = time.perf_counter()
+        target = Target((goal.x, goal.y), goal.lane_path[-1], self.goal_radius)
+        reach = reaching_lanes(rm, target.lane)
+        lanes = [ln for ln in start_lanes(rm, *state[:3]) if ln in reach]
+        timing["goals"] += time.perf_counter() - t0
+        if not lanes:
+            return None, None, "no lane at the state leads to the goal"
+        t1 = time.perf_counter()
+        try:
+            plan = self.planner.plan(lanes[0], state[:2], state[3], target)
+        except NoPlan as e:
+            timing["planning"] += time.perf_counter() - t1
+            return None, None, str(e)
+        t2 = time.perf_counter()
+        timing["planning"] += t2 - t1
+        v = smooth_velocity(np.hypot(*np.diff(plan.xy, axis=0).T), plan.v_ref, state[3], a_max=self.a_max)
+        traj = Trajectory.from_path(plan.xy, v)
+        timing["smoothing"] += time.perf_counter() - t2
+        return traj, plan, ""
+
+    def _first_plan(self, key, state, first_time: float, goal: Goal, timing: dict):
+        ck = None if key is None else (key, goal.x, goal.y, goal.lane_path, first_time, state)
+        if ck is not None and ck in self._first_cache:
+            self._first_cache.move_to_end(ck)
+            return self._first_cache[ck]
+        out = self.plan(state, goal, timing)
+        if ck is not None:
+            self._first_cache[ck] = out
+            if len(self._first_cache) > CACHE_SIZE:
+                self._first_cache.popitem(last=False)
+        return out
+
+    def clear_cache(self, cache_key: Hashable | None = None) -> None:
+        """Forget cached plans (of one ``cache_key``, or all)."""
+        for cache in (self._first_cache, self._gap_cache):
+            for k in [k for k in cache if cache_key is None or k[0] == cache_key]:
+                del cache[k]
+
+    # ------------------------------------------------------------------ inference
+    def infer(self, track: ObservedTrajectory, goals: Sequence[Goal], priors=None,
+              cache_key: Hashable | None = None) -> IGP2Result:
+        """Posterior over ``goals`` for the target seen as ``track``; ``priors`` per goal
+        (uniform when None); ``cache_key`` (e.g. the target id) enables plan caching."""
+        start = time.perf_counter()
+        if not isinstance(track, ObservedTrajectory):
+            raise IGP2Error(f"track must be an ObservedTrajectory, got {type(track).__name__}")
+        goals = tuple(goals)
+        for i, g in enumerate(goals):
+            if not isinstance(g, Goal) or not g.lane_path:
+                raise IGP2Error(f"goals[{i}] is not a Goal with a lane path: {g!r:.80}")
+        prior = _check_priors(priors, len(goals))
+        timing = {s: 0.0 for s in STAGES}
+        gap_cache = _KeyedView(self._gap_cache, cache_key) if cache_key is not None else None
+        observed, fallbacks = observed_trajectory(self.planner, track, self.goal_radius, self.a_max, timing, gap_cache)
+        first, cur = track.state(track.first_visible), track.state(track.last_visible)
+        first_key = (float(track.times[track.first_visible]),) + first
+        rows = [self._one_goal(g, observed, first, first_key, cur, cache_key, timing) for g in goals]
+        t0 = time.perf_counter()
+        loglik = np.array([r["loglik"] for r in rows], dtype=float)
+        prob, fallback = _posterior(loglik, prior)
+        lik = np.where(np.isfinite(loglik), np.clip(np.exp(np.clip(loglik, -800.0, 800.0)), L_MIN, L_MAX), 0.0)
+        timing["likelihood"] += time.perf_counter() - t0
+        timing_ms = {k: 1e3 * v for k, v in timing.items()}
+        timing_ms["total"] = 1e3 * (time.perf_counter() - start)
+        return IGP2Result(goals, prob, lik, loglik, prior, np.array([r["c_opt"] for r in rows], dtype=float),
+                          np.array([r["c_obs"] for r in rows], dtype=float),
+                          tuple(r["t_opt"] for r in rows), tuple(r["t_obs"] for r in rows), dict(self.weights),
+                          tuple(r["actions"] for r in rows),
+                          {i: r["reason"] for i, r in enumerate(rows) if r["reason"]}, bool(fallback), fallbacks,
+                          timing_ms, tuple(r["opt"] for r in rows), tuple(r["cur"] for r in rows))
+
+    def _one_goal(self, goal: Goal, observed: Trajectory, first, first_key, cur, cache_key, timing: dict) -> dict:
+        row = {"loglik": -math.inf, "c_opt": math.inf, "c_obs": math.inf, "t_opt": None, "t_obs": None,
+               "actions": None, "reason": "", "opt": None, "cur": None}
+        if math.hypot(first[0] - goal.x, first[1] - goal.y) <= self.goal_radius:
+            row["reason"] = "goal already reached at the first observed position"
+            return row
+        opt, _, why = self._first_plan(cache_key, first, first_key[0], goal, timing)
+        if opt is None:
+            row["reason"] = f"no plan from the first observed state: {why}"
+            return row
+        t0 = time.perf_counter()
+        hit = goal_index(observed.xy, goal.point, self.goal_radius)
+        timing["likelihood"] += time.perf_counter() - t0
+        if hit is None:
+            traj, plan, why = self.plan(cur, goal, timing)
+            if traj is None:
+                row["reason"] = f"no plan from the current state: {why}"
+                return row
+            current = observed.then(traj)
+            row["actions"] = plan.actions
+        else:
+            current = observed
+            row["actions"] = ()
+        t0 = time.perf_counter()
+        v_lim = max(self.road_map.lane(ln).speed for ln in goal.lane_path)
+        i_opt = goal_index(opt.xy, goal.point, self.goal_radius)
+        i_cur = goal_index(current.xy, goal.point, self.goal_radius)
+        t_opt = cost_terms(opt, len(opt) - 1 if i_opt is None else i_opt, v_lim)
+        t_cur = cost_terms(current, len(current) - 1 if i_cur is None else i_cur, v_lim)
+        c_opt, c_cur = total_cost(t_opt, self.weights), total_cost(t_cur, self.weights)
+        row.update(loglik=self.beta * (c_opt - c_cur), c_opt=c_opt, c_obs=c_cur, t_opt=t_opt, t_obs=t_cur,
+                   opt=opt, cur=current)
+        timing["likelihood"] += time.perf_counter() - t0
+        return row
+
+
+class _KeyedView:
+    """A dict view of ``cache`` whose keys are prefixed with ``prefix`` (bounded LRU)."""
+
+    def __init__(self, cache: OrderedDict, prefix):
+        self.cache, self.prefix = cache, prefix
+
+    def get(self, key):
+        k = (self.prefix,) + key
+        if k in self.cache:
+            self.cache.move_to_end(k)
+            return self.cache[k]
+        return None
+
+    def __setitem__(self, key, value):
+        self.cache[(self.prefix,) + key] = value
+        if len(self.cache) > CACHE_SIZE:
+            self.cache.popitem(last=False)
+
+
+__all__ = ["InversePlanner", "IGP2Result", "STAGES"]

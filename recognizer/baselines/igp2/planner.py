@@ -1,0 +1,288 @@
+"""A* over IGP2's macro actions on a :class:`~recognizer.map.RoadMap` (open loop, no other vehicles).
+
+Macro actions (the OGRIT paper's set: IGP2's without Stop):
+
+- **Continue**: FollowLane along the current lane and on through every junction the
+  lane passes without a choice (exactly one driving successor over a non-yielding
+  link, e.g. SUMO's geometry nodes); on a roundabout ring, the move that stays on the
+  ring. Ends at the goal when the goal lies on that stretch.
+- **Exit**: at a lane whose end offers a choice of connections (or a single yielding
+  one), one action per connection: FollowLane to GIVE_WAY_DISTANCE (15 m) before the
+  junction, GiveWay (no traffic to wait for: curvature speed on a straight connection,
+  else a ramp to 3 m/s), Turn through the junction lanes to the exit road. From inside a
+  junction, the Turn through its remaining lanes.
+- **ChangeLaneLeft / ChangeLaneRight**: to a car lane of the same road, when more than
+  MIN_SWITCH_LENGTH (10 m) of the lane remains; switch length min(target, remaining)
+  with target 20 m (inD) or 10 m (rounD, openDD), as the reference's ``target_switch_length``.
+
+Search (as the reference): best-first on f = duration of the unsmoothed target-velocity
+trajectory so far + straight-line distance to the goal / MAX_SPEED, at most
+``max_expansions`` (100) pops; the goal test is on pop (the path passed within the goal
+radius); the path is cut at its first point inside the goal. Differences, all
+documented: ties are broken by insertion order (the reference adds U(0, 1e-6) noise),
+children whose lane cannot reach the goal's lane (reverse lane-graph search, cached)
+are pruned, and a (lane, position) already reached faster is not expanded again (the
+reference prunes loops geometrically); the vehicle-length margin of the lane-change
+rule is dropped (SUMO splits roads into short edges).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from recognizer.baselines.igp2.maneuvers import (GIVE_WAY_DISTANCE, MAX_SPEED, MIN_SWITCH_LENGTH, Segment,
+                                                 follow_lane_segment, give_way_segment, lane_change_segment,
+                                                 turn_segment)
+from recognizer.map import MINOR_STATES, MapError, RoadMap
+
+MAX_EXPANSIONS = 100
+MAX_CHAIN = 40  # lanes in one Continue
+
+
+@dataclass(frozen=True)
+class Target:
+    """Where a plan must go: within ``radius`` [m] of ``point``, ending on ``lane`` (the
+    lane the point is on: its reverse-reachable lanes bound the search)."""
+
+    point: tuple[float, float]
+    lane: str
+    radius: float = 2.0
+
+
+@dataclass(frozen=True, eq=False)
+class Plan:
+    """A found plan: its macro actions' segments (the last cut at the goal), the concatenated
+    path ``xy`` (n, 2) [m], target velocity ``v_ref`` (n,) (capped by the speed limit) [m/s],
+    and the number of A* pops."""
+
+    segments: tuple[Segment, ...]
+    actions: tuple[str, ...]
+    xy: np.ndarray
+    v_ref: np.ndarray
+    expansions: int
+
+
+@dataclass(order=True)
+class _Node:
+    f: float
+    order: int
+    g: float = field(compare=False)
+    lane: str = field(compare=False)
+    s: float = field(compare=False)
+    speed: float = field(compare=False)
+    segments: tuple = field(compare=False)
+    actions: tuple = field(compare=False)
+    done: bool = field(compare=False, default=False)
+    lateral: float = field(compare=False, default=0.0)
+    start_xy: tuple | None = field(compare=False, default=None)
+
+
+class NoPlan(Exception):
+    """No plan reaches the target; the message says why."""
+
+
+def reaching_lanes(road_map: RoadMap, lane_id: str) -> frozenset[str]:
+    """Car lanes from which ``lane_id`` can be reached (successors and lane changes), itself included."""
+    cache = road_map.memo("igp2_reach")
+    hit = cache.get(lane_id)
+    if hit is None:
+        seen, queue = {lane_id}, deque([lane_id])
+        while queue:
+            cur = queue.popleft()
+            prev = list(road_map.predecessors(cur))
+            prev += [n for n in (road_map.left_neighbour(cur), road_map.right_neighbour(cur)) if n]
+            for p in prev:
+                if p not in seen and road_map.lane(p).allows_cars:
+                    seen.add(p)
+                    queue.append(p)
+        hit = cache[lane_id] = frozenset(seen)
+    return hit
+
+
+def _successors(road_map: RoadMap, lane_id: str) -> list[str]:
+    return [s for s in road_map.successors(lane_id)
+            if road_map.lane(s).allows_cars and not road_map.is_dead_end_turn(s)]
+
+
+def _passable(road_map: RoadMap, lane_id: str) -> str | None:
+    """The only successor of ``lane_id`` when it is entered without a choice or a yield, else None."""
+    succ = _successors(road_map, lane_id)
+    if len(succ) != 1:
+        return None
+    if road_map.lane(lane_id).is_internal:
+        return succ[0]
+    return succ[0] if road_map.link_state(lane_id, succ[0]) not in MINOR_STATES else None
+
+
+def continue_chain(road_map: RoadMap, lane_id: str) -> tuple[str, ...]:
+    """``lane_id`` and the lanes a Continue passes into without a choice (cached)."""
+    cache = road_map.memo("igp2_chain")
+    hit = cache.get(lane_id)
+    if hit is None:
+        chain = [lane_id]
+        nxt = _passable(road_map, lane_id)
+        while nxt is not None and nxt not in chain and len(chain) < MAX_CHAIN:
+            chain.append(nxt)
+            nxt = _passable(road_map, nxt)
+        while len(chain) > 1 and road_map.lane(chain[-1]).is_internal and _passable(road_map, chain[-1]) is None \
+                and not _successors(road_map, chain[-1]):
+            chain.pop()  # never end a Continue inside a junction with nowhere to go
+        hit = cache[lane_id] = tuple(chain)
+    return hit
+
+
+def junction_paths(road_map: RoadMap, first: str) -> list[tuple[tuple[str, ...], str]]:
+    """From lane ``first`` (internal or normal): (internal lanes crossed, normal lane reached) pairs."""
+    if not road_map.lane(first).is_internal:
+        return [((), first)]
+    out, stack = [], [((first,), first)]
+    while stack:
+        via, cur = stack.pop()
+        for s in _successors(road_map, cur):
+            if s in via or len(via) > MAX_CHAIN:
+                continue
+            if road_map.lane(s).is_internal:
+                stack.append((via + (s,), s))
+            else:
+                out.append((via, s))
+    return sorted(out)
+
+
+class Planner:
+    """A* over macro actions on one map. ``switch_length``: target lane-change length [m]."""
+
+    def __init__(self, road_map: RoadMap, *, switch_length: float = 20.0, max_expansions: int = MAX_EXPANSIONS):
+        self.road_map = road_map
+        self.switch_length = float(switch_length)
+        self.max_expansions = int(max_expansions)
+
+    # ------------------------------------------------------------------ search
+    def plan(self, start_lane: str, start_xy, speed: float, target: Target) -> Plan:
+        """The cheapest plan from ``start_xy`` [m] on ``start_lane`` at ``speed`` [m/s]; NoPlan if none."""
+        rm = self.road_map
+        reach = reaching_lanes(rm, target.lane)
+        if start_lane not in reach:
+            raise NoPlan(f"lane {start_lane} does not lead to lane {target.lane}")
+        s0, lat, _ = rm.project(start_lane, start_xy)
+        goal = np.asarray(target.point, dtype=float)
+        xy0 = np.asarray(start_xy, dtype=float)
+        h0 = float(np.hypot(*(goal - xy0))) / MAX_SPEED
+        order = 0
+        heap = [_Node(h0, order, 0.0, start_lane, float(s0), float(speed), (), (), False, float(lat),
+                      (float(xy0[0]), float(xy0[1])))]
+        best: dict[tuple[str, float], float] = {}
+        pops = 0
+        while heap and pops < self.max_expansions:
+            node = heapq.heappop(heap)
+            pops += 1
+            if node.done:
+                return self._finish(node, pops)
+            key = (node.lane, round(node.s, 1))
+            if best.get(key, math.inf) <= node.g:
+                continue
+            best[key] = node.g
+            for name, segs, lane, s in self._children(node, reach):
+                order += 1
+                child = self._child(node, name, segs, lane, s, goal, target.radius, order)
+                if child.done or lane in reach:  # else it passed the goal's lane without reaching the goal
+                    heapq.heappush(heap, child)
+        raise NoPlan(f"A* found no plan to ({goal[0]:.1f}, {goal[1]:.1f}) within {pops} expansions")
+
+    def _child(self, node: _Node, name: str, segs: list[Segment], lane: str, s: float, goal: np.ndarray,
+               radius: float, order: int) -> _Node:
+        done = False
+        for i, seg in enumerate(segs):
+            d = np.hypot(seg.xy[:, 0] - goal[0], seg.xy[:, 1] - goal[1])
+            inside = np.flatnonzero(d <= radius)
+            if len(inside):
+                k = int(inside[0])
+                cut = Segment(seg.name, seg.xy[:k + 1], seg.v_ref[:k + 1], seg.v_max[:k + 1], seg.lanes)
+                segs, done = segs[:i] + [cut], True
+                break
+        g = node.g + sum(sg.duration() for sg in segs)
+        end = segs[-1].xy[-1]
+        h = 0.0 if done else float(np.hypot(*(goal - end))) / MAX_SPEED
+        return _Node(g + h, order, g, lane, s, segs[-1].end_speed, node.segments + tuple(segs),
+                     node.actions + (name,), done)
+
+    @staticmethod
+    def _finish(node: _Node, pops: int) -> Plan:
+        xy = [node.segments[0].xy] + [sg.xy[1:] for sg in node.segments[1:]]
+        v = [np.minimum(node.segments[0].v_ref, node.segments[0].v_max)] + \
+            [np.minimum(sg.v_ref, sg.v_max)[1:] for sg in node.segments[1:]]
+        return Plan(node.segments, node.actions, np.concatenate(xy), np.concatenate(v), pops)
+
+    # ------------------------------------------------------------------ macro actions
+    def _children(self, node: _Node, reach: frozenset[str]) -> list[tuple[str, list[Segment], str, float]]:
+        rm = self.road_map
+        lane = rm.lane(node.lane)
+        if lane.is_internal:
+            return [("Exit", [turn_segment(rm, via, node.speed, node.s, node.lateral)], nxt, 0.0)
+                    for via, nxt in junction_paths(rm, node.lane) if nxt in reach or reach.intersection(via)]
+        out = []
+        chain = continue_chain(rm, node.lane)
+        succ = _successors(rm, node.lane)
+        if len(chain) > 1 or not succ:
+            if len(chain) > 1 or lane.length - node.s > 0.5:
+                seg = follow_lane_segment(rm, chain, node.s, None, node.lateral, "FollowLane")
+                end = chain[-1]
+                if len(seg.xy) > 1 and reach.intersection(chain):
+                    out.append(("Continue", [seg], end, rm.lane(end).length))
+        else:
+            for first in succ:
+                for via, nxt in junction_paths(rm, first):
+                    if nxt in reach or reach.intersection(via):
+                        out.append(self._exit(node, via, nxt))
+        out += self._lane_changes(node, reach)
+        return out
+
+    def _exit(self, node: _Node, via: tuple[str, ...], nxt: str) -> tuple[str, list[Segment], str, float]:
+        rm = self.road_map
+        length = rm.lane(node.lane).length
+        if rm.in_roundabout(node.lane) and rm.in_roundabout(nxt):  # staying on the ring: no give way
+            seg = follow_lane_segment(rm, (node.lane,) + via, node.s, None, node.lateral, "FollowLane")
+            return "Continue", [seg], nxt, 0.0
+        segs: list[Segment] = []
+        s_gw, lat, v = node.s, node.lateral, node.speed
+        if length - node.s > GIVE_WAY_DISTANCE + 0.5:
+            s_gw = length - GIVE_WAY_DISTANCE
+            segs.append(follow_lane_segment(rm, (node.lane,), node.s, s_gw, lat))
+            lat, v = 0.0, segs[-1].end_speed
+        conn = rm.connection_of(via[0]) if via else None
+        straight = conn is None or conn.direction == "s"
+        if length - s_gw > 0.3:
+            segs.append(give_way_segment(rm, node.lane, s_gw, v, straight, lat))
+            lat, v = 0.0, segs[-1].end_speed
+        if via:
+            segs.append(turn_segment(rm, via, v, 0.0, lat))
+        if not segs:  # at the very end of a lane with a direct connection
+            segs.append(follow_lane_segment(rm, (node.lane,), max(node.s - 0.3, 0.0), None))
+        return f"Exit({nxt})", segs, nxt, 0.0
+
+    def _lane_changes(self, node: _Node, reach: frozenset[str]) -> list[tuple[str, list[Segment], str, float]]:
+        rm = self.road_map
+        remaining = rm.lane(node.lane).length - node.s
+        if remaining <= MIN_SWITCH_LENGTH:
+            return []
+        out = []
+        for name, nb in (("ChangeLaneLeft", rm.left_neighbour(node.lane)),
+                         ("ChangeLaneRight", rm.right_neighbour(node.lane))):
+            if nb is None or nb not in reach or not rm.lane(nb).allows_cars:
+                continue
+            length = min(self.switch_length, remaining)
+            start = None if node.start_xy is None else np.asarray(node.start_xy)
+            try:
+                seg, s_end = lane_change_segment(rm, node.lane, node.s, nb, length, start, name)
+            except MapError:
+                continue
+            out.append((name, [seg], nb, s_end))
+        return out
+
+
+__all__ = ["Planner", "Plan", "Target", "NoPlan", "reaching_lanes", "continue_chain", "junction_paths",
+           "MAX_EXPANSIONS"]
