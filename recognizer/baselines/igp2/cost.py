@@ -20,6 +20,10 @@ in its experiments; here the highest speed limit on the goal's lane path). Weigh
 heading 10, angular velocity 0.01 (the reference's dataset configs); ``opendd`` has no
 config in the reference: its scenarios are roundabouts, so it uses ``round``'s;
 ``default`` is the reference Cost class's default (every weight 1).
+
+:func:`resampled_difference` is the reference's dataset-experiment scheme: the two
+trajectories resampled to a common number of points along their arc length and
+compared term by term (always >= 0; the reward difference is its negative).
 """
 
 from __future__ import annotations
@@ -28,7 +32,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from recognizer.baselines.igp2.trajectory import IGP2Error, Trajectory
+from recognizer.baselines.igp2.trajectory import IGP2Error, Trajectory, path_dt
 
 TERMS = ("time", "velocity", "acceleration", "jerk", "heading", "angular_velocity", "angular_acceleration",
          "curvature")
@@ -117,10 +121,45 @@ def cost_terms(traj: Trajectory, end: int, velocity_limit: float) -> dict[str, f
     return {k: terms[k] for k in TERMS}
 
 
+def _resample(traj: Trajectory, end: int, n: int) -> Trajectory:
+    """The first ``end`` points (the goal point excluded, as the reference), stopped points
+    removed (unless nearly all are), resampled to ``n`` points equally spaced in arc length."""
+    xy, v, h = traj.xy[:end], traj.velocity[:end], np.unwrap(traj.heading[:end])
+    moving = v > VELOCITY_STOP
+    if 0 < (~moving).sum() < len(v) - 1:
+        xy, v, h = xy[moving], v[moving], h[moving]
+    u = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+    u_new = np.linspace(0.0, u[-1], n)
+    new_xy = np.stack([np.interp(u_new, u, xy[:, 0]), np.interp(u_new, u, xy[:, 1])], axis=1)
+    new_v = np.interp(u_new, u, v)
+    return Trajectory(new_xy, new_v, np.interp(u_new, u, h), path_dt(new_xy, new_v))
+
+
+def resampled_difference(traj1: Trajectory, end1: int, traj2: Trajectory, end2: int,
+                         velocity_limit: float) -> dict[str, float]:
+    """The reference's ``cost_difference_resampled`` terms (unweighted): both trajectories
+    cut before their goal index, resampled to the shorter length in arc length (linear
+    interpolation; the reference fits an interpolating spline, s = 0), then
+    |duration difference| and the mean absolute difference of each normalised quantity."""
+    n = min(end1, end2)
+    if n < 2:
+        return {k: 0.0 for k in TERMS}
+    a, b = _resample(traj1, end1, n), _resample(traj2, end2, n)
+    da, db = derivatives(a), derivatives(b)
+    lim_v = float(velocity_limit)
+    out = {"time": abs(a.duration - b.duration),
+           "velocity": float(np.mean(np.abs(np.clip(a.velocity, 0, lim_v) - np.clip(b.velocity, 0, lim_v)) / lim_v)),
+           "heading": float(np.mean(np.abs(a.heading - b.heading)) / LIMITS["heading"])}
+    for k in ("acceleration", "jerk", "angular_velocity", "angular_acceleration", "curvature"):
+        lim = LIMITS[k]
+        out[k] = float(np.mean(np.abs(np.clip(da[k], -lim, lim) - np.clip(db[k], -lim, lim))) / lim)
+    return {k: out[k] for k in TERMS}
+
+
 def total_cost(terms: dict[str, float], weights: dict[str, float]) -> float:
     """sum_w w * term."""
     return float(sum(weights[k] * terms[k] for k in TERMS))
 
 
 __all__ = ["TERMS", "LIMITS", "WEIGHTS", "VELOCITY_STOP", "dataset_weights", "derivatives", "goal_index", "cost_terms",
-           "total_cost"]
+           "resampled_difference", "total_cost"]

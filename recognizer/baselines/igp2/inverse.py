@@ -9,6 +9,13 @@ o (first visible state s_1 ... current state s_t, gaps filled, see
 
 Choices (the OGRIT paper's description of its IGP2 baseline wins over the reference code):
 
+- ``reward``: 'resampled' (default) is the reference's dataset experiments, the code the
+  OGRIT paper ran for its IGP2 baseline: Delta = -sum_w w * resampled term difference
+  (:func:`~recognizer.baselines.igp2.cost.resampled_difference`), <= 0, penalising any
+  deviation from the optimal plan. 'difference' is the IGP2 paper's plain
+  Delta = R(current) - R(optimal) (the formula above), which is positive when the
+  observed driving is faster than the plan's target velocities (e.g. not slowing for a
+  turn still ahead) and then favours goals the vehicle is not driving like;
 - one optimal trajectory per start state (the reference's dataset experiments use
   ``n_trajectories`` = 1) and the plain reward difference (the paper's scheme);
 - a goal is reached within ``goal_radius`` = 2 m (the reference's experiments); a goal
@@ -38,7 +45,7 @@ from typing import Hashable, Sequence
 
 import numpy as np
 
-from recognizer.baselines.igp2.cost import cost_terms, dataset_weights, goal_index, total_cost
+from recognizer.baselines.igp2.cost import cost_terms, dataset_weights, goal_index, resampled_difference, total_cost
 from recognizer.baselines.igp2.observed import observed_trajectory, start_lanes
 from recognizer.baselines.igp2.planner import NoPlan, Plan, Planner, Target, reaching_lanes
 from recognizer.baselines.igp2.smoothing import A_MAX, smooth_velocity
@@ -47,6 +54,7 @@ from recognizer.goals import Goal
 from recognizer.map import RoadMap
 
 STAGES = ("goals", "planning", "smoothing", "likelihood")
+REWARDS = ("resampled", "difference")
 SWITCH_LENGTH = {"ind": 20.0, "round": 10.0, "opendd": 10.0, "default": 20.0}  # [m] target lane-change length
 L_MIN, L_MAX = 1e-305, 1e305
 CACHE_SIZE = 4096
@@ -61,7 +69,8 @@ class IGP2Result:
     ``optimal_cost`` cost of the optimal plan from the first state and ``observed_cost``
     of the observed part + optimal plan from the current state (inf without a plan);
     ``optimal_terms`` / ``observed_terms`` the unweighted cost terms (None without a
-    plan); ``weights`` the cost weights; ``actions`` the macro actions of the plan from
+    plan); ``difference_terms`` the unweighted resampled differences (reward
+    'resampled'; else None); ``weights`` the cost weights; ``reward`` the scheme; ``actions`` the macro actions of the plan from
     the current state; ``reasons`` goal index -> why it has no plan; ``gap_fallbacks``
     gaps bridged by interpolation; ``timing_ms`` per stage and ``total``.
     """
@@ -75,7 +84,9 @@ class IGP2Result:
     observed_cost: np.ndarray
     optimal_terms: tuple
     observed_terms: tuple
+    difference_terms: tuple
     weights: dict
+    reward: str
     actions: tuple
     reasons: dict
     uniform_fallback: bool
@@ -119,17 +130,22 @@ class InversePlanner:
             weight 1): selects the cost weights and the lane-change length.
         beta: likelihood temperature (1).  weights: per-term overrides of the weights.
         goal_radius: [m] (2).  max_expansions: A* pops per search (100).
-        a_max: smoother acceleration limit [m/s^2] (5).
+        a_max: smoother acceleration limit [m/s^2] (5).  reward: 'resampled' or
+            'difference' (see the module docstring).
     """
 
     def __init__(self, road_map: RoadMap, *, dataset: str = "ind", beta: float = 1.0, weights=None,
-                 goal_radius: float = 2.0, max_expansions: int = 100, a_max: float = A_MAX):
+                 goal_radius: float = 2.0, max_expansions: int = 100, a_max: float = A_MAX,
+                 reward: str = "resampled"):
         if not isinstance(road_map, RoadMap):
             raise IGP2Error(f"road_map must be a RoadMap, got {type(road_map).__name__}")
         self.weights = dataset_weights(dataset, weights)
         for name, v in (("beta", beta), ("goal_radius", goal_radius), ("a_max", a_max)):
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 raise IGP2Error(f"{name} must be a finite number > 0, got {v!r}")
+        if reward not in REWARDS:
+            raise IGP2Error(f"reward must be one of {REWARDS}, got {reward!r}")
+        self.reward = reward
         if int(max_expansions) < 1:
             raise IGP2Error(f"max_expansions must be >= 1, got {max_expansions!r}")
         self.road_map, self.dataset, self.beta = road_map, dataset, float(beta)
@@ -205,19 +221,21 @@ class InversePlanner:
         t0 = time.perf_counter()
         loglik = np.array([r["loglik"] for r in rows], dtype=float)
         prob, fallback = _posterior(loglik, prior)
-        lik = np.where(np.isfinite(loglik), np.clip(np.exp(np.clip(loglik, -800.0, 800.0)), L_MIN, L_MAX), 0.0)
+        lik = np.where(np.isfinite(loglik), np.exp(np.clip(np.nan_to_num(loglik, neginf=-800.0), -700.0, 700.0)), 0.0)
+        lik = np.where(lik > 0, np.clip(lik, L_MIN, L_MAX), 0.0)
         timing["likelihood"] += time.perf_counter() - t0
         timing_ms = {k: 1e3 * v for k, v in timing.items()}
         timing_ms["total"] = 1e3 * (time.perf_counter() - start)
         return IGP2Result(goals, prob, lik, loglik, prior, np.array([r["c_opt"] for r in rows], dtype=float),
                           np.array([r["c_obs"] for r in rows], dtype=float),
-                          tuple(r["t_opt"] for r in rows), tuple(r["t_obs"] for r in rows), dict(self.weights),
+                          tuple(r["t_opt"] for r in rows), tuple(r["t_obs"] for r in rows),
+                          tuple(r["t_diff"] for r in rows), dict(self.weights), self.reward,
                           tuple(r["actions"] for r in rows),
                           {i: r["reason"] for i, r in enumerate(rows) if r["reason"]}, bool(fallback), fallbacks,
                           timing_ms, tuple(r["opt"] for r in rows), tuple(r["cur"] for r in rows))
 
     def _one_goal(self, goal: Goal, observed: Trajectory, first, first_key, cur, cache_key, timing: dict) -> dict:
-        row = {"loglik": -math.inf, "c_opt": math.inf, "c_obs": math.inf, "t_opt": None, "t_obs": None,
+        row = {"loglik": -math.inf, "c_opt": math.inf, "c_obs": math.inf, "t_opt": None, "t_obs": None, "t_diff": None,
                "actions": None, "reason": "", "opt": None, "cur": None}
         if math.hypot(first[0] - goal.x, first[1] - goal.y) <= self.goal_radius:
             row["reason"] = "goal already reached at the first observed position"
@@ -246,7 +264,15 @@ class InversePlanner:
         t_opt = cost_terms(opt, len(opt) - 1 if i_opt is None else i_opt, v_lim)
         t_cur = cost_terms(current, len(current) - 1 if i_cur is None else i_cur, v_lim)
         c_opt, c_cur = total_cost(t_opt, self.weights), total_cost(t_cur, self.weights)
-        row.update(loglik=self.beta * (c_opt - c_cur), c_opt=c_opt, c_obs=c_cur, t_opt=t_opt, t_obs=t_cur,
+        if self.reward == "resampled":
+            e_opt = len(opt) - 1 if i_opt is None else i_opt
+            e_cur = len(current) - 1 if i_cur is None else i_cur
+            d = resampled_difference(opt, e_opt, current, e_cur, v_lim)
+            row["t_diff"] = d
+            delta = -total_cost(d, self.weights)
+        else:
+            delta = c_opt - c_cur
+        row.update(loglik=self.beta * delta, c_opt=c_opt, c_obs=c_cur, t_opt=t_opt, t_obs=t_cur,
                    opt=opt, cur=current)
         timing["likelihood"] += time.perf_counter() - t0
         return row

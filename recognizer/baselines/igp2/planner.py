@@ -186,7 +186,7 @@ class Planner:
             if best.get(key, math.inf) <= node.g:
                 continue
             best[key] = node.g
-            for name, segs, lane, s in self._children(node, reach):
+            for name, segs, lane, s in self._children(node, reach, target):
                 order += 1
                 child = self._child(node, name, segs, lane, s, goal, target.radius, order)
                 if child.done or lane in reach:  # else it passed the goal's lane without reaching the goal
@@ -218,9 +218,14 @@ class Planner:
         return Plan(node.segments, node.actions, np.concatenate(xy), np.concatenate(v), pops)
 
     # ------------------------------------------------------------------ macro actions
-    def _children(self, node: _Node, reach: frozenset[str]) -> list[tuple[str, list[Segment], str, float]]:
+    def _children(self, node: _Node, reach: frozenset[str], target: Target) -> list[tuple[str, list[Segment], str, float]]:
         rm = self.road_map
         lane = rm.lane(node.lane)
+        if node.lane == target.lane:  # the goal is on this lane: Continue to its projection (forced)
+            s_goal = float(rm.project(node.lane, target.point)[0])
+            if s_goal > node.s + 1e-3:
+                seg = follow_lane_segment(rm, (node.lane,), node.s, s_goal, node.lateral, "FollowLane")
+                return [("Continue", [seg], node.lane, s_goal)]
         if lane.is_internal:
             return [("Exit", [turn_segment(rm, via, node.speed, node.s, node.lateral)], nxt, 0.0)
                     for via, nxt in junction_paths(rm, node.lane) if nxt in reach or reach.intersection(via)]
