@@ -22,7 +22,8 @@ Choices (the OGRIT paper's description of its IGP2 baseline wins over the refere
   already reached at the first observed position gets likelihood 0, as in the
   reference; a goal without a plan from either state gets likelihood 0 and a reason;
 - the start lane of a plan is the nearest car lane within 3 m and pi/4 of the state's
-  heading that can reach the goal's last lane;
+  heading that can reach the goal's last lane; A* first searches the goal's lane path (plus the lane graph's shortest route
+  from the start lane to it), then, if that fails, the whole map;
 - the posterior is computed in log space (softmax of beta * Delta + log prior), so it
   is exact where the reference's clip of L to [1e-305, 1e305] would tie goals; the
   reported ``likelihood`` is that clipped exp(beta * Delta) (0 without a plan);
@@ -169,11 +170,16 @@ class InversePlanner:
         if not lanes:
             return None, None, "no lane at the state leads to the goal"
         t1 = time.perf_counter()
-        try:
-            plan = self.planner.plan(lanes[0], state[:2], state[3], target)
-        except NoPlan as e:
-            timing["planning"] += time.perf_counter() - t1
-            return None, None, str(e)
+        start = lanes[0]
+        route = rm.shortest_path(start, goal.lane_path[0]) or [start]
+        try:  # first along the goal's lane path (and the route to its start), then anywhere
+            plan = self.planner.plan(start, state[:2], state[3], target, frozenset(goal.lane_path) | frozenset(route))
+        except NoPlan:
+            try:
+                plan = self.planner.plan(start, state[:2], state[3], target)
+            except NoPlan as e:
+                timing["planning"] += time.perf_counter() - t1
+                return None, None, str(e)
         t2 = time.perf_counter()
         timing["planning"] += t2 - t1
         v = smooth_velocity(np.hypot(*np.diff(plan.xy, axis=0).T), plan.v_ref, state[3], a_max=self.a_max)

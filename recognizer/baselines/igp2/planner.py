@@ -14,6 +14,9 @@ Macro actions (the OGRIT paper's set: IGP2's without Stop):
 - **ChangeLaneLeft / ChangeLaneRight**: to a car lane of the same road, when more than
   MIN_SWITCH_LENGTH (10 m) of the lane remains; switch length min(target, remaining)
   with target 20 m (inD) or 10 m (rounD, openDD), as the reference's ``target_switch_length``.
+  On a roundabout ring only RING_MIN_SWITCH_LENGTH (2 m) must remain: SUMO splits the
+  ring into edges of 6-16 m between its junctions, and the exits leave from the outer
+  lane only, so the 10 m rule would strand every vehicle on an inner lane.
 
 Search (as the reference): best-first on f = duration of the unsmoothed target-velocity
 trajectory so far + straight-line distance to the goal / MAX_SPEED, at most
@@ -21,7 +24,8 @@ trajectory so far + straight-line distance to the goal / MAX_SPEED, at most
 radius); the path is cut at its first point inside the goal. Differences, all
 documented: ties are broken by insertion order (the reference adds U(0, 1e-6) noise),
 children whose lane cannot reach the goal's lane (reverse lane-graph search, cached)
-are pruned, and a (lane, position) already reached faster is not expanded again (the
+are pruned (and, when the caller gives a corridor, e.g. the goal's lane path, children
+off it), a lane change straight back is not offered, and a (lane, position) already reached faster is not expanded again (the
 reference prunes loops geometrically); the vehicle-length margin of the lane-change
 rule is dropped (SUMO splits roads into short edges).
 """
@@ -42,6 +46,7 @@ from recognizer.map import MINOR_STATES, MapError, RoadMap
 
 MAX_EXPANSIONS = 100
 MAX_CHAIN = 40  # lanes in one Continue
+RING_MIN_SWITCH_LENGTH = 2.0  # [m] on a roundabout ring (SUMO ring edges are 6-16 m long in Neuweiler)
 
 
 @dataclass(frozen=True)
@@ -162,10 +167,14 @@ class Planner:
         self.max_expansions = int(max_expansions)
 
     # ------------------------------------------------------------------ search
-    def plan(self, start_lane: str, start_xy, speed: float, target: Target) -> Plan:
-        """The cheapest plan from ``start_xy`` [m] on ``start_lane`` at ``speed`` [m/s]; NoPlan if none."""
+    def plan(self, start_lane: str, start_xy, speed: float, target: Target,
+             corridor: frozenset[str] | None = None) -> Plan:
+        """The cheapest plan from ``start_xy`` [m] on ``start_lane`` at ``speed`` [m/s]; NoPlan if none.
+        With ``corridor`` (a set of lanes, e.g. the goal's lane path) the search stays on those lanes."""
         rm = self.road_map
         reach = reaching_lanes(rm, target.lane)
+        if corridor is not None:
+            reach = reach & corridor
         if start_lane not in reach:
             raise NoPlan(f"lane {start_lane} does not lead to lane {target.lane}")
         s0, lat, _ = rm.project(start_lane, start_xy)
@@ -272,13 +281,16 @@ class Planner:
     def _lane_changes(self, node: _Node, reach: frozenset[str]) -> list[tuple[str, list[Segment], str, float]]:
         rm = self.road_map
         remaining = rm.lane(node.lane).length - node.s
-        if remaining <= MIN_SWITCH_LENGTH:
+        ring = rm.in_roundabout(node.lane)
+        if remaining <= (RING_MIN_SWITCH_LENGTH if ring else MIN_SWITCH_LENGTH):
             return []
         out = []
         for name, nb in (("ChangeLaneLeft", rm.left_neighbour(node.lane)),
                          ("ChangeLaneRight", rm.right_neighbour(node.lane))):
             if nb is None or nb not in reach or not rm.lane(nb).allows_cars:
                 continue
+            if node.actions and node.actions[-1].startswith("ChangeLane") and node.actions[-1] != name:
+                continue  # never straight back
             length = min(self.switch_length, remaining)
             start = None if node.start_xy is None else np.asarray(node.start_xy)
             try:

@@ -1,0 +1,112 @@
+"""Speed of the IGP2 baseline: ms per target (all its goals), with the stage breakdown.
+
+For each scenario a seeded SUMO simulation of its traffic (``Simulation(name, seed=1,
+demand=...)``, 25 Hz) is recorded; then, once per second of simulated time, every car
+or truck on the network with at least 1 s of history is a target: its track since it
+appeared (every frame, all visible, or with a hidden stretch with ``--occlude``) goes to
+``InversePlanner.infer`` with the goals generated at its current pose and
+``cache_key`` = its id (so its first-state plans are reused, as online). One call is
+one measurement. The map's static caches (goal search, lane samples, reachability) are
+warmed on the first second. Target: median <= 25 ms per target.
+
+    python benchmarks/bench_igp2.py [--scenarios heckstrasse bendplatz neuweiler] [--seconds 60] [--occlude] [--reasons]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from collections import defaultdict
+
+import numpy as np
+
+from recognizer.baselines.igp2 import STAGES, InversePlanner, ObservedTrajectory
+from recognizer.goals import generate_goals
+from recognizer.map import MapError, RoadMap
+
+def record(name: str, seconds: float, seed: int):
+    """Per vehicle: lists of (t, x, y, heading, speed); and the sampling times."""
+    from ogrit_sim.sim import Simulation
+
+    tracks: dict[str, list] = defaultdict(list)
+    with Simulation(name, seed=seed, demand=seconds + 30.0) as sim:
+        for frame in sim.frames(seconds):
+            keep = np.isin(frame.cls.astype(str), ("car", "truck_bus"))
+            for i in np.flatnonzero(keep):
+                tracks[str(frame.ids[i])].append((frame.time, frame.x[i], frame.y[i], frame.heading[i], frame.speed[i]))
+    return {k: np.array(v) for k, v in tracks.items()}
+
+
+def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float], dict[str, list[float]], dict]:
+    from ogrit_sim.scenario import load_scenario
+
+    sc = load_scenario(name)
+    m = RoadMap.from_scenario(sc)
+    ip = InversePlanner(m, dataset=sc.dataset)
+    tracks = record(name, seconds, seed)
+    rng = np.random.default_rng(seed)
+    totals: list[float] = []
+    stages: dict[str, list[float]] = {s: [] for s in STAGES}
+    info = {"targets": 0, "goals": 0, "no_plan": 0, "uniform": 0, "off_map": 0, "reasons": {}}
+    for t_now in np.arange(2.0, seconds, 1.0):
+        for vid, arr in sorted(tracks.items()):
+            sel = arr[arr[:, 0] <= t_now + 1e-9]
+            if len(sel) < 26 or sel[-1, 0] < t_now - 1e-6:
+                continue
+            vis = np.ones(len(sel), dtype=bool)
+            if occlude and len(sel) > 60:
+                a = int(rng.integers(5, len(sel) - 30))
+                vis[a:a + 25] = False
+            tr = ObservedTrajectory(sel[:, 0], sel[:, 1], sel[:, 2], sel[:, 3], sel[:, 4], vis)
+            t0 = time.perf_counter()
+            try:
+                goals = generate_goals(m, *tr.state(len(tr) - 1)[:3], scenario=sc)
+            except MapError:
+                info["off_map"] += 1
+                continue
+            t_goals = time.perf_counter() - t0
+            if not goals:
+                continue
+            res = ip.infer(tr, goals, cache_key=vid)
+            if t_now < 3.0:
+                continue  # warm-up second
+            totals.append(res.timing_ms["total"] + 1e3 * t_goals)
+            for s in STAGES:
+                stages[s].append(res.timing_ms[s] + (1e3 * t_goals if s == "goals" else 0.0))
+            info["targets"] += 1
+            info["goals"] += len(goals)
+            info["no_plan"] += len(res.reasons)
+            info["uniform"] += int(res.uniform_fallback)
+            for r in res.reasons.values():
+                why = r.split(" within ")[0].split(" to (")[0].split(": lane ")[0]
+                info["reasons"][why] = info["reasons"].get(why, 0) + 1
+    return totals, stages, info
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenarios", nargs="+", default=["heckstrasse", "bendplatz", "neuweiler"])
+    ap.add_argument("--seconds", type=float, default=60.0)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--occlude", action="store_true", help="hide 1 s of each longer track (filled by the planner)")
+    ap.add_argument("--reasons", action="store_true", help="count the reasons of goals without a plan")
+    args = ap.parse_args()
+    print("ms per target (goal generation + IGP2 inference of all its goals)")
+    print(f"{'scenario':12s} {'targets':>7s} {'goals':>6s} {'median':>7s} {'p95':>7s}  "
+          + "  ".join(f"{s:>10s}" for s in STAGES) + "   no-plan goals, uniform")
+    for name in args.scenarios:
+        totals, stages, info = run(name, args.seconds, args.seed, args.occlude)
+        if not totals:
+            print(f"{name:12s} no targets")
+            continue
+        med = "  ".join(f"{np.median(stages[s]):10.2f}" for s in STAGES)
+        print(f"{name:12s} {info['targets']:7d} {info['goals']:6d} {np.median(totals):7.2f} "
+              f"{np.percentile(totals, 95):7.2f}  {med}   {info['no_plan']}, {info['uniform']}"
+              + (f" (off map: {info['off_map']})" if info["off_map"] else ""))
+        if args.reasons:
+            for why, n in sorted(info["reasons"].items(), key=lambda kv: -kv[1]):
+                print(f"    {n:5d}  {why}")
+
+
+if __name__ == "__main__":
+    main()
