@@ -7,7 +7,9 @@ appeared (every frame, all visible, or with a hidden stretch with ``--occlude``)
 ``InversePlanner.infer`` with the goals generated at its current pose and
 ``cache_key`` = its id (so its first-state plans are reused, as online). One call is
 one measurement. The map's static caches (goal search, lane samples, reachability) are
-warmed on the first second. Target: median <= 25 ms per target.
+warmed on the first second. Wall-clock times (median, p95, stage medians) and the
+thread's CPU time (less sensitive to a shared machine) are printed. Target: median
+<= 25 ms per target.
 
     python benchmarks/bench_igp2.py [--scenarios heckstrasse bendplatz neuweiler] [--seconds 60] [--occlude] [--reasons]
 """
@@ -46,6 +48,7 @@ def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float
     tracks = record(name, seconds, seed)
     rng = np.random.default_rng(seed)
     totals: list[float] = []
+    cpus: list[float] = []
     stages: dict[str, list[float]] = {s: [] for s in STAGES}
     info = {"targets": 0, "goals": 0, "no_plan": 0, "uniform": 0, "off_map": 0, "reasons": {}}
     for t_now in np.arange(2.0, seconds, 1.0):
@@ -67,10 +70,13 @@ def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float
             t_goals = time.perf_counter() - t0
             if not goals:
                 continue
+            c0 = time.thread_time()
             res = ip.infer(tr, goals, cache_key=vid)
+            cpu = 1e3 * (time.thread_time() - c0)
             if t_now < 3.0:
                 continue  # warm-up second
             totals.append(res.timing_ms["total"] + 1e3 * t_goals)
+            cpus.append(cpu + 1e3 * t_goals)
             for s in STAGES:
                 stages[s].append(res.timing_ms[s] + (1e3 * t_goals if s == "goals" else 0.0))
             info["targets"] += 1
@@ -80,6 +86,7 @@ def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float
             for r in res.reasons.values():
                 why = r.split(" within ")[0].split(" to (")[0].split(": lane ")[0]
                 info["reasons"][why] = info["reasons"].get(why, 0) + 1
+    info["cpu"] = cpus
     return totals, stages, info
 
 
@@ -92,7 +99,7 @@ def main() -> None:
     ap.add_argument("--reasons", action="store_true", help="count the reasons of goals without a plan")
     args = ap.parse_args()
     print("ms per target (goal generation + IGP2 inference of all its goals)")
-    print(f"{'scenario':12s} {'targets':>7s} {'goals':>6s} {'median':>7s} {'p95':>7s}  "
+    print(f"{'scenario':12s} {'targets':>7s} {'goals':>6s} {'median':>7s} {'p95':>7s} {'cpu med':>7s} {'cpu p95':>7s}  "
           + "  ".join(f"{s:>10s}" for s in STAGES) + "   no-plan goals, uniform")
     for name in args.scenarios:
         totals, stages, info = run(name, args.seconds, args.seed, args.occlude)
@@ -101,7 +108,7 @@ def main() -> None:
             continue
         med = "  ".join(f"{np.median(stages[s]):10.2f}" for s in STAGES)
         print(f"{name:12s} {info['targets']:7d} {info['goals']:6d} {np.median(totals):7.2f} "
-              f"{np.percentile(totals, 95):7.2f}  {med}   {info['no_plan']}, {info['uniform']}"
+              f"{np.percentile(totals, 95):7.2f} {np.median(info['cpu']):7.2f} {np.percentile(info['cpu'], 95):7.2f}  {med}   {info['no_plan']}, {info['uniform']}"
               + (f" (off map: {info['off_map']})" if info["off_map"] else ""))
         if args.reasons:
             for why, n in sorted(info["reasons"].items(), key=lambda kv: -kv[1]):

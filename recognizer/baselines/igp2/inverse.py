@@ -17,13 +17,14 @@ Choices (the OGRIT paper's description of its IGP2 baseline wins over the refere
   observed driving is faster than the plan's target velocities (e.g. not slowing for a
   turn still ahead) and then favours goals the vehicle is not driving like;
 - one optimal trajectory per start state (the reference's dataset experiments use
-  ``n_trajectories`` = 1) and the plain reward difference (the paper's scheme);
+  ``n_trajectories`` = 1);
 - a goal is reached within ``goal_radius`` = 2 m (the reference's experiments); a goal
   already reached at the first observed position gets likelihood 0, as in the
   reference; a goal without a plan from either state gets likelihood 0 and a reason;
 - the start lane of a plan is the nearest car lane within 3 m and pi/4 of the state's
-  heading that can reach the goal's last lane; A* first searches the goal's lane path (plus the lane graph's shortest route
-  from the start lane to it), then, if that fails, the whole map;
+  heading that can reach the goal's last lane; a plan depends only on that state and
+  the goal's point and last lane (the goal's lane path from the current lane is not
+  needed), so it is cached under those;
 - the posterior is computed in log space (softmax of beta * Delta + log prior), so it
   is exact where the reference's clip of L to [1e-305, 1e305] would tie goals; the
   reported ``likelihood`` is that clipped exp(beta * Delta) (0 without a plan);
@@ -171,15 +172,11 @@ class InversePlanner:
             return None, None, "no lane at the state leads to the goal"
         t1 = time.perf_counter()
         start = lanes[0]
-        route = rm.shortest_path(start, goal.lane_path[0]) or [start]
-        try:  # first along the goal's lane path (and the route to its start), then anywhere
-            plan = self.planner.plan(start, state[:2], state[3], target, frozenset(goal.lane_path) | frozenset(route))
-        except NoPlan:
-            try:
-                plan = self.planner.plan(start, state[:2], state[3], target)
-            except NoPlan as e:
-                timing["planning"] += time.perf_counter() - t1
-                return None, None, str(e)
+        try:
+            plan = self.planner.plan(start, state[:2], state[3], target)
+        except NoPlan as e:
+            timing["planning"] += time.perf_counter() - t1
+            return None, None, str(e)
         t2 = time.perf_counter()
         timing["planning"] += t2 - t1
         v = smooth_velocity(np.hypot(*np.diff(plan.xy, axis=0).T), plan.v_ref, state[3], a_max=self.a_max)
@@ -188,7 +185,7 @@ class InversePlanner:
         return traj, plan, ""
 
     def _first_plan(self, key, state, first_time: float, goal: Goal, timing: dict):
-        ck = None if key is None else (key, goal.x, goal.y, goal.lane_path, first_time, state)
+        ck = None if key is None else (key, goal.x, goal.y, goal.lane_path[-1], first_time, state)
         if ck is not None and ck in self._first_cache:
             self._first_cache.move_to_end(ck)
             return self._first_cache[ck]

@@ -8,9 +8,10 @@ max(MIN_SPEED, MAX_SPEED (1 - 3 |kappa|))).
 
 A :class:`Segment` is a path (k, 2) [m] with per-point target velocity ``v_ref`` and
 speed limit ``v_max`` [m/s]. Lane centrelines are resampled every <= 0.25 m once per
-lane and cached on the map (``road_map.memo``). Curvature for the target speed is
-dtheta/ds of the path heading averaged over ``CURVATURE_WINDOW`` (SUMO centrelines are
-polylines; the reference fits a cubic spline to the OpenDRIVE midline instead).
+lane and cached on the map (``road_map.memo``), with their curvature speed. Curvature
+for the target speed is dtheta/ds of the centreline heading averaged over
+``CURVATURE_WINDOW`` (SUMO centrelines are polylines; the reference fits a cubic
+spline to the OpenDRIVE midline instead), per lane; a lane-change path gets its own.
 """
 
 from __future__ import annotations
@@ -70,18 +71,27 @@ class LaneSamples:
     xy: np.ndarray
     tangent: np.ndarray
     speed: float
+    v_curv: np.ndarray  # curvature speed at each sample [m/s]
 
     @property
     def length(self) -> float:
         return float(self.s[-1])
 
-    def between(self, s0: float, s1: float) -> tuple[np.ndarray, np.ndarray]:
-        """(s, xy) from ``s0`` to ``s1`` [m] (both ends included, interpolated)."""
+    def between(self, s0: float, s1: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Sample indices k, points xy and curvature speeds from ``s0`` to ``s1`` [m]: the
+        samples strictly inside plus both ends (interpolated; k of an end = its segment)."""
         s0, s1 = max(0.0, s0), min(self.length, s1)
-        inner = (self.s > s0 + 1e-6) & (self.s < s1 - 1e-6)
-        s = np.concatenate([[s0], self.s[inner], [s1]]) if s1 > s0 + 1e-6 else np.array([s0])
-        xy = np.stack([np.interp(s, self.s, self.xy[:, 0]), np.interp(s, self.s, self.xy[:, 1])], axis=1)
-        return s, xy
+        m = len(self.s)
+        a = int(np.searchsorted(self.s, s0 + 1e-6, side="left"))
+        b = int(np.searchsorted(self.s, s1 - 1e-6, side="right"))
+        if s1 <= s0 + 1e-6:
+            ends, idx = [s0], np.array([min(a, m - 1)])
+        else:
+            ends, idx = [s0, s1], np.concatenate([[max(a - 1, 0)], np.arange(a, b), [min(b, m - 1)]])
+        e = np.asarray(ends)
+        exy = np.stack([np.interp(e, self.s, self.xy[:, 0]), np.interp(e, self.s, self.xy[:, 1])], axis=1)
+        xy = np.vstack([exy[:1], self.xy[a:b], exy[1:]]) if len(ends) == 2 else exy
+        return idx, xy, self.v_curv[idx]
 
     def tangent_at(self, s: float) -> np.ndarray:
         k = int(np.clip(np.searchsorted(self.s, s) - 1, 0, len(self.s) - 2))
@@ -105,7 +115,7 @@ def lane_samples(road_map: RoadMap, lane_id: str) -> LaneSamples:
         xy = np.stack([np.interp(s, cum, shape[:, 0]), np.interp(s, cum, shape[:, 1])], axis=1)
         d = np.diff(xy, axis=0)
         t = d / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-12)[:, None]
-        hit = cache[lane_id] = LaneSamples(s, xy, np.vstack([t, t[-1:]]), float(lane.speed))
+        hit = cache[lane_id] = LaneSamples(s, xy, np.vstack([t, t[-1:]]), float(lane.speed), curvature_speed(xy))
     return hit
 
 
@@ -141,32 +151,32 @@ def linear_ramp(xy: np.ndarray, v_start: float, v_end: float) -> np.ndarray:
 # --------------------------------------------------------------------------- paths
 
 def follow_lanes(road_map: RoadMap, lanes: tuple[str, ...], s0: float, s_end: float | None = None,
-                 lateral: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                 lateral: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Centreline points along ``lanes`` from ``s0`` on the first to ``s_end`` on the last
-    (its end when None), and the speed limit of each point. A ``lateral`` offset [m, + left]
-    at the start decays linearly to 0 over LON_SWERVE_DISTANCE (the reference's swerve back)."""
-    parts, limits, normals = [], [], []
+    (its end when None), the speed limit and the (per-lane cached) curvature speed of each
+    point. A ``lateral`` offset [m, + left] at the start decays linearly to 0 over
+    LON_SWERVE_DISTANCE (the reference's swerve back to the midline)."""
+    parts, limits, vcs, normals = [], [], [], []
     for i, lid in enumerate(lanes):
         ls = lane_samples(road_map, lid)
         a = s0 if i == 0 else 0.0
         b = s_end if (i == len(lanes) - 1 and s_end is not None) else ls.length
-        s, xy = ls.between(a, b)
-        if parts and len(xy) and np.hypot(*(xy[0] - parts[-1][-1])) < 1e-3:
-            s, xy = s[1:], xy[1:]
+        idx, xy, vc = ls.between(a, b)
+        if parts and len(xy) and abs(xy[0, 0] - parts[-1][-1, 0]) + abs(xy[0, 1] - parts[-1][-1, 1]) < 1e-3:
+            idx, xy, vc = idx[1:], xy[1:], vc[1:]
         if not len(xy):
             continue
         parts.append(xy)
+        vcs.append(vc)
         limits.append(np.full(len(xy), ls.speed))
         if lateral:
-            k = np.clip(np.searchsorted(ls.s, s) - 1, 0, len(ls.s) - 1)
-            normals.append(np.stack([-ls.tangent[k, 1], ls.tangent[k, 0]], axis=1))
-    xy = np.concatenate(parts)
-    vmax = np.concatenate(limits)
+            normals.append(np.stack([-ls.tangent[idx, 1], ls.tangent[idx, 0]], axis=1))
+    xy, vmax, vcurv = np.concatenate(parts), np.concatenate(limits), np.concatenate(vcs)
     if lateral:
         along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
         fade = np.clip(1.0 - along / LON_SWERVE_DISTANCE, 0.0, 1.0)
         xy = xy + (lateral * fade)[:, None] * np.concatenate(normals)
-    return xy, vmax
+    return xy, vmax, vcurv
 
 
 def hermite(p0: np.ndarray, d0: np.ndarray, p1: np.ndarray, d1: np.ndarray) -> np.ndarray:
@@ -182,8 +192,8 @@ def hermite(p0: np.ndarray, d0: np.ndarray, p1: np.ndarray, d1: np.ndarray) -> n
 def follow_lane_segment(road_map: RoadMap, lanes: tuple[str, ...], s0: float, s_end: float | None = None,
                         lateral: float = 0.0, name: str = "FollowLane") -> Segment:
     """FollowLane: the centreline with the curvature speed."""
-    xy, vmax = follow_lanes(road_map, lanes, s0, s_end, lateral)
-    return Segment(name, xy, curvature_speed(xy), vmax, lanes)
+    xy, vmax, vcurv = follow_lanes(road_map, lanes, s0, s_end, lateral)
+    return Segment(name, xy, vcurv, vmax, lanes)
 
 
 def give_way_segment(road_map: RoadMap, lane: str, s0: float, v_start: float, straight: bool,
@@ -191,8 +201,8 @@ def give_way_segment(road_map: RoadMap, lane: str, s0: float, v_start: float, st
     """GiveWay over the rest of ``lane`` (the stretch before the junction) with no traffic to
     wait for: the curvature speed for a straight connection, else a linear ramp from
     ``v_start`` to STANDBY_VEL (as the reference does when it need not stop)."""
-    xy, vmax = follow_lanes(road_map, (lane,), s0, None, lateral)
-    v = curvature_speed(xy) if straight else linear_ramp(xy, v_start, STANDBY_VEL)
+    xy, vmax, vcurv = follow_lanes(road_map, (lane,), s0, None, lateral)
+    v = vcurv if straight else linear_ramp(xy, v_start, STANDBY_VEL)
     return Segment("GiveWay", xy, v, vmax, (lane,))
 
 
@@ -200,8 +210,8 @@ def turn_segment(road_map: RoadMap, via: tuple[str, ...], v_start: float, s0: fl
                  lateral: float = 0.0) -> Segment:
     """Turn through the junction lanes ``via``: curvature speed capped by a linear ramp
     from ``v_start`` to MAX_SPEED."""
-    xy, vmax = follow_lanes(road_map, via, s0, None, lateral)
-    v = np.minimum(curvature_speed(xy), linear_ramp(xy, v_start, MAX_SPEED))
+    xy, vmax, vcurv = follow_lanes(road_map, via, s0, None, lateral)
+    v = np.minimum(vcurv, linear_ramp(xy, v_start, MAX_SPEED))
     return Segment("Turn", xy, v, vmax, via)
 
 

@@ -60,37 +60,30 @@ def observed_trajectory(planner: Planner, track: ObservedTrajectory, radius: flo
     """The observed part (first to last visible sample) as a :class:`Trajectory`, gaps
     filled; returns it and the number of gaps bridged by interpolation."""
     first, last = track.first_visible, track.last_visible
-    gaps = dict(track.gaps())
-    xy_parts, v_parts, h_parts, dt_parts = [], [], [], []
+    t = track.times
+    xy_all = np.stack([track.x, track.y], axis=1)
+    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]] = []
     fallbacks = 0
-    dt_next = 0.0
+    dt_in = 0.0  # time step into the first sample of the next visible run [s]
     k = first
-    while k <= last:
-        state = track.state(k)
-        xy_parts.append(np.array([[state[0], state[1]]]))
-        v_parts.append(np.array([state[3]]))
-        h_parts.append(np.array([state[2]]))
-        dt_parts.append(np.array([dt_next]))
-        if k not in gaps:
-            dt_next = float(track.times[k + 1] - track.times[k]) if k < last else 0.0
-            k += 1
-            continue
-        j = gaps[k]
-        key = (float(track.times[k]), float(track.times[j])) + state + track.state(j)
+    for i, j in track.gaps() + [(last, None)]:
+        run = slice(k, i + 1)  # visible samples k..i
+        dts = np.concatenate([[dt_in], np.diff(t[run])])
+        parts.append((xy_all[run], track.speed[run], track.heading[run], dts))
+        if j is None:
+            break
+        key = (float(t[i]), float(t[j])) + track.state(i) + track.state(j)
         fill = cache.get(key) if cache is not None else None
         if fill is None:
-            fill = _fill(planner, track, k, j, radius, a_max, timing)
+            fill = _fill(planner, track, i, j, radius, a_max, timing)
             if cache is not None:
                 cache[key] = fill
-        pts, vel, hd, dts, dt_next, fell_back = fill
+        pts, vel, hd, dts, dt_in, fell_back = fill
         fallbacks += fell_back
-        xy_parts += [pts]
-        v_parts += [vel]
-        h_parts += [hd]
-        dt_parts += [dts]
+        parts.append((pts, vel, hd, dts))
         k = j
-    return Trajectory(np.concatenate(xy_parts), np.concatenate(v_parts), np.concatenate(h_parts),
-                      np.concatenate(dt_parts)), fallbacks
+    xy, v, h, dt = (np.concatenate([p[c] for p in parts]) for c in range(4))
+    return Trajectory(xy, v, h, dt), fallbacks
 
 
 def _fill(planner: Planner, track: ObservedTrajectory, i: int, j: int, radius: float, a_max: float,

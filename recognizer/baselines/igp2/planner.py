@@ -19,7 +19,7 @@ Macro actions (the OGRIT paper's set: IGP2's without Stop):
   lane only, so the 10 m rule would strand every vehicle on an inner lane.
 
 Search (as the reference): best-first on f = duration of the unsmoothed target-velocity
-trajectory so far + straight-line distance to the goal / MAX_SPEED, at most
+trajectory so far + distance to the goal / MAX_SPEED, at most
 ``max_expansions`` (100) pops; the goal test is on pop (the path passed within the goal
 radius); the path is cut at its first point inside the goal. Differences, all
 documented: ties are broken by insertion order (the reference adds U(0, 1e-6) noise),
@@ -109,6 +109,38 @@ def reaching_lanes(road_map: RoadMap, lane_id: str) -> frozenset[str]:
     return hit
 
 
+def distances_to_goal(road_map: RoadMap, target: Target) -> dict[str, float]:
+    """For every lane that reaches ``target.lane``: the distance [m] along the lane graph
+    from the lane's start to the goal point (a lane change counts 0). Cached per target."""
+    cache = road_map.memo("igp2_togo")
+    key = (target.lane, target.point)
+    hit = cache.get(key)
+    if hit is None:
+        s_goal = float(road_map.project(target.lane, target.point)[0])
+        hit = {target.lane: s_goal}
+        heap = [(s_goal, target.lane)]
+        while heap:
+            d, cur = heapq.heappop(heap)
+            if d > hit.get(cur, math.inf):
+                continue
+            steps = [(p, d + road_map.lane(p).length) for p in road_map.predecessors(cur)]
+            steps += [(n, d) for n in (road_map.left_neighbour(cur), road_map.right_neighbour(cur)) if n]
+            for p, dp in steps:
+                if road_map.lane(p).allows_cars and dp < hit.get(p, math.inf):
+                    hit[p] = dp
+                    heapq.heappush(heap, (dp, p))
+        cache[key] = hit
+    return hit
+
+
+def _heuristic(togo: dict[str, float], lane: str, s: float, goal: np.ndarray, xy) -> float:
+    """Lower bound of the remaining duration [s]: the larger of the straight-line distance
+    (the reference's) and the lane-graph distance to the goal, at MAX_SPEED."""
+    straight = float(np.hypot(goal[0] - xy[0], goal[1] - xy[1]))
+    along = togo.get(lane, 0.0) - s
+    return max(straight, along) / MAX_SPEED
+
+
 def _successors(road_map: RoadMap, lane_id: str) -> list[str]:
     return [s for s in road_map.successors(lane_id)
             if road_map.lane(s).allows_cars and not road_map.is_dead_end_turn(s)]
@@ -180,7 +212,8 @@ class Planner:
         s0, lat, _ = rm.project(start_lane, start_xy)
         goal = np.asarray(target.point, dtype=float)
         xy0 = np.asarray(start_xy, dtype=float)
-        h0 = float(np.hypot(*(goal - xy0))) / MAX_SPEED
+        togo = distances_to_goal(rm, target)
+        h0 = _heuristic(togo, start_lane, float(s0), goal, xy0)
         order = 0
         heap = [_Node(h0, order, 0.0, start_lane, float(s0), float(speed), (), (), False, float(lat),
                       (float(xy0[0]), float(xy0[1])))]
@@ -197,13 +230,13 @@ class Planner:
             best[key] = node.g
             for name, segs, lane, s in self._children(node, reach, target):
                 order += 1
-                child = self._child(node, name, segs, lane, s, goal, target.radius, order)
+                child = self._child(node, name, segs, lane, s, goal, target.radius, order, togo)
                 if child.done or lane in reach:  # else it passed the goal's lane without reaching the goal
                     heapq.heappush(heap, child)
         raise NoPlan(f"A* found no plan to ({goal[0]:.1f}, {goal[1]:.1f}) within {pops} expansions")
 
     def _child(self, node: _Node, name: str, segs: list[Segment], lane: str, s: float, goal: np.ndarray,
-               radius: float, order: int) -> _Node:
+               radius: float, order: int, togo: dict[str, float]) -> _Node:
         done = False
         for i, seg in enumerate(segs):
             d = np.hypot(seg.xy[:, 0] - goal[0], seg.xy[:, 1] - goal[1])
@@ -215,7 +248,7 @@ class Planner:
                 break
         g = node.g + sum(sg.duration() for sg in segs)
         end = segs[-1].xy[-1]
-        h = 0.0 if done else float(np.hypot(*(goal - end))) / MAX_SPEED
+        h = 0.0 if done else _heuristic(togo, lane, s, goal, end)
         return _Node(g + h, order, g, lane, s, segs[-1].end_speed, node.segments + tuple(segs),
                      node.actions + (name,), done)
 
