@@ -32,7 +32,7 @@ from types import MappingProxyType
 
 import numpy as np
 
-from recognizer.baselines.igp2.trajectory import IGP2Error, Trajectory, path_dt
+from recognizer.baselines.igp2.trajectory import IGP2Error, Trajectory, path_dt, unwrap
 
 TERMS = ("time", "velocity", "acceleration", "jerk", "heading", "angular_velocity", "angular_acceleration",
          "curvature")
@@ -79,7 +79,7 @@ def _bdiff(q: np.ndarray, dt: np.ndarray) -> np.ndarray:
 def derivatives(traj: Trajectory) -> dict[str, np.ndarray]:
     """Per-point acceleration, jerk, angular velocity/acceleration and curvature (zeroed as documented)."""
     dt, v = traj.dt, traj.velocity
-    heading = np.unwrap(traj.heading)
+    heading = unwrap(traj.heading)
     out = {"acceleration": _bdiff(v, dt)}
     out["jerk"] = _bdiff(out["acceleration"], dt)
     out["angular_velocity"] = _bdiff(heading, dt)
@@ -116,7 +116,7 @@ def cost_terms(traj: Trajectory, end: int, velocity_limit: float) -> dict[str, f
     for k in ("acceleration", "jerk", "angular_velocity", "angular_acceleration", "curvature"):
         lim = LIMITS[k]
         terms[k] = float(dt @ np.abs(np.clip(der[k], -lim, lim) / lim))
-    h = np.mod(np.unwrap(traj.heading[:n]), 2 * np.pi) / LIMITS["heading"]
+    h = np.mod(unwrap(traj.heading[:n]), 2 * np.pi) / LIMITS["heading"]
     terms["heading"] = float(dt @ h)
     return {k: terms[k] for k in TERMS}
 
@@ -124,7 +124,7 @@ def cost_terms(traj: Trajectory, end: int, velocity_limit: float) -> dict[str, f
 def _resample(traj: Trajectory, end: int, n: int) -> Trajectory:
     """The first ``end`` points (the goal point excluded, as the reference), stopped points
     removed (unless nearly all are), resampled to ``n`` points equally spaced in arc length."""
-    xy, v, h = traj.xy[:end], traj.velocity[:end], np.unwrap(traj.heading[:end])
+    xy, v, h = traj.xy[:end], traj.velocity[:end], unwrap(traj.heading[:end])
     moving = v > VELOCITY_STOP
     if 0 < (~moving).sum() < len(v) - 1:
         xy, v, h = xy[moving], v[moving], h[moving]

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from recognizer.baselines.igp2.trajectory import unwrap
 from recognizer.map import RoadMap
 
 POINT_SPACING = 0.25  # [m]
@@ -128,7 +129,7 @@ def curvature_speed(xy: np.ndarray) -> np.ndarray:
         return np.full(k, MAX_SPEED)
     d = np.diff(xy, axis=0)
     ds = np.hypot(d[:, 0], d[:, 1])
-    theta = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+    theta = unwrap(np.arctan2(d[:, 1], d[:, 0]))
     w = max(1, int(round(CURVATURE_WINDOW / POINT_SPACING)))
     if len(theta) > w:
         kern = np.ones(w) / w

@@ -148,6 +148,15 @@ def path_dt(xy: np.ndarray, velocity: np.ndarray) -> np.ndarray:
     return np.concatenate([[0.0], ds / mean_v])
 
 
+def unwrap(h: np.ndarray) -> np.ndarray:
+    """Angles [rad] with jumps of more than pi removed (as ``np.unwrap``, faster for 1-D arrays)."""
+    if len(h) < 2:
+        return np.asarray(h, dtype=float).copy()
+    d = np.diff(h)
+    d = np.mod(d + np.pi, 2 * np.pi) - np.pi
+    return np.concatenate([[h[0]], h[0] + np.cumsum(d)])
+
+
 def path_heading(xy: np.ndarray) -> np.ndarray:
     """Heading [rad] of a path at its points (central differences, one-sided at the ends)."""
     if len(xy) < 2:
@@ -156,4 +165,5 @@ def path_heading(xy: np.ndarray) -> np.ndarray:
     return np.arctan2(d[:, 1], d[:, 0])
 
 
-__all__ = ["IGP2Error", "ObservedTrajectoryError", "ObservedTrajectory", "Trajectory", "path_dt", "path_heading"]
+__all__ = ["IGP2Error", "ObservedTrajectoryError", "ObservedTrajectory", "Trajectory", "path_dt", "path_heading",
+           "unwrap"]
