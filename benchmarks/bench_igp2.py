@@ -26,6 +26,7 @@ from recognizer.baselines.igp2 import STAGES, InversePlanner, ObservedTrajectory
 from recognizer.goals import generate_goals
 from recognizer.map import MapError, RoadMap
 
+
 def record(name: str, seconds: float, seed: int):
     """Per vehicle: lists of (t, x, y, heading, speed); and the sampling times."""
     from ogrit_sim.sim import Simulation
@@ -108,7 +109,8 @@ def main() -> None:
             continue
         med = "  ".join(f"{np.median(stages[s]):10.2f}" for s in STAGES)
         print(f"{name:12s} {info['targets']:7d} {info['goals']:6d} {np.median(totals):7.2f} "
-              f"{np.percentile(totals, 95):7.2f} {np.median(info['cpu']):7.2f} {np.percentile(info['cpu'], 95):7.2f}  {med}   {info['no_plan']}, {info['uniform']}"
+              f"{np.percentile(totals, 95):7.2f} {np.median(info['cpu']):7.2f} {np.percentile(info['cpu'], 95):7.2f}  "
+              f"{med}   {info['no_plan']}, {info['uniform']}"
               + (f" (off map: {info['off_map']})" if info["off_map"] else ""))
         if args.reasons:
             for why, n in sorted(info["reasons"].items(), key=lambda kv: -kv[1]):

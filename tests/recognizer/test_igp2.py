@@ -186,7 +186,9 @@ def test_priors_shift_the_posterior(heck):
     pri = np.ones(len(goals))
     pri[0] = 3.0
     skew = ip.infer(tr, goals, priors=pri)
-    odds = lambda r: r.probability[0] / r.probability[1]  # noqa: E731
+    def odds(r):
+        return r.probability[0] / r.probability[1]
+
     assert odds(skew) == pytest.approx(3 * odds(base), rel=1e-9)
     with pytest.raises(IGP2Error, match="priors"):
         ip.infer(tr, goals, priors=[1.0])
@@ -225,3 +227,42 @@ def test_bad_parameters(heck):
         InversePlanner(heck, weights={"comfort": 1.0})
     with pytest.raises(IGP2Error, match="reward"):
         InversePlanner(heck, reward="max")
+
+
+def test_from_track_duck_typing():
+    class Track:
+        times, x, y = np.array([0.0, 0.1]), np.array([0.0, 1.0]), np.zeros(2)
+        heading, speed, visible = np.zeros(2), np.full(2, 10.0), np.array([True, False])
+    tr = ObservedTrajectory.from_track(Track())
+    assert tr.last_visible == 0 and tr.first_visible == 0 and len(tr) == 2
+    with pytest.raises(IGP2Error, match="not a track"):
+        ObservedTrajectory.from_track(object())
+
+
+def test_gap_without_a_plan_is_interpolated(heck):
+    # the vehicle is seen on e2_0, then (after a hidden second) on e1_0: no plan joins them
+    a = track(heck, "e2_0", 5, 15, 10.0)
+    b = track(heck, "e1_0", 5, 15, 10.0)
+    n = len(a.times)
+    t = np.r_[a.times, a.times[-1] + 0.04 * np.arange(1, 26), a.times[-1] + 1.04 + b.times]
+    def cat(u, w):
+        return np.r_[u, np.full(25, u[-1]), w]
+
+    vis = np.r_[np.ones(n, bool), np.zeros(25, bool), np.ones(len(b.times), bool)]
+    tr = ObservedTrajectory(t, cat(a.x, b.x), cat(a.y, b.y), cat(a.heading, b.heading), cat(a.speed, b.speed), vis)
+    res = InversePlanner(heck, dataset="round").infer(tr, goals_at(heck, tr, -1))
+    assert res.gap_fallbacks == 1 and np.all(np.isfinite(res.probability))
+
+
+def test_inner_ring_lane_plans_every_exit():
+    m = RoadMap.from_net(networks_dir() / "neuweiler.net.xml")
+    lane = "e17r_1"  # inner ring lane: exits leave from the outer lane only
+    s = 2.0
+    x, y = m.point_at(lane, s)
+    h = m.heading_at(lane, s)
+    goals = generate_goals(m, x, y, h)
+    assert goals and all(g.type == "exit-roundabout" for g in goals)
+    tr = ObservedTrajectory([0.0, 0.04], [x, x + 0.3 * math.cos(h)], [y, y + 0.3 * math.sin(h)], [h, h], [7.0, 7.0])
+    res = InversePlanner(m, dataset="round").infer(tr, goals)
+    assert not res.reasons, res.reasons
+    assert all(any(a.startswith("ChangeLaneRight") for a in acts) for acts in res.actions)

@@ -42,8 +42,8 @@ from __future__ import annotations
 import math
 import time
 from collections import OrderedDict
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, field
-from typing import Hashable, Sequence
 
 import numpy as np
 
@@ -72,9 +72,9 @@ class IGP2Result:
     of the observed part + optimal plan from the current state (inf without a plan);
     ``optimal_terms`` / ``observed_terms`` the unweighted cost terms (None without a
     plan); ``difference_terms`` the unweighted resampled differences (reward
-    'resampled'; else None); ``weights`` the cost weights; ``reward`` the scheme; ``actions`` the macro actions of the plan from
-    the current state; ``reasons`` goal index -> why it has no plan; ``gap_fallbacks``
-    gaps bridged by interpolation; ``timing_ms`` per stage and ``total``.
+    'resampled'; else None); ``weights`` the cost weights; ``reward`` the scheme;
+    ``actions`` the macro actions of the plan from the current state; ``reasons`` goal
+    index -> why it has no plan; ``gap_fallbacks`` gaps bridged by interpolation; ``timing_ms`` per stage and ``total``.
     """
 
     goals: tuple[Goal, ...]

@@ -24,9 +24,9 @@ trajectory so far + distance to the goal / MAX_SPEED, at most
 radius); the path is cut at its first point inside the goal. Differences, all
 documented: ties are broken by insertion order (the reference adds U(0, 1e-6) noise),
 children whose lane cannot reach the goal's lane (reverse lane-graph search, cached)
-are pruned (and, when the caller gives a corridor, e.g. the goal's lane path, children
-off it), a lane change straight back is not offered, and a (lane, position) already reached faster is not expanded again (the
-reference prunes loops geometrically); the vehicle-length margin of the lane-change
+are pruned (and children off a ``corridor`` of lanes when the caller gives one), a
+lane change straight back is not offered, and a (lane, position) already reached
+faster is not expanded again (the reference prunes loops geometrically); the vehicle-length margin of the lane-change
 rule is dropped (SUMO splits roads into short edges).
 """
 
@@ -260,7 +260,8 @@ class Planner:
         return Plan(node.segments, node.actions, np.concatenate(xy), np.concatenate(v), pops)
 
     # ------------------------------------------------------------------ macro actions
-    def _children(self, node: _Node, reach: frozenset[str], target: Target) -> list[tuple[str, list[Segment], str, float]]:
+    def _children(self, node: _Node, reach: frozenset[str],
+                  target: Target) -> list[tuple[str, list[Segment], str, float]]:
         rm = self.road_map
         lane = rm.lane(node.lane)
         if node.lane == target.lane:  # the goal is on this lane: Continue to its projection (forced)

@@ -82,6 +82,16 @@ class ObservedTrajectory:
     def __len__(self) -> int:
         return len(self.times)
 
+    @classmethod
+    def from_track(cls, track) -> "ObservedTrajectory":
+        """From any object with the same six array attributes (e.g. the project's
+        ``recognizer.context.ObservedTrack``); ``visible`` may be missing (all seen)."""
+        try:
+            arrays = [getattr(track, name) for name in _FIELDS[:-1]]
+        except AttributeError as e:
+            raise ObservedTrajectoryError(f"{type(track).__name__} is not a track: {e}") from None
+        return cls(*arrays, getattr(track, "visible", None))
+
     @property
     def first_visible(self) -> int:
         """Index of the first visible sample."""
