@@ -91,6 +91,18 @@ def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float
     return totals, stages, info
 
 
+def smoother_us(n: int = 400, calls: int = 2000) -> float:
+    """Microseconds per call of the velocity smoother on a path of ``n`` points (0.25 m apart)."""
+    from recognizer.baselines.igp2.smoothing import smooth_velocity
+
+    rng = np.random.default_rng(0)
+    ds, v_ref = np.full(n - 1, 0.25), np.clip(10 - 7 * np.abs(np.sin(np.arange(n) / 60)), 3, 10) + rng.uniform(0, 0.1, n)
+    t0 = time.perf_counter()
+    for _ in range(calls):
+        smooth_velocity(ds, v_ref, 8.0)
+    return 1e6 * (time.perf_counter() - t0) / calls
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", nargs="+", default=["heckstrasse", "bendplatz", "neuweiler"])
@@ -99,6 +111,7 @@ def main() -> None:
     ap.add_argument("--occlude", action="store_true", help="hide 1 s of each longer track (filled by the planner)")
     ap.add_argument("--reasons", action="store_true", help="count the reasons of goals without a plan")
     args = ap.parse_args()
+    print(f"velocity smoother: {smoother_us():.1f} us per call (400 points, 100 m)")
     print("ms per target (goal generation + IGP2 inference of all its goals)")
     print(f"{'scenario':12s} {'targets':>7s} {'goals':>6s} {'median':>7s} {'p95':>7s} {'cpu med':>7s} {'cpu p95':>7s}  "
           + "  ".join(f"{s:>10s}" for s in STAGES) + "   no-plan goals, uniform")

@@ -32,6 +32,9 @@ Choices (the OGRIT paper's description of its IGP2 baseline wins over the refere
   is set (the project's models' rule; the reference leaves all zeros); never NaN;
 - timing of planned parts is recomputed after smoothing (the reference keeps the
   unsmoothed time steps, see the notes' timing caveat);
+- not modelled: other vehicles (open-loop plans on an empty road, so GiveWay never
+  waits, and the reference's rejection of a goal whose route a stopped vehicle blocks
+  does not apply), stopping goals and the Stop macro action (dropped by the paper);
 - optimal plans from the first state are cached per (``cache_key``, goal, first
   state), gap fills per (``cache_key``, gap), so repeated inferences on one target
   only plan from the current state.
@@ -238,19 +241,22 @@ class InversePlanner:
                           timing_ms, tuple(r["opt"] for r in rows), tuple(r["cur"] for r in rows))
 
     def _one_goal(self, goal: Goal, observed: Trajectory, first, first_key, cur, cache_key, timing: dict) -> dict:
+        observed_is_first = len(observed) == 1
         row = {"loglik": -math.inf, "c_opt": math.inf, "c_obs": math.inf, "t_opt": None, "t_obs": None, "t_diff": None,
                "actions": None, "reason": "", "opt": None, "cur": None}
         if math.hypot(first[0] - goal.x, first[1] - goal.y) <= self.goal_radius:
             row["reason"] = "goal already reached at the first observed position"
             return row
-        opt, _, why = self._first_plan(cache_key, first, first_key[0], goal, timing)
+        opt, opt_plan, why = self._first_plan(cache_key, first, first_key[0], goal, timing)
         if opt is None:
             row["reason"] = f"no plan from the first observed state: {why}"
             return row
         t0 = time.perf_counter()
         hit = goal_index(observed.xy, goal.point, self.goal_radius)
         timing["likelihood"] += time.perf_counter() - t0
-        if hit is None:
+        if hit is None and observed_is_first:
+            current, row["actions"] = opt, opt_plan.actions  # one sample seen: the current state is the first
+        elif hit is None:
             traj, plan, why = self.plan(cur, goal, timing)
             if traj is None:
                 row["reason"] = f"no plan from the current state: {why}"
