@@ -7,7 +7,9 @@ appeared (every frame, all visible, or with a hidden stretch with ``--occlude``)
 ``InversePlanner.infer`` with the goals generated at its current pose and
 ``cache_key`` = its id (so its first-state plans are reused, as online). One call is
 one measurement. The map's static caches (goal search, lane samples, reachability) are
-warmed on the first second. Wall-clock times (median, p95, stage medians) and the
+warmed on the first second. As a sanity check of the inference, the mean probability
+of the true goal (the generated goal the vehicle reaches first, within 2 m, later in
+the simulation) is printed next to the uniform guess. Wall-clock times (median, p95, stage medians) and the
 thread's CPU time (less sensitive to a shared machine) are printed. Target: median
 <= 25 ms per target.
 
@@ -40,6 +42,16 @@ def record(name: str, seconds: float, seed: int):
     return {k: np.array(v) for k, v in tracks.items()}
 
 
+def _true_goal(future: np.ndarray, goals) -> int | None:
+    """Index of the goal the vehicle reaches first (within 2 m of its point) after now, or None."""
+    best, when = None, np.inf
+    for i, g in enumerate(goals):
+        hit = np.flatnonzero(np.hypot(future[:, 1] - g.x, future[:, 2] - g.y) <= 2.0)
+        if len(hit) and future[hit[0], 0] < when:
+            best, when = i, future[hit[0], 0]
+    return best
+
+
 def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float], dict[str, list[float]], dict]:
     from ogrit_sim.scenario import load_scenario
 
@@ -51,7 +63,8 @@ def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float
     totals: list[float] = []
     cpus: list[float] = []
     stages: dict[str, list[float]] = {s: [] for s in STAGES}
-    info = {"targets": 0, "goals": 0, "no_plan": 0, "uniform": 0, "off_map": 0, "reasons": {}}
+    info = {"targets": 0, "goals": 0, "no_plan": 0, "uniform": 0, "off_map": 0, "reasons": {}, "p_true": [],
+            "p_uniform": []}
     for t_now in np.arange(2.0, seconds, 1.0):
         for vid, arr in sorted(tracks.items()):
             sel = arr[arr[:, 0] <= t_now + 1e-9]
@@ -80,6 +93,10 @@ def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float
             cpus.append(cpu + 1e3 * t_goals)
             for s in STAGES:
                 stages[s].append(res.timing_ms[s] + (1e3 * t_goals if s == "goals" else 0.0))
+            true = _true_goal(arr[arr[:, 0] > t_now], goals)
+            if true is not None:
+                info["p_true"].append(float(res.probability[true]))
+                info["p_uniform"].append(1.0 / len(goals))
             info["targets"] += 1
             info["goals"] += len(goals)
             info["no_plan"] += len(res.reasons)
@@ -125,6 +142,9 @@ def main() -> None:
               f"{np.percentile(totals, 95):7.2f} {np.median(info['cpu']):7.2f} {np.percentile(info['cpu'], 95):7.2f}  "
               f"{med}   {info['no_plan']}, {info['uniform']}"
               + (f" (off map: {info['off_map']})" if info["off_map"] else ""))
+        if info["p_true"]:
+            print(f"    true-goal probability: mean {np.mean(info['p_true']):.3f} over {len(info['p_true'])} "
+                  f"targets whose goal is known (uniform: {np.mean(info['p_uniform']):.3f})")
         if args.reasons:
             for why, n in sorted(info["reasons"].items(), key=lambda kv: -kv[1]):
                 print(f"    {n:5d}  {why}")
