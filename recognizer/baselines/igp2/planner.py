@@ -19,15 +19,24 @@ Macro actions (the OGRIT paper's set: IGP2's without Stop):
   lane only, so the 10 m rule would strand every vehicle on an inner lane.
 
 Search (as the reference): best-first on f = duration of the unsmoothed target-velocity
-trajectory so far + distance to the goal / MAX_SPEED, at most
-``max_expansions`` (100) pops; the goal test is on pop (the path passed within the goal
-radius); the path is cut at its first point inside the goal. Differences, all
-documented: ties are broken by insertion order (the reference adds U(0, 1e-6) noise),
-children whose lane cannot reach the goal's lane (reverse lane-graph search, cached)
-are pruned (and children off a ``corridor`` of lanes when the caller gives one), a
-lane change straight back is not offered, and a (lane, position) already reached
-faster is not expanded again (the reference prunes loops geometrically); the vehicle-length margin of the lane-change
-rule is dropped (SUMO splits roads into short edges).
+trajectory so far + distance to the goal / MAX_SPEED, at most ``max_expansions`` (100)
+pops; the goal test is on pop (the path passed within the goal radius); the path is
+cut at its first point inside the goal; when the goal lies ahead on the current lane
+only Continue (to the goal) is offered. Differences, all documented:
+
+- the distance in the heuristic is the larger of the straight-line distance (the
+  reference's) and the distance along the lane graph; both are lower bounds of the
+  remaining path, so the optimum is the same, found in far fewer pops;
+- ties are broken by insertion order (the reference adds U(0, 1e-6) noise);
+- children whose lane cannot reach the goal's lane (reverse lane-graph search, cached)
+  are pruned (and children off a ``corridor`` of lanes when the caller gives one), a
+  lane change straight back is not offered, and a (lane, position) already reached
+  faster is not expanded again (the reference prunes loops geometrically);
+- the vehicle-length margin of the lane-change rule is dropped (SUMO splits roads
+  into short edges);
+- the paper's give-way lane-angle threshold (pi/6) and turn-target threshold (1 m)
+  choose OpenDRIVE lanes and connectors by geometry; the SUMO lane graph names every
+  connection, so Exit enumerates them directly.
 """
 
 from __future__ import annotations
