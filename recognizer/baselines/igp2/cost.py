@@ -15,7 +15,8 @@ is <= VELOCITY_STOP (1 m/s, the reference's experiments). Curvature is
 det(g', g'') / |g'|^3 with derivatives by point index.
 
 Limits are the reference's inD maxima, except velocity, which is the speed limit (as
-in its experiments; here the highest speed limit on the goal's lane path). Weights
+in its experiments, the recording's; here the highest speed limit of the map's car
+lanes, ``InversePlanner.speed_limit``). Weights
 (``WEIGHTS``): ``ind`` heading 1000 only, ``round`` time 0.01, acceleration 0.01,
 heading 10, angular velocity 0.01 (the reference's dataset configs); ``opendd`` has no
 config in the reference: its scenarios are roundabouts, so it uses ``round``'s;

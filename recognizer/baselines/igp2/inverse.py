@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 import time
+import weakref
 from collections import OrderedDict
 from collections.abc import Hashable, Sequence
 from dataclasses import dataclass, field
@@ -155,9 +156,13 @@ class InversePlanner:
             raise IGP2Error(f"max_expansions must be >= 1, got {max_expansions!r}")
         self.road_map, self.dataset, self.beta = road_map, dataset, float(beta)
         self.goal_radius, self.a_max = float(goal_radius), float(a_max)
+        self.speed_limit = max((road_map.lane(i).speed for i in road_map.lane_ids if road_map.lane(i).allows_cars),
+                               default=13.89)
         self.planner = Planner(road_map, switch_length=SWITCH_LENGTH[dataset], max_expansions=int(max_expansions))
         self._first_cache: OrderedDict = OrderedDict()
         self._gap_cache: OrderedDict = OrderedDict()
+        self._lanes_memo: OrderedDict = OrderedDict()
+        self._terms_memo: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
     # ------------------------------------------------------------------ planning
     def plan(self, state: tuple[float, float, float, float], goal: Goal,
@@ -169,7 +174,7 @@ class InversePlanner:
         t0 = time.perf_counter()
         target = Target((goal.x, goal.y), goal.lane_path[-1], self.goal_radius)
         reach = reaching_lanes(rm, target.lane)
-        lanes = [ln for ln in start_lanes(rm, *state[:3]) if ln in reach]
+        lanes = [ln for ln in self._start_lanes(state) if ln in reach]
         timing["goals"] += time.perf_counter() - t0
         if not lanes:
             return None, None, "no lane at the state leads to the goal"
@@ -186,6 +191,25 @@ class InversePlanner:
         traj = Trajectory.from_path(plan.xy, v)
         timing["smoothing"] += time.perf_counter() - t2
         return traj, plan, ""
+
+    def _start_lanes(self, state) -> list[str]:
+        key = tuple(state[:3])
+        hit = self._lanes_memo.get(key)
+        if hit is None:
+            hit = self._lanes_memo[key] = start_lanes(self.road_map, *key)
+            if len(self._lanes_memo) > 256:
+                self._lanes_memo.popitem(last=False)
+        return hit
+
+    def _opt_terms(self, opt: Trajectory, goal: Goal, v_lim: float) -> tuple[int, dict]:
+        """Goal index and cost terms of an optimal trajectory (memoised while it is cached)."""
+        hit = self._terms_memo.get(opt)
+        if hit is None or hit[0] != (goal.x, goal.y, v_lim):
+            i = goal_index(opt.xy, goal.point, self.goal_radius)
+            end = len(opt) - 1 if i is None else i
+            hit = ((goal.x, goal.y, v_lim), end, cost_terms(opt, end, v_lim))
+            self._terms_memo[opt] = hit
+        return hit[1], hit[2]
 
     def _first_plan(self, key, state, first_time: float, goal: Goal, timing: dict):
         ck = None if key is None else (key, goal.x, goal.y, goal.lane_path[-1], first_time, state)
@@ -267,15 +291,13 @@ class InversePlanner:
             current = observed
             row["actions"] = ()
         t0 = time.perf_counter()
-        v_lim = max(self.road_map.lane(ln).speed for ln in goal.lane_path)
-        i_opt = goal_index(opt.xy, goal.point, self.goal_radius)
+        v_lim = self.speed_limit
+        e_opt, t_opt = self._opt_terms(opt, goal, v_lim)
         i_cur = goal_index(current.xy, goal.point, self.goal_radius)
-        t_opt = cost_terms(opt, len(opt) - 1 if i_opt is None else i_opt, v_lim)
-        t_cur = cost_terms(current, len(current) - 1 if i_cur is None else i_cur, v_lim)
+        e_cur = len(current) - 1 if i_cur is None else i_cur
+        t_cur = cost_terms(current, e_cur, v_lim)
         c_opt, c_cur = total_cost(t_opt, self.weights), total_cost(t_cur, self.weights)
         if self.reward == "resampled":
-            e_opt = len(opt) - 1 if i_opt is None else i_opt
-            e_cur = len(current) - 1 if i_cur is None else i_cur
             d = resampled_difference(opt, e_opt, current, e_cur, v_lim)
             row["t_diff"] = d
             delta = -total_cost(d, self.weights)
