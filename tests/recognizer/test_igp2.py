@@ -10,7 +10,7 @@ import pytest
 from ogrit_sim.paths import networks_dir
 from recognizer.baselines.igp2 import IGP2Error, InversePlanner, ObservedTrajectory, explain
 from recognizer.baselines.igp2.planner import Planner
-from recognizer.goals import generate_goals
+from recognizer.goals import Goal, generate_goals
 from recognizer.map import RoadMap
 
 # e2_0: the south-east arm towards junction j3 (50 m, 13.89 m/s); goals u-turn, exit-right, straight-on.
@@ -148,25 +148,29 @@ def test_first_state_plans_are_cached_per_target(heck, monkeypatch):
     assert len(calls) - before == 2 * len(goals)
 
 
+def behind(m, s_values):
+    """Goals on e2_0 behind a vehicle driving on it from s = 5 m (e2_0 starts at the map's edge)."""
+    return [Goal(*m.point_at("e2_0", s), "straight-on", ("e2_0",)) for s in s_values]
+
+
 def test_no_reachable_goal_is_uniform_not_nan(heck):
     tr = track(heck, "e2_0", 5, 30, 10.0)
-    other = track(heck, "e1_0", 5, 30, 10.0)
-    goals = [g for g in goals_at(heck, other)]  # goals of another arm: unreachable from e2_0
+    goals = behind(heck, (0.5, 1.5))
     res = InversePlanner(heck).infer(tr, goals)
     assert res.uniform_fallback
     np.testing.assert_allclose(res.probability, 1 / len(goals))
-    assert set(res.reasons) == set(range(len(goals)))
+    assert set(res.reasons) == {0, 1} and all("no plan" in r for r in res.reasons.values())
     assert np.all(res.likelihood == 0) and np.all(np.isinf(res.optimal_cost))
     assert "likelihood 0" in explain(res, 0)
 
 
 def test_some_goals_unreachable_get_zero(heck):
     tr = track(heck, "e2_0", 5, 30, 10.0)
-    goals = goals_at(heck, tr) + goals_at(heck, track(heck, "e1_0", 5, 30, 10.0))
+    goals = goals_at(heck, tr) + behind(heck, (0.5,))
     res = InversePlanner(heck, dataset="round").infer(tr, goals)
     assert not res.uniform_fallback
-    assert set(res.reasons) == set(range(3, len(goals)))
-    assert np.all(res.probability[3:] == 0) and res.probability[:3].sum() == pytest.approx(1.0)
+    assert set(res.reasons) == {3}
+    assert res.probability[3] == 0 and res.probability[:3].sum() == pytest.approx(1.0)
 
 
 def test_goal_reached_at_the_first_state_is_rejected(heck):

@@ -21,10 +21,13 @@ Choices (the OGRIT paper's description of its IGP2 baseline wins over the refere
 - a goal is reached within ``goal_radius`` = 2 m (the reference's experiments); a goal
   already reached at the first observed position gets likelihood 0, as in the
   reference; a goal without a plan from either state gets likelihood 0 and a reason;
+- a plan ends on the goal's exit lane (its last lane at a dead end), through any
+  connection: goals at one exit road are merged by the goal generator, which keeps
+  the lane path of the nearest of overlapping junction lanes;
 - the start lane of a plan is the nearest car lane within 3 m and pi/4 of the state's
-  heading that can reach the goal's last lane; a plan depends only on that state and
-  the goal's point and last lane (the goal's lane path from the current lane is not
-  needed), so it is cached under those;
+  heading that can reach that lane; a plan depends only on that state and the goal's
+  point and end lane (not on its lane path from the current lane), so it is cached
+  under those;
 - the posterior is computed in log space (softmax of beta * Delta + log prior), so it
   is exact where the reference's clip of L to [1e-305, 1e305] would tie goals; the
   reported ``likelihood`` is that clipped exp(beta * Delta) (0 without a plan);
@@ -172,7 +175,7 @@ class InversePlanner:
         timing = timing if timing is not None else {s: 0.0 for s in STAGES}
         rm = self.road_map
         t0 = time.perf_counter()
-        target = Target((goal.x, goal.y), goal.lane_path[-1], self.goal_radius)
+        target = Target((goal.x, goal.y), goal.exit_lane or goal.lane_path[-1], self.goal_radius)
         reach = reaching_lanes(rm, target.lane)
         lanes = [ln for ln in self._start_lanes(state) if ln in reach]
         timing["goals"] += time.perf_counter() - t0
@@ -212,7 +215,7 @@ class InversePlanner:
         return hit[1], hit[2]
 
     def _first_plan(self, key, state, first_time: float, goal: Goal, timing: dict):
-        ck = None if key is None else (key, goal.x, goal.y, goal.lane_path[-1], first_time, state)
+        ck = None if key is None else (key, goal.x, goal.y, goal.exit_lane or goal.lane_path[-1], first_time, state)
         if ck is not None and ck in self._first_cache:
             self._first_cache.move_to_end(ck)
             return self._first_cache[ck]
