@@ -4,8 +4,10 @@ Macro actions (the OGRIT paper's set: IGP2's without Stop):
 
 - **Continue**: FollowLane along the current lane and on through every junction the
   lane passes without a choice (exactly one driving successor over a non-yielding
-  link, e.g. SUMO's geometry nodes); on a roundabout ring, the move that stays on the
-  ring. Ends at the goal when the goal lies on that stretch.
+  link, e.g. SUMO's geometry nodes), up to the start of the next lane with a
+  neighbour (where a lane change becomes possible, as at the start of an OpenDRIVE
+  road); on a roundabout ring, the move that stays on the ring. Ends at the goal when
+  the goal lies on that stretch.
 - **Exit**: at a lane whose end offers a choice of connections (or a single yielding
   one), one action per connection: FollowLane to GIVE_WAY_DISTANCE (15 m) before the
   junction, GiveWay (no traffic to wait for: curvature speed on a straight connection,
@@ -165,20 +167,30 @@ def _passable(road_map: RoadMap, lane_id: str) -> str | None:
     return succ[0] if road_map.link_state(lane_id, succ[0]) not in MINOR_STATES else None
 
 
-def continue_chain(road_map: RoadMap, lane_id: str) -> tuple[str, ...]:
-    """``lane_id`` and the lanes a Continue passes into without a choice (cached)."""
+def _has_car_neighbour(road_map: RoadMap, lane_id: str) -> bool:
+    return any(n is not None and road_map.lane(n).allows_cars
+               for n in (road_map.left_neighbour(lane_id), road_map.right_neighbour(lane_id)))
+
+
+def continue_chain(road_map: RoadMap, lane_id: str) -> tuple[tuple[str, ...], str | None]:
+    """``lane_id`` and the lanes a Continue passes into without a choice, and the normal
+    lane with a neighbour (where a lane change becomes possible) at whose start the
+    Continue stops instead, or None (cached)."""
     cache = road_map.memo("igp2_chain")
     hit = cache.get(lane_id)
     if hit is None:
-        chain = [lane_id]
+        chain, stop_at = [lane_id], None
         nxt = _passable(road_map, lane_id)
         while nxt is not None and nxt not in chain and len(chain) < MAX_CHAIN:
+            if not road_map.lane(nxt).is_internal and _has_car_neighbour(road_map, nxt):
+                stop_at = nxt
+                break
             chain.append(nxt)
             nxt = _passable(road_map, nxt)
         while len(chain) > 1 and road_map.lane(chain[-1]).is_internal and _passable(road_map, chain[-1]) is None \
                 and not _successors(road_map, chain[-1]):
             chain.pop()  # never end a Continue inside a junction with nowhere to go
-        hit = cache[lane_id] = tuple(chain)
+        hit = cache[lane_id] = (tuple(chain), stop_at)
     return hit
 
 
@@ -282,14 +294,14 @@ class Planner:
             return [("Exit", [turn_segment(rm, via, node.speed, node.s, node.lateral)], nxt, 0.0)
                     for via, nxt in junction_paths(rm, node.lane) if nxt in reach or reach.intersection(via)]
         out = []
-        chain = continue_chain(rm, node.lane)
+        chain, stop_at = continue_chain(rm, node.lane)
         succ = _successors(rm, node.lane)
-        if len(chain) > 1 or not succ:
+        if len(chain) > 1 or not succ or stop_at is not None:
             if len(chain) > 1 or lane.length - node.s > 0.5:
                 seg = follow_lane_segment(rm, chain, node.s, None, node.lateral, "FollowLane")
-                end = chain[-1]
-                if len(seg.xy) > 1 and reach.intersection(chain):
-                    out.append(("Continue", [seg], end, rm.lane(end).length))
+                end, end_s = (stop_at, 0.0) if stop_at is not None else (chain[-1], rm.lane(chain[-1]).length)
+                if len(seg.xy) > 1 and (reach.intersection(chain) or end in reach):
+                    out.append(("Continue", [seg], end, end_s))
         else:
             for first in succ:
                 for via, nxt in junction_paths(rm, first):
