@@ -113,7 +113,8 @@ def smoother_us(n: int = 400, calls: int = 2000) -> float:
     from recognizer.baselines.igp2.smoothing import smooth_velocity
 
     rng = np.random.default_rng(0)
-    ds, v_ref = np.full(n - 1, 0.25), np.clip(10 - 7 * np.abs(np.sin(np.arange(n) / 60)), 3, 10) + rng.uniform(0, 0.1, n)
+    ds = np.full(n - 1, 0.25)
+    v_ref = np.clip(10 - 7 * np.abs(np.sin(np.arange(n) / 60)), 3, 10) + rng.uniform(0, 0.1, n)
     t0 = time.perf_counter()
     for _ in range(calls):
         smooth_velocity(ds, v_ref, 8.0)

@@ -81,18 +81,25 @@ class LaneSamples:
     def between(self, s0: float, s1: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Sample indices k, points xy and curvature speeds from ``s0`` to ``s1`` [m]: the
         samples strictly inside plus both ends (interpolated; k of an end = its segment)."""
-        s0, s1 = max(0.0, s0), min(self.length, s1)
         m = len(self.s)
+        s0, s1 = max(0.0, s0), min(self.length, s1)
+        if s0 <= 1e-6 and s1 >= self.length - 1e-6:  # the whole lane (the common case)
+            return np.arange(m), self.xy, self.v_curv
         a = int(np.searchsorted(self.s, s0 + 1e-6, side="left"))
-        b = int(np.searchsorted(self.s, s1 - 1e-6, side="right"))
         if s1 <= s0 + 1e-6:
-            ends, idx = [s0], np.array([min(a, m - 1)])
-        else:
-            ends, idx = [s0, s1], np.concatenate([[max(a - 1, 0)], np.arange(a, b), [min(b, m - 1)]])
-        e = np.asarray(ends)
-        exy = np.stack([np.interp(e, self.s, self.xy[:, 0]), np.interp(e, self.s, self.xy[:, 1])], axis=1)
-        xy = np.vstack([exy[:1], self.xy[a:b], exy[1:]]) if len(ends) == 2 else exy
+            k = min(a, m - 1)
+            return np.array([k]), self._point(s0, max(a - 1, 0))[None, :], self.v_curv[[k]]
+        b = int(np.searchsorted(self.s, s1 - 1e-6, side="right"))
+        idx = np.concatenate([[max(a - 1, 0)], np.arange(a, b), [min(b, m - 1)]])
+        xy = np.vstack([self._point(s0, max(a - 1, 0)), self.xy[a:b], self._point(s1, max(b - 1, 0))])
         return idx, xy, self.v_curv[idx]
+
+    def _point(self, s: float, k: int) -> np.ndarray:
+        """The point at ``s`` [m] on the segment from sample k to k + 1."""
+        k = min(k, len(self.s) - 2)
+        w = (s - self.s[k]) / max(self.s[k + 1] - self.s[k], 1e-12)
+        w = min(max(w, 0.0), 1.0)
+        return self.xy[k] + w * (self.xy[k + 1] - self.xy[k])
 
     def tangent_at(self, s: float) -> np.ndarray:
         k = int(np.clip(np.searchsorted(self.s, s) - 1, 0, len(self.s) - 2))
