@@ -26,7 +26,7 @@ from recognizer.models.registry import register_model
 from recognizer.samples import Samples
 
 DATASETS = ("ind", "round", "opendd", "default")
-REWARDS = ("difference", "resampled")
+REWARDS = ("resampled", "difference")
 
 
 @register_model("igp2")
@@ -36,9 +36,13 @@ class IGP2(GoalRecognitionModel):
     Args:
         dataset: cost weights and lane-change lengths of this dataset kind (None: the scenario's).
         beta: likelihood temperature (the paper: 1).
-        reward: ``"difference"``: Delta = R(observed + optimal from now) - R(optimal from the first
-            state), the IGP2 and OGRIT papers' formula (default); ``"resampled"``: the reference
-            code's dataset experiments (a resampled trajectory difference, always <= 0).
+        reward: ``"resampled"`` (default): the reference code's dataset experiments, the code the
+            OGRIT paper ran for its IGP2 baseline ("the cost difference between the two plans"):
+            Delta = -(weighted resampled difference between the observed + optimal-from-now
+            trajectory and the optimal one from the first state), always <= 0; ``"difference"``:
+            the IGP2 paper's plain Delta = R(observed + optimal from now) - R(optimal from the first
+            state), which turns positive when a vehicle drives faster than the plan's target
+            speeds and then favours goals it is not driving towards (see the tests).
         goal_radius: a goal is reached within this distance [m] (2, as the reference's experiments).
         max_expansions: A* pops per search (100).
         a_max: acceleration limit of the velocity smoothing [m/s^2] (5).
@@ -48,7 +52,7 @@ class IGP2(GoalRecognitionModel):
     supports = frozenset({"explain"})
     needs_context = True
 
-    def __init__(self, *, dataset: str | None = None, beta: float = 1.0, reward: str = "difference",
+    def __init__(self, *, dataset: str | None = None, beta: float = 1.0, reward: str = "resampled",
                  goal_radius: float = 2.0, max_expansions: int = 100, a_max: float = 5.0,
                  priors: Mapping[str, Sequence[float]] | None = None):
         super().__init__(priors=priors)
@@ -98,6 +102,9 @@ class IGP2(GoalRecognitionModel):
 
         road_map, scenario = context.maps[scenario_name]
         tr = info.track
+        if not len(tr) or not np.any(tr.visible):
+            raise ModelError(f"igp2: the query of {info.query.target!r} seen by {info.query.ego!r} at "
+                             f"t={info.query.time} s has no visible observation in its context")
         track = ObservedTrajectory(tr.times, tr.x, tr.y, tr.heading, np.abs(tr.speed), tr.visible)
         key = (scenario_name, recording, info.query.ego, info.query.target)
         return self._planner(road_map, scenario).infer(track, info.query.goals, cache_key=key)
