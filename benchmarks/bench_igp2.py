@@ -53,7 +53,7 @@ def _true_goal(future: np.ndarray, goals) -> int | None:
 
 
 def run(name: str, seconds: float, seed: int, occlude: bool) -> tuple[list[float], dict[str, list[float]], dict]:
-    from ogrit_sim.scenario import load_scenario
+    from recognizer.scenario import load_scenario
 
     sc = load_scenario(name)
     m = RoadMap.from_scenario(sc)

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from ogrit_sim.paths import networks_dir
+from recognizer.paths import networks_dir
 from recognizer.baselines.igp2 import IGP2Error, InversePlanner, ObservedTrajectory, explain
 from recognizer.baselines.igp2.planner import Planner
 from recognizer.goals import Goal, generate_goals

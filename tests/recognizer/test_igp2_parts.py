@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from ogrit_sim.paths import networks_dir
+from recognizer.paths import networks_dir
 from recognizer.baselines.igp2.cost import cost_terms, resampled_difference
 from recognizer.baselines.igp2.maneuvers import MAX_SPEED, MIN_SPEED, curvature_speed, hermite
 from recognizer.baselines.igp2.planner import NoPlan, Planner, Target
