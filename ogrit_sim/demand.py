@@ -36,6 +36,8 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from recognizer.atomic import write_text
+from recognizer.graph import shortest_path
+from recognizer.netfile import read_net
 from recognizer.scenario import DemandConfig, Scenario, load_scenario
 
 BOUNDARY_TOLERANCE = 12.0  # [m] a dead-end node this close to the network's hull is an entry/exit
@@ -70,13 +72,8 @@ class VehicleSpec:
 
 # --------------------------------------------------------------------------- network analysis
 
-@functools.lru_cache(maxsize=16)
 def _read_net(path: str, mtime: float):
-    import sumolib
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")  # "rtree not available" is harmless here
-        return sumolib.net.readNet(path, withInternal=False)
+    return read_net(path, internal=False)
 
 
 def load_net(scenario: Scenario):
@@ -251,29 +248,11 @@ def entry_weights(scenario: Scenario) -> dict[str, float]:
 
 def _path_avoiding(net, a, b, avoid: set[str]) -> list | None:
     """Shortest edge path from edge ``a`` to edge ``b`` that uses none of the edges in ``avoid``."""
-    import heapq
+    def steps(e):
+        return [(n, e.getLength()) for n in e.getOutgoing()
+                if n.getID() not in avoid and n.allows("passenger")]
 
-    best = {a.getID(): 0.0}
-    prev: dict[str, object] = {}
-    heap = [(0.0, a.getID(), a)]
-    while heap:
-        d, eid, e = heapq.heappop(heap)
-        if e is b:
-            path = [e]
-            while path[-1].getID() in prev:
-                path.append(prev[path[-1].getID()])
-            return path[::-1]
-        if d > best.get(eid, math.inf):
-            continue
-        for nxt in e.getOutgoing():
-            nid = nxt.getID()
-            if nid in avoid or not nxt.allows("passenger"):
-                continue
-            nd = d + e.getLength()
-            if nd < best.get(nid, math.inf):
-                best[nid], prev[nid] = nd, e
-                heapq.heappush(heap, (nd, nid, nxt))
-    return None
+    return shortest_path(a, b, steps)
 
 
 def _add_slip_roads(net, scenario: Scenario, found: dict[str, dict[tuple[str, ...], list]],

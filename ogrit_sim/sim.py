@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import contextlib
 import itertools
-import math
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
@@ -40,6 +39,7 @@ import numpy as np
 
 from recognizer.scenario import Scenario, load_scenario
 from ogrit_sim.sumo_home import sumo_binary
+from recognizer.angles import wrap_to_pi
 from recognizer.frame import Frame
 
 DEFAULT_STEP_LENGTH = 0.04  # [s]: one frame of inD/rounD (25 Hz)
@@ -63,19 +63,13 @@ class SimulationError(RuntimeError):
 
 # --------------------------------------------------------------------------- conversions
 
-def wrap_angle(a: Any) -> Any:
-    """Wrap angle(s) [rad] to (-pi, pi]."""
-    w = math.pi - np.mod(math.pi - np.asarray(a, dtype=float), 2 * math.pi)
-    return float(w) if np.ndim(w) == 0 else w
-
-
 def from_sumo_pose(x_front: Any, y_front: Any, angle_deg: Any, length: Any) -> tuple[Any, Any, Any]:
     """SUMO front bumper [m] and navigational angle [deg] -> box centre [m] and heading [rad].
 
     heading = pi/2 - radians(angle) wrapped to (-pi, pi];
     centre = front - (length/2) * (cos heading, sin heading). Works on scalars or arrays.
     """
-    h = wrap_angle(np.pi / 2 - np.radians(angle_deg))
+    h = wrap_to_pi(np.pi / 2 - np.radians(angle_deg))
     half = np.asarray(length, dtype=float) / 2
     x = np.asarray(x_front, dtype=float) - half * np.cos(h)
     y = np.asarray(y_front, dtype=float) - half * np.sin(h)
@@ -458,7 +452,7 @@ class Simulation:
             half = 0.5 * num[5]
             x = num[0] - half * np.sin(rad) - self._offset[0]  # cos(heading) = sin(angle)
             y = num[1] - half * np.cos(rad) - self._offset[1]  # sin(heading) = cos(angle)
-            h = wrap_angle(np.pi / 2 - rad)
+            h = wrap_to_pi(np.pi / 2 - rad)
             parts = [np.array(ids, dtype=object), x, y, h, num[3], num[4], num[5], num[6],
                      np.array(cls, dtype=object), np.array(lanes, dtype=object)]
         else:
@@ -483,7 +477,7 @@ class Simulation:
         if prev is None or not len(ids) or not t > prev[0]:
             return np.zeros(len(ids))
         h0 = np.fromiter((prev[1].get(v, np.nan) for v in ids), float, len(ids))
-        rate = wrap_angle(heading - h0) / (t - prev[0])
+        rate = wrap_to_pi(heading - h0) / (t - prev[0])
         return np.where(np.isnan(h0), 0.0, speed * np.nan_to_num(rate))
 
     # ------------------------------------------------------------------ ego helpers
@@ -529,5 +523,5 @@ def _parked_arrays(scenario: Scenario) -> list[np.ndarray] | None:
     n = len(pv)
     f = lambda attr: np.array([float(getattr(p, attr)) for p in pv])  # noqa: E731
     obj = lambda vals: np.array(vals, dtype=object)  # noqa: E731
-    return [obj([f"parked_{i}" for i in range(n)]), f("x"), f("y"), wrap_angle(f("heading")),
+    return [obj([f"parked_{i}" for i in range(n)]), f("x"), f("y"), wrap_to_pi(f("heading")),
             np.zeros(n), np.zeros(n), f("length"), f("width"), obj(["parked"] * n), obj([""] * n)]

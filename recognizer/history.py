@@ -27,6 +27,7 @@ from typing import Iterator
 
 import numpy as np
 
+from recognizer.angles import wrap_to_pi
 from recognizer.frame import Frame
 
 _NUM = ("time", "x", "y", "heading", "speed", "acceleration", "length", "width")
@@ -34,10 +35,6 @@ _STR = ("cls", "lane")
 _TIME_TOL = 1e-6  # [s] two times this close are the same frame
 
 
-def _wrap(a: float) -> float:
-    """Angle in (-pi, pi] [rad]."""
-    w = (a + np.pi) % (2 * np.pi) - np.pi
-    return float(np.pi if w == -np.pi else w)
 
 
 class HistoryError(LookupError):
@@ -271,10 +268,10 @@ class History:
             return None
         h0 = float(self._num["heading"][rows[k] - self._base])
         if abs(times[k] - t) <= _TIME_TOL:
-            return _wrap(h0)
+            return wrap_to_pi(h0)
         h1 = float(self._num["heading"][rows[k + 1] - self._base])
         w = (t - times[k]) / (times[k + 1] - times[k])
-        return _wrap(h0 + w * _wrap(h1 - h0))
+        return wrap_to_pi(h0 + w * wrap_to_pi(h1 - h0))
 
     def first_state(self, vid: str) -> VehicleState:
         """The first state of ``vid`` ever observed (kept even when older than ``max_age``)."""

@@ -27,10 +27,14 @@ from pathlib import Path
 
 import numpy as np
 
+from recognizer.angles import angle_diff  # noqa: F401  (re-exported: recognizer.map.angle_diff)
+from recognizer.errors import OgritSimError
+from recognizer.graph import shortest_path
+from recognizer.netfile import NetworkFileError, read_net
 from recognizer.map_index import (SegmentIndex, ShapeData, heading_along, point_along, project_point,
                                   project_polyline, simplified)
 
-class MapError(ValueError):
+class MapError(OgritSimError, ValueError):
     """A network file is missing or corrupt, a lane id is unknown, or a point is off the network."""
 
 
@@ -96,14 +100,10 @@ def _junction_of_internal(edge_id: str) -> str:
 
 
 def _read_net(path: Path):
-    import sumolib
-
-    if not path.exists():
-        raise MapError(f"{path}: network file does not exist")
     try:
-        return sumolib.net.readNet(str(path), withInternal=True)
-    except Exception as e:  # sumolib raises xml.sax / ValueError / KeyError on bad files
-        raise MapError(f"{path}: not a readable SUMO network: {type(e).__name__}: {e}") from None
+        return read_net(path, internal=True)
+    except NetworkFileError as e:
+        raise MapError(str(e)) from None
 
 
 class RoadMap:
@@ -322,30 +322,15 @@ class RoadMap:
                       lane_change_cost: float = 5.0) -> list[str] | None:
         """Cheapest lane sequence from ``start`` to ``goal`` (cost = lane length [m];
         a lane change costs ``lane_change_cost`` [m]), or None when unreachable."""
-        import heapq
-
         self.lane(start), self.lane(goal)
-        best = {start: 0.0}
-        prev: dict[str, str] = {}
-        heap = [(0.0, start)]
-        while heap:
-            d, cur = heapq.heappop(heap)
-            if cur == goal:
-                path = [cur]
-                while path[-1] in prev:
-                    path.append(prev[path[-1]])
-                return path[::-1]
-            if d > best.get(cur, math.inf):
-                continue
-            steps = [(n, self._lanes[cur].length) for n in self._succ.get(cur, ())]
+
+        def steps(cur: str):
+            out = [(n, self._lanes[cur].length) for n in self._succ.get(cur, ())]
             if lane_changes:
-                steps += [(n, lane_change_cost) for n in (self.left_neighbour(cur), self.right_neighbour(cur)) if n]
-            for n, w in steps:
-                if d + w < best.get(n, math.inf):
-                    best[n] = d + w
-                    prev[n] = cur
-                    heapq.heappush(heap, (d + w, n))
-        return None
+                out += [(n, lane_change_cost) for n in (self.left_neighbour(cur), self.right_neighbour(cur)) if n]
+            return out
+
+        return shortest_path(start, goal, steps)
 
     # ------------------------------------------------------------------ right of way
     def link_state(self, from_lane: str, via_lane: str) -> str:
@@ -494,12 +479,6 @@ def _shape_data(m: RoadMap, lane_id: str) -> ShapeData:
 @lru_cache(maxsize=32)
 def _cached_map(path: str, mtime_ns: int) -> RoadMap:
     return RoadMap(_read_net(Path(path)), path)
-
-
-def angle_diff(a, b):
-    """Signed difference ``b - a`` wrapped to (-pi, pi] [rad] (numpy-friendly)."""
-    d = (np.asarray(b, dtype=float) - np.asarray(a, dtype=float) + np.pi) % (2 * np.pi) - np.pi
-    return np.where(d == -np.pi, np.pi, d) if np.ndim(d) else (math.pi if d == -math.pi else float(d))
 
 
 __all__ = ["RoadMap", "Lane", "Connection", "MapError", "angle_diff", "MINOR_STATES"]

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from recognizer.angles import angle_diff
+
 @dataclass(frozen=True, eq=False)
 class ShapeData:
     """Pre-computed segments of one polyline: starts ``a`` (k, 2), unit directions
@@ -165,7 +167,7 @@ class SegmentIndex:
         pi_, seg, dist = pi_[near], seg[near], dist[near]
         err = np.zeros_like(dist)
         if heading is not None:
-            err = np.abs((self.heading[seg] - heading[pi_] + np.pi) % (2 * np.pi) - np.pi)
+            err = np.abs(angle_diff(heading[pi_], self.heading[seg]))
         lane = self.lane[seg]
         key = pi_.astype(np.int64) * (int(self.lane.max()) + 1) + lane
         order = np.lexsort((err, dist, key))               # best segment of each (point, lane) first

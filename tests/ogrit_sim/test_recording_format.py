@@ -174,7 +174,8 @@ def test_numbering_keep_and_count(heck):
 
 def test_simulation_frames_carry_speed_times_yaw_rate():
     pytest.importorskip("libsumo")
-    from ogrit_sim.sim import Simulation, wrap_angle
+    from ogrit_sim.sim import Simulation
+    from recognizer.angles import wrap_to_pi as wrap_angle
 
     sc = load_scenario("heckstrasse")
     with Simulation(sc, seed=3, demand=40.0) as sim:

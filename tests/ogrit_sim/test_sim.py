@@ -11,7 +11,8 @@ import pytest
 
 from recognizer.scenario import ParkedVehicle, ScenarioError, load_scenario
 from ogrit_sim.sim import (Simulation, SimulationError, from_sumo_pose, net_offset, sumo_command,
-                           to_sumo_pose, vclass_to_cls, wrap_angle)
+                           to_sumo_pose, vclass_to_cls)
+from recognizer.angles import wrap_to_pi as wrap_angle
 
 # --------------------------------------------------------------------------- pure conversions
 

@@ -11,7 +11,7 @@ from model_testdata import cells, make_samples
 
 from ogrit_sim.cli import main
 from recognizer.explain import describe_condition
-from recognizer.models import (GoalRecognitionModel, ModelError, ModelFileError, NotFittedError, available_models,
+from recognizer.models import (GoalRecognitionModel, ModelError, ModelFileError, available_models,
                                load_model, make_model, normalise_groups)
 from recognizer.models.grit import GRIT
 from recognizer.models.ogrit import OGRIT, OGRITOracle
