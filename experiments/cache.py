@@ -27,6 +27,7 @@ from typing import Any, Callable, Mapping, Protocol, Sequence
 
 from recognizer.atomic import write_json
 from recognizer.samples import Samples, SamplesError
+from recognizer.errors import OgritSimError
 
 # Source files whose contents define the extracted samples; their hash is part of
 # every cache key (missing files are skipped, so the key also changes when they land).
@@ -38,7 +39,7 @@ _CODE_FILES = (
 )
 
 
-class CacheError(RuntimeError):
+class CacheError(OgritSimError, RuntimeError):
     """A cache entry cannot be written or a job failed (names the scenario/recording)."""
 
 

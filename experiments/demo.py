@@ -20,6 +20,7 @@ from typing import Any
 
 from experiments.dataset import Traffic
 from experiments.extract import ExtractionConfig
+from experiments.registry import register_experiment
 from experiments.runners import DEFAULT_MODELS, WITHIN_SCENARIOS, RunConfig, run_within
 
 DEMO_DURATION = 300.0  # [s] of traffic per recording
@@ -50,3 +51,17 @@ def run_demo(out: str | Path = "ogrit-demo", *, n_jobs: int = 2, seed: int = 0, 
     res = run_within(cfg)
     res["seconds"] = time.perf_counter() - t0
     return res
+
+
+@register_experiment("demo", help="the main job: simulate, extract, train, evaluate and report in minutes",
+                     description="Simulate the four default scenarios, extract samples, train OGRIT, GRIT and "
+                                 "OGRIT-Oracle, evaluate and write metrics.json per scenario, the figure and "
+                                 "report.md. Resumable: rerun to continue after an interruption.",
+                     flags=("out", "jobs", "seed", "executor", "quiet"), defaults={"out": "ogrit-demo"},
+                     command=True)
+def run(args) -> dict[str, Any]:
+    """``ogrit-sim demo``: :func:`run_demo` with the flags' output folder, jobs and seed."""
+    from experiments.runners import command_line
+
+    res = run_demo(args.out, n_jobs=args.jobs, seed=args.seed, progress=not args.quiet, command=command_line())
+    return {**res, "footer": f"{res['seconds']:.0f} s; report: {Path(args.out) / 'report.md'}"}

@@ -32,9 +32,10 @@ from experiments.labels import TrueGoal, collect_tracks, true_goals
 from recognizer.frame import TARGET_CLASSES, Frame
 from recognizer.samples import COLUMNS, Samples
 from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES
+from recognizer.errors import OgritSimError
 
 
-class ExtractionError(ValueError):
+class ExtractionError(OgritSimError, ValueError):
     """The frame stream cannot be turned into samples (names the recording and the problem)."""
 
 

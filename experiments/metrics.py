@@ -35,13 +35,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from recognizer.samples import Samples
+from recognizer.errors import OgritSimError
 
 METRIC_NAMES = ("true_goal_prob", "accuracy", "entropy", "norm_entropy", "cross_entropy")
 N_BINS = 11  # fractions 0.0, 0.1, ..., 1.0
 CE_CLIP = 1e-12
 
 
-class MetricsError(ValueError):
+class MetricsError(OgritSimError, ValueError):
     """Predictions do not fit the samples table (wrong length, NaN, negative, ...)."""
 
 

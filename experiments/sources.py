@@ -22,9 +22,10 @@ from pathlib import Path
 from typing import Any, Iterator
 
 from recognizer.frame import Frame
+from recognizer.errors import OgritSimError
 
 
-class SourceError(ValueError):
+class SourceError(OgritSimError, ValueError):
     """A recording cannot be found or opened (names the scenario, recording and place)."""
 
 

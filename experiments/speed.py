@@ -21,6 +21,7 @@ import numpy as np
 
 from recognizer.atomic import write_json
 from experiments.extract import sample_frame_indices
+from experiments.registry import register_experiment
 from experiments.report import text_table
 
 SPEED_EGOS = 3  # egos per second whose inference is timed
@@ -118,6 +119,15 @@ def run_speed(cfg) -> dict[str, Any]:
              ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())] for n, m in doc["models"].items()]
     return {"document": doc, "table": text_table(["model", "median ms", "p95 ms", "targets", "breakdown (median ms)"],
                                                  rows)}
+
+
+@register_experiment("speed", help="inference time per target vehicle of each model (speed.json)",
+                     description="Time the online recognizer per target vehicle for every model of --models "
+                                 "(trained by within, trained first if missing); writes speed.json.")
+def run(args) -> dict[str, Any]:
+    from experiments.registry import run_config
+
+    return run_speed(run_config(args))
 
 
 def _ms(v) -> str:

@@ -22,13 +22,14 @@ import numpy as np
 
 from experiments.metrics import query_metrics, scenario_metrics
 from recognizer.samples import Samples
+from recognizer.errors import OgritSimError
 
 OGRIT_GRID = (1e-3, 3e-4, 1e-4)
 GRIT_GRID = (1e-2, 3e-3, 1e-3, 3e-4, 1e-4)
 PAPER_LAMBDA = 1e-4
 
 
-class TrainingError(ValueError):
+class TrainingError(OgritSimError, ValueError):
     """Training cannot run (no training samples for a model, unknown model, ...)."""
 
 

@@ -2,15 +2,22 @@
 
 Each group of subcommands lives in a module of :mod:`ogrit_sim.commands` that defines
 ``register(subparsers)``; a subcommand's handler takes the parsed arguments and
-returns an exit code. Errors that are the user's (bad file, unknown scenario, ...)
-are printed in one line and give exit code 2, never a traceback.
+returns an exit code. The experiments' subcommands come from the experiment registry
+(:mod:`experiments.registry`). Errors that are the user's are printed in one line,
+``ogrit-sim COMMAND: error: MESSAGE``, in ONE place (:func:`main`), never a traceback:
+a bad flag (argparse, exit 2), any :class:`recognizer.errors.OgritSimError` (bad
+file, unknown scenario or model, ...; exit ``exit_code``, 2), a missing input file
+and an output path the OS refuses. ``OGRIT_SIM_DEBUG=1`` re-raises them with the traceback.
 """
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+
+from recognizer.errors import OgritSimError, UserError
 
 COMMAND_MODULES = (
     "ogrit_sim.commands.scenarios",   # scenarios list
@@ -18,18 +25,26 @@ COMMAND_MODULES = (
     "ogrit_sim.commands.mapcmd",      # map, goals
     "ogrit_sim.commands.simcmd",      # simulate, replay
     "ogrit_sim.commands.modelcmd",    # train, explain, draw-tree, verify
-    "ogrit_sim.commands.experiment",  # experiment, demo
+    "ogrit_sim.commands.experiment",  # experiment NAME (from the registry), demo
 )
 
+# OS errors about a path the user gave (the message names the path)
+_PATH_ERRORS = (FileNotFoundError, PermissionError, IsADirectoryError, NotADirectoryError, FileExistsError)
 
-class UserError(Exception):
-    """An error caused by the user's input; printed without a traceback."""
+__all__ = ["main", "build_parser", "UserError", "COMMAND_MODULES"]
+
+
+class Parser(argparse.ArgumentParser):
+    """An argparse parser whose usage errors are one line: ``PROG: error: MESSAGE (see PROG --help)``."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
     from ogrit_sim import __version__
 
-    parser = argparse.ArgumentParser(prog="ogrit-sim", description=__doc__.splitlines()[0])
+    parser = Parser(prog="ogrit-sim", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"ogrit-sim {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:
@@ -43,39 +58,39 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def _user_errors() -> tuple[type[BaseException], ...]:
-    errs: list[type[BaseException]] = [UserError, FileNotFoundError]
-    from recognizer.scenario import ScenarioError
-    from ogrit_sim.sumo_home import SumoNotFoundError
-    from recognizer.samples import SamplesError
-
-    errs += [ScenarioError, SumoNotFoundError, SamplesError]
-    for modname, cls in (("recognizer.model", "ModelFileError"), ("ogrit_sim.recordings", "RecordingError"),
-                         ("recognizer.map", "MapError")):
-        try:
-            errs.append(getattr(importlib.import_module(modname), cls))
-        except (ImportError, AttributeError):
-            pass
-    return tuple(errs)
+def error_line(command: str | None, e: BaseException) -> str:
+    """The one line printed for a user's error ``e`` of ``ogrit-sim COMMAND``."""
+    if isinstance(e, OSError) and not isinstance(e, OgritSimError) and e.filename is not None \
+            and e.strerror and str(e.filename) not in e.strerror:
+        msg = f"{e.filename}: {e.strerror}"
+    else:
+        msg = str(e) or type(e).__name__
+    msg = "; ".join(line.strip() for line in msg.splitlines() if line.strip())  # one line
+    prog = f"ogrit-sim {command}" if command else "ogrit-sim"
+    return f"{prog}: error: {msg}"
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run ``ogrit-sim`` with ``argv`` (default ``sys.argv[1:]``); returns the exit code."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # --help, --version, or a usage error (already printed)
+        return e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
     if not getattr(args, "handler", None):
         parser.print_help()
         return 0
     try:
         return int(args.handler(args) or 0)
-    except _user_errors() as e:
-        print(f"ogrit-sim {args.command}: error: {e}", file=sys.stderr)
-        return 2
+    except (OgritSimError, *_PATH_ERRORS) as e:
+        if os.environ.get("OGRIT_SIM_DEBUG"):
+            raise
+        print(error_line(args.command, e), file=sys.stderr)
+        return int(getattr(e, "exit_code", 2))
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:  # the reader went away (e.g. `ogrit-sim ... | head`): not an error
-        import os
-
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
 

@@ -37,12 +37,13 @@ import numpy as np
 
 from recognizer.atomic import write_text
 from recognizer.scenario import DemandConfig, Scenario, load_scenario
+from recognizer.errors import OgritSimError
 
 BOUNDARY_TOLERANCE = 12.0  # [m] a dead-end node this close to the network's hull is an entry/exit
 GOAL_EDGE_RADIUS = 5.0  # [m] search radius for the edge of a goal point
 
 
-class DemandError(ValueError):
+class DemandError(OgritSimError, ValueError):
     """The demand of a scenario cannot be built (no entries, no routes, bad parameters)."""
 
 

@@ -29,6 +29,7 @@ import numpy as np
 
 from recognizer.atomic import atomic_path
 from ogrit_sim.sumo_home import sumo_binary
+from recognizer.errors import OgritSimError
 
 #: netconvert options used for every scenario network.
 BUILD_OPTIONS: tuple[str, ...] = (
@@ -52,7 +53,7 @@ IMPORT_OPTIONS: tuple[str, ...] = (
 _UNKNOWN_ROAD = re.compile(r"(?:incoming road|to-edge|from-edge|outgoing road) '([^']+)' is not known")
 
 
-class NetworkBuildError(RuntimeError):
+class NetworkBuildError(OgritSimError, RuntimeError):
     """A network source is missing or malformed, or netconvert failed on it."""
 
 

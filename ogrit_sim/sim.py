@@ -41,6 +41,7 @@ import numpy as np
 from recognizer.scenario import Scenario, load_scenario
 from ogrit_sim.sumo_home import sumo_binary
 from recognizer.frame import Frame
+from recognizer.errors import OgritSimError
 
 DEFAULT_STEP_LENGTH = 0.04  # [s]: one frame of inD/rounD (25 Hz)
 DEFAULT_LATERAL_RESOLUTION = 0.8  # [m] sublane width when lateral variation is wanted
@@ -57,7 +58,7 @@ _VCLASS_TO_CLS = {"truck": "truck_bus", "trailer": "truck_bus", "bus": "truck_bu
 _running_libsumo: "Simulation | None" = None  # libsumo: one simulation per process
 
 
-class SimulationError(RuntimeError):
+class SimulationError(OgritSimError, RuntimeError):
     """The simulation cannot be started, is not running, or a request to it is invalid."""
 
 

@@ -10,9 +10,10 @@ import functools
 import os
 import shutil
 from pathlib import Path
+from recognizer.errors import OgritSimError
 
 
-class SumoNotFoundError(RuntimeError):
+class SumoNotFoundError(OgritSimError, RuntimeError):
     """Raised when no SUMO installation can be found."""
 
 

@@ -75,6 +75,7 @@ from recognizer.history import History, HistoryError, VehicleState
 from recognizer.lanegeom import LaneGeometry, Scene, build_scene
 from recognizer.map import MapError, RoadMap, angle_diff
 from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
+from recognizer.errors import OgritSimError
 
 AHEAD_EPS = 1e-4          # [m] a vehicle in front must be at least this far ahead
 ONCOMING_RANGE = 100.0    # [m]
@@ -91,7 +92,7 @@ _COL = {f: i for i, f in enumerate(BASE_FEATURES)}
 _ICOL = {f: i for i, f in enumerate(INDICATOR_FEATURES)}
 
 
-class FeatureError(ValueError):
+class FeatureError(OgritSimError, ValueError):
     """Features cannot be computed: unknown target, no state at that time, target off its path."""
 
 

@@ -28,6 +28,7 @@ from typing import Iterator
 import numpy as np
 
 from recognizer.frame import Frame
+from recognizer.errors import OgritSimError
 
 _NUM = ("time", "x", "y", "heading", "speed", "acceleration", "length", "width")
 _STR = ("cls", "lane")
@@ -40,7 +41,7 @@ def _wrap(a: float) -> float:
     return float(np.pi if w == -np.pi else w)
 
 
-class HistoryError(LookupError):
+class HistoryError(OgritSimError, LookupError):
     """A vehicle or time is not in the history, or frames arrive out of order."""
 
 

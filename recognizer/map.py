@@ -29,8 +29,9 @@ import numpy as np
 
 from recognizer.map_index import (SegmentIndex, ShapeData, heading_along, point_along, project_point,
                                   project_polyline, simplified)
+from recognizer.errors import OgritSimError
 
-class MapError(ValueError):
+class MapError(OgritSimError, ValueError):
     """A network file is missing or corrupt, a lane id is unknown, or a point is off the network."""
 
 

@@ -41,6 +41,7 @@ from recognizer.explain import INDICATOR_MEANING, describe_condition, describe_p
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, NEVER_MISSING, POSSIBLY_MISSING
 from recognizer.tree import OcclusionAwareTree
+from recognizer.errors import OgritSimError
 
 FILE_FORMAT = "ogrit-sim-model"
 FILE_VERSION = 1
@@ -52,7 +53,7 @@ GRIT_CCP_ALPHA: Mapping[str, float] = {
 GRIT_DEFAULT_CCP_ALPHA = 0.001
 
 
-class ModelError(ValueError):
+class ModelError(OgritSimError, ValueError):
     """A model is misused: unknown name or parameter, not fitted, bad priors or row."""
 
 

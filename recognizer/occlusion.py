@@ -43,11 +43,12 @@ import shapely
 
 from recognizer.shadows import (ARC_N, Shadows, box_edges, boxes_contain_origin, boxes_occluded, edge_intervals,
                                 edges_covered, outside_intervals, shadow_pairs, shadow_region)
+from recognizer.errors import OgritSimError
 
 OCCLUSION_RADIUS = 100.0  # [m] the ego sees nothing farther than this
 
 
-class OcclusionError(ValueError):
+class OcclusionError(OgritSimError, ValueError):
     """Bad input to the occlusion detector (malformed polygon, corners of the wrong shape, ...)."""
 
 

@@ -41,13 +41,14 @@ from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES
+from recognizer.errors import OgritSimError
 
 STAGES = ("goals", "occlusions", "features", "trees")
 VISIBILITY_MEMORY = 5.0  # [s] of per-(ego, target) visibility kept
 _TOL = 1e-6
 
 
-class RecognizerError(ValueError):
+class RecognizerError(OgritSimError, ValueError):
     """The recognizer is misused: no frame observed yet, or the ego is not in the newest frame."""
 
 

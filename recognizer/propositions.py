@@ -20,11 +20,12 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 from recognizer.schema import ALL_FEATURES, FEATURE_KIND, GOAL_TYPES
+from recognizer.errors import OgritSimError
 
 CLAIMS = ("probability_geq", "likelihood_geq", "entropy_not_lower")
 SITUATIONS = ("t1", "t2")
 
-class PropositionError(ValueError):
+class PropositionError(OgritSimError, ValueError):
     """A proposition (dict, JSON or TOML file) is malformed: names the key and the problem."""
 
 

@@ -35,6 +35,7 @@ import numpy as np
 
 from recognizer.atomic import atomic_path
 from recognizer.schema import ALL_FEATURES
+from recognizer.errors import OgritSimError
 
 META_COLUMNS: dict[str, str] = {
     "sample_id": "int64",
@@ -53,7 +54,7 @@ META_COLUMNS: dict[str, str] = {
 COLUMNS: dict[str, str] = {**META_COLUMNS, **{f: "float64" for f in ALL_FEATURES}}
 
 
-class SamplesError(ValueError):
+class SamplesError(OgritSimError, ValueError):
     """A samples table is malformed (missing column, NaN where not allowed, ...)."""
 
 

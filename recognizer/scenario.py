@@ -19,6 +19,7 @@ import sys
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any, Mapping
+from recognizer.errors import OgritSimError
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -31,7 +32,7 @@ from recognizer.schema import GOAL_TYPES  # noqa: F401  (re-exported: recognizer
 DATASET_KINDS = ("ind", "round", "opendd")
 
 
-class ScenarioError(ValueError):
+class ScenarioError(OgritSimError, ValueError):
     """A scenario file is missing, unknown or malformed."""
 
 

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING, Any, Mapping, Sequence
 import numpy as np
 
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
+from recognizer.errors import OgritSimError
 
 if TYPE_CHECKING:  # pragma: no cover
     from recognizer.tree import OcclusionAwareTree
@@ -29,7 +30,7 @@ ARRAYS_INT = ("children_left", "children_right", "feature", "n_node_samples", "n
 ARRAYS_FLOAT = ("threshold", "value", "impurity", "weighted_n_node_samples", "weighted_n_node_goal")
 
 
-class TreeError(ValueError):
+class TreeError(OgritSimError, ValueError):
     """Bad input to the tree learner (shapes, NaN, labels, params) or a corrupt tree dict."""
 
 

@@ -1,26 +1,30 @@
-"""``ogrit-sim map NAME --out PNG`` and ``ogrit-sim goals SCENARIO --x X --y Y --heading-deg H [--json]``."""
+"""``ogrit-sim map NAME --out PNG`` and ``ogrit-sim goals SCENARIO --x X --y Y --heading-deg H [--json]``.
+
+``--json`` prints the goals as one JSON list on stdout; ``--json-out PATH`` writes it to a file.
+"""
 
 from __future__ import annotations
 
-import json
 import math
-from pathlib import Path
+
+from ogrit_sim.commands.args import add_json_options, emit_json, finite_float, out_file, positive_int
 
 
 def register(sub) -> None:
     p = sub.add_parser("map", help="draw a scenario's network, goals and buildings to a PNG")
     p.add_argument("name", metavar="NAME", help="scenario name or .toml file, or a .net.xml network")
-    p.add_argument("--out", required=True, type=Path, help="output PNG file")
-    p.add_argument("--dpi", type=int, default=150)
+    p.add_argument("--out", required=True, type=out_file, metavar="PNG", help="output PNG file")
+    p.add_argument("--dpi", type=positive_int, default=150, help="resolution [dots per inch] (default 150)")
     p.set_defaults(handler=_map)
 
     g = sub.add_parser("goals", help="print the goals generated for a vehicle at a pose")
     g.add_argument("scenario", metavar="SCENARIO", help="scenario name or .toml file")
-    g.add_argument("--x", type=float, required=True, help="position x [m] (scenario frame)")
-    g.add_argument("--y", type=float, required=True, help="position y [m] (scenario frame)")
-    g.add_argument("--heading-deg", type=float, required=True, help="heading [deg], counter-clockwise from +x")
-    g.add_argument("--max-depth", type=int, default=None, help="search depth in lanes")
-    g.add_argument("--json", action="store_true", help="print a JSON list")
+    g.add_argument("--x", type=finite_float, required=True, help="position x [m] (scenario frame)")
+    g.add_argument("--y", type=finite_float, required=True, help="position y [m] (scenario frame)")
+    g.add_argument("--heading-deg", type=finite_float, required=True,
+                   help="heading [deg], counter-clockwise from +x")
+    g.add_argument("--max-depth", type=positive_int, default=None, help="search depth in lanes")
+    add_json_options(g, "the goals (a list of {x, y, type, lane_path, scenario_goal, path_length, exit_number})")
     g.set_defaults(handler=_goals)
 
 
@@ -59,8 +63,10 @@ def _goals(args) -> int:
     goals = generate_goals(road_map, args.x, args.y, math.radians(args.heading_deg), scenario=scenario,
                            max_depth=args.max_depth or DEFAULT_MAX_DEPTH)
     rows = goals_as_dicts(goals)
+    import json
+
+    emit_json(args, rows, json.dumps(rows))
     if args.json:
-        print(json.dumps(rows))
         return 0
     print(f"{'#':>2} {'x':>9} {'y':>9} {'type':<16} {'scenario':>8} {'path [m]':>9}  lanes")
     for i, r in enumerate(rows):

@@ -14,8 +14,9 @@ import importlib
 import sys
 import time
 import warnings
-from pathlib import Path
 from typing import Iterable, Iterator
+
+from ogrit_sim.commands.args import finite_positive_float, out_dir, seed_int
 
 
 def register(sub) -> None:
@@ -23,10 +24,12 @@ def register(sub) -> None:
                        description="Simulate the scenario's traffic demand in SUMO and write one recording "
                                    "in the scenario's dataset format (inD/rounD CSV, openDD SQLite).")
     p.add_argument("scenario", metavar="SCENARIO", help="scenario name (heckstrasse, rdb1, ...) or .toml file")
-    p.add_argument("--duration", type=float, required=True, metavar="S", help="simulated time [s]")
-    p.add_argument("--seed", type=int, required=True, metavar="N", help="seed of the demand and of SUMO")
-    p.add_argument("--out", type=Path, required=True, metavar="DIR", help="output folder")
-    p.add_argument("--rate", type=float, default=None, metavar="VEH_PER_H",
+    p.add_argument("--duration", type=finite_positive_float, required=True, metavar="S",
+                   help="simulated time [s] (> 0)")
+    p.add_argument("--seed", type=seed_int, required=True, metavar="N",
+                   help="seed of the demand and of SUMO (0 <= N < 2**31)")
+    p.add_argument("--out", type=out_dir, required=True, metavar="DIR", help="output folder")
+    p.add_argument("--rate", type=finite_positive_float, default=None, metavar="VEH_PER_H",
                    help="insertion rate [veh/h] summed over all entries (default: the scenario's)")
     p.add_argument("--recording-id", default=None, metavar="ID",
                    help="recording id (inD/rounD file prefix, openDD table name; default 90 + seed %% 10, "
@@ -79,16 +82,11 @@ class _Progress:
 
 
 def _simulate(args: argparse.Namespace) -> int:
-    from ogrit_sim.cli import UserError
     from ogrit_sim.recordings import OPENDD_FRAME_PERIOD, Recording, write_recording
     from recognizer.scenario import load_scenario
     from ogrit_sim.sim import Simulation
 
     sc = load_scenario(args.scenario)
-    if not args.duration > 0:
-        raise UserError(f"--duration must be positive, got {args.duration}")
-    if args.rate is not None and not args.rate >= 0:
-        raise UserError(f"--rate must be >= 0 veh/h, got {args.rate}")
     step = OPENDD_FRAME_PERIOD if sc.dataset == "opendd" else 1.0 / sc.frame.frame_rate
     rid = args.recording_id or default_recording_id(sc.dataset, args.seed)
     rate = sc.demand.insertion_rate if args.rate is None else args.rate

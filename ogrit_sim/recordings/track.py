@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from recognizer.errors import OgritSimError
 
 TRACK_CLASSES = ("car", "truck_bus", "bicycle", "pedestrian")
 VEHICLE_TRACK_CLASSES = ("car", "truck_bus")
@@ -32,7 +33,7 @@ TRACK_ARRAYS = ("frame", "x", "y", "heading", "vx", "vy", "ax", "ay",
                 "lon_velocity", "lat_velocity", "lon_acceleration", "lat_acceleration")
 
 
-class RecordingError(ValueError):
+class RecordingError(OgritSimError, ValueError):
     """A recording file is malformed or does not belong to the scenario (names file and row)."""
 
 

@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from recognizer.atomic import write_text
+from ogrit_sim.commands.args import add_json_options, emit_json, finite_positive_float, seed_int
 
 
 def register_replay(sub) -> argparse.ArgumentParser:
@@ -23,7 +22,7 @@ def register_replay(sub) -> argparse.ArgumentParser:
     g.add_argument("--vru-as-obstacles", dest="vru", action="store_const", const="obstacles",
                    help="replay pedestrians and bicycles as obstacles (default)")
     p.set_defaults(vru="obstacles")
-    p.add_argument("--duration", type=float, default=None, metavar="S", help="replay at most S seconds")
+    p.add_argument("--duration", type=finite_positive_float, default=None, metavar="S", help="replay at most S seconds")
     p.add_argument("--keep-route", type=int, choices=(1, 2), default=2,
                    help="moveToXY keepRoute: 2 exact position (default), 1 mapped onto the track's route")
     p.add_argument("--sumo-driven", type=int, action="append", default=[], metavar="TRACK_ID",
@@ -31,10 +30,10 @@ def register_replay(sub) -> argparse.ArgumentParser:
     p.add_argument("--ego", type=float, nargs=4, metavar=("X0", "Y0", "X1", "Y1"), default=None,
                    help="add an extra SUMO-driven vehicle 'ego' from (X0, Y0) to (X1, Y1) [m]")
     p.add_argument("--ego-depart", type=float, default=0.0, metavar="S", help="ego insertion time [s]")
-    p.add_argument("--seed", type=int, default=0, help="SUMO seed")
+    p.add_argument("--seed", type=seed_int, default=0, help="SUMO seed (0 <= N < 2**31)")
     p.add_argument("--gui", action="store_true", help="show sumo-gui (TraCI)")
     p.add_argument("--no-lane-check", action="store_true", help="skip the lane comparison (faster)")
-    p.add_argument("--json", type=Path, default=None, metavar="FILE", help="also write the report as JSON")
+    add_json_options(p, "the report")
     p.set_defaults(handler=_replay)
     return p
 
@@ -53,7 +52,7 @@ def _replay(args) -> int:
     report = replay(scenario, rec, vru=args.vru, keep_route=args.keep_route, duration=args.duration,
                     sumo_driven=args.sumo_driven, ego=ego, seed=args.seed, gui=args.gui,
                     check_lanes=not args.no_lane_check)
-    print(report.format())
-    if args.json is not None:
-        write_text(args.json, report.to_json() + "\n")
+    if not args.json:  # --json: stdout is the JSON report alone
+        print(report.format())
+    emit_json(args, None, report.to_json())
     return 0

@@ -1,0 +1,198 @@
+"""The experiment registry: one module per experiment, registered by one decorator.
+
+An experiment is a module of the :mod:`experiments` package that registers its
+``run`` function::
+
+    # experiments/stress.py
+    from experiments.registry import register_experiment
+
+    def add_arguments(parser):            # optional: the experiment's own flags
+        parser.add_argument("--levels", type=int, default=5, help="occlusion levels")
+
+    @register_experiment("stress", help="recognition as occlusion grows", arguments=add_arguments)
+    def run(args):
+        from experiments.registry import run_config   # heavy imports inside run(): the CLI starts fast
+        cfg = run_config(args)                         # the RunConfig of the shared flags
+        ...                                            # write OUT/stress.json (recognizer.atomic)
+        return {"table": "...", "checks": ["PASS ..."], "footer": "results in OUT"}
+
+That is all: ``ogrit-sim experiment stress --out DIR --levels 3`` exists. The contract:
+
+* **Discovery.** :func:`experiments` imports every module of ``experiments/`` whose
+  source contains ``@register_experiment(``; keep the module's top-level imports light
+  (standard library, :mod:`experiments.registry`, :mod:`ogrit_sim.commands.args`).
+  A module whose third-party dependency is missing is left out (``ogrit-sim experiment``
+  says which); any other import error is a bug and propagates.
+* **Shared flags** (:data:`SHARED_FLAGS`, defined once in :mod:`ogrit_sim.commands.experiment`):
+  ``--out --jobs --seed --executor --quiet --traffic --recordings --replay --duration
+  --warmup --rate --max-recordings --max-egos --models --scenarios``. An experiment takes
+  all of them (default) or the subset ``flags=...`` names; ``defaults={"out": "dir"}``
+  makes a flag optional with that default. Its own flags come from ``arguments(parser)``;
+  they must not reuse a shared flag's name.
+* **run(args)** gets the parsed :class:`argparse.Namespace` (attribute names are the
+  flags' with ``_``: ``args.out``, ``args.max_egos``, ``args.command_line``). It returns
+  a dict: ``"table"`` (the console table, printed), optional ``"checks"`` (lines
+  printed after it) and ``"footer"`` (the last line, default ``results in OUT``).
+  Bad input raises a subclass of :class:`recognizer.errors.OgritSimError` (one-line
+  error, exit code 2); results are written atomically under ``args.out``.
+* ``command=True`` also makes ``ogrit-sim NAME`` a top-level command (``demo``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+SHARED_FLAGS = ("out", "jobs", "seed", "executor", "quiet", "traffic", "recordings", "replay", "duration",
+                "warmup", "rate", "max_recordings", "max_egos", "models", "scenarios")
+"""The flags defined once for every experiment (names as in ``args``)."""
+
+MARKER = "@register_experiment("
+
+
+@dataclass(frozen=True)
+class Experiment:
+    """One registered experiment: its name, ``run(args) -> summary dict`` and its flags."""
+
+    name: str
+    run: Callable[[argparse.Namespace], Mapping[str, Any]]
+    help: str = ""
+    description: str | None = None
+    arguments: Callable[[argparse.ArgumentParser], None] | None = None
+    flags: tuple[str, ...] = SHARED_FLAGS
+    defaults: Mapping[str, Any] = field(default_factory=dict)
+    command: bool = False
+    module: str = ""
+
+
+_REGISTRY: dict[str, Experiment] = {}
+_SKIPPED: dict[str, str] = {}  # module -> missing dependency
+_discovered = False
+
+
+def register_experiment(name: str, *, help: str = "", description: str | None = None,
+                        arguments: Callable[[argparse.ArgumentParser], None] | None = None,
+                        flags: tuple[str, ...] = SHARED_FLAGS, defaults: Mapping[str, Any] | None = None,
+                        command: bool = False):
+    """Decorator registering ``run(args)`` as the experiment ``name`` (see the module docstring).
+
+    Registering the same function twice is harmless (a module imported again); another
+    function under a taken name is a bug and raises ``ValueError``.
+    """
+    unknown = sorted(set(flags) - set(SHARED_FLAGS)) + sorted(set(defaults or {}) - set(flags))
+    if unknown:
+        raise ValueError(f"experiment {name!r}: unknown shared flag(s) {', '.join(unknown)}; "
+                         f"known: {', '.join(SHARED_FLAGS)}")
+
+    def deco(run: Callable) -> Callable:
+        exp = Experiment(name, run, help, description, arguments, tuple(flags), dict(defaults or {}), command,
+                         run.__module__)
+        old = _REGISTRY.get(name)
+        if old is not None and (old.module, old.run.__qualname__) != (exp.module, run.__qualname__):
+            raise ValueError(f"experiment {name!r} is registered twice: {old.module} and {exp.module}")
+        _REGISTRY[name] = exp
+        return run
+    return deco
+
+
+def _discover() -> None:
+    global _discovered
+    if _discovered:
+        return
+    import experiments
+
+    for info in sorted(pkgutil.iter_modules(experiments.__path__), key=lambda i: i.name):
+        path = Path(experiments.__path__[0]) / f"{info.name}.py"
+        if info.ispkg or not path.exists() or MARKER not in path.read_text(encoding="utf-8"):
+            continue
+        modname = f"experiments.{info.name}"
+        try:
+            importlib.import_module(modname)
+        except ModuleNotFoundError as e:
+            top = (e.name or "").split(".")[0]
+            if top in ("experiments", "ogrit_sim", "recognizer", ""):
+                raise
+            _SKIPPED[modname] = e.name or "?"
+    _discovered = True
+
+
+def experiments() -> dict[str, Experiment]:
+    """Every registered experiment by name (in registration order)."""
+    _discover()
+    return dict(_REGISTRY)
+
+
+def skipped() -> dict[str, str]:
+    """Experiment modules left out because a package is missing: module -> package."""
+    _discover()
+    return dict(_SKIPPED)
+
+
+def run_config(args: argparse.Namespace, **overrides: Any):
+    """The :class:`experiments.runners.RunConfig` the shared flags in ``args`` describe.
+
+    Flags an experiment does not take get the runner's defaults. Raises
+    :class:`recognizer.errors.UserError` for contradicting flags (``--replay`` without
+    ``--traffic recorded``, ...) and unknown model or scenario names.
+    """
+    from experiments.dataset import Traffic
+    from experiments.extract import ExtractionConfig
+    from experiments.runners import DEFAULT_MODELS, WITHIN_SCENARIOS, RunConfig, command_line
+
+    get = lambda name, default=None: getattr(args, name, default)  # noqa: E731
+    kind, recordings, replay = get("traffic", "simulated"), get("recordings"), get("replay", False)
+    _check_traffic(kind, recordings, replay)
+    seed = get("seed", 0)
+    default = Traffic()
+    traffic = Traffic(kind, str(recordings) if recordings else None, get("duration", default.duration),
+                      get("warmup", default.warmup), seed, get("rate"), replay=replay)
+    kw = dict(out=Path(args.out), traffic=traffic,
+              extraction=ExtractionConfig(max_egos_per_step=get("max_egos"), seed=seed),
+              n_jobs=get("jobs", 1), max_recordings=get("max_recordings"),
+              models=model_names(get("models")) if get("models") else DEFAULT_MODELS,
+              scenarios=scenario_names(get("scenarios")) if get("scenarios") else WITHIN_SCENARIOS,
+              progress=not get("quiet", False), command=command_line())
+    kw.update(overrides)
+    return RunConfig(**kw)
+
+
+def _check_traffic(kind: str, recordings, replay: bool) -> None:
+    from recognizer.errors import UserError
+
+    if recordings is not None and kind != "recorded":
+        raise UserError("--recordings needs --traffic recorded")
+    if recordings is not None and not Path(recordings).is_dir():
+        raise UserError(f"--recordings {recordings}: no such folder")
+    if replay and kind != "recorded":
+        raise UserError("--replay needs --traffic recorded")
+
+
+def model_names(text: str) -> tuple[str, ...]:
+    """``"ogrit,grit"`` -> ``("ogrit", "grit")``, each a known model (else :class:`UserError`)."""
+    from recognizer.errors import UserError
+    from recognizer.model import MODELS
+
+    names = tuple(m.strip() for m in text.split(",") if m.strip())
+    if not names:
+        raise UserError("--models: give at least one model name")
+    unknown = [m for m in names if m not in MODELS]
+    if unknown:
+        raise UserError(f"--models: unknown model(s) {', '.join(unknown)}; known: {', '.join(sorted(MODELS))}")
+    return names
+
+
+def scenario_names(text: str) -> tuple[str, ...]:
+    """``"heckstrasse,bendplatz"`` -> the names, each a loadable scenario (else ScenarioError)."""
+    from recognizer.errors import UserError
+    from recognizer.scenario import load_scenario
+
+    names = tuple(n.strip() for n in text.split(",") if n.strip())
+    if not names:
+        raise UserError("--scenarios: give at least one scenario name")
+    for n in names:
+        load_scenario(n)  # unknown name -> ScenarioError (exit code 2)
+    return names

@@ -1,0 +1,179 @@
+"""The command line's shared argument types and options, defined once.
+
+Every numeric flag and output path of ``ogrit-sim`` is checked while the command line
+is parsed, so a bad value gives the one line ``ogrit-sim COMMAND: error: argument
+--FLAG: ...`` and exit code 2 before anything runs or is written:
+
+* :func:`finite_float`, :func:`finite_positive_float`, :func:`finite_nonnegative_float`:
+  numbers; ``nan`` and ``inf`` are refused (``1e400`` is ``inf``);
+* :func:`positive_int`, :func:`nonnegative_int`;
+* :func:`seed_int`: ``0 <= seed < 2**31`` (SUMO's ``--seed`` is a 32-bit signed int);
+* :func:`out_dir`, :func:`out_file`: output paths whose nearest existing folder is a
+  writable folder, not a file where a folder is wanted or a folder where a file is;
+* :func:`add_json_options`, :func:`emit_json`: ``--json`` prints the JSON document to
+  stdout (nothing else goes there), ``--json-out PATH`` writes it atomically; the old
+  ``--json PATH`` still writes the file, with a deprecation warning on stderr.
+
+>>> finite_positive_float("2.5"), seed_int("7")
+(2.5, 7)
+>>> finite_positive_float("inf")
+Traceback (most recent call last):
+argparse.ArgumentTypeError: expected a finite number > 0, got 'inf'
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from pathlib import Path
+from typing import Any
+
+SEED_LIMIT = 2 ** 31
+"""Seeds are in ``[0, SEED_LIMIT)``: SUMO parses ``--seed`` as a signed 32-bit int."""
+
+
+def _number(text: str, what: str) -> float:
+    try:
+        x = float(text)
+    except (TypeError, ValueError):
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+    if not math.isfinite(x):
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+    return x
+
+
+def finite_float(text: str) -> float:
+    """A finite number (any sign)."""
+    return _number(text, "a finite number")
+
+
+def finite_positive_float(text: str) -> float:
+    """A finite number > 0 (durations [s], rates [veh/h], timeouts [s])."""
+    x = _number(text, "a finite number > 0")
+    if not x > 0:
+        raise argparse.ArgumentTypeError(f"expected a finite number > 0, got {text!r}")
+    return x
+
+
+def finite_nonnegative_float(text: str) -> float:
+    """A finite number >= 0 (warm-up [s], penalties)."""
+    x = _number(text, "a finite number >= 0")
+    if not x >= 0:
+        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
+    return x
+
+
+def _integer(text: str, what: str) -> int:
+    try:
+        return int(text)
+    except (TypeError, ValueError):
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+
+
+def positive_int(text: str) -> int:
+    """An integer >= 1 (jobs, counts, depths)."""
+    n = _integer(text, "an integer >= 1")
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}")
+    return n
+
+
+def nonnegative_int(text: str) -> int:
+    """An integer >= 0 (row numbers)."""
+    n = _integer(text, "an integer >= 0")
+    if n < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}")
+    return n
+
+
+def seed_int(text: str) -> int:
+    """A seed: an integer with ``0 <= seed < 2**31``."""
+    what = f"a seed, an integer 0 <= seed < 2**31 (= {SEED_LIMIT})"
+    n = _integer(text, what)
+    if not 0 <= n < SEED_LIMIT:
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+    return n
+
+
+def _writable_ancestor(path: Path) -> None:
+    """Raise unless the nearest existing folder of ``path`` is a folder we may write into."""
+    anc = path
+    while not anc.exists() and anc != anc.parent:
+        anc = anc.parent
+    if not anc.is_dir():
+        raise argparse.ArgumentTypeError(f"{path}: {anc} is a file, not a folder")
+    if not os.access(anc, os.W_OK | os.X_OK):
+        raise argparse.ArgumentTypeError(f"{path}: folder {anc} is not writable")
+
+
+def out_dir(text: str) -> Path:
+    """An output folder: absent (it is created) or an existing, writable folder."""
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise argparse.ArgumentTypeError(f"{path}: is a file, expected a folder")
+    _writable_ancestor(path)
+    return path
+
+
+def out_file(text: str) -> Path:
+    """An output file: not an existing folder, in a (possibly new) folder we may write into."""
+    if not str(text) or str(text).endswith(("/", os.sep)):
+        raise argparse.ArgumentTypeError(f"{text!r}: expected a file name, got a folder")
+    path = Path(text)
+    if path.is_dir():
+        raise argparse.ArgumentTypeError(f"{path}: is a folder, expected a file")
+    _writable_ancestor(path.parent if str(path.parent) else Path("."))
+    return path
+
+
+def usage_handler(parser: argparse.ArgumentParser):
+    """The handler of a command given without its action (``networks``): its help on stderr, exit code 2."""
+    def handler(args: argparse.Namespace) -> int:
+        parser.print_help(sys.stderr)
+        return 2
+    return handler
+
+
+# --------------------------------------------------------------------------- --json / --json-out
+
+STDOUT = "-"
+
+
+class _JsonFlag(argparse.Action):
+    """``--json``: JSON to stdout; ``--json PATH`` (deprecated): same as ``--json-out PATH``."""
+
+    def __call__(self, parser, namespace, value, option_string=None) -> None:
+        if value is None or value == STDOUT:
+            namespace.json = True
+            return
+        print(f"{parser.prog}: warning: '--json PATH' is deprecated (--json now prints the JSON to stdout); "
+              f"use '--json-out {value}'", file=sys.stderr)
+        try:
+            namespace.json_out = out_file(value)
+        except argparse.ArgumentTypeError as e:
+            raise argparse.ArgumentError(self, str(e)) from None
+
+
+def add_json_options(parser: argparse.ArgumentParser, what: str = "the results") -> None:
+    """Add ``--json`` (print ``what`` as JSON to stdout) and ``--json-out PATH`` (write it)."""
+    parser.add_argument("--json", nargs="?", action=_JsonFlag, default=False, const=STDOUT, metavar="",
+                        help=f"print {what} as JSON to stdout (and nothing else)")
+    parser.add_argument("--json-out", type=out_file, default=None, metavar="PATH",
+                        help=f"write {what} as JSON to PATH (atomically)")
+
+
+def emit_json(args: argparse.Namespace, doc: Any, text: str | None = None) -> None:
+    """Print ``doc`` to stdout if ``--json``, write it to ``--json-out`` if given.
+
+    ``text``: the JSON text to use instead of ``json.dumps(doc, indent=1)``.
+    """
+    text = json.dumps(doc, indent=1) if text is None else text
+    if getattr(args, "json", False):
+        print(text)
+    if getattr(args, "json_out", None) is not None:
+        from recognizer.atomic import write_text
+
+        write_text(args.json_out, text.rstrip("\n") + "\n")
