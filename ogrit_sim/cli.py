@@ -17,6 +17,7 @@ import importlib
 import os
 import sys
 
+from ogrit_sim.commands.args import Parser
 from recognizer.errors import OgritSimError, UserError
 
 COMMAND_MODULES = (
@@ -32,13 +33,6 @@ COMMAND_MODULES = (
 _PATH_ERRORS = (FileNotFoundError, PermissionError, IsADirectoryError, NotADirectoryError, FileExistsError)
 
 __all__ = ["main", "build_parser", "UserError", "COMMAND_MODULES"]
-
-
-class Parser(argparse.ArgumentParser):
-    """An argparse parser whose usage errors are one line: ``PROG: error: MESSAGE (see PROG --help)``."""
-
-    def error(self, message: str):
-        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
 def build_parser() -> argparse.ArgumentParser:

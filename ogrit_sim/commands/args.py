@@ -91,22 +91,22 @@ def nonnegative_int(text: str) -> int:
 
 def seed_int(text: str) -> int:
     """A seed: an integer with ``0 <= seed < 2**31``."""
-    what = f"a seed, an integer 0 <= seed < 2**31 (= {SEED_LIMIT})"
+    what = "a seed, an integer 0 <= N < 2**31"
     n = _integer(text, what)
     if not 0 <= n < SEED_LIMIT:
         raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
     return n
 
 
-def _writable_ancestor(path: Path) -> None:
-    """Raise unless the nearest existing folder of ``path`` is a folder we may write into."""
+def _writable_ancestor(path: Path, shown: Path) -> None:
+    """Raise (naming ``shown``) unless the nearest existing folder of ``path`` is a folder we may write into."""
     anc = path
     while not anc.exists() and anc != anc.parent:
         anc = anc.parent
     if not anc.is_dir():
-        raise argparse.ArgumentTypeError(f"{path}: {anc} is a file, not a folder")
+        raise argparse.ArgumentTypeError(f"{shown}: {anc} is a file, not a folder")
     if not os.access(anc, os.W_OK | os.X_OK):
-        raise argparse.ArgumentTypeError(f"{path}: folder {anc} is not writable")
+        raise argparse.ArgumentTypeError(f"{shown}: folder {anc} is not writable")
 
 
 def out_dir(text: str) -> Path:
@@ -114,7 +114,7 @@ def out_dir(text: str) -> Path:
     path = Path(text)
     if path.exists() and not path.is_dir():
         raise argparse.ArgumentTypeError(f"{path}: is a file, expected a folder")
-    _writable_ancestor(path)
+    _writable_ancestor(path, path)
     return path
 
 
@@ -125,7 +125,7 @@ def out_file(text: str) -> Path:
     path = Path(text)
     if path.is_dir():
         raise argparse.ArgumentTypeError(f"{path}: is a folder, expected a file")
-    _writable_ancestor(path.parent if str(path.parent) else Path("."))
+    _writable_ancestor(path.parent, path)
     return path
 
 
@@ -155,6 +155,35 @@ class _JsonFlag(argparse.Action):
             namespace.json_out = out_file(value)
         except argparse.ArgumentTypeError as e:
             raise argparse.ArgumentError(self, str(e)) from None
+
+
+class HelpFormatter(argparse.HelpFormatter):
+    """argparse's formatter, showing ``--json`` without its deprecated optional PATH."""
+
+    def _format_args(self, action, default_metavar):
+        if isinstance(action, _JsonFlag):
+            return ""
+        return super()._format_args(action, default_metavar)
+
+    def _format_action_invocation(self, action):
+        return super()._format_action_invocation(action).rstrip()
+
+    def _format_usage(self, usage, actions, groups, prefix):
+        return super()._format_usage(usage, actions, groups, prefix).replace("--json ]", "--json]")
+
+
+class Parser(argparse.ArgumentParser):
+    """The parser of ``ogrit-sim`` and of all its subcommands (argparse gives subparsers the parent's class).
+
+    Usage errors are one line, ``PROG: error: MESSAGE (see 'PROG --help')``, exit code 2.
+    """
+
+    def __init__(self, *args, **kwargs) -> None:
+        kwargs.setdefault("formatter_class", HelpFormatter)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
 
 
 def add_json_options(parser: argparse.ArgumentParser, what: str = "the results") -> None:
