@@ -106,7 +106,7 @@ def _discover() -> None:
     import experiments
 
     for info in sorted(pkgutil.iter_modules(experiments.__path__), key=lambda i: i.name):
-        path = Path(experiments.__path__[0]) / f"{info.name}.py"
+        path = Path(getattr(info.module_finder, "path", experiments.__path__[0])) / f"{info.name}.py"
         if info.ispkg or not path.exists() or MARKER not in path.read_text(encoding="utf-8"):
             continue
         modname = f"experiments.{info.name}"

@@ -52,15 +52,14 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def error_line(command: str | None, e: BaseException) -> str:
-    """The one line printed for a user's error ``e`` of ``ogrit-sim COMMAND``."""
+def error_line(prog: str, e: BaseException) -> str:
+    """The one line printed for a user's error ``e`` of the command ``prog`` (``ogrit-sim simulate``)."""
     if isinstance(e, OSError) and not isinstance(e, OgritSimError) and e.filename is not None \
             and e.strerror and str(e.filename) not in e.strerror:
         msg = f"{e.filename}: {e.strerror}"
     else:
         msg = str(e) or type(e).__name__
     msg = "; ".join(line.strip() for line in msg.splitlines() if line.strip())  # one line
-    prog = f"ogrit-sim {command}" if command else "ogrit-sim"
     return f"{prog}: error: {msg}"
 
 
@@ -79,7 +78,7 @@ def main(argv: list[str] | None = None) -> int:
     except (OgritSimError, *_PATH_ERRORS) as e:
         if os.environ.get("OGRIT_SIM_DEBUG"):
             raise
-        print(error_line(args.command, e), file=sys.stderr)
+        print(error_line(getattr(args, "prog", f"ogrit-sim {args.command}"), e), file=sys.stderr)
         return int(getattr(e, "exit_code", 2))
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
