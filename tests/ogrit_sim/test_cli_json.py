@@ -62,4 +62,5 @@ def test_replay_json_on_stdout(tmp_path, capsys):
     assert main(["replay", "heckstrasse", str(rec), "--duration", "2", "--drop-vru", "--json-out", str(out)]) == 0
     report = capsys.readouterr().out
     assert report.strip() and not report.lstrip().startswith("{")  # the human report, the JSON in the file
-    assert json.loads(out.read_text()) == doc
+    untimed = lambda d: {k: v for k, v in d.items() if "seconds" not in k and not k.startswith("us_")}  # noqa: E731
+    assert untimed(json.loads(out.read_text())) == untimed(doc)
