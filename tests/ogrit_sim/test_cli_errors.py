@@ -254,3 +254,11 @@ def test_bad_numbers_exit_2_with_one_line_and_write_nothing(case):
         assert text.count("\n") == 1 and text.startswith(f"ogrit-sim {name}: error: argument {flag}: "), text
         assert stdout.getvalue() == "" and caught == []
         assert list(Path(tmp).iterdir()) == []
+
+
+@pytest.mark.parametrize("module", ["recognizer.errors", "ogrit_sim.commands.args"])
+def test_docstring_examples(module):
+    import doctest
+
+    res = doctest.testmod(importlib.import_module(module))
+    assert res.attempted > 0 and res.failed == 0
