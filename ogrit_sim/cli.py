@@ -67,9 +67,13 @@ def main(argv: list[str] | None = None) -> int:
     """Run ``ogrit-sim`` with ``argv`` (default ``sys.argv[1:]``); returns the exit code."""
     parser = build_parser()
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
     except SystemExit as e:  # --help, --version, or a usage error (already printed)
         return e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
+    if extra:  # named by the subcommand that did not take them, not by `ogrit-sim`
+        prog = getattr(args, "prog", parser.prog)
+        print(f"{prog}: error: unrecognized arguments: {' '.join(extra)} (see '{prog} --help')", file=sys.stderr)
+        return 2
     if not getattr(args, "handler", None):
         parser.print_help()
         return 0

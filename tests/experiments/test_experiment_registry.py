@@ -81,7 +81,7 @@ def test_a_registered_experiment_becomes_a_subcommand(clean_registry, tmp_path, 
     out = capsys.readouterr().out
     assert out.splitlines()[1:] == ["| toy | 1 |", "PASS toy", "", f"results in {tmp_path / 'o'}"]
     assert main(["experiment", "toy", "--out", str(tmp_path), "--jobs", "2"]) == 2  # a flag it did not take
-    assert "unrecognized arguments: --jobs 2" in capsys.readouterr().err
+    assert capsys.readouterr().err.startswith("ogrit-sim experiment toy: error: unrecognized arguments: --jobs 2")
 
 
 def test_user_errors_of_an_experiment_are_one_line(clean_registry, tmp_path, capsys):
