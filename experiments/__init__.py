@@ -9,7 +9,9 @@ Modules: :mod:`~experiments.labels` (true goals, fractions), :mod:`~experiments.
 sources), :mod:`~experiments.cache` (resumable per-recording cache and process pool),
 :mod:`~experiments.dataset` (jobs per split), :mod:`~experiments.training` (grid
 searches), :mod:`~experiments.metrics`, :mod:`~experiments.plots`,
-:mod:`~experiments.report`, :mod:`~experiments.runners`, :mod:`~experiments.speed`,
+:mod:`~experiments.report`, :mod:`~experiments.runners`; the experiments, one module each,
+registered in :mod:`~experiments.registry`: :mod:`~experiments.within`,
+:mod:`~experiments.cross_dataset`, :mod:`~experiments.speed`, :mod:`~experiments.verify`,
 :mod:`~experiments.demo`.
 """
 

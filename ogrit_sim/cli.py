@@ -56,7 +56,7 @@ def error_line(prog: str, e: BaseException) -> str:
     """The one line printed for a user's error ``e`` of the command ``prog`` (``ogrit-sim simulate``)."""
     if isinstance(e, OSError) and not isinstance(e, OgritSimError) and e.filename is not None \
             and e.strerror and str(e.filename) not in e.strerror:
-        msg = f"{e.filename}: {e.strerror}"
+        msg = f"{e.filename2 or e.filename}: {e.strerror}"  # filename2: the target of a rename
     else:
         msg = str(e) or type(e).__name__
     msg = "; ".join(line.strip() for line in msg.splitlines() if line.strip())  # one line

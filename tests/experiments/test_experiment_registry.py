@@ -140,3 +140,32 @@ def test_shared_flag_names_are_the_cli_table():
     from ogrit_sim.commands.experiment import _SHARED
 
     assert set(_SHARED) == set(SHARED_FLAGS)
+
+
+def test_demo_and_within_are_wired_to_their_runners(tmp_path, monkeypatch, capsys):
+    import experiments.demo
+    import experiments.runners
+
+    calls = {}
+
+    def fake_demo(out, **kw):
+        calls["demo"] = (out, kw)
+        return {"table": "T", "checks": ["PASS x"], "seconds": 3.2}
+
+    monkeypatch.setattr(experiments.demo, "run_demo", fake_demo)
+    assert main(["demo", "--out", str(tmp_path / "d"), "--jobs", "1", "--seed", "4", "--quiet"]) == 0
+    out, kw = calls["demo"]
+    assert out == tmp_path / "d" and (kw["n_jobs"], kw["seed"], kw["progress"]) == (1, 4, False)
+    assert capsys.readouterr().out.splitlines()[-1] == f"3 s; report: {tmp_path / 'd' / 'report.md'}"
+
+    for name, fn in (("within", "run_within"), ("cross-dataset", "run_cross_dataset"), ("verify", "run_verify")):
+        monkeypatch.setattr(experiments.runners, fn,
+                            lambda cfg, _n=name, **kw: calls.update({_n: (cfg, kw)}) or {"table": _n})
+    monkeypatch.setattr("experiments.speed.run_speed", lambda cfg: calls.update({"speed": (cfg, {})}) or
+                        {"table": "speed"})
+    for name in ("within", "cross-dataset", "verify", "speed"):
+        assert main(["experiment", name, "--out", str(tmp_path / name), "--seed", "11", "--quiet"]) == 0
+        cfg, kw = calls[name]
+        assert cfg.out == tmp_path / name and cfg.traffic.seed == 11 and cfg.extraction.seed == 11
+        assert capsys.readouterr().out.splitlines()[1] == name
+    assert calls["verify"][1] == {"timeout_s": 60.0}

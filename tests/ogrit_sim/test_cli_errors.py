@@ -55,6 +55,16 @@ def test_the_one_mapper_makes_one_line():
     assert error_line("ogrit-sim train", ModelError("a.json: bad\n  key 'x'\n")) == "ogrit-sim train: error: a.json: bad; key 'x'"
     e = PermissionError(13, "Permission denied", "/data/out")
     assert error_line("ogrit-sim map", e) == "ogrit-sim map: error: /data/out: Permission denied"
+    e = IsADirectoryError(21, "Is a directory", "/d/.a.csv.x1.tmp.csv", None, "/d/a.csv")  # os.replace(tmp, target)
+    assert error_line("ogrit-sim simulate", e) == "ogrit-sim simulate: error: /d/a.csv: Is a directory"
+
+
+@pytest.mark.sumo
+def test_simulate_onto_a_folder_named_like_its_file(tmp_path, capsys):
+    (tmp_path / "07_tracks.csv").mkdir()
+    assert main(SIM + ["--duration", "2", "--recording-id", "7", "--out", str(tmp_path)]) == 2
+    _one_line_error(capsys, "simulate", f"{tmp_path / '07_tracks.csv'}: Is a directory")
+    assert [p.name for p in tmp_path.iterdir()] == ["07_tracks.csv"]
 
 
 def test_debug_variable_gives_the_traceback(monkeypatch, capsys):
