@@ -27,12 +27,14 @@ That is all: ``ogrit-sim experiment stress --out DIR --levels 3`` exists. The co
   ``--out --jobs --seed --executor --quiet --traffic --recordings --replay --duration
   --warmup --rate --max-recordings --max-egos --models --scenarios``. An experiment takes
   all of them (default) or the subset ``flags=...`` names; ``defaults={"out": "dir"}``
-  makes a flag optional with that default. Its own flags come from ``arguments(parser)``;
-  they must not reuse a shared flag's name.
+  makes a flag optional with that default. Its own flags come from ``arguments=`` or,
+  when not given, the module's ``add_arguments(parser)``; they must not reuse a shared
+  flag's name.
 * **run(args)** gets the parsed :class:`argparse.Namespace` (attribute names are the
-  flags' with ``_``: ``args.out``, ``args.max_egos``, ``args.command_line``). It returns
-  a dict: ``"table"`` (the console table, printed), optional ``"checks"`` (lines
-  printed after it) and ``"footer"`` (the last line, default ``results in OUT``).
+  flags' with ``_``: ``args.out``, ``args.max_egos``); a ``run`` whose first parameter is
+  named ``cfg`` or ``config`` gets :func:`run_config` of it instead. It returns a dict:
+  ``"table"`` (the console table, printed), optional ``"checks"`` (lines printed after
+  it) and ``"footer"`` (the last line, default ``results in OUT``).
   Bad input raises a subclass of :class:`recognizer.errors.OgritSimError` (one-line
   error, exit code 2); results are written atomically under ``args.out``.
 * ``command=True`` also makes ``ogrit-sim NAME`` a top-level command (``demo``).
@@ -42,7 +44,9 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import inspect
 import pkgutil
+import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
@@ -67,6 +71,17 @@ class Experiment:
     defaults: Mapping[str, Any] = field(default_factory=dict)
     command: bool = False
     module: str = ""
+
+    def add_arguments(self, parser: argparse.ArgumentParser) -> None:
+        """Add the experiment's own flags: ``arguments=``, else its module's ``add_arguments``."""
+        add = self.arguments or getattr(sys.modules.get(self.module), "add_arguments", None)
+        if add is not None:
+            add(parser)
+
+    def __call__(self, args: argparse.Namespace) -> Mapping[str, Any]:
+        """Run it on the parsed flags (a ``run(cfg)`` gets the RunConfig, see the module docstring)."""
+        params = list(inspect.signature(self.run).parameters)
+        return self.run(run_config(args) if params and params[0] in ("cfg", "config") else args)
 
 
 _REGISTRY: dict[str, Experiment] = {}

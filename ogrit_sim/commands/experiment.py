@@ -105,22 +105,22 @@ def register(sub) -> None:
 def _add_experiment(sub, exp) -> None:
     ep = sub.add_parser(exp.name, help=exp.help, description=exp.description or exp.help)
     add_shared_arguments(ep, exp.flags, exp.defaults)
-    if exp.arguments is not None:
-        exp.arguments(ep)
+    exp.add_arguments(ep)
     ep.set_defaults(handler=_runner(exp))
 
 
 def _runner(exp) -> Callable:
     def handler(args) -> int:
-        res = exp.run(args)
+        res = exp(args) or {}
         return print_result(res, res.get("footer") or f"results in {args.out}")
     return handler
 
 
 def print_result(res, last: str) -> int:
     """The run's table, its expected-result checks, then ``last``."""
-    print()
-    print(res["table"])
+    if res.get("table"):
+        print()
+        print(res["table"])
     for line in res.get("checks", []):
         print(line)
     print(f"\n{last}")

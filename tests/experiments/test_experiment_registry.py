@@ -102,6 +102,27 @@ def test_user_errors_of_an_experiment_are_one_line(clean_registry, tmp_path, cap
     assert capsys.readouterr().err == f"ogrit-sim experiment denied: error: {tmp_path / 'x.json'}: Permission denied\n"
 
 
+def test_module_add_arguments_and_a_config_run(clean_registry, tmp_path, monkeypatch, capsys):
+    import types
+
+    mod = types.ModuleType("experiments.toy_cfg")
+    mod.add_arguments = lambda parser: parser.add_argument("--level", type=int, default=1)
+    monkeypatch.setitem(sys.modules, "experiments.toy_cfg", mod)
+    got = {}
+
+    def run(cfg):
+        got["cfg"] = cfg
+        return None  # nothing to print but the footer
+
+    run.__module__ = "experiments.toy_cfg"
+    register_experiment("toy-cfg", flags=("out", "seed", "max_egos"))(run)
+    assert main(["experiment", "toy-cfg", "--out", str(tmp_path), "--seed", "3", "--max-egos", "4",
+                 "--level", "2"]) == 0
+    cfg = got["cfg"]
+    assert (cfg.out, cfg.traffic.seed, cfg.extraction.max_egos_per_step, cfg.n_jobs) == (tmp_path, 3, 4, 1)
+    assert capsys.readouterr().out.strip() == f"results in {tmp_path}"
+
+
 def test_registration_mistakes_are_caught(clean_registry):
     with pytest.raises(ValueError, match="unknown shared flag.*--nope|unknown shared flag"):
         register_experiment("bad", flags=("out", "nope"))
