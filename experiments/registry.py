@@ -5,9 +5,10 @@ An experiment is a module of the :mod:`experiments` package that registers its
 
     # experiments/stress.py
     from experiments.registry import register_experiment
+    from ogrit_sim.commands.args import positive_int   # the CLI's checked number/path types
 
     def add_arguments(parser):            # optional: the experiment's own flags
-        parser.add_argument("--levels", type=int, default=5, help="occlusion levels")
+        parser.add_argument("--levels", type=positive_int, default=5, help="occlusion levels")
 
     @register_experiment("stress", help="recognition as occlusion grows", arguments=add_arguments)
     def run(args):
