@@ -109,6 +109,18 @@ def _writable_ancestor(path: Path, shown: Path) -> None:
         raise argparse.ArgumentTypeError(f"{shown}: folder {anc} is not writable")
 
 
+def _os_checked(check):
+    """``check(text) -> Path`` whose OS errors (a folder we may not even look into) become usage errors."""
+    def checked(text: str) -> Path:
+        try:
+            return check(text)
+        except OSError as e:
+            raise argparse.ArgumentTypeError(f"{text}: {e.strerror or e}") from None
+    checked.__name__, checked.__doc__ = check.__name__, check.__doc__
+    return checked
+
+
+@_os_checked
 def out_dir(text: str) -> Path:
     """An output folder: absent (it is created) or an existing, writable folder."""
     path = Path(text)
@@ -118,6 +130,7 @@ def out_dir(text: str) -> Path:
     return path
 
 
+@_os_checked
 def out_file(text: str) -> Path:
     """An output file: not an existing folder, in a (possibly new) folder we may write into."""
     if not str(text) or str(text).endswith(("/", os.sep)):

@@ -194,6 +194,20 @@ def test_a_folder_we_may_not_write_into(tmp_path, capsys, monkeypatch, argv):
         ro.chmod(0o755)
 
 
+def test_a_folder_we_may_not_look_into(tmp_path, capsys, monkeypatch):
+    secret = tmp_path / "secret"
+    real = Path.exists
+
+    def exists(self, *a, **k):
+        if self == secret / "out":
+            raise PermissionError(13, "Permission denied", str(self))
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(Path, "exists", exists)
+    assert main(SIM + ["--out", str(secret / "out")]) == 2
+    _one_line_error(capsys, "simulate", f"argument --out: {secret / 'out'}: Permission denied")
+
+
 # ----------------------------------------------------------------- commands without their action
 
 @pytest.mark.parametrize("argv,shows", [(["networks"], "build"), (["experiment"], "within")])
