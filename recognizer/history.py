@@ -29,6 +29,7 @@ import numpy as np
 
 from recognizer.angles import wrap_to_pi
 from recognizer.frame import Frame
+from recognizer.errors import OgritSimError
 
 _NUM = ("time", "x", "y", "heading", "speed", "acceleration", "length", "width")
 _STR = ("cls", "lane")
@@ -37,7 +38,7 @@ _TIME_TOL = 1e-6  # [s] two times this close are the same frame
 
 
 
-class HistoryError(LookupError):
+class HistoryError(OgritSimError, LookupError):
     """A vehicle or time is not in the history, or frames arrive out of order."""
 
 

@@ -36,6 +36,7 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
+from recognizer.errors import OgritSimError
 from recognizer.features import FeatureError, FeatureExtractor
 from recognizer.frame import TARGET_CLASSES, Frame
 from recognizer.goals import Goal, generate_goals
@@ -55,7 +56,7 @@ STAGES = ("goals", "occlusions", "base", "indicators")
 _TOL = 1e-6  # [s] two times this close are the same
 
 
-class QueryError(ValueError):
+class QueryError(OgritSimError, ValueError):
     """The builder is misused: no frame observed yet, or the ego is not in the newest frame."""
 
 

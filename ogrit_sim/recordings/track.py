@@ -12,6 +12,7 @@ import re
 from dataclasses import dataclass
 
 import numpy as np
+from recognizer.errors import OgritSimError
 
 TRACK_CLASSES = ("car", "truck_bus", "bicycle", "pedestrian")
 VEHICLE_TRACK_CLASSES = ("car", "truck_bus")
@@ -36,7 +37,7 @@ TRACK_ARRAYS = ("frame", "x", "y", "heading", "vx", "vy", "ax", "ay",
 SAFE_ID = re.compile(r"[A-Za-z0-9_-]{1,64}")
 
 
-class RecordingError(ValueError):
+class RecordingError(OgritSimError, ValueError):
     """A recording file is malformed or does not belong to the scenario (names file and row)."""
 
 

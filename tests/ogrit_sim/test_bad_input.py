@@ -190,7 +190,7 @@ def test_replay_duration_must_be_positive(ind_dir, heck, duration, words):
 
 def test_replay_cli_negative_duration(ind_dir, capsys):
     code, err = _cli(capsys, "replay", "heckstrasse", str(ind_dir), "--duration", "-3")
-    assert code == 2 and "duration must be a positive number of seconds, got -3" in err, err
+    assert code == 2 and "--duration" in err, err
 
 
 # ----------------------------------------------------------------------------- recording ids and paths

@@ -340,7 +340,7 @@ def test_cli_verify(tmp_path, capsys):
 def test_cli_verify_reports_vacuous_results(tmp_path, capsys):
     model_path = fit(no_indicator_rows()).save(tmp_path / "m.json")
     out = tmp_path / "verify.json"
-    assert main(["verify", str(model_path), "--json", str(out)]) == 0
+    assert main(["verify", str(model_path), "--json-out", str(out)]) == 0
     text = capsys.readouterr().out
     assert "entropy_oncoming_occluded: vacuous (" in text and "no tree reachable under the premises" in text
     assert ("vacuous (holds whatever the model learned, not a proof about it): entropy_oncoming_occluded, "

@@ -15,8 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from recognizer.errors import OgritSimError
 
-class IGP2Error(ValueError):
+
+class IGP2Error(OgritSimError, ValueError):
     """Bad input to the IGP2 baseline (trajectory arrays, goals, priors, parameters)."""
 
 
