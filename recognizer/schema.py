@@ -2,10 +2,15 @@
 
 Names follow the paper (snake_case). ``BASE_FEATURES`` is the paper's list of base
 features; ``INDICATOR_FEATURES`` the indicators; ``POSSIBLY_MISSING`` maps each
-possibly-missing base feature (the paper's set M) to the indicator that says it is
-missing (the paper's function ``ind``). The two binary roundabout features derive
-from the exit number and are covered by ``exit_number_missing`` as in the authors'
-code.
+possibly-missing base feature (the paper's set M, Sec. "Handling Missing Features":
+roundabout-exit-number, speed, acceleration, heading-change-1-second, distance and
+speed of the vehicle in front, distance and speed of the oncoming vehicle) to the
+indicator that says it is missing (the paper's function ``ind``).
+
+``roundabout_uturn`` and ``roundabout_slip_road`` are in B (never missing), as in
+the paper, so GRIT may use them. The authors' dev branch also covers them by
+``exit_number_missing``; that variant is :data:`POSSIBLY_MISSING_DEV` (not the
+default: pass it as ``possibly_missing`` to the tree learner to get it).
 """
 
 from __future__ import annotations
@@ -41,8 +46,6 @@ ALL_FEATURES: tuple[str, ...] = BASE_FEATURES + INDICATOR_FEATURES
 
 POSSIBLY_MISSING = MappingProxyType({
     "exit_number": "exit_number_missing",
-    "roundabout_uturn": "exit_number_missing",
-    "roundabout_slip_road": "exit_number_missing",
     "speed": "target_1s_occluded",
     "acceleration": "target_1s_occluded",
     "heading_change_1s": "target_1s_occluded",
@@ -50,6 +53,13 @@ POSSIBLY_MISSING = MappingProxyType({
     "vehicle_in_front_speed": "vehicle_in_front_missing",
     "oncoming_vehicle_dist": "oncoming_vehicle_missing",
     "oncoming_vehicle_speed": "oncoming_vehicle_missing",
+})
+
+# The authors' dev branch: the two derived roundabout binaries are covered by exit_number_missing.
+POSSIBLY_MISSING_DEV = MappingProxyType({
+    **POSSIBLY_MISSING,
+    "roundabout_uturn": "exit_number_missing",
+    "roundabout_slip_road": "exit_number_missing",
 })
 
 NEVER_MISSING: tuple[str, ...] = tuple(f for f in BASE_FEATURES if f not in POSSIBLY_MISSING)

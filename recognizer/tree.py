@@ -19,23 +19,29 @@ gaps; N are sample-weighted counts, alpha the Laplace pseudo-count):
   when all weights are scaled). Node likelihood (the paper's equation with
   Laplace pseudo-counts) ``L_n = w_G (N_nG + a) / (w_G (N_nG + a) + w_notG (N_nnotG + a))``,
   so the root's likelihood is exactly 0.5; edge weight = ``L_child / L_parent``.
-* Impurity of a node = binary entropy [bit] of ``L_n`` (the class-weighted,
-  Laplace-smoothed label distribution). Node mass ``m_n = w_G N_nG + w_notG N_nnotG``;
+* Impurity of a node = binary entropy [nat] of ``L_n`` (the class-weighted,
+  Laplace-smoothed label distribution), natural logarithms as in the authors' code, so
+  the paper's lambda grid {1e-3, 3e-4, 1e-4} means what it meant there. Node mass
+  ``m_n = w_G N_nG + w_notG N_nnotG``;
   ``impuritydecrease = (m_n H_n - m_l H_l - m_r H_r) / m_root`` (CART's weighted
   fraction, class weights included as in sklearn's ``class_weight``), so the
   decreases of a parent and of its child add up as the look-ahead needs.
 * A node is a leaf when its depth is ``max_depth``, it has fewer than
   ``2 * min_samples_leaf`` rows, or it is pure. A split leaving a child with fewer than
-  ``min_samples_leaf`` rows is not a candidate; a split is made only when its score
-  exceeds 1e-12 (numerical zero). Thresholds are midpoints of consecutive distinct
-  values (0.5 for 0/1 features); ties go to the first feature, then the lowest threshold.
+  ``min_samples_leaf`` rows is not a candidate, with one exception below; a split is
+  made only when its score exceeds 1e-12 (numerical zero). Thresholds are midpoints of
+  consecutive distinct values (0.5 for 0/1 features); ties go to the first feature,
+  then the lowest threshold.
 * Look-ahead (Algorithm 2, lines 9-14): for an indicator not yet split on the path,
   score = decrease of the indicator split at 0.5 on ``D_n`` + best decrease of one of
   its possibly-missing features on the indicator-false subset ``D_nf`` - ``ccp_alpha``.
-  It is a candidate only if both splits are valid (children >= ``min_samples_leaf``
-  rows, ``D_nf`` not terminal at depth + 1). Ordinary candidates: never-missing
-  features, indicators, possibly-missing features whose indicator is in ``C_f``. The
-  ordinary best wins ties. ``lookahead=False`` drops the look-ahead.
+  The leaf minimum applies to the feature split beneath (``D_nf`` not terminal at
+  depth + 1, both its children >= ``min_samples_leaf`` rows), not to the indicator's
+  true side, which may be small or empty (it becomes a leaf): otherwise a rare
+  indicator (the target occluded on 5 of 200 rows) would lock its features out for
+  good. Ordinary candidates: never-missing features, indicators (leaf minimum on both
+  sides), possibly-missing features whose indicator is in ``C_f``. The ordinary best
+  wins ties. ``lookahead=False`` drops the look-ahead.
 * Pruning: minimal cost-complexity with the fixed ``ccp_alpha``: ``C(T) = sum_leaves
   m_n H_n / m_root + ccp_alpha |T|``; bottom-up, a subtree collapses when its cost
   >= its root's cost as a leaf. Nodes are then renumbered in pre-order.
@@ -45,14 +51,14 @@ gaps; N are sample-weighted counts, alpha the Laplace pseudo-count):
 Differences from the authors' code: the look-ahead's second decrease uses the
 subset's own counts (they use the parent's); pruning compares the whole subtree cost
 (they collapse nodes whose children are leaves and whose gain <= ccp, with a
-leaf-test quirk); ``min_samples_leaf`` is a leaf minimum (theirs is a minimum to
-split); the impurity is the entropy of ``L_n`` in bits (theirs a class-weighted sum in
-nats); the split fraction includes the class weights.
+leaf-test quirk); ``min_samples_leaf`` is a leaf minimum, as the paper has it ("the
+minimum number of training samples allowed at each leaf"), except for an indicator's
+true side in the look-ahead (see above); theirs is a minimum to split; the impurity
+is the entropy of ``L_n`` (theirs a class-weighted sum, also in nats); the split fraction includes the class weights.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import Any, Mapping, NamedTuple, Sequence
 
 import numpy as np
@@ -60,76 +66,11 @@ import numpy as np
 from recognizer.tree_arrays import (ARRAYS_FLOAT, ARRAYS_INT, FORMAT, FORMAT_VERSION, LEAF, UNDEFINED,  # noqa: F401
                                     TreeArrays, TreeError, as_labels, as_matrix, as_weights, check_names,
                                     check_values, resolve_allowed, resolve_missing, fitted_arrays, tree_from_dict, tree_to_dict)
+from recognizer.tree_split import Weights, best_splits, entropy  # noqa: F401
 
 _EPS = 1e-12       # a split must decrease the cost by more than this
 
 __all__ = ["OcclusionAwareTree", "TreeArrays", "TreeError", "PathStep"]
-
-@dataclass(frozen=True)
-class Weights:
-    """Class weights and the Laplace pseudo-count of one training set."""
-
-    w_goal: float
-    w_other: float
-    alpha: float      # effective pseudo-count (alpha * mean sample weight)
-    root_mass: float  # class-weighted mass of the training set
-
-    @classmethod
-    def from_labels(cls, y: np.ndarray, sw: np.ndarray, alpha: float) -> "Weights":
-        a = alpha * float(sw.mean())
-        s, sg = float(sw.sum()), float(sw[y].sum())
-        wg, wo = (s + 2 * a) / (sg + a), (s + 2 * a) / (s - sg + a)
-        return cls(wg, wo, a, wg * sg + wo * (s - sg))
-
-    def likelihood(self, g, o):
-        """L_n from the sample-weighted goal / other counts (arrays broadcast)."""
-        pg = self.w_goal * (np.asarray(g) + self.alpha)
-        return pg / (pg + self.w_other * (np.asarray(o) + self.alpha))
-
-    def cost(self, g, o):
-        """Leaf cost q_n = m_n H(L_n) / m_root (without the lambda term)."""
-        p = self.likelihood(g, o)
-        mass = self.w_goal * np.asarray(g) + self.w_other * np.asarray(o)
-        return mass * entropy(p) / self.root_mass
-
-
-def entropy(p):
-    """Binary entropy [bit] of a probability (array)."""
-    p = np.clip(np.asarray(p, dtype=float), 1e-300, 1.0)
-    q = np.clip(1.0 - p, 1e-300, 1.0)
-    return -(p * np.log2(p) + q * np.log2(q))
-
-
-def best_splits(V: np.ndarray, g: np.ndarray, o: np.ndarray, weights: Weights,
-                min_samples_leaf: int) -> tuple[np.ndarray, np.ndarray]:
-    """Best threshold of every column of V (m, k) at once.
-
-    g, o (m,) are the rows' sample weights of the goal / other class. Each column is
-    sorted once; cumulative sums give the class counts left of every candidate
-    threshold. Returns (impurity decrease (k,), threshold (k,)); -inf / UNDEFINED for
-    a column without a valid split (both children >= min_samples_leaf rows).
-    """
-    m, k = V.shape
-    lo, hi = min_samples_leaf - 1, m - min_samples_leaf  # split after sorted row i, lo <= i < hi
-    if hi <= lo or k == 0:
-        return np.full(k, -np.inf), np.full(k, UNDEFINED)
-    order = np.argsort(V, axis=0)  # ties are never split, so their order does not matter
-    v = np.take_along_axis(V, order, axis=0)
-    distinct = v[lo:hi] < v[lo + 1:hi + 1]
-    G, O = float(g.sum()), float(o.sum())
-    cg = np.cumsum(g[order], axis=0)[lo:hi][distinct]
-    co = np.cumsum(o[order], axis=0)[lo:hi][distinct]
-    gain = np.full(distinct.shape, -np.inf)
-    gain[distinct] = (weights.cost(G, O) - weights.cost(cg, co)
-                      - weights.cost(np.maximum(G - cg, 0.0), np.maximum(O - co, 0.0)))
-    best = np.argmax(gain, axis=0)
-    cols = np.arange(k)
-    score = gain[best, cols]
-    a, b = v[lo + best, cols], v[lo + best + 1, cols]
-    thr = a + (b - a) / 2.0
-    thr = np.where(thr >= b, a, thr)  # adjacent floats: keep a <= thr < b
-    return score, np.where(np.isfinite(score), thr, UNDEFINED)
-
 
 # -------------------------------------------------------------------- growth
 class _Grower:
@@ -184,15 +125,27 @@ class _Grower:
                 best, choice = float(scores[k]), (cols[k], float(thrs[k]))
             ind_gain = dict(zip(cols, scores))
         for ind, group in self.groups.items() if self.lookahead else ():
-            if ind in decided or not np.isfinite(ind_gain.get(ind, -np.inf)):
+            if ind in decided:
                 continue
-            f_rows = rows[self.X[rows, ind] <= 0.5]
+            false_side = self.X[rows, ind] <= 0.5
+            f_rows = rows[false_side]
             if self._terminal(f_rows, depth + 1):
                 continue
-            score = ind_gain[ind] + float(self._splits(f_rows, group)[0].max()) - self.ccp
+            below = float(self._splits(f_rows, group)[0].max())
+            if not np.isfinite(below):
+                continue
+            score = self._indicator_gain(rows, false_side) + below - self.ccp
             if score > best:
                 best, choice = score, (ind, 0.5)
         return choice
+
+    def _indicator_gain(self, rows: np.ndarray, false_side: np.ndarray) -> float:
+        """Decrease of splitting ``rows`` by an indicator, whatever the size of its true side."""
+        g, o = self.g[rows], self.o[rows]
+        gf, of = float(g[false_side].sum()), float(o[false_side].sum())
+        G, O = float(g.sum()), float(o.sum())
+        w = self.w
+        return float(w.cost(G, O) - w.cost(gf, of) - w.cost(G - gf, O - of))
 
     def grow(self) -> None:
         rows = np.arange(self.X.shape[0])
@@ -262,7 +215,8 @@ class OcclusionAwareTree:
 
     Parameters (keyword-only; ``__init__`` only stores them):
         max_depth: deepest node depth (root = 0).
-        min_samples_leaf: fewest training rows in a leaf.
+        min_samples_leaf: fewest training rows in a leaf (but an indicator's true side,
+            see the module docstring).
         alpha: Laplace pseudo-count (> 0), scaled by the mean sample weight.
         ccp_alpha: lambda, the complexity penalty of pruning and of the look-ahead.
         possibly_missing: possibly-missing feature -> its indicator feature, restricted

@@ -40,7 +40,7 @@ class TreeArrays:
     ``children_left[n]`` is the child for ``x[feature[n]] <= threshold[n]`` (the paper's
     "false" child), ``children_right[n]`` for ``x > threshold`` ("true"); both are -1 and
     ``feature`` is -1 at a leaf. ``value`` is the node likelihood L_n, ``impurity`` the
-    entropy [bit] of L_n; ``n_node_samples`` / ``n_node_goal`` count training rows (all /
+    entropy [nat] of L_n; ``n_node_samples`` / ``n_node_goal`` count training rows (all /
     true goal), ``weighted_*`` the same with sample weights.
     """
 

@@ -14,8 +14,8 @@ from recognizer.tree_export import export_dot, export_text, node_kinds, plot_tre
 
 
 def H(p: float) -> float:
-    """Binary entropy [bit], written out independently of the module."""
-    return -(p * math.log2(p) + (1 - p) * math.log2(1 - p))
+    """Binary entropy [nat], written out independently of the module."""
+    return -(p * math.log(p) + (1 - p) * math.log(1 - p))
 
 
 def fit(X, y, names, **kw):
@@ -123,12 +123,51 @@ def test_predicting_a_missing_value_raises_naming_row_and_feature():
         tree.predict(bad)
 
 
+def rare_indicator_data(n_true: int) -> tuple[np.ndarray, np.ndarray]:
+    """200 rows: speed > 5 is exactly the goal where the target was seen for 1 s; the
+    target was occluded (speed missing) on the first ``n_true`` rows."""
+    rng = np.random.default_rng(0)
+    y = np.arange(200) % 2 == 0
+    speed = np.where(y, 10.0, 0.0) + rng.uniform(0, 1, 200)
+    ind = (np.arange(200) < n_true).astype(float)
+    speed[ind == 1] = np.nan
+    angle = np.tile([0.0, 0.0, 1.0, 1.0], 50)  # balanced noise
+    return np.c_[angle, speed, ind], y
+
+
+@pytest.mark.parametrize("n_true", [0, 1, 5])
+def test_a_rare_indicator_does_not_lock_its_feature_out(n_true):
+    X, y = rare_indicator_data(n_true)
+    tree = fit(X, y, NAMES_C, min_samples_leaf=10)
+    t = tree.tree_
+    assert tree.feature_names_in_[t.feature[0]] == "target_1s_occluded" and t.threshold[0] == 0.5
+    false_child, true_child = t.children_left[0], t.children_right[0]
+    assert t.feature[true_child] == -1 and t.n_node_samples[true_child] == n_true  # a small leaf
+    assert tree.feature_names_in_[t.feature[false_child]] == "speed"
+    # the leaf minimum still holds for the split beneath
+    for k in (t.children_left[false_child], t.children_right[false_child]):
+        assert t.n_node_samples[k] >= 10
+    visible = X[:, 2] == 0
+    assert ((tree.predict(X[visible]) > 0.5) == y[visible]).all()
+    tree.predict(X[~visible])  # the missing speed is never looked at
+
+
+def test_entropy_is_in_nats():
+    from recognizer.tree import entropy
+
+    assert float(entropy(0.5)) == pytest.approx(math.log(2))
+    x = np.arange(40.0)[:, None]
+    t = fit(x, x[:, 0] >= 20, ["a"]).tree_
+    assert t.impurity[0] == pytest.approx(math.log(2))
+    assert t.impurity[1] == pytest.approx(H(1 / 22))
+
+
 # ---------------------------------------------------------------- (d) pruning
 def test_split_below_lambda_is_pruned_and_above_is_kept():
     x = np.r_[np.zeros(20), np.ones(20)][:, None]
     y = np.r_[np.ones(8, bool), np.zeros(12, bool), np.ones(12, bool), np.zeros(8, bool)]
-    # w_G = w_notG = 2; children L = 9/22 and 13/22, masses half each, root H = 1
-    gain = 1 - 0.5 * H(9 / 22) - 0.5 * H(13 / 22)
+    # w_G = w_notG = 2; children L = 9/22 and 13/22, masses half each, root H = ln 2
+    gain = math.log(2) - 0.5 * H(9 / 22) - 0.5 * H(13 / 22)
     assert fit(x, y, ["a"], ccp_alpha=0.9 * gain).tree_.node_count == 3
     assert fit(x, y, ["a"], ccp_alpha=1.1 * gain).tree_.node_count == 1
 
@@ -179,7 +218,11 @@ def test_fitted_trees_keep_the_invariants(seed):
     tree = fit(X, y, PROP_NAMES, **params)
     t, names = tree.tree_, tree.feature_names_in_
     leaves = np.flatnonzero(t.is_leaf)
-    assert (t.n_node_samples[leaves] >= params["min_samples_leaf"]).all()
+    # the leaf minimum holds but for the true side of an indicator split (may be small, even empty)
+    ind_true = {int(t.children_right[n]) for n in range(t.node_count)
+                if t.feature[n] >= 0 and names[t.feature[n]] in set(tree.possibly_missing_.values())}
+    small = [n for n in leaves if t.n_node_samples[n] < params["min_samples_leaf"]]
+    assert set(small) <= ind_true
     assert t.max_depth <= params["max_depth"]
     assert t.value[0] == pytest.approx(0.5, abs=1e-12)
     for node in range(t.node_count):
