@@ -3,15 +3,20 @@
 Base features (``schema.BASE_FEATURES``, in that order) are computed from ground
 truth: every vehicle of the frame, whatever the ego sees. Pedestrians and parked
 vehicles are left out of the traffic (as in the authors' code); bicycles stay.
+Traffic is placed on the lane the frame gives (SUMO's own lane) when the map knows it,
+else on the nearest lane within 3 m and pi/4 (:func:`recognizer.lanegeom.build_scene`).
 Indicators (``schema.INDICATOR_FEATURES``) come from the ego's occluded region.
 
 ==========================  ======  ==================================================
 feature                     unit    definition (``wrap`` maps to (-pi, pi], + = left/CCW)
 ==========================  ======  ==================================================
 speed                       m/s     ``|v|`` of the target (the reference uses norms)
-acceleration                m/s^2   ``|a|``: unsigned, as the reference's vector norm
-angle_in_lane               rad     wrap(heading - lane heading at the target's
-                                    projection on the path's first lane)
+acceleration                m/s^2   norm of the acceleration vector, hypot(longitudinal,
+                                    lateral), never negative (the reference's); lateral from
+                                    the frame, else speed x yaw rate (:meth:`acceleration`)
+angle_in_lane               rad     wrap(heading - lane heading at the target's projection
+                                    on the path's first lane), the lane heading taken over a
+                                    car length (:meth:`LaneGeometry.lane_heading`)
 angle_to_goal               rad     wrap(bearing from the target to the goal point - heading)
 heading_change_1s           rad     wrap(heading(t) - heading(t - 1 s)), by time (heading
                                     interpolated between frames); 0 with < 1 s of history
@@ -25,7 +30,8 @@ exit_number                 int     1-based number of the roundabout exit counte
                                     the target entered the ring, judged from its *first
                                     observed* state; 0 if not a roundabout exit or entered unseen
 vehicle_in_front_dist       m       along the path from the target to the nearest vehicle on
-                                    the path lanes ahead (> 1e-4 m); NO_VEHICLE_DIST if none
+                                    the path lanes ahead (> 1e-4 m), as far as the goal, with
+                                    no range limit (the reference's); NO_VEHICLE_DIST if none
 vehicle_in_front_speed      m/s     that vehicle's speed; NO_VEHICLE_SPEED if none
 oncoming_vehicle_dist       m       distance along its lanes of the nearest vehicle, on a lane
                                     crossing or merging into the target's junction path that does
@@ -38,28 +44,51 @@ roundabout_slip_road        0/1     the goal is reached by a slip road: the path
                                     scenario lists the goal in ``slip_road_goals`` with exit 1
 ==========================  ======  ==================================================
 
-Indicators (the reference's rule, constants below): pieces of the occluded region over
-the relevant lanes, larger than ``MIN_OCCLUDED_AREA`` and within ``MAX_OCCLUDED_DIST``,
-make a feature missing unless the vehicle that defines it is nearer than the occlusion
-(``OCCLUSION_MARGIN``). ``vehicle_in_front_missing``: pieces over the path lanes that
-cover > 1 m of the path midline in the ``FRONT_LOOKAHEAD`` metres ahead of the target
-(distance from the target). ``oncoming_vehicle_missing``: pieces over the lanes leading
-to the crossing points (traced 100 m upstream) covering > 1 m of their centrelines before
-the crossing point (distance from the nearest crossing point). ``exit_number_missing``
-(exit-roundabout goals only): the exit number judged from the target's first state
-*visible to the ego* is 0. ``target_1s_occluded``: the target is hidden now or 1 s ago,
-or was observed for less than 1 s.
+What the model sees of the vehicle in front: its distance whatever it is (80 m ahead
+counts), while ``vehicle_in_front_missing`` only looks for occlusions within
+``MAX_OCCLUDED_DIST`` (30 m) of the target. So a vehicle 50 m ahead behind a clear road
+is known, and one 50 m ahead behind an occlusion 20 m ahead is missing (the occlusion
+is nearer), as in the reference.
 
-How the pieces are computed (fast, per ego): each lane's area is intersected with the
-occluded region once per ego and shared by all its targets; the pieces of a set of lanes
-are the lane pieces that touch (within ``PIECE_JOIN``), with the sum of their areas (path lanes
-follow one another, so they hardly overlap). The occluded stretches of the centrelines
-come from the shadows directly (:meth:`OcclusionResult.occluded_stretches`); a stretch
-lies in the occluded part of its lane, so it is credited to the lane piece holding its
-middle point. Two small departures from the authors' code, both deliberate: the 60 m of
-midline are counted from the target (the reference cuts the midline at 60 m from its
-start), and the oncoming chains use their centrelines up to the crossing point (the
-reference's 60 m cut keeps the upstream end of the chain).
+Indicators (the reference's rule, :mod:`recognizer.occluded_pieces`): pieces of the occluded
+region over the relevant lanes, larger than ``MIN_OCCLUDED_AREA`` and within
+``MAX_OCCLUDED_DIST``, make a feature missing unless the vehicle that defines it is nearer
+than the occlusion (``OCCLUSION_MARGIN``). ``vehicle_in_front_missing``: pieces over the
+path lanes ahead of the target. ``oncoming_vehicle_missing``: pieces over the lanes leading
+to the crossing points (traced 100 m upstream), united over all crossings, distance from the
+nearest crossing point. ``exit_number_missing`` (exit-roundabout goals only): the exit
+number judged from the target's first state *visible to the ego* is 0.
+``target_1s_occluded``: the target is hidden now or 1 s ago, or was observed for less than 1 s.
+
+Agreement with the authors' code (their code on their heckstrasse.xodr, ours on our
+network, same trajectories): where theirs departs from the paper we keep ours.
+
+* path_to_goal_length: their east arm is two roads meeting start to start (``sub_road``,
+  15 m, driven against its reference line, then ``east_entry``, 16.1 m); on the first,
+  theirs drops that lane's length, so it is 15.09 m short and jumps up by it when the target
+  moves on (where our e0 ends and our junction starts). A path length cannot grow as the
+  target drives along it: ours decreases 1 m per metre (kept).
+* junction_heading_change (their ``road_heading``): the turn from the lane before the
+  junction path to the lane after it (:meth:`LaneGeometry.junction_heading_change`), which is
+  their connecting lane's end - start heading on a map whose connecting lanes are tangent to
+  the roads, as theirs are. SUMO's internal lanes need not be (our enter-right ``:j3_0_0``:
+  -0.694 rad from its own end segments for a -0.983 rad turn, theirs -0.98), and a SUMO
+  connection may be two internal lanes (exit-left, u-turn; the u-turn is +pi). Their
+  exit-right, whose lane matches ours within 0.02 m and turns -2.157 rad by its geometry,
+  gives -1.560 in their code: a quirk, ours -2.157.
+* oncoming vehicle: ours takes right of way from SUMO (links), theirs from the junction's
+  five ``priority`` pairs (none between exit-right and exit-left, for one), and vehicles in
+  the junction stand on SUMO's lane, theirs on the geometrically best of overlapping
+  connecting lanes: both give vehicles the other does not.
+* vehicle in front: theirs counts vehicles inside their path lanes' outline; our enter-left
+  ``:j3_1_0`` cuts the corner, 2.9 m outside their lanes 12 m into the junction (6.2 m at
+  16 m), so a vehicle on our lane there is outside theirs.
+* angle_in_lane: ``:j3_1_0`` turns by up to 0.77 rad at a vertex; a car straddling it points
+  half-way (-0.38 rad off either segment, where their smooth lane gives -0.07): hence the
+  lane heading over a car length.
+* oncoming_vehicle_missing: ours dropped occluded pieces under 12 m^2 per crossing and
+  measured each from its own crossing point; theirs unites the pieces of all crossings first
+  and measures from any crossing point (more often missing); ours now does the same.
 """
 
 from __future__ import annotations
@@ -68,24 +97,20 @@ import math
 from typing import Sequence
 
 import numpy as np
-import shapely
 
 from recognizer.goals import MERGE_RADIUS, Goal, generate_goals
 from recognizer.history import History, HistoryError, VehicleState
 from recognizer.lanegeom import LaneGeometry, Scene, build_scene
 from recognizer.map import MapError, RoadMap, angle_diff
+from recognizer.occluded_pieces import (FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,  # noqa: F401
+                                        MIN_OCCLUDED_AREA, PIECE_JOIN, OccludedPieces)
 from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
 
 AHEAD_EPS = 1e-4          # [m] a vehicle in front must be at least this far ahead
 ONCOMING_RANGE = 100.0    # [m]
-MIN_OCCLUDED_AREA = 12.0  # [m^2] a 4 x 3 m car
-MAX_OCCLUDED_DIST = 30.0  # [m]
 OCCLUSION_MARGIN = 2.5    # [m] allowance for partly occluded vehicles
-MIN_MIDLINE_OVERLAP = 1.0  # [m]
-FRONT_LOOKAHEAD = 60.0    # [m]
 MAX_OFF_LANE = 3.0        # [m] beyond half a lane width the target is off its path
 ONE_SECOND = 1.0          # [s]
-PIECE_JOIN = 0.5          # [m] occluded pieces of consecutive lanes closer than this are one piece
 
 _COL = {f: i for i, f in enumerate(BASE_FEATURES)}
 _ICOL = {f: i for i, f in enumerate(INDICATOR_FEATURES)}
@@ -116,8 +141,7 @@ class FeatureExtractor:
         self._exit_cache: dict[tuple, list] = {}  # first state -> exits seen from it
         self._front_cache: dict[tuple, tuple[float, float]] = {}
         self._oncoming_cache: dict[tuple, tuple[float, float]] = {}
-        self._occlusion = None  # the occlusion the piece cache below belongs to
-        self._piece_cache: dict = {}  # per occlusion: lane pieces, stretches, components, distances
+        self.pieces = OccludedPieces(self.geometry)  # occluded lane pieces, cached per occlusion
 
     # ------------------------------------------------------------------ inputs
     def scene(self, history: History, t: float) -> Scene:
@@ -161,13 +185,33 @@ class FeatureExtractor:
         if not len(goals):
             return out
         out[:, _COL["speed"]] = abs(st.speed)
-        out[:, _COL["acceleration"]] = abs(st.acceleration)
+        out[:, _COL["acceleration"]] = self.acceleration(history, target_id, t)
         out[:, _COL["heading_change_1s"]] = self.heading_change_1s(history, target_id, t)
         first = history.first_state(target_id)
         scene = self.scene(history, t)
         for i, g in enumerate(goals):
             self._base_row(out[i], st, first, g, scene)
         return out
+
+    def acceleration(self, history: History, target_id: str, t: float) -> float:
+        """|a| = hypot(longitudinal, lateral acceleration) [m/s^2] of the target at ``t`` [s].
+
+        The lateral part is the frame's ``lat_acceleration`` when it gives one (inD/rounD);
+        otherwise speed x yaw rate, the yaw rate from the heading change since the previous
+        state (what SUMO's would be); 0 without a previous state."""
+        st = self._target(history, target_id, t)
+        lat = st.lat_acceleration
+        if not math.isfinite(lat):
+            lat = self._lateral_from_headings(history, st)
+        return math.hypot(st.acceleration, lat)
+
+    @staticmethod
+    def _lateral_from_headings(history: History, st: VehicleState) -> float:
+        """speed x yaw rate [m/s^2] (+ = left), the yaw rate over the last two states."""
+        prev = history.state_at_or_before(st.id, st.time - 1e-3)
+        if prev is None or st.time - prev.time <= 0:
+            return 0.0
+        return st.speed * wrap(st.heading - prev.heading) / (st.time - prev.time)
 
     def heading_change_1s(self, history: History, target_id: str, t: float) -> float:
         """wrap(heading(t) - heading(t - 1 s)) [rad]; 0 when observed for less than 1 s."""
@@ -180,7 +224,8 @@ class FeatureExtractor:
     def _base_row(self, row: np.ndarray, st: VehicleState, first: VehicleState, g: Goal, scene: Scene) -> None:
         rm, info = self.road_map, self.geometry.path(g.lane_path)
         s0 = self._start_s(st, g)
-        lane_heading = rm.project(g.lane_path[0], (st.x, st.y))[2]
+        lane0 = g.lane_path[0]
+        lane_heading = self.geometry.lane_heading(lane0, rm.project(lane0, (st.x, st.y))[0])
         row[_COL["angle_in_lane"]] = wrap(st.heading - lane_heading)
         row[_COL["angle_to_goal"]] = wrap(math.atan2(g.y - st.y, g.x - st.x) - st.heading)
         row[_COL["in_correct_lane"]] = float(not info.has_lane_change)
@@ -297,142 +342,10 @@ class FeatureExtractor:
 
     def front_occlusion_distance(self, occlusion, st: VehicleState, goal: Goal, s0: float) -> float | None:
         """Distance [m] from the target to the nearest relevant occluded piece of its path lanes,
-        or None when there is none within ``MAX_OCCLUDED_DIST``."""
-        info = self.geometry.path(goal.lane_path)
-        s1 = s0 + FRONT_LOOKAHEAD
-        lines = []
-        for lid in info.lanes_between(s0, s1):
-            off = info.lane_offset[lid]
-            st_l = np.clip(self._lane_stretches(occlusion, lid), s0 - off, s1 - off)
-            st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
-            if len(st_l):
-                lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
-        if not lines:
-            return None
-        return _nearest_relevant(self._components(occlusion, goal.lane_path), lines, shapely.Point(st.x, st.y))
+        or None when there is none within ``MAX_OCCLUDED_DIST`` (:mod:`recognizer.occluded_pieces`)."""
+        return self.pieces.front_distance(occlusion, (st.x, st.y), goal.lane_path, s0)
 
     def oncoming_occlusion_distance(self, occlusion, goal: Goal) -> float | None:
         """Distance [m] from the nearest crossing point to the nearest relevant occluded piece on
         the oncoming lanes, or None when there is none within ``MAX_OCCLUDED_DIST``."""
-        crossings = self.geometry.crossings(goal.lane_path)
-        if not crossings:
-            return None
-        self._use(occlusion)
-        points = None
-        best = None
-        for c in crossings:
-            key = ("crossing", id(c))
-            if key not in self._piece_cache:
-                lines = []
-                for lid, off in c.offsets.items():
-                    st_l = self._lane_stretches(occlusion, lid)
-                    if self.road_map.lane(lid).is_internal and lid in c.via:  # only up to the crossing point
-                        st_l = np.clip(st_l, 0.0, max(off, 0.0))
-                        st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
-                    if len(st_l):
-                        lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
-                if points is None:
-                    points = shapely.multipoints([k.point for k in crossings])
-                self._piece_cache[key] = _nearest_relevant(self._components(occlusion, tuple(c.offsets)), lines,
-                                                           shapely.Point(c.point)) if lines else None
-            d = self._piece_cache[key]
-            if d is not None and (best is None or d < best):
-                best = d
-        return best
-
-    # ------------------------------------------------------------------ occluded pieces
-    def _use(self, occlusion) -> None:
-        if occlusion is not self._occlusion:
-            self._occlusion, self._piece_cache = occlusion, {}
-
-    def _lane_stretches(self, occlusion, lane_id: str) -> np.ndarray:
-        """Occluded stretches (m, 2) [m along the lane] of a lane's centreline; computed for every
-        driving lane at once, once per occlusion."""
-        self._use(occlusion)
-        every = self._piece_cache.get("stretches")
-        if every is None:
-            rm = self.road_map
-            lanes = self.geometry.driving_lanes
-            found = occlusion.occluded_stretches_many([rm.lane(lid).shape for lid in lanes])
-            every = self._piece_cache["stretches"] = dict(zip(lanes, found))
-        hit = every.get(lane_id)
-        if hit is None:
-            hit = every[lane_id] = occlusion.occluded_stretches(self.road_map.lane(lane_id).shape)
-        return hit
-
-    def _lane_pieces(self, occlusion, lanes: tuple[str, ...]) -> list[np.ndarray]:
-        """Occluded parts of each lane's area (cached per occlusion: shared by all targets of an
-        ego); lanes that miss the occluded region are skipped without a polygon operation."""
-        cache = self._piece_cache.setdefault("pieces", {})
-        todo = [lid for lid in dict.fromkeys(lanes) if lid not in cache]
-        if todo:
-            polys = np.array([self.geometry.lane_polygon(lid) for lid in todo] + [None], dtype=object)[:-1]
-            if not occlusion.region.is_empty and not shapely.is_prepared(occlusion.region):
-                shapely.prepare(occlusion.region)
-            far = ~np.array([occlusion.within_range(p) for p in polys], dtype=bool)
-            near = far | (shapely.intersects(occlusion.region, polys) if not occlusion.region.is_empty else False)
-            for lid in np.array(todo, dtype=object)[~near]:
-                cache[lid] = np.zeros(0, dtype=object)
-            ids_near, polys_near = np.array(todo, dtype=object)[near], polys[near]
-            for lid, occ in zip(ids_near, occlusion.occluded_parts(polys_near)):
-                cache[lid] = shapely.get_parts(occ) if not occ.is_empty else np.zeros(0, dtype=object)
-        return [cache[lid] for lid in lanes]
-
-    def _components(self, occlusion, lanes: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
-        """Occluded pieces of the union of ``lanes``: (lane pieces (n,), component of each (n,)).
-
-        Lane pieces closer than ``PIECE_JOIN`` belong to one piece of the union (lanes of a network
-        join with gaps of up to ~0.15 m), whose area is the sum of theirs (path lanes follow each
-        other, so they barely overlap)."""
-        self._use(occlusion)
-        key = ("union", lanes)
-        hit = self._piece_cache.get(key)
-        if hit is None:
-            parts = self._lane_pieces(occlusion, lanes)
-            pieces = np.concatenate(parts) if parts else np.zeros(0, object)
-            comp = np.arange(len(pieces))
-            if len(pieces) > 1:
-                near = shapely.dwithin(pieces[:, None], pieces[None, :], PIECE_JOIN)
-                for i, j in zip(*np.nonzero(np.triu(near, 1))):   # union-find on a handful of pieces
-                    ci, cj = comp[i], comp[j]
-                    if ci != cj:
-                        comp[comp == cj] = ci
-            area = np.bincount(comp, weights=shapely.area(pieces), minlength=len(pieces)) if len(pieces) else \
-                np.zeros(0)
-            big = area[comp] > MIN_OCCLUDED_AREA
-            hit = self._piece_cache[key] = (pieces[big], comp[big])
-        return hit
-
-
-def _points_along(xy: np.ndarray, s: np.ndarray, cum: np.ndarray) -> np.ndarray:
-    """Points (n, 2) at distances ``s`` [m] along the polyline ``xy`` (k, 2) whose vertices lie
-    at distances ``cum`` (k,) [m]."""
-    return np.stack([np.interp(s, cum, xy[:, 0]), np.interp(s, cum, xy[:, 1])], axis=1)
-
-
-def _nearest_relevant(comps: tuple[np.ndarray, np.ndarray], lines, origin) -> float | None:
-    """Distance from ``origin`` to the nearest occluded piece (a component of lane pieces larger
-    than ``MIN_OCCLUDED_AREA``) covering more than ``MIN_MIDLINE_OVERLAP`` [m] of the midlines;
-    None when there is none within ``MAX_OCCLUDED_DIST``.
-
-    ``lines``: [(a lane's centreline (k, 2), distances of its vertices (k,) [m], its occluded
-    stretches (m, 2) [m along it])]. An
-    occluded stretch of a lane's centreline is a connected part of that lane's occluded area,
-    so it lies in one lane piece: the one holding its middle point.
-    """
-    pieces, comp = comps
-    if not len(pieces):
-        return None
-    mids = [_points_along(xy, st.mean(axis=1), cum) for xy, cum, st in lines if len(st)]
-    if not mids:
-        return None
-    p = np.concatenate(mids)
-    ln = np.concatenate([st[:, 1] - st[:, 0] for _, _, st in lines if len(st)])
-    inside = shapely.intersects_xy(pieces[:, None], p[None, :, 0], p[None, :, 1])  # (pieces, stretches)
-    hit = inside.any(axis=0)
-    covered = np.bincount(comp[inside.argmax(axis=0)][hit], weights=ln[hit], minlength=int(comp.max()) + 1)
-    keep = np.isin(comp, np.flatnonzero(covered > MIN_MIDLINE_OVERLAP))
-    if not keep.any():
-        return None
-    d = float(shapely.distance(pieces[keep], origin).min())
-    return d if d <= MAX_OCCLUDED_DIST else None
+        return self.pieces.oncoming_distance(occlusion, self.geometry.crossings(goal.lane_path))

@@ -31,6 +31,7 @@ from recognizer.frame import Frame
 
 _NUM = ("time", "x", "y", "heading", "speed", "acceleration", "length", "width")
 _STR = ("cls", "lane")
+_OPT = ("lat_acceleration",)  # Frame columns that may be absent (or None): stored as NaN then
 _TIME_TOL = 1e-6  # [s] two times this close are the same frame
 
 
@@ -47,7 +48,8 @@ class HistoryError(LookupError):
 @dataclass(frozen=True)
 class VehicleState:
     """One vehicle at one time: centre ``x, y`` [m], ``heading`` [rad], ``speed`` [m/s],
-    ``acceleration`` [m/s^2] (signed, longitudinal), box ``length, width`` [m], class, lane id."""
+    ``acceleration`` [m/s^2] (signed, longitudinal), box ``length, width`` [m], class, lane id,
+    ``lat_acceleration`` [m/s^2] (signed, + = left; NaN when the frame did not give it)."""
 
     id: str
     time: float
@@ -60,6 +62,7 @@ class VehicleState:
     width: float
     cls: str
     lane: str
+    lat_acceleration: float = float("nan")
 
     @property
     def xy(self) -> np.ndarray:
@@ -96,7 +99,7 @@ class History:
             raise HistoryError(f"max_age must be positive, got {max_age!r}")
         self.max_age = max_age
         self._cap = 1024
-        self._num = {c: np.empty(self._cap) for c in _NUM}
+        self._num = {c: np.empty(self._cap) for c in _NUM + _OPT}
         self._str = {c: np.empty(self._cap, dtype=object) for c in _STR}
         self._ids = np.empty(self._cap, dtype=object)
         self._base = 0      # absolute row number of physical row 0
@@ -119,6 +122,9 @@ class History:
         self._num["time"][sl] = frame.time
         for c in _NUM[1:]:
             self._num[c][sl] = getattr(frame, c)
+        for c in _OPT:
+            v = getattr(frame, c, None)
+            self._num[c][sl] = np.nan if v is None else v
         for c in _STR:
             self._str[c][sl] = getattr(frame, c)
         self._ids[sl] = frame.ids
@@ -173,7 +179,7 @@ class History:
         if drop < max(256, self._n // 2):  # compact only now and then
             return
         self._index()
-        for c in _NUM:
+        for c in _NUM + _OPT:
             self._num[c][:self._n - drop] = self._num[c][drop:self._n]
         for c in _STR:
             self._str[c][:self._n - drop] = self._str[c][drop:self._n]
@@ -194,7 +200,8 @@ class History:
     def _state_at_row(self, row: int) -> VehicleState:
         i = row - self._base
         return VehicleState(str(self._ids[i]), *(float(self._num[c][i]) for c in _NUM),
-                            *(str(self._str[c][i]) for c in _STR))
+                            *(str(self._str[c][i]) for c in _STR),
+                            **{c: float(self._num[c][i]) for c in _OPT})
 
     def _rows_of(self, vid: str) -> np.ndarray:
         self._index()

@@ -23,6 +23,7 @@ _SHARED: "weakref.WeakKeyDictionary[RoadMap, LaneGeometry]" = weakref.WeakKeyDic
 IGNORED_CLASSES = ("pedestrian", "parked")  # not traffic for the base features (as in the reference)
 UPSTREAM_RANGE = 100.0  # [m] how far oncoming lanes are traced back from the crossing point
 MIN_CROSSING_AREA = 1.0  # [m^2] overlap that makes two junction paths cross
+LANE_HEADING_WINDOW = 4.5  # [m] lane direction = chord of the centreline over this length (a car)
 
 
 # --------------------------------------------------------------------------- traffic of one frame
@@ -170,6 +171,24 @@ class LaneGeometry:
             c = self._cum[lane_id] = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
         return c
 
+    def lane_heading(self, lane_id: str, s: float) -> float:
+        """Lane direction [rad] at ``s`` [m]: the chord of the centreline from ``s - w/2`` to
+        ``s + w/2`` (clamped to the lane), ``w = LANE_HEADING_WINDOW``.
+
+        SUMO lane shapes are polylines whose vertices may turn by 0.3-0.8 rad (a junction lane
+        of 5 points); the road they stand for is smooth. A car straddling a vertex points along
+        the chord between its ends (SUMO's angle is back bumper to front), half the turn away
+        from either segment; the chord over a car length gives the smooth road's direction
+        there, and the segment's own direction a car length away from a vertex."""
+        cum = self.lane_cum(lane_id)
+        a, b = max(s - LANE_HEADING_WINDOW / 2, 0.0), min(s + LANE_HEADING_WINDOW / 2, float(cum[-1]))
+        if b - a < 1e-6:
+            return float(self.road_map.heading_at(lane_id, s))
+        shape = self.road_map.lane(lane_id).shape
+        dx = np.interp(b, cum, shape[:, 0]) - np.interp(a, cum, shape[:, 0])
+        dy = np.interp(b, cum, shape[:, 1]) - np.interp(a, cum, shape[:, 1])
+        return float(np.arctan2(dy, dx))
+
     def lane_bounds(self, lane_id: str) -> tuple[float, float, float, float]:
         """Bounding box (minx, miny, maxx, maxy) of a lane's area [m]."""
         b = self._bounds.get(lane_id)
@@ -223,12 +242,28 @@ class LaneGeometry:
         return PathInfo(lane_path, tuple(mid), any(change), offset, line, polygon, tuple(lengths))
 
     def junction_heading_change(self, junction_lanes: tuple[str, ...]) -> float:
-        """wrap(heading at the end of the last - at the start of the first junction lane) [rad]."""
+        """Turn [rad] through a junction path: heading at the start of the lane after it minus
+        at the end of the lane before it (the reference's end - start heading of its connecting
+        lane, which on an OpenDRIVE map is tangent to both roads), unwrapped to the branch
+        nearest the turn summed along the internal lanes (a left u-turn is +pi, not -pi).
+
+        SUMO's internal lane shapes need not be tangent to the roads (heckstrasse ``:j3_0_0``
+        is 5 points whose end segments are 0.05 and 0.25 rad off the arms): their own end
+        segments would give -0.694 rad for a -0.983 rad turn. 0 for no junction lanes."""
         if not junction_lanes:
             return 0.0
         rm = self.road_map
         first, last = junction_lanes[0], junction_lanes[-1]
-        return float(angle_diff(rm.heading_at(first, 0.0), rm.heading_at(last, rm.lane(last).length)))
+        conn_in, conn_out = rm.connection_of(first), rm.connection_of(last)
+        start = rm.heading_at(conn_in.from_lane, rm.lane(conn_in.from_lane).length) if conn_in is not None \
+            else rm.heading_at(first, 0.0)
+        end = rm.heading_at(conn_out.to_lane, 0.0) if conn_out is not None else \
+            rm.heading_at(last, rm.lane(last).length)
+        seg = [np.arctan2(*np.diff(rm.lane(lid).shape, axis=0)[:, ::-1].T) for lid in junction_lanes]
+        headings = np.concatenate([[start], *seg, [end]])
+        turn = float(np.sum(angle_diff(headings[:-1], headings[1:])))
+        d = float(angle_diff(start, end))
+        return d + 2 * np.pi * round((turn - d) / (2 * np.pi))
 
     # ------------------------------------------------------------------ oncoming lanes
     def crossings(self, lane_path: tuple[str, ...]) -> tuple[Crossing, ...]:

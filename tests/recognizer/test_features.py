@@ -351,3 +351,126 @@ def test_fast_front_indicator_agrees_with_the_polygon_rule(heck):
                 total += 1
     assert total > 50
     assert agree / total >= 0.95
+
+
+# ---------------------------------------------------------------- faithful to the reference (issue 9)
+def test_acceleration_is_the_norm_with_the_lateral_part_from_the_yaw_rate(heck):
+    """A car turning at omega = 0.3 rad/s with 8 m/s and braking at 2 m/s^2: the lateral part is
+    v * omega = 2.4 m/s^2, the feature hypot(2, 2.4), not |a_lon| = 2."""
+    sc, m = heck
+    tx, ty, th = Place(m, 9.5, -6.2).at(0.0)
+    hist = History()
+    for k in range(30):
+        t = k / 25.0
+        f = frame(t, [("T", tx, ty, th + 0.3 * (t - 29 / 25.0), 8.0)])
+        hist.add(Frame(f.time, f.ids, f.x, f.y, f.heading, f.speed, np.array([-2.0]), f.length, f.width,
+                       f.cls, f.lane))
+    t = hist.latest_time
+    goals = generate_goals(m, tx, ty, th, scenario=sc)
+    fx = FeatureExtractor(m, sc)
+    assert fx.acceleration(hist, "T", t) == pytest.approx(math.hypot(2.0, 8.0 * 0.3), rel=1e-6)
+    np.testing.assert_allclose(fx.base(hist, "T", t, goals)[:, F["acceleration"]], math.hypot(2.0, 2.4), rtol=1e-6)
+    # one state only: no yaw rate, the longitudinal part alone
+    one = History()
+    one.add(hist.latest_frame)
+    assert fx.acceleration(one, "T", t) == pytest.approx(2.0)
+
+
+def test_acceleration_uses_the_frames_lateral_acceleration_when_given(heck):
+    sc, m = heck
+    tx, ty, th = Place(m, 9.5, -6.2).at(0.0)
+    hist = History()
+    for k in range(3):
+        f = frame(k / 25.0, [("T", tx, ty, th + 0.1 * k, 8.0)])   # the headings would say 20 m/s^2
+        object.__setattr__(f, "lat_acceleration", np.array([1.5]))  # what the recording measured
+        hist.add(f)
+    assert hist.state("T", hist.latest_time).lat_acceleration == 1.5
+    assert FeatureExtractor(m, sc).acceleration(hist, "T", hist.latest_time) == pytest.approx(1.5)
+
+
+def test_angle_in_lane_of_a_car_straddling_a_kink_of_a_coarse_junction_lane(heck):
+    """:j3_1_0 (enter-left) is a 5-point polyline turning 0.77 rad at its second vertex. A car
+    centred there points half-way between the two segments (SUMO: back to front bumper); it is
+    aligned with its lane, so angle_in_lane is ~0, not half the kink."""
+    sc, m = heck
+    lane = ":j3_1_0"
+    shape = m.lane(lane).shape
+    seg = np.diff(shape, axis=0)
+    h1, h2 = (math.atan2(d[1], d[0]) for d in seg[:2])
+    assert abs(h2 - h1) > 0.7
+    x, y = shape[1]
+    heading = h1 + (h2 - h1) / 2
+    hist = static_history([("T", x, y, heading, 5.0)])
+    goals = [g for g in generate_goals(m, x, y, heading, scenario=sc) if g.lane_path[0] == lane]
+    assert goals
+    X = FeatureExtractor(m, sc).base(hist, "T", hist.latest_time, goals)
+    np.testing.assert_allclose(X[:, F["angle_in_lane"]], 0.0, atol=0.02)
+    # a car length away from the vertex the lane heading is the segment's own
+    geo = FeatureExtractor(m, sc).geometry
+    s_vertex = float(np.hypot(*seg[0]))
+    assert geo.lane_heading(lane, s_vertex - 3.0) == pytest.approx(h1, abs=1e-9)
+
+
+@pytest.mark.parametrize("lane, gtype, turn", [
+    ("e0_0", "enter-right", -0.983),   # the arms e0 -> e1r: -2.8 -> 2.5 rad
+    ("e0_0", "enter-left", 2.157),     # e0 -> e2r
+    ("e2_0", "exit-right", -2.157),    # e2 -> e0r: the reference map's geometry gives -2.157 too
+    ("e2_0", "u-turn", math.pi),       # a left u-turn, two internal lanes
+    ("e1_1", "exit-left", 0.983),      # two internal lanes (:j3_6_0 + :j3_8_0)
+])
+def test_junction_heading_change_is_the_turn_between_the_roads(heck, lane, gtype, turn):
+    sc, m = heck
+    x, y = m.point_at(lane, 30.0 if m.lane(lane).length > 30 else 5.0)
+    h = m.heading_at(lane, 5.0)
+    goals = generate_goals(m, x, y, h, scenario=sc)
+    hist = static_history([("T", x, y, h, 8.0)])
+    X = FeatureExtractor(m, sc).base(hist, "T", hist.latest_time, goals)
+    assert X[goal_by_type(goals, gtype), F["junction_heading_change"]] == pytest.approx(turn, abs=2e-3)
+
+
+def test_path_to_goal_length_decreases_steadily_into_the_junction(heck):
+    """Pinned against the reference's quirk (a length 15.09 m short on the east arm that jumps up
+    when the target moves on): ours falls by exactly the distance driven, across e0 -> :j3_0_0."""
+    sc, m = heck
+    fx = FeatureExtractor(m, sc)
+    points = [("e0_0", s) for s in (5.0, 10.0, 14.0, 14.9)] + [(":j3_0_0", s) for s in (0.1, 1.0, 5.0, 10.0)]
+    driven, lengths = [], []
+    for lane, s in points:
+        x, y = m.point_at(lane, s)
+        h = m.heading_at(lane, s)
+        goals = generate_goals(m, x, y, h, scenario=sc)
+        hist = static_history([("T", x, y, h, 8.0)], n=2)
+        X = fx.base(hist, "T", hist.latest_time, goals)
+        lengths.append(X[goal_by_type(goals, "enter-right"), F["path_to_goal_length"]])
+        driven.append(s if lane == "e0_0" else m.lane("e0_0").length + s)
+    assert lengths[0] == pytest.approx(34.82, abs=0.01)  # 10 m of e0 + 24.83 m of :j3_0_0
+    np.testing.assert_allclose(np.array(lengths) + np.array(driven), lengths[0] + driven[0], atol=0.02)
+
+
+def test_oncoming_missing_measures_the_united_pieces_from_any_crossing_point(heck):
+    """A shadow on the right lane of the west arm, 8 m before the junction: the lane leads to the
+    crossing with :j3_5_0 ~40 m away, but lies ~27 m from the crossing with :j3_3_0. The
+    reference unites the pieces of all crossings and measures from any crossing point:
+    enter-left from the east arm has its oncoming vehicle missing."""
+    sc, m = heck
+    tx, ty, th = Place(m, 65.0, -13.5).at(0.0)   # east arm
+    hist = static_history([("T", tx, ty, th, 8.0)])
+    goals = generate_goals(m, tx, ty, th, scenario=sc)
+    left = goal_by_type(goals, "enter-left")
+    fx = FeatureExtractor(m, sc)
+    s = m.lane("e1_0").length - 8.0
+    c = np.array(m.point_at("e1_0", s))
+    u = np.array([math.cos(m.heading_at("e1_0", s)), math.sin(m.heading_at("e1_0", s))])
+    n = np.array([-u[1], u[0]])                          # to the left: towards e1_1
+    b = c + (m.lane("e1_0").width / 2) * n                # the building on the lane boundary
+    wall = [tuple(b + a * u + w * n) for a, w in [(-2, -0.3), (2, -0.3), (2, 0.3), (-2, 0.3)]]
+    ego = tuple(b + 9.0 * n)                              # beyond e1_1: e1_1 stays visible
+    occ = OcclusionDetector([wall]).occluded(ego, np.zeros((0, 4, 2)))
+    crossings = fx.geometry.crossings(goals[left].lane_path)
+    own = next(k for k in crossings if "e1_0" in k.offsets)
+    assert math.dist(own.point, b) > 35 and min(math.dist(k.point, b) for k in crossings) < 30
+    assert not any("e1_0" in k.offsets for k in crossings if k is not own)
+    ind = fx.indicators(hist, "T", hist.latest_time, goals, occ, True, True, None)
+    assert ind[left, I["oncoming_vehicle_missing"]] == 1
+    d = fx.oncoming_occlusion_distance(occ, goals[left])
+    assert d is not None and d < 30

@@ -1,0 +1,208 @@
+"""Occluded pieces of lanes, for the indicator features (:mod:`recognizer.features`).
+
+The reference's rule: pieces of the occluded region over the relevant lanes, larger than
+``MIN_OCCLUDED_AREA`` and within ``MAX_OCCLUDED_DIST``, that cover more than
+``MIN_MIDLINE_OVERLAP`` of the relevant stretch of centreline. Computed fast, per ego:
+each lane's area is intersected with the occluded region once per occlusion and shared by
+all targets; the pieces of a set of lanes are the lane pieces that touch (within
+``PIECE_JOIN``). The occluded stretches of the centrelines come from the shadows directly
+(:meth:`OcclusionResult.occluded_stretches`); a stretch lies in the occluded part of its
+lane, so it is credited to the lane piece holding its middle point.
+
+- In front (:meth:`OccludedPieces.front_distance`): pieces of the union of the path lanes
+  covering > 1 m of the midline in the ``FRONT_LOOKAHEAD`` metres ahead of the target;
+  distance from the target. The area of a piece is the sum of its lane pieces' areas (path
+  lanes follow one another, so they hardly overlap).
+- Oncoming (:meth:`OccludedPieces.oncoming_distance`), as the reference: for each crossing,
+  the lane pieces of its lanes covering > 1 m of the centrelines before its crossing point;
+  those of all crossings are united, pieces of the union larger than ``MIN_OCCLUDED_AREA``
+  kept (areas of the union: oncoming lanes of different crossings overlap), and the distance
+  is from the nearest of all crossing points.
+
+Departures from the authors' code, deliberate: the 60 m of path midline are counted from the
+target (the reference cuts the midline at 60 m from its start, so a target 40 m along its
+first lane looks only 20 m ahead), and the oncoming chains use their centrelines up to the
+crossing point (the reference's 60 m cut keeps the upstream end of each >= 100 m chain).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from recognizer.lanegeom import Crossing, LaneGeometry
+
+MIN_OCCLUDED_AREA = 12.0  # [m^2] a 4 x 3 m car
+MAX_OCCLUDED_DIST = 30.0  # [m]
+MIN_MIDLINE_OVERLAP = 1.0  # [m]
+FRONT_LOOKAHEAD = 60.0    # [m]
+PIECE_JOIN = 0.5          # [m] occluded pieces of consecutive lanes closer than this are one piece
+
+
+class OccludedPieces:
+    """Per-occlusion caches of occluded lane pieces and centreline stretches on one map."""
+
+    def __init__(self, geometry: LaneGeometry):
+        self.geometry = geometry
+        self.road_map = geometry.road_map
+        self._occlusion = None  # the occlusion the cache below belongs to
+        self._cache: dict = {}
+
+    def use(self, occlusion) -> None:
+        if occlusion is not self._occlusion:
+            self._occlusion, self._cache = occlusion, {}
+
+    # ------------------------------------------------------------------ the two distances
+    def front_distance(self, occlusion, xy: tuple[float, float], lane_path: tuple[str, ...],
+                       s0: float) -> float | None:
+        """Distance [m] from ``xy`` (the target) to the nearest relevant occluded piece of the
+        path lanes ahead of ``s0`` [m along the midline]; None when none is within
+        ``MAX_OCCLUDED_DIST``."""
+        self.use(occlusion)
+        info = self.geometry.path(lane_path)
+        s1 = s0 + FRONT_LOOKAHEAD
+        lines = []
+        for lid in info.lanes_between(s0, s1):
+            off = info.lane_offset[lid]
+            st_l = np.clip(self.lane_stretches(occlusion, lid), s0 - off, s1 - off)
+            st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
+            if len(st_l):
+                lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+        if not lines:
+            return None
+        pieces, comp = self.components(occlusion, lane_path)
+        big = _summed_area(pieces, comp)[comp] > MIN_OCCLUDED_AREA
+        keep = _relevant(pieces[big], comp[big], lines)
+        return _distance(pieces[big][keep], shapely.Point(*xy))
+
+    def oncoming_distance(self, occlusion, crossings: tuple[Crossing, ...]) -> float | None:
+        """Distance [m] from the nearest crossing point to the nearest relevant occluded piece
+        on the oncoming lanes; None when none is within ``MAX_OCCLUDED_DIST``."""
+        if not crossings:
+            return None
+        self.use(occlusion)
+        key = ("oncoming", tuple(id(c) for c in crossings))
+        if key in self._cache:
+            return self._cache[key]
+        relevant = []
+        for c in crossings:
+            lines = []
+            for lid, off in c.offsets.items():
+                st_l = self.lane_stretches(occlusion, lid)
+                if self.road_map.lane(lid).is_internal and lid in c.via:  # only up to the crossing point
+                    st_l = np.clip(st_l, 0.0, max(off, 0.0))
+                    st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
+                if len(st_l):
+                    lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+            if lines:
+                pieces, comp = self.components(occlusion, tuple(c.offsets))
+                relevant.extend(pieces[_relevant(pieces, comp, lines)])
+        d = None
+        if relevant:
+            pieces = np.array(list({id(p): p for p in relevant}.values()), dtype=object)  # a lane may be in 2 chains
+            comp = _join(pieces)
+            area = np.array([shapely.area(shapely.union_all(pieces[comp == k])) if (comp == k).any() else 0.0
+                             for k in range(len(pieces))])
+            d = _distance(pieces[area[comp] > MIN_OCCLUDED_AREA], shapely.multipoints([c.point for c in crossings]))
+        self._cache[key] = d
+        return d
+
+    # ------------------------------------------------------------------ lane pieces
+    def lane_stretches(self, occlusion, lane_id: str) -> np.ndarray:
+        """Occluded stretches (m, 2) [m along the lane] of a lane's centreline; computed for every
+        driving lane at once, once per occlusion."""
+        self.use(occlusion)
+        every = self._cache.get("stretches")
+        if every is None:
+            rm = self.road_map
+            lanes = self.geometry.driving_lanes
+            found = occlusion.occluded_stretches_many([rm.lane(lid).shape for lid in lanes])
+            every = self._cache["stretches"] = dict(zip(lanes, found))
+        hit = every.get(lane_id)
+        if hit is None:
+            hit = every[lane_id] = occlusion.occluded_stretches(self.road_map.lane(lane_id).shape)
+        return hit
+
+    def lane_pieces(self, occlusion, lanes: tuple[str, ...]) -> list[np.ndarray]:
+        """Occluded parts of each lane's area (cached per occlusion: shared by all targets of an
+        ego); lanes that miss the occluded region are skipped without a polygon operation."""
+        self.use(occlusion)
+        cache = self._cache.setdefault("pieces", {})
+        todo = [lid for lid in dict.fromkeys(lanes) if lid not in cache]
+        if todo:
+            polys = np.array([self.geometry.lane_polygon(lid) for lid in todo] + [None], dtype=object)[:-1]
+            if not occlusion.region.is_empty and not shapely.is_prepared(occlusion.region):
+                shapely.prepare(occlusion.region)
+            far = ~np.array([occlusion.within_range(p) for p in polys], dtype=bool)
+            near = far | (shapely.intersects(occlusion.region, polys) if not occlusion.region.is_empty else False)
+            for lid in np.array(todo, dtype=object)[~near]:
+                cache[lid] = np.zeros(0, dtype=object)
+            ids_near, polys_near = np.array(todo, dtype=object)[near], polys[near]
+            for lid, occ in zip(ids_near, occlusion.occluded_parts(polys_near)):
+                cache[lid] = shapely.get_parts(occ) if not occ.is_empty else np.zeros(0, dtype=object)
+        return [cache[lid] for lid in lanes]
+
+    def components(self, occlusion, lanes: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+        """Occluded pieces of the union of ``lanes``: (lane pieces (n,), component of each (n,)).
+        Lane pieces closer than ``PIECE_JOIN`` belong to one piece of the union (lanes of a network
+        join with gaps of up to ~0.15 m)."""
+        self.use(occlusion)
+        key = ("union", lanes)
+        hit = self._cache.get(key)
+        if hit is None:
+            parts = self.lane_pieces(occlusion, tuple(dict.fromkeys(lanes)))
+            pieces = np.concatenate(parts) if parts else np.zeros(0, object)
+            hit = self._cache[key] = (pieces, _join(pieces))
+        return hit
+
+
+def _join(pieces: np.ndarray) -> np.ndarray:
+    """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component."""
+    comp = np.arange(len(pieces))
+    if len(pieces) > 1:
+        near = shapely.dwithin(pieces[:, None], pieces[None, :], PIECE_JOIN)
+        for i, j in zip(*np.nonzero(np.triu(near, 1))):   # union-find on a handful of pieces
+            ci, cj = comp[i], comp[j]
+            if ci != cj:
+                comp[comp == cj] = ci
+    return comp
+
+
+def _summed_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
+    """Area [m^2] of each component (indexed by component id), the sum of its pieces' areas."""
+    if not len(pieces):
+        return np.zeros(0)
+    return np.bincount(comp, weights=shapely.area(pieces), minlength=len(pieces))
+
+
+def _points_along(xy: np.ndarray, s: np.ndarray, cum: np.ndarray) -> np.ndarray:
+    """Points (n, 2) at distances ``s`` [m] along the polyline ``xy`` (k, 2) whose vertices lie
+    at distances ``cum`` (k,) [m]."""
+    return np.stack([np.interp(s, cum, xy[:, 0]), np.interp(s, cum, xy[:, 1])], axis=1)
+
+
+def _relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
+    """Mask (n,) of the lane pieces whose component covers more than ``MIN_MIDLINE_OVERLAP`` [m]
+    of the centrelines ``lines`` = [(centreline (k, 2), distances of its vertices (k,) [m],
+    occluded stretches (m, 2) [m along it])]. An occluded stretch of a lane's centreline is a
+    connected part of that lane's occluded area, so it lies in the piece holding its middle."""
+    if not len(pieces):
+        return np.zeros(0, bool)
+    mids = [_points_along(xy, st.mean(axis=1), cum) for xy, cum, st in lines if len(st)]
+    if not mids:
+        return np.zeros(len(pieces), bool)
+    p = np.concatenate(mids)
+    ln = np.concatenate([st[:, 1] - st[:, 0] for _, _, st in lines if len(st)])
+    inside = shapely.intersects_xy(pieces[:, None], p[None, :, 0], p[None, :, 1])  # (pieces, stretches)
+    hit = inside.any(axis=0)
+    covered = np.bincount(comp[inside.argmax(axis=0)][hit], weights=ln[hit], minlength=int(comp.max()) + 1)
+    return np.isin(comp, np.flatnonzero(covered > MIN_MIDLINE_OVERLAP))
+
+
+def _distance(pieces: np.ndarray, origin) -> float | None:
+    """Distance [m] from ``origin`` to the nearest piece, None when none is within
+    ``MAX_OCCLUDED_DIST``."""
+    if not len(pieces):
+        return None
+    d = float(shapely.distance(pieces, origin).min())
+    return d if d <= MAX_OCCLUDED_DIST else None
