@@ -16,6 +16,7 @@ COMMAND_MODULES = (
     "ogrit_sim.commands.scenarios",   # scenarios list
     "ogrit_sim.commands.networks",    # networks build / import
     "ogrit_sim.commands.mapcmd",      # map, goals
+    "ogrit_sim.commands.featurescmd",  # features
     "ogrit_sim.commands.simcmd",      # simulate, replay
     "ogrit_sim.commands.modelcmd",    # train, explain, draw-tree, verify
     "ogrit_sim.commands.experiment",  # experiment, demo
