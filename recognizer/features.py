@@ -65,7 +65,7 @@ network, same trajectories): where theirs departs from the paper we keep ours.
 
 * path_to_goal_length: their east arm is two roads meeting start to start (``sub_road``,
   15 m, driven against its reference line, then ``east_entry``, 16.1 m); on the first,
-  theirs drops that lane's length, so it is 15.09 m short and jumps up by it when the target
+  theirs comes out 15.09 m short (about that lane's length) and jumps up when the target
   moves on (where our e0 ends and our junction starts). A path length cannot grow as the
   target drives along it: ours decreases 1 m per metre (kept).
 * junction_heading_change (their ``road_heading``): the turn from the lane before the
@@ -76,10 +76,13 @@ network, same trajectories): where theirs departs from the paper we keep ours.
   connection may be two internal lanes (exit-left, u-turn; the u-turn is +pi). Their
   exit-right, whose lane matches ours within 0.02 m and turns -2.157 rad by its geometry,
   gives -1.560 in their code: a quirk, ours -2.157.
-* oncoming vehicle: ours takes right of way from SUMO (links), theirs from the junction's
-  five ``priority`` pairs (none between exit-right and exit-left, for one), and vehicles in
-  the junction stand on SUMO's lane, theirs on the geometrically best of overlapping
-  connecting lanes: both give vehicles the other does not.
+* oncoming vehicle: lanes whose areas overlap ours only where they pass in the opposite
+  direction are not crossings (fixed: ours counted exit-left into the east arm for
+  enter-right, as heckstrasse's junction lanes overlap at the arm; now heckstrasse's crossing
+  sets are theirs but one). Kept: right of way from SUMO (links), theirs from the junction's
+  five ``priority`` pairs (none for exit-right over exit-left, so theirs counts exit-left
+  traffic for exit-right); vehicles in the junction stand on SUMO's lane, theirs on the
+  best of overlapping connecting lanes; our enter-left lane cuts the corner (below).
 * vehicle in front: theirs counts vehicles inside their path lanes' outline; our enter-left
   ``:j3_1_0`` cuts the corner, 2.9 m outside their lanes 12 m into the junction (6.2 m at
   16 m), so a vehicle on our lane there is outside theirs.

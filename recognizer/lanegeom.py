@@ -23,6 +23,7 @@ _SHARED: "weakref.WeakKeyDictionary[RoadMap, LaneGeometry]" = weakref.WeakKeyDic
 IGNORED_CLASSES = ("pedestrian", "parked")  # not traffic for the base features (as in the reference)
 UPSTREAM_RANGE = 100.0  # [m] how far oncoming lanes are traced back from the crossing point
 MIN_CROSSING_AREA = 1.0  # [m^2] overlap that makes two junction paths cross
+PASS_BY_ANGLE = 3 * np.pi / 4  # [rad] paths this far apart in direction pass each other, never cross
 LANE_HEADING_WINDOW = 4.5  # [m] lane direction = chord of the centreline over this length (a car)
 
 
@@ -267,7 +268,11 @@ class LaneGeometry:
 
     # ------------------------------------------------------------------ oncoming lanes
     def crossings(self, lane_path: tuple[str, ...]) -> tuple[Crossing, ...]:
-        """Paths crossing the first junction connection of ``lane_path`` that do not yield to it."""
+        """Paths crossing the first junction connection of ``lane_path`` that do not yield to it:
+        their lane areas overlap by more than ``MIN_CROSSING_AREA``, they come from another road,
+        neither the target's road nor its connection has right of way over them, and they do not
+        merely pass the target's path in the opposite direction (unless SUMO makes the target
+        yield to them)."""
         rm = self.road_map
         jl = next((lid for lid in lane_path if rm.lane(lid).is_internal), None)
         if jl is None:
@@ -299,9 +304,24 @@ class LaneGeometry:
             overlap = shapely.intersection(mine, theirs)
             if overlap.area <= MIN_CROSSING_AREA:
                 continue
-            c = overlap.centroid
-            out.append(self._trace_upstream(other, (float(c.x), float(c.y))))
+            point = overlap.centroid
+            point = (float(point.x), float(point.y))
+            if self._passes_by(conn.via, other.via, point) and not rm.must_yield(conn.via[0], other.via[0]):
+                continue
+            out.append(self._trace_upstream(other, point))
         return tuple(out)
+
+    def _passes_by(self, via_a: tuple[str, ...], via_b: tuple[str, ...], point: tuple[float, float]) -> bool:
+        """The two junction paths run in opposite directions (more than ``PASS_BY_ANGLE`` apart)
+        where they overlap: lane areas of opposite lanes that overlap at a junction's edge
+        (heckstrasse enter-right ``:j3_0_0`` and exit-left ``:j3_8_0`` near the east arm), not a
+        crossing."""
+        def heading(via):
+            line = shapely.LineString(np.concatenate([self.road_map.lane(v).shape for v in via]))
+            s = float(shapely.line_locate_point(line, shapely.Point(point)))
+            p, q = shapely.line_interpolate_point(line, [max(s - 1.0, 0.0), min(s + 1.0, line.length)])
+            return float(np.arctan2(q.y - p.y, q.x - p.x))
+        return abs(float(angle_diff(heading(via_a), heading(via_b)))) > PASS_BY_ANGLE
 
     def _trace_upstream(self, conn, point: tuple[float, float]) -> Crossing:
         rm = self.road_map

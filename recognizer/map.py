@@ -376,6 +376,15 @@ class RoadMap:
                 return ca.state == "M" and cb.state in MINOR_STATES
         return self.edge_priority(lane_a) > self.edge_priority(lane_b)
 
+    def must_yield(self, lane_a: str, lane_b: str) -> bool:
+        """SUMO's response matrix alone: the connection through internal lane ``lane_a`` must
+        yield to the one through ``lane_b`` (False for different junctions or normal lanes)."""
+        ca, cb = self._conn_by_lane.get(self.lane(lane_a).id), self._conn_by_lane.get(self.lane(lane_b).id)
+        if ca is None or cb is None or ca.junction != cb.junction or ca.index < 0 or cb.index < 0:
+            return False
+        prohibits = self._response.get(ca.junction, {}).get(ca.index, "")
+        return bool(prohibits) and len(prohibits) > cb.index and prohibits[-(cb.index + 1)] == "1"
+
     # ------------------------------------------------------------------ roundabouts
     def _find_roundabouts(self, net) -> tuple[frozenset[str], frozenset[str]]:
         edges: set[str] = set()

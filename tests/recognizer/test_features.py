@@ -474,3 +474,29 @@ def test_oncoming_missing_measures_the_united_pieces_from_any_crossing_point(hec
     assert ind[left, I["oncoming_vehicle_missing"]] == 1
     d = fx.oncoming_occlusion_distance(occ, goals[left])
     assert d is not None and d < 30
+
+
+def test_a_lane_passing_the_other_way_is_not_oncoming(heck):
+    """Enter-right from the east arm (:j3_0_0) and exit-left into the east arm (:j3_8_0) overlap
+    where they leave / reach the arm, running in opposite directions: a car on :j3_8_0 passes the
+    target, it does not cross its path (the reference map: enter-right crosses only the straight
+    road from the south-east). The straight-on traffic from the south-east still counts."""
+    sc, m = heck
+    tx, ty, th = Place(m, 65.0, -13.5).at(0.0)
+    goals = generate_goals(m, tx, ty, th, scenario=sc)
+    right = goal_by_type(goals, "enter-right")
+    fx = FeatureExtractor(m, sc)
+    assert [c.via for c in fx.geometry.crossings(goals[right].lane_path)] == [(":j3_3_0",)]
+    ox, oy = m.point_at(":j3_8_0", 10.0)
+    sx, sy = m.point_at(":j3_3_0", 20.0)
+    rows = [("T", tx, ty, th, 8.0, ""), ("O", ox, oy, m.heading_at(":j3_8_0", 10.0), 6.0, ":j3_8_0"),
+            ("S", sx, sy, m.heading_at(":j3_3_0", 20.0), 9.0, ":j3_3_0")]
+    hist = History()
+    for k in range(2):
+        ids, x, y, h, v, lane = zip(*rows)
+        hist.add(Frame(k / 25.0, np.array(ids, object), np.array(x), np.array(y), np.array(h), np.array(v),
+                       np.zeros(3), np.full(3, 4.5), np.full(3, 1.8), np.full(3, "car", object), np.array(lane, object)))
+    X = fx.base(hist, "T", hist.latest_time, goals)
+    crossing = fx.geometry.crossings(goals[right].lane_path)[0]
+    assert X[right, F["oncoming_vehicle_speed"]] == 9.0
+    assert X[right, F["oncoming_vehicle_dist"]] == pytest.approx(crossing.offsets[":j3_3_0"] - 20.0, abs=0.05)
