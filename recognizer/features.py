@@ -114,6 +114,7 @@ ONCOMING_RANGE = 100.0    # [m]
 OCCLUSION_MARGIN = 2.5    # [m] allowance for partly occluded vehicles
 MAX_OFF_LANE = 3.0        # [m] beyond half a lane width the target is off its path
 ONE_SECOND = 1.0          # [s]
+MAX_YAW_GAP = 0.5         # [s] a yaw rate needs a previous state at most this old
 
 _COL = {f: i for i, f in enumerate(BASE_FEATURES)}
 _ICOL = {f: i for i, f in enumerate(INDICATOR_FEATURES)}
@@ -201,7 +202,7 @@ class FeatureExtractor:
 
         The lateral part is the frame's ``lat_acceleration`` when it gives one (inD/rounD);
         otherwise speed x yaw rate, the yaw rate from the heading change since the previous
-        state (what SUMO's would be); 0 without a previous state."""
+        state (what SUMO's would be); 0 without a previous state within ``MAX_YAW_GAP``."""
         st = self._target(history, target_id, t)
         lat = st.lat_acceleration
         if not math.isfinite(lat):
@@ -212,7 +213,7 @@ class FeatureExtractor:
     def _lateral_from_headings(history: History, st: VehicleState) -> float:
         """speed x yaw rate [m/s^2] (+ = left), the yaw rate over the last two states."""
         prev = history.state_at_or_before(st.id, st.time - 1e-3)
-        if prev is None or st.time - prev.time <= 0:
+        if prev is None or not 0 < st.time - prev.time <= MAX_YAW_GAP:
             return 0.0
         return st.speed * wrap(st.heading - prev.heading) / (st.time - prev.time)
 
