@@ -149,6 +149,7 @@ class LaneGeometry:
         self._bypass: dict[tuple, bool] = {}
         self._bounds: dict[str, tuple[float, float, float, float]] = {}
         self._cum: dict[str, np.ndarray] = {}
+        self._turns: dict[tuple[str, ...], float] = {}
 
     @cached_property
     def driving_lanes(self) -> tuple[str, ...]:
@@ -253,6 +254,12 @@ class LaneGeometry:
         segments would give -0.694 rad for a -0.983 rad turn. 0 for no junction lanes."""
         if not junction_lanes:
             return 0.0
+        hit = self._turns.get(junction_lanes)
+        if hit is None:
+            hit = self._turns[junction_lanes] = self._turn(tuple(junction_lanes))
+        return hit
+
+    def _turn(self, junction_lanes: tuple[str, ...]) -> float:
         rm = self.road_map
         first, last = junction_lanes[0], junction_lanes[-1]
         conn_in, conn_out = rm.connection_of(first), rm.connection_of(last)

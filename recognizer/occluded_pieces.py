@@ -70,10 +70,14 @@ class OccludedPieces:
                 lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
         if not lines:
             return None
-        pieces, comp = self.components(occlusion, lane_path)
-        big = _summed_area(pieces, comp)[comp] > MIN_OCCLUDED_AREA
-        keep = _relevant(pieces[big], comp[big], lines)
-        return _distance(pieces[big][keep], shapely.Point(*xy))
+        key = ("big", lane_path)
+        hit = self._cache.get(key)
+        if hit is None:
+            pieces, comp = self.components(occlusion, lane_path)
+            big = _summed_area(pieces, comp)[comp] > MIN_OCCLUDED_AREA
+            hit = self._cache[key] = (pieces[big], comp[big])
+        keep = _relevant(hit[0], hit[1], lines)
+        return _distance(hit[0][keep], shapely.Point(*xy))
 
     def oncoming_distance(self, occlusion, crossings: tuple[Crossing, ...]) -> float | None:
         """Distance [m] from the nearest crossing point to the nearest relevant occluded piece
@@ -84,8 +88,26 @@ class OccludedPieces:
         key = ("oncoming", tuple(id(c) for c in crossings))
         if key in self._cache:
             return self._cache[key]
-        relevant = []
-        for c in crossings:
+        relevant = [p for c in crossings for p in self._relevant_on(occlusion, c)]
+        d = None
+        if relevant:
+            pieces = np.array(list({id(p): p for p in relevant}.values()), dtype=object)  # a lane may be in 2 chains
+            comp = _join(pieces)
+            area = shapely.area(pieces)
+            for k in np.unique(comp):
+                members = comp == k
+                if members.sum() > 1:  # oncoming lanes of different crossings may overlap
+                    area[members] = shapely.area(shapely.union_all(pieces[members]))
+            d = _distance(pieces[area > MIN_OCCLUDED_AREA], shapely.multipoints([c.point for c in crossings]))
+        self._cache[key] = d
+        return d
+
+    def _relevant_on(self, occlusion, c: Crossing) -> np.ndarray:
+        """Lane pieces of the crossing's lanes covering > 1 m of their centrelines before its
+        crossing point (any area; cached per crossing)."""
+        key = ("crossing", id(c))
+        hit = self._cache.get(key)
+        if hit is None:
             lines = []
             for lid, off in c.offsets.items():
                 st_l = self.lane_stretches(occlusion, lid)
@@ -94,18 +116,12 @@ class OccludedPieces:
                     st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
                 if len(st_l):
                     lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+            hit = np.zeros(0, dtype=object)
             if lines:
                 pieces, comp = self.components(occlusion, tuple(c.offsets))
-                relevant.extend(pieces[_relevant(pieces, comp, lines)])
-        d = None
-        if relevant:
-            pieces = np.array(list({id(p): p for p in relevant}.values()), dtype=object)  # a lane may be in 2 chains
-            comp = _join(pieces)
-            area = np.array([shapely.area(shapely.union_all(pieces[comp == k])) if (comp == k).any() else 0.0
-                             for k in range(len(pieces))])
-            d = _distance(pieces[area[comp] > MIN_OCCLUDED_AREA], shapely.multipoints([c.point for c in crossings]))
-        self._cache[key] = d
-        return d
+                hit = pieces[_relevant(pieces, comp, lines)]
+            self._cache[key] = hit
+        return hit
 
     # ------------------------------------------------------------------ lane pieces
     def lane_stretches(self, occlusion, lane_id: str) -> np.ndarray:
