@@ -23,6 +23,8 @@ _SHARED: "weakref.WeakKeyDictionary[RoadMap, LaneGeometry]" = weakref.WeakKeyDic
 IGNORED_CLASSES = ("pedestrian", "parked")  # not traffic for the base features (as in the reference)
 UPSTREAM_RANGE = 100.0  # [m] how far oncoming lanes are traced back from the crossing point
 MIN_CROSSING_AREA = 1.0  # [m^2] overlap that makes two junction paths cross
+PASS_BY_ANGLE = 3 * np.pi / 4  # [rad] paths this far apart in direction pass each other, never cross
+LANE_HEADING_WINDOW = 4.5  # [m] lane direction = chord of the centreline over this length (a car)
 
 
 # --------------------------------------------------------------------------- traffic of one frame
@@ -147,6 +149,7 @@ class LaneGeometry:
         self._bypass: dict[tuple, bool] = {}
         self._bounds: dict[str, tuple[float, float, float, float]] = {}
         self._cum: dict[str, np.ndarray] = {}
+        self._turns: dict[tuple[str, ...], float] = {}
 
     @cached_property
     def driving_lanes(self) -> tuple[str, ...]:
@@ -169,6 +172,24 @@ class LaneGeometry:
             shape = self.road_map.lane(lane_id).shape
             c = self._cum[lane_id] = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
         return c
+
+    def lane_heading(self, lane_id: str, s: float) -> float:
+        """Lane direction [rad] at ``s`` [m]: the chord of the centreline from ``s - w/2`` to
+        ``s + w/2`` (clamped to the lane), ``w = LANE_HEADING_WINDOW``.
+
+        SUMO lane shapes are polylines whose vertices may turn by 0.3-0.8 rad (a junction lane
+        of 5 points); the road they stand for is smooth. A car straddling a vertex points along
+        the chord between its ends (SUMO's angle is back bumper to front), half the turn away
+        from either segment; the chord over a car length gives the smooth road's direction
+        there, and the segment's own direction a car length away from a vertex."""
+        cum = self.lane_cum(lane_id)
+        a, b = max(s - LANE_HEADING_WINDOW / 2, 0.0), min(s + LANE_HEADING_WINDOW / 2, float(cum[-1]))
+        if b - a < 1e-6:
+            return float(self.road_map.heading_at(lane_id, s))
+        shape = self.road_map.lane(lane_id).shape
+        dx = np.interp(b, cum, shape[:, 0]) - np.interp(a, cum, shape[:, 0])
+        dy = np.interp(b, cum, shape[:, 1]) - np.interp(a, cum, shape[:, 1])
+        return float(np.arctan2(dy, dx))
 
     def lane_bounds(self, lane_id: str) -> tuple[float, float, float, float]:
         """Bounding box (minx, miny, maxx, maxy) of a lane's area [m]."""
@@ -223,16 +244,42 @@ class LaneGeometry:
         return PathInfo(lane_path, tuple(mid), any(change), offset, line, polygon, tuple(lengths))
 
     def junction_heading_change(self, junction_lanes: tuple[str, ...]) -> float:
-        """wrap(heading at the end of the last - at the start of the first junction lane) [rad]."""
+        """Turn [rad] through a junction path: heading at the start of the lane after it minus
+        at the end of the lane before it (the reference's end - start heading of its connecting
+        lane, which on an OpenDRIVE map is tangent to both roads), unwrapped to the branch
+        nearest the turn summed along the internal lanes (a left u-turn is +pi, not -pi).
+
+        SUMO's internal lane shapes need not be tangent to the roads (heckstrasse ``:j3_0_0``
+        is 5 points whose end segments are 0.05 and 0.25 rad off the arms): their own end
+        segments would give -0.694 rad for a -0.983 rad turn. 0 for no junction lanes."""
         if not junction_lanes:
             return 0.0
+        hit = self._turns.get(junction_lanes)
+        if hit is None:
+            hit = self._turns[junction_lanes] = self._turn(tuple(junction_lanes))
+        return hit
+
+    def _turn(self, junction_lanes: tuple[str, ...]) -> float:
         rm = self.road_map
         first, last = junction_lanes[0], junction_lanes[-1]
-        return float(angle_diff(rm.heading_at(first, 0.0), rm.heading_at(last, rm.lane(last).length)))
+        conn_in, conn_out = rm.connection_of(first), rm.connection_of(last)
+        start = rm.heading_at(conn_in.from_lane, rm.lane(conn_in.from_lane).length) if conn_in is not None \
+            else rm.heading_at(first, 0.0)
+        end = rm.heading_at(conn_out.to_lane, 0.0) if conn_out is not None else \
+            rm.heading_at(last, rm.lane(last).length)
+        seg = [np.arctan2(*np.diff(rm.lane(lid).shape, axis=0)[:, ::-1].T) for lid in junction_lanes]
+        headings = np.concatenate([[start], *seg, [end]])
+        turn = float(np.sum(angle_diff(headings[:-1], headings[1:])))
+        d = float(angle_diff(start, end))
+        return d + 2 * np.pi * round((turn - d) / (2 * np.pi))
 
     # ------------------------------------------------------------------ oncoming lanes
     def crossings(self, lane_path: tuple[str, ...]) -> tuple[Crossing, ...]:
-        """Paths crossing the first junction connection of ``lane_path`` that do not yield to it."""
+        """Paths crossing the first junction connection of ``lane_path`` that do not yield to it:
+        their lane areas overlap by more than ``MIN_CROSSING_AREA``, they come from another road,
+        neither the target's road nor its connection has right of way over them, and they do not
+        merely pass the target's path in the opposite direction (unless SUMO makes the target
+        yield to them)."""
         rm = self.road_map
         jl = next((lid for lid in lane_path if rm.lane(lid).is_internal), None)
         if jl is None:
@@ -264,9 +311,24 @@ class LaneGeometry:
             overlap = shapely.intersection(mine, theirs)
             if overlap.area <= MIN_CROSSING_AREA:
                 continue
-            c = overlap.centroid
-            out.append(self._trace_upstream(other, (float(c.x), float(c.y))))
+            point = overlap.centroid
+            point = (float(point.x), float(point.y))
+            if self._passes_by(conn.via, other.via, point) and not rm.must_yield(conn.via[0], other.via[0]):
+                continue
+            out.append(self._trace_upstream(other, point))
         return tuple(out)
+
+    def _passes_by(self, via_a: tuple[str, ...], via_b: tuple[str, ...], point: tuple[float, float]) -> bool:
+        """The two junction paths run in opposite directions (more than ``PASS_BY_ANGLE`` apart)
+        where they overlap: lane areas of opposite lanes that overlap at a junction's edge
+        (heckstrasse enter-right ``:j3_0_0`` and exit-left ``:j3_8_0`` near the east arm), not a
+        crossing."""
+        def heading(via):
+            line = shapely.LineString(np.concatenate([self.road_map.lane(v).shape for v in via]))
+            s = float(shapely.line_locate_point(line, shapely.Point(point)))
+            p, q = shapely.line_interpolate_point(line, [max(s - 1.0, 0.0), min(s + 1.0, line.length)])
+            return float(np.arctan2(q.y - p.y, q.x - p.x))
+        return abs(float(angle_diff(heading(via_a), heading(via_b)))) > PASS_BY_ANGLE
 
     def _trace_upstream(self, conn, point: tuple[float, float]) -> Crossing:
         rm = self.road_map
