@@ -26,8 +26,9 @@ class Frame:
         length, width: box size [m].  cls: one of ``VEHICLE_CLASSES``.
         lane: SUMO lane id or '' when unknown / off the network.
         lat_acceleration: lateral acceleration in the vehicle frame [m/s^2], positive to the
-            left of the heading (speed * yaw rate when the producer computes it; zeros when it
-            does not know it, e.g. a Frame built without it).
+            left of the heading (speed * yaw rate when the producer computes it; NaN when it
+            does not know it, e.g. a Frame built without it: the acceleration feature then takes
+            speed * yaw rate from the history).
     """
 
     time: float
@@ -42,12 +43,12 @@ class Frame:
     cls: np.ndarray
     lane: np.ndarray
     frame: int = -1  # frame number in the recording, -1 when not from a recording
-    lat_acceleration: np.ndarray | None = None  # [m/s^2]; None -> zeros
+    lat_acceleration: np.ndarray | None = None  # [m/s^2]; None -> NaN (not measured)
 
     def __post_init__(self):
         n = len(self.ids)
         if self.lat_acceleration is None:
-            object.__setattr__(self, "lat_acceleration", np.zeros(n))
+            object.__setattr__(self, "lat_acceleration", np.full(n, np.nan))
         elif len(self.lat_acceleration) != n:
             raise ValueError(f"Frame.lat_acceleration has {len(self.lat_acceleration)} entries, ids has {n}")
         arrays = (self.x, self.y, self.heading, self.speed, self.acceleration, self.length, self.width,

@@ -19,12 +19,15 @@ from recognizer.models.trees import TreeModel
 from recognizer.samples import Samples
 from recognizer.schema import NEVER_MISSING, POSSIBLY_MISSING
 
+_LN2 = 0.6931471805599453
 GRIT_CCP_ALPHA: Mapping[str, float] = {
-    "bendplatz": 0.00127, "frankenburg": 0.00616, "heckstrasse": 0.00298, "neuweiler": 0.001,
+    "bendplatz": 0.00127 * _LN2, "frankenburg": 0.00616 * _LN2, "heckstrasse": 0.00298 * _LN2,
+    "neuweiler": 0.001 * _LN2,
 }
-"""ccp_alpha of the authors' GRIT baseline per scenario."""
-GRIT_DEFAULT_CCP_ALPHA = 0.001
-"""ccp_alpha of GRIT in scenarios without an authors' value."""
+"""ccp_alpha of the authors' GRIT baseline per scenario, rescaled from their scikit-learn trees'
+entropy in bits to ours in nats (x ln 2), so that each prunes the same trees."""
+GRIT_DEFAULT_CCP_ALPHA = 0.001 * _LN2
+"""ccp_alpha of GRIT in scenarios without an authors' value (0.001 in bits, in nats)."""
 GRIT_GRID = (1e-2, 3e-3, 1e-3, 3e-4, 1e-4)
 """Candidate ccp_alpha values, chosen per scenario on the validation recordings."""
 

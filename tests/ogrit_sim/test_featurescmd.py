@@ -70,6 +70,6 @@ def test_bad_input_gives_one_line_errors(capsys, heck_map):
     assert "--ego 3" in capsys.readouterr().err
     assert main(["features", "nowhere", "--vehicle", target]) == 2
     assert "unknown scenario" in capsys.readouterr().err
-    with pytest.raises(SystemExit) as e:
-        main(["features", "heckstrasse", "--vehicle", "1,2,3"])
-    assert e.value.code == 2 and "X,Y,HEADING_DEG,SPEED" in capsys.readouterr().err
+    assert main(["features", "heckstrasse", "--vehicle", "1,2,3"]) == 2  # a usage error: one line, exit 2
+    err = capsys.readouterr().err
+    assert "X,Y,HEADING_DEG,SPEED" in err and len(err.strip().splitlines()) == 1

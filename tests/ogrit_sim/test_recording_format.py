@@ -142,10 +142,10 @@ def test_frames_carry_lat_acceleration_through_a_round_trip(tmp_path, heck):
     assert len(f.subset(np.array([True])).lat_acceleration) == 1
 
 
-def test_frame_lat_acceleration_defaults_to_zeros():
+def test_frame_lat_acceleration_defaults_to_unknown():
     f = Frame(0.0, np.array(["a"], dtype=object), *(np.zeros(1) for _ in range(7)),
               np.array(["car"], dtype=object), np.array([""], dtype=object))
-    assert f.lat_acceleration.tolist() == [0.0]
+    assert np.isnan(f.lat_acceleration).all()  # not measured: the feature takes speed x yaw rate
     with pytest.raises(ValueError, match="lat_acceleration has 2 entries"):
         Frame(0.0, np.array(["a"], dtype=object), *(np.zeros(1) for _ in range(7)),
               np.array(["car"], dtype=object), np.array([""], dtype=object), 0, np.zeros(2))

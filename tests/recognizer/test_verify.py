@@ -211,10 +211,12 @@ def test_grit_needs_scenario_goals():
 
 # ----------------------------------------------------------------- vacuous / non-trivial
 def no_indicator_rows() -> list[dict]:
-    """The rows of the models above with every indicator false: no tree can split one."""
+    """The rows of the models above with every indicator false and the exit number uninformative:
+    no tree gains by splitting an indicator (an indicator split with an empty true side is allowed,
+    so an informative possibly-missing feature beneath would be split on)."""
     rows = entropy_rows(True) + exit_rows(True) + enter_right_rows()
-    return [{**r, "oncoming_vehicle_missing": 0.0, "exit_number_missing": 0.0, "vehicle_in_front_missing": 0.0}
-            for r in rows]
+    return [{**r, "oncoming_vehicle_missing": 0.0, "exit_number_missing": 0.0, "vehicle_in_front_missing": 0.0,
+             **({"exit_number": 2.0} if "exit_number" in r else {})} for r in rows]
 
 
 def test_a_model_without_indicator_splits_proves_nothing():
