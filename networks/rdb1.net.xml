@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:02:52.527833+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:38:46.182935+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/rdb1/rdb1.nod.xml"/>
-        <edge-files value="/work/main/networks/src/rdb1/rdb1.edg.xml"/>
-        <connection-files value="/work/main/networks/src/rdb1/rdb1.con.xml"/>
+        <node-files value="/work/wt-networks/networks/src/rdb1/rdb1.nod.xml"/>
+        <edge-files value="/work/wt-networks/networks/src/rdb1/rdb1.edg.xml"/>
+        <connection-files value="/work/wt-networks/networks/src/rdb1/rdb1.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb1.net.xml.at71pjl9.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb1.net.xml.3fkocy8a.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -37,7 +37,7 @@
 
 <net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-22.55,-32.68,87.29,52.75" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.41954588876131 +lon_0=10.7543243132664 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
+    <location netOffset="0.00,0.00" convBoundary="-24.96,-36.90,87.29,52.75" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.41954588876131 +lon_0=10.7543243132664 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
     <edge id=":j0_0" function="internal">
         <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.96" width="6.53" shape="10.68,-24.30 10.81,-21.34"/>
@@ -52,7 +52,7 @@
         <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.94" width="4.31" shape="27.56,3.32,0.18 24.63,3.23"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.02" width="4.61" shape="-12.39,-14.72 -16.24,-19.34,0.01"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.14" length="8.00" width="4.61" shape="-12.29,-14.69 -17.30,-20.93"/>
     </edge>
     <edge id=":j14_0" function="internal">
         <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.33" width="4.33" shape="-2.33,18.16 -2.56,18.47,0.05 -2.72,18.69,0.08 -2.85,18.92,0.11 -3.03,19.27,0.16"/>
@@ -94,7 +94,7 @@
         <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.05" width="9.45" shape="64.02,-2.58,0.15 64.45,-3.36,0.15 64.64,-3.96,0.15 64.82,-4.56,0.15 65.24,-5.36,0.15"/>
     </edge>
     <edge id=":j7_0" function="internal">
-        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.70" width="4.30" shape="-9.41,-22.41 -7.49,-20.51"/>
+        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.11" width="4.30" shape="-10.11,-23.16 -7.93,-20.94"/>
     </edge>
     <edge id=":j8_0" function="internal">
         <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.23" width="3.82" shape="-10.18,18.24,0.15 -10.11,18.09"/>
@@ -152,7 +152,7 @@
         <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.06" width="4.99" shape="-14.16,38.83,0.15 -20.24,53.69,0.15"/>
     </edge>
     <edge id="e10r" from="j7" to="ring4" priority="1" spreadType="center" shape="-7.93,-20.94 -6.40,-19.43 -6.85,-19.99 -5.70,-19.03 -4.67,-18.27 -3.90,-17.78 -2.34,-16.84 -2.00,-16.65 -1.67,-16.48 -0.75,-14.42">
-        <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.02" width="4.30" shape="-7.49,-20.51 -6.40,-19.43 -6.85,-19.99 -5.70,-19.03 -4.68,-18.28"/>
+        <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.63" width="4.30" shape="-7.93,-20.94 -6.40,-19.43 -6.85,-19.99 -5.70,-19.03 -4.68,-18.28"/>
     </edge>
     <edge id="e12r" from="j8" to="ring2" priority="1" spreadType="center" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -8.78,14.46 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.55 -8.49,11.09 -8.50,10.64 -8.52,10.19 -8.57,9.74 -8.62,9.36 -8.77,8.36 -7.57,6.36">
         <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.18" width="3.82" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -8.78,14.46 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.62"/>
@@ -163,8 +163,8 @@
     <edge id="e15r" from="j21" to="j3" priority="1" shape="36.02,2.95,0.18 35.57,2.86,0.18">
         <lane id="e15r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.32" width="4.01" shape="35.63,4.92,0.18 35.31,4.85,0.18"/>
     </edge>
-    <edge id="e16r" from="j19" to="j7" priority="1" shape="-11.95,-22.02 -11.56,-21.57 -11.22,-21.20 -10.87,-20.84 -10.52,-20.48">
-        <lane id="e16r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.37" width="4.27" shape="-10.34,-23.42 -9.97,-22.99 -9.67,-22.67 -9.41,-22.41"/>
+    <edge id="e16r" from="j19" to="j7" priority="1" spreadType="center" shape="-22.01,-36.90 -10.11,-23.16">
+        <lane id="e16r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="18.18" width="4.27" customShape="1" shape="-22.01,-36.90 -10.11,-23.16"/>
     </edge>
     <edge id="e17" from="j9" to="j8" priority="1" shape="-11.01,24.78,0.15 -10.36,23.27,0.15 -9.95,22.36,0.15 -9.69,21.77,0.15 -9.28,20.86,0.15 -8.87,19.95,0.15 -8.45,19.05,0.15">
         <lane id="e17_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.84" width="3.82" shape="-12.17,22.65,0.15 -12.11,22.50,0.15 -11.69,21.58,0.15 -11.43,20.99,0.15 -11.02,20.08,0.15 -10.61,19.15,0.15 -10.18,18.24,0.15"/>
@@ -190,15 +190,15 @@
     <edge id="e30" from="j17" to="j1" priority="1" shape="-4.17,-32.60 1.74,-30.81 2.21,-30.67 2.69,-30.51 3.16,-30.36 3.63,-30.19 4.10,-30.02 4.57,-29.85 5.53,-29.48 5.90,-29.27 6.25,-28.93 6.49,-28.55 6.70,-28.10 6.85,-27.67">
         <lane id="e30_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.17" width="6.04" shape="-3.29,-35.49 2.61,-33.70 3.12,-33.55 3.63,-33.38 4.13,-33.22 4.66,-33.03 5.13,-32.86 5.64,-32.68 6.74,-32.25 7.73,-31.71 8.61,-30.85 9.14,-29.99 9.50,-29.24 9.64,-28.84"/>
     </edge>
-    <edge id="e32" from="ring3" to="j12" priority="1" spreadType="center" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.18,-14.78">
-        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.09" width="4.62" shape="-11.28,-12.94 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.39,-14.72"/>
+    <edge id="e32" from="ring3" to="j12" priority="1" spreadType="center" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.29,-14.69">
+        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.56" width="4.62" shape="-11.28,-12.94 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.29,-14.69"/>
     </edge>
     <edge id="e33r" from="j16" to="j21" priority="1" shape="31.41,-0.52,0.15 32.99,-0.15,0.15 33.47,-0.01,0.15 33.95,0.13,0.15 34.43,0.27,0.15 34.90,0.43,0.15 35.38,0.59,0.15 35.85,0.76,0.15 36.31,0.93,0.15 36.61,1.05,0.15">
         <lane id="e33r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.70" width="4.08" shape="33.30,-2.17,0.15 33.48,-2.13,0.15 34.04,-1.97,0.15 34.52,-1.83,0.15 35.04,-1.68,0.15 35.55,-1.50,0.15 36.05,-1.34,0.15 36.55,-1.16,0.15 36.82,-1.06,0.15"/>
     </edge>
-    <edge id="e35" from="j12" to="j20" priority="1" shape="-12.86,-19.14,0.01 -13.93,-20.49,0.01">
-        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="4.61" shape="-16.24,-19.34,0.01 -16.37,-19.50,0.01"/>
-        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="0.20" width="0.22" shape="-14.38,-20.89,0.01 -14.51,-21.04,0.01"/>
+    <edge id="e35" from="j12" to="j20" priority="1" spreadType="center" shape="-16.40,-21.56 -14.39,-18.80 -14.73,-19.34 -24.96,-34.28">
+        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.14" width="4.61" customShape="1" shape="-17.30,-20.93 -15.33,-18.04 -15.74,-18.66 -25.94,-33.61"/>
+        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="22.14" width="0.22" customShape="1" shape="-15.32,-22.30 -13.45,-19.57 -13.73,-20.01 -23.97,-34.95"/>
     </edge>
     <edge id="e36" from="j13" to="j21" priority="1" shape="81.78,20.46,0.15 61.16,12.19,0.15">
         <lane id="e36_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.22" width="4.78" shape="80.89,22.68,0.15 60.27,14.41,0.15"/>
@@ -258,7 +258,7 @@
     <junction id="j11" type="priority" x="27.00" y="1.24" z="0.18" incLanes="e29r_0" intLanes=":j11_0_0" shape="27.37,5.31,0.18 27.76,1.31,0.18 26.63,1.18,0.18 26.24,1.14,0.18 25.86,1.12,0.18 25.39,1.10,0.18 24.76,1.08,0.18 24.50,5.39,0.18 25.54,5.34,0.18 25.90,5.29,0.18 26.26,5.25,0.18 26.70,5.25,0.18">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-13.82,-14.35,0.01 -9.86,-15.36,0.01 -14.73,-21.65,0.01 -18.21,-18.18,0.01">
+    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-12.97,-19.06,0.01 -16.96,-16.34,0.01 -15.51,-17.88,0.01 -12.22,-19.44,0.01">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j13" type="dead_end" x="81.78" y="20.46" z="0.15" incLanes="e36r_0" intLanes="" shape="81.78,20.46,0.15 83.83,15.36,0.15 81.78,20.46,0.15"/>
@@ -276,9 +276,9 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j19" type="dead_end" x="-11.95" y="-22.02" z="0.01" incLanes="" intLanes="" shape="-11.95,-22.02,0.01 -8.72,-24.82,0.01"/>
+    <junction id="j19" type="dead_end" x="-22.01" y="-36.90" z="0.01" incLanes="" intLanes="" shape="-23.62,-35.50,0.01 -20.40,-38.30,0.01"/>
     <junction id="j2" type="dead_end" x="87.29" y="-32.68" z="0.15" incLanes="e7r_0" intLanes="" shape="80.94,-39.68,0.15 87.29,-32.68,0.15"/>
-    <junction id="j20" type="dead_end" x="-13.93" y="-20.49" incLanes="e35_0 e35_1" intLanes="" shape="-17.90,-17.74 -13.93,-20.49"/>
+    <junction id="j20" type="dead_end" x="-24.96" y="-34.28" incLanes="e35_0 e35_1" intLanes="" shape="-27.86,-32.30 -23.88,-35.02"/>
     <junction id="j21" type="priority" x="49.50" y="6.62" z="0.16" incLanes="e36_0 e33r_0" intLanes=":j21_0_0 :j21_4_0 :j21_2_0 :j21_3_0" shape="59.38,16.63,0.16 63.21,7.09,0.16 62.02,6.32,0.16 61.85,5.88,0.16 61.95,5.41,0.16 62.32,4.90,0.16 62.98,4.36,0.16 58.13,-2.51,0.16 55.73,-1.24,0.16 52.90,-0.52,0.16 49.63,-0.35,0.16 45.93,-0.71,0.16 41.79,-1.62,0.16 37.23,-3.08,0.16 35.23,6.88,0.16 40.62,8.15,0.16 44.48,9.47,0.16 47.56,10.89,0.16 50.59,12.51,0.16 54.28,14.40,0.16">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="1100" foes="1100" cont="1"/>
@@ -295,7 +295,7 @@
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j6" type="dead_end" x="-22.55" y="52.75" z="0.15" incLanes="e0r_0" intLanes="" shape="-22.55,52.75,0.15 -17.93,54.64,0.15 -22.55,52.75,0.15"/>
-    <junction id="j7" type="priority" x="-10.52" y="-20.48" incLanes="e16r_0" intLanes=":j7_0_0" shape="-8.89,-18.92 -6.05,-22.15 -7.88,-23.89 -10.95,-20.92">
+    <junction id="j7" type="priority" x="-10.52" y="-20.48" incLanes="e16r_0" intLanes=":j7_0_0" shape="-9.35,-19.33 -6.51,-22.55 -7.29,-23.25 -7.55,-23.51 -7.81,-23.77 -8.10,-24.10 -8.50,-24.56 -11.72,-21.76 -10.90,-20.81 -10.60,-20.48 -10.29,-20.17 -9.89,-19.81">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j8" type="priority" x="-8.44" y="19.03" z="0.15" incLanes="e17_0" intLanes=":j8_0_0" shape="-8.37,18.89,0.15 -11.79,17.18,0.15 -11.93,17.47,0.15 -8.47,19.09,0.15">
@@ -349,7 +349,7 @@
     <connection from="e29r" to="e25" fromLane="0" toLane="0" via=":j11_0_0" dir="s" state="M"/>
     <connection from="e2r" to="e0r" fromLane="0" toLane="0" shape="-7.38,26.92 -7.90,27.64 -9.66,29.97 -9.93,30.34 -10.20,30.72 -10.45,31.10 -10.70,31.48 -10.94,31.86 -11.18,32.25 -11.41,32.65 -11.63,33.05 -11.84,33.45 -12.05,33.85 -12.25,34.26 -12.44,34.67 -12.63,35.08 -12.81,35.49 -12.99,35.92 -13.11,36.21 -13.38,36.89 -14.16,38.83" via=":j18_0_0" dir="s" state="M"/>
     <connection from="e30" to="e6r" fromLane="0" toLane="0" via=":j1_0_0" dir="s" state="M"/>
-    <connection from="e32" to="e35" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
+    <connection from="e32" to="e35" fromLane="0" toLane="0" via=":j12_0_0" dir="r" state="M"/>
     <connection from="e33r" to="e9r" fromLane="0" toLane="0" shape="36.82,-1.06 37.42,-0.94 37.91,-0.76 38.41,-0.57 38.90,-0.38 39.40,-0.17 39.89,0.04 40.38,0.26 40.87,0.49 41.35,0.72 41.83,0.96 42.30,1.21 42.78,1.46 43.21,1.68 43.64,1.90 44.07,2.12 44.50,2.33 44.94,2.54 45.37,2.74 45.81,2.94 46.25,3.14 46.68,3.34 47.12,3.54 47.56,3.73 48.15,3.98 48.32,4.63 47.85,7.05 48.33,7.22 48.81,7.38 49.31,7.52 49.80,7.63 50.30,7.74 50.80,7.82 51.31,7.88 51.82,7.93 52.33,7.95 52.84,7.96 53.35,7.95 53.86,7.92 54.36,7.87 54.87,7.81 55.37,7.72 55.87,7.62 56.36,7.50 56.64,7.42 57.94,7.05 58.42,6.90 58.90,6.74 59.38,6.56 59.85,6.37 60.32,6.17 60.78,5.96 61.23,5.73 61.68,5.49 62.12,5.23 62.55,4.97 62.97,4.69 63.14,4.58 60.55,0.93" via=":j21_2_0" dir="r" state="M"/>
     <connection from="e33r" to="e36r" fromLane="0" toLane="0" shape="36.82,-1.06 37.42,-0.94 37.91,-0.76 38.41,-0.57 38.90,-0.38 39.40,-0.17 39.89,0.04 40.38,0.26 40.87,0.49 41.35,0.72 41.83,0.96 42.30,1.21 42.78,1.46 43.21,1.68 43.64,1.90 44.07,2.12 44.50,2.33 44.94,2.54 45.37,2.74 45.81,2.94 46.24,3.14 46.68,3.34 47.12,3.54 47.56,3.73 48.01,3.92 48.15,3.99 48.44,4.11 48.89,4.30 49.33,4.48 49.77,4.66 50.22,4.84 50.66,5.02 51.11,5.20 51.50,5.36 52.01,5.56 58.42,8.12 62.18,9.64" via=":j21_3_0" dir="s" state="M"/>
     <connection from="e36" to="e15r" fromLane="0" toLane="0" shape="60.27,14.41 56.50,12.90 50.10,10.33 49.20,9.97 48.28,9.59 46.90,9.01 45.98,8.62 45.07,8.23 44.29,7.91 43.69,7.65 42.43,7.11 41.99,6.93 41.55,6.75 41.10,6.58 40.66,6.41 40.21,6.24 39.76,6.08 39.30,5.93 38.85,5.78 38.39,5.64 37.93,5.50 37.47,5.37 37.01,5.25 36.54,5.13 36.08,5.02 35.63,4.92" via=":j21_0_0" dir="s" state="M"/>
@@ -374,7 +374,7 @@
     <connection from=":j1_0" to="e6r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j10_0" to="e2r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j11_0" to="e25" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j12_0" to="e35" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j12_0" to="e35" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":j14_0" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j15_0" to="e40r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j16_0" to="e33r" fromLane="0" toLane="0" dir="s" state="M"/>

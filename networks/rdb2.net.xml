@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:02:52.635576+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:38:46.724701+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/rdb2/rdb2.nod.xml"/>
-        <edge-files value="/work/main/networks/src/rdb2/rdb2.edg.xml"/>
-        <connection-files value="/work/main/networks/src/rdb2/rdb2.con.xml"/>
+        <node-files value="/work/wt-networks/networks/src/rdb2/rdb2.nod.xml"/>
+        <edge-files value="/work/wt-networks/networks/src/rdb2/rdb2.edg.xml"/>
+        <connection-files value="/work/wt-networks/networks/src/rdb2/rdb2.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb2.net.xml.jx67tk38.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb2.net.xml.6t5ucmui.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -102,7 +102,7 @@
         <lane id=":j22_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.28" width="4.98" shape="47.47,37.59 48.33,38.24 48.63,38.62 49.01,39.08 50.34,40.73"/>
     </edge>
     <edge id=":j23_0" function="internal">
-        <lane id=":j23_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="163.84" width="4.00" shape="110.98,-212.92 39.32,-70.28 38.38,-68.40 37.44,-66.51"/>
+        <lane id=":j23_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="164.43" width="4.00" shape="110.98,-212.92 110.34,-213.14 39.32,-70.28 38.38,-68.40 37.44,-66.51"/>
     </edge>
     <edge id=":j23_1" function="internal">
         <lane id=":j23_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="163.66" width="3.80" shape="33.88,-68.31 34.89,-70.14 35.83,-72.02 52.17,-104.87 52.83,-106.20 53.49,-107.55 53.92,-108.44 54.36,-109.34 87.51,-178.09 88.15,-179.44 89.01,-181.24 89.65,-182.59 105.09,-215.66"/>
@@ -123,7 +123,7 @@
         <lane id=":j26_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="27.20" width="4.00" shape="8.67,-31.12 9.11,-31.35 9.52,-31.56 9.92,-31.79 10.32,-32.01 10.71,-32.25 11.11,-32.49 11.49,-32.74 11.88,-32.99 12.26,-33.25 12.64,-33.51 13.01,-33.78 13.38,-34.06 13.75,-34.34 14.11,-34.63 14.46,-34.92 14.82,-35.22 15.16,-35.53 15.51,-35.84 15.85,-36.15 16.18,-36.48 16.35,-36.64 16.69,-36.98 17.02,-37.32 17.34,-37.66 17.66,-38.01 17.97,-38.36 18.28,-38.71 18.58,-39.07 18.88,-39.43 19.17,-39.80 19.46,-40.17 19.74,-40.55 20.02,-40.93 20.29,-41.31 20.55,-41.70 20.81,-42.09 21.07,-42.49 21.32,-42.89 21.56,-43.29 21.80,-43.70 22.03,-44.11 22.25,-44.52 22.48,-44.94 22.60,-45.19 24.39,-49.78 25.66,-51.50"/>
     </edge>
     <edge id=":j26_1" function="internal">
-        <lane id=":j26_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="27.36" width="4.00" shape="12.67,-27.44 16.93,-35.10 17.67,-36.42 18.59,-38.04 19.09,-38.91 19.52,-39.65 20.02,-40.52 20.90,-42.03 21.14,-42.45 21.38,-42.87 21.61,-43.29 21.84,-43.71 22.06,-44.14 22.29,-44.57 22.50,-45.00 22.71,-45.42 24.75,-49.61 25.66,-51.50"/>
+        <lane id=":j26_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="27.36" width="4.00" shape="12.67,-27.44 12.97,-27.98 16.93,-35.10 17.67,-36.42 18.59,-38.04 19.09,-38.91 19.52,-39.65 20.02,-40.52 20.90,-42.03 21.14,-42.45 21.38,-42.87 21.61,-43.29 21.84,-43.71 22.06,-44.14 22.29,-44.57 22.50,-45.00 22.71,-45.42 24.75,-49.61 25.66,-51.50"/>
     </edge>
     <edge id=":j3_0" function="internal">
         <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.91" width="4.00" shape="-7.20,27.69 -7.65,28.48"/>
@@ -484,7 +484,7 @@
     <connection from="e25r" to="e13r" fromLane="0" toLane="0" via=":j14_1_0" dir="s" state="M"/>
     <connection from="e26" to="e19" fromLane="0" toLane="0" via=":j15_0_0" dir="s" state="M"/>
     <connection from="e27r" to="e9r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
-    <connection from="e28r" to="e15r" fromLane="0" toLane="0" shape="12.67,-27.44 16.93,-35.10 17.67,-36.42 18.59,-38.04 19.09,-38.91 19.52,-39.65 20.02,-40.52 20.90,-42.03 21.14,-42.45 21.38,-42.87 21.61,-43.29 21.84,-43.71 22.06,-44.14 22.29,-44.57 22.50,-45.00 22.71,-45.42 24.75,-49.61 25.66,-51.50" via=":j26_1_0" dir="s" state="m"/>
+    <connection from="e28r" to="e15r" fromLane="0" toLane="0" shape="12.67,-27.44 12.97,-27.98 16.93,-35.10 17.67,-36.42 18.59,-38.04 19.09,-38.91 19.52,-39.65 20.02,-40.52 20.90,-42.03 21.14,-42.45 21.38,-42.87 21.61,-43.29 21.84,-43.71 22.06,-44.14 22.29,-44.57 22.50,-45.00 22.71,-45.42 24.75,-49.61 25.66,-51.50" via=":j26_1_0" dir="s" state="m"/>
     <connection from="e29r" to="ring6_0" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e2r" to="e16r" fromLane="0" toLane="0" via=":j0_1_0" dir="s" state="M"/>
     <connection from="e3" to="e1r" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
@@ -494,7 +494,7 @@
     <connection from="e36r" to="e18r" fromLane="0" toLane="0" via=":j20_0_0" dir="s" state="M"/>
     <connection from="e5" to="e16" fromLane="0" toLane="0" shape="-11.92,36.46 -14.90,42.05 -15.85,43.82 -16.57,45.14 -17.53,46.90 -18.26,48.22 -19.24,49.98 -25.17,60.58 -25.47,61.10 -25.95,61.97 -26.19,62.41 -26.48,62.94 -26.97,63.82 -27.44,64.14" via=":j25_0_0" dir="s" state="M"/>
     <connection from="e6r" to="e11r" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
-    <connection from="e7r" to="e21r" fromLane="0" toLane="0" shape="110.98,-212.92 39.32,-70.28 38.38,-68.40 37.44,-66.51" via=":j23_0_0" dir="l" state="M"/>
+    <connection from="e7r" to="e21r" fromLane="0" toLane="0" shape="110.98,-212.92 110.34,-213.14 39.32,-70.28 38.38,-68.40 37.44,-66.51" via=":j23_0_0" dir="l" state="M"/>
     <connection from="e8r" to="e3" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
     <connection from="e9r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
     <connection from="ring0_1" to="e22" fromLane="0" toLane="0" via=":ring1_1_0" dir="r" state="M"/>

@@ -376,15 +376,41 @@ def lanes_near(net, xy, max_dist: float = 2.0) -> list[str]:
     return out
 
 
-def reachable_lanes(net, start_lane: str) -> set[str]:
+def turnaround_links(net) -> set[tuple[str, str]]:
+    """(from lane id, to lane id) of the links that turn around: into an edge leading back to the
+    node the incoming edge came from (a u-turn at a junction, netconvert's turnaround at a dead
+    end), or turning by more than 135 deg at a node joining only those two edges (RoadRunner's
+    loop joining a road's two directions at the map's edge)."""
+    out = set()
+    for e in net.getEdges(withInternal=False):
+        node = e.getToNode()
+        loop_node = all(sum(x.getFunction() != "internal" for x in side) == 1
+                        for side in (node.getIncoming(), node.getOutgoing()))
+        for ln in e.getLanes():
+            for c in ln.getOutgoing():
+                back = c.getTo().getToNode() == e.getFromNode()
+                if back or (loop_node and abs(_turn(ln.getShape(), c.getToLane().getShape())) > math.radians(135)):
+                    out.add((ln.getID(), c.getToLane().getID()))
+    return out
+
+
+def _turn(a, b) -> float:
+    """Heading change [rad] from the end of polyline ``a`` to the start of polyline ``b``."""
+    u = np.subtract(a[-1][:2], a[-2][:2])
+    v = np.subtract(b[1][:2], b[0][:2])
+    return math.atan2(u[0] * v[1] - u[1] * v[0], u @ v)
+
+
+def reachable_lanes(net, start_lane: str, skip: set[tuple[str, str]] | frozenset = frozenset()) -> set[str]:
     """Lanes reachable from ``start_lane`` following connections (through junction-internal lanes)
-    and lane changes within a normal edge."""
+    and lane changes within a normal edge; links (from lane, to lane) in ``skip`` are not taken."""
     seen = {start_lane}
     todo = [start_lane]
     while todo:
         ln = net.getLane(todo.pop())
-        nxt = [c.getToLane() for c in ln.getOutgoing()]
-        nxt += [net.getLane(c.getViaLaneID()) for c in ln.getOutgoing() if c.getViaLaneID()]
+        outs = [c for c in ln.getOutgoing() if (ln.getID(), c.getToLane().getID()) not in skip]
+        nxt = [c.getToLane() for c in outs]
+        nxt += [net.getLane(c.getViaLaneID()) for c in outs if c.getViaLaneID()]
         if ln.getEdge().getFunction() != "internal":
             nxt += list(ln.getEdge().getLanes())
         for n in nxt:
@@ -394,10 +420,12 @@ def reachable_lanes(net, start_lane: str) -> set[str]:
     return seen
 
 
-def route_exists(net, start_xy, goal_xy, max_dist: float = 2.0) -> bool:
-    """True if some car lane near ``start_xy`` leads to some car lane near ``goal_xy`` (points [m])."""
+def route_exists(net, start_xy, goal_xy, max_dist: float = 2.0, *, turnarounds: bool = True) -> bool:
+    """True if some car lane near ``start_xy`` leads to some car lane near ``goal_xy`` (points [m]);
+    with ``turnarounds=False`` without taking a :func:`turnaround_links` link."""
+    skip = frozenset() if turnarounds else turnaround_links(net)
     starts, goals = lanes_near(net, start_xy, max_dist), set(lanes_near(net, goal_xy, max_dist))
-    return any(reachable_lanes(net, s) & goals for s in starts)
+    return any(reachable_lanes(net, s, skip) & goals for s in starts)
 
 
 def roundabout_arms(net) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:

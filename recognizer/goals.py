@@ -317,20 +317,54 @@ def _same_goal(a: _Found, b: _Found) -> bool:
 
 
 def _to_goal(road_map: RoadMap, f: _Found, s: float, scenario) -> Goal:
+    match, f = _cached_match(road_map, f, scenario)
     length = f.lengths + f.goal_s - s if len(f.lane_path) > 1 else max(f.goal_s - s, 0.0)
-    return Goal(f.point[0], f.point[1], f.type, f.lane_path, _cached_match(road_map, f, scenario),
+    return Goal(f.point[0], f.point[1], f.type, f.lane_path, match,
                 float(length), f.junction_lanes, f.exit_lane, f.heading_change, f.exit_number)
 
 
-def _cached_match(road_map: RoadMap, f: _Found, scenario) -> int | None:
+def _cached_match(road_map: RoadMap, f: _Found, scenario) -> tuple[int | None, _Found]:
+    """(matched scenario goal, the search result with its goal point placed for that scenario goal)."""
     if scenario is None:
-        return None
+        return None, f
     cache = road_map.memo("goal_match")
     key = (id(f), scenario.name, scenario.source, scenario.goals, scenario.goal_threshold)
     hit = cache.get(key)
     if hit is None or hit[0] is not f:
-        hit = cache[key] = (f, match_scenario_goal(road_map, f, scenario))
-    return hit[1]
+        i = match_scenario_goal(road_map, f, scenario)
+        hit = cache[key] = (f, i, f if i is None else place_on_scenario_goal(road_map, f, scenario, i))
+    return hit[1], hit[2]
+
+
+def place_on_scenario_goal(road_map: RoadMap, f: _Found, scenario, i: int) -> _Found:
+    """The search result ``f`` with its goal point at scenario goal ``i`` where the lanes are split
+    differently from the reference map.
+
+    The goal point is the end of the goal lane's midline (the reference generator's rule). The
+    reference maps end a roundabout's junction where the exit road starts, several metres out on
+    the arm, and the scenario goals lie there; our rebuilt rings end the junction at the ring, so
+    that point lies along our exit lane. When scenario goal ``i`` is farther than
+    ``goal_threshold`` from the lane end but lies on the exit lane downstream (a junction goal) or
+    on the last lane upstream (a dead end), the goal point becomes the point of that lane nearest
+    the scenario goal, and a junction goal's ``lane_path`` is extended by the exit lane so that
+    the goal point lies on the path's last lane (``path_length`` follows).
+    """
+    import dataclasses
+
+    g = scenario.goals[i]
+    if math.hypot(g.x - f.point[0], g.y - f.point[1]) <= scenario.goal_threshold:
+        return f
+    lane_id = f.exit_lane if f.exit_lane is not None else f.lane_path[-1]
+    s, lat, _ = road_map.project(lane_id, (g.x, g.y))
+    lane = road_map.lane(lane_id)
+    if abs(lat) > lane.width / 2 + 0.5 or (f.exit_lane is not None and s > MATCH_ALONG) or \
+            (f.exit_lane is None and lane.length - s > MATCH_ALONG):
+        return f  # matched by distance only: the scenario goal is not on this lane
+    point = road_map.point_at(lane_id, s)
+    if f.exit_lane is None:
+        return dataclasses.replace(f, point=point, goal_s=float(s))
+    return dataclasses.replace(f, point=point, goal_s=float(s), lane_path=f.lane_path + (lane_id,),
+                               lengths=f.lengths + road_map.lane(f.lane_path[-1]).length)
 
 
 def match_scenario_goal(road_map: RoadMap, goal, scenario) -> int | None:
@@ -379,5 +413,6 @@ def roundabout_exit_number(road_map: RoadMap, first_x: float, first_y: float, fi
     return 0
 
 
-__all__ = ["Goal", "generate_goals", "roundabout_exit_number", "match_scenario_goal", "search_lane",
+__all__ = ["Goal", "generate_goals", "roundabout_exit_number", "match_scenario_goal", "place_on_scenario_goal",
+           "search_lane",
            "goal_type", "direction", "is_entry", "start_lanes", "MERGE_RADIUS", "MATCH_SLACK", "MATCH_ALONG"]

@@ -11,8 +11,8 @@ map's own frame), dumps it as plain XML, and applies the project's own modelling
   ``straight-on`` are major, the others minor; Frankenburg is right-before-left;
 * no turn-arounds at the map border: u-turn links dropped, RoadRunner's border
   loops split into two dead ends;
-* per place fixes: Heckstrasse's side road as one edge plus the recorded u-turn on the
-  south-east arm; Neuweiler's four slip roads connected to their arms and the ring's
+* per place fixes: Heckstrasse's side road as one edge (no u-turn: the reference junction has
+  no u-turn lane); Neuweiler's four slip roads connected to their arms and the ring's
   lanes left to netconvert (the reference's internal shapes cut across the island);
 * openDD: the roundabout, which RoadRunner exports as one (or a few) junctions, is
   rebuilt as ring edges between arm nodes on a circle fitted to the outermost ring
@@ -196,19 +196,27 @@ def drop_border_turnarounds(p: Plain) -> None:
             p.con.remove(c)
 
 
-def split_border_loops(p: Plain) -> None:
+def split_border_loops(p: Plain, ref_net: Path) -> None:
     """Map-border loops (RoadRunner joins an outgoing and an incoming road by a u-turn at the
-    map's edge): give each road its own dead-end node and drop the u-turn link."""
+    map's edge): give each road its own dead-end node and drop the u-turn link.
+
+    The two roads keep the reference's whole lane geometry (the plain dump gives them only a
+    stub of their shape next to the inner node; rdb1's roads 35/-16 and rdb3's 21/-9 were
+    otherwise cut to 2 m)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(ref_net))
     edges = p.edges()
     for nid, node in p.nodes().items():
         ins = [e for e in edges.values() if e.get("to") == nid]
         outs = [e for e in edges.values() if e.get("from") == nid]
         if len(ins) != 1 or len(outs) != 1 or road_of(ins[0].get("id")) == road_of(outs[0].get("id")):
             continue
-        a, b = _edge_line(p, ins[0]), _edge_line(p, outs[0])
-        u, v = a[-1] - a[-2], b[1] - b[0]
+        pa, pb = _edge_line(p, ins[0]), _edge_line(p, outs[0])
+        u, v = pa[-1] - pa[-2], pb[1] - pb[0]
         if u @ v >= -0.5 * np.hypot(*u) * np.hypot(*v):  # not a turn-around (> 120 deg)
             continue
+        a, b = (_centreline(net.getEdge(e.get("id"))) for e in (ins[0], outs[0]))
         for c in p.connections():
             if c.get("from") == ins[0].get("id") and c.get("to") == outs[0].get("id"):
                 p.con.remove(c)
@@ -219,6 +227,19 @@ def split_border_loops(p: Plain) -> None:
         node.set("y", f"{b[0][1]:.2f}")
         node.set("type", "dead_end")
         ins[0].set("to", end)
+        for e, line in ((ins[0], a), (outs[0], b)):
+            _keep_reference_geometry(e, line, net.getEdge(e.get("id")))
+
+
+def _keep_reference_geometry(e: ET.Element, line: np.ndarray, ref_edge) -> None:
+    """Give edge ``e`` the centre line ``line`` [m] and its lanes the reference's lane shapes."""
+    e.set("shape", fmt_shape(line))
+    e.set("spreadType", "center")
+    ref_lanes = ref_edge.getLanes()
+    for ln in e.findall("lane"):
+        i = int(ln.get("index"))
+        if ln.get("shape") is None and i < len(ref_lanes):
+            ln.set("shape", fmt_shape(np.asarray(ref_lanes[i].getShape())[:, :2]))
 
 
 def _edge_line(p: Plain, e: ET.Element) -> np.ndarray:
@@ -299,7 +320,9 @@ def heckstrasse(p: Plain) -> None:
 
     Merge ``0 -> -9#0 -> -9#1`` into one incoming edge, keep the direct links of road 0
     (their shapes start where road 9 ends), drop the links of road 9 (the reference's
-    shapes for them run backwards) and add the recorded u-turn on the south-east arm.
+    shapes for them run backwards). No u-turn link is added: the reference junction offers none
+    (its connections from the south-east arm lead to roads 0 and 1 only), so no u-turn goal is
+    generated from any approach.
     """
     e = p.edges()
     merged = np.vstack([shape_of(e["0"]), shape_of(e["-9#0"])[1:], shape_of(e["-9#1"])[1:]])
@@ -313,7 +336,6 @@ def heckstrasse(p: Plain) -> None:
     for n in list(p.nod.findall("node")):
         if n.get("id") == "9#1":
             p.nod.remove(n)
-    p.add_connection("2", "-2", 0, 0)
 
 
 def neuweiler(p: Plain) -> None:
@@ -395,7 +417,7 @@ def author(name: str, out_root: Path, tmp: Path) -> Path:
     ref_net, p = reference_plain(name, tmp)
     car_lanes_only(p, ref_net)
     drop_border_turnarounds(p)
-    split_border_loops(p)
+    split_border_loops(p, ref_net)
     if name == "heckstrasse":
         heckstrasse(p)
     elif name == "neuweiler":

@@ -15,7 +15,7 @@
     <node id="j16" x="31.41" y="-0.52" z="0.15" type="priority" />
     <node id="j17" x="-4.17" y="-32.60" type="dead_end" />
     <node id="j18" x="-13.00" y="31.58" z="0.16" type="priority" />
-    <node id="j19" x="-11.95" y="-22.02" z="0.01" type="dead_end" />
+    <node id="j19" x="-22.01" y="-36.90" z="0.01" type="dead_end" />
     <node id="j0" x="7.66" y="-23.65" type="priority" />
     <node id="j1" x="6.85" y="-27.67" type="priority" />
     <node id="j2" x="87.29" y="-32.68" z="0.15" type="dead_end" />
@@ -23,7 +23,7 @@
     <node id="j3" x="35.57" y="2.86" z="0.18" type="priority" />
     <node id="j4" x="31.12" y="1.90" z="0.18" type="priority" />
     <node id="j5" x="68.38" y="-1.52" z="0.15" type="priority" />
-    <node id="j20" x="-13.93" y="-20.49" type="dead_end" />
+    <node id="j20" x="-24.96" y="-34.28" type="dead_end" />
     <node id="ring0" x="15.41" y="4.54" type="priority" />
     <node id="ring1" x="2.64" y="11.92" type="priority" />
     <node id="ring2" x="-7.57" y="6.36" type="priority" />

@@ -35,8 +35,8 @@
     <edge id="e8r" from="j14" to="j3" priority="1" numLanes="1" speed="13.89" shape="-2.01,-63.81 -1.39,-66.45 -1.05,-67.91 -0.84,-68.85" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e9r" from="j16" to="j4" priority="1" numLanes="1" speed="13.89" shape="-32.48,15.12 -32.16,14.73 -31.84,14.35 -31.53,13.96 -31.22,13.57 -30.91,13.17 -30.60,12.78" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
-        <lane index="0" />
+    <edge id="e9r" from="j16" to="j4" priority="1" numLanes="1" speed="13.89" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+        <lane index="0" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81" />
     </edge>
     <edge id="e1" from="ring3" to="j5" priority="1" numLanes="1" speed="13.89" shape="-29.26,-5.56 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -33.16,-7.50 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -43.17,-11.27 -44.38,-11.60" width="3.20" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
@@ -59,8 +59,8 @@
     <edge id="e20" from="j6" to="j15" priority="1" numLanes="1" speed="13.89" shape="8.11,0.32 8.59,0.46 9.07,0.61 9.54,0.76 10.02,0.92 10.49,1.09 10.96,1.26 11.42,1.44 11.89,1.63 12.90,2.04" width="3.85" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e21" from="j10" to="j17" priority="1" numLanes="1" speed="13.89" shape="-30.48,16.64 -30.61,16.77" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
-        <lane index="0" />
+    <edge id="e21" from="j10" to="j17" priority="1" numLanes="1" speed="13.89" shape="-29.24,17.88 -39.84,28.47" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+        <lane index="0" shape="-29.24,17.88 -39.84,28.47" />
     </edge>
     <edge id="e25" from="j8" to="j14" priority="1" numLanes="1" speed="13.89" shape="-10.13,-33.24 -9.74,-34.83" width="3.32" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />

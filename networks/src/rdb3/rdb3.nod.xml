@@ -15,11 +15,11 @@
     <node id="j14" x="-5.87" y="-49.12" type="priority" />
     <node id="j1" x="-49.79" y="-14.70" type="priority" />
     <node id="j15" x="23.23" y="5.90" type="priority" />
-    <node id="j16" x="-32.48" y="15.12" type="dead_end" />
+    <node id="j16" x="-43.22" y="25.45" type="dead_end" />
     <node id="j2" x="50.57" y="15.34" type="priority" />
     <node id="j3" x="-0.84" y="-68.85" type="priority" />
     <node id="j4" x="-30.60" y="12.77" type="priority" />
-    <node id="j17" x="-30.61" y="16.77" type="dead_end" />
+    <node id="j17" x="-39.84" y="28.47" type="dead_end" />
     <node id="ring0" x="-4.24" y="4.48" type="priority" />
     <node id="ring1" x="-18.47" y="9.60" type="priority" />
     <node id="ring2" x="-27.32" y="3.19" type="priority" />
