@@ -4,13 +4,21 @@ For every scenario, imports the reference map (netconvert, its own frame, to a
 temporary folder) and prints, for the car lanes within 60 m of the goals' centroid:
 the median and 95th percentile distance [m] from reference lanes to ours and from
 ours to the reference, the goal distances to the nearest lane (ours and reference),
-whether the lanes per arm agree and whether every ``reachable_pairs`` entry (or, in
-the roundabouts, every entry-exit pair) is routable. Needs ``../shared/reference``.
+whether the lanes per arm agree, the reference's roads we cover lane by lane (a
+reference normal lane counts as covered when its own p95 distance to ours is <= 1.5 m;
+junction-internal lanes, whose shapes SUMO computes itself, are listed when over 1.5 m
+but do not fail), in the roundabouts whether every entry lane of the reference (inbound
+across the goals' circle) reaches in ours every goal it reaches in the reference without
+turning around,
+and whether every ``reachable_pairs`` entry (or, in the roundabouts, every entry-exit
+pair of ours) is routable without a u-turn the reference does not route.
+Needs ``../shared/reference``.
 
     python benchmarks/network_fidelity.py [NAME ...]
 
-Target: median <= 0.5 m, p95 <= 1.5 m both ways; goals within 2 m of a lane (or
-no farther than the reference map's own lanes + 0.5 m).
+Target: median <= 0.5 m, p95 <= 1.5 m both ways; every reference normal lane
+covered; goals within 2 m of a lane (or no farther than the reference map's own
+lanes + 0.5 m); all entry routes and pairs routable.
 """
 
 from __future__ import annotations
@@ -26,10 +34,7 @@ import numpy as np
 
 
 def main(argv: list[str]) -> int:
-    import sumolib
-
-    from ogrit_sim.netbuild import (fidelity, goal_lane_distances, import_opendrive, lane_crossings,
-                                    route_exists, unmatched_crossings)
+    from ogrit_sim.netbuild import import_opendrive
     from ogrit_sim.paths import shared_reference_dir
     from ogrit_sim.scenario import PAPER_SCENARIOS, load_scenario
 
@@ -39,7 +44,7 @@ def main(argv: list[str]) -> int:
         return 1
     names = argv or list(PAPER_SCENARIOS)
     head = (f"{'scenario':<12} {'ref->ours med/p95':>18} {'ours->ref med/p95':>18} {'goal max (ref)':>15} "
-            f"{'arms':>5} {'routes':>7} {'ok':>3} {'s':>5}")
+            f"{'arms':>5} {'lanes':>6} {'entries':>8} {'routes':>7} {'ok':>3} {'s':>5}")
     print(head)
     print("-" * len(head))
     all_ok = True
@@ -50,30 +55,59 @@ def main(argv: list[str]) -> int:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
                 ref = import_opendrive(ref_dir / "ogrit_maps" / f"{name}.xodr", Path(tmp) / f"{name}.net.xml").path
-            centre = sc.goal_points.mean(0)
-            f = fidelity(ref, sc.network_path, centre)
-            g_ours = goal_lane_distances(sc.network_path, sc.goal_points)
-            g_ref = goal_lane_distances(ref, sc.goal_points)
-            goals_ok = bool(np.all((g_ours <= 2.0) | (g_ours <= g_ref + 0.5)))
-            radius = float(np.hypot(*(sc.goal_points - centre).T).max())
-            missing = unmatched_crossings(lane_crossings(ref, centre, radius), centre, radius, sc.network_path)
-            extra = unmatched_crossings(lane_crossings(sc.network_path, centre, radius), centre, radius, ref,
-                                        max_gap=math.inf)
-            arms_ok = not missing.size and not extra.size
-            net = sumolib.net.readNet(str(sc.network_path), withInternal=True)
-            pairs = [(p.start, p.goal) for p in sc.reachable_pairs] or _entry_exit_pairs(net)
-            routed = sum(route_exists(net, s, g) for s, g in pairs)
-            ok = f.within() and goals_ok and arms_ok and routed == len(pairs)
-            all_ok &= ok
-            print(f"{name:<12} {f.ref_to_ours_median:>8.2f} / {f.ref_to_ours_p95:>5.2f}   "
-                  f"{f.ours_to_ref_median:>8.2f} / {f.ours_to_ref_p95:>5.2f}   "
-                  f"{g_ours.max():>6.2f} ({g_ref.max():>5.2f}) {'yes' if arms_ok else 'NO':>5} "
-                  f"{routed:>3}/{len(pairs):<3} {'yes' if ok else 'NO':>3} {time.perf_counter() - t0:>5.1f}")
-            if not arms_ok:
-                print(f"{'':<12} lane crossings at r={radius:.0f} m [deg, in]: missing {_deg(missing)}, "
-                      f"extra {_deg(extra)}")
+            r = _row(name, sc, ref)
+            all_ok &= r["ok"]
+            print(f"{name:<12} {r['f'].ref_to_ours_median:>8.2f} / {r['f'].ref_to_ours_p95:>5.2f}   "
+                  f"{r['f'].ours_to_ref_median:>8.2f} / {r['f'].ours_to_ref_p95:>5.2f}   "
+                  f"{r['g_ours'].max():>6.2f} ({r['g_ref'].max():>5.2f}) {'yes' if r['arms_ok'] else 'NO':>5} "
+                  f"{r['covered']:>2}/{r['lanes']:<3} {r['entries'] - len(r['entry_miss']):>3}/{r['entries']:<4} "
+                  f"{r['routed']:>3}/{r['pairs']:<3} {'yes' if r['ok'] else 'NO':>3} {time.perf_counter() - t0:>5.1f}")
+            for c in r["uncovered"]:
+                kind = "junction lane" if c.internal else "LANE NOT COVERED"
+                print(f"{'':<12} {kind} {c.lane}: p95 {c.p95:.2f} m, max {c.worst:.2f} m at "
+                      f"({c.at[0]:.1f}, {c.at[1]:.1f})")
+            for start, goal in r["entry_miss"]:
+                print(f"{'':<12} ENTRY {start} does not reach goal {goal} (the reference does)")
+            if not r["arms_ok"]:
+                print(f"{'':<12} lane crossings at r={r['radius']:.0f} m [deg, in]: missing {_deg(r['missing'])}, "
+                      f"extra {_deg(r['extra'])}")
     print("all within target" if all_ok else "some scenarios are outside the target (see NO)")
     return 0 if all_ok else 1
+
+
+def _row(name: str, sc, ref: Path) -> dict:
+    """Every measure of one scenario (see the module docstring)."""
+    import sumolib
+
+    from ogrit_sim.netbuild import (fidelity, goal_lane_distances, lane_crossings, route_exists,
+                                    unmatched_crossings)
+    from ogrit_sim.netcoverage import entry_routes, lane_coverage
+
+    centre = sc.goal_points.mean(0)
+    r: dict = {"f": fidelity(ref, sc.network_path, centre)}
+    r["g_ours"], r["g_ref"] = goal_lane_distances(sc.network_path, sc.goal_points), goal_lane_distances(ref, sc.goal_points)
+    goals_ok = bool(np.all((r["g_ours"] <= 2.0) | (r["g_ours"] <= r["g_ref"] + 0.5)))
+    r["radius"] = radius = float(np.hypot(*(sc.goal_points - centre).T).max())
+    r["missing"] = unmatched_crossings(lane_crossings(ref, centre, radius), centre, radius, sc.network_path)
+    r["extra"] = unmatched_crossings(lane_crossings(sc.network_path, centre, radius), centre, radius, ref,
+                                     max_gap=math.inf)
+    r["arms_ok"] = not r["missing"].size and not r["extra"].size
+    cov = lane_coverage(ref, sc.network_path, centre)
+    normal = [c for c in cov if not c.internal]
+    r["lanes"], r["covered"] = len(normal), sum(c.p95 <= 1.5 for c in normal)
+    r["uncovered"] = [c for c in cov if c.p95 > 1.5]
+    net = sumolib.net.readNet(str(sc.network_path), withInternal=True)
+    r["entries"], r["entry_miss"] = (entry_routes(ref, sc.network_path, centre, radius, sc.goal_points)
+                                     if net.getRoundabouts() else (0, []))
+    ref_net = sumolib.net.readNet(str(ref), withInternal=True)
+    pairs = [(p.start, p.goal) for p in sc.reachable_pairs] or _entry_exit_pairs(net)
+    # a pair counts where the reference routes it without a turnaround (Heckstrasse's
+    # u-turn pair on the south-east arm needs netconvert's turnaround at a dead end there)
+    pairs = [(a, b) for a, b in pairs if sc.reachable_pairs == () or route_exists(ref_net, a, b, turnarounds=False)]
+    r["pairs"], r["routed"] = len(pairs), sum(route_exists(net, a, b) for a, b in pairs)
+    r["ok"] = (r["f"].within() and goals_ok and r["arms_ok"] and r["covered"] == r["lanes"]
+               and not r["entry_miss"] and r["routed"] == r["pairs"])
+    return r
 
 
 def _deg(rows: np.ndarray) -> list[tuple[int, int]]:

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:38:46.182935+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:41:24.508470+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/wt-networks/networks/.rdb1.net.xml.3fkocy8a.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb1.net.xml.7vl6uasi.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -52,7 +52,7 @@
         <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.94" width="4.31" shape="27.56,3.32,0.18 24.63,3.23"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.14" length="8.00" width="4.61" shape="-12.29,-14.69 -17.30,-20.93"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.25" width="4.61" shape="-11.52,-13.39 -13.20,-16.05 -14.80,-18.03 -16.58,-20.14 -18.84,-23.19"/>
     </edge>
     <edge id=":j14_0" function="internal">
         <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.33" width="4.33" shape="-2.33,18.16 -2.56,18.47,0.05 -2.72,18.69,0.08 -2.85,18.92,0.11 -3.03,19.27,0.16"/>
@@ -190,15 +190,15 @@
     <edge id="e30" from="j17" to="j1" priority="1" shape="-4.17,-32.60 1.74,-30.81 2.21,-30.67 2.69,-30.51 3.16,-30.36 3.63,-30.19 4.10,-30.02 4.57,-29.85 5.53,-29.48 5.90,-29.27 6.25,-28.93 6.49,-28.55 6.70,-28.10 6.85,-27.67">
         <lane id="e30_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.17" width="6.04" shape="-3.29,-35.49 2.61,-33.70 3.12,-33.55 3.63,-33.38 4.13,-33.22 4.66,-33.03 5.13,-32.86 5.64,-32.68 6.74,-32.25 7.73,-31.71 8.61,-30.85 9.14,-29.99 9.50,-29.24 9.64,-28.84"/>
     </edge>
-    <edge id="e32" from="ring3" to="j12" priority="1" spreadType="center" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.29,-14.69">
-        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.56" width="4.62" shape="-11.28,-12.94 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.29,-14.69"/>
+    <edge id="e32" from="ring3" to="j12" priority="1" spreadType="center" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.18,-14.78">
+        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.51" width="4.62" shape="-11.28,-12.94 -11.35,-13.07 -11.52,-13.39"/>
     </edge>
     <edge id="e33r" from="j16" to="j21" priority="1" shape="31.41,-0.52,0.15 32.99,-0.15,0.15 33.47,-0.01,0.15 33.95,0.13,0.15 34.43,0.27,0.15 34.90,0.43,0.15 35.38,0.59,0.15 35.85,0.76,0.15 36.31,0.93,0.15 36.61,1.05,0.15">
         <lane id="e33r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.70" width="4.08" shape="33.30,-2.17,0.15 33.48,-2.13,0.15 34.04,-1.97,0.15 34.52,-1.83,0.15 35.04,-1.68,0.15 35.55,-1.50,0.15 36.05,-1.34,0.15 36.55,-1.16,0.15 36.82,-1.06,0.15"/>
     </edge>
-    <edge id="e35" from="j12" to="j20" priority="1" spreadType="center" shape="-16.40,-21.56 -14.39,-18.80 -14.73,-19.34 -24.96,-34.28">
-        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.14" width="4.61" customShape="1" shape="-17.30,-20.93 -15.33,-18.04 -15.74,-18.66 -25.94,-33.61"/>
-        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="22.14" width="0.22" customShape="1" shape="-15.32,-22.30 -13.45,-19.57 -13.73,-20.01 -23.97,-34.95"/>
+    <edge id="e35" from="j12" to="j20" priority="1" spreadType="center" shape="-16.31,-21.62 -24.96,-34.28">
+        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.60" width="4.61" customShape="1" shape="-18.84,-23.19 -25.95,-33.60"/>
+        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="12.60" width="0.22" customShape="1" shape="-16.86,-24.55 -23.97,-34.95"/>
     </edge>
     <edge id="e36" from="j13" to="j21" priority="1" shape="81.78,20.46,0.15 61.16,12.19,0.15">
         <lane id="e36_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.22" width="4.78" shape="80.89,22.68,0.15 60.27,14.41,0.15"/>
@@ -258,7 +258,7 @@
     <junction id="j11" type="priority" x="27.00" y="1.24" z="0.18" incLanes="e29r_0" intLanes=":j11_0_0" shape="27.37,5.31,0.18 27.76,1.31,0.18 26.63,1.18,0.18 26.24,1.14,0.18 25.86,1.12,0.18 25.39,1.10,0.18 24.76,1.08,0.18 24.50,5.39,0.18 25.54,5.34,0.18 25.90,5.29,0.18 26.26,5.25,0.18 26.70,5.25,0.18">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-12.97,-19.06,0.01 -16.96,-16.34,0.01 -15.51,-17.88,0.01 -12.22,-19.44,0.01">
+    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-11.82,-13.61,0.01 -6.66,-9.68,0.01 -16.77,-24.62,0.01 -20.74,-21.88,0.01">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j13" type="dead_end" x="81.78" y="20.46" z="0.15" incLanes="e36r_0" intLanes="" shape="81.78,20.46,0.15 83.83,15.36,0.15 81.78,20.46,0.15"/>
@@ -349,7 +349,7 @@
     <connection from="e29r" to="e25" fromLane="0" toLane="0" via=":j11_0_0" dir="s" state="M"/>
     <connection from="e2r" to="e0r" fromLane="0" toLane="0" shape="-7.38,26.92 -7.90,27.64 -9.66,29.97 -9.93,30.34 -10.20,30.72 -10.45,31.10 -10.70,31.48 -10.94,31.86 -11.18,32.25 -11.41,32.65 -11.63,33.05 -11.84,33.45 -12.05,33.85 -12.25,34.26 -12.44,34.67 -12.63,35.08 -12.81,35.49 -12.99,35.92 -13.11,36.21 -13.38,36.89 -14.16,38.83" via=":j18_0_0" dir="s" state="M"/>
     <connection from="e30" to="e6r" fromLane="0" toLane="0" via=":j1_0_0" dir="s" state="M"/>
-    <connection from="e32" to="e35" fromLane="0" toLane="0" via=":j12_0_0" dir="r" state="M"/>
+    <connection from="e32" to="e35" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
     <connection from="e33r" to="e9r" fromLane="0" toLane="0" shape="36.82,-1.06 37.42,-0.94 37.91,-0.76 38.41,-0.57 38.90,-0.38 39.40,-0.17 39.89,0.04 40.38,0.26 40.87,0.49 41.35,0.72 41.83,0.96 42.30,1.21 42.78,1.46 43.21,1.68 43.64,1.90 44.07,2.12 44.50,2.33 44.94,2.54 45.37,2.74 45.81,2.94 46.25,3.14 46.68,3.34 47.12,3.54 47.56,3.73 48.15,3.98 48.32,4.63 47.85,7.05 48.33,7.22 48.81,7.38 49.31,7.52 49.80,7.63 50.30,7.74 50.80,7.82 51.31,7.88 51.82,7.93 52.33,7.95 52.84,7.96 53.35,7.95 53.86,7.92 54.36,7.87 54.87,7.81 55.37,7.72 55.87,7.62 56.36,7.50 56.64,7.42 57.94,7.05 58.42,6.90 58.90,6.74 59.38,6.56 59.85,6.37 60.32,6.17 60.78,5.96 61.23,5.73 61.68,5.49 62.12,5.23 62.55,4.97 62.97,4.69 63.14,4.58 60.55,0.93" via=":j21_2_0" dir="r" state="M"/>
     <connection from="e33r" to="e36r" fromLane="0" toLane="0" shape="36.82,-1.06 37.42,-0.94 37.91,-0.76 38.41,-0.57 38.90,-0.38 39.40,-0.17 39.89,0.04 40.38,0.26 40.87,0.49 41.35,0.72 41.83,0.96 42.30,1.21 42.78,1.46 43.21,1.68 43.64,1.90 44.07,2.12 44.50,2.33 44.94,2.54 45.37,2.74 45.81,2.94 46.24,3.14 46.68,3.34 47.12,3.54 47.56,3.73 48.01,3.92 48.15,3.99 48.44,4.11 48.89,4.30 49.33,4.48 49.77,4.66 50.22,4.84 50.66,5.02 51.11,5.20 51.50,5.36 52.01,5.56 58.42,8.12 62.18,9.64" via=":j21_3_0" dir="s" state="M"/>
     <connection from="e36" to="e15r" fromLane="0" toLane="0" shape="60.27,14.41 56.50,12.90 50.10,10.33 49.20,9.97 48.28,9.59 46.90,9.01 45.98,8.62 45.07,8.23 44.29,7.91 43.69,7.65 42.43,7.11 41.99,6.93 41.55,6.75 41.10,6.58 40.66,6.41 40.21,6.24 39.76,6.08 39.30,5.93 38.85,5.78 38.39,5.64 37.93,5.50 37.47,5.37 37.01,5.25 36.54,5.13 36.08,5.02 35.63,4.92" via=":j21_0_0" dir="s" state="M"/>
@@ -374,7 +374,7 @@
     <connection from=":j1_0" to="e6r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j10_0" to="e2r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j11_0" to="e25" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j12_0" to="e35" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":j12_0" to="e35" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j14_0" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j15_0" to="e40r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j16_0" to="e33r" fromLane="0" toLane="0" dir="s" state="M"/>

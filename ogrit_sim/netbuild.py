@@ -394,10 +394,16 @@ def turnaround_links(net) -> set[tuple[str, str]]:
     return out
 
 
-def _turn(a, b) -> float:
-    """Heading change [rad] from the end of polyline ``a`` to the start of polyline ``b``."""
-    u = np.subtract(a[-1][:2], a[-2][:2])
-    v = np.subtract(b[1][:2], b[0][:2])
+def _turn(a, b, span: float = 3.0) -> float:
+    """Heading change [rad] from the last ``span`` [m] of polyline ``a`` to the first ``span`` [m]
+    of polyline ``b`` (chords, so a short zig-zag of an imported shape does not count)."""
+    def chord(pts: np.ndarray) -> np.ndarray:
+        d = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        k = int(np.searchsorted(d, min(span, d[-1])))
+        return pts[min(k, len(pts) - 1)] - pts[0]
+
+    u = -chord(np.asarray(a, float)[::-1, :2])
+    v = chord(np.asarray(b, float)[:, :2])
     return math.atan2(u[0] * v[1] - u[1] * v[0], u @ v)
 
 

@@ -112,5 +112,5 @@ def entry_routes(ref_net: Path, our_net: Path, centre, radius: float, goals: np.
             if in_ref:
                 required += 1
                 if not in_ours:
-                    missing.append(((round(start[0], 1), round(start[1], 1)), (float(g[0]), float(g[1]))))
+                    missing.append(((round(float(start[0]), 1), round(float(start[1]), 1)), (float(g[0]), float(g[1]))))
     return required, missing

@@ -232,14 +232,17 @@ def split_border_loops(p: Plain, ref_net: Path) -> None:
 
 
 def _keep_reference_geometry(e: ET.Element, line: np.ndarray, ref_edge) -> None:
-    """Give edge ``e`` the centre line ``line`` [m] and its lanes the reference's lane shapes."""
-    e.set("shape", fmt_shape(line))
+    """Give edge ``e`` the centre line ``line`` [m] and its lanes the reference's lane shapes,
+    without the stubs that double back (rdb1's road 35 starts 3.5 m the wrong way)."""
+    from ogrit_sim.netcoverage import forward_shape
+
+    e.set("shape", fmt_shape(forward_shape(line)))
     e.set("spreadType", "center")
     ref_lanes = ref_edge.getLanes()
     for ln in e.findall("lane"):
         i = int(ln.get("index"))
-        if ln.get("shape") is None and i < len(ref_lanes):
-            ln.set("shape", fmt_shape(np.asarray(ref_lanes[i].getShape())[:, :2]))
+        if i < len(ref_lanes):
+            ln.set("shape", fmt_shape(forward_shape(np.asarray(ref_lanes[i].getShape())[:, :2])))
 
 
 def _edge_line(p: Plain, e: ET.Element) -> np.ndarray:
