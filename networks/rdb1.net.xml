@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:41:24.508470+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:42:23.236280+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/wt-networks/networks/.rdb1.net.xml.7vl6uasi.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb1.net.xml.lf6trk74.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -52,7 +52,7 @@
         <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.94" width="4.31" shape="27.56,3.32,0.18 24.63,3.23"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.25" width="4.61" shape="-11.52,-13.39 -13.20,-16.05 -14.80,-18.03 -16.58,-20.14 -18.84,-23.19"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.85" width="4.61" shape="-11.10,-12.58 -12.74,-15.33 -14.38,-17.45 -16.28,-19.72 -18.67,-22.95"/>
     </edge>
     <edge id=":j14_0" function="internal">
         <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.33" width="4.33" shape="-2.33,18.16 -2.56,18.47,0.05 -2.72,18.69,0.08 -2.85,18.92,0.11 -3.03,19.27,0.16"/>
@@ -121,7 +121,7 @@
         <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="8.54" width="4.00" shape="-8.49,11.62 -8.27,9.09 -8.16,7.33 -8.40,5.61 -9.21,3.25"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.88" width="4.62" shape="-9.97,-3.39 -9.65,-6.30 -9.61,-8.36 -10.08,-10.31 -11.28,-12.94"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.31" width="4.62" shape="-9.97,-3.39 -9.64,-6.14 -9.53,-8.08 -9.91,-9.93 -11.01,-12.41"/>
     </edge>
     <edge id=":ring3_1" function="internal">
         <lane id=":ring3_1_0" index="0" speed="8.33" length="10.38" width="4.00" shape="-9.97,-3.39 -9.42,-6.30 -8.43,-8.73 -7.00,-10.69 -5.14,-12.16"/>
@@ -191,14 +191,14 @@
         <lane id="e30_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.17" width="6.04" shape="-3.29,-35.49 2.61,-33.70 3.12,-33.55 3.63,-33.38 4.13,-33.22 4.66,-33.03 5.13,-32.86 5.64,-32.68 6.74,-32.25 7.73,-31.71 8.61,-30.85 9.14,-29.99 9.50,-29.24 9.64,-28.84"/>
     </edge>
     <edge id="e32" from="ring3" to="j12" priority="1" spreadType="center" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.18,-14.78">
-        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.51" width="4.62" shape="-11.28,-12.94 -11.35,-13.07 -11.52,-13.39"/>
+        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="4.62" shape="-11.01,-12.41 -11.10,-12.58"/>
     </edge>
     <edge id="e33r" from="j16" to="j21" priority="1" shape="31.41,-0.52,0.15 32.99,-0.15,0.15 33.47,-0.01,0.15 33.95,0.13,0.15 34.43,0.27,0.15 34.90,0.43,0.15 35.38,0.59,0.15 35.85,0.76,0.15 36.31,0.93,0.15 36.61,1.05,0.15">
         <lane id="e33r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.70" width="4.08" shape="33.30,-2.17,0.15 33.48,-2.13,0.15 34.04,-1.97,0.15 34.52,-1.83,0.15 35.04,-1.68,0.15 35.55,-1.50,0.15 36.05,-1.34,0.15 36.55,-1.16,0.15 36.82,-1.06,0.15"/>
     </edge>
-    <edge id="e35" from="j12" to="j20" priority="1" spreadType="center" shape="-16.31,-21.62 -24.96,-34.28">
-        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.60" width="4.61" customShape="1" shape="-18.84,-23.19 -25.95,-33.60"/>
-        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="12.60" width="0.22" customShape="1" shape="-16.86,-24.55 -23.97,-34.95"/>
+    <edge id="e35" from="j12" to="j20" priority="1" spreadType="center" shape="-14.39,-18.80 -14.73,-19.34 -24.96,-34.28">
+        <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.87" width="4.61" customShape="1" shape="-18.67,-22.95 -25.95,-33.60"/>
+        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="12.87" width="0.22" customShape="1" shape="-16.72,-24.37 -23.97,-34.95"/>
     </edge>
     <edge id="e36" from="j13" to="j21" priority="1" shape="81.78,20.46,0.15 61.16,12.19,0.15">
         <lane id="e36_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.22" width="4.78" shape="80.89,22.68,0.15 60.27,14.41,0.15"/>
@@ -258,7 +258,7 @@
     <junction id="j11" type="priority" x="27.00" y="1.24" z="0.18" incLanes="e29r_0" intLanes=":j11_0_0" shape="27.37,5.31,0.18 27.76,1.31,0.18 26.63,1.18,0.18 26.24,1.14,0.18 25.86,1.12,0.18 25.39,1.10,0.18 24.76,1.08,0.18 24.50,5.39,0.18 25.54,5.34,0.18 25.90,5.29,0.18 26.26,5.25,0.18 26.70,5.25,0.18">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-11.82,-13.61,0.01 -6.66,-9.68,0.01 -16.77,-24.62,0.01 -20.74,-21.88,0.01">
+    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-13.09,-13.51,0.01 -5.75,-8.78,0.01 -16.63,-24.44,0.01 -20.53,-21.58,0.01">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j13" type="dead_end" x="81.78" y="20.46" z="0.15" incLanes="e36r_0" intLanes="" shape="81.78,20.46,0.15 83.83,15.36,0.15 81.78,20.46,0.15"/>

@@ -35,15 +35,14 @@ class LaneCoverage:
 
 
 def forward_shape(shape: np.ndarray) -> np.ndarray:
-    """A normal lane's shape without the vertices that lie behind one already passed along the
-    lane's start-to-end direction: RoadRunner exports start some roads with a doubling-back stub
-    (rdb1's road 35 runs 3.5 m the wrong way before it turns)."""
+    """A normal lane's shape from where it stops doubling back: the vertices that lie ahead (along
+    the lane's start-to-end direction) of a later vertex are dropped. RoadRunner exports start
+    some roads with such a stub (rdb1's road 35 runs 3.5 m the wrong way before it turns)."""
     chord = shape[-1] - shape[0]
     if len(shape) < 3 or not np.any(chord):
         return shape
     along = (shape - shape[0]) @ chord / np.hypot(*chord)
-    keep = along >= np.maximum.accumulate(along) - 1e-9
-    keep[-1] = True
+    keep = along <= np.minimum.accumulate(along[::-1])[::-1] + 1e-9
     out = shape[keep]
     return out if len(out) >= 2 else shape
 

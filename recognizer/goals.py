@@ -32,7 +32,7 @@ per lane; per vehicle only the projection on the start lanes is computed.
 >>> sc = load_scenario("heckstrasse")
 >>> goals = generate_goals(RoadMap.from_scenario(sc), 86.2, -56.4, 2.5, scenario=sc)
 >>> sorted((g.scenario_goal, g.type) for g in goals)
-[(0, 'straight-on'), (1, 'u-turn'), (2, 'exit-right')]
+[(0, 'straight-on'), (2, 'exit-right')]
 """
 
 from __future__ import annotations
@@ -344,27 +344,40 @@ def place_on_scenario_goal(road_map: RoadMap, f: _Found, scenario, i: int) -> _F
     reference maps end a roundabout's junction where the exit road starts, several metres out on
     the arm, and the scenario goals lie there; our rebuilt rings end the junction at the ring, so
     that point lies along our exit lane. When scenario goal ``i`` is farther than
-    ``goal_threshold`` from the lane end but lies on the exit lane downstream (a junction goal) or
-    on the last lane upstream (a dead end), the goal point becomes the point of that lane nearest
-    the scenario goal, and a junction goal's ``lane_path`` is extended by the exit lane so that
-    the goal point lies on the path's last lane (``path_length`` follows).
+    ``goal_threshold`` from the lane end but lies downstream on the exit lane (or a lane the exit
+    lane alone leads to, at most ``MATCH_ALONG`` on; a junction goal) or upstream on the last lane
+    (a dead end), the goal point becomes the point of that lane nearest the scenario goal, and a
+    junction goal's ``lane_path`` is extended up to that lane so that the goal point lies on the
+    path's last lane (``path_length`` follows).
     """
     import dataclasses
 
     g = scenario.goals[i]
     if math.hypot(g.x - f.point[0], g.y - f.point[1]) <= scenario.goal_threshold:
         return f
-    lane_id = f.exit_lane if f.exit_lane is not None else f.lane_path[-1]
-    s, lat, _ = road_map.project(lane_id, (g.x, g.y))
-    lane = road_map.lane(lane_id)
-    if abs(lat) > lane.width / 2 + 0.5 or (f.exit_lane is not None and s > MATCH_ALONG) or \
-            (f.exit_lane is None and lane.length - s > MATCH_ALONG):
-        return f  # matched by distance only: the scenario goal is not on this lane
-    point = road_map.point_at(lane_id, s)
     if f.exit_lane is None:
-        return dataclasses.replace(f, point=point, goal_s=float(s))
-    return dataclasses.replace(f, point=point, goal_s=float(s), lane_path=f.lane_path + (lane_id,),
-                               lengths=f.lengths + road_map.lane(f.lane_path[-1]).length)
+        lane = road_map.lane(f.lane_path[-1])
+        s, lat, _ = road_map.project(f.lane_path[-1], (g.x, g.y))
+        if abs(lat) > lane.width / 2 + 0.5 or lane.length - s > MATCH_ALONG:
+            return f  # matched by distance only: the scenario goal is not on this lane
+        return dataclasses.replace(f, point=road_map.point_at(f.lane_path[-1], s), goal_s=float(s))
+    chain, before = [f.exit_lane], 0.0  # the exit lane and the lanes it alone leads to
+    while True:
+        lane_id = chain[-1]
+        lane = road_map.lane(lane_id)
+        s, lat, _ = road_map.project(lane_id, (g.x, g.y))
+        if abs(lat) <= lane.width / 2 + 0.5 and (s < lane.length - 1e-6 or len(chain) > 3):
+            break
+        nxt = road_map.successors(lane_id)
+        before += lane.length
+        if len(nxt) != 1 or before > MATCH_ALONG or len(chain) > 3:
+            return f  # matched by distance only: the scenario goal is not on the exit road
+        chain.append(nxt[0])
+    if before + s > MATCH_ALONG:
+        return f
+    extra = road_map.lane(f.lane_path[-1]).length + sum(road_map.lane(x).length for x in chain[:-1])
+    return dataclasses.replace(f, point=road_map.point_at(lane_id, s), goal_s=float(s),
+                               lane_path=f.lane_path + tuple(chain), lengths=f.lengths + extra)
 
 
 def match_scenario_goal(road_map: RoadMap, goal, scenario) -> int | None:

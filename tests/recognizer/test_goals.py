@@ -62,9 +62,56 @@ def test_direction_thresholds():
     (HECK_NE_IN, {0: "enter-right", 1: "enter-left"}),      # minor road: entering the major road
 ])
 def test_heckstrasse_goal_types(pose, expected):
-    got = _by_scenario_goal(_goals("heckstrasse", pose))
-    assert got.items() >= expected.items()
-    assert set(got) - set(expected) <= {1}   # at most a u-turn back to the south-east arm
+    goals = _goals("heckstrasse", pose)
+    assert _by_scenario_goal(goals) == expected
+    assert "u-turn" not in {g.type for g in goals}  # the reference junction has no u-turn lane
+
+
+def test_heckstrasse_no_uturn_goal_from_any_entry():
+    sc = load_scenario("heckstrasse")
+    m = RoadMap.from_scenario(sc)
+    for pose in entry_poses(m):
+        assert all(g.type != "u-turn" for g in generate_goals(m, *pose, scenario=sc)), pose
+
+
+# frankenburg: its goals 0 and 2 lie 2.4 m from every lane of the reference map itself
+@pytest.mark.parametrize("name", ["heckstrasse", "bendplatz", "neuweiler", "rdb1", "rdb2", "rdb3", "rdb4",
+                                  "rdb5", "rdb6", "rdb7"])
+def test_goal_points_within_threshold_of_scenario_goals(name):
+    """The goal point (what the features and ``goals --json`` use) lies within the scenario's
+    goal_threshold of the scenario goal it matches, on the last lane of the goal's lane path."""
+    sc = load_scenario(name)
+    m = RoadMap.from_scenario(sc)
+    for pose in entry_poses(m):
+        for g in generate_goals(m, *pose, scenario=sc):
+            if g.scenario_goal is None:
+                continue
+            sg = sc.goals[g.scenario_goal]
+            assert math.hypot(g.x - sg.x, g.y - sg.y) <= sc.goal_threshold, (name, pose, g.scenario_goal, g.point)
+            s, lat, _ = m.project(g.lane_path[-1], g.point)
+            assert abs(lat) < 0.05
+
+
+def test_rdb5_from_the_south_four_goals_at_the_scenario_goals():
+    sc = load_scenario("rdb5")
+    m = RoadMap.from_scenario(sc)
+    south = min(entry_poses(m), key=lambda p: p[1] if abs(p[0]) < 60 else math.inf)  # (42.6, -94.1)
+    goals = [g for g in generate_goals(m, *south, scenario=sc) if g.type == "exit-roundabout"]
+    assert sorted(g.scenario_goal for g in goals) == [0, 1, 2, 3]
+    for g in goals:
+        sg = sc.goals[g.scenario_goal]
+        assert math.hypot(g.x - sg.x, g.y - sg.y) <= sc.goal_threshold
+        # the exit lane is part of the path: the path ends at the goal point
+        assert g.lane_path[-1] == g.exit_lane
+        assert g.path_length == pytest.approx(sum(m.lane(lid).length for lid in g.lane_path[:-1]
+                                                  if lid not in _changed_from(m, g.lane_path))
+                                              - m.project(g.lane_path[0], south[:2])[0]
+                                              + m.project(g.exit_lane, g.point)[0], abs=0.5)
+
+
+def _changed_from(m: RoadMap, path) -> set[str]:
+    """Lanes of ``path`` left by a lane change (they add no length)."""
+    return {a for a, b in zip(path, path[1:]) if b in (m.left_neighbour(a), m.right_neighbour(a))}
 
 
 def test_bendplatz_minor_road_entries_cross_and_enter():
@@ -146,7 +193,7 @@ def test_lane_path_and_path_length():
         assert g.lane_path[0] == start
         for a, b in zip(g.lane_path, g.lane_path[1:]):
             assert b in m.successors(a) or b in (m.left_neighbour(a), m.right_neighbour(a))
-        assert g.exit_lane in m.successors(g.lane_path[-1])
+        assert g.exit_lane in m.successors(g.lane_path[-1])  # heckstrasse: the lane end is the goal
         assert (g.x, g.y) == pytest.approx(tuple(m.lane(g.exit_lane).shape[0]))
         assert all(m.lane(j).is_internal for j in g.junction_lanes) and g.junction_lanes
     # 10 m closer along the lane, every path is 10 m shorter

@@ -74,9 +74,9 @@
     <edge id="e32" from="ring3" to="j12" priority="1" numLanes="1" speed="13.89" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.18,-14.78" width="4.62" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
-    <edge id="e35" from="j12" to="j20" priority="1" numLanes="2" speed="13.89" shape="-16.31,-21.62 -24.96,-34.28" spreadType="center">
-        <lane index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" width="4.61" shape="-17.30,-20.93 -25.87,-33.48" />
-        <lane index="1" allow="emergency authority" width="0.22" shape="-15.32,-22.30 -24.06,-35.08" />
+    <edge id="e35" from="j12" to="j20" priority="1" numLanes="2" speed="13.89" shape="-14.39,-18.80 -14.73,-19.34 -24.96,-34.28" spreadType="center">
+        <lane index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" width="4.61" shape="-15.33,-18.04 -15.74,-18.66 -25.87,-33.48" />
+        <lane index="1" allow="emergency authority" width="0.22" shape="-13.45,-19.57 -13.73,-20.01 -24.06,-35.08" />
     </edge>
     <edge id="e36" from="j13" to="j21" priority="1" numLanes="1" speed="13.89" shape="81.78,20.46,0.15 61.16,12.19,0.15" width="4.78" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
