@@ -124,7 +124,7 @@ def test_border_loop_roads_present(name, lanes, shared_reference, tmp_path):
 @pytest.mark.parametrize("name", PAPER_SCENARIOS)
 def test_reference_roads_covered_lane_by_lane(name, shared_reference, tmp_path):
     if name == "rdb4":
-        pytest.xfail("rdb4: the 1 m reference piece -5#1 by goal 0 lies 1.55 m from our exit lane")
+        pytest.xfail("rdb4: the 0.2 m reference piece -5#1 by goal 0 lies 1.55 m from our lanes")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DanglingLinkWarning)
         ref = import_opendrive(shared_reference / "ogrit_maps" / f"{name}.xodr", tmp_path / "ref.net.xml").path
