@@ -79,9 +79,9 @@ def _row(name: str, sc, ref: Path) -> dict:
     """Every measure of one scenario (see the module docstring)."""
     import sumolib
 
-    from ogrit_sim.netbuild import (fidelity, goal_lane_distances, lane_crossings, route_exists,
-                                    unmatched_crossings)
-    from ogrit_sim.netcoverage import entry_routes, lane_coverage
+    from ogrit_sim.netcoverage import (fidelity, goal_lane_distances, lane_coverage, lane_crossings,
+                                       unmatched_crossings)
+    from ogrit_sim.nettopology import entry_routes, route_exists
 
     centre = sc.goal_points.mean(0)
     r: dict = {"f": fidelity(ref, sc.network_path, centre)}
@@ -116,7 +116,7 @@ def _deg(rows: np.ndarray) -> list[tuple[int, int]]:
 
 def _entry_exit_pairs(net) -> list[tuple[tuple[float, float], tuple[float, float]]]:
     """Roundabouts: (point on each entry edge's end, point on each exit edge's start)."""
-    from ogrit_sim.netbuild import roundabout_arms
+    from ogrit_sim.nettopology import roundabout_arms
 
     entries, exits = roundabout_arms(net)
     return [(a, b) for a in entries for b in exits]

@@ -8,11 +8,10 @@ import warnings
 import numpy as np
 import pytest
 
-from ogrit_sim.netbuild import (DanglingLinkWarning, NetworkBuildError, build_network, fidelity,
-                                goal_lane_distances, import_opendrive, lane_crossings, lanes_near,
-                                roundabout_arms, route_exists, sample_lines, turnaround_links,
-                                unmatched_crossings)
-from ogrit_sim.netcoverage import entry_routes, forward_shape, lane_coverage
+from ogrit_sim.netbuild import DanglingLinkWarning, NetworkBuildError, build_network, import_opendrive
+from ogrit_sim.netcoverage import (fidelity, forward_shape, goal_lane_distances, lane_coverage, lane_crossings,
+                                   sample_lines, unmatched_crossings)
+from ogrit_sim.nettopology import entry_routes, lanes_near, roundabout_arms, route_exists, turnaround_links
 from ogrit_sim.paths import networks_dir
 from ogrit_sim.scenario import PAPER_SCENARIOS, load_scenario
 

@@ -88,7 +88,7 @@ def test_goal_points_within_threshold_of_scenario_goals(name):
                 continue
             sg = sc.goals[g.scenario_goal]
             assert math.hypot(g.x - sg.x, g.y - sg.y) <= sc.goal_threshold, (name, pose, g.scenario_goal, g.point)
-            s, lat, _ = m.project(g.lane_path[-1], g.point)
+            _, lat, _ = m.project(g.lane_path[-1], g.point)
             assert abs(lat) < 0.05
 
 

@@ -1,0 +1,142 @@
+"""Routes through a network's lane graph (sumolib nets, junction-internal lanes included).
+
+:func:`route_exists` follows connections and lane changes; :func:`turnaround_links` finds the
+links that turn back (u-turns, dead-end turnarounds, map-edge loops) so that routes can be asked
+for without them; :func:`entry_routes` checks a net's routes against a reference's.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+
+# --------------------------------------------------------------------------- topology checks
+
+def lanes_near(net, xy, max_dist: float = 2.0) -> list[str]:
+    """Ids of the car lanes (junction-internal ones too, if ``net`` has them) within ``max_dist`` [m] of ``xy``."""
+    import shapely
+
+    p = shapely.Point(float(xy[0]), float(xy[1]))
+    out = []
+    for e in net.getEdges(withInternal=True):
+        for ln in e.getLanes():
+            if ln.allows("passenger") and shapely.LineString(np.asarray(ln.getShape())[:, :2]).distance(p) <= max_dist:
+                out.append(ln.getID())
+    return out
+
+
+def turnaround_links(net) -> set[tuple[str, str]]:
+    """(from lane id, to lane id) of the links that turn around: into an edge leading back to the
+    node the incoming edge came from (a u-turn at a junction, netconvert's turnaround at a dead
+    end), or turning by more than 135 deg at a node joining only those two edges (RoadRunner's
+    loop joining a road's two directions at the map's edge)."""
+    out = set()
+    for e in net.getEdges(withInternal=False):
+        node = e.getToNode()
+        loop_node = all(sum(x.getFunction() != "internal" for x in side) == 1
+                        for side in (node.getIncoming(), node.getOutgoing()))
+        for ln in e.getLanes():
+            for c in ln.getOutgoing():
+                back = c.getTo().getToNode() == e.getFromNode()
+                if back or (loop_node and abs(_turn(ln.getShape(), c.getToLane().getShape())) > math.radians(135)):
+                    out.add((ln.getID(), c.getToLane().getID()))
+    return out
+
+
+def _turn(a, b, span: float = 3.0) -> float:
+    """Heading change [rad] from the last ``span`` [m] of polyline ``a`` to the first ``span`` [m]
+    of polyline ``b`` (chords, so a short zig-zag of an imported shape does not count)."""
+    def chord(pts: np.ndarray) -> np.ndarray:
+        d = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        k = int(np.searchsorted(d, min(span, d[-1])))
+        return pts[min(k, len(pts) - 1)] - pts[0]
+
+    u = -chord(np.asarray(a, float)[::-1, :2])
+    v = chord(np.asarray(b, float)[:, :2])
+    return math.atan2(u[0] * v[1] - u[1] * v[0], u @ v)
+
+
+def reachable_lanes(net, start_lane: str, skip: set[tuple[str, str]] | frozenset = frozenset()) -> set[str]:
+    """Lanes reachable from ``start_lane`` following connections (through junction-internal lanes)
+    and lane changes within a normal edge; links (from lane, to lane) in ``skip`` are not taken."""
+    seen = {start_lane}
+    todo = [start_lane]
+    while todo:
+        ln = net.getLane(todo.pop())
+        outs = [c for c in ln.getOutgoing() if (ln.getID(), c.getToLane().getID()) not in skip]
+        nxt = [c.getToLane() for c in outs]
+        nxt += [net.getLane(c.getViaLaneID()) for c in outs if c.getViaLaneID()]
+        if ln.getEdge().getFunction() != "internal":
+            nxt += list(ln.getEdge().getLanes())
+        for n in nxt:
+            if n.getID() not in seen and n.allows("passenger"):
+                seen.add(n.getID())
+                todo.append(n.getID())
+    return seen
+
+
+def route_exists(net, start_xy, goal_xy, max_dist: float = 2.0, *, turnarounds: bool = True) -> bool:
+    """True if some car lane near ``start_xy`` leads to some car lane near ``goal_xy`` (points [m]);
+    with ``turnarounds=False`` without taking a :func:`turnaround_links` link."""
+    skip = frozenset() if turnarounds else turnaround_links(net)
+    starts, goals = lanes_near(net, start_xy, max_dist), set(lanes_near(net, goal_xy, max_dist))
+    return any(reachable_lanes(net, s, skip) & goals for s in starts)
+
+
+def roundabout_arms(net) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
+    """Points [m] at the ends of the edges entering and the starts of those leaving the net's roundabouts."""
+    entries, exits = [], []
+    for rb in net.getRoundabouts():
+        ring, nodes = set(rb.getEdges()), set(rb.getNodes())
+        for nid in nodes:
+            node = net.getNode(nid)
+            for e in node.getIncoming():
+                if e.getID() not in ring and e.getFunction() != "internal":
+                    entries.append(tuple(e.getLane(0).getShape()[-1][:2]))
+            for e in node.getOutgoing():
+                if e.getID() not in ring and e.getFunction() != "internal":
+                    exits.append(tuple(e.getLane(0).getShape()[0][:2]))
+    return entries, exits
+
+
+def entry_points(net_path: Path, centre, radius: float) -> list[tuple[float, float]]:
+    """Where car lanes of a net cross the circle of ``radius`` [m] around ``centre`` inbound."""
+    from ogrit_sim.netcoverage import lane_crossings
+
+    c = np.asarray(centre, dtype=float)
+    return [tuple(c + radius * np.array([math.cos(a), math.sin(a)])) for a, inbound
+            in lane_crossings(net_path, c, radius) if inbound]
+
+
+def _reach(net, xy, skip, max_dist: float) -> set[str]:
+    out: set[str] = set()
+    for lid in lanes_near(net, xy, max_dist):
+        out |= reachable_lanes(net, lid, skip)
+    return out
+
+
+def entry_routes(ref_net: Path, our_net: Path, centre, radius: float, goals: np.ndarray,
+                 max_dist: float = 2.0) -> tuple[int, list[tuple[tuple[float, float], tuple[float, float]]]]:
+    """Check the reference's entry lanes (inbound crossings of the circle of ``radius`` [m]).
+
+    For each entry point and each goal (n, 2) [m] the reference reaches from it without a
+    turnaround link, our net must reach the goal too (without turnarounds). Returns (number of
+    such entry-goal pairs, the pairs our net does not route).
+    """
+    import sumolib
+
+    nets = [sumolib.net.readNet(str(p), withInternal=True) for p in (ref_net, our_net)]
+    skips = [turnaround_links(n) for n in nets]
+    required, missing = 0, []
+    for start in entry_points(ref_net, centre, radius):
+        reach = [_reach(n, start, s, max_dist) for n, s in zip(nets, skips)]
+        for g in np.asarray(goals, dtype=float):
+            in_ref, in_ours = (bool(r & set(lanes_near(n, g, max_dist))) for r, n in zip(reach, nets))
+            if in_ref:
+                required += 1
+                if not in_ours:
+                    missing.append(((round(float(start[0]), 1), round(float(start[1]), 1)), (float(g[0]), float(g[1]))))
+    return required, missing
