@@ -50,7 +50,7 @@ def lane_coverage(ref_net: Path, our_net: Path, centre, radius: float = 60.0,
 
     Left out: the reference's turnaround links (netconvert's own at dead ends, RoadRunner's
     loops at the map's edge; our networks have none by design) and internal lanes whose shape
-    is detached from their lanes (see :func:`ogrit_sim.netbuild.lane_lines`).
+    is detached from their lanes (see :func:`lane_lines`).
     """
     import shapely
     import sumolib

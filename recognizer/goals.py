@@ -23,7 +23,16 @@ one whose start lane is nearest the vehicle. A generated goal is matched to scen
 goal i (``Goal.scenario_goal``) when goal i lies within ``goal_threshold +
 MATCH_SLACK`` of the goal point, or on the goal's exit lane (last lane for a dead end)
 within ``MATCH_ALONG`` of the goal point and within half a lane width (+0.5 m) of its
-centreline; the nearest such scenario goal wins.
+centreline; the nearest such scenario goal wins (:mod:`recognizer.goal_match`).
+
+The goal point is the end of the goal lane's midline, as in the reference generator: where
+the exit road starts (the end of the junction lane) or where a dead-end lane ends. The
+reference maps end a roundabout's junction several metres out on each arm, where the
+scenario goals lie; our rebuilt rings end it at the ring. So when a matched scenario goal
+lies farther than ``goal_threshold`` from the lane end but on the exit road, the goal point
+is the point of the exit road nearest the scenario goal and ``lane_path`` runs up to it
+(:func:`recognizer.goal_match.place_on_scenario_goal`); without a scenario the lane end is
+kept. ``Goal.x, Goal.y`` is what the features use and what ``ogrit-sim goals --json`` prints.
 
 The search from a lane depends only on the lane (the map is static), so it is cached
 per lane; per vehicle only the projection on the start lanes is computed.
@@ -43,11 +52,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from recognizer.goal_match import MATCH_ALONG, MATCH_SLACK, match_scenario_goal, place_on_scenario_goal
 from recognizer.map import Connection, MapError, RoadMap, angle_diff
 
 MERGE_RADIUS = 3.5  # [m]
-MATCH_SLACK = 2.0  # [m] added to the scenario's goal_threshold when matching scenario goals
-MATCH_ALONG = 15.0  # [m] how far past the goal point a scenario goal may lie on the exit lane
 STRAIGHT = math.pi / 8  # [rad]
 UTURN = 7 * math.pi / 8  # [rad]
 DEFAULT_MAX_DEPTH = 40  # lanes (rdb rings are made of many short edges)
@@ -334,73 +342,6 @@ def _cached_match(road_map: RoadMap, f: _Found, scenario) -> tuple[int | None, _
         i = match_scenario_goal(road_map, f, scenario)
         hit = cache[key] = (f, i, f if i is None else place_on_scenario_goal(road_map, f, scenario, i))
     return hit[1], hit[2]
-
-
-def place_on_scenario_goal(road_map: RoadMap, f: _Found, scenario, i: int) -> _Found:
-    """The search result ``f`` with its goal point at scenario goal ``i`` where the lanes are split
-    differently from the reference map.
-
-    The goal point is the end of the goal lane's midline (the reference generator's rule). The
-    reference maps end a roundabout's junction where the exit road starts, several metres out on
-    the arm, and the scenario goals lie there; our rebuilt rings end the junction at the ring, so
-    that point lies along our exit lane. When scenario goal ``i`` is farther than
-    ``goal_threshold`` from the lane end but lies downstream on the exit lane (or a lane the exit
-    lane alone leads to, at most ``MATCH_ALONG`` on; a junction goal) or upstream on the last lane
-    (a dead end), the goal point becomes the point of that lane nearest the scenario goal, and a
-    junction goal's ``lane_path`` is extended up to that lane so that the goal point lies on the
-    path's last lane (``path_length`` follows).
-    """
-    import dataclasses
-
-    g = scenario.goals[i]
-    if math.hypot(g.x - f.point[0], g.y - f.point[1]) <= scenario.goal_threshold:
-        return f
-    if f.exit_lane is None:
-        lane = road_map.lane(f.lane_path[-1])
-        s, lat, _ = road_map.project(f.lane_path[-1], (g.x, g.y))
-        if abs(lat) > lane.width / 2 + 0.5 or lane.length - s > MATCH_ALONG:
-            return f  # matched by distance only: the scenario goal is not on this lane
-        return dataclasses.replace(f, point=road_map.point_at(f.lane_path[-1], s), goal_s=float(s))
-    chain, before = [f.exit_lane], 0.0  # the exit lane and the lanes it alone leads to
-    while True:
-        lane_id = chain[-1]
-        lane = road_map.lane(lane_id)
-        s, lat, _ = road_map.project(lane_id, (g.x, g.y))
-        if abs(lat) <= lane.width / 2 + 0.5 and (s < lane.length - 1e-6 or len(chain) > 3):
-            break
-        nxt = road_map.successors(lane_id)
-        before += lane.length
-        if len(nxt) != 1 or before > MATCH_ALONG or len(chain) > 3:
-            return f  # matched by distance only: the scenario goal is not on the exit road
-        chain.append(nxt[0])
-    if before + s > MATCH_ALONG:
-        return f
-    extra = road_map.lane(f.lane_path[-1]).length + sum(road_map.lane(x).length for x in chain[:-1])
-    return dataclasses.replace(f, point=road_map.point_at(lane_id, s), goal_s=float(s),
-                               lane_path=f.lane_path + tuple(chain), lengths=f.lengths + extra)
-
-
-def match_scenario_goal(road_map: RoadMap, goal, scenario) -> int | None:
-    """Index of the scenario goal matched by ``goal`` (a :class:`Goal` or a search result), or None.
-
-    Scenario goal i matches when it lies within ``scenario.goal_threshold + MATCH_SLACK``
-    [m] of the goal point, or on the goal's exit lane (its last lane for a dead end) at
-    most ``MATCH_ALONG`` [m] past the goal point and within half a lane width + 0.5 m of
-    the centreline. The nearest matching scenario goal wins.
-    """
-    px, py = goal.point
-    pts = scenario.goal_points
-    dist = np.hypot(pts[:, 0] - px, pts[:, 1] - py)
-    ok = dist <= scenario.goal_threshold + MATCH_SLACK
-    lane_id = goal.exit_lane if goal.exit_lane is not None else goal.lane_path[-1]
-    lane = road_map.lane(lane_id)
-    s, lat, _ = road_map.project_many(lane_id, pts)
-    goal_s = 0.0 if goal.exit_lane is not None else lane.length
-    along = s - goal_s if goal.exit_lane is not None else goal_s - s
-    ok |= (np.abs(lat) <= lane.width / 2 + 0.5) & (along >= -0.5) & (along <= MATCH_ALONG)
-    if not ok.any():
-        return None
-    return int(np.flatnonzero(ok)[np.argmin(dist[ok])])
 
 
 def roundabout_exit_number(road_map: RoadMap, first_x: float, first_y: float, first_heading: float,
