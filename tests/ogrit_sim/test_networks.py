@@ -120,6 +120,24 @@ def test_border_loop_roads_present(name, lanes, shared_reference, tmp_path):
         assert cov[lane].samples > 20 and cov[lane].p95 <= 1.5, cov[lane]
 
 
+# ends of the reference lanes (measured on the reference maps' netconvert import) [m]
+BORDER_LOOP_ROADS = {"rdb1": [((-22.01, -36.90), (-10.11, -23.16)), ((-15.74, -18.66), (-25.87, -33.48))],
+                     "rdb3": [((-29.20, 17.90), (-39.80, 28.50)), ((-43.20, 25.40), (-32.10, 11.80))]}
+
+
+@pytest.mark.parametrize("name", sorted(BORDER_LOOP_ROADS))
+def test_border_loop_roads_present_known_points(name):
+    """Without ../shared: our net has a car lane within 1.5 m of both ends of each restored road,
+    running the same way."""
+    net = _net(name)
+    for a, b in BORDER_LOOP_ROADS[name]:
+        heading = math.atan2(b[1] - a[1], b[0] - a[0])
+        for t in (0.05, 0.95):  # just inside each end
+            p = (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1]))
+            assert lanes_near(net, p, 1.5), f"{name}: no lane within 1.5 m of {p}"
+        _lane_at(net, (a[0] + 0.5 * (b[0] - a[0]), a[1] + 0.5 * (b[1] - a[1])), heading)
+
+
 @pytest.mark.parametrize("name", PAPER_SCENARIOS)
 def test_reference_roads_covered_lane_by_lane(name, shared_reference, tmp_path):
     if name == "rdb4":

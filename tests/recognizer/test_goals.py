@@ -258,3 +258,24 @@ def test_scenario_goal_matching_rule():
         assert match_scenario_goal(m, g, with_goal(px, py)) == expect, (s, lat)
     # near the goal point but off the exit lane: within goal_threshold + slack
     assert match_scenario_goal(m, g, with_goal(g.x - 2.0 * math.cos(hd), g.y - 2.0 * math.sin(hd))) == 0
+
+
+def test_goals_json_prints_the_goal_point(capsys):
+    """``ogrit-sim goals rdb5 --json`` from the south entry: four goals at the scenario goals."""
+    import argparse
+    import json
+
+    from ogrit_sim.commands.mapcmd import _goals as goals_cmd
+
+    sc = load_scenario("rdb5")
+    m = RoadMap.from_scenario(sc)
+    x, y, h = min(entry_poses(m), key=lambda p: p[1] if abs(p[0]) < 60 else math.inf)
+    args = argparse.Namespace(scenario="rdb5", x=x, y=y, heading_deg=math.degrees(h), max_depth=None, json=True)
+    assert goals_cmd(args) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert sorted(r["scenario_goal"] for r in rows) == [0, 1, 2, 3]
+    feats = {g.scenario_goal: g.point for g in generate_goals(m, x, y, h, scenario=sc)}
+    for r in rows:
+        sg = sc.goals[r["scenario_goal"]]
+        assert math.hypot(r["x"] - sg.x, r["y"] - sg.y) <= sc.goal_threshold
+        assert (r["x"], r["y"]) == pytest.approx(feats[r["scenario_goal"]], abs=1e-3)
