@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:03:33.803020+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:19.253432+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/frankenburg/frankenburg.nod.xml"/>
-        <edge-files value="/work/main/networks/src/frankenburg/frankenburg.edg.xml"/>
-        <connection-files value="/work/main/networks/src/frankenburg/frankenburg.con.xml"/>
+        <node-files value="/work/wt-networks/networks/src/frankenburg/frankenburg.nod.xml"/>
+        <edge-files value="/work/wt-networks/networks/src/frankenburg/frankenburg.edg.xml"/>
+        <connection-files value="/work/wt-networks/networks/src/frankenburg/frankenburg.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.frankenburg.net.xml.k0gqz_ym.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.frankenburg.net.xml.4rxi80by.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -58,7 +58,7 @@
         <lane id=":j0_5_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.53" length="12.84" width="3.00" shape="49.32,-37.16 47.36,-34.71 47.25,-34.21 47.04,-33.75 46.69,-33.27 46.32,-32.93 45.91,-32.65 45.46,-32.43 45.00,-32.25 44.51,-32.12 44.03,-32.01 43.53,-31.92 43.24,-31.86 42.75,-31.78 42.25,-31.72 41.67,-31.67 41.17,-31.66 40.67,-31.68 40.18,-31.73 39.68,-31.81 39.19,-31.92 38.99,-31.97"/>
     </edge>
     <edge id=":j0_6" function="internal">
-        <lane id=":j0_6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.73" length="10.06" width="3.00" shape="39.38,-33.45 39.86,-33.33 40.32,-33.21 40.78,-33.10 41.22,-33.01 41.66,-32.94 42.08,-32.89 42.50,-32.87 42.90,-32.87 43.28,-32.91 43.65,-32.98 43.99,-33.07 44.31,-33.20 44.59,-33.36 44.84,-33.55 45.04,-33.75 45.24,-34.02 45.34,-34.30 45.38,-34.54 45.40,-34.83 45.38,-35.00 46.34,-37.59"/>
+        <lane id=":j0_6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.73" length="10.05" width="3.00" shape="39.38,-33.45 39.86,-33.33 40.32,-33.21 40.78,-33.10 41.22,-33.01 41.66,-32.94 42.08,-32.89 42.50,-32.87 42.90,-32.87 43.28,-32.91 43.65,-32.98 43.99,-33.07 44.31,-33.20 44.59,-33.36 44.84,-33.55 45.04,-33.75 45.21,-34.01 45.34,-34.30 45.38,-34.54 45.40,-34.83 45.38,-35.00 46.34,-37.59"/>
     </edge>
     <edge id=":j0_7" function="internal">
         <lane id=":j0_7_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="18.67" width="3.00" shape="39.38,-33.45 40.05,-33.28 40.52,-33.16 40.99,-33.04 41.47,-32.93 41.94,-32.83 42.42,-32.73 42.90,-32.63 43.38,-32.53 43.86,-32.44 44.34,-32.36 44.82,-32.27 45.30,-32.19 57.75,-30.18"/>
@@ -120,7 +120,7 @@
     <junction id="j3" type="dead_end" x="103.82" y="-20.75" incLanes="e2r_0" intLanes="" shape="103.82,-20.75 104.33,-23.71 103.82,-20.75"/>
     <junction id="j4" type="dead_end" x="19.00" y="6.20" incLanes="e3_0" intLanes="" shape="19.00,6.20 21.05,8.39 19.00,6.20"/>
 
-    <connection from="e0" to="e1" fromLane="0" toLane="0" shape="39.38,-33.45 39.86,-33.33 40.32,-33.21 40.78,-33.10 41.22,-33.01 41.66,-32.94 42.08,-32.89 42.50,-32.87 42.90,-32.87 43.28,-32.91 43.65,-32.98 43.99,-33.07 44.31,-33.20 44.59,-33.36 44.84,-33.55 45.04,-33.75 45.24,-34.02 45.21,-34.01 45.34,-34.30 45.38,-34.54 45.40,-34.83 45.38,-35.00 46.34,-37.59" via=":j0_6_0" dir="r" state="M"/>
+    <connection from="e0" to="e1" fromLane="0" toLane="0" shape="39.38,-33.45 39.86,-33.33 40.32,-33.21 40.78,-33.10 41.22,-33.01 41.66,-32.94 42.08,-32.89 42.50,-32.87 42.90,-32.87 43.28,-32.91 43.65,-32.98 43.99,-33.07 44.31,-33.20 44.59,-33.36 44.84,-33.55 45.04,-33.75 45.21,-34.01 45.34,-34.30 45.38,-34.54 45.40,-34.83 45.38,-35.00 46.34,-37.59" via=":j0_6_0" dir="r" state="M"/>
     <connection from="e0" to="e2r" fromLane="0" toLane="0" shape="39.38,-33.45 40.05,-33.28 40.52,-33.16 40.99,-33.04 41.47,-32.93 41.94,-32.83 42.42,-32.73 42.90,-32.63 43.38,-32.53 43.86,-32.44 44.34,-32.36 44.82,-32.27 45.30,-32.19 57.75,-30.18" via=":j0_7_0" dir="s" state="="/>
     <connection from="e0" to="e3" fromLane="0" toLane="0" shape="39.38,-33.45 40.84,-33.09 41.35,-32.97 41.87,-32.85 42.40,-32.71 42.94,-32.55 43.49,-32.37 44.04,-32.16 44.60,-31.92 45.16,-31.63 45.68,-31.32 45.97,-31.11 46.47,-30.74 46.97,-30.29 47.44,-29.79 47.88,-29.25 48.27,-28.67 48.62,-28.06 48.92,-27.41 49.17,-26.73 49.37,-26.02 49.51,-25.29 49.59,-24.54 49.61,-23.78 49.59,-23.11 49.56,-22.80 47.50,-21.89" via=":j0_8_0" dir="l" state="="/>
     <connection from="e1r" to="e2r" fromLane="0" toLane="0" shape="49.32,-37.16 47.36,-34.71 47.32,-34.11 47.35,-33.61 47.44,-33.12 47.59,-32.64 47.79,-32.18 48.04,-31.75 48.35,-31.35 48.69,-30.99 49.08,-30.68 49.50,-30.41 49.95,-30.19 50.42,-30.02 50.91,-29.91 51.20,-29.85 57.47,-28.67 57.75,-30.18" via=":j0_3_0" dir="r" state="M"/>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:42:23.236280+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:23.556268+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/wt-networks/networks/.rdb1.net.xml.lf6trk74.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb1.net.xml.lnop4w9_.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -52,10 +52,10 @@
         <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.94" width="4.31" shape="27.56,3.32,0.18 24.63,3.23"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.85" width="4.61" shape="-11.10,-12.58 -12.74,-15.33 -14.38,-17.45 -16.28,-19.72 -18.67,-22.95"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="13.37" width="4.61" shape="-10.86,-12.12 -12.51,-14.91 -14.21,-17.13 -16.18,-19.55 -18.67,-22.95"/>
     </edge>
     <edge id=":j14_0" function="internal">
-        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.33" width="4.33" shape="-2.33,18.16 -2.56,18.47,0.05 -2.72,18.69,0.08 -2.85,18.92,0.11 -3.03,19.27,0.16"/>
+        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.40" width="4.33" shape="-2.96,19.39 -3.02,19.47,0.05 -3.09,19.51,0.08 -3.15,19.56,0.11 -3.21,19.64,0.16"/>
     </edge>
     <edge id=":j15_0" function="internal">
         <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="4.30" shape="23.53,-4.45 26.45,-3.77,0.15"/>
@@ -94,7 +94,7 @@
         <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.05" width="9.45" shape="64.02,-2.58,0.15 64.45,-3.36,0.15 64.64,-3.96,0.15 64.82,-4.56,0.15 65.24,-5.36,0.15"/>
     </edge>
     <edge id=":j7_0" function="internal">
-        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.11" width="4.30" shape="-10.11,-23.16 -7.93,-20.94"/>
+        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.56" width="4.30" shape="-10.11,-23.16 -9.22,-22.14 -8.58,-21.48 -7.89,-20.86 -6.85,-19.99"/>
     </edge>
     <edge id=":j8_0" function="internal">
         <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.23" width="3.82" shape="-10.18,18.24,0.15 -10.11,18.09"/>
@@ -121,13 +121,13 @@
         <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="8.54" width="4.00" shape="-8.49,11.62 -8.27,9.09 -8.16,7.33 -8.40,5.61 -9.21,3.25"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.31" width="4.62" shape="-9.97,-3.39 -9.64,-6.14 -9.53,-8.08 -9.91,-9.93 -11.01,-12.41"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="8.81" width="4.62" shape="-9.97,-3.39 -9.63,-5.99 -9.47,-7.84 -9.76,-9.59 -10.77,-11.94"/>
     </edge>
     <edge id=":ring3_1" function="internal">
         <lane id=":ring3_1_0" index="0" speed="8.33" length="10.38" width="4.00" shape="-9.97,-3.39 -9.42,-6.30 -8.43,-8.73 -7.00,-10.69 -5.14,-12.16"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.32" width="4.00" shape="-4.68,-18.28 -2.43,-16.70 -0.74,-15.84 1.13,-15.38 3.86,-15.04"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.32" width="4.00" shape="-4.68,-18.28 -2.44,-16.70 -0.74,-15.84 1.13,-15.38 3.86,-15.04"/>
     </edge>
     <edge id=":ring4_1" function="internal">
         <lane id=":ring4_1_0" index="0" speed="8.33" length="9.55" width="4.00" shape="-4.96,-12.27 -2.55,-13.77 -0.78,-14.74 1.10,-15.16 3.86,-15.04"/>
@@ -151,11 +151,11 @@
     <edge id="e0r" from="j18" to="j6" priority="1" shape="-16.47,37.89,0.15 -22.55,52.75,0.15">
         <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.06" width="4.99" shape="-14.16,38.83,0.15 -20.24,53.69,0.15"/>
     </edge>
-    <edge id="e10r" from="j7" to="ring4" priority="1" spreadType="center" shape="-7.93,-20.94 -6.40,-19.43 -6.85,-19.99 -5.70,-19.03 -4.67,-18.27 -3.90,-17.78 -2.34,-16.84 -2.00,-16.65 -1.67,-16.48 -0.75,-14.42">
-        <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.63" width="4.30" shape="-7.93,-20.94 -6.40,-19.43 -6.85,-19.99 -5.70,-19.03 -4.68,-18.28"/>
+    <edge id="e10r" from="j7" to="ring4" priority="1" spreadType="center" shape="-6.85,-19.99 -5.70,-19.03 -4.67,-18.27 -3.90,-17.78 -2.34,-16.84 -2.00,-16.65 -1.67,-16.48 -0.75,-14.42">
+        <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.76" width="4.30" shape="-6.85,-19.99 -5.70,-19.03 -4.68,-18.28"/>
     </edge>
-    <edge id="e12r" from="j8" to="ring2" priority="1" spreadType="center" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -8.78,14.46 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.55 -8.49,11.09 -8.50,10.64 -8.52,10.19 -8.57,9.74 -8.62,9.36 -8.77,8.36 -7.57,6.36">
-        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.18" width="3.82" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -8.78,14.46 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.62"/>
+    <edge id="e12r" from="j8" to="ring2" priority="1" spreadType="center" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.55 -8.49,11.09 -8.50,10.64 -8.52,10.19 -8.57,9.74 -8.62,9.36 -8.77,8.36 -7.57,6.36">
+        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.73" width="3.82" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.62"/>
     </edge>
     <edge id="e13r" from="ring6" to="j15" priority="1" spreadType="center" shape="15.85,-6.70 17.92,-7.14 18.25,-6.87 18.59,-6.61 18.94,-6.36 19.29,-6.12 19.66,-5.90 20.03,-5.68 20.42,-5.48 20.81,-5.29 21.21,-5.12 21.62,-4.96 22.03,-4.83 22.45,-4.70 24.06,-4.32 24.27,-4.28">
         <lane id="e13r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.16" width="4.39" shape="21.45,-5.03 21.62,-4.96 22.03,-4.83 22.45,-4.70 23.53,-4.45"/>
@@ -175,11 +175,11 @@
     <edge id="e22r" from="j18" to="j9" priority="1" shape="-11.22,25.27,0.15 -11.01,24.78,0.15">
         <lane id="e22r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.67" shape="-13.14,25.09,0.15 -13.06,24.90,0.15"/>
     </edge>
-    <edge id="e25" from="j11" to="ring0" priority="1" spreadType="center" shape="25.39,3.27 24.88,3.24 24.42,3.23 23.98,3.23 21.93,3.32 23.55,3.25 23.38,3.27 22.92,3.32 22.48,3.39 22.04,3.47 21.60,3.57 21.17,3.67 20.75,3.80 20.32,3.93 19.91,4.08 19.49,4.24 19.09,4.42 18.69,4.61 18.30,4.81 17.90,5.03 17.62,5.19 15.41,4.54">
-        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.03" width="4.31" shape="24.63,3.23 24.42,3.23 23.98,3.23 21.93,3.32 23.55,3.25 23.38,3.27 22.92,3.32 22.48,3.39 22.04,3.47 21.60,3.57 21.17,3.67 20.90,3.75"/>
+    <edge id="e25" from="j11" to="ring0" priority="1" spreadType="center" shape="25.39,3.27 24.88,3.24 24.42,3.23 23.98,3.23 23.55,3.25 23.38,3.27 22.92,3.32 22.48,3.39 22.04,3.47 21.60,3.57 21.17,3.67 20.75,3.80 20.32,3.93 19.91,4.08 19.49,4.24 19.09,4.42 18.69,4.61 18.30,4.81 17.90,5.03 17.62,5.19 15.41,4.54">
+        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.78" width="4.31" shape="24.63,3.23 24.42,3.23 23.98,3.23 23.55,3.25 23.38,3.27 22.92,3.32 22.48,3.39 22.04,3.47 21.60,3.57 21.17,3.67 20.90,3.75"/>
     </edge>
     <edge id="e27r" from="j14" to="j10" priority="1" shape="-5.01,18.39,0.16 -5.23,18.84,0.16 -6.01,20.37,0.16">
-        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.87" width="4.33" shape="-3.03,19.27,0.16 -3.30,19.82,0.16 -3.42,20.05,0.16"/>
+        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.45" width="4.33" shape="-3.21,19.64,0.16 -3.30,19.82,0.16 -3.42,20.05,0.16"/>
     </edge>
     <edge id="e29r" from="j4" to="j11" priority="1" shape="31.12,1.90,0.18 30.36,1.74,0.18 29.87,1.65,0.18 29.20,1.53,0.18 28.71,1.44,0.18 28.21,1.37,0.18 27.00,1.24,0.18">
         <lane id="e29r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.05" width="4.01" shape="30.56,3.83,0.18 29.97,3.71,0.18 29.51,3.62,0.18 28.84,3.50,0.18 28.39,3.42,0.18 27.98,3.36,0.18 27.56,3.32,0.18"/>
@@ -190,8 +190,8 @@
     <edge id="e30" from="j17" to="j1" priority="1" shape="-4.17,-32.60 1.74,-30.81 2.21,-30.67 2.69,-30.51 3.16,-30.36 3.63,-30.19 4.10,-30.02 4.57,-29.85 5.53,-29.48 5.90,-29.27 6.25,-28.93 6.49,-28.55 6.70,-28.10 6.85,-27.67">
         <lane id="e30_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.17" width="6.04" shape="-3.29,-35.49 2.61,-33.70 3.12,-33.55 3.63,-33.38 4.13,-33.22 4.66,-33.03 5.13,-32.86 5.64,-32.68 6.74,-32.25 7.73,-31.71 8.61,-30.85 9.14,-29.99 9.50,-29.24 9.64,-28.84"/>
     </edge>
-    <edge id="e32" from="ring3" to="j12" priority="1" spreadType="center" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.18,-14.78">
-        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="4.62" shape="-11.01,-12.41 -11.10,-12.58"/>
+    <edge id="e32" from="ring3" to="j12" priority="1" spreadType="center" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.05,-14.62 -12.18,-14.78">
+        <lane id="e32_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="4.62" shape="-10.77,-11.94 -10.86,-12.12"/>
     </edge>
     <edge id="e33r" from="j16" to="j21" priority="1" shape="31.41,-0.52,0.15 32.99,-0.15,0.15 33.47,-0.01,0.15 33.95,0.13,0.15 34.43,0.27,0.15 34.90,0.43,0.15 35.38,0.59,0.15 35.85,0.76,0.15 36.31,0.93,0.15 36.61,1.05,0.15">
         <lane id="e33r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.70" width="4.08" shape="33.30,-2.17,0.15 33.48,-2.13,0.15 34.04,-1.97,0.15 34.52,-1.83,0.15 35.04,-1.68,0.15 35.55,-1.50,0.15 36.05,-1.34,0.15 36.55,-1.16,0.15 36.82,-1.06,0.15"/>
@@ -206,8 +206,8 @@
     <edge id="e36r" from="j21" to="j13" priority="1" shape="61.16,12.19,0.15 81.78,20.46,0.15">
         <lane id="e36r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.22" width="5.50" shape="62.18,9.64,0.15 82.80,17.91,0.15"/>
     </edge>
-    <edge id="e38r" from="ring1" to="j14" priority="1" spreadType="center" shape="2.64,11.92 2.16,14.09 1.80,14.30 1.45,14.53 1.09,14.76 0.75,15.00 0.41,15.26 0.08,15.53 -0.25,15.81 -0.56,16.10 -0.87,16.40 -1.17,16.71 -1.46,17.03 -1.74,17.37 -2.01,17.71 -2.28,18.08 -2.37,18.21 -2.27,18.01 -2.34,18.15">
-        <lane id="e38r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.25" width="4.57" shape="-0.89,16.42 -1.17,16.71 -1.46,17.03 -1.74,17.37 -2.01,17.71 -2.33,18.16"/>
+    <edge id="e38r" from="ring1" to="j14" priority="1" spreadType="center" shape="2.64,11.92 2.16,14.09 1.80,14.30 1.45,14.53 1.09,14.76 0.75,15.00 0.41,15.26 0.08,15.53 -0.25,15.81 -0.56,16.10 -0.87,16.40 -1.17,16.71 -1.46,17.03 -1.74,17.37 -2.01,17.71 -2.27,18.01 -2.34,18.15">
+        <lane id="e38r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.64" width="4.57" shape="-0.89,16.42 -1.17,16.71 -1.46,17.03 -1.74,17.37 -2.01,17.71 -2.27,18.01 -2.96,19.39"/>
     </edge>
     <edge id="e40r" from="j15" to="j16" priority="1" shape="25.29,-1.82,0.15 26.78,-1.51,0.15 29.84,-0.86,0.15 31.41,-0.52,0.15">
         <lane id="e40r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.03" width="4.30" shape="26.45,-3.77,0.15 27.22,-3.61,0.15 30.29,-2.96,0.15 30.40,-2.94,0.15"/>
@@ -258,11 +258,11 @@
     <junction id="j11" type="priority" x="27.00" y="1.24" z="0.18" incLanes="e29r_0" intLanes=":j11_0_0" shape="27.37,5.31,0.18 27.76,1.31,0.18 26.63,1.18,0.18 26.24,1.14,0.18 25.86,1.12,0.18 25.39,1.10,0.18 24.76,1.08,0.18 24.50,5.39,0.18 25.54,5.34,0.18 25.90,5.29,0.18 26.26,5.25,0.18 26.70,5.25,0.18">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-13.09,-13.51,0.01 -5.75,-8.78,0.01 -16.63,-24.44,0.01 -20.53,-21.58,0.01">
+    <junction id="j12" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j12_0_0" shape="-13.98,-12.97,0.01 -5.75,-8.78,0.01 -16.63,-24.44,0.01 -20.53,-21.58,0.01">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j13" type="dead_end" x="81.78" y="20.46" z="0.15" incLanes="e36r_0" intLanes="" shape="81.78,20.46,0.15 83.83,15.36,0.15 81.78,20.46,0.15"/>
-    <junction id="j14" type="priority" x="-5.01" y="18.39" z="0.16" incLanes="e38r_0" intLanes=":j14_0_0" shape="-0.51,19.52,0.16 -4.17,16.78,0.16 -4.52,17.31,0.16 -4.62,17.52,0.16 -4.82,17.98,0.16 -4.98,18.32,0.16 -1.09,20.22,0.16 -0.91,19.94,0.16 -0.83,19.85,0.16 -0.74,19.77,0.16 -0.63,19.67,0.16">
+    <junction id="j14" type="priority" x="-5.01" y="18.39" z="0.16" incLanes="e38r_0" intLanes=":j14_0_0" shape="-1.47,20.86,0.16 -5.09,18.34,0.16 -1.12,20.29,0.16">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j15" type="priority" x="25.29" y="-1.82" z="0.15" incLanes="e13r_0" intLanes=":j15_0_0" shape="26.01,-1.67,0.15 26.89,-5.88,0.15 23.94,-6.60,0.15 23.11,-2.29,0.15">
@@ -295,7 +295,7 @@
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j6" type="dead_end" x="-22.55" y="52.75" z="0.15" incLanes="e0r_0" intLanes="" shape="-22.55,52.75,0.15 -17.93,54.64,0.15 -22.55,52.75,0.15"/>
-    <junction id="j7" type="priority" x="-10.52" y="-20.48" incLanes="e16r_0" intLanes=":j7_0_0" shape="-9.35,-19.33 -6.51,-22.55 -7.29,-23.25 -7.55,-23.51 -7.81,-23.77 -8.10,-24.10 -8.50,-24.56 -11.72,-21.76 -10.90,-20.81 -10.60,-20.48 -10.29,-20.17 -9.89,-19.81">
+    <junction id="j7" type="priority" x="-10.52" y="-20.48" incLanes="e16r_0" intLanes=":j7_0_0" shape="-8.23,-18.34 -5.47,-21.64 -6.67,-22.64 -7.07,-23.01 -7.46,-23.40 -7.91,-23.88 -8.50,-24.56 -11.72,-21.76 -10.52,-20.40 -10.08,-19.94 -9.61,-19.51 -9.03,-19.01">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j8" type="priority" x="-8.44" y="19.03" z="0.15" incLanes="e17_0" intLanes=":j8_0_0" shape="-8.37,18.89,0.15 -11.79,17.18,0.15 -11.93,17.47,0.15 -8.47,19.09,0.15">

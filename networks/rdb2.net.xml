@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:38:46.724701+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:25.641515+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/wt-networks/networks/.rdb2.net.xml.6t5ucmui.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb2.net.xml.i89fcfcl.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -129,7 +129,7 @@
         <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.91" width="4.00" shape="-7.20,27.69 -7.65,28.48"/>
     </edge>
     <edge id=":j4_0" function="internal">
-        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.78" width="4.60" shape="-15.60,-17.67,0.08 -14.94,-17.19,0.06 -14.45,-16.91,0.04 -13.94,-16.65,0.02 -13.23,-16.23"/>
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="12.62" length="2.64" width="4.60" shape="-15.41,-17.52,0.08 -14.79,-17.03,0.06 -14.35,-16.71,0.04 -13.87,-16.47,0.02 -13.14,-16.21"/>
     </edge>
     <edge id=":j6_0" function="internal">
         <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="4.50" shape="26.81,14.52 28.95,16.63,0.08"/>
@@ -163,7 +163,7 @@
         <lane id=":ring2_0_0" index="0" speed="8.33" length="10.90" width="4.00" shape="-4.96,16.30 -7.72,14.81 -9.63,13.46 -11.12,11.68 -12.62,8.96"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.75" length="9.98" width="4.00" shape="-11.03,18.39 -10.37,15.60 -10.49,13.58 -11.28,11.61 -12.62,8.96"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.58" width="4.00" shape="-11.40,18.17 -10.90,15.40 -10.89,13.43 -11.44,11.52 -12.62,8.96"/>
     </edge>
     <edge id=":ring3_0" function="internal">
         <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.49" width="4.80" shape="-14.55,-0.23 -14.43,-3.29 -14.65,-5.47 -15.44,-7.51 -17.02,-10.12"/>
@@ -172,7 +172,7 @@
         <lane id=":ring3_1_0" index="0" speed="8.33" length="10.71" width="4.00" shape="-14.55,-0.23 -14.35,-3.35 -13.94,-5.61 -12.91,-7.59 -10.85,-9.85"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.65" length="7.87" width="4.00" shape="-12.13,-15.54 -10.26,-14.60 -8.37,-14.12 -6.49,-14.10 -4.59,-14.53"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.34" length="7.75" width="4.00" shape="-11.96,-15.73 -9.83,-14.83 -8.28,-14.19 -6.73,-14.02 -4.59,-14.53"/>
     </edge>
     <edge id=":ring4_1" function="internal">
         <lane id=":ring4_1_0" index="0" speed="8.33" length="7.74" width="4.00" shape="-10.71,-9.99 -9.10,-11.63 -7.97,-12.78 -6.67,-13.66 -4.59,-14.53"/>
@@ -184,7 +184,7 @@
         <lane id=":ring5_1_0" index="0" speed="8.33" length="11.03" width="4.00" shape="-4.40,-14.60 -1.41,-15.58 0.93,-16.04 3.30,-16.02 6.38,-15.52"/>
     </edge>
     <edge id=":ring6_0" function="internal">
-        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.93" length="9.89" width="4.00" shape="15.31,-16.71 14.94,-14.78 15.14,-12.56 15.89,-10.06 17.20,-7.27"/>
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.06" length="9.78" width="4.00" shape="15.85,-16.58 15.30,-13.77 15.29,-11.76 15.89,-9.82 17.20,-7.27"/>
     </edge>
     <edge id=":ring6_1" function="internal">
         <lane id=":ring6_1_0" index="0" speed="8.33" length="10.95" width="4.00" shape="9.34,-14.49 12.13,-13.06 14.06,-11.70 15.60,-9.94 17.20,-7.27"/>
@@ -201,8 +201,8 @@
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.01" width="3.50" shape="-40.80,-48.74,0.08 -39.78,-47.39,0.08 -38.89,-46.22,0.08 -38.27,-45.42,0.08 -36.06,-42.53,0.08 -35.47,-41.78,0.08 -34.86,-41.00,0.08 -34.26,-40.24,0.08 -33.96,-39.87,0.08 -33.34,-39.09,0.08 -33.05,-38.74,0.08 -32.42,-37.97,0.08 -32.13,-37.61,0.08 -31.61,-37.00,0.08"/>
         <lane id="e10r_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.01" width="3.50" shape="-43.59,-46.63,0.08 -42.57,-45.27,0.08 -41.66,-44.09,0.08 -41.05,-43.29,0.08 -38.83,-40.40,0.08 -38.22,-39.62,0.08 -37.61,-38.84,0.08 -37.00,-38.06,0.08 -36.69,-37.68,0.08 -36.07,-36.90,0.08 -35.76,-36.52,0.08 -35.13,-35.75,0.08 -34.82,-35.37,0.08 -34.28,-34.74,0.08"/>
     </edge>
-    <edge id="e11r" from="j4" to="ring4" priority="1" spreadType="center" shape="-13.83,-16.62 -13.65,-16.50 -13.26,-16.25 -11.66,-15.25 -13.04,-16.18 -12.61,-15.98 -12.20,-15.82 -11.79,-15.67 -11.37,-15.53 -10.95,-15.41 -10.52,-15.30 -10.10,-15.19 -9.68,-15.10 -9.25,-15.01 -8.84,-14.94 -8.41,-14.87 -6.97,-13.22">
-        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.30" width="4.60" shape="-13.23,-16.23 -12.13,-15.54"/>
+    <edge id="e11r" from="j4" to="ring4" priority="1" spreadType="center" shape="-13.83,-16.62 -13.65,-16.50 -13.26,-16.25 -13.04,-16.18 -12.61,-15.98 -12.20,-15.82 -11.79,-15.67 -11.37,-15.53 -10.95,-15.41 -10.52,-15.30 -10.10,-15.19 -9.68,-15.10 -9.25,-15.01 -8.84,-14.94 -8.41,-14.87 -6.97,-13.22">
+        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.27" width="4.60" shape="-13.14,-16.21 -13.04,-16.18 -12.61,-15.98 -12.20,-15.82 -11.96,-15.73"/>
     </edge>
     <edge id="e12" from="j13" to="j22" priority="1" shape="58.69,55.52,0.08 57.18,53.48,0.08 56.88,53.08,0.08 56.28,52.28,0.08 55.68,51.48,0.08 55.37,51.09,0.08 54.76,50.29,0.08 54.15,49.50,0.08 53.53,48.72,0.08 53.22,48.32,0.08 51.84,46.58,0.08 50.59,45.01,0.08 49.97,44.23,0.08 49.03,43.07,0.08 48.40,42.29,0.08">
         <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.16" width="4.00" shape="56.18,55.49,0.08 55.57,54.67,0.08 55.28,54.28,0.08 54.68,53.48,0.08 54.09,52.69,0.08 53.79,52.31,0.08 53.17,51.51,0.08 52.58,50.73,0.08 51.96,49.96,0.08 51.65,49.56,0.08 50.27,47.82,0.08 49.03,46.26,0.08 48.41,45.48,0.08 47.48,44.33,0.08 46.84,43.55,0.08"/>
@@ -278,8 +278,8 @@
     <edge id="e28r" from="j19" to="j26" priority="1" shape="14.37,-26.06,0.04 14.85,-26.94,0.04">
         <lane id="e28r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.40" width="4.30" shape="12.48,-27.09,0.04 12.67,-27.44,0.04"/>
     </edge>
-    <edge id="e29r" from="j16" to="ring6" priority="1" spreadType="center" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 15.18,-16.34 16.07,-17.55 15.96,-17.06 15.85,-16.58 15.74,-16.11 15.65,-15.65 15.57,-15.20 15.52,-14.80 15.48,-14.40 15.46,-14.01 15.46,-13.61 15.47,-13.22 15.49,-12.83 14.27,-11.16">
-        <lane id="e29r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.33" width="4.00" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 15.31,-16.71"/>
+    <edge id="e29r" from="j16" to="ring6" priority="1" spreadType="center" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 16.07,-17.55 15.96,-17.06 15.85,-16.58 15.74,-16.11 15.65,-15.65 15.57,-15.20 15.52,-14.80 15.48,-14.40 15.46,-14.01 15.46,-13.61 15.47,-13.22 15.49,-12.83 14.27,-11.16">
+        <lane id="e29r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.42" width="4.00" shape="18.29,-24.49 18.15,-24.15 17.95,-23.69 17.78,-23.26 17.60,-22.81 17.40,-22.32 17.22,-21.88 17.05,-21.43 16.87,-20.96 16.69,-20.52 16.52,-20.05 16.34,-19.58 16.18,-19.13 16.02,-18.68 15.86,-18.21 16.07,-17.55 15.96,-17.06 15.85,-16.58"/>
     </edge>
     <edge id="e2r" from="j1" to="j0" priority="1" shape="-172.07,307.80 -163.86,294.72 -163.59,294.30 -163.07,293.45 -162.81,293.02 -162.29,292.16 -162.03,291.74 -161.53,290.87 -161.12,290.18">
         <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="20.56" width="3.50" shape="-173.55,306.87 -165.34,293.79 -165.08,293.38 -164.56,292.54 -164.31,292.11 -163.78,291.25 -163.54,290.85 -163.04,289.99 -162.70,289.41"/>
@@ -290,8 +290,8 @@
     <edge id="e30r" from="j17" to="j26" priority="1" shape="7.88,-27.99,0.08 9.71,-28.87,0.08 9.84,-28.94,0.08">
         <lane id="e30r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.54" width="4.96" shape="8.18,-30.89,0.08 8.67,-31.12,0.08"/>
     </edge>
-    <edge id="e32r" from="ring3" to="j18" priority="1" spreadType="center" shape="-13.42,-5.31 -15.31,-6.43 -15.36,-6.59 -15.51,-7.01 -15.66,-7.41 -15.82,-7.81 -16.00,-8.21 -16.18,-8.60 -16.37,-8.99 -16.58,-9.38 -16.79,-9.76 -17.02,-10.13 -17.26,-10.50 -17.52,-10.88 -17.62,-11.03 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -21.40,-14.74">
-        <lane id="e32r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.64" width="4.80" shape="-17.02,-10.12 -17.26,-10.50 -17.52,-10.88 -17.62,-11.03 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -20.86,-14.22"/>
+    <edge id="e32r" from="ring3" to="j18" priority="1" spreadType="center" shape="-13.42,-5.31 -15.31,-6.43 -15.36,-6.59 -15.51,-7.01 -15.66,-7.41 -15.82,-7.81 -16.00,-8.21 -16.18,-8.60 -16.37,-8.99 -16.58,-9.38 -16.79,-9.76 -17.02,-10.13 -17.26,-10.50 -17.52,-10.88 -17.59,-10.99 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -21.40,-14.74">
+        <lane id="e32r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.64" width="4.80" shape="-17.02,-10.12 -17.26,-10.50 -17.52,-10.88 -17.59,-10.99 -17.91,-11.35 -18.22,-11.68 -18.51,-12.00 -18.81,-12.29 -20.32,-13.71 -20.86,-14.22"/>
     </edge>
     <edge id="e33r" from="j23" to="j5" priority="1" shape="106.81,-214.86,0.04 107.68,-216.73,0.04">
         <lane id="e33r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.91" width="3.80" shape="105.09,-215.66,0.04 105.89,-217.40,0.04"/>
@@ -306,7 +306,7 @@
         <lane id="e5_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.05" width="4.00" shape="-7.65,28.48 -11.92,36.46"/>
     </edge>
     <edge id="e6r" from="j24" to="j4" priority="1" shape="-19.06,-17.87,0.08 -17.82,-16.80,0.08 -17.43,-16.48,0.08 -17.05,-16.16,0.08 -16.31,-15.58,0.08">
-        <lane id="e6r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.75" width="4.17" shape="-17.70,-19.45,0.08 -16.47,-18.39,0.08 -16.10,-18.08,0.08 -15.74,-17.79,0.08 -15.60,-17.67,0.08"/>
+        <lane id="e6r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="4.17" shape="-17.70,-19.45,0.08 -16.47,-18.39,0.08 -16.10,-18.08,0.08 -15.74,-17.79,0.08 -15.41,-17.52,0.08"/>
     </edge>
     <edge id="e7r" from="j5" to="j23" priority="1" shape="107.68,-216.73,0.04 108.61,-213.99,0.04">
         <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.05" width="3.80" shape="110.00,-215.81,0.04 110.98,-212.92,0.04"/>
@@ -314,8 +314,8 @@
     <edge id="e8r" from="ring0" to="j6" priority="1" spreadType="center" shape="18.69,5.73 20.69,6.68 20.77,6.89 20.95,7.30 21.13,7.70 21.33,8.10 21.53,8.49 21.74,8.88 21.95,9.27 22.18,9.65 22.42,10.03 22.66,10.41 22.92,10.78 23.18,11.14 23.47,11.52 23.85,11.91 24.15,12.21 24.47,12.50 24.82,12.82 24.98,12.96 26.39,14.17 27.38,15.01">
         <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.00" width="4.90" shape="22.59,10.30 22.66,10.41 22.92,10.78 23.18,11.14 23.47,11.52 23.85,11.91 24.15,12.21 24.47,12.50 24.82,12.82 24.98,12.96 26.39,14.17 26.81,14.52"/>
     </edge>
-    <edge id="e9r" from="j7" to="ring2" priority="1" spreadType="center" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -10.68,17.31 -11.66,19.29 -11.54,18.81 -11.43,18.33 -11.33,17.85 -11.22,17.34 -11.14,16.92 -11.09,16.51 -11.05,16.11 -11.02,15.70 -11.01,15.30 -11.02,14.90 -11.04,14.50 -9.80,12.86">
-        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.22" width="4.00" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -11.03,18.39"/>
+    <edge id="e9r" from="j7" to="ring2" priority="1" spreadType="center" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -11.66,19.29 -11.54,18.81 -11.43,18.33 -11.33,17.85 -11.22,17.34 -11.14,16.92 -11.09,16.51 -11.05,16.11 -11.02,15.70 -11.01,15.30 -11.02,14.90 -11.04,14.50 -9.80,12.86">
+        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.43" width="4.00" shape="-13.85,26.11 -13.72,25.80 -13.53,25.34 -13.34,24.88 -13.16,24.43 -12.99,23.99 -12.81,23.52 -12.63,23.07 -12.46,22.61 -12.28,22.14 -12.13,21.71 -11.97,21.24 -11.80,20.76 -11.64,20.31 -11.49,19.85 -11.66,19.29 -11.54,18.81 -11.43,18.33 -11.40,18.17"/>
     </edge>
     <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="18.69,5.73 18.02,7.62 17.13,9.42 16.03,11.10 14.74,12.64 13.28,14.02 11.67,15.21 9.93,16.21 8.09,16.99 6.16,17.56">
         <lane id="ring0_1_0" index="0" speed="8.33" length="0.10" width="4.00" shape="15.67,11.53 15.60,11.61"/>
@@ -410,7 +410,7 @@
     <junction id="j3" type="priority" x="-9.71" y="28.08" incLanes="e22_0" intLanes=":j3_0_0" shape="-5.45,28.66 -8.95,26.72 -9.42,27.53 -5.89,29.42">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j4" type="priority" x="-16.31" y="-15.58" z="0.08" incLanes="e6r_0" intLanes=":j4_0_0" shape="-14.51,-14.32,0.08 -11.93,-18.19,0.08 -12.87,-18.53,0.08 -13.20,-18.64,0.08 -13.52,-18.78,0.08 -13.88,-18.99,0.08 -14.33,-19.32,0.08 -16.88,-16.02,0.08 -16.03,-15.35,0.08 -15.72,-15.12,0.08 -15.41,-14.91,0.08 -15.03,-14.65,0.08">
+    <junction id="j4" type="priority" x="-16.31" y="-15.58" z="0.08" incLanes="e6r_0" intLanes=":j4_0_0" shape="-14.43,-14.27,0.08 -11.84,-18.16,0.08 -12.71,-18.47,0.08 -13.02,-18.55,0.08 -13.33,-18.66,0.08 -13.67,-18.83,0.08 -14.13,-19.17,0.08 -16.68,-15.87,0.08 -15.86,-15.22,0.08 -15.58,-15.01,0.08 -15.28,-14.82,0.08 -14.92,-14.58,0.08">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j5" type="dead_end" x="107.68" y="-216.73" z="0.04" incLanes="e33r_0" intLanes="" shape="107.74,-216.86,0.04 104.30,-218.47,0.04 104.17,-218.20,0.04 107.62,-216.60,0.04"/>
@@ -443,7 +443,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-6.97" y="-13.22" incLanes="e11r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-1.35,-13.54 -3.29,-17.10 -5.85,-16.51 -6.80,-16.57 -7.75,-16.80 -8.88,-17.17 -10.30,-17.62 -13.58,-13.89 -12.29,-13.02 -12.02,-12.50 -11.99,-11.91 -12.22,-11.27 -12.69,-10.57 -10.15,-7.23 -8.86,-9.17 -7.73,-10.51 -6.59,-11.44 -5.27,-12.14 -3.58,-12.78">
+    <junction id="ring4" type="priority" x="-6.97" y="-13.22" incLanes="e11r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-1.35,-13.54 -3.29,-17.10 -5.85,-16.51 -6.80,-16.57 -7.75,-16.80 -8.88,-17.17 -10.30,-17.62 -13.58,-13.90 -12.29,-12.97 -12.04,-12.45 -12.02,-11.87 -12.24,-11.24 -12.69,-10.57 -10.15,-7.23 -8.86,-9.17 -7.73,-10.51 -6.59,-11.44 -5.27,-12.14 -3.58,-12.78">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -451,7 +451,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring6" type="priority" x="14.27" y="-11.16" incLanes="e29r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="15.67,-5.89 18.73,-8.64 17.52,-11.09 17.27,-12.04 17.22,-13.02 17.37,-14.18 17.68,-15.61 13.49,-17.56 12.79,-16.31 12.35,-15.97 11.85,-15.81 11.29,-15.85 10.68,-16.07 8.00,-12.91 10.17,-12.11 11.67,-11.35 12.78,-10.47 13.69,-9.35 14.59,-7.87">
+    <junction id="ring6" type="priority" x="14.27" y="-11.16" incLanes="e29r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="15.67,-5.89 18.73,-8.64 17.52,-11.09 17.27,-12.04 17.22,-13.02 17.37,-14.18 17.68,-15.61 13.90,-17.63 13.67,-16.00 13.24,-15.60 12.60,-15.48 11.74,-15.63 10.68,-16.07 8.00,-12.91 10.17,-12.11 11.67,-11.35 12.78,-10.47 13.69,-9.35 14.59,-7.87">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>

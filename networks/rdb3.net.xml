@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:38:47.665455+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:28.357785+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -10,7 +10,7 @@
     </input>
 
     <output>
-        <output-file value="/work/wt-networks/networks/.rdb3.net.xml.bcqdha2f.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb3.net.xml.fm5n0zln.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -46,10 +46,10 @@
         <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.50" shape="-29.19,17.82 -29.24,17.88"/>
     </edge>
     <edge id=":j11_0" function="internal">
-        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.66" width="3.29" shape="-7.75,-24.93 -7.56,-24.86 -7.47,-24.77 -7.50,-24.64 -7.63,-24.49"/>
+        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.58" width="3.29" shape="-7.59,-25.84 -7.70,-25.08 -7.71,-24.56 -7.66,-24.03 -7.61,-23.26"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="2.90" shape="-7.03,-28.57 -7.62,-25.65"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.59" width="2.90" shape="-7.03,-28.57 -7.55,-26.03"/>
     </edge>
     <edge id=":j13_0" function="internal">
         <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.69" width="3.32" shape="-14.88,-23.64 -14.08,-25.13 -13.57,-26.17 -13.19,-27.26 -12.77,-28.89"/>
@@ -88,7 +88,7 @@
         <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.18" width="3.50" shape="-26.17,14.82 -27.79,16.28"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.05" width="4.00" shape="1.08,4.45 -1.58,4.90 -3.44,5.22 -5.14,5.89 -7.31,7.39"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.21" width="4.00" shape="1.23,4.42 -1.48,4.86 -3.37,5.19 -5.10,5.87 -7.31,7.39"/>
     </edge>
     <edge id=":ring0_1" function="internal">
         <lane id=":ring0_1_0" index="0" speed="8.33" length="10.00" width="4.00" shape="-1.83,-0.58 -2.62,2.23 -3.56,4.04 -5.01,5.54 -7.31,7.39"/>
@@ -148,11 +148,11 @@
     <edge id="e11" from="j13" to="j8" priority="1" shape="-11.34,-27.76 -11.28,-27.99 -11.16,-28.47 -11.04,-28.96 -10.93,-29.44 -10.83,-29.93 -10.74,-30.43 -10.67,-30.78 -10.58,-31.27 -10.47,-31.76 -10.37,-32.25 -10.26,-32.73 -10.14,-33.22">
         <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.84" width="3.32" shape="-12.77,-28.89 -12.66,-29.34 -12.55,-29.79 -12.46,-30.24 -12.37,-30.74 -12.30,-31.09 -12.21,-31.60 -12.09,-32.11 -11.99,-32.60 -11.88,-33.11 -11.75,-33.62"/>
     </edge>
-    <edge id="e12r" from="j11" to="ring6" priority="1" spreadType="center" shape="-7.78,-23.47 -7.62,-24.57 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32">
-        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.74" width="3.29" shape="-7.63,-24.49 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.33,-20.81"/>
+    <edge id="e12r" from="j11" to="ring6" priority="1" spreadType="center" shape="-7.62,-24.57 -7.69,-24.11 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32">
+        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.47" width="3.29" shape="-7.61,-23.26 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.33,-20.81"/>
     </edge>
-    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48">
-        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.12" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.08,4.45"/>
+    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48">
+        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.65" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.23,4.42"/>
     </edge>
     <edge id="e16" from="ring7" to="j6" priority="1" spreadType="center" shape="-1.59,-6.67 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 7.16,-1.85">
         <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.32" width="3.63" shape="3.31,-3.92 3.56,-3.72"/>
@@ -188,7 +188,7 @@
         <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.08" width="3.50" shape="-27.79,16.28 -29.19,17.82"/>
     </edge>
     <edge id="e27r" from="j12" to="j11" priority="1" shape="-8.80,-27.31 -9.18,-25.18">
-        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.73" width="2.90" shape="-7.62,-25.65 -7.75,-24.93"/>
+        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="2.90" shape="-7.55,-26.03 -7.59,-25.84"/>
     </edge>
     <edge id="e28" from="ring5" to="j13" priority="1" spreadType="center" shape="-17.48,-17.88 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11 -14.02,-25.02 -13.93,-25.28 -13.78,-25.75 -13.64,-26.20 -13.52,-26.64 -13.49,-26.78">
         <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.84" width="3.63" shape="-15.30,-22.91 -15.20,-23.07 -14.97,-23.47 -14.88,-23.64"/>
@@ -196,8 +196,8 @@
     <edge id="e2r" from="j15" to="j0" priority="1" shape="12.34,3.95 11.84,3.86 11.35,3.77 10.86,3.69 9.25,3.43 8.76,3.34 8.27,3.24 7.78,3.13 7.36,3.02">
         <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.43" width="3.33" shape="12.05,5.59 11.54,5.50 11.07,5.41 10.59,5.33 8.98,5.07 8.44,4.97 7.92,4.87 7.68,4.81"/>
     </edge>
-    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19">
-        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.21" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.84,8.00"/>
+    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19">
+        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.26" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.84,8.00"/>
     </edge>
     <edge id="e8" from="j3" to="j14" priority="1" shape="-0.84,-68.85 -1.05,-67.91 -1.39,-66.45 -2.01,-63.81">
         <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.19" width="3.50" shape="0.87,-68.47 0.66,-67.52 0.31,-66.05 -0.31,-63.41"/>
@@ -240,7 +240,7 @@
     <junction id="j10" type="priority" x="-30.48" y="16.64" incLanes="e26_0" intLanes=":j10_0_0" shape="-27.86,18.96 -30.44,16.60 -30.52,16.68 -28.04,19.16">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j11" type="priority" x="-9.18" y="-25.18" incLanes="e27r_0" intLanes=":j11_0_0" shape="-8.81,-24.32 -6.33,-24.67 -9.18,-25.18">
+    <junction id="j11" type="priority" x="-9.18" y="-25.18" incLanes="e27r_0" intLanes=":j11_0_0" shape="-6.09,-25.97 -8.95,-26.48 -9.15,-25.39 -9.21,-25.01 -9.24,-24.62 -9.26,-24.15 -9.26,-23.52 -5.96,-23.01 -6.08,-24.11 -6.15,-24.50 -6.19,-24.88 -6.18,-25.35">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j12" type="priority" x="-8.78" y="-27.40" incLanes="e24r_0" intLanes=":j12_0_0" shape="-5.51,-28.33 -8.55,-28.81 -9.05,-25.90 -6.20,-25.39">
@@ -280,7 +280,7 @@
     <junction id="j9" type="priority" x="-28.70" y="14.69" incLanes="e19_0" intLanes=":j9_0_0" shape="-25.62,14.14 -21.05,10.05 -23.57,12.35 -24.83,12.75 -26.15,13.12 -27.55,13.79 -29.08,15.10 -26.49,17.46 -25.57,16.19 -25.35,15.61 -25.28,15.08 -25.37,14.59">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="-4.24" y="4.48" incLanes="e14r_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="0.61,6.25 1.67,2.23 0.40,2.67 0.02,2.51 -0.17,2.10 -0.19,1.43 -0.03,0.51 -3.61,-1.73 -4.77,1.60 -5.57,2.98 -6.51,4.18 -7.60,5.19 -8.83,6.01 -5.81,8.76 -3.67,7.33 -2.81,7.00 -1.90,6.78 -0.79,6.57">
+    <junction id="ring0" type="priority" x="-4.24" y="4.48" incLanes="e14r_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="0.61,6.25 1.83,2.66 0.53,2.57 0.14,2.29 -0.08,1.85 -0.14,1.26 -0.03,0.51 -3.61,-1.73 -4.77,1.60 -5.57,2.98 -6.51,4.18 -7.60,5.19 -8.83,6.01 -5.81,8.76 -3.67,7.33 -2.81,7.00 -1.90,6.78 -0.79,6.57">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -327,7 +327,7 @@
     <connection from="e24r" to="e27r" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
     <connection from="e25" to="e8r" fromLane="0" toLane="0" shape="-11.42,-34.95 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21" via=":j14_1_0" dir="s" state="M"/>
     <connection from="e26" to="e21" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
-    <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="t" state="M"/>
+    <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="s" state="M"/>
     <connection from="e28" to="e11" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e2r" to="e14r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
     <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
@@ -348,7 +348,7 @@
 
     <connection from=":j0_0" to="e14r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j10_0" to="e21" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j11_0" to="e12r" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":j11_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j12_0" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j13_0" to="e11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j14_0" to="e17r" fromLane="0" toLane="0" dir="s" state="M"/>

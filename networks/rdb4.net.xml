@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:02:52.865623+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:30.448878+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/rdb4/rdb4.nod.xml"/>
-        <edge-files value="/work/main/networks/src/rdb4/rdb4.edg.xml"/>
-        <connection-files value="/work/main/networks/src/rdb4/rdb4.con.xml"/>
+        <node-files value="/work/wt-networks/networks/src/rdb4/rdb4.nod.xml"/>
+        <edge-files value="/work/wt-networks/networks/src/rdb4/rdb4.edg.xml"/>
+        <connection-files value="/work/wt-networks/networks/src/rdb4/rdb4.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb4.net.xml.iepjl35m.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb4.net.xml.iv3v_n_1.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -43,10 +43,10 @@
         <lane id=":j1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.12" width="3.87" shape="27.74,6.47 29.69,5.60"/>
     </edge>
     <edge id=":j10_0" function="internal">
-        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.93" width="3.61" shape="7.82,-30.20 7.81,-28.65 7.78,-28.09 7.72,-27.20 7.70,-26.75 7.70,-26.30 7.71,-26.14 7.72,-25.88 7.75,-25.44 7.81,-25.00 7.88,-24.57 7.96,-24.14 8.07,-23.72 8.19,-23.30 8.32,-22.88 8.52,-22.38"/>
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.40" width="3.61" shape="7.82,-30.20 7.81,-28.65 7.78,-28.09 7.72,-27.20 7.70,-26.75 7.70,-26.30 7.71,-26.14 7.72,-25.88 7.75,-25.44 7.81,-25.00 7.88,-24.57 7.96,-24.14 8.07,-23.72 8.19,-23.30 8.32,-22.88 8.48,-22.45 8.70,-21.95"/>
     </edge>
     <edge id=":j10_1" function="internal">
-        <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.15" width="3.50" shape="2.84,-22.48 3.06,-23.00 3.22,-23.42 3.37,-23.84 3.51,-24.27 3.64,-24.71 3.76,-25.14 3.88,-25.58 3.98,-26.03 4.05,-26.35 4.07,-26.46 4.16,-26.92 4.23,-27.38 4.36,-28.32 4.40,-28.88 4.50,-30.41"/>
+        <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.06" width="3.50" shape="2.88,-22.56 3.06,-23.00 3.22,-23.42 3.37,-23.84 3.51,-24.27 3.64,-24.71 3.76,-25.14 3.88,-25.58 3.98,-26.03 4.05,-26.35 4.07,-26.46 4.16,-26.92 4.23,-27.38 4.36,-28.32 4.40,-28.88 4.50,-30.41"/>
     </edge>
     <edge id=":j11_0" function="internal">
         <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.63" width="3.30" shape="-22.02,3.06 -22.20,3.02 -22.68,2.91 -23.15,2.82 -23.63,2.72 -24.11,2.64 -24.59,2.56 -25.07,2.49 -25.46,2.44 -26.03,2.37 -26.52,2.32 -27.00,2.28 -27.49,2.25 -29.58,2.13"/>
@@ -55,7 +55,7 @@
         <lane id=":j11_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.45" width="3.50" shape="-29.40,-0.94 -27.29,-1.05 -26.58,-0.99 -26.11,-0.97 -25.65,-0.95 -25.32,-0.95 -24.85,-0.97 -24.40,-0.99 -23.94,-1.03 -23.49,-1.09 -23.04,-1.16 -22.59,-1.24 -22.14,-1.33 -21.70,-1.44 -21.26,-1.56 -20.82,-1.70 -20.38,-1.84 -20.08,-1.96"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.53" shape="36.54,5.13 34.90,5.01 33.77,4.92 32.64,4.96 31.03,5.21"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.46" shape="35.81,5.09 33.35,4.96"/>
     </edge>
     <edge id=":j13_0" function="internal">
         <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.75" width="3.87" shape="28.61,6.07 27.93,6.38"/>
@@ -67,16 +67,16 @@
         <lane id=":j2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="3.50" shape="59.00,3.46,0.14 61.98,3.67,0.14"/>
     </edge>
     <edge id=":j4_0" function="internal">
-        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.29" width="3.42" shape="43.29,5.38,0.14 42.91,5.37,0.14 42.65,5.40,0.14 42.39,5.42,0.14 42.01,5.42,0.14"/>
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.01" width="3.42" shape="43.29,5.38,0.14 40.28,5.31,0.14"/>
     </edge>
     <edge id=":j4_1" function="internal">
-        <lane id=":j4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.28" width="3.50" shape="42.22,1.97,0.14 43.49,2.06,0.14"/>
+        <lane id=":j4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.50" shape="40.51,1.86,0.14 43.49,2.06,0.14"/>
     </edge>
     <edge id=":j5_0" function="internal">
-        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.08" width="3.46" shape="41.81,5.41,0.14 36.74,5.14"/>
+        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.62" width="3.46" shape="37.63,5.17,0.14 36.01,5.10"/>
     </edge>
     <edge id=":j5_1" function="internal">
-        <lane id=":j5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.25" width="3.50" shape="35.78,1.61 42.02,1.95,0.14"/>
+        <lane id=":j5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.03" width="3.50" shape="34.82,1.51 35.71,1.64,0.04 36.32,1.68,0.07 36.94,1.69,0.10 37.83,1.72,0.14"/>
     </edge>
     <edge id=":j7_0" function="internal">
         <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.15" shape="8.24,-34.14,0.06 7.88,-31.16,0.06"/>
@@ -121,7 +121,7 @@
         <lane id=":ring4_1_0" index="0" speed="8.33" length="9.61" width="4.00" shape="-13.79,0.24 -13.49,-2.58 -13.04,-4.51 -12.16,-6.26 -10.53,-8.57"/>
     </edge>
     <edge id=":ring5_0" function="internal">
-        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.17" width="4.39" shape="-4.17,-14.28 -1.60,-15.79 -0.00,-17.14 1.16,-18.89 2.45,-21.60"/>
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.17" width="4.39" shape="-4.17,-14.28 -1.60,-15.79 -0.01,-17.14 1.16,-18.89 2.45,-21.59"/>
     </edge>
     <edge id=":ring5_1" function="internal">
         <lane id=":ring5_1_0" index="0" speed="8.33" length="10.56" width="4.00" shape="-4.17,-14.28 -1.45,-15.69 0.65,-16.42 2.85,-16.65 5.92,-16.55"/>
@@ -148,8 +148,8 @@
     <edge id="e10r" from="j3" to="j11" priority="1" shape="-42.22,-0.27,0.12 -38.31,-0.04,0.12 -29.48,0.48,0.12">
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.76" width="2.85" shape="-42.14,-1.69,0.12 -38.23,-1.46,0.12 -29.40,-0.94,0.12"/>
     </edge>
-    <edge id="e11" from="ring5" to="j10" priority="1" spreadType="center" shape="0.52,-16.11 0.35,-18.34 0.62,-18.66 0.88,-18.99 1.13,-19.33 1.37,-19.68 1.60,-20.04 1.82,-20.40 2.02,-20.77 2.27,-21.24 2.47,-21.63 2.66,-22.05 2.74,-22.24 2.84,-22.48">
-        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.96" width="4.39" shape="2.45,-21.60 2.66,-22.05 2.74,-22.24 2.84,-22.48"/>
+    <edge id="e11" from="ring5" to="j10" priority="1" spreadType="center" shape="0.52,-16.11 0.35,-18.34 0.62,-18.66 0.88,-18.99 1.13,-19.33 1.37,-19.68 1.60,-20.04 1.82,-20.40 2.02,-20.77 2.27,-21.24 2.47,-21.63 2.66,-22.05 2.74,-22.19 2.84,-22.48">
+        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.97" width="4.39" shape="2.45,-21.59 2.66,-22.05 2.74,-22.19 2.84,-22.48"/>
     </edge>
     <edge id="e12" from="j0" to="j9" priority="1" shape="-11.59,73.55,0.13 -10.31,69.16,0.13 -9.76,67.23,0.13 -9.35,65.79,0.13 -8.81,63.86,0.13 -8.54,62.90,0.13 -8.01,60.97,0.13 -3.74,45.18,0.13 -1.56,37.05,0.13">
         <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.82" width="3.50" shape="-13.27,73.06,0.13 -11.99,68.67,0.13 -11.44,66.75,0.13 -11.03,65.32,0.13 -10.50,63.39,0.13 -10.23,62.43,0.13 -9.70,60.51,0.13 -5.43,44.72,0.13 -3.25,36.60,0.13"/>
@@ -164,13 +164,13 @@
         <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="40.47" width="3.50" shape="11.57,-74.47,0.06 11.37,-72.74,0.06 11.25,-71.76,0.06 11.09,-70.28,0.06 10.87,-68.29,0.06 10.71,-66.81,0.06 10.51,-64.82,0.06 10.36,-63.34,0.06 10.17,-61.35,0.06 9.98,-59.20,0.06 9.89,-58.22,0.06 9.76,-56.72,0.06 9.64,-55.24,0.06 9.52,-53.74,0.06 9.44,-52.75,0.06 9.37,-51.76,0.06 9.27,-50.27,0.06 9.16,-48.77,0.06 9.09,-47.79,0.06 8.97,-45.79,0.06 8.24,-34.14,0.06"/>
     </edge>
     <edge id="e20" from="j5" to="j12" priority="1" spreadType="center" shape="35.58,5.08 35.18,5.06">
-        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.46" shape="36.74,5.14 36.54,5.13"/>
+        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.46" shape="36.01,5.10 35.81,5.09"/>
     </edge>
-    <edge id="e20_to_e5r_0" from="j12" to="j13" priority="1" spreadType="center" shape="35.18,5.06 36.20,5.31 35.82,5.30 35.28,5.09 35.03,5.06 34.00,4.99 33.88,4.98 33.42,4.96 33.03,4.96 32.58,4.98 32.15,5.02 31.73,5.08 31.32,5.15 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 27.24,6.69">
-        <lane id="e20_to_e5r_0_0" index="0" speed="13.89" length="2.58" shape="31.03,5.21 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 28.61,6.07"/>
+    <edge id="e20_to_e5r_0" from="j12" to="j13" priority="1" spreadType="center" shape="36.20,5.31 35.82,5.30 35.28,5.09 35.03,5.06 34.00,4.99 33.88,4.98 33.42,4.96 33.03,4.96 32.58,4.98 32.15,5.02 31.73,5.08 31.32,5.15 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 27.24,6.69">
+        <lane id="e20_to_e5r_0_0" index="0" speed="13.89" length="4.92" shape="33.35,4.96 33.03,4.96 32.58,4.98 32.15,5.02 31.73,5.08 31.32,5.15 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 28.61,6.07"/>
     </edge>
-    <edge id="e20r" from="ring7" to="j5" priority="1" spreadType="center" shape="23.19,-1.70 25.44,-1.86 25.76,-1.62 26.09,-1.39 26.43,-1.18 26.78,-0.98 27.14,-0.79 27.52,-0.62 28.00,-0.41 28.44,-0.24 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 35.78,1.61">
-        <lane id="e20r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="10.11" width="3.50" shape="28.57,-0.19 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.40,1.58 35.65,0.87 36.08,0.90 36.36,0.90 35.39,1.58 35.78,1.61"/>
+    <edge id="e20r" from="ring7" to="j5" priority="1" spreadType="center" shape="23.19,-1.70 25.44,-1.86 25.76,-1.62 26.09,-1.39 26.43,-1.18 26.78,-0.98 27.14,-0.79 27.52,-0.62 28.00,-0.41 28.44,-0.24 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.85,1.51 35.39,1.58 35.78,1.61">
+        <lane id="e20r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.49" width="3.50" shape="28.57,-0.19 28.89,-0.07 29.12,0.02 29.32,0.10 29.77,0.25 30.22,0.41 30.68,0.55 31.13,0.69 31.59,0.82 32.05,0.94 32.51,1.05 32.97,1.16 33.44,1.26 33.91,1.35 34.38,1.43 34.82,1.51"/>
     </edge>
     <edge id="e23" from="ring1" to="j9" priority="1" spreadType="center" shape="6.39,20.82 6.25,22.93 5.97,23.23 5.69,23.53 5.43,23.84 5.18,24.16 4.94,24.50 4.71,24.84 4.49,25.20 4.28,25.56 4.09,25.95 3.91,26.31 3.66,26.87">
         <lane id="e23_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.91" width="3.98" shape="4.04,26.05 3.91,26.31 3.66,26.87"/>
@@ -181,8 +181,8 @@
     <edge id="e24r" from="j7" to="j10" priority="1" shape="6.40,-32.75,0.06 6.25,-30.30,0.06">
         <lane id="e24r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.95" width="3.15" shape="7.88,-31.16,0.06 7.82,-30.20,0.06"/>
     </edge>
-    <edge id="e25r" from="j10" to="ring6" priority="1" spreadType="center" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.32,-20.77 9.55,-20.41 9.80,-20.04 10.10,-19.63 10.39,-19.24 10.67,-18.86 10.97,-18.48 11.27,-18.11 11.57,-17.74 11.20,-15.50">
-        <lane id="e25r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.68" width="3.61" shape="8.52,-22.38 8.70,-21.95 8.90,-21.53 9.10,-21.14 9.26,-20.87"/>
+    <edge id="e25r" from="j10" to="ring6" priority="1" spreadType="center" shape="8.70,-21.95 8.90,-21.53 9.10,-21.14 9.32,-20.77 9.55,-20.41 9.80,-20.04 10.10,-19.63 10.39,-19.24 10.67,-18.86 10.97,-18.48 11.27,-18.11 11.57,-17.74 11.20,-15.50">
+        <lane id="e25r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.22" width="3.61" shape="8.70,-21.95 8.90,-21.53 9.10,-21.14 9.26,-20.87"/>
     </edge>
     <edge id="e26" from="j8" to="j2" priority="1" shape="76.68,6.43,0.14 67.53,5.79,0.14 62.88,5.48,0.14 60.37,5.31,0.14">
         <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.84" width="3.50" shape="76.56,8.18,0.14 67.41,7.54,0.14 62.76,7.23,0.14 61.75,7.16,0.14"/>
@@ -205,11 +205,11 @@
     <edge id="e6r" from="j4" to="j2" priority="1" shape="41.89,3.70,0.14 43.88,3.84,0.14 44.88,3.92,0.14 45.88,4.00,0.14 46.38,4.05,0.14 47.37,4.14,0.14 48.37,4.23,0.14 48.87,4.27,0.14 49.86,4.37,0.14 51.71,4.56,0.14 52.70,4.67,0.14 53.20,4.71,0.14 54.19,4.81,0.14 55.19,4.90,0.14 56.19,4.99,0.14 57.18,5.07,0.14 58.18,5.15,0.14 58.68,5.19,0.14 60.37,5.31,0.14">
         <lane id="e6r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.57" width="3.50" shape="43.49,2.06,0.14 44.01,2.09,0.14 45.02,2.18,0.14 46.03,2.26,0.14 46.54,2.31,0.14 47.53,2.40,0.14 48.52,2.49,0.14 49.03,2.53,0.14 50.04,2.63,0.14 51.89,2.82,0.14 52.88,2.93,0.14 53.36,2.97,0.14 54.36,3.07,0.14 55.35,3.16,0.14 56.34,3.25,0.14 57.32,3.33,0.14 58.32,3.41,0.14 58.81,3.44,0.14 59.00,3.46,0.14"/>
     </edge>
-    <edge id="e8" from="j4" to="j5" priority="1" shape="41.89,3.70,0.14 36.80,3.42,0.14">
-        <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.42" shape="42.01,5.42,0.14 41.81,5.41,0.14"/>
+    <edge id="e8" from="j4" to="j5" priority="1" shape="41.89,3.70,0.14 40.15,3.59,0.14 39.65,3.56,0.14 39.15,3.53,0.14 36.80,3.42,0.14">
+        <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.66" width="3.42" shape="40.28,5.31,0.14 40.04,5.30,0.14 39.55,5.27,0.14 39.07,5.24,0.14 37.63,5.17,0.14"/>
     </edge>
-    <edge id="e8r" from="j5" to="j4" priority="1" shape="36.80,3.42,0.14 41.89,3.70,0.14">
-        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.50" shape="42.02,1.95,0.14 42.22,1.97,0.14"/>
+    <edge id="e8r" from="j5" to="j4" priority="1" shape="36.80,3.42,0.14 39.15,3.53,0.14 39.65,3.56,0.14 40.15,3.59,0.14 41.89,3.70,0.14">
+        <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.67" width="3.50" shape="37.83,1.72,0.14 39.24,1.78,0.14 39.75,1.81,0.14 40.26,1.84,0.14 40.51,1.86,0.14"/>
     </edge>
     <edge id="e9" from="ring3" to="j11" priority="1" spreadType="center" shape="-13.62,5.45 -15.66,5.51 -15.97,5.28 -16.30,5.06 -16.63,4.85 -16.97,4.66 -17.32,4.48 -17.69,4.32 -18.06,4.17 -18.44,4.04 -19.54,3.71 -23.49,2.93 -23.68,2.89">
         <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.06" width="4.10" shape="-19.06,3.85 -19.54,3.71 -22.05,3.21"/>
@@ -243,7 +243,7 @@
     <junction id="j1" type="priority" x="28.50" y="3.99" z="0.14" incLanes="e5r_0_0" intLanes=":j1_0_0" shape="30.59,7.32,0.14 29.02,3.78,0.14 30.35,7.42,0.14">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j10" type="priority" x="5.87" y="-26.03" z="0.06" incLanes="e24r_0 e11_0" intLanes=":j10_0_0 :j10_1_0" shape="6.85,-21.68,0.06 10.19,-23.08,0.06 9.33,-25.57,0.06 9.20,-26.49,0.06 9.20,-27.44,0.06 9.39,-30.11,0.06 2.76,-30.51,0.06 2.47,-27.76,0.06 2.24,-26.81,0.06 1.90,-25.89,0.06 1.44,-24.79,0.06 0.81,-23.32,0.06 4.87,-21.64,0.06 5.53,-22.71,0.06 5.86,-22.85,0.06 6.19,-22.72,0.06 6.53,-22.34,0.06">
+    <junction id="j10" type="priority" x="5.87" y="-26.03" z="0.06" incLanes="e24r_0 e11_0" intLanes=":j10_0_0 :j10_1_0" shape="7.07,-21.17,0.06 10.33,-22.73,0.06 9.33,-25.31,0.06 9.18,-26.28,0.06 9.18,-27.29,0.06 9.39,-30.11,0.06 2.76,-30.51,0.06 2.39,-27.74,0.06 2.10,-26.79,0.06 1.29,-24.73,0.06 0.76,-23.20,0.06 4.92,-21.76,0.06 5.51,-22.70,0.06 5.85,-22.74,0.06 6.23,-22.50,0.06 6.63,-21.98,0.06">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
@@ -251,7 +251,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j12" type="priority" x="35.18" y="5.06" incLanes="e20_0" intLanes=":j12_0_0" shape="30.34,3.72 31.73,6.70 39.25,7.00 39.42,3.54">
+    <junction id="j12" type="priority" x="35.18" y="5.06" incLanes="e20_0" intLanes=":j12_0_0" shape="37.09,6.89 37.27,3.43 33.39,3.36 33.32,6.56">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j13" type="priority" x="27.24" y="6.69" incLanes="e20_to_e5r_0_0" intLanes=":j13_0_0" shape="29.27,7.53 27.94,4.61 25.08,5.53 26.66,9.07">
@@ -266,7 +266,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j5" type="priority" x="36.77" y="3.42" z="0.14" incLanes="e8_0 e20r_0" intLanes=":j5_0_0 :j5_1_0" shape="43.42,7.23,0.14 43.84,0.32,0.14 37.54,-0.01,0.14 34.03,3.15,0.14 34.02,3.27,0.14 33.85,6.73,0.14">
+    <junction id="j5" type="priority" x="36.77" y="3.42" z="0.14" incLanes="e8_0 e20r_0" intLanes=":j5_0_0 :j5_1_0" shape="37.52,6.88,0.14 37.94,-0.03,0.14 36.42,-0.07,0.14 36.03,-0.10,0.14 35.55,-0.15,0.14 34.91,-0.25,0.14 34.56,6.76,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
@@ -300,11 +300,11 @@
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring5" type="priority" x="0.52" y="-16.11" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="7.14,-14.43 6.46,-18.52 5.02,-18.91 4.62,-19.32 4.45,-19.87 4.50,-20.56 4.75,-21.37 0.10,-21.83 -1.22,-19.31 -1.77,-18.47 -2.45,-17.75 -3.39,-17.04 -4.75,-16.24 -3.58,-12.32 -1.50,-13.45 0.13,-14.24 1.56,-14.71 3.03,-14.88 4.81,-14.78">
+    <junction id="ring5" type="priority" x="0.52" y="-16.11" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="7.14,-14.43 6.46,-18.52 5.10,-18.90 4.71,-19.30 4.53,-19.84 4.55,-20.52 4.77,-21.36 0.10,-21.83 -1.22,-19.31 -1.77,-18.47 -2.45,-17.75 -3.39,-17.04 -4.75,-16.24 -3.58,-12.32 -1.50,-13.45 0.13,-14.24 1.56,-14.71 3.03,-14.88 4.81,-14.78">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring6" type="priority" x="11.20" y="-15.50" incLanes="e25r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="14.41,-11.58 16.02,-15.34 14.02,-17.05 13.43,-17.81 12.91,-18.63 12.29,-19.62 11.40,-20.92 7.24,-20.83 7.59,-19.50 7.45,-19.05 7.11,-18.75 6.56,-18.58 5.81,-18.56 4.65,-14.60 6.86,-14.69 8.53,-14.61 9.89,-14.32 11.17,-13.75 12.60,-12.86">
+    <junction id="ring6" type="priority" x="11.20" y="-15.50" incLanes="e25r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="14.41,-11.58 16.02,-15.34 14.02,-17.05 13.43,-17.81 12.91,-18.63 12.29,-19.62 11.40,-20.92 7.24,-20.83 7.59,-19.50 7.45,-19.05 7.11,-18.75 6.57,-18.58 5.81,-18.56 4.65,-14.60 6.86,-14.69 8.53,-14.61 9.89,-14.32 11.17,-13.75 12.60,-12.86">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -318,12 +318,12 @@
     <connection from="e11" to="e24" fromLane="0" toLane="0" shape="2.84,-22.48 2.88,-22.56 3.06,-23.00 3.22,-23.42 3.37,-23.84 3.51,-24.27 3.64,-24.71 3.76,-25.14 3.88,-25.58 3.98,-26.03 4.05,-26.35 4.07,-26.46 4.16,-26.92 4.23,-27.38 4.36,-28.32 4.40,-28.88 4.50,-30.41" via=":j10_1_0" dir="s" state="M"/>
     <connection from="e12" to="e0r" fromLane="0" toLane="0" shape="-3.25,36.60 -2.71,34.57 -2.61,34.19 -2.54,33.93 -2.43,33.47 -2.34,33.01 -2.25,32.56 -2.17,32.10 -2.11,31.64 -2.05,31.18 -2.01,30.71 -1.98,30.25 -1.95,29.79 -1.94,29.32 -1.94,28.86 -1.94,28.40 -1.96,27.93 -1.99,27.47 -2.02,27.01 -2.07,26.55 -2.13,26.07 -2.06,26.67" via=":j9_1_0" dir="s" state="M"/>
     <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
-    <connection from="e20" to="e20_to_e5r_0" fromLane="0" toLane="0" via=":j12_0_0" dir="r" state="M"/>
+    <connection from="e20" to="e20_to_e5r_0" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
     <connection from="e20_to_e5r_0" to="e5r_0" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e20r" to="e8r" fromLane="0" toLane="0" via=":j5_1_0" dir="s" state="M"/>
     <connection from="e23" to="e12r" fromLane="0" toLane="0" shape="3.66,26.87 3.33,27.57 3.13,28.01 2.93,28.46 2.73,28.91 2.54,29.37 2.35,29.82 2.16,30.28 1.98,30.73 1.80,31.19 1.63,31.65 1.46,32.12 1.29,32.58 1.13,33.05 1.01,33.42 0.98,33.51 0.83,33.99 0.69,34.46 0.55,34.93 0.42,35.41 -0.12,37.44" via=":j9_0_0" dir="s" state="M"/>
     <connection from="e24" to="e17" fromLane="0" toLane="0" via=":j7_1_0" dir="s" state="M"/>
-    <connection from="e24r" to="e25r" fromLane="0" toLane="0" shape="7.82,-30.20 7.81,-28.65 7.78,-28.09 7.72,-27.20 7.70,-26.75 7.70,-26.30 7.71,-26.14 7.72,-25.88 7.75,-25.44 7.81,-25.00 7.88,-24.57 7.96,-24.14 8.07,-23.72 8.19,-23.30 8.32,-22.88 8.48,-22.45 8.52,-22.38" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e24r" to="e25r" fromLane="0" toLane="0" shape="7.82,-30.20 7.81,-28.65 7.78,-28.09 7.72,-27.20 7.70,-26.75 7.70,-26.30 7.71,-26.14 7.72,-25.88 7.75,-25.44 7.81,-25.00 7.88,-24.57 7.96,-24.14 8.07,-23.72 8.19,-23.30 8.32,-22.88 8.48,-22.45 8.70,-21.95" via=":j10_0_0" dir="s" state="M"/>
     <connection from="e25r" to="ring6_7" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e26" to="e6" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
     <connection from="e4r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
@@ -352,7 +352,7 @@
     <connection from=":j10_1" to="e24" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j11_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j11_1" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j12_0" to="e20_to_e5r_0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":j12_0" to="e20_to_e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j13_0" to="e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j2_0" to="e6" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j2_1" to="e26r" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:02:53.074713+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:34.437835+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/rdb6/rdb6.nod.xml"/>
-        <edge-files value="/work/main/networks/src/rdb6/rdb6.edg.xml"/>
-        <connection-files value="/work/main/networks/src/rdb6/rdb6.con.xml"/>
+        <node-files value="/work/wt-networks/networks/src/rdb6/rdb6.nod.xml"/>
+        <edge-files value="/work/wt-networks/networks/src/rdb6/rdb6.edg.xml"/>
+        <connection-files value="/work/wt-networks/networks/src/rdb6/rdb6.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb6.net.xml.z6t63jia.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb6.net.xml.7gkqnmkm.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -64,7 +64,7 @@
         <lane id=":j16_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.21" width="5.33" shape="-0.25,-35.81 2.12,-33.64"/>
     </edge>
     <edge id=":j17_0" function="internal">
-        <lane id=":j17_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.25" length="4.11" width="3.50" shape="-9.33,-20.19 -9.82,-20.61 -10.24,-21.37 -10.61,-22.45 -10.91,-23.87"/>
+        <lane id=":j17_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.53" length="4.54" width="3.50" shape="-8.88,-19.96 -9.56,-20.49 -10.13,-21.31 -10.58,-22.44 -10.91,-23.87"/>
     </edge>
     <edge id=":j18_0" function="internal">
         <lane id=":j18_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.83" shape="-31.47,14.68 -29.03,12.94"/>
@@ -73,7 +73,7 @@
         <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.87" width="4.08" shape="-27.50,11.91 -25.20,10.20"/>
     </edge>
     <edge id=":j20_0" function="internal">
-        <lane id=":j20_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.25" width="3.94" shape="21.35,-5.83 21.46,-5.61"/>
+        <lane id=":j20_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.84" width="3.94" shape="21.53,-5.95 20.85,-5.47 20.42,-5.09 20.02,-4.66 19.44,-4.05"/>
     </edge>
     <edge id=":j21_0" function="internal">
         <lane id=":j21_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.50" shape="24.94,-8.18 24.69,-8.01"/>
@@ -124,7 +124,7 @@
         <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.50" length="1.13" width="3.50" shape="-4.42,-26.93 -4.25,-26.63 -4.05,-26.40 -3.94,-26.21 -4.06,-25.99"/>
     </edge>
     <edge id=":j9_0" function="internal">
-        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.71" length="2.92" width="4.02" shape="-10.80,-17.69 -9.15,-20.10"/>
+        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.58" length="3.57" width="4.02" shape="-10.45,-18.16 -10.66,-19.24 -10.43,-19.89 -9.78,-20.10 -8.70,-19.87"/>
     </edge>
     <edge id=":ring0_0" function="internal">
         <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="7.75" width="4.05" shape="8.96,14.38 7.49,16.07 6.80,17.48 6.49,19.09 6.17,21.37"/>
@@ -153,13 +153,13 @@
         <lane id=":ring3_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="8.53" width="2.24" shape="-22.25,7.27 -20.59,5.41 -19.74,3.90 -19.30,2.17 -18.89,-0.32"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.68" width="4.06" shape="-14.93,-8.98 -13.11,-11.20 -11.97,-12.85 -11.29,-14.70 -10.82,-17.49"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.49" width="4.06" shape="-14.93,-8.98 -13.18,-11.17 -12.13,-12.82 -11.47,-14.64 -10.87,-17.37"/>
     </edge>
     <edge id=":ring4_1" function="internal">
         <lane id=":ring4_1_0" index="0" speed="8.33" length="12.17" width="4.00" shape="-13.57,-7.11 -10.76,-10.30 -8.28,-12.62 -6.11,-14.05 -4.27,-14.60"/>
     </edge>
     <edge id=":ring5_0" function="internal">
-        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.66" length="9.26" width="4.00" shape="-1.92,-19.70 -0.80,-17.51 0.63,-15.71 2.36,-14.31 4.40,-13.31"/>
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.27" length="9.24" width="4.00" shape="-1.69,-19.73 -0.51,-17.26 0.52,-15.60 1.97,-14.39 4.40,-13.31"/>
     </edge>
     <edge id=":ring5_1" function="internal">
         <lane id=":ring5_1_0" index="0" speed="8.33" length="8.68" width="4.00" shape="-4.07,-14.61 -1.51,-14.73 0.26,-14.61 1.98,-14.17 4.40,-13.31"/>
@@ -185,16 +185,16 @@
         <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.56" width="3.50" shape="-5.10,-29.40 -4.87,-28.62 -4.74,-28.13 -4.60,-27.64 -4.42,-26.93"/>
     </edge>
     <edge id="e13_0" from="j9" to="j17" priority="1" shape="-8.48,-22.01 -8.84,-22.19">
-        <lane id="e13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="4.02" shape="-9.15,-20.10 -9.33,-20.19"/>
+        <lane id="e13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="4.02" shape="-8.70,-19.87 -8.88,-19.96"/>
     </edge>
-    <edge id="e13_1" from="ring4" to="j9" priority="1" spreadType="center" shape="-11.18,-12.20 -11.95,-14.11 -11.77,-14.48 -11.61,-14.85 -11.46,-15.24 -11.32,-15.62 -11.20,-16.02 -11.11,-16.33 -11.01,-16.73 -10.92,-17.13 -10.84,-17.54 -10.77,-17.94 -10.72,-18.35 -10.67,-18.78 -10.65,-19.09 -10.45,-18.16 -10.46,-18.36">
-        <lane id="e13_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="4.06" shape="-10.82,-17.49 -10.80,-17.69"/>
+    <edge id="e13_1" from="ring4" to="j9" priority="1" spreadType="center" shape="-11.18,-12.20 -11.95,-14.11 -11.77,-14.48 -11.61,-14.85 -11.46,-15.24 -11.32,-15.62 -11.20,-16.02 -11.11,-16.33 -11.01,-16.73 -10.92,-17.13 -10.84,-17.54 -10.77,-17.94 -10.72,-18.35 -10.45,-18.16">
+        <lane id="e13_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.32" width="4.06" shape="-10.87,-17.37 -10.84,-17.54 -10.77,-17.94 -10.72,-18.35 -10.45,-18.16"/>
     </edge>
-    <edge id="e16r" from="j20" to="ring7" priority="1" spreadType="center" shape="20.25,-4.84 20.14,-4.77 18.45,-3.50 19.87,-4.44 19.53,-4.14 19.25,-3.86 18.97,-3.56 18.70,-3.26 18.45,-2.94 18.21,-2.62 17.98,-2.28 17.80,-1.98 17.58,-1.60 17.37,-1.22 17.18,-0.83 16.99,-0.43 16.81,-0.03 16.65,0.37 16.50,0.78 14.40,1.28">
-        <lane id="e16r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="9.11" width="3.94" shape="21.46,-5.61 20.14,-4.77 18.45,-3.50 19.87,-4.44 19.53,-4.14 19.25,-3.86 18.97,-3.56 18.70,-3.26 18.45,-2.94 18.21,-2.62 17.98,-2.28 17.80,-1.98 17.55,-1.55"/>
+    <edge id="e16r" from="j20" to="ring7" priority="1" spreadType="center" shape="20.25,-4.84 20.14,-4.77 19.87,-4.44 19.53,-4.14 19.25,-3.86 18.97,-3.56 18.70,-3.26 18.45,-2.94 18.21,-2.62 17.98,-2.28 17.80,-1.98 17.58,-1.60 17.37,-1.22 17.18,-0.83 16.99,-0.43 16.81,-0.03 16.65,0.37 16.50,0.78 14.40,1.28">
+        <lane id="e16r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.14" width="3.94" shape="19.44,-4.05 19.25,-3.86 18.97,-3.56 18.70,-3.26 18.45,-2.94 18.21,-2.62 17.98,-2.28 17.80,-1.98 17.55,-1.55"/>
     </edge>
-    <edge id="e18r" from="j15" to="ring1" priority="1" spreadType="center" shape="-1.21,26.99 -1.26,26.80 -1.38,26.38 -1.53,25.94 -2.17,24.04 -1.73,25.69 -1.92,25.26 -2.12,24.86 -2.33,24.47 -2.54,24.08 -2.77,23.70 -3.01,23.33 -3.27,22.96 -3.40,22.77 -3.66,22.43 -3.92,22.13 -4.18,21.84 -4.46,21.56 -4.75,21.29 -5.05,21.04 -5.36,20.80 -5.67,20.57 -5.62,18.45">
-        <lane id="e18r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.49" width="3.69" shape="-1.41,26.30 -1.53,25.94 -2.17,24.04 -1.73,25.69 -1.92,25.26 -2.12,24.86 -2.33,24.47 -2.54,24.08 -2.77,23.70 -2.85,23.57"/>
+    <edge id="e18r" from="j15" to="ring1" priority="1" spreadType="center" shape="-1.21,26.99 -1.26,26.80 -1.38,26.38 -1.53,25.94 -1.73,25.69 -1.92,25.26 -2.12,24.86 -2.33,24.47 -2.54,24.08 -2.77,23.70 -3.01,23.33 -3.27,22.96 -3.40,22.77 -3.66,22.43 -3.92,22.13 -4.18,21.84 -4.46,21.56 -4.75,21.29 -5.05,21.04 -5.36,20.80 -5.67,20.57 -5.62,18.45">
+        <lane id="e18r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.10" width="3.69" shape="-1.41,26.30 -1.53,25.94 -1.73,25.69 -1.92,25.26 -2.12,24.86 -2.33,24.47 -2.54,24.08 -2.77,23.70 -2.85,23.57"/>
     </edge>
     <edge id="e19" from="j24" to="j11" priority="1" shape="52.57,-36.39 54.68,-38.11 55.45,-38.74 57.01,-40.00 58.18,-40.94 58.96,-41.56 59.74,-42.18 63.12,-44.86 63.90,-45.48 65.07,-46.42 66.24,-47.36 67.02,-48.00 67.79,-48.63 68.56,-49.26 69.34,-49.90 70.49,-50.86 71.26,-51.50 72.40,-52.46 73.55,-53.43 220.92,-179.08">
         <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="220.60" width="3.70" shape="48.72,-41.12 50.82,-42.84 51.61,-43.48 53.18,-44.75 54.37,-45.70 55.16,-46.34 55.95,-46.96 59.33,-49.64 60.09,-50.24 61.25,-51.18 62.40,-52.10 63.15,-52.72 63.93,-53.35 64.69,-53.98 65.45,-54.60 66.58,-55.55 67.34,-56.18 68.47,-57.12 69.60,-58.08 216.96,-183.72"/>
@@ -268,7 +268,7 @@
         <lane id="e38_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.11" width="4.42" shape="-17.43,16.54 -17.78,16.60 -18.23,16.69 -18.67,16.78 -19.10,16.87 -19.49,16.96"/>
     </edge>
     <edge id="e39r" from="j21" to="j20" priority="1">
-        <lane id="e39r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" width="3.50" shape="24.69,-8.01 21.35,-5.83"/>
+        <lane id="e39r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.77" width="3.50" shape="24.69,-8.01 21.53,-5.95"/>
     </edge>
     <edge id="e4" from="j1" to="j25" priority="1" shape="-9.78,-27.60 -9.91,-28.35 -10.16,-29.83">
         <lane id="e4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.11" width="3.50" shape="-11.53,-27.45 -11.55,-27.56"/>
@@ -276,8 +276,8 @@
     <edge id="e40" from="j23" to="j22" priority="1" shape="-44.95,28.75 -44.08,27.93 -43.35,27.24 -42.99,26.90 -42.25,26.22 -41.52,25.55 -40.78,24.88 -40.40,24.54 -39.66,23.88 -38.91,23.21 -38.53,22.88 -37.78,22.22 -37.40,21.90 -36.65,21.24 -36.27,20.92 -35.51,20.27 -35.12,19.95 -34.36,19.31 -33.59,18.67 -32.82,18.03 -32.04,17.40">
         <lane id="e40_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.20" width="3.74" shape="-46.23,27.39 -45.36,26.57 -44.63,25.88 -44.26,25.53 -43.51,24.84 -42.78,24.17 -42.03,23.49 -41.65,23.15 -40.91,22.48 -40.15,21.81 -39.76,21.47 -39.01,20.81 -38.63,20.49 -37.88,19.83 -37.48,19.50 -36.72,18.84 -36.32,18.51 -35.56,17.88 -34.79,17.23 -34.01,16.58 -33.32,16.03"/>
     </edge>
-    <edge id="e5r" from="j2" to="ring3" priority="1" spreadType="center" shape="-25.78,10.62 -25.45,10.38 -25.08,10.12 -24.72,9.84 -23.20,8.63 -24.42,9.38 -24.06,9.06 -23.72,8.74 -23.38,8.43 -23.06,8.10 -22.73,7.78 -22.41,7.44 -22.28,7.31 -22.00,7.00 -21.76,6.70 -21.53,6.39 -21.32,6.07 -21.12,5.74 -20.94,5.40 -18.86,4.74">
-        <lane id="e5r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.00" width="4.08" shape="-25.20,10.20 -25.08,10.12 -24.72,9.84 -23.20,8.63 -24.42,9.38 -24.06,9.06 -23.72,8.74 -23.38,8.43 -23.06,8.10 -22.73,7.78 -22.41,7.44 -22.25,7.27"/>
+    <edge id="e5r" from="j2" to="ring3" priority="1" spreadType="center" shape="-25.78,10.62 -25.45,10.38 -25.08,10.12 -24.72,9.84 -24.42,9.38 -24.06,9.06 -23.72,8.74 -23.38,8.43 -23.06,8.10 -22.73,7.78 -22.41,7.44 -22.28,7.31 -22.00,7.00 -21.76,6.70 -21.53,6.39 -21.32,6.07 -21.12,5.74 -20.94,5.40 -18.86,4.74">
+        <lane id="e5r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.18" width="4.08" shape="-25.20,10.20 -25.08,10.12 -24.72,9.84 -24.42,9.38 -24.06,9.06 -23.72,8.74 -23.38,8.43 -23.06,8.10 -22.73,7.78 -22.41,7.44 -22.25,7.27"/>
     </edge>
     <edge id="e8" from="j6" to="j5" priority="1" shape="-24.01,16.24 -24.38,16.45 -24.81,16.70 -25.24,16.96 -25.66,17.22 -26.08,17.49 -26.50,17.77 -26.92,18.05 -27.33,18.33">
         <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.70" width="4.09" shape="-23.48,18.29 -23.77,18.46 -24.17,18.70 -24.57,18.95 -24.92,19.18"/>
@@ -285,8 +285,8 @@
     <edge id="e9r_0" from="j8" to="j7" priority="1" shape="-6.11,-26.49 -6.32,-26.30">
         <lane id="e9r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.50" shape="-4.06,-25.99 -4.21,-25.85"/>
     </edge>
-    <edge id="e9r_1" from="j7" to="ring5" priority="1" spreadType="center" shape="-3.65,-24.30 -3.60,-24.15 -3.45,-23.70 -3.29,-23.25 -3.13,-22.80 -2.96,-22.34 -2.79,-21.87 -2.62,-21.44 -2.44,-20.99 -1.56,-18.81 -2.14,-20.65 -1.93,-20.21 -1.72,-19.78 -1.51,-19.35 -1.25,-18.83 -1.04,-18.45 -0.83,-18.10 -0.60,-17.75 -0.35,-17.42 -0.10,-17.09 0.17,-16.78 0.16,-14.54">
-        <lane id="e9r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.92" width="3.50" shape="-3.65,-24.30 -3.60,-24.15 -3.45,-23.70 -3.29,-23.25 -3.13,-22.80 -2.96,-22.34 -2.79,-21.87 -2.62,-21.44 -2.44,-20.99 -1.92,-19.70"/>
+    <edge id="e9r_1" from="j7" to="ring5" priority="1" spreadType="center" shape="-3.65,-24.30 -3.60,-24.15 -3.45,-23.70 -3.29,-23.25 -3.13,-22.80 -2.96,-22.34 -2.79,-21.87 -2.62,-21.44 -2.44,-20.99 -2.14,-20.65 -1.93,-20.21 -1.72,-19.78 -1.51,-19.35 -1.25,-18.83 -1.04,-18.45 -0.83,-18.10 -0.60,-17.75 -0.35,-17.42 -0.10,-17.09 0.17,-16.78 0.16,-14.54">
+        <lane id="e9r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.00" width="3.50" shape="-3.65,-24.30 -3.60,-24.15 -3.45,-23.70 -3.29,-23.25 -3.13,-22.80 -2.96,-22.34 -2.79,-21.87 -2.62,-21.44 -2.44,-20.99 -2.14,-20.65 -1.93,-20.21 -1.69,-19.73"/>
     </edge>
     <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="7.08,15.87 5.17,17.00 3.13,17.86 0.99,18.44 -1.21,18.73 -3.42,18.74 -5.62,18.45">
         <lane id="ring0_1_0" index="0" speed="8.33" length="1.28" width="4.00" shape="1.89,18.19 0.99,18.44 0.65,18.48"/>
@@ -335,7 +335,7 @@
     <junction id="j14" type="priority" x="22.01" y="-12.69" incLanes="e27_0" intLanes=":j14_0_0" shape="23.26,-13.56 20.89,-16.95 19.99,-16.36 19.65,-16.20 19.29,-16.07 18.85,-15.96 18.25,-15.83 20.68,-11.99 21.73,-12.48 22.06,-12.68 22.37,-12.91 22.75,-13.19">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j15" type="priority" x="0.91" y="27.97" incLanes="e29r_0" intLanes=":j15_0_0" shape="-2.53,29.36 1.05,28.67 0.85,27.60 0.78,27.23 0.70,26.86 0.57,26.42 0.38,25.83 -3.20,26.77 -2.79,27.62 -2.72,27.98 -2.67,28.34 -2.62,28.78">
+    <junction id="j15" type="priority" x="0.91" y="27.97" incLanes="e29r_0" intLanes=":j15_0_0" shape="-2.53,29.36 1.05,28.67 0.85,27.60 0.78,27.23 0.70,26.86 0.57,26.42 0.38,25.83 -3.24,26.79 -2.84,27.70 -2.75,28.03 -2.69,28.38 -2.63,28.80">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j16" type="priority" x="-1.94" y="-33.11" incLanes="e31r_0_0" intLanes=":j16_0_0" shape="-0.13,-32.15 4.43,-35.17 1.04,-38.21 -2.65,-34.52">
@@ -351,7 +351,7 @@
     <junction id="j2" type="priority" x="-25.85" y="13.12" incLanes="e35r_0" intLanes=":j2_0_0" shape="-24.00,11.85 -26.40,8.54 -27.14,9.31 -27.41,9.54 -27.70,9.75 -28.54,10.30 -26.45,13.52">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j20" type="priority" x="20.39" y="-7.30" incLanes="e39r_0" intLanes=":j20_0_0" shape="22.30,-4.37 20.39,-7.30 22.52,-3.95">
+    <junction id="j20" type="priority" x="20.39" y="-7.30" incLanes="e39r_0" intLanes=":j20_0_0" shape="22.49,-4.49 20.58,-7.42 19.63,-6.81 19.31,-6.59 19.00,-6.35 18.64,-6.03 18.19,-5.58 20.70,-2.52 21.30,-3.28 21.50,-3.58 21.72,-3.86 22.02,-4.15">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j21" type="priority" x="23.86" y="-9.56" incLanes="e25r_0" intLanes=":j21_0_0" shape="25.90,-6.72 23.98,-9.64 23.74,-9.48 25.65,-6.55">
@@ -392,7 +392,7 @@
     <junction id="j8" type="priority" x="-6.11" y="-26.49" incLanes="e12r_0" intLanes=":j8_0_0" shape="-2.72,-27.37 -6.11,-26.49 -3.76,-23.89 -2.95,-24.91 -2.71,-25.48 -2.60,-26.07 -2.60,-26.71">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j9" type="priority" x="-8.51" y="-22.03" incLanes="e13_1_0" intLanes=":j9_0_0" shape="-11.11,-17.83 -9.72,-14.10 -9.65,-22.59 -11.45,-19.00">
+    <junction id="j9" type="priority" x="-8.51" y="-22.03" incLanes="e13_1_0" intLanes=":j9_0_0" shape="-8.51,-22.03 -10.31,-18.43 -9.81,-20.19 -2.52,-30.54">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="ring0" type="priority" x="7.08" y="15.87" incLanes="ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="10.19,15.98 7.73,12.78 5.56,14.72 4.67,15.25 3.69,15.63 2.47,15.98 0.85,16.41 2.94,19.98 3.73,19.92 3.99,20.05 4.14,20.27 4.21,20.61 4.17,21.04 8.17,21.70 8.44,19.36 8.56,18.52 8.83,17.75 9.33,16.94">
@@ -413,11 +413,11 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="001" foes="001" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-11.18" y="-12.20" incLanes="ring3_4_0 ring3_4_1" intLanes=":ring4_0_0 :ring4_1_0" shape="-1.98,-12.71 -3.93,-16.62 -6.67,-16.68 -7.61,-16.92 -8.25,-17.29 -8.60,-17.80 -8.67,-18.44 -12.90,-17.58 -13.38,-14.50 -13.59,-13.42 -13.94,-12.41 -14.58,-11.30 -15.61,-9.92 -12.89,-6.17 -11.01,-8.28 -9.15,-9.99 -7.32,-11.28 -5.52,-12.17 -3.73,-12.64">
+    <junction id="ring4" type="priority" x="-11.18" y="-12.20" incLanes="ring3_4_0 ring3_4_1" intLanes=":ring4_0_0 :ring4_1_0" shape="-1.98,-12.71 -3.93,-16.62 -6.06,-17.02 -6.84,-17.39 -7.58,-17.66 -8.41,-17.67 -9.46,-17.23 -12.90,-17.58 -13.38,-14.50 -13.59,-13.42 -13.94,-12.41 -14.58,-11.30 -15.61,-9.92 -12.89,-6.17 -11.01,-8.28 -9.15,-9.99 -7.32,-11.28 -5.52,-12.17 -3.73,-12.64">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring5" type="priority" x="0.16" y="-14.54" incLanes="e9r_1_0 ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="4.14,-11.28 5.00,-15.22 0.18,-19.89 -3.59,-19.55 -3.08,-18.14 -3.22,-17.58 -3.63,-17.12 -4.30,-16.75 -5.24,-16.48 -5.54,-12.33">
+    <junction id="ring5" type="priority" x="0.16" y="-14.54" incLanes="e9r_1_0 ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="4.14,-11.28 5.00,-15.22 0.18,-19.89 -3.56,-19.56 -3.22,-18.11 -3.39,-17.55 -3.78,-17.09 -4.40,-16.73 -5.24,-16.48 -5.54,-12.33">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -433,7 +433,7 @@
 
     <connection from="e12r" to="e9r_0" fromLane="0" toLane="0" via=":j8_0_0" dir="l" state="M"/>
     <connection from="e13_0" to="e34" fromLane="0" toLane="0" via=":j17_0_0" dir="l" state="M"/>
-    <connection from="e13_1" to="e13_0" fromLane="0" toLane="0" via=":j9_0_0" dir="r" state="M"/>
+    <connection from="e13_1" to="e13_0" fromLane="0" toLane="0" via=":j9_0_0" dir="t" state="M"/>
     <connection from="e16r" to="ring7_0" fromLane="0" toLane="0" via=":ring7_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e18r" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e19r" to="e26r" fromLane="0" toLane="0" shape="53.68,-35.03 52.22,-33.51 51.84,-33.20 51.47,-32.89 51.09,-32.58 50.72,-32.26 50.36,-31.94 49.99,-31.62 49.62,-31.30 49.26,-30.97 48.90,-30.65 48.53,-30.32 48.17,-29.99 47.82,-29.66 47.46,-29.33 47.10,-28.99 46.75,-28.66 46.40,-28.32 46.05,-27.98 45.70,-27.64 43.69,-25.64 42.26,-24.23 41.18,-23.18 40.46,-22.47 38.17,-20.92 35.60,-20.48 34.90,-19.76 34.21,-19.04 33.49,-18.29 33.14,-17.93 32.79,-17.58 32.44,-17.22 32.09,-16.87 31.73,-16.52 31.11,-15.92 32.50,-14.48" via=":j24_0_0" dir="s" state="M"/>
@@ -508,7 +508,7 @@
     <connection from=":j6_0" to="e8" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j7_0" to="e9r_1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":j8_0" to="e9r_0" fromLane="0" toLane="0" dir="l" state="M"/>
-    <connection from=":j9_0" to="e13_0" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":j9_0" to="e13_0" fromLane="0" toLane="0" dir="t" state="M"/>
     <connection from=":ring0_0" to="e20" fromLane="0" toLane="0" dir="R" state="M"/>
     <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_0" to="ring1_2" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:02:53.181942+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:36.421232+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/rdb7/rdb7.nod.xml"/>
-        <edge-files value="/work/main/networks/src/rdb7/rdb7.edg.xml"/>
-        <connection-files value="/work/main/networks/src/rdb7/rdb7.con.xml"/>
+        <node-files value="/work/wt-networks/networks/src/rdb7/rdb7.nod.xml"/>
+        <edge-files value="/work/wt-networks/networks/src/rdb7/rdb7.edg.xml"/>
+        <connection-files value="/work/wt-networks/networks/src/rdb7/rdb7.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb7.net.xml.t0lrj9i6.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb7.net.xml.8j7oojem.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -94,7 +94,7 @@
         <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.02" width="4.34" shape="1.14,-29.74 1.28,-30.62 1.46,-31.21 1.64,-31.80 1.78,-32.69"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.82" length="9.91" width="4.00" shape="23.90,-2.30 22.24,-1.37 20.70,0.22 19.28,2.45 17.99,5.32"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.63" length="9.86" width="4.00" shape="24.15,-1.84 21.62,-0.50 20.10,0.84 19.07,2.63 17.99,5.32"/>
     </edge>
     <edge id=":ring0_1" function="internal">
         <lane id=":ring0_1_0" index="0" speed="8.33" length="11.06" width="4.00" shape="18.32,-5.46 19.05,-2.39 19.30,-0.00 18.98,2.35 17.99,5.32"/>
@@ -109,7 +109,7 @@
         <lane id=":ring2_0_0" index="0" speed="8.33" length="9.99" width="4.00" shape="1.07,16.15 -1.84,15.87 -3.79,15.32 -5.60,14.30 -8.06,12.65"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.81" length="8.86" width="4.00" shape="-4.06,20.33 -4.73,17.68 -5.61,15.52 -6.73,13.85 -8.06,12.65"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.88" length="9.05" width="4.00" shape="-4.03,20.52 -4.70,17.80 -5.59,15.58 -6.71,13.87 -8.06,12.65"/>
     </edge>
     <edge id=":ring3_0" function="internal">
         <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.72" length="3.21" width="4.50" shape="-8.23,12.54 -10.20,15.07"/>
@@ -119,7 +119,7 @@
         <lane id=":ring3_1_1" index="1" speed="8.33" length="6.31" width="4.16" shape="-8.23,12.54 -9.30,11.06 -8.93,9.47 -8.33,7.65 -8.69,5.52"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.54" width="4.16" shape="-19.43,0.73 -17.05,-0.76 -15.57,-2.05 -14.51,-3.71 -13.39,-6.28"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.64" width="4.16" shape="-19.51,0.78 -17.11,-0.72 -15.61,-2.02 -14.52,-3.68 -13.39,-6.28"/>
     </edge>
     <edge id=":ring4_1" function="internal">
         <lane id=":ring4_1_0" index="0" speed="8.33" length="10.44" width="4.16" shape="-13.76,4.10 -14.49,1.03 -14.76,-1.18 -14.44,-3.33 -13.39,-6.28"/>
@@ -144,8 +144,8 @@
     <edge id="e10r" from="j7" to="j6" priority="1" shape="6.74,-31.75,0.14 6.72,-31.25,0.14 6.70,-30.75,0.14 6.68,-30.25,0.14 6.65,-29.75,0.14 6.62,-29.25,0.14 6.59,-28.76,0.13 6.56,-28.26,0.10 6.53,-27.76,0.08 6.49,-27.25,0.06 6.45,-26.76,0.04 6.14,-23.77">
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.25" width="3.50" shape="8.48,-31.54,0.14 8.47,-31.18,0.14 8.45,-30.68,0.14 8.43,-30.16,0.14 8.40,-29.65,0.14 8.37,-29.14,0.14 8.34,-28.65,0.13 8.31,-28.16,0.10 8.28,-27.64,0.08 8.23,-27.11,0.06 8.19,-26.58,0.04 8.16,-26.30,0.04"/>
     </edge>
-    <edge id="e11r" from="ring5" to="j8" priority="1" spreadType="center" shape="-1.84,-16.74 -2.02,-18.77 -1.76,-19.13 -1.45,-19.56 -1.22,-19.90 -1.00,-20.26 -0.79,-20.62 -0.59,-20.99 -0.41,-21.37 -0.23,-21.75 -0.06,-22.14 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.47,-23.65 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.21,-30.48">
-        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.52" width="5.04" shape="0.02,-22.34 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.47,-23.65 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.14,-29.74"/>
+    <edge id="e11r" from="ring5" to="j8" priority="1" spreadType="center" shape="-1.84,-16.74 -2.02,-18.77 -1.76,-19.13 -1.45,-19.56 -1.22,-19.90 -1.00,-20.26 -0.79,-20.62 -0.59,-20.99 -0.41,-21.37 -0.23,-21.75 -0.06,-22.14 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.45,-23.57 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.21,-30.48">
+        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.52" width="5.04" shape="0.02,-22.34 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.45,-23.57 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.14,-29.74"/>
     </edge>
     <edge id="e12" from="ring6" to="j13" priority="1" spreadType="center" shape="12.21,-14.05 14.81,-16.03 15.38,-16.30 15.59,-16.15 15.81,-16.00 16.02,-15.85 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.26,-11.73">
         <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.86" width="4.20" shape="16.06,-15.83 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.39,-11.76"/>
@@ -198,8 +198,8 @@
     <edge id="e28r" from="j12" to="j15" priority="1" shape="-73.24,22.21,0.14 -71.84,21.68,0.14 -70.90,21.34,0.14 -69.96,20.99,0.14 -69.02,20.65,0.14 -67.61,20.14,0.14 -66.20,19.64,0.14 -65.26,19.30,0.14 -63.84,18.81,0.14 -62.89,18.48,0.14 -61.95,18.16,0.14 -61.00,17.84,0.14 -60.05,17.52,0.14 -59.15,17.22,0.14">
         <lane id="e28r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.02" width="3.50" shape="-73.86,20.57,0.14 -72.45,20.04,0.14 -71.50,19.70,0.14 -70.56,19.35,0.14 -69.62,19.00,0.14 -68.20,18.49,0.14 -66.79,17.99,0.14 -65.84,17.65,0.14 -64.41,17.16,0.14 -63.46,16.83,0.14 -62.51,16.50,0.14 -61.56,16.18,0.14 -60.61,15.86,0.14 -59.70,15.56,0.14"/>
     </edge>
-    <edge id="e3r" from="j0" to="ring2" priority="1" spreadType="center" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.33,20.73 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.02,20.55 -4.11,20.08 -4.21,19.60 -4.31,19.13 -4.41,18.66 -4.51,18.19 -4.61,17.71 -4.70,17.35 -4.80,17.03 -4.14,14.93">
-        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.27" width="4.00" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.33,20.73 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.02,20.55 -4.06,20.33"/>
+    <edge id="e3r" from="j0" to="ring2" priority="1" spreadType="center" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.02,20.55 -4.11,20.08 -4.21,19.60 -4.31,19.13 -4.41,18.66 -4.51,18.19 -4.61,17.71 -4.70,17.35 -4.80,17.03 -4.14,14.93">
+        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.42" width="4.00" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.03,20.52"/>
     </edge>
     <edge id="e4" from="j1" to="j15" priority="1" shape="-25.70,8.90,0.14 -30.57,10.04,0.14">
         <lane id="e4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.98" width="4.51" shape="-25.87,11.25,0.14 -29.74,12.16,0.14"/>
@@ -207,11 +207,11 @@
     <edge id="e5r_0" from="j13" to="j2" priority="1" shape="30.94,-6.89,0.14 29.78,-6.52,0.14">
         <lane id="e5r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.01" width="4.07" shape="31.56,-4.95,0.14 30.60,-4.64,0.14"/>
     </edge>
-    <edge id="e5r_1" from="j2" to="ring0" priority="1" spreadType="center" shape="27.97,-3.73 27.34,-3.52 26.87,-3.36 25.94,-3.03 23.86,-2.29 25.42,-2.44 24.52,-2.01 24.07,-1.80 23.69,-1.60 23.34,-1.40 23.00,-1.18 22.67,-0.95 22.34,-0.72 22.03,-0.47 21.73,-0.21 21.45,0.06 21.17,0.33 19.05,0.51">
-        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.10" width="4.16" shape="27.77,-3.66 27.34,-3.52 26.87,-3.36 25.94,-3.03 23.90,-2.30"/>
+    <edge id="e5r_1" from="j2" to="ring0" priority="1" spreadType="center" shape="27.97,-3.73 27.34,-3.52 26.87,-3.36 25.94,-3.03 25.42,-2.44 24.52,-2.01 24.07,-1.80 23.69,-1.60 23.34,-1.40 23.00,-1.18 22.67,-0.95 22.34,-0.72 22.03,-0.47 21.73,-0.21 21.45,0.06 21.17,0.33 19.05,0.51">
+        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.12" width="4.16" shape="27.77,-3.66 27.34,-3.52 26.87,-3.36 25.94,-3.03 25.42,-2.44 24.52,-2.01 24.15,-1.84"/>
     </edge>
-    <edge id="e7r" from="j3" to="ring4" priority="1" spreadType="center" shape="-25.56,3.76 -25.31,3.67 -24.86,3.51 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -19.53,1.27 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.19,0.59 -18.67,0.27 -18.31,0.03 -17.97,-0.21 -17.64,-0.46 -17.32,-0.72 -17.01,-1.00 -16.72,-1.28 -16.43,-1.57 -14.38,-1.74">
-        <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.82" width="3.70" shape="-24.85,3.50 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -19.53,1.27 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.43,0.73"/>
+    <edge id="e7r" from="j3" to="ring4" priority="1" spreadType="center" shape="-25.56,3.76 -25.31,3.67 -24.86,3.51 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.19,0.59 -18.67,0.27 -18.31,0.03 -17.97,-0.21 -17.64,-0.46 -17.32,-0.72 -17.01,-1.00 -16.72,-1.28 -16.43,-1.57 -14.38,-1.74">
+        <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.07" width="3.70" shape="-24.85,3.50 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.51,0.78"/>
     </edge>
     <edge id="e9" from="j16" to="j4" priority="1" shape="9.21,-73.29,0.14 9.32,-74.65,0.14 9.88,-81.78,0.14 54.91,-662.26,0.14">
         <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="590.73" width="3.50" shape="7.47,-73.43,0.14 7.58,-74.79,0.14 8.14,-81.92,0.14 53.17,-662.40,0.14"/>
@@ -291,7 +291,7 @@
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j9" type="dead_end" x="-72.75" y="531.77" z="0.15" incLanes="e16_0" intLanes="" shape="-72.75,531.77,0.15 -68.79,532.34,0.15 -72.75,531.77,0.15"/>
-    <junction id="ring0" type="priority" x="19.05" y="0.51" incLanes="e5r_1_0 ring6_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="24.56,0.30 23.38,-4.33 21.95,-4.06 21.39,-4.17 20.95,-4.45 20.61,-4.88 20.38,-5.47 16.21,-5.44 17.00,-3.31 17.42,-1.64 17.51,-0.20 17.29,1.25 16.76,2.92 15.95,5.06 20.04,5.59 21.09,3.15 21.63,2.37 22.32,1.71 23.26,1.06">
+    <junction id="ring0" type="priority" x="19.05" y="0.51" incLanes="e5r_1_0 ring6_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="24.56,0.30 23.75,-3.95 22.20,-3.55 21.58,-3.70 21.08,-4.06 20.67,-4.66 20.38,-5.47 16.21,-5.44 17.00,-3.31 17.42,-1.64 17.51,-0.20 17.29,1.25 16.76,2.92 15.95,5.06 20.04,5.59 21.09,3.15 21.63,2.37 22.32,1.71 23.26,1.06">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -299,7 +299,7 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-4.14" y="14.93" incLanes="ring1_2_0 e3r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="0.77,18.14 2.08,14.20 -7.66,10.52 -9.45,14.13 -6.15,20.11 -1.33,20.61 -1.07,19.19 -0.77,18.70 -0.37,18.36 0.15,18.18">
+    <junction id="ring2" type="priority" x="-4.14" y="14.93" incLanes="ring1_2_0 e3r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="0.77,18.14 2.08,14.20 -7.66,10.52 -9.45,14.13 -6.15,20.11 -1.91,20.92 -2.22,19.27 -1.93,18.72 -1.33,18.35 -0.43,18.16">
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
@@ -308,7 +308,7 @@
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-14.38" y="-1.74" incLanes="e7r_0 ring3_4_0 ring3_4_1" intLanes=":ring4_0_0 :ring4_1_0 :ring4_1_1" shape="-6.96,-5.38 -15.51,-6.57 -16.60,-4.09 -17.11,-3.30 -17.76,-2.62 -18.65,-1.94 -19.91,-1.14 -18.85,2.99 -17.45,2.63 -16.90,2.72 -16.46,3.00 -16.13,3.46 -15.89,4.11 -7.09,4.09 -8.20,0.95 -8.32,-0.63 -8.16,-2.21 -7.70,-3.79">
+    <junction id="ring4" type="priority" x="-14.38" y="-1.74" incLanes="e7r_0 ring3_4_0 ring3_4_1" intLanes=":ring4_0_0 :ring4_1_0 :ring4_1_1" shape="-6.96,-5.38 -15.51,-6.57 -16.60,-4.09 -17.11,-3.30 -17.76,-2.62 -18.65,-1.94 -19.91,-1.14 -19.12,2.69 -17.63,2.20 -17.05,2.32 -16.56,2.68 -16.18,3.27 -15.89,4.11 -7.09,4.09 -8.20,0.95 -8.32,-0.63 -8.16,-2.21 -7.70,-3.79">
         <request index="0" response="010" foes="010" cont="0"/>
         <request index="1" response="000" foes="001" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>

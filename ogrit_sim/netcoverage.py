@@ -44,6 +44,27 @@ def forward_shape(shape: np.ndarray) -> np.ndarray:
     return out if len(out) >= 2 else shape
 
 
+def drop_reversals(shape: np.ndarray, max_turn: float = math.radians(120.0)) -> np.ndarray:
+    """A polyline (n, 2) [m] without its reversals: where it turns by more than ``max_turn`` [rad]
+    at a vertex, the stub is removed (the first / last vertex when the reversal is at the second /
+    last-but-one vertex, else the vertex itself), until none is left. Imported RoadRunner roads
+    and joins of a road to a connection shape leave such stubs; vehicles would run them backwards."""
+    pts = np.asarray(shape, dtype=float)[:, :2]
+    keep = np.concatenate([[True], np.hypot(*np.diff(pts, axis=0).T) > 1e-6])
+    pts = pts[keep]
+    while len(pts) >= 3:
+        d = np.diff(pts, axis=0)
+        a = np.arctan2(d[:, 1], d[:, 0])
+        turn = np.abs((np.diff(a) + np.pi) % (2 * np.pi) - np.pi)
+        bad = np.flatnonzero(turn > max_turn)
+        if not bad.size:
+            break
+        i = int(bad[0]) + 1  # the vertex where it turns back
+        drop = 0 if i == 1 else (len(pts) - 1 if i == len(pts) - 2 else i)
+        pts = np.delete(pts, drop, axis=0)
+    return pts
+
+
 def lane_coverage(ref_net: Path, our_net: Path, centre, radius: float = 60.0,
                   step: float = 0.5) -> list[LaneCoverage]:
     """Per reference car lane within ``radius`` [m] of ``centre``: its distances to our car lanes.

@@ -415,6 +415,21 @@ def attach_connection_shapes(out_root: Path, name: str, tmp: Path) -> None:
     con.write_text(text, encoding="utf-8")
 
 
+def no_reversals(p: Plain) -> None:
+    """Remove the stubs where an edge, lane or connection shape turns back on itself (see
+    :func:`ogrit_sim.netcoverage.drop_reversals`)."""
+    from ogrit_sim.netcoverage import drop_reversals
+
+    elements = [*p.edg.findall("edge"), *(ln for e in p.edg.findall("edge") for ln in e.findall("lane")),
+                *p.connections()]
+    for el in elements:
+        if el.get("shape"):
+            pts = shape_of(el)
+            clean = drop_reversals(pts)
+            if len(clean) != len(pts):
+                el.set("shape", fmt_shape(clean))
+
+
 def author(name: str, out_root: Path, tmp: Path) -> Path:
     """Write ``out_root/NAME/NAME.{nod,edg,con}.xml`` for scenario ``name``."""
     ref_net, p = reference_plain(name, tmp)
@@ -437,6 +452,7 @@ def author(name: str, out_root: Path, tmp: Path) -> Path:
         for r in p.edg.findall("roundabout"):
             for eid in r.get("edges").split():
                 p.edges()[eid].set("speed", f"{RING_SPEED:.2f}")
+    no_reversals(p)
     rename(p)
     p.write(out_root / name, name)
     attach_connection_shapes(out_root, name, tmp)

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from ogrit_sim.netbuild import DanglingLinkWarning, NetworkBuildError, build_network, import_opendrive
-from ogrit_sim.netcoverage import (fidelity, forward_shape, goal_lane_distances, lane_coverage, lane_crossings,
-                                   sample_lines, unmatched_crossings)
+from ogrit_sim.netcoverage import (drop_reversals, fidelity, forward_shape, goal_lane_distances, lane_coverage,
+                                   lane_crossings, sample_lines, unmatched_crossings)
 from ogrit_sim.nettopology import entry_routes, lanes_near, roundabout_arms, route_exists, turnaround_links
 from ogrit_sim.paths import networks_dir
 from ogrit_sim.scenario import PAPER_SCENARIOS, load_scenario
@@ -141,7 +141,7 @@ def test_border_loop_roads_present_known_points(name):
 @pytest.mark.parametrize("name", PAPER_SCENARIOS)
 def test_reference_roads_covered_lane_by_lane(name, shared_reference, tmp_path):
     if name == "rdb4":
-        pytest.xfail("rdb4: the 0.2 m reference piece -5#1 by goal 0 lies 1.55 m from our lanes")
+        pytest.xfail("rdb4: the 0.2 m reference piece -5#1 by goal 0 lies 1.58 m from our lanes")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", DanglingLinkWarning)
         ref = import_opendrive(shared_reference / "ogrit_maps" / f"{name}.xodr", tmp_path / "ref.net.xml").path
@@ -385,3 +385,27 @@ def test_custom_junction_shapes_run_from_the_incoming_to_the_outgoing_road(name)
         start_out = np.array(net.getEdge(c.attrib["to"]).getLanes()[int(c.attrib["toLane"])].getShape()[0][:2])
         assert np.hypot(*(pts[0] - end_in)) < 0.5 and np.hypot(*(pts[-1] - start_out)) < 0.5, \
             f"{name}: connection {c.attrib['from']} -> {c.attrib['to']} has its shape backwards or detached"
+
+
+def test_drop_reversals_removes_stubs():
+    stub_first = np.array([[-17.3, -20.93], [-15.33, -18.04], [-15.74, -18.66], [-25.87, -33.48]])  # rdb1 road 35
+    assert np.allclose(drop_reversals(stub_first), stub_first[1:])
+    spike = np.array([[0.0, 0.0], [10.0, 0.0], [10.5, 0.0], [10.2, 0.05], [20.0, 0.0]])
+    assert np.allclose(drop_reversals(spike), spike[[0, 1, 3, 4]])
+    square = np.array([[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]])  # 90 deg turns stay
+    assert np.allclose(drop_reversals(square), square)
+
+
+@pytest.mark.parametrize("name", PAPER_SCENARIOS)
+def test_no_lane_turns_back_on_itself(name):
+    """No normal lane reverses (turns by more than 120 deg between segments longer than 0.2 m)."""
+    net = _net(name)
+    for e in net.getEdges(withInternal=False):
+        for ln in e.getLanes():
+            d = np.diff(np.asarray(ln.getShape())[:, :2], axis=0)
+            d = d[np.hypot(*d.T) > 0.2]
+            if len(d) < 2:
+                continue
+            a = np.arctan2(d[:, 1], d[:, 0])
+            turn = np.abs((np.diff(a) + np.pi) % (2 * np.pi) - np.pi)
+            assert turn.max() <= math.radians(120), f"{name}: lane {ln.getID()} turns back"

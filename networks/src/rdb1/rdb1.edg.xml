@@ -5,13 +5,13 @@
     <edge id="e0r" from="j18" to="j6" priority="1" numLanes="1" speed="13.89" shape="-16.47,37.89,0.15 -22.55,52.75,0.15" width="4.99" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e10r" from="j7" to="ring4" priority="1" numLanes="1" speed="13.89" shape="-7.93,-20.94 -6.40,-19.43 -6.85,-19.99 -5.70,-19.03 -4.67,-18.27 -3.90,-17.78 -2.34,-16.84 -2.00,-16.65 -1.67,-16.48 -0.75,-14.42" width="4.30" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e10r" from="j7" to="ring4" priority="1" numLanes="1" speed="13.89" shape="-6.85,-19.99 -5.70,-19.03 -4.67,-18.27 -3.90,-17.78 -2.34,-16.84 -2.00,-16.65 -1.67,-16.48 -0.75,-14.42" width="4.30" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
-    <edge id="e12r" from="j8" to="ring2" priority="1" numLanes="1" speed="13.89" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -8.78,14.46 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.55 -8.49,11.09 -8.50,10.64 -8.52,10.19 -8.57,9.74 -8.62,9.36 -8.77,8.36 -7.57,6.36" width="3.82" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e12r" from="j8" to="ring2" priority="1" numLanes="1" speed="13.89" shape="-10.11,18.09 -10.03,17.93 -9.84,17.50 -9.65,17.07 -9.50,16.67 -9.34,16.22 -9.18,15.79 -9.05,15.36 -9.07,15.14 -8.95,14.68 -8.85,14.24 -8.75,13.79 -8.67,13.35 -8.61,12.90 -8.55,12.45 -8.52,12.00 -8.49,11.55 -8.49,11.09 -8.50,10.64 -8.52,10.19 -8.57,9.74 -8.62,9.36 -8.77,8.36 -7.57,6.36" width="3.82" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
-    <edge id="e13r" from="ring6" to="j15" priority="1" numLanes="1" speed="13.89" shape="15.85,-6.70 17.92,-7.14 18.25,-6.87 18.59,-6.61 18.94,-6.36 19.29,-6.12 19.66,-5.90 20.03,-5.68 20.42,-5.48 20.81,-5.29 21.21,-5.12 21.62,-4.96 22.03,-4.83 22.45,-4.70 24.06,-4.32 24.06,-4.32 24.27,-4.28" width="4.39" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e13r" from="ring6" to="j15" priority="1" numLanes="1" speed="13.89" shape="15.85,-6.70 17.92,-7.14 18.25,-6.87 18.59,-6.61 18.94,-6.36 19.29,-6.12 19.66,-5.90 20.03,-5.68 20.42,-5.48 20.81,-5.29 21.21,-5.12 21.62,-4.96 22.03,-4.83 22.45,-4.70 24.06,-4.32 24.27,-4.28" width="4.39" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e15r" from="j21" to="j3" priority="1" numLanes="1" speed="13.89" shape="36.02,2.95,0.18 35.57,2.86,0.18" width="4.01" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
@@ -20,7 +20,7 @@
     <edge id="e16r" from="j19" to="j7" priority="1" numLanes="1" speed="13.89" shape="-22.01,-36.90 -10.11,-23.16" width="4.27" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" shape="-22.01,-36.90 -10.11,-23.16" />
     </edge>
-    <edge id="e19r" from="j0" to="ring5" priority="1" numLanes="1" speed="13.89" shape="10.84,-22.03 10.83,-21.85 10.81,-21.39 10.79,-20.78 10.79,-20.78 10.76,-19.68 10.76,-19.23 10.77,-18.78 10.79,-18.34 10.82,-17.89 10.86,-17.44 10.90,-17.00 10.96,-16.56 11.02,-16.12 11.09,-15.68 11.17,-15.24 10.28,-13.15" width="6.53" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e19r" from="j0" to="ring5" priority="1" numLanes="1" speed="13.89" shape="10.84,-22.03 10.83,-21.85 10.81,-21.39 10.79,-20.78 10.76,-19.68 10.76,-19.23 10.77,-18.78 10.79,-18.34 10.82,-17.89 10.86,-17.44 10.90,-17.00 10.96,-16.56 11.02,-16.12 11.09,-15.68 11.17,-15.24 10.28,-13.15" width="6.53" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e2r" from="j10" to="j18" priority="1" numLanes="1" speed="13.89" shape="-6.04,20.44,0.16 -7.77,23.85,0.16 -8.01,24.29,0.16 -8.28,24.71,0.16 -8.47,24.97,0.16 -8.77,25.37,0.16 -9.09,25.76,0.16 -9.53,26.30,0.16" width="4.11" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
@@ -41,7 +41,7 @@
     <edge id="e36r" from="j21" to="j13" priority="1" numLanes="1" speed="13.89" shape="61.16,12.19,0.15 81.78,20.46,0.15" width="5.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e38r" from="ring1" to="j14" priority="1" numLanes="1" speed="13.89" shape="2.64,11.92 2.16,14.09 1.80,14.30 1.45,14.53 1.09,14.76 0.75,15.00 0.41,15.26 0.08,15.53 -0.25,15.81 -0.56,16.10 -0.87,16.40 -1.17,16.71 -1.46,17.03 -1.74,17.37 -2.01,17.71 -2.28,18.08 -2.37,18.21 -2.27,18.01 -2.34,18.15" width="4.57" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e38r" from="ring1" to="j14" priority="1" numLanes="1" speed="13.89" shape="2.64,11.92 2.16,14.09 1.80,14.30 1.45,14.53 1.09,14.76 0.75,15.00 0.41,15.26 0.08,15.53 -0.25,15.81 -0.56,16.10 -0.87,16.40 -1.17,16.71 -1.46,17.03 -1.74,17.37 -2.01,17.71 -2.27,18.01 -2.34,18.15" width="4.57" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e40r" from="j15" to="j16" priority="1" numLanes="1" speed="13.89" shape="25.29,-1.82,0.15 26.78,-1.51,0.15 29.84,-0.86,0.15 31.41,-0.52,0.15" width="4.30" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
@@ -65,13 +65,13 @@
     <edge id="e17" from="j9" to="j8" priority="1" numLanes="1" speed="13.89" shape="-11.01,24.78,0.15 -10.76,24.19,0.15 -10.36,23.27,0.15 -9.95,22.36,0.15 -9.69,21.77,0.15 -9.28,20.86,0.15 -8.87,19.95,0.15 -8.45,19.05,0.15" width="3.82" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e25" from="j11" to="ring0" priority="1" numLanes="1" speed="13.89" shape="25.39,3.27 24.88,3.24 24.42,3.23 23.98,3.23 21.93,3.32 23.55,3.25 23.38,3.27 22.92,3.32 22.48,3.39 22.04,3.47 21.60,3.57 21.17,3.67 20.75,3.80 20.32,3.93 19.91,4.08 19.49,4.24 19.09,4.42 18.69,4.61 18.30,4.81 17.90,5.03 17.62,5.19 15.41,4.54" width="4.31" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e25" from="j11" to="ring0" priority="1" numLanes="1" speed="13.89" shape="25.39,3.27 24.88,3.24 24.42,3.23 23.98,3.23 23.55,3.25 23.38,3.27 22.92,3.32 22.48,3.39 22.04,3.47 21.60,3.57 21.17,3.67 20.75,3.80 20.32,3.93 19.91,4.08 19.49,4.24 19.09,4.42 18.69,4.61 18.30,4.81 17.90,5.03 17.62,5.19 15.41,4.54" width="4.31" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e30" from="j17" to="j1" priority="1" numLanes="1" speed="13.89" shape="-4.17,-32.60 1.74,-30.81 2.21,-30.67 2.69,-30.51 3.16,-30.36 3.63,-30.19 4.10,-30.02 4.57,-29.85 5.53,-29.48 5.90,-29.27 6.25,-28.93 6.49,-28.55 6.70,-28.10 6.85,-27.67" width="6.04" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e32" from="ring3" to="j12" priority="1" numLanes="1" speed="13.89" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.45,-14.80 -12.66,-15.08 -12.05,-14.62 -12.18,-14.78" width="4.62" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e32" from="ring3" to="j12" priority="1" numLanes="1" speed="13.89" shape="-8.41,-8.16 -10.01,-9.42 -10.11,-9.84 -10.22,-10.26 -10.35,-10.67 -10.48,-11.08 -10.63,-11.49 -10.79,-11.89 -10.97,-12.29 -11.15,-12.68 -11.35,-13.07 -11.56,-13.45 -11.79,-13.82 -12.02,-14.19 -12.27,-14.56 -12.05,-14.62 -12.18,-14.78" width="4.62" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e35" from="j12" to="j20" priority="1" numLanes="2" speed="13.89" shape="-14.39,-18.80 -14.73,-19.34 -24.96,-34.28" spreadType="center">

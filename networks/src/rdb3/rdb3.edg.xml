@@ -8,10 +8,10 @@
     <edge id="e10r" from="j1" to="j5" priority="1" numLanes="1" speed="13.89" width="3.20" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e12r" from="j11" to="ring6" priority="1" numLanes="1" speed="13.89" shape="-7.78,-23.47 -7.62,-24.57 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32" width="3.29" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e12r" from="j11" to="ring6" priority="1" numLanes="1" speed="13.89" shape="-7.62,-24.57 -7.69,-24.11 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32" width="3.29" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
-    <edge id="e14r" from="j0" to="ring0" priority="1" numLanes="1" speed="13.89" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48" width="3.28" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e14r" from="j0" to="ring0" priority="1" numLanes="1" speed="13.89" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48" width="3.28" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e17r" from="j14" to="j7" priority="1" numLanes="1" speed="13.89" shape="-7.78,-34.44 -7.92,-33.45" width="3.08" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
@@ -29,7 +29,7 @@
     <edge id="e27r" from="j12" to="j11" priority="1" numLanes="1" speed="13.89" shape="-8.80,-27.31 -9.18,-25.18" width="2.90" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" />
     </edge>
-    <edge id="e4r" from="j4" to="ring2" priority="1" numLanes="1" speed="13.89" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e4r" from="j4" to="ring2" priority="1" numLanes="1" speed="13.89" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.47 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e8r" from="j14" to="j3" priority="1" numLanes="1" speed="13.89" shape="-2.01,-63.81 -1.39,-66.45 -1.05,-67.91 -0.84,-68.85" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
@@ -38,7 +38,7 @@
     <edge id="e9r" from="j16" to="j4" priority="1" numLanes="1" speed="13.89" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81" width="3.50" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81" />
     </edge>
-    <edge id="e1" from="ring3" to="j5" priority="1" numLanes="1" speed="13.89" shape="-29.26,-5.56 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -33.16,-7.50 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -43.17,-11.27 -44.38,-11.60" width="3.20" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
+    <edge id="e1" from="ring3" to="j5" priority="1" numLanes="1" speed="13.89" shape="-29.26,-5.56 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -33.16,-7.50 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60" width="3.20" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" spreadType="center">
         <lane index="0" />
     </edge>
     <edge id="e10" from="j5" to="j1" priority="1" numLanes="1" speed="13.89" width="3.20" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
