@@ -128,9 +128,9 @@ def test_bendplatz_minor_road_entries_cross_and_enter():
     assert ("exit-left", "exit-right", "straight-on") in seen
 
 
-# rdb6/rdb7: not yet, their networks leave some scenario goals off the ring's exits (reported)
+# rdb7: its goal 2 lies 6.1 m from every lane (of the reference map too), so it is never generated
 @pytest.mark.parametrize("name", ["heckstrasse", "bendplatz", "frankenburg", "neuweiler",
-                                  "rdb1", "rdb2", "rdb3", "rdb4", "rdb5"])
+                                  "rdb1", "rdb2", "rdb3", "rdb4", "rdb5", "rdb6"])
 def test_types_from_every_entry_are_scenario_types(name):
     sc = load_scenario(name)
     m = RoadMap.from_scenario(sc)
@@ -147,7 +147,7 @@ def test_types_from_every_entry_are_scenario_types(name):
     assert matched == set(range(len(sc.goals))), f"{name}: scenario goals never generated"
 
 
-@pytest.mark.parametrize("name", ["neuweiler", "rdb1", "rdb2", "rdb3", "rdb4", "rdb5"])
+@pytest.mark.parametrize("name", ["neuweiler", "rdb1", "rdb2", "rdb3", "rdb4", "rdb5", "rdb6"])
 def test_roundabout_entries_reach_every_exit_in_order(name):
     sc = load_scenario(name)
     m = RoadMap.from_scenario(sc)
