@@ -85,7 +85,8 @@ def _row(name: str, sc, ref: Path) -> dict:
 
     centre = sc.goal_points.mean(0)
     r: dict = {"f": fidelity(ref, sc.network_path, centre)}
-    r["g_ours"], r["g_ref"] = goal_lane_distances(sc.network_path, sc.goal_points), goal_lane_distances(ref, sc.goal_points)
+    r["g_ours"] = goal_lane_distances(sc.network_path, sc.goal_points)
+    r["g_ref"] = goal_lane_distances(ref, sc.goal_points)
     goals_ok = bool(np.all((r["g_ours"] <= 2.0) | (r["g_ours"] <= r["g_ref"] + 0.5)))
     r["radius"] = radius = float(np.hypot(*(sc.goal_points - centre).T).max())
     r["missing"] = unmatched_crossings(lane_crossings(ref, centre, radius), centre, radius, sc.network_path)
