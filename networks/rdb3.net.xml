@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:02:52.746464+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-15T04:56:28.357785+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/rdb3/rdb3.nod.xml"/>
-        <edge-files value="/work/main/networks/src/rdb3/rdb3.edg.xml"/>
-        <connection-files value="/work/main/networks/src/rdb3/rdb3.con.xml"/>
+        <node-files value="/work/wt-networks/networks/src/rdb3/rdb3.nod.xml"/>
+        <edge-files value="/work/wt-networks/networks/src/rdb3/rdb3.edg.xml"/>
+        <connection-files value="/work/wt-networks/networks/src/rdb3/rdb3.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.rdb3.net.xml.8gok8a26.net.xml"/>
+        <output-file value="/work/wt-networks/networks/.rdb3.net.xml.fm5n0zln.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -37,7 +37,7 @@
 
 <net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-49.79,-68.85,50.57,16.77" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.394037927318 +lon_0=10.73642971457371 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
+    <location netOffset="0.00,0.00" convBoundary="-49.79,-68.85,50.57,28.47" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.394037927318 +lon_0=10.73642971457371 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
     <edge id=":j0_0" function="internal">
         <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.96" width="3.28" shape="7.68,4.81 4.81,4.11"/>
@@ -46,10 +46,10 @@
         <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.50" shape="-29.19,17.82 -29.24,17.88"/>
     </edge>
     <edge id=":j11_0" function="internal">
-        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.66" width="3.29" shape="-7.75,-24.93 -7.56,-24.86 -7.47,-24.77 -7.50,-24.64 -7.63,-24.49"/>
+        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.58" width="3.29" shape="-7.59,-25.84 -7.70,-25.08 -7.71,-24.56 -7.66,-24.03 -7.61,-23.26"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="2.90" shape="-7.03,-28.57 -7.62,-25.65"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.59" width="2.90" shape="-7.03,-28.57 -7.55,-26.03"/>
     </edge>
     <edge id=":j13_0" function="internal">
         <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.69" width="3.32" shape="-14.88,-23.64 -14.08,-25.13 -13.57,-26.17 -13.19,-27.26 -12.77,-28.89"/>
@@ -64,10 +64,10 @@
         <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.31" width="3.33" shape="33.49,11.65 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.04,5.59"/>
     </edge>
     <edge id=":j15_1" function="internal">
-        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.11" width="4.05" shape="13.05,0.02 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84"/>
+        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.11" width="4.05" shape="13.05,0.02 13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84"/>
     </edge>
     <edge id=":j4_0" function="internal">
-        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.12" width="3.50" shape="-31.97,11.69 -31.90,11.59"/>
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.28" width="3.50" shape="-32.07,11.81 -31.90,11.59"/>
     </edge>
     <edge id=":j5_0" function="internal">
         <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.15" width="3.20" shape="-44.38,-11.60 -44.52,-11.63"/>
@@ -88,7 +88,7 @@
         <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.18" width="3.50" shape="-26.17,14.82 -27.79,16.28"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.05" width="4.00" shape="1.08,4.45 -1.58,4.90 -3.44,5.22 -5.14,5.89 -7.31,7.39"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.21" width="4.00" shape="1.23,4.42 -1.48,4.86 -3.37,5.19 -5.10,5.87 -7.31,7.39"/>
     </edge>
     <edge id=":ring0_1" function="internal">
         <lane id=":ring0_1_0" index="0" speed="8.33" length="10.00" width="4.00" shape="-1.83,-0.58 -2.62,2.23 -3.56,4.04 -5.01,5.54 -7.31,7.39"/>
@@ -148,11 +148,11 @@
     <edge id="e11" from="j13" to="j8" priority="1" shape="-11.34,-27.76 -11.28,-27.99 -11.16,-28.47 -11.04,-28.96 -10.93,-29.44 -10.83,-29.93 -10.74,-30.43 -10.67,-30.78 -10.58,-31.27 -10.47,-31.76 -10.37,-32.25 -10.26,-32.73 -10.14,-33.22">
         <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.84" width="3.32" shape="-12.77,-28.89 -12.66,-29.34 -12.55,-29.79 -12.46,-30.24 -12.37,-30.74 -12.30,-31.09 -12.21,-31.60 -12.09,-32.11 -11.99,-32.60 -11.88,-33.11 -11.75,-33.62"/>
     </edge>
-    <edge id="e12r" from="j11" to="ring6" priority="1" spreadType="center" shape="-7.78,-23.47 -7.62,-24.57 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32">
-        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.74" width="3.29" shape="-7.63,-24.49 -7.69,-24.11 -7.90,-22.67 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.33,-20.81"/>
+    <edge id="e12r" from="j11" to="ring6" priority="1" spreadType="center" shape="-7.62,-24.57 -7.69,-24.11 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32">
+        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.47" width="3.29" shape="-7.61,-23.26 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.33,-20.81"/>
     </edge>
-    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48">
-        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.12" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 2.29,3.77 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.08,4.45"/>
+    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48">
+        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.65" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.23,4.42"/>
     </edge>
     <edge id="e16" from="ring7" to="j6" priority="1" spreadType="center" shape="-1.59,-6.67 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 7.16,-1.85">
         <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.32" width="3.63" shape="3.31,-3.92 3.56,-3.72"/>
@@ -175,8 +175,8 @@
     <edge id="e20" from="j6" to="j15" priority="1" shape="8.11,0.32 8.59,0.46 9.07,0.61 9.54,0.76 10.02,0.92 10.49,1.09 10.96,1.26 11.42,1.44 11.89,1.63 12.90,2.04">
         <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.93" width="3.85" shape="9.35,-1.32 9.65,-1.23 10.14,-1.07 10.65,-0.90 11.14,-0.72 11.64,-0.54 12.13,-0.35 12.61,-0.15 13.05,0.02"/>
     </edge>
-    <edge id="e21" from="j10" to="j17" priority="1">
-        <lane id="e21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.18" width="3.50" shape="-29.24,17.88 -29.37,18.01"/>
+    <edge id="e21" from="j10" to="j17" priority="1" spreadType="center" shape="-29.24,17.88 -39.84,28.47">
+        <lane id="e21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.98" width="3.50" customShape="1" shape="-29.24,17.88 -39.84,28.47"/>
     </edge>
     <edge id="e24r" from="j7" to="j12" priority="1" shape="-7.93,-33.35 -8.11,-32.04 -8.25,-31.05 -8.40,-29.87 -8.47,-29.38 -8.54,-28.88 -8.62,-28.39 -8.70,-27.90 -8.78,-27.40">
         <lane id="e24r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.51" width="3.08" shape="-6.42,-33.04 -6.58,-31.83 -6.72,-30.85 -6.87,-29.67 -6.95,-29.16 -7.03,-28.57"/>
@@ -188,7 +188,7 @@
         <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.08" width="3.50" shape="-27.79,16.28 -29.19,17.82"/>
     </edge>
     <edge id="e27r" from="j12" to="j11" priority="1" shape="-8.80,-27.31 -9.18,-25.18">
-        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.73" width="2.90" shape="-7.62,-25.65 -7.75,-24.93"/>
+        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="2.90" shape="-7.55,-26.03 -7.59,-25.84"/>
     </edge>
     <edge id="e28" from="ring5" to="j13" priority="1" spreadType="center" shape="-17.48,-17.88 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11 -14.02,-25.02 -13.93,-25.28 -13.78,-25.75 -13.64,-26.20 -13.52,-26.64 -13.49,-26.78">
         <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.84" width="3.63" shape="-15.30,-22.91 -15.20,-23.07 -14.97,-23.47 -14.88,-23.64"/>
@@ -196,8 +196,8 @@
     <edge id="e2r" from="j15" to="j0" priority="1" shape="12.34,3.95 11.84,3.86 11.35,3.77 10.86,3.69 9.25,3.43 8.76,3.34 8.27,3.24 7.78,3.13 7.36,3.02">
         <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.43" width="3.33" shape="12.05,5.59 11.54,5.50 11.07,5.41 10.59,5.33 8.98,5.07 8.44,4.97 7.92,4.87 7.68,4.81"/>
     </edge>
-    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19">
-        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.21" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -29.94,8.97 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.84,8.00"/>
+    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19">
+        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.26" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.84,8.00"/>
     </edge>
     <edge id="e8" from="j3" to="j14" priority="1" shape="-0.84,-68.85 -1.05,-67.91 -1.39,-66.45 -2.01,-63.81">
         <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.19" width="3.50" shape="0.87,-68.47 0.66,-67.52 0.31,-66.05 -0.31,-63.41"/>
@@ -205,8 +205,8 @@
     <edge id="e8r" from="j14" to="j3" priority="1" shape="-2.01,-63.81 -1.39,-66.45 -1.05,-67.91 -0.84,-68.85">
         <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.16" width="3.50" shape="-3.71,-64.21 -3.09,-66.85 -2.76,-68.30 -2.55,-69.23"/>
     </edge>
-    <edge id="e9r" from="j16" to="j4" priority="1" shape="-32.48,15.12 -32.16,14.73 -31.84,14.35 -31.53,13.96 -31.22,13.57 -30.91,13.17 -30.60,12.78">
-        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.97" width="3.50" shape="-33.83,14.01 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -31.97,11.69"/>
+    <edge id="e9r" from="j16" to="j4" priority="1" spreadType="center" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81">
+        <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.62" width="3.50" customShape="1" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81"/>
     </edge>
     <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="-4.24,4.48 -5.77,6.17 -7.56,7.59 -9.55,8.70 -11.69,9.47 -13.93,9.88 -16.21,9.93 -18.47,9.60">
         <lane id="ring0_1_0" index="0" speed="8.33" length="7.22" width="4.00" shape="-7.31,7.39 -7.56,7.59 -9.55,8.70 -11.69,9.47 -14.00,9.88"/>
@@ -237,10 +237,10 @@
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j1" type="dead_end" x="-49.79" y="-14.70" incLanes="e10_0" intLanes="" shape="-49.79,-14.70 -50.62,-11.61 -49.79,-14.70"/>
-    <junction id="j10" type="priority" x="-30.48" y="16.64" incLanes="e26_0" intLanes=":j10_0_0" shape="-27.86,18.96 -30.44,16.60 -30.52,16.68 -28.05,19.16">
+    <junction id="j10" type="priority" x="-30.48" y="16.64" incLanes="e26_0" intLanes=":j10_0_0" shape="-27.86,18.96 -30.44,16.60 -30.52,16.68 -28.04,19.16">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j11" type="priority" x="-9.18" y="-25.18" incLanes="e27r_0" intLanes=":j11_0_0" shape="-8.81,-24.32 -6.33,-24.67 -9.18,-25.18">
+    <junction id="j11" type="priority" x="-9.18" y="-25.18" incLanes="e27r_0" intLanes=":j11_0_0" shape="-6.09,-25.97 -8.95,-26.48 -9.15,-25.39 -9.21,-25.01 -9.24,-24.62 -9.26,-24.15 -9.26,-23.52 -5.96,-23.01 -6.08,-24.11 -6.15,-24.50 -6.19,-24.88 -6.18,-25.35">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j12" type="priority" x="-8.78" y="-27.40" incLanes="e24r_0" intLanes=":j12_0_0" shape="-5.51,-28.33 -8.55,-28.81 -9.05,-25.90 -6.20,-25.39">
@@ -257,11 +257,11 @@
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j16" type="dead_end" x="-32.48" y="15.12" incLanes="" intLanes="" shape="-32.48,15.12 -35.19,12.90"/>
-    <junction id="j17" type="dead_end" x="-30.61" y="16.77" incLanes="e21_0" intLanes="" shape="-28.14,19.24 -30.61,16.77"/>
+    <junction id="j16" type="dead_end" x="-43.22" y="25.45" incLanes="" intLanes="" shape="-41.87,26.56 -44.57,24.34"/>
+    <junction id="j17" type="dead_end" x="-39.84" y="28.47" incLanes="e21_0" intLanes="" shape="-38.60,29.71 -41.08,27.23"/>
     <junction id="j2" type="dead_end" x="50.57" y="15.34" incLanes="e18_0" intLanes="" shape="50.57,15.34 51.92,11.52 50.57,15.34"/>
     <junction id="j3" type="dead_end" x="-0.84" y="-68.85" incLanes="e8r_0" intLanes="" shape="-0.84,-68.85 -4.26,-69.61 -0.84,-68.85"/>
-    <junction id="j4" type="priority" x="-30.60" y="12.77" incLanes="e9r_0" intLanes=":j4_0_0" shape="-30.46,12.59 -33.24,10.47 -33.39,10.66 -30.65,12.84">
+    <junction id="j4" type="priority" x="-30.60" y="12.77" incLanes="e9r_0" intLanes=":j4_0_0" shape="-30.51,12.65 -33.29,10.52 -33.45,10.73 -30.70,12.90">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j5" type="priority" x="-44.11" y="-13.18" incLanes="e1_0 e10r_0" intLanes=":j5_0_0 :j5_1_0" shape="-44.74,-10.04 -43.05,-16.21 -43.36,-16.29 -45.01,-10.11">
@@ -280,7 +280,7 @@
     <junction id="j9" type="priority" x="-28.70" y="14.69" incLanes="e19_0" intLanes=":j9_0_0" shape="-25.62,14.14 -21.05,10.05 -23.57,12.35 -24.83,12.75 -26.15,13.12 -27.55,13.79 -29.08,15.10 -26.49,17.46 -25.57,16.19 -25.35,15.61 -25.28,15.08 -25.37,14.59">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="-4.24" y="4.48" incLanes="e14r_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="0.61,6.25 1.67,2.23 0.40,2.67 0.02,2.51 -0.17,2.10 -0.19,1.43 -0.03,0.51 -3.61,-1.73 -4.77,1.60 -5.57,2.98 -6.51,4.18 -7.60,5.19 -8.83,6.01 -5.81,8.76 -3.67,7.33 -2.81,7.00 -1.90,6.78 -0.79,6.57">
+    <junction id="ring0" type="priority" x="-4.24" y="4.48" incLanes="e14r_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="0.61,6.25 1.83,2.66 0.53,2.57 0.14,2.29 -0.08,1.85 -0.14,1.26 -0.03,0.51 -3.61,-1.73 -4.77,1.60 -5.57,2.98 -6.51,4.18 -7.60,5.19 -8.83,6.01 -5.81,8.76 -3.67,7.33 -2.81,7.00 -1.90,6.78 -0.79,6.57">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -323,11 +323,11 @@
     <connection from="e18r" to="e2r" fromLane="0" toLane="0" shape="33.49,11.65 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.05,5.59" via=":j15_0_0" dir="s" state="M"/>
     <connection from="e19" to="e26" fromLane="0" toLane="0" via=":j9_0_0" dir="s" state="M"/>
     <connection from="e1r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.05,0.02 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84" via=":j15_1_0" dir="s" state="M"/>
+    <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.05,0.02 13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84" via=":j15_1_0" dir="s" state="M"/>
     <connection from="e24r" to="e27r" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
     <connection from="e25" to="e8r" fromLane="0" toLane="0" shape="-11.42,-34.95 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21" via=":j14_1_0" dir="s" state="M"/>
     <connection from="e26" to="e21" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
-    <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="t" state="M"/>
+    <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="s" state="M"/>
     <connection from="e28" to="e11" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
     <connection from="e2r" to="e14r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
     <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
@@ -348,7 +348,7 @@
 
     <connection from=":j0_0" to="e14r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j10_0" to="e21" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j11_0" to="e12r" fromLane="0" toLane="0" dir="t" state="M"/>
+    <connection from=":j11_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j12_0" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j13_0" to="e11" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j14_0" to="e17r" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -23,7 +23,16 @@ one whose start lane is nearest the vehicle. A generated goal is matched to scen
 goal i (``Goal.scenario_goal``) when goal i lies within ``goal_threshold +
 MATCH_SLACK`` of the goal point, or on the goal's exit lane (last lane for a dead end)
 within ``MATCH_ALONG`` of the goal point and within half a lane width (+0.5 m) of its
-centreline; the nearest such scenario goal wins.
+centreline; the nearest such scenario goal wins (:mod:`recognizer.goal_match`).
+
+The goal point is the end of the goal lane's midline, as in the reference generator: where
+the exit road starts (the end of the junction lane) or where a dead-end lane ends. The
+reference maps end a roundabout's junction several metres out on each arm, where the
+scenario goals lie; our rebuilt rings end it at the ring. So when a matched scenario goal
+lies farther than ``goal_threshold`` from the lane end but on the exit road, the goal point
+is the point of the exit road nearest the scenario goal and ``lane_path`` runs up to it
+(:func:`recognizer.goal_match.place_on_scenario_goal`); without a scenario the lane end is
+kept. ``Goal.x, Goal.y`` is what the features use and what ``ogrit-sim goals --json`` prints.
 
 The search from a lane depends only on the lane (the map is static), so it is cached
 per lane; per vehicle only the projection on the start lanes is computed.
@@ -32,7 +41,7 @@ per lane; per vehicle only the projection on the start lanes is computed.
 >>> sc = load_scenario("heckstrasse")
 >>> goals = generate_goals(RoadMap.from_scenario(sc), 86.2, -56.4, 2.5, scenario=sc)
 >>> sorted((g.scenario_goal, g.type) for g in goals)
-[(0, 'straight-on'), (1, 'u-turn'), (2, 'exit-right')]
+[(0, 'straight-on'), (2, 'exit-right')]
 """
 
 from __future__ import annotations
@@ -43,11 +52,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from recognizer.goal_match import MATCH_ALONG, MATCH_SLACK, match_scenario_goal, place_on_scenario_goal
 from recognizer.map import Connection, MapError, RoadMap, angle_diff
 
 MERGE_RADIUS = 3.5  # [m]
-MATCH_SLACK = 2.0  # [m] added to the scenario's goal_threshold when matching scenario goals
-MATCH_ALONG = 15.0  # [m] how far past the goal point a scenario goal may lie on the exit lane
 STRAIGHT = math.pi / 8  # [rad]
 UTURN = 7 * math.pi / 8  # [rad]
 DEFAULT_MAX_DEPTH = 40  # lanes (rdb rings are made of many short edges)
@@ -317,43 +325,23 @@ def _same_goal(a: _Found, b: _Found) -> bool:
 
 
 def _to_goal(road_map: RoadMap, f: _Found, s: float, scenario) -> Goal:
+    match, f = _cached_match(road_map, f, scenario)
     length = f.lengths + f.goal_s - s if len(f.lane_path) > 1 else max(f.goal_s - s, 0.0)
-    return Goal(f.point[0], f.point[1], f.type, f.lane_path, _cached_match(road_map, f, scenario),
+    return Goal(f.point[0], f.point[1], f.type, f.lane_path, match,
                 float(length), f.junction_lanes, f.exit_lane, f.heading_change, f.exit_number)
 
 
-def _cached_match(road_map: RoadMap, f: _Found, scenario) -> int | None:
+def _cached_match(road_map: RoadMap, f: _Found, scenario) -> tuple[int | None, _Found]:
+    """(matched scenario goal, the search result with its goal point placed for that scenario goal)."""
     if scenario is None:
-        return None
+        return None, f
     cache = road_map.memo("goal_match")
     key = (id(f), scenario.name, scenario.source, scenario.goals, scenario.goal_threshold)
     hit = cache.get(key)
     if hit is None or hit[0] is not f:
-        hit = cache[key] = (f, match_scenario_goal(road_map, f, scenario))
-    return hit[1]
-
-
-def match_scenario_goal(road_map: RoadMap, goal, scenario) -> int | None:
-    """Index of the scenario goal matched by ``goal`` (a :class:`Goal` or a search result), or None.
-
-    Scenario goal i matches when it lies within ``scenario.goal_threshold + MATCH_SLACK``
-    [m] of the goal point, or on the goal's exit lane (its last lane for a dead end) at
-    most ``MATCH_ALONG`` [m] past the goal point and within half a lane width + 0.5 m of
-    the centreline. The nearest matching scenario goal wins.
-    """
-    px, py = goal.point
-    pts = scenario.goal_points
-    dist = np.hypot(pts[:, 0] - px, pts[:, 1] - py)
-    ok = dist <= scenario.goal_threshold + MATCH_SLACK
-    lane_id = goal.exit_lane if goal.exit_lane is not None else goal.lane_path[-1]
-    lane = road_map.lane(lane_id)
-    s, lat, _ = road_map.project_many(lane_id, pts)
-    goal_s = 0.0 if goal.exit_lane is not None else lane.length
-    along = s - goal_s if goal.exit_lane is not None else goal_s - s
-    ok |= (np.abs(lat) <= lane.width / 2 + 0.5) & (along >= -0.5) & (along <= MATCH_ALONG)
-    if not ok.any():
-        return None
-    return int(np.flatnonzero(ok)[np.argmin(dist[ok])])
+        i = match_scenario_goal(road_map, f, scenario)
+        hit = cache[key] = (f, i, f if i is None else place_on_scenario_goal(road_map, f, scenario, i))
+    return hit[1], hit[2]
 
 
 def roundabout_exit_number(road_map: RoadMap, first_x: float, first_y: float, first_heading: float,
@@ -379,5 +367,6 @@ def roundabout_exit_number(road_map: RoadMap, first_x: float, first_y: float, fi
     return 0
 
 
-__all__ = ["Goal", "generate_goals", "roundabout_exit_number", "match_scenario_goal", "search_lane",
+__all__ = ["Goal", "generate_goals", "roundabout_exit_number", "match_scenario_goal", "place_on_scenario_goal",
+           "search_lane",
            "goal_type", "direction", "is_entry", "start_lanes", "MERGE_RADIUS", "MATCH_SLACK", "MATCH_ALONG"]

@@ -415,8 +415,7 @@ def test_angle_in_lane_of_a_car_straddling_a_kink_of_a_coarse_junction_lane(heck
     ("e0_0", "enter-right", -0.983),   # the arms e0 -> e1r: -2.8 -> 2.5 rad
     ("e0_0", "enter-left", 2.157),     # e0 -> e2r
     ("e2_0", "exit-right", -2.157),    # e2 -> e0r: the reference map's geometry gives -2.157 too
-    ("e2_0", "u-turn", math.pi),       # a left u-turn, two internal lanes
-    ("e1_1", "exit-left", 0.983),      # two internal lanes (:j3_6_0 + :j3_8_0)
+    ("e1_1", "exit-left", 0.983),      # two internal lanes (:j3_5_0 + :j3_6_0)
 ])
 def test_junction_heading_change_is_the_turn_between_the_roads(heck, lane, gtype, turn):
     sc, m = heck
@@ -477,8 +476,8 @@ def test_oncoming_missing_measures_the_united_pieces_from_any_crossing_point(hec
 
 
 def test_a_lane_passing_the_other_way_is_not_oncoming(heck):
-    """Enter-right from the east arm (:j3_0_0) and exit-left into the east arm (:j3_8_0) overlap
-    where they leave / reach the arm, running in opposite directions: a car on :j3_8_0 passes the
+    """Enter-right from the east arm (:j3_0_0) and exit-left into the east arm (:j3_6_0) overlap
+    where they leave / reach the arm, running in opposite directions: a car on :j3_6_0 passes the
     target, it does not cross its path (the reference map: enter-right crosses only the straight
     road from the south-east). The straight-on traffic from the south-east still counts."""
     sc, m = heck
@@ -487,9 +486,9 @@ def test_a_lane_passing_the_other_way_is_not_oncoming(heck):
     right = goal_by_type(goals, "enter-right")
     fx = FeatureExtractor(m, sc)
     assert [c.via for c in fx.geometry.crossings(goals[right].lane_path)] == [(":j3_3_0",)]
-    ox, oy = m.point_at(":j3_8_0", 10.0)
+    ox, oy = m.point_at(":j3_6_0", 10.0)
     sx, sy = m.point_at(":j3_3_0", 20.0)
-    rows = [("T", tx, ty, th, 8.0, ""), ("O", ox, oy, m.heading_at(":j3_8_0", 10.0), 6.0, ":j3_8_0"),
+    rows = [("T", tx, ty, th, 8.0, ""), ("O", ox, oy, m.heading_at(":j3_6_0", 10.0), 6.0, ":j3_6_0"),
             ("S", sx, sy, m.heading_at(":j3_3_0", 20.0), 9.0, ":j3_3_0")]
     hist = History()
     for k in range(2):

@@ -13,7 +13,8 @@ from recognizer.baselines.igp2.planner import Planner
 from recognizer.goals import Goal, generate_goals
 from recognizer.map import RoadMap
 
-# e2_0: the south-east arm towards junction j3 (50 m, 13.89 m/s); goals u-turn, exit-right, straight-on.
+# e2_0: the south-east arm towards junction j3 (50 m, 13.89 m/s); goals exit-right, straight-on (no u-turn:
+# the real junction offers none from that approach).
 # e1_0 / e1_1: a two-lane arm; only the left lane e1_1 leads to the exit-left goal.
 
 
@@ -69,7 +70,8 @@ def test_straight_goal_wins_for_constant_speed_through_the_give_way_zone(heck, d
     assert not res.reasons and not res.uniform_fallback
     assert abs(sum(res.probability) - 1) < 1e-12
     straight = prob(res, "straight-on")
-    assert straight > prob(res, "exit-right") and straight > prob(res, "u-turn")
+    assert {g.type for g in res.goals} == {"straight-on", "exit-right"}
+    assert straight > prob(res, "exit-right")
     assert res.log_likelihood[[g.type for g in res.goals].index("straight-on")] == pytest.approx(0.0, abs=1e-6)
 
 
@@ -166,11 +168,13 @@ def test_no_reachable_goal_is_uniform_not_nan(heck):
 
 def test_some_goals_unreachable_get_zero(heck):
     tr = track(heck, "e2_0", 5, 30, 10.0)
-    goals = goals_at(heck, tr) + behind(heck, (0.5,))
+    ahead = goals_at(heck, tr)
+    goals = ahead + behind(heck, (0.5,))
     res = InversePlanner(heck, dataset="round").infer(tr, goals)
+    k = len(ahead)
     assert not res.uniform_fallback
-    assert set(res.reasons) == {3}
-    assert res.probability[3] == 0 and res.probability[:3].sum() == pytest.approx(1.0)
+    assert set(res.reasons) == {k}
+    assert res.probability[k] == 0 and res.probability[:k].sum() == pytest.approx(1.0)
 
 
 def test_goal_reached_at_the_first_state_is_rejected(heck):
