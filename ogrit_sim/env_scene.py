@@ -1,0 +1,146 @@
+"""The ego's junction and what a policy knows about it: :class:`JunctionGeometry` and :class:`Scene`.
+
+The *junction* of an episode is the first junction on the ego's route. Two junction
+connections **conflict** when their paths through the junction cross or merge: they
+come from different roads and their internal-lane centrelines come closer than
+``CONFLICT_CLEARANCE`` [m] (two car widths side by side), or they end on the same road.
+Connections from the same road never conflict (vehicles behind one another are the
+car-following model's business). Conflicts are computed once per pair and cached.
+
+A :class:`Scene` is the ego's view at one decision: the ego's junction connection, its
+distance to the stop line, and the targets (the vehicles it sees, or with
+``privileged=True`` every moving vehicle with its true next connection from its SUMO
+route). Policies (:mod:`ogrit_sim.policies`) decide from a Scene only.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from recognizer.goals import Goal
+from recognizer.map import Connection, RoadMap
+
+CONFLICT_CLEARANCE = 2.0  # [m] centrelines closer than this: the two paths conflict
+
+
+class JunctionGeometry:
+    """Junction connections of a road map and which pairs conflict (cached)."""
+
+    def __init__(self, road_map: RoadMap) -> None:
+        self.map = road_map
+        self._pairs: dict[tuple[tuple[str, ...], tuple[str, ...]], bool] = {}
+        self._lines: dict[tuple[str, ...], object] = {}
+
+    def connection_to(self, lane: str, next_edge: str | None) -> Connection | None:
+        """The connection from normal ``lane`` (or, after a lane change, another lane of its
+        road) into ``next_edge``; for an internal lane, the connection it belongs to."""
+        ln = self.map.lane(lane)
+        if ln.is_internal:
+            return self.map.connection_of(lane)
+        if next_edge is None:
+            return None
+        for lid in [lane] + [x for x in self.map.edge_lanes(ln.edge) if x != lane]:
+            for c in self.map.connections(lid):
+                if self.map.lane(c.to_lane).edge == next_edge:
+                    return c
+        return None
+
+    def _line(self, via: tuple[str, ...]):
+        hit = self._lines.get(via)
+        if hit is None:
+            import shapely
+
+            pts = np.vstack([self.map.lane(v).shape for v in via])
+            hit = self._lines[via] = shapely.LineString(pts)
+        return hit
+
+    def conflicts(self, a: tuple[str, ...], b: tuple[str, ...]) -> bool:
+        """True when the junction paths ``a`` and ``b`` (internal lanes, in order) cross or merge."""
+        if not a or not b:
+            return False
+        key = (a, b) if a <= b else (b, a)
+        hit = self._pairs.get(key)
+        if hit is None:
+            ca, cb = self.map.connection_of(a[0]), self.map.connection_of(b[0])
+            if ca is None or cb is None or ca.junction != cb.junction:
+                hit = False
+            elif self.map.lane(ca.from_lane).edge == self.map.lane(cb.from_lane).edge:
+                hit = False
+            elif self.map.lane(ca.to_lane).edge == self.map.lane(cb.to_lane).edge:
+                hit = True
+            else:
+                hit = bool(self._line(a).distance(self._line(b)) < CONFLICT_CLEARANCE)
+            self._pairs[key] = hit
+        return hit
+
+
+@dataclass
+class Target:
+    """A vehicle in a :class:`Scene`.
+
+    ``time_to_junction`` [s]: 0 inside the ego's junction, distance to its stop line over
+    its speed when approaching it, ``inf`` otherwise (past it, elsewhere, or standing).
+    ``goals``: the recognizer's posterior [(Goal, p)] (None without a model);
+    ``true_via``: privileged scenes only, the internal lanes of its true next connection.
+    """
+
+    id: str
+    x: float
+    y: float
+    heading: float
+    speed: float
+    lane: str
+    visible: bool
+    time_to_junction: float
+    goals: list[tuple[Goal, float]] | None = None
+    true_via: tuple[str, ...] | None = None
+
+
+@dataclass
+class Scene:
+    """What the ego knows at one decision (see the module docstring).
+
+    ``ego_via``: internal lanes of the ego's connection through the junction (() when none is
+    ahead); ``stop_distance`` [m]: from the ego's front to the end of its approach lane
+    (0 inside the junction, ``inf`` once past it); ``speed_limit`` [m/s] of the ego's lane;
+    ``junction_speed`` [m/s] the lowest speed limit on its junction path.
+    """
+
+    time: float
+    ego_speed: float
+    ego_via: tuple[str, ...]
+    stop_distance: float
+    cleared: bool
+    speed_limit: float
+    junction_speed: float
+    targets: list[Target] = field(default_factory=list)
+    geometry: JunctionGeometry | None = None
+    road_map: RoadMap | None = None
+    scenario: object = None
+
+
+def distance_to_junction(road_map: RoadMap, lane: str, x: float, y: float, half_length: float,
+                         junction: str) -> float:
+    """Distance [m] from a vehicle's front to the end of its lane if the lane leads into
+    ``junction``; 0 on an internal lane of it; ``inf`` otherwise."""
+    if not lane or lane not in road_map:
+        return math.inf
+    ln = road_map.lane(lane)
+    if ln.is_internal:
+        return 0.0 if ln.junction == junction else math.inf
+    if ln.to_junction != junction:
+        return math.inf
+    s = road_map.project(lane, (x, y))[0]
+    return max(0.0, ln.length - s - half_length)
+
+
+def time_to(distance: float, speed: float) -> float:
+    """[s] to cover ``distance`` [m] at ``speed`` [m/s] (0 when inside, inf when standing)."""
+    if distance == 0.0:
+        return 0.0
+    if not math.isfinite(distance) or speed < 0.5:
+        return math.inf
+    return distance / speed
