@@ -19,6 +19,7 @@ COMMAND_MODULES = (
     "ogrit_sim.commands.simcmd",      # simulate, replay
     "ogrit_sim.commands.modelcmd",    # train, explain, draw-tree, verify
     "ogrit_sim.commands.experiment",  # experiment, demo
+    "ogrit_sim.commands.episode",     # render-episode
 )
 
 
