@@ -1,7 +1,14 @@
+import math
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 pytestmark = pytest.mark.sumo
+
+ROOT = Path(__file__).resolve().parents[2]
 
 
 def _rollout(env, seed, n=15):
@@ -45,7 +52,7 @@ def test_hidden_vehicles_are_not_observed():
             if term or trunc:
                 break
             f = env._frame
-            n_visible_moving = int(np.sum(~env._occlusion.hidden & (f.cls[env._others] != "parked")))
+            n_visible_moving = int(np.sum(~env._occlusion.hidden & (f.ids != EGO_ID) & (f.cls != "parked")))
             assert int(obs[1:, 0].sum()) == min(n_visible_moving, 40)
             assert EGO_ID not in info["hidden_ids"]
             seen_hidden |= bool(info["hidden_ids"])
@@ -54,11 +61,113 @@ def test_hidden_vehicles_are_not_observed():
         env.close()
 
 
-def test_bad_arguments():
+def test_occlusion_levels_hide_less():
+    """With no occluders nothing within 100 m is hidden; buildings alone hide no more than buildings + vehicles."""
     from ogrit_sim.env import GoalRecognitionEnv
+
+    hidden = {}
+    for level in ("none", "buildings", "full"):
+        env = GoalRecognitionEnv("bendplatz", warmup=30.0, max_episode_seconds=4.0, occlusion=level)
+        try:
+            env.reset(seed=2)
+            hidden[level] = set(env.step(np.zeros(1, np.float32))[4]["hidden_ids"])
+        finally:
+            env.close()
+    assert hidden["none"] == set()
+    assert hidden["buildings"] <= hidden["full"]
+    assert hidden["full"], "seed 2: some vehicle is hidden with full occlusion"
+
+
+def test_bad_arguments_and_actions():
+    from ogrit_sim.env import ActionError, GoalRecognitionEnv
 
     with pytest.raises(ValueError, match="render_mode"):
         GoalRecognitionEnv("heckstrasse", render_mode="human")
-    env = GoalRecognitionEnv("heckstrasse")
+    with pytest.raises(ValueError, match="occlusion"):
+        GoalRecognitionEnv("heckstrasse", occlusion="some")
+    env = GoalRecognitionEnv("heckstrasse", warmup=5.0, max_episode_seconds=4.0)
     with pytest.raises(RuntimeError, match="reset"):
         env.step(np.zeros(1, np.float32))
+    try:
+        env.reset(seed=1)
+        for bad, msg in ((np.array([np.nan], np.float32), "finite"), (np.array([np.inf]), "finite"),
+                         (np.zeros(2, np.float32), "shape"), (np.zeros((1, 1)), "shape"), (0.5, "shape")):
+            with pytest.raises(ActionError, match=msg):
+                env.step(bad)
+        assert issubclass(ActionError, ValueError)
+        env.step(np.array([100.0]))  # finite values outside the box are clipped, not rejected
+    finally:
+        env.close()
+
+
+def test_render_rgb_array_shape_and_fps():
+    from ogrit_sim.env import GoalRecognitionEnv
+    from ogrit_sim.env_render import DPI, FIGSIZE
+
+    env = GoalRecognitionEnv("bendplatz", warmup=10.0, max_episode_seconds=4.0, render_mode="rgb_array",
+                             decision_period=0.4)
+    try:
+        assert env.metadata["render_fps"] == pytest.approx(2.5)
+        assert env.render() is None  # nothing before reset
+        env.reset(seed=0)
+        img = env.render()
+        assert img.shape == (int(FIGSIZE[1] * DPI), int(FIGSIZE[0] * DPI), 3) and img.dtype == np.uint8
+        assert len(np.unique(img.reshape(-1, 3), axis=0)) > 10  # a picture, not a blank canvas
+    finally:
+        env.close()
+
+
+def test_registration_function_and_entry_point():
+    import gymnasium as gym
+
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    from ogrit_sim import env as env_mod
+
+    eps = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]["entry-points"]["gymnasium.envs"]
+    module, _, attr = next(iter(eps.values())).partition(":")
+    assert (module, attr) == ("ogrit_sim.env", "register")
+    env_mod.register()
+    env_mod.register()  # safe twice
+    spec = gym.spec(env_mod.ENV_ID)
+    assert spec.max_episode_steps == math.ceil(env_mod.DEFAULT_EPISODE_SECONDS / env_mod.DEFAULT_DECISION_PERIOD)
+
+
+def test_make_in_a_fresh_process_without_importing():
+    """gymnasium >= 1 no longer reads entry points: ``module:id`` imports the module for it."""
+    import gymnasium as gym
+
+    env_id = "ogrit_sim/GoalRecognition-v0"
+    if int(gym.__version__.split(".")[0]) >= 1:
+        env_id = "ogrit_sim.env:" + env_id
+    code = ("import sys, gymnasium as gym\n"
+            f"env = gym.make({env_id!r}, scenario='heckstrasse', warmup=5.0, max_episode_seconds=2.0)\n"
+            "obs, info = env.reset(seed=0)\n"
+            "print(type(env.unwrapped).__name__, obs.shape, env.spec.max_episode_steps)\n"
+            "env.close()\n")
+    res = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, timeout=120,
+                         env={**__import__("os").environ, "PYTHONPATH": str(ROOT)})
+    assert res.returncode == 0, res.stderr[-2000:]
+    assert res.stdout.split()[:3] == ["GoalRecognitionEnv", "(11,", "6)"]
+
+
+def test_async_vector_env_with_two():
+    import functools
+
+    import gymnasium as gym
+
+    from ogrit_sim.env import GoalRecognitionEnv
+
+    make = functools.partial(GoalRecognitionEnv, "heckstrasse", warmup=5.0, max_episode_seconds=3.0)
+    venv = gym.vector.AsyncVectorEnv([make, make], context="spawn")
+    try:
+        obs, info = venv.reset(seed=[3, 3])
+        assert obs.shape == (2, 11, 6)
+        np.testing.assert_array_equal(obs[0], obs[1])  # same seed, same start, in two processes
+        obs, rew, term, trunc, info = venv.step(np.array([[1.0], [-1.0]], np.float32))
+        assert obs.shape == (2, 11, 6) and rew.shape == (2,)
+        assert obs[0, 0, 5] > obs[1, 0, 5]  # the accelerating ego is faster
+    finally:
+        venv.close()
