@@ -9,7 +9,8 @@ ends when the ego has cleared its junction, collided, or after
 ``MAX_EPISODE_SECONDS``.
 
 Per episode: **time to clear** [s] from the ego's entry until it leaves the junction
-(an episode that never clears counts with its full length, i.e. censored);
+(averaged over the episodes without a collision; one that never clears counts with its
+full length, i.e. censored; ``cleared`` counts the episodes that cleared);
 **collision** (the ego's box overlapped another's); **near miss** (no collision, and
 the time to collision of :mod:`ogrit_sim.env_safety` fell under ``NEAR_MISS_TTC`` while
 the ego moved faster than 1 m/s); **hard brake** (the ego decelerated harder than
@@ -136,7 +137,7 @@ def _run_group(task: tuple) -> int:
     if not todo:
         return 0
     env = GoalRecognitionEnv(scenario, occlusion=level, ego_route="minor", warmup=WARMUP,
-                             max_episode_seconds=MAX_EPISODE_SECONDS, model=model)
+                             max_episode_seconds=MAX_EPISODE_SECONDS, model=model, recognize="junction")
     try:
         for s in todo:
             rec = run_episode(env, policy, s)
@@ -167,7 +168,7 @@ def _rate(flags: np.ndarray) -> tuple[float, float]:
 
 def summarize(records: Sequence[dict]) -> dict[str, Any]:
     """The metrics of one policy over ``records`` (episodes)."""
-    t = np.array([r["time_to_clear_s"] for r in records], float)
+    t = np.array([r["time_to_clear_s"] for r in records if not r["collision"]], float)
     col, near, hard = (np.array([bool(r[k]) for r in records]) for k in ("collision", "near_miss", "hard_brake"))
     out: dict[str, Any] = {"episodes": len(records), "collisions": int(col.sum()), "near_misses": int(near.sum()),
                            "hard_brakes": int(hard.sum()), "time_to_clear_s": float(t.mean()) if len(t) else None,

@@ -10,8 +10,9 @@ visible vehicles in ``info["goals"]``.
 
 **Action space** ``Box(-8, 2, (1,), float32)``: the ego's acceleration [m/s^2], held for
 ``decision_period`` seconds. SUMO keeps the ego at a safe distance behind its leader but
-the ego **ignores right of way** at junctions (speed mode 7): whether it yields is the
-agent's decision, and it can collide with crossing traffic. A NaN, infinite or
+the ego **ignores right of way** at junctions, also towards vehicles already inside
+(speed mode 39): whether it yields is the agent's decision, and it can collide with
+crossing traffic (the other drivers still react to it as SUMO drivers do). A NaN, infinite or
 wrongly shaped action raises :class:`ActionError` (a ``ValueError``); finite values
 outside the box are clipped.
 
@@ -51,7 +52,9 @@ collides; truncated after ``max_episode_seconds`` of ego driving (and by the reg
 (optional recognizer model), ``render_mode`` (``None`` or ``"rgb_array"``),
 ``step_length`` [s] of SUMO, ``occlusion`` (``"full"``: buildings and vehicles occlude,
 ``"buildings"``: buildings only, ``"none"``: only the 100 m range limits the view),
-``ego_route`` (``"any"`` or ``"minor"``). ``metadata["render_fps"]`` = 1 / ``decision_period``.
+``ego_route`` (``"any"`` or ``"minor"``), ``recognize`` (``"visible"``: posteriors of every
+visible target; ``"junction"``: only of those approaching or inside the ego's junction
+until the ego has cleared it, faster). ``metadata["render_fps"]`` = 1 / ``decision_period``.
 
 libsumo runs one simulation per process: one environment per process (use
 gymnasium's ``AsyncVectorEnv`` for several).
@@ -89,7 +92,7 @@ from recognizer.occlusion import OcclusionDetector
 from recognizer.scenario import Scenario, load_scenario
 
 from ogrit_sim.env_safety import collides, frame_rows, time_to_collision
-from ogrit_sim.env_scene import JunctionGeometry, Scene, Target, distance_to_junction, time_to
+from ogrit_sim.env_scene import JunctionGeometry, Scene, build_scene
 
 ENV_ID = "ogrit_sim/GoalRecognition-v0"
 EGO_ID = "ego"
@@ -98,9 +101,10 @@ N_FEATURES = 6
 OBS_RANGE = 100.0  # [m] the sensor range of the occlusion model: nothing farther is visible
 MAX_SPEED = 70.0  # [m/s]
 ACTION_LOW, ACTION_HIGH = -8.0, 2.0  # [m/s^2]
-EGO_SPEED_MODE = 7  # SUMO: safe speed, max accel and decel on; right of way and red lights off
+EGO_SPEED_MODE = 39  # SUMO: safe speed, max accel and decel on; right of way (also of foes already in the junction) and red lights off
 OCCLUSION_LEVELS = ("none", "buildings", "full")
 EGO_ROUTES = ("any", "minor")
+RECOGNIZE = ("visible", "junction")
 EGO_COMFORT_DECEL = 3.0  # [m/s^2] the ego enters at a speed from which it stops at its stop line braking this hard
 ENTRY_WAIT = 30.0  # [s] the ego must get onto the network within this time
 DEFAULT_DECISION_PERIOD = 0.2  # [s]
@@ -133,13 +137,15 @@ class GoalRecognitionEnv(gym.Env):
                  decision_period: float = DEFAULT_DECISION_PERIOD, warmup: float = 20.0,
                  max_episode_seconds: float = DEFAULT_EPISODE_SECONDS, rate: float | None = None, model=None,
                  render_mode: str | None = None, step_length: float = 0.04, occlusion: str = "full",
-                 ego_route: str = "any") -> None:
+                 ego_route: str = "any", recognize: str = "visible") -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"unknown render_mode {render_mode!r} (None or 'rgb_array')")
         if occlusion not in OCCLUSION_LEVELS:
             raise ValueError(f"unknown occlusion level {occlusion!r} ({', '.join(OCCLUSION_LEVELS)})")
         if ego_route not in EGO_ROUTES:
             raise ValueError(f"unknown ego_route {ego_route!r} ({', '.join(EGO_ROUTES)})")
+        if recognize not in RECOGNIZE:
+            raise ValueError(f"unknown recognize {recognize!r} ({', '.join(RECOGNIZE)})")
         if decision_period < step_length or max_vehicles < 1 or warmup < 0 or max_episode_seconds <= 0:
             raise ValueError("need decision_period >= step_length, max_vehicles >= 1, warmup >= 0, "
                              "max_episode_seconds > 0")
@@ -153,6 +159,7 @@ class GoalRecognitionEnv(gym.Env):
         self.metadata = {**type(self).metadata, "render_fps": 1.0 / self.decision_period}
         self.warmup, self.max_episode_seconds, self.rate = float(warmup), float(max_episode_seconds), rate
         self.model, self.render_mode, self.occlusion, self.ego_route = model, render_mode, occlusion, ego_route
+        self.recognize = recognize
         self.action_space = spaces.Box(ACTION_LOW, ACTION_HIGH, (1,), dtype=np.float32)
         lo = np.tile(np.array([0.0, -OBS_RANGE, -OBS_RANGE, -1.0, -1.0, 0.0], np.float32), (self.max_vehicles + 1, 1))
         hi = np.tile(np.array([1.0, OBS_RANGE, OBS_RANGE, 1.0, 1.0, MAX_SPEED], np.float32), (self.max_vehicles + 1, 1))
@@ -317,7 +324,7 @@ class GoalRecognitionEnv(gym.Env):
                 self._recognizer = Recognizer(self.model, self.road_map, self.scenario, detector=self._detector)
             self._recognizer.observe(frame)
             self._occlusion = self._recognizer.occlusion(EGO_ID)
-            self._posteriors = self._recognizer.infer(EGO_ID)
+            self._posteriors = self._recognizer.infer(EGO_ID, self._recognition_targets(frame))
         else:
             self._occlusion = self._detector.for_frame(frame, EGO_ID)
         i = frame.index(EGO_ID)
@@ -325,6 +332,23 @@ class GoalRecognitionEnv(gym.Env):
         if self._cleared_at is None and lane in self.road_map and not self.road_map.lane(lane).is_internal \
                 and self.road_map.lane(lane).from_junction == self.junction:
             self._cleared_at = float(frame.time)
+
+    def _recognition_targets(self, frame) -> list[str] | None:
+        """None (every visible target) or, with ``recognize="junction"``, the visible targets
+        approaching or inside the ego's junction while the ego has not cleared it."""
+        if self.recognize == "visible":
+            return None
+        if self._cleared_at is not None:
+            return []
+        hidden, m = self._occlusion.hidden, self.road_map
+        out = []
+        for k in np.flatnonzero(~hidden & (frame.ids != EGO_ID)):
+            lane = frame.lane[k]
+            if frame.cls[k] in TARGET_CLASSES and lane in m:
+                ln = m.lane(lane)
+                if (ln.junction if ln.is_internal else ln.to_junction) == self.junction:
+                    out.append(str(frame.ids[k]))
+        return out
 
     def visible_rows(self) -> np.ndarray:
         """Frame rows of the moving vehicles the ego sees now (parked vehicles and the ego excluded)."""
@@ -361,42 +385,7 @@ class GoalRecognitionEnv(gym.Env):
     def scene(self, *, privileged: bool = False) -> Scene:
         """The ego's view for a policy: visible targets with posteriors, or with ``privileged``
         every moving vehicle, hidden ones included, with its true next connection (its SUMO route)."""
-        f, m, geo = self._frame, self.road_map, self.geometry
-        i = f.index(EGO_ID)
-        lane = str(f.lane[i])
-        edges = self.route.edges
-        on = m.lane(lane) if lane in m else None
-        cleared = self._cleared_at is not None
-        conn = None
-        if on is not None and not cleared:
-            nxt = edges[edges.index(on.edge) + 1] if on.edge in edges[:-1] else None
-            conn = geo.connection_to(lane, nxt)
-        via = conn.via if conn is not None else ()
-        stop = math.inf if cleared else distance_to_junction(m, lane, f.x[i], f.y[i], f.length[i] / 2, self.junction)
-        limit = on.speed if on is not None else self.scenario.demand.speed_limit
-        junction_speed = min([limit] + [m.lane(v).speed for v in via])
-        rows = (np.flatnonzero((f.ids != EGO_ID) & (f.cls != "parked") & (f.cls != "pedestrian"))
-                if privileged else self.visible_rows())
-        hidden = self._occlusion.hidden
-        targets = [self._target(k, privileged, not bool(hidden[k])) for k in rows if f.cls[k] in TARGET_CLASSES]
-        return Scene(time=float(f.time), ego_speed=float(f.speed[i]), ego_via=via, stop_distance=stop,
-                     cleared=cleared, speed_limit=float(limit),
-                     junction_speed=float(junction_speed), targets=targets, geometry=geo, road_map=m,
-                     scenario=self.scenario)
-
-    def _target(self, k: int, privileged: bool, visible: bool) -> Target:
-        f = self._frame
-        vid, lane = str(f.ids[k]), str(f.lane[k])
-        d = distance_to_junction(self.road_map, lane, f.x[k], f.y[k], f.length[k] / 2, self.junction)
-        t = Target(vid, float(f.x[k]), float(f.y[k]), float(f.heading[k]), float(f.speed[k]), lane, visible,
-                   time_to(d, float(f.speed[k])), goals=self._posteriors.get(vid) if visible else None)
-        if privileged and lane in self.road_map:
-            v = self._sim.traci.vehicle
-            route, idx = v.getRoute(vid), v.getRouteIndex(vid)
-            nxt = route[idx + 1] if 0 <= idx < len(route) - 1 else None
-            conn = self.geometry.connection_to(lane, nxt)
-            t.true_via = conn.via if conn is not None else ()
-        return t
+        return build_scene(self, privileged)
 
 
 def register() -> None:

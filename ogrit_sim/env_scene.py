@@ -143,4 +143,47 @@ def time_to(distance: float, speed: float) -> float:
         return 0.0
     if not math.isfinite(distance) or speed < 0.5:
         return math.inf
-    return distance / speed
+    return float(distance / speed)
+
+
+def build_scene(env, privileged: bool = False) -> Scene:
+    """The :class:`Scene` of a :class:`ogrit_sim.env.GoalRecognitionEnv` at its current frame."""
+    from recognizer.frame import TARGET_CLASSES
+
+    f, m, geo = env._frame, env.road_map, env.geometry
+    i = f.index("ego")
+    lane = str(f.lane[i])
+    edges = env.route.edges
+    on = m.lane(lane) if lane in m else None
+    cleared = env.cleared_after is not None
+    conn = None
+    if on is not None and not cleared:
+        nxt = edges[edges.index(on.edge) + 1] if on.edge in edges[:-1] else None
+        conn = geo.connection_to(lane, nxt)
+    via = conn.via if conn is not None else ()
+    stop = math.inf if cleared else distance_to_junction(m, lane, f.x[i], f.y[i], f.length[i] / 2, env.junction)
+    limit = on.speed if on is not None else env.scenario.demand.speed_limit
+    junction_speed = min([limit] + [m.lane(v).speed for v in via])
+    rows = (np.flatnonzero((f.ids != "ego") & (f.cls != "parked") & (f.cls != "pedestrian"))
+            if privileged else env.visible_rows())
+    hidden = env._occlusion.hidden
+    api = env._sim.traci.vehicle if privileged else None
+    targets = [_target(env, k, api, not bool(hidden[k])) for k in rows if f.cls[k] in TARGET_CLASSES]
+    return Scene(time=float(f.time), ego_speed=float(f.speed[i]), ego_via=via, stop_distance=float(stop),
+                 cleared=cleared, speed_limit=float(limit), junction_speed=float(junction_speed), targets=targets,
+                 geometry=geo, road_map=m, scenario=env.scenario)
+
+
+def _target(env, k: int, api, visible: bool) -> Target:
+    """Target of frame row ``k``; with the SUMO vehicle API ``api`` (privileged) also its true next connection."""
+    f, m = env._frame, env.road_map
+    vid, lane = str(f.ids[k]), str(f.lane[k])
+    d = distance_to_junction(m, lane, f.x[k], f.y[k], f.length[k] / 2, env.junction)
+    t = Target(vid, float(f.x[k]), float(f.y[k]), float(f.heading[k]), float(f.speed[k]), lane, visible,
+               time_to(d, float(f.speed[k])), goals=env._posteriors.get(vid) if visible else None)
+    if api is not None and lane in m:
+        route, idx = api.getRoute(vid), api.getRouteIndex(vid)
+        nxt = route[idx + 1] if 0 <= idx < len(route) - 1 else None
+        conn = env.geometry.connection_to(lane, nxt)
+        t.true_via = conn.via if conn is not None else ()
+    return t

@@ -8,7 +8,8 @@ import pytest
 PURE = ["recognizer.explain", "recognizer.synthetic", "recognizer.goals", "recognizer.history", "recognizer.map", "recognizer.model",
         "recognizer.occlusion", "recognizer.pipeline", "recognizer.plotting", "recognizer.propositions",
         "recognizer.tree", "recognizer.tree_arrays", "recognizer.tree_export", "recognizer.verify", "recognizer.atomic", "ogrit_sim.demand",
-        "recognizer.scenario", "ogrit_sim.recordings", "experiments", "experiments.metrics"]
+        "recognizer.scenario", "ogrit_sim.recordings", "experiments", "experiments.metrics",
+        "ogrit_sim.env_safety", "ogrit_sim.env_render", "ogrit_sim.policies"]
 WITH_SUMO = ["ogrit_sim.sim", "ogrit_sim.env", "ogrit_sim.replay"]
 
 
