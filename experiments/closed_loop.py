@@ -125,22 +125,38 @@ def episode_path(out: Path, scenario: str, level: str, policy: str, seed: int) -
     return Path(out) / "episodes" / scenario / level / slug / f"{seed}.json"
 
 
+def episode_key(model_path: str | None) -> dict[str, Any]:
+    """What an episode's result depends on besides scenario, level, policy and seed (stored with it)."""
+    import hashlib
+
+    digest = hashlib.sha256(Path(model_path).read_bytes()).hexdigest()[:16] if model_path else None
+    return {"format": 1, "warmup": WARMUP, "max_episode_seconds": MAX_EPISODE_SECONDS, "model_sha256": digest}
+
+
+def _is_done(path: Path, key: dict[str, Any]) -> bool:
+    try:
+        return json.loads(path.read_text()).get("key") == key
+    except (OSError, ValueError):  # missing or torn: run it again
+        return False
+
+
 def _run_group(task: tuple) -> int:
-    """Run the missing episodes of one (scenario, level, policy); returns how many ran."""
+    """Run the missing (or stale) episodes of one (scenario, level, policy); returns how many ran."""
     from ogrit_sim.env import GoalRecognitionEnv
     from ogrit_sim.policies import parse_policy
 
     out, scenario, level, spec, seeds, model_path = task
     policy = parse_policy(spec)
-    model = load_model(model_path) if model_path else None
-    todo = [s for s in seeds if not episode_path(out, scenario, level, spec, s).is_file()]
+    key = episode_key(model_path)
+    todo = [s for s in seeds if not _is_done(episode_path(out, scenario, level, spec, s), key)]
     if not todo:
         return 0
+    model = load_model(model_path) if model_path else None
     env = GoalRecognitionEnv(scenario, occlusion=level, ego_route="minor", warmup=WARMUP,
                              max_episode_seconds=MAX_EPISODE_SECONDS, model=model, recognize="junction")
     try:
         for s in todo:
-            rec = run_episode(env, policy, s)
+            rec = {**run_episode(env, policy, s), "key": key}
             path = episode_path(out, scenario, level, spec, s)
             path.parent.mkdir(parents=True, exist_ok=True)
             write_json(path, rec)
@@ -286,3 +302,12 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
                   f"near misses={m['near_misses']:3d} hard brakes={m['hard_brakes']:3d} "
                   f"time to clear={m['time_to_clear_s']:.2f} +- {m['time_to_clear_sem'] or 0:.2f} s")
     return doc
+
+
+if __name__ == "__main__":  # python -m experiments.closed_loop --out DIR (until the experiments registry has it)
+    _parser = argparse.ArgumentParser(prog="python -m experiments.closed_loop", description=__doc__.splitlines()[0])
+    add_arguments(_parser)
+    try:
+        run(_parser.parse_args())
+    except ClosedLoopError as _e:
+        _parser.exit(2, f"closed-loop: error: {_e}\n")

@@ -11,7 +11,7 @@ visible vehicles in ``info["goals"]``.
 **Action space** ``Box(-8, 2, (1,), float32)``: the ego's acceleration [m/s^2], held for
 ``decision_period`` seconds. SUMO keeps the ego at a safe distance behind its leader but
 the ego **ignores right of way** at junctions, also towards vehicles already inside
-(speed mode 39): whether it yields is the agent's decision, and it can collide with
+(speed mode 35): whether it yields is the agent's decision, and it can collide with
 crossing traffic (the other drivers still react to it as SUMO drivers do). A NaN, infinite or
 wrongly shaped action raises :class:`ActionError` (a ``ValueError``); finite values
 outside the box are clipped.
@@ -101,7 +101,10 @@ N_FEATURES = 6
 OBS_RANGE = 100.0  # [m] the sensor range of the occlusion model: nothing farther is visible
 MAX_SPEED = 70.0  # [m/s]
 ACTION_LOW, ACTION_HIGH = -8.0, 2.0  # [m/s^2]
-EGO_SPEED_MODE = 39  # SUMO: safe speed, max accel and decel on; right of way (also of foes already in the junction) and red lights off
+# SUMO speed mode of the ego: bits 0 (safe speed behind the leader) + 1 (max acceleration) + 5 (disregard foes
+# already in the junction); off: bit 2 (the agent may brake harder than the vType's decel), 3 (right of way), 4 (red)
+EGO_SPEED_MODE = 35
+EGO_DECEL = 4.5  # [m/s^2] the ego's vType decel: SUMO's car following behind a leader plans with it
 OCCLUSION_LEVELS = ("none", "buildings", "full")
 EGO_ROUTES = ("any", "minor")
 RECOGNIZE = ("visible", "junction")
@@ -218,7 +221,7 @@ class GoalRecognitionEnv(gym.Env):
     def _add_ego(self) -> None:
         vt = self._sim.traci.vehicletype
         vt.copy("DEFAULT_VEHTYPE", EGO_TYPE)
-        vt.setDecel(EGO_TYPE, -ACTION_LOW)
+        vt.setDecel(EGO_TYPE, EGO_DECEL)
         vt.setEmergencyDecel(EGO_TYPE, 9.0)
         vt.setAccel(EGO_TYPE, ACTION_HIGH)
         vt.setColor(EGO_TYPE, (255, 140, 0, 255))

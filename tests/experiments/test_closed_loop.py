@@ -94,6 +94,13 @@ def test_closed_loop_small_run_is_deterministic_resumable_and_safe(tmp_path):
     doc3 = run_closed_loop(tmp_path / "a", **kw)
     assert gone.is_file() and kept.stat().st_mtime_ns == before
     assert doc3["scenarios"] == doc["scenarios"]
+    # an episode run with other settings is stale and runs again
+    rec = json.loads(kept.read_text())
+    rec["key"]["max_episode_seconds"] = 1.0
+    rec["decisions"] = -1
+    kept.write_text(json.dumps(rec))
+    run_closed_loop(tmp_path / "a", **kw)
+    assert json.loads(kept.read_text())["decisions"] > 0
 
 
 @pytest.mark.sumo
