@@ -43,8 +43,9 @@ the speed from which it can stop at the end of its entry lane braking at
 ``EGO_COMFORT_DECEL`` (capped at the speed limit).
 
 **Episode end**: terminated when the ego leaves the network at the end of its route or
-collides; truncated after ``max_episode_seconds`` of ego driving (and by the registered
-``max_episode_steps``, the same time in decisions).
+collides; truncated after ``max_episode_seconds`` of ego driving (and, made through
+``gymnasium.make``, by the registered ``max_episode_steps`` = 300: 60 s at the default
+decision period).
 
 **Arguments**: ``scenario`` (name or :class:`~recognizer.scenario.Scenario`),
 ``max_vehicles`` (rows of the observation), ``decision_period`` [s], ``warmup`` [s],

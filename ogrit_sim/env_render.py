@@ -16,7 +16,7 @@ FIGSIZE = (6.0, 6.0)  # [inch]
 DPI = 80  # picture: 480 x 480 pixels
 
 
-def _background(env):
+def background(env):
     """A figure with the map drawn once per environment (cached), and its axes limits."""
     import matplotlib
 
@@ -83,7 +83,7 @@ def render_rgb(env) -> np.ndarray:
     """The picture (H, W, 3) uint8 of the environment's current frame."""
     import matplotlib.pyplot as plt
 
-    fig, ax = _background(env)
+    fig, ax = background(env)
     try:
         draw_scene(env, ax)
         fig.canvas.draw()

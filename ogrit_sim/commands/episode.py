@@ -39,7 +39,7 @@ def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_pa
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     from ogrit_sim.env import GoalRecognitionEnv
-    from ogrit_sim.env_render import _background, draw_scene
+    from ogrit_sim.env_render import background, draw_scene
     from ogrit_sim.policies import parse_policy
     from recognizer.atomic import atomic_path
     from recognizer.model import load_model
@@ -52,7 +52,7 @@ def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_pa
     model = load_model(model_path) if model_path is not None else None
     env = GoalRecognitionEnv(scenario, occlusion=occlusion, ego_route="minor", max_episode_seconds=max_seconds,
                              model=model, warmup=30.0)
-    fig, ax = _background(env)
+    fig, ax = background(env)
     base = [a for a in ax.get_children()]
     try:
         obs, info = env.reset(seed=seed)
