@@ -31,16 +31,16 @@ row i   the i-th nearest *visible* vehicle: ``[1, dx, dy, cos dh, sin dh, speed]
 step, ``collision`` = -1 when the ego's box overlaps another vehicle's.
 
 **Info**: ``rewards``, ``time`` [s], ``route_goal``, ``hidden_ids``, ``crashed``, ``ttc``
-(time to collision [s], :mod:`ogrit_sim.env_safety`), ``ego_acceleration`` (the lowest
-over the decision period [m/s^2]), ``cleared`` (the ego is past its first junction),
+(time to collision [s], :mod:`ogrit_sim.env_safety`), ``ego_acceleration`` (its mean over
+the decision period [m/s^2]), ``cleared`` (the ego is past its first junction),
 ``goals`` (with a model: per visible target a list of ``{x, y, type, p}``).
 :meth:`GoalRecognitionEnv.scene` gives policies a structured view (:mod:`ogrit_sim.env_scene`).
 
 **Start state**: ``warmup`` seconds of traffic are simulated, then the ego is inserted
 on a route drawn from the scenario's demand routes by their shares (``ego_route="minor"``:
 only routes whose junction connection must yield), all seeded by ``reset(seed=...)``, at
-the speed from which it can stop at the end of its entry lane braking at
-``EGO_COMFORT_DECEL`` (capped at the speed limit).
+the speed from which it can stop at the end of its entry lane and behind the last vehicle
+on it braking at ``EGO_COMFORT_DECEL`` (capped at the speed limit).
 
 **Episode end**: terminated when the ego leaves the network at the end of its route or
 collides; truncated after ``max_episode_seconds`` of ego driving (and, made through
@@ -89,11 +89,10 @@ from gymnasium import spaces
 
 from recognizer.frame import TARGET_CLASSES
 from recognizer.map import MINOR_STATES, RoadMap
-from recognizer.occlusion import OcclusionDetector
 from recognizer.scenario import Scenario, load_scenario
 
 from ogrit_sim.env_safety import collides, frame_rows, time_to_collision
-from ogrit_sim.env_scene import JunctionGeometry, Scene, build_scene
+from ogrit_sim.env_scene import JunctionGeometry, LevelDetector, Scene, build_scene, entry_speed
 
 ENV_ID = "ogrit_sim/GoalRecognition-v0"
 EGO_ID = "ego"
@@ -106,6 +105,7 @@ ACTION_LOW, ACTION_HIGH = -8.0, 2.0  # [m/s^2]
 # already in the junction); off: bit 2 (the agent may brake harder than the vType's decel), 3 (right of way), 4 (red)
 EGO_SPEED_MODE = 35
 EGO_DECEL = 4.5  # [m/s^2] the ego's vType decel: SUMO's car following behind a leader plans with it
+EGO_TAU = 0.2  # [s] the ego's vType reaction time: SUMO's safe speeds only bound the policy's (which keeps 1.2 s)
 OCCLUSION_LEVELS = ("none", "buildings", "full")
 EGO_ROUTES = ("any", "minor")
 RECOGNIZE = ("visible", "junction")
@@ -117,19 +117,6 @@ DEFAULT_EPISODE_SECONDS = 60.0  # [s]
 
 class ActionError(ValueError):
     """An action that is not a finite array of the action space's shape."""
-
-
-class _LevelDetector(OcclusionDetector):
-    """The paper's occlusion model, with vehicle shadows switched off below level ``"full"``."""
-
-    def __init__(self, buildings, vehicles_occlude: bool) -> None:
-        super().__init__(buildings)
-        self.vehicles_occlude = vehicles_occlude
-
-    def occluded(self, ego_xy, obstacles_corners, *, skip=True, casts_shadow=None):
-        if not self.vehicles_occlude:
-            casts_shadow = np.zeros(len(obstacles_corners), bool)
-        return super().occluded(ego_xy, obstacles_corners, skip=skip, casts_shadow=casts_shadow)
 
 
 class GoalRecognitionEnv(gym.Env):
@@ -168,7 +155,7 @@ class GoalRecognitionEnv(gym.Env):
         lo = np.tile(np.array([0.0, -OBS_RANGE, -OBS_RANGE, -1.0, -1.0, 0.0], np.float32), (self.max_vehicles + 1, 1))
         hi = np.tile(np.array([1.0, OBS_RANGE, OBS_RANGE, 1.0, 1.0, MAX_SPEED], np.float32), (self.max_vehicles + 1, 1))
         self.observation_space = spaces.Box(lo, hi, dtype=np.float32)
-        self._detector = _LevelDetector(self.scenario.buildings if occlusion != "none" else (), occlusion == "full")
+        self._detector = LevelDetector(self.scenario.buildings if occlusion != "none" else (), occlusion == "full")
         self._routes = self._ego_routes()
         self._sim = self._frame = self._occlusion = self._recognizer = None
         self._posteriors: dict[str, list] = {}
@@ -226,8 +213,11 @@ class GoalRecognitionEnv(gym.Env):
         vt.setEmergencyDecel(EGO_TYPE, 9.0)
         vt.setAccel(EGO_TYPE, ACTION_HIGH)
         vt.setColor(EGO_TYPE, (255, 140, 0, 255))
-        lane = self.road_map.lane(self.road_map.edge_lanes(self.route.edges[0])[0])
-        v0 = min(lane.speed, math.sqrt(2 * EGO_COMFORT_DECEL * max(lane.length - 6.0, 0.0)))
+        vt.setSpeedFactor(EGO_TYPE, 1.0)  # the ego drives at the speed limits the policies read from the map
+        vt.setSpeedDeviation(EGO_TYPE, 0.0)
+        vt.setTau(EGO_TYPE, EGO_TAU)
+        v0 = entry_speed(self._sim.traci, self.road_map.lane(self.road_map.edge_lanes(self.route.edges[0])[0]),
+                         EGO_COMFORT_DECEL)
         self._sim.add_vehicle(EGO_ID, self.route.edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}")
 
     def step(self, action):
@@ -265,7 +255,7 @@ class GoalRecognitionEnv(gym.Env):
         """Drive ``repeat`` SUMO steps at acceleration ``a``; returns (frame, arrived, distance [m])."""
         i = self._frame.index(EGO_ID)
         v0, x0, y0 = float(self._frame.speed[i]), float(self._frame.x[i]), float(self._frame.y[i])
-        frame, arrived, lowest, crashed = self._frame, False, math.inf, False
+        frame, arrived, lowest, crashed = self._frame, False, 0.0, False
         for k in range(1, self.repeat + 1):
             self._sim.set_speed(EGO_ID, max(0.0, v0 + a * k * self.step_length))
             frame = self._sim.step()
@@ -273,14 +263,14 @@ class GoalRecognitionEnv(gym.Env):
                 arrived = True
                 break
             j = frame.index(EGO_ID)
-            lowest = min(lowest, float(frame.acceleration[j]))
             crashed |= bool(collides(frame_rows(frame, j), frame_rows(frame, self._others_of(frame, j))).any())
         if arrived:
             self._frame = frame
             self._safety = {"crashed": False, "ttc": math.inf, "ego_acceleration": lowest}
             return frame, True, 0.0
-        self._safety = self._check_safety(frame, lowest, crashed)
         j = frame.index(EGO_ID)
+        lowest = (float(frame.speed[j]) - v0) / self.decision_period
+        self._safety = self._check_safety(frame, lowest, crashed)
         return frame, False, float(np.hypot(frame.x[j] - x0, frame.y[j] - y0))
 
     def _rewards(self, dist: float, arrived: bool) -> dict[str, float]:

@@ -21,9 +21,36 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from recognizer.goals import Goal
-from recognizer.map import Connection, RoadMap
+from recognizer.map import Connection, Lane, RoadMap
+from recognizer.occlusion import OcclusionDetector
 
 CONFLICT_CLEARANCE = 2.0  # [m] centrelines closer than this: the two paths conflict
+LEADER_RANGE = 60.0  # [m] how far ahead the ego's leader is looked for
+
+
+class LevelDetector(OcclusionDetector):
+    """The paper's occlusion model, with vehicle shadows switched off when ``vehicles_occlude`` is False."""
+
+    def __init__(self, buildings, vehicles_occlude: bool) -> None:
+        super().__init__(buildings)
+        self.vehicles_occlude = vehicles_occlude
+
+    def occluded(self, ego_xy, obstacles_corners, *, skip=True, casts_shadow=None):
+        if not self.vehicles_occlude:
+            casts_shadow = np.zeros(len(obstacles_corners), bool)
+        return super().occluded(ego_xy, obstacles_corners, skip=skip, casts_shadow=casts_shadow)
+
+
+def entry_speed(api, lane: Lane, decel: float) -> float:
+    """[m/s] from which a vehicle entering at the start of ``lane`` stops braking at ``decel``
+    [m/s^2] at the lane's end and behind the last vehicle on it (6 m kept for its own length
+    and a gap), capped at the speed limit. ``api``: the SUMO API (libsumo or TraCI)."""
+    v0 = min(lane.speed, math.sqrt(2 * decel * max(lane.length - 6.0, 0.0)))
+    last = api.lane.getLastStepVehicleIDs(lane.id)
+    if last:
+        gap = api.vehicle.getLanePosition(last[0]) - api.vehicle.getLength(last[0]) - 6.0
+        v0 = min(v0, math.sqrt(api.vehicle.getSpeed(last[0]) ** 2 + 2 * decel * max(gap, 0.0)))
+    return v0
 
 
 class JunctionGeometry:
@@ -106,7 +133,10 @@ class Scene:
     ``ego_via``: internal lanes of the ego's connection through the junction (() when none is
     ahead); ``stop_distance`` [m]: from the ego's front to the end of its approach lane
     (0 inside the junction, ``inf`` once past it); ``speed_limit`` [m/s] of the ego's lane;
-    ``junction_speed`` [m/s] the lowest speed limit on its junction path.
+    ``junction_speed`` [m/s] the lowest speed limit on its junction path; ``leader_gap`` [m]
+    (bumper to bumper, ``inf`` without one within ``LEADER_RANGE``) and ``leader_speed`` [m/s]
+    of the vehicle ahead on the ego's route (SUMO's leader: nothing stands between the two,
+    so it is in view).
     """
 
     time: float
@@ -116,6 +146,8 @@ class Scene:
     cleared: bool
     speed_limit: float
     junction_speed: float
+    leader_gap: float = math.inf
+    leader_speed: float = 0.0
     targets: list[Target] = field(default_factory=list)
     geometry: JunctionGeometry | None = None
     road_map: RoadMap | None = None
@@ -169,9 +201,14 @@ def build_scene(env, privileged: bool = False) -> Scene:
     hidden = env._occlusion.hidden
     api = env._sim.traci.vehicle if privileged else None
     targets = [_target(env, k, api, not bool(hidden[k])) for k in rows if f.cls[k] in TARGET_CLASSES]
+    gap, lead_v = math.inf, 0.0
+    leader = env._sim.traci.vehicle.getLeader("ego", LEADER_RANGE)
+    if leader and leader[0]:
+        gap = max(0.0, float(leader[1]))
+        lead_v = float(env._sim.traci.vehicle.getSpeed(leader[0]))
     return Scene(time=float(f.time), ego_speed=float(f.speed[i]), ego_via=via, stop_distance=float(stop),
-                 cleared=cleared, speed_limit=float(limit), junction_speed=float(junction_speed), targets=targets,
-                 geometry=geo, road_map=m, scenario=env.scenario)
+                 cleared=cleared, speed_limit=float(limit), junction_speed=float(junction_speed), leader_gap=gap,
+                 leader_speed=lead_v, targets=targets, geometry=geo, road_map=m, scenario=env.scenario)
 
 
 def _target(env, k: int, api, visible: bool) -> Target:

@@ -8,7 +8,8 @@ curve ``v = sqrt(2 * COMFORT_DECEL * (d - STOP_MARGIN))`` to the stop line ``d``
 ahead (on or above the curve: the constant deceleration that stops at the line, at
 most ``HARD_DECEL``);
 going means speeding up to the speed limit, slowing in time to the junction path's
-limit. Once the ego cannot stop before the junction even at ``HARD_DECEL``, or is
+limit, and following the vehicle ahead with the Intelligent Driver Model's interaction
+term (:func:`follow_leader`). Once the ego cannot stop before the junction even at ``HARD_DECEL``, or is
 inside it, it goes. A vehicle
 "conflicts" when its path through the junction crosses or merges with the ego's
 (:class:`ogrit_sim.env_scene.JunctionGeometry`).
@@ -44,9 +45,27 @@ COMFORT_DECEL = EGO_COMFORT_DECEL  # [m/s^2] of the braking curve to the stop li
 STOP_MARGIN = 1.0  # [m] stop this far before the end of the approach lane
 HARD_DECEL = 8.0  # [m/s^2] the hardest the ego can brake (the action space's bound)
 TAU = 0.5  # [s] speed-tracking time constant
+JUNCTION_DECEL = 2.0  # [m/s^2] of the curve slowing down to the junction path's speed limit
+JUNCTION_SPEED_SHARE = 0.9  # of that limit the ego drives at through the junction
 MAX_ACCEL = 2.0  # [m/s^2]
 DEFAULT_THRESHOLD = 0.4
 POLICY_KINDS = ("cautious", "naive", "recognizer", "oracle")
+
+
+IDM_GAP, IDM_HEADWAY = 2.0, 1.2  # [m] standstill gap, [s] time headway of the leader following
+
+
+def follow_leader(v: float, gap: float, v_lead: float) -> float:
+    """The Intelligent Driver Model's interaction term [m/s^2] behind a leader ``gap`` [m] ahead
+    (no free-road term: the speed tracking does that), braking comfortably (``COMFORT_DECEL``).
+
+    >>> follow_leader(10.0, float("inf"), 0.0), round(follow_leader(10.0, 20.0, 0.0), 2)
+    (2.0, -3.92)
+    """
+    if not math.isfinite(gap):
+        return MAX_ACCEL
+    s_star = IDM_GAP + max(0.0, v * IDM_HEADWAY + v * (v - v_lead) / (2 * math.sqrt(MAX_ACCEL * COMFORT_DECEL)))
+    return MAX_ACCEL * (1.0 - (s_star / max(gap, 0.1)) ** 2)
 
 
 class PolicyError(ValueError):
@@ -73,8 +92,10 @@ class Policy(ABC):
         v, d = scene.ego_speed, scene.stop_distance
         v_go = scene.speed_limit
         if scene.ego_via and math.isfinite(d):  # slow down to the junction's speed limit in time
-            v_go = min(v_go, math.sqrt(scene.junction_speed ** 2 + 2 * COMFORT_DECEL * max(d, 0.0)))
-        go = float(np.clip((v_go - v) / TAU, -HARD_DECEL, MAX_ACCEL))
+            v_j = JUNCTION_SPEED_SHARE * scene.junction_speed
+            v_go = min(v_go, math.sqrt(v_j ** 2 + 2 * JUNCTION_DECEL * max(d, 0.0)))
+        go = float(np.clip(min((v_go - v) / TAU, follow_leader(v, scene.leader_gap, scene.leader_speed)),
+                           -HARD_DECEL, MAX_ACCEL))
         committed = d <= 0.0 or v * v / (2 * HARD_DECEL) > d
         if scene.cleared or not scene.ego_via or not math.isfinite(d) or committed or not self.yields_to(scene):
             return np.array([go], np.float32)
