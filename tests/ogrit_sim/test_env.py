@@ -171,3 +171,47 @@ def test_async_vector_env_with_two():
         assert obs[0, 0, 5] > obs[1, 0, 5]  # the accelerating ego is faster
     finally:
         venv.close()
+
+
+def test_full_throttle_from_the_minor_road_can_crash():
+    """The ego ignores right of way: flooring it across bendplatz's major road ends in a collision
+    (seed 3), which terminates the episode with the collision reward."""
+    from ogrit_sim.env import GoalRecognitionEnv
+
+    env = GoalRecognitionEnv("bendplatz", ego_route="minor", warmup=30.0, max_episode_seconds=15.0)
+    try:
+        env.reset(seed=3)
+        assert env.scene().ego_via and env.scene().stop_distance > 10.0
+        for _ in range(75):
+            obs, reward, term, trunc, info = env.step(np.array([2.0], np.float32))
+            if term or trunc:
+                break
+        assert term and info["crashed"] and info["rewards"]["collision"] == -1.0
+        assert info["ttc"] == 0.0
+    finally:
+        env.close()
+
+
+def test_recognizer_in_the_loop_restricted_to_the_junction():
+    from recognizer.synthetic import synthetic_model
+
+    from ogrit_sim.env import GoalRecognitionEnv
+
+    model = synthetic_model(n_queries=200, seed=0)
+    seen = {}
+    for recognize in ("visible", "junction"):
+        env = GoalRecognitionEnv("bendplatz", ego_route="minor", warmup=30.0, max_episode_seconds=5.0, model=model,
+                                 recognize=recognize)
+        try:
+            env.reset(seed=1)
+            obs, _, _, _, info = env.step(np.zeros(1, np.float32))
+            seen[recognize] = set(info["goals"])
+            for t, goals in info["goals"].items():
+                assert t not in info["hidden_ids"] and abs(sum(g["p"] for g in goals) - 1.0) < 1e-6
+            junction = {t.id for t in env.scene().targets
+                        if t.lane in env.road_map and env.road_map.lane(t.lane).to_junction == env.junction}
+            if recognize == "junction":
+                assert seen[recognize] <= junction
+        finally:
+            env.close()
+    assert seen["junction"] <= seen["visible"] and seen["visible"]
