@@ -60,8 +60,11 @@ until the ego has cleared it, faster). ``metadata["render_fps"]`` = 1 / ``decisi
 libsumo runs one simulation per process: one environment per process (use
 gymnasium's ``AsyncVectorEnv`` for several).
 
-Registered as ``ogrit_sim/GoalRecognition-v0`` through the ``gymnasium.envs`` entry point
-(``gymnasium.make("ogrit_sim/GoalRecognition-v0", scenario="bendplatz")`` needs no import).
+Registered as ``ogrit_sim/GoalRecognition-v0`` by :func:`register` (safe to call twice), which
+the ``gymnasium.envs`` entry point of ``pyproject.toml`` names: gymnasium 0.29 calls it at start,
+so ``gymnasium.make("ogrit_sim/GoalRecognition-v0", scenario="bendplatz")`` needs no import;
+gymnasium 1.x reads no entry points, there ``gymnasium.make("ogrit_sim.env:ogrit_sim/GoalRecognition-v0")``
+imports the module (or import ``ogrit_sim.env`` first).
 
 **Version history**: v0: acceleration in [-8, 2] m/s^2, right of way left to the agent,
 collision reward and termination, occlusion levels, strict action checks.
