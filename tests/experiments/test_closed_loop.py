@@ -83,9 +83,10 @@ def test_closed_loop_small_run_is_deterministic_resumable_and_safe(tmp_path):
     assert json.loads((tmp_path / "a" / "closed_loop.json").read_text())["scenarios"] == json.loads(
         json.dumps(doc["scenarios"]))
     assert (tmp_path / "a" / "closed_loop.png").stat().st_size > 1000
-    # same seeds, same numbers (a fresh folder)
-    doc2 = run_closed_loop(tmp_path / "b", **kw)
+    # same seeds, same numbers (a fresh folder), also with two worker processes, byte for byte
+    doc2 = run_closed_loop(tmp_path / "b", jobs=2, **kw)
     assert doc2["scenarios"] == doc["scenarios"]
+    assert (tmp_path / "b" / "closed_loop.json").read_bytes() == (tmp_path / "a" / "closed_loop.json").read_bytes()
     # resumable: a removed episode is the only one run again
     gone = episode_path(tmp_path / "a", "bendplatz", "full", "naive", 6)
     kept = episode_path(tmp_path / "a", "bendplatz", "full", "naive", 5)
