@@ -1,7 +1,7 @@
 """``experiment closed-loop``: a recognizer-driven ego crossing a junction through traffic it may not see.
 
 In :class:`ogrit_sim.env.GoalRecognitionEnv` (``ego_route="minor"``: the ego comes
-from a road that must yield) each policy of :mod:`ogrit_sim.policies` drives many
+from a road that must yield; ``"any"`` in a scenario without such a road) each policy of :mod:`ogrit_sim.policies` drives many
 seeded episodes per scenario and occlusion level (``none``, ``buildings``, ``full``).
 Episode ``k`` uses ``reset(seed=seed + k)`` for every policy and level: the same
 traffic and ego route, so the policies are compared on paired episodes. An episode
@@ -140,19 +140,32 @@ def _is_done(path: Path, key: dict[str, Any]) -> bool:
         return False
 
 
+def ego_route_for(scenario) -> str:
+    """``"minor"`` when some demand route of ``scenario`` has to yield at its junction, else ``"any"``."""
+    from ogrit_sim.env import GoalRecognitionEnv
+
+    try:
+        GoalRecognitionEnv(scenario, ego_route="minor")  # reads the map and routes, starts no SUMO
+    except ValueError as e:
+        if "route for the ego" not in str(e):
+            raise
+        return "any"
+    return "minor"
+
+
 def _run_group(task: tuple) -> int:
     """Run the missing (or stale) episodes of one (scenario, level, policy); returns how many ran."""
     from ogrit_sim.env import GoalRecognitionEnv
     from ogrit_sim.policies import parse_policy
 
-    out, scenario, level, spec, seeds, model_path = task
+    out, scenario, level, spec, seeds, model_path, ego_route = task
     policy = parse_policy(spec)
     key = episode_key(model_path)
     todo = [s for s in seeds if not _is_done(episode_path(out, scenario, level, spec, s), key)]
     if not todo:
         return 0
     model = load_model(model_path) if model_path else None
-    env = GoalRecognitionEnv(scenario, occlusion=level, ego_route="minor", warmup=WARMUP,
+    env = GoalRecognitionEnv(scenario, occlusion=level, ego_route=ego_route, warmup=WARMUP,
                              max_episode_seconds=MAX_EPISODE_SECONDS, model=model, recognize="junction")
     try:
         for s in todo:
@@ -253,6 +266,13 @@ def run_closed_loop(out, *, scenarios: Sequence[str] = ("bendplatz",), episodes:
     except PolicyError as e:
         raise ClosedLoopError(str(e)) from None
     policies = [p.name for p in parsed]
+    from recognizer.scenario import load_scenario
+
+    routes = {}
+    for sc in scenarios:  # unknown names fail here, in one line, not inside a worker
+        routes[sc] = ego_route_for(load_scenario(sc))
+        if routes[sc] != "minor":
+            log(f"{sc}: no entry has to yield at its junction: the ego takes any of the demand's routes")
     out.mkdir(parents=True, exist_ok=True)
     seeds = [seed + k for k in range(episodes)]
     tasks = []
@@ -262,7 +282,8 @@ def run_closed_loop(out, *, scenarios: Sequence[str] = ("bendplatz",), episodes:
             for p in parsed:
                 for chunk in np.array_split(np.array(seeds), max(1, min(jobs, len(seeds)))):
                     if len(chunk):
-                        tasks.append((out, sc, lv, p.name, [int(s) for s in chunk], models.get(p.model)))
+                        tasks.append((out, sc, lv, p.name, [int(s) for s in chunk], models.get(p.model),
+                                      routes[sc]))
     log(f"closed loop: {len(scenarios)} scenario(s) x {len(levels)} occlusion levels x {len(policies)} policies "
         f"x {episodes} episodes, {jobs} job(s); output in {out}")
     _run_tasks(tasks, jobs)
@@ -307,7 +328,9 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
 if __name__ == "__main__":  # python -m experiments.closed_loop --out DIR (until the experiments registry has it)
     _parser = argparse.ArgumentParser(prog="python -m experiments.closed_loop", description=__doc__.splitlines()[0])
     add_arguments(_parser)
+    from recognizer.scenario import ScenarioError
+
     try:
         run(_parser.parse_args())
-    except ClosedLoopError as _e:
+    except (ClosedLoopError, ScenarioError, FileNotFoundError) as _e:
         _parser.exit(2, f"closed-loop: error: {_e}\n")
