@@ -120,3 +120,16 @@ def test_recognizer_policy_with_a_model_file(tmp_path):
 
     with pytest.raises(ClosedLoopError, match="missing"):
         run_closed_loop(tmp_path / "out", episodes=1, policies=("recognizer:missing",), models_dir=models)
+
+
+def test_summarize_known_records():
+    from experiments.closed_loop import summarize
+
+    def rec(t, col=False, near=False, hard=False, cleared=True):
+        return {"time_to_clear_s": t, "collision": col, "near_miss": near, "hard_brake": hard, "cleared": cleared}
+
+    m = summarize([rec(4.0), rec(6.0, near=True), rec(8.0, hard=True, cleared=False), rec(1.0, col=True, cleared=False)])
+    assert (m["episodes"], m["collisions"], m["near_misses"], m["hard_brakes"], m["cleared"]) == (4, 1, 1, 1, 2)
+    assert m["time_to_clear_s"] == 6.0  # the collision episode is left out of the time
+    assert abs(m["time_to_clear_sem"] - 2.0 / 3 ** 0.5) < 1e-12  # std 2 over sqrt(3)
+    assert m["unsafe_rate"] == 0.5 and abs(m["unsafe_sem"] - 0.25) < 1e-12  # sqrt(0.5 * 0.5 / 4)
