@@ -28,6 +28,7 @@ COMMAND_MODULES = (
     "ogrit_sim.commands.simcmd",      # simulate, replay
     "ogrit_sim.commands.modelcmd",    # train, explain, draw-tree, verify
     "ogrit_sim.commands.experiment",  # experiment NAME (from the registry), demo
+    "ogrit_sim.commands.episode",     # render-episode
 )
 
 # OS errors about a path the user gave (the message names the path)
