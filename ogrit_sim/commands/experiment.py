@@ -14,7 +14,7 @@ import argparse
 import os
 from pathlib import Path
 
-EXPERIMENTS = ("within", "cross-dataset", "speed", "verify")
+EXPERIMENTS = ("within", "cross-dataset", "speed", "verify", "stress")
 
 
 def _positive_int(v: str) -> int:
@@ -64,12 +64,16 @@ def register(sub) -> None:
                    help="at most N recordings per split part (default: the scenario's whole split)")
     p.add_argument("--max-egos", type=_positive_int, default=None,
                    help="at most N random egos per sample time (default: every vehicle, the paper's protocol)")
-    p.add_argument("--models", default="ogrit,ogrit_oracle,grit",
-                   help="comma-separated model names (recognizer.models.available_models())")
+    p.add_argument("--models", default=None,
+                   help="comma-separated model names (recognizer.models.available_models()); default "
+                        "ogrit,ogrit_oracle,grit (stress: also lstm when torch imports, igp2 when registered)")
     p.add_argument("--scenarios", default=None,
                    help="comma-separated scenarios of within / speed (default: heckstrasse,bendplatz,"
                         "frankenburg,neuweiler)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+    from experiments.stress import add_arguments as add_stress_arguments
+
+    add_stress_arguments(p.add_argument_group("stress (experiment stress)"), common=False)
     p.set_defaults(handler=_experiment)
 
     d = sub.add_parser("demo", help="the main job: simulate, extract, train, evaluate and report in minutes",
@@ -139,6 +143,10 @@ def _experiment(args) -> int:
     from experiments.runners import RunConfig, command_line, run_cross_dataset, run_verify, run_within
     from ogrit_sim.cli import UserError
 
+    if args.name == "stress":
+        from experiments.stress import run
+
+        return run(args)
     if args.recordings is not None and args.traffic != "recorded":
         raise UserError("--recordings needs --traffic recorded")
     if args.recordings is not None and not args.recordings.is_dir():
@@ -149,7 +157,8 @@ def _experiment(args) -> int:
                       args.warmup, args.seed, args.rate, replay=args.replay)
     cfg = RunConfig(out=args.out, traffic=traffic,
                     extraction=ExtractionConfig(max_egos_per_step=args.max_egos, seed=args.seed),
-                    n_jobs=args.jobs, max_recordings=args.max_recordings, models=_models(args.models),
+                    n_jobs=args.jobs, max_recordings=args.max_recordings,
+                    models=_models(args.models or "ogrit,ogrit_oracle,grit"),
                     scenarios=_scenarios(args.scenarios), progress=not args.quiet, command=command_line())
     if args.name == "within":
         res = run_within(cfg)

@@ -1,0 +1,383 @@
+"""``ogrit-sim experiment stress``: how goal recognition degrades under synthetic occlusion.
+
+Models are trained ONCE on the unperturbed training / validation recordings of one scenario
+(:func:`experiments.training.fit_models`, the ``within`` protocol); then, for every occluder
+kind of :mod:`experiments.occluders` and every level from none to heavy, the test recordings are
+simulated with the perturbed scenario, extracted with the perturbed detector and scored by the
+same models. The x-axis is measured, not nominal: per level, the share of hidden targets
+(hidden (ego, target) pairs / all candidate pairs, from the extractor's stats) and the share of
+queries with each indicator true (for at least one of the query's goals).
+
+Writes ``OUT/stress.json`` (the format of DESIGN.md)::
+
+    {"kinds": {KIND: [{"level": L, "occlusion": {"target_hidden": share, "vehicle_in_front_missing":
+      share, ..., "pairs": n, "queries": n}, "models": {MODEL: {"true_goal_prob", "sem", "accuracy",
+      "n", "cross_entropy", "cross_entropy_sem"}}}, ...]}}   (levels increasing)
+
+and ``OUT/stress.png|svg`` (a panel per kind: true-goal probability against the hidden-target
+share, one line per model, standard-error bands). Extraction results are cached per (recording,
+perturbation) in ``OUT/cache`` (the perturbation is part of the cache key), so a rerun or an
+extended sweep computes only what is new. Level 0 of every kind is the same unperturbed run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from experiments.cache import RecordingCache, code_version, run_jobs
+from experiments.dataset import Traffic, build, jobs_for, part_samples, recording_ids
+from experiments.extract import ExtractionConfig
+from experiments.occluders import ALL_KINDS, UNITS, Perturbation, levels_for, perturbation
+from experiments.sources import SimulatedSource
+from recognizer.atomic import write_json
+from recognizer.samples import Samples
+
+INDICATORS = ("vehicle_in_front_missing", "oncoming_vehicle_missing", "exit_number_missing", "target_1s_occluded")
+BASE_MODELS = ("ogrit", "ogrit_oracle", "grit")
+
+
+def default_models() -> tuple[str, ...]:
+    """ogrit, ogrit_oracle, grit; lstm when torch imports; igp2 when registered."""
+    from recognizer.models import available_models
+
+    names = list(BASE_MODELS)
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        pass
+    else:
+        names.append("lstm")
+    if "igp2" in available_models():
+        names.append("igp2")
+    return tuple(n for n in names if n in available_models())
+
+
+# --------------------------------------------------------------------------- jobs
+
+def _occluders_digest() -> str:
+    return hashlib.sha256(Path(__file__).with_name("occluders.py").read_bytes()).hexdigest()[:12]
+
+
+@dataclass(frozen=True)
+class StressJob:
+    """Simulate and extract one test recording under one perturbation (unit of caching and work)."""
+
+    scenario: str
+    rid: str  # the recording id (the samples' ``recording``)
+    source: SimulatedSource
+    perturbation: Perturbation
+    config: ExtractionConfig = field(default_factory=ExtractionConfig)
+
+    @property
+    def recording(self) -> str:
+        """The cache entry's name: ``RID.TAG``."""
+        return f"{self.rid}.{self.perturbation.tag}"
+
+    def inputs(self) -> dict[str, Any]:
+        from experiments.dataset import _digest
+        from recognizer.scenario import load_scenario
+
+        sc = load_scenario(self.scenario)
+        return {"scenario_file": _digest(sc.source), "network": _digest(str(sc.network_path)),
+                "source": self.source.key(), "config": self.config.to_dict(), "code": code_version(),
+                "perturbation": self.perturbation.to_dict(), "occluders": _occluders_digest()}
+
+
+def _frames(source: SimulatedSource, scenario):
+    """The source's SUMO episode, simulated with the (perturbed) ``scenario`` object."""
+    import warnings
+
+    from experiments.sources import _shift, dataset_step
+    from ogrit_sim.sim import Simulation
+
+    step = source.step_length or dataset_step(scenario)
+    total = source.warmup + source.duration
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        sim = Simulation(scenario, seed=source.seed, step_length=step, demand=total, rate=source.rate).start()
+    with sim:
+        for f in sim.frames(total):
+            if f.time > source.warmup + 1e-9:
+                yield _shift(f, source.warmup, step)
+
+
+def run_stress_job(job: StressJob) -> tuple[Samples, dict[str, Any]]:
+    """Compute one job (module level: runs in spawned pool processes); (samples, {"stats": ...})."""
+    from experiments.extract import DatasetExtractor
+    from recognizer.map import RoadMap
+    from recognizer.scenario import load_scenario
+
+    base = load_scenario(job.scenario)
+    road_map = RoadMap.from_scenario(base)
+    sc = job.perturbation.apply(base, road_map)
+    det = job.perturbation.detector(sc, job.perturbation.radius(job.config.occlusion_radius))
+    ex = DatasetExtractor(sc, road_map=road_map, config=job.config, detector=det)
+    samples = ex.extract(_frames(job.source, sc), job.rid)
+    return samples, {"stats": ex.stats.to_dict(), "perturbation": job.perturbation.to_dict()}
+
+
+def stress_jobs(scenario, traffic: Traffic, config: ExtractionConfig, kinds: Sequence[str], levels: int, *,
+                seed: int = 0, limit: int | None = None) -> dict[tuple[str, float], list[StressJob]]:
+    """Jobs per (kind, level) on the scenario's test recordings (level 0 of every kind: the same jobs)."""
+    rids = recording_ids(scenario, ("test",), limit)["test"]
+    out = {}
+    for kind in kinds:
+        for lv in levels_for(kind, levels, scenario):
+            p = perturbation(kind, lv, seed, scenario)
+            out[(kind, lv)] = [StressJob(scenario.name, rid, traffic.simulated(scenario.name, rid), p, config)
+                               for rid in rids]
+    return out
+
+
+# --------------------------------------------------------------------------- measures
+
+def occlusion_shares(samples: Samples, stats: Sequence[dict]) -> dict[str, Any]:
+    """Measured occlusion of one level: hidden-target share and the share of queries with each indicator."""
+    hidden = sum(int(s["hidden"]) for s in stats)
+    pairs = hidden + sum(int(s["queries"]) + int(s["no_goal"]) + int(s["off_map"]) for s in stats)
+    out: dict[str, Any] = {"target_hidden": hidden / pairs if pairs else None}
+    if len(samples):
+        ids, inv = np.unique(samples["sample_id"], return_inverse=True)
+        for name in INDICATORS:
+            any_true = np.bincount(inv, weights=(np.asarray(samples[name], float) > 0.5), minlength=len(ids)) > 0
+            out[name] = float(any_true.mean())
+    else:
+        out.update(dict.fromkeys(INDICATORS))
+    out["pairs"], out["queries"] = pairs, int(len(np.unique(samples["sample_id"]))) if len(samples) else 0
+    return out
+
+
+def model_scores(samples: Samples, probs: np.ndarray, model: str) -> dict[str, Any]:
+    """true_goal_prob, sem, accuracy, n, cross_entropy, cross_entropy_sem of one model at one level."""
+    from experiments.metrics import query_metrics
+
+    if not len(samples):
+        return {"true_goal_prob": None, "sem": None, "accuracy": None, "n": 0, "cross_entropy": None,
+                "cross_entropy_sem": None}
+    q = query_metrics(samples, probs, model=model)
+    n = len(q)
+
+    def mean_sem(v):
+        return float(v.mean()), (float(v.std(ddof=1) / np.sqrt(n)) if n > 1 else None)
+
+    p, p_sem = mean_sem(q.true_goal_prob)
+    ce, ce_sem = mean_sem(q.cross_entropy)
+    return {"true_goal_prob": p, "sem": p_sem, "accuracy": float(q.accuracy.mean()), "n": n,
+            "cross_entropy": ce, "cross_entropy_sem": ce_sem}
+
+
+def _stats(cache: RecordingCache, job: StressJob) -> dict:
+    manifest = cache.paths(job.scenario, job.recording)[1]
+    return json.loads(manifest.read_text(encoding="utf-8"))["stats"]
+
+
+# --------------------------------------------------------------------------- the run
+
+def train_models(out: Path, scenario, traffic: Traffic, config: ExtractionConfig, models: Sequence[str], *,
+                 n_jobs: int, limit: int | None, progress: bool, log: Callable[[str], Any]):
+    """Models fitted on the unperturbed train / valid recordings (the within experiment's data path)."""
+    from experiments.training import fit_models
+
+    jobs = jobs_for([scenario], traffic, out, config, parts=("train", "valid"), limit=limit)
+    log(f"extracting {sum(len(v) for v in jobs.values())} unperturbed train/valid recordings of {scenario.name}")
+    data = build(jobs, out, n_jobs=n_jobs, progress=progress)
+    fitted, _ = fit_models(models, part_samples(data, "train"), part_samples(data, "valid"), log=log)
+    return fitted
+
+
+def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[str] = ALL_KINDS, levels: int = 3,
+               models: Sequence[str] | None = None, seed: int = 0, duration: float = 300.0, warmup: float = 20.0,
+               jobs: int = 2, max_recordings: int | None = None, max_egos: int | None = None,
+               progress: bool = True, log: Callable[[str], Any] = print) -> dict[str, Any]:
+    """Run the sweep (see the module docstring); returns the ``stress.json`` document."""
+    from recognizer.scenario import load_scenario
+
+    t0 = time.perf_counter()
+    out = Path(out)
+    sc = load_scenario(scenario)
+    unknown = [k for k in kinds if k not in ALL_KINDS]
+    if unknown:
+        raise ValueError(f"unknown occluder kind(s) {', '.join(unknown)} (known: {', '.join(ALL_KINDS)})")
+    models = tuple(models) if models else default_models()
+    traffic = Traffic(duration=duration, warmup=warmup, seed=seed)
+    config = ExtractionConfig(max_egos_per_step=max_egos, seed=seed)
+    fitted = train_models(out, sc, traffic, config, models, n_jobs=jobs, limit=max_recordings,
+                          progress=progress, log=log)
+    by_level = stress_jobs(sc, traffic, config, kinds, levels, seed=seed, limit=max_recordings)
+    flat = list({j.recording: j for lst in by_level.values() for j in lst}.values())
+    log(f"stress: {len(flat)} perturbed test extractions ({len(kinds)} kinds x {levels} levels)")
+    cache = RecordingCache(out / "cache")
+    results = dict(zip([j.recording for j in flat],
+                       run_jobs(flat, cache, run_stress_job, n_jobs=jobs, progress=progress, desc="stress")))
+    doc: dict[str, Any] = {"kinds": {}}
+    for (kind, lv), lst in by_level.items():
+        samples = Samples.concat(results[j.recording] for j in lst)
+        entry = {"level": lv, "occlusion": occlusion_shares(samples, [_stats(cache, j) for j in lst]),
+                 "models": {m: model_scores(samples, np.asarray(fitted[m].predict_proba(samples)) if len(samples)
+                                            else np.zeros(0), m) for m in models}}
+        doc["kinds"].setdefault(kind, []).append(entry)
+    write_json(out / "stress.json", doc)
+    save_stress_figure(doc, out / "stress")
+    log(f"stress: {time.perf_counter() - t0:.0f} s; results in {out / 'stress.json'}")
+    return doc
+
+
+# --------------------------------------------------------------------------- figure
+
+def draw_stress_figure(doc: dict):
+    """A matplotlib Figure: a panel per kind, true-goal probability against the hidden-target share."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from matplotlib.figure import Figure
+
+    from experiments.plots import model_style
+
+    kinds = list(doc["kinds"])
+    n = max(len(kinds), 1)
+    cols = min(n, 3)
+    rows = (n + cols - 1) // cols
+    fig = Figure(figsize=(3.4 * cols + 0.4, 3.0 * rows + 0.3), constrained_layout=True)
+    axes = fig.subplots(rows, cols, sharey=True, squeeze=False).reshape(-1)
+    for ax, kind in zip(axes, kinds):
+        entries = doc["kinds"][kind]
+        x = np.array([e["occlusion"]["target_hidden"] or 0.0 for e in entries], float)
+        names = list(dict.fromkeys(m for e in entries for m in e["models"]))
+        for k, model in enumerate(names):
+            st = model_style(model, k)
+            y = np.array([_num(e["models"].get(model, {}).get("true_goal_prob")) for e in entries])
+            s = np.array([_num(e["models"].get(model, {}).get("sem"), 0.0) for e in entries])
+            ax.plot(x, y, color=st["color"], linestyle=st["linestyle"], marker="o", markersize=3,
+                    label=st["label"], linewidth=1.5)
+            ax.fill_between(x, y - s, y + s, color=st["color"], alpha=0.18, linewidth=0)
+        for xi, e in zip(x, entries):
+            ax.annotate(f"{e['level']:g}", (xi, 0.03), fontsize="x-small", ha="center", color="0.35")
+        ax.set_title(f"{kind} ({UNITS.get(kind, 'level')})", fontsize="small")
+        ax.set_ylim(0.0, 1.02)
+        ax.set_xlabel("hidden-target share (measured)")
+        ax.grid(True, alpha=0.3)
+    for ax in axes[len(kinds):]:
+        ax.set_visible(False)
+    axes[0].set_ylabel("true goal probability")
+    handles, labels = axes[0].get_legend_handles_labels()
+    if handles:
+        axes[0].legend(handles, labels, loc="upper right", fontsize="x-small")
+    return fig
+
+
+def _num(v, default=float("nan")) -> float:
+    return default if v is None else float(v)
+
+
+def save_stress_figure(doc: dict, out_stem: str | Path) -> list[Path]:
+    """Write ``out_stem.png`` and ``out_stem.svg`` atomically."""
+    from recognizer.atomic import atomic_path
+
+    fig = draw_stress_figure(doc)
+    written = []
+    for ext in ("png", "svg"):
+        path = Path(out_stem).with_suffix(f".{ext}")
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, format=ext, dpi=110)
+        written.append(path)
+    return written
+
+
+# --------------------------------------------------------------------------- CLI
+
+def _kinds(text: str) -> tuple[str, ...]:
+    names = tuple(k.strip() for k in text.split(",") if k.strip())
+    bad = [k for k in names if k not in ALL_KINDS]
+    if bad or not names:
+        raise argparse.ArgumentTypeError(f"unknown occluder kind(s) {', '.join(bad) or '(none)'}; "
+                                         f"known: {', '.join(ALL_KINDS)}")
+    return names
+
+
+def _levels(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 2:
+        raise argparse.ArgumentTypeError(f"expected at least 2 levels (none and heavy), got {text!r}")
+    return n
+
+
+def _positive(kind):
+    def parse(text: str):
+        try:
+            v = kind(text)
+        except ValueError:
+            v = 0
+        if not v > 0:
+            raise argparse.ArgumentTypeError(f"expected a positive {kind.__name__}, got {text!r}")
+        return v
+    return parse
+
+
+def _model_names(text: str) -> tuple[str, ...]:
+    from recognizer.models import available_models
+    from ogrit_sim.cli import UserError
+
+    names = tuple(m.strip() for m in text.split(",") if m.strip())
+    unknown = [m for m in names if m not in available_models()]
+    if unknown or not names:
+        raise UserError(f"--models: unknown or no model(s) {', '.join(unknown)}; known: {', '.join(available_models())}")
+    return names
+
+
+def add_arguments(parser: argparse.ArgumentParser, *, common: bool = True) -> None:
+    """The stress flags; ``common=False`` adds only those the ``experiment`` parser lacks."""
+    parser.add_argument("--scenario", default="bendplatz", help="scenario of the sweep (default bendplatz)")
+    parser.add_argument("--kinds", type=_kinds, default=ALL_KINDS,
+                        help=f"comma-separated occluder kinds (default all: {','.join(ALL_KINDS)})")
+    parser.add_argument("--levels", type=_levels, default=3, help="levels per kind from none to heavy (default 3)")
+    if not common:
+        return
+    parser.add_argument("--out", type=Path, required=True, help="output folder (stress.json, figure, cache)")
+    parser.add_argument("--jobs", type=_positive(int), default=2, help="parallel processes (default 2)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the simulations and the occluders")
+    parser.add_argument("--duration", type=_positive(float), default=300.0, help="[s] per simulated recording")
+    parser.add_argument("--warmup", type=float, default=20.0, help="[s] simulated before recording starts")
+    parser.add_argument("--max-recordings", type=_positive(int), default=None,
+                        help="at most N recordings per split part (default the whole split)")
+    parser.add_argument("--max-egos", type=_positive(int), default=None, help="at most N random egos per sample time")
+    parser.add_argument("--models", default=None, help="comma-separated models (default: ogrit,ogrit_oracle,grit, "
+                                                       "lstm when torch imports, igp2 when registered)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+
+
+def run(args) -> int:
+    """Run from parsed arguments (``add_arguments`` or the ``experiment`` parser); prints a table."""
+    from ogrit_sim.cli import UserError
+
+    if getattr(args, "scenarios", None):
+        raise UserError("experiment stress takes one --scenario, not --scenarios")
+    models = _model_names(args.models) if args.models else None
+    doc = run_stress(args.out, scenario=args.scenario, kinds=args.kinds, levels=args.levels, models=models,
+                     seed=args.seed, duration=args.duration, warmup=args.warmup, jobs=args.jobs,
+                     max_recordings=args.max_recordings, max_egos=args.max_egos, progress=not args.quiet)
+    print()
+    print(stress_table(doc))
+    return 0
+
+
+def stress_table(doc: dict) -> str:
+    """Markdown table: per kind and level, the hidden share and each model's true-goal probability."""
+    models = list(dict.fromkeys(m for es in doc["kinds"].values() for e in es for m in e["models"]))
+    lines = ["| kind | level | hidden share | " + " | ".join(models) + " |", "|---" * (3 + len(models)) + "|"]
+    for kind, entries in doc["kinds"].items():
+        for e in entries:
+            h = e["occlusion"]["target_hidden"]
+            cells = [f"{_num(e['models'][m]['true_goal_prob']):.3f}" for m in models]
+            lines.append(f"| {kind} | {e['level']:g} | {'-' if h is None else f'{h:.3f}'} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
