@@ -250,6 +250,8 @@ def draw_stress_figure(doc: dict):
     for ax, kind in zip(axes, kinds):
         entries = doc["kinds"][kind]
         x = np.array([e["occlusion"]["target_hidden"] or 0.0 for e in entries], float)
+        order = np.argsort(x, kind="stable")  # along the measured axis (a level may hide less than a lighter one)
+        entries, x = [entries[i] for i in order], x[order]
         names = list(dict.fromkeys(m for e in entries for m in e["models"]))
         for k, model in enumerate(names):
             st = model_style(model, k)
@@ -259,18 +261,35 @@ def draw_stress_figure(doc: dict):
                     label=st["label"], linewidth=1.5)
             ax.fill_between(x, y - s, y + s, color=st["color"], alpha=0.18, linewidth=0)
         for xi, e in zip(x, entries):
-            ax.annotate(f"{e['level']:g}", (xi, 0.03), fontsize="x-small", ha="center", color="0.35")
+            ax.annotate(f"{e['level']:g}", (xi, 0.03), xycoords=("data", "axes fraction"), fontsize="x-small",
+                        ha="center", color="0.35")
         ax.set_title(f"{kind} ({UNITS.get(kind, 'level')})", fontsize="small")
-        ax.set_ylim(0.0, 1.02)
         ax.set_xlabel("hidden-target share (measured)")
         ax.grid(True, alpha=0.3)
     for ax in axes[len(kinds):]:
         ax.set_visible(False)
-    axes[0].set_ylabel("true goal probability")
+    lo, hi = _y_range(doc)
+    axes[0].set_ylim(lo, hi)  # shared: every panel on the same scale
+    for ax in axes[::cols]:
+        ax.set_ylabel("true goal probability")
     handles, labels = axes[0].get_legend_handles_labels()
     if handles:
         axes[0].legend(handles, labels, loc="upper right", fontsize="x-small")
     return fig
+
+
+def _y_range(doc: dict) -> tuple[float, float]:
+    """A y-range around every mean +- SE, at least 0.3 wide, inside [0, 1.02]."""
+    vals = [(_num(m.get("true_goal_prob")), _num(m.get("sem"), 0.0)) for es in doc["kinds"].values()
+            for e in es for m in e["models"].values() if m.get("true_goal_prob") is not None]
+    if not vals:
+        return 0.0, 1.02
+    lo = min(p - s for p, s in vals) - 0.05
+    hi = max(p + s for p, s in vals) + 0.05
+    if hi - lo < 0.3:
+        mid = (hi + lo) / 2
+        lo, hi = mid - 0.15, mid + 0.15
+    return max(0.0, lo), min(1.02, hi)
 
 
 def _num(v, default=float("nan")) -> float:
