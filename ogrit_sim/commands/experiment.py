@@ -6,6 +6,8 @@
     ogrit-sim experiment within|cross-dataset|speed|verify --traffic simulated|recorded
         [--recordings DIR] --out DIR [--jobs N] [--seed N] [--duration S] [--max-recordings N]
         [--max-egos N] [--rate VEH_PER_H] [--models ogrit,grit,...] [--scenarios a,b,...]
+    ogrit-sim experiment stress --out DIR [--scenario S] [--kinds parked,boxes,...] [--levels N]
+        (the synthetic-occlusion sweep, :mod:`experiments.stress`)
 """
 
 from __future__ import annotations

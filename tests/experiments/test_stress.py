@@ -215,3 +215,17 @@ def test_stress_jobs_share_the_unperturbed_job(bendplatz):
     zero = {j.recording for (kind, lv), lst in jobs.items() for j in lst if jobs[(kind, lv)][0].perturbation.is_none}
     assert zero == {sc_test() + "none"}
     assert jobs[("range", 40.0)][0].inputs()["perturbation"] == {"kind": "range", "level": 40.0, "seed": 0}
+
+
+def test_cli_rejects_bad_stress_flags(tmp_path, capsys):
+    from ogrit_sim.cli import main
+
+    for bad in (["--kinds", "fog"], ["--levels", "1"]):
+        with pytest.raises(SystemExit) as e:
+            main(["experiment", "stress", "--out", str(tmp_path), *bad])
+        assert e.value.code == 2
+    assert "fog" in capsys.readouterr().err
+    assert main(["experiment", "stress", "--out", str(tmp_path), "--scenarios", "bendplatz"]) == 2
+    assert "one --scenario" in capsys.readouterr().err
+    assert main(["experiment", "stress", "--out", str(tmp_path), "--models", "nope"]) == 2
+    assert not (tmp_path / "stress.json").exists()
