@@ -66,7 +66,7 @@ def junction_centre(scenario) -> tuple[np.ndarray, float]:
 
 def lane_polygons(road_map) -> np.ndarray:
     """Shapely polygons of every driving lane (car lanes, junction lanes included) [m]."""
-    lanes = [l for l in road_map._lanes.values() if l.allows_cars]  # noqa: SLF001 (read-only)
+    lanes = [l for l in map(road_map.lane, road_map.lane_ids) if l.allows_cars]
     return np.array([shapely.buffer(shapely.LineString(l.shape), l.width / 2, cap_style="flat") for l in lanes],
                     dtype=object)
 
@@ -75,7 +75,7 @@ def kerb_lines(road_map) -> list[tuple[np.ndarray, float]]:
     """(centreline (n, 2) [m], width [m]) of the rightmost car lane of every normal edge."""
     out = []
     by_edge: dict[str, Any] = {}
-    for l in road_map._lanes.values():  # noqa: SLF001
+    for l in map(road_map.lane, road_map.lane_ids):
         if l.allows_cars and not l.is_internal and (l.edge not in by_edge or l.index < by_edge[l.edge].index):
             by_edge[l.edge] = l
     for e in sorted(by_edge):
