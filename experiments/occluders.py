@@ -36,6 +36,8 @@ from typing import Any
 import numpy as np
 import shapely
 
+from recognizer.errors import OgritSimError
+
 ALL_KINDS = ("parked", "boxes", "buildings", "range", "dropout", "traffic")
 HEAVY = {"parked": 6.0, "boxes": 24.0, "buildings": 4.0, "range": 80.0, "dropout": 0.5, "traffic": 0.6}
 UNITS = {"parked": "vehicles per 100 m of kerb", "boxes": "boxes", "buildings": "buffer [m]",
@@ -46,7 +48,7 @@ BURST_S = 1.0  # [s] mean length of a dropout burst
 FULL_RANGE = 100.0  # [m] the unperturbed sensor range
 
 
-class OccluderError(ValueError):
+class OccluderError(OgritSimError, ValueError):
     """Bad perturbation (unknown kind, level out of range)."""
 
 

@@ -26,20 +26,13 @@ import argparse
 import hashlib
 import json
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-import numpy as np
-
-from experiments.cache import RecordingCache, code_version, run_jobs
-from experiments.dataset import Traffic, build, jobs_for, part_samples, recording_ids
-from experiments.extract import ExtractionConfig
-from experiments.occluders import ALL_KINDS, UNITS, Perturbation, levels_for, perturbation
-from experiments.sources import SimulatedSource
-from recognizer.atomic import write_json
-from recognizer.samples import Samples
-
+# light top-level imports (the experiment registry imports this module to build the CLI); the
+# heavy ones (numpy, shapely, SUMO, the extraction) are inside the functions
+KINDS = ("parked", "boxes", "buildings", "range", "dropout", "traffic")  # == experiments.occluders.KINDS
 INDICATORS = ("vehicle_in_front_missing", "oncoming_vehicle_missing", "exit_number_missing", "target_1s_occluded")
 BASE_MODELS = ("ogrit", "ogrit_oracle", "grit")
 
@@ -74,7 +67,7 @@ class StressJob:
     rid: str  # the recording id (the samples' ``recording``)
     source: SimulatedSource
     perturbation: Perturbation
-    config: ExtractionConfig = field(default_factory=ExtractionConfig)
+    config: ExtractionConfig
 
     @property
     def recording(self) -> str:
@@ -82,6 +75,7 @@ class StressJob:
         return f"{self.rid}.{self.perturbation.tag}"
 
     def inputs(self) -> dict[str, Any]:
+        from experiments.cache import code_version
         from experiments.dataset import _digest
         from recognizer.scenario import load_scenario
 
@@ -127,6 +121,9 @@ def run_stress_job(job: StressJob) -> tuple[Samples, dict[str, Any]]:
 def stress_jobs(scenario, traffic: Traffic, config: ExtractionConfig, kinds: Sequence[str], levels: int, *,
                 seed: int = 0, limit: int | None = None) -> dict[tuple[str, float], list[StressJob]]:
     """Jobs per (kind, level) on the scenario's test recordings (level 0 of every kind: the same jobs)."""
+    from experiments.dataset import recording_ids
+    from experiments.occluders import levels_for, perturbation
+
     rids = recording_ids(scenario, ("test",), limit)["test"]
     out = {}
     for kind in kinds:
@@ -141,6 +138,8 @@ def stress_jobs(scenario, traffic: Traffic, config: ExtractionConfig, kinds: Seq
 
 def occlusion_shares(samples: Samples, stats: Sequence[dict]) -> dict[str, Any]:
     """Measured occlusion of one level: hidden-target share and the share of queries with each indicator."""
+    import numpy as np
+
     hidden = sum(int(s["hidden"]) for s in stats)
     pairs = hidden + sum(int(s["queries"]) + int(s["no_goal"]) + int(s["off_map"]) for s in stats)
     out: dict[str, Any] = {"target_hidden": hidden / pairs if pairs else None}
@@ -157,6 +156,8 @@ def occlusion_shares(samples: Samples, stats: Sequence[dict]) -> dict[str, Any]:
 
 def model_scores(samples: Samples, probs: np.ndarray, model: str) -> dict[str, Any]:
     """true_goal_prob, sem, accuracy, n, cross_entropy, cross_entropy_sem of one model at one level."""
+    import numpy as np
+
     from experiments.metrics import query_metrics
 
     if not len(samples):
@@ -184,6 +185,7 @@ def _stats(cache: RecordingCache, job: StressJob) -> dict:
 def train_models(out: Path, scenario, traffic: Traffic, config: ExtractionConfig, models: Sequence[str], *,
                  n_jobs: int, limit: int | None, progress: bool, log: Callable[[str], Any]):
     """Models fitted on the unperturbed train / valid recordings (the within experiment's data path)."""
+    from experiments.dataset import build, jobs_for, part_samples
     from experiments.training import fit_models
 
     jobs = jobs_for([scenario], traffic, out, config, parts=("train", "valid"), limit=limit)
@@ -193,19 +195,27 @@ def train_models(out: Path, scenario, traffic: Traffic, config: ExtractionConfig
     return fitted
 
 
-def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[str] = ALL_KINDS, levels: int = 3,
+def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[str] = KINDS, levels: int = 3,
                models: Sequence[str] | None = None, seed: int = 0, duration: float = 300.0, warmup: float = 20.0,
                jobs: int = 2, max_recordings: int | None = None, max_egos: int | None = None,
                progress: bool = True, log: Callable[[str], Any] = print) -> dict[str, Any]:
     """Run the sweep (see the module docstring); returns the ``stress.json`` document."""
+    import numpy as np
+
+    from experiments.cache import RecordingCache, run_jobs
+    from experiments.dataset import Traffic
+    from experiments.extract import ExtractionConfig
+    from experiments.occluders import OccluderError
+    from recognizer.atomic import write_json
+    from recognizer.samples import Samples
     from recognizer.scenario import load_scenario
 
     t0 = time.perf_counter()
     out = Path(out)
     sc = load_scenario(scenario)
-    unknown = [k for k in kinds if k not in ALL_KINDS]
+    unknown = [k for k in kinds if k not in KINDS]
     if unknown:
-        raise ValueError(f"unknown occluder kind(s) {', '.join(unknown)} (known: {', '.join(ALL_KINDS)})")
+        raise OccluderError(f"unknown occluder kind(s) {', '.join(unknown)} (known: {', '.join(KINDS)})")
     models = tuple(models) if models else default_models()
     traffic = Traffic(duration=duration, warmup=warmup, seed=seed)
     config = ExtractionConfig(max_egos_per_step=max_egos, seed=seed)
@@ -239,6 +249,9 @@ def draw_stress_figure(doc: dict):
     matplotlib.use("Agg", force=False)
     from matplotlib.figure import Figure
 
+    import numpy as np
+
+    from experiments.occluders import UNITS
     from experiments.plots import model_style
 
     kinds = list(doc["kinds"])
@@ -314,10 +327,10 @@ def save_stress_figure(doc: dict, out_stem: str | Path) -> list[Path]:
 
 def _kinds(text: str) -> tuple[str, ...]:
     names = tuple(k.strip() for k in text.split(",") if k.strip())
-    bad = [k for k in names if k not in ALL_KINDS]
+    bad = [k for k in names if k not in KINDS]
     if bad or not names:
         raise argparse.ArgumentTypeError(f"unknown occluder kind(s) {', '.join(bad) or '(none)'}; "
-                                         f"known: {', '.join(ALL_KINDS)}")
+                                         f"known: {', '.join(KINDS)}")
     return names
 
 
@@ -357,8 +370,8 @@ def _model_names(text: str) -> tuple[str, ...]:
 def add_arguments(parser: argparse.ArgumentParser, *, common: bool = True) -> None:
     """The stress flags; ``common=False`` adds only those the ``experiment`` parser lacks."""
     parser.add_argument("--scenario", default="bendplatz", help="scenario of the sweep (default bendplatz)")
-    parser.add_argument("--kinds", type=_kinds, default=ALL_KINDS,
-                        help=f"comma-separated occluder kinds (default all: {','.join(ALL_KINDS)})")
+    parser.add_argument("--kinds", type=_kinds, default=KINDS,
+                        help=f"comma-separated occluder kinds (default all: {','.join(KINDS)})")
     parser.add_argument("--levels", type=_levels, default=3, help="levels per kind from none to heavy (default 3)")
     if not common:
         return
@@ -375,8 +388,9 @@ def add_arguments(parser: argparse.ArgumentParser, *, common: bool = True) -> No
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
 
-def run(args) -> int:
-    """Run from parsed arguments (``add_arguments`` or the ``experiment`` parser); prints a table."""
+def run(args) -> dict[str, Any]:
+    """Run from parsed arguments (``add_arguments`` or the ``experiment`` parser); the summary dict
+    (``table``: the console table, ``footer``, ``document``: the stress.json document)."""
     from ogrit_sim.cli import UserError
 
     if getattr(args, "scenarios", None):
@@ -385,9 +399,7 @@ def run(args) -> int:
     doc = run_stress(args.out, scenario=args.scenario, kinds=args.kinds, levels=args.levels, models=models,
                      seed=args.seed, duration=args.duration, warmup=args.warmup, jobs=args.jobs,
                      max_recordings=args.max_recordings, max_egos=args.max_egos, progress=not args.quiet)
-    print()
-    print(stress_table(doc))
-    return 0
+    return {"table": stress_table(doc), "footer": f"results in {Path(args.out) / 'stress.json'}", "document": doc}
 
 
 def stress_table(doc: dict) -> str:

@@ -148,7 +148,8 @@ def _experiment(args) -> int:
     if args.name == "stress":
         from experiments.stress import run
 
-        return run(args)
+        res = run(args)
+        return _print_result(res, res["footer"])
     if args.recordings is not None and args.traffic != "recorded":
         raise UserError("--recordings needs --traffic recorded")
     if args.recordings is not None and not args.recordings.is_dir():

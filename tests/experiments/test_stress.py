@@ -71,7 +71,10 @@ def test_perturbations_change_the_scenario(bendplatz):
 
 
 def test_levels_and_errors(bendplatz):
+    from experiments.stress import KINDS
+
     sc, _ = bendplatz
+    assert KINDS == ALL_KINDS
     for kind in ALL_KINDS:
         lv = levels_for(kind, 4, sc)
         assert len(lv) == 4 and all(b > a for a, b in zip(lv, lv[1:]))
