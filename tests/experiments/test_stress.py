@@ -174,7 +174,8 @@ def test_same_seed_gives_the_same_numbers(bendplatz, baseline):
     assert e0["stats"]["hidden"] == e1["stats"]["hidden"] and len(s0) == len(s1)
     for col in ("sample_id", "target_id", "time", "label", "vehicle_in_front_missing", "target_1s_occluded"):
         assert np.array_equal(s0[col], s1[col])
-    a, b = run_stress_job(_job(sc, "dropout", 0.3)), run_stress_job(_job(sc, "dropout", 0.3))
+    a, b = (run_stress_job(_job(sc, "dropout", 0.3, duration=45.0)) for _ in range(2))
+    assert a[1]["stats"]["hidden"] > 0 and a[1]["stats"]["queries"] > 0
     assert a[1]["stats"] == {**b[1]["stats"], "seconds": a[1]["stats"]["seconds"]}
 
 
