@@ -11,7 +11,7 @@ from typing import Any
 from experiments.registry import SHARED_FLAGS, register_experiment
 
 
-@register_experiment("cross-dataset", help="train on rdb1..rdb7 (openDD), test on neuweiler (inD)",
+@register_experiment("cross-dataset", help="train on rdb1..rdb7 (openDD), test on neuweiler (rounD)",
                      description="Cross-dataset generalisation: train on rdb1..rdb7, evaluate on neuweiler; "
                                  "OGRIT uses angle_to_goal only, as in the paper.",
                      flags=tuple(f for f in SHARED_FLAGS if f != "scenarios"))
