@@ -21,7 +21,7 @@ from typing import Any
 from experiments.dataset import Traffic
 from experiments.extract import ExtractionConfig
 from experiments.registry import register_experiment
-from experiments.runners import DEFAULT_MODELS, WITHIN_SCENARIOS, RunConfig, run_within
+from experiments.runners import WITHIN_SCENARIOS, RunConfig, default_models, run_within
 
 DEMO_DURATION = 300.0  # [s] of traffic per recording
 DEMO_WARMUP = 20.0  # [s] to fill the network first
@@ -36,7 +36,7 @@ def demo_config(out: str | Path, *, n_jobs: int = 2, seed: int = 0, progress: bo
         out=Path(out),
         traffic=Traffic("simulated", None, DEMO_DURATION, DEMO_WARMUP, seed),
         extraction=ExtractionConfig(max_egos_per_step=DEMO_EGOS, seed=seed),
-        n_jobs=n_jobs, max_recordings=DEMO_RECORDINGS, models=DEFAULT_MODELS, scenarios=WITHIN_SCENARIOS,
+        n_jobs=n_jobs, max_recordings=DEMO_RECORDINGS, models=default_models(), scenarios=WITHIN_SCENARIOS,
         progress=progress, command=command, log=log)
 
 

@@ -157,7 +157,7 @@ def run_config(args: argparse.Namespace, **overrides: Any):
     """
     from experiments.dataset import Traffic
     from experiments.extract import ExtractionConfig
-    from experiments.runners import DEFAULT_MODELS, WITHIN_SCENARIOS, RunConfig, command_line
+    from experiments.runners import WITHIN_SCENARIOS, RunConfig, command_line, default_models
 
     get = lambda name, default=None: getattr(args, name, default)  # noqa: E731
     kind, recordings, replay = get("traffic", "simulated"), get("recordings"), get("replay", False)
@@ -169,7 +169,7 @@ def run_config(args: argparse.Namespace, **overrides: Any):
     kw = dict(out=Path(args.out), traffic=traffic,
               extraction=ExtractionConfig(max_egos_per_step=get("max_egos"), seed=seed),
               n_jobs=get("jobs", 1), max_recordings=get("max_recordings"),
-              models=model_names(get("models")) if get("models") else DEFAULT_MODELS,
+              models=model_names(get("models")) if get("models") else default_models(),
               scenarios=scenario_names(get("scenarios")) if get("scenarios") else WITHIN_SCENARIOS,
               progress=not get("quiet", False), command=command_line())
     kw.update(overrides)

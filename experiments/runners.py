@@ -36,8 +36,18 @@ from recognizer.samples import Samples
 WITHIN_SCENARIOS = ("heckstrasse", "bendplatz", "frankenburg", "neuweiler")
 CROSS_TRAIN = tuple(f"rdb{i}" for i in range(1, 8))
 CROSS_TEST = "neuweiler"
-DEFAULT_MODELS = ("ogrit", "ogrit_oracle", "grit")
+DEFAULT_MODELS = ("ogrit", "ogrit_oracle", "grit", "lstm", "igp2")
+"""The paper's five models (``lstm`` is left out by :func:`default_models` when torch is missing)."""
 OGRIT_ORACLE_TOLERANCE = 0.05  # the expected gap OGRIT-Oracle - OGRIT at most
+
+
+def default_models(names: Sequence[str] = DEFAULT_MODELS) -> tuple[str, ...]:
+    """``names`` that can run here: ``lstm`` only when torch imports (``pip install 'ogrit-sim[lstm]'``)."""
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        return tuple(n for n in names if n != "lstm")
+    return tuple(names)
 
 
 @dataclass(frozen=True)
@@ -49,7 +59,7 @@ class RunConfig:
     extraction: ExtractionConfig = field(default_factory=ExtractionConfig)
     n_jobs: int = 1
     max_recordings: int | None = None  # per split part, None = the whole split
-    models: tuple[str, ...] = DEFAULT_MODELS
+    models: tuple[str, ...] = field(default_factory=default_models)
     scenarios: tuple[str, ...] = WITHIN_SCENARIOS
     progress: bool = True
     command: str = ""
@@ -58,6 +68,21 @@ class RunConfig:
     @property
     def seeds(self) -> dict[str, Any]:
         return {"seed": self.traffic.seed, "extraction_seed": self.extraction.seed}
+
+
+def contexts_for_test(cfg: "RunConfig", names: Sequence[str], models: dict):
+    """The query contexts of the test recordings of ``names``, when a model needs them (IGP2), else None:
+    the same deterministic extraction run again (:mod:`experiments.contexts`)."""
+    if not any(getattr(m, "needs_context", False) for m in models.values()):
+        return None
+    from experiments.contexts import context_for_jobs
+    from recognizer.scenario import load_scenario
+
+    jobs = jobs_for([load_scenario(n) for n in names], cfg.traffic, cfg.out, cfg.extraction, parts=("test",),
+                    limit=cfg.max_recordings)
+    flat = [j for v in jobs.values() for j in v]
+    cfg.log(f"query contexts of {len(flat)} test recording(s) for {', '.join(n for n, m in models.items() if getattr(m, 'needs_context', False))} ...")
+    return context_for_jobs(flat)
 
 
 def command_line() -> str:
@@ -167,7 +192,7 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
     train, valid, test = (part_samples(data, p) for p in ("train", "valid", "test"))
     models, sel = fit_models(cfg.models, train, valid, log=cfg.log)
     _save_models(models, cfg.out / "models")
-    docs = evaluate(models, test, names)
+    docs = evaluate(models, test, names, context=contexts_for_test(cfg, names, models))
     checks = expectations(docs)
     table = write_results(cfg, "Goal recognition within datasets", docs, selections=sel,
                           sections=[("Dataset", dataset_table(data)),
@@ -188,7 +213,7 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
     names = [m for m in cfg.models if m != "grit"]  # GRIT's per-scenario trees cannot transfer
     models, sel = fit_models(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}}, log=cfg.log)
     _save_models(models, cfg.out / "models")
-    docs = evaluate(models, test, (CROSS_TEST,))
+    docs = evaluate(models, test, (CROSS_TEST,), context=contexts_for_test(cfg, (CROSS_TEST,), models))
     notes = _traffic_notes(cfg) + ["OGRIT trained on angle_to_goal only (as in the paper); OGRIT-Oracle on every "
                                    "feature; GRIT is left out: its trees are per scenario and do not transfer"]
     table = write_results(cfg, "Cross-dataset generalisation (openDD -> neuweiler)", docs, selections=sel,

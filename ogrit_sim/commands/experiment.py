@@ -64,8 +64,9 @@ _SHARED: dict[str, tuple[tuple[str, ...], dict]] = {
     "max_egos": (("--max-egos",), dict(type=positive_int, default=None, metavar="N",
                                        help="at most N random egos per sample time (default: every vehicle, the "
                                             "paper's protocol)")),
-    "models": (("--models",), dict(default="ogrit,ogrit_oracle,grit", metavar="A,B,...",
-                                   help="comma-separated model names (recognizer.models.available_models())")),
+    "models": (("--models",), dict(default=None, metavar="A,B,...",
+                                   help="comma-separated model names (recognizer.models.available_models(); "
+                                        "default: ogrit,ogrit_oracle,grit,lstm,igp2, lstm only with torch)")),
     "scenarios": (("--scenarios",), dict(default=None, metavar="A,B,...",
                                          help="comma-separated scenarios (default: heckstrasse,bendplatz,"
                                               "frankenburg,neuweiler)")),

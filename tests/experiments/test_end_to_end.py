@@ -7,7 +7,7 @@ import pytest
 import experiments.dataset as dataset
 from experiments.dataset import Traffic
 from experiments.extract import ExtractionConfig
-from experiments.runners import RunConfig, run_within
+from experiments.runners import RunConfig, default_models, run_within
 
 
 @pytest.mark.sumo
@@ -17,7 +17,8 @@ def test_within_on_one_short_episode_per_part_and_resume(tmp_path, monkeypatch):
                     scenarios=("heckstrasse",), progress=False, command="pytest e2e", log=lambda s: None)
     res = run_within(cfg)
     doc = json.loads((tmp_path / "heckstrasse" / "metrics.json").read_text())
-    assert doc["scenario"] == "heckstrasse" and set(doc["models"]) == {"ogrit", "ogrit_oracle", "grit"}
+    five = set(default_models())  # the paper's five models (lstm when torch imports)
+    assert doc["scenario"] == "heckstrasse" and set(doc["models"]) == five
     for m in doc["models"].values():
         assert m["n_samples"] > 0 and 0.0 <= m["true_goal_prob"] <= 1.0 and 0.0 <= m["accuracy"] <= 1.0
         assert sum(b["n"] for b in m["by_fraction"]) == m["n_samples"]
@@ -25,7 +26,8 @@ def test_within_on_one_short_episode_per_part_and_resume(tmp_path, monkeypatch):
     assert (tmp_path / "true_goal_prob.png").exists() and (tmp_path / "true_goal_prob.svg").exists()
     report = (tmp_path / "report.md").read_text()
     assert "pytest e2e" in report and "`seed=1`" in report and "| heckstrasse | OGRIT |" in report
-    assert {p.name for p in (tmp_path / "models").iterdir()} == {"ogrit.json", "ogrit_oracle.json", "grit.json"}
+    assert {p.name for p in (tmp_path / "models").iterdir()} == {f"{m}.json" for m in five}
+    assert len({m["n_samples"] for m in doc["models"].values()}) == 1  # every model on the same queries
     assert len(list((tmp_path / "cache" / "heckstrasse").glob("*.parquet"))) == 3
     test_id = __import__("recognizer.scenario", fromlist=["x"]).load_scenario("heckstrasse").split.test[0]
     manifest = json.loads((tmp_path / "cache" / "heckstrasse" / f"{test_id}.json").read_text())

@@ -94,7 +94,12 @@ def test_huge_header_line_fails_fast_in_bounded_memory(ind_dir):
             read_recording({str(ind_dir)!r})
         except RecordingError as e:
             print(e)
-        print(time.perf_counter() - t, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+        # the peak RSS of this process's own memory (VmHWM; ru_maxrss keeps the parent's peak across exec)
+        try:
+            hwm = [int(l.split()[1]) for l in open("/proc/self/status") if l.startswith("VmHWM")][0]
+        except OSError:
+            hwm = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        print(time.perf_counter() - t, hwm)
     """)
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60).stdout
