@@ -11,20 +11,22 @@ duration, extraction settings and the code version), so a changed input is redon
 and an interrupted run resumes where it stopped. Both files are written atomically
 and the manifest last, so a crash never leaves an entry that looks finished.
 
-Jobs run on a local process pool with the ``spawn`` start method (libsumo allows one
-simulation per process), with a tqdm progress bar.
+Jobs run on an executor (:mod:`experiments.executors`: the local spawn process pool,
+libsumo allowing one simulation per process, or Ray tasks), with a tqdm progress bar.
+Each worker writes its job's entry itself, so a killed or retried task never loses
+finished work and the same seeds give the same files on every executor.
 """
 
 from __future__ import annotations
 
-import concurrent.futures as cf
+import functools
 import hashlib
 import json
-import multiprocessing
 import time
 from pathlib import Path
 from typing import Any, Callable, Mapping, Protocol, Sequence
 
+from experiments.executors import Executor, TaskError, make_executor
 from recognizer.atomic import write_json
 from recognizer.samples import Samples, SamplesError
 
@@ -139,9 +141,16 @@ class RecordingCache:
         return parquet
 
 
-def _run_one(compute: Callable[[Any], Samples], job: Job, root: str,
-             inputs: Mapping[str, Any]) -> tuple[str, str, float]:
-    """Worker: compute one job and store it under ``inputs`` (runs in a pool process or inline)."""
+def _run_one(compute: Callable[[Any], Samples], root: str, task: tuple[Job, Mapping[str, Any]]
+             ) -> tuple[str, str, float]:
+    """Worker: compute one job and store it under its inputs (runs in a pool process, a Ray
+    worker or inline). The entry is on disk before this returns: results never travel
+    only in memory."""
+    job, inputs = task
+    code = inputs.get("code")
+    if code is not None and code != code_version():
+        raise CacheError(f"this worker runs code {code_version()}, the run's jobs were made by {code}: "
+                         "install the same ogrit-sim on every node")
     t0 = time.perf_counter()
     result = compute(job)
     seconds = time.perf_counter() - t0
@@ -158,70 +167,50 @@ def _progress(total: int, desc: str, enabled: bool):
 
 
 def run_jobs(jobs: Sequence[Job], cache: RecordingCache, compute: Callable[[Any], Samples], *,
-             n_jobs: int = 1, progress: bool = True, desc: str = "extract") -> list[Samples]:
+             n_jobs: int = 1, progress: bool = True, desc: str = "extract",
+             executor: Executor | None = None) -> list[Samples]:
     """Results of every job, in order: cached ones are loaded, the rest computed and stored.
 
     ``compute(job) -> Samples`` (or ``(Samples, dict)``: the dict is kept in the manifest)
-    must be a module-level function when ``n_jobs > 1``
-    (pool processes are spawned). A failing job raises :class:`CacheError` naming it;
-    jobs that finished before are kept in the cache.
+    must be a module-level function unless everything runs inline. The jobs run on
+    ``executor`` (default: the local pool of ``n_jobs`` processes, see
+    :mod:`experiments.executors`); each worker stores its job's entry itself. A failing
+    job raises :class:`CacheError` naming it; jobs that finished before are kept.
     """
+    executor = executor or make_executor("local", workers=n_jobs)
     keys = [j.inputs() for j in jobs]  # once: inputs must not drift during the run
     todo = [(j, k) for j, k in zip(jobs, keys) if not cache.is_done(j, k)]
     bar = _progress(len(jobs), desc, progress)
     bar.update(len(jobs) - len(todo))
     try:
-        if n_jobs <= 1 or len(todo) <= 1:
-            for j, k in todo:
-                _guarded(lambda: _run_one(compute, j, str(cache.root), k), j)
-                bar.update(1)
-        else:
-            _run_pool(compute, todo, str(cache.root), min(n_jobs, len(todo)), bar)
+        for _ in executor.map_unordered(functools.partial(_run_one, compute, str(cache.root)), todo):
+            bar.update(1)
+    except TaskError as e:
+        _reraise(e.error, todo[e.index][0])
     finally:
         bar.close()
     out = []
     for j, k in zip(jobs, keys):
         s = cache.load(j.scenario, j.recording, k)
         if s is None:
-            raise CacheError(f"{j.scenario}/{j.recording}: finished but the cache entry cannot be read")
+            where = cache.paths(j.scenario, j.recording)[0]
+            raise CacheError(f"{j.scenario}/{j.recording}: finished but the cache entry {where} cannot be read"
+                             + (" (with Ray on several machines the output folder must be on a filesystem "
+                                "every node shares, at the same path)" if executor.kind == "ray" else ""))
         out.append(s)
     return out
 
 
-def _run_pool(compute, todo, root: str, workers: int, bar) -> None:
-    """Run ``todo`` on a spawn pool. On an error or Ctrl-C the workers are stopped at once
-    (a plain ``with`` pool waits for queued jobs and can hang on KeyboardInterrupt);
-    finished jobs are already in the cache and every file is written atomically."""
-    pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
-    try:
-        futures = {pool.submit(_run_one, compute, j, root, k): j for j, k in todo}
-        for fut in cf.as_completed(futures):
-            _guarded(fut.result, futures[fut])
-            bar.update(1)
-    except BaseException:
-        procs = list(getattr(pool, "_processes", {}).values())  # private, but the only handle on the workers
-        pool.shutdown(wait=False, cancel_futures=True)
-        for proc in procs:
-            if proc.is_alive():
-                proc.terminate()
-        for proc in procs:
-            proc.join(timeout=5)
-        raise
-    pool.shutdown(wait=True)
-
-
-def _guarded(fn: Callable[[], Any], job: Job) -> Any:
-    try:
-        return fn()
-    except (KeyboardInterrupt, CacheError):
-        raise
-    except Exception as e:
-        msg = f"{job.scenario}/{job.recording}: {e}"
-        if isinstance(e, (ValueError, FileNotFoundError)):  # user errors keep their type (CLI exit code 2)
-            try:
-                new = type(e)(msg)
-            except Exception:
-                new = None
-            if new is not None:
-                raise new from e
-        raise CacheError(f"{job.scenario}/{job.recording}: {type(e).__name__}: {e}") from e
+def _reraise(e: BaseException, job: Job) -> None:
+    """Raise a job's error again, naming its scenario and recording."""
+    if isinstance(e, CacheError):
+        raise e
+    msg = f"{job.scenario}/{job.recording}: {e}"
+    if isinstance(e, (ValueError, FileNotFoundError)):  # user errors keep their type (CLI exit code 2)
+        try:
+            new = type(e)(msg)
+        except Exception:
+            new = None
+        if new is not None:
+            raise new from e
+    raise CacheError(f"{job.scenario}/{job.recording}: {type(e).__name__}: {e}") from e

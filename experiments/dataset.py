@@ -9,21 +9,21 @@
   simulated episodes written as dataset files into ``OUT/recordings/SCENARIO/`` (made
   once, by :func:`generate_recordings`) and read back through the readers.
 
-:func:`build` extracts every recording on a spawn process pool with the resumable
-cache ``OUT/cache`` and returns the samples per (scenario, split part).
+:func:`build` extracts every recording on an executor (:mod:`experiments.executors`:
+the local spawn process pool or Ray) with the resumable cache ``OUT/cache`` and
+returns the samples per (scenario, split part).
 """
 
 from __future__ import annotations
 
-import concurrent.futures as cf
-import functools
-import multiprocessing
 import dataclasses
+import functools
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
 
 from experiments.cache import RecordingCache, code_version, file_digest, run_jobs
+from experiments.executors import Executor, TaskError, make_executor
 from experiments.extract import DatasetExtractor, ExtractionConfig
 from experiments.sources import RecordedSource, SimulatedSource, SourceError, find_recording, simulation_seed
 from recognizer.samples import Samples
@@ -124,11 +124,12 @@ def jobs_for(scenarios: Sequence, traffic: Traffic, out: Path, config: Extractio
 
 
 def build(jobs: dict[tuple[str, str], list[ExtractionJob]], out: Path, *, n_jobs: int = 1,
-          progress: bool = True) -> dict[tuple[str, str], Samples]:
-    """Samples per (scenario, part), extracting what is not cached under ``out/cache``."""
+          progress: bool = True, executor: Executor | None = None) -> dict[tuple[str, str], Samples]:
+    """Samples per (scenario, part), extracting what is not cached under ``out/cache``
+    on ``executor`` (default: the local pool of ``n_jobs`` processes)."""
     flat = [j for lst in jobs.values() for j in lst]
     results = run_jobs(flat, RecordingCache(Path(out) / "cache"), run_extraction, n_jobs=n_jobs,
-                       progress=progress, desc="extract")
+                       progress=progress, desc="extract", executor=executor)
     by_job = dict(zip([(j.scenario, j.recording) for j in flat], results))
     return {key: Samples.concat(by_job[(j.scenario, j.recording)] for j in lst) for key, lst in jobs.items()}
 
@@ -145,8 +146,10 @@ def default_recordings_dir(out: Path) -> Path:
     return Path(out) / "recordings"
 
 
-def _write_simulated_recordings(scenario: str, sources: Sequence[SimulatedSource], folder: str) -> list[str]:
-    """Simulate and write recordings of one scenario (sequential: openDD files hold every take)."""
+def _write_simulated_recordings(task: tuple[str, Sequence[SimulatedSource], str]) -> list[str]:
+    """Simulate and write the recordings of one task (scenario, sources, folder); sequential
+    (openDD files hold every take). Each file is written atomically when it is done."""
+    scenario, sources, folder = task
     from ogrit_sim.recordings import Recording, write_recording
     from recognizer.scenario import load_scenario
 
@@ -160,11 +163,13 @@ def _write_simulated_recordings(scenario: str, sources: Sequence[SimulatedSource
 
 
 def generate_recordings(scenarios: Sequence, traffic: Traffic, out: Path, *, n_jobs: int = 1,
-                        limit: int | None = None, progress: bool = True) -> Path:
+                        limit: int | None = None, progress: bool = True,
+                        executor: Executor | None = None) -> Path:
     """Write the default recorded traffic (simulated episodes as dataset files) where missing.
 
     Returns the recordings folder. inD/rounD recordings are independent files, so they are
-    made in parallel; the takes of one openDD scenario share one file and are made in order.
+    made in parallel on ``executor`` (default: the local pool of ``n_jobs`` processes); the
+    takes of one openDD scenario share one file and are made in order.
     """
     from tqdm import tqdm
 
@@ -184,15 +189,12 @@ def generate_recordings(scenarios: Sequence, traffic: Traffic, out: Path, *, n_j
     if not tasks:
         return folder
     bar = tqdm(total=sum(len(t[1]) for t in tasks), desc="simulate recordings", unit="rec", disable=not progress)
+    executor = executor or make_executor("local", workers=n_jobs)
     try:
-        if n_jobs <= 1 or len(tasks) == 1:
-            for t in tasks:
-                bar.update(len(_write_simulated_recordings(*t)))
-        else:
-            ctx = multiprocessing.get_context("spawn")
-            with cf.ProcessPoolExecutor(max_workers=min(n_jobs, len(tasks)), mp_context=ctx) as pool:
-                for fut in cf.as_completed([pool.submit(_write_simulated_recordings, *t) for t in tasks]):
-                    bar.update(len(fut.result()))
+        for _, written in executor.map_unordered(_write_simulated_recordings, tasks):
+            bar.update(len(written))
+    except TaskError as e:
+        raise e.error  # the task's own exception (it names the scenario's files)
     finally:
         bar.close()
     return folder

@@ -29,21 +29,25 @@ DEMO_RECORDINGS = 2  # per split part
 
 
 def demo_config(out: str | Path, *, n_jobs: int = 2, seed: int = 0, progress: bool = True,
-                command: str = "ogrit-sim demo", log=print) -> RunConfig:
-    """The demo's shortened within-dataset run (see the module docstring)."""
+                command: str = "ogrit-sim demo", log=print, executor: str = "local",
+                ray_address: str | None = None) -> RunConfig:
+    """The demo's shortened within-dataset run (see the module docstring); ``executor``
+    "local" or "ray" (see :mod:`experiments.executors`) gives the same files."""
     return RunConfig(
         out=Path(out),
         traffic=Traffic("simulated", None, DEMO_DURATION, DEMO_WARMUP, seed),
         extraction=ExtractionConfig(max_egos_per_step=DEMO_EGOS, seed=seed),
-        n_jobs=n_jobs, max_recordings=DEMO_RECORDINGS, models=DEFAULT_MODELS, scenarios=WITHIN_SCENARIOS,
+        n_jobs=n_jobs, executor=executor, ray_address=ray_address, max_recordings=DEMO_RECORDINGS, models=DEFAULT_MODELS, scenarios=WITHIN_SCENARIOS,
         progress=progress, command=command, log=log)
 
 
 def run_demo(out: str | Path = "ogrit-demo", *, n_jobs: int = 2, seed: int = 0, progress: bool = True,
-             command: str = "ogrit-sim demo", log=print) -> dict[str, Any]:
+             command: str = "ogrit-sim demo", log=print, executor: str = "local",
+             ray_address: str | None = None) -> dict[str, Any]:
     """Run the demo; returns the within summary plus ``seconds`` (wall time)."""
     t0 = time.perf_counter()
-    cfg = demo_config(out, n_jobs=n_jobs, seed=seed, progress=progress, command=command, log=log)
+    cfg = demo_config(out, n_jobs=n_jobs, seed=seed, progress=progress, command=command, log=log,
+                      executor=executor, ray_address=ray_address)
     egos = "every vehicle as ego" if DEMO_EGOS is None else f"<= {DEMO_EGOS} egos per second"
     log(f"ogrit-sim demo: {', '.join(cfg.scenarios)}; <= {cfg.max_recordings} simulated recording(s) of "
         f"{DEMO_DURATION:g} s per split part, {egos}; output in {cfg.out}")

@@ -27,6 +27,7 @@ import numpy as np
 
 from recognizer.atomic import write_json
 from experiments.dataset import Traffic, build, generate_recordings, jobs_for, part_samples
+from experiments.executors import make_executor
 from experiments.extract import ExtractionConfig
 from experiments.plots import save_figure
 from experiments.report import overall_text, write_report
@@ -48,6 +49,8 @@ class RunConfig:
     traffic: Traffic = field(default_factory=Traffic)
     extraction: ExtractionConfig = field(default_factory=ExtractionConfig)
     n_jobs: int = 1
+    executor: str = "local"  # where extraction runs: "local" process pool or "ray" (experiments.executors)
+    ray_address: str | None = None  # a running Ray cluster (HEAD:6379, "auto"); None = a local Ray instance
     max_recordings: int | None = None  # per split part, None = the whole split
     models: tuple[str, ...] = DEFAULT_MODELS
     scenarios: tuple[str, ...] = WITHIN_SCENARIOS
@@ -74,16 +77,18 @@ def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("tra
     from recognizer.scenario import load_scenario
 
     scs = [load_scenario(n) for n in names]
+    ex = make_executor(cfg.executor, workers=cfg.n_jobs, ray_address=cfg.ray_address)
     if cfg.traffic.kind == "recorded" and not cfg.traffic.recordings:
         cfg.log(f"recorded traffic: using the project's recordings in {cfg.out / 'recordings'} "
                 "(simulated episodes written as dataset files; made where missing)")
         generate_recordings(scs, cfg.traffic, cfg.out, n_jobs=cfg.n_jobs, limit=cfg.max_recordings,
-                            progress=cfg.progress)
+                            progress=cfg.progress, executor=ex)
     jobs = jobs_for(scs, cfg.traffic, cfg.out, cfg.extraction, parts=parts, limit=cfg.max_recordings)
     n = sum(len(v) for v in jobs.values())
-    cfg.log(f"extracting {n} recordings of {', '.join(names)} ({cfg.traffic.kind} traffic, {cfg.n_jobs} jobs, "
+    where = f"{cfg.n_jobs} jobs" if cfg.executor == "local" else f"Ray at {cfg.ray_address or 'a local instance'}"
+    cfg.log(f"extracting {n} recordings of {', '.join(names)} ({cfg.traffic.kind} traffic, {where}, "
             f"cache {cfg.out / 'cache'})")
-    return build(jobs, cfg.out, n_jobs=cfg.n_jobs, progress=cfg.progress)
+    return build(jobs, cfg.out, n_jobs=cfg.n_jobs, progress=cfg.progress, executor=ex)
 
 
 def dataset_table(data: dict[tuple[str, str], Samples]) -> str:

@@ -2,10 +2,11 @@
 
 ::
 
-    ogrit-sim demo [--out DIR] [--jobs N] [--seed N]
+    ogrit-sim demo [--out DIR] [--jobs N] [--seed N] [--executor local|ray] [--ray-address HOST:PORT]
     ogrit-sim experiment within|cross-dataset|speed|verify --traffic simulated|recorded
         [--recordings DIR] --out DIR [--jobs N] [--seed N] [--duration S] [--max-recordings N]
         [--max-egos N] [--rate VEH_PER_H] [--models ogrit,grit,...] [--scenarios a,b,...]
+        [--executor local|ray] [--ray-address HOST:PORT]
 """
 
 from __future__ import annotations
@@ -41,6 +42,16 @@ def _default_jobs() -> int:
     return max(1, min(os.cpu_count() or 1, 8))
 
 
+def add_executor_flags(p) -> None:
+    """``--executor local|ray`` and ``--ray-address`` (same files, byte for byte, on either)."""
+    p.add_argument("--executor", choices=("local", "ray"), default="local",
+                   help="where recordings are simulated and extracted: a local process pool (default) or Ray "
+                        "tasks (pip install 'ogrit-sim[ray]'); the same files either way")
+    p.add_argument("--ray-address", default=None, metavar="HOST:PORT",
+                   help="with --executor ray: join this Ray cluster (e.g. HEAD:6379, or auto); default: start "
+                        "a local Ray instance with --jobs CPUs")
+
+
 def register(sub) -> None:
     p = sub.add_parser("experiment", help="run an experiment of the paper (within, cross-dataset, speed, verify)",
                        description="Run one of the paper's experiments; prints a table and writes results under --out.")
@@ -70,6 +81,7 @@ def register(sub) -> None:
                    help="comma-separated scenarios of within / speed (default: heckstrasse,bendplatz,"
                         "frankenburg,neuweiler)")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+    add_executor_flags(p)
     p.set_defaults(handler=_experiment)
 
     d = sub.add_parser("demo", help="the main job: simulate, extract, train, evaluate and report in minutes",
@@ -80,6 +92,7 @@ def register(sub) -> None:
     d.add_argument("--jobs", type=_positive_int, default=_default_jobs(), help="parallel processes")
     d.add_argument("--seed", type=int, default=0, help="base seed")
     d.add_argument("--quiet", action="store_true", help="no progress bars")
+    add_executor_flags(d)
     d.set_defaults(handler=_demo)
 
 
@@ -117,6 +130,7 @@ def _user_facing(fn):
 
     @functools.wraps(fn)
     def run(args) -> int:
+        from experiments.executors import ExecutorError
         from experiments.extract import ExtractionError
         from experiments.metrics import MetricsError
         from experiments.sources import SourceError
@@ -127,7 +141,7 @@ def _user_facing(fn):
 
         try:
             return fn(args)
-        except (SourceError, ExtractionError, TrainingError, MetricsError, ModelError) as e:
+        except (SourceError, ExtractionError, TrainingError, MetricsError, ModelError, ExecutorError) as e:
             raise UserError(str(e)) from e
     return run
 
@@ -149,7 +163,8 @@ def _experiment(args) -> int:
                       args.warmup, args.seed, args.rate, replay=args.replay)
     cfg = RunConfig(out=args.out, traffic=traffic,
                     extraction=ExtractionConfig(max_egos_per_step=args.max_egos, seed=args.seed),
-                    n_jobs=args.jobs, max_recordings=args.max_recordings, models=_models(args.models),
+                    n_jobs=args.jobs, executor=args.executor, ray_address=args.ray_address,
+                    max_recordings=args.max_recordings, models=_models(args.models),
                     scenarios=_scenarios(args.scenarios), progress=not args.quiet, command=command_line())
     if args.name == "within":
         res = run_within(cfg)
@@ -179,5 +194,6 @@ def _demo(args) -> int:
     from experiments.demo import run_demo
     from experiments.runners import command_line
 
-    res = run_demo(args.out, n_jobs=args.jobs, seed=args.seed, progress=not args.quiet, command=command_line())
+    res = run_demo(args.out, n_jobs=args.jobs, seed=args.seed, progress=not args.quiet, command=command_line(),
+                   executor=args.executor, ray_address=args.ray_address)
     return _print_result(res, f"{res['seconds']:.0f} s; report: {args.out / 'report.md'}")

@@ -1,0 +1,260 @@
+"""Executors: the local spawn pool and Ray give the same results; workers die with their parent."""
+
+from __future__ import annotations
+
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from experiments.executors import ExecutorError, TaskError, die_with_parent, make_executor
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+
+
+def test_unknown_executor_and_address_without_ray_are_clear_errors():
+    with pytest.raises(ExecutorError, match="unknown executor 'dask'"):
+        make_executor("dask", workers=2)
+    with pytest.raises(ExecutorError, match="--ray-address needs --executor ray"):
+        make_executor("local", workers=2, ray_address="head:6379")
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_local_pool_maps_every_item_and_names_the_failing_one(workers):
+    ex = make_executor("local", workers=workers)
+    got = dict(ex.map_unordered(math.sqrt, [0.0, 4.0, 9.0, 2.25]))
+    assert got == {0: 0.0, 1: 2.0, 2: 3.0, 3: 1.5}
+    with pytest.raises(TaskError) as err:
+        list(ex.map_unordered(math.sqrt, [1.0, -1.0]))
+    assert err.value.index == 1 and isinstance(err.value.error, ValueError)
+
+
+# --------------------------------------------------------------------------- parent death
+
+def _alive(pid: int) -> bool:
+    """True while ``pid`` runs (a zombie waiting for its new parent to reap it counts as gone)."""
+    try:
+        import psutil
+
+        return psutil.Process(pid).status() != psutil.STATUS_ZOMBIE
+    except ImportError:
+        try:
+            return Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[0] != "Z"
+        except OSError:
+            return False
+    except Exception:  # psutil.NoSuchProcess
+        return False
+
+
+def _descendants(pid: int) -> set[int]:
+    try:
+        import psutil
+    except ImportError:
+        if not Path("/proc").is_dir():
+            pytest.skip("neither psutil nor /proc to find the worker processes")
+        kids = {int(p.name) for p in Path("/proc").iterdir() if p.name.isdigit() and _ppid(int(p.name)) == pid}
+        return kids.union(*(_descendants(k) for k in kids)) if kids else set()
+    try:
+        return {c.pid for c in psutil.Process(pid).children(recursive=True)}
+    except psutil.NoSuchProcess:
+        return set()
+
+
+def _ppid(pid: int) -> int:
+    try:
+        return int(Path(f"/proc/{pid}/stat").read_text().split(")")[-1].split()[1])
+    except (OSError, ValueError, IndexError):
+        return -1
+
+
+def _wait_gone(pids, timeout: float) -> set[int]:
+    end = time.monotonic() + timeout
+    left = {p for p in pids if _alive(p)}
+    while left and time.monotonic() < end:
+        time.sleep(0.1)
+        left = {p for p in left if _alive(p)}
+    return left
+
+
+def _kill(pids) -> None:
+    for p in pids:
+        try:
+            os.kill(p, signal.SIGKILL)
+        except OSError:
+            pass
+
+
+def test_a_worker_whose_parent_dies_exits_by_polling_alone(tmp_path):
+    """The portable path (macOS has no PR_SET_PDEATHSIG): the getppid() thread."""
+    grandchild = ("import os, time; from experiments.executors import die_with_parent; "
+                  "die_with_parent(os.getppid(), use_prctl=False); print(os.getpid(), flush=True); time.sleep(60)")
+    child = (f"import subprocess, sys, time; p = subprocess.Popen([sys.executable, '-c', {grandchild!r}], "
+             "stdout=sys.stdout); time.sleep(60)")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    parent = subprocess.Popen([sys.executable, "-c", child], stdout=subprocess.PIPE, env=env, text=True)
+    gc_pid = int(parent.stdout.readline())
+    try:
+        assert _alive(gc_pid)
+        parent.send_signal(signal.SIGKILL)
+        parent.wait()
+        assert _wait_gone([gc_pid], 3.0) == set()
+    finally:
+        _kill([gc_pid])
+
+
+KILL_IDS = tuple(f"k{i}" for i in range(6))
+
+
+def kill_jobs(out: Path):
+    """Six 30 s heckstrasse recordings (also built by the killed subprocess)."""
+    from experiments.dataset import ExtractionJob, Traffic
+    from experiments.extract import ExtractionConfig
+
+    traffic = Traffic("simulated", None, duration=30.0, warmup=10.0, seed=5)
+    cfg = ExtractionConfig(max_egos_per_step=2, seed=5)
+    return {("heckstrasse", "train"): [ExtractionJob("heckstrasse", r, traffic.simulated("heckstrasse", r), cfg)
+                                       for r in KILL_IDS]}
+
+
+def run_killable(out: str, executor: str) -> None:
+    from experiments.dataset import build
+
+    build(kill_jobs(Path(out)), Path(out), progress=False, executor=make_executor(executor, workers=2))
+
+
+def _kill_after_the_first_recording(out: Path, executor: str, timeout: float) -> set[str]:
+    """Run :func:`run_killable` in a subprocess, SIGKILL it once a recording is cached, assert
+    that every process it started is gone within ``timeout`` [s]; the recordings finished."""
+    code = (f"import sys; sys.path.insert(0, {str(HERE)!r}); import test_executors as t; "
+            f"t.run_killable({str(out)!r}, {executor!r})")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    proc = subprocess.Popen([sys.executable, "-c", code], env=env, stderr=subprocess.PIPE)
+    cache = out / "cache" / "heckstrasse"
+    seen: set[int] = set()
+    try:
+        end = time.monotonic() + 120
+        while not list(cache.glob("*.json")):
+            assert proc.poll() is None, proc.stderr.read().decode()[-2000:]
+            assert time.monotonic() < end, "no recording cached within 120 s"
+            seen |= _descendants(proc.pid)
+            time.sleep(0.05)
+        seen |= _descendants(proc.pid)
+        assert len(seen) >= 3  # local: two workers and multiprocessing's resource tracker
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+        survivors = _wait_gone(seen, timeout)
+        assert survivors == set(), f"processes {sorted(survivors)} outlived their parent"
+    finally:
+        proc.kill()
+        _kill(seen)
+    done = {p.stem for p in cache.glob("*.json")}
+    assert done <= set(KILL_IDS) and done
+    assert not [p for p in cache.iterdir() if p.stem not in done]  # no half-written entry, no temporary file
+    return done
+
+
+@pytest.mark.sumo
+def test_kill_9_of_the_parent_leaves_no_worker_and_a_rerun_redoes_only_the_rest(tmp_path, monkeypatch):
+    import experiments.dataset as dataset
+
+    done = _kill_after_the_first_recording(tmp_path, "local", 5.0)
+    assert done < set(KILL_IDS)
+    calls: list[str] = []
+    real = dataset.run_extraction
+    monkeypatch.setattr(dataset, "run_extraction", lambda job: calls.append(job.recording) or real(job))
+    out = dataset.build(kill_jobs(tmp_path), tmp_path, n_jobs=1, progress=False)
+    assert sorted(calls) == sorted(set(KILL_IDS) - done)
+    assert set(out[("heckstrasse", "train")]["recording"]) == set(KILL_IDS)
+
+
+@pytest.mark.sumo
+def test_kill_9_of_a_ray_driver_stops_its_local_ray_instance(tmp_path):
+    pytest.importorskip("ray")
+    _kill_after_the_first_recording(tmp_path, "ray", 15.0)
+
+
+# --------------------------------------------------------------------------- Ray
+
+@pytest.fixture(scope="module")
+def local_ray():
+    ray = pytest.importorskip("ray")
+    if not ray.is_initialized():
+        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Ray workers cannot import this file
+    yield ray
+    ray.shutdown()
+
+
+def test_ray_maps_every_item_and_names_the_failing_one(local_ray):
+    ex = make_executor("ray", workers=2)
+    assert dict(ex.map_unordered(math.sqrt, [0.0, 4.0, 9.0])) == {0: 0.0, 1: 2.0, 2: 3.0}
+    with pytest.raises(TaskError) as err:
+        list(ex.map_unordered(math.sqrt, [1.0, -1.0, 4.0]))
+    assert err.value.index == 1 and isinstance(err.value.error, ValueError)
+
+
+@dataclass(frozen=True)
+class MarkerJob:
+    scenario: str
+    recording: str
+    marks: str
+
+    def inputs(self):
+        return {"recording": self.recording}
+
+
+def crash_once(job: MarkerJob):
+    """compute(job): the worker process dies (as if killed) on the first attempt of recording "1"."""
+    from recognizer.samples import COLUMNS, Samples
+
+    mark = Path(job.marks) / f"{job.recording}.{len(list(Path(job.marks).glob(job.recording + '.*')))}"
+    mark.touch()
+    if job.recording == "1" and mark.suffix == ".0":
+        os._exit(9)
+    n = int(job.recording) + 1
+    cols = {c: np.zeros(n) for c, k in COLUMNS.items() if k == "float64"}
+    cols.update(sample_id=np.arange(n), label=np.ones(n, bool), goal_index=np.zeros(n, int),
+                scenario=["heckstrasse"] * n, recording=[job.recording] * n, ego_id=["e"] * n,
+                target_id=["t"] * n, goal_type=["straight-on"] * n)
+    return Samples(cols)
+
+
+def test_ray_retries_a_task_whose_worker_died_and_keeps_finished_work(local_ray, tmp_path):
+    from experiments.cache import RecordingCache, run_jobs
+
+    marks = tmp_path / "marks"
+    marks.mkdir()
+    jobs = [MarkerJob("heckstrasse", str(i), str(marks)) for i in range(3)]
+    out = run_jobs(jobs, RecordingCache(tmp_path / "cache"), crash_once, progress=False,
+                   executor=make_executor("ray", workers=2))
+    assert [len(s) for s in out] == [1, 2, 3]
+    assert sorted(p.name for p in marks.iterdir()) == ["0.0", "1.0", "1.1", "2.0"]  # only "1" ran twice
+
+
+@pytest.mark.sumo
+def test_ray_and_the_local_pool_write_the_same_files_byte_for_byte(local_ray, tmp_path):
+    from experiments.dataset import Traffic
+    from experiments.extract import ExtractionConfig
+    from experiments.runners import RunConfig, run_within
+
+    outs = {}
+    for kind in ("local", "ray"):
+        out = tmp_path / kind
+        run_within(RunConfig(out=out, traffic=Traffic("simulated", None, duration=45.0, warmup=10.0, seed=1),
+                             extraction=ExtractionConfig(max_egos_per_step=2, seed=1), n_jobs=2,
+                             executor=kind, max_recordings=1, scenarios=("heckstrasse",), progress=False,
+                             command="pytest executors", log=lambda s: None))
+        outs[kind] = out
+    files = sorted(p.relative_to(outs["local"]) for p in (outs["local"] / "cache").rglob("*.parquet"))
+    assert len(files) == 3
+    files.append(Path("heckstrasse") / "metrics.json")
+    for rel in files:
+        assert (outs["local"] / rel).read_bytes() == (outs["ray"] / rel).read_bytes(), rel
