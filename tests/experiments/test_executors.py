@@ -258,3 +258,21 @@ def test_ray_and_the_local_pool_write_the_same_files_byte_for_byte(local_ray, tm
     files.append(Path("heckstrasse") / "metrics.json")
     for rel in files:
         assert (outs["local"] / rel).read_bytes() == (outs["ray"] / rel).read_bytes(), rel
+
+
+def test_cli_executor_flags_reach_the_run_and_bad_ones_are_one_line_errors(tmp_path, monkeypatch, capsys):
+    import experiments.runners as runners
+    from ogrit_sim.cli import main
+
+    seen = {}
+    monkeypatch.setattr(runners, "run_within", lambda cfg: seen.update(cfg=cfg) or {"table": ""})
+    assert main(["experiment", "within", "--out", str(tmp_path), "--executor", "ray",
+                 "--ray-address", "head:6379", "--quiet"]) == 0
+    assert seen["cfg"].executor == "ray" and seen["cfg"].ray_address == "head:6379"
+    monkeypatch.undo()
+    assert main(["experiment", "within", "--out", str(tmp_path), "--ray-address", "head:6379",
+                 "--scenarios", "heckstrasse", "--quiet"]) == 2
+    assert "--ray-address needs --executor ray" in capsys.readouterr().err
+    monkeypatch.setitem(sys.modules, "ray", None)  # as if Ray were not installed
+    with pytest.raises(ExecutorError, match=r"pip install 'ogrit-sim\[ray\]'"):
+        make_executor("ray", workers=2)

@@ -1,0 +1,98 @@
+"""Speed-up of dataset extraction from 1 to N workers, on the local pool and on Ray.
+
+Usage: python benchmarks/bench_scaleout.py [--scenario heckstrasse] [--recordings 4] [--duration 60]
+                                            [--workers 1 2] [--max-egos N] [--executors local ray]
+
+Extracts ``--recordings`` simulated recordings of ``--duration`` seconds (after 20 s
+warm-up; simulation and extraction both run in the workers) into a fresh cache for
+every executor and worker count, and prints the wall time and the speed-up over one
+worker of the same executor (one local worker = inline, in this process, after a
+warm-up extraction). Wall times include starting the workers (spawned pool
+processes, Ray worker processes) but not starting the local Ray instance (printed
+apart). Checks that every run wrote the same Parquet bytes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import hashlib
+import os
+import tempfile
+import time
+from pathlib import Path
+
+
+def _jobs(a):
+    from experiments.dataset import ExtractionJob, Traffic
+    from experiments.extract import ExtractionConfig
+
+    traffic = Traffic("simulated", None, a.duration, 20.0, a.seed)
+    cfg = ExtractionConfig(max_egos_per_step=a.max_egos, seed=a.seed)
+    rids = [f"bench{i}" for i in range(a.recordings)]
+    return {(a.scenario, "train"): [ExtractionJob(a.scenario, r, traffic.simulated(a.scenario, r), cfg) for r in rids]}
+
+
+def _digest(out: Path) -> str:
+    h = hashlib.sha256()
+    for p in sorted((out / "cache").rglob("*.parquet")):
+        h.update(p.name.encode())
+        h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _run(a, kind: str, workers: int, root: Path) -> tuple[float, str, int]:
+    from experiments.dataset import build
+    from experiments.executors import make_executor
+
+    out = root / f"{kind}-{workers}"
+    t0 = time.perf_counter()
+    data = build(_jobs(a), out, progress=False, executor=make_executor(kind, workers=workers))
+    return time.perf_counter() - t0, _digest(out), sum(len(s) for s in data.values())
+
+
+def _warm_up(a, root: Path) -> None:
+    from experiments.dataset import build
+
+    (job,) = _jobs(argparse.Namespace(**{**vars(a), "recordings": 1, "duration": 5.0}))[(a.scenario, "train")]
+    build({(a.scenario, "train"): [job]}, root / "warm-up", progress=False)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--scenario", default="heckstrasse")
+    ap.add_argument("--recordings", type=int, default=4)
+    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
+    ap.add_argument("--max-egos", type=int, default=None)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--executors", nargs="+", default=["local", "ray"], choices=["local", "ray"])
+    a = ap.parse_args()
+    print(f"{a.recordings} recordings of {a.duration:g} s {a.scenario}, "
+          f"{'every vehicle' if a.max_egos is None else f'<= {a.max_egos} egos'} as ego")
+    digests = set()
+    with tempfile.TemporaryDirectory(prefix="bench_scaleout_") as tmp:
+        _warm_up(a, Path(tmp))  # imports and map caches of this process: the 1-worker local run is inline
+        print(f"load average before: {os.getloadavg()[0]:.2f} (the speed-up needs idle cores)")
+        print(f"{'executor':<8} {'workers':>7} {'wall s':>8} {'speed-up':>8} {'rows':>7}  parquet sha256")
+        for kind in a.executors:
+            base = None
+            for w in a.workers:
+                if kind == "ray":
+                    import ray
+
+                    t0 = time.perf_counter()
+                    ray.init(num_cpus=w, include_dashboard=False, log_to_driver=False)
+                    print(f"{'':<8} (local Ray instance with {w} CPU(s) started in {time.perf_counter() - t0:.1f} s)")
+                try:
+                    secs, digest, rows = _run(a, kind, w, Path(tmp))
+                finally:
+                    if kind == "ray":
+                        ray.shutdown()
+                base = base or secs
+                digests.add(digest)
+                print(f"{kind:<8} {w:>7} {secs:>8.2f} {base / secs:>7.2f}x {rows:>7}  {digest}")
+    print("same Parquet bytes in every run" if len(digests) == 1 else f"DIFFERENT Parquet bytes: {sorted(digests)}")
+
+
+if __name__ == "__main__":
+    main()
