@@ -149,8 +149,8 @@ def _run_one(compute: Callable[[Any], Samples], root: str, task: tuple[Job, Mapp
     job, inputs = task
     code = inputs.get("code")
     if code is not None and code != code_version():
-        raise CacheError(f"this worker runs code {code_version()}, the run's jobs were made by {code}: "
-                         "install the same ogrit-sim on every node")
+        raise CacheError(f"{job.scenario}/{job.recording}: this worker runs code {code_version()}, the run's "
+                         f"jobs were made by {code}: install the same ogrit-sim on every node")
     t0 = time.perf_counter()
     result = compute(job)
     seconds = time.perf_counter() - t0

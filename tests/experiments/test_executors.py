@@ -276,3 +276,18 @@ def test_cli_executor_flags_reach_the_run_and_bad_ones_are_one_line_errors(tmp_p
     monkeypatch.setitem(sys.modules, "ray", None)  # as if Ray were not installed
     with pytest.raises(ExecutorError, match=r"pip install 'ogrit-sim\[ray\]'"):
         make_executor("ray", workers=2)
+
+
+def test_a_worker_running_other_code_refuses_the_job(tmp_path):
+    from experiments.cache import CacheError, RecordingCache, run_jobs
+
+    @dataclass(frozen=True)
+    class OldJob:
+        scenario: str = "heckstrasse"
+        recording: str = "7"
+
+        def inputs(self):
+            return {"code": "0.0.1+000000000000"}
+
+    with pytest.raises(CacheError, match="heckstrasse/7: this worker runs code .* install the same ogrit-sim"):
+        run_jobs([OldJob()], RecordingCache(tmp_path), crash_once, progress=False)
