@@ -81,7 +81,7 @@ def main() -> None:
                     import ray
 
                     t0 = time.perf_counter()
-                    ray.init(num_cpus=w, include_dashboard=False, log_to_driver=False)
+                    ray.init(address="local", num_cpus=w, include_dashboard=False, log_to_driver=False)
                     print(f"{'':<8} (local Ray instance with {w} CPU(s) started in {time.perf_counter() - t0:.1f} s)")
                 try:
                     secs, digest, rows = _run(a, kind, w, Path(tmp))

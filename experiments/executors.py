@@ -18,8 +18,10 @@ made it, so nothing finished is lost when a task, a worker or the parent dies.
   and exits once they are gone.
 * ``ray``: one Ray task per item (``num_cpus=1``, so a worker process runs one
   simulation at a time; ``max_retries`` re-runs a task whose worker died). Without an
-  address a local Ray instance with ``workers`` CPUs is started; with one
-  (``HEAD:6379`` or ``auto``) the running cluster is joined. Every node must have the
+  address a new local Ray instance with ``workers`` CPUs is started (and stopped when
+  this process ends, even by ``kill -9``); with one (``HEAD:6379``, or ``auto`` for the
+  cluster ``ray start`` made on this machine) the running cluster is joined. When Ray is
+  already initialised in this process (``ray.init`` by the caller), that is used. Every node must have the
   project installed and see the output folder at the same path (a shared filesystem).
   Ray is an optional extra: ``pip install 'ogrit-sim[ray]'``.
 """
@@ -181,8 +183,8 @@ class RayExecutor:
             kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
             if self.address:
                 kwargs["address"] = self.address
-            else:
-                kwargs["num_cpus"] = self.workers
+            else:  # "local": always a new instance (None would join a cluster found in /tmp/ray or RAY_ADDRESS)
+                kwargs.update(address="local", num_cpus=self.workers)
             try:
                 ray.init(**kwargs)
             except (ConnectionError, RuntimeError, ValueError) as e:

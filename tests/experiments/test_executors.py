@@ -187,7 +187,7 @@ def test_kill_9_of_a_ray_driver_stops_its_local_ray_instance(tmp_path):
 def local_ray():
     ray = pytest.importorskip("ray")
     if not ray.is_initialized():
-        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+        ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
     ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Ray workers cannot import this file
     yield ray
     ray.shutdown()
