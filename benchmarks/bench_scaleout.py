@@ -1,7 +1,7 @@
 """Speed-up of dataset extraction from 1 to N workers, on the local pool and on Ray.
 
-Usage: python benchmarks/bench_scaleout.py [--scenario heckstrasse] [--recordings 4] [--duration 60]
-                                            [--workers 1 2] [--max-egos N] [--executors local ray]
+Usage: python benchmarks/bench_scaleout.py [--scenario heckstrasse] [--recordings 8] [--duration 300]
+                                            [--workers 1 2] [--max-egos N] [--executors local ray] [--repeat N]
 
 Extracts ``--recordings`` simulated recordings of ``--duration`` seconds (after 20 s
 warm-up; simulation and extraction both run in the workers) into a fresh cache for
@@ -41,13 +41,17 @@ def _digest(out: Path) -> str:
 
 
 def _run(a, kind: str, workers: int, root: Path) -> tuple[float, str, int]:
+    """Best wall time [s] of ``a.repeat`` runs, each into a fresh cache; Parquet digest; rows."""
     from experiments.dataset import build
     from experiments.executors import make_executor
 
-    out = root / f"{kind}-{workers}"
-    t0 = time.perf_counter()
-    data = build(_jobs(a), out, progress=False, executor=make_executor(kind, workers=workers))
-    return time.perf_counter() - t0, _digest(out), sum(len(s) for s in data.values())
+    best = float("inf")
+    for r in range(a.repeat):
+        out = root / f"{kind}-{workers}-{r}"
+        t0 = time.perf_counter()
+        data = build(_jobs(a), out, progress=False, executor=make_executor(kind, workers=workers))
+        best = min(best, time.perf_counter() - t0)
+    return best, _digest(out), sum(len(s) for s in data.values())
 
 
 def _warm_up(a, root: Path) -> None:
@@ -60,11 +64,12 @@ def _warm_up(a, root: Path) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="heckstrasse")
-    ap.add_argument("--recordings", type=int, default=4)
-    ap.add_argument("--duration", type=float, default=60.0)
+    ap.add_argument("--recordings", type=int, default=8)
+    ap.add_argument("--duration", type=float, default=300.0)
     ap.add_argument("--workers", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--max-egos", type=int, default=None)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--repeat", type=int, default=1, help="runs per configuration; the best wall time is shown")
     ap.add_argument("--executors", nargs="+", default=["local", "ray"], choices=["local", "ray"])
     a = ap.parse_args()
     print(f"{a.recordings} recordings of {a.duration:g} s {a.scenario}, "

@@ -201,6 +201,24 @@ def test_ray_maps_every_item_and_names_the_failing_one(local_ray):
     assert err.value.index == 1 and isinstance(err.value.error, ValueError)
 
 
+def timed_nap(seconds: float) -> tuple[int, float, float]:
+    t0 = time.time()
+    time.sleep(seconds)
+    return os.getpid(), t0, time.time()
+
+
+def test_ray_runs_one_task_at_a_time_per_worker_process_and_per_cpu(local_ray):
+    spans = [r for _, r in make_executor("ray", workers=2).map_unordered(timed_nap, [0.3] * 6)]
+    by_pid: dict[int, list[tuple[float, float]]] = {}
+    for pid, t0, t1 in spans:
+        by_pid.setdefault(pid, []).append((t0, t1))
+    for runs in by_pid.values():  # one simulation per process: a worker's tasks never overlap
+        runs.sort()
+        assert all(a[1] <= b[0] for a, b in zip(runs, runs[1:]))
+    edges = sorted([(t0, 1) for _, t0, _ in spans] + [(t1, -1) for _, _, t1 in spans], key=lambda e: (e[0], e[1]))
+    assert max(np.cumsum([d for _, d in edges])) <= 2  # num_cpus=1 per task on 2 CPUs
+
+
 @dataclass(frozen=True)
 class MarkerJob:
     scenario: str
