@@ -62,8 +62,8 @@ class Executor(Protocol):
 def make_executor(kind: str = "local", *, workers: int = 1, ray_address: str | None = None) -> Executor:
     """The executor ``kind`` ("local" or "ray") with ``workers`` parallel processes.
 
-    ``ray_address`` joins a running Ray cluster (``ray`` only); ``workers`` then only
-    names the cluster's size in logs, Ray schedules on every CPU it has.
+    ``ray_address`` joins a running Ray cluster (``ray`` only); ``workers`` is then
+    unused: Ray schedules one task per CPU of the whole cluster.
     """
     if kind not in EXECUTORS:
         raise ExecutorError(f"unknown executor {kind!r} (local, ray)")

@@ -85,7 +85,8 @@ def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("tra
                             progress=cfg.progress, executor=ex)
     jobs = jobs_for(scs, cfg.traffic, cfg.out, cfg.extraction, parts=parts, limit=cfg.max_recordings)
     n = sum(len(v) for v in jobs.values())
-    where = f"{cfg.n_jobs} jobs" if cfg.executor == "local" else f"Ray at {cfg.ray_address or 'a local instance'}"
+    where = (f"{cfg.n_jobs} jobs" if cfg.executor == "local" else
+             f"Ray cluster {cfg.ray_address}" if cfg.ray_address else f"local Ray instance, {cfg.n_jobs} CPUs")
     cfg.log(f"extracting {n} recordings of {', '.join(names)} ({cfg.traffic.kind} traffic, {where}, "
             f"cache {cfg.out / 'cache'})")
     return build(jobs, cfg.out, n_jobs=cfg.n_jobs, progress=cfg.progress, executor=ex)
