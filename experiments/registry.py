@@ -25,7 +25,7 @@ That is all: ``ogrit-sim experiment stress --out DIR --levels 3`` exists. The co
   A module whose third-party dependency is missing is left out (``ogrit-sim experiment``
   says which); any other import error is a bug and propagates.
 * **Shared flags** (:data:`SHARED_FLAGS`, defined once in :mod:`ogrit_sim.commands.experiment`):
-  ``--out --jobs --seed --executor --quiet --traffic --recordings --replay --duration
+  ``--out --jobs --seed --executor --ray-address --quiet --traffic --recordings --replay --duration
   --warmup --rate --max-recordings --max-egos --models --scenarios``. An experiment takes
   all of them (default) or the subset ``flags=...`` names; ``defaults={"out": "dir"}``
   makes a flag optional with that default. Its own flags come from ``arguments=`` or,
@@ -52,7 +52,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Mapping
 
-SHARED_FLAGS = ("out", "jobs", "seed", "executor", "quiet", "traffic", "recordings", "replay", "duration",
+SHARED_FLAGS = ("out", "jobs", "seed", "executor", "ray_address", "quiet", "traffic", "recordings", "replay", "duration",
                 "warmup", "rate", "max_recordings", "max_egos", "models", "scenarios")
 """The flags defined once for every experiment (names as in ``args``)."""
 
@@ -171,7 +171,8 @@ def run_config(args: argparse.Namespace, **overrides: Any):
               n_jobs=get("jobs", 1), max_recordings=get("max_recordings"),
               models=model_names(get("models")) if get("models") else default_models(),
               scenarios=scenario_names(get("scenarios")) if get("scenarios") else WITHIN_SCENARIOS,
-              progress=not get("quiet", False), command=command_line())
+              progress=not get("quiet", False), command=command_line(),
+              executor=get("executor", "local"), ray_address=get("ray_address"))
     kw.update(overrides)
     return RunConfig(**kw)
 

@@ -28,9 +28,19 @@ import json
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Sequence
 
 from experiments.registry import register_experiment
+
+if TYPE_CHECKING:  # pragma: no cover  (annotations only: the heavy imports stay inside the functions)
+    import numpy as np
+
+    from experiments.cache import RecordingCache
+    from experiments.dataset import Traffic
+    from experiments.extract import ExtractionConfig
+    from experiments.occluders import Perturbation
+    from experiments.sources import SimulatedSource
+    from recognizer.samples import Samples
 
 # light top-level imports (the experiment registry imports this module to build the CLI); the
 # heavy ones (numpy, shapely, SUMO, the extraction) are inside the functions

@@ -2,11 +2,11 @@
 
 ::
 
-    ogrit-sim demo [--out DIR] [--jobs N] [--seed N] [--executor local]
+    ogrit-sim demo [--out DIR] [--jobs N] [--seed N] [--executor local|ray] [--ray-address HOST:PORT]
     ogrit-sim experiment within|cross-dataset|speed|verify|... --out DIR [--traffic simulated|recorded]
         [--recordings DIR] [--replay] [--jobs N] [--seed N] [--duration S] [--warmup S] [--rate VEH_PER_H]
         [--max-recordings N] [--max-egos N] [--models ogrit,grit,...] [--scenarios a,b,...]
-        [--executor local] [the experiment's own flags]
+        [--executor local|ray] [--ray-address HOST:PORT] [the experiment's own flags]
 
 Each experiment is a module of :mod:`experiments` registered with
 ``@register_experiment`` (see :mod:`experiments.registry`); the flags every experiment
@@ -23,7 +23,7 @@ from typing import Callable
 from ogrit_sim.commands.args import (finite_nonnegative_float, finite_positive_float, out_dir, positive_int,
                                      seed_int, usage_handler)
 
-EXECUTORS = ("local",)
+EXECUTORS = ("local", "ray")
 """Where the jobs run: ``local`` (a process pool on this machine)."""
 
 
@@ -40,7 +40,11 @@ _SHARED: dict[str, tuple[tuple[str, ...], dict]] = {
     "seed": (("--seed",), dict(type=seed_int, default=0, metavar="N",
                                help="base seed of the simulations and the ego subsampling (0 <= N < 2**31)")),
     "executor": (("--executor",), dict(choices=EXECUTORS, default="local",
-                                       help="where the jobs run (default: local, a process pool)")),
+                                       help="where the jobs run: local (a process pool, the default) or ray "
+                                            "(pip install 'ogrit-sim[ray]'); the same files either way")),
+    "ray_address": (("--ray-address",), dict(default=None, metavar="HOST:PORT",
+                                             help="with --executor ray: a running Ray cluster (or 'auto'); "
+                                                  "default: a local Ray instance with --jobs CPUs")),
     "quiet": (("--quiet",), dict(action="store_true", help="no progress bars")),
     "traffic": (("--traffic",), dict(choices=("simulated", "recorded"), default="simulated",
                                      help="simulated SUMO episodes, or recorded dataset files (default: simulated)")),

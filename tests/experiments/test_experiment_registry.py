@@ -49,7 +49,7 @@ def test_shared_flags_are_the_same_everywhere():
         assert shared <= flags[name], name
     assert "--scenarios" in flags["within"] and "--scenarios" not in flags["cross-dataset"]
     assert "--timeout" in flags["verify"] and "--timeout" not in flags["within"]
-    assert flags["demo"] == {"-h", "--help", "--out", "--jobs", "--seed", "--executor", "--quiet"}
+    assert flags["demo"] == {"-h", "--help", "--out", "--jobs", "--seed", "--executor", "--ray-address", "--quiet"}
 
 
 def test_run_config_from_the_flags(tmp_path):
