@@ -41,8 +41,10 @@ from typing import Sequence
 import numpy as np
 import shapely
 
-from recognizer.shadows import (ARC_N, Shadows, box_edges, boxes_contain_origin, boxes_occluded, edge_intervals,
-                                edges_covered, outside_intervals, shadow_pairs, shadow_region)
+from recognizer.shadow_region import shadow_region
+from recognizer.shadows import (ARC_N, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
+                                boxes_contain_origin, boxes_occluded, chord_distance, edge_intervals, may_meet,
+                                outside_intervals, pairs_covered, shadow_pairs)
 
 OCCLUSION_RADIUS = 100.0  # [m] the ego sees nothing farther than this
 
@@ -285,45 +287,47 @@ class OcclusionDetector:
             raise OcclusionError(f"casts_shadow has {len(obst)} entries for {m} boxes")
         rel = corners - ego[None, None, :]
         b_sh = self._building_shadows(ego)
-        dist = np.hypot(rel[..., 0], rel[..., 1]).min(axis=1) if m else np.zeros(0)
+        dist = np.hypot(rel[..., 0], rel[..., 1]).min(axis=1, initial=np.inf)
         v1, v2, ok = shadow_pairs(rel)
-        if m:
-            ok &= obst & ~boxes_contain_origin(rel) & (dist < self.radius)
-        idx = np.flatnonzero(ok)
-        v_sh = Shadows(v1[idx], v2[idx], idx)
-        all_sh = Shadows(np.vstack([b_sh.v1, v_sh.v1]), np.vstack([b_sh.v2, v_sh.v2]),
-                         np.concatenate([b_sh.owner, v_sh.owner]).astype(int))
-        hidden, keep = self._hidden_and_kept(rel, all_sh, dist, skip)
-        return OcclusionResult((float(ego[0]), float(ego[1])), self.radius, hidden, all_sh.select(keep))
+        ok &= ~boxes_contain_origin(rel)
+        idx = np.flatnonzero(ok & obst & (dist < self.radius))
+        all_sh = Shadows(np.vstack([b_sh.v1, v1[idx]]), np.vstack([b_sh.v2, v2[idx]]),
+                         np.concatenate([b_sh.owner, idx]).astype(int))
+        hidden, skipped = self._hidden_and_skipped(rel, all_sh, dist, box_extent(rel, v1, v2, ok))
+        return OcclusionResult((float(ego[0]), float(ego[1])), self.radius, hidden,
+                               all_sh.select(~skipped) if skip else all_sh)
 
-    def _hidden_and_kept(self, rel: np.ndarray, shadows: Shadows, dist: np.ndarray,
-                         skip: bool) -> tuple[np.ndarray, np.ndarray]:
-        """Hidden flag of each box (covered by the shadows of all *other* obstacles and the
-        range), and which shadows to keep: with ``skip``, the paper's greedy rule drops the
-        shadow of a box covered by shadows of strictly nearer obstacles (buildings count as
-        nearest), which leaves the region unchanged."""
+    def _hidden_and_skipped(self, rel: np.ndarray, shadows: Shadows, dist: np.ndarray,
+                            extent: tuple) -> tuple[np.ndarray, np.ndarray]:
+        """Hidden flag of each box (m, k, 2) [m, ego at origin] (covered by the shadows of all
+        *other* obstacles and the range), and which shadows the paper's greedy rule skips: the
+        shadow of a box covered by the shadows of strictly nearer obstacles (``dist``: each box's
+        nearest corner [m]; buildings count as nearest), which leaves the region unchanged.
+
+        Same result as clipping every edge against every shadow, but culled (``extent``: the
+        boxes' :func:`recognizer.shadows.box_extent`): a box wholly beyond range is clipped against
+        no shadow, any other only against the shadows that :func:`recognizer.shadows.may_meet` it;
+        the nearer shadows are tried first (a box they cover is hidden, and its shadow skipped),
+        all of them only for the boxes left."""
         m, k = rel.shape[:2]
-        keep = np.ones(len(shadows), bool)
         if m == 0:
-            return np.zeros(0, bool), keep
-        a, b = box_edges(rel)
-        lo, hi = edge_intervals(a, b, shadows)
-        box_of_edge = np.repeat(np.arange(m), k)[:, None]
-        own = box_of_edge == shadows.owner[None, :]
-        outside = outside_intervals(a, b, self.radius)
-        hidden = edges_covered(a, b, lo, hi, self.radius, ~own, outside).reshape(m, k).all(axis=1)
-        veh = shadows.owner >= 0
-        if skip and veh.any() and hidden.any():
-            rank = np.where(veh, dist[np.maximum(shadows.owner, 0)], -np.inf)
-            cand = hidden[shadows.owner[veh]]          # only hidden boxes can be skipped
-            rows = np.flatnonzero(veh)[cand]
-            owners = shadows.owner[rows]
-            e = (owners[:, None] * k + np.arange(k)[None, :]).reshape(-1)
-            nearer = rank[None, :] < np.repeat(dist[owners], k)[:, None]
-            cov = edges_covered(a[e], b[e], lo[e], hi[e], self.radius, nearer,
-                                (outside[0][e], outside[1][e])).reshape(-1, k).all(axis=1)
-            keep[rows[cov]] = False
-        return hidden, keep
+            return np.zeros(0, bool), np.zeros(len(shadows), bool)
+        olo, ohi = (x.reshape(m, k, 2) for x in outside_intervals(*box_edges(rel), self.radius))
+        start, span, near, far = extent
+        meet = may_meet(start, span, far, *arcs(shadows.v1, shadows.v2), chord_distance(shadows.v1, shadows.v2))
+        meet &= (near <= self.radius * (1 + CULL_REL))[:, None] & (shadows.owner[None, :] != np.arange(m)[:, None])
+        rows, cols = np.nonzero(meet)
+        lo, hi = box_pair_intervals(rel, rows, cols, *shadows.half_planes())
+        owner = np.maximum(shadows.owner, 0)
+        nearer = np.where(shadows.owner >= 0, dist[owner], -np.inf)[cols] < dist[rows]
+        hidden = pairs_covered(rows[nearer], lo[nearer], hi[nearer], olo, ohi)  # covered by nearer ones
+        skipped = (shadows.owner >= 0) & hidden[owner]
+        rest = ~hidden
+        if rest.any():
+            sel = rest[rows]
+            renum = np.cumsum(rest) - 1
+            hidden[rest] = pairs_covered(renum[rows[sel]], lo[sel], hi[sel], olo[rest], ohi[rest])
+        return hidden, skipped
 
     def for_frame(self, frame, ego_id: str, *, skip: bool = True) -> OcclusionResult:
         """Occlusion for ``ego_id`` in a :class:`recognizer.frame.Frame`.

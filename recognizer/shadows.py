@@ -4,9 +4,16 @@ A shadow is stored by three half-planes relative to the ego at the origin: the t
 through the obstacle's widest vertex pair and the chord between them. Shadows are convex
 and closed outwards (a point in one stays in it when moved away from the ego along its
 ray), and so is the region beyond the range. The kernels clip segments against shadows
-(Cyrus-Beck, one parameter interval per segment and shadow), test interval coverage, and
-build the union of the shadows within range as polygons without boolean operations.
-Everything is vectorised with numpy; only :func:`shadow_region` creates shapely polygons.
+(Cyrus-Beck, one parameter interval per segment and shadow) and test interval coverage;
+:mod:`recognizer.shadow_region` builds the union of the shadows as polygons.
+
+Culling. A segment can meet a shadow only if their angular intervals (seen from the ego)
+overlap and the segment reaches as far as the shadow's chord, so the clipping is done only
+for such (segment, shadow) pairs (:func:`arcs`, :func:`arcs_overlap`, :func:`chord_distance`,
+:func:`pair_table`, :func:`table_intervals`), with a margin that keeps every pair whose
+interval could be non-empty. Coverage does not depend on empty intervals and only grows with
+more intervals, so culled results are the same as unculled ones.
+Everything is vectorised with numpy.
 """
 
 from __future__ import annotations
@@ -14,10 +21,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import shapely
 
 EPS = 1e-9  # tolerance on edge parameters [-]
 ARC_N = 128  # vertices of the range circle polygon
+CULL_ANGLE = 1e-7  # [rad] angular intervals are widened by this before the overlap test
+CULL_REL = 1e-7  # [-] relative slack of the distance test of the culling
+TWO_PI = 2 * np.pi
 
 
 # --------------------------------------------------------------------------- shadows
@@ -86,29 +95,117 @@ def boxes_contain_origin(corners: np.ndarray) -> np.ndarray:
 
 # --------------------------------------------------------------------------- edge coverage
 
-def edge_intervals(a: np.ndarray, b: np.ndarray, shadows: Shadows) -> tuple[np.ndarray, np.ndarray]:
-    """Parameter interval of each segment ``a + t b``, t in [0, 1], inside each shadow.
-
-    ``a``, ``b`` (E, 2); returns ``lo``, ``hi`` (E, n) with ``lo = inf, hi = -inf`` when empty.
+def pair_intervals(a: np.ndarray, b: np.ndarray, w: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Cyrus-Beck parameter interval of segments ``a + t b``, t in [0, 1], inside shadows given by
+    their half-planes ``w . p >= c``; all arguments broadcast: ``a``, ``b`` (..., 2),
+    ``w`` (..., 3, 2), ``c`` (..., 3). Returns ``lo``, ``hi`` (...), ``lo = inf, hi = -inf`` when empty.
     """
-    w, c = shadows.half_planes()                       # (n,3,2), (n,3)
-    E, n = len(a), len(shadows)
-    lo = np.zeros((E, n))
-    hi = np.ones((E, n))
-    bad = np.zeros((E, n), bool)
+    lo = hi = bad = None
     with np.errstate(divide="ignore", invalid="ignore"):
         for k in range(3):                             # the shadow's three half-planes
-            num = a @ w[:, k].T - c[:, k]              # g(0) (E, n)
-            den = b @ w[:, k].T                        # g'(t)
+            wx, wy = w[..., k, 0], w[..., k, 1]
+            num = a[..., 0] * wx + a[..., 1] * wy - c[..., k]   # g(0)
+            den = b[..., 0] * wx + b[..., 1] * wy               # g'(t)
             t = -num / den
             pos, neg = den > 0, den < 0
-            np.maximum(lo, np.where(pos, t, 0.0), out=lo)
-            np.minimum(hi, np.where(neg, t, 1.0), out=hi)
-            bad |= ~pos & ~neg & (num < 0)
+            tl, th, tb = np.where(pos, t, 0.0), np.where(neg, t, 1.0), ~pos & ~neg & (num < 0)
+            if k == 0:
+                lo, hi, bad = np.maximum(tl, 0.0), np.minimum(th, 1.0), tb
+            else:
+                np.maximum(lo, tl, out=lo)
+                np.minimum(hi, th, out=hi)
+                bad |= tb
     empty = bad | (lo > hi)
     lo[empty] = np.inf
     hi[empty] = -np.inf
     return lo, hi
+
+
+def edge_intervals(a: np.ndarray, b: np.ndarray, shadows: Shadows) -> tuple[np.ndarray, np.ndarray]:
+    """Parameter interval of each segment ``a + t b``, t in [0, 1], inside each shadow (no culling).
+
+    ``a``, ``b`` (E, 2); returns ``lo``, ``hi`` (E, n) with ``lo = inf, hi = -inf`` when empty.
+    """
+    w, c = shadows.half_planes()                       # (n,3,2), (n,3)
+    if len(a) == 0 or len(shadows) == 0:
+        return np.full((len(a), len(shadows)), np.inf), np.full((len(a), len(shadows)), -np.inf)
+    return pair_intervals(a[:, None, :], b[:, None, :], w[None], c[None])
+
+
+# --------------------------------------------------------------------------- culling
+
+def arcs(v1: np.ndarray, v2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Angular intervals from ``v1`` counter-clockwise to ``v2`` (n, 2) [m]: start in [0, 2 pi)
+    and span in [0, 2 pi) [rad]."""
+    a1 = np.arctan2(v1[:, 1], v1[:, 0]) % TWO_PI
+    return a1, (np.arctan2(v2[:, 1], v2[:, 0]) - a1) % TWO_PI
+
+
+def arcs_overlap(s1: np.ndarray, sp1: np.ndarray, s2: np.ndarray, sp2: np.ndarray) -> np.ndarray:
+    """(n1, n2) true where angular intervals ``[s1, s1 + sp1]`` (n1,) and ``[s2, s2 + sp2]`` (n2,)
+    [rad] overlap after widening both by :data:`CULL_ANGLE` on each side (wrap-around at 2 pi
+    handled: one interval starts inside the other). A span >= 2 pi is the whole circle."""
+    s1, sp1 = s1 - CULL_ANGLE, sp1 + 2 * CULL_ANGLE
+    s2, sp2 = s2 - CULL_ANGLE, sp2 + 2 * CULL_ANGLE
+    d = (s2[None, :] - s1[:, None]) % TWO_PI                # start of 2 after start of 1
+    return (d <= sp1[:, None]) | (TWO_PI - d <= sp2[None, :])
+
+
+def chord_distance(v1: np.ndarray, v2: np.ndarray) -> np.ndarray:
+    """(n,) distance [m] from the origin to each chord ``v1 v2`` (n, 2): the nearest point of
+    the shadow, since a shadow lies beyond its chord inside the wedge of its rays."""
+    d = v2 - v1
+    dd = np.einsum("ij,ij->i", d, d)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.clip(np.where(dd > 0, -np.einsum("ij,ij->i", v1, d) / dd, 0.0), 0.0, 1.0)
+    p = v1 + t[:, None] * d
+    return np.hypot(p[:, 0], p[:, 1])
+
+
+def may_meet(box_start: np.ndarray, box_span: np.ndarray, box_far: np.ndarray, shadow_start: np.ndarray,
+             shadow_span: np.ndarray, shadow_near: np.ndarray) -> np.ndarray:
+    """(m, n) false only where box i (angular interval, farthest point [m]) certainly misses
+    shadow j (angular interval, nearest point [m]): disjoint angles or the box nearer than the chord."""
+    reach = box_far[:, None] * (1 + CULL_REL) + CULL_REL >= shadow_near[None, :]
+    return reach & arcs_overlap(box_start, box_span, shadow_start, shadow_span)
+
+
+def box_extent(corners: np.ndarray, v1: np.ndarray, v2: np.ndarray, proper: np.ndarray) -> tuple[np.ndarray, ...]:
+    """Angular start, span [rad], nearest and farthest distance [m] of convex boxes (m, k, 2) [m]
+    seen from the origin, given their widest vertex pairs ``v1``, ``v2`` (m, 2) and whether these
+    bound the box (``proper`` (m,): false for a box around the origin or wider than pi, whose
+    span is then 4 pi, the whole circle, and its nearest distance 0)."""
+    a = corners
+    b = np.roll(a, -1, axis=1) - a
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = np.clip(-np.einsum("mkd,mkd->mk", a, b) / np.einsum("mkd,mkd->mk", b, b), 0.0, 1.0)
+    p = a + np.nan_to_num(t)[..., None] * b
+    near = np.where(proper, np.hypot(p[..., 0], p[..., 1]).min(axis=1, initial=np.inf), 0.0)
+    start, span = arcs(v1, v2)
+    return (start, np.where(proper, span, 2 * TWO_PI), near,
+            np.hypot(a[..., 0], a[..., 1]).max(axis=1, initial=0.0))
+
+
+def box_pair_intervals(corners: np.ndarray, rows: np.ndarray, cols: np.ndarray, w: np.ndarray,
+                       c: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Intervals (P, k) of the edges of box ``rows[p]`` (boxes (m, k, 2), edge ``i`` from corner
+    ``i`` to ``i + 1``) inside shadow ``cols[p]`` (half-planes ``w`` (n, 3, 2), ``c`` (n, 3))."""
+    a = corners[rows]
+    return pair_intervals(a, np.roll(a, -1, axis=1) - a, w[cols][:, None], c[cols][:, None])
+
+
+def pairs_covered(rows: np.ndarray, lo: np.ndarray, hi: np.ndarray, olo: np.ndarray, ohi: np.ndarray) -> np.ndarray:
+    """(m,) true where every edge of box ``i`` is covered by the intervals (P, k) of the pairs with
+    ``rows == i`` (``rows`` (P,) ascending) and its parts beyond range ``olo``, ``ohi`` (m, k, 2)."""
+    m, k = olo.shape[:2]
+    cnt = np.bincount(rows, minlength=m)
+    K = int(cnt.max(initial=0))
+    slot = np.arange(len(rows)) - (np.cumsum(cnt) - cnt)[rows]
+    LO, HI = np.full((m, K + 2, k), np.inf), np.full((m, K + 2, k), -np.inf)
+    LO[rows, slot], HI[rows, slot] = lo, hi
+    LO[:, K:], HI[:, K:] = olo.transpose(0, 2, 1), ohi.transpose(0, 2, 1)
+    flat = lambda x: x.transpose(0, 2, 1).reshape(m * k, K + 2)  # noqa: E731
+    return covered(flat(LO), flat(HI)).reshape(m, k).all(axis=1)
 
 
 def outside_intervals(a: np.ndarray, b: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
@@ -133,14 +230,18 @@ def outside_intervals(a: np.ndarray, b: np.ndarray, radius: float) -> tuple[np.n
 
 
 def covered(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
-    """(E,) true where the union of the intervals of each row covers [0, 1]."""
-    if lo.shape[1] == 0:
-        return np.zeros(len(lo), bool)
-    order = np.argsort(lo, axis=1)
-    lo = np.take_along_axis(lo, order, axis=1)
-    hi = np.take_along_axis(hi, order, axis=1)
+    """(E,) true where the union of the intervals of each row covers [0, 1] (up to gaps of
+    :data:`EPS`). A function of each row's set of intervals: it ignores empty intervals
+    (``lo = inf``) and order, and never turns false when intervals are added."""
+    E, K = lo.shape
+    if K == 0:
+        return np.zeros(E, bool)
+    flat = (np.argsort(lo, axis=1) + (np.arange(E) * K)[:, None]).ravel()
+    lo, hi = lo.ravel()[flat].reshape(E, K), hi.ravel()[flat].reshape(E, K)
     reach = np.maximum.accumulate(hi, axis=1)
-    before = np.maximum(np.concatenate([np.zeros((len(lo), 1)), reach[:, :-1]], axis=1), 0.0)
+    before = np.empty_like(lo)
+    before[:, 0] = 0.0
+    np.maximum(reach[:, :-1], 0.0, out=before[:, 1:])
     gap = (lo > before + EPS) & (before < 1.0 - EPS)
     return ~gap.any(axis=1) & (reach[:, -1] >= 1.0 - EPS)
 
@@ -161,128 +262,16 @@ def edges_covered(a: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray, 
 
 
 def boxes_occluded(corners: np.ndarray, shadows: Shadows, radius: float) -> np.ndarray:
-    """(m,) true where the whole outline of each box (m, k, 2) [m, ego at origin] is occluded."""
+    """(m,) true where the whole outline of each box (m, k, 2) [m, ego at origin] is occluded
+    (convex boxes; each box is clipped only against the shadows that :func:`may_meet` it)."""
     m, k = corners.shape[:2]
     if m == 0:
         return np.zeros(0, bool)
     a, b = box_edges(corners)
-    lo, hi = edge_intervals(a, b, shadows)
-    return edges_covered(a, b, lo, hi, radius).reshape(m, k).all(axis=1)
-
-
-# --------------------------------------------------------------------------- region
-
-
-
-def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
-    """``points`` + ``offset`` without consecutive near-duplicates (they upset GEOS)."""
-    p = points + offset
-    step = np.hypot(*np.diff(p, axis=0).T)
-    return p[np.concatenate([[True], step > 1e-7])]
-
-
-def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:
-    """Union of the shadows within ``radius`` of the origin, built from the lower envelope.
-
-    The shadows are closed outwards, so along each direction theta the occluded part of the
-    disc is ``rho(theta) <= r <= radius`` with ``rho`` the nearest chord covering theta. The
-    envelope changes only at shadow rays, chord crossings and chord / circle crossings; between
-    these angles one chord (or the circle) is nearest, so each maximal run of chord-covered
-    angles gives one polygon: the envelope outwards, the circle back.
-    """
-    n = len(shadows)
-    if n == 0:
-        return shapely.Polygon()
-    two_pi = 2 * np.pi
-    v1, v2 = shadows.v1, shadows.v2
-    d = v2 - v1
-    nrm = np.stack([d[:, 1], -d[:, 0]], axis=1)
-    c = np.einsum("ij,ij->i", nrm, v1)
-    a1 = np.arctan2(v1[:, 1], v1[:, 0]) % two_pi
-    span = (np.arctan2(v2[:, 1], v2[:, 0]) - a1) % two_pi
-    cuts = [a1, (a1 + span) % two_pi, [0.0]]
-    # chord / circle crossings
-    A, B, C = np.einsum("ij,ij->i", d, d), 2 * np.einsum("ij,ij->i", v1, d), np.einsum("ij,ij->i", v1, v1) - radius ** 2
-    disc = np.sqrt(np.maximum(B * B - 4 * A * C, 0.0))
-    for t in ((-B - disc) / (2 * A), (-B + disc) / (2 * A)):
-        ok = (t > 0) & (t < 1)
-        p = v1[ok] + t[ok, None] * d[ok]
-        cuts.append(np.arctan2(p[:, 1], p[:, 0]) % two_pi)
-    # chord / chord crossings
-    if n > 1:
-        j, k = np.triu_indices(n, 1)
-        den = d[j, 0] * d[k, 1] - d[j, 1] * d[k, 0]
-        w = v1[k] - v1[j]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t = (w[:, 0] * d[k, 1] - w[:, 1] * d[k, 0]) / den
-            u = (w[:, 0] * d[j, 1] - w[:, 1] * d[j, 0]) / den
-        ok = (t > 0) & (t < 1) & (u > 0) & (u < 1)
-        p = v1[j[ok]] + t[ok, None] * d[j[ok]]
-        cuts.append(np.arctan2(p[:, 1], p[:, 0]) % two_pi)
-    theta = np.unique(np.concatenate([np.asarray(x, float) for x in cuts] + [[two_pi]]))
-    lo, hi = theta[:-1], theta[1:]
-    keep = hi - lo > 1e-12
-    lo, hi = lo[keep], hi[keep]
-    mid = 0.5 * (lo + hi)
-    um = np.stack([np.cos(mid), np.sin(mid)], axis=1)
-    inside = ((mid[:, None] - a1[None, :]) % two_pi) < span[None, :]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        rho = np.where(inside, c[None, :] / (um @ nrm.T), np.inf)
-    best = rho.argmin(axis=1)
-    active = np.where(rho[np.arange(len(mid)), best] < radius, best, -1)
-
-    def on_chord(ang: np.ndarray, jj: np.ndarray) -> np.ndarray:
-        u = np.stack([np.cos(ang), np.sin(ang)], axis=1)
-        return u * (c[jj] / np.einsum("ij,ij->i", u, nrm[jj]))[:, None]
-
-    covered = active >= 0
-    env_all = np.zeros((len(mid), 2, 2))
-    env_all[covered] = np.stack([on_chord(lo[covered], active[covered]), on_chord(hi[covered], active[covered])], 1)
-    if covered.all():
-        pts = env_all.reshape(-1, 2)
-        ang = np.arange(ARC_N) * (two_pi / ARC_N)
-        off = np.asarray(offset, float)
-        poly = shapely.Polygon(_ring(radius * np.stack([np.cos(ang), np.sin(ang)], 1), off), [_ring(pts, off)])
-        return poly if poly.is_valid else shapely.make_valid(poly)
-    if not covered.any():
-        return shapely.Polygon()
-    first_gap = int(np.flatnonzero(~covered)[0])  # start the sweep in a gap so runs do not wrap
-    order = np.roll(np.arange(len(mid)), -first_gap)
-    lo, hi, active, env_all = lo[order], hi[order], active[order], env_all[order]
-    wrapped = np.arange(len(order)) >= len(order) - first_gap
-    lo, hi = lo + wrapped * two_pi, hi + wrapped * two_pi
-    covered = active >= 0
-    edges = np.diff(np.concatenate([[0], covered.astype(np.int8), [0]]))
-    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
-    return _runs_to_polygons(env_all, covered, lo[starts], hi[ends - 1], radius, np.asarray(offset, float))
-
-
-def _runs_to_polygons(env_all: np.ndarray, covered: np.ndarray, ts: np.ndarray, te: np.ndarray, radius: float,
-                      offset: np.ndarray) -> shapely.Geometry:
-    """One polygon per run of covered angle intervals: the envelope points (``env_all`` (K, 2, 2),
-    two per interval) outwards, then the range circle back from ``te`` to ``ts`` [rad]; all
-    rings built in one vectorised pass."""
-    step = 2 * np.pi / ARC_N
-    n_runs = len(ts)
-    run_of = np.cumsum(np.diff(np.concatenate([[0], covered.astype(np.int8)])) == 1) - 1
-    env = env_all[covered].reshape(-1, 2)
-    env_ring = np.repeat(run_of[covered], 2)
-    k_top = np.floor((te - 1e-12) / step).astype(int)
-    k_bot = np.floor(ts / step).astype(int) + 1
-    count = np.maximum(k_top - k_bot + 1, 0)
-    grid_ring = np.repeat(np.arange(n_runs), count)
-    grid_pos = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
-    grid_ang = (k_top[grid_ring] - grid_pos) * step
-    ang = np.concatenate([te, grid_ang, ts])
-    arc = radius * np.stack([np.cos(ang), np.sin(ang)], axis=1)
-    pts = np.concatenate([env, arc])
-    ring = np.concatenate([env_ring, np.arange(n_runs), grid_ring, np.arange(n_runs)])
-    sec = np.concatenate([np.zeros(len(env)), np.ones(n_runs), np.full(len(grid_ang), 2), np.full(n_runs, 3)])
-    pos = np.concatenate([np.arange(len(env)), np.zeros(n_runs), grid_pos, np.zeros(n_runs)])
-    o = np.lexsort((pos, sec, ring))
-    pts, ring = pts[o] + offset, ring[o]
-    keep = np.ones(len(pts), bool)
-    keep[1:] = (np.hypot(*np.diff(pts, axis=0).T) > 1e-7) | (ring[1:] != ring[:-1])  # GEOS dislikes near-duplicates
-    polys = shapely.polygons(shapely.linearrings(pts[keep], indices=ring[keep]))
-    out = polys[0] if n_runs == 1 else shapely.multipolygons(polys)
-    return out if out.is_valid else shapely.make_valid(out)
+    olo, ohi = outside_intervals(a, b, radius)
+    v1, v2, ok = shadow_pairs(corners)
+    start, span, near, far = box_extent(corners, v1, v2, ok & ~boxes_contain_origin(corners))
+    meet = may_meet(start, span, far, *arcs(shadows.v1, shadows.v2), chord_distance(shadows.v1, shadows.v2))
+    rows, cols = np.nonzero(meet & (near <= radius * (1 + CULL_REL))[:, None])  # the rest: beyond range
+    lo, hi = box_pair_intervals(corners, rows, cols, *shadows.half_planes())
+    return pairs_covered(rows, lo, hi, olo.reshape(m, k, 2), ohi.reshape(m, k, 2))

@@ -200,3 +200,91 @@ def test_for_frame_with_only_the_ego_and_buildings():
     res = det.for_frame(f, "ego")
     assert res.hidden.tolist() == [False]
     assert bool(res.contains_points(np.array([[20.0, 0.0]]))[0])  # behind the building
+
+
+# --------------------------------------------------------------------------- culling = no culling
+
+def _unculled(det: OcclusionDetector, ego, corners, casts):
+    """The pass without any culling (every edge of every box clipped against every shadow, as
+    before the culling was added): hidden flags, and which shadows the skip rule keeps."""
+    from recognizer.shadows import box_edges, edge_intervals, edges_covered, outside_intervals
+
+    full = det.occluded(ego, corners, skip=False, casts_shadow=casts)  # every shadow
+    sh, radius = full.shadows, det.radius
+    rel = corners - np.asarray(ego)[None, None, :]
+    m, k = rel.shape[:2]
+    dist = np.hypot(rel[..., 0], rel[..., 1]).min(axis=1)
+    a, b = box_edges(rel)
+    lo, hi = edge_intervals(a, b, sh)
+    own = np.repeat(np.arange(m), k)[:, None] == sh.owner[None, :]
+    outside = outside_intervals(a, b, radius)
+    hidden = edges_covered(a, b, lo, hi, radius, ~own, outside).reshape(m, k).all(axis=1)
+    keep = np.ones(len(sh), bool)
+    veh = sh.owner >= 0
+    rank = np.where(veh, dist[np.maximum(sh.owner, 0)], -np.inf)
+    for j in np.flatnonzero(veh & hidden[np.maximum(sh.owner, 0)]):
+        e = sh.owner[j] * k + np.arange(k)
+        nearer = np.broadcast_to(rank < dist[sh.owner[j]], (k, len(sh)))
+        keep[j] = not edges_covered(a[e], b[e], lo[e], hi[e], radius, nearer, (outside[0][e], outside[1][e])).all()
+    in_full = edges_covered(a, b, lo, hi, radius, None, outside).reshape(m, k).all(axis=1)  # contains_box
+    return full, hidden, keep, in_full
+
+
+def _random_scene(rng: np.random.Generator, radius: float):
+    """Boxes around an ego: uniform up to 1.3 x range (many straddle the range circle), some on
+    the circle, some behind the ego (angles near +-pi, the wrap-around), scaled copies of others
+    along the ego's rays (corners exactly on shadow rays), one around the ego; random buildings."""
+    ego = rng.uniform(-20, 20, 2)
+    n = int(rng.integers(5, 120))
+    r = np.concatenate([rng.uniform(2, 1.3 * radius, n), radius + rng.uniform(-3, 3, n // 5)])
+    ang = np.concatenate([rng.uniform(-np.pi, np.pi, n), rng.uniform(-np.pi, np.pi, n // 5)])
+    ang[: n // 6] = np.pi + rng.normal(0, 0.05, n // 6)                      # behind: wrap-around
+    xy = ego + r[:, None] * np.stack([np.cos(ang), np.sin(ang)], 1)
+    size = rng.choice([(4.5, 1.8), (10.0, 2.5), (0.8, 0.8)], size=len(xy))
+    boxes = [box(x, y, ln, wd, rng.uniform(-np.pi, np.pi)) for (x, y), (ln, wd) in zip(xy, size)]
+    for i in rng.choice(len(boxes), size=min(6, len(boxes)), replace=False):
+        boxes.append(ego + rng.uniform(1.5, 3.0) * (boxes[i] - ego))         # same angular extent, farther
+    boxes.append(box(*ego, 4.5, 1.8, 0.3))                                   # contains the ego
+    at = np.pi - 0.1 if rng.random() < 0.5 else rng.uniform(-np.pi, np.pi)  # half of them across +-pi
+    boxes += _barely_hidden(ego, at, 10 ** rng.uniform(-5, -3), rng.uniform(8, radius / 3))
+    buildings = []
+    for _ in range(int(rng.integers(0, 6))):
+        c = ego + rng.uniform(5, 1.2 * radius) * np.array([math.cos(a := rng.uniform(-np.pi, np.pi)), math.sin(a)])
+        k = int(rng.integers(3, 8))
+        t = np.sort(rng.uniform(0, 2 * np.pi, k))
+        buildings.append(c + rng.uniform(3, 25, (k, 1)) * np.stack([np.cos(t), np.sin(t)], 1))
+    casts = rng.random(len(boxes)) > 0.1
+    casts[-3:] = True
+    return ego, np.stack(boxes), buildings, casts
+
+
+def _sector(ego, a0: float, a1: float, r0: float, r1: float) -> np.ndarray:
+    """A convex quadrilateral between angles a0 < a1 [rad] and distances r0 < r1 [m] from ``ego``."""
+    pts = [(r0, a0), (r0, a1), (r1, a1), (r1, a0)]
+    return np.array([(ego[0] + r * math.cos(a), ego[1] + r * math.sin(a)) for r, a in pts])
+
+
+def _barely_hidden(ego, at: float, delta: float, r: float) -> list[np.ndarray]:
+    """Two obstacles side by side whose angular intervals overlap by ``delta`` [rad] and a box
+    behind them reaching ``delta / 2`` into the second one's interval: hidden only because of the
+    thin overlap (the culling must keep the second shadow)."""
+    return [_sector(ego, at, at + 0.1, r, r + 1), _sector(ego, at + 0.1 - delta, at + 0.2, r, r + 1),
+            _sector(ego, at + 0.05, at + 0.1 + delta / 2, 2 * r, 2 * r + 2)]
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_culled_pass_equals_unculled_pass_on_random_scenes(seed):
+    rng = np.random.default_rng(1000 + seed)
+    radius = float(rng.choice([30.0, 60.0, 100.0]))
+    ego, corners, buildings, casts = _random_scene(rng, radius)
+    det = OcclusionDetector(buildings, radius=radius)
+    full, hidden, keep, in_full = _unculled(det, ego, corners, casts)
+    assert 0 < hidden.sum() < len(hidden)  # a scene with both kinds of boxes
+    assert hidden[-1]  # the barely hidden box (see _barely_hidden)
+    np.testing.assert_array_equal(full.hidden, hidden)
+    fast = det.occluded(ego, corners, skip=True, casts_shadow=casts)
+    np.testing.assert_array_equal(fast.hidden, hidden)
+    np.testing.assert_array_equal(fast.shadows.owner, full.shadows.owner[keep])
+    np.testing.assert_array_equal(fast.shadows.v1, full.shadows.v1[keep])
+    np.testing.assert_array_equal(full.contains_box(corners), in_full)
+    assert full.region.symmetric_difference(fast.region).area < 1e-6 * max(1.0, full.region.area)

@@ -1,0 +1,134 @@
+"""The drawable occluded region: the union of the shadows within range (see :mod:`recognizer.shadows`).
+
+Built from the lower envelope of the chords without boolean operations: along each direction
+theta the occluded part of the disc is ``rho(theta) <= r <= radius`` with ``rho`` the nearest
+chord covering theta. The envelope changes only at shadow rays, chord crossings and chord /
+circle crossings; between these angles one chord (or the circle) is nearest, so each maximal
+run of chord-covered angles gives one polygon: the envelope outwards, the circle back. Shadows
+wholly beyond the range are left out first, and only chords whose angular intervals overlap
+are intersected with each other.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, chord_distance
+
+def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
+    """``points`` + ``offset`` without consecutive near-duplicates (they upset GEOS)."""
+    p = points + offset
+    step = np.hypot(*np.diff(p, axis=0).T)
+    return p[np.concatenate([[True], step > 1e-7])]
+
+
+def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:
+    """Union of the shadows within ``radius`` [m] of the origin, shifted by ``offset`` [m]: a
+    (multi)polygon, empty when nothing within range is occluded (see the module docstring)."""
+    shadows = shadows.select(chord_distance(shadows.v1, shadows.v2) < radius)  # the rest lies beyond range
+    if len(shadows) == 0:
+        return shapely.Polygon()
+    v1, d = shadows.v1, shadows.v2 - shadows.v1
+    nrm = np.stack([d[:, 1], -d[:, 0]], axis=1)
+    c = np.einsum("ij,ij->i", nrm, v1)
+    a1, span = arcs(shadows.v1, shadows.v2)
+    theta = _cut_angles(v1, d, a1, span, radius)
+    lo, hi = theta[:-1], theta[1:]
+    keep = hi - lo > 1e-12
+    lo, hi = lo[keep], hi[keep]
+    active, env_all = _envelope(lo, hi, nrm, c, a1, span, radius)
+    covered = active >= 0
+    off = np.asarray(offset, float)
+    if covered.all():
+        ang = np.arange(ARC_N) * (TWO_PI / ARC_N)
+        poly = shapely.Polygon(_ring(radius * np.stack([np.cos(ang), np.sin(ang)], 1), off),
+                               [_ring(env_all.reshape(-1, 2), off)])
+        return poly if poly.is_valid else shapely.make_valid(poly)
+    if not covered.any():
+        return shapely.Polygon()
+    first_gap = int(np.flatnonzero(~covered)[0])  # start the sweep in a gap so runs do not wrap
+    order = np.roll(np.arange(len(lo)), -first_gap)
+    lo, hi, active, env_all = lo[order], hi[order], active[order], env_all[order]
+    wrapped = np.arange(len(order)) >= len(order) - first_gap
+    lo, hi = lo + wrapped * TWO_PI, hi + wrapped * TWO_PI
+    covered = active >= 0
+    edges = np.diff(np.concatenate([[0], covered.astype(np.int8), [0]]))
+    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
+    return _runs_to_polygons(env_all, covered, lo[starts], hi[ends - 1], radius, off)
+
+
+def _cut_angles(v1: np.ndarray, d: np.ndarray, a1: np.ndarray, span: np.ndarray, radius: float) -> np.ndarray:
+    """Sorted angles in [0, 2 pi] [rad] where the envelope may change: shadow rays, chord / circle
+    and chord / chord crossings (only of chords ``v1 + t d`` whose angular intervals overlap)."""
+    n = len(v1)
+    cuts = [a1, (a1 + span) % TWO_PI, [0.0, TWO_PI]]
+    A, B, C = np.einsum("ij,ij->i", d, d), 2 * np.einsum("ij,ij->i", v1, d), np.einsum("ij,ij->i", v1, v1) - radius ** 2
+    disc = np.sqrt(np.maximum(B * B - 4 * A * C, 0.0))
+    for t in ((-B - disc) / (2 * A), (-B + disc) / (2 * A)):
+        ok = (t > 0) & (t < 1)
+        p = v1[ok] + t[ok, None] * d[ok]
+        cuts.append(np.arctan2(p[:, 1], p[:, 0]) % TWO_PI)
+    if n > 1:
+        j, k = np.nonzero(np.triu(arcs_overlap(a1, span, a1, span), 1))
+        den = d[j, 0] * d[k, 1] - d[j, 1] * d[k, 0]
+        w = v1[k] - v1[j]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (w[:, 0] * d[k, 1] - w[:, 1] * d[k, 0]) / den
+            u = (w[:, 0] * d[j, 1] - w[:, 1] * d[j, 0]) / den
+        ok = (t > 0) & (t < 1) & (u > 0) & (u < 1)
+        p = v1[j[ok]] + t[ok, None] * d[j[ok]]
+        cuts.append(np.arctan2(p[:, 1], p[:, 0]) % TWO_PI)
+    return np.unique(np.concatenate([np.asarray(x, float) for x in cuts]))
+
+
+def _envelope(lo: np.ndarray, hi: np.ndarray, nrm: np.ndarray, c: np.ndarray, a1: np.ndarray, span: np.ndarray,
+              radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """The nearest chord of each angle interval ``[lo, hi]`` (K,) [rad] (chords ``nrm . p = c``
+    with angular intervals ``a1``, ``span``): its index or -1 where no chord within ``radius``
+    covers the interval, and its end points (K, 2, 2) [m] (zero where -1)."""
+    mid = 0.5 * (lo + hi)
+    um = np.stack([np.cos(mid), np.sin(mid)], axis=1)
+    inside = ((mid[:, None] - a1[None, :]) % TWO_PI) < span[None, :]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rho = np.where(inside, c[None, :] / (um @ nrm.T), np.inf)
+    best = rho.argmin(axis=1)
+    active = np.where(rho[np.arange(len(mid)), best] < radius, best, -1)
+    cov = active >= 0
+    env_all = np.zeros((len(mid), 2, 2))
+    jj = active[cov]
+    for col, ang in enumerate((lo[cov], hi[cov])):
+        u = np.stack([np.cos(ang), np.sin(ang)], axis=1)
+        env_all[cov, col] = u * (c[jj] / np.einsum("ij,ij->i", u, nrm[jj]))[:, None]
+    return active, env_all
+
+
+def _runs_to_polygons(env_all: np.ndarray, covered: np.ndarray, ts: np.ndarray, te: np.ndarray, radius: float,
+                      offset: np.ndarray) -> shapely.Geometry:
+    """One polygon per run of covered angle intervals: the envelope points (``env_all`` (K, 2, 2),
+    two per interval) outwards, then the range circle back from ``te`` to ``ts`` [rad]; all
+    rings built in one vectorised pass."""
+    step = TWO_PI / ARC_N
+    n_runs = len(ts)
+    run_of = np.cumsum(np.diff(np.concatenate([[0], covered.astype(np.int8)])) == 1) - 1
+    env = env_all[covered].reshape(-1, 2)
+    env_ring = np.repeat(run_of[covered], 2)
+    k_top = np.floor((te - 1e-12) / step).astype(int)
+    k_bot = np.floor(ts / step).astype(int) + 1
+    count = np.maximum(k_top - k_bot + 1, 0)
+    grid_ring = np.repeat(np.arange(n_runs), count)
+    grid_pos = np.arange(count.sum()) - np.repeat(np.cumsum(count) - count, count)
+    grid_ang = (k_top[grid_ring] - grid_pos) * step
+    ang = np.concatenate([te, grid_ang, ts])
+    arc = radius * np.stack([np.cos(ang), np.sin(ang)], axis=1)
+    pts = np.concatenate([env, arc])
+    ring = np.concatenate([env_ring, np.arange(n_runs), grid_ring, np.arange(n_runs)])
+    sec = np.concatenate([np.zeros(len(env)), np.ones(n_runs), np.full(len(grid_ang), 2), np.full(n_runs, 3)])
+    pos = np.concatenate([np.arange(len(env)), np.zeros(n_runs), grid_pos, np.zeros(n_runs)])
+    o = np.lexsort((pos, sec, ring))
+    pts, ring = pts[o] + offset, ring[o]
+    keep = np.ones(len(pts), bool)
+    keep[1:] = (np.hypot(*np.diff(pts, axis=0).T) > 1e-7) | (ring[1:] != ring[:-1])  # GEOS dislikes near-duplicates
+    polys = shapely.polygons(shapely.linearrings(pts[keep], indices=ring[keep]))
+    out = polys[0] if n_runs == 1 else shapely.multipolygons(polys)
+    return out if out.is_valid else shapely.make_valid(out)
