@@ -100,21 +100,20 @@ def pair_intervals(a: np.ndarray, b: np.ndarray, w: np.ndarray, c: np.ndarray) -
     their half-planes ``w . p >= c``; all arguments broadcast: ``a``, ``b`` (..., 2),
     ``w`` (..., 3, 2), ``c`` (..., 3). Returns ``lo``, ``hi`` (...), ``lo = inf, hi = -inf`` when empty.
     """
-    lo = hi = bad = None
+    shape = np.broadcast_shapes(a.shape[:-1], w.shape[:-2])
+    lo, hi, bad = np.zeros(shape), np.ones(shape), np.zeros(shape, bool)
+    ax, ay, bx, by = a[..., 0], a[..., 1], b[..., 0], b[..., 1]
     with np.errstate(divide="ignore", invalid="ignore"):
         for k in range(3):                             # the shadow's three half-planes
             wx, wy = w[..., k, 0], w[..., k, 1]
-            num = a[..., 0] * wx + a[..., 1] * wy - c[..., k]   # g(0)
-            den = b[..., 0] * wx + b[..., 1] * wy               # g'(t)
-            t = -num / den
-            pos, neg = den > 0, den < 0
-            tl, th, tb = np.where(pos, t, 0.0), np.where(neg, t, 1.0), ~pos & ~neg & (num < 0)
-            if k == 0:
-                lo, hi, bad = np.maximum(tl, 0.0), np.minimum(th, 1.0), tb
-            else:
-                np.maximum(lo, tl, out=lo)
-                np.minimum(hi, th, out=hi)
-                bad |= tb
+            num = ax * wx + ay * wy                    # g(0); the rays' c is 0
+            if k == 2:
+                num -= c[..., k]
+            nden = bx * -wx + by * -wy                 # -g'(t), so that t = num / nden = -g(0) / g'(t)
+            t = num / nden
+            np.maximum(lo, np.where(nden < 0, t, 0.0), out=lo)  # (ufunc where= is much slower)
+            np.minimum(hi, np.where(nden > 0, t, 1.0), out=hi)
+            bad |= (nden == 0) & (num < 0)
     empty = bad | (lo > hi)
     lo[empty] = np.inf
     hi[empty] = -np.inf
