@@ -44,7 +44,7 @@ import shapely
 from recognizer.shadow_region import shadow_region
 from recognizer.shadows import (ARC_N, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
                                 boxes_contain_origin, boxes_occluded, chord_distance, edge_intervals, may_meet,
-                                outside_intervals, pairs_covered, shadow_pairs)
+                                outside_intervals, pairs_covered, segment_pairs, shadow_pairs)
 
 OCCLUSION_RADIUS = 100.0  # [m] the ego sees nothing farther than this
 
@@ -147,12 +147,14 @@ class OcclusionResult:
         first = np.concatenate([[0], np.cumsum([len(x) for x in segs])[:-1]])
         s0 = cum - seg - np.repeat(cum[first] - seg[first], [len(x) for x in segs])  # start of each segment
         lo, hi = outside_intervals(a, b, self.radius)
-        if len(self.shadows):
-            slo, shi = edge_intervals(a, b, self.shadows)
-            lo, hi = np.concatenate([lo, slo], axis=1), np.concatenate([hi, shi], axis=1)
         rows, cols = np.nonzero(hi > lo)
-        start = s0[rows] + lo[rows, cols] * seg[rows]
-        end = s0[rows] + hi[rows, cols] * seg[rows]
+        rows, lo, hi = rows, lo[rows, cols], hi[rows, cols]
+        if len(self.shadows):  # only the pairs that may meet (the rest give empty intervals)
+            pr, _, plo, phi = segment_pairs(a, b, self.shadows, self.radius)
+            ok = phi > plo
+            rows, lo, hi = np.concatenate([rows, pr[ok]]), np.concatenate([lo, plo[ok]]), np.concatenate([hi, phi[ok]])
+        start = s0[rows] + lo * seg[rows]
+        end = s0[rows] + hi * seg[rows]
         grp = owner[rows]
         out = [np.zeros((0, 2)) for _ in segs]
         if len(start):

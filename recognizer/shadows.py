@@ -144,10 +144,9 @@ def arcs_overlap(s1: np.ndarray, sp1: np.ndarray, s2: np.ndarray, sp2: np.ndarra
     """(n1, n2) true where angular intervals ``[s1, s1 + sp1]`` (n1,) and ``[s2, s2 + sp2]`` (n2,)
     [rad] overlap after widening both by :data:`CULL_ANGLE` on each side (wrap-around at 2 pi
     handled: one interval starts inside the other). A span >= 2 pi is the whole circle."""
-    s1, sp1 = s1 - CULL_ANGLE, sp1 + 2 * CULL_ANGLE
-    s2, sp2 = s2 - CULL_ANGLE, sp2 + 2 * CULL_ANGLE
-    d = (s2[None, :] - s1[:, None]) % TWO_PI                # start of 2 after start of 1
-    return (d <= sp1[:, None]) | (TWO_PI - d <= sp2[None, :])
+    d = s2[None, :] - s1[:, None]                           # start of 2 after start of 1, in (-2 pi, 2 pi)
+    d += np.where(d < 0, TWO_PI, 0.0)                       # (faster than %)
+    return (d <= (sp1 + 2 * CULL_ANGLE)[:, None]) | (TWO_PI - d <= (sp2 + 2 * CULL_ANGLE)[None, :])
 
 
 def chord_distance(v1: np.ndarray, v2: np.ndarray) -> np.ndarray:
@@ -169,20 +168,38 @@ def may_meet(box_start: np.ndarray, box_span: np.ndarray, box_far: np.ndarray, s
     return reach & arcs_overlap(box_start, box_span, shadow_start, shadow_span)
 
 
+def segment_distance(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(...) distance [m] from the origin to segments ``a + t b``, t in [0, 1] (``a``, ``b`` (..., 2))."""
+    bb = np.maximum(b[..., 0] * b[..., 0] + b[..., 1] * b[..., 1], 1e-300)
+    t = np.clip(-(a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1]) / bb, 0.0, 1.0)
+    return np.hypot(a[..., 0] + t * b[..., 0], a[..., 1] + t * b[..., 1])
+
+
 def box_extent(corners: np.ndarray, v1: np.ndarray, v2: np.ndarray, proper: np.ndarray) -> tuple[np.ndarray, ...]:
     """Angular start, span [rad], nearest and farthest distance [m] of convex boxes (m, k, 2) [m]
     seen from the origin, given their widest vertex pairs ``v1``, ``v2`` (m, 2) and whether these
     bound the box (``proper`` (m,): false for a box around the origin or wider than pi, whose
     span is then 4 pi, the whole circle, and its nearest distance 0)."""
-    a = corners
-    b = np.roll(a, -1, axis=1) - a
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.clip(-np.einsum("mkd,mkd->mk", a, b) / np.einsum("mkd,mkd->mk", b, b), 0.0, 1.0)
-    p = a + np.nan_to_num(t)[..., None] * b
-    near = np.where(proper, np.hypot(p[..., 0], p[..., 1]).min(axis=1, initial=np.inf), 0.0)
+    near = segment_distance(corners, np.roll(corners, -1, axis=1) - corners).min(axis=1, initial=np.inf)
     start, span = arcs(v1, v2)
-    return (start, np.where(proper, span, 2 * TWO_PI), near,
-            np.hypot(a[..., 0], a[..., 1]).max(axis=1, initial=0.0))
+    return (start, np.where(proper, span, 2 * TWO_PI), np.where(proper, near, 0.0),
+            np.hypot(corners[..., 0], corners[..., 1]).max(axis=1, initial=0.0))
+
+
+def segment_pairs(a: np.ndarray, b: np.ndarray, shadows: Shadows, radius: float) -> tuple[np.ndarray, ...]:
+    """The (segment, shadow) pairs that may meet (see :func:`may_meet`; segments ``a + t b`` (E, 2)
+    [m] wholly beyond ``radius`` meet none) and their intervals: ``rows``, ``cols``, ``lo``, ``hi`` (P,)."""
+    e = a + b
+    cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]      # > 0: the segment turns counter-clockwise
+    t_a, t_e = np.arctan2(a[:, 1], a[:, 0]), np.arctan2(e[:, 1], e[:, 0])
+    ccw = cross > 0
+    start = np.where(ccw, t_a, t_e) % TWO_PI
+    span = np.where(cross != 0, (np.where(ccw, t_e, t_a) - start) % TWO_PI, 2 * TWO_PI)  # 0: through the origin
+    far = np.maximum(np.hypot(a[:, 0], a[:, 1]), np.hypot(e[:, 0], e[:, 1]))
+    meet = may_meet(start, span, far, *arcs(shadows.v1, shadows.v2), chord_distance(shadows.v1, shadows.v2))
+    rows, cols = np.nonzero(meet & (segment_distance(a, b) <= radius * (1 + CULL_REL))[:, None])
+    w, c = shadows.half_planes()
+    return (rows, cols) + pair_intervals(a[rows], b[rows], w[cols], c[cols])
 
 
 def box_pair_intervals(corners: np.ndarray, rows: np.ndarray, cols: np.ndarray, w: np.ndarray,

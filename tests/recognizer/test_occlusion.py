@@ -288,3 +288,45 @@ def test_culled_pass_equals_unculled_pass_on_random_scenes(seed):
     np.testing.assert_array_equal(fast.shadows.v1, full.shadows.v1[keep])
     np.testing.assert_array_equal(full.contains_box(corners), in_full)
     assert full.region.symmetric_difference(fast.region).area < 1e-6 * max(1.0, full.region.area)
+
+
+def _stretches_unculled(res, line: np.ndarray) -> np.ndarray:
+    """Occluded stretches of one polyline without culling: every segment clipped against every
+    shadow and the range, the non-empty intervals merged in a plain loop."""
+    from recognizer.shadows import edge_intervals, outside_intervals
+
+    a = line[:-1] - np.asarray(res.ego_xy)
+    b = np.diff(line, axis=0)
+    seg = np.hypot(b[:, 0], b[:, 1])
+    s0 = np.concatenate([[0.0], np.cumsum(seg)[:-1]])
+    lo, hi = outside_intervals(a, b, res.radius)
+    if len(res.shadows):
+        slo, shi = edge_intervals(a, b, res.shadows)
+        lo, hi = np.hstack([lo, slo]), np.hstack([hi, shi])
+    rows, cols = np.nonzero(hi > lo)
+    parts = sorted(zip(s0[rows] + lo[rows, cols] * seg[rows], s0[rows] + hi[rows, cols] * seg[rows]))
+    out: list[list[float]] = []
+    for s, e in parts:
+        if out and s <= out[-1][1] + 1e-9:
+            out[-1][1] = max(out[-1][1], e)
+        else:
+            out.append([s, e])
+    return np.array(out).reshape(-1, 2)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_culled_occluded_stretches_equal_unculled_on_random_lines(seed):
+    rng = np.random.default_rng(2000 + seed)
+    radius = float(rng.choice([30.0, 60.0, 100.0]))
+    ego, corners, buildings, casts = _random_scene(rng, radius)
+    res = OcclusionDetector(buildings, radius=radius).occluded(ego, corners, casts_shadow=casts)
+    lines = [ego + np.cumsum(rng.normal(0, radius / 8, (int(rng.integers(2, 30)), 2)), axis=0)
+             + rng.uniform(-radius, radius, 2) for _ in range(30)]
+    lines.append(ego + np.array([[-2 * radius, 0.3], [0.0, 0.3], [-2 * radius, -0.3]]))  # behind the ego, at +-pi
+    lines.append(ego + np.array([[-5.0, 0.0], [5.0, 0.0]]))                              # through the ego
+    lines.append(ego + np.array([[radius + 1, -50.0], [radius + 1, 50.0]]))             # wholly beyond range
+    lines.append(np.array([ego, ego]))                                                   # zero length
+    got = res.occluded_stretches_many(lines)
+    assert any(len(g) for g in got) and any(not len(g) for g in got)
+    for line, g in zip(lines, got):
+        np.testing.assert_allclose(g, _stretches_unculled(res, line), atol=1e-9)
