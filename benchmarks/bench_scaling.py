@@ -6,9 +6,12 @@ For each vehicle count, vehicles drive along random lane routes of Heckstrasse (
 (``hidden`` flags only, as the recognizer needs them, and with the drawable region), and
 ``infer_all`` is timed for every ego of the frame (all egos' occlusions, every visible target's
 goals and features, one model call). Targets (issue 12): occlusion <= 1 ms per ego at 30
-vehicles and <= 2 ms at 100; all 30 egos of a 30-vehicle frame <= 30 ms.
+vehicles and <= 2 ms at 100; all 30 egos of a 30-vehicle frame <= 30 ms. Each ego's occlusion is
+timed ``--repeat`` times and the fastest kept (steadier on a busy machine); ``--occlusion-only``
+skips ``infer_all``.
 
     python benchmarks/bench_scaling.py [--scenario heckstrasse] [--counts 10 20 30 50 100] [--frames 5]
+        [--repeat 5] [--occlusion-only]
 """
 
 from __future__ import annotations
@@ -24,17 +27,36 @@ from recognizer.pipeline import Recognizer
 from recognizer.scenario import load_scenario
 
 
+def _time_occlusion(detector, frame, ego: str, repeat: int) -> tuple[float, float]:
+    """Fastest of ``repeat`` timings [ms] of one ego's occlusion (hidden flags), and of building
+    its region afterwards."""
+    best_occ = best_region = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        res = detector.for_frame(frame, ego)
+        t1 = time.perf_counter()
+        _ = res.region
+        t2 = time.perf_counter()
+        best_occ, best_region = min(best_occ, (t1 - t0) * 1e3), min(best_region, (t2 - t1) * 1e3)
+    return best_occ, best_region
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default="heckstrasse")
     ap.add_argument("--counts", nargs="+", type=int, default=[10, 20, 30, 50, 100])
     ap.add_argument("--frames", type=int, default=5)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--repeat", type=int, default=5, help="timings of each ego's occlusion (the fastest is kept)")
+    ap.add_argument("--occlusion-only", action="store_true", help="time the occlusion only, not infer_all")
     args = ap.parse_args(argv)
+    if args.repeat < 1 or args.frames < 1 or min(args.counts) < 1:
+        ap.error("--repeat, --frames and --counts must be positive")
     sc = load_scenario(args.scenario)
     m = RoadMap.from_scenario(sc)
     model = synthetic_model(args.seed)
-    print(f"{args.scenario}: {args.frames} frames per count, wall time")
+    print(f"{args.scenario}: {args.frames} frames per count, 5 egos per frame, wall time (occlusion: fastest of "
+          f"{args.repeat} per ego; the median over egos and frames)")
     print(f"{'vehicles':>8s} {'occlusion ms/ego':>17s} {'+ region ms/ego':>16s} {'infer_all ms/frame':>19s} "
           f"{'ms/target':>10s} {'targets':>8s}")
     for n in args.counts:
@@ -47,12 +69,11 @@ def main(argv=None) -> int:
             if i % 25 or i < 50:
                 continue
             for ego in frame.ids[: min(5, n)]:
-                t0 = time.perf_counter()
-                res = rec.detector.for_frame(frame, ego)
-                occ.append((time.perf_counter() - t0) * 1e3)
-                t0 = time.perf_counter()
-                _ = res.region
-                region.append(occ[-1] + (time.perf_counter() - t0) * 1e3)
+                o, r = _time_occlusion(rec.detector, frame, ego, args.repeat)
+                occ.append(o)
+                region.append(o + r)
+            if args.occlusion_only:
+                continue
             t0 = time.perf_counter()
             out = rec.infer_all()
             dt = (time.perf_counter() - t0) * 1e3
@@ -61,8 +82,9 @@ def main(argv=None) -> int:
             targets.append(k)
             if k:
                 per_target.append(dt / k)
-        print(f"{n:8d} {np.median(occ):17.2f} {np.median(region):16.2f} {np.median(batch):19.1f} "
-              f"{np.median(per_target) if per_target else float('nan'):10.2f} {int(np.median(targets)):8d}")
+        med = lambda x: np.median(x) if len(x) else float("nan")  # noqa: E731
+        print(f"{n:8d} {med(occ):17.2f} {med(region):16.2f} {med(batch):19.1f} "
+              f"{med(per_target):10.2f} {int(med(targets)) if targets else 0:8d}")
     return 0
 
 

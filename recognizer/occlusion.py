@@ -42,7 +42,7 @@ import numpy as np
 import shapely
 
 from recognizer.shadow_region import shadow_region
-from recognizer.shadows import (ARC_N, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
+from recognizer.shadows import (ARC_N, CULL_MIN_PAIRS, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
                                 boxes_contain_origin, boxes_occluded, chord_distance, edge_intervals, may_meet,
                                 outside_intervals, pairs_covered, segment_pairs, shadow_pairs)
 
@@ -295,7 +295,7 @@ class OcclusionDetector:
         idx = np.flatnonzero(ok & obst & (dist < self.radius))
         all_sh = Shadows(np.vstack([b_sh.v1, v1[idx]]), np.vstack([b_sh.v2, v2[idx]]),
                          np.concatenate([b_sh.owner, idx]).astype(int))
-        hidden, skipped = self._hidden_and_skipped(rel, all_sh, dist, box_extent(rel, v1, v2, ok))
+        hidden, skipped = self._hidden_and_skipped(rel, all_sh, dist, (v1, v2, ok))
         return OcclusionResult((float(ego[0]), float(ego[1])), self.radius, hidden,
                                all_sh.select(~skipped) if skip else all_sh)
 
@@ -307,24 +307,29 @@ class OcclusionDetector:
         nearest corner [m]; buildings count as nearest), which leaves the region unchanged.
 
         Same result as clipping every edge against every shadow, but culled (``extent``: the
-        boxes' :func:`recognizer.shadows.box_extent`): a box wholly beyond range is clipped against
-        no shadow, any other only against the shadows that :func:`recognizer.shadows.may_meet` it;
+        boxes' widest vertex pairs and whether they bound the box, see
+        :func:`recognizer.shadows.box_extent`): a box wholly beyond range is clipped against no
+        shadow, any other only against the shadows that :func:`recognizer.shadows.may_meet` it;
         the nearer shadows are tried first (a box they cover is hidden, and its shadow skipped),
         all of them only for the boxes left."""
         m, k = rel.shape[:2]
         if m == 0:
             return np.zeros(0, bool), np.zeros(len(shadows), bool)
         olo, ohi = (x.reshape(m, k, 2) for x in outside_intervals(*box_edges(rel), self.radius))
-        start, span, near, far = extent
-        meet = may_meet(start, span, far, *arcs(shadows.v1, shadows.v2), chord_distance(shadows.v1, shadows.v2))
-        meet &= (near <= self.radius * (1 + CULL_REL))[:, None] & (shadows.owner[None, :] != np.arange(m)[:, None])
+        meet = shadows.owner[None, :] != np.arange(m)[:, None]
+        if m * len(shadows) > CULL_MIN_PAIRS:  # (culling costs more than it saves on small scenes)
+            start, span, near, far = box_extent(rel, *extent)
+            meet &= may_meet(start, span, far, *arcs(shadows.v1, shadows.v2), chord_distance(shadows.v1, shadows.v2))
+            meet &= (near <= self.radius * (1 + CULL_REL))[:, None]
         rows, cols = np.nonzero(meet)
         lo, hi = box_pair_intervals(rel, rows, cols, *shadows.half_planes())
         owner = np.maximum(shadows.owner, 0)
         nearer = np.where(shadows.owner >= 0, dist[owner], -np.inf)[cols] < dist[rows]
         hidden = pairs_covered(rows[nearer], lo[nearer], hi[nearer], olo, ohi)  # covered by nearer ones
         skipped = (shadows.owner >= 0) & hidden[owner]
-        rest = ~hidden
+        rest = np.zeros(m, bool)
+        rest[rows[~nearer]] = True   # only boxes with farther shadows to try
+        rest &= ~hidden
         if rest.any():
             sel = rest[rows]
             renum = np.cumsum(rest) - 1

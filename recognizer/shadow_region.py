@@ -63,12 +63,15 @@ def _cut_angles(v1: np.ndarray, d: np.ndarray, a1: np.ndarray, span: np.ndarray,
     and chord / chord crossings (only of chords ``v1 + t d`` whose angular intervals overlap)."""
     n = len(v1)
     cuts = [a1, (a1 + span) % TWO_PI, [0.0, TWO_PI]]
-    A, B, C = np.einsum("ij,ij->i", d, d), 2 * np.einsum("ij,ij->i", v1, d), np.einsum("ij,ij->i", v1, v1) - radius ** 2
-    disc = np.sqrt(np.maximum(B * B - 4 * A * C, 0.0))
-    for t in ((-B - disc) / (2 * A), (-B + disc) / (2 * A)):
-        ok = (t > 0) & (t < 1)
-        p = v1[ok] + t[ok, None] * d[ok]
-        cuts.append(np.arctan2(p[:, 1], p[:, 0]) % TWO_PI)
+    out = (v1[:, 0] ** 2 + v1[:, 1] ** 2 > radius ** 2) | ((v1 + d)[:, 0] ** 2 + (v1 + d)[:, 1] ** 2 > radius ** 2)
+    if out.any():  # chords with both ends within range do not cross the circle
+        v, dd = v1[out], d[out]
+        A, B = np.einsum("ij,ij->i", dd, dd), 2 * np.einsum("ij,ij->i", v, dd)
+        disc = np.sqrt(np.maximum(B * B - 4 * A * (np.einsum("ij,ij->i", v, v) - radius ** 2), 0.0))
+        for t in ((-B - disc) / (2 * A), (-B + disc) / (2 * A)):
+            ok = (t > 0) & (t < 1)
+            p = v[ok] + t[ok, None] * dd[ok]
+            cuts.append(np.arctan2(p[:, 1], p[:, 0]) % TWO_PI)
     if n > 1:
         j, k = np.nonzero(np.triu(arcs_overlap(a1, span, a1, span), 1))
         den = d[j, 0] * d[k, 1] - d[j, 1] * d[k, 0]

@@ -26,6 +26,7 @@ EPS = 1e-9  # tolerance on edge parameters [-]
 ARC_N = 128  # vertices of the range circle polygon
 CULL_ANGLE = 1e-7  # [rad] angular intervals are widened by this before the overlap test
 CULL_REL = 1e-7  # [-] relative slack of the distance test of the culling
+CULL_MIN_PAIRS = 256  # boxes x shadows above which the occlusion pass culls (below, culling costs more)
 TWO_PI = 2 * np.pi
 
 
@@ -85,10 +86,15 @@ def shadow_pairs(verts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     return verts[rows, i1], verts[rows, i2], ok
 
 
+def next_corners(corners: np.ndarray) -> np.ndarray:
+    """The corners (m, k, 2) shifted by one: corner ``i + 1`` (mod k) at ``i`` (``np.roll`` is slower)."""
+    return np.concatenate([corners[:, 1:], corners[:, :1]], axis=1)
+
+
 def boxes_contain_origin(corners: np.ndarray) -> np.ndarray:
     """(m,) true where the convex quadrilateral (m, 4, 2), CCW or CW, contains the origin."""
     a = corners
-    b = np.roll(corners, -1, axis=1)
+    b = next_corners(corners)
     cr = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]  # cross(a, b) = cross(b - a, 0 - a)
     return np.all(cr >= 0, axis=1) | np.all(cr <= 0, axis=1)
 
@@ -180,7 +186,7 @@ def box_extent(corners: np.ndarray, v1: np.ndarray, v2: np.ndarray, proper: np.n
     seen from the origin, given their widest vertex pairs ``v1``, ``v2`` (m, 2) and whether these
     bound the box (``proper`` (m,): false for a box around the origin or wider than pi, whose
     span is then 4 pi, the whole circle, and its nearest distance 0)."""
-    near = segment_distance(corners, np.roll(corners, -1, axis=1) - corners).min(axis=1, initial=np.inf)
+    near = segment_distance(corners, next_corners(corners) - corners).min(axis=1, initial=np.inf)
     start, span = arcs(v1, v2)
     return (start, np.where(proper, span, 2 * TWO_PI), np.where(proper, near, 0.0),
             np.hypot(corners[..., 0], corners[..., 1]).max(axis=1, initial=0.0))
@@ -207,7 +213,7 @@ def box_pair_intervals(corners: np.ndarray, rows: np.ndarray, cols: np.ndarray, 
     """Intervals (P, k) of the edges of box ``rows[p]`` (boxes (m, k, 2), edge ``i`` from corner
     ``i`` to ``i + 1``) inside shadow ``cols[p]`` (half-planes ``w`` (n, 3, 2), ``c`` (n, 3))."""
     a = corners[rows]
-    return pair_intervals(a, np.roll(a, -1, axis=1) - a, w[cols][:, None], c[cols][:, None])
+    return pair_intervals(a, next_corners(a) - a, w[cols][:, None], c[cols][:, None])
 
 
 def pairs_covered(rows: np.ndarray, lo: np.ndarray, hi: np.ndarray, olo: np.ndarray, ohi: np.ndarray) -> np.ndarray:
@@ -264,7 +270,7 @@ def covered(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
 
 def box_edges(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Edges ``a + t b`` of boxes (m, k, 2): ``a``, ``b`` (m * k, 2)."""
-    return corners.reshape(-1, 2), (np.roll(corners, -1, axis=1) - corners).reshape(-1, 2)
+    return corners.reshape(-1, 2), (next_corners(corners) - corners).reshape(-1, 2)
 
 
 def edges_covered(a: np.ndarray, b: np.ndarray, lo: np.ndarray, hi: np.ndarray, radius: float,

@@ -272,8 +272,12 @@ def _barely_hidden(ego, at: float, delta: float, r: float) -> list[np.ndarray]:
             _sector(ego, at + 0.05, at + 0.1 + delta / 2, 2 * r, 2 * r + 2)]
 
 
+@pytest.mark.parametrize("cull_min", [0, 10 ** 9])  # cull always / never (only the nearer-first order)
 @pytest.mark.parametrize("seed", range(40))
-def test_culled_pass_equals_unculled_pass_on_random_scenes(seed):
+def test_culled_pass_equals_unculled_pass_on_random_scenes(seed, cull_min, monkeypatch):
+    import recognizer.occlusion
+
+    monkeypatch.setattr(recognizer.occlusion, "CULL_MIN_PAIRS", cull_min)
     rng = np.random.default_rng(1000 + seed)
     radius = float(rng.choice([30.0, 60.0, 100.0]))
     ego, corners, buildings, casts = _random_scene(rng, radius)
