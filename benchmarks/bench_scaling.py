@@ -27,6 +27,10 @@ from recognizer.pipeline import Recognizer
 from recognizer.scenario import load_scenario
 
 
+def _median(x) -> float:
+    return float(np.median(x)) if len(x) else float("nan")
+
+
 def _time_occlusion(detector, frame, ego: str, repeat: int) -> tuple[float, float]:
     """Fastest of ``repeat`` timings [ms] of one ego's occlusion (hidden flags), and of building
     its region afterwards."""
@@ -82,9 +86,8 @@ def main(argv=None) -> int:
             targets.append(k)
             if k:
                 per_target.append(dt / k)
-        med = lambda x: np.median(x) if len(x) else float("nan")  # noqa: E731
-        print(f"{n:8d} {med(occ):17.2f} {med(region):16.2f} {med(batch):19.1f} "
-              f"{med(per_target):10.2f} {int(med(targets)) if targets else 0:8d}")
+        print(f"{n:8d} {_median(occ):17.2f} {_median(region):16.2f} {_median(batch):19.1f} "
+              f"{_median(per_target):10.2f} {int(_median(targets)) if targets else 0:8d}")
     return 0
 
 

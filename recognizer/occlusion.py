@@ -43,7 +43,7 @@ import shapely
 
 from recognizer.shadow_region import shadow_region
 from recognizer.shadows import (ARC_N, CULL_MIN_PAIRS, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
-                                boxes_contain_origin, boxes_occluded, chord_distance, edge_intervals, may_meet,
+                                boxes_contain_origin, boxes_occluded, chord_distance, may_meet,
                                 outside_intervals, pairs_covered, segment_pairs, shadow_pairs)
 
 OCCLUSION_RADIUS = 100.0  # [m] the ego sees nothing farther than this
@@ -148,7 +148,7 @@ class OcclusionResult:
         s0 = cum - seg - np.repeat(cum[first] - seg[first], [len(x) for x in segs])  # start of each segment
         lo, hi = outside_intervals(a, b, self.radius)
         rows, cols = np.nonzero(hi > lo)
-        rows, lo, hi = rows, lo[rows, cols], hi[rows, cols]
+        lo, hi = lo[rows, cols], hi[rows, cols]
         if len(self.shadows):  # only the pairs that may meet (the rest give empty intervals)
             pr, _, plo, phi = segment_pairs(a, b, self.shadows, self.radius)
             ok = phi > plo

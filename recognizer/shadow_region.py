@@ -47,15 +47,14 @@ def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely
         return poly if poly.is_valid else shapely.make_valid(poly)
     if not covered.any():
         return shapely.Polygon()
-    first_gap = int(np.flatnonzero(~covered)[0])  # start the sweep in a gap so runs do not wrap
-    order = np.roll(np.arange(len(lo)), -first_gap)
-    lo, hi, active, env_all = lo[order], hi[order], active[order], env_all[order]
-    wrapped = np.arange(len(order)) >= len(order) - first_gap
-    lo, hi = lo + wrapped * TWO_PI, hi + wrapped * TWO_PI
-    covered = active >= 0
-    edges = np.diff(np.concatenate([[0], covered.astype(np.int8), [0]]))
-    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
-    return _runs_to_polygons(env_all, covered, lo[starts], hi[ends - 1], radius, off)
+    first_gap = int(np.argmin(covered))  # start the sweep in a gap so runs do not wrap
+    order = np.arange(first_gap, first_gap + len(lo)) % len(lo)
+    covered, env_all = covered[order], env_all[order]
+    wrap = np.where(order < first_gap, TWO_PI, 0.0)
+    edges = np.diff(covered.astype(np.int8), prepend=0, append=0)
+    starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1) - 1
+    return _runs_to_polygons(env_all, covered, lo[order[starts]] + wrap[starts], hi[order[ends]] + wrap[ends],
+                             radius, off)
 
 
 def _cut_angles(v1: np.ndarray, d: np.ndarray, a1: np.ndarray, span: np.ndarray, radius: float) -> np.ndarray:

@@ -226,8 +226,8 @@ def pairs_covered(rows: np.ndarray, lo: np.ndarray, hi: np.ndarray, olo: np.ndar
     LO, HI = np.full((m, K + 2, k), np.inf), np.full((m, K + 2, k), -np.inf)
     LO[rows, slot], HI[rows, slot] = lo, hi
     LO[:, K:], HI[:, K:] = olo.transpose(0, 2, 1), ohi.transpose(0, 2, 1)
-    flat = lambda x: x.transpose(0, 2, 1).reshape(m * k, K + 2)  # noqa: E731
-    return covered(flat(LO), flat(HI)).reshape(m, k).all(axis=1)
+    LO, HI = LO.transpose(0, 2, 1).reshape(m * k, K + 2), HI.transpose(0, 2, 1).reshape(m * k, K + 2)
+    return covered(LO, HI).reshape(m, k).all(axis=1)
 
 
 def outside_intervals(a: np.ndarray, b: np.ndarray, radius: float) -> tuple[np.ndarray, np.ndarray]:
