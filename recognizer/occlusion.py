@@ -13,14 +13,18 @@ Implementation. Each shadow is stored by three half-planes (two rays and the
 chord), so a shadow is convex and *closed outwards*: a point in it stays in it when
 moved away from the ego along its ray, and so does the region beyond the range.
 Hence a convex box is occluded iff its outline is, and the outline test is exact
-and pure numpy: every edge of every box is clipped against every shadow
-(Cyrus-Beck, giving a parameter interval per (edge, shadow)) and against the
-range circle, and the edge is occluded iff these intervals cover ``[0, 1]``.
-A vehicle's own shadow never hides it. Shapely is used only to build the drawable
-region (lazily, on first use). The paper's speed trick (skip obstacles already
-inside the shadows of nearer ones) is applied to the region: an obstacle hidden
-by nearer obstacles casts a shadow contained in theirs, so leaving it out does not
-change the result (a test checks this).
+and pure numpy: each edge of a box is clipped against the shadows (Cyrus-Beck,
+giving a parameter interval per (edge, shadow)) and against the range circle, and
+the edge is occluded iff these intervals cover ``[0, 1]``. A vehicle's own shadow
+never hides it. Culling keeps this fast in dense traffic without changing any
+result: a box is clipped only against the shadows whose angular interval (seen
+from the ego) overlaps its own and whose chord is not farther than the box, a box
+wholly beyond range against none, and the shadows of nearer obstacles are tried
+first (tests compare with the unculled pass on random scenes). Shapely is used
+only to build the drawable region (lazily, on first use). The paper's speed trick
+(skip obstacles already inside the shadows of nearer ones) is applied to the
+region: an obstacle hidden by nearer obstacles casts a shadow contained in theirs,
+so leaving it out does not change the result (a test checks this).
 
 Ego inside an obstacle: that obstacle casts no shadow (its angular extent is
 undefined). Obstacles wider than pi as seen from the ego are also skipped.

@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, chord_distance
+from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, chord_distance, wrap_angle
 
 def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
     """``points`` + ``offset`` without consecutive near-duplicates (they upset GEOS)."""
@@ -61,7 +61,7 @@ def _cut_angles(v1: np.ndarray, d: np.ndarray, a1: np.ndarray, span: np.ndarray,
     """Sorted angles in [0, 2 pi] [rad] where the envelope may change: shadow rays, chord / circle
     and chord / chord crossings (only of chords ``v1 + t d`` whose angular intervals overlap)."""
     n = len(v1)
-    cuts = [a1, (a1 + span) % TWO_PI, [0.0, TWO_PI]]
+    cuts = [a1, wrap_angle(a1 + span - TWO_PI), [0.0, TWO_PI]]
     out = (v1[:, 0] ** 2 + v1[:, 1] ** 2 > radius ** 2) | ((v1 + d)[:, 0] ** 2 + (v1 + d)[:, 1] ** 2 > radius ** 2)
     if out.any():  # chords with both ends within range do not cross the circle
         v, dd = v1[out], d[out]
@@ -70,7 +70,7 @@ def _cut_angles(v1: np.ndarray, d: np.ndarray, a1: np.ndarray, span: np.ndarray,
         for t in ((-B - disc) / (2 * A), (-B + disc) / (2 * A)):
             ok = (t > 0) & (t < 1)
             p = v[ok] + t[ok, None] * dd[ok]
-            cuts.append(np.arctan2(p[:, 1], p[:, 0]) % TWO_PI)
+            cuts.append(wrap_angle(np.arctan2(p[:, 1], p[:, 0])))
     if n > 1:
         j, k = np.nonzero(np.triu(arcs_overlap(a1, span, a1, span), 1))
         den = d[j, 0] * d[k, 1] - d[j, 1] * d[k, 0]
@@ -80,7 +80,7 @@ def _cut_angles(v1: np.ndarray, d: np.ndarray, a1: np.ndarray, span: np.ndarray,
             u = (w[:, 0] * d[j, 1] - w[:, 1] * d[j, 0]) / den
         ok = (t > 0) & (t < 1) & (u > 0) & (u < 1)
         p = v1[j[ok]] + t[ok, None] * d[j[ok]]
-        cuts.append(np.arctan2(p[:, 1], p[:, 0]) % TWO_PI)
+        cuts.append(wrap_angle(np.arctan2(p[:, 1], p[:, 0])))
     return np.unique(np.concatenate([np.asarray(x, float) for x in cuts]))
 
 
@@ -91,7 +91,7 @@ def _envelope(lo: np.ndarray, hi: np.ndarray, nrm: np.ndarray, c: np.ndarray, a1
     covers the interval, and its end points (K, 2, 2) [m] (zero where -1)."""
     mid = 0.5 * (lo + hi)
     um = np.stack([np.cos(mid), np.sin(mid)], axis=1)
-    inside = ((mid[:, None] - a1[None, :]) % TWO_PI) < span[None, :]
+    inside = wrap_angle(mid[:, None] - a1[None, :]) < span[None, :]
     with np.errstate(divide="ignore", invalid="ignore"):
         rho = np.where(inside, c[None, :] / (um @ nrm.T), np.inf)
     best = rho.argmin(axis=1)

@@ -139,11 +139,16 @@ def edge_intervals(a: np.ndarray, b: np.ndarray, shadows: Shadows) -> tuple[np.n
 
 # --------------------------------------------------------------------------- culling
 
+def wrap_angle(x: np.ndarray) -> np.ndarray:
+    """Angles in (-2 pi, 2 pi) [rad] mapped to [0, 2 pi) (``x % (2 pi)`` is many times slower)."""
+    return x + np.where(x < 0, TWO_PI, 0.0)
+
+
 def arcs(v1: np.ndarray, v2: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Angular intervals from ``v1`` counter-clockwise to ``v2`` (n, 2) [m]: start in [0, 2 pi)
     and span in [0, 2 pi) [rad]."""
-    a1 = np.arctan2(v1[:, 1], v1[:, 0]) % TWO_PI
-    return a1, (np.arctan2(v2[:, 1], v2[:, 0]) - a1) % TWO_PI
+    a1 = wrap_angle(np.arctan2(v1[:, 1], v1[:, 0]))
+    return a1, wrap_angle(wrap_angle(np.arctan2(v2[:, 1], v2[:, 0])) - a1)
 
 
 def arcs_overlap(s1: np.ndarray, sp1: np.ndarray, s2: np.ndarray, sp2: np.ndarray) -> np.ndarray:
@@ -199,8 +204,8 @@ def segment_pairs(a: np.ndarray, b: np.ndarray, shadows: Shadows, radius: float)
     cross = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]      # > 0: the segment turns counter-clockwise
     t_a, t_e = np.arctan2(a[:, 1], a[:, 0]), np.arctan2(e[:, 1], e[:, 0])
     ccw = cross > 0
-    start = np.where(ccw, t_a, t_e) % TWO_PI
-    span = np.where(cross != 0, (np.where(ccw, t_e, t_a) - start) % TWO_PI, 2 * TWO_PI)  # 0: through the origin
+    start = wrap_angle(np.where(ccw, t_a, t_e))
+    span = np.where(cross != 0, wrap_angle(wrap_angle(np.where(ccw, t_e, t_a)) - start), 2 * TWO_PI)  # 0: through the origin
     far = np.maximum(np.hypot(a[:, 0], a[:, 1]), np.hypot(e[:, 0], e[:, 1]))
     meet = may_meet(start, span, far, *arcs(shadows.v1, shadows.v2), chord_distance(shadows.v1, shadows.v2))
     rows, cols = np.nonzero(meet & (segment_distance(a, b) <= radius * (1 + CULL_REL))[:, None])
