@@ -11,7 +11,7 @@ timed ``--repeat`` times and the fastest kept (steadier on a busy machine); ``--
 skips ``infer_all``.
 
     python benchmarks/bench_scaling.py [--scenario heckstrasse] [--counts 10 20 30 50 100] [--frames 5]
-        [--repeat 5] [--occlusion-only]
+        [--repeat 5] [--occlusion-only] [--cpu]
 """
 
 from __future__ import annotations
@@ -31,16 +31,16 @@ def _median(x) -> float:
     return float(np.median(x)) if len(x) else float("nan")
 
 
-def _time_occlusion(detector, frame, ego: str, repeat: int) -> tuple[float, float]:
+def _time_occlusion(detector, frame, ego: str, repeat: int, clock=time.perf_counter) -> tuple[float, float]:
     """Fastest of ``repeat`` timings [ms] of one ego's occlusion (hidden flags), and of building
     its region afterwards."""
     best_occ = best_region = float("inf")
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         res = detector.for_frame(frame, ego)
-        t1 = time.perf_counter()
+        t1 = clock()
         _ = res.region
-        t2 = time.perf_counter()
+        t2 = clock()
         best_occ, best_region = min(best_occ, (t1 - t0) * 1e3), min(best_region, (t2 - t1) * 1e3)
     return best_occ, best_region
 
@@ -53,13 +53,17 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--repeat", type=int, default=5, help="timings of each ego's occlusion (the fastest is kept)")
     ap.add_argument("--occlusion-only", action="store_true", help="time the occlusion only, not infer_all")
+    ap.add_argument("--cpu", action="store_true", help="CPU time of this process instead of wall time "
+                    "(steadier on a busy machine)")
     args = ap.parse_args(argv)
     if args.repeat < 1 or args.frames < 1 or min(args.counts) < 1:
         ap.error("--repeat, --frames and --counts must be positive")
     sc = load_scenario(args.scenario)
     m = RoadMap.from_scenario(sc)
     model = synthetic_model(args.seed)
-    print(f"{args.scenario}: {args.frames} frames per count, 5 egos per frame, wall time (occlusion: fastest of "
+    clock = time.process_time if args.cpu else time.perf_counter
+    print(f"{args.scenario}: {args.frames} frames per count, 5 egos per frame, {'CPU' if args.cpu else 'wall'} time "
+          f"(occlusion: fastest of "
           f"{args.repeat} per ego; the median over egos and frames)")
     print(f"{'vehicles':>8s} {'occlusion ms/ego':>17s} {'+ region ms/ego':>16s} {'infer_all ms/frame':>19s} "
           f"{'ms/target':>10s} {'targets':>8s}")
@@ -73,14 +77,14 @@ def main(argv=None) -> int:
             if i % 25 or i < 50:
                 continue
             for ego in frame.ids[: min(5, n)]:
-                o, r = _time_occlusion(rec.detector, frame, ego, args.repeat)
+                o, r = _time_occlusion(rec.detector, frame, ego, args.repeat, clock)
                 occ.append(o)
                 region.append(o + r)
             if args.occlusion_only:
                 continue
-            t0 = time.perf_counter()
+            t0 = clock()
             out = rec.infer_all()
-            dt = (time.perf_counter() - t0) * 1e3
+            dt = (clock() - t0) * 1e3
             k = sum(len(v) for v in out.values())
             batch.append(dt)
             targets.append(k)

@@ -4,9 +4,8 @@ Built from the lower envelope of the chords without boolean operations: along ea
 theta the occluded part of the disc is ``rho(theta) <= r <= radius`` with ``rho`` the nearest
 chord covering theta. The envelope changes only at shadow rays, chord crossings and chord /
 circle crossings; between these angles one chord (or the circle) is nearest, so each maximal
-run of chord-covered angles gives one polygon: the envelope outwards, the circle back. Shadows
-wholly beyond the range are left out first, and only chords whose angular intervals overlap
-are intersected with each other.
+run of chord-covered angles gives one polygon: the envelope outwards, the circle back. Only
+chords whose angular intervals overlap are intersected with each other.
 """
 
 from __future__ import annotations
@@ -14,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, chord_distance, wrap_angle
+from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, wrap_angle
 
 def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
     """``points`` + ``offset`` without consecutive near-duplicates (they upset GEOS)."""
@@ -26,7 +25,6 @@ def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
 def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:
     """Union of the shadows within ``radius`` [m] of the origin, shifted by ``offset`` [m]: a
     (multi)polygon, empty when nothing within range is occluded (see the module docstring)."""
-    shadows = shadows.select(chord_distance(shadows.v1, shadows.v2) < radius)  # the rest lies beyond range
     if len(shadows) == 0:
         return shapely.Polygon()
     v1, d = shadows.v1, shadows.v2 - shadows.v1
@@ -99,9 +97,9 @@ def _envelope(lo: np.ndarray, hi: np.ndarray, nrm: np.ndarray, c: np.ndarray, a1
     cov = active >= 0
     env_all = np.zeros((len(mid), 2, 2))
     jj = active[cov]
-    for col, ang in enumerate((lo[cov], hi[cov])):
-        u = np.stack([np.cos(ang), np.sin(ang)], axis=1)
-        env_all[cov, col] = u * (c[jj] / np.einsum("ij,ij->i", u, nrm[jj]))[:, None]
+    ang = np.stack([lo[cov], hi[cov]], axis=1)                      # both ends of each interval
+    u = np.stack([np.cos(ang), np.sin(ang)], axis=-1)               # (K', 2, 2)
+    env_all[cov] = u * (c[jj][:, None] / np.einsum("kjd,kd->kj", u, nrm[jj]))[..., None]
     return active, env_all
 
 
