@@ -1,5 +1,8 @@
 """``experiment speed``: inference time per target vehicle of each model.
 
+GRIT's time leaves out occlusion detection and the indicators (it reads neither), as in the
+paper; IGP2's breakdown adds its own stages (goals, planning, smoothing, likelihood).
+
 The online pipeline (:class:`recognizer.pipeline.Recognizer`) observes every frame of
 one test recording per scenario; once per second, for up to ``SPEED_EGOS`` egos (a
 seeded random subset, each kept while it lives), ``infer(ego)`` computes the posterior over goals of every
@@ -52,6 +55,7 @@ def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS
 
     frames = list(frames)
     rec = Recognizer(model, RoadMap.from_scenario(scenario), scenario)
+    occlusion_aware = uses_occlusion(model)
     rng = np.random.default_rng(seed)
     at = set(sample_frame_indices(np.array([f.time for f in frames]), 1.0).tolist())
     per_target, stages = [], []
@@ -72,9 +76,25 @@ def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS
             dt = time.perf_counter() - t0
             n = _n_targets(res)
             if n:
-                per_target.append(dt / n)
-                stages.append({k: v / n for k, v in _stage_times(rec, res).items()})
+                st = _stage_times(rec, res)
+                skip = 0.0 if occlusion_aware else st.get("occlusions", 0.0) + st.get("indicators", 0.0)
+                st = {k: v for k, v in st.items() if occlusion_aware or k not in ("occlusions", "indicators")}
+                st.update({k: v * 1e-3 for k, v in (getattr(model, "last_timing_ms", None) or {}).items()
+                           if k != "total"})  # the model's own stages (IGP2: goals, planning, smoothing, ...)
+                per_target.append((dt - skip) / n)
+                stages.append({k: v / n for k, v in st.items() if k != "total"})
     return per_target, stages
+
+
+def uses_occlusion(model) -> bool:
+    """Whether a model reads the indicators (or a query context): False for GRIT, whose time leaves out
+    occlusion detection and the indicators, as in the paper."""
+    from recognizer.schema import ALL_FEATURES, INDICATOR_FEATURES
+
+    if getattr(model, "needs_context", False):
+        return True
+    feats = getattr(model, "feature_list", ALL_FEATURES)
+    return any(f in INDICATOR_FEATURES for f in feats)
 
 
 def summarize_times(per_target: list[float], stages: list[dict]) -> dict[str, Any]:

@@ -14,8 +14,8 @@ The builder remembers, per (ego, target), when the ego saw the target: that give
 with ``egos=`` to record visibility at frames where no inference is made.
 
 Timing of the last call: ``last_timing`` [s] and ``last_timing_ms`` [ms] with the stages
-``goals``, ``occlusions``, ``features`` (base + indicators), ``trees`` (samples table and
-model) and ``total``.
+``goals``, ``occlusions``, ``features`` (``base`` + ``indicators``, also given apart),
+``trees`` (samples table and model) and ``total``.
 
 >>> rec = Recognizer(model, RoadMap.from_scenario(sc), sc)     # doctest: +SKIP
 >>> for frame in frames:                                         # doctest: +SKIP
@@ -122,11 +122,14 @@ class Recognizer:
         self.skipped = {v: s.message for v, s in skipped.items()}
         t2 = self.clock()
         out = self._posteriors(queries)
-        tm = qb.timing
-        self.last_timing = {"goals": tm["goals"], "occlusions": tm["occlusions"],
-                            "features": tm["base"] + tm["indicators"], "trees": self.clock() - t2,
-                            "total": self.clock() - t_start}
+        self.last_timing = self._timing(t2, t_start)
         return out
+
+    def _timing(self, t_model: float, t_start: float) -> dict[str, float]:
+        tm = self.queries.timing
+        return {"goals": tm["goals"], "occlusions": tm["occlusions"], "features": tm["base"] + tm["indicators"],
+                "trees": self.clock() - t_model, "total": self.clock() - t_start,
+                "base": tm["base"], "indicators": tm["indicators"]}
 
     def infer_all(self, egos: Sequence[str] | None = None) -> dict[str, dict[str, list[tuple[Goal, float]]]]:
         """:meth:`infer` for every ego of the newest frame at once (default: every car / truck-bus):
@@ -150,10 +153,7 @@ class Recognizer:
         flat = [q for _, qs in per_ego for q in qs]
         post = self._posteriors(flat, by="pair")
         out = {ego: {q.target: post[(ego, q.target)] for q in qs} for ego, qs in per_ego}
-        tm = qb.timing
-        self.last_timing = {"goals": tm["goals"], "occlusions": tm["occlusions"],
-                            "features": tm["base"] + tm["indicators"], "trees": self.clock() - t2,
-                            "total": self.clock() - t_start}
+        self.last_timing = self._timing(t2, t_start)
         return out
 
     def context(self, queries: Sequence[Query]):

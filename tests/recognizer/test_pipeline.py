@@ -87,7 +87,8 @@ def test_posteriors_hidden_targets_and_timing(scene):
     st = rec2.history.state("hidden", rec2.history.latest_time)
     expect = [g for g in generate_goals(m, st.x, st.y, st.heading, scenario=sc) if g.scenario_goal is not None]
     assert [(g.x, g.y, g.type) for g in goals] == [(g.x, g.y, g.type) for g in expect][:len(goals)]
-    assert set(rec2.last_timing) == set(STAGES) | {"total"}
+    assert set(rec2.last_timing) == set(STAGES) | {"total", "base", "indicators"}
+    assert rec2.last_timing["features"] == pytest.approx(rec2.last_timing["base"] + rec2.last_timing["indicators"])
     assert all(v >= 0 for v in rec2.last_timing.values())
     assert sum(rec2.last_timing[k] for k in STAGES) <= rec2.last_timing["total"] + 1e-9
     assert rec2.last_timing_ms["total"] == pytest.approx(rec2.last_timing["total"] * 1e3)
