@@ -81,8 +81,10 @@ def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS
                 st = {k: v for k, v in st.items() if occlusion_aware or k not in ("occlusions", "indicators")}
                 st.update({k: v * 1e-3 for k, v in (getattr(model, "last_timing_ms", None) or {}).items()
                            if k != "total"})  # the model's own stages (IGP2: goals, planning, smoothing, ...)
+                if "total" in st:
+                    st["total"] -= skip
                 per_target.append((dt - skip) / n)
-                stages.append({k: v / n for k, v in st.items() if k != "total"})
+                stages.append({k: v / n for k, v in st.items()})
     return per_target, stages
 
 
