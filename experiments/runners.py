@@ -134,19 +134,35 @@ def dataset_table(data: dict[tuple[str, str], Samples]) -> str:
 
 
 def expectations(docs: Sequence[dict]) -> list[str]:
-    """The expected-results checks of the within experiment, one line each (PASS/FAIL)."""
+    """The paper's qualitative findings checked one by one on ``docs`` (one PASS/FAIL line each):
+    OGRIT above GRIT; OGRIT within 0.05 of OGRIT-Oracle; OGRIT above IGP2 (the paper: except
+    possibly Heckstrasse); and, over all scenarios, the LSTM highest."""
     out = []
     for d in docs:
-        m = d.get("models", {})
-        p = {k: v.get("true_goal_prob") for k, v in m.items()}
+        p = {k: v.get("true_goal_prob") for k, v in d.get("models", {}).items()}
+        sc = d["scenario"]
         if p.get("ogrit") is not None and p.get("grit") is not None:
             ok = p["ogrit"] > p["grit"]
-            out.append(f"{'PASS' if ok else 'FAIL'} {d['scenario']}: OGRIT {p['ogrit']:.3f} > GRIT {p['grit']:.3f}")
+            out.append(f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT {p['ogrit']:.3f} > GRIT {p['grit']:.3f}")
         if p.get("ogrit") is not None and p.get("ogrit_oracle") is not None:
             gap = p["ogrit_oracle"] - p["ogrit"]
             ok = gap <= OGRIT_ORACLE_TOLERANCE
-            out.append(f"{'PASS' if ok else 'FAIL'} {d['scenario']}: OGRIT-Oracle - OGRIT = {gap:+.3f} "
+            out.append(f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT-Oracle - OGRIT = {gap:+.3f} "
                        f"(<= {OGRIT_ORACLE_TOLERANCE})")
+        if p.get("ogrit") is not None and p.get("igp2") is not None:
+            ok = p["ogrit"] > p["igp2"]
+            note = " (the paper: not at Heckstrasse)" if sc == "heckstrasse" else ""
+            out.append(f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT {p['ogrit']:.3f} > IGP2 {p['igp2']:.3f}{note}")
+    means: dict[str, list[float]] = {}
+    for d in docs:
+        for k, v in d.get("models", {}).items():
+            if v.get("true_goal_prob") is not None:
+                means.setdefault(k, []).append(v["true_goal_prob"])
+    if "lstm" in means and len(means) > 1:
+        avg = {k: float(np.mean(v)) for k, v in means.items()}
+        best = max(avg, key=avg.get)
+        out.append(f"{'PASS' if best == 'lstm' else 'FAIL'} overall: LSTM highest mean true-goal probability "
+                   f"({', '.join(f'{k} {v:.3f}' for k, v in sorted(avg.items(), key=lambda kv: -kv[1]))})")
     return out
 
 

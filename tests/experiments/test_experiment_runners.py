@@ -105,3 +105,14 @@ def test_time_model_measures_every_visible_target_on_handmade_traffic():
     assert all(0 < t < 1.0 for t in times)  # [s] per target
     assert {"goals", "occlusions", "features", "trees"} <= set(stages[0])
     assert sum(stages[0][k] for k in ("goals", "occlusions", "features", "trees")) <= stages[0]["total"] + 1e-9
+
+
+def test_the_papers_five_model_findings_are_checked():
+    docs = [{"scenario": "heckstrasse", "models": {"ogrit": {"true_goal_prob": 0.7}, "igp2": {"true_goal_prob": 0.75},
+                                                   "lstm": {"true_goal_prob": 0.8}}},
+            {"scenario": "bendplatz", "models": {"ogrit": {"true_goal_prob": 0.7}, "igp2": {"true_goal_prob": 0.6},
+                                                 "lstm": {"true_goal_prob": 0.65}}}]
+    checks = expectations(docs)
+    assert "FAIL heckstrasse: OGRIT 0.700 > IGP2 0.750 (the paper: not at Heckstrasse)" in checks
+    assert "PASS bendplatz: OGRIT 0.700 > IGP2 0.600" in checks
+    assert checks[-1].startswith("PASS overall: LSTM highest mean true-goal probability (lstm 0.725")
