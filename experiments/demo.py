@@ -27,6 +27,8 @@ DEMO_DURATION = 300.0  # [s] of traffic per recording
 DEMO_WARMUP = 20.0  # [s] to fill the network first
 DEMO_EGOS: int | None = None  # egos per sample time (None: every vehicle, the paper's protocol)
 DEMO_RECORDINGS = 2  # per split part
+DEMO_IGP2_QUERIES = 500  # IGP2 on a seeded subset of at most this many test queries per scenario (its planning
+# costs ~10-30 ms per query: all of Neuweiler's ~4800 would double the demo's time)
 
 
 def demo_config(out: str | Path, *, n_jobs: int = 2, seed: int = 0, progress: bool = True,
@@ -39,7 +41,7 @@ def demo_config(out: str | Path, *, n_jobs: int = 2, seed: int = 0, progress: bo
         traffic=Traffic("simulated", None, DEMO_DURATION, DEMO_WARMUP, seed),
         extraction=ExtractionConfig(max_egos_per_step=DEMO_EGOS, seed=seed),
         n_jobs=n_jobs, executor=executor, ray_address=ray_address, max_recordings=DEMO_RECORDINGS,
-        models=default_models(), scenarios=WITHIN_SCENARIOS,
+        models=default_models(), scenarios=WITHIN_SCENARIOS, max_context_queries=DEMO_IGP2_QUERIES,
         progress=progress, command=command, log=log)
 
 

@@ -165,8 +165,19 @@ def scenario_metrics(scenario: str, samples: Samples, probs_by_model: dict[str, 
     """The ``metrics.json`` document of one scenario: ``{"scenario": ..., "models": {...}}``.
 
     ``samples`` may hold several scenarios; only rows of ``scenario`` are used.
+    A model whose probabilities are NaN on some queries (evaluated on a subset, e.g. IGP2 on a
+    seeded subset of the test queries) is scored on the queries it has, and says so (``subset``).
     """
     mask = samples["scenario"] == scenario
     sub = samples.select(mask)
-    return {"scenario": scenario,
-            "models": {m: evaluate(sub, np.asarray(p)[mask], model=m) for m, p in probs_by_model.items()}}
+    out = {}
+    for m, p in probs_by_model.items():
+        p = np.asarray(p, dtype=float)[mask]
+        have = ~np.isnan(p)
+        if have.all():
+            out[m] = evaluate(sub, p, model=m)
+        else:
+            out[m] = {**evaluate(sub.select(have), p[have], model=m),
+                      "subset": f"a seeded subset of {int(len(np.unique(sub['sample_id'][have])))} of the "
+                                f"{int(len(np.unique(sub['sample_id'])))} test queries"}
+    return {"scenario": scenario, "models": out}

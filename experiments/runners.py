@@ -59,6 +59,8 @@ class RunConfig:
     traffic: Traffic = field(default_factory=Traffic)
     extraction: ExtractionConfig = field(default_factory=ExtractionConfig)
     n_jobs: int = 1
+    max_context_queries: int | None = None  # IGP2 (a model that needs query contexts) on at most this many
+    # test queries per scenario, a seeded subset (None: every query)
     executor: str = "local"  # where extraction runs: "local" process pool or "ray" (experiments.executors)
     ray_address: str | None = None  # a running Ray cluster (HEAD:6379, "auto"); None = a local Ray instance
     max_recordings: int | None = None  # per split part, None = the whole split
@@ -201,6 +203,9 @@ def _traffic_notes(cfg: RunConfig) -> list[str]:
         notes.append(f"at most {cfg.max_recordings} recording(s) per split part (the full split is the default)")
     notes.append("every vehicle is the ego (the paper's protocol)" if e.max_egos_per_step is None else
                  f"egos subsampled: at most {e.max_egos_per_step} random egos per sample time (seed {e.seed})")
+    if cfg.max_context_queries is not None and "igp2" in cfg.models:
+        notes.append(f"IGP2 is evaluated on a seeded subset of at most {cfg.max_context_queries} test queries per "
+                     f"scenario (seed {cfg.traffic.seed}; its metrics say which), the other models on all of them")
     notes.append("cross-entropy is -ln p(true goal), not divided by the number of goals (the authors divide)")
     return notes
 
@@ -214,7 +219,8 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
     train, valid, test = (part_samples(data, p) for p in ("train", "valid", "test"))
     models, sel = fit_models(cfg.models, train, valid, log=cfg.log)
     _save_models(models, cfg.out / "models")
-    docs = evaluate(models, test, names, context=contexts_for_test(cfg, names, models))
+    docs = evaluate(models, test, names, context=contexts_for_test(cfg, names, models),
+                    max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed)
     checks = expectations(docs)
     table = write_results(cfg, "Goal recognition within datasets", docs, selections=sel,
                           sections=[("Dataset", dataset_table(data)),
@@ -235,7 +241,8 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
     names = [m for m in cfg.models if m != "grit"]  # GRIT's per-scenario trees cannot transfer
     models, sel = fit_models(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}}, log=cfg.log)
     _save_models(models, cfg.out / "models")
-    docs = evaluate(models, test, (CROSS_TEST,), context=contexts_for_test(cfg, (CROSS_TEST,), models))
+    docs = evaluate(models, test, (CROSS_TEST,), context=contexts_for_test(cfg, (CROSS_TEST,), models),
+                    max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed)
     notes = _traffic_notes(cfg) + ["OGRIT trained on angle_to_goal only (as in the paper); OGRIT-Oracle on every "
                                    "feature; GRIT is left out: its trees are per scenario and do not transfer"]
     table = write_results(cfg, "Cross-dataset generalisation (openDD -> neuweiler)", docs, selections=sel,

@@ -164,9 +164,26 @@ def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
     return {n: models[n] for n in names}, sel
 
 
-def evaluate(models: Mapping[str, Any], test: Samples, scenarios: Sequence[str], *, context=None) -> list[dict]:
+def context_subset(test: Samples, max_queries: int | None, seed: int = 0) -> np.ndarray:
+    """Rows of a seeded random subset of at most ``max_queries`` queries per scenario (all rows when None)."""
+    keep = np.ones(len(test), bool)
+    if max_queries is None or not len(test):
+        return keep
+    rng = np.random.default_rng(seed)
+    for sc in sorted(set(test["scenario"].tolist())):
+        rows = test["scenario"] == sc
+        ids = np.unique(test["sample_id"][rows])
+        if len(ids) > max_queries:
+            chosen = rng.choice(ids, size=max_queries, replace=False)
+            keep[rows] = np.isin(test["sample_id"][rows], chosen)
+    return keep
+
+
+def evaluate(models: Mapping[str, Any], test: Samples, scenarios: Sequence[str], *, context=None,
+             max_context_queries: int | None = None, seed: int = 0) -> list[dict]:
     """One ``metrics.json`` document per scenario with every model's metrics on ``test``; models
-    that need a query context (``needs_context``) get ``context``."""
+    that need a query context (``needs_context``) get ``context``, on at most ``max_context_queries``
+    queries per scenario (a seeded subset, reported in the metrics) when given."""
     probs = {}
     for name, m in models.items():
         if not len(test):
@@ -174,7 +191,10 @@ def evaluate(models: Mapping[str, Any], test: Samples, scenarios: Sequence[str],
         if getattr(m, "needs_context", False):
             if context is None:
                 raise TrainingError(f"{name}: this model needs query contexts of the test recordings")
-            probs[name] = np.asarray(m.predict_proba(test, context=context))
+            keep = context_subset(test, max_context_queries, seed)
+            p = np.full(len(test), np.nan)
+            p[keep] = m.predict_proba(test.select(keep), context=context)
+            probs[name] = p
         else:
             probs[name] = np.asarray(m.predict_proba(test))
     docs = []

@@ -89,3 +89,21 @@ def test_scenario_metrics_selects_rows():
 def test_bad_predictions_are_rejected(bad):
     with pytest.raises(MetricsError, match="ogrit"):
         per_query([0, 0], [True, False], bad, [0.0, 0.0], model="ogrit")
+
+
+def test_a_model_on_a_seeded_subset_is_scored_on_its_queries_and_says_so():
+    from experiments.metrics import scenario_metrics
+    from experiments.training import context_subset
+    from recognizer.samples import Samples
+
+    n = 40
+    s = _samples(np.repeat(np.arange(n), 2), np.tile([True, False], n), np.repeat(np.linspace(0, 1, n), 2),
+                 scenario=["a"] * (2 * n))
+    keep = context_subset(s, 10, seed=3)
+    assert len(np.unique(s["sample_id"][keep])) == 10 and np.array_equal(keep, context_subset(s, 10, seed=3))
+    p = np.full(len(s), np.nan)
+    p[keep] = np.tile([0.8, 0.2], 10)
+    doc = scenario_metrics("a", s, {"full": np.tile([0.5, 0.5], n), "igp2": p})
+    assert doc["models"]["full"]["n_samples"] == n and "subset" not in doc["models"]["full"]
+    assert doc["models"]["igp2"]["n_samples"] == 10 and doc["models"]["igp2"]["true_goal_prob"] == pytest.approx(0.8)
+    assert doc["models"]["igp2"]["subset"] == "a seeded subset of 10 of the 40 test queries"
