@@ -146,6 +146,8 @@ class FeatureExtractor:
         self._exit_cache: dict[tuple, list] = {}  # first state -> exits seen from it
         self._front_cache: dict[tuple, tuple[float, float]] = {}
         self._oncoming_cache: dict[tuple, tuple[float, float]] = {}
+        self._groups: dict[int, tuple[dict, dict]] = {}  # id(scene) -> (lane -> rows, vehicle id -> row)
+        self._s0_cache: dict[tuple, tuple[float, float]] = {}  # (target, time, lane path) -> (s0, s on lane 0)
         self.pieces = OccludedPieces(self.geometry)  # occluded lane pieces, cached per occlusion
 
     # ------------------------------------------------------------------ inputs
@@ -162,6 +164,8 @@ class FeatureExtractor:
                 self._scenes.clear()
                 self._front_cache.clear()
                 self._oncoming_cache.clear()
+                self._groups.clear()
+                self._s0_cache.clear()
             hit = self._scenes[id(frame)] = (frame, build_scene(self.road_map, frame))
         return hit[1]
 
@@ -173,14 +177,38 @@ class FeatureExtractor:
 
     def _start_s(self, target: VehicleState, goal: Goal) -> float:
         """Position [m] of the target along the goal's path midline; FeatureError when off it."""
+        return self._positions(target, goal)[0]
+
+    def _positions(self, target: VehicleState, goal: Goal) -> tuple[float, float]:
+        """(position [m] along the goal's path midline, position [m] along the path's first lane)
+        of the target (cached per target state and lane path); FeatureError when off the path."""
+        key = (target.id, target.time, target.x, target.y, goal.lane_path)
+        hit = self._s0_cache.get(key)
+        if hit is not None:
+            return hit
         info = self.geometry.path(goal.lane_path)
         lane = self.road_map.lane(goal.lane_path[0])
-        _, lat, _ = self.road_map.project(lane.id, (target.x, target.y))
+        s_lane, lat, _ = self.road_map.project(lane.id, (target.x, target.y))
         if abs(lat) > lane.width / 2 + MAX_OFF_LANE:
             raise FeatureError(f"target {target.id!r} at ({target.x:.2f}, {target.y:.2f}) is off the network: "
                                f"{abs(lat):.2f} m from lane {lane.id!r}, the first lane of its goal path")
         first = info.midline_lanes[0]  # the lane changed to, when the path starts with lane changes
-        return self.road_map.project(first, (target.x, target.y))[0]
+        s0 = s_lane if first == lane.id else self.road_map.project(first, (target.x, target.y))[0]
+        if len(self._s0_cache) > 50_000:
+            self._s0_cache.clear()
+        hit = self._s0_cache[key] = (float(s0), float(s_lane))
+        return hit
+
+    def _scene_groups(self, scene: Scene) -> tuple[dict, dict]:
+        """(lane -> rows of the scene on it (increasing), vehicle id -> row), cached per scene."""
+        hit = self._groups.get(id(scene))
+        if hit is None or hit[2] is not scene:
+            rows: dict[str, list[int]] = {}
+            for i, lane in enumerate(scene.lane.tolist()):
+                rows.setdefault(lane, []).append(i)
+            by_id = {v: i for i, v in enumerate(scene.ids.tolist())}
+            hit = self._groups[id(scene)] = ({k: np.array(v, dtype=np.intp) for k, v in rows.items()}, by_id, scene)
+        return hit[0], hit[1]
 
     # ------------------------------------------------------------------ base
     def base(self, history: History, target_id: str, t: float, goals: Sequence[Goal]) -> np.ndarray:
@@ -228,9 +256,8 @@ class FeatureExtractor:
 
     def _base_row(self, row: np.ndarray, st: VehicleState, first: VehicleState, g: Goal, scene: Scene) -> None:
         rm, info = self.road_map, self.geometry.path(g.lane_path)
-        s0 = self._start_s(st, g)
-        lane0 = g.lane_path[0]
-        lane_heading = self.geometry.lane_heading(lane0, rm.project(lane0, (st.x, st.y))[0])
+        s0, s_lane0 = self._positions(st, g)
+        lane_heading = self.geometry.lane_heading(g.lane_path[0], s_lane0)
         row[_COL["angle_in_lane"]] = wrap(st.heading - lane_heading)
         row[_COL["angle_to_goal"]] = wrap(math.atan2(g.y - st.y, g.x - st.x) - st.heading)
         row[_COL["in_correct_lane"]] = float(not info.has_lane_change)
@@ -286,14 +313,18 @@ class FeatureExtractor:
         hit = self._front_cache.get(key)
         if hit is not None:
             return hit
-        info = self.geometry.path(goal.lane_path)
-        offs = info.lane_offset
-        on = np.array([lane in offs and vid != st.id for vid, lane in zip(scene.ids, scene.lane)], bool)
+        offs = self.geometry.path(goal.lane_path).lane_offset
+        groups, by_id = self._scene_groups(scene)
+        me = by_id.get(st.id, -1)
+        parts = [(rows, off) for lane, off in offs.items() if (rows := groups.get(lane)) is not None]
         best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
-        if on.any():
-            idx = np.flatnonzero(on)
-            d = np.array([offs[scene.lane[i]] for i in idx]) + scene.s[idx] - s0
-            ok = d > AHEAD_EPS
+        if parts:
+            idx = np.concatenate([r for r, _ in parts])
+            off = np.concatenate([np.full(len(r), o) for r, o in parts])
+            order = np.argsort(idx, kind="stable")  # scene order, as a scan of the vehicles
+            idx, off = idx[order], off[order]
+            d = off + scene.s[idx] - s0
+            ok = (d > AHEAD_EPS) & (idx != me)
             if ok.any():
                 k = idx[ok][np.argmin(d[ok])]
                 best = (float(d[ok].min()), float(abs(scene.speed[k])))
@@ -308,14 +339,22 @@ class FeatureExtractor:
         if hit is not None:
             return hit
         best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
+        groups, by_id = self._scene_groups(scene)
+        me = by_id.get(st.id, -1)
         for c in crossings:
-            for i, (vid, lane) in enumerate(zip(scene.ids, scene.lane)):
-                off = c.offsets.get(lane)
-                if off is None or vid == st.id:
-                    continue
-                d = off - scene.s[i]
-                if 0.0 < d < ONCOMING_RANGE and d < best[0]:
-                    best = (float(d), float(abs(scene.speed[i])))
+            parts = [(rows, off) for lane, off in c.offsets.items() if (rows := groups.get(lane)) is not None]
+            if not parts:
+                continue
+            idx = np.concatenate([r for r, _ in parts])
+            off = np.concatenate([np.full(len(r), o) for r, o in parts])
+            order = np.argsort(idx, kind="stable")
+            idx, off = idx[order], off[order]
+            d = off - scene.s[idx]
+            ok = (d > 0.0) & (d < ONCOMING_RANGE) & (idx != me)
+            if ok.any():
+                j = int(np.argmin(np.where(ok, d, np.inf)))  # the first of equal minima, as a scan
+                if d[j] < best[0]:
+                    best = (float(d[j]), float(abs(scene.speed[idx[j]])))
         self._oncoming_cache[key] = best
         return best
 
