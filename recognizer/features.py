@@ -384,6 +384,15 @@ class FeatureExtractor:
                 out[i, _ICOL["exit_number_missing"]] = float(self.exit_number(first_visible_state, g)[0] == 0)
         return out
 
+    def prepare(self, occlusion, goal_sets: Sequence[Sequence[Goal]]) -> None:
+        """Compute at once, for the ego whose view is ``occlusion``, the occluded stretches of every
+        lane the indicators of these goals will look at and the occluded pieces of their path lanes
+        (an optional speed-up before several :meth:`indicators` calls; the results are the same)."""
+        path_lanes = [lid for goals in goal_sets for g in goals for lid in g.lane_path]
+        oncoming = [lid for goals in goal_sets for g in goals for c in self.geometry.crossings(g.lane_path)
+                    for lid in c.offsets]
+        self.pieces.prefetch(occlusion, path_lanes + oncoming, path_lanes)
+
     def front_occlusion_distance(self, occlusion, st: VehicleState, goal: Goal, s0: float) -> float | None:
         """Distance [m] from the target to the nearest relevant occluded piece of its path lanes,
         or None when there is none within ``MAX_OCCLUDED_DIST`` (:mod:`recognizer.occluded_pieces`)."""

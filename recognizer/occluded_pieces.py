@@ -31,6 +31,7 @@ import numpy as np
 import shapely
 
 from recognizer.lanegeom import Crossing, LaneGeometry
+from recognizer.occlusion import ARC_N
 
 MIN_OCCLUDED_AREA = 12.0  # [m^2] a 4 x 3 m car
 MAX_OCCLUDED_DIST = 30.0  # [m]
@@ -93,12 +94,8 @@ class OccludedPieces:
         if relevant:
             pieces = np.array(list({id(p): p for p in relevant}.values()), dtype=object)  # a lane may be in 2 chains
             comp = _join(pieces)
-            area = shapely.area(pieces)
-            for k in np.unique(comp):
-                members = comp == k
-                if members.sum() > 1:  # oncoming lanes of different crossings may overlap
-                    area[members] = shapely.area(shapely.union_all(pieces[members]))
-            d = _distance(pieces[area > MIN_OCCLUDED_AREA], shapely.multipoints([c.point for c in crossings]))
+            big = _union_area(pieces, comp) > MIN_OCCLUDED_AREA
+            d = _distance(pieces[big], shapely.multipoints([c.point for c in crossings]))
         self._cache[key] = d
         return d
 
@@ -124,9 +121,21 @@ class OccludedPieces:
         return hit
 
     # ------------------------------------------------------------------ lane pieces
+    def prefetch(self, occlusion, lanes, piece_lanes=()) -> None:
+        """Compute, in one batch each, the occluded stretches of ``lanes`` and the occluded pieces
+        of ``piece_lanes`` (the lanes a set of queries will need); later calls find them cached."""
+        self.use(occlusion)
+        every = self._cache.setdefault("stretches", {})
+        todo = [lid for lid in dict.fromkeys(lanes) if lid not in every]
+        if todo:
+            rm = self.road_map
+            every.update(zip(todo, occlusion.occluded_stretches_many([rm.lane(lid).shape for lid in todo])))
+        if piece_lanes:
+            self.lane_pieces(occlusion, tuple(dict.fromkeys(piece_lanes)))
+
     def lane_stretches(self, occlusion, lane_id: str) -> np.ndarray:
         """Occluded stretches (m, 2) [m along the lane] of a lane's centreline; computed for every
-        driving lane at once, once per occlusion."""
+        driving lane at once, once per occlusion (or for the lanes given to :meth:`prefetch`)."""
         self.use(occlusion)
         every = self._cache.get("stretches")
         if every is None:
@@ -146,17 +155,37 @@ class OccludedPieces:
         cache = self._cache.setdefault("pieces", {})
         todo = [lid for lid in dict.fromkeys(lanes) if lid not in cache]
         if todo:
-            polys = np.array([self.geometry.lane_polygon(lid) for lid in todo] + [None], dtype=object)[:-1]
-            if not occlusion.region.is_empty and not shapely.is_prepared(occlusion.region):
-                shapely.prepare(occlusion.region)
-            far = ~np.array([occlusion.within_range(p) for p in polys], dtype=bool)
-            near = far | (shapely.intersects(occlusion.region, polys) if not occlusion.region.is_empty else False)
-            for lid in np.array(todo, dtype=object)[~near]:
-                cache[lid] = np.zeros(0, dtype=object)
-            ids_near, polys_near = np.array(todo, dtype=object)[near], polys[near]
-            for lid, occ in zip(ids_near, occlusion.occluded_parts(polys_near)):
-                cache[lid] = shapely.get_parts(occ) if not occ.is_empty else np.zeros(0, dtype=object)
+            cache.update(zip(todo, self._occluded_lane_parts(occlusion, todo)))
         return [cache[lid] for lid in lanes]
+
+    def _occluded_lane_parts(self, occlusion, lanes: list[str]) -> list[np.ndarray]:
+        """The parts (each an array of polygons) of the occluded part of each lane's area: in the
+        shadows, plus beyond range (:meth:`OcclusionResult.occluded_parts`, in one batch)."""
+        polys = np.empty(len(lanes), dtype=object)
+        polys[:] = [self.geometry.lane_polygon(lid) for lid in lanes]
+        far = ~_within_range(occlusion, shapely.bounds(polys))
+        region = occlusion.region
+        out = [_EMPTY] * len(lanes)
+        if region.is_empty:
+            near = far
+            inside = np.full(int(near.sum()), shapely.Polygon(), dtype=object)
+        else:
+            if not shapely.is_prepared(region):
+                shapely.prepare(region)
+            near = far | shapely.intersects(region, polys)
+            inside = shapely.intersection(polys[near], region)
+        parts = inside.copy()
+        f = far[near]
+        if f.any():
+            beyond = shapely.difference(polys[near][f], occlusion.disc)
+            parts[f] = np.where(shapely.is_empty(inside[f]), beyond, shapely.union(inside[f], beyond))
+        rows = np.flatnonzero(near)
+        full = ~shapely.is_empty(parts)
+        pieces, owner = shapely.get_parts(parts[full], return_index=True)
+        bounds = np.searchsorted(owner, np.arange(int(full.sum()) + 1))
+        for k, i in enumerate(rows[full]):
+            out[i] = pieces[bounds[k]:bounds[k + 1]]
+        return out
 
     def components(self, occlusion, lanes: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
         """Occluded pieces of the union of ``lanes``: (lane pieces (n,), component of each (n,)).
@@ -170,6 +199,18 @@ class OccludedPieces:
             pieces = np.concatenate(parts) if parts else np.zeros(0, object)
             hit = self._cache[key] = (pieces, _join(pieces))
         return hit
+
+
+_EMPTY = np.zeros(0, dtype=object)
+
+
+def _within_range(occlusion, bounds: np.ndarray) -> np.ndarray:
+    """(n,) :meth:`OcclusionResult.within_range` of the bounding boxes (n, 4) [m] at once."""
+    ex, ey = occlusion.ego_xy
+    dx = np.stack([bounds[:, 0] - ex, bounds[:, 2] - ex], axis=1)[:, :, None]
+    dy = np.stack([bounds[:, 1] - ey, bounds[:, 3] - ey], axis=1)[:, None, :]
+    far = np.hypot(dx, dy).reshape(len(bounds), 4).max(axis=1)
+    return far <= occlusion.radius * np.cos(np.pi / ARC_N)
 
 
 def _join(pieces: np.ndarray) -> np.ndarray:
@@ -191,10 +232,27 @@ def _summed_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
     return np.bincount(comp, weights=shapely.area(pieces), minlength=len(pieces))
 
 
-def _points_along(xy: np.ndarray, s: np.ndarray, cum: np.ndarray) -> np.ndarray:
-    """Points (n, 2) at distances ``s`` [m] along the polyline ``xy`` (k, 2) whose vertices lie
-    at distances ``cum`` (k,) [m]."""
-    return np.stack([np.interp(s, cum, xy[:, 0]), np.interp(s, cum, xy[:, 1])], axis=1)
+def _union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
+    """Per piece (n,), the area [m^2] of the union of its component (pieces of oncoming lanes of
+    different crossings may overlap), or a value on the same side of ``MIN_OCCLUDED_AREA``: the
+    union needs no boolean operation when its largest piece alone is larger, or the summed area
+    smaller (a union's area lies between the two)."""
+    area = shapely.area(pieces)
+    if len(pieces) < 2:
+        return area
+    out = area.copy()
+    hi, lo = MIN_OCCLUDED_AREA * (1 + 1e-9), MIN_OCCLUDED_AREA * (1 - 1e-9)
+    for k in np.unique(comp):
+        members = comp == k
+        if members.sum() > 1:
+            a = area[members]
+            if a.max() > hi:
+                out[members] = a.max()
+            elif a.sum() < lo:
+                out[members] = a.sum()
+            else:
+                out[members] = shapely.area(shapely.union_all(pieces[members]))
+    return out
 
 
 def _relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
@@ -204,15 +262,20 @@ def _relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
     connected part of that lane's occluded area, so it lies in the piece holding its middle."""
     if not len(pieces):
         return np.zeros(0, bool)
-    mids = [_points_along(xy, st.mean(axis=1), cum) for xy, cum, st in lines if len(st)]
-    if not mids:
+    xs, ys, lns = [], [], []
+    for xy, cum, st in lines:
+        if len(st):
+            mid = (st[:, 0] + st[:, 1]) / 2.0
+            xs.append(np.interp(mid, cum, xy[:, 0]))
+            ys.append(np.interp(mid, cum, xy[:, 1]))
+            lns.append(st[:, 1] - st[:, 0])
+    if not xs:
         return np.zeros(len(pieces), bool)
-    p = np.concatenate(mids)
-    ln = np.concatenate([st[:, 1] - st[:, 0] for _, _, st in lines if len(st)])
-    inside = shapely.intersects_xy(pieces[:, None], p[None, :, 0], p[None, :, 1])  # (pieces, stretches)
+    px, py, ln = (np.concatenate(v) if len(v) > 1 else v[0] for v in (xs, ys, lns))
+    inside = shapely.intersects_xy(pieces[:, None], px[None, :], py[None, :])  # (pieces, stretches)
     hit = inside.any(axis=0)
     covered = np.bincount(comp[inside.argmax(axis=0)][hit], weights=ln[hit], minlength=int(comp.max()) + 1)
-    return np.isin(comp, np.flatnonzero(covered > MIN_MIDLINE_OVERLAP))
+    return (covered > MIN_MIDLINE_OVERLAP)[comp]
 
 
 def _distance(pieces: np.ndarray, origin) -> float | None:

@@ -295,6 +295,7 @@ class QueryBuilder:
         frame = self.frame
         if targets is None:
             targets = [v for v, c in zip(frame.ids.tolist(), frame.cls.tolist()) if v != ego and c in TARGET_CLASSES]
+        self._prepare(ego, targets)
         out, skipped = [], {}
         for vid in targets:
             q = self.query(ego, str(vid))
@@ -303,6 +304,22 @@ class QueryBuilder:
             else:
                 out.append(q)
         return out, skipped
+
+
+    def _prepare(self, ego: str, targets: Sequence[str]) -> None:
+        """Goals of the visible targets, then the ego's occluded lane pieces they need in one batch."""
+        frame = self.frame
+        present = set(frame.ids.tolist())
+        occ = self.view(ego)
+        goal_sets = []
+        for vid in map(str, targets):
+            if vid != ego and vid in present and not occ.hidden[frame.index(vid)]:
+                info = self.target(vid)
+                if not isinstance(info, Skip):
+                    goal_sets.append(info.goals)
+        t0 = self.clock()
+        self.features.prepare(occ, goal_sets)
+        self.timing["indicators"] += self.clock() - t0
 
 
 def query_samples(queries: Sequence[Query], scenario: str, *, recording: str = "online",
