@@ -64,8 +64,11 @@ class OccludedPieces:
         s1 = s0 + FRONT_LOOKAHEAD
         lines = []
         for lid in info.lanes_between(s0, s1):
+            st_l = self.lane_stretches(occlusion, lid)
+            if not len(st_l):
+                continue
             off = info.lane_offset[lid]
-            st_l = np.clip(self.lane_stretches(occlusion, lid), s0 - off, s1 - off)
+            st_l = np.clip(st_l, s0 - off, s1 - off)
             st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
             if len(st_l):
                 lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
@@ -77,8 +80,13 @@ class OccludedPieces:
             pieces, comp = self.components(occlusion, lane_path)
             big = _summed_area(pieces, comp)[comp] > MIN_OCCLUDED_AREA
             hit = self._cache[key] = (pieces[big], comp[big])
+        if not len(hit[0]):
+            return None
+        d = shapely.distance(hit[0], shapely.points(xy))
+        if not d.min() <= MAX_OCCLUDED_DIST:  # no piece near enough, relevant or not
+            return None
         keep = _relevant(hit[0], hit[1], lines)
-        return _distance(hit[0][keep], shapely.Point(*xy))
+        return float(d[keep].min()) if keep.any() and d[keep].min() <= MAX_OCCLUDED_DIST else None
 
     def oncoming_distance(self, occlusion, crossings: tuple[Crossing, ...]) -> float | None:
         """Distance [m] from the nearest crossing point to the nearest relevant occluded piece
