@@ -148,6 +148,7 @@ class FeatureExtractor:
         self._oncoming_cache: dict[tuple, tuple[float, float]] = {}
         self._groups: dict[int, tuple[dict, dict]] = {}  # id(scene) -> (lane -> rows, vehicle id -> row)
         self._s0_cache: dict[tuple, tuple[float, float]] = {}  # (target, time, lane path) -> (s0, s on lane 0)
+        self._goal_s: dict[tuple, float] = {}  # (lane path, goal x, goal y) -> goal along the midline [m] (static)
         self.pieces = OccludedPieces(self.geometry)  # occluded lane pieces, cached per occlusion
 
     # ------------------------------------------------------------------ inputs
@@ -188,27 +189,45 @@ class FeatureExtractor:
             return hit
         info = self.geometry.path(goal.lane_path)
         lane = self.road_map.lane(goal.lane_path[0])
-        s_lane, lat, _ = self.road_map.project(lane.id, (target.x, target.y))
+        s_lane, lat = self._project(target, lane.id)
         if abs(lat) > lane.width / 2 + MAX_OFF_LANE:
             raise FeatureError(f"target {target.id!r} at ({target.x:.2f}, {target.y:.2f}) is off the network: "
                                f"{abs(lat):.2f} m from lane {lane.id!r}, the first lane of its goal path")
         first = info.midline_lanes[0]  # the lane changed to, when the path starts with lane changes
-        s0 = s_lane if first == lane.id else self.road_map.project(first, (target.x, target.y))[0]
+        s0 = s_lane if first == lane.id else self._project(target, first)[0]
         if len(self._s0_cache) > 50_000:
             self._s0_cache.clear()
         hit = self._s0_cache[key] = (float(s0), float(s_lane))
         return hit
 
-    def _scene_groups(self, scene: Scene) -> tuple[dict, dict]:
-        """(lane -> rows of the scene on it (increasing), vehicle id -> row), cached per scene."""
+    def _project(self, target: VehicleState, lane_id: str) -> tuple[float, float]:
+        """(s [m], lateral offset [m]) of the target on a lane (cached per target state and lane)."""
+        key = (target.id, target.time, target.x, target.y, lane_id)
+        hit = self._s0_cache.get(key)
+        if hit is None:
+            s, lat, _ = self.road_map.project(lane_id, (target.x, target.y))
+            hit = self._s0_cache[key] = (float(s), float(lat))
+        return hit
+
+    def _goal_along(self, info, goal: Goal) -> float:
+        """The goal's position [m] along its path midline (static: cached per path and goal point)."""
+        key = (goal.lane_path, goal.x, goal.y)
+        hit = self._goal_s.get(key)
+        if hit is None:
+            hit = self._goal_s[key] = float(info.goal_s(self.road_map, (goal.x, goal.y)))
+        return hit
+
+    def _scene_groups(self, scene: Scene) -> tuple[dict, dict, list, list]:
+        """(lane -> rows of the scene on it (increasing), vehicle id -> row, s [m] and |speed|
+        [m/s] per row as Python lists), cached per scene."""
         hit = self._groups.get(id(scene))
-        if hit is None or hit[2] is not scene:
+        if hit is None or hit[-1] is not scene:
             rows: dict[str, list[int]] = {}
             for i, lane in enumerate(scene.lane.tolist()):
                 rows.setdefault(lane, []).append(i)
             by_id = {v: i for i, v in enumerate(scene.ids.tolist())}
-            hit = self._groups[id(scene)] = ({k: np.array(v, dtype=np.intp) for k, v in rows.items()}, by_id, scene)
-        return hit[0], hit[1]
+            hit = self._groups[id(scene)] = (rows, by_id, scene.s.tolist(), np.abs(scene.speed).tolist(), scene)
+        return hit[:4]
 
     # ------------------------------------------------------------------ base
     def base(self, history: History, target_id: str, t: float, goals: Sequence[Goal]) -> np.ndarray:
@@ -261,7 +280,7 @@ class FeatureExtractor:
         row[_COL["angle_in_lane"]] = wrap(st.heading - lane_heading)
         row[_COL["angle_to_goal"]] = wrap(math.atan2(g.y - st.y, g.x - st.x) - st.heading)
         row[_COL["in_correct_lane"]] = float(not info.has_lane_change)
-        row[_COL["path_to_goal_length"]] = max(info.goal_s(rm, (g.x, g.y)) - s0, 0.0)
+        row[_COL["path_to_goal_length"]] = max(self._goal_along(info, g) - s0, 0.0)
         row[_COL["junction_heading_change"]] = self.geometry.junction_heading_change(g.junction_lanes)
         exit_no, n_exits = self.exit_number(first, g)
         row[_COL["exit_number"]] = exit_no
@@ -314,20 +333,14 @@ class FeatureExtractor:
         if hit is not None:
             return hit
         offs = self.geometry.path(goal.lane_path).lane_offset
-        groups, by_id = self._scene_groups(scene)
+        groups, by_id, s_of, speed_of = self._scene_groups(scene)
         me = by_id.get(st.id, -1)
-        parts = [(rows, off) for lane, off in offs.items() if (rows := groups.get(lane)) is not None]
-        best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
-        if parts:
-            idx = np.concatenate([r for r, _ in parts])
-            off = np.concatenate([np.full(len(r), o) for r, o in parts])
-            order = np.argsort(idx, kind="stable")  # scene order, as a scan of the vehicles
-            idx, off = idx[order], off[order]
-            d = off + scene.s[idx] - s0
-            ok = (d > AHEAD_EPS) & (idx != me)
-            if ok.any():
-                k = idx[ok][np.argmin(d[ok])]
-                best = (float(d[ok].min()), float(abs(scene.speed[k])))
+        cand = sorted((i, off) for lane, off in offs.items() for i in groups.get(lane, ()) if i != me)
+        best, d_best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED), math.inf
+        for i, off in cand:  # in scene order: the first of equal minima, as before
+            d = off + s_of[i] - s0
+            if d > AHEAD_EPS and d < d_best:
+                d_best, best = d, (float(d), float(speed_of[i]))
         self._front_cache[key] = best
         return best
 
@@ -339,22 +352,14 @@ class FeatureExtractor:
         if hit is not None:
             return hit
         best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
-        groups, by_id = self._scene_groups(scene)
+        groups, by_id, s_of, speed_of = self._scene_groups(scene)
         me = by_id.get(st.id, -1)
         for c in crossings:
-            parts = [(rows, off) for lane, off in c.offsets.items() if (rows := groups.get(lane)) is not None]
-            if not parts:
-                continue
-            idx = np.concatenate([r for r, _ in parts])
-            off = np.concatenate([np.full(len(r), o) for r, o in parts])
-            order = np.argsort(idx, kind="stable")
-            idx, off = idx[order], off[order]
-            d = off - scene.s[idx]
-            ok = (d > 0.0) & (d < ONCOMING_RANGE) & (idx != me)
-            if ok.any():
-                j = int(np.argmin(np.where(ok, d, np.inf)))  # the first of equal minima, as a scan
-                if d[j] < best[0]:
-                    best = (float(d[j]), float(abs(scene.speed[idx[j]])))
+            cand = sorted((i, off) for lane, off in c.offsets.items() for i in groups.get(lane, ()) if i != me)
+            for i, off in cand:
+                d = off - s_of[i]
+                if 0.0 < d < ONCOMING_RANGE and d < best[0]:
+                    best = (float(d), float(speed_of[i]))
         self._oncoming_cache[key] = best
         return best
 
@@ -384,14 +389,27 @@ class FeatureExtractor:
                 out[i, _ICOL["exit_number_missing"]] = float(self.exit_number(first_visible_state, g)[0] == 0)
         return out
 
-    def prepare(self, occlusion, goal_sets: Sequence[Sequence[Goal]]) -> None:
+    def prepare(self, occlusion, targets: Sequence[tuple[VehicleState, Sequence[Goal]]]) -> None:
         """Compute at once, for the ego whose view is ``occlusion``, the occluded stretches of every
-        lane the indicators of these goals will look at and the occluded pieces of their path lanes
-        (an optional speed-up before several :meth:`indicators` calls; the results are the same)."""
-        path_lanes = [lid for goals in goal_sets for g in goals for lid in g.lane_path]
-        oncoming = [lid for goals in goal_sets for g in goals for c in self.geometry.crossings(g.lane_path)
-                    for lid in c.offsets]
-        self.pieces.prefetch(occlusion, path_lanes + oncoming, path_lanes)
+        lane the indicators of these (target state, goals) will look at, and the occluded pieces
+        of the path lanes whose stretch ahead of the target is partly occluded (an optional
+        speed-up before several :meth:`indicators` calls; the results are the same)."""
+        lanes = [lid for _, goals in targets for g in goals for lid in g.lane_path]
+        lanes += [lid for _, goals in targets for g in goals for c in self.geometry.crossings(g.lane_path)
+                  for lid in c.offsets]
+        pieces = self.pieces
+        pieces.prefetch(occlusion, lanes)
+        needed = []
+        for st, goals in targets:
+            for g in goals:
+                try:
+                    s0 = self._start_s(st, g)
+                except FeatureError:
+                    continue
+                if pieces.front_lines(occlusion, g.lane_path, s0):
+                    needed += g.lane_path
+        if needed:
+            pieces.lane_pieces(occlusion, tuple(dict.fromkeys(needed)))
 
     def front_occlusion_distance(self, occlusion, st: VehicleState, goal: Goal, s0: float) -> float | None:
         """Distance [m] from the target to the nearest relevant occluded piece of its path lanes,

@@ -59,19 +59,7 @@ class OccludedPieces:
         """Distance [m] from ``xy`` (the target) to the nearest relevant occluded piece of the
         path lanes ahead of ``s0`` [m along the midline]; None when none is within
         ``MAX_OCCLUDED_DIST``."""
-        self.use(occlusion)
-        info = self.geometry.path(lane_path)
-        s1 = s0 + FRONT_LOOKAHEAD
-        lines = []
-        for lid in info.lanes_between(s0, s1):
-            st_l = self.lane_stretches(occlusion, lid)
-            if not len(st_l):
-                continue
-            off = info.lane_offset[lid]
-            st_l = np.clip(st_l, s0 - off, s1 - off)
-            st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
-            if len(st_l):
-                lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+        lines = self.front_lines(occlusion, lane_path, s0)
         if not lines:
             return None
         key = ("big", lane_path)
@@ -87,6 +75,30 @@ class OccludedPieces:
             return None
         keep = _relevant(hit[0], hit[1], lines)
         return float(d[keep].min()) if keep.any() and d[keep].min() <= MAX_OCCLUDED_DIST else None
+
+    def front_lines(self, occlusion, lane_path: tuple[str, ...], s0: float) -> list:
+        """The occluded stretches of the path lanes' centrelines in the ``FRONT_LOOKAHEAD`` metres
+        ahead of ``s0`` [m along the midline], as [(centreline, vertex distances, stretches (m, 2)
+        [m along the lane])] (cached per occlusion, path and ``s0``)."""
+        self.use(occlusion)
+        key = ("lines", lane_path, s0)
+        lines = self._cache.get(key)
+        if lines is not None:
+            return lines
+        info = self.geometry.path(lane_path)
+        s1 = s0 + FRONT_LOOKAHEAD
+        lines = []
+        for lid in info.lanes_between(s0, s1):
+            st_l = self.lane_stretches(occlusion, lid)
+            if not len(st_l):
+                continue
+            off = info.lane_offset[lid]
+            st_l = np.clip(st_l, s0 - off, s1 - off)
+            st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
+            if len(st_l):
+                lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+        self._cache[key] = lines
+        return lines
 
     def oncoming_distance(self, occlusion, crossings: tuple[Crossing, ...]) -> float | None:
         """Distance [m] from the nearest crossing point to the nearest relevant occluded piece
@@ -129,17 +141,15 @@ class OccludedPieces:
         return hit
 
     # ------------------------------------------------------------------ lane pieces
-    def prefetch(self, occlusion, lanes, piece_lanes=()) -> None:
-        """Compute, in one batch each, the occluded stretches of ``lanes`` and the occluded pieces
-        of ``piece_lanes`` (the lanes a set of queries will need); later calls find them cached."""
+    def prefetch(self, occlusion, lanes) -> None:
+        """Compute the occluded stretches of ``lanes`` in one batch (the lanes a set of queries
+        will look at); :meth:`lane_stretches` then finds them cached."""
         self.use(occlusion)
         every = self._cache.setdefault("stretches", {})
         todo = [lid for lid in dict.fromkeys(lanes) if lid not in every]
         if todo:
             rm = self.road_map
             every.update(zip(todo, occlusion.occluded_stretches_many([rm.lane(lid).shape for lid in todo])))
-        if piece_lanes:
-            self.lane_pieces(occlusion, tuple(dict.fromkeys(piece_lanes)))
 
     def lane_stretches(self, occlusion, lane_id: str) -> np.ndarray:
         """Occluded stretches (m, 2) [m along the lane] of a lane's centreline; computed for every

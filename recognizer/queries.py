@@ -316,7 +316,7 @@ class QueryBuilder:
             if vid != ego and vid in present and not occ.hidden[frame.index(vid)]:
                 info = self.target(vid)
                 if not isinstance(info, Skip):
-                    goal_sets.append(info.goals)
+                    goal_sets.append((self.history.state(vid, float(frame.time)), info.goals))
         t0 = self.clock()
         self.features.prepare(occ, goal_sets)
         self.timing["indicators"] += self.clock() - t0
