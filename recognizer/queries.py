@@ -305,9 +305,11 @@ class QueryBuilder:
                 out.append(q)
         return out, skipped
 
-
     def _prepare(self, ego: str, targets: Sequence[str]) -> None:
         """Goals of the visible targets, then the ego's occluded lane pieces they need in one batch."""
+        prepare = getattr(self.features, "prepare", None)  # optional (a duck-typed extractor may lack it)
+        if prepare is None:
+            return
         frame = self.frame
         present = set(frame.ids.tolist())
         occ = self.view(ego)
@@ -318,7 +320,7 @@ class QueryBuilder:
                 if not isinstance(info, Skip):
                     goal_sets.append((self.history.state(vid, float(frame.time)), info.goals))
         t0 = self.clock()
-        self.features.prepare(occ, goal_sets)
+        prepare(occ, goal_sets)
         self.timing["indicators"] += self.clock() - t0
 
 
