@@ -408,6 +408,9 @@ class FeatureExtractor:
                     continue
                 if pieces.front_lines(occlusion, g.lane_path, s0):
                     needed += g.lane_path
+                for c in self.geometry.crossings(g.lane_path):
+                    if pieces.crossing_lines(occlusion, c):
+                        needed += c.offsets
         if needed:
             pieces.lane_pieces(occlusion, tuple(dict.fromkeys(needed)))
 

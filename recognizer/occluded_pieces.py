@@ -125,6 +125,21 @@ class OccludedPieces:
         key = ("crossing", id(c))
         hit = self._cache.get(key)
         if hit is None:
+            lines = self.crossing_lines(occlusion, c)
+            hit = np.zeros(0, dtype=object)
+            if lines:
+                pieces, comp = self.components(occlusion, tuple(c.offsets))
+                hit = pieces[_relevant(pieces, comp, lines)]
+            self._cache[key] = hit
+        return hit
+
+    def crossing_lines(self, occlusion, c: Crossing) -> list:
+        """The occluded stretches of the crossing's lanes' centrelines (on its junction lanes only
+        up to the crossing point), as :meth:`front_lines` gives them (cached per occlusion)."""
+        self.use(occlusion)
+        key = ("crossing_lines", id(c))
+        lines = self._cache.get(key)
+        if lines is None:
             lines = []
             for lid, off in c.offsets.items():
                 st_l = self.lane_stretches(occlusion, lid)
@@ -133,12 +148,8 @@ class OccludedPieces:
                     st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
                 if len(st_l):
                     lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
-            hit = np.zeros(0, dtype=object)
-            if lines:
-                pieces, comp = self.components(occlusion, tuple(c.offsets))
-                hit = pieces[_relevant(pieces, comp, lines)]
-            self._cache[key] = hit
-        return hit
+            self._cache[key] = lines
+        return lines
 
     # ------------------------------------------------------------------ lane pieces
     def prefetch(self, occlusion, lanes) -> None:
