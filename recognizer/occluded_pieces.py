@@ -246,8 +246,15 @@ def _join(pieces: np.ndarray) -> np.ndarray:
     """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component."""
     comp = np.arange(len(pieces))
     if len(pieces) > 1:
-        near = shapely.dwithin(pieces[:, None], pieces[None, :], PIECE_JOIN)
-        for i, j in zip(*np.nonzero(np.triu(near, 1))):   # union-find on a handful of pieces
+        if len(pieces) <= 6:
+            ii, jj = np.nonzero(np.triu(shapely.dwithin(pieces[:, None], pieces[None, :], PIECE_JOIN), 1))
+        else:  # the pairs near each other by a tree query, in the order of the full pair scan
+            ii, jj = shapely.STRtree(pieces).query(pieces, predicate="dwithin", distance=PIECE_JOIN)
+            up = ii < jj
+            ii, jj = ii[up], jj[up]
+            order = np.lexsort((jj, ii))
+            ii, jj = ii[order], jj[order]
+        for i, j in zip(ii.tolist(), jj.tolist()):   # union-find on a handful of pieces
             ci, cj = comp[i], comp[j]
             if ci != cj:
                 comp[comp == cj] = ci
