@@ -308,14 +308,26 @@ def generate_goals(road_map: RoadMap, x: float, y: float, heading: float, *, sce
     lanes = start_lanes(road_map, x, y, heading, max_dist=max_dist, max_angle=max_angle)
     if not lanes:
         road_map.locate(x, y, heading, max_dist, max_angle)  # raises MapError with the distance
-    kept: list[tuple[_Found, str]] = []
-    for lane_id in lanes:  # nearest lane first: it wins merges
-        for f in search_lane(road_map, lane_id, max_depth):
-            if not any(_same_goal(f, k) for k, _ in kept):
-                kept.append((f, lane_id))
+    kept = _merged(road_map, tuple(lanes), max_depth)
     s_on = {lid: road_map.project(lid, (x, y))[0] for lid in {lid for _, lid in kept}}
     goals = [_to_goal(road_map, f, s_on[lid], scenario) for f, lid in kept]
     return sorted(goals, key=lambda g: g.path_length)
+
+
+def _merged(road_map: RoadMap, lanes: tuple[str, ...], max_depth: int) -> tuple[tuple[_Found, str], ...]:
+    """The goals found from each start lane, merged (nearest lane first: it wins merges), with the
+    lane each was found from; static, so cached per tuple of start lanes."""
+    cache = road_map.memo("goal_merge")
+    key = (lanes, max_depth)
+    hit = cache.get(key)
+    if hit is None:
+        kept: list[tuple[_Found, str]] = []
+        for lane_id in lanes:
+            for f in search_lane(road_map, lane_id, max_depth):
+                if not any(_same_goal(f, k) for k, _ in kept):
+                    kept.append((f, lane_id))
+        hit = cache[key] = tuple(kept)
+    return hit
 
 
 def _same_goal(a: _Found, b: _Found) -> bool:
