@@ -107,7 +107,8 @@ from recognizer.lanegeom import LaneGeometry, Scene, build_scene
 from recognizer.map import MapError, RoadMap, angle_diff
 from recognizer.occluded_pieces import (FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,  # noqa: F401
                                         MIN_OCCLUDED_AREA, PIECE_JOIN, OccludedPieces)
-from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
+from recognizer.scene_rows import SceneRows
+from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES
 from recognizer.errors import OgritSimError
 
 AHEAD_EPS = 1e-4          # [m] a vehicle in front must be at least this far ahead
@@ -146,7 +147,7 @@ class FeatureExtractor:
         self._exit_cache: dict[tuple, list] = {}  # first state -> exits seen from it
         self._front_cache: dict[tuple, tuple[float, float]] = {}
         self._oncoming_cache: dict[tuple, tuple[float, float]] = {}
-        self._groups: dict[int, tuple[dict, dict]] = {}  # id(scene) -> (lane -> rows, vehicle id -> row)
+        self._groups: dict[int, SceneRows] = {}  # id(scene) -> its vehicles by lane
         self._s0_cache: dict[tuple, tuple[float, float]] = {}  # (target, time, lane path) -> (s0, s on lane 0)
         self._goal_s: dict[tuple, float] = {}  # (lane path, goal x, goal y) -> goal along the midline [m] (static)
         self.pieces = OccludedPieces(self.geometry)  # occluded lane pieces, cached per occlusion
@@ -217,17 +218,12 @@ class FeatureExtractor:
             hit = self._goal_s[key] = float(info.goal_s(self.road_map, (goal.x, goal.y)))
         return hit
 
-    def _scene_groups(self, scene: Scene) -> tuple[dict, dict, list, list]:
-        """(lane -> rows of the scene on it (increasing), vehicle id -> row, s [m] and |speed|
-        [m/s] per row as Python lists), cached per scene."""
+    def _scene_rows(self, scene: Scene) -> SceneRows:
+        """The scene's vehicles grouped by lane (cached per scene)."""
         hit = self._groups.get(id(scene))
-        if hit is None or hit[-1] is not scene:
-            rows: dict[str, list[int]] = {}
-            for i, lane in enumerate(scene.lane.tolist()):
-                rows.setdefault(lane, []).append(i)
-            by_id = {v: i for i, v in enumerate(scene.ids.tolist())}
-            hit = self._groups[id(scene)] = (rows, by_id, scene.s.tolist(), np.abs(scene.speed).tolist(), scene)
-        return hit[:4]
+        if hit is None or hit.scene is not scene:
+            hit = self._groups[id(scene)] = SceneRows(scene)
+        return hit
 
     # ------------------------------------------------------------------ base
     def base(self, history: History, target_id: str, t: float, goals: Sequence[Goal]) -> np.ndarray:
@@ -274,7 +270,7 @@ class FeatureExtractor:
         return wrap(now - before)
 
     def _base_row(self, row: np.ndarray, st: VehicleState, first: VehicleState, g: Goal, scene: Scene) -> None:
-        rm, info = self.road_map, self.geometry.path(g.lane_path)
+        info = self.geometry.path(g.lane_path)
         s0, s_lane0 = self._positions(st, g)
         lane_heading = self.geometry.lane_heading(g.lane_path[0], s_lane0)
         row[_COL["angle_in_lane"]] = wrap(st.heading - lane_heading)
@@ -332,15 +328,7 @@ class FeatureExtractor:
         hit = self._front_cache.get(key)
         if hit is not None:
             return hit
-        offs = self.geometry.path(goal.lane_path).lane_offset
-        groups, by_id, s_of, speed_of = self._scene_groups(scene)
-        me = by_id.get(st.id, -1)
-        cand = sorted((i, off) for lane, off in offs.items() for i in groups.get(lane, ()) if i != me)
-        best, d_best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED), math.inf
-        for i, off in cand:  # in scene order: the first of equal minima, as before
-            d = off + s_of[i] - s0
-            if d > AHEAD_EPS and d < d_best:
-                d_best, best = d, (float(d), float(speed_of[i]))
+        best = self._scene_rows(scene).front(self.geometry.path(goal.lane_path).lane_offset, st.id, s0, AHEAD_EPS)
         self._front_cache[key] = best
         return best
 
@@ -351,15 +339,7 @@ class FeatureExtractor:
         hit = self._oncoming_cache.get(key)
         if hit is not None:
             return hit
-        best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
-        groups, by_id, s_of, speed_of = self._scene_groups(scene)
-        me = by_id.get(st.id, -1)
-        for c in crossings:
-            cand = sorted((i, off) for lane, off in c.offsets.items() for i in groups.get(lane, ()) if i != me)
-            for i, off in cand:
-                d = off - s_of[i]
-                if 0.0 < d < ONCOMING_RANGE and d < best[0]:
-                    best = (float(d), float(speed_of[i]))
+        best = self._scene_rows(scene).oncoming(crossings, st.id, ONCOMING_RANGE)
         self._oncoming_cache[key] = best
         return best
 
