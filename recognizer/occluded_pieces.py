@@ -246,14 +246,14 @@ def _join(pieces: np.ndarray) -> np.ndarray:
     """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component."""
     comp = np.arange(len(pieces))
     if len(pieces) > 1:
-        if len(pieces) <= 6:
-            ii, jj = np.nonzero(np.triu(shapely.dwithin(pieces[:, None], pieces[None, :], PIECE_JOIN), 1))
-        else:  # the pairs near each other by a tree query, in the order of the full pair scan
-            ii, jj = shapely.STRtree(pieces).query(pieces, predicate="dwithin", distance=PIECE_JOIN)
-            up = ii < jj
-            ii, jj = ii[up], jj[up]
-            order = np.lexsort((jj, ii))
-            ii, jj = ii[order], jj[order]
+        ii, jj = np.triu_indices(len(pieces), 1)  # the pairs in the order of a row-major scan
+        b = shapely.bounds(pieces)
+        gx = np.maximum(np.maximum(b[ii, 0] - b[jj, 2], b[jj, 0] - b[ii, 2]), 0.0)
+        gy = np.maximum(np.maximum(b[ii, 1] - b[jj, 3], b[jj, 1] - b[ii, 3]), 0.0)
+        maybe = gx * gx + gy * gy <= PIECE_JOIN * PIECE_JOIN * (1 + 1e-9)  # boxes closer than the pieces
+        ii, jj = ii[maybe], jj[maybe]
+        near = shapely.dwithin(pieces[ii], pieces[jj], PIECE_JOIN)
+        ii, jj = ii[near], jj[near]
         for i, j in zip(ii.tolist(), jj.tolist()):   # union-find on a handful of pieces
             ci, cj = comp[i], comp[j]
             if ci != cj:
