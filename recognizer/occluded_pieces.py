@@ -93,12 +93,30 @@ class OccludedPieces:
             if not len(st_l):
                 continue
             off = info.lane_offset[lid]
-            st_l = np.clip(st_l, s0 - off, s1 - off)
-            st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
-            if len(st_l):
-                lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+            mids = self._midpoints(lid, st_l, s0 - off, s1 - off)
+            if mids is not None:
+                lines.append(mids)
         self._cache[key] = lines
         return lines
+
+    def _midpoints(self, lane_id: str, st: np.ndarray, lo: float | None = None, hi: float | None = None):
+        """(x (m,), y (m,) [m], length (m,) [m]) of the middle points of a lane's occluded
+        stretches ``st`` clipped to [lo, hi] [m along the lane] (no clipping without bounds);
+        None when none is left. Cached per occlusion, lane and bounds (goals share lanes)."""
+        key = ("mid", lane_id, lo, hi)
+        hit = self._cache.get(key, False)
+        if hit is not False:
+            return hit
+        if lo is not None:
+            st = np.clip(st, lo, hi)
+            st = st[st[:, 1] - st[:, 0] > 1e-9]
+        hit = None
+        if len(st):
+            xy, cum = self.road_map.lane(lane_id).shape, self.geometry.lane_cum(lane_id)
+            mid = (st[:, 0] + st[:, 1]) / 2.0
+            hit = (np.interp(mid, cum, xy[:, 0]), np.interp(mid, cum, xy[:, 1]), st[:, 1] - st[:, 0])
+        self._cache[key] = hit
+        return hit
 
     def oncoming_distance(self, occlusion, crossings: tuple[Crossing, ...]) -> float | None:
         """Distance [m] from the nearest crossing point to the nearest relevant occluded piece
@@ -143,11 +161,12 @@ class OccludedPieces:
             lines = []
             for lid, off in c.offsets.items():
                 st_l = self.lane_stretches(occlusion, lid)
-                if self.road_map.lane(lid).is_internal and lid in c.via:  # only up to the crossing point
-                    st_l = np.clip(st_l, 0.0, max(off, 0.0))
-                    st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
-                if len(st_l):
-                    lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+                if not len(st_l):
+                    continue
+                clip = self.road_map.lane(lid).is_internal and lid in c.via  # only up to the crossing point
+                mids = self._midpoints(lid, st_l, 0.0, max(off, 0.0)) if clip else self._midpoints(lid, st_l)
+                if mids is not None:
+                    lines.append(mids)
             self._cache[key] = lines
         return lines
 
@@ -293,21 +312,15 @@ def _union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
 
 def _relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
     """Mask (n,) of the lane pieces whose component covers more than ``MIN_MIDLINE_OVERLAP`` [m]
-    of the centrelines ``lines`` = [(centreline (k, 2), distances of its vertices (k,) [m],
-    occluded stretches (m, 2) [m along it])]. An occluded stretch of a lane's centreline is a
-    connected part of that lane's occluded area, so it lies in the piece holding its middle."""
+    of the centrelines' occluded stretches ``lines`` = [(x (m,), y (m,) of their middle points
+    [m], their lengths (m,) [m])] (:meth:`OccludedPieces._midpoints`). An occluded stretch of a
+    lane's centreline is a connected part of that lane's occluded area, so it lies in the piece
+    holding its middle."""
     if not len(pieces):
         return np.zeros(0, bool)
-    xs, ys, lns = [], [], []
-    for xy, cum, st in lines:
-        if len(st):
-            mid = (st[:, 0] + st[:, 1]) / 2.0
-            xs.append(np.interp(mid, cum, xy[:, 0]))
-            ys.append(np.interp(mid, cum, xy[:, 1]))
-            lns.append(st[:, 1] - st[:, 0])
-    if not xs:
+    if not lines:
         return np.zeros(len(pieces), bool)
-    px, py, ln = (np.concatenate(v) if len(v) > 1 else v[0] for v in (xs, ys, lns))
+    px, py, ln = (np.concatenate(v) for v in zip(*lines)) if len(lines) > 1 else lines[0]
     inside = shapely.intersects_xy(pieces[:, None], px[None, :], py[None, :])  # (pieces, stretches)
     hit = inside.any(axis=0)
     covered = np.bincount(comp[inside.argmax(axis=0)][hit], weights=ln[hit], minlength=int(comp.max()) + 1)
