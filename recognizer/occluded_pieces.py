@@ -273,10 +273,12 @@ def _join(pieces: np.ndarray) -> np.ndarray:
         ii, jj = ii[maybe], jj[maybe]
         near = shapely.dwithin(pieces[ii], pieces[jj], PIECE_JOIN)
         ii, jj = ii[near], jj[near]
+        labels = comp.tolist()
         for i, j in zip(ii.tolist(), jj.tolist()):   # union-find on a handful of pieces
-            ci, cj = comp[i], comp[j]
+            ci, cj = labels[i], labels[j]
             if ci != cj:
-                comp[comp == cj] = ci
+                labels = [ci if c == cj else c for c in labels]
+        comp = np.array(labels, dtype=comp.dtype)
     return comp
 
 
