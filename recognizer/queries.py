@@ -171,6 +171,7 @@ class QueryBuilder:
         self._t: float | None = None
         self._views: dict[str, OcclusionResult] = {}
         self._targets: dict[str, TargetGoals | Skip] = {}
+        self._rows: dict[str, int] = {}  # vehicle id -> its (first) row in the newest frame
 
     # ------------------------------------------------------------------ input
     def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:
@@ -188,6 +189,9 @@ class QueryBuilder:
             raise QueryError("no frame observed yet: call observe(frame) first") from None
         if self._t != frame.time:
             self._t, self._views, self._targets = frame.time, {}, {}
+            self._rows = {}
+            for k, vid in enumerate(frame.ids.tolist()):
+                self._rows.setdefault(vid, k)
         return frame
 
     def reset_timing(self) -> None:
@@ -219,10 +223,18 @@ class QueryBuilder:
         self.timing["occlusions"] += self.clock() - t0
         return occ
 
+    def _row(self, vid: str) -> int:
+        """Row of ``vid`` in the newest frame; KeyError if absent."""
+        self.frame  # noqa: B018 (resets the per-frame caches when a frame was added)
+        row = self._rows.get(vid)
+        if row is None:
+            raise KeyError(f"vehicle {vid!r} not in frame at t={self.frame.time}")
+        return row
+
     def sees(self, ego: str, vid: str) -> bool:
         """Whether ``ego`` sees ``vid`` at the newest frame (computes the view if needed)."""
         occ = self.view(ego)
-        return not bool(occ.hidden[self.frame.index(vid)])
+        return not bool(occ.hidden[self._row(vid)])
 
     # ------------------------------------------------------------------ targets
     def target(self, vid: str) -> TargetGoals | Skip:
@@ -265,10 +277,10 @@ class QueryBuilder:
         frame = self.frame
         if vid == ego:
             return Skip("absent", "is the ego")
-        if vid not in set(frame.ids.tolist()):
+        if vid not in self._rows:
             return Skip("absent", "not in the frame")
         occ = self.view(ego)
-        if occ.hidden[frame.index(vid)]:
+        if occ.hidden[self._rows[vid]]:
             return Skip("hidden", "hidden from the ego")
         info = self.target(vid)
         if isinstance(info, Skip):
@@ -311,11 +323,11 @@ class QueryBuilder:
         if prepare is None:
             return
         frame = self.frame
-        present = set(frame.ids.tolist())
+        rows = self._rows
         occ = self.view(ego)
         goal_sets = []
         for vid in map(str, targets):
-            if vid != ego and vid in present and not occ.hidden[frame.index(vid)]:
+            if vid != ego and vid in rows and not occ.hidden[rows[vid]]:
                 info = self.target(vid)
                 if not isinstance(info, Skip):
                     goal_sets.append((self.history.state(vid, float(frame.time)), info.goals))
