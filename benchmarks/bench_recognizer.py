@@ -7,8 +7,8 @@ divided by its number of targets is one measurement; the static caches of the ma
 search, lane paths, crossings) are warmed first. The first ego at a time also pays
 for the goals and base features of every target (they are shared by the later egos), so
 both the "first ego" and the "all egos" figures are printed. The occlusion detector is
-also timed alone (ms per ego). Target: <= 2.6 ms median per target (the paper's Python:
-26 ms); occlusion <= 1 ms per ego.
+also timed alone (ms per ego). Target: <= 1.0 ms median, <= 2.5 ms p95 per target (the
+paper's Python: 26 ms); occlusion <= 1 ms per ego.
 
     python benchmarks/bench_recognizer.py [--model MODEL.json] [--seconds 6] [--egos 3] [--cpu]
 
@@ -146,7 +146,7 @@ def main(argv=None) -> int:
         print(f"{name:12s} {fmt(r['first']):>22s} {fmt(r['all']):>22s} {fmt(r['occ']):>20s}   {br}")
     a = np.concatenate(everything)
     print(f"overall: median {np.median(a):.2f} ms per target, p95 {np.percentile(a, 95):.2f} ms "
-          f"({len(a)} inferences; target <= 2.6 ms)")
+          f"({len(a)} inferences; target: median <= 1.0 ms, p95 <= 2.5 ms)")
     return 0
 
 
