@@ -107,7 +107,8 @@ from recognizer.lanegeom import LaneGeometry, Scene, build_scene
 from recognizer.map import MapError, RoadMap, angle_diff
 from recognizer.occluded_pieces import (FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,  # noqa: F401
                                         MIN_OCCLUDED_AREA, PIECE_JOIN, OccludedPieces)
-from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
+from recognizer.scene_rows import SceneRows
+from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES
 from recognizer.errors import OgritSimError
 
 AHEAD_EPS = 1e-4          # [m] a vehicle in front must be at least this far ahead
@@ -146,6 +147,9 @@ class FeatureExtractor:
         self._exit_cache: dict[tuple, list] = {}  # first state -> exits seen from it
         self._front_cache: dict[tuple, tuple[float, float]] = {}
         self._oncoming_cache: dict[tuple, tuple[float, float]] = {}
+        self._groups: dict[int, SceneRows] = {}  # id(scene) -> its vehicles by lane
+        self._s0_cache: dict[tuple, tuple[float, float]] = {}  # (target, time, lane path) -> (s0, s on lane 0)
+        self._goal_s: dict[tuple, float] = {}  # (lane path, goal x, goal y) -> goal along the midline [m] (static)
         self.pieces = OccludedPieces(self.geometry)  # occluded lane pieces, cached per occlusion
 
     # ------------------------------------------------------------------ inputs
@@ -162,6 +166,8 @@ class FeatureExtractor:
                 self._scenes.clear()
                 self._front_cache.clear()
                 self._oncoming_cache.clear()
+                self._groups.clear()
+                self._s0_cache.clear()
             hit = self._scenes[id(frame)] = (frame, build_scene(self.road_map, frame))
         return hit[1]
 
@@ -173,14 +179,51 @@ class FeatureExtractor:
 
     def _start_s(self, target: VehicleState, goal: Goal) -> float:
         """Position [m] of the target along the goal's path midline; FeatureError when off it."""
+        return self._positions(target, goal)[0]
+
+    def _positions(self, target: VehicleState, goal: Goal) -> tuple[float, float]:
+        """(position [m] along the goal's path midline, position [m] along the path's first lane)
+        of the target (cached per target state and lane path); FeatureError when off the path."""
+        key = (target.id, target.time, target.x, target.y, goal.lane_path)
+        hit = self._s0_cache.get(key)
+        if hit is not None:
+            return hit
         info = self.geometry.path(goal.lane_path)
         lane = self.road_map.lane(goal.lane_path[0])
-        _, lat, _ = self.road_map.project(lane.id, (target.x, target.y))
+        s_lane, lat = self._project(target, lane.id)
         if abs(lat) > lane.width / 2 + MAX_OFF_LANE:
             raise FeatureError(f"target {target.id!r} at ({target.x:.2f}, {target.y:.2f}) is off the network: "
                                f"{abs(lat):.2f} m from lane {lane.id!r}, the first lane of its goal path")
         first = info.midline_lanes[0]  # the lane changed to, when the path starts with lane changes
-        return self.road_map.project(first, (target.x, target.y))[0]
+        s0 = s_lane if first == lane.id else self._project(target, first)[0]
+        if len(self._s0_cache) > 50_000:
+            self._s0_cache.clear()
+        hit = self._s0_cache[key] = (float(s0), float(s_lane))
+        return hit
+
+    def _project(self, target: VehicleState, lane_id: str) -> tuple[float, float]:
+        """(s [m], lateral offset [m]) of the target on a lane (cached per target state and lane)."""
+        key = (target.id, target.time, target.x, target.y, lane_id)
+        hit = self._s0_cache.get(key)
+        if hit is None:
+            s, lat, _ = self.road_map.project(lane_id, (target.x, target.y))
+            hit = self._s0_cache[key] = (float(s), float(lat))
+        return hit
+
+    def _goal_along(self, info, goal: Goal) -> float:
+        """The goal's position [m] along its path midline (static: cached per path and goal point)."""
+        key = (goal.lane_path, goal.x, goal.y)
+        hit = self._goal_s.get(key)
+        if hit is None:
+            hit = self._goal_s[key] = float(info.goal_s(self.road_map, (goal.x, goal.y)))
+        return hit
+
+    def _scene_rows(self, scene: Scene) -> SceneRows:
+        """The scene's vehicles grouped by lane (cached per scene)."""
+        hit = self._groups.get(id(scene))
+        if hit is None or hit.scene is not scene:
+            hit = self._groups[id(scene)] = SceneRows(scene)
+        return hit
 
     # ------------------------------------------------------------------ base
     def base(self, history: History, target_id: str, t: float, goals: Sequence[Goal]) -> np.ndarray:
@@ -227,14 +270,13 @@ class FeatureExtractor:
         return wrap(now - before)
 
     def _base_row(self, row: np.ndarray, st: VehicleState, first: VehicleState, g: Goal, scene: Scene) -> None:
-        rm, info = self.road_map, self.geometry.path(g.lane_path)
-        s0 = self._start_s(st, g)
-        lane0 = g.lane_path[0]
-        lane_heading = self.geometry.lane_heading(lane0, rm.project(lane0, (st.x, st.y))[0])
+        info = self.geometry.path(g.lane_path)
+        s0, s_lane0 = self._positions(st, g)
+        lane_heading = self.geometry.lane_heading(g.lane_path[0], s_lane0)
         row[_COL["angle_in_lane"]] = wrap(st.heading - lane_heading)
         row[_COL["angle_to_goal"]] = wrap(math.atan2(g.y - st.y, g.x - st.x) - st.heading)
         row[_COL["in_correct_lane"]] = float(not info.has_lane_change)
-        row[_COL["path_to_goal_length"]] = max(info.goal_s(rm, (g.x, g.y)) - s0, 0.0)
+        row[_COL["path_to_goal_length"]] = max(self._goal_along(info, g) - s0, 0.0)
         row[_COL["junction_heading_change"]] = self.geometry.junction_heading_change(g.junction_lanes)
         exit_no, n_exits = self.exit_number(first, g)
         row[_COL["exit_number"]] = exit_no
@@ -286,17 +328,7 @@ class FeatureExtractor:
         hit = self._front_cache.get(key)
         if hit is not None:
             return hit
-        info = self.geometry.path(goal.lane_path)
-        offs = info.lane_offset
-        on = np.array([lane in offs and vid != st.id for vid, lane in zip(scene.ids, scene.lane)], bool)
-        best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
-        if on.any():
-            idx = np.flatnonzero(on)
-            d = np.array([offs[scene.lane[i]] for i in idx]) + scene.s[idx] - s0
-            ok = d > AHEAD_EPS
-            if ok.any():
-                k = idx[ok][np.argmin(d[ok])]
-                best = (float(d[ok].min()), float(abs(scene.speed[k])))
+        best = self._scene_rows(scene).front(self.geometry.path(goal.lane_path).lane_offset, st.id, s0, AHEAD_EPS)
         self._front_cache[key] = best
         return best
 
@@ -307,15 +339,7 @@ class FeatureExtractor:
         hit = self._oncoming_cache.get(key)
         if hit is not None:
             return hit
-        best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
-        for c in crossings:
-            for i, (vid, lane) in enumerate(zip(scene.ids, scene.lane)):
-                off = c.offsets.get(lane)
-                if off is None or vid == st.id:
-                    continue
-                d = off - scene.s[i]
-                if 0.0 < d < ONCOMING_RANGE and d < best[0]:
-                    best = (float(d), float(abs(scene.speed[i])))
+        best = self._scene_rows(scene).oncoming(crossings, st.id, ONCOMING_RANGE)
         self._oncoming_cache[key] = best
         return best
 
@@ -344,6 +368,31 @@ class FeatureExtractor:
             if g.type == "exit-roundabout":
                 out[i, _ICOL["exit_number_missing"]] = float(self.exit_number(first_visible_state, g)[0] == 0)
         return out
+
+    def prepare(self, occlusion, targets: Sequence[tuple[VehicleState, Sequence[Goal]]]) -> None:
+        """Compute at once, for the ego whose view is ``occlusion``, the occluded stretches of every
+        lane the indicators of these (target state, goals) will look at, and the occluded pieces
+        of the path lanes whose stretch ahead of the target is partly occluded (an optional
+        speed-up before several :meth:`indicators` calls; the results are the same)."""
+        lanes = [lid for _, goals in targets for g in goals for lid in g.lane_path]
+        lanes += [lid for _, goals in targets for g in goals for c in self.geometry.crossings(g.lane_path)
+                  for lid in c.offsets]
+        pieces = self.pieces
+        pieces.prefetch(occlusion, lanes)
+        needed = []
+        for st, goals in targets:
+            for g in goals:
+                try:
+                    s0 = self._start_s(st, g)
+                except FeatureError:
+                    continue
+                if pieces.front_lines(occlusion, g.lane_path, s0):
+                    needed += g.lane_path
+                for c in self.geometry.crossings(g.lane_path):
+                    if pieces.crossing_lines(occlusion, c):
+                        needed += c.offsets
+        if needed:
+            pieces.lane_pieces(occlusion, tuple(dict.fromkeys(needed)))
 
     def front_occlusion_distance(self, occlusion, st: VehicleState, goal: Goal, s0: float) -> float | None:
         """Distance [m] from the target to the nearest relevant occluded piece of its path lanes,

@@ -31,6 +31,7 @@ import numpy as np
 import shapely
 
 from recognizer.lanegeom import Crossing, LaneGeometry
+from recognizer.occlusion import ARC_N
 
 MIN_OCCLUDED_AREA = 12.0  # [m^2] a 4 x 3 m car
 MAX_OCCLUDED_DIST = 30.0  # [m]
@@ -58,16 +59,7 @@ class OccludedPieces:
         """Distance [m] from ``xy`` (the target) to the nearest relevant occluded piece of the
         path lanes ahead of ``s0`` [m along the midline]; None when none is within
         ``MAX_OCCLUDED_DIST``."""
-        self.use(occlusion)
-        info = self.geometry.path(lane_path)
-        s1 = s0 + FRONT_LOOKAHEAD
-        lines = []
-        for lid in info.lanes_between(s0, s1):
-            off = info.lane_offset[lid]
-            st_l = np.clip(self.lane_stretches(occlusion, lid), s0 - off, s1 - off)
-            st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
-            if len(st_l):
-                lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+        lines = self.front_lines(occlusion, lane_path, s0)
         if not lines:
             return None
         key = ("big", lane_path)
@@ -76,8 +68,55 @@ class OccludedPieces:
             pieces, comp = self.components(occlusion, lane_path)
             big = _summed_area(pieces, comp)[comp] > MIN_OCCLUDED_AREA
             hit = self._cache[key] = (pieces[big], comp[big])
+        if not len(hit[0]):
+            return None
+        d = shapely.distance(hit[0], shapely.points(xy))
+        if not d.min() <= MAX_OCCLUDED_DIST:  # no piece near enough, relevant or not
+            return None
         keep = _relevant(hit[0], hit[1], lines)
-        return _distance(hit[0][keep], shapely.Point(*xy))
+        return float(d[keep].min()) if keep.any() and d[keep].min() <= MAX_OCCLUDED_DIST else None
+
+    def front_lines(self, occlusion, lane_path: tuple[str, ...], s0: float) -> list:
+        """The occluded stretches of the path lanes' centrelines in the ``FRONT_LOOKAHEAD`` metres
+        ahead of ``s0`` [m along the midline], as [(centreline, vertex distances, stretches (m, 2)
+        [m along the lane])] (cached per occlusion, path and ``s0``)."""
+        self.use(occlusion)
+        key = ("lines", lane_path, s0)
+        lines = self._cache.get(key)
+        if lines is not None:
+            return lines
+        info = self.geometry.path(lane_path)
+        s1 = s0 + FRONT_LOOKAHEAD
+        lines = []
+        for lid in info.lanes_between(s0, s1):
+            st_l = self.lane_stretches(occlusion, lid)
+            if not len(st_l):
+                continue
+            off = info.lane_offset[lid]
+            mids = self._midpoints(lid, st_l, s0 - off, s1 - off)
+            if mids is not None:
+                lines.append(mids)
+        self._cache[key] = lines
+        return lines
+
+    def _midpoints(self, lane_id: str, st: np.ndarray, lo: float | None = None, hi: float | None = None):
+        """(x (m,), y (m,) [m], length (m,) [m]) of the middle points of a lane's occluded
+        stretches ``st`` clipped to [lo, hi] [m along the lane] (no clipping without bounds);
+        None when none is left. Cached per occlusion, lane and bounds (goals share lanes)."""
+        key = ("mid", lane_id, lo, hi)
+        hit = self._cache.get(key, False)
+        if hit is not False:
+            return hit
+        if lo is not None:
+            st = np.clip(st, lo, hi)
+            st = st[st[:, 1] - st[:, 0] > 1e-9]
+        hit = None
+        if len(st):
+            xy, cum = self.road_map.lane(lane_id).shape, self.geometry.lane_cum(lane_id)
+            mid = (st[:, 0] + st[:, 1]) / 2.0
+            hit = (np.interp(mid, cum, xy[:, 0]), np.interp(mid, cum, xy[:, 1]), st[:, 1] - st[:, 0])
+        self._cache[key] = hit
+        return hit
 
     def oncoming_distance(self, occlusion, crossings: tuple[Crossing, ...]) -> float | None:
         """Distance [m] from the nearest crossing point to the nearest relevant occluded piece
@@ -93,12 +132,8 @@ class OccludedPieces:
         if relevant:
             pieces = np.array(list({id(p): p for p in relevant}.values()), dtype=object)  # a lane may be in 2 chains
             comp = _join(pieces)
-            area = shapely.area(pieces)
-            for k in np.unique(comp):
-                members = comp == k
-                if members.sum() > 1:  # oncoming lanes of different crossings may overlap
-                    area[members] = shapely.area(shapely.union_all(pieces[members]))
-            d = _distance(pieces[area > MIN_OCCLUDED_AREA], shapely.multipoints([c.point for c in crossings]))
+            big = _union_area(pieces, comp) > MIN_OCCLUDED_AREA
+            d = _distance(pieces[big], shapely.multipoints([c.point for c in crossings]))
         self._cache[key] = d
         return d
 
@@ -108,14 +143,7 @@ class OccludedPieces:
         key = ("crossing", id(c))
         hit = self._cache.get(key)
         if hit is None:
-            lines = []
-            for lid, off in c.offsets.items():
-                st_l = self.lane_stretches(occlusion, lid)
-                if self.road_map.lane(lid).is_internal and lid in c.via:  # only up to the crossing point
-                    st_l = np.clip(st_l, 0.0, max(off, 0.0))
-                    st_l = st_l[st_l[:, 1] - st_l[:, 0] > 1e-9]
-                if len(st_l):
-                    lines.append((self.road_map.lane(lid).shape, self.geometry.lane_cum(lid), st_l))
+            lines = self.crossing_lines(occlusion, c)
             hit = np.zeros(0, dtype=object)
             if lines:
                 pieces, comp = self.components(occlusion, tuple(c.offsets))
@@ -123,10 +151,39 @@ class OccludedPieces:
             self._cache[key] = hit
         return hit
 
+    def crossing_lines(self, occlusion, c: Crossing) -> list:
+        """The occluded stretches of the crossing's lanes' centrelines (on its junction lanes only
+        up to the crossing point), as :meth:`front_lines` gives them (cached per occlusion)."""
+        self.use(occlusion)
+        key = ("crossing_lines", id(c))
+        lines = self._cache.get(key)
+        if lines is None:
+            lines = []
+            for lid, off in c.offsets.items():
+                st_l = self.lane_stretches(occlusion, lid)
+                if not len(st_l):
+                    continue
+                clip = self.road_map.lane(lid).is_internal and lid in c.via  # only up to the crossing point
+                mids = self._midpoints(lid, st_l, 0.0, max(off, 0.0)) if clip else self._midpoints(lid, st_l)
+                if mids is not None:
+                    lines.append(mids)
+            self._cache[key] = lines
+        return lines
+
     # ------------------------------------------------------------------ lane pieces
+    def prefetch(self, occlusion, lanes) -> None:
+        """Compute the occluded stretches of ``lanes`` in one batch (the lanes a set of queries
+        will look at); :meth:`lane_stretches` then finds them cached."""
+        self.use(occlusion)
+        every = self._cache.setdefault("stretches", {})
+        todo = [lid for lid in dict.fromkeys(lanes) if lid not in every]
+        if todo:
+            rm = self.road_map
+            every.update(zip(todo, occlusion.occluded_stretches_many([rm.lane(lid).shape for lid in todo])))
+
     def lane_stretches(self, occlusion, lane_id: str) -> np.ndarray:
         """Occluded stretches (m, 2) [m along the lane] of a lane's centreline; computed for every
-        driving lane at once, once per occlusion."""
+        driving lane at once, once per occlusion (or for the lanes given to :meth:`prefetch`)."""
         self.use(occlusion)
         every = self._cache.get("stretches")
         if every is None:
@@ -146,17 +203,37 @@ class OccludedPieces:
         cache = self._cache.setdefault("pieces", {})
         todo = [lid for lid in dict.fromkeys(lanes) if lid not in cache]
         if todo:
-            polys = np.array([self.geometry.lane_polygon(lid) for lid in todo] + [None], dtype=object)[:-1]
-            if not occlusion.region.is_empty and not shapely.is_prepared(occlusion.region):
-                shapely.prepare(occlusion.region)
-            far = ~np.array([occlusion.within_range(p) for p in polys], dtype=bool)
-            near = far | (shapely.intersects(occlusion.region, polys) if not occlusion.region.is_empty else False)
-            for lid in np.array(todo, dtype=object)[~near]:
-                cache[lid] = np.zeros(0, dtype=object)
-            ids_near, polys_near = np.array(todo, dtype=object)[near], polys[near]
-            for lid, occ in zip(ids_near, occlusion.occluded_parts(polys_near)):
-                cache[lid] = shapely.get_parts(occ) if not occ.is_empty else np.zeros(0, dtype=object)
+            cache.update(zip(todo, self._occluded_lane_parts(occlusion, todo)))
         return [cache[lid] for lid in lanes]
+
+    def _occluded_lane_parts(self, occlusion, lanes: list[str]) -> list[np.ndarray]:
+        """The parts (each an array of polygons) of the occluded part of each lane's area: in the
+        shadows, plus beyond range (:meth:`OcclusionResult.occluded_parts`, in one batch)."""
+        polys = np.empty(len(lanes), dtype=object)
+        polys[:] = [self.geometry.lane_polygon(lid) for lid in lanes]
+        far = ~_within_range(occlusion, shapely.bounds(polys))
+        region = occlusion.region
+        out = [_EMPTY] * len(lanes)
+        if region.is_empty:
+            near = far
+            inside = np.full(int(near.sum()), shapely.Polygon(), dtype=object)
+        else:
+            if not shapely.is_prepared(region):
+                shapely.prepare(region)
+            near = far | shapely.intersects(region, polys)
+            inside = shapely.intersection(polys[near], region)
+        parts = inside.copy()
+        f = far[near]
+        if f.any():
+            beyond = shapely.difference(polys[near][f], occlusion.disc)
+            parts[f] = np.where(shapely.is_empty(inside[f]), beyond, shapely.union(inside[f], beyond))
+        rows = np.flatnonzero(near)
+        full = ~shapely.is_empty(parts)
+        pieces, owner = shapely.get_parts(parts[full], return_index=True)
+        bounds = np.searchsorted(owner, np.arange(int(full.sum()) + 1))
+        for k, i in enumerate(rows[full]):
+            out[i] = pieces[bounds[k]:bounds[k + 1]]
+        return out
 
     def components(self, occlusion, lanes: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
         """Occluded pieces of the union of ``lanes``: (lane pieces (n,), component of each (n,)).
@@ -172,15 +249,36 @@ class OccludedPieces:
         return hit
 
 
+_EMPTY = np.zeros(0, dtype=object)
+
+
+def _within_range(occlusion, bounds: np.ndarray) -> np.ndarray:
+    """(n,) :meth:`OcclusionResult.within_range` of the bounding boxes (n, 4) [m] at once."""
+    ex, ey = occlusion.ego_xy
+    dx = np.stack([bounds[:, 0] - ex, bounds[:, 2] - ex], axis=1)[:, :, None]
+    dy = np.stack([bounds[:, 1] - ey, bounds[:, 3] - ey], axis=1)[:, None, :]
+    far = np.hypot(dx, dy).reshape(len(bounds), 4).max(axis=1)
+    return far <= occlusion.radius * np.cos(np.pi / ARC_N)
+
+
 def _join(pieces: np.ndarray) -> np.ndarray:
     """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component."""
     comp = np.arange(len(pieces))
     if len(pieces) > 1:
-        near = shapely.dwithin(pieces[:, None], pieces[None, :], PIECE_JOIN)
-        for i, j in zip(*np.nonzero(np.triu(near, 1))):   # union-find on a handful of pieces
-            ci, cj = comp[i], comp[j]
+        ii, jj = np.triu_indices(len(pieces), 1)  # the pairs in the order of a row-major scan
+        b = shapely.bounds(pieces)
+        gx = np.maximum(np.maximum(b[ii, 0] - b[jj, 2], b[jj, 0] - b[ii, 2]), 0.0)
+        gy = np.maximum(np.maximum(b[ii, 1] - b[jj, 3], b[jj, 1] - b[ii, 3]), 0.0)
+        maybe = gx * gx + gy * gy <= PIECE_JOIN * PIECE_JOIN * (1 + 1e-9)  # boxes closer than the pieces
+        ii, jj = ii[maybe], jj[maybe]
+        near = shapely.dwithin(pieces[ii], pieces[jj], PIECE_JOIN)
+        ii, jj = ii[near], jj[near]
+        labels = comp.tolist()
+        for i, j in zip(ii.tolist(), jj.tolist()):   # union-find on a handful of pieces
+            ci, cj = labels[i], labels[j]
             if ci != cj:
-                comp[comp == cj] = ci
+                labels = [ci if c == cj else c for c in labels]
+        comp = np.array(labels, dtype=comp.dtype)
     return comp
 
 
@@ -191,28 +289,44 @@ def _summed_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
     return np.bincount(comp, weights=shapely.area(pieces), minlength=len(pieces))
 
 
-def _points_along(xy: np.ndarray, s: np.ndarray, cum: np.ndarray) -> np.ndarray:
-    """Points (n, 2) at distances ``s`` [m] along the polyline ``xy`` (k, 2) whose vertices lie
-    at distances ``cum`` (k,) [m]."""
-    return np.stack([np.interp(s, cum, xy[:, 0]), np.interp(s, cum, xy[:, 1])], axis=1)
+def _union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
+    """Per piece (n,), the area [m^2] of the union of its component (pieces of oncoming lanes of
+    different crossings may overlap), or a value on the same side of ``MIN_OCCLUDED_AREA``: the
+    union needs no boolean operation when its largest piece alone is larger, or the summed area
+    smaller (a union's area lies between the two)."""
+    area = shapely.area(pieces)
+    if len(pieces) < 2:
+        return area
+    out = area.copy()
+    hi, lo = MIN_OCCLUDED_AREA * (1 + 1e-9), MIN_OCCLUDED_AREA * (1 - 1e-9)
+    for k in np.unique(comp):
+        members = comp == k
+        if members.sum() > 1:
+            a = area[members]
+            if a.max() > hi:
+                out[members] = a.max()
+            elif a.sum() < lo:
+                out[members] = a.sum()
+            else:
+                out[members] = shapely.area(shapely.union_all(pieces[members]))
+    return out
 
 
 def _relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
     """Mask (n,) of the lane pieces whose component covers more than ``MIN_MIDLINE_OVERLAP`` [m]
-    of the centrelines ``lines`` = [(centreline (k, 2), distances of its vertices (k,) [m],
-    occluded stretches (m, 2) [m along it])]. An occluded stretch of a lane's centreline is a
-    connected part of that lane's occluded area, so it lies in the piece holding its middle."""
+    of the centrelines' occluded stretches ``lines`` = [(x (m,), y (m,) of their middle points
+    [m], their lengths (m,) [m])] (:meth:`OccludedPieces._midpoints`). An occluded stretch of a
+    lane's centreline is a connected part of that lane's occluded area, so it lies in the piece
+    holding its middle."""
     if not len(pieces):
         return np.zeros(0, bool)
-    mids = [_points_along(xy, st.mean(axis=1), cum) for xy, cum, st in lines if len(st)]
-    if not mids:
+    if not lines:
         return np.zeros(len(pieces), bool)
-    p = np.concatenate(mids)
-    ln = np.concatenate([st[:, 1] - st[:, 0] for _, _, st in lines if len(st)])
-    inside = shapely.intersects_xy(pieces[:, None], p[None, :, 0], p[None, :, 1])  # (pieces, stretches)
+    px, py, ln = (np.concatenate(v) for v in zip(*lines)) if len(lines) > 1 else lines[0]
+    inside = shapely.intersects_xy(pieces[:, None], px[None, :], py[None, :])  # (pieces, stretches)
     hit = inside.any(axis=0)
     covered = np.bincount(comp[inside.argmax(axis=0)][hit], weights=ln[hit], minlength=int(comp.max()) + 1)
-    return np.isin(comp, np.flatnonzero(covered > MIN_MIDLINE_OVERLAP))
+    return (covered > MIN_MIDLINE_OVERLAP)[comp]
 
 
 def _distance(pieces: np.ndarray, origin) -> float | None:
