@@ -16,7 +16,7 @@ import numpy as np
 
 from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 from recognizer.goals import generate_goals
-from recognizer.map import RoadMap, _read_net
+from recognizer.map import RoadMap, read_map_net
 
 
 def _best(fn, repeat: int) -> float:
@@ -43,8 +43,8 @@ def _poses(m: RoadMap, n: int, seed: int = 0) -> list[tuple[float, float, float]
 def bench(name: str, repeat: int) -> dict[str, float]:
     sc = load_scenario(name)
     path = sc.network_path
-    build = _best(lambda: RoadMap(_read_net(path), str(path)), repeat)
-    m = RoadMap(_read_net(path), str(path))
+    build = _best(lambda: RoadMap(read_map_net(path), str(path)), repeat)
+    m = RoadMap(read_map_net(path), str(path))
     poses = _poses(m, 30)
     xy = np.array([p[:2] for p in poses])
     hd = np.array([p[2] for p in poses])

@@ -98,8 +98,10 @@ class RecordingCache:
         d = self.root / scenario
         return d / f"{safe}.parquet", d / f"{safe}.json"
 
-    def load(self, scenario: str, recording: str, inputs: Mapping[str, Any]) -> Samples | None:
-        """The cached samples when the entry exists and matches ``inputs``, else None."""
+    def _matching(self, scenario: str, recording: str,
+                  inputs: Callable[[], Mapping[str, Any]]) -> tuple[Path, dict] | None:
+        """(Parquet path, manifest) of the entry when both files exist and the manifest's hash is that
+        of ``inputs()`` (called only then), else None."""
         parquet, manifest = self.paths(scenario, recording)
         if not (parquet.exists() and manifest.exists()):
             return None
@@ -107,24 +109,26 @@ class RecordingCache:
             meta = json.loads(manifest.read_text(encoding="utf-8"))
         except (OSError, json.JSONDecodeError):
             return None
-        if meta.get("hash") != inputs_hash(inputs):
+        if meta.get("hash") != inputs_hash(inputs()):
+            return None
+        return parquet, meta
+
+    def load(self, scenario: str, recording: str, inputs: Mapping[str, Any]) -> Samples | None:
+        """The cached samples when the entry exists and matches ``inputs``, else None."""
+        hit = self._matching(scenario, recording, lambda: inputs)
+        if hit is None:
             return None
         try:
-            return Samples.read_parquet(parquet)
+            return Samples.read_parquet(hit[0])
         except SamplesError:
             return None
 
     def is_done(self, job: Job, inputs: Mapping[str, Any] | None = None) -> bool:
         """True when the job's entry exists, matches its inputs and its Parquet footer is readable."""
-        parquet, manifest = self.paths(job.scenario, job.recording)
-        if not (parquet.exists() and manifest.exists()):
+        hit = self._matching(job.scenario, job.recording, job.inputs if inputs is None else lambda: inputs)
+        if hit is None:
             return False
-        try:
-            meta = json.loads(manifest.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError):
-            return False
-        if meta.get("hash") != inputs_hash(job.inputs() if inputs is None else inputs):
-            return False
+        parquet, meta = hit
         try:  # cheap footer read: a truncated/corrupt file is redone
             import pyarrow.parquet as pq
 

@@ -68,14 +68,21 @@ class ExtractionJob:
     config: ExtractionConfig = field(default_factory=ExtractionConfig)
 
     def inputs(self) -> dict[str, Any]:
-        from recognizer.scenario import load_scenario
-
-        sc = load_scenario(self.scenario)
-        return {"scenario_file": _digest(sc.source), "network": _digest(str(sc.network_path)),
-                "source": self.source.key(), "config": self.config.to_dict(), "code": code_version()}
+        return job_inputs(self.scenario, self.source, self.config)
 
 
-def _digest(path: str) -> str:
+def job_inputs(scenario: str, source: SimulatedSource | RecordedSource,
+               config: ExtractionConfig) -> dict[str, Any]:
+    """What an extraction's cache entry depends on: scenario and network files, source, config, code."""
+    from recognizer.scenario import load_scenario
+
+    sc = load_scenario(scenario)
+    return {"scenario_file": cached_digest(sc.source), "network": cached_digest(str(sc.network_path)),
+            "source": source.key(), "config": config.to_dict(), "code": code_version()}
+
+
+def cached_digest(path: str) -> str:
+    """The file's content digest, computed again only when its mtime or size changes."""
     p = Path(path)
     st = p.stat()
     return _digest_cached(str(p.resolve()), st.st_mtime_ns, st.st_size)

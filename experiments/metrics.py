@@ -39,7 +39,7 @@ from recognizer.errors import OgritSimError
 
 METRIC_NAMES = ("true_goal_prob", "accuracy", "entropy", "norm_entropy", "cross_entropy")
 N_BINS = 11  # fractions 0.0, 0.1, ..., 1.0
-CE_CLIP = 1e-12
+CE_CLIP = 1e-12  # [-] probability floor of the cross entropy (log of 0)
 
 
 class MetricsError(OgritSimError, ValueError):

@@ -75,12 +75,15 @@ def draw_figure(documents: Sequence[dict], *, title: str | None = None):
 
 def save_figure(documents: Sequence[dict], out_stem: str | Path, *, title: str | None = None) -> list[Path]:
     """Draw and write ``out_stem.png`` and ``out_stem.svg``; return both paths."""
-    fig = draw_figure(documents, title=title)
-    stem = Path(out_stem)
+    return save_png_svg(draw_figure(documents, title=title), out_stem, dpi=150)
+
+
+def save_png_svg(fig, out_stem: str | Path, *, dpi: int) -> list[Path]:
+    """Write ``fig`` as ``out_stem.png`` and ``out_stem.svg`` (each atomically); return both paths."""
     written = []
     for ext in ("png", "svg"):
-        path = stem.with_suffix(f".{ext}")
+        path = Path(out_stem).with_suffix(f".{ext}")
         with atomic_path(path) as tmp:
-            fig.savefig(tmp, format=ext, dpi=150)
+            fig.savefig(tmp, format=ext, dpi=dpi)
         written.append(path)
     return written

@@ -39,7 +39,7 @@ CROSS_TRAIN = tuple(f"rdb{i}" for i in range(1, 8))
 CROSS_TEST = "neuweiler"
 DEFAULT_MODELS = ("ogrit", "ogrit_oracle", "grit", "lstm", "igp2")
 """The paper's five models (``lstm`` is left out by :func:`default_models` when torch is missing)."""
-OGRIT_ORACLE_TOLERANCE = 0.05  # the expected gap OGRIT-Oracle - OGRIT at most
+OGRIT_ORACLE_TOLERANCE = 0.05  # [-] (true-goal probability) the expected gap OGRIT-Oracle - OGRIT at most
 
 
 def default_models(names: Sequence[str] = DEFAULT_MODELS) -> tuple[str, ...]:

@@ -60,18 +60,23 @@ class SimulatedSource:
 
     def frames(self) -> Iterator[Frame]:
         from recognizer.scenario import load_scenario
-        from ogrit_sim.sim import Simulation
 
-        sc = load_scenario(self.scenario)
-        step = self.step_length or dataset_step(sc)
-        total = self.warmup + self.duration
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)  # "no route passes goal ...": the demand's business
-            sim = Simulation(sc, seed=self.seed, step_length=step, demand=total, rate=self.rate).start()
-        with sim:
-            for f in sim.frames(total):
-                if f.time > self.warmup + 1e-9:
-                    yield _shift(f, self.warmup, step)
+        yield from simulated_frames(self, load_scenario(self.scenario))
+
+
+def simulated_frames(source: SimulatedSource, scenario) -> Iterator[Frame]:
+    """The SUMO episode of ``source``, simulated with the scenario object ``scenario`` (maybe perturbed)."""
+    from ogrit_sim.sim import Simulation
+
+    step = source.step_length or dataset_step(scenario)
+    total = source.warmup + source.duration
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # "no route passes goal ...": the demand's business
+        sim = Simulation(scenario, seed=source.seed, step_length=step, demand=total, rate=source.rate).start()
+    with sim:
+        for f in sim.frames(total):
+            if f.time > source.warmup + 1e-9:
+                yield shift_frame(f, source.warmup, step)
 
 
 def dataset_step(scenario) -> float:
@@ -83,7 +88,8 @@ def dataset_step(scenario) -> float:
     return 1.0 / float(scenario.frame.frame_rate)
 
 
-def _shift(f: Frame, warmup: float, step: float) -> Frame:
+def shift_frame(f: Frame, warmup: float, step: float) -> Frame:
+    """``f`` with its time moved back by ``warmup`` [s] and its frame number recounted in steps of ``step`` [s]."""
     if warmup == 0:
         return f
     t = round(f.time - warmup, 9)

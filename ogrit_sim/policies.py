@@ -46,9 +46,9 @@ STOP_MARGIN = 1.0  # [m] stop this far before the end of the approach lane
 HARD_DECEL = 8.0  # [m/s^2] the hardest the ego can brake (the action space's bound)
 TAU = 0.5  # [s] speed-tracking time constant
 JUNCTION_DECEL = 2.0  # [m/s^2] of the curve slowing down to the junction path's speed limit
-JUNCTION_SPEED_SHARE = 0.9  # of that limit the ego drives at through the junction
+JUNCTION_SPEED_SHARE = 0.9  # [-] share of that limit the ego drives at through the junction
 MAX_ACCEL = 2.0  # [m/s^2]
-DEFAULT_THRESHOLD = 0.4
+DEFAULT_THRESHOLD = 0.4  # [-] summed probability of conflicting goals above which the recognizer policy yields
 POLICY_KINDS = ("cautious", "naive", "recognizer", "oracle")
 
 

@@ -28,142 +28,27 @@ on departures and ``getAllSubscriptionResults`` (getters cost a socket round tri
 from __future__ import annotations
 
 import contextlib
-import itertools
-import sys
 import tempfile
-import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any, Iterator, Sequence
 
 import numpy as np
 
-from recognizer.scenario import Scenario, load_scenario
-from ogrit_sim.sumo_home import sumo_binary
+from ogrit_sim.sim_frames import FrameReader
+from ogrit_sim.sumo_cmd import (DEFAULT_LATERAL_RESOLUTION, DEFAULT_STEP_LENGTH,  # re-exported, see __all__
+                                DEFAULT_TIME_TO_TELEPORT, IGNORE_JUNCTION_BLOCKER, SimulationError,
+                                import_libsumo, from_sumo_pose, net_offset, sumo_command, to_sumo_pose,
+                                vclass_to_cls)
 from recognizer.angles import wrap_to_pi
 from recognizer.frame import Frame
-from recognizer.errors import OgritSimError
-
-DEFAULT_STEP_LENGTH = 0.04  # [s]: one frame of inD/rounD (25 Hz)
-DEFAULT_LATERAL_RESOLUTION = 0.8  # [m] sublane width when lateral variation is wanted
-# Deadlocks at SUMO's roundabout junctions (vehicles on the ring and at an entry waiting for
-# each other) are broken first by letting vehicles ignore a junction blocker that has stood
-# for 10 s, then by teleporting a vehicle stuck for 60 s (rdb6: 8 of 479 vehicles in 30 min,
-# the other scenarios none). Pass time_to_teleport=-1 to forbid teleports.
-DEFAULT_TIME_TO_TELEPORT = 60.0  # [s]
-IGNORE_JUNCTION_BLOCKER = 10.0  # [s]
-
-_VCLASS_TO_CLS = {"truck": "truck_bus", "trailer": "truck_bus", "bus": "truck_bus", "coach": "truck_bus",
-                  "bicycle": "bicycle", "scooter": "bicycle", "pedestrian": "pedestrian"}  # others: car
+from recognizer.scenario import Scenario, load_scenario
 
 _running_libsumo: "Simulation | None" = None  # libsumo: one simulation per process
 
 
-class SimulationError(OgritSimError, RuntimeError):
-    """The simulation cannot be started, is not running, or a request to it is invalid."""
-
-
-# --------------------------------------------------------------------------- conversions
-
-def from_sumo_pose(x_front: Any, y_front: Any, angle_deg: Any, length: Any) -> tuple[Any, Any, Any]:
-    """SUMO front bumper [m] and navigational angle [deg] -> box centre [m] and heading [rad].
-
-    heading = pi/2 - radians(angle) wrapped to (-pi, pi];
-    centre = front - (length/2) * (cos heading, sin heading). Works on scalars or arrays.
-    """
-    h = wrap_to_pi(np.pi / 2 - np.radians(angle_deg))
-    half = np.asarray(length, dtype=float) / 2
-    x = np.asarray(x_front, dtype=float) - half * np.cos(h)
-    y = np.asarray(y_front, dtype=float) - half * np.sin(h)
-    if np.ndim(x) == 0 and np.ndim(h) == 0:
-        return float(x), float(y), float(h)
-    return x, y, h
-
-
-def to_sumo_pose(x: Any, y: Any, heading: Any, length: Any) -> tuple[Any, Any, Any]:
-    """Box centre [m] and heading [rad] -> SUMO front bumper [m] and navigational angle [deg in [0, 360)].
-
-    The inverse of :func:`from_sumo_pose`. Works on scalars or arrays.
-    """
-    h = np.asarray(heading, dtype=float)
-    half = np.asarray(length, dtype=float) / 2
-    xf = np.asarray(x, dtype=float) + half * np.cos(h)
-    yf = np.asarray(y, dtype=float) + half * np.sin(h)
-    ang = np.mod(90.0 - np.degrees(h), 360.0)
-    if np.ndim(xf) == 0:
-        return float(xf), float(yf), float(ang) + 0.0
-    return xf, yf, ang
-
-
-def vclass_to_cls(vclass: str) -> str:
-    """Map a SUMO vClass to a frame class (``car``, ``truck_bus``, ``bicycle``, ``pedestrian``)."""
-    return _VCLASS_TO_CLS.get(vclass, "car")
-
-
-def net_offset(net_file: str | Path) -> tuple[float, float]:
-    """The ``netOffset`` [m] of a ``.net.xml`` (SUMO coords = data coords + offset)."""
-    try:
-        for _, el in ET.iterparse(str(net_file), events=("start",)):
-            if el.tag == "location":
-                dx, dy = (float(v) for v in el.get("netOffset", "0,0").split(","))
-                return dx, dy
-            if el.tag in ("edge", "junction"):
-                break
-    except (ET.ParseError, ValueError) as e:
-        raise SimulationError(f"{net_file}: cannot read <location netOffset>: {e}") from None
-    return 0.0, 0.0
-
-
-# --------------------------------------------------------------------------- command line
-
-def sumo_command(net_file: str | Path, *, seed: int, step_length: float = DEFAULT_STEP_LENGTH,
-                 gui: bool = False, route_files: Sequence[str | Path] = (),
-                 additional_files: Sequence[str | Path] = (), time_to_teleport: float = DEFAULT_TIME_TO_TELEPORT,
-                 lateral_resolution: float | None = None, no_warnings: bool = False,
-                 extra_args: Sequence[str] = ()) -> list[str]:
-    """The SUMO command line (binary from :func:`ogrit_sim.sumo_home.sumo_binary`).
-
-    Always passes ``--seed``; ``time_to_teleport=-1`` disables teleports [s] (default
-    ``DEFAULT_TIME_TO_TELEPORT``, with ``--ignore-junction-blocker`` to break junction deadlocks);
-    ``lateral_resolution`` [m] turns on the sublane model. SUMO writes no files.
-    """
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)):
-        raise SimulationError(f"seed must be an integer, got {seed!r}")
-    if not step_length > 0:
-        raise SimulationError(f"step_length must be positive [s], got {step_length!r}")
-    net = Path(net_file)
-    if not net.exists():
-        raise FileNotFoundError(f"{net}: SUMO network does not exist")
-    cmd = [sumo_binary("sumo-gui" if gui else "sumo"), "--net-file", str(net),
-           "--seed", str(int(seed)), "--step-length", repr(float(step_length)),
-           "--no-step-log", "true", "--duration-log.disable", "true",
-           "--time-to-teleport", repr(float(time_to_teleport)), "--collision.action", "warn"]
-    if "--ignore-junction-blocker" not in extra_args:  # the caller's value wins
-        cmd += ["--ignore-junction-blocker", repr(IGNORE_JUNCTION_BLOCKER)]
-    for p in route_files:
-        if not Path(p).exists():
-            raise FileNotFoundError(f"{p}: route file does not exist")
-    if route_files:
-        cmd += ["--route-files", ",".join(str(p) for p in route_files)]
-    if additional_files:
-        cmd += ["--additional-files", ",".join(str(p) for p in additional_files)]
-    if lateral_resolution is not None:
-        cmd += ["--lateral-resolution", repr(float(lateral_resolution))]
-    if no_warnings:
-        cmd += ["--no-warnings", "true"]
-    if gui:
-        cmd += ["--start", "true", "--quit-on-end", "true"]
-    return cmd + [str(a) for a in extra_args]
-
-
-def _import_libsumo():
-    with contextlib.redirect_stdout(sys.stderr):  # libsumo prints a pyarrow warning at import
-        import libsumo
-    return libsumo
-
-
 # --------------------------------------------------------------------------- simulation
 
-class Simulation:
+class Simulation(FrameReader):
     """One SUMO run streaming :class:`recognizer.frame.Frame` s.
 
     Args:
@@ -262,7 +147,7 @@ class Simulation:
                            extra_args=self.extra_args)
         try:
             if self.backend == "libsumo":
-                libsumo = _import_libsumo()
+                libsumo = import_libsumo()
                 libsumo.start(cmd)
                 self._api = libsumo
                 _running_libsumo = self
@@ -373,114 +258,6 @@ class Simulation:
         cols = self._cols_getters(api) if self.stream == "getters" else self._cols_subscriptions(api)
         return self._to_frame(float(api.simulation.getTime()), *cols)
 
-    def _vehicle_info(self, api, vid: str, type_id: str | None = None) -> tuple[float, float, str]:
-        """(length [m], width [m], class) of a vehicle, read once from its type and cached."""
-        info = self._info.get(vid)
-        if info is None:
-            tid = api.vehicle.getTypeID(vid) if type_id is None else type_id
-            info = self._types.get(tid)
-            if info is None:
-                vt = api.vehicletype
-                info = (vt.getLength(tid), vt.getWidth(tid), vclass_to_cls(vt.getVehicleClass(tid)))
-                self._types[tid] = info
-            self._info[vid] = info
-        return info
-
-    def _fast_getters(self, api) -> tuple:
-        """The per-vehicle getters; libsumo's SWIG functions directly when available (~25 % faster)."""
-        raw = None
-        if self.backend == "libsumo":
-            with contextlib.suppress(ImportError):
-                import libsumo._libsumo as raw  # noqa: F811
-        if raw is not None and hasattr(raw, "vehicle_getPosition"):
-            return (raw.vehicle_getIDList, raw.vehicle_getPosition, raw.vehicle_getAngle, raw.vehicle_getSpeed,
-                    raw.vehicle_getAcceleration, raw.vehicle_getLaneID)
-        v = api.vehicle
-        return v.getIDList, v.getPosition, v.getAngle, v.getSpeed, v.getAcceleration, v.getLaneID
-
-    def _cols_getters(self, api) -> tuple[list, list, list, list]:
-        if self._getters is None:
-            self._getters = self._fast_getters(api)
-        id_list, pos, angle, speed, acc, lane_of = self._getters
-        ids = id_list()
-        if len(self._info) > 4 * len(ids) + 1000:  # forget vehicles that left
-            self._info = {v: self._info[v] for v in ids if v in self._info}
-        info = self._info
-        nums, cls, lanes = [], [], []
-        for vid in ids:
-            ln, wd, c = info.get(vid) or self._vehicle_info(api, vid)
-            x, y = pos(vid)
-            nums.append((x, y, angle(vid), speed(vid), acc(vid), ln, wd))
-            cls.append(c)
-            lanes.append(lane_of(vid))
-        ids = list(ids)
-        p = api.person
-        for pid in p.getIDList():
-            x, y = p.getPosition(pid)
-            nums.append((x, y, p.getAngle(pid), p.getSpeed(pid), 0.0, p.getLength(pid), p.getWidth(pid)))
-            ids.append(pid)
-            cls.append("pedestrian")
-            lanes.append(p.getLaneID(pid))
-        return ids, nums, cls, lanes
-
-    def _cols_subscriptions(self, api) -> tuple[list, list, list, list]:
-        tc = self._tc
-        for vid in api.simulation.getSubscriptionResults().get(tc.VAR_DEPARTED_VEHICLES_IDS, ()):
-            api.vehicle.subscribe(vid, self._sub_vars)
-            self._vehicle_info(api, vid)
-        ids, nums, cls, lanes = [], [], [], []
-        P, A, S, C, L = tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED, tc.VAR_ACCELERATION, tc.VAR_LANE_ID
-        info = self._info
-        for vid, r in api.vehicle.getAllSubscriptionResults().items():
-            ln, wd, c = info.get(vid) or self._vehicle_info(api, vid)
-            x, y = r[P]
-            ids.append(vid)
-            nums.append((x, y, r[A], r[S], r[C], ln, wd))
-            cls.append(c)
-            lanes.append(r[L])
-        if len(info) > 4 * len(ids) + 1000:
-            self._info = {v: info[v] for v in ids}
-        return ids, nums, cls, lanes
-
-    def _to_frame(self, t: float, ids: list, nums: list, cls: list, lanes: list) -> Frame:
-        n = len(nums)
-        if n:  # columns: x, y, angle, speed, acc, length, width
-            num = np.fromiter(itertools.chain.from_iterable(nums), float, 7 * n).reshape(n, 7).T
-            if not np.isfinite(num).all():
-                bad = ids[int(np.flatnonzero(~np.isfinite(num).all(axis=0))[0])]
-                raise SimulationError(f"t={t}: SUMO returned a non-finite state for vehicle {bad!r}")
-            rad = np.radians(num[2])
-            half = 0.5 * num[5]
-            x = num[0] - half * np.sin(rad) - self._offset[0]  # cos(heading) = sin(angle)
-            y = num[1] - half * np.cos(rad) - self._offset[1]  # sin(heading) = cos(angle)
-            h = wrap_to_pi(np.pi / 2 - rad)
-            parts = [np.array(ids, dtype=object), x, y, h, num[3], num[4], num[5], num[6],
-                     np.array(cls, dtype=object), np.array(lanes, dtype=object)]
-        else:
-            z, s = np.zeros(0), np.zeros(0, dtype=object)
-            parts = [s, z, z, z, z, z, z, z, s, s]
-            h = z
-        lat = self._lat_acceleration(t, ids, h, parts[4])
-        if self._static is not None:
-            lat = np.concatenate([lat, np.zeros(len(self._static[0]))])
-            parts = [np.concatenate([a, b]) for a, b in zip(parts, self._static)]
-        return Frame(t, *parts, frame=int(round(t / self._dt)), lat_acceleration=lat)
-
-    def _lat_acceleration(self, t: float, ids: list, heading: np.ndarray, speed: np.ndarray) -> np.ndarray:
-        """Lateral acceleration [m/s^2] = speed * yaw rate, the yaw rate from this frame's heading and
-        that of the last earlier frame (backward difference, wrapped); 0 for a vehicle new in this frame.
-        Asking for the frame twice at one time gives the same values."""
-        now = (t, dict(zip(ids, heading.tolist())))
-        if self._heading_now is None or t > self._heading_now[0]:
-            self._heading_before = self._heading_now
-        self._heading_now = now
-        prev = self._heading_before
-        if prev is None or not len(ids) or not t > prev[0]:
-            return np.zeros(len(ids))
-        h0 = np.fromiter((prev[1].get(v, np.nan) for v in ids), float, len(ids))
-        rate = wrap_to_pi(heading - h0) / (t - prev[0])
-        return np.where(np.isnan(h0), 0.0, speed * np.nan_to_num(rate))
-
     # ------------------------------------------------------------------ ego helpers
     def add_vehicle(self, vid: str, edges: Sequence[str], *, type_id: str = "DEFAULT_VEHTYPE",
                     depart: str = "now", depart_speed: str | float = "0", depart_lane: str = "best",
@@ -526,3 +303,8 @@ def _parked_arrays(scenario: Scenario) -> list[np.ndarray] | None:
     obj = lambda vals: np.array(vals, dtype=object)  # noqa: E731
     return [obj([f"parked_{i}" for i in range(n)]), f("x"), f("y"), wrap_to_pi(f("heading")),
             np.zeros(n), np.zeros(n), f("length"), f("width"), obj(["parked"] * n), obj([""] * n)]
+
+
+__all__ = ["Simulation", "SimulationError", "from_sumo_pose", "to_sumo_pose", "vclass_to_cls", "net_offset",
+           "sumo_command", "DEFAULT_STEP_LENGTH", "DEFAULT_LATERAL_RESOLUTION", "DEFAULT_TIME_TO_TELEPORT",
+           "IGNORE_JUNCTION_BLOCKER"]

@@ -14,16 +14,14 @@ from functools import cached_property
 
 import numpy as np
 import shapely
-import shapely.ops
 
+from recognizer.crossings import (MIN_CROSSING_AREA, PASS_BY_ANGLE, UPSTREAM_RANGE,  # noqa: F401  (re-exported)
+                                  Crossing, build_crossings)
 from recognizer.frame import Frame
 from recognizer.map import RoadMap, angle_diff
 
 _SHARED: "weakref.WeakKeyDictionary[RoadMap, LaneGeometry]" = weakref.WeakKeyDictionary()
 IGNORED_CLASSES = ("pedestrian", "parked")  # not traffic for the base features (as in the reference)
-UPSTREAM_RANGE = 100.0  # [m] how far oncoming lanes are traced back from the crossing point
-MIN_CROSSING_AREA = 1.0  # [m^2] overlap that makes two junction paths cross
-PASS_BY_ANGLE = 3 * np.pi / 4  # [rad] paths this far apart in direction pass each other, never cross
 LANE_HEADING_WINDOW = 4.5  # [m] lane direction = chord of the centreline over this length (a car)
 
 
@@ -113,21 +111,12 @@ class PathInfo:
         return shapely.LineString(np.vstack([ends[:1], xy[inner], ends[1:]]))
 
 
-@dataclass(frozen=True, eq=False)
-class Crossing:
-    """A junction path that crosses or merges into the target's and does not yield to it.
-
-    ``point``: centroid of the overlap [m]; ``offsets``: lane -> distance [m] from the lane's
-    start to ``point`` along the lanes leading there (traced back ``UPSTREAM_RANGE``), so a
-    vehicle at ``s`` on such a lane is ``offsets[lane] - s`` from the crossing point;
-    ``polygon``/``midline``: area and centrelines of those lanes up to the crossing point.
-    """
-
-    via: tuple[str, ...]
-    point: tuple[float, float]
-    offsets: dict
-    polygon: shapely.Geometry
-    midline: shapely.Geometry
+def _memo(cache: dict, key, build):
+    """``cache[key]``, computed by ``build()`` the first time."""
+    hit = cache.get(key)
+    if hit is None:
+        hit = cache[key] = build()
+    return hit
 
 
 class LaneGeometry:
@@ -209,10 +198,7 @@ class LaneGeometry:
 
     def path(self, lane_path: tuple[str, ...]) -> PathInfo:
         """The :class:`PathInfo` of a goal's lane path (cached)."""
-        info = self._paths.get(lane_path)
-        if info is None:
-            info = self._paths[lane_path] = self._build_path(tuple(lane_path))
-        return info
+        return _memo(self._paths, lane_path, lambda: self._build_path(tuple(lane_path)))
 
     def _build_path(self, lane_path: tuple[str, ...]) -> PathInfo:
         rm = self.road_map
@@ -254,10 +240,7 @@ class LaneGeometry:
         segments would give -0.694 rad for a -0.983 rad turn. 0 for no junction lanes."""
         if not junction_lanes:
             return 0.0
-        hit = self._turns.get(junction_lanes)
-        if hit is None:
-            hit = self._turns[junction_lanes] = self._turn(tuple(junction_lanes))
-        return hit
+        return _memo(self._turns, junction_lanes, lambda: self._turn(tuple(junction_lanes)))
 
     def _turn(self, junction_lanes: tuple[str, ...]) -> float:
         rm = self.road_map
@@ -287,73 +270,7 @@ class LaneGeometry:
         conn = rm.connection_of(jl)
         if conn is None or not conn.via:
             return ()
-        key = conn.via
-        hit = self._crossings.get(key)
-        if hit is None:
-            hit = self._crossings[key] = self._build_crossings(conn)
-        return hit
-
-    def _build_crossings(self, conn) -> tuple[Crossing, ...]:
-        rm = self.road_map
-        mine = shapely.union_all([self.lane_polygon(v) for v in conn.via])
-        in_edge = rm.lane(conn.from_lane).edge
-        out = []
-        for other in rm.connections_at(conn.junction):
-            if not other.via or other.via == conn.via or rm.lane(other.from_lane).edge == in_edge:
-                continue
-            if not rm.lane(other.from_lane).allows_cars:
-                continue
-            # the target's road or its connection has right of way: the other one yields
-            if rm.edge_priority(conn.from_lane) > rm.edge_priority(other.from_lane) or \
-                    rm.has_priority_over(conn.via[0], other.via[0]):
-                continue
-            theirs = shapely.union_all([self.lane_polygon(v) for v in other.via])
-            overlap = shapely.intersection(mine, theirs)
-            if overlap.area <= MIN_CROSSING_AREA:
-                continue
-            point = overlap.centroid
-            point = (float(point.x), float(point.y))
-            if self._passes_by(conn.via, other.via, point) and not rm.must_yield(conn.via[0], other.via[0]):
-                continue
-            out.append(self._trace_upstream(other, point))
-        return tuple(out)
-
-    def _passes_by(self, via_a: tuple[str, ...], via_b: tuple[str, ...], point: tuple[float, float]) -> bool:
-        """The two junction paths run in opposite directions (more than ``PASS_BY_ANGLE`` apart)
-        where they overlap: lane areas of opposite lanes that overlap at a junction's edge
-        (heckstrasse enter-right ``:j3_0_0`` and exit-left ``:j3_8_0`` near the east arm), not a
-        crossing."""
-        def heading(via):
-            line = shapely.LineString(np.concatenate([self.road_map.lane(v).shape for v in via]))
-            s = float(shapely.line_locate_point(line, shapely.Point(point)))
-            p, q = shapely.line_interpolate_point(line, [max(s - 1.0, 0.0), min(s + 1.0, line.length)])
-            return float(np.arctan2(q.y - p.y, q.x - p.x))
-        return abs(float(angle_diff(heading(via_a), heading(via_b)))) > PASS_BY_ANGLE
-
-    def _trace_upstream(self, conn, point: tuple[float, float]) -> Crossing:
-        rm = self.road_map
-        via_line = shapely.LineString(np.concatenate([rm.lane(v).shape for v in conn.via]))
-        s_p = float(shapely.line_locate_point(via_line, shapely.Point(point)))
-        offsets: dict[str, float] = {}
-        acc = 0.0
-        for v in conn.via:
-            offsets[v] = s_p - acc
-            acc += rm.lane(v).length
-        lines = [shapely.ops.substring(via_line, 0.0, s_p)] if s_p > 1e-6 else []
-        polys = [self.lane_polygon(v) for v in conn.via if offsets[v] > 0]
-        frontier = [(conn.from_lane, rm.lane(conn.from_lane).length + s_p)]
-        while frontier:
-            lid, off = frontier.pop()
-            if off >= offsets.get(lid, np.inf) or off - rm.lane(lid).length >= UPSTREAM_RANGE:
-                continue
-            if lid not in offsets:
-                lines.append(shapely.LineString(rm.lane(lid).shape))
-                polys.append(self.lane_polygon(lid))
-            offsets[lid] = off
-            for p in rm.predecessors(lid):
-                if rm.lane(p).allows_cars:
-                    frontier.append((p, off + rm.lane(p).length))
-        return Crossing(conn.via, point, offsets, shapely.union_all(polys), shapely.multilinestrings(lines))
+        return _memo(self._crossings, conn.via, lambda: build_crossings(self, conn))
 
     # ------------------------------------------------------------------ roundabouts
     @cached_property
@@ -388,11 +305,7 @@ class LaneGeometry:
     def bypasses_ring(self, lane_path: tuple[str, ...], exit_lane: str | None) -> bool:
         """The path approaches a roundabout but leaves before the ring onto a road that joins a
         road leaving the ring (a slip road)."""
-        key = (lane_path, exit_lane)
-        hit = self._bypass.get(key)
-        if hit is None:
-            hit = self._bypass[key] = self._bypasses(lane_path, exit_lane)
-        return hit
+        return _memo(self._bypass, (lane_path, exit_lane), lambda: self._bypasses(lane_path, exit_lane))
 
     def _bypasses(self, lane_path: tuple[str, ...], exit_lane: str | None) -> bool:
         rm = self.road_map

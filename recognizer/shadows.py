@@ -27,7 +27,7 @@ ARC_N = 128  # vertices of the range circle polygon
 CULL_ANGLE = 1e-7  # [rad] angular intervals are widened by this before the overlap test
 CULL_REL = 1e-7  # [-] relative slack of the distance test of the culling
 CULL_MIN_PAIRS = 256  # boxes x shadows above which the occlusion pass culls (below, culling costs more)
-TWO_PI = 2 * np.pi
+TWO_PI = 2 * np.pi  # [rad] a full turn
 
 
 # --------------------------------------------------------------------------- shadows

@@ -43,7 +43,7 @@ from recognizer.propositions import (CLAIMS, PAPER_PROPOSITIONS, PAPER_VERDICTS,
                                      GoalSpec, Proposition, PropositionError, load_propositions,
                                      proposition_by_name)
 from recognizer.schema import ALL_FEATURES
-from recognizer.verify_encode import SHARED_FEATURES, _Encoding, _tests, leaves, tree_term  # noqa: F401
+from recognizer.verify_encode import SHARED_FEATURES, Encoding, threshold_tests, leaves, tree_term  # noqa: F401
 from recognizer.verify_scope import scope
 
 STATUSES = ("verified", "counterexample", "vacuous", "unknown")
@@ -110,7 +110,7 @@ def verify(model, proposition: Proposition | Mapping[str, Any], *, timeout_s: fl
     """Prove ``proposition`` on a fitted tree model (see the module docstring)."""
     prop = proposition if isinstance(proposition, Proposition) else Proposition.from_dict(proposition)
     start = time.perf_counter()
-    enc = _Encoding(model, prop)
+    enc = Encoding(model, prop)
 
     def remaining_ms() -> int:
         return max(1, int((timeout_s - (time.perf_counter() - start)) * 1000))

@@ -9,7 +9,7 @@
   measures it along each goal's path, so two goals may see different vehicles in front;
 * each goal's tree as implications, one per leaf: path condition => L == leaf value
   (leaf values as exact rationals of their float64 values; a scalar test at the
-  float64 rounding midpoint, see :func:`_tests`, so counterexamples replay exactly;
+  float64 rounding midpoint, see :func:`threshold_tests`, so counterexamples replay exactly;
   tests on a feature the premises fix decided before encoding), plus the same tree
   as one nested ``If`` term, ``L == If(test, right, left)`` (redundant, but it makes
   z3 10-30x faster);
@@ -20,7 +20,7 @@
   t2, with ``domain`` physical ranges) and the negation of its claim.
 
 A probability claim can also be decided in a linear relaxation (cross-multiplied, see
-``_Encoding.relaxed_negation``) whose unsatisfiability already proves it.
+``Encoding.relaxed_negation``) whose unsatisfiability already proves it.
 """
 
 from __future__ import annotations
@@ -61,7 +61,7 @@ def _literal(feature: str, value: float | bool | int) -> z3.ExprRef:
     return z3.IntVal(int(value)) if kind == "integer" else _exact(value)
 
 
-def _tests(var: z3.ExprRef, feature: str, threshold: float) -> tuple[z3.BoolRef, z3.BoolRef]:
+def threshold_tests(var: z3.ExprRef, feature: str, threshold: float) -> tuple[z3.BoolRef, z3.BoolRef]:
     """z3 forms of the tree test ``x > threshold`` (right, "true" child) and of its
     negation (left). The model only sees float64 values, so a scalar's test is placed
     at the exact midpoint between the threshold and the next float64, on the side that
@@ -112,7 +112,7 @@ def leaves(tree, features: Mapping[str, z3.ExprRef],
         if name in known:
             stack.append((right if float(known[name]) > thr else left, conds))
             continue
-        go_right, go_left = _tests(features[name], name, thr)
+        go_right, go_left = threshold_tests(features[name], name, thr)
         stack.append((right, conds + [go_right]))
         stack.append((left, conds + [go_left]))
     return out
@@ -134,12 +134,12 @@ def tree_term(tree, features: Mapping[str, z3.ExprRef],
         right, left = int(t.children_right[node]), int(t.children_left[node])
         if name in known:
             return term(right if float(known[name]) > thr else left)
-        return z3.If(_tests(features[name], name, thr)[0], term(right), term(left))
+        return z3.If(threshold_tests(features[name], name, thr)[0], term(right), term(left))
 
     return term(0)
 
 
-class _Encoding:
+class Encoding:
     """The z3 variables and constraints of one (model, proposition) pair."""
 
     def __init__(self, model, prop: Proposition):

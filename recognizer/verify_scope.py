@@ -20,7 +20,7 @@ import z3
 
 from recognizer.propositions import SITUATIONS, Proposition
 from recognizer.schema import ALL_FEATURES
-from recognizer.verify_encode import _Encoding, _tests
+from recognizer.verify_encode import Encoding, threshold_tests
 
 
 @dataclass(frozen=True)
@@ -73,7 +73,7 @@ def reachable_tests(tree, features: Mapping[str, z3.ExprRef], known: Mapping[str
         if name in known:
             walk(right if float(known[name]) > thr else left)
             return
-        for cond, child in zip(_tests(features[name], name, thr), (right, left)):
+        for cond, child in zip(threshold_tests(features[name], name, thr), (right, left)):
             solver.push()
             solver.add(cond)
             if solver.check() != z3.unsat:
@@ -84,7 +84,7 @@ def reachable_tests(tree, features: Mapping[str, z3.ExprRef], known: Mapping[str
     return out
 
 
-def scope(enc: _Encoding, *, timeout_ms: int = 10_000) -> Scope:
+def scope(enc: Encoding, *, timeout_ms: int = 10_000) -> Scope:
     """The :class:`Scope` of an encoded (model, proposition) pair."""
     prop = enc.prop
     varied = varied_features(prop)

@@ -54,7 +54,7 @@ TRACKS = {
     "xVelocity": "float", "yVelocity": "float", "xAcceleration": "float", "yAcceleration": "float",
     "lonVelocity": "float", "latVelocity": "float", "lonAcceleration": "float", "latAcceleration": "float",
 }
-LOCATION_TOLERANCE_DEG = 0.01
+LOCATION_TOLERANCE_DEG = 0.01  # [deg] latitude/longitude of a recording's meta file may differ this much
 # plausible ranges (inclusive) of the numeric columns: a value outside is an error naming file, row and column
 MAX_COORD = 1e5  # [m] local positions (a recording covers a few hundred metres)
 MAX_SIZE = 50.0  # [m] box width/length

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import math
 
-_A = 6378137.0
-_F = 1 / 298.257223563
-_K0 = 0.9996
+_A = 6378137.0  # [m] WGS84 semi-major axis
+_F = 1 / 298.257223563  # [-] WGS84 flattening
+_K0 = 0.9996  # [-] UTM scale factor on the central meridian
 
 
 def utm_zone(lon: float) -> int:

@@ -175,6 +175,12 @@ class GoalRecognitionModel(ABC):
     def _param_names(cls) -> list[str]:
         return [p for p in inspect.signature(cls.__init__).parameters if p != "self"]
 
+    def _keep_params(self, args: Mapping[str, Any]) -> None:
+        """Store a subclass constructor's keyword arguments (its ``locals()``) as attributes."""
+        for k, v in args.items():
+            if k not in ("self", "__class__", "priors"):
+                setattr(self, k, v)
+
     def get_params(self) -> dict[str, Any]:
         """The constructor's keyword arguments (JSON-compatible)."""
         return {p: getattr(self, p) for p in self._param_names()}

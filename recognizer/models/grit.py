@@ -19,7 +19,7 @@ from recognizer.models.trees import TreeModel
 from recognizer.samples import Samples
 from recognizer.schema import NEVER_MISSING, POSSIBLY_MISSING
 
-_LN2 = 0.6931471805599453
+_LN2 = 0.6931471805599453  # [nats/bit] ln 2
 GRIT_CCP_ALPHA: Mapping[str, float] = {
     "bendplatz": 0.00127 * _LN2, "frankenburg": 0.00616 * _LN2, "heckstrasse": 0.00298 * _LN2,
     "neuweiler": 0.001 * _LN2,

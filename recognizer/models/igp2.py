@@ -56,12 +56,7 @@ class IGP2(GoalRecognitionModel):
                  goal_radius: float = 2.0, max_expansions: int = 100, a_max: float = 5.0,
                  priors: Mapping[str, Sequence[float]] | None = None):
         super().__init__(priors=priors)
-        self.dataset = dataset
-        self.beta = beta
-        self.reward = reward
-        self.goal_radius = goal_radius
-        self.max_expansions = max_expansions
-        self.a_max = a_max
+        self._keep_params(locals())
 
     def validate_params(self) -> None:
         super().validate_params()

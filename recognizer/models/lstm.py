@@ -70,18 +70,7 @@ class LSTMModel(GoalRecognitionModel):
                  patience: int = 10, lr_patience: int = 5, valid_fraction: float = 0.1, seed: int = 0,
                  num_threads: int | None = 1, priors: Mapping[str, Sequence[float]] | None = None):
         super().__init__(priors=priors)
-        self.features = features
-        self.hidden_size = hidden_size
-        self.fc_size = fc_size
-        self.dropout = dropout
-        self.epochs = epochs
-        self.batch_size = batch_size
-        self.lr = lr
-        self.patience = patience
-        self.lr_patience = lr_patience
-        self.valid_fraction = valid_fraction
-        self.seed = seed
-        self.num_threads = num_threads
+        self._keep_params(locals())
 
     @property
     def feature_list(self) -> list[str]:

@@ -60,13 +60,7 @@ class TreeModel(GoalRecognitionModel):
                  alpha: float = 1.0, ccp_alpha: float = PAPER_LAMBDA, lookahead: bool = True,
                  balance_scenarios: bool = True, priors: Mapping[str, Sequence[float]] | None = None):
         super().__init__(priors=priors)
-        self.features = features
-        self.max_depth = max_depth
-        self.min_samples_leaf = min_samples_leaf
-        self.alpha = alpha
-        self.ccp_alpha = ccp_alpha
-        self.lookahead = lookahead
-        self.balance_scenarios = balance_scenarios
+        self._keep_params(locals())
 
     @classmethod
     def search_space(cls) -> SearchSpace:

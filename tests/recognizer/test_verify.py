@@ -286,9 +286,9 @@ def test_a_test_of_the_varied_feature_that_the_premises_cannot_reach_is_vacuous(
 
 
 def test_the_vehicle_in_front_is_per_goal_and_the_target_is_shared():
-    from recognizer.verify import _Encoding
+    from recognizer.verify import Encoding
 
-    enc = _Encoding(fit(enter_right_rows()), ENTER_RIGHT)
+    enc = Encoding(fit(enter_right_rows()), ENTER_RIGHT)
     g1, g2 = enc.x["t1"][0], enc.x["t1"][1]
     for f in ("vehicle_in_front_dist", "vehicle_in_front_speed", "vehicle_in_front_missing"):
         assert not g1[f].eq(g2[f]), f  # measured along each goal's path
@@ -358,12 +358,12 @@ def test_cli_verify_reports_vacuous_results(tmp_path, capsys):
 def test_scalar_tests_follow_float64_rounding():
     import z3
 
-    from recognizer.verify import _tests
+    from recognizer.verify import threshold_tests
 
     x = z3.Real("x")
     for thr in (0.1, 84.73, -0.61, 1e-300):
         nxt = float(np.nextafter(thr, np.inf))
-        right, left = _tests(x, "path_to_goal_length", thr)
+        right, left = threshold_tests(x, "path_to_goal_length", thr)
         for cond, between in ((right, x < z3.RealVal(repr(nxt))), (left, x > z3.RealVal(repr(thr)))):
             s = z3.Solver()
             s.add(cond, between)
@@ -419,12 +419,12 @@ def test_tolerance_and_summary():
 def test_linear_relaxation_agrees_with_the_exact_encoding():
     import z3
 
-    from recognizer.verify import _Encoding
+    from recognizer.verify import Encoding
 
     models = [fit(entropy_rows(True)), fit(entropy_rows(False)), fit(enter_right_rows())]
     for model in models:
         for prop in (ENTROPY, ENTER_RIGHT):
-            enc = _Encoding(model, prop)
+            enc = Encoding(model, prop)
             verdicts = []
             for extra in (enc.relaxed_negation(), [*enc.posterior_constraints, enc.negated_claim()]):
                 s = z3.Solver()
