@@ -34,7 +34,7 @@ def header_check(path: Path, header: list[str], spec: Mapping[str, str]) -> None
     raise RecordingError(f"{path}: row 1 (header): {'; '.join(parts)}")
 
 
-MAX_HEADER_BYTES = 64 * 1024  # a real header is under 300 bytes
+MAX_HEADER_BYTES = 64 * 1024  # [bytes] a real header is under 300 bytes
 BLOCK_SIZE = 1 << 20  # [bytes] pyarrow block; a row longer than this is an error (real rows: < 300 bytes)
 # the datasets write plain unquoted CSV: a '"' is an ordinary (bad) character, not a quote
 _READ = pacsv.ReadOptions(block_size=BLOCK_SIZE)

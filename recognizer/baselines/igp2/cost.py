@@ -37,6 +37,9 @@ from recognizer.baselines.igp2.trajectory import IGP2Error, Trajectory, path_dt,
 
 TERMS = ("time", "velocity", "acceleration", "jerk", "heading", "angular_velocity", "angular_acceleration",
          "curvature")
+# LIMITS: each term's normaliser; _ZEROED_ABOVE: samples at least this large are zeroed (noise).
+# Both in the term's unit: velocity [m/s], acceleration [m/s^2], jerk [m/s^3], heading [rad],
+# angular velocity [rad/s], angular acceleration [rad/s^2], curvature [1/m]
 LIMITS = MappingProxyType({"velocity": 19.214, "acceleration": 4.3442, "jerk": 125.63, "heading": 2 * np.pi,
                            "angular_velocity": 1.013, "angular_acceleration": 35.127, "curvature": 108.04})
 _ZEROED_ABOVE = {"acceleration": 100.0, "jerk": 1000.0, "angular_velocity": 10.0, "angular_acceleration": 1000.0,
