@@ -117,13 +117,13 @@ class _Grower:
         decided = ct | cf
         cols = sorted([c for c in self.ordinary if c not in decided]
                       + [c for c in self.allowed if self.pm_cols.get(c) in cf])
-        best, choice, ind_gain = _EPS, None, {}
+        best, choice, _ind_gain = _EPS, None, {}
         if cols:
             scores, thrs = self._splits(rows, cols)
             k = int(np.argmax(scores))
             if scores[k] > best:
                 best, choice = float(scores[k]), (cols[k], float(thrs[k]))
-            ind_gain = dict(zip(cols, scores))
+            dict(zip(cols, scores))
         for ind, group in self.groups.items() if self.lookahead else ():
             if ind in decided:
                 continue

@@ -218,7 +218,7 @@ class Replayer:
         """
         from ogrit_sim.sim import Simulation
 
-        rec, rate = self.recording, self.recording.frame_rate
+        _rec, rate = self.recording, self.recording.frame_rate
         dense = dense_tracks(self.tracks)
         fr = dense["frame"]
         cuts = np.searchsorted(fr, np.arange(self.first, self.stop + 1))

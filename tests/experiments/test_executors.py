@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from experiments.executors import ExecutorError, TaskError, die_with_parent, make_executor
+from experiments.executors import ExecutorError, TaskError, make_executor
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]

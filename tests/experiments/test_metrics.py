@@ -94,7 +94,6 @@ def test_bad_predictions_are_rejected(bad):
 def test_a_model_on_a_seeded_subset_is_scored_on_its_queries_and_says_so():
     from experiments.metrics import scenario_metrics
     from experiments.training import context_subset
-    from recognizer.samples import Samples
 
     n = 40
     s = _samples(np.repeat(np.arange(n), 2), np.tile([True, False], n), np.repeat(np.linspace(0, 1, n), 2),
