@@ -303,7 +303,7 @@ def variants(lam: float) -> dict[str, tuple]:
     }
 
 
-def train_samples(run: Path, scenarios) -> "Samples":
+def train_samples(run: Path, scenarios):
     from recognizer.samples import Samples
 
     parts = [Samples.read_parquet(run / "cache" / sc / f"{m['recording']}.parquet")
