@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from recognizer.frame import Frame
+
+from recognizer.synthetic_traffic import RouteTraffic
 from recognizer.map import RoadMap
 from recognizer.queries import QueryBuilder
 from recognizer.scenario import load_scenario
@@ -36,43 +37,7 @@ STORED = [
 ]
 
 
-class Traffic:
-    """Vehicles at constant speed along random lane routes (seeded), as the benchmark's."""
-
-    def __init__(self, road_map: RoadMap, n: int, seed: int):
-        rng = np.random.default_rng(seed)
-        lanes = [i for i in road_map.lane_ids if road_map.lane(i).allows_cars and not road_map.lane(i).is_internal
-                 and road_map.lane(i).length > 10]
-        self.m, self.routes, self.s0, self.v = road_map, [], [], []
-        for _ in range(n):
-            route = [lanes[int(rng.integers(len(lanes)))]]
-            for _ in range(8):
-                succ = road_map.successors(route[-1])
-                if not succ:
-                    break
-                route.append(succ[int(rng.integers(len(succ)))])
-            self.routes.append(route)
-            self.s0.append(float(rng.uniform(0, road_map.lane(route[0]).length)))
-            self.v.append(float(rng.uniform(4, 12)))
-        self.cls = np.array(["truck_bus" if k % 10 == 9 else "car" for k in range(n)], dtype=object)
-
-    def _pose(self, k: int, t: float):
-        s = self.s0[k] + self.v[k] * t
-        for i, lane in enumerate(self.routes[k]):
-            length = self.m.lane(lane).length
-            if s <= length or i == len(self.routes[k]) - 1:
-                s = min(s, length)
-                x, y = self.m.point_at(lane, s)
-                return x, y, self.m.heading_at(lane, s), lane
-            s -= length
-
-    def frame(self, t: float) -> Frame:
-        n = len(self.routes)
-        x, y, h, lane = (np.array(c) for c in zip(*[self._pose(k, t) for k in range(n)]))
-        big = self.cls == "truck_bus"
-        return Frame(t, np.array([f"v{k}" for k in range(n)], dtype=object), x.astype(float), y.astype(float),
-                     h.astype(float), np.array(self.v), np.zeros(n), np.where(big, 10.0, 4.5),
-                     np.where(big, 2.5, 1.8), self.cls, lane.astype(object))
+Traffic = RouteTraffic  # the benchmark's traffic (recognizer.synthetic_traffic)
 
 
 def builder(name: str, seconds: float = 4.0) -> QueryBuilder:
