@@ -92,6 +92,17 @@ class RecordingCache:
     def __init__(self, root: str | Path):
         self.root = Path(root)
 
+    def sweep_temporaries(self) -> int:
+        """Remove the hidden temporary files (``.NAME.XXXX.tmp*``, see :mod:`recognizer.atomic`) that a
+        run killed while writing (SIGKILL leaves no chance to clean up) left in the cache; returns how
+        many. Readers never see them (they are not entries); a new run of the same folder starts clean."""
+        n = 0
+        if self.root.is_dir():
+            for tmp in self.root.glob("*/.*.tmp*"):
+                tmp.unlink(missing_ok=True)
+                n += 1
+        return n
+
     def paths(self, scenario: str, recording: str) -> tuple[Path, Path]:
         """(parquet, manifest) paths of one entry."""
         safe = str(recording).replace("/", "_").replace("\\", "_")
@@ -183,6 +194,7 @@ def run_jobs(jobs: Sequence[Job], cache: RecordingCache, compute: Callable[[Any]
     job raises :class:`CacheError` naming it; jobs that finished before are kept.
     """
     executor = executor or make_executor("local", workers=n_jobs)
+    cache.sweep_temporaries()  # what a killed run left half-written
     keys = [j.inputs() for j in jobs]  # once: inputs must not drift during the run
     todo = [(j, k) for j, k in zip(jobs, keys) if not cache.is_done(j, k)]
     bar = _progress(len(jobs), desc, progress)

@@ -157,9 +157,10 @@ def _kill_after_the_first_recording(out: Path, executor: str, timeout: float) ->
         _kill(seen)
     done = {p.stem for p in cache.glob("*.json")}
     assert done <= set(KILL_IDS) and done
-    assert not [p for p in cache.iterdir() if p.name.startswith(".")]  # no temporary (half-written) file
     assert all((cache / f"{d}.parquet").exists() for d in done)  # a manifest is written after its samples
-    # a samples file whose manifest was not written yet (killed in between) is not an entry: it is redone
+    # a worker killed while writing leaves only a hidden temporary file (never the entry's name), and a
+    # samples file whose manifest was not written yet is no entry: both are redone by the next run
+    assert all(p.name.startswith(".") or p.suffix in (".parquet", ".json") for p in cache.iterdir())
     return done
 
 
@@ -174,6 +175,7 @@ def test_kill_9_of_the_parent_leaves_no_worker_and_a_rerun_redoes_only_the_rest(
     monkeypatch.setattr(dataset, "run_extraction", lambda job: calls.append(job.recording) or real(job))
     out = dataset.build(kill_jobs(tmp_path), tmp_path, n_jobs=1, progress=False)
     assert sorted(calls) == sorted(set(KILL_IDS) - done)
+    assert not list((tmp_path / "cache" / "heckstrasse").glob(".*"))  # the rerun swept what the kill left
     assert set(out[("heckstrasse", "train")]["recording"]) == set(KILL_IDS)
 
 

@@ -90,3 +90,15 @@ def test_failing_job_names_scenario_and_recording(tmp_path):
 def test_inputs_hash_is_order_independent():
     assert inputs_hash({"a": 1, "b": [1, 2]}) == inputs_hash({"b": [1, 2], "a": 1})
     assert inputs_hash({"a": 1}) != inputs_hash({"a": 2})
+
+
+def test_a_rerun_sweeps_the_temporary_files_a_killed_run_left(tmp_path):
+    from experiments.cache import RecordingCache
+
+    cache = RecordingCache(tmp_path)
+    (tmp_path / "heckstrasse").mkdir()
+    left = tmp_path / "heckstrasse" / ".7.parquet.abcd.tmp.parquet"
+    left.write_bytes(b"half")
+    keep = tmp_path / "heckstrasse" / "7.parquet"
+    keep.write_bytes(b"entry")
+    assert cache.sweep_temporaries() == 1 and not left.exists() and keep.exists()
