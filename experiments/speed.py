@@ -79,6 +79,8 @@ def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS
                 st = _stage_times(rec, res)
                 skip = 0.0 if occlusion_aware else st.get("occlusions", 0.0) + st.get("indicators", 0.0)
                 st = {k: v for k, v in st.items() if occlusion_aware or k not in ("occlusions", "indicators")}
+                if not occlusion_aware and "base" in st:
+                    st["features"] = st["base"]  # GRIT computes the base features only
                 st.update({k: v * 1e-3 for k, v in (getattr(model, "last_timing_ms", None) or {}).items()
                            if k != "total"})  # the model's own stages (IGP2: goals, planning, smoothing, ...)
                 if "total" in st:
