@@ -261,11 +261,26 @@ def _within_range(occlusion, bounds: np.ndarray) -> np.ndarray:
     return far <= occlusion.radius * np.cos(np.pi / ARC_N)
 
 
+_PAIRS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """``np.triu_indices(n, 1)``, cached per ``n`` (read only; building them cost more than the join)."""
+    hit = _PAIRS.get(n)
+    if hit is None:
+        hit = np.triu_indices(n, 1)
+        for a in hit:
+            a.setflags(write=False)
+        if n <= 256:
+            _PAIRS[n] = hit
+    return hit
+
+
 def _join(pieces: np.ndarray) -> np.ndarray:
     """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component."""
     comp = np.arange(len(pieces))
     if len(pieces) > 1:
-        ii, jj = np.triu_indices(len(pieces), 1)  # the pairs in the order of a row-major scan
+        ii, jj = _pairs(len(pieces))  # the pairs in the order of a row-major scan
         b = shapely.bounds(pieces)
         gx = np.maximum(np.maximum(b[ii, 0] - b[jj, 2], b[jj, 0] - b[ii, 2]), 0.0)
         gy = np.maximum(np.maximum(b[ii, 1] - b[jj, 3], b[jj, 1] - b[ii, 3]), 0.0)
