@@ -117,3 +117,27 @@ def test_vehicle_scans_match_loops(traffic_queries):
             assert fx.oncoming_vehicle(scene, st, g) == ref
             found += ref[0] < NO_VEHICLE_DIST
     assert found  # some goal has an oncoming vehicle
+
+
+def test_join_pairs_cache_matches_triu_and_brute_force():
+    """The cached pair indices are ``np.triu_indices(n, 1)``, read only, and the join built on
+    them groups pieces exactly as a brute-force transitive closure of "closer than PIECE_JOIN"."""
+    import shapely
+
+    from recognizer.occluded_pieces import PIECE_JOIN, _join, _pairs
+
+    for n in (2, 3, 7, 20):
+        ii, jj = _pairs(n)
+        ti, tj = np.triu_indices(n, 1)
+        assert np.array_equal(ii, ti) and np.array_equal(jj, tj)
+        assert _pairs(n)[0] is ii and not ii.flags.writeable
+    # squares of side 1 on a line: gaps 0.3 (joined), 0.7 (not), 0.2, 0.2 (joined), then far away
+    x0 = np.array([0.0, 1.3, 3.0, 4.2, 5.4, 20.0])
+    pieces = shapely.box(x0, 0.0, x0 + 1.0, 1.0)
+    comp = _join(pieces)
+    near = shapely.dwithin(pieces[:, None], pieces[None, :], PIECE_JOIN)
+    closure = near.copy()
+    for _ in range(len(pieces)):
+        closure = closure | (closure.astype(int) @ closure.astype(int) > 0)
+    assert np.array_equal(comp[:, None] == comp[None, :], closure)
+    assert len(set(comp.tolist())) == 3
