@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
-from experiments.registry import register_experiment
+from experiments.registry import model_names, register_experiment
 from experiments.stress_figure import draw_stress_figure, save_stress_figure, stress_table  # noqa: F401  (re-exported)
 
 if TYPE_CHECKING:  # pragma: no cover  (annotations only: the heavy imports stay inside the functions)
@@ -47,23 +47,27 @@ if TYPE_CHECKING:  # pragma: no cover  (annotations only: the heavy imports stay
 # heavy ones (numpy, shapely, SUMO, the extraction) are inside the functions
 KINDS = ("parked", "boxes", "buildings", "range", "dropout", "traffic")  # == experiments.occluders.KINDS
 INDICATORS = ("vehicle_in_front_missing", "oncoming_vehicle_missing", "exit_number_missing", "target_1s_occluded")
-BASE_MODELS = ("ogrit", "ogrit_oracle", "grit")
 
 
 def default_models() -> tuple[str, ...]:
-    """ogrit, ogrit_oracle, grit; lstm when torch imports; igp2 when registered."""
-    from recognizer.models import available_models
+    """The experiments' default models (:func:`experiments.runners.default_models`) but those that need
+    query contexts (IGP2): the sweep evaluates on the extracted rows only."""
+    from experiments.runners import default_models as all_defaults
+    from recognizer.models import model_class
 
-    names = list(BASE_MODELS)
-    try:
-        import torch  # noqa: F401
-    except ImportError:
-        pass
-    else:
-        names.append("lstm")
-    if "igp2" in available_models():
-        names.append("igp2")
-    return tuple(n for n in names if n in available_models())
+    return tuple(m for m in all_defaults() if not model_class(m).needs_context)
+
+
+def check_models(models: Sequence[str]) -> tuple[str, ...]:
+    """``models`` if the sweep can evaluate them all (OccluderError naming those that need query contexts)."""
+    from experiments.occluders import OccluderError
+    from recognizer.models import model_class
+
+    need = [m for m in models if model_class(m).needs_context]
+    if need:
+        raise OccluderError(f"experiment stress evaluates on the extracted rows and builds no query contexts: "
+                            f"{', '.join(need)} cannot run here (use experiment within)")
+    return tuple(models)
 
 
 # --------------------------------------------------------------------------- jobs
@@ -208,7 +212,7 @@ def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[
     unknown = [k for k in kinds if k not in KINDS]
     if unknown:
         raise OccluderError(f"unknown occluder kind(s) {', '.join(unknown)} (known: {', '.join(KINDS)})")
-    models = tuple(models) if models else default_models()
+    models = check_models(models) if models else default_models()
     traffic = Traffic(duration=duration, warmup=warmup, seed=seed)
     config = ExtractionConfig(max_egos_per_step=max_egos, seed=seed)
     fitted = train_models(out, sc, traffic, config, models, n_jobs=jobs, limit=max_recordings,
@@ -265,17 +269,6 @@ def _positive(kind):
     return parse
 
 
-def _model_names(text: str) -> tuple[str, ...]:
-    from recognizer.models import available_models
-    from ogrit_sim.cli import UserError
-
-    names = tuple(m.strip() for m in text.split(",") if m.strip())
-    unknown = [m for m in names if m not in available_models()]
-    if unknown or not names:
-        raise UserError(f"--models: unknown or no model(s) {', '.join(unknown)}; known: {', '.join(available_models())}")
-    return names
-
-
 def add_arguments(parser: argparse.ArgumentParser, *, common: bool = True) -> None:
     """The stress flags; ``common=False`` adds only those the ``experiment`` parser lacks."""
     parser.add_argument("--scenario", default="bendplatz", help="scenario of the sweep (default bendplatz)")
@@ -304,7 +297,7 @@ def add_arguments(parser: argparse.ArgumentParser, *, common: bool = True) -> No
 def run(args) -> dict[str, Any]:
     """Run from parsed arguments (``add_arguments`` or the ``experiment`` parser); the summary dict
     (``table``: the console table, ``footer``, ``document``: the stress.json document)."""
-    models = _model_names(args.models) if args.models else None
+    models = model_names(args.models) if args.models else None
     doc = run_stress(args.out, scenario=args.scenario, kinds=args.kinds, levels=args.levels, models=models,
                      seed=args.seed, duration=args.duration, warmup=args.warmup, jobs=args.jobs,
                      max_recordings=args.max_recordings, max_egos=args.max_egos, progress=not args.quiet)

@@ -231,3 +231,13 @@ def test_cli_rejects_bad_stress_flags(tmp_path, capsys):
     assert "--scenarios" in capsys.readouterr().err  # not a flag of stress (it takes one --scenario)
     assert main(["experiment", "stress", "--out", str(tmp_path), "--models", "nope"]) == 2
     assert not (tmp_path / "stress.json").exists()
+
+
+def test_models_that_need_query_contexts_are_left_out_or_refused(tmp_path):
+    from experiments.occluders import OccluderError
+    from experiments.stress import default_models, run_stress
+
+    assert "igp2" not in default_models() and {"ogrit", "ogrit_oracle", "grit"} <= set(default_models())
+    with pytest.raises(OccluderError, match="igp2 cannot run here"):
+        run_stress(tmp_path, models=("ogrit", "igp2"), kinds=("range",), levels=2, progress=False)
+    assert not (tmp_path / "stress.json").exists()
