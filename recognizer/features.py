@@ -97,7 +97,7 @@ network, same trajectories): where theirs departs from the paper we keep ours.
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from typing import Collection, Sequence
 
 import numpy as np
 
@@ -106,7 +106,7 @@ from recognizer.history import History, HistoryError, VehicleState
 from recognizer.lanegeom import LaneGeometry, Scene, build_scene
 from recognizer.map import MapError, RoadMap, angle_diff
 from recognizer.occluded_pieces import (FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,  # noqa: F401
-                                        MIN_OCCLUDED_AREA, PIECE_JOIN, OccludedPieces)
+                                        MIN_OCCLUDED_AREA, PIECE_JOIN, OccludedPieces, may_be_relevant)
 from recognizer.scene_rows import SceneRows
 from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES
 from recognizer.errors import OgritSimError
@@ -120,6 +120,14 @@ MAX_YAW_GAP = 0.5         # [s] a yaw rate needs a previous state at most this o
 
 _COL = {f: i for i, f in enumerate(BASE_FEATURES)}
 _ICOL = {f: i for i, f in enumerate(INDICATOR_FEATURES)}
+
+
+def _wanted(reads: Sequence[Collection[str]] | None, i: int) -> tuple[bool, bool]:
+    """Whether goal ``i``'s (vehicle_in_front_missing, oncoming_vehicle_missing) are to be computed."""
+    if reads is None:
+        return True, True
+    r = reads[i]
+    return "vehicle_in_front_missing" in r, "oncoming_vehicle_missing" in r
 
 
 class FeatureError(OgritSimError, ValueError):
@@ -346,9 +354,12 @@ class FeatureExtractor:
     # ------------------------------------------------------------------ indicators
     def indicators(self, history: History, target_id: str, t: float, goals: Sequence[Goal], occlusion,
                    target_visible_now: bool, target_visible_1s_ago: bool,
-                   first_visible_state: VehicleState | None, base: np.ndarray | None = None) -> np.ndarray:
+                   first_visible_state: VehicleState | None, base: np.ndarray | None = None,
+                   reads: Sequence[Collection[str]] | None = None) -> np.ndarray:
         """Indicator features (n_goals, len(INDICATOR_FEATURES)) for the ego whose view is ``occlusion``
-        (a :class:`~recognizer.occlusion.OcclusionResult`). ``base``: the rows of :meth:`base`, if known."""
+        (a :class:`~recognizer.occlusion.OcclusionResult`). ``base``: the rows of :meth:`base`, if known.
+        ``reads``: per goal, the features the model reads; the :data:`~recognizer.schema.OPTIONAL_FEATURES`
+        not among them are left NaN (not computed). None: compute all."""
         st = self._target(history, target_id, t)
         out = np.zeros((len(goals), len(INDICATOR_FEATURES)))
         if not len(goals):
@@ -359,37 +370,50 @@ class FeatureExtractor:
         out[:, _ICOL["target_1s_occluded"]] = float(short or not target_visible_now or not target_visible_1s_ago)
         for i, g in enumerate(goals):
             s0 = self._start_s(st, g)
-            d_front = self.front_occlusion_distance(occlusion, st, g, s0)
-            out[i, _ICOL["vehicle_in_front_missing"]] = float(
-                d_front is not None and not base[i, _COL["vehicle_in_front_dist"]] < d_front + OCCLUSION_MARGIN)
-            d_on = self.oncoming_occlusion_distance(occlusion, g)
-            out[i, _ICOL["oncoming_vehicle_missing"]] = float(
-                d_on is not None and d_on + OCCLUSION_MARGIN < base[i, _COL["oncoming_vehicle_dist"]])
+            front, oncoming = _wanted(reads, i)
+            if front:
+                d_front = self.front_occlusion_distance(occlusion, st, g, s0)
+                out[i, _ICOL["vehicle_in_front_missing"]] = float(
+                    d_front is not None and not base[i, _COL["vehicle_in_front_dist"]] < d_front + OCCLUSION_MARGIN)
+            else:
+                out[i, _ICOL["vehicle_in_front_missing"]] = np.nan
+            if oncoming:
+                d_on = self.oncoming_occlusion_distance(occlusion, g)
+                out[i, _ICOL["oncoming_vehicle_missing"]] = float(
+                    d_on is not None and d_on + OCCLUSION_MARGIN < base[i, _COL["oncoming_vehicle_dist"]])
+            else:
+                out[i, _ICOL["oncoming_vehicle_missing"]] = np.nan
             if g.type == "exit-roundabout":
                 out[i, _ICOL["exit_number_missing"]] = float(self.exit_number(first_visible_state, g)[0] == 0)
         return out
 
-    def prepare(self, occlusion, targets: Sequence[tuple[VehicleState, Sequence[Goal]]]) -> None:
+    def prepare(self, occlusion, targets: Sequence[tuple[VehicleState, Sequence[Goal]]],
+                reads: Sequence[Sequence[Collection[str]] | None] | None = None) -> None:
         """Compute at once, for the ego whose view is ``occlusion``, the occluded stretches of every
         lane the indicators of these (target state, goals) will look at, and the occluded pieces
         of the path lanes whose stretch ahead of the target is partly occluded (an optional
-        speed-up before several :meth:`indicators` calls; the results are the same)."""
-        lanes = [lid for _, goals in targets for g in goals for lid in g.lane_path]
-        lanes += [lid for _, goals in targets for g in goals for c in self.geometry.crossings(g.lane_path)
-                  for lid in c.offsets]
+        speed-up before several :meth:`indicators` calls; the results are the same). ``reads``:
+        per target, what :meth:`indicators` gets as its ``reads`` (lanes of indicators it leaves
+        uncomputed are skipped)."""
+        wanted = [(st, g, *_wanted(None if reads is None else reads[k], i))
+                  for k, (st, goals) in enumerate(targets) for i, g in enumerate(goals)]
+        lanes = [lid for _, g, front, _ in wanted if front for lid in g.lane_path]
+        lanes += [lid for _, g, _, on in wanted if on for c in self.geometry.crossings(g.lane_path) for lid in c.offsets]
         pieces = self.pieces
-        pieces.prefetch(occlusion, lanes)
+        if lanes:
+            pieces.prefetch(occlusion, lanes)
         needed = []
-        for st, goals in targets:
-            for g in goals:
+        for st, g, front, oncoming in wanted:
+            if front:
                 try:
                     s0 = self._start_s(st, g)
                 except FeatureError:
                     continue
-                if pieces.front_lines(occlusion, g.lane_path, s0):
+                if may_be_relevant(pieces.front_lines(occlusion, g.lane_path, s0)):
                     needed += g.lane_path
+            if oncoming:
                 for c in self.geometry.crossings(g.lane_path):
-                    if pieces.crossing_lines(occlusion, c):
+                    if may_be_relevant(pieces.crossing_lines(occlusion, c)):
                         needed += c.offsets
         if needed:
             pieces.lane_pieces(occlusion, tuple(dict.fromkeys(needed)))

@@ -60,7 +60,7 @@ class OccludedPieces:
         path lanes ahead of ``s0`` [m along the midline]; None when none is within
         ``MAX_OCCLUDED_DIST``."""
         lines = self.front_lines(occlusion, lane_path, s0)
-        if not lines:
+        if not may_be_relevant(lines):
             return None
         key = ("big", lane_path)
         hit = self._cache.get(key)
@@ -145,7 +145,7 @@ class OccludedPieces:
         if hit is None:
             lines = self.crossing_lines(occlusion, c)
             hit = np.zeros(0, dtype=object)
-            if lines:
+            if may_be_relevant(lines):
                 pieces, comp = self.components(occlusion, tuple(c.offsets))
                 hit = pieces[_relevant(pieces, comp, lines)]
             self._cache[key] = hit
@@ -325,6 +325,13 @@ def _union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
             else:
                 out[members] = shapely.area(shapely.union_all(pieces[members]))
     return out
+
+
+def may_be_relevant(lines) -> bool:
+    """Whether a piece can cover more than ``MIN_MIDLINE_OVERLAP`` [m] of the occluded stretches
+    ``lines`` (as :func:`_relevant` reads them): only when they are longer than that in total, so
+    shorter ones need no lane pieces at all (exact)."""
+    return bool(lines) and sum(float(ln.sum()) for _, _, ln in lines) > MIN_MIDLINE_OVERLAP
 
 
 def _relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:

@@ -57,11 +57,16 @@ class Recognizer:
         scenario_goals_only: keep only generated goals matched to a scenario goal (one per
             scenario goal, as in the datasets the models are trained on); False: every generated goal.
         clock: the timer of the breakdown [s] (``time.process_time`` measures CPU time only).
+        all_features: compute every feature of every query. Default False: the costly
+            indicators (:data:`~recognizer.schema.OPTIONAL_FEATURES`) are computed only for the
+            goals whose model reads them (:meth:`~recognizer.models.base.GoalRecognitionModel.features_read`,
+            asked once per goal type and scenario goal; refitting the model needs a new
+            Recognizer); the posteriors are the same either way.
     """
 
     def __init__(self, model, road_map: RoadMap, scenario, *, history_seconds: float = 10.0,
                  detector: OcclusionDetector | None = None, scenario_goals_only: bool = True,
-                 clock: Callable[[], float] = time.perf_counter):
+                 clock: Callable[[], float] = time.perf_counter, all_features: bool = False):
         if history_seconds < 1.0:
             raise RecognizerError(f"history_seconds must be at least 1 s, got {history_seconds!r}")
         self.model = model
@@ -69,7 +74,10 @@ class Recognizer:
         self.scenario = scenario
         self.queries = QueryBuilder(road_map, scenario, detector=detector, history_seconds=history_seconds,
                                     scenario_goals_only=scenario_goals_only, clock=clock)
+        self.queries.warm_up()  # the static map caches (tens of ms; the first queries would pay them)
         self.clock = clock
+        read = None if all_features else getattr(model, "features_read", None)
+        self._reads = None if read is None else _cached_reads(read)
         self.last_timing: dict[str, float] = {}
         self.skipped: dict[str, str] = {}  # target -> why it got no posterior in the last call
 
@@ -118,7 +126,8 @@ class Recognizer:
         qb.reset_timing()
         ego_id = str(ego_id)
         self.occlusion(ego_id)
-        queries, skipped = qb.queries(ego_id, None if targets is None else [str(v) for v in targets])
+        queries, skipped = qb.queries(ego_id, None if targets is None else [str(v) for v in targets],
+                                      reads=self._reads)
         self.skipped = {v: s.message for v, s in skipped.items()}
         t2 = self.clock()
         out = self._posteriors(queries)
@@ -146,7 +155,7 @@ class Recognizer:
         self.skipped = {}
         for ego in map(str, egos):
             self.occlusion(ego)
-            queries, skipped = qb.queries(ego)
+            queries, skipped = qb.queries(ego, reads=self._reads)
             per_ego.append((ego, queries))
             self.skipped.update({f"{ego}->{v}": s.message for v, s in skipped.items()})
         t2 = self.clock()
@@ -165,7 +174,7 @@ class Recognizer:
     def _posteriors(self, queries: Sequence[Query], by: str = "target") -> dict:
         if not queries:
             return {}
-        samples = query_samples(queries, self.scenario.name)
+        samples = query_samples(queries, self.scenario.name, partial=self._reads is not None)
         if getattr(self.model, "needs_context", False):
             prob = self.model.predict_proba(samples, context=self.context(queries))
         else:  # a duck-typed model needs only predict_proba(samples)
@@ -178,6 +187,19 @@ class Recognizer:
                 (g, float(p)) for g, p in zip(q.goals, prob[i:i + len(q.goals)])]
             i += len(q.goals)
         return out
+
+
+def _cached_reads(read: Callable) -> Callable:
+    """``read(goal_type, scenario, goal_index)`` asked once per argument triple."""
+    cache: dict = {}
+
+    def reads(goal_type: str, scenario: str | None, goal_index: int | None) -> frozenset:
+        key = (goal_type, scenario, goal_index)
+        hit = cache.get(key)
+        if hit is None:
+            hit = cache[key] = frozenset(read(goal_type, scenario, goal_index))
+        return hit
+    return reads
 
 
 __all__ = ["Recognizer", "RecognizerError", "STAGES"]

@@ -44,7 +44,7 @@ from recognizer.history import History, HistoryError, VehicleState
 from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
 from recognizer.samples import Samples
-from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES
+from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES, OPTIONAL_FEATURES
 
 VISIBILITY_MEMORY = 5.0
 """[s] of per-(ego, target) visibility records kept at least (as long as the history when it is longer)."""
@@ -54,6 +54,10 @@ RECORD_MAX_AGE = 0.5
 """[s] how much older than ``t - 1 s`` the record used for ``target_1s_occluded`` may be."""
 STAGES = ("goals", "occlusions", "base", "indicators")
 _TOL = 1e-6  # [s] two times this close are the same
+
+
+Reads = Callable[[str, "str | None", "int | None"], frozenset]
+"""``(goal_type, scenario, goal_index) -> feature names`` a model reads for a goal (see :meth:`QueryBuilder.query`)."""
 
 
 class QueryError(OgritSimError, ValueError):
@@ -173,6 +177,33 @@ class QueryBuilder:
         self._targets: dict[str, TargetGoals | Skip] = {}
         self._rows: dict[str, int] = {}  # vehicle id -> its (first) row in the newest frame
 
+    def warm_up(self) -> int:
+        """Fill the static map caches before the first query (the map is static, so they never go
+        stale): the goal search from every driving lane, each found goal's lane path and
+        crossings, the lane areas and centreline distances. Without it the first query on each
+        lane pays for them. Returns the number of goal paths prepared."""
+        rm, geo = self.road_map, self.features.geometry
+        paths = {}
+        for lid in geo.driving_lanes:
+            shape = rm.lane(lid).shape
+            if len(shape) < 2:
+                continue
+            s = 0.5 * float(geo.lane_cum(lid)[-1])
+            cum = geo.lane_cum(lid)
+            x, y = float(np.interp(s, cum, shape[:, 0])), float(np.interp(s, cum, shape[:, 1]))
+            try:
+                goals = generate_goals(rm, x, y, geo.lane_heading(lid, s), scenario=self.scenario)
+            except MapError:
+                continue
+            paths.update((g.lane_path, g) for g in goals)
+        for lane_path in paths:
+            geo.path(lane_path)
+            lanes = list(lane_path) + [c_lid for c in geo.crossings(lane_path) for c_lid in c.offsets]
+            for lid in lanes:
+                geo.lane_polygon(lid)
+                geo.lane_cum(lid)
+        return len(paths)
+
     # ------------------------------------------------------------------ input
     def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:
         """Add a frame (the newest); for each of ``egos`` also record what it sees."""
@@ -272,8 +303,20 @@ class QueryBuilder:
         return hit
 
     # ------------------------------------------------------------------ queries
-    def query(self, ego: str, vid: str) -> Query | Skip:
-        """The query of ``vid`` as ``ego`` sees it at the newest frame, or why there is none."""
+    def _reads(self, reads: Reads | None, info: TargetGoals) -> list[frozenset[str]] | None:
+        """Per goal of ``info``, the features ``reads`` says the model reads (None: all)."""
+        if reads is None:
+            return None
+        name = getattr(self.scenario, "name", None)
+        return [reads(g.type, name, g.scenario_goal) for g in info.goals]
+
+    def query(self, ego: str, vid: str, *, reads: Reads | None = None) -> Query | Skip:
+        """The query of ``vid`` as ``ego`` sees it at the newest frame, or why there is none.
+
+        ``reads(goal_type, scenario, goal_index)``: the features a model reads for a goal (e.g. its
+        :meth:`~recognizer.models.base.GoalRecognitionModel.features_read`); the
+        :data:`~recognizer.schema.OPTIONAL_FEATURES` it does not read are NaN (not computed). None:
+        every feature, as extraction needs."""
         frame = self.frame
         if vid == ego:
             return Skip("absent", "is the ego")
@@ -289,9 +332,10 @@ class QueryBuilder:
         s = self.sightings[(ego, vid)]
         t0 = self.clock()
         try:
+            kw = {} if reads is None else {"reads": self._reads(reads, info)}
             ind = np.asarray(self.features.indicators(self.history, vid, t, info.goals, occ, True,
-                                                      s.visible_1s_before(t), s.first_visible, base=info.base),
-                             dtype=float)
+                                                      s.visible_1s_before(t), s.first_visible, base=info.base,
+                                                      **kw), dtype=float)
         except (MapError, FeatureError) as e:
             return Skip("off_map", f"{vid} seen by {ego} at t={t}: {e}")
         finally:
@@ -301,23 +345,24 @@ class QueryBuilder:
                              f"expected {(len(info.goals), len(INDICATOR_FEATURES))}")
         return Query(ego, vid, t, info.goals, info.goal_index, np.hstack([info.base, ind]))
 
-    def queries(self, ego: str, targets: Sequence[str] | None = None) -> tuple[list[Query], dict[str, Skip]]:
+    def queries(self, ego: str, targets: Sequence[str] | None = None, *,
+                reads: Reads | None = None) -> tuple[list[Query], dict[str, Skip]]:
         """Queries of every target ``ego`` sees (default: every car / truck-bus but the ego), in
-        frame order, and the skipped targets with the reason."""
+        frame order, and the skipped targets with the reason (``reads``: see :meth:`query`)."""
         frame = self.frame
         if targets is None:
             targets = [v for v, c in zip(frame.ids.tolist(), frame.cls.tolist()) if v != ego and c in TARGET_CLASSES]
-        self._prepare(ego, targets)
+        self._prepare(ego, targets, reads)
         out, skipped = [], {}
         for vid in targets:
-            q = self.query(ego, str(vid))
+            q = self.query(ego, str(vid), reads=reads)
             if isinstance(q, Skip):
                 skipped[str(vid)] = q
             else:
                 out.append(q)
         return out, skipped
 
-    def _prepare(self, ego: str, targets: Sequence[str]) -> None:
+    def _prepare(self, ego: str, targets: Sequence[str], reads: Reads | None = None) -> None:
         """Goals of the visible targets, then the ego's occluded lane pieces they need in one batch."""
         prepare = getattr(self.features, "prepare", None)  # optional (a duck-typed extractor may lack it)
         if prepare is None:
@@ -325,22 +370,28 @@ class QueryBuilder:
         frame = self.frame
         rows = self._rows
         occ = self.view(ego)
-        goal_sets = []
+        goal_sets, goal_reads = [], []
         for vid in map(str, targets):
             if vid != ego and vid in rows and not occ.hidden[rows[vid]]:
                 info = self.target(vid)
                 if not isinstance(info, Skip):
                     goal_sets.append((self.history.state(vid, float(frame.time)), info.goals))
+                    goal_reads.append(self._reads(reads, info))
         t0 = self.clock()
-        prepare(occ, goal_sets)
+        if reads is None:
+            prepare(occ, goal_sets)
+        else:
+            prepare(occ, goal_sets, reads=goal_reads)
         self.timing["indicators"] += self.clock() - t0
 
 
 def query_samples(queries: Sequence[Query], scenario: str, *, recording: str = "online",
                   labels: Sequence[np.ndarray] | None = None, fractions: Sequence[float] | None = None,
-                  first_sample_id: int = 0) -> Samples:
+                  first_sample_id: int = 0, partial: bool = False) -> Samples:
     """One :class:`Samples` table: one ``sample_id`` per query, rows in goal order. ``labels`` (one
-    bool array per query) and ``fractions`` (one per query) default to False and 0 (unknown online)."""
+    bool array per query) and ``fractions`` (one per query) default to False and 0 (unknown online).
+    ``partial``: the queries were built with ``reads`` (NaN allowed in the
+    :data:`~recognizer.schema.OPTIONAL_FEATURES`, named in :attr:`Samples.not_computed`)."""
     sizes = [len(q.goals) for q in queries]
     n = int(sum(sizes))
     feats = np.vstack([q.features for q in queries]) if queries else np.zeros((0, len(ALL_FEATURES)))
@@ -360,7 +411,8 @@ def query_samples(queries: Sequence[Query], scenario: str, *, recording: str = "
     }
     for j, f in enumerate(ALL_FEATURES):
         cols[f] = feats[:, j]
-    return Samples(cols, source=f"{scenario}/{recording}")
+    not_computed = [f for f in OPTIONAL_FEATURES if np.isnan(cols[f]).any()] if partial else ()
+    return Samples(cols, source=f"{scenario}/{recording}", not_computed=not_computed)
 
 
 __all__ = ["Query", "QueryBuilder", "QueryError", "Sighting", "Skip", "TargetGoals", "query_samples",

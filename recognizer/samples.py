@@ -23,6 +23,9 @@ label               bool     this goal is the target's true goal
 
 Binary features are stored as 0.0 / 1.0. Base features hold their ground-truth
 value even when the ego cannot see it; the indicators say when that is the case.
+No feature is NaN, except in a table built online for one model
+(``not_computed``: columns of :data:`~recognizer.schema.OPTIONAL_FEATURES` the model does
+not read for some goals, NaN there); such a table cannot be written to a file.
 Stored as Parquet (pyarrow) so that a data person can open it with pandas/polars.
 """
 
@@ -34,7 +37,7 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from recognizer.atomic import atomic_path
-from recognizer.schema import ALL_FEATURES
+from recognizer.schema import ALL_FEATURES, OPTIONAL_FEATURES
 from recognizer.errors import OgritSimError
 
 META_COLUMNS: dict[str, str] = {
@@ -67,7 +70,13 @@ def _as(col: str, kind: str, v) -> np.ndarray:
 class Samples:
     """A validated, immutable-by-convention columnar table (see module docstring)."""
 
-    def __init__(self, columns: Mapping[str, Sequence], *, source: str = "<samples>"):
+    def __init__(self, columns: Mapping[str, Sequence], *, source: str = "<samples>",
+                 not_computed: Iterable[str] = ()):
+        not_computed = frozenset(not_computed)
+        bad_nc = sorted(not_computed - set(OPTIONAL_FEATURES))
+        if bad_nc:
+            raise SamplesError(f"{source}: only {', '.join(OPTIONAL_FEATURES)} may be left not computed, "
+                               f"got {', '.join(bad_nc)}")
         missing = [c for c in COLUMNS if c not in columns]
         if missing:
             raise SamplesError(f"{source}: missing column(s): {', '.join(missing)}")
@@ -86,11 +95,12 @@ class Samples:
                 raise SamplesError(f"{source}: column {c!r} has {len(a)} rows, expected {n}")
             cols[c] = a
         for c in ALL_FEATURES + ("time", "fraction", "goal_x", "goal_y"):
-            bad = ~np.isfinite(cols[c])
+            bad = np.isinf(cols[c]) if c in not_computed else ~np.isfinite(cols[c])
             if bad.any():
                 raise SamplesError(f"{source}: column {c!r} has a NaN/inf at row {int(np.flatnonzero(bad)[0])}")
         self._cols = cols
         self.source = source
+        self.not_computed = not_computed
 
     # ----------------------------------------------------------------- access
     def __len__(self) -> int:
@@ -112,7 +122,8 @@ class Samples:
 
     def select(self, mask) -> "Samples":
         """Rows where ``mask`` (bool array or indices) holds."""
-        return Samples({c: a[mask] for c, a in self._cols.items()}, source=self.source)
+        return Samples({c: a[mask] for c, a in self._cols.items()}, source=self.source,
+                       not_computed=self.not_computed)
 
     def group_index(self) -> tuple[np.ndarray, np.ndarray]:
         """(unique sample ids, inverse index mapping each row to its group)."""
@@ -125,6 +136,7 @@ class Samples:
         if not parts:
             return cls.empty()
         cols = {c: [] for c in COLUMNS}
+        not_computed = frozenset().union(*(p.not_computed for p in parts))
         offset = 0
         for p in parts:
             for c in COLUMNS:
@@ -134,7 +146,7 @@ class Samples:
                     a = inv.astype(np.int64) + offset
                     offset = int(a.max()) + 1
                 cols[c].append(a)
-        return cls({c: np.concatenate(v) for c, v in cols.items()})
+        return cls({c: np.concatenate(v) for c, v in cols.items()}, not_computed=not_computed)
 
     @classmethod
     def empty(cls) -> "Samples":
@@ -151,6 +163,9 @@ class Samples:
         import pyarrow.parquet as pq
 
         path = Path(path)
+        if self.not_computed:
+            raise SamplesError(f"{self.source}: features {', '.join(sorted(self.not_computed))} were not computed "
+                               f"(an online table for one model); it cannot be stored as a dataset")
         with atomic_path(path) as tmp:
             pq.write_table(self.to_arrow(), str(tmp), compression="zstd")
         return path

@@ -44,6 +44,12 @@ INDICATOR_FEATURES: tuple[str, ...] = (
 
 ALL_FEATURES: tuple[str, ...] = BASE_FEATURES + INDICATOR_FEATURES
 
+OPTIONAL_FEATURES: tuple[str, ...] = ("vehicle_in_front_missing", "oncoming_vehicle_missing")
+"""The features the online recognizer may leave uncomputed (NaN) when the model does not read
+them for a goal (:meth:`~recognizer.models.base.GoalRecognitionModel.features_read`): the two
+that need the ego's occluded lane pieces, the costly part of a query. A table holding such NaNs
+names them in :attr:`~recognizer.samples.Samples.not_computed` and cannot be stored."""
+
 POSSIBLY_MISSING = MappingProxyType({
     "exit_number": "exit_number_missing",
     "speed": "target_1s_occluded",

@@ -334,6 +334,15 @@ class OcclusionAwareTree:
             active = active[tree.feature[node[active]] >= 0]
         return node
 
+    def features_tested(self) -> frozenset[str]:
+        """Names of the features tested at some node of the fitted tree (cached per fit)."""
+        tree = self._fitted()
+        hit = getattr(self, "_tested", None)
+        if hit is None or hit[0] is not tree:
+            f = np.unique(tree.feature[tree.feature >= 0])
+            hit = self._tested = (tree, frozenset(self.feature_names_in_[i] for i in f.tolist()))
+        return hit[1]
+
     def predict(self, X) -> np.ndarray:
         """Goal likelihood L(x | g) of each row of X (n, f) -> (n,) in (0, 1)."""
         return self._fitted().value[self.apply(X)]

@@ -215,6 +215,15 @@ class GoalRecognitionModel(ABC):
     def likelihood(self, samples: Samples, context: "QueryContext | None" = None) -> np.ndarray:
         """Goal likelihood L(o|g) of each row, shape (n_rows,), in [0, inf)."""
 
+    def features_read(self, goal_type: str, scenario: str | None = None,
+                      goal_index: int | None = None) -> frozenset[str]:
+        """The feature columns :meth:`likelihood` reads for a goal of ``goal_type`` (scenario goal
+        ``goal_index`` of ``scenario``). The online recognizer leaves the costly indicators
+        (:data:`~recognizer.schema.OPTIONAL_FEATURES`) that are not in it uncomputed (NaN, named in
+        :attr:`Samples.not_computed`). Default: every feature of ``feature_list`` (all when the
+        model has none), so a model that does not override this gets full rows."""
+        return frozenset(getattr(self, "feature_list", ALL_FEATURES))
+
     def explain(self, samples: Samples, row: int, context: "QueryContext | None" = None) -> str:
         """A sentence saying why row ``row`` got its likelihood (models listing ``"explain"`` in :attr:`supports`)."""
         raise ModelError(f"model {self.name!r} does not support explain (supports: {sorted(self.supports) or 'nothing'})")

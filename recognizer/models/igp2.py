@@ -104,6 +104,11 @@ class IGP2(GoalRecognitionModel):
         key = (scenario_name, recording, info.query.ego, info.query.target)
         return self._planner(road_map, scenario).infer(track, info.query.goals, cache_key=key)
 
+    def features_read(self, goal_type: str, scenario: str | None = None,
+                      goal_index: int | None = None) -> frozenset[str]:
+        """None: IGP2 plans on the query context (trajectory, map, goals), it reads no feature column."""
+        return frozenset()
+
     # ------------------------------------------------------------------ predict
     def likelihood(self, samples: Samples, context=None) -> np.ndarray:
         self.check_is_fitted()

@@ -173,6 +173,19 @@ class TreeModel(GoalRecognitionModel):
                                      f"missing feature ({e})") from None
             raise
 
+    def features_read(self, goal_type: str, scenario: str | None = None,
+                      goal_index: int | None = None) -> frozenset[str]:
+        """The features the goal's tree tests at any node, with the indicator of each
+        possibly-missing one among them (:meth:`mask` reads it); none for a goal without a tree
+        (its likelihood is the constant ``UNSEEN_LIKELIHOOD``)."""
+        self.check_is_fitted()
+        tree = self.trees_.get(self.key_for(goal_type, scenario, goal_index))
+        if tree is None:
+            return frozenset()
+        tested = tree.features_tested()
+        pm = self.possibly_missing
+        return tested | {pm[f] for f in tested if f in pm}
+
     def tree_for(self, key: str) -> OcclusionAwareTree | None:
         """The tree of ``key`` (see :meth:`row_keys`), or None if none was trained."""
         return self.trees_.get(key)

@@ -141,3 +141,18 @@ def test_join_pairs_cache_matches_triu_and_brute_force():
         closure = closure | (closure.astype(int) @ closure.astype(int) > 0)
     assert np.array_equal(comp[:, None] == comp[None, :], closure)
     assert len(set(comp.tolist())) == 3
+
+
+def test_warm_up_fills_the_static_caches_and_changes_nothing(traffic_queries):
+    name, _, queries = traffic_queries
+    sc = load_scenario(name)
+    m = RoadMap.from_scenario(sc)
+    warm = QueryBuilder(m, sc)
+    assert warm.warm_up() > 10  # goal paths prepared
+    traffic = Traffic(m, 30, 0)
+    for i in range(101):
+        warm.observe(traffic.frame(i / 25.0))
+    got = {(e, q.target): q.features for e in EGOS for q in warm.queries(e)[0]}
+    assert got.keys() == queries.keys()
+    for k, f in got.items():
+        np.testing.assert_array_equal(f, queries[k].features, err_msg=str(k))
