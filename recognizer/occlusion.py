@@ -45,6 +45,7 @@ from typing import Sequence
 import numpy as np
 import shapely
 
+from recognizer import occlusion_jit
 from recognizer.shadow_region import shadow_region
 from recognizer.shadows import (ARC_N, CULL_MIN_PAIRS, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
                                 boxes_contain_origin, boxes_occluded, chord_distance, may_meet,
@@ -138,7 +139,23 @@ class OcclusionResult:
         return self.occluded_stretches_many([line_xy])[0]
 
     def occluded_stretches_many(self, lines: Sequence[np.ndarray]) -> list[np.ndarray]:
-        """:meth:`occluded_stretches` of several polylines in one vectorised pass."""
+        """:meth:`occluded_stretches` of several polylines in one pass (the compiled kernel
+        :func:`recognizer.occlusion_jit.stretches` when numba is there, else
+        :meth:`occluded_stretches_arrays`)."""
+        if not occlusion_jit.AVAILABLE:
+            return self.occluded_stretches_arrays(lines)
+        pts = [np.asarray(x, dtype=float).reshape(-1, 2) for x in lines]
+        if not pts:
+            return []
+        starts = np.zeros(len(pts) + 1, np.int64)
+        np.cumsum([len(p) for p in pts], out=starts[1:])
+        w, c = self.shadows.half_planes()
+        merged, bounds = occlusion_jit.stretches(np.concatenate(pts), starts, float(self.ego_xy[0]),
+                                                 float(self.ego_xy[1]), w, c, float(self.radius))
+        return [merged[bounds[i]:bounds[i + 1]] for i in range(len(pts))]
+
+    def occluded_stretches_arrays(self, lines: Sequence[np.ndarray]) -> list[np.ndarray]:
+        """:meth:`occluded_stretches` of several polylines in one vectorised pass (array operations)."""
         pts = [np.asarray(x, dtype=float).reshape(-1, 2) for x in lines]
         keep = [len(p) >= 2 for p in pts]
         segs = [p[1:] - p[:-1] for p, k in zip(pts, keep) if k]
@@ -306,6 +323,18 @@ class OcclusionDetector:
 
     def _hidden_and_skipped(self, rel: np.ndarray, shadows: Shadows, dist: np.ndarray,
                             extent: tuple) -> tuple[np.ndarray, np.ndarray]:
+        """Hidden flag of each box and the shadows the paper's greedy rule skips: the compiled
+        kernel (:func:`recognizer.occlusion_jit.hidden_and_skipped`) when numba is there, else
+        :meth:`_hidden_and_skipped_arrays` (the same results)."""
+        if occlusion_jit.AVAILABLE and len(rel):
+            w, c = shadows.half_planes()
+            return occlusion_jit.hidden_and_skipped(np.ascontiguousarray(rel, dtype=float), w, c,
+                                                    shadows.owner.astype(np.int64), dist.astype(float),
+                                                    float(self.radius))
+        return self._hidden_and_skipped_arrays(rel, shadows, dist, extent)
+
+    def _hidden_and_skipped_arrays(self, rel: np.ndarray, shadows: Shadows, dist: np.ndarray,
+                                   extent: tuple) -> tuple[np.ndarray, np.ndarray]:
         """Hidden flag of each box (m, k, 2) [m, ego at origin] (covered by the shadows of all
         *other* obstacles and the range), and which shadows the paper's greedy rule skips: the
         shadow of a box covered by the shadows of strictly nearer obstacles (``dist``: each box's

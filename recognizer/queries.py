@@ -56,6 +56,16 @@ STAGES = ("goals", "occlusions", "base", "indicators")
 _TOL = 1e-6  # [s] two times this close are the same
 
 
+def warm_kernels() -> None:
+    """Load (or compile, the first time on a machine) the compiled occlusion kernels on a tiny
+    scene, so that no query pays for it (:mod:`recognizer.occlusion_jit`)."""
+    det = OcclusionDetector([[(10.0, -2.0), (14.0, -2.0), (14.0, 2.0), (10.0, 2.0)]])
+    box = np.array([[[20.0, -1.0], [24.0, -1.0], [24.0, 1.0], [20.0, 1.0]]])
+    res = det.occluded((0.0, 0.0), box)
+    res.occluded_stretches_many([np.array([[0.0, 5.0], [30.0, 5.0]])])
+    _ = res.region
+
+
 Reads = Callable[[str, "str | None", "int | None"], frozenset]
 """``(goal_type, scenario, goal_index) -> feature names`` a model reads for a goal (see :meth:`QueryBuilder.query`)."""
 
@@ -183,6 +193,7 @@ class QueryBuilder:
         crossings, the lane areas and centreline distances. Without it the first query on each
         lane pays for them. Returns the number of goal paths prepared."""
         rm, geo = self.road_map, self.features.geometry
+        warm_kernels()
         paths = {}
         for lid in geo.driving_lanes:
             shape = rm.lane(lid).shape

@@ -57,12 +57,18 @@ META_COLUMNS: dict[str, str] = {
 COLUMNS: dict[str, str] = {**META_COLUMNS, **{f: "float64" for f in ALL_FEATURES}}
 
 
+_FINITE = ALL_FEATURES + ("time", "fraction", "goal_x", "goal_y")  # columns that must be finite
+
+
 class SamplesError(OgritSimError, ValueError):
     """A samples table is malformed (missing column, NaN where not allowed, ...)."""
 
 
 def _as(col: str, kind: str, v) -> np.ndarray:
     if kind == "str":
+        if isinstance(v, np.ndarray) and v.dtype == object and v.ndim == 1 and \
+                all(type(x) is str for x in v.tolist()):
+            return v  # already an object array of str (the common case; the conversion costs more)
         return np.asarray(v, dtype=object).astype(str).astype(object)
     return np.asarray(v, dtype=kind)
 
@@ -94,10 +100,13 @@ class Samples:
             elif len(a) != n:
                 raise SamplesError(f"{source}: column {c!r} has {len(a)} rows, expected {n}")
             cols[c] = a
-        for c in ALL_FEATURES + ("time", "fraction", "goal_x", "goal_y"):
-            bad = np.isinf(cols[c]) if c in not_computed else ~np.isfinite(cols[c])
-            if bad.any():
-                raise SamplesError(f"{source}: column {c!r} has a NaN/inf at row {int(np.flatnonzero(bad)[0])}")
+        checked = [c for c in _FINITE if c not in not_computed]
+        if n and not np.isfinite(np.concatenate([cols[c] for c in checked])).all() or \
+                any(np.isinf(cols[c]).any() for c in not_computed):  # one pass; find the column on failure
+            for c in _FINITE:
+                bad = np.isinf(cols[c]) if c in not_computed else ~np.isfinite(cols[c])
+                if bad.any():
+                    raise SamplesError(f"{source}: column {c!r} has a NaN/inf at row {int(np.flatnonzero(bad)[0])}")
         self._cols = cols
         self.source = source
         self.not_computed = not_computed

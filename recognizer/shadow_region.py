@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
+from recognizer import occlusion_jit
 from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, wrap_angle
 
 def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
@@ -25,6 +26,32 @@ def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
 def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:
     """Union of the shadows within ``radius`` [m] of the origin, shifted by ``offset`` [m]: a
     (multi)polygon, empty when nothing within range is occluded (see the module docstring)."""
+    if len(shadows) == 0:
+        return shapely.Polygon()
+    if occlusion_jit.AVAILABLE:
+        return _from_rings(*occlusion_jit.region_rings(np.ascontiguousarray(shadows.v1, dtype=float),
+                                                       np.ascontiguousarray(shadows.v2, dtype=float),
+                                                       float(radius), float(offset[0]), float(offset[1])),
+                           radius, np.asarray(offset, float))
+    return shadow_region_arrays(shadows, radius, offset)
+
+
+def _from_rings(kind: int, pts: np.ndarray, ring: np.ndarray, runs: int, radius: float,
+                off: np.ndarray) -> shapely.Geometry:
+    """The geometry of :func:`recognizer.occlusion_jit.region_rings`' rings."""
+    if kind == 0:
+        return shapely.Polygon()
+    if kind == 1:
+        ang = np.arange(ARC_N) * (TWO_PI / ARC_N)
+        poly = shapely.Polygon(_ring(radius * np.stack([np.cos(ang), np.sin(ang)], 1), off), [pts])
+        return poly if poly.is_valid else shapely.make_valid(poly)
+    polys = shapely.polygons(shapely.linearrings(pts, indices=ring))
+    out = polys[0] if runs == 1 else shapely.multipolygons(polys)
+    return out if out.is_valid else shapely.make_valid(out)
+
+
+def shadow_region_arrays(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:
+    """:func:`shadow_region` by array operations (the reference of the compiled kernel)."""
     if len(shadows) == 0:
         return shapely.Polygon()
     v1, d = shadows.v1, shadows.v2 - shadows.v1

@@ -69,6 +69,7 @@ from recognizer.tree_arrays import (ARRAYS_FLOAT, ARRAYS_INT, FORMAT, FORMAT_VER
 from recognizer.tree_split import Weights, best_splits, entropy  # noqa: F401
 
 _EPS = 1e-12       # a split must decrease the cost by more than this
+SMALL_BATCH = 32   # rows up to which apply() walks the tree row by row (an online query) instead of by arrays
 
 __all__ = ["OcclusionAwareTree", "TreeArrays", "TreeError", "PathStep"]
 
@@ -318,6 +319,8 @@ class OcclusionAwareTree:
         """
         tree = self._fitted()
         X = as_matrix(X, self.n_features_in_, "X")
+        if X.shape[0] <= SMALL_BATCH:
+            return self._apply_rows(tree, X)
         node = np.zeros(X.shape[0], dtype=np.intp)
         active = np.flatnonzero(tree.feature[node] >= 0)
         while active.size:
@@ -333,6 +336,27 @@ class OcclusionAwareTree:
             node[active] = np.where(right, tree.children_right[at], tree.children_left[at])
             active = active[tree.feature[node[active]] >= 0]
         return node
+
+    def _apply_rows(self, tree: TreeArrays, X: np.ndarray) -> np.ndarray:
+        """:meth:`apply` row by row over the node arrays as Python lists (the same comparisons in
+        float64; faster than the array loop for the few rows of one online query)."""
+        lists = getattr(self, "_lists", None)
+        if lists is None or lists[0] is not tree:
+            lists = self._lists = (tree, tree.feature.tolist(), tree.threshold.tolist(),
+                                   tree.children_left.tolist(), tree.children_right.tolist())
+        _, feat, thr, left, right = lists
+        out = np.empty(X.shape[0], dtype=np.intp)
+        for r, row in enumerate(X.tolist()):
+            node, f = 0, feat[0]
+            while f >= 0:
+                v = row[f]
+                if v != v:
+                    raise TreeError(f"row {r}: feature {self.feature_names_in_[f]!r} is NaN (missing) at node "
+                                    f"{node}, which tests it")
+                node = right[node] if v > thr[node] else left[node]
+                f = feat[node]
+            out[r] = node
+        return out
 
     def features_tested(self) -> frozenset[str]:
         """Names of the features tested at some node of the fitted tree (cached per fit)."""

@@ -25,6 +25,9 @@ LAMBDA_GRID = (1e-3, 3e-4, 1e-4)
 """The paper's lambda grid, chosen on the validation recordings."""
 
 
+_MASK_COLUMNS: dict = {}  # (model class, features) -> (possibly-missing columns, their indicators' columns)
+
+
 def scenario_weights(scenario: np.ndarray) -> np.ndarray:
     """Balancing weight per row: total rows / (rows of its scenario * number of scenarios)."""
     _, inv, counts = np.unique(scenario, return_inverse=True, return_counts=True)
@@ -105,7 +108,7 @@ class TreeModel(GoalRecognitionModel):
     # ------------------------------------------------------------ keys
     def row_keys(self, samples: Samples) -> np.ndarray:
         """Tree key of every row (n_rows,) of str: the goal type."""
-        return samples["goal_type"].astype(str)
+        return samples["goal_type"]
 
     def key_for(self, goal_type: str, scenario: str | None = None, goal_index: int | None = None) -> str:
         """Tree key of one goal (as :meth:`row_keys` gives for a row): its goal type."""
@@ -120,9 +123,18 @@ class TreeModel(GoalRecognitionModel):
     def mask(self, X: np.ndarray) -> np.ndarray:
         """Set each possibly-missing feature whose indicator is true to NaN (a copy)."""
         X = np.array(X, dtype=float)
-        col = {f: i for i, f in enumerate(self.feature_list)}
-        for f, ind in self.possibly_missing.items():
-            X[X[:, col[ind]] > 0.5, col[f]] = np.nan
+        key = (type(self), None if self.features is None else tuple(self.features))
+        cols = _MASK_COLUMNS.get(key)
+        if cols is None:
+            col = {f: i for i, f in enumerate(self.feature_list)}
+            pm = self.possibly_missing
+            cols = _MASK_COLUMNS[key] = (np.array([col[f] for f in pm], np.intp),
+                                         np.array([col[i] for i in pm.values()], np.intp))
+        f_cols, i_cols = cols
+        if len(f_cols):
+            sub = X[:, f_cols]
+            sub[X[:, i_cols] > 0.5] = np.nan
+            X[:, f_cols] = sub
         return X
 
     # ------------------------------------------------------------ fit/predict
@@ -154,7 +166,7 @@ class TreeModel(GoalRecognitionModel):
         X = self.mask(samples.matrix(self.feature_list))
         keys = self.row_keys(samples)
         out = np.full(len(samples), UNSEEN_LIKELIHOOD)
-        for key in set(keys.tolist()):
+        for key in dict.fromkeys(keys.tolist()):
             tree = self.trees_.get(key)
             if tree is not None:
                 rows = np.flatnonzero(keys == key)

@@ -408,3 +408,24 @@ def test_module_docstring_example_runs():
     import recognizer.tree
 
     assert doctest.testmod(recognizer.tree).failed == 0
+
+
+def test_apply_row_by_row_matches_the_array_walk():
+    """Small batches (an online query) take the row-by-row walk: the same leaves as the array walk."""
+    from recognizer.tree import SMALL_BATCH
+
+    rng = np.random.default_rng(5)
+    X = rng.normal(size=(400, 3))
+    y = (X[:, 0] + 0.5 * X[:, 1] > 0) ^ (rng.uniform(size=400) < 0.1)
+    tree = OcclusionAwareTree(possibly_missing={}, min_samples_leaf=3, max_depth=6).fit(X, y, feature_names=["a", "b", "c"])
+    assert tree.tree_.node_count > 7
+    big = tree.apply(X)  # > SMALL_BATCH rows: the array walk
+    small = np.concatenate([tree.apply(X[i:i + SMALL_BATCH]) for i in range(0, len(X), SMALL_BATCH)])
+    np.testing.assert_array_equal(small, big)
+    edge = X[:SMALL_BATCH].copy()
+    edge[:, tree.tree_.feature[0]] = tree.tree_.threshold[0]  # exactly on the root's threshold: the left branch on both walks
+    np.testing.assert_array_equal(tree.apply(edge), tree.apply(np.vstack([edge] * 2))[:SMALL_BATCH])
+    bad = X[:2].copy()
+    bad[1, tree.tree_.feature[0]] = np.nan
+    with pytest.raises(ValueError, match="row 1"):
+        tree.apply(bad)

@@ -1,0 +1,398 @@
+"""Compiled kernels of the occlusion detector (numba), with the array kernels of
+:mod:`recognizer.shadows` as their reference.
+
+The vectorised numpy kernels pay ~5 us per array call, and one ego's occlusion pass makes
+hundreds of them on a small scene; these loops do the same arithmetic (the same Cyrus-Beck
+clipping, range intervals and coverage sweep, in float64 and in the same order) with no call
+overhead and no culling (culling only skips pairs whose intervals are empty, so the results
+are the same; ``tests/recognizer/test_occlusion_jit.py`` compares the two on random and
+recorded scenes).
+
+Without numba (``import numba`` fails) or with ``OGRIT_SIM_NO_JIT=1`` in the environment,
+:data:`AVAILABLE` is False and the detector uses the array kernels. Compiled code is cached
+next to this file (``__pycache__``), so only the first run on a machine compiles (~2 s).
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+from recognizer.shadows import ARC_N, CULL_ANGLE, EPS, TWO_PI
+
+try:  # pragma: no cover - exercised by the environment, not by a test
+    if os.environ.get("OGRIT_SIM_NO_JIT", "") not in ("", "0"):
+        raise ImportError("OGRIT_SIM_NO_JIT is set")
+    from numba import njit
+    AVAILABLE = True
+except ImportError:  # pragma: no cover
+    AVAILABLE = False
+
+    def njit(*args, **kwargs):  # the kernels stay plain Python functions (used only by tests then)
+        if args and callable(args[0]):
+            return args[0]
+        return lambda f: f
+
+
+@njit(cache=True, nogil=True)
+def _outside(ax, ay, bx, by, radius, out_lo, out_hi):
+    """The (at most two) parts of segment ``a + t b`` beyond ``radius``, as
+    :func:`recognizer.shadows.outside_intervals` gives them, into ``out_lo``/``out_hi`` (2,)."""
+    A = bx * bx + by * by
+    B = 2 * (ax * bx + ay * by)
+    C = ax * ax + ay * ay - radius ** 2
+    disc = B * B - 4 * A * C
+    sq = np.sqrt(max(disc, 0.0))
+    t1 = (-B - sq) / (2 * A) if A > 0 else -np.inf
+    t2 = (-B + sq) / (2 * A) if A > 0 else np.inf
+    never_inside = (disc <= 0) or (A == 0 and C >= 0)
+    out_lo[0], out_hi[0], out_lo[1], out_hi[1] = np.inf, -np.inf, np.inf, -np.inf
+    if t1 >= 0 and not never_inside:
+        out_lo[0], out_hi[0] = 0.0, min(t1, 1.0)
+    if t2 <= 1 and not never_inside:
+        out_lo[1], out_hi[1] = max(t2, 0.0), 1.0
+    if never_inside and C >= 0:
+        out_lo[0], out_hi[0] = 0.0, 1.0
+
+
+@njit(cache=True, nogil=True)
+def _clip(ax, ay, bx, by, w, c, j):
+    """Cyrus-Beck interval (lo, hi) of segment ``a + t b``, t in [0, 1], inside shadow ``j``
+    (half-planes ``w`` (n, 3, 2), ``c`` (n, 3)); (inf, -inf) when empty
+    (:func:`recognizer.shadows.pair_intervals`)."""
+    lo, hi, bad = 0.0, 1.0, False
+    for k in range(3):
+        wx, wy = w[j, k, 0], w[j, k, 1]
+        num = ax * wx + ay * wy
+        if k == 2:
+            num -= c[j, k]
+        nden = bx * -wx + by * -wy
+        if nden < 0:
+            lo = max(lo, num / nden)
+        elif nden > 0:
+            hi = min(hi, num / nden)
+        elif num < 0:
+            bad = True
+    if bad or lo > hi:
+        return np.inf, -np.inf
+    return lo, hi
+
+
+@njit(cache=True, nogil=True)
+def _covered(lo, hi, n):
+    """Whether the first ``n`` intervals cover [0, 1] up to gaps of ``EPS``
+    (:func:`recognizer.shadows.covered`; empty intervals are never stored)."""
+    if n == 0:
+        return False
+    order = np.argsort(lo[:n])
+    before, reach = 0.0, -np.inf
+    for q in range(n):
+        i = order[q]
+        if lo[i] > before + EPS and before < 1.0 - EPS:
+            return False
+        reach = max(reach, hi[i])
+        before = max(reach, 0.0)
+    return reach >= 1.0 - EPS
+
+
+@njit(cache=True, nogil=True)
+def _box_covered(rel, i, w, c, use, radius, lo, hi):
+    """Whether every edge of box ``i`` of ``rel`` (m, k, 2) is covered by the shadows where
+    ``use`` (n,) and its parts beyond ``radius``."""
+    k = rel.shape[1]
+    out_lo, out_hi = np.empty(2), np.empty(2)
+    for e in range(k):
+        ax, ay = rel[i, e, 0], rel[i, e, 1]
+        nx = (e + 1) % k
+        bx, by = rel[i, nx, 0] - ax, rel[i, nx, 1] - ay
+        cnt = 0
+        _outside(ax, ay, bx, by, radius, out_lo, out_hi)
+        for q in range(2):
+            if out_lo[q] <= out_hi[q]:
+                lo[cnt], hi[cnt] = out_lo[q], out_hi[q]
+                cnt += 1
+        for j in range(len(use)):
+            if use[j]:
+                a, b = _clip(ax, ay, bx, by, w, c, j)
+                if a <= b:
+                    lo[cnt], hi[cnt] = a, b
+                    cnt += 1
+        if not _covered(lo, hi, cnt):
+            return False
+    return True
+
+
+@njit(cache=True, nogil=True)
+def hidden_and_skipped(rel, w, c, owner, dist, radius):
+    """:meth:`recognizer.occlusion.OcclusionDetector._hidden_and_skipped` compiled: boxes ``rel``
+    (m, k, 2) [m, ego at origin], shadows by their half-planes ``w`` (n, 3, 2), ``c`` (n, 3) and
+    ``owner`` (n,) (-1: a building), ``dist`` (m,) each box's nearest corner [m]. Returns
+    (hidden (m,), skipped (n,)): hidden = covered by the shadows of the other obstacles and the
+    range; a shadow is skipped when its box is covered by strictly nearer obstacles' shadows."""
+    m, n = rel.shape[0], len(owner)
+    hidden = np.zeros(m, np.bool_)
+    by_nearer = np.zeros(m, np.bool_)
+    lo, hi = np.empty(n + 2), np.empty(n + 2)
+    use = np.zeros(n, np.bool_)
+    for i in range(m):
+        farther = False
+        for j in range(n):
+            o = owner[j]
+            use[j] = o < 0 or (o != i and dist[o] < dist[i])
+            farther |= o >= 0 and o != i and not use[j]
+        by_nearer[i] = _box_covered(rel, i, w, c, use, radius, lo, hi)
+        if by_nearer[i] or not farther:
+            hidden[i] = by_nearer[i]
+            continue
+        for j in range(n):
+            use[j] = owner[j] != i
+        hidden[i] = _box_covered(rel, i, w, c, use, radius, lo, hi)
+    skipped = np.zeros(n, np.bool_)
+    for j in range(n):
+        skipped[j] = owner[j] >= 0 and by_nearer[owner[j]]
+    return hidden, skipped
+
+
+# --------------------------------------------------------------------------- polylines
+
+@njit(cache=True, nogil=True)
+def stretches(pts, starts, ex, ey, w, c, radius):
+    """:meth:`recognizer.occlusion.OcclusionResult.occluded_stretches_many` compiled: the polylines
+    are ``pts[starts[i]:starts[i + 1]]`` (N, 2) [m]; the ego is at (``ex``, ``ey``), the shadows
+    are given by their half-planes ``w``, ``c`` (relative to the ego). Returns (merged (M, 2)
+    [m along each line], bounds (L + 1,)): line ``i``'s stretches are ``merged[bounds[i]:bounds[i + 1]]``,
+    computed with the same sums as the array version (global running length, lines shifted
+    past each other for one merge sweep)."""
+    L = len(starts) - 1
+    n_seg = 0
+    for i in range(L):
+        n_seg += max(starts[i + 1] - starts[i] - 1, 0)
+    ax, ay = np.empty(n_seg), np.empty(n_seg)
+    bx, by = np.empty(n_seg), np.empty(n_seg)
+    seg, cum = np.empty(n_seg), np.empty(n_seg)
+    owner = np.empty(n_seg, np.int64)
+    first = np.empty(L, np.int64)
+    q, total = 0, 0.0
+    for i in range(L):
+        first[i] = q
+        for k in range(starts[i], starts[i + 1] - 1):
+            ax[q], ay[q] = pts[k, 0] - ex, pts[k, 1] - ey
+            bx[q], by[q] = pts[k + 1, 0] - pts[k, 0], pts[k + 1, 1] - pts[k, 1]
+            seg[q] = np.hypot(bx[q], by[q])
+            total += seg[q]
+            cum[q] = total
+            owner[q] = i
+            q += 1
+    n_sh = len(c)
+    cap = n_seg * (n_sh + 2)
+    st, en = np.empty(cap), np.empty(cap)
+    grp = np.empty(cap, np.int64)
+    out_lo, out_hi = np.empty(2), np.empty(2)
+    P = 0
+    for q in range(n_seg):
+        f = first[owner[q]]
+        s0 = cum[q] - seg[q] - (cum[f] - seg[f])
+        _outside(ax[q], ay[q], bx[q], by[q], radius, out_lo, out_hi)
+        for r in range(2):
+            if out_hi[r] > out_lo[r]:
+                st[P], en[P], grp[P] = s0 + out_lo[r] * seg[q], s0 + out_hi[r] * seg[q], owner[q]
+                P += 1
+        for j in range(n_sh):
+            lo, hi = _clip(ax[q], ay[q], bx[q], by[q], w, c, j)
+            if hi > lo:
+                st[P], en[P], grp[P] = s0 + lo * seg[q], s0 + hi * seg[q], owner[q]
+                P += 1
+    bounds = np.zeros(L + 1, np.int64)
+    merged = np.empty((P, 2))
+    if P == 0:
+        return merged, bounds
+    big = (cum[n_seg - 1] if n_seg else 0.0) + 1.0
+    key = np.empty(P)
+    for p in range(P):
+        key[p] = st[p]
+    order = np.argsort(key, kind="mergesort")
+    order = order[np.argsort(grp[order], kind="mergesort")]  # by line, then start
+    M = 0
+    reach = -np.inf
+    prev_g = -1
+    run_g = np.empty(P, np.int64)
+    for t in range(P):
+        p = order[t]
+        g = grp[p]
+        s_shift, e_shift = st[p] + g * big, en[p] + g * big
+        if t == 0 or s_shift > reach + 1e-9 or g != prev_g:
+            merged[M, 0], merged[M, 1], run_g[M] = s_shift, e_shift, g
+            M += 1
+        else:
+            merged[M - 1, 1] = max(merged[M - 1, 1], e_shift)
+        reach = max(reach, e_shift)
+        prev_g = g
+    for r in range(M):
+        merged[r, 0] -= run_g[r] * big
+        merged[r, 1] -= run_g[r] * big
+        bounds[run_g[r] + 1] += 1
+    for i in range(L):
+        bounds[i + 1] += bounds[i]
+    return merged[:M], bounds
+
+
+# --------------------------------------------------------------------------- the region
+
+@njit(cache=True, nogil=True)
+def _wrap(x):
+    """:func:`recognizer.shadows.wrap_angle` of one angle [rad]."""
+    return x + TWO_PI if x < 0 else x
+
+
+@njit(cache=True, nogil=True)
+def _cut_angles(v1, d, a1, span, radius):
+    """:func:`recognizer.shadow_region._cut_angles`: sorted distinct angles [rad] where the
+    envelope of the chords ``v1 + t d`` may change."""
+    n = len(v1)
+    cuts = np.empty(2 * n + 2 + 2 * n + n * (n - 1) // 2)
+    q = 0
+    for j in range(n):
+        cuts[q] = a1[j]
+        cuts[q + 1] = _wrap(a1[j] + span[j] - TWO_PI)
+        q += 2
+    cuts[q], cuts[q + 1] = 0.0, TWO_PI
+    q += 2
+    r2 = radius ** 2
+    for j in range(n):
+        vx, vy, dx, dy = v1[j, 0], v1[j, 1], d[j, 0], d[j, 1]
+        ex, ey = vx + dx, vy + dy
+        if not (vx ** 2 + vy ** 2 > r2 or ex ** 2 + ey ** 2 > r2):
+            continue  # both ends within range: no crossing with the circle
+        A, B = dx * dx + dy * dy, 2 * (vx * dx + vy * dy)
+        disc = np.sqrt(max(B * B - 4 * A * ((vx * vx + vy * vy) - r2), 0.0))
+        for t in ((-B - disc) / (2 * A), (-B + disc) / (2 * A)):
+            if 0 < t < 1:
+                cuts[q] = _wrap(np.arctan2(vy + t * dy, vx + t * dx))
+                q += 1
+    for j in range(n):
+        for k in range(j + 1, n):
+            g = a1[k] - a1[j]
+            g += TWO_PI if g < 0 else 0.0
+            if not (g <= span[j] + 2 * CULL_ANGLE or TWO_PI - g <= span[k] + 2 * CULL_ANGLE):
+                continue
+            den = d[j, 0] * d[k, 1] - d[j, 1] * d[k, 0]
+            wx, wy = v1[k, 0] - v1[j, 0], v1[k, 1] - v1[j, 1]
+            if den == 0:
+                continue
+            t = (wx * d[k, 1] - wy * d[k, 0]) / den
+            u = (wx * d[j, 1] - wy * d[j, 0]) / den
+            if 0 < t < 1 and 0 < u < 1:
+                cuts[q] = _wrap(np.arctan2(v1[j, 1] + t * d[j, 1], v1[j, 0] + t * d[j, 0]))
+                q += 1
+    return np.unique(cuts[:q])
+
+
+@njit(cache=True, nogil=True)
+def region_rings(v1, v2, radius, ox, oy):
+    """The rings of :func:`recognizer.shadow_region.shadow_region` (the same construction):
+    returns (kind, points (P, 2) [m], ring index (P,), runs): kind 0 = nothing occluded within
+    range, 1 = all directions (``points`` is the hole of the range disc), 2 = ``runs``
+    polygons (envelope outwards, the range circle back), offset by (``ox``, ``oy``) and without
+    consecutive near-duplicate points."""
+    n = len(v1)
+    empty = (0, np.zeros((0, 2)), np.zeros(0, np.int64), 0)
+    if n == 0:
+        return empty
+    d = v2 - v1
+    nrm = np.empty((n, 2))
+    c = np.empty(n)
+    a1 = np.empty(n)
+    span = np.empty(n)
+    for j in range(n):
+        nrm[j, 0], nrm[j, 1] = d[j, 1], -d[j, 0]
+        c[j] = nrm[j, 0] * v1[j, 0] + nrm[j, 1] * v1[j, 1]
+        a1[j] = _wrap(np.arctan2(v1[j, 1], v1[j, 0]))
+        span[j] = _wrap(_wrap(np.arctan2(v2[j, 1], v2[j, 0])) - a1[j])
+    theta = _cut_angles(v1, d, a1, span, radius)
+    K = 0
+    lo = np.empty(len(theta))
+    hi = np.empty(len(theta))
+    for q in range(len(theta) - 1):
+        if theta[q + 1] - theta[q] > 1e-12:
+            lo[K], hi[K] = theta[q], theta[q + 1]
+            K += 1
+    active = np.full(K, -1, np.int64)
+    env = np.zeros((K, 2, 2))
+    for q in range(K):
+        mid = 0.5 * (lo[q] + hi[q])
+        ux, uy = np.cos(mid), np.sin(mid)
+        best, rho_best = -1, np.inf
+        for j in range(n):
+            if _wrap(mid - a1[j]) < span[j]:
+                rho = c[j] / (ux * nrm[j, 0] + uy * nrm[j, 1])
+                if rho < rho_best:
+                    best, rho_best = j, rho
+        if best >= 0 and rho_best < radius:
+            active[q] = best
+            for e, ang in ((0, lo[q]), (1, hi[q])):
+                cx, cy = np.cos(ang), np.sin(ang)
+                s = c[best] / (cx * nrm[best, 0] + cy * nrm[best, 1])
+                env[q, e, 0], env[q, e, 1] = cx * s, cy * s
+    n_cov = 0
+    first_gap = -1
+    for q in range(K):
+        if active[q] >= 0:
+            n_cov += 1
+        elif first_gap < 0:
+            first_gap = q
+    if n_cov == 0:
+        return empty
+    step = TWO_PI / ARC_N
+    pts = np.empty((4 * K + ARC_N + 8, 2))  # env <= 2K, arcs <= ARC_N + 3 per run, runs <= K
+    ring = np.empty(len(pts), np.int64)
+    P = 0
+    last = np.array([np.nan, np.nan, -1.0])
+    if n_cov == K:  # every direction: the hole of the range disc
+        for q in range(K):
+            for e in range(2):
+                P = _push(pts, ring, last, P, env[q, e, 0] + ox, env[q, e, 1] + oy, 0)
+        return 1, pts[:P], ring[:P], 1
+    runs = 0
+    q = 0
+    while q < K:  # runs of covered intervals in the order starting at the first gap
+        i = (first_gap + q) % K
+        if active[i] < 0:
+            q += 1
+            continue
+        q0 = q
+        while q < K and active[(first_gap + q) % K] >= 0:
+            q += 1
+        i0, i1 = (first_gap + q0) % K, (first_gap + q - 1) % K
+        ts = lo[i0] + (TWO_PI if i0 < first_gap else 0.0)
+        te = hi[i1] + (TWO_PI if i1 < first_gap else 0.0)
+        for qq in range(q0, q):
+            ii = (first_gap + qq) % K
+            for e in range(2):
+                P = _push(pts, ring, last, P, env[ii, e, 0] + ox, env[ii, e, 1] + oy, runs)
+        P = _push(pts, ring, last, P, radius * np.cos(te) + ox, radius * np.sin(te) + oy, runs)
+        k_top = int(np.floor((te - 1e-12) / step))
+        k_bot = int(np.floor(ts / step)) + 1
+        for kk in range(k_top, k_bot - 1, -1):
+            ang = kk * step
+            P = _push(pts, ring, last, P, radius * np.cos(ang) + ox, radius * np.sin(ang) + oy, runs)
+        P = _push(pts, ring, last, P, radius * np.cos(ts) + ox, radius * np.sin(ts) + oy, runs)
+        runs += 1
+    return 2, pts[:P], ring[:P], runs
+
+
+@njit(cache=True, nogil=True)
+def _push(pts, ring, last, P, x, y, r):
+    """Append (x, y) to ring ``r`` unless it lies within 1e-7 m of the previous candidate point
+    of that ring (``last``: x, y, ring of the previous candidate, kept or not; as the array
+    version compares consecutive points). The first point of a ring is always kept."""
+    same = last[2] == r and np.hypot(x - last[0], y - last[1]) <= 1e-7
+    last[0], last[1], last[2] = x, y, r
+    if same:
+        return P
+    pts[P, 0], pts[P, 1] = x, y
+    ring[P] = r
+    return P + 1
+
+
+__all__ = ["AVAILABLE", "hidden_and_skipped", "region_rings", "stretches"]

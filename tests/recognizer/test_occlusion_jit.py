@@ -1,0 +1,77 @@
+"""The compiled occlusion kernels (numba) give the array kernels' results: hidden flags and
+skipped shadows identical, the same occluded stretches, the same region (to rounding of the
+trigonometric functions), on random scenes and without numba (``AVAILABLE`` False)."""
+
+import numpy as np
+import pytest
+import shapely
+
+from recognizer import occlusion_jit
+from recognizer.occlusion import OcclusionDetector, OcclusionResult
+from recognizer.shadow_region import shadow_region, shadow_region_arrays
+
+from tests.recognizer.test_occlusion import _random_scene
+
+pytestmark = pytest.mark.skipif(not occlusion_jit.AVAILABLE, reason="numba is not installed")
+
+
+def _both(monkeypatch, fn):
+    """fn() with the compiled kernels, then with the array kernels."""
+    fast = fn()
+    monkeypatch.setattr(occlusion_jit, "AVAILABLE", False)
+    slow = fn()
+    monkeypatch.setattr(occlusion_jit, "AVAILABLE", True)
+    return fast, slow
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_compiled_occlusion_equals_the_array_kernels(seed, monkeypatch):
+    rng = np.random.default_rng(3000 + seed)
+    radius = float(rng.choice([30.0, 60.0, 100.0]))
+    ego, corners, buildings, casts = _random_scene(rng, radius)
+    det = OcclusionDetector(buildings, radius=radius)
+    fast, slow = _both(monkeypatch, lambda: det.occluded(ego, corners, casts_shadow=casts))
+    assert 0 < fast.hidden.sum() < len(fast.hidden)
+    np.testing.assert_array_equal(fast.hidden, slow.hidden)
+    np.testing.assert_array_equal(fast.shadows.owner, slow.shadows.owner)  # the same shadows skipped
+    np.testing.assert_array_equal(fast.shadows.v1, slow.shadows.v1)
+    lines = [ego + np.cumsum(rng.normal(0, radius / 8, (int(rng.integers(2, 30)), 2)), axis=0)
+             + rng.uniform(-radius, radius, 2) for _ in range(20)] + [np.array([ego, ego]), np.zeros((1, 2))]
+    got, ref = _both(monkeypatch, lambda: fast.occluded_stretches_many(lines))
+    assert any(len(g) for g in got) and any(not len(g) for g in got)
+    for g, r in zip(got, ref):
+        np.testing.assert_array_equal(g, r)
+    a, b = shadow_region(fast.shadows, radius, ego), shadow_region_arrays(fast.shadows, radius, ego)
+    assert a.is_valid and not a.is_empty
+    assert a.geom_type in ("Polygon", "MultiPolygon")  # (the array version's make_valid may add a line)
+    assert shapely.area(shapely.symmetric_difference(a, b)) < 1e-9 * max(1.0, b.area)
+
+
+def _sector(r0: float, r1: float, a0: float, a1: float) -> np.ndarray:
+    return np.array([[r * np.cos(a), r * np.sin(a)] for r, a in ((r0, a0), (r0, a1), (r1, a1), (r1, a0))])
+
+
+def test_region_cases_nothing_everything_and_a_run_across_the_turn():
+    def shadows_of(boxes):
+        return OcclusionDetector().occluded((0.0, 0.0), np.asarray(boxes, float).reshape(-1, 4, 2)).shadows
+
+    assert shadow_region(shadows_of([]), 100.0).is_empty
+    # overlapping sectors all around: occluded in every direction beyond ~10 m (a disc with a hole)
+    full = shadows_of([_sector(10, 12, t, t + 1.2) for t in np.arange(0, 2 * np.pi, 1.0)])
+    a, b = shadow_region(full, 100.0), shadow_region_arrays(full, 100.0)
+    assert a.geom_type == "Polygon" and len(a.interiors) == 1 and abs(a.area - b.area) < 1e-9 * b.area
+    behind = shadows_of([_sector(10, 12, np.pi - 0.2, np.pi + 0.2)])  # straddles +-pi
+    a, b = shadow_region(behind, 50.0, (3.0, 4.0)), shadow_region_arrays(behind, 50.0, (3.0, 4.0))
+    assert a.geom_type == "Polygon" and abs(a.area - b.area) < 1e-9 * b.area
+    assert a.contains(shapely.Point(3.0 - 30.0, 4.0)) and not a.contains(shapely.Point(3.0 + 30.0, 4.0))
+
+
+def test_recognizer_without_numba_gives_the_same_flags(monkeypatch):
+    rng = np.random.default_rng(7)
+    ego, corners, buildings, casts = _random_scene(rng, 100.0)
+    det = OcclusionDetector(buildings)
+    res = det.occluded(ego, corners, casts_shadow=casts)
+    monkeypatch.setattr(occlusion_jit, "AVAILABLE", False)
+    again = det.occluded(ego, corners, casts_shadow=casts)
+    np.testing.assert_array_equal(res.hidden, again.hidden)
+    assert isinstance(again, OcclusionResult)
