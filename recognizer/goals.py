@@ -49,6 +49,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass, field
+from typing import Sequence
 
 import numpy as np
 
@@ -298,14 +299,17 @@ def start_lanes(road_map: RoadMap, x: float, y: float, heading: float, *, max_di
 
 def generate_goals(road_map: RoadMap, x: float, y: float, heading: float, *, scenario=None,
                    max_depth: int = DEFAULT_MAX_DEPTH, max_dist: float = 3.0,
-                   max_angle: float = math.pi / 4) -> list[Goal]:
+                   max_angle: float = math.pi / 4, lanes: Sequence[str] | None = None) -> list[Goal]:
     """Goals of a vehicle at (x, y) [m] with ``heading`` [rad].
 
     Returns goals ordered by path length. With ``scenario`` each goal gets
     ``scenario_goal`` (see the module docstring). Raises :class:`MapError` when the
     vehicle is on no driving lane (the message gives the distance to the network).
+    ``lanes``: the vehicle's :func:`start_lanes` if already known (e.g. found for every vehicle
+    of a frame at once with :meth:`RoadMap.nearest_lanes`).
     """
-    lanes = start_lanes(road_map, x, y, heading, max_dist=max_dist, max_angle=max_angle)
+    if lanes is None:
+        lanes = start_lanes(road_map, x, y, heading, max_dist=max_dist, max_angle=max_angle)
     if not lanes:
         road_map.locate(x, y, heading, max_dist, max_angle)  # raises MapError with the distance
     kept = _merged(road_map, tuple(lanes), max_depth)

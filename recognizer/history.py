@@ -106,6 +106,7 @@ class History:
         self._rows: dict[str, list[np.ndarray]] = {}   # vehicle -> chunks of absolute row numbers
         self._first: dict[str, VehicleState] = {}
         self._frames: deque[Frame] = deque()
+        self._newest: dict[str, VehicleState] = {}  # states at the newest frame, as asked (immutable)
 
     # ------------------------------------------------------------------ adding
     def add(self, frame: Frame) -> None:
@@ -128,6 +129,7 @@ class History:
         self._ids[sl] = frame.ids
         self._n += m
         self._frames.append(frame)
+        self._newest = {}
         if self.max_age is not None:
             self._prune(frame.time - self.max_age)
 
@@ -250,14 +252,23 @@ class History:
         return iter(self._frames)
 
     def state(self, vid: str, t: float) -> VehicleState:
-        """State of ``vid`` at exactly time ``t`` [s] (a frame time)."""
+        """State of ``vid`` at exactly time ``t`` [s] (a frame time); states at the newest frame
+        are remembered (queries ask for them many times)."""
+        newest = self._frames and abs(self._frames[-1].time - t) <= _TIME_TOL
+        if newest:
+            hit = self._newest.get(vid)
+            if hit is not None:
+                return hit
         rows = self._rows_of(vid)
         times = self._times(rows)
         k = int(np.searchsorted(times, t - _TIME_TOL))
         if k >= len(rows) or abs(times[k] - t) > _TIME_TOL:
             raise HistoryError(f"vehicle {vid!r} has no state at t={t} s "
                                f"(observed {times[0]:.3f}..{times[-1]:.3f} s)")
-        return self._state_at_row(int(rows[k]))
+        st = self._state_at_row(int(rows[k]))
+        if newest:
+            self._newest[vid] = st
+        return st
 
     def state_at_or_before(self, vid: str, t: float) -> VehicleState | None:
         """Latest state of ``vid`` at a time <= ``t`` [s], or None if it was not yet observed."""

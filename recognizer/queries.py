@@ -186,6 +186,7 @@ class QueryBuilder:
         self._views: dict[str, OcclusionResult] = {}
         self._targets: dict[str, TargetGoals | Skip] = {}
         self._rows: dict[str, int] = {}  # vehicle id -> its (first) row in the newest frame
+        self._starts: dict[str, list[str]] | None = None  # vehicle id -> start lanes at the newest frame
 
     def warm_up(self) -> int:
         """Fill the static map caches before the first query (the map is static, so they never go
@@ -231,7 +232,7 @@ class QueryBuilder:
             raise QueryError("no frame observed yet: call observe(frame) first") from None
         if self._t != frame.time:
             self._t, self._views, self._targets = frame.time, {}, {}
-            self._rows = {}
+            self._rows, self._starts = {}, None
             for k, vid in enumerate(frame.ids.tolist()):
                 self._rows.setdefault(vid, k)
         return frame
@@ -289,7 +290,8 @@ class QueryBuilder:
         t0 = self.clock()
         try:
             st = self.history.state(vid, t)
-            goals = generate_goals(self.road_map, st.x, st.y, st.heading, scenario=self.scenario)
+            goals = generate_goals(self.road_map, st.x, st.y, st.heading, scenario=self.scenario,
+                                   lanes=self._start_lanes(vid))
         except (MapError, HistoryError) as e:
             hit = Skip("off_map", f"{vid} at t={t}: {e}")
         else:
@@ -312,6 +314,20 @@ class QueryBuilder:
             self.timing["base"] += self.clock() - t1
         self._targets[vid] = hit
         return hit
+
+    def _start_lanes(self, vid: str) -> list[str] | None:
+        """The start lanes of ``vid`` at the newest frame, found for every car / truck-bus of the
+        frame in one :meth:`RoadMap.nearest_lanes` call at the first request (None: not one of them)."""
+        if self._starts is None:
+            f = self.frame
+            rows = [k for k, c in enumerate(f.cls.tolist()) if c in TARGET_CLASSES]
+            lanes = self.road_map.nearest_lanes(np.stack([f.x[rows], f.y[rows]], axis=1), f.heading[rows]) \
+                if rows else []
+            ids = f.ids.tolist()
+            self._starts = {}
+            for k, ln in zip(rows, lanes):
+                self._starts.setdefault(ids[k], ln)
+        return self._starts.get(vid)
 
     # ------------------------------------------------------------------ queries
     def _reads(self, reads: Reads | None, info: TargetGoals) -> list[frozenset[str]] | None:
