@@ -155,6 +155,7 @@ class DatasetExtractor:
         rows = _Rows(scenario=self.scenario.name, recording=str(recording))
         self.builder = qb = QueryBuilder(self.road_map, self.scenario, detector=self.detector,
                                          features=self.features)
+        qb.warm_up()  # the static map caches and compiled kernels (cheap when already warm)
         for i, frame in enumerate(frames):
             qb.observe(frame)
             if i in sample_at:

@@ -3,6 +3,11 @@
 GRIT's time leaves out occlusion detection and the indicators (it reads neither), as in the
 paper; IGP2's breakdown adds its own stages (goals, planning, smoothing, likelihood).
 
+The recognizer computes only the costly indicators a model reads
+(:meth:`~recognizer.models.base.GoalRecognitionModel.features_read`); tree models whose trees
+skip some are also timed with every feature computed (``"all_features"``: what offline
+extraction pays per query).
+
 The online pipeline (:class:`recognizer.pipeline.Recognizer`) observes every frame of
 one test recording per scenario; once per second, for up to ``SPEED_EGOS`` egos (a
 seeded random subset, each kept while it lives), ``infer(ego)`` computes the posterior over goals of every
@@ -11,7 +16,8 @@ measurement [ms per target]; its breakdown (goals, occlusions, features, trees)
 comes from the recognizer's own timing. Written to ``speed.json``::
 
     {"models": {"ogrit": {"median_ms": ..., "p95_ms": ..., "mean_ms": ..., "n": ...,
-                          "breakdown_ms": {"goals": ..., ...}}, ...}, "machine": {...}}
+                          "breakdown_ms": {"goals": ..., ...}}, ...},
+     "all_features": {"ogrit": {...}, ...}, "machine": {...}}
 """
 
 from __future__ import annotations
@@ -48,13 +54,15 @@ def _n_targets(result) -> int:
         return 0
 
 
-def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS) -> tuple[list[float], list[dict]]:
-    """Per-target inference times [s] and their per-stage breakdowns [s] over ``frames``."""
+def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS,
+               all_features: bool = False) -> tuple[list[float], list[dict]]:
+    """Per-target inference times [s] and their per-stage breakdowns [s] over ``frames``
+    (``all_features``: every feature of every query computed, not only those the model reads)."""
     from recognizer.map import RoadMap
     from recognizer.pipeline import Recognizer
 
     frames = list(frames)
-    rec = Recognizer(model, RoadMap.from_scenario(scenario), scenario)
+    rec = Recognizer(model, RoadMap.from_scenario(scenario), scenario, all_features=all_features)
     occlusion_aware = uses_occlusion(model)
     rng = np.random.default_rng(seed)
     at = set(sample_frame_indices(np.array([f.time for f in frames]), 1.0).tolist())
@@ -101,6 +109,28 @@ def uses_occlusion(model) -> bool:
     return any(f in INDICATOR_FEATURES for f in feats)
 
 
+def _timed(model, scs, frames_of, seed: int, all_features: bool = False) -> dict[str, Any]:
+    times, stages = [], []
+    for sc in scs:
+        t, s = time_model(model, sc, frames_of[sc.name], seed=seed, all_features=all_features)
+        times += t
+        stages += s
+    return summarize_times(times, stages)
+
+
+def reads_some(model) -> bool:
+    """Whether the online recognizer leaves some of this model's indicators uncomputed (its
+    ``features_read`` skips an optional indicator for some goal type), so that its time with
+    every feature computed differs; such models are timed both ways."""
+    from recognizer.schema import OPTIONAL_FEATURES
+
+    read = getattr(model, "features_read", None)
+    trees = getattr(model, "trees_", None)
+    if read is None or not isinstance(trees, dict) or not uses_occlusion(model):
+        return False
+    return any(not set(OPTIONAL_FEATURES) <= read(k) for k in trees)
+
+
 def summarize_times(per_target: list[float], stages: list[dict]) -> dict[str, Any]:
     """median / p95 / mean [ms] per target and the median breakdown [ms] per stage."""
     a = np.asarray(per_target) * 1e3
@@ -132,15 +162,15 @@ def run_speed(cfg) -> dict[str, Any]:
                                        "test recording per scenario; time per target = infer() time / targets"}
     for name, model in models.items():
         cfg.log(f"timing {name} ...")
-        times, stages = [], []
-        for sc in scs:
-            t, s = time_model(model, sc, frames_of[sc.name], seed=cfg.traffic.seed)
-            times += t
-            stages += s
-        doc["models"][name] = summarize_times(times, stages)
+        doc["models"][name] = _timed(model, scs, frames_of, cfg.traffic.seed)
+        if reads_some(model):  # what the full rows cost (offline extraction computes them all)
+            doc.setdefault("all_features", {})[name] = _timed(model, scs, frames_of, cfg.traffic.seed, all_features=True)
     write_json(cfg.out / "speed.json", doc)
     rows = [[n, _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),
              ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())] for n, m in doc["models"].items()]
+    rows += [[f"{n} (all features)", _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),
+              ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())]
+             for n, m in doc.get("all_features", {}).items()]
     return {"document": doc, "table": text_table(["model", "median ms", "p95 ms", "targets", "breakdown (median ms)"],
                                                  rows)}
 

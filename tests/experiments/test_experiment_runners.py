@@ -116,3 +116,15 @@ def test_the_papers_five_model_findings_are_checked():
     assert "FAIL heckstrasse: OGRIT 0.700 > IGP2 0.750 (the paper: not at Heckstrasse)" in checks
     assert "PASS bendplatz: OGRIT 0.700 > IGP2 0.600" in checks
     assert checks[-1].startswith("PASS overall: LSTM highest mean true-goal probability (lstm 0.725")
+
+
+def test_models_that_skip_indicators_are_also_timed_with_full_rows():
+    from experiments.speed import reads_some
+    from recognizer.models import make_model
+
+    table = _table(200, 6)
+    ogrit, grit = make_model("ogrit").fit(table), make_model("grit").fit(table)
+    skipped = any(not {"vehicle_in_front_missing", "oncoming_vehicle_missing"} <= ogrit.features_read(k)
+                  for k in ogrit.trees_)
+    assert reads_some(ogrit) == skipped
+    assert not reads_some(grit)  # reads no indicator at all: its time leaves them out anyway
