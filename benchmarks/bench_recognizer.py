@@ -10,7 +10,7 @@ both the "first ego" and the "all egos" figures are printed. The occlusion detec
 also timed alone (ms per ego). Target: <= 1.0 ms median, <= 2.5 ms p95 per target (the
 paper's Python: 26 ms); occlusion <= 1 ms per ego.
 
-    python benchmarks/bench_recognizer.py [--model MODEL.json] [--seconds 6] [--egos 3] [--cpu]
+    python benchmarks/bench_recognizer.py [--model MODEL.json] [--seconds 6] [--egos 3] [--cpu] [--all-features]
 
 Without ``--model`` an OGRIT model trained on synthetic samples (seeded) is used.
 """
@@ -38,11 +38,12 @@ def synthetic_model(seed: int = 0):
 Traffic = RouteTraffic  # the benchmark's traffic (recognizer.synthetic_traffic)
 
 
-def bench_scenario(name: str, model, *, seconds: float, egos: int, seed: int, clock=time.perf_counter) -> dict:
+def bench_scenario(name: str, model, *, seconds: float, egos: int, seed: int, clock=time.perf_counter,
+                   all_features: bool = False) -> dict:
     sc = load_scenario(name)
     m = RoadMap.from_scenario(sc)
     traffic = Traffic(m, 30, seed)
-    rec = Recognizer(model, m, sc, clock=clock)
+    rec = Recognizer(model, m, sc, clock=clock, all_features=all_features)
     rng = np.random.default_rng(seed)
     first, every, occ_ms, stages = [], [], [], {k: [] for k in STAGES}
     # warm the static caches (goal search, lane paths, crossings: the map is static) as after the
@@ -84,6 +85,8 @@ def main(argv=None) -> int:
     ap.add_argument("--seconds", type=float, default=6.0)
     ap.add_argument("--egos", type=int, default=3)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--all-features", action="store_true",
+                    help="compute every feature of every query (not only the indicators the model reads)")
     ap.add_argument("--cpu", action="store_true", help="CPU time of this process instead of wall time "
                     "(steadier on a busy machine)")
     args = ap.parse_args(argv)
@@ -100,7 +103,8 @@ def main(argv=None) -> int:
           f"   breakdown per target, median ms ({', '.join(STAGES)})")
     everything = []
     for name in args.scenarios:
-        r = bench_scenario(name, model, seconds=args.seconds, egos=args.egos, seed=args.seed, clock=clock)
+        r = bench_scenario(name, model, seconds=args.seconds, egos=args.egos, seed=args.seed, clock=clock,
+                           all_features=args.all_features)
         everything.append(r["all"])
         fmt = lambda a: f"{np.median(a):6.2f} (p95 {np.percentile(a, 95):5.2f})" if len(a) else "     -"  # noqa: E731
         br = ", ".join(f"{np.median(r['stages'][k]):.3f}" for k in STAGES)
