@@ -7,7 +7,7 @@ Simulates ``--duration`` seconds (after 20 s warm-up) of each scenario's demand,
 then extracts samples (the paper's protocol, or at most ``--max-egos`` egos per
 second). Prints per scenario: simulation time, extraction time, queries, rows,
 queries per second and the time per stage (goals, base features, occlusion,
-indicators).
+indicators). The compiled occlusion kernels are loaded before the timing (once per process).
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ import time
 
 from experiments.extract import DatasetExtractor, ExtractionConfig
 from experiments.sources import SimulatedSource, simulation_seed
+from recognizer.queries import warm_kernels
 from recognizer.scenario import load_scenario
 
 
@@ -27,6 +28,7 @@ def main() -> None:
     ap.add_argument("--max-egos", type=int, default=None)
     ap.add_argument("--seed", type=int, default=0)
     a = ap.parse_args()
+    warm_kernels()  # once per process (a long extraction pays it once): not part of the figures
     print(f"{'scenario':<12} {'sim s':>6} {'extract s':>9} {'queries':>7} {'rows':>6} {'q/s':>7}  stages [s]")
     for name in a.scenarios:
         sc = load_scenario(name)

@@ -211,9 +211,12 @@ class OccludedPieces:
         shadows, plus beyond range (:meth:`OcclusionResult.occluded_parts`, in one batch)."""
         polys = np.empty(len(lanes), dtype=object)
         polys[:] = [self.geometry.lane_polygon(lid) for lid in lanes]
-        far = ~_within_range(occlusion, shapely.bounds(polys))
+        lane_bounds = shapely.bounds(polys)
+        far = ~_within_range(occlusion, lane_bounds)
         region = occlusion.region
         out = [_EMPTY] * len(lanes)
+        if region.geom_type == "MultiPolygon" and not far.any():
+            return _pieces_by_part(polys, lane_bounds, region)
         if region.is_empty:
             near = far
             inside = np.full(int(near.sum()), shapely.Polygon(), dtype=object)
@@ -250,6 +253,32 @@ class OccludedPieces:
 
 
 _EMPTY = np.zeros(0, dtype=object)
+
+
+def _pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.MultiPolygon) -> list[np.ndarray]:
+    """The parts of each lane area ``polys`` (n,) [m] in ``region`` (all lanes within range): each
+    lane is intersected only with the region's polygons whose bounding box meets its own. The
+    region's polygons are disjoint (one per run of shadowed directions, separated by visible
+    ones), so the pieces are those of the intersection with the whole region, at a fraction of
+    the cost (GEOS then handles only the nearby polygons' vertices)."""
+    parts = shapely.get_parts(region)
+    pb = shapely.bounds(parts)
+    lb = lane_bounds[:, None, :]
+    meet = (lb[..., 0] <= pb[None, :, 2]) & (lb[..., 2] >= pb[None, :, 0]) & \
+           (lb[..., 1] <= pb[None, :, 3]) & (lb[..., 3] >= pb[None, :, 1])
+    li, pi = np.nonzero(meet)
+    out = [_EMPTY] * len(polys)
+    if not len(li):
+        return out
+    inter = shapely.intersection(polys[li], parts[pi])
+    pieces, owner = shapely.get_parts(inter[~shapely.is_empty(inter)], return_index=True)
+    lane_of = li[~shapely.is_empty(inter)][owner]
+    order = np.argsort(lane_of, kind="stable")
+    pieces, lane_of = pieces[order], lane_of[order]
+    bounds = np.searchsorted(lane_of, np.arange(len(polys) + 1))
+    for i in np.flatnonzero(np.diff(bounds)):
+        out[i] = pieces[bounds[i]:bounds[i + 1]]
+    return out
 
 
 def _within_range(occlusion, bounds: np.ndarray) -> np.ndarray:

@@ -41,6 +41,7 @@ from recognizer.features import FeatureError, FeatureExtractor
 from recognizer.frame import TARGET_CLASSES, Frame
 from recognizer.goals import Goal, generate_goals
 from recognizer.history import History, HistoryError, VehicleState
+from recognizer.lanegeom import LaneGeometry
 from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
 from recognizer.samples import Samples
@@ -193,7 +194,7 @@ class QueryBuilder:
         stale): the goal search from every driving lane, each found goal's lane path and
         crossings, the lane areas and centreline distances. Without it the first query on each
         lane pays for them. Returns the number of goal paths prepared."""
-        rm, geo = self.road_map, self.features.geometry
+        rm, geo = self.road_map, LaneGeometry.of(self.road_map)  # (shared per map, as the features use it)
         warm_kernels()
         paths = {}
         for lid in geo.driving_lanes:
