@@ -68,7 +68,8 @@ def warm_kernels() -> None:
 
 
 Reads = Callable[[str, "str | None", "int | None"], frozenset]
-"""``(goal_type, scenario, goal_index) -> feature names`` a model reads for a goal (see :meth:`QueryBuilder.query`)."""
+"""``(goal_type, scenario, goal_index) -> feature names`` a model reads for a goal (see :meth:`QueryBuilder.query`);
+``goal_index`` as in the samples' column (-1: the goal matches no scenario goal)."""
 
 
 class QueryError(OgritSimError, ValueError):
@@ -336,7 +337,7 @@ class QueryBuilder:
         if reads is None:
             return None
         name = getattr(self.scenario, "name", None)
-        return [reads(g.type, name, g.scenario_goal) for g in info.goals]
+        return [reads(g.type, name, int(i)) for g, i in zip(info.goals, info.goal_index)]  # -1: no scenario goal
 
     def query(self, ego: str, vid: str, *, reads: Reads | None = None) -> Query | Skip:
         """The query of ``vid`` as ``ego`` sees it at the newest frame, or why there is none.

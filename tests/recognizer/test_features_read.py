@@ -120,3 +120,27 @@ def test_posteriors_equal_with_and_without_the_unread_indicators():
     types = np.concatenate([s["goal_type"] for s in lazy.seen])
     for j, f in ((ALL_FEATURES.index(f), f) for f in OPTIONAL_FEATURES):  # NaN exactly where not read
         np.testing.assert_array_equal(nan[:, j], [f not in reads.get(t, frozenset()) for t in types])
+
+
+@pytest.mark.sumo
+def test_every_generated_goal_and_a_per_scenario_goal_model():
+    """scenario_goals_only=False gives goals without a scenario goal (goal_index -1): a model keyed
+    per scenario goal (GRIT) is asked about them like its rows say, and gets no crash."""
+    from experiments.extract import DatasetExtractor
+    from ogrit_sim.sim import Simulation
+    from recognizer.models.grit import GRIT
+
+    sc = load_scenario("heckstrasse")
+    with Simulation(sc, seed=3, demand=60.0, rate=900.0) as sim:
+        frames = list(sim.frames(45.0))
+    road_map = RoadMap.from_scenario(sc)
+    model = GRIT(min_samples_leaf=2).fit(DatasetExtractor(sc, road_map=road_map).extract(frames, "r"))
+    rec = Recognizer(model, road_map, sc, scenario_goals_only=False)
+    out = {}
+    for frame in frames:
+        rec.observe(frame)
+    for e in [str(v) for v in frames[-1].ids[:3]]:
+        out.update(rec.infer(e))
+    assert out and any(g.scenario_goal is None for goals in out.values() for g, _ in goals)
+    for goals in out.values():
+        assert abs(sum(p for _, p in goals) - 1.0) < 1e-9
