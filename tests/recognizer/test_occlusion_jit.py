@@ -12,7 +12,8 @@ from recognizer.shadow_region import shadow_region, shadow_region_arrays
 
 from tests.recognizer.test_occlusion import _random_scene
 
-pytestmark = pytest.mark.skipif(not occlusion_jit.AVAILABLE, reason="numba is not installed")
+pytestmark = pytest.mark.skipif(not occlusion_jit.AVAILABLE,
+                                reason="no compiled kernels (numba missing or OGRIT_SIM_NO_JIT set)")
 
 
 def _both(monkeypatch, fn):
