@@ -108,7 +108,7 @@ def feature_rows(scenario, road_map, vehicles, ego: int | None) -> list[dict]:
     else:
         detector, ego_id = OcclusionDetector.from_scenario(scenario), str(ego)
     model = _Capture()
-    rec = Recognizer(model, road_map, scenario, detector=detector, scenario_goals_only=False)
+    rec = Recognizer(model, road_map, scenario, detector=detector, scenario_goals_only=False, all_features=True)
     for f in frames:
         rec.observe(f, egos=[ego_id])
     out = rec.infer(ego_id, targets=["0"])
