@@ -260,7 +260,8 @@ def _pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.
     lane is intersected only with the region's polygons whose bounding box meets its own. The
     region's polygons are disjoint (one per run of shadowed directions, separated by visible
     ones), so the pieces are those of the intersection with the whole region, at a fraction of
-    the cost (GEOS then handles only the nearby polygons' vertices)."""
+    the cost (GEOS then handles only the nearby polygons' vertices; pairs that do not meet are
+    skipped, and a lane wholly inside one polygon is its own piece, by prepared predicates)."""
     parts = shapely.get_parts(region)
     pb = shapely.bounds(parts)
     lb = lane_bounds[:, None, :]
@@ -270,9 +271,15 @@ def _pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.
     out = [_EMPTY] * len(polys)
     if not len(li):
         return out
-    inter = shapely.intersection(polys[li], parts[pi])
-    pieces, owner = shapely.get_parts(inter[~shapely.is_empty(inter)], return_index=True)
-    lane_of = li[~shapely.is_empty(inter)][owner]
+    shapely.prepare(parts)  # cheap predicates first: most pairs are disjoint or the lane lies inside
+    hit = shapely.intersects(parts[pi], polys[li])
+    li, pi = li[hit], pi[hit]
+    inside = shapely.contains_properly(parts[pi], polys[li])
+    inter = polys[li].copy()  # a lane inside a polygon of the region is its own piece
+    inter[~inside] = shapely.intersection(polys[li[~inside]], parts[pi[~inside]])
+    full = ~shapely.is_empty(inter)
+    pieces, owner = shapely.get_parts(inter[full], return_index=True)
+    lane_of = li[full][owner]
     order = np.argsort(lane_of, kind="stable")
     pieces, lane_of = pieces[order], lane_of[order]
     bounds = np.searchsorted(lane_of, np.arange(len(polys) + 1))
