@@ -30,6 +30,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
+from recognizer import occlusion_jit
 from recognizer.lanegeom import Crossing, LaneGeometry
 from recognizer.occlusion import ARC_N
 
@@ -313,7 +314,17 @@ def _pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _join(pieces: np.ndarray) -> np.ndarray:
-    """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component."""
+    """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component
+    (compiled pair filter and labelling when numba is there, else :func:`_join_arrays`)."""
+    if len(pieces) < 2 or not occlusion_jit.AVAILABLE:
+        return _join_arrays(pieces)
+    ii, jj = occlusion_jit.close_boxes(shapely.bounds(pieces), PIECE_JOIN)
+    near = shapely.dwithin(pieces[ii], pieces[jj], PIECE_JOIN)
+    return occlusion_jit.join_labels(len(pieces), ii[near], jj[near])
+
+
+def _join_arrays(pieces: np.ndarray) -> np.ndarray:
+    """:func:`_join` by array operations and a Python union loop."""
     comp = np.arange(len(pieces))
     if len(pieces) > 1:
         ii, jj = _pairs(len(pieces))  # the pairs in the order of a row-major scan

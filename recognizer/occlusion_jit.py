@@ -237,6 +237,42 @@ def stretches(pts, starts, ex, ey, w, c, radius):
     return merged[:M], bounds
 
 
+# --------------------------------------------------------------------------- joining pieces
+
+@njit(cache=True, nogil=True)
+def close_boxes(b, tol):
+    """The pairs (i < j, row-major order) of bounding boxes ``b`` (n, 4) [m] closer than ``tol``
+    [m] (:func:`recognizer.occluded_pieces._join`'s pre-filter, the same arithmetic)."""
+    n = len(b)
+    ii = np.empty(n * (n - 1) // 2, np.int64)
+    jj = np.empty(n * (n - 1) // 2, np.int64)
+    lim = tol * tol * (1 + 1e-9)
+    q = 0
+    for i in range(n):
+        for j in range(i + 1, n):
+            gx = max(max(b[i, 0] - b[j, 2], b[j, 0] - b[i, 2]), 0.0)
+            gy = max(max(b[i, 1] - b[j, 3], b[j, 1] - b[i, 3]), 0.0)
+            if gx * gx + gy * gy <= lim:
+                ii[q], jj[q] = i, j
+                q += 1
+    return ii[:q], jj[:q]
+
+
+@njit(cache=True, nogil=True)
+def join_labels(n, ii, jj):
+    """Component label of each of ``n`` items joined by the pairs (``ii``, ``jj``), taken in order:
+    a pair of different labels turns every item of the second label into the first (the labels
+    :func:`recognizer.occluded_pieces._join` gives)."""
+    labels = np.arange(n)
+    for p in range(len(ii)):
+        ci, cj = labels[ii[p]], labels[jj[p]]
+        if ci != cj:
+            for k in range(n):
+                if labels[k] == cj:
+                    labels[k] = ci
+    return labels
+
+
 # --------------------------------------------------------------------------- the region
 
 @njit(cache=True, nogil=True)
@@ -395,4 +431,4 @@ def _push(pts, ring, last, P, x, y, r):
     return P + 1
 
 
-__all__ = ["AVAILABLE", "hidden_and_skipped", "region_rings", "stretches"]
+__all__ = ["AVAILABLE", "close_boxes", "hidden_and_skipped", "join_labels", "region_rings", "stretches"]

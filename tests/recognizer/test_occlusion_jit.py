@@ -76,3 +76,16 @@ def test_recognizer_without_numba_gives_the_same_flags(monkeypatch):
     again = det.occluded(ego, corners, casts_shadow=casts)
     np.testing.assert_array_equal(res.hidden, again.hidden)
     assert isinstance(again, OcclusionResult)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_compiled_join_gives_the_array_joins_labels(seed):
+    from recognizer.occluded_pieces import _join, _join_arrays
+
+    rng = np.random.default_rng(4000 + seed)
+    n = int(rng.integers(12, 40))
+    x, y = rng.uniform(0, 20, n), rng.uniform(0, 6, n)
+    pieces = shapely.box(x, y, x + rng.uniform(0.2, 3, n), y + rng.uniform(0.2, 3, n))
+    labels = _join(pieces)
+    np.testing.assert_array_equal(labels, _join_arrays(pieces))  # the same labels, not only the same groups
+    assert 1 < len(set(labels.tolist())) < n
