@@ -88,7 +88,7 @@ class OccludedPieces:
             return lines
         info = self.geometry.path(lane_path)
         s1 = s0 + FRONT_LOOKAHEAD
-        lines = []
+        lines = Lines()
         for lid in info.lanes_between(s0, s1):
             st_l = self.lane_stretches(occlusion, lid)
             if not len(st_l):
@@ -97,6 +97,7 @@ class OccludedPieces:
             mids = self._midpoints(lid, st_l, s0 - off, s1 - off)
             if mids is not None:
                 lines.append(mids)
+        lines.total = sum(float(ln.sum()) for _, _, ln in lines)
         self._cache[key] = lines
         return lines
 
@@ -108,15 +109,31 @@ class OccludedPieces:
         hit = self._cache.get(key, False)
         if hit is not False:
             return hit
-        if lo is not None:
-            st = np.clip(st, lo, hi)
-            st = st[st[:, 1] - st[:, 0] > 1e-9]
         hit = None
-        if len(st):
-            xy, cum = self.road_map.lane(lane_id).shape, self.geometry.lane_cum(lane_id)
-            mid = (st[:, 0] + st[:, 1]) / 2.0
-            hit = (np.interp(mid, cum, xy[:, 0]), np.interp(mid, cum, xy[:, 1]), st[:, 1] - st[:, 0])
+        if occlusion_jit.AVAILABLE:
+            xs, ys = self._lane_xy(lane_id)
+            x, y, ln = occlusion_jit.midpoints(st, -np.inf if lo is None else float(lo),
+                                               np.inf if hi is None else float(hi), lo is not None,
+                                               self.geometry.lane_cum(lane_id), xs, ys)
+            hit = (x, y, ln) if len(ln) else None
+        else:
+            if lo is not None:
+                st = np.clip(st, lo, hi)
+                st = st[st[:, 1] - st[:, 0] > 1e-9]
+            if len(st):
+                xy, cum = self.road_map.lane(lane_id).shape, self.geometry.lane_cum(lane_id)
+                mid = (st[:, 0] + st[:, 1]) / 2.0
+                hit = (np.interp(mid, cum, xy[:, 0]), np.interp(mid, cum, xy[:, 1]), st[:, 1] - st[:, 0])
         self._cache[key] = hit
+        return hit
+
+    def _lane_xy(self, lane_id: str) -> tuple[np.ndarray, np.ndarray]:
+        """The lane's centreline x and y (contiguous copies, static: cached per map)."""
+        cache = self.road_map.memo("centreline_xy")
+        hit = cache.get(lane_id)
+        if hit is None:
+            xy = self.road_map.lane(lane_id).shape
+            hit = cache[lane_id] = (np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1]))
         return hit
 
     def oncoming_distance(self, occlusion, crossings: tuple[Crossing, ...]) -> float | None:
@@ -159,7 +176,7 @@ class OccludedPieces:
         key = ("crossing_lines", id(c))
         lines = self._cache.get(key)
         if lines is None:
-            lines = []
+            lines = Lines()
             for lid, off in c.offsets.items():
                 st_l = self.lane_stretches(occlusion, lid)
                 if not len(st_l):
@@ -168,6 +185,7 @@ class OccludedPieces:
                 mids = self._midpoints(lid, st_l, 0.0, max(off, 0.0)) if clip else self._midpoints(lid, st_l)
                 if mids is not None:
                     lines.append(mids)
+            lines.total = sum(float(ln.sum()) for _, _, ln in lines)
             self._cache[key] = lines
         return lines
 
@@ -374,11 +392,21 @@ def _union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
     return out
 
 
+class Lines(list):
+    """The occluded centreline stretches of some lanes, [(x (m,), y (m,) of their middle points
+    [m], their lengths (m,) [m])], with ``total``, the sum of the lengths [m]."""
+
+    total = 0.0
+
+
 def may_be_relevant(lines) -> bool:
     """Whether a piece can cover more than ``MIN_MIDLINE_OVERLAP`` [m] of the occluded stretches
     ``lines`` (as :func:`_relevant` reads them): only when they are longer than that in total, so
     shorter ones need no lane pieces at all (exact)."""
-    return bool(lines) and sum(float(ln.sum()) for _, _, ln in lines) > MIN_MIDLINE_OVERLAP
+    if not lines:
+        return False
+    total = lines.total if isinstance(lines, Lines) else sum(float(ln.sum()) for _, _, ln in lines)
+    return total > MIN_MIDLINE_OVERLAP
 
 
 def _relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:

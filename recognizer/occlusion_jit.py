@@ -237,6 +237,27 @@ def stretches(pts, starts, ex, ey, w, c, radius):
     return merged[:M], bounds
 
 
+@njit(cache=True, nogil=True)
+def midpoints(st, lo, hi, clip, cum, xs, ys):
+    """Middle points (x, y) [m] and lengths [m] of a lane's occluded stretches ``st`` (m, 2) [m
+    along the lane], with ``clip`` first clipped to [``lo``, ``hi``] and those left shorter than
+    1e-9 m dropped (:meth:`recognizer.occluded_pieces.OccludedPieces._midpoints`; the centreline
+    is ``xs``, ``ys`` at distances ``cum``)."""
+    m = len(st)
+    a, b = np.empty(m), np.empty(m)
+    k = 0
+    for i in range(m):
+        s0, s1 = st[i, 0], st[i, 1]
+        if clip:
+            s0, s1 = min(max(s0, lo), hi), min(max(s1, lo), hi)
+            if not s1 - s0 > 1e-9:
+                continue
+        a[k], b[k] = s0, s1
+        k += 1
+    mid = (a[:k] + b[:k]) / 2.0
+    return np.interp(mid, cum, xs), np.interp(mid, cum, ys), b[:k] - a[:k]
+
+
 # --------------------------------------------------------------------------- joining pieces
 
 @njit(cache=True, nogil=True)
@@ -431,4 +452,4 @@ def _push(pts, ring, last, P, x, y, r):
     return P + 1
 
 
-__all__ = ["AVAILABLE", "close_boxes", "hidden_and_skipped", "join_labels", "region_rings", "stretches"]
+__all__ = ["AVAILABLE", "close_boxes", "midpoints", "hidden_and_skipped", "join_labels", "region_rings", "stretches"]

@@ -89,3 +89,21 @@ def test_compiled_join_gives_the_array_joins_labels(seed):
     labels = _join(pieces)
     np.testing.assert_array_equal(labels, _join_arrays(pieces))  # the same labels, not only the same groups
     assert 1 < len(set(labels.tolist())) < n
+
+
+def test_compiled_midpoints_equal_the_array_version(monkeypatch):
+    from recognizer.lanegeom import LaneGeometry
+    from recognizer.map import RoadMap
+    from recognizer.occluded_pieces import OccludedPieces
+    from recognizer.scenario import load_scenario
+
+    geo = LaneGeometry.of(RoadMap.from_scenario(load_scenario("bendplatz")))
+    rng = np.random.default_rng(9)
+    for lid in geo.driving_lanes[:40]:
+        length = float(geo.lane_cum(lid)[-1])
+        st = np.sort(rng.uniform(0, length, (3, 2)), axis=1)
+        for lo, hi in ((None, None), (0.2 * length, 0.7 * length), (st[0, 1], st[0, 1] + 1e-12)):
+            fast, slow = _both(monkeypatch, lambda: OccludedPieces(geo)._midpoints(lid, st, lo, hi))
+            assert (fast is None) == (slow is None)
+            for a, b in zip(fast or (), slow or ()):
+                np.testing.assert_array_equal(a, b)
