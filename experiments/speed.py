@@ -55,14 +55,15 @@ def _n_targets(result) -> int:
 
 
 def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS,
-               all_features: bool = False) -> tuple[list[float], list[dict]]:
+               all_features: bool = False, clock=time.perf_counter) -> tuple[list[float], list[dict]]:
     """Per-target inference times [s] and their per-stage breakdowns [s] over ``frames``
-    (``all_features``: every feature of every query computed, not only those the model reads)."""
+    (``all_features``: every feature of every query computed, not only those the model reads;
+    ``clock``: wall time by default, ``time.process_time`` for CPU time)."""
     from recognizer.map import RoadMap
     from recognizer.pipeline import Recognizer
 
     frames = list(frames)
-    rec = Recognizer(model, RoadMap.from_scenario(scenario), scenario, all_features=all_features)
+    rec = Recognizer(model, RoadMap.from_scenario(scenario), scenario, all_features=all_features, clock=clock)
     occlusion_aware = uses_occlusion(model)
     rng = np.random.default_rng(seed)
     at = set(sample_frame_indices(np.array([f.time for f in frames]), 1.0).tolist())
@@ -79,9 +80,9 @@ def time_model(model, scenario, frames, *, seed: int = 0, egos: int = SPEED_EGOS
         if rest and len(chosen) < egos:
             chosen += rng.choice(rest, size=min(egos - len(chosen), len(rest)), replace=False).tolist()
         for ego in chosen:
-            t0 = time.perf_counter()
+            t0 = clock()
             res = rec.infer(str(ego))
-            dt = time.perf_counter() - t0
+            dt = clock() - t0
             n = _n_targets(res)
             if n:
                 st = _stage_times(rec, res)
@@ -109,10 +110,10 @@ def uses_occlusion(model) -> bool:
     return any(f in INDICATOR_FEATURES for f in feats)
 
 
-def _timed(model, scs, frames_of, seed: int, all_features: bool = False) -> dict[str, Any]:
+def _timed(model, scs, frames_of, seed: int, all_features: bool = False, clock=time.perf_counter) -> dict[str, Any]:
     times, stages = [], []
     for sc in scs:
-        t, s = time_model(model, sc, frames_of[sc.name], seed=seed, all_features=all_features)
+        t, s = time_model(model, sc, frames_of[sc.name], seed=seed, all_features=all_features, clock=clock)
         times += t
         stages += s
     return summarize_times(times, stages)
@@ -142,8 +143,9 @@ def summarize_times(per_target: list[float], stages: list[dict]) -> dict[str, An
             "breakdown_ms": {k: float(np.median([s.get(k, 0.0) for s in stages]) * 1e3) for k in keys}}
 
 
-def run_speed(cfg) -> dict[str, Any]:
-    """Time every model of ``cfg.models`` (trained by ``within``, trained first if missing)."""
+def run_speed(cfg, *, cpu: bool = False) -> dict[str, Any]:
+    """Time every model of ``cfg.models`` (trained by ``within``, trained first if missing);
+    ``cpu``: CPU time of this process instead of wall time (steadier on a shared machine)."""
     from experiments.dataset import jobs_for
     from experiments.runners import within_model
     from recognizer.scenario import load_scenario
@@ -160,11 +162,14 @@ def run_speed(cfg) -> dict[str, Any]:
                                        "platform": platform.platform()},
                            "protocol": f"{SPEED_EGOS} random egos per second, first {SPEED_DURATION:g} s of one "
                                        "test recording per scenario; time per target = infer() time / targets"}
+    clock = time.process_time if cpu else time.perf_counter
+    doc["clock"] = "cpu" if cpu else "wall"
     for name, model in models.items():
         cfg.log(f"timing {name} ...")
-        doc["models"][name] = _timed(model, scs, frames_of, cfg.traffic.seed)
+        doc["models"][name] = _timed(model, scs, frames_of, cfg.traffic.seed, clock=clock)
         if reads_some(model):  # what the full rows cost (offline extraction computes them all)
-            doc.setdefault("all_features", {})[name] = _timed(model, scs, frames_of, cfg.traffic.seed, all_features=True)
+            doc.setdefault("all_features", {})[name] = _timed(model, scs, frames_of, cfg.traffic.seed,
+                                                              all_features=True, clock=clock)
     write_json(cfg.out / "speed.json", doc)
     rows = [[n, _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),
              ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())] for n, m in doc["models"].items()]
@@ -177,11 +182,17 @@ def run_speed(cfg) -> dict[str, Any]:
 
 @register_experiment("speed", help="inference time per target vehicle of each model (speed.json)",
                      description="Time the online recognizer per target vehicle for every model of --models "
-                                 "(trained by within, trained first if missing); writes speed.json.")
+                                 "(trained by within, trained first if missing); writes speed.json.",
+                     arguments=lambda p: _arguments(p))
 def run(args) -> dict[str, Any]:
     from experiments.registry import run_config
 
-    return run_speed(run_config(args))
+    return run_speed(run_config(args), cpu=bool(getattr(args, "cpu", False)))
+
+
+def _arguments(p) -> None:
+    p.add_argument("--cpu", action="store_true",
+                   help="CPU time of this process instead of wall time (steadier on a shared machine)")
 
 
 def _ms(v) -> str:

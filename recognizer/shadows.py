@@ -49,7 +49,17 @@ class Shadows:
         return len(self.owner)
 
     def half_planes(self) -> tuple[np.ndarray, np.ndarray]:
-        """Constraints ``w . p >= c`` of each shadow: ``w`` (n, 3, 2), ``c`` (n, 3)."""
+        """Constraints ``w . p >= c`` of each shadow: ``w`` (n, 3, 2), ``c`` (n, 3) (computed once:
+        the arrays are shared, read only)."""
+        hit = self.__dict__.get("_half_planes")
+        if hit is None:
+            hit = self._build_half_planes()
+            for a in hit:
+                a.setflags(write=False)
+            object.__setattr__(self, "_half_planes", hit)
+        return hit
+
+    def _build_half_planes(self) -> tuple[np.ndarray, np.ndarray]:
         v1, v2 = self.v1, self.v2
         d = v2 - v1
         w = np.stack([
