@@ -17,7 +17,7 @@ import time
 
 from experiments.extract import DatasetExtractor, ExtractionConfig
 from experiments.sources import SimulatedSource, simulation_seed
-from recognizer.queries import warm_kernels
+from recognizer.warmup import warm_kernels
 from recognizer.scenario import load_scenario
 
 

@@ -4,7 +4,7 @@
 The vectorised numpy kernels pay ~5 us per array call, and one ego's occlusion pass makes
 hundreds of them on a small scene; these loops do the same arithmetic (the same Cyrus-Beck
 clipping, range intervals and coverage sweep, in float64 and in the same order) with no call
-overhead and no culling (culling only skips pairs whose intervals are empty, so the results
+overhead and no culling (the shadow region's kernels are in :mod:`recognizer.region_jit`) (culling only skips pairs whose intervals are empty, so the results
 are the same; ``tests/recognizer/test_occlusion_jit.py`` compares the two on random and
 recorded scenes).
 
@@ -19,7 +19,7 @@ import os
 
 import numpy as np
 
-from recognizer.shadows import ARC_N, CULL_ANGLE, EPS, TWO_PI
+from recognizer.shadows import EPS
 
 try:  # pragma: no cover - exercised by the environment, not by a test
     if os.environ.get("OGRIT_SIM_NO_JIT", "") not in ("", "0"):
@@ -294,162 +294,4 @@ def join_labels(n, ii, jj):
     return labels
 
 
-# --------------------------------------------------------------------------- the region
-
-@njit(cache=True, nogil=True)
-def _wrap(x):
-    """:func:`recognizer.shadows.wrap_angle` of one angle [rad]."""
-    return x + TWO_PI if x < 0 else x
-
-
-@njit(cache=True, nogil=True)
-def _cut_angles(v1, d, a1, span, radius):
-    """:func:`recognizer.shadow_region._cut_angles`: sorted distinct angles [rad] where the
-    envelope of the chords ``v1 + t d`` may change."""
-    n = len(v1)
-    cuts = np.empty(2 * n + 2 + 2 * n + n * (n - 1) // 2)
-    q = 0
-    for j in range(n):
-        cuts[q] = a1[j]
-        cuts[q + 1] = _wrap(a1[j] + span[j] - TWO_PI)
-        q += 2
-    cuts[q], cuts[q + 1] = 0.0, TWO_PI
-    q += 2
-    r2 = radius ** 2
-    for j in range(n):
-        vx, vy, dx, dy = v1[j, 0], v1[j, 1], d[j, 0], d[j, 1]
-        ex, ey = vx + dx, vy + dy
-        if not (vx ** 2 + vy ** 2 > r2 or ex ** 2 + ey ** 2 > r2):
-            continue  # both ends within range: no crossing with the circle
-        A, B = dx * dx + dy * dy, 2 * (vx * dx + vy * dy)
-        disc = np.sqrt(max(B * B - 4 * A * ((vx * vx + vy * vy) - r2), 0.0))
-        for t in ((-B - disc) / (2 * A), (-B + disc) / (2 * A)):
-            if 0 < t < 1:
-                cuts[q] = _wrap(np.arctan2(vy + t * dy, vx + t * dx))
-                q += 1
-    for j in range(n):
-        for k in range(j + 1, n):
-            g = a1[k] - a1[j]
-            g += TWO_PI if g < 0 else 0.0
-            if not (g <= span[j] + 2 * CULL_ANGLE or TWO_PI - g <= span[k] + 2 * CULL_ANGLE):
-                continue
-            den = d[j, 0] * d[k, 1] - d[j, 1] * d[k, 0]
-            wx, wy = v1[k, 0] - v1[j, 0], v1[k, 1] - v1[j, 1]
-            if den == 0:
-                continue
-            t = (wx * d[k, 1] - wy * d[k, 0]) / den
-            u = (wx * d[j, 1] - wy * d[j, 0]) / den
-            if 0 < t < 1 and 0 < u < 1:
-                cuts[q] = _wrap(np.arctan2(v1[j, 1] + t * d[j, 1], v1[j, 0] + t * d[j, 0]))
-                q += 1
-    return np.unique(cuts[:q])
-
-
-@njit(cache=True, nogil=True)
-def region_rings(v1, v2, radius, ox, oy):
-    """The rings of :func:`recognizer.shadow_region.shadow_region` (the same construction):
-    returns (kind, points (P, 2) [m], ring index (P,), runs): kind 0 = nothing occluded within
-    range, 1 = all directions (``points`` is the hole of the range disc), 2 = ``runs``
-    polygons (envelope outwards, the range circle back), offset by (``ox``, ``oy``) and without
-    consecutive near-duplicate points."""
-    n = len(v1)
-    empty = (0, np.zeros((0, 2)), np.zeros(0, np.int64), 0)
-    if n == 0:
-        return empty
-    d = v2 - v1
-    nrm = np.empty((n, 2))
-    c = np.empty(n)
-    a1 = np.empty(n)
-    span = np.empty(n)
-    for j in range(n):
-        nrm[j, 0], nrm[j, 1] = d[j, 1], -d[j, 0]
-        c[j] = nrm[j, 0] * v1[j, 0] + nrm[j, 1] * v1[j, 1]
-        a1[j] = _wrap(np.arctan2(v1[j, 1], v1[j, 0]))
-        span[j] = _wrap(_wrap(np.arctan2(v2[j, 1], v2[j, 0])) - a1[j])
-    theta = _cut_angles(v1, d, a1, span, radius)
-    K = 0
-    lo = np.empty(len(theta))
-    hi = np.empty(len(theta))
-    for q in range(len(theta) - 1):
-        if theta[q + 1] - theta[q] > 1e-12:
-            lo[K], hi[K] = theta[q], theta[q + 1]
-            K += 1
-    active = np.full(K, -1, np.int64)
-    env = np.zeros((K, 2, 2))
-    for q in range(K):
-        mid = 0.5 * (lo[q] + hi[q])
-        ux, uy = np.cos(mid), np.sin(mid)
-        best, rho_best = -1, np.inf
-        for j in range(n):
-            if _wrap(mid - a1[j]) < span[j]:
-                rho = c[j] / (ux * nrm[j, 0] + uy * nrm[j, 1])
-                if rho < rho_best:
-                    best, rho_best = j, rho
-        if best >= 0 and rho_best < radius:
-            active[q] = best
-            for e, ang in ((0, lo[q]), (1, hi[q])):
-                cx, cy = np.cos(ang), np.sin(ang)
-                s = c[best] / (cx * nrm[best, 0] + cy * nrm[best, 1])
-                env[q, e, 0], env[q, e, 1] = cx * s, cy * s
-    n_cov = 0
-    first_gap = -1
-    for q in range(K):
-        if active[q] >= 0:
-            n_cov += 1
-        elif first_gap < 0:
-            first_gap = q
-    if n_cov == 0:
-        return empty
-    step = TWO_PI / ARC_N
-    pts = np.empty((4 * K + ARC_N + 8, 2))  # env <= 2K, arcs <= ARC_N + 3 per run, runs <= K
-    ring = np.empty(len(pts), np.int64)
-    P = 0
-    last = np.array([np.nan, np.nan, -1.0])
-    if n_cov == K:  # every direction: the hole of the range disc
-        for q in range(K):
-            for e in range(2):
-                P = _push(pts, ring, last, P, env[q, e, 0] + ox, env[q, e, 1] + oy, 0)
-        return 1, pts[:P], ring[:P], 1
-    runs = 0
-    q = 0
-    while q < K:  # runs of covered intervals in the order starting at the first gap
-        i = (first_gap + q) % K
-        if active[i] < 0:
-            q += 1
-            continue
-        q0 = q
-        while q < K and active[(first_gap + q) % K] >= 0:
-            q += 1
-        i0, i1 = (first_gap + q0) % K, (first_gap + q - 1) % K
-        ts = lo[i0] + (TWO_PI if i0 < first_gap else 0.0)
-        te = hi[i1] + (TWO_PI if i1 < first_gap else 0.0)
-        for qq in range(q0, q):
-            ii = (first_gap + qq) % K
-            for e in range(2):
-                P = _push(pts, ring, last, P, env[ii, e, 0] + ox, env[ii, e, 1] + oy, runs)
-        P = _push(pts, ring, last, P, radius * np.cos(te) + ox, radius * np.sin(te) + oy, runs)
-        k_top = int(np.floor((te - 1e-12) / step))
-        k_bot = int(np.floor(ts / step)) + 1
-        for kk in range(k_top, k_bot - 1, -1):
-            ang = kk * step
-            P = _push(pts, ring, last, P, radius * np.cos(ang) + ox, radius * np.sin(ang) + oy, runs)
-        P = _push(pts, ring, last, P, radius * np.cos(ts) + ox, radius * np.sin(ts) + oy, runs)
-        runs += 1
-    return 2, pts[:P], ring[:P], runs
-
-
-@njit(cache=True, nogil=True)
-def _push(pts, ring, last, P, x, y, r):
-    """Append (x, y) to ring ``r`` unless it lies within 1e-7 m of the previous candidate point
-    of that ring (``last``: x, y, ring of the previous candidate, kept or not; as the array
-    version compares consecutive points). The first point of a ring is always kept."""
-    same = last[2] == r and np.hypot(x - last[0], y - last[1]) <= 1e-7
-    last[0], last[1], last[2] = x, y, r
-    if same:
-        return P
-    pts[P, 0], pts[P, 1] = x, y
-    ring[P] = r
-    return P + 1
-
-
-__all__ = ["AVAILABLE", "close_boxes", "midpoints", "hidden_and_skipped", "join_labels", "region_rings", "stretches"]
+__all__ = ["AVAILABLE", "close_boxes", "midpoints", "hidden_and_skipped", "join_labels", "njit", "stretches"]

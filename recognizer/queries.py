@@ -41,11 +41,11 @@ from recognizer.features import FeatureError, FeatureExtractor
 from recognizer.frame import TARGET_CLASSES, Frame
 from recognizer.goals import Goal, generate_goals
 from recognizer.history import History, HistoryError, VehicleState
-from recognizer.lanegeom import LaneGeometry
 from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES, OPTIONAL_FEATURES
+from recognizer.warmup import warm_up
 
 VISIBILITY_MEMORY = 5.0
 """[s] of per-(ego, target) visibility records kept at least (as long as the history when it is longer)."""
@@ -55,16 +55,6 @@ RECORD_MAX_AGE = 0.5
 """[s] how much older than ``t - 1 s`` the record used for ``target_1s_occluded`` may be."""
 STAGES = ("goals", "occlusions", "base", "indicators")
 _TOL = 1e-6  # [s] two times this close are the same
-
-
-def warm_kernels() -> None:
-    """Load (or compile, the first time on a machine) the compiled occlusion kernels on a tiny
-    scene, so that no query pays for it (:mod:`recognizer.occlusion_jit`)."""
-    det = OcclusionDetector([[(10.0, -2.0), (14.0, -2.0), (14.0, 2.0), (10.0, 2.0)]])
-    box = np.array([[[20.0, -1.0], [24.0, -1.0], [24.0, 1.0], [20.0, 1.0]]])
-    res = det.occluded((0.0, 0.0), box)
-    res.occluded_stretches_many([np.array([[0.0, 5.0], [30.0, 5.0]])])
-    _ = res.region
 
 
 Reads = Callable[[str, "str | None", "int | None"], frozenset]
@@ -191,32 +181,9 @@ class QueryBuilder:
         self._starts: dict[str, list[str]] | None = None  # vehicle id -> start lanes at the newest frame
 
     def warm_up(self) -> int:
-        """Fill the static map caches before the first query (the map is static, so they never go
-        stale): the goal search from every driving lane, each found goal's lane path and
-        crossings, the lane areas and centreline distances. Without it the first query on each
-        lane pays for them. Returns the number of goal paths prepared."""
-        rm, geo = self.road_map, LaneGeometry.of(self.road_map)  # (shared per map, as the features use it)
-        warm_kernels()
-        paths = {}
-        for lid in geo.driving_lanes:
-            shape = rm.lane(lid).shape
-            if len(shape) < 2:
-                continue
-            s = 0.5 * float(geo.lane_cum(lid)[-1])
-            cum = geo.lane_cum(lid)
-            x, y = float(np.interp(s, cum, shape[:, 0])), float(np.interp(s, cum, shape[:, 1]))
-            try:
-                goals = generate_goals(rm, x, y, geo.lane_heading(lid, s), scenario=self.scenario)
-            except MapError:
-                continue
-            paths.update((g.lane_path, g) for g in goals)
-        for lane_path in paths:
-            geo.path(lane_path)
-            lanes = list(lane_path) + [c_lid for c in geo.crossings(lane_path) for c_lid in c.offsets]
-            for lid in lanes:
-                geo.lane_polygon(lid)
-                geo.lane_cum(lid)
-        return len(paths)
+        """Fill the static map caches and load the compiled kernels before the first query
+        (:func:`recognizer.warmup.warm_up`); returns the number of goal paths prepared."""
+        return warm_up(self.road_map, self.scenario)
 
     # ------------------------------------------------------------------ input
     def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:

@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from recognizer import occlusion_jit
+from recognizer import occlusion_jit, region_jit
 from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, wrap_angle
 
 def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
@@ -29,7 +29,7 @@ def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely
     if len(shadows) == 0:
         return shapely.Polygon()
     if occlusion_jit.AVAILABLE:
-        return _from_rings(*occlusion_jit.region_rings(np.ascontiguousarray(shadows.v1, dtype=float),
+        return _from_rings(*region_jit.region_rings(np.ascontiguousarray(shadows.v1, dtype=float),
                                                        np.ascontiguousarray(shadows.v2, dtype=float),
                                                        float(radius), float(offset[0]), float(offset[1])),
                            radius, np.asarray(offset, float))

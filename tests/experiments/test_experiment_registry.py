@@ -182,7 +182,7 @@ def test_demo_and_within_are_wired_to_their_runners(tmp_path, monkeypatch, capsy
     for name, fn in (("within", "run_within"), ("cross-dataset", "run_cross_dataset"), ("verify", "run_verify")):
         monkeypatch.setattr(experiments.runners, fn,
                             lambda cfg, _n=name, **kw: calls.update({_n: (cfg, kw)}) or {"table": _n})
-    monkeypatch.setattr("experiments.speed.run_speed", lambda cfg: calls.update({"speed": (cfg, {})}) or
+    monkeypatch.setattr("experiments.speed.run_speed", lambda cfg, **kw: calls.update({"speed": (cfg, kw)}) or
                         {"table": "speed"})
     for name in ("within", "cross-dataset", "verify", "speed"):
         assert main(["experiment", name, "--out", str(tmp_path / name), "--seed", "11", "--quiet"]) == 0
@@ -190,3 +190,6 @@ def test_demo_and_within_are_wired_to_their_runners(tmp_path, monkeypatch, capsy
         assert cfg.out == tmp_path / name and cfg.traffic.seed == 11 and cfg.extraction.seed == 11
         assert capsys.readouterr().out.splitlines()[1] == name
     assert calls["verify"][1] == {"timeout_s": 60.0}
+    assert calls["speed"][1] == {"cpu": False}
+    assert main(["experiment", "speed", "--out", str(tmp_path / "s"), "--cpu", "--quiet"]) == 0
+    assert calls["speed"][1] == {"cpu": True}
