@@ -19,6 +19,20 @@ def shared_reference():
     return ref
 
 
+@pytest.fixture(scope="session")
+def heck_traffic():
+    """(scenario, road map, frames): 45 s of seeded SUMO traffic at Heckstrasse (seed 3, demand
+    60 s, 900 veh/h), shared by the tests that compare query paths on real traffic."""
+    from ogrit_sim.sim import Simulation
+    from recognizer.map import RoadMap
+    from recognizer.scenario import load_scenario
+
+    sc = load_scenario("heckstrasse")
+    with Simulation(sc, seed=3, demand=60.0, rate=900.0) as sim:
+        frames = list(sim.frames(45.0))
+    return sc, RoadMap.from_scenario(sc), frames
+
+
 def _has_sumo() -> bool:
     try:
         from ogrit_sim.sumo_home import sumo_binary

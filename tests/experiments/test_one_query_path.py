@@ -23,13 +23,8 @@ class Capture:
 
 
 @pytest.mark.sumo
-def test_extraction_and_online_recognizer_give_identical_rows():
-    from ogrit_sim.sim import Simulation
-
-    sc = load_scenario("heckstrasse")
-    with Simulation(sc, seed=3, demand=60.0, rate=900.0) as sim:
-        frames = list(sim.frames(45.0))
-    road_map = RoadMap.from_scenario(sc)
+def test_extraction_and_online_recognizer_give_identical_rows(heck_traffic):
+    sc, road_map, frames = heck_traffic
     at: dict[float, tuple[list[str], list]] = {}
     offline = DatasetExtractor(sc, road_map=road_map).extract(
         frames, "r", on_sample=lambda qb, t, egos, queries: at.__setitem__(t, (list(egos), list(queries))))

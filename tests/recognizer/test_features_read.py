@@ -5,13 +5,13 @@ posteriors are exactly those of the full rows."""
 import numpy as np
 import pytest
 
-from recognizer.map import RoadMap
 from recognizer.models.ogrit import OGRIT
 from recognizer.pipeline import Recognizer
 from recognizer.samples import Samples, SamplesError
-from recognizer.scenario import load_scenario
 from recognizer.schema import ALL_FEATURES, OPTIONAL_FEATURES
 from recognizer.tree import OcclusionAwareTree
+
+from tests.experiments.test_one_query_path import Capture as Seen
 
 
 def test_tree_reports_the_features_it_tests():
@@ -65,29 +65,26 @@ def test_partial_tables_allow_nan_only_where_named_and_cannot_be_stored(tmp_path
         Samples(bad, not_computed=["oncoming_vehicle_missing"])
 
 
-class Capture:
-    """Wraps a model: keeps every samples table it is asked about."""
+class Capture(Seen):
+    """Wraps a model: keeps every samples table it is asked about, answers with the model."""
 
     def __init__(self, model):
-        self.model, self.seen = model, []
+        super().__init__()
+        self.model = model
 
     def features_read(self, *a):
         return self.model.features_read(*a)
 
     def predict_proba(self, samples):
-        self.seen.append(samples)
+        super().predict_proba(samples)
         return self.model.predict_proba(samples)
 
 
 @pytest.mark.sumo
-def test_posteriors_equal_with_and_without_the_unread_indicators():
+def test_posteriors_equal_with_and_without_the_unread_indicators(heck_traffic):
     from experiments.extract import DatasetExtractor
-    from ogrit_sim.sim import Simulation
 
-    sc = load_scenario("heckstrasse")
-    with Simulation(sc, seed=3, demand=60.0, rate=900.0) as sim:
-        frames = list(sim.frames(45.0))
-    road_map = RoadMap.from_scenario(sc)
+    sc, road_map, frames = heck_traffic
     data = DatasetExtractor(sc, road_map=road_map).extract(frames, "r")
     # a model that reads the front indicator for straight-on and the oncoming one for the turns
     cols = data.columns
@@ -123,17 +120,13 @@ def test_posteriors_equal_with_and_without_the_unread_indicators():
 
 
 @pytest.mark.sumo
-def test_every_generated_goal_and_a_per_scenario_goal_model():
+def test_every_generated_goal_and_a_per_scenario_goal_model(heck_traffic):
     """scenario_goals_only=False gives goals without a scenario goal (goal_index -1): a model keyed
     per scenario goal (GRIT) is asked about them like its rows say, and gets no crash."""
     from experiments.extract import DatasetExtractor
-    from ogrit_sim.sim import Simulation
     from recognizer.models.grit import GRIT
 
-    sc = load_scenario("heckstrasse")
-    with Simulation(sc, seed=3, demand=60.0, rate=900.0) as sim:
-        frames = list(sim.frames(45.0))
-    road_map = RoadMap.from_scenario(sc)
+    sc, road_map, frames = heck_traffic
     model = GRIT(min_samples_leaf=2).fit(DatasetExtractor(sc, road_map=road_map).extract(frames, "r"))
     rec = Recognizer(model, road_map, sc, scenario_goals_only=False)
     out = {}
