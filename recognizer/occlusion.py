@@ -393,4 +393,4 @@ class OcclusionDetector:
         owner = np.full(len(own), -1, dtype=np.int64)  # -1: a building's shadow
         m = own >= 0
         owner[m] = rows[own[m]]
-        return OcclusionResult(res.ego_xy, res.radius, hidden, Shadows(res.shadows.v1, res.shadows.v2, owner))
+        return OcclusionResult(res.ego_xy, res.radius, hidden, res.shadows.with_owner(owner))

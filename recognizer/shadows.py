@@ -53,9 +53,7 @@ class Shadows:
         the arrays are shared, read only)."""
         hit = self.__dict__.get("_half_planes")
         if hit is None:
-            hit = self._build_half_planes()
-            for a in hit:
-                a.setflags(write=False)
+            hit = tuple(_read_only(a) for a in self._build_half_planes())
             object.__setattr__(self, "_half_planes", hit)
         return hit
 
@@ -72,7 +70,25 @@ class Shadows:
         return w, c
 
     def select(self, mask: np.ndarray) -> "Shadows":
-        return Shadows(self.v1[mask], self.v2[mask], self.owner[mask])
+        """The shadows where ``mask`` holds (their half-planes, if already computed, carried over)."""
+        out = Shadows(self.v1[mask], self.v2[mask], self.owner[mask])
+        hit = self.__dict__.get("_half_planes")
+        if hit is not None:
+            object.__setattr__(out, "_half_planes", tuple(_read_only(a[mask]) for a in hit))
+        return out
+
+    def with_owner(self, owner: np.ndarray) -> "Shadows":
+        """The same shadows with other owner indices (e.g. frame rows); half-planes carried over."""
+        out = Shadows(self.v1, self.v2, owner)
+        hit = self.__dict__.get("_half_planes")
+        if hit is not None:
+            object.__setattr__(out, "_half_planes", hit)
+        return out
+
+
+def _read_only(a: np.ndarray) -> np.ndarray:
+    a.setflags(write=False)
+    return a
 
 
 def shadow_pairs(verts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

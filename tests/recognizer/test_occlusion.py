@@ -334,3 +334,18 @@ def test_culled_occluded_stretches_equal_unculled_on_random_lines(seed):
     assert any(len(g) for g in got) and any(not len(g) for g in got)
     for line, g in zip(lines, got):
         np.testing.assert_allclose(g, _stretches_unculled(res, line), atol=1e-9)
+
+
+def test_selected_shadows_keep_exactly_their_half_planes():
+    rng = np.random.default_rng(11)
+    ego, corners, buildings, casts = _random_scene(rng, 100.0)
+    sh = OcclusionDetector(buildings).occluded(ego, corners, skip=False, casts_shadow=casts).shadows
+    w, c = sh.half_planes()
+    mask = rng.random(len(sh)) < 0.5
+    sub = sh.select(mask)
+    fresh = type(sh)(sub.v1.copy(), sub.v2.copy(), sub.owner.copy())  # no cache: built from scratch
+    for got, ref in zip(sub.half_planes(), fresh.half_planes()):
+        np.testing.assert_array_equal(got, ref)
+    assert not sub.half_planes()[0].flags.writeable
+    moved = sh.with_owner(sh.owner + 1)
+    assert moved.half_planes()[0] is w and np.array_equal(moved.owner, sh.owner + 1)
