@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from recognizer import occlusion_jit
 from recognizer.goals import generate_goals
 from recognizer.lanegeom import LaneGeometry
 from recognizer.map import MapError, RoadMap
@@ -26,6 +27,11 @@ def warm_kernels() -> None:
     res = det.occluded((0.0, 0.0), box)
     res.occluded_stretches_many([np.array([[0.0, 5.0], [30.0, 5.0]])])
     _ = res.region
+    if occlusion_jit.AVAILABLE:  # the kernels of the occluded lane pieces, with the argument types they get
+        line = np.array([0.0, 10.0])
+        occlusion_jit.midpoints(np.array([[1.0, 2.0]]), 0.0, 5.0, True, line, line.copy(), line.copy())
+        ii, jj = occlusion_jit.close_boxes(np.array([[0.0, 0.0, 1.0, 1.0], [1.2, 0.0, 2.0, 1.0]]), 0.5)
+        occlusion_jit.join_labels(2, ii[np.array([True])], jj[np.array([True])])
 
 
 def warm_up(road_map: RoadMap, scenario=None) -> int:
