@@ -294,7 +294,14 @@ def _replace_exit(f: _Found, n: int) -> _Found:
 def start_lanes(road_map: RoadMap, x: float, y: float, heading: float, *, max_dist: float = 3.0,
                 max_angle: float = math.pi / 4) -> list[str]:
     """Driving lanes within ``max_dist`` [m] of (x, y) and ``max_angle`` [rad] of ``heading``, nearest first."""
-    return road_map.nearest_lanes(np.array([[x, y]]), np.array([heading]), max_dist, max_angle)[0]
+    return start_lanes_many(road_map, np.array([[x, y]]), np.array([heading]), max_dist=max_dist,
+                            max_angle=max_angle)[0]
+
+
+def start_lanes_many(road_map: RoadMap, xy: np.ndarray, heading: np.ndarray, *, max_dist: float = 3.0,
+                     max_angle: float = math.pi / 4) -> list[list[str]]:
+    """:func:`start_lanes` of many vehicles at once: ``xy`` (n, 2) [m], ``heading`` (n,) [rad]."""
+    return road_map.nearest_lanes(xy, heading, max_dist, max_angle)
 
 
 def generate_goals(road_map: RoadMap, x: float, y: float, heading: float, *, scenario=None,

@@ -208,10 +208,7 @@ def stretches(pts, starts, ex, ey, w, c, radius):
     if P == 0:
         return merged, bounds
     big = (cum[n_seg - 1] if n_seg else 0.0) + 1.0
-    key = np.empty(P)
-    for p in range(P):
-        key[p] = st[p]
-    order = np.argsort(key, kind="mergesort")
+    order = np.argsort(st[:P], kind="mergesort")
     order = order[np.argsort(grp[order], kind="mergesort")]  # by line, then start
     M = 0
     reach = -np.inf

@@ -36,6 +36,7 @@ from recognizer.goals import Goal
 from recognizer.map import RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
 from recognizer.queries import Query, QueryBuilder, QueryError, query_samples
+from recognizer.schema import ALL_FEATURES
 
 STAGES = ("goals", "occlusions", "features", "trees")
 
@@ -190,14 +191,24 @@ class Recognizer:
 
 
 def _cached_reads(read: Callable) -> Callable:
-    """``read(goal_type, scenario, goal_index)`` asked once per argument triple."""
+    """``read(goal_type, scenario, goal_index)`` asked once per argument triple; an answer that is
+    not a collection of feature names is a :class:`RecognizerError` naming it."""
     cache: dict = {}
 
     def reads(goal_type: str, scenario: str | None, goal_index: int | None) -> frozenset:
         key = (goal_type, scenario, goal_index)
         hit = cache.get(key)
         if hit is None:
-            hit = cache[key] = frozenset(read(goal_type, scenario, goal_index))
+            got = read(goal_type, scenario, goal_index)
+            try:
+                hit = frozenset(got) if not isinstance(got, str) else None
+            except TypeError:
+                hit = None
+            if hit is None or not hit <= set(ALL_FEATURES):
+                raise RecognizerError(f"the model's features_read({goal_type!r}, {scenario!r}, {goal_index!r}) "
+                                      f"returned {got!r}: expected a collection of names from "
+                                      f"recognizer.schema.ALL_FEATURES")
+            cache[key] = hit
         return hit
     return reads
 

@@ -39,7 +39,7 @@ import numpy as np
 from recognizer.errors import OgritSimError
 from recognizer.features import FeatureError, FeatureExtractor
 from recognizer.frame import TARGET_CLASSES, Frame
-from recognizer.goals import Goal, generate_goals
+from recognizer.goals import Goal, generate_goals, start_lanes_many
 from recognizer.history import History, HistoryError, VehicleState
 from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
@@ -286,11 +286,11 @@ class QueryBuilder:
 
     def _start_lanes(self, vid: str) -> list[str] | None:
         """The start lanes of ``vid`` at the newest frame, found for every car / truck-bus of the
-        frame in one :meth:`RoadMap.nearest_lanes` call at the first request (None: not one of them)."""
+        frame in one :func:`~recognizer.goals.start_lanes_many` call at the first request (None: not one of them)."""
         if self._starts is None:
             f = self.frame
             rows = [k for k, c in enumerate(f.cls.tolist()) if c in TARGET_CLASSES]
-            lanes = self.road_map.nearest_lanes(np.stack([f.x[rows], f.y[rows]], axis=1), f.heading[rows]) \
+            lanes = start_lanes_many(self.road_map, np.stack([f.x[rows], f.y[rows]], axis=1), f.heading[rows]) \
                 if rows else []
             ids = f.ids.tolist()
             self._starts = {}

@@ -137,3 +137,21 @@ def test_every_generated_goal_and_a_per_scenario_goal_model(heck_traffic):
     assert out and any(g.scenario_goal is None for goals in out.values() for g, _ in goals)
     for goals in out.values():
         assert abs(sum(p for _, p in goals) - 1.0) < 1e-9
+
+
+@pytest.mark.parametrize("answer", [None, "speed", ["speed", "not_a_feature"]])
+def test_a_model_whose_features_read_is_malformed_gets_a_clear_error(heck_traffic, answer):
+    from recognizer.pipeline import RecognizerError
+
+    class Odd(Seen):
+        def features_read(self, *a):
+            return answer
+
+    sc, road_map, frames = heck_traffic
+    rec = Recognizer(Odd(), road_map, sc)
+    with pytest.raises(RecognizerError, match="features_read"):
+        for i, frame in enumerate(frames):
+            rec.observe(frame)
+            if i % 25 == 0:
+                for e in [str(v) for v in frame.ids]:
+                    rec.infer(e)
