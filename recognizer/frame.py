@@ -89,7 +89,16 @@ class Frame:
                      self.cls[mask], self.lane[mask], self.frame, self.lat_acceleration[mask])
 
     def corners(self) -> np.ndarray:
-        """Box corners, shape (n, 4, 2) [m], counter-clockwise from rear-right."""
+        """Box corners, shape (n, 4, 2) [m], counter-clockwise from rear-right (computed once per
+        frame, as every ego's occlusion pass needs them; read only)."""
+        hit = self.__dict__.get("_corners")
+        if hit is None:
+            hit = self._box_corners()
+            hit.setflags(write=False)
+            object.__setattr__(self, "_corners", hit)
+        return hit
+
+    def _box_corners(self) -> np.ndarray:
         c, s = np.cos(self.heading), np.sin(self.heading)
         hl, hw = self.length / 2, self.width / 2
         local = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]], dtype=float)

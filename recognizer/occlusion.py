@@ -45,7 +45,7 @@ from typing import Sequence
 import numpy as np
 import shapely
 
-from recognizer import occlusion_jit
+from recognizer import occlusion_jit, shadows_jit
 from recognizer.shadow_region import shadow_region
 from recognizer.shadows import (ARC_N, CULL_MIN_PAIRS, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
                                 boxes_contain_origin, boxes_occluded, chord_distance, may_meet,
@@ -309,6 +309,26 @@ class OcclusionDetector:
         obst = np.ones(m, bool) if casts_shadow is None else np.asarray(casts_shadow, bool).reshape(-1)
         if len(obst) != m:
             raise OcclusionError(f"casts_shadow has {len(obst)} entries for {m} boxes")
+        if occlusion_jit.AVAILABLE and m:
+            return self._compiled_pass(ego, corners, -1, obst, skip)
+        return self._array_pass(ego, corners, obst, skip)
+
+    def _compiled_pass(self, ego: np.ndarray, corners: np.ndarray, ego_row: int, obst: np.ndarray,
+                       skip: bool) -> OcclusionResult:
+        """The pass in one compiled call (:func:`recognizer.shadows_jit.occlusion_pass`): boxes
+        ``corners`` (m, k, 2) [m] but row ``ego_row`` (-1: none); shadow owners are rows of ``corners``."""
+        nb = len(self._building_verts)
+        inside = (shapely.contains_xy(self._building_geoms, ego[0], ego[1]) if nb else np.zeros(0, bool))
+        bverts = self._building_verts if nb else np.zeros((0, 3, 2))
+        hidden, v1, v2, owner, w, c = shadows_jit.occlusion_pass(
+            np.ascontiguousarray(corners, dtype=float), int(ego_row), np.ascontiguousarray(obst, dtype=np.bool_),
+            float(ego[0]), float(ego[1]), bverts, self._building_centre.reshape(-1, 2), self._building_far,
+            np.ascontiguousarray(inside, dtype=np.bool_), self.radius, bool(skip))
+        return OcclusionResult((float(ego[0]), float(ego[1])), self.radius, hidden,
+                               Shadows.with_half_planes(v1, v2, owner, w, c))
+
+    def _array_pass(self, ego: np.ndarray, corners: np.ndarray, obst: np.ndarray, skip: bool) -> OcclusionResult:
+        """The pass by array operations (the reference of :meth:`_compiled_pass`)."""
         rel = corners - ego[None, None, :]
         b_sh = self._building_shadows(ego)
         dist = np.hypot(rel[..., 0], rel[..., 1]).min(axis=1, initial=np.inf)
@@ -381,6 +401,9 @@ class OcclusionDetector:
         except KeyError:
             raise OcclusionError(f"ego {ego_id!r} is not in the frame at t={frame.time}") from None
         corners = frame.corners()
+        if occlusion_jit.AVAILABLE:
+            return self._compiled_pass(np.array([frame.x[e], frame.y[e]], dtype=float), corners, e,
+                                       frame.cls != "pedestrian", skip)
         others = np.ones(len(frame), bool)
         others[e] = False
         res = self.occluded((frame.x[e], frame.y[e]), corners[others], skip=skip,

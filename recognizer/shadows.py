@@ -48,6 +48,15 @@ class Shadows:
     def __len__(self) -> int:
         return len(self.owner)
 
+    @classmethod
+    def with_half_planes(cls, v1: np.ndarray, v2: np.ndarray, owner: np.ndarray, w: np.ndarray,
+                         c: np.ndarray) -> "Shadows":
+        """Shadows whose half-planes ``w`` (n, 3, 2), ``c`` (n, 3) are already known (as
+        :meth:`half_planes` would compute them; kept read only)."""
+        out = cls(v1, v2, owner)
+        object.__setattr__(out, "_half_planes", (_read_only(w), _read_only(c)))
+        return out
+
     def half_planes(self) -> tuple[np.ndarray, np.ndarray]:
         """Constraints ``w . p >= c`` of each shadow: ``w`` (n, 3, 2), ``c`` (n, 3) (computed once:
         the arrays are shared, read only)."""

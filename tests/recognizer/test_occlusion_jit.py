@@ -34,8 +34,7 @@ def test_compiled_occlusion_equals_the_array_kernels(seed, monkeypatch):
     fast, slow = _both(monkeypatch, lambda: det.occluded(ego, corners, casts_shadow=casts))
     assert 0 < fast.hidden.sum() < len(fast.hidden)
     np.testing.assert_array_equal(fast.hidden, slow.hidden)
-    np.testing.assert_array_equal(fast.shadows.owner, slow.shadows.owner)  # the same shadows skipped
-    np.testing.assert_array_equal(fast.shadows.v1, slow.shadows.v1)
+    _same_shadows(fast, slow)
     lines = [ego + np.cumsum(rng.normal(0, radius / 8, (int(rng.integers(2, 30)), 2)), axis=0)
              + rng.uniform(-radius, radius, 2) for _ in range(20)] + [np.array([ego, ego]), np.zeros((1, 2))]
     got, ref = _both(monkeypatch, lambda: fast.occluded_stretches_many(lines))
@@ -46,6 +45,44 @@ def test_compiled_occlusion_equals_the_array_kernels(seed, monkeypatch):
     assert a.is_valid and not a.is_empty
     assert a.geom_type in ("Polygon", "MultiPolygon")  # (the array version's make_valid may add a line)
     assert shapely.area(shapely.symmetric_difference(a, b)) < 1e-9 * max(1.0, b.area)
+
+
+def _same_shadows(fast: OcclusionResult, slow: OcclusionResult) -> None:
+    """The same shadows (kept, in order, with their owners) and the same half-planes."""
+    np.testing.assert_array_equal(fast.shadows.owner, slow.shadows.owner)  # the same shadows skipped
+    np.testing.assert_array_equal(fast.shadows.v1, slow.shadows.v1)
+    np.testing.assert_array_equal(fast.shadows.v2, slow.shadows.v2)
+    for a, b in zip(fast.shadows.half_planes(), slow.shadows.half_planes()):
+        np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.sumo
+def test_compiled_pass_equals_the_array_pass_on_sumo_frames(heck_traffic, monkeypatch):
+    """Every ego of SUMO frames at Heckstrasse, with the buildings and a pedestrian (no shadow)
+    and an ego standing in a building (that building casts none): the one compiled call
+    (:func:`recognizer.shadows_jit.occlusion_pass`) gives the array pass's flags and shadows."""
+    import dataclasses
+
+    sc, _, frames = heck_traffic
+    det = OcclusionDetector.from_scenario(sc)
+    inside = np.asarray(sc.buildings[0], float).mean(axis=0)
+    checked = hidden = 0
+    assert shapely.contains_xy(det.buildings[0], *inside)
+    for f in frames[200::100]:
+        cls = f.cls.copy()
+        cls[len(cls) // 2] = "pedestrian"
+        x = f.x.copy()
+        x[0], y = inside[0], f.y.copy()
+        y[0] = inside[1]
+        f = dataclasses.replace(f, cls=cls, x=x, y=y)
+        for ego in f.ids:
+            fast, slow = _both(monkeypatch, lambda: det.for_frame(f, ego))
+            np.testing.assert_array_equal(fast.hidden, slow.hidden)
+            _same_shadows(fast, slow)
+            assert fast.ego_xy == slow.ego_xy
+            checked += 1
+            hidden += int(fast.hidden.sum())
+    assert checked > 50 and hidden > 0
 
 
 def _sector(r0: float, r1: float, a0: float, a1: float) -> np.ndarray:
