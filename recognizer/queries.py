@@ -179,6 +179,7 @@ class QueryBuilder:
         self._targets: dict[str, TargetGoals | Skip] = {}
         self._rows: dict[str, int] = {}  # vehicle id -> its (first) row in the newest frame
         self._starts: dict[str, list[str]] | None = None  # vehicle id -> start lanes at the newest frame
+        self._target_reads: dict[tuple, list] = {}  # (vehicle id, reads) -> per goal, what is read (newest frame)
 
     def warm_up(self) -> int:
         """Fill the static map caches and load the compiled kernels before the first query
@@ -201,7 +202,7 @@ class QueryBuilder:
             raise QueryError("no frame observed yet: call observe(frame) first") from None
         if self._t != frame.time:
             self._t, self._views, self._targets = frame.time, {}, {}
-            self._rows, self._starts = {}, None
+            self._rows, self._starts, self._target_reads = {}, None, {}
             for k, vid in enumerate(frame.ids.tolist()):
                 self._rows.setdefault(vid, k)
         return frame
@@ -299,13 +300,6 @@ class QueryBuilder:
         return self._starts.get(vid)
 
     # ------------------------------------------------------------------ queries
-    def _reads(self, reads: Reads | None, info: TargetGoals) -> list[frozenset[str]] | None:
-        """Per goal of ``info``, the features ``reads`` says the model reads (None: all)."""
-        if reads is None:
-            return None
-        name = getattr(self.scenario, "name", None)
-        return [reads(g.type, name, int(i)) for g, i in zip(info.goals, info.goal_index)]  # -1: no scenario goal
-
     def query(self, ego: str, vid: str, *, reads: Reads | None = None) -> Query | Skip:
         """The query of ``vid`` as ``ego`` sees it at the newest frame, or why there is none.
 
@@ -313,22 +307,44 @@ class QueryBuilder:
         :meth:`~recognizer.models.base.GoalRecognitionModel.features_read`); the
         :data:`~recognizer.schema.OPTIONAL_FEATURES` it does not read are NaN (not computed). None:
         every feature, as extraction needs."""
-        frame = self.frame
+        seen = self._visible(ego, vid)
+        if isinstance(seen, Skip):
+            return seen
+        return self._query(ego, vid, seen, self._reads(reads, vid, seen))
+
+    def _visible(self, ego: str, vid: str) -> TargetGoals | Skip:
+        """The target's goals when ``ego`` sees ``vid`` at the newest frame, else why not."""
+        self.frame  # noqa: B018 (resets the per-frame caches when a frame was added)
         if vid == ego:
             return Skip("absent", "is the ego")
-        if vid not in self._rows:
+        row = self._rows.get(vid)
+        if row is None:
             return Skip("absent", "not in the frame")
-        occ = self.view(ego)
-        if occ.hidden[self._rows[vid]]:
+        if self.view(ego).hidden[row]:
             return Skip("hidden", "hidden from the ego")
-        info = self.target(vid)
-        if isinstance(info, Skip):
-            return info
-        t = float(frame.time)
+        return self.target(vid)
+
+    def _reads(self, reads: Reads | None, vid: str, info: TargetGoals) -> list[frozenset[str]] | None:
+        """Per goal of ``info`` (the goals of ``vid`` at the newest frame), the features ``reads``
+        says the model reads (None: all); asked once per target and frame, shared by every ego."""
+        if reads is None:
+            return None
+        key = (vid, reads)
+        hit = self._target_reads.get(key)
+        if hit is None:
+            name = getattr(self.scenario, "name", None)
+            hit = self._target_reads[key] = [reads(g.type, name, int(i))  # -1: no scenario goal
+                                             for g, i in zip(info.goals, info.goal_index.tolist())]
+        return hit
+
+    def _query(self, ego: str, vid: str, info: TargetGoals, goal_reads: list | None) -> Query | Skip:
+        """The query of a target ``ego`` sees (``info``: its goals; ``goal_reads``: :meth:`_reads`)."""
+        t = float(self.frame.time)
+        occ = self.view(ego)
         s = self.sightings[(ego, vid)]
         t0 = self.clock()
         try:
-            kw = {} if reads is None else {"reads": self._reads(reads, info)}
+            kw = {} if goal_reads is None else {"reads": goal_reads}
             ind = np.asarray(self.features.indicators(self.history, vid, t, info.goals, occ, True,
                                                       s.visible_1s_before(t), s.first_visible, base=info.base,
                                                       **kw), dtype=float)
@@ -339,45 +355,42 @@ class QueryBuilder:
         if ind.shape != (len(info.goals), len(INDICATOR_FEATURES)):
             raise QueryError(f"vehicle {vid!r} seen by {ego!r} at t={t}: indicators have shape {ind.shape}, "
                              f"expected {(len(info.goals), len(INDICATOR_FEATURES))}")
-        return Query(ego, vid, t, info.goals, info.goal_index, np.hstack([info.base, ind]))
+        return Query(ego, vid, t, info.goals, info.goal_index, np.concatenate([info.base, ind], axis=1))
 
     def queries(self, ego: str, targets: Sequence[str] | None = None, *,
                 reads: Reads | None = None) -> tuple[list[Query], dict[str, Skip]]:
         """Queries of every target ``ego`` sees (default: every car / truck-bus but the ego), in
-        frame order, and the skipped targets with the reason (``reads``: see :meth:`query`)."""
+        frame order, and the skipped targets with the reason (``reads``: see :meth:`query`). The
+        occluded lane pieces the visible targets' indicators need are computed first, in one batch."""
         frame = self.frame
         if targets is None:
             targets = [v for v, c in zip(frame.ids.tolist(), frame.cls.tolist()) if v != ego and c in TARGET_CLASSES]
-        self._prepare(ego, targets, reads)
+        seen = [(vid, self._visible(ego, vid)) for vid in map(str, targets)]
+        todo = [(vid, info, self._reads(reads, vid, info)) for vid, info in seen if not isinstance(info, Skip)]
+        self._prepare(ego, todo, reads is not None)
         out, skipped = [], {}
-        for vid in targets:
-            q = self.query(ego, str(vid), reads=reads)
+        queries = iter(self._query(ego, vid, info, rd) for vid, info, rd in todo)
+        for vid, info in seen:
+            q = info if isinstance(info, Skip) else next(queries)
             if isinstance(q, Skip):
-                skipped[str(vid)] = q
+                skipped[vid] = q
             else:
                 out.append(q)
         return out, skipped
 
-    def _prepare(self, ego: str, targets: Sequence[str], reads: Reads | None = None) -> None:
-        """Goals of the visible targets, then the ego's occluded lane pieces they need in one batch."""
+    def _prepare(self, ego: str, todo: Sequence[tuple[str, TargetGoals, list | None]], partial: bool) -> None:
+        """The ego's occluded lane pieces that the visible targets ``todo`` (id, goals, reads) need, in one batch."""
         prepare = getattr(self.features, "prepare", None)  # optional (a duck-typed extractor may lack it)
-        if prepare is None:
+        if prepare is None or not todo:
             return
-        frame = self.frame
-        rows = self._rows
+        t = float(self.frame.time)
         occ = self.view(ego)
-        goal_sets, goal_reads = [], []
-        for vid in map(str, targets):
-            if vid != ego and vid in rows and not occ.hidden[rows[vid]]:
-                info = self.target(vid)
-                if not isinstance(info, Skip):
-                    goal_sets.append((self.history.state(vid, float(frame.time)), info.goals))
-                    goal_reads.append(self._reads(reads, info))
+        goal_sets = [(self.history.state(vid, t), info.goals) for vid, info, _ in todo]
         t0 = self.clock()
-        if reads is None:
-            prepare(occ, goal_sets)
+        if partial:
+            prepare(occ, goal_sets, reads=[rd for _, _, rd in todo])
         else:
-            prepare(occ, goal_sets, reads=goal_reads)
+            prepare(occ, goal_sets)
         self.timing["indicators"] += self.clock() - t0
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from recognizer import occlusion_jit
+from recognizer.frame import Frame
 from recognizer.goals import generate_goals
 from recognizer.lanegeom import LaneGeometry
 from recognizer.map import MapError, RoadMap
@@ -25,6 +26,10 @@ def warm_kernels() -> None:
     det = OcclusionDetector([[(10.0, -2.0), (14.0, -2.0), (14.0, 2.0), (10.0, 2.0)]])
     box = np.array([[[20.0, -1.0], [24.0, -1.0], [24.0, 1.0], [20.0, 1.0]]])
     res = det.occluded((0.0, 0.0), box)
+    frame = Frame(0.0, np.array(["a", "b"], dtype=object), np.array([0.0, 22.0]), np.zeros(2), np.zeros(2),
+                  np.zeros(2), np.zeros(2), np.full(2, 4.0), np.full(2, 2.0), np.array(["car", "car"], dtype=object),
+                  np.array(["", ""], dtype=object))
+    det.for_frame(frame, "a")  # (a frame's corners are read only: another signature of the compiled pass)
     res.occluded_stretches_many([np.array([[0.0, 5.0], [30.0, 5.0]])])
     _ = res.region
     if occlusion_jit.AVAILABLE:  # the kernels of the occluded lane pieces, with the argument types they get
