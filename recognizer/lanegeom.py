@@ -134,7 +134,8 @@ class LaneGeometry:
         self.road_map = road_map
         self._poly: dict[str, shapely.Geometry] = {}
         self._paths: dict[tuple[str, ...], PathInfo] = {}
-        self._crossings: dict[tuple[str, ...], tuple[Crossing, ...]] = {}
+        self._crossings: dict[tuple[str, ...], tuple[Crossing, ...]] = {}  # connection's via lanes -> crossings
+        self._path_crossings: dict[tuple[str, ...], tuple[Crossing, ...]] = {}  # lane path -> its crossings
         self._bypass: dict[tuple, bool] = {}
         self._bounds: dict[str, tuple[float, float, float, float]] = {}
         self._cum: dict[str, np.ndarray] = {}
@@ -263,6 +264,12 @@ class LaneGeometry:
         neither the target's road nor its connection has right of way over them, and they do not
         merely pass the target's path in the opposite direction (unless SUMO makes the target
         yield to them)."""
+        hit = self._path_crossings.get(lane_path)
+        if hit is None:
+            hit = self._path_crossings[lane_path] = self._first_connection_crossings(lane_path)
+        return hit
+
+    def _first_connection_crossings(self, lane_path: tuple[str, ...]) -> tuple[Crossing, ...]:
         rm = self.road_map
         jl = next((lid for lid in lane_path if rm.lane(lid).is_internal), None)
         if jl is None:

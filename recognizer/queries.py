@@ -312,15 +312,17 @@ class QueryBuilder:
             return seen
         return self._query(ego, vid, seen, self._reads(reads, vid, seen))
 
-    def _visible(self, ego: str, vid: str) -> TargetGoals | Skip:
-        """The target's goals when ``ego`` sees ``vid`` at the newest frame, else why not."""
-        self.frame  # noqa: B018 (resets the per-frame caches when a frame was added)
+    def _visible(self, ego: str, vid: str, hidden: np.ndarray | None = None) -> TargetGoals | Skip:
+        """The target's goals when ``ego`` sees ``vid`` at the newest frame, else why not
+        (``hidden``: the ego's view's flags, when the caller has them)."""
+        if hidden is None:
+            hidden = self.view(ego).hidden  # (also resets the per-frame caches when a frame was added)
         if vid == ego:
             return Skip("absent", "is the ego")
         row = self._rows.get(vid)
         if row is None:
             return Skip("absent", "not in the frame")
-        if self.view(ego).hidden[row]:
+        if hidden[row]:
             return Skip("hidden", "hidden from the ego")
         return self.target(vid)
 
@@ -365,7 +367,8 @@ class QueryBuilder:
         frame = self.frame
         if targets is None:
             targets = [v for v, c in zip(frame.ids.tolist(), frame.cls.tolist()) if v != ego and c in TARGET_CLASSES]
-        seen = [(vid, self._visible(ego, vid)) for vid in map(str, targets)]
+        hidden = self.view(ego).hidden
+        seen = [(vid, self._visible(ego, vid, hidden)) for vid in map(str, targets)]
         todo = [(vid, info, self._reads(reads, vid, info)) for vid, info in seen if not isinstance(info, Skip)]
         self._prepare(ego, todo, reads is not None)
         out, skipped = [], {}
