@@ -395,26 +395,28 @@ class FeatureExtractor:
         speed-up before several :meth:`indicators` calls; the results are the same). ``reads``:
         per target, what :meth:`indicators` gets as its ``reads`` (lanes of indicators it leaves
         uncomputed are skipped)."""
-        wanted = [(st, g, *_wanted(None if reads is None else reads[k], i))
-                  for k, (st, goals) in enumerate(targets) for i, g in enumerate(goals)]
-        lanes = [lid for _, g, front, _ in wanted if front for lid in g.lane_path]
-        lanes += [lid for _, g, _, on in wanted if on for c in self.geometry.crossings(g.lane_path) for lid in c.offsets]
+        fronts: dict[tuple, None] = {}  # (lane path, s0) of the goals whose front indicator is wanted
+        crossings: dict[int, object] = {}  # the crossings of the goals whose oncoming indicator is wanted
+        paths = []
+        for k, (st, goals) in enumerate(targets):
+            for i, g in enumerate(goals):
+                front, oncoming = _wanted(None if reads is None else reads[k], i)
+                if front:
+                    paths.append(g.lane_path)
+                    try:
+                        fronts[(g.lane_path, self._start_s(st, g))] = None
+                    except FeatureError:
+                        pass
+                if oncoming:
+                    crossings.update((id(c), c) for c in self.geometry.crossings(g.lane_path))
+        lanes = [lid for lp in paths for lid in lp] + [lid for c in crossings.values() for lid in c.offsets]
         pieces = self.pieces
-        if lanes:
-            pieces.prefetch(occlusion, lanes)
-        needed = []
-        for st, g, front, oncoming in wanted:
-            if front:
-                try:
-                    s0 = self._start_s(st, g)
-                except FeatureError:
-                    continue
-                if may_be_relevant(pieces.front_lines(occlusion, g.lane_path, s0)):
-                    needed += g.lane_path
-            if oncoming:
-                for c in self.geometry.crossings(g.lane_path):
-                    if may_be_relevant(pieces.crossing_lines(occlusion, c)):
-                        needed += c.offsets
+        if not lanes:
+            return
+        pieces.prefetch(occlusion, lanes)
+        needed = [lid for lp, s0 in fronts if may_be_relevant(pieces.front_lines(occlusion, lp, s0)) for lid in lp]
+        needed += [lid for c in crossings.values() if may_be_relevant(pieces.crossing_lines(occlusion, c))
+                   for lid in c.offsets]
         if needed:
             pieces.lane_pieces(occlusion, tuple(dict.fromkeys(needed)))
 
