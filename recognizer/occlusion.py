@@ -45,11 +45,9 @@ from typing import Sequence
 import numpy as np
 import shapely
 
-from recognizer import occlusion_jit, shadows_jit
+from recognizer import occlusion_arrays, occlusion_jit, shadows_jit
 from recognizer.shadow_region import shadow_region
-from recognizer.shadows import (ARC_N, CULL_MIN_PAIRS, CULL_REL, Shadows, arcs, box_edges, box_extent, box_pair_intervals,
-                                boxes_contain_origin, boxes_occluded, chord_distance, may_meet,
-                                outside_intervals, pairs_covered, segment_pairs, shadow_pairs)
+from recognizer.shadows import ARC_N, Shadows, boxes_occluded
 from recognizer.errors import OgritSimError
 
 OCCLUSION_RADIUS = 100.0  # [m] the ego sees nothing farther than this
@@ -155,42 +153,9 @@ class OcclusionResult:
         return [merged[bounds[i]:bounds[i + 1]] for i in range(len(pts))]
 
     def occluded_stretches_arrays(self, lines: Sequence[np.ndarray]) -> list[np.ndarray]:
-        """:meth:`occluded_stretches` of several polylines in one vectorised pass (array operations)."""
-        pts = [np.asarray(x, dtype=float).reshape(-1, 2) for x in lines]
-        keep = [len(p) >= 2 for p in pts]
-        segs = [p[1:] - p[:-1] for p, k in zip(pts, keep) if k]
-        if not segs:
-            return [np.zeros((0, 2)) for _ in pts]
-        a = np.concatenate([p[:-1] for p, k in zip(pts, keep) if k]) - np.asarray(self.ego_xy)
-        b = np.concatenate(segs)
-        seg = np.hypot(b[:, 0], b[:, 1])
-        owner = np.repeat(np.arange(len(segs)), [len(x) for x in segs])
-        cum = np.cumsum(seg)
-        first = np.concatenate([[0], np.cumsum([len(x) for x in segs])[:-1]])
-        s0 = cum - seg - np.repeat(cum[first] - seg[first], [len(x) for x in segs])  # start of each segment
-        lo, hi = outside_intervals(a, b, self.radius)
-        rows, cols = np.nonzero(hi > lo)
-        lo, hi = lo[rows, cols], hi[rows, cols]
-        if len(self.shadows):  # only the pairs that may meet (the rest give empty intervals)
-            pr, _, plo, phi = segment_pairs(a, b, self.shadows, self.radius)
-            ok = phi > plo
-            rows, lo, hi = np.concatenate([rows, pr[ok]]), np.concatenate([lo, plo[ok]]), np.concatenate([hi, phi[ok]])
-        start = s0[rows] + lo * seg[rows]
-        end = s0[rows] + hi * seg[rows]
-        grp = owner[rows]
-        out = [np.zeros((0, 2)) for _ in segs]
-        if len(start):
-            big = float(cum[-1]) + 1.0  # shift each line past the previous so one sweep merges all
-            order = np.lexsort((start, grp))
-            start, end, grp = start[order] + grp[order] * big, end[order] + grp[order] * big, grp[order]
-            reach = np.maximum.accumulate(end)
-            new = np.concatenate([[True], (start[1:] > reach[:-1] + 1e-9) | (grp[1:] != grp[:-1])])
-            idx = np.flatnonzero(new)
-            merged = np.stack([start[idx], np.maximum.reduceat(end, idx)], axis=1) - (grp[idx] * big)[:, None]
-            bounds = np.searchsorted(grp[idx], np.arange(len(segs) + 1))
-            out = [merged[bounds[i]:bounds[i + 1]] for i in range(len(segs))]
-        it = iter(out)
-        return [next(it) if k else np.zeros((0, 2)) for k in keep]
+        """:meth:`occluded_stretches` of several polylines in one vectorised pass (array operations,
+        :func:`recognizer.occlusion_arrays.occluded_stretches`)."""
+        return occlusion_arrays.occluded_stretches(self.shadows, self.ego_xy, self.radius, lines)
 
     def occluded_parts(self, geoms: np.ndarray) -> np.ndarray:
         """:meth:`occluded_part` of each geometry of an array (n,), as shapely array operations."""
@@ -278,16 +243,6 @@ class OcclusionDetector:
         """Building polygons as shapely geometries."""
         return self._building_geoms
 
-    def _building_shadows(self, ego: np.ndarray) -> Shadows:
-        if not len(self._building_verts):
-            z = np.zeros((0, 2))
-            return Shadows(z, z, np.zeros(0, int))
-        near = np.hypot(*(self._building_centre - ego).T) - self._building_far < self.radius
-        inside = shapely.contains_xy(self._building_geoms, ego[0], ego[1])
-        v1, v2, ok = shadow_pairs(self._building_verts - ego)
-        keep = ok & near & ~inside
-        return Shadows(v1[keep], v2[keep], np.full(int(keep.sum()), -1))
-
     def occluded(self, ego_xy: Sequence[float], obstacles_corners: np.ndarray, *, skip: bool = True,
                  casts_shadow: np.ndarray | None = None) -> OcclusionResult:
         """Occluded region from ``ego_xy`` [m] and the hidden flag of each box.
@@ -311,7 +266,8 @@ class OcclusionDetector:
             raise OcclusionError(f"casts_shadow has {len(obst)} entries for {m} boxes")
         if occlusion_jit.AVAILABLE and m:
             return self._compiled_pass(ego, corners, -1, obst, skip)
-        return self._array_pass(ego, corners, obst, skip)
+        hidden, shadows = occlusion_arrays.occlusion_pass(self, ego, corners, obst, skip)
+        return OcclusionResult((float(ego[0]), float(ego[1])), self.radius, hidden, shadows)
 
     def _compiled_pass(self, ego: np.ndarray, corners: np.ndarray, ego_row: int, obst: np.ndarray,
                        skip: bool) -> OcclusionResult:
@@ -326,69 +282,6 @@ class OcclusionDetector:
             np.ascontiguousarray(inside, dtype=np.bool_), self.radius, bool(skip))
         return OcclusionResult((float(ego[0]), float(ego[1])), self.radius, hidden,
                                Shadows.with_half_planes(v1, v2, owner, w, c))
-
-    def _array_pass(self, ego: np.ndarray, corners: np.ndarray, obst: np.ndarray, skip: bool) -> OcclusionResult:
-        """The pass by array operations (the reference of :meth:`_compiled_pass`)."""
-        rel = corners - ego[None, None, :]
-        b_sh = self._building_shadows(ego)
-        dist = np.hypot(rel[..., 0], rel[..., 1]).min(axis=1, initial=np.inf)
-        v1, v2, ok = shadow_pairs(rel)
-        ok &= ~boxes_contain_origin(rel)
-        idx = np.flatnonzero(ok & obst & (dist < self.radius))
-        all_sh = Shadows(np.vstack([b_sh.v1, v1[idx]]), np.vstack([b_sh.v2, v2[idx]]),
-                         np.concatenate([b_sh.owner, idx]).astype(int))
-        hidden, skipped = self._hidden_and_skipped(rel, all_sh, dist, (v1, v2, ok))
-        return OcclusionResult((float(ego[0]), float(ego[1])), self.radius, hidden,
-                               all_sh.select(~skipped) if skip else all_sh)
-
-    def _hidden_and_skipped(self, rel: np.ndarray, shadows: Shadows, dist: np.ndarray,
-                            extent: tuple) -> tuple[np.ndarray, np.ndarray]:
-        """Hidden flag of each box and the shadows the paper's greedy rule skips: the compiled
-        kernel (:func:`recognizer.occlusion_jit.hidden_and_skipped`) when numba is there, else
-        :meth:`_hidden_and_skipped_arrays` (the same results)."""
-        if occlusion_jit.AVAILABLE and len(rel):
-            w, c = shadows.half_planes()
-            return occlusion_jit.hidden_and_skipped(np.ascontiguousarray(rel, dtype=float), w, c,
-                                                    shadows.owner.astype(np.int64), dist.astype(float),
-                                                    float(self.radius))
-        return self._hidden_and_skipped_arrays(rel, shadows, dist, extent)
-
-    def _hidden_and_skipped_arrays(self, rel: np.ndarray, shadows: Shadows, dist: np.ndarray,
-                                   extent: tuple) -> tuple[np.ndarray, np.ndarray]:
-        """Hidden flag of each box (m, k, 2) [m, ego at origin] (covered by the shadows of all
-        *other* obstacles and the range), and which shadows the paper's greedy rule skips: the
-        shadow of a box covered by the shadows of strictly nearer obstacles (``dist``: each box's
-        nearest corner [m]; buildings count as nearest), which leaves the region unchanged.
-
-        Same result as clipping every edge against every shadow, but culled (``extent``: the
-        boxes' widest vertex pairs and whether they bound the box, see
-        :func:`recognizer.shadows.box_extent`): a box wholly beyond range is clipped against no
-        shadow, any other only against the shadows that :func:`recognizer.shadows.may_meet` it;
-        the nearer shadows are tried first (a box they cover is hidden, and its shadow skipped),
-        all of them only for the boxes left."""
-        m, k = rel.shape[:2]
-        if m == 0:
-            return np.zeros(0, bool), np.zeros(len(shadows), bool)
-        olo, ohi = (x.reshape(m, k, 2) for x in outside_intervals(*box_edges(rel), self.radius))
-        meet = shadows.owner[None, :] != np.arange(m)[:, None]
-        if m * len(shadows) > CULL_MIN_PAIRS:  # (culling costs more than it saves on small scenes)
-            start, span, near, far = box_extent(rel, *extent)
-            meet &= may_meet(start, span, far, *arcs(shadows.v1, shadows.v2), chord_distance(shadows.v1, shadows.v2))
-            meet &= (near <= self.radius * (1 + CULL_REL))[:, None]
-        rows, cols = np.nonzero(meet)
-        lo, hi = box_pair_intervals(rel, rows, cols, *shadows.half_planes())
-        owner = np.maximum(shadows.owner, 0)
-        nearer = np.where(shadows.owner >= 0, dist[owner], -np.inf)[cols] < dist[rows]
-        hidden = pairs_covered(rows[nearer], lo[nearer], hi[nearer], olo, ohi)  # covered by nearer ones
-        skipped = (shadows.owner >= 0) & hidden[owner]
-        rest = np.zeros(m, bool)
-        rest[rows[~nearer]] = True   # only boxes with farther shadows to try
-        rest &= ~hidden
-        if rest.any():
-            sel = rest[rows]
-            renum = np.cumsum(rest) - 1
-            hidden[rest] = pairs_covered(renum[rows[sel]], lo[sel], hi[sel], olo[rest], ohi[rest])
-        return hidden, skipped
 
     def for_frame(self, frame, ego_id: str, *, skip: bool = True) -> OcclusionResult:
         """Occlusion for ``ego_id`` in a :class:`recognizer.frame.Frame`.

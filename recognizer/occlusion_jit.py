@@ -260,7 +260,7 @@ def midpoints(st, lo, hi, clip, cum, xs, ys):
 @njit(cache=True, nogil=True)
 def close_boxes(b, tol):
     """The pairs (i < j, row-major order) of bounding boxes ``b`` (n, 4) [m] closer than ``tol``
-    [m] (:func:`recognizer.occluded_pieces._join`'s pre-filter, the same arithmetic)."""
+    [m] (:func:`recognizer.piece_ops.join`'s pre-filter, the same arithmetic)."""
     n = len(b)
     ii = np.empty(n * (n - 1) // 2, np.int64)
     jj = np.empty(n * (n - 1) // 2, np.int64)
@@ -280,7 +280,7 @@ def close_boxes(b, tol):
 def join_labels(n, ii, jj):
     """Component label of each of ``n`` items joined by the pairs (``ii``, ``jj``), taken in order:
     a pair of different labels turns every item of the second label into the first (the labels
-    :func:`recognizer.occluded_pieces._join` gives)."""
+    :func:`recognizer.piece_ops.join` gives)."""
     labels = np.arange(n)
     for p in range(len(ii)):
         ci, cj = labels[ii[p]], labels[jj[p]]

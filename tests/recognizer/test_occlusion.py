@@ -275,9 +275,11 @@ def _barely_hidden(ego, at: float, delta: float, r: float) -> list[np.ndarray]:
 @pytest.mark.parametrize("cull_min", [0, 10 ** 9])  # cull always / never (only the nearer-first order)
 @pytest.mark.parametrize("seed", range(40))
 def test_culled_pass_equals_unculled_pass_on_random_scenes(seed, cull_min, monkeypatch):
-    import recognizer.occlusion
+    import recognizer.occlusion_arrays
+    from recognizer import occlusion_jit
 
-    monkeypatch.setattr(recognizer.occlusion, "CULL_MIN_PAIRS", cull_min)
+    monkeypatch.setattr(recognizer.occlusion_arrays, "CULL_MIN_PAIRS", cull_min)
+    monkeypatch.setattr(occlusion_jit, "AVAILABLE", False)  # the array pass is the one that culls
     rng = np.random.default_rng(1000 + seed)
     radius = float(rng.choice([30.0, 60.0, 100.0]))
     ego, corners, buildings, casts = _random_scene(rng, radius)

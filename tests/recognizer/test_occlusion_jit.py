@@ -117,7 +117,7 @@ def test_recognizer_without_numba_gives_the_same_flags(monkeypatch):
 
 @pytest.mark.parametrize("seed", range(5))
 def test_compiled_join_gives_the_array_joins_labels(seed):
-    from recognizer.occluded_pieces import _join, _join_arrays
+    from recognizer.piece_ops import join as _join, join_arrays as _join_arrays
 
     rng = np.random.default_rng(4000 + seed)
     n = int(rng.integers(12, 40))

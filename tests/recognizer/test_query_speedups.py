@@ -124,7 +124,7 @@ def test_join_pairs_cache_matches_triu_and_brute_force():
     them groups pieces exactly as a brute-force transitive closure of "closer than PIECE_JOIN"."""
     import shapely
 
-    from recognizer.occluded_pieces import PIECE_JOIN, _join, _pairs
+    from recognizer.piece_ops import PIECE_JOIN, join as _join, pairs as _pairs
 
     for n in (2, 3, 7, 20):
         ii, jj = _pairs(n)

@@ -1,0 +1,189 @@
+"""Operations on occluded lane pieces (arrays of shapely polygons [m]) for
+:mod:`recognizer.occluded_pieces`: the lane pieces in a region's polygons, the join of pieces
+closer than ``PIECE_JOIN`` into components, their areas, which of them cover the occluded
+stretches of the centrelines, and the distance to the nearest (see that module's docstring for
+the rule they implement).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import shapely
+
+from recognizer import occlusion_jit
+from recognizer.shadows import ARC_N
+
+MIN_OCCLUDED_AREA = 12.0  # [m^2] a 4 x 3 m car
+MAX_OCCLUDED_DIST = 30.0  # [m]
+MIN_MIDLINE_OVERLAP = 1.0  # [m]
+FRONT_LOOKAHEAD = 60.0    # [m]
+PIECE_JOIN = 0.5          # [m] occluded pieces of consecutive lanes closer than this are one piece
+
+
+EMPTY = np.zeros(0, dtype=object)
+
+
+def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.MultiPolygon) -> list[np.ndarray]:
+    """The parts of each lane area ``polys`` (n,) [m] in ``region`` (all lanes within range): each
+    lane is intersected only with the region's polygons whose bounding box meets its own. The
+    region's polygons are disjoint (one per run of shadowed directions, separated by visible
+    ones), so the pieces are those of the intersection with the whole region, at a fraction of
+    the cost (GEOS then handles only the nearby polygons' vertices; pairs that do not meet are
+    skipped, and a lane wholly inside one polygon is its own piece, by prepared predicates)."""
+    parts = shapely.get_parts(region)
+    pb = shapely.bounds(parts)
+    lb = lane_bounds[:, None, :]
+    meet = (lb[..., 0] <= pb[None, :, 2]) & (lb[..., 2] >= pb[None, :, 0]) & \
+           (lb[..., 1] <= pb[None, :, 3]) & (lb[..., 3] >= pb[None, :, 1])
+    li, pi = np.nonzero(meet)
+    out = [EMPTY] * len(polys)
+    if not len(li):
+        return out
+    shapely.prepare(parts)  # cheap predicates first: most pairs are disjoint or the lane lies inside
+    hit = shapely.intersects(parts[pi], polys[li])
+    li, pi = li[hit], pi[hit]
+    inside = shapely.contains_properly(parts[pi], polys[li])
+    inter = polys[li].copy()  # a lane inside a polygon of the region is its own piece
+    inter[~inside] = shapely.intersection(polys[li[~inside]], parts[pi[~inside]])
+    full = ~shapely.is_empty(inter)
+    pieces, owner = shapely.get_parts(inter[full], return_index=True)
+    lane_of = li[full][owner]
+    order = np.argsort(lane_of, kind="stable")
+    pieces, lane_of = pieces[order], lane_of[order]
+    bounds = np.searchsorted(lane_of, np.arange(len(polys) + 1))
+    for i in np.flatnonzero(np.diff(bounds)):
+        out[i] = pieces[bounds[i]:bounds[i + 1]]
+    return out
+
+
+def within_range(occlusion, bounds: np.ndarray) -> np.ndarray:
+    """(n,) :meth:`OcclusionResult.within_range` of the bounding boxes (n, 4) [m] at once."""
+    ex, ey = occlusion.ego_xy
+    dx = np.stack([bounds[:, 0] - ex, bounds[:, 2] - ex], axis=1)[:, :, None]
+    dy = np.stack([bounds[:, 1] - ey, bounds[:, 3] - ey], axis=1)[:, None, :]
+    far = np.hypot(dx, dy).reshape(len(bounds), 4).max(axis=1)
+    return far <= occlusion.radius * np.cos(np.pi / ARC_N)
+
+
+_PAIRS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+
+
+def pairs(n: int) -> tuple[np.ndarray, np.ndarray]:
+    """``np.triu_indices(n, 1)``, cached per ``n`` (read only; building them cost more than the join)."""
+    hit = _PAIRS.get(n)
+    if hit is None:
+        hit = np.triu_indices(n, 1)
+        for a in hit:
+            a.setflags(write=False)
+        if n <= 256:
+            _PAIRS[n] = hit
+    return hit
+
+
+def join(pieces: np.ndarray) -> np.ndarray:
+    """Component id (n,) of each piece: pieces closer than ``PIECE_JOIN`` are one component
+    (compiled pair filter and labelling when numba is there, else :func:`join_arrays`)."""
+    if len(pieces) < 2 or not occlusion_jit.AVAILABLE:
+        return join_arrays(pieces)
+    ii, jj = occlusion_jit.close_boxes(shapely.bounds(pieces), PIECE_JOIN)
+    near = shapely.dwithin(pieces[ii], pieces[jj], PIECE_JOIN)
+    return occlusion_jit.join_labels(len(pieces), ii[near], jj[near])
+
+
+def join_arrays(pieces: np.ndarray) -> np.ndarray:
+    """:func:`join` by array operations and a Python union loop."""
+    comp = np.arange(len(pieces))
+    if len(pieces) > 1:
+        ii, jj = pairs(len(pieces))  # the pairs in the order of a row-major scan
+        b = shapely.bounds(pieces)
+        gx = np.maximum(np.maximum(b[ii, 0] - b[jj, 2], b[jj, 0] - b[ii, 2]), 0.0)
+        gy = np.maximum(np.maximum(b[ii, 1] - b[jj, 3], b[jj, 1] - b[ii, 3]), 0.0)
+        maybe = gx * gx + gy * gy <= PIECE_JOIN * PIECE_JOIN * (1 + 1e-9)  # boxes closer than the pieces
+        ii, jj = ii[maybe], jj[maybe]
+        near = shapely.dwithin(pieces[ii], pieces[jj], PIECE_JOIN)
+        ii, jj = ii[near], jj[near]
+        labels = comp.tolist()
+        for i, j in zip(ii.tolist(), jj.tolist()):   # union-find on a handful of pieces
+            ci, cj = labels[i], labels[j]
+            if ci != cj:
+                labels = [ci if c == cj else c for c in labels]
+        comp = np.array(labels, dtype=comp.dtype)
+    return comp
+
+
+def summed_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
+    """Area [m^2] of each component (indexed by component id), the sum of its pieces' areas."""
+    if not len(pieces):
+        return np.zeros(0)
+    return np.bincount(comp, weights=shapely.area(pieces), minlength=len(pieces))
+
+
+def union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
+    """Per piece (n,), the area [m^2] of the union of its component (pieces of oncoming lanes of
+    different crossings may overlap), or a value on the same side of ``MIN_OCCLUDED_AREA``: the
+    union needs no boolean operation when its largest piece alone is larger, or the summed area
+    smaller (a union's area lies between the two)."""
+    area = shapely.area(pieces)
+    if len(pieces) < 2:
+        return area
+    out = area.copy()
+    hi, lo = MIN_OCCLUDED_AREA * (1 + 1e-9), MIN_OCCLUDED_AREA * (1 - 1e-9)
+    for k in np.unique(comp):
+        members = comp == k
+        if members.sum() > 1:
+            a = area[members]
+            if a.max() > hi:
+                out[members] = a.max()
+            elif a.sum() < lo:
+                out[members] = a.sum()
+            else:
+                out[members] = shapely.area(shapely.union_all(pieces[members]))
+    return out
+
+
+class Lines(list):
+    """The occluded centreline stretches of some lanes, [(x (m,), y (m,) of their middle points
+    [m], their lengths (m,) [m])], with ``total``, the sum of the lengths [m]."""
+
+    total = 0.0
+
+
+def may_be_relevant(lines) -> bool:
+    """Whether a piece can cover more than ``MIN_MIDLINE_OVERLAP`` [m] of the occluded stretches
+    ``lines`` (as :func:`relevant` reads them): only when they are longer than that in total, so
+    shorter ones need no lane pieces at all (exact)."""
+    if not lines:
+        return False
+    total = lines.total if isinstance(lines, Lines) else sum(float(ln.sum()) for _, _, ln in lines)
+    return total > MIN_MIDLINE_OVERLAP
+
+
+def relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
+    """Mask (n,) of the lane pieces whose component covers more than ``MIN_MIDLINE_OVERLAP`` [m]
+    of the centrelines' occluded stretches ``lines`` = [(x (m,), y (m,) of their middle points
+    [m], their lengths (m,) [m])] (:meth:`recognizer.occluded_pieces.OccludedPieces._midpoints`). An occluded stretch of a
+    lane's centreline is a connected part of that lane's occluded area, so it lies in the piece
+    holding its middle."""
+    if not len(pieces):
+        return np.zeros(0, bool)
+    if not lines:
+        return np.zeros(len(pieces), bool)
+    px, py, ln = (np.concatenate(v) for v in zip(*lines)) if len(lines) > 1 else lines[0]
+    inside = shapely.intersects_xy(pieces[:, None], px[None, :], py[None, :])  # (pieces, stretches)
+    hit = inside.any(axis=0)
+    covered = np.bincount(comp[inside.argmax(axis=0)][hit], weights=ln[hit], minlength=int(comp.max()) + 1)
+    return (covered > MIN_MIDLINE_OVERLAP)[comp]
+
+
+def distance_to(pieces: np.ndarray, origin) -> float | None:
+    """Distance [m] from ``origin`` to the nearest piece, None when none is within
+    ``MAX_OCCLUDED_DIST``."""
+    if not len(pieces):
+        return None
+    d = float(shapely.distance(pieces, origin).min())
+    return d if d <= MAX_OCCLUDED_DIST else None
+
+
+__all__ = ["EMPTY", "FRONT_LOOKAHEAD", "Lines", "MAX_OCCLUDED_DIST", "MIN_MIDLINE_OVERLAP", "MIN_OCCLUDED_AREA",
+           "PIECE_JOIN", "distance_to", "join", "join_arrays", "may_be_relevant", "pairs", "pieces_by_part",
+           "relevant", "summed_area", "union_area", "within_range"]
