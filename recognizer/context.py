@@ -11,7 +11,7 @@ stays valid when samples tables (of several scenarios) are concatenated or their
 renumbered; each scenario has its road map in the context.
 
 Visibility along the track comes from the builder's visibility memory
-(:class:`~recognizer.queries.Sighting`): a frame counts as seen when the latest record at or
+(:class:`~recognizer.sightings.Sighting`): a frame counts as seen when the latest record at or
 before it says so. Online with ``observe(frame, egos=...)`` that is exact at every frame;
 offline the records are the 1 s sample times, so a gap is known to that resolution.
 """

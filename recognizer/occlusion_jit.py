@@ -125,7 +125,7 @@ def _box_covered(rel, i, w, c, use, radius, lo, hi):
 
 @njit(cache=True, nogil=True)
 def hidden_and_skipped(rel, w, c, owner, dist, radius):
-    """:meth:`recognizer.occlusion.OcclusionDetector._hidden_and_skipped` compiled: boxes ``rel``
+    """:func:`recognizer.occlusion_arrays.hidden_and_skipped` compiled: boxes ``rel``
     (m, k, 2) [m, ego at origin], shadows by their half-planes ``w`` (n, 3, 2), ``c`` (n, 3) and
     ``owner`` (n,) (-1: a building), ``dist`` (m,) each box's nearest corner [m]. Returns
     (hidden (m,), skipped (n,)): hidden = covered by the shadows of the other obstacles and the
