@@ -8,10 +8,12 @@ For each vehicle count, vehicles drive along random lane routes of Heckstrasse (
 goals and features, one model call). Targets (issue 12): occlusion <= 1 ms per ego at 30
 vehicles and <= 2 ms at 100; all 30 egos of a 30-vehicle frame <= 30 ms. Each ego's occlusion is
 timed ``--repeat`` times and the fastest kept (steadier on a busy machine); ``--occlusion-only``
-skips ``infer_all``.
+skips ``infer_all``. The model is OGRIT trained on synthetic samples (seeded, as in
+``bench_recognizer.py``), or ``--model`` (e.g. the demo's ``ogrit-demo/models/ogrit.json``): the
+recognizer computes only the indicators the model reads, so the model changes ``infer_all``'s cost.
 
     python benchmarks/bench_scaling.py [--scenario heckstrasse] [--counts 10 20 30 50 100] [--frames 5]
-        [--repeat 5] [--occlusion-only] [--cpu]
+        [--repeat 5] [--occlusion-only] [--cpu] [--model MODEL.json]
 """
 
 from __future__ import annotations
@@ -55,13 +57,20 @@ def main(argv=None) -> int:
     ap.add_argument("--occlusion-only", action="store_true", help="time the occlusion only, not infer_all")
     ap.add_argument("--cpu", action="store_true", help="CPU time of this process instead of wall time "
                     "(steadier on a busy machine)")
+    ap.add_argument("--model", help="a model file (default: OGRIT trained on synthetic samples)")
     args = ap.parse_args(argv)
     if args.repeat < 1 or args.frames < 1 or min(args.counts) < 1:
         ap.error("--repeat, --frames and --counts must be positive")
     sc = load_scenario(args.scenario)
     m = RoadMap.from_scenario(sc)
-    model = synthetic_model(args.seed)
+    if args.model:
+        from recognizer.models import load_model
+
+        model = load_model(args.model)
+    else:
+        model = synthetic_model(args.seed)
     clock = time.process_time if args.cpu else time.perf_counter
+    print(f"model: {args.model or 'ogrit on synthetic samples'}")
     print(f"{args.scenario}: {args.frames} frames per count, 5 egos per frame, {'CPU' if args.cpu else 'wall'} time "
           f"(occlusion: fastest of "
           f"{args.repeat} per ego; the median over egos and frames)")
