@@ -112,7 +112,7 @@ def region_rings(v1, v2, radius, ox, oy):
     returns (kind, points (P, 2) [m], ring index (P,), runs): kind 0 = nothing occluded within
     range, 1 = all directions (``points`` is the hole of the range disc), 2 = ``runs``
     polygons (envelope outwards, the range circle back), offset by (``ox``, ``oy``) and without
-    consecutive near-duplicate points."""
+    consecutive near-duplicate points (the last and first of a ring included)."""
     empty = (0, np.zeros((0, 2)), np.zeros(0, np.int64), 0)
     if len(v1) == 0:
         return empty
@@ -136,6 +136,7 @@ def region_rings(v1, v2, radius, ox, oy):
         for q in range(K):
             for e in range(2):
                 P = _push(pts, ring, last, P, env[q, e, 0] + ox, env[q, e, 1] + oy, 0)
+        P = _close(pts, 0, P)
         return 1, pts[:P], ring[:P], 1
     runs = 0
     q = 0
@@ -145,6 +146,7 @@ def region_rings(v1, v2, radius, ox, oy):
             q += 1
             continue
         q0 = q
+        start = P
         while q < K and active[(first_gap + q) % K] >= 0:
             q += 1
         i0, i1 = (first_gap + q0) % K, (first_gap + q - 1) % K
@@ -161,8 +163,19 @@ def region_rings(v1, v2, radius, ox, oy):
             ang = kk * step
             P = _push(pts, ring, last, P, radius * np.cos(ang) + ox, radius * np.sin(ang) + oy, runs)
         P = _push(pts, ring, last, P, radius * np.cos(ts) + ox, radius * np.sin(ts) + oy, runs)
+        P = _close(pts, start, P)
         runs += 1
     return 2, pts[:P], ring[:P], runs
+
+
+@njit(cache=True, nogil=True)
+def _close(pts, start, P):
+    """The end of the ring ``pts[start:P]`` without its last point when that lies within 1e-7 m of
+    its first (closing the ring makes them one point; a near-duplicate there is a zero-length edge,
+    which GEOS calls a self-intersection), keeping at least three points."""
+    if P - start > 3 and np.hypot(pts[P - 1, 0] - pts[start, 0], pts[P - 1, 1] - pts[start, 1]) <= 1e-7:
+        return P - 1
+    return P
 
 
 @njit(cache=True, nogil=True)

@@ -17,10 +17,12 @@ from recognizer import occlusion_jit, region_jit
 from recognizer.shadows import ARC_N, TWO_PI, Shadows, arcs, arcs_overlap, wrap_angle
 
 def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
-    """``points`` + ``offset`` without consecutive near-duplicates (they upset GEOS)."""
+    """``points`` + ``offset`` without consecutive near-duplicates, the last and first included
+    (they upset GEOS)."""
     p = points + offset
     step = np.hypot(*np.diff(p, axis=0).T)
-    return p[np.concatenate([[True], step > 1e-7])]
+    p = p[np.concatenate([[True], step > 1e-7])]
+    return p[:-1] if len(p) > 3 and np.hypot(*(p[-1] - p[0])) <= 1e-7 else p
 
 
 def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:
@@ -156,6 +158,12 @@ def _runs_to_polygons(env_all: np.ndarray, covered: np.ndarray, ts: np.ndarray, 
     pts, ring = pts[o] + offset, ring[o]
     keep = np.ones(len(pts), bool)
     keep[1:] = (np.hypot(*np.diff(pts, axis=0).T) > 1e-7) | (ring[1:] != ring[:-1])  # GEOS dislikes near-duplicates
+    pts, ring = pts[keep], ring[keep]
+    first = np.flatnonzero(np.concatenate([[True], ring[1:] != ring[:-1]]))  # ... also between a ring's ends
+    last = np.concatenate([first[1:], [len(ring)]]) - 1
+    drop = (last - first + 1 > 3) & (np.hypot(*(pts[last] - pts[first]).T) <= 1e-7)
+    keep = np.ones(len(pts), bool)
+    keep[last[drop]] = False
     polys = shapely.polygons(shapely.linearrings(pts[keep], indices=ring[keep]))
     out = polys[0] if n_runs == 1 else shapely.multipolygons(polys)
     return out if out.is_valid else shapely.make_valid(out)

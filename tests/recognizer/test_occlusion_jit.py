@@ -144,3 +144,34 @@ def test_compiled_midpoints_equal_the_array_version(monkeypatch):
             assert (fast is None) == (slow is None)
             for a, b in zip(fast or (), slow or ()):
                 np.testing.assert_array_equal(a, b)
+
+
+def test_rings_are_valid_where_shadows_cross_the_range_circle():
+    """A run of shadowed directions that starts where a chord crosses the range circle ends with
+    the circle's point at that angle, within ~1e-14 m of its first point: kept, that is a
+    zero-length edge (GEOS: self-intersection, and a make_valid per region for half of such
+    scenes). Both constructions drop it: the rings are valid polygons as built, and the regions
+    agree."""
+    from recognizer import region_jit
+
+    rng = np.random.default_rng(0)
+    checked = 0
+    for _ in range(200):
+        ang, r, h = rng.uniform(0, 2 * np.pi, 6), rng.uniform(25, 35, 6), rng.uniform(0, np.pi, 6)
+        length, width = rng.uniform(4, 20, 6), rng.uniform(1, 3, 6)
+        boxes = []
+        for a, rr, hh, ln, w in zip(ang, r, h, length, width):
+            cx, cy, c, s = rr * np.cos(a), rr * np.sin(a), np.cos(hh), np.sin(hh)
+            boxes.append([(cx + dx * c - dy * s, cy + dx * s + dy * c)
+                          for dx, dy in ((-ln / 2, -w / 2), (ln / 2, -w / 2),
+                                         (ln / 2, w / 2), (-ln / 2, w / 2))])
+        sh = OcclusionDetector(radius=30.0).occluded((0.0, 0.0), np.array(boxes)).shadows
+        kind, pts, ring, _ = region_jit.region_rings(np.ascontiguousarray(sh.v1), np.ascontiguousarray(sh.v2),
+                                                     30.0, 0.0, 0.0)
+        assert kind == 2
+        assert shapely.is_valid(shapely.polygons(shapely.linearrings(pts, indices=ring))).all()
+        a, b = shadow_region(sh, 30.0), shadow_region_arrays(sh, 30.0)
+        assert a.is_valid and b.is_valid
+        assert shapely.area(shapely.symmetric_difference(a, b)) < 1e-9 * max(1.0, b.area)
+        checked += 1
+    assert checked == 200
