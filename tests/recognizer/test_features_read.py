@@ -155,3 +155,35 @@ def test_a_model_whose_features_read_is_malformed_gets_a_clear_error(heck_traffi
             if i % 25 == 0:
                 for e in [str(v) for v in frame.ids]:
                     rec.infer(e)
+
+
+@pytest.mark.sumo
+def test_what_a_target_reads_is_asked_once_per_frame_for_every_ego(heck_traffic):
+    """The query builder asks ``reads`` about a target's goals once per frame, whatever the number
+    of egos that see it; the rows are those each ego gets alone."""
+    from recognizer.queries import QueryBuilder
+
+    sc, road_map, frames = heck_traffic
+    asked = []
+
+    def reads(goal_type, scenario, goal_index):
+        asked.append((goal_type, goal_index))
+        return frozenset({"vehicle_in_front_missing"}) if goal_type == "straight-on" else frozenset()
+
+    shared, alone = QueryBuilder(road_map, sc), QueryBuilder(road_map, sc)
+    last = max(range(200, len(frames), 25), key=lambda i: len(frames[i].ids))  # the busiest second
+    for frame in frames[:last + 1]:
+        shared.observe(frame)
+        alone.observe(frame)
+    egos = [str(v) for v in frames[last].ids]
+    rows = {}
+    for e in egos:
+        qs, _ = shared.queries(e, reads=reads)
+        rows.update({(e, q.target): q.features for q in qs})
+    goals_seen = {q_target: len(shared.target(q_target).goals) for _, q_target in rows}
+    assert len(egos) > 3 and len({t for _, t in rows}) > 3
+    assert len(asked) == sum(goals_seen.values())  # once per target, not once per (ego, target)
+    for e in egos:
+        qs, _ = alone.queries(e, reads=reads)
+        for q in qs:
+            np.testing.assert_array_equal(q.features, rows[(e, q.target)])
