@@ -83,6 +83,10 @@ def test_compiled_pass_equals_the_array_pass_on_sumo_frames(heck_traffic, monkey
             checked += 1
             hidden += int(fast.hidden.sum())
     assert checked > 50 and hidden > 0
+    alone = f.subset(np.array([0]))  # only the ego: the buildings' shadows, no flag to set
+    fast, slow = _both(monkeypatch, lambda: det.for_frame(alone, str(alone.ids[0])))
+    assert fast.hidden.tolist() == [False]
+    _same_shadows(fast, slow)
 
 
 def _sector(r0: float, r1: float, a0: float, a1: float) -> np.ndarray:
