@@ -13,10 +13,11 @@ Implementation. Each shadow is stored by three half-planes (two rays and the
 chord), so a shadow is convex and *closed outwards*: a point in it stays in it when
 moved away from the ego along its ray, and so does the region beyond the range.
 Hence a convex box is occluded iff its outline is, and the outline test is exact
-and pure numpy: each edge of a box is clipped against the shadows (Cyrus-Beck,
+(one compiled call per ego, :mod:`recognizer.shadows_jit`, with the numpy reference in
+:mod:`recognizer.occlusion_arrays`): each edge of a box is clipped against the shadows (Cyrus-Beck,
 giving a parameter interval per (edge, shadow)) and against the range circle, and
 the edge is occluded iff these intervals cover ``[0, 1]``. A vehicle's own shadow
-never hides it. Culling keeps this fast in dense traffic without changing any
+never hides it. Culling keeps the array pass fast in dense traffic without changing any
 result: a box is clipped only against the shadows whose angular interval (seen
 from the ego) overlaps its own and whose chord is not farther than the box, a box
 wholly beyond range against none, and the shadows of nearer obstacles are tried
