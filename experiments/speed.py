@@ -171,11 +171,12 @@ def run_speed(cfg, *, cpu: bool = False) -> dict[str, Any]:
             doc.setdefault("all_features", {})[name] = _timed(model, scs, frames_of, cfg.traffic.seed,
                                                               all_features=True, clock=clock)
     write_json(cfg.out / "speed.json", doc)
-    rows = [[n, _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),
-             ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())] for n, m in doc["models"].items()]
-    rows += [[f"{n} (all features)", _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),
-              ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())]
-             for n, m in doc.get("all_features", {}).items()]
+    def row(label: str, m: dict) -> list[str]:
+        return [label, _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),
+                ", ".join(f"{k} {v:.2f}" for k, v in m["breakdown_ms"].items())]
+
+    rows = [row(n, m) for n, m in doc["models"].items()]
+    rows += [row(f"{n} (all features)", m) for n, m in doc.get("all_features", {}).items()]
     return {"document": doc, "table": text_table(["model", "median ms", "p95 ms", "targets", "breakdown (median ms)"],
                                                  rows)}
 

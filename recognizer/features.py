@@ -397,19 +397,17 @@ class FeatureExtractor:
         uncomputed are skipped)."""
         fronts: dict[tuple, None] = {}  # (lane path, s0) of the goals whose front indicator is wanted
         crossings: dict[int, object] = {}  # the crossings of the goals whose oncoming indicator is wanted
-        paths = []
         for k, (st, goals) in enumerate(targets):
             for i, g in enumerate(goals):
                 front, oncoming = _wanted(None if reads is None else reads[k], i)
                 if front:
-                    paths.append(g.lane_path)
                     try:
                         fronts[(g.lane_path, self._start_s(st, g))] = None
-                    except FeatureError:
+                    except FeatureError:  # off its path: indicators() refuses the target
                         pass
                 if oncoming:
                     crossings.update((id(c), c) for c in self.geometry.crossings(g.lane_path))
-        lanes = [lid for lp in paths for lid in lp] + [lid for c in crossings.values() for lid in c.offsets]
+        lanes = [lid for lp, _ in fronts for lid in lp] + [lid for c in crossings.values() for lid in c.offsets]
         pieces = self.pieces
         if not lanes:
             return

@@ -34,7 +34,7 @@ from recognizer import occlusion_jit
 from recognizer.lanegeom import Crossing, LaneGeometry
 from recognizer.piece_ops import (EMPTY, FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,  # noqa: F401
                                   MIN_OCCLUDED_AREA, PIECE_JOIN, Lines, distance_to, join, may_be_relevant,
-                                  pieces_by_part, relevant, summed_area, union_area, within_range)
+                                  pieces_by_part, relevant, summed_area, union_area)
 
 class OccludedPieces:
     """Per-occlusion caches of occluded lane pieces and centreline stretches on one map."""
@@ -222,33 +222,21 @@ class OccludedPieces:
 
     def _occluded_lane_parts(self, occlusion, lanes: list[str]) -> list[np.ndarray]:
         """The parts (each an array of polygons) of the occluded part of each lane's area: in the
-        shadows, plus beyond range (:meth:`OcclusionResult.occluded_parts`, in one batch)."""
+        shadows, plus beyond range. All lanes within range and a region of several polygons: by
+        polygon (:func:`~recognizer.piece_ops.pieces_by_part`); else
+        :meth:`OcclusionResult.occluded_parts`, in one batch."""
         polys = np.empty(len(lanes), dtype=object)
         polys[:] = [self.geometry.lane_polygon(lid) for lid in lanes]
         lane_bounds = shapely.bounds(polys)
-        far = ~within_range(occlusion, lane_bounds)
         region = occlusion.region
-        out = [EMPTY] * len(lanes)
-        if region.geom_type == "MultiPolygon" and not far.any():
+        if region.geom_type == "MultiPolygon" and occlusion.boxes_within_range(lane_bounds).all():
             return pieces_by_part(polys, lane_bounds, region)
-        if region.is_empty:
-            near = far
-            inside = np.full(int(near.sum()), shapely.Polygon(), dtype=object)
-        else:
-            if not shapely.is_prepared(region):
-                shapely.prepare(region)
-            near = far | shapely.intersects(region, polys)
-            inside = shapely.intersection(polys[near], region)
-        parts = inside.copy()
-        f = far[near]
-        if f.any():
-            beyond = shapely.difference(polys[near][f], occlusion.disc)
-            parts[f] = np.where(shapely.is_empty(inside[f]), beyond, shapely.union(inside[f], beyond))
-        rows = np.flatnonzero(near)
+        parts = occlusion.occluded_parts(polys)
+        out = [EMPTY] * len(lanes)
         full = ~shapely.is_empty(parts)
         pieces, owner = shapely.get_parts(parts[full], return_index=True)
         bounds = np.searchsorted(owner, np.arange(int(full.sum()) + 1))
-        for k, i in enumerate(rows[full]):
+        for k, i in enumerate(np.flatnonzero(full)):
             out[i] = pieces[bounds[k]:bounds[k + 1]]
         return out
 

@@ -114,10 +114,16 @@ class OcclusionResult:
 
     def within_range(self, geom: shapely.Geometry) -> bool:
         """``geom``'s bounding box lies inside the visible range (so nothing of it is beyond range)."""
-        x0, y0, x1, y1 = geom.bounds
+        return bool(self.boxes_within_range(np.asarray([geom.bounds], dtype=float))[0])
+
+    def boxes_within_range(self, bounds: np.ndarray) -> np.ndarray:
+        """(n,) whether each bounding box (n, 4) [m] (minx, miny, maxx, maxy) lies inside the range
+        polygon: its farthest corner from the ego is within the polygon's inner radius."""
         ex, ey = self.ego_xy
-        far = max(np.hypot(x - ex, y - ey) for x in (x0, x1) for y in (y0, y1))
-        return far <= self.radius * np.cos(np.pi / ARC_N)  # the bounding box lies within the range polygon
+        dx = np.stack([bounds[:, 0] - ex, bounds[:, 2] - ex], axis=1)[:, :, None]
+        dy = np.stack([bounds[:, 1] - ey, bounds[:, 3] - ey], axis=1)[:, None, :]
+        far = np.hypot(dx, dy).reshape(len(bounds), 4).max(axis=1)
+        return far <= self.radius * np.cos(np.pi / ARC_N)
 
     def touches(self, geom: shapely.Geometry) -> bool:
         """Cheap test: may ``geom`` have an occluded part (meets a shadow, or reaches beyond range)?"""
@@ -159,17 +165,29 @@ class OcclusionResult:
         return occlusion_arrays.occluded_stretches(self.shadows, self.ego_xy, self.radius, lines)
 
     def occluded_parts(self, geoms: np.ndarray) -> np.ndarray:
-        """:meth:`occluded_part` of each geometry of an array (n,), as shapely array operations."""
+        """:meth:`occluded_part` of each geometry of an array (n,), as shapely array operations: the
+        part in the shadows, plus the part beyond range of those not wholly within it (an empty
+        polygon for a geometry that meets neither)."""
         geoms = np.asarray(geoms, dtype=object)
+        out = np.full(len(geoms), shapely.Polygon(), dtype=object)
         if not len(geoms):
-            return geoms
-        inside = (np.full(len(geoms), shapely.Polygon(), dtype=object) if self.region.is_empty
-                  else shapely.intersection(geoms, self.region))
-        far = np.array([not self.within_range(g) for g in geoms], dtype=bool)
-        out = inside.copy()
-        if far.any():
-            beyond = shapely.difference(geoms[far], self.disc)
-            out[far] = np.where(shapely.is_empty(inside[far]), beyond, shapely.union(inside[far], beyond))
+            return out
+        far = ~self.boxes_within_range(shapely.bounds(geoms))
+        region = self.region
+        if region.is_empty:
+            near = far
+            inside = np.full(int(near.sum()), shapely.Polygon(), dtype=object)
+        else:
+            if not shapely.is_prepared(region):
+                shapely.prepare(region)
+            near = far | shapely.intersects(region, geoms)
+            inside = shapely.intersection(geoms[near], region)
+        parts = inside.copy()
+        f = far[near]
+        if f.any():
+            beyond = shapely.difference(geoms[near][f], self.disc)
+            parts[f] = np.where(shapely.is_empty(inside[f]), beyond, shapely.union(inside[f], beyond))
+        out[near] = parts
         return out
 
     def occluded_part(self, geom: shapely.Geometry) -> shapely.Geometry:

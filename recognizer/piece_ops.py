@@ -11,7 +11,6 @@ import numpy as np
 import shapely
 
 from recognizer import occlusion_jit
-from recognizer.shadows import ARC_N
 
 MIN_OCCLUDED_AREA = 12.0  # [m^2] a 4 x 3 m car
 MAX_OCCLUDED_DIST = 30.0  # [m]
@@ -54,15 +53,6 @@ def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.M
     for i in np.flatnonzero(np.diff(bounds)):
         out[i] = pieces[bounds[i]:bounds[i + 1]]
     return out
-
-
-def within_range(occlusion, bounds: np.ndarray) -> np.ndarray:
-    """(n,) :meth:`OcclusionResult.within_range` of the bounding boxes (n, 4) [m] at once."""
-    ex, ey = occlusion.ego_xy
-    dx = np.stack([bounds[:, 0] - ex, bounds[:, 2] - ex], axis=1)[:, :, None]
-    dy = np.stack([bounds[:, 1] - ey, bounds[:, 3] - ey], axis=1)[:, None, :]
-    far = np.hypot(dx, dy).reshape(len(bounds), 4).max(axis=1)
-    return far <= occlusion.radius * np.cos(np.pi / ARC_N)
 
 
 _PAIRS: dict[int, tuple[np.ndarray, np.ndarray]] = {}
@@ -186,4 +176,4 @@ def distance_to(pieces: np.ndarray, origin) -> float | None:
 
 __all__ = ["EMPTY", "FRONT_LOOKAHEAD", "Lines", "MAX_OCCLUDED_DIST", "MIN_MIDLINE_OVERLAP", "MIN_OCCLUDED_AREA",
            "PIECE_JOIN", "distance_to", "join", "join_arrays", "may_be_relevant", "pairs", "pieces_by_part",
-           "relevant", "summed_area", "union_area", "within_range"]
+           "relevant", "summed_area", "union_area"]
