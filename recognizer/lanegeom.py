@@ -133,6 +133,7 @@ class LaneGeometry:
     def __init__(self, road_map: RoadMap):
         self.road_map = road_map
         self._poly: dict[str, shapely.Geometry] = {}
+        self._ring: dict[str, np.ndarray | None] = {}
         self._paths: dict[tuple[str, ...], PathInfo] = {}
         self._crossings: dict[tuple[str, ...], tuple[Crossing, ...]] = {}  # connection's via lanes -> crossings
         self._path_crossings: dict[tuple[str, ...], tuple[Crossing, ...]] = {}  # lane path -> its crossings
@@ -154,6 +155,20 @@ class LaneGeometry:
             p = shapely.buffer(shapely.LineString(lane.shape), lane.width / 2, cap_style="flat")
             self._poly[lane_id] = p
         return p
+
+    def lane_ring(self, lane_id: str) -> np.ndarray | None:
+        """The exterior ring (n, 2) [m] of the lane's area without its closing point (contiguous,
+        read only), for :func:`recognizer.clip_jit.intersect_pairs`; None when the area is empty
+        or has holes (a lane that loops on itself), which the clipper does not take."""
+        hit = self._ring.get(lane_id, False)
+        if hit is False:
+            p = self.lane_polygon(lane_id)
+            hit = None
+            if not p.is_empty and p.geom_type == "Polygon" and not p.interiors:
+                hit = np.ascontiguousarray(shapely.get_coordinates(p.exterior)[:-1])
+                hit.setflags(write=False)
+            self._ring[lane_id] = hit
+        return hit
 
     def lane_cum(self, lane_id: str) -> np.ndarray:
         """Distance [m] of each vertex of the lane's centreline from its start."""

@@ -222,22 +222,31 @@ class OccludedPieces:
 
     def _occluded_lane_parts(self, occlusion, lanes: list[str]) -> list[np.ndarray]:
         """The parts (each an array of polygons) of the occluded part of each lane's area: in the
-        shadows, plus beyond range. All lanes within range and a region of several polygons: by
-        polygon (:func:`~recognizer.piece_ops.pieces_by_part`); else
+        shadows, plus beyond range. Lanes within range: by region polygon
+        (:func:`~recognizer.piece_ops.pieces_by_part`); the others by
         :meth:`OcclusionResult.occluded_parts`, in one batch."""
         polys = np.empty(len(lanes), dtype=object)
         polys[:] = [self.geometry.lane_polygon(lid) for lid in lanes]
         lane_bounds = shapely.bounds(polys)
         region = occlusion.region
-        if region.geom_type == "MultiPolygon" and occlusion.boxes_within_range(lane_bounds).all():
-            return pieces_by_part(polys, lane_bounds, region)
-        parts = occlusion.occluded_parts(polys)
         out = [EMPTY] * len(lanes)
-        full = ~shapely.is_empty(parts)
-        pieces, owner = shapely.get_parts(parts[full], return_index=True)
-        bounds = np.searchsorted(owner, np.arange(int(full.sum()) + 1))
-        for k, i in enumerate(np.flatnonzero(full)):
-            out[i] = pieces[bounds[k]:bounds[k + 1]]
+        far = np.ones(len(lanes), bool)
+        if not region.is_empty and region.geom_type in ("Polygon", "MultiPolygon"):
+            far = ~occlusion.boxes_within_range(lane_bounds)
+            near = np.flatnonzero(~far)
+            if len(near):
+                rings = [self.geometry.lane_ring(lanes[i]) for i in near]
+                got_all = pieces_by_part(polys[near], lane_bounds[near], region, rings, occlusion.region_rings)
+                for i, got in zip(near, got_all):
+                    out[i] = got
+        if far.any():
+            idx = np.flatnonzero(far)
+            parts = occlusion.occluded_parts(polys[idx])
+            full = ~shapely.is_empty(parts)
+            pieces, owner = shapely.get_parts(parts[full], return_index=True)
+            bounds = np.searchsorted(owner, np.arange(int(full.sum()) + 1))
+            for k, i in enumerate(idx[full]):
+                out[i] = pieces[bounds[k]:bounds[k + 1]]
         return out
 
     def components(self, occlusion, lanes: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:

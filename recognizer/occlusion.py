@@ -47,7 +47,7 @@ import numpy as np
 import shapely
 
 from recognizer import occlusion_arrays, occlusion_jit, shadows_jit
-from recognizer.shadow_region import shadow_region
+from recognizer.shadow_region import shadow_region_rings
 from recognizer.shadows import ARC_N, Shadows, boxes_occluded
 from recognizer.errors import OgritSimError
 
@@ -82,11 +82,22 @@ class OcclusionResult:
         ang = np.arange(ARC_N) * (2 * np.pi / ARC_N)
         return shapely.Polygon(np.asarray(self.ego_xy) + self.radius * np.stack([np.cos(ang), np.sin(ang)], 1))
 
-    @cached_property
+    @property
     def region(self) -> shapely.Geometry:
         """Union of the shadows, clipped to the visible range [m] (built without boolean operations,
-        see :func:`recognizer.shadows.shadow_region`)."""
-        return shadow_region(self.shadows, self.radius, self.ego_xy)
+        see :func:`recognizer.shadow_region.shadow_region`)."""
+        return self._region[0]
+
+    @property
+    def region_rings(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The exterior rings of the region's polygons, in their order (points (P, 2) [m] without
+        closing points, offsets (n+1,)), when the region is built of them as they are; else None
+        (:func:`recognizer.shadow_region.shadow_region_rings`)."""
+        return self._region[1]
+
+    @cached_property
+    def _region(self) -> tuple:
+        return shadow_region_rings(self.shadows, self.radius, self.ego_xy)
 
     def hidden_ids(self, ids) -> list[str]:
         """The ids (aligned with ``hidden``, e.g. ``frame.ids`` for :meth:`OcclusionDetector.for_frame`)

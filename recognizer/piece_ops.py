@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from recognizer import occlusion_jit
+from recognizer import clip_jit, occlusion_jit
 
 MIN_OCCLUDED_AREA = 12.0  # [m^2] a 4 x 3 m car
 MAX_OCCLUDED_DIST = 30.0  # [m]
@@ -22,22 +22,105 @@ PIECE_JOIN = 0.5          # [m] occluded pieces of consecutive lanes closer than
 EMPTY = np.zeros(0, dtype=object)
 
 
-def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.MultiPolygon) -> list[np.ndarray]:
-    """The parts of each lane area ``polys`` (n,) [m] in ``region`` (all lanes within range): each
-    lane is intersected only with the region's polygons whose bounding box meets its own. The
-    region's polygons are disjoint (one per run of shadowed directions, separated by visible
-    ones), so the pieces are those of the intersection with the whole region, at a fraction of
-    the cost (GEOS then handles only the nearby polygons' vertices; pairs that do not meet are
-    skipped, and a lane wholly inside one polygon is its own piece, by prepared predicates)."""
+def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.Geometry,
+                   rings: list | None = None, region_rings: tuple | None = None) -> list[np.ndarray]:
+    """The parts of each lane area ``polys`` (n,) [m] in ``region`` (a polygon or a multipolygon;
+    all lanes within range): each lane is intersected only with the region's polygons whose
+    bounding box meets its own. The region's polygons are disjoint (one per run of shadowed
+    directions, separated by visible ones), so the pieces are those of the intersection with the
+    whole region, at a fraction of the cost. With numba the pairs are intersected by
+    :func:`recognizer.clip_jit.intersect_pairs` (GEOS only for its degenerate pairs and for
+    polygons with holes); else by GEOS (:func:`pieces_by_part_geos`). The pieces are the same
+    to ~1e-12 m (``tests/recognizer/test_clip_jit.py``). ``rings``: per lane, its exterior ring
+    without the closing point, or None for a polygon with holes
+    (:meth:`~recognizer.lanegeom.LaneGeometry.lane_ring`); taken from ``polys`` when not given.
+    ``region_rings``: the exterior rings of the region's polygons, packed as
+    :attr:`~recognizer.occlusion.OcclusionResult.region_rings` gives them (all usable), or None."""
     parts = shapely.get_parts(region)
-    pb = shapely.bounds(parts)
-    lb = lane_bounds[:, None, :]
-    meet = (lb[..., 0] <= pb[None, :, 2]) & (lb[..., 2] >= pb[None, :, 0]) & \
-           (lb[..., 1] <= pb[None, :, 3]) & (lb[..., 3] >= pb[None, :, 1])
-    li, pi = np.nonzero(meet)
-    out = [EMPTY] * len(polys)
+    li, pi = _meeting(lane_bounds, shapely.bounds(parts))
     if not len(li):
-        return out
+        return [EMPTY] * len(polys)
+    if not occlusion_jit.AVAILABLE:
+        return _geos_pieces(polys, parts, li, pi)
+    packed = _packed(_rings(parts)) if region_rings is None else (*region_rings, np.ones(len(parts), bool))
+    return _compiled_pieces(polys, parts, li, pi, _rings(polys) if rings is None else rings, packed)
+
+
+def pieces_by_part_geos(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.Geometry) -> list[np.ndarray]:
+    """:func:`pieces_by_part` by GEOS overlays only (the reference of the compiled path)."""
+    parts = shapely.get_parts(region)
+    li, pi = _meeting(lane_bounds, shapely.bounds(parts))
+    return _geos_pieces(polys, parts, li, pi) if len(li) else [EMPTY] * len(polys)
+
+
+def _meeting(lane_bounds: np.ndarray, part_bounds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(lane, part) index pairs whose bounding boxes meet, lane-major."""
+    lb, pb = lane_bounds[:, None, :], part_bounds[None]
+    meet = (lb[..., 0] <= pb[..., 2]) & (lb[..., 2] >= pb[..., 0]) & (lb[..., 1] <= pb[..., 3]) & (lb[..., 3] >= pb[..., 1])
+    return np.nonzero(meet)
+
+
+def _rings(polys: np.ndarray) -> list:
+    """Per polygon, its exterior ring (n, 2) [m] without the closing point, or None when it has
+    holes or is empty."""
+    ext = shapely.get_exterior_ring(polys)
+    counts = shapely.get_num_coordinates(ext)
+    xy = np.split(shapely.get_coordinates(ext), np.cumsum(counts)[:-1])
+    holes = shapely.get_num_interior_rings(polys)
+    return [r[:-1] if n and not h else None for r, n, h in zip(xy, counts.tolist(), holes.tolist())]
+
+
+def _packed(rings: list) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(points (P, 2), offsets (n+1,), usable (n,)) of rings (None ones packed as empty)."""
+    lens = [0 if r is None else len(r) for r in rings]
+    off = np.zeros(len(rings) + 1, np.int64)
+    np.cumsum(lens, out=off[1:])
+    got = [r for r in rings if r is not None]
+    xy = np.ascontiguousarray(np.concatenate(got)) if got else np.zeros((0, 2))
+    return xy, off, np.array(lens) >= 3
+
+
+def _compiled_pieces(polys: np.ndarray, parts: np.ndarray, li: np.ndarray, pi: np.ndarray,
+                     rings: list, part_rings: tuple) -> list[np.ndarray]:
+    """:func:`pieces_by_part` of the meeting pairs (``li``, ``pi``) by the compiled clipper; pairs
+    it cannot take (holes, degenerate) by GEOS. ``part_rings``: :func:`_packed` of the parts'
+    rings."""
+    sxy, s_off, s_ok = _packed(rings)
+    cxy, c_off, c_ok = part_rings
+    usable = s_ok[li] & c_ok[pi]
+    status, pts, ring_of, pair_of = clip_jit.intersect_pairs(sxy, s_off, cxy, c_off, li, pi)
+    status[~usable] = clip_jit.FALLBACK
+    ring_polys = shapely.polygons(shapely.linearrings(pts, indices=ring_of)) if len(pts) else EMPTY
+    r_bounds = np.searchsorted(pair_of, np.arange(len(li) + 1)).tolist()
+    st, lanes, pis = status.tolist(), li.tolist(), pi.tolist()
+    slow = [k for k, s in enumerate(st) if s == clip_jit.FALLBACK]
+    geos = {}
+    if slow:  # a degenerate pair may give several pieces
+        got, owner = shapely.get_parts(shapely.intersection(polys[li[slow]], parts[pi[slow]]), return_index=True)
+        bounds = np.searchsorted(owner, np.arange(len(slow) + 1)).tolist()
+        geos = {k: got[bounds[j]:bounds[j + 1]] for j, k in enumerate(slow)}
+    by_lane: dict[int, list] = {}
+    for k, s in enumerate(st):  # pairs are lane-major: each lane's pieces in (part, piece) order
+        if s == clip_jit.EMPTY:
+            continue
+        if s == clip_jit.RINGS:
+            got = ring_polys[r_bounds[k]:r_bounds[k + 1]]
+        elif s == clip_jit.FALLBACK:
+            got = geos[k]
+        else:
+            got = np.empty(1, dtype=object)
+            got[0] = polys[lanes[k]] if s == clip_jit.SUBJECT else parts[pis[k]]
+        if len(got):
+            by_lane.setdefault(lanes[k], []).append(got)
+    out = [EMPTY] * len(polys)
+    for i, got in by_lane.items():
+        out[i] = got[0] if len(got) == 1 else np.concatenate(got)
+    return out
+
+
+def _geos_pieces(polys: np.ndarray, parts: np.ndarray, li: np.ndarray, pi: np.ndarray) -> list[np.ndarray]:
+    """:func:`pieces_by_part` of the meeting pairs (``li``, ``pi``) by prepared predicates and
+    GEOS overlays (a lane wholly inside one polygon is its own piece)."""
     shapely.prepare(parts)  # cheap predicates first: most pairs are disjoint or the lane lies inside
     hit = shapely.intersects(parts[pi], polys[li])
     li, pi = li[hit], pi[hit]
@@ -47,6 +130,7 @@ def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.M
     full = ~shapely.is_empty(inter)
     pieces, owner = shapely.get_parts(inter[full], return_index=True)
     lane_of = li[full][owner]
+    out = [EMPTY] * len(polys)
     order = np.argsort(lane_of, kind="stable")
     pieces, lane_of = pieces[order], lane_of[order]
     bounds = np.searchsorted(lane_of, np.arange(len(polys) + 1))

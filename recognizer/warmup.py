@@ -2,7 +2,8 @@
 
 The map is static, so what is derived from it never goes stale: the goal search from every
 driving lane, each found goal's lane path and crossings, the lane areas and centreline
-distances. The compiled kernels (:mod:`recognizer.occlusion_jit`, :mod:`recognizer.region_jit`)
+distances. The compiled kernels (:mod:`recognizer.occlusion_jit`, :mod:`recognizer.region_jit`,
+:mod:`recognizer.clip_jit`)
 are loaded from numba's cache, or compiled the first time on a machine. Without a warm-up the
 first queries pay for all of it. :class:`~recognizer.queries.QueryBuilder` (and so the online
 recognizer and the extractor) call :func:`warm_up` once.
@@ -11,6 +12,7 @@ recognizer and the extractor) call :func:`warm_up` once.
 from __future__ import annotations
 
 import numpy as np
+import shapely
 
 from recognizer import occlusion_jit
 from recognizer.frame import Frame
@@ -18,6 +20,7 @@ from recognizer.goals import generate_goals
 from recognizer.lanegeom import LaneGeometry
 from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector
+from recognizer.piece_ops import pieces_by_part
 
 
 def warm_kernels() -> None:
@@ -37,6 +40,10 @@ def warm_kernels() -> None:
         occlusion_jit.midpoints(np.array([[1.0, 2.0]]), 0.0, 5.0, True, line, line.copy(), line.copy())
         ii, jj = occlusion_jit.close_boxes(np.array([[0.0, 0.0, 1.0, 1.0], [1.2, 0.0, 2.0, 1.0]]), 0.5)
         occlusion_jit.join_labels(2, ii[np.array([True])], jj[np.array([True])])
+        lane = np.empty(1, dtype=object)  # a lane across the box's shadow: the compiled clipper
+        lane[0] = shapely.Polygon([(15.0, -3.0), (40.0, -3.1), (40.0, 3.2), (15.0, 3.1)])
+        ring = np.ascontiguousarray(shapely.get_coordinates(lane[0].exterior)[:-1])
+        pieces_by_part(lane, shapely.bounds(lane), res.region, [ring], res.region_rings)
 
 
 def warm_up(road_map: RoadMap, scenario=None) -> int:

@@ -1,0 +1,239 @@
+"""Compiled intersection of simple polygons (numba): the occluded lane pieces without a GEOS
+overlay per (lane, region polygon) pair.
+
+A GEOS overlay costs ~20-70 us per pair whatever the polygons' size (noding, graph building,
+validity), and one ego's indicators need ~4 of them per lane. The pairs here are simple
+polygons without holes (a lane area, a polygon of the shadow region), so their intersection is
+found by Greiner-Hormann: the crossings of the two boundaries, each marked as entering or
+leaving the other polygon, and the rings traced from crossing to crossing. Greiner-Hormann is
+exact in general position only, so any degeneracy (a vertex within ``EPS`` of the other
+boundary, a crossing within ``EPS`` of a segment's end, collinear overlapping edges, an odd
+number of crossings) returns :data:`FALLBACK` for the pair and the caller uses GEOS for it
+(:func:`recognizer.piece_ops.pieces_by_part`). The components of the intersection of two simple
+polygons have no holes, so rings are the whole answer.
+
+Statuses per pair: :data:`EMPTY` (disjoint), :data:`SUBJECT` (the subject lies inside the clip
+polygon: it is its own piece), :data:`CLIP` (the clip polygon lies inside the subject),
+:data:`RINGS` (the rings returned), :data:`FALLBACK` (degenerate: use GEOS).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from recognizer.occlusion_jit import njit
+
+EMPTY, SUBJECT, CLIP, RINGS, FALLBACK = 0, 1, 2, 3, 4
+EPS = 1e-9  # relative position along a segment [-] closer than this to its end: degenerate
+
+
+@njit(cache=True, nogil=True)
+def _inside(px, py, xy, a, b):
+    """Whether (px, py) [m] lies inside the ring ``xy[a:b]`` (crossing number; the point is off
+    the boundary in general position)."""
+    c = False
+    j = b - 1
+    for i in range(a, b):
+        xi, yi, xj, yj = xy[i, 0], xy[i, 1], xy[j, 0], xy[j, 1]
+        if (yi > py) != (yj > py):
+            if px < xj + (py - yj) * (xi - xj) / (yi - yj):
+                c = not c
+        j = i
+    return c
+
+
+@njit(cache=True, nogil=True)
+def _grow(buf, need):
+    """``buf`` with room for ``need`` rows (doubled when too small)."""
+    if need <= len(buf):
+        return buf
+    out = np.empty((max(need, 2 * len(buf)),) + buf.shape[1:], buf.dtype)
+    out[:len(buf)] = buf
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _crossings(sxy, a, n, cxy, c0, m, box):
+    """The proper crossings of ring ``sxy[a:a+n]`` with ring ``cxy[c0:c0+m]``: (count, or -1 when
+    degenerate; (K, 5) rows of subject edge, its parameter, clip edge, its parameter, and the
+    point's x; (K,) y). ``box``: the clip ring's bounding box."""
+    cap = 16
+    rows = np.empty((cap, 5))
+    ys = np.empty(cap)
+    K = 0
+    for i in range(n):
+        ax, ay = sxy[a + i, 0], sxy[a + i, 1]
+        i1 = a + i + 1 if i + 1 < n else a
+        bx, by = sxy[i1, 0], sxy[i1, 1]
+        if max(ax, bx) < box[0] or min(ax, bx) > box[2] or max(ay, by) < box[1] or min(ay, by) > box[3]:
+            continue
+        rx, ry = bx - ax, by - ay
+        lr = np.hypot(rx, ry)
+        for j in range(m):
+            cx, cy = cxy[c0 + j, 0], cxy[c0 + j, 1]
+            j1 = c0 + j + 1 if j + 1 < m else c0
+            dx, dy = cxy[j1, 0], cxy[j1, 1]
+            if max(ax, bx) < min(cx, dx) or min(ax, bx) > max(cx, dx) or \
+               max(ay, by) < min(cy, dy) or min(ay, by) > max(cy, dy):
+                continue
+            sx, sy = dx - cx, dy - cy
+            den = rx * sy - ry * sx
+            qx, qy = cx - ax, cy - ay
+            ls = np.hypot(sx, sy)
+            if abs(den) <= 1e-12 * lr * ls:  # parallel: touching boxes and collinear is degenerate
+                if abs(qx * ry - qy * rx) <= EPS * lr * (lr + ls + 1.0):
+                    return -1, rows, ys
+                continue
+            t = (qx * sy - qy * sx) / den
+            u = (qx * ry - qy * rx) / den
+            if t < -EPS or t > 1.0 + EPS or u < -EPS or u > 1.0 + EPS:
+                continue
+            if t <= EPS or t >= 1.0 - EPS or u <= EPS or u >= 1.0 - EPS:
+                return -1, rows, ys
+            if K == cap:
+                cap *= 2
+                rows = _grow(rows, cap)
+                ys = _grow(ys, cap)
+            rows[K, 0], rows[K, 1], rows[K, 2], rows[K, 3] = i, t, j, u
+            rows[K, 4] = ax + t * rx
+            ys[K] = ay + t * ry
+            K += 1
+    return K, rows, ys
+
+
+@njit(cache=True, nogil=True)
+def _lists(xy, a, n, rows, ys, K, edge_col, par_col):
+    """One polygon's Greiner-Hormann list: its vertices with the crossings inserted in order
+    along each edge: (x, y (n+K,), crossing index or -1 (n+K,), position of each crossing (K,))."""
+    key = np.empty(K)
+    for k in range(K):
+        key[k] = rows[k, edge_col] + rows[k, par_col]  # parameters lie in (0, 1)
+    order = np.argsort(key)
+    N = n + K
+    x = np.empty(N)
+    y = np.empty(N)
+    cross = np.full(N, -1, np.int64)
+    pos = np.empty(K, np.int64)
+    L = 0
+    q = 0
+    for i in range(n):
+        x[L], y[L] = xy[a + i, 0], xy[a + i, 1]
+        L += 1
+        while q < K and int(rows[order[q], edge_col]) == i:
+            k = order[q]
+            x[L], y[L] = rows[k, 4], ys[k]
+            cross[L] = k
+            pos[k] = L
+            L += 1
+            q += 1
+    return x, y, cross, pos
+
+
+@njit(cache=True, nogil=True)
+def _entries(cross, inside_first):
+    """(N,) whether the boundary enters the other polygon at each crossing of a list (it
+    alternates, starting from whether the first vertex is inside)."""
+    entry = np.zeros(len(cross), np.bool_)
+    ins = inside_first
+    for p in range(len(cross)):
+        if cross[p] >= 0:
+            entry[p] = not ins
+            ins = not ins
+    return entry
+
+
+@njit(cache=True, nogil=True)
+def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
+    """Intersect subject ring ``ps[k]`` with clip ring ``pc[k]`` for every pair k. Rings are
+    ``sxy[s_off[i]:s_off[i+1]]`` (and the same for the clips), simple, without holes and
+    without the closing point [m]. Returns (status (P,), points (Q, 2) [m], ring of each point
+    (Q,), pair of each ring (R,)); see the module docstring for the statuses."""
+    P = len(ps)
+    status = np.zeros(P, np.int8)
+    out = np.empty((64, 2))
+    ring_of = np.empty(64, np.int64)
+    pair_of = np.empty(16, np.int64)
+    Q = 0
+    R = 0
+    box = np.empty(4)
+    for k in range(P):
+        a, b = s_off[ps[k]], s_off[ps[k] + 1]
+        c0, c1 = c_off[pc[k]], c_off[pc[k] + 1]
+        n, m = b - a, c1 - c0
+        box[0], box[1] = cxy[c0:c1, 0].min(), cxy[c0:c1, 1].min()
+        box[2], box[3] = cxy[c0:c1, 0].max(), cxy[c0:c1, 1].max()
+        K, rows, ys = _crossings(sxy, a, n, cxy, c0, m, box)
+        if K < 0 or K % 2 == 1:
+            status[k] = FALLBACK
+            continue
+        if K == 0:
+            if _inside(sxy[a, 0], sxy[a, 1], cxy, c0, c1):
+                status[k] = SUBJECT
+            elif _inside(cxy[c0, 0], cxy[c0, 1], sxy, a, b):
+                status[k] = CLIP
+            continue
+        sx, sy, s_cross, s_pos = _lists(sxy, a, n, rows, ys, K, 0, 1)
+        cx, cy, c_cross, c_pos = _lists(cxy, c0, m, rows, ys, K, 2, 3)
+        s_entry = _entries(s_cross, _inside(sxy[a, 0], sxy[a, 1], cxy, c0, c1))
+        c_entry = _entries(c_cross, _inside(cxy[c0, 0], cxy[c0, 1], sxy, a, b))
+        NS, NC = n + K, m + K
+        out = _grow(out, Q + NS + NC + 2 * K)
+        ring_of = _grow(ring_of, Q + NS + NC + 2 * K)
+        visited = np.zeros(K, np.bool_)
+        q_pair, r_pair = Q, R
+        bad = False
+        for k0 in range(K):
+            if visited[k0]:
+                continue
+            start = Q
+            lst, p = 0, s_pos[k0]
+            out[Q, 0], out[Q, 1] = sx[p], sy[p]
+            ring_of[Q] = R
+            Q += 1
+            steps = 0
+            while True:
+                visited[s_cross[p] if lst == 0 else c_cross[p]] = True
+                fwd = s_entry[p] if lst == 0 else c_entry[p]
+                N = NS if lst == 0 else NC
+                while True:
+                    p = (p + 1) % N if fwd else (p - 1) % N
+                    steps += 1
+                    if Q >= len(out):
+                        out = _grow(out, Q + 1)
+                        ring_of = _grow(ring_of, Q + 1)
+                    out[Q, 0] = sx[p] if lst == 0 else cx[p]
+                    out[Q, 1] = sy[p] if lst == 0 else cy[p]
+                    ring_of[Q] = R
+                    Q += 1
+                    if (s_cross[p] if lst == 0 else c_cross[p]) >= 0 or steps > NS + NC + 2:
+                        break
+                kk = s_cross[p] if lst == 0 else c_cross[p]
+                if kk < 0:
+                    bad = True
+                    break
+                visited[kk] = True
+                if lst == 0:
+                    p, lst = c_pos[kk], 1
+                else:
+                    p, lst = s_pos[kk], 0
+                if kk == k0:
+                    break
+            if bad:
+                break
+            Q -= 1  # the last point is the first again
+            if Q - start < 3:
+                bad = True
+                break
+            if R >= len(pair_of):
+                pair_of = _grow(pair_of, R + 1)
+            pair_of[R] = k
+            R += 1
+        if bad:  # an unexpected walk: drop this pair's rings and let GEOS do it
+            Q, R = q_pair, r_pair
+            status[k] = FALLBACK
+        else:
+            status[k] = RINGS
+    return status, out[:Q], ring_of[:Q], pair_of[:R]
+
+
+__all__ = ["CLIP", "EMPTY", "EPS", "FALLBACK", "RINGS", "SUBJECT", "intersect_pairs"]
