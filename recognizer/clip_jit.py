@@ -146,7 +146,8 @@ def _entries(cross, inside_first):
 def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
     """Intersect subject ring ``ps[k]`` with clip ring ``pc[k]`` for every pair k. Rings are
     ``sxy[s_off[i]:s_off[i+1]]`` (and the same for the clips), simple, without holes and
-    without the closing point [m]. Returns (status (P,), points (Q, 2) [m], ring of each point
+    without the closing point [m]; a pair with a ring of fewer than 3 points is
+    :data:`FALLBACK`. Returns (status (P,), points (Q, 2) [m], ring of each point
     (Q,), pair of each ring (R,)); see the module docstring for the statuses."""
     P = len(ps)
     status = np.zeros(P, np.int8)
@@ -160,6 +161,9 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
         a, b = s_off[ps[k]], s_off[ps[k] + 1]
         c0, c1 = c_off[pc[k]], c_off[pc[k] + 1]
         n, m = b - a, c1 - c0
+        if n < 3 or m < 3:  # not a ring the clipper takes
+            status[k] = FALLBACK
+            continue
         box[0], box[1] = cxy[c0:c1, 0].min(), cxy[c0:c1, 1].min()
         box[2], box[3] = cxy[c0:c1, 0].max(), cxy[c0:c1, 1].max()
         K, rows, ys = _crossings(sxy, a, n, cxy, c0, m, box)

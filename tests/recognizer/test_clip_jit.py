@@ -127,3 +127,18 @@ def test_lane_pieces_equal_geos_on_sumo_frames(heck_traffic):
                     assert shapely.area(shapely.symmetric_difference(shapely.union_all(a), shapely.union_all(b))) < 1e-9
                     pieces += len(a)
     assert pieces > 100
+
+
+def test_a_lane_with_a_hole_and_a_region_of_two_polygons_take_geos_for_that_lane():
+    """A lane that loops on itself (its area has a hole) goes to GEOS; its neighbours do not."""
+    looped = shapely.Polygon([(0, 0), (10, 0), (10, 10), (0, 10)], [[(3, 3), (7, 3), (7, 7), (3, 7)]])
+    plain = shapely.box(20.0, 0.3, 30.0, 3.7)
+    region = shapely.MultiPolygon([shapely.box(5.2, -1.1, 25.1, 5.3), shapely.box(-5.3, 8.2, 2.1, 12.4)])
+    polys = np.array([looped, plain], dtype=object)
+    rings = [None, np.ascontiguousarray(shapely.get_coordinates(plain.exterior)[:-1])]
+    fast = pieces_by_part(polys, shapely.bounds(polys), region, rings)
+    slow = pieces_by_part_geos(polys, shapely.bounds(polys), region)
+    assert [len(a) for a in fast] == [len(b) for b in slow] == [2, 1]
+    for a, b in zip(fast, slow):
+        assert shapely.union_all(a).equals(shapely.union_all(b))
+    assert shapely.area(fast[0]).sum() == pytest.approx(4.8 * 5.3 - 1.8 * 2.3 + 2.1 * 1.8, abs=1e-9)
