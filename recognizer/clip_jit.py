@@ -53,29 +53,46 @@ def _grow(buf, need):
 
 
 @njit(cache=True, nogil=True)
-def _crossings(sxy, a, n, cxy, c0, m, box):
+def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
     """The proper crossings of ring ``sxy[a:a+n]`` with ring ``cxy[c0:c0+m]``: (count, or -1 when
     degenerate; (K, 5) rows of subject edge, its parameter, clip edge, its parameter, and the
-    point's x; (K,) y). ``box``: the clip ring's bounding box."""
+    point's x; (K,) y). ``box``, ``sbox``: the clip ring's and the subject ring's bounding boxes
+    (only the edges of one that meet the other's box are tested)."""
+    cand = np.empty(m, np.int64)  # the clip edges that meet the subject's box, with their boxes
+    cb = np.empty((m, 4))
+    nc = 0
+    for j in range(m):
+        cx, cy = cxy[c0 + j, 0], cxy[c0 + j, 1]
+        j1 = c0 + j + 1 if j + 1 < m else c0
+        dx, dy = cxy[j1, 0], cxy[j1, 1]
+        lo_x, hi_x, lo_y, hi_y = min(cx, dx), max(cx, dx), min(cy, dy), max(cy, dy)
+        if hi_x < sbox[0] or lo_x > sbox[2] or hi_y < sbox[1] or lo_y > sbox[3]:
+            continue
+        cand[nc] = j
+        cb[nc, 0], cb[nc, 1], cb[nc, 2], cb[nc, 3] = lo_x, lo_y, hi_x, hi_y
+        nc += 1
     cap = 16
     rows = np.empty((cap, 5))
     ys = np.empty(cap)
     K = 0
+    if nc == 0:
+        return K, rows, ys
     for i in range(n):
         ax, ay = sxy[a + i, 0], sxy[a + i, 1]
         i1 = a + i + 1 if i + 1 < n else a
         bx, by = sxy[i1, 0], sxy[i1, 1]
-        if max(ax, bx) < box[0] or min(ax, bx) > box[2] or max(ay, by) < box[1] or min(ay, by) > box[3]:
+        lo_x, hi_x, lo_y, hi_y = min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
+        if hi_x < box[0] or lo_x > box[2] or hi_y < box[1] or lo_y > box[3]:
             continue
         rx, ry = bx - ax, by - ay
         lr = np.hypot(rx, ry)
-        for j in range(m):
+        for jj in range(nc):
+            if hi_x < cb[jj, 0] or lo_x > cb[jj, 2] or hi_y < cb[jj, 1] or lo_y > cb[jj, 3]:
+                continue
+            j = cand[jj]
             cx, cy = cxy[c0 + j, 0], cxy[c0 + j, 1]
             j1 = c0 + j + 1 if j + 1 < m else c0
             dx, dy = cxy[j1, 0], cxy[j1, 1]
-            if max(ax, bx) < min(cx, dx) or min(ax, bx) > max(cx, dx) or \
-               max(ay, by) < min(cy, dy) or min(ay, by) > max(cy, dy):
-                continue
             sx, sy = dx - cx, dy - cy
             den = rx * sy - ry * sx
             qx, qy = cx - ax, cy - ay
@@ -147,16 +164,18 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
     """Intersect subject ring ``ps[k]`` with clip ring ``pc[k]`` for every pair k. Rings are
     ``sxy[s_off[i]:s_off[i+1]]`` (and the same for the clips), simple, without holes and
     without the closing point [m]; a pair with a ring of fewer than 3 points is
-    :data:`FALLBACK`. Returns (status (P,), points (Q, 2) [m], ring of each point
-    (Q,), pair of each ring (R,)); see the module docstring for the statuses."""
+    :data:`FALLBACK`. Returns (status (P,), points (Q, 2) [m] of the closed result rings, ring
+    offsets (R+1,) into them, pair of each ring (R,)); see the module docstring for the
+    statuses. The rings are as :func:`shapely.from_ragged_array` takes them."""
     P = len(ps)
     status = np.zeros(P, np.int8)
     out = np.empty((64, 2))
-    ring_of = np.empty(64, np.int64)
+    ring_off = np.zeros(17, np.int64)
     pair_of = np.empty(16, np.int64)
     Q = 0
     R = 0
     box = np.empty(4)
+    sbox = np.empty(4)
     for k in range(P):
         a, b = s_off[ps[k]], s_off[ps[k] + 1]
         c0, c1 = c_off[pc[k]], c_off[pc[k] + 1]
@@ -166,7 +185,9 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
             continue
         box[0], box[1] = cxy[c0:c1, 0].min(), cxy[c0:c1, 1].min()
         box[2], box[3] = cxy[c0:c1, 0].max(), cxy[c0:c1, 1].max()
-        K, rows, ys = _crossings(sxy, a, n, cxy, c0, m, box)
+        sbox[0], sbox[1] = sxy[a:b, 0].min(), sxy[a:b, 1].min()
+        sbox[2], sbox[3] = sxy[a:b, 0].max(), sxy[a:b, 1].max()
+        K, rows, ys = _crossings(sxy, a, n, cxy, c0, m, box, sbox)
         if K < 0 or K % 2 == 1:
             status[k] = FALLBACK
             continue
@@ -182,7 +203,6 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
         c_entry = _entries(c_cross, _inside(cxy[c0, 0], cxy[c0, 1], sxy, a, b))
         NS, NC = n + K, m + K
         out = _grow(out, Q + NS + NC + 2 * K)
-        ring_of = _grow(ring_of, Q + NS + NC + 2 * K)
         visited = np.zeros(K, np.bool_)
         q_pair, r_pair = Q, R
         bad = False
@@ -192,7 +212,6 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
             start = Q
             lst, p = 0, s_pos[k0]
             out[Q, 0], out[Q, 1] = sx[p], sy[p]
-            ring_of[Q] = R
             Q += 1
             steps = 0
             while True:
@@ -204,10 +223,8 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
                     steps += 1
                     if Q >= len(out):
                         out = _grow(out, Q + 1)
-                        ring_of = _grow(ring_of, Q + 1)
                     out[Q, 0] = sx[p] if lst == 0 else cx[p]
                     out[Q, 1] = sy[p] if lst == 0 else cy[p]
-                    ring_of[Q] = R
                     Q += 1
                     if (s_cross[p] if lst == 0 else c_cross[p]) >= 0 or steps > NS + NC + 2:
                         break
@@ -224,20 +241,56 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
                     break
             if bad:
                 break
-            Q -= 1  # the last point is the first again
-            if Q - start < 3:
+            if Q - start < 4:  # (the last point is the first again: the crossing, from the other list)
                 bad = True
                 break
-            if R >= len(pair_of):
-                pair_of = _grow(pair_of, R + 1)
+            if R + 1 >= len(ring_off):
+                pair_of = _grow(pair_of, R + 2)
+                ring_off = _grow(ring_off, R + 2)
             pair_of[R] = k
             R += 1
+            ring_off[R] = Q
         if bad:  # an unexpected walk: drop this pair's rings and let GEOS do it
             Q, R = q_pair, r_pair
             status[k] = FALLBACK
         else:
             status[k] = RINGS
-    return status, out[:Q], ring_of[:Q], pair_of[:R]
+    return status, out[:Q], ring_off[:R + 1], pair_of[:R]
 
 
-__all__ = ["CLIP", "EMPTY", "EPS", "FALLBACK", "RINGS", "SUBJECT", "intersect_pairs"]
+@njit(cache=True, nogil=True)
+def ring_boxes(xy, off):
+    """(n, 4) bounding boxes (minx, miny, maxx, maxy) [m] of the rings ``xy[off[i]:off[i+1]]``;
+    NaN for a ring of fewer than 3 points (it meets nothing)."""
+    n = len(off) - 1
+    out = np.full((n, 4), np.nan)
+    for i in range(n):
+        a, b = off[i], off[i + 1]
+        if b - a < 3:
+            continue
+        out[i, 0], out[i, 1] = xy[a:b, 0].min(), xy[a:b, 1].min()
+        out[i, 2], out[i, 3] = xy[a:b, 0].max(), xy[a:b, 1].max()
+    return out
+
+
+@njit(cache=True, nogil=True)
+def intersect_meeting(sxy, s_off, cxy, c_off):
+    """:func:`intersect_pairs` of every (subject, clip) pair whose bounding boxes meet, in
+    subject-major order: (subject (P,), clip (P,), status (P,), points, ring offsets, pair of
+    each ring). Rings of fewer than 3 points meet nothing."""
+    sb, cb = ring_boxes(sxy, s_off), ring_boxes(cxy, c_off)
+    ns, nc = len(sb), len(cb)
+    ps = np.empty(ns * nc, np.int64)
+    pc = np.empty(ns * nc, np.int64)
+    P = 0
+    for i in range(ns):
+        for j in range(nc):
+            if sb[i, 0] <= cb[j, 2] and sb[i, 2] >= cb[j, 0] and sb[i, 1] <= cb[j, 3] and sb[i, 3] >= cb[j, 1]:
+                ps[P], pc[P] = i, j
+                P += 1
+    status, out, ring_off, pair_of = intersect_pairs(sxy, s_off, cxy, c_off, ps[:P], pc[:P])
+    return ps[:P], pc[:P], status, out, ring_off, pair_of
+
+
+__all__ = ["CLIP", "EMPTY", "EPS", "FALLBACK", "RINGS", "SUBJECT", "intersect_meeting", "intersect_pairs",
+           "ring_boxes"]

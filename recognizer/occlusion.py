@@ -131,10 +131,9 @@ class OcclusionResult:
         """(n,) whether each bounding box (n, 4) [m] (minx, miny, maxx, maxy) lies inside the range
         polygon: its farthest corner from the ego is within the polygon's inner radius."""
         ex, ey = self.ego_xy
-        dx = np.stack([bounds[:, 0] - ex, bounds[:, 2] - ex], axis=1)[:, :, None]
-        dy = np.stack([bounds[:, 1] - ey, bounds[:, 3] - ey], axis=1)[:, None, :]
-        far = np.hypot(dx, dy).reshape(len(bounds), 4).max(axis=1)
-        return far <= self.radius * np.cos(np.pi / ARC_N)
+        b = np.abs(bounds - (ex, ey, ex, ey))  # the farthest corner: the farther x and the farther y
+        dx, dy = np.maximum(b[:, 0], b[:, 2]), np.maximum(b[:, 1], b[:, 3])
+        return dx * dx + dy * dy <= (self.radius * np.cos(np.pi / ARC_N)) ** 2
 
     def touches(self, geom: shapely.Geometry) -> bool:
         """Cheap test: may ``geom`` have an occluded part (meets a shadow, or reaches beyond range)?"""

@@ -29,21 +29,30 @@ def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.G
     bounding box meets its own. The region's polygons are disjoint (one per run of shadowed
     directions, separated by visible ones), so the pieces are those of the intersection with the
     whole region, at a fraction of the cost. With numba the pairs are intersected by
-    :func:`recognizer.clip_jit.intersect_pairs` (GEOS only for its degenerate pairs and for
+    :func:`recognizer.clip_jit.intersect_meeting` (GEOS only for its degenerate pairs and for
     polygons with holes); else by GEOS (:func:`pieces_by_part_geos`). The pieces are the same
     to ~1e-12 m (``tests/recognizer/test_clip_jit.py``). ``rings``: per lane, its exterior ring
     without the closing point, or None for a polygon with holes
     (:meth:`~recognizer.lanegeom.LaneGeometry.lane_ring`); taken from ``polys`` when not given.
     ``region_rings``: the exterior rings of the region's polygons, packed as
-    :attr:`~recognizer.occlusion.OcclusionResult.region_rings` gives them (all usable), or None."""
-    parts = shapely.get_parts(region)
-    li, pi = _meeting(lane_bounds, shapely.bounds(parts))
-    if not len(li):
-        return [EMPTY] * len(polys)
+    :attr:`~recognizer.occlusion.OcclusionResult.region_rings` gives them, or None."""
     if not occlusion_jit.AVAILABLE:
-        return _geos_pieces(polys, parts, li, pi)
-    packed = _packed(_rings(parts)) if region_rings is None else (*region_rings, np.ones(len(parts), bool))
-    return _compiled_pieces(polys, parts, li, pi, _rings(polys) if rings is None else rings, packed)
+        return pieces_by_part_geos(polys, lane_bounds, region)
+    parts = None
+    if region_rings is None:
+        parts = shapely.get_parts(region)
+        cxy, c_off, c_ok = _packed(_rings(parts))
+    else:
+        (cxy, c_off), c_ok = region_rings, None
+    sxy, s_off, s_ok = _packed(_rings(polys) if rings is None else rings)
+    li, pi, status, pts, ring_off, pair_of = clip_jit.intersect_meeting(sxy, s_off, cxy, c_off)
+    extra = None
+    if not s_ok.all() or (c_ok is not None and not c_ok.all()):  # rings the clipper does not take: GEOS
+        parts = shapely.get_parts(region) if parts is None else parts
+        xl, xp = _meeting(lane_bounds, shapely.bounds(parts))
+        sel = ~s_ok[xl] | (False if c_ok is None else ~c_ok[xp])
+        extra = (xl[sel], xp[sel])
+    return _assemble(polys, region, parts, li, pi, status, pts, ring_off, pair_of, extra)
 
 
 def pieces_by_part_geos(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.Geometry) -> list[np.ndarray]:
@@ -80,41 +89,39 @@ def _packed(rings: list) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return xy, off, np.array(lens) >= 3
 
 
-def _compiled_pieces(polys: np.ndarray, parts: np.ndarray, li: np.ndarray, pi: np.ndarray,
-                     rings: list, part_rings: tuple) -> list[np.ndarray]:
-    """:func:`pieces_by_part` of the meeting pairs (``li``, ``pi``) by the compiled clipper; pairs
-    it cannot take (holes, degenerate) by GEOS. ``part_rings``: :func:`_packed` of the parts'
-    rings."""
-    sxy, s_off, s_ok = _packed(rings)
-    cxy, c_off, c_ok = part_rings
-    usable = s_ok[li] & c_ok[pi]
-    status, pts, ring_of, pair_of = clip_jit.intersect_pairs(sxy, s_off, cxy, c_off, li, pi)
-    status[~usable] = clip_jit.FALLBACK
-    ring_polys = shapely.polygons(shapely.linearrings(pts, indices=ring_of)) if len(pts) else EMPTY
+def _assemble(polys, region, parts, li, pi, status, pts, ring_off, pair_of, extra) -> list[np.ndarray]:
+    """The pieces of each lane from the clipper's pairs (``li``, ``pi``, ``status``, rings) and the
+    pairs ``extra`` = (lanes, parts) left to GEOS (or None)."""
+    ring_polys = shapely.from_ragged_array(shapely.GeometryType.POLYGON, pts, (ring_off, np.arange(len(pair_of) + 1))) \
+        if len(pair_of) else EMPTY
     r_bounds = np.searchsorted(pair_of, np.arange(len(li) + 1)).tolist()
     st, lanes, pis = status.tolist(), li.tolist(), pi.tolist()
     slow = [k for k, s in enumerate(st) if s == clip_jit.FALLBACK]
-    geos = {}
-    if slow:  # a degenerate pair may give several pieces
-        got, owner = shapely.get_parts(shapely.intersection(polys[li[slow]], parts[pi[slow]]), return_index=True)
-        bounds = np.searchsorted(owner, np.arange(len(slow) + 1)).tolist()
-        geos = {k: got[bounds[j]:bounds[j + 1]] for j, k in enumerate(slow)}
+    geos_l, geos_p = li[slow], pi[slow]
+    if extra is not None:
+        geos_l, geos_p = np.concatenate([geos_l, extra[0]]), np.concatenate([geos_p, extra[1]])
+    if parts is None and (len(geos_l) or clip_jit.CLIP in st):
+        parts = shapely.get_parts(region)
+    geos: dict[int, list] = {}
+    if len(geos_l):  # a degenerate pair may give several pieces
+        got, owner = shapely.get_parts(shapely.intersection(polys[geos_l], parts[geos_p]), return_index=True)
+        for lane, piece in zip(geos_l[owner].tolist(), got):
+            geos.setdefault(lane, []).append(piece)
     by_lane: dict[int, list] = {}
     for k, s in enumerate(st):  # pairs are lane-major: each lane's pieces in (part, piece) order
-        if s == clip_jit.EMPTY:
-            continue
         if s == clip_jit.RINGS:
-            got = ring_polys[r_bounds[k]:r_bounds[k + 1]]
-        elif s == clip_jit.FALLBACK:
-            got = geos[k]
-        else:
-            got = np.empty(1, dtype=object)
-            got[0] = polys[lanes[k]] if s == clip_jit.SUBJECT else parts[pis[k]]
-        if len(got):
-            by_lane.setdefault(lanes[k], []).append(got)
+            by_lane.setdefault(lanes[k], []).extend(ring_polys[r_bounds[k]:r_bounds[k + 1]])
+        elif s == clip_jit.SUBJECT:
+            by_lane.setdefault(lanes[k], []).append(polys[lanes[k]])
+        elif s == clip_jit.CLIP:
+            by_lane.setdefault(lanes[k], []).append(parts[pis[k]])
+    for lane, got in geos.items():
+        by_lane.setdefault(lane, []).extend(got)
     out = [EMPTY] * len(polys)
     for i, got in by_lane.items():
-        out[i] = got[0] if len(got) == 1 else np.concatenate(got)
+        arr = np.empty(len(got), dtype=object)
+        arr[:] = got
+        out[i] = arr
     return out
 
 

@@ -22,8 +22,10 @@ def _clip(subject, clip):
     sxy, so = _pack(subject)
     cxy, co = _pack(clip)
     z = np.zeros(1, np.int64)
-    status, pts, ring_of, _ = clip_jit.intersect_pairs(sxy, so, cxy, co, z, z)
-    polys = list(shapely.polygons(shapely.linearrings(pts, indices=ring_of))) if len(pts) else []
+    status, pts, ring_off, pair_of = clip_jit.intersect_pairs(sxy, so, cxy, co, z, z)
+    assert len(ring_off) == len(pair_of) + 1 and ring_off[-1] == len(pts)
+    polys = list(shapely.from_ragged_array(shapely.GeometryType.POLYGON, pts, (ring_off, np.arange(len(pair_of) + 1))))
+    assert all(np.array_equal(p.exterior.coords[0], p.exterior.coords[-1]) for p in polys)
     return int(status[0]), polys
 
 
