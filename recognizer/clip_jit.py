@@ -160,8 +160,10 @@ def _entries(cross, inside_first):
 
 
 @njit(cache=True, nogil=True)
-def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
-    """Intersect subject ring ``ps[k]`` with clip ring ``pc[k]`` for every pair k. Rings are
+def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc, difference=False):
+    """Intersect subject ring ``ps[k]`` with clip ring ``pc[k]`` for every pair k (``difference``:
+    the subject minus the clip instead; the subject then walks its boundary outside the clip, and
+    a clip inside the subject, which would be a hole, is :data:`FALLBACK`). Rings are
     ``sxy[s_off[i]:s_off[i+1]]`` (and the same for the clips), simple, without holes and
     without the closing point [m]; a pair with a ring of fewer than 3 points is
     :data:`FALLBACK`. Returns (status (P,), points (Q, 2) [m] of the closed result rings, ring
@@ -192,14 +194,16 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
             status[k] = FALLBACK
             continue
         if K == 0:
-            if _inside(sxy[a, 0], sxy[a, 1], cxy, c0, c1):
-                status[k] = SUBJECT
-            elif _inside(cxy[c0, 0], cxy[c0, 1], sxy, a, b):
-                status[k] = CLIP
+            s_in = _inside(sxy[a, 0], sxy[a, 1], cxy, c0, c1)
+            c_in = not s_in and _inside(cxy[c0, 0], cxy[c0, 1], sxy, a, b)
+            if difference:
+                status[k] = EMPTY if s_in else (FALLBACK if c_in else SUBJECT)
+            else:
+                status[k] = SUBJECT if s_in else (CLIP if c_in else EMPTY)
             continue
         sx, sy, s_cross, s_pos = _lists(sxy, a, n, rows, ys, K, 0, 1)
         cx, cy, c_cross, c_pos = _lists(cxy, c0, m, rows, ys, K, 2, 3)
-        s_entry = _entries(s_cross, _inside(sxy[a, 0], sxy[a, 1], cxy, c0, c1))
+        s_entry = _entries(s_cross, _inside(sxy[a, 0], sxy[a, 1], cxy, c0, c1) != difference)
         c_entry = _entries(c_cross, _inside(cxy[c0, 0], cxy[c0, 1], sxy, a, b))
         NS, NC = n + K, m + K
         out = _grow(out, Q + NS + NC + 2 * K)
@@ -211,6 +215,7 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
                 continue
             start = Q
             lst, p = 0, s_pos[k0]
+            out = _grow(out, Q + 1)
             out[Q, 0], out[Q, 1] = sx[p], sy[p]
             Q += 1
             steps = 0
@@ -221,8 +226,7 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
                 while True:
                     p = (p + 1) % N if fwd else (p - 1) % N
                     steps += 1
-                    if Q >= len(out):
-                        out = _grow(out, Q + 1)
+                    out = _grow(out, Q + 1)
                     out[Q, 0] = sx[p] if lst == 0 else cx[p]
                     out[Q, 1] = sy[p] if lst == 0 else cy[p]
                     Q += 1
@@ -244,9 +248,8 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc):
             if Q - start < 4:  # (the last point is the first again: the crossing, from the other list)
                 bad = True
                 break
-            if R + 1 >= len(ring_off):
-                pair_of = _grow(pair_of, R + 2)
-                ring_off = _grow(ring_off, R + 2)
+            pair_of = _grow(pair_of, R + 1)
+            ring_off = _grow(ring_off, R + 2)
             pair_of[R] = k
             R += 1
             ring_off[R] = Q
@@ -274,23 +277,32 @@ def ring_boxes(xy, off):
 
 
 @njit(cache=True, nogil=True)
-def intersect_meeting(sxy, s_off, cxy, c_off):
-    """:func:`intersect_pairs` of every (subject, clip) pair whose bounding boxes meet, in
-    subject-major order: (subject (P,), clip (P,), status (P,), points, ring offsets, pair of
-    each ring). Rings of fewer than 3 points meet nothing."""
-    sb, cb = ring_boxes(sxy, s_off), ring_boxes(cxy, c_off)
-    ns, nc = len(sb), len(cb)
-    ps = np.empty(ns * nc, np.int64)
-    pc = np.empty(ns * nc, np.int64)
+def difference_each(sxy, s_off, cxy):
+    """Each subject ring minus the one clip ring ``cxy`` (m, 2) [m] (simple, without the closing
+    point): (status (n,), points, ring offsets, subject of each ring), as
+    :func:`intersect_pairs` gives them with ``difference``; a subject whose box misses the clip's
+    is :data:`SUBJECT` (all of it is left)."""
+    sb = ring_boxes(sxy, s_off)
+    c_off = np.array([0, len(cxy)], np.int64)
+    cb = ring_boxes(cxy, c_off)
+    n = len(sb)
+    ps = np.empty(n, np.int64)
     P = 0
-    for i in range(ns):
-        for j in range(nc):
-            if sb[i, 0] <= cb[j, 2] and sb[i, 2] >= cb[j, 0] and sb[i, 1] <= cb[j, 3] and sb[i, 3] >= cb[j, 1]:
-                ps[P], pc[P] = i, j
-                P += 1
-    status, out, ring_off, pair_of = intersect_pairs(sxy, s_off, cxy, c_off, ps[:P], pc[:P])
-    return ps[:P], pc[:P], status, out, ring_off, pair_of
+    for i in range(n):
+        if sb[i, 0] <= cb[0, 2] and sb[i, 2] >= cb[0, 0] and sb[i, 1] <= cb[0, 3] and sb[i, 3] >= cb[0, 1]:
+            ps[P] = i
+            P += 1
+    status_p, out, ring_off, pair_of = intersect_pairs(sxy, s_off, cxy, c_off, ps[:P], np.zeros(P, np.int64), True)
+    status = np.full(n, SUBJECT, np.int8)
+    for i in range(n):
+        if not sb[i, 0] == sb[i, 0]:  # a ring of fewer than 3 points
+            status[i] = FALLBACK
+    for k in range(P):
+        status[ps[k]] = status_p[k]
+    for r in range(len(pair_of)):
+        pair_of[r] = ps[pair_of[r]]
+    return status, out, ring_off, pair_of
 
 
-__all__ = ["CLIP", "EMPTY", "EPS", "FALLBACK", "RINGS", "SUBJECT", "intersect_meeting", "intersect_pairs",
+__all__ = ["CLIP", "EMPTY", "EPS", "FALLBACK", "RINGS", "SUBJECT", "difference_each", "intersect_pairs",
            "ring_boxes"]

@@ -34,7 +34,7 @@ from recognizer import occlusion_jit
 from recognizer.lanegeom import Crossing, LaneGeometry
 from recognizer.piece_ops import (EMPTY, FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,  # noqa: F401
                                   MIN_OCCLUDED_AREA, PIECE_JOIN, Lines, distance_to, join, may_be_relevant,
-                                  pieces_by_part, relevant, summed_area, union_area)
+                                  pieces_by_part, pieces_outside, relevant, summed_area, union_area)
 
 class OccludedPieces:
     """Per-occlusion caches of occluded lane pieces and centreline stretches on one map."""
@@ -222,31 +222,32 @@ class OccludedPieces:
 
     def _occluded_lane_parts(self, occlusion, lanes: list[str]) -> list[np.ndarray]:
         """The parts (each an array of polygons) of the occluded part of each lane's area: in the
-        shadows, plus beyond range. Lanes within range: by region polygon
-        (:func:`~recognizer.piece_ops.pieces_by_part`); the others by
+        shadows, plus beyond range. With the compiled kernels: each lane minus the visible ring, in
+        one call (:func:`~recognizer.piece_ops.pieces_outside`; GEOS for the lanes it leaves).
+        Else, all lanes within range and a region of several polygons: by polygon
+        (:func:`~recognizer.piece_ops.pieces_by_part`); else
         :meth:`OcclusionResult.occluded_parts`, in one batch."""
         polys = np.empty(len(lanes), dtype=object)
         polys[:] = [self.geometry.lane_polygon(lid) for lid in lanes]
-        lane_bounds = shapely.bounds(polys)
-        region = occlusion.region
-        out = [EMPTY] * len(lanes)
-        far = np.ones(len(lanes), bool)
-        if not region.is_empty and region.geom_type in ("Polygon", "MultiPolygon"):
-            far = ~occlusion.boxes_within_range(lane_bounds)
-            near = np.flatnonzero(~far)
-            if len(near):
-                rings = [self.geometry.lane_ring(lanes[i]) for i in near]
-                got_all = pieces_by_part(polys[near], lane_bounds[near], region, rings, occlusion.region_rings)
-                for i, got in zip(near, got_all):
-                    out[i] = got
-        if far.any():
-            idx = np.flatnonzero(far)
-            parts = occlusion.occluded_parts(polys[idx])
+        visible = occlusion.visible_ring
+        if visible is not None:
+            out = pieces_outside(polys, [self.geometry.lane_ring(lid) for lid in lanes], visible)
+            todo = [i for i, p in enumerate(out) if p is None]  # left to GEOS
+        else:
+            out, todo = [EMPTY] * len(lanes), list(range(len(lanes)))
+            lane_bounds = shapely.bounds(polys)
+            region = occlusion.region
+            if region.geom_type == "MultiPolygon" and occlusion.boxes_within_range(lane_bounds).all():
+                return pieces_by_part(polys, lane_bounds, region)
+        if todo:
+            parts = occlusion.occluded_parts(polys[todo])
             full = ~shapely.is_empty(parts)
             pieces, owner = shapely.get_parts(parts[full], return_index=True)
             bounds = np.searchsorted(owner, np.arange(int(full.sum()) + 1))
-            for k, i in enumerate(idx[full]):
-                out[i] = pieces[bounds[k]:bounds[k + 1]]
+            for k, j in enumerate(np.flatnonzero(full)):
+                out[todo[j]] = pieces[bounds[k]:bounds[k + 1]]
+            for j in np.flatnonzero(~full):
+                out[todo[j]] = EMPTY
         return out
 
     def components(self, occlusion, lanes: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:

@@ -46,8 +46,8 @@ from typing import Sequence
 import numpy as np
 import shapely
 
-from recognizer import occlusion_arrays, occlusion_jit, shadows_jit
-from recognizer.shadow_region import shadow_region_rings
+from recognizer import occlusion_arrays, occlusion_jit, region_jit, shadows_jit
+from recognizer.shadow_region import shadow_region
 from recognizer.shadows import ARC_N, Shadows, boxes_occluded
 from recognizer.errors import OgritSimError
 
@@ -82,22 +82,23 @@ class OcclusionResult:
         ang = np.arange(ARC_N) * (2 * np.pi / ARC_N)
         return shapely.Polygon(np.asarray(self.ego_xy) + self.radius * np.stack([np.cos(ang), np.sin(ang)], 1))
 
-    @property
+    @cached_property
     def region(self) -> shapely.Geometry:
         """Union of the shadows, clipped to the visible range [m] (built without boolean operations,
-        see :func:`recognizer.shadow_region.shadow_region`)."""
-        return self._region[0]
-
-    @property
-    def region_rings(self) -> tuple[np.ndarray, np.ndarray] | None:
-        """The exterior rings of the region's polygons, in their order (points (P, 2) [m] without
-        closing points, offsets (n+1,)), when the region is built of them as they are; else None
-        (:func:`recognizer.shadow_region.shadow_region_rings`)."""
-        return self._region[1]
+        see :func:`recognizer.shadows.shadow_region`)."""
+        return shadow_region(self.shadows, self.radius, self.ego_xy)
 
     @cached_property
-    def _region(self) -> tuple:
-        return shadow_region_rings(self.shadows, self.radius, self.ego_xy)
+    def visible_ring(self) -> np.ndarray | None:
+        """The visible part of the range polygon :attr:`disc` as one ring (P, 2) [m] without the
+        closing point (:func:`recognizer.region_jit.visible_ring`): everything outside it is
+        occluded. None without the compiled kernels, or when the ring fails its check."""
+        if not occlusion_jit.AVAILABLE:
+            return None
+        pts, ok = region_jit.visible_ring(np.ascontiguousarray(self.shadows.v1, dtype=float),
+                                          np.ascontiguousarray(self.shadows.v2, dtype=float),
+                                          float(self.radius), float(self.ego_xy[0]), float(self.ego_xy[1]))
+        return pts if ok else None
 
     def hidden_ids(self, ids) -> list[str]:
         """The ids (aligned with ``hidden``, e.g. ``frame.ids`` for :meth:`OcclusionDetector.for_frame`)

@@ -22,112 +22,22 @@ PIECE_JOIN = 0.5          # [m] occluded pieces of consecutive lanes closer than
 EMPTY = np.zeros(0, dtype=object)
 
 
-def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.Geometry,
-                   rings: list | None = None, region_rings: tuple | None = None) -> list[np.ndarray]:
-    """The parts of each lane area ``polys`` (n,) [m] in ``region`` (a polygon or a multipolygon;
-    all lanes within range): each lane is intersected only with the region's polygons whose
-    bounding box meets its own. The region's polygons are disjoint (one per run of shadowed
-    directions, separated by visible ones), so the pieces are those of the intersection with the
-    whole region, at a fraction of the cost. With numba the pairs are intersected by
-    :func:`recognizer.clip_jit.intersect_meeting` (GEOS only for its degenerate pairs and for
-    polygons with holes); else by GEOS (:func:`pieces_by_part_geos`). The pieces are the same
-    to ~1e-12 m (``tests/recognizer/test_clip_jit.py``). ``rings``: per lane, its exterior ring
-    without the closing point, or None for a polygon with holes
-    (:meth:`~recognizer.lanegeom.LaneGeometry.lane_ring`); taken from ``polys`` when not given.
-    ``region_rings``: the exterior rings of the region's polygons, packed as
-    :attr:`~recognizer.occlusion.OcclusionResult.region_rings` gives them, or None."""
-    if not occlusion_jit.AVAILABLE:
-        return pieces_by_part_geos(polys, lane_bounds, region)
-    parts = None
-    if region_rings is None:
-        parts = shapely.get_parts(region)
-        cxy, c_off, c_ok = _packed(_rings(parts))
-    else:
-        (cxy, c_off), c_ok = region_rings, None
-    sxy, s_off, s_ok = _packed(_rings(polys) if rings is None else rings)
-    li, pi, status, pts, ring_off, pair_of = clip_jit.intersect_meeting(sxy, s_off, cxy, c_off)
-    extra = None
-    if not s_ok.all() or (c_ok is not None and not c_ok.all()):  # rings the clipper does not take: GEOS
-        parts = shapely.get_parts(region) if parts is None else parts
-        xl, xp = _meeting(lane_bounds, shapely.bounds(parts))
-        sel = ~s_ok[xl] | (False if c_ok is None else ~c_ok[xp])
-        extra = (xl[sel], xp[sel])
-    return _assemble(polys, region, parts, li, pi, status, pts, ring_off, pair_of, extra)
-
-
-def pieces_by_part_geos(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.Geometry) -> list[np.ndarray]:
-    """:func:`pieces_by_part` by GEOS overlays only (the reference of the compiled path)."""
+def pieces_by_part(polys: np.ndarray, lane_bounds: np.ndarray, region: shapely.MultiPolygon) -> list[np.ndarray]:
+    """The parts of each lane area ``polys`` (n,) [m] in ``region`` (all lanes within range): each
+    lane is intersected only with the region's polygons whose bounding box meets its own. The
+    region's polygons are disjoint (one per run of shadowed directions, separated by visible
+    ones), so the pieces are those of the intersection with the whole region, at a fraction of
+    the cost (GEOS then handles only the nearby polygons' vertices; pairs that do not meet are
+    skipped, and a lane wholly inside one polygon is its own piece, by prepared predicates)."""
     parts = shapely.get_parts(region)
-    li, pi = _meeting(lane_bounds, shapely.bounds(parts))
-    return _geos_pieces(polys, parts, li, pi) if len(li) else [EMPTY] * len(polys)
-
-
-def _meeting(lane_bounds: np.ndarray, part_bounds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(lane, part) index pairs whose bounding boxes meet, lane-major."""
-    lb, pb = lane_bounds[:, None, :], part_bounds[None]
-    meet = (lb[..., 0] <= pb[..., 2]) & (lb[..., 2] >= pb[..., 0]) & (lb[..., 1] <= pb[..., 3]) & (lb[..., 3] >= pb[..., 1])
-    return np.nonzero(meet)
-
-
-def _rings(polys: np.ndarray) -> list:
-    """Per polygon, its exterior ring (n, 2) [m] without the closing point, or None when it has
-    holes or is empty."""
-    ext = shapely.get_exterior_ring(polys)
-    counts = shapely.get_num_coordinates(ext)
-    xy = np.split(shapely.get_coordinates(ext), np.cumsum(counts)[:-1])
-    holes = shapely.get_num_interior_rings(polys)
-    return [r[:-1] if n and not h else None for r, n, h in zip(xy, counts.tolist(), holes.tolist())]
-
-
-def _packed(rings: list) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(points (P, 2), offsets (n+1,), usable (n,)) of rings (None ones packed as empty)."""
-    lens = [0 if r is None else len(r) for r in rings]
-    off = np.zeros(len(rings) + 1, np.int64)
-    np.cumsum(lens, out=off[1:])
-    got = [r for r in rings if r is not None]
-    xy = np.ascontiguousarray(np.concatenate(got)) if got else np.zeros((0, 2))
-    return xy, off, np.array(lens) >= 3
-
-
-def _assemble(polys, region, parts, li, pi, status, pts, ring_off, pair_of, extra) -> list[np.ndarray]:
-    """The pieces of each lane from the clipper's pairs (``li``, ``pi``, ``status``, rings) and the
-    pairs ``extra`` = (lanes, parts) left to GEOS (or None)."""
-    ring_polys = shapely.from_ragged_array(shapely.GeometryType.POLYGON, pts, (ring_off, np.arange(len(pair_of) + 1))) \
-        if len(pair_of) else EMPTY
-    r_bounds = np.searchsorted(pair_of, np.arange(len(li) + 1)).tolist()
-    st, lanes, pis = status.tolist(), li.tolist(), pi.tolist()
-    slow = [k for k, s in enumerate(st) if s == clip_jit.FALLBACK]
-    geos_l, geos_p = li[slow], pi[slow]
-    if extra is not None:
-        geos_l, geos_p = np.concatenate([geos_l, extra[0]]), np.concatenate([geos_p, extra[1]])
-    if parts is None and (len(geos_l) or clip_jit.CLIP in st):
-        parts = shapely.get_parts(region)
-    geos: dict[int, list] = {}
-    if len(geos_l):  # a degenerate pair may give several pieces
-        got, owner = shapely.get_parts(shapely.intersection(polys[geos_l], parts[geos_p]), return_index=True)
-        for lane, piece in zip(geos_l[owner].tolist(), got):
-            geos.setdefault(lane, []).append(piece)
-    by_lane: dict[int, list] = {}
-    for k, s in enumerate(st):  # pairs are lane-major: each lane's pieces in (part, piece) order
-        if s == clip_jit.RINGS:
-            by_lane.setdefault(lanes[k], []).extend(ring_polys[r_bounds[k]:r_bounds[k + 1]])
-        elif s == clip_jit.SUBJECT:
-            by_lane.setdefault(lanes[k], []).append(polys[lanes[k]])
-        elif s == clip_jit.CLIP:
-            by_lane.setdefault(lanes[k], []).append(parts[pis[k]])
-    for lane, got in geos.items():
-        by_lane.setdefault(lane, []).extend(got)
+    pb = shapely.bounds(parts)
+    lb = lane_bounds[:, None, :]
+    meet = (lb[..., 0] <= pb[None, :, 2]) & (lb[..., 2] >= pb[None, :, 0]) & \
+           (lb[..., 1] <= pb[None, :, 3]) & (lb[..., 3] >= pb[None, :, 1])
+    li, pi = np.nonzero(meet)
     out = [EMPTY] * len(polys)
-    for i, got in by_lane.items():
-        arr = np.empty(len(got), dtype=object)
-        arr[:] = got
-        out[i] = arr
-    return out
-
-
-def _geos_pieces(polys: np.ndarray, parts: np.ndarray, li: np.ndarray, pi: np.ndarray) -> list[np.ndarray]:
-    """:func:`pieces_by_part` of the meeting pairs (``li``, ``pi``) by prepared predicates and
-    GEOS overlays (a lane wholly inside one polygon is its own piece)."""
+    if not len(li):
+        return out
     shapely.prepare(parts)  # cheap predicates first: most pairs are disjoint or the lane lies inside
     hit = shapely.intersects(parts[pi], polys[li])
     li, pi = li[hit], pi[hit]
@@ -137,12 +47,40 @@ def _geos_pieces(polys: np.ndarray, parts: np.ndarray, li: np.ndarray, pi: np.nd
     full = ~shapely.is_empty(inter)
     pieces, owner = shapely.get_parts(inter[full], return_index=True)
     lane_of = li[full][owner]
-    out = [EMPTY] * len(polys)
     order = np.argsort(lane_of, kind="stable")
     pieces, lane_of = pieces[order], lane_of[order]
     bounds = np.searchsorted(lane_of, np.arange(len(polys) + 1))
     for i in np.flatnonzero(np.diff(bounds)):
         out[i] = pieces[bounds[i]:bounds[i + 1]]
+    return out
+
+
+def pieces_outside(polys: np.ndarray, rings: list, visible: np.ndarray) -> list[np.ndarray | None]:
+    """The pieces (n,) of each lane area ``polys`` [m] outside the ring ``visible`` (P, 2) [m]
+    (:attr:`~recognizer.occlusion.OcclusionResult.visible_ring`: the occluded part, in the shadows
+    or beyond range), by the compiled clipper (:func:`recognizer.clip_jit.difference_each`), one
+    call for all lanes. ``rings``: per lane its exterior ring without the closing point, or None
+    (:meth:`~recognizer.lanegeom.LaneGeometry.lane_ring`). None for a lane the clipper leaves to
+    GEOS (a ring it does not take, a degenerate crossing, the visible ring inside the lane)."""
+    lens = [0 if r is None else len(r) for r in rings]
+    off = np.zeros(len(rings) + 1, np.int64)
+    np.cumsum(lens, out=off[1:])
+    got = [r for r in rings if r is not None]
+    sxy = np.ascontiguousarray(np.concatenate(got)) if got else np.zeros((0, 2))
+    status, pts, ring_off, lane_of = clip_jit.difference_each(sxy, off, visible)
+    ring_polys = shapely.from_ragged_array(shapely.GeometryType.POLYGON, pts, (ring_off, np.arange(len(lane_of) + 1))) \
+        if len(lane_of) else EMPTY
+    bounds = np.searchsorted(lane_of, np.arange(len(polys) + 1)).tolist()  # rings are in lane order
+    out: list[np.ndarray | None] = []
+    for i, st in enumerate(status.tolist()):
+        if st == clip_jit.RINGS:
+            out.append(ring_polys[bounds[i]:bounds[i + 1]])
+        elif st == clip_jit.SUBJECT:  # wholly occluded: the lane is its own piece
+            one = np.empty(1, dtype=object)
+            one[0] = polys[i]
+            out.append(one)
+        else:
+            out.append(EMPTY if st == clip_jit.EMPTY else None)
     return out
 
 
@@ -266,5 +204,5 @@ def distance_to(pieces: np.ndarray, origin) -> float | None:
 
 
 __all__ = ["EMPTY", "FRONT_LOOKAHEAD", "Lines", "MAX_OCCLUDED_DIST", "MIN_MIDLINE_OVERLAP", "MIN_OCCLUDED_AREA",
-           "PIECE_JOIN", "distance_to", "join", "join_arrays", "may_be_relevant", "pairs", "pieces_by_part",
+           "PIECE_JOIN", "distance_to", "join", "join_arrays", "may_be_relevant", "pairs", "pieces_by_part", "pieces_outside",
            "relevant", "summed_area", "union_area"]

@@ -192,4 +192,107 @@ def _push(pts, ring, last, P, x, y, r):
     return P + 1
 
 
-__all__ = ["region_rings"]
+@njit(cache=True, nogil=True)
+def _chord_radius(ang, e0x, e0y, e1x, e1y):
+    """Distance [m] from the centre to the line through (e0, e1) along direction ``ang`` [rad]."""
+    fx, fy = e1x - e0x, e1y - e0y
+    ux, uy = np.cos(ang), np.sin(ang)
+    return (e0x * fy - e0y * fx) / (ux * fy - uy * fx)
+
+
+@njit(cache=True, nogil=True)
+def visible_ring(v1, v2, radius, ox, oy):
+    """The visible part of the range polygon, as one ring (P, 2) [m] (counter-clockwise, from
+    angle 0, without the closing point), offset by (``ox``, ``oy``), and whether it passed the
+    check of :func:`_star_shaped` (it is simple by construction; the check guards the clipper
+    against a numerical surprise, and a ring that fails goes to GEOS): along each direction the
+    nearer of the envelope of the chords (where a chord covers it) and the range polygon (the
+    ``ARC_N``-gon of :attr:`recognizer.occlusion.OcclusionResult.disc`). Its complement is the
+    occluded region (in the shadows or beyond range), so a lane's occluded part is the lane
+    minus this ring: the same set as the shadow region's part plus the part beyond the range
+    polygon, without a union."""
+    step = TWO_PI / ARC_N
+    if len(v1):
+        lo, hi, active, env = _envelope(v1, v2, radius)
+    else:
+        lo, hi = np.zeros(1), np.full(1, TWO_PI)
+        active, env = np.full(1, -1, np.int64), np.zeros((1, 2, 2))
+    K = len(lo)
+    pts = np.empty((6 * K + 2 * ARC_N + 8, 2))
+    ring = np.empty(len(pts), np.int64)
+    last = np.array([np.nan, np.nan, -1.0])
+    P = 0
+    cuts = np.empty(ARC_N + 2)
+    for q in range(K):
+        a0, a1 = lo[q], hi[q]
+        m = 0  # the sub-interval ends: a0, the polygon's vertices strictly inside, a1
+        cuts[m] = a0
+        m += 1
+        for kk in range(int(np.floor(a0 / step)) + 1, int(np.ceil(a1 / step))):
+            if a0 < kk * step < a1:
+                cuts[m] = kk * step
+                m += 1
+        cuts[m] = a1
+        m += 1
+        on = active[q] >= 0
+        e0x, e0y, e1x, e1y = env[q, 0, 0], env[q, 0, 1], env[q, 1, 0], env[q, 1, 1]
+        for i in range(m - 1):
+            al, be = cuts[i], cuts[i + 1]
+            k = min(max(int(np.floor(0.5 * (al + be) / step)), 0), ARC_N - 1)  # the polygon's edge here
+            vx, vy = radius * np.cos(k * step), radius * np.sin(k * step)
+            ex, ey = radius * np.cos((k + 1) * step) - vx, radius * np.sin((k + 1) * step) - vy
+            uax, uay, ubx, uby = np.cos(al), np.sin(al), np.cos(be), np.sin(be)
+            pa = (vx * ey - vy * ex) / (uax * ey - uay * ex)  # the polygon along al and be
+            pb = (vx * ey - vy * ex) / (ubx * ey - uby * ex)
+            ca = _chord_radius(al, e0x, e0y, e1x, e1y) if on else np.inf
+            cb = _chord_radius(be, e0x, e0y, e1x, e1y) if on else np.inf
+            if ca > pa:
+                P = _push(pts, ring, last, P, pa * uax + ox, pa * uay + oy, 0)
+            elif i == 0:  # the envelope's own end point
+                P = _push(pts, ring, last, P, e0x + ox, e0y + oy, 0)
+            else:
+                P = _push(pts, ring, last, P, ca * uax + ox, ca * uay + oy, 0)
+            if on and (ca - pa) * (cb - pb) < 0:  # the chord crosses the polygon's edge in between
+                fx, fy = e1x - e0x, e1y - e0y
+                t = ((vx - e0x) * ey - (vy - e0y) * ex) / (fx * ey - fy * ex)
+                P = _push(pts, ring, last, P, e0x + t * fx + ox, e0y + t * fy + oy, 0)
+            if i == m - 2:
+                if cb > pb:
+                    P = _push(pts, ring, last, P, pb * ubx + ox, pb * uby + oy, 0)
+                else:
+                    P = _push(pts, ring, last, P, e1x + ox, e1y + oy, 0)
+    P = _close(pts, 0, P)
+    return pts[:P], _star_shaped(pts[:P], ox, oy)
+
+
+@njit(cache=True, nogil=True)
+def _star_shaped(pts, ox, oy):
+    """Whether the ring's points go once around (``ox``, ``oy``) counter-clockwise, their angles
+    never decreasing and at most two at one angle (a radial step): then the ring is simple."""
+    n = len(pts)
+    if n < 3:
+        return False
+    total = 0.0
+    same = 0
+    prev = np.arctan2(pts[n - 1, 1] - oy, pts[n - 1, 0] - ox)
+    for i in range(n):
+        a = np.arctan2(pts[i, 1] - oy, pts[i, 0] - ox)
+        d = a - prev
+        if d < -np.pi:
+            d += TWO_PI
+        elif d > np.pi:
+            d -= TWO_PI
+        if d < -1e-12:
+            return False
+        if d <= 1e-12:
+            same += 1
+            if same > 1:
+                return False
+        else:
+            same = 0
+        total += d
+        prev = a
+    return abs(total - TWO_PI) < 1e-6
+
+
+__all__ = ["region_rings", "visible_ring"]

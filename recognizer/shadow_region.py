@@ -28,39 +28,28 @@ def _ring(points: np.ndarray, offset: np.ndarray) -> np.ndarray:
 def shadow_region(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:
     """Union of the shadows within ``radius`` [m] of the origin, shifted by ``offset`` [m]: a
     (multi)polygon, empty when nothing within range is occluded (see the module docstring)."""
-    return shadow_region_rings(shadows, radius, offset)[0]
-
-
-def shadow_region_rings(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> tuple[shapely.Geometry, tuple | None]:
-    """:func:`shadow_region` and, when the region is its compiled rings unchanged (valid, no
-    hole), those rings: (points (P, 2) [m] without closing points, offsets (n+1,)), one per
-    polygon of the region in its order; else None."""
     if len(shadows) == 0:
-        return shapely.Polygon(), None
+        return shapely.Polygon()
     if occlusion_jit.AVAILABLE:
         return _from_rings(*region_jit.region_rings(np.ascontiguousarray(shadows.v1, dtype=float),
                                                        np.ascontiguousarray(shadows.v2, dtype=float),
                                                        float(radius), float(offset[0]), float(offset[1])),
                            radius, np.asarray(offset, float))
-    return shadow_region_arrays(shadows, radius, offset), None
+    return shadow_region_arrays(shadows, radius, offset)
 
 
 def _from_rings(kind: int, pts: np.ndarray, ring: np.ndarray, runs: int, radius: float,
-                off: np.ndarray) -> tuple[shapely.Geometry, tuple | None]:
-    """The geometry of :func:`recognizer.occlusion_jit.region_rings`' rings, and the rings when
-    the geometry is made of them as they are (:func:`shadow_region_rings`)."""
+                off: np.ndarray) -> shapely.Geometry:
+    """The geometry of :func:`recognizer.occlusion_jit.region_rings`' rings."""
     if kind == 0:
-        return shapely.Polygon(), None
+        return shapely.Polygon()
     if kind == 1:
         ang = np.arange(ARC_N) * (TWO_PI / ARC_N)
         poly = shapely.Polygon(_ring(radius * np.stack([np.cos(ang), np.sin(ang)], 1), off), [pts])
-        return (poly, None) if poly.is_valid else (shapely.make_valid(poly), None)
+        return poly if poly.is_valid else shapely.make_valid(poly)
     polys = shapely.polygons(shapely.linearrings(pts, indices=ring))
     out = polys[0] if runs == 1 else shapely.multipolygons(polys)
-    if not out.is_valid:
-        return shapely.make_valid(out), None
-    offsets = np.searchsorted(ring, np.arange(runs + 1))
-    return out, (pts, offsets)
+    return out if out.is_valid else shapely.make_valid(out)
 
 
 def shadow_region_arrays(shadows: Shadows, radius: float, offset=(0.0, 0.0)) -> shapely.Geometry:

@@ -20,7 +20,7 @@ from recognizer.goals import generate_goals
 from recognizer.lanegeom import LaneGeometry
 from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector
-from recognizer.piece_ops import pieces_by_part
+from recognizer.piece_ops import pieces_outside
 
 
 def warm_kernels() -> None:
@@ -43,7 +43,7 @@ def warm_kernels() -> None:
         lane = np.empty(1, dtype=object)  # a lane across the box's shadow: the compiled clipper
         lane[0] = shapely.Polygon([(15.0, -3.0), (40.0, -3.1), (40.0, 3.2), (15.0, 3.1)])
         ring = np.ascontiguousarray(shapely.get_coordinates(lane[0].exterior)[:-1])
-        pieces_by_part(lane, shapely.bounds(lane), res.region, [ring], res.region_rings)
+        pieces_outside(lane, [ring], res.visible_ring)
 
 
 def warm_up(road_map: RoadMap, scenario=None) -> int:

@@ -1,5 +1,6 @@
-"""The compiled polygon intersection (:mod:`recognizer.clip_jit`) and the lane pieces it gives
-(:func:`recognizer.piece_ops.pieces_by_part`), against GEOS."""
+"""The compiled polygon clipper (:mod:`recognizer.clip_jit`), the visible ring
+(:func:`recognizer.region_jit.visible_ring`) and the occluded lane pieces they give
+(:func:`recognizer.piece_ops.pieces_outside`), against GEOS."""
 
 from __future__ import annotations
 
@@ -8,7 +9,6 @@ import pytest
 import shapely
 
 from recognizer import clip_jit, occlusion_jit
-from recognizer.piece_ops import pieces_by_part, pieces_by_part_geos
 
 
 def _pack(*rings):
@@ -98,49 +98,127 @@ def test_random_lanes_and_star_shaped_regions_agree_with_geos(seed):
     assert cases > 100 and rings > 100
 
 
+def _difference(subject, clip):
+    """(status, [ring polygons]) of subject minus clip."""
+    sxy, so = _pack(subject)
+    status, pts, ring_off, lane_of = clip_jit.difference_each(sxy, so, np.ascontiguousarray(clip, dtype=float))
+    polys = list(shapely.from_ragged_array(shapely.GeometryType.POLYGON, pts, (ring_off, np.arange(len(lane_of) + 1))))
+    return int(status[0]), polys
+
+
+def test_difference_of_known_shapes():
+    status, rings = _difference(SQUARE, [(1, 1), (3, 1), (3, 3), (1, 3)])  # an L is left
+    assert status == clip_jit.RINGS and len(rings) == 1 and rings[0].area == pytest.approx(3.0, abs=1e-12)
+    assert rings[0].equals(shapely.Polygon(SQUARE).difference(shapely.box(1, 1, 3, 3)))
+    bar = [(-1, 0.5), (4, 0.5), (4, 1.5), (-1, 1.5)]  # a bar across the square leaves two strips
+    status, rings = _difference(SQUARE, bar)
+    assert status == clip_jit.RINGS and sorted(round(r.area, 12) for r in rings) == [1.0, 1.0]
+    assert _difference([(0.5, 0.5), (1.5, 0.5), (1.5, 1.5), (0.5, 1.5)], SQUARE)[0] == clip_jit.EMPTY
+    assert _difference(SQUARE, [(5, 5), (6, 5), (6, 6), (5, 6)])[0] == clip_jit.SUBJECT  # boxes apart
+    assert _difference(SQUARE, [(0.5, 0.5), (1.5, 0.5), (1.5, 1.5)])[0] == clip_jit.FALLBACK  # a hole
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_random_lanes_minus_star_shaped_rings_agree_with_geos(seed):
+    rng = np.random.default_rng(100 + seed)
+    cases = rings = 0
+    for _ in range(150):
+        line = np.cumsum(rng.normal(0, 8, (rng.integers(2, 7), 2)), axis=0)
+        lane = shapely.buffer(shapely.LineString(line), rng.uniform(1, 2.5), cap_style="flat")
+        star = _star(rng, int(rng.integers(3, 60)), 3.0, 25.0)
+        if lane.geom_type != "Polygon" or lane.interiors or not shapely.Polygon(star).is_valid:
+            continue
+        status, got = _difference(shapely.get_coordinates(lane.exterior)[:-1], star)
+        if status == clip_jit.FALLBACK:
+            continue
+        want = shapely.difference(lane, shapely.Polygon(star))
+        mine = shapely.multipolygons(got) if status == clip_jit.RINGS else \
+            (lane if status == clip_jit.SUBJECT else shapely.Polygon())
+        assert shapely.area(shapely.symmetric_difference(want, mine)) < 1e-9
+        n_want = int((~shapely.is_empty(shapely.get_parts(want))).sum())
+        assert n_want == (len(got) if status == clip_jit.RINGS else int(status == clip_jit.SUBJECT))
+        cases += 1
+        rings += len(got)
+    assert cases > 100 and rings > 100
+
+
+@pytest.mark.skipif(not occlusion_jit.AVAILABLE, reason="numba is not installed")
+@pytest.mark.parametrize("seed", range(4))
+def test_visible_ring_is_the_range_polygon_minus_the_region(seed):
+    """The visible ring (:func:`recognizer.region_jit.visible_ring`) on random scenes (boxes across
+    the range circle, buildings, the wrap-around at +-pi): valid, passes its check, and is the
+    range polygon minus the shadow region, to 1e-9 m^2."""
+    from recognizer.occlusion import OcclusionDetector
+    from tests.recognizer.test_occlusion import _random_scene
+
+    for k in range(25):
+        rng = np.random.default_rng(1000 * seed + k)
+        radius = float(rng.choice([30.0, 100.0]))
+        ego, corners, buildings, casts = _random_scene(rng, radius)
+        res = OcclusionDetector(buildings, radius=radius).occluded(ego, corners, casts_shadow=casts)
+        ring = res.visible_ring
+        assert ring is not None
+        vis = shapely.Polygon(ring)
+        assert vis.is_valid
+        want = res.disc if res.region.is_empty else shapely.difference(res.disc, res.region)
+        assert shapely.area(shapely.symmetric_difference(vis, want)) < 1e-9
+
+
+@pytest.mark.skipif(not occlusion_jit.AVAILABLE, reason="numba is not installed")
+def test_visible_ring_without_shadows_is_the_range_polygon_and_its_check_refuses_a_fold():
+    from recognizer import region_jit
+    from recognizer.occlusion import OcclusionDetector
+
+    res = OcclusionDetector([]).occluded((3.0, 4.0), np.zeros((0, 4, 2)))
+    assert shapely.Polygon(res.visible_ring).equals_exact(res.disc.normalize(), 1e-9) or \
+        shapely.area(shapely.symmetric_difference(shapely.Polygon(res.visible_ring), res.disc)) < 1e-9
+    ring = np.array([[1.0, 0.0], [0.0, 1.0], [0.5, 0.2], [-1.0, 0.0], [0.0, -1.0]])  # goes back at (0.5, 0.2)
+    assert not region_jit._star_shaped(ring, 0.0, 0.0)
+    assert region_jit._star_shaped(np.array([[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]]), 0.0, 0.0)
+
+
 @pytest.mark.skipif(not occlusion_jit.AVAILABLE, reason="numba is not installed")
 @pytest.mark.sumo
-def test_lane_pieces_equal_geos_on_sumo_frames(heck_traffic):
-    """Every ego of SUMO frames at Heckstrasse: the lanes within range cut by the occluded
-    region, compiled and by GEOS, give the same pieces (areas to 1e-9 m^2, same count, each
-    compiled piece equal to a GEOS one)."""
+def test_compiled_lane_pieces_equal_geos_on_sumo_frames(heck_traffic, monkeypatch):
+    """Every driving lane, for egos of SUMO frames at Heckstrasse (lanes in the shadows, across the
+    range circle and beyond it): the occluded pieces by the compiled clipper equal GEOS's (the
+    path without the visible ring): the same count per lane, areas to 1e-9 m^2, the same union."""
     from recognizer.lanegeom import LaneGeometry
-    from recognizer.occlusion import OcclusionDetector
+    from recognizer.occluded_pieces import OccludedPieces
+    from recognizer.occlusion import OcclusionDetector, OcclusionResult
 
     sc, road_map, frames = heck_traffic
     det = OcclusionDetector.from_scenario(sc)
     geo = LaneGeometry.of(road_map)
-    polys = np.array([geo.lane_polygon(lid) for lid in geo.driving_lanes], dtype=object)
-    rings = [geo.lane_ring(lid) for lid in geo.driving_lanes]
-    bounds = shapely.bounds(polys)
-    pieces = 0
+    lanes = list(geo.driving_lanes)
+    pieces = far = 0
     for f in frames[200::150]:
-        for ego in f.ids[::2]:
+        for ego in f.ids[::3]:
             occ = det.for_frame(f, ego)
-            if occ.region.is_empty or occ.region.geom_type not in ("Polygon", "MultiPolygon"):
-                continue
-            near = np.flatnonzero(occ.boxes_within_range(bounds))
-            fast = pieces_by_part(polys[near], bounds[near], occ.region, [rings[i] for i in near], occ.region_rings)
-            slow = pieces_by_part_geos(polys[near], bounds[near], occ.region)
+            fast = OccludedPieces(geo)._occluded_lane_parts(occ, lanes)
+            with monkeypatch.context() as m:
+                m.setattr(OcclusionResult, "visible_ring", None)
+                slow = OccludedPieces(geo)._occluded_lane_parts(occ, lanes)
+            polys = np.array([geo.lane_polygon(lid) for lid in lanes], dtype=object)
+            far += int((~occ.boxes_within_range(shapely.bounds(polys))).sum())
             for a, b in zip(fast, slow):
                 assert len(a) == len(b)
                 if len(a):
                     np.testing.assert_allclose(np.sort(shapely.area(a)), np.sort(shapely.area(b)), atol=1e-9)
                     assert shapely.area(shapely.symmetric_difference(shapely.union_all(a), shapely.union_all(b))) < 1e-9
                     pieces += len(a)
-    assert pieces > 100
+    assert pieces > 150 and far > 20
 
 
-def test_a_lane_with_a_hole_and_a_region_of_two_polygons_take_geos_for_that_lane():
-    """A lane that loops on itself (its area has a hole) goes to GEOS; its neighbours do not."""
+def test_a_lane_with_a_hole_is_left_to_geos():
+    """A lane that loops on itself (its area has a hole) has no ring for the clipper: None, so the
+    caller uses GEOS; its neighbour is clipped."""
+    from recognizer.piece_ops import pieces_outside
+
     looped = shapely.Polygon([(0, 0), (10, 0), (10, 10), (0, 10)], [[(3, 3), (7, 3), (7, 7), (3, 7)]])
     plain = shapely.box(20.0, 0.3, 30.0, 3.7)
-    region = shapely.MultiPolygon([shapely.box(5.2, -1.1, 25.1, 5.3), shapely.box(-5.3, 8.2, 2.1, 12.4)])
+    visible = np.array([[-50.0, -50.0], [25.1, -50.0], [25.1, 50.0], [-50.0, 50.0]])
     polys = np.array([looped, plain], dtype=object)
-    rings = [None, np.ascontiguousarray(shapely.get_coordinates(plain.exterior)[:-1])]
-    fast = pieces_by_part(polys, shapely.bounds(polys), region, rings)
-    slow = pieces_by_part_geos(polys, shapely.bounds(polys), region)
-    assert [len(a) for a in fast] == [len(b) for b in slow] == [2, 1]
-    for a, b in zip(fast, slow):
-        assert shapely.union_all(a).equals(shapely.union_all(b))
-    assert shapely.area(fast[0]).sum() == pytest.approx(4.8 * 5.3 - 1.8 * 2.3 + 2.1 * 1.8, abs=1e-9)
+    got = pieces_outside(polys, [None, np.ascontiguousarray(shapely.get_coordinates(plain.exterior)[:-1])], visible)
+    assert got[0] is None
+    assert len(got[1]) == 1 and got[1][0].area == pytest.approx(4.9 * 3.4, abs=1e-9)
