@@ -146,7 +146,7 @@ class OccludedPieces:
             pieces = np.array(list({id(p): p for p in relevant}.values()), dtype=object)  # a lane may be in 2 chains
             comp = join(pieces)
             big = union_area(pieces, comp) > MIN_OCCLUDED_AREA
-            d = distance_to(pieces[big], shapely.multipoints([c.point for c in crossings]))
+            d = distance_to(pieces[big], np.array([c.point for c in crossings], dtype=float).reshape(-1, 2))
         self._cache[key] = d
         return d
 

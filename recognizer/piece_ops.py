@@ -145,19 +145,17 @@ def union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
     area = shapely.area(pieces)
     if len(pieces) < 2:
         return area
-    out = area.copy()
+    count = np.bincount(comp, minlength=len(pieces))
+    if count.max() == 1:
+        return area
+    total = np.bincount(comp, weights=area, minlength=len(pieces))
+    largest = np.zeros(len(pieces))
+    np.maximum.at(largest, comp, area)
     hi, lo = MIN_OCCLUDED_AREA * (1 + 1e-9), MIN_OCCLUDED_AREA * (1 - 1e-9)
-    for k in np.unique(comp):
-        members = comp == k
-        if members.sum() > 1:
-            a = area[members]
-            if a.max() > hi:
-                out[members] = a.max()
-            elif a.sum() < lo:
-                out[members] = a.sum()
-            else:
-                out[members] = shapely.area(shapely.union_all(pieces[members]))
-    return out
+    per = np.where(count == 1, total, np.where(largest > hi, largest, np.where(total < lo, total, np.nan)))
+    for k in np.flatnonzero(np.isnan(per)):
+        per[k] = shapely.area(shapely.union_all(pieces[comp == k]))
+    return per[comp]
 
 
 class Lines(list):
@@ -194,12 +192,20 @@ def relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
     return (covered > MIN_MIDLINE_OVERLAP)[comp]
 
 
-def distance_to(pieces: np.ndarray, origin) -> float | None:
-    """Distance [m] from ``origin`` to the nearest piece, None when none is within
-    ``MAX_OCCLUDED_DIST``."""
+def distance_to(pieces: np.ndarray, points: np.ndarray) -> float | None:
+    """Distance [m] from the nearest of ``points`` (k, 2) [m] to the nearest piece, None when none
+    is within ``MAX_OCCLUDED_DIST`` (pieces whose bounding box lies farther than that from every
+    point are not measured: they are farther still)."""
     if not len(pieces):
         return None
-    d = float(shapely.distance(pieces, origin).min())
+    b = shapely.bounds(pieces)[:, None, :]
+    x, y = points[None, :, 0], points[None, :, 1]
+    gx = np.maximum(np.maximum(b[..., 0] - x, x - b[..., 2]), 0.0)
+    gy = np.maximum(np.maximum(b[..., 1] - y, y - b[..., 3]), 0.0)
+    near = (gx * gx + gy * gy <= MAX_OCCLUDED_DIST ** 2 * (1 + 1e-9)).any(axis=1)
+    if not near.any():
+        return None
+    d = float(shapely.distance(pieces[near], shapely.multipoints(points)).min())
     return d if d <= MAX_OCCLUDED_DIST else None
 
 
