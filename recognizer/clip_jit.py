@@ -1,20 +1,25 @@
-"""Compiled intersection of simple polygons (numba): the occluded lane pieces without a GEOS
-overlay per (lane, region polygon) pair.
+"""Compiled clipping of simple polygons (numba): the occluded lane pieces without GEOS overlays.
 
-A GEOS overlay costs ~20-70 us per pair whatever the polygons' size (noding, graph building,
-validity), and one ego's indicators need ~4 of them per lane. The pairs here are simple
-polygons without holes (a lane area, a polygon of the shadow region), so their intersection is
-found by Greiner-Hormann: the crossings of the two boundaries, each marked as entering or
-leaving the other polygon, and the rings traced from crossing to crossing. Greiner-Hormann is
-exact in general position only, so any degeneracy (a vertex within ``EPS`` of the other
-boundary, a crossing within ``EPS`` of a segment's end, collinear overlapping edges, an odd
-number of crossings) returns :data:`FALLBACK` for the pair and the caller uses GEOS for it
-(:func:`recognizer.piece_ops.pieces_by_part`). The components of the intersection of two simple
-polygons have no holes, so rings are the whole answer.
+A lane's occluded part is its area minus the ego's visible ring
+(:func:`recognizer.region_jit.visible_ring`). A GEOS overlay costs ~20-70 us per call whatever
+the polygons' size (noding, graph building, validity), and the old path needed up to three per
+lane (the region, the range disc, their union). Both polygons here are simple and without holes
+(a lane area; the visible ring is star-shaped around the ego), so the difference is found by
+Greiner-Hormann: the crossings of the two boundaries, each marked as entering or leaving the
+other polygon, and the rings traced from crossing to crossing (the subject's walk inverted for
+a difference; :func:`intersect_pairs` does intersections too). Greiner-Hormann is exact in
+general position only, so any degeneracy (a vertex within ``EPS`` of the other boundary, a
+crossing within ``EPS`` of a segment's end, collinear overlapping edges, an odd number of
+crossings, an unexpected walk) returns :data:`FALLBACK` for the pair and the caller uses GEOS
+(:meth:`recognizer.occlusion.OcclusionResult.occluded_parts`). A simple polygon minus a simple
+polygon that is not inside it has components without holes, so rings are the whole answer (a
+clip inside the subject would be a hole: :data:`FALLBACK`).
 
-Statuses per pair: :data:`EMPTY` (disjoint), :data:`SUBJECT` (the subject lies inside the clip
-polygon: it is its own piece), :data:`CLIP` (the clip polygon lies inside the subject),
-:data:`RINGS` (the rings returned), :data:`FALLBACK` (degenerate: use GEOS).
+Statuses per pair: :data:`EMPTY` (nothing left), :data:`SUBJECT` (all of the subject: for an
+intersection it lies inside the clip, for a difference it misses it), :data:`CLIP` (an
+intersection that is the whole clip polygon), :data:`RINGS` (the rings returned),
+:data:`FALLBACK` (use GEOS). ``tests/recognizer/test_clip_jit.py`` compares both operations
+with GEOS on known, random and recorded shapes.
 """
 
 from __future__ import annotations

@@ -3,9 +3,10 @@
 The reference's rule: pieces of the occluded region over the relevant lanes, larger than
 ``MIN_OCCLUDED_AREA`` and within ``MAX_OCCLUDED_DIST``, that cover more than
 ``MIN_MIDLINE_OVERLAP`` of the relevant stretch of centreline. Computed fast, per ego:
-each lane's area is intersected with the occluded region once per occlusion and shared by
-all targets; the pieces of a set of lanes are the lane pieces that touch (within
-``PIECE_JOIN``). The occluded stretches of the centrelines come from the shadows directly
+each lane's occluded part is computed once per occlusion and shared by all targets (with the
+compiled kernels: all the lanes an ego's queries need, minus its visible ring, in one call of
+the clipper of :mod:`recognizer.clip_jit`; else GEOS overlays with the region); the pieces of
+a set of lanes are the lane pieces that touch (within ``PIECE_JOIN``). The occluded stretches of the centrelines come from the shadows directly
 (:meth:`OcclusionResult.occluded_stretches`); a stretch lies in the occluded part of its
 lane, so it is credited to the lane piece holding its middle point.
 

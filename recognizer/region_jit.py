@@ -1,7 +1,8 @@
 """Compiled kernels of the shadow region (numba; see :mod:`recognizer.occlusion_jit`): the
 rings of :func:`recognizer.shadow_region.shadow_region`, built as
 :func:`recognizer.shadow_region.shadow_region_arrays` builds them (cut angles, the nearest
-chord of each angle interval, one ring per run of covered intervals). Its trigonometric
+chord of each angle interval, one ring per run of covered intervals), and the visible ring
+(:func:`visible_ring`, the same envelope against the range polygon). Its trigonometric
 functions may differ from numpy's in the last bit, so the regions agree to ~1e-12 m, not
 bit for bit (``tests/recognizer/test_occlusion_jit.py``).
 """
