@@ -133,6 +133,7 @@ class QueryBuilder:
         self._rows: dict[str, int] = {}  # vehicle id -> its (first) row in the newest frame
         self._starts: dict[str, list[str]] | None = None  # vehicle id -> start lanes at the newest frame
         self._target_reads: dict[tuple, list] = {}  # (vehicle id, reads) -> per goal, what is read (newest frame)
+        self._rows_of_targets: list[tuple[int, str]] | None = None  # (row, id) of the newest frame's targets
 
     def warm_up(self) -> int:
         """Fill the static map caches and load the compiled kernels before the first query
@@ -155,7 +156,7 @@ class QueryBuilder:
             raise QueryError("no frame observed yet: call observe(frame) first") from None
         if self._t != frame.time:
             self._t, self._views, self._targets = frame.time, {}, {}
-            self._rows, self._starts, self._target_reads = {}, None, {}
+            self._rows, self._starts, self._target_reads, self._rows_of_targets = {}, None, {}, None
             for k, vid in enumerate(frame.ids.tolist()):
                 self._rows.setdefault(vid, k)
         return frame
@@ -176,18 +177,28 @@ class QueryBuilder:
             raise QueryError(f"ego {ego!r} is not in the frame at t={frame.time} s")
         occ = self._views[ego] = self.detector.for_frame(frame, ego)
         t = float(frame.time)
-        for k, vid in enumerate(ids):
-            if vid == ego or frame.cls[k] not in TARGET_CLASSES:
+        hidden = occ.hidden.tolist()
+        sightings = self.sightings
+        for k, vid in self._target_rows():
+            if vid == ego:
                 continue
-            s = self.sightings.get((ego, vid))
+            s = sightings.get((ego, vid))
             if s is None:
-                s = self.sightings[(ego, vid)] = Sighting(memory=self._memory)
-            vis = not bool(occ.hidden[k])
+                s = sightings[(ego, vid)] = Sighting(memory=self._memory)
+            vis = not hidden[k]
             s.record(t, vis)
             if vis and s.first_visible is None:
                 s.first_visible = self.history.state(vid, t)
         self.timing["occlusions"] += self.clock() - t0
         return occ
+
+    def _target_rows(self) -> list[tuple[int, str]]:
+        """(row, id) of every car / truck-bus of the newest frame (once per frame)."""
+        frame = self.frame
+        if self._rows_of_targets is None:
+            self._rows_of_targets = [(k, v) for k, (v, c) in enumerate(zip(frame.ids.tolist(), frame.cls.tolist()))
+                                     if c in TARGET_CLASSES]
+        return self._rows_of_targets
 
     def _row(self, vid: str) -> int:
         """Row of ``vid`` in the newest frame; KeyError if absent."""
@@ -317,9 +328,9 @@ class QueryBuilder:
         """Queries of every target ``ego`` sees (default: every car / truck-bus but the ego), in
         frame order, and the skipped targets with the reason (``reads``: see :meth:`query`). The
         occluded lane pieces the visible targets' indicators need are computed first, in one batch."""
-        frame = self.frame
+        self.frame  # noqa: B018 (resets the per-frame caches when a frame was added)
         if targets is None:
-            targets = [v for v, c in zip(frame.ids.tolist(), frame.cls.tolist()) if v != ego and c in TARGET_CLASSES]
+            targets = [v for _, v in self._target_rows() if v != ego]
         hidden = self.view(ego).hidden
         seen = [(vid, self._visible(ego, vid, hidden)) for vid in map(str, targets)]
         todo = [(vid, info, self._reads(reads, vid, info)) for vid, info in seen if not isinstance(info, Skip)]
