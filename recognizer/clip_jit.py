@@ -48,21 +48,13 @@ def _inside(px, py, xy, a, b):
 
 
 @njit(cache=True, nogil=True)
-def _grow(buf, need):
-    """``buf`` with room for ``need`` rows (doubled when too small)."""
-    if need <= len(buf):
-        return buf
-    out = np.empty((max(need, 2 * len(buf)),) + buf.shape[1:], buf.dtype)
-    out[:len(buf)] = buf
-    return out
-
-
-@njit(cache=True, nogil=True)
 def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
     """The proper crossings of ring ``sxy[a:a+n]`` with ring ``cxy[c0:c0+m]``: (count, or -1 when
-    degenerate; (K, 5) rows of subject edge, its parameter, clip edge, its parameter, and the
-    point's x; (K,) y). ``box``, ``sbox``: the clip ring's and the subject ring's bounding boxes
-    (only the edges of one that meet the other's box are tested)."""
+    degenerate or more than ``n + m`` (left to GEOS); (K, 5) rows of subject edge, its parameter,
+    clip edge, its parameter, and the point's x; (K,) y). ``box``, ``sbox``: the clip ring's and
+    the subject ring's bounding boxes (only the edges of one that meet the other's box are
+    tested). No buffer grows here or in :func:`intersect_pairs` (numba compiles growing arrays
+    slowly): the bounds are fixed in advance and a pair that would pass them falls back."""
     cand = np.empty(m, np.int64)  # the clip edges that meet the subject's box, with their boxes
     cb = np.empty((m, 4))
     nc = 0
@@ -76,7 +68,7 @@ def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
         cand[nc] = j
         cb[nc, 0], cb[nc, 1], cb[nc, 2], cb[nc, 3] = lo_x, lo_y, hi_x, hi_y
         nc += 1
-    cap = 16
+    cap = n + m
     rows = np.empty((cap, 5))
     ys = np.empty(cap)
     K = 0
@@ -113,9 +105,7 @@ def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
             if t <= EPS or t >= 1.0 - EPS or u <= EPS or u >= 1.0 - EPS:
                 return -1, rows, ys
             if K == cap:
-                cap *= 2
-                rows = _grow(rows, cap)
-                ys = _grow(ys, cap)
+                return -1, rows, ys
             rows[K, 0], rows[K, 1], rows[K, 2], rows[K, 3] = i, t, j, u
             rows[K, 4] = ax + t * rx
             ys[K] = ay + t * ry
@@ -128,9 +118,14 @@ def _lists(xy, a, n, rows, ys, K, edge_col, par_col):
     """One polygon's Greiner-Hormann list: its vertices with the crossings inserted in order
     along each edge: (x, y (n+K,), crossing index or -1 (n+K,), position of each crossing (K,))."""
     key = np.empty(K)
-    for k in range(K):
-        key[k] = rows[k, edge_col] + rows[k, par_col]  # parameters lie in (0, 1)
-    order = np.argsort(key)
+    order = np.empty(K, np.int64)
+    for k in range(K):  # insertion sort by edge + parameter (which lies in (0, 1)): K is small
+        key[k] = rows[k, edge_col] + rows[k, par_col]
+        q = k
+        while q > 0 and key[order[q - 1]] > key[k]:
+            order[q] = order[q - 1]
+            q -= 1
+        order[q] = k
     N = n + K
     x = np.empty(N)
     y = np.empty(N)
@@ -176,9 +171,12 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc, difference=False):
     statuses. The rings are as :func:`shapely.from_ragged_array` takes them."""
     P = len(ps)
     status = np.zeros(P, np.int8)
-    out = np.empty((64, 2))
-    ring_off = np.zeros(17, np.int64)
-    pair_of = np.empty(16, np.int64)
+    cap = 0  # per pair at most 4 (n + m) points (K <= n + m crossings) and (n + m) / 2 rings
+    for k in range(P):
+        cap += 4 * ((s_off[ps[k] + 1] - s_off[ps[k]]) + (c_off[pc[k] + 1] - c_off[pc[k]])) + 8
+    out = np.empty((cap, 2))
+    ring_off = np.zeros(cap // 8 + P + 2, np.int64)
+    pair_of = np.empty(cap // 8 + P + 1, np.int64)
     Q = 0
     R = 0
     box = np.empty(4)
@@ -211,7 +209,7 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc, difference=False):
         s_entry = _entries(s_cross, _inside(sxy[a, 0], sxy[a, 1], cxy, c0, c1) != difference)
         c_entry = _entries(c_cross, _inside(cxy[c0, 0], cxy[c0, 1], sxy, a, b))
         NS, NC = n + K, m + K
-        out = _grow(out, Q + NS + NC + 2 * K)
+        limit = Q + 4 * (n + m) + 8  # this pair's share of the buffers
         visited = np.zeros(K, np.bool_)
         q_pair, r_pair = Q, R
         bad = False
@@ -219,8 +217,10 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc, difference=False):
             if visited[k0]:
                 continue
             start = Q
+            if Q >= limit or R >= len(pair_of):
+                bad = True
+                break
             lst, p = 0, s_pos[k0]
-            out = _grow(out, Q + 1)
             out[Q, 0], out[Q, 1] = sx[p], sy[p]
             Q += 1
             steps = 0
@@ -231,14 +231,15 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc, difference=False):
                 while True:
                     p = (p + 1) % N if fwd else (p - 1) % N
                     steps += 1
-                    out = _grow(out, Q + 1)
+                    if Q >= limit:
+                        break
                     out[Q, 0] = sx[p] if lst == 0 else cx[p]
                     out[Q, 1] = sy[p] if lst == 0 else cy[p]
                     Q += 1
                     if (s_cross[p] if lst == 0 else c_cross[p]) >= 0 or steps > NS + NC + 2:
                         break
                 kk = s_cross[p] if lst == 0 else c_cross[p]
-                if kk < 0:
+                if kk < 0 or Q >= limit:
                     bad = True
                     break
                 visited[kk] = True
@@ -253,8 +254,6 @@ def intersect_pairs(sxy, s_off, cxy, c_off, ps, pc, difference=False):
             if Q - start < 4:  # (the last point is the first again: the crossing, from the other list)
                 bad = True
                 break
-            pair_of = _grow(pair_of, R + 1)
-            ring_off = _grow(ring_off, R + 2)
             pair_of[R] = k
             R += 1
             ring_off[R] = Q
