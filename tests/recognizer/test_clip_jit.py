@@ -222,3 +222,27 @@ def test_a_lane_with_a_hole_is_left_to_geos():
     got = pieces_outside(polys, [None, np.ascontiguousarray(shapely.get_coordinates(plain.exterior)[:-1])], visible)
     assert got[0] is None
     assert len(got[1]) == 1 and got[1][0].area == pytest.approx(4.9 * 3.4, abs=1e-9)
+
+
+@pytest.mark.skipif(not occlusion_jit.AVAILABLE, reason="numba is not installed")
+def test_an_ego_boxed_in_on_all_sides_sees_only_the_space_between_the_boxes():
+    """Four trucks around the ego cover every direction: the visible ring is the small space
+    inside them (the region is the range disc with that hole), and a lane through it keeps only
+    its part outside the ring."""
+    from recognizer.occlusion import OcclusionDetector
+    from recognizer.piece_ops import pieces_outside
+
+    def box(cx, cy, w, h):
+        return [(cx - w, cy - h), (cx + w, cy - h), (cx + w, cy + h), (cx - w, cy + h)]
+
+    trucks = np.array([box(0, 6, 8, 1), box(0, -6, 8, 1), box(6, 0, 1, 8), box(-6, 0, 1, 8)], float)
+    res = OcclusionDetector([]).occluded((0.0, 0.0), trucks)
+    ring = res.visible_ring
+    vis = shapely.Polygon(ring)
+    assert vis.is_valid and vis.area < 12 * 12
+    assert shapely.area(shapely.symmetric_difference(vis, shapely.difference(res.disc, res.region))) < 1e-9
+    lane = shapely.box(-50.0, -1.5, 50.0, 1.5)
+    polys = np.array([lane], dtype=object)
+    got = pieces_outside(polys, [np.ascontiguousarray(shapely.get_coordinates(lane.exterior)[:-1])], ring)[0]
+    want = shapely.difference(lane, vis)
+    assert len(got) == 2 and shapely.area(shapely.symmetric_difference(shapely.union_all(got), want)) < 1e-9
