@@ -48,6 +48,13 @@ def _inside(px, py, xy, a, b):
 
 
 @njit(cache=True, nogil=True)
+def _edge(xy, a, n, i):
+    """Edge ``i`` of the ring ``xy[a:a+n]``: (x0, y0, x1, y1) [m] (the last edge closes the ring)."""
+    i1 = a + i + 1 if i + 1 < n else a
+    return xy[a + i, 0], xy[a + i, 1], xy[i1, 0], xy[i1, 1]
+
+
+@njit(cache=True, nogil=True)
 def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
     """The proper crossings of ring ``sxy[a:a+n]`` with ring ``cxy[c0:c0+m]``: (count, or -1 when
     degenerate or more than ``n + m`` (left to GEOS); (K, 5) rows of subject edge, its parameter,
@@ -59,9 +66,7 @@ def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
     cb = np.empty((m, 4))
     nc = 0
     for j in range(m):
-        cx, cy = cxy[c0 + j, 0], cxy[c0 + j, 1]
-        j1 = c0 + j + 1 if j + 1 < m else c0
-        dx, dy = cxy[j1, 0], cxy[j1, 1]
+        cx, cy, dx, dy = _edge(cxy, c0, m, j)
         lo_x, hi_x, lo_y, hi_y = min(cx, dx), max(cx, dx), min(cy, dy), max(cy, dy)
         if hi_x < sbox[0] or lo_x > sbox[2] or hi_y < sbox[1] or lo_y > sbox[3]:
             continue
@@ -75,9 +80,7 @@ def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
     if nc == 0:
         return K, rows, ys
     for i in range(n):
-        ax, ay = sxy[a + i, 0], sxy[a + i, 1]
-        i1 = a + i + 1 if i + 1 < n else a
-        bx, by = sxy[i1, 0], sxy[i1, 1]
+        ax, ay, bx, by = _edge(sxy, a, n, i)
         lo_x, hi_x, lo_y, hi_y = min(ax, bx), max(ax, bx), min(ay, by), max(ay, by)
         if hi_x < box[0] or lo_x > box[2] or hi_y < box[1] or lo_y > box[3]:
             continue
@@ -87,9 +90,7 @@ def _crossings(sxy, a, n, cxy, c0, m, box, sbox):
             if hi_x < cb[jj, 0] or lo_x > cb[jj, 2] or hi_y < cb[jj, 1] or lo_y > cb[jj, 3]:
                 continue
             j = cand[jj]
-            cx, cy = cxy[c0 + j, 0], cxy[c0 + j, 1]
-            j1 = c0 + j + 1 if j + 1 < m else c0
-            dx, dy = cxy[j1, 0], cxy[j1, 1]
+            cx, cy, dx, dy = _edge(cxy, c0, m, j)
             sx, sy = dx - cx, dy - cy
             den = rx * sy - ry * sx
             qx, qy = cx - ax, cy - ay
