@@ -158,8 +158,8 @@ class LaneGeometry:
 
     def lane_ring(self, lane_id: str) -> np.ndarray | None:
         """The exterior ring (n, 2) [m] of the lane's area without its closing point (contiguous,
-        read only), for :func:`recognizer.clip_jit.intersect_pairs`; None when the area is empty
-        or has holes (a lane that loops on itself), which the clipper does not take."""
+        read only), for the compiled clipper (:func:`recognizer.piece_ops.pieces_outside`); None
+        when the area is empty or has holes (a lane that loops on itself), which it does not take."""
         hit = self._ring.get(lane_id, False)
         if hit is False:
             p = self.lane_polygon(lane_id)

@@ -6,9 +6,10 @@ The reference's rule: pieces of the occluded region over the relevant lanes, lar
 each lane's occluded part is computed once per occlusion and shared by all targets (with the
 compiled kernels: all the lanes an ego's queries need, minus its visible ring, in one call of
 the clipper of :mod:`recognizer.clip_jit`; else GEOS overlays with the region); the pieces of
-a set of lanes are the lane pieces that touch (within ``PIECE_JOIN``). The occluded stretches of the centrelines come from the shadows directly
-(:meth:`OcclusionResult.occluded_stretches`); a stretch lies in the occluded part of its
-lane, so it is credited to the lane piece holding its middle point.
+a set of lanes are the lane pieces that touch (within ``PIECE_JOIN``). The occluded stretches
+of the centrelines come from the shadows directly (:meth:`OcclusionResult.occluded_stretches`);
+a stretch lies in the occluded part of its lane, so it is credited to the lane piece holding
+its middle point.
 
 - In front (:meth:`OccludedPieces.front_distance`): pieces of the union of the path lanes
   covering > 1 m of the midline in the ``FRONT_LOOKAHEAD`` metres ahead of the target;

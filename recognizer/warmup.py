@@ -43,7 +43,8 @@ def warm_kernels() -> None:
         lane = np.empty(1, dtype=object)  # a lane across the box's shadow: the compiled clipper
         lane[0] = shapely.Polygon([(15.0, -3.0), (40.0, -3.1), (40.0, 3.2), (15.0, 3.1)])
         ring = np.ascontiguousarray(shapely.get_coordinates(lane[0].exterior)[:-1])
-        pieces_outside(lane, [ring], res.visible_ring)
+        if res.visible_ring is not None:
+            pieces_outside(lane, [ring], res.visible_ring)
 
 
 def warm_up(road_map: RoadMap, scenario=None) -> int:
