@@ -46,6 +46,7 @@ class OccludedPieces:
         self.road_map = geometry.road_map
         self._occlusion = None  # the occlusion the cache below belongs to
         self._cache: dict = {}
+        self._crossing_points: dict[tuple[int, ...], np.ndarray] = {}  # static (crossings live in the map's caches)
 
     def use(self, occlusion) -> None:
         if occlusion is not self._occlusion:
@@ -148,9 +149,17 @@ class OccludedPieces:
             pieces = np.array(list({id(p): p for p in relevant}.values()), dtype=object)  # a lane may be in 2 chains
             comp = join(pieces)
             big = union_area(pieces, comp) > MIN_OCCLUDED_AREA
-            d = distance_to(pieces[big], np.array([c.point for c in crossings], dtype=float).reshape(-1, 2))
+            d = distance_to(pieces[big], self._points(crossings))
         self._cache[key] = d
         return d
+
+    def _points(self, crossings: tuple[Crossing, ...]) -> np.ndarray:
+        """The crossing points (k,) as shapely points [m] (static: cached per map)."""
+        key = tuple(id(c) for c in crossings)
+        hit = self._crossing_points.get(key)
+        if hit is None:
+            hit = self._crossing_points[key] = shapely.points(np.array([c.point for c in crossings], float))
+        return hit
 
     def _relevant_on(self, occlusion, c: Crossing) -> np.ndarray:
         """Lane pieces of the crossing's lanes covering > 1 m of their centrelines before its

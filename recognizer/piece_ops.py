@@ -145,17 +145,23 @@ def union_area(pieces: np.ndarray, comp: np.ndarray) -> np.ndarray:
     area = shapely.area(pieces)
     if len(pieces) < 2:
         return area
-    count = np.bincount(comp, minlength=len(pieces))
-    if count.max() == 1:
-        return area
-    total = np.bincount(comp, weights=area, minlength=len(pieces))
-    largest = np.zeros(len(pieces))
-    np.maximum.at(largest, comp, area)
+    total: dict[int, float] = {}
+    largest: dict[int, float] = {}
+    members: dict[int, int] = {}
+    for c, a in zip(comp.tolist(), area.tolist()):  # a handful of pieces: plain Python is quickest
+        total[c] = total.get(c, 0.0) + a
+        largest[c] = max(largest.get(c, 0.0), a)
+        members[c] = members.get(c, 0) + 1
     hi, lo = MIN_OCCLUDED_AREA * (1 + 1e-9), MIN_OCCLUDED_AREA * (1 - 1e-9)
-    per = np.where(count == 1, total, np.where(largest > hi, largest, np.where(total < lo, total, np.nan)))
-    for k in np.flatnonzero(np.isnan(per)):
-        per[k] = shapely.area(shapely.union_all(pieces[comp == k]))
-    return per[comp]
+    per = {}
+    for c, n in members.items():
+        if n == 1 or total[c] < lo:
+            per[c] = total[c]
+        elif largest[c] > hi:
+            per[c] = largest[c]
+        else:
+            per[c] = float(shapely.area(shapely.union_all(pieces[comp == c])))
+    return np.array([per[c] for c in comp.tolist()])
 
 
 class Lines(list):
@@ -193,19 +199,20 @@ def relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
 
 
 def distance_to(pieces: np.ndarray, points: np.ndarray) -> float | None:
-    """Distance [m] from the nearest of ``points`` (k, 2) [m] to the nearest piece, None when none
-    is within ``MAX_OCCLUDED_DIST`` (pieces whose bounding box lies farther than that from every
-    point are not measured: they are farther still)."""
+    """Distance [m] from the nearest of ``points`` (k,) (shapely points [m]) to the nearest piece,
+    None when none is within ``MAX_OCCLUDED_DIST`` (pieces whose bounding box lies farther than
+    that from every point are not measured: they are farther still)."""
     if not len(pieces):
         return None
     b = shapely.bounds(pieces)[:, None, :]
-    x, y = points[None, :, 0], points[None, :, 1]
+    xy = shapely.get_coordinates(points)
+    x, y = xy[None, :, 0], xy[None, :, 1]
     gx = np.maximum(np.maximum(b[..., 0] - x, x - b[..., 2]), 0.0)
     gy = np.maximum(np.maximum(b[..., 1] - y, y - b[..., 3]), 0.0)
     near = (gx * gx + gy * gy <= MAX_OCCLUDED_DIST ** 2 * (1 + 1e-9)).any(axis=1)
     if not near.any():
         return None
-    d = float(shapely.distance(pieces[near], shapely.multipoints(points)).min())
+    d = float(shapely.distance(pieces[near][:, None], points[None, :]).min())
     return d if d <= MAX_OCCLUDED_DIST else None
 
 

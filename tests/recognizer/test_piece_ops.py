@@ -31,8 +31,9 @@ def test_union_area_decides_by_bounds_or_by_the_union():
 
 def test_distance_to_the_nearest_piece_within_range():
     pieces = _arr(shapely.box(10, -1, 12, 1), shapely.box(0, 40, 2, 42))
-    assert distance_to(pieces, np.array([[0.0, 0.0], [5.0, 0.0]])) == pytest.approx(5.0)
-    assert MAX_OCCLUDED_DIST == 30.0 and distance_to(pieces, np.array([[1.0, 75.0]])) is None  # 33 m away
-    assert distance_to(pieces, np.array([[1.0, 70.0]])) == pytest.approx(28.0)
-    assert distance_to(pieces[:1], np.array([[100.0, 100.0]])) is None  # its box is out of range
-    assert distance_to(pieces[:0], np.array([[0.0, 0.0]])) is None
+    pts = shapely.points
+    assert distance_to(pieces, pts([[0.0, 0.0], [5.0, 0.0]])) == pytest.approx(5.0)
+    assert MAX_OCCLUDED_DIST == 30.0 and distance_to(pieces, pts([[1.0, 75.0]])) is None  # 33 m away
+    assert distance_to(pieces, pts([[1.0, 70.0]])) == pytest.approx(28.0)
+    assert distance_to(pieces[:1], pts([[100.0, 100.0]])) is None  # its box is out of range
+    assert distance_to(pieces[:0], pts([[0.0, 0.0]])) is None
