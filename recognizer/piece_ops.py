@@ -200,19 +200,10 @@ def relevant(pieces: np.ndarray, comp: np.ndarray, lines) -> np.ndarray:
 
 def distance_to(pieces: np.ndarray, points: np.ndarray) -> float | None:
     """Distance [m] from the nearest of ``points`` (k,) (shapely points [m]) to the nearest piece,
-    None when none is within ``MAX_OCCLUDED_DIST`` (pieces whose bounding box lies farther than
-    that from every point are not measured: they are farther still)."""
+    None when none is within ``MAX_OCCLUDED_DIST``."""
     if not len(pieces):
         return None
-    b = shapely.bounds(pieces)[:, None, :]
-    xy = shapely.get_coordinates(points)
-    x, y = xy[None, :, 0], xy[None, :, 1]
-    gx = np.maximum(np.maximum(b[..., 0] - x, x - b[..., 2]), 0.0)
-    gy = np.maximum(np.maximum(b[..., 1] - y, y - b[..., 3]), 0.0)
-    near = (gx * gx + gy * gy <= MAX_OCCLUDED_DIST ** 2 * (1 + 1e-9)).any(axis=1)
-    if not near.any():
-        return None
-    d = float(shapely.distance(pieces[near][:, None], points[None, :]).min())
+    d = float(shapely.distance(pieces[:, None], points[None, :]).min())
     return d if d <= MAX_OCCLUDED_DIST else None
 
 
