@@ -41,7 +41,7 @@ def warm_kernels() -> None:
         ii, jj = occlusion_jit.close_boxes(np.array([[0.0, 0.0, 1.0, 1.0], [1.2, 0.0, 2.0, 1.0]]), 0.5)
         occlusion_jit.join_labels(2, ii[np.array([True])], jj[np.array([True])])
         lane = np.empty(1, dtype=object)  # a lane across the box's shadow: the compiled clipper
-        lane[0] = shapely.Polygon([(15.0, -3.0), (40.0, -3.1), (40.0, 3.2), (15.0, 3.1)])
+        lane[0] = shapely.Polygon([(15.0, -3.3), (40.0, -3.1), (40.0, 3.2), (15.0, 3.1)])
         ring = np.ascontiguousarray(shapely.get_coordinates(lane[0].exterior)[:-1])
         if res.visible_ring is not None:
             pieces_outside(lane, [ring], res.visible_ring)
