@@ -130,6 +130,12 @@ def run_killable(out: str, executor: str) -> None:
     build(kill_jobs(Path(out)), Path(out), progress=False, executor=make_executor(executor, workers=2))
 
 
+def _entries(cache: Path) -> set[str]:
+    """The recordings with a manifest in ``cache`` (not the hidden temporary files an atomic write
+    leaves when it is killed: ``.NAME.XXXX.tmp.json``)."""
+    return {p.stem for p in cache.glob("*.json") if not p.name.startswith(".")}
+
+
 def _kill_after_the_first_recording(out: Path, executor: str, timeout: float) -> set[str]:
     """Run :func:`run_killable` in a subprocess, SIGKILL it once a recording is cached, assert
     that every process it started is gone within ``timeout`` [s]; the recordings finished."""
@@ -141,7 +147,7 @@ def _kill_after_the_first_recording(out: Path, executor: str, timeout: float) ->
     seen: set[int] = set()
     try:
         end = time.monotonic() + 120
-        while not list(cache.glob("*.json")):
+        while not _entries(cache):
             assert proc.poll() is None, proc.stderr.read().decode()[-2000:]
             assert time.monotonic() < end, "no recording cached within 120 s"
             seen |= _descendants(proc.pid)
@@ -155,7 +161,7 @@ def _kill_after_the_first_recording(out: Path, executor: str, timeout: float) ->
     finally:
         proc.kill()
         _kill(seen)
-    done = {p.stem for p in cache.glob("*.json")}
+    done = _entries(cache)
     assert done <= set(KILL_IDS) and done
     assert all((cache / f"{d}.parquet").exists() for d in done)  # a manifest is written after its samples
     # a worker killed while writing leaves only a hidden temporary file (never the entry's name), and a
