@@ -172,8 +172,7 @@ class QueryBuilder:
         if occ is not None:
             return occ
         t0 = self.clock()
-        ids = frame.ids.tolist()
-        if ego not in ids:
+        if ego not in self._rows:
             raise QueryError(f"ego {ego!r} is not in the frame at t={frame.time} s")
         occ = self._views[ego] = self.detector.for_frame(frame, ego)
         t = float(frame.time)

@@ -194,10 +194,9 @@ def _push(pts, ring, last, P, x, y, r):
 
 
 @njit(cache=True, nogil=True)
-def _chord_radius(ang, e0x, e0y, e1x, e1y):
-    """Distance [m] from the centre to the line through (e0, e1) along direction ``ang`` [rad]."""
+def _chord_radius(ux, uy, e0x, e0y, e1x, e1y):
+    """Distance [m] from the centre to the line through (e0, e1) along the unit direction (ux, uy)."""
     fx, fy = e1x - e0x, e1y - e0y
-    ux, uy = np.cos(ang), np.sin(ang)
     return (e0x * fy - e0y * fx) / (ux * fy - uy * fx)
 
 
@@ -224,6 +223,9 @@ def visible_ring(v1, v2, radius, ox, oy):
     last = np.array([np.nan, np.nan, -1.0])
     P = 0
     cuts = np.empty(ARC_N + 2)
+    vert = np.empty((ARC_N + 1, 2))  # the polygon's vertices, once per call
+    for k in range(ARC_N + 1):
+        vert[k, 0], vert[k, 1] = radius * np.cos(k * step), radius * np.sin(k * step)
     for q in range(K):
         a0, a1 = lo[q], hi[q]
         m = 0  # the sub-interval ends: a0, the polygon's vertices strictly inside, a1
@@ -237,16 +239,18 @@ def visible_ring(v1, v2, radius, ox, oy):
         m += 1
         on = active[q] >= 0
         e0x, e0y, e1x, e1y = env[q, 0, 0], env[q, 0, 1], env[q, 1, 0], env[q, 1, 1]
+        ubx, uby = np.cos(a0), np.sin(a0)
         for i in range(m - 1):
             al, be = cuts[i], cuts[i + 1]
             k = min(max(int(np.floor(0.5 * (al + be) / step)), 0), ARC_N - 1)  # the polygon's edge here
-            vx, vy = radius * np.cos(k * step), radius * np.sin(k * step)
-            ex, ey = radius * np.cos((k + 1) * step) - vx, radius * np.sin((k + 1) * step) - vy
-            uax, uay, ubx, uby = np.cos(al), np.sin(al), np.cos(be), np.sin(be)
+            vx, vy = vert[k, 0], vert[k, 1]
+            ex, ey = vert[k + 1, 0] - vx, vert[k + 1, 1] - vy
+            uax, uay = ubx, uby  # (this sub-interval starts where the last one ended)
+            ubx, uby = np.cos(be), np.sin(be)
             pa = (vx * ey - vy * ex) / (uax * ey - uay * ex)  # the polygon along al and be
             pb = (vx * ey - vy * ex) / (ubx * ey - uby * ex)
-            ca = _chord_radius(al, e0x, e0y, e1x, e1y) if on else np.inf
-            cb = _chord_radius(be, e0x, e0y, e1x, e1y) if on else np.inf
+            ca = _chord_radius(uax, uay, e0x, e0y, e1x, e1y) if on else np.inf
+            cb = _chord_radius(ubx, uby, e0x, e0y, e1x, e1y) if on else np.inf
             if ca > pa:
                 P = _push(pts, ring, last, P, pa * uax + ox, pa * uay + oy, 0)
             elif i == 0:  # the envelope's own end point
