@@ -23,7 +23,7 @@ import warnings
 
 import numpy as np
 
-from ogrit_sim.sim import Simulation
+from ogrit_sim.bridge.simulation import Simulation
 
 warnings.simplefilter("ignore")
 

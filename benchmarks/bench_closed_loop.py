@@ -18,11 +18,11 @@ from __future__ import annotations
 import argparse
 import time
 
-from experiments.closed_loop import WARMUP
-from ogrit_sim.env import GoalRecognitionEnv
-from ogrit_sim.policies import RecognizerPolicy
+from experiments.closed_loop.runner import WARMUP
+from ogrit_sim.env.environment import GoalRecognitionEnv
+from ogrit_sim.env.policies import RecognizerPolicy
 from recognizer.models import load_model
-from recognizer.synthetic import synthetic_model
+from recognizer.synthetic.samples import synthetic_model
 
 
 def main() -> None:

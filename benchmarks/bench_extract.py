@@ -15,9 +15,9 @@ from __future__ import annotations
 import argparse
 import time
 
-from experiments.extract import DatasetExtractor, ExtractionConfig
-from experiments.sources import SimulatedSource, simulation_seed
-from recognizer.warmup import warm_kernels
+from experiments.data.extract import DatasetExtractor, ExtractionConfig
+from experiments.data.sources import SimulatedSource, simulation_seed
+from recognizer.occlusion import warm_kernels
 from recognizer.scenario import load_scenario
 
 

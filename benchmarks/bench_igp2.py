@@ -25,13 +25,13 @@ from collections import defaultdict
 import numpy as np
 
 from recognizer.baselines.igp2 import STAGES, InversePlanner, ObservedTrajectory
-from recognizer.goals import generate_goals
-from recognizer.map import MapError, RoadMap
+from recognizer.goals.generation import generate_goals
+from recognizer.map.road_map import MapError, RoadMap
 
 
 def record(name: str, seconds: float, seed: int):
     """Per vehicle: lists of (t, x, y, heading, speed); and the sampling times."""
-    from ogrit_sim.sim import Simulation
+    from ogrit_sim.bridge.simulation import Simulation
 
     tracks: dict[str, list] = defaultdict(list)
     with Simulation(name, seed=seed, demand=seconds + 30.0) as sim:

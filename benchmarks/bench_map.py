@@ -15,8 +15,8 @@ import time
 import numpy as np
 
 from recognizer.scenario import PAPER_SCENARIOS, load_scenario
-from recognizer.goals import generate_goals
-from recognizer.map import RoadMap, read_map_net
+from recognizer.goals.generation import generate_goals
+from recognizer.map.road_map import RoadMap, read_map_net
 
 
 def _best(fn, repeat: int) -> float:

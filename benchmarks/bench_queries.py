@@ -1,7 +1,7 @@
 """Speed of the one query path on simulated traffic: ms per target of ``QueryBuilder.queries(ego)``.
 
 Simulates ``--duration`` s of each scenario's traffic (``Simulation(sc, seed=1, demand=200)``),
-feeds every frame to a :class:`~recognizer.queries.QueryBuilder` and, once per second, times
+feeds every frame to a :class:`~recognizer.features.queries.QueryBuilder` and, once per second, times
 ``queries(ego)`` for ``--egos`` seeded random egos (the ego's occlusion included; the first
 ego at a time also pays for the targets' goals and base features). Prints the median and
 p95 ms per target and the queries per second. ``--dump FILE.npz`` stores every query's
@@ -24,8 +24,8 @@ from pathlib import Path
 
 import numpy as np
 
-from recognizer.map import RoadMap
-from recognizer.queries import QueryBuilder
+from recognizer.map.road_map import RoadMap
+from recognizer.features.queries import QueryBuilder
 from recognizer.scenario import load_scenario
 
 CACHE = Path("/tmp/ogrit_bench_queries")
@@ -36,7 +36,7 @@ def traffic(name: str, duration: float, seed: int = 1) -> list:
     f = CACHE / f"{name}_{duration:g}_{seed}.pkl"
     if f.exists():
         return pickle.loads(f.read_bytes())
-    from ogrit_sim.sim import Simulation
+    from ogrit_sim.bridge.simulation import Simulation
 
     sc = load_scenario(name)
     with warnings.catch_warnings():

@@ -24,10 +24,10 @@ import numpy as np
 
 from recognizer.scenario import load_scenario
 
-from recognizer.synthetic_traffic import RouteTraffic
-from recognizer.map import RoadMap
+from recognizer.synthetic.traffic import RouteTraffic
+from recognizer.map.road_map import RoadMap
 from recognizer.pipeline import STAGES, Recognizer
-from recognizer.synthetic import synthetic_model as _synthetic_model
+from recognizer.synthetic.samples import synthetic_model as _synthetic_model
 
 
 def synthetic_model(seed: int = 0):
@@ -35,7 +35,7 @@ def synthetic_model(seed: int = 0):
     return _synthetic_model(n_queries=600, seed=seed)
 
 
-Traffic = RouteTraffic  # the benchmark's traffic (recognizer.synthetic_traffic)
+Traffic = RouteTraffic  # the benchmark's traffic (recognizer.synthetic.traffic)
 
 
 def bench_scenario(name: str, model, *, seconds: float, egos: int, seed: int, clock=time.perf_counter,

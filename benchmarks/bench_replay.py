@@ -94,14 +94,14 @@ def bench_readers(minutes: float, vehicles: int) -> None:
 
 def bench_replay(sim_seconds: float, rate: float) -> None:
     from ogrit_sim.replay import replay
-    from ogrit_sim.sim import Simulation
+    from ogrit_sim.bridge.simulation import Simulation
 
     heck = load_scenario("heckstrasse")
     with Simulation(heck, seed=1, demand=sim_seconds + 30, rate=rate) as sim:
         rec = Recording.from_frames(sim.frames(sim_seconds), heck, 1)
     per_frame = rec.n_rows / max(1, rec.last_frame - rec.first_frame + 1)
     print(f"replay: heckstrasse, {len(rec.tracks)} tracks, {rec.n_rows} rows, {per_frame:.1f} vehicles per frame")
-    from recognizer.map import RoadMap
+    from recognizer.map.road_map import RoadMap
 
     RoadMap.from_scenario(heck)  # load the map once, outside the timings
     for kr in (2, 1):

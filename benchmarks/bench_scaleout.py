@@ -23,8 +23,8 @@ from pathlib import Path
 
 
 def _jobs(a):
-    from experiments.dataset import ExtractionJob, Traffic
-    from experiments.extract import ExtractionConfig
+    from experiments.data.dataset import ExtractionJob, Traffic
+    from experiments.data.extract import ExtractionConfig
 
     traffic = Traffic("simulated", None, a.duration, 20.0, a.seed)
     cfg = ExtractionConfig(max_egos_per_step=a.max_egos, seed=a.seed)
@@ -42,7 +42,7 @@ def _digest(out: Path) -> str:
 
 def _run(a, kind: str, workers: int, root: Path) -> tuple[float, str, int]:
     """Best wall time [s] of ``a.repeat`` runs, each into a fresh cache; Parquet digest; rows."""
-    from experiments.dataset import build
+    from experiments.data.dataset import build
     from experiments.executors import make_executor
 
     best = float("inf")
@@ -55,7 +55,7 @@ def _run(a, kind: str, workers: int, root: Path) -> tuple[float, str, int]:
 
 
 def _warm_up(a, root: Path) -> None:
-    from experiments.dataset import build
+    from experiments.data.dataset import build
 
     (job,) = _jobs(argparse.Namespace(**{**vars(a), "recordings": 1, "duration": 5.0}))[(a.scenario, "train")]
     build({(a.scenario, "train"): [job]}, root / "warm-up", progress=False)

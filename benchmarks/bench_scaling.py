@@ -26,7 +26,7 @@ import time
 import numpy as np
 from bench_recognizer import Traffic, synthetic_model
 
-from recognizer.map import RoadMap
+from recognizer.map.road_map import RoadMap
 from recognizer.pipeline import Recognizer
 from recognizer.scenario import load_scenario
 

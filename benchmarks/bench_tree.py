@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from recognizer.schema import ALL_FEATURES, FEATURE_KIND, POSSIBLY_MISSING
-from recognizer.tree import OcclusionAwareTree
+from recognizer.trees.learner import OcclusionAwareTree
 
 
 def synthetic(n: int, seed: int) -> tuple[np.ndarray, np.ndarray]:

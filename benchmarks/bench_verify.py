@@ -23,7 +23,7 @@ import numpy as np
 from recognizer.models.ogrit import OGRIT
 from recognizer.samples import COLUMNS, Samples
 from recognizer.schema import ALL_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
-from recognizer.verify import PAPER_PROPOSITIONS, verify
+from recognizer.verification.verifier import PAPER_PROPOSITIONS, verify
 
 SCENARIOS = {  # goal types a query of the scenario draws from
     "junction_a": ("straight-on", "exit-left", "enter-right", "enter-left"),

@@ -103,8 +103,8 @@ def test_samples(run: Path):
 def approaches(manifest: dict) -> dict[str, int]:
     """target id -> index of the scenario goal nearest the vehicle's first position (its approach),
     from re-running the recording's SUMO episode with the manifest's source parameters."""
-    from experiments.labels import collect_tracks
-    from experiments.sources import SimulatedSource
+    from experiments.data.labels import collect_tracks
+    from experiments.data.sources import SimulatedSource
     from recognizer.scenario import load_scenario
 
     src = dict(manifest["inputs"]["source"])
@@ -118,7 +118,7 @@ def approaches(manifest: dict) -> dict[str, int]:
 def query_tgp(run: Path):
     """Heckstrasse test samples, per-query true-goal probability of each model, and per query
     whether the target was occluded 1 s ago (``target_1s_occluded``, the same on every row)."""
-    from experiments.metrics import query_metrics
+    from experiments.evaluation.metrics import query_metrics
     from recognizer.models import load_model
 
     test, manifest = test_samples(run)
@@ -240,7 +240,7 @@ def train_shares(run: Path) -> None:
     sc_col = np.concatenate([r[1] for r in rows])
     print("\n## Training rows of each OGRIT goal-type tree, by scenario\n")
     from recognizer.models import load_model
-    from recognizer.tree_arrays import fitted_arrays
+    from recognizer.trees.arrays import fitted_arrays
 
     ogrit, grit = (load_model(run / "models" / f"{m}.json") for m in ("ogrit", "grit"))
     leaves = {k: int(fitted_arrays(t).is_leaf.sum()) for k, t in {**ogrit.trees_, **grit.trees_}.items()}
@@ -258,7 +258,7 @@ def dump_trees(run: Path, cells: list[tuple], q: dict, n_cells: int = 2) -> None
     """Text of the trees behind the cells with the largest GRIT - OGRIT sum: every goal the
     queries of that cell are scored on, OGRIT's goal-type tree and GRIT's per-goal tree."""
     from recognizer.models import load_model
-    from recognizer.tree_export import export_text
+    from recognizer.trees.export import export_text
 
     test, _ = test_samples(run)
     ogrit, grit = (load_model(run / "models" / f"{m}.json") for m in ("ogrit", "grit"))
@@ -313,7 +313,7 @@ def train_samples(run: Path, scenarios):
 
 def ablation(runs: list[Path]) -> None:
     """Heckstrasse test true-goal probability of OGRIT with one of GRIT's differences at a time."""
-    from experiments.metrics import query_metrics
+    from experiments.evaluation.metrics import query_metrics
     from recognizer.models import make_model
     from recognizer.models.trees import LAMBDA_GRID
 

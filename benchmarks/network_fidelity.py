@@ -34,7 +34,7 @@ import numpy as np
 
 
 def main(argv: list[str]) -> int:
-    from ogrit_sim.netbuild import import_opendrive
+    from ogrit_sim.networks.build import import_opendrive
     from recognizer.paths import shared_reference_dir
     from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 
@@ -79,10 +79,10 @@ def _row(name: str, sc, ref: Path) -> dict:
     """Every measure of one scenario (see the module docstring)."""
     import sumolib
 
-    from ogrit_sim.netcoverage import (fidelity, goal_lane_distances, lane_coverage, lane_crossings,
+    from ogrit_sim.networks.coverage import (fidelity, goal_lane_distances, lane_coverage, lane_crossings,
                                        unmatched_crossings)
-    from ogrit_sim.netcoverage import entry_routes
-    from ogrit_sim.nettopology import route_exists
+    from ogrit_sim.networks.coverage import entry_routes
+    from ogrit_sim.networks.topology import route_exists
 
     centre = sc.goal_points.mean(0)
     r: dict = {"f": fidelity(ref, sc.network_path, centre)}
@@ -118,7 +118,7 @@ def _deg(rows: np.ndarray) -> list[tuple[int, int]]:
 
 def _entry_exit_pairs(net) -> list[tuple[tuple[float, float], tuple[float, float]]]:
     """Roundabouts: (point on each entry edge's end, point on each exit edge's start)."""
-    from ogrit_sim.nettopology import roundabout_arms
+    from ogrit_sim.networks.topology import roundabout_arms
 
     entries, exits = roundabout_arms(net)
     return [(a, b) for a in entries for b in exits]

@@ -3,7 +3,7 @@
 An experiment is a module of the :mod:`experiments` package that registers its
 ``run`` function::
 
-    # experiments/stress.py
+    # experiments/stress/runner.py
     from experiments.registry import register_experiment
     from ogrit_sim.commands.args import positive_int   # the CLI's checked number/path types
 
@@ -12,7 +12,7 @@ An experiment is a module of the :mod:`experiments` package that registers its
 
     @register_experiment("stress", help="recognition as occlusion grows", arguments=add_arguments)
     def run(args):
-        from experiments.registry import run_config   # heavy imports inside run(): the CLI starts fast
+        from experiments.config import run_config     # heavy imports inside run(): the CLI starts fast
         cfg = run_config(args)                         # the RunConfig of the shared flags
         ...                                            # write OUT/stress.json (recognizer.atomic)
         return {"table": "...", "checks": ["PASS ..."], "footer": "results in OUT"}
@@ -46,7 +46,6 @@ from __future__ import annotations
 import argparse
 import importlib
 import inspect
-import pkgutil
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -82,7 +81,11 @@ class Experiment:
     def __call__(self, args: argparse.Namespace) -> Mapping[str, Any]:
         """Run it on the parsed flags (a ``run(cfg)`` gets the RunConfig, see the module docstring)."""
         params = list(inspect.signature(self.run).parameters)
-        return self.run(run_config(args) if params and params[0] in ("cfg", "config") else args)
+        if params and params[0] in ("cfg", "config"):
+            from experiments.config import run_config
+
+            return self.run(run_config(args))
+        return self.run(args)
 
 
 _REGISTRY: dict[str, Experiment] = {}
@@ -115,17 +118,29 @@ def register_experiment(name: str, *, help: str = "", description: str | None = 
     return deco
 
 
+def _experiment_modules() -> list[str]:
+    """Modules under ``experiments/`` (subpackages included) whose source registers an experiment,
+    in the order of their experiment's module name (``stress/runner.py`` counts as ``stress``)."""
+    import experiments
+
+    found = {}
+    for root in map(Path, experiments.__path__):
+        for path in root.rglob("*.py"):
+            if "__pycache__" in path.parts or path.name == "__init__.py" or path.name == "registry.py":
+                continue
+            if MARKER not in path.read_text(encoding="utf-8"):
+                continue
+            parts = path.relative_to(root).with_suffix("").parts
+            key = parts[-2] if parts[-1] == "runner" and len(parts) > 1 else parts[-1]
+            found.setdefault(".".join(("experiments", *parts)), key)
+    return sorted(found, key=lambda mod: (found[mod], mod))
+
+
 def _discover() -> None:
     global _discovered
     if _discovered:
         return
-    import experiments
-
-    for info in sorted(pkgutil.iter_modules(experiments.__path__), key=lambda i: i.name):
-        path = Path(getattr(info.module_finder, "path", experiments.__path__[0])) / f"{info.name}.py"
-        if info.ispkg or not path.exists() or MARKER not in path.read_text(encoding="utf-8"):
-            continue
-        modname = f"experiments.{info.name}"
+    for modname in _experiment_modules():
         try:
             importlib.import_module(modname)
         except ModuleNotFoundError as e:
@@ -147,69 +162,3 @@ def skipped() -> dict[str, str]:
     _discover()
     return dict(_SKIPPED)
 
-
-def run_config(args: argparse.Namespace, **overrides: Any):
-    """The :class:`experiments.runners.RunConfig` the shared flags in ``args`` describe.
-
-    Flags an experiment does not take get the runner's defaults. Raises
-    :class:`recognizer.errors.UserError` for contradicting flags (``--replay`` without
-    ``--traffic recorded``, ...) and unknown model or scenario names.
-    """
-    from experiments.dataset import Traffic
-    from experiments.extract import ExtractionConfig
-    from experiments.runners import WITHIN_SCENARIOS, RunConfig, command_line, default_models
-
-    get = lambda name, default=None: getattr(args, name, default)  # noqa: E731
-    kind, recordings, replay = get("traffic", "simulated"), get("recordings"), get("replay", False)
-    _check_traffic(kind, recordings, replay)
-    seed = get("seed", 0)
-    default = Traffic()
-    traffic = Traffic(kind, str(recordings) if recordings else None, get("duration", default.duration),
-                      get("warmup", default.warmup), seed, get("rate"), replay=replay)
-    kw = dict(out=Path(args.out), traffic=traffic,
-              extraction=ExtractionConfig(max_egos_per_step=get("max_egos"), seed=seed),
-              n_jobs=get("jobs", 1), max_recordings=get("max_recordings"),
-              models=model_names(get("models")) if get("models") else default_models(),
-              scenarios=scenario_names(get("scenarios")) if get("scenarios") else WITHIN_SCENARIOS,
-              progress=not get("quiet", False), command=command_line(),
-              executor=get("executor", "local"), ray_address=get("ray_address"))
-    kw.update(overrides)
-    return RunConfig(**kw)
-
-
-def _check_traffic(kind: str, recordings, replay: bool) -> None:
-    from recognizer.errors import UserError
-
-    if recordings is not None and kind != "recorded":
-        raise UserError("--recordings needs --traffic recorded")
-    if recordings is not None and not Path(recordings).is_dir():
-        raise UserError(f"--recordings {recordings}: no such folder")
-    if replay and kind != "recorded":
-        raise UserError("--replay needs --traffic recorded")
-
-
-def model_names(text: str) -> tuple[str, ...]:
-    """``"ogrit,grit"`` -> ``("ogrit", "grit")``, each a known model (else :class:`UserError`)."""
-    from recognizer.errors import UserError
-    from recognizer.models import available_models
-
-    names = tuple(m.strip() for m in text.split(",") if m.strip())
-    if not names:
-        raise UserError("--models: give at least one model name")
-    unknown = [m for m in names if m not in available_models()]
-    if unknown:
-        raise UserError(f"--models: unknown model(s) {', '.join(unknown)}; known: {', '.join(available_models())}")
-    return names
-
-
-def scenario_names(text: str) -> tuple[str, ...]:
-    """``"heckstrasse,bendplatz"`` -> the names, each a loadable scenario (else ScenarioError)."""
-    from recognizer.errors import UserError
-    from recognizer.scenario import load_scenario
-
-    names = tuple(n.strip() for n in text.split(",") if n.strip())
-    if not names:
-        raise UserError("--scenarios: give at least one scenario name")
-    for n in names:
-        load_scenario(n)  # unknown name -> ScenarioError (exit code 2)
-    return names

@@ -17,16 +17,16 @@ import importlib
 import os
 import sys
 
-from ogrit_sim.commands.args import Parser
+from ogrit_sim.commands import Parser
 from recognizer.errors import OgritSimError, UserError
 
 COMMAND_MODULES = (
     "ogrit_sim.commands.scenarios",   # scenarios list
     "ogrit_sim.commands.networks",    # networks build / import
-    "ogrit_sim.commands.mapcmd",      # map, goals
-    "ogrit_sim.commands.featurescmd",  # features
-    "ogrit_sim.commands.simcmd",      # simulate, replay
-    "ogrit_sim.commands.modelcmd",    # train, explain, draw-tree, verify
+    "ogrit_sim.commands.maps",      # map, goals
+    "ogrit_sim.commands.features",  # features
+    "ogrit_sim.commands.simulate",      # simulate, replay
+    "ogrit_sim.commands.models",    # train, explain, draw-tree, verify
     "ogrit_sim.commands.experiment",  # experiment NAME (from the registry), demo
     "ogrit_sim.commands.episode",     # render-episode
 )

@@ -1,16 +1,16 @@
 """The online recognizer: frames in, goal posteriors of the vehicles an ego sees out.
 
-For ``infer(ego)`` at the newest frame, the one :class:`~recognizer.queries.QueryBuilder`
+For ``infer(ego)`` at the newest frame, the one :class:`~recognizer.features.queries.QueryBuilder`
 (shared with offline extraction) gives the ego's occluded region (once per frame), every
 visible target's goals and base features (once per target and frame, shared by every ego)
 and the indicators from the ego's view; one :class:`~recognizer.samples.Samples` table of
 all targets goes to the model, whose posterior is returned per target. A model that needs
 more than the feature rows (``needs_context``, e.g. IGP2) also gets a
-:class:`~recognizer.context.QueryContext`.
+:class:`~recognizer.features.context.QueryContext`.
 
 The builder remembers, per (ego, target), when the ego saw the target: that gives
 ``target_1s_occluded`` and the first state of the target the ego saw
-(``exit_number_missing``); see :mod:`recognizer.queries`. Call :meth:`Recognizer.observe`
+(``exit_number_missing``); see :mod:`recognizer.features.queries`. Call :meth:`Recognizer.observe`
 with ``egos=`` to record visibility at frames where no inference is made.
 
 Timing of the last call: ``last_timing`` [s] and ``last_timing_ms`` [ms] with the stages
@@ -35,7 +35,7 @@ from recognizer.frame import TARGET_CLASSES, Frame
 from recognizer.goals import Goal
 from recognizer.map import RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
-from recognizer.queries import Query, QueryBuilder, QueryError, query_samples
+from recognizer.features import Query, QueryBuilder, QueryError, query_samples
 from recognizer.schema import ALL_FEATURES
 
 STAGES = ("goals", "occlusions", "features", "trees")
@@ -167,8 +167,8 @@ class Recognizer:
         return out
 
     def context(self, queries: Sequence[Query]):
-        """The :class:`~recognizer.context.QueryContext` of ``queries`` (for models that need one)."""
-        from recognizer.context import QueryContext
+        """The :class:`~recognizer.features.context.QueryContext` of ``queries`` (for models that need one)."""
+        from recognizer.features import QueryContext
 
         return QueryContext.from_builder(self.queries, queries)
 

@@ -3,7 +3,7 @@ junction-internal lanes lighter, buildings grey with a yellow hatch (as the pape
 Fig. 3), scenario goals as red dots labelled with their index and goal types, and
 optionally generated goals.
 
->>> from recognizer.map import RoadMap
+>>> from recognizer.map.road_map import RoadMap
 >>> from recognizer.plotting import save_map
 >>> save_map(RoadMap.from_scenario(sc), "/tmp/heck.png", scenario=sc)  # doctest: +SKIP
 """
@@ -47,7 +47,7 @@ def draw_map(road_map: RoadMap, ax=None, *, scenario=None, goals=None, centre_li
     """Draw ``road_map`` on ``ax`` (a new figure when None); returns the axes.
 
     ``scenario``: a :class:`~recognizer.scenario.Scenario` whose buildings and goals are drawn;
-    ``goals``: generated :class:`~recognizer.goals.Goal` objects drawn as blue crosses.
+    ``goals``: generated :class:`~recognizer.goals.generation.Goal` objects drawn as blue crosses.
     """
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection, PolyCollection

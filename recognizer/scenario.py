@@ -101,7 +101,7 @@ class ParkedVehicle:
 
 @dataclass(frozen=True)
 class DemandConfig:
-    """Traffic demand of a scenario (see :mod:`ogrit_sim.demand`).
+    """Traffic demand of a scenario (see :mod:`ogrit_sim.demand.generation`).
 
     Every field has a default so that an empty ``[demand]`` table is valid.
     """

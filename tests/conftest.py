@@ -23,8 +23,8 @@ def shared_reference():
 def heck_traffic():
     """(scenario, road map, frames): 45 s of seeded SUMO traffic at Heckstrasse (seed 3, demand
     60 s, 900 veh/h), shared by the tests that compare query paths on real traffic."""
-    from ogrit_sim.sim import Simulation
-    from recognizer.map import RoadMap
+    from ogrit_sim.bridge.simulation import Simulation
+    from recognizer.map.road_map import RoadMap
     from recognizer.scenario import load_scenario
 
     sc = load_scenario("heckstrasse")
@@ -35,7 +35,7 @@ def heck_traffic():
 
 def _has_sumo() -> bool:
     try:
-        from ogrit_sim.sumo_home import sumo_binary
+        from ogrit_sim.bridge.sumo_home import sumo_binary
 
         sumo_binary("sumo")
         return True

@@ -5,12 +5,12 @@ import importlib
 
 import pytest
 
-PURE = ["recognizer.explain", "recognizer.synthetic", "recognizer.goals", "recognizer.history", "recognizer.map", "recognizer.models", "recognizer.models.registry",
-        "recognizer.occlusion", "recognizer.pipeline", "recognizer.plotting", "recognizer.propositions",
-        "recognizer.tree", "recognizer.tree_arrays", "recognizer.tree_export", "recognizer.verify", "recognizer.atomic", "ogrit_sim.demand",
-        "recognizer.scenario", "ogrit_sim.recordings", "experiments", "experiments.metrics",
-        "ogrit_sim.env_safety", "ogrit_sim.env_render", "ogrit_sim.policies"]
-WITH_SUMO = ["ogrit_sim.sim", "ogrit_sim.env", "ogrit_sim.replay"]
+PURE = ["recognizer.moved", "recognizer.trees.explain", "recognizer.synthetic.samples", "recognizer.goals.generation", "recognizer.occlusion.history", "recognizer.map.road_map", "recognizer.models", "recognizer.models.registry",
+        "recognizer.occlusion.detector", "recognizer.pipeline", "recognizer.plotting", "recognizer.verification.propositions",
+        "recognizer.trees.learner", "recognizer.trees.arrays", "recognizer.trees.export", "recognizer.verification.verifier", "recognizer.atomic", "ogrit_sim.demand.generation",
+        "recognizer.scenario", "ogrit_sim.recordings", "experiments", "experiments.evaluation.metrics",
+        "ogrit_sim.env.safety", "ogrit_sim.env.render", "ogrit_sim.env.policies"]
+WITH_SUMO = ["ogrit_sim.bridge.simulation", "ogrit_sim.env.environment", "ogrit_sim.replay"]
 
 
 def _run(name: str) -> None:

@@ -42,7 +42,7 @@ import numpy as np
 from author_plain import (MAJOR, MINOR, RING_SPEED, SPEED, Plain, centreline,  # tools/ is on sys.path (script)
                           fmt_shape, reference_plain, shape_of)
 from author_rings import rebuild_ring
-from ogrit_sim.netbuild import build_network
+from ogrit_sim.networks.build import build_network
 from recognizer.paths import networks_dir
 from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 
@@ -147,7 +147,7 @@ def split_border_loops(p: Plain, ref_net: Path) -> None:
 def _keep_reference_geometry(e: ET.Element, line: np.ndarray, ref_edge) -> None:
     """Give edge ``e`` the centre line ``line`` [m] and its lanes the reference's lane shapes,
     without the stubs that double back (rdb1's road 35 starts 3.5 m the wrong way)."""
-    from ogrit_sim.netcoverage import forward_shape
+    from ogrit_sim.networks.coverage import forward_shape
 
     e.set("shape", fmt_shape(forward_shape(line)))
     e.set("spreadType", "center")
@@ -330,8 +330,8 @@ def attach_connection_shapes(out_root: Path, name: str, tmp: Path) -> None:
 
 def no_reversals(p: Plain) -> None:
     """Remove the stubs where an edge, lane or connection shape turns back on itself (see
-    :func:`ogrit_sim.netcoverage.drop_reversals`)."""
-    from ogrit_sim.netcoverage import drop_reversals
+    :func:`ogrit_sim.networks.coverage.drop_reversals`)."""
+    from ogrit_sim.networks.coverage import drop_reversals
 
     elements = [*p.edg.findall("edge"), *(ln for e in p.edg.findall("edge") for ln in e.findall("lane")),
                 *p.connections()]

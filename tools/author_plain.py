@@ -10,8 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ogrit_sim.netbuild import import_opendrive
-from ogrit_sim.sumo_home import sumo_binary
+from ogrit_sim.networks.build import import_opendrive
+from ogrit_sim.bridge.sumo_home import sumo_binary
 from recognizer.paths import shared_reference_dir
 
 SPEED = 13.89  # [m/s] 50 km/h

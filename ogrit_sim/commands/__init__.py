@@ -1,1 +1,10 @@
-"""Subcommands of ``ogrit-sim``; each module defines ``register(subparsers)``."""
+"""Subcommands of ``ogrit-sim``; each module defines ``register(subparsers)``.
+
+:mod:`~ogrit_sim.commands.args` holds the checked argument types (numbers, seeds, paths) and the
+JSON output options every command shares; they are exported here for the experiments' own flags.
+"""
+
+from ogrit_sim.commands.args import (Parser, add_json_options, emit_json, finite_positive_float, positive_int,
+                                     seed_int)
+
+__all__ = ["Parser", "add_json_options", "emit_json", "finite_positive_float", "positive_int", "seed_int"]

@@ -1,8 +1,8 @@
 """``ogrit-sim render-episode SCENARIO --policy P --seed N --out episode.gif``.
 
-Runs one closed-loop episode of :class:`ogrit_sim.env.GoalRecognitionEnv` (the ego on a
+Runs one closed-loop episode of :class:`ogrit_sim.env.environment.GoalRecognitionEnv` (the ego on a
 road that must yield, as in ``experiment closed-loop``) driven by policy ``P`` (see
-:mod:`ogrit_sim.policies`) and writes a top-down animation (matplotlib's pillow writer,
+:mod:`ogrit_sim.env.policies`) and writes a top-down animation (matplotlib's pillow writer,
 one frame per decision): lanes, buildings, vehicles (ego orange, visible blue, hidden
 red), the ego's occluded region shaded, and each visible target labelled with its most
 likely goal and probability. The labels need a model: ``--model FILE`` (the policy's
@@ -39,8 +39,8 @@ def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_pa
     from matplotlib.animation import FuncAnimation, PillowWriter
 
     from ogrit_sim.env import GoalRecognitionEnv
-    from ogrit_sim.env_render import background, draw_scene
-    from ogrit_sim.policies import parse_policy
+    from ogrit_sim.env import background, draw_scene
+    from ogrit_sim.env import parse_policy
     from recognizer.atomic import atomic_path
     from recognizer.models import load_model
 
@@ -87,8 +87,8 @@ def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_pa
 
 
 def _render_episode(args: argparse.Namespace) -> int:
-    from ogrit_sim.cli import UserError
-    from ogrit_sim.policies import PolicyError
+    from recognizer.errors import UserError
+    from ogrit_sim.env import PolicyError
 
     if not args.out.parent.exists():
         raise FileNotFoundError(f"{args.out.parent}: output folder does not exist")

@@ -24,7 +24,7 @@ def register(sub) -> None:
 
 
 def _build(args) -> int:
-    from ogrit_sim.netbuild import available_sources, build_network
+    from ogrit_sim.networks import available_sources, build_network
     from recognizer.errors import UserError
 
     names = args.names or list(available_sources(args.src_dir))
@@ -37,7 +37,7 @@ def _build(args) -> int:
 
 
 def _import(args) -> int:
-    from ogrit_sim.netbuild import DanglingLinkWarning, import_opendrive
+    from ogrit_sim.networks import DanglingLinkWarning, import_opendrive
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", DanglingLinkWarning)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ogrit_sim.commands.args import add_json_options, emit_json, finite_positive_float, seed_int
+from ogrit_sim.commands import add_json_options, emit_json, finite_positive_float, seed_int
 
 
 def register_replay(sub) -> argparse.ArgumentParser:

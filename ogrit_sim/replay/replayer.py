@@ -82,7 +82,7 @@ class Replayer:
         duration: replay at most this many seconds [s] from the first frame.
         sumo_driven: track ids that SUMO drives after inserting them.
         ego: an extra SUMO-driven vehicle.
-        seed, gui, backend: passed to :class:`ogrit_sim.sim.Simulation`.
+        seed, gui, backend: passed to :class:`ogrit_sim.bridge.simulation.Simulation`.
         check_lanes: compare SUMO's lane with the road map's nearest lane (costs a query per frame).
     """
 
@@ -216,7 +216,7 @@ class Replayer:
         recorded pose with lane ''. The report is in :attr:`report` (complete when the
         iteration ends).
         """
-        from ogrit_sim.sim import Simulation
+        from ogrit_sim.bridge import Simulation
 
         _rec, rate = self.recording, self.recording.frame_rate
         dense = dense_tracks(self.tracks)

@@ -2,3 +2,7 @@
 
 The baselines' model classes live in :mod:`recognizer.models` like every model.
 """
+
+from recognizer.baselines.igp2 import IGP2Error, IGP2Result, InversePlanner, ObservedTrajectory, explain
+
+__all__ = ["IGP2Error", "IGP2Result", "InversePlanner", "ObservedTrajectory", "explain"]

@@ -19,7 +19,8 @@ from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, Mod
                                     scenario_priors)
 from recognizer.models.files import load_model, model_from_dict, read_model_json
 from recognizer.models.registry import available_models, make_model, model_class, register_model
+from recognizer.models.trees import TreeModel
 
 __all__ = ["GoalRecognitionModel", "ModelError", "ModelFileError", "NotFittedError", "Posterior", "SearchSpace",
            "UNSEEN_LIKELIHOOD", "available_models", "load_model", "make_model", "model_class", "model_from_dict",
-           "normalise_groups", "read_model_json", "register_model", "row_priors", "scenario_priors"]
+           "normalise_groups", "read_model_json", "register_model", "row_priors", "scenario_priors", "TreeModel"]

@@ -10,7 +10,7 @@
   ``"explain"``, ``"draw"``, ``"verify"``);
 * a model that needs more than the feature row (an inverse planner, a sequence model over
   trajectories) sets ``needs_context = True`` and receives a
-  :class:`~recognizer.context.QueryContext` (road map, the target's observed trajectory with
+  :class:`~recognizer.features.context.QueryContext` (road map, the target's observed trajectory with
   the frames the ego could not see, the ego's view, the generated goals).
 
 The posterior is the paper's equation::
@@ -41,7 +41,7 @@ from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES
 
 if TYPE_CHECKING:  # pragma: no cover
-    from recognizer.context import QueryContext
+    from recognizer.features import QueryContext
 
 FILE_FORMAT = "ogrit-sim-model"
 FILE_VERSION = 1

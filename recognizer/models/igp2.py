@@ -1,7 +1,7 @@
 """IGP2 goal recognition by inverse planning (Albrecht et al., ICRA 2021), as a model like the others.
 
 The planning library is :mod:`recognizer.baselines.igp2` (A* over macro actions on the
-:class:`~recognizer.map.RoadMap`, velocity smoothing, costs, likelihoods); this module makes
+:class:`~recognizer.map.road_map.RoadMap`, velocity smoothing, costs, likelihoods); this module makes
 it a registered model. It learns nothing (``fit`` only validates): the cost weights are fixed
 per dataset kind (``dataset``, default: the scenario's, ``ind`` / ``round`` / ``opendd``).
 It needs the query context (``needs_context``): each query's observed trajectory with the
@@ -80,7 +80,7 @@ class IGP2(GoalRecognitionModel):
         return self
 
     def _planner(self, road_map, scenario):
-        from recognizer.baselines.igp2 import InversePlanner
+        from recognizer.baselines import InversePlanner
 
         planners = self.__dict__.setdefault("_planners", {})
         key = (id(road_map), scenario.name)
@@ -93,7 +93,7 @@ class IGP2(GoalRecognitionModel):
         return hit[1]
 
     def _infer(self, info, scenario_name: str, recording: str, context):
-        from recognizer.baselines.igp2 import ObservedTrajectory
+        from recognizer.baselines import ObservedTrajectory
 
         road_map, scenario = context.maps[scenario_name]
         tr = info.track
@@ -140,7 +140,7 @@ class IGP2(GoalRecognitionModel):
         return vals
 
     def explain(self, samples: Samples, row: int, context=None) -> str:
-        from recognizer.baselines.igp2.explain import explain as igp2_explain
+        from recognizer.baselines import explain as igp2_explain
 
         self.check_is_fitted()
         self._check_context(samples, context)

@@ -1,4 +1,4 @@
-"""Models made of occlusion-aware trees: one :class:`~recognizer.tree.OcclusionAwareTree` per key
+"""Models made of occlusion-aware trees: one :class:`~recognizer.trees.learner.OcclusionAwareTree` per key
 (a goal type for OGRIT and OGRIT-Oracle; a scenario goal and goal type for GRIT).
 
 At prediction time each possibly-missing feature whose indicator is true is set to NaN
@@ -12,12 +12,12 @@ from typing import Any, ClassVar, Mapping, Sequence
 
 import numpy as np
 
-from recognizer.explain import describe_path
+from recognizer.trees import describe_path
 from recognizer.models.base import (GoalRecognitionModel, ModelError, ModelFileError, SearchSpace,
                                     UNSEEN_LIKELIHOOD, check_features)
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
-from recognizer.tree import OcclusionAwareTree
+from recognizer.trees import OcclusionAwareTree
 
 PAPER_LAMBDA = 1e-4
 """The paper's ccp_alpha (lambda), used when there are no validation samples."""

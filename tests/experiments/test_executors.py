@@ -115,8 +115,8 @@ KILL_IDS = tuple(f"k{i}" for i in range(6))
 
 def kill_jobs(out: Path):
     """Six 30 s heckstrasse recordings (also built by the killed subprocess)."""
-    from experiments.dataset import ExtractionJob, Traffic
-    from experiments.extract import ExtractionConfig
+    from experiments.data.dataset import ExtractionJob, Traffic
+    from experiments.data.extract import ExtractionConfig
 
     traffic = Traffic("simulated", None, duration=30.0, warmup=10.0, seed=5)
     cfg = ExtractionConfig(max_egos_per_step=2, seed=5)
@@ -125,7 +125,7 @@ def kill_jobs(out: Path):
 
 
 def run_killable(out: str, executor: str) -> None:
-    from experiments.dataset import build
+    from experiments.data.dataset import build
 
     build(kill_jobs(Path(out)), Path(out), progress=False, executor=make_executor(executor, workers=2))
 
@@ -172,7 +172,7 @@ def _kill_after_the_first_recording(out: Path, executor: str, timeout: float) ->
 
 @pytest.mark.sumo
 def test_kill_9_of_the_parent_leaves_no_worker_and_a_rerun_redoes_only_the_rest(tmp_path, monkeypatch):
-    import experiments.dataset as dataset
+    import experiments.data.dataset as dataset
 
     done = _kill_after_the_first_recording(tmp_path, "local", 5.0)
     assert done < set(KILL_IDS)
@@ -256,7 +256,7 @@ def crash_once(job: MarkerJob):
 
 
 def test_ray_retries_a_task_whose_worker_died_and_keeps_finished_work(local_ray, tmp_path):
-    from experiments.cache import RecordingCache, run_jobs
+    from experiments.data.cache import RecordingCache, run_jobs
 
     marks = tmp_path / "marks"
     marks.mkdir()
@@ -269,9 +269,10 @@ def test_ray_retries_a_task_whose_worker_died_and_keeps_finished_work(local_ray,
 
 @pytest.mark.sumo
 def test_ray_and_the_local_pool_write_the_same_files_byte_for_byte(local_ray, tmp_path):
-    from experiments.dataset import Traffic
-    from experiments.extract import ExtractionConfig
-    from experiments.runners import RunConfig, run_within
+    from experiments.data.dataset import Traffic
+    from experiments.data.extract import ExtractionConfig
+    from experiments.config import RunConfig
+    from experiments.runners.common import run_within
 
     outs = {}
     for kind in ("local", "ray"):
@@ -289,7 +290,7 @@ def test_ray_and_the_local_pool_write_the_same_files_byte_for_byte(local_ray, tm
 
 
 def test_cli_executor_flags_reach_the_run_and_bad_ones_are_one_line_errors(tmp_path, monkeypatch, capsys):
-    import experiments.runners as runners
+    import experiments.runners.common as runners
     from ogrit_sim.cli import main
 
     seen = {}
@@ -307,7 +308,7 @@ def test_cli_executor_flags_reach_the_run_and_bad_ones_are_one_line_errors(tmp_p
 
 
 def test_a_worker_running_other_code_refuses_the_job(tmp_path):
-    from experiments.cache import CacheError, RecordingCache, run_jobs
+    from experiments.data.cache import CacheError, RecordingCache, run_jobs
 
     @dataclass(frozen=True)
     class OldJob:

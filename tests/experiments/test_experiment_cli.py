@@ -33,8 +33,8 @@ def test_unknown_scenario(tmp_path, capsys):
 
 
 def test_replay_needs_recorded_traffic(tmp_path, capsys):
-    from experiments.dataset import Traffic
-    from experiments.sources import SourceError
+    from experiments.data.dataset import Traffic
+    from experiments.data.sources import SourceError
     from ogrit_sim.cli import main
 
     assert main(["experiment", "within", "--replay", "--out", str(tmp_path)]) == 2

@@ -10,7 +10,8 @@ import pytest
 
 import experiments
 from experiments import registry
-from experiments.registry import SHARED_FLAGS, register_experiment, run_config
+from experiments.config import run_config
+from experiments.registry import SHARED_FLAGS, register_experiment
 from ogrit_sim.cli import build_parser, main
 
 
@@ -33,7 +34,7 @@ def _subcommands(parser, *path):
 def test_the_shipped_experiments_are_registered_and_are_the_cli():
     exps = registry.experiments()
     assert {"within", "cross-dataset", "speed", "verify", "demo"} <= set(exps)
-    assert exps["within"].module == "experiments.within" and exps["speed"].module == "experiments.speed"
+    assert exps["within"].module == "experiments.runners.within" and exps["speed"].module == "experiments.runners.speed"
     parser = build_parser()
     assert set(_subcommands(parser, "experiment")) == set(exps)
     assert "demo" in _subcommands(parser)  # command=True: also `ogrit-sim demo`
@@ -85,7 +86,7 @@ def test_a_registered_experiment_becomes_a_subcommand(clean_registry, tmp_path, 
 
 
 def test_user_errors_of_an_experiment_are_one_line(clean_registry, tmp_path, capsys):
-    from experiments.training import TrainingError
+    from experiments.evaluation.training import TrainingError
 
     @register_experiment("failing", flags=("out",))
     def run(args):
@@ -164,8 +165,8 @@ def test_shared_flag_names_are_the_cli_table():
 
 
 def test_demo_and_within_are_wired_to_their_runners(tmp_path, monkeypatch, capsys):
-    import experiments.demo
-    import experiments.runners
+    import experiments.runners.demo
+    import experiments.runners.common
 
     calls = {}
 
@@ -173,16 +174,16 @@ def test_demo_and_within_are_wired_to_their_runners(tmp_path, monkeypatch, capsy
         calls["demo"] = (out, kw)
         return {"table": "T", "checks": ["PASS x"], "seconds": 3.2}
 
-    monkeypatch.setattr(experiments.demo, "run_demo", fake_demo)
+    monkeypatch.setattr(experiments.runners.demo, "run_demo", fake_demo)
     assert main(["demo", "--out", str(tmp_path / "d"), "--jobs", "1", "--seed", "4", "--quiet"]) == 0
     out, kw = calls["demo"]
     assert out == tmp_path / "d" and (kw["n_jobs"], kw["seed"], kw["progress"]) == (1, 4, False)
     assert capsys.readouterr().out.splitlines()[-1] == f"3 s; report: {tmp_path / 'd' / 'report.md'}"
 
     for name, fn in (("within", "run_within"), ("cross-dataset", "run_cross_dataset"), ("verify", "run_verify")):
-        monkeypatch.setattr(experiments.runners, fn,
+        monkeypatch.setattr(experiments.runners.common, fn,
                             lambda cfg, _n=name, **kw: calls.update({_n: (cfg, kw)}) or {"table": _n})
-    monkeypatch.setattr("experiments.speed.run_speed", lambda cfg, **kw: calls.update({"speed": (cfg, kw)}) or
+    monkeypatch.setattr("experiments.runners.speed.run_speed", lambda cfg, **kw: calls.update({"speed": (cfg, kw)}) or
                         {"table": "speed"})
     for name in ("within", "cross-dataset", "verify", "speed"):
         assert main(["experiment", name, "--out", str(tmp_path / name), "--seed", "11", "--quiet"]) == 0

@@ -6,15 +6,15 @@ import numpy as np
 import pytest
 
 from recognizer.scenario import load_scenario
-from recognizer.features import FeatureExtractor
+from recognizer.features.extractor import FeatureExtractor
 from recognizer.frame import Frame
-from recognizer.goals import generate_goals
-from recognizer.map import RoadMap
-from recognizer.occlusion import OcclusionDetector
+from recognizer.goals.generation import generate_goals
+from recognizer.map.road_map import RoadMap
+from recognizer.occlusion.detector import OcclusionDetector
 from recognizer.pipeline import STAGES, Recognizer, RecognizerError
-from recognizer.queries import Query, query_samples
+from recognizer.features.queries import Query, query_samples
 from recognizer.samples import Samples
-from recognizer.synthetic import synthetic_model as _synthetic_model
+from recognizer.synthetic.samples import synthetic_model as _synthetic_model
 from recognizer.schema import ALL_FEATURES, INDICATOR_FEATURES
 
 

@@ -1,6 +1,6 @@
 """The IGP2 baseline (Albrecht et al., ICRA 2021, as used in the OGRIT paper): goal
 recognition by inverse planning with A* over macro actions on a
-:class:`~recognizer.map.RoadMap`.
+:class:`~recognizer.map.road_map.RoadMap`.
 
 >>> from recognizer.baselines.igp2 import InversePlanner, ObservedTrajectory   # doctest: +SKIP
 >>> ip = InversePlanner(road_map, dataset="ind")                                # doctest: +SKIP

@@ -1,6 +1,6 @@
 """IGP2 goal recognition by inverse planning: likelihoods and the posterior over goals.
 
-For each goal g (a :class:`recognizer.goals.Goal`) and the target's observed trajectory
+For each goal g (a :class:`recognizer.goals.generation.Goal`) and the target's observed trajectory
 o (first visible state s_1 ... current state s_t, gaps filled, see
 :mod:`~recognizer.baselines.igp2.observed`)::
 

@@ -1,4 +1,4 @@
-"""IGP2's maneuvers on a :class:`~recognizer.map.RoadMap`: FollowLane, Turn, GiveWay and
+"""IGP2's maneuvers on a :class:`~recognizer.map.road_map.RoadMap`: FollowLane, Turn, GiveWay and
 the lane change, as open-loop paths with target velocities (no other vehicles).
 
 Constants are the OGRIT paper's (point spacing 0.25 m, max speed 10 m/s, min speed

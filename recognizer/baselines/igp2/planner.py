@@ -1,4 +1,4 @@
-"""A* over IGP2's macro actions on a :class:`~recognizer.map.RoadMap` (open loop, no other vehicles).
+"""A* over IGP2's macro actions on a :class:`~recognizer.map.road_map.RoadMap` (open loop, no other vehicles).
 
 Macro actions (the OGRIT paper's set: IGP2's without Stop):
 

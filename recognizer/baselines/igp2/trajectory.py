@@ -87,7 +87,7 @@ class ObservedTrajectory:
     @classmethod
     def from_track(cls, track) -> "ObservedTrajectory":
         """From any object with the same six array attributes (e.g. the project's
-        ``recognizer.context.ObservedTrack``); ``visible`` may be missing (all seen)."""
+        ``recognizer.features.context.ObservedTrack``); ``visible`` may be missing (all seen)."""
         try:
             arrays = [getattr(track, name) for name in _FIELDS[:-1]]
         except AttributeError as e:

@@ -1,0 +1,17 @@
+"""Training, metrics, figures and reports.
+
+* :mod:`~experiments.evaluation.training`: the hyper-parameter searches and evaluation per scenario.
+* :mod:`~experiments.evaluation.metrics`: true-goal probability, accuracy and their standard errors.
+* :mod:`~experiments.evaluation.plots`: the paper's figure (true-goal probability against the fraction completed).
+* :mod:`~experiments.evaluation.report`: tables and ``report.md``, rendered from ``metrics.json``.
+"""
+
+from __future__ import annotations
+
+from experiments.evaluation.metrics import evaluate, query_metrics, scenario_metrics
+from experiments.evaluation.plots import model_style, save_figure, save_png_svg
+from experiments.evaluation.report import overall_text, text_table, verify_text, write_report
+from experiments.evaluation.training import evaluate_models, fit_models
+
+__all__ = ["evaluate", "query_metrics", "scenario_metrics", "model_style", "save_figure", "save_png_svg",
+           "overall_text", "text_table", "verify_text", "write_report", "evaluate_models", "fit_models"]

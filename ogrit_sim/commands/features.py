@@ -1,0 +1,157 @@
+"""``ogrit-sim features SCENARIO --vehicle X,Y,HEADING_DEG,SPEED [--vehicle ...] [--ego N] [--json]``.
+
+The first vehicle is the target, the others traffic. All stand still at their poses for
+1 s of history (25 Hz, so heading_change_1s is 0 and target_1s_occluded false when seen)
+with the given speed [m/s]. One entry per generated goal of the target::
+
+    {"goal": {"x", "y", "type"}, "features": {name: value}, "indicators": {name: bool}}
+
+Indicators are those of vehicle N's view with ``--ego N`` (the scenario's buildings and
+the other vehicles occlude; N counts the vehicles from 0, the target); without ``--ego``
+they are those of a view that misses nothing (all false). The frames go through the
+online recognizer (:class:`recognizer.pipeline.Recognizer`), the same path as inference.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+
+import numpy as np
+
+RATE = 25.0      # [Hz]
+HISTORY = 1.0    # [s]
+CAR = (4.5, 1.8)  # [m] length, width of every vehicle
+
+
+def register(sub) -> None:
+    p = sub.add_parser("features", help="print the OGRIT features of a vehicle at a pose, per generated goal")
+    p.add_argument("scenario", metavar="SCENARIO", help="scenario name or .toml file")
+    p.add_argument("--vehicle", action="append", type=_vehicle, required=True, metavar="X,Y,HEADING_DEG,SPEED",
+                   help="a vehicle: position [m] (scenario frame), heading [deg] counter-clockwise from +x and "
+                        "speed [m/s]; the first is the target, the others traffic (repeat the option)")
+    p.add_argument("--ego", type=int, default=None, metavar="N",
+                   help="indicators from the view of vehicle N (0 is the target, 1 the next --vehicle, ...)")
+    p.add_argument("--json", action="store_true", help="print a JSON list (the default prints a table)")
+    p.set_defaults(handler=_features)
+
+
+def _vehicle(text: str) -> tuple[float, float, float, float]:
+    parts = text.split(",")
+    try:
+        if len(parts) != 4:
+            raise ValueError
+        x, y, h, v = (float(p) for p in parts)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected X,Y,HEADING_DEG,SPEED (four numbers)") from None
+    if not all(math.isfinite(a) for a in (x, y, h, v)):
+        raise argparse.ArgumentTypeError(f"{text!r}: numbers must be finite")
+    return x, y, math.radians(h), v
+
+
+def static_frames(vehicles) -> list:
+    """1 s of frames at ``RATE`` with every vehicle (x, y, heading [rad], speed) standing still;
+    ids "0", "1", ... in order."""
+    from recognizer.frame import Frame
+
+    n = len(vehicles)
+    x, y, h, v = (np.array(c, dtype=float) for c in zip(*vehicles))
+    ids = np.array([str(i) for i in range(n)], dtype=object)
+    cls = np.full(n, "car", dtype=object)
+    lane = np.full(n, "", dtype=object)
+    return [Frame(k / RATE, ids, x, y, h, v, np.zeros(n), np.full(n, CAR[0]), np.full(n, CAR[1]), cls, lane)
+            for k in range(int(round(HISTORY * RATE)) + 1)]
+
+
+def _clear_view():
+    """A detector whose view misses nothing: no occluded region, nobody hidden, unlimited range
+    (defined here, not at import, so that ``ogrit-sim --help`` does not load shapely)."""
+    from recognizer.occlusion import OcclusionDetector, OcclusionResult
+
+    class ClearView(OcclusionDetector):
+        def for_frame(self, frame, ego_id: str, *, skip: bool = True) -> OcclusionResult:
+            e = frame.index(ego_id)
+            clear = self.occluded((frame.x[e], frame.y[e]), np.zeros((0, 4, 2)))
+            return OcclusionResult(clear.ego_xy, clear.radius, np.zeros(len(frame), bool), clear.shadows)
+
+    return ClearView([], radius=1e9)
+
+
+class _Capture:
+    """A stand-in model that keeps the query table the recognizer builds (uniform posterior)."""
+
+    samples = None
+
+    def predict_proba(self, samples):
+        self.samples = samples
+        return np.full(len(samples), 1.0 / max(len(samples), 1))
+
+
+def feature_rows(scenario, road_map, vehicles, ego: int | None) -> list[dict]:
+    """The JSON rows (see the module docstring) for ``vehicles`` [(x, y, heading [rad], speed)]."""
+    from recognizer.errors import UserError
+    from recognizer.goals import generate_goals
+    from recognizer.occlusion import OcclusionDetector
+    from recognizer.pipeline import Recognizer
+    from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES
+
+    if ego is not None and not 1 <= ego < len(vehicles):
+        raise UserError(f"--ego {ego}: expected a vehicle number 1..{len(vehicles) - 1} (0 is the target)"
+                        if len(vehicles) > 1 else f"--ego {ego}: give the ego as a second --vehicle")
+    x, y, h, _ = vehicles[0]
+    generate_goals(road_map, x, y, h, scenario=scenario)  # MapError (off the network) as for `goals`
+    frames = static_frames(vehicles)
+    if ego is None:  # an observer that sees everything
+        frames = [_with_observer(f, x, y) for f in frames]
+        detector, ego_id = _clear_view(), "observer"
+    else:
+        detector, ego_id = OcclusionDetector.from_scenario(scenario), str(ego)
+    model = _Capture()
+    rec = Recognizer(model, road_map, scenario, detector=detector, scenario_goals_only=False, all_features=True)
+    for f in frames:
+        rec.observe(f, egos=[ego_id])
+    out = rec.infer(ego_id, targets=["0"])
+    if "0" not in out:
+        why = rec.skipped.get("0", "no goal ahead")
+        raise UserError(f"target (vehicle 0) at ({x:.2f}, {y:.2f}): {why}")
+    s = model.samples
+    rows = []
+    for i, (goal, _) in enumerate(out["0"]):
+        rows.append({"goal": {"x": round(goal.x, 3), "y": round(goal.y, 3), "type": goal.type},
+                     "features": {f: float(s[f][i]) for f in BASE_FEATURES},
+                     "indicators": {f: bool(s[f][i] > 0.5) for f in INDICATOR_FEATURES}})
+    return rows
+
+
+def _with_observer(frame, x: float, y: float):
+    """``frame`` plus a zero-size "observer" at (x, y), a pedestrian: neither a target, nor
+    traffic for the base features, nor an obstacle."""
+    from recognizer.frame import Frame
+
+    def add(a, v):
+        return np.append(a, np.array([v], dtype=a.dtype))
+
+    return Frame(frame.time, add(frame.ids, "observer"), add(frame.x, x), add(frame.y, y),
+                 add(frame.heading, 0.0), add(frame.speed, 0.0), add(frame.acceleration, 0.0),
+                 add(frame.length, 0.0), add(frame.width, 0.0), add(frame.cls, "pedestrian"), add(frame.lane, ""))
+
+
+def _features(args) -> int:
+    from recognizer.map import RoadMap
+    from recognizer.scenario import load_scenario
+
+    scenario = load_scenario(args.scenario)
+    road_map = RoadMap.from_scenario(scenario)
+    rows = feature_rows(scenario, road_map, args.vehicle, args.ego)
+    if args.json:
+        print(json.dumps(rows))
+        return 0
+    for i, r in enumerate(rows):
+        g = r["goal"]
+        print(f"goal {i}: {g['type']} at ({g['x']:.2f}, {g['y']:.2f})")
+        for name, value in r["features"].items():
+            print(f"  {name:<26} {value:10.3f}")
+        missing = [n for n, b in r["indicators"].items() if b]
+        print(f"  missing: {', '.join(missing) if missing else '-'}")
+    return 0

@@ -1,0 +1,12 @@
+"""Traffic demand: routes, arrivals, vehicle classes and driver parameters.
+
+* :mod:`~ogrit_sim.demand.routes`: entries, exits and goal edges on the map's rim, and the routes between them.
+* :mod:`~ogrit_sim.demand.generation`: Poisson arrivals, turning shares, vehicle types and the routes file.
+"""
+
+from __future__ import annotations
+
+from ogrit_sim.demand.generation import sample_vehicles, write_routes
+from ogrit_sim.demand.routes import DemandError, DemandRoute, scenario_routes
+
+__all__ = ["sample_vehicles", "write_routes", "DemandError", "DemandRoute", "scenario_routes"]

@@ -1,0 +1,200 @@
+"""Traffic demand of a scenario: routes, Poisson arrivals and driver variability.
+
+Routes run from every *entry* (a car edge starting at a dead-end node on the rim of the
+map) through every scenario goal it can reach on to the map's fringe. A goal's edge is
+the nearest car edge (within 5 m of the goal point) that some entry reaches and that
+leads on to an exit; sumolib shortest paths (vClass passenger) join the pieces. The
+turning shares at an entry follow the scenario goals' ``prior`` (uniform when the file
+gives none); U-turn routes are left out. Arrivals are Poisson per entry with the
+scenario's ``insertion_rate`` [veh/h] split evenly over the entries.
+
+Every vehicle gets its own ``vType`` sampled from realistic distributions: cars 4.0-5.0 m
+x 1.7-2.0 m, trucks/buses 8-12 m x 2.5 m with lower acceleration; speed factor spread,
+Krauss ``sigma``, ``impatience``, a lateral offset in the lane (sublane model,
+``latAlignment`` [m]), ``lcSublane``/``maxSpeedLat``, and a share of drivers that change
+lane late (low ``lcStrategic``, high ``lcAssertive``), so the goal is not readable from
+the lane alone (``lcPushy``/``lcImpatience`` keep sublane changers from deadlocking).
+Same seed -> byte-identical file. Parked vehicles (``DemandConfig.parked_vehicles``) are
+not SUMO vehicles: :class:`ogrit_sim.bridge.simulation.Simulation` adds them to every Frame.
+:func:`ogrit_sim.traffic.flow.check_flow` is the gridlock check (teleports, backlog, throughput).
+
+>>> from recognizer.scenario import load_scenario
+>>> routes = scenario_routes(load_scenario("heckstrasse"))
+>>> sorted({r.goal for rs in routes.values() for r in rs})
+[0, 1, 2]
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from ogrit_sim.demand.routes import (BOUNDARY_TOLERANCE, GOAL_EDGE_RADIUS, DemandError, DemandRoute,  # re-exported
+                              boundary_edges, entry_weights, goal_edges, load_net, scenario_routes)
+from recognizer.atomic import write_text
+from recognizer.scenario import DemandConfig, Scenario, load_scenario
+
+
+@dataclass(frozen=True)
+class VehicleSpec:
+    """One vehicle of the demand: departure [s], route and its sampled vType attributes."""
+
+    id: str
+    depart: float
+    route: int  # index into the flat route list
+    cls: str  # "car" | "truck_bus"
+    vtype: tuple[tuple[str, str], ...]
+    depart_pos_lat: float  # [m] from the lane centre, + = left
+
+
+# --------------------------------------------------------------------------- vehicle sampling
+
+def _clip_normal(rng, mean: float, std: float, lo: float, hi: float) -> float:
+    return float(np.clip(rng.normal(mean, std), lo, hi))
+
+
+def _vtype(rng: np.random.Generator, cfg: DemandConfig, truck: bool) -> tuple[str, dict[str, float | str]]:
+    """Sample one vehicle's vType attributes (SI units)."""
+    sf = _clip_normal(rng, cfg.speed_factor_mean - (0.1 if truck else 0.0), cfg.speed_factor_std, 0.6, 1.5)
+    if truck:
+        vclass = "bus" if rng.random() < 0.4 else "truck"
+        a = {"vClass": vclass, "length": float(rng.uniform(8.0, 12.0)), "width": 2.5,
+             "accel": _clip_normal(rng, 1.1, 0.2, 0.7, 1.6), "decel": 4.0, "emergencyDecel": 7.0,
+             "minGap": _clip_normal(rng, 2.5, 0.3, 2.0, 3.5), "tau": _clip_normal(rng, 1.2, 0.2, 0.8, 1.8),
+             "color": "0.2,0.4,0.8"}
+    else:
+        a = {"vClass": "passenger", "length": _clip_normal(rng, 4.5, 0.3, 4.0, 5.0),
+             "width": _clip_normal(rng, 1.85, 0.08, 1.7, 2.0), "accel": _clip_normal(rng, 2.6, 0.4, 1.8, 3.5),
+             "decel": 4.5, "emergencyDecel": 9.0, "minGap": _clip_normal(rng, 2.0, 0.4, 1.2, 3.0),
+             "tau": _clip_normal(rng, 1.0, 0.2, 0.6, 1.6), "color": "0.9,0.8,0.1"}
+    late = rng.random() < cfg.late_lane_change_share
+    a.update({
+        "speedFactor": sf, "speedDev": 0.0, "maxSpeed": max(5.0, cfg.speed_limit * sf * 1.05),
+        "sigma": _clip_normal(rng, cfg.sigma, 0.15, 0.0, 1.0),
+        "impatience": _clip_normal(rng, cfg.impatience, 0.2, 0.0, 1.0),
+        "lcStrategic": float(rng.uniform(0.05, 0.3)) if late else _clip_normal(rng, 1.0, 0.3, 0.5, 2.0),
+        "lcAssertive": float(rng.uniform(1.5, 3.0)) if late else _clip_normal(rng, 1.0, 0.15, 0.7, 1.5),
+        "lcSpeedGain": float(rng.uniform(0.5, 1.5)), "lcCooperative": float(rng.uniform(0.5, 1.0)),
+        "lcSublane": float(rng.uniform(0.2, 0.6)), "maxSpeedLat": _clip_normal(rng, 1.0, 0.25, 0.4, 1.6),
+        "minGapLat": 0.4,
+        # sublane model: without pushiness/impatience lane changers on multi-lane rings deadlock
+        "lcPushy": float(rng.uniform(0.4, 0.8)), "lcImpatience": float(rng.uniform(0.3, 0.7)),
+        "lcTimeToImpatience": 5.0,
+    })
+    lat = float(rng.normal(0.0, cfg.lat_variation)) if cfg.lat_variation > 0 else 0.0
+    return ("truck_bus" if truck else "car"), {**a, "latAlignment": lat}
+
+
+def _entry_min_width(scenario: Scenario, entry: str) -> float:
+    lanes = [l for l in load_net(scenario).getEdge(entry).getLanes() if l.allows("passenger")]
+    return min(l.getWidth() for l in lanes) if lanes else 3.0
+
+
+def sample_vehicles(scenario: Scenario, *, duration: float, seed: int, rate: float | None = None,
+                    ) -> tuple[list[DemandRoute], list[VehicleSpec]]:
+    """The flat route list and the vehicles departing in [0, duration) [s], in depart order."""
+    cfg = scenario.demand
+    rate = cfg.insertion_rate if rate is None else float(rate)
+    if not (rate >= 0 and math.isfinite(rate)):
+        raise DemandError(f"scenario {scenario.name!r}: insertion rate must be >= 0 veh/h, got {rate!r}")
+    if not (duration >= 0 and math.isfinite(duration)):
+        raise DemandError(f"scenario {scenario.name!r}: duration must be >= 0 s, got {duration!r}")
+    routes = scenario_routes(scenario)
+    weights = entry_weights(scenario)
+    flat = [r for e in sorted(routes) for r in routes[e]]
+    per_entry = rate / 3600.0 / sum(weights.values())  # [veh/s] for an entry of weight 1
+    rng = np.random.default_rng(seed)
+    events: list[tuple[float, int, int]] = []
+    for ei, entry in enumerate(sorted(routes)):
+        idx = [i for i, r in enumerate(flat) if r.entry == entry]
+        p = np.array([flat[i].share for i in idx])
+        t = 0.0
+        entry_rate = per_entry * weights[entry]
+        while entry_rate > 0:
+            t += float(rng.exponential(1.0 / entry_rate))
+            if t >= duration:
+                break
+            events.append((round(t, 2), ei, int(idx[rng.choice(len(idx), p=p / p.sum())])))
+    events.sort()
+    net = load_net(scenario)
+    allowed = {(ri, vc): all(net.getEdge(e).allows(vc) for e in flat[ri].edges)
+               for ri in {ri for _, _, ri in events} for vc in ("truck", "bus")}
+    widths = {r.entry: _entry_min_width(scenario, r.entry) for r in flat}
+    vehicles = []
+    for n, (t, _, ri) in enumerate(events):
+        cls, attrs = _vtype(rng, cfg, rng.random() < cfg.truck_share)
+        if cls == "truck_bus" and not allowed[(ri, attrs["vClass"])]:
+            cls, attrs = _vtype(rng, cfg, False)  # the route is closed to trucks/buses
+        half_free = max(0.0, (widths[flat[ri].entry] - float(attrs["width"])) / 2 - 0.2)
+        lat = float(np.clip(attrs["latAlignment"], -half_free, half_free))
+        attrs["latAlignment"] = lat
+        vehicles.append(VehicleSpec(str(n), t, ri, cls, tuple(attrs.items()), lat))
+    return flat, vehicles
+
+
+# --------------------------------------------------------------------------- writing
+
+def _fmt(v) -> str:
+    return f"{v:.4g}" if isinstance(v, float) else str(v)
+
+
+def routes_xml(scenario: Scenario, *, duration: float, seed: int, rate: float | None = None) -> str:
+    """The ``.rou.xml`` text of the demand (see :func:`write_routes`)."""
+    flat, vehicles = sample_vehicles(scenario, duration=duration, seed=seed, rate=rate)
+    lines = ['<?xml version="1.0" encoding="UTF-8"?>',
+             f"<!-- ogrit-sim demand: scenario={scenario.name} seed={seed} duration={duration} "
+             f"rate={scenario.demand.insertion_rate if rate is None else rate} veh/h -->",
+             '<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
+             'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">']
+    for v in vehicles:
+        attrs = " ".join(f"{k}={quoteattr(_fmt(x))}" for k, x in v.vtype)
+        lines.append(f'    <vType id="t{v.id}" {attrs}/>')
+    for i, r in enumerate(flat):
+        lines.append(f'    <route id="r{i}" edges={quoteattr(" ".join(r.edges))}/>'
+                     f'  <!-- goal {r.goal} share {r.share:.3f} -->')
+    for v in vehicles:
+        lines.append(f'    <vehicle id="{v.id}" type="t{v.id}" route="r{v.route}" depart="{v.depart:.2f}" '
+                     f'departLane="best" departSpeed="max" departPosLat="{v.depart_pos_lat:.3f}"/>')
+    lines.append("</routes>")
+    return "\n".join(lines) + "\n"
+
+
+def uncovered_goals(scenario: Scenario) -> list[int]:
+    """Indices of the scenario goals that no demand route passes (a network problem)."""
+    covered = {r.goal for rs in scenario_routes(scenario).values() for r in rs}
+    return [i for i in range(len(scenario.goals)) if i not in covered]
+
+
+def write_routes(scenario: Scenario | str, out_dir: str | Path, *, duration: float, seed: int,
+                 rate: float | None = None) -> Path:
+    """Write ``<scenario>_<seed>.rou.xml`` into ``out_dir`` (atomically) and return its path.
+
+    Args:
+        scenario: a :class:`Scenario` or a scenario name.
+        duration: [s] vehicles depart in [0, duration).
+        seed: seed of all sampling (numpy ``default_rng``).
+        rate: total insertion rate [veh/h]; default the scenario's ``demand.insertion_rate``.
+
+    Warns (``UserWarning``) when some scenario goal is not reachable on the network.
+    """
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    missing = uncovered_goals(scenario)
+    if missing:
+        warnings.warn(f"scenario {scenario.name!r}: no route passes goal(s) {missing} on "
+                      f"{scenario.network_path.name}", stacklevel=2)
+    text = routes_xml(scenario, duration=duration, seed=seed, rate=rate)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"{scenario.name}_{seed}.rou.xml"
+    return write_text(path, text)
+
+
+__all__ = ["BOUNDARY_TOLERANCE", "GOAL_EDGE_RADIUS", "DemandError", "DemandRoute", "VehicleSpec", "boundary_edges",
+           "entry_weights", "goal_edges", "load_net", "routes_xml", "sample_vehicles", "scenario_routes",
+           "uncovered_goals", "write_routes"]

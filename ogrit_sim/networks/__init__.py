@@ -1,0 +1,13 @@
+"""The SUMO networks: building them from their sources, importing OpenDRIVE, comparing them.
+
+* :mod:`~ogrit_sim.networks.build`: ``networks/src/NAME`` -> ``networks/NAME.net.xml`` with
+  netconvert, and :func:`import_opendrive` for a user's own map (in its own frame).
+* :mod:`~ogrit_sim.networks.topology`: routes through a network's lane graph.
+* :mod:`~ogrit_sim.networks.coverage`: two networks compared lane by lane (fidelity).
+"""
+
+from __future__ import annotations
+
+from ogrit_sim.networks.build import available_sources, build_network, DanglingLinkWarning, import_opendrive
+
+__all__ = ["available_sources", "build_network", "DanglingLinkWarning", "import_opendrive"]

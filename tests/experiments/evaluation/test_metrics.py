@@ -1,0 +1,108 @@
+import json
+import math
+
+import numpy as np
+import pytest
+
+from experiments.evaluation.metrics import (MetricsError, by_fraction, evaluate, fraction_bins, per_query,
+                                 scenario_metrics)
+from recognizer.samples import COLUMNS, Samples
+
+
+def _samples(sample_id, label, fraction, scenario=None):
+    n = len(sample_id)
+    cols = {c: np.zeros(n) for c, k in COLUMNS.items() if k == "float64"}
+    cols.update(sample_id=np.asarray(sample_id), label=np.asarray(label, dtype=bool),
+                fraction=np.asarray(fraction, dtype=float), goal_index=np.zeros(n, dtype=int),
+                scenario=scenario or ["heckstrasse"] * n, recording=["0"] * n, ego_id=["e"] * n,
+                target_id=["t"] * n, goal_type=["straight-on"] * n)
+    return Samples(cols)
+
+
+def test_per_query_known_numbers():
+    # query 0: 3 goals, true goal has 0.5 and is the argmax
+    # query 1: 2 goals, true goal has 0.2
+    # query 2: 1 goal, true goal with probability 1
+    # query 3: true goal not generated (no label row): p_true = 0
+    sid = [0, 0, 0, 1, 1, 2, 3, 3]
+    label = [True, False, False, False, True, True, False, False]
+    p = np.array([0.5, 0.25, 0.25, 0.8, 0.2, 1.0, 0.5, 0.5])
+    frac = [0.0, 0.0, 0.0, 0.26, 0.26, 0.95, 1.0, 1.0]
+    q = per_query(sid, label, p, frac)
+    assert q.true_goal_prob.tolist() == [0.5, 0.2, 1.0, 0.0]
+    assert q.accuracy.tolist() == [1.0, 0.0, 1.0, 0.0]
+    h0 = -(0.5 * math.log(0.5) + 2 * 0.25 * math.log(0.25))
+    h1 = -(0.8 * math.log(0.8) + 0.2 * math.log(0.2))
+    assert q.entropy == pytest.approx([h0, h1, 0.0, math.log(2)])
+    assert q.norm_entropy == pytest.approx([h0 / math.log(3), h1 / math.log(2), 0.0, 1.0])
+    assert q.cross_entropy == pytest.approx([math.log(2), -math.log(0.2), 0.0, -math.log(1e-12)])
+    assert q.n_goals.tolist() == [3, 2, 1, 2]
+    assert q.fraction.tolist() == [0.0, 0.26, 0.95, 1.0]
+
+
+def test_argmax_tie_goes_to_first_row():
+    q = per_query([7, 7], [False, True], np.array([0.5, 0.5]), [0.1, 0.1])
+    assert q.accuracy.tolist() == [0.0]
+    q = per_query([7, 7], [True, False], np.array([0.5, 0.5]), [0.1, 0.1])
+    assert q.accuracy.tolist() == [1.0]
+
+
+def test_non_contiguous_sample_ids():
+    q = per_query([5, 2, 5, 2], [True, False, False, True], np.array([0.9, 0.3, 0.1, 0.7]), [0.5] * 4)
+    assert q.sample_id.tolist() == [2, 5]
+    assert q.true_goal_prob.tolist() == pytest.approx([0.7, 0.9])
+
+
+def test_bins_and_standard_errors():
+    assert fraction_bins(np.array([0.0, 0.04, 0.05, 0.16, 0.94, 0.96, 1.0])).tolist() == [0, 0, 0, 2, 9, 10, 10]
+    vals = np.array([1.0, 0.0, 0.5, 0.5, 0.2])
+    frac = np.array([0.01, 0.02, 0.5, 0.52, 0.9])
+    bins = by_fraction(vals, frac)
+    assert [b["fraction"] for b in bins] == [0.0, 0.5, 0.9]
+    assert bins[0]["true_goal_prob"] == pytest.approx(0.5)
+    assert bins[0]["sem"] == pytest.approx(np.std([1.0, 0.0], ddof=1) / math.sqrt(2))
+    assert bins[1]["sem"] == pytest.approx(0.0)
+    assert bins[2]["sem"] is None and bins[2]["n"] == 1
+
+
+def test_evaluate_document_and_json():
+    s = _samples([0, 0, 1, 1, 2, 2], [True, False, False, True, True, False], [0.0, 0.0, 0.5, 0.5, 0.5, 0.5])
+    m = evaluate(s, np.array([0.9, 0.1, 0.6, 0.4, 0.5, 0.5]))
+    assert m["n_samples"] == 3
+    assert m["true_goal_prob"] == pytest.approx((0.9 + 0.4 + 0.5) / 3)
+    assert m["true_goal_prob_sem"] == pytest.approx(np.std([0.9, 0.4, 0.5], ddof=1) / math.sqrt(3))
+    assert m["accuracy"] == pytest.approx(2 / 3)
+    assert [b["n"] for b in m["by_fraction"]] == [1, 2]
+    assert m["by_fraction"][1]["true_goal_prob"] == pytest.approx(0.45)
+    json.dumps(m)
+
+
+def test_scenario_metrics_selects_rows():
+    s = _samples([0, 0, 1, 1], [True, False, True, False], [0.0] * 4,
+                 scenario=["heckstrasse", "heckstrasse", "bendplatz", "bendplatz"])
+    doc = scenario_metrics("bendplatz", s, {"ogrit": np.array([0.9, 0.1, 0.3, 0.7])})
+    assert doc["scenario"] == "bendplatz"
+    assert doc["models"]["ogrit"]["true_goal_prob"] == pytest.approx(0.3)
+
+
+@pytest.mark.parametrize("bad", [np.array([0.5, np.nan]), np.array([0.5]), np.array([-0.1, 1.1])])
+def test_bad_predictions_are_rejected(bad):
+    with pytest.raises(MetricsError, match="ogrit"):
+        per_query([0, 0], [True, False], bad, [0.0, 0.0], model="ogrit")
+
+
+def test_a_model_on_a_seeded_subset_is_scored_on_its_queries_and_says_so():
+    from experiments.evaluation.metrics import scenario_metrics
+    from experiments.evaluation.training import context_subset
+
+    n = 40
+    s = _samples(np.repeat(np.arange(n), 2), np.tile([True, False], n), np.repeat(np.linspace(0, 1, n), 2),
+                 scenario=["a"] * (2 * n))
+    keep = context_subset(s, 10, seed=3)
+    assert len(np.unique(s["sample_id"][keep])) == 10 and np.array_equal(keep, context_subset(s, 10, seed=3))
+    p = np.full(len(s), np.nan)
+    p[keep] = np.tile([0.8, 0.2], 10)
+    doc = scenario_metrics("a", s, {"full": np.tile([0.5, 0.5], n), "igp2": p})
+    assert doc["models"]["full"]["n_samples"] == n and "subset" not in doc["models"]["full"]
+    assert doc["models"]["igp2"]["n_samples"] == 10 and doc["models"]["igp2"]["true_goal_prob"] == pytest.approx(0.8)
+    assert doc["models"]["igp2"]["subset"] == "a seeded subset of 10 of the 40 test queries"
