@@ -1,0 +1,49 @@
+"""Where a result came from: the ``provenance`` object every result file carries.
+
+``{"command": ..., "seed": ..., "version": ..., "commit": ...}``: the command line that made it
+(shell-quoted), the seed of its random sources, the package version and the git commit of the
+checkout it ran from (``"<sha>-dirty"`` when tracked files were modified, ``None`` outside a git
+checkout, e.g. a wheel install). The docs' results and performance pages are rendered from
+result files and show their provenance, so a number can always be traced to the run that made it.
+
+>>> p = provenance(seed=3, command="ogrit-sim demo --out d")
+>>> sorted(p), p["seed"], p["command"]
+(['command', 'commit', 'seed', 'version'], 3, 'ogrit-sim demo --out d')
+"""
+
+from __future__ import annotations
+
+import functools
+import subprocess
+from pathlib import Path
+from typing import Any
+
+import ogrit_sim
+from experiments.config import command_line
+
+
+@functools.lru_cache(maxsize=1)
+def git_commit() -> str | None:
+    """The commit of the checkout this package runs from, ``-dirty`` appended when tracked files differ;
+    None when the package is not in a git checkout (or git is missing)."""
+    root = Path(ogrit_sim.__file__).resolve().parent.parent
+    if not (root / ".git").exists():
+        return None
+    try:
+        sha = subprocess.run(["git", "-C", str(root), "rev-parse", "HEAD"], capture_output=True, text=True,
+                             timeout=5, check=True).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(root), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, timeout=5, check=True).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return f"{sha}-dirty" if dirty else sha
+
+
+def provenance(seed: Any, command: str | None = None) -> dict[str, Any]:
+    """The ``provenance`` object of a result file (see the module docstring); ``command`` defaults to
+    this process's command line (:func:`experiments.config.command_line`)."""
+    return {"command": command if command is not None else command_line(), "seed": seed,
+            "version": ogrit_sim.__version__, "commit": git_commit()}
+
+
+__all__ = ["git_commit", "provenance"]

@@ -1,0 +1,21 @@
+import subprocess
+import sys
+
+from experiments.provenance import git_commit, provenance
+
+
+def test_provenance_names_the_command_seed_version_and_commit():
+    p = provenance(seed=7, command="ogrit-sim demo --out x")
+    assert p["command"] == "ogrit-sim demo --out x" and p["seed"] == 7
+    import ogrit_sim
+
+    assert p["version"] == ogrit_sim.__version__
+    head = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+    if head:  # a git checkout (CI clones one)
+        assert git_commit().split("-")[0] == head
+
+
+def test_the_command_defaults_to_this_process():
+    code = "from experiments.provenance import provenance; print(provenance(1)['command'])"
+    out = subprocess.run([sys.executable, "-c", code, "--flag", "a b"], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "ogrit-sim --flag 'a b'"
