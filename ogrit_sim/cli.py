@@ -1,4 +1,4 @@
-"""The ``ogrit-sim`` command.
+"""The ``ogrit-sim`` command line.
 
 Each group of subcommands lives in a module of :mod:`ogrit_sim.commands` that defines
 ``register(subparsers)``; a subcommand's handler takes the parsed arguments and
@@ -34,13 +34,18 @@ COMMAND_MODULES = (
 # OS errors about a path the user gave (the message names the path)
 _PATH_ERRORS = (FileNotFoundError, PermissionError, IsADirectoryError, NotADirectoryError, FileExistsError)
 
-__all__ = ["main", "build_parser", "UserError", "COMMAND_MODULES"]
+DESCRIPTION = ("ogrit-sim: a closed-loop SUMO testbed for goal recognition under occlusion, with the OGRIT "
+               "recognizer and its baselines on the paper's scenarios.")
+EPILOG = ("Start with 'ogrit-sim demo --out ogrit-demo' (simulate, train, evaluate, report); "
+          "'ogrit-sim COMMAND --help' shows a command's options.")
+
+__all__ = ["main", "build_parser", "UserError", "COMMAND_MODULES", "DESCRIPTION"]
 
 
 def build_parser() -> argparse.ArgumentParser:
     from ogrit_sim import __version__
 
-    parser = Parser(prog="ogrit-sim", description=__doc__.splitlines()[0])
+    parser = Parser(prog="ogrit-sim", description=DESCRIPTION, epilog=EPILOG)
     parser.add_argument("--version", action="version", version=f"ogrit-sim {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMAND_MODULES:

@@ -43,11 +43,18 @@ def lane_polygons(road_map: RoadMap, lane_ids: Sequence[str]) -> list[np.ndarray
     return out
 
 
-def draw_map(road_map: RoadMap, ax=None, *, scenario=None, goals=None, centre_lines: bool = True):
+GOAL_MARKER = dict(marker="*", color="purple", markersize=10)
+"""How :func:`draw_map` marks a scenario goal with ``compact_goals`` (distinct from any vehicle's colour)."""
+
+
+def draw_map(road_map: RoadMap, ax=None, *, scenario=None, goals=None, centre_lines: bool = True,
+             compact_goals: bool = False):
     """Draw ``road_map`` on ``ax`` (a new figure when None); returns the axes.
 
     ``scenario``: a :class:`~recognizer.scenario.Scenario` whose buildings and goals are drawn;
-    ``goals``: generated :class:`~recognizer.goals.generation.Goal` objects drawn as blue crosses.
+    ``goals``: generated :class:`~recognizer.goals.generation.Goal` objects drawn as blue crosses;
+    ``compact_goals``: scenario goals as :data:`GOAL_MARKER` labelled ``goal N`` only (for pictures
+    with vehicles on them), instead of red dots labelled with their index and goal types.
     """
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection, PolyCollection
@@ -76,6 +83,12 @@ def draw_map(road_map: RoadMap, ax=None, *, scenario=None, goals=None, centre_li
             ax.add_patch(Polygon(poly, closed=True, facecolor=BUILDING_FACE, edgecolor=BUILDING_HATCH,
                                  hatch="//", linewidth=0.8, zorder=3))
         for i, g in enumerate(scenario.goals):
+            if compact_goals:
+                ax.plot(g.x, g.y, linestyle="none", zorder=5, **GOAL_MARKER)
+                ax.annotate(f"goal {i}", (g.x, g.y), xytext=(6, -10), textcoords="offset points",
+                            color=GOAL_MARKER["color"], fontsize=7, zorder=6,
+                            bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
+                continue
             ax.plot(g.x, g.y, "o", color="red", markersize=7, zorder=5)
             ax.annotate(f"{i}: {', '.join(g.types)}", (g.x, g.y), xytext=(5, 5), textcoords="offset points",
                         color="darkred", fontsize=8, zorder=6,

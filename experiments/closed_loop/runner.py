@@ -310,8 +310,10 @@ def add_arguments(parser: argparse.ArgumentParser, *, standalone: bool = False) 
     parser.add_argument("--episodes", type=positive_int, default=DEFAULT_EPISODES, metavar="N",
                         help=f"episodes per scenario, occlusion level and policy (default {DEFAULT_EPISODES})")
     parser.add_argument("--policies", default=",".join(DEFAULT_POLICIES), metavar="P,Q",
-                        help="cautious, naive, oracle, recognizer:MODEL[@THRESHOLD] (comma-separated)")
-    parser.add_argument("--levels", default=",".join(DEFAULT_LEVELS), metavar="L,M", help="occlusion levels")
+                        help="cautious, naive, oracle, recognizer:MODEL[@THRESHOLD] (comma-separated; default "
+                             f"{','.join(DEFAULT_POLICIES)})")
+    parser.add_argument("--levels", default=",".join(DEFAULT_LEVELS), metavar="L,M",
+                        help=f"occlusion levels (default {','.join(DEFAULT_LEVELS)})")
     parser.add_argument("--models-dir", type=Path, default=None, metavar="DIR",
                         help="folder of MODEL.json files for recognizer:MODEL (default: train a quick OGRIT)")
 

@@ -53,17 +53,22 @@ def extract_with_context(scenario, frames: Iterable[Frame], recording: str, *,
     return samples, ctx
 
 
-def context_for_jobs(jobs: Sequence, log=lambda s: None) -> QueryContext | None:
+def context_for_jobs(jobs: Sequence, log=lambda s: None, *, progress: bool = False) -> QueryContext | None:
     """The merged context of extraction jobs (``experiments.data.dataset.ExtractionJob``: scenario, source,
-    config), recomputed serially."""
+    config), recomputed serially, with a progress bar (one step a recording) when ``progress``."""
+    from tqdm import tqdm
+
     from recognizer.map import RoadMap
     from recognizer.scenario import load_scenario
 
     ctx = None
-    for job in jobs:
-        sc = load_scenario(job.scenario)
-        log(f"query contexts of {sc.name} recording {job.recording} ...")
-        _, c = extract_with_context(sc, job.source.frames(), job.recording, config=job.config,
-                                    road_map=RoadMap.from_scenario(sc))
-        ctx = c if ctx is None else ctx.merge(c)
+    with tqdm(total=len(jobs), desc="query contexts", unit="rec", disable=not progress) as bar:
+        for job in jobs:
+            sc = load_scenario(job.scenario)
+            log(f"query contexts of {sc.name} recording {job.recording} ...")
+            bar.set_postfix_str(f"{sc.name} {job.recording}", refresh=True)
+            _, c = extract_with_context(sc, job.source.frames(), job.recording, config=job.config,
+                                        road_map=RoadMap.from_scenario(sc))
+            ctx = c if ctx is None else ctx.merge(c)
+            bar.update(1)
     return ctx

@@ -20,6 +20,11 @@ Aggregates are the mean over queries with standard errors ``std(ddof=1)/sqrt(n)`
 (``None`` when n < 2), overall and in the 11 bins ``round(fraction, 1)`` of the
 fraction of trajectory completed. Everything is vectorised with ``np.bincount``.
 
+A model's entry of ``metrics.json`` (:func:`summarize`) holds every metric and its standard error
+(``NAME``, ``NAME_sem``) and ``n_samples`` (queries), and ``by_fraction``: one entry per non-empty bin,
+``{"fraction", "true_goal_prob", "sem", "n"}`` (``sem``: of the true-goal probability) followed by every
+other metric and its standard error (``accuracy``, ``accuracy_sem``, ``entropy``, ...).
+
 >>> import numpy as np
 >>> q = per_query(np.array([0, 0, 1, 1]), np.array([True, False, False, True]),
 ...               np.array([0.75, 0.25, 0.5, 0.5]), np.array([0.0, 0.0, 0.5, 0.5]))
@@ -144,15 +149,25 @@ def by_fraction(values: np.ndarray, fraction: np.ndarray) -> list[dict]:
     return out
 
 
+def by_fraction_all(q: QueryMetrics) -> list[dict]:
+    """Every metric per fraction bin: :func:`by_fraction` of the true-goal probability, each bin extended
+    with the other metrics' means and standard errors (``NAME``, ``NAME_sem``)."""
+    bins = by_fraction(q.true_goal_prob, q.fraction)
+    for name in METRIC_NAMES[1:]:
+        for b, other in zip(bins, by_fraction(q.metric(name), q.fraction)):
+            b[name], b[f"{name}_sem"] = other["true_goal_prob"], other["sem"]
+    return bins
+
+
 def summarize(q: QueryMetrics) -> dict:
-    """Named aggregate metrics of one model (the ``metrics.json`` model entry)."""
+    """Named aggregate metrics of one model (the ``metrics.json`` model entry, see the module docstring)."""
     out: dict = {}
     for name in METRIC_NAMES:
         mean, sem = _mean_sem(q.metric(name))
         out[name] = mean
         out[f"{name}_sem"] = sem
     out["n_samples"] = len(q)
-    out["by_fraction"] = by_fraction(q.true_goal_prob, q.fraction)
+    out["by_fraction"] = by_fraction_all(q)
     return out
 
 

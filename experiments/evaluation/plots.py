@@ -1,5 +1,6 @@
 """The paper's figure: average true-goal probability against fraction of trajectory
-completed, one panel per scenario, one line per model, standard-error bands.
+completed, one panel per scenario, one line per model, standard-error bands, the legend
+outside the panels (right), so that it never hides a line.
 
 Input is the ``metrics.json`` documents (``experiments.evaluation.metrics.scenario_metrics``), so
 a figure can be redrawn from result files alone. Written as PNG and SVG with the
@@ -48,7 +49,7 @@ def draw_figure(documents: Sequence[dict], *, title: str | None = None):
     from matplotlib.figure import Figure
 
     n = max(len(documents), 1)
-    fig = Figure(figsize=(3.2 * n + 0.6, 3.2), constrained_layout=True)
+    fig = Figure(figsize=(3.2 * n + 1.8, 3.2), constrained_layout=True)  # + the legend's column
     axes = fig.subplots(1, n, sharey=True, squeeze=False)[0]
     for ax, doc in zip(axes, documents):
         for k, (model, m) in enumerate(doc["models"].items()):
@@ -65,9 +66,12 @@ def draw_figure(documents: Sequence[dict], *, title: str | None = None):
         ax.set_xlabel("fraction of trajectory completed")
         ax.grid(True, alpha=0.3)
     axes[0].set_ylabel("true goal probability")
-    handles, labels = axes[0].get_legend_handles_labels()
-    if handles:
-        axes[-1].legend(handles, labels, loc="lower right", fontsize="small")
+    seen: dict[str, object] = {}  # every model's line once, in the order the panels draw them
+    for ax in axes:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(label, h)
+    if seen:  # outside the panels, so that it never hides a line
+        fig.legend(list(seen.values()), list(seen), loc="outside right center", fontsize="small")
     if title:
         fig.suptitle(title)
     return fig

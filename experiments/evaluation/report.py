@@ -1,7 +1,9 @@
 """Result tables (markdown for ``report.md``, plain text for the console) and the report.
 
 Everything is rendered from ``metrics.json`` documents, so a report can be rebuilt
-from result files. The report records the exact command and seeds that produced it.
+from result files. The report records the provenance of its numbers (the exact command, the seeds,
+the package version and the git commit, :mod:`experiments.provenance`) and says how to read them
+(:data:`METRIC_HELP`; entropies in nats).
 """
 
 from __future__ import annotations
@@ -13,8 +15,20 @@ from typing import Mapping, Sequence
 from recognizer.atomic import write_text
 from experiments.evaluation.plots import model_style
 
-_COLUMNS = (("true_goal_prob", "P(true goal)"), ("accuracy", "accuracy"), ("entropy", "entropy"),
-            ("norm_entropy", "norm. entropy"), ("cross_entropy", "cross-entropy"))
+_COLUMNS = (("true_goal_prob", "P(true goal)"), ("accuracy", "accuracy"), ("entropy", "entropy [nats]"),
+            ("norm_entropy", "norm. entropy"), ("cross_entropy", "cross-entropy [nats]"))
+
+METRIC_HELP = (
+    "Each number is a mean over the test queries (one query: an ego, a target it sees and a time) with its "
+    "standard error; higher is better for the first two, lower for the rest.",
+    "**P(true goal)**: the probability the model gives the goal the target really drove to [0-1].",
+    "**accuracy**: the share of queries whose most likely goal is the true one [0-1].",
+    "**entropy** of the posterior over the target's goals, -sum p ln p [nats]; **norm. entropy**: divided by "
+    "ln(number of goals) [0-1].",
+    "**cross-entropy**: -ln P(true goal) [nats], not divided by the number of goals (the authors' code divides).",
+    "**queries**: how many the model was scored on (IGP2 on a seeded subset, see the notes).",
+)
+"""The report's legend of the metrics (units in brackets)."""
 
 
 def _fmt(v, sem=None, digits: int = 3) -> str:
@@ -95,15 +109,21 @@ def verify_text(propositions: Sequence[Mapping]) -> str:
 
 def render_report(title: str, documents: Sequence[Mapping], *, command: str, seeds: Mapping[str, object],
                   figure: str | None = None, notes: Sequence[str] = (),
-                  sections: Sequence[tuple[str, str]] = ()) -> str:
-    """The markdown text of ``report.md``."""
+                  sections: Sequence[tuple[str, str]] = (), provenance: Mapping | None = None) -> str:
+    """The markdown text of ``report.md`` (``provenance``: the result files' ``provenance`` object)."""
     now = _dt.datetime.now(_dt.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     parts = [f"# {title}", "", f"Generated {now} by:", "", "```", command, "```", ""]
     if seeds:
         parts += ["Seeds: " + ", ".join(f"`{k}={v}`" for k, v in seeds.items()), ""]
+    if provenance:
+        parts += [f"ogrit-sim `{provenance.get('version')}`, commit `{provenance.get('commit') or 'unknown'}` "
+                  "(every `metrics.json` carries the same `provenance`).", ""]
     if figure:
-        parts += [f"![true-goal probability against fraction of trajectory completed]({figure})", ""]
+        parts += [f"![true-goal probability against fraction of trajectory completed]({figure})", "",
+                  "*Mean true-goal probability (line) and its standard error (band) against the fraction of the "
+                  "target's trajectory completed, one panel per scenario, one line per model.*", ""]
     if documents:
+        parts += ["## How to read the tables", ""] + [f"- {h}" for h in METRIC_HELP] + [""]
         parts += ["## Overall (mean ± standard error over queries)", "", overall_markdown(documents), ""]
         for doc in documents:
             parts += [f"## {doc['scenario']}: true-goal probability by fraction of trajectory completed", "",

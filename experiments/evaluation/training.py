@@ -26,7 +26,7 @@ import numpy as np
 
 from experiments.evaluation.metrics import query_metrics, scenario_metrics
 from recognizer.errors import OgritSimError
-from recognizer.models import make_model, model_class
+from recognizer.models import make_model, model_class, training_progress
 from recognizer.samples import Samples
 
 
@@ -150,9 +150,11 @@ def fit_model(name: str, train: Samples, valid: Samples, *, chosen: Mapping[str,
 
 def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
                params: Mapping[str, Mapping[str, Any]] | None = None,
-               log: Callable[[str], Any] = print) -> tuple[dict[str, Any], dict[str, Selection]]:
+               log: Callable[[str], Any] = print, progress: bool = False
+               ) -> tuple[dict[str, Any], dict[str, Selection]]:
     """Fit every named model (``params``: extra constructor parameters per model name); a model that
-    shares another's parameters is fitted after it."""
+    shares another's parameters is fitted after it. ``progress``: models that train for long show
+    progress bars (:func:`recognizer.models.training_progress`)."""
     models: dict[str, Any] = {}
     sel: dict[str, Selection] = {}
     names = list(names)
@@ -160,7 +162,8 @@ def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
     params = params or {}
     for name in order:
         log(f"training {name} on {len(np.unique(train['sample_id'])) if len(train) else 0} queries ...")
-        models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name))
+        with training_progress(progress):
+            models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name))
     return {n: models[n] for n in names}, sel
 
 
@@ -179,11 +182,32 @@ def context_subset(test: Samples, max_queries: int | None, seed: int = 0) -> np.
     return keep
 
 
+PROGRESS_CHUNKS = 50
+"""A model that needs query contexts (slow: IGP2 plans each query) predicts in this many chunks of whole
+queries, one progress step each (per-query posteriors: the same numbers as one call)."""
+
+
+def _predict_in_chunks(name: str, model, test: Samples, context, progress: bool) -> np.ndarray:
+    """``model.predict_proba(test, context=context)`` a chunk of whole queries at a time, with a progress bar."""
+    from tqdm import tqdm
+
+    ids = np.unique(test["sample_id"])
+    chunks = [c for c in np.array_split(ids, min(PROGRESS_CHUNKS, len(ids))) if len(c)]
+    out = np.empty(len(test))
+    with tqdm(total=len(ids), desc=f"evaluate {name}", unit="query", disable=not progress) as bar:
+        for chunk in chunks:
+            rows = np.isin(test["sample_id"], chunk)
+            out[rows] = model.predict_proba(test.select(rows), context=context)
+            bar.update(len(chunk))
+    return out
+
+
 def evaluate_models(models: Mapping[str, Any], test: Samples, scenarios: Sequence[str], *, context=None,
-             max_context_queries: int | None = None, seed: int = 0) -> list[dict]:
+                    max_context_queries: int | None = None, seed: int = 0, progress: bool = False) -> list[dict]:
     """One ``metrics.json`` document per scenario with every model's metrics on ``test``; models
     that need a query context (``needs_context``) get ``context``, on at most ``max_context_queries``
-    queries per scenario (a seeded subset, reported in the metrics) when given."""
+    queries per scenario (a seeded subset, reported in the metrics) when given, with a progress bar
+    when ``progress``."""
     probs = {}
     for name, m in models.items():
         if not len(test):
@@ -193,7 +217,7 @@ def evaluate_models(models: Mapping[str, Any], test: Samples, scenarios: Sequenc
                 raise TrainingError(f"{name}: this model needs query contexts of the test recordings")
             keep = context_subset(test, max_context_queries, seed)
             p = np.full(len(test), np.nan)
-            p[keep] = m.predict_proba(test.select(keep), context=context)
+            p[keep] = _predict_in_chunks(name, m, test.select(keep), context, progress)
             probs[name] = p
         else:
             probs[name] = np.asarray(m.predict_proba(test))

@@ -5,7 +5,9 @@ a summary dict (and the console table in ``summary["table"]``).
 
 * ``within``: train on the training recordings of heckstrasse, bendplatz, frankenburg
   and neuweiler, select hyper-parameters on the validation recordings, evaluate on the
-  test recordings; OGRIT (one set of trees), OGRIT-Oracle and GRIT (per scenario).
+  test recordings; OGRIT (one set of trees), OGRIT-Oracle, GRIT (per scenario), the LSTM
+  and IGP2. A rerun reuses the models trained on the same samples
+  (:mod:`experiments.evaluation.model_cache`).
   Writes ``SCENARIO/metrics.json``, ``true_goal_prob.png/.svg``, ``report.md``,
   ``selection.json`` and ``models/NAME.json``.
 * ``cross-dataset``: train on rdb1..rdb7, evaluate on neuweiler; OGRIT on
@@ -24,13 +26,13 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from recognizer.atomic import write_json
-from experiments.config import (CROSS_TEST, CROSS_TRAIN, OGRIT_ORACLE_TOLERANCE, WITHIN_SCENARIOS, RunConfig,
-                                default_models)
+from experiments.config import CROSS_TEST, CROSS_TRAIN, WITHIN_SCENARIOS, RunConfig, command_line, default_models
 from experiments.data import build, generate_recordings, jobs_for, part_samples
 from experiments.executors import make_executor
 from experiments.evaluation import save_figure
-from experiments.evaluation import overall_text, write_report
-from experiments.evaluation import evaluate_models, fit_models
+from experiments.evaluation import check_findings, findings_markdown, overall_text, write_report
+from experiments.evaluation import evaluate_models, fit_or_reuse
+from experiments.provenance import provenance
 from recognizer.samples import Samples
 
 def contexts_for_test(cfg: "RunConfig", names: Sequence[str], models: dict):
@@ -45,7 +47,7 @@ def contexts_for_test(cfg: "RunConfig", names: Sequence[str], models: dict):
                     limit=cfg.max_recordings)
     flat = [j for v in jobs.values() for j in v]
     cfg.log(f"query contexts of {len(flat)} test recording(s) for {', '.join(n for n, m in models.items() if getattr(m, 'needs_context', False))} ...")
-    return context_for_jobs(flat)
+    return context_for_jobs(flat, progress=cfg.progress)
 
 
 def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("train", "valid", "test")
@@ -53,7 +55,10 @@ def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("tra
     """Samples per (scenario, part), simulating / reading / extracting what is not cached."""
     from recognizer.scenario import load_scenario
 
+    from recognizer.occlusion import warm_kernels
+
     scs = [load_scenario(n) for n in names]
+    warm_kernels(announce=cfg.log if cfg.progress else None)  # compiled here once, before the workers load them
     ex = make_executor(cfg.executor, workers=cfg.n_jobs, ray_address=cfg.ray_address)
     if cfg.traffic.kind == "recorded" and not cfg.traffic.recordings:
         cfg.log(f"recorded traffic: using the project's recordings in {cfg.out / 'recordings'} "
@@ -86,36 +91,15 @@ def dataset_table(data: dict[tuple[str, str], Samples]) -> str:
 
 
 def expectations(docs: Sequence[dict]) -> list[str]:
-    """The paper's qualitative findings checked one by one on ``docs`` (one PASS/FAIL line each):
-    OGRIT above GRIT; OGRIT within 0.05 of OGRIT-Oracle; OGRIT above IGP2 (the paper: except
-    possibly Heckstrasse); and, over all scenarios, the LSTM highest."""
-    out = []
-    for d in docs:
-        p = {k: v.get("true_goal_prob") for k, v in d.get("models", {}).items()}
-        sc = d["scenario"]
-        if p.get("ogrit") is not None and p.get("grit") is not None:
-            ok = p["ogrit"] > p["grit"]
-            out.append(f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT {p['ogrit']:.3f} > GRIT {p['grit']:.3f}")
-        if p.get("ogrit") is not None and p.get("ogrit_oracle") is not None:
-            gap = p["ogrit_oracle"] - p["ogrit"]
-            ok = gap <= OGRIT_ORACLE_TOLERANCE
-            out.append(f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT-Oracle - OGRIT = {gap:+.3f} "
-                       f"(<= {OGRIT_ORACLE_TOLERANCE})")
-        if p.get("ogrit") is not None and p.get("igp2") is not None:
-            ok = p["ogrit"] > p["igp2"]
-            note = " (the paper: not at Heckstrasse)" if sc == "heckstrasse" else ""
-            out.append(f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT {p['ogrit']:.3f} > IGP2 {p['igp2']:.3f}{note}")
-    means: dict[str, list[float]] = {}
-    for d in docs:
-        for k, v in d.get("models", {}).items():
-            if v.get("true_goal_prob") is not None:
-                means.setdefault(k, []).append(v["true_goal_prob"])
-    if "lstm" in means and len(means) > 1:
-        avg = {k: float(np.mean(v)) for k, v in means.items()}
-        best = max(avg, key=avg.get)
-        out.append(f"{'PASS' if best == 'lstm' else 'FAIL'} overall: LSTM highest mean true-goal probability "
-                   f"({', '.join(f'{k} {v:.3f}' for k, v in sorted(avg.items(), key=lambda kv: -kv[1]))})")
-    return out
+    """The paper's qualitative findings checked one by one on ``docs`` (one PASS/FAIL line each, see
+    :mod:`experiments.evaluation.findings`): OGRIT above GRIT; OGRIT within 0.05 of OGRIT-Oracle; OGRIT
+    above IGP2 (the paper: except possibly Heckstrasse); and, over all scenarios, the LSTM highest."""
+    return [c.line for c in check_findings(docs)]
+
+
+def run_provenance(cfg: RunConfig) -> dict[str, Any]:
+    """The ``provenance`` object of the run's result files (its command, base seed, version, commit)."""
+    return provenance(cfg.traffic.seed, cfg.command or command_line())
 
 
 def write_results(cfg: RunConfig, title: str, docs: list[dict], *, selections: dict | None = None,
@@ -123,8 +107,9 @@ def write_results(cfg: RunConfig, title: str, docs: list[dict], *, selections: d
                   figure_stem: str = "true_goal_prob") -> str:
     """metrics.json per scenario, the figure, selection.json and report.md; returns the console table."""
     out = cfg.out
+    prov = run_provenance(cfg)
     for d in docs:
-        write_json(out / d["scenario"] / "metrics.json", d)
+        write_json(out / d["scenario"] / "metrics.json", {**d, "provenance": prov})
     plotted = [d for d in docs if d.get("models")]
     figure = None
     if plotted:
@@ -134,14 +119,9 @@ def write_results(cfg: RunConfig, title: str, docs: list[dict], *, selections: d
         write_json(out / "selection.json", {k: v.to_dict() for k, v in selections.items()})
         sel_text = "\n".join(f"- {k}: `{v.params}` ({v.note})" for k, v in selections.items())
         sections = [("Hyper-parameters", sel_text), *sections]
-    write_report(out / "report.md", title, docs, command=cfg.command or command_line(), seeds=cfg.seeds,
-                 figure=figure, notes=notes, sections=sections)
+    write_report(out / "report.md", title, docs, command=prov["command"], seeds=cfg.seeds,
+                 figure=figure, notes=notes, sections=sections, provenance=prov)
     return overall_text(docs)
-
-
-def _save_models(models: dict, folder: Path) -> None:
-    for name, m in models.items():
-        m.save(folder / f"{name}.json")
 
 
 def _traffic_notes(cfg: RunConfig) -> list[str]:
@@ -167,17 +147,17 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
     names = tuple(cfg.scenarios)
     data = load_data(cfg, names)
     train, valid, test = (part_samples(data, p) for p in ("train", "valid", "test"))
-    models, sel = fit_models(cfg.models, train, valid, log=cfg.log)
-    _save_models(models, cfg.out / "models")
+    models, sel = fit_or_reuse(cfg.models, train, valid, folder=cfg.out / "models",
+                               cache=cfg.out / "cache" / "models", log=cfg.log, progress=cfg.progress)
     docs = evaluate_models(models, test, names, context=contexts_for_test(cfg, names, models),
-                    max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed)
-    checks = expectations(docs)
+                           max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
+    checks = check_findings(docs)
     table = write_results(cfg, "Goal recognition within datasets", docs, selections=sel,
                           sections=[("Dataset", dataset_table(data)),
-                                    ("Expected results", "\n".join(f"- {c}" for c in checks) or "-")],
+                                    ("The paper's findings, checked", findings_markdown(checks))],
                           notes=_traffic_notes(cfg))
-    return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()}, "checks": checks,
-            "table": table}
+    return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()},
+            "checks": [c.line for c in checks], "table": table}
 
 
 # --------------------------------------------------------------------------- cross-dataset
@@ -189,10 +169,11 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
     train, valid = part_samples(train_data, "train"), part_samples(train_data, "valid")
     test = part_samples(test_data, "test")
     names = [m for m in cfg.models if m != "grit"]  # GRIT's per-scenario trees cannot transfer
-    models, sel = fit_models(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}}, log=cfg.log)
-    _save_models(models, cfg.out / "models")
+    models, sel = fit_or_reuse(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}},
+                               folder=cfg.out / "models", cache=cfg.out / "cache" / "models", log=cfg.log,
+                               progress=cfg.progress)
     docs = evaluate_models(models, test, (CROSS_TEST,), context=contexts_for_test(cfg, (CROSS_TEST,), models),
-                    max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed)
+                           max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
     notes = _traffic_notes(cfg) + ["OGRIT trained on angle_to_goal only (as in the paper); OGRIT-Oracle on every "
                                    "feature; GRIT is left out: its trees are per scenario and do not transfer"]
     table = write_results(cfg, "Cross-dataset generalisation (openDD -> neuweiler)", docs, selections=sel,
@@ -229,7 +210,7 @@ def run_verify(cfg: RunConfig, *, timeout_s: float = 60.0) -> dict[str, Any]:
         paper = PAPER_VERDICTS.get(r.name)
         props.append({**r.to_dict(), "paper_status": paper,
                       "reproduces": r.status == paper and r.status not in ("vacuous", "unknown")})
-    doc = {"model": str(cfg.out / "models" / "ogrit.json"), "propositions": props}
+    doc = {"model": str(cfg.out / "models" / "ogrit.json"), "propositions": props, "provenance": run_provenance(cfg)}
     write_json(cfg.out / "verify.json", doc)
     details = "\n".join(r.summary() for r in results if r.status in ("counterexample", "vacuous", "unknown"))
     return {"document": doc, "table": verify_text(props) + ("\n\n" + details if details else "")}

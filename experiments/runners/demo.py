@@ -1,15 +1,16 @@
 """``ogrit-sim demo``: the whole pipeline in a few minutes on a laptop.
 
 Simulates the four default scenarios (heckstrasse, bendplatz, frankenburg,
-neuweiler) with SUMO, extracts samples, trains OGRIT, GRIT and OGRIT-Oracle with the
-paper's hyper-parameter selection, evaluates on the test recordings and writes one
-``metrics.json`` per scenario, ``true_goal_prob.png/.svg`` and ``report.md`` under
-``out``. To fit in minutes it shortens the data (said in the report): at most
+neuweiler) with SUMO, extracts samples, trains the paper's five models (OGRIT, OGRIT-Oracle,
+GRIT, the LSTM and IGP2, which learns nothing) with the paper's hyper-parameter selection,
+evaluates them on the test recordings and writes one ``metrics.json`` per scenario,
+``true_goal_prob.png/.svg`` and ``report.md`` under ``out``. To fit in minutes it shortens the data (said in the report): at most
 :data:`DEMO_RECORDINGS` recordings per split part, :data:`DEMO_DURATION` seconds of
 traffic each (the paper's recordings last about 20 minutes); the sampling protocol
 itself is the paper's (every vehicle is the ego, :data:`DEMO_EGOS` = None; set it to
 subsample egos on a slow machine). Everything is cached under ``out/cache``: an
-interrupted demo resumes where it stopped.
+interrupted demo resumes where it stopped, and a rerun of a finished one reuses its samples and
+trained models (:mod:`experiments.evaluation.model_cache`).
 """
 
 from __future__ import annotations
@@ -62,9 +63,12 @@ def run_demo(out: str | Path = "ogrit-demo", *, n_jobs: int = 2, seed: int = 0, 
 
 
 @register_experiment("demo", help="the main job: simulate, extract, train, evaluate and report in minutes",
-                     description="Simulate the four default scenarios, extract samples, train OGRIT, GRIT and "
-                                 "OGRIT-Oracle, evaluate and write metrics.json per scenario, the figure and "
-                                 "report.md. Resumable: rerun to continue after an interruption.",
+                     description="Simulate the four default scenarios (heckstrasse, bendplatz, frankenburg, "
+                                 "neuweiler), extract samples, train the paper's five models (ogrit, ogrit_oracle, "
+                                 "grit, lstm, igp2; lstm only with torch), evaluate them and write metrics.json per "
+                                 "scenario, the figure and report.md. About 3 minutes on 2 cores (the first run on "
+                                 "a machine also compiles the occlusion kernels, ~30 s). Resumable: rerun to "
+                                 "continue after an interruption; a finished run's samples and models are reused.",
                      flags=("out", "jobs", "seed", "executor", "ray_address", "quiet"), defaults={"out": "ogrit-demo"},
                      command=True)
 def run(args) -> dict[str, Any]:

@@ -17,7 +17,7 @@ comes from the recognizer's own timing. Written to ``speed.json``::
 
     {"models": {"ogrit": {"median_ms": ..., "p95_ms": ..., "mean_ms": ..., "n": ...,
                           "breakdown_ms": {"goals": ..., ...}}, ...},
-     "all_features": {"ogrit": {...}, ...}, "machine": {...}}
+     "all_features": {"ogrit": {...}, ...}, "machine": {...}, "provenance": {...}}
 """
 
 from __future__ import annotations
@@ -147,7 +147,7 @@ def run_speed(cfg, *, cpu: bool = False) -> dict[str, Any]:
     """Time every model of ``cfg.models`` (trained by ``within``, trained first if missing);
     ``cpu``: CPU time of this process instead of wall time (steadier on a shared machine)."""
     from experiments.data import jobs_for
-    from experiments.runners.common import within_model
+    from experiments.runners.common import run_provenance, within_model
     from recognizer.scenario import load_scenario
 
     models = {name: within_model(cfg, name) for name in cfg.models}
@@ -170,6 +170,7 @@ def run_speed(cfg, *, cpu: bool = False) -> dict[str, Any]:
         if reads_some(model):  # what the full rows cost (offline extraction computes them all)
             doc.setdefault("all_features", {})[name] = _timed(model, scs, frames_of, cfg.traffic.seed,
                                                               all_features=True, clock=clock)
+    doc["provenance"] = run_provenance(cfg)
     write_json(cfg.out / "speed.json", doc)
     def row(label: str, m: dict) -> list[str]:
         return [label, _ms(m["median_ms"]), _ms(m["p95_ms"]), str(m["n"]),

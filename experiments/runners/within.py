@@ -15,10 +15,10 @@ from experiments.registry import register_experiment
 
 
 @register_experiment("within", help="the paper's within-dataset experiment (train, select, test per scenario)",
-                     description="Train OGRIT, OGRIT-Oracle and GRIT on the scenarios' training recordings, "
-                                 "select hyper-parameters on the validation recordings, evaluate on the test "
-                                 "recordings; prints the table and writes metrics.json per scenario, the figure "
-                                 "and report.md under --out.")
+                     description="Train the models of --models (the paper's five: ogrit, ogrit_oracle, grit, "
+                                 "lstm, igp2) on the scenarios' training recordings, select hyper-parameters on "
+                                 "the validation recordings, evaluate on the test recordings; prints the table "
+                                 "and writes metrics.json per scenario, the figure and report.md under --out.")
 def run(args) -> dict[str, Any]:
     from experiments.config import run_config
     from experiments.runners.common import run_within

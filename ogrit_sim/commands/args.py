@@ -27,6 +27,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 from pathlib import Path
 from typing import Any
@@ -185,16 +186,24 @@ class HelpFormatter(argparse.HelpFormatter):
         return super()._format_usage(usage, actions, groups, prefix).replace("--json ]", "--json]")
 
 
+NEGATIVE_VALUE = re.compile(r"^-\.?\d")
+"""A command-line word that is a value although it starts with ``-`` (no option of ogrit-sim starts with a digit)."""
+
+
 class Parser(argparse.ArgumentParser):
     """The parser of ``ogrit-sim`` and of all its subcommands (argparse gives subparsers the parent's class).
 
-    Usage errors are one line, ``PROG: error: MESSAGE (see 'PROG --help')``, exit code 2.
+    Usage errors are one line, ``PROG: error: MESSAGE (see 'PROG --help')``, exit code 2. A word that
+    starts with a minus and a digit is a value (``--vehicle -7.9,5.6,-45,5``, ``--x -3``).
     """
 
     def __init__(self, *args, **kwargs) -> None:
         kwargs.setdefault("formatter_class", HelpFormatter)
         super().__init__(*args, **kwargs)
         self.set_defaults(prog=self.prog)  # the deepest subcommand's wins: `ogrit-sim experiment within`
+        # a value that starts with a minus and a digit is a value, not an option, so that
+        # `--vehicle -7.9,5.6,-45,5` works as typed (argparse's own pattern takes only plain numbers)
+        self._negative_number_matcher = NEGATIVE_VALUE
 
     def error(self, message: str):
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")

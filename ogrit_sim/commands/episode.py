@@ -14,6 +14,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from ogrit_sim.commands.args import finite_positive_float, seed_int
+
 
 def register(sub) -> None:
     p = sub.add_parser("render-episode", help="animate one closed-loop episode as a GIF",
@@ -21,11 +23,14 @@ def register(sub) -> None:
     p.add_argument("scenario", metavar="SCENARIO", help="scenario name (bendplatz, ...)")
     p.add_argument("--policy", default="cautious", metavar="P",
                    help="cautious, naive, oracle or recognizer:MODEL[@THRESHOLD] (default cautious)")
-    p.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the episode")
+    p.add_argument("--seed", type=seed_int, default=0, metavar="N", help="seed of the episode (default 0)")
     p.add_argument("--out", type=Path, required=True, metavar="FILE", help="output GIF")
-    p.add_argument("--model", type=Path, default=None, metavar="FILE", help="recognizer model JSON (labels)")
-    p.add_argument("--occlusion", default="full", choices=("none", "buildings", "full"), help="occlusion level")
-    p.add_argument("--max-seconds", type=float, default=30.0, metavar="S", help="episode length limit [s]")
+    p.add_argument("--model", type=Path, default=None, metavar="FILE",
+                   help="a model file whose posteriors label the targets (default: the policy's model file, if any)")
+    p.add_argument("--occlusion", default="full", choices=("none", "buildings", "full"),
+                   help="what occludes the ego's view: nothing, the buildings, or buildings and vehicles (default full)")
+    p.add_argument("--max-seconds", type=finite_positive_float, default=30.0, metavar="S",
+                   help="episode length limit [s] (default 30)")
     p.set_defaults(handler=_render_episode)
 
 

@@ -31,61 +31,74 @@ def _default_jobs() -> int:
     return max(1, min(os.cpu_count() or 1, 8))
 
 
-# name in args -> (flags, add_argument keywords); ``required`` flags become optional when an experiment
-# gives them a default
-_SHARED: dict[str, tuple[tuple[str, ...], dict]] = {
+# name in args -> (flags, add_argument keywords, what the default is in words or None to show the value);
+# ``required`` flags become optional when an experiment gives them a default
+_SHARED: dict[str, tuple[tuple[str, ...], dict, str | None]] = {
     "out": (("--out",), dict(type=out_dir, required=True, metavar="DIR",
-                             help="output folder (results, cache, models)")),
-    "jobs": (("--jobs",), dict(type=positive_int, default=_default_jobs(), metavar="N", help="parallel processes")),
+                             help="output folder (results, cache, models)"), None),
+    "jobs": (("--jobs",), dict(type=positive_int, default=_default_jobs(), metavar="N", help="parallel processes"),
+             "the number of CPUs, at most 8"),
     "seed": (("--seed",), dict(type=seed_int, default=0, metavar="N",
-                               help="base seed of the simulations and the ego subsampling (0 <= N < 2**31)")),
+                               help="base seed of the simulations and the ego subsampling (0 <= N < 2**31)"), None),
     "executor": (("--executor",), dict(choices=EXECUTORS, default="local",
-                                       help="where the jobs run: local (a process pool, the default) or ray "
-                                            "(pip install 'ogrit-sim[ray]'); the same files either way")),
+                                       help="where the jobs run: local (a process pool) or ray "
+                                            "(pip install 'ogrit-sim[ray]'); the same files either way"), None),
     "ray_address": (("--ray-address",), dict(default=None, metavar="HOST:PORT",
-                                             help="with --executor ray: a running Ray cluster (or 'auto'); "
-                                                  "default: a local Ray instance with --jobs CPUs")),
-    "quiet": (("--quiet",), dict(action="store_true", help="no progress bars")),
+                                             help="with --executor ray: a running Ray cluster (or 'auto')"),
+                    "a local Ray instance with --jobs CPUs"),
+    "quiet": (("--quiet",), dict(action="store_true", help="no progress bars"), None),
     "traffic": (("--traffic",), dict(choices=("simulated", "recorded"), default="simulated",
-                                     help="simulated SUMO episodes, or recorded dataset files (default: simulated)")),
-    "recordings": (("--recordings",), dict(type=Path, default=None,
-                                           metavar="DIR",
-                                           help="folder of inD/rounD/openDD recordings (SCENARIO/NN_tracks.csv, "
-                                                "...); with --traffic recorded and no folder, the project's "
-                                                "recordings are simulated into OUT/recordings")),
+                                     help="simulated SUMO episodes, or recorded dataset files"), None),
+    "recordings": (("--recordings",), dict(type=Path, default=None, metavar="DIR",
+                                           help="with --traffic recorded: a folder of inD/rounD/openDD recordings "
+                                                "(SCENARIO/NN_tracks.csv, ...)"),
+                   "the project's recordings, simulated into OUT/recordings"),
     "replay": (("--replay",), dict(action="store_true",
                                    help="with --traffic recorded: drive the recordings through SUMO (moveToXY "
-                                        "every frame) and extract from the simulator's Frames")),
+                                        "every frame) and extract from the simulator's Frames"), None),
     "duration": (("--duration",), dict(type=finite_positive_float, default=300.0, metavar="S",
-                                       help="[s] per simulated recording")),
+                                       help="[s] per simulated recording"), None),
     "warmup": (("--warmup",), dict(type=finite_nonnegative_float, default=20.0, metavar="S",
-                                   help="[s] simulated before recording starts")),
+                                   help="[s] simulated before recording starts"), None),
     "rate": (("--rate",), dict(type=finite_positive_float, default=None, metavar="VEH_PER_H",
-                               help="[veh/h] insertion rate of simulated traffic (default: the scenario's demand)")),
+                               help="[veh/h] insertion rate of simulated traffic"), "the scenario's demand"),
     "max_recordings": (("--max-recordings",), dict(type=positive_int, default=None, metavar="N",
-                                                   help="at most N recordings per split part (default: the "
-                                                        "scenario's whole split)")),
+                                                   help="at most N recordings per split part"),
+                       "the scenario's whole split"),
     "max_egos": (("--max-egos",), dict(type=positive_int, default=None, metavar="N",
-                                       help="at most N random egos per sample time (default: every vehicle, the "
-                                            "paper's protocol)")),
+                                       help="at most N random egos per sample time"),
+                 "every vehicle, the paper's protocol"),
     "models": (("--models",), dict(default=None, metavar="A,B,...",
-                                   help="comma-separated model names (recognizer.models.available_models(); "
-                                        "default: ogrit,ogrit_oracle,grit,lstm,igp2, lstm only with torch)")),
-    "scenarios": (("--scenarios",), dict(default=None, metavar="A,B,...",
-                                         help="comma-separated scenarios (default: heckstrasse,bendplatz,"
-                                              "frankenburg,neuweiler)")),
+                                   help="comma-separated model names (ogrit-sim train --help lists them)"),
+               "ogrit,ogrit_oracle,grit,lstm,igp2; lstm only with torch"),
+    "scenarios": (("--scenarios",), dict(default=None, metavar="A,B,...", help="comma-separated scenarios"),
+                  "heckstrasse,bendplatz,frankenburg,neuweiler"),
 }
 
 
+def _default_text(value, words: str | None) -> str | None:
+    """How a flag's default reads in its help: ``words`` when given, else the value (None: no default)."""
+    if words is not None:
+        return words
+    if value is None or value is False:
+        return None
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
 def add_shared_arguments(parser: argparse.ArgumentParser, flags, defaults=None) -> None:
-    """Add the shared flags ``flags`` (names of :data:`experiments.registry.SHARED_FLAGS`) to ``parser``."""
+    """Add the shared flags ``flags`` (names of :data:`experiments.registry.SHARED_FLAGS`) to ``parser``,
+    each flag's default shown once (an experiment's own default, from ``defaults``, replaces the shared one;
+    an own default of None is explained by the experiment's description)."""
     defaults = dict(defaults or {})
     for name in flags:
-        opts, kw = _SHARED[name]
+        opts, kw, words = _SHARED[name]
         kw = dict(kw)
         if name in defaults:
             kw["default"], kw["required"] = defaults[name], False
-            kw["help"] = f"{kw['help']} (default: {defaults[name]})"
+            words = None
+        shown = _default_text(kw.get("default"), words)
+        if shown is not None and kw.get("action") != "store_true":
+            kw["help"] = f"{kw['help']} (default: {shown})"
         parser.add_argument(*opts, **kw)
 
 

@@ -14,7 +14,7 @@ def register(sub) -> None:
     p = sub.add_parser("map", help="draw a scenario's network, goals and buildings to a PNG")
     p.add_argument("name", metavar="NAME", help="scenario name or .toml file, or a .net.xml network")
     p.add_argument("--out", required=True, type=out_file, metavar="PNG", help="output PNG file")
-    p.add_argument("--dpi", type=positive_int, default=150, help="resolution [dots per inch] (default 150)")
+    p.add_argument("--dpi", type=positive_int, default=150, metavar="N", help="resolution [dots per inch] (default 150)")
     p.set_defaults(handler=_map)
 
     g = sub.add_parser("goals", help="print the goals generated for a vehicle at a pose")
@@ -23,7 +23,8 @@ def register(sub) -> None:
     g.add_argument("--y", type=finite_float, required=True, help="position y [m] (scenario frame)")
     g.add_argument("--heading-deg", type=finite_float, required=True,
                    help="heading [deg], counter-clockwise from +x")
-    g.add_argument("--max-depth", type=positive_int, default=None, help="search depth in lanes")
+    g.add_argument("--max-depth", type=positive_int, default=None, metavar="N",
+                   help="search depth in lanes (default 40)")
     add_json_options(g, "the goals (a list of {x, y, type, lane_path, scenario_goal, path_length, exit_number})")
     g.set_defaults(handler=_goals)
 

@@ -26,38 +26,40 @@ def register(sub) -> None:
     p = sub.add_parser("train", help="train a model on a samples file and save it as JSON")
     p.add_argument("--samples", required=True, nargs="+", metavar="FILE.parquet", help="samples file(s)")
     p.add_argument("--model", default="ogrit", choices=available_models(), help="model (default: ogrit)")
-    p.add_argument("--ccp-alpha", type=finite_nonnegative_float,
-                   help="pruning penalty lambda (GRIT default: per scenario)")
-    p.add_argument("--max-depth", type=positive_int, help="deepest node depth (default 7)")
-    p.add_argument("--min-samples-leaf", type=positive_int, help="fewest training rows in a leaf")
-    p.add_argument("--alpha", type=finite_nonnegative_float, help="Laplace pseudo-count (default 1)")
+    p.add_argument("--ccp-alpha", type=finite_nonnegative_float, metavar="LAMBDA",
+                   help="pruning penalty lambda (default: the model's; GRIT's per scenario)")
+    p.add_argument("--max-depth", type=positive_int, metavar="N", help="deepest node depth (default 7)")
+    p.add_argument("--min-samples-leaf", type=positive_int, metavar="N",
+                   help="fewest training rows in a leaf (default 10)")
+    p.add_argument("--alpha", type=finite_nonnegative_float, metavar="A", help="Laplace pseudo-count (default 1)")
     p.add_argument("--features", help="comma-separated feature names (default: the model's)")
     p.add_argument("--no-balance", action="store_true", help="do not balance the scenarios' weights")
     p.add_argument("--scenario-priors", action="store_true",
                    help="use the goal priors of the scenario files (default: uniform)")
-    p.add_argument("--out", required=True, type=out_file, metavar="MODEL.json")
+    p.add_argument("--out", required=True, type=out_file, metavar="MODEL.json", help="the model file to write")
     p.set_defaults(handler=_train)
 
     p = sub.add_parser("explain", help="explain a model's likelihoods for rows of a samples file")
-    p.add_argument("model", metavar="MODEL.json")
-    p.add_argument("--samples", required=True, metavar="FILE.parquet")
+    p.add_argument("model", metavar="MODEL.json", help="a trained model file (ogrit-sim train)")
+    p.add_argument("--samples", required=True, metavar="FILE.parquet", help="the samples whose rows to explain")
     g = p.add_mutually_exclusive_group(required=True)
     g.add_argument("--row", type=nonnegative_int, help="row number")
     g.add_argument("--sample-id", type=int, help="explain every goal of this query")
     p.set_defaults(handler=_explain)
 
     p = sub.add_parser("draw-tree", help="draw one tree of a model (format by suffix: png/pdf/svg/dot/txt)")
-    p.add_argument("model", metavar="MODEL.json")
+    p.add_argument("model", metavar="MODEL.json", help="a trained tree model file (ogrit, grit, ogrit_oracle)")
     p.add_argument("--goal-type", "--tree", dest="tree", required=True,
                    help="goal type (OGRIT), or scenario:goal_index (GRIT)")
-    p.add_argument("--out", required=True, type=out_file, metavar="FILE")
+    p.add_argument("--out", required=True, type=out_file, metavar="FILE",
+                   help="the drawing: .png, .pdf, .svg (matplotlib), .dot (Graphviz) or .txt")
     p.set_defaults(handler=_draw)
 
     p = sub.add_parser("verify", help="prove propositions about a model with z3")
-    p.add_argument("model", metavar="MODEL.json")
+    p.add_argument("model", metavar="MODEL.json", help="a trained model that supports verification (ogrit, ...)")
     p.add_argument("--proposition", action="append", metavar="NAME|FILE",
                    help="a paper proposition's name or a .json/.toml file (repeatable; default: the paper's three)")
-    p.add_argument("--timeout", type=finite_positive_float, default=60.0, help="seconds per proposition (default 60)")
+    p.add_argument("--timeout", type=finite_positive_float, default=60.0, metavar="S", help="seconds per proposition (default 60)")
     add_json_options(p, "the results ({model, propositions: [...]})")
     p.set_defaults(handler=_verify)
 

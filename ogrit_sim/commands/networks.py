@@ -10,15 +10,15 @@ from ogrit_sim.commands.args import out_dir, out_file, usage_handler
 
 def register(sub) -> None:
     p = sub.add_parser("networks", help="build the scenario networks or import an OpenDRIVE map")
-    sp = p.add_subparsers(dest="networks_command", metavar="ACTION")
+    sp = p.add_subparsers(dest="networks_command", metavar="ACTION", help="build or import")
     b = sp.add_parser("build", help="build networks/NAME.net.xml from networks/src/NAME/ (netconvert)")
     b.add_argument("names", nargs="*", metavar="NAME", help="networks to build (default: every source folder)")
-    b.add_argument("--out-dir", type=out_dir, default=None, help="where to write NAME.net.xml (default: networks/)")
-    b.add_argument("--src-dir", type=Path, default=None, help="sources root (default: networks/src)")
+    b.add_argument("--out-dir", type=out_dir, default=None, metavar="DIR", help="where to write NAME.net.xml (default: networks/)")
+    b.add_argument("--src-dir", type=Path, default=None, metavar="DIR", help="sources root (default: networks/src)")
     b.set_defaults(handler=_build)
     i = sp.add_parser("import", help="convert an OpenDRIVE map to a SUMO net in the map's own frame")
-    i.add_argument("xodr", type=Path, metavar="MAP.xodr")
-    i.add_argument("--out", type=out_file, required=True, help="output .net.xml")
+    i.add_argument("xodr", type=Path, metavar="MAP.xodr", help="the OpenDRIVE map to convert")
+    i.add_argument("--out", type=out_file, required=True, metavar="NET.net.xml", help="output SUMO network")
     i.set_defaults(handler=_import)
     p.set_defaults(handler=usage_handler(p))  # no action: the help, exit code 2
 

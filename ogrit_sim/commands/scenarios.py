@@ -5,7 +5,7 @@ from __future__ import annotations
 
 def register(sub) -> None:
     p = sub.add_parser("scenarios", help="list the shipped scenarios")
-    sp = p.add_subparsers(dest="scenarios_command", metavar="ACTION")
+    sp = p.add_subparsers(dest="scenarios_command", metavar="ACTION", help="list")
     lp = sp.add_parser("list", help="print every scenario with its dataset, goals and split")
     lp.set_defaults(handler=_list)
     p.set_defaults(handler=_list)

@@ -25,6 +25,8 @@ uniform and :attr:`Posterior.uniform_fallback` says so; no NaN is ever returned.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import inspect
 import json
 import os
@@ -91,6 +93,26 @@ class SearchSpace:
     default: Mapping[str, Any] = field(default_factory=dict)
     share_from: str | None = None
     note: str = ""
+
+
+_PROGRESS = contextvars.ContextVar("ogrit_sim_training_progress", default=False)
+
+
+@contextlib.contextmanager
+def training_progress(enabled: bool = True):
+    """Within this block, models that train for long show progress bars (the LSTM: one bar per goal
+    type, one step an epoch); off by default, so a library call prints nothing. Never a
+    hyper-parameter: it changes no model and is not saved."""
+    token = _PROGRESS.set(bool(enabled))
+    try:
+        yield
+    finally:
+        _PROGRESS.reset(token)
+
+
+def show_progress() -> bool:
+    """Whether a model's training should show progress now (see :func:`training_progress`)."""
+    return _PROGRESS.get()
 
 
 def _check_priors(priors: Mapping[str, Sequence[float]] | None) -> dict[str, tuple[float, ...]] | None:

@@ -31,7 +31,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError,
-                                    check_features, normalise_groups, row_priors)
+                                    check_features, normalise_groups, row_priors, show_progress)
 from recognizer.models.files import load_model
 from recognizer.models.registry import register_model
 from recognizer.models.lstm_net import PREDICT_CHUNK, SequenceData, bce_sum, decode_tensors, network_class, torch_session
@@ -176,6 +176,9 @@ class LSTMModel(GoalRecognitionModel):
         opt = torch.optim.Adam(net.parameters(), lr=self.lr)
         sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=0.5, patience=self.lr_patience)
         best, best_epoch, best_state, stale, epoch = np.inf, 0, None, 0, 0
+        from tqdm import tqdm
+
+        bar = tqdm(total=self.epochs, desc=f"lstm {gtype}", unit="epoch", leave=False, disable=not show_progress())
         for epoch in range(1, self.epochs + 1):
             net.train()
             perm = seqs[rng.permutation(len(seqs))]
@@ -189,6 +192,8 @@ class LSTMModel(GoalRecognitionModel):
                 total, count = total + float(loss_sum.detach()), count + int(m.sum())
             loss = valid.loss(torch, net, vseqs, gtype) if monitor == "valid" else total / max(count, 1)
             sched.step(loss)
+            bar.update(1)
+            bar.set_postfix_str(f"{monitor} loss {loss:.4f}", refresh=False)
             if loss < best - 1e-7:
                 best, best_epoch, stale = loss, epoch, 0
                 best_state = {k: v.detach().clone() for k, v in net.state_dict().items()}
@@ -196,6 +201,7 @@ class LSTMModel(GoalRecognitionModel):
                 stale += 1
                 if stale >= self.patience:
                     break
+        bar.close()
         if best_state is not None:
             net.load_state_dict(best_state)
         if not all(bool(torch.isfinite(w).all()) for w in net.parameters()):

@@ -8,7 +8,7 @@
   lanes that the indicator features test; :mod:`~recognizer.occlusion.piece_ops` their operations.
 * :mod:`~recognizer.occlusion.history` (:class:`History`) and
   :mod:`~recognizer.occlusion.sightings`: the visibility memory (what the ego saw, and when).
-* :mod:`~recognizer.occlusion.warmup`: :func:`warm_kernels`, loading the compiled kernels once.
+* :mod:`~recognizer.occlusion.warmup`: :func:`warm_kernels`, loading (or compiling, once per machine, and saying so) the compiled kernels once.
 * :mod:`recognizer.occlusion.kernels`: the compiled (numba) kernels beside the numpy
   reference they are tested against.
 """
@@ -21,9 +21,9 @@ from recognizer.occlusion.lane_pieces import OccludedPieces
 from recognizer.occlusion.piece_ops import (FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,
     MIN_OCCLUDED_AREA, PIECE_JOIN, may_be_relevant)
 from recognizer.occlusion.sightings import ONE_SECOND, RECORD_MAX_AGE, VISIBILITY_MEMORY, Sighting, visible_at
-from recognizer.occlusion.warmup import warm_kernels
+from recognizer.occlusion.warmup import kernels_cached, warm_kernels
 
 __all__ = ["OcclusionDetector", "OcclusionResult", "History", "HistoryError", "VehicleState", "OccludedPieces",
            "FRONT_LOOKAHEAD", "MAX_OCCLUDED_DIST", "MIN_MIDLINE_OVERLAP", "MIN_OCCLUDED_AREA", "PIECE_JOIN",
            "may_be_relevant", "ONE_SECOND", "RECORD_MAX_AGE", "VISIBILITY_MEMORY", "Sighting", "visible_at",
-           "warm_kernels"]
+           "kernels_cached", "warm_kernels"]

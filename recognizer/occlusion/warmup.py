@@ -1,11 +1,16 @@
 """Loading (or compiling, the first time on a machine) the compiled occlusion kernels on a tiny scene.
 
 The kernels (:mod:`recognizer.occlusion.kernels`) are cached by numba per machine; the first
-process to need them compiles them (~30 s), every later one loads them from the cache (~1 s).
-:func:`warm_kernels` does it once, so that no query pays for it.
+process to need them compiles them (~30-45 s on 2 cores), every later one loads them from the cache
+(~1 s). :func:`warm_kernels` does it once, so that no query pays for it, and says so when it compiles
+(:func:`kernels_cached` tells a compile from a cache load before it starts).
 """
 
 from __future__ import annotations
+
+import sys
+import time
+from typing import Callable
 
 import numpy as np
 import shapely
@@ -16,9 +21,50 @@ from recognizer.occlusion.kernels import occlusion_jit
 from recognizer.occlusion.piece_ops import pieces_outside
 
 
-def warm_kernels() -> None:
+COMPILE_MESSAGE = "compiling occlusion kernels, once per machine, ~30 s ..."
+
+
+def _stderr(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+def _dispatchers() -> list:
+    """The compiled kernels (numba dispatchers) of :mod:`recognizer.occlusion.kernels`."""
+    from recognizer.occlusion.kernels import clip_jit, region_jit, shadows_jit
+
+    mods = (occlusion_jit, clip_jit, region_jit, shadows_jit)
+    return [v for m in mods for v in vars(m).values()
+            if getattr(v, "py_func", None) is not None and getattr(v, "__module__", None) == m.__name__]
+
+
+def kernels_cached() -> bool | None:
+    """Whether numba's cache holds every compiled kernel for the current sources (True: a load, ~1 s;
+    False: a compile, ~30 s); None without numba (the numpy reference runs, nothing compiles) or when
+    numba's cache cannot be inspected."""
+    if not occlusion_jit.AVAILABLE:
+        return None
+    try:
+        return all(bool(d._cache._cache_file._load_index()) for d in _dispatchers())  # numba's cache index
+    except Exception:  # numba's internals moved: we cannot tell
+        return None
+
+
+def warm_kernels(announce: Callable[[str], object] | None = _stderr) -> None:
     """Load (or compile, the first time on a machine) the compiled occlusion kernels on a tiny
-    scene, so that no query pays for it (:mod:`recognizer.occlusion.kernels.occlusion_jit`)."""
+    scene, so that no query pays for it (:mod:`recognizer.occlusion.kernels.occlusion_jit`).
+
+    A compile is announced before it starts (:data:`COMPILE_MESSAGE`) and its time after, through
+    ``announce`` (default: a line on stderr; None: silent); a cache load says nothing."""
+    compiling = announce is not None and kernels_cached() is False
+    if compiling:
+        announce(COMPILE_MESSAGE)
+    t0 = time.perf_counter()
+    _warm()
+    if compiling:
+        announce(f"compiled the occlusion kernels in {time.perf_counter() - t0:.0f} s (cached for later runs)")
+
+
+def _warm() -> None:
     det = OcclusionDetector([[(10.0, -2.0), (14.0, -2.0), (14.0, 2.0), (10.0, 2.0)]])
     box = np.array([[[20.0, -1.0], [24.0, -1.0], [24.0, 1.0], [20.0, 1.0]]])
     res = det.occluded((0.0, 0.0), box)
@@ -40,4 +86,4 @@ def warm_kernels() -> None:
             pieces_outside(lane, [ring], res.visible_ring)
 
 
-__all__ = ["warm_kernels"]
+__all__ = ["COMPILE_MESSAGE", "kernels_cached", "warm_kernels"]

@@ -14,7 +14,7 @@ def test_render_episode_writes_an_animation(tmp_path, capsys):
     assert main(["render-episode", "bendplatz", "--policy", f"recognizer:{model}@0.4", "--seed", "1",
                  "--out", str(out), "--max-seconds", "2"]) == 0
     with Image.open(out) as im:
-        assert im.size == (480, 480)
+        assert im.size == (480, 528)  # the map and the legend under it
         assert im.n_frames >= 5  # one frame per 0.2 s decision (reset included)
     assert "wrote" in capsys.readouterr().out
     assert not list(tmp_path.glob(".ep.gif*"))  # atomic: no temporary left over

@@ -1,0 +1,135 @@
+"""The paper's qualitative findings, checked on ``metrics.json`` documents one by one.
+
+Each :class:`Finding` states what the paper found and why it matters; :func:`check_findings` gives one
+:class:`Check` per scenario (or one over all scenarios) with PASS or FAIL. A FAIL says why in one
+sentence: the analysis of that case when the docs have one (e.g. Heckstrasse's OGRIT against GRIT,
+``docs/heckstrasse_analysis.md``), else that this run differs from the runs the docs analyse.
+
+>>> docs = [{"scenario": "a", "models": {"ogrit": {"true_goal_prob": 0.8}, "grit": {"true_goal_prob": 0.7}}}]
+>>> [c.line for c in check_findings(docs)]
+['PASS a: OGRIT 0.800 > GRIT 0.700']
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from experiments.config import OGRIT_ORACLE_TOLERANCE
+
+RESULTS_PAGE = "docs/results.md"
+"""The docs page (in the ogrit-sim repository) that analyses the findings on the demo's traffic."""
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One of the paper's findings: a key, a title, what the paper says, and the known reasons it fails
+    here (scenario or ``"overall"`` -> (one sentence, page))."""
+
+    key: str
+    title: str
+    paper: str
+    known: Mapping[str, tuple[str, str]]
+
+    @property
+    def anchor(self) -> str:
+        """The heading anchor of the finding on the results page."""
+        return self.title.lower().replace(" ", "-")
+
+    def why(self, scope: str) -> tuple[str, str]:
+        """(one sentence, page) explaining a FAIL in ``scope`` (a scenario or ``"overall"``)."""
+        return self.known.get(scope, ("this run differs from the runs the docs analyse: compare its numbers "
+                                      "with theirs", f"{RESULTS_PAGE}#{self.anchor}"))
+
+
+FINDINGS = (
+    Finding("ogrit_above_grit", "OGRIT above GRIT",
+            "OGRIT's true-goal probability is above GRIT's in every scenario: its indicators tell a tree when a "
+            "feature is missing, where GRIT only reads the features that are never missing.",
+            {"heckstrasse": ("Heckstrasse's test recordings hold only 47-63 vehicles and over five seeds GRIT and "
+                             "OGRIT trade places (OGRIT ahead in 2 of 5), so one seed's order is noise",
+                             "docs/heckstrasse_analysis.md")}),
+    Finding("oracle_close", "OGRIT close to OGRIT-Oracle",
+            f"OGRIT is close to OGRIT-Oracle, which sees every feature even when occluded (here: within "
+            f"{OGRIT_ORACLE_TOLERANCE} true-goal probability).", {}),
+    Finding("ogrit_above_igp2", "OGRIT above IGP2",
+            "OGRIT is above IGP2 (inverse planning), except possibly at Heckstrasse.",
+            {"heckstrasse": ("the paper found IGP2 ahead at Heckstrasse too", f"{RESULTS_PAGE}#ogrit-above-igp2")}),
+    Finding("lstm_highest", "LSTM highest overall",
+            "The LSTM has the highest mean true-goal probability over the scenarios (it is not interpretable "
+            "and cannot be verified, which is OGRIT's point).",
+            {"overall": ("the LSTM here learns from two 300 s recordings per split part, far fewer trajectories "
+                         "than the datasets' hours, where a network of ~200k weights per goal type loses to "
+                         "small trees", f"{RESULTS_PAGE}#lstm-highest-overall")}),
+)
+FINDING = {f.key: f for f in FINDINGS}
+
+
+@dataclass(frozen=True)
+class Check:
+    """One checked finding in one scope: ``line`` is the console's PASS/FAIL line."""
+
+    finding: str
+    scope: str
+    ok: bool
+    line: str
+
+    def markdown(self) -> str:
+        """The report's line: a FAIL says why, with the page of its analysis."""
+        if self.ok:
+            return self.line
+        sentence, page = FINDING[self.finding].why(self.scope)
+        return f"{self.line}. Why: {sentence} (analysis: `{page}`)"
+
+
+def _prob(doc: Mapping) -> dict[str, float | None]:
+    return {k: v.get("true_goal_prob") for k, v in doc.get("models", {}).items()}
+
+
+def check_findings(docs: Sequence[Mapping]) -> list[Check]:
+    """Every finding the models of ``docs`` allow, per scenario in order, then the overall one."""
+    out = []
+    for d in docs:
+        p, sc = _prob(d), d["scenario"]
+        if p.get("ogrit") is not None and p.get("grit") is not None:
+            ok = p["ogrit"] > p["grit"]
+            out.append(Check("ogrit_above_grit", sc, ok,
+                             f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT {p['ogrit']:.3f} > GRIT {p['grit']:.3f}"))
+        if p.get("ogrit") is not None and p.get("ogrit_oracle") is not None:
+            gap = p["ogrit_oracle"] - p["ogrit"]
+            ok = gap <= OGRIT_ORACLE_TOLERANCE
+            out.append(Check("oracle_close", sc, ok, f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT-Oracle - OGRIT = "
+                                                     f"{gap:+.3f} (<= {OGRIT_ORACLE_TOLERANCE})"))
+        if p.get("ogrit") is not None and p.get("igp2") is not None:
+            ok = p["ogrit"] > p["igp2"]
+            note = " (the paper: not at Heckstrasse)" if sc == "heckstrasse" else ""
+            out.append(Check("ogrit_above_igp2", sc, ok, f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT {p['ogrit']:.3f} "
+                                                         f"> IGP2 {p['igp2']:.3f}{note}"))
+    means: dict[str, list[float]] = {}
+    for d in docs:
+        for k, v in _prob(d).items():
+            if v is not None:
+                means.setdefault(k, []).append(v)
+    if "lstm" in means and len(means) > 1:
+        avg = {k: float(np.mean(v)) for k, v in means.items()}
+        best = max(avg, key=avg.get)
+        ranked = ", ".join(f"{k} {v:.3f}" for k, v in sorted(avg.items(), key=lambda kv: -kv[1]))
+        out.append(Check("lstm_highest", "overall", best == "lstm",
+                         f"{'PASS' if best == 'lstm' else 'FAIL'} overall: LSTM highest mean true-goal probability "
+                         f"({ranked})"))
+    return out
+
+
+def findings_markdown(checks: Sequence[Check]) -> str:
+    """The report's section: each finding checked, what the paper says, then its PASS/FAIL lines."""
+    parts = []
+    for f in FINDINGS:
+        mine = [c for c in checks if c.finding == f.key]
+        if mine:
+            parts += [f"**{f.title}.** {f.paper}", ""] + [f"- {c.markdown()}" for c in mine] + [""]
+    return "\n".join(parts).rstrip() or "-"
+
+
+__all__ = ["Check", "FINDINGS", "Finding", "check_findings", "findings_markdown"]
