@@ -22,6 +22,7 @@ import time
 import warnings
 
 import numpy as np
+from benchjson import Figures, add_json_out
 
 from ogrit_sim.bridge.simulation import Simulation
 
@@ -77,6 +78,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--warmup", type=float, default=200.0, help="simulated seconds before timing [s]")
     ap.add_argument("--steps", type=int, default=1500, help="timed steps (TraCI getters: steps/5)")
     ap.add_argument("--seed", type=int, default=0)
+    add_json_out(ap)
     a = ap.parse_args(argv)
     rows = []
     kw = dict(scenario=a.scenario, rate=a.rate, warmup=a.warmup, steps=a.steps, seed=a.seed)
@@ -95,6 +97,13 @@ def main(argv: list[str] | None = None) -> None:
               f"{r['ms_per_step']:>8.3f} {extra:>+12.0f}% {alone:>22}")
     print("cost vs bare = extra wall time per step over simulationStep() alone; 'frame() alone' times the\n"
           "bridge on a fixed state (immune to SUMO's step-to-step variation; machine noise still applies)")
+    figs = Figures("bench_bridge", f"SUMO bridge: steps per second with every vehicle's state streamed as a Frame "
+                   f"({a.scenario}, {a.rate:.0f} veh/h)", clock="wall", seed=a.seed)
+    for r in rows:
+        extra = 100.0 * (r["ms_per_step"] / bare[r["backend"]] - 1.0)
+        what = "simulationStep() only" if r["mode"] == "bare" else f"{r['mode']} -> Frame ({extra:+.0f} % over bare)"
+        figs.add(f"{r['backend']}, {what}, {r['vehicles']:.0f} vehicles", round(r["steps_per_s"]), "steps/s")
+    figs.write(a.json_out)
 
 
 if __name__ == "__main__":

@@ -30,7 +30,12 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=1, help="extractions of each recording (the fastest is shown; "
                     "later ones find the static caches of the map warm, as in a long run)")
     ap.add_argument("--cpu", action="store_true", help="CPU time of this process instead of wall time")
+    from benchjson import Figures, add_json_out
+
+    add_json_out(ap)
     a = ap.parse_args()
+    figs = Figures("bench_extract", f"dataset extraction (every feature computed) of one simulated {a.duration:g} s "
+                   "recording per scenario, best of --repeat", clock="cpu" if a.cpu else "wall", seed=a.seed)
     if a.repeat < 1:
         ap.error("--repeat must be >= 1")
     clock = time.process_time if a.cpu else time.perf_counter
@@ -51,6 +56,8 @@ def main() -> None:
         stages = ", ".join(f"{k} {v:.2f}" for k, v in st.seconds.items())
         rate = st.queries / max(t_ex, 1e-9)
         print(f"{name:<12} {t_sim:>6.2f} {t_ex:>9.2f} {st.queries:>7} {len(s):>6} {rate:>7.0f}  {stages}")
+        figs.add(f"{name}: queries per second ({st.queries} queries)", round(rate), "1/s", ">= 1000 per core")
+    figs.write(a.json_out)
 
 
 if __name__ == "__main__":

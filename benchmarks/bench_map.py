@@ -1,6 +1,6 @@
 """Speed of the road map and goal generation (prints numbers; not a test).
 
-    python benchmarks/bench_map.py [--repeat N] [SCENARIO ...]
+    python benchmarks/bench_map.py [--repeat N] [--json-out FILE] [SCENARIO ...]
 
 Per scenario: RoadMap build time (uncached: sumolib parse + index), nearest_lanes for 30
 points with headings, one projection, generate_goals per vehicle with a cold and a warm
@@ -13,6 +13,7 @@ import argparse
 import time
 
 import numpy as np
+from benchjson import Figures, add_json_out
 
 from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 from recognizer.goals.generation import generate_goals
@@ -64,13 +65,27 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("scenarios", nargs="*", default=list(PAPER_SCENARIOS))
     ap.add_argument("--repeat", type=int, default=3)
+    add_json_out(ap)
     args = ap.parse_args()
+    figs = Figures("bench_map", "road map: build, nearest lanes, projection and goal generation (best of --repeat)",
+                   clock="wall", seed=0)
+    rows = []
     print(f"{'scenario':<12} {'lanes':>5} {'build ms':>9} {'near30 ms':>10} {'proj us':>8} "
           f"{'goals cold ms':>14} {'goals warm ms':>14}")
     for name in args.scenarios:
         r = bench(name, args.repeat)
         print(f"{name:<12} {r['lanes']:>5} {r['build_ms']:>9.2f} {r['nearest30_ms']:>10.3f} {r['project_us']:>8.1f} "
               f"{r['goals_cold_ms']:>14.3f} {r['goals_warm_ms']:>14.3f}")
+        rows.append(r)
+    for key, what, unit in (("build_ms", "build a road map (uncached)", "ms"),
+                            ("nearest30_ms", "nearest lanes of 30 points", "ms"),
+                            ("project_us", "one projection onto a lane", "µs"),
+                            ("goals_warm_ms", "goal generation per vehicle (warm cache)", "ms"),
+                            ("goals_cold_ms", "goal generation per vehicle (cold cache)", "ms")):
+        vals = [r[key] for r in rows]
+        figs.add(f"{what}, median over {len(rows)} scenarios (min-max {min(vals):.3g}-{max(vals):.3g})",
+                 round(float(np.median(vals)), 3), unit)
+    figs.write(args.json_out)
 
 
 if __name__ == "__main__":

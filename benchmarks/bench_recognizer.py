@@ -11,6 +11,7 @@ also timed alone (ms per ego). Target: <= 1.0 ms median, <= 2.5 ms p95 per targe
 paper's Python: 26 ms); occlusion <= 1 ms per ego.
 
     python benchmarks/bench_recognizer.py [--model MODEL.json] [--seconds 6] [--egos 3] [--cpu] [--all-features]
+        [--json-out FILE]
 
 Without ``--model`` an OGRIT model trained on synthetic samples (seeded) is used.
 """
@@ -89,7 +90,14 @@ def main(argv=None) -> int:
                     help="compute every feature of every query (not only the indicators the model reads)")
     ap.add_argument("--cpu", action="store_true", help="CPU time of this process instead of wall time "
                     "(steadier on a busy machine)")
+    from benchjson import Figures, add_json_out
+
+    add_json_out(ap)
     args = ap.parse_args(argv)
+    figs = Figures("bench_recognizer", "the whole OGRIT pipeline per target (goals, the ego's occlusions, features, "
+                   f"trees), 30 vehicles on random lane routes, {args.model or 'OGRIT trained on synthetic samples'}"
+                   + (", every feature computed" if args.all_features else ""),
+                   clock="cpu" if args.cpu else "wall", seed=args.seed)
     clock = time.process_time if args.cpu else time.perf_counter
     if args.model:
         from recognizer.models import load_model
@@ -112,6 +120,10 @@ def main(argv=None) -> int:
     a = np.concatenate(everything)
     print(f"overall: median {np.median(a):.2f} ms per target, p95 {np.percentile(a, 95):.2f} ms "
           f"({len(a)} inferences; target: median <= 1.0 ms, p95 <= 2.5 ms)")
+    figs.add(f"median per target ({', '.join(args.scenarios)}; {len(a)} inferences)", round(float(np.median(a)), 3),
+             "ms", "<= 1.0 ms")
+    figs.add("95th percentile per target", round(float(np.percentile(a, 95)), 3), "ms", "<= 2.5 ms")
+    figs.write(args.json_out)
     return 0
 
 

@@ -6,7 +6,7 @@
 2. Replay: a SUMO-simulated heckstrasse recording replayed with keepRoute 2 and 1; wall time
    per placed vehicle per step [us] (SUMO's step included) and the position error.
 
-    python benchmarks/bench_replay.py [--minutes 10] [--vehicles 50] [--sim-seconds 60]
+    python benchmarks/bench_replay.py [--minutes 10] [--vehicles 50] [--sim-seconds 60] [--json-out FILE]
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ import time
 from pathlib import Path
 
 import numpy as np
+from benchjson import Figures, add_json_out
 
 from ogrit_sim.recordings import Recording, Track, read_recording, write_recording
 from ogrit_sim.recordings.model import simulated_meta
@@ -57,7 +58,7 @@ def csv_module_read(path: Path) -> int:
     return rows
 
 
-def bench_readers(minutes: float, vehicles: int) -> None:
+def bench_readers(minutes: float, vehicles: int, figs: Figures) -> None:
     heck, rdb1 = load_scenario("heckstrasse"), load_scenario("rdb1")
     rec = synthetic(heck, minutes, vehicles)
     with tempfile.TemporaryDirectory() as d:
@@ -90,9 +91,12 @@ def bench_readers(minutes: float, vehicles: int) -> None:
         t_r = time.perf_counter() - t0
         print(f"openDD SQLite: write {od.n_rows / t_w:,.0f} rows/s ({t_w:.2f} s), "
               f"read {od.n_rows / t_r:,.0f} rows/s ({t_r:.2f} s)")
+        figs.add(f"inD CSV read (pyarrow.csv, validated), {rec.n_rows:,} rows", round(rec.n_rows / t_read), "rows/s")
+        figs.add("inD CSV write", round(rec.n_rows / t_write), "rows/s")
+        figs.add("openDD SQLite read", round(od.n_rows / t_r), "rows/s")
 
 
-def bench_replay(sim_seconds: float, rate: float) -> None:
+def bench_replay(sim_seconds: float, rate: float, figs: Figures) -> None:
     from ogrit_sim.replay import replay
     from ogrit_sim.bridge.simulation import Simulation
 
@@ -111,6 +115,9 @@ def bench_replay(sim_seconds: float, rate: float) -> None:
               f"position error "
               f"median {rep.position_error_median:.4f} m, max {rep.position_error_max:.3f} m, "
               f"unplaced {len(rep.unplaced)}, switched to keepRoute 2: {len(rep.route_fallbacks)}")
+        figs.add(f"replay through SUMO, keepRoute {kr} (SUMO's step included)", round(rep.us_per_vehicle_step, 1),
+                 "µs per vehicle and step")
+        figs.add(f"replay position error, keepRoute {kr}, median", round(rep.position_error_median, 4), "m")
     rep = replay(heck, rec, keep_route=2, check_lanes=True)
     print(f"  keepRoute 2 + lane check: {rep.us_per_vehicle_step:7.1f} us per vehicle per step, lanes differing "
           f"from the map's nearest {100 * rep.lane_mismatch_rate:.2f} %, not near the point {rep.lane_not_candidate}")
@@ -122,9 +129,12 @@ def main() -> None:
     ap.add_argument("--vehicles", type=int, default=50)
     ap.add_argument("--sim-seconds", type=float, default=60.0)
     ap.add_argument("--rate", type=float, default=3600.0, help="simulated demand [veh/h]")
+    add_json_out(ap)
     args = ap.parse_args()
-    bench_readers(args.minutes, args.vehicles)
-    bench_replay(args.sim_seconds, args.rate)
+    figs = Figures("bench_replay", "recording readers and writers, and replay through SUMO", clock="wall", seed=1)
+    bench_readers(args.minutes, args.vehicles, figs)
+    bench_replay(args.sim_seconds, args.rate, figs)
+    figs.write(args.json_out)
 
 
 if __name__ == "__main__":

@@ -2,6 +2,7 @@
 
 Usage: python benchmarks/bench_scaleout.py [--scenario heckstrasse] [--recordings 8] [--duration 300]
                                             [--workers 1 2] [--max-egos N] [--executors local ray] [--repeat N]
+                                            [--json-out FILE]
 
 Extracts ``--recordings`` simulated recordings of ``--duration`` seconds (after 20 s
 warm-up; simulation and extraction both run in the workers) into a fresh cache for
@@ -71,7 +72,13 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--repeat", type=int, default=1, help="runs per configuration; the best wall time is shown")
     ap.add_argument("--executors", nargs="+", default=["local", "ray"], choices=["local", "ray"])
+    from benchjson import Figures, add_json_out
+
+    add_json_out(ap)
     a = ap.parse_args()
+    figs = Figures("bench_scaleout", f"extraction of {a.recordings} simulated {a.scenario} recordings of "
+                   f"{a.duration:g} s, best wall time of {a.repeat}, workers' start-up included", clock="wall",
+                   seed=a.seed)
     print(f"{a.recordings} recordings of {a.duration:g} s {a.scenario}, "
           f"{'every vehicle' if a.max_egos is None else f'<= {a.max_egos} egos'} as ego")
     digests = set()
@@ -96,7 +103,10 @@ def main() -> None:
                 base = base or secs
                 digests.add(digest)
                 print(f"{kind:<8} {w:>7} {secs:>8.2f} {base / secs:>7.2f}x {rows:>7}  {digest}")
+                figs.add(f"{kind} executor, {w} worker(s): wall time (speed-up {base / secs:.2f}x)", round(secs, 2), "s")
     print("same Parquet bytes in every run" if len(digests) == 1 else f"DIFFERENT Parquet bytes: {sorted(digests)}")
+    figs.add("the same Parquet bytes in every run", "yes" if len(digests) == 1 else "NO", "")
+    figs.write(a.json_out)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ inflate single runs by tens of percent); ``--occlusion-only`` skips ``infer_all`
 recognizer computes only the indicators the model reads, so the model changes ``infer_all``'s cost.
 
     python benchmarks/bench_scaling.py [--scenario heckstrasse] [--counts 10 20 30 50 100] [--frames 5]
-        [--repeat 5] [--runs 3] [--occlusion-only] [--cpu] [--model MODEL.json]
+        [--repeat 5] [--runs 3] [--occlusion-only] [--cpu] [--model MODEL.json] [--json-out FILE]
 """
 
 from __future__ import annotations
@@ -25,6 +25,7 @@ import time
 
 import numpy as np
 from bench_recognizer import Traffic, synthetic_model
+from benchjson import Figures, add_json_out
 
 from recognizer.map.road_map import RoadMap
 from recognizer.pipeline import Recognizer
@@ -65,7 +66,11 @@ def main(argv=None) -> int:
     ap.add_argument("--cpu", action="store_true", help="CPU time of this process instead of wall time "
                     "(steadier on a busy machine)")
     ap.add_argument("--model", help="a model file (default: OGRIT trained on synthetic samples)")
+    add_json_out(ap)
     args = ap.parse_args(argv)
+    figs = Figures("bench_scaling", f"occlusion per ego and infer_all per frame against the number of vehicles "
+                   f"({args.scenario}, {args.model or 'OGRIT trained on synthetic samples'})",
+                   clock="cpu" if args.cpu else "wall", seed=args.seed)
     if args.repeat < 1 or args.frames < 1 or args.runs < 1 or min(args.counts) < 1:
         ap.error("--repeat, --runs, --frames and --counts must be positive")
     sc = load_scenario(args.scenario)
@@ -112,6 +117,13 @@ def main(argv=None) -> int:
         best = min(runs) if runs else (float("nan"), float("nan"), 0)
         print(f"{n:8d} {_median(occ):17.2f} {_median(ring):14.2f} {_median(region):16.2f} {best[0]:19.1f} "
               f"{best[1]:10.2f} {best[2]:8d}")
+        target = {30: "<= 1 ms", 100: "<= 2 ms"}.get(n)
+        figs.add(f"occlusion (hidden flags) per ego, {n} vehicles", round(_median(occ), 3), "ms", target)
+        figs.add(f"occlusion + visible ring per ego, {n} vehicles", round(_median(ring), 3), "ms")
+        if not args.occlusion_only:
+            figs.add(f"infer_all: every ego of a {n}-vehicle frame ({best[2]} targets)", round(best[0], 1), "ms",
+                     "<= 30 ms" if n == 30 else None)
+    figs.write(args.json_out)
     return 0
 
 

@@ -1,6 +1,6 @@
 """Fit and predict speed of the occlusion-aware tree on synthetic data.
 
-Usage: python benchmarks/bench_tree.py [--rows 10000 100000] [--seed 0] [--repeat 1]
+Usage: python benchmarks/bench_tree.py [--rows 10000 100000] [--seed 0] [--repeat 1] [--json-out FILE]
 
 Synthetic rows have all 19 schema features; indicators are true with probability
 0.1-0.4 and their possibly-missing features are NaN there; the label depends on a few
@@ -13,6 +13,7 @@ import argparse
 import time
 
 import numpy as np
+from benchjson import Figures, add_json_out
 
 from recognizer.schema import ALL_FEATURES, FEATURE_KIND, POSSIBLY_MISSING
 from recognizer.trees.learner import OcclusionAwareTree
@@ -44,7 +45,10 @@ def main() -> None:
     ap.add_argument("--rows", type=int, nargs="+", default=[10_000, 100_000])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--repeat", type=int, default=1)
+    add_json_out(ap)
     args = ap.parse_args()
+    figs = Figures("bench_tree", "fit and predict time of one occlusion-aware tree on synthetic rows (19 features)",
+                   clock="wall", seed=args.seed)
     print(f"{'rows':>8} {'fit [s]':>8} {'nodes':>6} {'depth':>5} {'predict [us/row]':>17}")
     for n in args.rows:
         X, y = synthetic(n, args.seed)
@@ -59,11 +63,16 @@ def main() -> None:
             preds.append((t2 - t1) / n * 1e6)
         t = tree.tree_
         print(f"{n:>8} {min(fits):>8.2f} {t.node_count:>6} {t.max_depth:>5} {min(preds):>17.3f}")
+        figs.add(f"fit one tree, {n:,} rows", round(min(fits), 3), "s", "<= 30 s at 100,000 rows" if n == 100_000 else None)
+        figs.add(f"predict, {n:,} rows", round(min(preds), 3), "µs/row")
     one = X[:1]
     t0 = time.perf_counter()
     for _ in range(1000):
         tree.predict(one)
-    print(f"single-row predict: {(time.perf_counter() - t0) * 1e3:.1f} us/call")
+    single = (time.perf_counter() - t0) * 1e3
+    print(f"single-row predict: {single:.1f} us/call")
+    figs.add("predict one row", round(single, 1), "µs")
+    figs.write(args.json_out)
 
 
 if __name__ == "__main__":

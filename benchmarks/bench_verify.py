@@ -1,7 +1,7 @@
 """Seconds per paper proposition, verified with z3 on an OGRIT model trained on synthetic
 samples with realistic structure (about 100k rows by default).
 
-    python benchmarks/bench_verify.py [--rows 100000] [--seed 0] [--timeout 60] [--ccp-alpha 1e-4]
+    python benchmarks/bench_verify.py [--rows 100000] [--seed 0] [--timeout 60] [--ccp-alpha 1e-4] [--json-out FILE]
 
 The samples imitate the real tables: queries of 2-4 goals in four scenarios (three
 junctions, one roundabout), features shared by a query's goals, true goals that are
@@ -19,6 +19,7 @@ import argparse
 import time
 
 import numpy as np
+from benchjson import Figures, add_json_out
 
 from recognizer.models.ogrit import OGRIT
 from recognizer.samples import COLUMNS, Samples
@@ -98,18 +99,25 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--ccp-alpha", type=float, default=1e-4, help="pruning (0: unpruned, the largest trees)")
+    add_json_out(ap)
     args = ap.parse_args()
+    figs = Figures("bench_verify", "z3 verification of the paper's three propositions on an OGRIT model trained on "
+                   "synthetic samples", clock="wall", seed=args.seed)
     samples = synthetic_samples(args.rows, args.seed)
     t0 = time.perf_counter()
     model = OGRIT(ccp_alpha=args.ccp_alpha).fit(samples)
     train_s = time.perf_counter() - t0
     nodes = {k: len(t.tree_.feature) for k, t in model.trees_.items()}
     print(f"trained OGRIT on {len(samples)} rows in {train_s:.1f} s; nodes per tree: {nodes}")
+    figs.add(f"train OGRIT ({len(model.trees_)} goal-type trees), {len(samples):,} rows", round(train_s, 2), "s",
+             "<= 30 s")
     for prop in PAPER_PROPOSITIONS:
         r = verify(model, prop, timeout_s=args.timeout)
         print(f"{prop.name:<32} {r.status:<15} {r.seconds:6.2f} s  tests {', '.join(r.features_used) or '-'}")
         if r.status == "vacuous":
             print(f"  {r.reason}")
+        figs.add(f"verify {prop.name} ({r.status})", round(r.seconds, 3), "s")
+    figs.write(args.json_out)
 
 
 if __name__ == "__main__":

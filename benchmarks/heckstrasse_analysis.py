@@ -12,7 +12,7 @@ Reads run folders of ``ogrit-sim experiment within`` (one per seed) and prints m
 
 Usage::
 
-    python benchmarks/heckstrasse_analysis.py /work/heck-runs/s0 /work/heck-runs/s1 ... [--trees]
+    python benchmarks/heckstrasse_analysis.py runs/heck/s0 runs/heck/s1 ... [--trees]
 """
 
 from __future__ import annotations

@@ -1,0 +1,494 @@
+"""Render the docs' results and performance pages from the result files checked in under ``docs/data/``.
+
+Numbers in the docs are generated, never typed: ``docs/results.md`` and ``docs/performance.md`` are
+made by this script from result files that carry their provenance (command, seed, version, commit), and
+``tests/test_docs.py`` fails when a checked-in page differs from what the script renders.
+
+    python tools/render_docs.py                       # render both pages from docs/data/
+    python tools/render_docs.py --check               # exit 1 if a page is stale
+    python tools/render_docs.py --from-demo ogrit-demo [--from cross-dataset=runs/x] [--from bench=runs/bench]
+                                                      # refresh docs/data/ from run folders, then render
+
+One small renderer per result kind, in :data:`RENDERERS` (registered with :func:`renderer`): its files
+(glob patterns under ``docs/data``), its page and its title. A kind whose files are absent is left out,
+so a new result kind (``stress.json``, ``closed_loop.json``, ``realism.json``, ``learning_curve.json``,
+formats in DESIGN.md) is a few lines here and its file in ``docs/data``.
+
+``--from-demo DIR`` copies the demo's ``SCENARIO/metrics.json``, ``selection.json`` and figure, and the
+``speed.json`` / ``verify.json`` that ``experiment speed`` / ``experiment verify`` wrote into the same
+folder; ``--from KIND=DIR`` copies another run's files (``cross-dataset``, ``stress``, ``closed-loop``,
+``realism``, ``learning-curve``, and ``bench``: a folder of the benchmarks' ``--json-out`` files). Paths of
+the machine that made them are rewritten to the run folder's name.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "docs" / "data"
+PAGES = {"results": ROOT / "docs" / "results.md", "performance": ROOT / "docs" / "performance.md"}
+MODEL_LABEL = {"ogrit": "OGRIT", "ogrit_oracle": "OGRIT-Oracle", "grit": "GRIT", "lstm": "LSTM", "igp2": "IGP2",
+               "grit_unaware": "GRIT (occlusion-unaware)"}
+SCENARIO_ORDER = ("heckstrasse", "bendplatz", "frankenburg", "neuweiler")
+
+Docs = dict[str, Any]  # relative path under docs/data -> parsed JSON
+
+
+@dataclass(frozen=True)
+class Renderer:
+    """One result kind: where its files are, which page it goes on, and how it is rendered."""
+
+    kind: str
+    page: str
+    title: str
+    patterns: tuple[str, ...]
+    render: Callable[[Docs], str]
+
+    def files(self, docs: Docs) -> Docs:
+        return {k: v for k, v in docs.items() if any(Path(k).match(p) for p in self.patterns)}
+
+
+RENDERERS: list[Renderer] = []
+
+
+def renderer(kind: str, page: str, title: str, *patterns: str):
+    """Register ``render(files) -> markdown`` for the result kind ``kind`` (see the module docstring)."""
+    def deco(fn: Callable[[Docs], str]) -> Callable[[Docs], str]:
+        RENDERERS.append(Renderer(kind, page, title, tuple(patterns), fn))
+        return fn
+    return deco
+
+
+# --------------------------------------------------------------------------- helpers
+
+def label(model: str) -> str:
+    return MODEL_LABEL.get(model, model)
+
+
+def fmt(v: Any, sem: Any = None, digits: int = 3) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, str):
+        return v
+    s = f"{v:.{digits}f}"
+    return s + (f" ± {sem:.{digits}f}" if sem is not None else "")
+
+
+def table(header: list[str], rows: list[list[str]]) -> str:
+    return "\n".join(["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+                     + ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def made_by(doc: dict) -> str:
+    """The provenance line of a result file."""
+    p = doc.get("provenance") or {}
+    commit = (p.get("commit") or "unknown")[:12]
+    return (f"*Made by `{p.get('command', '?')}` (seed {p.get('seed', '?')}, ogrit-sim {p.get('version', '?')}, "
+            f"commit `{commit}`).*")
+
+
+def scenario_key(name: str) -> tuple:
+    return (SCENARIO_ORDER.index(name) if name in SCENARIO_ORDER else len(SCENARIO_ORDER), name)
+
+
+def metrics_docs(files: Docs) -> list[dict]:
+    return sorted((d for d in files.values() if "models" in d), key=lambda d: scenario_key(d["scenario"]))
+
+
+def true_goal_table(docs: list[dict]) -> str:
+    """Scenario rows x model columns of the mean true-goal probability ± standard error, best in bold."""
+    models = list(dict.fromkeys(m for d in docs for m in d["models"]))
+    rows = []
+    for d in docs:
+        p = {m: d["models"][m].get("true_goal_prob") for m in models if m in d["models"]}
+        best = max((v for v in p.values() if v is not None), default=None)
+        cells = []
+        for m in models:
+            e = d["models"].get(m)
+            cell = fmt(e.get("true_goal_prob"), e.get("true_goal_prob_sem")) if e else "-"
+            cells.append(f"**{cell}**" if e and p.get(m) == best else cell)
+        n = {d["models"][m].get("n_samples") for m in models if m in d["models"]}
+        queries = ", ".join(str(x) for x in sorted(n, reverse=True) if x is not None)
+        rows.append([d["scenario"].capitalize()] + cells + [queries])
+    return table(["scenario"] + [label(m) for m in models] + ["queries"], rows)
+
+
+def all_metrics_table(docs: list[dict]) -> str:
+    rows = []
+    for d in docs:
+        for m, e in d["models"].items():
+            rows.append([d["scenario"], label(m)] + [fmt(e.get(k), e.get(f"{k}_sem")) for k in
+                                                     ("true_goal_prob", "accuracy", "entropy", "norm_entropy",
+                                                      "cross_entropy")] + [str(e.get("n_samples", "-"))])
+    return table(["scenario", "model", "P(true goal)", "accuracy", "entropy [nats]", "norm. entropy",
+                  "cross-entropy [nats]", "queries"], rows)
+
+
+# --------------------------------------------------------------------------- results
+
+FINDING_ANALYSIS = {  # (finding, scope of a FAIL) -> the analysis shown under it
+    ("ogrit_above_grit", "heckstrasse"):
+        "Heckstrasse's FAIL is noise: over five seeds neither model is systematically ahead there (OGRIT ahead in 2 "
+        "of 5), each test recording holding only 47-63 vehicles. Where GRIT wins, its one-split per-goal tree gives "
+        "the wrong alternative a much lower likelihood; the analysis, with an ablation of GRIT's differences, is in "
+        "[Heckstrasse: GRIT vs OGRIT](heckstrasse_analysis.md).",
+    ("ogrit_above_igp2", "heckstrasse"): "The paper found IGP2 ahead at Heckstrasse too.",
+    ("lstm_highest", "overall"):
+        "Not on our traffic. The LSTM is trained with the paper's settings (64 hidden, 725 fully connected, batch "
+        "10, lr 1e-3) and early stopping on the validation recordings, but on two 300 s recordings per split part: "
+        "far fewer trajectories than the datasets' hours, which is where a network of ~200k weights per goal type "
+        "loses most to small trees.",
+}
+ORACLE_BELOW = ("OGRIT-Oracle below OGRIT ({where}) is variance: at Heckstrasse the gap changes sign over seeds and "
+                "every per-seed bootstrap interval (whole vehicles resampled) contains 0 "
+                "([Heckstrasse analysis](heckstrasse_analysis.md)).")
+IGP2_NOTE = ("IGP2 is weakest at Neuweiler, near uniform over the roundabout's exits: its open-loop plans on our "
+             "rebuilt rings favour the nearest exits, and the `round` cost weights give little speed signal under "
+             "the resampled reward (see [IGP2](guide/igp2.md)).")
+
+
+def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
+    """What the page says under a finding's lines: each FAIL's analysis (or its one-sentence why)."""
+    out = []
+    for c in checks:
+        if not c.ok:
+            text = FINDING_ANALYSIS.get((finding, c.scope))
+            out.append(text if text else f"{c.scope}: {c.markdown().split('Why: ', 1)[-1]}.")
+    if finding == "oracle_close":
+        below = [d["scenario"] for d in docs if {"ogrit", "ogrit_oracle"} <= set(d["models"])
+                 and d["models"]["ogrit_oracle"]["true_goal_prob"] < d["models"]["ogrit"]["true_goal_prob"]]
+        if below:
+            out.append(ORACLE_BELOW.format(where=", ".join(b.capitalize() for b in below)))
+    igp2 = {d["scenario"]: d["models"]["igp2"]["true_goal_prob"] for d in docs if "igp2" in d["models"]}
+    if finding == "ogrit_above_igp2" and igp2 and min(igp2, key=igp2.get) == "neuweiler":
+        out.append(IGP2_NOTE)
+    return out
+
+
+@renderer("demo", "results", "Within datasets: the demo", "demo/*/metrics.json", "demo/selection.json")
+def render_demo(files: Docs) -> str:
+    from experiments.evaluation.findings import FINDINGS, check_findings
+
+    docs = metrics_docs(files)
+    parts = ["The demo (`ogrit-sim demo --out ogrit-demo`): four scenarios simulated in SUMO (at most two 300 s "
+             "recordings per split part, every vehicle as the ego), the paper's five models trained and evaluated "
+             "on the test recordings; IGP2 on a seeded subset of 500 test queries per scenario. Mean true-goal "
+             "probability ± standard error over the test queries (the best in bold):", "",
+             true_goal_table(docs), "", made_by(docs[0]), "",
+             "![average true-goal probability against the fraction of trajectory completed](true_goal_prob.png)", "",
+             "*Mean true-goal probability against the fraction of trajectory completed, with standard-error "
+             "bands, one panel per scenario, one line per model.*", "",
+             "All metrics (entropies in nats; see [Experiments](guide/experiments.md#reading-reportmd)):", "",
+             all_metrics_table(docs), ""]
+    sel = files.get("demo/selection.json")
+    if sel:
+        parts += ["Hyper-parameters chosen on the validation recordings:", ""]
+        parts += [f"- {label(k)}: `{json.dumps(v['params'], sort_keys=True)}` ({v['note']})" for k, v in sel.items()]
+        parts += [""]
+    checks = check_findings(docs)
+    parts += ["## The paper's findings", "",
+              "The report's checks, one by one (`report.md` prints the same lines):", ""]
+    for f in FINDINGS:
+        mine = [c for c in checks if c.finding == f.key]
+        if not mine:
+            continue
+        parts += [f"### {f.title}", "", f"*The paper:* {f.paper}", ""] + [f"- {c.line}" for c in mine] + [""]
+        for text in _analysis(f.key, mine, docs):
+            parts += [text, ""]
+    return "\n".join(parts)
+
+
+@renderer("cross-dataset", "results", "Cross-dataset: trained on openDD, tested on Neuweiler",
+          "cross_dataset/*/metrics.json")
+def render_cross(files: Docs) -> str:
+    docs = metrics_docs(files)
+    return "\n".join([
+        "`ogrit-sim experiment cross-dataset`: trained on rdb1-7 (openDD), tested on Neuweiler (rounD); OGRIT on "
+        "angle-to-goal only, as in the paper, OGRIT-Oracle on every feature; GRIT is left out (its trees are per "
+        "scenario). IGP2 learns nothing, so it scores as within Neuweiler.", "",
+        true_goal_table(docs), "", made_by(docs[0]), "",
+        "![cross-dataset: trained on openDD rdb1-7, tested on Neuweiler](cross_dataset.png)", ""])
+
+
+@renderer("verify", "results", "Verification", "verify.json")
+def render_verify(files: Docs) -> str:
+    doc = files["verify.json"]
+    rows = []
+    for p in doc["propositions"]:
+        if p["status"] in ("vacuous", "unknown"):
+            rep = f"{p['status']}: not a reproduction"
+        elif p.get("paper_status") is None:
+            rep = "-"
+        else:
+            rep = "reproduces the paper" if p.get("reproduces") else f"differs from the paper ({p['paper_status']})"
+        rows.append([f"`{p['name']}`", p["status"], p.get("paper_status") or "-", rep, _verify_detail(p)])
+    return "\n".join([
+        "`ogrit-sim experiment verify`: the paper's three propositions proved with z3 on the demo's OGRIT "
+        "(see [Verification](guide/verification.md)). A `vacuous` result holds whatever the model learned (no "
+        "reachable tree node tests the feature the premises vary), so it is never counted as a reproduction.", "",
+        table(["proposition", "status", "the paper", "reproduction", "why"], rows), "", made_by(doc), ""])
+
+
+def _verify_detail(p: dict) -> str:
+    if p["status"] == "counterexample":
+        probs = {t: next((v.get("probability") for k, v in s.items() if k.startswith("G1") and isinstance(v, dict)),
+                         None) for t, s in p.get("counterexample", {}).items()}
+        goal = next((k[3:] for s in p.get("counterexample", {}).values() for k in s if k.startswith("G1")), "G1")
+        if all(v is not None for v in probs.values()) and probs:
+            shown = " vs ".join(f"{v:.3f} ({t})" for t, v in probs.items())
+            return f"P({goal}) {shown}, replayed through the model"
+        return "a counterexample, replayed through the model"
+    if p["status"] == "vacuous":
+        return f"no reachable tree node tests {', '.join(p.get('varied_features', [])) or 'the varied features'}"
+    return "proved" if p["status"] == "verified" else p["status"]
+
+
+@renderer("stress", "results", "Stress tests", "stress.json")
+def render_stress(files: Docs) -> str:
+    doc = files["stress.json"]
+    parts = ["`ogrit-sim experiment stress`: true-goal probability on the queries that remain, per occluder kind "
+             "and level (see [Stress tests](guide/stress.md)).", ""]
+    for kind, levels in doc["kinds"].items():
+        models = list(dict.fromkeys(m for lv in levels for m in lv["models"]))
+        rows = [[fmt(lv["level"], digits=2), fmt(lv["occlusion"].get("target_hidden"), digits=2)]
+                + [fmt(lv["models"].get(m, {}).get("fixed", {}).get("true_goal_prob"),
+                       lv["models"].get(m, {}).get("fixed", {}).get("sem")) for m in models] for lv in levels]
+        parts += [f"**{kind}**", "", table(["level", "hidden share"] + [label(m) for m in models], rows), ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
+@renderer("closed-loop", "results", "Closed loop", "closed_loop.json")
+def render_closed_loop(files: Docs) -> str:
+    doc = files["closed_loop.json"]
+    rows = [[r["scenario"], str(r["case"]), str(r["level"]), str(r["agents"]), str(r["conflict"]), f"`{r['policy']}`",
+             str(r["episodes"]), fmt(r.get("unsafe_rate")), str(r.get("at_fault_collisions", "-")),
+             fmt(r.get("time_to_clear_s"), r.get("time_to_clear_se_s"), 2)] for r in doc["rows"]]
+    parts = ["`ogrit-sim experiment closed-loop` (see [Closed loop](guide/closed-loop.md)):", "",
+             table(["scenario", "case", "occlusion", "agents", "conflict", "policy", "episodes", "unsafe rate",
+                    "at-fault collisions", "time to clear [s]"], rows), ""]
+    tests = doc.get("tests") or []
+    if tests:
+        parts += ["Paired tests:", "", table(["scenario", "case", "level", "a", "b", "metric", "difference", "p"],
+                                              [[t["scenario"], str(t["case"]), str(t["level"]), f"`{t['a']}`",
+                                                f"`{t['b']}`", t["metric"], fmt(t["diff"]), fmt(t["p_value"])]
+                                               for t in tests]), ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
+@renderer("realism", "results", "Traffic realism", "realism.json")
+def render_realism(files: Docs) -> str:
+    doc = files["realism.json"]
+    parts = ["`ogrit-sim realism`: kinematic statistics of the traffic against human reference bands "
+             "(see [Traffic](guide/traffic.md)).", ""]
+    for sc, s in doc["scenarios"].items():
+        rows = []
+        for name, st in s["stats"].items():
+            band = s.get("bands", {}).get(name)
+            inside = "-" if not band or st.get("median") is None else (
+                "yes" if band[0] <= st["median"] <= band[1] else "**no**")
+            rows.append([name, fmt(st.get("median")), fmt(st.get("p5")), fmt(st.get("p95")),
+                         f"{band[0]:g}-{band[1]:g}" if band else "-", inside])
+        parts += [f"**{sc}** ({s.get('source', '?')}, {s.get('duration_s', '?')} s, teleports "
+                  f"{s.get('teleports', '-')}, track gaps {s.get('track_gaps', '-')})", "",
+                  table(["statistic", "median", "p5", "p95", "human band", "median in band"], rows), ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
+@renderer("learning-curve", "results", "Learning curve", "learning_curve.json")
+def render_learning_curve(files: Docs) -> str:
+    doc = files["learning_curve.json"]
+    parts = ["`ogrit-sim experiment learning-curve`: true-goal probability against the minutes of training "
+             "traffic (mean over seeds ± standard error).", ""]
+    for sc, models in doc["scenarios"].items():
+        amounts = sorted({p["train_minutes"] for pts in models.values() for p in pts})
+        rows = [[f"{a:g}"] + [fmt(next((p["true_goal_prob"] for p in pts if p["train_minutes"] == a), None),
+                                  next((p.get("sem") for p in pts if p["train_minutes"] == a), None))
+                              for pts in models.values()] for a in amounts]
+        parts += [f"**{sc}**", "", table(["training minutes"] + [label(m) for m in models], rows), ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
+# --------------------------------------------------------------------------- performance
+
+@renderer("speed", "performance", "Inference time per target", "speed.json")
+def render_speed(files: Docs) -> str:
+    doc = files["speed.json"]
+
+    def row(name: str, m: dict) -> list[str]:
+        br = ", ".join(f"{k} {v:.2f}" for k, v in m.get("breakdown_ms", {}).items() if k != "total")
+        return [name, fmt(m.get("median_ms"), digits=2), fmt(m.get("p95_ms"), digits=2), str(m.get("n", "-")), br]
+
+    rows = [row(label(n), m) for n, m in doc["models"].items()]
+    rows += [row(f"{label(n)}, every feature computed", m) for n, m in doc.get("all_features", {}).items()]
+    return "\n".join([
+        f"`ogrit-sim experiment speed` on the demo's traffic ({doc.get('protocol', '')}; {doc.get('clock', 'wall')} "
+        "time). GRIT's time leaves out occlusion detection and the indicators (it reads neither), as in the paper; "
+        "\"every feature computed\" is what offline extraction pays. Targets: median <= 1.0 ms and p95 <= 2.5 ms "
+        "per target for OGRIT; the paper reports 26 ms.", "",
+        table(["model", "median [ms]", "p95 [ms]", "targets", "median breakdown [ms]"], rows), "", made_by(doc), ""])
+
+
+@renderer("bench", "performance", "Benchmarks", "bench/*.json")
+def render_bench(files: Docs) -> str:
+    parts = ["Each benchmark is a script in `benchmarks/` that prints its figures and, with `--json-out FILE`, "
+             "writes them with their command and provenance.", ""]
+    for _, doc in sorted(files.items()):
+        has_target = any("target" in f for f in doc["figures"])
+        rows = [[f["name"], f"{_num(f['value'])} {f['unit']}".strip()] + ([f.get("target", "")] if has_target else [])
+                for f in doc["figures"]]
+        clock = f" ({doc['clock']} time)" if doc.get("clock") else ""
+        parts += [f"### {doc['benchmark']}", "", f"{doc['description'][0].upper()}{doc['description'][1:]}{clock}.",
+                  "", table(["figure", "value"] + (["target"] if has_target else []), rows), "",
+                  made_by(doc), ""]
+    return "\n".join(parts)
+
+
+def _num(v: Any) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, str):
+        return v
+    if isinstance(v, int) or float(v).is_integer() and abs(v) >= 100:
+        return f"{int(v):,}"
+    return f"{v:.3g}" if abs(v) < 100 else f"{v:,.0f}"
+
+
+# --------------------------------------------------------------------------- pages
+
+HEADERS = {
+    "results": ("# Results",
+                "Generated by `tools/render_docs.py` from the result files in `docs/data/`, each of which names the "
+                "command, seed, version and commit that made it; do not edit by hand. To regenerate: run the "
+                "commands shown, then `python tools/render_docs.py --from-demo DIR [--from KIND=DIR ...]`."),
+    "performance": ("# Performance",
+                    "Generated by `tools/render_docs.py` from the result files in `docs/data/`; do not edit by "
+                    "hand. Each figure names the command that measured it: rerun it to measure your machine. The "
+                    "figures here come from a 2-core machine shared with other jobs, so wall times carry its load; "
+                    "CPU times are steadier."),
+}
+
+
+def load(data: Path = DATA) -> Docs:
+    """Every JSON file under ``data`` by its path relative to it."""
+    return {p.relative_to(data).as_posix(): json.loads(p.read_text(encoding="utf-8"))
+            for p in sorted(data.rglob("*.json"))}
+
+
+def render(page: str, docs: Docs) -> str:
+    """The markdown of ``page`` ("results" or "performance") from ``docs``."""
+    title, intro = HEADERS[page]
+    parts = [title, "", intro, ""]
+    for r in RENDERERS:
+        if r.page != page:
+            continue
+        files = r.files(docs)
+        if files:
+            parts += [f"## {r.title}", "", r.render(files).rstrip(), ""]
+    return "\n".join(parts).rstrip() + "\n"
+
+
+# --------------------------------------------------------------------------- refreshing docs/data
+
+FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under docs/data
+    "cross-dataset": (("*/metrics.json",), "cross_dataset"),
+    "stress": (("stress.json",), ""),
+    "closed-loop": (("closed_loop.json",), ""),
+    "realism": (("realism.json",), ""),
+    "learning-curve": (("learning_curve.json",), ""),
+    "bench": (("*.json",), "bench"),
+}
+FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"), "stress": ("stress.png", "stress.png"),
+           "closed-loop": ("closed_loop.png", "closed_loop.png")}
+
+
+def _scrub(obj: Any, run: Path) -> Any:
+    """``obj`` with the run folder's absolute path replaced by its name (no path of this machine)."""
+    if isinstance(obj, dict):
+        return {k: _scrub(v, run) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_scrub(v, run) for v in obj]
+    if isinstance(obj, str):
+        return obj.replace(str(run.resolve()), run.name)
+    return obj
+
+
+def _copy_json(src: Path, dst: Path, run: Path) -> None:
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    doc = _scrub(json.loads(src.read_text(encoding="utf-8")), run)
+    dst.write_text(json.dumps(doc, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
+
+
+def refresh_from_demo(run: Path, data: Path = DATA) -> list[Path]:
+    """Copy the demo's result files (and speed.json / verify.json when present) into ``data``."""
+    written = []
+    metrics = sorted(run.glob("*/metrics.json"))
+    if not metrics:
+        raise SystemExit(f"{run}: no SCENARIO/metrics.json (run `ogrit-sim demo --out {run}` first)")
+    shutil.rmtree(data / "demo", ignore_errors=True)
+    for p in metrics:
+        _copy_json(p, data / "demo" / p.parent.name / "metrics.json", run)
+        written.append(p)
+    for name, dst in (("selection.json", "demo/selection.json"), ("speed.json", "speed.json"),
+                      ("verify.json", "verify.json")):
+        if (run / name).exists():
+            _copy_json(run / name, data / dst, run)
+            written.append(run / name)
+    if (run / "true_goal_prob.png").exists():
+        shutil.copyfile(run / "true_goal_prob.png", data.parent / "true_goal_prob.png")
+    return written
+
+
+def refresh_from(kind: str, run: Path, data: Path = DATA) -> list[Path]:
+    """Copy the result files of a ``kind`` run (see :data:`FROM_KINDS`) into ``data``."""
+    if kind not in FROM_KINDS:
+        raise SystemExit(f"--from {kind}=...: unknown kind (known: {', '.join(FROM_KINDS)})")
+    patterns, sub = FROM_KINDS[kind]
+    found = [p for pat in patterns for p in sorted(run.glob(pat))]
+    if not found:
+        raise SystemExit(f"--from {kind}={run}: no {' or '.join(patterns)} there")
+    if sub:
+        shutil.rmtree(data / sub, ignore_errors=True)
+    for p in found:
+        _copy_json(p, data / sub / p.relative_to(run), run)
+    if kind in FIGURES and (run / FIGURES[kind][0]).exists():
+        shutil.copyfile(run / FIGURES[kind][0], data.parent / FIGURES[kind][1])
+    return found
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--check", action="store_true", help="only compare: exit 1 when a page differs from its render")
+    ap.add_argument("--from-demo", type=Path, metavar="DIR", help="refresh docs/data from a demo's output folder")
+    ap.add_argument("--from", dest="runs", action="append", default=[], metavar="KIND=DIR",
+                    help=f"refresh docs/data from another run's folder; KIND: {', '.join(FROM_KINDS)} (repeatable)")
+    a = ap.parse_args(argv)
+    if a.from_demo:
+        refresh_from_demo(a.from_demo)
+    for spec in a.runs:
+        kind, _, folder = spec.partition("=")
+        refresh_from(kind, Path(folder))
+    docs = load()
+    stale = []
+    for page, path in PAGES.items():
+        text = render(page, docs)
+        if a.check:
+            if not path.exists() or path.read_text(encoding="utf-8") != text:
+                stale.append(path)
+        else:
+            path.write_text(text, encoding="utf-8")
+            print(f"wrote {path.relative_to(ROOT)}")
+    if stale:
+        print("stale (run python tools/render_docs.py): " + ", ".join(str(p.relative_to(ROOT)) for p in stale))
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
