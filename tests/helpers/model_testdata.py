@@ -42,3 +42,25 @@ def cells(goal_type: str, spec: Iterable[tuple[Mapping[str, Any], int, int]], **
         for k in range(n_true + n_false):
             out.append({"goal_type": goal_type, "label": k < n_true, **common, **values})
     return out
+
+
+def two_scenario_table(n_queries: int, seed: int = 0, scenarios=("heckstrasse", "bendplatz")) -> Samples:
+    """Two-goal queries in two scenarios whose true goal has angle_to_goal near 0 (noisy), the other near
+    +-1 rad; speed is noise."""
+    import numpy as np
+
+    rng = np.random.default_rng(seed)
+    rows = 2 * n_queries
+    cols = {c: np.zeros(rows) for c, k in COLUMNS.items() if k == "float64"}
+    label = np.tile([True, False], n_queries)
+    swap = rng.random(n_queries) < 0.5
+    label = np.where(np.repeat(swap, 2), ~label, label)
+    angle = np.where(label, rng.normal(0, 0.3, rows), rng.choice([-1.0, 1.0], rows) + rng.normal(0, 0.3, rows))
+    cols.update(sample_id=np.repeat(np.arange(n_queries), 2), label=label,
+                fraction=np.repeat(rng.random(n_queries), 2), goal_index=np.tile([0, 1], n_queries),
+                scenario=np.repeat(np.array(scenarios)[np.arange(n_queries) % len(scenarios)], 2),
+                recording=["r"] * rows, ego_id=["e"] * rows, target_id=["t"] * rows,
+                goal_type=np.where(np.tile([True, False], n_queries), "straight-on", "exit-left"))
+    cols["angle_to_goal"] = angle
+    cols["speed"] = rng.normal(8, 1, rows)
+    return Samples(cols)

@@ -106,3 +106,16 @@ def test_a_model_on_a_seeded_subset_is_scored_on_its_queries_and_says_so():
     assert doc["models"]["full"]["n_samples"] == n and "subset" not in doc["models"]["full"]
     assert doc["models"]["igp2"]["n_samples"] == 10 and doc["models"]["igp2"]["true_goal_prob"] == pytest.approx(0.8)
     assert doc["models"]["igp2"]["subset"] == "a seeded subset of 10 of the 40 test queries"
+
+
+def test_by_fraction_carries_every_metric_with_its_standard_error():
+    s = _samples([0, 0, 1, 1, 2, 2], [True, False, False, True, True, False], [0.0, 0.0, 0.5, 0.5, 0.52, 0.52])
+    m = evaluate(s, np.array([0.9, 0.1, 0.6, 0.4, 0.5, 0.5]))
+    b0, b5 = m["by_fraction"]
+    assert list(b0)[:4] == ["fraction", "true_goal_prob", "sem", "n"]  # the contract's keys first, unchanged
+    assert b5["true_goal_prob"] == pytest.approx(0.45) and b5["accuracy"] == pytest.approx(0.5)
+    assert b5["entropy"] == pytest.approx(-(0.6 * np.log(0.6) + 0.4 * np.log(0.4) + np.log(0.5)) / 2)
+    assert b5["cross_entropy"] == pytest.approx((-np.log(0.4) - np.log(0.5)) / 2)
+    assert b0["accuracy_sem"] is None and b5["norm_entropy_sem"] is not None
+    for name in ("accuracy", "entropy", "norm_entropy", "cross_entropy"):
+        assert name in b0 and f"{name}_sem" in b0

@@ -56,3 +56,30 @@ def test_report_contains_tables_command_and_seeds(tmp_path):
 def test_json_is_strict_and_nan_free(tmp_path):
     write_json(tmp_path / "m.json", {"a": float("nan"), "b": np.float64(1.5), "c": (1, 2), "d": np.int64(3)})
     assert json.loads((tmp_path / "m.json").read_text()) == {"a": None, "b": 1.5, "c": [1, 2], "d": 3}
+
+
+def test_the_report_says_how_to_read_it_and_explains_each_finding():
+    from experiments.evaluation.findings import check_findings, findings_markdown
+
+    docs = [{"scenario": "heckstrasse", "models": {"ogrit": {"true_goal_prob": 0.79}, "grit": {"true_goal_prob": 0.80},
+                                                   "lstm": {"true_goal_prob": 0.7}}},
+            {"scenario": "bendplatz", "models": {"ogrit": {"true_goal_prob": 0.60}, "grit": {"true_goal_prob": 0.65},
+                                                 "lstm": {"true_goal_prob": 0.5}}}]
+    checks = check_findings(docs)
+    text = findings_markdown(checks)
+    assert "**OGRIT above GRIT.** OGRIT's true-goal probability is above GRIT's" in text
+    heck, bend = (c for c in checks if c.finding == "ogrit_above_grit")
+    assert not heck.ok and "Why: Heckstrasse's test recordings hold only 47-63 vehicles" in heck.markdown()
+    assert "docs/heckstrasse_analysis.md" in heck.markdown()
+    assert "Why: this run differs from the runs the docs analyse" in bend.markdown()  # no analysis of that case
+    lstm = checks[-1]
+    assert lstm.scope == "overall" and not lstm.ok and "docs/results.md#lstm-highest-overall" in lstm.markdown()
+    report = render_report("Demo", _docs(), command="c", seeds={}, provenance={"version": "9.9", "commit": "abc"})
+    assert "entropy [nats]" in report and "cross-entropy [nats]" in report and "## How to read the tables" in report
+    assert "ogrit-sim `9.9`, commit `abc`" in report
+
+
+def test_the_legend_is_outside_the_panels():
+    fig = draw_figure(_docs() * 2)
+    assert all(ax.get_legend() is None for ax in fig.axes) and len(fig.legends) == 1
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["OGRIT", "OGRIT-Oracle", "GRIT"]

@@ -73,3 +73,17 @@ def test_bad_input_gives_one_line_errors(capsys, heck_map):
     assert main(["features", "heckstrasse", "--vehicle", "1,2,3"]) == 2  # a usage error: one line, exit 2
     err = capsys.readouterr().err
     assert "X,Y,HEADING_DEG,SPEED" in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_vehicle_whose_first_number_is_negative_works_as_typed(capsys):
+    """``--vehicle -7.9,5.6,-45,5`` (argparse used to take the value for an option): the same rows as
+    ``--vehicle=-7.9,5.6,-45,5``."""
+    m = RoadMap.from_scenario(load_scenario("heckstrasse"))
+    lane = next(i for i in m.lane_ids if m.lane(i).allows_cars and not m.lane(i).is_internal
+                and min(m.lane(i).shape[:, 0]) < 0)
+    x, y = m.point_at(lane, 0.5)
+    text = f"{x - 0.0:.2f},{y:.2f},{math.degrees(m.heading_at(lane, 0.5)):.1f},5"
+    assert text.startswith("-")
+    spaced = run_json(capsys, "--vehicle", text)
+    joined = run_json(capsys, f"--vehicle={text}")
+    assert spaced == joined and spaced

@@ -1,0 +1,61 @@
+"""A rerun reuses the trained models whose inputs have not changed, and retrains the others."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from model_testdata import two_scenario_table
+
+import experiments.evaluation.model_cache as model_cache
+from experiments.evaluation.model_cache import fit_or_reuse, samples_digest
+
+
+def _fit(tmp_path, train, valid, names=("ogrit", "ogrit_oracle", "grit")):
+    return fit_or_reuse(names, train, valid, folder=tmp_path / "models", cache=tmp_path / "cache" / "models",
+                        log=lambda s: None)
+
+
+def test_a_rerun_trains_nothing_and_predicts_the_same(tmp_path, monkeypatch):
+    train, valid = two_scenario_table(300, 0), two_scenario_table(200, 1)
+    first, sel1 = _fit(tmp_path, train, valid)
+    files = {p.name: p.read_bytes() for p in (tmp_path / "models").iterdir()}
+
+    def no_training(*a, **k):
+        raise AssertionError("a model with unchanged inputs was trained again")
+
+    monkeypatch.setattr(model_cache, "fit_model", no_training)
+    again, sel2 = _fit(tmp_path, train, valid)
+    assert {n: s.to_dict() for n, s in sel1.items()} == {n: s.to_dict() for n, s in sel2.items()}
+    for name in first:
+        assert np.array_equal(first[name].predict_proba(valid), again[name].predict_proba(valid))
+    assert {p.name: p.read_bytes() for p in (tmp_path / "models").iterdir()} == files
+
+
+def test_changed_samples_or_a_changed_model_file_retrain(tmp_path):
+    train, valid = two_scenario_table(300, 0), two_scenario_table(200, 1)
+    _fit(tmp_path, train, valid, names=("ogrit",))
+    trained = []
+    real = model_cache.fit_model
+
+    def counting(name, *a, **k):
+        trained.append(name)
+        return real(name, *a, **k)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(model_cache, "fit_model", counting)
+        _fit(tmp_path, two_scenario_table(300, 2), valid, names=("ogrit",))  # other training samples
+        assert trained == ["ogrit"]
+        (tmp_path / "models" / "ogrit.json").write_text("{}")  # a model file that is not the one trained
+        _fit(tmp_path, two_scenario_table(300, 2), valid, names=("ogrit",))
+        assert trained == ["ogrit", "ogrit"]
+
+
+def test_the_samples_digest_sees_every_column():
+    t = two_scenario_table(50, 0)
+    cols = dict(t.columns)
+    cols["speed"] = cols["speed"].copy()
+    cols["speed"][3] += 1e-9
+    from recognizer.samples import Samples
+
+    assert samples_digest(t) == samples_digest(two_scenario_table(50, 0))
+    assert samples_digest(t) != samples_digest(Samples(cols))

@@ -1,0 +1,171 @@
+"""The docs cannot drift: generated pages equal their render, every subpackage has an API page, and no file
+names a path of the machine it was made on.
+
+(``mkdocs build --strict``, run by ``.ci/run``, fails on a broken link or a missing page; these tests need
+no MkDocs.)
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+PACKAGES = ("recognizer", "ogrit_sim", "experiments")
+
+
+def _render_docs():
+    spec = importlib.util.spec_from_file_location("render_docs", ROOT / "tools" / "render_docs.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["render_docs"] = mod  # (its dataclasses look their module up)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.fixture(scope="module")
+def rd():
+    return _render_docs()
+
+
+def test_the_checked_in_pages_are_what_the_script_renders_from_the_checked_in_files(rd):
+    docs = rd.load()
+    assert any(k.startswith("demo/") for k in docs), "docs/data holds the demo's metrics.json files"
+    for page, path in rd.PAGES.items():
+        assert path.read_text(encoding="utf-8") == rd.render(page, docs), (
+            f"{path.relative_to(ROOT)} is stale: run python tools/render_docs.py")
+
+
+def test_the_results_page_shows_the_files_numbers(rd):
+    docs = rd.load()
+    text = rd.render("results", docs)
+    heck = docs["demo/heckstrasse/metrics.json"]["models"]["ogrit"]
+    assert f"{heck['true_goal_prob']:.3f} ± {heck['true_goal_prob_sem']:.3f}" in text
+    assert docs["demo/heckstrasse/metrics.json"]["provenance"]["command"] in text
+
+
+def _subpackages() -> list[str]:
+    return sorted(p.parent.relative_to(ROOT).as_posix().replace("/", ".")
+                  for top in PACKAGES for p in (ROOT / top).rglob("__init__.py") if "__pycache__" not in p.parts)
+
+
+def test_every_subpackage_has_an_api_page_in_the_nav():
+    nav = (ROOT / "mkdocs.yml").read_text(encoding="utf-8")
+    for name in _subpackages():
+        page = ROOT / "docs" / "api" / f"{name}.md"
+        assert page.exists(), f"{name}: no API page docs/api/{name}.md"
+        assert re.search(rf"^::: {re.escape(name)}$", page.read_text(encoding="utf-8"), re.M), page
+        assert f"api/{name}.md" in nav, f"{name}: its API page is not in mkdocs.yml's nav"
+    for top in PACKAGES:  # the modules directly in a top package are on its page
+        text = (ROOT / "docs" / "api" / f"{top}.md").read_text(encoding="utf-8")
+        for mod in sorted((ROOT / top).glob("*.py")):
+            if mod.stem != "__init__":
+                assert f"::: {top}.{mod.stem}" in text, f"{top}.{mod.stem} is missing from docs/api/{top}.md"
+
+
+def _tracked_text_files() -> list[Path]:
+    try:
+        out = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True, check=True).stdout
+        files = [ROOT / f for f in out.splitlines()]
+    except (OSError, subprocess.CalledProcessError):
+        pytest.skip("not a git checkout")
+    return [f for f in files if f.is_file() and f.suffix not in (".png", ".svg", ".gif", ".parquet")]
+
+
+# networks/*.net.xml headers still name the machine that built them (netconvert writes its input paths);
+# the network sources are being regenerated without them, so they are left out here until then
+_NOT_YET = ("networks/",)
+
+
+def test_no_file_names_a_path_of_this_machine_or_speaks_of_landings():
+    machine = re.compile("|".join(["/" + "work/", "/" + "home/", "/" + "root/"]))
+    landing = re.compile(r"\blanding", re.I)
+    bad = []
+    for f in _tracked_text_files():
+        rel = f.relative_to(ROOT).as_posix()
+        if rel.startswith(_NOT_YET) or rel == "tests/test_docs.py":
+            continue
+        try:
+            text = f.read_text(encoding="utf-8")
+        except UnicodeDecodeError:
+            continue
+        in_data = rel.startswith("docs/data/")  # result files: no absolute path at all, temporary ones included
+        for pat in (machine, landing) + ((re.compile('"/[a-z]'),) if in_data else ()):
+            m = pat.search(text)
+            if m:
+                line = text.count("\n", 0, m.start()) + 1
+                bad.append(f"{rel}:{line}: {text.splitlines()[line - 1].strip()[:100]}")
+    assert not bad, "\n".join(bad)
+
+
+def test_the_changelog_lists_every_moved_module():
+    from recognizer.moved import MOVED
+
+    text = (ROOT / "CHANGELOG.md").read_text(encoding="utf-8")
+    missing = [old for old, new in MOVED.items() if f"| `{old}` | `{new}` |" not in text]
+    assert not missing, f"CHANGELOG.md's moved-modules table lacks {missing}"
+
+
+# ---------------------------------------------------------------- renderers of the kinds others produce
+
+PROV = {"command": "ogrit-sim experiment x --out x", "seed": 0, "version": "0.2.0", "commit": "abc"}
+DESIGN_FORMATS = {  # the smallest file of each kind in the format of DESIGN.md
+    "stress.json": {"kinds": {"parked": [
+        {"level": 0.0, "occlusion": {"target_hidden": 0.1, "vehicle_in_front_missing": 0.5},
+         "models": {"ogrit": {"fixed": {"true_goal_prob": 0.71, "sem": 0.01, "accuracy": 0.7, "recognised_share": 0.9,
+                                        "n": 100}, "remaining": {"true_goal_prob": 0.7, "sem": 0.01, "n": 90},
+                              "conflict_auroc": 0.8, "false_go_rate": 0.1}}}]}, "provenance": PROV},
+    "closed_loop.json": {"format": "ogrit-sim/closed_loop/2", "rows": [
+        {"scenario": "bendplatz", "case": "minor", "level": "full", "agents": "reactive", "conflict": "all",
+         "policy": "recognizer:ogrit@0.4", "episodes": 20, "unsafe": 2, "unsafe_rate": 0.1, "collisions": 0,
+         "at_fault_collisions": 0, "time_to_clear_s": 7.1, "time_to_clear_se_s": 0.4, "hidden_share": 0.3,
+         "false_go_rate": 0.05, "false_yield_rate": 0.2}],
+        "tests": [{"scenario": "bendplatz", "case": "minor", "level": "full", "a": "naive", "b": "oracle",
+                   "metric": "unsafe", "diff": 0.05, "p_value": 0.2}], "provenance": PROV},
+    "realism.json": {"scenarios": {"heckstrasse": {
+        "source": "simulated", "duration_s": 600, "teleports": 0, "track_gaps": 0,
+        "stats": {"speed": {"median": 8.2, "p5": 1.0, "p95": 13.0, "p99": 14.0, "n": 1000}},
+        "bands": {"speed": [5.0, 11.0]}}}, "provenance": PROV},
+    "learning_curve.json": {"scenarios": {"bendplatz": {"ogrit": [
+        {"train_minutes": 5, "true_goal_prob": 0.6, "sem": 0.02, "seed_sd": 0.01, "seeds": 3, "queries": 500},
+        {"train_minutes": 20, "true_goal_prob": 0.7, "sem": 0.02, "seed_sd": 0.01, "seeds": 3, "queries": 500}]}},
+        "provenance": PROV},
+}
+
+
+@pytest.mark.parametrize("name", sorted(DESIGN_FORMATS))
+def test_a_result_kind_is_rendered_when_its_file_is_there_and_left_out_when_not(rd, name):
+    docs = rd.load()
+    kind = next(r for r in rd.RENDERERS if any(Path(name).match(p) for p in r.patterns))
+    assert f"## {kind.title}" not in rd.render(kind.page, {k: v for k, v in docs.items() if k != name})
+    text = rd.render(kind.page, {**docs, name: DESIGN_FORMATS[name]})
+    assert f"## {kind.title}" in text and "ogrit-sim experiment x --out x" in text
+
+
+def test_refreshing_from_a_run_rewrites_the_machines_paths(rd, tmp_path):
+    run = tmp_path / "my-demo"
+    (run / "bendplatz").mkdir(parents=True)
+    doc = {"scenario": "bendplatz", "models": {}, "provenance": {**PROV, "command": f"ogrit-sim demo --out {run}"}}
+    (run / "bendplatz" / "metrics.json").write_text(json.dumps(doc))
+    (run / "verify.json").write_text(json.dumps({"model": str(run / "models" / "ogrit.json"), "propositions": []}))
+    data = tmp_path / "docs" / "data"
+    rd.refresh_from_demo(run, data)
+    copied = (data / "demo" / "bendplatz" / "metrics.json").read_text()
+    assert str(tmp_path) not in copied and "ogrit-sim demo --out my-demo" in copied
+    assert json.loads((data / "verify.json").read_text())["model"] == "my-demo/models/ogrit.json"
+
+
+def test_the_api_pages_show_doctests_as_code():
+    spec = importlib.util.spec_from_file_location("griffe_doctests", ROOT / "docs" / "hooks" / "griffe_doctests.py")
+    if importlib.util.find_spec("griffe") is None:
+        pytest.skip("griffe (the docs extra) is not installed")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    text = "Intro.\n\n    >>> x = [1][:, None]\n    >>> x\n    1\n\nAfter."
+    assert mod.fence_doctests(text) == ("Intro.\n\n    ```pycon\n    >>> x = [1][:, None]\n    >>> x\n    1\n"
+                                        "    ```\n\nAfter.")
