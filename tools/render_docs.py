@@ -344,9 +344,10 @@ def render_bench(files: Docs) -> str:
         rows = [[f["name"], f"{_num(f['value'])} {f['unit']}".strip()] + ([f.get("target", "")] if has_target else [])
                 for f in doc["figures"]]
         clock = f" ({doc['clock']} time)" if doc.get("clock") else ""
+        load = doc.get("load_average")
         parts += [f"### {doc['benchmark']}", "", f"{doc['description'][0].upper()}{doc['description'][1:]}{clock}.",
                   "", table(["figure", "value"] + (["target"] if has_target else []), rows), "",
-                  made_by(doc), ""]
+                  made_by(doc) + (f" *Load average {load:g} at the start.*" if load is not None else ""), ""]
     return "\n".join(parts)
 
 

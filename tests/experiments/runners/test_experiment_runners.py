@@ -7,26 +7,10 @@ from experiments.config import RunConfig
 from experiments.runners.common import expectations, run_verify
 from experiments.runners.speed import summarize_times
 from experiments.evaluation.training import fit_grid, fit_per_scenario, mean_true_goal_prob
-from recognizer.samples import COLUMNS, Samples
+from model_testdata import two_scenario_table
+from recognizer.samples import Samples
 
-
-def _table(n_queries: int, seed: int = 0, scenarios=("heckstrasse", "bendplatz")) -> Samples:
-    """Two-goal queries whose true goal has angle_to_goal near 0 (noisy), the other near +-1 rad."""
-    rng = np.random.default_rng(seed)
-    rows = 2 * n_queries
-    cols = {c: np.zeros(rows) for c, k in COLUMNS.items() if k == "float64"}
-    label = np.tile([True, False], n_queries)
-    swap = rng.random(n_queries) < 0.5
-    label = np.where(np.repeat(swap, 2), ~label, label)
-    angle = np.where(label, rng.normal(0, 0.3, rows), rng.choice([-1.0, 1.0], rows) + rng.normal(0, 0.3, rows))
-    cols.update(sample_id=np.repeat(np.arange(n_queries), 2), label=label,
-                fraction=np.repeat(rng.random(n_queries), 2), goal_index=np.tile([0, 1], n_queries),
-                scenario=np.repeat(np.array(scenarios)[np.arange(n_queries) % len(scenarios)], 2),
-                recording=["r"] * rows, ego_id=["e"] * rows, target_id=["t"] * rows,
-                goal_type=np.where(np.tile([True, False], n_queries), "straight-on", "exit-left"))
-    cols["angle_to_goal"] = angle
-    cols["speed"] = rng.normal(8, 1, rows)
-    return Samples(cols)
+_table = two_scenario_table  # two-goal queries whose true goal has angle_to_goal near 0
 
 
 def test_ogrit_grid_search_picks_the_best_validation_lambda():
