@@ -24,10 +24,18 @@ Choices (the OGRIT paper's description of its IGP2 baseline wins over the refere
 - a plan ends on the goal's exit lane (its last lane at a dead end), through any
   connection: goals at one exit road are merged by the goal generator, which keeps
   the lane path of the nearest of overlapping junction lanes;
-- the start lane of a plan is the nearest car lane within 3 m and pi/4 of the state's
-  heading that can reach that lane; a plan depends only on that state and the goal's
-  point and end lane (not on its lane path from the current lane), so it is cached
-  under those;
+- the start lane of a plan: A* starts from every car lane the state's pose fits and that
+  can reach the goal's lane, at once, and keeps the fastest plan (a pose fits a lane within
+  3 m and pi/4 of its heading when the point lies inside the lane's extent, not before its
+  start or past its end, within half its width:
+  :func:`~recognizer.baselines.igp2.observed.pose_lanes`). Where lanes overlap (at a
+  roundabout exit split the ring's connector and the exit's; the connectors fanning out of
+  a junction) the nearest lane is often the wrong one: from the ring connector the plan to
+  the exit being taken loops the whole ring. A goal no fitted lane leads to (one reachable
+  only through a neighbouring connector, or through a junction the vehicle has not reached
+  on a lane it is not on) has no plan. The reference picks one lane by heading and
+  distance. A plan depends only on that state and the goal's point and end lane (not on
+  its lane path from the current lane), so it is cached under those;
 - the posterior is computed in log space (softmax of beta * Delta + log prior), so it
   is exact where the reference's clip of L to [1e-305, 1e305] would tie goals; the
   reported ``likelihood`` is that clipped exp(beta * Delta) (0 without a plan);
@@ -182,9 +190,8 @@ class InversePlanner:
         if not lanes:
             return None, None, "no lane at the state leads to the goal"
         t1 = time.perf_counter()
-        start = lanes[0]
         try:
-            plan = self.planner.plan(start, state[:2], state[3], target)
+            plan = self.planner.plan(lanes, state[:2], state[3], target)
         except NoPlan as e:
             timing["planning"] += time.perf_counter() - t1
             return None, None, str(e)

@@ -20,10 +20,36 @@ from recognizer.baselines.igp2.smoothing import smooth_velocity
 from recognizer.baselines.igp2.trajectory import ObservedTrajectory, Trajectory
 from recognizer.map import RoadMap
 
+FIT_END_SLACK = 1e-3  # [m] a projection this close to a lane's end is clamped there: the pose is past that end
+
+
+def pose_lanes(road_map: RoadMap, x: float, y: float, heading: float) -> tuple[list[str], list[str]]:
+    """The car lanes a pose (x, y [m], heading [rad]) fits, and the lanes near it, both nearest first.
+
+    Near: within 3 m and pi/4 of the pose (the goal generator's rule). Fits: a near lane whose
+    extent contains the point (its projection falls strictly inside the lane, not clamped to an
+    end, and within half the lane's width of the centreline). Where lanes overlap (a roundabout
+    ring lane and the exit connector leaving it, the connectors fanning out of a junction entry)
+    the pose fits several; a vehicle still before a junction fits none of the connectors that start
+    at its stop line, though they are near."""
+    near = road_map.nearest_lanes(np.array([[x, y]]), np.array([heading]))[0]
+    fit = []
+    for lane_id in near:
+        s, lat, _ = road_map.project(lane_id, (x, y))
+        lane = road_map.lane(lane_id)
+        if FIT_END_SLACK < s < lane.length - FIT_END_SLACK and abs(lat) <= 0.5 * lane.width:
+            fit.append(lane_id)
+    return fit, near
+
 
 def start_lanes(road_map: RoadMap, x: float, y: float, heading: float) -> list[str]:
-    """Car lanes within 3 m and pi/4 of a pose, nearest first (the goal generator's rule)."""
-    return road_map.nearest_lanes(np.array([[x, y]]), np.array([heading]))[0]
+    """The lanes a plan from this pose starts on (A* starts from all of them at once): the lanes
+    the pose fits (:func:`pose_lanes`), or the nearest near lane alone when it fits none (exactly
+    between two lanes' ends, or wider off a centreline than half the lane); empty off the network.
+    A lane that is near but not fitted is never a start: planning from it would move the vehicle
+    onto it (into a junction connector ahead of it, or the neighbouring connector of a fan)."""
+    fit, near = pose_lanes(road_map, x, y, heading)
+    return fit or near[:1]
 
 
 def plan_between(planner: Planner, state_a, state_b, radius: float, a_max: float,
@@ -35,15 +61,13 @@ def plan_between(planner: Planner, state_a, state_b, radius: float, a_max: float
     rm = planner.road_map
     t0 = time.perf_counter()
     ends = start_lanes(rm, *state_b[:3])
-    starts = start_lanes(rm, *state_a[:3])
     plan = None
-    for end in ends[:1]:
-        for lane in starts:
-            try:
-                plan = planner.plan(lane, state_a[:2], state_a[3], Target(state_b[:2], end, radius))
-                break
-            except NoPlan:
-                continue
+    if ends:
+        starts = start_lanes(rm, *state_a[:3])
+        try:  # from every lane the first pose fits at once (the fastest plan wins), to the lane of the second
+            plan = planner.plan(starts, state_a[:2], state_a[3], Target(state_b[:2], ends[0], radius))
+        except NoPlan:
+            pass
     t1 = time.perf_counter()
     timing["planning"] += t1 - t0
     if plan is None:
@@ -107,4 +131,4 @@ def _fill(planner: Planner, track: ObservedTrajectory, i: int, j: int, radius: f
     return xy, v, h, dts, float(t[j] - t[j - 1]), 1
 
 
-__all__ = ["observed_trajectory", "plan_between", "start_lanes"]
+__all__ = ["observed_trajectory", "plan_between", "pose_lanes", "start_lanes"]

@@ -46,6 +46,7 @@ from __future__ import annotations
 import heapq
 import math
 from collections import deque
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -74,13 +75,14 @@ class Target:
 class Plan:
     """A found plan: its macro actions' segments (the last cut at the goal), the concatenated
     path ``xy`` (n, 2) [m], target velocity ``v_ref`` (n,) (capped by the speed limit) [m/s],
-    and the number of A* pops."""
+    the number of A* pops and the lane the plan starts on (``start_lane``)."""
 
     segments: tuple[Segment, ...]
     actions: tuple[str, ...]
     xy: np.ndarray
     v_ref: np.ndarray
     expansions: int
+    start_lane: str = ""
 
 
 @dataclass(order=True)
@@ -96,6 +98,7 @@ class _Node:
     done: bool = field(compare=False, default=False)
     lateral: float = field(compare=False, default=0.0)
     start_xy: tuple | None = field(compare=False, default=None)
+    root: str = field(compare=False, default="")  # the start lane of this node's plan
 
 
 class NoPlan(Exception):
@@ -220,24 +223,35 @@ class Planner:
         self.max_expansions = int(max_expansions)
 
     # ------------------------------------------------------------------ search
-    def plan(self, start_lane: str, start_xy, speed: float, target: Target,
+    def plan(self, start_lane: str | Sequence[str], start_xy, speed: float, target: Target,
              corridor: frozenset[str] | None = None) -> Plan:
-        """The cheapest plan from ``start_xy`` [m] on ``start_lane`` at ``speed`` [m/s]; NoPlan if none.
-        With ``corridor`` (a set of lanes, e.g. the goal's lane path) the search stays on those lanes."""
+        """The cheapest plan from ``start_xy`` [m] at ``speed`` [m/s] on ``start_lane``, or on the best of
+        several candidate start lanes (a sequence, best first on ties); NoPlan if none.
+
+        With several start lanes (e.g. the ring lane and the exit connector a vehicle at a
+        roundabout exit split fits) the search starts from all of them at once (one root per
+        lane that reaches the goal), so the plan returned is the one of least duration over
+        every start lane, found in one search. With ``corridor`` (a set of lanes, e.g. the
+        goal's lane path) the search stays on those lanes."""
         rm = self.road_map
         reach = reaching_lanes(rm, target.lane)
         if corridor is not None:
             reach = reach & corridor
-        if start_lane not in reach:
-            raise NoPlan(f"lane {start_lane} does not lead to lane {target.lane}")
-        s0, lat, _ = rm.project(start_lane, start_xy)
+        starts = (start_lane,) if isinstance(start_lane, str) else tuple(dict.fromkeys(start_lane))
+        roots = [ln for ln in starts if ln in reach]
+        if not roots:
+            raise NoPlan(f"lane {' / '.join(starts) or '(none)'} does not lead to lane {target.lane}")
         goal = np.asarray(target.point, dtype=float)
         xy0 = np.asarray(start_xy, dtype=float)
         togo = distances_to_goal(rm, target)
-        h0 = _heuristic(togo, start_lane, float(s0), goal, xy0)
-        order = 0
-        heap = [_Node(h0, order, 0.0, start_lane, float(s0), float(speed), (), (), False, float(lat),
-                      (float(xy0[0]), float(xy0[1])))]
+        heap = []
+        for order, lane in enumerate(roots):
+            s0, lat, _ = rm.project(lane, xy0)
+            h0 = _heuristic(togo, lane, float(s0), goal, xy0)
+            heap.append(_Node(h0, order, 0.0, lane, float(s0), float(speed), (), (), False, float(lat),
+                              (float(xy0[0]), float(xy0[1])), lane))
+        heapq.heapify(heap)
+        order = len(roots) - 1
         best: dict[tuple[str, float], float] = {}
         pops = 0
         while heap and pops < self.max_expansions:
@@ -271,14 +285,14 @@ class Planner:
         end = segs[-1].xy[-1]
         h = 0.0 if done else _heuristic(togo, lane, s, goal, end)
         return _Node(g + h, order, g, lane, s, segs[-1].end_speed, node.segments + tuple(segs),
-                     node.actions + (name,), done)
+                     node.actions + (name,), done, root=node.root)
 
     @staticmethod
     def _finish(node: _Node, pops: int) -> Plan:
         xy = [node.segments[0].xy] + [sg.xy[1:] for sg in node.segments[1:]]
         v = [np.minimum(node.segments[0].v_ref, node.segments[0].v_max)] + \
             [np.minimum(sg.v_ref, sg.v_max)[1:] for sg in node.segments[1:]]
-        return Plan(node.segments, node.actions, np.concatenate(xy), np.concatenate(v), pops)
+        return Plan(node.segments, node.actions, np.concatenate(xy), np.concatenate(v), pops, node.root)
 
     # ------------------------------------------------------------------ macro actions
     def _children(self, node: _Node, reach: frozenset[str],

@@ -274,3 +274,58 @@ def test_inner_ring_lane_plans_every_exit():
     res = InversePlanner(m, dataset="round").infer(tr, goals)
     assert not res.reasons, res.reasons
     assert all(any(a.startswith("ChangeLaneRight") for a in acts) for acts in res.actions)
+
+
+# ------------------------------------------------------------------ the start lane at a roundabout exit split
+
+@pytest.fixture(scope="module")
+def neu():
+    return RoadMap.from_net(networks_dir() / "neuweiler.net.xml")
+
+
+def split_track(m, ip, exit_lane, connector, s_end, offset):
+    """A vehicle on the Neuweiler ring (e17r_0) that drives IGP2's own optimal plan to ``exit_lane``
+    (positions and speeds at 25 Hz), seen up to ``s_end`` [m] along ``connector``; over the connector
+    its centre drifts ``offset`` [m] to the left of the path (heading kept), as a vehicle's centre
+    may, so that the other connector of the split is the nearest lane."""
+    x0, y0 = m.point_at("e17r_0", 2.0)
+    h0 = m.heading_at("e17r_0", 2.0)
+    goal = next(g for g in generate_goals(m, x0, y0, h0) if g.exit_lane == exit_lane)
+    traj, _, _ = ip.plan((x0, y0, h0, 8.0), goal)
+    t_plan = np.cumsum(traj.dt)
+    t = np.arange(0.0, t_plan[-1], 0.04)
+    x, y, v = (np.interp(t, t_plan, a) for a in (traj.xy[:, 0], traj.xy[:, 1], traj.velocity))
+    s = np.array([m.project(connector, p)[0] for p in zip(x, y)])
+    k0, k1 = int(np.flatnonzero(s > 0.01)[0]), int(np.flatnonzero(s >= s_end)[0])
+    x, y, v, t = x[:k1 + 1], y[:k1 + 1], v[:k1 + 1], t[:k1 + 1]
+    d = np.gradient(np.stack([x, y], axis=1), axis=0)
+    d /= np.hypot(d[:, 0], d[:, 1])[:, None]
+    w = offset * np.clip((np.arange(len(x)) - k0) / (k1 - k0), 0.0, 1.0)
+    return ObservedTrajectory(t, x - w * d[:, 1], y + w * d[:, 0], np.arctan2(d[:, 1], d[:, 0]), v)
+
+
+@pytest.mark.parametrize("s_end", [2.0, 3.0, 5.0, 6.0])
+def test_at_an_exit_split_the_exit_taken_is_the_most_probable(neu, s_end):
+    # :j4_2_0 leaves the ring towards exit e6r; :j4_3_0 stays on the ring (towards exit e8r next); they
+    # overlap for ~7 m. The vehicle drifts 55 % of the way to the ring connector: that one is the nearest.
+    ip = InversePlanner(neu, dataset="round")
+    gap = abs(neu.project(":j4_3_0", neu.point_at(":j4_2_0", s_end))[1])
+    tr = split_track(neu, ip, "e6r_0", ":j4_2_0", s_end, 0.55 * gap)
+    cur = tr.state(len(tr) - 1)
+    assert neu.nearest_lanes([cur[:2]], [cur[2]])[0][0] == ":j4_3_0"  # the ring connector is the nearest lane
+    goals = goals_at(neu, tr, -1)
+    res = ip.infer(tr, goals)
+    k = [g.exit_lane for g in goals].index("e6r_0")
+    assert int(np.argmax(res.probability)) == k, res.pairs()
+    assert res.log_likelihood[k] > -0.5  # the plan goes straight out (from the ring connector: once round, ~ -4.5)
+    assert res.actions[k] == ("Exit",)
+
+
+def test_at_an_exit_split_a_vehicle_staying_on_the_ring_gets_the_next_exit(neu):
+    ip = InversePlanner(neu, dataset="round")
+    tr = split_track(neu, ip, "e8r_0", ":j4_3_0", 5.0, -0.6)  # drifts towards the exit connector
+    cur = tr.state(len(tr) - 1)
+    assert {":j4_2_0", ":j4_3_0"} <= set(neu.nearest_lanes([cur[:2]], [cur[2]])[0])
+    goals = goals_at(neu, tr, -1)
+    res = ip.infer(tr, goals)
+    assert goals[int(np.argmax(res.probability))].exit_lane == "e8r_0", res.pairs()

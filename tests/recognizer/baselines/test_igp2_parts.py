@@ -104,3 +104,34 @@ def test_astar_plans_each_heckstrasse_exit(heck):
         assert plan.expansions <= 3
     with pytest.raises(NoPlan):
         pl.plan("e2_0", start, 10.0, Target(tuple(heck.lane("e1_0").shape[-1]), "e1_0", 2.0))
+
+
+def test_several_start_lanes_are_searched_at_once_and_the_fastest_plan_wins():
+    nw = RoadMap.from_net(networks_dir() / "neuweiler.net.xml")
+    pl = Planner(nw, switch_length=10.0)
+    exit_, ring = ":j4_2_0", ":j4_3_0"  # the connector to exit e6r and the ring's continuation, overlapping
+    start = nw.point_at(exit_, 3.0)
+    goal = nw.lane("e6r_0").shape[-1]
+    target = Target((goal[0], goal[1]), "e6r_0", 2.0)
+    alone = {lane: pl.plan(lane, start, 8.0, target) for lane in (ring, exit_)}
+    assert len(alone[ring].actions) > 3  # from the ring connector: once round the ring
+    assert alone[exit_].actions == ("Exit", "Continue")  # through the connector, on along e6r
+    both = pl.plan([ring, exit_], start, 8.0, target)  # the nearest first, as a pose may give them
+    assert both.start_lane == exit_ and both.actions == alone[exit_].actions
+    np.testing.assert_array_equal(both.xy, alone[exit_].xy)
+    assert pl.plan([ring], start, 8.0, target).start_lane == ring
+    with pytest.raises(NoPlan, match="does not lead"):
+        pl.plan(["e1r_0"], start, 8.0, target)
+
+
+def test_start_lanes_are_the_lanes_the_pose_lies_in(heck):
+    from recognizer.baselines.igp2.observed import start_lanes
+
+    x, y = heck.point_at("e2_0", heck.lane("e2_0").length - 0.5)  # 0.5 m before the stop line
+    h = heck.heading_at("e2_0", heck.lane("e2_0").length - 0.5)
+    near = heck.nearest_lanes([(x, y)], [h])[0]
+    assert len(near) > 1 and all(heck.lane(n).is_internal for n in near if n != "e2_0")  # the connectors ahead
+    assert start_lanes(heck, x, y, h) == ["e2_0"]  # it is not on them yet
+    nw = RoadMap.from_net(networks_dir() / "neuweiler.net.xml")
+    x, y = nw.point_at(":j4_2_0", 3.0)
+    assert set(start_lanes(nw, x, y, nw.heading_at(":j4_2_0", 3.0))) == {":j4_2_0", ":j4_3_0"}  # the split
