@@ -13,6 +13,11 @@ The builder remembers, per (ego, target), when the ego saw the target: that give
 (``exit_number_missing``); see :mod:`recognizer.features.queries`. Call :meth:`Recognizer.observe`
 with ``egos=`` to record visibility at frames where no inference is made.
 
+A model whose posterior depends on a vehicle's earlier queries (IGP2 with ``smoothing="previous"``)
+keeps that state in :attr:`Recognizer.memory`, given to every query context
+(:attr:`~recognizer.features.context.QueryContext.memory`); a pair is forgotten when either vehicle
+leaves the frame.
+
 Timing of the last call: ``last_timing`` [s] and ``last_timing_ms`` [ms] with the stages
 ``goals``, ``occlusions``, ``features`` (``base`` + ``indicators``, also given apart),
 ``trees`` (samples table and model) and ``total``.
@@ -81,6 +86,7 @@ class Recognizer:
         self._reads = None if read is None else _cached_reads(read)
         self.last_timing: dict[str, float] = {}
         self.skipped: dict[str, str] = {}  # target -> why it got no posterior in the last call
+        self.memory: dict = {}  # what the model carries over a pair's queries (QueryContext.memory)
 
     @property
     def history(self):
@@ -101,6 +107,10 @@ class Recognizer:
             self.queries.observe(frame, egos=egos)
         except QueryError as e:
             raise RecognizerError(str(e)) from None
+        if self.memory:  # forget the pairs of vehicles that left
+            here = {str(v) for v in frame.ids.tolist()}
+            for key in [k for k in self.memory if k[2] not in here or k[3] not in here]:
+                del self.memory[key]
 
     @property
     def last_timing_ms(self) -> dict[str, float]:
@@ -170,7 +180,7 @@ class Recognizer:
         """The :class:`~recognizer.features.context.QueryContext` of ``queries`` (for models that need one)."""
         from recognizer.features import QueryContext
 
-        return QueryContext.from_builder(self.queries, queries)
+        return QueryContext.from_builder(self.queries, queries, memory=self.memory)
 
     def _posteriors(self, queries: Sequence[Query], by: str = "target") -> dict:
         if not queries:

@@ -164,8 +164,12 @@ def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
     return {n: models[n] for n in names}, sel
 
 
-def context_subset(test: Samples, max_queries: int | None, seed: int = 0) -> np.ndarray:
-    """Rows of a seeded random subset of at most ``max_queries`` queries per scenario (all rows when None)."""
+def context_subset(test: Samples, max_queries: int | None, seed: int = 0, *, whole_pairs: bool = False) -> np.ndarray:
+    """Rows of a seeded random subset of at most ``max_queries`` queries per scenario (all rows when None).
+
+    ``whole_pairs``: for a model whose posterior depends on a vehicle's earlier queries
+    (``model.sequential``, e.g. IGP2 smoothed over time), the subset is made of whole (recording,
+    ego, target) sequences, taken in a seeded random order while they fit in ``max_queries``."""
     keep = np.ones(len(test), bool)
     if max_queries is None or not len(test):
         return keep
@@ -173,9 +177,20 @@ def context_subset(test: Samples, max_queries: int | None, seed: int = 0) -> np.
     for sc in sorted(set(test["scenario"].tolist())):
         rows = test["scenario"] == sc
         ids = np.unique(test["sample_id"][rows])
-        if len(ids) > max_queries:
+        if len(ids) <= max_queries:
+            continue
+        if not whole_pairs:
             chosen = rng.choice(ids, size=max_queries, replace=False)
-            keep[rows] = np.isin(test["sample_id"][rows], chosen)
+        else:
+            idx = np.flatnonzero(rows)
+            first = np.unique(test["sample_id"][idx], return_index=True)[1]  # one row per query
+            pair = np.array([f"{test['recording'][i]}\0{test['ego_id'][i]}\0{test['target_id'][i]}"
+                             for i in idx[first]])
+            names, inv, size = np.unique(pair, return_inverse=True, return_counts=True)
+            order = rng.permutation(len(names))
+            fits = np.cumsum(size[order]) <= max_queries
+            chosen = ids[np.isin(inv, order[fits])]
+        keep[rows] = np.isin(test["sample_id"][rows], chosen)
     return keep
 
 
@@ -191,7 +206,7 @@ def evaluate_models(models: Mapping[str, Any], test: Samples, scenarios: Sequenc
         if getattr(m, "needs_context", False):
             if context is None:
                 raise TrainingError(f"{name}: this model needs query contexts of the test recordings")
-            keep = context_subset(test, max_context_queries, seed)
+            keep = context_subset(test, max_context_queries, seed, whole_pairs=bool(getattr(m, "sequential", False)))
             p = np.full(len(test), np.nan)
             p[keep] = m.predict_proba(test.select(keep), context=context)
             probs[name] = p

@@ -3,6 +3,8 @@
 The baselines' model classes live in :mod:`recognizer.models` like every model.
 """
 
-from recognizer.baselines.igp2 import IGP2Error, IGP2Result, InversePlanner, ObservedTrajectory, explain
+from recognizer.baselines.igp2 import (SMOOTHINGS, IGP2Error, IGP2Result, InversePlanner, ObservedTrajectory,
+                                       average_with_prior, explain, fold_previous)
 
-__all__ = ["IGP2Error", "IGP2Result", "InversePlanner", "ObservedTrajectory", "explain"]
+__all__ = ["IGP2Error", "IGP2Result", "InversePlanner", "ObservedTrajectory", "explain", "SMOOTHINGS",
+           "average_with_prior", "fold_previous"]

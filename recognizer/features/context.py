@@ -79,10 +79,18 @@ class QueryInfo:
 @dataclass
 class QueryContext:
     """The context of many queries (see the module docstring): ``maps`` scenario name ->
-    (RoadMap, Scenario), ``entries`` query key -> :class:`QueryInfo`."""
+    (RoadMap, Scenario), ``entries`` query key -> :class:`QueryInfo`.
+
+    ``memory``: what a model carries over a vehicle's queries from one call to the next, keyed by
+    the pair (scenario, recording, ego id, target id), its values the model's own (e.g. IGP2's
+    posterior smoothed over time). The online :class:`~recognizer.pipeline.Recognizer` gives every
+    context it makes its one memory (it forgets a pair when either vehicle leaves the frame);
+    None (offline): a model that needs earlier queries folds over the ones in the samples table
+    it is given, so its output depends on that table alone."""
 
     maps: dict[str, tuple[object, object]] = field(default_factory=dict)
     entries: dict[Key, QueryInfo] = field(default_factory=dict)
+    memory: dict | None = None
 
     def add(self, road_map, scenario, recording: str, info: QueryInfo) -> None:
         self.maps.setdefault(scenario.name, (road_map, scenario))
@@ -125,9 +133,9 @@ class QueryContext:
 
     @classmethod
     def from_builder(cls, qb: "QueryBuilder", queries: Sequence["Query"], *, recording: str = "online",
-                     with_views: bool = True) -> "QueryContext":
-        """The context of ``queries`` made by ``qb`` at its newest frame."""
-        ctx = cls()
+                     with_views: bool = True, memory: dict | None = None) -> "QueryContext":
+        """The context of ``queries`` made by ``qb`` at its newest frame (``memory``: see the class)."""
+        ctx = cls(memory=memory)
         for q in queries:
             ctx.add(qb.road_map, qb.scenario, recording, QueryInfo(q, observed_track(qb, q.ego, q.target, q.time),
                                                                    qb.view(q.ego) if with_views else None))

@@ -166,6 +166,9 @@ class GoalRecognitionModel(ABC):
     name: ClassVar[str] = ""
     supports: ClassVar[frozenset[str]] = frozenset()
     needs_context: ClassVar[bool] = False
+    sequential: ClassVar[bool] = False
+    """True when a query's posterior depends on the vehicle's earlier queries (IGP2 smoothed over
+    time): an evaluation on a subset takes whole (ego, target) sequences."""
 
     def __init__(self, *, priors: Mapping[str, Sequence[float]] | None = None):
         self.priors = priors

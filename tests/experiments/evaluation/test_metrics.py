@@ -106,3 +106,24 @@ def test_a_model_on_a_seeded_subset_is_scored_on_its_queries_and_says_so():
     assert doc["models"]["full"]["n_samples"] == n and "subset" not in doc["models"]["full"]
     assert doc["models"]["igp2"]["n_samples"] == 10 and doc["models"]["igp2"]["true_goal_prob"] == pytest.approx(0.8)
     assert doc["models"]["igp2"]["subset"] == "a seeded subset of 10 of the 40 test queries"
+
+
+def test_a_sequential_model_gets_whole_ego_target_sequences():
+    from experiments.evaluation.training import context_subset
+    from recognizer.samples import Samples
+
+    n = 60  # queries of 12 (ego, target) pairs of 2-8 queries each, interleaved
+    sizes = [2, 8, 3, 7, 4, 6, 5, 5, 6, 4, 7, 3]
+    pair = np.repeat(np.arange(12), sizes)
+    s = _samples(np.repeat(np.arange(n), 2), np.tile([True, False], n), np.repeat(np.linspace(0, 1, n), 2),
+                 scenario=["a"] * (2 * n))
+    cols = {c: s[c] for c in s.columns}
+    cols["target_id"] = np.repeat([f"t{k}" for k in pair], 2).astype(object)
+    s = Samples(cols)
+    keep = context_subset(s, 20, seed=1, whole_pairs=True)
+    chosen = set(s["target_id"][keep].tolist())
+    assert 0 < len(np.unique(s["sample_id"][keep])) <= 20
+    for t in chosen:  # every query of a chosen pair, none of the others
+        assert keep[s["target_id"] == t].all()
+    assert not keep[~np.isin(s["target_id"], list(chosen))].any()
+    assert np.array_equal(keep, context_subset(s, 20, seed=1, whole_pairs=True))
