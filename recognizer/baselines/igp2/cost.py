@@ -24,7 +24,13 @@ config in the reference: its scenarios are roundabouts, so it uses ``round``'s;
 
 :func:`resampled_difference` is the reference's dataset-experiment scheme: the two
 trajectories resampled to a common number of points along their arc length and
-compared term by term (always >= 0; the reward difference is its negative).
+compared term by term (always >= 0; the reward difference is its negative). Headings are
+unwrapped before resampling, and the second profile is shifted by a multiple of 2 pi to
+start within pi of the first (both start at the vehicle's first observed state): the
+reference splines the raw heading in (-pi, pi], which jumps by 2 pi where a westbound
+trajectory crosses +-pi, and two westbound profiles that start on either side of +-pi
+would otherwise differ by almost 2 pi everywhere. A plan that turns a full circle more
+(once round a ring) still differs by its extra turning.
 """
 
 from __future__ import annotations
@@ -139,6 +145,11 @@ def _resample(traj: Trajectory, end: int, n: int) -> Trajectory:
     return Trajectory(new_xy, new_v, np.interp(u_new, u, h), path_dt(new_xy, new_v))
 
 
+def _aligned(h: np.ndarray, start: float) -> np.ndarray:
+    """An unwrapped heading profile [rad] shifted by a multiple of 2 pi to start within pi of ``start``."""
+    return h + 2 * np.pi * np.round((start - h[0]) / (2 * np.pi))
+
+
 def resampled_difference(traj1: Trajectory, end1: int, traj2: Trajectory, end2: int,
                          velocity_limit: float) -> dict[str, float]:
     """The reference's ``cost_difference_resampled`` terms (unweighted): both trajectories
@@ -153,7 +164,7 @@ def resampled_difference(traj1: Trajectory, end1: int, traj2: Trajectory, end2: 
     lim_v = float(velocity_limit)
     out = {"time": abs(a.duration - b.duration),
            "velocity": float(np.mean(np.abs(np.clip(a.velocity, 0, lim_v) - np.clip(b.velocity, 0, lim_v)) / lim_v)),
-           "heading": float(np.mean(np.abs(a.heading - b.heading)) / LIMITS["heading"])}
+           "heading": float(np.mean(np.abs(a.heading - _aligned(b.heading, a.heading[0]))) / LIMITS["heading"])}
     for k in ("acceleration", "jerk", "angular_velocity", "angular_acceleration", "curvature"):
         lim = LIMITS[k]
         out[k] = float(np.mean(np.abs(np.clip(da[k], -lim, lim) - np.clip(db[k], -lim, lim))) / lim)

@@ -135,3 +135,19 @@ def test_start_lanes_are_the_lanes_the_pose_lies_in(heck):
     nw = RoadMap.from_net(networks_dir() / "neuweiler.net.xml")
     x, y = nw.point_at(":j4_2_0", 3.0)
     assert set(start_lanes(nw, x, y, nw.heading_at(":j4_2_0", 3.0))) == {":j4_2_0", ":j4_3_0"}  # the split
+
+
+def test_resampled_heading_difference_is_the_angle_between_headings_across_pi():
+    n = 101
+    west = np.stack([-np.arange(n) * 0.25, np.zeros(n)], axis=1)  # 25 m west at 5 m/s
+    base = Trajectory.from_path(west, np.full(n, 5.0))
+    above = Trajectory(west, np.full(n, 5.0), np.full(n, np.pi - 0.01), base.dt)
+    below = Trajectory(west, np.full(n, 5.0), np.full(n, -np.pi + 0.01), base.dt)
+    d = resampled_difference(above, n - 1, below, n - 1, 10.0)
+    assert d["heading"] * 2 * np.pi == pytest.approx(0.02)  # not 2 pi - 0.02
+    wiggle = np.pi + 0.2 * np.sin(np.arange(n) / 10)  # crosses +-pi back and forth
+    raw = Trajectory(west, np.full(n, 5.0), np.mod(wiggle + np.pi, 2 * np.pi) - np.pi, base.dt)
+    assert resampled_difference(raw, n - 1, Trajectory(west, np.full(n, 5.0), wiggle, base.dt), n - 1,
+                                10.0)["heading"] == pytest.approx(0.0, abs=1e-9)
+    turns = Trajectory(west, np.full(n, 5.0), np.pi + np.linspace(0, 2 * np.pi, n), base.dt)  # a full circle more
+    assert resampled_difference(turns, n - 1, above, n - 1, 10.0)["heading"] == pytest.approx(0.5, abs=0.02)
