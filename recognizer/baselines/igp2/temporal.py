@@ -11,8 +11,8 @@ paper ran its IGP2 baseline with (the ``ogrit`` branch of IGP2) does not return 
   previous result, whose priors are the configured ones), so nothing is carried between
   queries: with L = exp(Delta) <= 1 (the resampled reward) a goal's weight lies between
   P(g) / 2 and P(g), and the posterior stays within a factor 2 of the prior;
-- ``"previous"``, the rule as the issue describes it (the previous posterior in place of the
-  prior): P~_k = normalise((P~_{k-1} + P_k) / 2) over the goals with L > 0, carried over the
+- ``"previous"``, the vehicle's previous smoothed posterior in place of the prior (how that
+  smoothing is usually read: a moving average over the vehicle's queries): P~_k = normalise((P~_{k-1} + P_k) / 2) over the goals with L > 0, carried over the
   vehicle's queries in time order, with P~_0 the prior (the authors' loop starts from a
   goal distribution that holds the priors); an exponential moving average with weight 1/2
   on the newest posterior. A goal of query k that query k-1 did not have (the generated
