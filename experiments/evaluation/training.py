@@ -167,8 +167,12 @@ def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
     return {n: models[n] for n in names}, sel
 
 
-def context_subset(test: Samples, max_queries: int | None, seed: int = 0) -> np.ndarray:
-    """Rows of a seeded random subset of at most ``max_queries`` queries per scenario (all rows when None)."""
+def context_subset(test: Samples, max_queries: int | None, seed: int = 0, *, whole_pairs: bool = False) -> np.ndarray:
+    """Rows of a seeded random subset of at most ``max_queries`` queries per scenario (all rows when None).
+
+    ``whole_pairs``: for a model whose posterior depends on a vehicle's earlier queries
+    (``model.sequential``, e.g. IGP2 smoothed over time), the subset is made of whole (recording,
+    ego, target) sequences, taken in a seeded random order while they fit in ``max_queries``."""
     keep = np.ones(len(test), bool)
     if max_queries is None or not len(test):
         return keep
@@ -176,29 +180,48 @@ def context_subset(test: Samples, max_queries: int | None, seed: int = 0) -> np.
     for sc in sorted(set(test["scenario"].tolist())):
         rows = test["scenario"] == sc
         ids = np.unique(test["sample_id"][rows])
-        if len(ids) > max_queries:
+        if len(ids) <= max_queries:
+            continue
+        if not whole_pairs:
             chosen = rng.choice(ids, size=max_queries, replace=False)
-            keep[rows] = np.isin(test["sample_id"][rows], chosen)
+        else:
+            idx = np.flatnonzero(rows)
+            first = np.unique(test["sample_id"][idx], return_index=True)[1]  # one row per query
+            pair = np.array([f"{test['recording'][i]}\0{test['ego_id'][i]}\0{test['target_id'][i]}"
+                             for i in idx[first]])
+            names, inv, size = np.unique(pair, return_inverse=True, return_counts=True)
+            order = rng.permutation(len(names))
+            fits = np.cumsum(size[order]) <= max_queries
+            chosen = ids[np.isin(inv, order[fits])]
+        keep[rows] = np.isin(test["sample_id"][rows], chosen)
     return keep
 
 
 PROGRESS_CHUNKS = 50
-"""A model that needs query contexts (slow: IGP2 plans each query) predicts in this many chunks of whole
-queries, one progress step each (per-query posteriors: the same numbers as one call)."""
+"""A model that needs query contexts (slow: IGP2 plans each query) predicts in this many chunks, one
+progress step each: chunks of whole queries, or of whole (scenario, recording, ego, target) sequences for a
+``sequential`` model, so that every posterior is the one a single call gives."""
 
 
 def _predict_in_chunks(name: str, model, test: Samples, context, progress: bool) -> np.ndarray:
-    """``model.predict_proba(test, context=context)`` a chunk of whole queries at a time, with a progress bar."""
+    """``model.predict_proba(test, context=context)`` a chunk at a time (see :data:`PROGRESS_CHUNKS`), with a
+    progress bar over the queries."""
     from tqdm import tqdm
 
-    ids = np.unique(test["sample_id"])
-    chunks = [c for c in np.array_split(ids, min(PROGRESS_CHUNKS, len(ids))) if len(c)]
+    if getattr(model, "sequential", False):
+        key = np.array(["\0".join(map(str, k)) for k in zip(test["scenario"], test["recording"], test["ego_id"],
+                                                               test["target_id"])], dtype=object)
+    else:
+        key = test["sample_id"]
+    groups, inv = np.unique(key, return_inverse=True)
+    chunks = [c for c in np.array_split(np.arange(len(groups)), min(PROGRESS_CHUNKS, len(groups))) if len(c)]
     out = np.empty(len(test))
-    with tqdm(total=len(ids), desc=f"evaluate {name}", unit="query", disable=not progress) as bar:
+    with tqdm(total=len(np.unique(test["sample_id"])), desc=f"evaluate {name}", unit="query",
+              disable=not progress) as bar:
         for chunk in chunks:
-            rows = np.isin(test["sample_id"], chunk)
+            rows = np.isin(inv.ravel(), chunk)
             out[rows] = model.predict_proba(test.select(rows), context=context)
-            bar.update(len(chunk))
+            bar.update(len(np.unique(test["sample_id"][rows])))
     return out
 
 
@@ -215,7 +238,7 @@ def evaluate_models(models: Mapping[str, Any], test: Samples, scenarios: Sequenc
         if getattr(m, "needs_context", False):
             if context is None:
                 raise TrainingError(f"{name}: this model needs query contexts of the test recordings")
-            keep = context_subset(test, max_context_queries, seed)
+            keep = context_subset(test, max_context_queries, seed, whole_pairs=bool(getattr(m, "sequential", False)))
             p = np.full(len(test), np.nan)
             p[keep] = _predict_in_chunks(name, m, test.select(keep), context, progress)
             probs[name] = p
