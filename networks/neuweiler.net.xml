@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T15:02:52.422089+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T17:03:46.042327+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/main/networks/src/neuweiler/neuweiler.nod.xml"/>
-        <edge-files value="/work/main/networks/src/neuweiler/neuweiler.edg.xml"/>
-        <connection-files value="/work/main/networks/src/neuweiler/neuweiler.con.xml"/>
+        <node-files value="neuweiler.nod.xml"/>
+        <edge-files value="neuweiler.edg.xml"/>
+        <connection-files value="neuweiler.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/main/networks/.neuweiler.net.xml.2nufvi7t.net.xml"/>
+        <output-file value="neuweiler.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -25,6 +25,7 @@
     <junctions>
         <no-turnarounds value="true"/>
         <junctions.corner-detail value="5"/>
+        <junctions.internal-link-detail value="20"/>
         <junctions.limit-turn-speed value="5.5"/>
     </junctions>
 
@@ -35,79 +36,79 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" junctionLinkDetail="20" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="11.50,-92.43,148.66,1.90" origBoundary="11.50,-92.43,148.66,1.90" projParameter="!"/>
 
     <edge id=":j0_0" function="internal">
-        <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.10" length="15.36" width="4.60" shape="66.79,-29.77 62.92,-32.81 59.34,-34.76 56.07,-35.64 53.10,-35.43"/>
+        <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.04" length="15.40" width="4.60" shape="66.79,-29.77 65.95,-30.50 65.12,-31.18 64.31,-31.81 63.51,-32.40 62.72,-32.94 61.95,-33.43 61.19,-33.87 60.44,-34.26 59.71,-34.61 58.98,-34.90 58.28,-35.15 57.58,-35.36 56.90,-35.51 56.24,-35.62 55.58,-35.67 54.94,-35.69 54.31,-35.65 53.70,-35.56 53.10,-35.43"/>
     </edge>
     <edge id=":j0_1" function="internal">
-        <lane id=":j0_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="23.83" width="4.65" shape="66.79,-29.77 62.17,-34.97 59.43,-40.69 58.56,-46.93 59.58,-53.69"/>
-        <lane id=":j0_1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="23.83" width="4.65" shape="69.83,-33.29 66.11,-37.36 63.91,-41.91 63.23,-46.94 64.06,-52.46"/>
+        <lane id=":j0_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.34" length="23.91" width="4.65" shape="66.79,-29.77 65.66,-30.82 64.62,-31.90 63.66,-32.99 62.78,-34.11 61.98,-35.26 61.27,-36.42 60.64,-37.61 60.09,-38.83 59.63,-40.06 59.25,-41.32 58.95,-42.60 58.74,-43.91 58.61,-45.24 58.56,-46.59 58.60,-47.96 58.72,-49.36 58.92,-50.78 59.21,-52.23 59.58,-53.69"/>
+        <lane id=":j0_1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.83" length="23.91" width="4.65" shape="69.83,-33.29 68.92,-34.11 68.08,-34.95 67.30,-35.80 66.60,-36.68 65.96,-37.59 65.38,-38.51 64.88,-39.45 64.44,-40.42 64.07,-41.41 63.77,-42.42 63.53,-43.45 63.36,-44.50 63.26,-45.57 63.22,-46.66 63.26,-47.78 63.36,-48.92 63.52,-50.08 63.76,-51.26 64.06,-52.46"/>
     </edge>
     <edge id=":j0_3" function="internal">
-        <lane id=":j0_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.00" length="13.43" width="4.65" shape="50.71,-44.47 53.82,-45.72 56.33,-47.68 58.25,-50.33 59.58,-53.69"/>
-        <lane id=":j0_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="17.79" width="4.65" shape="51.66,-40.89 56.16,-42.60 59.72,-45.10 62.36,-48.38 64.06,-52.46"/>
+        <lane id=":j0_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.70" length="13.46" width="4.65" shape="50.71,-44.47 51.41,-44.67 52.09,-44.91 52.74,-45.18 53.37,-45.48 53.96,-45.81 54.53,-46.17 55.08,-46.56 55.60,-46.98 56.09,-47.44 56.56,-47.92 57.00,-48.44 57.41,-48.99 57.80,-49.57 58.16,-50.18 58.50,-50.82 58.81,-51.49 59.09,-52.19 59.35,-52.93 59.58,-53.69"/>
+        <lane id=":j0_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.57" length="17.84" width="4.65" shape="51.66,-40.89 52.68,-41.19 53.66,-41.52 54.61,-41.88 55.51,-42.28 56.37,-42.71 57.18,-43.18 57.96,-43.68 58.70,-44.22 59.39,-44.80 60.04,-45.41 60.65,-46.05 61.22,-46.73 61.75,-47.44 62.24,-48.19 62.69,-48.97 63.09,-49.79 63.46,-50.65 63.78,-51.53 64.06,-52.46"/>
     </edge>
     <edge id=":j10_0" function="internal">
-        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.08" width="5.00" shape="142.17,-57.45 139.97,-56.49 138.56,-55.65 137.14,-54.80 134.96,-53.83"/>
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.96" length="8.09" width="5.00" shape="142.17,-57.45 141.60,-57.23 141.10,-57.02 140.65,-56.82 140.25,-56.63 139.89,-56.45 139.56,-56.26 139.25,-56.09 138.97,-55.91 138.69,-55.73 138.42,-55.56 138.15,-55.39 137.86,-55.21 137.56,-55.03 137.23,-54.85 136.87,-54.66 136.47,-54.46 136.02,-54.26 135.52,-54.05 134.96,-53.83"/>
     </edge>
     <edge id=":j10_1" function="internal">
         <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.01" width="3.60" shape="141.01,-60.59 133.57,-57.60"/>
         <lane id=":j10_1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.01" width="3.38" shape="139.84,-63.73 132.37,-60.88"/>
     </edge>
     <edge id=":j10_3" function="internal">
-        <lane id=":j10_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.01" width="4.00" shape="129.21,-69.49 136.92,-71.64"/>
+        <lane id=":j10_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.38" length="8.01" width="4.00" shape="129.21,-69.49 136.92,-71.64"/>
     </edge>
     <edge id=":j10_4" function="internal">
-        <lane id=":j10_4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.44" width="3.60" shape="129.93,-67.53 132.33,-68.02 134.08,-67.80 135.84,-67.59 138.24,-68.08"/>
+        <lane id=":j10_4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.41" length="8.47" width="3.60" shape="129.93,-67.53 130.52,-67.73 131.06,-67.87 131.55,-67.96 132.01,-68.01 132.43,-68.02 132.82,-68.00 133.20,-67.96 133.56,-67.91 133.91,-67.84 134.26,-67.77 134.61,-67.70 134.97,-67.64 135.34,-67.60 135.74,-67.59 136.16,-67.60 136.62,-67.65 137.11,-67.74 137.65,-67.88 138.24,-68.08"/>
     </edge>
     <edge id=":j2_0" function="internal">
-        <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.78" length="9.90" width="4.65" shape="75.31,-74.75 76.51,-72.81 78.23,-71.30 80.48,-70.23 83.25,-69.60"/>
-        <lane id=":j2_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.41" length="14.33" width="4.65" shape="71.64,-73.16 73.48,-69.99 75.93,-67.57 78.97,-65.91 82.62,-64.99"/>
+        <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.78" length="9.92" width="4.65" shape="75.31,-74.75 75.52,-74.31 75.75,-73.88 76.01,-73.47 76.29,-73.09 76.59,-72.72 76.91,-72.37 77.26,-72.04 77.63,-71.73 78.03,-71.44 78.45,-71.17 78.89,-70.92 79.35,-70.69 79.84,-70.47 80.35,-70.28 80.88,-70.10 81.44,-69.95 82.02,-69.81 82.62,-69.70 83.25,-69.60"/>
+        <lane id=":j2_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.01" length="14.37" width="4.65" shape="71.64,-73.16 71.98,-72.43 72.34,-71.73 72.74,-71.07 73.15,-70.44 73.60,-69.84 74.07,-69.28 74.57,-68.75 75.09,-68.25 75.64,-67.79 76.22,-67.36 76.82,-66.96 77.46,-66.60 78.11,-66.27 78.80,-65.98 79.51,-65.71 80.25,-65.48 81.01,-65.29 81.80,-65.12 82.62,-64.99"/>
     </edge>
     <edge id=":j2_2" function="internal">
-        <lane id=":j2_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.20" length="10.86" width="5.50" shape="62.79,-60.44 64.61,-63.41 65.68,-66.08 65.99,-68.45 65.54,-70.51"/>
+        <lane id=":j2_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.32" length="10.89" width="5.50" shape="62.79,-60.44 63.23,-61.09 63.65,-61.73 64.03,-62.35 64.38,-62.96 64.69,-63.56 64.97,-64.14 65.21,-64.71 65.43,-65.27 65.61,-65.81 65.75,-66.34 65.86,-66.86 65.94,-67.36 65.98,-67.85 65.99,-68.33 65.97,-68.79 65.91,-69.24 65.82,-69.68 65.70,-70.10 65.54,-70.51"/>
     </edge>
     <edge id=":j2_3" function="internal">
-        <lane id=":j2_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="21.11" width="4.65" shape="62.79,-60.44 66.95,-65.10 71.75,-68.18 77.18,-69.68 83.25,-69.60"/>
-        <lane id=":j2_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="21.11" width="4.65" shape="66.58,-57.75 69.86,-61.43 73.63,-63.86 77.88,-65.05 82.62,-64.99"/>
+        <lane id=":j2_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.12" length="21.17" width="4.65" shape="62.79,-60.44 63.61,-61.55 64.46,-62.59 65.34,-63.57 66.25,-64.47 67.19,-65.30 68.16,-66.06 69.15,-66.76 70.17,-67.38 71.22,-67.93 72.30,-68.41 73.40,-68.83 74.53,-69.17 75.69,-69.44 76.88,-69.64 78.10,-69.77 79.34,-69.84 80.62,-69.83 81.92,-69.75 83.25,-69.60"/>
+        <lane id=":j2_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.57" length="21.17" width="4.65" shape="66.58,-57.75 67.23,-58.63 67.90,-59.45 68.60,-60.22 69.31,-60.93 70.05,-61.59 70.81,-62.19 71.59,-62.74 72.39,-63.23 73.21,-63.66 74.06,-64.04 74.92,-64.37 75.81,-64.64 76.72,-64.86 77.65,-65.02 78.60,-65.12 79.57,-65.17 80.57,-65.17 81.58,-65.11 82.62,-64.99"/>
     </edge>
     <edge id=":j3_0" function="internal">
-        <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.00" width="3.35" shape="28.20,-25.82 27.03,-25.69 26.21,-25.81 25.39,-25.92 24.23,-25.76"/>
+        <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.17" length="4.01" width="3.35" shape="28.20,-25.82 27.91,-25.76 27.64,-25.72 27.40,-25.69 27.19,-25.69 26.98,-25.69 26.80,-25.71 26.62,-25.73 26.45,-25.76 26.29,-25.79 26.13,-25.82 25.97,-25.86 25.80,-25.88 25.62,-25.90 25.44,-25.92 25.24,-25.92 25.02,-25.90 24.78,-25.87 24.52,-25.83 24.23,-25.76"/>
     </edge>
     <edge id=":j3_1" function="internal">
-        <lane id=":j3_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.07" width="3.35" shape="27.35,-28.62 26.19,-28.54 25.36,-28.81 24.54,-29.08 23.37,-29.00"/>
+        <lane id=":j3_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.45" length="4.10" width="3.35" shape="27.35,-28.62 27.06,-28.56 26.80,-28.52 26.56,-28.51 26.34,-28.52 26.14,-28.55 25.95,-28.59 25.77,-28.64 25.61,-28.71 25.44,-28.78 25.28,-28.85 25.12,-28.91 24.95,-28.98 24.77,-29.03 24.59,-29.07 24.38,-29.10 24.17,-29.11 23.93,-29.10 23.66,-29.06 23.37,-29.00"/>
     </edge>
     <edge id=":j3_2" function="internal">
-        <lane id=":j3_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.41" width="5.00" shape="20.60,-39.46 21.54,-39.81 22.12,-40.19 22.70,-40.59 23.63,-40.97"/>
+        <lane id=":j3_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.68" length="3.41" width="5.00" shape="20.60,-39.46 20.84,-39.53 21.06,-39.60 21.25,-39.67 21.42,-39.75 21.57,-39.83 21.71,-39.91 21.83,-39.99 21.95,-40.07 22.06,-40.15 22.18,-40.24 22.29,-40.32 22.40,-40.40 22.53,-40.49 22.66,-40.57 22.82,-40.65 22.98,-40.74 23.17,-40.82 23.39,-40.90 23.63,-40.97"/>
     </edge>
     <edge id=":j3_3" function="internal">
-        <lane id=":j3_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.51" width="3.90" shape="21.48,-36.12 22.44,-36.47 23.05,-36.85 23.65,-37.22 24.61,-37.57"/>
-        <lane id=":j3_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.51" width="3.50" shape="22.32,-32.98 25.72,-34.04"/>
+        <lane id=":j3_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.92" length="3.51" width="3.90" shape="21.48,-36.12 21.73,-36.19 21.95,-36.26 22.15,-36.34 22.32,-36.41 22.48,-36.49 22.62,-36.57 22.75,-36.65 22.87,-36.73 22.99,-36.81 23.10,-36.89 23.22,-36.96 23.34,-37.04 23.47,-37.12 23.61,-37.20 23.77,-37.28 23.94,-37.35 24.14,-37.43 24.36,-37.50 24.61,-37.57"/>
+        <lane id=":j3_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="12.60" length="3.51" width="3.50" shape="22.32,-32.98 25.72,-34.04"/>
     </edge>
     <edge id=":j4_0" function="internal">
-        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.37" length="12.70" width="4.65" shape="111.99,-49.63 108.73,-48.10 106.17,-46.19 104.31,-43.88 103.15,-41.18"/>
-        <lane id=":j4_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="16.59" width="4.65" shape="110.79,-52.90 106.19,-50.83 102.64,-48.40 100.13,-45.60 98.67,-42.44"/>
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.67" length="12.73" width="4.65" shape="111.99,-49.63 111.25,-49.34 110.54,-49.03 109.85,-48.71 109.20,-48.37 108.58,-48.01 107.99,-47.64 107.43,-47.24 106.91,-46.83 106.41,-46.41 105.94,-45.96 105.51,-45.50 105.10,-45.02 104.73,-44.52 104.39,-44.01 104.08,-43.48 103.80,-42.93 103.55,-42.37 103.33,-41.78 103.15,-41.18"/>
+        <lane id=":j4_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.78" length="16.62" width="4.65" shape="110.79,-52.90 109.73,-52.50 108.72,-52.08 107.76,-51.64 106.84,-51.18 105.98,-50.71 105.15,-50.23 104.38,-49.72 103.65,-49.21 102.96,-48.67 102.32,-48.12 101.73,-47.55 101.19,-46.97 100.69,-46.37 100.24,-45.76 99.83,-45.13 99.47,-44.48 99.16,-43.82 98.89,-43.14 98.67,-42.44"/>
     </edge>
     <edge id=":j4_2" function="internal">
-        <lane id=":j4_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.39" length="12.51" width="5.00" shape="96.99,-63.06 99.91,-60.78 102.78,-59.43 105.58,-59.03 108.33,-59.56"/>
+        <lane id=":j4_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.97" length="12.55" width="5.00" shape="96.99,-63.06 97.61,-62.50 98.23,-61.99 98.84,-61.51 99.45,-61.08 100.06,-60.68 100.67,-60.33 101.28,-60.02 101.88,-59.76 102.48,-59.53 103.08,-59.35 103.67,-59.20 104.26,-59.10 104.85,-59.04 105.44,-59.03 106.02,-59.05 106.60,-59.11 107.18,-59.22 107.76,-59.37 108.33,-59.56"/>
     </edge>
     <edge id=":j4_3" function="internal">
-        <lane id=":j4_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="21.44" width="4.65" shape="96.99,-63.06 101.03,-58.29 103.41,-53.05 104.11,-47.35 103.15,-41.18"/>
-        <lane id=":j4_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="21.44" width="4.65" shape="93.82,-59.66 97.00,-55.90 98.87,-51.78 99.43,-47.29 98.67,-42.44"/>
+        <lane id=":j4_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.18" length="21.50" width="4.65" shape="96.99,-63.06 97.98,-62.10 98.89,-61.11 99.73,-60.10 100.50,-59.07 101.20,-58.02 101.82,-56.95 102.36,-55.86 102.84,-54.75 103.24,-53.62 103.56,-52.47 103.81,-51.30 103.99,-50.11 104.09,-48.89 104.12,-47.66 104.07,-46.41 103.95,-45.13 103.76,-43.84 103.49,-42.52 103.15,-41.18"/>
+        <lane id=":j4_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.60" length="21.50" width="4.65" shape="93.82,-59.66 94.59,-58.90 95.32,-58.12 95.98,-57.33 96.58,-56.52 97.13,-55.69 97.62,-54.85 98.05,-53.99 98.42,-53.12 98.73,-52.23 98.99,-51.32 99.19,-50.40 99.33,-49.46 99.41,-48.51 99.43,-47.54 99.39,-46.55 99.30,-45.55 99.15,-44.53 98.94,-43.49 98.67,-42.44"/>
     </edge>
     <edge id=":j6_0" function="internal">
-        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.01" length="10.96" width="4.65" shape="88.17,-18.79 86.78,-21.15 84.89,-22.92 82.50,-24.11 79.61,-24.72"/>
-        <lane id=":j6_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.57" length="15.57" width="4.65" shape="91.85,-20.38 89.79,-23.99 87.14,-26.69 83.90,-28.48 80.07,-29.35"/>
+        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.07" length="10.99" width="4.65" shape="88.17,-18.79 87.92,-19.34 87.65,-19.86 87.35,-20.35 87.03,-20.82 86.69,-21.26 86.33,-21.67 85.95,-22.06 85.54,-22.43 85.11,-22.76 84.66,-23.08 84.19,-23.36 83.69,-23.62 83.17,-23.86 82.63,-24.07 82.07,-24.25 81.49,-24.40 80.88,-24.54 80.26,-24.64 79.61,-24.72"/>
+        <lane id=":j6_0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.02" length="15.61" width="4.65" shape="91.85,-20.38 91.46,-21.22 91.05,-22.01 90.62,-22.77 90.15,-23.48 89.67,-24.16 89.15,-24.79 88.61,-25.39 88.04,-25.94 87.45,-26.45 86.83,-26.92 86.18,-27.35 85.51,-27.75 84.81,-28.10 84.09,-28.41 83.34,-28.67 82.56,-28.90 81.75,-29.09 80.92,-29.24 80.07,-29.35"/>
     </edge>
     <edge id=":j6_2" function="internal">
-        <lane id=":j6_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.11" length="10.98" width="4.80" shape="99.27,-33.26 97.74,-30.70 96.97,-28.13 96.97,-25.53 97.72,-22.92"/>
+        <lane id=":j6_2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.18" length="11.01" width="4.80" shape="99.27,-33.26 98.89,-32.73 98.53,-32.19 98.22,-31.65 97.93,-31.11 97.68,-30.57 97.47,-30.03 97.28,-29.49 97.14,-28.94 97.02,-28.40 96.94,-27.85 96.89,-27.31 96.88,-26.76 96.90,-26.22 96.95,-25.67 97.04,-25.12 97.16,-24.57 97.31,-24.02 97.50,-23.47 97.72,-22.92"/>
     </edge>
     <edge id=":j6_3" function="internal">
-        <lane id=":j6_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="20.07" width="4.65" shape="99.27,-33.26 95.30,-29.06 90.70,-26.24 85.47,-24.79 79.61,-24.72"/>
-        <lane id=":j6_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.33" length="20.07" width="4.65" shape="95.55,-36.05 92.43,-32.76 88.80,-30.54 84.68,-29.40 80.07,-29.35"/>
+        <lane id=":j6_3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.34" length="20.13" width="4.65" shape="99.27,-33.26 98.49,-32.27 97.68,-31.33 96.84,-30.45 95.97,-29.64 95.07,-28.88 94.15,-28.19 93.20,-27.55 92.22,-26.98 91.21,-26.47 90.18,-26.02 89.11,-25.63 88.02,-25.30 86.91,-25.04 85.76,-24.83 84.58,-24.69 83.38,-24.60 82.15,-24.58 80.89,-24.62 79.61,-24.72"/>
+        <lane id=":j6_3_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.60" length="20.13" width="4.65" shape="95.55,-36.05 94.93,-35.27 94.29,-34.53 93.63,-33.84 92.95,-33.20 92.25,-32.61 91.52,-32.07 90.77,-31.57 90.00,-31.12 89.21,-30.72 88.39,-30.37 87.56,-30.06 86.70,-29.80 85.82,-29.60 84.91,-29.43 83.99,-29.32 83.04,-29.26 82.07,-29.24 81.08,-29.27 80.07,-29.35"/>
     </edge>
 
     <edge id="e0" from="j1" to="j3" priority="1">
@@ -236,36 +237,36 @@
     <junction id="j8" type="dead_end" x="68.41" y="-92.43" incLanes="" intLanes="" shape="68.41,-92.43 72.90,-94.63"/>
     <junction id="j9" type="dead_end" x="148.66" y="-68.69" incLanes="e5r_0 e5r_1" intLanes="" shape="148.66,-68.69 152.09,-59.40 145.60,-76.97"/>
 
-    <connection from="e0" to="e2r" fromLane="0" toLane="0" via=":j3_2_0" dir="s" state="M"/>
-    <connection from="e0" to="e1" fromLane="1" toLane="0" via=":j3_3_0" dir="s" state="M"/>
-    <connection from="e0" to="e1" fromLane="2" toLane="1" via=":j3_3_1" dir="s" state="M"/>
-    <connection from="e1" to="e13r" fromLane="0" toLane="0" via=":j0_3_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e1" to="e13r" fromLane="1" toLane="1" via=":j0_3_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="e13r" to="e3r" fromLane="0" toLane="0" via=":j2_2_0" dir="r" state="M"/>
-    <connection from="e13r" to="e17r" fromLane="0" toLane="0" via=":j2_3_0" dir="s" state="M"/>
-    <connection from="e13r" to="e17r" fromLane="1" toLane="1" via=":j2_3_1" dir="s" state="M"/>
-    <connection from="e17r" to="e6r" fromLane="0" toLane="0" via=":j4_2_0" dir="r" state="M"/>
-    <connection from="e17r" to="e21r" fromLane="0" toLane="0" via=":j4_3_0" dir="s" state="M"/>
-    <connection from="e17r" to="e21r" fromLane="1" toLane="1" via=":j4_3_1" dir="s" state="M"/>
-    <connection from="e1r" to="e0r" fromLane="0" toLane="1" via=":j3_1_0" dir="s" state="M"/>
-    <connection from="e21r" to="e8r" fromLane="0" toLane="0" via=":j6_2_0" dir="r" state="M"/>
-    <connection from="e21r" to="e25r" fromLane="0" toLane="0" via=":j6_3_0" dir="s" state="M"/>
-    <connection from="e21r" to="e25r" fromLane="1" toLane="1" via=":j6_3_1" dir="s" state="M"/>
-    <connection from="e25r" to="e1r" fromLane="0" toLane="0" via=":j0_0_0" dir="r" state="M"/>
-    <connection from="e25r" to="e13r" fromLane="0" toLane="0" via=":j0_1_0" dir="s" state="M"/>
-    <connection from="e25r" to="e13r" fromLane="1" toLane="1" via=":j0_1_1" dir="s" state="M"/>
-    <connection from="e3" to="e17r" fromLane="0" toLane="0" via=":j2_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e3" to="e17r" fromLane="1" toLane="1" via=":j2_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="e4r" to="e5r" fromLane="0" toLane="0" via=":j10_3_0" dir="s" state="M"/>
-    <connection from="e5" to="e7r" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e0" to="e2r" fromLane="0" toLane="0" speed="4.68" via=":j3_2_0" dir="s" state="M"/>
+    <connection from="e0" to="e1" fromLane="1" toLane="0" speed="4.92" via=":j3_3_0" dir="s" state="M"/>
+    <connection from="e0" to="e1" fromLane="2" toLane="1" speed="12.60" via=":j3_3_1" dir="s" state="M"/>
+    <connection from="e1" to="e13r" fromLane="0" toLane="0" speed="5.70" via=":j0_3_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e1" to="e13r" fromLane="1" toLane="1" speed="6.57" via=":j0_3_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="e13r" to="e3r" fromLane="0" toLane="0" speed="4.32" via=":j2_2_0" dir="r" state="M"/>
+    <connection from="e13r" to="e17r" fromLane="0" toLane="0" speed="7.12" via=":j2_3_0" dir="s" state="M"/>
+    <connection from="e13r" to="e17r" fromLane="1" toLane="1" speed="6.57" via=":j2_3_1" dir="s" state="M"/>
+    <connection from="e17r" to="e6r" fromLane="0" toLane="0" speed="4.97" via=":j4_2_0" dir="r" state="M"/>
+    <connection from="e17r" to="e21r" fromLane="0" toLane="0" speed="7.18" via=":j4_3_0" dir="s" state="M"/>
+    <connection from="e17r" to="e21r" fromLane="1" toLane="1" speed="6.60" via=":j4_3_1" dir="s" state="M"/>
+    <connection from="e1r" to="e0r" fromLane="0" toLane="1" speed="3.45" via=":j3_1_0" dir="s" state="M"/>
+    <connection from="e21r" to="e8r" fromLane="0" toLane="0" speed="5.18" via=":j6_2_0" dir="r" state="M"/>
+    <connection from="e21r" to="e25r" fromLane="0" toLane="0" speed="7.34" via=":j6_3_0" dir="s" state="M"/>
+    <connection from="e21r" to="e25r" fromLane="1" toLane="1" speed="6.60" via=":j6_3_1" dir="s" state="M"/>
+    <connection from="e25r" to="e1r" fromLane="0" toLane="0" speed="5.04" via=":j0_0_0" dir="r" state="M"/>
+    <connection from="e25r" to="e13r" fromLane="0" toLane="0" speed="7.34" via=":j0_1_0" dir="s" state="M"/>
+    <connection from="e25r" to="e13r" fromLane="1" toLane="1" speed="6.83" via=":j0_1_1" dir="s" state="M"/>
+    <connection from="e3" to="e17r" fromLane="0" toLane="0" speed="4.78" via=":j2_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e3" to="e17r" fromLane="1" toLane="1" speed="6.01" via=":j2_0_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="e4r" to="e5r" fromLane="0" toLane="0" speed="9.38" via=":j10_3_0" dir="s" state="M"/>
+    <connection from="e5" to="e7r" fromLane="0" toLane="0" speed="6.96" via=":j10_0_0" dir="s" state="M"/>
     <connection from="e5" to="e6" fromLane="1" toLane="0" via=":j10_1_0" dir="s" state="M"/>
     <connection from="e5" to="e6" fromLane="2" toLane="1" via=":j10_1_1" dir="s" state="M"/>
-    <connection from="e6" to="e21r" fromLane="0" toLane="0" via=":j4_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e6" to="e21r" fromLane="1" toLane="1" via=":j4_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="e6r" to="e5r" fromLane="0" toLane="1" via=":j10_4_0" dir="s" state="M"/>
-    <connection from="e8" to="e25r" fromLane="0" toLane="0" via=":j6_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e8" to="e25r" fromLane="1" toLane="1" via=":j6_0_1" dir="r" state="m" visibility="9.00"/>
-    <connection from="e9r" to="e0r" fromLane="0" toLane="0" via=":j3_0_0" dir="s" state="M"/>
+    <connection from="e6" to="e21r" fromLane="0" toLane="0" speed="5.67" via=":j4_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e6" to="e21r" fromLane="1" toLane="1" speed="5.78" via=":j4_0_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="e6r" to="e5r" fromLane="0" toLane="1" speed="4.41" via=":j10_4_0" dir="s" state="M"/>
+    <connection from="e8" to="e25r" fromLane="0" toLane="0" speed="5.07" via=":j6_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e8" to="e25r" fromLane="1" toLane="1" speed="6.02" via=":j6_0_1" dir="r" state="m" visibility="9.00"/>
+    <connection from="e9r" to="e0r" fromLane="0" toLane="0" speed="4.17" via=":j3_0_0" dir="s" state="M"/>
 
     <connection from=":j0_0" to="e1r" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":j0_1" to="e13r" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:56:28.357785+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T17:03:55.601433+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/wt-networks/networks/src/rdb3/rdb3.nod.xml"/>
-        <edge-files value="/work/wt-networks/networks/src/rdb3/rdb3.edg.xml"/>
-        <connection-files value="/work/wt-networks/networks/src/rdb3/rdb3.con.xml"/>
+        <node-files value="rdb3.nod.xml"/>
+        <edge-files value="rdb3.edg.xml"/>
+        <connection-files value="rdb3.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/wt-networks/networks/.rdb3.net.xml.fm5n0zln.net.xml"/>
+        <output-file value="rdb3.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -25,6 +25,7 @@
     <junctions>
         <no-turnarounds value="true"/>
         <junctions.corner-detail value="5"/>
+        <junctions.internal-link-detail value="20"/>
         <junctions.limit-turn-speed value="5.5"/>
     </junctions>
 
@@ -35,36 +36,27 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" junctionLinkDetail="20" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-49.79,-68.85,50.57,28.47" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.394037927318 +lon_0=10.73642971457371 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
     <edge id=":j0_0" function="internal">
-        <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.96" width="3.28" shape="7.68,4.81 4.81,4.11"/>
+        <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.48" length="1.43" width="3.28" shape="6.94,4.63 6.83,4.60 6.74,4.58 6.66,4.55 6.58,4.52 6.51,4.50 6.45,4.48 6.39,4.45 6.34,4.43 6.28,4.41 6.23,4.39 6.18,4.37 6.12,4.35 6.06,4.34 6.00,4.32 5.92,4.31 5.85,4.29 5.76,4.28 5.67,4.27 5.56,4.26"/>
     </edge>
     <edge id=":j10_0" function="internal">
-        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.50" shape="-29.19,17.82 -29.24,17.88"/>
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.82" length="2.45" width="3.32" shape="-13.66,-26.34 -13.59,-26.51 -13.53,-26.67 -13.47,-26.80 -13.42,-26.93 -13.37,-27.04 -13.33,-27.15 -13.29,-27.25 -13.25,-27.34 -13.21,-27.43 -13.17,-27.52 -13.14,-27.61 -13.10,-27.71 -13.07,-27.81 -13.03,-27.91 -12.99,-28.03 -12.96,-28.16 -12.92,-28.30 -12.87,-28.46 -12.83,-28.64"/>
     </edge>
     <edge id=":j11_0" function="internal">
-        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.58" width="3.29" shape="-7.59,-25.84 -7.70,-25.08 -7.71,-24.56 -7.66,-24.03 -7.61,-23.26"/>
+        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.80" width="3.08" shape="-0.31,-63.41 -0.42,-62.92 -0.54,-62.44 -0.65,-61.96 -0.76,-61.47 -0.87,-60.99 -0.99,-60.50 -1.10,-60.02 -1.21,-59.54 -1.32,-59.05 -1.43,-58.57 -1.54,-58.08 -1.65,-57.60 -1.76,-57.12 -1.88,-56.63 -1.99,-56.15 -2.10,-55.66 -2.20,-55.18 -2.31,-54.69 -2.42,-54.21 -2.53,-53.73 -2.64,-53.24 -2.74,-52.76 -2.85,-52.27 -2.96,-51.79 -3.06,-51.30 -3.17,-50.82 -3.27,-50.33 -3.38,-49.85 -3.48,-49.36 -3.59,-48.87 -3.69,-48.39 -3.79,-47.90 -3.89,-47.42 -4.00,-46.93 -4.10,-46.45 -4.20,-45.96 -4.30,-45.47 -4.39,-44.99 -4.49,-44.50 -4.59,-44.01 -4.68,-43.52 -4.77,-43.04 -4.87,-42.55 -4.96,-42.06 -5.05,-41.57 -5.14,-41.08 -5.23,-40.60 -5.31,-40.11 -5.40,-39.62 -5.48,-39.13 -5.57,-38.64 -5.65,-38.15 -5.73,-37.66 -5.81,-37.17 -5.89,-36.68 -5.97,-36.19 -6.04,-35.70 -6.12,-35.21 -6.19,-34.71 -6.26,-34.22"/>
+    </edge>
+    <edge id=":j11_1" function="internal">
+        <lane id=":j11_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.26" width="3.50" shape="-11.42,-34.95 -11.30,-35.43 -11.18,-35.91 -11.05,-36.40 -10.93,-36.88 -10.81,-37.36 -10.68,-37.84 -10.56,-38.32 -10.43,-38.80 -10.31,-39.28 -10.18,-39.76 -10.05,-40.24 -9.92,-40.72 -9.79,-41.19 -9.66,-41.67 -9.53,-42.15 -9.40,-42.63 -9.27,-43.11 -9.14,-43.59 -9.01,-44.06 -8.87,-44.54 -8.74,-45.02 -8.60,-45.50 -8.47,-45.97 -8.33,-46.45 -8.20,-46.93 -8.06,-47.40 -7.92,-47.88 -7.79,-48.36 -7.65,-48.83 -7.51,-49.31 -7.38,-49.79 -7.24,-50.27 -7.11,-50.74 -6.98,-51.22 -6.85,-51.70 -6.71,-52.18 -6.58,-52.66 -6.46,-53.13 -6.33,-53.61 -6.20,-54.09 -6.07,-54.57 -5.95,-55.05 -5.82,-55.53 -5.70,-56.01 -5.58,-56.49 -5.45,-56.97 -5.33,-57.45 -5.21,-57.93 -5.09,-58.42 -4.97,-58.90 -4.86,-59.38 -4.74,-59.86 -4.62,-60.34 -4.51,-60.83 -4.39,-61.31 -4.28,-61.79 -4.17,-62.27 -4.05,-62.76 -3.94,-63.24 -3.82,-63.73 -3.71,-64.21"/>
     </edge>
     <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.59" width="2.90" shape="-7.03,-28.57 -7.55,-26.03"/>
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.68" length="22.31" width="3.33" shape="33.49,11.65 33.02,11.48 32.56,11.31 32.09,11.14 31.62,10.97 31.16,10.80 30.69,10.63 30.22,10.47 29.76,10.30 29.29,10.14 28.82,9.99 28.35,9.84 27.87,9.68 27.40,9.54 26.93,9.39 26.46,9.24 25.98,9.10 25.51,8.96 25.03,8.82 24.56,8.68 24.08,8.54 23.60,8.41 23.13,8.28 22.65,8.15 22.17,8.02 21.69,7.89 21.21,7.77 20.73,7.64 20.25,7.52 19.77,7.40 19.29,7.28 18.81,7.16 18.33,7.04 17.85,6.92 17.37,6.80 16.89,6.68 16.41,6.56 15.92,6.45 15.44,6.33 14.96,6.22 14.48,6.11 13.99,6.00 13.51,5.89 13.02,5.79 12.54,5.69 12.04,5.59"/>
     </edge>
-    <edge id=":j13_0" function="internal">
-        <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.69" width="3.32" shape="-14.88,-23.64 -14.08,-25.13 -13.57,-26.17 -13.19,-27.26 -12.77,-28.89"/>
-    </edge>
-    <edge id=":j14_0" function="internal">
-        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.80" width="3.08" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.26,-34.22"/>
-    </edge>
-    <edge id=":j14_1" function="internal">
-        <lane id=":j14_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.26" width="3.50" shape="-11.42,-34.95 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21"/>
-    </edge>
-    <edge id=":j15_0" function="internal">
-        <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.31" width="3.33" shape="33.49,11.65 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.04,5.59"/>
-    </edge>
-    <edge id=":j15_1" function="internal">
-        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.11" width="4.05" shape="13.05,0.02 13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84"/>
+    <edge id=":j12_1" function="internal">
+        <lane id=":j12_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="23.10" width="4.05" shape="13.05,0.02 13.51,0.20 13.97,0.37 14.44,0.55 14.90,0.72 15.36,0.89 15.82,1.07 16.28,1.24 16.74,1.41 17.20,1.59 17.66,1.76 18.11,1.93 18.57,2.11 19.03,2.28 19.49,2.46 19.95,2.64 20.41,2.81 20.86,2.99 21.32,3.17 21.78,3.34 22.24,3.52 22.69,3.70 23.15,3.87 23.61,4.05 24.07,4.22 24.53,4.39 24.99,4.56 25.46,4.73 25.92,4.89 26.38,5.05 26.84,5.22 27.31,5.38 27.77,5.54 28.24,5.69 28.70,5.85 29.17,6.01 29.63,6.16 30.10,6.32 30.56,6.47 31.03,6.62 31.50,6.78 31.97,6.93 32.43,7.08 32.90,7.23 33.37,7.38 33.84,7.53 34.31,7.69 34.78,7.84"/>
     </edge>
     <edge id=":j4_0" function="internal">
         <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.28" width="3.50" shape="-32.07,11.81 -31.90,11.59"/>
@@ -76,68 +68,68 @@
         <lane id=":j5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.15" width="3.20" shape="-43.70,-14.73 -43.55,-14.69"/>
     </edge>
     <edge id=":j6_0" function="internal">
-        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.34" width="3.85" shape="3.56,-3.72 5.09,-2.67 6.27,-2.15 7.53,-1.82 9.35,-1.32"/>
+        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.48" length="2.55" width="3.85" shape="6.68,-2.04 6.86,-1.97 7.02,-1.91 7.16,-1.86 7.29,-1.81 7.42,-1.78 7.53,-1.75 7.64,-1.72 7.74,-1.70 7.84,-1.68 7.94,-1.66 8.04,-1.64 8.15,-1.63 8.26,-1.61 8.38,-1.58 8.50,-1.56 8.64,-1.53 8.79,-1.49 8.95,-1.44 9.14,-1.39"/>
     </edge>
     <edge id=":j7_0" function="internal">
-        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.08" shape="-6.38,-33.34 -6.42,-33.04"/>
+        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.32" length="3.38" width="3.50" shape="-26.17,14.82 -26.38,14.96 -26.56,15.10 -26.73,15.22 -26.87,15.33 -27.00,15.44 -27.12,15.54 -27.23,15.64 -27.33,15.74 -27.43,15.84 -27.52,15.93 -27.61,16.04 -27.70,16.14 -27.80,16.25 -27.90,16.38 -28.01,16.51 -28.13,16.65 -28.27,16.81 -28.42,16.98 -28.59,17.16"/>
     </edge>
     <edge id=":j8_0" function="internal">
-        <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.32" shape="-11.75,-33.62 -11.74,-33.64"/>
+        <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.50" shape="-29.19,17.82 -29.24,17.88"/>
     </edge>
     <edge id=":j9_0" function="internal">
-        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.18" width="3.50" shape="-26.17,14.82 -27.79,16.28"/>
+        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.51" length="1.80" width="3.29" shape="-7.54,-25.63 -7.56,-25.50 -7.58,-25.38 -7.60,-25.27 -7.61,-25.17 -7.62,-25.08 -7.63,-25.00 -7.64,-24.92 -7.64,-24.85 -7.65,-24.77 -7.65,-24.70 -7.65,-24.63 -7.65,-24.56 -7.64,-24.48 -7.64,-24.39 -7.64,-24.30 -7.63,-24.20 -7.63,-24.09 -7.63,-23.97 -7.62,-23.84"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.21" width="4.00" shape="1.23,4.42 -1.48,4.86 -3.37,5.19 -5.10,5.87 -7.31,7.39"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.22" length="7.75" width="4.00" shape="0.89,4.55 0.32,4.66 -0.19,4.74 -0.66,4.81 -1.10,4.85 -1.50,4.89 -1.87,4.92 -2.22,4.94 -2.56,4.97 -2.88,5.00 -3.19,5.04 -3.50,5.10 -3.81,5.18 -4.12,5.28 -4.45,5.42 -4.79,5.58 -5.15,5.79 -5.53,6.03 -5.95,6.32 -6.40,6.67"/>
     </edge>
     <edge id=":ring0_1" function="internal">
-        <lane id=":ring0_1_0" index="0" speed="8.33" length="10.00" width="4.00" shape="-1.83,-0.58 -2.62,2.23 -3.56,4.04 -5.01,5.54 -7.31,7.39"/>
+        <lane id=":ring0_1_0" index="0" speed="4.33" length="8.42" width="4.00" shape="-1.93,-0.14 -2.08,0.46 -2.21,1.00 -2.34,1.49 -2.48,1.94 -2.61,2.34 -2.75,2.71 -2.90,3.05 -3.05,3.37 -3.23,3.66 -3.42,3.94 -3.63,4.21 -3.86,4.48 -4.12,4.75 -4.41,5.03 -4.73,5.31 -5.09,5.61 -5.48,5.94 -5.92,6.29 -6.40,6.67"/>
     </edge>
     <edge id=":ring1_0" function="internal">
-        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.40" width="3.84" shape="-14.00,9.88 -16.72,10.42 -18.55,10.97 -20.30,11.75 -22.81,12.99"/>
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.44" length="8.08" width="3.84" shape="-15.16,9.91 -15.75,9.93 -16.28,9.97 -16.76,10.03 -17.18,10.10 -17.57,10.19 -17.92,10.30 -18.25,10.42 -18.55,10.56 -18.84,10.71 -19.12,10.87 -19.41,11.04 -19.70,11.23 -20.01,11.43 -20.34,11.64 -20.69,11.86 -21.08,12.09 -21.52,12.33 -22.00,12.57 -22.54,12.83"/>
     </edge>
     <edge id=":ring1_1" function="internal">
-        <lane id=":ring1_1_0" index="0" speed="8.33" length="10.26" width="4.00" shape="-14.00,9.88 -16.38,10.03 -18.77,9.63 -21.19,8.68 -23.62,7.19"/>
+        <lane id=":ring1_1_0" index="0" speed="4.49" length="9.04" width="4.00" shape="-15.16,9.91 -15.81,9.92 -16.41,9.93 -16.96,9.92 -17.46,9.91 -17.92,9.89 -18.34,9.85 -18.74,9.80 -19.11,9.73 -19.47,9.64 -19.81,9.53 -20.16,9.40 -20.50,9.24 -20.85,9.05 -21.22,8.84 -21.61,8.60 -22.03,8.32 -22.48,8.01 -22.97,7.66 -23.50,7.27"/>
     </edge>
     <edge id=":ring2_0" function="internal">
-        <lane id=":ring2_0_0" index="0" speed="8.33" length="9.80" width="4.00" shape="-23.78,7.07 -26.02,5.29 -27.29,3.75 -28.11,1.88 -28.97,-0.89"/>
+        <lane id=":ring2_0_0" index="0" speed="4.45" length="9.02" width="4.00" shape="-23.81,7.05 -24.34,6.66 -24.82,6.30 -25.25,5.97 -25.63,5.65 -25.97,5.35 -26.28,5.06 -26.55,4.78 -26.80,4.49 -27.02,4.20 -27.22,3.89 -27.40,3.57 -27.57,3.23 -27.73,2.87 -27.89,2.47 -28.05,2.04 -28.20,1.56 -28.37,1.04 -28.55,0.47 -28.74,-0.16"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.02" length="9.26" width="4.00" shape="-29.84,8.00 -28.78,5.48 -28.26,3.61 -28.31,1.72 -28.97,-0.89"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.09" length="8.24" width="4.00" shape="-29.85,7.71 -29.63,7.15 -29.42,6.64 -29.23,6.18 -29.05,5.75 -28.88,5.35 -28.73,4.98 -28.59,4.63 -28.47,4.30 -28.37,3.97 -28.29,3.64 -28.24,3.31 -28.21,2.98 -28.20,2.62 -28.22,2.25 -28.26,1.84 -28.34,1.41 -28.44,0.93 -28.58,0.41 -28.74,-0.16"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.35" length="8.77" width="3.20" shape="-29.03,-1.16 -29.59,-3.37 -30.61,-5.23 -32.09,-6.74 -34.03,-7.88"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.45" length="8.01" width="3.20" shape="-29.11,-1.74 -29.17,-2.11 -29.25,-2.47 -29.36,-2.82 -29.48,-3.17 -29.63,-3.52 -29.80,-3.86 -29.99,-4.19 -30.20,-4.52 -30.43,-4.84 -30.69,-5.16 -30.96,-5.47 -31.26,-5.78 -31.58,-6.08 -31.92,-6.38 -32.28,-6.67 -32.66,-6.95 -33.07,-7.23 -33.49,-7.51 -33.94,-7.78"/>
     </edge>
     <edge id=":ring3_1" function="internal">
-        <lane id=":ring3_1_0" index="0" speed="8.33" length="8.40" width="4.00" shape="-29.03,-1.16 -29.42,-3.63 -29.58,-5.38 -29.30,-7.06 -28.33,-9.30"/>
+        <lane id=":ring3_1_0" index="0" speed="4.26" length="7.78" width="4.00" shape="-29.11,-1.74 -29.19,-2.31 -29.27,-2.82 -29.34,-3.29 -29.40,-3.72 -29.46,-4.12 -29.51,-4.49 -29.54,-4.84 -29.57,-5.17 -29.57,-5.48 -29.56,-5.80 -29.53,-6.11 -29.47,-6.43 -29.40,-6.76 -29.30,-7.10 -29.17,-7.47 -29.01,-7.86 -28.83,-8.29 -28.61,-8.75 -28.36,-9.26"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.00" width="4.00" shape="-31.51,-13.40 -28.86,-13.74 -27.03,-14.01 -25.29,-14.58 -22.94,-15.79"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.13" length="8.20" width="4.00" shape="-31.30,-13.53 -30.70,-13.60 -30.15,-13.65 -29.65,-13.69 -29.18,-13.70 -28.75,-13.71 -28.35,-13.71 -27.98,-13.71 -27.62,-13.72 -27.28,-13.73 -26.95,-13.76 -26.62,-13.80 -26.29,-13.87 -25.95,-13.97 -25.60,-14.09 -25.24,-14.26 -24.86,-14.46 -24.45,-14.71 -24.00,-15.02 -23.53,-15.37"/>
     </edge>
     <edge id=":ring4_1" function="internal">
-        <lane id=":ring4_1_0" index="0" speed="8.33" length="8.46" width="4.00" shape="-28.24,-9.48 -27.13,-11.73 -26.23,-13.25 -25.02,-14.46 -22.94,-15.79"/>
+        <lane id=":ring4_1_0" index="0" speed="5.08" length="7.71" width="4.00" shape="-28.27,-9.44 -28.01,-9.95 -27.77,-10.41 -27.56,-10.83 -27.36,-11.21 -27.18,-11.55 -27.00,-11.87 -26.82,-12.16 -26.65,-12.43 -26.47,-12.68 -26.28,-12.92 -26.08,-13.16 -25.86,-13.39 -25.62,-13.63 -25.36,-13.88 -25.07,-14.13 -24.74,-14.41 -24.38,-14.70 -23.97,-15.02 -23.53,-15.37"/>
     </edge>
     <edge id=":ring5_0" function="internal">
-        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.31" width="3.63" shape="-21.76,-16.46 -19.41,-17.87 -17.92,-19.07 -16.74,-20.57 -15.30,-22.91"/>
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.15" length="8.42" width="3.63" shape="-21.11,-16.79 -20.55,-17.02 -20.05,-17.25 -19.61,-17.47 -19.22,-17.70 -18.88,-17.92 -18.58,-18.16 -18.31,-18.40 -18.07,-18.65 -17.85,-18.91 -17.65,-19.19 -17.46,-19.48 -17.26,-19.79 -17.07,-20.13 -16.87,-20.48 -16.65,-20.87 -16.41,-21.28 -16.14,-21.72 -15.84,-22.20 -15.49,-22.71"/>
     </edge>
     <edge id=":ring5_1" function="internal">
-        <lane id=":ring5_1_0" index="0" speed="8.33" length="10.09" width="4.00" shape="-21.76,-16.46 -19.15,-17.82 -17.14,-18.37 -15.04,-18.27 -12.15,-17.63"/>
+        <lane id=":ring5_1_0" index="0" speed="4.68" length="9.31" width="4.00" shape="-21.11,-16.79 -20.48,-17.04 -19.90,-17.26 -19.37,-17.46 -18.89,-17.64 -18.44,-17.80 -18.02,-17.93 -17.62,-18.04 -17.24,-18.13 -16.86,-18.20 -16.49,-18.24 -16.11,-18.26 -15.73,-18.26 -15.32,-18.23 -14.89,-18.19 -14.42,-18.12 -13.92,-18.03 -13.37,-17.91 -12.76,-17.78 -12.10,-17.62"/>
     </edge>
     <edge id=":ring6_0" function="internal">
-        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.13" width="4.00" shape="-7.33,-20.81 -6.78,-18.16 -6.28,-16.36 -5.49,-14.68 -4.09,-12.37"/>
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.24" length="7.85" width="4.00" shape="-7.20,-20.49 -7.07,-19.92 -6.97,-19.40 -6.90,-18.93 -6.84,-18.49 -6.79,-18.08 -6.75,-17.70 -6.71,-17.35 -6.67,-17.01 -6.62,-16.69 -6.57,-16.38 -6.50,-16.07 -6.40,-15.76 -6.29,-15.45 -6.14,-15.12 -5.96,-14.78 -5.74,-14.43 -5.47,-14.05 -5.16,-13.64 -4.79,-13.19"/>
     </edge>
     <edge id=":ring6_1" function="internal">
-        <lane id=":ring6_1_0" index="0" speed="8.33" length="9.84" width="4.00" shape="-11.95,-17.58 -9.15,-16.86 -7.25,-16.05 -5.74,-14.71 -4.09,-12.37"/>
+        <lane id=":ring6_1_0" index="0" speed="4.50" length="8.51" width="4.00" shape="-11.81,-17.55 -11.21,-17.40 -10.66,-17.26 -10.17,-17.13 -9.71,-17.00 -9.30,-16.87 -8.93,-16.73 -8.58,-16.59 -8.26,-16.44 -7.95,-16.27 -7.66,-16.09 -7.38,-15.89 -7.10,-15.67 -6.82,-15.42 -6.53,-15.14 -6.23,-14.83 -5.91,-14.48 -5.57,-14.09 -5.20,-13.67 -4.79,-13.19"/>
     </edge>
     <edge id=":ring7_0" function="internal">
-        <lane id=":ring7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.46" width="3.63" shape="-3.08,-10.78 -1.54,-8.44 -0.33,-6.94 1.10,-5.64 3.31,-3.92"/>
+        <lane id=":ring7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.27" length="7.96" width="3.63" shape="-2.58,-9.71 -2.34,-9.18 -2.11,-8.72 -1.87,-8.31 -1.64,-7.95 -1.41,-7.64 -1.18,-7.36 -0.94,-7.12 -0.70,-6.90 -0.44,-6.70 -0.18,-6.52 0.10,-6.33 0.39,-6.15 0.70,-5.96 1.02,-5.75 1.37,-5.52 1.74,-5.27 2.14,-4.98 2.56,-4.65 3.01,-4.27"/>
     </edge>
     <edge id=":ring7_1" function="internal">
-        <lane id=":ring7_1_0" index="0" speed="8.33" length="10.46" width="4.00" shape="-3.08,-10.78 -2.00,-8.58 -1.43,-6.16 -1.36,-3.53 -1.80,-0.68"/>
+        <lane id=":ring7_1_0" index="0" speed="4.49" length="8.77" width="4.00" shape="-2.58,-9.71 -2.33,-9.12 -2.10,-8.59 -1.89,-8.10 -1.71,-7.65 -1.55,-7.23 -1.42,-6.83 -1.31,-6.46 -1.22,-6.10 -1.15,-5.75 -1.11,-5.40 -1.08,-5.05 -1.08,-4.68 -1.11,-4.30 -1.15,-3.89 -1.21,-3.45 -1.29,-2.97 -1.40,-2.46 -1.52,-1.89 -1.67,-1.27"/>
     </edge>
 
-    <edge id="e1" from="ring3" to="j5" priority="1" spreadType="center" shape="-29.26,-5.56 -31.22,-6.04 -31.48,-6.32 -31.76,-6.58 -32.06,-6.83 -32.37,-7.05 -32.70,-7.26 -33.08,-7.46 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60">
-        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.04" width="3.20" shape="-34.03,-7.88 -34.22,-7.97 -34.63,-8.20 -35.03,-8.43 -35.44,-8.65 -35.86,-8.86 -36.28,-9.05 -36.71,-9.24 -37.05,-9.38 -39.15,-10.12 -41.16,-10.73 -42.13,-10.99 -43.17,-11.27 -44.38,-11.60"/>
+    <edge id="e1" from="ring3" to="j5" priority="1" spreadType="center" shape="-29.26,-5.56 -29.72,-5.73 -30.17,-5.91 -30.62,-6.10 -31.07,-6.29 -31.52,-6.49 -31.96,-6.70 -32.40,-6.92 -32.83,-7.15 -33.26,-7.39 -33.69,-7.63 -34.12,-7.88 -34.55,-8.12 -35.00,-8.34 -35.44,-8.55 -35.90,-8.76 -36.35,-8.96 -36.81,-9.16 -37.27,-9.35 -37.73,-9.54 -38.19,-9.71 -38.66,-9.88 -39.13,-10.05 -39.60,-10.20 -40.07,-10.35 -40.55,-10.50 -41.03,-10.65 -41.50,-10.79 -41.98,-10.93 -42.46,-11.06 -42.94,-11.20 -43.42,-11.33 -43.90,-11.47 -44.38,-11.60">
+        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="11.15" width="3.20" shape="-33.94,-7.78 -34.12,-7.88 -34.55,-8.12 -35.00,-8.34 -35.44,-8.55 -35.90,-8.76 -36.35,-8.96 -36.81,-9.16 -37.27,-9.35 -37.73,-9.54 -38.19,-9.71 -38.66,-9.88 -39.13,-10.05 -39.60,-10.20 -40.07,-10.35 -40.55,-10.50 -41.03,-10.65 -41.50,-10.79 -41.98,-10.93 -42.46,-11.06 -42.94,-11.20 -43.42,-11.33 -43.90,-11.47 -44.38,-11.60"/>
     </edge>
     <edge id="e10" from="j5" to="j1" priority="1">
         <lane id="e10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.88" width="3.20" shape="-44.52,-11.63 -50.20,-13.15"/>
@@ -145,223 +137,199 @@
     <edge id="e10r" from="j1" to="j5" priority="1">
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.88" width="3.20" shape="-49.38,-16.25 -43.70,-14.73"/>
     </edge>
-    <edge id="e11" from="j13" to="j8" priority="1" shape="-11.34,-27.76 -11.28,-27.99 -11.16,-28.47 -11.04,-28.96 -10.93,-29.44 -10.83,-29.93 -10.74,-30.43 -10.67,-30.78 -10.58,-31.27 -10.47,-31.76 -10.37,-32.25 -10.26,-32.73 -10.14,-33.22">
-        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.84" width="3.32" shape="-12.77,-28.89 -12.66,-29.34 -12.55,-29.79 -12.46,-30.24 -12.37,-30.74 -12.30,-31.09 -12.21,-31.60 -12.09,-32.11 -11.99,-32.60 -11.88,-33.11 -11.75,-33.62"/>
+    <edge id="e11" from="j10" to="j11" priority="1" shape="-11.34,-27.76 -11.28,-27.99 -11.16,-28.47 -11.04,-28.96 -10.93,-29.44 -10.83,-29.93 -10.74,-30.43 -10.67,-30.78 -10.58,-31.27 -10.47,-31.76 -10.37,-32.25 -10.26,-32.73 -10.13,-33.24 -9.74,-34.83">
+        <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.47" width="3.32" shape="-12.83,-28.64 -12.77,-28.87 -12.66,-29.34 -12.55,-29.79 -12.46,-30.24 -12.37,-30.74 -12.30,-31.09 -12.21,-31.60 -12.09,-32.11 -11.99,-32.60 -11.87,-33.12 -11.74,-33.64 -11.42,-34.95"/>
     </edge>
-    <edge id="e12r" from="j11" to="ring6" priority="1" spreadType="center" shape="-7.62,-24.57 -7.69,-24.11 -7.62,-23.66 -7.61,-23.17 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.26,-20.48 -7.15,-20.05 -7.03,-19.62 -6.90,-19.19 -6.76,-18.77 -6.61,-18.36 -6.45,-17.95 -6.27,-17.54 -6.14,-17.25 -7.04,-15.32">
-        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.47" width="3.29" shape="-7.61,-23.26 -7.59,-22.72 -7.55,-22.26 -7.50,-21.81 -7.43,-21.37 -7.35,-20.92 -7.33,-20.81"/>
+    <edge id="e12r" from="j9" to="ring6" priority="1" spreadType="center" shape="-7.62,-24.57 -7.63,-24.09 -7.62,-23.61 -7.60,-23.13 -7.57,-22.66 -7.52,-22.18 -7.46,-21.71 -7.37,-21.25 -7.27,-20.78 -7.16,-20.32 -7.06,-19.86 -6.97,-19.41 -6.90,-18.95 -6.85,-18.50 -6.81,-18.05 -6.79,-17.59 -6.80,-17.14 -6.82,-16.69 -6.87,-16.23 -6.94,-15.78 -7.04,-15.32">
+        <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.39" width="3.29" shape="-7.62,-23.84 -7.62,-23.61 -7.60,-23.13 -7.57,-22.66 -7.52,-22.18 -7.46,-21.71 -7.37,-21.25 -7.27,-20.78 -7.20,-20.49"/>
     </edge>
-    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.21,4.18 4.77,4.10 4.32,4.03 3.85,3.97 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.14,4.44 0.70,4.54 0.26,4.65 -0.18,4.77 -0.60,4.91 -1.04,5.06 -1.33,5.17 -1.78,5.34 -2.23,5.52 -4.24,4.48">
-        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.65" width="3.28" shape="4.81,4.11 4.32,4.03 3.85,3.97 3.43,4.17 2.95,4.19 2.49,4.23 2.04,4.29 1.59,4.35 1.23,4.42"/>
+    <edge id="e14r" from="j0" to="ring0" priority="1" spreadType="center" shape="5.56,4.26 5.08,4.22 4.60,4.19 4.13,4.17 3.65,4.17 3.18,4.19 2.70,4.23 2.23,4.28 1.77,4.36 1.30,4.46 0.83,4.56 0.37,4.65 -0.10,4.71 -0.56,4.77 -1.02,4.80 -1.48,4.82 -1.94,4.82 -2.40,4.79 -2.86,4.75 -3.32,4.68 -3.78,4.59 -4.24,4.48">
+        <lane id="e14r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.71" width="3.28" shape="5.56,4.26 5.08,4.22 4.60,4.19 4.13,4.17 3.65,4.17 3.18,4.19 2.70,4.23 2.23,4.28 1.77,4.36 1.30,4.46 0.89,4.55"/>
     </edge>
-    <edge id="e16" from="ring7" to="j6" priority="1" spreadType="center" shape="-1.59,-6.67 0.52,-6.67 0.83,-6.32 1.14,-5.98 1.46,-5.64 1.79,-5.30 2.13,-4.97 2.24,-4.85 2.58,-4.54 2.90,-4.25 3.24,-3.97 3.59,-3.70 3.95,-3.44 4.32,-3.19 4.70,-2.96 5.06,-2.76 4.86,-2.59 5.14,-2.49 5.58,-2.32 6.00,-2.19 6.44,-2.05 7.16,-1.85">
-        <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.32" width="3.63" shape="3.31,-3.92 3.56,-3.72"/>
+    <edge id="e16" from="ring7" to="j6" priority="1" spreadType="center" shape="-1.59,-6.67 -1.13,-6.55 -0.67,-6.41 -0.23,-6.24 0.20,-6.06 0.62,-5.86 1.03,-5.64 1.43,-5.40 1.83,-5.14 2.22,-4.87 2.61,-4.59 2.99,-4.29 3.36,-3.97 3.75,-3.67 4.14,-3.39 4.55,-3.13 4.96,-2.88 5.38,-2.64 5.82,-2.43 6.26,-2.22 6.71,-2.03 7.16,-1.85">
+        <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.32" width="3.63" shape="3.01,-4.27 3.36,-3.97 3.75,-3.67 4.14,-3.39 4.55,-3.13 4.96,-2.88 5.38,-2.64 5.82,-2.43 6.26,-2.22 6.68,-2.04"/>
     </edge>
-    <edge id="e17r" from="j14" to="j7" priority="1" shape="-7.78,-34.44 -7.92,-33.45">
-        <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.90" width="3.08" shape="-6.26,-34.22 -6.38,-33.34"/>
+    <edge id="e17r" from="j11" to="j9" priority="1" shape="-7.78,-34.44 -7.92,-33.45 -7.93,-33.35 -8.11,-32.04 -8.25,-31.05 -8.40,-29.87 -8.47,-29.38 -8.54,-28.88 -8.62,-28.39 -8.70,-27.90 -8.80,-27.31 -9.18,-25.18">
+        <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.69" width="3.08" shape="-6.26,-34.22 -6.40,-33.14 -6.58,-31.83 -6.72,-30.85 -6.87,-29.67 -6.95,-29.16 -7.02,-28.65 -7.10,-28.14 -7.18,-27.65 -7.28,-27.04 -7.54,-25.63"/>
     </edge>
-    <edge id="e18" from="j15" to="j2" priority="1" shape="34.13,9.76 35.87,10.35 37.29,10.83 38.72,11.31 42.06,12.41 43.01,12.73 44.43,13.21 45.38,13.53 46.80,14.01 48.21,14.51 49.16,14.84 50.57,15.34">
+    <edge id="e18" from="j12" to="j2" priority="1" shape="34.13,9.76 35.87,10.35 37.29,10.83 38.72,11.31 42.06,12.41 43.01,12.73 44.43,13.21 45.38,13.53 46.80,14.01 48.21,14.51 49.16,14.84 50.57,15.34">
         <lane id="e18_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.39" width="4.05" shape="34.78,7.84 36.52,8.43 37.94,8.91 39.36,9.39 42.70,10.49 43.66,10.81 45.08,11.29 46.03,11.61 47.46,12.10 48.88,12.60 49.83,12.93 51.25,13.43"/>
     </edge>
-    <edge id="e18r" from="j2" to="j15" priority="1" shape="50.57,15.34 49.16,14.84 48.21,14.51 46.80,14.01 45.38,13.53 44.43,13.21 43.01,12.73 42.06,12.41 38.72,11.31 37.29,10.83 35.87,10.35 34.13,9.76">
+    <edge id="e18r" from="j2" to="j12" priority="1" shape="50.57,15.34 49.16,14.84 48.21,14.51 46.80,14.01 45.38,13.53 44.43,13.21 43.01,12.73 42.06,12.41 38.72,11.31 37.29,10.83 35.87,10.35 34.13,9.76">
         <lane id="e18r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.33" width="3.99" shape="49.90,17.22 48.50,16.72 47.55,16.39 46.15,15.90 44.74,15.42 43.79,15.10 42.37,14.62 41.43,14.30 38.09,13.20 36.65,12.72 35.23,12.24 33.49,11.65"/>
     </edge>
-    <edge id="e19" from="ring1" to="j9" priority="1" spreadType="center" shape="-18.47,9.60 -19.37,11.67 -19.93,11.85 -20.35,11.99 -20.78,12.13 -21.20,12.29 -21.62,12.45 -22.03,12.63 -22.44,12.81 -22.85,13.01 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82">
-        <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.11" width="3.84" shape="-22.81,12.99 -23.26,13.21 -23.66,13.42 -24.06,13.65 -24.45,13.88 -24.84,14.13 -25.24,14.39 -25.36,14.47 -25.54,14.24 -25.80,14.47 -26.17,14.82"/>
+    <edge id="e19" from="ring1" to="j7" priority="1" spreadType="center" shape="-18.47,9.60 -18.76,9.97 -19.07,10.33 -19.39,10.66 -19.72,10.98 -20.07,11.27 -20.43,11.56 -20.80,11.83 -21.19,12.08 -21.59,12.32 -22.00,12.55 -22.41,12.77 -22.85,12.97 -23.29,13.16 -23.72,13.36 -24.14,13.57 -24.56,13.80 -24.97,14.04 -25.38,14.29 -25.78,14.55 -26.17,14.82">
+        <lane id="e19_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.15" width="3.84" shape="-22.54,12.83 -22.85,12.97 -23.29,13.16 -23.72,13.36 -24.14,13.57 -24.56,13.80 -24.97,14.04 -25.38,14.29 -25.78,14.55 -26.17,14.82"/>
     </edge>
-    <edge id="e1r" from="j5" to="ring4" priority="1" spreadType="center" shape="-43.55,-14.69 -42.34,-14.36 -41.45,-14.13 -40.96,-14.00 -40.30,-13.84 -39.83,-13.72 -39.37,-13.62 -38.91,-13.51 -38.34,-13.39 -37.86,-13.32 -37.38,-13.26 -36.90,-13.22 -36.42,-13.19 -35.94,-13.16 -35.47,-13.15 -34.99,-13.15 -34.51,-13.15 -34.03,-13.17 -33.55,-13.20 -33.07,-13.23 -32.77,-13.26 -32.60,-13.27 -32.12,-13.32 -31.65,-13.38 -31.18,-13.45 -30.70,-13.52 -30.54,-13.55 -30.24,-13.60 -29.88,-13.66 -29.42,-13.75 -28.96,-13.85 -28.51,-13.95 -28.07,-14.05 -26.14,-12.95">
-        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.22" width="3.20" shape="-43.55,-14.69 -42.34,-14.36 -41.45,-14.13 -40.96,-14.00 -40.30,-13.84 -39.83,-13.72 -39.37,-13.62 -38.91,-13.51 -38.34,-13.39 -37.86,-13.32 -37.38,-13.26 -36.90,-13.22 -36.42,-13.19 -35.94,-13.16 -35.47,-13.15 -34.99,-13.15 -34.51,-13.15 -34.03,-13.17 -33.55,-13.20 -33.07,-13.23 -32.77,-13.26 -32.60,-13.27 -32.12,-13.32 -31.65,-13.38 -31.51,-13.40"/>
+    <edge id="e1r" from="j5" to="ring4" priority="1" spreadType="center" shape="-43.55,-14.69 -43.07,-14.56 -42.58,-14.44 -42.10,-14.32 -41.62,-14.19 -41.13,-14.07 -40.65,-13.96 -40.16,-13.85 -39.68,-13.75 -39.19,-13.65 -38.70,-13.57 -38.21,-13.49 -37.72,-13.42 -37.22,-13.37 -36.73,-13.32 -36.24,-13.28 -35.74,-13.26 -35.24,-13.25 -34.75,-13.25 -34.25,-13.26 -33.75,-13.29 -33.26,-13.32 -32.76,-13.36 -32.26,-13.41 -31.77,-13.46 -31.28,-13.53 -30.78,-13.59 -30.30,-13.63 -29.82,-13.65 -29.34,-13.65 -28.87,-13.62 -28.40,-13.57 -27.94,-13.50 -27.49,-13.40 -27.03,-13.28 -26.58,-13.13 -26.14,-12.95">
+        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.41" width="3.20" shape="-43.55,-14.69 -43.07,-14.56 -42.58,-14.44 -42.10,-14.32 -41.62,-14.19 -41.13,-14.07 -40.65,-13.96 -40.16,-13.85 -39.68,-13.75 -39.19,-13.65 -38.70,-13.57 -38.21,-13.49 -37.72,-13.42 -37.22,-13.37 -36.73,-13.32 -36.24,-13.28 -35.74,-13.26 -35.24,-13.25 -34.75,-13.25 -34.25,-13.26 -33.75,-13.29 -33.26,-13.32 -32.76,-13.36 -32.26,-13.41 -31.77,-13.46 -31.30,-13.53"/>
     </edge>
-    <edge id="e20" from="j6" to="j15" priority="1" shape="8.11,0.32 8.59,0.46 9.07,0.61 9.54,0.76 10.02,0.92 10.49,1.09 10.96,1.26 11.42,1.44 11.89,1.63 12.90,2.04">
-        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.93" width="3.85" shape="9.35,-1.32 9.65,-1.23 10.14,-1.07 10.65,-0.90 11.14,-0.72 11.64,-0.54 12.13,-0.35 12.61,-0.15 13.05,0.02"/>
+    <edge id="e20" from="j6" to="j12" priority="1" shape="8.11,0.32 8.59,0.46 9.07,0.61 9.54,0.76 10.02,0.92 10.49,1.09 10.96,1.26 11.42,1.44 11.89,1.63 12.90,2.04">
+        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.16" width="3.85" shape="9.14,-1.39 9.65,-1.23 10.14,-1.07 10.65,-0.90 11.14,-0.72 11.64,-0.54 12.13,-0.35 12.61,-0.15 13.05,0.02"/>
     </edge>
-    <edge id="e21" from="j10" to="j17" priority="1" spreadType="center" shape="-29.24,17.88 -39.84,28.47">
+    <edge id="e21" from="j8" to="j14" priority="1" spreadType="center" shape="-29.24,17.88 -39.84,28.47">
         <lane id="e21_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.98" width="3.50" customShape="1" shape="-29.24,17.88 -39.84,28.47"/>
     </edge>
-    <edge id="e24r" from="j7" to="j12" priority="1" shape="-7.93,-33.35 -8.11,-32.04 -8.25,-31.05 -8.40,-29.87 -8.47,-29.38 -8.54,-28.88 -8.62,-28.39 -8.70,-27.90 -8.78,-27.40">
-        <lane id="e24r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.51" width="3.08" shape="-6.42,-33.04 -6.58,-31.83 -6.72,-30.85 -6.87,-29.67 -6.95,-29.16 -7.03,-28.57"/>
+    <edge id="e26" from="j7" to="j8" priority="1">
+        <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.89" width="3.50" shape="-28.59,17.16 -29.19,17.82"/>
     </edge>
-    <edge id="e25" from="j8" to="j14" priority="1" shape="-10.13,-33.24 -9.74,-34.83">
-        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.36" width="3.32" shape="-11.74,-33.64 -11.42,-34.95"/>
+    <edge id="e28" from="ring5" to="j10" priority="1" spreadType="center" shape="-17.48,-17.88 -17.41,-18.34 -17.31,-18.79 -17.19,-19.24 -17.06,-19.67 -16.90,-20.10 -16.73,-20.52 -16.53,-20.93 -16.32,-21.34 -16.10,-21.75 -15.85,-22.15 -15.60,-22.55 -15.33,-22.94 -15.08,-23.34 -14.84,-23.75 -14.62,-24.16 -14.41,-24.58 -14.20,-25.01 -14.01,-25.45 -13.83,-25.88 -13.66,-26.33 -13.49,-26.78">
+        <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.08" width="3.63" shape="-15.49,-22.71 -15.33,-22.94 -15.08,-23.34 -14.84,-23.75 -14.62,-24.16 -14.41,-24.58 -14.20,-25.01 -14.01,-25.45 -13.83,-25.88 -13.66,-26.34"/>
     </edge>
-    <edge id="e26" from="j9" to="j10" priority="1">
-        <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.08" width="3.50" shape="-27.79,16.28 -29.19,17.82"/>
+    <edge id="e2r" from="j12" to="j0" priority="1" shape="12.34,3.95 11.84,3.86 11.35,3.77 10.86,3.69 9.25,3.43 8.76,3.34 8.27,3.24 7.78,3.13 7.36,3.02">
+        <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.20" width="3.33" shape="12.05,5.59 11.54,5.50 11.07,5.41 10.59,5.33 8.98,5.07 8.44,4.97 7.92,4.87 7.39,4.75 6.94,4.63"/>
     </edge>
-    <edge id="e27r" from="j12" to="j11" priority="1" shape="-8.80,-27.31 -9.18,-25.18">
-        <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="2.90" shape="-7.55,-26.03 -7.59,-25.84"/>
+    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -31.63,11.18 -31.37,10.77 -31.11,10.35 -30.87,9.92 -30.64,9.49 -30.42,9.06 -30.22,8.62 -30.02,8.17 -29.85,7.72 -29.69,7.26 -29.51,6.81 -29.32,6.37 -29.12,5.94 -28.91,5.51 -28.69,5.10 -28.45,4.70 -28.19,4.30 -27.92,3.92 -27.63,3.55 -27.32,3.19">
+        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.40" width="3.50" shape="-31.90,11.59 -31.63,11.18 -31.37,10.77 -31.11,10.35 -30.87,9.92 -30.64,9.49 -30.42,9.06 -30.22,8.62 -30.02,8.17 -29.85,7.71"/>
     </edge>
-    <edge id="e28" from="ring5" to="j13" priority="1" spreadType="center" shape="-17.48,-17.88 -17.45,-19.93 -17.16,-20.28 -16.87,-20.63 -16.59,-21.00 -16.49,-21.13 -16.21,-21.51 -15.95,-21.89 -15.69,-22.28 -15.44,-22.67 -15.20,-23.07 -14.97,-23.47 -14.75,-23.88 -14.54,-24.30 -14.33,-24.72 -14.16,-25.11 -14.02,-25.02 -13.93,-25.28 -13.78,-25.75 -13.64,-26.20 -13.52,-26.64 -13.49,-26.78">
-        <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.84" width="3.63" shape="-15.30,-22.91 -15.20,-23.07 -14.97,-23.47 -14.88,-23.64"/>
-    </edge>
-    <edge id="e2r" from="j15" to="j0" priority="1" shape="12.34,3.95 11.84,3.86 11.35,3.77 10.86,3.69 9.25,3.43 8.76,3.34 8.27,3.24 7.78,3.13 7.36,3.02">
-        <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.43" width="3.33" shape="12.05,5.59 11.54,5.50 11.07,5.41 10.59,5.33 8.98,5.07 8.44,4.97 7.92,4.87 7.68,4.81"/>
-    </edge>
-    <edge id="e4r" from="j4" to="ring2" priority="1" spreadType="center" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.86,8.05 -29.70,7.63 -29.54,7.21 -29.40,6.79 -29.28,6.36 -29.16,5.93 -29.05,5.43 -28.95,4.96 -28.87,4.52 -27.32,3.19">
-        <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.26" width="3.50" shape="-31.90,11.59 -30.87,10.24 -30.58,9.85 -30.68,9.70 -30.44,9.28 -30.24,8.88 -30.04,8.47 -29.84,8.00"/>
-    </edge>
-    <edge id="e8" from="j3" to="j14" priority="1" shape="-0.84,-68.85 -1.05,-67.91 -1.39,-66.45 -2.01,-63.81">
+    <edge id="e8" from="j3" to="j11" priority="1" shape="-0.84,-68.85 -1.05,-67.91 -1.39,-66.45 -2.01,-63.81">
         <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.19" width="3.50" shape="0.87,-68.47 0.66,-67.52 0.31,-66.05 -0.31,-63.41"/>
     </edge>
-    <edge id="e8r" from="j14" to="j3" priority="1" shape="-2.01,-63.81 -1.39,-66.45 -1.05,-67.91 -0.84,-68.85">
+    <edge id="e8r" from="j11" to="j3" priority="1" shape="-2.01,-63.81 -1.39,-66.45 -1.05,-67.91 -0.84,-68.85">
         <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.16" width="3.50" shape="-3.71,-64.21 -3.09,-66.85 -2.76,-68.30 -2.55,-69.23"/>
     </edge>
-    <edge id="e9r" from="j16" to="j4" priority="1" spreadType="center" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81">
+    <edge id="e9r" from="j13" to="j4" priority="1" spreadType="center" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81">
         <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="17.62" width="3.50" customShape="1" shape="-43.22,25.45 -33.51,13.61 -33.19,13.24 -32.90,12.87 -32.60,12.49 -32.29,12.09 -32.07,11.81"/>
     </edge>
     <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="-4.24,4.48 -5.77,6.17 -7.56,7.59 -9.55,8.70 -11.69,9.47 -13.93,9.88 -16.21,9.93 -18.47,9.60">
-        <lane id="ring0_1_0" index="0" speed="8.33" length="7.22" width="4.00" shape="-7.31,7.39 -7.56,7.59 -9.55,8.70 -11.69,9.47 -14.00,9.88"/>
+        <lane id="ring0_1_0" index="0" speed="8.33" length="9.54" width="4.00" shape="-6.40,6.67 -7.56,7.59 -9.55,8.70 -11.69,9.47 -13.93,9.88 -15.16,9.91"/>
     </edge>
     <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="-18.47,9.60 -20.61,8.93 -22.61,7.92 -24.43,6.60 -26.01,5.02 -27.32,3.19">
-        <lane id="ring1_2_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-23.62,7.19 -23.78,7.07"/>
+        <lane id="ring1_2_0" index="0" speed="8.33" length="0.38" width="4.00" shape="-23.50,7.27 -23.81,7.05"/>
     </edge>
     <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-27.32,3.19 -28.34,1.15 -29.01,-1.03 -29.32,-3.28 -29.26,-5.56">
-        <lane id="ring2_3_0" index="0" speed="8.33" length="0.28" width="4.00" shape="-28.97,-0.89 -29.01,-1.03 -29.03,-1.16"/>
+        <lane id="ring2_3_0" index="0" speed="8.33" length="1.62" width="4.00" shape="-28.74,-0.16 -29.01,-1.03 -29.11,-1.74"/>
     </edge>
     <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-29.26,-5.56 -28.89,-7.56 -28.24,-9.49 -27.32,-11.30 -26.14,-12.95">
-        <lane id="ring3_4_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-28.33,-9.30 -28.24,-9.48"/>
+        <lane id="ring3_4_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-28.36,-9.26 -28.27,-9.44"/>
     </edge>
     <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-26.14,-12.95 -24.74,-14.43 -23.13,-15.68 -21.36,-16.69 -19.47,-17.43 -17.48,-17.88">
-        <lane id="ring4_5_0" index="0" speed="8.33" length="1.36" width="4.00" shape="-22.94,-15.79 -21.76,-16.46"/>
+        <lane id="ring4_5_0" index="0" speed="8.33" length="2.80" width="4.00" shape="-23.53,-15.37 -23.13,-15.68 -21.36,-16.69 -21.11,-16.79"/>
     </edge>
     <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-17.48,-17.88 -15.28,-18.05 -13.09,-17.86 -10.94,-17.34 -8.91,-16.48 -7.04,-15.32">
-        <lane id="ring5_6_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-12.15,-17.63 -11.95,-17.58"/>
+        <lane id="ring5_6_0" index="0" speed="8.33" length="0.30" width="4.00" shape="-12.10,-17.62 -11.81,-17.55"/>
     </edge>
     <edge id="ring6_7" from="ring6" to="ring7" priority="3" spreadType="center" shape="-7.04,-15.32 -5.45,-13.96 -4.09,-12.37 -2.97,-10.61 -2.14,-8.69 -1.59,-6.67">
-        <lane id="ring6_7_0" index="0" speed="8.33" length="1.88" width="4.00" shape="-4.09,-12.37 -3.08,-10.78"/>
+        <lane id="ring6_7_0" index="0" speed="8.33" length="4.15" width="4.00" shape="-4.79,-13.19 -4.09,-12.37 -2.97,-10.61 -2.58,-9.71"/>
     </edge>
     <edge id="ring7_0" from="ring7" to="ring0" priority="3" spreadType="center" shape="-1.59,-6.67 -1.35,-4.33 -1.50,-1.97 -2.04,0.32 -2.97,2.50 -4.24,4.48">
-        <lane id="ring7_0_0" index="0" speed="8.33" length="0.10" width="4.00" shape="-1.80,-0.68 -1.83,-0.58"/>
+        <lane id="ring7_0_0" index="0" speed="8.33" length="1.16" width="4.00" shape="-1.67,-1.27 -1.93,-0.14"/>
     </edge>
 
-    <junction id="j0" type="priority" x="7.36" y="3.02" incLanes="e2r_0" intLanes=":j0_0_0" shape="7.26,6.43 8.10,3.20 5.17,2.51 4.44,5.71 5.53,5.93 5.89,6.04 6.24,6.15 6.67,6.28">
+    <junction id="j0" type="priority" x="7.36" y="3.02" incLanes="e2r_0" intLanes=":j0_0_0" shape="6.57,6.25 7.41,3.03 6.76,2.84 6.53,2.77 6.30,2.71 6.02,2.66 5.64,2.62 5.37,5.89 5.82,5.97 5.97,6.03 6.12,6.10 6.31,6.18">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j1" type="dead_end" x="-49.79" y="-14.70" incLanes="e10_0" intLanes="" shape="-49.79,-14.70 -50.62,-11.61 -49.79,-14.70"/>
-    <junction id="j10" type="priority" x="-30.48" y="16.64" incLanes="e26_0" intLanes=":j10_0_0" shape="-27.86,18.96 -30.44,16.60 -30.52,16.68 -28.04,19.16">
+    <junction id="j10" type="priority" x="-11.34" y="-27.76" incLanes="e28_0" intLanes=":j10_0_0" shape="-11.22,-28.22 -14.43,-29.06 -14.71,-28.26 -14.85,-28.00 -15.00,-27.74 -15.17,-27.42 -15.35,-26.98 -11.96,-25.70 -11.63,-26.61 -11.54,-26.94 -11.45,-27.27 -11.36,-27.67">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j11" type="priority" x="-9.18" y="-25.18" incLanes="e27r_0" intLanes=":j11_0_0" shape="-6.09,-25.97 -8.95,-26.48 -9.15,-25.39 -9.21,-25.01 -9.24,-24.62 -9.26,-24.15 -9.26,-23.52 -5.96,-23.01 -6.08,-24.11 -6.15,-24.50 -6.19,-24.88 -6.18,-25.35">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="j12" type="priority" x="-8.78" y="-27.40" incLanes="e24r_0" intLanes=":j12_0_0" shape="-5.51,-28.33 -8.55,-28.81 -9.05,-25.90 -6.20,-25.39">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="j13" type="priority" x="-11.34" y="-27.76" incLanes="e28_0" intLanes=":j13_0_0" shape="-11.16,-28.47 -14.37,-29.31 -14.63,-28.44 -14.76,-28.16 -15.07,-27.55 -15.27,-27.09 -14.55,-20.73 -12.83,-23.37 -12.33,-24.37 -11.95,-25.41 -11.59,-26.71">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="j14" type="priority" x="-5.87" y="-49.12" incLanes="e8_0 e25_0" intLanes=":j14_0_0 :j14_1_0" shape="1.40,-63.01 -5.42,-64.61 -13.07,-35.19 -4.73,-34.01 -3.79,-40.25 -2.97,-44.84 -2.16,-48.60 -1.24,-52.34 -0.09,-56.87">
+    <junction id="j11" type="priority" x="-5.87" y="-49.12" incLanes="e8_0 e11_0" intLanes=":j11_0_0 :j11_1_0" shape="1.40,-63.01 -5.42,-64.61 -13.07,-35.19 -4.73,-34.01 -3.79,-40.25 -2.97,-44.84 -2.16,-48.60 -1.24,-52.34 -0.09,-56.87">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j15" type="priority" x="23.23" y="5.90" incLanes="e18r_0 e20_0" intLanes=":j15_0_0 :j15_1_0" shape="32.85,13.54 35.43,5.92 13.40,-1.91 11.75,7.23 16.35,8.13 19.72,8.94 22.45,9.79 25.15,10.76 28.42,11.98">
+    <junction id="j12" type="priority" x="23.23" y="5.90" incLanes="e18r_0 e20_0" intLanes=":j12_0_0 :j12_1_0" shape="32.85,13.54 35.43,5.92 13.40,-1.91 11.75,7.23 16.35,8.13 19.72,8.94 22.45,9.79 25.15,10.76 28.42,11.98">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j16" type="dead_end" x="-43.22" y="25.45" incLanes="" intLanes="" shape="-41.87,26.56 -44.57,24.34"/>
-    <junction id="j17" type="dead_end" x="-39.84" y="28.47" incLanes="e21_0" intLanes="" shape="-38.60,29.71 -41.08,27.23"/>
+    <junction id="j13" type="dead_end" x="-43.22" y="25.45" incLanes="" intLanes="" shape="-41.87,26.56 -44.57,24.34"/>
+    <junction id="j14" type="dead_end" x="-39.84" y="28.47" incLanes="e21_0" intLanes="" shape="-38.60,29.71 -41.08,27.23"/>
     <junction id="j2" type="dead_end" x="50.57" y="15.34" incLanes="e18_0" intLanes="" shape="50.57,15.34 51.92,11.52 50.57,15.34"/>
     <junction id="j3" type="dead_end" x="-0.84" y="-68.85" incLanes="e8r_0" intLanes="" shape="-0.84,-68.85 -4.26,-69.61 -0.84,-68.85"/>
-    <junction id="j4" type="priority" x="-30.60" y="12.77" incLanes="e9r_0" intLanes=":j4_0_0" shape="-30.51,12.65 -33.29,10.52 -33.45,10.73 -30.70,12.90">
+    <junction id="j4" type="priority" x="-30.60" y="12.77" incLanes="e9r_0" intLanes=":j4_0_0" shape="-30.41,12.51 -33.34,10.59 -33.45,10.73 -30.69,12.89">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j5" type="priority" x="-44.11" y="-13.18" incLanes="e1_0 e10r_0" intLanes=":j5_0_0 :j5_1_0" shape="-44.74,-10.04 -43.05,-16.21 -43.36,-16.29 -45.01,-10.11">
+    <junction id="j5" type="priority" x="-44.11" y="-13.18" incLanes="e1_0 e10r_0" intLanes=":j5_0_0 :j5_1_0" shape="-44.73,-10.04 -43.06,-16.21 -43.36,-16.29 -45.01,-10.11">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j6" type="priority" x="8.09" y="0.31" incLanes="e16_0" intLanes=":j6_0_0" shape="8.82,0.53 9.89,-3.17 8.96,-3.29 8.61,-3.26 8.27,-3.25 7.88,-3.32 7.39,-3.54 0.66,-3.86 3.27,-1.60 4.33,-0.98 5.48,-0.51 6.91,-0.05">
+    <junction id="j6" type="priority" x="8.09" y="0.31" incLanes="e16_0" intLanes=":j6_0_0" shape="8.60,0.46 9.68,-3.23 8.85,-3.41 8.54,-3.43 8.23,-3.46 7.87,-3.54 7.35,-3.73 6.01,-0.36 6.95,0.00 7.29,0.10 7.63,0.19 8.04,0.30">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j7" type="priority" x="-7.92" y="-33.45" incLanes="e17r_0" intLanes=":j7_0_0" shape="-4.86,-33.12 -7.91,-33.55 -7.94,-33.25 -4.89,-32.83">
+    <junction id="j7" type="priority" x="-28.70" y="14.69" incLanes="e19_0" intLanes=":j7_0_0" shape="-25.05,16.38 -27.24,13.22 -28.33,14.11 -28.67,14.48 -28.97,14.88 -29.35,15.36 -29.88,15.98 -27.30,18.34 -26.54,17.53 -26.26,17.27 -25.95,17.02 -25.57,16.74">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j8" type="priority" x="-10.14" y="-33.22" incLanes="e11_0" intLanes=":j8_0_0" shape="-10.13,-33.24 -13.35,-34.03 -10.14,-33.23">
+    <junction id="j8" type="priority" x="-30.48" y="16.64" incLanes="e26_0" intLanes=":j8_0_0" shape="-27.86,18.96 -30.44,16.60 -30.52,16.68 -28.04,19.16">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j9" type="priority" x="-28.70" y="14.69" incLanes="e19_0" intLanes=":j9_0_0" shape="-25.62,14.14 -21.05,10.05 -23.57,12.35 -24.83,12.75 -26.15,13.12 -27.55,13.79 -29.08,15.10 -26.49,17.46 -25.57,16.19 -25.35,15.61 -25.28,15.08 -25.37,14.59">
+    <junction id="j9" type="priority" x="-9.18" y="-25.18" incLanes="e17r_0" intLanes=":j9_0_0" shape="-6.02,-25.36 -9.05,-25.90 -9.19,-25.15 -9.24,-24.89 -9.26,-24.63 -9.27,-24.31 -9.27,-23.87 -5.98,-23.80 -6.03,-24.38 -6.06,-24.59 -6.07,-24.79 -6.06,-25.03">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="-4.24" y="4.48" incLanes="e14r_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="0.61,6.25 1.83,2.66 0.53,2.57 0.14,2.29 -0.08,1.85 -0.14,1.26 -0.03,0.51 -3.61,-1.73 -4.77,1.60 -5.57,2.98 -6.51,4.18 -7.60,5.19 -8.83,6.01 -5.81,8.76 -3.67,7.33 -2.81,7.00 -1.90,6.78 -0.79,6.57">
+    <junction id="ring0" type="priority" x="-4.24" y="4.48" incLanes="e14r_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="0.51,6.28 1.26,2.79 0.25,2.77 -0.05,2.53 -0.21,2.15 -0.24,1.62 -0.15,0.98 -3.72,-1.26 -4.53,1.59 -5.00,2.54 -5.66,3.37 -6.59,4.24 -7.90,5.31 -4.90,8.03 -3.13,6.87 -2.41,6.63 -1.65,6.51 -0.71,6.42">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring1" type="priority" x="-18.47" y="9.60" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="-14.28,11.89 -13.71,7.81 -17.28,7.95 -18.92,7.61 -20.46,7.00 -21.90,6.12 -23.24,4.96 -24.56,8.98 -23.63,9.97 -23.53,10.45 -23.68,10.91 -24.06,11.36 -24.69,11.80 -20.86,14.22 -18.53,13.01 -17.70,12.56 -16.84,12.21 -15.76,11.99">
+    <junction id="ring1" type="priority" x="-18.47" y="9.60" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="-15.45,11.91 -14.86,7.90 -18.05,7.81 -19.16,7.55 -20.20,7.07 -21.37,6.33 -22.85,5.27 -24.15,9.27 -23.34,10.10 -23.25,10.48 -23.36,10.83 -23.67,11.16 -24.19,11.46 -20.94,14.16 -19.03,12.95 -18.34,12.52 -17.62,12.20 -16.70,12.00">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-27.32" y="3.19" incLanes="ring1_2_0 e4r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="-25.20,8.51 -21.80,6.03 -24.47,3.65 -25.47,2.37 -26.24,1.04 -26.78,-0.36 -27.10,-1.82 -30.78,0.01 -30.19,2.44 -30.18,3.34 -30.34,4.23 -30.68,5.28 -31.20,6.65 -28.51,9.33 -27.63,8.18 -27.10,7.93 -26.52,7.91 -25.89,8.10">
+    <junction id="ring2" type="priority" x="-27.32" y="3.19" incLanes="ring1_2_0 e4r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="-25.51,8.29 -22.11,5.81 -24.60,3.82 -25.33,2.95 -25.89,1.95 -26.38,0.66 -26.93,-1.07 -30.56,0.74 -30.12,2.87 -30.19,3.66 -30.42,4.44 -30.79,5.34 -31.28,6.52 -28.43,8.90 -27.69,7.89 -27.23,7.70 -26.72,7.70 -26.14,7.90">
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="ring3" type="priority" x="-29.26" y="-5.56" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-25.66,-10.14 -29.75,-10.93 -30.83,-9.50 -31.45,-9.14 -32.13,-9.02 -32.87,-9.14 -33.66,-9.49 -34.39,-6.29 -32.77,-5.17 -32.15,-4.39 -31.66,-3.47 -31.29,-2.41 -31.05,-1.20 -26.94,-1.11 -27.67,-4.49 -27.58,-5.74 -27.21,-6.97 -26.57,-8.37">
+    <junction id="ring3" type="priority" x="-29.26" y="-5.56" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0" shape="-25.81,-9.85 -29.90,-10.64 -30.86,-9.35 -31.41,-9.02 -32.00,-8.90 -32.64,-8.98 -33.38,-9.30 -34.51,-6.25 -32.79,-4.98 -32.16,-4.26 -31.67,-3.49 -31.33,-2.67 -31.13,-1.79 -27.08,-1.69 -27.42,-4.81 -27.36,-5.93 -27.10,-7.01 -26.59,-8.25">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-26.14" y="-12.95" incLanes="e1r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-21.43,-14.35 -24.42,-17.21 -26.53,-15.89 -27.38,-15.63 -28.28,-15.49 -29.38,-15.36 -30.80,-15.13 -32.22,-11.70 -30.81,-11.56 -30.41,-11.25 -30.21,-10.77 -30.21,-10.13 -30.41,-9.32 -26.97,-6.92 -25.97,-9.86 -25.15,-11.16 -24.12,-12.34 -22.88,-13.40">
+    <junction id="ring4" type="priority" x="-26.14" y="-12.95" incLanes="e1r_0 ring3_4_0" intLanes=":ring4_0_0 :ring4_1_0" shape="-22.06,-13.98 -24.99,-16.76 -26.85,-15.61 -27.61,-15.40 -28.42,-15.31 -29.40,-15.28 -30.69,-15.20 -31.92,-11.84 -30.66,-11.69 -30.30,-11.39 -30.13,-10.93 -30.14,-10.32 -30.33,-9.55 -26.92,-7.15 -25.86,-10.24 -25.34,-11.30 -24.61,-12.19 -23.56,-13.06">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring5" type="priority" x="-17.48" y="-17.88" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="-11.64,-15.45 -11.93,-19.64 -13.28,-20.26 -13.62,-20.72 -13.75,-21.28 -13.65,-21.93 -13.33,-22.68 -17.29,-23.15 -18.75,-21.06 -19.36,-20.40 -20.06,-19.82 -20.97,-19.23 -22.24,-18.49 -21.29,-14.43 -17.92,-15.85 -16.28,-16.15 -14.68,-16.18 -13.11,-15.94">
+    <junction id="ring5" type="priority" x="-17.48" y="-17.88" incLanes="ring4_5_0" intLanes=":ring5_0_0 :ring5_1_0" shape="-11.96,-15.53 -12.24,-19.71 -13.50,-20.28 -13.82,-20.69 -13.93,-21.18 -13.83,-21.75 -13.55,-22.37 -17.43,-23.05 -18.56,-21.09 -19.02,-20.39 -19.59,-19.81 -20.39,-19.28 -21.56,-18.76 -20.66,-14.79 -17.66,-16.17 -16.48,-16.35 -15.26,-16.27 -13.81,-15.98">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring6" type="priority" x="-7.04" y="-15.32" incLanes="e12r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="-5.46,-10.79 -2.77,-13.90 -4.26,-15.97 -4.62,-16.80 -4.87,-17.69 -5.12,-18.78 -5.49,-20.22 -9.10,-21.38 -9.16,-20.04 -9.43,-19.64 -9.87,-19.41 -10.46,-19.35 -11.23,-19.47 -13.41,-15.88 -10.31,-15.12 -8.93,-14.39 -7.66,-13.43 -6.50,-12.23">
+    <junction id="ring6" type="priority" x="-7.04" y="-15.32" incLanes="e12r_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="-6.11,-11.66 -3.48,-14.73 -4.69,-16.50 -4.94,-17.23 -5.08,-18.01 -5.22,-18.96 -5.44,-20.15 -8.96,-20.82 -8.99,-19.81 -9.21,-19.48 -9.58,-19.29 -10.08,-19.25 -10.73,-19.35 -12.90,-15.76 -10.00,-14.95 -9.03,-14.49 -8.16,-13.85 -7.24,-12.94">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring7" type="priority" x="-1.59" y="-6.67" incLanes="ring6_7_0" intLanes=":ring7_0_0 :ring7_1_0" shape="-3.90,-0.49 0.30,-0.87 0.84,-2.08 1.24,-2.37 1.72,-2.44 2.27,-2.30 2.95,-1.92 3.68,-5.99 0.83,-8.33 0.18,-9.02 -0.44,-9.96 -1.10,-11.33 -5.09,-10.22 -3.83,-7.36 -3.52,-5.79 -3.44,-4.12 -3.56,-2.35">
+    <junction id="ring7" type="priority" x="-1.59" y="-6.67" incLanes="ring6_7_0" intLanes=":ring7_0_0 :ring7_1_0" shape="-3.77,-1.07 0.43,-1.46 0.88,-2.49 1.19,-2.73 1.56,-2.79 1.98,-2.67 2.46,-2.37 3.54,-6.15 1.66,-7.38 1.00,-7.83 0.44,-8.37 -0.09,-9.13 -0.63,-10.24 -4.53,-9.18 -3.41,-6.30 -3.19,-5.21 -3.19,-4.11 -3.39,-2.79">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
     <connection from="e1" to="e10" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
     <connection from="e10r" to="e1r" fromLane="0" toLane="0" via=":j5_1_0" dir="s" state="M"/>
-    <connection from="e11" to="e25" fromLane="0" toLane="0" via=":j8_0_0" dir="s" state="M"/>
-    <connection from="e12r" to="ring6_7" fromLane="0" toLane="0" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e14r" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e16" to="e20" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
-    <connection from="e17r" to="e24r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
-    <connection from="e18r" to="e2r" fromLane="0" toLane="0" shape="33.49,11.65 31.54,10.85 31.08,10.69 30.61,10.53 30.14,10.38 29.68,10.22 29.21,10.07 28.74,9.92 28.27,9.77 27.80,9.62 27.33,9.48 26.86,9.33 26.39,9.19 25.92,9.05 25.45,8.91 24.97,8.77 24.50,8.64 24.03,8.50 23.55,8.37 23.08,8.24 22.60,8.11 22.12,7.99 21.65,7.86 21.17,7.74 20.69,7.62 20.22,7.50 14.83,6.19 14.35,6.08 13.88,5.97 13.40,5.87 12.92,5.76 12.44,5.66 12.05,5.59" via=":j15_0_0" dir="s" state="M"/>
-    <connection from="e19" to="e26" fromLane="0" toLane="0" via=":j9_0_0" dir="s" state="M"/>
-    <connection from="e1r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.05,0.02 13.62,0.25 16.28,1.24 16.74,1.41 17.67,1.76 18.13,1.93 19.06,2.29 19.98,2.65 20.90,3.01 21.82,3.37 22.28,3.55 23.20,3.91 24.13,4.27 24.59,4.44 25.51,4.79 30.79,6.57 32.78,7.23 34.78,7.84" via=":j15_1_0" dir="s" state="M"/>
-    <connection from="e24r" to="e27r" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
-    <connection from="e25" to="e8r" fromLane="0" toLane="0" shape="-11.42,-34.95 -10.94,-36.82 -10.69,-37.80 -10.31,-39.25 -10.05,-40.23 -9.66,-41.68 -9.39,-42.65 -9.13,-43.62 -8.86,-44.59 -8.45,-46.04 -8.17,-47.01 -7.68,-48.70 -7.54,-49.17 -7.27,-50.13 -7.00,-51.09 -6.74,-52.05 -6.61,-52.52 -6.35,-53.48 -6.22,-53.96 -5.97,-54.92 -5.85,-55.40 -5.60,-56.37 -5.35,-57.33 -5.11,-58.29 -4.88,-59.26 -4.65,-60.22 -4.53,-60.70 -4.30,-61.67 -4.19,-62.16 -3.71,-64.21" via=":j14_1_0" dir="s" state="M"/>
-    <connection from="e26" to="e21" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
-    <connection from="e27r" to="e12r" fromLane="0" toLane="0" via=":j11_0_0" dir="s" state="M"/>
-    <connection from="e28" to="e11" fromLane="0" toLane="0" via=":j13_0_0" dir="s" state="M"/>
-    <connection from="e2r" to="e14r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
-    <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e8" to="e17r" fromLane="0" toLane="0" shape="-0.31,-63.41 -0.78,-61.37 -0.91,-60.78 -1.25,-59.33 -1.67,-57.52 -1.89,-56.55 -2.22,-55.09 -2.43,-54.12 -2.76,-52.66 -2.97,-51.69 -3.18,-50.72 -3.39,-49.74 -3.60,-48.77 -3.91,-47.30 -4.09,-46.45 -4.29,-45.48 -4.48,-44.50 -4.67,-43.53 -4.86,-42.55 -5.04,-41.57 -5.22,-40.60 -5.48,-39.13 -5.64,-38.15 -5.80,-37.17 -6.03,-35.69 -6.11,-35.20 -6.26,-34.22" via=":j14_0_0" dir="s" state="M"/>
+    <connection from="e11" to="e8r" fromLane="0" toLane="0" shape="-11.42,-34.95 -11.30,-35.43 -11.18,-35.91 -11.05,-36.40 -10.93,-36.88 -10.81,-37.36 -10.68,-37.84 -10.56,-38.32 -10.43,-38.80 -10.31,-39.28 -10.18,-39.76 -10.05,-40.24 -9.92,-40.72 -9.79,-41.19 -9.66,-41.67 -9.53,-42.15 -9.40,-42.63 -9.27,-43.11 -9.14,-43.59 -9.01,-44.06 -8.87,-44.54 -8.74,-45.02 -8.60,-45.50 -8.47,-45.97 -8.33,-46.45 -8.20,-46.93 -8.06,-47.40 -7.92,-47.88 -7.79,-48.36 -7.65,-48.83 -7.51,-49.31 -7.38,-49.79 -7.24,-50.27 -7.11,-50.74 -6.98,-51.22 -6.85,-51.70 -6.71,-52.18 -6.58,-52.66 -6.46,-53.13 -6.33,-53.61 -6.20,-54.09 -6.07,-54.57 -5.95,-55.05 -5.82,-55.53 -5.70,-56.01 -5.58,-56.49 -5.45,-56.97 -5.33,-57.45 -5.21,-57.93 -5.09,-58.42 -4.97,-58.90 -4.86,-59.38 -4.74,-59.86 -4.62,-60.34 -4.51,-60.83 -4.39,-61.31 -4.28,-61.79 -4.17,-62.27 -4.05,-62.76 -3.94,-63.24 -3.82,-63.73 -3.71,-64.21" via=":j11_1_0" dir="s" state="M"/>
+    <connection from="e12r" to="ring6_7" fromLane="0" toLane="0" speed="4.24" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e14r" to="ring0_1" fromLane="0" toLane="0" speed="4.22" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e16" to="e20" fromLane="0" toLane="0" speed="5.48" via=":j6_0_0" dir="s" state="M"/>
+    <connection from="e17r" to="e12r" fromLane="0" toLane="0" speed="5.51" via=":j9_0_0" dir="s" state="M"/>
+    <connection from="e18r" to="e2r" fromLane="0" toLane="0" speed="13.68" shape="33.49,11.65 33.02,11.48 32.56,11.31 32.09,11.14 31.62,10.97 31.16,10.80 30.69,10.63 30.22,10.47 29.76,10.30 29.29,10.14 28.82,9.99 28.35,9.84 27.87,9.68 27.40,9.54 26.93,9.39 26.46,9.24 25.98,9.10 25.51,8.96 25.03,8.82 24.56,8.68 24.08,8.54 23.60,8.41 23.13,8.28 22.65,8.15 22.17,8.02 21.69,7.89 21.21,7.77 20.73,7.64 20.25,7.52 19.77,7.40 19.29,7.28 18.81,7.16 18.33,7.04 17.85,6.92 17.37,6.80 16.89,6.68 16.41,6.56 15.92,6.45 15.44,6.33 14.96,6.22 14.48,6.11 13.99,6.00 13.51,5.89 13.02,5.79 12.54,5.69 12.05,5.59" via=":j12_0_0" dir="s" state="M"/>
+    <connection from="e19" to="e26" fromLane="0" toLane="0" speed="5.32" via=":j7_0_0" dir="s" state="M"/>
+    <connection from="e1r" to="ring4_5" fromLane="0" toLane="0" speed="4.13" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e20" to="e18" fromLane="0" toLane="0" shape="13.05,0.02 13.51,0.20 13.97,0.37 14.44,0.55 14.90,0.72 15.36,0.89 15.82,1.07 16.28,1.24 16.74,1.41 17.20,1.59 17.66,1.76 18.11,1.93 18.57,2.11 19.03,2.28 19.49,2.46 19.95,2.64 20.41,2.81 20.86,2.99 21.32,3.17 21.78,3.34 22.24,3.52 22.69,3.70 23.15,3.87 23.61,4.05 24.07,4.22 24.53,4.39 24.99,4.56 25.46,4.73 25.92,4.89 26.38,5.05 26.84,5.22 27.31,5.38 27.77,5.54 28.24,5.69 28.70,5.85 29.17,6.01 29.63,6.16 30.10,6.32 30.56,6.47 31.03,6.62 31.50,6.78 31.97,6.93 32.43,7.08 32.90,7.23 33.37,7.38 33.84,7.53 34.31,7.69 34.78,7.84" via=":j12_1_0" dir="s" state="M"/>
+    <connection from="e26" to="e21" fromLane="0" toLane="0" via=":j8_0_0" dir="s" state="M"/>
+    <connection from="e28" to="e11" fromLane="0" toLane="0" speed="6.82" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e2r" to="e14r" fromLane="0" toLane="0" speed="5.48" via=":j0_0_0" dir="s" state="M"/>
+    <connection from="e4r" to="ring2_3" fromLane="0" toLane="0" speed="4.09" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e8" to="e17r" fromLane="0" toLane="0" shape="-0.31,-63.41 -0.42,-62.92 -0.54,-62.44 -0.65,-61.96 -0.76,-61.47 -0.87,-60.99 -0.99,-60.50 -1.10,-60.02 -1.21,-59.54 -1.32,-59.05 -1.43,-58.57 -1.54,-58.08 -1.65,-57.60 -1.76,-57.12 -1.88,-56.63 -1.99,-56.15 -2.10,-55.66 -2.20,-55.18 -2.31,-54.69 -2.42,-54.21 -2.53,-53.73 -2.64,-53.24 -2.74,-52.76 -2.85,-52.27 -2.96,-51.79 -3.06,-51.30 -3.17,-50.82 -3.27,-50.33 -3.38,-49.85 -3.48,-49.36 -3.59,-48.87 -3.69,-48.39 -3.79,-47.90 -3.89,-47.42 -4.00,-46.93 -4.10,-46.45 -4.20,-45.96 -4.30,-45.47 -4.39,-44.99 -4.49,-44.50 -4.59,-44.01 -4.68,-43.52 -4.77,-43.04 -4.87,-42.55 -4.96,-42.06 -5.05,-41.57 -5.14,-41.08 -5.23,-40.60 -5.31,-40.11 -5.40,-39.62 -5.48,-39.13 -5.57,-38.64 -5.65,-38.15 -5.73,-37.66 -5.81,-37.17 -5.89,-36.68 -5.97,-36.19 -6.04,-35.70 -6.12,-35.21 -6.19,-34.71 -6.26,-34.22" via=":j11_0_0" dir="s" state="M"/>
     <connection from="e9r" to="e4r" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
-    <connection from="ring0_1" to="e19" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
-    <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
-    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="s" state="M"/>
-    <connection from="ring2_3" to="e1" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="M"/>
-    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="s" state="M"/>
-    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="M"/>
-    <connection from="ring4_5" to="e28" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="M"/>
-    <connection from="ring4_5" to="ring5_6" fromLane="0" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
-    <connection from="ring5_6" to="ring6_7" fromLane="0" toLane="0" via=":ring6_1_0" dir="s" state="M"/>
-    <connection from="ring6_7" to="e16" fromLane="0" toLane="0" via=":ring7_0_0" dir="r" state="M"/>
-    <connection from="ring6_7" to="ring7_0" fromLane="0" toLane="0" via=":ring7_1_0" dir="s" state="M"/>
-    <connection from="ring7_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
+    <connection from="ring0_1" to="e19" fromLane="0" toLane="0" speed="4.44" via=":ring1_0_0" dir="r" state="M"/>
+    <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" speed="4.49" via=":ring1_1_0" dir="s" state="M"/>
+    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" speed="4.45" via=":ring2_0_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="e1" fromLane="0" toLane="0" speed="4.45" via=":ring3_0_0" dir="r" state="M"/>
+    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" speed="4.26" via=":ring3_1_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" speed="5.08" via=":ring4_1_0" dir="s" state="M"/>
+    <connection from="ring4_5" to="e28" fromLane="0" toLane="0" speed="4.15" via=":ring5_0_0" dir="r" state="M"/>
+    <connection from="ring4_5" to="ring5_6" fromLane="0" toLane="0" speed="4.68" via=":ring5_1_0" dir="s" state="M"/>
+    <connection from="ring5_6" to="ring6_7" fromLane="0" toLane="0" speed="4.50" via=":ring6_1_0" dir="s" state="M"/>
+    <connection from="ring6_7" to="e16" fromLane="0" toLane="0" speed="4.27" via=":ring7_0_0" dir="r" state="M"/>
+    <connection from="ring6_7" to="ring7_0" fromLane="0" toLane="0" speed="4.49" via=":ring7_1_0" dir="s" state="M"/>
+    <connection from="ring7_0" to="ring0_1" fromLane="0" toLane="0" speed="4.33" via=":ring0_1_0" dir="s" state="M"/>
 
     <connection from=":j0_0" to="e14r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j10_0" to="e21" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j11_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j12_0" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j13_0" to="e11" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j14_0" to="e17r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j14_1" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j15_0" to="e2r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j15_1" to="e18" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j10_0" to="e11" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j11_0" to="e17r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j11_1" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j12_0" to="e2r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j12_1" to="e18" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j4_0" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j5_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j5_1" to="e1r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j6_0" to="e20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j7_0" to="e24r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j8_0" to="e25" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j9_0" to="e26" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j7_0" to="e26" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j8_0" to="e21" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j9_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring0_0" to="ring0_1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_0" to="e19" fromLane="0" toLane="0" dir="r" state="M"/>

@@ -1,16 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-15T04:56:36.421232+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T17:04:07.850524+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
-        <node-files value="/work/wt-networks/networks/src/rdb7/rdb7.nod.xml"/>
-        <edge-files value="/work/wt-networks/networks/src/rdb7/rdb7.edg.xml"/>
-        <connection-files value="/work/wt-networks/networks/src/rdb7/rdb7.con.xml"/>
+        <node-files value="rdb7.nod.xml"/>
+        <edge-files value="rdb7.edg.xml"/>
+        <connection-files value="rdb7.con.xml"/>
     </input>
 
     <output>
-        <output-file value="/work/wt-networks/networks/.rdb7.net.xml.8j7oojem.net.xml"/>
+        <output-file value="rdb7.net.xml"/>
         <output.original-names value="false"/>
     </output>
 
@@ -25,6 +25,7 @@
     <junctions>
         <no-turnarounds value="true"/>
         <junctions.corner-detail value="5"/>
+        <junctions.internal-link-detail value="20"/>
         <junctions.limit-turn-speed value="5.5"/>
     </junctions>
 
@@ -35,7 +36,7 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="5" junctionLinkDetail="20" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="-73.24,-662.26,486.54,531.77" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=48.82427183797095 +lon_0=11.37005705534225 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
@@ -43,340 +44,340 @@
         <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.21" width="4.00" shape="-3.62,25.91,0.15 -3.60,25.76"/>
     </edge>
     <edge id=":j1_0" function="internal">
-        <lane id=":j1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.94" width="4.51" shape="-23.00,10.61 -25.87,11.25,0.14"/>
+        <lane id=":j1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.71" length="2.89" width="4.51" shape="-23.03,10.63 -25.84,11.25,0.14"/>
     </edge>
-    <edge id=":j11_0" function="internal">
-        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.50" shape="82.52,-21.26,0.14 82.23,-21.18,0.14"/>
+    <edge id=":j10_0" function="internal">
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.50" shape="82.52,-21.26,0.14 82.23,-21.18,0.14"/>
     </edge>
-    <edge id=":j11_1" function="internal">
-        <lane id=":j11_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.50" shape="81.26,-24.54,0.14 81.55,-24.62,0.14"/>
+    <edge id=":j10_1" function="internal">
+        <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.50" shape="81.26,-24.54,0.14 81.55,-24.62,0.14"/>
+    </edge>
+    <edge id=":j12_0" function="internal">
+        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="12.83" length="30.40" width="4.07" shape="60.39,-14.56 59.92,-14.39 59.45,-14.22 58.99,-14.05 58.52,-13.87 58.05,-13.70 57.58,-13.53 57.12,-13.36 56.65,-13.19 56.18,-13.03 55.71,-12.87 55.23,-12.72 54.76,-12.57 54.28,-12.41 53.81,-12.26 53.34,-12.11 52.86,-11.95 52.39,-11.80 51.91,-11.65 51.44,-11.50 50.96,-11.34 50.49,-11.19 50.02,-11.03 49.54,-10.88 49.07,-10.72 48.60,-10.57 48.12,-10.41 47.65,-10.26 47.18,-10.10 46.70,-9.95 46.23,-9.79 45.76,-9.63 45.29,-9.47 44.81,-9.31 44.34,-9.15 43.87,-8.99 43.40,-8.83 42.93,-8.67 42.45,-8.51 41.98,-8.35 41.51,-8.19 41.04,-8.03 40.57,-7.87 40.10,-7.71 39.62,-7.55 39.15,-7.39 38.68,-7.24 38.20,-7.08 37.73,-6.92 37.26,-6.77 36.78,-6.62 36.31,-6.46 35.83,-6.31 35.36,-6.16 34.88,-6.01 34.41,-5.86 33.94,-5.71 33.46,-5.56 32.99,-5.41 32.51,-5.25 32.04,-5.10 31.56,-4.95"/>
+    </edge>
+    <edge id=":j12_1" function="internal">
+        <lane id=":j12_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.93" length="31.09" width="3.50" shape="29.39,-11.76 29.86,-11.71 30.33,-11.66 30.80,-11.62 31.26,-11.57 31.73,-11.53 32.20,-11.48 32.67,-11.43 33.14,-11.41 33.61,-11.40 34.08,-11.42 34.56,-11.46 35.03,-11.52 35.51,-11.59 36.00,-11.69 36.48,-11.79 36.96,-11.88 37.45,-11.96 37.94,-12.05 38.42,-12.13 38.91,-12.20 39.40,-12.28 39.89,-12.35 40.38,-12.42 40.87,-12.49 41.35,-12.56 41.84,-12.62 42.33,-12.69 42.82,-12.76 43.31,-12.83 43.80,-12.90 44.29,-12.97 44.78,-13.04 45.26,-13.12 45.75,-13.20 46.24,-13.27 46.73,-13.36 47.21,-13.44 47.70,-13.53 48.18,-13.61 48.67,-13.71 49.15,-13.80 49.63,-13.90 50.12,-14.01 50.60,-14.11 51.08,-14.22 51.56,-14.33 52.04,-14.44 52.52,-14.56 53.00,-14.68 53.48,-14.81 53.96,-14.93 54.43,-15.07 54.89,-15.22 55.33,-15.40 55.76,-15.60 56.18,-15.82 56.59,-16.06 56.98,-16.32 57.37,-16.58 57.77,-16.84 58.16,-17.10 58.55,-17.37 58.94,-17.63 59.33,-17.90"/>
     </edge>
     <edge id=":j13_0" function="internal">
-        <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.41" width="4.07" shape="60.39,-14.56 58.47,-13.68 50.39,-11.10 49.45,-10.80 48.50,-10.49 46.60,-9.87 45.66,-9.56 43.77,-8.93 42.36,-8.45 39.88,-7.61 39.40,-7.45 38.45,-7.13 37.96,-6.97 37.00,-6.66 36.04,-6.36 35.55,-6.21 34.59,-5.91 34.10,-5.76 33.52,-5.59 33.04,-5.44 32.58,-5.29 31.56,-4.95"/>
+        <lane id=":j13_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="40.58" width="4.00" shape="3.36,29.67 3.27,30.16 3.19,30.65 3.10,31.14 3.02,31.63 2.93,32.11 2.85,32.60 2.77,33.09 2.68,33.58 2.60,34.07 2.52,34.55 2.43,35.04 2.35,35.53 2.26,36.01 2.17,36.50 2.08,36.99 1.99,37.47 1.90,37.96 1.81,38.45 1.72,38.93 1.62,39.42 1.53,39.90 1.43,40.39 1.34,40.87 1.24,41.36 1.15,41.84 1.05,42.33 0.95,42.82 0.86,43.30 0.76,43.79 0.66,44.27 0.57,44.76 0.47,45.24 0.38,45.73 0.28,46.21 0.18,46.70 0.09,47.18 -0.01,47.67 -0.10,48.15 -0.20,48.64 -0.29,49.12 -0.39,49.61 -0.48,50.10 -0.57,50.58 -0.67,51.07 -0.76,51.55 -0.85,52.04 -0.95,52.53 -1.04,53.01 -1.13,53.50 -1.22,53.98 -1.31,54.47 -1.40,54.96 -1.49,55.44 -1.58,55.93 -1.67,56.42 -1.76,56.90 -1.85,57.39 -1.94,57.88 -2.03,58.36 -2.12,58.85 -2.21,59.33 -2.30,59.82 -2.39,60.31 -2.48,60.79 -2.57,61.28 -2.66,61.77 -2.75,62.25 -2.83,62.74 -2.92,63.23 -3.01,63.71 -3.10,64.20 -3.19,64.69 -3.28,65.17 -3.37,65.66 -3.46,66.15 -3.55,66.63 -3.64,67.12 -3.73,67.61 -3.82,68.09 -3.91,68.58 -4.00,69.07 -4.09,69.56"/>
     </edge>
     <edge id=":j13_1" function="internal">
-        <lane id=":j13_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="39.91" width="3.50" shape="29.39,-11.74 29.09,-13.85 29.56,-13.95 30.01,-14.06 30.47,-14.17 31.93,-10.79 32.59,-10.46 33.08,-10.59 33.56,-10.72 34.05,-10.84 34.53,-10.95 35.02,-11.06 35.51,-11.17 36.00,-11.27 36.49,-11.37 36.98,-11.46 37.47,-11.55 37.97,-11.63 38.46,-11.70 38.96,-11.77 44.72,-12.58 45.21,-12.65 45.71,-12.72 46.20,-12.80 46.69,-12.88 47.19,-12.97 47.68,-13.05 48.17,-13.14 48.66,-13.24 49.15,-13.33 49.64,-13.43 50.13,-13.54 50.62,-13.64 51.11,-13.75 51.60,-13.86 52.08,-13.98 52.57,-14.10 53.05,-14.22 53.54,-14.34 54.02,-14.47 54.50,-14.60 54.99,-14.73 55.47,-14.87 55.95,-15.00 56.43,-15.15 56.91,-15.29 57.38,-15.44 56.60,-19.53 58.46,-20.62 58.55,-20.33"/>
+        <lane id=":j13_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.71" length="40.62" width="4.00" shape="-7.83,68.87 -7.68,68.41 -7.51,67.95 -7.31,67.51 -7.11,67.08 -6.88,66.65 -6.64,66.23 -6.41,65.81 -6.19,65.39 -5.97,64.96 -5.76,64.54 -5.55,64.11 -5.36,63.68 -5.18,63.24 -5.02,62.80 -4.88,62.34 -4.76,61.87 -4.66,61.40 -4.59,60.91 -4.52,60.42 -4.45,59.93 -4.38,59.44 -4.32,58.96 -4.25,58.47 -4.19,57.98 -4.13,57.49 -4.07,57.00 -4.01,56.51 -3.95,56.02 -3.89,55.53 -3.84,55.04 -3.78,54.55 -3.73,54.05 -3.68,53.56 -3.63,53.07 -3.58,52.58 -3.54,52.09 -3.49,51.60 -3.44,51.11 -3.40,50.62 -3.36,50.12 -3.32,49.63 -3.27,49.14 -3.23,48.65 -3.19,48.16 -3.15,47.66 -3.11,47.17 -3.08,46.68 -3.04,46.19 -3.00,45.69 -2.96,45.20 -2.92,44.71 -2.89,44.22 -2.85,43.73 -2.81,43.23 -2.78,42.74 -2.74,42.25 -2.71,41.76 -2.67,41.26 -2.64,40.77 -2.61,40.28 -2.57,39.79 -2.54,39.29 -2.51,38.80 -2.48,38.31 -2.45,37.81 -2.43,37.32 -2.42,36.83 -2.44,36.35 -2.46,35.86 -2.50,35.38 -2.56,34.90 -2.63,34.42 -2.72,33.94 -2.82,33.47 -2.94,32.99 -3.07,32.52 -3.22,32.06 -3.37,31.59 -3.50,31.12 -3.62,30.64 -3.73,30.17 -3.82,29.69 -3.90,29.21"/>
     </edge>
     <edge id=":j14_0" function="internal">
-        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="40.58" width="4.00" shape="3.36,29.67 3.18,30.58 3.02,31.56 2.94,32.05 2.83,32.73 2.67,33.73 2.50,34.72 2.33,35.72 2.15,36.72 1.96,37.71 1.77,38.71 0.01,47.57 -0.18,48.55 -0.47,50.02 -0.84,51.97 -1.03,52.95 -3.71,67.49 -4.09,69.56"/>
+        <lane id=":j14_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.59" width="4.63" shape="-29.74,12.16 -30.22,12.27 -30.71,12.39 -31.19,12.50 -31.67,12.62 -32.15,12.73 -32.63,12.84 -33.11,12.96 -33.59,13.07 -34.07,13.19 -34.55,13.30 -35.03,13.41 -35.51,13.53 -35.99,13.64 -36.46,13.76 -36.94,13.87 -37.42,13.98 -37.90,14.10 -38.38,14.21 -38.86,14.33 -39.34,14.44 -39.82,14.56 -40.30,14.67 -40.78,14.79 -41.26,14.90 -41.74,15.02 -42.22,15.14 -42.69,15.25 -43.17,15.37 -43.65,15.49 -44.13,15.61 -44.61,15.72 -45.09,15.84 -45.57,15.96 -46.04,16.08 -46.52,16.20 -47.00,16.31 -47.48,16.43 -47.96,16.55 -48.44,16.67 -48.92,16.79 -49.39,16.90 -49.87,17.02 -50.35,17.14 -50.83,17.26 -51.31,17.38 -51.79,17.50 -52.26,17.62 -52.74,17.74 -53.22,17.86 -53.69,17.99 -54.17,18.12 -54.64,18.25 -55.12,18.39 -55.59,18.53 -56.06,18.67 -56.53,18.81 -57.01,18.96 -57.48,19.11 -57.95,19.27 -58.42,19.42"/>
     </edge>
     <edge id=":j14_1" function="internal">
-        <lane id=":j14_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="42.67" width="4.00" shape="-7.83,68.87 -7.50,66.80 -6.92,66.40 -5.26,66.19 -5.08,65.20 -4.92,64.22 -4.75,63.23 -4.60,62.24 -4.52,61.74 -4.37,60.75 -4.23,59.76 -4.09,58.77 -4.03,58.27 -3.90,57.28 -3.77,56.29 -3.65,55.29 -3.54,54.30 -3.43,53.30 -3.38,52.80 -3.28,51.81 -3.19,50.81 -3.10,49.81 -2.83,46.65 -2.75,45.65 -2.63,44.15 -2.55,43.16 -2.40,41.16 -2.26,39.16 -2.16,37.67 -2.03,35.67 -1.97,34.67 -1.78,31.45 -1.69,29.99 -1.65,29.36 -2.81,29.28"/>
+        <lane id=":j14_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.48" length="30.01" width="3.72" shape="-59.70,15.56 -59.24,15.40 -58.77,15.26 -58.30,15.12 -57.84,15.00 -57.37,14.90 -56.90,14.82 -56.43,14.75 -55.95,14.71 -55.48,14.69 -54.99,14.69 -54.51,14.70 -54.03,14.71 -53.55,14.71 -53.07,14.70 -52.59,14.68 -52.12,14.65 -51.65,14.60 -51.17,14.54 -50.71,14.46 -50.24,14.36 -49.77,14.24 -49.31,14.10 -48.84,13.95 -48.38,13.78 -47.92,13.61 -47.46,13.44 -47.00,13.28 -46.54,13.11 -46.08,12.94 -45.62,12.77 -45.16,12.60 -44.70,12.43 -44.24,12.26 -43.78,12.09 -43.32,11.92 -42.86,11.75 -42.40,11.57 -41.94,11.40 -41.48,11.23 -41.02,11.06 -40.56,10.89 -40.10,10.72 -39.64,10.54 -39.18,10.37 -38.72,10.20 -38.26,10.03 -37.80,9.86 -37.34,9.68 -36.90,9.49 -36.46,9.29 -36.04,9.07 -35.63,8.83 -35.23,8.57 -34.84,8.30 -34.46,8.01 -34.10,7.70 -33.73,7.40 -33.36,7.09 -33.00,6.78 -32.63,6.48 -32.26,6.18 -31.88,5.89"/>
     </edge>
     <edge id=":j15_0" function="internal">
-        <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="29.59" width="4.63" shape="-29.74,12.16 -39.28,14.43 -40.25,14.66 -41.70,15.01 -47.07,16.34 -53.24,17.86 -53.70,17.97 -54.16,18.09 -54.62,18.22 -55.08,18.35 -55.53,18.49 -55.99,18.63 -56.45,18.77 -57.01,18.96 -58.42,19.42"/>
+        <lane id=":j15_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.56" length="37.71" width="3.50" shape="10.95,-73.15 10.90,-72.66 10.85,-72.16 10.79,-71.67 10.73,-71.18 10.67,-70.69 10.59,-70.20 10.51,-69.72 10.40,-69.24 10.27,-68.77 10.13,-68.31 9.97,-67.85 9.79,-67.40 9.61,-66.95 9.44,-66.50 9.28,-66.05 9.12,-65.60 8.96,-65.14 8.81,-64.69 8.67,-64.24 8.54,-63.78 8.43,-63.31 8.35,-62.84 8.28,-62.35 8.23,-61.87 8.20,-61.37 8.18,-60.88 8.15,-60.38 8.12,-59.88 8.10,-59.39 8.07,-58.89 8.05,-58.40 8.02,-57.90 8.00,-57.41 7.97,-56.91 7.95,-56.42 7.93,-55.92 7.91,-55.42 7.88,-54.93 7.86,-54.43 7.84,-53.94 7.82,-53.44 7.80,-52.95 7.78,-52.45 7.75,-51.95 7.73,-51.46 7.71,-50.96 7.69,-50.47 7.67,-49.97 7.65,-49.48 7.63,-48.98 7.61,-48.48 7.59,-47.99 7.56,-47.49 7.54,-47.00 7.52,-46.50 7.50,-46.00 7.48,-45.51 7.46,-45.01 7.44,-44.52 7.42,-44.02 7.39,-43.53 7.37,-43.03 7.35,-42.53 7.33,-42.04 7.33,-41.55 7.35,-41.06 7.40,-40.59 7.46,-40.11 7.56,-39.65 7.67,-39.19 7.81,-38.74 7.95,-38.28 8.09,-37.83 8.23,-37.38 8.37,-36.93 8.51,-36.47 8.65,-36.02"/>
     </edge>
     <edge id=":j15_1" function="internal">
-        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="32.47" width="3.72" shape="-59.70,15.56 -58.35,14.86 -57.78,14.67 -55.58,14.49 -53.61,15.67 -51.71,15.04 -50.29,14.56 -48.87,14.08 -47.92,13.75 -47.74,13.69 -46.50,13.26 -45.56,12.93 -44.62,12.60 -43.20,12.10 -37.71,10.15 -36.77,9.81 -35.35,9.32 -34.41,8.99 -32.52,8.34 -31.20,7.89 -31.88,5.89,0.14"/>
-    </edge>
-    <edge id=":j16_0" function="internal">
-        <lane id=":j16_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="38.18" width="3.50" shape="10.95,-73.15 10.78,-71.06 9.97,-67.17 8.36,-65.80 8.28,-64.80 8.21,-63.80 8.07,-61.80 7.97,-60.31 7.87,-58.81 7.75,-56.81 7.66,-55.31 7.64,-54.86 6.87,-40.83 6.82,-39.83 6.77,-38.83 6.72,-37.83 6.68,-36.83 6.65,-36.10 6.90,-36.09"/>
-    </edge>
-    <edge id=":j16_1" function="internal">
-        <lane id=":j16_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.55" width="3.50" shape="2.22,-36.27 2.41,-37.41 2.56,-38.40 2.64,-38.91 3.04,-41.30 3.36,-43.20 3.69,-45.10 4.01,-46.99 4.33,-48.89 4.66,-50.78 4.89,-52.12 5.05,-53.10 5.29,-54.58 5.38,-55.15 5.44,-55.55 5.59,-56.54 5.74,-57.52 5.88,-58.50 6.08,-59.98 6.21,-60.97 6.34,-61.95 6.52,-63.43 6.69,-64.91 6.79,-65.90 6.95,-67.38 7.04,-68.37 7.13,-69.36 7.26,-70.85 7.30,-71.34 7.47,-73.43"/>
+        <lane id=":j15_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.55" width="3.50" shape="2.22,-36.27 2.29,-36.76 2.37,-37.25 2.44,-37.74 2.52,-38.23 2.59,-38.72 2.67,-39.21 2.75,-39.69 2.83,-40.18 2.91,-40.67 3.00,-41.16 3.08,-41.64 3.16,-42.13 3.24,-42.62 3.33,-43.10 3.41,-43.59 3.49,-44.08 3.58,-44.56 3.66,-45.05 3.74,-45.54 3.83,-46.02 3.91,-46.51 3.99,-47.00 4.08,-47.48 4.16,-47.97 4.24,-48.46 4.33,-48.94 4.41,-49.43 4.49,-49.92 4.58,-50.40 4.66,-50.89 4.74,-51.38 4.82,-51.86 4.91,-52.35 4.99,-52.84 5.07,-53.33 5.15,-53.81 5.23,-54.30 5.30,-54.79 5.38,-55.28 5.46,-55.76 5.53,-56.25 5.60,-56.74 5.68,-57.23 5.75,-57.72 5.82,-58.21 5.89,-58.69 5.96,-59.18 6.02,-59.67 6.09,-60.16 6.16,-60.65 6.22,-61.14 6.28,-61.63 6.34,-62.12 6.40,-62.61 6.46,-63.10 6.52,-63.59 6.58,-64.08 6.64,-64.57 6.69,-65.06 6.74,-65.55 6.80,-66.04 6.85,-66.54 6.90,-67.03 6.95,-67.52 6.99,-68.01 7.04,-68.50 7.09,-68.99 7.13,-69.48 7.18,-69.98 7.22,-70.47 7.26,-70.96 7.30,-71.45 7.35,-71.95 7.39,-72.44 7.43,-72.94 7.47,-73.43"/>
     </edge>
     <edge id=":j2_0" function="internal">
-        <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="4.16" shape="30.60,-4.64,0.14 27.77,-3.66"/>
+        <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.92" length="2.55" width="4.16" shape="30.37,-4.57,0.14 30.19,-4.51,0.13 30.02,-4.46,0.12 29.88,-4.42,0.11 29.74,-4.38,0.10 29.62,-4.34,0.10 29.50,-4.30,0.09 29.40,-4.27,0.08 29.30,-4.24,0.08 29.20,-4.21,0.07 29.11,-4.18,0.07 29.01,-4.15,0.06 28.91,-4.11,0.06 28.81,-4.07,0.05 28.70,-4.03,0.04 28.58,-3.98,0.04 28.45,-3.93,0.03 28.30,-3.87,0.02 28.15,-3.81,0.01 27.97,-3.73"/>
     </edge>
     <edge id=":j3_0" function="internal">
-        <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.98" width="3.70" shape="-27.66,4.47,0.14 -24.85,3.50"/>
+        <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="12.68" length="2.88" width="3.70" shape="-27.62,4.45,0.14 -24.90,3.50"/>
     </edge>
     <edge id=":j5_0" function="internal">
-        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.74" width="4.17" shape="4.26,24.91 3.56,28.58,0.15"/>
+        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.26" length="3.31" width="4.17" shape="4.26,24.91 4.18,25.15,0.01 4.12,25.36,0.02 4.07,25.55,0.03 4.02,25.73,0.04 3.98,25.89,0.05 3.95,26.04,0.05 3.92,26.18,0.06 3.90,26.31,0.07 3.88,26.44,0.07 3.86,26.57,0.08 3.84,26.71,0.08 3.83,26.84,0.09 3.81,26.99,0.10 3.79,27.14,0.10 3.77,27.30,0.11 3.75,27.49,0.12 3.72,27.69,0.13 3.68,27.91,0.14 3.64,28.15,0.15"/>
     </edge>
     <edge id=":j6_0" function="internal">
-        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.26" width="5.07" shape="8.16,-26.30,0.04 8.15,-25.04,0.03 8.31,-24.18,0.02 8.48,-23.32,0.01 8.47,-22.07"/>
+        <lane id=":j6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.40" length="11.38" width="5.07" shape="8.57,-33.82 8.53,-33.06 8.50,-32.36 8.47,-31.70 8.44,-31.08 8.41,-30.49 8.39,-29.94 8.36,-29.41 8.34,-28.89 8.32,-28.38 8.31,-27.88 8.31,-27.37 8.31,-26.85 8.31,-26.32 8.33,-25.77 8.35,-25.19 8.38,-24.57 8.42,-23.91 8.47,-23.21 8.53,-22.45"/>
     </edge>
     <edge id=":j7_0" function="internal">
-        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.30" width="3.50" shape="8.49,-31.83,0.14 8.48,-31.54,0.14"/>
-    </edge>
-    <edge id=":j8_0" function="internal">
-        <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.02" width="4.34" shape="1.14,-29.74 1.28,-30.62 1.46,-31.21 1.64,-31.80 1.78,-32.69"/>
+        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.19" length="3.03" width="4.34" shape="1.14,-29.74 1.16,-29.96 1.19,-30.16 1.22,-30.35 1.25,-30.51 1.29,-30.66 1.32,-30.79 1.36,-30.92 1.40,-31.04 1.44,-31.16 1.48,-31.27 1.52,-31.39 1.55,-31.51 1.59,-31.63 1.63,-31.77 1.66,-31.92 1.70,-32.08 1.73,-32.26 1.75,-32.46 1.78,-32.69"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.63" length="9.86" width="4.00" shape="24.15,-1.84 21.62,-0.50 20.10,0.84 19.07,2.63 17.99,5.32"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.46" length="8.74" width="4.00" shape="23.90,-1.64 23.37,-1.28 22.89,-0.95 22.45,-0.66 22.04,-0.38 21.67,-0.13 21.33,0.11 21.01,0.35 20.73,0.58 20.46,0.82 20.21,1.07 19.97,1.33 19.75,1.62 19.54,1.93 19.33,2.27 19.12,2.66 18.91,3.08 18.69,3.56 18.47,4.09 18.24,4.69"/>
     </edge>
     <edge id=":ring0_1" function="internal">
-        <lane id=":ring0_1_0" index="0" speed="8.33" length="11.06" width="4.00" shape="18.32,-5.46 19.05,-2.39 19.30,-0.00 18.98,2.35 17.99,5.32"/>
+        <lane id=":ring0_1_0" index="0" speed="4.66" length="9.96" width="4.00" shape="18.44,-4.97 18.64,-4.27 18.81,-3.63 18.97,-3.04 19.11,-2.51 19.23,-2.01 19.32,-1.55 19.40,-1.11 19.45,-0.69 19.47,-0.29 19.47,0.11 19.45,0.52 19.40,0.93 19.32,1.36 19.21,1.81 19.08,2.30 18.91,2.82 18.72,3.39 18.50,4.01 18.24,4.69"/>
     </edge>
     <edge id=":ring1_0" function="internal">
-        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.99" width="4.22" shape="11.62,13.38 9.23,15.09 7.76,16.53 6.73,18.31 5.69,21.06"/>
+        <lane id=":ring1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.65" length="8.77" width="4.22" shape="11.02,13.79 10.49,14.16 10.02,14.50 9.60,14.82 9.23,15.12 8.91,15.41 8.62,15.69 8.36,15.97 8.14,16.25 7.93,16.54 7.74,16.84 7.56,17.15 7.39,17.48 7.22,17.83 7.04,18.21 6.85,18.62 6.65,19.07 6.43,19.55 6.18,20.09 5.90,20.67"/>
     </edge>
     <edge id=":ring1_1" function="internal">
-        <lane id=":ring1_1_0" index="0" speed="8.33" length="10.87" width="4.00" shape="11.62,13.38 8.98,15.04 6.84,15.92 4.54,16.24 1.43,16.17"/>
+        <lane id=":ring1_1_0" index="0" speed="3.70" length="6.56" width="4.00" shape="11.02,13.79 10.62,14.06 10.27,14.32 9.95,14.57 9.66,14.80 9.39,15.02 9.14,15.22 8.90,15.41 8.67,15.58 8.44,15.73 8.21,15.87 7.98,16.00 7.73,16.10 7.46,16.19 7.18,16.27 6.86,16.32 6.52,16.36 6.13,16.38 5.71,16.38 5.23,16.37"/>
     </edge>
     <edge id=":ring2_0" function="internal">
-        <lane id=":ring2_0_0" index="0" speed="8.33" length="9.99" width="4.00" shape="1.07,16.15 -1.84,15.87 -3.79,15.32 -5.60,14.30 -8.06,12.65"/>
+        <lane id=":ring2_0_0" index="0" speed="6.34" length="13.80" width="4.16" shape="5.03,16.36 4.26,16.32 3.53,16.29 2.83,16.27 2.16,16.24 1.51,16.20 0.88,16.16 0.26,16.10 -0.35,16.03 -0.96,15.93 -1.57,15.80 -2.18,15.64 -2.81,15.44 -3.46,15.20 -4.13,14.92 -4.82,14.59 -5.55,14.20 -6.31,13.76 -7.12,13.25 -7.97,12.68"/>
     </edge>
     <edge id=":ring2_1" function="internal">
-        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="9.88" length="9.05" width="4.00" shape="-4.03,20.52 -4.70,17.80 -5.59,15.58 -6.71,13.87 -8.06,12.65"/>
+        <lane id=":ring2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.01" length="8.88" width="4.16" shape="-4.09,20.23 -4.22,19.60 -4.33,19.02 -4.43,18.49 -4.51,17.99 -4.60,17.53 -4.68,17.10 -4.77,16.71 -4.87,16.33 -4.99,15.98 -5.12,15.64 -5.28,15.32 -5.47,15.00 -5.69,14.69 -5.94,14.38 -6.24,14.06 -6.59,13.74 -6.99,13.40 -7.45,13.05 -7.97,12.68"/>
     </edge>
     <edge id=":ring3_0" function="internal">
-        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.72" length="3.21" width="4.50" shape="-8.23,12.54 -10.20,15.07"/>
+        <lane id=":ring3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.11" length="9.05" width="4.50" shape="-8.28,12.43 -8.77,11.99 -9.22,11.61 -9.64,11.29 -10.04,11.01 -10.42,10.78 -10.79,10.58 -11.14,10.43 -11.50,10.31 -11.85,10.21 -12.22,10.15 -12.59,10.10 -12.98,10.07 -13.40,10.06 -13.84,10.06 -14.32,10.06 -14.83,10.07 -15.38,10.07 -15.99,10.07 -16.64,10.07"/>
     </edge>
     <edge id=":ring3_1" function="internal">
-        <lane id=":ring3_1_0" index="0" speed="8.33" length="6.31" width="4.16" shape="-8.23,12.54 -9.43,11.67 -10.14,10.92 -10.72,10.06 -11.56,8.80"/>
-        <lane id=":ring3_1_1" index="1" speed="8.33" length="6.31" width="4.16" shape="-8.23,12.54 -9.30,11.06 -8.93,9.47 -8.33,7.65 -8.69,5.52"/>
+        <lane id=":ring3_1_0" index="0" speed="5.00" length="9.20" width="4.16" shape="-8.28,12.43 -8.84,11.91 -9.35,11.44 -9.82,11.02 -10.23,10.62 -10.61,10.25 -10.95,9.90 -11.26,9.57 -11.54,9.23 -11.80,8.90 -12.03,8.56 -12.25,8.20 -12.45,7.82 -12.64,7.41 -12.83,6.96 -13.01,6.47 -13.19,5.93 -13.38,5.34 -13.57,4.68 -13.78,3.95"/>
+        <lane id=":ring3_1_1" index="1" speed="4.01" length="9.20" width="4.16" shape="-5.61,9.24 -6.04,8.84 -6.45,8.49 -6.82,8.16 -7.17,7.87 -7.49,7.59 -7.78,7.33 -8.05,7.08 -8.30,6.84 -8.52,6.59 -8.73,6.34 -8.91,6.07 -9.08,5.78 -9.24,5.47 -9.37,5.13 -9.50,4.75 -9.61,4.34 -9.72,3.87 -9.81,3.35 -9.89,2.78"/>
     </edge>
     <edge id=":ring4_0" function="internal">
-        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="9.64" width="4.16" shape="-19.51,0.78 -17.11,-0.72 -15.61,-2.02 -14.52,-3.68 -13.39,-6.28"/>
+        <lane id=":ring4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.95" length="8.57" width="4.16" shape="-19.23,0.53 -18.72,0.18 -18.25,-0.14 -17.80,-0.43 -17.39,-0.69 -17.00,-0.92 -16.65,-1.15 -16.31,-1.36 -16.01,-1.58 -15.72,-1.79 -15.45,-2.02 -15.20,-2.26 -14.97,-2.53 -14.75,-2.82 -14.55,-3.15 -14.35,-3.52 -14.17,-3.93 -13.99,-4.40 -13.82,-4.93 -13.65,-5.53"/>
     </edge>
     <edge id=":ring4_1" function="internal">
-        <lane id=":ring4_1_0" index="0" speed="8.33" length="10.44" width="4.16" shape="-13.76,4.10 -14.49,1.03 -14.76,-1.18 -14.44,-3.33 -13.39,-6.28"/>
-        <lane id=":ring4_1_1" index="1" speed="8.33" length="10.44" width="4.16" shape="-9.36,4.09 -10.32,1.27 -10.59,-0.81 -10.19,-2.89 -9.13,-5.68"/>
+        <lane id=":ring4_1_0" index="0" speed="4.96" length="8.55" width="4.16" shape="-13.86,3.66 -14.04,2.99 -14.20,2.39 -14.33,1.83 -14.44,1.33 -14.53,0.87 -14.59,0.43 -14.64,0.03 -14.66,-0.36 -14.66,-0.74 -14.64,-1.12 -14.60,-1.50 -14.55,-1.89 -14.47,-2.30 -14.38,-2.73 -14.26,-3.19 -14.13,-3.70 -13.99,-4.25 -13.83,-4.86 -13.65,-5.53"/>
+        <lane id=":ring4_1_1" index="1" speed="4.55" length="8.55" width="4.16" shape="-9.92,2.58 -10.00,2.02 -10.08,1.51 -10.15,1.04 -10.21,0.61 -10.27,0.22 -10.32,-0.14 -10.36,-0.48 -10.39,-0.81 -10.40,-1.12 -10.40,-1.43 -10.38,-1.74 -10.34,-2.06 -10.28,-2.39 -10.20,-2.74 -10.10,-3.11 -9.98,-3.51 -9.82,-3.95 -9.64,-4.43 -9.43,-4.95"/>
     </edge>
     <edge id=":ring5_0" function="internal">
-        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="10.50" width="5.04" shape="-6.66,-14.62 -4.07,-16.33 -2.42,-17.77 -1.22,-19.56 0.02,-22.34"/>
+        <lane id=":ring5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.64" length="9.20" width="5.04" shape="-6.04,-15.01 -5.48,-15.38 -4.96,-15.71 -4.50,-16.02 -4.09,-16.32 -3.72,-16.59 -3.38,-16.87 -3.08,-17.13 -2.80,-17.40 -2.55,-17.68 -2.32,-17.97 -2.10,-18.27 -1.89,-18.60 -1.69,-18.95 -1.49,-19.34 -1.29,-19.76 -1.08,-20.22 -0.85,-20.73 -0.61,-21.30 -0.35,-21.92"/>
     </edge>
     <edge id=":ring5_1" function="internal">
-        <lane id=":ring5_1_0" index="0" speed="8.33" length="16.03" width="4.00" shape="-5.30,-10.51 -0.64,-13.96 3.28,-16.05 6.46,-16.78 8.91,-16.15"/>
+        <lane id=":ring5_1_0" index="0" speed="4.60" length="13.09" width="4.00" shape="-4.70,-10.94 -3.89,-11.46 -3.14,-11.97 -2.45,-12.46 -1.80,-12.93 -1.19,-13.38 -0.61,-13.80 -0.06,-14.20 0.47,-14.56 0.99,-14.89 1.50,-15.19 2.01,-15.45 2.53,-15.67 3.06,-15.85 3.61,-15.98 4.19,-16.07 4.80,-16.12 5.45,-16.11 6.14,-16.05 6.89,-15.94"/>
     </edge>
     <edge id=":ring6_0" function="internal">
-        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="12.48" width="4.00" shape="11.93,-20.83 12.71,-17.57 13.69,-14.87 14.96,-12.27 16.57,-9.32"/>
+        <lane id=":ring6_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.39" length="9.27" width="4.00" shape="8.64,-21.38 8.73,-20.72 8.82,-20.11 8.91,-19.56 9.00,-19.06 9.11,-18.60 9.22,-18.18 9.35,-17.79 9.49,-17.43 9.65,-17.09 9.84,-16.76 10.04,-16.45 10.28,-16.13 10.54,-15.81 10.83,-15.49 11.16,-15.14 11.53,-14.78 11.94,-14.39 12.39,-13.97 12.88,-13.52"/>
     </edge>
     <edge id=":ring6_1" function="internal">
-        <lane id=":ring6_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.11" length="7.27" width="4.20" shape="9.08,-16.04 11.00,-15.48 12.57,-15.93 14.14,-16.39 16.06,-15.83"/>
+        <lane id=":ring6_1_0" index="0" speed="4.09" length="6.43" width="4.00" shape="7.09,-15.91 7.55,-15.82 7.98,-15.75 8.37,-15.69 8.72,-15.64 9.05,-15.58 9.35,-15.53 9.63,-15.47 9.90,-15.41 10.15,-15.34 10.40,-15.26 10.64,-15.16 10.88,-15.04 11.12,-14.91 11.37,-14.75 11.64,-14.57 11.91,-14.36 12.21,-14.11 12.53,-13.83 12.88,-13.52"/>
     </edge>
-    <edge id=":ring6_2" function="internal">
-        <lane id=":ring6_2_0" index="0" speed="8.33" length="10.27" width="4.00" shape="9.08,-16.04 11.69,-14.47 13.50,-13.32 14.98,-11.84 16.57,-9.32"/>
+    <edge id=":ring7_0" function="internal">
+        <lane id=":ring7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.06" length="8.82" width="4.20" shape="13.19,-13.23 13.66,-12.81 14.10,-12.44 14.52,-12.12 14.90,-11.84 15.27,-11.62 15.63,-11.43 15.97,-11.27 16.32,-11.15 16.66,-11.06 17.02,-10.99 17.38,-10.94 17.76,-10.91 18.16,-10.89 18.59,-10.88 19.05,-10.88 19.55,-10.87 20.10,-10.87 20.68,-10.86 21.33,-10.83"/>
+    </edge>
+    <edge id=":ring7_1" function="internal">
+        <lane id=":ring7_1_0" index="0" speed="5.03" length="9.90" width="4.00" shape="13.19,-13.23 13.73,-12.74 14.21,-12.29 14.65,-11.88 15.05,-11.50 15.41,-11.15 15.73,-10.81 16.02,-10.48 16.29,-10.16 16.53,-9.84 16.75,-9.51 16.95,-9.17 17.14,-8.80 17.32,-8.41 17.50,-7.98 17.67,-7.51 17.84,-7.00 18.02,-6.42 18.21,-5.79 18.41,-5.09"/>
     </edge>
 
-    <edge id="e10r" from="j7" to="j6" priority="1" shape="6.74,-31.75,0.14 6.72,-31.25,0.14 6.70,-30.75,0.14 6.68,-30.25,0.14 6.65,-29.75,0.14 6.62,-29.25,0.14 6.59,-28.76,0.13 6.56,-28.26,0.10 6.53,-27.76,0.08 6.49,-27.25,0.06 6.45,-26.76,0.04 6.14,-23.77">
-        <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.25" width="3.50" shape="8.48,-31.54,0.14 8.47,-31.18,0.14 8.45,-30.68,0.14 8.43,-30.16,0.14 8.40,-29.65,0.14 8.37,-29.14,0.14 8.34,-28.65,0.13 8.31,-28.16,0.10 8.28,-27.64,0.08 8.23,-27.11,0.06 8.19,-26.58,0.04 8.16,-26.30,0.04"/>
+    <edge id="e11r" from="ring5" to="j7" priority="1" spreadType="center" shape="-1.84,-16.74 -1.81,-17.22 -1.75,-17.69 -1.68,-18.15 -1.58,-18.61 -1.46,-19.07 -1.32,-19.52 -1.17,-19.98 -1.00,-20.42 -0.81,-20.87 -0.62,-21.32 -0.41,-21.77 -0.22,-22.22 -0.05,-22.68 0.10,-23.15 0.24,-23.62 0.36,-24.09 0.47,-24.57 0.57,-25.06 0.65,-25.54 0.73,-26.03 0.79,-26.53 0.85,-27.02 0.90,-27.51 0.96,-28.01 1.01,-28.50 1.06,-29.00 1.11,-29.49 1.16,-29.98 1.21,-30.48">
+        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.99" width="5.04" shape="-0.35,-21.92 -0.22,-22.22 -0.05,-22.68 0.10,-23.15 0.24,-23.62 0.36,-24.09 0.47,-24.57 0.57,-25.06 0.65,-25.54 0.73,-26.03 0.79,-26.53 0.85,-27.02 0.90,-27.51 0.96,-28.01 1.01,-28.50 1.06,-29.00 1.11,-29.49 1.14,-29.74"/>
     </edge>
-    <edge id="e11r" from="ring5" to="j8" priority="1" spreadType="center" shape="-1.84,-16.74 -2.02,-18.77 -1.76,-19.13 -1.45,-19.56 -1.22,-19.90 -1.00,-20.26 -0.79,-20.62 -0.59,-20.99 -0.41,-21.37 -0.23,-21.75 -0.06,-22.14 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.45,-23.57 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.21,-30.48">
-        <lane id="e11r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="7.52" width="5.04" shape="0.02,-22.34 0.10,-22.53 0.24,-22.93 0.38,-23.35 0.45,-23.57 0.54,-24.04 0.61,-24.48 0.67,-24.91 0.69,-25.15 1.14,-29.74"/>
+    <edge id="e12" from="ring7" to="j12" priority="1" spreadType="center" shape="16.11,-10.04 16.56,-10.20 17.00,-10.35 17.45,-10.47 17.91,-10.58 18.36,-10.67 18.82,-10.74 19.29,-10.80 19.75,-10.84 20.22,-10.87 20.70,-10.87 21.17,-10.84 21.65,-10.82 22.13,-10.81 22.61,-10.81 23.08,-10.83 23.56,-10.85 24.04,-10.88 24.51,-10.92 24.99,-10.96 25.46,-11.01 25.93,-11.07 26.41,-11.13 26.88,-11.22 27.35,-11.31 27.83,-11.41 28.31,-11.52 28.78,-11.62 29.26,-11.73">
+        <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="8.14" width="4.20" shape="21.33,-10.83 21.65,-10.82 22.13,-10.81 22.61,-10.81 23.08,-10.83 23.56,-10.85 24.04,-10.88 24.51,-10.92 24.99,-10.96 25.46,-11.01 25.93,-11.07 26.41,-11.13 26.88,-11.22 27.35,-11.31 27.83,-11.41 28.31,-11.52 28.78,-11.62 29.39,-11.76"/>
     </edge>
-    <edge id="e12" from="ring6" to="j13" priority="1" spreadType="center" shape="12.21,-14.05 14.81,-16.03 15.38,-16.30 15.59,-16.15 15.81,-16.00 16.02,-15.85 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.26,-11.73">
-        <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.86" width="4.20" shape="16.06,-15.83 16.24,-15.71 16.47,-15.57 16.69,-15.43 16.93,-15.29 17.16,-15.16 17.40,-15.03 17.65,-14.91 17.90,-14.79 18.16,-14.68 18.42,-14.57 18.69,-14.47 18.96,-14.37 19.24,-14.29 19.52,-14.21 19.81,-14.14 20.10,-14.08 20.44,-14.03 20.57,-14.00 21.23,-13.97 21.69,-13.96 22.15,-13.94 22.58,-13.94 23.02,-10.52 23.37,-10.57 23.86,-10.64 24.32,-10.71 24.79,-10.79 25.27,-10.88 25.76,-10.97 26.23,-11.05 26.70,-11.15 27.17,-11.25 27.64,-11.35 28.13,-11.46 28.59,-11.57 29.06,-11.68 29.39,-11.76"/>
+    <edge id="e15r" from="j14" to="j3" priority="1" shape="-31.28,7.65,0.14 -30.34,7.33,0.14 -26.35,5.99,0.14">
+        <lane id="e15r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.50" width="3.72" shape="-31.88,5.89,0.14 -30.93,5.57,0.14 -27.62,4.45,0.14"/>
     </edge>
-    <edge id="e15r" from="j15" to="j3" priority="1" shape="-31.28,7.65,0.14 -30.34,7.33,0.14 -26.35,5.99,0.14">
-        <lane id="e15r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.45" width="3.72" shape="-31.88,5.89,0.14 -30.93,5.57,0.14 -27.66,4.47,0.14"/>
-    </edge>
-    <edge id="e16" from="j14" to="j9" priority="1" shape="-6.06,69.20,0.15 -7.01,74.36,0.15 -7.18,75.35,0.15 -7.36,76.33,0.15 -7.53,77.32,0.15 -7.70,78.30,0.15 -7.86,79.29,0.15 -8.03,80.28,0.15 -8.19,81.26,0.15 -8.34,82.25,0.15 -8.49,83.24,0.15 -8.64,84.23,0.15 -8.79,85.22,0.15 -8.94,86.21,0.15 -9.08,87.20,0.15 -9.98,93.72,0.15 -10.12,94.71,0.15 -72.75,531.77,0.15">
+    <edge id="e16" from="j13" to="j8" priority="1" shape="-6.06,69.20,0.15 -7.01,74.36,0.15 -7.18,75.35,0.15 -7.36,76.33,0.15 -7.53,77.32,0.15 -7.70,78.30,0.15 -7.86,79.29,0.15 -8.03,80.28,0.15 -8.19,81.26,0.15 -8.34,82.25,0.15 -8.49,83.24,0.15 -8.64,84.23,0.15 -8.79,85.22,0.15 -8.94,86.21,0.15 -9.08,87.20,0.15 -9.98,93.72,0.15 -10.12,94.71,0.15 -72.75,531.77,0.15">
         <lane id="e16_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="467.28" width="4.00" shape="-4.09,69.56,0.15 -5.04,74.72,0.15 -5.21,75.70,0.15 -5.39,76.68,0.15 -5.56,77.66,0.15 -5.73,78.63,0.15 -5.89,79.62,0.15 -6.06,80.61,0.15 -6.21,81.57,0.15 -6.36,82.55,0.15 -6.51,83.54,0.15 -6.66,84.53,0.15 -6.81,85.52,0.15 -6.96,86.50,0.15 -7.10,87.47,0.15 -8.00,93.99,0.15 -8.14,94.99,0.15 -70.77,532.05,0.15"/>
     </edge>
-    <edge id="e16r" from="j9" to="j14" priority="1" shape="-72.75,531.77,0.15 -10.12,94.71,0.15 -9.98,93.72,0.15 -9.08,87.20,0.15 -8.94,86.21,0.15 -8.79,85.22,0.15 -8.64,84.23,0.15 -8.49,83.24,0.15 -8.34,82.25,0.15 -8.19,81.26,0.15 -8.03,80.28,0.15 -7.86,79.29,0.15 -7.70,78.30,0.15 -7.53,77.32,0.15 -7.36,76.33,0.15 -7.18,75.35,0.15 -7.01,74.36,0.15 -6.06,69.20,0.15">
+    <edge id="e16r" from="j8" to="j13" priority="1" shape="-72.75,531.77,0.15 -10.12,94.71,0.15 -9.98,93.72,0.15 -9.08,87.20,0.15 -8.94,86.21,0.15 -8.79,85.22,0.15 -8.64,84.23,0.15 -8.49,83.24,0.15 -8.34,82.25,0.15 -8.19,81.26,0.15 -8.03,80.28,0.15 -7.86,79.29,0.15 -7.70,78.30,0.15 -7.53,77.32,0.15 -7.36,76.33,0.15 -7.18,75.35,0.15 -7.01,74.36,0.15 -6.06,69.20,0.15">
         <lane id="e16r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="467.43" width="3.59" shape="-74.53,531.52,0.15 -11.90,94.46,0.15 -11.76,93.47,0.15 -10.86,86.95,0.15 -10.72,85.95,0.15 -10.56,84.95,0.15 -10.41,83.96,0.15 -10.26,82.97,0.15 -10.11,81.98,0.15 -9.96,80.98,0.15 -9.80,79.98,0.15 -9.63,78.99,0.15 -9.47,78.00,0.15 -9.30,77.01,0.15 -9.13,76.02,0.15 -8.95,75.04,0.15 -8.78,74.04,0.15 -7.83,68.87,0.15"/>
     </edge>
-    <edge id="e17" from="j13" to="j11" priority="1" shape="59.86,-16.23,0.14 61.93,-16.89,0.14 63.84,-17.49,0.14 64.79,-17.78,0.14 66.23,-18.23,0.14 72.98,-20.28,0.14 74.89,-20.86,0.14 75.85,-21.14,0.14 77.77,-21.71,0.14 78.73,-21.99,0.14 81.89,-22.90,0.14">
+    <edge id="e17" from="j12" to="j10" priority="1" shape="59.86,-16.23,0.14 61.93,-16.89,0.14 63.84,-17.49,0.14 64.79,-17.78,0.14 66.23,-18.23,0.14 72.98,-20.28,0.14 74.89,-20.86,0.14 75.85,-21.14,0.14 77.77,-21.71,0.14 78.73,-21.99,0.14 81.89,-22.90,0.14">
         <lane id="e17_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.92" width="3.50" shape="59.33,-17.90,0.14 61.40,-18.56,0.14 63.32,-19.16,0.14 64.27,-19.45,0.14 65.72,-19.90,0.14 72.47,-21.95,0.14 74.39,-22.54,0.14 75.35,-22.82,0.14 77.27,-23.39,0.14 78.24,-23.67,0.14 81.26,-24.54,0.14"/>
     </edge>
-    <edge id="e17r" from="j11" to="j13" priority="1" shape="81.89,-22.90,0.14 78.73,-21.99,0.14 77.77,-21.71,0.14 75.85,-21.14,0.14 74.89,-20.86,0.14 72.98,-20.28,0.14 66.23,-18.23,0.14 64.79,-17.78,0.14 63.84,-17.49,0.14 61.93,-16.89,0.14 59.86,-16.23,0.14">
+    <edge id="e17r" from="j10" to="j12" priority="1" shape="81.89,-22.90,0.14 78.73,-21.99,0.14 77.77,-21.71,0.14 75.85,-21.14,0.14 74.89,-20.86,0.14 72.98,-20.28,0.14 66.23,-18.23,0.14 64.79,-17.78,0.14 63.84,-17.49,0.14 61.93,-16.89,0.14 59.86,-16.23,0.14">
         <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.82" width="3.50" shape="82.23,-21.18,0.14 79.22,-20.31,0.14 78.27,-20.03,0.14 76.35,-19.46,0.14 75.39,-19.18,0.14 73.49,-18.61,0.14 66.74,-16.56,0.14 65.31,-16.11,0.14 64.36,-15.82,0.14 62.46,-15.22,0.14 60.39,-14.56,0.14"/>
     </edge>
-    <edge id="e18_0" from="j5" to="j14" priority="1" shape="1.37,28.95,0.15 1.24,29.66,0.15">
-        <lane id="e18_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.11" width="4.17" shape="3.56,28.58,0.15 3.36,29.67,0.15"/>
+    <edge id="e18_0" from="j5" to="j13" priority="1" shape="1.37,28.95,0.15 1.24,29.66,0.15">
+        <lane id="e18_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.55" width="4.17" shape="3.64,28.15,0.15 3.36,29.67,0.15"/>
     </edge>
-    <edge id="e18_1" from="ring1" to="j5" priority="1" spreadType="center" shape="7.18,15.51 7.48,17.63 7.25,17.97 7.02,18.32 6.81,18.67 6.61,19.03 6.41,19.40 6.23,19.77 6.05,20.15 5.89,20.54 5.74,20.93 5.61,21.30 5.42,21.89 5.13,22.84 4.69,22.81 4.51,23.70 4.31,24.67 4.26,24.91">
-        <lane id="e18_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.45" width="4.22" shape="5.69,21.06 5.61,21.30 5.42,21.89 5.13,22.84 4.69,22.81 4.51,23.70 4.31,24.67 4.26,24.91"/>
+    <edge id="e18_1" from="ring1" to="j5" priority="1" spreadType="center" shape="7.18,15.51 7.18,15.98 7.15,16.44 7.10,16.90 7.03,17.35 6.94,17.80 6.83,18.25 6.70,18.69 6.55,19.13 6.39,19.57 6.21,20.01 6.01,20.44 5.80,20.87 5.59,21.31 5.40,21.74 5.21,22.18 5.04,22.63 4.87,23.08 4.71,23.53 4.56,23.99 4.41,24.45 4.26,24.91">
+        <lane id="e18_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.55" width="4.22" shape="5.90,20.67 5.80,20.87 5.59,21.31 5.40,21.74 5.21,22.18 5.04,22.63 4.87,23.08 4.71,23.53 4.56,23.99 4.41,24.45 4.26,24.91"/>
     </edge>
-    <edge id="e20" from="j6" to="ring6" priority="1" spreadType="center" shape="8.47,-22.06 8.46,-21.96 11.70,-22.06 11.97,-20.62 12.07,-20.40 12.18,-20.19 12.28,-20.00 12.38,-19.82 12.48,-19.65 12.58,-19.49 12.67,-19.33 12.76,-19.18 12.85,-19.03 12.93,-18.88 13.02,-18.73 13.09,-18.62 13.18,-18.47 13.26,-18.33 13.35,-18.20 13.44,-18.06 13.53,-17.93 13.63,-17.80 13.73,-17.67 13.83,-17.54 13.94,-17.41 13.48,-16.39 12.21,-14.05">
-        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.60" width="5.07" shape="8.47,-22.07 8.46,-21.96 11.70,-22.06 11.93,-20.83"/>
+    <edge id="e20" from="j6" to="ring6" priority="1" spreadType="center" shape="8.53,-22.45 8.57,-21.98 8.62,-21.51 8.68,-21.05 8.73,-20.59 8.77,-20.13 8.80,-19.68 8.81,-19.23 8.82,-18.78 8.81,-18.33 8.79,-17.88 8.76,-17.43 8.71,-16.98 8.64,-16.53 8.56,-16.07">
+        <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.07" width="5.07" shape="8.53,-22.45 8.57,-21.98 8.62,-21.51 8.64,-21.38"/>
     </edge>
-    <edge id="e21r" from="j14" to="j0" priority="1" shape="-1.90,29.34,0.15 -1.84,28.39,0.15 -1.80,27.89,0.15 -1.76,27.39,0.15 -1.71,26.89,0.15 -1.63,26.11,0.15">
+    <edge id="e21r" from="j13" to="j0" priority="1" shape="-1.90,29.34,0.15 -1.84,28.39,0.15 -1.80,27.89,0.15 -1.76,27.39,0.15 -1.71,26.89,0.15 -1.63,26.11,0.15">
         <lane id="e21r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.32" width="4.00" shape="-3.90,29.21,0.15 -3.84,28.25,0.15 -3.79,27.73,0.15 -3.75,27.21,0.15 -3.70,26.69,0.15 -3.62,25.91,0.15"/>
     </edge>
-    <edge id="e22" from="j16" to="j7" priority="1" shape="6.90,-36.09,0.14 6.79,-33.19,0.14 6.74,-31.75,0.14">
-        <lane id="e22_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.19" width="3.50" shape="8.65,-36.02,0.14 8.54,-33.13,0.14 8.49,-31.83,0.14"/>
+    <edge id="e22" from="j15" to="j6" priority="1" shape="6.90,-36.09 6.79,-33.19 6.74,-31.75 6.72,-31.25 6.70,-30.75 6.68,-30.25 6.65,-29.75 6.62,-29.25 6.59,-28.76 6.56,-28.26 6.53,-27.76 6.49,-27.25 6.45,-26.76 6.41,-26.26 6.36,-25.76 6.31,-25.26 6.26,-24.77 6.20,-24.27 6.14,-23.77">
+        <lane id="e22_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.20" width="3.50" shape="8.65,-36.02 8.57,-33.82"/>
     </edge>
-    <edge id="e24" from="j8" to="j16" priority="1" shape="3.86,-31.72 3.94,-32.48 3.99,-32.98 4.05,-33.47 4.11,-33.97 4.28,-35.29 4.41,-36.28">
+    <edge id="e24" from="j7" to="j15" priority="1" shape="3.86,-31.72 3.94,-32.48 3.99,-32.98 4.05,-33.47 4.11,-33.97 4.28,-35.29 4.41,-36.28">
         <lane id="e24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.61" width="4.34" shape="1.78,-32.69 1.83,-33.22 1.90,-33.73 1.96,-34.24 2.13,-35.57 2.22,-36.27"/>
     </edge>
-    <edge id="e25" from="ring3" to="j1" priority="1" spreadType="center" shape="-7.73,12.87 -9.74,14.66 -10.78,15.59 -10.95,15.46 -11.13,15.33 -11.31,15.19 -11.49,15.06 -11.67,14.93 -11.86,14.80 -12.06,14.67 -12.26,14.55 -12.46,14.42 -12.67,14.30 -12.88,14.18 -13.11,14.06 -13.34,13.95 -13.57,13.85 -13.81,13.75 -14.06,13.66 -14.32,13.58 -14.58,13.50 -14.88,13.44 -15.62,13.38 -16.08,13.35 -16.56,13.32 -17.03,13.29 -17.50,13.27 -17.99,13.26 -18.51,9.80 -18.97,9.88 -19.46,9.95 -19.93,10.04 -20.42,10.12 -20.89,10.20 -21.39,10.29 -21.85,10.38 -22.34,10.48 -22.81,10.56 -23.28,10.67 -23.69,10.75">
-        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="16.63" width="4.50" shape="-10.20,15.07 -10.78,15.59 -10.95,15.46 -11.13,15.33 -11.31,15.19 -11.49,15.06 -11.67,14.93 -11.86,14.80 -12.06,14.67 -12.26,14.55 -12.46,14.42 -12.67,14.30 -12.88,14.18 -13.11,14.06 -13.34,13.95 -13.57,13.85 -13.81,13.75 -14.06,13.66 -14.32,13.58 -14.58,13.50 -14.88,13.44 -15.62,13.38 -16.08,13.35 -16.56,13.32 -17.03,13.29 -17.50,13.27 -17.99,13.26 -18.51,9.80 -18.97,9.88 -19.46,9.95 -19.93,10.04 -20.42,10.12 -20.89,10.20 -21.39,10.29 -21.85,10.38 -22.34,10.48 -22.81,10.56 -23.00,10.61"/>
+    <edge id="e25" from="ring3" to="j1" priority="1" spreadType="center" shape="-11.34,9.15 -11.79,9.32 -12.24,9.48 -12.69,9.61 -13.15,9.73 -13.61,9.83 -14.07,9.92 -14.54,9.99 -15.02,10.04 -15.50,10.08 -15.97,10.08 -16.46,10.07 -16.94,10.06 -17.42,10.06 -17.91,10.07 -18.39,10.09 -18.87,10.11 -19.35,10.14 -19.84,10.18 -20.32,10.22 -20.79,10.27 -21.27,10.33 -21.75,10.39 -22.24,10.47 -22.72,10.57 -23.20,10.66 -23.69,10.75">
+        <lane id="e25_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.42" width="4.50" shape="-16.64,10.07 -16.94,10.06 -17.42,10.06 -17.91,10.07 -18.39,10.09 -18.87,10.11 -19.35,10.14 -19.84,10.18 -20.32,10.22 -20.79,10.27 -21.27,10.33 -21.75,10.39 -22.24,10.47 -22.72,10.57 -23.03,10.63"/>
     </edge>
-    <edge id="e27" from="j10" to="j11" priority="1" shape="486.54,-134.56,0.14 116.19,-32.64,0.14 115.22,-32.37,0.14 113.78,-31.97,0.14 93.73,-26.31,0.14 92.76,-26.04,0.14 91.80,-25.76,0.14 81.89,-22.90,0.14">
+    <edge id="e27" from="j9" to="j10" priority="1" shape="486.54,-134.56,0.14 116.19,-32.64,0.14 115.22,-32.37,0.14 113.78,-31.97,0.14 93.73,-26.31,0.14 92.76,-26.04,0.14 91.80,-25.76,0.14 81.89,-22.90,0.14">
         <lane id="e27_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="419.60" width="3.50" shape="487.00,-132.87,0.14 116.65,-30.95,0.14 115.69,-30.68,0.14 114.25,-30.29,0.14 94.21,-24.63,0.14 93.24,-24.36,0.14 92.29,-24.08,0.14 82.52,-21.26,0.14"/>
     </edge>
-    <edge id="e27r" from="j11" to="j10" priority="1" shape="81.89,-22.90,0.14 91.80,-25.76,0.14 92.76,-26.04,0.14 93.73,-26.31,0.14 113.78,-31.97,0.14 115.22,-32.37,0.14 116.19,-32.64,0.14 486.54,-134.56,0.14">
+    <edge id="e27r" from="j10" to="j9" priority="1" shape="81.89,-22.90,0.14 91.80,-25.76,0.14 92.76,-26.04,0.14 93.73,-26.31,0.14 113.78,-31.97,0.14 115.22,-32.37,0.14 116.19,-32.64,0.14 486.54,-134.56,0.14">
         <lane id="e27r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="419.65" width="3.50" shape="81.55,-24.62,0.14 91.31,-27.44,0.14 92.28,-27.72,0.14 93.25,-27.99,0.14 113.31,-33.65,0.14 114.75,-34.06,0.14 115.72,-34.33,0.14 486.08,-136.25,0.14"/>
     </edge>
-    <edge id="e28" from="j15" to="j12" priority="1" shape="-59.15,17.22,0.14 -60.05,17.52,0.14 -61.00,17.84,0.14 -61.95,18.16,0.14 -62.89,18.48,0.14 -63.84,18.81,0.14 -65.26,19.30,0.14 -66.20,19.64,0.14 -67.61,20.14,0.14 -69.02,20.65,0.14 -69.96,20.99,0.14 -70.90,21.34,0.14 -71.84,21.68,0.14 -73.24,22.21,0.14">
+    <edge id="e28" from="j14" to="j11" priority="1" shape="-59.15,17.22,0.14 -60.05,17.52,0.14 -61.00,17.84,0.14 -61.95,18.16,0.14 -62.89,18.48,0.14 -63.84,18.81,0.14 -65.26,19.30,0.14 -66.20,19.64,0.14 -67.61,20.14,0.14 -69.02,20.65,0.14 -69.96,20.99,0.14 -70.90,21.34,0.14 -71.84,21.68,0.14 -73.24,22.21,0.14">
         <lane id="e28_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.86" width="4.63" shape="-58.42,19.42,0.14 -59.31,19.72,0.14 -60.26,20.03,0.14 -61.21,20.35,0.14 -62.14,20.67,0.14 -63.08,21.00,0.14 -64.49,21.48,0.14 -65.42,21.82,0.14 -66.83,22.32,0.14 -68.23,22.83,0.14 -69.16,23.16,0.14 -70.10,23.51,0.14 -71.03,23.85,0.14 -72.42,24.38,0.14"/>
     </edge>
-    <edge id="e28r" from="j12" to="j15" priority="1" shape="-73.24,22.21,0.14 -71.84,21.68,0.14 -70.90,21.34,0.14 -69.96,20.99,0.14 -69.02,20.65,0.14 -67.61,20.14,0.14 -66.20,19.64,0.14 -65.26,19.30,0.14 -63.84,18.81,0.14 -62.89,18.48,0.14 -61.95,18.16,0.14 -61.00,17.84,0.14 -60.05,17.52,0.14 -59.15,17.22,0.14">
+    <edge id="e28r" from="j11" to="j14" priority="1" shape="-73.24,22.21,0.14 -71.84,21.68,0.14 -70.90,21.34,0.14 -69.96,20.99,0.14 -69.02,20.65,0.14 -67.61,20.14,0.14 -66.20,19.64,0.14 -65.26,19.30,0.14 -63.84,18.81,0.14 -62.89,18.48,0.14 -61.95,18.16,0.14 -61.00,17.84,0.14 -60.05,17.52,0.14 -59.15,17.22,0.14">
         <lane id="e28r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.02" width="3.50" shape="-73.86,20.57,0.14 -72.45,20.04,0.14 -71.50,19.70,0.14 -70.56,19.35,0.14 -69.62,19.00,0.14 -68.20,18.49,0.14 -66.79,17.99,0.14 -65.84,17.65,0.14 -64.41,17.16,0.14 -63.46,16.83,0.14 -62.51,16.50,0.14 -61.56,16.18,0.14 -60.61,15.86,0.14 -59.70,15.56,0.14"/>
     </edge>
-    <edge id="e3r" from="j0" to="ring2" priority="1" spreadType="center" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.02,20.55 -4.11,20.08 -4.21,19.60 -4.31,19.13 -4.41,18.66 -4.51,18.19 -4.61,17.71 -4.70,17.35 -4.80,17.03 -4.14,14.93">
-        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.42" width="4.00" shape="-3.60,25.76 -3.57,25.41 -3.52,24.93 -3.49,24.48 -3.46,23.98 -3.42,23.50 -3.40,23.02 -3.37,22.54 -3.75,22.10 -3.77,22.00 -3.84,21.51 -3.93,21.03 -4.03,20.52"/>
+    <edge id="e3r" from="j0" to="ring2" priority="1" spreadType="center" shape="-3.60,25.76 -3.57,25.27 -3.57,24.80 -3.58,24.32 -3.59,23.85 -3.62,23.37 -3.66,22.90 -3.71,22.43 -3.77,21.96 -3.84,21.49 -3.92,21.02 -4.02,20.56 -4.12,20.09 -4.22,19.63 -4.31,19.16 -4.36,18.69 -4.40,18.22 -4.42,17.75 -4.42,17.28 -4.40,16.81 -4.37,16.34 -4.31,15.87 -4.23,15.40 -4.14,14.93">
+        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="5.57" width="4.00" shape="-3.60,25.76 -3.57,25.27 -3.57,24.80 -3.58,24.32 -3.59,23.85 -3.62,23.37 -3.66,22.90 -3.71,22.43 -3.77,21.96 -3.84,21.49 -3.92,21.02 -4.02,20.56 -4.09,20.23"/>
     </edge>
-    <edge id="e4" from="j1" to="j15" priority="1" shape="-25.70,8.90,0.14 -30.57,10.04,0.14">
-        <lane id="e4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.98" width="4.51" shape="-25.87,11.25,0.14 -29.74,12.16,0.14"/>
+    <edge id="e4" from="j1" to="j14" priority="1" shape="-25.70,8.90,0.14 -30.57,10.04,0.14">
+        <lane id="e4_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.01" width="4.51" shape="-25.84,11.25,0.14 -29.74,12.16,0.14"/>
     </edge>
-    <edge id="e5r_0" from="j13" to="j2" priority="1" shape="30.94,-6.89,0.14 29.78,-6.52,0.14">
-        <lane id="e5r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.01" width="4.07" shape="31.56,-4.95,0.14 30.60,-4.64,0.14"/>
+    <edge id="e5r_0" from="j12" to="j2" priority="1" shape="30.94,-6.89,0.14 29.78,-6.52,0.14">
+        <lane id="e5r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.25" width="4.07" shape="31.56,-4.95,0.14 30.37,-4.57,0.14"/>
     </edge>
-    <edge id="e5r_1" from="j2" to="ring0" priority="1" spreadType="center" shape="27.97,-3.73 27.34,-3.52 26.87,-3.36 25.94,-3.03 25.42,-2.44 24.52,-2.01 24.07,-1.80 23.69,-1.60 23.34,-1.40 23.00,-1.18 22.67,-0.95 22.34,-0.72 22.03,-0.47 21.73,-0.21 21.45,0.06 21.17,0.33 19.05,0.51">
-        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.12" width="4.16" shape="27.77,-3.66 27.34,-3.52 26.87,-3.36 25.94,-3.03 25.42,-2.44 24.52,-2.01 24.15,-1.84"/>
+    <edge id="e5r_1" from="j2" to="ring0" priority="1" spreadType="center" shape="27.97,-3.73 27.53,-3.54 27.09,-3.34 26.65,-3.14 26.22,-2.94 25.79,-2.73 25.37,-2.51 24.95,-2.28 24.54,-2.05 24.13,-1.80 23.74,-1.53 23.34,-1.26 22.94,-1.01 22.53,-0.79 22.12,-0.57 21.70,-0.37 21.27,-0.19 20.84,-0.01 20.40,0.14 19.96,0.28 19.51,0.41 19.05,0.51">
+        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="4.58" width="4.16" shape="27.97,-3.73 27.53,-3.54 27.09,-3.34 26.65,-3.14 26.22,-2.94 25.79,-2.73 25.37,-2.51 24.95,-2.28 24.54,-2.05 24.13,-1.80 23.90,-1.64"/>
     </edge>
-    <edge id="e7r" from="j3" to="ring4" priority="1" spreadType="center" shape="-25.56,3.76 -25.31,3.67 -24.86,3.51 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.19,0.59 -18.67,0.27 -18.31,0.03 -17.97,-0.21 -17.64,-0.46 -17.32,-0.72 -17.01,-1.00 -16.72,-1.28 -16.43,-1.57 -14.38,-1.74">
-        <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.07" width="3.70" shape="-24.85,3.50 -24.40,3.33 -23.94,3.15 -23.48,2.97 -23.02,2.80 -22.59,2.62 -22.14,2.44 -21.68,2.24 -21.24,2.05 -20.88,1.56 -20.45,1.32 -20.03,1.08 -19.61,0.84 -19.51,0.78"/>
+    <edge id="e7r" from="j3" to="ring4" priority="1" spreadType="center" shape="-25.56,3.76 -25.10,3.58 -24.64,3.41 -24.18,3.23 -23.73,3.04 -23.29,2.84 -22.85,2.63 -22.42,2.41 -21.99,2.19 -21.56,1.96 -21.13,1.73 -20.71,1.49 -20.30,1.24 -19.89,0.98 -19.48,0.71 -19.09,0.43 -18.70,0.14 -18.30,-0.13 -17.88,-0.37 -17.47,-0.60 -17.04,-0.81 -16.62,-1.01 -16.18,-1.19 -15.74,-1.36 -15.30,-1.50 -14.84,-1.63 -14.38,-1.74">
+        <lane id="e7r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.41" width="3.70" shape="-24.90,3.50 -24.64,3.41 -24.18,3.23 -23.73,3.04 -23.29,2.84 -22.85,2.63 -22.42,2.41 -21.99,2.19 -21.56,1.96 -21.13,1.73 -20.71,1.49 -20.30,1.24 -19.89,0.98 -19.48,0.71 -19.23,0.53"/>
     </edge>
-    <edge id="e9" from="j16" to="j4" priority="1" shape="9.21,-73.29,0.14 9.32,-74.65,0.14 9.88,-81.78,0.14 54.91,-662.26,0.14">
+    <edge id="e9" from="j15" to="j4" priority="1" shape="9.21,-73.29,0.14 9.32,-74.65,0.14 9.88,-81.78,0.14 54.91,-662.26,0.14">
         <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="590.73" width="3.50" shape="7.47,-73.43,0.14 7.58,-74.79,0.14 8.14,-81.92,0.14 53.17,-662.40,0.14"/>
     </edge>
-    <edge id="e9r" from="j4" to="j16" priority="1" shape="54.91,-662.26,0.14 9.88,-81.78,0.14 9.32,-74.65,0.14 9.21,-73.29,0.14">
+    <edge id="e9r" from="j4" to="j15" priority="1" shape="54.91,-662.26,0.14 9.88,-81.78,0.14 9.32,-74.65,0.14 9.21,-73.29,0.14">
         <lane id="e9r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="590.75" width="3.50" shape="56.65,-662.12,0.14 11.62,-81.64,0.14 11.06,-74.51,0.14 10.95,-73.15,0.14"/>
     </edge>
     <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="19.05,0.51 18.80,2.53 18.31,4.50 17.58,6.40 16.63,8.20 15.47,9.87 14.11,11.39 12.58,12.73 10.90,13.87 9.09,14.80 7.18,15.51">
-        <lane id="ring0_1_0" index="0" speed="8.33" length="10.46" width="4.00" shape="17.99,5.32 17.58,6.40 16.63,8.20 15.47,9.87 14.11,11.39 12.58,12.73 11.62,13.38"/>
+        <lane id="ring0_1_0" index="0" speed="8.33" length="11.86" width="4.00" shape="18.24,4.69 17.58,6.40 16.63,8.20 15.47,9.87 14.11,11.39 12.58,12.73 11.02,13.79"/>
     </edge>
     <edge id="ring1_2" from="ring1" to="ring2" priority="3" spreadType="center" shape="7.18,15.51 4.93,16.03 2.62,16.23 0.31,16.11 -1.96,15.67 -4.14,14.93">
-        <lane id="ring1_2_0" index="0" speed="8.33" length="0.35" width="4.00" shape="1.43,16.17 1.07,16.15"/>
+        <lane id="ring1_2_0" index="0" speed="8.33" length="0.20" width="4.00" shape="5.23,16.37 5.03,16.36"/>
     </edge>
-    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-4.14,14.93 -6.00,14.01 -7.73,12.87">
-        <lane id="ring2_3_0" index="0" speed="8.33" length="0.20" width="4.00" shape="-8.06,12.65 -8.23,12.54"/>
+    <edge id="ring2_3" from="ring2" to="ring3" priority="3" spreadType="center" shape="-3.34,13.01 -5.17,12.09 -6.85,10.92 -8.35,9.54 -9.65,7.95">
+        <lane id="ring2_3_0" index="0" speed="8.33" length="0.30" width="4.16" shape="-7.97,12.68 -8.15,12.55 -8.28,12.43"/>
+        <lane id="ring2_3_1" index="1" speed="8.33" length="0.30" width="4.16" shape="-5.46,9.37 -5.61,9.24"/>
     </edge>
-    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-6.48,11.21 -7.87,10.02 -9.11,8.67 -10.16,7.17 -11.03,5.55 -11.68,3.84 -12.11,2.06 -12.32,0.24 -12.30,-1.59">
-        <lane id="ring3_4_0" index="0" speed="8.33" length="3.40" width="4.16" shape="-11.56,8.80 -11.93,8.26 -12.93,6.42 -13.67,4.46 -13.76,4.10"/>
-        <lane id="ring3_4_1" index="1" speed="8.33" length="3.40" width="4.16" shape="-8.69,5.52 -9.13,4.68 -9.36,4.09"/>
+    <edge id="ring3_4" from="ring3" to="ring4" priority="3" spreadType="center" shape="-9.65,7.95 -10.70,6.23 -11.50,4.38 -12.04,2.43 -12.31,0.43 -12.30,-1.59">
+        <lane id="ring3_4_0" index="0" speed="8.33" length="0.25" width="4.16" shape="-13.78,3.95 -13.86,3.66"/>
+        <lane id="ring3_4_1" index="1" speed="8.33" length="0.25" width="4.16" shape="-9.89,2.78 -9.92,2.58"/>
     </edge>
     <edge id="ring4_5" from="ring4" to="ring5" priority="3" spreadType="center" shape="-12.30,-1.59 -12.06,-3.40 -11.59,-5.17 -10.90,-6.86 -10.01,-8.46 -8.93,-9.93 -7.67,-11.25 -6.26,-12.41 -4.72,-13.39 -3.06,-14.17 -1.32,-14.73">
-        <lane id="ring4_5_0" index="0" speed="8.33" length="8.57" width="4.16" shape="-13.39,-6.28 -12.78,-7.76 -11.76,-9.59 -10.53,-11.27 -9.09,-12.78 -7.48,-14.10 -6.66,-14.62"/>
-        <lane id="ring4_5_1" index="1" speed="8.33" length="8.57" width="4.16" shape="-9.13,-5.68 -9.02,-5.96 -8.26,-7.33 -7.33,-8.59 -6.25,-9.72 -5.30,-10.51"/>
+        <lane id="ring4_5_0" index="0" speed="8.33" length="10.10" width="4.16" shape="-13.65,-5.53 -13.57,-5.83 -12.78,-7.76 -11.76,-9.59 -10.53,-11.27 -9.09,-12.78 -7.48,-14.10 -6.04,-15.01"/>
+        <lane id="ring4_5_1" index="1" speed="8.33" length="10.10" width="4.16" shape="-9.43,-4.95 -9.02,-5.96 -8.26,-7.33 -7.33,-8.59 -6.25,-9.72 -5.04,-10.72 -4.70,-10.94"/>
     </edge>
-    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-1.84,-16.74 0.23,-17.14 2.34,-17.27 4.44,-17.14 6.52,-16.74 8.52,-16.08 10.43,-15.18 12.21,-14.05">
-        <lane id="ring5_6_0" index="0" speed="8.33" length="0.20" width="4.00" shape="8.91,-16.15 9.08,-16.04"/>
+    <edge id="ring5_6" from="ring5" to="ring6" priority="3" spreadType="center" shape="-1.84,-16.74 0.24,-17.14 2.35,-17.27 4.47,-17.13 6.55,-16.73 8.56,-16.07">
+        <lane id="ring5_6_0" index="0" speed="8.33" length="0.20" width="4.00" shape="6.89,-15.94 7.09,-15.91"/>
     </edge>
-    <edge id="ring6_0" from="ring6" to="ring0" priority="3" spreadType="center" shape="12.21,-14.05 13.82,-12.71 15.25,-11.18 16.48,-9.48 17.49,-7.64 18.26,-5.70 18.78,-3.67 19.05,-1.59 19.05,0.51">
-        <lane id="ring6_0_0" index="0" speed="8.33" length="4.25" width="4.00" shape="16.57,-9.32 17.49,-7.64 18.26,-5.70 18.32,-5.46"/>
+    <edge id="ring6_7" from="ring6" to="ring7" priority="3" spreadType="center" shape="8.56,-16.07 10.76,-15.00 12.78,-13.61 14.58,-11.95 16.11,-10.04">
+        <lane id="ring6_7_0" index="0" speed="8.33" length="0.42" width="4.00" shape="12.88,-13.52 13.19,-13.23"/>
+    </edge>
+    <edge id="ring7_0" from="ring7" to="ring0" priority="3" spreadType="center" shape="16.11,-10.04 17.26,-8.12 18.13,-6.08 18.73,-3.93 19.04,-1.72 19.05,0.51">
+        <lane id="ring7_0_0" index="0" speed="8.33" length="0.13" width="4.00" shape="18.41,-5.09 18.44,-4.97"/>
     </edge>
 
-    <junction id="j0" type="priority" x="-1.63" y="26.11" z="0.15" incLanes="e21r_0" intLanes=":j0_0_0" shape="-1.60,25.86,0.15 -5.59,25.52,0.15 -5.62,25.77,0.15 -1.64,26.18,0.15">
+    <junction id="j0" type="priority" x="-1.63" y="26.11" z="0.15" incLanes="e21r_0" intLanes=":j0_0_0" shape="-1.60,25.84,0.15 -5.59,25.59,0.15 -5.61,25.74,0.15 -1.63,26.14,0.15">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j1" type="priority" x="-25.70" y="8.90" z="0.14" incLanes="e25_0" intLanes=":j1_0_0" shape="-22.57,12.81,0.14 -23.43,8.40,0.14 -26.38,9.06,0.14 -25.35,13.45,0.14">
+    <junction id="j1" type="priority" x="-25.70" y="8.90" z="0.14" incLanes="e25_0" intLanes=":j1_0_0" shape="-22.62,12.84,0.14 -23.43,8.41,0.14 -26.36,9.05,0.14 -25.33,13.44,0.14">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j10" type="dead_end" x="486.54" y="-134.56" z="0.14" incLanes="e27r_0" intLanes="" shape="486.54,-134.56,0.14 485.61,-137.93,0.14 486.54,-134.56,0.14"/>
-    <junction id="j11" type="priority" x="81.89" y="-22.90" z="0.14" incLanes="e27_0 e17_0" intLanes=":j11_0_0 :j11_1_0" shape="83.00,-19.58,0.14 81.06,-26.30,0.14 80.78,-26.22,0.14 82.71,-19.50,0.14">
+    <junction id="j10" type="priority" x="81.89" y="-22.90" z="0.14" incLanes="e27_0 e17_0" intLanes=":j10_0_0 :j10_1_0" shape="83.00,-19.58,0.14 81.06,-26.30,0.14 80.78,-26.22,0.14 82.71,-19.50,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j12" type="dead_end" x="-73.24" y="22.21" z="0.14" incLanes="e28_0" intLanes="" shape="-73.24,22.21,0.14 -71.60,26.54,0.14 -73.24,22.21,0.14"/>
-    <junction id="j13" type="priority" x="45.00" y="-11.57" z="0.14" incLanes="e17r_0 e12_0" intLanes=":j13_0_0 :j13_1_0" shape="60.92,-12.90,0.14 58.80,-19.56,0.14 52.54,-17.78,0.14 47.82,-16.82,0.14 43.87,-16.32,0.14 39.89,-15.89,0.14 35.11,-15.16,0.14 28.75,-13.77,0.14 32.18,-3.01,0.14">
+    <junction id="j11" type="dead_end" x="-73.24" y="22.21" z="0.14" incLanes="e28_0" intLanes="" shape="-73.24,22.21,0.14 -71.60,26.54,0.14 -73.24,22.21,0.14"/>
+    <junction id="j12" type="priority" x="45.00" y="-11.57" z="0.14" incLanes="e17r_0 e12_0" intLanes=":j12_0_0 :j12_1_0" shape="60.92,-12.90,0.14 58.80,-19.56,0.14 52.54,-17.76,0.14 47.84,-16.76,0.14 43.90,-16.21,0.14 39.93,-15.76,0.14 35.14,-15.06,0.14 28.75,-13.77,0.14 32.18,-3.01,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j14" type="priority" x="-2.42" y="49.27" z="0.15" incLanes="e18_0_0 e16r_0" intLanes=":j14_0_0 :j14_1_0" shape="5.45,29.81,0.15 -5.89,29.09,0.15 -6.35,37.52,0.15 -6.61,43.78,0.15 -6.86,48.93,0.15 -7.31,54.05,0.15 -8.16,60.23,0.15 -9.59,68.55,0.15 -2.13,69.92,0.15">
+    <junction id="j13" type="priority" x="-2.42" y="49.27" z="0.15" incLanes="e18_0_0 e16r_0" intLanes=":j13_0_0 :j13_1_0" shape="5.45,29.81,0.15 -5.89,29.09,0.15 -6.35,37.52,0.15 -6.61,43.78,0.15 -6.86,48.93,0.15 -7.31,54.05,0.15 -8.16,60.23,0.15 -9.59,68.55,0.15 -2.13,69.92,0.15">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j15" type="priority" x="-44.86" y="12.44" z="0.14" incLanes="e4_0 e28r_0" intLanes=":j15_0_0 :j15_1_0" shape="-29.01,14.31,0.14 -32.48,4.13,0.14 -60.26,13.90,0.14 -57.69,21.61,0.14 -51.69,19.68,0.14 -47.22,18.39,0.14 -43.49,17.47,0.14 -39.73,16.66,0.14 -35.16,15.69,0.14">
+    <junction id="j14" type="priority" x="-44.86" y="12.44" z="0.14" incLanes="e4_0 e28r_0" intLanes=":j14_0_0 :j14_1_0" shape="-29.01,14.31,0.14 -32.48,4.13,0.14 -60.26,13.90,0.14 -57.69,21.61,0.14 -51.69,19.68,0.14 -47.22,18.39,0.14 -43.49,17.47,0.14 -39.73,16.66,0.14 -35.16,15.69,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j16" type="priority" x="6.81" y="-54.69" z="0.07" incLanes="e9r_0 e24_0" intLanes=":j16_0_0 :j16_1_0" shape="12.70,-73.01,0.07 5.72,-73.57,0.07 0.04,-36.35,0.07 10.40,-35.96,0.07">
+    <junction id="j15" type="priority" x="6.81" y="-54.69" z="0.07" incLanes="e9r_0 e24_0" intLanes=":j15_0_0 :j15_1_0" shape="12.70,-73.01,0.07 5.72,-73.57,0.07 0.04,-36.35,0.07 10.40,-35.96,0.07">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j2" type="priority" x="29.78" y="-6.52" z="0.14" incLanes="e5r_0_0" intLanes=":j2_0_0" shape="31.22,-2.71,0.14 29.98,-6.58,0.14 27.11,-5.64,0.14 28.43,-1.69,0.14">
+    <junction id="j2" type="priority" x="29.78" y="-6.52" z="0.14" incLanes="e5r_0_0" intLanes=":j2_0_0" shape="30.99,-2.63,0.14 29.75,-6.51,0.14 28.77,-6.22,0.14 28.43,-6.12,0.14 28.09,-6.01,0.14 27.69,-5.86,0.14 27.15,-5.64,0.14 28.79,-1.82,0.14 29.59,-2.16,0.14 29.88,-2.27,0.14 30.16,-2.37,0.14 30.51,-2.48,0.14">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j3" type="priority" x="-26.35" y="5.99" z="0.14" incLanes="e15r_0" intLanes=":j3_0_0" shape="-24.22,5.25,0.14 -25.47,1.76,0.14 -28.25,2.71,0.14 -27.07,6.23,0.14">
+    <junction id="j3" type="priority" x="-26.35" y="5.99" z="0.14" incLanes="e15r_0" intLanes=":j3_0_0" shape="-24.22,5.23,0.14 -25.57,1.78,0.14 -28.21,2.69,0.14 -27.02,6.22,0.14">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j4" type="dead_end" x="54.91" y="-662.26" z="0.14" incLanes="e9_0" intLanes="" shape="54.91,-662.26,0.14 51.42,-662.53,0.14 54.91,-662.26,0.14"/>
-    <junction id="j5" type="priority" x="1.37" y="28.95" z="0.15" incLanes="e18_1_0" intLanes=":j5_0_0" shape="6.33,25.34,0.15 2.19,24.48,0.15 1.51,28.20,0.15 5.61,28.95,0.15">
+    <junction id="j5" type="priority" x="1.37" y="28.95" z="0.15" incLanes="e18_1_0" intLanes=":j5_0_0" shape="6.27,25.56,0.15 2.25,24.26,0.15 1.91,25.53,0.15 1.83,25.99,0.15 1.78,26.46,0.15 1.71,27.02,0.15 1.59,27.77,0.15 5.69,28.52,0.15 5.85,27.42,0.15 5.90,27.03,0.15 5.97,26.64,0.15 6.08,26.18,0.15">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j6" type="priority" x="6.14" y="-23.77" incLanes="e10r_0" intLanes=":j6_0_0" shape="9.91,-26.09 6.43,-26.51 5.67,-19.54 11.26,-24.59 10.46,-24.76 10.19,-24.97 10.00,-25.26 9.91,-25.63">
+    <junction id="j6" type="priority" x="6.14" y="-23.77" incLanes="e22_0" intLanes=":j6_0_0" shape="6.00,-22.24 11.06,-22.66 10.83,-24.99 10.61,-26.71 10.43,-28.13 10.31,-29.55 10.26,-31.28 10.31,-33.61 6.82,-34.03 6.65,-31.51 6.40,-29.66 6.14,-28.13 5.94,-26.60 5.87,-24.74">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j7" type="priority" x="6.74" y="-31.75" z="0.14" incLanes="e22_0" intLanes=":j7_0_0" shape="10.24,-31.77,0.14 6.75,-31.89,0.14 6.73,-31.61,0.14 10.23,-31.47,0.14">
+    <junction id="j7" type="priority" x="3.86" y="-31.72" incLanes="e11r_0" intLanes=":j7_0_0" shape="3.94,-32.46 -0.38,-32.91 -0.67,-31.82 -1.08,-31.09 -1.25,-30.64 -1.37,-29.99 3.64,-29.49">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j8" type="priority" x="3.86" y="-31.72" incLanes="e11r_0" intLanes=":j8_0_0" shape="3.94,-32.46 -0.38,-32.91 -0.67,-31.82 -1.08,-31.09 -1.26,-30.63 -1.37,-29.98 3.65,-29.49">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="j9" type="dead_end" x="-72.75" y="531.77" z="0.15" incLanes="e16_0" intLanes="" shape="-72.75,531.77,0.15 -68.79,532.34,0.15 -72.75,531.77,0.15"/>
-    <junction id="ring0" type="priority" x="19.05" y="0.51" incLanes="e5r_1_0 ring6_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="24.56,0.30 23.75,-3.95 22.20,-3.55 21.58,-3.70 21.08,-4.06 20.67,-4.66 20.38,-5.47 16.21,-5.44 17.00,-3.31 17.42,-1.64 17.51,-0.20 17.29,1.25 16.76,2.92 15.95,5.06 20.04,5.59 21.09,3.15 21.63,2.37 22.32,1.71 23.26,1.06">
+    <junction id="j8" type="dead_end" x="-72.75" y="531.77" z="0.15" incLanes="e16_0" intLanes="" shape="-72.75,531.77,0.15 -68.79,532.34,0.15 -72.75,531.77,0.15"/>
+    <junction id="j9" type="dead_end" x="486.54" y="-134.56" z="0.14" incLanes="e27r_0" intLanes="" shape="486.54,-134.56,0.14 485.61,-137.93,0.14 486.54,-134.56,0.14"/>
+    <junction id="ring0" type="priority" x="19.05" y="0.51" incLanes="e5r_1_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="24.41,0.52 23.40,-3.79 22.11,-3.34 21.58,-3.45 21.13,-3.79 20.76,-4.34 20.48,-5.11 16.33,-5.07 16.89,-3.09 17.24,-1.56 17.38,-0.27 17.27,1.01 16.89,2.50 16.20,4.43 20.26,4.94 21.12,2.85 21.69,2.24 22.42,1.74 23.33,1.20">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
-    <junction id="ring1" type="priority" x="7.18" y="15.51" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="3.49,21.01 7.94,21.10 9.02,18.56 9.53,17.71 10.17,16.97 11.07,16.21 12.34,15.31 10.89,11.46 9.12,12.54 7.37,13.37 5.63,13.94 3.92,14.25 2.23,14.31 0.62,14.12 1.53,18.18 3.00,18.56 3.43,18.96 3.65,19.50 3.67,20.19">
+    <junction id="ring1" type="priority" x="7.18" y="15.51" incLanes="ring0_1_0" intLanes=":ring1_0_0 :ring1_1_0" shape="3.59,20.61 8.20,20.73 9.02,18.47 9.37,17.67 9.86,16.99 10.60,16.35 11.73,15.69 10.29,11.86 8.56,12.98 7.19,13.70 5.96,14.10 4.66,14.26 3.08,14.25 1.01,14.14 1.91,18.20 3.29,18.53 3.68,18.87 3.85,19.33 3.83,19.91">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring2" type="priority" x="-4.14" y="14.93" incLanes="ring1_2_0 e3r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="0.77,18.14 2.08,14.20 -7.66,10.52 -9.45,14.13 -6.15,20.11 -1.91,20.92 -2.22,19.27 -1.93,18.72 -1.33,18.35 -0.43,18.16">
+    <junction id="ring2" type="priority" x="-4.14" y="14.93" incLanes="ring1_2_0 e3r_0" intLanes=":ring2_0_0 :ring2_1_0" shape="8.61,17.23 9.87,12.84 -5.04,6.93 -8.92,14.55 -7.25,16.04 -6.85,16.75 -6.61,17.57 -6.43,18.58 -6.21,19.87 -1.97,20.60">
         <request index="0" response="00" foes="10" cont="0"/>
         <request index="1" response="01" foes="01" cont="0"/>
     </junction>
-    <junction id="ring3" type="priority" x="-7.73" y="12.87" incLanes="ring2_3_0" intLanes=":ring3_0_0 :ring3_1_0 :ring3_1_1" shape="-4.60,16.93 -2.39,13.57 -7.22,3.84 -12.97,10.42 -10.15,13.25 -10.29,18.17">
+    <junction id="ring3" type="priority" x="-11.34" y="9.15" incLanes="ring2_3_0 ring2_3_1" intLanes=":ring3_0_0 :ring3_1_0 :ring3_1_1" shape="-9.90,13.76 -3.31,8.32 -5.67,6.18 -6.57,4.94 -7.27,3.60 -7.78,2.14 -8.09,0.57 -15.63,5.05 -15.50,6.56 -15.71,7.09 -16.10,7.48 -16.68,7.72 -17.46,7.81 -15.83,12.33 -13.44,12.24 -12.57,12.27 -11.76,12.47 -10.91,12.94">
         <request index="0" response="000" foes="000" cont="0"/>
         <request index="1" response="000" foes="000" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="ring4" type="priority" x="-14.38" y="-1.74" incLanes="e7r_0 ring3_4_0 ring3_4_1" intLanes=":ring4_0_0 :ring4_1_0 :ring4_1_1" shape="-6.96,-5.38 -15.51,-6.57 -16.60,-4.09 -17.11,-3.30 -17.76,-2.62 -18.65,-1.94 -19.91,-1.14 -19.12,2.69 -17.63,2.20 -17.05,2.32 -16.56,2.68 -16.18,3.27 -15.89,4.11 -7.09,4.09 -8.20,0.95 -8.32,-0.63 -8.16,-2.21 -7.70,-3.79">
+    <junction id="ring4" type="priority" x="-14.38" y="-1.74" incLanes="e7r_0 ring3_4_0 ring3_4_1" intLanes=":ring4_0_0 :ring4_1_0 :ring4_1_1" shape="-7.30,-4.67 -15.72,-5.81 -16.58,-3.77 -17.13,-3.17 -17.82,-2.67 -18.69,-2.12 -19.73,-1.40 -18.74,2.44 -17.54,1.98 -17.05,2.08 -16.63,2.39 -16.29,2.92 -16.01,3.67 -7.29,3.62 -8.07,0.91 -8.17,-0.47 -8.07,-1.85 -7.78,-3.25">
         <request index="0" response="010" foes="010" cont="0"/>
         <request index="1" response="000" foes="001" cont="0"/>
         <request index="2" response="000" foes="000" cont="0"/>
     </junction>
-    <junction id="ring5" type="priority" x="-1.84" y="-16.74" incLanes="ring4_5_0 ring4_5_1" intLanes=":ring5_0_0 :ring5_1_0" shape="11.68,-12.02 11.26,-17.00 8.55,-18.30 6.48,-19.36 4.52,-20.46 3.09,-21.44 2.62,-22.11 -2.63,-22.56 -3.86,-19.97 -4.40,-19.09 -5.06,-18.33 -6.00,-17.56 -7.34,-16.65 -4.60,-8.39">
+    <junction id="ring5" type="priority" x="-1.84" y="-16.74" incLanes="ring4_5_0 ring4_5_1" intLanes=":ring5_0_0 :ring5_1_0" shape="11.81,-12.90 11.12,-17.33 2.28,-21.72 -3.02,-22.12 -3.94,-19.89 -4.34,-19.13 -4.86,-18.46 -5.62,-17.80 -6.71,-17.05 -4.02,-8.86">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring6" type="priority" x="12.21" y="-14.05" incLanes="e20_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0 :ring6_2_0" shape="15.18,-7.69 17.92,-10.90 15.78,-13.53 16.34,-18.20 15.50,-19.02 15.31,-19.41 15.16,-19.83 14.97,-20.34 14.60,-21.04 8.29,-20.54 9.22,-19.19 9.18,-18.79 8.80,-18.57 8.08,-18.53 7.12,-18.65 4.89,-15.02 7.12,-14.44 9.15,-13.60 10.97,-12.51 12.58,-11.16 13.98,-9.55">
-        <request index="0" response="110" foes="110" cont="0"/>
-        <request index="1" response="000" foes="001" cont="0"/>
-        <request index="2" response="000" foes="001" cont="0"/>
+    <junction id="ring6" type="priority" x="8.56" y="-16.07" incLanes="e20_0 ring5_6_0" intLanes=":ring6_0_0 :ring6_1_0" shape="11.96,-11.65 13.78,-15.35 12.57,-16.61 12.10,-17.47 11.72,-18.48 11.44,-19.64 11.24,-20.95 6.04,-21.82 5.85,-20.25 5.48,-19.74 4.93,-19.40 4.21,-19.23 3.31,-19.21 2.04,-15.25 5.65,-15.00 7.34,-14.52 8.95,-13.80 10.49,-12.84">
+        <request index="0" response="10" foes="10" cont="0"/>
+        <request index="1" response="00" foes="01" cont="0"/>
+    </junction>
+    <junction id="ring7" type="priority" x="16.11" y="-10.04" incLanes="ring6_7_0" intLanes=":ring7_0_0 :ring7_1_0" shape="16.66,-3.91 20.22,-6.02 20.10,-7.51 20.32,-8.04 20.73,-8.41 21.32,-8.63 22.04,-8.71 20.61,-12.97 18.24,-12.91 17.39,-12.97 16.60,-13.19 15.76,-13.67 14.77,-14.50 11.61,-11.97 13.11,-10.57 14.19,-9.46 14.97,-8.45 15.56,-7.32 16.08,-5.87">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
     </junction>
 
-    <connection from="e10r" to="e20" fromLane="0" toLane="0" via=":j6_0_0" dir="s" state="M"/>
-    <connection from="e11r" to="e24" fromLane="0" toLane="0" via=":j8_0_0" dir="s" state="M"/>
-    <connection from="e12" to="e17" fromLane="0" toLane="0" shape="29.39,-11.76 29.09,-13.85 29.56,-13.95 30.01,-14.06 30.47,-14.17 31.93,-10.79 32.59,-10.46 33.08,-10.59 33.56,-10.72 34.05,-10.84 34.53,-10.95 35.02,-11.06 35.51,-11.17 36.00,-11.27 36.49,-11.37 36.98,-11.46 37.47,-11.55 37.97,-11.63 38.46,-11.70 38.96,-11.77 44.72,-12.58 45.21,-12.65 45.71,-12.72 46.20,-12.80 46.69,-12.88 47.19,-12.97 47.68,-13.05 48.17,-13.14 48.66,-13.24 49.15,-13.33 49.64,-13.43 50.13,-13.54 50.62,-13.64 51.11,-13.75 51.60,-13.86 52.08,-13.98 52.57,-14.10 53.05,-14.22 53.54,-14.34 54.02,-14.47 54.50,-14.60 54.99,-14.73 55.47,-14.87 55.95,-15.00 56.43,-15.15 56.91,-15.29 57.38,-15.44 56.60,-19.53 58.46,-20.62 59.33,-17.90" via=":j13_1_0" dir="s" state="M"/>
-    <connection from="e15r" to="e7r" fromLane="0" toLane="0" via=":j3_0_0" dir="s" state="M"/>
-    <connection from="e16r" to="e21r" fromLane="0" toLane="0" shape="-7.83,68.87 -7.50,66.80 -6.92,66.40 -5.26,66.19 -5.08,65.20 -4.92,64.22 -4.75,63.23 -4.60,62.24 -4.52,61.74 -4.37,60.75 -4.23,59.76 -4.09,58.77 -4.03,58.27 -3.90,57.28 -3.77,56.29 -3.65,55.29 -3.54,54.30 -3.43,53.30 -3.38,52.80 -3.28,51.81 -3.19,50.81 -3.10,49.81 -2.83,46.65 -2.75,45.65 -2.63,44.15 -2.55,43.16 -2.40,41.16 -2.26,39.16 -2.16,37.67 -2.03,35.67 -1.97,34.67 -1.78,31.45 -1.69,29.99 -1.65,29.36 -3.90,29.21" via=":j14_1_0" dir="s" state="M"/>
-    <connection from="e17" to="e27r" fromLane="0" toLane="0" via=":j11_1_0" dir="s" state="M"/>
-    <connection from="e17r" to="e5r_0" fromLane="0" toLane="0" shape="60.39,-14.56 58.47,-13.68 50.39,-11.10 49.45,-10.80 48.50,-10.49 46.60,-9.87 45.66,-9.56 43.77,-8.93 42.36,-8.45 39.88,-7.61 39.40,-7.45 38.45,-7.13 37.96,-6.97 37.00,-6.66 36.04,-6.36 35.55,-6.21 34.59,-5.91 34.10,-5.76 33.52,-5.59 33.04,-5.44 32.58,-5.29 31.56,-4.95" via=":j13_0_0" dir="s" state="M"/>
-    <connection from="e18_0" to="e16" fromLane="0" toLane="0" shape="3.36,29.67 3.18,30.58 3.02,31.56 2.94,32.05 2.83,32.73 2.67,33.73 2.50,34.72 2.33,35.72 2.15,36.72 1.96,37.71 1.77,38.71 0.01,47.57 -0.18,48.55 -0.47,50.02 -0.84,51.97 -1.03,52.95 -3.71,67.49 -4.09,69.56" via=":j14_0_0" dir="s" state="M"/>
-    <connection from="e18_1" to="e18_0" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
-    <connection from="e20" to="ring6_0" fromLane="0" toLane="0" via=":ring6_0_0" dir="R" state="m" visibility="9.00"/>
+    <connection from="e11r" to="e24" fromLane="0" toLane="0" speed="6.19" via=":j7_0_0" dir="s" state="M"/>
+    <connection from="e12" to="e17" fromLane="0" toLane="0" speed="4.93" shape="29.39,-11.76 29.86,-11.71 30.33,-11.66 30.80,-11.62 31.26,-11.57 31.73,-11.53 32.20,-11.48 32.67,-11.43 33.14,-11.41 33.61,-11.40 34.08,-11.42 34.56,-11.46 35.03,-11.52 35.51,-11.59 36.00,-11.69 36.48,-11.79 36.96,-11.88 37.45,-11.96 37.94,-12.05 38.42,-12.13 38.91,-12.20 39.40,-12.28 39.89,-12.35 40.38,-12.42 40.87,-12.49 41.35,-12.56 41.84,-12.62 42.33,-12.69 42.82,-12.76 43.31,-12.83 43.80,-12.90 44.29,-12.97 44.78,-13.04 45.26,-13.12 45.75,-13.20 46.24,-13.27 46.73,-13.36 47.21,-13.44 47.70,-13.53 48.18,-13.61 48.67,-13.71 49.15,-13.80 49.63,-13.90 50.12,-14.01 50.60,-14.11 51.08,-14.22 51.56,-14.33 52.04,-14.44 52.52,-14.56 53.00,-14.68 53.48,-14.81 53.96,-14.93 54.43,-15.07 54.89,-15.22 55.33,-15.40 55.76,-15.60 56.18,-15.82 56.59,-16.06 56.98,-16.32 57.37,-16.58 57.77,-16.84 58.16,-17.10 58.55,-17.37 58.94,-17.63 59.33,-17.90" via=":j12_1_0" dir="s" state="M"/>
+    <connection from="e15r" to="e7r" fromLane="0" toLane="0" speed="12.68" via=":j3_0_0" dir="s" state="M"/>
+    <connection from="e16r" to="e21r" fromLane="0" toLane="0" speed="4.71" shape="-7.83,68.87 -7.68,68.41 -7.51,67.95 -7.31,67.51 -7.11,67.08 -6.88,66.65 -6.64,66.23 -6.41,65.81 -6.19,65.39 -5.97,64.96 -5.76,64.54 -5.55,64.11 -5.36,63.68 -5.18,63.24 -5.02,62.80 -4.88,62.34 -4.76,61.87 -4.66,61.40 -4.59,60.91 -4.52,60.42 -4.45,59.93 -4.38,59.44 -4.32,58.96 -4.25,58.47 -4.19,57.98 -4.13,57.49 -4.07,57.00 -4.01,56.51 -3.95,56.02 -3.89,55.53 -3.84,55.04 -3.78,54.55 -3.73,54.05 -3.68,53.56 -3.63,53.07 -3.58,52.58 -3.54,52.09 -3.49,51.60 -3.44,51.11 -3.40,50.62 -3.36,50.12 -3.32,49.63 -3.27,49.14 -3.23,48.65 -3.19,48.16 -3.15,47.66 -3.11,47.17 -3.08,46.68 -3.04,46.19 -3.00,45.69 -2.96,45.20 -2.92,44.71 -2.89,44.22 -2.85,43.73 -2.81,43.23 -2.78,42.74 -2.74,42.25 -2.71,41.76 -2.67,41.26 -2.64,40.77 -2.61,40.28 -2.57,39.79 -2.54,39.29 -2.51,38.80 -2.48,38.31 -2.45,37.81 -2.43,37.32 -2.42,36.83 -2.44,36.35 -2.46,35.86 -2.50,35.38 -2.56,34.90 -2.63,34.42 -2.72,33.94 -2.82,33.47 -2.94,32.99 -3.07,32.52 -3.22,32.06 -3.37,31.59 -3.50,31.12 -3.62,30.64 -3.73,30.17 -3.82,29.69 -3.90,29.21" via=":j13_1_0" dir="s" state="M"/>
+    <connection from="e17" to="e27r" fromLane="0" toLane="0" via=":j10_1_0" dir="s" state="M"/>
+    <connection from="e17r" to="e5r_0" fromLane="0" toLane="0" speed="12.83" shape="60.39,-14.56 59.92,-14.39 59.45,-14.22 58.99,-14.05 58.52,-13.87 58.05,-13.70 57.58,-13.53 57.12,-13.36 56.65,-13.19 56.18,-13.03 55.71,-12.87 55.23,-12.72 54.76,-12.57 54.28,-12.41 53.81,-12.26 53.34,-12.11 52.86,-11.95 52.39,-11.80 51.91,-11.65 51.44,-11.50 50.96,-11.34 50.49,-11.19 50.02,-11.03 49.54,-10.88 49.07,-10.72 48.60,-10.57 48.12,-10.41 47.65,-10.26 47.18,-10.10 46.70,-9.95 46.23,-9.79 45.76,-9.63 45.29,-9.47 44.81,-9.31 44.34,-9.15 43.87,-8.99 43.40,-8.83 42.93,-8.67 42.45,-8.51 41.98,-8.35 41.51,-8.19 41.04,-8.03 40.57,-7.87 40.10,-7.71 39.62,-7.55 39.15,-7.39 38.68,-7.24 38.20,-7.08 37.73,-6.92 37.26,-6.77 36.78,-6.62 36.31,-6.46 35.83,-6.31 35.36,-6.16 34.88,-6.01 34.41,-5.86 33.94,-5.71 33.46,-5.56 32.99,-5.41 32.51,-5.25 32.04,-5.10 31.56,-4.95" via=":j12_0_0" dir="s" state="M"/>
+    <connection from="e18_0" to="e16" fromLane="0" toLane="0" shape="3.36,29.67 3.27,30.16 3.19,30.65 3.10,31.14 3.02,31.63 2.93,32.11 2.85,32.60 2.77,33.09 2.68,33.58 2.60,34.07 2.52,34.55 2.43,35.04 2.35,35.53 2.26,36.01 2.17,36.50 2.08,36.99 1.99,37.47 1.90,37.96 1.81,38.45 1.72,38.93 1.62,39.42 1.53,39.90 1.43,40.39 1.34,40.87 1.24,41.36 1.15,41.84 1.05,42.33 0.95,42.82 0.86,43.30 0.76,43.79 0.66,44.27 0.57,44.76 0.47,45.24 0.38,45.73 0.28,46.21 0.18,46.70 0.09,47.18 -0.01,47.67 -0.10,48.15 -0.20,48.64 -0.29,49.12 -0.39,49.61 -0.48,50.10 -0.57,50.58 -0.67,51.07 -0.76,51.55 -0.85,52.04 -0.95,52.53 -1.04,53.01 -1.13,53.50 -1.22,53.98 -1.31,54.47 -1.40,54.96 -1.49,55.44 -1.58,55.93 -1.67,56.42 -1.76,56.90 -1.85,57.39 -1.94,57.88 -2.03,58.36 -2.12,58.85 -2.21,59.33 -2.30,59.82 -2.39,60.31 -2.48,60.79 -2.57,61.28 -2.66,61.77 -2.75,62.25 -2.83,62.74 -2.92,63.23 -3.01,63.71 -3.10,64.20 -3.19,64.69 -3.28,65.17 -3.37,65.66 -3.46,66.15 -3.55,66.63 -3.64,67.12 -3.73,67.61 -3.82,68.09 -3.91,68.58 -4.00,69.07 -4.09,69.56" via=":j13_0_0" dir="s" state="M"/>
+    <connection from="e18_1" to="e18_0" fromLane="0" toLane="0" speed="6.26" via=":j5_0_0" dir="s" state="M"/>
+    <connection from="e20" to="ring6_7" fromLane="0" toLane="0" speed="4.39" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
     <connection from="e21r" to="e3r" fromLane="0" toLane="0" via=":j0_0_0" dir="s" state="M"/>
-    <connection from="e22" to="e10r" fromLane="0" toLane="0" via=":j7_0_0" dir="s" state="M"/>
-    <connection from="e24" to="e9" fromLane="0" toLane="0" shape="2.22,-36.27 2.41,-37.41 2.56,-38.40 2.64,-38.91 3.04,-41.30 3.36,-43.20 3.69,-45.10 4.01,-46.99 4.33,-48.89 4.66,-50.78 4.89,-52.12 5.05,-53.10 5.29,-54.58 5.38,-55.15 5.44,-55.55 5.59,-56.54 5.74,-57.52 5.88,-58.50 6.08,-59.98 6.21,-60.97 6.34,-61.95 6.52,-63.43 6.69,-64.91 6.79,-65.90 6.95,-67.38 7.04,-68.37 7.13,-69.36 7.26,-70.85 7.30,-71.34 7.47,-73.43" via=":j16_1_0" dir="s" state="M"/>
-    <connection from="e25" to="e4" fromLane="0" toLane="0" via=":j1_0_0" dir="s" state="M"/>
-    <connection from="e27" to="e17r" fromLane="0" toLane="0" via=":j11_0_0" dir="s" state="M"/>
-    <connection from="e28r" to="e15r" fromLane="0" toLane="0" shape="-59.70,15.56 -58.35,14.86 -57.78,14.67 -55.58,14.49 -53.61,15.67 -51.71,15.04 -50.29,14.56 -48.87,14.08 -47.92,13.75 -47.74,13.69 -46.50,13.26 -45.56,12.93 -44.62,12.60 -43.20,12.10 -37.71,10.15 -36.77,9.81 -35.35,9.32 -34.41,8.99 -32.52,8.34 -31.20,7.89 -31.88,5.89" via=":j15_1_0" dir="s" state="M"/>
-    <connection from="e3r" to="ring2_3" fromLane="0" toLane="0" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e4" to="e28" fromLane="0" toLane="0" shape="-29.74,12.16 -39.28,14.43 -40.25,14.66 -41.70,15.01 -47.07,16.34 -53.24,17.86 -53.70,17.97 -54.16,18.09 -54.62,18.22 -55.08,18.35 -55.53,18.49 -55.99,18.63 -56.45,18.77 -57.01,18.96 -58.42,19.42" via=":j15_0_0" dir="s" state="M"/>
-    <connection from="e5r_0" to="e5r_1" fromLane="0" toLane="0" via=":j2_0_0" dir="s" state="M"/>
-    <connection from="e5r_1" to="ring0_1" fromLane="0" toLane="0" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e7r" to="ring4_5" fromLane="0" toLane="0" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e9r" to="e22" fromLane="0" toLane="0" shape="10.95,-73.15 10.78,-71.06 9.97,-67.17 8.36,-65.80 8.28,-64.80 8.21,-63.80 8.07,-61.80 7.97,-60.31 7.87,-58.81 7.75,-56.81 7.66,-55.31 7.64,-54.86 6.87,-40.83 6.82,-39.83 6.77,-38.83 6.72,-37.83 6.68,-36.83 6.65,-36.10 8.65,-36.02" via=":j16_0_0" dir="s" state="M"/>
-    <connection from="ring0_1" to="e18_1" fromLane="0" toLane="0" via=":ring1_0_0" dir="r" state="M"/>
-    <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" via=":ring1_1_0" dir="s" state="M"/>
-    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" via=":ring2_0_0" dir="s" state="M"/>
-    <connection from="ring2_3" to="e25" fromLane="0" toLane="0" via=":ring3_0_0" dir="r" state="M"/>
-    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" via=":ring3_1_0" dir="s" state="M"/>
-    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="1" via=":ring3_1_1" dir="s" state="M"/>
-    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" via=":ring4_1_0" dir="s" state="M"/>
-    <connection from="ring3_4" to="ring4_5" fromLane="1" toLane="1" via=":ring4_1_1" dir="s" state="M"/>
-    <connection from="ring4_5" to="e11r" fromLane="0" toLane="0" via=":ring5_0_0" dir="r" state="M"/>
-    <connection from="ring4_5" to="ring5_6" fromLane="1" toLane="0" via=":ring5_1_0" dir="s" state="M"/>
-    <connection from="ring5_6" to="e12" fromLane="0" toLane="0" via=":ring6_1_0" dir="r" state="M"/>
-    <connection from="ring5_6" to="ring6_0" fromLane="0" toLane="0" via=":ring6_2_0" dir="s" state="M"/>
-    <connection from="ring6_0" to="ring0_1" fromLane="0" toLane="0" via=":ring0_1_0" dir="s" state="M"/>
+    <connection from="e22" to="e20" fromLane="0" toLane="0" speed="11.40" via=":j6_0_0" dir="s" state="M"/>
+    <connection from="e24" to="e9" fromLane="0" toLane="0" shape="2.22,-36.27 2.29,-36.76 2.37,-37.25 2.44,-37.74 2.52,-38.23 2.59,-38.72 2.67,-39.21 2.75,-39.69 2.83,-40.18 2.91,-40.67 3.00,-41.16 3.08,-41.64 3.16,-42.13 3.24,-42.62 3.33,-43.10 3.41,-43.59 3.49,-44.08 3.58,-44.56 3.66,-45.05 3.74,-45.54 3.83,-46.02 3.91,-46.51 3.99,-47.00 4.08,-47.48 4.16,-47.97 4.24,-48.46 4.33,-48.94 4.41,-49.43 4.49,-49.92 4.58,-50.40 4.66,-50.89 4.74,-51.38 4.82,-51.86 4.91,-52.35 4.99,-52.84 5.07,-53.33 5.15,-53.81 5.23,-54.30 5.30,-54.79 5.38,-55.28 5.46,-55.76 5.53,-56.25 5.60,-56.74 5.68,-57.23 5.75,-57.72 5.82,-58.21 5.89,-58.69 5.96,-59.18 6.02,-59.67 6.09,-60.16 6.16,-60.65 6.22,-61.14 6.28,-61.63 6.34,-62.12 6.40,-62.61 6.46,-63.10 6.52,-63.59 6.58,-64.08 6.64,-64.57 6.69,-65.06 6.74,-65.55 6.80,-66.04 6.85,-66.54 6.90,-67.03 6.95,-67.52 6.99,-68.01 7.04,-68.50 7.09,-68.99 7.13,-69.48 7.18,-69.98 7.22,-70.47 7.26,-70.96 7.30,-71.45 7.35,-71.95 7.39,-72.44 7.43,-72.94 7.47,-73.43" via=":j15_1_0" dir="s" state="M"/>
+    <connection from="e25" to="e4" fromLane="0" toLane="0" speed="13.71" via=":j1_0_0" dir="s" state="M"/>
+    <connection from="e27" to="e17r" fromLane="0" toLane="0" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e28r" to="e15r" fromLane="0" toLane="0" speed="4.48" shape="-59.70,15.56 -59.24,15.40 -58.77,15.26 -58.30,15.12 -57.84,15.00 -57.37,14.90 -56.90,14.82 -56.43,14.75 -55.95,14.71 -55.48,14.69 -54.99,14.69 -54.51,14.70 -54.03,14.71 -53.55,14.71 -53.07,14.70 -52.59,14.68 -52.12,14.65 -51.65,14.60 -51.17,14.54 -50.71,14.46 -50.24,14.36 -49.77,14.24 -49.31,14.10 -48.84,13.95 -48.38,13.78 -47.92,13.61 -47.46,13.44 -47.00,13.28 -46.54,13.11 -46.08,12.94 -45.62,12.77 -45.16,12.60 -44.70,12.43 -44.24,12.26 -43.78,12.09 -43.32,11.92 -42.86,11.75 -42.40,11.57 -41.94,11.40 -41.48,11.23 -41.02,11.06 -40.56,10.89 -40.10,10.72 -39.64,10.54 -39.18,10.37 -38.72,10.20 -38.26,10.03 -37.80,9.86 -37.34,9.68 -36.90,9.49 -36.46,9.29 -36.04,9.07 -35.63,8.83 -35.23,8.57 -34.84,8.30 -34.46,8.01 -34.10,7.70 -33.73,7.40 -33.36,7.09 -33.00,6.78 -32.63,6.48 -32.26,6.18 -31.88,5.89" via=":j14_1_0" dir="s" state="M"/>
+    <connection from="e3r" to="ring2_3" fromLane="0" toLane="0" speed="4.01" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e4" to="e28" fromLane="0" toLane="0" shape="-29.74,12.16 -30.22,12.27 -30.71,12.39 -31.19,12.50 -31.67,12.62 -32.15,12.73 -32.63,12.84 -33.11,12.96 -33.59,13.07 -34.07,13.19 -34.55,13.30 -35.03,13.41 -35.51,13.53 -35.99,13.64 -36.46,13.76 -36.94,13.87 -37.42,13.98 -37.90,14.10 -38.38,14.21 -38.86,14.33 -39.34,14.44 -39.82,14.56 -40.30,14.67 -40.78,14.79 -41.26,14.90 -41.74,15.02 -42.22,15.14 -42.69,15.25 -43.17,15.37 -43.65,15.49 -44.13,15.61 -44.61,15.72 -45.09,15.84 -45.57,15.96 -46.04,16.08 -46.52,16.20 -47.00,16.31 -47.48,16.43 -47.96,16.55 -48.44,16.67 -48.92,16.79 -49.39,16.90 -49.87,17.02 -50.35,17.14 -50.83,17.26 -51.31,17.38 -51.79,17.50 -52.26,17.62 -52.74,17.74 -53.22,17.86 -53.69,17.99 -54.17,18.12 -54.64,18.25 -55.12,18.39 -55.59,18.53 -56.06,18.67 -56.53,18.81 -57.01,18.96 -57.48,19.11 -57.95,19.27 -58.42,19.42" via=":j14_0_0" dir="s" state="M"/>
+    <connection from="e5r_0" to="e5r_1" fromLane="0" toLane="0" speed="7.92" via=":j2_0_0" dir="s" state="M"/>
+    <connection from="e5r_1" to="ring0_1" fromLane="0" toLane="0" speed="4.46" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e7r" to="ring4_5" fromLane="0" toLane="0" speed="3.95" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e9r" to="e22" fromLane="0" toLane="0" speed="4.56" shape="10.95,-73.15 10.90,-72.66 10.85,-72.16 10.79,-71.67 10.73,-71.18 10.67,-70.69 10.59,-70.20 10.51,-69.72 10.40,-69.24 10.27,-68.77 10.13,-68.31 9.97,-67.85 9.79,-67.40 9.61,-66.95 9.44,-66.50 9.28,-66.05 9.12,-65.60 8.96,-65.14 8.81,-64.69 8.67,-64.24 8.54,-63.78 8.43,-63.31 8.35,-62.84 8.28,-62.35 8.23,-61.87 8.20,-61.37 8.18,-60.88 8.15,-60.38 8.12,-59.88 8.10,-59.39 8.07,-58.89 8.05,-58.40 8.02,-57.90 8.00,-57.41 7.97,-56.91 7.95,-56.42 7.93,-55.92 7.91,-55.42 7.88,-54.93 7.86,-54.43 7.84,-53.94 7.82,-53.44 7.80,-52.95 7.78,-52.45 7.75,-51.95 7.73,-51.46 7.71,-50.96 7.69,-50.47 7.67,-49.97 7.65,-49.48 7.63,-48.98 7.61,-48.48 7.59,-47.99 7.56,-47.49 7.54,-47.00 7.52,-46.50 7.50,-46.00 7.48,-45.51 7.46,-45.01 7.44,-44.52 7.42,-44.02 7.39,-43.53 7.37,-43.03 7.35,-42.53 7.33,-42.04 7.33,-41.55 7.35,-41.06 7.40,-40.59 7.46,-40.11 7.56,-39.65 7.67,-39.19 7.81,-38.74 7.95,-38.28 8.09,-37.83 8.23,-37.38 8.37,-36.93 8.51,-36.47 8.65,-36.02" via=":j15_0_0" dir="s" state="M"/>
+    <connection from="ring0_1" to="e18_1" fromLane="0" toLane="0" speed="4.65" via=":ring1_0_0" dir="r" state="M"/>
+    <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" speed="3.70" via=":ring1_1_0" dir="s" state="M"/>
+    <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" speed="6.34" via=":ring2_0_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="e25" fromLane="0" toLane="0" speed="4.11" via=":ring3_0_0" dir="r" state="M"/>
+    <connection from="ring2_3" to="ring3_4" fromLane="0" toLane="0" speed="5.00" via=":ring3_1_0" dir="s" state="M"/>
+    <connection from="ring2_3" to="ring3_4" fromLane="1" toLane="1" speed="4.01" via=":ring3_1_1" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_5" fromLane="0" toLane="0" speed="4.96" via=":ring4_1_0" dir="s" state="M"/>
+    <connection from="ring3_4" to="ring4_5" fromLane="1" toLane="1" speed="4.55" via=":ring4_1_1" dir="s" state="M"/>
+    <connection from="ring4_5" to="e11r" fromLane="0" toLane="0" speed="4.64" via=":ring5_0_0" dir="r" state="M"/>
+    <connection from="ring4_5" to="ring5_6" fromLane="1" toLane="0" speed="4.60" via=":ring5_1_0" dir="s" state="M"/>
+    <connection from="ring5_6" to="ring6_7" fromLane="0" toLane="0" speed="4.09" via=":ring6_1_0" dir="s" state="M"/>
+    <connection from="ring6_7" to="e12" fromLane="0" toLane="0" speed="4.06" via=":ring7_0_0" dir="r" state="M"/>
+    <connection from="ring6_7" to="ring7_0" fromLane="0" toLane="0" speed="5.03" via=":ring7_1_0" dir="s" state="M"/>
+    <connection from="ring7_0" to="ring0_1" fromLane="0" toLane="0" speed="4.66" via=":ring0_1_0" dir="s" state="M"/>
 
     <connection from=":j0_0" to="e3r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j1_0" to="e4" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j11_0" to="e17r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j11_1" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j13_0" to="e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j13_1" to="e17" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j14_0" to="e16" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j14_1" to="e21r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j15_0" to="e28" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j15_1" to="e15r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j16_0" to="e22" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j16_1" to="e9" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j10_0" to="e17r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j10_1" to="e27r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j12_0" to="e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j12_1" to="e17" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j13_0" to="e16" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j13_1" to="e21r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j14_0" to="e28" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j14_1" to="e15r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j15_0" to="e22" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j15_1" to="e9" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j2_0" to="e5r_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j3_0" to="e7r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j5_0" to="e18_0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":j6_0" to="e20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j7_0" to="e10r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j8_0" to="e24" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j7_0" to="e24" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring0_0" to="ring0_1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_0" to="e18_1" fromLane="0" toLane="0" dir="r" state="M"/>
@@ -391,10 +392,11 @@
     <connection from=":ring4_1" to="ring4_5" fromLane="1" toLane="1" dir="s" state="M"/>
     <connection from=":ring5_0" to="e11r" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring5_1" to="ring5_6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":ring6_0" to="ring6_0" fromLane="0" toLane="0" dir="R" state="M"/>
-    <connection from=":ring6_1" to="e12" fromLane="0" toLane="0" dir="r" state="M"/>
-    <connection from=":ring6_2" to="ring6_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring6_0" to="ring6_7" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring6_1" to="ring6_7" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":ring7_0" to="e12" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":ring7_1" to="ring7_0" fromLane="0" toLane="0" dir="s" state="M"/>
 
-    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5 ring6" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_6 ring6_0"/>
+    <roundabout nodes="ring0 ring1 ring2 ring3 ring4 ring5 ring6 ring7" edges="ring0_1 ring1_2 ring2_3 ring3_4 ring4_5 ring5_6 ring6_7 ring7_0"/>
 
 </net>

@@ -167,7 +167,8 @@ def _attach_arm(p: Plain, net, eid: str, kind: str, cands: list, split: bool, ri
     centre, ccw = ring
     target = _split(p, eid, kind, net) if split else eid
     if cands:
-        attach.append((*max(cands, key=lambda c: len(c[1])), kind, target))
+        road = _end(p, eid, kind) if target != eid else centreline(net.getEdge(eid))[-1 if kind == "in" else 0]
+        attach.append((*_best_approach(cands, road, kind), kind, target))
     elif not split:  # the reference gives it no link: join it to the ring next to its end
         line = centreline(net.getEdge(eid))
         pt = line[-1] if kind == "in" else line[0]
@@ -179,6 +180,22 @@ def _attach_arm(p: Plain, net, eid: str, kind: str, cands: list, split: bool, ri
         base[target] = np.asarray([_end(p, eid, kind)])
     elif target != eid:
         p.drop_edge(target)
+
+
+JOIN_TOLERANCE = 1.5  # [m] an approach shape whose far end lies farther from its road's end leaves a step
+
+
+def _best_approach(cands: list, road: np.ndarray, kind: str) -> tuple:
+    """Of the reference's connection shapes of an arm, (angle, approach points) of the longest one that
+    meets the arm's road (within ``JOIN_TOLERANCE`` of ``road`` [m], where the road ends (entry,
+    ``kind`` "in") or starts (exit)), else of the one that comes nearest. RoadRunner draws some
+    junction lanes to another lane of the arm (rdb7's exit e12 stepped 3.4 m sideways)."""
+    def gap(c) -> float:
+        part = c[1]
+        return float(np.hypot(*((part[0] if kind == "in" else part[-1]) - road))) if len(part) else 0.0
+
+    meeting = [c for c in cands if gap(c) <= JOIN_TOLERANCE]
+    return max(meeting, key=lambda c: len(c[1])) if meeting else min(cands, key=gap)
 
 
 def _drop_reference_ring(p: Plain, ring_edges, cluster, entries) -> None:

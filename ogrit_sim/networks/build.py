@@ -19,7 +19,9 @@ from __future__ import annotations
 
 import os
 import re
+import shutil
 import subprocess
+import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,6 +36,7 @@ BUILD_OPTIONS: tuple[str, ...] = (
     "--no-turnarounds", "true",
     "--junctions.corner-detail", "5",
     "--junctions.limit-turn-speed", "5.5",
+    "--junctions.internal-link-detail", "20",
     "--default.junctions.keep-clear", "true",
     "--output.original-names", "false",
     "--no-warnings", "true",
@@ -105,8 +108,8 @@ def _errors(stderr: str) -> list[str]:
     return [ln.strip() for ln in stderr.splitlines() if ln.strip().startswith("Error")]
 
 
-def _run_netconvert(args: list[str]) -> subprocess.CompletedProcess:
-    return subprocess.run([sumo_binary("netconvert"), *args], capture_output=True, text=True)
+def _run_netconvert(args: list[str], cwd: Path | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run([sumo_binary("netconvert"), *args], capture_output=True, text=True, cwd=cwd)
 
 
 def build_network(name: str, *, src_root: Path | None = None, out_dir: Path | None = None) -> Path:
@@ -120,17 +123,25 @@ def build_network(name: str, *, src_root: Path | None = None, out_dir: Path | No
     out_dir = Path(out_dir) if out_dir is not None else networks_dir()
     out_dir.mkdir(parents=True, exist_ok=True)
     out = out_dir / f"{name}.net.xml"
-    args = ["--node-files", str(files["nod"]), "--edge-files", str(files["edg"])]
-    if "con" in files:
-        args += ["--connection-files", str(files["con"])]
-    with atomic_path(out, suffix=".net.xml") as tmp:
-        proc = _run_netconvert([*args, *BUILD_OPTIONS, "--output-file", str(tmp)])
+    # netconvert writes its options, input and output paths into the net's header comment: run it in
+    # a private folder on copies of the sources, by bare file names, so the net names no path of
+    # this machine (and the same sources give the same net wherever they are built)
+    with tempfile.TemporaryDirectory(prefix=f".{name}.build.", dir=out_dir) as work:
+        args = []
+        for kind, flag in (("nod", "--node-files"), ("edg", "--edge-files"), ("con", "--connection-files")):
+            if kind in files:
+                shutil.copyfile(files[kind], Path(work) / files[kind].name)
+                args += [flag, files[kind].name]
+        proc = _run_netconvert([*args, *BUILD_OPTIONS, "--output-file", out.name], cwd=Path(work))
         if proc.returncode != 0:
             errs = _errors(proc.stderr) or proc.stderr.strip().splitlines()[-3:]
             raise NetworkBuildError(f"network {name!r} ({source_dir(name, src_root)}): netconvert failed: "
                                     + "; ".join(errs))
-        _check_frame(tmp, name)
-        os.chmod(tmp, 0o644)
+        built = Path(work) / out.name
+        _check_frame(built, name)
+        with atomic_path(out, suffix=".net.xml") as tmp:
+            shutil.copyfile(built, tmp)
+            os.chmod(tmp, 0o644)
     return out
 
 

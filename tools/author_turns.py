@@ -1,0 +1,293 @@
+"""Turns for ``tools/author_networks.py``: despike and smooth the custom connection shapes, and write
+every junction connection's speed from its tightest radius into the connection source.
+
+Both steps build the network from the sources written so far (netconvert, the project's options) to
+read the lane ends and the internal lanes netconvert made, then edit ``NAME.con.xml`` in place:
+
+* :func:`merge_pass_through` (on the plain sources, before they are written): edges meeting at a
+  node that only passes them through are joined into one (the reference's road splits, where its
+  lanes end and restart metres apart or fold back);
+* :func:`smooth_broken_edges` (on the plain sources, before they are written): the edge shapes
+  with a fold or a step (a vertex turning them by more than ``BROKEN_TURN``) are despiked and
+  smoothed the same way;
+* :func:`tidy_connection_shapes`: a custom shape loses its spikes (a vertex where it turns by more
+  than ``SPIKE_TURN``: stubs of other lanes the reference import leaves at a shape's ends, which made
+  vehicles jump) and is smoothed (:func:`ogrit_sim.networks.turns.smooth_path`, ends kept, joining
+  the incoming and outgoing lanes without a kink).
+* :func:`write_turn_speeds`: every connection netconvert builds is written out explicitly (the same
+  lanes; :func:`explicit_connections`), a ring lane going on to the same lane of the next ring edge,
+  and every one that runs through the junction gets ``speed = sqrt(TURN_LAT_ACC * R_min)`` (at most
+  its lane's speed), ``R_min`` over its internal lanes and the few metres of lane before and after.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+
+from author_plain import Plain, fmt_shape, shape_of  # tools/ is on sys.path (script)
+from ogrit_sim.networks.build import build_network
+from ogrit_sim.networks.turns import CHORD, TURN_LAT_ACC, arc_length, despike, max_vertex_turn, smooth_path, turn_speed
+
+BROKEN_TURN = math.radians(30.0)  # [rad] an edge shape that turns more at one vertex is despiked and smoothed
+
+_TAG = re.compile(r"<connection [^>]*/>")
+
+
+def _attrs(tag: str) -> dict[str, str]:
+    return dict(re.findall(r'(\w+)="([^"]*)"', tag))
+
+
+def _direction(shape, at_end: bool) -> np.ndarray:
+    s = np.asarray(shape)[:, :2]
+    return s[-1] - s[-2] if at_end else s[1] - s[0]
+
+
+def merge_pass_through(p: Plain) -> int:
+    """Join the edges that meet at a node which only passes them through (each incoming car edge's
+    connections all lead to one outgoing edge that no other edge feeds, with as many lanes, and no
+    turn-around), as netconvert's ``--geometry.remove`` would: the reference's road splits, where
+    RoadRunner's lanes end and restart metres apart or fold back (rdb6's roads -12/-9 and 13). The
+    joined edge keeps the first edge's id and attributes and both shapes; returns the joins made."""
+    joined = 0
+    while True:
+        pairs = _pass_through_pairs(p)
+        if not pairs:
+            return joined
+        for a, b in pairs:  # every pair of the node at once: a road's two directions stay twins
+            _join(p, a, b)
+        joined += len(pairs)
+
+
+def _line(p: Plain, e) -> np.ndarray:
+    if e.get("shape"):
+        return shape_of(e)
+    n = p.nodes()
+    return np.array([[float(n[e.get(k)].get("x")), float(n[e.get(k)].get("y"))] for k in ("from", "to")])
+
+
+def _pass_through_pairs(p: Plain) -> list:
+    edges = p.edges()
+    ring = {n for r in p.edg.findall("roundabout") for n in r.get("nodes").split()}
+    cons = p.connections()
+    for nid, node in p.nodes().items():
+        if nid in ring or node.get("type") == "dead_end":
+            continue
+        ins = [e for e in edges.values() if e.get("to") == nid]
+        outs = [e for e in edges.values() if e.get("from") == nid]
+        if not ins or len(ins) != len(outs):
+            continue
+        pairs = []
+        for a in ins:
+            targets = {c.get("to") for c in cons if c.get("from") == a.get("id")}
+            if len(targets) != 1:
+                break
+            b = edges[targets.pop()]
+            feeders = {c.get("from") for c in cons if c.get("to") == b.get("id")}
+            if feeders != {a.get("id")} or b.get("to") == a.get("from") or not _joinable(p, a, b):
+                break
+            pairs.append((a, b))
+        else:
+            if len({b.get("id") for _, b in pairs}) == len(outs) and _twins_kept(edges, pairs):
+                return pairs
+    return []
+
+
+STUB = 5.0  # [m] a pass-through node is removed only where one of the two edges is shorter (a stub)
+_SAME = ("numLanes", "spreadType", "speed", "priority", "disallow", "allow")
+
+
+def _joinable(p: Plain, a, b) -> bool:
+    """Two edges that may become one: the same lanes and attributes (the width may differ: the joined
+    edge takes the longer one's), single-lane or without lane shapes, and one of them a stub shorter
+    than ``STUB`` (elsewhere a road split is left alone)."""
+    if any(a.get(k) != b.get(k) for k in _SAME):
+        return False
+    if a.get("numLanes", "1") != "1" and (a.find("lane") is not None or b.find("lane") is not None):
+        return False
+    return min(float(arc_length(_line(p, e))[-1]) for e in (a, b)) < STUB
+
+
+def _twin(edges: dict, e):
+    """The edge that runs the other way between the same two nodes (the road's other direction)."""
+    return next((t for t in edges.values() if t.get("from") == e.get("to") and t.get("to") == e.get("from")), None)
+
+
+def _twins_kept(edges: dict, pairs: list) -> bool:
+    """Joining ``pairs`` keeps every road's two directions between the same nodes: an edge has a twin
+    exactly when its partner has one, and then the twins are joined too (netconvert tells a
+    turn-around by it; joining only one direction of a divided arm's end made a dead end's u-turn
+    look like a turn)."""
+    joined = {(a.get("id"), b.get("id")) for a, b in pairs}
+    for a, b in pairs:
+        ta, tb = _twin(edges, a), _twin(edges, b)
+        if (ta is None) != (tb is None) or (ta is not None and (tb.get("id"), ta.get("id")) not in joined):
+            return False
+    return True
+
+
+def _join(p: Plain, a, b) -> None:
+    line_a, line_b = _line(p, a), _line(p, b)
+    if arc_length(line_b)[-1] > arc_length(line_a)[-1] and b.get("width"):
+        a.set("width", b.get("width"))
+    for lane_b in b.findall("lane"):
+        if lane_b.get("shape"):
+            lane_a = next((ln for ln in a.findall("lane") if ln.get("index") == lane_b.get("index")), None)
+            if lane_a is None:
+                lane_a = a.makeelement("lane", {"index": lane_b.get("index")})
+                a.append(lane_a)
+            head = shape_of(lane_a) if lane_a.get("shape") else line_a
+            lane_a.set("shape", fmt_shape(np.vstack([head, shape_of(lane_b)])))
+    for lane_a in a.findall("lane"):
+        if lane_a.get("shape") and not any(ln.get("index") == lane_a.get("index") and ln.get("shape")
+                                           for ln in b.findall("lane")):
+            lane_a.set("shape", fmt_shape(np.vstack([shape_of(lane_a), line_b])))
+    a.set("shape", fmt_shape(np.vstack([line_a, line_b])))
+    node = a.get("to")
+    a.set("to", b.get("to"))
+    for c in p.connections():
+        if c.get("from") == a.get("id") and c.get("to") == b.get("id"):
+            p.con.remove(c)
+        elif c.get("from") == b.get("id"):
+            c.set("from", a.get("id"))
+    p.edg.remove(b)
+    if not any(node in (e.get("from"), e.get("to")) for e in p.edg.findall("edge")):
+        for n in list(p.nod.findall("node")):
+            if n.get("id") == node:
+                p.nod.remove(n)
+
+
+def smooth_broken_edges(p: Plain) -> int:
+    """Despike and smooth the edge and lane shapes that turn by more than ``BROKEN_TURN`` at a vertex
+    (the roundabout arms assembled from the reference's junction lanes, where they step or fold);
+    returns how many were changed. Shapes without such a vertex are left exactly as they are."""
+    changed = 0
+    for el in [*p.edg.findall("edge"), *(ln for e in p.edg.findall("edge") for ln in e.findall("lane"))]:
+        if el.get("shape") and max_vertex_turn(shape_of(el)) > BROKEN_TURN:
+            el.set("shape", fmt_shape(smooth_path(despike(shape_of(el)))))
+            changed += 1
+    return changed
+
+
+def tidy_connection_shapes(out_root: Path, name: str, tmp: Path) -> None:
+    """Despike and smooth every custom connection shape of ``out_root/NAME/NAME.con.xml``."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)))
+    con = out_root / name / f"{name}.con.xml"
+
+    def tidy(m: re.Match) -> str:
+        tag = m.group(0)
+        sh = re.search(r' shape="([^"]+)"', tag)
+        if not sh:
+            return tag
+        a = _attrs(tag)
+        inc = net.getEdge(a["from"]).getLanes()[int(a["fromLane"])].getShape()
+        out = net.getEdge(a["to"]).getLanes()[int(a["toLane"])].getShape()
+        pts = np.array([[float(v) for v in q.split(",")[:2]] for q in sh.group(1).split()])
+        smooth = smooth_path(despike(pts), _direction(inc, True), _direction(out, False))
+        return tag.replace(sh.group(1), fmt_shape(smooth))
+
+    con.write_text(_TAG.sub(tidy, con.read_text(encoding="utf-8")), encoding="utf-8")
+
+
+def _through_path(net, conn) -> tuple[np.ndarray, tuple[float, float], float]:
+    """(path [m]: the last metres of the incoming lane, the internal lanes, the first metres of the
+    outgoing lane; (start, stop) [m] of the internal part along it; the lowest internal lane speed)."""
+    parts, speeds = [], []
+    lane = net.getLane(conn.getViaLaneID())
+    while lane is not None:  # an internal junction splits the way through into two internal lanes
+        parts.append(np.asarray(lane.getShape())[:, :2])
+        speeds.append(lane.getSpeed())
+        nxt = lane.getOutgoing()
+        lane = net.getLane(nxt[0].getViaLaneID()) if nxt and nxt[0].getViaLaneID() else None
+    inside = np.vstack(parts)
+    before = _piece(np.asarray(conn.getFromLane().getShape())[:, :2], CHORD, at_end=True)
+    after = _piece(np.asarray(conn.getToLane().getShape())[:, :2], CHORD, at_end=False)
+    path = np.vstack([before[:-1], inside, after[1:]])
+    s0 = float(arc_length(before)[-1])
+    return path, (s0, s0 + float(arc_length(inside)[-1])), min(speeds)
+
+
+def _piece(shape: np.ndarray, length: float, at_end: bool) -> np.ndarray:
+    """The last (``at_end``) or first ``length`` [m] of a polyline [m]."""
+    away = shape[::-1] if at_end else shape  # starts at the junction
+    acc = arc_length(away)
+    if acc[-1] > length:
+        k = int(np.searchsorted(acc, length))
+        f = (length - acc[k - 1]) / (acc[k] - acc[k - 1])
+        away = np.vstack([away[:k], away[k - 1] + f * (away[k] - away[k - 1])])
+    return away[::-1] if at_end else away
+
+
+def _ring_edges(net) -> set[str]:
+    return {e for r in net.getRoundabouts() for e in r.getEdges()}
+
+
+def _tags(text: str) -> dict[tuple[str, str, str, str], str]:
+    return {(a["from"], a["to"], a["fromLane"], a["toLane"]): tag for tag in _TAG.findall(text)
+            for a in [_attrs(tag)]}
+
+
+def _plain_tag(key: tuple[str, str, str, str]) -> str:
+    return f'<connection from="{key[0]}" to="{key[1]}" fromLane="{key[2]}" toLane="{key[3]}" />'
+
+
+def _rewrite(con: Path, text: str, tags: list[str]) -> None:
+    head = text[: text.index("<connections")]
+    opening = re.search(r"<connections[^>]*>", text).group(0)
+    body = "".join(f"    {t}\n" for t in tags)
+    con.write_text(f"{head}{opening}\n{body}</connections>\n", encoding="utf-8")
+
+
+def explicit_connections(out_root: Path, name: str, tmp: Path) -> int:
+    """Write every connection netconvert builds into ``NAME.con.xml`` (so each can carry a speed),
+    with the ring kept lane by lane: a ring lane ``i`` goes on to lane ``min(i, n - 1)`` of the next
+    ring edge (netconvert's guess at a ring that widens moved it sideways onto the inner lane, which
+    left the entry there without a conflict with the ring). Returns the number written."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)), withInternal=True)
+    ring = _ring_edges(net)
+    con = out_root / name / f"{name}.con.xml"
+    text = con.read_text(encoding="utf-8")
+    given = _tags(text)
+    keys: list[tuple[str, str, str, str]] = []
+    for e in sorted(net.getEdges(withInternal=False), key=lambda e: e.getID()):
+        for ln in e.getLanes():
+            for c in ln.getOutgoing():
+                key = (e.getID(), c.getTo().getID(), str(ln.getIndex()), str(c.getToLane().getIndex()))
+                if key not in given and e.getID() in ring and c.getTo().getID() in ring:
+                    key = (*key[:3], str(min(ln.getIndex(), c.getTo().getLaneNumber() - 1)))
+                if key not in keys:
+                    keys.append(key)
+    _rewrite(con, text, [given.get(k) or _plain_tag(k) for k in keys])
+    return len(keys)
+
+
+def write_turn_speeds(out_root: Path, name: str, tmp: Path, lat_acc: float = TURN_LAT_ACC) -> int:
+    """Make every connection explicit (:func:`explicit_connections`), then give each one through a
+    junction its turn speed (see the module docstring); returns the number of connections."""
+    import sumolib
+
+    explicit_connections(out_root, name, tmp)
+    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)), withInternal=True)
+    con = out_root / name / f"{name}.con.xml"
+    text = con.read_text(encoding="utf-8")
+    given = _tags(text)
+    lines = []
+    for key, tag in given.items():
+        tag = re.sub(r' speed="[^"]*"', "", tag)
+        c = next((c for c in net.getEdge(key[0]).getLanes()[int(key[2])].getOutgoing()
+                  if c.getTo().getID() == key[1] and c.getToLane().getIndex() == int(key[3])), None)
+        if c is None or not c.getViaLaneID():
+            lines.append(tag)
+            continue
+        path, within, limit = _through_path(net, c)
+        v = math.floor(turn_speed(path, lat_acc=lat_acc, limit=limit, within=within) * 100) / 100
+        lines.append(tag.replace(" />", f' speed="{v:.2f}" />') if v < limit - 1e-6 else tag)
+    _rewrite(con, text, lines)
+    return len(lines)
