@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-23T17:03:58.574609+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T17:14:50.642313+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -41,52 +41,49 @@
     <location netOffset="0.00,0.00" convBoundary="-42.22,-74.67,76.68,73.55" origBoundary="0.000000,0.000000,0.000000,0.000000" projParameter="+proj=tmerc +lat_0=52.42175972920298 +lon_0=10.83009199220038 +k=1 +x_0=0 +y_0=0 +datum=WGS84 +units=m +geoidgrids=egm96_15.gtx +vunits=m +no_defs "/>
 
     <edge id=":j1_0" function="internal">
-        <lane id=":j1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="3.25" length="2.57" width="3.87" shape="28.39,6.18 30.77,5.19"/>
+        <lane id=":j1_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.85" length="3.01" width="3.16" shape="61.75,7.16,0.14 58.76,6.78,0.14"/>
+    </edge>
+    <edge id=":j1_1" function="internal">
+        <lane id=":j1_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="3.50" shape="59.00,3.46,0.14 61.98,3.67,0.14"/>
     </edge>
     <edge id=":j10_0" function="internal">
-        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.74" length="8.12" width="3.30" shape="-21.57,3.33 -22.04,3.21 -22.50,3.10 -22.97,2.99 -23.43,2.88 -23.89,2.79 -24.36,2.69 -24.82,2.61 -25.29,2.54 -25.76,2.48 -26.23,2.42 -26.71,2.37 -27.18,2.32 -27.66,2.28 -28.14,2.23 -28.62,2.20 -29.10,2.16 -29.58,2.13"/>
-    </edge>
-    <edge id=":j10_1" function="internal">
-        <lane id=":j10_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.18" length="9.44" width="3.50" shape="-29.40,-0.94 -28.90,-0.93 -28.40,-0.92 -27.90,-0.91 -27.41,-0.91 -26.91,-0.91 -26.41,-0.92 -25.91,-0.94 -25.42,-0.96 -24.92,-0.99 -24.43,-1.02 -23.93,-1.07 -23.44,-1.13 -22.95,-1.20 -22.47,-1.30 -21.99,-1.40 -21.50,-1.52 -21.03,-1.66 -20.55,-1.80 -20.08,-1.96"/>
+        <lane id=":j10_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.34" length="2.12" shape="35.76,5.09 33.65,4.96"/>
     </edge>
     <edge id=":j11_0" function="internal">
-        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.13" length="2.42" shape="35.76,5.09 33.35,4.96"/>
+        <lane id=":j11_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.10" length="3.96" width="3.87" shape="33.45,4.96 33.16,4.96 32.89,4.96 32.65,4.96 32.43,4.96 32.23,4.96 32.04,4.96 31.87,4.97 31.70,4.98 31.54,5.00 31.39,5.03 31.23,5.06 31.07,5.10 30.91,5.15 30.74,5.22 30.55,5.29 30.35,5.37 30.13,5.47 29.89,5.58 29.63,5.71"/>
     </edge>
-    <edge id=":j12_0" function="internal">
-        <lane id=":j12_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.10" width="3.87" shape="28.61,6.07 28.57,6.10"/>
+    <edge id=":j3_0" function="internal">
+        <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.82" length="3.01" width="3.42" shape="43.29,5.38,0.14 40.28,5.31,0.14"/>
     </edge>
-    <edge id=":j2_0" function="internal">
-        <lane id=":j2_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="10.85" length="3.01" width="3.16" shape="61.75,7.16,0.14 58.76,6.78,0.14"/>
-    </edge>
-    <edge id=":j2_1" function="internal">
-        <lane id=":j2_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.99" width="3.50" shape="59.00,3.46,0.14 61.98,3.67,0.14"/>
+    <edge id=":j3_1" function="internal">
+        <lane id=":j3_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.50" shape="40.51,1.86,0.14 43.49,2.06,0.14"/>
     </edge>
     <edge id=":j4_0" function="internal">
-        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="11.82" length="3.01" width="3.42" shape="43.29,5.38,0.14 40.28,5.31,0.14"/>
+        <lane id=":j4_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.59" width="3.46" shape="37.54,5.17,0.14 35.96,5.10"/>
     </edge>
     <edge id=":j4_1" function="internal">
-        <lane id=":j4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.00" width="3.50" shape="40.51,1.86,0.14 43.49,2.06,0.14"/>
+        <lane id=":j4_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.26" length="3.04" width="3.50" shape="34.73,1.46 34.95,1.49,0.01 35.15,1.53,0.02 35.34,1.55,0.03 35.50,1.58,0.04 35.66,1.60,0.04 35.80,1.61,0.05 35.93,1.63,0.06 36.05,1.64,0.06 36.17,1.65,0.07 36.29,1.66,0.07 36.41,1.66,0.08 36.54,1.67,0.08 36.67,1.67,0.09 36.81,1.68,0.10 36.97,1.68,0.10 37.14,1.69,0.11 37.32,1.70,0.12 37.53,1.70,0.13 37.75,1.72,0.14"/>
     </edge>
-    <edge id=":j5_0" function="internal">
-        <lane id=":j5_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.59" width="3.46" shape="37.54,5.17,0.14 35.96,5.10"/>
+    <edge id=":j7_0" function="internal">
+        <lane id=":j7_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.43" length="11.25" width="2.98" shape="3.66,26.87 3.45,27.31 3.24,27.76 3.03,28.20 2.83,28.65 2.64,29.10 2.45,29.55 2.27,30.00 2.09,30.45 1.91,30.91 1.74,31.36 1.57,31.82 1.41,32.28 1.25,32.74 1.10,33.21 0.95,33.67 0.81,34.14 0.67,34.60 0.53,35.07 0.40,35.54 0.26,36.01 0.13,36.49 0.01,36.96 -0.12,37.44"/>
     </edge>
-    <edge id=":j5_1" function="internal">
-        <lane id=":j5_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="7.26" length="3.04" width="3.50" shape="34.73,1.46 34.95,1.49,0.01 35.15,1.53,0.02 35.34,1.55,0.03 35.50,1.58,0.04 35.66,1.60,0.04 35.80,1.61,0.05 35.93,1.63,0.06 36.05,1.64,0.06 36.17,1.65,0.07 36.29,1.66,0.07 36.41,1.66,0.08 36.54,1.67,0.08 36.67,1.67,0.09 36.81,1.68,0.10 36.97,1.68,0.10 37.14,1.69,0.11 37.32,1.70,0.12 37.53,1.70,0.13 37.75,1.72,0.14"/>
+    <edge id=":j7_1" function="internal">
+        <lane id=":j7_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.57" length="10.07" width="3.96" shape="-3.25,36.60 -3.12,36.13 -2.99,35.66 -2.87,35.19 -2.75,34.72 -2.64,34.26 -2.53,33.79 -2.43,33.32 -2.34,32.85 -2.25,32.39 -2.17,31.92 -2.11,31.44 -2.05,30.97 -2.00,30.50 -1.97,30.02 -1.94,29.55 -1.94,29.07 -1.94,28.59 -1.95,28.11 -1.98,27.63 -2.01,27.15 -2.06,26.67"/>
     </edge>
     <edge id=":j8_0" function="internal">
-        <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.43" length="11.25" width="2.98" shape="3.66,26.87 3.45,27.31 3.24,27.76 3.03,28.20 2.83,28.65 2.64,29.10 2.45,29.55 2.27,30.00 2.09,30.45 1.91,30.91 1.74,31.36 1.57,31.82 1.41,32.28 1.25,32.74 1.10,33.21 0.95,33.67 0.81,34.14 0.67,34.60 0.53,35.07 0.40,35.54 0.26,36.01 0.13,36.49 0.01,36.96 -0.12,37.44"/>
+        <lane id=":j8_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.12" length="8.37" width="3.61" shape="8.00,-30.19 7.95,-29.69 7.91,-29.20 7.87,-28.70 7.83,-28.20 7.80,-27.71 7.79,-27.21 7.78,-26.72 7.79,-26.23 7.81,-25.74 7.85,-25.25 7.91,-24.76 8.00,-24.28 8.10,-23.81 8.22,-23.34 8.36,-22.87 8.52,-22.41 8.70,-21.95"/>
     </edge>
     <edge id=":j8_1" function="internal">
-        <lane id=":j8_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.57" length="10.07" width="3.96" shape="-3.25,36.60 -3.12,36.13 -2.99,35.66 -2.87,35.19 -2.75,34.72 -2.64,34.26 -2.53,33.79 -2.43,33.32 -2.34,32.85 -2.25,32.39 -2.17,31.92 -2.11,31.44 -2.05,30.97 -2.00,30.50 -1.97,30.02 -1.94,29.55 -1.94,29.07 -1.94,28.59 -1.95,28.11 -1.98,27.63 -2.01,27.15 -2.06,26.67"/>
+        <lane id=":j8_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.33" length="8.14" width="3.50" shape="2.84,-22.48 3.02,-22.93 3.19,-23.38 3.35,-23.83 3.50,-24.29 3.63,-24.75 3.76,-25.20 3.87,-25.67 3.97,-26.13 4.07,-26.60 4.15,-27.06 4.22,-27.53 4.28,-28.01 4.34,-28.48 4.39,-28.96 4.43,-29.44 4.47,-29.92 4.50,-30.41"/>
     </edge>
     <edge id=":j9_0" function="internal">
-        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.12" length="8.37" width="3.61" shape="8.00,-30.19 7.95,-29.69 7.91,-29.20 7.87,-28.70 7.83,-28.20 7.80,-27.71 7.79,-27.21 7.78,-26.72 7.79,-26.23 7.81,-25.74 7.85,-25.25 7.91,-24.76 8.00,-24.28 8.10,-23.81 8.22,-23.34 8.36,-22.87 8.52,-22.41 8.70,-21.95"/>
+        <lane id=":j9_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="8.74" length="8.12" width="3.30" shape="-21.57,3.33 -22.04,3.21 -22.50,3.10 -22.97,2.99 -23.43,2.88 -23.89,2.79 -24.36,2.69 -24.82,2.61 -25.29,2.54 -25.76,2.48 -26.23,2.42 -26.71,2.37 -27.18,2.32 -27.66,2.28 -28.14,2.23 -28.62,2.20 -29.10,2.16 -29.58,2.13"/>
     </edge>
     <edge id=":j9_1" function="internal">
-        <lane id=":j9_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.33" length="8.14" width="3.50" shape="2.84,-22.48 3.02,-22.93 3.19,-23.38 3.35,-23.83 3.50,-24.29 3.63,-24.75 3.76,-25.20 3.87,-25.67 3.97,-26.13 4.07,-26.60 4.15,-27.06 4.22,-27.53 4.28,-28.01 4.34,-28.48 4.39,-28.96 4.43,-29.44 4.47,-29.92 4.50,-30.41"/>
+        <lane id=":j9_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.18" length="9.44" width="3.50" shape="-29.40,-0.94 -28.90,-0.93 -28.40,-0.92 -27.90,-0.91 -27.41,-0.91 -26.91,-0.91 -26.41,-0.92 -25.91,-0.94 -25.42,-0.96 -24.92,-0.99 -24.43,-1.02 -23.93,-1.07 -23.44,-1.13 -22.95,-1.20 -22.47,-1.30 -21.99,-1.40 -21.50,-1.52 -21.03,-1.66 -20.55,-1.80 -20.08,-1.96"/>
     </edge>
     <edge id=":ring0_0" function="internal">
-        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.15" length="8.37" width="4.00" shape="27.53,6.87 27.00,7.18 26.51,7.46 26.05,7.69 25.62,7.90 25.22,8.08 24.85,8.24 24.49,8.39 24.16,8.54 23.84,8.68 23.54,8.84 23.25,9.01 22.96,9.21 22.68,9.43 22.40,9.68 22.12,9.98 21.84,10.32 21.55,10.72 21.25,11.18 20.94,11.70"/>
+        <lane id=":ring0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.16" length="8.37" width="4.00" shape="27.53,6.87 27.00,7.18 26.51,7.46 26.05,7.69 25.62,7.90 25.22,8.08 24.85,8.24 24.49,8.39 24.16,8.54 23.84,8.68 23.54,8.84 23.25,9.01 22.96,9.21 22.68,9.43 22.40,9.68 22.12,9.98 21.84,10.32 21.55,10.72 21.25,11.18 20.94,11.70"/>
     </edge>
     <edge id=":ring0_1" function="internal">
         <lane id=":ring0_1_0" index="0" speed="5.28" length="8.84" width="4.00" shape="23.52,3.38 23.47,4.04 23.42,4.63 23.37,5.16 23.32,5.65 23.26,6.09 23.20,6.50 23.13,6.88 23.06,7.24 22.96,7.58 22.86,7.92 22.74,8.26 22.60,8.60 22.44,8.95 22.25,9.32 22.05,9.72 21.81,10.15 21.55,10.62 21.26,11.13 20.94,11.70"/>
@@ -134,73 +131,70 @@
         <lane id=":ring7_1_0" index="0" speed="5.26" length="8.96" width="4.00" shape="21.95,-5.48 22.20,-4.87 22.42,-4.31 22.63,-3.80 22.81,-3.34 22.97,-2.92 23.12,-2.52 23.24,-2.14 23.35,-1.79 23.44,-1.44 23.51,-1.09 23.57,-0.73 23.61,-0.36 23.64,0.03 23.66,0.44 23.66,0.89 23.64,1.39 23.62,1.93 23.58,2.53 23.53,3.19"/>
     </edge>
 
-    <edge id="e0r" from="j8" to="ring2" priority="1" spreadType="center" shape="-2.06,26.67 -2.15,26.19 -2.24,25.70 -2.34,25.22 -2.45,24.75 -2.58,24.28 -2.70,23.81 -2.81,23.34 -2.91,22.87 -2.99,22.41 -3.06,21.94 -3.11,21.48 -3.14,21.02 -3.15,20.55 -3.14,20.09 -3.11,19.62 -3.05,19.15">
+    <edge id="e0r" from="j7" to="ring2" priority="1" spreadType="center" shape="-2.06,26.67 -2.15,26.19 -2.24,25.70 -2.34,25.22 -2.45,24.75 -2.58,24.28 -2.70,23.81 -2.81,23.34 -2.91,22.87 -2.99,22.41 -3.06,21.94 -3.11,21.48 -3.14,21.02 -3.15,20.55 -3.14,20.09 -3.11,19.62 -3.05,19.15">
         <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.27" width="3.96" shape="-2.06,26.67 -2.15,26.19 -2.24,25.70 -2.34,25.22 -2.45,24.75 -2.53,24.46"/>
     </edge>
-    <edge id="e10" from="j10" to="j3" priority="1" shape="-29.48,0.48,0.12 -38.31,-0.04,0.12 -42.22,-0.27,0.12">
+    <edge id="e10" from="j9" to="j2" priority="1" shape="-29.48,0.48,0.12 -38.31,-0.04,0.12 -42.22,-0.27,0.12">
         <lane id="e10_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.76" width="3.30" shape="-29.58,2.13,0.12 -38.41,1.61,0.12 -42.32,1.38,0.12"/>
     </edge>
-    <edge id="e10r" from="j3" to="j10" priority="1" shape="-42.22,-0.27,0.12 -38.31,-0.04,0.12 -29.48,0.48,0.12">
+    <edge id="e10r" from="j2" to="j9" priority="1" shape="-42.22,-0.27,0.12 -38.31,-0.04,0.12 -29.48,0.48,0.12">
         <lane id="e10r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="12.76" width="2.85" shape="-42.14,-1.69,0.12 -38.23,-1.46,0.12 -29.40,-0.94,0.12"/>
     </edge>
-    <edge id="e11" from="ring5" to="j9" priority="1" spreadType="center" shape="0.52,-16.11 0.54,-16.57 0.59,-17.02 0.67,-17.46 0.76,-17.90 0.87,-18.32 1.01,-18.75 1.16,-19.16 1.33,-19.57 1.52,-19.98 1.73,-20.39 1.95,-20.80 2.18,-21.21 2.41,-21.63 2.63,-22.05 2.84,-22.48">
+    <edge id="e11" from="ring5" to="j8" priority="1" spreadType="center" shape="0.52,-16.11 0.54,-16.57 0.59,-17.02 0.67,-17.46 0.76,-17.90 0.87,-18.32 1.01,-18.75 1.16,-19.16 1.33,-19.57 1.52,-19.98 1.73,-20.39 1.95,-20.80 2.18,-21.21 2.41,-21.63 2.63,-22.05 2.84,-22.48">
         <lane id="e11_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.41" width="4.39" shape="2.19,-21.22 2.41,-21.63 2.63,-22.05 2.84,-22.48"/>
     </edge>
-    <edge id="e12" from="j0" to="j8" priority="1" shape="-11.59,73.55,0.13 -10.31,69.16,0.13 -9.76,67.23,0.13 -9.35,65.79,0.13 -8.81,63.86,0.13 -8.54,62.90,0.13 -8.01,60.97,0.13 -3.74,45.18,0.13 -1.56,37.05,0.13">
+    <edge id="e12" from="j0" to="j7" priority="1" shape="-11.59,73.55,0.13 -10.31,69.16,0.13 -9.76,67.23,0.13 -9.35,65.79,0.13 -8.81,63.86,0.13 -8.54,62.90,0.13 -8.01,60.97,0.13 -3.74,45.18,0.13 -1.56,37.05,0.13">
         <lane id="e12_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.82" width="3.50" shape="-13.27,73.06,0.13 -11.99,68.67,0.13 -11.44,66.75,0.13 -11.03,65.32,0.13 -10.50,63.39,0.13 -10.23,62.43,0.13 -9.70,60.51,0.13 -5.43,44.72,0.13 -3.25,36.60,0.13"/>
     </edge>
-    <edge id="e12r" from="j8" to="j0" priority="1" shape="-1.56,37.05,0.13 -3.74,45.18,0.13 -8.01,60.97,0.13 -8.54,62.90,0.13 -8.81,63.86,0.13 -9.35,65.79,0.13 -9.76,67.23,0.13 -10.31,69.16,0.13 -11.59,73.55,0.13">
+    <edge id="e12r" from="j7" to="j0" priority="1" shape="-1.56,37.05,0.13 -3.74,45.18,0.13 -8.01,60.97,0.13 -8.54,62.90,0.13 -8.81,63.86,0.13 -9.35,65.79,0.13 -9.76,67.23,0.13 -10.31,69.16,0.13 -11.59,73.55,0.13">
         <lane id="e12r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="37.89" width="2.98" shape="-0.12,37.44,0.13 -2.30,45.57,0.13 -6.57,61.36,0.13 -7.10,63.30,0.13 -7.38,64.26,0.13 -7.92,66.19,0.13 -8.33,67.64,0.13 -8.88,69.57,0.13 -10.16,73.97,0.13"/>
     </edge>
-    <edge id="e17r" from="j6" to="j9" priority="1" shape="9.83,-74.67 9.63,-72.95 9.51,-71.96 9.35,-70.47 9.13,-68.48 8.97,-66.99 8.77,-65.00 8.62,-63.51 8.43,-61.51 8.24,-59.36 8.15,-58.37 8.02,-56.87 7.90,-55.38 7.78,-53.88 7.70,-52.89 7.62,-51.89 7.52,-50.39 7.41,-48.90 7.34,-47.90 7.22,-45.90 6.40,-32.75 6.25,-30.30">
+    <edge id="e17r" from="j5" to="j8" priority="1" shape="9.83,-74.67 9.63,-72.95 9.51,-71.96 9.35,-70.47 9.13,-68.48 8.97,-66.99 8.77,-65.00 8.62,-63.51 8.43,-61.51 8.24,-59.36 8.15,-58.37 8.02,-56.87 7.90,-55.38 7.78,-53.88 7.70,-52.89 7.62,-51.89 7.52,-50.39 7.41,-48.90 7.34,-47.90 7.22,-45.90 6.40,-32.75 6.25,-30.30">
         <lane id="e17r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="44.43" width="3.50" shape="11.57,-74.47 11.37,-72.74 11.25,-71.76 11.09,-70.28 10.87,-68.29 10.71,-66.81 10.51,-64.82 10.36,-63.34 10.17,-61.35 9.98,-59.20 9.89,-58.22 9.76,-56.72 9.64,-55.24 9.52,-53.74 9.44,-52.75 9.37,-51.76 9.27,-50.27 9.16,-48.77 9.09,-47.79 8.97,-45.79 8.15,-32.64 8.00,-30.19"/>
     </edge>
-    <edge id="e20" from="j5" to="j11" priority="1" spreadType="center" shape="35.58,5.08 35.18,5.06">
+    <edge id="e20" from="j4" to="j10" priority="1" spreadType="center" shape="35.58,5.08 35.18,5.06">
         <lane id="e20_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.46" shape="35.96,5.10 35.76,5.09"/>
     </edge>
-    <edge id="e20_to_e5r_0" from="j11" to="j12" priority="1" spreadType="center" shape="36.20,5.31 35.82,5.30 35.28,5.09 35.03,5.06 34.00,4.99 33.88,4.98 33.42,4.96 33.03,4.96 32.58,4.98 32.15,5.02 31.73,5.08 31.32,5.15 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 27.24,6.69">
-        <lane id="e20_to_e5r_0_0" index="0" speed="13.89" length="4.92" shape="33.35,4.96 33.03,4.96 32.58,4.98 32.15,5.02 31.73,5.08 31.32,5.15 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 28.61,6.07"/>
+    <edge id="e20_to_e5r_0" from="j10" to="j11" priority="1" spreadType="center" shape="36.20,5.31 35.82,5.30 35.28,5.09 35.03,5.06 34.00,4.99 33.88,4.98 33.42,4.96 33.03,4.96 32.58,4.98 32.15,5.02 31.73,5.08 31.32,5.15 30.90,5.23 30.50,5.34 30.09,5.46 29.70,5.60 29.27,5.77 27.24,6.69">
+        <lane id="e20_to_e5r_0_0" index="0" speed="13.89" length="0.20" shape="33.65,4.96 33.45,4.96"/>
     </edge>
-    <edge id="e20r" from="ring7" to="j5" priority="1" spreadType="center" shape="23.19,-1.70 23.67,-1.67 24.14,-1.63 24.60,-1.56 25.07,-1.47 25.53,-1.37 25.98,-1.25 26.44,-1.12 26.89,-0.97 27.34,-0.80 27.78,-0.62 28.23,-0.43 28.68,-0.23 29.13,-0.05 29.59,0.13 30.05,0.29 30.52,0.45 30.98,0.59 31.45,0.73 31.93,0.86 32.40,0.99 32.88,1.10 33.35,1.20 33.84,1.30 34.32,1.39 34.80,1.47 35.29,1.54 35.78,1.61">
+    <edge id="e20r" from="ring7" to="j4" priority="1" spreadType="center" shape="23.19,-1.70 23.67,-1.67 24.14,-1.63 24.60,-1.56 25.07,-1.47 25.53,-1.37 25.98,-1.25 26.44,-1.12 26.89,-0.97 27.34,-0.80 27.78,-0.62 28.23,-0.43 28.68,-0.23 29.13,-0.05 29.59,0.13 30.05,0.29 30.52,0.45 30.98,0.59 31.45,0.73 31.93,0.86 32.40,0.99 32.88,1.10 33.35,1.20 33.84,1.30 34.32,1.39 34.80,1.47 35.29,1.54 35.78,1.61">
         <lane id="e20r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="6.68" width="3.50" shape="28.33,-0.39 28.68,-0.23 29.13,-0.05 29.59,0.13 30.05,0.29 30.52,0.45 30.98,0.59 31.45,0.73 31.93,0.86 32.40,0.99 32.88,1.10 33.35,1.20 33.84,1.30 34.32,1.39 34.73,1.46"/>
     </edge>
-    <edge id="e23" from="ring1" to="j8" priority="1" spreadType="center" shape="6.39,20.82 6.29,21.28 6.17,21.74 6.03,22.18 5.88,22.63 5.70,23.06 5.52,23.49 5.32,23.92 5.10,24.34 4.88,24.76 4.64,25.18 4.38,25.59 4.13,26.01 3.89,26.44 3.66,26.87">
+    <edge id="e23" from="ring1" to="j7" priority="1" spreadType="center" shape="6.39,20.82 6.29,21.28 6.17,21.74 6.03,22.18 5.88,22.63 5.70,23.06 5.52,23.49 5.32,23.92 5.10,24.34 4.88,24.76 4.64,25.18 4.38,25.59 4.13,26.01 3.89,26.44 3.66,26.87">
         <lane id="e23_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.29" width="3.98" shape="4.29,25.75 4.13,26.01 3.89,26.44 3.66,26.87"/>
     </edge>
-    <edge id="e24" from="j9" to="j6" priority="1" shape="6.25,-30.30 6.40,-32.75 7.22,-45.90 7.34,-47.90 7.41,-48.90 7.52,-50.39 7.62,-51.89 7.70,-52.89 7.78,-53.88 7.90,-55.38 8.02,-56.87 8.15,-58.37 8.24,-59.36 8.43,-61.51 8.62,-63.51 8.77,-65.00 8.97,-66.99 9.13,-68.48 9.35,-70.47 9.51,-71.96 9.63,-72.95 9.83,-74.67">
+    <edge id="e24" from="j8" to="j5" priority="1" shape="6.25,-30.30 6.40,-32.75 7.22,-45.90 7.34,-47.90 7.41,-48.90 7.52,-50.39 7.62,-51.89 7.70,-52.89 7.78,-53.88 7.90,-55.38 8.02,-56.87 8.15,-58.37 8.24,-59.36 8.43,-61.51 8.62,-63.51 8.77,-65.00 8.97,-66.99 9.13,-68.48 9.35,-70.47 9.51,-71.96 9.63,-72.95 9.83,-74.67">
         <lane id="e24_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="44.62" width="3.50" shape="4.50,-30.41 4.65,-32.86 5.47,-46.01 5.59,-48.01 5.66,-49.03 5.77,-50.51 5.87,-52.02 5.96,-53.03 6.04,-54.02 6.16,-55.52 6.28,-57.02 6.41,-58.52 6.50,-59.52 6.69,-61.67 6.88,-63.68 7.03,-65.18 7.23,-67.17 7.39,-68.67 7.61,-70.66 7.77,-72.16 7.89,-73.16 8.09,-74.87"/>
     </edge>
-    <edge id="e25r" from="j9" to="ring6" priority="1" spreadType="center" shape="8.70,-21.95 8.94,-21.53 9.19,-21.11 9.44,-20.70 9.69,-20.29 9.93,-19.88 10.14,-19.47 10.34,-19.05 10.52,-18.63 10.68,-18.21 10.82,-17.77 10.94,-17.34 11.04,-16.89 11.12,-16.44 11.17,-15.97 11.20,-15.50">
+    <edge id="e25r" from="j8" to="ring6" priority="1" spreadType="center" shape="8.70,-21.95 8.94,-21.53 9.19,-21.11 9.44,-20.70 9.69,-20.29 9.93,-19.88 10.14,-19.47 10.34,-19.05 10.52,-18.63 10.68,-18.21 10.82,-17.77 10.94,-17.34 11.04,-16.89 11.12,-16.44 11.17,-15.97 11.20,-15.50">
         <lane id="e25r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="1.62" width="3.61" shape="8.70,-21.95 8.94,-21.53 9.19,-21.11 9.44,-20.70 9.53,-20.56"/>
     </edge>
-    <edge id="e26" from="j7" to="j2" priority="1" shape="76.68,6.43,0.14 67.53,5.79,0.14 62.88,5.48,0.14 60.37,5.31,0.14">
+    <edge id="e26" from="j6" to="j1" priority="1" shape="76.68,6.43,0.14 67.53,5.79,0.14 62.88,5.48,0.14 60.37,5.31,0.14">
         <lane id="e26_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.84" width="3.50" shape="76.56,8.18,0.14 67.41,7.54,0.14 62.76,7.23,0.14 61.75,7.16,0.14"/>
     </edge>
-    <edge id="e26r" from="j2" to="j7" priority="1" shape="60.37,5.31,0.14 62.88,5.48,0.14 67.53,5.79,0.14 76.68,6.43,0.14">
+    <edge id="e26r" from="j1" to="j6" priority="1" shape="60.37,5.31,0.14 62.88,5.48,0.14 67.53,5.79,0.14 76.68,6.43,0.14">
         <lane id="e26r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.85" width="3.50" shape="61.98,3.67,0.14 63.00,3.73,0.14 67.65,4.04,0.14 76.80,4.68,0.14"/>
     </edge>
-    <edge id="e4r" from="j10" to="ring4" priority="1" spreadType="center" shape="-20.08,-1.96 -19.63,-2.15 -19.19,-2.36 -18.76,-2.57 -18.33,-2.79 -17.91,-3.01 -17.49,-3.25 -17.07,-3.47 -16.65,-3.68 -16.22,-3.86 -15.79,-4.03 -15.36,-4.19 -14.92,-4.32 -14.48,-4.43 -14.03,-4.52 -13.57,-4.60 -13.10,-4.64 -12.63,-4.67">
+    <edge id="e4r" from="j9" to="ring4" priority="1" spreadType="center" shape="-20.08,-1.96 -19.63,-2.15 -19.19,-2.36 -18.76,-2.57 -18.33,-2.79 -17.91,-3.01 -17.49,-3.25 -17.07,-3.47 -16.65,-3.68 -16.22,-3.86 -15.79,-4.03 -15.36,-4.19 -14.92,-4.32 -14.48,-4.43 -14.03,-4.52 -13.57,-4.60 -13.10,-4.64 -12.63,-4.67">
         <lane id="e4r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.64" width="3.50" shape="-20.08,-1.96 -19.63,-2.15 -19.19,-2.36 -18.76,-2.57 -18.33,-2.79 -17.91,-3.01 -17.71,-3.12"/>
     </edge>
-    <edge id="e5r_0" from="j12" to="j1" priority="1" spreadType="center" shape="27.24,6.69 27.06,6.77">
-        <lane id="e5r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="0.20" width="3.87" shape="28.57,6.10 28.39,6.18"/>
+    <edge id="e5r_0" from="j11" to="ring0" priority="1" spreadType="center" shape="35.04,3.46 34.58,3.64 34.11,3.83 33.65,4.01 33.19,4.20 32.73,4.38 32.26,4.57 31.80,4.75 31.34,4.94 30.89,5.14 30.43,5.33 29.98,5.54 29.53,5.76 29.09,5.98 28.65,6.21 28.22,6.45 27.80,6.70 27.38,6.96 26.95,7.20 26.52,7.43 26.10,7.64 25.66,7.83 25.22,8.01 24.78,8.16 24.33,8.29 23.87,8.40 23.41,8.48 22.93,8.54 22.45,8.58">
+        <lane id="e5r_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.40" width="3.87" shape="29.63,5.71 29.53,5.76 29.09,5.98 28.65,6.21 28.22,6.45 27.80,6.70 27.53,6.87"/>
     </edge>
-    <edge id="e5r_1" from="j1" to="ring0" priority="1" spreadType="center" shape="35.04,3.46 34.58,3.64 34.11,3.83 33.65,4.01 33.19,4.20 32.73,4.38 32.26,4.57 31.80,4.75 31.34,4.94 30.89,5.14 30.43,5.33 29.98,5.54 29.53,5.76 29.09,5.98 28.65,6.21 28.22,6.45 27.80,6.70 27.38,6.96 26.95,7.20 26.52,7.43 26.10,7.64 25.66,7.83 25.22,8.01 24.78,8.16 24.33,8.29 23.87,8.40 23.41,8.48 22.93,8.54 22.45,8.58">
-        <lane id="e5r_1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="3.65" width="3.87" shape="30.77,5.19 30.43,5.33 29.98,5.54 29.53,5.76 29.09,5.98 28.65,6.21 28.22,6.45 27.80,6.70 27.53,6.87"/>
-    </edge>
-    <edge id="e6" from="j2" to="j4" priority="1" shape="60.37,5.31,0.14 58.68,5.19,0.14 58.18,5.15,0.14 57.18,5.07,0.14 56.19,4.99,0.14 55.19,4.90,0.14 54.19,4.81,0.14 53.20,4.71,0.14 52.70,4.67,0.14 51.71,4.56,0.14 49.86,4.37,0.14 48.87,4.27,0.14 48.37,4.23,0.14 47.37,4.14,0.14 46.38,4.05,0.14 45.88,4.00,0.14 44.88,3.92,0.14 43.88,3.84,0.14 41.89,3.70,0.14">
+    <edge id="e6" from="j1" to="j3" priority="1" shape="60.37,5.31,0.14 58.68,5.19,0.14 58.18,5.15,0.14 57.18,5.07,0.14 56.19,4.99,0.14 55.19,4.90,0.14 54.19,4.81,0.14 53.20,4.71,0.14 52.70,4.67,0.14 51.71,4.56,0.14 49.86,4.37,0.14 48.87,4.27,0.14 48.37,4.23,0.14 47.37,4.14,0.14 46.38,4.05,0.14 45.88,4.00,0.14 44.88,3.92,0.14 43.88,3.84,0.14 41.89,3.70,0.14">
         <lane id="e6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.53" width="3.16" shape="58.76,6.78,0.14 58.56,6.77,0.14 58.05,6.72,0.14 57.05,6.64,0.14 56.06,6.56,0.14 55.05,6.47,0.14 54.04,6.38,0.14 53.05,6.28,0.14 52.54,6.24,0.14 51.54,6.13,0.14 49.70,5.94,0.14 48.72,5.84,0.14 48.23,5.80,0.14 47.23,5.71,0.14 46.23,5.62,0.14 45.74,5.57,0.14 44.75,5.49,0.14 43.76,5.42,0.14 43.29,5.38,0.14"/>
     </edge>
-    <edge id="e6r" from="j4" to="j2" priority="1" shape="41.89,3.70,0.14 43.88,3.84,0.14 44.88,3.92,0.14 45.88,4.00,0.14 46.38,4.05,0.14 47.37,4.14,0.14 48.37,4.23,0.14 48.87,4.27,0.14 49.86,4.37,0.14 51.71,4.56,0.14 52.70,4.67,0.14 53.20,4.71,0.14 54.19,4.81,0.14 55.19,4.90,0.14 56.19,4.99,0.14 57.18,5.07,0.14 58.18,5.15,0.14 58.68,5.19,0.14 60.37,5.31,0.14">
+    <edge id="e6r" from="j3" to="j1" priority="1" shape="41.89,3.70,0.14 43.88,3.84,0.14 44.88,3.92,0.14 45.88,4.00,0.14 46.38,4.05,0.14 47.37,4.14,0.14 48.37,4.23,0.14 48.87,4.27,0.14 49.86,4.37,0.14 51.71,4.56,0.14 52.70,4.67,0.14 53.20,4.71,0.14 54.19,4.81,0.14 55.19,4.90,0.14 56.19,4.99,0.14 57.18,5.07,0.14 58.18,5.15,0.14 58.68,5.19,0.14 60.37,5.31,0.14">
         <lane id="e6r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.57" width="3.50" shape="43.49,2.06,0.14 44.01,2.09,0.14 45.02,2.18,0.14 46.03,2.26,0.14 46.54,2.31,0.14 47.53,2.40,0.14 48.52,2.49,0.14 49.03,2.53,0.14 50.04,2.63,0.14 51.89,2.82,0.14 52.88,2.93,0.14 53.36,2.97,0.14 54.36,3.07,0.14 55.35,3.16,0.14 56.34,3.25,0.14 57.32,3.33,0.14 58.32,3.41,0.14 58.81,3.44,0.14 59.00,3.46,0.14"/>
     </edge>
-    <edge id="e8" from="j4" to="j5" priority="1" shape="41.89,3.70,0.14 40.15,3.59,0.14 39.65,3.56,0.14 39.15,3.53,0.14 37.80,3.47,0.14 36.80,3.42,0.14">
+    <edge id="e8" from="j3" to="j4" priority="1" shape="41.89,3.70,0.14 40.15,3.59,0.14 39.65,3.56,0.14 39.15,3.53,0.14 37.80,3.47,0.14 36.80,3.42,0.14">
         <lane id="e8_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.74" width="3.42" shape="40.28,5.31,0.14 40.04,5.30,0.14 39.55,5.27,0.14 39.07,5.24,0.14 37.72,5.18,0.14 37.54,5.17,0.14"/>
     </edge>
-    <edge id="e8r" from="j5" to="j4" priority="1" shape="36.80,3.42,0.14 37.80,3.47,0.14 39.15,3.53,0.14 39.65,3.56,0.14 40.15,3.59,0.14 41.89,3.70,0.14">
+    <edge id="e8r" from="j4" to="j3" priority="1" shape="36.80,3.42,0.14 37.80,3.47,0.14 39.15,3.53,0.14 39.65,3.56,0.14 40.15,3.59,0.14 41.89,3.70,0.14">
         <lane id="e8r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.76" width="3.50" shape="37.75,1.72,0.14 37.88,1.72,0.14 39.24,1.78,0.14 39.75,1.81,0.14 40.26,1.84,0.14 40.51,1.86,0.14"/>
     </edge>
-    <edge id="e9" from="ring3" to="j10" priority="1" spreadType="center" shape="-13.62,5.45 -14.09,5.40 -14.55,5.34 -15.01,5.25 -15.46,5.16 -15.91,5.05 -16.36,4.93 -16.80,4.79 -17.25,4.65 -17.69,4.50 -18.13,4.34 -18.57,4.17 -19.02,4.01 -19.47,3.87 -19.93,3.74 -20.39,3.61 -20.85,3.50 -21.32,3.39 -21.78,3.29 -22.26,3.18 -22.73,3.09 -23.20,2.99 -23.68,2.89">
+    <edge id="e9" from="ring3" to="j9" priority="1" spreadType="center" shape="-13.62,5.45 -14.09,5.40 -14.55,5.34 -15.01,5.25 -15.46,5.16 -15.91,5.05 -16.36,4.93 -16.80,4.79 -17.25,4.65 -17.69,4.50 -18.13,4.34 -18.57,4.17 -19.02,4.01 -19.47,3.87 -19.93,3.74 -20.39,3.61 -20.85,3.50 -21.32,3.39 -21.78,3.29 -22.26,3.18 -22.73,3.09 -23.20,2.99 -23.68,2.89">
         <lane id="e9_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="2.91" width="4.10" shape="-18.77,4.10 -19.02,4.01 -19.47,3.87 -19.93,3.74 -20.39,3.61 -20.85,3.50 -21.32,3.39 -21.57,3.33"/>
     </edge>
     <edge id="ring0_1" from="ring0" to="ring1" priority="3" spreadType="center" shape="22.45,8.58 21.60,10.54 20.54,12.39 19.27,14.10 17.82,15.66 16.21,17.05 14.44,18.24 12.55,19.23 10.56,19.99 8.50,20.53 6.39,20.82">
@@ -229,43 +223,40 @@
     </edge>
 
     <junction id="j0" type="dead_end" x="-11.59" y="73.55" z="0.13" incLanes="e12r_0" intLanes="" shape="-11.59,73.55,0.13 -8.73,74.38,0.13 -11.59,73.55,0.13"/>
-    <junction id="j1" type="priority" x="28.50" y="3.99" z="0.14" incLanes="e5r_0_0" intLanes=":j1_0_0" shape="31.88,6.74,0.14 30.31,3.21,0.14 30.06,3.39,0.14 31.47,6.99,0.14">
+    <junction id="j1" type="priority" x="60.37" y="5.31" z="0.14" incLanes="e26_0 e6r_0" intLanes=":j1_0_0 :j1_1_0" shape="61.63,8.90,0.14 62.10,1.92,0.14 59.13,1.71,0.14 58.65,8.36,0.14 59.76,8.52,0.14 60.52,8.74,0.14 60.99,8.83,0.14">
+        <request index="0" response="00" foes="00" cont="0"/>
+        <request index="1" response="00" foes="00" cont="0"/>
+    </junction>
+    <junction id="j10" type="priority" x="35.18" y="5.06" incLanes="e20_0" intLanes=":j10_0_0" shape="37.09,6.89 37.27,3.43 33.39,3.36 33.32,6.56">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j10" type="priority" x="-24.47" y="0.66" z="0.12" incLanes="e9_0 e10r_0" intLanes=":j10_0_0 :j10_1_0" shape="-21.99,5.34,0.12 -21.16,1.33,0.12 -21.61,1.00,0.12 -21.44,0.75,0.12 -21.02,0.44,0.12 -20.34,0.08,0.12 -19.40,-0.35,0.12 -20.76,-3.57,0.12 -23.79,-2.46,0.12 -24.91,-2.25,0.12 -26.06,-2.19,0.12 -27.46,-2.25,0.12 -29.31,-2.37,0.12 -29.67,3.77,0.12 -26.79,4.10,0.12 -25.80,4.33,0.12 -24.82,4.62,0.12 -23.62,4.95,0.12">
-        <request index="0" response="00" foes="00" cont="0"/>
-        <request index="1" response="00" foes="00" cont="0"/>
-    </junction>
-    <junction id="j11" type="priority" x="35.18" y="5.06" incLanes="e20_0" intLanes=":j11_0_0" shape="37.09,6.89 37.27,3.43 33.39,3.36 33.32,6.56">
+    <junction id="j11" type="priority" x="27.24" y="6.69" incLanes="e20_to_e5r_0_0" intLanes=":j11_0_0" shape="34.44,6.62 33.08,3.36 31.43,3.30 30.88,3.29 30.34,3.36 29.72,3.55 28.92,3.90 30.34,7.52 31.80,6.82 32.34,6.66 32.88,6.58 33.55,6.57">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j12" type="priority" x="27.24" y="6.69" incLanes="e20_to_e5r_0_0" intLanes=":j12_0_0" shape="29.27,7.53 27.94,4.61 25.08,5.53 26.66,9.07">
-        <request index="0" response="0" foes="0" cont="0"/>
-    </junction>
-    <junction id="j2" type="priority" x="60.37" y="5.31" z="0.14" incLanes="e26_0 e6r_0" intLanes=":j2_0_0 :j2_1_0" shape="61.63,8.90,0.14 62.10,1.92,0.14 59.13,1.71,0.14 58.65,8.36,0.14 59.76,8.52,0.14 60.52,8.74,0.14 60.99,8.83,0.14">
+    <junction id="j2" type="dead_end" x="-42.22" y="-0.27" z="0.12" incLanes="e10_0" intLanes="" shape="-42.22,-0.27,0.12 -42.41,3.02,0.12 -42.22,-0.27,0.12"/>
+    <junction id="j3" type="priority" x="41.89" y="3.70" z="0.14" incLanes="e6_0 e8r_0" intLanes=":j3_0_0 :j3_1_0" shape="43.20,6.96,0.14 43.60,0.32,0.14 40.62,0.11,0.14 40.17,7.02,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j3" type="dead_end" x="-42.22" y="-0.27" z="0.12" incLanes="e10_0" intLanes="" shape="-42.22,-0.27,0.12 -42.41,3.02,0.12 -42.22,-0.27,0.12"/>
-    <junction id="j4" type="priority" x="41.89" y="3.70" z="0.14" incLanes="e6_0 e8r_0" intLanes=":j4_0_0 :j4_1_0" shape="43.20,6.96,0.14 43.60,0.32,0.14 40.62,0.11,0.14 40.17,7.02,0.14">
+    <junction id="j4" type="priority" x="36.77" y="3.42" z="0.14" incLanes="e8_0 e20r_0" intLanes=":j4_0_0 :j4_1_0" shape="37.44,6.88,0.14 37.86,-0.03,0.14 36.79,-0.07,0.14 36.38,-0.09,0.14 35.97,-0.13,0.14 35.48,-0.20,0.14 34.82,-0.30,0.14 34.46,6.76,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j5" type="priority" x="36.77" y="3.42" z="0.14" incLanes="e8_0 e20r_0" intLanes=":j5_0_0 :j5_1_0" shape="37.44,6.88,0.14 37.86,-0.03,0.14 36.79,-0.07,0.14 36.38,-0.09,0.14 35.97,-0.13,0.14 35.48,-0.20,0.14 34.82,-0.30,0.14 34.46,6.76,0.14">
+    <junction id="j5" type="dead_end" x="9.83" y="-74.67" z="0.06" incLanes="e24_0" intLanes="" shape="9.83,-74.67,0.06 6.35,-75.07,0.06 9.83,-74.67,0.06"/>
+    <junction id="j6" type="dead_end" x="76.68" y="6.43" z="0.14" incLanes="e26r_0" intLanes="" shape="76.68,6.43,0.14 76.92,2.94,0.14 76.68,6.43,0.14"/>
+    <junction id="j7" type="priority" x="0.11" y="31.49" z="0.14" incLanes="e23_0 e12_0" intLanes=":j7_0_0 :j7_1_0" shape="5.41,27.81,0.14 1.91,25.93,0.14 0.99,27.26,0.14 0.63,27.47,0.14 0.32,27.38,0.14 0.07,26.99,0.14 -0.11,26.31,0.14 -4.01,27.03,0.14 -3.61,30.41,0.14 -3.71,31.62,0.14 -3.98,32.82,0.14 -4.40,34.25,0.14 -4.94,36.14,0.14 1.32,37.82,0.14 1.93,35.60,0.14 2.44,33.96,0.14 2.94,32.64,0.14 3.53,31.36,0.14 4.32,29.84,0.14">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j6" type="dead_end" x="9.83" y="-74.67" z="0.06" incLanes="e24_0" intLanes="" shape="9.83,-74.67,0.06 6.35,-75.07,0.06 9.83,-74.67,0.06"/>
-    <junction id="j7" type="dead_end" x="76.68" y="6.43" z="0.14" incLanes="e26r_0" intLanes="" shape="76.68,6.43,0.14 76.92,2.94,0.14 76.68,6.43,0.14"/>
-    <junction id="j8" type="priority" x="0.11" y="31.49" z="0.14" incLanes="e23_0 e12_0" intLanes=":j8_0_0 :j8_1_0" shape="5.41,27.81,0.14 1.91,25.93,0.14 0.99,27.26,0.14 0.63,27.47,0.14 0.32,27.38,0.14 0.07,26.99,0.14 -0.11,26.31,0.14 -4.01,27.03,0.14 -3.61,30.41,0.14 -3.71,31.62,0.14 -3.98,32.82,0.14 -4.40,34.25,0.14 -4.94,36.14,0.14 1.32,37.82,0.14 1.93,35.60,0.14 2.44,33.96,0.14 2.94,32.64,0.14 3.53,31.36,0.14 4.32,29.84,0.14">
+    <junction id="j8" type="priority" x="5.87" y="-26.03" z="0.06" incLanes="e17r_0 e11_0" intLanes=":j8_0_0 :j8_1_0" shape="7.13,-21.05,0.06 10.27,-22.85,0.06 9.28,-25.32,0.06 9.25,-26.29,0.06 9.38,-27.30,0.06 9.58,-28.51,0.06 9.74,-30.09,0.06 2.76,-30.51,0.06 2.52,-27.79,0.06 2.33,-26.84,0.06 2.02,-25.93,0.06 1.55,-24.86,0.06 0.87,-23.44,0.06 4.81,-21.52,0.06 5.49,-22.33,0.06 5.87,-22.37,0.06 6.26,-22.17,0.06 6.69,-21.73,0.06">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="j9" type="priority" x="5.87" y="-26.03" z="0.06" incLanes="e17r_0 e11_0" intLanes=":j9_0_0 :j9_1_0" shape="7.13,-21.05,0.06 10.27,-22.85,0.06 9.28,-25.32,0.06 9.25,-26.29,0.06 9.38,-27.30,0.06 9.58,-28.51,0.06 9.74,-30.09,0.06 2.76,-30.51,0.06 2.52,-27.79,0.06 2.33,-26.84,0.06 2.02,-25.93,0.06 1.55,-24.86,0.06 0.87,-23.44,0.06 4.81,-21.52,0.06 5.49,-22.33,0.06 5.87,-22.37,0.06 6.26,-22.17,0.06 6.69,-21.73,0.06">
+    <junction id="j9" type="priority" x="-24.47" y="0.66" z="0.12" incLanes="e9_0 e10r_0" intLanes=":j9_0_0 :j9_1_0" shape="-21.99,5.34,0.12 -21.16,1.33,0.12 -21.61,1.00,0.12 -21.44,0.75,0.12 -21.02,0.44,0.12 -20.34,0.08,0.12 -19.40,-0.35,0.12 -20.76,-3.57,0.12 -23.79,-2.46,0.12 -24.91,-2.25,0.12 -26.06,-2.19,0.12 -27.46,-2.25,0.12 -29.31,-2.37,0.12 -29.67,3.77,0.12 -26.79,4.10,0.12 -25.80,4.33,0.12 -24.82,4.62,0.12 -23.62,4.95,0.12">
         <request index="0" response="00" foes="00" cont="0"/>
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
-    <junction id="ring0" type="priority" x="22.45" y="8.58" incLanes="e5r_1_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="27.76,8.96 27.29,4.75 26.21,5.11 25.86,5.00 25.63,4.70 25.51,4.22 25.51,3.55 21.59,2.38 21.51,5.73 21.23,6.88 20.76,7.98 20.05,9.24 19.09,10.90 22.78,12.50 24.15,10.73 24.83,10.28 25.61,9.93 26.56,9.54">
+    <junction id="ring0" type="priority" x="22.45" y="8.58" incLanes="e5r_0_0 ring7_0_0" intLanes=":ring0_0_0 :ring0_1_0" shape="27.76,8.96 27.29,4.75 26.21,5.11 25.86,5.00 25.63,4.70 25.51,4.22 25.51,3.55 21.59,2.38 21.51,5.73 21.23,6.88 20.76,7.98 20.05,9.24 19.09,10.90 22.78,12.50 24.15,10.73 24.83,10.28 25.61,9.93 26.56,9.54">
         <request index="0" response="10" foes="10" cont="0"/>
         <request index="1" response="00" foes="01" cont="0"/>
     </junction>
@@ -299,24 +290,23 @@
     </junction>
 
     <connection from="e0r" to="ring2_3" fromLane="0" toLane="0" speed="4.06" via=":ring2_1_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e10r" to="e4r" fromLane="0" toLane="0" speed="6.18" shape="-29.40,-0.94 -28.90,-0.93 -28.40,-0.92 -27.90,-0.91 -27.41,-0.91 -26.91,-0.91 -26.41,-0.92 -25.91,-0.94 -25.42,-0.96 -24.92,-0.99 -24.43,-1.02 -23.93,-1.07 -23.44,-1.13 -22.95,-1.20 -22.47,-1.30 -21.99,-1.40 -21.50,-1.52 -21.03,-1.66 -20.55,-1.80 -20.08,-1.96" via=":j10_1_0" dir="s" state="M"/>
-    <connection from="e11" to="e24" fromLane="0" toLane="0" speed="6.33" shape="2.84,-22.48 3.02,-22.93 3.19,-23.38 3.35,-23.83 3.50,-24.29 3.63,-24.75 3.76,-25.20 3.87,-25.67 3.97,-26.13 4.07,-26.60 4.15,-27.06 4.22,-27.53 4.28,-28.01 4.34,-28.48 4.39,-28.96 4.43,-29.44 4.47,-29.92 4.50,-30.41" via=":j9_1_0" dir="s" state="M"/>
-    <connection from="e12" to="e0r" fromLane="0" toLane="0" speed="6.57" shape="-3.25,36.60 -3.12,36.13 -2.99,35.66 -2.87,35.19 -2.75,34.72 -2.64,34.26 -2.53,33.79 -2.43,33.32 -2.34,32.85 -2.25,32.39 -2.17,31.92 -2.11,31.44 -2.05,30.97 -2.00,30.50 -1.97,30.02 -1.94,29.55 -1.94,29.07 -1.94,28.59 -1.95,28.11 -1.98,27.63 -2.01,27.15 -2.06,26.67" via=":j8_1_0" dir="s" state="M"/>
-    <connection from="e17r" to="e25r" fromLane="0" toLane="0" speed="5.12" shape="8.00,-30.19 7.95,-29.69 7.91,-29.20 7.87,-28.70 7.83,-28.20 7.80,-27.71 7.79,-27.21 7.78,-26.72 7.79,-26.23 7.81,-25.74 7.85,-25.25 7.91,-24.76 8.00,-24.28 8.10,-23.81 8.22,-23.34 8.36,-22.87 8.52,-22.41 8.70,-21.95" via=":j9_0_0" dir="s" state="M"/>
-    <connection from="e20" to="e20_to_e5r_0" fromLane="0" toLane="0" speed="7.13" via=":j11_0_0" dir="s" state="M"/>
-    <connection from="e20_to_e5r_0" to="e5r_0" fromLane="0" toLane="0" via=":j12_0_0" dir="s" state="M"/>
-    <connection from="e20r" to="e8r" fromLane="0" toLane="0" speed="7.26" via=":j5_1_0" dir="s" state="M"/>
-    <connection from="e23" to="e12r" fromLane="0" toLane="0" speed="8.43" shape="3.66,26.87 3.45,27.31 3.24,27.76 3.03,28.20 2.83,28.65 2.64,29.10 2.45,29.55 2.27,30.00 2.09,30.45 1.91,30.91 1.74,31.36 1.57,31.82 1.41,32.28 1.25,32.74 1.10,33.21 0.95,33.67 0.81,34.14 0.67,34.60 0.53,35.07 0.40,35.54 0.26,36.01 0.13,36.49 0.01,36.96 -0.12,37.44" via=":j8_0_0" dir="s" state="M"/>
+    <connection from="e10r" to="e4r" fromLane="0" toLane="0" speed="6.18" shape="-29.40,-0.94 -28.90,-0.93 -28.40,-0.92 -27.90,-0.91 -27.41,-0.91 -26.91,-0.91 -26.41,-0.92 -25.91,-0.94 -25.42,-0.96 -24.92,-0.99 -24.43,-1.02 -23.93,-1.07 -23.44,-1.13 -22.95,-1.20 -22.47,-1.30 -21.99,-1.40 -21.50,-1.52 -21.03,-1.66 -20.55,-1.80 -20.08,-1.96" via=":j9_1_0" dir="s" state="M"/>
+    <connection from="e11" to="e24" fromLane="0" toLane="0" speed="6.33" shape="2.84,-22.48 3.02,-22.93 3.19,-23.38 3.35,-23.83 3.50,-24.29 3.63,-24.75 3.76,-25.20 3.87,-25.67 3.97,-26.13 4.07,-26.60 4.15,-27.06 4.22,-27.53 4.28,-28.01 4.34,-28.48 4.39,-28.96 4.43,-29.44 4.47,-29.92 4.50,-30.41" via=":j8_1_0" dir="s" state="M"/>
+    <connection from="e12" to="e0r" fromLane="0" toLane="0" speed="6.57" shape="-3.25,36.60 -3.12,36.13 -2.99,35.66 -2.87,35.19 -2.75,34.72 -2.64,34.26 -2.53,33.79 -2.43,33.32 -2.34,32.85 -2.25,32.39 -2.17,31.92 -2.11,31.44 -2.05,30.97 -2.00,30.50 -1.97,30.02 -1.94,29.55 -1.94,29.07 -1.94,28.59 -1.95,28.11 -1.98,27.63 -2.01,27.15 -2.06,26.67" via=":j7_1_0" dir="s" state="M"/>
+    <connection from="e17r" to="e25r" fromLane="0" toLane="0" speed="5.12" shape="8.00,-30.19 7.95,-29.69 7.91,-29.20 7.87,-28.70 7.83,-28.20 7.80,-27.71 7.79,-27.21 7.78,-26.72 7.79,-26.23 7.81,-25.74 7.85,-25.25 7.91,-24.76 8.00,-24.28 8.10,-23.81 8.22,-23.34 8.36,-22.87 8.52,-22.41 8.70,-21.95" via=":j8_0_0" dir="s" state="M"/>
+    <connection from="e20" to="e20_to_e5r_0" fromLane="0" toLane="0" speed="10.34" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e20_to_e5r_0" to="e5r_0" fromLane="0" toLane="0" speed="4.10" via=":j11_0_0" dir="s" state="M"/>
+    <connection from="e20r" to="e8r" fromLane="0" toLane="0" speed="7.26" via=":j4_1_0" dir="s" state="M"/>
+    <connection from="e23" to="e12r" fromLane="0" toLane="0" speed="8.43" shape="3.66,26.87 3.45,27.31 3.24,27.76 3.03,28.20 2.83,28.65 2.64,29.10 2.45,29.55 2.27,30.00 2.09,30.45 1.91,30.91 1.74,31.36 1.57,31.82 1.41,32.28 1.25,32.74 1.10,33.21 0.95,33.67 0.81,34.14 0.67,34.60 0.53,35.07 0.40,35.54 0.26,36.01 0.13,36.49 0.01,36.96 -0.12,37.44" via=":j7_0_0" dir="s" state="M"/>
     <connection from="e25r" to="ring6_7" fromLane="0" toLane="0" speed="4.13" via=":ring6_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e26" to="e6" fromLane="0" toLane="0" speed="10.85" via=":j2_0_0" dir="s" state="M"/>
+    <connection from="e26" to="e6" fromLane="0" toLane="0" speed="10.85" via=":j1_0_0" dir="s" state="M"/>
     <connection from="e4r" to="ring4_5" fromLane="0" toLane="0" speed="4.05" via=":ring4_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e5r_0" to="e5r_1" fromLane="0" toLane="0" speed="3.25" via=":j1_0_0" dir="s" state="M"/>
-    <connection from="e5r_1" to="ring0_1" fromLane="0" toLane="0" speed="4.15" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
-    <connection from="e6" to="e8" fromLane="0" toLane="0" speed="11.82" via=":j4_0_0" dir="s" state="M"/>
-    <connection from="e6r" to="e26r" fromLane="0" toLane="0" via=":j2_1_0" dir="s" state="M"/>
-    <connection from="e8" to="e20" fromLane="0" toLane="0" via=":j5_0_0" dir="s" state="M"/>
-    <connection from="e8r" to="e6r" fromLane="0" toLane="0" via=":j4_1_0" dir="s" state="M"/>
-    <connection from="e9" to="e10" fromLane="0" toLane="0" speed="8.74" shape="-21.57,3.33 -22.04,3.21 -22.50,3.10 -22.97,2.99 -23.43,2.88 -23.89,2.79 -24.36,2.69 -24.82,2.61 -25.29,2.54 -25.76,2.48 -26.23,2.42 -26.71,2.37 -27.18,2.32 -27.66,2.28 -28.14,2.23 -28.62,2.20 -29.10,2.16 -29.58,2.13" via=":j10_0_0" dir="s" state="M"/>
+    <connection from="e5r_0" to="ring0_1" fromLane="0" toLane="0" speed="4.16" via=":ring0_0_0" dir="r" state="m" visibility="9.00"/>
+    <connection from="e6" to="e8" fromLane="0" toLane="0" speed="11.82" via=":j3_0_0" dir="s" state="M"/>
+    <connection from="e6r" to="e26r" fromLane="0" toLane="0" via=":j1_1_0" dir="s" state="M"/>
+    <connection from="e8" to="e20" fromLane="0" toLane="0" via=":j4_0_0" dir="s" state="M"/>
+    <connection from="e8r" to="e6r" fromLane="0" toLane="0" via=":j3_1_0" dir="s" state="M"/>
+    <connection from="e9" to="e10" fromLane="0" toLane="0" speed="8.74" shape="-21.57,3.33 -22.04,3.21 -22.50,3.10 -22.97,2.99 -23.43,2.88 -23.89,2.79 -24.36,2.69 -24.82,2.61 -25.29,2.54 -25.76,2.48 -26.23,2.42 -26.71,2.37 -27.18,2.32 -27.66,2.28 -28.14,2.23 -28.62,2.20 -29.10,2.16 -29.58,2.13" via=":j9_0_0" dir="s" state="M"/>
     <connection from="ring0_1" to="e23" fromLane="0" toLane="0" speed="3.92" via=":ring1_0_0" dir="r" state="M"/>
     <connection from="ring0_1" to="ring1_2" fromLane="0" toLane="0" speed="4.94" via=":ring1_1_0" dir="s" state="M"/>
     <connection from="ring1_2" to="ring2_3" fromLane="0" toLane="0" speed="5.71" via=":ring2_0_0" dir="s" state="M"/>
@@ -330,21 +320,20 @@
     <connection from="ring6_7" to="ring7_0" fromLane="0" toLane="0" speed="5.26" via=":ring7_1_0" dir="s" state="M"/>
     <connection from="ring7_0" to="ring0_1" fromLane="0" toLane="0" speed="5.28" via=":ring0_1_0" dir="s" state="M"/>
 
-    <connection from=":j1_0" to="e5r_1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j10_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j10_1" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j11_0" to="e20_to_e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j12_0" to="e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j2_0" to="e6" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j2_1" to="e26r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j4_0" to="e8" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j4_1" to="e6r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j5_0" to="e20" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j5_1" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j8_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j8_1" to="e0r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j9_0" to="e25r" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":j9_1" to="e24" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j1_0" to="e6" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j1_1" to="e26r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j10_0" to="e20_to_e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j11_0" to="e5r_0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j3_0" to="e8" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j3_1" to="e6r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j4_0" to="e20" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j4_1" to="e8r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j7_0" to="e12r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j7_1" to="e0r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j8_0" to="e25r" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j8_1" to="e24" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j9_0" to="e10" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":j9_1" to="e4r" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring0_0" to="ring0_1" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":ring0_1" to="ring0_1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ring1_0" to="e23" fromLane="0" toLane="0" dir="r" state="M"/>

@@ -101,22 +101,58 @@ class ParkedVehicle:
 
 @dataclass(frozen=True)
 class DemandConfig:
-    """Traffic demand of a scenario (see :mod:`ogrit_sim.demand.generation`).
+    """Traffic demand of a scenario (see :mod:`ogrit_sim.demand.generation`): how many vehicles
+    arrive, of which classes, where. How they drive is :class:`DriverConfig`.
 
     Every field has a default so that an empty ``[demand]`` table is valid.
     """
 
-    insertion_rate: float = 900.0  # [veh/h] summed over all entries
+    rate_veh_h: float = 900.0  # [veh/h] insertion rate summed over all entries
     truck_share: float = 0.05  # fraction of trucks/buses
-    speed_factor_mean: float = 1.0
-    speed_factor_std: float = 0.1
-    sigma: float = 0.5  # driver imperfection (Krauss sigma)
-    impatience: float = 0.3
-    lat_variation: float = 0.3  # [m] std of the lateral offset in the lane
-    late_lane_change_share: float = 0.2  # fraction of drivers that change lane late
     slip_road_share: float = 0.85  # of the drivers turning to a slip-road goal, those using the slip road
     speed_limit: float = 13.89  # [m/s]
     parked_vehicles: tuple[ParkedVehicle, ...] = ()
+
+
+@dataclass(frozen=True)
+class DriverConfig:
+    """How the scenario's drivers drive (``[drivers]``; see :mod:`ogrit_sim.demand.generation`).
+
+    Every vehicle gets its own SUMO vType with SUMO's Extended Intelligent Driver Model (EIDM,
+    jerk-limited, no per-step noise): each ``X`` with an ``X_dev`` is drawn per driver from a normal
+    distribution of that mean and standard deviation (clipped to 2.5 deviations and to physical
+    limits). ``accel``, ``decel``, ``tau``, ``min_gap`` and ``reaction_time`` are the cars' (EIDM's a,
+    b, T, s0 and treaction); trucks and buses use ``truck_accel`` / ``truck_decel`` and the offsets.
+    ``turn_lat_acc`` is the lateral acceleration the turns are driven at: the networks' junction
+    speeds are built for :data:`recognizer.map.turns.TURN_LAT_ACC`; another value rescales them
+    when a simulation starts. ``gap_acceptance`` is the time gap [s] a driver on a minor road
+    accepts in front of a foe (SUMO's ``jmTimegapMinor``). Sources of the defaults:
+    ``docs/guide/traffic.md``. Every field has a default so that an empty table is valid.
+    """
+
+    speed_factor_mean: float = 1.0  # [-] desired speed / speed limit
+    speed_factor_dev: float = 0.1
+    accel: float = 2.0  # [m/s^2] maximum acceleration (EIDM a)
+    accel_dev: float = 0.3
+    decel: float = 2.5  # [m/s^2] comfortable deceleration (EIDM b)
+    decel_dev: float = 0.3
+    tau: float = 1.0  # [s] desired time headway (EIDM T)
+    tau_dev: float = 0.2
+    min_gap: float = 2.0  # [m] standstill gap (EIDM s0)
+    min_gap_dev: float = 0.4
+    reaction_time: float = 0.5  # [s] EIDM treaction
+    reaction_time_dev: float = 0.1
+    turn_lat_acc: float = 3.0  # [m/s^2]
+    gap_acceptance: float = 1.0  # [s] jmTimegapMinor
+    gap_acceptance_dev: float = 0.25
+    impatience: float = 0.3  # [-] SUMO impatience (mean; 0.2 deviation)
+    lat_variation: float = 0.3  # [m] std of the lateral offset in the lane (sublane model)
+    late_lane_change_share: float = 0.2  # fraction of drivers that change lane late
+    truck_accel: float = 1.1  # [m/s^2]
+    truck_decel: float = 2.0  # [m/s^2]
+    truck_speed_factor_offset: float = -0.1  # [-] added to a truck's speed factor
+    truck_tau_offset: float = 0.2  # [s]
+    truck_min_gap_offset: float = 0.5  # [m]
 
 
 @dataclass(frozen=True)
@@ -134,6 +170,7 @@ class Scenario:
     reachable_pairs: tuple[ReachablePair, ...] = ()
     slip_road_goals: tuple[int, ...] = ()  # indices of goals reached through a slip road
     demand: DemandConfig = field(default_factory=DemandConfig)
+    drivers: DriverConfig = field(default_factory=DriverConfig)
     source: str = ""  # the file it was loaded from
 
     @property
@@ -264,12 +301,30 @@ def _int_tuple(src, key, v):
 _RANGES = (
     ("frame.frame_rate", 0.0, False, 1000.0), ("frame.lat_origin", -90.0, True, 90.0),
     ("frame.lon_origin", -180.0, True, 180.0), ("goal_threshold", 0.0, False, None),
-    ("demand.insertion_rate", 0.0, True, 1e5), ("demand.truck_share", 0.0, True, 1.0),
-    ("demand.speed_factor_mean", 0.0, False, 10.0), ("demand.speed_factor_std", 0.0, True, 10.0),
-    ("demand.sigma", 0.0, True, 1.0), ("demand.impatience", 0.0, True, 1.0),
-    ("demand.lat_variation", 0.0, True, 10.0), ("demand.late_lane_change_share", 0.0, True, 1.0),
+    ("demand.rate_veh_h", 0.0, True, 1e5), ("demand.truck_share", 0.0, True, 1.0),
     ("demand.slip_road_share", 0.0, True, 1.0), ("demand.speed_limit", 0.0, False, 100.0),
+    ("drivers.speed_factor_mean", 0.0, False, 3.0), ("drivers.speed_factor_dev", 0.0, True, 1.0),
+    ("drivers.accel", 0.0, False, 10.0), ("drivers.accel_dev", 0.0, True, 5.0),
+    ("drivers.decel", 0.0, False, 9.0), ("drivers.decel_dev", 0.0, True, 5.0),
+    ("drivers.tau", 0.0, False, 10.0), ("drivers.tau_dev", 0.0, True, 5.0),
+    ("drivers.min_gap", 0.0, True, 20.0), ("drivers.min_gap_dev", 0.0, True, 10.0),
+    ("drivers.reaction_time", 0.0, True, 5.0), ("drivers.reaction_time_dev", 0.0, True, 5.0),
+    ("drivers.turn_lat_acc", 0.0, False, 10.0), ("drivers.gap_acceptance", 0.0, True, 10.0),
+    ("drivers.gap_acceptance_dev", 0.0, True, 5.0), ("drivers.impatience", 0.0, True, 1.0),
+    ("drivers.lat_variation", 0.0, True, 10.0), ("drivers.late_lane_change_share", 0.0, True, 1.0),
+    ("drivers.truck_accel", 0.0, False, 10.0), ("drivers.truck_decel", 0.0, False, 9.0),
+    ("drivers.truck_speed_factor_offset", -1.0, True, 1.0), ("drivers.truck_tau_offset", -5.0, True, 5.0),
+    ("drivers.truck_min_gap_offset", -5.0, True, 10.0),
 )
+
+# keys of scenario files written before the [drivers] table (their new place, or why they are gone)
+MOVED_KEYS = {
+    "demand.insertion_rate": "demand.rate_veh_h",
+    "demand.speed_factor_mean": "drivers.speed_factor_mean", "demand.speed_factor_std": "drivers.speed_factor_dev",
+    "demand.impatience": "drivers.impatience", "demand.lat_variation": "drivers.lat_variation",
+    "demand.late_lane_change_share": "drivers.late_lane_change_share",
+}
+REMOVED_KEYS = {"demand.sigma": "the drivers use SUMO's EIDM, which has no Krauss sigma (see [drivers])"}
 
 
 def _check_range(src: str, key: str, v: float | None, lo: float, lo_incl: bool, hi: float | None) -> None:
@@ -309,7 +364,9 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scena
         "reachable_pairs": _list_of(ReachablePair, {"start": _point, "goal": _point}),
         "slip_road_goals": _int_tuple,
         "demand": lambda s, k, v: _build(DemandConfig, s, k, v, {"parked_vehicles": _list_of(ParkedVehicle)}),
+        "drivers": lambda s, k, v: _build(DriverConfig, s, k, v),
     }
+    _check_moved(data, source)
     sc = _build(Scenario, source, "", data, convert)
     if sc.dataset not in DATASET_KINDS:
         raise _err(source, "dataset", f"unknown dataset kind {sc.dataset!r} (known: {', '.join(DATASET_KINDS)})")
@@ -324,6 +381,16 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scena
         if not 0 <= i < len(sc.goals):
             raise _err(source, "slip_road_goals", f"goal index {i} out of range")
     return dataclasses.replace(sc, source=source)
+
+
+def _check_moved(data: Mapping[str, Any], src: str) -> None:
+    """A key of an older scenario file gets an error naming its new place (``MOVED_KEYS``) or why it
+    is gone (``REMOVED_KEYS``)."""
+    for key, what in (*((k, f"moved: use {v}") for k, v in MOVED_KEYS.items()),
+                      *((k, f"removed: {v}") for k, v in REMOVED_KEYS.items())):
+        table, name = key.split(".")
+        if isinstance(data.get(table), Mapping) and name in data[table]:
+            raise _err(src, key, what)
 
 
 def _build_polygon_table(src, key, t):

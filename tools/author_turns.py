@@ -12,7 +12,7 @@ read the lane ends and the internal lanes netconvert made, then edit ``NAME.con.
   smoothed the same way;
 * :func:`tidy_connection_shapes`: a custom shape loses its spikes (a vertex where it turns by more
   than ``SPIKE_TURN``: stubs of other lanes the reference import leaves at a shape's ends, which made
-  vehicles jump) and is smoothed (:func:`ogrit_sim.networks.turns.smooth_path`, ends kept, joining
+  vehicles jump) and is smoothed (:func:`recognizer.map.turns.smooth_path`, ends kept, joining
   the incoming and outgoing lanes without a kink).
 * :func:`write_turn_speeds`: every connection netconvert builds is written out explicitly (the same
   lanes; :func:`explicit_connections`), a ring lane going on to the same lane of the next ring edge,
@@ -30,7 +30,8 @@ import numpy as np
 
 from author_plain import Plain, fmt_shape, shape_of  # tools/ is on sys.path (script)
 from ogrit_sim.networks.build import build_network
-from ogrit_sim.networks.turns import CHORD, TURN_LAT_ACC, arc_length, despike, max_vertex_turn, smooth_path, turn_speed
+from recognizer.map.turns import (TURN_LAT_ACC, arc_length, connection_path, despike, max_vertex_turn, smooth_path,
+                                      turn_speed)
 
 BROKEN_TURN = math.radians(30.0)  # [rad] an edge shape that turns more at one vertex is despiked and smoothed
 
@@ -80,13 +81,14 @@ def _pass_through_pairs(p: Plain) -> list:
         outs = [e for e in edges.values() if e.get("from") == nid]
         if not ins or len(ins) != len(outs):
             continue
+        links = {a.get("id"): _targets(a, outs, cons) for a in ins}
         pairs = []
         for a in ins:
-            targets = {c.get("to") for c in cons if c.get("from") == a.get("id")}
+            targets = links[a.get("id")]
             if len(targets) != 1:
                 break
-            b = edges[targets.pop()]
-            feeders = {c.get("from") for c in cons if c.get("to") == b.get("id")}
+            b = edges[next(iter(targets))]
+            feeders = {f for f, ts in links.items() if b.get("id") in ts}
             if feeders != {a.get("id")} or b.get("to") == a.get("from") or not _joinable(p, a, b):
                 break
             pairs.append((a, b))
@@ -109,6 +111,13 @@ def _joinable(p: Plain, a, b) -> bool:
     if a.get("numLanes", "1") != "1" and (a.find("lane") is not None or b.find("lane") is not None):
         return False
     return min(float(arc_length(_line(p, e))[-1]) for e in (a, b)) < STUB
+
+
+def _targets(a, outs: list, cons: list) -> set[str]:
+    """The edges incoming edge ``a`` leads to at its node: its connections in the source, or, where
+    the source lists none (netconvert guesses them), every outgoing edge but its own other direction."""
+    listed = {c.get("to") for c in cons if c.get("from") == a.get("id")}
+    return listed or {b.get("id") for b in outs if b.get("to") != a.get("from")}
 
 
 def _twin(edges: dict, e):
@@ -194,35 +203,6 @@ def tidy_connection_shapes(out_root: Path, name: str, tmp: Path) -> None:
     con.write_text(_TAG.sub(tidy, con.read_text(encoding="utf-8")), encoding="utf-8")
 
 
-def _through_path(net, conn) -> tuple[np.ndarray, tuple[float, float], float]:
-    """(path [m]: the last metres of the incoming lane, the internal lanes, the first metres of the
-    outgoing lane; (start, stop) [m] of the internal part along it; the lowest internal lane speed)."""
-    parts, speeds = [], []
-    lane = net.getLane(conn.getViaLaneID())
-    while lane is not None:  # an internal junction splits the way through into two internal lanes
-        parts.append(np.asarray(lane.getShape())[:, :2])
-        speeds.append(lane.getSpeed())
-        nxt = lane.getOutgoing()
-        lane = net.getLane(nxt[0].getViaLaneID()) if nxt and nxt[0].getViaLaneID() else None
-    inside = np.vstack(parts)
-    before = _piece(np.asarray(conn.getFromLane().getShape())[:, :2], CHORD, at_end=True)
-    after = _piece(np.asarray(conn.getToLane().getShape())[:, :2], CHORD, at_end=False)
-    path = np.vstack([before[:-1], inside, after[1:]])
-    s0 = float(arc_length(before)[-1])
-    return path, (s0, s0 + float(arc_length(inside)[-1])), min(speeds)
-
-
-def _piece(shape: np.ndarray, length: float, at_end: bool) -> np.ndarray:
-    """The last (``at_end``) or first ``length`` [m] of a polyline [m]."""
-    away = shape[::-1] if at_end else shape  # starts at the junction
-    acc = arc_length(away)
-    if acc[-1] > length:
-        k = int(np.searchsorted(acc, length))
-        f = (length - acc[k - 1]) / (acc[k] - acc[k - 1])
-        away = np.vstack([away[:k], away[k - 1] + f * (away[k] - away[k - 1])])
-    return away[::-1] if at_end else away
-
-
 def _ring_edges(net) -> set[str]:
     return {e for r in net.getRoundabouts() for e in r.getEdges()}
 
@@ -286,7 +266,7 @@ def write_turn_speeds(out_root: Path, name: str, tmp: Path, lat_acc: float = TUR
         if c is None or not c.getViaLaneID():
             lines.append(tag)
             continue
-        path, within, limit = _through_path(net, c)
+        path, within, limit = connection_path(net, c)
         v = math.floor(turn_speed(path, lat_acc=lat_acc, limit=limit, within=within) * 100) / 100
         lines.append(tag.replace(" />", f' speed="{v:.2f}" />') if v < limit - 1e-6 else tag)
     _rewrite(con, text, lines)

@@ -69,6 +69,10 @@ class Simulation(FrameReader):
         num_clients: TraCI only: total clients; this one gets order 1, others connect to :attr:`port`.
         label: TraCI connection label (default: unique per instance).
 
+    A scenario's drivers take the junctions at its ``drivers.turn_lat_acc``: when that differs from
+    the lateral acceleration the network's turn speeds were built for, the internal lanes' speeds are
+    set to match when SUMO starts (:func:`recognizer.map.turn_speeds`).
+
     Frames: every SUMO vehicle (and person) after the step, then the parked vehicles;
     ``Frame.frame`` is the step number (``time / delta_t``). Length, width and class are
     read once per vehicle from its vType. Usable as a context manager; :meth:`close` is
@@ -102,7 +106,7 @@ class Simulation(FrameReader):
         self.demand, self.rate, self.parked = demand, rate, parked
         self.time_to_teleport, self.no_warnings, self.num_clients = time_to_teleport, no_warnings, num_clients
         if lateral_resolution == "auto":
-            lat = self.scenario is not None and self.scenario.demand.lat_variation > 0
+            lat = self.scenario is not None and self.scenario.drivers.lat_variation > 0
             lateral_resolution = DEFAULT_LATERAL_RESOLUTION if lat else None
         self.lateral_resolution = lateral_resolution
         if stream == "auto":  # measured in benchmarks/bench_bridge.py
@@ -153,6 +157,7 @@ class Simulation(FrameReader):
                 _running_libsumo = self
             else:
                 self._api = self._start_traci(cmd)
+            self._drive_turns_at(self.scenario.drivers.turn_lat_acc if self.scenario is not None else None)
             if self.stream == "subscriptions":
                 self._subscribe_departures()
             self._dt = float(self._api.simulation.getDeltaT())  # SUMO counts time in whole ms
@@ -160,6 +165,17 @@ class Simulation(FrameReader):
             self._cleanup()
             raise SimulationError(f"SUMO failed to start on {self.net_file}: {e}") from e
         return self
+
+    def _drive_turns_at(self, lat_acc: float | None) -> None:
+        """A scenario whose drivers take turns at another lateral acceleration [m/s^2] than the one
+        the network's junction speeds were built for: every internal lane's speed set to what its
+        turn allows at ``lat_acc`` (:func:`recognizer.map.turn_speeds`)."""
+        from recognizer.map import TURN_LAT_ACC, turn_speeds
+
+        if lat_acc is None or abs(lat_acc - TURN_LAT_ACC) < 1e-9:
+            return
+        for lane, speed in turn_speeds(self.net_file, lat_acc).items():
+            self._api.lane.setMaxSpeed(lane, speed)
 
     def _start_traci(self, cmd: list[str]):
         import traci

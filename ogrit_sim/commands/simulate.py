@@ -92,7 +92,7 @@ def _simulate(args: argparse.Namespace) -> int:
     rid = default_recording_id(sc.dataset, args.seed) if args.recording_id is None else args.recording_id
     if not SAFE_RECORDING_ID.fullmatch(rid):  # the id becomes a file name / table name inside --out
         raise UserError(f"--recording-id {rid!r} is not a safe name: use 1 to 64 of A-Z a-z 0-9 _ -")
-    rate = sc.demand.insertion_rate if args.rate is None else args.rate
+    rate = sc.demand.rate_veh_h if args.rate is None else args.rate
     if not args.quiet:
         print(f"simulating {sc.name} ({sc.dataset}) for {args.duration:g} s at {rate:g} veh/h, seed {args.seed}, "
               f"step {step:.4g} s", file=sys.stderr)

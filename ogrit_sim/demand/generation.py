@@ -6,14 +6,19 @@ the nearest car edge (within 5 m of the goal point) that some entry reaches and 
 leads on to an exit; sumolib shortest paths (vClass passenger) join the pieces. The
 turning shares at an entry follow the scenario goals' ``prior`` (uniform when the file
 gives none); U-turn routes are left out. Arrivals are Poisson per entry with the
-scenario's ``insertion_rate`` [veh/h] split evenly over the entries.
+scenario's ``demand.rate_veh_h`` [veh/h] split evenly over the entries.
 
-Every vehicle gets its own ``vType`` sampled from realistic distributions: cars 4.0-5.0 m
-x 1.7-2.0 m, trucks/buses 8-12 m x 2.5 m with lower acceleration; speed factor spread,
-Krauss ``sigma``, ``impatience``, a lateral offset in the lane (sublane model,
-``latAlignment`` [m]), ``lcSublane``/``maxSpeedLat``, and a share of drivers that change
-lane late (low ``lcStrategic``, high ``lcAssertive``), so the goal is not readable from
-the lane alone (``lcPushy``/``lcImpatience`` keep sublane changers from deadlocking).
+Every vehicle gets its own ``vType``: cars 4.0-5.0 m x 1.7-2.0 m, trucks/buses 8-12 m x 2.5 m
+(narrower where a lane of its route is narrower: :func:`route_min_width`, so a wide vehicle does not
+straddle a ring lane and block both), driven by SUMO's Extended Intelligent Driver Model (EIDM,
+jerk-limited, no per-step noise) with the scenario's :class:`~recognizer.scenario.DriverConfig`
+drawn per driver: speed factor, maximum acceleration, comfortable deceleration, desired time
+headway, standstill gap, reaction time, gap acceptance at minor links (``jmTimegapMinor``),
+``impatience``, a lateral offset in the lane (sublane model, ``latAlignment`` [m]),
+``lcSublane``/``maxSpeedLat``, and a share of drivers that change lane late (low ``lcStrategic``,
+high ``lcAssertive``), so the goal is not readable from the lane alone (``lcPushy``/``lcImpatience``
+keep sublane changers from deadlocking). The lane-change model's other shape parameters are fixed
+distributions here (``_lane_change``).
 Same seed -> byte-identical file. Parked vehicles (``DemandConfig.parked_vehicles``) are
 not SUMO vehicles: :class:`ogrit_sim.bridge.simulation.Simulation` adds them to every Frame.
 :func:`ogrit_sim.traffic.flow.check_flow` is the gridlock check (teleports, backlog, throughput).
@@ -26,18 +31,20 @@ not SUMO vehicles: :class:`ogrit_sim.bridge.simulation.Simulation` adds them to 
 
 from __future__ import annotations
 
+import functools
 import math
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Sequence
 from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
 from ogrit_sim.demand.routes import (BOUNDARY_TOLERANCE, GOAL_EDGE_RADIUS, DemandError, DemandRoute,  # re-exported
-                              boundary_edges, entry_weights, goal_edges, load_net, scenario_routes)
+                              boundary_edges, entry_weights, goal_edges, load_net, network_mtime, scenario_routes)
 from recognizer.atomic import write_text
-from recognizer.scenario import DemandConfig, Scenario, load_scenario
+from recognizer.scenario import DemandConfig, DriverConfig, Scenario, load_scenario
 
 
 @dataclass(frozen=True)
@@ -54,29 +61,53 @@ class VehicleSpec:
 
 # --------------------------------------------------------------------------- vehicle sampling
 
+CAR_EMERGENCY_DECEL = 9.0  # [m/s^2] what a car's brakes can do (SUMO's default for passenger cars)
+TRUCK_EMERGENCY_DECEL = 7.0  # [m/s^2]
+WIDTH_CLEARANCE = 0.1  # [m] a vehicle is at least this much narrower than the narrowest lane of its route
+
+
 def _clip_normal(rng, mean: float, std: float, lo: float, hi: float) -> float:
     return float(np.clip(rng.normal(mean, std), lo, hi))
 
 
-def _vtype(rng: np.random.Generator, cfg: DemandConfig, truck: bool) -> tuple[str, dict[str, float | str]]:
+def _driver(rng, mean: float, dev: float, lo: float, hi: float = math.inf) -> float:
+    """One driver's value: normal(mean, dev) clipped to 2.5 deviations and to [lo, hi]."""
+    return _clip_normal(rng, mean, dev, max(lo, mean - 2.5 * dev), min(hi, mean + 2.5 * dev))
+
+
+def _vtype(rng: np.random.Generator, demand: DemandConfig, drivers: DriverConfig,
+           truck: bool) -> tuple[str, dict[str, float | str]]:
     """Sample one vehicle's vType attributes (SI units)."""
-    sf = _clip_normal(rng, cfg.speed_factor_mean - (0.1 if truck else 0.0), cfg.speed_factor_std, 0.6, 1.5)
+    d = drivers
+    sf = _driver(rng, d.speed_factor_mean + (d.truck_speed_factor_offset if truck else 0.0), d.speed_factor_dev, 0.5)
+    tau = _driver(rng, d.tau + (d.truck_tau_offset if truck else 0.0), d.tau_dev, 0.3)
+    gap = _driver(rng, d.min_gap + (d.truck_min_gap_offset if truck else 0.0), d.min_gap_dev, 0.5)
     if truck:
         vclass = "bus" if rng.random() < 0.4 else "truck"
         a = {"vClass": vclass, "length": float(rng.uniform(8.0, 12.0)), "width": 2.5,
-             "accel": _clip_normal(rng, 1.1, 0.2, 0.7, 1.6), "decel": 4.0, "emergencyDecel": 7.0,
-             "minGap": _clip_normal(rng, 2.5, 0.3, 2.0, 3.5), "tau": _clip_normal(rng, 1.2, 0.2, 0.8, 1.8),
-             "color": "0.2,0.4,0.8"}
+             "accel": _driver(rng, d.truck_accel, 0.2, 0.5), "decel": _driver(rng, d.truck_decel, d.decel_dev, 1.0),
+             "emergencyDecel": TRUCK_EMERGENCY_DECEL, "color": "0.2,0.4,0.8"}
     else:
         a = {"vClass": "passenger", "length": _clip_normal(rng, 4.5, 0.3, 4.0, 5.0),
-             "width": _clip_normal(rng, 1.85, 0.08, 1.7, 2.0), "accel": _clip_normal(rng, 2.6, 0.4, 1.8, 3.5),
-             "decel": 4.5, "emergencyDecel": 9.0, "minGap": _clip_normal(rng, 2.0, 0.4, 1.2, 3.0),
-             "tau": _clip_normal(rng, 1.0, 0.2, 0.6, 1.6), "color": "0.9,0.8,0.1"}
-    late = rng.random() < cfg.late_lane_change_share
+             "width": _clip_normal(rng, 1.85, 0.08, 1.7, 2.0), "accel": _driver(rng, d.accel, d.accel_dev, 0.8),
+             "decel": _driver(rng, d.decel, d.decel_dev, 1.0), "emergencyDecel": CAR_EMERGENCY_DECEL,
+             "color": "0.9,0.8,0.1"}
+    a["decel"] = min(a["decel"], a["emergencyDecel"])
     a.update({
-        "speedFactor": sf, "speedDev": 0.0, "maxSpeed": max(5.0, cfg.speed_limit * sf * 1.05),
-        "sigma": _clip_normal(rng, cfg.sigma, 0.15, 0.0, 1.0),
-        "impatience": _clip_normal(rng, cfg.impatience, 0.2, 0.0, 1.0),
+        "carFollowModel": "EIDM", "tau": tau, "minGap": gap,
+        "treaction": _driver(rng, d.reaction_time, d.reaction_time_dev, 0.0),
+        "speedFactor": sf, "speedDev": 0.0, "maxSpeed": max(5.0, demand.speed_limit * sf * 1.05),
+        "impatience": _clip_normal(rng, d.impatience, 0.2, 0.0, 1.0),
+        "jmTimegapMinor": _driver(rng, d.gap_acceptance, d.gap_acceptance_dev, 0.2),
+        **_lane_change(rng, rng.random() < d.late_lane_change_share),
+    })
+    lat = float(rng.normal(0.0, d.lat_variation)) if d.lat_variation > 0 else 0.0
+    return ("truck_bus" if truck else "car"), {**a, "latAlignment": lat}
+
+
+def _lane_change(rng, late: bool) -> dict[str, float]:
+    """The lane-change model's attributes of one driver (SL2015 with the sublane model)."""
+    return {
         "lcStrategic": float(rng.uniform(0.05, 0.3)) if late else _clip_normal(rng, 1.0, 0.3, 0.5, 2.0),
         "lcAssertive": float(rng.uniform(1.5, 3.0)) if late else _clip_normal(rng, 1.0, 0.15, 0.7, 1.5),
         "lcSpeedGain": float(rng.uniform(0.5, 1.5)), "lcCooperative": float(rng.uniform(0.5, 1.0)),
@@ -85,21 +116,25 @@ def _vtype(rng: np.random.Generator, cfg: DemandConfig, truck: bool) -> tuple[st
         # sublane model: without pushiness/impatience lane changers on multi-lane rings deadlock
         "lcPushy": float(rng.uniform(0.4, 0.8)), "lcImpatience": float(rng.uniform(0.3, 0.7)),
         "lcTimeToImpatience": 5.0,
-    })
-    lat = float(rng.normal(0.0, cfg.lat_variation)) if cfg.lat_variation > 0 else 0.0
-    return ("truck_bus" if truck else "car"), {**a, "latAlignment": lat}
+    }
 
 
-def _entry_min_width(scenario: Scenario, entry: str) -> float:
-    lanes = [l for l in load_net(scenario).getEdge(entry).getLanes() if l.allows("passenger")]
-    return min(l.getWidth() for l in lanes) if lanes else 3.0
+def _car_lane_widths(edge) -> list[float]:
+    return [ln.getWidth() for ln in edge.getLanes() if ln.allows("passenger")]
+
+
+def route_min_width(net, edges: Sequence[str]) -> float:
+    """The narrowest car lane [m] of the edges of a route (junction lanes are as wide as the lane
+    they leave)."""
+    widths = [w for e in edges for w in _car_lane_widths(net.getEdge(e))]
+    return min(widths) if widths else 3.0
 
 
 def sample_vehicles(scenario: Scenario, *, duration: float, seed: int, rate: float | None = None,
                     ) -> tuple[list[DemandRoute], list[VehicleSpec]]:
     """The flat route list and the vehicles departing in [0, duration) [s], in depart order."""
     cfg = scenario.demand
-    rate = cfg.insertion_rate if rate is None else float(rate)
+    rate = cfg.rate_veh_h if rate is None else float(rate)
     if not (rate >= 0 and math.isfinite(rate)):
         raise DemandError(f"scenario {scenario.name!r}: insertion rate must be >= 0 veh/h, got {rate!r}")
     if not (duration >= 0 and math.isfinite(duration)):
@@ -124,17 +159,31 @@ def sample_vehicles(scenario: Scenario, *, duration: float, seed: int, rate: flo
     net = load_net(scenario)
     allowed = {(ri, vc): all(net.getEdge(e).allows(vc) for e in flat[ri].edges)
                for ri in {ri for _, _, ri in events} for vc in ("truck", "bus")}
-    widths = {r.entry: _entry_min_width(scenario, r.entry) for r in flat}
+    widths = {ri: _route_widths(scenario, flat[ri]) for ri in {ri for _, _, ri in events}}
     vehicles = []
     for n, (t, _, ri) in enumerate(events):
-        cls, attrs = _vtype(rng, cfg, rng.random() < cfg.truck_share)
+        cls, attrs = _vtype(rng, cfg, scenario.drivers, rng.random() < cfg.truck_share)
         if cls == "truck_bus" and not allowed[(ri, attrs["vClass"])]:
-            cls, attrs = _vtype(rng, cfg, False)  # the route is closed to trucks/buses
-        half_free = max(0.0, (widths[flat[ri].entry] - float(attrs["width"])) / 2 - 0.2)
+            cls, attrs = _vtype(rng, cfg, scenario.drivers, False)  # the route is closed to trucks/buses
+        entry_width, route_width = widths[ri]
+        attrs["width"] = min(float(attrs["width"]), route_width - WIDTH_CLEARANCE)
+        half_free = max(0.0, (entry_width - float(attrs["width"])) / 2 - 0.2)
         lat = float(np.clip(attrs["latAlignment"], -half_free, half_free))
         attrs["latAlignment"] = lat
         vehicles.append(VehicleSpec(str(n), t, ri, cls, tuple(attrs.items()), lat))
     return flat, vehicles
+
+
+@functools.lru_cache(maxsize=256)
+def _route_widths_cached(scenario: Scenario, mtime: float, edges: tuple[str, ...]) -> tuple[float, float]:
+    net = load_net(scenario)
+    entry = _car_lane_widths(net.getEdge(edges[0]))
+    return (min(entry) if entry else 3.0), route_min_width(net, edges)
+
+
+def _route_widths(scenario: Scenario, route: DemandRoute) -> tuple[float, float]:
+    """(narrowest car lane of the route's entry edge, narrowest car lane along the route) [m]."""
+    return _route_widths_cached(scenario, network_mtime(scenario), route.edges)
 
 
 # --------------------------------------------------------------------------- writing
@@ -148,7 +197,7 @@ def routes_xml(scenario: Scenario, *, duration: float, seed: int, rate: float | 
     flat, vehicles = sample_vehicles(scenario, duration=duration, seed=seed, rate=rate)
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f"<!-- ogrit-sim demand: scenario={scenario.name} seed={seed} duration={duration} "
-             f"rate={scenario.demand.insertion_rate if rate is None else rate} veh/h -->",
+             f"rate={scenario.demand.rate_veh_h if rate is None else rate} veh/h -->",
              '<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
              'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">']
     for v in vehicles:
@@ -178,7 +227,7 @@ def write_routes(scenario: Scenario | str, out_dir: str | Path, *, duration: flo
         scenario: a :class:`Scenario` or a scenario name.
         duration: [s] vehicles depart in [0, duration).
         seed: seed of all sampling (numpy ``default_rng``).
-        rate: total insertion rate [veh/h]; default the scenario's ``demand.insertion_rate``.
+        rate: total insertion rate [veh/h]; default the scenario's ``demand.rate_veh_h``.
 
     Warns (``UserWarning``) when some scenario goal is not reachable on the network.
     """
@@ -196,5 +245,5 @@ def write_routes(scenario: Scenario | str, out_dir: str | Path, *, duration: flo
 
 
 __all__ = ["BOUNDARY_TOLERANCE", "GOAL_EDGE_RADIUS", "DemandError", "DemandRoute", "VehicleSpec", "boundary_edges",
-           "entry_weights", "goal_edges", "load_net", "routes_xml", "sample_vehicles", "scenario_routes",
+           "entry_weights", "goal_edges", "load_net", "route_min_width", "routes_xml", "sample_vehicles", "scenario_routes",
            "uncovered_goals", "write_routes"]

@@ -353,6 +353,21 @@ def measure(tracks: Iterable, rate: float, in_junction: InJunction, lane_offset:
     return Measured(values, shares, gaps, vehicles, float(duration))
 
 
+def combine(parts: Sequence[Measured]) -> Measured:
+    """One :class:`Measured` of several recordings (their samples pooled, counts and durations summed;
+    the shares weighted by their samples)."""
+    if not parts:
+        raise ValueError("combine: no measurements")
+    values = {name: np.concatenate([m.values[name] for m in parts]) for name in parts[0].values}
+    braking = values["braking"]
+    stopped = [(m.shares["stopped"], len(m.values["speed"])) for m in parts if m.shares.get("stopped") is not None]
+    n = sum(w for _, w in stopped)
+    shares = {"hard_braking": _r(np.mean(braking <= HARD_BRAKING)) if len(braking) else None,
+              "stopped": _r(sum(v * w for v, w in stopped) / n) if n else None}
+    return Measured(values, shares, sum(m.track_gaps for m in parts), sum(m.vehicles for m in parts),
+                    float(sum(m.duration_s for m in parts)))
+
+
 def checks(stats: Mapping[str, Mapping[str, Any]], shares: Mapping[str, Any]) -> list[tuple[Band, float | None, bool | None]]:
     """Every band with the value it is held against and whether it holds (None: no value)."""
     out = []
@@ -368,5 +383,5 @@ def bands_json(names: Sequence[str] | None = None) -> dict[str, list[float]]:
 
 
 __all__ = ["BANDS", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "band", "bands_json",
-           "checks", "derivative", "following", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
+           "checks", "combine", "derivative", "following", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
            "runs", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]

@@ -8,6 +8,8 @@
 * :mod:`~recognizer.map.right_of_way`: SUMO link states and the junction response matrix.
 * :mod:`~recognizer.map.graph`: shortest paths over the lane graph.
 * :mod:`~recognizer.map.crossings`: where two lane paths cross or merge.
+* :mod:`~recognizer.map.turns`: turn geometry: the radius along a path, the speed a turn allows at a
+  lateral acceleration, smoothing of shapes (the networks' turn speeds are built from it).
 * :mod:`~recognizer.map.lane_geometry`: the cached per-map geometry the features read
   (lane polygons, paths, vehicles placed on lanes: :class:`Scene`).
 """
@@ -21,6 +23,8 @@ from recognizer.map.lanes import MINOR_STATES, Connection, Lane, MapError
 from recognizer.map.netfile import NetworkFileError, read_net
 from recognizer.map.right_of_way import RightOfWay
 from recognizer.map.road_map import RoadMap
+from recognizer.map.turns import TURN_LAT_ACC, min_radius, turn_speed, turn_speeds
 
 __all__ = ["Crossing", "shortest_path", "build_scene", "LaneGeometry", "Scene", "MINOR_STATES", "Connection", "Lane",
-           "MapError", "NetworkFileError", "read_net", "RightOfWay", "RoadMap"]
+           "MapError", "NetworkFileError", "read_net", "RightOfWay", "RoadMap", "TURN_LAT_ACC", "min_radius", "turn_speed",
+           "turn_speeds"]

@@ -42,6 +42,7 @@ def test_minimal_parses():
     (lambda d: d["goals"][0].update(x="a"), ["goals[0].x", "number"]),
     (lambda d: d["goals"][0].update(x=float("nan")), ["goals[0].x", "finite"]),
     (lambda d: d.update(demand={"insertion_rat": 3}), ["demand.insertion_rat", "unknown key"]),
+    (lambda d: d.update(drivers={"speed_factor_std": 0.1}), ["drivers.speed_factor_std", "unknown key"]),
 ])
 def test_bad_files_name_key_and_problem(mutate, words):
     d = _minimal()

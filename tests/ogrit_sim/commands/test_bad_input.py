@@ -271,7 +271,12 @@ def _replace_key(text: str, key: str, value: str, count: int = 1) -> str:
 
 @pytest.mark.parametrize("edit, key, words", [
     (lambda t: _replace_key(t, "frame_rate", "0"), "frame.frame_rate", "outside (0, 1000]"),
-    (lambda t: _replace_key(t, "insertion_rate", "-5.0"), "demand.insertion_rate", "-5.0 is outside [0"),
+    (lambda t: _replace_key(t, "rate_veh_h", "-5.0"), "demand.rate_veh_h", "-5.0 is outside [0"),
+    (lambda t: _replace_key(t, "tau", "-1.0"), "drivers.tau", "-1.0 is outside (0, 10]"),
+    (lambda t: _replace_key(t, "turn_lat_acc", '"fast"'), "drivers.turn_lat_acc", "expected a number"),
+    (lambda t: t.replace("[drivers]", "[drivers]\nsigmaa = 0.5", 1), "drivers.sigmaa", "unknown key"),
+    (lambda t: t.replace("rate_veh_h", "insertion_rate", 1), "demand.insertion_rate", "moved: use demand.rate_veh_h"),
+    (lambda t: t.replace("truck_share", "sigma = 0.5\ntruck_share", 1), "demand.sigma", "removed: the drivers use"),
     (lambda t: _replace_key(t, "network", '"s.toml"'), "network", "not an XML file"),
     (lambda t: _replace_key(t, "network", '"nowhere.net.xml"'), "network", "network file does not exist"),
     (lambda t: _replace_key(t, "prior", "-0.2"), "goals[0].prior", "-0.2 is outside [0, inf)"),
@@ -296,9 +301,9 @@ def test_xml_network_that_is_not_a_sumo_network(tmp_path):
 
 
 def test_simulate_with_a_bad_scenario_is_one_line(tmp_path, capsys):
-    p = _scenario_file(tmp_path, lambda t: _replace_key(t, "insertion_rate", "-1.0"))
+    p = _scenario_file(tmp_path, lambda t: _replace_key(t, "rate_veh_h", "-1.0"))
     code, err = _cli(capsys, "simulate", str(p), "--duration", "1", "--seed", "1", "--out", str(tmp_path / "o"))
-    assert code == 2 and "key 'demand.insertion_rate'" in err and "Traceback" not in err, err
+    assert code == 2 and "key 'demand.rate_veh_h'" in err and "Traceback" not in err, err
     assert not (tmp_path / "o").exists()
 
 

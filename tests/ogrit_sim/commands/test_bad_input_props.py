@@ -212,5 +212,5 @@ def test_bad_scenarios_raise_one_line_scenario_errors(edits):
         msg = str(e)
         assert "\n" not in msg and msg.startswith("bad/s.toml: key '"), msg
     else:
-        assert sc.frame.frame_rate > 0 and sc.demand.insertion_rate >= 0 and math.isfinite(sc.goal_threshold)
+        assert sc.frame.frame_rate > 0 and sc.demand.rate_veh_h >= 0 and math.isfinite(sc.goal_threshold)
         assert all(g.prior is None or g.prior >= 0 for g in sc.goals)

@@ -99,7 +99,7 @@ def test_write_routes_deterministic_atomic_sorted(tmp_path):
 
 def test_poisson_rate_and_override():
     sc = load_scenario("heckstrasse")
-    rate = sc.demand.insertion_rate
+    rate = sc.demand.rate_veh_h
     n = len(sample_vehicles(sc, duration=36000.0, seed=1)[1])
     expected = rate * 10
     assert abs(n - expected) < 5 * math.sqrt(expected)
@@ -112,6 +112,7 @@ def test_sizes_speeds_and_driver_variability():
     sc = load_scenario("frankenburg")
     cfg = dataclasses.replace(sc.demand, truck_share=0.3)
     sc = dataclasses.replace(sc, demand=cfg)
+    drv = sc.drivers
     _, vehicles = sample_vehicles(sc, duration=7200.0, seed=2)
     attrs = [dict(v.vtype) for v in vehicles]
     cars = [a for v, a in zip(vehicles, attrs) if v.cls == "car"]
@@ -119,14 +120,46 @@ def test_sizes_speeds_and_driver_variability():
     share = len(trucks) / len(vehicles)
     assert abs(share - 0.3) < 5 * math.sqrt(0.3 * 0.7 / len(vehicles))
     assert all(4.0 <= a["length"] <= 5.0 and 1.7 <= a["width"] <= 2.0 for a in cars)
-    assert all(8.0 <= a["length"] <= 12.0 and a["width"] == 2.5 for a in trucks)
-    assert np.mean([a["accel"] for a in trucks]) < np.mean([a["accel"] for a in cars]) - 1.0
-    sf = np.array([a["speedFactor"] for a in cars])
-    assert abs(sf.mean() - cfg.speed_factor_mean) < 0.02 and abs(sf.std() - cfg.speed_factor_std) < 0.02
+    assert all(8.0 <= a["length"] <= 12.0 and a["width"] == 2.5 for a in trucks)  # Frankenburg's lanes are wide
+    assert {a["carFollowModel"] for a in attrs} == {"EIDM"} and not any("sigma" in a for a in attrs)
+    assert np.mean([a["accel"] for a in trucks]) < np.mean([a["accel"] for a in cars]) - 0.5
+    for key, mean, dev in (("speedFactor", drv.speed_factor_mean, drv.speed_factor_dev), ("accel", drv.accel, drv.accel_dev),
+                           ("decel", drv.decel, drv.decel_dev), ("tau", drv.tau, drv.tau_dev),
+                           ("minGap", drv.min_gap, drv.min_gap_dev), ("treaction", drv.reaction_time, drv.reaction_time_dev),
+                           ("jmTimegapMinor", drv.gap_acceptance, drv.gap_acceptance_dev)):
+        x = np.array([a[key] for a in cars])  # each driver drawn: normal(mean, dev) clipped at 2.5 deviations
+        assert abs(x.mean() - mean) < 0.03 * max(mean, 1.0) and 0.85 * dev < x.std() < 1.02 * dev, key
+        assert x.min() >= mean - 2.5 * dev - 1e-9 and x.max() <= mean + 2.5 * dev + 1e-9, key
+    assert np.mean([a["tau"] for a in trucks]) > np.mean([a["tau"] for a in cars]) + 0.1
     late = np.mean([a["lcStrategic"] < 0.5 for a in attrs])
-    assert abs(late - cfg.late_lane_change_share) < 0.05
+    assert abs(late - drv.late_lane_change_share) < 0.05
     lat = np.array([a["latAlignment"] for a in attrs])
-    assert 0.15 < lat.std() < cfg.lat_variation + 0.02 and len(set(lat.round(3))) > 100
+    assert 0.15 < lat.std() < drv.lat_variation + 0.02 and len(set(lat.round(3))) > 100
+
+
+def test_driver_parameters_come_from_the_scenario():
+    """The [drivers] table drives the vTypes: doubling a mean doubles what the drivers get."""
+    sc = load_scenario("heckstrasse")
+    slow = dataclasses.replace(sc, drivers=dataclasses.replace(sc.drivers, tau=2.0, tau_dev=0.0, accel=1.0,
+                                                               accel_dev=0.0, speed_factor_mean=0.8))
+    attrs = [dict(v.vtype) for v in sample_vehicles(slow, duration=1800.0, seed=3)[1] if v.cls == "car"]
+    assert {a["tau"] for a in attrs} == {2.0} and {a["accel"] for a in attrs} == {1.0}
+    assert abs(np.mean([a["speedFactor"] for a in attrs]) - 0.8) < 0.03
+
+
+def test_trucks_no_wider_than_the_narrowest_lane_of_their_route():
+    """rdb6's two-lane ring has 2.24 m lanes: a 2.5 m truck straddled two lanes and jammed the ring."""
+    from ogrit_sim.demand.generation import WIDTH_CLEARANCE, load_net, route_min_width
+
+    sc = load_scenario("rdb6")
+    sc = dataclasses.replace(sc, demand=dataclasses.replace(sc.demand, truck_share=0.5))
+    flat, vehicles = sample_vehicles(sc, duration=3600.0, seed=1)
+    net = load_net(sc)
+    narrow = [route_min_width(net, r.edges) for r in flat]
+    assert min(narrow) < 2.5  # the ring
+    trucks = [(v, dict(v.vtype)) for v in vehicles if v.cls == "truck_bus"]
+    assert trucks and all(a["width"] <= narrow[v.route] - WIDTH_CLEARANCE + 1e-9 for v, a in trucks)
+    assert any(a["width"] < 2.5 for _, a in trucks)
 
 
 def test_bad_input_errors(tmp_path):

@@ -1,12 +1,12 @@
-"""Turn geometry of a network's lanes: smooth connection shapes and turn speeds from their radius.
+"""Turn geometry of a network's lanes: the radius along a path, the speed a turn allows, smooth shapes.
 
 A driver takes a turn at the speed its tightest part allows: ``v = sqrt(a_lat * R_min)`` with
 ``a_lat`` the lateral acceleration drivers accept (about 3 m/s^2, see ``docs/guide/traffic.md``) and
 ``R_min`` the smallest radius of the path, measured over a chord of a few metres so that a
 vertex does not count as a bend of zero radius. ``tools/author_networks.py`` uses these to
 smooth the hand-authored connection shapes (:func:`smooth_path`) and to write every junction
-connection's speed into the network sources (:func:`turn_speed`); the realism tests check the
-built networks against them.
+connection's speed into the network sources (:func:`turn_speed`); :class:`ogrit_sim.bridge.Simulation`
+rescales those speeds to a driver population's own lateral acceleration (:func:`turn_speeds`).
 
 >>> import numpy as np
 >>> t = np.linspace(0.0, np.pi / 2, 400)
@@ -19,7 +19,9 @@ built networks against them.
 
 from __future__ import annotations
 
+import functools
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -142,11 +144,81 @@ def smooth_path(shape: np.ndarray, before: np.ndarray | None = None, after: np.n
     return sm
 
 
+# --------------------------------------------------------------------------- on a built network
+
+def connection_path(net, conn) -> tuple[np.ndarray, tuple[float, float], float]:
+    """The way through a junction of a sumolib connection ``conn`` of ``net`` (read with internal lanes).
+
+    Returns (path (n, 2) [m]: the last ``CHORD`` metres of the incoming lane, the connection's internal
+    lanes (two where an internal junction splits it), the first ``CHORD`` metres of the outgoing lane;
+    (start, stop) [m] of the internal part along the path; the lowest internal lane speed [m/s]).
+    """
+    parts, speeds = [], []
+    lane = net.getLane(conn.getViaLaneID())
+    while lane is not None:
+        parts.append(np.asarray(lane.getShape())[:, :2])
+        speeds.append(lane.getSpeed())
+        nxt = lane.getOutgoing()
+        lane = net.getLane(nxt[0].getViaLaneID()) if nxt and nxt[0].getViaLaneID() else None
+    inside = np.vstack(parts)
+    before = _piece(np.asarray(conn.getFromLane().getShape())[:, :2], CHORD, at_end=True)
+    after = _piece(np.asarray(conn.getToLane().getShape())[:, :2], CHORD, at_end=False)
+    path = np.vstack([before[:-1], inside, after[1:]])
+    s0 = float(arc_length(before)[-1])
+    return path, (s0, s0 + float(arc_length(inside)[-1])), min(speeds)
+
+
+def _piece(shape: np.ndarray, length: float, at_end: bool) -> np.ndarray:
+    """The last (``at_end``) or first ``length`` [m] of a polyline [m]."""
+    away = shape[::-1] if at_end else shape  # starts at the junction
+    acc = arc_length(away)
+    if acc[-1] > length:
+        k = int(np.searchsorted(acc, length))
+        f = (length - acc[k - 1]) / (acc[k] - acc[k - 1])
+        away = np.vstack([away[:k], away[k - 1] + f * (away[k] - away[k - 1])])
+    return away[::-1] if at_end else away
+
+
+def internal_lanes(net, conn) -> list[str]:
+    """Ids of the internal lanes of connection ``conn`` (the way through the junction, in order)."""
+    out, lid = [], conn.getViaLaneID()
+    while lid:
+        out.append(lid)
+        nxt = net.getLane(lid).getOutgoing()
+        lid = nxt[0].getViaLaneID() if nxt else ""
+    return out
+
+
+def turn_speeds(net_path: str | Path, lat_acc: float) -> dict[str, float]:
+    """Internal lane id -> the speed [m/s] its turn allows at ``lat_acc`` [m/s^2] (at most the speed of
+    the lane it comes from): how :class:`ogrit_sim.bridge.Simulation` drives a network built for
+    ``TURN_LAT_ACC`` at a driver population's own ``turn_lat_acc``. Cached per file and mtime."""
+    p = Path(net_path)
+    return dict(_turn_speeds(str(p), p.stat().st_mtime_ns, float(lat_acc)))
+
+
+@functools.lru_cache(maxsize=32)
+def _turn_speeds(path: str, mtime_ns: int, lat_acc: float) -> tuple[tuple[str, float], ...]:
+    import sumolib
+
+    net = sumolib.net.readNet(path, withInternal=True)
+    out = {}
+    for e in net.getEdges(withInternal=False):
+        for ln in e.getLanes():
+            for c in ln.getOutgoing():
+                if c.getViaLaneID():
+                    shape, within, _ = connection_path(net, c)
+                    v = turn_speed(shape, lat_acc=lat_acc, limit=ln.getSpeed(), within=within)
+                    for lid in internal_lanes(net, c):
+                        out[lid] = min(out.get(lid, math.inf), v)
+    return tuple(sorted(out.items()))
+
+
 def _unit(v) -> np.ndarray:
     v = np.asarray(v, dtype=float)[:2]
     n = float(np.hypot(*v))
     return v / n if n > 1e-12 else np.array([1.0, 0.0])
 
 
-__all__ = ["CHORD", "MIN_TURN_SPEED", "SMOOTH_WINDOW", "SPACING", "SPIKE_TURN", "TURN_LAT_ACC", "arc_length", "despike", "max_vertex_turn",
+__all__ = ["connection_path", "internal_lanes", "turn_speeds", "CHORD", "MIN_TURN_SPEED", "SMOOTH_WINDOW", "SPACING", "SPIKE_TURN", "TURN_LAT_ACC", "arc_length", "despike", "max_vertex_turn",
            "min_radius", "radii", "resample", "smooth_path", "turn_speed"]

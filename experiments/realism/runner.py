@@ -1,0 +1,164 @@
+"""``ogrit-sim realism SCENARIO [SCENARIO ...] --out DIR [--recordings DIR] [--duration S] [--seed N]``.
+
+For each scenario: simulates ``--duration`` seconds of its traffic from an empty network (seed
+``--seed``, as ``ogrit-sim simulate`` does), computes every statistic of
+:mod:`ogrit_sim.traffic.realism` from the tracks, counts SUMO's teleports and the tracks' gaps, and
+holds each statistic against its human reference band. With ``--recordings DIR`` the same statistics
+come from the user's own inD / rounD / openDD recordings of the place (:mod:`experiments.realism.recorded`)
+and are drawn beside the simulated ones. Writes ``OUT/realism.json``::
+
+    {"scenarios": {SCENARIO: {"source": "simulated", "duration_s": ..., "teleports": k, "track_gaps": k,
+                              "stats": {NAME: {"median": ..., "p5": ..., "p95": ..., "p99": ..., "n": ...}},
+                              "bands": {NAME: [low, high]}, "shares": {"hard_braking": ..., "stopped": ...}},
+                   "SCENARIO:recorded": {"source": "recorded", ...}},
+     "provenance": {"command": ..., "seed": ..., "version": ..., "commit": ...}}
+
+(the recorded entry of a scenario is keyed ``SCENARIO:recorded``; ``shares`` holds the shares of
+samples the bands of ``hard_braking`` hold) and ``OUT/realism_SCENARIO.png``. Which quantile each
+band is held against is :data:`ogrit_sim.traffic.BANDS`; ``docs/guide/traffic.md`` cites the sources.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from experiments.registry import register_experiment
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("scenario", nargs="+", metavar="SCENARIO",
+                        help="scenario names (heckstrasse, rdb1, ...) or .toml files")
+
+
+class _Progress:
+    """``progress(fraction)`` of one scenario's run, a line on stderr at most every ``every`` s (wall),
+    only for runs that take longer than that."""
+
+    def __init__(self, what: str, quiet: bool, every: float = 5.0) -> None:
+        self.what, self.quiet, self.every = what, quiet, every
+        self.start = self.last = time.perf_counter()
+
+    def __call__(self, fraction: float) -> None:
+        now = time.perf_counter()
+        if self.quiet or now - self.last < self.every:
+            return
+        self.last = now
+        eta = (now - self.start) * (1.0 - fraction) / max(fraction, 1e-9)
+        print(f"  {self.what}: {100 * fraction:3.0f} %  ({now - self.start:.0f} s, about {eta:.0f} s left)",
+              file=sys.stderr, flush=True)
+
+
+def _entry(source: str, measured, teleports: int, duration: float) -> dict[str, Any]:
+    from ogrit_sim.traffic import STAT_NAMES, bands_json
+
+    return {"source": source, "duration_s": round(float(duration), 3), "teleports": int(teleports),
+            "track_gaps": int(measured.track_gaps), "stats": measured.stats(), "bands": bands_json(STAT_NAMES),
+            "shares": dict(measured.shares)}
+
+
+def measure_scenario(scenario, *, duration: float, seed: int, recordings: Path | None = None,
+                     max_recordings: int | None = None, quiet: bool = True):
+    """``({source: realism.json entry}, {source: samples})`` of one scenario (see the module docstring)."""
+    from experiments.realism.recorded import recordings as find_recordings
+    from ogrit_sim.traffic import NetworkZones, combine, measure, simulate_recording
+
+    zones = NetworkZones.from_net(scenario.network_path)
+    entries, samples = {}, {}
+    run = simulate_recording(scenario, duration=duration, seed=seed,
+                             progress=_Progress(f"{scenario.name} simulated", quiet))
+    rec = run.recording
+    sim = measure(rec.tracks, rec.frame_rate, zones.in_junction, zones.lane_offset)
+    entries["simulated"], samples["simulated"] = _entry("simulated", sim, run.teleports, run.duration_s), sim.values
+    if recordings is not None:
+        recs = list(find_recordings(recordings, scenario, max_recordings))
+        real = combine([measure(r.tracks, r.frame_rate, zones.in_junction, zones.lane_offset) for r in recs])
+        entries["recorded"] = _entry("recorded", real, 0, sum(r.duration for r in recs))
+        samples["recorded"] = real.values
+    return entries, samples
+
+
+@register_experiment("realism", help="how humanly the simulated traffic drives: statistics against human bands",
+                     description="Simulate each scenario's traffic, compute the kinematic statistics the features "
+                                 "read (lateral acceleration in turns, jerk, braking, headways, ...) and hold each "
+                                 "against its human reference band; with --recordings, the same statistics of your "
+                                 "own inD/rounD/openDD recordings beside them. Writes realism.json and one figure a "
+                                 "scenario.",
+                     flags=("out", "seed", "duration", "recordings", "max_recordings", "quiet"),
+                     defaults={"duration": 600.0}, command=True)
+def run(args) -> dict[str, Any]:
+    from experiments.provenance import provenance
+    from recognizer.atomic import write_json
+    from recognizer.errors import UserError
+    from recognizer.scenario import load_scenario
+    from experiments.realism.figure import write as write_figure
+
+    scenarios = [load_scenario(s) for s in args.scenario]  # unknown name: ScenarioError, before anything runs
+    if len({s.name for s in scenarios}) != len(scenarios):
+        raise UserError("realism: a scenario is named twice")
+    if args.recordings is not None and not Path(args.recordings).is_dir():
+        raise UserError(f"--recordings {args.recordings}: no such folder")
+    out = Path(args.out)
+    doc: dict[str, Any] = {"scenarios": {}}
+    rows, checks = [], []
+    for sc in scenarios:
+        t0 = time.perf_counter()
+        entries, samples = measure_scenario(sc, duration=args.duration, seed=args.seed, recordings=args.recordings,
+                                            max_recordings=args.max_recordings, quiet=args.quiet)
+        for source, entry in entries.items():
+            doc["scenarios"][sc.name if source == "simulated" else f"{sc.name}:{source}"] = entry
+        write_figure(out, sc.name, samples, {k: e["stats"] for k, e in entries.items()})
+        rows += _rows(sc.name, entries)
+        checks += _checks(sc.name, entries["simulated"])
+        if not args.quiet:
+            print(f"  {sc.name}: {time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)
+    doc["provenance"] = provenance(seed=args.seed)
+    write_json(out / "realism.json", doc)
+    return {"table": _table(rows), "checks": checks,
+            "footer": f"results in {out} (realism.json, realism_SCENARIO.png)"}
+
+
+def _value(entry: dict, b) -> float | None:
+    if b.quantity == "share":
+        return entry["shares"].get(b.stat)
+    return entry["stats"].get(b.stat, {}).get(b.quantity)
+
+
+def _rows(name: str, entries: dict) -> list[tuple]:
+    from ogrit_sim.traffic import BANDS
+
+    rows = [(name, "teleports / track gaps", "", f"{entries['simulated']['teleports']} / "
+             f"{entries['simulated']['track_gaps']}", "", "0 / 0")]
+    for b in BANDS:
+        sim = _value(entries["simulated"], b)
+        rec = _value(entries["recorded"], b) if "recorded" in entries else None
+        rows.append((name, b.stat, b.quantity, _fmt(sim), _fmt(rec) if "recorded" in entries else "",
+                     f"[{b.low:g}, {b.high:g}] {b.unit}"))
+    return rows
+
+
+def _checks(name: str, entry: dict) -> list[str]:
+    from ogrit_sim.traffic import BANDS
+
+    out = []
+    for b in BANDS:
+        v = _value(entry, b)
+        ok = b.holds(v)
+        word = "PASS" if ok else ("----" if ok is None else "FAIL")
+        out.append(f"{word} {name} {b.stat} {b.quantity} {_fmt(v)} in [{b.low:g}, {b.high:g}] {b.unit}")
+    word = "PASS" if entry["teleports"] == 0 and entry["track_gaps"] == 0 else "FAIL"
+    out.append(f"{word} {name} teleports {entry['teleports']}, track gaps {entry['track_gaps']}")
+    return out
+
+
+def _fmt(v) -> str:
+    return "-" if v is None else f"{v:.3g}"
+
+
+def _table(rows: list[tuple]) -> str:
+    head = ("scenario", "statistic", "quantity", "simulated", "recorded", "human band")
+    widths = [max(len(str(r[i])) for r in [head, *rows]) for i in range(len(head))]
+    line = lambda r: "  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip()  # noqa: E731
+    return "\n".join([line(head), "  ".join("-" * w for w in widths), *(line(r) for r in rows)])
