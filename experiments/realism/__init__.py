@@ -10,4 +10,4 @@ The statistics themselves are :mod:`ogrit_sim.traffic.realism` (reused by calibr
 
 from __future__ import annotations
 
-__all__: list[str] = []
+__all__ = []

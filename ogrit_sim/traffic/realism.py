@@ -15,7 +15,8 @@ no smoothing, so noise in a signal shows in its derivative):
 * ``speed`` [m/s]: every sample; ``speed_junction``: the samples in a junction.
 * ``lon_acc`` [m/s^2]: longitudinal acceleration of moving samples (speed >= ``MOVING``);
   ``accel``: its positive part above ``ACCEL_MIN``; ``braking``: its samples <= ``-BRAKING_MIN``.
-* ``jerk_abs`` [m/s^3]: ``|d lon_acc / dt|`` of moving samples.
+* ``jerk_abs`` [m/s^3]: ``|d lon_acc / dt|`` from one frame to the next (a one-step difference: the
+  central one is blind to noise that flips sign every step) while moving.
 * ``yaw_rate`` [rad/s]: ``|d heading / dt|`` (unwrapped heading) of moving samples.
 * ``lat_acc`` [m/s^2]: ``|speed * yaw rate|`` of moving samples; ``lat_acc_junction``: those in a
   junction; ``lat_acc_curvature``: ``|speed^2 * path curvature|`` of the box centre's path
@@ -159,6 +160,12 @@ def derivative(t: np.ndarray, values: np.ndarray) -> np.ndarray:
     if len(t) < 2:
         return np.zeros(len(t))
     return np.gradient(np.asarray(values, dtype=float), t)
+
+
+def step_jerk(frame: np.ndarray, t: np.ndarray, acc: np.ndarray, moving: np.ndarray) -> np.ndarray:
+    """``|a[i+1] - a[i]| / (t[i+1] - t[i])`` [m/s^3] over consecutive frames where both samples move."""
+    ok = (np.diff(frame) == 1) & moving[1:] & moving[:-1]
+    return (np.abs(np.diff(acc)) / np.diff(t))[ok]
 
 
 def yaw_rate(t: np.ndarray, heading: np.ndarray) -> np.ndarray:
@@ -315,7 +322,7 @@ def measure(tracks: Iterable, rate: float, in_junction: InJunction, lane_offset:
         vals["lon_acc"].append(a[moving])
         vals["accel"].append(a[moving & (a > ACCEL_MIN)])
         vals["braking"].append(a[moving & (a <= -BRAKING_MIN)])
-        vals["jerk_abs"].append(np.abs(derivative(t, a))[moving])
+        vals["jerk_abs"].append(step_jerk(fr, t, a, moving))
         vals["yaw_rate"].append(np.abs(psi)[moving])
         vals["lat_acc"].append(np.abs(lat)[moving])
         vals["lat_acc_junction"].append(np.abs(lat)[moving & junction])
@@ -384,4 +391,4 @@ def bands_json(names: Sequence[str] | None = None) -> dict[str, list[float]]:
 
 __all__ = ["BANDS", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "band", "bands_json",
            "checks", "combine", "derivative", "following", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
-           "runs", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]
+           "runs", "step_jerk", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]

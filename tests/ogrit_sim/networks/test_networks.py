@@ -237,6 +237,35 @@ def test_build_heckstrasse_reproduces_shipped_net(tmp_path):
     b = sumolib.net.readNet(str(networks_dir() / "heckstrasse.net.xml"))
     assert sorted(e.getID() for e in a.getEdges()) == sorted(e.getID() for e in b.getEdges())
     assert tuple(a.getLocationOffset()) == (0.0, 0.0)
+    text, shipped = out.read_text(encoding="utf-8"), (networks_dir() / "heckstrasse.net.xml").read_text(encoding="utf-8")
+    assert str(tmp_path) not in text and _body(text) == _body(shipped)  # same sources, same net wherever built
+    assert _header_values(text)[:4] == ["heckstrasse.nod.xml", "heckstrasse.edg.xml", "heckstrasse.con.xml",
+                                        "heckstrasse.net.xml"]
+
+
+def _header_values(text: str) -> list[str]:
+    """The option values netconvert writes into a net's header comment (its inputs and output first)."""
+    import re
+
+    return re.findall(r'value="([^"]*)"', text.split("<net ", 1)[0])
+
+
+def _body(text: str) -> str:
+    return text.split("<net ", 1)[1]
+
+
+@pytest.mark.parametrize("name", PAPER_SCENARIOS)
+def test_shipped_network_names_no_path_of_a_machine(name):
+    """netconvert writes its input and output paths into the header comment: the shipped nets (and
+    their sources) must name none of this machine's folders, no absolute path at all."""
+    import re
+
+    text = (networks_dir() / f"{name}.net.xml").read_text(encoding="utf-8")
+    values = _header_values(text)
+    assert values and not [v for v in values if v.startswith(("/", "~")) or re.match(r"^[A-Za-z]:[\\/]", v)]
+    assert "/work/" not in text and "/home/" not in text and "/tmp/" not in text
+    for src in (networks_dir() / "src" / name).iterdir():
+        assert "/work/" not in src.read_text(encoding="utf-8"), src
 
 
 @pytest.mark.parametrize("name", ["heckstrasse", "neuweiler", "rdb1"])
