@@ -15,7 +15,8 @@ read the lane ends and the internal lanes netconvert made, then edit ``NAME.con.
   vehicles jump) and is smoothed (:func:`recognizer.map.turns.smooth_path`, ends kept, joining
   the incoming and outgoing lanes without a kink).
 * :func:`write_turn_speeds`: every connection netconvert builds is written out explicitly (the same
-  lanes; :func:`explicit_connections`), a ring lane going on to the same lane of the next ring edge,
+  lanes; :func:`explicit_connections`), a ring lane going on to the same lane of the next ring edge
+  along the ring's own arc (:func:`ring_arcs`),
   and every one that runs through the junction gets ``speed = sqrt(TURN_LAT_ACC * R_min)`` (at most
   its lane's speed), ``R_min`` over its internal lanes and the few metres of lane before and after.
 """
@@ -248,12 +249,62 @@ def explicit_connections(out_root: Path, name: str, tmp: Path) -> int:
     return len(keys)
 
 
+def _ring_centre(net, ring: set[str]) -> np.ndarray:
+    """Centre [m] of the circle through a ring's lane shapes (algebraic least squares)."""
+    pts = np.vstack([np.asarray(ln.getShape())[:, :2] for e in ring for ln in net.getEdge(e).getLanes()])
+    x, y = pts.T
+    sol, *_ = np.linalg.lstsq(np.column_stack([x, y, np.ones_like(x)]), x * x + y * y, rcond=None)
+    return np.array([sol[0] / 2, sol[1] / 2])
+
+
+def arc_between(centre: np.ndarray, a: np.ndarray, b: np.ndarray, spacing: float = 0.5) -> np.ndarray:
+    """The way from ``a`` to ``b`` [m] around ``centre`` [m] the short way, its radius going linearly
+    from ``|a - centre|`` to ``|b - centre|`` (n, 2) [m]."""
+    ra, rb = np.hypot(*(a - centre)), np.hypot(*(b - centre))
+    ta = math.atan2(*(a - centre)[::-1])
+    sweep = (math.atan2(*(b - centre)[::-1]) - ta + math.pi) % (2 * math.pi) - math.pi
+    n = max(2, int(math.ceil(abs(sweep) * max(ra, rb) / spacing)) + 1)
+    f = np.linspace(0.0, 1.0, n)
+    r, t = ra + f * (rb - ra), ta + f * sweep
+    return centre + np.column_stack([r * np.cos(t), r * np.sin(t)])
+
+
+def ring_arcs(out_root: Path, name: str, tmp: Path) -> int:
+    """Give every ring-to-ring connection of a roundabout the ring's own arc as its shape: netconvert
+    cuts the corner at a ring node with a curve tighter than the ring (rdb5's 9 m ring drove like a
+    6 m one, and its entries queued). Returns the number of shapes written."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)), withInternal=True)
+    con = out_root / name / f"{name}.con.xml"
+    text = con.read_text(encoding="utf-8")
+    shapes = {}
+    for rb in net.getRoundabouts():
+        ring = set(rb.getEdges())
+        centre = _ring_centre(net, ring)
+        for eid in ring:
+            for ln in net.getEdge(eid).getLanes():
+                for c in ln.getOutgoing():
+                    if c.getTo().getID() in ring and c.getViaLaneID():
+                        key = (eid, c.getTo().getID(), str(ln.getIndex()), str(c.getToLane().getIndex()))
+                        a, b = np.asarray(ln.getShape())[-1, :2], np.asarray(c.getToLane().getShape())[0, :2]
+                        shapes[key] = arc_between(centre, a, b)
+    out = []
+    for key, tag in _tags(text).items():
+        if key in shapes:
+            tag = re.sub(r' shape="[^"]*"', "", tag).replace(" />", f' shape="{fmt_shape(shapes[key])}" />')
+        out.append(tag)
+    _rewrite(con, text, out)
+    return len(shapes)
+
+
 def write_turn_speeds(out_root: Path, name: str, tmp: Path, lat_acc: float = TURN_LAT_ACC) -> int:
     """Make every connection explicit (:func:`explicit_connections`), then give each one through a
     junction its turn speed (see the module docstring); returns the number of connections."""
     import sumolib
 
     explicit_connections(out_root, name, tmp)
+    ring_arcs(out_root, name, tmp)
     net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)), withInternal=True)
     con = out_root / name / f"{name}.con.xml"
     text = con.read_text(encoding="utf-8")

@@ -113,8 +113,9 @@ def _lane_change(rng, late: bool) -> dict[str, float]:
         "lcSpeedGain": float(rng.uniform(0.5, 1.5)), "lcCooperative": float(rng.uniform(0.5, 1.0)),
         "lcSublane": float(rng.uniform(0.2, 0.6)), "maxSpeedLat": _clip_normal(rng, 1.0, 0.25, 0.4, 1.6),
         "minGapLat": 0.4,
-        # sublane model: without pushiness/impatience lane changers on multi-lane rings deadlock
-        "lcPushy": float(rng.uniform(0.4, 0.8)), "lcImpatience": float(rng.uniform(0.3, 0.7)),
+        # sublane model: some pushiness and impatience keep lane changers on multi-lane rings from deadlocking;
+        # more (0.4-0.8) squeezed cars abreast into one wide lane, where they blocked each other (rdb2, Neuweiler)
+        "lcPushy": float(rng.uniform(0.0, 0.3)), "lcImpatience": float(rng.uniform(0.3, 0.7)),
         "lcTimeToImpatience": 5.0,
     }
 
@@ -167,7 +168,9 @@ def sample_vehicles(scenario: Scenario, *, duration: float, seed: int, rate: flo
             cls, attrs = _vtype(rng, cfg, scenario.drivers, False)  # the route is closed to trucks/buses
         entry_width, route_width = widths[ri]
         attrs["width"] = min(float(attrs["width"]), route_width - WIDTH_CLEARANCE)
-        half_free = max(0.0, (entry_width - float(attrs["width"])) / 2 - 0.2)
+        # the offset fits every lane of the route: on a wide flared entry a larger one put two cars abreast in
+        # one lane, which the sublane model could not untangle at the ring (rdb2, Neuweiler: teleports)
+        half_free = max(0.0, (min(entry_width, route_width) - float(attrs["width"])) / 2 - 0.2)
         lat = float(np.clip(attrs["latAlignment"], -half_free, half_free))
         attrs["latAlignment"] = lat
         vehicles.append(VehicleSpec(str(n), t, ri, cls, tuple(attrs.items()), lat))
