@@ -14,7 +14,8 @@ map's own frame), dumps it as plain XML, and applies the project's own modelling
 * per place fixes: Heckstrasse's side road as one edge (no u-turn: the reference junction has
   no u-turn lane); Neuweiler's four slip roads connected to their arms and the ring's
   lanes left to netconvert (the reference's internal shapes cut across the island);
-* turns (``tools/author_turns.py``): custom connection shapes despiked and smoothed, every
+* lanes and turns (``tools/author_turns.py``): lanes wider than 3.75 m narrowed (centre kept);
+  custom connection shapes despiked and smoothed, every
   junction connection's speed from its tightest radius (``sqrt(a_lat * R_min)``), ring connections
   that shift lanes inside a ring node dropped where the lane also goes straight on;
 * openDD: the roundabout, which RoadRunner exports as one (or a few) junctions, is
@@ -45,7 +46,8 @@ import numpy as np
 from author_plain import (MAJOR, MINOR, RING_SPEED, SPEED, Plain, centreline,  # tools/ is on sys.path (script)
                           fmt_shape, reference_plain, shape_of)
 from author_rings import rebuild_ring
-from author_turns import merge_pass_through, smooth_broken_edges, tidy_connection_shapes, write_turn_speeds
+from author_turns import (merge_pass_through, narrow_wide_lanes, smooth_broken_edges, tidy_connection_shapes,
+                          write_turn_speeds)
 from ogrit_sim.networks.build import build_network
 from recognizer.paths import networks_dir
 from recognizer.scenario import PAPER_SCENARIOS, load_scenario
@@ -375,6 +377,7 @@ def author(name: str, out_root: Path, tmp: Path) -> Path:
     rename(p)
     p.write(out_root / name, name)
     attach_connection_shapes(out_root, name, tmp)
+    narrow_wide_lanes(out_root, name, tmp)
     tidy_connection_shapes(out_root, name, tmp)
     write_turn_speeds(out_root, name, tmp)
     return out_root / name

@@ -10,6 +10,8 @@ read the lane ends and the internal lanes netconvert made, then edit ``NAME.con.
 * :func:`smooth_broken_edges` (on the plain sources, before they are written): the edge shapes
   with a fold or a step (a vertex turning them by more than ``BROKEN_TURN``) are despiked and
   smoothed the same way;
+* :func:`narrow_wide_lanes`: car lanes wider than ``MAX_LANE_WIDTH`` narrowed to it, centre kept
+  (cars abreast in one wide lane deadlocked the sublane model at the rings);
 * :func:`tidy_connection_shapes`: a custom shape loses its spikes (a vertex where it turns by more
   than ``SPIKE_TURN``: stubs of other lanes the reference import leaves at a shape's ends, which made
   vehicles jump) and is smoothed (:func:`recognizer.map.turns.smooth_path`, ends kept, joining
@@ -180,6 +182,38 @@ def smooth_broken_edges(p: Plain) -> int:
             el.set("shape", fmt_shape(smooth_path(despike(shape_of(el)))))
             changed += 1
     return changed
+
+
+MAX_LANE_WIDTH = 3.75  # [m] a car lane of the reference wider than this is narrowed to it (its centre line kept)
+
+
+def narrow_wide_lanes(out_root: Path, name: str, tmp: Path) -> int:
+    """Narrow every car lane wider than ``MAX_LANE_WIDTH`` to it, its centre line kept (the built lane's
+    shape written as the lane's own). The reference draws flared roundabout entries and some rings 4-6.5 m
+    wide as one lane: the sublane model put two cars abreast in them, and at the ring the two blocked
+    each other until SUMO teleported them (rdb1's entry e30, rdb2, Neuweiler's ring). Returns the number
+    of lanes narrowed."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)))
+    p = Plain(out_root / name / name)
+    narrowed = 0
+    for e in p.edg.findall("edge"):
+        built = net.getEdge(e.get("id"))
+        wide = [ln for ln in built.getLanes() if ln.allows("passenger") and ln.getWidth() > MAX_LANE_WIDTH + 1e-6]
+        if not wide:
+            continue
+        for ln in built.getLanes():  # every lane keeps its centre: the edge's lanes are placed one by one
+            el = next((x for x in e.findall("lane") if x.get("index") == str(ln.getIndex())), None)
+            if el is None:
+                el = e.makeelement("lane", {"index": str(ln.getIndex())})
+                e.append(el)
+            el.set("shape", fmt_shape(np.asarray(ln.getShape())[:, :2]))
+            el.set("width", f"{min(ln.getWidth(), MAX_LANE_WIDTH):.2f}")
+        e.attrib.pop("width", None)
+        narrowed += len(wide)
+    p.write(out_root / name, name)
+    return narrowed
 
 
 def tidy_connection_shapes(out_root: Path, name: str, tmp: Path) -> None:
