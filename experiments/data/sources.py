@@ -80,12 +80,10 @@ def simulated_frames(source: SimulatedSource, scenario) -> Iterator[Frame]:
 
 
 def dataset_step(scenario) -> float:
-    """One frame [s] of the scenario's dataset: 1/frame_rate (inD/rounD) or the openDD period."""
-    if scenario.dataset == "opendd":
-        from ogrit_sim.recordings import OPENDD_FRAME_PERIOD
+    """One frame [s] of the scenario's dataset (:func:`ogrit_sim.traffic.dataset_step`)."""
+    from ogrit_sim.traffic import dataset_step as step
 
-        return float(OPENDD_FRAME_PERIOD)
-    return 1.0 / float(scenario.frame.frame_rate)
+    return step(scenario)
 
 
 def shift_frame(f: Frame, warmup: float, step: float) -> Frame:
