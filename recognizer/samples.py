@@ -19,10 +19,18 @@ goal_type           str      goal type of this goal for this target
 goal_x, goal_y      float64  [m] goal point
 label               bool     this goal is the target's true goal
 <feature>           float64  every name in ``recognizer.schema.ALL_FEATURES``
+seen_<feature>      float64  optional (all or none): the as-seen value of each
+                             possibly-missing feature, ``recognizer.schema.SEEN_FEATURES``
 ==================  =======  ===================================================
 
 Binary features are stored as 0.0 / 1.0. Base features hold their ground-truth
 value even when the ego cannot see it; the indicators say when that is the case.
+A table made by the query builder (extraction, the online recognizer) also holds the
+*as-seen* columns :data:`~recognizer.schema.SEEN_FEATURES` (:attr:`Samples.has_seen`): each
+possibly-missing feature as the ego sees it, a vehicle it does not see being absent (their
+definitions are in :mod:`recognizer.schema`); a hand-made table may leave them out, and a
+model that reads them (``grit_unaware``) then refuses it. Tables with and without them cannot
+be concatenated.
 No feature is NaN, except in a table built online for one model
 (``not_computed``: columns of :data:`~recognizer.schema.OPTIONAL_FEATURES` the model does
 not read for some goals, NaN there); such a table cannot be written to a file.
@@ -37,7 +45,7 @@ from typing import Iterable, Mapping, Sequence
 import numpy as np
 
 from recognizer.atomic import atomic_path
-from recognizer.schema import ALL_FEATURES, OPTIONAL_FEATURES
+from recognizer.schema import ALL_FEATURES, OPTIONAL_FEATURES, SEEN_FEATURES
 from recognizer.errors import OgritSimError
 
 META_COLUMNS: dict[str, str] = {
@@ -55,6 +63,8 @@ META_COLUMNS: dict[str, str] = {
     "label": "bool",
 }
 COLUMNS: dict[str, str] = {**META_COLUMNS, **{f: "float64" for f in ALL_FEATURES}}
+SEEN_COLUMNS: dict[str, str] = {f: "float64" for f in SEEN_FEATURES}
+"""The optional as-seen columns: a table has all of them or none."""
 
 
 _FINITE = ALL_FEATURES + ("time", "fraction", "goal_x", "goal_y")  # columns that must be finite
@@ -86,9 +96,14 @@ class Samples:
         missing = [c for c in COLUMNS if c not in columns]
         if missing:
             raise SamplesError(f"{source}: missing column(s): {', '.join(missing)}")
+        seen = [c for c in SEEN_COLUMNS if c in columns]
+        if seen and len(seen) != len(SEEN_COLUMNS):
+            raise SamplesError(f"{source}: the as-seen columns come all or none; missing "
+                               f"{', '.join(c for c in SEEN_COLUMNS if c not in columns)}")
+        layout = {**COLUMNS, **SEEN_COLUMNS} if seen else COLUMNS
         cols = {}
         n = None
-        for c, kind in COLUMNS.items():
+        for c, kind in layout.items():
             try:
                 a = _as(c, kind, columns[c])
             except (TypeError, ValueError) as e:
@@ -100,10 +115,11 @@ class Samples:
             elif len(a) != n:
                 raise SamplesError(f"{source}: column {c!r} has {len(a)} rows, expected {n}")
             cols[c] = a
-        checked = [c for c in _FINITE if c not in not_computed]
+        finite = _FINITE + tuple(seen)
+        checked = [c for c in finite if c not in not_computed]
         if n and not np.isfinite(np.concatenate([cols[c] for c in checked])).all() or \
                 any(np.isinf(cols[c]).any() for c in not_computed):  # one pass; find the column on failure
-            for c in _FINITE:
+            for c in finite:
                 bad = np.isinf(cols[c]) if c in not_computed else ~np.isfinite(cols[c])
                 if bad.any():
                     raise SamplesError(f"{source}: column {c!r} has a NaN/inf at row {int(np.flatnonzero(bad)[0])}")
@@ -120,6 +136,11 @@ class Samples:
 
     def __contains__(self, col: str) -> bool:
         return col in self._cols
+
+    @property
+    def has_seen(self) -> bool:
+        """Whether the table holds the as-seen columns :data:`SEEN_COLUMNS`."""
+        return SEEN_FEATURES[0] in self._cols
 
     @property
     def columns(self) -> dict[str, np.ndarray]:
@@ -144,11 +165,16 @@ class Samples:
         parts = [p for p in parts if len(p)]
         if not parts:
             return cls.empty()
-        cols = {c: [] for c in COLUMNS}
+        seen = {p.has_seen for p in parts}
+        if len(seen) > 1:
+            raise SamplesError("cannot concatenate tables with and without the as-seen columns: "
+                               + ", ".join(f"{p.source} ({'with' if p.has_seen else 'without'})" for p in parts[:4]))
+        layout = {**COLUMNS, **SEEN_COLUMNS} if seen.pop() else COLUMNS
+        cols = {c: [] for c in layout}
         not_computed = frozenset().union(*(p.not_computed for p in parts))
         offset = 0
         for p in parts:
-            for c in COLUMNS:
+            for c in layout:
                 a = p[c]
                 if c == "sample_id" and renumber:
                     _, inv = np.unique(a, return_inverse=True)
@@ -165,7 +191,7 @@ class Samples:
     def to_arrow(self):
         import pyarrow as pa
 
-        return pa.table({c: pa.array(list(a) if COLUMNS[c] == "str" else a) for c, a in self._cols.items()})
+        return pa.table({c: pa.array(list(a) if COLUMNS.get(c) == "str" else a) for c, a in self._cols.items()})
 
     def write_parquet(self, path: str | Path) -> Path:
         """Write atomically (temporary file + rename) to ``path``."""

@@ -11,6 +11,23 @@ indicator that says it is missing (the paper's function ``ind``).
 the paper, so GRIT may use them. The authors' dev branch also covers them by
 ``exit_number_missing``; that variant is :data:`POSSIBLY_MISSING_DEV` (not the
 default: pass it as ``possibly_missing`` to the tree learner to get it).
+
+**As seen.** The stored value of a base feature is its ground truth, whatever the ego sees
+(the indicators say when it is missing). Beside each possibly-missing feature ``f`` an extracted
+table also holds ``seen_f`` (:data:`SEEN_FEATURES`, :func:`seen_name`): the value as the ego sees
+it, what a recognizer that ignores occlusion would compute (the ``grit_unaware`` model reads
+them). A vehicle the ego does not see is simply absent:
+
+==========================  ======================================================================
+seen_vehicle_in_front_*     the nearest vehicle ahead *that the ego sees* (the true one when it is
+                            visible); ``NO_VEHICLE_DIST`` / ``NO_VEHICLE_SPEED`` when none is seen
+seen_oncoming_vehicle_*     the same for the oncoming vehicle
+seen_exit_number            judged from the target's first state *visible to the ego* (0 when it
+                            entered the ring unseen: what ``exit_number_missing`` tests)
+seen_heading_change_1s      the true value when the ego saw the target 1 s ago, else 0 (the value
+                            for a target observed less than 1 s)
+seen_speed, seen_acceleration  the true values (the target is visible now: a query exists only then)
+==========================  ======================================================================
 """
 
 from __future__ import annotations
@@ -70,6 +87,10 @@ POSSIBLY_MISSING_DEV = MappingProxyType({
 
 NEVER_MISSING: tuple[str, ...] = tuple(f for f in BASE_FEATURES if f not in POSSIBLY_MISSING)
 
+SEEN_PREFIX = "seen_"
+SEEN_FEATURES: tuple[str, ...] = tuple(SEEN_PREFIX + f for f in BASE_FEATURES if f in POSSIBLY_MISSING)
+"""The as-seen columns (module docstring), one per possibly-missing feature, in ``BASE_FEATURES`` order."""
+
 FEATURE_KIND = MappingProxyType({
     **{f: "scalar" for f in BASE_FEATURES},
     "in_correct_lane": "binary",
@@ -101,6 +122,13 @@ GOAL_TYPES: tuple[str, ...] = (
 # Values used when there is no such vehicle (as in the authors' code).
 NO_VEHICLE_DIST = 100.0  # [m]
 NO_VEHICLE_SPEED = 20.0  # [m/s]
+
+
+def seen_name(feature: str) -> str:
+    """The as-seen column of a possibly-missing ``feature`` (``"seen_" + feature``); KeyError for others."""
+    if feature not in POSSIBLY_MISSING:
+        raise KeyError(f"{feature!r} is never missing: it has no as-seen column")
+    return SEEN_PREFIX + feature
 
 
 def indicator_of(feature: str) -> str | None:

@@ -5,7 +5,7 @@ import importlib
 
 import pytest
 
-PURE = ["recognizer.moved", "experiments.provenance", "recognizer.trees.explain", "recognizer.synthetic.samples", "recognizer.goals.generation", "recognizer.occlusion.history", "recognizer.map.road_map", "recognizer.models", "recognizer.models.registry",
+PURE = ["recognizer.moved", "experiments.provenance", "recognizer.trees.explain", "recognizer.synthetic.samples", "recognizer.goals.generation", "recognizer.occlusion.history", "recognizer.map.road_map", "recognizer.map.conflicts", "recognizer.models", "recognizer.models.registry",
         "recognizer.occlusion.detector", "recognizer.pipeline", "recognizer.plotting", "recognizer.verification.propositions",
         "recognizer.trees.learner", "recognizer.trees.arrays", "recognizer.trees.export", "recognizer.verification.verifier", "recognizer.atomic", "ogrit_sim.demand.generation",
         "recognizer.scenario", "ogrit_sim.recordings", "experiments", "experiments.evaluation.metrics",

@@ -31,13 +31,14 @@ from recognizer.atomic import write_json
 from recognizer.samples import Samples, SamplesError
 from recognizer.errors import OgritSimError
 
-# Source files whose contents define the extracted samples; their hash is part of
-# every cache key (missing files are skipped, so the key also changes when they land).
+# Source files and packages (every ``.py`` below, recursively) whose contents define the extracted
+# samples; their hash is part of every cache key (missing paths are skipped, so the key also changes
+# when they land). Whole packages, so that no module of the query path can change unnoticed.
 _CODE_FILES = (
     "experiments/data/extract.py", "experiments/data/labels.py", "experiments/data/sources.py",
-    "recognizer/frame.py", "recognizer/samples.py", "recognizer/schema.py", "recognizer/map/road_map.py",
-    "recognizer/goals/generation.py", "recognizer/occlusion/detector.py", "recognizer/features/extractor.py", "recognizer/occlusion/history.py",
-    "ogrit_sim/bridge/simulation.py", "ogrit_sim/demand/generation.py", "ogrit_sim/recordings.py",
+    "recognizer/frame.py", "recognizer/samples.py", "recognizer/schema.py", "recognizer/scenario.py",
+    "recognizer/map", "recognizer/goals", "recognizer/occlusion", "recognizer/features",
+    "ogrit_sim/bridge", "ogrit_sim/demand", "ogrit_sim/recordings",
 )
 
 
@@ -60,12 +61,23 @@ def code_version() -> str:
 
     root = Path(ogrit_sim.__file__).resolve().parent.parent
     h = hashlib.sha256()
+    for p in code_files(root):
+        h.update(p.relative_to(root).as_posix().encode())
+        h.update(p.read_bytes())
+    return f"{ogrit_sim.__version__}+{h.hexdigest()[:12]}"
+
+
+def code_files(root: Path) -> list[Path]:
+    """The source files of :data:`_CODE_FILES` under the checkout ``root`` (packages expanded to
+    their ``.py`` files, sorted)."""
+    out: list[Path] = []
     for rel in _CODE_FILES:
         p = root / rel
-        if p.exists():
-            h.update(rel.encode())
-            h.update(p.read_bytes())
-    return f"{ogrit_sim.__version__}+{h.hexdigest()[:12]}"
+        if p.is_dir():
+            out += sorted(q for q in p.rglob("*.py") if "__pycache__" not in q.parts)
+        elif p.exists():
+            out.append(p)
+    return out
 
 
 def file_fingerprint(path: str | Path) -> dict[str, Any]:
@@ -184,7 +196,7 @@ def _progress(total: int, desc: str, enabled: bool):
 
 def run_jobs(jobs: Sequence[Job], cache: RecordingCache, compute: Callable[[Any], Samples], *,
              n_jobs: int = 1, progress: bool = True, desc: str = "extract",
-             executor: Executor | None = None) -> list[Samples]:
+             executor: Executor | None = None, on_done: Callable[[int], Any] | None = None) -> list[Samples]:
     """Results of every job, in order: cached ones are loaded, the rest computed and stored.
 
     ``compute(job) -> Samples`` (or ``(Samples, dict)``: the dict is kept in the manifest)
@@ -192,16 +204,24 @@ def run_jobs(jobs: Sequence[Job], cache: RecordingCache, compute: Callable[[Any]
     ``executor`` (default: the local pool of ``n_jobs`` processes, see
     :mod:`experiments.executors`); each worker stores its job's entry itself. A failing
     job raises :class:`CacheError` naming it; jobs that finished before are kept.
+    ``on_done(index)`` is called for each job (its index in ``jobs``) once its entry is on
+    disk: first for the cached ones, in order, then as they finish.
     """
     executor = executor or make_executor("local", workers=n_jobs)
     cache.sweep_temporaries()  # what a killed run left half-written
     keys = [j.inputs() for j in jobs]  # once: inputs must not drift during the run
-    todo = [(j, k) for j, k in zip(jobs, keys) if not cache.is_done(j, k)]
+    todo_idx = [i for i, (j, k) in enumerate(zip(jobs, keys)) if not cache.is_done(j, k)]
+    todo = [(jobs[i], keys[i]) for i in todo_idx]
     bar = _progress(len(jobs), desc, progress)
     bar.update(len(jobs) - len(todo))
+    if on_done is not None:
+        for i in sorted(set(range(len(jobs))) - set(todo_idx)):
+            on_done(i)
     try:
-        for _ in executor.map_unordered(functools.partial(_run_one, compute, str(cache.root)), todo):
+        for k, _ in executor.map_unordered(functools.partial(_run_one, compute, str(cache.root)), todo):
             bar.update(1)
+            if on_done is not None:
+                on_done(todo_idx[k])
     except TaskError as e:
         _reraise(e.error, todo[e.index][0])
     finally:

@@ -8,10 +8,10 @@
 
 from __future__ import annotations
 
-from experiments.evaluation.metrics import evaluate, query_metrics, scenario_metrics
+from experiments.evaluation.metrics import evaluate, per_query, query_metrics, scenario_metrics
 from experiments.evaluation.plots import model_style, save_figure, save_png_svg
 from experiments.evaluation.report import overall_text, text_table, verify_text, write_report
 from experiments.evaluation.training import evaluate_models, fit_models
 
-__all__ = ["evaluate", "query_metrics", "scenario_metrics", "model_style", "save_figure", "save_png_svg",
+__all__ = ["evaluate", "per_query", "query_metrics", "scenario_metrics", "model_style", "save_figure", "save_png_svg",
            "overall_text", "text_table", "verify_text", "write_report", "evaluate_models", "fit_models"]

@@ -15,7 +15,8 @@ parked      parked vans/trucks per 100 m of kerb     ``demand.parked_vehicles`` 
 boxes       number of static boxes                   ``buildings`` gets walls, hedges and kiosks
                                                      1-3 m beyond the kerb near the junction,
                                                      never overlapping a driving lane
-buildings   buffer distance [m]                      every building polygon grown by ``level``
+buildings   buffer distance [m]                      every building polygon grown by ``level``,
+                                                     never into a driving lane
 range       range cut [m]                            detector radius ``100 - level`` (20 m at 80)
 dropout     share of frames a target is lost         detector wrapper (:class:`DropoutDetector`)
 traffic     share of trucks and buses                ``demand.truck_share`` (level 0 = the
@@ -177,13 +178,29 @@ def static_boxes(road_map, scenario, n: int, seed: int) -> list[np.ndarray]:
     return _place(road_map, scenario, int(n), _rng(seed, "boxes"), lambda w: w / 2, _static_box)
 
 
-def grown_buildings(buildings, distance: float) -> tuple:
-    """Each building polygon buffered by ``distance`` [m] (mitred corners, simplified to 5 cm)."""
+def grown_buildings(buildings, distance: float, road_map=None) -> tuple:
+    """Each building polygon buffered by ``distance`` [m] (mitred corners, simplified to 5 cm).
+
+    With ``road_map`` a grown building never covers a driving lane (nor comes within
+    ``KERB_CLEARANCE`` of one): the lanes are cut out, and of what remains only the pieces that
+    touch the original building are kept (a building does not jump across a road). Without this
+    a 4 m buffer reaches into the lanes at corners, and an ego driving inside a building sees
+    through it."""
     if distance <= 0:
         return tuple(buildings)
+    lanes = None
+    if road_map is not None:
+        lanes = shapely.union_all(lane_polygons(road_map)).buffer(KERB_CLEARANCE)
+        shapely.prepare(lanes)
     out = []
     for b in buildings:
-        g = shapely.Polygon(b).buffer(distance, join_style="mitre", mitre_limit=3.0).simplify(0.05)
+        orig = shapely.Polygon(b)
+        g = orig.buffer(distance, join_style="mitre", mitre_limit=3.0)
+        if lanes is not None and lanes.intersects(g):
+            g = shapely.union_all([orig, g.difference(lanes)])
+            parts = [q for q in getattr(g, "geoms", [g]) if q.geom_type == "Polygon" and q.intersects(orig)]
+            g = max(parts, key=lambda q: q.area)
+        g = g.simplify(0.05)
         out.append(tuple((float(x), float(y)) for x, y in np.asarray(g.exterior.coords)[:-1]))
     return tuple(out)
 
@@ -235,7 +252,8 @@ class Perturbation:
         if self.is_none or self.kind in ("range", "dropout"):
             return scenario
         if self.kind == "buildings":
-            return dataclasses.replace(scenario, buildings=grown_buildings(scenario.buildings, self.level))
+            road_map = road_map if road_map is not None else _road_map(scenario)
+            return dataclasses.replace(scenario, buildings=grown_buildings(scenario.buildings, self.level, road_map))
         if self.kind == "traffic":
             return dataclasses.replace(scenario, demand=dataclasses.replace(scenario.demand, truck_share=self.level))
         road_map = road_map if road_map is not None else _road_map(scenario)

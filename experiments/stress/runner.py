@@ -1,23 +1,34 @@
-"""``ogrit-sim experiment stress``: how goal recognition degrades under synthetic occlusion.
+"""``ogrit-sim experiment stress``: what occlusion does to goal recognition, on a fixed query set.
 
 Models are trained ONCE on the unperturbed training / validation recordings of one scenario
-(:func:`experiments.evaluation.training.fit_models`, the ``within`` protocol); then, for every occluder
-kind of :mod:`experiments.stress.occluders` and every level from none to heavy, the test recordings are
-simulated with the perturbed scenario, extracted with the perturbed detector and scored by the
-same models. The x-axis is measured, not nominal: per level, the share of hidden targets
-(hidden (ego, target) pairs / all candidate pairs, from the extractor's stats) and the share of
-queries with each indicator true (for at least one of the query's goals).
+(:func:`experiments.evaluation.fit_models`, the ``within`` protocol). Then, for every occluder
+kind of :mod:`experiments.stress.occluders` and every level from none to heavy, each test
+recording is simulated with the perturbed scenario and extracted with the perturbed detector:
+one independent job per (recording, perturbation) (:class:`StressJob`), mapped over the
+project's executor (:mod:`experiments.executors`: the local process pool or Ray) and cached per
+job in ``OUT/cache`` (the perturbation is part of the cache key), so a rerun or an extended sweep
+computes only what is new and gives the same file. Level 0 of every kind is the one unperturbed run.
 
-Writes ``OUT/stress.json`` (the format of DESIGN.md)::
+Each level is scored on the **fixed query set** (the unperturbed run's queries; a target hidden
+at the level gets the uniform posterior and is not recognised) and on the **remaining** queries
+(the old protocol), see :mod:`experiments.stress.scoring`; the **decisions** (does
+P(conflicting goals) > 0.4 say the true conflict with the ego's route?) are in
+:mod:`experiments.stress.decisions`. The x-axis is measured, not nominal: the share of hidden
+targets (hidden (ego, target) pairs / all candidate pairs, from the extractor's stats).
 
-    {"kinds": {KIND: [{"level": L, "occlusion": {"target_hidden": share, "vehicle_in_front_missing":
-      share, ..., "pairs": n, "queries": n}, "models": {MODEL: {"true_goal_prob", "sem", "accuracy",
-      "n", "cross_entropy", "cross_entropy_sem"}}}, ...]}}   (levels increasing)
+Writes ``OUT/stress.json`` (the format of DESIGN.md, with additions)::
 
-and ``OUT/stress.png|svg`` (a panel per kind: true-goal probability against the hidden-target
-share, one line per model, standard-error bands). Extraction results are cached per (recording,
-perturbation) in ``OUT/cache`` (the perturbation is part of the cache key), so a rerun or an
-extended sweep computes only what is new. Level 0 of every kind is the same unperturbed run.
+    {"scenario": ..., "threshold": 0.4, "kinds": {KIND: [{"level": L,
+      "occlusion": {"target_hidden": share, "vehicle_in_front_missing": share, ...,
+                    "fixed_hidden": share, "pairs": n, "queries": n},
+      "matching": {"matched": n, "unperturbed_only": n, "perturbed_only": n},      (traffic only)
+      "models": {MODEL: {"fixed": {"true_goal_prob", "sem", "accuracy", "recognised_share", "n"},
+                         "remaining": {"true_goal_prob", "sem", "accuracy", "n"},
+                         "conflict_auroc", "false_go_rate", "false_yield_rate", "decisions", "conflicts",
+                         "indicator_effect": {"diff", "se", "n"}, "vs_ogrit": {"diff", "se", "n"}}}}, ...]},
+     "provenance": {"command", "seed", "version", "commit"}}      (levels increasing)
+
+and ``OUT/stress.png|svg`` (:mod:`experiments.stress.figure`).
 """
 
 from __future__ import annotations
@@ -30,33 +41,32 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Sequence
 
-from experiments.config import model_names
 from experiments.registry import register_experiment
-from experiments.stress.figure import draw_stress_figure, save_stress_figure, stress_table  # noqa: F401  (re-exported)
+from experiments.stress.figure import save_stress_figure, stress_checks, stress_table  # noqa: F401  (re-exported)
 
 if TYPE_CHECKING:  # pragma: no cover  (annotations only: the heavy imports stay inside the functions)
-    import numpy as np
-
-    from experiments.data import RecordingCache
-    from experiments.data import Traffic
-    from experiments.data import ExtractionConfig
+    from experiments.data import ExtractionConfig, RecordingCache, SimulatedSource, Traffic
     from experiments.stress.occluders import Perturbation
-    from experiments.data import SimulatedSource
     from recognizer.samples import Samples
 
 # light top-level imports (the experiment registry imports this module to build the CLI); the
 # heavy ones (numpy, shapely, SUMO, the extraction) are inside the functions
-KINDS = ("parked", "boxes", "buildings", "range", "dropout", "traffic")  # == experiments.stress.occluders.KINDS
+KINDS = ("parked", "boxes", "buildings", "range", "dropout", "traffic")  # == experiments.stress.occluders.ALL_KINDS
 INDICATORS = ("vehicle_in_front_missing", "oncoming_vehicle_missing", "exit_number_missing", "target_1s_occluded")
+STRESS_MODELS = ("ogrit", "ogrit_oracle", "grit", "grit_unaware", "lstm")
+"""The sweep's default models (``lstm`` only when torch imports); IGP2 needs query contexts the sweep does not build."""
+DEFAULT_LEVELS = 4
+MAX_LEVELS = 12  # levels per kind
+MAX_DURATION = 3600.0  # [s] per simulated recording
+MAX_WARMUP = 600.0  # [s]
+MAX_JOBS = 256  # parallel processes
 
 
 def default_models() -> tuple[str, ...]:
-    """The experiments' default models (:func:`experiments.runners.common.default_models`) but those that need
-    query contexts (IGP2): the sweep evaluates on the extracted rows only."""
-    from experiments.config import default_models as all_defaults
-    from recognizer.models import model_class
+    """:data:`STRESS_MODELS` that can run here (``lstm`` only when torch imports)."""
+    from experiments.config import default_models as runnable
 
-    return tuple(m for m in all_defaults() if not model_class(m).needs_context)
+    return runnable(STRESS_MODELS)
 
 
 def check_models(models: Sequence[str]) -> tuple[str, ...]:
@@ -71,10 +81,25 @@ def check_models(models: Sequence[str]) -> tuple[str, ...]:
     return tuple(models)
 
 
+def check_bounds(*, levels: int, duration: float, warmup: float, jobs: int) -> None:
+    """OccluderError (one line, exit code 2) for a flag out of its bounds, before anything runs."""
+    from experiments.stress.occluders import OccluderError
+
+    for name, v, ok, bounds in (("levels", levels, 2 <= levels <= MAX_LEVELS, f"from 2 to {MAX_LEVELS}"),
+                                ("duration", duration, 0 < duration <= MAX_DURATION, f"in (0, {MAX_DURATION:g}] s"),
+                                ("warmup", warmup, 0 <= warmup <= MAX_WARMUP, f"in [0, {MAX_WARMUP:g}] s"),
+                                ("jobs", jobs, 1 <= jobs <= MAX_JOBS, f"from 1 to {MAX_JOBS}")):
+        if not ok:
+            raise OccluderError(f"--{name} must be {bounds}, got {v:g}")
+
+
 # --------------------------------------------------------------------------- jobs
 
 def _occluders_digest() -> str:
-    return hashlib.sha256(Path(__file__).with_name("occluders.py").read_bytes()).hexdigest()[:12]
+    h = hashlib.sha256()
+    for name in ("occluders.py", "decisions.py"):  # what the job computes beyond the extraction
+        h.update(Path(__file__).with_name(name).read_bytes())
+    return h.hexdigest()[:12]
 
 
 @dataclass(frozen=True)
@@ -100,9 +125,10 @@ class StressJob:
 
 
 def run_stress_job(job: StressJob) -> tuple[Samples, dict[str, Any]]:
-    """Compute one job (module level: runs in spawned pool processes); (samples, {"stats": ...})."""
-    from experiments.data import DatasetExtractor
-    from experiments.data import simulated_frames
+    """Compute one job (module level: runs in spawned pool processes or Ray workers);
+    (samples, {"stats", "perturbation", "decisions": one flag per row})."""
+    from experiments.data import DatasetExtractor, simulated_frames
+    from experiments.stress.decisions import ConflictFlags
     from recognizer.map import RoadMap
     from recognizer.scenario import load_scenario
 
@@ -111,8 +137,14 @@ def run_stress_job(job: StressJob) -> tuple[Samples, dict[str, Any]]:
     sc = job.perturbation.apply(base, road_map)
     det = job.perturbation.detector(sc, job.perturbation.radius(job.config.occlusion_radius))
     ex = DatasetExtractor(sc, road_map=road_map, config=job.config, detector=det)
-    samples = ex.extract(simulated_frames(job.source, sc), job.rid)
-    return samples, {"stats": ex.stats.to_dict(), "perturbation": job.perturbation.to_dict()}
+    frames = list(simulated_frames(job.source, sc))
+    flags = ConflictFlags.from_frames(road_map, frames)
+    samples = ex.extract(frames, job.rid, on_sample=flags)
+    decisions = flags.array()
+    if len(decisions) != len(samples):  # the hook sees the kept queries in row order
+        raise RuntimeError(f"{job.recording}: {len(decisions)} decision flags for {len(samples)} rows")
+    return samples, {"stats": ex.stats.to_dict(), "perturbation": job.perturbation.to_dict(),
+                     "decisions": decisions.tolist()}
 
 
 def stress_jobs(scenario, traffic: Traffic, config: ExtractionConfig, kinds: Sequence[str], levels: int, *,
@@ -151,90 +183,137 @@ def occlusion_shares(samples: Samples, stats: Sequence[dict]) -> dict[str, Any]:
     return out
 
 
-def model_scores(samples: Samples, probs: np.ndarray, model: str) -> dict[str, Any]:
-    """true_goal_prob, sem, accuracy, n, cross_entropy, cross_entropy_sem of one model at one level."""
+def _manifest(cache: RecordingCache, job: StressJob) -> dict:
+    return json.loads(cache.paths(job.scenario, job.recording)[1].read_text(encoding="utf-8"))
+
+
+def level_run(cache: RecordingCache, jobs: Sequence[StressJob], results: dict, fitted: dict, models: Sequence[str],
+              memo: dict):
+    """(:class:`~experiments.stress.scoring.Run`, extractor stats) of one level's jobs; predictions
+    are made once per set of recordings (``memo``: the unperturbed run is shared by every kind)."""
     import numpy as np
 
-    from experiments.evaluation import query_metrics
+    from experiments.stress.scoring import Run
+    from recognizer.samples import Samples
 
-    if not len(samples):
-        return {"true_goal_prob": None, "sem": None, "accuracy": None, "n": 0, "cross_entropy": None,
-                "cross_entropy_sem": None}
-    q = query_metrics(samples, probs, model=model)
-    n = len(q)
-
-    def mean_sem(v):
-        return float(v.mean()), (float(v.std(ddof=1) / np.sqrt(n)) if n > 1 else None)
-
-    p, p_sem = mean_sem(q.true_goal_prob)
-    ce, ce_sem = mean_sem(q.cross_entropy)
-    return {"true_goal_prob": p, "sem": p_sem, "accuracy": float(q.accuracy.mean()), "n": n,
-            "cross_entropy": ce, "cross_entropy_sem": ce_sem}
+    key = tuple(j.recording for j in jobs)
+    hit = memo.get(key)
+    if hit is None:
+        manifests = [_manifest(cache, j) for j in jobs]
+        samples = Samples.concat(results[j.recording] for j in jobs)
+        flags = np.concatenate([np.asarray(m.get("decisions", []), np.int8) for m in manifests]) if jobs \
+            else np.zeros(0, np.int8)
+        probs = {m: np.asarray(fitted[m].predict_proba(samples), float) if len(samples) else np.zeros(0)
+                 for m in models}
+        hit = memo[key] = (Run(samples, flags, probs), [m["stats"] for m in manifests])
+    return hit
 
 
-def _stats(cache: RecordingCache, job: StressJob) -> dict:
-    manifest = cache.paths(job.scenario, job.recording)[1]
-    return json.loads(manifest.read_text(encoding="utf-8"))["stats"]
+def level_entry(kind: str, level: float, base, run, stats: Sequence[dict], models: Sequence[str]) -> dict[str, Any]:
+    """One level of ``stress.json`` (see the module docstring)."""
+    from experiments.stress.scoring import ScoringError, fixed_set, match_counts, score_level
+
+    try:
+        fs = fixed_set(base, run, same_traffic=kind != "traffic")
+    except ScoringError as e:
+        raise ScoringError(f"{kind} level {level:g}: {e}") from None
+    occ = occlusion_shares(run.samples, stats)
+    occ["fixed_hidden"] = float(1.0 - fs.visible.mean()) if fs.n else None
+    entry: dict[str, Any] = {"level": level, "occlusion": occ}
+    if kind == "traffic":
+        entry["matching"] = match_counts(fs)
+    entry["models"] = score_level(fs, base, run, models)
+    return entry
 
 
 # --------------------------------------------------------------------------- the run
 
 def train_models(out: Path, scenario, traffic: Traffic, config: ExtractionConfig, models: Sequence[str], *,
-                 n_jobs: int, limit: int | None, progress: bool, log: Callable[[str], Any]):
+                 n_jobs: int, limit: int | None, progress: bool, log: Callable[[str], Any], executor=None):
     """Models fitted on the unperturbed train / valid recordings (the within experiment's data path)."""
     from experiments.data import build, jobs_for, part_samples
     from experiments.evaluation import fit_models
 
     jobs = jobs_for([scenario], traffic, out, config, parts=("train", "valid"), limit=limit)
     log(f"extracting {sum(len(v) for v in jobs.values())} unperturbed train/valid recordings of {scenario.name}")
-    data = build(jobs, out, n_jobs=n_jobs, progress=progress)
+    data = build(jobs, out, n_jobs=n_jobs, progress=progress, executor=executor)
     fitted, _ = fit_models(models, part_samples(data, "train"), part_samples(data, "valid"), log=log)
     return fitted
 
 
-def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[str] = KINDS, levels: int = 3,
-               models: Sequence[str] | None = None, seed: int = 0, duration: float = 300.0, warmup: float = 20.0,
-               jobs: int = 2, max_recordings: int | None = None, max_egos: int | None = None,
-               progress: bool = True, log: Callable[[str], Any] = print) -> dict[str, Any]:
-    """Run the sweep (see the module docstring); returns the ``stress.json`` document."""
-    import numpy as np
+class _LevelProgress:
+    """Logs a line when every job of a level is done (cached or computed)."""
 
-    from experiments.data import RecordingCache, run_jobs
-    from experiments.data import Traffic
-    from experiments.data import ExtractionConfig
+    def __init__(self, by_level: dict, flat: Sequence[StressJob], log: Callable[[str], Any], enabled: bool):
+        self.left = {lv: {j.recording for j in lst} for lv, lst in by_level.items()}
+        self.flat, self.log, self.enabled, self.done = flat, log, enabled, 0
+
+    def __call__(self, index: int) -> None:
+        rec = self.flat[index].recording
+        for (kind, lv), left in self.left.items():
+            if rec in left:
+                left.discard(rec)
+                if not left:
+                    self.done += 1
+                    if self.enabled:
+                        self.log(f"stress: {kind} level {lv:g} extracted ({self.done}/{len(self.left)} levels)")
+
+
+def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[str] = KINDS,
+               levels: int = DEFAULT_LEVELS, models: Sequence[str] | None = None, seed: int = 0,
+               duration: float = 300.0, warmup: float = 20.0, jobs: int = 2, max_recordings: int | None = None,
+               max_egos: int | None = None, executor: str = "local", ray_address: str | None = None,
+               progress: bool = True, command: str | None = None,
+               log: Callable[[str], Any] = print) -> dict[str, Any]:
+    """Run the sweep (see the module docstring); returns the ``stress.json`` document."""
+    from experiments.data import ExtractionConfig, RecordingCache, Traffic, run_jobs
+    from experiments.executors import make_executor
+    from experiments.provenance import provenance
     from experiments.stress.occluders import OccluderError
     from recognizer.atomic import write_json
-    from recognizer.samples import Samples
     from recognizer.scenario import load_scenario
 
     t0 = time.perf_counter()
     out = Path(out)
-    sc = load_scenario(scenario)
     unknown = [k for k in kinds if k not in KINDS]
     if unknown:
         raise OccluderError(f"unknown occluder kind(s) {', '.join(unknown)} (known: {', '.join(KINDS)})")
+    check_bounds(levels=levels, duration=duration, warmup=warmup, jobs=jobs)
+    sc = load_scenario(scenario)
     models = check_models(models) if models else default_models()
+    ex = make_executor(executor, workers=jobs, ray_address=ray_address)
     traffic = Traffic(duration=duration, warmup=warmup, seed=seed)
     config = ExtractionConfig(max_egos_per_step=max_egos, seed=seed)
+    # the unperturbed training jobs are train/valid only (the sweep needs every model's test scores)
     fitted = train_models(out, sc, traffic, config, models, n_jobs=jobs, limit=max_recordings,
-                          progress=progress, log=log)
+                          progress=progress, log=log, executor=ex)
     by_level = stress_jobs(sc, traffic, config, kinds, levels, seed=seed, limit=max_recordings)
     flat = list({j.recording: j for lst in by_level.values() for j in lst}.values())
-    log(f"stress: {len(flat)} perturbed test extractions ({len(kinds)} kinds x {levels} levels)")
+    log(f"stress: {len(flat)} test extractions ({len(kinds)} kinds x {levels} levels, "
+        f"{len(next(iter(by_level.values())))} recordings)")
     cache = RecordingCache(out / "cache")
-    results = dict(zip([j.recording for j in flat],
-                       run_jobs(flat, cache, run_stress_job, n_jobs=jobs, progress=progress, desc="stress")))
-    doc: dict[str, Any] = {"kinds": {}}
+    done = _LevelProgress(by_level, flat, log, progress)
+    results = dict(zip([j.recording for j in flat], run_jobs(flat, cache, run_stress_job, n_jobs=jobs,
+                                                             progress=progress, desc="stress", executor=ex,
+                                                             on_done=done)))
+    memo: dict = {}
+    none = [lst for (k, lv), lst in by_level.items() if lst[0].perturbation.is_none][0]
+    base, _ = level_run(cache, none, results, fitted, models, memo)
+    doc: dict[str, Any] = {"scenario": sc.name, "threshold": _threshold(), "kinds": {}}
     for (kind, lv), lst in by_level.items():
-        samples = Samples.concat(results[j.recording] for j in lst)
-        entry = {"level": lv, "occlusion": occlusion_shares(samples, [_stats(cache, j) for j in lst]),
-                 "models": {m: model_scores(samples, np.asarray(fitted[m].predict_proba(samples)) if len(samples)
-                                            else np.zeros(0), m) for m in models}}
-        doc["kinds"].setdefault(kind, []).append(entry)
+        run, stats = level_run(cache, lst, results, fitted, models, memo)
+        doc["kinds"].setdefault(kind, []).append(level_entry(kind, lv, base, run, stats, models))
+    doc["provenance"] = provenance(seed, command)
     write_json(out / "stress.json", doc)
     save_stress_figure(doc, out / "stress")
     log(f"stress: {time.perf_counter() - t0:.0f} s; results in {out / 'stress.json'}")
     return doc
+
+
+def _threshold() -> float:
+    from experiments.stress.decisions import THRESHOLD
+
+    return THRESHOLD
 
 
 # --------------------------------------------------------------------------- CLI
@@ -245,7 +324,7 @@ def _kinds(text: str) -> tuple[str, ...]:
     if bad or not names:
         raise argparse.ArgumentTypeError(f"unknown occluder kind(s) {', '.join(bad) or '(none)'}; "
                                          f"known: {', '.join(KINDS)}")
-    return names
+    return tuple(dict.fromkeys(names))
 
 
 def _levels(text: str) -> int:
@@ -253,53 +332,33 @@ def _levels(text: str) -> int:
         n = int(text)
     except ValueError:
         n = 0
-    if n < 2:
-        raise argparse.ArgumentTypeError(f"expected at least 2 levels (none and heavy), got {text!r}")
+    if not 2 <= n <= MAX_LEVELS:
+        raise argparse.ArgumentTypeError(f"expected an integer from 2 (none and heavy) to {MAX_LEVELS}, got {text!r}")
     return n
 
 
-def _positive(kind):
-    def parse(text: str):
-        try:
-            v = kind(text)
-        except ValueError:
-            v = 0
-        if not v > 0:
-            raise argparse.ArgumentTypeError(f"expected a positive {kind.__name__}, got {text!r}")
-        return v
-    return parse
-
-
-def add_arguments(parser: argparse.ArgumentParser, *, common: bool = True) -> None:
-    """The stress flags; ``common=False`` adds only those the ``experiment`` parser lacks."""
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """The stress experiment's own flags (the shared ones come from the ``experiment`` parser)."""
     parser.add_argument("--scenario", default="bendplatz", help="scenario of the sweep (default bendplatz)")
     parser.add_argument("--kinds", type=_kinds, default=KINDS,
                         help=f"comma-separated occluder kinds (default all: {','.join(KINDS)})")
-    parser.add_argument("--levels", type=_levels, default=3, help="levels per kind from none to heavy (default 3)")
-    if not common:
-        return
-    parser.add_argument("--out", type=Path, required=True, help="output folder (stress.json, figure, cache)")
-    parser.add_argument("--jobs", type=_positive(int), default=2, help="parallel processes (default 2)")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the simulations and the occluders")
-    parser.add_argument("--duration", type=_positive(float), default=300.0, help="[s] per simulated recording")
-    parser.add_argument("--warmup", type=float, default=20.0, help="[s] simulated before recording starts")
-    parser.add_argument("--max-recordings", type=_positive(int), default=None,
-                        help="at most N recordings per split part (default the whole split)")
-    parser.add_argument("--max-egos", type=_positive(int), default=None, help="at most N random egos per sample time")
-    parser.add_argument("--models", default=None, help="comma-separated models (default: ogrit,ogrit_oracle,grit, "
-                                                       "lstm when torch imports, igp2 when registered)")
-    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+    parser.add_argument("--levels", type=_levels, default=DEFAULT_LEVELS,
+                        help=f"levels per kind from none to heavy, 2 to {MAX_LEVELS} (default {DEFAULT_LEVELS})")
 
 
-@register_experiment("stress", help="goal recognition under synthetic occluders",
-                     flags=("out", "jobs", "seed", "quiet", "duration", "warmup", "max_recordings", "max_egos",
-                            "models"),
-                     defaults={"models": None}, arguments=lambda p: add_arguments(p, common=False))
+@register_experiment("stress", help="goal recognition under synthetic occluders, on a fixed query set",
+                     flags=("out", "jobs", "seed", "executor", "ray_address", "quiet", "duration", "warmup",
+                            "max_recordings", "max_egos", "models"),
+                     defaults={"models": None}, arguments=add_arguments)
 def run(args) -> dict[str, Any]:
-    """Run from parsed arguments (``add_arguments`` or the ``experiment`` parser); the summary dict
-    (``table``: the console table, ``footer``, ``document``: the stress.json document)."""
+    """Run from the parsed ``experiment stress`` arguments; the summary dict (``table``: the console
+    tables, ``checks``: the acceptance claims, ``footer``, ``document``: the stress.json document)."""
+    from experiments.config import command_line, model_names
+
     models = model_names(args.models) if args.models else None
     doc = run_stress(args.out, scenario=args.scenario, kinds=args.kinds, levels=args.levels, models=models,
                      seed=args.seed, duration=args.duration, warmup=args.warmup, jobs=args.jobs,
-                     max_recordings=args.max_recordings, max_egos=args.max_egos, progress=not args.quiet)
-    return {"table": stress_table(doc), "footer": f"results in {Path(args.out) / 'stress.json'}", "document": doc}
+                     max_recordings=args.max_recordings, max_egos=args.max_egos, executor=args.executor,
+                     ray_address=args.ray_address, progress=not args.quiet, command=command_line())
+    return {"table": stress_table(doc), "checks": stress_checks(doc),
+            "footer": f"results in {Path(args.out) / 'stress.json'}", "document": doc}

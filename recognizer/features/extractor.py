@@ -5,7 +5,9 @@ truth: every vehicle of the frame, whatever the ego sees. Pedestrians and parked
 vehicles are left out of the traffic (as in the authors' code); bicycles stay.
 Traffic is placed on the lane the frame gives (SUMO's own lane) when the map knows it,
 else on the nearest lane within 3 m and pi/4 (:func:`recognizer.map.lane_geometry.build_scene`).
-Indicators (``schema.INDICATOR_FEATURES``) come from the ego's occluded region.
+Indicators (``schema.INDICATOR_FEATURES``) come from the ego's occluded region, and the
+as-seen values of the possibly-missing features (``schema.SEEN_FEATURES``, :meth:`FeatureExtractor.seen`)
+from what the ego sees: a vehicle hidden from it is absent.
 
 ==========================  ======  ==================================================
 feature                     unit    definition (``wrap`` maps to (-pi, pi], + = left/CCW)
@@ -109,7 +111,7 @@ from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import (FRONT_LOOKAHEAD, MAX_OCCLUDED_DIST, MIN_MIDLINE_OVERLAP,  # noqa: F401
                                         MIN_OCCLUDED_AREA, PIECE_JOIN, OccludedPieces, may_be_relevant)
 from recognizer.features.scene_rows import SceneRows
-from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES
+from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES, SEEN_FEATURES, SEEN_PREFIX
 from recognizer.errors import OgritSimError
 
 AHEAD_EPS = 1e-4          # [m] a vehicle in front must be at least this far ahead
@@ -121,6 +123,8 @@ MAX_YAW_GAP = 0.5         # [s] a yaw rate needs a previous state at most this o
 
 _COL = {f: i for i, f in enumerate(BASE_FEATURES)}
 _ICOL = {f: i for i, f in enumerate(INDICATOR_FEATURES)}
+_SCOL = {f: i for i, f in enumerate(SEEN_FEATURES)}
+_SEEN_BASE = [_COL[f[len(SEEN_PREFIX):]] for f in SEEN_FEATURES]  # the base column of each as-seen column
 
 
 def _wanted(reads: Sequence[Collection[str]] | None, i: int) -> tuple[bool, bool]:
@@ -154,9 +158,11 @@ class FeatureExtractor:
         self.geometry = LaneGeometry.of(road_map)
         self._scenes: dict[int, tuple] = {}  # id(frame) -> (frame, scene)
         self._exit_cache: dict[tuple, list] = {}  # first state -> exits seen from it
+        self._exit_of: dict[tuple, tuple[int, int]] = {}  # (first state, goal) -> exit_number()
         self._front_cache: dict[tuple, tuple[float, float]] = {}
         self._oncoming_cache: dict[tuple, tuple[float, float]] = {}
         self._groups: dict[int, SceneRows] = {}  # id(scene) -> its vehicles by lane
+        self._defining: dict[tuple, list] = {}  # (target, time, lane paths) -> per goal (front id, oncoming id)
         self._s0_cache: dict[tuple, tuple[float, float]] = {}  # (target, time, lane path) -> (s0, s on lane 0)
         self._goal_s: dict[tuple, float] = {}  # (lane path, goal x, goal y) -> goal along the midline [m] (static)
         self.pieces = OccludedPieces(self.geometry)  # occluded lane pieces, cached per occlusion
@@ -174,6 +180,7 @@ class FeatureExtractor:
             if len(self._scenes) > 8:
                 self._scenes.clear()
                 self._front_cache.clear()
+                self._defining.clear()
                 self._oncoming_cache.clear()
                 self._groups.clear()
                 self._s0_cache.clear()
@@ -246,8 +253,8 @@ class FeatureExtractor:
         out[:, _COL["heading_change_1s"]] = self.heading_change_1s(history, target_id, t)
         first = history.first_state(target_id)
         scene = self.scene(history, t)
-        for i, g in enumerate(goals):
-            self._base_row(out[i], st, first, g, scene)
+        self._defining[(target_id, st.time, tuple(g.lane_path for g in goals))] = \
+            [self._base_row(out[i], st, first, g, scene) for i, g in enumerate(goals)]
         return out
 
     def acceleration(self, history: History, target_id: str, t: float) -> float:
@@ -278,7 +285,9 @@ class FeatureExtractor:
             return 0.0
         return wrap(now - before)
 
-    def _base_row(self, row: np.ndarray, st: VehicleState, first: VehicleState, g: Goal, scene: Scene) -> None:
+    def _base_row(self, row: np.ndarray, st: VehicleState, first: VehicleState, g: Goal,
+                  scene: Scene) -> tuple[str | None, str | None]:
+        """Fill one goal's base row; returns the ids of its vehicle in front and oncoming vehicle (None: none)."""
         info = self.geometry.path(g.lane_path)
         s0, s_lane0 = self._positions(st, g)
         lane_heading = self.geometry.lane_heading(g.lane_path[0], s_lane0)
@@ -291,10 +300,11 @@ class FeatureExtractor:
         row[_COL["exit_number"]] = exit_no
         row[_COL["roundabout_uturn"]] = float(exit_no > 0 and exit_no == n_exits)
         row[_COL["roundabout_slip_road"]] = float(self.slip_road(g, exit_no))
-        d, v = self.vehicle_in_front(scene, st, g, s0)
+        d, v, front = self._front(scene, st, g, s0)
         row[_COL["vehicle_in_front_dist"]], row[_COL["vehicle_in_front_speed"]] = d, v
-        d, v = self.oncoming_vehicle(scene, st, g)
+        d, v, oncoming = self._oncoming(scene, st, g)
         row[_COL["oncoming_vehicle_dist"]], row[_COL["oncoming_vehicle_speed"]] = d, v
+        return front, oncoming
 
     def exit_number(self, first: VehicleState | None, goal: Goal) -> tuple[int, int]:
         """(exit number of ``goal`` judged from state ``first``, number of exits from that entrance).
@@ -305,6 +315,15 @@ class FeatureExtractor:
         """
         if first is None or goal.type != "exit-roundabout":
             return 0, 0
+        memo_key = (first.id, first.time, first.x, first.y, first.heading, goal.exit_lane, goal.x, goal.y)
+        hit = self._exit_of.get(memo_key)
+        if hit is None:
+            if len(self._exit_of) > 50_000:
+                self._exit_of.clear()
+            hit = self._exit_of[memo_key] = self._exit_number(first, goal)
+        return hit
+
+    def _exit_number(self, first: VehicleState, goal: Goal) -> tuple[int, int]:
         key = (round(first.x, 3), round(first.y, 3), round(first.heading, 4))
         exits = self._exit_cache.get(key)
         if exits is None:
@@ -333,34 +352,83 @@ class FeatureExtractor:
 
     def vehicle_in_front(self, scene: Scene, st: VehicleState, goal: Goal, s0: float) -> tuple[float, float]:
         """(distance [m] along the path, speed [m/s]) of the nearest vehicle ahead on the path lanes."""
+        return self._front(scene, st, goal, s0)[:2]
+
+    def _front(self, scene: Scene, st: VehicleState, goal: Goal, s0: float,
+               unseen: Collection[str] = ()) -> tuple[float, float, str | None]:
+        """:meth:`vehicle_in_front` and the vehicle's id (None: none); ``unseen``: ids left out
+        (cached only without them)."""
+        if unseen:
+            return self._scene_rows(scene).front(self.geometry.path(goal.lane_path).lane_offset, st.id, s0,
+                                                 AHEAD_EPS, unseen)
         key = (id(scene), st.id, goal.lane_path)
         hit = self._front_cache.get(key)
-        if hit is not None:
-            return hit
-        best = self._scene_rows(scene).front(self.geometry.path(goal.lane_path).lane_offset, st.id, s0, AHEAD_EPS)
-        self._front_cache[key] = best
-        return best
+        if hit is None:
+            hit = self._front_cache[key] = self._scene_rows(scene).front(
+                self.geometry.path(goal.lane_path).lane_offset, st.id, s0, AHEAD_EPS)
+        return hit
 
     def oncoming_vehicle(self, scene: Scene, st: VehicleState, goal: Goal) -> tuple[float, float]:
         """(distance [m] to the crossing point, speed [m/s]) of the nearest oncoming vehicle."""
+        return self._oncoming(scene, st, goal)[:2]
+
+    def _oncoming(self, scene: Scene, st: VehicleState, goal: Goal,
+                  unseen: Collection[str] = ()) -> tuple[float, float, str | None]:
+        """:meth:`oncoming_vehicle` and the vehicle's id (None: none); ``unseen``: ids left out."""
         crossings = self.geometry.crossings(goal.lane_path)
+        if unseen:
+            return self._scene_rows(scene).oncoming(crossings, st.id, ONCOMING_RANGE, unseen)
         key = (id(scene), st.id, tuple(id(c) for c in crossings))
         hit = self._oncoming_cache.get(key)
-        if hit is not None:
-            return hit
-        best = self._scene_rows(scene).oncoming(crossings, st.id, ONCOMING_RANGE)
-        self._oncoming_cache[key] = best
-        return best
+        if hit is None:
+            hit = self._oncoming_cache[key] = self._scene_rows(scene).oncoming(crossings, st.id, ONCOMING_RANGE)
+        return hit
+
+    # ------------------------------------------------------------------ as seen
+    def seen(self, history: History, target_id: str, t: float, goals: Sequence[Goal], base: np.ndarray,
+             unseen: Collection[str], target_visible_1s_ago: bool,
+             first_visible_state: VehicleState | None) -> np.ndarray:
+        """The as-seen values (n_goals, len(SEEN_FEATURES)) of the possibly-missing features of
+        ``target_id`` at ``t`` [s] for an ego that does not see the vehicles ``unseen`` (ids),
+        from the target's ``base`` rows (:meth:`base`); definitions in :mod:`recognizer.schema`.
+        A defining vehicle the ego sees gives the true value, so the scene is searched again
+        only when the true front or oncoming vehicle is one of ``unseen``."""
+        out = np.array(base[:, _SEEN_BASE], dtype=float)
+        if not len(goals):
+            return out
+        if not target_visible_1s_ago:
+            out[:, _SCOL["seen_heading_change_1s"]] = 0.0
+        for i, g in enumerate(goals):
+            if g.type == "exit-roundabout":
+                out[i, _SCOL["seen_exit_number"]] = self.exit_number(first_visible_state, g)[0]
+        if not unseen:
+            return out
+        st = self._target(history, target_id, t)
+        ids = self._defining.get((target_id, st.time, tuple(g.lane_path for g in goals)))
+        for i, g in enumerate(goals):
+            if ids is None:
+                scene = self.scene(history, t)
+                front, oncoming = self._front(scene, st, g, self._start_s(st, g))[2], self._oncoming(scene, st, g)[2]
+            else:
+                front, oncoming = ids[i]
+            if front in unseen:
+                d, v, _ = self._front(self.scene(history, t), st, g, self._start_s(st, g), unseen)
+                out[i, _SCOL["seen_vehicle_in_front_dist"]], out[i, _SCOL["seen_vehicle_in_front_speed"]] = d, v
+            if oncoming in unseen:
+                d, v, _ = self._oncoming(self.scene(history, t), st, g, unseen)
+                out[i, _SCOL["seen_oncoming_vehicle_dist"]], out[i, _SCOL["seen_oncoming_vehicle_speed"]] = d, v
+        return out
 
     # ------------------------------------------------------------------ indicators
     def indicators(self, history: History, target_id: str, t: float, goals: Sequence[Goal], occlusion,
                    target_visible_now: bool, target_visible_1s_ago: bool,
                    first_visible_state: VehicleState | None, base: np.ndarray | None = None,
-                   reads: Sequence[Collection[str]] | None = None) -> np.ndarray:
+                   reads: Sequence[Collection[str]] | None = None, seen: np.ndarray | None = None) -> np.ndarray:
         """Indicator features (n_goals, len(INDICATOR_FEATURES)) for the ego whose view is ``occlusion``
         (a :class:`~recognizer.occlusion.detector.OcclusionResult`). ``base``: the rows of :meth:`base`, if known.
         ``reads``: per goal, the features the model reads; the :data:`~recognizer.schema.OPTIONAL_FEATURES`
-        not among them are left NaN (not computed). None: compute all."""
+        not among them are left NaN (not computed). None: compute all. ``seen``: the rows of :meth:`seen`
+        for the same ego, if known (``exit_number_missing`` is then its exit number being 0)."""
         st = self._target(history, target_id, t)
         out = np.zeros((len(goals), len(INDICATOR_FEATURES)))
         if not len(goals):
@@ -385,7 +453,9 @@ class FeatureExtractor:
             else:
                 out[i, _ICOL["oncoming_vehicle_missing"]] = np.nan
             if g.type == "exit-roundabout":
-                out[i, _ICOL["exit_number_missing"]] = float(self.exit_number(first_visible_state, g)[0] == 0)
+                seen_exit = self.exit_number(first_visible_state, g)[0] if seen is None \
+                    else seen[i, _SCOL["seen_exit_number"]]
+                out[i, _ICOL["exit_number_missing"]] = float(seen_exit == 0)
         return out
 
     def prepare(self, occlusion, targets: Sequence[tuple[VehicleState, Sequence[Goal]]],

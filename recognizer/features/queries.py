@@ -19,12 +19,18 @@ records for every car / truck-bus in the frame whether that ego sees it. From th
 * the *first visible state* (for ``exit_number_missing``) is the target's state at the first
   record where the ego saw it.
 
+**As seen.** Each query also holds the possibly-missing features as the ego sees them
+(``Query.seen``, the ``seen_*`` columns of :mod:`recognizer.schema`): the vehicles hidden in the
+ego's view (:meth:`QueryBuilder.unseen`) are absent, the exit number is judged from the first
+visible state, the heading change needs the record 1 s earlier. They are computed here, beside
+the indicators, so extraction and the online recognizer get the same values.
+
 Records older than the kept history (at least :data:`VISIBILITY_MEMORY`) are dropped; the
 first visible state is kept. A :class:`~recognizer.features.context.QueryContext` reads the records
 as the target's visibility along its observed trajectory.
 
 Timing of the stages is accumulated in :attr:`QueryBuilder.timing` [s]: ``goals``,
-``occlusions``, ``base`` and ``indicators``.
+``occlusions``, ``base`` and ``indicators`` (the as-seen values included).
 """
 
 from __future__ import annotations
@@ -43,7 +49,7 @@ from recognizer.occlusion import History, HistoryError
 from recognizer.map import MapError, RoadMap
 from recognizer.occlusion import OcclusionDetector, OcclusionResult
 from recognizer.samples import Samples
-from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES, OPTIONAL_FEATURES
+from recognizer.schema import ALL_FEATURES, BASE_FEATURES, INDICATOR_FEATURES, OPTIONAL_FEATURES, SEEN_FEATURES
 from recognizer.occlusion import ONE_SECOND, RECORD_MAX_AGE, VISIBILITY_MEMORY, Sighting, visible_at  # noqa: F401
 from recognizer.features.warmup import warm_up
 
@@ -70,7 +76,9 @@ class TargetGoals:
 
 @dataclass(frozen=True)
 class Query:
-    """One (ego, target, time) with a row per goal: ``features`` (n_goals, len(ALL_FEATURES))."""
+    """One (ego, target, time) with a row per goal: ``features`` (n_goals, len(ALL_FEATURES)) and
+    ``seen`` (n_goals, len(SEEN_FEATURES)), the possibly-missing features as the ego sees them
+    (None: not computed; see :mod:`recognizer.schema`)."""
 
     ego: str
     target: str
@@ -78,6 +86,7 @@ class Query:
     goals: tuple[Goal, ...]
     goal_index: np.ndarray
     features: np.ndarray
+    seen: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -129,6 +138,7 @@ class QueryBuilder:
         self._memory = None if history_seconds is None else max(VISIBILITY_MEMORY, float(history_seconds))
         self._t: float | None = None
         self._views: dict[str, OcclusionResult] = {}
+        self._unseen: dict[str, frozenset[str]] = {}  # ego -> ids it does not see (newest frame)
         self._targets: dict[str, TargetGoals | Skip] = {}
         self._rows: dict[str, int] = {}  # vehicle id -> its (first) row in the newest frame
         self._starts: dict[str, list[str]] | None = None  # vehicle id -> start lanes at the newest frame
@@ -155,7 +165,7 @@ class QueryBuilder:
         except LookupError:
             raise QueryError("no frame observed yet: call observe(frame) first") from None
         if self._t != frame.time:
-            self._t, self._views, self._targets = frame.time, {}, {}
+            self._t, self._views, self._targets, self._unseen = frame.time, {}, {}, {}
             self._rows, self._starts, self._target_reads, self._rows_of_targets = {}, None, {}, None
             for k, vid in enumerate(frame.ids.tolist()):
                 self._rows.setdefault(vid, k)
@@ -309,7 +319,10 @@ class QueryBuilder:
         s = self.sightings[(ego, vid)]
         t0 = self.clock()
         try:
+            seen = self._seen(ego, vid, info, s)
             kw = {} if goal_reads is None else {"reads": goal_reads}
+            if seen is not None:
+                kw["seen"] = seen
             ind = np.asarray(self.features.indicators(self.history, vid, t, info.goals, occ, True,
                                                       s.visible_1s_before(t), s.first_visible, base=info.base,
                                                       **kw), dtype=float)
@@ -320,7 +333,27 @@ class QueryBuilder:
         if ind.shape != (len(info.goals), len(INDICATOR_FEATURES)):
             raise QueryError(f"vehicle {vid!r} seen by {ego!r} at t={t}: indicators have shape {ind.shape}, "
                              f"expected {(len(info.goals), len(INDICATOR_FEATURES))}")
-        return Query(ego, vid, t, info.goals, info.goal_index, np.concatenate([info.base, ind], axis=1))
+        return Query(ego, vid, t, info.goals, info.goal_index, np.concatenate([info.base, ind], axis=1), seen)
+
+    def _seen(self, ego: str, vid: str, info: TargetGoals, s: Sighting) -> np.ndarray | None:
+        """The as-seen values of ``vid``'s query by ``ego`` (None when the feature extractor, a
+        duck-typed one, has no ``seen``)."""
+        seen_fn = getattr(self.features, "seen", None)
+        if seen_fn is None:
+            return None
+        t = float(self.frame.time)
+        return np.asarray(seen_fn(self.history, vid, t, info.goals, info.base, self.unseen(ego),
+                                  s.visible_1s_before(t), s.first_visible), dtype=float)
+
+    def unseen(self, ego: str) -> frozenset[str]:
+        """Ids of the vehicles of the newest frame that ``ego`` does not see (cached per frame)."""
+        occ = self.view(ego)
+        hit = self._unseen.get(ego)
+        if hit is None:
+            ids = self.frame.ids
+            hit = self._unseen[ego] = frozenset(str(v) for v in ids[occ.hidden].tolist()) if occ.hidden.any() \
+                else frozenset()
+        return hit
 
     def queries(self, ego: str, targets: Sequence[str] | None = None, *,
                 reads: Reads | None = None) -> tuple[list[Query], dict[str, Skip]]:
@@ -386,6 +419,13 @@ def query_samples(queries: Sequence[Query], scenario: str, *, recording: str = "
     }
     for j, f in enumerate(ALL_FEATURES):
         cols[f] = feats[:, j]
+    with_seen = {q.seen is not None for q in queries}
+    if len(with_seen) > 1:
+        raise QueryError("query_samples: some queries have the as-seen values and some do not")
+    if with_seen == {True}:
+        seen = np.vstack([q.seen for q in queries])
+        for j, f in enumerate(SEEN_FEATURES):
+            cols[f] = seen[:, j]
     not_computed = [f for f in OPTIONAL_FEATURES if np.isnan(cols[f]).any()] if partial else ()
     return Samples(cols, source=f"{scenario}/{recording}", not_computed=not_computed)
 

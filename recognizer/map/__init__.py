@@ -8,12 +8,15 @@
 * :mod:`~recognizer.map.right_of_way`: SUMO link states and the junction response matrix.
 * :mod:`~recognizer.map.graph`: shortest paths over the lane graph.
 * :mod:`~recognizer.map.crossings`: where two lane paths cross or merge.
+* :mod:`~recognizer.map.conflicts`: whether two junction paths conflict (:func:`paths_conflict`,
+  the notion the closed loop and the stress tests' decisions share).
 * :mod:`~recognizer.map.lane_geometry`: the cached per-map geometry the features read
   (lane polygons, paths, vehicles placed on lanes: :class:`Scene`).
 """
 
 from __future__ import annotations
 
+from recognizer.map.conflicts import CONFLICT_CLEARANCE, junction_via, paths_conflict
 from recognizer.map.crossings import Crossing
 from recognizer.map.graph import shortest_path
 from recognizer.map.lane_geometry import build_scene, LaneGeometry, Scene
@@ -22,5 +25,5 @@ from recognizer.map.netfile import NetworkFileError, read_net
 from recognizer.map.right_of_way import RightOfWay
 from recognizer.map.road_map import RoadMap
 
-__all__ = ["Crossing", "shortest_path", "build_scene", "LaneGeometry", "Scene", "MINOR_STATES", "Connection", "Lane",
+__all__ = ["CONFLICT_CLEARANCE", "junction_via", "paths_conflict", "Crossing", "shortest_path", "build_scene", "LaneGeometry", "Scene", "MINOR_STATES", "Connection", "Lane",
            "MapError", "NetworkFileError", "read_net", "RightOfWay", "RoadMap"]

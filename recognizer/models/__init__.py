@@ -1,7 +1,8 @@
 """Goal-recognition models as plugins: one file a model, one decorator to register it.
 
 Built in: ``ogrit``, ``ogrit_oracle`` (:mod:`~recognizer.models.ogrit`), ``grit``
-(:mod:`~recognizer.models.grit`), ``lstm`` (:mod:`~recognizer.models.lstm`, needs torch to fit
+(:mod:`~recognizer.models.grit`), ``grit_unaware`` (:mod:`~recognizer.models.unaware`: ignores
+occlusion, reads the features as the ego sees them), ``lstm`` (:mod:`~recognizer.models.lstm`, needs torch to fit
 or predict) and ``igp2`` (:mod:`~recognizer.models.igp2`, inverse planning). Every model
 implements :class:`~recognizer.models.base.GoalRecognitionModel`; see
 :mod:`~recognizer.models.registry` for registering your own.
@@ -13,7 +14,7 @@ implements :class:`~recognizer.models.base.GoalRecognitionModel`; see
 
 from __future__ import annotations
 
-from recognizer.models import ogrit, grit, lstm, igp2  # noqa: F401, I001  (built-in models register on import, in this order)
+from recognizer.models import ogrit, grit, unaware, lstm, igp2  # noqa: F401, I001  (built-in models register on import, in this order)
 from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError,
                                     NotFittedError, Posterior, SearchSpace, normalise_groups, row_priors,
                                     scenario_priors)

@@ -137,6 +137,11 @@ class TreeModel(GoalRecognitionModel):
             X[:, f_cols] = sub
         return X
 
+    def inputs(self, samples: Samples) -> np.ndarray:
+        """The rows the trees read at prediction time (n_rows, len(feature_list)): the stored
+        features after :meth:`mask` (a model that sees other values overrides this)."""
+        return self.mask(samples.matrix(self.feature_list))
+
     # ------------------------------------------------------------ fit/predict
     def fit(self, samples: Samples, *, valid: Samples | None = None) -> "TreeModel":
         self.validate_params()
@@ -163,7 +168,7 @@ class TreeModel(GoalRecognitionModel):
 
     def likelihood(self, samples: Samples, context=None) -> np.ndarray:
         self.check_is_fitted()
-        X = self.mask(samples.matrix(self.feature_list))
+        X = self.inputs(samples)
         keys = self.row_keys(samples)
         out = np.full(len(samples), UNSEEN_LIKELIHOOD)
         for key in dict.fromkeys(keys.tolist()):
@@ -218,7 +223,7 @@ class TreeModel(GoalRecognitionModel):
         if tree is None:
             head = f"{goal} has likelihood {lik} because no tree was trained for {self.key_description(key)}"
         else:
-            x = self.mask(query.matrix(self.feature_list)[qrow:qrow + 1])[0]
+            x = self.inputs(query.select(np.array([qrow])))[0]
             reasons = describe_path(tree, x)
             head = (f"{goal} has likelihood {lik} because {', '.join(reasons)}" if reasons
                     else f"{goal} has likelihood {lik} (its tree has no decision node)")

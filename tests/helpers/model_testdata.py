@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from typing import Any, Iterable, Mapping
 
-from recognizer.samples import COLUMNS, Samples
-from recognizer.schema import ALL_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
+from recognizer.samples import COLUMNS, SEEN_COLUMNS, Samples
+from recognizer.schema import ALL_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED, SEEN_PREFIX
 
 FEATURE_DEFAULTS: dict[str, float] = {f: 0.0 for f in ALL_FEATURES} | {
     "speed": 8.0, "path_to_goal_length": 40.0,
@@ -19,18 +19,20 @@ FEATURE_DEFAULTS: dict[str, float] = {f: 0.0 for f in ALL_FEATURES} | {
 }
 
 
-def make_samples(rows: Iterable[Mapping[str, Any]]) -> Samples:
-    """A Samples table; each row defaults to its own query (``sample_id`` = row number)."""
-    cols: dict[str, list] = {c: [] for c in COLUMNS}
+def make_samples(rows: Iterable[Mapping[str, Any]], *, seen: bool = False) -> Samples:
+    """A Samples table; each row defaults to its own query (``sample_id`` = row number). With
+    ``seen`` it has the as-seen columns too, each ``seen_f`` defaulting to the row's ``f``."""
+    layout = {**COLUMNS, **SEEN_COLUMNS} if seen else COLUMNS
+    cols: dict[str, list] = {c: [] for c in layout}
     for i, r in enumerate(rows):
-        unknown = set(r) - set(COLUMNS)
+        unknown = set(r) - set(layout)
         assert not unknown, f"unknown columns {unknown}"
         full = {"sample_id": i, "scenario": "testville", "recording": "00", "ego_id": "ego",
                 "target_id": f"t{i}", "time": 0.0, "fraction": 0.5, "goal_index": 0,
                 "goal_type": "straight-on", "goal_x": 0.0, "goal_y": 0.0, "label": False,
                 **FEATURE_DEFAULTS, **r}
-        for c in COLUMNS:
-            cols[c].append(full[c])
+        for c in layout:
+            cols[c].append(full[c] if c in full else full[c[len(SEEN_PREFIX):]])
     return Samples(cols, source="<test samples>")
 
 

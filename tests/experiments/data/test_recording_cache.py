@@ -102,3 +102,29 @@ def test_a_rerun_sweeps_the_temporary_files_a_killed_run_left(tmp_path):
     keep = tmp_path / "heckstrasse" / "7.parquet"
     keep.write_bytes(b"entry")
     assert cache.sweep_temporaries() == 1 and not left.exists() and keep.exists()
+
+
+def test_the_code_version_covers_the_whole_query_path():
+    """Old cached samples are stale when any module that shapes them changes: the code version
+    hashes whole packages (the query builder, the as-seen features, ...), and every listed path exists."""
+    from pathlib import Path
+
+    import ogrit_sim
+    from experiments.data import cache
+
+    root = Path(ogrit_sim.__file__).resolve().parent.parent
+    assert all((root / rel).exists() for rel in cache._CODE_FILES), [r for r in cache._CODE_FILES
+                                                                      if not (root / r).exists()]
+    files = {p.relative_to(root).as_posix() for p in cache.code_files(root)}
+    for rel in ("recognizer/features/queries.py", "recognizer/features/scene_rows.py", "recognizer/schema.py",
+                "recognizer/samples.py", "recognizer/occlusion/lane_pieces.py", "recognizer/occlusion/sightings.py"):
+        assert rel in files
+
+
+def test_progress_callbacks_name_every_job_once(tmp_path):
+    jobs = [FakeJob("heckstrasse", str(i)) for i in range(4)]
+    cache = RecordingCache(tmp_path)
+    run_jobs(jobs[:2], cache, Counter(), progress=False)
+    seen: list[int] = []
+    run_jobs(jobs, cache, Counter(), progress=False, on_done=seen.append)
+    assert seen[:2] == [0, 1] and sorted(seen) == [0, 1, 2, 3]  # the cached ones first

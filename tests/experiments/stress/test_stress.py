@@ -62,10 +62,13 @@ def test_perturbations_change_the_scenario(bendplatz):
     parked = Perturbation("parked", 4.0, seed=0).apply(sc, rm)
     assert len(parked.demand.parked_vehicles) > len(sc.demand.parked_vehicles)
     assert Perturbation("traffic", 0.5).apply(sc).demand.truck_share == 0.5
-    grown = Perturbation("buildings", 2.0).apply(sc)
-    for a, b in zip(sc.buildings, grown.buildings):  # a 2 m buffer: area grows by about perimeter * 2 m
+    grown = Perturbation("buildings", 2.0).apply(sc, rm)
+    for a, b in zip(sc.buildings, grown.buildings):  # a 2 m buffer: area grows by at most perimeter * 2 m
         pa, pb = shapely.Polygon(a), shapely.Polygon(b)
-        assert pb.contains(pa) and pb.area - pa.area == pytest.approx(pa.length * 2.0, rel=0.25)
+        assert pb.contains(pa.buffer(-0.06)) and pa.length * 2.0 * 0.3 < pb.area - pa.area < pa.length * 2.0 * 1.25
+    lanes = shapely.union_all(lane_polygons(rm))
+    for b in Perturbation("buildings", 4.0).apply(sc, rm).buildings:  # never into a driving lane
+        assert shapely.Polygon(b).is_valid and shapely.Polygon(b).intersection(lanes).area < 1e-6
     assert Perturbation("range", 80).radius() == 20.0
     assert grown_buildings(sc.buildings, 0) == tuple(sc.buildings)
 
@@ -181,30 +184,41 @@ def test_same_seed_gives_the_same_numbers(bendplatz, baseline):
 
 @pytest.mark.sumo
 def test_run_stress_writes_the_documented_format_and_reuses_the_cache(tmp_path):
-    kw = dict(scenario="bendplatz", kinds=("range", "dropout"), levels=2, models=("ogrit", "grit"), seed=0,
+    kw = dict(scenario="bendplatz", kinds=("range", "dropout"), levels=2, models=("ogrit", "grit_unaware"), seed=0,
               duration=60.0, warmup=10.0, jobs=1, max_recordings=1, progress=False, log=lambda *_: None)
     doc = run_stress(tmp_path, **kw)
     on_disk = json.loads((tmp_path / "stress.json").read_text())
     assert on_disk == json.loads(json.dumps(doc))
-    assert set(on_disk) == {"kinds"} and list(on_disk["kinds"]) == ["range", "dropout"]
+    assert set(on_disk) == {"scenario", "threshold", "kinds", "provenance"} and on_disk["scenario"] == "bendplatz"
+    assert set(on_disk["provenance"]) == {"command", "seed", "version", "commit"}
+    assert list(on_disk["kinds"]) == ["range", "dropout"]
     for kind, entries in on_disk["kinds"].items():
         assert [e["level"] for e in entries] == sorted(e["level"] for e in entries) and len(entries) == 2
         for e in entries:
             assert set(e) == {"level", "occlusion", "models"}
-            assert 0 <= e["occlusion"]["target_hidden"] <= 1
+            assert 0 <= e["occlusion"]["target_hidden"] <= 1 and 0 <= e["occlusion"]["fixed_hidden"] <= 1
             for name in ("vehicle_in_front_missing", "oncoming_vehicle_missing", "exit_number_missing",
                          "target_1s_occluded"):
                 assert 0 <= e["occlusion"][name] <= 1
-            for m in ("ogrit", "grit"):
-                assert set(e["models"][m]) == {"true_goal_prob", "sem", "accuracy", "n", "cross_entropy",
-                                               "cross_entropy_sem"}
-                assert 0 <= e["models"][m]["true_goal_prob"] <= 1 and e["models"][m]["n"] > 0
+            for m in ("ogrit", "grit_unaware"):
+                got = e["models"][m]
+                assert set(got["fixed"]) == {"true_goal_prob", "sem", "accuracy", "recognised_share", "n"}
+                assert set(got["remaining"]) == {"true_goal_prob", "sem", "accuracy", "n"}
+                assert {"conflict_auroc", "false_go_rate", "indicator_effect"} <= set(got)
+                assert 0 <= got["fixed"]["recognised_share"] <= got["fixed"]["accuracy"] + 1e-12
+        none, heavy = entries
+        n0 = none["models"]["ogrit"]["fixed"]["n"]
+        assert n0 > 0 and heavy["models"]["ogrit"]["fixed"]["n"] == n0  # the same queries at every level
+        assert none["occlusion"]["fixed_hidden"] == 0.0 < heavy["occlusion"]["fixed_hidden"]
+        assert none["models"]["ogrit"]["fixed"]["true_goal_prob"] == none["models"]["ogrit"]["remaining"][
+            "true_goal_prob"]  # nothing hidden: the fixed set is the remaining set
+        assert heavy["models"]["ogrit"]["remaining"]["n"] == round(n0 * (1 - heavy["occlusion"]["fixed_hidden"]))
     assert on_disk["kinds"]["range"][0] == on_disk["kinds"]["dropout"][0] | {"level": 0.0}  # one unperturbed run
     assert (tmp_path / "stress.png").stat().st_size > 1000 and (tmp_path / "stress.svg").exists()
     manifests = sorted(p.name for p in (tmp_path / "cache" / "bendplatz").glob("*.json"))
     assert len([m for m in manifests if m.startswith(sc_test())]) == 3  # none, range-80, dropout-0.5
     mtimes = {p: p.stat().st_mtime_ns for p in (tmp_path / "cache").rglob("*.parquet")}
-    assert run_stress(tmp_path, **kw) == doc  # the rerun computes nothing new
+    assert run_stress(tmp_path, **kw) == doc  # the rerun computes nothing new and gives the same file
     assert {p: p.stat().st_mtime_ns for p in (tmp_path / "cache").rglob("*.parquet")} == mtimes
 
 
@@ -224,20 +238,24 @@ def test_stress_jobs_share_the_unperturbed_job(bendplatz):
 def test_cli_rejects_bad_stress_flags(tmp_path, capsys):
     from ogrit_sim.cli import main
 
-    for bad in (["--kinds", "fog"], ["--levels", "1"]):
-        assert main(["experiment", "stress", "--out", str(tmp_path), *bad]) == 2  # usage error: one line
+    for bad in (["--kinds", "fog"], ["--levels", "1"], ["--levels", "1000000000"], ["--duration", "1e9"],
+                ["--warmup", "1e6"], ["--jobs", "100000"], ["--max-egos", "0"]):
+        assert main(["experiment", "stress", "--out", str(tmp_path / "new"), *bad]) == 2, bad  # usage error
+        err = capsys.readouterr().err.strip()
+        assert len(err.splitlines()) <= 2 and "Traceback" not in err, (bad, err)  # usage line + error line
+    assert main(["experiment", "stress", "--out", str(tmp_path), "--kinds", "fog"]) == 2
     assert "fog" in capsys.readouterr().err
     assert main(["experiment", "stress", "--out", str(tmp_path), "--scenarios", "bendplatz"]) == 2
     assert "--scenarios" in capsys.readouterr().err  # not a flag of stress (it takes one --scenario)
     assert main(["experiment", "stress", "--out", str(tmp_path), "--models", "nope"]) == 2
-    assert not (tmp_path / "stress.json").exists()
+    assert not (tmp_path / "stress.json").exists() and not (tmp_path / "new").exists()
 
 
 def test_models_that_need_query_contexts_are_left_out_or_refused(tmp_path):
     from experiments.stress.occluders import OccluderError
     from experiments.stress.runner import default_models, run_stress
 
-    assert "igp2" not in default_models() and {"ogrit", "ogrit_oracle", "grit"} <= set(default_models())
+    assert "igp2" not in default_models() and {"ogrit", "ogrit_oracle", "grit", "grit_unaware"} <= set(default_models())
     with pytest.raises(OccluderError, match="igp2 cannot run here"):
         run_stress(tmp_path, models=("ogrit", "igp2"), kinds=("range",), levels=2, progress=False)
     assert not (tmp_path / "stress.json").exists()
