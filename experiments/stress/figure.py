@@ -63,9 +63,9 @@ def draw_stress_figure(doc: dict):
             ax.fill_between(x, y - s, y + s, color=st["color"], alpha=0.15, linewidth=0)
             ax.plot(x, [_num(r.get("true_goal_prob")) for r in rem], color=st["color"], linestyle="--",
                     linewidth=1.0, alpha=0.8)
-        for xi, e in zip(x, entries):
-            ax.annotate(f"{e['level']:g}", (xi, 0.03), xycoords=("data", "axes fraction"), fontsize="x-small",
-                        ha="center", color="0.35")
+        for i, (xi, e) in enumerate(zip(x, entries)):  # nominal levels, staggered where points crowd
+            ax.annotate(f"{e['level']:.3g}", (xi, 0.03 + 0.05 * (i % 2)), xycoords=("data", "axes fraction"),
+                        fontsize="x-small", ha="center", color="0.35")
         ax.set_title(f"{kind} ({UNITS.get(kind, 'level')})", fontsize="small")
         ax.set_xlabel("hidden-target share (measured)")
         ax.grid(True, alpha=0.3)
@@ -187,4 +187,14 @@ def stress_checks(doc: dict) -> list[str]:
     return out
 
 
-__all__ = ["draw_stress_figure", "save_stress_figure", "stress_checks", "stress_table"]
+def results_markdown(doc: dict) -> str:
+    """The results block of the docs page for one ``stress.json``: the command and provenance, the
+    tables and the acceptance checks (rendered, never typed; a test compares the page with the files)."""
+    prov = doc.get("provenance") or {}
+    head = (f"`{prov.get('command', '?')}` (seed {prov.get('seed', '?')}, ogrit-sim {prov.get('version', '?')}, "
+            f"commit `{str(prov.get('commit'))[:12]}`)")
+    checks = "\n".join(f"- {line}" for line in stress_checks(doc))
+    return f"{head}\n\n{stress_table(doc)}\n\n{checks}"
+
+
+__all__ = ["draw_stress_figure", "results_markdown", "save_stress_figure", "stress_checks", "stress_table"]

@@ -20,15 +20,16 @@ Writes ``OUT/stress.json`` (the format of DESIGN.md, with additions)::
 
     {"scenario": ..., "threshold": 0.4, "kinds": {KIND: [{"level": L,
       "occlusion": {"target_hidden": share, "vehicle_in_front_missing": share, ...,
-                    "fixed_hidden": share, "pairs": n, "queries": n},
+                    "fixed_hidden": share, "seen_differs": share, "pairs": n, "queries": n},
       "matching": {"matched": n, "unperturbed_only": n, "perturbed_only": n},      (traffic only)
       "models": {MODEL: {"fixed": {"true_goal_prob", "sem", "accuracy", "recognised_share", "n"},
                          "remaining": {"true_goal_prob", "sem", "accuracy", "n"},
                          "conflict_auroc", "false_go_rate", "false_yield_rate", "decisions", "conflicts",
-                         "indicator_effect": {"diff", "se", "n"}, "vs_ogrit": {"diff", "se", "n"}}}}, ...]},
+                         "indicator_effect": {"diff", "se", "n"}, "vs_ogrit": {"diff", "se", "n"},
+                         "vs_ogrit_seen_differs": {"diff", "se", "n"}}}}, ...]},
      "provenance": {"command", "seed", "version", "commit"}}      (levels increasing)
 
-and ``OUT/stress.png|svg`` (:mod:`experiments.stress.figure`).
+(floats rounded to 6 decimals) and ``OUT/stress.png|svg`` (:mod:`experiments.stress.figure`).
 """
 
 from __future__ import annotations
@@ -211,7 +212,8 @@ def level_run(cache: RecordingCache, jobs: Sequence[StressJob], results: dict, f
 
 def level_entry(kind: str, level: float, base, run, stats: Sequence[dict], models: Sequence[str]) -> dict[str, Any]:
     """One level of ``stress.json`` (see the module docstring)."""
-    from experiments.stress.scoring import ScoringError, fixed_set, match_counts, score_level
+    from experiments.stress.scoring import ScoringError, fixed_set, match_counts, score_level, seen_differs
+    from recognizer.models import model_class
 
     try:
         fs = fixed_set(base, run, same_traffic=kind != "traffic")
@@ -222,23 +224,63 @@ def level_entry(kind: str, level: float, base, run, stats: Sequence[dict], model
     entry: dict[str, Any] = {"level": level, "occlusion": occ}
     if kind == "traffic":
         entry["matching"] = match_counts(fs)
-    entry["models"] = score_level(fs, base, run, models)
+    occ["seen_differs"] = float(seen_differs(fs, run.samples).sum() / max(int(fs.visible.sum()), 1))
+    upper = [m for m in models if model_class(m).all_visible]
+    entry["models"] = score_level(fs, base, run, models, all_visible=upper)
     return entry
 
 
 # --------------------------------------------------------------------------- the run
 
+_MODEL_CODE = ("recognizer/models", "recognizer/trees", "experiments/evaluation/training.py")
+"""What fitted models depend on beyond their training data (hashed into the models' cache key)."""
+
+
+def _models_key(jobs: Sequence, models: Sequence[str]) -> str:
+    import ogrit_sim
+
+    from experiments.data.cache import inputs_hash
+
+    root = Path(ogrit_sim.__file__).resolve().parent.parent
+    code = hashlib.sha256()
+    for rel in _MODEL_CODE:
+        p = root / rel
+        for f in (sorted(p.rglob("*.py")) if p.is_dir() else [p] if p.exists() else []):
+            code.update(f.relative_to(root).as_posix().encode())
+            code.update(f.read_bytes())
+    return inputs_hash({"data": [j.inputs() for j in jobs], "models": list(models), "code": code.hexdigest()})
+
+
 def train_models(out: Path, scenario, traffic: Traffic, config: ExtractionConfig, models: Sequence[str], *,
                  n_jobs: int, limit: int | None, progress: bool, log: Callable[[str], Any], executor=None):
-    """Models fitted on the unperturbed train / valid recordings (the within experiment's data path)."""
+    """Models fitted on the unperturbed train / valid recordings (the within experiment's data path),
+    trained once: they are kept in ``OUT/models`` (versioned model files and a manifest with the key
+    of their training data, models and code) and loaded by a rerun with the same key."""
     from experiments.data import build, jobs_for, part_samples
     from experiments.evaluation import fit_models
+    from recognizer.atomic import write_json
+    from recognizer.models import ModelFileError, load_model
 
     jobs = jobs_for([scenario], traffic, out, config, parts=("train", "valid"), limit=limit)
-    log(f"extracting {sum(len(v) for v in jobs.values())} unperturbed train/valid recordings of {scenario.name}")
+    flat = [j for lst in jobs.values() for j in lst]
+    folder = out / "models"
+    key = _models_key(flat, models)
+    manifest = folder / "manifest.json"
+    try:
+        meta = json.loads(manifest.read_text(encoding="utf-8"))
+        if meta.get("key") == key:
+            fitted = {m: load_model(folder / f"{m}.json") for m in models}
+            log(f"stress: {', '.join(models)} loaded from {folder} (trained on the same data and code)")
+            return fitted
+    except (OSError, ValueError, ModelFileError):
+        pass
+    log(f"extracting {len(flat)} unperturbed train/valid recordings of {scenario.name}")
     data = build(jobs, out, n_jobs=n_jobs, progress=progress, executor=executor)
     fitted, _ = fit_models(models, part_samples(data, "train"), part_samples(data, "valid"), log=log)
-    return fitted
+    for m, model in fitted.items():
+        model.save(folder / f"{m}.json")
+    write_json(manifest, {"key": key, "models": list(models)})  # last: the files it names are on disk
+    return {m: load_model(folder / f"{m}.json") for m in models}  # what a rerun loads: the same predictions
 
 
 class _LevelProgress:
@@ -303,11 +345,24 @@ def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[
     for (kind, lv), lst in by_level.items():
         run, stats = level_run(cache, lst, results, fitted, models, memo)
         doc["kinds"].setdefault(kind, []).append(level_entry(kind, lv, base, run, stats, models))
+    doc = rounded(doc)
     doc["provenance"] = provenance(seed, command)
     write_json(out / "stress.json", doc)
     save_stress_figure(doc, out / "stress")
     log(f"stress: {time.perf_counter() - t0:.0f} s; results in {out / 'stress.json'}")
     return doc
+
+
+def rounded(obj: Any, digits: int = 6) -> Any:
+    """``obj`` with every float rounded to ``digits`` decimals (shares and probabilities: the
+    file stays small and diffs stay readable)."""
+    if isinstance(obj, float):
+        return round(obj, digits)
+    if isinstance(obj, dict):
+        return {k: rounded(v, digits) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [rounded(v, digits) for v in obj]
+    return obj
 
 
 def _threshold() -> float:

@@ -23,6 +23,11 @@ matched to the unperturbed ones by (recording, ego, target, time) where both run
 fixed set is then the matched queries (scored on the level's own goals and labels) and
 :func:`match_counts` says how many matched.
 
+**OGRIT-Oracle** (a model with ``all_visible``) is the all-features-visible upper bound: on the
+fixed set it is scored as if nothing were occluded, every query with its unperturbed rows (the
+target seen, every feature true), so its fixed line is flat at its unperturbed score; under
+``traffic`` it is scored on the level's own rows.
+
 **The remaining queries** (``remaining``) are the old protocol: every query the level's run has,
 a set that shrinks as occlusion grows.
 
@@ -42,7 +47,7 @@ from experiments.evaluation import per_query
 from experiments.stress.decisions import THRESHOLD, conflict_probability, decision_scores
 from recognizer.errors import OgritSimError
 from recognizer.samples import Samples
-from recognizer.schema import INDICATOR_FEATURES
+from recognizer.schema import INDICATOR_FEATURES, SEEN_FEATURES, SEEN_PREFIX
 
 
 class ScoringError(OgritSimError, RuntimeError):
@@ -88,6 +93,7 @@ class FixedSet:
     matched: int
     unmatched_base: int
     unmatched_level: int
+    same_traffic: bool = True
 
     @property
     def n(self) -> int:
@@ -127,7 +133,7 @@ def fixed_set(base: Run, level: Run, *, same_traffic: bool = True) -> FixedSet:
     tk, tg, _ = query_index(table)
     base_row = np.array([b_rows.get(k, -1) for k in _row_keys(table, tk, tg)], np.int64)
     return FixedSet(table, tg, np.ones(len(tk), bool), rows.astype(np.int64), base_row, level.flags[rows],
-                    int(keep.sum()), len(in_base - in_level), int((~keep).sum()))
+                    int(keep.sum()), len(in_base - in_level), int((~keep).sum()), same_traffic=False)
 
 
 @dataclass(frozen=True)
@@ -141,17 +147,24 @@ class QueryScores:
     probs: np.ndarray
 
 
-def fixed_scores(fs: FixedSet, level_probs: np.ndarray, model: str = "model") -> QueryScores:
-    """One model's per-query scores on the fixed set (hidden targets: the uniform posterior)."""
+def fixed_scores(fs: FixedSet, level_probs: np.ndarray, model: str = "model", *,
+                 base_probs: np.ndarray | None = None) -> QueryScores:
+    """One model's per-query scores on the fixed set (hidden targets: the uniform posterior).
+    ``base_probs`` (the unperturbed run's probabilities): score as if nothing were occluded (an
+    all-features-visible upper bound: every target visible, the unperturbed rows)."""
     t = fs.table
     n_goals = np.bincount(fs.group, minlength=fs.n)
-    vis_row = fs.visible[fs.group]
-    probs = np.where(vis_row, np.asarray(level_probs, float)[np.maximum(fs.level_row, 0)],
-                     1.0 / np.maximum(n_goals[fs.group], 1))
+    if base_probs is not None:
+        visible = np.ones(fs.n, bool)
+        probs = np.asarray(base_probs, float)[fs.base_row]
+    else:
+        visible = fs.visible
+        probs = np.where(visible[fs.group], np.asarray(level_probs, float)[np.maximum(fs.level_row, 0)],
+                         1.0 / np.maximum(n_goals[fs.group], 1))
     q = per_query(fs.group, t["label"], probs, t["fraction"], model=model)
     has_true = np.bincount(fs.group, weights=t["label"].astype(float), minlength=fs.n) > 0
-    accuracy = np.where(fs.visible, q.accuracy, has_true / np.maximum(n_goals, 1))
-    return QueryScores(q.true_goal_prob, accuracy, fs.visible & (q.accuracy > 0.5), probs)
+    accuracy = np.where(visible, q.accuracy, has_true / np.maximum(n_goals, 1))
+    return QueryScores(q.true_goal_prob, accuracy, visible & (q.accuracy > 0.5), probs)
 
 
 def mean_sem(values: np.ndarray) -> tuple[float | None, float | None]:
@@ -219,15 +232,33 @@ def decisions(fs: FixedSet, probs: np.ndarray, threshold: float = THRESHOLD) -> 
     return decision_scores(pc[use], truth[use], threshold)
 
 
-def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str],
-                threshold: float = THRESHOLD) -> dict[str, dict[str, Any]]:
+def seen_differs(fs: FixedSet, level: Samples) -> np.ndarray:
+    """(n_q,) bool: the fixed queries visible at the level of which some goal's as-seen value of a
+    possibly-missing feature differs from the true one (False without the as-seen columns)."""
+    if not level.has_seen or not len(level):
+        return np.zeros(fs.n, bool)
+    rows = np.maximum(fs.level_row, 0)
+    differs = np.zeros(len(fs.group), bool)
+    for seen in SEEN_FEATURES:
+        differs |= level[seen][rows] != level[seen[len(SEEN_PREFIX):]][rows]
+    differs &= fs.level_row >= 0
+    return fs.visible & (np.bincount(fs.group, weights=differs.astype(float), minlength=fs.n) > 0)
+
+
+def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str], threshold: float = THRESHOLD,
+                all_visible: Sequence[str] = ()) -> dict[str, dict[str, Any]]:
     """The ``models`` entry of one level: per model ``fixed``, ``remaining``, ``conflict_auroc``,
     ``false_go_rate``, ``false_yield_rate``, ``decisions`` / ``conflicts`` (counts),
     ``indicator_effect`` (perturbed - unperturbed true-goal probability on the fixed queries whose
-    indicators turn true) and ``vs_ogrit`` (OGRIT - this model on the fixed set, paired)."""
+    indicators turn true), ``vs_ogrit`` (OGRIT - this model on the fixed set, paired) and
+    ``vs_ogrit_seen_differs`` (the same on the queries where the ego sees some possibly-missing
+    feature otherwise than it is). The models in ``all_visible`` are scored as if nothing were
+    occluded (their unperturbed rows, every target visible) where the traffic is the same."""
     out: dict[str, dict[str, Any]] = {}
-    per_model = {m: fixed_scores(fs, level.probs[m], m) for m in models}
+    per_model = {m: fixed_scores(fs, level.probs[m], m, base_probs=base.probs[m] if m in all_visible
+                                 and fs.same_traffic else None) for m in models}
     turned = indicator_turned(fs, base.samples, level.samples)
+    differs = seen_differs(fs, level.samples)
     for m in models:
         qs = per_model[m]
         dec = decisions(fs, qs.probs, threshold)
@@ -236,7 +267,9 @@ def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str],
                   "conflict_auroc": dec.pop("conflict_auroc"), "false_go_rate": dec.pop("false_go_rate"), **dec,
                   "indicator_effect": paired(qs.true_goal_prob[turned], before[turned])}
         if "ogrit" in per_model and m != "ogrit":
-            out[m]["vs_ogrit"] = paired(per_model["ogrit"].true_goal_prob, qs.true_goal_prob)
+            a = per_model["ogrit"].true_goal_prob
+            out[m]["vs_ogrit"] = paired(a, qs.true_goal_prob)
+            out[m]["vs_ogrit_seen_differs"] = paired(a[differs], qs.true_goal_prob[differs])
     return out
 
 
@@ -247,4 +280,4 @@ def match_counts(fs: FixedSet) -> dict[str, int]:
 
 __all__ = ["FixedSet", "QueryScores", "Run", "ScoringError", "base_scores", "decisions", "fixed_scores", "fixed_set",
            "fixed_summary", "indicator_turned", "match_counts", "mean_sem", "paired", "query_index",
-           "remaining_summary", "score_level"]
+           "remaining_summary", "score_level", "seen_differs"]

@@ -166,6 +166,9 @@ class GoalRecognitionModel(ABC):
     name: ClassVar[str] = ""
     supports: ClassVar[frozenset[str]] = frozenset()
     needs_context: ClassVar[bool] = False
+    all_visible: ClassVar[bool] = False
+    """True for an upper bound that reads every feature's true value as if nothing were occluded
+    (OGRIT-Oracle): experiments score it as if every target were visible (the stress tests)."""
 
     def __init__(self, *, priors: Mapping[str, Sequence[float]] | None = None):
         self.priors = priors

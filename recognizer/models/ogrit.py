@@ -25,6 +25,7 @@ class OGRITOracle(TreeModel):
     hyper-parameters when both are trained in one run (as in the paper)."""
 
     restrict_missing = False
+    all_visible = True
 
     @classmethod
     def search_space(cls) -> SearchSpace:
