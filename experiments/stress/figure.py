@@ -168,18 +168,28 @@ def stress_checks(doc: dict) -> list[str]:
         if not es or "vs_ogrit" not in es[0]["models"].get("grit_unaware", {}):
             out.append(f"SKIP OGRIT - GRIT-unaware grows with {kind}: not in this run")
             continue
-        d = [e["models"]["grit_unaware"]["vs_ogrit"] for e in _sorted(es)[0]]
+        ordered = _sorted(es)[0]
+        d = [e["models"]["grit_unaware"]["vs_ogrit"] for e in ordered]
+        vis = [e["models"]["grit_unaware"].get("vs_ogrit_visible", {}).get("diff") for e in ordered]
+        heavy = ordered[-1]["models"]
+        eff = {m: heavy[m]["indicator_effect"] for m in ("ogrit", "grit_unaware")}
         ok = d[-1]["diff"] > d[0]["diff"]
         out.append(f"{'PASS' if ok else 'FAIL'} OGRIT - GRIT-unaware (fixed set, paired) grows with the hidden share "
-                   f"under {kind}: " + ", ".join(f"{x['diff']:+.3f}+-{_f(x['se'])}" for x in d))
+                   f"under {kind}: " + ", ".join(f"{x['diff']:+.3f}+-{_f(x['se'])}" for x in d)
+                   + "; on the visible queries " + ", ".join(_f(v, "+.3f") for v in vis)
+                   + f"; where the indicators turn true (n={eff['ogrit']['n']}, heaviest level) OGRIT "
+                   f"{_f(eff['ogrit']['diff'], '+.3f')}, GRIT-unaware {_f(eff['grit_unaware']['diff'], '+.3f')}")
     base = next((es[0] for es in kinds.values() if es), None)
     auc = None if base is None else base["models"].get("ogrit", {}).get("conflict_auroc")
     if auc is None:
         out.append("SKIP OGRIT conflict AUROC without occlusion: no decision queries")
     else:
-        n = base["models"]["ogrit"].get("decisions")
+        m, ref = base["models"]["ogrit"], base.get("uniform_decisions", {})
         out.append(f"{'PASS' if auc >= MIN_AUROC else 'FAIL'} OGRIT conflict AUROC without occlusion "
-                   f"{auc:.3f} (needed >= {MIN_AUROC}; {n} decision queries)")
+                   f"{auc:.3f} (needed >= {MIN_AUROC}; {m.get('decisions')} decision queries; the uniform "
+                   f"posterior gets {_f(ref.get('conflict_auroc'))}); on the {m.get('ambiguous')} ambiguous ones "
+                   f"(goals that conflict and goals that do not) {_f(m.get('conflict_auroc_ambiguous'))}, "
+                   f"uniform {_f(ref.get('conflict_auroc_ambiguous'))}")
     if base is not None and {"ogrit", "ogrit_oracle"} <= set(base["models"]):
         o, g = _fixed(base, "ogrit_oracle"), _fixed(base, "ogrit")
         out.append(f"{'PASS' if o >= g else 'FAIL'} OGRIT-Oracle (upper bound) >= OGRIT without occlusion: "

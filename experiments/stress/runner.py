@@ -1,7 +1,8 @@
 """``ogrit-sim experiment stress``: what occlusion does to goal recognition, on a fixed query set.
 
 Models are trained ONCE on the unperturbed training / validation recordings of one scenario
-(:func:`experiments.evaluation.fit_models`, the ``within`` protocol). Then, for every occluder
+(:func:`experiments.evaluation.fit_models`, the ``within`` protocol), while the test recordings are
+extracted, and kept in ``OUT/models`` (a rerun with the same data and code loads them). For every occluder
 kind of :mod:`experiments.stress.occluders` and every level from none to heavy, each test
 recording is simulated with the perturbed scenario and extracted with the perturbed detector:
 one independent job per (recording, perturbation) (:class:`StressJob`), mapped over the
@@ -22,11 +23,13 @@ Writes ``OUT/stress.json`` (the format of DESIGN.md, with additions)::
       "occlusion": {"target_hidden": share, "vehicle_in_front_missing": share, ...,
                     "fixed_hidden": share, "seen_differs": share, "pairs": n, "queries": n},
       "matching": {"matched": n, "unperturbed_only": n, "perturbed_only": n},      (traffic only)
+      "uniform_decisions": {"conflict_auroc", ...},    (the uniform posterior's: the model-free reference)
       "models": {MODEL: {"fixed": {"true_goal_prob", "sem", "accuracy", "recognised_share", "n"},
                          "remaining": {"true_goal_prob", "sem", "accuracy", "n"},
-                         "conflict_auroc", "false_go_rate", "false_yield_rate", "decisions", "conflicts",
+                         "conflict_auroc", "false_go_rate", "false_yield_rate", "conflict_auroc_ambiguous",
+                         "decisions", "ambiguous", "conflicts",
                          "indicator_effect": {"diff", "se", "n"}, "vs_ogrit": {"diff", "se", "n"},
-                         "vs_ogrit_seen_differs": {"diff", "se", "n"}}}}, ...]},
+                         "vs_ogrit_visible": {...}, "vs_ogrit_seen_differs": {...}}}}, ...]},
      "provenance": {"command", "seed", "version", "commit"}}      (levels increasing)
 
 (floats rounded to 6 decimals) and ``OUT/stress.png|svg`` (:mod:`experiments.stress.figure`).
@@ -54,8 +57,10 @@ if TYPE_CHECKING:  # pragma: no cover  (annotations only: the heavy imports stay
 # heavy ones (numpy, shapely, SUMO, the extraction) are inside the functions
 KINDS = ("parked", "boxes", "buildings", "range", "dropout", "traffic")  # == experiments.stress.occluders.ALL_KINDS
 INDICATORS = ("vehicle_in_front_missing", "oncoming_vehicle_missing", "exit_number_missing", "target_1s_occluded")
-STRESS_MODELS = ("ogrit", "ogrit_oracle", "grit", "grit_unaware", "lstm")
-"""The sweep's default models (``lstm`` only when torch imports); IGP2 needs query contexts the sweep does not build."""
+STRESS_MODELS = ("ogrit", "ogrit_oracle", "grit", "grit_unaware")
+"""The sweep's default models. ``lstm`` runs when asked (``--models ...,lstm``): training it takes
+about 8 CPU minutes on Neuweiler's 46 000 training queries, most of the default run's 10-minute
+budget; IGP2 needs query contexts the sweep does not build."""
 DEFAULT_LEVELS = 4
 MAX_LEVELS = 12  # levels per kind
 MAX_DURATION = 3600.0  # [s] per simulated recording
@@ -64,10 +69,8 @@ MAX_JOBS = 256  # parallel processes
 
 
 def default_models() -> tuple[str, ...]:
-    """:data:`STRESS_MODELS` that can run here (``lstm`` only when torch imports)."""
-    from experiments.config import default_models as runnable
-
-    return runnable(STRESS_MODELS)
+    """:data:`STRESS_MODELS`."""
+    return STRESS_MODELS
 
 
 def check_models(models: Sequence[str]) -> tuple[str, ...]:
@@ -212,7 +215,8 @@ def level_run(cache: RecordingCache, jobs: Sequence[StressJob], results: dict, f
 
 def level_entry(kind: str, level: float, base, run, stats: Sequence[dict], models: Sequence[str]) -> dict[str, Any]:
     """One level of ``stress.json`` (see the module docstring)."""
-    from experiments.stress.scoring import ScoringError, fixed_set, match_counts, score_level, seen_differs
+    from experiments.stress.scoring import (ScoringError, fixed_set, match_counts, score_level, seen_differs,
+                                            uniform_decisions)
     from recognizer.models import model_class
 
     try:
@@ -227,6 +231,7 @@ def level_entry(kind: str, level: float, base, run, stats: Sequence[dict], model
     occ["seen_differs"] = float(seen_differs(fs, run.samples).sum() / max(int(fs.visible.sum()), 1))
     upper = [m for m in models if model_class(m).all_visible]
     entry["models"] = score_level(fs, base, run, models, all_visible=upper)
+    entry["uniform_decisions"] = uniform_decisions(fs)
     return entry
 
 
@@ -251,36 +256,58 @@ def _models_key(jobs: Sequence, models: Sequence[str]) -> str:
     return inputs_hash({"data": [j.inputs() for j in jobs], "models": list(models), "code": code.hexdigest()})
 
 
-def train_models(out: Path, scenario, traffic: Traffic, config: ExtractionConfig, models: Sequence[str], *,
-                 n_jobs: int, limit: int | None, progress: bool, log: Callable[[str], Any], executor=None):
-    """Models fitted on the unperturbed train / valid recordings (the within experiment's data path),
-    trained once: they are kept in ``OUT/models`` (versioned model files and a manifest with the key
-    of their training data, models and code) and loaded by a rerun with the same key."""
-    from experiments.data import build, jobs_for, part_samples
-    from experiments.evaluation import fit_models
-    from recognizer.atomic import write_json
+def load_models(folder: Path, key: str, models: Sequence[str]) -> dict | None:
+    """The models kept in ``folder`` when its manifest's key is ``key`` (None otherwise)."""
     from recognizer.models import ModelFileError, load_model
 
-    jobs = jobs_for([scenario], traffic, out, config, parts=("train", "valid"), limit=limit)
-    flat = [j for lst in jobs.values() for j in lst]
-    folder = out / "models"
-    key = _models_key(flat, models)
-    manifest = folder / "manifest.json"
     try:
-        meta = json.loads(manifest.read_text(encoding="utf-8"))
+        meta = json.loads((folder / "manifest.json").read_text(encoding="utf-8"))
         if meta.get("key") == key:
-            fitted = {m: load_model(folder / f"{m}.json") for m in models}
-            log(f"stress: {', '.join(models)} loaded from {folder} (trained on the same data and code)")
-            return fitted
+            return {m: load_model(folder / f"{m}.json") for m in models}
     except (OSError, ValueError, ModelFileError):
         pass
-    log(f"extracting {len(flat)} unperturbed train/valid recordings of {scenario.name}")
-    data = build(jobs, out, n_jobs=n_jobs, progress=progress, executor=executor)
+    return None
+
+
+def fit_and_keep(data: dict, folder: Path, key: str, models: Sequence[str], log: Callable[[str], Any]) -> dict:
+    """Fit ``models`` on the train / valid samples ``data`` (the within protocol's search), keep them in
+    ``folder`` with the manifest last, and return them as loaded back (what a rerun gets)."""
+    from experiments.data import part_samples
+    from experiments.evaluation import fit_models
+    from recognizer.atomic import write_json
+    from recognizer.models import load_model
+
     fitted, _ = fit_models(models, part_samples(data, "train"), part_samples(data, "valid"), log=log)
     for m, model in fitted.items():
         model.save(folder / f"{m}.json")
-    write_json(manifest, {"key": key, "models": list(models)})  # last: the files it names are on disk
-    return {m: load_model(folder / f"{m}.json") for m in models}  # what a rerun loads: the same predictions
+    write_json(folder / "manifest.json", {"key": key, "models": list(models)})  # last: its files are on disk
+    return {m: load_model(folder / f"{m}.json") for m in models}
+
+
+class _Background:
+    """``fn()`` in a daemon thread (the test extraction while the models train); :meth:`result`
+    joins it and raises its error. A daemon, so that Ctrl-C in the main thread ends the run (the
+    pool's workers die with this process; finished jobs are on disk)."""
+
+    def __init__(self, fn: Callable[[], Any]):
+        import threading
+
+        self._value: Any = None
+        self._error: BaseException | None = None
+        self._thread = threading.Thread(target=self._run, args=(fn,), name="stress-jobs", daemon=True)
+        self._thread.start()
+
+    def _run(self, fn) -> None:
+        try:
+            self._value = fn()
+        except BaseException as e:  # re-raised in the caller's thread
+            self._error = e
+
+    def result(self) -> Any:
+        self._thread.join()
+        if self._error is not None:
+            raise self._error
+        return self._value
 
 
 class _LevelProgress:
@@ -308,7 +335,7 @@ def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[
                progress: bool = True, command: str | None = None,
                log: Callable[[str], Any] = print) -> dict[str, Any]:
     """Run the sweep (see the module docstring); returns the ``stress.json`` document."""
-    from experiments.data import ExtractionConfig, RecordingCache, Traffic, run_jobs
+    from experiments.data import ExtractionConfig, RecordingCache, Traffic, build, jobs_for, run_jobs
     from experiments.executors import make_executor
     from experiments.provenance import provenance
     from experiments.stress.occluders import OccluderError
@@ -326,18 +353,26 @@ def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[
     ex = make_executor(executor, workers=jobs, ray_address=ray_address)
     traffic = Traffic(duration=duration, warmup=warmup, seed=seed)
     config = ExtractionConfig(max_egos_per_step=max_egos, seed=seed)
-    # the unperturbed training jobs are train/valid only (the sweep needs every model's test scores)
-    fitted = train_models(out, sc, traffic, config, models, n_jobs=jobs, limit=max_recordings,
-                          progress=progress, log=log, executor=ex)
+    # models: trained once on the unperturbed train / valid recordings (kept in OUT/models)
+    train_jobs = jobs_for([sc], traffic, out, config, parts=("train", "valid"), limit=max_recordings)
+    key = _models_key([j for lst in train_jobs.values() for j in lst], models)
+    fitted = load_models(out / "models", key, models)
+    if fitted is None:
+        log(f"extracting {sum(len(v) for v in train_jobs.values())} unperturbed train/valid recordings of {sc.name}")
+        data = build(train_jobs, out, n_jobs=jobs, progress=progress, executor=ex)
+    else:
+        log(f"stress: {', '.join(models)} loaded from {out / 'models'} (trained on the same data and code)")
     by_level = stress_jobs(sc, traffic, config, kinds, levels, seed=seed, limit=max_recordings)
     flat = list({j.recording: j for lst in by_level.values() for j in lst}.values())
     log(f"stress: {len(flat)} test extractions ({len(kinds)} kinds x {levels} levels, "
         f"{len(next(iter(by_level.values())))} recordings)")
     cache = RecordingCache(out / "cache")
     done = _LevelProgress(by_level, flat, log, progress)
-    results = dict(zip([j.recording for j in flat], run_jobs(flat, cache, run_stress_job, n_jobs=jobs,
-                                                             progress=progress, desc="stress", executor=ex,
-                                                             on_done=done)))
+    test = _Background(lambda: run_jobs(flat, cache, run_stress_job, n_jobs=jobs, progress=progress,
+                                        desc="stress", executor=ex, on_done=done))
+    if fitted is None:  # the models train while the test recordings are extracted
+        fitted = fit_and_keep(data, out / "models", key, models, log)
+    results = dict(zip([j.recording for j in flat], test.result()))
     memo: dict = {}
     none = [lst for (k, lv), lst in by_level.items() if lst[0].perturbation.is_none][0]
     base, _ = level_run(cache, none, results, fitted, models, memo)
@@ -404,7 +439,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 @register_experiment("stress", help="goal recognition under synthetic occluders, on a fixed query set",
                      flags=("out", "jobs", "seed", "executor", "ray_address", "quiet", "duration", "warmup",
                             "max_recordings", "max_egos", "models"),
-                     defaults={"models": None}, arguments=add_arguments)
+                     defaults={"models": ",".join(STRESS_MODELS)}, arguments=add_arguments)
 def run(args) -> dict[str, Any]:
     """Run from the parsed ``experiment stress`` arguments; the summary dict (``table``: the console
     tables, ``checks``: the acceptance claims, ``footer``, ``document``: the stress.json document)."""

@@ -44,7 +44,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from experiments.evaluation import per_query
-from experiments.stress.decisions import THRESHOLD, conflict_probability, decision_scores
+from experiments.stress.decisions import THRESHOLD, auroc, conflict_probability, decision_scores
 from recognizer.errors import OgritSimError
 from recognizer.samples import Samples
 from recognizer.schema import INDICATOR_FEATURES, SEEN_FEATURES, SEEN_PREFIX
@@ -222,14 +222,29 @@ def base_scores(fs: FixedSet, base: Run, model: str) -> np.ndarray:
 
 
 def decisions(fs: FixedSet, probs: np.ndarray, threshold: float = THRESHOLD) -> dict[str, Any]:
-    """Decision scores of one model on the fixed set's decision queries (:mod:`experiments.stress.decisions`)."""
+    """Decision scores of one model on the fixed set's decision queries (:mod:`experiments.stress.decisions`),
+    with ``conflict_auroc_ambiguous``: the AUROC on the *ambiguous* ones, whose goals do not all agree
+    (some conflict, some do not), where only recognition can tell; ``ambiguous`` counts them."""
     label = fs.table["label"]
     is_decision = np.bincount(fs.group, weights=(fs.flags >= 0).astype(float), minlength=fs.n) > 0
     truth = np.bincount(fs.group, weights=(label & (fs.flags == 1)).astype(float), minlength=fs.n) > 0
     has_true = np.bincount(fs.group, weights=label.astype(float), minlength=fs.n) > 0
+    n_conflicting = np.bincount(fs.group, weights=(fs.flags == 1).astype(float), minlength=fs.n)
+    ambiguous = (n_conflicting > 0) & (n_conflicting < np.bincount(fs.group, minlength=fs.n))
     use = is_decision & has_true
     pc = conflict_probability(probs, fs.flags, fs.group, fs.n)
-    return decision_scores(pc[use], truth[use], threshold)
+    out = decision_scores(pc[use], truth[use], threshold)
+    amb = use & ambiguous
+    out["conflict_auroc_ambiguous"] = auroc(pc[amb], truth[amb])
+    out["ambiguous"] = int(amb.sum())
+    return out
+
+
+def uniform_decisions(fs: FixedSet, threshold: float = THRESHOLD) -> dict[str, Any]:
+    """:func:`decisions` of the uniform posterior over every fixed query: the model-free reference (what
+    the geometry alone gives; a recognizer must beat it)."""
+    n_goals = np.bincount(fs.group, minlength=fs.n)
+    return decisions(fs, 1.0 / n_goals[fs.group], threshold)
 
 
 def seen_differs(fs: FixedSet, level: Samples) -> np.ndarray:
@@ -248,11 +263,13 @@ def seen_differs(fs: FixedSet, level: Samples) -> np.ndarray:
 def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str], threshold: float = THRESHOLD,
                 all_visible: Sequence[str] = ()) -> dict[str, dict[str, Any]]:
     """The ``models`` entry of one level: per model ``fixed``, ``remaining``, ``conflict_auroc``,
-    ``false_go_rate``, ``false_yield_rate``, ``decisions`` / ``conflicts`` (counts),
+    ``false_go_rate``, ``false_yield_rate``, ``conflict_auroc_ambiguous``, ``decisions`` /
+    ``ambiguous`` / ``conflicts`` (counts),
     ``indicator_effect`` (perturbed - unperturbed true-goal probability on the fixed queries whose
-    indicators turn true), ``vs_ogrit`` (OGRIT - this model on the fixed set, paired) and
-    ``vs_ogrit_seen_differs`` (the same on the queries where the ego sees some possibly-missing
-    feature otherwise than it is). The models in ``all_visible`` are scored as if nothing were
+    indicators turn true), ``vs_ogrit`` (OGRIT - this model on the fixed set, paired),
+    ``vs_ogrit_visible`` (the same on the fixed queries whose target is visible at the level: a hidden
+    target is uniform for both) and ``vs_ogrit_seen_differs`` (on the visible queries where the ego
+    sees some possibly-missing feature otherwise than it is). The models in ``all_visible`` are scored as if nothing were
     occluded (their unperturbed rows, every target visible) where the traffic is the same."""
     out: dict[str, dict[str, Any]] = {}
     per_model = {m: fixed_scores(fs, level.probs[m], m, base_probs=base.probs[m] if m in all_visible
@@ -269,6 +286,7 @@ def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str], thre
         if "ogrit" in per_model and m != "ogrit":
             a = per_model["ogrit"].true_goal_prob
             out[m]["vs_ogrit"] = paired(a, qs.true_goal_prob)
+            out[m]["vs_ogrit_visible"] = paired(a[fs.visible], qs.true_goal_prob[fs.visible])
             out[m]["vs_ogrit_seen_differs"] = paired(a[differs], qs.true_goal_prob[differs])
     return out
 
@@ -280,4 +298,4 @@ def match_counts(fs: FixedSet) -> dict[str, int]:
 
 __all__ = ["FixedSet", "QueryScores", "Run", "ScoringError", "base_scores", "decisions", "fixed_scores", "fixed_set",
            "fixed_summary", "indicator_turned", "match_counts", "mean_sem", "paired", "query_index",
-           "remaining_summary", "score_level", "seen_differs"]
+           "remaining_summary", "score_level", "seen_differs", "uniform_decisions"]

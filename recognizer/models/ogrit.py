@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from recognizer.models.base import SearchSpace
 from recognizer.models.registry import register_model
-from recognizer.models.trees import LAMBDA_GRID, PAPER_LAMBDA, TreeModel
+from recognizer.models.trees import OGRIT_SHARED, TreeModel
 
 
 @register_model("ogrit")
@@ -29,5 +29,4 @@ class OGRITOracle(TreeModel):
 
     @classmethod
     def search_space(cls) -> SearchSpace:
-        return SearchSpace(grid={"ccp_alpha": LAMBDA_GRID}, default={"ccp_alpha": PAPER_LAMBDA}, share_from="ogrit",
-                           note="no validation samples: the paper's lambda = 1e-4")
+        return OGRIT_SHARED

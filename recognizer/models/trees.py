@@ -23,6 +23,10 @@ PAPER_LAMBDA = 1e-4
 """The paper's ccp_alpha (lambda), used when there are no validation samples."""
 LAMBDA_GRID = (1e-3, 3e-4, 1e-4)
 """The paper's lambda grid, chosen on the validation recordings."""
+OGRIT_SHARED = SearchSpace(grid={"ccp_alpha": LAMBDA_GRID}, default={"ccp_alpha": PAPER_LAMBDA}, share_from="ogrit",
+                           note="no validation samples: the paper's lambda = 1e-4")
+"""The search of a model that takes OGRIT's chosen lambda when both are trained in one run (OGRIT-Oracle, as in
+the paper, and GRIT-unaware), searched like OGRIT's otherwise."""
 
 
 _MASK_COLUMNS: dict = {}  # (model class, features) -> (possibly-missing columns, their indicators' columns)

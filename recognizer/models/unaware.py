@@ -21,7 +21,7 @@ import numpy as np
 
 from recognizer.models.base import ModelError, SearchSpace
 from recognizer.models.registry import register_model
-from recognizer.models.trees import LAMBDA_GRID, PAPER_LAMBDA, TreeModel
+from recognizer.models.trees import OGRIT_SHARED, TreeModel
 from recognizer.samples import Samples
 from recognizer.schema import BASE_FEATURES, INDICATOR_FEATURES, POSSIBLY_MISSING, seen_name
 
@@ -36,8 +36,7 @@ class GRITUnaware(TreeModel):
 
     @classmethod
     def search_space(cls) -> SearchSpace:
-        return SearchSpace(grid={"ccp_alpha": LAMBDA_GRID}, default={"ccp_alpha": PAPER_LAMBDA}, share_from="ogrit",
-                           note="no validation samples: the paper's lambda = 1e-4")
+        return OGRIT_SHARED
 
     def validate_params(self) -> None:
         super().validate_params()

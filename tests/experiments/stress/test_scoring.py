@@ -93,6 +93,11 @@ def test_decisions_sum_the_conflicting_goals_and_skip_the_other_queries():
     m = score_level(fixed_set(bad, bad), bad, bad, ["ogrit"])["ogrit"]
     assert (m["decisions"], m["conflicts"]) == (2, 1)
     assert (m["conflict_auroc"], m["false_go_rate"], m["false_yield_rate"]) == (0.0, 1.0, 1.0)
+    assert m["ambiguous"] == 2 and m["conflict_auroc_ambiguous"] == 0.0
+    from experiments.stress.scoring import uniform_decisions
+
+    ref = uniform_decisions(fixed_set(bad, bad))
+    assert ref["conflict_auroc"] == 0.5 and ref["false_go_rate"] == 0.0  # 0.5 each: ties; 0.5 > 0.4: yield
     good = _run(BASE_Q, [0.8, 0.2, 0.6, 0.4, 0.9, 0.1], flags)  # a 0.8, c 0.1
     m = score_level(fixed_set(good, good), good, good, ["ogrit"])["ogrit"]
     assert (m["conflict_auroc"], m["false_go_rate"], m["false_yield_rate"]) == (1.0, 0.0, 0.0)

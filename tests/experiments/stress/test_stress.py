@@ -195,7 +195,7 @@ def test_run_stress_writes_the_documented_format_and_reuses_the_cache(tmp_path):
     for kind, entries in on_disk["kinds"].items():
         assert [e["level"] for e in entries] == sorted(e["level"] for e in entries) and len(entries) == 2
         for e in entries:
-            assert set(e) == {"level", "occlusion", "models"}
+            assert set(e) == {"level", "occlusion", "models", "uniform_decisions"}
             assert 0 <= e["occlusion"]["target_hidden"] <= 1 and 0 <= e["occlusion"]["fixed_hidden"] <= 1
             for name in ("vehicle_in_front_missing", "oncoming_vehicle_missing", "exit_number_missing",
                          "target_1s_occluded"):
