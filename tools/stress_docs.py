@@ -2,8 +2,8 @@
 
     python tools/stress_docs.py runs/stress-bendplatz/stress.json runs/stress-neuweiler/stress.json
 
-copies each ``stress.json`` to ``docs/data/stress_SCENARIO.json`` (and its figure, ``stress.png`` beside it,
-to ``docs/data/stress_SCENARIO.png``), then rewrites every block of ``docs/guide/stress.md`` between
+copies each ``stress.json`` to ``docs/data/stress_SCENARIO.json`` and draws its figure from it into
+``docs/data/stress_SCENARIO.png`` (:func:`experiments.stress.figure.draw_stress_figure`), then rewrites every block of ``docs/guide/stress.md`` between
 ``<!-- stress-results SCENARIO -->`` and ``<!-- /stress-results -->`` from ``docs/data/stress_SCENARIO.json``
 (:func:`experiments.stress.figure.results_markdown`). ``tests/experiments/stress/test_stress_docs.py``
 fails when the page and the files disagree. With no argument, only the blocks are rewritten.
@@ -35,14 +35,15 @@ def render(page: str) -> str:
 
 
 def main(argv: list[str]) -> int:
+    from experiments.stress.figure import draw_stress_figure
+
     DATA.mkdir(parents=True, exist_ok=True)
     for arg in argv:
         src = Path(arg)
         doc = json.loads(src.read_text(encoding="utf-8"))
         name = doc["scenario"]
         shutil.copyfile(src, DATA / f"stress_{name}.json")
-        if src.with_name("stress.png").exists():
-            shutil.copyfile(src.with_name("stress.png"), DATA / f"stress_{name}.png")
+        draw_stress_figure(doc).savefig(DATA / f"stress_{name}.png", dpi=80)
     PAGE.write_text(render(PAGE.read_text(encoding="utf-8")), encoding="utf-8")
     return 0
 
