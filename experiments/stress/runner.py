@@ -1,8 +1,8 @@
 """``ogrit-sim experiment stress``: what occlusion does to goal recognition, on a fixed query set.
 
 Models are trained ONCE on the unperturbed training / validation recordings of one scenario
-(:func:`experiments.evaluation.fit_models`, the ``within`` protocol), while the test recordings are
-extracted, and kept in ``OUT/models`` (a rerun with the same data and code loads them). For every occluder
+(the ``within`` protocol's search), while the test recordings are extracted, and kept in ``OUT/models``
+(:func:`experiments.evaluation.fit_or_reuse`: a rerun with the same samples and code reuses them). For every occluder
 kind of :mod:`experiments.stress.occluders` and every level from none to heavy, each test
 recording is simulated with the perturbed scenario and extracted with the perturbed detector:
 one independent job per (recording, perturbation) (:class:`StressJob`), mapped over the
@@ -237,53 +237,6 @@ def level_entry(kind: str, level: float, base, run, stats: Sequence[dict], model
 
 # --------------------------------------------------------------------------- the run
 
-_MODEL_CODE = ("recognizer/models", "recognizer/trees", "experiments/evaluation/training.py")
-"""What fitted models depend on beyond their training data (hashed into the models' cache key)."""
-
-
-def _models_key(jobs: Sequence, models: Sequence[str]) -> str:
-    import ogrit_sim
-
-    from experiments.data.cache import inputs_hash
-
-    root = Path(ogrit_sim.__file__).resolve().parent.parent
-    code = hashlib.sha256()
-    for rel in _MODEL_CODE:
-        p = root / rel
-        for f in (sorted(p.rglob("*.py")) if p.is_dir() else [p] if p.exists() else []):
-            code.update(f.relative_to(root).as_posix().encode())
-            code.update(f.read_bytes())
-    return inputs_hash({"data": [j.inputs() for j in jobs], "models": list(models), "code": code.hexdigest()})
-
-
-def load_models(folder: Path, key: str, models: Sequence[str]) -> dict | None:
-    """The models kept in ``folder`` when its manifest's key is ``key`` (None otherwise)."""
-    from recognizer.models import ModelFileError, load_model
-
-    try:
-        meta = json.loads((folder / "manifest.json").read_text(encoding="utf-8"))
-        if meta.get("key") == key:
-            return {m: load_model(folder / f"{m}.json") for m in models}
-    except (OSError, ValueError, ModelFileError):
-        pass
-    return None
-
-
-def fit_and_keep(data: dict, folder: Path, key: str, models: Sequence[str], log: Callable[[str], Any]) -> dict:
-    """Fit ``models`` on the train / valid samples ``data`` (the within protocol's search), keep them in
-    ``folder`` with the manifest last, and return them as loaded back (what a rerun gets)."""
-    from experiments.data import part_samples
-    from experiments.evaluation import fit_models
-    from recognizer.atomic import write_json
-    from recognizer.models import load_model
-
-    fitted, _ = fit_models(models, part_samples(data, "train"), part_samples(data, "valid"), log=log)
-    for m, model in fitted.items():
-        model.save(folder / f"{m}.json")
-    write_json(folder / "manifest.json", {"key": key, "models": list(models)})  # last: its files are on disk
-    return {m: load_model(folder / f"{m}.json") for m in models}
-
-
 class _Background:
     """``fn()`` in a daemon thread (the test extraction while the models train); :meth:`result`
     joins it and raises its error. A daemon, so that Ctrl-C in the main thread ends the run (the
@@ -335,7 +288,8 @@ def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[
                progress: bool = True, command: str | None = None,
                log: Callable[[str], Any] = print) -> dict[str, Any]:
     """Run the sweep (see the module docstring); returns the ``stress.json`` document."""
-    from experiments.data import ExtractionConfig, RecordingCache, Traffic, build, jobs_for, run_jobs
+    from experiments.data import ExtractionConfig, RecordingCache, Traffic, build, jobs_for, part_samples, run_jobs
+    from experiments.evaluation import fit_or_reuse
     from experiments.executors import make_executor
     from experiments.provenance import provenance
     from experiments.stress.occluders import OccluderError
@@ -353,15 +307,11 @@ def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[
     ex = make_executor(executor, workers=jobs, ray_address=ray_address)
     traffic = Traffic(duration=duration, warmup=warmup, seed=seed)
     config = ExtractionConfig(max_egos_per_step=max_egos, seed=seed)
-    # models: trained once on the unperturbed train / valid recordings (kept in OUT/models)
+    # models: trained once on the unperturbed train / valid recordings, while the test recordings are
+    # extracted; kept in OUT/models and reused by a rerun (experiments.evaluation.fit_or_reuse)
     train_jobs = jobs_for([sc], traffic, out, config, parts=("train", "valid"), limit=max_recordings)
-    key = _models_key([j for lst in train_jobs.values() for j in lst], models)
-    fitted = load_models(out / "models", key, models)
-    if fitted is None:
-        log(f"extracting {sum(len(v) for v in train_jobs.values())} unperturbed train/valid recordings of {sc.name}")
-        data = build(train_jobs, out, n_jobs=jobs, progress=progress, executor=ex)
-    else:
-        log(f"stress: {', '.join(models)} loaded from {out / 'models'} (trained on the same data and code)")
+    log(f"extracting {sum(len(v) for v in train_jobs.values())} unperturbed train/valid recordings of {sc.name}")
+    data = build(train_jobs, out, n_jobs=jobs, progress=progress, executor=ex)
     by_level = stress_jobs(sc, traffic, config, kinds, levels, seed=seed, limit=max_recordings)
     flat = list({j.recording: j for lst in by_level.values() for j in lst}.values())
     log(f"stress: {len(flat)} test extractions ({len(kinds)} kinds x {levels} levels, "
@@ -370,8 +320,8 @@ def run_stress(out: str | Path, *, scenario: str = "bendplatz", kinds: Sequence[
     done = _LevelProgress(by_level, flat, log, progress)
     test = _Background(lambda: run_jobs(flat, cache, run_stress_job, n_jobs=jobs, progress=progress,
                                         desc="stress", executor=ex, on_done=done))
-    if fitted is None:  # the models train while the test recordings are extracted
-        fitted = fit_and_keep(data, out / "models", key, models, log)
+    fitted, _ = fit_or_reuse(models, part_samples(data, "train"), part_samples(data, "valid"),
+                             folder=out / "models", cache=out / "cache" / "models", log=log)
     results = dict(zip([j.recording for j in flat], test.result()))
     memo: dict = {}
     none = [lst for (k, lv), lst in by_level.items() if lst[0].perturbation.is_none][0]
