@@ -250,18 +250,25 @@ def _verify_detail(p: dict) -> str:
     return "proved" if p["status"] == "verified" else p["status"]
 
 
-@renderer("stress", "results", "Stress tests", "stress.json")
+@renderer("stress", "results", "Stress tests", "stress/*/stress.json")
 def render_stress(files: Docs) -> str:
-    doc = files["stress.json"]
-    parts = ["`ogrit-sim experiment stress`: true-goal probability on the queries that remain, per occluder kind "
-             "and level (see [Stress tests](guide/stress.md)).", ""]
-    for kind, levels in doc["kinds"].items():
-        models = list(dict.fromkeys(m for lv in levels for m in lv["models"]))
-        rows = [[fmt(lv["level"], digits=2), fmt(lv["occlusion"].get("target_hidden"), digits=2)]
-                + [fmt(lv["models"].get(m, {}).get("fixed", {}).get("true_goal_prob"),
-                       lv["models"].get(m, {}).get("fixed", {}).get("sem")) for m in models] for lv in levels]
-        parts += [f"**{kind}**", "", table(["level", "hidden share"] + [label(m) for m in models], rows), ""]
-    return "\n".join(parts + [made_by(doc), ""])
+    """Per scenario (``stress/SCENARIO/stress.json``) and kind: the true-goal probability on the fixed query set
+    (a hidden target scores the uniform posterior), the remaining queries in parentheses."""
+    parts = ["`ogrit-sim experiment stress`: true-goal probability on the fixed query set (the unperturbed run's "
+             "queries; a hidden target gets the uniform posterior), the remaining queries in parentheses, per "
+             "occluder kind and level (see [Stress tests](guide/stress.md)).", ""]
+    for doc in sorted(files.values(), key=lambda d: scenario_key(d.get("scenario", ""))):
+        parts += [f"### {doc.get('scenario', '?').capitalize()}", ""]
+        for kind, levels in doc["kinds"].items():
+            models = list(dict.fromkeys(m for lv in levels for m in lv["models"]))
+            rows = [[fmt(lv["level"], digits=2), fmt(lv["occlusion"].get("target_hidden"), digits=2)]
+                    + [f"{fmt(fx.get('true_goal_prob'), fx.get('sem'))} ({fmt(rm.get('true_goal_prob'))})"
+                       for fx, rm in ((lv["models"].get(m, {}).get("fixed", {}),
+                                       lv["models"].get(m, {}).get("remaining", {})) for m in models)]
+                    for lv in levels]
+            parts += [f"**{kind}**", "", table(["level", "hidden share"] + [label(m) for m in models], rows), ""]
+        parts += [made_by(doc), ""]
+    return "\n".join(parts)
 
 
 @renderer("closed-loop", "results", "Closed loop", "closed_loop.json")
@@ -399,14 +406,14 @@ def render(page: str, docs: Docs) -> str:
 
 FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under docs/data
     "cross-dataset": (("*/metrics.json",), "cross_dataset"),
-    "stress": (("stress.json",), ""),
+    "stress": (("stress.json",), "stress/SCENARIO"),  # SCENARIO: the file's own "scenario"
     "closed-loop": (("closed_loop.json",), ""),
     "realism": (("realism.json",), ""),
     "learning-curve": (("learning_curve.json",), ""),
     "bench": (("*.json",), "bench"),
 }
-FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"), "stress": ("stress.png", "stress.png"),
-           "closed-loop": ("closed_loop.png", "closed_loop.png")}
+FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"),
+           "closed-loop": ("closed_loop.png", "closed_loop.png")}  # stress: tools/stress_docs.py draws its figures
 
 
 def _scrub(obj: Any, run: Path) -> Any:
@@ -454,6 +461,8 @@ def refresh_from(kind: str, run: Path, data: Path = DATA) -> list[Path]:
     found = [p for pat in patterns for p in sorted(run.glob(pat))]
     if not found:
         raise SystemExit(f"--from {kind}={run}: no {' or '.join(patterns)} there")
+    if "SCENARIO" in sub:  # one folder per scenario (stress): the file says which
+        sub = sub.replace("SCENARIO", json.loads(found[0].read_text(encoding="utf-8"))["scenario"])
     if sub:
         shutil.rmtree(data / sub, ignore_errors=True)
     for p in found:

@@ -13,22 +13,26 @@ from __future__ import annotations
 
 import json
 import re
-import shutil
 import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 PAGE = ROOT / "docs" / "guide" / "stress.md"
-DATA = ROOT / "docs" / "data"
+DATA = ROOT / "docs" / "data" / "stress"
 BLOCK = re.compile(r"(<!-- stress-results (\w+) -->\n)(.*?)(<!-- /stress-results -->)", re.S)
 
 
+def result_file(scenario: str) -> Path:
+    """The checked-in ``stress.json`` of ``scenario``."""
+    return DATA / scenario / "stress.json"
+
+
 def render(page: str) -> str:
-    """``page`` with every results block rendered from ``docs/data/stress_SCENARIO.json``."""
+    """``page`` with every results block rendered from ``docs/data/stress/SCENARIO/stress.json``."""
     from experiments.stress.figure import results_markdown
 
     def block(m: re.Match) -> str:
-        doc = json.loads((DATA / f"stress_{m.group(2)}.json").read_text(encoding="utf-8"))
+        doc = json.loads(result_file(m.group(2)).read_text(encoding="utf-8"))
         return f"{m.group(1)}{results_markdown(doc)}\n{m.group(4)}"
 
     return BLOCK.sub(block, page)
@@ -37,15 +41,24 @@ def render(page: str) -> str:
 def main(argv: list[str]) -> int:
     from experiments.stress.figure import draw_stress_figure
 
-    DATA.mkdir(parents=True, exist_ok=True)
+    render_docs = _render_docs()
     for arg in argv:
         src = Path(arg)
+        render_docs.refresh_from("stress", src.parent)
         doc = json.loads(src.read_text(encoding="utf-8"))
-        name = doc["scenario"]
-        shutil.copyfile(src, DATA / f"stress_{name}.json")
-        draw_stress_figure(doc).savefig(DATA / f"stress_{name}.png", dpi=80)
+        draw_stress_figure(doc).savefig(result_file(doc["scenario"]).with_name("stress.png"), dpi=80)
     PAGE.write_text(render(PAGE.read_text(encoding="utf-8")), encoding="utf-8")
-    return 0
+    return render_docs.main([])  # the results page shows them too
+
+
+def _render_docs():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("render_docs", ROOT / "tools" / "render_docs.py")
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["render_docs"] = mod
+    spec.loader.exec_module(mod)
+    return mod
 
 
 if __name__ == "__main__":

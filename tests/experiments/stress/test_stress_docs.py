@@ -22,7 +22,7 @@ def test_the_page_shows_what_the_result_files_hold():
     blocks = tool.BLOCK.findall(page)
     assert {name for _, name, _, _ in blocks} == {"bendplatz", "neuweiler"}
     for _, name, _, _ in blocks:
-        doc = json.loads((tool.DATA / f"stress_{name}.json").read_text(encoding="utf-8"))
+        doc = json.loads(tool.result_file(name).read_text(encoding="utf-8"))
         assert doc["scenario"] == name and set(doc["provenance"]) == {"command", "seed", "version", "commit"}
-        assert (tool.DATA / f"stress_{name}.png").exists()
+        assert tool.result_file(name).with_name("stress.png").exists()
     assert tool.render(page) == page, "docs/guide/stress.md is stale: run python tools/stress_docs.py"
