@@ -250,7 +250,7 @@ def _verify_detail(p: dict) -> str:
     return "proved" if p["status"] == "verified" else p["status"]
 
 
-@renderer("stress", "results", "Stress tests", "stress/*/stress.json")
+@renderer("stress", "results", "Stress tests", "stress/*/stress.json", "stress.json")
 def render_stress(files: Docs) -> str:
     """Per scenario (``stress/SCENARIO/stress.json``) and kind: the true-goal probability on the fixed query set
     (a hidden target scores the uniform posterior), the remaining queries in parentheses."""

@@ -27,6 +27,11 @@ def result_file(scenario: str) -> Path:
     return DATA / scenario / "stress.json"
 
 
+def figure_file(scenario: str) -> Path:
+    """The docs' figure of ``scenario``."""
+    return ROOT / "docs" / f"stress_{scenario}.png"
+
+
 def render(page: str) -> str:
     """``page`` with every results block rendered from ``docs/data/stress/SCENARIO/stress.json``."""
     from experiments.stress.figure import results_markdown
@@ -46,7 +51,7 @@ def main(argv: list[str]) -> int:
         src = Path(arg)
         render_docs.refresh_from("stress", src.parent)
         doc = json.loads(src.read_text(encoding="utf-8"))
-        draw_stress_figure(doc).savefig(result_file(doc["scenario"]).with_name("stress.png"), dpi=80)
+        draw_stress_figure(doc).savefig(figure_file(doc["scenario"]), dpi=80)
     PAGE.write_text(render(PAGE.read_text(encoding="utf-8")), encoding="utf-8")
     return render_docs.main([])  # the results page shows them too
 

@@ -24,5 +24,5 @@ def test_the_page_shows_what_the_result_files_hold():
     for _, name, _, _ in blocks:
         doc = json.loads(tool.result_file(name).read_text(encoding="utf-8"))
         assert doc["scenario"] == name and set(doc["provenance"]) == {"command", "seed", "version", "commit"}
-        assert tool.result_file(name).with_name("stress.png").exists()
+        assert tool.figure_file(name).exists()
     assert tool.render(page) == page, "docs/guide/stress.md is stale: run python tools/stress_docs.py"
