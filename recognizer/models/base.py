@@ -191,6 +191,9 @@ class GoalRecognitionModel(ABC):
     sequential: ClassVar[bool] = False
     """True when a query's posterior depends on the vehicle's earlier queries (IGP2 smoothed over
     time): an evaluation on a subset takes whole (ego, target) sequences."""
+    all_visible: ClassVar[bool] = False
+    """True for an upper bound that reads every feature's true value as if nothing were occluded
+    (OGRIT-Oracle): experiments score it as if every target were visible (the stress tests)."""
 
     def __init__(self, *, priors: Mapping[str, Sequence[float]] | None = None):
         self.priors = priors

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from recognizer.models.base import SearchSpace
 from recognizer.models.registry import register_model
-from recognizer.models.trees import LAMBDA_GRID, PAPER_LAMBDA, TreeModel
+from recognizer.models.trees import OGRIT_SHARED, TreeModel
 
 
 @register_model("ogrit")
@@ -25,8 +25,8 @@ class OGRITOracle(TreeModel):
     hyper-parameters when both are trained in one run (as in the paper)."""
 
     restrict_missing = False
+    all_visible = True
 
     @classmethod
     def search_space(cls) -> SearchSpace:
-        return SearchSpace(grid={"ccp_alpha": LAMBDA_GRID}, default={"ccp_alpha": PAPER_LAMBDA}, share_from="ogrit",
-                           note="no validation samples: the paper's lambda = 1e-4")
+        return OGRIT_SHARED
