@@ -72,6 +72,9 @@ def run_config(args: argparse.Namespace, **overrides: Any):
     :class:`recognizer.errors.UserError` for contradicting flags (``--replay`` without
     ``--traffic recorded``, ...) and unknown model or scenario names.
     """
+    from recognizer.models import load_plugins
+
+    load_plugins()  # a broken model plugin: one line before any work, also when --models is not given
     get = lambda name, default=None: getattr(args, name, default)  # noqa: E731
     kind, recordings, replay = get("traffic", "simulated"), get("recordings"), get("replay", False)
     _check_traffic(kind, recordings, replay)

@@ -7,7 +7,8 @@ returns an exit code. The experiments' subcommands come from the experiment regi
 ``ogrit-sim COMMAND: error: MESSAGE``, in ONE place (:func:`main`), never a traceback:
 a bad flag (argparse, exit 2), any :class:`recognizer.errors.OgritSimError` (bad
 file, unknown scenario or model, ...; exit ``exit_code``, 2), a missing input file
-and an output path the OS refuses. ``OGRIT_SIM_DEBUG=1`` re-raises them with the traceback.
+and an output path the OS refuses. ``OGRIT_SIM_DEBUG=1`` re-raises them with the traceback. A warning
+is one line too, ``ogrit-sim COMMAND: warning: MESSAGE``.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import argparse
 import importlib
 import os
 import sys
+import warnings
 
 from ogrit_sim.commands import Parser
 from recognizer.errors import OgritSimError, UserError
@@ -84,12 +86,15 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 0
+    prog = getattr(args, "prog", f"ogrit-sim {args.command}")
     try:
-        return int(args.handler(args) or 0)
+        with warnings.catch_warnings():  # a warning is one line too, not a source dump
+            warnings.showwarning = lambda message, *a, **k: print(f"{prog}: warning: {message}", file=sys.stderr)
+            return int(args.handler(args) or 0)
     except (OgritSimError, *_PATH_ERRORS) as e:
         if os.environ.get("OGRIT_SIM_DEBUG"):
             raise
-        print(error_line(getattr(args, "prog", f"ogrit-sim {args.command}"), e), file=sys.stderr)
+        print(error_line(prog, e), file=sys.stderr)
         return int(getattr(e, "exit_code", 2))
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -21,11 +21,15 @@ from recognizer.scenario import load_scenario
 
 
 def register(sub) -> None:
-    from recognizer.models import available_models
+    from recognizer.models import built_in_models
 
+    # the built-in models only: plugins are loaded when a model is looked up, never while the parser is
+    # built, so that a broken plugin never breaks --help or a command that needs no model
+    built_in = ", ".join(built_in_models())
     p = sub.add_parser("train", help="train a model on a samples file and save it as JSON")
     p.add_argument("--samples", required=True, nargs="+", metavar="FILE.parquet", help="samples file(s)")
-    p.add_argument("--model", default="ogrit", choices=available_models(), help="model (default: ogrit)")
+    p.add_argument("--model", default="ogrit", metavar="NAME",
+                   help=f"model: {built_in} or a plugin's (OGRIT_SIM_PLUGINS; default: ogrit)")
     p.add_argument("--ccp-alpha", type=finite_nonnegative_float, metavar="LAMBDA",
                    help="pruning penalty lambda (default: the model's; GRIT's per scenario)")
     p.add_argument("--max-depth", type=positive_int, metavar="N", help="deepest node depth (default 7)")
@@ -72,8 +76,9 @@ def _read_samples(paths):
 
 
 def _train(args) -> int:
-    from recognizer.models import make_model, scenario_priors
+    from recognizer.models import make_model, model_class, scenario_priors
 
+    model_class(args.model)  # an unknown model or a broken plugin: one line before the samples are read
     samples = _read_samples(args.samples)
     params = {k: v for k, v in (("ccp_alpha", args.ccp_alpha), ("max_depth", args.max_depth),
                                 ("min_samples_leaf", args.min_samples_leaf), ("alpha", args.alpha)) if v is not None}

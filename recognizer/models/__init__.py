@@ -18,10 +18,11 @@ from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, Mod
                                     NotFittedError, Posterior, SearchSpace, normalise_groups, row_priors,
                                     scenario_priors, show_progress, training_progress)
 from recognizer.models.files import load_model, model_from_dict, read_model_json
-from recognizer.models.registry import available_models, make_model, model_class, register_model
+from recognizer.models.registry import (PluginError, available_models, built_in_models, load_plugins, make_model,
+                                        model_class, register_model)
 from recognizer.models.trees import TreeModel
 
-__all__ = ["GoalRecognitionModel", "ModelError", "ModelFileError", "NotFittedError", "Posterior", "SearchSpace",
-           "UNSEEN_LIKELIHOOD", "available_models", "load_model", "make_model", "model_class", "model_from_dict",
-           "normalise_groups", "read_model_json", "register_model", "row_priors", "scenario_priors", "show_progress",
-           "TreeModel", "training_progress"]
+__all__ = ["GoalRecognitionModel", "ModelError", "ModelFileError", "NotFittedError", "PluginError", "Posterior",
+           "SearchSpace", "UNSEEN_LIKELIHOOD", "available_models", "built_in_models", "load_model", "load_plugins",
+           "make_model", "model_class", "model_from_dict", "normalise_groups", "read_model_json", "register_model",
+           "row_priors", "scenario_priors", "show_progress", "TreeModel", "training_progress"]
