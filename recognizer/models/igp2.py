@@ -40,6 +40,8 @@ from recognizer.samples import Samples
 
 DATASETS = ("ind", "round", "opendd", "default")
 REWARDS = ("resampled", "difference")
+EXPANSIONS_LIMIT = 100_000
+"""Most A* pops per search a model may ask for (the default 100; time and memory grow with them)."""
 SMOOTHINGS = ("previous", "prior")  # recognizer.baselines.SMOOTHINGS (the baselines are imported lazily)
 
 
@@ -89,8 +91,9 @@ class IGP2(GoalRecognitionModel):
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v) or v <= 0:
                 raise ModelError(f"igp2: {name} must be a positive number, got {v!r}")
         v = self.max_expansions
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 1:
-            raise ModelError(f"igp2: max_expansions must be an integer >= 1, got {v!r}")
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not 1 <= v <= EXPANSIONS_LIMIT:
+            raise ModelError(f"igp2: max_expansions must be an integer 1 <= max_expansions <= {EXPANSIONS_LIMIT} "
+                             f"(A* pops per search; its open list grows with them), got {v!r}")
 
     # ------------------------------------------------------------------ fit
     def fit(self, samples: Samples, *, valid: Samples | None = None) -> "IGP2":

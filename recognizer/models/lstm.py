@@ -41,6 +41,15 @@ from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
 
 MISSING_VALUE = -1.0  # network input of a missing feature (after standardisation)
 
+# bounds of the parameters that size memory or threads (checked on fit and when a file is loaded, before
+# anything is allocated): a network of the largest sizes holds 51 M float32 weights (202 MB)
+LIMITS = {"hidden_size": (1, 2048), "fc_size": (1, 16384), "num_threads": (1, 256), "epochs": (1, 100_000),
+          "batch_size": (1, 1_000_000), "patience": (1, 100_000), "lr_patience": (1, 100_000),
+          "seed": (0, 2 ** 64 - 1)}
+"""Integer parameter -> (lowest, highest) accepted (the paper: hidden 64, fc 725; torch seeds are < 2**64)."""
+MAX_NETWORKS = 64
+"""Most networks (goal types) a model file may hold."""
+
 
 @register_model("lstm")
 class LSTMModel(GoalRecognitionModel):
@@ -84,12 +93,12 @@ class LSTMModel(GoalRecognitionModel):
         """Check every parameter (LSTMError naming the bad one)."""
         super().validate_params()
         _ = self.feature_list
-        ints = dict(hidden_size=self.hidden_size, fc_size=self.fc_size, epochs=self.epochs,
-                    batch_size=self.batch_size, seed=self.seed, patience=self.patience, lr_patience=self.lr_patience,
-                    num_threads=1 if self.num_threads is None else self.num_threads)
-        for pname, v in ints.items():
-            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < (pname != "seed"):
-                raise LSTMError(f"lstm: {pname} must be an integer >= {int(pname != 'seed')}, got {v!r}")
+        for pname, (lo, hi) in LIMITS.items():
+            v = getattr(self, pname)
+            if pname == "num_threads" and v is None:
+                continue
+            if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not lo <= v <= hi:
+                raise LSTMError(f"lstm: {pname} must be an integer {lo} <= {pname} <= {hi}, got {v!r}")
         for pname, lo, hi in (("dropout", 0.0, 1.0), ("valid_fraction", 0.0, 1.0), ("lr", 1e-12, 1e3)):
             v = getattr(self, pname)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not lo <= v < hi:
@@ -316,13 +325,17 @@ class LSTMModel(GoalRecognitionModel):
             raise ModelFileError(f"{source}: lstm 'mean'/'std' must be {n} finite numbers (std > 0), one per "
                                  "feature")
         nets = state["networks"]
-        if not isinstance(nets, Mapping) or not nets:
-            raise ModelFileError(f"{source}: lstm 'networks' must be a non-empty object")
+        if not isinstance(nets, Mapping) or not nets or len(nets) > MAX_NETWORKS:
+            raise ModelFileError(f"{source}: lstm 'networks' must be an object of 1 to {MAX_NETWORKS} networks "
+                                 f"(one a goal type), got {len(nets) if isinstance(nets, Mapping) else nets!r}")
         networks, history = {}, {}
         with torch_session(self.seed, self.num_threads) as torch:
             for gtype, d in nets.items():
+                with torch.device("meta"):  # the shapes, allocating nothing: the file's tensors are checked first
+                    shapes = network_class()(n, self.hidden_size, self.fc_size, self.dropout)
+                tensors = decode_tensors(torch, shapes, d, f"{source}: network {gtype!r}")
                 net = network_class()(n, self.hidden_size, self.fc_size, self.dropout)
-                net.load_state_dict(decode_tensors(torch, net, d, f"{source}: network {gtype!r}"))
+                net.load_state_dict(tensors)
                 networks[str(gtype)] = net.eval()
                 history[str(gtype)] = dict(d["history"]) if isinstance(d.get("history"), Mapping) else {}
         self.mean_, self.std_, self.networks_, self.history_ = mean, std, networks, history
