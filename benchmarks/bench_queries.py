@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import argparse
 import cProfile
-import pickle
 import pstats
 import time
 import warnings
@@ -24,18 +23,53 @@ from pathlib import Path
 
 import numpy as np
 
+from recognizer.atomic import atomic_path
+from recognizer.frame import Frame
 from recognizer.map.road_map import RoadMap
 from recognizer.features.queries import QueryBuilder
+from recognizer.paths import user_cache_dir
 from recognizer.scenario import load_scenario
 
-CACHE = Path("/tmp/ogrit_bench_queries")
+CACHE_VERSION = 1
+_NUMERIC = ("x", "y", "heading", "speed", "acceleration", "length", "width", "lat_acceleration")
+_TEXT = ("ids", "cls", "lane")
+
+
+def cache_file(name: str, duration: float, seed: int) -> Path:
+    """The traffic's cache file in this user's cache folder (never a fixed folder of the shared temp dir)."""
+    return user_cache_dir("bench_queries") / f"{name}_{duration:g}_{seed}.v{CACHE_VERSION}.npz"
+
+
+def save_frames(path: Path, frames: list) -> None:
+    """Frames as one ``.npz`` of flat arrays (numbers and fixed-width strings: loading runs no code), atomically."""
+    counts = np.array([len(f) for f in frames], dtype=np.int64)
+    cols = {c: np.concatenate([getattr(f, c) for f in frames]).astype(float) for c in _NUMERIC}
+    cols |= {c: np.concatenate([getattr(f, c) for f in frames]).astype(str) for c in _TEXT}
+    with atomic_path(path, suffix=".tmp.npz") as tmp:
+        np.savez(tmp, time=np.array([f.time for f in frames], dtype=float), frame=np.array([f.frame for f in frames]),
+                 counts=counts, **cols)
+
+
+def load_frames(path: Path) -> list:
+    """The frames :func:`save_frames` wrote (``allow_pickle=False``: a planted file cannot run code)."""
+    with np.load(path, allow_pickle=False) as z:
+        d = {k: z[k] for k in z.files}
+    ends = np.cumsum(d["counts"])
+    out = []
+    for k, (t, fr) in enumerate(zip(d["time"].tolist(), d["frame"].tolist())):
+        sl = slice(int(ends[k] - d["counts"][k]), int(ends[k]))
+        text = {c: d[c][sl].astype(object) for c in _TEXT}
+        num = {c: d[c][sl] for c in _NUMERIC}
+        out.append(Frame(t, text["ids"], num["x"], num["y"], num["heading"], num["speed"], num["acceleration"],
+                         num["length"], num["width"], text["cls"], text["lane"], int(fr), num["lat_acceleration"]))
+    return out
 
 
 def traffic(name: str, duration: float, seed: int = 1) -> list:
-    """Frames of ``duration`` [s] of the scenario's simulated traffic (cached in /tmp by pickle)."""
-    f = CACHE / f"{name}_{duration:g}_{seed}.pkl"
+    """Frames of ``duration`` [s] of the scenario's simulated traffic (cached in this user's cache folder, npz)."""
+    f = cache_file(name, duration, seed)
     if f.exists():
-        return pickle.loads(f.read_bytes())
+        return load_frames(f)
     from ogrit_sim.bridge.simulation import Simulation
 
     sc = load_scenario(name)
@@ -43,10 +77,7 @@ def traffic(name: str, duration: float, seed: int = 1) -> list:
         warnings.simplefilter("ignore", UserWarning)
         with Simulation(sc, seed=seed, demand=200.0) as sim:
             frames = list(sim.frames(duration))
-    CACHE.mkdir(parents=True, exist_ok=True)
-    tmp = f.with_suffix(".tmp")
-    tmp.write_bytes(pickle.dumps(frames))
-    tmp.replace(f)
+    save_frames(f, frames)
     return frames
 
 
@@ -110,7 +141,7 @@ def main(argv=None) -> int:
     if a.dump:
         np.savez_compressed(a.dump, **feats)
     if a.compare:
-        ref = np.load(a.compare)
+        ref = np.load(a.compare, allow_pickle=False)
         missing = sorted(set(ref.files) ^ set(feats))
         bad = [k for k in ref.files if k in feats and not np.allclose(feats[k], ref[k], rtol=1e-9, atol=1e-9)]
         print(f"compare: {len(ref.files)} reference queries, {len(missing)} missing/extra, {len(bad)} differ")

@@ -74,27 +74,31 @@ def error_line(prog: str, e: BaseException) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Run ``ogrit-sim`` with ``argv`` (default ``sys.argv[1:]``); returns the exit code."""
+    prog = ["ogrit-sim"]  # the command, once parsed: it names the warnings and the error
+    with warnings.catch_warnings():  # a warning is one line too (also while the parser is built), not a source dump
+        warnings.showwarning = lambda message, *a, **k: print(f"{prog[0]}: warning: {message}", file=sys.stderr)
+        return _run(argv, prog)
+
+
+def _run(argv: list[str] | None, prog: list[str]) -> int:
     parser = build_parser()
     try:
         args, extra = parser.parse_known_args(argv)
     except SystemExit as e:  # --help, --version, or a usage error (already printed)
         return e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
+    prog[0] = getattr(args, "prog", parser.prog)
     if extra:  # named by the subcommand that did not take them, not by `ogrit-sim`
-        prog = getattr(args, "prog", parser.prog)
-        print(f"{prog}: error: unrecognized arguments: {' '.join(extra)} (see '{prog} --help')", file=sys.stderr)
+        print(f"{prog[0]}: error: unrecognized arguments: {' '.join(extra)} (see '{prog[0]} --help')", file=sys.stderr)
         return 2
     if not getattr(args, "handler", None):
         parser.print_help()
         return 0
-    prog = getattr(args, "prog", f"ogrit-sim {args.command}")
     try:
-        with warnings.catch_warnings():  # a warning is one line too, not a source dump
-            warnings.showwarning = lambda message, *a, **k: print(f"{prog}: warning: {message}", file=sys.stderr)
-            return int(args.handler(args) or 0)
+        return int(args.handler(args) or 0)
     except (OgritSimError, *_PATH_ERRORS) as e:
         if os.environ.get("OGRIT_SIM_DEBUG"):
             raise
-        print(error_line(prog, e), file=sys.stderr)
+        print(error_line(prog[0], e), file=sys.stderr)
         return int(getattr(e, "exit_code", 2))
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

@@ -10,6 +10,12 @@ Indicators are those of vehicle N's view with ``--ego N`` (the scenario's buildi
 the other vehicles occlude; N counts the vehicles from 0, the target); without ``--ego``
 they are those of a view that misses nothing (all false). The frames go through the
 online recognizer (:class:`recognizer.pipeline.Recognizer`), the same path as inference.
+
+The vehicles are checked as a recording's tracks are (:mod:`ogrit_sim.recordings`), each failure one
+line before anything runs: positions within ``MAX_COORD`` [m], ``0 <= speed <= MAX_SPEED`` [m/s] (a
+vehicle drives along its heading: give a reversing one the opposite heading), ``|heading| <= 720`` deg;
+at most :data:`MAX_VEHICLES`; every vehicle on a driving lane that runs its way (as the target's goals
+need: within 3 m and 45 deg); no two boxes (4.5 x 1.8 m) overlapping.
 """
 
 from __future__ import annotations
@@ -23,6 +29,10 @@ import numpy as np
 RATE = 25.0      # [Hz]
 HISTORY = 1.0    # [s]
 CAR = (4.5, 1.8)  # [m] length, width of every vehicle
+MAX_VEHICLES = 100
+"""Most ``--vehicle`` options (a recorded scene holds a few dozen vehicles; the time grows with the square)."""
+MAX_HEADING_DEG = 720.0  # [deg] as the recordings' heading column
+MIN_OVERLAP = 1e-4  # [m^2] boxes that share more area than this overlap (touching bumpers do not)
 
 
 def register(sub) -> None:
@@ -47,7 +57,52 @@ def _vehicle(text: str) -> tuple[float, float, float, float]:
         raise argparse.ArgumentTypeError(f"{text!r}: expected X,Y,HEADING_DEG,SPEED (four numbers)") from None
     if not all(math.isfinite(a) for a in (x, y, h, v)):
         raise argparse.ArgumentTypeError(f"{text!r}: numbers must be finite")
+    from ogrit_sim.recordings import MAX_COORD, MAX_SPEED
+
+    if max(abs(x), abs(y)) > MAX_COORD:
+        raise argparse.ArgumentTypeError(f"{text!r}: position must be within {MAX_COORD:g} m of the origin")
+    if abs(h) > MAX_HEADING_DEG:
+        raise argparse.ArgumentTypeError(f"{text!r}: heading must be in [-{MAX_HEADING_DEG:g}, {MAX_HEADING_DEG:g}] deg")
+    if not 0.0 <= v <= MAX_SPEED:
+        raise argparse.ArgumentTypeError(f"{text!r}: speed must be in [0, {MAX_SPEED:g}] m/s (a vehicle drives along "
+                                         "its heading; a reversing one: give the opposite heading)")
     return x, y, math.radians(h), v
+
+
+def check_vehicles(road_map, vehicles) -> None:
+    """UserError (one line naming the vehicle) unless there are at most :data:`MAX_VEHICLES`, each on a
+    driving lane that runs its way (within 3 m and 45 deg, as for the target's goals) and no two boxes
+    overlap; ``vehicles`` [(x [m], y [m], heading [rad], speed [m/s])] as parsed."""
+    import shapely
+
+    from recognizer.errors import UserError
+    from recognizer.map import MapError
+
+    if len(vehicles) > MAX_VEHICLES:
+        raise UserError(f"--vehicle given {len(vehicles)} times: at most {MAX_VEHICLES} vehicles")
+    x, y, h, _ = (np.array(c, dtype=float) for c in zip(*vehicles))
+    lanes = road_map.nearest_lanes(np.column_stack([x, y]), h)
+    for i in (i for i, found in enumerate(lanes) if not found):
+        try:
+            road_map.locate(x[i], y[i], h[i])
+        except MapError as e:
+            raise UserError(f"vehicle {i} ({_role(i)}): {e}") from None
+    frame = static_frames(vehicles)[0]
+    boxes = shapely.polygons(np.asarray(frame.corners()))
+    pairs = shapely.STRtree(boxes).query(boxes, predicate="intersects")
+    pairs = pairs[:, pairs[0] < pairs[1]]
+    if pairs.shape[1]:
+        shared = shapely.area(shapely.intersection(boxes[pairs[0]], boxes[pairs[1]]))
+        hit = np.flatnonzero(shared > MIN_OVERLAP)
+        if len(hit):
+            i, j = (int(k) for k in pairs[:, hit[0]])
+            raise UserError(f"vehicle {i} ({_role(i)}) at ({x[i]:.2f}, {y[i]:.2f}) and vehicle {j} ({_role(j)}) at "
+                            f"({x[j]:.2f}, {y[j]:.2f}) overlap ({shared[hit[0]]:.2f} m^2 of their {CAR[0]:g} x "
+                            f"{CAR[1]:g} m boxes)")
+
+
+def _role(i: int) -> str:
+    return "the target" if i == 0 else "traffic"
 
 
 def static_frames(vehicles) -> list:
@@ -99,6 +154,7 @@ def feature_rows(scenario, road_map, vehicles, ego: int | None) -> list[dict]:
     if ego is not None and not 1 <= ego < len(vehicles):
         raise UserError(f"--ego {ego}: expected a vehicle number 1..{len(vehicles) - 1} (0 is the target)"
                         if len(vehicles) > 1 else f"--ego {ego}: give the ego as a second --vehicle")
+    check_vehicles(road_map, vehicles)
     x, y, h, _ = vehicles[0]
     generate_goals(road_map, x, y, h, scenario=scenario)  # MapError (off the network) as for `goals`
     frames = static_frames(vehicles)

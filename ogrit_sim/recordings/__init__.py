@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ogrit_sim.recordings.ind import read_ind, write_ind
+from ogrit_sim.recordings.ind import MAX_COORD, MAX_SPEED, read_ind, write_ind
 from ogrit_sim.recordings.model import (CLASS_MAP, DATASETS, OPENDD_FRAME_PERIOD, TRACK_CLASSES, Recording,
                                         RecordingError, Track)
 from ogrit_sim.recordings.opendd import opendd_file_name, read_opendd, write_opendd
@@ -24,7 +24,7 @@ from ogrit_sim.recordings.track import check_recording_id
 
 __all__ = ["Recording", "Track", "RecordingError", "read_recording", "write_recording", "CLASS_MAP",
            "TRACK_CLASSES", "DATASETS", "OPENDD_FRAME_PERIOD", "opendd_file_name", "SAFE_RECORDING_ID",
-           "check_recording_id"]
+           "check_recording_id", "MAX_COORD", "MAX_SPEED"]
 
 
 def _is_sqlite(path: Path) -> bool:

@@ -7,6 +7,8 @@
   the compiled pass (hidden flags, occluded stretches, piece helpers).
 * :mod:`~recognizer.occlusion.kernels.region_jit`: the shadows' envelope and the visible ring.
 * :mod:`~recognizer.occlusion.kernels.clip_jit`: the compiled polygon clipper.
+* :mod:`~recognizer.occlusion.kernels.jit_cache`: numba's ``njit`` with a fallback cache folder for
+  read-only installs (:class:`KernelCacheWarning`).
 
 Each compiled module has ``AVAILABLE`` (numba importable); without numba the reference runs.
 """
@@ -15,7 +17,8 @@ from __future__ import annotations
 
 from recognizer.occlusion.kernels.shadows import (ARC_N, TWO_PI, arcs, arcs_overlap, boxes_occluded, Shadows,
     wrap_angle)
-from recognizer.occlusion.kernels import clip_jit, occlusion_jit, reference, region_jit, shadows_jit  # noqa: E402  (submodules)
+from recognizer.occlusion.kernels.jit_cache import KernelCacheWarning
+from recognizer.occlusion.kernels import clip_jit, jit_cache, occlusion_jit, reference, region_jit, shadows_jit  # noqa: E402  (submodules)
 
-__all__ = ["ARC_N", "TWO_PI", "arcs", "arcs_overlap", "boxes_occluded", "Shadows", "wrap_angle", "clip_jit",
-           "occlusion_jit", "reference", "region_jit", "shadows_jit"]
+__all__ = ["ARC_N", "TWO_PI", "arcs", "arcs_overlap", "boxes_occluded", "KernelCacheWarning", "Shadows", "wrap_angle",
+           "clip_jit", "jit_cache", "occlusion_jit", "reference", "region_jit", "shadows_jit"]

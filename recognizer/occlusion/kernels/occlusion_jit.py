@@ -10,29 +10,18 @@ recorded scenes).
 
 Without numba (``import numba`` fails) or with ``OGRIT_SIM_NO_JIT=1`` in the environment,
 :data:`AVAILABLE` is False and the detector uses the array kernels. Compiled code is cached
-next to this file (``__pycache__``), so only the first run on a machine compiles (~2 s).
+next to this file (``__pycache__``) or in the user's cache folder, so only the first run on a machine
+compiles (~30 s); on a read-only install in a private temporary folder
+(:mod:`recognizer.occlusion.kernels.jit_cache`).
 """
 
 from __future__ import annotations
-
-import os
 
 import numpy as np
 
 from recognizer.occlusion.kernels.shadows import EPS
 
-try:  # pragma: no cover - exercised by the environment, not by a test
-    if os.environ.get("OGRIT_SIM_NO_JIT", "") not in ("", "0"):
-        raise ImportError("OGRIT_SIM_NO_JIT is set")
-    from numba import njit
-    AVAILABLE = True
-except ImportError:  # pragma: no cover
-    AVAILABLE = False
-
-    def njit(*args, **kwargs):  # the kernels stay plain Python functions (used only by tests then)
-        if args and callable(args[0]):
-            return args[0]
-        return lambda f: f
+from recognizer.occlusion.kernels.jit_cache import AVAILABLE, njit  # noqa: F401  (njit: read-only installs too)
 
 
 @njit(cache=True, nogil=True)
