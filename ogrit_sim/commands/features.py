@@ -38,13 +38,23 @@ MIN_OVERLAP = 1e-4  # [m^2] boxes that share more area than this overlap (touchi
 def register(sub) -> None:
     p = sub.add_parser("features", help="print the OGRIT features of a vehicle at a pose, per generated goal")
     p.add_argument("scenario", metavar="SCENARIO", help="scenario name or .toml file")
-    p.add_argument("--vehicle", action="append", type=_vehicle, required=True, metavar="X,Y,HEADING_DEG,SPEED",
+    p.add_argument("--vehicle", action=_AppendVehicle, type=_vehicle, required=True, metavar="X,Y,HEADING_DEG,SPEED",
                    help="a vehicle: position [m] (scenario frame), heading [deg] counter-clockwise from +x and "
                         "speed [m/s]; the first is the target, the others traffic (repeat the option)")
     p.add_argument("--ego", type=int, default=None, metavar="N",
                    help="indicators from the view of vehicle N (0 is the target, 1 the next --vehicle, ...)")
     p.add_argument("--json", action="store_true", help="print a JSON list (the default prints a table)")
     p.set_defaults(handler=_features)
+
+
+class _AppendVehicle(argparse._AppendAction):
+    """``append``, refusing the option's ``MAX_VEHICLES + 1``-th use at once (argparse's parse is
+    quadratic in the number of options: 10,000 of them took 9 s before any check)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        if len(getattr(namespace, self.dest, None) or ()) >= MAX_VEHICLES:
+            raise argparse.ArgumentError(self, f"given more than {MAX_VEHICLES} times: at most {MAX_VEHICLES} vehicles")
+        super().__call__(parser, namespace, values, option_string)
 
 
 def _vehicle(text: str) -> tuple[float, float, float, float]:

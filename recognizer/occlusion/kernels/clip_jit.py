@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from recognizer.occlusion.kernels.occlusion_jit import njit
+from recognizer.occlusion.kernels.jit_cache import njit
 
 EMPTY, SUBJECT, CLIP, RINGS, FALLBACK = 0, 1, 2, 3, 4
 EPS = 1e-9  # relative position along a segment [-] closer than this to its end: degenerate

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from recognizer.occlusion.kernels.occlusion_jit import njit
+from recognizer.occlusion.kernels.jit_cache import njit
 from recognizer.occlusion.kernels.shadows import ARC_N, CULL_ANGLE, TWO_PI
 
 

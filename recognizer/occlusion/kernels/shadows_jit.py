@@ -17,7 +17,8 @@ import math
 
 import numpy as np
 
-from recognizer.occlusion.kernels.occlusion_jit import hidden_and_skipped, njit
+from recognizer.occlusion.kernels.jit_cache import njit
+from recognizer.occlusion.kernels.occlusion_jit import hidden_and_skipped
 
 
 @njit(cache=True, nogil=True)

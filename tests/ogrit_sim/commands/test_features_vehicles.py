@@ -90,8 +90,38 @@ def test_the_number_of_vehicles_is_bounded_before_any_work(capsys, heck_map, n):
     args = [a for k in range(n) for a in ("--vehicle", pose(heck_map, "e2_0", 20.0, 8.0))]
     t0 = time.perf_counter()
     line = _error(capsys, *args)
-    assert f"--vehicle given {n} times: at most {MAX_VEHICLES} vehicles" in line, line
-    assert time.perf_counter() - t0 < 10.0
+    assert f"argument --vehicle: given more than {MAX_VEHICLES} times: at most {MAX_VEHICLES} vehicles" in line, line
+    assert time.perf_counter() - t0 < 3.0
+
+
+def test_the_bound_holds_for_callers_of_feature_rows_too(heck_map):
+    from ogrit_sim.commands.features import check_vehicles
+    from recognizer.errors import UserError
+
+    with pytest.raises(UserError, match=f"at most {MAX_VEHICLES} vehicles"):
+        check_vehicles(heck_map, [(0.0, 0.0, 0.0, 1.0)] * (MAX_VEHICLES + 1))
+
+
+def test_the_most_vehicles_give_a_result_in_bounded_time(capsys):
+    """MAX_VEHICLES vehicles on Neuweiler's lanes, none overlapping: a result, in seconds (the bound is usable)."""
+    import shapely
+
+    m = RoadMap.from_scenario(load_scenario("neuweiler"))
+    kept, boxes = [], []
+    for lane in (i for i in m.lane_ids if m.lane(i).allows_cars and not m.lane(i).is_internal):
+        for s in np.arange(2.5, m.lane(lane).length - 2.5, 5.0):
+            (x, y), h = m.point_at(lane, float(s)), m.heading_at(lane, float(s))
+            box = shapely.affinity.rotate(shapely.box(x - 2.3, y - 1.0, x + 2.3, y + 1.0), h, origin=(x, y),
+                                          use_radians=True)
+            if not any(box.intersects(b) for b in boxes):
+                kept.append(f"{x},{y},{math.degrees(h)},5")
+                boxes.append(box)
+    assert len(kept) >= MAX_VEHICLES
+    t0 = time.perf_counter()
+    code = main(["features", "neuweiler", *[a for v in kept[:MAX_VEHICLES] for a in ("--vehicle", v)], "--json"])
+    out, err = capsys.readouterr()
+    assert code == 0 and json.loads(out), err
+    assert time.perf_counter() - t0 < 60.0
 
 
 # --------------------------------------------------------------------------- generated vehicles
@@ -103,23 +133,24 @@ NUMBER = (st.floats(allow_nan=True, allow_infinity=True) | st.floats(-300, 300) 
 def _on_lane(m, data) -> str:
     lane = data.draw(st.sampled_from([i for i in m.lane_ids if m.lane(i).allows_cars]))
     s = data.draw(st.floats(0.0, m.lane(lane).length))
-    turn = data.draw(st.sampled_from([0.0, 0.0, 30.0, 90.0, 180.0]))
-    return pose(m, lane, s, data.draw(st.floats(-5.0, 40.0)), turn)
+    turn = data.draw(st.sampled_from([0.0] * 6 + [30.0, 90.0, 180.0]))
+    speed = data.draw(st.floats(0.0, 40.0) | st.sampled_from([0.0, 13.9, -0.5, -30.0, 250.0]))
+    return pose(m, lane, s, speed, turn)
 
 
-@settings(max_examples=40, deadline=None, derandomize=True,
+@settings(max_examples=60, deadline=None, derandomize=True,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(data=st.data())
 def test_generated_vehicles_give_rows_or_one_line(capsys, heck_map, data):
     """Vehicles on lanes (some turned against them, some overlapping) and arbitrary numbers: exit 0 with
     one row per goal whose speed is the target's, or one line and exit 2; never a traceback."""
-    n = data.draw(st.integers(1, 4))
-    vehicles = [_on_lane(heck_map, data) if data.draw(st.booleans()) else
+    n = data.draw(st.integers(1, 3))
+    vehicles = [_on_lane(heck_map, data) if data.draw(st.integers(0, 7)) else
                 ",".join(str(data.draw(NUMBER)) for _ in range(data.draw(st.sampled_from([4, 4, 4, 3, 5]))))
                 for _ in range(n)]
     args = [a for v in vehicles for a in ("--vehicle", v)]
     if n > 1 and data.draw(st.booleans()):
-        args += ["--ego", str(data.draw(st.integers(-1, n)))]
+        args += ["--ego", str(data.draw(st.integers(1, n - 1) | st.integers(-1, n)))]
     code = main(["features", "heckstrasse", *args, "--json"])
     out, err = capsys.readouterr()
     if code == 0:
