@@ -353,17 +353,26 @@ def scenario_path(name_or_path: str | Path) -> Path:
     return p
 
 
+MAX_SCENARIO_BYTES = 4 * 1024 * 1024
+"""Largest scenario file read [bytes] (the shipped ones are a few kB)."""
+
+
 def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
     """Load a scenario by name (``heckstrasse``) or from a ``.toml`` path (a Scenario is returned as is)."""
     if isinstance(name_or_path, Scenario):
         return name_or_path
     path = scenario_path(name_or_path)
+    if path.is_file() and path.stat().st_size > MAX_SCENARIO_BYTES:
+        raise ScenarioError(f"{path}: {path.stat().st_size} bytes is larger than a scenario file can be "
+                            f"({MAX_SCENARIO_BYTES} bytes)")
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{path}: not valid TOML: {e}") from None
     except UnicodeDecodeError as e:
         raise ScenarioError(f"{path}: not a UTF-8 text file ({e})") from None
+    except RecursionError:
+        raise ScenarioError(f"{path}: not valid TOML: nested too deeply to be a scenario file") from None
     sc = parse_scenario(data, str(path))
     check_network(sc)
     return sc

@@ -118,9 +118,9 @@ class RecordingCache:
             return None
         try:
             meta = json.loads(manifest.read_text(encoding="utf-8"))
-        except (OSError, json.JSONDecodeError):
+        except (OSError, ValueError, RecursionError):  # unreadable, not UTF-8, not JSON: redone
             return None
-        if meta.get("hash") != inputs_hash(inputs()):
+        if not isinstance(meta, dict) or meta.get("hash") != inputs_hash(inputs()):
             return None
         return parquet, meta
 

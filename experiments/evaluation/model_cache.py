@@ -81,16 +81,17 @@ def _reuse(name: str, inputs: Mapping[str, Any], folder: Path, cache: Path):
     manifest = cache / f"{name}.json"
     try:
         meta = json.loads(manifest.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError):
+    except (OSError, ValueError, RecursionError):  # unreadable, not UTF-8, not JSON: train again
         return None
     path = folder / f"{name}.json"
-    if meta.get("hash") != _hash(inputs) or meta.get("model_sha256") != _file_sha256(path):
+    if not isinstance(meta, dict) or meta.get("hash") != _hash(inputs) \
+            or meta.get("model_sha256") != _file_sha256(path):
         return None
     try:
         model = load_model(path)
-    except ModelFileError:
+        return model, Selection(**meta["selection"])
+    except (ModelFileError, KeyError, TypeError):  # a manifest of another version: train again
         return None
-    return model, Selection(**meta["selection"])
 
 
 def fit_or_reuse(names: Sequence[str], train: Samples, valid: Samples, *, folder: str | Path,

@@ -8,6 +8,10 @@ is parsed, so a bad value gives the one line ``ogrit-sim COMMAND: error: argumen
   numbers; ``nan`` and ``inf`` are refused (``1e400`` is ``inf``);
 * :func:`positive_int`, :func:`nonnegative_int`;
 * :func:`seed_int`: ``0 <= seed < 2**31`` (SUMO's ``--seed`` is a 32-bit signed int);
+* bounded ones, for the numbers that size memory, processes or a run's length:
+  :func:`duration_s` (``0 < S <= MAX_DURATION``), :func:`warmup_s` (``0 <= S <= MAX_DURATION``),
+  :func:`rate_veh_h` (``0 < R <= MAX_RATE``, a scenario file's bound), :func:`jobs_int`
+  (``1 <= N <= MAX_JOBS``), :func:`dpi_int` (``10 <= N <= MAX_DPI``);
 * :func:`out_dir`, :func:`out_file`: output paths whose nearest existing folder is a
   writable folder, not a file where a folder is wanted or a folder where a file is;
 * :func:`add_json_options`, :func:`emit_json`: ``--json`` prints the JSON document to
@@ -97,6 +101,53 @@ def seed_int(text: str) -> int:
     if not 0 <= n < SEED_LIMIT:
         raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
     return n
+
+
+MAX_DURATION = 86_400.0
+"""[s] longest simulated time of a run (one day; a recording of the datasets is ~20 min, and a
+simulated recording holds ~55 kB a second in memory)."""
+MAX_RATE = 1e5
+"""[veh/h] highest insertion rate, as a scenario file's ``demand.rate_veh_h`` (a lane carries ~2,000)."""
+MAX_JOBS = max(8, 4 * (os.cpu_count() or 1))
+"""Most parallel processes: 4 a CPU of this machine (each worker holds the whole stack, ~300 MB)."""
+MAX_DPI = 1200
+"""Highest drawing resolution [dots per inch] (a 10 in map at 1200 dpi is 576 MB of pixels)."""
+
+
+def _bounded(x: float, lo: float, hi: float, what: str, text: str, lo_open: bool = False):
+    if (x <= lo if lo_open else x < lo) or x > hi:
+        raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+    return x
+
+
+def duration_s(text: str) -> float:
+    """A simulated duration [s]: a finite number ``0 < S <= MAX_DURATION``."""
+    what = f"a number of seconds 0 < S <= {MAX_DURATION:g}"
+    return _bounded(_number(text, what), 0.0, MAX_DURATION, what, text, lo_open=True)
+
+
+def warmup_s(text: str) -> float:
+    """A warm-up [s]: a finite number ``0 <= S <= MAX_DURATION``."""
+    what = f"a number of seconds 0 <= S <= {MAX_DURATION:g}"
+    return _bounded(_number(text, what), 0.0, MAX_DURATION, what, text)
+
+
+def rate_veh_h(text: str) -> float:
+    """An insertion rate [veh/h]: a finite number ``0 < R <= MAX_RATE``."""
+    what = f"a rate in veh/h 0 < R <= {MAX_RATE:g}"
+    return _bounded(_number(text, what), 0.0, MAX_RATE, what, text, lo_open=True)
+
+
+def jobs_int(text: str) -> int:
+    """A number of parallel processes: ``1 <= N <= MAX_JOBS``."""
+    what = f"an integer 1 <= N <= {MAX_JOBS} (4 a CPU of this machine)"
+    return _bounded(_integer(text, what), 1, MAX_JOBS, what, text)
+
+
+def dpi_int(text: str) -> int:
+    """A drawing resolution [dots per inch]: ``10 <= N <= MAX_DPI``."""
+    what = f"an integer 10 <= N <= {MAX_DPI}"
+    return _bounded(_integer(text, what), 10, MAX_DPI, what, text)
 
 
 def _writable_ancestor(path: Path, shown: Path) -> None:

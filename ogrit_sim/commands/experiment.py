@@ -20,8 +20,8 @@ import os
 from pathlib import Path
 from typing import Callable
 
-from ogrit_sim.commands.args import (finite_nonnegative_float, finite_positive_float, out_dir, positive_int,
-                                     seed_int, usage_handler)
+from ogrit_sim.commands.args import (MAX_DURATION, MAX_JOBS, MAX_RATE, duration_s, jobs_int, out_dir, positive_int,
+                                     rate_veh_h, seed_int, usage_handler, warmup_s)
 
 EXECUTORS = ("local", "ray")
 """Where the jobs run: ``local`` (a process pool on this machine)."""
@@ -36,7 +36,8 @@ def _default_jobs() -> int:
 _SHARED: dict[str, tuple[tuple[str, ...], dict, str | None]] = {
     "out": (("--out",), dict(type=out_dir, required=True, metavar="DIR",
                              help="output folder (results, cache, models)"), None),
-    "jobs": (("--jobs",), dict(type=positive_int, default=_default_jobs(), metavar="N", help="parallel processes"),
+    "jobs": (("--jobs",), dict(type=jobs_int, default=_default_jobs(), metavar="N",
+                               help=f"parallel processes (at most {MAX_JOBS})"),
              "the number of CPUs, at most 8"),
     "seed": (("--seed",), dict(type=seed_int, default=0, metavar="N",
                                help="base seed of the simulations and the ego subsampling (0 <= N < 2**31)"), None),
@@ -56,12 +57,13 @@ _SHARED: dict[str, tuple[tuple[str, ...], dict, str | None]] = {
     "replay": (("--replay",), dict(action="store_true",
                                    help="with --traffic recorded: drive the recordings through SUMO (moveToXY "
                                         "every frame) and extract from the simulator's Frames"), None),
-    "duration": (("--duration",), dict(type=finite_positive_float, default=300.0, metavar="S",
-                                       help="[s] per simulated recording"), None),
-    "warmup": (("--warmup",), dict(type=finite_nonnegative_float, default=20.0, metavar="S",
-                                   help="[s] simulated before recording starts"), None),
-    "rate": (("--rate",), dict(type=finite_positive_float, default=None, metavar="VEH_PER_H",
-                               help="[veh/h] insertion rate of simulated traffic"), "the scenario's demand"),
+    "duration": (("--duration",), dict(type=duration_s, default=300.0, metavar="S",
+                                       help=f"[s] per simulated recording (at most {MAX_DURATION:g})"), None),
+    "warmup": (("--warmup",), dict(type=warmup_s, default=20.0, metavar="S",
+                                   help=f"[s] simulated before recording starts (at most {MAX_DURATION:g})"), None),
+    "rate": (("--rate",), dict(type=rate_veh_h, default=None, metavar="VEH_PER_H",
+                               help=f"[veh/h] insertion rate of simulated traffic (at most {MAX_RATE:g})"),
+             "the scenario's demand"),
     "max_recordings": (("--max-recordings",), dict(type=positive_int, default=None, metavar="N",
                                                    help="at most N recordings per split part"),
                        "the scenario's whole split"),

@@ -7,14 +7,15 @@ from __future__ import annotations
 
 import math
 
-from ogrit_sim.commands.args import add_json_options, emit_json, finite_float, out_file, positive_int
+from ogrit_sim.commands.args import MAX_DPI, add_json_options, dpi_int, emit_json, finite_float, out_file, positive_int
 
 
 def register(sub) -> None:
     p = sub.add_parser("map", help="draw a scenario's network, goals and buildings to a PNG")
     p.add_argument("name", metavar="NAME", help="scenario name or .toml file, or a .net.xml network")
     p.add_argument("--out", required=True, type=out_file, metavar="PNG", help="output PNG file")
-    p.add_argument("--dpi", type=positive_int, default=150, metavar="N", help="resolution [dots per inch] (default 150)")
+    p.add_argument("--dpi", type=dpi_int, default=150, metavar="N",
+                   help=f"resolution [dots per inch], 10 to {MAX_DPI} (default 150)")
     p.set_defaults(handler=_map)
 
     g = sub.add_parser("goals", help="print the goals generated for a vehicle at a pose")

@@ -16,7 +16,7 @@ import time
 import warnings
 from typing import Iterable, Iterator
 
-from ogrit_sim.commands.args import finite_positive_float, out_dir, seed_int
+from ogrit_sim.commands.args import MAX_DURATION, MAX_RATE, duration_s, out_dir, rate_veh_h, seed_int
 
 
 def register(sub) -> None:
@@ -24,13 +24,13 @@ def register(sub) -> None:
                        description="Simulate the scenario's traffic demand in SUMO and write one recording "
                                    "in the scenario's dataset format (inD/rounD CSV, openDD SQLite).")
     p.add_argument("scenario", metavar="SCENARIO", help="scenario name (heckstrasse, rdb1, ...) or .toml file")
-    p.add_argument("--duration", type=finite_positive_float, required=True, metavar="S",
-                   help="simulated time [s] (> 0)")
+    p.add_argument("--duration", type=duration_s, required=True, metavar="S",
+                   help=f"simulated time [s] (0 < S <= {MAX_DURATION:g})")
     p.add_argument("--seed", type=seed_int, required=True, metavar="N",
                    help="seed of the demand and of SUMO (0 <= N < 2**31)")
     p.add_argument("--out", type=out_dir, required=True, metavar="DIR", help="output folder")
-    p.add_argument("--rate", type=finite_positive_float, default=None, metavar="VEH_PER_H",
-                   help="insertion rate [veh/h] summed over all entries (default: the scenario's)")
+    p.add_argument("--rate", type=rate_veh_h, default=None, metavar="VEH_PER_H",
+                   help=f"insertion rate [veh/h] summed over all entries, at most {MAX_RATE:g} (default: the scenario's)")
     p.add_argument("--recording-id", default=None, metavar="ID",
                    help="recording id: 1 to 64 of A-Z a-z 0-9 _ - (inD/rounD file prefix, openDD table "
                         "name; default 90 + seed %% 10, openDD 'sim_<seed>')")

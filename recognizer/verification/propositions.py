@@ -24,6 +24,13 @@ from recognizer.errors import OgritSimError
 
 CLAIMS = ("probability_geq", "likelihood_geq", "entropy_not_lower")
 SITUATIONS = ("t1", "t2")
+MAX_GOALS = 32
+"""Most goals a proposition may list (a scenario has a handful; the encoding grows with each: 20,000 did not
+finish in 5 minutes)."""
+MAX_PROPOSITIONS = 1000
+"""Most propositions in one file."""
+MAX_FILE_BYTES = 16 * 1024 * 1024
+"""Largest proposition file read [bytes]."""
 
 class PropositionError(OgritSimError, ValueError):
     """A proposition (dict, JSON or TOML file) is malformed: names the key and the problem."""
@@ -136,8 +143,8 @@ def _validate(p: Proposition) -> None:
     src = f"proposition {p.name!r}"
     if p.claim not in CLAIMS:
         raise PropositionError(f"{src}: claim {p.claim!r} is not one of {', '.join(CLAIMS)}")
-    if not p.goals:
-        raise PropositionError(f"{src}: 'goals' is empty")
+    if not p.goals or len(p.goals) > MAX_GOALS:
+        raise PropositionError(f"{src}: 'goals' must list 1 to {MAX_GOALS} goals, got {len(p.goals)}")
     for g in p.goals:
         if g.type not in GOAL_TYPES:
             raise PropositionError(f"{src}: unknown goal type {g.type!r} (known: {', '.join(GOAL_TYPES)})")
@@ -182,12 +189,16 @@ def _check_value(src: str, key: str, feature: str, v: Any) -> None:
 
 
 def load_propositions(path: str | Path) -> list[Proposition]:
-    """Propositions from a JSON (one object or a list) or TOML file (``[[proposition]]`` tables)."""
+    """Propositions from a JSON (one object or a list) or TOML file (``[[proposition]]`` tables); at most
+    :data:`MAX_FILE_BYTES` of UTF-8 text and :data:`MAX_PROPOSITIONS` propositions (PropositionError otherwise)."""
     path = Path(path)
     if not path.is_file():
         raise PropositionError(f"{path}: no such proposition file")
-    text = path.read_text(encoding="utf-8")
+    if path.stat().st_size > MAX_FILE_BYTES:
+        raise PropositionError(f"{path}: {path.stat().st_size} bytes is larger than a proposition file can be "
+                               f"({MAX_FILE_BYTES} bytes)")
     try:
+        text = path.read_text(encoding="utf-8")
         if path.suffix.lower() == ".toml":
             import tomllib
 
@@ -195,9 +206,13 @@ def load_propositions(path: str | Path) -> list[Proposition]:
             data = data.get("proposition", data)
         else:
             data = json.loads(text)
-    except ValueError as e:  # JSONDecodeError and TOMLDecodeError are ValueErrors
+    except ValueError as e:  # JSONDecodeError, TOMLDecodeError and UnicodeDecodeError are ValueErrors
         raise PropositionError(f"{path}: cannot parse: {e}") from None
+    except RecursionError:
+        raise PropositionError(f"{path}: cannot parse: nested too deeply to be a proposition file") from None
     items = data if isinstance(data, list) else [data]
+    if len(items) > MAX_PROPOSITIONS:
+        raise PropositionError(f"{path}: {len(items)} propositions; a file holds at most {MAX_PROPOSITIONS}")
     return [Proposition.from_dict(d, f"{path}[{i}]") for i, d in enumerate(items)]
 
 

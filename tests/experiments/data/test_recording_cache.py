@@ -102,3 +102,15 @@ def test_a_rerun_sweeps_the_temporary_files_a_killed_run_left(tmp_path):
     keep = tmp_path / "heckstrasse" / "7.parquet"
     keep.write_bytes(b"entry")
     assert cache.sweep_temporaries() == 1 and not left.exists() and keep.exists()
+
+
+@pytest.mark.parametrize("manifest", [b"\xff\xfe not utf-8", b"[1, 2]", b"5", b"[" * 100_000])
+def test_a_manifest_that_is_not_ours_is_redone_not_a_traceback(tmp_path, manifest):
+    """A manifest that is not UTF-8, not a JSON object or nested too deeply (issue 24): redone."""
+    cache = RecordingCache(tmp_path)
+    job = FakeJob("heckstrasse", "0")
+    run_jobs([job], cache, Counter(), progress=False)
+    (tmp_path / "heckstrasse" / "0.json").write_bytes(manifest)
+    c = Counter()
+    assert len(run_jobs([job], cache, c, progress=False)[0]) == 1
+    assert c.calls == ["0"]

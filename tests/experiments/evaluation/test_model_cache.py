@@ -59,3 +59,30 @@ def test_the_samples_digest_sees_every_column():
 
     assert samples_digest(t) == samples_digest(two_scenario_table(50, 0))
     assert samples_digest(t) != samples_digest(Samples(cols))
+
+
+@pytest.mark.parametrize("manifest", [b"\xff\xfe not utf-8", b"[1, 2]", b"[" * 100_000, None])
+def test_a_manifest_that_is_not_ours_retrains_not_a_traceback(tmp_path, manifest):
+    """A model manifest that is not UTF-8, not a JSON object, nested too deeply or of another version
+    (no 'selection'): the model is trained again (issue 24)."""
+    import json
+
+    train, valid = two_scenario_table(300, 0), two_scenario_table(200, 1)
+    _fit(tmp_path, train, valid, names=("ogrit",))
+    path = tmp_path / "cache" / "models" / "ogrit.json"
+    if manifest is None:
+        meta = json.loads(path.read_text())
+        del meta["selection"]
+        manifest = json.dumps(meta).encode()
+    path.write_bytes(manifest)
+    trained = []
+    real = model_cache.fit_model
+
+    def counting(name, *a, **k):
+        trained.append(name)
+        return real(name, *a, **k)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(model_cache, "fit_model", counting)
+        models, _ = _fit(tmp_path, train, valid, names=("ogrit",))
+    assert trained == ["ogrit"] and models["ogrit"].is_fitted()
