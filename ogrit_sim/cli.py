@@ -7,7 +7,8 @@ returns an exit code. The experiments' subcommands come from the experiment regi
 ``ogrit-sim COMMAND: error: MESSAGE``, in ONE place (:func:`main`), never a traceback:
 a bad flag (argparse, exit 2), any :class:`recognizer.errors.OgritSimError` (bad
 file, unknown scenario or model, ...; exit ``exit_code``, 2), a missing input file
-and an output path the OS refuses. ``OGRIT_SIM_DEBUG=1`` re-raises them with the traceback.
+and an output path the OS refuses. ``OGRIT_SIM_DEBUG=1`` re-raises them with the traceback. A warning
+is one line too, ``ogrit-sim COMMAND: warning: MESSAGE``.
 """
 
 from __future__ import annotations
@@ -16,6 +17,7 @@ import argparse
 import importlib
 import os
 import sys
+import warnings
 
 from ogrit_sim.commands import Parser
 from recognizer.errors import OgritSimError, UserError
@@ -72,14 +74,21 @@ def error_line(prog: str, e: BaseException) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Run ``ogrit-sim`` with ``argv`` (default ``sys.argv[1:]``); returns the exit code."""
+    prog = ["ogrit-sim"]  # the command, once parsed: it names the warnings and the error
+    with warnings.catch_warnings():  # a warning is one line too (also while the parser is built), not a source dump
+        warnings.showwarning = lambda message, *a, **k: print(f"{prog[0]}: warning: {message}", file=sys.stderr)
+        return _run(argv, prog)
+
+
+def _run(argv: list[str] | None, prog: list[str]) -> int:
     parser = build_parser()
     try:
         args, extra = parser.parse_known_args(argv)
     except SystemExit as e:  # --help, --version, or a usage error (already printed)
         return e.code if isinstance(e.code, int) else (0 if e.code is None else 2)
+    prog[0] = getattr(args, "prog", parser.prog)
     if extra:  # named by the subcommand that did not take them, not by `ogrit-sim`
-        prog = getattr(args, "prog", parser.prog)
-        print(f"{prog}: error: unrecognized arguments: {' '.join(extra)} (see '{prog} --help')", file=sys.stderr)
+        print(f"{prog[0]}: error: unrecognized arguments: {' '.join(extra)} (see '{prog[0]} --help')", file=sys.stderr)
         return 2
     if not getattr(args, "handler", None):
         parser.print_help()
@@ -89,7 +98,7 @@ def main(argv: list[str] | None = None) -> int:
     except (OgritSimError, *_PATH_ERRORS) as e:
         if os.environ.get("OGRIT_SIM_DEBUG"):
             raise
-        print(error_line(getattr(args, "prog", f"ogrit-sim {args.command}"), e), file=sys.stderr)
+        print(error_line(prog[0], e), file=sys.stderr)
         return int(getattr(e, "exit_code", 2))
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

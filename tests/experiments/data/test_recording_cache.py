@@ -128,3 +128,15 @@ def test_progress_callbacks_name_every_job_once(tmp_path):
     seen: list[int] = []
     run_jobs(jobs, cache, Counter(), progress=False, on_done=seen.append)
     assert seen[:2] == [0, 1] and sorted(seen) == [0, 1, 2, 3]  # the cached ones first
+
+
+@pytest.mark.parametrize("manifest", [b"\xff\xfe not utf-8", b"[1, 2]", b"5", b"[" * 100_000])
+def test_a_manifest_that_is_not_ours_is_redone_not_a_traceback(tmp_path, manifest):
+    """A manifest that is not UTF-8, not a JSON object or nested too deeply (issue 24): redone."""
+    cache = RecordingCache(tmp_path)
+    job = FakeJob("heckstrasse", "0")
+    run_jobs([job], cache, Counter(), progress=False)
+    (tmp_path / "heckstrasse" / "0.json").write_bytes(manifest)
+    c = Counter()
+    assert len(run_jobs([job], cache, c, progress=False)[0]) == 1
+    assert c.calls == ["0"]
