@@ -29,6 +29,7 @@ COMMAND_MODULES = (
     "ogrit_sim.commands.models",    # train, explain, draw-tree, verify
     "ogrit_sim.commands.experiment",  # experiment NAME (from the registry), demo
     "ogrit_sim.commands.episode",     # render-episode
+    "ogrit_sim.commands.view",        # view
 )
 
 # OS errors about a path the user gave (the message names the path)

@@ -15,10 +15,13 @@
 from __future__ import annotations
 
 from ogrit_sim.viewer.errors import ViewerError
-from ogrit_sim.viewer.feed import check_egos, recognize
+from ogrit_sim.viewer.feed import check_egos, load_models, recognize
 from ogrit_sim.viewer.geometry import map_arrays, map_origin
 from ogrit_sim.viewer.page import FORMAT, document, pack, render, unpack, write_view
+from ogrit_sim.viewer.sources import (DEFAULT_DURATION, MAX_DURATION, SIMULATION_WARMUP, check_window,
+                                      recorded_frames, recording_window, replayed_frames, simulated_frames)
 from ogrit_sim.viewer.trace import CLASSES, Trace
 
-__all__ = ["ViewerError", "check_egos", "recognize", "map_arrays", "map_origin", "FORMAT", "document", "pack",
-           "render", "unpack", "write_view", "CLASSES", "Trace"]
+__all__ = ["ViewerError", "check_egos", "load_models", "recognize", "map_arrays", "map_origin", "FORMAT", "document", "pack",
+           "render", "unpack", "write_view", "CLASSES", "Trace", "DEFAULT_DURATION", "MAX_DURATION", "SIMULATION_WARMUP", "check_window",
+           "recorded_frames", "recording_window", "replayed_frames", "simulated_frames"]

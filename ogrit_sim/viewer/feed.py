@@ -12,6 +12,7 @@ scenario's :class:`~recognizer.occlusion.OcclusionDetector`, the same detector.
 from __future__ import annotations
 
 import sys
+from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 from ogrit_sim.viewer.errors import ViewerError
@@ -35,6 +36,29 @@ def check_egos(frames: Sequence[Frame], egos: Sequence[str] | None, where: str) 
             raise ViewerError(f"ego {e!r} is not in {where} (its cars and trucks: {some or 'none'})")
         if seen[e] not in TARGET_CLASSES:
             raise ViewerError(f"ego {e!r} in {where} is a {seen[e]}: an ego is a car or a truck/bus")
+
+
+def load_models(paths: Sequence[str | Path], scenario) -> dict[str, object]:
+    """``{name: fitted model}`` of the model files (named by file stem, made unique), each checked
+    against ``scenario``: a model that learned none of the scenario's goals (trained on another
+    scenario: :meth:`~recognizer.models.GoalRecognitionModel.learned`) is a :class:`ViewerError`."""
+    from recognizer.models import load_model
+
+    out: dict[str, object] = {}
+    for p in map(Path, paths):
+        if not p.is_file():
+            raise ViewerError(f"{p}: model file does not exist")
+        model = load_model(p)
+        pairs = [(i, t) for i, g in enumerate(scenario.goals) for t in g.types]
+        known = [(i, t) for i, t in pairs if model.learned(t, scenario.name, i)]
+        if pairs and not known:
+            raise ViewerError(f"{p}: this {model.name} model learned none of {scenario.name}'s goals "
+                              f"({', '.join(sorted({t for _, t in pairs}))}): it does not match the scenario")
+        name, k = p.stem, 2
+        while name in out:
+            name, k = f"{p.stem}_{k}", k + 1
+        out[name] = model
+    return out
 
 
 def recognize(frames: Iterable[Frame], scenario, road_map, models: Mapping[str, object], *,
@@ -74,4 +98,4 @@ def recognize(frames: Iterable[Frame], scenario, road_map, models: Mapping[str, 
     return trace
 
 
-__all__ = ["recognize", "check_egos"]
+__all__ = ["recognize", "check_egos", "load_models"]

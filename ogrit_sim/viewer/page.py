@@ -97,7 +97,9 @@ def document(trace, road_map, *, title: str, source: Mapping[str, Any]) -> tuple
 def write_view(path: str | Path, trace, road_map, *, title: str, source: Mapping[str, Any]) -> Path:
     """Write the page of ``trace`` atomically to ``path`` (see :func:`document`); returns the path."""
     meta, arrays = document(trace, road_map, title=title, source=source)
-    return write_text(path, render(meta, arrays))
+    text = render(meta, arrays)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    return write_text(path, text)
 
 
 __all__ = ["FORMAT", "pack", "unpack", "render", "document", "write_view"]

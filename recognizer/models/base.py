@@ -227,6 +227,13 @@ class GoalRecognitionModel(ABC):
         model has none), so a model that does not override this gets full rows."""
         return frozenset(getattr(self, "feature_list", ALL_FEATURES))
 
+    def learned(self, goal_type: str, scenario: str | None = None, goal_index: int | None = None) -> bool:
+        """Whether the fitted model learned anything for a goal of ``goal_type`` (scenario goal
+        ``goal_index`` of ``scenario``); False: its likelihood is the constant :data:`UNSEEN_LIKELIHOOD`
+        (no tree, no network for it). A model trained on another scenario learned none of a
+        scenario's goals. Default True (a model that learns nothing per goal, e.g. IGP2)."""
+        return True
+
     def explain(self, samples: Samples, row: int, context: "QueryContext | None" = None) -> str:
         """A sentence saying why row ``row`` got its likelihood (models listing ``"explain"`` in :attr:`supports`)."""
         raise ModelError(f"model {self.name!r} does not support explain (supports: {sorted(self.supports) or 'nothing'})")

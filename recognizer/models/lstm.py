@@ -232,6 +232,11 @@ class LSTMModel(GoalRecognitionModel):
         out[data.index.order] = sorted_out
         return out
 
+    def learned(self, goal_type: str, scenario: str | None = None, goal_index: int | None = None) -> bool:
+        """Whether the goal type has a network (see :meth:`GoalRecognitionModel.learned`)."""
+        self._check_fitted()
+        return str(goal_type) in self.networks_
+
     def likelihood(self, samples: Samples, context=None) -> np.ndarray:
         """L(o|g) of every row (n_rows,): sigmoid of the network output at the row's step."""
         z = self.logits(samples)

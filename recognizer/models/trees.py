@@ -185,6 +185,11 @@ class TreeModel(GoalRecognitionModel):
                                      f"missing feature ({e})") from None
             raise
 
+    def learned(self, goal_type: str, scenario: str | None = None, goal_index: int | None = None) -> bool:
+        """Whether the goal has a tree (see :meth:`GoalRecognitionModel.learned`)."""
+        self.check_is_fitted()
+        return self.key_for(goal_type, scenario, goal_index) in self.trees_
+
     def features_read(self, goal_type: str, scenario: str | None = None,
                       goal_index: int | None = None) -> frozenset[str]:
         """The features the goal's tree tests at any node, with the indicator of each

@@ -33,6 +33,7 @@ function lowerBound(arr, lo, hi, x) {  // first index in [lo, hi) with arr[i] >=
 }
 
 function fmt(x, d = 2) { return x === null || x === undefined || !isFinite(x) ? "–" : Number(x).toFixed(d); }
+function fmtValue(v) { return v === null || v === undefined ? "–" : typeof v === "number" ? (Number.isInteger(v) ? String(v) : fmt(v)) : String(v); }
 
 function escapeHtml(s) {
   return String(s).replace(/[&<>"']/g, c => ({"&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;", "'": "&#39;"}[c]));
@@ -477,10 +478,11 @@ class Viewer {
         if (e.ttc !== null && e.ttc !== undefined) ttc.push({t0: e.begin, t1: e.end, y: e.ttc, foe: e.foe});
         if (e.pet !== null && e.pet !== undefined) pet.push({t0: e.begin, t1: e.end, y: e.pet, foe: e.foe});
       }
-      this._ssm = {ttc, pet};
+      const stepTtc = D.filter(d => d.ttc !== undefined);
+      this._ssm = {ttc, pet, step: stepTtc.length ? [{colour: "#d62728", t: stepTtc.map(d => d.t), y: stepTtc.map(d => d.ttc), label: "TTC"}] : []};
       const s = m.summary || {};
       document.getElementById("summary").innerHTML = "<table>" + Object.entries(s).filter(([, v]) => v === null || typeof v !== "object")
-        .map(([k, v]) => `<tr><td>${escapeHtml(k)}</td><td>${escapeHtml(v === null ? "–" : typeof v === "number" ? fmt(v) : v)}</td></tr>`).join("") + "</table>";
+        .map(([k, v]) => `<tr><td>${escapeHtml(k.replace(/_/g, " "))}</td><td>${escapeHtml(fmtValue(v))}</td></tr>`).join("") + "</table>";
       const th = m.ssm_thresholds || {};
       document.getElementById("ssm-legend").innerHTML = `<span><i class="swatch" style="background:#d62728"></i>TTC [s]${th.ttc ? ` (unsafe &lt; ${th.ttc})` : ""}</span><span><i class="swatch" style="background:#9467bd"></i>PET [s]${th.pet ? ` (unsafe &lt; ${th.pet})` : ""}</span>`;
     }
@@ -494,7 +496,7 @@ class Viewer {
     const th = m.ssm_thresholds || {};
     drawChart(document.getElementById("ssm-chart"), {t0, t1, y0: 0, y1: 4, spans: [
       ...this._ssm.ttc.map(s => ({...s, colour: "#d62728"})), ...this._ssm.pet.map(s => ({...s, colour: "#9467bd"}))],
-      series: [], marker: this.t, yLabel: "s", hlines: [th.ttc ? {y: th.ttc, colour: "#d62728", dash: true} : null, th.pet ? {y: th.pet, colour: "#9467bd", dash: true} : null].filter(Boolean),
+      series: this._ssm.step, marker: this.t, yLabel: "s", hlines: [th.ttc ? {y: th.ttc, colour: "#d62728", dash: true} : null, th.pet ? {y: th.pet, colour: "#9467bd", dash: true} : null].filter(Boolean),
       cache: this._chartCache, cacheKey: "ssm"});
   }
 

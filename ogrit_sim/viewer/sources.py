@@ -1,0 +1,108 @@
+"""The frames of a view: a window of a recording, a SUMO simulation, or a recording replayed through SUMO.
+
+Each source gives the same :class:`recognizer.frame.Frame` stream (the recognizer's one input) for
+the time window ``[start, start + duration)`` [s], as a list (a view holds at most
+:data:`MAX_DURATION` seconds), and says what it was in a small dict shown in the page. A bad window
+(outside the recording, not a finite number, not positive) is a :class:`ViewerError` before
+anything runs:
+
+* :func:`recorded_frames`: an inD/rounD/openDD recording (:func:`ogrit_sim.recordings.read_recording`);
+  ``start`` is in the recording's own time (frame / frame rate), by default its first frame;
+* :func:`replayed_frames`: the same recording driven through SUMO (:class:`ogrit_sim.replay.Replayer`,
+  every recorded road user placed where the recording says, with SUMO's lanes);
+* :func:`simulated_frames`: the scenario's simulated traffic (:class:`ogrit_sim.bridge.Simulation`,
+  seeded), from ``start`` (by default ``SIMULATION_WARMUP``: the network fills first).
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from pathlib import Path
+from typing import Any
+
+from ogrit_sim.viewer.errors import ViewerError
+from recognizer.frame import Frame
+
+MAX_DURATION = 600.0  # [s] the longest window a view holds
+DEFAULT_DURATION = 60.0  # [s]
+SIMULATION_WARMUP = 30.0  # [s] simulated before a simulation's window starts, by default
+
+
+def check_window(start: float | None, duration: float | None) -> None:
+    """``start`` >= 0 and ``0 < duration <= MAX_DURATION``, both finite (None: the default)."""
+    if start is not None and not (math.isfinite(start) and start >= 0):
+        raise ViewerError(f"--start {start!r}: expected a finite time >= 0 [s]")
+    if duration is not None and not (math.isfinite(duration) and 0 < duration <= MAX_DURATION):
+        raise ViewerError(f"--duration {duration!r}: expected a finite number of seconds in (0, {MAX_DURATION:g}]")
+
+
+def _read(scenario, path: str | Path, take: str | None):
+    from ogrit_sim.recordings import read_recording
+
+    return read_recording(path, scenario, recording_id=take)
+
+
+def recording_window(rec, start: float | None, duration: float | None) -> tuple[int, int]:
+    """The frame numbers ``[first, stop)`` of the window in recording ``rec``; ViewerError when the
+    window starts outside it. A window reaching past the recording's end is cut at the end."""
+    check_window(start, duration)
+    rate = rec.frame_rate
+    t0, t1 = rec.first_frame / rate, (rec.last_frame + 1) / rate
+    s = t0 if start is None else float(start)
+    if not t0 - 1e-9 <= s < t1:
+        raise ViewerError(f"--start {s:g}: recording {rec.recording_id} covers {t0:g} to {t1:g} s")
+    first = int(round(s * rate))
+    d = DEFAULT_DURATION if duration is None else float(duration)
+    return first, min(rec.last_frame + 1, first + max(1, int(round(d * rate))))
+
+
+def recorded_frames(scenario, path: str | Path, *, take: str | None = None, start: float | None = None,
+                    duration: float | None = None) -> tuple[list[Frame], dict[str, Any]]:
+    """The recorded frames of the window and the source's description."""
+    rec = _read(scenario, path, take)
+    first, stop = recording_window(rec, start, duration)
+    frames = list(rec.frames(first, stop))
+    return frames, {"source": "recording", "recording": f"{Path(path).name} ({rec.dataset} {rec.recording_id})",
+                    "window": f"{first / rec.frame_rate:g} to {stop / rec.frame_rate:g} s"}
+
+
+def replayed_frames(scenario, path: str | Path, *, take: str | None = None, start: float | None = None,
+                    duration: float | None = None, seed: int = 0) -> tuple[list[Frame], dict[str, Any]]:
+    """The window of the recording replayed through SUMO (from the recording's start: SUMO has to
+    place every road user from its first frame)."""
+    from ogrit_sim.replay import Replayer
+
+    rec = _read(scenario, path, take)
+    first, stop = recording_window(rec, start, duration)
+    replayer = Replayer(scenario, rec, vru="obstacles", duration=(stop - rec.first_frame) / rec.frame_rate,
+                        seed=seed)
+    frames = [f for f in replayer.frames() if f.frame >= first]
+    return frames, {"source": "replay through SUMO", "recording": f"{Path(path).name} ({rec.dataset} "
+                    f"{rec.recording_id})", "window": f"{first / rec.frame_rate:g} to {stop / rec.frame_rate:g} s",
+                    "replay": replayer.report.format().splitlines()[0] if replayer.report else ""}
+
+
+def simulated_frames(scenario, *, seed: int, start: float | None = None, duration: float | None = None,
+                     rate: float | None = None) -> tuple[list[Frame], dict[str, Any]]:
+    """The scenario's simulated traffic in the window (seeded: the same seed gives the same frames)."""
+    from ogrit_sim.bridge import Simulation
+
+    check_window(start, duration)
+    if rate is not None and not (math.isfinite(rate) and rate > 0):
+        raise ViewerError(f"--rate {rate!r}: expected a finite insertion rate > 0 [veh/h]")
+    s = SIMULATION_WARMUP if start is None else float(start)
+    d = DEFAULT_DURATION if duration is None else float(duration)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # "no route passes goal ...": the demand's business
+        sim = Simulation(scenario, seed=seed, demand=s + d, rate=rate).start()
+    with sim:
+        frames = [f for f in sim.frames(s + d) if f.time >= s - 1e-9]
+    desc = {"source": "simulation (SUMO)", "seed": seed, "window": f"{s:g} to {s + d:g} s"}
+    if rate is not None:
+        desc["rate"] = f"{rate:g} veh/h"
+    return frames, desc
+
+
+__all__ = ["recorded_frames", "replayed_frames", "simulated_frames", "recording_window", "check_window",
+           "MAX_DURATION", "DEFAULT_DURATION", "SIMULATION_WARMUP"]
