@@ -435,7 +435,7 @@ class Viewer {
       drawChart(ch.canvas, {t0: this.A.frame_time[0], t1: this.A.frame_time[this.nFrames - 1], y0: 0, y1: 1,
         series: ch.series, marker: this.t, yLabel: "P(goal)", cache: this._chartCache, cacheKey: `p${ch.pair.join(",")}`});
       const now = this._valuesAt(ch.pair, f);
-      ch.legend.innerHTML = ch.series.map((s, j) => `<span><i class="swatch" style="background:${s.colour}"></i>${escapeHtml(s.label)} ${now[j] === null ? "–" : fmt(now[j])}</span>`).join("");
+      ch.legend.innerHTML = ch.series.map((s, j) => `<span><i class="swatch" style="background:${s.colour}"></i>${escapeHtml(s.label)} ${now[j] === null ? "–" : fmt(now[j])}</span>`).join(" ");
     }
   }
   _series(p) {
