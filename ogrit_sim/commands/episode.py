@@ -183,8 +183,9 @@ def _run_folder(path: Path) -> Path | None:
     return None
 
 
-def _episode_model(rec: dict, path: Path) -> Path | None:
-    """The model file of a ``recognizer:`` episode, checked against the hash the episode file keeps."""
+def _episode_model(rec: dict, path: Path, given: Path | None) -> Path | None:
+    """The model file of a ``recognizer:`` episode (``given``, else the policy's file, else the run
+    folder's ``models/``), checked against the hash the episode file keeps."""
     import hashlib
 
     from ogrit_sim.env import parse_policy
@@ -194,13 +195,14 @@ def _episode_model(rec: dict, path: Path) -> Path | None:
     if not pol.model:
         return None
     out = _run_folder(path)
-    cands = [Path(pol.model)] if pol.model.endswith(".json") else []
+    cands = [Path(given)] if given is not None else []
+    cands += [Path(pol.model)] if pol.model.endswith(".json") else []
     if out is not None:
         cands += [out / "models" / f"{pol.model}.json", out / "models" / f"{pol.model}_quick_{rec['scenario']}.json"]
     found = next((c for c in cands if c.is_file()), None)
     if found is None:
         raise ViewerError(f"{path}: the episode's model {pol.model!r} is missing (looked for "
-                          f"{', '.join(str(c) for c in cands) or 'a model file'})")
+                          f"{', '.join(str(c) for c in cands) or 'a model file'}; give it with --model FILE)")
     want = rec["key"].get("model_sha256")
     if want and hashlib.sha256(found.read_bytes()).hexdigest()[:16] != want:
         raise ViewerError(f"{found}: not the model the episode ran with (its hash differs from the episode file's)")
@@ -238,14 +240,13 @@ def view_episode_file(path: Path, out: Path, *, models=()) -> tuple[Path, int]:
     rec = _read_episode(path)
     scenario = load_scenario(rec["scenario"])
     pol = parse_policy(rec["policy"])
-    model_path = _episode_model(rec, path)
-    if models:
-        if model_path is not None or len(models) > 1:
-            raise ViewerError("--model with --episode: one model, and only for a policy without its own "
-                              f"(policy {rec['policy']!r} {'has one' if model_path else 'takes one'})")
-        model_path = Path(models[0])
-        if not model_path.is_file():
-            raise ViewerError(f"{model_path}: model file does not exist")
+    if len(models) > 1:
+        raise ViewerError("--episode takes one --model: the policy's (or, for a policy without one, the model "
+                          "whose posteriors to show)")
+    given = Path(models[0]) if models else None
+    if given is not None and not given.is_file():
+        raise ViewerError(f"{given}: model file does not exist")
+    model_path = _episode_model(rec, path, given) or given
     model = load_model(model_path) if model_path is not None else None
     key = rec["key"]
     env = GoalRecognitionEnv(scenario, occlusion=rec["occlusion"], ego_route=_ego_route(scenario),
@@ -259,8 +260,8 @@ def view_episode_file(path: Path, out: Path, *, models=()) -> tuple[Path, int]:
         env.close()
     differs = [k for k in ("collision", "cleared") if k in rec and k in trace.summary and
                bool(rec[k]) != bool(trace.summary[k])]
-    if "time_to_clear_s" in rec and abs(float(rec["time_to_clear_s"]) - float(trace.summary.get(
-            "time_to_clear_s", float("nan")))) > 1e-6:
+    if "time_to_clear_s" in rec and not abs(float(rec["time_to_clear_s"]) - float(trace.summary.get(
+            "time_to_clear_s", float("nan")))) <= 1e-6:
         differs.append("time_to_clear_s")
     extra = {"episode file": str(path), "model": str(model_path) if model_path else "none"}
     if differs:

@@ -95,8 +95,10 @@ def record_episode(env, policy, seed: int, *, model_name: str | None = None,
     trace.summary = {k: v for k, v in record.items() if not isinstance(v, (list, dict))}
     trace.summary.update({"seed": int(seed), "policy": getattr(policy, "name", str(policy)),
                           "occlusion": getattr(env, "occlusion", None)})
-    if "time_to_clear_s" not in trace.summary and getattr(env, "cleared_after", None) is not None:
-        trace.summary["time_to_clear_s"] = float(env.cleared_after)
+    if "time_to_clear_s" not in trace.summary and hasattr(env, "cleared_after"):
+        cleared = env.cleared_after is not None  # as the closed-loop experiment counts it: censored if never
+        trace.summary["cleared"] = cleared
+        trace.summary["time_to_clear_s"] = float(env.cleared_after if cleared else env.time_since_start)
     trace.summary.setdefault("collision", bool(info.get("crashed", False)))
     return trace
 

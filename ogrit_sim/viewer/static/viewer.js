@@ -8,16 +8,22 @@ const COLOURS = {
   ego: "#f28e1c", car: "#2f6fdb", truck_bus: "#5b3fb5", bicycle: "#1e9e5a", pedestrian: "#0f9fb0",
   parked: "#8a8f98", hidden: "#d62728", occluded: "rgba(40, 44, 56, 0.33)", lane: "#5d6168",
   internal: "#8d9097", non_driving: "#c9cbc4", junction: "#7b7e85", building: "#8c8c8c", buildingEdge: "#e0b400",
-  goal: "#d62728", trail: "#f28e1c", selected: "#111"
+  goal: "#d62728", trail: "#c2187a", selected: "#111"
 };
 const GOAL_PALETTE = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
   "#bcbd22", "#17becf"];
 const RING_KINDS = ["lane", "internal", "non_driving", "junction", "building", "centre"];
 
-async function loadArrays(manifest, b64) {
-  const bin = atob(b64.trim());
+function base64Bytes(b64) {
+  if (typeof Uint8Array.fromBase64 === "function") return Uint8Array.fromBase64(b64);  // native where it exists
+  const bin = atob(b64);
   const bytes = new Uint8Array(bin.length);
   for (let i = 0; i < bin.length; i++) bytes[i] = bin.charCodeAt(i);
+  return bytes;
+}
+
+async function loadArrays(manifest, b64) {
+  const bytes = base64Bytes(b64.trim());
   const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate"));
   const buf = await new Response(stream).arrayBuffer();
   const out = {};
@@ -322,7 +328,7 @@ class Viewer {
       for (let i = a; i < b; i++) { const r = tr.rows[i]; if (i === a) ctx.moveTo(A.row_x[r] * q, A.row_y[r] * q); else ctx.lineTo(A.row_x[r] * q, A.row_y[r] * q); }
     };
     line(0, k); ctx.strokeStyle = COLOURS.trail; ctx.lineWidth = 2.2 * px; ctx.stroke();
-    line(Math.max(k - 1, 0), tr.frames.length); ctx.setLineDash([4 * px, 4 * px]); ctx.strokeStyle = "rgba(242,142,28,0.45)";
+    line(Math.max(k - 1, 0), tr.frames.length); ctx.setLineDash([4 * px, 4 * px]); ctx.strokeStyle = "rgba(194,24,122,0.45)";
     ctx.lineWidth = 1.5 * px; ctx.stroke(); ctx.setLineDash([]);
   }
   _drawLabels(ctx, st) {
@@ -354,10 +360,9 @@ class Viewer {
     document.getElementById("play").innerHTML = "&#9654;";
   }
   _updateClock(f) {
-    const T = this.A.frame_time;
-    document.getElementById("clock").textContent = `t = ${fmt(this.t)} s  (${f + 1}/${this.nFrames})`;
+    const text = `t = ${fmt(this.t)} s  (${f + 1}/${this.nFrames})`;
+    if (text !== this._clockText) { document.getElementById("clock").textContent = text; this._clockText = text; }
     if (!this.playing) document.getElementById("slider").value = String(f);
-    void T;
   }
 
   // ------------------------------------------------------------------ selection
@@ -435,7 +440,8 @@ class Viewer {
       drawChart(ch.canvas, {t0: this.A.frame_time[0], t1: this.A.frame_time[this.nFrames - 1], y0: 0, y1: 1,
         series: ch.series, marker: this.t, yLabel: "P(goal)", cache: this._chartCache, cacheKey: `p${ch.pair.join(",")}`});
       const now = this._valuesAt(ch.pair, f);
-      ch.legend.innerHTML = ch.series.map((s, j) => `<span><i class="swatch" style="background:${s.colour}"></i>${escapeHtml(s.label)} ${now[j] === null ? "–" : fmt(now[j])}</span>`).join(" ");
+      const html = ch.series.map((s, j) => `<span><i class="swatch" style="background:${s.colour}"></i>${escapeHtml(s.label)} ${now[j] === null ? "–" : fmt(now[j])}</span>`).join(" ");
+      if (html !== ch.legendHtml) { ch.legend.innerHTML = html; ch.legendHtml = html; }  // the DOM only when it changes
     }
   }
   _series(p) {
@@ -444,7 +450,7 @@ class Viewer {
     const out = [];
     for (let j = 0; j < nk; j++) {
       const gk = this.meta.goal_keys[A.post_key[k0 + j]];
-      const colour = GOAL_PALETTE[(gk.goal === null ? 9 : gk.goal) % GOAL_PALETTE.length];
+      const colour = GOAL_PALETTE[A.post_key[k0 + j] % GOAL_PALETTE.length];  // one colour per (goal, type), every chart
       const t = [], y = [];
       for (let i = 0; i < ns; i++) {
         const v = A.post_prob[(s0 + i) * nk + j];
@@ -484,13 +490,15 @@ class Viewer {
       document.getElementById("summary").innerHTML = "<table>" + Object.entries(s).filter(([, v]) => v === null || typeof v !== "object")
         .map(([k, v]) => `<tr><td>${escapeHtml(k.replace(/_/g, " "))}</td><td>${escapeHtml(fmtValue(v))}</td></tr>`).join("") + "</table>";
       const th = m.ssm_thresholds || {};
-      document.getElementById("ssm-legend").innerHTML = `<span><i class="swatch" style="background:#d62728"></i>TTC [s]${th.ttc ? ` (unsafe &lt; ${th.ttc})` : ""}</span><span><i class="swatch" style="background:#9467bd"></i>PET [s]${th.pet ? ` (unsafe &lt; ${th.pet})` : ""}</span>`;
+      const how = m.encounters.length ? "SUMO's SSM device, per encounter" : stepTtc.length ? "the environment's time to collision, per decision" : "no measure in this episode";
+      document.getElementById("ssm-legend").innerHTML = `<span class="muted">${how}</span><br><span><i class="swatch" style="background:#d62728"></i>TTC [s]${th.ttc ? ` (unsafe &lt; ${th.ttc})` : ""}</span><span><i class="swatch" style="background:#9467bd"></i>PET [s]${th.pet ? ` (unsafe &lt; ${th.pet})` : ""}</span>`;
     }
     const T = this.A.frame_time, t0 = T[0], t1 = T[this.nFrames - 1];
     let k = -1; for (let i = 0; i < D.length && D[i].t <= this.t + 1e-9; i++) k = i;
     const d = k >= 0 ? D[k] : null;
-    document.getElementById("decision").innerHTML = d ? `<table><tr><td>action</td><td><b>${fmt(d.acceleration)} m/s&sup2;</b> (${escapeHtml(d.action)}) at t = ${fmt(d.t)} s</td></tr>
+    const html = d ? `<table><tr><td>action</td><td><b>${fmt(d.acceleration)} m/s&sup2;</b> (${escapeHtml(d.action)}) at t = ${fmt(d.t)} s</td></tr>
       <tr><td>reason</td><td>${escapeHtml(d.reason)}</td></tr><tr><td>speed</td><td>${fmt(d.speed)} m/s</td></tr></table>` : "<p class='muted'>no decision yet</p>";
+    if (html !== this._decisionHtml) { document.getElementById("decision").innerHTML = html; this._decisionHtml = html; }
     drawChart(document.getElementById("action-chart"), {t0, t1, y0: -8, y1: 3, series: this._episodeSeries, marker: this.t,
       yLabel: "m/s²", hlines: [{y: 0, colour: "#bbb"}], cache: this._chartCache, cacheKey: "actions"});
     const th = m.ssm_thresholds || {};
@@ -641,11 +649,16 @@ function drawChart(canvas, o) {  // time series (lines, NaN breaks them), spans 
 (async function main() {
   const status = document.getElementById("status");
   try {
+    const timing = {script: performance.now()};  // [ms] since navigation start, per phase
     const meta = JSON.parse(document.getElementById("viewer-meta").textContent);
+    timing.meta = performance.now();
     const arrays = await loadArrays(meta.arrays, document.getElementById("viewer-data").textContent);
+    timing.data = performance.now();
     const viewer = new Viewer(meta, arrays);
     window.ogritViewer = viewer;
+    viewer.timing = timing;
     viewer.start();
+    timing.ready = performance.now();
   } catch (err) {
     status.textContent = `cannot show this view: ${err && err.message ? err.message : err}`;
     status.classList.add("error");
