@@ -57,7 +57,7 @@ def render_episode_html(scenario: str, policy: str, seed: int, out: Path, *, mod
                         occlusion: str = "full", max_seconds: float = 30.0) -> tuple[Path, int]:
     """Write the interactive page of one episode (:mod:`ogrit_sim.viewer`); returns (path, frames)."""
     from ogrit_sim.viewer import write_view
-    from ogrit_sim.viewer.episode import episode_source, episode_title, record_episode
+    from ogrit_sim.viewer import episode_source, episode_title, record_episode
 
     env, pol, model_path = _episode_env(scenario, policy, model_path, occlusion, max_seconds)
     try:
@@ -232,7 +232,7 @@ def view_episode_file(path: Path, out: Path, *, models=()) -> tuple[Path, int]:
 
     from ogrit_sim.env import GoalRecognitionEnv, parse_policy
     from ogrit_sim.viewer import ViewerError, write_view
-    from ogrit_sim.viewer.episode import episode_source, episode_title, record_episode
+    from ogrit_sim.viewer import episode_source, episode_title, record_episode
     from recognizer.models import load_model
     from recognizer.scenario import load_scenario
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
 from ogrit_sim.commands.args import finite_nonnegative_float, finite_positive_float, out_file, seed_int
 
@@ -90,10 +91,32 @@ def _view(args: argparse.Namespace) -> int:
     return 0
 
 
+def replayed_frames(scenario, path: str | Path, *, take: str | None = None, start: float | None = None,
+                    duration: float | None = None, seed: int = 0) -> tuple[list, dict[str, Any]]:
+    """The window of the recording replayed through SUMO (from the recording's start: SUMO has to
+    place every road user from its first frame)."""
+    import importlib
+
+    from ogrit_sim.viewer import read as read_recording_of, recording_window
+
+    # as commands.simulate registers `replay`: ogrit_sim.replay imports these commands' argument types
+    # for its own CLI, so a plain import here would close a cycle between the two packages
+    Replayer = importlib.import_module("ogrit_sim.replay").Replayer
+
+    rec = read_recording_of(scenario, path, take)
+    first, stop = recording_window(rec, start, duration)
+    replayer = Replayer(scenario, rec, vru="obstacles", duration=(stop - rec.first_frame) / rec.frame_rate,
+                        seed=seed)
+    frames = [f for f in replayer.frames() if f.frame >= first]
+    return frames, {"source": "replay through SUMO", "recording": f"{Path(path).name} ({rec.dataset} "
+                    f"{rec.recording_id})", "window": f"{first / rec.frame_rate:g} to {stop / rec.frame_rate:g} s",
+                    "replay": replayer.report.format().splitlines()[0] if replayer.report else ""}
+
+
 def write_recording_view(args: argparse.Namespace) -> tuple[Path, int, int]:
     """The page of a recording, replay or simulation (``args`` as parsed); (path, frames, egos)."""
     from ogrit_sim.viewer import (check_egos, check_window, load_models, recognize, recorded_frames,
-                                  replayed_frames, simulated_frames, write_view)
+                                  simulated_frames, write_view)
     from recognizer.map import RoadMap
     from recognizer.scenario import load_scenario
 
@@ -124,4 +147,4 @@ def write_recording_view(args: argparse.Namespace) -> tuple[Path, int, int]:
     return Path(args.out), len(frames), len(trace.egos())
 
 
-__all__ = ["register", "write_recording_view", "DEFAULT_POSTERIOR_HZ"]
+__all__ = ["register", "write_recording_view", "replayed_frames", "DEFAULT_POSTERIOR_HZ"]

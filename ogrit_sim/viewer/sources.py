@@ -8,8 +8,8 @@ anything runs:
 
 * :func:`recorded_frames`: an inD/rounD/openDD recording (:func:`ogrit_sim.recordings.read_recording`);
   ``start`` is in the recording's own time (frame / frame rate), by default its first frame;
-* :func:`replayed_frames`: the same recording driven through SUMO (:class:`ogrit_sim.replay.Replayer`,
-  every recorded road user placed where the recording says, with SUMO's lanes);
+* a replay (the recording driven through SUMO) is :func:`ogrit_sim.commands.view.replayed_frames`,
+  over :func:`read` and :func:`recording_window` (``ogrit_sim.replay`` sits above this package);
 * :func:`simulated_frames`: the scenario's simulated traffic (:class:`ogrit_sim.bridge.Simulation`,
   seeded), from ``start`` (by default ``SIMULATION_WARMUP``: the network fills first).
 """
@@ -37,7 +37,8 @@ def check_window(start: float | None, duration: float | None) -> None:
         raise ViewerError(f"--duration {duration!r}: expected a finite number of seconds in (0, {MAX_DURATION:g}]")
 
 
-def _read(scenario, path: str | Path, take: str | None):
+def read(scenario, path: str | Path, take: str | None):
+    """The recording at ``path`` (of ``scenario``; ``take``: its id in a folder or the openDD take)."""
     from ogrit_sim.recordings import read_recording
 
     return read_recording(path, scenario, recording_id=take)
@@ -60,27 +61,11 @@ def recording_window(rec, start: float | None, duration: float | None) -> tuple[
 def recorded_frames(scenario, path: str | Path, *, take: str | None = None, start: float | None = None,
                     duration: float | None = None) -> tuple[list[Frame], dict[str, Any]]:
     """The recorded frames of the window and the source's description."""
-    rec = _read(scenario, path, take)
+    rec = read(scenario, path, take)
     first, stop = recording_window(rec, start, duration)
     frames = list(rec.frames(first, stop))
     return frames, {"source": "recording", "recording": f"{Path(path).name} ({rec.dataset} {rec.recording_id})",
                     "window": f"{first / rec.frame_rate:g} to {stop / rec.frame_rate:g} s"}
-
-
-def replayed_frames(scenario, path: str | Path, *, take: str | None = None, start: float | None = None,
-                    duration: float | None = None, seed: int = 0) -> tuple[list[Frame], dict[str, Any]]:
-    """The window of the recording replayed through SUMO (from the recording's start: SUMO has to
-    place every road user from its first frame)."""
-    from ogrit_sim.replay import Replayer
-
-    rec = _read(scenario, path, take)
-    first, stop = recording_window(rec, start, duration)
-    replayer = Replayer(scenario, rec, vru="obstacles", duration=(stop - rec.first_frame) / rec.frame_rate,
-                        seed=seed)
-    frames = [f for f in replayer.frames() if f.frame >= first]
-    return frames, {"source": "replay through SUMO", "recording": f"{Path(path).name} ({rec.dataset} "
-                    f"{rec.recording_id})", "window": f"{first / rec.frame_rate:g} to {stop / rec.frame_rate:g} s",
-                    "replay": replayer.report.format().splitlines()[0] if replayer.report else ""}
 
 
 def simulated_frames(scenario, *, seed: int, start: float | None = None, duration: float | None = None,
@@ -104,5 +89,5 @@ def simulated_frames(scenario, *, seed: int, start: float | None = None, duratio
     return frames, desc
 
 
-__all__ = ["recorded_frames", "replayed_frames", "simulated_frames", "recording_window", "check_window",
+__all__ = ["read", "recorded_frames", "simulated_frames", "recording_window", "check_window",
            "MAX_DURATION", "DEFAULT_DURATION", "SIMULATION_WARMUP"]

@@ -140,3 +140,27 @@ def test_render_episode_html_and_view_episode_file(inputs, tmp_path, capsys):
     doc2, arr2 = _page(out2)
     assert doc2["source"]["policy"] == "cautious" and "warning" in doc2["source"]
     assert doc2["models"] == [] and len(arr2["frame_time"]) >= 10
+
+
+@pytest.mark.sumo
+def test_view_replay_and_simulation(inputs, tmp_path):
+    """The recording driven through SUMO gives the same window with SUMO's poses; a simulation is seeded."""
+    out = tmp_path / "r.html"
+    assert main(["view", "heckstrasse", str(inputs["rec"]), "--replay", "--start", "2", "--duration", "3",
+                 "--ego", "2", "--out", str(out)]) == 0
+    doc, arr = _page(out)
+    assert doc["source"]["source"] == "replay through SUMO" and len(arr["frame_time"]) == 75
+    rec = [f for f in inputs["frames"] if 2 - 1e-9 <= f.time < 5 - 1e-9]
+    assert arr["frame_start"][-1] == sum(len(f) for f in rec)  # every recorded road user, every frame
+    a, b = tmp_path / "s1.html", tmp_path / "s2.html"
+    for p in (a, b):
+        assert main(["view", "bendplatz", "--simulate", "--seed", "4", "--start", "5", "--duration", "5",
+                     "--out", str(p)]) == 0
+    assert _page(a)[1]["row_x"].tolist() == _page(b)[1]["row_x"].tolist()
+
+
+def test_render_episode_format_checked(tmp_path, capsys):
+    assert main(["render-episode", "bendplatz", "--format", "html", "--out", str(tmp_path / "e.gif")]) == 2
+    assert "give a .html file name" in capsys.readouterr().err
+    assert main(["render-episode", "bendplatz", "--format", "gif", "--out", str(tmp_path / "e.html")]) == 2
+    assert not list(tmp_path.iterdir())
