@@ -284,35 +284,40 @@ class Viewer {
     }
   }
   _drawOcclusion(ctx, st, entry) {  // the detector's shadows (beyond each chord, in its wedge) and beyond range
-    const A = this.A, q = this.q, R = this.radius;
+    // One path, one fill (nonzero): the view's rectangle (+1), the range circle reversed (-1), every shadow
+    // wound like the rectangle (+1). Inside the range only the shadows are filled; outside it everything;
+    // overlapping shadows are filled once. A shadow reaches 1.5 R along its rays and its middle ray (its
+    // far edges then stay beyond the circle), so no clipping and no large arcs are needed.
+    const A = this.A, q = this.q, R = this.radius, D = 1.5 * R;
     const egoRow = this._rowOfVehicle(st, this.ego);
     if (!egoRow) return;
     const ex = A.row_x[egoRow.row] * q, ey = A.row_y[egoRow.row] * q;  // the view's viewpoint: the frame's ego
     const f = st.frame, r0 = A.frame_start[f];
-    const b = this.viewBounds(), far = Math.max(R * 1.5, Math.hypot(b[2] - b[0], b[3] - b[1]) + R);
-    ctx.save();
-    ctx.beginPath(); ctx.arc(ex, ey, R, 0, 2 * Math.PI); ctx.clip();
+    const b = this.viewBounds();
+    const x0 = Math.min(b[0], ex - D), y0 = Math.min(b[1], ey - D), x1 = Math.max(b[2], ex + D), y1 = Math.max(b[3], ey + D);
     ctx.beginPath();
+    ctx.moveTo(x0, y0); ctx.lineTo(x1, y0); ctx.lineTo(x1, y1); ctx.lineTo(x0, y1); ctx.closePath();  // counter-clockwise
+    ctx.moveTo(ex + R, ey); ctx.arc(ex, ey, R, 0, 2 * Math.PI, true); ctx.closePath();  // clockwise
     for (let i = A.view_shadow_start[entry]; i < A.view_shadow_start[entry + 1]; i++) {
       const o = A.shadow_obstacle[i];
       let p1, p2;
       if (o >= 0) { const c = this.cornersOfRow(r0 + o); p1 = c[A.shadow_a[i]]; p2 = c[A.shadow_b[i]]; }
-      else { const bi = -o - 1, s = A.building_start[bi];
-        p1 = [A.building_xy[2 * (s + A.shadow_a[i])] * q, A.building_xy[2 * (s + A.shadow_a[i]) + 1] * q];
-        p2 = [A.building_xy[2 * (s + A.shadow_b[i])] * q, A.building_xy[2 * (s + A.shadow_b[i]) + 1] * q]; }
-      let a1 = Math.atan2(p1[1] - ey, p1[0] - ex), a2 = Math.atan2(p2[1] - ey, p2[0] - ex);
-      if ((p1[0] - ex) * (p2[1] - ey) - (p1[1] - ey) * (p2[0] - ex) < 0) { [p1, p2] = [p2, p1]; [a1, a2] = [a2, a1]; }
-      // p2 is counter-clockwise of p1 (seen from the ego): chord p1 -> p2, out along the ray of p2, back along the far arc
-      ctx.moveTo(p1[0], p1[1]); ctx.lineTo(p2[0], p2[1]);
-      ctx.lineTo(ex + far * Math.cos(a2), ey + far * Math.sin(a2));
-      ctx.arc(ex, ey, far, a2, a1, true);
+      else { const s = A.building_start[-o - 1], ia = s + A.shadow_a[i], ib = s + A.shadow_b[i];
+        p1 = [A.building_xy[2 * ia] * q, A.building_xy[2 * ia + 1] * q];
+        p2 = [A.building_xy[2 * ib] * q, A.building_xy[2 * ib + 1] * q]; }
+      if ((p1[0] - ex) * (p2[1] - ey) - (p1[1] - ey) * (p2[0] - ex) < 0) [p1, p2] = [p2, p1];
+      // p2 is counter-clockwise of p1 seen from the ego; p2 -> p1 -> out -> back winds counter-clockwise
+      const a1 = Math.atan2(p1[1] - ey, p1[0] - ex);
+      let a2 = Math.atan2(p2[1] - ey, p2[0] - ex);
+      if (a2 < a1) a2 += 2 * Math.PI;
+      const am = (a1 + a2) / 2;
+      ctx.moveTo(p2[0], p2[1]); ctx.lineTo(p1[0], p1[1]);
+      ctx.lineTo(ex + D * Math.cos(a1), ey + D * Math.sin(a1));
+      ctx.lineTo(ex + D * Math.cos(am), ey + D * Math.sin(am));
+      ctx.lineTo(ex + D * Math.cos(a2), ey + D * Math.sin(a2));
       ctx.closePath();
     }
     ctx.fillStyle = COLOURS.occluded; ctx.fill("nonzero");
-    ctx.restore();
-    ctx.beginPath(); ctx.rect(b[0] - R, b[1] - R, b[2] - b[0] + 2 * R, b[3] - b[1] + 2 * R);
-    ctx.arc(ex, ey, R, 0, 2 * Math.PI);
-    ctx.fillStyle = COLOURS.occluded; ctx.fill("evenodd");
   }
   viewBounds() {
     const [x0, y1] = this.toWorld(0, 0), [x1, y0] = this.toWorld(this.canvas.clientWidth, this.canvas.clientHeight);
