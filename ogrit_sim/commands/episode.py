@@ -7,12 +7,20 @@ one frame per decision): lanes, buildings, vehicles (ego orange, visible blue, h
 red), the ego's occluded region shaded, and each visible target labelled with its most
 likely goal and probability. The labels need a model: ``--model FILE`` (the policy's
 model for ``recognizer:MODEL`` when MODEL is a file); without one no labels are drawn.
+
+``--format html`` (or an ``--out`` ending in ``.html``) writes the episode as the interactive page of
+``ogrit-sim view`` instead (:mod:`ogrit_sim.viewer`): every decision's frame, the ego's occluded
+region, the recognizer's posteriors of the vehicle clicked, the ego's action and the policy's reason.
+:func:`view_episode_file` is ``ogrit-sim view --episode FILE``: an episode file of
+``experiment closed-loop`` run again from its seed and settings.
 """
 
 from __future__ import annotations
 
 import argparse
 from pathlib import Path
+
+from ogrit_sim.commands.args import finite_positive_float, seed_int
 
 
 def register(sub) -> None:
@@ -21,14 +29,17 @@ def register(sub) -> None:
     p.add_argument("scenario", metavar="SCENARIO", help="scenario name (bendplatz, ...)")
     p.add_argument("--policy", default="cautious", metavar="P",
                    help="cautious, naive, oracle or recognizer:MODEL[@THRESHOLD] (default cautious)")
-    p.add_argument("--seed", type=int, default=0, metavar="N", help="seed of the episode")
+    p.add_argument("--seed", type=seed_int, default=0, metavar="N", help="seed of the episode (default 0)")
     p.add_argument("--out", type=Path, required=True, metavar="FILE", help="output GIF (or .html page)")
     p.add_argument("--format", choices=("gif", "html"), default=None,
                    help="gif (a top-down animation) or html (the interactive page of ogrit-sim view); "
                         "default: from the --out suffix, else gif")
-    p.add_argument("--model", type=Path, default=None, metavar="FILE", help="recognizer model JSON (labels)")
-    p.add_argument("--occlusion", default="full", choices=("none", "buildings", "full"), help="occlusion level")
-    p.add_argument("--max-seconds", type=float, default=30.0, metavar="S", help="episode length limit [s]")
+    p.add_argument("--model", type=Path, default=None, metavar="FILE",
+                   help="a model file whose posteriors label the targets (default: the policy's model file, if any)")
+    p.add_argument("--occlusion", default="full", choices=("none", "buildings", "full"),
+                   help="what occludes the ego's view: nothing, the buildings, or buildings and vehicles (default full)")
+    p.add_argument("--max-seconds", type=finite_positive_float, default=30.0, metavar="S",
+                   help="episode length limit [s] (default 30)")
     p.set_defaults(handler=_render_episode)
 
 
@@ -56,8 +67,7 @@ def _episode_done(env):
 def render_episode_html(scenario: str, policy: str, seed: int, out: Path, *, model_path: Path | None = None,
                         occlusion: str = "full", max_seconds: float = 30.0) -> tuple[Path, int]:
     """Write the interactive page of one episode (:mod:`ogrit_sim.viewer`); returns (path, frames)."""
-    from ogrit_sim.viewer import write_view
-    from ogrit_sim.viewer import episode_source, episode_title, record_episode
+    from ogrit_sim.viewer import episode_source, episode_title, record_episode, write_view
 
     env, pol, model_path = _episode_env(scenario, policy, model_path, occlusion, max_seconds)
     try:
