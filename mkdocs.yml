@@ -71,6 +71,7 @@ nav:
       - Verification: guide/verification.md
       - Experiments: guide/experiments.md
       - Closed loop: guide/closed-loop.md
+      - Episode viewer: guide/viewer.md
       - Stress tests: guide/stress.md
       - Scale-out: guide/scale-out.md
       - Command line: guide/cli.md
@@ -102,6 +103,7 @@ nav:
       - ogrit_sim.env: api/ogrit_sim.env.md
       - ogrit_sim.recordings: api/ogrit_sim.recordings.md
       - ogrit_sim.replay: api/ogrit_sim.replay.md
+      - ogrit_sim.viewer: api/ogrit_sim.viewer.md
       - ogrit_sim.commands: api/ogrit_sim.commands.md
       - experiments: api/experiments.md
       - experiments.data: api/experiments.data.md
