@@ -19,7 +19,6 @@ acceleration at worst.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import shutil
 import statistics
@@ -27,6 +26,8 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+
+from benchjson import Figures, add_json_out
 
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]
@@ -114,7 +115,7 @@ def main() -> None:
     ap.add_argument("--play", type=float, default=5.0, help="seconds of playback measured (default 5)")
     ap.add_argument("--keep", default=None, metavar="FILE.html", help="keep the page here")
     ap.add_argument("--page", default=None, metavar="FILE.html", help="measure this page (built by --keep) only")
-    ap.add_argument("--json-out", default=None, metavar="FILE", help="also write the figures as JSON")
+    add_json_out(ap)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(args.page or args.keep or Path(tmp) / "view.html")
@@ -139,27 +140,19 @@ def main() -> None:
           f"longer than a frame (40 ms), the other drops are the browser not scheduling one on the loaded machine")
     if r["errors"]:
         print(f"page errors: {r['errors']}")
-    if args.json_out:
-        from experiments.provenance import provenance
-        from recognizer.atomic import write_json
-
-        cmd = " ".join(["python", "benchmarks/bench_viewer.py"] + [a for a in sys.argv[1:] if a != args.json_out
-                                                                    and a != "--json-out"])
-        figures = [{"name": "page size", "value": round(size, 3), "unit": "MB", "target": "<= 5"},
-                   {"name": "open in headless Chromium (median)", "value": round(r["load_s"], 3), "unit": "s",
-                    "target": "<= 2"},
-                   {"name": "of it the page's own work (median)", "value": round(r["own_s"], 3), "unit": "s"},
-                   {"name": "draw per picture (p95)", "value": round(r["draw_p95_ms"], 2), "unit": "ms"},
-                   {"name": "25 Hz frames dropped", "value": r["dropped"], "unit": "", "target": "0"},
-                   {"name": "pictures longer than a frame", "value": r["slow_draws"], "unit": "", "target": "0"},
-                   {"name": "vehicles per frame", "value": round(b["vehicles_mean"], 1), "unit": ""},
-                   {"name": "egos", "value": b["egos"], "unit": ""}]
-        write_json(Path(args.json_out), {"benchmark": "bench_viewer", "description": __doc__.splitlines()[0],
-                                         "command": cmd, "clock": "wall", "figures": figures,
-                                         "provenance": provenance(args.seed, cmd)})
-        print(f"wrote {args.json_out}")
-    print(json.dumps({**b, **{k: v for k, v in r.items() if k != "errors"}, "size_mb": size}, default=str),
-          file=sys.stderr)
+    figs = Figures("bench_viewer", "the viewer's page of a 60 s view of Neuweiler's traffic at "
+                   f"{args.rate:g} veh/h with two models at 5 Hz, {'every car an ego' if args.all_egos else 'one ego'}, "
+                   "opened and played in headless Chromium (software rendering)", clock="wall", seed=args.seed)
+    figs.add("vehicles per frame (mean)", round(b["vehicles_mean"], 1), "")
+    figs.add("egos", b["egos"], "")
+    figs.add("page size", round(size, 3), "MB", "<= 5")
+    figs.add("open in headless Chromium (median)", round(r["load_s"], 3), "s", "<= 2")
+    figs.add("of it the page's own work (median)", round(r["own_s"], 3), "s")
+    figs.add("draw per picture (mean)", round(r["draw_mean_ms"], 2), "ms")
+    figs.add("draw per picture (p95)", round(r["draw_p95_ms"], 2), "ms", "< 40")
+    figs.add("25 Hz frames dropped", r["dropped"], f"of {r['slots']}", "0")
+    figs.add("pictures longer than a frame (40 ms)", r["slow_draws"], "", "0")
+    figs.write(args.json_out)
 
 
 if __name__ == "__main__":
