@@ -58,7 +58,7 @@ def page_file(tmp_path_factory):
     from recognizer.models import load_model
 
     model = load_model(viewer_data.write_model(tmp / "ogrit.json"))
-    trace = recognize(frames, sc, m, {"ogrit": model}, period=5)
+    trace = recognize(frames, sc, m, {"ogrit": model}, egos=["2", "4"], period=5)  # two egos: the menu switches
     return write_view(tmp / "view.html", trace, m, title="heckstrasse: hand-made recording",
                       source={"source": "recording", "recording": "hand-made 01"})
 
@@ -98,10 +98,10 @@ def test_page_scrub_select_and_share(browser, page_file):
     assert page.evaluate("ogritViewer.vehicles[ogritViewer.selected]") == "3"
     info = page.locator("#info").inner_text()
     assert "3" in info and ("visible to the ego" in info or "hidden from the ego" in info or "the ego" in info)
+    page.locator("#ego").select_option(label="2")  # the ego whose view is shown (the car on the map longest)
+    page.wait_for_timeout(150)
+    assert page.evaluate("ogritViewer.vehicles[ogritViewer.ego]") == "2"
     charts = page.locator("#charts canvas.posterior")
-    if page.evaluate("ogritViewer.vehicles[ogritViewer.ego]") == "3":  # the selected car is the ego: switch
-        page.locator("#ego").select_option(label="2")
-        page.wait_for_timeout(150)
     assert charts.count() == 1, page.locator("#charts").inner_text()
     legend = page.locator("#charts .chart-legend").inner_text()
     probs = [float(w) for w in re.findall(r"\b[01]\.\d\d\b", legend)]
