@@ -74,6 +74,11 @@ def _view(args: argparse.Namespace) -> int:
         if args.scenario or args.recording:
             raise UserError("--episode takes the scenario and traffic from the episode file: give no SCENARIO "
                             "or RECORDING")
+        given = [f for f, v in (("--ego", args.ego), ("--start", args.start), ("--duration", args.duration),
+                                ("--take", args.take), ("--rate", args.rate)) if v is not None]
+        if given:
+            raise UserError(f"--episode: the episode file sets the ego and its time: {', '.join(given)} cannot "
+                            "be given with it")
         from ogrit_sim.commands.episode import view_episode_file
 
         path, n = view_episode_file(args.episode, args.out, models=args.model)

@@ -87,6 +87,7 @@ def test_bad_input_one_line_exit_2_nothing_written(inputs, tmp_path, capsys, arg
     (["view", "--episode", "{bad}", "--out", "{out}"], "not an episode file of experiment closed-loop"),
     (["view", "--episode", "{nomodel}", "--out", "{out}"], "the episode's model 'ogrit' is missing"),
     (["view", "--episode", "{twofiles}", "--out", "{out}"], "2 episode files"),
+    (["view", "--episode", "{nomodel}", "--ego", "3", "--out", "{out}"], "--ego cannot be given with it"),
 ])
 def test_bad_episode_input(inputs, tmp_path, capsys, argv, message):
     out = tmp_path / "out" / "v.html"
