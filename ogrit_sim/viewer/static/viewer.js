@@ -572,6 +572,7 @@ class Viewer {
     document.getElementById("legend").innerHTML = items.map(([n, c]) => `<span><i class="swatch" style="background:${c}"></i>${n}</span>`).join("");
   }
   _key(e) {
+    if (e.target && e.target.tagName === "BUTTON" && (e.key === " " || e.key === "Enter")) return;  // the button's own
     if (e.target && (e.target.tagName === "SELECT" || e.target.tagName === "INPUT") && e.key !== " " && e.target.type !== "range") return;
     const step = e.shiftKey ? Math.max(1, Math.round(1 / this._frameDt())) : 1;
     switch (e.key) {
