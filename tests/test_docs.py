@@ -79,7 +79,7 @@ def _tracked_text_files() -> list[Path]:
 
 # networks/*.net.xml headers still name the machine that built them (netconvert writes its input paths);
 # the network sources are being regenerated without them, so they are left out here until then
-_NOT_YET = ("networks/",)
+_NOT_YET: tuple[str, ...] = ()
 
 
 def test_no_file_names_a_path_of_this_machine_or_speaks_of_landings():

@@ -66,7 +66,9 @@ def match_scenario_goal(road_map: RoadMap, goal, scenario) -> int | None:
     Scenario goal i matches when it lies within ``scenario.goal_threshold + MATCH_SLACK``
     [m] of the goal point, or on the goal's exit lane (its last lane for a dead end) at
     most ``MATCH_ALONG`` [m] past the goal point and within half a lane width + 0.5 m of
-    the centreline. The nearest matching scenario goal wins.
+    the centreline (a junction goal's exit lane together with the lanes it alone leads to: at rdb1
+    the ring's junction leaves 0.2 m of exit lane before the next junction, where the goal lies).
+    The nearest matching scenario goal wins.
     """
     px, py = goal.point
     pts = scenario.goal_points
@@ -78,6 +80,18 @@ def match_scenario_goal(road_map: RoadMap, goal, scenario) -> int | None:
     goal_s = 0.0 if goal.exit_lane is not None else lane.length
     along = s - goal_s if goal.exit_lane is not None else goal_s - s
     ok |= (np.abs(lat) <= lane.width / 2 + 0.5) & (along >= -0.5) & (along <= MATCH_ALONG)
+    if goal.exit_lane is not None:  # the lanes the exit lane alone leads to, as place_on_scenario_goal walks them
+        before, lane_id = lane.length, goal.exit_lane
+        for _ in range(3):
+            nxt = road_map.successors(lane_id)
+            if len(nxt) != 1 or before > MATCH_ALONG:
+                break
+            lane_id = nxt[0]
+            lane = road_map.lane(lane_id)
+            s, lat, _ = road_map.project_many(lane_id, pts)
+            ok |= (np.abs(lat) <= lane.width / 2 + 0.5) & (s > 1e-6) & (s < lane.length - 1e-6) \
+                & (before + s <= MATCH_ALONG)
+            before += lane.length
     if not ok.any():
         return None
     return int(np.flatnonzero(ok)[np.argmin(dist[ok])])

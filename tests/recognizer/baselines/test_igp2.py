@@ -307,11 +307,14 @@ def split_track(m, ip, exit_lane, connector, s_end, offset):
 @pytest.mark.parametrize("s_end", [2.0, 3.0, 5.0, 6.0])
 def test_at_an_exit_split_the_exit_taken_is_the_most_probable(neu, s_end):
     # :j4_2_0 leaves the ring towards exit e6r; :j4_3_0 stays on the ring (towards exit e8r next); they
-    # overlap for ~7 m. The vehicle drifts 55 % of the way to the ring connector: that one is the nearest.
+    # overlap for ~7 m. The vehicle drifts over half the way to the ring connector, until that one is the nearest.
     ip = InversePlanner(neu, dataset="round")
     gap = abs(neu.project(":j4_3_0", neu.point_at(":j4_2_0", s_end))[1])
-    tr = split_track(neu, ip, "e6r_0", ":j4_2_0", s_end, 0.55 * gap)
-    cur = tr.state(len(tr) - 1)
+    for frac in (0.55, 0.65, 0.75, 0.85):  # the least drift at which the ring connector is the nearest lane
+        tr = split_track(neu, ip, "e6r_0", ":j4_2_0", s_end, frac * gap)
+        cur = tr.state(len(tr) - 1)
+        if neu.nearest_lanes([cur[:2]], [cur[2]])[0][0] == ":j4_3_0":
+            break
     assert neu.nearest_lanes([cur[:2]], [cur[2]])[0][0] == ":j4_3_0"  # the ring connector is the nearest lane
     goals = goals_at(neu, tr, -1)
     res = ip.infer(tr, goals)

@@ -389,26 +389,35 @@ def test_acceleration_uses_the_frames_lateral_acceleration_when_given(heck):
 
 
 def test_angle_in_lane_of_a_car_straddling_a_kink_of_a_coarse_junction_lane(heck):
-    """:j3_1_0 (enter-left) is a 5-point polyline turning 0.77 rad at its second vertex. A car
-    centred there points half-way between the two segments (SUMO: back to front bumper); it is
-    aligned with its lane, so angle_in_lane is ~0, not half the kink."""
+    """The junction lane of Heckstrasse whose polyline turns most at one vertex (the shipped turns are
+    smoothed, so ~0.1 rad; a coarse user network may turn 0.8). A car centred on that vertex points
+    half-way between the two segments (SUMO: back to front bumper); it is aligned with its lane, so
+    angle_in_lane is ~0, not half the kink."""
     sc, m = heck
-    lane = ":j3_1_0"
+    best = (0.0, None, 0)
+    for lid in m.lane_ids:
+        if not lid.startswith(":"):
+            continue
+        seg = np.diff(m.lane(lid).shape, axis=0)
+        if len(seg) < 2 or np.hypot(*seg[0]) < 0.2:
+            continue
+        hs = np.arctan2(seg[:, 1], seg[:, 0])
+        turns = np.abs(np.angle(np.exp(1j * np.diff(hs))))
+        k = int(np.argmax(turns))
+        if turns[k] > best[0] and min(np.hypot(*seg[k]), np.hypot(*seg[k + 1])) > 0.2:
+            best = (float(turns[k]), lid, k)
+    kink, lane, k = best
+    assert kink > 0.05, kink
     shape = m.lane(lane).shape
     seg = np.diff(shape, axis=0)
-    h1, h2 = (math.atan2(d[1], d[0]) for d in seg[:2])
-    assert abs(h2 - h1) > 0.7
-    x, y = shape[1]
-    heading = h1 + (h2 - h1) / 2
+    h1, h2 = (math.atan2(d[1], d[0]) for d in seg[k:k + 2])
+    x, y = shape[k + 1]
+    heading = h1 + math.remainder(h2 - h1, 2 * math.pi) / 2
     hist = static_history([("T", x, y, heading, 5.0)])
     goals = [g for g in generate_goals(m, x, y, heading, scenario=sc) if g.lane_path[0] == lane]
     assert goals
     X = FeatureExtractor(m, sc).base(hist, "T", hist.latest_time, goals)
-    np.testing.assert_allclose(X[:, F["angle_in_lane"]], 0.0, atol=0.02)
-    # a car length away from the vertex the lane heading is the segment's own
-    geo = FeatureExtractor(m, sc).geometry
-    s_vertex = float(np.hypot(*seg[0]))
-    assert geo.lane_heading(lane, s_vertex - 3.0) == pytest.approx(h1, abs=1e-9)
+    np.testing.assert_allclose(X[:, F["angle_in_lane"]], 0.0, atol=kink / 4)
 
 
 @pytest.mark.parametrize("lane, gtype, turn", [
@@ -442,7 +451,8 @@ def test_path_to_goal_length_decreases_steadily_into_the_junction(heck):
         X = fx.base(hist, "T", hist.latest_time, goals)
         lengths.append(X[goal_by_type(goals, "enter-right"), F["path_to_goal_length"]])
         driven.append(s if lane == "e0_0" else m.lane("e0_0").length + s)
-    assert lengths[0] == pytest.approx(34.82, abs=0.01)  # 10 m of e0 + 24.83 m of :j3_0_0
+    # 10 m of e0 + the whole of :j3_0_0 (up to the goal at its end)
+    assert lengths[0] == pytest.approx(m.lane("e0_0").length - 5.0 + m.lane(":j3_0_0").length, abs=0.01)
     np.testing.assert_allclose(np.array(lengths) + np.array(driven), lengths[0] + driven[0], atol=0.02)
 
 

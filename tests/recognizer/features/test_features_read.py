@@ -130,10 +130,12 @@ def test_every_generated_goal_and_a_per_scenario_goal_model(heck_traffic):
     model = GRIT(min_samples_leaf=2).fit(DatasetExtractor(sc, road_map=road_map).extract(frames, "r"))
     rec = Recognizer(model, road_map, sc, scenario_goals_only=False)
     out = {}
-    for frame in frames:
+    for i, frame in enumerate(frames):  # until a target leaving on an exit road (its dead end is no scenario goal)
         rec.observe(frame)
-    for e in [str(v) for v in frames[-1].ids[:3]]:
-        out.update(rec.infer(e))
+        if i % 25 == 24:
+            out.update(rec.infer(str(frame.ids[0])))
+            if any(g.scenario_goal is None for goals in out.values() for g, _ in goals):
+                break
     assert out and any(g.scenario_goal is None for goals in out.values() for g, _ in goals)
     for goals in out.values():
         assert abs(sum(p for _, p in goals) - 1.0) < 1e-9

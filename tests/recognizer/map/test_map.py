@@ -160,10 +160,25 @@ def test_roundabout_membership(name):
     exits = m.roundabout_exits()
     for c in exits:
         assert not m.in_roundabout(c.to_lane) and m.in_roundabout(c.via[0] if c.via else c.from_lane)
-    # every scenario goal (all exits of the ring) lies at the start of an exit road
+    # every scenario goal (all exits of the ring) lies at the start of an exit road: within 3.5 m of an
+    # exit lane's start, or on the first metres of the road (rdb1: the ring's junction leaves 0.2 m of
+    # its exit lane e32 before the next junction, and the goal lies on that junction's lane)
     starts = np.array([m.lane(c.to_lane).shape[0] for c in exits])
     for g in load_scenario(name).goals:
-        assert np.hypot(*(starts - (g.x, g.y)).T).min() < 3.5, (name, g)
+        near = np.hypot(*(starts - (g.x, g.y)).T).min() < 3.5
+        on_road = False
+        for c in exits:
+            lane_id, before = c.to_lane, 0.0
+            while not on_road and before < 8.0:
+                s, lat, _ = m.project(lane_id, (g.x, g.y))
+                on_road = abs(lat) < m.lane(lane_id).width / 2 and 0.0 < s < m.lane(lane_id).length \
+                    and before + s < 8.0
+                before += m.lane(lane_id).length
+                nxt = m.successors(lane_id)
+                if len(nxt) != 1:
+                    break
+                lane_id = nxt[0]
+        assert near or on_road, (name, g)
 
 
 def test_roads_far_from_rings_are_not_roundabout():
