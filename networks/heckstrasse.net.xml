@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-23T18:40:51.025560+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T19:35:04.171970+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -69,8 +69,8 @@
         <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.00" width="3.30" shape="60.30,-18.73 74.43,-13.70"/>
     </edge>
     <edge id="e1" from="j1" to="j3" priority="3" shape="-6.06,10.72 34.00,-19.20">
-        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.01" width="3.75" customShape="1" shape="-9.05,6.71 31.01,-23.21"/>
-        <lane id="e1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.01" width="3.00" customShape="1" shape="-6.96,9.52 33.11,-20.40"/>
+        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.00" width="3.75" customShape="1" shape="-9.05,6.71 31.01,-23.21"/>
+        <lane id="e1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.00" width="3.00" customShape="1" shape="-7.03,9.42 33.03,-20.50"/>
     </edge>
     <edge id="e1r" from="j3" to="j1" priority="3" shape="34.00,-19.20 -6.06,10.72">
         <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.00" width="3.75" customShape="1" shape="35.20,-17.60 -4.86,12.32"/>
@@ -83,7 +83,7 @@
     </edge>
 
     <junction id="j0" type="dead_end" x="73.88" y="-12.15" incLanes="e0r_0" intLanes="" shape="73.88,-12.15 74.99,-15.26 73.88,-12.15"/>
-    <junction id="j1" type="dead_end" x="-6.06" y="10.72" incLanes="e1r_0" intLanes="" shape="-6.06,10.72 -3.74,13.82 -5.99,10.82"/>
+    <junction id="j1" type="dead_end" x="-6.06" y="10.72" incLanes="e1r_0" intLanes="" shape="-6.13,10.62 -3.74,13.82 -5.99,10.82"/>
     <junction id="j2" type="dead_end" x="105.03" y="-72.96" incLanes="e2r_0" intLanes="" shape="105.10,-72.86 100.90,-78.47 103.15,-75.47"/>
     <junction id="j3" type="priority" x="54.19" y="-24.25" incLanes="e0_0 e2_0 e1_0 e1_1" intLanes=":j3_0_0 :j3_1_0 :j3_2_0 :j3_3_0 :j3_4_0 :j3_6_0" shape="58.71,-14.26 60.86,-20.29 56.95,-22.60 55.69,-25.55 56.59,-28.96 59.16,-32.61 62.90,-36.32 67.32,-39.90 60.88,-48.50 29.89,-24.71 36.32,-16.10 38.49,-17.20 41.28,-17.74 44.70,-17.71 48.74,-17.13 53.41,-15.97">
         <request index="0" response="001000" foes="001000" cont="0"/>

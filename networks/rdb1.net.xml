@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-23T18:41:17.466463+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T19:35:45.014847+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -175,7 +175,7 @@
     </edge>
     <edge id="e35" from="j7" to="j15" priority="1" spreadType="center" shape="-14.39,-18.80 -14.73,-19.34 -24.96,-34.28">
         <lane id="e35_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="14.69" width="3.75" customShape="1" shape="-17.64,-21.44 -25.95,-33.60"/>
-        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="14.69" width="0.22" customShape="1" shape="-15.69,-22.87 -23.97,-34.95"/>
+        <lane id="e35_1" index="1" allow="emergency authority" speed="13.89" length="14.69" width="0.22" customShape="1" shape="-16.04,-22.63 -24.32,-34.72"/>
     </edge>
     <edge id="e36" from="j8" to="j16" priority="1" shape="81.78,20.46,0.15 61.16,12.19,0.15">
         <lane id="e36_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="22.22" width="3.75" customShape="1" shape="80.89,22.68 60.27,14.41"/>
@@ -233,7 +233,7 @@
         <request index="1" response="00" foes="00" cont="0"/>
     </junction>
     <junction id="j14" type="dead_end" x="-22.01" y="-36.90" z="0.01" incLanes="" intLanes="" shape="-23.43,-35.67,0.01 -20.59,-38.13,0.01"/>
-    <junction id="j15" type="dead_end" x="-24.96" y="-34.28" incLanes="e35_0 e35_1" intLanes="" shape="-27.50,-32.54 -23.88,-35.02"/>
+    <junction id="j15" type="dead_end" x="-24.96" y="-34.28" incLanes="e35_0 e35_1" intLanes="" shape="-27.50,-32.54 -24.23,-34.78"/>
     <junction id="j16" type="priority" x="49.50" y="6.62" z="0.16" incLanes="e36_0 e33r_0" intLanes=":j16_0_0 :j16_4_0 :j16_2_0 :j16_3_0" shape="59.57,16.15,0.16 62.88,7.90,0.16 60.23,6.29,0.16 59.75,5.41,0.16 59.82,4.47,0.16 60.46,3.49,0.16 61.65,2.45,0.16 59.45,-0.59,0.16 57.38,0.40,0.16 54.64,0.83,0.16 51.25,0.72,0.16 47.21,0.05,0.16 42.51,-1.17,0.16 37.15,-2.94,0.16 35.29,6.76,0.16 40.69,7.97,0.16 44.58,9.21,0.16 47.69,10.56,0.16 50.75,12.11,0.16 54.46,13.94,0.16">
         <request index="0" response="0000" foes="0000" cont="0"/>
         <request index="1" response="1100" foes="1100" cont="1"/>
@@ -253,7 +253,7 @@
     <junction id="j6" type="priority" x="27.00" y="1.24" z="0.18" incLanes="e15r_0" intLanes=":j6_0_0" shape="27.11,5.15,0.18 27.41,1.41,0.18 26.48,1.36,0.18 26.16,1.36,0.18 25.44,1.39,0.18 24.90,1.41,0.18 24.98,5.15,0.18 25.77,5.13,0.18 26.04,5.12,0.18 26.32,5.11,0.18 26.66,5.12,0.18">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="j7" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j7_0_0" shape="-11.01,-7.00,0.01 -7.55,-8.45,0.01 -15.60,-22.93,0.01 -19.19,-20.38,0.01">
+    <junction id="j7" type="priority" x="-12.86" y="-19.14" z="0.01" incLanes="e32_0" intLanes=":j7_0_0" shape="-11.01,-7.00,0.01 -7.55,-8.45,0.01 -15.95,-22.69,0.01 -19.19,-20.38,0.01">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="j8" type="dead_end" x="81.78" y="20.46" z="0.15" incLanes="e36r_0" intLanes="" shape="81.59,20.94,0.15 83.50,16.17,0.15 82.10,19.65,0.15"/>

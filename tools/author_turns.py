@@ -10,8 +10,9 @@ read the lane ends and the internal lanes netconvert made, then edit ``NAME.con.
 * :func:`smooth_broken_edges` (on the plain sources, before they are written): the edge shapes
   with a fold or a step (a vertex turning them by more than ``BROKEN_TURN``) are despiked and
   smoothed the same way;
-* :func:`narrow_wide_lanes`: car lanes wider than ``MAX_LANE_WIDTH`` narrowed to it, centre kept
-  (cars abreast in one wide lane deadlocked the sublane model at the rings);
+* :func:`narrow_wide_lanes`: car lanes wider than ``MAX_LANE_WIDTH`` narrowed to it, a lane alone
+  keeping its centre, the lanes of one edge still abutting (cars abreast in one wide lane deadlocked
+  the sublane model at the rings);
 * :func:`tidy_connection_shapes`: a custom shape loses its spikes (a vertex where it turns by more
   than ``SPIKE_TURN``: stubs of other lanes the reference import leaves at a shape's ends, which made
   vehicles jump) and is smoothed (:func:`recognizer.map.turns.smooth_path`, ends kept, joining
@@ -184,15 +185,40 @@ def smooth_broken_edges(p: Plain) -> int:
     return changed
 
 
-MAX_LANE_WIDTH = 3.75  # [m] a car lane of the reference wider than this is narrowed to it (its centre line kept)
+MAX_LANE_WIDTH = 3.75  # [m] a car lane of the reference wider than this is narrowed to it
+
+
+def shift_left(shape: np.ndarray, d: float) -> np.ndarray:
+    """``shape`` (n, 2) [m] moved ``d`` [m] to its left (right when negative), each vertex along the mean
+    of its segments' left normals (a lane's shape is smooth, so this is its parallel at ``d``)."""
+    pts = np.asarray(shape, dtype=float)[:, :2]
+    if d == 0.0 or len(pts) < 2:
+        return pts.copy()
+    seg = np.diff(pts, axis=0)
+    seg /= np.maximum(np.linalg.norm(seg, axis=1, keepdims=True), 1e-12)
+    tang = np.vstack([seg[:1], seg[:-1] + seg[1:], seg[-1:]])
+    tang /= np.maximum(np.linalg.norm(tang, axis=1, keepdims=True), 1e-12)
+    return pts + d * np.column_stack([-tang[:, 1], tang[:, 0]])
+
+
+def abutting_shifts(widths, new_widths) -> np.ndarray:
+    """[m] how far to the left each lane of an edge (widths (k,), index 0 the rightmost) moves when its
+    widths become ``new_widths``, so that the lanes still abut and the edge keeps its middle."""
+    w, nw = np.asarray(widths, dtype=float), np.asarray(new_widths, dtype=float)
+    centre = np.cumsum(w) - w / 2 - w.sum() / 2
+    new_centre = np.cumsum(nw) - nw / 2 - nw.sum() / 2
+    return new_centre - centre
 
 
 def narrow_wide_lanes(out_root: Path, name: str, tmp: Path) -> int:
-    """Narrow every car lane wider than ``MAX_LANE_WIDTH`` to it, its centre line kept (the built lane's
-    shape written as the lane's own). The reference draws flared roundabout entries and some rings 4-6.5 m
-    wide as one lane: the sublane model put two cars abreast in them, and at the ring the two blocked
-    each other until SUMO teleported them (rdb1's entry e30, rdb2, Neuweiler's ring). Returns the number
-    of lanes narrowed."""
+    """Narrow every car lane wider than ``MAX_LANE_WIDTH`` to it (the built lanes' shapes written as the
+    lanes' own). The reference draws flared roundabout entries and some rings 4-6.5 m wide as one lane:
+    the sublane model put two cars abreast in them, and at the ring the two blocked each other until
+    SUMO teleported them (rdb1's entry e30, rdb2, Neuweiler's ring). A lane alone keeps its centre line;
+    the lanes of an edge of several move towards its middle so that they still abut
+    (:func:`abutting_shifts`): SUMO places a vehicle changing lanes by the lanes' widths, so a gap
+    between their centre lines made every lane change on Neuweiler's ring jump 0.9 m sideways.
+    Returns the number of lanes narrowed."""
     import sumolib
 
     net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)))
@@ -200,16 +226,19 @@ def narrow_wide_lanes(out_root: Path, name: str, tmp: Path) -> int:
     narrowed = 0
     for e in p.edg.findall("edge"):
         built = net.getEdge(e.get("id"))
-        wide = [ln for ln in built.getLanes() if ln.allows("passenger") and ln.getWidth() > MAX_LANE_WIDTH + 1e-6]
+        lanes = built.getLanes()
+        wide = [ln for ln in lanes if ln.allows("passenger") and ln.getWidth() > MAX_LANE_WIDTH + 1e-6]
         if not wide:
             continue
-        for ln in built.getLanes():  # every lane keeps its centre: the edge's lanes are placed one by one
+        widths = [ln.getWidth() for ln in lanes]
+        new_widths = [min(w, MAX_LANE_WIDTH) if ln.allows("passenger") else w for ln, w in zip(lanes, widths)]
+        for ln, w, d in zip(lanes, new_widths, abutting_shifts(widths, new_widths)):
             el = next((x for x in e.findall("lane") if x.get("index") == str(ln.getIndex())), None)
             if el is None:
                 el = e.makeelement("lane", {"index": str(ln.getIndex())})
                 e.append(el)
-            el.set("shape", fmt_shape(np.asarray(ln.getShape())[:, :2]))
-            el.set("width", f"{min(ln.getWidth(), MAX_LANE_WIDTH):.2f}")
+            el.set("shape", fmt_shape(shift_left(np.asarray(ln.getShape()), float(d))))
+            el.set("width", f"{w:.2f}")
         e.attrib.pop("width", None)
         narrowed += len(wide)
     p.write(out_root / name, name)

@@ -59,7 +59,7 @@
     </edge>
     <edge id="e35" from="j7" to="j15" priority="1" numLanes="2" speed="13.89" shape="-14.39,-18.80 -14.73,-19.34 -24.96,-34.28" spreadType="center">
         <lane index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" width="3.75" shape="-17.64,-21.44 -25.95,-33.60" />
-        <lane index="1" allow="emergency authority" width="0.22" shape="-15.69,-22.87 -23.97,-34.95" />
+        <lane index="1" allow="emergency authority" width="0.22" shape="-16.04,-22.63 -24.32,-34.71" />
     </edge>
     <edge id="e36" from="j8" to="j16" priority="1" numLanes="1" speed="13.89" shape="81.78,20.46,0.15 61.16,12.19,0.15" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone">
         <lane index="0" shape="80.89,22.68 60.27,14.41" width="3.75" />

@@ -268,6 +268,27 @@ def test_shipped_network_names_no_path_of_a_machine(name):
         assert "/work/" not in src.read_text(encoding="utf-8"), src
 
 
+@pytest.mark.parametrize("name", PAPER_SCENARIOS)
+def test_the_lanes_of_an_edge_abut(name):
+    """SUMO places a vehicle between the lanes of an edge by their widths: where two lanes' centre lines
+    lie farther apart than their half widths (Neuweiler's ring, narrowed from 4.65 m lanes keeping their
+    centres, had a 0.9 m gap), every lane change there jumps sideways. Adjacent lanes are (w_i + w_j) / 2
+    apart all along, within 0.15 m."""
+    from shapely.geometry import LineString
+
+    net = sumolib.net.readNet(str(load_scenario(name).network_path))
+    bad = []
+    for e in net.getEdges():
+        lanes = e.getLanes()
+        for a, b in zip(lanes[:-1], lanes[1:]):
+            la, lb = LineString(a.getShape()), LineString(b.getShape())
+            want = (a.getWidth() + b.getWidth()) / 2
+            d = np.array([lb.distance(la.interpolate(f, normalized=True)) for f in np.linspace(0.05, 0.95, 10)])
+            if np.abs(d - want).max() > 0.15:
+                bad.append(f"{a.getID()}|{b.getID()}: {d.min():.2f}-{d.max():.2f} m apart, widths say {want:.2f}")
+    assert not bad, bad
+
+
 @pytest.mark.parametrize("name", ["heckstrasse", "neuweiler", "rdb1"])
 def test_fidelity_against_reference(name, shared_reference, tmp_path):
     with warnings.catch_warnings():
