@@ -107,6 +107,7 @@ nav:
       - experiments.data: api/experiments.data.md
       - experiments.evaluation: api/experiments.evaluation.md
       - experiments.runners: api/experiments.runners.md
+      - experiments.realism: api/experiments.realism.md
       - experiments.stress: api/experiments.stress.md
       - experiments.closed_loop: api/experiments.closed_loop.md
   - Changelog: changelog.md

@@ -49,6 +49,27 @@ def test_the_results_page_shows_the_files_numbers(rd):
     assert docs["demo/heckstrasse/metrics.json"]["provenance"]["command"] in text
 
 
+def test_the_realism_table_shows_the_files_numbers(rd):
+    docs = rd.load()
+    doc = docs["realism.json"]
+    text = rd.render("results", docs)
+    names = list(doc["scenarios"])
+    assert "| statistic | held at | human band | " + " | ".join(names) + " |" in text
+    row = next(line for line in text.splitlines() if line.startswith("| `lat_acc_junction` | p95 |"))
+    cells = [c.strip().strip("*") for c in row.strip("|").split("|")][3:]
+    assert cells == [f"{e['stats']['lat_acc_junction']['p95']:.3g}" for e in doc["scenarios"].values()]
+    counts = next(line for line in text.splitlines() if line.startswith("| teleports / track gaps |"))
+    assert [c.strip().strip("*") for c in counts.strip("|").split("|")][3:] == [
+        f"{e['teleports']} / {e['track_gaps']}" for e in doc["scenarios"].values()]
+    assert doc["provenance"]["command"] in text
+
+
+def test_a_realism_value_out_of_its_band_is_bold(rd):
+    doc = DESIGN_FORMATS["realism.json"]  # speed p95 13.0 against the file's band [5, 11]
+    text = rd.render_realism({"realism.json": doc})
+    assert "| `speed` | p95 | 5 to 11 m/s | **13** |" in text
+
+
 def _subpackages() -> list[str]:
     return sorted(p.parent.relative_to(ROOT).as_posix().replace("/", ".")
                   for top in PACKAGES for p in (ROOT / top).rglob("__init__.py") if "__pycache__" not in p.parts)
@@ -77,9 +98,6 @@ def _tracked_text_files() -> list[Path]:
     return [f for f in files if f.is_file() and f.suffix not in (".png", ".svg", ".gif", ".parquet")]
 
 
-# networks/*.net.xml headers still name the machine that built them (netconvert writes its input paths);
-# the network sources are being regenerated without them, so they are left out here until then
-_NOT_YET = ("networks/",)
 
 
 def test_no_file_names_a_path_of_this_machine_or_speaks_of_landings():
@@ -88,7 +106,7 @@ def test_no_file_names_a_path_of_this_machine_or_speaks_of_landings():
     bad = []
     for f in _tracked_text_files():
         rel = f.relative_to(ROOT).as_posix()
-        if rel.startswith(_NOT_YET) or rel == "tests/test_docs.py":
+        if rel == "tests/test_docs.py":
             continue
         try:
             text = f.read_text(encoding="utf-8")

@@ -284,21 +284,39 @@ def render_closed_loop(files: Docs) -> str:
 
 @renderer("realism", "results", "Traffic realism", "realism.json")
 def render_realism(files: Docs) -> str:
+    """One row a statistic, one column a scenario: the quantile each band is held against
+    (:data:`ogrit_sim.traffic.BANDS`), out-of-band values in bold; then teleports and track gaps."""
+    from ogrit_sim.traffic import BANDS
+
     doc = files["realism.json"]
-    parts = ["`ogrit-sim realism`: kinematic statistics of the traffic against human reference bands "
-             "(see [Traffic](guide/traffic.md)).", ""]
-    for sc, s in doc["scenarios"].items():
-        rows = []
-        for name, st in s["stats"].items():
-            band = s.get("bands", {}).get(name)
-            inside = "-" if not band or st.get("median") is None else (
-                "yes" if band[0] <= st["median"] <= band[1] else "**no**")
-            rows.append([name, fmt(st.get("median")), fmt(st.get("p5")), fmt(st.get("p95")),
-                         f"{band[0]:g}-{band[1]:g}" if band else "-", inside])
-        parts += [f"**{sc}** ({s.get('source', '?')}, {s.get('duration_s', '?')} s, teleports "
-                  f"{s.get('teleports', '-')}, track gaps {s.get('track_gaps', '-')})", "",
-                  table(["statistic", "median", "p5", "p95", "human band", "median in band"], rows), ""]
-    return "\n".join(parts + [made_by(doc), ""])
+    entries = doc["scenarios"]
+    held = {b.stat: b for b in BANDS}
+    names = list(dict.fromkeys([*(b.stat for b in BANDS), *(n for e in entries.values() for n in e.get("bands", {})),
+                                *(n for e in entries.values() for n in e.get("stats", {}))]))
+    rows = []
+    for name in names:
+        b = held.get(name)
+        quantity = b.quantity if b else "median"
+        band = next((e["bands"][name] for e in entries.values() if name in e.get("bands", {})),
+                    [b.low, b.high] if b else None)
+        if not any(name in e.get("stats", {}) or name in e.get("shares", {}) for e in entries.values()):
+            continue
+        cells = []
+        for e in entries.values():
+            v = e.get("shares", {}).get(name) if quantity == "share" else e.get("stats", {}).get(name, {}).get(quantity)
+            out = band is not None and v is not None and not band[0] <= v <= band[1]
+            cells.append("-" if v is None else (f"**{v:.3g}**" if out else f"{v:.3g}"))
+        unit = f" {b.unit}" if b and b.unit != "-" else ""
+        rows.append([f"`{name}`", quantity, f"{band[0]:g} to {band[1]:g}{unit}" if band else "-"] + cells)
+    counts = [f"{e.get('teleports', '-')} / {e.get('track_gaps', '-')}" for e in entries.values()]
+    rows.append(["teleports / track gaps", "count", "0 / 0"] + [c if c == "0 / 0" else f"**{c}**" for c in counts])
+    durations = sorted({e.get("duration_s") for e in entries.values()}, key=str)
+    return "\n".join([
+        "`ogrit-sim realism`: the kinematic statistics of each scenario's simulated traffic "
+        f"({', '.join(f'{d:g} s' if isinstance(d, (int, float)) else str(d) for d in durations)} from an empty "
+        "network), each held at one quantile against its human reference band (out of the band in bold). What each "
+        "statistic is, the bands' sources and why a value is out of its band: [Traffic](guide/traffic.md).", "",
+        table(["statistic", "held at", "human band"] + list(entries), rows), "", made_by(doc), ""])
 
 
 @renderer("learning-curve", "results", "Learning curve", "learning_curve.json")
