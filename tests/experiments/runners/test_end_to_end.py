@@ -80,6 +80,10 @@ def test_recorded_traffic_replayed_through_sumo_gives_the_same_samples(tmp_path)
                                recording="30")
     assert len(direct) > 20
     assert len(replayed) == len(direct)
+    # the same samples; vehicles sampled at the same time may come in another order (the files list them by
+    # id, SUMO by insertion), so both are put in (time, target) order, each target's goal rows kept in theirs
+    direct, replayed = (s.select(np.lexsort((s["target_id"].astype(str), s["time"]))) for s in (direct, replayed))
+    np.testing.assert_array_equal(replayed["target_id"], direct["target_id"])
     np.testing.assert_array_equal(replayed["label"], direct["label"])
     a, b = replayed.matrix(ALL_FEATURES), direct.matrix(ALL_FEATURES)
     same = np.isclose(a, b, atol=1e-3)
