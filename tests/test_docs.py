@@ -160,7 +160,8 @@ DESIGN_FORMATS = {  # the smallest file of each kind in the format of DESIGN.md
 def test_a_result_kind_is_rendered_when_its_file_is_there_and_left_out_when_not(rd, name):
     docs = rd.load()
     kind = next(r for r in rd.RENDERERS if any(Path(name).match(p) for p in r.patterns))
-    assert f"## {kind.title}" not in rd.render(kind.page, {k: v for k, v in docs.items() if k != name})
+    without = {k: v for k, v in docs.items() if not any(Path(k).match(p) for p in kind.patterns)}
+    assert f"## {kind.title}" not in rd.render(kind.page, without)
     text = rd.render(kind.page, {**docs, name: DESIGN_FORMATS[name]})
     assert f"## {kind.title}" in text and "ogrit-sim experiment x --out x" in text
 

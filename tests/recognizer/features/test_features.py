@@ -80,7 +80,9 @@ def test_path_length_vehicle_in_front_lane_change_and_junction_heading(heck):
     np.testing.assert_allclose(X[:, F["vehicle_in_front_dist"]], 20.0, atol=0.05)
     assert X[st, F["vehicle_in_front_dist"]] == pytest.approx(20.0, abs=1e-6)  # same straight lane
     np.testing.assert_allclose(X[:, F["vehicle_in_front_speed"]], 5.0)
-    np.testing.assert_allclose(X[:, F["path_to_goal_length"]], [g.path_length for g in goals], atol=0.05)
+    # generation sums lane lengths; the feature measures along the joined polylines, and netconvert starts
+    # :j3_5_0 0.12 m from the end of e1_1 (the narrowed lanes of the regenerated net): within 0.15 m
+    np.testing.assert_allclose(X[:, F["path_to_goal_length"]], [g.path_length for g in goals], atol=0.15)
     assert X[st, F["in_correct_lane"]] == 1.0 and X[left, F["in_correct_lane"]] == 0.0
     assert X[left, F["junction_heading_change"]] > 0.5          # a left turn: + = left
     assert abs(X[st, F["junction_heading_change"]]) < math.pi / 8
