@@ -241,12 +241,17 @@ class OcclusionDetector:
     Args:
         buildings: building polygons, each a sequence of (x, y) [m] (e.g. ``scenario.buildings``).
         radius: sensor range [m]; everything farther from the ego is occluded.
+        vehicles_occlude: False: vehicles cast no shadow (only the buildings and the range
+            hide anything), in :meth:`occluded` and :meth:`for_frame` alike, compiled or not
+            (the closed loop's occlusion levels ``buildings`` and ``none``).
     """
 
-    def __init__(self, buildings: Sequence[Sequence[Sequence[float]]] = (), *, radius: float = OCCLUSION_RADIUS):
+    def __init__(self, buildings: Sequence[Sequence[Sequence[float]]] = (), *, radius: float = OCCLUSION_RADIUS,
+                 vehicles_occlude: bool = True):
         if not radius > 0:
             raise OcclusionError(f"radius must be positive, got {radius!r}")
         self.radius = float(radius)
+        self.vehicles_occlude = bool(vehicles_occlude)
         polys = []
         for i, poly in enumerate(buildings):
             p = np.asarray(poly, dtype=float)
@@ -294,6 +299,8 @@ class OcclusionDetector:
         obst = np.ones(m, bool) if casts_shadow is None else np.asarray(casts_shadow, bool).reshape(-1)
         if len(obst) != m:
             raise OcclusionError(f"casts_shadow has {len(obst)} entries for {m} boxes")
+        if not self.vehicles_occlude:
+            obst = np.zeros(m, bool)
         if occlusion_jit.AVAILABLE and m:
             return self._compiled_pass(ego, corners, -1, obst, skip)
         hidden, shadows = occlusion_arrays.occlusion_pass(self, ego, corners, obst, skip)
@@ -317,20 +324,20 @@ class OcclusionDetector:
         """Occlusion for ``ego_id`` in a :class:`recognizer.frame.Frame`.
 
         Every vehicle but the ego gets a hidden flag (``hidden`` has one entry per frame row;
-        the ego's own entry is False); pedestrians are not obstacles; parked vehicles are.
+        the ego's own entry is False); pedestrians are not obstacles; parked vehicles are (unless
+        ``vehicles_occlude`` is False: then no vehicle is).
         """
         try:
             e = frame.index(ego_id)
         except KeyError:
             raise OcclusionError(f"ego {ego_id!r} is not in the frame at t={frame.time}") from None
         corners = frame.corners()
+        obst = (frame.cls != "pedestrian") & self.vehicles_occlude
         if occlusion_jit.AVAILABLE:
-            return self._compiled_pass(np.array([frame.x[e], frame.y[e]], dtype=float), corners, e,
-                                       frame.cls != "pedestrian", skip)
+            return self._compiled_pass(np.array([frame.x[e], frame.y[e]], dtype=float), corners, e, obst, skip)
         others = np.ones(len(frame), bool)
         others[e] = False
-        res = self.occluded((frame.x[e], frame.y[e]), corners[others], skip=skip,
-                            casts_shadow=(frame.cls[others] != "pedestrian"))
+        res = self.occluded((frame.x[e], frame.y[e]), corners[others], skip=skip, casts_shadow=obst[others])
         hidden = np.zeros(len(frame), bool)
         hidden[others] = res.hidden
         # re-index shadow owners to frame rows

@@ -351,3 +351,49 @@ def test_selected_shadows_keep_exactly_their_half_planes():
     assert not sub.half_planes()[0].flags.writeable
     moved = sh.with_owner(sh.owner + 1)
     assert moved.half_planes()[0] is w and np.array_equal(moved.owner, sh.owner + 1)
+
+
+def _random_frame(rng: np.random.Generator, n: int) -> Frame:
+    """An ego at the origin and ``n`` cars and parked cars scattered within 120 m."""
+    xy = rng.uniform(-120, 120, size=(n, 2))
+    rows = [("ego", 0.0, 0.0, 0.0, 4.5, 1.8, "car")]
+    rows += [(f"v{i}", x, y, rng.uniform(-np.pi, np.pi), 4.5, 1.8, "parked" if i % 7 == 0 else "car")
+             for i, (x, y) in enumerate(xy) if math.hypot(x, y) > 4.0]
+    return _frame(rows)
+
+
+@pytest.mark.parametrize("compiled", [True, False])
+def test_occlusion_levels_reach_both_paths_over_many_frames(compiled, monkeypatch):
+    """The levels of the closed loop: no occluders hide nothing within range, buildings alone hide
+    strictly less than buildings + vehicles (summed over many random frames and seeds), and
+    ``vehicles_occlude=False`` reaches the compiled pass (``for_frame`` calls it directly) as well as
+    the numpy reference."""
+    from recognizer.occlusion.kernels import occlusion_jit
+
+    if not compiled:
+        monkeypatch.setattr(occlusion_jit, "AVAILABLE", False)
+    elif not occlusion_jit.AVAILABLE:
+        pytest.skip("numba is not installed")
+    buildings = [[(x, y), (x + 8, y), (x + 8, y + 8), (x, y + 8)] for x, y in
+                 ((15, -4), (-30, 20), (40, 40), (-50, -45), (5, -60))]
+    none = OcclusionDetector([], vehicles_occlude=False)
+    only_buildings = OcclusionDetector(buildings, vehicles_occlude=False)
+    full = OcclusionDetector(buildings)
+    counts = {"none": 0, "buildings": 0, "full": 0}
+    for seed in range(12):
+        rng = np.random.default_rng(seed)
+        for _ in range(6):
+            f = _random_frame(rng, 60)
+            in_range = np.hypot(f.x, f.y) + 2.5 < OcclusionDetector().radius  # the whole box within range
+            h_none, h_b, h_f = (d.for_frame(f, "ego").hidden for d in (none, only_buildings, full))
+            assert not h_none[in_range].any()  # no occluders: nothing within range is hidden
+            assert not (h_b & ~h_f).any()  # a vehicle hidden by buildings alone is hidden by buildings + vehicles
+            # occluded() (the boxes without the ego) agrees with for_frame
+            others = np.arange(len(f)) != 0
+            np.testing.assert_array_equal(
+                only_buildings.occluded((0.0, 0.0), f.corners()[others],
+                                        casts_shadow=f.cls[others] != "pedestrian").hidden, h_b[others])
+            counts["none"] += int(h_none[in_range].sum())
+            counts["buildings"] += int(h_b[in_range].sum())
+            counts["full"] += int(h_f[in_range].sum())
+    assert counts["none"] == 0 < counts["buildings"] < counts["full"]
