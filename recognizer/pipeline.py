@@ -94,6 +94,11 @@ class Recognizer:
     def detector(self):
         return self.queries.detector
 
+    def reset(self) -> None:
+        """Forget every frame and sighting (a new episode); the static caches and the model stay."""
+        self.queries.reset()
+        self.skipped = {}
+
     # ------------------------------------------------------------------ input
     def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:
         """Add a frame; for each of ``egos`` also record which vehicles it sees."""

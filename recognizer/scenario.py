@@ -2,7 +2,9 @@
 
 A scenario names its dataset kind (``ind``, ``round`` or ``opendd``), its coordinate
 frame, its SUMO network, the goals with their possible goal types, the building
-polygons (static occluders), the recording split and the traffic demand. Every
+polygons (static occluders), the recording split, the traffic demand, the area the
+drone recorded (``recorded_area``: datasets are clipped to it, the network may reach
+beyond) and the closed-loop cases (``[[cases]]``: :class:`ClosedLoopCase`). Every
 table rejects unknown keys; a bad file raises :class:`ScenarioError` naming the
 file, the key and the problem.
 
@@ -15,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import re
 import sys
 from dataclasses import dataclass, field, fields
 from pathlib import Path
@@ -30,6 +33,12 @@ from recognizer.paths import networks_dir, scenarios_dir
 from recognizer.schema import GOAL_TYPES  # noqa: F401  (re-exported: recognizer.scenario.GOAL_TYPES)
 
 DATASET_KINDS = ("ind", "round", "opendd")
+CASE_NAME = re.compile(r"[a-z0-9_-]{1,32}")
+CASE_KINDS = ("crossing", "right_turn", "hidden_oncoming", "roundabout_entry")
+"""Closed-loop case kinds: (a) a minor-road crossing with a major-road vehicle that may turn in or go
+straight, (b) a right turn from the minor road with an oncoming vehicle that may turn left into the
+same lane, (c) the paper's case: a vehicle waits at the junction for an oncoming vehicle the ego
+cannot see, (d) a roundabout entry with a ring vehicle that may exit before it."""
 
 
 class ScenarioError(OgritSimError, ValueError):
@@ -120,6 +129,70 @@ class DemandConfig:
 
 
 @dataclass(frozen=True)
+class RecordedArea:
+    """The area a drone recording of the scenario covers: ``x`` and ``y`` ranges [m]. Recordings
+    written from simulations and the extraction's Frame stream keep only the vehicles whose centre
+    lies inside (the network may extend beyond it, so that traffic arrives at realistic speeds)."""
+
+    x: tuple[float, float]
+    y: tuple[float, float]
+
+    def contains(self, x, y):
+        """(n,) bool: the points (x, y) [m] lie inside the area."""
+        import numpy as np
+
+        x, y = np.asarray(x, float), np.asarray(y, float)
+        return (x >= self.x[0]) & (x <= self.x[1]) & (y >= self.y[0]) & (y <= self.y[1])
+
+    def clip(self, frame):
+        """The :class:`recognizer.frame.Frame` with only the rows whose centre lies inside the area."""
+        keep = self.contains(frame.x, frame.y)
+        return frame if bool(keep.all()) else frame.subset(keep)
+
+
+def clip_to_recorded_area(frames, scenario):
+    """``frames`` (an iterable of Frames) clipped to ``scenario.recorded_area`` (unchanged without one)."""
+    area = scenario.recorded_area
+    for f in frames:
+        yield f if area is None else area.clip(f)
+
+
+@dataclass(frozen=True)
+class ScriptedVehicle:
+    """The scripted vehicle of a closed-loop case: two routes (SUMO edges, through the case's junction)
+    that share their approach, one whose junction path conflicts with the ego's and one whose path
+    does not; each episode draws one of them (50/50, seeded)."""
+
+    conflicting: tuple[str, ...]
+    other: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class Companion:
+    """A second scripted vehicle (case kind ``hidden_oncoming``): on ``route`` (SUMO edges), timed to
+    reach its stop line ``lead`` [s] before the scripted vehicle reaches its conflict point, so that it
+    waits there for it."""
+
+    route: tuple[str, ...]
+    lead: float = 3.0  # [s]
+
+
+@dataclass(frozen=True)
+class ClosedLoopCase:
+    """One case of the closed-loop catalogue (see :data:`CASE_KINDS`): the ego's fixed route (SUMO
+    edges; the first junction it crosses is the case's junction; routes are extended up and
+    downstream while the road does not branch), the scripted vehicle and, for ``hidden_oncoming``,
+    the companion."""
+
+    name: str
+    kind: str
+    ego: tuple[str, ...]
+    scripted: ScriptedVehicle
+    companion: Companion | None = None
+    description: str = ""
+
+
+@dataclass(frozen=True)
 class Scenario:
     """One of the paper's scenarios (or a user's own)."""
 
@@ -134,7 +207,17 @@ class Scenario:
     reachable_pairs: tuple[ReachablePair, ...] = ()
     slip_road_goals: tuple[int, ...] = ()  # indices of goals reached through a slip road
     demand: DemandConfig = field(default_factory=DemandConfig)
+    recorded_area: RecordedArea | None = None
+    cases: tuple[ClosedLoopCase, ...] = ()
     source: str = ""  # the file it was loaded from
+
+    def case(self, name: str) -> ClosedLoopCase:
+        """The closed-loop case ``name`` (ScenarioError naming the known ones)."""
+        for c in self.cases:
+            if c.name == name:
+                return c
+        known = ", ".join(c.name for c in self.cases) or "none"
+        raise ScenarioError(f"scenario {self.name!r} has no closed-loop case {name!r} (cases: {known})")
 
     @property
     def network_path(self) -> Path:
@@ -254,6 +337,44 @@ def _array(src, key, v):
     return v
 
 
+def _edges(src, key, v):
+    if not isinstance(v, (list, tuple)) or len(v) < 2 or not all(isinstance(e, str) and e for e in v):
+        raise _err(src, key, f"expected a route: a list of at least 2 SUMO edge ids, got {v!r}")
+    return tuple(v)
+
+
+def _range(src, key, v):
+    lo, hi = _point(src, key, v)
+    if not lo < hi:
+        raise _err(src, key, f"expected [low, high] with low < high, got {v!r}")
+    return (lo, hi)
+
+
+def _case(src, key, v):
+    case = _build(ClosedLoopCase, src, key, v, {
+        "ego": _edges,
+        "scripted": lambda s, k, t: _build(ScriptedVehicle, s, k, t, {"conflicting": _edges, "other": _edges}),
+        "companion": lambda s, k, t: _build(Companion, s, k, t, {"route": _edges})})
+    if not CASE_NAME.fullmatch(case.name):
+        raise _err(src, f"{key}.name", f"{case.name!r} is not a case name: 1 to 32 of a-z 0-9 _ -")
+    if case.kind not in CASE_KINDS:
+        raise _err(src, f"{key}.kind", f"unknown case kind {case.kind!r} (known: {', '.join(CASE_KINDS)})")
+    if case.scripted.conflicting == case.scripted.other:
+        raise _err(src, f"{key}.scripted", "the conflicting and the other route are the same")
+    if case.companion is not None:
+        _check_range(src, f"{key}.companion.lead", case.companion.lead, 0.0, False, 30.0)
+    return case
+
+
+def _cases(src, key, v):
+    cases = tuple(_case(src, f"{key}[{i}]", t) for i, t in enumerate(_array(src, key, v)))
+    names = [c.name for c in cases]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise _err(src, key, f"case name {dup[0]!r} is used twice")
+    return cases
+
+
 def _int_tuple(src, key, v):
     if not all(isinstance(x, int) and not isinstance(x, bool) for x in _array(src, key, v)):
         raise _err(src, key, f"expected a list of goal indices (integers), got {v!r}")
@@ -309,6 +430,8 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scena
         "reachable_pairs": _list_of(ReachablePair, {"start": _point, "goal": _point}),
         "slip_road_goals": _int_tuple,
         "demand": lambda s, k, v: _build(DemandConfig, s, k, v, {"parked_vehicles": _list_of(ParkedVehicle)}),
+        "recorded_area": lambda s, k, v: _build(RecordedArea, s, k, v, {"x": _range, "y": _range}),
+        "cases": _cases,
     }
     sc = _build(Scenario, source, "", data, convert)
     if sc.dataset not in DATASET_KINDS:

@@ -14,6 +14,11 @@ map's own frame), dumps it as plain XML, and applies the project's own modelling
 * per place fixes: Heckstrasse's side road as one edge (no u-turn: the reference junction has
   no u-turn lane); Neuweiler's four slip roads connected to their arms and the ring's
   lanes left to netconvert (the reference's internal shapes cut across the island);
+* inD approaches extended (:func:`extend_approaches`): every road ending on the map's rim
+  continues straight for ``APPROACH_EXTENSION`` m beyond the recorded area, so that traffic
+  reaches the junction at the speed it drives, and a vehicle exists at least 8 s before it
+  reaches a junction (the closed loop's cases need that; recordings and the extraction's Frame
+  stream stay clipped to the scenario's ``recorded_area``);
 * openDD: the roundabout, which RoadRunner exports as one (or a few) junctions, is
   rebuilt as ring edges between arm nodes on a circle fitted to the outermost ring
   lane of the reference's internal lanes (1 or 2 lanes, as measured), with a
@@ -24,6 +29,7 @@ map's own frame), dumps it as plain XML, and applies the project's own modelling
 Usage::
 
     python tools/author_networks.py [NAME ...] [--out networks/src] [--build]
+    python tools/author_networks.py NAME ... --extend-only [--build]   # extend the committed sources once
 
 The written sources are committed; ``ogrit-sim networks build`` turns them into nets.
 """
@@ -50,6 +56,9 @@ from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 GUESS_AT: dict[str, tuple[str, ...]] = {"neuweiler": ("0", "1", "2", "3")}
 #: scenarios whose central junction is right-before-left
 RIGHT_BEFORE_LEFT = ("frankenburg",)
+#: scenarios whose roads on the rim are extended beyond the recorded area, and by how much [m]
+EXTENDED = ("heckstrasse", "bendplatz", "frankenburg", "neuweiler")
+APPROACH_EXTENSION = 120.0
 
 
 # --------------------------------------------------------------------------- generic modelling
@@ -343,6 +352,60 @@ def no_reversals(p: Plain) -> None:
                 el.set("shape", fmt_shape(clean))
 
 
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / max(float(np.hypot(*v)), 1e-9)
+
+
+ARM_RADIUS = 20.0  # [m] rim nodes this close to each other belong to one arm (slip roads beside the road)
+
+
+def extend_approaches(p: Plain, length: float = APPROACH_EXTENSION) -> list[str]:
+    """Move every node on the map's rim (a node joined to one other node only) ``length`` [m]
+    outwards and extend the edges (and explicit lane shapes) that start or end there straight on,
+    all nodes of one arm (within ``ARM_RADIUS``) along the arm's mean direction, so that the roads
+    of an arm stay side by side; returns the moved nodes. Edge ids stay the same."""
+    edges, nodes = p.edges(), p.nodes()
+    xy = {n: np.array([float(el.get("x")), float(el.get("y"))]) for n, el in nodes.items()}
+    neighbours: dict[str, set[str]] = {}
+    for e in edges.values():
+        neighbours.setdefault(e.get("from"), set()).add(e.get("to"))
+        neighbours.setdefault(e.get("to"), set()).add(e.get("from"))
+    rim = sorted(n for n, nb in neighbours.items() if len(nb) == 1 and n in nodes)
+    for e in edges.values():  # an edge without a shape runs straight between its nodes: make it explicit
+        if not e.get("shape") and (e.get("from") in rim or e.get("to") in rim):
+            e.set("shape", fmt_shape([xy[e.get("from")], xy[e.get("to")]]))
+    out_dir: dict[str, np.ndarray] = {}
+    for nid in rim:
+        dirs = [_unit(shape_of(e)[0] - shape_of(e)[1]) for e in edges.values() if e.get("from") == nid]
+        dirs += [_unit(shape_of(e)[-1] - shape_of(e)[-2]) for e in edges.values() if e.get("to") == nid]
+        out_dir[nid] = _unit(np.mean(dirs, axis=0))
+    arm = {n: _unit(np.mean([out_dir[m] for m in rim if np.hypot(*(xy[m] - xy[n])) < ARM_RADIUS], axis=0))
+           for n in rim}
+    for e in edges.values():
+        for el in [e, *e.findall("lane")]:
+            if not el.get("shape"):
+                continue
+            pts = shape_of(el)
+            if e.get("from") in rim:
+                pts = np.vstack([pts[0] + length * arm[e.get("from")], pts])
+            if e.get("to") in rim:
+                pts = np.vstack([pts, pts[-1] + length * arm[e.get("to")]])
+            el.set("shape", fmt_shape(pts))
+    for nid in rim:
+        moved = xy[nid] + length * arm[nid]
+        nodes[nid].set("x", f"{moved[0]:.2f}")
+        nodes[nid].set("y", f"{moved[1]:.2f}")
+    loc = p.nod.find("location")
+    if loc is not None:  # the boundary of every node and shape point
+        pts = [shape_of(el) for e in edges.values() for el in [e, *e.findall("lane")] if el.get("shape")]
+        pts.append(np.array([[float(n.get("x")), float(n.get("y"))] for n in nodes.values()]))
+        allp = np.vstack(pts)
+        box = f"{allp[:, 0].min():.2f},{allp[:, 1].min():.2f},{allp[:, 0].max():.2f},{allp[:, 1].max():.2f}"
+        loc.set("convBoundary", box)
+        loc.set("origBoundary", box)
+    return rim
+
+
 def author(name: str, out_root: Path, tmp: Path) -> Path:
     """Write ``out_root/NAME/NAME.{nod,edg,con}.xml`` for scenario ``name``."""
     ref_net, p = reference_plain(name, tmp)
@@ -367,6 +430,8 @@ def author(name: str, out_root: Path, tmp: Path) -> Path:
                 p.edges()[eid].set("speed", f"{RING_SPEED:.2f}")
     no_reversals(p)
     rename(p)
+    if name in EXTENDED:
+        extend_approaches(p)
     p.write(out_root / name, name)
     attach_connection_shapes(out_root, name, tmp)
     return out_root / name
@@ -377,12 +442,21 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("names", nargs="*", default=list(PAPER_SCENARIOS))
     ap.add_argument("--out", type=Path, default=None, help="sources root (default networks/src)")
     ap.add_argument("--build", action="store_true", help="also build the nets into the networks folder")
+    ap.add_argument("--extend-only", action="store_true",
+                    help="only extend the approaches of the existing sources (once: it extends again if rerun)")
     args = ap.parse_args(argv)
     out_root = args.out or networks_dir() / "src"
     with tempfile.TemporaryDirectory() as t:
         for name in args.names:
-            d = author(name, out_root, Path(t))
-            print(f"{name}: wrote {d}")
+            if args.extend_only:
+                d = out_root / name
+                p = Plain(d / name)
+                moved = extend_approaches(p)
+                p.write(d, name)
+                print(f"{name}: extended the roads at {', '.join(moved)} by {APPROACH_EXTENSION:g} m in {d}")
+            else:
+                d = author(name, out_root, Path(t))
+                print(f"{name}: wrote {d}")
             if args.build:
                 print(f"{name}: built {build_network(name, src_root=out_root, out_dir=out_root.parent)}")
     return 0

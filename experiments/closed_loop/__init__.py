@@ -1,9 +1,17 @@
-"""``experiment closed-loop``: a recognizer-driven ego through traffic it may not see.
+"""``experiment closed-loop``: policies driving an ego through occluded junctions, measured by SUMO's instruments.
 
-* :mod:`~experiments.closed_loop.runner`: the sweep (registered as ``closed-loop``).
+* :mod:`~experiments.closed_loop.runner`: the sweep (registered as ``closed-loop``) and its flags.
+* :mod:`~experiments.closed_loop.jobs`: one episode as an independent, cached job.
+* :mod:`~experiments.closed_loop.models`: the recognizer models of ``recognizer:MODEL@T`` policies.
+* :mod:`~experiments.closed_loop.replay`: the project's recordings and the ego's slots (``--agents replay``).
+* :mod:`~experiments.closed_loop.stats`: rows, McNemar and paired-bootstrap tests.
+* :mod:`~experiments.closed_loop.report`: ``closed_loop.json``, the table and the acceptance checks.
+* :mod:`~experiments.closed_loop.figure`: safety against efficiency, one figure per case.
 """
 
 from __future__ import annotations
 
+from experiments.closed_loop.models import ClosedLoopError
+from experiments.closed_loop.runner import DEFAULT_POLICIES, run_closed_loop
 
-__all__ = []
+__all__ = ["ClosedLoopError", "DEFAULT_POLICIES", "run_closed_loop"]

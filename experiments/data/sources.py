@@ -65,7 +65,8 @@ class SimulatedSource:
 
 
 def simulated_frames(source: SimulatedSource, scenario) -> Iterator[Frame]:
-    """The SUMO episode of ``source``, simulated with the scenario object ``scenario`` (maybe perturbed)."""
+    """The SUMO episode of ``source``, simulated with the scenario object ``scenario`` (maybe perturbed),
+    clipped to the scenario's recorded area (what a drone sees: the network may reach beyond it)."""
     from ogrit_sim.bridge import Simulation
 
     step = source.step_length or dataset_step(scenario)
@@ -73,10 +74,11 @@ def simulated_frames(source: SimulatedSource, scenario) -> Iterator[Frame]:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)  # "no route passes goal ...": the demand's business
         sim = Simulation(scenario, seed=source.seed, step_length=step, demand=total, rate=source.rate).start()
+    area = scenario.recorded_area
     with sim:
         for f in sim.frames(total):
             if f.time > source.warmup + 1e-9:
-                yield shift_frame(f, source.warmup, step)
+                yield shift_frame(f if area is None else area.clip(f), source.warmup, step)
 
 
 def dataset_step(scenario) -> float:

@@ -10,7 +10,6 @@ the summary line to stdout. ``replay`` comes from :mod:`ogrit_sim.replay` when p
 from __future__ import annotations
 
 import argparse
-import importlib
 import sys
 import time
 import warnings
@@ -42,15 +41,9 @@ def register(sub) -> None:
 
 
 def _register_replay(sub) -> None:
-    try:
-        mod = importlib.import_module("ogrit_sim.replay")
-    except ModuleNotFoundError as e:
-        if e.name in ("ogrit_sim.replay",):
-            return
-        raise
-    hook = getattr(mod, "register_replay", None)
-    if hook is not None:
-        hook(sub)
+    from ogrit_sim.commands.replay import register_replay
+
+    register_replay(sub)
 
 
 def default_recording_id(dataset: str, seed: int) -> str:
@@ -84,7 +77,7 @@ class _Progress:
 def _simulate(args: argparse.Namespace) -> int:
     from recognizer.errors import UserError
     from ogrit_sim.recordings import OPENDD_FRAME_PERIOD, SAFE_RECORDING_ID, Recording, write_recording
-    from recognizer.scenario import load_scenario
+    from recognizer.scenario import clip_to_recorded_area, load_scenario
     from ogrit_sim.bridge import Simulation
 
     sc = load_scenario(args.scenario)
@@ -101,7 +94,8 @@ def _simulate(args: argparse.Namespace) -> int:
         warnings.showwarning = lambda msg, *a, **k: print(f"warning: {msg}", file=sys.stderr)
         with Simulation(sc, seed=args.seed, step_length=step, gui=args.gui, demand=args.duration,
                         rate=args.rate, parked=not args.no_parked) as sim:
-            frames = _Progress(sim.frames(args.duration), sim.steps_in(args.duration), quiet=args.quiet)
+            frames = _Progress(clip_to_recorded_area(sim.frames(args.duration), sc), sim.steps_in(args.duration),
+                               quiet=args.quiet)
             rec = Recording.from_frames(frames, sc, rid)
     sim_s = time.perf_counter() - t0
     paths = write_recording(rec, args.out, scenario=sc)

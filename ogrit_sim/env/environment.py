@@ -1,20 +1,21 @@
 """A gymnasium environment: drive an ego vehicle through a SUMO junction under occlusion.
 
-``GoalRecognitionEnv`` runs one of the scenarios headless in SUMO (libsumo) with the
-scenario's traffic demand. The agent controls the longitudinal acceleration of an ego
-vehicle on a route from an entry to a goal of the scenario; it sees only the vehicles
-that the paper's occlusion model leaves visible from the ego (buildings, parked and
-moving vehicles cast shadows, nothing beyond 100 m). With ``model=`` (a trained
-OGRIT / GRIT / Oracle model) every step also returns the goal posteriors of the
-visible vehicles in ``info["goals"]``.
+``GoalRecognitionEnv`` runs one of the scenarios headless in SUMO (libsumo). The agent controls
+the longitudinal acceleration of an ego vehicle on a route through the scenario's junction; it
+sees only the vehicles that the paper's occlusion model leaves visible from the ego (buildings,
+parked and moving vehicles cast shadows, nothing beyond 100 m; fewer occluders at the
+``occlusion`` levels ``buildings`` and ``none``). With ``model=`` (a trained OGRIT / GRIT / LSTM /
+IGP2 / ... model) every step also returns the goal posteriors of the visible vehicles in
+``info["goals"]``. With ``case=`` (a closed-loop case of the scenario file, see
+:mod:`ogrit_sim.env.cases`) the ego drives the case's fixed route and a scripted vehicle is timed
+to meet it at their conflict point; ``agents`` says who drives the others (:mod:`ogrit_sim.env.agents`).
 
 **Action space** ``Box(-8, 2, (1,), float32)``: the ego's acceleration [m/s^2], held for
 ``decision_period`` seconds. SUMO keeps the ego at a safe distance behind its leader but
 the ego **ignores right of way** at junctions, also towards vehicles already inside
 (speed mode 35): whether it yields is the agent's decision, and it can collide with
-crossing traffic (the other drivers still react to it as SUMO drivers do). A NaN, infinite or
-wrongly shaped action raises :class:`ActionError` (a ``ValueError``); finite values
-outside the box are clipped.
+crossing traffic. A NaN, infinite or wrongly shaped action raises :class:`ActionError` (a
+``ValueError``); finite values outside the box are clipped.
 
 **Observation space** ``Box(low, high, (max_vehicles + 1, 6), float32)`` with the bounds
 ``[0, -100, -100, -1, -1, 0]`` to ``[1, 100, 100, 1, 1, 70]`` per row:
@@ -28,34 +29,46 @@ row i   the i-th nearest *visible* vehicle: ``[1, dx, dy, cos dh, sin dh, speed]
 
 **Reward** = sum of the named terms in ``info["rewards"]``: ``progress`` = distance driven
 [m] / 100, ``arrived`` = 1 when the ego reaches the end of its route, ``time`` = -0.01 per
-step, ``collision`` = -1 when the ego's box overlaps another vehicle's.
+step, ``collision`` = -1 when the ego collides (SUMO's collision check, junctions included, or
+the box-overlap cross-check).
 
-**Info**: ``rewards``, ``time`` [s], ``route_goal``, ``hidden_ids``, ``crashed``, ``ttc``
-(time to collision [s], :mod:`ogrit_sim.env.safety`), ``ego_acceleration`` (its mean over
-the decision period [m/s^2]), ``cleared`` (the ego is past its first junction),
-``goals`` (with a model: per visible target a list of ``{x, y, type, p}``).
-:meth:`GoalRecognitionEnv.scene` gives policies a structured view (:mod:`ogrit_sim.env.scene`).
+**Info**: ``rewards``, ``time`` [s], ``route_goal``, ``hidden_ids``, ``crashed``,
+``ego_acceleration`` (its mean over the decision period [m/s^2]), ``cleared`` (the ego is past
+its junction), ``goals`` (with a model: per visible target a list of ``{x, y, type, p}``) and,
+on the step that ends the episode, ``episode``: its record (:meth:`ogrit_sim.env.measures.EpisodeMeter.finish`:
+collisions and fault, SUMO's SSM encounters, unsafe, the braking forced on priority vehicles,
+the scripted vehicle's timing). :meth:`GoalRecognitionEnv.scene` gives policies a structured
+view (:mod:`ogrit_sim.env.scene`).
 
-**Start state**: ``warmup`` seconds of traffic are simulated, then the ego is inserted
-on a route drawn from the scenario's demand routes by their shares (``ego_route="minor"``:
-only routes whose junction connection must yield), all seeded by ``reset(seed=...)``, at
-the speed from which it can stop at the end of its entry lane and behind the last vehicle
-on it braking at ``EGO_COMFORT_DECEL`` (capped at the speed limit).
+**Start state**: ``warmup`` seconds of traffic are simulated, then the ego is inserted at the
+start of its route: the case's (its approach cleared of vehicles ahead of it, so that it meets
+the scripted vehicle), or one drawn from the scenario's demand routes by their shares
+(``ego_route="minor"``: only routes whose junction connection must yield), all seeded by
+``reset(seed=...)``, at the speed from which it can stop at the end of its entry lane and
+behind the last vehicle on it braking at ``EGO_COMFORT_DECEL`` (capped at the speed limit).
+``reset(options={"conflict": True | False})`` fixes the scripted vehicle's draw.
 
-**Episode end**: terminated when the ego leaves the network at the end of its route or
-collides; truncated after ``max_episode_seconds`` of ego driving (and, made through
-``gymnasium.make``, by the registered ``max_episode_steps`` = 300: 60 s at the default
-decision period).
+**Episode end**: terminated when the ego leaves the network at the end of its route, collides,
+or (``end_after_clearing`` [s]) that long after it has cleared its junction; truncated after
+``max_episode_seconds`` of ego driving or when a replayed recording ends (and, made through
+``gymnasium.make``, by the registered ``max_episode_steps`` = 300: 60 s at the default decision
+period). SUMO is closed when the episode ends; ``step()`` after that raises
+``gymnasium.error.ResetNeeded``.
 
-**Arguments**: ``scenario`` (name or :class:`~recognizer.scenario.Scenario`),
-``max_vehicles`` (rows of the observation), ``decision_period`` [s], ``warmup`` [s],
-``max_episode_seconds`` [s], ``rate`` [veh/h] (default: the scenario's), ``model``
-(optional recognizer model), ``render_mode`` (``None`` or ``"rgb_array"``),
-``step_length`` [s] of SUMO, ``occlusion`` (``"full"``: buildings and vehicles occlude,
-``"buildings"``: buildings only, ``"none"``: only the 100 m range limits the view),
-``ego_route`` (``"any"`` or ``"minor"``), ``recognize`` (``"visible"``: posteriors of every
-visible target; ``"junction"``: only of those approaching or inside the ego's junction
-until the ego has cleared it, faster). ``metadata["render_fps"]`` = 1 / ``decision_period``.
+**Arguments** (checked here: a bad one raises :class:`EnvError`, a ``ValueError``):
+``scenario`` (name or :class:`~recognizer.scenario.Scenario`), ``max_vehicles`` (rows of the
+observation, 1..1000), ``decision_period`` [s] (>= ``step_length``, <= 10), ``warmup`` [s]
+(0..3600), ``max_episode_seconds`` [s] (0..3600], ``rate`` [veh/h] (default: the scenario's),
+``model`` (optional recognizer model), ``render_mode`` (``None`` or ``"rgb_array"``),
+``step_length`` [s] of SUMO (0..1], ``occlusion`` (``"full"``: buildings and vehicles occlude,
+``"buildings"``: buildings only, ``"none"``: only the 100 m range limits the view), ``ego_route``
+(``"any"`` or ``"minor"``), ``recognize`` (``"visible"``: posteriors of every visible target;
+``"junction"``: only of those within ``RECOGNITION_RADIUS`` of the ego's junction that may cross its
+path, i.e. not leaving the junction and not on the ego's own approach, until the ego has cleared
+it, faster), ``case`` (a case name of the scenario), ``agents`` (``"yielding"``,
+``"reactive"`` or ``"replay"``), ``recording`` (replay: a :class:`ogrit_sim.recordings.Recording`
+and the ego's slot, :class:`ogrit_sim.env.replay_slots.Slot`), ``end_after_clearing`` [s].
+``metadata["render_fps"]`` = 1 / ``decision_period``.
 
 libsumo runs one simulation per process: one environment per process (use
 gymnasium's ``AsyncVectorEnv`` for several).
@@ -67,7 +80,8 @@ gymnasium 1.x reads no entry points, there ``gymnasium.make("ogrit_sim.env:ogrit
 imports the module (or import ``ogrit_sim.env.environment`` first).
 
 **Version history**: v0: acceleration in [-8, 2] m/s^2, right of way left to the agent,
-collision reward and termination, occlusion levels, strict action checks.
+collision reward and termination, occlusion levels, strict action checks; closed-loop cases,
+agents, SUMO's SSM and collision checks, checked arguments, ResetNeeded after the end.
 
 >>> env = GoalRecognitionEnv("heckstrasse", warmup=5.0, max_episode_seconds=4.0)
 >>> obs, info = env.reset(seed=3)
@@ -84,18 +98,23 @@ ogrit_sim.env.environment.ActionError: action must be finite, got [nan]
 from __future__ import annotations
 
 import math
+import tempfile
+from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from recognizer.errors import OgritSimError
 from recognizer.frame import TARGET_CLASSES
 from recognizer.map import MINOR_STATES, RoadMap
 from recognizer.scenario import Scenario, load_scenario
 
-from ogrit_sim.env.safety import collides, frame_rows, time_to_collision
-from ogrit_sim.env.scene import JunctionGeometry, LevelDetector, Scene, build_scene, entry_speed
+from ogrit_sim.env.agents import AGENTS, DemandTraffic, ReplayTraffic
+from ogrit_sim.env.measures import EpisodeMeter
+from ogrit_sim.env.safety import ssm_arguments
+from ogrit_sim.env.scene import LEVELS, JunctionGeometry, Scene, build_scene, entry_speed, level_detector
 
 ENV_ID = "ogrit_sim/GoalRecognition-v0"
 EGO_ID = "ego"
@@ -109,17 +128,40 @@ ACTION_LOW, ACTION_HIGH = -8.0, 2.0  # [m/s^2]
 EGO_SPEED_MODE = 35
 EGO_DECEL = 4.5  # [m/s^2] the ego's vType decel: SUMO's car following behind a leader plans with it
 EGO_TAU = 0.2  # [s] the ego's vType reaction time: SUMO's safe speeds only bound the policy's (which keeps 1.2 s)
-OCCLUSION_LEVELS = ("none", "buildings", "full")
+OCCLUSION_LEVELS = LEVELS
 EGO_ROUTES = ("any", "minor")
 RECOGNIZE = ("visible", "junction")
+RECOGNITION_RADIUS = 70.0  # [m] recognize="junction": targets this close to the ego's junction
 EGO_COMFORT_DECEL = 3.0  # [m/s^2] the ego enters at a speed from which it stops at its stop line braking this hard
 ENTRY_WAIT = 30.0  # [s] the ego must get onto the network within this time
 DEFAULT_DECISION_PERIOD = 0.2  # [s]
 DEFAULT_EPISODE_SECONDS = 60.0  # [s]
+RESET_OPTIONS = ("conflict",)
 
 
 class ActionError(ValueError):
     """An action that is not a finite array of the action space's shape."""
+
+
+class EnvError(OgritSimError, ValueError):
+    """A bad argument of the environment (constructor or ``reset`` options)."""
+
+
+def _number(name: str, value, lo: float, hi: float, *, lo_open: bool = False, allow_none: bool = False):
+    if value is None and allow_none:
+        return None
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise EnvError(f"{name} must be a number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v) or (v <= lo if lo_open else v < lo) or v > hi:
+        raise EnvError(f"{name} must be a finite number in {'(' if lo_open else '['}{lo:g}, {hi:g}], got {value!r}")
+    return v
+
+
+def _choice(name: str, value, options) -> str:
+    if value not in options:
+        raise EnvError(f"unknown {name} {value!r} ({', '.join(map(str, options))})")
+    return value
 
 
 class GoalRecognitionEnv(gym.Env):
@@ -131,39 +173,58 @@ class GoalRecognitionEnv(gym.Env):
                  decision_period: float = DEFAULT_DECISION_PERIOD, warmup: float = 20.0,
                  max_episode_seconds: float = DEFAULT_EPISODE_SECONDS, rate: float | None = None, model=None,
                  render_mode: str | None = None, step_length: float = 0.04, occlusion: str = "full",
-                 ego_route: str = "any", recognize: str = "visible") -> None:
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"unknown render_mode {render_mode!r} (None or 'rgb_array')")
-        if occlusion not in OCCLUSION_LEVELS:
-            raise ValueError(f"unknown occlusion level {occlusion!r} ({', '.join(OCCLUSION_LEVELS)})")
-        if ego_route not in EGO_ROUTES:
-            raise ValueError(f"unknown ego_route {ego_route!r} ({', '.join(EGO_ROUTES)})")
-        if recognize not in RECOGNIZE:
-            raise ValueError(f"unknown recognize {recognize!r} ({', '.join(RECOGNIZE)})")
-        if decision_period < step_length or max_vehicles < 1 or warmup < 0 or max_episode_seconds <= 0:
-            raise ValueError("need decision_period >= step_length, max_vehicles >= 1, warmup >= 0, "
-                             "max_episode_seconds > 0")
+                 ego_route: str = "any", recognize: str = "visible", case: str | None = None,
+                 agents: str = "yielding", recording=None, end_after_clearing: float | None = None) -> None:
+        if render_mode is not None:
+            _choice("render_mode", render_mode, self.metadata["render_modes"] + [None])
+        self.occlusion = _choice("occlusion level", occlusion, OCCLUSION_LEVELS)
+        self.ego_route = _choice("ego_route", ego_route, EGO_ROUTES)
+        self.recognize = _choice("recognize", recognize, RECOGNIZE)
+        self.agents = _choice("agents", agents, AGENTS)
+        if isinstance(max_vehicles, bool) or not isinstance(max_vehicles, (int, np.integer)) \
+                or not 1 <= max_vehicles <= 1000:
+            raise EnvError(f"max_vehicles must be an integer in [1, 1000], got {max_vehicles!r}")
+        self.step_length = _number("step_length", step_length, 0.0, 1.0, lo_open=True)
+        decision_period = _number("decision_period", decision_period, 0.0, 10.0, lo_open=True)
+        if decision_period < self.step_length:
+            raise EnvError(f"decision_period must be >= step_length ({self.step_length:g} s), got {decision_period!r}")
+        self.warmup = _number("warmup", warmup, 0.0, 3600.0)
+        self.max_episode_seconds = _number("max_episode_seconds", max_episode_seconds, 0.0, 3600.0, lo_open=True)
+        self.rate = _number("rate", rate, 0.0, 1e5, allow_none=True)
+        self.end_after_clearing = _number("end_after_clearing", end_after_clearing, 0.0, 3600.0, allow_none=True)
+        if (agents == "replay") != (recording is not None):
+            raise EnvError("agents='replay' needs recording=(Recording, Slot), and only it takes one")
+        if agents == "replay" and case is None:
+            raise EnvError("agents='replay' needs a case (the ego's route)")
         self.scenario = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
         self.road_map = RoadMap.from_scenario(self.scenario)
         self.geometry = JunctionGeometry(self.road_map)
         self.max_vehicles = int(max_vehicles)
-        self.step_length = float(step_length)
-        self.repeat = max(1, int(round(decision_period / step_length)))
+        self.repeat = max(1, int(round(decision_period / self.step_length)))
         self.decision_period = self.repeat * self.step_length
         self.metadata = {**type(self).metadata, "render_fps": 1.0 / self.decision_period}
-        self.warmup, self.max_episode_seconds, self.rate = float(warmup), float(max_episode_seconds), rate
-        self.model, self.render_mode, self.occlusion, self.ego_route = model, render_mode, occlusion, ego_route
-        self.recognize = recognize
+        self.model, self.render_mode, self.recording = model, render_mode, recording
         self.action_space = spaces.Box(ACTION_LOW, ACTION_HIGH, (1,), dtype=np.float32)
         lo = np.tile(np.array([0.0, -OBS_RANGE, -OBS_RANGE, -1.0, -1.0, 0.0], np.float32), (self.max_vehicles + 1, 1))
         hi = np.tile(np.array([1.0, OBS_RANGE, OBS_RANGE, 1.0, 1.0, MAX_SPEED], np.float32), (self.max_vehicles + 1, 1))
         self.observation_space = spaces.Box(lo, hi, dtype=np.float32)
-        self._detector = LevelDetector(self.scenario.buildings if occlusion != "none" else (), occlusion == "full")
-        self._routes = self._ego_routes()
-        self._sim = self._frame = self._occlusion = self._recognizer = None
+        self._detector = level_detector(self.scenario, occlusion)
+        self.case_plan = None
+        if case is not None:
+            from ogrit_sim.env.cases import CasePlan
+
+            self.case_plan = CasePlan(self.scenario, case, self.road_map)
+        self._routes = self._ego_routes() if self.case_plan is None else []
+        self._traffic = self._frame = self._occlusion = self._recognizer = self.schedule = None
         self._posteriors: dict[str, list] = {}
         self._ego_start = 0.0
         self._safety: dict[str, Any] = {}
+        self._done = False
+        self._tmp: tempfile.TemporaryDirectory | None = None
+        self._route_cache: dict[str, tuple[str, ...]] = {}
+        self.meter: EpisodeMeter | None = None
+        self.episode: dict[str, Any] | None = None
+        self.ego_via: tuple[str, ...] = ()
 
     def _ego_routes(self) -> list:
         from ogrit_sim.demand import scenario_routes
@@ -175,42 +236,93 @@ class GoalRecognitionEnv(gym.Env):
                 return c is not None and c.state in MINOR_STATES
             routes = [r for r in routes if minor(r)]
         if not routes:
-            raise ValueError(f"{self.scenario.name}: no {self.ego_route} route for the ego")
+            raise EnvError(f"{self.scenario.name}: no {self.ego_route} route for the ego")
         return routes
+
+    @property
+    def _sim(self):
+        return None if self._traffic is None else self._traffic.simulation
 
     # ------------------------------------------------------------------ gymnasium API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
+        if options is not None and not isinstance(options, dict):
+            raise EnvError(f"reset(options=...) takes a dict or None, got {type(options).__name__}")
+        bad = sorted(set(options or {}) - set(RESET_OPTIONS))
+        if bad:
+            raise EnvError(f"unknown reset option(s) {bad} (known: {', '.join(RESET_OPTIONS)})")
+        force = (options or {}).get("conflict")
+        if force is not None and not isinstance(force, bool):
+            raise EnvError(f"reset option 'conflict' must be True or False, got {force!r}")
         super().reset(seed=seed)
-        from ogrit_sim.bridge import Simulation
-
         self._close_sim()
+        self._done, self.episode, self._route_cache = False, None, {}
         sumo_seed = int(self.np_random.integers(0, 2**31 - 1))
-        horizon = self.warmup + self.max_episode_seconds + ENTRY_WAIT + 30.0
-        self._sim = Simulation(self.scenario, seed=sumo_seed, step_length=self.step_length,
-                               demand=horizon, rate=self.rate).start()
-        shares = np.array([r.share for r in self._routes], dtype=float)
-        self.route = self._routes[int(self.np_random.choice(len(self._routes), p=shares / shares.sum()))]
-        self.junction = self.road_map.lane(self.road_map.edge_lanes(self.route.edges[0])[0]).to_junction
-        self._recognizer, self._posteriors, self._cleared_at = None, {}, None
-        api = self._sim.traci
-        for _ in range(int(round(self.warmup / self.step_length))):  # no frames needed while warming up
-            api.simulationStep()
+        self._tmp = tempfile.TemporaryDirectory(prefix="ogrit_sim_ep_")
+        self._ssm = Path(self._tmp.name) / "ssm.xml"
+        extra = ssm_arguments(EGO_ID, self._ssm)
+        self._pick_route()
+        self._traffic = self._make_traffic()
+        self._traffic.start(sumo_seed, extra)
+        if self._recognizer is not None:
+            self._recognizer.reset()
+        self._posteriors, self._cleared_at, self.schedule = {}, None, None
+        self.meter = EpisodeMeter(self)
+        warm = int(round((self.recording[1].lead if self.agents == "replay" else self.warmup) / self.step_length))
+        for _ in range(warm):  # no frames needed while warming up
+            self._traffic.step(False)
         self._add_ego()
+        api = self._sim.traci
         for _ in range(int(round(ENTRY_WAIT / self.step_length))):  # wait until the entry lets the ego in
-            frame = self._sim.step()
-            if EGO_ID in set(frame.ids):
+            self._traffic.step(False)
+            if EGO_ID in api.simulation.getDepartedIDList() or EGO_ID in api.vehicle.getIDList():
                 break
         else:
-            raise RuntimeError(f"{self.scenario.name}: the ego could not enter on {self.route.entry} "
-                               f"within {ENTRY_WAIT:g} s")
-        self._sim.traci.vehicle.setSpeedMode(EGO_ID, EGO_SPEED_MODE)
+            raise EnvError(f"{self.scenario.name}: the ego could not enter on {self.route.edges[0]} "
+                           f"within {ENTRY_WAIT:g} s")
+        api.vehicle.setSpeedMode(EGO_ID, EGO_SPEED_MODE)
+        frame = self._sim.frame()
         self._ego_start = frame.time
+        self._plan_scripted(frame, force)
         self._observe(frame)
-        self._safety = self._check_safety(frame, float(frame.acceleration[frame.index(EGO_ID)]), False)
+        self._safety = {"crashed": False, "ego_acceleration": float(frame.acceleration[frame.index(EGO_ID)])}
         return self._obs(), self._info({"progress": 0.0, "arrived": 0.0, "time": 0.0, "collision": 0.0})
 
+    def _make_traffic(self):
+        if self.agents == "replay":
+            recording, slot = self.recording
+            return ReplayTraffic(self.scenario, slot.replay_recording(recording, self.max_episode_seconds),
+                                 ego=EGO_ID, road_map=self.road_map)
+        horizon = self.warmup + self.max_episode_seconds + ENTRY_WAIT + 30.0
+        return DemandTraffic(self.scenario, agents=self.agents, duration=horizon, step_length=self.step_length,
+                             rate=self.rate, ego=EGO_ID)
+
+    def _pick_route(self) -> None:
+        self._choose_route()
+        from ogrit_sim.env.cases import route_offsets
+
+        self._edge_start, self._to_line = route_offsets(self.road_map, self.route.edges, self.junction)
+
+    def _choose_route(self) -> None:
+        from types import SimpleNamespace
+
+        if self.case_plan is not None:
+            edges = self.case_plan.ego.edges
+            if self.agents == "replay":
+                edges = self.recording[1].edges
+            self.route = SimpleNamespace(edges=tuple(edges), goal=None, entry=edges[0])
+            self.junction = self.case_plan.junction
+            self.ego_via = self.case_plan.ego.via
+            return
+        shares = np.array([r.share for r in self._routes], dtype=float)
+        self.route = self._routes[int(self.np_random.choice(len(self._routes), p=shares / shares.sum()))]
+        first = self.road_map.lane(self.road_map.edge_lanes(self.route.edges[0])[0])
+        self.junction = first.to_junction
+        c = self.geometry.connection_to(first.id, self.route.edges[1])
+        self.ego_via = c.via if c is not None else ()
+
     def _add_ego(self) -> None:
-        vt = self._sim.traci.vehicletype
+        api = self._sim.traci
+        vt = api.vehicletype
         vt.copy("DEFAULT_VEHTYPE", EGO_TYPE)
         vt.setDecel(EGO_TYPE, EGO_DECEL)
         vt.setEmergencyDecel(EGO_TYPE, 9.0)
@@ -219,13 +331,67 @@ class GoalRecognitionEnv(gym.Env):
         vt.setSpeedFactor(EGO_TYPE, 1.0)  # the ego drives at the speed limits the policies read from the map
         vt.setSpeedDeviation(EGO_TYPE, 0.0)
         vt.setTau(EGO_TYPE, EGO_TAU)
-        v0 = entry_speed(self._sim.traci, self.road_map.lane(self.road_map.edge_lanes(self.route.edges[0])[0]),
-                         EGO_COMFORT_DECEL)
+        first = self.road_map.lane(self.road_map.edge_lanes(self.route.edges[0])[0])
+        if self.agents == "replay":
+            slot = self.recording[1]
+            v0 = min(slot.speed, first.speed)  # SUMO refuses a departure above the lane's limit
+            self._sim.add_vehicle(EGO_ID, self.route.edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}",
+                                  depart_pos=f"{min(slot.pos, first.length - 1.0):.2f}")
+            return
+        if self.case_plan is not None:  # a case's ego approaches its junction unobstructed
+            self._clear_approach(api)
+        v0 = entry_speed(api, first, EGO_COMFORT_DECEL)
         self._sim.add_vehicle(EGO_ID, self.route.edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}")
 
+    def _clear_approach(self, api) -> None:
+        """Remove the vehicles on the ego's route before its junction (they would be its leaders)."""
+        m = self.road_map
+        for e in self.route.edges:
+            for lid in m.edge_lanes(e):
+                for vid in api.lane.getLastStepVehicleIDs(lid):
+                    api.vehicle.remove(vid)
+            if m.lane(m.edge_lanes(e)[0]).to_junction == self.junction:
+                break
+
+    def _plan_scripted(self, frame, force: bool | None) -> None:
+        """Draw and insert the case's scripted vehicles (:meth:`ogrit_sim.env.cases.CasePlan.schedule`)."""
+        plan = self.case_plan
+        if plan is None or self.agents == "replay":
+            return
+        from ogrit_sim.env.cases import SCRIPTED_ID, SCRIPTED_TYPE, add_scripted_type, depart_on_route
+        from ogrit_sim.env.policies import go_profile, go_times
+
+        i = frame.index(EGO_ID)
+        lane = self.road_map.lane(str(frame.lane[i]))
+        to_line = plan.ego.to_line - (self.road_map.project(lane.id, (frame.x[i], frame.y[i]))[0]
+                                      + frame.length[i] / 2)
+        v_j = min(self.road_map.lane(v).speed for v in plan.ego.via)
+        prof = go_profile(float(frame.speed[i]), to_line, plan.ego.speed, v_j, to_line + plan.s_ego + 1.0)
+        ego_time = float(go_times(prof, [to_line + plan.s_ego])[0])
+        rng = np.random.default_rng(self.np_random.integers(0, 2**63 - 1))
+        sched = plan.schedule(rng, float(frame.time), ego_time)
+        if force is not None and sched.conflict != force:
+            from dataclasses import replace
+
+            target = plan.conflicting if force else plan.other
+            dep = dict(sched.departures)
+            t, pos, _ = dep[SCRIPTED_ID]
+            dep[SCRIPTED_ID] = (t, pos, target.edges)
+            sched = replace(sched, conflict=force, departures=dep)
+        api = self._sim.traci
+        add_scripted_type(api)
+        for vid, (t, pos, edges) in sched.departures.items():
+            cut, p = depart_on_route(self.road_map, edges, pos)
+            depart = "now" if t <= frame.time + 1e-9 else f"{t:.3f}"
+            self._sim.add_vehicle(vid, cut, type_id=SCRIPTED_TYPE, depart=depart, depart_speed="max",
+                                  depart_pos=f"{p:.2f}")  # reactive agents: ignoreIDs set when it departs
+        self.schedule = sched
+
     def step(self, action):
-        if self._sim is None:
-            raise RuntimeError("call reset() before step()")
+        if self._traffic is None and not self._done:
+            raise gym.error.ResetNeeded("call reset() before step()")
+        if self._done:
+            raise gym.error.ResetNeeded("the episode has ended (terminated or truncated): call reset() first")
         a = self._check_action(action)
         frame, arrived, dist = self._simulate(a)
         if not arrived:
@@ -233,7 +399,10 @@ class GoalRecognitionEnv(gym.Env):
         rewards = self._rewards(dist, arrived)
         terminated, truncated = self._is_terminated(arrived), self._is_truncated(arrived)
         obs = np.zeros(self.observation_space.shape, np.float32) if arrived else self._obs()
-        return obs, float(sum(rewards.values())), terminated, truncated, self._info(rewards)
+        info = self._info(rewards)
+        if terminated or truncated:
+            info["episode"] = self._finish()
+        return obs, float(sum(rewards.values())), terminated, truncated, info
 
     def render(self):
         if self.render_mode != "rgb_array" or self._frame is None:
@@ -255,25 +424,27 @@ class GoalRecognitionEnv(gym.Env):
         return float(np.clip(arr[0], ACTION_LOW, ACTION_HIGH))
 
     def _simulate(self, a: float):
-        """Drive ``repeat`` SUMO steps at acceleration ``a``; returns (frame, arrived, distance [m])."""
+        """Drive ``repeat`` SUMO steps at acceleration ``a``; returns (frame, arrived, distance [m]).
+        SUMO's collision list is read every step, the frame (and the box cross-check) at the end."""
         i = self._frame.index(EGO_ID)
         v0, x0, y0 = float(self._frame.speed[i]), float(self._frame.x[i]), float(self._frame.y[i])
-        frame, arrived, lowest, crashed = self._frame, False, 0.0, False
+        api = self._sim.traci
+        crashed, arrived, frame = False, False, None
         for k in range(1, self.repeat + 1):
-            self._sim.set_speed(EGO_ID, max(0.0, v0 + a * k * self.step_length))
-            frame = self._sim.step()
-            if EGO_ID not in set(frame.ids):
+            api.vehicle.setSpeed(EGO_ID, max(0.0, v0 + a * k * self.step_length))
+            frame = self._traffic.step(k == self.repeat)
+            if self._traffic.ended:
+                break
+            crashed |= self.meter.on_step(api)
+            if EGO_ID in api.simulation.getArrivedIDList():
                 arrived = True
                 break
-            j = frame.index(EGO_ID)
-            crashed |= bool(collides(frame_rows(frame, j), frame_rows(frame, self._others_of(frame, j))).any())
-        if arrived:
-            self._frame = frame
-            self._safety = {"crashed": False, "ttc": math.inf, "ego_acceleration": lowest}
-            return frame, True, 0.0
+        if self._traffic.ended or arrived:
+            self._safety = {"crashed": crashed, "ego_acceleration": 0.0}
+            return self._frame, arrived, 0.0
         j = frame.index(EGO_ID)
         lowest = (float(frame.speed[j]) - v0) / self.decision_period
-        self._safety = self._check_safety(frame, lowest, crashed)
+        self._safety = {"crashed": crashed, "ego_acceleration": lowest}
         return frame, False, float(np.hypot(frame.x[j] - x0, frame.y[j] - y0))
 
     def _rewards(self, dist: float, arrived: bool) -> dict[str, float]:
@@ -281,36 +452,58 @@ class GoalRecognitionEnv(gym.Env):
                 "collision": -1.0 if self._safety["crashed"] else 0.0}
 
     def _is_terminated(self, arrived: bool) -> bool:
-        return bool(arrived or self._safety["crashed"])
+        done_after = (self.end_after_clearing is not None and self._cleared_at is not None
+                      and self._frame.time - self._cleared_at >= self.end_after_clearing - 1e-9)
+        return bool(arrived or self._safety["crashed"] or done_after)
 
     def _is_truncated(self, arrived: bool) -> bool:
-        return bool(not arrived and self._frame.time - self._ego_start >= self.max_episode_seconds - 1e-9)
+        return bool(not arrived and (self._traffic.ended or
+                                     self._frame.time - self._ego_start >= self.max_episode_seconds - 1e-9))
 
     def _info(self, rewards: dict[str, float]) -> dict[str, Any]:
         f = self._frame
         info: dict[str, Any] = {"rewards": rewards, "time": float(f.time), "route_goal": self.route.goal,
                                 **self._safety, "cleared": self._cleared_at is not None}
-        if EGO_ID in set(f.ids):
+        if EGO_ID in set(f.ids) and self._occlusion is not None:
             info["hidden_ids"] = [str(v) for v in f.ids[self._occlusion.hidden]]
             if self._recognizer is not None:
                 info["goals"] = {t: [{"x": g.x, "y": g.y, "type": g.type, "p": p} for g, p in gp]
                                  for t, gp in self._posteriors.items()}
         return info
 
+    def _finish(self) -> dict[str, Any]:
+        """End the episode: close SUMO (the SSM device writes its file), return its record."""
+        self._done = True
+        if self._traffic is not None:
+            self._traffic.close()
+            self._traffic = None
+        rec = self.meter.finish(self._ssm)
+        rec["cleared"] = self._cleared_at is not None
+        rec["time_to_clear_s"] = float(self.cleared_after if self._cleared_at is not None else self.time_since_start)
+        self.episode = rec
+        self._drop_tmp()
+        return rec
+
     # ------------------------------------------------------------------ internals
     def _close_sim(self) -> None:
-        if self._sim is not None:
-            self._sim.close()
-            self._sim = None
+        if self._traffic is not None:
+            self._traffic.close()
+            self._traffic = None
+        self._drop_tmp()
 
-    @staticmethod
-    def _others_of(frame, i: int) -> np.ndarray:
-        return np.flatnonzero(np.arange(len(frame)) != i)
+    def _drop_tmp(self) -> None:
+        if self._tmp is not None:
+            self._tmp.cleanup()
+            self._tmp = None
 
-    def _check_safety(self, frame, lowest: float, crashed: bool) -> dict[str, Any]:
-        j = frame.index(EGO_ID)
-        ttc = time_to_collision(frame_rows(frame, j), frame_rows(frame, self._others_of(frame, j)))
-        return {"crashed": crashed, "ttc": float(ttc.min()) if len(ttc) else math.inf, "ego_acceleration": lowest}
+    def route_of(self, vid: str) -> tuple[str, ...]:
+        """The route (edges) of vehicle ``vid``: its SUMO route, or for a replayed vehicle the roads it
+        was recorded on (read once per episode: routes do not change)."""
+        hit = self._route_cache.get(vid)
+        if hit is None:
+            hit = self._traffic.route_of(vid) if self._traffic is not None else ()
+            self._route_cache[vid] = hit
+        return hit
 
     def _observe(self, frame) -> None:
         self._frame = frame
@@ -329,23 +522,37 @@ class GoalRecognitionEnv(gym.Env):
         if self._cleared_at is None and lane in self.road_map and not self.road_map.lane(lane).is_internal \
                 and self.road_map.lane(lane).from_junction == self.junction:
             self._cleared_at = float(frame.time)
+        if self.meter is not None and self.meter.on_decision(frame, self._occlusion):
+            self._safety["crashed"] = True
 
     def _recognition_targets(self, frame) -> list[str] | None:
-        """None (every visible target) or, with ``recognize="junction"``, the visible targets
-        approaching or inside the ego's junction while the ego has not cleared it."""
+        """None (every visible target) or, with ``recognize="junction"``, the visible targets within
+        ``RECOGNITION_RADIUS`` of the ego's junction while the ego has not cleared it."""
         if self.recognize == "visible":
             return None
         if self._cleared_at is not None:
             return []
-        hidden, m = self._occlusion.hidden, self.road_map
-        out = []
-        for k in np.flatnonzero(~hidden & (frame.ids != EGO_ID)):
-            lane = frame.lane[k]
-            if frame.cls[k] in TARGET_CLASSES and lane in m:
-                ln = m.lane(lane)
-                if (ln.junction if ln.is_internal else ln.to_junction) == self.junction:
-                    out.append(str(frame.ids[k]))
-        return out
+        jx, jy = self.road_map.junction_xy(self.junction)
+        near = (~self._occlusion.hidden & (frame.ids != EGO_ID) & np.isin(frame.cls, list(TARGET_CLASSES))
+                & (np.hypot(frame.x - jx, frame.y - jy) < RECOGNITION_RADIUS))
+        skip = self._not_approaching()
+        return [str(v) for v, lane in zip(frame.ids[near], frame.lane[near]) if lane not in skip]
+
+    def _not_approaching(self) -> frozenset:
+        """Lanes whose vehicles cannot cross the ego's path: those leaving its junction and those of its
+        own approach (cached per route)."""
+        key = (self.route.edges, self.junction)
+        hit = getattr(self, "_skip_lanes", (None, None))
+        if hit[0] != key:
+            m, skip = self.road_map, set()
+            for c in m.connections_at(self.junction):
+                skip.update(m.edge_lanes(m.lane(c.to_lane).edge))
+            for e in self.route.edges:
+                skip.update(m.edge_lanes(e))
+                if m.lane(m.edge_lanes(e)[0]).to_junction == self.junction:
+                    break
+            hit = self._skip_lanes = (key, frozenset(skip))
+        return hit[1]
 
     def visible_rows(self) -> np.ndarray:
         """Frame rows of the moving vehicles the ego sees now (parked vehicles and the ego excluded)."""
@@ -380,9 +587,28 @@ class GoalRecognitionEnv(gym.Env):
         return None if self._cleared_at is None else self._cleared_at - self._ego_start
 
     def scene(self, *, privileged: bool = False) -> Scene:
-        """The ego's view for a policy: visible targets with posteriors, or with ``privileged``
-        every moving vehicle, hidden ones included, with its true next connection (its SUMO route)."""
+        """The ego's view for a policy: every moving vehicle with its ``visible`` flag and posterior;
+        with ``privileged`` also its true path (its SUMO route)."""
         return build_scene(self, privileged)
+
+    def scene_distance_to(self, s_on_via: float) -> float | None:
+        """[m] from the ego's front to arc length ``s_on_via`` of its junction path (None once past the
+        junction or off its route)."""
+        f, m = self._frame, self.road_map
+        i = f.index(EGO_ID)
+        lane = str(f.lane[i])
+        if lane not in m or self._cleared_at is not None:
+            return None
+        ln = m.lane(lane)
+        s = m.project(lane, (f.x[i], f.y[i]))[0] + f.length[i] / 2
+        if ln.is_internal:
+            if lane not in self.ego_via:
+                return None
+            return s_on_via - (sum(m.lane(v).length for v in self.ego_via[:self.ego_via.index(lane)]) + s)
+        start = self._edge_start.get(ln.edge)
+        if start is None or self._to_line is None:
+            return None
+        return self._to_line - (start + s) + s_on_via
 
 
 def register() -> None:

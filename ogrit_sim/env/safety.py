@@ -1,30 +1,136 @@
-"""Safety measures of the ego in one frame: collision and time to collision.
+"""Safety of the ego, measured by SUMO's own instruments, with a box-overlap cross-check.
 
-* **Collision**: the ego's box overlaps another vehicle's box (parked ones included);
-  exact for the oriented rectangles (separating-axis test, vectorised over vehicles).
-* **Time to collision** [s]: under constant velocity (each vehicle keeps its speed and
-  heading), the first time within ``TTC_HORIZON`` at which the ego and a vehicle touch,
-  each vehicle covered by ``N_DISCS`` discs along its length (radius: half the diagonal
-  of a ``length / N_DISCS`` slice, so the discs cover the box). ``inf`` when nothing
-  touches within the horizon, 0 when the discs already overlap. Vehicles *behind* the
-  ego driving the same way (heading within 30 deg, centre behind the ego's centre) are
-  left out: closing in on the ego from behind is the follower's business, and the
-  measure is about conflicts the ego drives into.
+* **SSM device** on the ego (:func:`ssm_arguments`): SUMO's surrogate safety measures per
+  encounter with another vehicle: minimum time to collision (TTC), maximum deceleration rate
+  to avoid a crash (DRAC) and post-encroachment time (PET), each with its conflict type
+  (crossing, merging, following, ... from the lanes and the junction's foe matrix;
+  :data:`ENCOUNTER_TYPES`), written to a file that :func:`read_ssm` parses per foe.
+* **Collisions**: SUMO's own check with ``--collision.check-junctions`` (on junction-internal
+  lanes too), read every step with ``simulation.getCollisions()``; :func:`collides` is the
+  project's exact box-overlap test of the frame (separating axes) as a cross-check.
+* **Fault** as nuPlan assigns it (:func:`at_fault`): a collision is not the ego's fault when the
+  ego stood still or was hit from behind (the other vehicle's front against the ego's rear half,
+  driving the same way).
+
+An episode is **unsafe** (:func:`unsafe`) on a collision, or against a vehicle whose true path
+conflicts with the ego's (SUMO's foe matrix): TTC < ``UNSAFE_TTC``, PET < ``UNSAFE_PET`` or
+DRAC > ``UNSAFE_DRAC``.
 
 >>> import numpy as np
->>> ego = np.array([[0.0, 0.0, 0.0, 10.0, 4.5, 1.8]])           # x, y, heading, speed, length, width
->>> car = np.array([[30.0, 0.0, np.pi, 0.0, 4.5, 1.8]])          # stopped 30 m ahead, facing the ego
->>> bool(collides(ego[0], car)[0]), round(float(time_to_collision(ego[0], car)[0]), 2)
-(False, 2.47)
+>>> ego = np.array([0.0, 0.0, 0.0, 10.0, 4.5, 1.8])             # x, y, heading, speed, length, width
+>>> cars = np.array([[30.0, 0.0, np.pi, 0.0, 4.5, 1.8], [3.0, 1.0, 0.5, 5.0, 4.5, 1.8]])
+>>> collides(ego, cars).tolist()
+[False, True]
 """
 
 from __future__ import annotations
 
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
 import numpy as np
 
-TTC_HORIZON = 5.0  # [s] how far ahead the constant-velocity prediction looks
-N_DISCS = 3  # discs per vehicle
-SAME_WAY = np.radians(30.0)  # [rad] heading difference under which a vehicle behind is a follower
+UNSAFE_TTC = 1.5  # [s]
+UNSAFE_PET = 1.0  # [s]
+UNSAFE_DRAC = 3.4  # [m/s^2]
+SSM_MEASURES = ("TTC", "DRAC", "PET")
+SSM_THRESHOLDS = (3.0, 2.0, 2.0)  # [s, m/s^2, s]: SUMO logs a conflict beyond these (well past the unsafe ones)
+SSM_RANGE = 50.0  # [m] the device's detection range
+STOPPED = 0.5  # [m/s] an ego slower than this at a collision stood still
+SAME_WAY = math.radians(30.0)  # [rad]
+
+ENCOUNTER_TYPES = {
+    0: "noconflict_ahead", 1: "following", 2: "following_follower", 3: "following_leader",
+    4: "on_adjacent_lanes", 5: "merging", 6: "merging_leader", 7: "merging_follower", 8: "merging_adjacent",
+    9: "crossing", 10: "crossing_leader", 11: "crossing_follower", 12: "ego_entered_conflict_area",
+    13: "foe_entered_conflict_area", 14: "both_entered_conflict_area", 15: "ego_left_conflict_area",
+    16: "foe_left_conflict_area", 17: "both_left_conflict_area", 18: "following_passed", 19: "merging_passed",
+    20: "oncoming", 21: "noconflict_behind", 22: "collision", 23: "egoleader_foe_left_conflict_area",
+}
+"""SUMO's SSM encounter types (``MSDevice_SSM::EncounterType``)."""
+
+
+def ssm_arguments(vid: str, out_file: str | Path) -> list[str]:
+    """SUMO options equipping vehicle ``vid`` (only it) with an SSM device writing to ``out_file``,
+    and SUMO's collision check on junctions."""
+    return ["--device.ssm.explicit", vid, "--device.ssm.measures", " ".join(SSM_MEASURES),
+            "--device.ssm.thresholds", " ".join(f"{x:g}" for x in SSM_THRESHOLDS),
+            "--device.ssm.range", f"{SSM_RANGE:g}", "--device.ssm.file", str(out_file),
+            "--collision.check-junctions", "true"]
+
+
+@dataclass(frozen=True)
+class Encounter:
+    """One SSM conflict of the ego with ``foe``: the lowest TTC [s], highest DRAC [m/s^2] and the
+    PET [s] (None when not measured), with the encounter type of each (:data:`ENCOUNTER_TYPES`)."""
+
+    foe: str
+    begin: float
+    end: float
+    ttc: float | None = None
+    drac: float | None = None
+    pet: float | None = None
+    ttc_type: str | None = None
+    drac_type: str | None = None
+    pet_type: str | None = None
+
+    @property
+    def unsafe(self) -> bool:
+        return ((self.ttc is not None and self.ttc < UNSAFE_TTC) or (self.pet is not None and self.pet < UNSAFE_PET)
+                or (self.drac is not None and self.drac > UNSAFE_DRAC))
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in ("foe", "begin", "end", "ttc", "drac", "pet", "ttc_type",
+                                              "drac_type", "pet_type")}
+
+
+def _value(el) -> tuple[float | None, str | None]:
+    if el is None or el.get("value") in (None, "NA"):
+        return None, None
+    t = el.get("type")
+    kind = ENCOUNTER_TYPES.get(int(t), t) if t not in (None, "NA") and t.isdigit() else t
+    return float(el.get("value")), kind
+
+
+def read_ssm(path: str | Path, ego: str = "ego") -> list[Encounter]:
+    """The encounters of ``ego`` in an SSM output file (empty when the file is missing or empty)."""
+    p = Path(path)
+    if not p.is_file() or p.stat().st_size == 0:
+        return []
+    try:
+        root = ET.parse(p).getroot()
+    except ET.ParseError:  # SUMO was killed mid-write: the conflicts written so far are lost
+        return []
+    out = []
+    for c in root.iter("conflict"):
+        if c.get("ego") != ego:
+            continue
+        ttc, ttc_t = _value(c.find("minTTC"))
+        drac, drac_t = _value(c.find("maxDRAC"))
+        pet, pet_t = _value(c.find("PET"))
+        out.append(Encounter(str(c.get("foe")), float(c.get("begin", "nan")), float(c.get("end", "nan")),
+                             ttc, drac, pet, ttc_t, drac_t, pet_t))
+    return out
+
+
+def at_fault(ego: np.ndarray, other: np.ndarray) -> bool:
+    """nuPlan's rule for a collision of ``ego`` with ``other`` (rows as in :func:`collides`): not the
+    ego's fault when it stood still or was hit from behind by a vehicle driving the same way."""
+    if ego[3] < STOPPED:
+        return False
+    fwd = np.array([math.cos(ego[2]), math.sin(ego[2])])
+    rel = other[:2] - ego[:2]
+    dh = abs((other[2] - ego[2] + math.pi) % (2 * math.pi) - math.pi)
+    behind = float(rel @ fwd) < 0.0
+    return not (behind and dh < SAME_WAY and other[3] >= ego[3] - 0.5)
+
+
+def unsafe(collided: bool, encounters, conflicting: set[str]) -> bool:
+    """The episode's verdict (module docstring): a collision, or an unsafe encounter with a vehicle
+    in ``conflicting`` (the ids whose true path conflicts with the ego's)."""
+    return bool(collided or any(e.unsafe for e in encounters if e.foe in conflicting))
 
 
 def _axes(h: np.ndarray) -> np.ndarray:
@@ -59,42 +165,6 @@ def collides(ego: np.ndarray, others: np.ndarray) -> np.ndarray:
     return ~sep
 
 
-def _discs(rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Disc centres (m, N_DISCS, 2) [m], radii (m,) [m] and velocities (m, 2) [m/s]."""
-    h, ln, wd = rows[:, 2], rows[:, 4], rows[:, 5]
-    fwd = np.stack([np.cos(h), np.sin(h)], -1)
-    off = (np.arange(N_DISCS) + 0.5) / N_DISCS - 0.5  # fractions of the length
-    centres = rows[:, None, :2] + off[None, :, None] * ln[:, None, None] * fwd[:, None, :]
-    radius = np.hypot(ln / (2 * N_DISCS), wd / 2)
-    return centres, radius, fwd * rows[:, 3:4]
-
-
-def time_to_collision(ego: np.ndarray, others: np.ndarray, horizon: float = TTC_HORIZON) -> np.ndarray:
-    """(m,) time to collision [s] of the ego with each other vehicle (``inf``: none within ``horizon``,
-    or a follower behind the ego); rows as in :func:`collides`."""
-    others = np.atleast_2d(others)
-    if not len(others):
-        return np.zeros(0)
-    ce, re, ve = _discs(ego[None, :])
-    co, ro, vo = _discs(others)
-    p = co[:, None, :, :] - ce[0][None, :, None, :]  # (m, N, N, 2): other disc - ego disc
-    u = (vo - ve)[:, None, None, :]
-    rr = (ro + re[0])[:, None, None]
-    a = (u * u).sum(-1)
-    b = 2 * (p * u).sum(-1)
-    c = (p * p).sum(-1) - rr ** 2
-    disc = b * b - 4 * a * c
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(a > 1e-12, (-b - np.sqrt(np.maximum(disc, 0))) / (2 * a), np.inf)
-    t = np.where(c <= 0, 0.0, np.where((disc >= 0) & (t >= 0), t, np.inf))
-    ttc = t.reshape(len(others), -1).min(axis=1)
-    fwd = np.array([np.cos(ego[2]), np.sin(ego[2])])
-    dh = np.abs((others[:, 2] - ego[2] + np.pi) % (2 * np.pi) - np.pi)
-    behind = ((others[:, :2] - ego[None, :2]) @ fwd < 0) & (dh < SAME_WAY)
-    ttc[behind] = np.inf
-    return np.where(ttc <= horizon, ttc, np.inf)
-
-
 def frame_rows(frame, rows: np.ndarray | int | None = None) -> np.ndarray:
     """(n, 6) rows ``x, y, heading, speed, length, width`` of a :class:`recognizer.frame.Frame`
     ((6,) for one row number)."""
@@ -103,3 +173,7 @@ def frame_rows(frame, rows: np.ndarray | int | None = None) -> np.ndarray:
     idx = slice(None) if rows is None else rows
     return np.column_stack([frame.x[idx], frame.y[idx], frame.heading[idx], frame.speed[idx],
                             frame.length[idx], frame.width[idx]]).astype(float)
+
+
+__all__ = ["Encounter", "ENCOUNTER_TYPES", "UNSAFE_TTC", "UNSAFE_PET", "UNSAFE_DRAC", "ssm_arguments", "read_ssm",
+           "at_fault", "unsafe", "collides", "frame_rows"]

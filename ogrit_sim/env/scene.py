@@ -1,16 +1,22 @@
 """The ego's junction and what a policy knows about it: :class:`JunctionGeometry` and :class:`Scene`.
 
-The *junction* of an episode is the first junction on the ego's route. Two junction
-connections **conflict** when their paths through the junction cross or merge: they
-come from different roads and their internal-lane centrelines come closer than
-``CONFLICT_CLEARANCE`` [m] (two car widths side by side), or they end on the same road.
-Connections from the same road never conflict (vehicles behind one another are the
-car-following model's business). Conflicts are computed once per pair and cached.
+The *junction* of an episode is the first junction on the ego's route. Two junction paths
+**conflict** when SUMO's foe matrix of the junction says their links cross or merge
+(:meth:`recognizer.map.RoadMap.conflicts`: the same matrix SUMO's drivers and its SSM device
+use). The **conflict point** of two conflicting paths is where their centrelines cross, or for
+merging paths where they first come within ``MERGE_CLEARANCE`` (arc lengths along both
+paths, cached per pair). A vehicle's *path* is a lane sequence starting at its lane (a goal's
+``lane_path``, or its true SUMO route); :meth:`JunctionGeometry.to_conflict` gives the
+distance [m] along it to the conflict point with the ego's path (None when the path does not
+cross the ego's junction, does not conflict, or is already past the point).
 
-A :class:`Scene` is the ego's view at one decision: the ego's junction connection, its
-distance to the stop line, and the targets (the vehicles it sees, or with
-``privileged=True`` every moving vehicle with its true next connection from its SUMO
-route). Policies (:mod:`ogrit_sim.env.policies`) decide from a Scene only.
+A :class:`Scene` is the ego's view at one decision: the ego's junction path, its distance to
+the stop line or its progress along the path, and the targets (every moving vehicle within
+``SCENE_RADIUS`` of the junction that may still cross the ego's path, i.e. not leaving the junction
+and not on the ego's own approach, with its ``visible`` flag and, for privileged policies, its
+true path). Policies
+(:mod:`ogrit_sim.env.policies`) decide from a Scene only; unprivileged ones read only the
+targets marked visible, their positions, speeds and posteriors.
 """
 
 from __future__ import annotations
@@ -24,21 +30,20 @@ from recognizer.goals import Goal
 from recognizer.map import Connection, Lane, RoadMap
 from recognizer.occlusion import OcclusionDetector
 
-CONFLICT_CLEARANCE = 2.0  # [m] centrelines closer than this: the two paths conflict
 LEADER_RANGE = 60.0  # [m] how far ahead the ego's leader is looked for
+MERGE_CLEARANCE = 1.0  # [m] two merging paths meet where their centrelines come this close
+UPSTREAM = 120.0  # [m] how far the approaches of conflicting paths are traced back (phantom vehicles)
+SCENE_RADIUS = 150.0  # [m] a scene holds the vehicles this close to the ego's junction
+LEVELS = ("none", "buildings", "full")
 
 
-class LevelDetector(OcclusionDetector):
-    """The paper's occlusion model, with vehicle shadows switched off when ``vehicles_occlude`` is False."""
-
-    def __init__(self, buildings, vehicles_occlude: bool) -> None:
-        super().__init__(buildings)
-        self.vehicles_occlude = vehicles_occlude
-
-    def occluded(self, ego_xy, obstacles_corners, *, skip=True, casts_shadow=None):
-        if not self.vehicles_occlude:
-            casts_shadow = np.zeros(len(obstacles_corners), bool)
-        return super().occluded(ego_xy, obstacles_corners, skip=skip, casts_shadow=casts_shadow)
+def level_detector(scenario, level: str) -> OcclusionDetector:
+    """The occlusion model of a closed-loop level: ``full`` the paper's (buildings and vehicles
+    occlude), ``buildings`` (only buildings do), ``none`` (nothing does; only the 100 m range
+    limits the view)."""
+    if level not in LEVELS:
+        raise ValueError(f"unknown occlusion level {level!r} ({', '.join(LEVELS)})")
+    return OcclusionDetector(scenario.buildings if level != "none" else (), vehicles_occlude=level == "full")
 
 
 def entry_speed(api, lane: Lane, decel: float) -> float:
@@ -53,13 +58,68 @@ def entry_speed(api, lane: Lane, decel: float) -> float:
     return v0
 
 
+def _polyline(road_map: RoadMap, lanes) -> np.ndarray:
+    pts = np.vstack([road_map.lane(v).shape for v in lanes])
+    keep = np.ones(len(pts), bool)
+    keep[1:] = np.hypot(*np.diff(pts, axis=0).T) > 1e-9
+    return pts[keep]
+
+
+def conflict_point(road_map: RoadMap, via_a: tuple[str, ...], via_b: tuple[str, ...]) -> tuple[float, float]:
+    """Arc lengths [m] along the junction paths ``via_a`` and ``via_b`` of the point where they
+    conflict: where their centrelines cross, else (merging) where they first come within
+    ``MERGE_CLEARANCE`` (else their nearest approach)."""
+    import shapely
+
+    la, lb = shapely.LineString(_polyline(road_map, via_a)), shapely.LineString(_polyline(road_map, via_b))
+    hit = la.intersection(lb)
+    if not hit.is_empty:
+        pts = [shapely.Point(c) for g in getattr(hit, "geoms", [hit]) for c in g.coords]
+        p = min(pts, key=la.project)
+        return float(la.project(p)), float(lb.project(p))
+    s = np.linspace(0.0, la.length, max(2, int(la.length / 0.25) + 1))
+    d = shapely.distance(shapely.line_interpolate_point(la, s), lb)
+    close = np.flatnonzero(d <= MERGE_CLEARANCE)
+    k = int(close[0]) if len(close) else int(np.argmin(d))
+    return float(s[k]), float(lb.project(shapely.line_interpolate_point(la, float(s[k]))))
+
+
+@dataclass(frozen=True)
+class Approach:
+    """A conflicting path's approach as a polyline ``line`` (k, 2) [m] ending at its stop line, the
+    distance [m] from the line's end to the conflict point along the path and the speed limit [m/s]."""
+
+    via: tuple[str, ...]
+    line: np.ndarray
+    beyond: float
+    speed: float
+
+    @property
+    def length(self) -> float:
+        """[m] of :attr:`line`."""
+        return float(np.hypot(*np.diff(self.line, axis=0).T).sum())
+
+    @property
+    def shape(self):
+        """:attr:`line` as a shapely LineString (cached)."""
+        hit = self.__dict__.get("_shape")
+        if hit is None:
+            import shapely
+
+            hit = shapely.LineString(self.line)
+            object.__setattr__(self, "_shape", hit)
+        return hit
+
+
 class JunctionGeometry:
-    """Junction connections of a road map and which pairs conflict (cached)."""
+    """Junction connections of a road map, which pairs conflict and where (cached)."""
 
     def __init__(self, road_map: RoadMap) -> None:
         self.map = road_map
-        self._pairs: dict[tuple[tuple[str, ...], tuple[str, ...]], bool] = {}
-        self._lines: dict[tuple[str, ...], object] = {}
+        self._points: dict[tuple[tuple[str, ...], tuple[str, ...]], tuple[float, float]] = {}
+        self._offsets: dict[tuple[tuple[str, ...], str], tuple[float, tuple[str, ...]] | None] = {}
+        self._routes: dict[tuple[str, tuple[str, ...]], tuple[str, ...]] = {}
+        self._approaches: dict[tuple[str, ...], list[Approach]] = {}
 
     def connection_to(self, lane: str, next_edge: str | None) -> Connection | None:
         """The connection from normal ``lane`` (or, after a lane change, another lane of its
@@ -75,44 +135,122 @@ class JunctionGeometry:
                     return c
         return None
 
-    def _line(self, via: tuple[str, ...]):
-        hit = self._lines.get(via)
-        if hit is None:
-            import shapely
-
-            pts = np.vstack([self.map.lane(v).shape for v in via])
-            hit = self._lines[via] = shapely.LineString(pts)
-        return hit
-
     def conflicts(self, a: tuple[str, ...], b: tuple[str, ...]) -> bool:
-        """True when the junction paths ``a`` and ``b`` (internal lanes, in order) cross or merge."""
-        if not a or not b:
-            return False
-        key = (a, b) if a <= b else (b, a)
-        hit = self._pairs.get(key)
+        """True when the junction paths ``a`` and ``b`` (internal lanes, in order) cross or merge
+        (SUMO's foe matrix, :meth:`recognizer.map.RoadMap.conflicts`)."""
+        return self.map.conflicts(a, b)
+
+    def conflict_point(self, a: tuple[str, ...], b: tuple[str, ...]) -> tuple[float, float]:
+        """(arc length along ``a``, along ``b``) [m] of their conflict point (:func:`conflict_point`)."""
+        hit = self._points.get((a, b))
         if hit is None:
-            ca, cb = self.map.connection_of(a[0]), self.map.connection_of(b[0])
-            if ca is None or cb is None or ca.junction != cb.junction:
-                hit = False
-            elif self.map.lane(ca.from_lane).edge == self.map.lane(cb.from_lane).edge:
-                hit = False
-            elif self.map.lane(ca.to_lane).edge == self.map.lane(cb.to_lane).edge:
-                hit = True
-            else:
-                hit = bool(self._line(a).distance(self._line(b)) < CONFLICT_CLEARANCE)
-            self._pairs[key] = hit
+            hit = self._points[(a, b)] = conflict_point(self.map, a, b)
         return hit
+
+    def junction_run(self, lane_path: tuple[str, ...], junction: str) -> tuple[float, tuple[str, ...]] | None:
+        """(offset [m] from the start of ``lane_path``'s first lane to where it enters ``junction``,
+        the internal lanes it crosses there), or None when it does not cross the junction. A lane
+        reached by a lane change adds no length (as in :class:`recognizer.goals.Goal`)."""
+        key = (lane_path, junction)
+        if key in self._offsets:
+            return self._offsets[key]
+        m, off, out = self.map, 0.0, None
+        for k, lid in enumerate(lane_path):
+            ln = m.lane(lid)
+            if ln.is_internal and ln.junction == junction:
+                run = []
+                for v in lane_path[k:]:
+                    if not (m.lane(v).is_internal and m.lane(v).junction == junction):
+                        break
+                    run.append(v)
+                conn = m.connection_of(run[0])
+                via = conn.via if conn is not None else tuple(run)
+                start = via.index(run[0]) if run[0] in via else 0
+                out = (off - sum(m.lane(v).length for v in via[:start]), via)
+                break
+            nxt = lane_path[k + 1] if k + 1 < len(lane_path) else None
+            if nxt is not None and nxt in m.successors(lid):
+                off += ln.length
+        self._offsets[key] = out
+        return out
+
+    def to_conflict(self, lane_path: tuple[str, ...], s: float, ego_via: tuple[str, ...],
+                    junction: str) -> tuple[float, tuple[str, ...]] | None:
+        """(distance [m] from position ``s`` [m] on ``lane_path``'s first lane to the conflict point
+        with ``ego_via``, the path's internal lanes at the junction), or None (see the module docstring)."""
+        run = self.junction_run(lane_path, junction) if lane_path else None
+        if run is None or not self.conflicts(ego_via, run[1]):
+            return None
+        d = run[0] + self.conflict_point(ego_via, run[1])[1] - s
+        return (d, run[1]) if d > -2.0 else None
+
+    def route_path(self, lane: str, edges: tuple[str, ...], junction: str) -> tuple[str, ...]:
+        """The lane sequence from ``lane`` along the route ``edges`` (from ``lane``'s road on) through
+        ``junction`` (the true path of a SUMO vehicle; () when the route does not lead there)."""
+        key = (lane, edges)
+        hit = self._routes.get(key)
+        if hit is not None:
+            return hit
+        m = self.map
+        path, cur = [lane], lane
+        ln = m.lane(lane)
+        if ln.is_internal:
+            conn = m.connection_of(lane)
+            if conn is not None:
+                path += [v for v in conn.via[conn.via.index(lane) + 1:]] + [conn.to_lane]
+                cur = conn.to_lane
+        k = edges.index(m.lane(cur).edge) if m.lane(cur).edge in edges else -1
+        while 0 <= k < len(edges) - 1 and m.lane(cur).to_junction is not None:
+            conn = self.connection_to(cur, edges[k + 1])
+            if conn is None:
+                break
+            if conn.from_lane != cur:
+                path.append(conn.from_lane)  # a lane change first
+            path += list(conn.via) + [conn.to_lane]
+            if conn.junction == junction:
+                break
+            cur, k = conn.to_lane, k + 1
+        hit = self._routes[key] = tuple(path)
+        return hit
+
+    def approaches(self, ego_via: tuple[str, ...]) -> list[Approach]:
+        """The approaches (traced ``UPSTREAM`` m back) of every junction path conflicting with ``ego_via``."""
+        hit = self._approaches.get(ego_via)
+        if hit is not None:
+            return hit
+        m = self.map
+        conn = m.connection_of(ego_via[0])
+        mine = m.lane(conn.from_lane).edge if conn is not None else None
+        out = []
+        for c in (m.connections_at(conn.junction) if conn is not None else []):
+            if not c.via or m.lane(c.from_lane).edge == mine or not m.lane(c.from_lane).allows_cars \
+                    or not self.conflicts(ego_via, c.via):
+                continue
+            beyond = self.conflict_point(ego_via, c.via)[1]
+            for lanes in _upstream(m, c.from_lane, UPSTREAM):
+                out.append(Approach(c.via, _polyline(m, lanes), beyond, m.lane(c.from_lane).speed))
+        self._approaches[ego_via] = out
+        return out
+
+
+def _upstream(m: RoadMap, lane: str, length: float) -> list[list[str]]:
+    """Lane sequences (far end first) ending with ``lane`` and reaching ``length`` [m] back (or to a dead end)."""
+    out, todo = [], [([lane], m.lane(lane).length)]
+    while todo:
+        seq, acc = todo.pop()
+        preds = [p for p in m.predecessors(seq[0]) if m.lane(p).allows_cars and p not in seq]
+        if acc >= length or not preds or len(out) + len(todo) > 16:
+            out.append(seq)
+            continue
+        todo.extend(([p] + seq, acc + m.lane(p).length) for p in preds)
+    return out
 
 
 @dataclass
 class Target:
-    """A vehicle in a :class:`Scene`.
-
-    ``time_to_junction`` [s]: 0 inside the ego's junction, distance to its stop line over
-    its speed when approaching it, ``inf`` otherwise (past it, elsewhere, or standing).
-    ``goals``: the recognizer's posterior [(Goal, p)] (None without a model);
-    ``true_via``: privileged scenes only, the internal lanes of its true next connection.
-    """
+    """A vehicle in a :class:`Scene`: pose [m, rad], speed [m/s], length [m], lane and position ``s``
+    [m] on it, whether the ego sees it, the recognizer's posterior ``goals`` [(Goal, p)] (None
+    without one) and, in privileged scenes, ``true_path`` (its lane sequence from its SUMO route)."""
 
     id: str
     x: float
@@ -121,22 +259,24 @@ class Target:
     speed: float
     lane: str
     visible: bool
-    time_to_junction: float
+    length: float = 4.5
+    s: float = 0.0
     goals: list[tuple[Goal, float]] | None = None
-    true_via: tuple[str, ...] | None = None
+    true_path: tuple[str, ...] | None = None
 
 
 @dataclass
 class Scene:
     """What the ego knows at one decision (see the module docstring).
 
-    ``ego_via``: internal lanes of the ego's connection through the junction (() when none is
-    ahead); ``stop_distance`` [m]: from the ego's front to the end of its approach lane
-    (0 inside the junction, ``inf`` once past it); ``speed_limit`` [m/s] of the ego's lane;
-    ``junction_speed`` [m/s] the lowest speed limit on its junction path; ``leader_gap`` [m]
-    (bumper to bumper, ``inf`` without one within ``LEADER_RANGE``) and ``leader_speed`` [m/s]
-    of the vehicle ahead on the ego's route (SUMO's leader: nothing stands between the two,
-    so it is in view).
+    ``ego_via``: internal lanes of the ego's connection through the junction (() once past it);
+    ``stop_distance`` [m]: from the ego's front to its stop line (0 inside the junction, ``inf``
+    once past it); ``ego_progress`` [m]: how far along ``ego_via`` its front is (0 before the
+    line); ``speed_limit`` [m/s] of the ego's lane; ``junction_speed`` [m/s] the lowest limit on its
+    junction path; ``leader_gap`` [m] (bumper to bumper, ``inf`` without one within
+    ``LEADER_RANGE``) and ``leader_speed`` [m/s] of the vehicle ahead on the ego's route (SUMO's
+    leader: nothing stands between the two, so it is in view); ``occlusion``: the ego's
+    :class:`recognizer.occlusion.OcclusionResult` (for the cautious policy's phantom vehicles).
     """
 
     time: float
@@ -146,36 +286,21 @@ class Scene:
     cleared: bool
     speed_limit: float
     junction_speed: float
+    ego_length: float = 4.5
+    ego_progress: float = 0.0
     leader_gap: float = math.inf
     leader_speed: float = 0.0
     targets: list[Target] = field(default_factory=list)
     geometry: JunctionGeometry | None = None
     road_map: RoadMap | None = None
     scenario: object = None
+    junction: str | None = None
+    occlusion: object = None
+    privileged: bool = False
 
-
-def distance_to_junction(road_map: RoadMap, lane: str, x: float, y: float, half_length: float,
-                         junction: str) -> float:
-    """Distance [m] from a vehicle's front to the end of its lane if the lane leads into
-    ``junction``; 0 on an internal lane of it; ``inf`` otherwise."""
-    if not lane or lane not in road_map:
-        return math.inf
-    ln = road_map.lane(lane)
-    if ln.is_internal:
-        return 0.0 if ln.junction == junction else math.inf
-    if ln.to_junction != junction:
-        return math.inf
-    s = road_map.project(lane, (x, y))[0]
-    return max(0.0, ln.length - s - half_length)
-
-
-def time_to(distance: float, speed: float) -> float:
-    """[s] to cover ``distance`` [m] at ``speed`` [m/s] (0 when inside, inf when standing)."""
-    if distance == 0.0:
-        return 0.0
-    if not math.isfinite(distance) or speed < 0.5:
-        return math.inf
-    return float(distance / speed)
+    def ego_to(self, s_on_via: float) -> float:
+        """Distance [m] from the ego's front to arc length ``s_on_via`` of its junction path."""
+        return (self.stop_distance if math.isfinite(self.stop_distance) else 0.0) + s_on_via - self.ego_progress
 
 
 def build_scene(env, privileged: bool = False) -> Scene:
@@ -192,35 +317,74 @@ def build_scene(env, privileged: bool = False) -> Scene:
     if on is not None and not cleared:
         nxt = edges[edges.index(on.edge) + 1] if on.edge in edges[:-1] else None
         conn = geo.connection_to(lane, nxt)
+        if conn is not None and conn.junction != env.junction and not on.is_internal:
+            conn = None  # an earlier continuation node of an extended road: not the case's junction yet
     via = conn.via if conn is not None else ()
-    stop = math.inf if cleared else distance_to_junction(m, lane, f.x[i], f.y[i], f.length[i] / 2, env.junction)
+    stop, progress = math.inf, 0.0
+    if on is not None and not cleared:
+        s = m.project(lane, (f.x[i], f.y[i]))[0] + f.length[i] / 2
+        if on.is_internal and on.junction == env.junction and lane in via:
+            stop, progress = 0.0, sum(m.lane(v).length for v in via[:via.index(lane)]) + s
+        elif not on.is_internal:
+            stop = max(0.0, _to_junction(m, lane, env.junction) - s)
     limit = on.speed if on is not None else env.scenario.demand.speed_limit
     junction_speed = min([limit] + [m.lane(v).speed for v in via])
-    rows = (np.flatnonzero((f.ids != "ego") & (f.cls != "parked") & (f.cls != "pedestrian"))
-            if privileged else env.visible_rows())
+    jx, jy = m.junction_xy(env.junction)
+    rows = np.flatnonzero((f.ids != "ego") & (f.cls != "parked") & (f.cls != "pedestrian")
+                          & (np.hypot(f.x - jx, f.y - jy) < SCENE_RADIUS))
     hidden = env._occlusion.hidden
-    api = env._sim.traci.vehicle if privileged else None
-    targets = [_target(env, k, api, not bool(hidden[k])) for k in rows if f.cls[k] in TARGET_CLASSES]
+    leaving = env._not_approaching()
+    targets = []
+    for k in rows:
+        lane = str(f.lane[k])
+        if f.cls[k] not in TARGET_CLASSES or lane not in m or lane in leaving:
+            continue
+        t = _target(env, int(k), not bool(hidden[k]))
+        if privileged:
+            route = env.route_of(t.id)
+            t.true_path = geo.route_path(t.lane, route, env.junction) if route else ()
+        targets.append(t)
     gap, lead_v = math.inf, 0.0
     leader = env._sim.traci.vehicle.getLeader("ego", LEADER_RANGE)
     if leader and leader[0]:
         gap = max(0.0, float(leader[1]))
         lead_v = float(env._sim.traci.vehicle.getSpeed(leader[0]))
     return Scene(time=float(f.time), ego_speed=float(f.speed[i]), ego_via=via, stop_distance=float(stop),
-                 cleared=cleared, speed_limit=float(limit), junction_speed=float(junction_speed), leader_gap=gap,
-                 leader_speed=lead_v, targets=targets, geometry=geo, road_map=m, scenario=env.scenario)
+                 cleared=cleared, speed_limit=float(limit), junction_speed=float(junction_speed),
+                 ego_length=float(f.length[i]), ego_progress=float(progress), leader_gap=gap, leader_speed=lead_v,
+                 targets=targets, geometry=geo, road_map=m, scenario=env.scenario, junction=env.junction,
+                 occlusion=env._occlusion, privileged=privileged)
 
 
-def _target(env, k: int, api, visible: bool) -> Target:
-    """Target of frame row ``k``; with the SUMO vehicle API ``api`` (privileged) also its true next connection."""
+def _to_junction(m: RoadMap, lane: str, junction: str) -> float:
+    """[m] from the start of normal ``lane`` to ``junction`` along a road that does not branch
+    (``inf`` when it does not lead there within a few lanes)."""
+    acc, cur = 0.0, lane
+    for _ in range(8):
+        ln = m.lane(cur)
+        acc += ln.length
+        if ln.to_junction == junction:
+            return acc
+        nxt = [s for s in m.successors(cur) if m.lane(s).allows_cars]
+        if len(nxt) != 1:
+            return math.inf
+        cur = nxt[0]
+        while m.lane(cur).is_internal:
+            acc += m.lane(cur).length
+            nx = m.successors(cur)
+            if len(nx) != 1:
+                return math.inf
+            cur = nx[0]
+    return math.inf
+
+
+def _target(env, k: int, visible: bool) -> Target:
     f, m = env._frame, env.road_map
     vid, lane = str(f.ids[k]), str(f.lane[k])
-    d = distance_to_junction(m, lane, f.x[k], f.y[k], f.length[k] / 2, env.junction)
-    t = Target(vid, float(f.x[k]), float(f.y[k]), float(f.heading[k]), float(f.speed[k]), lane, visible,
-               time_to(d, float(f.speed[k])), goals=env._posteriors.get(vid) if visible else None)
-    if api is not None and lane in m:
-        route, idx = api.getRoute(vid), api.getRouteIndex(vid)
-        nxt = route[idx + 1] if 0 <= idx < len(route) - 1 else None
-        conn = env.geometry.connection_to(lane, nxt)
-        t.true_via = conn.via if conn is not None else ()
-    return t
+    s = m.project(lane, (f.x[k], f.y[k]))[0] + f.length[k] / 2  # its front
+    return Target(vid, float(f.x[k]), float(f.y[k]), float(f.heading[k]), float(f.speed[k]), lane, visible,
+                  float(f.length[k]), float(s), goals=env._posteriors.get(vid) if visible else None)
+
+
+__all__ = ["JunctionGeometry", "Scene", "Target", "Approach", "build_scene", "conflict_point", "entry_speed",
+           "level_detector", "LEVELS", "LEADER_RANGE", "MERGE_CLEARANCE", "UPSTREAM", "SCENE_RADIUS"]

@@ -8,8 +8,8 @@
 
 from __future__ import annotations
 
-from ogrit_sim.replay.cli import register_replay
 from ogrit_sim.replay.replayer import VRU_CLASSES, EgoSpec, Replayer, ReplayError, replay
 from ogrit_sim.replay.report import ReplayReport
+from ogrit_sim.replay.routes import track_route
 
-__all__ = ["replay", "Replayer", "ReplayReport", "ReplayError", "EgoSpec", "VRU_CLASSES", "register_replay"]
+__all__ = ["replay", "Replayer", "ReplayReport", "ReplayError", "EgoSpec", "VRU_CLASSES", "track_route"]

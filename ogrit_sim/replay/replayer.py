@@ -82,13 +82,15 @@ class Replayer:
         duration: replay at most this many seconds [s] from the first frame.
         sumo_driven: track ids that SUMO drives after inserting them.
         ego: an extra SUMO-driven vehicle.
-        seed, gui, backend: passed to :class:`ogrit_sim.bridge.simulation.Simulation`.
+        seed, gui, backend, extra_args: passed to :class:`ogrit_sim.bridge.simulation.Simulation`
+            (``extra_args``: more SUMO options, e.g. an SSM device).
         check_lanes: compare SUMO's lane with the road map's nearest lane (costs a query per frame).
     """
 
     def __init__(self, scenario, recording: Recording, *, vru: str = "obstacles", keep_route: int = 2,
                  duration: float | None = None, sumo_driven: Sequence[int] = (), ego: EgoSpec | None = None,
-                 seed: int = 0, gui: bool = False, backend: str = "libsumo", check_lanes: bool = True):
+                 seed: int = 0, gui: bool = False, backend: str = "libsumo", check_lanes: bool = True,
+                 extra_args: Sequence[str] = ()):
         if vru not in ("obstacles", "drop"):
             raise ReplayError(f"vru must be 'obstacles' or 'drop', got {vru!r}")
         if keep_route not in (1, 2):
@@ -104,6 +106,7 @@ class Replayer:
         self.vru, self.keep_route, self.ego = vru, keep_route, ego
         self.sumo_driven = set(int(i) for i in sumo_driven)
         self.seed, self.gui, self.backend, self.check_lanes = seed, gui, backend, check_lanes
+        self.extra_args = tuple(extra_args)
         self.tracks = [t for t in recording.tracks if vru == "obstacles" or t.cls not in VRU_CLASSES]
         self.dropped = [str(t.id) for t in recording.tracks if vru == "drop" and t.cls in VRU_CLASSES]
         if not self.tracks:
@@ -231,7 +234,8 @@ class Replayer:
         started = _time.perf_counter()
         try:
             with Simulation(self.scenario, seed=self.seed, step_length=1.0 / rate, gui=self.gui,
-                            backend=self.backend, parked=False, lateral_resolution=None) as sim:
+                            backend=self.backend, parked=False, lateral_resolution=None,
+                            extra_args=self.extra_args) as sim:
                 self.simulation = sim
                 yield from self._run(sim, dense, cuts, last_of, meter)
         finally:  # also when the caller stops iterating early

@@ -135,6 +135,13 @@ class QueryBuilder:
         self._target_reads: dict[tuple, list] = {}  # (vehicle id, reads) -> per goal, what is read (newest frame)
         self._rows_of_targets: list[tuple[int, str]] | None = None  # (row, id) of the newest frame's targets
 
+    def reset(self) -> None:
+        """Forget every frame and sighting (a new episode); the static map caches stay."""
+        self.history = History(max_age=self.history.max_age)
+        self.sightings = {}
+        self._t, self._views, self._targets, self._rows = None, {}, {}, {}
+        self._starts, self._target_reads, self._rows_of_targets = None, {}, None
+
     def warm_up(self) -> int:
         """Fill the static map caches and load the compiled kernels before the first query
         (:func:`recognizer.features.warmup.warm_up`); returns the number of goal paths prepared."""

@@ -2,7 +2,7 @@
 
 :class:`RightOfWay` is a base class of ``RoadMap``: its methods read the lanes,
 connections and SUMO request/response matrices that ``RoadMap`` builds from the
-network file (``_lanes``, ``_conns``, ``_conn_by_lane``, ``_link_state``, ``_response``,
+network file (``_lanes``, ``_conns``, ``_conn_by_lane``, ``_link_state``, ``_response``, ``_foes``,
 ``_junction_*``, ``_roundabout_*``), and ``RoadMap`` supplies ``lane``, ``connections``,
 ``connection_of`` and ``edge_priority``.
 """
@@ -14,6 +14,8 @@ import math
 import numpy as np
 
 from recognizer.map.lanes import MINOR_STATES, Connection, MapError
+
+CONFLICT_CLEARANCE = 2.0  # [m] without a foe matrix: centrelines closer than this conflict
 
 
 class RightOfWay:
@@ -56,6 +58,42 @@ class RightOfWay:
             return False
         prohibits = self._response.get(ca.junction, {}).get(ca.index, "")
         return bool(prohibits) and len(prohibits) > cb.index and prohibits[-(cb.index + 1)] == "1"
+
+    def conflicts(self, via_a: tuple[str, ...], via_b: tuple[str, ...]) -> bool:
+        """The junction paths through the internal lanes ``via_a`` and ``via_b`` (in order) cross or
+        merge: SUMO's foe matrix of their junction (the ``foes`` of the network's ``<request>``
+        elements: what SUMO's drivers and its SSM device take as conflicting links). Paths at
+        different junctions, an empty path, or the same path never conflict. At a junction without
+        a foe matrix (``unregulated``): the centrelines come closer than ``CONFLICT_CLEARANCE``
+        or the paths end on the same road. Cached per pair.
+
+        >>> from recognizer.map import RoadMap                                  # doctest: +SKIP
+        >>> m.conflicts(m.connection("e1_0", "e3r").via, m.connection("e0_0", "e2r").via)   # doctest: +SKIP
+        True
+        """
+        if not via_a or not via_b or via_a == via_b:
+            return False
+        key = (via_a, via_b) if via_a <= via_b else (via_b, via_a)
+        memo = self.memo("conflicts")
+        hit = memo.get(key)
+        if hit is None:
+            hit = memo[key] = self._conflicts(via_a, via_b)
+        return hit
+
+    def _conflicts(self, via_a: tuple[str, ...], via_b: tuple[str, ...]) -> bool:
+        ca, cb = self._conn_by_lane.get(via_a[0]), self._conn_by_lane.get(via_b[0])
+        if ca is None or cb is None or ca.junction != cb.junction:
+            return False
+        foes = self._foes.get(ca.junction, {})
+        if ca.index >= 0 and cb.index >= 0 and ca.index in foes:
+            row = foes[ca.index]
+            return len(row) > cb.index and row[-(cb.index + 1)] == "1"
+        if self.lane(ca.to_lane).edge == self.lane(cb.to_lane).edge:
+            return True
+        import shapely
+
+        line = lambda via: shapely.LineString(np.vstack([self.lane(v).shape for v in via]))  # noqa: E731
+        return bool(line(via_a).distance(line(via_b)) < CONFLICT_CLEARANCE)
 
     # ------------------------------------------------------------------ roundabouts
     def _find_roundabouts(self, net) -> tuple[frozenset[str], frozenset[str]]:

@@ -102,6 +102,7 @@ class RoadMap(RightOfWay):
         self._junction_neighbours: dict[str, frozenset[str]] = {}
         self._junction_n_incoming: dict[str, int] = {}
         self._response: dict[str, dict[int, str]] = {}
+        self._foes: dict[str, dict[int, str]] = {}
         for n in net.getNodes():
             j = n.getID()
             self._junction_type[j] = str(n.getType())
@@ -110,6 +111,7 @@ class RoadMap(RightOfWay):
             self._junction_neighbours[j] = frozenset(nb - {j})
             self._junction_n_incoming[j] = len(n.getIncoming())
             self._response[j] = dict(getattr(n, "_prohibits", {}) or {})
+            self._foes[j] = dict(getattr(n, "_foes", {}) or {})
 
     def memo(self, name: str) -> dict:
         """A dict for derived data that the static map allows to cache (e.g. goal searches per lane)."""
@@ -232,6 +234,13 @@ class RoadMap(RightOfWay):
             return list(self._conns)
         self.lane(from_lane)
         return list(self._conns_from.get(from_lane, ()))
+
+    def junction_xy(self, junction: str) -> tuple[float, float]:
+        """The junction's position [m] (MapError when unknown)."""
+        try:
+            return self._junction_xy[junction]
+        except KeyError:
+            raise MapError(f"{self.path}: unknown junction {junction!r}") from None
 
     def junction_type(self, junction: str) -> str:
         """SUMO junction type ('priority', 'right_before_left', 'traffic_light', ...)."""

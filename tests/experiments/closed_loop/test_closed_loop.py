@@ -1,135 +1,152 @@
+"""The closed-loop experiment: statistics on known numbers, the document on hand-made episodes, and a
+small SUMO run that is deterministic, executor-independent and resumable."""
+
 import json
 
 import numpy as np
 import pytest
 
-from recognizer.map.road_map import RoadMap
-from recognizer.scenario import load_scenario
+
+def test_wilson_mcnemar_and_bootstrap_on_known_numbers():
+    from experiments.closed_loop.stats import mcnemar, paired_bootstrap, wilson
+
+    lo, hi = wilson(3, 10)
+    assert lo == pytest.approx(0.1078, abs=1e-3) and hi == pytest.approx(0.6032, abs=1e-3)
+    assert wilson(0, 0) is None
+    # 8 discordant pairs all one way: exact binomial p = 2 * 0.5**8
+    d, p = mcnemar([True] * 8 + [False] * 12, [False] * 20)
+    assert d == pytest.approx(0.4) and p == pytest.approx(2 * 0.5 ** 8)
+    assert mcnemar([True, False], [True, False]) == (0.0, 1.0)
+    rng = np.random.default_rng(0)
+    a = rng.normal(10.0, 1.0, 60)
+    diff, p, ci = paired_bootstrap(a + 2.0 + rng.normal(0, 0.1, 60), a, seed=1)
+    assert diff == pytest.approx(2.0, abs=0.05) and p < 0.001 and ci[0] < diff < ci[1]
+    diff, p, _ = paired_bootstrap(a, a + rng.normal(0, 0.5, 60), seed=1)
+    assert p > 0.05  # no difference
+    assert paired_bootstrap([1.0, 2.0], [1.0, 2.0])[:2] == (0.0, 1.0)
 
 
-@pytest.fixture(scope="module")
-def bendplatz_geometry():
-    from ogrit_sim.env.scene import JunctionGeometry
-
-    return JunctionGeometry(RoadMap.from_scenario(load_scenario("bendplatz")))
-
-
-def _via(geo, from_lane, to_edge):
-    return geo.connection_to(from_lane, to_edge).via
+def _rec(seed, *, unsafe=False, collision=False, fault=False, t=10.0, conflict=True, hidden=0.5, deciding=10,
+         go=0, yld=0, cleared=True):
+    return {"seed": seed, "unsafe": unsafe or collision, "collision": collision, "at_fault_collision": fault,
+            "time_to_clear_s": t, "cleared": cleared, "min_ttc_s": 1.2 if unsafe else None, "min_pet_s": None,
+            "priority_braking_mps2": -1.0, "scripted": {"conflict": conflict, "hidden_share": hidden},
+            "decisions": {"total": deciding + 5, "deciding": deciding, "false_go": go, "false_yield": yld}}
 
 
-def test_conflicts_of_known_bendplatz_movements(bendplatz_geometry):
-    geo = bendplatz_geometry
-    straight_e1 = _via(geo, "e1_0", "e3r")  # minor road straight across
-    assert geo.conflicts(straight_e1, _via(geo, "e0_0", "e2r"))  # crosses the major road's straight
-    assert geo.conflicts(straight_e1, _via(geo, "e2_0", "e0r"))  # both directions
-    assert geo.conflicts(_via(geo, "e1_0", "e2r"), _via(geo, "e0_0", "e2r"))  # right turn merges with straight
-    assert not geo.conflicts(straight_e1, _via(geo, "e1_0", "e2r"))  # same road: following, not conflicting
-    assert not geo.conflicts(_via(geo, "e1_0", "e2r"), _via(geo, "e3_0", "e0r"))  # two right turns, far apart
-    assert not geo.conflicts((), straight_e1)
-    # symmetric, and a lane change to the turning lane is found
-    assert geo.conflicts(_via(geo, "e2_0", "e0r"), straight_e1)
-    assert _via(geo, "e0_0", "e3r") == _via(geo, "e0_1", "e3r")
+def test_summarize_known_records():
+    from experiments.closed_loop.stats import summarize
+
+    m = summarize([_rec(0, t=4.0), _rec(1, unsafe=True, t=6.0), _rec(2, t=8.0, cleared=False),
+                   _rec(3, collision=True, fault=True, t=1.0, go=2)])
+    assert (m["episodes"], m["unsafe"], m["collisions"], m["at_fault_collisions"], m["cleared"]) == (4, 2, 1, 1, 3)
+    assert m["unsafe_rate"] == 0.5 and m["time_to_clear_s"] == 6.0  # the collision is left out of the time
+    assert m["time_to_clear_se_s"] == pytest.approx(2.0 / 3 ** 0.5)
+    assert m["false_go_rate"] == pytest.approx(2 / 40) and m["false_yield_rate"] == 0.0
+    assert m["hidden_share"] == 0.5 and m["min_ttc_s"] == 1.2
 
 
-def test_parse_policy():
-    from ogrit_sim.env.policies import Oracle, PolicyError, RecognizerPolicy, parse_policy
+def test_document_on_hand_made_episodes(tmp_path):
+    """Rows per conflict, paired tests, checks that can fail, DESIGN.md's keys and provenance."""
+    from experiments.closed_loop.jobs import EpisodeJob, Settings
+    from experiments.closed_loop.report import FORMAT, checks, document, table
+    from recognizer.atomic import write_json
 
-    assert isinstance(parse_policy("oracle"), Oracle) and parse_policy("oracle").privileged
-    p = parse_policy("recognizer:ogrit@0.6")
-    assert isinstance(p, RecognizerPolicy) and p.threshold == 0.6 and p.model == "ogrit"
-    for bad in ("reckless", "recognizer:", "recognizer:ogrit@x", "recognizer:ogrit@1.5"):
-        with pytest.raises(PolicyError):
-            parse_policy(bad)
-
-
-def test_yielding_policy_stops_before_the_line_and_going_one_accelerates(bendplatz_geometry):
-    from ogrit_sim.env.scene import Scene, Target
-    from ogrit_sim.env.policies import parse_policy
-
-    geo = bendplatz_geometry
-    via = _via(geo, "e1_0", "e3r")
-    car = Target("7", 0, 0, 0, 10.0, "e0_0", visible=False, time_to_junction=2.0,
-                 true_via=_via(geo, "e0_0", "e2r"))
-    scene = Scene(time=0, ego_speed=10.0, ego_via=via, stop_distance=15.0, cleared=False, speed_limit=13.89,
-                  junction_speed=10.0, targets=[car], geometry=geo, road_map=geo.map, scenario=None)
-    oracle, naive = parse_policy("oracle"), parse_policy("naive")
-    assert oracle.yields_to(scene) == [car]  # hidden, but the oracle knows it crosses
-    assert naive.yields_to(scene) == []  # hidden: the naive ego does not know it
-    a = float(oracle.act(scene)[0])
-    assert a == pytest.approx(-10.0 ** 2 / (2 * 14.0), rel=1e-6)  # above the braking curve (9.2 m/s at 14 m):
-    # the constant deceleration that stops 1 m before the line
-    scene.ego_speed = 8.0  # below the curve: follows it up
-    assert float(oracle.act(scene)[0]) == pytest.approx(2.0)
-    scene.ego_speed = 10.0
-    assert float(naive.act(scene)[0]) > 0
-    scene.stop_distance = 5.0  # too close to stop even at 8 m/s^2 (6.25 m needed): committed, goes
-    assert float(oracle.act(scene)[0]) > 0
+    jobs = []
+    for pol in ("blind", "oracle_visible", "oracle"):
+        for k in range(20):
+            j = EpisodeJob(str(tmp_path), "bendplatz", "a", "reactive", "full", pol, k, Settings())
+            conflict = k % 2 == 0
+            unsafe = pol == "blind" and conflict  # blind: unsafe in every conflicting episode
+            j.path.parent.mkdir(parents=True, exist_ok=True)
+            write_json(j.path, _rec(k, unsafe=unsafe, t=9.0 if pol == "blind" else 12.0 + (k % 3), conflict=conflict))
+            jobs.append(j)
+    doc = document(jobs, command="test", seed=0)
+    assert doc["format"] == FORMAT
+    keys = {"scenario", "case", "level", "agents", "conflict", "policy", "episodes", "unsafe", "unsafe_rate",
+            "collisions", "at_fault_collisions", "time_to_clear_s", "time_to_clear_se_s", "hidden_share",
+            "false_go_rate", "false_yield_rate"}
+    assert all(keys <= set(r) for r in doc["rows"])
+    by = {(r["policy"], r["conflict"]): r for r in doc["rows"]}
+    assert by[("blind", "yes")]["unsafe_rate"] == 1.0 and by[("blind", "no")]["unsafe_rate"] == 0.0
+    assert by[("blind", "all")]["episodes"] == 20 and by[("blind", "yes")]["episodes"] == 10
+    expect = 9.0 - np.mean([12.0 + k % 3 for k in range(20)])  # 9 s against 12.95 s
+    assert by[("blind", "all")]["time_to_clear_diff_s"]["diff"] == pytest.approx(expect)
+    t = [x for x in doc["tests"] if {x["a"], x["b"]} == {"blind", "oracle"} and x["metric"] == "unsafe"][0]
+    assert t["p_value"] == pytest.approx(2 * 0.5 ** 10) and abs(t["diff"]) == 0.5
+    assert {"command", "seed", "version", "commit"} == set(doc["provenance"])
+    lines = checks(doc)
+    assert any(line.startswith("PASS") and "blind" in line for line in lines)  # 50 % >= 40 %
+    assert any(line.startswith("PASS") and "oracle (full) <= 0.03" in line for line in lines)
+    assert "blind" in table(doc)
+    json.dumps(doc)  # JSON-ready
 
 
 @pytest.mark.sumo
-def test_closed_loop_small_run_is_deterministic_resumable_and_safe(tmp_path):
-    from experiments.closed_loop.runner import episode_path, run_closed_loop
+def test_small_sweep_is_deterministic_executor_independent_and_resumable(tmp_path):
+    from experiments.closed_loop import run_closed_loop
+    from experiments.closed_loop.jobs import episode_path
 
-    kw = dict(episodes=3, seed=5, policies=("cautious", "naive", "oracle"), levels=("full",), log=lambda *a: None)
+    kw = dict(cases=("a",), episodes=2, seed=5, policies=("blind", "oracle"), levels=("full",), warmup=15.0,
+              max_episode_seconds=25.0, log=lambda *a: None)
     doc = run_closed_loop(tmp_path / "a", **kw)
-    pol = doc["scenarios"]["bendplatz"]["policies"]
-    for name in ("cautious", "naive", "oracle"):
-        m = pol[name]
-        assert m["episodes"] == 3 and m["time_to_clear_s"] > 0 and m["time_to_clear_sem"] is not None
-        assert set(m) >= {"episodes", "collisions", "near_misses", "hard_brakes", "time_to_clear_s",
-                          "time_to_clear_sem"}
-    assert pol["oracle"]["collisions"] <= pol["cautious"]["collisions"]
-    assert json.loads((tmp_path / "a" / "closed_loop.json").read_text())["scenarios"] == json.loads(
-        json.dumps(doc["scenarios"]))
-    assert (tmp_path / "a" / "closed_loop.png").stat().st_size > 1000
-    # same seeds, same numbers (a fresh folder), also with two worker processes, byte for byte
-    doc2 = run_closed_loop(tmp_path / "b", jobs=2, **kw)
-    assert doc2["scenarios"] == doc["scenarios"]
-    assert (tmp_path / "b" / "closed_loop.json").read_bytes() == (tmp_path / "a" / "closed_loop.json").read_bytes()
+    rows = {(r["policy"], r["conflict"]): r for r in doc["rows"]}
+    assert rows[("blind", "all")]["episodes"] == 2 and rows[("oracle", "all")]["episodes"] == 2
+    assert (tmp_path / "a" / "closed_loop_bendplatz_a_reactive.png").stat().st_size > 1000
+    # same seeds, same file byte for byte, with two worker processes
+    run_closed_loop(tmp_path / "b", jobs=2, **kw)
+    a, b = (json.loads((tmp_path / d / "closed_loop.json").read_text()) for d in ("a", "b"))
+    a.pop("provenance"), b.pop("provenance")
+    assert a == b
     # resumable: a removed episode is the only one run again
-    gone = episode_path(tmp_path / "a", "bendplatz", "full", "naive", 6)
-    kept = episode_path(tmp_path / "a", "bendplatz", "full", "naive", 5)
+    gone = episode_path(tmp_path / "a", "bendplatz", "a", "reactive", "full", "oracle", 6)
+    kept = episode_path(tmp_path / "a", "bendplatz", "a", "reactive", "full", "oracle", 5)
     gone.unlink()
     before = kept.stat().st_mtime_ns
-    doc3 = run_closed_loop(tmp_path / "a", **kw)
+    again = run_closed_loop(tmp_path / "a", **kw)
     assert gone.is_file() and kept.stat().st_mtime_ns == before
-    assert doc3["scenarios"] == doc["scenarios"]
-    # an episode run with other settings is stale and runs again
+    assert again["rows"] == doc["rows"]
+    # an episode made with other settings is stale and runs again
     rec = json.loads(kept.read_text())
-    rec["key"]["max_episode_seconds"] = 1.0
-    rec["decisions"] = -1
+    rec["key"]["settings"]["warmup"] = 1.0
+    rec["time_to_clear_s"] = -1
     kept.write_text(json.dumps(rec))
     run_closed_loop(tmp_path / "a", **kw)
-    assert json.loads(kept.read_text())["decisions"] > 0
+    assert json.loads(kept.read_text())["time_to_clear_s"] > 0
 
 
 @pytest.mark.sumo
 def test_recognizer_policy_with_a_model_file(tmp_path):
-    from experiments.closed_loop.runner import run_closed_loop
+    from experiments.closed_loop import ClosedLoopError, run_closed_loop
     from recognizer.synthetic.samples import synthetic_model
 
     models = tmp_path / "models"
     models.mkdir()
     synthetic_model(n_queries=200, seed=0).save(models / "synth.json")
-    doc = run_closed_loop(tmp_path / "out", episodes=2, policies=("recognizer:synth@0.4",), levels=("buildings",),
-                          models_dir=models, log=lambda *a: None)
-    m = doc["scenarios"]["bendplatz"]["occlusion"]["buildings"]["policies"]["recognizer:synth@0.4"]
-    assert m["episodes"] == 2 and np.isfinite(m["time_to_clear_s"])
-    from experiments.closed_loop.runner import ClosedLoopError
-
-    with pytest.raises(ClosedLoopError, match="missing"):
+    doc = run_closed_loop(tmp_path / "out", cases=("a",), episodes=1, policies=("recognizer:synth@0.4",),
+                          levels=("buildings",), models_dir=models, warmup=15.0, max_episode_seconds=25.0,
+                          log=lambda *a: None)
+    m = [r for r in doc["rows"] if r["conflict"] == "all"][0]
+    assert m["policy"] == "recognizer:synth@0.4" and m["episodes"] == 1
+    with pytest.raises(ClosedLoopError, match="not a registered model"):
         run_closed_loop(tmp_path / "out", episodes=1, policies=("recognizer:missing",), models_dir=models)
 
 
-def test_summarize_known_records():
-    from experiments.closed_loop.runner import summarize
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_replay_agents_on_a_recording(tmp_path):
+    """--agents replay: the ego takes a recorded vehicle's place on a recording of Heckstrasse."""
+    from experiments.closed_loop import run_closed_loop
+    from experiments.data import SimulatedSource
+    from ogrit_sim.recordings import Recording, write_recording
+    from recognizer.scenario import load_scenario
 
-    def rec(t, col=False, near=False, hard=False, cleared=True):
-        return {"time_to_clear_s": t, "collision": col, "near_miss": near, "hard_brake": hard, "cleared": cleared}
-
-    m = summarize([rec(4.0), rec(6.0, near=True), rec(8.0, hard=True, cleared=False), rec(1.0, col=True, cleared=False)])
-    assert (m["episodes"], m["collisions"], m["near_misses"], m["hard_brakes"], m["cleared"]) == (4, 1, 1, 1, 2)
-    assert m["time_to_clear_s"] == 6.0  # the collision episode is left out of the time
-    assert abs(m["time_to_clear_sem"] - 2.0 / 3 ** 0.5) < 1e-12  # std 2 over sqrt(3)
-    assert m["unsafe_rate"] == 0.5 and abs(m["unsafe_sem"] - 0.25) < 1e-12  # sqrt(0.5 * 0.5 / 4)
+    sc = load_scenario("heckstrasse")
+    rec = Recording.from_frames(SimulatedSource("heckstrasse", "30", 3, duration=150.0, warmup=20.0).frames(), sc, "30")
+    write_recording(rec, tmp_path / "recs" / "heckstrasse", scenario=sc)
+    doc = run_closed_loop(tmp_path / "out", scenarios=("heckstrasse",), cases=("a",), agents="replay",
+                          recordings=tmp_path / "recs", episodes=2, policies=("blind", "oracle"), levels=("full",),
+                          max_episode_seconds=25.0, log=lambda *a: None)
+    rows = [r for r in doc["rows"] if r["conflict"] == "all"]
+    assert {r["agents"] for r in rows} == {"replay"} and all(r["episodes"] == 2 for r in rows)
+    assert all(r["time_to_clear_s"] is None or r["time_to_clear_s"] > 0 for r in rows)

@@ -61,33 +61,72 @@ def test_hidden_vehicles_are_not_observed():
         env.close()
 
 
-def test_occlusion_levels_hide_less():
-    """With no occluders nothing within 100 m is hidden; buildings alone hide no more than buildings + vehicles."""
+def test_occlusion_levels_hide_less_over_many_frames_and_seeds():
+    """The same episodes (same seeds and actions: the level does not change SUMO) at the three levels,
+    counting the vehicles within the 100 m range: "none" hides none, "buildings" hides a subset of what
+    "full" hides in every frame and strictly less over all, and the levels reach the compiled pass the env
+    uses (for_frame)."""
     from ogrit_sim.env.environment import GoalRecognitionEnv
 
-    hidden = {}
-    for level in ("none", "buildings", "full"):
-        env = GoalRecognitionEnv("bendplatz", warmup=30.0, max_episode_seconds=4.0, occlusion=level)
+    hidden: dict[str, list[set]] = {lv: [] for lv in ("none", "buildings", "full")}
+    for level in hidden:
+        env = GoalRecognitionEnv("bendplatz", warmup=25.0, max_episode_seconds=14.0, occlusion=level)
+        assert env._detector.vehicles_occlude is (level == "full")
+        assert (len(env._detector.buildings) > 0) is (level != "none")
         try:
-            env.reset(seed=2)
-            hidden[level] = set(env.step(np.zeros(1, np.float32))[4]["hidden_ids"])
+            for seed in (2, 5, 11):
+                env.reset(seed=seed)
+                for _ in range(60):  # 12 s: the ego drives its approach into the junction
+                    obs, _, term, trunc, info = env.step(np.zeros(1, np.float32))
+                    if term or trunc:
+                        break
+                    f, i = env._frame, env._frame.index("ego")
+                    near = np.hypot(f.x - f.x[i], f.y - f.y[i]) + np.hypot(f.length, f.width) / 2 < 100.0
+                    hidden[level].append(set(info["hidden_ids"]) & {str(v) for v in f.ids[near]})
         finally:
             env.close()
-    assert hidden["none"] == set()
-    assert hidden["buildings"] <= hidden["full"]
-    assert hidden["full"], "seed 2: some vehicle is hidden with full occlusion"
+    n = len(hidden["none"])
+    assert n == len(hidden["buildings"]) == len(hidden["full"]) and n >= 50
+    assert all(not h for h in hidden["none"])  # within range
+    assert all(b <= f for b, f in zip(hidden["buildings"], hidden["full"]))  # (within range)
+    total = {lv: sum(len(h) for h in hs) for lv, hs in hidden.items()}
+    assert total["buildings"] < total["full"], total
+    assert total["full"] > 0
 
 
-def test_bad_arguments_and_actions():
-    from ogrit_sim.env.environment import ActionError, GoalRecognitionEnv
+@pytest.mark.parametrize("kwargs, words", [
+    ({"step_length": 0}, "step_length"), ({"step_length": float("nan")}, "step_length"),
+    ({"decision_period": float("nan")}, "decision_period"), ({"decision_period": 0.01}, "decision_period"),
+    ({"warmup": float("nan")}, "warmup"), ({"warmup": -1}, "warmup"),
+    ({"max_episode_seconds": float("nan")}, "max_episode_seconds"), ({"max_episode_seconds": 0}, "max_episode_seconds"),
+    ({"rate": -1}, "rate"), ({"rate": float("inf")}, "rate"), ({"max_vehicles": 0}, "max_vehicles"),
+    ({"max_vehicles": 2.5}, "max_vehicles"), ({"occlusion": "some"}, "occlusion"), ({"agents": "robots"}, "agents"),
+    ({"render_mode": "human"}, "render_mode"), ({"case": "zz"}, "case"), ({"agents": "replay"}, "replay"),
+    ({"end_after_clearing": -2}, "end_after_clearing"),
+])
+def test_constructor_checks_every_argument(kwargs, words):
+    from ogrit_sim.env.environment import EnvError, GoalRecognitionEnv
+    from recognizer.errors import OgritSimError
 
-    with pytest.raises(ValueError, match="render_mode"):
-        GoalRecognitionEnv("heckstrasse", render_mode="human")
-    with pytest.raises(ValueError, match="occlusion"):
-        GoalRecognitionEnv("heckstrasse", occlusion="some")
-    env = GoalRecognitionEnv("heckstrasse", warmup=5.0, max_episode_seconds=4.0)
-    with pytest.raises(RuntimeError, match="reset"):
+    with pytest.raises(OgritSimError, match=words) as e:
+        GoalRecognitionEnv("heckstrasse", **kwargs)
+    assert isinstance(e.value, ValueError)
+    assert isinstance(e.value, EnvError) or "case" in words
+
+
+def test_bad_actions_reset_options_and_step_after_the_end():
+    import gymnasium as gym
+
+    from ogrit_sim.env.environment import ActionError, EnvError, GoalRecognitionEnv
+
+    env = GoalRecognitionEnv("heckstrasse", warmup=5.0, max_episode_seconds=0.4)
+    with pytest.raises(gym.error.ResetNeeded, match="reset"):
         env.step(np.zeros(1, np.float32))
+    for bad in ("x", [1], 3):
+        with pytest.raises(EnvError, match="options"):
+            env.reset(seed=1, options=bad)
+    with pytest.raises(EnvError, match="unknown reset option"):
+        env.reset(seed=1, options={"speling": 1})
     try:
         env.reset(seed=1)
         for bad, msg in ((np.array([np.nan], np.float32), "finite"), (np.array([np.inf]), "finite"),
@@ -96,6 +135,12 @@ def test_bad_arguments_and_actions():
                 env.step(bad)
         assert issubclass(ActionError, ValueError)
         env.step(np.array([100.0]))  # finite values outside the box are clipped, not rejected
+        _, _, term, trunc, info = env.step(np.zeros(1, np.float32))
+        assert trunc and "episode" in info  # 0.4 s: two decisions
+        with pytest.raises(gym.error.ResetNeeded, match="ended"):
+            env.step(np.zeros(1, np.float32))
+        env.reset(seed=2)  # and a new episode runs
+        env.step(np.zeros(1, np.float32))
     finally:
         env.close()
 
@@ -182,12 +227,14 @@ def test_full_throttle_from_the_minor_road_can_crash():
     try:
         env.reset(seed=3)
         assert env.scene().ego_via and env.scene().stop_distance > 10.0
-        for _ in range(75):
+        for _ in range(150):
             obs, reward, term, trunc, info = env.step(np.array([2.0], np.float32))
             if term or trunc:
                 break
         assert term and info["crashed"] and info["rewards"]["collision"] == -1.0
-        assert info["ttc"] == 0.0
+        ep = info["episode"]
+        assert ep["collision"] and ep["at_fault_collision"] and ep["unsafe"]
+        assert ep["collisions"] or ep["box_collision"]  # SUMO's check, or the box cross-check
     finally:
         env.close()
 

@@ -1,31 +1,74 @@
+"""Safety measures: the box-overlap check, SUMO's SSM output read per foe, nuPlan's fault rule."""
+
+import math
+
 import numpy as np
+import pytest
 
-from ogrit_sim.env.safety import collides, time_to_collision
+from ogrit_sim.env.safety import (ENCOUNTER_TYPES, Encounter, at_fault, collides, read_ssm, ssm_arguments,
+                                  unsafe)
 
-CAR = (4.5, 1.8)
+SSM = """<?xml version="1.0" encoding="UTF-8"?>
+<SSMLog>
+    <conflict begin="30.00" end="35.52" ego="ego" foe="2">
+        <minTTC time="33.32" position="64.32,-25.78" type="2" value="1.23" speed="12.00"/>
+        <maxDRAC time="30.12" position="51.02,-41.89" type="2" value="1.74" speed="12.00"/>
+        <PET time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+    </conflict>
+    <conflict begin="31.80" end="36.00" ego="ego" foe="5">
+        <minTTC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <maxDRAC time="NA" position="NA" type="NA" value="NA" speed="NA"/>
+        <PET time="34.47" position="54.86,-36.03" type="17" value="0.56" speed="12.00"/>
+    </conflict>
+    <conflict begin="31.80" end="36.04" ego="4" foe="5">
+        <minTTC time="32.04" position="54.57,-37.52" type="11" value="0.3" speed="9.35"/>
+    </conflict>
+</SSMLog>
+"""
 
 
-def _row(x, y, h, v):
-    return np.array([x, y, h, v, *CAR])
+def test_boxes_overlap_exactly():
+    def row(x, y, h):
+        return [x, y, h, 0.0, 4.5, 1.8]
 
-
-def test_collision_of_oriented_boxes():
-    ego = _row(0, 0, 0, 0)
-    others = np.stack([_row(4.0, 1.0, 0.5, 0), _row(0, 2.0, 0, 0), _row(3, -3.1, np.pi / 2, 0),
-                       _row(3, -3.3, np.pi / 2, 0)])
+    ego = np.array(row(0, 0, 0))
+    others = np.array([row(4.0, 1.0, 0.5), row(0, 2.0, 0), row(3, -3.1, np.pi / 2), row(3, -3.3, np.pi / 2)])
     # overlapping; side by side 0.2 m apart; corner touching by 0.05 m; 0.15 m apart
     assert collides(ego, others).tolist() == [True, False, True, False]
+    assert collides(ego, np.zeros((0, 6))).shape == (0,)
 
 
-def test_time_to_collision_head_on_and_crossing():
-    ego = _row(0, 0, 0, 10)
-    radius = np.hypot(4.5 / 6, 0.9)
-    head_on = _row(30, 0, np.pi, 5)  # closing at 15 m/s; front discs 27 m apart
-    crossing = _row(20, -20, np.pi / 2, 10)  # meets the ego's path at the same time
-    parallel = _row(0, 3.0, 0, 10)
-    follower = _row(-8, 0, 0, 15)  # behind, same way: the follower's business
-    ttc = time_to_collision(ego, np.stack([head_on, crossing, parallel, follower]))
-    assert abs(ttc[0] - (27 - 2 * radius) / 15) < 1e-9
-    assert 1.5 < ttc[1] < 2.0
-    assert np.isinf(ttc[2]) and np.isinf(ttc[3])
-    assert time_to_collision(ego, _row(1, 0.5, 0, 0)[None])[0] == 0.0  # already overlapping
+def test_ssm_file_read_per_foe_with_types(tmp_path):
+    p = tmp_path / "ssm.xml"
+    p.write_text(SSM)
+    enc = read_ssm(p)
+    assert [e.foe for e in enc] == ["2", "5"]  # only the ego's encounters
+    a, b = enc
+    assert (a.ttc, a.drac, a.pet, a.ttc_type) == (1.23, 1.74, None, "following_follower")
+    assert (b.ttc, b.pet, b.pet_type) == (None, 0.56, "both_left_conflict_area")
+    assert a.unsafe and b.unsafe  # TTC 1.23 < 1.5; PET 0.56 < 1.0
+    assert not Encounter("x", 0, 1, ttc=2.0, drac=3.0, pet=1.5).unsafe
+    assert Encounter("x", 0, 1, drac=3.5).unsafe
+    # only encounters with vehicles whose paths conflict count, collisions always
+    assert unsafe(False, enc, {"5"}) and not unsafe(False, enc, {"9"}) and unsafe(True, [], set())
+    assert read_ssm(tmp_path / "missing.xml") == []
+    (tmp_path / "torn.xml").write_text(SSM[:200])
+    assert read_ssm(tmp_path / "torn.xml") == []
+    assert ENCOUNTER_TYPES[9] == "crossing"
+
+
+def test_ssm_arguments_equip_only_the_ego():
+    args = ssm_arguments("ego", "/x/ssm.xml")
+    assert args[args.index("--device.ssm.explicit") + 1] == "ego"
+    assert "--device.ssm.deterministic" not in args  # with it SUMO equips every vehicle
+    assert args[args.index("--collision.check-junctions") + 1] == "true"
+
+
+@pytest.mark.parametrize("ego, other, fault", [
+    ([0, 0, 0, 10.0, 4.5, 1.8], [4.0, 0.5, 1.57, 8.0, 4.5, 1.8], True),   # the ego drives into a crossing car
+    ([0, 0, 0, 0.2, 4.5, 1.8], [4.0, 0.5, 1.57, 8.0, 4.5, 1.8], False),   # the ego stood still
+    ([0, 0, 0, 5.0, 4.5, 1.8], [-4.0, 0.2, 0.1, 9.0, 4.5, 1.8], False),   # hit from behind
+    ([0, 0, 0, 9.0, 4.5, 1.8], [-4.0, 0.2, 0.1, 3.0, 4.5, 1.8], True),    # reversing into a slower follower
+])
+def test_nuplan_fault(ego, other, fault):
+    assert at_fault(np.array(ego, float), np.array(other, float)) is fault

@@ -169,7 +169,7 @@ def test_cli_replay_writes_json(tmp_path, heck, lane_rec):
     parser = build_parser()
     sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction")
     if "replay" not in sub.choices:
-        from ogrit_sim.replay import register_replay
+        from ogrit_sim.commands.replay import register_replay
 
         register_replay(sub)
     args = parser.parse_args(["replay", "heckstrasse", str(tmp_path / "rec"), "--drop-vru",

@@ -1,10 +1,11 @@
-"""``ogrit-sim replay SCENARIO RECORDING``: drive a recording through SUMO and report fidelity."""
+"""``ogrit-sim replay SCENARIO RECORDING``: drive a recording through SUMO and report fidelity (registered by
+:mod:`ogrit_sim.commands.simulate`)."""
 
 from __future__ import annotations
 
 import argparse
 
-from ogrit_sim.commands import add_json_options, emit_json, finite_positive_float, seed_int
+from ogrit_sim.commands.args import add_json_options, emit_json, finite_positive_float, seed_int
 
 
 def register_replay(sub) -> argparse.ArgumentParser:
@@ -40,7 +41,7 @@ def register_replay(sub) -> argparse.ArgumentParser:
 
 def _replay(args) -> int:
     from ogrit_sim.recordings import read_recording
-    from ogrit_sim.replay.replayer import EgoSpec, replay
+    from ogrit_sim.replay import EgoSpec, replay
     from recognizer.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)

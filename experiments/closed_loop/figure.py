@@ -1,0 +1,67 @@
+"""The closed loop's figure: safety against efficiency, one panel per case.
+
+Per (scenario, case, agents) a panel: each policy at each occlusion level is a point at its mean
+time to clear [s] (x, with its 95 % interval) and its unsafe rate (y, Wilson 95 % interval), colour
+by policy, marker by level, over all episodes (``conflict == "all"``). Written as
+``OUT/closed_loop_SCENARIO_CASE_AGENTS.png`` (atomically), one file per panel.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+MARKERS = {"none": "o", "buildings": "^", "full": "s"}
+
+
+def draw_case(ax, rows: list[dict[str, Any]], title: str) -> None:
+    """Draw the rows of one (scenario, case, agents) on ``ax``."""
+    policies = list(dict.fromkeys(r["policy"] for r in rows))
+    for r in rows:
+        if r["time_to_clear_s"] is None or r["unsafe_rate"] is None:
+            continue
+        k = policies.index(r["policy"])
+        x, y = r["time_to_clear_s"], r["unsafe_rate"]
+        xerr = None if r["time_to_clear_ci_s"] is None else [[max(x - r["time_to_clear_ci_s"][0], 0.0)],
+                                                              [max(r["time_to_clear_ci_s"][1] - x, 0.0)]]
+        yerr = None if r["unsafe_ci"] is None else [[max(y - r["unsafe_ci"][0], 0.0)],
+                                                    [max(r["unsafe_ci"][1] - y, 0.0)]]
+        ax.errorbar(x, y, xerr=xerr, yerr=yerr, fmt=MARKERS.get(r["level"], "D"), color=f"C{k % 10}", capsize=2,
+                    ms=5, lw=0.8, label=f"{r['policy']} ({r['level']})")
+    ax.set_xlabel("time to clear the junction [s]")
+    ax.set_ylabel("unsafe rate (collision, TTC/PET/DRAC)")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_title(title, fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=6, ncol=2)
+
+
+def save_figures(doc: dict[str, Any], out: Path) -> list[Path]:
+    """One PNG per (scenario, case, agents) of ``doc["rows"]`` (conflict ``all``); returns the paths."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from recognizer.atomic import atomic_path
+
+    groups: dict[tuple[str, str, str], list[dict]] = {}
+    for r in doc["rows"]:
+        if r["conflict"] == "all":
+            groups.setdefault((r["scenario"], r["case"], r["agents"]), []).append(r)
+    paths = []
+    for (sc, case, agents), rows in groups.items():
+        fig, ax = plt.subplots(figsize=(6.5, 4.8))
+        try:
+            draw_case(ax, rows, f"{sc} case {case} ({agents} agents): safety against efficiency, 95 % intervals")
+            fig.tight_layout()
+            path = Path(out) / f"closed_loop_{sc}_{case}_{agents}.png"
+            with atomic_path(path) as tmp:
+                fig.savefig(str(tmp), format="png", dpi=120)
+            paths.append(path)
+        finally:
+            plt.close(fig)
+    return paths
+
+
+__all__ = ["draw_case", "save_figures", "MARKERS"]

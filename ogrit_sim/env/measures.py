@@ -1,0 +1,162 @@
+"""What an episode measures: collisions, SSM encounters, the braking the ego forces, the scripted vehicle.
+
+:class:`EpisodeMeter` is fed by :class:`ogrit_sim.env.environment.GoalRecognitionEnv`: every SUMO
+step (:meth:`EpisodeMeter.on_step`: SUMO's collision list) and every decision frame
+(:meth:`EpisodeMeter.on_decision`: the box-overlap cross-check, which vehicles' true paths conflict
+with the ego's, the braking of vehicles with right of way over the ego, whether the scripted
+vehicle is hidden, when the ego and the scripted vehicle reach their conflict point).
+:meth:`EpisodeMeter.finish` reads the ego's SSM file and returns the episode's record (a plain
+dict, JSON-ready; see :meth:`EpisodeMeter.finish`).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from ogrit_sim.env.safety import at_fault, collides, frame_rows, read_ssm, unsafe
+
+NEAR_JUNCTION = 80.0  # [m] vehicles this close to the ego's junction are checked for conflicting paths
+CLOSE = 15.0  # [m] boxes whose centres are farther apart cannot overlap (vehicles up to 12 m long)
+
+
+def _none_if_inf(x: float) -> float | None:
+    return None if not math.isfinite(x) else float(x)
+
+
+class EpisodeMeter:
+    """The measures of one episode of ``env`` (see the module docstring)."""
+
+    def __init__(self, env) -> None:
+        self.env = env
+        self.sumo_collisions: list[dict[str, Any]] = []
+        self.box_collision: dict[str, Any] | None = None
+        self.conflicting: dict[str, bool] = {}  # vehicle id -> its true path conflicts with the ego's
+        self.priority: set[str] = set()  # ... and it has right of way over the ego
+        self.braking = 0.0  # [m/s^2] the lowest acceleration of a watched priority vehicle
+        self.braking_by: str | None = None
+        self.hidden = [0, 0]  # decisions with the scripted vehicle hidden, decisions it was approaching
+        self.ego_at: float | None = None  # [s] when the ego's front reached the scripted conflict point
+        self.scripted_at: float | None = None
+
+    # ------------------------------------------------------------------ feeding
+    def on_step(self, api) -> bool:
+        """SUMO's collisions of the ego after a step; True when there is one."""
+        hit = False
+        for c in api.simulation.getCollisions():
+            if "ego" not in (c.collider, c.victim):
+                continue
+            hit = True
+            other = c.victim if c.collider == "ego" else c.collider
+            ego_speed = float(c.colliderSpeed if c.collider == "ego" else c.victimSpeed)
+            rear = c.victim == "ego" and c.type == "collision"  # SUMO: the follower runs into its leader
+            self.sumo_collisions.append({"time": float(api.simulation.getTime()), "other": str(other),
+                                         "type": str(c.type), "lane": str(c.lane), "ego_speed": ego_speed,
+                                         "at_fault": not (rear or ego_speed < 0.5)})
+        return hit
+
+    def on_decision(self, frame, occlusion) -> bool:
+        """The decision frame's measures; True when the ego's box overlaps another's."""
+        env = self.env
+        i = frame.index("ego")
+        others = np.flatnonzero((np.arange(len(frame)) != i)
+                                & (np.hypot(frame.x - frame.x[i], frame.y - frame.y[i]) < CLOSE))
+        rows = frame_rows(frame, others)
+        ego = frame_rows(frame, i)
+        hit = collides(ego, rows)
+        if hit.any() and self.box_collision is None:
+            k = int(others[np.flatnonzero(hit)[0]])
+            self.box_collision = {"time": float(frame.time), "other": str(frame.ids[k]),
+                                  "at_fault": bool(at_fault(ego, frame_rows(frame, k)))}
+        if env.ego_via:
+            self._paths(frame)
+        self._scripted(frame, occlusion)
+        return bool(hit.any())
+
+    def _paths(self, frame) -> None:
+        env, geo, m = self.env, self.env.geometry, self.env.road_map
+        jx, jy = m.junction_xy(env.junction)
+        near = np.flatnonzero(np.hypot(frame.x - jx, frame.y - jy) < NEAR_JUNCTION)
+        for k in near.tolist():
+            vid, lane = str(frame.ids[k]), str(frame.lane[k])
+            if vid == "ego" or lane not in m or frame.cls[k] == "parked":
+                continue
+            if vid not in self.conflicting:
+                route = env.route_of(vid)
+                path = geo.route_path(lane, route, env.junction) if route else ()
+                run = geo.junction_run(path, env.junction) if path else None
+                self.conflicting[vid] = bool(run is not None and geo.conflicts(env.ego_via, run[1]))
+                if self.conflicting[vid] and m.must_yield(env.ego_via[0], run[1][0]):
+                    self.priority.add(vid)
+            if vid in self.priority and env.cleared_after is None and frame.acceleration[k] < self.braking:
+                self.braking, self.braking_by = float(frame.acceleration[k]), vid
+
+    def _scripted(self, frame, occlusion) -> None:
+        env = self.env
+        plan, sched = env.case_plan, env.schedule
+        if plan is None or sched is None:
+            return
+        t = float(frame.time)
+        i = frame.index("ego")
+        if self.ego_at is None and env.ego_via:
+            d = env.scene_distance_to(plan.s_ego)
+            if d is not None and d <= 0.0:
+                self.ego_at = t
+        try:
+            k = frame.index("scripted")
+        except KeyError:
+            return
+        if self.scripted_at is None:
+            m = env.road_map
+            lane = str(frame.lane[k])
+            if lane in m:
+                route = env.route_of("scripted")
+                path = env.geometry.route_path(lane, route, env.junction) if route else ()
+                run = env.geometry.junction_run(path, env.junction) if path else None
+                if run is not None:
+                    s = m.project(path[0], (frame.x[k], frame.y[k]))[0] + frame.length[k] / 2
+                    if run[0] + plan.s_scripted - s <= 0.0:
+                        self.scripted_at = t
+            if env.cleared_after is None and i >= 0:
+                self.hidden[1] += 1
+                self.hidden[0] += int(bool(occlusion.hidden[k]))
+
+    # ------------------------------------------------------------------ the record
+    def finish(self, ssm_file) -> dict[str, Any]:
+        """The episode's record: ``collision`` (SUMO's or the box check), ``at_fault_collision``,
+        ``collisions`` (SUMO's list), ``box_collision``, ``encounters`` (SSM, each with
+        ``conflicting``), ``unsafe``, ``min_ttc_s``, ``min_pet_s``, ``max_drac_mps2`` (against
+        vehicles whose paths conflict), ``priority_braking_mps2``, ``scripted`` (when a case runs)."""
+        enc = read_ssm(ssm_file) if ssm_file is not None else []
+        conflicting = {v for v, c in self.conflicting.items() if c}
+        first = self.sumo_collisions[0] if self.sumo_collisions else None
+        collided = first is not None or self.box_collision is not None
+        fault = (first["at_fault"] if first is not None else
+                 bool(self.box_collision["at_fault"]) if self.box_collision is not None else False)
+        mine = [e for e in enc if e.foe in conflicting]
+        out: dict[str, Any] = {
+            "collision": collided, "at_fault_collision": bool(collided and fault),
+            "collisions": self.sumo_collisions[:5], "box_collision": self.box_collision,
+            "encounters": [{**e.to_dict(), "conflicting": e.foe in conflicting} for e in enc],
+            "unsafe": unsafe(collided, enc, conflicting),
+            "min_ttc_s": min((e.ttc for e in mine if e.ttc is not None), default=None),
+            "min_pet_s": min((e.pet for e in mine if e.pet is not None), default=None),
+            "max_drac_mps2": max((e.drac for e in mine if e.drac is not None), default=None),
+            "priority_braking_mps2": float(self.braking), "priority_braking_by": self.braking_by,
+            "conflicting_vehicles": len(conflicting)}
+        env = self.env
+        if env.schedule is not None:
+            s = env.schedule
+            meet = (None if self.ego_at is None or self.scripted_at is None else
+                    round(self.scripted_at - self.ego_at, 3))
+            out["scripted"] = {"conflict": s.conflict, "offset_s": round(s.offset, 3), "meet_s": meet,
+                               "hidden_share": (self.hidden[0] / self.hidden[1]) if self.hidden[1] else None,
+                               "ego_at_s": _none_if_inf(self.ego_at if self.ego_at is not None else math.inf),
+                               "scripted_at_s": _none_if_inf(self.scripted_at if self.scripted_at is not None
+                                                             else math.inf)}
+        return out
+
+
+__all__ = ["EpisodeMeter", "NEAR_JUNCTION", "CLOSE"]
