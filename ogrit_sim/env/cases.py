@@ -9,8 +9,10 @@ extended beyond the recorded area needs no new case), the *conflict point* is wh
 path and the conflicting one cross or merge (arc lengths along both paths), and the distances
 from each route's start to it.
 
-Each episode (:meth:`CasePlan.schedule`, seeded) draws the scripted vehicle's route 50/50 and an
-offset ``delta`` uniform in ``[-MEET_WINDOW, MEET_WINDOW]`` [s], and times its insertion so that,
+The ego enters ``EGO_LEAD`` before its stop line at its lane's speed limit, its approach cleared
+of vehicles ahead of it. Each episode (:meth:`CasePlan.schedule`, seeded) draws the scripted
+vehicle's route 50/50 and an offset ``delta`` uniform in ``[-MEET_WINDOW, MEET_WINDOW]`` [s], and
+times its insertion (during the warm-up, at the start of its long approach) so that,
 driving its lanes' speed limits, it reaches the conflict point ``delta`` after the ego would,
 driving unimpeded (the policies' own go profile, :func:`ogrit_sim.env.policies.go_times`). The
 non-conflicting route is timed with the conflicting route's conflict point, so the two are
@@ -33,6 +35,7 @@ from recognizer.scenario import ClosedLoopCase, Scenario
 from ogrit_sim.env.scene import conflict_point
 
 MEET_WINDOW = 1.0  # [s] the scripted vehicle meets the ego at the conflict point within +- this
+EGO_LEAD = 70.0  # [m] the ego enters this far before its stop line (the road reaches farther back)
 SCRIPTED_ID = "scripted"
 COMPANION_ID = "companion"
 SCRIPTED_TYPE = "ogrit_scripted"
@@ -258,12 +261,19 @@ class CasePlan:
         c = self.conflicting
         return c.travel_time(from_pos + (c.to_line - plan.to_line), self.scripted_point(c))
 
-    def schedule(self, rng: np.random.Generator, now: float, ego_time: float) -> Schedule:
-        """The scripted vehicles of an episode whose ego, inserted at ``now`` [s], would reach the
-        conflict point ``ego_time`` [s] later driving unimpeded."""
+    @property
+    def ego_start(self) -> float:
+        """[m] along the ego's route where it enters: ``EGO_LEAD`` before its stop line (or the route's start)."""
+        return max(0.0, self.ego.to_line - EGO_LEAD)
+
+    def schedule(self, rng: np.random.Generator, enters: float, ego_time: float, now: float | None = None) -> Schedule:
+        """The scripted vehicles of an episode whose ego, entering at ``enters`` [s], would reach the
+        conflict point ``ego_time`` [s] later driving unimpeded; no departure before ``now`` [s]
+        (default ``enters``)."""
         conflict = bool(rng.random() < 0.5)
         offset = float(rng.uniform(-MEET_WINDOW, MEET_WINDOW))
-        meet = now + ego_time + offset
+        meet = enters + ego_time + offset
+        now = enters if now is None else now
         plan = self.conflicting if conflict else self.other
         c = self.conflicting
         deps = {SCRIPTED_ID: _departure(plan, meet, now, lambda: self.scripted_time(plan),
@@ -321,5 +331,5 @@ def nearest_stop(value: float) -> float:
 
 
 __all__ = ["CaseError", "CasePlan", "RoutePlan", "Schedule", "MEET_WINDOW", "SCRIPTED_ID", "COMPANION_ID",
-           "SCRIPTED_TYPE", "extend_route", "connection_between", "route_connections", "route_offsets",
+           "SCRIPTED_TYPE", "EGO_LEAD", "extend_route", "connection_between", "route_connections", "route_offsets",
            "depart_on_route", "add_scripted_type", "nearest_stop"]

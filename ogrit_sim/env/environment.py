@@ -40,9 +40,10 @@ collisions and fault, SUMO's SSM encounters, unsafe, the braking forced on prior
 the scripted vehicle's timing). :meth:`GoalRecognitionEnv.scene` gives policies a structured
 view (:mod:`ogrit_sim.env.scene`).
 
-**Start state**: ``warmup`` seconds of traffic are simulated, then the ego is inserted at the
-start of its route: the case's (its approach cleared of vehicles ahead of it, so that it meets
-the scripted vehicle), or one drawn from the scenario's demand routes by their shares
+**Start state**: ``warmup`` seconds of traffic are simulated, then the ego is inserted: on a case's
+route ``EGO_LEAD`` before its stop line at the speed limit (its approach cleared of vehicles ahead
+of it; the scripted vehicles were inserted during the warm-up, timed to meet it), or at the start
+of a route drawn from the scenario's demand routes by their shares
 (``ego_route="minor"``: only routes whose junction connection must yield), all seeded by
 ``reset(seed=...)``, at the speed from which it can stop at the end of its entry lane and
 behind the last vehicle on it braking at ``EGO_COMFORT_DECEL`` (capped at the speed limit).
@@ -268,6 +269,7 @@ class GoalRecognitionEnv(gym.Env):
         self._posteriors, self._cleared_at, self.schedule = {}, None, None
         self.meter = EpisodeMeter(self)
         warm = int(round((self.recording[1].lead if self.agents == "replay" else self.warmup) / self.step_length))
+        self._plan_scripted(warm * self.step_length, force)
         for _ in range(warm):  # no frames needed while warming up
             self._traffic.step(False)
         self._add_ego()
@@ -282,7 +284,6 @@ class GoalRecognitionEnv(gym.Env):
         api.vehicle.setSpeedMode(EGO_ID, EGO_SPEED_MODE)
         frame = self._sim.frame()
         self._ego_start = frame.time
-        self._plan_scripted(frame, force)
         self._observe(frame)
         self._safety = {"crashed": False, "ego_acceleration": float(frame.acceleration[frame.index(EGO_ID)])}
         return self._obs(), self._info({"progress": 0.0, "arrived": 0.0, "time": 0.0, "collision": 0.0})
@@ -340,6 +341,9 @@ class GoalRecognitionEnv(gym.Env):
             return
         if self.case_plan is not None:  # a case's ego approaches its junction unobstructed
             self._clear_approach(api)
+            edges, pos, v0 = self._ego_entry()
+            self._sim.add_vehicle(EGO_ID, edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}", depart_pos=f"{pos:.2f}")
+            return
         v0 = entry_speed(api, first, EGO_COMFORT_DECEL)
         self._sim.add_vehicle(EGO_ID, self.route.edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}")
 
@@ -353,36 +357,43 @@ class GoalRecognitionEnv(gym.Env):
             if m.lane(m.edge_lanes(e)[0]).to_junction == self.junction:
                 break
 
-    def _plan_scripted(self, frame, force: bool | None) -> None:
-        """Draw and insert the case's scripted vehicles (:meth:`ogrit_sim.env.cases.CasePlan.schedule`)."""
+    def _ego_entry(self) -> tuple[tuple[str, ...], float, float]:
+        """(route edges from where the ego enters, position on the first [m], speed [m/s]) of a case's ego."""
+        from ogrit_sim.env.cases import depart_on_route
+
+        plan = self.case_plan
+        edges, pos = depart_on_route(self.road_map, plan.ego.edges, plan.ego_start)
+        lane = self.road_map.lane(self.road_map.edge_lanes(edges[0])[0])
+        return edges, min(pos, lane.length - 1.0), lane.speed
+
+    def _plan_scripted(self, enters: float, force: bool | None) -> None:
+        """Draw and insert (with their departure times) the case's scripted vehicles for an ego that
+        enters at ``enters`` [s] (:meth:`ogrit_sim.env.cases.CasePlan.schedule`)."""
         plan = self.case_plan
         if plan is None or self.agents == "replay":
             return
+        from dataclasses import replace
+
         from ogrit_sim.env.cases import SCRIPTED_ID, SCRIPTED_TYPE, add_scripted_type, depart_on_route
         from ogrit_sim.env.policies import go_profile, go_times
 
-        i = frame.index(EGO_ID)
-        lane = self.road_map.lane(str(frame.lane[i]))
-        to_line = plan.ego.to_line - (self.road_map.project(lane.id, (frame.x[i], frame.y[i]))[0]
-                                      + frame.length[i] / 2)
+        _, _, v0 = self._ego_entry()
+        to_line = plan.ego.to_line - plan.ego_start
         v_j = min(self.road_map.lane(v).speed for v in plan.ego.via)
-        prof = go_profile(float(frame.speed[i]), to_line, plan.ego.speed, v_j, to_line + plan.s_ego + 1.0)
-        ego_time = float(go_times(prof, [to_line + plan.s_ego])[0])
+        prof = go_profile(v0, to_line, plan.ego.speed, v_j, to_line + plan.s_ego + 1.0)
+        ego_time = float(go_times(prof, [to_line + plan.s_ego])[0]) + self.step_length  # it departs a step later
         rng = np.random.default_rng(self.np_random.integers(0, 2**63 - 1))
-        sched = plan.schedule(rng, float(frame.time), ego_time)
-        if force is not None and sched.conflict != force:
-            from dataclasses import replace
-
-            target = plan.conflicting if force else plan.other
+        now = float(self._sim.traci.simulation.getTime())
+        sched = plan.schedule(rng, enters, ego_time, now=now)
+        if force is not None and sched.conflict != force:  # the two routes are timed alike: swap the route
             dep = dict(sched.departures)
             t, pos, _ = dep[SCRIPTED_ID]
-            dep[SCRIPTED_ID] = (t, pos, target.edges)
+            dep[SCRIPTED_ID] = (t, pos, (plan.conflicting if force else plan.other).edges)
             sched = replace(sched, conflict=force, departures=dep)
-        api = self._sim.traci
-        add_scripted_type(api)
+        add_scripted_type(self._sim.traci)
         for vid, (t, pos, edges) in sched.departures.items():
             cut, p = depart_on_route(self.road_map, edges, pos)
-            depart = "now" if t <= frame.time + 1e-9 else f"{t:.3f}"
+            depart = "now" if t <= now + 1e-9 else f"{t:.3f}"
             self._sim.add_vehicle(vid, cut, type_id=SCRIPTED_TYPE, depart=depart, depart_speed="max",
                                   depart_pos=f"{p:.2f}")  # reactive agents: ignoreIDs set when it departs
         self.schedule = sched

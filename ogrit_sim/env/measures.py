@@ -151,7 +151,10 @@ class EpisodeMeter:
             s = env.schedule
             meet = (None if self.ego_at is None or self.scripted_at is None else
                     round(self.scripted_at - self.ego_at, 3))
+            dep = s.departures.get("scripted", (None, None, None))
             out["scripted"] = {"conflict": s.conflict, "offset_s": round(s.offset, 3), "meet_s": meet,
+                               "depart_s": None if dep[0] is None else round(dep[0], 3),
+                               "depart_pos_m": None if dep[1] is None else round(dep[1], 2),
                                "hidden_share": (self.hidden[0] / self.hidden[1]) if self.hidden[1] else None,
                                "ego_at_s": _none_if_inf(self.ego_at if self.ego_at is not None else math.inf),
                                "scripted_at_s": _none_if_inf(self.scripted_at if self.scripted_at is not None

@@ -46,7 +46,8 @@ def test_one_entry_per_generated_goal_with_every_feature(capsys, heck_map):
         assert not any(r["indicators"].values())   # no --ego: a view that misses nothing
     by_type = {r["goal"]["type"]: r["features"] for r in rows}
     assert by_type["exit-right"]["junction_heading_change"] == pytest.approx(-2.157, abs=2e-3)
-    assert by_type["exit-right"]["path_to_goal_length"] == pytest.approx(30.0 + heck_map.lane(":j3_2_0").length,
+    rest = heck_map.lane("e2_0").length - 20.0  # of the approach lane (the network may extend it)
+    assert by_type["exit-right"]["path_to_goal_length"] == pytest.approx(rest + heck_map.lane(":j3_2_0").length,
                                                                          abs=0.05)
 
 

@@ -107,7 +107,8 @@ def test_the_scripted_vehicle_meets_an_unimpeded_ego_within_the_window():
         ep, _ = _run("bendplatz", "a", "reactive", "blind", seed, True)
         s = ep["scripted"]
         assert s["conflict"] is True and abs(s["offset_s"]) <= MEET_WINDOW
-        assert s["scripted_at_s"] is None or s["scripted_at_s"] - 20.0 >= 8.0  # it existed >= 8 s before
+        assert s["depart_pos_m"] == 0.0  # inserted at the start of its long approach, during the warm-up
+        assert s["scripted_at_s"] is None or s["scripted_at_s"] - s["depart_s"] >= 8.0  # it existed >= 8 s before
         met += int(ep["collision"] or (s["meet_s"] is not None and abs(s["meet_s"] - s["offset_s"]) < 0.5))
     assert met >= 3
     ep, _ = _run("bendplatz", "a", "reactive", "blind", 2, False)

@@ -27,4 +27,17 @@ def test_render_episode_user_errors(tmp_path, capsys):
     assert "unknown policy 'reckless'" in capsys.readouterr().err
     assert main(["render-episode", "bendplatz", "--policy", "recognizer:ogrit", "--out", str(tmp_path / "e.gif")]) == 2
     assert "needs a model" in capsys.readouterr().err
-    assert main(["render-episode", "bendplatz", "--out", str(tmp_path / "no" / "e.gif")]) == 2
+    assert main(["render-episode", "bendplatz", "--out", str(tmp_path)]) == 2  # a folder: refused before running
+    assert "is a folder" in capsys.readouterr().err
+
+
+def test_render_episode_of_a_case_into_a_new_folder(tmp_path, capsys):
+    from PIL import Image
+
+    from ogrit_sim.cli import main
+
+    out = tmp_path / "new" / "case.gif"
+    assert main(["render-episode", "heckstrasse", "--case", "c", "--policy", "oracle", "--seed", "2",
+                 "--out", str(out), "--max-seconds", "3"]) == 0
+    with Image.open(out) as im:
+        assert im.n_frames >= 10
