@@ -101,9 +101,11 @@ class Recognizer:
         return self.queries.detector
 
     def reset(self) -> None:
-        """Forget every frame and sighting (a new episode); the static caches and the model stay."""
+        """Forget every frame, sighting and the model's memory (a new episode); the static caches and the
+        model stay."""
         self.queries.reset()
         self.skipped = {}
+        self.memory = {}
 
     # ------------------------------------------------------------------ input
     def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:
