@@ -3,9 +3,10 @@
 =============  ================================================================================
 ``yielding``   the scenario's demand driven by SUMO's drivers as they are: they give way to an ego
                that takes their right of way (braking hard if need be), so its mistakes vanish
-``reactive``   the same drivers, but they do not give way to the ego at junctions (SUMO's
-               ``junctionModel.ignoreIDs`` set to the ego on every vehicle as it departs); they
-               still follow it and avoid rear-ending it (car following is untouched)
+``reactive``   the same drivers, but those with right of way over the ego do not give way to it when
+               it takes their right of way (SUMO's ``junctionModel.ignoreIDs`` set to the ego on
+               each of them as it departs); those that must yield to the ego still do, and every
+               driver still follows it and avoids rear-ending it (car following is untouched)
 ``replay``     non-reactive log replay: the road users of a recording driven along their recorded
                trajectories through SUMO (:class:`ogrit_sim.replay.Replayer`, ``moveToXY`` every
                frame), the ego taking the place of a recorded vehicle on its route, inserted where
@@ -66,15 +67,17 @@ class Traffic(ABC):
 
 class DemandTraffic(Traffic):
     """The scenario's demand (``duration`` [s] of departures at ``rate`` [veh/h]), SUMO-driven;
-    ``reactive``: the drivers do not give way to vehicle ``ego`` at junctions."""
+    ``reactive``: the drivers for whom ``has_priority(vehicle id)`` holds (default: all) do not give
+    way to vehicle ``ego`` at junctions."""
 
     def __init__(self, scenario, *, agents: str, duration: float, step_length: float, rate: float | None = None,
-                 ego: str = "ego") -> None:
+                 ego: str = "ego", has_priority=None) -> None:
         super().__init__()
         if agents not in ("reactive", "yielding"):
             raise AgentsError(f"DemandTraffic drives reactive or yielding agents, not {agents!r}")
         self.scenario, self.agents, self.duration = scenario, agents, float(duration)
         self.step_length, self.rate, self.ego = float(step_length), rate, ego
+        self.has_priority = has_priority  # (vehicle id) -> its route has right of way over the ego's (reactive)
 
     def start(self, seed: int, extra_args: Sequence[str]):
         from ogrit_sim.bridge import Simulation
@@ -89,7 +92,7 @@ class DemandTraffic(Traffic):
         api.simulationStep()
         if self.agents == "reactive":
             for vid in api.simulation.getDepartedIDList():
-                if vid != self.ego:
+                if vid != self.ego and (self.has_priority is None or self.has_priority(vid)):
                     api.vehicle.setParameter(vid, IGNORE_IDS, self.ego)
         return sim.frame() if want_frame else None
 

@@ -295,7 +295,21 @@ class GoalRecognitionEnv(gym.Env):
                                  ego=EGO_ID, road_map=self.road_map)
         horizon = self.warmup + self.max_episode_seconds + ENTRY_WAIT + 30.0
         return DemandTraffic(self.scenario, agents=self.agents, duration=horizon, step_length=self.step_length,
-                             rate=self.rate, ego=EGO_ID)
+                             rate=self.rate, ego=EGO_ID, has_priority=self._has_priority)
+
+    def _has_priority(self, vid: str) -> bool:
+        """Vehicle ``vid``'s route crosses the ego's junction on a link the ego must yield to (SUMO's
+        response matrix): a reactive driver of it does not give way to the ego."""
+        route = self.route_of(vid)
+        if not route or not self.ego_via:
+            return False
+        m = self.road_map
+        for a, b in zip(route[:-1], route[1:]):
+            lanes = m.edge_lanes(a)
+            if lanes and m.lane(lanes[0]).to_junction == self.junction:
+                c = self.geometry.connection_to(lanes[0], b)
+                return bool(c is not None and c.via and m.must_yield(self.ego_via[0], c.via[0]))
+        return False
 
     def _pick_route(self) -> None:
         self._choose_route()

@@ -17,8 +17,8 @@ cleared). Yielding means following the braking curve ``v = sqrt(2 * COMFORT_DECE
 STOP_MARGIN))`` to the stop line ``d`` [m] ahead (on or above the curve: the constant deceleration
 that stops at the line, at most ``HARD_DECEL``; when it can no longer stop there, it stops before
 the conflict point if it still can, :meth:`Policy.stop_point`; an ego that waits only for
-phantom vehicles creeps past its line up to ``CONFLICT_STOP_MARGIN`` before their conflict point,
-to see, as drivers do); going means speeding up to the speed limit,
+phantom vehicles creeps ``CREEP_PAST`` past its line (never closer than ``CONFLICT_STOP_MARGIN`` to
+their conflict point), to see, as drivers do); going means speeding up to the speed limit,
 slowing in time to the junction path's limit, and following the vehicle ahead with the
 Intelligent Driver Model's interaction term (:func:`follow_leader`).
 
@@ -69,6 +69,7 @@ GAP_AFTER = 1.5  # [s] ... or reach it no sooner than this after the ego has cle
 CLEAR_MARGIN = 1.0  # [m] the ego has cleared a conflict point when its rear is this far beyond it
 CONFLICT_STOP_MARGIN = 2.5  # [m] past its stop line the ego stops this far before a conflict point
 CREEP_FROM = 5.0  # [m] this close to its stop line, an ego that waits only for phantoms creeps on to see
+CREEP_PAST = 1.0  # [m] ... its front at most this far past the line (not out into the crossing road)
 START_ACCEL = 2.0  # [m/s^2] a claimed vehicle is assumed to be able to speed up at this
 SLOW_DECEL = 2.0  # [m/s^2] ... and to slow down at this to its junction path's speed limit
 STANDING = 0.5  # [m/s] slower than this, a vehicle is standing
@@ -248,7 +249,8 @@ class Policy(ABC):
         geo = scene.geometry
         d_c = min(scene.ego_to(geo.conflict_point(scene.ego_via, c.via)[0]) for c in claims) - CONFLICT_STOP_MARGIN
         if all(c.phantom for c in claims) and scene.stop_distance < CREEP_FROM:  # only assumed vehicles: edge
-            return d_c if brake <= d_c else None  # forward to see (a driver creeps up to where it can see)
+            d_c = min(d_c, scene.stop_distance + CREEP_PAST + STOP_MARGIN)  # forward to see, as drivers do
+            return d_c if brake <= d_c else None
         if scene.stop_distance > 0.0 and brake <= scene.stop_distance:
             return scene.stop_distance
         return d_c if brake <= d_c else None

@@ -86,9 +86,10 @@ def _run(scenario, case, agents, policy, seed, conflict):
         done, info = False, {}
         while not done:
             scene = env.scene(privileged=True)
-            for vid in env._frame.ids[:5]:
+            for vid in env._frame.ids[:8]:
                 if str(vid) not in ("ego",) and not str(vid).startswith("parked"):
-                    params[str(vid)] = env._sim.traci.vehicle.getParameter(str(vid), "junctionModel.ignoreIDs")
+                    params[str(vid)] = (env._has_priority(str(vid)),
+                                        env._sim.traci.vehicle.getParameter(str(vid), "junctionModel.ignoreIDs"))
             _, _, term, trunc, info = env.step(pol.act(scene))
             done = term or trunc
         return info["episode"], params
@@ -116,8 +117,9 @@ def test_the_scripted_vehicle_meets_an_unimpeded_ego_within_the_window():
 
 
 @pytest.mark.sumo
-def test_reactive_agents_do_not_give_way_to_the_ego_yielding_ones_do():
+def test_reactive_agents_with_right_of_way_do_not_give_way_to_the_ego_yielding_ones_do():
     _, reactive = _run("bendplatz", "a", "reactive", "oracle", 5, True)
     _, yielding = _run("bendplatz", "a", "yielding", "oracle", 5, True)
-    assert reactive and set(reactive.values()) == {"ego"}
-    assert yielding and set(yielding.values()) == {""}
+    assert {p for p, _ in reactive.values()} == {True, False}  # major-road and other vehicles both seen
+    assert all(ignore == ("ego" if prio else "") for prio, ignore in reactive.values())
+    assert yielding and {ignore for _, ignore in yielding.values()} == {""}
