@@ -178,8 +178,12 @@ def run_episode_job(job: EpisodeJob) -> str:
         from experiments.closed_loop.replay import slot_for
 
         recording = slot_for(job)
+    import time
+
     env = _env(job, recording)
+    c0 = time.process_time()
     rec = run_episode(env, parse_policy(job.policy), job.seed)
+    rec["cpu_s"] = round(time.process_time() - c0, 3)  # the episode's CPU time (not in closed_loop.json)
     rec.update({"scenario": job.scenario, "case": job.case, "agents": job.agents, "level": job.level,
                 "policy": job.policy, "seed": job.seed, "key": job.key()})
     job.path.parent.mkdir(parents=True, exist_ok=True)

@@ -185,4 +185,91 @@ def table(doc: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-__all__ = ["document", "save_document", "acceptance", "checks", "table", "FORMAT"]
+
+
+# --------------------------------------------------------------------------- the docs' results
+
+def summary(doc: dict[str, Any]) -> dict[str, Any]:
+    """The part of a ``closed_loop.json`` document the docs show (kept as ``docs/results/closed_loop.json``):
+    the rows over all episodes, the tests against ``oracle_visible``, the checks and the provenance."""
+    return {"format": doc["format"], "rows": [r for r in doc["rows"] if r["conflict"] == "all"],
+            "tests": [t for t in doc["tests"] if REFERENCE in (t["a"], t["b"])],
+            "checks": doc["checks"], "provenance": doc["provenance"]}
+
+
+def markdown(doc: dict[str, Any]) -> str:
+    """The results as Markdown tables (one per scenario, case and agents; every episode), the checks
+    and the command that made them (the docs page's generated block)."""
+    fmt = lambda x, f: "–" if x is None else format(x, f)  # noqa: E731
+    out = []
+    groups: dict[tuple, list[dict]] = {}
+    for r in doc["rows"]:
+        if r["conflict"] == "all":
+            groups.setdefault((r["scenario"], r["case"], r["agents"]), []).append(r)
+    for (sc, case, agents), rows in groups.items():
+        out += [f"**{sc}, case {case}, {agents} agents** ({rows[0]['episodes']} paired episodes per row)", "",
+                "| level | policy | unsafe [95 % CI] | collisions (at fault) | time to clear [s] | vs oracle_visible [s] "
+                "| false go | false yield | hidden |",
+                "|---|---|---|---|---|---|---|---|---|"]
+        for r in rows:
+            ci = r["unsafe_ci"]
+            d = r.get("time_to_clear_diff_s")
+            diff = "–" if not d else format(d["diff"], "+.1f")
+            out.append(
+                f"| {r['level']} | `{r['policy']}` | {fmt(r['unsafe_rate'], '.2f')}"
+                f"{'' if ci is None else f' [{ci[0]:.2f}, {ci[1]:.2f}]'} | {r['collisions']} ({r['at_fault_collisions']}) "
+                f"| {fmt(r['time_to_clear_s'], '.1f')} ± {fmt(r['time_to_clear_se_s'], '.1f')} "
+                f"| {diff} | {fmt(r['false_go_rate'], '.3f')} "
+                f"| {fmt(r['false_yield_rate'], '.3f')} | {fmt(r['hidden_share'], '.2f')} |")
+        out.append("")
+    out.append("Acceptance checks (issue 21):")
+    out.append("")
+    out += [f"- {line}" for line in checks(doc)]
+    p = doc["provenance"]
+    out += ["", f"Made by `{p['command']}` (seed {p['seed']}, ogrit-sim {p['version']}, commit {p['commit']})."]
+    return "\n".join(out)
+
+
+BLOCK_START, BLOCK_END = "<!-- results: ", "<!-- /results -->"
+
+
+def fill_docs(text: str, results: str) -> str:
+    """``text`` (a docs page) with its generated results block (between ``BLOCK_START ...-->`` and
+    ``BLOCK_END``) replaced by ``results``."""
+    a = text.index(BLOCK_START)
+    a = text.index("-->", a) + 3
+    b = text.index(BLOCK_END, a)
+    return text[:a] + "\n" + results.rstrip("\n") + "\n" + text[b:]
+
+
+def _main(argv: list[str] | None = None) -> int:
+    """``python -m experiments.closed_loop.report OUT/closed_loop.json [--summary FILE] [--docs PAGE]``: print
+    the Markdown results (write the docs' summary file; fill the page's generated block)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(description=_main.__doc__)
+    ap.add_argument("document", type=Path)
+    ap.add_argument("--summary", type=Path, default=None, help="write the docs' summary JSON here")
+    ap.add_argument("--docs", type=Path, default=None, help="fill this page's generated results block")
+    args = ap.parse_args(argv)
+    doc = json.loads(args.document.read_text(encoding="utf-8"))
+    if args.summary is not None:
+        from recognizer.atomic import write_text
+
+        doc = summary(doc)
+        write_text(args.summary, json.dumps(doc, separators=(",", ":")) + "\n")
+    md = markdown(doc)
+    if args.docs is not None:
+        from recognizer.atomic import write_text
+
+        write_text(args.docs, fill_docs(args.docs.read_text(encoding="utf-8"), md))
+    print(md)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(_main())
+
+
+__all__ = ["document", "save_document", "acceptance", "checks", "table", "summary", "markdown", "fill_docs",
+           "FORMAT"]

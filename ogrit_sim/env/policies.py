@@ -6,8 +6,9 @@ vehicle (or a phantom) with a path through the ego's junction that conflicts wit
 (SUMO's foe matrix) and its distance to the conflict point along that path
 (:meth:`ogrit_sim.env.scene.JunctionGeometry.to_conflict`).
 
-**The yield rule.** For each claim, the ego's own times to reach and to clear the conflict point
-(its front there, and its rear ``CLEAR_MARGIN`` beyond) come from its go profile
+**The yield rule.** For each claim, the ego's own times to enter and to clear the two paths'
+conflict area (:func:`ogrit_sim.env.scene.conflict_area`: its front at the area, its rear
+``CLEAR_MARGIN`` beyond its end) come from its go profile
 (:func:`go_profile`: what the policy would do if it went, from its current speed); the claimed
 vehicle's from its distance at its current speed (a standing vehicle that has right of way over
 the ego is assumed to start at ``START_ACCEL``; one that must yield to the ego is assumed to wait).
@@ -67,9 +68,10 @@ IDM_GAP, IDM_HEADWAY = 2.0, 1.2  # [m] standstill gap, [s] time headway of the l
 GAP_BEFORE = 1.0  # [s] a vehicle must have cleared the conflict point this long before the ego reaches it
 GAP_AFTER = 1.5  # [s] ... or reach it no sooner than this after the ego has cleared it
 CLEAR_MARGIN = 1.0  # [m] the ego has cleared a conflict point when its rear is this far beyond it
-CONFLICT_STOP_MARGIN = 2.5  # [m] past its stop line the ego stops this far before a conflict point
+CONFLICT_STOP_MARGIN = 1.0  # [m] past its stop line the ego stops this far before a conflict area
 CREEP_FROM = 5.0  # [m] this close to its stop line, an ego that waits only for phantoms creeps on to see
-CREEP_PAST = 1.0  # [m] ... its front at most this far past the line (not out into the crossing road)
+CREEP_PAST = 0.0  # [m] ... its front at most this far past the line: up to it (inside, followers on other
+# junction lanes do not see it in SUMO and run into it)
 START_ACCEL = 2.0  # [m/s^2] a claimed vehicle is assumed to be able to speed up at this
 SLOW_DECEL = 2.0  # [m/s^2] ... and to slow down at this to its junction path's speed limit
 STANDING = 0.5  # [m/s] slower than this, a vehicle is standing
@@ -238,8 +240,9 @@ class Policy(ABC):
     def stop_point(self, scene: Scene) -> float | None:
         """Where the ego stops [m ahead], or None when it goes: the yield rule (module docstring)
         over :meth:`claims`. It stops at its stop line when it can; past the point where it can, it
-        stops ``CONFLICT_STOP_MARGIN`` before the nearest claimed conflict point if it still can
-        (braking at most ``HARD_DECEL``), else it goes on."""
+        stops as soon as it comfortably can, at the latest ``CONFLICT_STOP_MARGIN`` before the nearest
+        conflict area of a vehicle it accounts for (not a phantom) if it still can (braking at most
+        ``HARD_DECEL``), else it goes on."""
         if not scene.ego_via or scene.cleared or not math.isfinite(scene.stop_distance):
             return None
         claims = [c for c in self.claims(scene) if conflicting_in_time(scene, c)]
@@ -253,7 +256,14 @@ class Policy(ABC):
             return d_c if brake <= d_c else None
         if scene.stop_distance > 0.0 and brake <= scene.stop_distance:
             return scene.stop_distance
-        return d_c if brake <= d_c else None
+        real = [c for c in claims if not c.phantom]  # past the line it stops only for vehicles it sees
+        if not real:
+            return None
+        d_c = min(scene.ego_to(geo.conflict_point(scene.ego_via, c.via)[0]) for c in real) - CONFLICT_STOP_MARGIN
+        if brake > d_c:
+            return None
+        soon = scene.ego_speed ** 2 / (2 * COMFORT_DECEL) + STOP_MARGIN  # no farther into the junction than need be
+        return min(d_c, max(soon, STOP_MARGIN))
 
     def yields(self, scene: Scene) -> bool:
         """Whether the ego stops for something at ``scene`` (:meth:`stop_point`)."""
@@ -296,22 +306,22 @@ def ego_profile(scene: Scene) -> tuple[np.ndarray, np.ndarray]:
 
 def conflicting_in_time(scene: Scene, c: Claim) -> bool:
     """The yield rule for one claim (module docstring)."""
-    s_e = scene.geometry.conflict_point(scene.ego_via, c.via)[0]
+    s_e, s_e_out, s_t, s_t_out = scene.geometry.conflict_area(scene.ego_via, c.via)
     d_e = scene.ego_to(s_e)
-    if d_e + scene.ego_length + CLEAR_MARGIN <= 0.0:
-        return False  # the ego is past this conflict point
-    t_e_in, t_e_out = go_times(ego_profile(scene), [max(d_e, 0.0), d_e + scene.ego_length + CLEAR_MARGIN])
-    rear = c.distance + c.length + CLEAR_MARGIN
+    d_e_out = scene.ego_to(s_e_out) + scene.ego_length + CLEAR_MARGIN
+    if d_e_out <= 0.0:
+        return False  # the ego is past this conflict area
+    t_e_in, t_e_out = go_times(ego_profile(scene), [max(d_e, 0.0), d_e_out])
+    rear = c.distance + (s_t_out - s_t) + c.length + CLEAR_MARGIN
     if rear <= 0.0:
-        return False  # it has passed the point
+        return False  # it has passed the area
     if c.speed < STANDING and not c.priority:
         return False  # it waits for the ego
     t_in = arrival(c.distance, c.speed, START_ACCEL, c.v_max)
     if c.speed < STANDING:
         t_out = arrival(rear, c.speed, START_ACCEL, min(c.v_max, c.v_path))
     else:
-        s_t = scene.geometry.conflict_point(scene.ego_via, c.via)[1]
-        t_out = late_arrival(c.distance - s_t, s_t + c.length + CLEAR_MARGIN, c.speed, c.v_path)
+        t_out = late_arrival(c.distance - s_t, rear - (c.distance - s_t), c.speed, c.v_path)
     return bool(t_in < t_e_out + GAP_AFTER and t_out + GAP_BEFORE > t_e_in)
 
 

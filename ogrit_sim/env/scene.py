@@ -3,9 +3,9 @@
 The *junction* of an episode is the first junction on the ego's route. Two junction paths
 **conflict** when SUMO's foe matrix of the junction says their links cross or merge
 (:meth:`recognizer.map.RoadMap.conflicts`: the same matrix SUMO's drivers and its SSM device
-use). The **conflict point** of two conflicting paths is where their centrelines cross, or for
-merging paths where they first come within ``MERGE_CLEARANCE`` (arc lengths along both
-paths, cached per pair). A vehicle's *path* is a lane sequence starting at its lane (a goal's
+use). Their **conflict area** is where each path's centreline comes within ``AREA_CLEARANCE`` of
+the other's: vehicles there would touch (entry and exit along both paths, cached per pair; the
+*conflict point* of a path is its entry). A vehicle's *path* is a lane sequence starting at its lane (a goal's
 ``lane_path``, or its true SUMO route); :meth:`JunctionGeometry.to_conflict` gives the
 distance [m] along it to the conflict point with the ego's path (None when the path does not
 cross the ego's junction, does not conflict, or is already past the point).
@@ -31,7 +31,8 @@ from recognizer.map import Connection, Lane, RoadMap
 from recognizer.occlusion import OcclusionDetector
 
 LEADER_RANGE = 60.0  # [m] how far ahead the ego's leader is looked for
-MERGE_CLEARANCE = 1.0  # [m] two merging paths meet where their centrelines come this close
+AREA_CLEARANCE = 2.5  # [m] centrelines closer than this: vehicles on the two paths would touch
+AREA_STEP = 0.25  # [m] sampling of the paths for the conflict area
 UPSTREAM = 120.0  # [m] how far the approaches of conflicting paths are traced back (phantom vehicles)
 SCENE_RADIUS = 150.0  # [m] a scene holds the vehicles this close to the ego's junction
 LEVELS = ("none", "buildings", "full")
@@ -65,23 +66,37 @@ def _polyline(road_map: RoadMap, lanes) -> np.ndarray:
     return pts[keep]
 
 
-def conflict_point(road_map: RoadMap, via_a: tuple[str, ...], via_b: tuple[str, ...]) -> tuple[float, float]:
-    """Arc lengths [m] along the junction paths ``via_a`` and ``via_b`` of the point where they
-    conflict: where their centrelines cross, else (merging) where they first come within
-    ``MERGE_CLEARANCE`` (else their nearest approach)."""
+def conflict_area(road_map: RoadMap, via_a: tuple[str, ...], via_b: tuple[str, ...]
+                  ) -> tuple[float, float, float, float]:
+    """(entry, exit along ``via_a``, entry, exit along ``via_b``) [m] of the two junction paths'
+    conflict area: where each path's centreline comes within ``AREA_CLEARANCE`` of the other's (two
+    half car widths and a margin: vehicles there would touch). Merging paths share their end, so
+    their area runs to the end of both. Without such a stretch (paths the foe matrix calls
+    conflicting that stay apart) the nearest approach, on both."""
     import shapely
 
-    la, lb = shapely.LineString(_polyline(road_map, via_a)), shapely.LineString(_polyline(road_map, via_b))
-    hit = la.intersection(lb)
-    if not hit.is_empty:
-        pts = [shapely.Point(c) for g in getattr(hit, "geoms", [hit]) for c in g.coords]
-        p = min(pts, key=la.project)
-        return float(la.project(p)), float(lb.project(p))
-    s = np.linspace(0.0, la.length, max(2, int(la.length / 0.25) + 1))
-    d = shapely.distance(shapely.line_interpolate_point(la, s), lb)
-    close = np.flatnonzero(d <= MERGE_CLEARANCE)
-    k = int(close[0]) if len(close) else int(np.argmin(d))
-    return float(s[k]), float(lb.project(shapely.line_interpolate_point(la, float(s[k]))))
+    pa, pb = _polyline(road_map, via_a), _polyline(road_map, via_b)
+    la, lb = shapely.LineString(pa), shapely.LineString(pb)
+
+    def stretch(line, other):
+        s = np.linspace(0.0, line.length, max(2, int(line.length / AREA_STEP) + 1))
+        d = shapely.distance(shapely.line_interpolate_point(line, s), other)
+        close = np.flatnonzero(d <= AREA_CLEARANCE)
+        if not len(close):
+            k = int(np.argmin(d))
+            return float(s[k]), float(s[k])
+        return float(s[close[0]]), float(s[close[-1]])
+
+    a_in, a_out = stretch(la, lb)
+    b_in, b_out = stretch(lb, la)
+    return a_in, a_out, b_in, b_out
+
+
+def conflict_point(road_map: RoadMap, via_a: tuple[str, ...], via_b: tuple[str, ...]) -> tuple[float, float]:
+    """Arc lengths [m] along the junction paths ``via_a`` and ``via_b`` where each enters their
+    conflict area (:func:`conflict_area`)."""
+    a_in, _, b_in, _ = conflict_area(road_map, via_a, via_b)
+    return a_in, b_in
 
 
 @dataclass(frozen=True)
@@ -116,7 +131,7 @@ class JunctionGeometry:
 
     def __init__(self, road_map: RoadMap) -> None:
         self.map = road_map
-        self._points: dict[tuple[tuple[str, ...], tuple[str, ...]], tuple[float, float]] = {}
+        self._areas: dict[tuple[tuple[str, ...], tuple[str, ...]], tuple[float, float, float, float]] = {}
         self._offsets: dict[tuple[tuple[str, ...], str], tuple[float, tuple[str, ...]] | None] = {}
         self._routes: dict[tuple[str, tuple[str, ...]], tuple[str, ...]] = {}
         self._approaches: dict[tuple[str, ...], list[Approach]] = {}
@@ -140,12 +155,17 @@ class JunctionGeometry:
         (SUMO's foe matrix, :meth:`recognizer.map.RoadMap.conflicts`)."""
         return self.map.conflicts(a, b)
 
-    def conflict_point(self, a: tuple[str, ...], b: tuple[str, ...]) -> tuple[float, float]:
-        """(arc length along ``a``, along ``b``) [m] of their conflict point (:func:`conflict_point`)."""
-        hit = self._points.get((a, b))
+    def conflict_area(self, a: tuple[str, ...], b: tuple[str, ...]) -> tuple[float, float, float, float]:
+        """(entry, exit along ``a``, entry, exit along ``b``) [m] of their conflict area (:func:`conflict_area`)."""
+        hit = self._areas.get((a, b))
         if hit is None:
-            hit = self._points[(a, b)] = conflict_point(self.map, a, b)
+            hit = self._areas[(a, b)] = conflict_area(self.map, a, b)
         return hit
+
+    def conflict_point(self, a: tuple[str, ...], b: tuple[str, ...]) -> tuple[float, float]:
+        """(entry along ``a``, entry along ``b``) [m] of their conflict area."""
+        a_in, _, b_in, _ = self.conflict_area(a, b)
+        return a_in, b_in
 
     def junction_run(self, lane_path: tuple[str, ...], junction: str) -> tuple[float, tuple[str, ...]] | None:
         """(offset [m] from the start of ``lane_path``'s first lane to where it enters ``junction``,
@@ -226,7 +246,7 @@ class JunctionGeometry:
             if not c.via or m.lane(c.from_lane).edge == mine or not m.lane(c.from_lane).allows_cars \
                     or not self.conflicts(ego_via, c.via):
                 continue
-            beyond = self.conflict_point(ego_via, c.via)[1]
+            beyond = self.conflict_point(ego_via, c.via)[1]  # the area's entry along the other path
             for lanes in _upstream(m, c.from_lane, UPSTREAM):
                 out.append(Approach(c.via, _polyline(m, lanes), beyond, m.lane(c.from_lane).speed))
         self._approaches[ego_via] = out
@@ -387,4 +407,4 @@ def _target(env, k: int, visible: bool) -> Target:
 
 
 __all__ = ["JunctionGeometry", "Scene", "Target", "Approach", "build_scene", "conflict_point", "entry_speed",
-           "level_detector", "LEVELS", "LEADER_RANGE", "MERGE_CLEARANCE", "UPSTREAM", "SCENE_RADIUS"]
+           "level_detector", "LEVELS", "LEADER_RANGE", "AREA_CLEARANCE", "UPSTREAM", "SCENE_RADIUS", "conflict_area"]
