@@ -23,17 +23,18 @@ def frame(t, rows) -> Frame:
 
 @pytest.fixture(scope="module")
 def drive():
-    """Heckstrasse: a car at 7 m/s along e2_0, through the junction (:j3_3_0) and out on e1r_0, seen by
-    an ego standing at the start of e2_0; 25 Hz frames for 9 s."""
+    """Heckstrasse: a car at 7 m/s along e2_0's last 45 m, through the junction (:j3_3_0) and out on e1r_0,
+    seen by an ego standing 49 m before the junction; 25 Hz frames for 9 s."""
     sc = load_scenario("heckstrasse")
     m = RoadMap.from_scenario(sc)
     path = np.array([(*m.point_at(lane, s), m.heading_at(lane, s)) for lane in ("e2_0", ":j3_3_0", "e1r_0")
                      for s in np.arange(0.0, m.lane(lane).length, 0.05)])
     along = np.r_[0.0, np.cumsum(np.hypot(*np.diff(path[:, :2], axis=0).T))]
+    entry = max(0.0, m.lane("e2_0").length - 50.0)  # where e2_0 enters the recorded area (50 m before the junction)
     t = np.arange(225) / 25
-    s = np.minimum(5 + 7 * t, along[-1] - 1)
+    s = np.minimum(entry + 5 + 7 * t, along[-1] - 1)
     x, y, h = (np.interp(s, along, c) for c in (path[:, 0], path[:, 1], np.unwrap(path[:, 2])))
-    ego = (*m.point_at("e2_0", 1.0), m.heading_at("e2_0", 1.0), 0.0)
+    ego = (*m.point_at("e2_0", entry + 1.0), m.heading_at("e2_0", entry + 1.0), 0.0)
     frames = [frame(tk, [("ego", *ego), ("car", xk, yk, hk, 7.0)]) for tk, xk, yk, hk in zip(t, x, y, h)]
     return sc, m, frames
 

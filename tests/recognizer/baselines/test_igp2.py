@@ -23,8 +23,19 @@ def heck():
     return RoadMap.from_net(networks_dir() / "heckstrasse.net.xml")
 
 
+# the lanes' lengths in the recorded area [m]: positions below count from where the lane enters it
+# (the network's approaches may reach farther back)
+RECORDED_LENGTH = {"e2_0": 50.0, "e1_0": 50.0, "e1_1": 50.0, "e0_0": 15.0}
+
+
+def _entry(m, lane) -> float:
+    return max(0.0, m.lane(lane).length - RECORDED_LENGTH.get(lane, m.lane(lane).length))
+
+
 def along(m, lane, s0, s1, v0, accel=0.0, v_min=2.0, dt=0.04):
-    """A track along ``lane`` from ``s0`` to ``s1`` [m] starting at ``v0`` [m/s] with constant ``accel``."""
+    """A track along ``lane`` from ``s0`` to ``s1`` [m] (from where the lane enters the recorded area)
+    starting at ``v0`` [m/s] with constant ``accel``."""
+    s0, s1 = s0 + _entry(m, lane), s1 + _entry(m, lane)
     t, s, v = [0.0], [s0], [v0]
     while s[-1] < s1:
         nv = max(v_min, v[-1] + accel * dt)
@@ -44,7 +55,9 @@ def track(m, lane, s0, s1, v0, accel=0.0, visible=None):
 def lane_change_track(m, lane, nb, s0, s1, v, change):
     n = int((s1 - s0) / v / 0.04) + 1
     t = np.arange(n) * 0.04
-    s = s0 + v * t
+    off = _entry(m, lane)
+    s = s0 + off + v * t
+    change = (change[0] + off, change[1] + off)
     a = np.array([m.point_at(lane, x) for x in s])
     b = np.array([m.point_at(nb, x) for x in s])
     w = np.clip((s - change[0]) / (change[1] - change[0]), 0, 1)
@@ -152,7 +165,7 @@ def test_first_state_plans_are_cached_per_target(heck, monkeypatch):
 
 def behind(m, s_values):
     """Goals on e2_0 behind a vehicle driving on it from s = 5 m (e2_0 starts at the map's edge)."""
-    return [Goal(*m.point_at("e2_0", s), "straight-on", ("e2_0",)) for s in s_values]
+    return [Goal(*m.point_at("e2_0", s + _entry(m, "e2_0")), "straight-on", ("e2_0",)) for s in s_values]
 
 
 def test_no_reachable_goal_is_uniform_not_nan(heck):

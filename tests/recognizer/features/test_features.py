@@ -323,11 +323,12 @@ def test_fast_front_indicator_agrees_with_the_polygon_rule(heck):
     rng = np.random.default_rng(3)
     lanes = [lid for lid in m.lane_ids if m.lane(lid).allows_cars and not m.lane(lid).is_internal]
     rows = []
-    for k in range(30):
+    while len(rows) < 30:  # within the recorded area (the network's approaches reach beyond it)
         lid = lanes[int(rng.integers(len(lanes)))]
         s = float(rng.uniform(0, m.lane(lid).length))
         x, y = m.point_at(lid, s)
-        rows.append((f"v{k}", x, y, m.heading_at(lid, s), 6.0))
+        if sc.recorded_area is None or sc.recorded_area.contains([x], [y])[0]:
+            rows.append((f"v{len(rows)}", x, y, m.heading_at(lid, s), 6.0))
     hist = static_history(rows, n=1)
     f0 = hist.latest_frame
     fx = FeatureExtractor(m, sc)
@@ -432,7 +433,8 @@ def test_path_to_goal_length_decreases_steadily_into_the_junction(heck):
     when the target moves on): ours falls by exactly the distance driven, across e0 -> :j3_0_0."""
     sc, m = heck
     fx = FeatureExtractor(m, sc)
-    points = [("e0_0", s) for s in (5.0, 10.0, 14.0, 14.9)] + [(":j3_0_0", s) for s in (0.1, 1.0, 5.0, 10.0)]
+    off = m.lane("e0_0").length - 15.0  # the east arm's last 15 m (the network may extend the arm)
+    points = [("e0_0", off + s) for s in (5.0, 10.0, 14.0, 14.9)] + [(":j3_0_0", s) for s in (0.1, 1.0, 5.0, 10.0)]
     driven, lengths = [], []
     for lane, s in points:
         x, y = m.point_at(lane, s)
@@ -442,7 +444,7 @@ def test_path_to_goal_length_decreases_steadily_into_the_junction(heck):
         X = fx.base(hist, "T", hist.latest_time, goals)
         lengths.append(X[goal_by_type(goals, "enter-right"), F["path_to_goal_length"]])
         driven.append(s if lane == "e0_0" else m.lane("e0_0").length + s)
-    assert lengths[0] == pytest.approx(34.82, abs=0.01)  # 10 m of e0 + 24.83 m of :j3_0_0
+    assert lengths[0] == pytest.approx(34.82, abs=0.01)  # the last 10 m of e0 + 24.83 m of :j3_0_0
     np.testing.assert_allclose(np.array(lengths) + np.array(driven), lengths[0] + driven[0], atol=0.02)
 
 

@@ -20,6 +20,9 @@ from recognizer.schema import ALL_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
 
 EGOS = ("v0", "v7", "v13")
 
+# the networks STORED was computed on (sha256 prefix of networks/NAME.net.xml): the rows hold for them only
+STORED_NETWORKS = {"bendplatz": "243f875d2c9bad13", "neuweiler": "7451487c57d94149"}
+
 # (scenario, ego, target) -> feature rows (one per goal), from the code before the optimisation
 STORED = [
     (('bendplatz', 'v0', 'v12'),
@@ -57,7 +60,13 @@ def traffic_queries(request):
 
 
 def test_stored_features_unchanged(traffic_queries):
+    import hashlib
+
     name, _, queries = traffic_queries
+    net = load_scenario(name).network_path
+    if hashlib.sha256(net.read_bytes()).hexdigest()[:16] != STORED_NETWORKS[name]:
+        pytest.skip(f"{net.name} changed since the stored rows were computed (the other tests compare the "
+                    "fast path with references on every query)")
     mine = [(k, rows) for k, rows in STORED if k[0] == name]
     assert mine
     for (_, ego, target), rows in mine:
@@ -80,13 +89,14 @@ def test_prefetch_changes_nothing(traffic_queries):
 
 
 def _front_reference(fx, scene, st, goal, s0):
+    """The nearest vehicle ahead on the path, with no range limit (the authors' rule)."""
     offs = fx.geometry.path(goal.lane_path).lane_offset
-    best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED)
+    best, d_best = (NO_VEHICLE_DIST, NO_VEHICLE_SPEED), float("inf")
     for i, (vid, lane) in enumerate(zip(scene.ids, scene.lane)):
         if lane in offs and vid != st.id:
             d = offs[lane] + scene.s[i] - s0
-            if d > 1e-4 and d < best[0]:
-                best = (float(d), float(abs(scene.speed[i])))
+            if d > 1e-4 and d < d_best:
+                best, d_best = (float(d), float(abs(scene.speed[i]))), d
     return best
 
 
