@@ -78,6 +78,7 @@ class DemandTraffic(Traffic):
         self.scenario, self.agents, self.duration = scenario, agents, float(duration)
         self.step_length, self.rate, self.ego = float(step_length), rate, ego
         self.has_priority = has_priority  # (vehicle id) -> its route has right of way over the ego's (reactive)
+        self.on_depart = None  # (api, vehicle id) -> None, called for every vehicle as it departs
 
     def start(self, seed: int, extra_args: Sequence[str]):
         from ogrit_sim.bridge import Simulation
@@ -90,9 +91,12 @@ class DemandTraffic(Traffic):
         sim = self.simulation
         api = sim.traci
         api.simulationStep()
-        if self.agents == "reactive":
+        if self.agents == "reactive" or self.on_depart is not None:
             for vid in api.simulation.getDepartedIDList():
-                if vid != self.ego and (self.has_priority is None or self.has_priority(vid)):
+                if self.on_depart is not None:
+                    self.on_depart(api, vid)
+                if self.agents == "reactive" and vid != self.ego and (self.has_priority is None
+                                                                      or self.has_priority(vid)):
                     api.vehicle.setParameter(vid, IGNORE_IDS, self.ego)
         return sim.frame() if want_frame else None
 

@@ -18,7 +18,9 @@ driving unimpeded (the policies' own go profile, :func:`ogrit_sim.env.policies.g
 non-conflicting route is timed with the conflicting route's conflict point, so the two are
 indistinguishable until they part. The companion of a ``hidden_oncoming`` case reaches its stop
 line ``lead`` seconds before the scripted vehicle reaches the conflict point (and waits for it).
-The scripted vehicles drive at exactly the speed limit (speed factor 1, no dawdling).
+The scripted vehicles drive at exactly the speed limit (speed factor 1, no dawdling) and, like the
+ego, keep to the lanes that lead into their planned junction connection (no lane changes, so that
+on multi-lane roads the conflict is the planned one).
 """
 
 from __future__ import annotations
@@ -119,6 +121,28 @@ def route_connections(road_map: RoadMap, edges: tuple[str, ...]) -> list[Connect
             raise CaseError(f"edge {a!r} does not lead into edge {b!r}")
         out.append(c)
     return out
+
+
+def lane_chain(road_map: RoadMap, edges: tuple[str, ...], last_lane: str) -> list[str]:
+    """The lanes (one per edge, up to the edge of ``last_lane``) along ``edges`` that lead into
+    ``last_lane`` without a lane change, latest first resolved; shorter when some edge has no such lane."""
+    k = next((i for i, e in enumerate(edges) if road_map.lane(last_lane).edge == e), None)
+    if k is None:
+        return []
+    chain = [last_lane]
+    for e in reversed(edges[:k]):
+        found = None
+        for lid in road_map.edge_lanes(e):
+            for c in road_map.connections(lid):
+                if c.to_lane == chain[0]:
+                    found = lid
+                    break
+            if found:
+                break
+        if found is None:
+            break
+        chain.insert(0, found)
+    return chain
 
 
 def route_offsets(road_map: RoadMap, edges: tuple[str, ...], junction: str | None
@@ -331,5 +355,5 @@ def nearest_stop(value: float) -> float:
 
 
 __all__ = ["CaseError", "CasePlan", "RoutePlan", "Schedule", "MEET_WINDOW", "SCRIPTED_ID", "COMPANION_ID",
-           "SCRIPTED_TYPE", "EGO_LEAD", "extend_route", "connection_between", "route_connections", "route_offsets",
+           "SCRIPTED_TYPE", "EGO_LEAD", "extend_route", "connection_between", "route_connections", "route_offsets", "lane_chain",
            "depart_on_route", "add_scripted_type", "nearest_stop"]

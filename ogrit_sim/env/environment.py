@@ -11,10 +11,10 @@ IGP2 / ... model) every step also returns the goal posteriors of the visible veh
 to meet it at their conflict point; ``agents`` says who drives the others (:mod:`ogrit_sim.env.agents`).
 
 **Action space** ``Box(-8, 2, (1,), float32)``: the ego's acceleration [m/s^2], held for
-``decision_period`` seconds. SUMO keeps the ego at a safe distance behind its leader but
-the ego **ignores right of way** at junctions, also towards vehicles already inside
-(speed mode 35): whether it yields is the agent's decision, and it can collide with
-crossing traffic. A NaN, infinite or wrongly shaped action raises :class:`ActionError` (a
+``decision_period`` seconds. SUMO does exactly what the agent says (speed mode 34): the ego
+**ignores right of way** at junctions, also towards vehicles already inside, and SUMO does not
+brake it behind a leader or a foe merging ahead: following and yielding are the agent's
+decisions, and it can collide. A NaN, infinite or wrongly shaped action raises :class:`ActionError` (a
 ``ValueError``); finite values outside the box are clipped.
 
 **Observation space** ``Box(low, high, (max_vehicles + 1, 6), float32)`` with the bounds
@@ -124,9 +124,11 @@ N_FEATURES = 6
 OBS_RANGE = 100.0  # [m] the sensor range of the occlusion model: nothing farther is visible
 MAX_SPEED = 70.0  # [m/s]
 ACTION_LOW, ACTION_HIGH = -8.0, 2.0  # [m/s^2]
-# SUMO speed mode of the ego: bits 0 (safe speed behind the leader) + 1 (max acceleration) + 5 (disregard foes
-# already in the junction); off: bit 2 (the agent may brake harder than the vType's decel), 3 (right of way), 4 (red)
-EGO_SPEED_MODE = 35
+# SUMO speed mode of the ego: bits 1 (max acceleration) + 5 (disregard foes already in the junction); off: bit 0
+# (SUMO's safe speed: it would brake the ego for foes merging ahead of it, so a policy's mistakes would vanish;
+# the policies follow their leader themselves), 2 (the agent may brake harder than the vType's decel),
+# 3 (right of way), 4 (red)
+EGO_SPEED_MODE = 34
 EGO_DECEL = 4.5  # [m/s^2] the ego's vType decel: SUMO's car following behind a leader plans with it
 EGO_TAU = 0.2  # [s] the ego's vType reaction time: SUMO's safe speeds only bound the policy's (which keeps 1.2 s)
 OCCLUSION_LEVELS = LEVELS
@@ -263,6 +265,7 @@ class GoalRecognitionEnv(gym.Env):
         extra = ssm_arguments(EGO_ID, self._ssm)
         self._pick_route()
         self._traffic = self._make_traffic()
+        self._keep_lanes: set[str] = set()
         self._traffic.start(sumo_seed, extra)
         if self._recognizer is not None:
             self._recognizer.reset()
@@ -356,7 +359,10 @@ class GoalRecognitionEnv(gym.Env):
         if self.case_plan is not None:  # a case's ego approaches its junction unobstructed
             self._clear_approach(api)
             edges, pos, v0 = self._ego_entry()
-            self._sim.add_vehicle(EGO_ID, edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}", depart_pos=f"{pos:.2f}")
+            self._sim.add_vehicle(EGO_ID, edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}", depart_pos=f"{pos:.2f}",
+                                  depart_lane=self._planned_lane(edges, self.case_plan.ego.edges))
+            self._keep_lanes.add(EGO_ID)
+            self._traffic.on_depart = self._on_depart
             return
         v0 = entry_speed(api, first, EGO_COMFORT_DECEL)
         self._sim.add_vehicle(EGO_ID, self.route.edges, type_id=EGO_TYPE, depart_speed=f"{v0:.2f}")
@@ -409,8 +415,27 @@ class GoalRecognitionEnv(gym.Env):
             cut, p = depart_on_route(self.road_map, edges, pos)
             depart = "now" if t <= now + 1e-9 else f"{t:.3f}"
             self._sim.add_vehicle(vid, cut, type_id=SCRIPTED_TYPE, depart=depart, depart_speed="max",
-                                  depart_pos=f"{p:.2f}")  # reactive agents: ignoreIDs set when it departs
+                                  depart_pos=f"{p:.2f}", depart_lane=self._planned_lane(cut, edges))
+            self._keep_lanes.add(vid)  # no lane changes once it departs (and ignoreIDs when reactive)
+        self._traffic.on_depart = self._on_depart
         self.schedule = sched
+
+    def _planned_lane(self, cut: tuple[str, ...], edges: tuple[str, ...]) -> str:
+        """The departure lane (index) on ``cut``'s first edge that leads into the route's planned
+        connection at the case's junction without a lane change ("best" without one)."""
+        from ogrit_sim.env.cases import lane_chain, route_connections
+
+        conn = next((c for c in route_connections(self.road_map, edges) if c.junction == self.junction), None)
+        if conn is None:
+            return "best"
+        chain = lane_chain(self.road_map, cut, conn.from_lane)
+        if not chain or self.road_map.lane(chain[0]).edge != cut[0]:
+            return "best"
+        return str(self.road_map.lane(chain[0]).index)
+
+    def _on_depart(self, api, vid: str) -> None:
+        if vid in self._keep_lanes:
+            api.vehicle.setLaneChangeMode(vid, 0)
 
     def step(self, action):
         if self._traffic is None and not self._done:

@@ -294,8 +294,10 @@ class Scene:
     once past it); ``ego_progress`` [m]: how far along ``ego_via`` its front is (0 before the
     line); ``speed_limit`` [m/s] of the ego's lane; ``junction_speed`` [m/s] the lowest limit on its
     junction path; ``leader_gap`` [m] (bumper to bumper, ``inf`` without one within
-    ``LEADER_RANGE``) and ``leader_speed`` [m/s] of the vehicle ahead on the ego's route (SUMO's
-    leader: nothing stands between the two, so it is in view); ``occlusion``: the ego's
+    ``LEADER_RANGE``) and ``leader_speed`` [m/s] of the vehicle ahead on the ego's lanes (SUMO's leader
+    when it drives on the ego's road, junction path or exit road: nothing stands between the two, so
+    it is in view; a foe SUMO counts as a leader at a merge ahead is the yield rule's business);
+    ``occlusion``: the ego's
     :class:`recognizer.occlusion.OcclusionResult` (for the cautious policy's phantom vehicles).
     """
 
@@ -366,7 +368,7 @@ def build_scene(env, privileged: bool = False) -> Scene:
         targets.append(t)
     gap, lead_v = math.inf, 0.0
     leader = env._sim.traci.vehicle.getLeader("ego", LEADER_RANGE)
-    if leader and leader[0]:
+    if leader and leader[0] and _on_route(env, leader[0]):
         gap = max(0.0, float(leader[1]))
         lead_v = float(env._sim.traci.vehicle.getSpeed(leader[0]))
     return Scene(time=float(f.time), ego_speed=float(f.speed[i]), ego_via=via, stop_distance=float(stop),
@@ -374,6 +376,20 @@ def build_scene(env, privileged: bool = False) -> Scene:
                  ego_length=float(f.length[i]), ego_progress=float(progress), leader_gap=gap, leader_speed=lead_v,
                  targets=targets, geometry=geo, road_map=m, scenario=env.scenario, junction=env.junction,
                  occlusion=env._occlusion, privileged=privileged)
+
+
+def _on_route(env, vid: str) -> bool:
+    """SUMO's leader ``vid`` of the ego drives on the ego's own lanes (its road, its junction path or its
+    exit road), not on a foe's lane that merges with them ahead (SUMO counts those as leaders too)."""
+    try:
+        lane = env._sim.traci.vehicle.getLaneID(vid)
+    except Exception:  # noqa: BLE001 - gone
+        return False
+    m = env.road_map
+    if lane not in m:
+        return False
+    ln = m.lane(lane)
+    return (ln.is_internal and lane in env.ego_via) or (not ln.is_internal and ln.edge in env.route.edges)
 
 
 def _to_junction(m: RoadMap, lane: str, junction: str) -> float:
