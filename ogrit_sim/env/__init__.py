@@ -3,8 +3,10 @@
 * :mod:`~ogrit_sim.env.environment`: :class:`GoalRecognitionEnv` (``ogrit_sim/GoalRecognition-v0``)
   and :func:`register`.
 * :mod:`~ogrit_sim.env.scene`: the ego's junction, conflicts between paths, what a policy knows.
+* :mod:`~ogrit_sim.env.episode`: an episode's start: the ego's route and entry, the traffic.
 * :mod:`~ogrit_sim.env.policies`: when to go through the junction (``blind``, ``naive``, ``cautious``,
-  ``recognizer:MODEL@T``, ``oracle_visible``, ``oracle``), one yield rule for all.
+  ``recognizer:MODEL@T``, ``oracle_visible``, ``oracle``), one yield rule for all;
+  :mod:`~ogrit_sim.env.phantoms`: the cautious policy's phantom vehicles.
 * :mod:`~ogrit_sim.env.cases`: the closed-loop cases of the scenario files in SUMO (routes, timing).
 * :mod:`~ogrit_sim.env.agents`: who drives the others (``reactive``, ``yielding``, ``replay``).
 * :mod:`~ogrit_sim.env.replay_slots`: the ego's slots in a recording (``replay`` agents).

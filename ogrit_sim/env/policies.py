@@ -49,13 +49,13 @@ from __future__ import annotations
 import math
 import re
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
 
 import numpy as np
 
 from recognizer.errors import OgritSimError
 
-from ogrit_sim.env.scene import Scene, Target
+from ogrit_sim.env.phantoms import PHANTOM_LENGTH, PHANTOM_MIN_SPEED, PhantomTracker  # noqa: F401
+from ogrit_sim.env.scene import Claim, Scene, Target
 
 COMFORT_DECEL = 3.0  # [m/s^2] of the braking curve to the stop line
 STOP_MARGIN = 1.0  # [m] stop this far before the end of the approach lane
@@ -75,8 +75,6 @@ CREEP_PAST = 0.0  # [m] ... its front at most this far past the line: up to it (
 START_ACCEL = 2.0  # [m/s^2] a claimed vehicle is assumed to be able to speed up at this
 SLOW_DECEL = 2.0  # [m/s^2] ... and to slow down at this to its junction path's speed limit
 STANDING = 0.5  # [m/s] slower than this, a vehicle is standing
-PHANTOM_LENGTH = 4.5  # [m]
-PHANTOM_MIN_SPEED = 0.3  # [-] of the speed limit: an unseen vehicle drives at least this fast (it leaves a shadow)
 PROFILE_STEP = 0.1  # [s] of the go profile's integration
 PROFILE_HORIZON = 30.0  # [s] the go profile's length
 DEFAULT_THRESHOLD = 0.4  # [-] summed probability of conflicting goals above which the recognizer policy yields
@@ -133,23 +131,6 @@ def go_times(profile: tuple[np.ndarray, np.ndarray], distances) -> np.ndarray:
     t, s = profile
     d = np.asarray(distances, float)
     return np.where(d <= s[-1], np.interp(d, s, t), np.inf)
-
-
-@dataclass(frozen=True)
-class Claim:
-    """A vehicle (``phantom``: an assumed one) the ego accounts for: its path's internal lanes
-    ``via`` at the ego's junction, distance [m] of its front to the conflict point, speed [m/s],
-    length [m], whether it has right of way over the ego, and its lane's speed limit [m/s]."""
-
-    vehicle: str
-    via: tuple[str, ...]
-    distance: float
-    speed: float
-    length: float
-    priority: bool
-    phantom: bool = False
-    v_max: float = 13.89
-    v_path: float = 13.89  # [m/s] the lowest speed limit of its junction path
 
 
 def claim_on(scene: Scene, t: Target, lane_path: tuple[str, ...]) -> Claim | None:
@@ -353,94 +334,6 @@ class Naive(Policy):
 def all_goal_claims(scene: Scene, t: Target) -> list[Claim]:
     """Claims of ``t`` on the path of every goal generated for it."""
     return [c for _, p in goal_paths(scene, t) if (c := claim_on(scene, t, p)) is not None]
-
-
-def _merge(iv: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    out: list[tuple[float, float]] = []
-    for lo, hi in sorted(iv):
-        if out and lo <= out[-1][1] + 1e-6:
-            out[-1] = (out[-1][0], max(out[-1][1], hi))
-        else:
-            out.append((lo, hi))
-    return out
-
-
-def _intersect(a: list[tuple[float, float]], b: list[tuple[float, float]]) -> list[tuple[float, float]]:
-    out = []
-    for lo, hi in a:
-        for c, d in b:
-            x, y = max(lo, c), min(hi, d)
-            if y > x:
-                out.append((x, y))
-    return _merge(out)
-
-
-class PhantomTracker:
-    """Where vehicles the ego cannot see may be, on every lane leading into a path conflicting with
-    the ego's: per approach (:meth:`ogrit_sim.env.scene.JunctionGeometry.approaches`) the stretches
-    that may hold an unseen vehicle. At the first decision that is every occluded stretch; then each
-    stretch moves on as a vehicle would at between ``PHANTOM_MIN_SPEED`` and 1 times the speed limit,
-    is cut to what is occluded now (a vehicle there would be seen), and stretches reaching the far
-    end of the approach (unseen road beyond, or beyond the range) are added again; a vehicle the ego
-    saw on an approach and no longer sees starts a stretch where it was last seen. The phantom of an
-    approach is at the possible position nearest to the conflict point, at the speed limit."""
-
-    def __init__(self) -> None:
-        self.reset()
-
-    def reset(self) -> None:
-        self.t: float | None = None
-        self.possible: dict[int, list[tuple[float, float]]] = {}
-        self.seen: dict[str, tuple[int, float]] = {}  # visible vehicle -> (approach, position along it)
-
-    def update(self, scene: Scene) -> list[Claim]:
-        """The phantom claims at ``scene`` (called once per decision, in time order)."""
-        if scene.occlusion is None or not scene.ego_via:
-            return []
-        approaches = scene.geometry.approaches(scene.ego_via)
-        if not approaches:
-            return []
-        if self.t is not None and scene.time < self.t - 1e-9:
-            self.reset()  # a new episode
-        dt = None if self.t is None else scene.time - self.t
-        self.t = scene.time
-        stretches = scene.occlusion.occluded_stretches_many([a.line for a in approaches])
-        lost = self._lost(scene, approaches)
-        out = []
-        for k, (a, st) in enumerate(zip(approaches, stretches)):
-            occ = _merge([(float(lo), float(hi)) for lo, hi in st])
-            if dt is None:
-                possible = occ
-            else:
-                v_min = PHANTOM_MIN_SPEED * a.speed
-                moved = [(lo + v_min * dt, hi + a.speed * dt) for lo, hi in self.possible.get(k, [])]
-                moved += [(s - 0.5, s + a.speed * dt) for j, s in lost if j == k]
-                possible = _merge(_intersect(moved, occ) + [iv for iv in occ if iv[0] <= 0.5])
-            self.possible[k] = possible
-            if possible:
-                near = max(hi for _, hi in possible)
-                out.append(Claim(f"phantom_{k}", a.via, max(a.length - near, 0.0) + a.beyond, a.speed,
-                                 PHANTOM_LENGTH, True, phantom=True, v_max=a.speed,
-                                 v_path=min(scene.road_map.lane(v).speed for v in a.via)))
-        return out
-
-    def _lost(self, scene: Scene, approaches) -> list[tuple[int, float]]:
-        """(approach, position) where vehicles seen at the last decision are hidden now; remembers the
-        visible ones."""
-        import shapely
-
-        seen, lost = {}, []
-        for t in scene.targets:
-            if t.visible:
-                p = shapely.Point(t.x, t.y)
-                for k, a in enumerate(approaches):
-                    if a.shape.distance(p) < 2.5:
-                        seen[t.id] = (k, float(a.shape.project(p)))
-                        break
-            elif t.id in self.seen:
-                lost.append(self.seen[t.id])
-        self.seen = seen
-        return lost
 
 
 class Cautious(Policy):

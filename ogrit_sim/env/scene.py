@@ -266,6 +266,23 @@ def _upstream(m: RoadMap, lane: str, length: float) -> list[list[str]]:
     return out
 
 
+@dataclass(frozen=True)
+class Claim:
+    """A vehicle (``phantom``: an assumed one) the ego accounts for: its path's internal lanes
+    ``via`` at the ego's junction, distance [m] of its front to the conflict point, speed [m/s],
+    length [m], whether it has right of way over the ego, and its lane's speed limit [m/s]."""
+
+    vehicle: str
+    via: tuple[str, ...]
+    distance: float
+    speed: float
+    length: float
+    priority: bool
+    phantom: bool = False
+    v_max: float = 13.89
+    v_path: float = 13.89  # [m/s] the lowest speed limit of its junction path
+
+
 @dataclass
 class Target:
     """A vehicle in a :class:`Scene`: pose [m, rad], speed [m/s], length [m], lane and position ``s``
@@ -422,5 +439,5 @@ def _target(env, k: int, visible: bool) -> Target:
                   float(f.length[k]), float(s), goals=env._posteriors.get(vid) if visible else None)
 
 
-__all__ = ["JunctionGeometry", "Scene", "Target", "Approach", "build_scene", "conflict_point", "entry_speed",
+__all__ = ["JunctionGeometry", "Scene", "Target", "Claim", "Approach", "build_scene", "conflict_point", "entry_speed",
            "level_detector", "LEVELS", "LEADER_RANGE", "AREA_CLEARANCE", "UPSTREAM", "SCENE_RADIUS", "conflict_area"]
