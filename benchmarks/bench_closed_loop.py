@@ -9,7 +9,7 @@ false yield). Resets (SUMO start, warm-up, scripted vehicles) are not counted. C
 (``process_time``: SUMO runs in-process, so it counts; robust on a shared machine) and wall time
 are both printed, with the share of each stage. Target: >= 500 decisions per CPU second.
 
-    python benchmarks/bench_closed_loop.py [--model MODEL.json] [--episodes 10] [--seed 0] [--json FILE]
+    python benchmarks/bench_closed_loop.py [--model MODEL.json] [--episodes 10] [--seed 0] [--json-out FILE]
 
 Without ``--model`` an OGRIT model trained on synthetic samples (seeded) is used.
 """
@@ -17,10 +17,10 @@ Without ``--model`` an OGRIT model trained on synthetic samples (seeded) is used
 from __future__ import annotations
 
 import argparse
-import json
 import time
 
 import numpy as np
+from benchjson import Figures, add_json_out
 
 from experiments.closed_loop.jobs import END_AFTER_CLEARING
 from experiments.closed_loop.runner import MAX_EPISODE_SECONDS, WARMUP
@@ -37,7 +37,7 @@ def main() -> None:
     ap.add_argument("--model", default=None, help="model JSON (default: synthetic OGRIT)")
     ap.add_argument("--episodes", type=int, default=10)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--json", default=None, help="write the figures to this JSON file")
+    add_json_out(ap)
     args = ap.parse_args()
     model = load_model(args.model) if args.model else synthetic_model(n_queries=600, seed=0)
     env = GoalRecognitionEnv("bendplatz", case="a", agents="reactive", warmup=WARMUP,
@@ -79,10 +79,15 @@ def main() -> None:
           f"{share['step']:.0%}, scene {share['scene']:.0%}, policy {share['policy']:.0%}); "
           f"{targets / decisions:.1f} recognized targets per decision; target >= {TARGET:g} per CPU second: "
           f"{'met' if cpu_rate >= TARGET else 'NOT met'}")
-    if args.json:
-        with open(args.json, "w", encoding="utf-8") as f:
-            json.dump({"decisions": decisions, "cpu_s": cpu, "wall_s": wall, "decisions_per_cpu_s": cpu_rate,
-                       "shares": share, "targets_per_decision": targets / decisions, "target": TARGET}, f, indent=1)
+    figs = Figures("bench_closed_loop", "closed-loop decisions per CPU second with the recognizer in the loop "
+                   "(Bendplatz case a, reactive agents, full occlusion, recognizer:MODEL@0.4, oracle_visible's "
+                   "decision alongside)", clock="cpu", seed=args.seed)
+    figs.add("decisions per CPU second", round(cpu_rate), "1/s", f">= {TARGET:g}")
+    figs.add("decisions per wall second", round(rate), "1/s")
+    figs.add("recognized targets per decision", round(targets / decisions, 1), "")
+    for k, v in share.items():
+        figs.add(f"share of the CPU time: {k}", round(100 * v), "%")
+    figs.write(args.json_out)
 
 
 if __name__ == "__main__":

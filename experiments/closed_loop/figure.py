@@ -3,7 +3,8 @@
 Per (scenario, case, agents) a panel: each policy at each occlusion level is a point at its mean
 time to clear [s] (x, with its 95 % interval) and its unsafe rate (y, Wilson 95 % interval), colour
 by policy, marker by level, over all episodes (``conflict == "all"``). Written as
-``OUT/closed_loop_SCENARIO_CASE_AGENTS.png`` (atomically), one file per panel.
+``OUT/closed_loop_SCENARIO_CASE_AGENTS.png`` (atomically), one file per panel, and all panels side by
+side as ``OUT/closed_loop.png`` (the docs' figure).
 """
 
 from __future__ import annotations
@@ -50,15 +51,33 @@ def save_figures(doc: dict[str, Any], out: Path) -> list[Path]:
         if r["conflict"] == "all":
             groups.setdefault((r["scenario"], r["case"], r["agents"]), []).append(r)
     paths = []
+
+    def save(fig, name: str) -> None:
+        path = Path(out) / name
+        with atomic_path(path) as tmp:
+            fig.savefig(str(tmp), format="png", dpi=110)
+        paths.append(path)
+
     for (sc, case, agents), rows in groups.items():
         fig, ax = plt.subplots(figsize=(6.5, 4.8))
         try:
             draw_case(ax, rows, f"{sc} case {case} ({agents} agents): safety against efficiency, 95 % intervals")
             fig.tight_layout()
-            path = Path(out) / f"closed_loop_{sc}_{case}_{agents}.png"
-            with atomic_path(path) as tmp:
-                fig.savefig(str(tmp), format="png", dpi=120)
-            paths.append(path)
+            save(fig, f"closed_loop_{sc}_{case}_{agents}.png")
+        finally:
+            plt.close(fig)
+    if groups:
+        n = len(groups)
+        cols = min(n, 4)
+        fig, axes = plt.subplots((n + cols - 1) // cols, cols, figsize=(5.0 * cols, 4.2 * ((n + cols - 1) // cols)),
+                                 squeeze=False)
+        try:
+            for ax, ((sc, case, agents), rows) in zip(axes.flat, groups.items()):
+                draw_case(ax, rows, f"{sc} case {case} ({agents})")
+            for ax in list(axes.flat)[n:]:
+                ax.axis("off")
+            fig.tight_layout()
+            save(fig, "closed_loop.png")
         finally:
             plt.close(fig)
     return paths

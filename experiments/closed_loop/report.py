@@ -190,16 +190,18 @@ def table(doc: dict[str, Any]) -> str:
 # --------------------------------------------------------------------------- the docs' results
 
 def summary(doc: dict[str, Any]) -> dict[str, Any]:
-    """The part of a ``closed_loop.json`` document the docs show (kept as ``docs/results/closed_loop.json``):
-    the rows over all episodes, the tests against ``oracle_visible``, the checks and the provenance."""
+    """The part of a ``closed_loop.json`` document the docs keep (``docs/data/closed_loop.json``, written by
+    ``tools/render_docs.py --from closed-loop=DIR``): the rows over all episodes, the tests against
+    ``oracle_visible``, the checks and the provenance."""
     return {"format": doc["format"], "rows": [r for r in doc["rows"] if r["conflict"] == "all"],
             "tests": [t for t in doc["tests"] if REFERENCE in (t["a"], t["b"])],
             "checks": doc["checks"], "provenance": doc["provenance"]}
 
 
-def markdown(doc: dict[str, Any]) -> str:
+def markdown(doc: dict[str, Any], *, provenance_line: bool = True) -> str:
     """The results as Markdown tables (one per scenario, case and agents; every episode), the checks
-    and the command that made them (the docs page's generated block)."""
+    and (``provenance_line``) the command that made them; the docs' Results page shows it
+    (``tools/render_docs.py``)."""
     fmt = lambda x, f: "–" if x is None else format(x, f)  # noqa: E731
     out = []
     groups: dict[tuple, list[dict]] = {}
@@ -225,32 +227,20 @@ def markdown(doc: dict[str, Any]) -> str:
     out.append("Acceptance checks (issue 21):")
     out.append("")
     out += [f"- {line}" for line in checks(doc)]
-    p = doc["provenance"]
-    out += ["", f"Made by `{p['command']}` (seed {p['seed']}, ogrit-sim {p['version']}, commit {p['commit']})."]
+    if provenance_line:
+        p = doc["provenance"]
+        out += ["", f"Made by `{p['command']}` (seed {p['seed']}, ogrit-sim {p['version']}, commit {p['commit']})."]
     return "\n".join(out)
 
 
-BLOCK_START, BLOCK_END = "<!-- results: ", "<!-- /results -->"
-
-
-def fill_docs(text: str, results: str) -> str:
-    """``text`` (a docs page) with its generated results block (between ``BLOCK_START ...-->`` and
-    ``BLOCK_END``) replaced by ``results``."""
-    a = text.index(BLOCK_START)
-    a = text.index("-->", a) + 3
-    b = text.index(BLOCK_END, a)
-    return text[:a] + "\n" + results.rstrip("\n") + "\n" + text[b:]
-
-
 def _main(argv: list[str] | None = None) -> int:
-    """``python -m experiments.closed_loop.report OUT/closed_loop.json [--summary FILE] [--docs PAGE]``: print
-    the Markdown results (write the docs' summary file; fill the page's generated block)."""
+    """``python -m experiments.closed_loop.report OUT/closed_loop.json [--summary FILE]``: print the Markdown
+    results (and write the summary the docs keep)."""
     import argparse
 
     ap = argparse.ArgumentParser(description=_main.__doc__)
     ap.add_argument("document", type=Path)
     ap.add_argument("--summary", type=Path, default=None, help="write the docs' summary JSON here")
-    ap.add_argument("--docs", type=Path, default=None, help="fill this page's generated results block")
     args = ap.parse_args(argv)
     doc = json.loads(args.document.read_text(encoding="utf-8"))
     if args.summary is not None:
@@ -258,12 +248,7 @@ def _main(argv: list[str] | None = None) -> int:
 
         doc = summary(doc)
         write_text(args.summary, json.dumps(doc, separators=(",", ":")) + "\n")
-    md = markdown(doc)
-    if args.docs is not None:
-        from recognizer.atomic import write_text
-
-        write_text(args.docs, fill_docs(args.docs.read_text(encoding="utf-8"), md))
-    print(md)
+    print(markdown(doc))
     return 0
 
 
@@ -271,5 +256,4 @@ if __name__ == "__main__":
     raise SystemExit(_main())
 
 
-__all__ = ["document", "save_document", "acceptance", "checks", "table", "summary", "markdown", "fill_docs",
-           "FORMAT"]
+__all__ = ["document", "save_document", "acceptance", "checks", "table", "summary", "markdown", "FORMAT"]

@@ -42,11 +42,15 @@ def register(sub) -> None:
     p.add_argument("scenario", metavar="SCENARIO", help="scenario name (bendplatz, ...)")
     p.add_argument("--policy", default="cautious", metavar="P",
                    help="blind, naive, cautious, recognizer:MODEL[@T], oracle_visible or oracle (default cautious)")
-    p.add_argument("--seed", type=seed_int, default=0, metavar="N", help="seed of the episode (0 <= N < 2**31)")
+    p.add_argument("--seed", type=seed_int, default=0, metavar="N",
+                   help="seed of the episode, 0 <= N < 2**31 (default 0)")
     p.add_argument("--out", type=_gif, required=True, metavar="FILE.gif", help="output GIF")
-    p.add_argument("--model", type=Path, default=None, metavar="FILE", help="recognizer model JSON (labels)")
-    p.add_argument("--occlusion", default="full", choices=("none", "buildings", "full"), help="occlusion level")
-    p.add_argument("--case", default=None, metavar="NAME", help="a closed-loop case of the scenario file")
+    p.add_argument("--model", type=Path, default=None, metavar="FILE",
+                   help="a model file whose posteriors label the targets (default: the policy's model file, if any)")
+    p.add_argument("--occlusion", default="full", choices=("none", "buildings", "full"),
+                   help="what occludes the ego's view: nothing, the buildings, or buildings and vehicles (default full)")
+    p.add_argument("--case", default=None, metavar="NAME",
+                   help="a closed-loop case of the scenario file (default: none, the ego on a road that must yield)")
     p.add_argument("--agents", default="reactive", choices=("reactive", "yielding"),
                    help="who drives the others (with --case; default reactive)")
     p.add_argument("--max-seconds", type=_seconds, default=30.0, metavar="S",
