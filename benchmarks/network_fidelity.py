@@ -79,13 +79,13 @@ def _row(name: str, sc, ref: Path) -> dict:
     """Every measure of one scenario (see the module docstring)."""
     import sumolib
 
-    from ogrit_sim.networks.coverage import (fidelity, goal_lane_distances, lane_coverage, lane_crossings,
+    from ogrit_sim.networks.coverage import (MappedArea, fidelity, goal_lane_distances, lane_coverage, lane_crossings,
                                        unmatched_crossings)
     from ogrit_sim.networks.coverage import entry_routes
     from ogrit_sim.networks.topology import route_exists
 
     centre = sc.goal_points.mean(0)
-    r: dict = {"f": fidelity(ref, sc.network_path, centre)}
+    r: dict = {"f": fidelity(ref, sc.network_path, centre, area=MappedArea.of(ref))}
     r["g_ours"] = goal_lane_distances(sc.network_path, sc.goal_points)
     r["g_ref"] = goal_lane_distances(ref, sc.goal_points)
     goals_ok = bool(np.all((r["g_ours"] <= 2.0) | (r["g_ours"] <= r["g_ref"] + 0.5)))

@@ -219,7 +219,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--agents", default=DEFAULT_AGENTS, metavar="KIND",
                         help="who drives the others: reactive (SUMO drivers that do not give way to the ego), "
                              "yielding (SUMO's drivers as they are) or replay (recorded trajectories; "
-                             f"--recordings DIR, default: the project's own) (default {DEFAULT_AGENTS})")
+                             f"--recordings DIR, else the project's own) (default {DEFAULT_AGENTS})")
     parser.add_argument("--max-seconds", type=seconds, default=MAX_EPISODE_SECONDS, metavar="S",
                         help=f"[s] of ego driving per episode (default {MAX_EPISODE_SECONDS:g})")
     parser.add_argument("--models-dir", type=Path, default=None, metavar="DIR",

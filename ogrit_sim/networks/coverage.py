@@ -149,15 +149,39 @@ def sample_lines(shapes: list[np.ndarray], step: float = 0.5) -> tuple[np.ndarra
 
 
 def directed_distances(src: list[np.ndarray], dst: list[np.ndarray], centre: np.ndarray,
-                       radius: float, step: float = 0.5) -> np.ndarray:
-    """Distance [m] from each sample of ``src`` within ``radius`` of ``centre`` to the nearest ``dst`` line."""
+                       radius: float, step: float = 0.5, area=None) -> np.ndarray:
+    """Distance [m] from each sample of ``src`` within ``radius`` of ``centre`` (and inside ``area``, an
+    object with ``contains(x, y)`` such as :class:`recognizer.scenario.RecordedArea`, when given) to the
+    nearest ``dst`` line."""
     import shapely
 
     pts, _ = sample_lines(src, step)
     pts = pts[np.hypot(*(pts - centre).T) <= radius]
+    if area is not None:
+        pts = pts[area.contains(pts[:, 0], pts[:, 1])]
     tree = shapely.STRtree([shapely.LineString(s) for s in dst])
     _, d = tree.query_nearest(shapely.points(pts), return_distance=True, all_matches=False)
     return d
+
+
+@dataclass(frozen=True)
+class MappedArea:
+    """The convex hull of a net's lane centrelines: the area a reference map covers. ``contains``
+    matches :meth:`recognizer.scenario.RecordedArea.contains`."""
+
+    hull: object  # shapely Polygon
+
+    @classmethod
+    def of(cls, net_path: Path) -> "MappedArea":
+        import shapely
+
+        return cls(shapely.MultiLineString([s for _, s, _ in lane_lines(net_path, max_gap=math.inf)]).convex_hull)
+
+    def contains(self, x, y) -> np.ndarray:
+        """(n,) bool: the points (x, y) [m] lie inside the hull (or on its boundary)."""
+        import shapely
+
+        return shapely.intersects_xy(self.hull, np.asarray(x, float), np.asarray(y, float))
 
 
 @dataclass(frozen=True)
@@ -176,8 +200,12 @@ class Fidelity:
                 and self.ref_to_ours_p95 <= p95 and self.ours_to_ref_p95 <= p95)
 
 
-def fidelity(ref_net: Path, our_net: Path, centre, radius: float = 60.0, step: float = 0.5) -> Fidelity:
-    """Compare every car lane (normal and junction-internal) within ``radius`` [m] of ``centre``.
+def fidelity(ref_net: Path, our_net: Path, centre, radius: float = 60.0, step: float = 0.5,
+             area=None) -> Fidelity:
+    """Compare every car lane (normal and junction-internal) within ``radius`` [m] of ``centre`` and,
+    when ``area`` is given (a :class:`MappedArea`, e.g. the reference's, or a scenario's
+    ``recorded_area``), inside it: the networks' approaches may extend beyond the mapped area,
+    where the reference has no lanes to compare with.
 
     Reference -> ours uses the reference's valid lanes (internal lanes with broken
     shapes, see :func:`lane_lines`, cannot be asked for); ours -> reference measures
@@ -188,8 +216,8 @@ def fidelity(ref_net: Path, our_net: Path, centre, radius: float = 60.0, step: f
     ref_all = [s for _, s, _ in lane_lines(ref_net, max_gap=math.inf)]
     ours = [s for _, s, _ in lane_lines(our_net)]
     c = np.asarray(centre, dtype=float)
-    a = directed_distances(ref_valid, ours, c, radius, step)
-    b = directed_distances(ours, ref_all, c, radius, step)
+    a = directed_distances(ref_valid, ours, c, radius, step, area)
+    b = directed_distances(ours, ref_all, c, radius, step, area)
     return Fidelity(float(np.median(a)), float(np.percentile(a, 95)), float(np.median(b)),
                     float(np.percentile(b, 95)), int(a.size), int(b.size))
 
