@@ -6,7 +6,8 @@
 * :mod:`~experiments.closed_loop.replay`: the project's recordings and the ego's slots (``--agents replay``).
 * :mod:`~experiments.closed_loop.stats`: rows, McNemar and paired-bootstrap tests.
 * :mod:`~experiments.closed_loop.report`: ``closed_loop.json``, the table and the acceptance checks.
-* :mod:`~experiments.closed_loop.figure`: safety against efficiency, one figure per case.
+* :mod:`~experiments.closed_loop.figure`: safety against efficiency, one figure per case and all side by side
+  (``closed_loop.png``, one legend).
 """
 
 from __future__ import annotations

@@ -15,9 +15,11 @@ from typing import Any
 MARKERS = {"none": "o", "buildings": "^", "full": "s"}
 
 
-def draw_case(ax, rows: list[dict[str, Any]], title: str) -> None:
-    """Draw the rows of one (scenario, case, agents) on ``ax``."""
-    policies = list(dict.fromkeys(r["policy"] for r in rows))
+def draw_case(ax, rows: list[dict[str, Any]], title: str, policies: list[str] | None = None,
+              legend: bool = True) -> None:
+    """Draw the rows of one (scenario, case, agents) on ``ax``; ``policies`` fixes the colour order
+    (default: as they come), ``legend`` puts a legend of policy and level on the panel."""
+    policies = policies or list(dict.fromkeys(r["policy"] for r in rows))
     for r in rows:
         if r["time_to_clear_s"] is None or r["unsafe_rate"] is None:
             continue
@@ -34,7 +36,16 @@ def draw_case(ax, rows: list[dict[str, Any]], title: str) -> None:
     ax.set_ylim(-0.02, 1.02)
     ax.set_title(title, fontsize=9)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=6, ncol=2)
+    if legend:
+        ax.legend(fontsize=6, ncol=2)
+
+
+def legend_handles(policies: list[str], levels: list[str]) -> list:
+    """Legend entries for a figure of several panels: a colour per policy, a marker per level."""
+    from matplotlib.lines import Line2D
+
+    return ([Line2D([], [], color=f"C{k % 10}", marker="o", ls="", label=p) for k, p in enumerate(policies)]
+            + [Line2D([], [], color="0.3", marker=MARKERS.get(lv, "D"), ls="", label=f"level {lv}") for lv in levels])
 
 
 def save_figures(doc: dict[str, Any], out: Path) -> list[Path]:
@@ -71,16 +82,21 @@ def save_figures(doc: dict[str, Any], out: Path) -> list[Path]:
         cols = min(n, 4)
         fig, axes = plt.subplots((n + cols - 1) // cols, cols, figsize=(5.0 * cols, 4.2 * ((n + cols - 1) // cols)),
                                  squeeze=False)
+        policies = list(dict.fromkeys(r["policy"] for rows in groups.values() for r in rows))
+        levels = list(dict.fromkeys(r["level"] for rows in groups.values() for r in rows))
         try:
             for ax, ((sc, case, agents), rows) in zip(axes.flat, groups.items()):
-                draw_case(ax, rows, f"{sc} case {case} ({agents})")
+                name = "all cases pooled" if case == "all" else f"case {case}"
+                draw_case(ax, rows, f"{sc} {name} ({agents} agents)", policies, legend=False)
             for ax in list(axes.flat)[n:]:
                 ax.axis("off")
-            fig.tight_layout()
+            handles = legend_handles(policies, levels)
+            fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8, frameon=False)
+            fig.tight_layout(rect=(0, 0.07 / ((n + cols - 1) // cols), 1, 1))
             save(fig, "closed_loop.png")
         finally:
             plt.close(fig)
     return paths
 
 
-__all__ = ["draw_case", "save_figures", "MARKERS"]
+__all__ = ["draw_case", "legend_handles", "save_figures", "MARKERS"]

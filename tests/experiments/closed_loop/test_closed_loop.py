@@ -82,6 +82,32 @@ def test_document_on_hand_made_episodes(tmp_path):
     json.dumps(doc)  # JSON-ready
 
 
+def test_figures_one_per_case_and_all_side_by_side(tmp_path):
+    """A PNG per (scenario, case, agents) and ``closed_loop.png`` with every panel; one legend entry per
+    policy and level."""
+    from PIL import Image
+
+    from experiments.closed_loop.figure import legend_handles, save_figures
+
+    def row(case, level, policy, t, u):
+        return {"scenario": "bendplatz", "case": case, "agents": "reactive", "level": level, "conflict": "all",
+                "policy": policy, "time_to_clear_s": t, "time_to_clear_ci_s": [t - 1.0, t + 1.0], "unsafe_rate": u,
+                "unsafe_ci": [max(u - 0.1, 0.0), u + 0.1]}
+
+    rows = [row(c, lv, p, t, u) for c in ("a", "b", "all") for lv in ("none", "full")
+            for p, t, u in (("blind", 8.0, 0.5), ("oracle", 12.0, 0.0))]
+    rows.append({**row("a", "full", "oracle", 12.0, 0.0), "conflict": "yes"})  # only conflict == all is drawn
+    paths = save_figures({"rows": rows}, tmp_path)
+    assert [p.name for p in paths] == ["closed_loop_bendplatz_a_reactive.png", "closed_loop_bendplatz_b_reactive.png",
+                                       "closed_loop_bendplatz_all_reactive.png", "closed_loop.png"]
+    w_one, _ = Image.open(paths[0]).size
+    w_all, _ = Image.open(paths[-1]).size
+    assert w_all > 2 * w_one  # three panels side by side
+    assert [h.get_label() for h in legend_handles(["blind", "oracle"], ["none", "full"])] == [
+        "blind", "oracle", "level none", "level full"]
+    assert save_figures({"rows": []}, tmp_path / "empty") == []
+
+
 @pytest.mark.sumo
 def test_small_sweep_is_deterministic_executor_independent_and_resumable(tmp_path):
     from experiments.closed_loop import run_closed_loop
