@@ -108,5 +108,6 @@ nav:
       - experiments.evaluation: api/experiments.evaluation.md
       - experiments.runners: api/experiments.runners.md
       - experiments.stress: api/experiments.stress.md
+      - experiments.realism: api/experiments.realism.md
       - experiments.closed_loop: api/experiments.closed_loop.md
   - Changelog: changelog.md

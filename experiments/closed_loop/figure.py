@@ -25,9 +25,9 @@ def draw_case(ax, rows: list[dict[str, Any]], title: str, policies: list[str] | 
             continue
         k = policies.index(r["policy"])
         x, y = r["time_to_clear_s"], r["unsafe_rate"]
-        xerr = None if r["time_to_clear_ci_s"] is None else [[max(x - r["time_to_clear_ci_s"][0], 0.0)],
+        xerr = None if r.get("time_to_clear_ci_s") is None else [[max(x - r["time_to_clear_ci_s"][0], 0.0)],
                                                               [max(r["time_to_clear_ci_s"][1] - x, 0.0)]]
-        yerr = None if r["unsafe_ci"] is None else [[max(y - r["unsafe_ci"][0], 0.0)],
+        yerr = None if r.get("unsafe_ci") is None else [[max(y - r["unsafe_ci"][0], 0.0)],
                                                     [max(r["unsafe_ci"][1] - y, 0.0)]]
         ax.errorbar(x, y, xerr=xerr, yerr=yerr, fmt=MARKERS.get(r["level"], "D"), color=f"C{k % 10}", capsize=2,
                     ms=5, lw=0.8, label=f"{r['policy']} ({r['level']})")

@@ -162,7 +162,7 @@ def acceptance(doc: dict[str, Any], cells: dict, *, seed: int = 0) -> list[dict[
 def checks(doc: dict[str, Any]) -> list[str]:
     """The acceptance checks as console lines."""
     lines = []
-    for c in doc["checks"]:
+    for c in doc.get("checks", []):
         v = ", ".join(f"{k} {x:.3g}" if isinstance(x, float) else f"{k} {x}" for k, x in c["value"].items())
         lines.append(f"{'PASS' if c['pass'] else 'FAIL'} {c['scenario']} case {c['case']} ({c['agents']}): "
                      f"{c['name']}: {v}")
@@ -195,7 +195,7 @@ def summary(doc: dict[str, Any]) -> dict[str, Any]:
     ``oracle_visible``, the checks and the provenance."""
     return {"format": doc["format"], "rows": [r for r in doc["rows"] if r["conflict"] == "all"],
             "tests": [t for t in doc["tests"] if REFERENCE in (t["a"], t["b"])],
-            "checks": doc["checks"], "provenance": doc["provenance"]}
+            "checks": doc.get("checks", []), "provenance": doc["provenance"]}
 
 
 def markdown(doc: dict[str, Any], *, provenance_line: bool = True) -> str:
@@ -214,7 +214,7 @@ def markdown(doc: dict[str, Any], *, provenance_line: bool = True) -> str:
                 "| false go | false yield | hidden |",
                 "|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
-            ci = r["unsafe_ci"]
+            ci = r.get("unsafe_ci")  # (our runs write it; DESIGN.md does not require it)
             d = r.get("time_to_clear_diff_s")
             diff = "–" if not d else format(d["diff"], "+.1f")
             out.append(
@@ -224,9 +224,8 @@ def markdown(doc: dict[str, Any], *, provenance_line: bool = True) -> str:
                 f"| {diff} | {fmt(r['false_go_rate'], '.3f')} "
                 f"| {fmt(r['false_yield_rate'], '.3f')} | {fmt(r['hidden_share'], '.2f')} |")
         out.append("")
-    out.append("Acceptance checks (issue 21):")
-    out.append("")
-    out += [f"- {line}" for line in checks(doc)]
+    if doc.get("checks"):
+        out += ["Acceptance checks (issue 21):", ""] + [f"- {line}" for line in checks(doc)]
     if provenance_line:
         p = doc["provenance"]
         out += ["", f"Made by `{p['command']}` (seed {p['seed']}, ogrit-sim {p['version']}, commit {p['commit']})."]

@@ -263,9 +263,10 @@ def test_shipped_network_names_no_path_of_a_machine(name):
     text = (networks_dir() / f"{name}.net.xml").read_text(encoding="utf-8")
     values = _header_values(text)
     assert values and not [v for v in values if v.startswith(("/", "~")) or re.match(r"^[A-Za-z]:[\\/]", v)]
-    assert "/work/" not in text and "/home/" not in text and "/tmp/" not in text
+    machine = ["/" + d + "/" for d in ("work", "home", "root", "tmp")]  # (split: this file names no path either)
+    assert not [m for m in machine if m in text]
     for src in (networks_dir() / "src" / name).iterdir():
-        assert "/work/" not in src.read_text(encoding="utf-8"), src
+        assert not [m for m in machine if m in src.read_text(encoding="utf-8")], src
 
 
 @pytest.mark.parametrize("name", ["heckstrasse", "neuweiler", "rdb1"])
