@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-23T18:40:56.567725+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T19:31:16.133186+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -38,7 +38,7 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="20" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="28.01,-66.87,83.99,0.40" origBoundary="28.01,-66.87,83.99,0.40" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-57.28,-156.35,163.95,89.88" origBoundary="-57.28,-156.35,163.95,89.88" projParameter="!"/>
 
     <edge id=":j0_0" function="internal">
         <lane id=":j0_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.12" length="17.02" width="3.00" shape="64.19,-19.84 63.84,-20.19 63.48,-20.53 63.12,-20.87 62.75,-21.18 62.37,-21.49 61.97,-21.78 61.57,-22.05 61.16,-22.31 60.74,-22.55 60.30,-22.78 59.86,-22.98 59.41,-23.16 58.95,-23.32 58.48,-23.47 58.01,-23.59 57.54,-23.68 57.06,-23.76 56.58,-23.81 56.10,-23.84 55.61,-23.84 55.13,-23.82 54.65,-23.77 54.17,-23.69 53.70,-23.59 53.24,-23.46 52.78,-23.31 52.33,-23.13 51.89,-22.93 51.46,-22.71 51.05,-22.46 50.64,-22.20 50.25,-21.91 49.86,-21.61 49.49,-21.30 49.12,-20.97"/>
@@ -83,31 +83,31 @@
         <lane id=":j0_13_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="4.64" length="17.59" width="3.50" shape="52.43,-28.58 52.84,-28.83 53.27,-29.06 53.71,-29.25 54.16,-29.42 54.62,-29.56 55.09,-29.67 55.57,-29.74 56.05,-29.79 56.53,-29.80 57.01,-29.78 57.49,-29.73 57.96,-29.65 58.43,-29.54 58.89,-29.39 59.34,-29.22 59.78,-29.01 60.20,-28.78 60.61,-28.53 61.01,-28.25 61.40,-27.96 61.78,-27.64 62.14,-27.31 62.50,-26.97 62.85,-26.62 63.19,-26.26 63.52,-25.89 63.85,-25.52 64.18,-25.15 64.51,-24.78 64.84,-24.40 65.17,-24.03 65.50,-23.66 65.82,-23.28 66.15,-22.91 66.48,-22.53 66.81,-22.15"/>
     </edge>
 
-    <edge id="e0" from="j1" to="j0" priority="3" shape="28.01,0.40 48.00,-21.97">
-        <lane id="e0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.00" width="3.00" shape="24.65,-2.60 44.64,-24.97"/>
-        <lane id="e0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.00" width="3.00" shape="26.89,-0.60 46.88,-22.97"/>
+    <edge id="e0" from="j1" to="j0" priority="3" shape="-51.95,89.88 28.01,0.40 48.00,-21.97">
+        <lane id="e0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="150.00" width="3.00" shape="-55.31,86.88 24.65,-2.60 44.64,-24.97"/>
+        <lane id="e0_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="150.00" width="3.00" shape="-53.07,88.88 26.89,-0.60 46.88,-22.97"/>
     </edge>
-    <edge id="e0r" from="j0" to="j1" priority="3" shape="48.00,-21.97 28.01,0.40">
-        <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.00" width="3.00" shape="49.12,-20.97 29.13,1.40"/>
+    <edge id="e0r" from="j0" to="j1" priority="3" shape="48.00,-21.97 28.01,0.40 -51.95,89.88">
+        <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="150.00" width="3.00" shape="49.12,-20.97 29.13,1.40 -50.83,90.88"/>
     </edge>
-    <edge id="e1" from="j2" to="j0" priority="1" shape="29.85,-59.19 48.00,-42.00">
-        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="25.00" width="3.50" shape="31.05,-60.46 49.20,-43.27"/>
+    <edge id="e1" from="j2" to="j0" priority="1" shape="-57.28,-141.71 29.85,-59.19 48.00,-42.00">
+        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="145.00" width="3.50" shape="-56.08,-142.98 31.05,-60.46 49.20,-43.27"/>
     </edge>
-    <edge id="e1r" from="j0" to="j2" priority="1" shape="48.00,-42.00 29.85,-59.19">
-        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="25.00" width="3.50" shape="46.80,-40.73 28.65,-57.92"/>
+    <edge id="e1r" from="j0" to="j2" priority="1" shape="48.00,-42.00 29.85,-59.19 -57.28,-141.71">
+        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="145.00" width="3.50" shape="46.80,-40.73 28.65,-57.92 -58.48,-140.44"/>
     </edge>
-    <edge id="e2" from="j3" to="j0" priority="3" shape="83.99,-66.87 64.00,-44.50">
-        <lane id="e2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.00" width="3.50" shape="87.16,-64.04 67.17,-41.67"/>
-        <lane id="e2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.00" width="2.50" shape="84.92,-66.04 64.93,-43.67"/>
+    <edge id="e2" from="j3" to="j0" priority="3" shape="163.95,-156.35 83.99,-66.87 64.00,-44.50">
+        <lane id="e2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="150.00" width="3.50" shape="167.12,-153.52 87.16,-64.04 67.17,-41.67"/>
+        <lane id="e2_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="150.00" width="2.50" shape="164.88,-155.52 84.92,-66.04 64.93,-43.67"/>
     </edge>
-    <edge id="e2r" from="j0" to="j3" priority="3" shape="64.00,-44.50 83.99,-66.87">
-        <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="30.00" width="3.00" shape="62.88,-45.50 82.87,-67.87"/>
+    <edge id="e2r" from="j0" to="j3" priority="3" shape="64.00,-44.50 83.99,-66.87 163.95,-156.35">
+        <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="150.00" width="3.00" shape="62.88,-45.50 82.87,-67.87 162.83,-157.35"/>
     </edge>
-    <edge id="e3" from="j4" to="j0" priority="1" shape="82.00,-2.22 65.50,-21.00">
-        <lane id="e3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="25.00" width="3.50" shape="80.69,-1.06 64.19,-19.84"/>
+    <edge id="e3" from="j4" to="j0" priority="1" shape="161.20,87.93 82.00,-2.22 65.50,-21.00">
+        <lane id="e3_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="145.00" width="3.50" shape="159.89,89.09 80.69,-1.06 64.19,-19.84"/>
     </edge>
-    <edge id="e3r" from="j0" to="j4" priority="1" shape="65.50,-21.00 82.00,-2.22">
-        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="25.00" width="3.50" shape="66.81,-22.16 83.31,-3.38"/>
+    <edge id="e3r" from="j0" to="j4" priority="1" shape="65.50,-21.00 82.00,-2.22 161.20,87.93">
+        <lane id="e3r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="145.00" width="3.50" shape="66.81,-22.16 83.31,-3.38 162.51,86.77"/>
     </edge>
 
     <junction id="j0" type="priority" x="55.85" y="-32.79" incLanes="e3_0 e2_0 e2_1 e1_0 e0_0 e0_1" intLanes=":j0_0_0 :j0_1_0 :j0_2_0 :j0_3_0 :j0_4_0 :j0_12_0 :j0_6_0 :j0_7_0 :j0_8_0 :j0_9_0 :j0_10_0 :j0_13_0" shape="62.87,-18.69 68.13,-23.31 66.07,-26.14 64.86,-28.99 64.49,-31.85 64.97,-34.72 66.30,-37.60 68.47,-40.50 61.76,-46.50 59.74,-44.53 57.77,-43.22 55.85,-42.57 53.98,-42.57 52.17,-43.23 50.41,-44.54 45.59,-39.46 47.04,-37.66 47.77,-35.68 47.78,-33.52 47.08,-31.19 45.66,-28.67 43.53,-25.97 50.24,-19.97 52.20,-21.74 54.22,-22.71 56.30,-22.90 58.43,-22.29 60.62,-20.89">
@@ -124,10 +124,10 @@
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000011000" foes="000110011110" cont="1"/>
     </junction>
-    <junction id="j1" type="dead_end" x="28.01" y="0.40" incLanes="e0r_0" intLanes="" shape="28.01,0.40 30.25,2.40 28.01,0.40"/>
-    <junction id="j2" type="dead_end" x="29.85" y="-59.19" incLanes="e1r_0" intLanes="" shape="29.85,-59.19 27.44,-56.65 29.85,-59.19"/>
-    <junction id="j3" type="dead_end" x="83.99" y="-66.87" incLanes="e2r_0" intLanes="" shape="83.99,-66.87 81.75,-68.87 83.99,-66.87"/>
-    <junction id="j4" type="dead_end" x="82.00" y="-2.22" incLanes="e3r_0" intLanes="" shape="82.00,-2.22 84.63,-4.53 82.00,-2.22"/>
+    <junction id="j1" type="dead_end" x="-51.95" y="89.88" incLanes="e0r_0" intLanes="" shape="-51.95,89.88 -49.71,91.88 -51.95,89.88"/>
+    <junction id="j2" type="dead_end" x="-57.28" y="-141.71" incLanes="e1r_0" intLanes="" shape="-57.28,-141.71 -59.69,-139.17 -57.28,-141.71"/>
+    <junction id="j3" type="dead_end" x="163.95" y="-156.35" incLanes="e2r_0" intLanes="" shape="163.95,-156.35 161.71,-158.35 163.95,-156.35"/>
+    <junction id="j4" type="dead_end" x="161.20" y="87.93" incLanes="e3r_0" intLanes="" shape="161.20,87.93 163.83,85.62 161.20,87.93"/>
 
     <junction id=":j0_12_0" type="internal" x="61.26" y="-40.01" incLanes=":j0_5_0 e0_0" intLanes=":j0_1_0 :j0_2_0 :j0_7_0 :j0_8_0 :j0_9_0 :j0_10_0"/>
     <junction id=":j0_13_0" type="internal" x="52.43" y="-28.58" incLanes=":j0_11_0 e2_0" intLanes=":j0_1_0 :j0_2_0 :j0_3_0 :j0_4_0 :j0_7_0 :j0_8_0"/>

@@ -100,6 +100,13 @@ class Recognizer:
     def detector(self):
         return self.queries.detector
 
+    def reset(self) -> None:
+        """Forget every frame, sighting and the model's memory (a new episode); the static caches and the
+        model stay."""
+        self.queries.reset()
+        self.skipped = {}
+        self.memory = {}
+
     # ------------------------------------------------------------------ input
     def observe(self, frame: Frame, *, egos: Iterable[str] = ()) -> None:
         """Add a frame; for each of ``egos`` also record which vehicles it sees."""

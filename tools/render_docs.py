@@ -273,19 +273,14 @@ def render_stress(files: Docs) -> str:
 
 @renderer("closed-loop", "results", "Closed loop", "closed_loop.json")
 def render_closed_loop(files: Docs) -> str:
+    from experiments.closed_loop.report import markdown
+
     doc = files["closed_loop.json"]
-    rows = [[r["scenario"], str(r["case"]), str(r["level"]), str(r["agents"]), str(r["conflict"]), f"`{r['policy']}`",
-             str(r["episodes"]), fmt(r.get("unsafe_rate")), str(r.get("at_fault_collisions", "-")),
-             fmt(r.get("time_to_clear_s"), r.get("time_to_clear_se_s"), 2)] for r in doc["rows"]]
-    parts = ["`ogrit-sim experiment closed-loop` (see [Closed loop](guide/closed-loop.md)):", "",
-             table(["scenario", "case", "occlusion", "agents", "conflict", "policy", "episodes", "unsafe rate",
-                    "at-fault collisions", "time to clear [s]"], rows), ""]
-    tests = doc.get("tests") or []
-    if tests:
-        parts += ["Paired tests:", "", table(["scenario", "case", "level", "a", "b", "metric", "difference", "p"],
-                                              [[t["scenario"], str(t["case"]), str(t["level"]), f"`{t['a']}`",
-                                                f"`{t['b']}`", t["metric"], fmt(t["diff"]), fmt(t["p_value"])]
-                                               for t in tests]), ""]
+    parts = ["`ogrit-sim experiment closed-loop` (see [Closed loop](guide/closed-loop.md)): per case, level and "
+             "policy over every episode, with Wilson 95 % intervals, the paired difference of the time to clear to "
+             "`oracle_visible`, and the acceptance checks of issue 21.", "",
+             markdown(doc, provenance_line=False), "", "![closed loop: safety against efficiency](closed_loop.png)",
+             "", "*Unsafe rate against the time to clear the junction, one panel per case, 95 % intervals.*", ""]
     return "\n".join(parts + [made_by(doc), ""])
 
 
@@ -448,6 +443,10 @@ def _scrub(obj: Any, run: Path) -> Any:
 def _copy_json(src: Path, dst: Path, run: Path) -> None:
     dst.parent.mkdir(parents=True, exist_ok=True)
     doc = _scrub(json.loads(src.read_text(encoding="utf-8")), run)
+    if dst.name == "closed_loop.json":  # the part the page shows (the whole file runs to hundreds of kB)
+        from experiments.closed_loop.report import summary
+
+        doc = summary(doc)
     dst.write_text(json.dumps(doc, indent=1, ensure_ascii=False) + "\n", encoding="utf-8")
 
 

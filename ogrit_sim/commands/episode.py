@@ -1,18 +1,21 @@
 """``ogrit-sim render-episode SCENARIO --policy P --seed N --out episode.gif``.
 
-Runs one closed-loop episode of :class:`ogrit_sim.env.environment.GoalRecognitionEnv` (the ego on a
-road that must yield, as in ``experiment closed-loop``) driven by policy ``P`` (see
-:mod:`ogrit_sim.env.policies`) and writes a top-down animation (matplotlib's pillow writer,
-one frame per decision): lanes, buildings, vehicles (ego orange, visible blue, hidden
-red), the ego's occluded region shaded, and each visible target labelled with its most
-likely goal and probability. The labels need a model: ``--model FILE`` (the policy's
-model for ``recognizer:MODEL`` when MODEL is a file); without one no labels are drawn.
+Runs one closed-loop episode of :class:`ogrit_sim.env.environment.GoalRecognitionEnv` driven by
+policy ``P`` (see :mod:`ogrit_sim.env.policies`) and writes a top-down animation (matplotlib's
+pillow writer, one frame per decision): lanes, buildings, vehicles (ego orange, visible blue,
+hidden red), the ego's occluded region shaded, and each visible target labelled with its most
+likely goal and probability. With ``--case`` (a closed-loop case of the scenario file) the ego
+drives the case's route with its scripted vehicle, among ``--agents``; without one, the ego comes
+from a road that must yield. The labels need a model: ``--model FILE`` (the policy's model for
+``recognizer:MODEL`` when MODEL is a file); without one no labels are drawn.
 
 ``--format html`` (or an ``--out`` ending in ``.html``) writes the episode as the interactive page of
 ``ogrit-sim view`` instead (:mod:`ogrit_sim.viewer`): every decision's frame, the ego's occluded
 region, the recognizer's posteriors of the vehicle clicked, the ego's action and the policy's reason.
 :func:`view_episode_file` is ``ogrit-sim view --episode FILE``: an episode file of
 ``experiment closed-loop`` run again from its seed and settings.
+
+Every argument is checked before the episode runs: a bad one is one line and exit code 2.
 """
 
 from __future__ import annotations
@@ -20,7 +23,16 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ogrit_sim.commands.args import finite_positive_float, seed_int
+from ogrit_sim.commands.args import finite_positive_float, out_file, seed_int
+
+MAX_SECONDS = 600.0  # [s] the longest episode rendered
+
+
+def _seconds(text: str) -> float:
+    x = finite_positive_float(text)
+    if x > MAX_SECONDS:
+        raise argparse.ArgumentTypeError(f"expected at most {MAX_SECONDS:g} s, got {text!r}")
+    return x
 
 
 def register(sub) -> None:
@@ -28,9 +40,10 @@ def register(sub) -> None:
                        description="Run one closed-loop episode with a policy and write a top-down GIF.")
     p.add_argument("scenario", metavar="SCENARIO", help="scenario name (bendplatz, ...)")
     p.add_argument("--policy", default="cautious", metavar="P",
-                   help="cautious, naive, oracle or recognizer:MODEL[@THRESHOLD] (default cautious)")
-    p.add_argument("--seed", type=seed_int, default=0, metavar="N", help="seed of the episode (default 0)")
-    p.add_argument("--out", type=Path, required=True, metavar="FILE", help="output GIF (or .html page)")
+                   help="blind, naive, cautious, recognizer:MODEL[@T], oracle_visible or oracle (default cautious)")
+    p.add_argument("--seed", type=seed_int, default=0, metavar="N",
+                   help="seed of the episode, 0 <= N < 2**31 (default 0)")
+    p.add_argument("--out", type=out_file, required=True, metavar="FILE", help="output GIF (or .html page)")
     p.add_argument("--format", choices=("gif", "html"), default=None,
                    help="gif (a top-down animation) or html (the interactive page of ogrit-sim view); "
                         "default: from the --out suffix, else gif")
@@ -38,42 +51,49 @@ def register(sub) -> None:
                    help="a model file whose posteriors label the targets (default: the policy's model file, if any)")
     p.add_argument("--occlusion", default="full", choices=("none", "buildings", "full"),
                    help="what occludes the ego's view: nothing, the buildings, or buildings and vehicles (default full)")
-    p.add_argument("--max-seconds", type=finite_positive_float, default=30.0, metavar="S",
-                   help="episode length limit [s] (default 30)")
+    p.add_argument("--case", default=None, metavar="NAME",
+                   help="a closed-loop case of the scenario file (default: none, the ego on a road that must yield)")
+    p.add_argument("--agents", default="reactive", choices=("reactive", "yielding"),
+                   help="who drives the others (with --case; default reactive)")
+    p.add_argument("--max-seconds", type=_seconds, default=30.0, metavar="S",
+                   help=f"episode length limit [s] (0 < S <= {MAX_SECONDS:g}; default 30)")
     p.set_defaults(handler=_render_episode)
 
 
-def _episode_env(scenario: str, policy: str, model_path: Path | None, occlusion: str, max_seconds: float):
-    """(environment, policy, model file) of one render-episode episode; bad arguments raise first."""
+def _episode_env(scenario: str, policy: str, model_path: Path | None, occlusion: str, max_seconds: float,
+                 case: str | None = None, agents: str = "reactive"):
+    """(environment, policy, model file) of one render-episode episode. Bad arguments raise a
+    :class:`recognizer.errors.OgritSimError` before anything runs."""
     from ogrit_sim.env import GoalRecognitionEnv, parse_policy
+    from recognizer.errors import UserError
     from recognizer.models import load_model
 
     pol = parse_policy(policy)
     if model_path is None and pol.model and pol.model.endswith(".json"):
         model_path = Path(pol.model)
     if pol.model and model_path is None:
-        raise FileNotFoundError(f"policy {policy!r} needs a model: pass --model FILE")
+        raise UserError(f"policy {policy!r} needs a model: pass --model FILE (or recognizer:FILE.json)")
+    if model_path is not None and not Path(model_path).is_file():
+        raise UserError(f"{model_path}: model file does not exist")
     model = load_model(model_path) if model_path is not None else None
-    env = GoalRecognitionEnv(scenario, occlusion=occlusion, ego_route="minor", max_episode_seconds=max_seconds,
-                             model=model, warmup=30.0)
+    env = GoalRecognitionEnv(scenario, occlusion=occlusion, ego_route="minor" if case is None else "any",
+                             max_episode_seconds=max_seconds, model=model, warmup=20.0, case=case,
+                             agents=agents if case is not None else "yielding", end_after_clearing=2.0)
     return env, pol, model_path
 
 
-def _episode_done(env):
-    return lambda term, trunc, info: term or trunc or (info["cleared"] and env.time_since_start >
-                                                        (env.cleared_after or 0) + 2.0)
-
-
 def render_episode_html(scenario: str, policy: str, seed: int, out: Path, *, model_path: Path | None = None,
-                        occlusion: str = "full", max_seconds: float = 30.0) -> tuple[Path, int]:
+                        occlusion: str = "full", max_seconds: float = 30.0, case: str | None = None,
+                        agents: str = "reactive") -> tuple[Path, int]:
     """Write the interactive page of one episode (:mod:`ogrit_sim.viewer`); returns (path, frames)."""
     from ogrit_sim.viewer import episode_source, episode_title, record_episode, write_view
 
-    env, pol, model_path = _episode_env(scenario, policy, model_path, occlusion, max_seconds)
+    env, pol, model_path = _episode_env(scenario, policy, model_path, occlusion, max_seconds, case, agents)
     try:
         name = None if model_path is None else Path(model_path).stem
-        trace = record_episode(env, pol, seed, model_name=name, done=_episode_done(env))
-        src = episode_source(env, pol, seed, {"model": str(model_path) if model_path else "none"})
+        trace = record_episode(env, pol, seed, model_name=name, done=lambda term, trunc, info: term or trunc)
+        src = episode_source(env, pol, seed, {"model": str(model_path) if model_path else "none",
+                                              "case": case or "none"})
         write_view(out, trace, env.road_map, title=episode_title(env.scenario.name, pol.name, seed, occlusion),
                    source=src)
     finally:
@@ -82,8 +102,15 @@ def render_episode_html(scenario: str, policy: str, seed: int, out: Path, *, mod
 
 
 def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_path: Path | None = None,
-                   occlusion: str = "full", max_seconds: float = 30.0) -> tuple[Path, int]:
-    """Write the GIF of one episode; returns (path, number of frames)."""
+                   occlusion: str = "full", max_seconds: float = 30.0, case: str | None = None,
+                   agents: str = "reactive") -> tuple[Path, int]:
+    """Write the GIF of one episode; returns (path, number of frames). Bad arguments raise a
+    :class:`recognizer.errors.OgritSimError` before anything runs."""
+    env, pol, _ = _episode_env(scenario, policy, model_path, occlusion, max_seconds, case, agents)
+    return _animate(env, pol, seed, Path(out))
+
+
+def _animate(env, pol, seed: int, out: Path) -> tuple[Path, int]:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -93,17 +120,17 @@ def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_pa
     from ogrit_sim.env import background, draw_scene
     from recognizer.atomic import atomic_path
 
-    env, pol, _ = _episode_env(scenario, policy, model_path, occlusion, max_seconds)
     fig, ax = background(env)
-    base = [a for a in ax.get_children()]
+    base = list(ax.get_children())
     try:
-        obs, info = env.reset(seed=seed)
+        env.reset(seed=seed)
+        pol.reset()
         done, frames = False, []
         snapshot = lambda: (env._frame, env._occlusion, dict(env._posteriors))  # noqa: E731
         frames.append(snapshot())
         while not done:
-            obs, _, term, trunc, info = env.step(pol.act(env.scene(privileged=pol.privileged)))
-            done = term or trunc or info["cleared"] and env.time_since_start > (env.cleared_after or 0) + 2.0
+            _, _, term, trunc, info = env.step(pol.act(env.scene(privileged=pol.privileged)))
+            done = term or trunc
             if "hidden_ids" in info:
                 frames.append(snapshot())
 
@@ -119,7 +146,7 @@ def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_pa
             return []
 
         anim = FuncAnimation(fig, draw, frames=len(frames), blit=False)
-        out = Path(out)
+        out.parent.mkdir(parents=True, exist_ok=True)
         with atomic_path(out, suffix=".gif") as tmp:
             anim.save(str(tmp), writer=PillowWriter(fps=env.metadata["render_fps"]))
     finally:
@@ -129,20 +156,19 @@ def render_episode(scenario: str, policy: str, seed: int, out: Path, *, model_pa
 
 
 def _render_episode(args: argparse.Namespace) -> int:
-    from recognizer.errors import UserError
     from ogrit_sim.env import PolicyError
+    from recognizer.errors import UserError
 
-    if not args.out.parent.exists():
-        raise FileNotFoundError(f"{args.out.parent}: output folder does not exist")
     fmt = args.format or ("html" if args.out.suffix.lower() in (".html", ".htm") else "gif")
     if fmt == "html" and args.out.suffix.lower() not in (".html", ".htm"):
         raise UserError(f"{args.out}: --format html writes an HTML page: give a .html file name")
     if fmt == "gif" and args.out.suffix.lower() != ".gif":
-        raise UserError(f"{args.out}: --format gif writes a GIF animation: give a .gif file name")
+        raise UserError(f"{args.out}: render-episode writes a GIF animation: give a .gif file name")
     try:
         render = render_episode_html if fmt == "html" else render_episode
         path, n = render(args.scenario, args.policy, args.seed, args.out, model_path=args.model,
-                         occlusion=args.occlusion, max_seconds=args.max_seconds)
+                         occlusion=args.occlusion, max_seconds=args.max_seconds, case=args.case,
+                         agents=args.agents)
     except PolicyError as e:
         raise UserError(str(e)) from None
     print(f"{args.scenario}: {n} frames of policy {args.policy} (seed {args.seed}); wrote {path}")

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from ogrit_sim.networks.build import DanglingLinkWarning, NetworkBuildError, build_network, import_opendrive
-from ogrit_sim.networks.coverage import (drop_reversals, fidelity, forward_shape, goal_lane_distances, lane_coverage,
-                                   lane_crossings, sample_lines, unmatched_crossings)
+from ogrit_sim.networks.coverage import (MappedArea, drop_reversals, fidelity, forward_shape, goal_lane_distances,
+                                   lane_coverage, lane_crossings, sample_lines, unmatched_crossings)
 from ogrit_sim.networks.coverage import entry_routes
 from ogrit_sim.networks.topology import lanes_near, roundabout_arms, route_exists, turnaround_links
 from recognizer.paths import networks_dir
@@ -297,7 +297,7 @@ def test_fidelity_against_reference(name, shared_reference, tmp_path):
         ref = import_opendrive(shared_reference / "ogrit_maps" / f"{name}.xodr", tmp_path / "ref.net.xml").path
     sc = load_scenario(name)
     centre = sc.goal_points.mean(0)
-    f = fidelity(ref, sc.network_path, centre)
+    f = fidelity(ref, sc.network_path, centre, area=MappedArea.of(ref))  # our approaches reach beyond it
     assert f.within(0.5, 1.5), f
     assert f.ref_samples > 500 and f.our_samples > 500
     # same lanes per arm: every lane crossing the circle through the goals has a partner the same way
