@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-23T19:35:04.171970+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-23T20:57:06.044806+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -38,7 +38,7 @@
 
 <net version="1.20" junctionCornerDetail="5" junctionLinkDetail="20" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-6.06,-75.37,105.03,10.72" origBoundary="-6.06,-72.96,105.03,10.72" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-102.20,-147.28,201.10,82.53" origBoundary="-102.20,-147.28,201.10,82.53" projParameter="!"/>
 
     <edge id=":j3_0" function="internal">
         <lane id=":j3_0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="5.23" length="24.88" width="3.75" shape="59.23,-15.72 57.37,-16.36 55.58,-16.95 53.85,-17.47 52.19,-17.93 50.59,-18.33 49.06,-18.67 47.60,-18.95 46.20,-19.17 44.87,-19.33 43.61,-19.43 42.41,-19.47 41.28,-19.45 40.21,-19.37 39.21,-19.22 38.28,-19.02 37.41,-18.76 36.61,-18.43 35.87,-18.05 35.20,-17.60"/>
@@ -62,29 +62,29 @@
         <lane id=":j3_6_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="6.52" length="23.91" width="3.30" shape="37.25,-22.69 37.42,-22.76 37.88,-22.92 38.35,-23.07 38.83,-23.20 39.30,-23.32 39.79,-23.42 40.27,-23.50 40.76,-23.57 41.25,-23.62 41.74,-23.65 42.23,-23.67 42.72,-23.67 43.21,-23.66 43.70,-23.63 44.19,-23.58 44.68,-23.52 45.17,-23.44 45.65,-23.35 46.13,-23.25 46.62,-23.14 47.09,-23.02 47.57,-22.89 48.05,-22.75 48.52,-22.61 48.99,-22.46 49.47,-22.31 49.94,-22.15 50.41,-22.00 50.88,-21.84 51.35,-21.69 51.82,-21.54 52.29,-21.38 52.76,-21.23 53.23,-21.07 53.71,-20.92 54.18,-20.76 54.65,-20.61 55.12,-20.45 55.59,-20.30 56.06,-20.14 56.53,-19.99 57.00,-19.83 57.47,-19.68 57.94,-19.52 58.42,-19.37 58.89,-19.21 59.36,-19.05 59.83,-18.89 60.30,-18.73"/>
     </edge>
 
-    <edge id="e0" from="j0" to="j3" priority="1" shape="73.88,-12.15 59.75,-17.18 59.18,-17.38 58.24,-17.71 57.30,-18.04 56.82,-18.20 55.87,-18.52 54.93,-18.83 53.97,-19.14 53.02,-19.45 52.12,-19.73 51.11,-20.04 50.16,-20.33 49.20,-20.62 48.24,-20.90 47.28,-21.18 46.32,-21.45 44.39,-22.00">
-        <lane id="e0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.00" width="3.10" shape="73.36,-10.69 59.23,-15.72"/>
+    <edge id="e0" from="j0" to="j3" priority="1" shape="186.93,28.09 73.88,-12.15 59.75,-17.18 59.18,-17.38 58.24,-17.71 57.30,-18.04 56.82,-18.20 55.87,-18.52 54.93,-18.83 53.97,-19.14 53.02,-19.45 52.12,-19.73 51.11,-20.04 50.16,-20.33 49.20,-20.62 48.24,-20.90 47.28,-21.18 46.32,-21.45 44.39,-22.00">
+        <lane id="e0_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="135.00" width="3.10" shape="186.41,29.55 73.36,-10.69 59.23,-15.72"/>
     </edge>
-    <edge id="e0r" from="j3" to="j0" priority="1" shape="59.75,-17.18 73.88,-12.15">
-        <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="15.00" width="3.30" shape="60.30,-18.73 74.43,-13.70"/>
+    <edge id="e0r" from="j3" to="j0" priority="1" shape="59.75,-17.18 73.88,-12.15 186.93,28.09">
+        <lane id="e0r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="135.00" width="3.30" shape="60.30,-18.73 74.43,-13.70 187.48,26.54"/>
     </edge>
-    <edge id="e1" from="j1" to="j3" priority="3" shape="-6.06,10.72 34.00,-19.20">
-        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.00" width="3.75" customShape="1" shape="-9.05,6.71 31.01,-23.21"/>
-        <lane id="e1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.00" width="3.00" customShape="1" shape="-7.03,9.42 33.03,-20.50"/>
+    <edge id="e1" from="j1" to="j3" priority="3" shape="-102.20,82.53 -6.06,10.72 34.00,-19.20">
+        <lane id="e1_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="170.00" width="3.75" customShape="1" shape="-105.19,78.52 -9.05,6.71 31.01,-23.21"/>
+        <lane id="e1_1" index="1" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="170.00" width="3.00" customShape="1" shape="-103.17,81.23 -7.03,9.42 33.03,-20.50"/>
     </edge>
-    <edge id="e1r" from="j3" to="j1" priority="3" shape="34.00,-19.20 -6.06,10.72">
-        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.00" width="3.75" customShape="1" shape="35.20,-17.60 -4.86,12.32"/>
+    <edge id="e1r" from="j3" to="j1" priority="3" shape="34.00,-19.20 -6.06,10.72 -102.20,82.53">
+        <lane id="e1r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="170.00" width="3.75" customShape="1" shape="35.20,-17.60 -4.86,12.32 -101.00,84.13"/>
     </edge>
-    <edge id="e2" from="j2" to="j3" priority="3" shape="105.03,-72.96 65.00,-43.00">
-        <lane id="e2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.01" width="3.75" customShape="1" shape="106.23,-71.36 66.20,-41.40"/>
+    <edge id="e2" from="j2" to="j3" priority="3" shape="201.10,-144.87 105.03,-72.96 65.00,-43.00">
+        <lane id="e2_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="170.01" width="3.75" customShape="1" shape="202.30,-143.27 106.23,-71.36 66.20,-41.40"/>
     </edge>
-    <edge id="e2r" from="j3" to="j2" priority="3" shape="63.20,-45.40 103.23,-75.37">
-        <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="50.01" width="3.75" customShape="1" shape="62.00,-47.00 102.03,-76.97"/>
+    <edge id="e2r" from="j3" to="j2" priority="3" shape="63.20,-45.40 103.23,-75.37 199.30,-147.28">
+        <lane id="e2r_0" index="0" disallow="pedestrian tram rail_urban rail rail_electric rail_fast ship container cable_car subway aircraft wheelchair scooter drone" speed="13.89" length="170.01" width="3.75" customShape="1" shape="62.00,-47.00 102.03,-76.97 198.10,-148.88"/>
     </edge>
 
-    <junction id="j0" type="dead_end" x="73.88" y="-12.15" incLanes="e0r_0" intLanes="" shape="73.88,-12.15 74.99,-15.26 73.88,-12.15"/>
-    <junction id="j1" type="dead_end" x="-6.06" y="10.72" incLanes="e1r_0" intLanes="" shape="-6.13,10.62 -3.74,13.82 -5.99,10.82"/>
-    <junction id="j2" type="dead_end" x="105.03" y="-72.96" incLanes="e2r_0" intLanes="" shape="105.10,-72.86 100.90,-78.47 103.15,-75.47"/>
+    <junction id="j0" type="dead_end" x="186.93" y="28.09" incLanes="e0r_0" intLanes="" shape="186.93,28.09 188.04,24.98 186.93,28.09"/>
+    <junction id="j1" type="dead_end" x="-102.20" y="82.53" incLanes="e1r_0" intLanes="" shape="-102.27,82.43 -99.88,85.63 -102.13,82.63"/>
+    <junction id="j2" type="dead_end" x="201.10" y="-144.87" incLanes="e2r_0" intLanes="" shape="201.17,-144.77 196.98,-150.38 199.22,-147.38"/>
     <junction id="j3" type="priority" x="54.19" y="-24.25" incLanes="e0_0 e2_0 e1_0 e1_1" intLanes=":j3_0_0 :j3_1_0 :j3_2_0 :j3_3_0 :j3_4_0 :j3_6_0" shape="58.71,-14.26 60.86,-20.29 56.95,-22.60 55.69,-25.55 56.59,-28.96 59.16,-32.61 62.90,-36.32 67.32,-39.90 60.88,-48.50 29.89,-24.71 36.32,-16.10 38.49,-17.20 41.28,-17.74 44.70,-17.71 48.74,-17.13 53.41,-15.97">
         <request index="0" response="001000" foes="001000" cont="0"/>
         <request index="1" response="111000" foes="111000" cont="0"/>

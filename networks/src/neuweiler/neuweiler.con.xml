@@ -29,6 +29,6 @@
     <connection from="e6" to="e21r" fromLane="1" toLane="1" speed="6.11" />
     <connection from="e6r" to="e5r" fromLane="0" toLane="1" speed="4.51" />
     <connection from="e8" to="e25r" fromLane="0" toLane="0" speed="5.22" />
-    <connection from="e8" to="e25r" fromLane="1" toLane="1" speed="5.94" />
+    <connection from="e8" to="e25r" fromLane="1" toLane="1" speed="5.84" />
     <connection from="e9r" to="e0r" fromLane="0" toLane="0" speed="4.20" />
 </connections>
