@@ -1,12 +1,18 @@
 """The fast query path gives the same features as before it was optimised (issue 12).
 
 Traffic: 30 vehicles driving along seeded random lane routes of the real maps (as in
-``benchmarks/bench_recognizer.py``, no SUMO). ``STORED`` holds feature rows computed by the
-code before the optimisation (commit ebb3cb2) for a few queries at t = 4 s; the other tests
-compare the optimised parts with straightforward references on every query of that traffic.
-"""
+``benchmarks/bench_recognizer.py``, no SUMO). ``stored_queries.json`` holds feature rows of a few
+queries at t = 4 s, a regression pin: they were computed by the code before the optimisation
+(commit ebb3cb2) until the networks were regenerated (issue 20), and since by the code whose fast
+path the other tests here compare with straightforward references on every query of that traffic."""
 
 from __future__ import annotations
+
+import hashlib
+import json
+import re
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,24 +26,20 @@ from recognizer.schema import ALL_FEATURES, NO_VEHICLE_DIST, NO_VEHICLE_SPEED
 
 EGOS = ("v0", "v7", "v13")
 
-# the networks STORED was computed on (sha256 prefix of networks/NAME.net.xml): the rows hold for them only
-STORED_NETWORKS = {"bendplatz": "243f875d2c9bad13", "neuweiler": "7451487c57d94149"}
+STORED_FILE = Path(__file__).with_name("stored_queries.json")
+"""Feature rows (one per goal) of a few (scenario, ego, target) queries at t = 4 s, with the network
+bodies they were computed on: ``python tests/recognizer/features/test_query_speedups.py --write``
+after a deliberate change of the networks (check the diff of the rows is the change you meant)."""
 
-# (scenario, ego, target) -> feature rows (one per goal), from the code before the optimisation
-STORED = [
-    (('bendplatz', 'v0', 'v12'),
-     [[7.886682870654313, 5.650796702517863, -0.011098078464814254, -0.06779159310854421, 0.07762591412076825, 1.0, 12.9055089970764, -0.09169411223472634, 0.0, 100.0, 20.0, 4.799162746073154, 9.771906721552654, 0.0, 0.0, 1.0, 1.0, 0.0, 1.0], [7.886682870654313, 5.650796702517863, -0.46621615951376594, 1.1258174509235892, 0.07762591412076825, 1.0, 16.631683510370777, 1.4501341506431413, 0.0, 4.027891360694127, 8.754400241597574, 2.958201176007483, 4.672122748659079, 0.0, 0.0, 1.0, 1.0, 0.0, 1.0]]),
-    (('bendplatz', 'v0', 'v14'),
-     [[8.754400241597574, 0.0, -0.027974063876122557, 0.4521844147811702, 0.6556786750778452, 1.0, 12.60379214967665, 1.4501341506431413, 0.0, 100.0, 20.0, 2.958201176007483, 4.672122748659079, 0.0, 0.0, 1.0, 1.0, 0.0, 1.0]]),
-    (('neuweiler', 'v0', 'v12'),
-     [[11.115902674792002, 0.0, 0.08065326181709098, 0.5552512524641005, 0.5767879677530385, 1.0, 36.913287307436555, -1.0320753501396167, 2.0, 100.0, 20.0, 100.0, 20.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0], [11.115902674792002, 0.0, 0.08065326181709098, 1.5461524397046311, 0.5767879677530385, 1.0, 77.7012563349616, -1.0972393331616983, 3.0, 64.1943492558979, 10.859234212700555, 100.0, 20.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0], [11.115902674792002, 0.0, 0.08065326181709098, 2.3620644269641278, 0.5767879677530385, 1.0, 109.04633762795135, -1.044557886312779, 4.0, 64.1943492558979, 10.859234212700555, 100.0, 20.0, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0], [11.115902674792002, 0.0, 0.08065326181709098, -1.1695612119140453, 0.5767879677530385, 1.0, 149.95155206432267, -0.9747486069750844, 1.0, 64.1943492558979, 10.859234212700555, 100.0, 20.0, 0.0, 1.0, 1.0, 0.0, 1.0, 1.0]]),
-    (('neuweiler', 'v0', 'v16'),
-     [[8.98549715748834, 27.822824261423676, -1.3322676295501878e-15, 0.7996596618724543, 0.6034463244744481, 0.0, 51.611301261382074, -0.9747486069750844, 0.0, 41.4901048351227, 8.331689761992735, 100.0, 20.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0], [8.98549715748834, 27.822824261423676, -1.3322676295501878e-15, 1.669257374915201, 0.6034463244744481, 0.0, 72.99834356740188, -1.0320753501396167, 0.0, 30.140265853113842, 11.536904884051982, 100.0, 20.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0], [8.98549715748834, 27.822824261423676, -1.3322676295501878e-15, 2.881959794264864, 0.6034463244744481, 0.0, 107.08458795351522, -1.0972393331616983, 0.0, 30.140265853113842, 11.536904884051982, 100.0, 20.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0], [8.98549715748834, 27.822824261423676, -1.3322676295501878e-15, -0.9310637220020777, 0.6034463244744481, 0.0, 130.46274164273402, -1.0430764059151345, 0.0, 30.140265853113842, 11.536904884051982, 100.0, 20.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0]]),
-    (('bendplatz', 'v0', 'v15'),
-     [[11.122194816038338, 0.0, -8.881784197001252e-16, -4.440892098500626e-16, 0.0, 1.0, 1.2293065044203573, 0.0, 0.0, 100.0, 20.0, 100.0, 20.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]]),
-    (('neuweiler', 'v0', 'v11'),
-     [[9.771906721552654, 0.0, 0.001137675516265979, -0.3170940695316746, -0.13003695786995717, 1.0, 13.366103339349033, -1.044557886312779, 1.0, 100.0, 20.0, 100.0, 20.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0], [9.771906721552654, 0.0, 0.001137675516265979, 1.0271368970446915, -0.13003695786995717, 1.0, 54.271317775720355, -0.9747486069750844, 2.0, 44.15012134946098, 8.331689761992735, 100.0, 20.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0], [9.771906721552654, 0.0, 0.001137675516265979, 1.8112788475029316, -0.13003695786995717, 1.0, 83.72607400392295, -1.0320753501396167, 3.0, 46.81278669648639, 11.115902674792002, 100.0, 20.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0], [9.771906721552654, 0.0, 0.001137675516265979, 2.9008993086279506, -0.13003695786995717, 1.0, 124.51404303144801, -1.0972393331616983, 4.0, 46.81278669648639, 11.115902674792002, 100.0, 20.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0]])
-]
+
+def net_body_sha(name: str) -> str:
+    """sha256 of the network file without its header comment (netconvert writes the build time there)."""
+    text = load_scenario(name).network_path.read_text(encoding="utf-8")
+    return hashlib.sha256(re.sub(r"<!-- generated on.*?-->", "", text, count=1, flags=re.S).encode()).hexdigest()
+
+
+def _load_stored() -> dict:
+    return json.loads(STORED_FILE.read_text(encoding="utf-8"))
 
 
 Traffic = RouteTraffic  # the benchmark's traffic (recognizer.synthetic.traffic)
@@ -60,21 +62,20 @@ def traffic_queries(request):
 
 
 def test_stored_features_unchanged(traffic_queries):
-    import hashlib
-
     name, _, queries = traffic_queries
-    net = load_scenario(name).network_path
-    if hashlib.sha256(net.read_bytes()).hexdigest()[:16] != STORED_NETWORKS[name]:
-        pytest.skip(f"{net.name} changed since the stored rows were computed (the other tests compare the "
-                    "fast path with references on every query)")
-    mine = [(k, rows) for k, rows in STORED if k[0] == name]
-    assert mine
-    for (_, ego, target), rows in mine:
+    stored = _load_stored()[name]
+    assert net_body_sha(name) == stored["network_sha256"], (
+        f"{name}: the network changed since the stored rows were computed: if that is meant, rewrite them with "
+        "python tests/recognizer/features/test_query_speedups.py --write and check their diff")
+    assert stored["queries"]
+    for key, rows in stored["queries"].items():
+        ego, target = key.split("->")
         got = queries[(ego, target)].features
         np.testing.assert_allclose(got, np.array(rows), rtol=1e-9, atol=1e-12, err_msg=f"{name} {ego}->{target}")
     # the stored queries exercise both missing indicators
     cols = [ALL_FEATURES.index(f) for f in ("vehicle_in_front_missing", "oncoming_vehicle_missing")]
-    assert all(np.array(rows)[:, cols].any() for _, rows in STORED[:4])
+    rows = np.vstack([np.array(r) for r in stored["queries"].values()])
+    assert rows[:, cols].any(axis=0).all()
 
 
 def test_prefetch_changes_nothing(traffic_queries):
@@ -166,3 +167,23 @@ def test_warm_up_fills_the_static_caches_and_changes_nothing(traffic_queries):
     assert got.keys() == queries.keys()
     for k, f in got.items():
         np.testing.assert_array_equal(f, queries[k].features, err_msg=str(k))
+
+
+def write_stored() -> None:
+    """Recompute the stored rows on the shipped networks (queries chosen to set both missing indicators)."""
+    cols = [ALL_FEATURES.index(f) for f in ("vehicle_in_front_missing", "oncoming_vehicle_missing")]
+    out = {}
+    for name in ("bendplatz", "neuweiler"):
+        qb = builder(name)
+        qs = [(e, q) for e in EGOS for q in qb.queries(e)[0]]
+        pick = [qs[0]]
+        for c in cols:
+            pick += [next(((e, q) for e, q in qs if np.asarray(q.features)[:, c].any()), qs[1])]
+        out[name] = {"network_sha256": net_body_sha(name),
+                     "queries": {f"{e}->{q.target}": np.asarray(q.features).tolist() for e, q in pick}}
+    STORED_FILE.write_text(json.dumps(out, indent=1) + "\n", encoding="utf-8")
+    print(f"wrote {STORED_FILE}")
+
+
+if __name__ == "__main__" and "--write" in sys.argv:
+    write_stored()
