@@ -92,7 +92,9 @@ def test_recorded_traffic_replayed_through_sumo_gives_the_same_samples(tmp_path)
     lane_free = [ALL_FEATURES.index(f) for f in ("speed", "angle_in_lane", "angle_to_goal", "path_to_goal_length",
                                                 "heading_change_1s", "exit_number")]
     assert same[:, lane_free].all()
-    assert same.mean() > 0.98
+    # 0.971 on the regenerated networks (issue 20: narrowed lanes beside each other, where the map's and
+    # SUMO's lane of a vehicle differ more often); 0.99 before
+    assert same.mean() > 0.95
 
 
 @pytest.mark.sumo
