@@ -26,8 +26,9 @@ That is all: ``ogrit-sim experiment stress --out DIR --levels 3`` exists. The co
   says which); any other import error is a bug and propagates.
 * **Shared flags** (:data:`SHARED_FLAGS`, defined once in :mod:`ogrit_sim.commands.experiment`):
   ``--out --jobs --seed --executor --ray-address --quiet --traffic --recordings --replay --duration
-  --warmup --rate --max-recordings --max-egos --models --scenarios``. An experiment takes
-  all of them (default) or the subset ``flags=...`` names; ``defaults={"out": "dir"}``
+  --warmup --rate --max-recordings --max-egos --models --scenarios --overlay``. An experiment takes
+  all of them (default) or the subset ``flags=...`` names (``--overlay FILE``, a scenario overlay the
+  scenarios are loaded with, always); ``defaults={"out": "dir"}``
   makes a flag optional with that default. Its own flags come from ``arguments=`` or,
   when not given, the module's ``add_arguments(parser)``; they must not reuse a shared
   flag's name.
@@ -52,8 +53,8 @@ from pathlib import Path
 from typing import Any, Callable, Mapping
 
 SHARED_FLAGS = ("out", "jobs", "seed", "executor", "ray_address", "quiet", "traffic", "recordings", "replay", "duration",
-                "warmup", "rate", "max_recordings", "max_egos", "models", "scenarios")
-"""The flags defined once for every experiment (names as in ``args``)."""
+                "warmup", "rate", "max_recordings", "max_egos", "models", "scenarios", "overlay")
+"""The flags defined once for every experiment (names as in ``args``); every experiment takes ``overlay``."""
 
 MARKER = "@register_experiment("
 
@@ -107,8 +108,10 @@ def register_experiment(name: str, *, help: str = "", description: str | None = 
         raise ValueError(f"experiment {name!r}: unknown shared flag(s) {', '.join(unknown)}; "
                          f"known: {', '.join(SHARED_FLAGS)}")
 
+    flags = tuple(dict.fromkeys((*flags, "overlay")))
+
     def deco(run: Callable) -> Callable:
-        exp = Experiment(name, run, help, description, arguments, tuple(flags), dict(defaults or {}), command,
+        exp = Experiment(name, run, help, description, arguments, flags, dict(defaults or {}), command,
                          run.__module__)
         old = _REGISTRY.get(name)
         if old is not None and (old.module, old.run.__qualname__) != (exp.module, run.__qualname__):

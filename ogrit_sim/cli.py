@@ -85,6 +85,10 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     try:
+        if getattr(args, "overlay", None):
+            from recognizer.scenario import activate_overlays
+
+            activate_overlays(args.overlay)  # checked before the command writes anything
         return int(args.handler(args) or 0)
     except (OgritSimError, *_PATH_ERRORS) as e:
         if os.environ.get("OGRIT_SIM_DEBUG"):

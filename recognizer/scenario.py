@@ -111,6 +111,10 @@ class DemandConfig:
     truck_share: float = 0.05  # fraction of trucks/buses
     slip_road_share: float = 0.85  # of the drivers turning to a slip-road goal, those using the slip road
     speed_limit: float = 13.89  # [m/s]
+    car_length: float = 4.5  # [m] mean length of a car (normal, clipped to +-5/3 deviations)
+    car_length_dev: float = 0.3  # [m]
+    car_width: float = 1.85  # [m] mean width of a car (normal, clipped to +-15/8 deviations)
+    car_width_dev: float = 0.08  # [m]
     parked_vehicles: tuple[ParkedVehicle, ...] = ()
 
 
@@ -171,7 +175,12 @@ class Scenario:
     slip_road_goals: tuple[int, ...] = ()  # indices of goals reached through a slip road
     demand: DemandConfig = field(default_factory=DemandConfig)
     drivers: DriverConfig = field(default_factory=DriverConfig)
+    # per entry edge id: arrival rate [veh/h] (replaces the even split of demand.rate_veh_h; ``[entry_rates]``)
+    entry_rates: tuple[tuple[str, float], ...] = ()
+    # per entry edge id: the share of its drivers heading to each goal, by goal index (``[turning."ENTRY"]``)
+    turning: tuple[tuple[str, tuple[float, ...]], ...] = ()
     source: str = ""  # the file it was loaded from
+    overlays: tuple[str, ...] = ()  # the overlay files applied to it, in order (see :func:`apply_overlay`)
 
     @property
     def network_path(self) -> Path:
@@ -303,6 +312,8 @@ _RANGES = (
     ("frame.lon_origin", -180.0, True, 180.0), ("goal_threshold", 0.0, False, None),
     ("demand.rate_veh_h", 0.0, True, 1e5), ("demand.truck_share", 0.0, True, 1.0),
     ("demand.slip_road_share", 0.0, True, 1.0), ("demand.speed_limit", 0.0, False, 100.0),
+    ("demand.car_length", 1.0, True, 20.0), ("demand.car_length_dev", 0.0, True, 5.0),
+    ("demand.car_width", 0.5, True, 3.5), ("demand.car_width_dev", 0.0, True, 1.0),
     ("drivers.speed_factor_mean", 0.0, False, 3.0), ("drivers.speed_factor_dev", 0.0, True, 1.0),
     ("drivers.accel", 0.0, False, 10.0), ("drivers.accel_dev", 0.0, True, 5.0),
     ("drivers.decel", 0.0, False, 9.0), ("drivers.decel_dev", 0.0, True, 5.0),
@@ -346,6 +357,15 @@ def _check_values(sc: "Scenario", src: str) -> None:
         _check_range(src, f"goals[{i}].prior", g.prior, 0.0, True, None)
     if sc.priors is not None and not sum(sc.priors) > 0:
         raise _err(src, "goals[].prior", "the goal priors sum to 0")
+    for entry, rate in sc.entry_rates:
+        _check_range(src, f"entry_rates.{entry}", rate, 0.0, True, 1e5)
+    for entry, shares in sc.turning:
+        if len(shares) != len(sc.goals):
+            raise _err(src, f"turning.{entry}", f"{len(shares)} shares for {len(sc.goals)} goals")
+        for i, v in enumerate(shares):
+            _check_range(src, f"turning.{entry}.{i}", v, 0.0, True, 1.0)
+        if not sum(shares) > 0:
+            raise _err(src, f"turning.{entry}", "the shares sum to 0")
     for i, pv in enumerate(sc.demand.parked_vehicles):
         for attr in ("length", "width"):
             _check_range(src, f"demand.parked_vehicles[{i}].{attr}", getattr(pv, attr), 0.0, False, 50.0)
@@ -365,6 +385,9 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scena
         "slip_road_goals": _int_tuple,
         "demand": lambda s, k, v: _build(DemandConfig, s, k, v, {"parked_vehicles": _list_of(ParkedVehicle)}),
         "drivers": lambda s, k, v: _build(DriverConfig, s, k, v),
+        "entry_rates": _entry_rates,
+        "turning": lambda s, k, v: _turning(s, k, v, _goal_count(data)),
+        "overlays": lambda s, k, v: _err_raise(s, k, "not a key of a scenario file (overlays are applied with --overlay)"),
     }
     _check_moved(data, source)
     sc = _build(Scenario, source, "", data, convert)
@@ -393,10 +416,141 @@ def _check_moved(data: Mapping[str, Any], src: str) -> None:
             raise _err(src, key, what)
 
 
+def _err_raise(src, key, problem):
+    raise _err(src, key, problem)
+
+
+def _goal_count(data: Mapping[str, Any]) -> int | None:
+    goals = data.get("goals")
+    return len(goals) if isinstance(goals, (list, tuple)) else None
+
+
+def _entry_rates(src, key, v) -> tuple[tuple[str, float], ...]:
+    if not isinstance(v, Mapping):
+        raise _err(src, key, f"expected a table ENTRY = veh/h, got {type(v).__name__}")
+    return tuple(sorted((str(e), _number(src, f"{key}.{e}", r)) for e, r in v.items()))
+
+
+def _turning(src, key, v, n_goals: int | None) -> tuple[tuple[str, tuple[float, ...]], ...]:
+    """``[turning."ENTRY"]`` tables of goal index = share -> per entry, a share per goal (0 where unnamed)."""
+    if not isinstance(v, Mapping):
+        raise _err(src, key, f"expected tables [turning.\"ENTRY\"], got {type(v).__name__}")
+    out = []
+    for entry, table in sorted(v.items()):
+        k = f"{key}.{entry}"
+        if not isinstance(table, Mapping) or not table:
+            raise _err(src, k, "expected a table of goal index = share")
+        shares: dict[int, float] = {}
+        for gi, share in table.items():
+            if not str(gi).isdigit() or (n_goals is not None and int(gi) >= n_goals):
+                raise _err(src, f"{k}.{gi}", f"not a goal index (0..{(n_goals or 1) - 1})")
+            shares[int(gi)] = _number(src, f"{k}.{gi}", share)
+        n = n_goals if n_goals is not None else max(shares) + 1
+        out.append((str(entry), tuple(shares.get(i, 0.0) for i in range(n))))
+    return tuple(out)
+
+
 def _build_polygon_table(src, key, t):
     if not isinstance(t, Mapping) or set(t) != {"polygon"}:
         raise _err(src, key, "expected a table with exactly one key 'polygon'")
     return t["polygon"]
+
+
+# --------------------------------------------------------------------------- overlays
+
+OVERLAY_ENV = "OGRIT_SIM_OVERLAYS"
+"""Environment variable naming the active overlay files (``os.pathsep``-separated, absolute paths): set
+by :func:`activate_overlays` (the CLI's ``--overlay``), so that worker processes load the same scenarios."""
+_OVERLAY_NUMBERS = {"demand": tuple(f.name for f in fields(DemandConfig) if f.name != "parked_vehicles"),
+                    "drivers": tuple(f.name for f in fields(DriverConfig))}
+
+
+@dataclass(frozen=True)
+class Overlay:
+    """A scenario overlay: TOML with the scenario's own tables, some values replaced.
+
+    ``scenario = "NAME"`` names the scenario it applies to; ``[demand]`` and ``[drivers]`` replace
+    single numbers; ``[entry_rates]`` (ENTRY = veh/h) and ``[turning."ENTRY"]`` (goal index = share)
+    replace the scenario's own (see :class:`Scenario`). ``ogrit-sim calibrate`` writes them.
+    """
+
+    source: str
+    scenario: str
+    tables: Mapping[str, Any]
+
+
+def read_overlay(path: str | Path) -> Overlay:
+    """Read and check an overlay file (unknown table or key, or a value that is not a number: ScenarioError)."""
+    p = Path(path)
+    if not p.is_file():
+        raise ScenarioError(f"{p}: overlay file does not exist")
+    try:
+        data = tomllib.loads(p.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"{p}: not valid TOML: {e}") from None
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{p}: not a UTF-8 text file ({e})") from None
+    src = f"overlay {p}"
+    allowed = ("scenario", *_OVERLAY_NUMBERS, "entry_rates", "turning")
+    for key in data:
+        if key not in allowed:
+            raise _err(src, key, f"unknown key (allowed: {', '.join(allowed)})")
+    name = data.get("scenario")
+    if not isinstance(name, str) or not name:
+        raise _err(src, "scenario", "missing: name the scenario the overlay applies to (scenario = \"NAME\")")
+    _check_moved(data, src)
+    for table, names in _OVERLAY_NUMBERS.items():
+        t = data.get(table, {})
+        if not isinstance(t, Mapping):
+            raise _err(src, table, f"expected a table, got {type(t).__name__}")
+        for key, v in t.items():
+            if key not in names:
+                raise _err(src, f"{table}.{key}", f"unknown key (allowed: {', '.join(names)})")
+            _number(src, f"{table}.{key}", v)
+    if "entry_rates" in data:
+        _entry_rates(src, "entry_rates", data["entry_rates"])
+    if "turning" in data:
+        _turning(src, "turning", data["turning"], None)
+    return Overlay(str(p), name, data)
+
+
+def apply_overlay(sc: Scenario, overlay: Overlay | str | Path) -> Scenario:
+    """``sc`` with the overlay's values (ScenarioError naming the overlay when one is out of range or names
+    another scenario)."""
+    ov = overlay if isinstance(overlay, Overlay) else read_overlay(overlay)
+    src = f"overlay {ov.source}"
+    if ov.scenario != sc.name:
+        raise _err(src, "scenario", f"the overlay is for {ov.scenario!r}, not {sc.name!r}")
+    t = ov.tables
+    demand = dataclasses.replace(sc.demand, **{k: float(v) for k, v in t.get("demand", {}).items()})
+    drivers = dataclasses.replace(sc.drivers, **{k: float(v) for k, v in t.get("drivers", {}).items()})
+    rates = _entry_rates(src, "entry_rates", t["entry_rates"]) if "entry_rates" in t else sc.entry_rates
+    turning = dict(sc.turning)
+    turning.update(_turning(src, "turning", t.get("turning", {}), len(sc.goals)))
+    out = dataclasses.replace(sc, demand=demand, drivers=drivers, entry_rates=rates,
+                              turning=tuple(sorted(turning.items())), overlays=(*sc.overlays, ov.source))
+    _check_values(out, src)
+    return out
+
+
+def activate_overlays(paths) -> tuple[Overlay, ...]:
+    """Check the overlay files and make :func:`load_scenario` apply them in this process and in the worker
+    processes it starts (through :data:`OVERLAY_ENV`); an empty list deactivates them."""
+    import os
+
+    found = tuple(read_overlay(p) for p in paths or ())
+    if found:
+        os.environ[OVERLAY_ENV] = os.pathsep.join(str(Path(o.source).resolve()) for o in found)
+    else:
+        os.environ.pop(OVERLAY_ENV, None)
+    return found
+
+
+def active_overlays() -> tuple[str, ...]:
+    """The overlay files :func:`load_scenario` applies (see :func:`activate_overlays`)."""
+    import os
+
+    return tuple(p for p in os.environ.get(OVERLAY_ENV, "").split(os.pathsep) if p)
 
 
 def scenario_path(name_or_path: str | Path) -> Path:
@@ -421,7 +575,8 @@ def scenario_path(name_or_path: str | Path) -> Path:
 
 
 def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
-    """Load a scenario by name (``heckstrasse``) or from a ``.toml`` path (a Scenario is returned as is)."""
+    """Load a scenario by name (``heckstrasse``) or from a ``.toml`` path (a Scenario is returned as is),
+    with the active overlays for it applied (:func:`activate_overlays`)."""
     if isinstance(name_or_path, Scenario):
         return name_or_path
     path = scenario_path(name_or_path)
@@ -433,6 +588,10 @@ def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
         raise ScenarioError(f"{path}: not a UTF-8 text file ({e})") from None
     sc = parse_scenario(data, str(path))
     check_network(sc)
+    for p in active_overlays():
+        ov = read_overlay(p)
+        if ov.scenario == sc.name:
+            sc = apply_overlay(sc, ov)
     return sc
 
 

@@ -77,8 +77,11 @@ def job_inputs(scenario: str, source: SimulatedSource | RecordedSource,
     from recognizer.scenario import load_scenario
 
     sc = load_scenario(scenario)
-    return {"scenario_file": cached_digest(sc.source), "network": cached_digest(str(sc.network_path)),
-            "source": source.key(), "config": config.to_dict(), "code": code_version()}
+    out = {"scenario_file": cached_digest(sc.source), "network": cached_digest(str(sc.network_path)),
+           "source": source.key(), "config": config.to_dict(), "code": code_version()}
+    if sc.overlays:  # only then: the keys of runs without an overlay stay what they were
+        out["overlays"] = [cached_digest(p) for p in sc.overlays]
+    return out
 
 
 def cached_digest(path: str) -> str:

@@ -229,3 +229,10 @@ def emit_json(args: argparse.Namespace, doc: Any, text: str | None = None) -> No
         from recognizer.atomic import write_text
 
         write_text(args.json_out, text.rstrip("\n") + "\n")
+
+
+OVERLAY_FLAG = dict(action="append", type=Path, default=None, metavar="FILE",
+                    help="a scenario overlay (TOML, e.g. from 'ogrit-sim calibrate'): the scenario it names is "
+                         "loaded with its values; may be given more than once")
+"""``--overlay FILE`` (simulate, every experiment, demo, realism): :func:`ogrit_sim.cli.main` activates
+them (:func:`recognizer.scenario.activate_overlays`) before the command runs."""

@@ -20,7 +20,7 @@ import os
 from pathlib import Path
 from typing import Callable
 
-from ogrit_sim.commands.args import (finite_nonnegative_float, finite_positive_float, out_dir, positive_int,
+from ogrit_sim.commands.args import (OVERLAY_FLAG, finite_nonnegative_float, finite_positive_float, out_dir, positive_int,
                                      seed_int, usage_handler)
 
 EXECUTORS = ("local", "ray")
@@ -73,6 +73,7 @@ _SHARED: dict[str, tuple[tuple[str, ...], dict, str | None]] = {
                "ogrit,ogrit_oracle,grit,lstm,igp2; lstm only with torch"),
     "scenarios": (("--scenarios",), dict(default=None, metavar="A,B,...", help="comma-separated scenarios"),
                   "heckstrasse,bendplatz,frankenburg,neuweiler"),
+    "overlay": (("--overlay",), OVERLAY_FLAG, None),
 }
 
 

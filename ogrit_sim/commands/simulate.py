@@ -16,7 +16,7 @@ import time
 import warnings
 from typing import Iterable, Iterator
 
-from ogrit_sim.commands.args import finite_positive_float, out_dir, seed_int
+from ogrit_sim.commands.args import OVERLAY_FLAG, finite_positive_float, out_dir, seed_int
 
 
 def register(sub) -> None:
@@ -34,6 +34,7 @@ def register(sub) -> None:
     p.add_argument("--recording-id", default=None, metavar="ID",
                    help="recording id: 1 to 64 of A-Z a-z 0-9 _ - (inD/rounD file prefix, openDD table "
                         "name; default 90 + seed %% 10, openDD 'sim_<seed>')")
+    p.add_argument("--overlay", **OVERLAY_FLAG)
     p.add_argument("--gui", action="store_true", help="show sumo-gui (TraCI backend)")
     p.add_argument("--no-parked", action="store_true", help="leave the scenario's parked vehicles out")
     p.add_argument("--quiet", action="store_true", help="no progress lines")
@@ -92,7 +93,9 @@ def _simulate(args: argparse.Namespace) -> int:
     rid = default_recording_id(sc.dataset, args.seed) if args.recording_id is None else args.recording_id
     if not SAFE_RECORDING_ID.fullmatch(rid):  # the id becomes a file name / table name inside --out
         raise UserError(f"--recording-id {rid!r} is not a safe name: use 1 to 64 of A-Z a-z 0-9 _ -")
-    rate = sc.demand.rate_veh_h if args.rate is None else args.rate
+    from ogrit_sim.demand import total_rate
+
+    rate = total_rate(sc) if args.rate is None else args.rate
     if not args.quiet:
         print(f"simulating {sc.name} ({sc.dataset}) for {args.duration:g} s at {rate:g} veh/h, seed {args.seed}, "
               f"step {step:.4g} s", file=sys.stderr)

@@ -88,8 +88,9 @@ def _vtype(rng: np.random.Generator, demand: DemandConfig, drivers: DriverConfig
              "accel": _driver(rng, d.truck_accel, 0.2, 0.5), "decel": _driver(rng, d.truck_decel, d.decel_dev, 1.0),
              "emergencyDecel": TRUCK_EMERGENCY_DECEL, "color": "0.2,0.4,0.8"}
     else:
-        a = {"vClass": "passenger", "length": _clip_normal(rng, 4.5, 0.3, 4.0, 5.0),
-             "width": _clip_normal(rng, 1.85, 0.08, 1.7, 2.0), "accel": _driver(rng, d.accel, d.accel_dev, 0.8),
+        L, Ld, W, Wd = demand.car_length, demand.car_length_dev, demand.car_width, demand.car_width_dev
+        a = {"vClass": "passenger", "length": _clip_normal(rng, L, Ld, L - 5 / 3 * Ld, L + 5 / 3 * Ld),
+             "width": _clip_normal(rng, W, Wd, W - 15 / 8 * Wd, W + 15 / 8 * Wd), "accel": _driver(rng, d.accel, d.accel_dev, 0.8),
              "decel": _driver(rng, d.decel, d.decel_dev, 1.0), "emergencyDecel": CAR_EMERGENCY_DECEL,
              "color": "0.9,0.8,0.1"}
     a["decel"] = min(a["decel"], a["emergencyDecel"])
@@ -135,22 +136,21 @@ def sample_vehicles(scenario: Scenario, *, duration: float, seed: int, rate: flo
                     ) -> tuple[list[DemandRoute], list[VehicleSpec]]:
     """The flat route list and the vehicles departing in [0, duration) [s], in depart order."""
     cfg = scenario.demand
-    rate = cfg.rate_veh_h if rate is None else float(rate)
+    rate = total_rate(scenario) if rate is None else float(rate)
     if not (rate >= 0 and math.isfinite(rate)):
         raise DemandError(f"scenario {scenario.name!r}: insertion rate must be >= 0 veh/h, got {rate!r}")
     if not (duration >= 0 and math.isfinite(duration)):
         raise DemandError(f"scenario {scenario.name!r}: duration must be >= 0 s, got {duration!r}")
     routes = scenario_routes(scenario)
-    weights = entry_weights(scenario)
     flat = [r for e in sorted(routes) for r in routes[e]]
-    per_entry = rate / 3600.0 / sum(weights.values())  # [veh/s] for an entry of weight 1
+    entry_rates = per_entry_rates(scenario, rate)
     rng = np.random.default_rng(seed)
     events: list[tuple[float, int, int]] = []
     for ei, entry in enumerate(sorted(routes)):
         idx = [i for i, r in enumerate(flat) if r.entry == entry]
         p = np.array([flat[i].share for i in idx])
         t = 0.0
-        entry_rate = per_entry * weights[entry]
+        entry_rate = entry_rates[entry] / 3600.0  # [veh/s]
         while entry_rate > 0:
             t += float(rng.exponential(1.0 / entry_rate))
             if t >= duration:
@@ -177,6 +177,36 @@ def sample_vehicles(scenario: Scenario, *, duration: float, seed: int, rate: flo
     return flat, vehicles
 
 
+def total_rate(scenario: Scenario) -> float:
+    """The insertion rate [veh/h] summed over the entries: of ``entry_rates`` when the scenario has them,
+    else ``demand.rate_veh_h``."""
+    if scenario.entry_rates:
+        return float(sum(r for _, r in scenario.entry_rates))
+    return float(scenario.demand.rate_veh_h)
+
+
+def per_entry_rates(scenario: Scenario, rate: float | None = None) -> dict[str, float]:
+    """Arrival rate [veh/h] of every entry of :func:`scenario_routes`: the scenario's ``entry_rates``
+    (an entry they leave out gets 0) or ``demand.rate_veh_h`` split by the entries' weights; ``rate``
+    [veh/h] rescales them to that sum."""
+    routes = scenario_routes(scenario)
+    if scenario.entry_rates:
+        given = dict(scenario.entry_rates)
+        unknown = sorted(set(given) - set(routes))
+        if unknown:
+            raise DemandError(f"scenario {scenario.name!r}: entry_rates for {unknown[0]!r}, which is not an entry "
+                              f"of {scenario.network_path.name} (entries: {', '.join(sorted(routes))})")
+        out = {e: float(given.get(e, 0.0)) for e in sorted(routes)}
+    else:
+        weights = entry_weights(scenario)
+        total_w = sum(weights[e] for e in routes)
+        out = {e: scenario.demand.rate_veh_h * weights[e] / total_w for e in sorted(routes)}
+    if rate is not None:
+        total = sum(out.values())
+        out = {e: (r * float(rate) / total if total > 0 else float(rate) / len(out)) for e, r in out.items()}
+    return out
+
+
 @functools.lru_cache(maxsize=256)
 def _route_widths_cached(scenario: Scenario, mtime: float, edges: tuple[str, ...]) -> tuple[float, float]:
     net = load_net(scenario)
@@ -200,7 +230,7 @@ def routes_xml(scenario: Scenario, *, duration: float, seed: int, rate: float | 
     flat, vehicles = sample_vehicles(scenario, duration=duration, seed=seed, rate=rate)
     lines = ['<?xml version="1.0" encoding="UTF-8"?>',
              f"<!-- ogrit-sim demand: scenario={scenario.name} seed={seed} duration={duration} "
-             f"rate={scenario.demand.rate_veh_h if rate is None else rate} veh/h -->",
+             f"rate={total_rate(scenario) if rate is None else rate} veh/h -->",
              '<routes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
              'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/routes_file.xsd">']
     for v in vehicles:
@@ -248,5 +278,5 @@ def write_routes(scenario: Scenario | str, out_dir: str | Path, *, duration: flo
 
 
 __all__ = ["BOUNDARY_TOLERANCE", "GOAL_EDGE_RADIUS", "DemandError", "DemandRoute", "VehicleSpec", "boundary_edges",
-           "entry_weights", "goal_edges", "load_net", "route_min_width", "routes_xml", "sample_vehicles", "scenario_routes",
-           "uncovered_goals", "write_routes"]
+           "entry_weights", "goal_edges", "load_net", "per_entry_rates", "route_min_width", "routes_xml", "sample_vehicles", "scenario_routes",
+           "total_rate", "uncovered_goals", "write_routes"]

@@ -163,6 +163,7 @@ def _demand_cached(scenario: Scenario, mtime: float) -> tuple[dict[str, tuple[De
     if scenario.slip_road_goals:
         _add_slip_roads(net, scenario, found, exit_objs)
         weights.update(_add_slip_entries(net, scenario, found))
+    _apply_turning(scenario, found)
     routes: dict[str, tuple[DemandRoute, ...]] = {}
     for eid, rs in found.items():
         if rs:
@@ -171,6 +172,34 @@ def _demand_cached(scenario: Scenario, mtime: float) -> tuple[dict[str, tuple[De
     if not routes:
         raise DemandError(f"scenario {scenario.name!r}: no entry of {scenario.network_path.name} reaches a goal")
     return routes, weights
+
+
+def _apply_turning(scenario: Scenario, found: dict[str, dict[tuple[str, ...], list]]) -> None:
+    """The scenario's ``turning`` shares (per entry, per goal) replace the priors' at those entries: the
+    routes to goal g get share ``s[g]`` (renormalised over the goals the entry reaches), split between
+    them as before; routes to no goal (a slip road past no goal) keep their share of the entry."""
+    for eid, shares in scenario.turning:
+        rs = found.get(eid)
+        if not rs:
+            known = ", ".join(e for e, r in found.items() if r)
+            raise DemandError(f"scenario {scenario.name!r}: turning shares for {eid!r}, which is not an entry "
+                              f"of {scenario.network_path.name} (entries: {known})")
+        total = sum(w for _, w in rs.values())
+        free = sum(w for gi, w in rs.values() if gi is None) / total
+        per_goal: dict[int, float] = {}
+        for gi, w in rs.values():
+            if gi is not None:
+                per_goal[gi] = per_goal.get(gi, 0.0) + w
+        wanted = sum(shares[g] for g in per_goal)
+        if not wanted > 0:
+            raise DemandError(f"scenario {scenario.name!r}: turning shares of {eid!r} give 0 to every goal it "
+                              f"reaches ({sorted(per_goal)})")
+        for slot in rs.values():
+            gi, w = slot
+            if gi is not None:
+                slot[1] = (1.0 - free) * shares[gi] / wanted * w / per_goal[gi]
+            else:
+                slot[1] = w / total
 
 
 def _ring_edges(net) -> set[str]:

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ogrit_sim.demand import sample_vehicles
+from ogrit_sim.demand import sample_vehicles, total_rate
 from ogrit_sim.bridge import Simulation
 from recognizer.scenario import Scenario, load_scenario
 
@@ -44,7 +44,7 @@ def check_flow(scenario: Scenario | str, *, duration: float = 600.0, seed: int =
     Uses SUMO's teleport detector (``time_to_teleport`` [s]): a jam makes vehicles teleport.
     """
     sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
-    rate = sc.demand.rate_veh_h if rate is None else float(rate)
+    rate = total_rate(sc) if rate is None else float(rate)
     loaded = len(sample_vehicles(sc, duration=duration, seed=seed, rate=rate)[1])
     n = dict(departed=0, arrived=0, teleports=0, collisions=0, max_running=0)
     with Simulation(sc, seed=seed, step_length=step_length, demand=duration, rate=rate, parked=False,

@@ -1,0 +1,182 @@
+"""``ogrit-sim calibrate SCENARIO --recordings DIR --out calibrated.toml [--budget N] [--seed N] [--jobs N]``.
+
+Fits one scenario's simulated drivers to the user's own recordings of the place and writes a scenario
+overlay (``--overlay calibrated.toml`` on ``simulate``, ``demo``, ``experiment ...`` and ``realism``):
+
+1. reads the recordings (:mod:`experiments.realism.recorded`: a recording of another place is an error)
+   and measures every realism statistic on them;
+2. *counts* the demand from the tracks (:mod:`experiments.calibration.counts`): arrival rate per entry,
+   turning shares, class mix, car sizes; these are not searched;
+3. *searches* the driver parameters (:data:`~experiments.calibration.objective.PARAMETERS`) with
+   Optuna's TPE, ``--budget`` trials, each a ``--duration`` s SUMO run with the counted demand, scored
+   by the scaled Wasserstein distance of its distributions to the recorded ones
+   (:mod:`~experiments.calibration.objective`), ``--jobs`` at a time on the executor;
+4. after every trial prints a progress line, rewrites ``STATE/history.json`` and, when the trial is the
+   best so far, the overlay ``--out`` (atomically). A killed run resumes from its finished trials.
+
+The overlay carries the counted ``[demand]``, ``[entry_rates]`` and ``[turning."ENTRY"]`` tables and the
+fitted ``[drivers]``, with the provenance and both distances in its header comments.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+from experiments.registry import register_experiment
+from ogrit_sim.commands.args import out_file, positive_int
+
+
+def add_arguments(parser) -> None:
+    parser.add_argument("scenario", metavar="SCENARIO", help="scenario name (heckstrasse, rdb1, ...) or .toml file")
+    parser.add_argument("--out", type=out_file, required=True, metavar="FILE",
+                        help="the overlay to write (TOML); the trials go to FILE's stem + .calibration/")
+    parser.add_argument("--budget", type=positive_int, default=60, metavar="N",
+                        help="trials in all, resumed ones included (default: 60)")
+
+
+def overlay_text(name: str, tables: dict[str, Any], header: list[str]) -> str:
+    """The overlay's TOML: ``scenario``, then ``[demand]``, ``[drivers]``, ``[entry_rates]``, ``[turning."E"]``."""
+    def value(v) -> str:
+        return repr(round(float(v), 6))
+
+    lines = [f"# {h}" for h in header] + [f'scenario = "{name}"', ""]
+    for table in ("demand", "drivers", "entry_rates"):
+        if tables.get(table):
+            lines.append(f"[{table}]")
+            lines += [f'"{k}" = {value(v)}' if table == "entry_rates" else f"{k} = {value(v)}"
+                      for k, v in tables[table].items()]
+            lines.append("")
+    for entry, shares in tables.get("turning", {}).items():
+        lines.append(f'[turning."{entry}"]')
+        lines += [f"{g} = {value(s)}" for g, s in shares.items()]
+        lines.append("")
+    return "\n".join(lines)
+
+
+def _recorded(scenario, folder: Path, limit: int | None, quiet: bool):
+    """(recordings, their realism measurement) of ``scenario`` in ``folder``."""
+    from experiments.realism.recorded import recordings
+    from ogrit_sim.traffic import NetworkZones, combine, measure
+
+    zones = NetworkZones.from_net(scenario.network_path)
+    recs = list(recordings(folder, scenario, limit))
+    if not quiet:
+        print(f"  {len(recs)} recording(s) of {scenario.name}, {sum(r.duration for r in recs):.0f} s",
+              file=sys.stderr, flush=True)
+    return recs, combine([measure(r.tracks, r.frame_rate, zones.in_junction, zones.lane_offset) for r in recs])
+
+
+def setup_of(scenario, args, counted, recorded_profile) -> dict[str, Any]:
+    """What every trial compares against (``setup.json``; see :mod:`experiments.calibration.search`)."""
+    from experiments.calibration.objective import PARAMETERS
+
+    defaults = {p.name: getattr(scenario.drivers, p.name) for p in PARAMETERS}
+    tables = counted.overlay_tables()
+    return {"scenario": scenario.name, "seed": args.seed, "duration": args.duration, "tables": tables,
+            "recorded": recorded_profile, "parameters": [[p.name, p.low, p.high] for p in PARAMETERS],
+            "defaults": defaults,
+            "trial": {"scenario": str(args.scenario), "seed": args.seed, "duration": args.duration,
+                      "tables": tables, "recorded": recorded_profile}}
+
+
+@register_experiment("calibrate", help="fit the simulated drivers of a scenario to your own recordings",
+                     description="Count the demand (arrival rate per entry, turning shares, class mix, car sizes) "
+                                 "from your inD/rounD/openDD recordings of a scenario and search the driver "
+                                 "parameters (Optuna TPE, --budget short SUMO runs) that bring the simulated "
+                                 "distributions of 'ogrit-sim realism' closest to the recorded ones. Writes a "
+                                 "scenario overlay for --overlay; resumable.",
+                     flags=("jobs", "seed", "executor", "ray_address", "quiet", "recordings", "duration",
+                            "max_recordings"),
+                     defaults={"duration": 600.0}, command=True)
+def run(args) -> dict[str, Any]:
+    from experiments.calibration.counts import count
+    from experiments.calibration.objective import PARAMETERS, profile, run_trial
+    from experiments.calibration.search import best, check_setup, import_optuna, search, state_dir, write_history
+    from experiments.executors import make_executor
+    from experiments.provenance import provenance
+    from recognizer.atomic import write_text
+    from recognizer.scenario import load_scenario
+
+    import_optuna()  # the missing extra is named before anything runs
+    if args.recordings is None:
+        raise _user_error("calibrate needs --recordings DIR (your recordings of the scenario's place)")
+    if not Path(args.recordings).is_dir():
+        raise _user_error(f"--recordings {args.recordings}: no such folder")
+    sc = load_scenario(args.scenario)
+    recs, real = _recorded(sc, Path(args.recordings), args.max_recordings, args.quiet)
+    counted = count(sc, recs)
+    setup = setup_of(sc, args, counted, profile(real.values))
+    state = state_dir(Path(args.out))
+    state.mkdir(parents=True, exist_ok=True)
+    check_setup(state, {k: setup[k] for k in ("scenario", "seed", "duration", "tables", "recorded", "parameters")})
+    executor = make_executor(args.executor, workers=args.jobs, ray_address=args.ray_address)
+    prov = provenance(seed=args.seed)
+    t0 = time.perf_counter()
+    shown = {"best": None}
+
+    def on_trial(trial, trials) -> None:
+        b = best(trials)
+        write_history(state, trials)
+        if b is not None and b is trial:
+            write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
+                                              _header(prov, trials, b)))
+        if not args.quiet:
+            v = "failed" if trial.value is None else f"{trial.value:.4f}"
+            print(f"  trial {trial.number + 1}/{args.budget}: {v}  (best {b.value:.4f} at trial {b.number + 1}" if b
+                  else f"  trial {trial.number + 1}/{args.budget}: {v}  (no finished trial yet",
+                  f"; {trial.record.get('seconds', 0):.0f} s, {time.perf_counter() - t0:.0f} s in all)",
+                  sep="", file=sys.stderr, flush=True)
+
+    trials = search(setup, state, budget=args.budget, seed=args.seed, executor=executor, trial_fn=run_trial,
+                    on_trial=on_trial, parameters=PARAMETERS)
+    b = best(trials)
+    if b is None:
+        raise _user_error(f"calibrate: every trial failed ({trials[-1].record.get('error')}); see {state}")
+    if not Path(args.out).is_file():  # every trial was resumed: write the overlay of the best
+        write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
+                                          _header(prov, trials, b)))
+    write_history(state, trials)
+    return {"table": _table(sc, setup, trials, b, counted), "checks": _checks(trials, b),
+            "footer": f"overlay in {args.out}; trials in {state}"}
+
+
+def _rounded(params: dict[str, float]) -> dict[str, float]:
+    return {k: round(float(v), 4) for k, v in params.items()}
+
+
+def _user_error(msg: str):
+    from recognizer.errors import UserError
+
+    return UserError(msg)
+
+
+def _header(prov: dict, trials, b) -> list[str]:
+    first = next((t for t in trials if t.number == 0), None)
+    before = f"{first.value:.4f}" if first is not None and first.value is not None else "?"
+    return ["ogrit-sim scenario overlay written by 'ogrit-sim calibrate'",
+            f"command: {prov['command']}", f"version {prov['version']}, commit {prov['commit']}, seed {prov['seed']}",
+            f"realism distance: {before} with the scenario's own drivers (trial 1), {b.value:.4f} here "
+            f"(trial {b.number + 1} of {len(trials)})"]
+
+
+def _table(sc, setup, trials, b, counted) -> str:
+    rows = [("parameter", "scenario", "calibrated")]
+    rows += [(k, f"{setup['defaults'][k]:.4g}", f"{v:.4g}") for k, v in b.params.items()]
+    rows.append(("rate_veh_h (counted)", f"{sc.demand.rate_veh_h:.4g}", f"{sum(counted.entry_rates.values()):.4g}"))
+    rows.append(("truck_share (counted)", f"{sc.demand.truck_share:.3g}", f"{counted.truck_share:.3g}"))
+    w = [max(len(r[i]) for r in rows) for i in range(3)]
+    return "\n".join("  ".join(c.ljust(w[i]) for i, c in enumerate(r)) for r in rows)
+
+
+def _checks(trials, b) -> list[str]:
+    first = next((t for t in trials if t.number == 0), None)
+    if first is None or first.value is None:
+        return [f"realism distance {b.value:.4f} (best of {len(trials)} trials)"]
+    drop = 100.0 * (1.0 - b.value / first.value) if first.value > 0 else 0.0
+    return [f"realism distance {first.value:.4f} -> {b.value:.4f} ({drop:.0f} % lower) in {len(trials)} trials"]
+
+
+__all__ = ["add_arguments", "overlay_text", "run", "setup_of"]

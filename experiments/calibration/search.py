@@ -1,0 +1,127 @@
+"""The search: Optuna's TPE sampler over :data:`~experiments.calibration.objective.PARAMETERS`, trials in
+batches of ``--jobs`` on the executor, every finished trial in a file of its own.
+
+State folder ``STATE`` (``OUT`` without its suffix, plus ``.calibration/``)::
+
+    setup.json            what the trials compare against (scenario, seed, duration, counted tables,
+                          the recorded profile); a resumed run must have the same
+    trials/NNNNN.json     one finished trial: params, value, per-statistic parts, seconds
+    history.json          every trial's value and the best so far, rewritten after each trial
+
+A killed calibration continues from its finished trials: they are told to a new study
+(``study.add_trial``) before it asks for more; the sampler is seeded and asks a whole batch at once,
+so the same seed and ``--jobs`` give the same trials. Trial 0 is the scenario's own parameters (the
+"before" distance). Every file is written atomically.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Mapping
+
+from recognizer.atomic import write_json
+from recognizer.errors import UserError
+
+SETUP_KEYS = ("scenario", "seed", "duration", "tables", "recorded", "parameters")
+
+
+class CalibrationStateError(UserError):
+    """The state folder holds another calibration."""
+
+
+def import_optuna():
+    """Optuna, or a one-line error naming the extra that installs it."""
+    try:
+        import optuna
+    except ImportError:
+        raise UserError("calibrate needs Optuna: pip install 'ogrit-sim[calibrate]'") from None
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    return optuna
+
+
+def state_dir(out: Path) -> Path:
+    """``calibrated.toml`` -> ``calibrated.calibration/`` beside it."""
+    return out.with_name(out.stem + ".calibration")
+
+
+@dataclass
+class Trial:
+    number: int
+    params: dict[str, float]
+    value: float | None
+    record: dict[str, Any]
+
+
+def load_trials(state: Path) -> list[Trial]:
+    """The finished trials in ``state/trials`` (a half-written file cannot exist: writes are atomic)."""
+    out = []
+    for p in sorted((state / "trials").glob("*.json")):
+        r = json.loads(p.read_text(encoding="utf-8"))
+        out.append(Trial(int(r["number"]), {k: float(v) for k, v in r["params"].items()}, r.get("value"), r))
+    return out
+
+
+def check_setup(state: Path, setup: Mapping[str, Any]) -> None:
+    """Write ``setup.json`` on the first run; on a resumed run it must equal ``setup``."""
+    path = state / "setup.json"
+    blob = json.loads(json.dumps(setup))  # the JSON form, to compare like with like
+    if path.is_file():
+        old = json.loads(path.read_text(encoding="utf-8"))
+        diff = [k for k in SETUP_KEYS if old.get(k) != blob.get(k)]
+        if diff:
+            raise CalibrationStateError(f"{state} holds a calibration with another {diff[0]} (delete it or choose "
+                                        f"another --out)")
+        return
+    write_json(path, blob)
+
+
+def search(setup: Mapping[str, Any], state: Path, *, budget: int, seed: int, executor, trial_fn: Callable,
+           on_trial: Callable[[Trial, list[Trial]], None], parameters) -> list[Trial]:
+    """Run trials until ``budget`` are finished (the finished ones of ``state`` count); returns all of them."""
+    optuna = import_optuna()
+    dist = {p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in parameters}
+    sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, n_startup_trials=min(10, max(1, budget // 4)))
+    study = optuna.create_study(direction="minimize", sampler=sampler)
+    trials = load_trials(state)
+    for t in trials:
+        state_ = optuna.trial.TrialState.COMPLETE if t.value is not None else optuna.trial.TrialState.FAIL
+        study.add_trial(optuna.trial.create_trial(params=t.params, distributions=dist, value=t.value, state=state_))
+    if not trials:
+        defaults = setup["defaults"]
+        study.enqueue_trial({p.name: min(max(float(defaults[p.name]), p.low), p.high) for p in parameters})
+    (state / "trials").mkdir(parents=True, exist_ok=True)
+    while len(trials) < budget:
+        batch = [study.ask(dist) for _ in range(min(executor.workers, budget - len(trials)))]
+        specs = [{**setup["trial"], "number": len(trials) + i, "params": dict(t.params)} for i, t in enumerate(batch)]
+        for i, result in executor.map_unordered(trial_fn, specs):
+            n = specs[i]["number"]
+            write_json(state / "trials" / f"{n:05d}.json", result)
+            study.tell(batch[i], result["value"], state=None if result["value"] is not None
+                       else optuna.trial.TrialState.FAIL)
+            trial = Trial(n, dict(specs[i]["params"]), result["value"], result)
+            trials.append(trial)
+            on_trial(trial, trials)
+    return sorted(trials, key=lambda t: t.number)
+
+
+def best(trials: list[Trial]) -> Trial | None:
+    """The finished trial of the smallest value (the earliest on a tie)."""
+    done = [t for t in trials if t.value is not None]
+    return min(done, key=lambda t: (t.value, t.number)) if done else None
+
+
+def write_history(state: Path, trials: list[Trial]) -> None:
+    """``history.json``: every trial in number order, with the best value so far."""
+    rows, best_v = [], None
+    for t in sorted(trials, key=lambda t: t.number):
+        if t.value is not None and (best_v is None or t.value < best_v):
+            best_v = t.value
+        rows.append({"number": t.number, "value": t.value, "best": best_v, "params": t.params,
+                     "seconds": t.record.get("seconds"), "error": t.record.get("error")})
+    write_json(state / "history.json", {"trials": rows})
+
+
+__all__ = ["CalibrationStateError", "Trial", "best", "check_setup", "import_optuna", "load_trials", "search",
+           "state_dir", "write_history"]
