@@ -64,6 +64,7 @@ nav:
       - Map and goals: guide/map-and-goals.md
       - Simulation and the environment: guide/simulation.md
       - Traffic: guide/traffic.md
+      - Calibration: guide/calibration.md
       - Recordings and replay: guide/recordings.md
       - The recognizer and models: guide/recognizer.md
       - Your own model: guide/own-model.md
@@ -109,4 +110,5 @@ nav:
       - experiments.runners: api/experiments.runners.md
       - experiments.stress: api/experiments.stress.md
       - experiments.closed_loop: api/experiments.closed_loop.md
+      - experiments.calibration: api/experiments.calibration.md
   - Changelog: changelog.md

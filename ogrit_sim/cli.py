@@ -19,6 +19,7 @@ import sys
 
 from ogrit_sim.commands import Parser
 from recognizer.errors import OgritSimError, UserError
+from recognizer.scenario import OVERLAY_ENV
 
 COMMAND_MODULES = (
     "ogrit_sim.commands.scenarios",   # scenarios list
@@ -84,6 +85,7 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 0
+    before = os.environ.get(OVERLAY_ENV)
     try:
         if getattr(args, "overlay", None):
             from recognizer.scenario import activate_overlays
@@ -101,6 +103,11 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # the reader went away (e.g. `ogrit-sim ... | head`): not an error
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
+    finally:  # a caller in this process (a test, a benchmark) gets its own overlays back
+        if before is None:
+            os.environ.pop(OVERLAY_ENV, None)
+        else:
+            os.environ[OVERLAY_ENV] = before
 
 
 if __name__ == "__main__":

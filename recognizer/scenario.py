@@ -574,9 +574,9 @@ def scenario_path(name_or_path: str | Path) -> Path:
     return p
 
 
-def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
+def load_scenario(name_or_path: str | Path | Scenario, *, overlays: bool = True) -> Scenario:
     """Load a scenario by name (``heckstrasse``) or from a ``.toml`` path (a Scenario is returned as is),
-    with the active overlays for it applied (:func:`activate_overlays`)."""
+    with the active overlays for it applied (:func:`activate_overlays`; ``overlays=False``: without them)."""
     if isinstance(name_or_path, Scenario):
         return name_or_path
     path = scenario_path(name_or_path)
@@ -588,7 +588,7 @@ def load_scenario(name_or_path: str | Path | Scenario) -> Scenario:
         raise ScenarioError(f"{path}: not a UTF-8 text file ({e})") from None
     sc = parse_scenario(data, str(path))
     check_network(sc)
-    for p in active_overlays():
+    for p in active_overlays() if overlays else ():
         ov = read_overlay(p)
         if ov.scenario == sc.name:
             sc = apply_overlay(sc, ov)

@@ -35,6 +35,8 @@ def add_arguments(parser) -> None:
                         help="the overlay to write (TOML); the trials go to FILE's stem + .calibration/")
     parser.add_argument("--budget", type=positive_int, default=60, metavar="N",
                         help="trials in all, resumed ones included (default: 60)")
+    parser.add_argument("--sampler", choices=("cmaes", "tpe"), default="cmaes",
+                        help="Optuna's CMA-ES, started at the scenario's own drivers, or TPE (default: cmaes)")
 
 
 def overlay_text(name: str, tables: dict[str, Any], header: list[str]) -> str:
@@ -75,7 +77,8 @@ def setup_of(scenario, args, counted, recorded_profile) -> dict[str, Any]:
 
     defaults = {p.name: getattr(scenario.drivers, p.name) for p in PARAMETERS}
     tables = counted.overlay_tables()
-    return {"scenario": scenario.name, "seed": args.seed, "duration": args.duration, "tables": tables,
+    return {"scenario": scenario.name, "seed": args.seed, "duration": args.duration, "sampler": args.sampler,
+            "tables": tables,
             "recorded": recorded_profile, "parameters": [[p.name, p.low, p.high] for p in PARAMETERS],
             "defaults": defaults,
             "trial": {"scenario": str(args.scenario), "seed": args.seed, "duration": args.duration,
@@ -94,13 +97,16 @@ def setup_of(scenario, args, counted, recorded_profile) -> dict[str, Any]:
 def run(args) -> dict[str, Any]:
     from experiments.calibration.counts import count
     from experiments.calibration.objective import PARAMETERS, profile, run_trial
-    from experiments.calibration.search import best, check_setup, import_optuna, search, state_dir, write_history
+    from experiments.calibration.search import (SETUP_KEYS, best, check_setup, import_optuna, search, state_dir,
+                                                write_history)
     from experiments.executors import make_executor
     from experiments.provenance import provenance
     from recognizer.atomic import write_text
     from recognizer.scenario import load_scenario
 
     import_optuna()  # the missing extra is named before anything runs
+    if args.sampler == "cmaes":
+        _check_cmaes()
     if args.recordings is None:
         raise _user_error("calibrate needs --recordings DIR (your recordings of the scenario's place)")
     if not Path(args.recordings).is_dir():
@@ -111,7 +117,7 @@ def run(args) -> dict[str, Any]:
     setup = setup_of(sc, args, counted, profile(real.values))
     state = state_dir(Path(args.out))
     state.mkdir(parents=True, exist_ok=True)
-    check_setup(state, {k: setup[k] for k in ("scenario", "seed", "duration", "tables", "recorded", "parameters")})
+    check_setup(state, {k: setup[k] for k in SETUP_KEYS})
     executor = make_executor(args.executor, workers=args.jobs, ray_address=args.ray_address)
     prov = provenance(seed=args.seed)
     t0 = time.perf_counter()
@@ -131,7 +137,7 @@ def run(args) -> dict[str, Any]:
                   sep="", file=sys.stderr, flush=True)
 
     trials = search(setup, state, budget=args.budget, seed=args.seed, executor=executor, trial_fn=run_trial,
-                    on_trial=on_trial, parameters=PARAMETERS)
+                    on_trial=on_trial, parameters=PARAMETERS, sampler=args.sampler)
     b = best(trials)
     if b is None:
         raise _user_error(f"calibrate: every trial failed ({trials[-1].record.get('error')}); see {state}")
@@ -141,6 +147,13 @@ def run(args) -> dict[str, Any]:
     write_history(state, trials)
     return {"table": _table(sc, setup, trials, b, counted), "checks": _checks(trials, b),
             "footer": f"overlay in {args.out}; trials in {state}"}
+
+
+def _check_cmaes() -> None:
+    try:
+        import cmaes  # noqa: F401
+    except ImportError:
+        raise _user_error("calibrate --sampler cmaes needs cmaes: pip install 'ogrit-sim[calibrate]'") from None
 
 
 def _rounded(params: dict[str, float]) -> dict[str, float]:

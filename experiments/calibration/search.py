@@ -1,5 +1,6 @@
-"""The search: Optuna's TPE sampler over :data:`~experiments.calibration.objective.PARAMETERS`, trials in
-batches of ``--jobs`` on the executor, every finished trial in a file of its own.
+"""The search: an Optuna sampler (CMA-ES from the scenario's own drivers, or TPE) over
+:data:`~experiments.calibration.objective.PARAMETERS`, trials in batches of ``--jobs`` on the executor,
+every finished trial in a file of its own.
 
 State folder ``STATE`` (``OUT`` without its suffix, plus ``.calibration/``)::
 
@@ -9,8 +10,8 @@ State folder ``STATE`` (``OUT`` without its suffix, plus ``.calibration/``)::
     history.json          every trial's value and the best so far, rewritten after each trial
 
 A killed calibration continues from its finished trials: they are told to a new study
-(``study.add_trial``) before it asks for more; the sampler is seeded and asks a whole batch at once,
-so the same seed and ``--jobs`` give the same trials. Trial 0 is the scenario's own parameters (the
+(``study.add_trial``, with the sampler's state of each) before it asks for more; the sampler is
+seeded and asks a whole batch at once, so the same seed and ``--jobs`` give the same trials. Trial 0 is the scenario's own parameters (the
 "before" distance). Every file is written atomically.
 """
 
@@ -24,7 +25,7 @@ from typing import Any, Callable, Mapping
 from recognizer.atomic import write_json
 from recognizer.errors import UserError
 
-SETUP_KEYS = ("scenario", "seed", "duration", "tables", "recorded", "parameters")
+SETUP_KEYS = ("scenario", "seed", "duration", "sampler", "tables", "recorded", "parameters")
 
 
 class CalibrationStateError(UserError):
@@ -77,29 +78,57 @@ def check_setup(state: Path, setup: Mapping[str, Any]) -> None:
     write_json(path, blob)
 
 
+SAMPLERS = ("cmaes", "tpe")
+CMA_SIGMA0 = 0.2  # CMA-ES's initial step, in units of each parameter's interval
+
+
+def make_sampler(name: str, seed: int, x0: Mapping[str, float], budget: int):
+    """Optuna's sampler ``name``: ``cmaes`` (CMA-ES from ``x0``, the scenario's own drivers, step
+    :data:`CMA_SIGMA0` of each interval; needs the ``cmaes`` package) or ``tpe`` (multivariate TPE)."""
+    optuna = import_optuna()
+    if name == "cmaes":
+        try:
+            import cmaes  # noqa: F401
+        except ImportError:
+            raise UserError("calibrate --sampler cmaes needs cmaes: pip install 'ogrit-sim[calibrate]'") from None
+        import warnings
+
+        with warnings.catch_warnings():  # x0/sigma0 are deprecated since Optuna 4.9 (removal in 6: pinned below it)
+            warnings.simplefilter("ignore", FutureWarning)
+            return optuna.samplers.CmaEsSampler(x0=dict(x0), sigma0=CMA_SIGMA0, seed=seed, n_startup_trials=0,
+                                                warn_independent_sampling=False)
+    if name == "tpe":
+        return optuna.samplers.TPESampler(seed=seed, multivariate=True, n_startup_trials=min(10, max(1, budget // 4)))
+    raise UserError(f"unknown sampler {name!r} ({', '.join(SAMPLERS)})")
+
+
 def search(setup: Mapping[str, Any], state: Path, *, budget: int, seed: int, executor, trial_fn: Callable,
-           on_trial: Callable[[Trial, list[Trial]], None], parameters) -> list[Trial]:
-    """Run trials until ``budget`` are finished (the finished ones of ``state`` count); returns all of them."""
+           on_trial: Callable[[Trial, list[Trial]], None], parameters, sampler: str = "cmaes") -> list[Trial]:
+    """Run trials until ``budget`` are finished (the finished ones of ``state`` count); returns all of them.
+
+    Each trial file keeps the sampler's state of that trial (Optuna's ``system_attrs``: CMA-ES's
+    generation and pickled optimizer), so that a resumed search continues where it stopped."""
     optuna = import_optuna()
     dist = {p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in parameters}
-    sampler = optuna.samplers.TPESampler(seed=seed, multivariate=True, n_startup_trials=min(10, max(1, budget // 4)))
-    study = optuna.create_study(direction="minimize", sampler=sampler)
+    x0 = {p.name: min(max(float(setup["defaults"][p.name]), p.low), p.high) for p in parameters}
+    study = optuna.create_study(direction="minimize", sampler=make_sampler(sampler, seed, x0, budget))
     trials = load_trials(state)
     for t in trials:
         state_ = optuna.trial.TrialState.COMPLETE if t.value is not None else optuna.trial.TrialState.FAIL
-        study.add_trial(optuna.trial.create_trial(params=t.params, distributions=dist, value=t.value, state=state_))
+        study.add_trial(optuna.trial.create_trial(params=t.params, distributions=dist, value=t.value, state=state_,
+                                                  system_attrs=t.record.get("optuna_system_attrs", {})))
     if not trials:
-        defaults = setup["defaults"]
-        study.enqueue_trial({p.name: min(max(float(defaults[p.name]), p.low), p.high) for p in parameters})
+        study.enqueue_trial(x0)  # trial 1: the scenario's own drivers (the distance "before")
     (state / "trials").mkdir(parents=True, exist_ok=True)
     while len(trials) < budget:
         batch = [study.ask(dist) for _ in range(min(executor.workers, budget - len(trials)))]
         specs = [{**setup["trial"], "number": len(trials) + i, "params": dict(t.params)} for i, t in enumerate(batch)]
         for i, result in executor.map_unordered(trial_fn, specs):
             n = specs[i]["number"]
+            frozen = study.tell(batch[i], result["value"], state=None if result["value"] is not None
+                                else optuna.trial.TrialState.FAIL)
+            result = {**result, "optuna_system_attrs": dict(frozen.system_attrs)}
             write_json(state / "trials" / f"{n:05d}.json", result)
-            study.tell(batch[i], result["value"], state=None if result["value"] is not None
-                       else optuna.trial.TrialState.FAIL)
             trial = Trial(n, dict(specs[i]["params"]), result["value"], result)
             trials.append(trial)
             on_trial(trial, trials)
@@ -123,5 +152,5 @@ def write_history(state: Path, trials: list[Trial]) -> None:
     write_json(state / "history.json", {"trials": rows})
 
 
-__all__ = ["CalibrationStateError", "Trial", "best", "check_setup", "import_optuna", "load_trials", "search",
+__all__ = ["CMA_SIGMA0", "CalibrationStateError", "SAMPLERS", "Trial", "make_sampler", "best", "check_setup", "import_optuna", "load_trials", "search",
            "state_dir", "write_history"]

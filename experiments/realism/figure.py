@@ -15,7 +15,9 @@ from recognizer.atomic import atomic_path
 
 COLUMNS = 5
 STYLE = {"simulated": {"color": "tab:blue", "label": "simulated"},
-         "recorded": {"color": "tab:orange", "label": "recorded"}}
+         "recorded": {"color": "tab:orange", "label": "recorded"},
+         "default": {"color": "tab:gray", "label": "scenario's drivers"},
+         "calibrated": {"color": "tab:blue", "label": "calibrated"}}
 
 
 def draw(scenario: str, samples: Mapping[str, Mapping[str, np.ndarray]], stats: Mapping[str, Mapping[str, dict]]):

@@ -13,7 +13,9 @@ and are drawn beside the simulated ones. Writes ``OUT/realism.json``::
                    "SCENARIO:recorded": {"source": "recorded", ...}},
      "provenance": {"command": ..., "seed": ..., "version": ..., "commit": ...}}
 
-(the recorded entry of a scenario is keyed ``SCENARIO:recorded``; ``shares`` holds the shares of
+(the recorded entry of a scenario is keyed ``SCENARIO:recorded``; with ``--overlay`` the scenario is
+simulated with the overlay (``SCENARIO``) and without it (``SCENARIO:default``, source ``default``),
+before and after; ``shares`` holds the shares of
 samples the bands of ``hard_braking`` hold) and ``OUT/realism_SCENARIO.png``. Which quantile each
 band is held against is :data:`ogrit_sim.traffic.BANDS`; ``docs/guide/traffic.md`` cites the sources.
 """
@@ -65,13 +67,18 @@ def measure_scenario(scenario, *, duration: float, seed: int, recordings: Path |
     from experiments.realism.recorded import recordings as find_recordings
     from ogrit_sim.traffic import NetworkZones, combine, measure, simulate_recording
 
+    from recognizer.scenario import load_scenario
+
     zones = NetworkZones.from_net(scenario.network_path)
     entries, samples = {}, {}
-    run = simulate_recording(scenario, duration=duration, seed=seed,
-                             progress=_Progress(f"{scenario.name} simulated", quiet))
-    rec = run.recording
-    sim = measure(rec.tracks, rec.frame_rate, zones.in_junction, zones.lane_offset)
-    entries["simulated"], samples["simulated"] = _entry("simulated", sim, run.teleports, run.duration_s), sim.values
+    runs = [("simulated", scenario)]
+    if scenario.overlays:  # before and after: the scenario's own drivers beside the overlay's
+        runs.append(("default", load_scenario(scenario.source, overlays=False)))
+    for source, sc in runs:
+        run = simulate_recording(sc, duration=duration, seed=seed, progress=_Progress(f"{sc.name} {source}", quiet))
+        rec = run.recording
+        sim = measure(rec.tracks, rec.frame_rate, zones.in_junction, zones.lane_offset)
+        entries[source], samples[source] = _entry(source, sim, run.teleports, run.duration_s), sim.values
     if recordings is not None:
         recs = list(find_recordings(recordings, scenario, max_recordings))
         real = combine([measure(r.tracks, r.frame_rate, zones.in_junction, zones.lane_offset) for r in recs])

@@ -1,0 +1,178 @@
+"""Parameter recovery of ``ogrit-sim calibrate`` (issue 23's acceptance).
+
+For each scenario: simulate ``--truth-duration`` s (default 30 min) of its traffic with known,
+non-default drivers and turning split (:data:`TRUTH`, seed ``--truth-seed``) and write it as a
+recording; calibrate the scenario's own parameters against that recording (``--budget`` trials of
+``--duration`` s, ``--jobs`` at a time); then report, per parameter, the truth, the scenario's
+default, the recovered value and its relative error (turning shares: the absolute error), the
+realism distance of the default and of the calibrated parameters (trial 1 and the best trial) and
+the wall time. Draws the recorded, default and calibrated distributions side by side
+(``--figure-dir``, ``calibration_recovery_SCENARIO.png``, the figure of ``docs/guide/calibration.md``).
+
+    python benchmarks/calibration_recovery.py [--scenarios heckstrasse,neuweiler] [--budget 60] [--jobs 2]
+        [--duration 600] [--truth-duration 1800] [--work DIR] [--figure-dir DIR] [--json-out PATH]
+
+Acceptance (issue 23): every parameter within 10 %, turning shares within 0.03, the distance 80 % lower,
+60 trials within 15 minutes on 2 cores.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+TRUTH_DRIVERS = {"speed_factor_mean": 0.9, "speed_factor_dev": 0.05, "decel": 2.0, "tau": 1.4}
+"""The known drivers of the recording (the other fitted parameters keep the scenario's values)."""
+TRUTH_TURNING = {"heckstrasse": {"e0": {0: 0.6, 1: 0.4}}, "neuweiler": {"e3": {0: 0.3, 1: 0.3, 2: 0.4}}}
+"""The changed turning split of one entry per scenario (the scenario's priors give 0.39/0.61 and 0.12/0.22/0.66)."""
+SHARE_TOL, PARAM_TOL, DROP_MIN, WALL_MAX = 0.03, 0.10, 0.80, 900.0
+
+
+def truth_overlay(name: str, path: Path) -> Path:
+    from experiments.calibration.runner import overlay_text
+
+    tables = {"drivers": TRUTH_DRIVERS,
+              "turning": {e: {str(g): s for g, s in sh.items()} for e, sh in TRUTH_TURNING.get(name, {}).items()}}
+    path.write_text(overlay_text(name, tables, ["the known parameters of the recovery benchmark"]), encoding="utf-8")
+    return path
+
+
+def run_one(name: str, args, work: Path) -> dict:
+    from ogrit_sim.cli import main as cli
+    from recognizer.scenario import load_scenario
+
+    truth = truth_overlay(name, work / f"truth_{name}.toml")
+    rec_dir = work / "recordings" / name
+    if not any(rec_dir.glob("*_tracks.csv")) and not any(rec_dir.glob("*.sqlite")):
+        rc = cli(["simulate", name, "--duration", str(args.truth_duration), "--seed", str(args.truth_seed),
+                  "--out", str(rec_dir), "--overlay", str(truth), "--no-parked", "--quiet"])
+        if rc:
+            raise SystemExit(f"simulate {name} failed ({rc})")
+    out = work / f"calibrated_{name}.toml"
+    t0 = time.perf_counter()
+    rc = cli(["calibrate", name, "--recordings", str(work / "recordings"), "--out", str(out), "--budget",
+              str(args.budget), "--duration", str(args.duration), "--jobs", str(args.jobs), "--seed", str(args.seed),
+              "--sampler", args.sampler] + (["--quiet"] if args.quiet else []))
+    wall = time.perf_counter() - t0
+    if rc:
+        raise SystemExit(f"calibrate {name} failed ({rc})")
+    base = load_scenario(name)
+    true_sc = load_scenario(name)
+    from recognizer.scenario import apply_overlay, read_overlay
+
+    true_sc = apply_overlay(base, read_overlay(truth))
+    cal = apply_overlay(base, read_overlay(out))
+    history = json.loads((out.with_name(out.stem + ".calibration") / "history.json").read_text())["trials"]
+    from experiments.calibration.objective import PARAMETERS
+
+    params = []
+    for p in PARAMETERS:
+        t, d, c = (getattr(s.drivers, p.name) for s in (true_sc, base, cal))
+        err = abs(c - t) / abs(t) if t else abs(c - t)
+        params.append({"name": p.name, "truth": t, "default": d, "calibrated": c, "rel_error": round(err, 4),
+                       "ok": err <= PARAM_TOL})
+    shares = []
+    truth_turn, cal_turn = dict(true_sc.turning), dict(cal.turning)
+    for entry, sh in truth_turn.items():
+        for g, s in enumerate(sh):
+            if s > 0:
+                c = cal_turn.get(entry, (0.0,) * len(sh))[g]
+                shares.append({"entry": entry, "goal": g, "truth": s, "calibrated": c, "abs_error": round(abs(c - s), 4),
+                               "ok": abs(c - s) <= SHARE_TOL})
+    before = history[0]["value"]
+    after = min(h["value"] for h in history if h["value"] is not None)
+    drop = 1.0 - after / before if before else 0.0
+    floor = _truth_distance(out, true_sc)
+    fig = _figure(name, base, cal, work, args) if args.figure_dir else None
+    return {"scenario": name, "trials": len(history), "wall_s": round(wall, 1), "distance_default": before,
+            "distance_calibrated": after, "distance_truth": floor, "drop": round(drop, 4), "drop_ok": drop >= DROP_MIN,
+            "drop_at_truth": round(1.0 - floor / before, 4) if before and floor is not None else None,
+            "wall_ok": wall <= WALL_MAX, "parameters": params, "turning": shares,
+            "rate_veh_h": {"truth": true_sc.demand.rate_veh_h, "counted": cal.demand.rate_veh_h},
+            "figure": fig.name if fig else None}
+
+
+def _truth_distance(out: Path, true_sc) -> float | None:
+    """The objective at the known parameters (the same trial seed and duration): the floor that the recording's
+    own sampling noise sets, below which no calibration can go."""
+    from experiments.calibration.objective import PARAMETERS, run_trial
+
+    setup = json.loads((out.with_name(out.stem + ".calibration") / "setup.json").read_text())
+    spec = {"scenario": true_sc.name, "seed": setup["seed"], "duration": setup["duration"], "tables": setup["tables"],
+            "recorded": setup["recorded"], "number": -1,
+            "params": {p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS}}
+    return run_trial(spec)["value"]
+
+
+def _figure(name: str, base, cal, work: Path, args) -> Path:
+    """The recorded, default and calibrated distributions (one ``--duration`` run each, seed ``--seed``)."""
+    from experiments.realism.figure import write
+    from experiments.realism.recorded import recordings
+    from ogrit_sim.traffic import NetworkZones, combine, measure, simulate_recording
+
+    zones = NetworkZones.from_net(base.network_path)
+
+    def sample(recs):
+        m = combine([measure(r.tracks, r.frame_rate, zones.in_junction, zones.lane_offset) for r in recs])
+        return m.values, m.stats()
+
+    samples, stats = {}, {}
+    samples["recorded"], stats["recorded"] = sample(list(recordings(work / "recordings", base)))
+    for label, sc in (("default", base), ("calibrated", cal)):
+        run = simulate_recording(sc, duration=args.duration, seed=args.seed)
+        samples[label], stats[label] = sample([run.recording])
+    Path(args.figure_dir).mkdir(parents=True, exist_ok=True)
+    path = write(Path(args.figure_dir), name, samples, stats)
+    target = Path(args.figure_dir) / f"calibration_recovery_{name}.png"
+    path.replace(target)
+    return target
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--scenarios", default="heckstrasse,neuweiler")
+    ap.add_argument("--budget", type=int, default=60)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--duration", type=float, default=600.0, help="[s] simulated per trial")
+    ap.add_argument("--truth-duration", type=float, default=1800.0, help="[s] of the known recording")
+    ap.add_argument("--truth-seed", type=int, default=101)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--sampler", choices=("cmaes", "tpe"), default="cmaes")
+    ap.add_argument("--work", type=Path, default=None, help="folder of the recordings and trials (resumable)")
+    ap.add_argument("--figure-dir", type=Path, default=None)
+    ap.add_argument("--json-out", type=Path, default=None)
+    ap.add_argument("--quiet", action="store_true")
+    args = ap.parse_args(argv)
+    work = args.work or Path(tempfile.mkdtemp(prefix="ogrit-calibration-"))
+    work.mkdir(parents=True, exist_ok=True)
+    rows = [run_one(name, args, work) for name in args.scenarios.split(",")]
+    for r in rows:
+        print(f"\n{r['scenario']}: {r['trials']} trials in {r['wall_s']:.0f} s; realism distance "
+              f"{r['distance_default']:.3f} -> {r['distance_calibrated']:.3f} ({100 * r['drop']:.0f} % lower); at the "
+              f"known parameters {r['distance_truth']:.3f} ({100 * (r['drop_at_truth'] or 0):.0f} % lower)")
+        for p in r["parameters"]:
+            print(f"  {p['name']:18s} truth {p['truth']:.3g}  default {p['default']:.3g}  calibrated "
+                  f"{p['calibrated']:.3g}  error {100 * p['rel_error']:.1f} %  {'ok' if p['ok'] else 'MISS'}")
+        for s in r["turning"]:
+            print(f"  turning {s['entry']} -> goal {s['goal']}: truth {s['truth']:.3f}  counted {s['calibrated']:.3f}"
+                  f"  error {s['abs_error']:.3f}  {'ok' if s['ok'] else 'MISS'}")
+        print(f"  rate: truth {r['rate_veh_h']['truth']:.0f} veh/h, counted {r['rate_veh_h']['counted']:.0f} veh/h")
+    if args.json_out:
+        from experiments.provenance import provenance
+        from recognizer.atomic import write_json
+
+        write_json(args.json_out, {"benchmark": "calibration_recovery", "rows": rows,
+                                   "settings": {k: v for k, v in vars(args).items() if not isinstance(v, Path)},
+                                   "provenance": provenance(seed=args.seed)})
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
