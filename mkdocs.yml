@@ -110,5 +110,6 @@ nav:
       - experiments.runners: api/experiments.runners.md
       - experiments.stress: api/experiments.stress.md
       - experiments.closed_loop: api/experiments.closed_loop.md
+      - experiments.realism: api/experiments.realism.md
       - experiments.calibration: api/experiments.calibration.md
   - Changelog: changelog.md

@@ -315,6 +315,29 @@ def render_learning_curve(files: Docs) -> str:
     return "\n".join(parts + [made_by(doc), ""])
 
 
+@renderer("calibration", "results", "Calibration: parameter recovery", "calibration_recovery.json")
+def render_calibration(files: Docs) -> str:
+    doc = files["calibration_recovery.json"]
+    st = doc.get("settings", {})
+    parts = [f"`benchmarks/calibration_recovery.py`: {st.get('truth_duration', '?'):g} s of each scenario simulated "
+             "with known drivers and turning split, then `ogrit-sim calibrate` of the scenario's own parameters against "
+             f"it ({st.get('budget', '?')} trials of {st.get('duration', '?'):g} s, sampler {st.get('sampler', '?')}, "
+             f"{st.get('jobs', '?')} jobs; see [Calibration](guide/calibration.md)). Acceptance: each parameter within "
+             "10 %, turning shares within 0.03, the distance 80 % lower, at most 15 minutes. *Distance at the known "
+             "parameters* is the floor the recording's own sampling noise sets.", ""]
+    for r in doc["rows"]:
+        rows = [[p["name"], fmt(p["truth"]), fmt(p["default"]), fmt(p["calibrated"]), f"{100 * p['rel_error']:.1f} %",
+                 "yes" if p["ok"] else "**no**"] for p in r["parameters"]]
+        rows += [[f"turning {t['entry']} -> goal {t['goal']}", fmt(t["truth"]), "-", fmt(t["calibrated"]),
+                  f"{t['abs_error']:.3f}", "yes" if t["ok"] else "**no**"] for t in r["turning"]]
+        parts += [f"**{r['scenario']}**: {r['trials']} trials in {r['wall_s']:.0f} s; realism distance "
+                  f"{r['distance_default']:.3f} (scenario's drivers) -> {r['distance_calibrated']:.3f} (calibrated), "
+                  f"{100 * r['drop']:.0f} % lower; at the known parameters {fmt(r.get('distance_truth'))} "
+                  f"({100 * (r.get('drop_at_truth') or 0):.0f} % lower).", "",
+                  table(["parameter", "truth", "scenario", "calibrated", "error", "within"], rows), ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
 # --------------------------------------------------------------------------- performance
 
 @renderer("speed", "performance", "Inference time per target", "speed.json")

@@ -75,8 +75,7 @@ def clipped_std_factor(c: float) -> float:
 
 def _entry_lines(scenario):
     """Per entry edge: its car lanes as (segment starts (m, 2), vectors (m, 2), headings (m,))."""
-    from ogrit_sim.demand import scenario_routes
-    from ogrit_sim.demand.routes import load_net
+    from ogrit_sim.demand import load_net, scenario_routes
 
     net = load_net(scenario)
     out = {}
@@ -104,9 +103,9 @@ def entry_of(lines, x: float, y: float, heading: float) -> str | None:
 def count(scenario, recordings: Sequence, *, min_tracks: int = MIN_TRACKS,
           min_entry_tracks: int = MIN_ENTRY_TRACKS) -> Counted:
     """The counted demand of ``scenario`` from its ``recordings`` (:class:`ogrit_sim.recordings.Recording`)."""
-    from experiments.data.labels import true_goal
+    from experiments.data import true_goal
     from ogrit_sim.demand import scenario_routes
-    from ogrit_sim.traffic.realism import is_vehicle
+    from ogrit_sim.traffic import is_vehicle
 
     lines = _entry_lines(scenario)
     goals = scenario.goal_points

@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 from experiments.registry import register_experiment
-from ogrit_sim.commands.args import out_file, positive_int
+from ogrit_sim.commands import out_file, positive_int
 
 
 def add_arguments(parser) -> None:
@@ -60,7 +60,7 @@ def overlay_text(name: str, tables: dict[str, Any], header: list[str]) -> str:
 
 def _recorded(scenario, folder: Path, limit: int | None, quiet: bool):
     """(recordings, their realism measurement) of ``scenario`` in ``folder``."""
-    from experiments.realism.recorded import recordings
+    from experiments.realism import recordings
     from ogrit_sim.traffic import NetworkZones, combine, measure
 
     zones = NetworkZones.from_net(scenario.network_path)

@@ -16,9 +16,10 @@ from experiments.data.dataset import (build, generate_recordings, job_inputs, jo
     Traffic)
 from experiments.data.extract import (DatasetExtractor, extract_samples, ExtractionConfig, ExtractionError,
     sample_frame_indices)
+from experiments.data.labels import true_goal
 from experiments.data.sources import simulated_frames, SimulatedSource
 
 __all__ = ["RecordingCache", "run_jobs", "context_for_jobs", "build", "generate_recordings", "job_inputs", "jobs_for",
            "part_samples", "recording_ids", "Traffic", "DatasetExtractor", "extract_samples",
            "ExtractionConfig", "ExtractionError", "sample_frame_indices", "simulated_frames",
-           "SimulatedSource"]
+           "SimulatedSource", "true_goal"]

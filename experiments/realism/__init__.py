@@ -10,4 +10,6 @@ The statistics themselves are :mod:`ogrit_sim.traffic.realism` (reused by calibr
 
 from __future__ import annotations
 
-__all__ = []
+from experiments.realism.recorded import NoRecordingsError, recordings
+
+__all__ = ["NoRecordingsError", "recordings"]

@@ -7,6 +7,6 @@
 from __future__ import annotations
 
 from ogrit_sim.demand.generation import per_entry_rates, sample_vehicles, total_rate, write_routes
-from ogrit_sim.demand.routes import DemandError, DemandRoute, scenario_routes
+from ogrit_sim.demand.routes import DemandError, DemandRoute, load_net, scenario_routes
 
-__all__ = ["per_entry_rates", "sample_vehicles", "total_rate", "write_routes", "DemandError", "DemandRoute", "scenario_routes"]
+__all__ = ["per_entry_rates", "sample_vehicles", "total_rate", "write_routes", "DemandError", "DemandRoute", "load_net", "scenario_routes"]

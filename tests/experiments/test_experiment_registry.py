@@ -50,7 +50,9 @@ def test_shared_flags_are_the_same_everywhere():
         assert shared <= flags[name], name
     assert "--scenarios" in flags["within"] and "--scenarios" not in flags["cross-dataset"]
     assert "--timeout" in flags["verify"] and "--timeout" not in flags["within"]
-    assert flags["demo"] == {"-h", "--help", "--out", "--jobs", "--seed", "--executor", "--ray-address", "--quiet"}
+    assert flags["demo"] == {"-h", "--help", "--out", "--jobs", "--seed", "--executor", "--ray-address", "--quiet",
+                             "--overlay"}
+    assert all("--overlay" in f for f in flags.values())  # every experiment loads its scenarios with the overlays
 
 
 def test_run_config_from_the_flags(tmp_path):
