@@ -88,3 +88,18 @@ def test_registered_as_experiment_and_command():
 
     exp = experiments()["realism"]
     assert exp.command and exp.defaults == {"duration": 600.0}
+
+
+@pytest.mark.sumo
+def test_an_overlay_is_drawn_before_and_after(tmp_path, capsys):
+    overlay = tmp_path / "slow.toml"
+    overlay.write_text('scenario = "heckstrasse"\n[drivers]\nspeed_factor_mean = 0.7\n')
+    out = tmp_path / "out"
+    code, _, err = _run(capsys, "realism", "heckstrasse", "--duration", "40", "--seed", "1", "--out", str(out),
+                        "--overlay", str(overlay), "--quiet")
+    assert code == 0, err
+    doc = json.loads((out / "realism.json").read_text())
+    after, before = doc["scenarios"]["heckstrasse"], doc["scenarios"]["heckstrasse:default"]
+    assert (after["source"], before["source"]) == ("simulated", "default")
+    assert after["stats"]["speed"]["p95"] < before["stats"]["speed"]["p95"]  # the overlay's slower drivers
+    assert (out / "realism_heckstrasse.png").is_file()
