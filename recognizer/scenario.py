@@ -479,17 +479,22 @@ class Overlay:
     tables: Mapping[str, Any]
 
 
+def _read_toml(path: Path) -> dict[str, Any]:
+    """The parsed TOML file (ScenarioError naming the file when it is not TOML or not UTF-8)."""
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"{path}: not valid TOML: {e}") from None
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{path}: not a UTF-8 text file ({e})") from None
+
+
 def read_overlay(path: str | Path) -> Overlay:
     """Read and check an overlay file (unknown table or key, or a value that is not a number: ScenarioError)."""
     p = Path(path)
     if not p.is_file():
         raise ScenarioError(f"{p}: overlay file does not exist")
-    try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as e:
-        raise ScenarioError(f"{p}: not valid TOML: {e}") from None
-    except UnicodeDecodeError as e:
-        raise ScenarioError(f"{p}: not a UTF-8 text file ({e})") from None
+    data = _read_toml(p)
     src = f"overlay {p}"
     allowed = ("scenario", *_OVERLAY_NUMBERS, "entry_rates", "turning")
     for key in data:
@@ -580,13 +585,7 @@ def load_scenario(name_or_path: str | Path | Scenario, *, overlays: bool = True)
     if isinstance(name_or_path, Scenario):
         return name_or_path
     path = scenario_path(name_or_path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as e:
-        raise ScenarioError(f"{path}: not valid TOML: {e}") from None
-    except UnicodeDecodeError as e:
-        raise ScenarioError(f"{path}: not a UTF-8 text file ({e})") from None
-    sc = parse_scenario(data, str(path))
+    sc = parse_scenario(_read_toml(path), str(path))
     check_network(sc)
     for p in active_overlays() if overlays else ():
         ov = read_overlay(p)
