@@ -6,7 +6,8 @@ recording; calibrate the scenario's own parameters against that recording (``--b
 ``--duration`` s, ``--jobs`` at a time); then report, per parameter, the truth, the scenario's
 default, the recovered value and its relative error (turning shares: the absolute error), the
 realism distance of the default and of the calibrated parameters (trial 1 and the best trial) and
-the wall time. Draws the recorded, default and calibrated distributions side by side
+the wall time of the calibration (of this invocation: a resumed calibration counts only the trials it ran;
+``trial_seconds`` sums every trial's own time). Draws the recorded, default and calibrated distributions side by side
 (``--figure-dir``, ``calibration_recovery_SCENARIO.png``, the figure of ``docs/guide/calibration.md``).
 
     python benchmarks/calibration_recovery.py [--scenarios heckstrasse,neuweiler] [--budget 60] [--jobs 2]
@@ -80,23 +81,48 @@ def run_one(name: str, args, work: Path) -> dict:
                        "ok": err <= PARAM_TOL})
     shares = []
     truth_turn, cal_turn = dict(true_sc.turning), dict(cal.turning)
+    realised = _realised_shares(true_sc, args)
     for entry, sh in truth_turn.items():
         for g, s in enumerate(sh):
             if s > 0:
                 c = cal_turn.get(entry, (0.0,) * len(sh))[g]
+                r = realised[entry].get(g, 0.0)
                 shares.append({"entry": entry, "goal": g, "truth": s, "calibrated": c, "abs_error": round(abs(c - s), 4),
-                               "ok": abs(c - s) <= SHARE_TOL})
+                               "ok": abs(c - s) <= SHARE_TOL, "realised": round(r, 4),
+                               "abs_error_realised": round(abs(c - r), 4),
+                               "vehicles": realised[entry]["n"]})
     before = history[0]["value"]
     after = min(h["value"] for h in history if h["value"] is not None)
     drop = 1.0 - after / before if before else 0.0
     floor = _truth_distance(out, true_sc)
     fig = _figure(name, base, cal, work, args) if args.figure_dir else None
-    return {"scenario": name, "trials": len(history), "wall_s": round(wall, 1), "distance_default": before,
+    trial_s = sum(h["seconds"] or 0.0 for h in history)
+    return {"scenario": name, "trials": len(history), "wall_s": round(wall, 1), "trial_seconds": round(trial_s, 1), "distance_default": before,
             "distance_calibrated": after, "distance_truth": floor, "drop": round(drop, 4), "drop_ok": drop >= DROP_MIN,
             "drop_at_truth": round(1.0 - floor / before, 4) if before and floor is not None else None,
             "wall_ok": wall <= WALL_MAX, "parameters": params, "turning": shares,
             "rate_veh_h": {"truth": true_sc.demand.rate_veh_h, "counted": cal.demand.rate_veh_h},
             "figure": fig.name if fig else None}
+
+
+def _realised_shares(true_sc, args) -> dict[str, dict]:
+    """Per entry: the split the known recording really drew (its demand, seed ``--truth-seed``): the truth
+    counting can recover; the nominal split differs from it by the recording's sampling noise."""
+    from ogrit_sim.demand import sample_vehicles
+
+    flat, vehicles = sample_vehicles(true_sc, duration=args.truth_duration, seed=args.truth_seed)
+    out: dict[str, dict] = {}
+    for v in vehicles:
+        r = flat[v.route]
+        d = out.setdefault(r.entry, {"n": 0})
+        d["n"] += 1
+        if r.goal is not None:
+            d[r.goal] = d.get(r.goal, 0) + 1
+    for d in out.values():
+        labelled = sum(k for g, k in d.items() if g != "n")
+        for g in [g for g in d if g != "n"]:
+            d[g] = d[g] / labelled
+    return out
 
 
 def _truth_distance(out: Path, true_sc) -> float | None:
@@ -162,7 +188,9 @@ def main(argv=None) -> int:
                   f"{p['calibrated']:.3g}  error {100 * p['rel_error']:.1f} %  {'ok' if p['ok'] else 'MISS'}")
         for s in r["turning"]:
             print(f"  turning {s['entry']} -> goal {s['goal']}: truth {s['truth']:.3f}  counted {s['calibrated']:.3f}"
-                  f"  error {s['abs_error']:.3f}  {'ok' if s['ok'] else 'MISS'}")
+                  f"  error {s['abs_error']:.3f}  {'ok' if s['ok'] else 'MISS'}; drawn in the recording "
+                  f"{s['realised']:.3f} ({s['vehicles']} vehicles), error {s['abs_error_realised']:.3f}")
+        print(f"  trial time summed {r['trial_seconds']:.0f} s ({r['trial_seconds'] / max(r['trials'], 1):.1f} s a trial)")
         print(f"  rate: truth {r['rate_veh_h']['truth']:.0f} veh/h, counted {r['rate_veh_h']['counted']:.0f} veh/h")
     if args.json_out:
         from experiments.provenance import provenance

@@ -324,13 +324,16 @@ def render_calibration(files: Docs) -> str:
              f"it ({st.get('budget', '?')} trials of {st.get('duration', '?'):g} s, sampler {st.get('sampler', '?')}, "
              f"{st.get('jobs', '?')} jobs; see [Calibration](guide/calibration.md)). Acceptance: each parameter within "
              "10 %, turning shares within 0.03, the distance 80 % lower, at most 15 minutes. *Distance at the known "
-             "parameters* is the floor the recording's own sampling noise sets.", ""]
+             "parameters* is the floor the recording's own sampling noise sets; *drawn* is the split the known "
+             "recording really drew at that entry (of so many vehicles), which counting recovers.", ""]
     for r in doc["rows"]:
         rows = [[p["name"], fmt(p["truth"]), fmt(p["default"]), fmt(p["calibrated"]), f"{100 * p['rel_error']:.1f} %",
                  "yes" if p["ok"] else "**no**"] for p in r["parameters"]]
         rows += [[f"turning {t['entry']} -> goal {t['goal']}", fmt(t["truth"]), "-", fmt(t["calibrated"]),
-                  f"{t['abs_error']:.3f}", "yes" if t["ok"] else "**no**"] for t in r["turning"]]
-        parts += [f"**{r['scenario']}**: {r['trials']} trials in {r['wall_s']:.0f} s; realism distance "
+                  f"{t['abs_error']:.3f} (drawn {fmt(t.get('realised'))} of {t.get('vehicles', '?')}: "
+                  f"{fmt(t.get('abs_error_realised'))})", "yes" if t["ok"] else "**no**"] for t in r["turning"]]
+        parts += [f"**{r['scenario']}**: {r['trials']} trials, {r.get('trial_seconds', 0):.0f} s of trials summed "
+                  f"({r['wall_s']:.0f} s wall in this invocation); realism distance "
                   f"{r['distance_default']:.3f} (scenario's drivers) -> {r['distance_calibrated']:.3f} (calibrated), "
                   f"{100 * r['drop']:.0f} % lower; at the known parameters {fmt(r.get('distance_truth'))} "
                   f"({100 * (r.get('drop_at_truth') or 0):.0f} % lower).", "",
