@@ -72,6 +72,7 @@ nav:
       - Verification: guide/verification.md
       - Experiments: guide/experiments.md
       - Closed loop: guide/closed-loop.md
+      - Episode viewer: guide/viewer.md
       - Stress tests: guide/stress.md
       - Scale-out: guide/scale-out.md
       - Command line: guide/cli.md
@@ -103,13 +104,14 @@ nav:
       - ogrit_sim.env: api/ogrit_sim.env.md
       - ogrit_sim.recordings: api/ogrit_sim.recordings.md
       - ogrit_sim.replay: api/ogrit_sim.replay.md
+      - ogrit_sim.viewer: api/ogrit_sim.viewer.md
       - ogrit_sim.commands: api/ogrit_sim.commands.md
       - experiments: api/experiments.md
       - experiments.data: api/experiments.data.md
       - experiments.evaluation: api/experiments.evaluation.md
       - experiments.runners: api/experiments.runners.md
       - experiments.stress: api/experiments.stress.md
-      - experiments.closed_loop: api/experiments.closed_loop.md
       - experiments.realism: api/experiments.realism.md
+      - experiments.closed_loop: api/experiments.closed_loop.md
       - experiments.calibration: api/experiments.calibration.md
   - Changelog: changelog.md

@@ -480,13 +480,18 @@ class Overlay:
 
 
 def _read_toml(path: Path) -> dict[str, Any]:
-    """The parsed TOML file (ScenarioError naming the file when it is not TOML or not UTF-8)."""
+    """The parsed TOML file (ScenarioError naming the file when it is too large, not TOML or not UTF-8)."""
+    if path.is_file() and path.stat().st_size > MAX_SCENARIO_BYTES:
+        raise ScenarioError(f"{path}: {path.stat().st_size} bytes is larger than a scenario file can be "
+                            f"({MAX_SCENARIO_BYTES} bytes)")
     try:
         return tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{path}: not valid TOML: {e}") from None
     except UnicodeDecodeError as e:
         raise ScenarioError(f"{path}: not a UTF-8 text file ({e})") from None
+    except RecursionError:
+        raise ScenarioError(f"{path}: not valid TOML: nested too deeply to be a scenario file") from None
 
 
 def read_overlay(path: str | Path) -> Overlay:
@@ -577,6 +582,10 @@ def scenario_path(name_or_path: str | Path) -> Path:
     if not p.is_file():
         raise ScenarioError(f"{p}: is a folder, not a scenario file (.toml)")
     return p
+
+
+MAX_SCENARIO_BYTES = 4 * 1024 * 1024
+"""Largest scenario (or overlay) file read [bytes] (the shipped ones are a few kB)."""
 
 
 def load_scenario(name_or_path: str | Path | Scenario, *, overlays: bool = True) -> Scenario:

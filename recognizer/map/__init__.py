@@ -10,12 +10,15 @@
 * :mod:`~recognizer.map.crossings`: where two lane paths cross or merge.
 * :mod:`~recognizer.map.turns`: turn geometry: the radius along a path, the speed a turn allows at a
   lateral acceleration, smoothing of shapes (the networks' turn speeds are built from it).
+* :mod:`~recognizer.map.conflicts`: whether two junction paths conflict (:func:`paths_conflict`,
+  the notion the closed loop and the stress tests' decisions share).
 * :mod:`~recognizer.map.lane_geometry`: the cached per-map geometry the features read
   (lane polygons, paths, vehicles placed on lanes: :class:`Scene`).
 """
 
 from __future__ import annotations
 
+from recognizer.map.conflicts import CONFLICT_CLEARANCE, junction_via, paths_conflict
 from recognizer.map.crossings import Crossing
 from recognizer.map.graph import shortest_path
 from recognizer.map.lane_geometry import build_scene, LaneGeometry, Scene
@@ -25,6 +28,6 @@ from recognizer.map.right_of_way import RightOfWay
 from recognizer.map.road_map import RoadMap
 from recognizer.map.turns import TURN_LAT_ACC, min_radius, turn_speed, turn_speeds
 
-__all__ = ["Crossing", "shortest_path", "build_scene", "LaneGeometry", "Scene", "MINOR_STATES", "Connection", "Lane",
-           "MapError", "NetworkFileError", "read_net", "RightOfWay", "RoadMap", "TURN_LAT_ACC", "min_radius", "turn_speed",
-           "turn_speeds"]
+__all__ = ["CONFLICT_CLEARANCE", "junction_via", "paths_conflict", "Crossing", "shortest_path", "build_scene",
+           "LaneGeometry", "Scene", "MINOR_STATES", "Connection", "Lane", "MapError", "NetworkFileError", "read_net",
+           "RightOfWay", "RoadMap", "TURN_LAT_ACC", "min_radius", "turn_speed", "turn_speeds"]

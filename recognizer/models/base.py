@@ -191,6 +191,9 @@ class GoalRecognitionModel(ABC):
     sequential: ClassVar[bool] = False
     """True when a query's posterior depends on the vehicle's earlier queries (IGP2 smoothed over
     time): an evaluation on a subset takes whole (ego, target) sequences."""
+    all_visible: ClassVar[bool] = False
+    """True for an upper bound that reads every feature's true value as if nothing were occluded
+    (OGRIT-Oracle): experiments score it as if every target were visible (the stress tests)."""
 
     def __init__(self, *, priors: Mapping[str, Sequence[float]] | None = None):
         self.priors = priors
@@ -248,6 +251,13 @@ class GoalRecognitionModel(ABC):
         :attr:`Samples.not_computed`). Default: every feature of ``feature_list`` (all when the
         model has none), so a model that does not override this gets full rows."""
         return frozenset(getattr(self, "feature_list", ALL_FEATURES))
+
+    def learned(self, goal_type: str, scenario: str | None = None, goal_index: int | None = None) -> bool:
+        """Whether the fitted model learned anything for a goal of ``goal_type`` (scenario goal
+        ``goal_index`` of ``scenario``); False: its likelihood is the constant :data:`UNSEEN_LIKELIHOOD`
+        (no tree, no network for it). A model trained on another scenario learned none of a
+        scenario's goals. Default True (a model that learns nothing per goal, e.g. IGP2)."""
+        return True
 
     def explain(self, samples: Samples, row: int, context: "QueryContext | None" = None) -> str:
         """A sentence saying why row ``row`` got its likelihood (models listing ``"explain"`` in :attr:`supports`)."""

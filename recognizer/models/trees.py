@@ -23,6 +23,10 @@ PAPER_LAMBDA = 1e-4
 """The paper's ccp_alpha (lambda), used when there are no validation samples."""
 LAMBDA_GRID = (1e-3, 3e-4, 1e-4)
 """The paper's lambda grid, chosen on the validation recordings."""
+OGRIT_SHARED = SearchSpace(grid={"ccp_alpha": LAMBDA_GRID}, default={"ccp_alpha": PAPER_LAMBDA}, share_from="ogrit",
+                           note="no validation samples: the paper's lambda = 1e-4")
+"""The search of a model that takes OGRIT's chosen lambda when both are trained in one run (OGRIT-Oracle, as in
+the paper, and GRIT-unaware), searched like OGRIT's otherwise."""
 
 
 _MASK_COLUMNS: dict = {}  # (model class, features) -> (possibly-missing columns, their indicators' columns)
@@ -137,6 +141,11 @@ class TreeModel(GoalRecognitionModel):
             X[:, f_cols] = sub
         return X
 
+    def inputs(self, samples: Samples) -> np.ndarray:
+        """The rows the trees read at prediction time (n_rows, len(feature_list)): the stored
+        features after :meth:`mask` (a model that sees other values overrides this)."""
+        return self.mask(samples.matrix(self.feature_list))
+
     # ------------------------------------------------------------ fit/predict
     def fit(self, samples: Samples, *, valid: Samples | None = None) -> "TreeModel":
         self.validate_params()
@@ -163,7 +172,7 @@ class TreeModel(GoalRecognitionModel):
 
     def likelihood(self, samples: Samples, context=None) -> np.ndarray:
         self.check_is_fitted()
-        X = self.mask(samples.matrix(self.feature_list))
+        X = self.inputs(samples)
         keys = self.row_keys(samples)
         out = np.full(len(samples), UNSEEN_LIKELIHOOD)
         for key in dict.fromkeys(keys.tolist()):
@@ -184,6 +193,11 @@ class TreeModel(GoalRecognitionModel):
                     raise ModelError(f"{source} row {r}: the tree of {self.key_description(key)} reads a "
                                      f"missing feature ({e})") from None
             raise
+
+    def learned(self, goal_type: str, scenario: str | None = None, goal_index: int | None = None) -> bool:
+        """Whether the goal has a tree (see :meth:`GoalRecognitionModel.learned`)."""
+        self.check_is_fitted()
+        return self.key_for(goal_type, scenario, goal_index) in self.trees_
 
     def features_read(self, goal_type: str, scenario: str | None = None,
                       goal_index: int | None = None) -> frozenset[str]:
@@ -218,7 +232,7 @@ class TreeModel(GoalRecognitionModel):
         if tree is None:
             head = f"{goal} has likelihood {lik} because no tree was trained for {self.key_description(key)}"
         else:
-            x = self.mask(query.matrix(self.feature_list)[qrow:qrow + 1])[0]
+            x = self.inputs(query.select(np.array([qrow])))[0]
             reasons = describe_path(tree, x)
             head = (f"{goal} has likelihood {lik} because {', '.join(reasons)}" if reasons
                     else f"{goal} has likelihood {lik} (its tree has no decision node)")
