@@ -21,6 +21,7 @@ import warnings
 
 from ogrit_sim.commands import Parser
 from recognizer.errors import OgritSimError, UserError
+from recognizer.scenario import OVERLAY_ENV
 
 COMMAND_MODULES = (
     "ogrit_sim.commands.scenarios",   # scenarios list
@@ -94,7 +95,12 @@ def _run(argv: list[str] | None, prog: list[str]) -> int:
     if not getattr(args, "handler", None):
         parser.print_help()
         return 0
+    before = os.environ.get(OVERLAY_ENV)
     try:
+        if getattr(args, "overlay", None):
+            from recognizer.scenario import activate_overlays
+
+            activate_overlays(args.overlay)  # checked before the command writes anything
         return int(args.handler(args) or 0)
     except (OgritSimError, *_PATH_ERRORS) as e:
         if os.environ.get("OGRIT_SIM_DEBUG"):
@@ -107,6 +113,11 @@ def _run(argv: list[str] | None, prog: list[str]) -> int:
     except BrokenPipeError:  # the reader went away (e.g. `ogrit-sim ... | head`): not an error
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
+    finally:  # a caller in this process (a test, a benchmark) gets its own overlays back
+        if before is None:
+            os.environ.pop(OVERLAY_ENV, None)
+        else:
+            os.environ[OVERLAY_ENV] = before
 
 
 if __name__ == "__main__":

@@ -20,8 +20,8 @@ import os
 from pathlib import Path
 from typing import Callable
 
-from ogrit_sim.commands.args import (MAX_DURATION, MAX_JOBS, MAX_RATE, duration_s, jobs_int, out_dir, positive_int,
-                                     rate_veh_h, seed_int, usage_handler, warmup_s)
+from ogrit_sim.commands.args import (MAX_DURATION, MAX_JOBS, MAX_RATE, OVERLAY_FLAG, duration_s, jobs_int, out_dir,
+                                     positive_int, rate_veh_h, seed_int, usage_handler, warmup_s)
 
 EXECUTORS = ("local", "ray")
 """Where the jobs run: ``local`` (a process pool on this machine)."""
@@ -75,6 +75,7 @@ _SHARED: dict[str, tuple[tuple[str, ...], dict, str | None]] = {
                "ogrit,ogrit_oracle,grit,lstm,igp2; lstm only with torch"),
     "scenarios": (("--scenarios",), dict(default=None, metavar="A,B,...", help="comma-separated scenarios"),
                   "heckstrasse,bendplatz,frankenburg,neuweiler"),
+    "overlay": (("--overlay",), OVERLAY_FLAG, None),
 }
 
 
