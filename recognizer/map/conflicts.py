@@ -1,15 +1,11 @@
 """Which junction paths conflict: the one notion of "these two routes through a junction cross or merge".
 
-Two junction paths (the internal lanes of a connection, in order) **conflict** when they belong
-to the same junction, come from different roads, and either end on the same road (they merge)
-or their centrelines come closer than :data:`CONFLICT_CLEARANCE` [m] (two car widths side by
-side: they cross). Paths from the same road never conflict (vehicles behind one another are the
-car-following model's business). This is the closed loop's definition
-(``ogrit_sim.env.scene.JunctionGeometry.conflicts``), here below the recognizer so that the
-stress tests' decisions and the closed loop share it.
-
-:func:`junction_via` gives the junction path of a lane path (a goal's ``lane_path``, or a
-vehicle's lanes) at one junction. Results are cached per road map (:meth:`RoadMap.memo`).
+:func:`paths_conflict` is :meth:`recognizer.map.RoadMap.conflicts`: SUMO's foe matrix of the junction
+(what SUMO's drivers and its SSM device take as conflicting links; at a junction without one, the
+centrelines within ``CONFLICT_CLEARANCE`` or the same road after it). The closed loop
+(``ogrit_sim.env.scene.JunctionGeometry.conflicts``) and the stress tests' decisions both ask it, so
+they cannot disagree. :func:`junction_via` gives the junction path of a lane path (a goal's
+``lane_path``, or a vehicle's lanes) at one junction.
 
 >>> from recognizer.map import RoadMap
 >>> from recognizer.scenario import load_scenario
@@ -21,41 +17,15 @@ vehicle's lanes) at one junction. Results are cached per road map (:meth:`RoadMa
 
 from __future__ import annotations
 
-import numpy as np
-import shapely
 
-CONFLICT_CLEARANCE = 2.0  # [m] centrelines closer than this: the two paths conflict
+from recognizer.map.right_of_way import CONFLICT_CLEARANCE
 
 
 def paths_conflict(road_map, a: tuple[str, ...], b: tuple[str, ...]) -> bool:
     """True when the junction paths ``a`` and ``b`` (internal lane ids, in order) cross or merge
-    (see the module docstring); False when either is empty or they are in different junctions."""
-    a, b = tuple(a), tuple(b)
-    if not a or not b:
-        return False
-    key = (a, b) if a <= b else (b, a)
-    memo = road_map.memo("paths_conflict")
-    hit = memo.get(key)
-    if hit is None:
-        ca, cb = road_map.connection_of(a[0]), road_map.connection_of(b[0])
-        if ca is None or cb is None or ca.junction != cb.junction:
-            hit = False
-        elif road_map.lane(ca.from_lane).edge == road_map.lane(cb.from_lane).edge:
-            hit = False
-        elif road_map.lane(ca.to_lane).edge == road_map.lane(cb.to_lane).edge:
-            hit = True
-        else:
-            hit = bool(_centreline(road_map, a).distance(_centreline(road_map, b)) < CONFLICT_CLEARANCE)
-        memo[key] = hit
-    return hit
-
-
-def _centreline(road_map, via: tuple[str, ...]):
-    memo = road_map.memo("junction_centreline")
-    hit = memo.get(via)
-    if hit is None:
-        hit = memo[via] = shapely.LineString(np.vstack([road_map.lane(v).shape for v in via]))
-    return hit
+    (:meth:`recognizer.map.RoadMap.conflicts`); False when either is empty or they are in different
+    junctions."""
+    return road_map.conflicts(tuple(a), tuple(b))
 
 
 def junction_via(road_map, lanes, junction: str) -> tuple[str, ...]:
