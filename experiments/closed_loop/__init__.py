@@ -12,7 +12,10 @@
 
 from __future__ import annotations
 
-from experiments.closed_loop.models import ClosedLoopError
+from experiments.closed_loop.jobs import FORMAT, EpisodeJob, Settings, episode_env, file_sha, run_episode
+from experiments.closed_loop.models import ClosedLoopError, quick_model_path
+from experiments.closed_loop.replay import slot_for
 from experiments.closed_loop.runner import DEFAULT_POLICIES, run_closed_loop
 
-__all__ = ["ClosedLoopError", "DEFAULT_POLICIES", "run_closed_loop"]
+__all__ = ["ClosedLoopError", "DEFAULT_POLICIES", "run_closed_loop", "EpisodeJob", "Settings", "FORMAT", "episode_env",
+           "file_sha", "run_episode", "quick_model_path", "slot_for"]

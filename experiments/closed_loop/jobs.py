@@ -120,22 +120,28 @@ def _model(path: str | None):
 def _env(job: EpisodeJob, recording=None):
     """The worker's environment for the job's (scenario, case, agents, level, model); one at a time
     (libsumo runs one simulation per process: the previous one is closed)."""
-    from ogrit_sim.env import GoalRecognitionEnv
-
     key = (job.scenario, job.case, job.agents, job.level, job.model_path, job.settings)
     env = _ENVS.get(key)
     if env is None or job.agents == "replay":
         for other in _ENVS.values():
             other.close()
         _ENVS.clear()
-        s = job.settings
-        env = GoalRecognitionEnv(job.scenario, case=job.case, agents=job.agents, occlusion=job.level,
-                                 warmup=s.warmup, max_episode_seconds=s.max_episode_seconds,
-                                 decision_period=s.decision_period, model=_model(job.model_path),
-                                 recognize="junction", end_after_clearing=END_AFTER_CLEARING,
-                                 recording=recording)
-        _ENVS[key] = env
+        env = _ENVS[key] = episode_env(job, _model(job.model_path), recording)
     return env
+
+
+def episode_env(job: EpisodeJob, model=None, recording=None):
+    """A new environment of the job's episode (scenario, case, agents, level, settings) with the
+    recognizer ``model`` (the job's model loaded, for ``recognizer:`` policies) and, for replay, the
+    ``(recording, slot)`` of :func:`experiments.closed_loop.replay.slot_for`: what the sweep runs the
+    episode in, and what ``ogrit-sim view --episode`` runs it again in."""
+    from ogrit_sim.env import GoalRecognitionEnv
+
+    s = job.settings
+    return GoalRecognitionEnv(job.scenario, case=job.case, agents=job.agents, occlusion=job.level,
+                              warmup=s.warmup, max_episode_seconds=s.max_episode_seconds,
+                              decision_period=s.decision_period, model=model, recognize="junction",
+                              end_after_clearing=END_AFTER_CLEARING, recording=recording)
 
 
 def run_episode(env, policy, seed: int) -> dict[str, Any]:
@@ -198,5 +204,5 @@ def close_environments() -> None:
     _ENVS.clear()
 
 
-__all__ = ["EpisodeJob", "Settings", "episode_path", "policy_slug", "run_episode", "run_episode_job", "is_done",
+__all__ = ["EpisodeJob", "Settings", "episode_env", "episode_path", "policy_slug", "run_episode", "run_episode_job", "is_done",
            "testbed_digest", "file_sha", "close_environments", "END_AFTER_CLEARING", "FORMAT"]

@@ -13,7 +13,7 @@ from a road that must yield. The labels need a model: ``--model FILE`` (the poli
 ``ogrit-sim view`` instead (:mod:`ogrit_sim.viewer`): every decision's frame, the ego's occluded
 region, the recognizer's posteriors of the vehicle clicked, the ego's action and the policy's reason.
 :func:`view_episode_file` is ``ogrit-sim view --episode FILE``: an episode file of
-``experiment closed-loop`` run again from its seed and settings.
+``experiment closed-loop`` (format 2) run again in the sweep's own environment from its job.
 
 Every argument is checked before the episode runs: a bad one is one line and exit code 2.
 """
@@ -189,30 +189,42 @@ def find_episode_file(path: Path) -> Path:
     files = sorted(path.glob("*.json"))
     if not files:
         raise ViewerError(f"{path}: no episode file in this folder (experiment closed-loop writes one SEED.json "
-                          f"per episode under OUT/episodes/)")
+                          f"per episode under OUT/episodes/SCENARIO/CASE/AGENTS/LEVEL/POLICY/)")
     if len(files) > 1:
         names = ", ".join(f.name for f in files[:5]) + (", ..." if len(files) > 5 else "")
         raise ViewerError(f"{path}: {len(files)} episode files ({names}): name one")
     return files[0]
 
 
+EPISODE_FIELDS = ("scenario", "case", "agents", "level", "policy", "seed", "key")  # of an episode file (format 2)
+
+
 def _read_episode(path: Path) -> dict:
+    """The record of an episode file of ``experiment closed-loop`` (format 2: one line naming any other)."""
     import json
 
+    from experiments.closed_loop import FORMAT
     from ogrit_sim.viewer import ViewerError
 
     try:
         rec = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as e:
         raise ViewerError(f"{path}: not a readable episode file ({type(e).__name__}: {e})") from None
-    missing = [k for k in ("scenario", "policy", "seed", "occlusion", "key") if not isinstance(rec, dict) or k not in rec]
+    key = rec.get("key") if isinstance(rec, dict) else None
+    fmt = key.get("format") if isinstance(key, dict) else None
+    if isinstance(key, dict) and fmt != FORMAT and isinstance(fmt, int):
+        raise ViewerError(f"{path}: an episode file of format {fmt}; view --episode reads format {FORMAT} "
+                          f"(run experiment closed-loop again to write it)")
+    missing = [k for k in EPISODE_FIELDS if not isinstance(rec, dict) or k not in rec]
+    missing += [f"key.{k}" for k in ("settings", "model_sha256", "testbed") if isinstance(key, dict) and k not in key]
     if missing:
         raise ViewerError(f"{path}: not an episode file of experiment closed-loop (no {', '.join(missing)})")
     return rec
 
 
 def _run_folder(path: Path) -> Path | None:
-    """OUT of OUT/episodes/.../SEED.json (None when the file is not under an ``episodes`` folder)."""
+    """OUT of OUT/episodes/SCENARIO/CASE/AGENTS/LEVEL/POLICY/SEED.json (None when the file is not under an
+    ``episodes`` folder)."""
     for parent in Path(path).resolve().parents:
         if parent.name == "episodes":
             return parent.parent
@@ -222,8 +234,7 @@ def _run_folder(path: Path) -> Path | None:
 def _episode_model(rec: dict, path: Path, given: Path | None) -> Path | None:
     """The model file of a ``recognizer:`` episode (``given``, else the policy's file, else the run
     folder's ``models/``), checked against the hash the episode file keeps."""
-    import hashlib
-
+    from experiments.closed_loop import file_sha, quick_model_path
     from ogrit_sim.env import parse_policy
     from ogrit_sim.viewer import ViewerError
 
@@ -234,47 +245,59 @@ def _episode_model(rec: dict, path: Path, given: Path | None) -> Path | None:
     cands = [Path(given)] if given is not None else []
     cands += [Path(pol.model)] if pol.model.endswith(".json") else []
     if out is not None:
-        cands += [out / "models" / f"{pol.model}.json", out / "models" / f"{pol.model}_quick_{rec['scenario']}.json"]
+        cands += [quick_model_path(out, pol.model, rec["scenario"]), out / "models" / f"{pol.model}.json"]
     found = next((c for c in cands if c.is_file()), None)
     if found is None:
         raise ViewerError(f"{path}: the episode's model {pol.model!r} is missing (looked for "
                           f"{', '.join(str(c) for c in cands) or 'a model file'}; give it with --model FILE)")
     want = rec["key"].get("model_sha256")
-    if want and hashlib.sha256(found.read_bytes()).hexdigest()[:16] != want:
+    if want and file_sha(found) != want:
         raise ViewerError(f"{found}: not the model the episode ran with (its hash differs from the episode file's)")
     return found
 
 
-def _ego_route(scenario) -> str:
-    """``"minor"`` when some demand route of the scenario yields at its junction, else ``"any"`` (as the
-    closed-loop experiment chooses the ego's route)."""
-    from ogrit_sim.env import GoalRecognitionEnv
+def _episode_job(rec: dict, path: Path, model_path: Path | None):
+    """The :class:`experiments.closed_loop.EpisodeJob` an episode file was written by."""
+    from experiments.closed_loop import EpisodeJob, Settings
+    from ogrit_sim.viewer import ViewerError
 
     try:
-        GoalRecognitionEnv(scenario, ego_route="minor")  # reads the map and routes, starts no SUMO
-    except ValueError as e:
-        if "route for the ego" not in str(e):
-            raise
-        return "any"
-    return "minor"
+        settings = Settings(**rec["key"]["settings"])
+        return EpisodeJob(str(_run_folder(path) or path.parent), str(rec["scenario"]), str(rec["case"]),
+                          str(rec["agents"]), str(rec["level"]), str(rec["policy"]), int(rec["seed"]), settings,
+                          None if model_path is None else str(model_path), rec["key"]["model_sha256"])
+    except (TypeError, ValueError) as e:
+        raise ViewerError(f"{path}: not an episode file of experiment closed-loop ({e})") from None
+
+
+def _differences(rec: dict, trace) -> list[str]:
+    """What of the episode file's outcome the re-run does not reproduce."""
+    out = [k for k in ("collision", "cleared") if k in rec and bool(rec[k]) != bool(trace.summary.get(k))]
+    if "time_to_clear_s" in rec and not abs(float(rec["time_to_clear_s"]) - float(
+            trace.summary.get("time_to_clear_s", float("nan")))) <= 1e-6:
+        out.append("time_to_clear_s")
+    total = (rec.get("decisions") or {}).get("total")
+    if total is not None and int(total) != len(trace.decisions):
+        out.append("decisions")
+    return out
 
 
 def view_episode_file(path: Path, out: Path, *, models=()) -> tuple[Path, int]:
-    """``ogrit-sim view --episode PATH``: the episode run again from its file (scenario, occlusion level,
-    policy, seed, warm-up and length) with the policy's own model, written as the page ``out``.
-    Everything is checked before SUMO starts; a re-run that differs from the file (the testbed changed
-    since) is said on stderr and in the page."""
+    """``ogrit-sim view --episode PATH``: the episode of an ``experiment closed-loop`` file (format 2) run
+    again in the sweep's own environment (:func:`experiments.closed_loop.episode_env` of the file's
+    :class:`~experiments.closed_loop.EpisodeJob`: scenario, case, agents, level, settings) with the
+    policy's own model, checked by its hash, written as the page ``out``. Everything is checked before
+    SUMO starts; a testbed that changed since (its digest differs) and a re-run whose outcome differs from
+    the file are said on stderr and in the page."""
     import sys
 
-    from ogrit_sim.env import GoalRecognitionEnv, parse_policy
-    from ogrit_sim.viewer import ViewerError, write_view
-    from ogrit_sim.viewer import episode_source, episode_title, record_episode
+    from experiments.closed_loop import episode_env, slot_for
+    from ogrit_sim.env import parse_policy
+    from ogrit_sim.viewer import ViewerError, episode_source, episode_title, record_episode, write_view
     from recognizer.models import load_model
-    from recognizer.scenario import load_scenario
 
     path = find_episode_file(path)
     rec = _read_episode(path)
-    scenario = load_scenario(rec["scenario"])
     pol = parse_policy(rec["policy"])
     if len(models) > 1:
         raise ViewerError("--episode takes one --model: the policy's (or, for a policy without one, the model "
@@ -283,28 +306,25 @@ def view_episode_file(path: Path, out: Path, *, models=()) -> tuple[Path, int]:
     if given is not None and not given.is_file():
         raise ViewerError(f"{given}: model file does not exist")
     model_path = _episode_model(rec, path, given) or given
-    model = load_model(model_path) if model_path is not None else None
-    key = rec["key"]
-    env = GoalRecognitionEnv(scenario, occlusion=rec["occlusion"], ego_route=_ego_route(scenario),
-                             warmup=float(key.get("warmup", 30.0)),
-                             max_episode_seconds=float(key.get("max_episode_seconds", 40.0)), model=model,
-                             recognize="junction")
+    job = _episode_job(rec, path, model_path if pol.model else None)
+    notes = []
+    if job.key()["testbed"] != rec["key"]["testbed"]:
+        notes.append("the testbed (environment code, scenario or network) changed since the episode ran")
+    recording = slot_for(job) if job.agents == "replay" else None
+    env = episode_env(job, load_model(model_path) if model_path is not None else None, recording)
     try:
-        trace = record_episode(env, pol, int(rec["seed"]), model_name=None if model_path is None else model_path.stem,
-                               done=lambda term, trunc, info: term or trunc or info["cleared"])
+        trace = record_episode(env, pol, job.seed, model_name=None if model_path is None else model_path.stem)
     finally:
         env.close()
-    differs = [k for k in ("collision", "cleared") if k in rec and k in trace.summary and
-               bool(rec[k]) != bool(trace.summary[k])]
-    if "time_to_clear_s" in rec and not abs(float(rec["time_to_clear_s"]) - float(trace.summary.get(
-            "time_to_clear_s", float("nan")))) <= 1e-6:
-        differs.append("time_to_clear_s")
-    extra = {"episode file": str(path), "model": str(model_path) if model_path else "none"}
+    differs = _differences(rec, trace)
     if differs:
-        note = f"the re-run differs from the episode file in {', '.join(differs)} (the testbed changed since it ran)"
+        notes.append(f"the re-run differs from the episode file in {', '.join(differs)}")
+    extra = {"episode file": str(path), "case": job.case, "agents": job.agents,
+             "model": str(model_path) if model_path else "none"}
+    if notes:
+        note = "; ".join(notes)
         print(f"warning: {path}: {note}", file=sys.stderr)
         extra["warning"] = note
-    write_view(out, trace, env.road_map, title=episode_title(scenario.name, pol.name, int(rec["seed"]),
-                                                             rec["occlusion"]),
-               source=episode_source(env, pol, int(rec["seed"]), extra))
+    write_view(out, trace, env.road_map, title=episode_title(job.scenario, pol.name, job.seed, job.level),
+               source=episode_source(env, pol, job.seed, extra))
     return Path(out), len(trace)

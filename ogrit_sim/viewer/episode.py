@@ -26,8 +26,12 @@ EGO = "ego"
 SSM_THRESHOLDS = {"ttc": 1.5, "pet": 1.0}  # [s] below which an encounter is unsafe (ogrit_sim.env.safety)
 
 
-def decision_reason(policy, scene) -> tuple[str, str]:
-    """(``"yield"`` | ``"go"``, why) of ``policy`` at ``scene``: the vehicles it yields to, or why it goes."""
+_UNSET = object()
+
+
+def decision_reason(policy, scene, stop=_UNSET) -> tuple[str, str]:
+    """(``"yield"`` | ``"go"``, why) of ``policy`` at ``scene``: the vehicles it yields to, or why it goes;
+    ``stop`` is the policy's ``stop_point(scene)`` when the caller has it already."""
     if getattr(scene, "cleared", False):
         return "go", "past its junction"
     if not getattr(scene, "ego_via", ()):
@@ -36,7 +40,7 @@ def decision_reason(policy, scene) -> tuple[str, str]:
     if not math.isfinite(d):
         return "go", "no stop line ahead"
     if hasattr(policy, "stop_point"):  # the yield rule over claims (issue-21 policies)
-        stop = policy.stop_point(scene)
+        stop = policy.stop_point(scene) if stop is _UNSET else stop
         claims = [c for c in policy.claims(scene)] if stop is not None else []
         if stop is None:
             return "go", "no claimed vehicle conflicts in time"
@@ -77,9 +81,15 @@ def record_episode(env, policy, seed: int, *, model_name: str | None = None,
     _snapshot(env, trace, model_name)
     finished = False
     while not finished:
-        scene = env.scene(privileged=policy.privileged)
-        action = np.asarray(policy.act(scene), np.float32)
-        kind, why = decision_reason(policy, scene)
+        if hasattr(policy, "stop_point"):  # as the closed-loop experiment drives it (experiments.closed_loop.jobs)
+            scene = env.scene(privileged=True)
+            stop = policy.stop_point(scene)
+            action = np.array([policy.acceleration(scene, stop)], np.float32)
+            kind, why = decision_reason(policy, scene, stop)
+        else:
+            scene = env.scene(privileged=policy.privileged)
+            action = np.asarray(policy.act(scene), np.float32)
+            kind, why = decision_reason(policy, scene)
         t = float(env._frame.time)
         _, _, term, trunc, info = env.step(action)
         dec = {"t": round(t, 3), "acceleration": round(float(action[0]), 3), "action": kind, "reason": why,

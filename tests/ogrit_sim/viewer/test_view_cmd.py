@@ -58,7 +58,7 @@ def test_window_cut_at_the_recording_end(inputs, tmp_path):
     (["--model", "{tmp}/missing.json"], "model file does not exist"),
     (["--ego", "99"], "ego '99' is not in the recording"),
     (["--ego", "1"], "is a pedestrian"),
-    (["--start", "500"], "covers 0 to 12.96 s"),
+    (["--start", "500"], "covers 0 to {end} s"),
     (["--start", "-1"], "--start"),
     (["--start", "nan"], "--start"),
     (["--duration", "0"], "--duration"),
@@ -69,6 +69,7 @@ def test_window_cut_at_the_recording_end(inputs, tmp_path):
 def test_bad_input_one_line_exit_2_nothing_written(inputs, tmp_path, capsys, argv, message):
     out = tmp_path / "v.html"
     argv = [a.format(grit=inputs["grit"], tmp=inputs["tmp"]) for a in argv]
+    message = message.format(end=f"{inputs['frames'][-1].time + 0.04:.2f}")  # the recording's end (25 Hz)
     if argv == ["--out-gif"]:
         argv, out = [], tmp_path / "v.gif"
     code = main(["view", "heckstrasse", str(inputs["rec"]), *argv, "--out", str(out)])
@@ -87,6 +88,9 @@ def test_bad_input_one_line_exit_2_nothing_written(inputs, tmp_path, capsys, arg
     (["view", "--episode", "{bad}", "--out", "{out}"], "not an episode file of experiment closed-loop"),
     (["view", "--episode", "{nomodel}", "--out", "{out}"], "the episode's model 'ogrit' is missing"),
     (["view", "--episode", "{twofiles}", "--out", "{out}"], "2 episode files"),
+    (["view", "--episode", "{format1}", "--out", "{out}"], "an episode file of format 1; view --episode reads format 2"),
+    (["view", "--episode", "{nomodel}", "--model", "{model2}", "--out", "{out}"], "not the model the episode ran with"),
+    (["view", "--episode", "{badsettings}", "--out", "{out}"], "not an episode file of experiment closed-loop"),
     (["view", "--episode", "{nomodel}", "--ego", "3", "--out", "{out}"], "--ego cannot be given with it"),
 ])
 def test_bad_episode_input(inputs, tmp_path, capsys, argv, message):
@@ -95,17 +99,27 @@ def test_bad_episode_input(inputs, tmp_path, capsys, argv, message):
     empty.mkdir()
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"policy": "cautious"}))
-    run = tmp_path / "run" / "episodes" / "bendplatz" / "full" / "recognizer_ogrit_at_0.4"
+    run = tmp_path / "run" / "episodes" / "bendplatz" / "a" / "reactive" / "full" / "recognizer_ogrit_at_0.4"
     run.mkdir(parents=True)
     nomodel = run / "3.json"
-    nomodel.write_text(json.dumps({"scenario": "bendplatz", "policy": "recognizer:ogrit@0.4", "seed": 3,
-                                   "occlusion": "full", "key": {"format": 1, "model_sha256": "abc"}}))
+    episode = {"scenario": "bendplatz", "case": "a", "agents": "reactive", "level": "full",
+               "policy": "recognizer:ogrit@0.4", "seed": 3,
+               "key": {"format": 2, "settings": {"warmup": 5.0, "max_episode_seconds": 8.0, "decision_period": 0.2,
+                                                 "recordings": None},
+                       "model_sha256": "abc", "testbed": "0", "end_after_clearing": 2.0}}
+    nomodel.write_text(json.dumps(episode))
+    format1 = tmp_path / "format1.json"
+    format1.write_text(json.dumps({"scenario": "bendplatz", "policy": "cautious", "seed": 3, "occlusion": "full",
+                                   "key": {"format": 1, "warmup": 30.0, "model_sha256": None}}))
+    badsettings = tmp_path / "badsettings.json"
+    badsettings.write_text(json.dumps({**episode, "policy": "cautious",
+                                       "key": {**episode["key"], "settings": {"warmup": 5.0, "speed": 2}}}))
     two = tmp_path / "two"
     two.mkdir()
     (two / "1.json").write_text("{}")
     (two / "2.json").write_text("{}")
-    argv = [a.format(out=out, tmp=inputs["tmp"], empty=empty, bad=bad, nomodel=nomodel, twofiles=two)
-            for a in argv]
+    argv = [a.format(out=out, tmp=inputs["tmp"], empty=empty, bad=bad, nomodel=nomodel, twofiles=two,
+                     format1=format1, model2=inputs["model2"], badsettings=badsettings) for a in argv]
     code = main(argv)
     err = capsys.readouterr().err.strip()
     assert code == 2 and message in err and len(err.splitlines()) == 1, err
@@ -115,10 +129,10 @@ def test_bad_episode_input(inputs, tmp_path, capsys, argv, message):
 @pytest.mark.sumo
 def test_render_episode_html_and_view_episode_file(inputs, tmp_path, capsys):
     """A closed-loop episode as a page: every decision's frame with the ego's view, the policy's action
-    and reason; an episode file of the closed-loop experiment (today's format) gives the same episode."""
+    and reason (a case of the scenario among reactive agents)."""
     out = tmp_path / "ep.html"
     assert main(["render-episode", "bendplatz", "--policy", f"recognizer:{inputs['model']}@0.4", "--seed", "3",
-                 "--max-seconds", "8", "--format", "html", "--out", str(out)]) == 0, capsys.readouterr().err
+                 "--max-seconds", "8", "--case", "a", "--format", "html", "--out", str(out)]) == 0, capsys.readouterr().err
     doc, arr = _page(out)
     assert doc["egos"] == ["ego"] and doc["models"] == ["ogrit"]
     n = len(arr["frame_time"])
@@ -127,20 +141,43 @@ def test_render_episode_html_and_view_episode_file(inputs, tmp_path, capsys):
     assert all(d["reason"] for d in doc["decisions"])
     assert len(arr["view_ego"]) == n  # the ego's view in every frame
     assert doc["summary"]["policy"].startswith("recognizer:") and "collision" in doc["summary"]
-    # the same episode from an episode file (policy cautious: no model needed)
-    ep = tmp_path / "run" / "episodes" / "bendplatz" / "full" / "cautious" / "3.json"
-    ep.parent.mkdir(parents=True)
-    ep.write_text(json.dumps({"scenario": "bendplatz", "policy": "cautious", "seed": 3, "occlusion": "full",
-                              "collision": False, "cleared": True, "time_to_clear_s": 1e9,
-                              "key": {"format": 1, "warmup": 30.0, "max_episode_seconds": 8.0,
-                                      "model_sha256": None}}))
-    out2 = tmp_path / "ep2.html"
-    assert main(["view", "--episode", str(ep.parent), "--out", str(out2)]) == 0
-    err = capsys.readouterr().err
-    assert "differs from the episode file in" in err  # the file's invented time to clear
-    doc2, arr2 = _page(out2)
-    assert doc2["source"]["policy"] == "cautious" and "warning" in doc2["source"]
-    assert doc2["models"] == [] and len(arr2["frame_time"]) >= 10
+    assert doc["source"]["case"] == "a"
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_view_episode_of_a_closed_loop_run(inputs, tmp_path, capsys):
+    """The smallest ``experiment closed-loop`` run, then ``view --episode`` on its episode: the re-run in
+    the sweep's own environment (with the model found by the policy and checked by its hash) reproduces
+    the file's outcome and decisions; a file whose outcome was changed is said to differ."""
+    import shutil
+
+    run = tmp_path / "run"
+    policy = f"recognizer:{inputs['model']}@0.4"
+    assert main(["experiment", "closed-loop", "--out", str(run), "--quiet", "--episodes", "1", "--cases", "a",
+                 "--levels", "full", "--policies", policy, "--max-seconds", "6", "--warmup", "5"]) == 0
+    files = list((run / "episodes").rglob("*.json"))
+    assert len(files) == 1 and files[0].parts[-6:-2] == ("bendplatz", "a", "reactive", "full")
+    rec = json.loads(files[0].read_text())
+    out = tmp_path / "ep.html"
+    capsys.readouterr()
+    assert main(["view", "--episode", str(files[0].parent), "--out", str(out)]) == 0
+    assert "warning" not in capsys.readouterr().err
+    doc, arr = _page(out)
+    assert doc["models"] == ["ogrit"] and "warning" not in doc["source"]
+    assert doc["source"]["case"] == "a" and doc["source"]["agents"] == "reactive"
+    for k in ("collision", "cleared", "time_to_clear_s", "min_ttc_s", "max_drac_mps2"):
+        assert doc["summary"][k] == rec[k], k
+    assert len(doc["decisions"]) == rec["decisions"]["total"] and len(arr["frame_time"]) <= len(doc["decisions"]) + 1
+    assert [e["foe"] for e in doc["encounters"]] == [e["foe"] for e in rec["encounters"]]  # SUMO's SSM device
+    # the same file with an outcome it did not have: the re-run says it differs
+    other = tmp_path / "other" / files[0].relative_to(run)
+    other.parent.mkdir(parents=True)
+    shutil.copy(files[0], other)
+    other.write_text(json.dumps({**rec, "time_to_clear_s": rec["time_to_clear_s"] + 1.0}))
+    assert main(["view", "--episode", str(other), "--out", str(tmp_path / "ep2.html")]) == 0
+    assert "the re-run differs from the episode file in time_to_clear_s" in capsys.readouterr().err
+    assert "time_to_clear_s" in _page(tmp_path / "ep2.html")[0]["source"]["warning"]
 
 
 @pytest.mark.sumo
