@@ -45,6 +45,9 @@ def browser(tmp_path_factory):
             ctx.close()
 
 
+N_FRAMES: dict[str, int] = {}  # frames of the hand-made recording (the page has every one)
+
+
 @pytest.fixture(scope="module")
 def page_file(tmp_path_factory):
     from ogrit_sim.viewer import recognize, write_view
@@ -53,6 +56,7 @@ def page_file(tmp_path_factory):
 
     tmp = tmp_path_factory.mktemp("view")
     _, frames = viewer_data.write_heck_recording(tmp / "rec")
+    N_FRAMES["page"] = len(frames)
     sc = load_scenario("heckstrasse")
     m = RoadMap.from_scenario(sc)
     from recognizer.models import load_model
@@ -80,7 +84,7 @@ def _map_pixels(page) -> bytes:
 
 def test_page_scrub_select_and_share(browser, page_file):
     page, errors = _open(browser, page_file.as_uri())
-    assert page.evaluate("ogritViewer.nFrames") == 324
+    assert page.evaluate("ogritViewer.nFrames") == N_FRAMES["page"]
     before = _map_pixels(page)
     page.locator("#slider").fill("200")  # the slider, as a user drags it
     page.wait_for_timeout(150)
