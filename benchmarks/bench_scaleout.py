@@ -90,10 +90,13 @@ def main() -> None:
             base = None
             for w in a.workers:
                 if kind == "ray":
+                    from experiments.executors import local_ray_options
+
+                    opts = local_ray_options(w)  # loopback only; sets the environment before Ray is imported
                     import ray
 
                     t0 = time.perf_counter()
-                    ray.init(address="local", num_cpus=w, include_dashboard=False, log_to_driver=False)
+                    ray.init(**opts, include_dashboard=False, log_to_driver=False)
                     print(f"{'':<8} (local Ray instance with {w} CPU(s) started in {time.perf_counter() - t0:.1f} s)")
                 try:
                     secs, digest, rows = _run(a, kind, w, Path(tmp))

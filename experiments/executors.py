@@ -24,12 +24,23 @@ made it, so nothing finished is lost when a task, a worker or the parent dies.
   already initialised in this process (``ray.init`` by the caller), that is used. Every node must have the
   project installed and see the output folder at the same path (a shared filesystem).
   Ray is an optional extra: ``pip install 'ogrit-sim[ray]'``.
+
+  **A local instance is local**: Ray has no authentication, and left to itself it takes
+  this machine's outward interface address as its node address, so its GCS, raylet and
+  workers would listen on the network. A local instance is started with
+  ``_node_ip_address="127.0.0.1"`` and ``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0`` in the
+  environment (set before Ray is imported, inherited by its processes), so every socket
+  it listens on is bound to loopback. Only ``ray_address`` joins another machine; before
+  Ray is asked to, a plain TCP connection to ``HOST:PORT`` is tried for at most
+  :data:`CONNECT_TIMEOUT` seconds, so an address that nothing listens on is one line
+  within seconds (Ray itself retries for minutes).
 """
 
 from __future__ import annotations
 
 import concurrent.futures as cf
 import os
+import socket
 import sys
 import threading
 import time
@@ -40,6 +51,10 @@ from recognizer.errors import OgritSimError
 EXECUTORS = ("local", "ray")
 PARENT_POLL = 0.25  # [s] between checks of a local worker's parent
 RAY_MAX_RETRIES = 2  # re-runs of a Ray task whose worker process died
+LOOPBACK = "127.0.0.1"  # the node address of every local Ray instance
+RAY_LOCAL_ENV = {"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}  # read by Ray at import: node address = loopback
+CONNECT_TIMEOUT = 5.0  # [s] for the TCP check of a --ray-address
+RAY_DEFAULT_PORT = 6379  # the GCS port of ``ray start --head``
 
 
 class ExecutorError(OgritSimError, RuntimeError):
@@ -177,7 +192,11 @@ class RayExecutor:
 
     def __init__(self, workers: int = 1, address: str | None = None, *, max_retries: int = RAY_MAX_RETRIES):
         self.workers, self.address, self.max_retries = int(workers), address, max_retries
-        _import_ray()  # fail now, with the install hint, not at the first task
+        if not address:
+            os.environ.update(RAY_LOCAL_ENV)  # before Ray is imported: it reads the setting once
+        ray = _import_ray()  # fail now, with the install hint, not at the first task
+        if address and not ray.is_initialized():
+            check_address(address)  # and now, before anything is written, not after minutes of Ray's retries
 
     def _connect(self):
         ray = _import_ray()
@@ -186,7 +205,7 @@ class RayExecutor:
             if self.address:
                 kwargs["address"] = self.address
             else:  # "local": always a new instance (None would join a cluster found in /tmp/ray or RAY_ADDRESS)
-                kwargs.update(address="local", num_cpus=self.workers)
+                kwargs.update(local_ray_options(self.workers))
             try:
                 ray.init(**kwargs)
             except (ConnectionError, RuntimeError, ValueError) as e:
@@ -221,6 +240,55 @@ class RayExecutor:
             for ref in pending:
                 ray.cancel(ref, force=True)
             raise
+
+
+def local_ray_options(workers: int) -> dict[str, Any]:
+    """``ray.init`` keywords of a new local Ray instance with ``workers`` CPUs, bound to loopback
+    (also sets :data:`RAY_LOCAL_ENV` in this process's environment, which Ray's processes inherit)."""
+    os.environ.update(RAY_LOCAL_ENV)
+    return {"address": "local", "num_cpus": int(workers), "_node_ip_address": LOOPBACK}
+
+
+def split_address(address: str) -> tuple[str, int] | None:
+    """``(host, port)`` of a Ray address (``HOST[:PORT]``, ``ray://HOST:PORT``, ``[IPv6]:PORT``;
+    port :data:`RAY_DEFAULT_PORT` when absent), None for ``auto`` / ``local`` (found by Ray on this
+    machine); ExecutorError for a malformed one."""
+    text = address.strip()
+    if text in ("auto", "local"):
+        return None
+    if "://" in text:
+        text = text.split("://", 1)[1]
+    text = text.rstrip("/")
+    if text.startswith("["):  # [IPv6]:PORT
+        host, _, rest = text[1:].partition("]")
+        port_text = rest[1:] if rest.startswith(":") else ""
+    else:
+        host, _, port_text = text.rpartition(":") if ":" in text else (text, "", "")
+    try:
+        port = int(port_text) if port_text else RAY_DEFAULT_PORT
+    except ValueError:
+        port = -1
+    if not host or not 0 < port < 65536:
+        raise ExecutorError(f"--ray-address {address!r}: expected HOST:PORT (e.g. head:6379), ray://HOST:PORT or auto")
+    return host, port
+
+
+def check_address(address: str, timeout: float = CONNECT_TIMEOUT) -> None:
+    """ExecutorError (one line) unless something accepts a TCP connection at ``address``
+    within ``timeout`` seconds (``auto`` / ``local``: not checked, Ray finds them itself)."""
+    hp = split_address(address)
+    if hp is None:
+        return
+    try:
+        with socket.create_connection(hp, timeout=timeout):
+            pass
+    except socket.timeout:
+        raise ExecutorError(f"--ray-address {address}: no answer within {timeout:g} s "
+                            f"(is the Ray head running, and its port open?)") from None
+    except OSError as e:
+        why = e.strerror or type(e).__name__
+        raise ExecutorError(f"--ray-address {address}: cannot connect ({why}): is a Ray head running there "
+                            f"(ray start --head)?") from None
 
 
 # Runs in a small process of its own: blocks on a pipe from the driver; at end-of-file (the

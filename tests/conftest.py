@@ -2,11 +2,29 @@
 
 ``shared_reference``: the OGRIT reference maps/configs in ``../shared/reference``;
 tests that use it skip cleanly when it is absent (e.g. on a user's machine).
+
+Ray: the suite never lets Ray use a non-loopback address. ``RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0``
+is set here, when pytest loads this file and so before any test imports Ray (Ray reads it once, at
+import, and then takes 127.0.0.1 as its node address), and kept set for every test by the autouse
+fixture ``ray_on_loopback``; tests that start Ray pass ``experiments.executors.local_ray_options``
+(``_node_ip_address="127.0.0.1"``) too. ``tests/experiments/test_executors.py`` asserts both.
 """
 
 from __future__ import annotations
 
+import os
+
 import pytest
+
+RAY_LOOPBACK_ENV = {"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}
+os.environ.update(RAY_LOOPBACK_ENV)
+
+
+@pytest.fixture(autouse=True)
+def ray_on_loopback(monkeypatch):
+    """Every test runs with Ray's node address pinned to loopback (see the module docstring)."""
+    for k, v in RAY_LOOPBACK_ENV.items():
+        monkeypatch.setenv(k, v)
 
 from recognizer.paths import shared_reference_dir
 

@@ -58,8 +58,8 @@ def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("tra
     from recognizer.occlusion import warm_kernels
 
     scs = [load_scenario(n) for n in names]
+    ex = make_executor(cfg.executor, workers=cfg.n_jobs, ray_address=cfg.ray_address)  # a bad address: now
     warm_kernels(announce=cfg.log if cfg.progress else None)  # compiled here once, before the workers load them
-    ex = make_executor(cfg.executor, workers=cfg.n_jobs, ray_address=cfg.ray_address)
     if cfg.traffic.kind == "recorded" and not cfg.traffic.recordings:
         cfg.log(f"recorded traffic: using the project's recordings in {cfg.out / 'recordings'} "
                 "(simulated episodes written as dataset files; made where missing)")

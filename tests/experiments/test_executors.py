@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from experiments.executors import ExecutorError, TaskError, make_executor
+from experiments.executors import ExecutorError, TaskError, local_ray_options, make_executor
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
@@ -197,7 +197,7 @@ def test_kill_9_of_a_ray_driver_stops_its_local_ray_instance(tmp_path):
 def local_ray():
     ray = pytest.importorskip("ray")
     if not ray.is_initialized():
-        ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
+        ray.init(**local_ray_options(2), include_dashboard=False, log_to_driver=False)
     ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Ray workers cannot import this file
     yield ray
     ray.shutdown()
@@ -320,3 +320,120 @@ def test_a_worker_running_other_code_refuses_the_job(tmp_path):
 
     with pytest.raises(CacheError, match="heckstrasse/7: this worker runs code .* install the same ogrit-sim"):
         run_jobs([OldJob()], RecordingCache(tmp_path), crash_once, progress=False)
+
+
+# --------------------------------------------------------------------------- Ray on loopback only
+
+def _closed_port() -> tuple[object, int]:
+    """(socket, port): a port on 127.0.0.1 bound by this test but not listening, so a connection
+    to it is refused (the socket is held so that no one else takes the port meanwhile)."""
+    import socket
+
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.bind(("127.0.0.1", 0))
+    return s, s.getsockname()[1]
+
+
+def _is_loopback(ip: str) -> bool:
+    import ipaddress
+
+    a = ipaddress.ip_address(ip.split("%")[0])
+    mapped = getattr(a, "ipv4_mapped", None)
+    return (mapped or a).is_loopback
+
+
+def test_the_suite_pins_ray_to_loopback():
+    """conftest sets RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0 before Ray is imported: Ray's node address is
+    127.0.0.1 for every test, whichever starts Ray first."""
+    assert os.environ.get("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER") == "0"
+    pytest.importorskip("ray")
+    from ray._private import ray_constants, services
+
+    assert ray_constants.ENABLE_RAY_CLUSTER is False
+    assert services.get_node_ip_address() == "127.0.0.1"  # the running instance's, or the one a new one takes
+    assert _is_loopback("::ffff:127.0.0.1") and _is_loopback("::1") and not _is_loopback("10.1.2.3")
+
+
+def test_a_local_ray_instance_is_started_on_loopback(monkeypatch):
+    """The executor starts its local instance with the loopback node address and the environment
+    setting (checked on the keywords it passes to ray.init, without starting a second instance)."""
+    ray = pytest.importorskip("ray")
+    import experiments.executors as executors
+
+    seen = {}
+    monkeypatch.delenv("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER")
+    monkeypatch.setattr(ray, "is_initialized", lambda: False)
+    monkeypatch.setattr(ray, "init", lambda **kw: seen.update(kw))
+    monkeypatch.setattr(executors, "_reap_with_this_process", lambda: None)
+    make_executor("ray", workers=3)._connect()
+    assert seen["_node_ip_address"] == "127.0.0.1" and seen["address"] == "local" and seen["num_cpus"] == 3
+    assert os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] == "0"
+    seen.clear()
+    srv = __import__("socket").create_server(("127.0.0.1", 0))  # something listening: the address is joined
+    try:
+        make_executor("ray", ray_address=f"127.0.0.1:{srv.getsockname()[1]}")._connect()
+    finally:
+        srv.close()
+    assert "_node_ip_address" not in seen and seen["address"].startswith("127.0.0.1:")
+
+
+def test_every_socket_of_a_local_ray_instance_listens_on_loopback(local_ray):
+    """psutil: every socket the instance's processes (this process's children: GCS, raylet, agents,
+    workers) listen on is bound to a loopback address."""
+    psutil = pytest.importorskip("psutil")
+    assert [r for _, r in make_executor("ray", workers=2).map_unordered(abs, [-1, -2])]  # workers up
+    procs = [psutil.Process(), *psutil.Process().children(recursive=True)]
+    listening = []
+    for p in procs:
+        try:
+            listening += [(p.name(), c.laddr.ip, c.laddr.port) for c in p.net_connections(kind="inet")
+                          if c.status == psutil.CONN_LISTEN]
+        except psutil.Error:  # exited meanwhile
+            pass
+    names = {n for n, _, _ in listening}
+    assert any("gcs_server" in n for n in names) and any("raylet" in n for n in names), listening
+    assert all(_is_loopback(ip) for _, ip, _ in listening), [x for x in listening if not _is_loopback(x[1])]
+    assert all(n["NodeManagerAddress"] == "127.0.0.1" for n in local_ray.nodes())
+
+
+def test_a_ray_address_nothing_listens_on_fails_fast_in_one_line(monkeypatch):
+    """A closed port on 127.0.0.1 (a plain TCP check, Ray never contacts it): one line within seconds."""
+    ray = pytest.importorskip("ray")
+    from experiments.executors import check_address, split_address
+
+    sock, port = _closed_port()
+    try:
+        t0 = time.perf_counter()
+        with pytest.raises(ExecutorError, match=rf"--ray-address 127.0.0.1:{port}: cannot connect") as e:
+            check_address(f"127.0.0.1:{port}")
+        monkeypatch.setattr(ray, "is_initialized", lambda: False)  # as in a fresh process
+        monkeypatch.setattr(ray, "init", lambda **kw: pytest.fail("Ray was asked to connect"))
+        with pytest.raises(ExecutorError, match="cannot connect"):
+            make_executor("ray", ray_address=f"ray://127.0.0.1:{port}")
+        assert time.perf_counter() - t0 < 10.0 and "\n" not in str(e.value)
+    finally:
+        sock.close()
+    assert split_address("auto") is None and split_address("head") == ("head", 6379)
+    assert split_address("[::1]:7000") == ("::1", 7000) and split_address("ray://h:10001") == ("h", 10001)
+    with pytest.raises(ExecutorError, match="expected HOST:PORT"):
+        split_address("head:port")
+
+
+def test_cli_with_a_ray_address_nothing_listens_on_exits_2_within_seconds(tmp_path):
+    """The whole command (a fresh process): exit code 2, one line on stderr, nothing written."""
+    pytest.importorskip("ray")
+    sock, port = _closed_port()
+    out = tmp_path / "out"
+    try:
+        t0 = time.perf_counter()
+        r = subprocess.run([sys.executable, "-m", "ogrit_sim.cli", "experiment", "stress", "--out", str(out),
+                            "--executor", "ray", "--ray-address", f"127.0.0.1:{port}", "--quiet"],
+                           capture_output=True, text=True, timeout=60, cwd=ROOT)
+        seconds = time.perf_counter() - t0
+    finally:
+        sock.close()
+    assert r.returncode == 2, r.stderr
+    lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
+    assert len(lines) == 1 and f"127.0.0.1:{port}" in lines[0], r.stderr
+    assert seconds < 20.0  # the check's own bound is 5 s; the rest is Python and the imports
+    assert not out.exists() or not any(out.rglob("*"))
