@@ -59,19 +59,27 @@ def code_version() -> str:
     """Package version plus a short hash of the sources that shape the samples."""
     import ogrit_sim
 
+    return f"{ogrit_sim.__version__}+{sources_digest(_CODE_FILES)}"
+
+
+def sources_digest(rels: Sequence[str]) -> str:
+    """Short sha256 of the source files ``rels`` (paths from the checkout root; packages: every
+    ``.py`` below), e.g. what an experiment's job computes beyond :func:`code_version`."""
+    import ogrit_sim
+
     root = Path(ogrit_sim.__file__).resolve().parent.parent
     h = hashlib.sha256()
-    for p in code_files(root):
+    for p in code_files(root, rels):
         h.update(p.relative_to(root).as_posix().encode())
         h.update(p.read_bytes())
-    return f"{ogrit_sim.__version__}+{h.hexdigest()[:12]}"
+    return h.hexdigest()[:12]
 
 
-def code_files(root: Path) -> list[Path]:
-    """The source files of :data:`_CODE_FILES` under the checkout ``root`` (packages expanded to
-    their ``.py`` files, sorted)."""
+def code_files(root: Path, rels: Sequence[str] = _CODE_FILES) -> list[Path]:
+    """The source files of ``rels`` (default :data:`_CODE_FILES`) under the checkout ``root``
+    (packages expanded to their ``.py`` files, sorted)."""
     out: list[Path] = []
-    for rel in _CODE_FILES:
+    for rel in rels:
         p = root / rel
         if p.is_dir():
             out += sorted(q for q in p.rglob("*.py") if "__pycache__" not in q.parts)
@@ -240,9 +248,15 @@ def run_jobs(jobs: Sequence[Job], cache: RecordingCache, compute: Callable[[Any]
 
 def _reraise(e: BaseException, job: Job) -> None:
     """Raise a job's error again, naming its scenario and recording."""
+    _reraise_named(e, f"{job.scenario}/{job.recording}")
+
+
+def _reraise_named(e: BaseException, name: str) -> None:
+    """Raise a job's error again, prefixed with ``name``: a CacheError as it is, a user error
+    (ValueError, FileNotFoundError: CLI exit code 2) with its own type, anything else as CacheError."""
     if isinstance(e, CacheError):
         raise e
-    msg = f"{job.scenario}/{job.recording}: {e}"
+    msg = f"{name}: {e}"
     if isinstance(e, (ValueError, FileNotFoundError)):  # user errors keep their type (CLI exit code 2)
         try:
             new = type(e)(msg)
@@ -250,4 +264,4 @@ def _reraise(e: BaseException, job: Job) -> None:
             new = None
         if new is not None:
             raise new from e
-    raise CacheError(f"{job.scenario}/{job.recording}: {type(e).__name__}: {e}") from e
+    raise CacheError(f"{name}: {type(e).__name__}: {e}") from e

@@ -16,14 +16,23 @@ and are drawn beside the simulated ones. Writes ``OUT/realism.json``::
 (the recorded entry of a scenario is keyed ``SCENARIO:recorded``; ``shares`` holds the shares of
 samples the bands of ``hard_braking`` hold) and ``OUT/realism_SCENARIO.png``. Which quantile each
 band is held against is :data:`ogrit_sim.traffic.BANDS`; ``docs/guide/traffic.md`` cites the sources.
+
+Each scenario is one job (:class:`RealismJob`) on the project's executor (``--executor local|ray``,
+``--jobs``, ``--ray-address``), cached in ``OUT/cache/realism`` (:mod:`experiments.data.results`):
+a rerun or a run with more scenarios computes only what is new, and every executor writes the same
+bytes.
 """
 
 from __future__ import annotations
 
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
+
+# what a job computes beyond the simulation (experiments.data.cache.code_version covers that)
+_REALISM_SOURCES = ("ogrit_sim/traffic", "experiments/realism/runner.py", "experiments/realism/recorded.py")
 
 from experiments.registry import register_experiment
 
@@ -80,15 +89,83 @@ def measure_scenario(scenario, *, duration: float, seed: int, recordings: Path |
     return entries, samples
 
 
+@dataclass(frozen=True)
+class RealismJob:
+    """One scenario's measurement (the unit of work and caching): ``spec`` is the scenario's name or
+    its ``.toml`` file (absolute), ``recordings`` the user's folder or None."""
+
+    spec: str
+    name: str
+    duration: float
+    seed: int
+    recordings: str | None = None
+    max_recordings: int | None = None
+
+    @property
+    def key(self) -> str:
+        return self.name
+
+    def inputs(self) -> dict[str, Any]:
+        from experiments.data.cache import code_version, file_digest, file_fingerprint, sources_digest
+        from recognizer.scenario import load_scenario, scenario_path
+
+        sc = load_scenario(self.spec)
+        return {"scenario": self.name, "scenario_file": file_digest(scenario_path(self.spec)),
+                "network": file_fingerprint(sc.network_path), "duration": float(self.duration), "seed": int(self.seed),
+                "recordings": _folder_fingerprint(self.recordings), "max_recordings": self.max_recordings,
+                "code": code_version(), "realism": sources_digest(_REALISM_SOURCES)}
+
+
+def _folder_fingerprint(folder: str | None) -> list | None:
+    """[(relative path, size [bytes], mtime [ns])] of every file below ``folder`` (None: None)."""
+    if folder is None:
+        return None
+    root = Path(folder).resolve()
+    return [[p.relative_to(root).as_posix(), p.stat().st_size, p.stat().st_mtime_ns]
+            for p in sorted(root.rglob("*")) if p.is_file()]
+
+
+def run_realism_job(job: RealismJob, quiet: bool = True):
+    """Compute one job (module level: a pool process or a Ray worker): ``({"entries": {source:
+    entry}}, {"SOURCE/STAT": samples})``."""
+    from recognizer.scenario import load_scenario
+
+    entries, samples = measure_scenario(load_scenario(job.spec), duration=job.duration, seed=job.seed,
+                                        recordings=Path(job.recordings) if job.recordings else None,
+                                        max_recordings=job.max_recordings, quiet=quiet)
+    arrays = {f"{source}/{stat}": v for source, values in samples.items() for stat, v in values.items()}
+    return {"entries": entries}, arrays
+
+
+def _samples(arrays: dict) -> dict[str, dict[str, Any]]:
+    """``{source: {stat: samples}}`` back from a job's arrays."""
+    out: dict[str, dict[str, Any]] = {}
+    for name in sorted(arrays):
+        source, stat = name.split("/", 1)
+        out.setdefault(source, {})[stat] = arrays[name]
+    return out
+
+
+def _spec(text: str, sc) -> str:
+    """The scenario as a worker loads it: a ``.toml`` file by its absolute path, else the name."""
+    p = Path(text)
+    return str(p.resolve()) if p.suffix == ".toml" and p.exists() else sc.name
+
+
 @register_experiment("realism", help="how humanly the simulated traffic drives: statistics against human bands",
                      description="Simulate each scenario's traffic, compute the kinematic statistics the features "
                                  "read (lateral acceleration in turns, jerk, braking, headways, ...) and hold each "
                                  "against its human reference band; with --recordings, the same statistics of your "
                                  "own inD/rounD/openDD recordings beside them. Writes realism.json and one figure a "
                                  "scenario.",
-                     flags=("out", "seed", "duration", "recordings", "max_recordings", "quiet"),
+                     flags=("out", "jobs", "seed", "executor", "ray_address", "duration", "recordings",
+                            "max_recordings", "quiet"),
                      defaults={"duration": 600.0}, command=True)
 def run(args) -> dict[str, Any]:
+    import functools
+
+    from experiments.data import run_result_jobs
+    from experiments.executors import make_executor
     from experiments.provenance import provenance
     from recognizer.atomic import write_json
     from recognizer.errors import UserError
@@ -101,19 +178,28 @@ def run(args) -> dict[str, Any]:
     if args.recordings is not None and not Path(args.recordings).is_dir():
         raise UserError(f"--recordings {args.recordings}: no such folder")
     out = Path(args.out)
+    ex = make_executor(args.executor, workers=min(args.jobs, len(scenarios)), ray_address=args.ray_address)
+    jobs = [RealismJob(_spec(text, sc), sc.name, float(args.duration), int(args.seed),
+                       str(Path(args.recordings).resolve()) if args.recordings is not None else None,
+                       args.max_recordings) for text, sc in zip(args.scenario, scenarios)]
+    t0 = time.perf_counter()
+
+    def done(i: int) -> None:
+        if not args.quiet:
+            print(f"  {jobs[i].name}: done ({time.perf_counter() - t0:.0f} s)", file=sys.stderr, flush=True)
+
+    # quiet workers in a pool or on Ray (their progress lines would interleave); inline, as asked
+    compute = functools.partial(run_realism_job, quiet=args.quiet or ex.workers > 1 or ex.kind == "ray")
+    results = run_result_jobs(jobs, out / "cache" / "realism", compute, executor=ex, on_done=done)
     doc: dict[str, Any] = {"scenarios": {}}
     rows, checks = [], []
-    for sc in scenarios:
-        t0 = time.perf_counter()
-        entries, samples = measure_scenario(sc, duration=args.duration, seed=args.seed, recordings=args.recordings,
-                                            max_recordings=args.max_recordings, quiet=args.quiet)
+    for sc, (result, arrays) in zip(scenarios, results):
+        entries = result["entries"]
         for source, entry in entries.items():
             doc["scenarios"][sc.name if source == "simulated" else f"{sc.name}:{source}"] = entry
-        write_figure(out, sc.name, samples, {k: e["stats"] for k, e in entries.items()})
+        write_figure(out, sc.name, _samples(arrays), {k: e["stats"] for k, e in entries.items()})
         rows += _rows(sc.name, entries)
         checks += _checks(sc.name, entries["simulated"])
-        if not args.quiet:
-            print(f"  {sc.name}: {time.perf_counter() - t0:.0f} s", file=sys.stderr, flush=True)
     doc["provenance"] = provenance(seed=args.seed)
     write_json(out / "realism.json", doc)
     return {"table": _table(rows), "checks": checks,

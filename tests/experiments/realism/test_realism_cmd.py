@@ -88,3 +88,36 @@ def test_registered_as_experiment_and_command():
 
     exp = experiments()["realism"]
     assert exp.command and exp.defaults == {"duration": 600.0}
+
+
+@pytest.mark.sumo
+def test_on_ray_the_same_bytes_as_the_local_pool_and_a_rerun_computes_nothing(tmp_path, capsys):
+    """One job a scenario on the executor: Ray writes the local pool's realism.json (apart from the
+    provenance's command line) and figures byte for byte; a rerun reads the cache (OUT/cache/realism)."""
+    ray = pytest.importorskip("ray")
+    from experiments.executors import local_ray_options
+
+    outs = {k: tmp_path / k for k in ("local", "ray")}
+    argv = ["realism", "heckstrasse", "bendplatz", "--duration", "20", "--seed", "3", "--jobs", "2", "--quiet"]
+    assert main([*argv, "--out", str(outs["local"])]) == 0
+    cached = {p: p.stat().st_mtime_ns for p in (outs["local"] / "cache" / "realism").iterdir()}
+    assert len(cached) == 4
+    first = (outs["local"] / "realism.json").read_bytes()
+    assert main([*argv, "--out", str(outs["local"])]) == 0  # the rerun: nothing simulated again
+    assert {p: p.stat().st_mtime_ns for p in cached} == cached
+    ray.init(**local_ray_options(2), include_dashboard=False, log_to_driver=False)
+    try:
+        assert main([*argv, "--executor", "ray", "--out", str(outs["ray"])]) == 0
+    finally:
+        ray.shutdown()
+    capsys.readouterr()
+
+    def without_command(p):
+        doc = json.loads(p.read_text())
+        doc["provenance"].pop("command")
+        return doc
+
+    assert (outs["local"] / "realism.json").read_bytes() == first
+    assert without_command(outs["local"] / "realism.json") == without_command(outs["ray"] / "realism.json")
+    for name in ("realism_heckstrasse.png", "realism_bendplatz.png", "cache/realism/bendplatz.npz"):
+        assert (outs["local"] / name).read_bytes() == (outs["ray"] / name).read_bytes(), name
