@@ -11,7 +11,8 @@
 
 from __future__ import annotations
 
-from experiments.data.cache import RecordingCache, run_jobs
+from experiments.data.cache import (code_version, file_digest, file_fingerprint, RecordingCache, run_jobs,
+    sources_digest)
 from experiments.data.contexts import context_for_jobs
 from experiments.data.dataset import (build, generate_recordings, job_inputs, jobs_for, part_samples, recording_ids,
     Traffic)
@@ -23,4 +24,5 @@ from experiments.data.sources import simulated_frames, SimulatedSource
 __all__ = ["RecordingCache", "run_jobs", "context_for_jobs", "build", "generate_recordings", "job_inputs", "jobs_for",
            "part_samples", "recording_ids", "Traffic", "DatasetExtractor", "extract_samples",
            "ExtractionConfig", "ExtractionError", "sample_frame_indices", "simulated_frames",
-           "SimulatedSource", "ResultCache", "run_result_jobs"]
+           "SimulatedSource", "ResultCache", "run_result_jobs", "code_version", "file_digest", "file_fingerprint",
+           "sources_digest"]

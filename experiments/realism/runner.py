@@ -106,7 +106,7 @@ class RealismJob:
         return self.name
 
     def inputs(self) -> dict[str, Any]:
-        from experiments.data.cache import code_version, file_digest, file_fingerprint, sources_digest
+        from experiments.data import code_version, file_digest, file_fingerprint, sources_digest
         from recognizer.scenario import load_scenario, scenario_path
 
         sc = load_scenario(self.spec)
