@@ -263,10 +263,31 @@ def test_shipped_network_names_no_path_of_a_machine(name):
     text = (networks_dir() / f"{name}.net.xml").read_text(encoding="utf-8")
     values = _header_values(text)
     assert values and not [v for v in values if v.startswith(("/", "~")) or re.match(r"^[A-Za-z]:[\\/]", v)]
-    machine = [f"/{d}/" for d in ("work", "home", "tmp")]  # spelled apart: this file names no such path itself
-    assert not [d for d in machine if d in text]
+    machine = ["/" + d + "/" for d in ("work", "home", "tmp", "root")]  # (spelt so this file names none)
+    assert not [m for m in machine if m in text]
     for src in (networks_dir() / "src" / name).iterdir():
-        assert not [d for d in machine if d in src.read_text(encoding="utf-8")], src
+        assert not [m for m in machine if m in src.read_text(encoding="utf-8")], src
+
+
+@pytest.mark.parametrize("name", PAPER_SCENARIOS)
+def test_the_lanes_of_an_edge_abut(name):
+    """SUMO places a vehicle between the lanes of an edge by their widths: where two lanes' centre lines
+    lie farther apart than their half widths (Neuweiler's ring, narrowed from 4.65 m lanes keeping their
+    centres, had a 0.9 m gap), every lane change there jumps sideways. Adjacent lanes are (w_i + w_j) / 2
+    apart all along, within 0.15 m."""
+    from shapely.geometry import LineString
+
+    net = sumolib.net.readNet(str(load_scenario(name).network_path))
+    bad = []
+    for e in net.getEdges():
+        lanes = e.getLanes()
+        for a, b in zip(lanes[:-1], lanes[1:]):
+            la, lb = LineString(a.getShape()), LineString(b.getShape())
+            want = (a.getWidth() + b.getWidth()) / 2
+            d = np.array([lb.distance(la.interpolate(f, normalized=True)) for f in np.linspace(0.05, 0.95, 10)])
+            if np.abs(d - want).max() > 0.15:
+                bad.append(f"{a.getID()}|{b.getID()}: {d.min():.2f}-{d.max():.2f} m apart, widths say {want:.2f}")
+    assert not bad, bad
 
 
 @pytest.mark.parametrize("name", ["heckstrasse", "neuweiler", "rdb1"])
