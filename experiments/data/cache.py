@@ -106,6 +106,20 @@ def inputs_hash(inputs: Mapping[str, Any]) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
+def matching_manifest(data: Path, manifest: Path, inputs: Callable[[], Mapping[str, Any]]) -> dict | None:
+    """The manifest of an entry (its ``data`` file and ``manifest``) when both exist and the manifest
+    is a JSON object whose hash is that of ``inputs()`` (called only then), else None (redone)."""
+    if not (data.exists() and manifest.exists()):
+        return None
+    try:
+        meta = json.loads(manifest.read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError):  # unreadable, not UTF-8, not JSON: redone
+        return None
+    if not isinstance(meta, dict) or meta.get("hash") != inputs_hash(inputs()):
+        return None
+    return meta
+
+
 class RecordingCache:
     """Samples of finished recordings, keyed by scenario and recording id."""
 
@@ -134,15 +148,8 @@ class RecordingCache:
         """(Parquet path, manifest) of the entry when both files exist and the manifest's hash is that
         of ``inputs()`` (called only then), else None."""
         parquet, manifest = self.paths(scenario, recording)
-        if not (parquet.exists() and manifest.exists()):
-            return None
-        try:
-            meta = json.loads(manifest.read_text(encoding="utf-8"))
-        except (OSError, ValueError, RecursionError):  # unreadable, not UTF-8, not JSON: redone
-            return None
-        if not isinstance(meta, dict) or meta.get("hash") != inputs_hash(inputs()):
-            return None
-        return parquet, meta
+        meta = matching_manifest(parquet, manifest, inputs)
+        return None if meta is None else (parquet, meta)
 
     def load(self, scenario: str, recording: str, inputs: Mapping[str, Any]) -> Samples | None:
         """The cached samples when the entry exists and matches ``inputs``, else None."""

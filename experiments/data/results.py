@@ -23,14 +23,13 @@ Layout under ``root``::
 from __future__ import annotations
 
 import functools
-import json
 import time
 from pathlib import Path
 from typing import Any, Callable, Mapping, Protocol, Sequence
 
 import numpy as np
 
-from experiments.data.cache import CacheError, _reraise_named, inputs_hash
+from experiments.data.cache import CacheError, _reraise_named, inputs_hash, matching_manifest
 from experiments.executors import Executor, TaskError, make_executor
 from recognizer.atomic import atomic_path, write_json
 
@@ -60,16 +59,7 @@ class ResultCache:
 
     def manifest(self, key: str, inputs: Mapping[str, Any]) -> dict | None:
         """The entry's manifest when both files exist and its hash is that of ``inputs``, else None."""
-        arrays, manifest = self.paths(key)
-        if not (arrays.exists() and manifest.exists()):
-            return None
-        try:
-            meta = json.loads(manifest.read_text(encoding="utf-8"))
-        except (OSError, ValueError, RecursionError):  # unreadable, not UTF-8, not JSON: redone
-            return None
-        if not isinstance(meta, dict) or meta.get("hash") != inputs_hash(inputs):
-            return None
-        return meta
+        return matching_manifest(*self.paths(key), lambda: inputs)
 
     def load(self, key: str, inputs: Mapping[str, Any]) -> Result | None:
         """(document, arrays) of a matching entry, else None (also when the arrays are unreadable)."""
