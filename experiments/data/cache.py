@@ -59,19 +59,27 @@ def code_version() -> str:
     """Package version plus a short hash of the sources that shape the samples."""
     import ogrit_sim
 
+    return f"{ogrit_sim.__version__}+{sources_digest(_CODE_FILES)}"
+
+
+def sources_digest(rels: Sequence[str]) -> str:
+    """Short sha256 of the source files ``rels`` (paths from the checkout root; packages: every
+    ``.py`` below), e.g. what an experiment's job computes beyond :func:`code_version`."""
+    import ogrit_sim
+
     root = Path(ogrit_sim.__file__).resolve().parent.parent
     h = hashlib.sha256()
-    for p in code_files(root):
+    for p in code_files(root, rels):
         h.update(p.relative_to(root).as_posix().encode())
         h.update(p.read_bytes())
-    return f"{ogrit_sim.__version__}+{h.hexdigest()[:12]}"
+    return h.hexdigest()[:12]
 
 
-def code_files(root: Path) -> list[Path]:
-    """The source files of :data:`_CODE_FILES` under the checkout ``root`` (packages expanded to
-    their ``.py`` files, sorted)."""
+def code_files(root: Path, rels: Sequence[str] = _CODE_FILES) -> list[Path]:
+    """The source files of ``rels`` (default :data:`_CODE_FILES`) under the checkout ``root``
+    (packages expanded to their ``.py`` files, sorted)."""
     out: list[Path] = []
-    for rel in _CODE_FILES:
+    for rel in rels:
         p = root / rel
         if p.is_dir():
             out += sorted(q for q in p.rglob("*.py") if "__pycache__" not in q.parts)
@@ -96,6 +104,20 @@ def inputs_hash(inputs: Mapping[str, Any]) -> str:
     """Stable sha256 of a JSON-serialisable mapping (keys sorted)."""
     blob = json.dumps(inputs, sort_keys=True, default=str, separators=(",", ":"))
     return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def matching_manifest(data: Path, manifest: Path, inputs: Callable[[], Mapping[str, Any]]) -> dict | None:
+    """The manifest of an entry (its ``data`` file and ``manifest``) when both exist and the manifest
+    is a JSON object whose hash is that of ``inputs()`` (called only then), else None (redone)."""
+    if not (data.exists() and manifest.exists()):
+        return None
+    try:
+        meta = json.loads(manifest.read_text(encoding="utf-8"))
+    except (OSError, ValueError, RecursionError):  # unreadable, not UTF-8, not JSON: redone
+        return None
+    if not isinstance(meta, dict) or meta.get("hash") != inputs_hash(inputs()):
+        return None
+    return meta
 
 
 class RecordingCache:
@@ -126,15 +148,8 @@ class RecordingCache:
         """(Parquet path, manifest) of the entry when both files exist and the manifest's hash is that
         of ``inputs()`` (called only then), else None."""
         parquet, manifest = self.paths(scenario, recording)
-        if not (parquet.exists() and manifest.exists()):
-            return None
-        try:
-            meta = json.loads(manifest.read_text(encoding="utf-8"))
-        except (OSError, ValueError, RecursionError):  # unreadable, not UTF-8, not JSON: redone
-            return None
-        if not isinstance(meta, dict) or meta.get("hash") != inputs_hash(inputs()):
-            return None
-        return parquet, meta
+        meta = matching_manifest(parquet, manifest, inputs)
+        return None if meta is None else (parquet, meta)
 
     def load(self, scenario: str, recording: str, inputs: Mapping[str, Any]) -> Samples | None:
         """The cached samples when the entry exists and matches ``inputs``, else None."""
@@ -240,9 +255,15 @@ def run_jobs(jobs: Sequence[Job], cache: RecordingCache, compute: Callable[[Any]
 
 def _reraise(e: BaseException, job: Job) -> None:
     """Raise a job's error again, naming its scenario and recording."""
+    _reraise_named(e, f"{job.scenario}/{job.recording}")
+
+
+def _reraise_named(e: BaseException, name: str) -> None:
+    """Raise a job's error again, prefixed with ``name``: a CacheError as it is, a user error
+    (ValueError, FileNotFoundError: CLI exit code 2) with its own type, anything else as CacheError."""
     if isinstance(e, CacheError):
         raise e
-    msg = f"{job.scenario}/{job.recording}: {e}"
+    msg = f"{name}: {e}"
     if isinstance(e, (ValueError, FileNotFoundError)):  # user errors keep their type (CLI exit code 2)
         try:
             new = type(e)(msg)
@@ -250,4 +271,4 @@ def _reraise(e: BaseException, job: Job) -> None:
             new = None
         if new is not None:
             raise new from e
-    raise CacheError(f"{job.scenario}/{job.recording}: {type(e).__name__}: {e}") from e
+    raise CacheError(f"{name}: {type(e).__name__}: {e}") from e
