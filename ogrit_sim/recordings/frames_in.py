@@ -45,6 +45,10 @@ def _collect(frames: Iterable[Frame], rate: float, numbering: str) -> dict[str, 
     return {key: np.concatenate(v) for key, v in parts.items()}
 
 
+MAX_TRACK_SPEED = 60.0
+"""[m/s] a vehicle's rows whose step between frames is faster than this start a new track (a teleport)."""
+
+
 def _derivative(frame: np.ndarray, values: np.ndarray, rate: float) -> np.ndarray:
     """d(values)/dt per frame time ``frame / rate`` [s]: central differences inside, second-order
     one-sided at the ends (first order for two frames); zeros for a single frame."""
@@ -68,7 +72,8 @@ def tracks_from_frames(frames: Iterable[Frame], rate: float, numbering: str = "a
     ``rate`` [Hz] converts ``Frame.time`` to a frame number when ``Frame.frame`` is -1.
     ``numbering``: ``"auto"`` shifts those numbers so that the stream's first Frame is frame 0
     (as the datasets number frames); ``"keep"`` keeps them; ``"count"`` numbers the Frames
-    0, 1, 2, ... in stream order.
+    0, 1, 2, ... in stream order. A vehicle whose position jumps faster than ``MAX_TRACK_SPEED``
+    between two of its rows (a SUMO teleport) continues as a new track.
     """
     c = _collect(frames, rate, numbering)
     if not c:
@@ -84,11 +89,20 @@ def tracks_from_frames(frames: Iterable[Frame], rate: float, numbering: str = "a
     if len(dup):
         i = order[dup[0]]
         raise RecordingError(f"vehicle {ids[i]!r} appears twice in frame {c['frame'][i]}")
-    starts = np.concatenate(([0], np.flatnonzero(np.diff(code)) + 1, [len(code)]))
-    tracks = []
+    # a vehicle's rows split where it jumps (SUMO teleported it, or it left the recorded area and came
+    # back elsewhere): position differences across a jump are no velocity, and a drone track never jumps;
+    # the later pieces are named NAME~2, NAME~3, ...
+    x, y = c["x"][order], c["y"][order]
+    step = np.hypot(np.diff(x), np.diff(y)) / np.maximum(np.diff(fnum), 1) * rate
+    jump = (np.diff(code) == 0) & (step > MAX_TRACK_SPEED)
+    starts = np.concatenate(([0], np.flatnonzero((np.diff(code) != 0) | jump) + 1, [len(code)]))
+    tracks, piece = [], {}
     for tid, (a, b) in enumerate(zip(starts[:-1], starts[1:])):
         rows = order[a:b]
-        tracks.append(_track(tid, str(ids[rows[0]]), fnum[a:b], {k: c[k][rows] for k in ("cls", *_FIELDS)}, rate))
+        name = str(ids[rows[0]])
+        k = piece[name] = piece.get(name, 0) + 1
+        tracks.append(_track(tid, name if k == 1 else f"{name}~{k}", fnum[a:b],
+                             {key: c[key][rows] for key in ("cls", *_FIELDS)}, rate))
     return tracks
 
 

@@ -279,3 +279,25 @@ def test_opendd_wrong_roundabout(tmp_path, rdb1):
 def test_read_recording_rejects_missing_path(tmp_path):
     with pytest.raises(RecordingError, match="no such file or folder"):
         read_recording(tmp_path / "nope")
+
+
+def test_a_teleported_vehicle_continues_as_a_new_track(tmp_path, heck):
+    """SUMO teleports a stuck vehicle: its position jumps 33 m between two frames. Position differences
+    across the jump are no velocity (they gave xVelocity -244 m/s, which the reader refuses), so the
+    vehicle continues as a new track, and the recording reads back."""
+    from ogrit_sim.recordings.frames_in import MAX_TRACK_SPEED
+
+    frames = []
+    for k, fr in enumerate(_frames(40)):
+        if k >= 20:  # from frame 20 on the car is 33 m away: the teleport
+            keep = fr.ids == "veh0"
+            fr.x[keep] += 2.2
+            fr.y[keep] -= 33.3
+        frames.append(fr)
+    rec = Recording.from_frames(frames, heck, 8)
+    cars = [t for t in rec.tracks if t.name.startswith("veh0")]
+    assert [t.name for t in cars] == ["veh0", "veh0~2"] and [len(t.frame) for t in cars] == [20, 20]
+    assert all(np.abs(t.vx).max() < MAX_TRACK_SPEED and np.abs(t.vy).max() < MAX_TRACK_SPEED for t in cars)
+    write_recording(rec, tmp_path)
+    back = read_recording(tmp_path / "08_tracks.csv", heck)
+    assert len(back.tracks) == len(rec.tracks)
