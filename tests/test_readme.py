@@ -78,6 +78,7 @@ def demo_folder(tmp_path_factory):
 
 @pytest.mark.slow
 @pytest.mark.sumo
+@pytest.mark.demo  # not in the default run (pyproject addopts): python -m pytest -m demo
 def test_the_slow_blocks_run_after_the_demo(demo_folder):
     slow = [b for p in (README, *GUIDE) for b in blocks(p) if b.marker == "slow"]
     assert slow, "the README's ten-line example is marked slow"
