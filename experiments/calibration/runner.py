@@ -88,7 +88,7 @@ def setup_of(scenario, args, counted, recorded_profile) -> dict[str, Any]:
 @register_experiment("calibrate", help="fit the simulated drivers of a scenario to your own recordings",
                      description="Count the demand (arrival rate per entry, turning shares, class mix, car sizes) "
                                  "from your inD/rounD/openDD recordings of a scenario and search the driver "
-                                 "parameters (Optuna TPE, --budget short SUMO runs) that bring the simulated "
+                                 "parameters (Optuna CMA-ES, or TPE with --sampler; --budget short SUMO runs) that bring the simulated "
                                  "distributions of 'ogrit-sim realism' closest to the recorded ones. Writes a "
                                  "scenario overlay for --overlay; resumable.",
                      flags=("jobs", "seed", "executor", "ray_address", "quiet", "recordings", "duration",
