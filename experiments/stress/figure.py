@@ -7,7 +7,9 @@ band) and the remaining queries dashed; each point is labelled with its nominal 
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
+from typing import Sequence
 
 from experiments.evaluation import model_style, save_png_svg
 
@@ -147,6 +149,17 @@ def _fixed(e: dict, model: str, key: str = "true_goal_prob"):
     return e["models"].get(model, {}).get("fixed", {}).get(key)
 
 
+def _hidden_information(ordered: Sequence[dict]) -> str:
+    """The check line's evidence of what the hidden values are worth: GRIT-unaware's own trees
+    reading the true values minus the as-seen ones, paired, where they differ ('' when not measured)."""
+    info = [e["models"]["grit_unaware"].get("hidden_information") for e in ordered]
+    if not all(info):
+        return ""
+    return ("; the hidden values are worth to GRIT-unaware's trees (true - as-seen values, where they differ) "
+            + ", ".join(f"{x['diff']:+.3f}+-{_f(x['se'])} (n={x['n']})" if x["diff"] is not None else "n/a (n=0)"
+                        for x in info))
+
+
 def stress_checks(doc: dict) -> list[str]:
     """The issue's acceptance claims, each a ``PASS`` / ``FAIL`` / ``SKIP`` line with its numbers."""
     out: list[str] = []
@@ -173,12 +186,18 @@ def stress_checks(doc: dict) -> list[str]:
         vis = [e["models"]["grit_unaware"].get("vs_ogrit_visible", {}).get("diff") for e in ordered]
         heavy = ordered[-1]["models"]
         eff = {m: heavy[m]["indicator_effect"] for m in ("ogrit", "grit_unaware")}
-        ok = d[-1]["diff"] > d[0]["diff"]
+        growth = d[-1]["diff"] - d[0]["diff"]
+        # the growth must exceed twice its standard error (the levels' errors combined as if independent:
+        # conservative, the levels share their queries), or it is noise
+        se = math.hypot(d[0]["se"] or 0.0, d[-1]["se"] or 0.0)
+        ok = growth > 2.0 * se
         out.append(f"{'PASS' if ok else 'FAIL'} OGRIT - GRIT-unaware (fixed set, paired) grows with the hidden share "
                    f"under {kind}: " + ", ".join(f"{x['diff']:+.3f}+-{_f(x['se'])}" for x in d)
+                   + f" (growth {growth:+.3f}, needed > 2 se = {2.0 * se:.3f})"
                    + "; on the visible queries " + ", ".join(_f(v, "+.3f") for v in vis)
                    + f"; where the indicators turn true (n={eff['ogrit']['n']}, heaviest level) OGRIT "
-                   f"{_f(eff['ogrit']['diff'], '+.3f')}, GRIT-unaware {_f(eff['grit_unaware']['diff'], '+.3f')}")
+                   f"{_f(eff['ogrit']['diff'], '+.3f')}, GRIT-unaware {_f(eff['grit_unaware']['diff'], '+.3f')}"
+                   + _hidden_information(ordered))
     base = next((es[0] for es in kinds.values() if es), None)
     auc = None if base is None else base["models"].get("ogrit", {}).get("conflict_auroc")
     if auc is None:

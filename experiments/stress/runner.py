@@ -29,7 +29,8 @@ Writes ``OUT/stress.json`` (the format of DESIGN.md, with additions)::
                          "conflict_auroc", "false_go_rate", "false_yield_rate", "conflict_auroc_ambiguous",
                          "decisions", "ambiguous", "conflicts",
                          "indicator_effect": {"diff", "se", "n"}, "vs_ogrit": {"diff", "se", "n"},
-                         "vs_ogrit_visible": {...}, "vs_ogrit_seen_differs": {...}}}}, ...]},
+                         "vs_ogrit_visible": {...}, "vs_ogrit_seen_differs": {...},
+                         "hidden_information": {"diff", "se", "n"}   (grit_unaware only)}}}, ...]},
      "provenance": {"command", "seed", "version", "commit"}}      (levels increasing)
 
 (floats rounded to 6 decimals) and ``OUT/stress.png|svg`` (:mod:`experiments.stress.figure`).
@@ -197,7 +198,7 @@ def level_run(cache: RecordingCache, jobs: Sequence[StressJob], results: dict, f
     are made once per set of recordings (``memo``: the unperturbed run is shared by every kind)."""
     import numpy as np
 
-    from experiments.stress.scoring import Run
+    from experiments.stress.scoring import TRUE_TWIN, UNAWARE, Run
     from recognizer.samples import Samples
 
     key = tuple(j.recording for j in jobs)
@@ -209,6 +210,9 @@ def level_run(cache: RecordingCache, jobs: Sequence[StressJob], results: dict, f
             else np.zeros(0, np.int8)
         probs = {m: np.asarray(fitted[m].predict_proba(samples), float) if len(samples) else np.zeros(0)
                  for m in models}
+        if UNAWARE in fitted and samples.has_seen:  # the same trees on the true values (hidden_information)
+            probs[TRUE_TWIN] = np.asarray(fitted[UNAWARE].reading_true_values().predict_proba(samples), float) \
+                if len(samples) else np.zeros(0)
         hit = memo[key] = (Run(samples, flags, probs), [m["stats"] for m in manifests])
     return hit
 

@@ -260,6 +260,12 @@ def seen_differs(fs: FixedSet, level: Samples) -> np.ndarray:
     return fs.visible & (np.bincount(fs.group, weights=differs.astype(float), minlength=fs.n) > 0)
 
 
+UNAWARE = "grit_unaware"
+TRUE_TWIN = "grit_unaware@true"
+"""The key of the level probabilities of ``grit_unaware``'s trees reading the true values
+(:meth:`recognizer.models.unaware.GRITUnaware.reading_true_values`)."""
+
+
 def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str], threshold: float = THRESHOLD,
                 all_visible: Sequence[str] = ()) -> dict[str, dict[str, Any]]:
     """The ``models`` entry of one level: per model ``fixed``, ``remaining``, ``conflict_auroc``,
@@ -270,7 +276,11 @@ def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str], thre
     ``vs_ogrit_visible`` (the same on the fixed queries whose target is visible at the level: a hidden
     target is uniform for both) and ``vs_ogrit_seen_differs`` (on the visible queries where the ego
     sees some possibly-missing feature otherwise than it is). The models in ``all_visible`` are scored as if nothing were
-    occluded (their unperturbed rows, every target visible) where the traffic is the same."""
+    occluded (their unperturbed rows, every target visible) where the traffic is the same.
+
+    ``grit_unaware`` also gets ``hidden_information``: its own trees reading the true values minus
+    reading the as-seen ones, paired, on the queries where the two differ (what the hidden values are
+    worth to a tree recognizer; needs the level's :data:`TRUE_TWIN` probabilities)."""
     out: dict[str, dict[str, Any]] = {}
     per_model = {m: fixed_scores(fs, level.probs[m], m, base_probs=base.probs[m] if m in all_visible
                                  and fs.same_traffic else None) for m in models}
@@ -288,6 +298,9 @@ def score_level(fs: FixedSet, base: Run, level: Run, models: Sequence[str], thre
             out[m]["vs_ogrit"] = paired(a, qs.true_goal_prob)
             out[m]["vs_ogrit_visible"] = paired(a[fs.visible], qs.true_goal_prob[fs.visible])
             out[m]["vs_ogrit_seen_differs"] = paired(a[differs], qs.true_goal_prob[differs])
+        if m == UNAWARE and TRUE_TWIN in level.probs:
+            twin = fixed_scores(fs, level.probs[TRUE_TWIN], m)
+            out[m]["hidden_information"] = paired(twin.true_goal_prob[differs], qs.true_goal_prob[differs])
     return out
 
 
@@ -296,6 +309,6 @@ def match_counts(fs: FixedSet) -> dict[str, int]:
     return {"matched": fs.matched, "unperturbed_only": fs.unmatched_base, "perturbed_only": fs.unmatched_level}
 
 
-__all__ = ["FixedSet", "QueryScores", "Run", "ScoringError", "base_scores", "decisions", "fixed_scores", "fixed_set",
+__all__ = ["TRUE_TWIN", "UNAWARE", "FixedSet", "QueryScores", "Run", "ScoringError", "base_scores", "decisions", "fixed_scores", "fixed_set",
            "fixed_summary", "indicator_turned", "match_counts", "mean_sem", "paired", "query_index",
            "remaining_summary", "score_level", "seen_differs", "uniform_decisions"]

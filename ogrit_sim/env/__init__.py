@@ -18,7 +18,7 @@
 from __future__ import annotations
 
 from ogrit_sim.env.agents import AGENTS, AgentsError
-from ogrit_sim.env.cases import CaseError, CasePlan, MEET_WINDOW
+from ogrit_sim.env.cases import MEET_WINDOW, CaseError, CasePlan, NaiveExposure, naive_exposures
 from ogrit_sim.env.environment import ENV_ID, OCCLUSION_LEVELS, EnvError, GoalRecognitionEnv, register
 from ogrit_sim.env.policies import DEFAULT_THRESHOLD, POLICY_NAMES, Policy, PolicyError, parse_policy
 from ogrit_sim.env.render import background, draw_scene
@@ -29,4 +29,4 @@ from ogrit_sim.env import environment  # noqa: E402  (submodules)
 __all__ = ["ENV_ID", "OCCLUSION_LEVELS", "GoalRecognitionEnv", "EnvError", "register", "parse_policy", "Policy",
            "PolicyError", "POLICY_NAMES", "DEFAULT_THRESHOLD", "background", "draw_scene", "environment", "AGENTS",
            "AgentsError", "CaseError", "CasePlan", "MEET_WINDOW", "UNSAFE_TTC", "UNSAFE_PET", "UNSAFE_DRAC", "Slot",
-           "find_slots"]
+           "find_slots", "NaiveExposure", "naive_exposures"]

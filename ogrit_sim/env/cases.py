@@ -354,6 +354,57 @@ def nearest_stop(value: float) -> float:
     return math.floor(value * 1000.0 + 0.5) / 1000.0
 
 
-__all__ = ["CaseError", "CasePlan", "RoutePlan", "Schedule", "MEET_WINDOW", "SCRIPTED_ID", "COMPANION_ID",
+@dataclass(frozen=True)
+class NaiveExposure:
+    """A junction configuration where ``naive``'s "everyone goes straight" is unsafe: a vehicle
+    approaching on ``road``, whose straight path does not conflict with the ego's ``ego`` path,
+    takes ``turn`` (SUMO direction) into ``to``, which does conflict, with right of way over the ego
+    (``priority``: SUMO's response matrix, :meth:`recognizer.map.RoadMap.has_priority_over`)."""
+
+    ego: tuple[str, str]  # (from edge, to edge)
+    road: str
+    turn: str
+    to: str
+    priority: bool
+
+
+def naive_exposures(road_map: RoadMap, junction: str, *, require_priority: bool = True) -> list[NaiveExposure]:
+    """Every :class:`NaiveExposure` at ``junction`` for an ego on any path that may have to yield
+    (link state minor, stop, all-way stop or equal); with ``require_priority`` only those whose
+    turning vehicle has right of way over the ego (the ones where a reactive driver, which does not
+    give way to an ego that takes its right of way, makes naive's mistake a collision).
+
+    An empty list means the "straight on" assumption is conservative at this junction wherever the
+    ego must yield: whenever naive is wrong about a vehicle with right of way, the truth conflicts
+    less, so naive yields needlessly (slower), never goes wrongly (unsafe); there naive can be unsafe
+    only through what it cannot see, as ``oracle_visible`` can (the closed-loop guide's "naive").
+    """
+    def edge(lane: str) -> str:
+        return lane.rsplit("_", 1)[0]
+
+    conns = [c for c in road_map.connections_at(junction) if c.via]
+    by_road: dict[str, list[Connection]] = {}
+    for c in conns:
+        by_road.setdefault(edge(c.from_lane), []).append(c)
+    found: dict[tuple, NaiveExposure] = {}
+    for ego in conns:
+        if ego.state not in "msw=":
+            continue
+        for road, cs in by_road.items():
+            straight = [c for c in cs if c.direction == "s"]
+            if road == edge(ego.from_lane) or not straight \
+                    or any(road_map.conflicts(ego.via, c.via) for c in straight):
+                continue
+            for c in cs:
+                if c.direction == "s" or not road_map.conflicts(ego.via, c.via):
+                    continue
+                prio = road_map.has_priority_over(c.via[0], ego.via[0])
+                if prio or not require_priority:
+                    x = NaiveExposure((edge(ego.from_lane), edge(ego.to_lane)), road, c.direction, edge(c.to_lane), prio)
+                    found.setdefault((x.ego, x.road, x.turn, x.to), x)
+    return list(found.values())
+
+
+__all__ = ["NaiveExposure", "naive_exposures", "CaseError", "CasePlan", "RoutePlan", "Schedule", "MEET_WINDOW", "SCRIPTED_ID", "COMPANION_ID",
            "SCRIPTED_TYPE", "EGO_LEAD", "extend_route", "connection_between", "route_connections", "route_offsets", "lane_chain",
            "depart_on_route", "add_scripted_type", "nearest_stop"]

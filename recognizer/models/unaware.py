@@ -17,6 +17,8 @@ tests compare it with OGRIT where occluders hide vehicles.
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from recognizer.models.base import ModelError, SearchSpace
@@ -44,8 +46,25 @@ class GRITUnaware(TreeModel):
         if bad:
             raise ModelError(f"grit_unaware ignores occlusion: it reads no indicators, got {bad}")
 
+    reads_true_values = False
+    """True on :meth:`reading_true_values`'s twin: the trees read every feature's true value."""
+
+    def reading_true_values(self) -> "GRITUnaware":
+        """The same trees reading every feature's *true* value instead of the as-seen one.
+
+        Scored against this model on the same queries, it measures what the values occlusion
+        hides are worth to a tree recognizer (the stress sweep's ``hidden_information``): if the
+        twin is no better, knowing the hidden values does not help these trees, and no
+        occlusion-aware recognizer can gain much over ignoring occlusion there."""
+        twin = copy.copy(self)
+        twin.reads_true_values = True
+        return twin
+
     def inputs(self, samples: Samples) -> np.ndarray:
-        """The feature rows with each possibly-missing feature replaced by its as-seen column."""
+        """The feature rows with each possibly-missing feature replaced by its as-seen column
+        (the true columns on :meth:`reading_true_values`'s twin)."""
+        if self.reads_true_values:
+            return samples.matrix(self.feature_list)
         if not samples.has_seen:
             raise ModelError(f"grit_unaware reads the features as the ego sees them (the seen_* columns), which "
                              f"{samples.source} lacks: use a table made by extraction or the online recognizer")

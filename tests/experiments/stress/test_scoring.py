@@ -136,3 +136,54 @@ def test_conflict_flags_on_bendplatz():
     hb = float(np.arctan2(*(behind[-1] - behind[0])[::-1]))
     same_road = flags.query_flags("ego", generate_goals(rm, float(bx), float(by), hb, scenario=sc), 40.0)
     assert set(same_road.tolist()) == {0}  # a vehicle from the ego's own road never conflicts
+
+
+def test_hidden_information_pairs_the_unaware_trees_on_true_and_seen_values_where_they_differ():
+    from experiments.stress.scoring import TRUE_TWIN
+    from recognizer.schema import NO_VEHICLE_DIST
+
+    def seen_rows(dist_seen):  # one query of two goals; its vehicle in front is 8 m ahead, seen as dist_seen
+        return [(0, True, {"vehicle_in_front_dist": 8.0, "seen_vehicle_in_front_dist": dist_seen}),
+                (1, False, {"vehicle_in_front_dist": 8.0, "seen_vehicle_in_front_dist": dist_seen})]
+    queries = [("a", seen_rows(8.0)), ("b", seen_rows(NO_VEHICLE_DIST)), ("c", seen_rows(NO_VEHICLE_DIST))]
+    rows = []
+    for sid, (target, goals) in enumerate(queries):
+        for gi, label, extra in goals:
+            rows.append({"sample_id": sid, "recording": "15", "ego_id": "e", "target_id": target, "time": 1.0,
+                         "goal_index": gi, "label": label, **extra})
+    s = make_samples(rows, seen=True)
+    seen_p, true_p = [0.7, 0.3, 0.4, 0.6, 0.5, 0.5], [0.7, 0.3, 0.8, 0.2, 0.4, 0.6]
+    run = Run(s, np.full(len(s), -1, np.int8), {"ogrit": np.asarray(seen_p), "grit_unaware": np.asarray(seen_p),
+                                                TRUE_TWIN: np.asarray(true_p)})
+    m = score_level(fixed_set(run, run), run, run, ["ogrit", "grit_unaware"])
+    info = m["grit_unaware"]["hidden_information"]
+    assert info["n"] == 2 and info["diff"] == pytest.approx(((0.8 - 0.4) + (0.4 - 0.5)) / 2)  # b and c only
+    assert "hidden_information" not in m["ogrit"]
+    no_twin = Run(s, run.flags, {k: v for k, v in run.probs.items() if k != TRUE_TWIN})
+    assert "hidden_information" not in score_level(fixed_set(no_twin, no_twin), no_twin, no_twin,
+                                                   ["grit_unaware"])["grit_unaware"]
+
+
+def _doc_with_unaware_gaps(diffs, se):
+    """A stress document whose buildings levels have OGRIT - GRIT-unaware = ``diffs`` (each +- ``se``)."""
+    levels = []
+    for i, d in enumerate(diffs):
+        pair = {"diff": d, "se": se, "n": 100}
+        fixed = {"true_goal_prob": 0.6, "sem": 0.01, "accuracy": 0.7, "recognised_share": 0.7, "n": 100}
+        models = {"ogrit": {"fixed": fixed, "indicator_effect": {"diff": None, "se": None, "n": 0}},
+                  "grit_unaware": {"fixed": fixed, "vs_ogrit": pair, "vs_ogrit_visible": pair,
+                                   "indicator_effect": {"diff": None, "se": None, "n": 0},
+                                   "hidden_information": {"diff": -0.009, "se": 0.004, "n": 80}}}
+        levels.append({"level": float(i), "occlusion": {"target_hidden": 0.3 + 0.05 * i}, "models": models})
+    return {"kinds": {"buildings": levels}}
+
+
+def test_the_unaware_check_passes_only_on_a_growth_beyond_its_noise():
+    from experiments.stress.figure import stress_checks
+
+    def line(doc):
+        return next(x for x in stress_checks(doc) if "GRIT-unaware" in x and "buildings" in x)
+    assert line(_doc_with_unaware_gaps([-0.010, -0.008, -0.006], se=0.004)).startswith("FAIL")  # +0.004 < 2 se
+    assert line(_doc_with_unaware_gaps([0.0, 0.02, 0.05], se=0.004)).startswith("PASS")
+    assert line(_doc_with_unaware_gaps([0.0, -0.02, -0.05], se=0.004)).startswith("FAIL")  # it shrinks
+    assert "worth to GRIT-unaware's trees" in line(_doc_with_unaware_gaps([0.0, 0.05], se=0.004))

@@ -34,6 +34,25 @@ def test_every_case_fits_its_network(name):
         assert sc.recorded_area is not None
 
 
+@pytest.mark.parametrize("name", ["bendplatz", "heckstrasse", "frankenburg", "neuweiler"])
+def test_straight_on_is_the_conservative_guess_wherever_the_ego_yields(name):
+    """Why ``naive`` is slow, not unsafe, on these networks (the closed-loop guide's "naive"): by
+    SUMO's foe and response matrices, no vehicle with right of way over a yielding ego conflicts
+    with it by turning while its straight path would not. The same search without the right-of-way
+    condition finds the oncoming left-turners (which yield to the ego), so it is not blind."""
+    from ogrit_sim.env.cases import CasePlan, naive_exposures
+
+    sc = load_scenario(name)
+    m = RoadMap.from_scenario(sc)
+    junction = CasePlan(sc, sc.cases[0], m).junction
+    assert naive_exposures(m, junction) == []
+    loose = naive_exposures(m, junction, require_priority=False)
+    if name in ("bendplatz", "frankenburg"):  # four-arm junctions: an oncoming left-turner, which yields
+        assert loose and all(x.turn == "l" and not x.priority for x in loose)
+    if name == "bendplatz":
+        assert any(x.ego == ("e1", "e2r") and x.road == "e3" and x.to == "e2r" for x in loose)
+
+
 def test_case_errors_name_the_problem():
     import dataclasses
 

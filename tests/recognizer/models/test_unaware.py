@@ -49,3 +49,14 @@ def test_the_file_loads_back_to_identical_predictions(unaware, tmp_path):
     again = load_model(unaware.save(tmp_path / "u.json"))
     assert again.name == "grit_unaware" and np.array_equal(again.likelihood(rows), unaware.likelihood(rows))
     assert "because" in again.explain(rows, 1)
+
+
+def test_its_true_value_twin_reads_the_hidden_values_and_leaves_the_model_as_it_was(unaware):
+    near = {"vehicle_in_front_dist": 8.0, "goal_type": "straight-on"}
+    hidden = make_samples([{**near, "seen_vehicle_in_front_dist": NO_VEHICLE_DIST,
+                            "vehicle_in_front_missing": 1.0}], seen=True)
+    twin = unaware.reading_true_values()
+    assert twin.reads_true_values and not unaware.reads_true_values and twin.trees_ is unaware.trees_
+    visible = make_samples([near], seen=True)
+    assert twin.likelihood(hidden)[0] == pytest.approx(unaware.likelihood(visible)[0])  # reads the true 8 m
+    assert unaware.likelihood(hidden)[0] > 0.8  # the model itself still reads the free road
