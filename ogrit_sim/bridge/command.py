@@ -21,11 +21,14 @@ from recognizer.errors import OgritSimError
 
 DEFAULT_STEP_LENGTH = 0.04  # [s]: one frame of inD/rounD (25 Hz)
 DEFAULT_LATERAL_RESOLUTION = 0.8  # [m] sublane width when lateral variation is wanted
-# Deadlocks at SUMO's roundabout junctions (vehicles on the ring and at an entry waiting for
-# each other) are broken first by letting vehicles ignore a junction blocker that has stood
-# for 10 s, then by teleporting a vehicle stuck for 60 s (rdb6: 8 of 479 vehicles in 30 min,
-# the other scenarios none). Pass time_to_teleport=-1 to forbid teleports.
-DEFAULT_TIME_TO_TELEPORT = 60.0  # [s]
+# Deadlocks at SUMO's junctions (vehicles on a ring and at an entry waiting for each other) are
+# broken by letting vehicles ignore a junction blocker that has stood for 10 s; a vehicle stuck for
+# SUMO's default 300 s is teleported. (60 s, this project's value until 0.2, teleported drivers
+# who were only waiting for a gap: the head of Heckstrasse's minor road waits up to ~2 min for a
+# gap in the major road's two directions, as drivers at a stop sign do. With 300 s the 11 scenarios
+# teleport no vehicle in 30 min, `ogrit-sim realism <all> --duration 1800 --seed 1`; with 60 s
+# rdb5 teleported 9, rdb1 1, Neuweiler 1.) Pass time_to_teleport=-1 to forbid teleports.
+DEFAULT_TIME_TO_TELEPORT = 300.0  # [s]
 IGNORE_JUNCTION_BLOCKER = 10.0  # [s]
 
 _VCLASS_TO_CLS = {"truck": "truck_bus", "trailer": "truck_bus", "bus": "truck_bus", "coach": "truck_bus",

@@ -64,7 +64,7 @@ class Simulation(FrameReader):
         parked: add the scenario's parked vehicles to every frame with class ``parked``.
         lateral_resolution: sublane width [m]; ``"auto"`` = 0.8 m with a scenario whose demand
             has lateral variation, else off.
-        time_to_teleport: [s] a vehicle stuck this long is teleported (default 60 s, see
+        time_to_teleport: [s] a vehicle stuck this long is teleported (default SUMO's 300 s, see
             ``DEFAULT_TIME_TO_TELEPORT``); -1 = never teleport.
         num_clients: TraCI only: total clients; this one gets order 1, others connect to :attr:`port`.
         label: TraCI connection label (default: unique per instance).
