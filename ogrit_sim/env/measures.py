@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from ogrit_sim.env.safety import at_fault, collides, frame_rows, read_ssm, unsafe
+from ogrit_sim.env.safety import at_fault, collides, committed, frame_rows, read_ssm, unsafe
 
 NEAR_JUNCTION = 80.0  # [m] vehicles this close to the ego's junction are checked for conflicting paths
 CLOSE = 15.0  # [m] boxes whose centres are farther apart cannot overlap (vehicles up to 12 m long)
@@ -39,6 +39,7 @@ class EpisodeMeter:
         self.braking_by: str | None = None
         self.hidden = [0, 0]  # decisions with the scripted vehicle hidden, decisions it was approaching
         self.ego_at: float | None = None  # [s] when the ego's front reached the scripted conflict point
+        self.committed_at: float | None = None  # [s] the first decision at which the ego could not stop at its line
         self.scripted_at: float | None = None
 
     # ------------------------------------------------------------------ feeding
@@ -72,6 +73,9 @@ class EpisodeMeter:
                                   "at_fault": bool(at_fault(ego, frame_rows(frame, k)))}
         if env.ego_via:
             self._paths(frame)
+        if self.committed_at is None and (env.ego_via or env.cleared_after is not None):
+            if committed(env.scene_distance_to(0.0), float(frame.speed[i])):
+                self.committed_at = float(frame.time)
         self._scripted(frame, occlusion)
         return bool(hit.any())
 
@@ -127,8 +131,10 @@ class EpisodeMeter:
     def finish(self, ssm_file) -> dict[str, Any]:
         """The episode's record: ``collision`` (SUMO's or the box check), ``at_fault_collision``,
         ``collisions`` (SUMO's list), ``box_collision``, ``encounters`` (SSM, each with
-        ``conflicting``), ``unsafe``, ``min_ttc_s``, ``min_pet_s``, ``max_drac_mps2`` (against
-        vehicles whose paths conflict), ``priority_braking_mps2``, ``scripted`` (when a case runs)."""
+        ``conflicting``), ``unsafe`` (SSM values counted from ``committed_at_s``, see
+        :mod:`ogrit_sim.env.safety`), ``min_ttc_s``, ``min_pet_s``, ``max_drac_mps2`` (against
+        vehicles whose paths conflict, whenever measured), ``priority_braking_mps2``, ``scripted``
+        (when a case runs)."""
         enc = read_ssm(ssm_file) if ssm_file is not None else []
         conflicting = {v for v, c in self.conflicting.items() if c}
         first = self.sumo_collisions[0] if self.sumo_collisions else None
@@ -140,7 +146,9 @@ class EpisodeMeter:
             "collision": collided, "at_fault_collision": bool(collided and fault),
             "collisions": self.sumo_collisions[:5], "box_collision": self.box_collision,
             "encounters": [{**e.to_dict(), "conflicting": e.foe in conflicting} for e in enc],
-            "unsafe": unsafe(collided, enc, conflicting),
+            "unsafe": unsafe(collided, enc, conflicting,
+                             math.inf if self.committed_at is None else self.committed_at),
+            "committed_at_s": self.committed_at,
             "min_ttc_s": min((e.ttc for e in mine if e.ttc is not None), default=None),
             "min_pet_s": min((e.pet for e in mine if e.pet is not None), default=None),
             "max_drac_mps2": max((e.drac for e in mine if e.drac is not None), default=None),

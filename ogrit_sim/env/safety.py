@@ -14,7 +14,13 @@
 
 An episode is **unsafe** (:func:`unsafe`) on a collision, or against a vehicle whose true path
 conflicts with the ego's (SUMO's foe matrix): TTC < ``UNSAFE_TTC``, PET < ``UNSAFE_PET`` or
-DRAC > ``UNSAFE_DRAC``.
+DRAC > ``UNSAFE_DRAC``, **measured once the ego is committed**: from the first decision at which
+stopping at its stop line would take more than ``UNSAFE_DRAC`` (or it is past the line). Before
+that, SSM's values assume the ego drives on into the junction, which it need not: an ego that
+can still stop at its line with a comfortable deceleration is not in danger, whatever the device
+extrapolates. (Without this rule a waiting left-turner crossing ahead of an ego that approaches its
+line to stop there read as DRAC 4.1-4.3 m/s^2 for every policy, ``cautious`` included, in about a
+third of the episodes at Heckstrasse's case ``c``.)
 
 >>> import numpy as np
 >>> ego = np.array([0.0, 0.0, 0.0, 10.0, 4.5, 1.8])             # x, y, heading, speed, length, width
@@ -75,23 +81,36 @@ class Encounter:
     ttc_type: str | None = None
     drac_type: str | None = None
     pet_type: str | None = None
+    ttc_time: float | None = None  # [s] when each extreme value was measured
+    drac_time: float | None = None
+    pet_time: float | None = None
 
     @property
     def unsafe(self) -> bool:
-        return ((self.ttc is not None and self.ttc < UNSAFE_TTC) or (self.pet is not None and self.pet < UNSAFE_PET)
-                or (self.drac is not None and self.drac > UNSAFE_DRAC))
+        """Any of the measures beyond its threshold, whenever it was measured."""
+        return self.unsafe_from(-math.inf)
+
+    def unsafe_from(self, t: float) -> bool:
+        """A measure beyond its threshold at or after ``t`` [s] (a measure without its time counts)."""
+        def after(when):
+            return when is None or when >= t
+        return ((self.ttc is not None and self.ttc < UNSAFE_TTC and after(self.ttc_time))
+                or (self.pet is not None and self.pet < UNSAFE_PET and after(self.pet_time))
+                or (self.drac is not None and self.drac > UNSAFE_DRAC and after(self.drac_time)))
 
     def to_dict(self) -> dict:
         return {k: getattr(self, k) for k in ("foe", "begin", "end", "ttc", "drac", "pet", "ttc_type",
-                                              "drac_type", "pet_type")}
+                                              "drac_type", "pet_type", "ttc_time", "drac_time", "pet_time")}
 
 
-def _value(el) -> tuple[float | None, str | None]:
+def _value(el) -> tuple[float | None, str | None, float | None]:
+    """(value, encounter type, time [s]) of one SSM measure element."""
     if el is None or el.get("value") in (None, "NA"):
-        return None, None
+        return None, None, None
     t = el.get("type")
     kind = ENCOUNTER_TYPES.get(int(t), t) if t not in (None, "NA") and t.isdigit() else t
-    return float(el.get("value")), kind
+    when = el.get("time")
+    return float(el.get("value")), kind, (None if when in (None, "NA") else float(when))
 
 
 def read_ssm(path: str | Path, ego: str = "ego") -> list[Encounter]:
@@ -107,11 +126,11 @@ def read_ssm(path: str | Path, ego: str = "ego") -> list[Encounter]:
     for c in root.iter("conflict"):
         if c.get("ego") != ego:
             continue
-        ttc, ttc_t = _value(c.find("minTTC"))
-        drac, drac_t = _value(c.find("maxDRAC"))
-        pet, pet_t = _value(c.find("PET"))
+        ttc, ttc_t, ttc_w = _value(c.find("minTTC"))
+        drac, drac_t, drac_w = _value(c.find("maxDRAC"))
+        pet, pet_t, pet_w = _value(c.find("PET"))
         out.append(Encounter(str(c.get("foe")), float(c.get("begin", "nan")), float(c.get("end", "nan")),
-                             ttc, drac, pet, ttc_t, drac_t, pet_t))
+                             ttc, drac, pet, ttc_t, drac_t, pet_t, ttc_w, drac_w, pet_w))
     return out
 
 
@@ -127,10 +146,17 @@ def at_fault(ego: np.ndarray, other: np.ndarray) -> bool:
     return not (behind and dh < SAME_WAY and other[3] >= ego[3] - 0.5)
 
 
-def unsafe(collided: bool, encounters, conflicting: set[str]) -> bool:
-    """The episode's verdict (module docstring): a collision, or an unsafe encounter with a vehicle
-    in ``conflicting`` (the ids whose true path conflicts with the ego's)."""
-    return bool(collided or any(e.unsafe for e in encounters if e.foe in conflicting))
+def committed(stop_distance: float | None, speed: float) -> bool:
+    """The ego can no longer stop at its stop line ``stop_distance`` [m] ahead (None or <= 0: past
+    it) at speed ``speed`` [m/s] braking at most ``UNSAFE_DRAC``."""
+    return stop_distance is None or stop_distance <= 0.0 or speed * speed / (2.0 * stop_distance) > UNSAFE_DRAC
+
+
+def unsafe(collided: bool, encounters, conflicting: set[str], committed_at: float = -math.inf) -> bool:
+    """The episode's verdict (module docstring): a collision, or an encounter with a vehicle in
+    ``conflicting`` (the ids whose true path conflicts with the ego's) unsafe at or after
+    ``committed_at`` [s] (when the ego became committed; ``inf``: never, so only a collision counts)."""
+    return bool(collided or any(e.unsafe_from(committed_at) for e in encounters if e.foe in conflicting))
 
 
 def _axes(h: np.ndarray) -> np.ndarray:
@@ -175,5 +201,5 @@ def frame_rows(frame, rows: np.ndarray | int | None = None) -> np.ndarray:
                             frame.length[idx], frame.width[idx]]).astype(float)
 
 
-__all__ = ["Encounter", "ENCOUNTER_TYPES", "UNSAFE_TTC", "UNSAFE_PET", "UNSAFE_DRAC", "ssm_arguments", "read_ssm",
+__all__ = ["committed", "Encounter", "ENCOUNTER_TYPES", "UNSAFE_TTC", "UNSAFE_PET", "UNSAFE_DRAC", "ssm_arguments", "read_ssm",
            "at_fault", "unsafe", "collides", "frame_rows"]

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from ogrit_sim.env.safety import (ENCOUNTER_TYPES, Encounter, at_fault, collides, read_ssm, ssm_arguments,
-                                  unsafe)
+from ogrit_sim.env.safety import (ENCOUNTER_TYPES, UNSAFE_DRAC, Encounter, at_fault, collides, committed, read_ssm,
+                                  ssm_arguments, unsafe)
 
 SSM = """<?xml version="1.0" encoding="UTF-8"?>
 <SSMLog>
@@ -55,6 +55,35 @@ def test_ssm_file_read_per_foe_with_types(tmp_path):
     (tmp_path / "torn.xml").write_text(SSM[:200])
     assert read_ssm(tmp_path / "torn.xml") == []
     assert ENCOUNTER_TYPES[9] == "crossing"
+
+
+def test_ssm_values_count_only_once_the_ego_is_committed(tmp_path):
+    """An ego that can still stop at its line comfortably is not in danger, whatever SSM extrapolates:
+    a value measured before the ego became committed does not make the episode unsafe."""
+    p = tmp_path / "ssm.xml"
+    p.write_text(SSM)
+    a, b = read_ssm(p)
+    assert (a.ttc_time, a.drac_time, a.pet_time, b.pet_time) == (33.32, 30.12, None, 34.47)
+    assert a.unsafe_from(33.0) and not a.unsafe_from(34.0)  # its TTC 1.23 s was measured at 33.32 s
+    assert b.unsafe_from(34.47) and not b.unsafe_from(35.0)
+    assert unsafe(False, [a, b], {"2", "5"}, committed_at=34.0)  # b's PET came after
+    assert not unsafe(False, [a, b], {"2", "5"}, committed_at=35.0)
+    assert not unsafe(False, [a, b], {"2", "5"}, committed_at=math.inf)  # never committed: only a collision counts
+    assert unsafe(True, [], set(), committed_at=math.inf)
+    assert Encounter("x", 0, 1, drac=4.0).unsafe_from(1e9)  # a value without its time always counts
+    assert "drac_time" in a.to_dict()
+
+
+@pytest.mark.parametrize("stop, speed, expected", [
+    (70.0, 13.9, False),   # entering, 70 m before the line at 50 km/h: 1.4 m/s^2 stops it
+    (28.0, 13.9, True),    # 3.45 m/s^2 needed
+    (0.5, 0.0, False),     # standing at the line
+    (0.0, 0.0, True),      # on the line / past it
+    (None, 5.0, True),     # in the junction or beyond
+])
+def test_committed_when_stopping_at_the_line_needs_more_than_the_unsafe_deceleration(stop, speed, expected):
+    assert committed(stop, speed) is expected
+    assert UNSAFE_DRAC == 3.4
 
 
 def test_ssm_arguments_equip_only_the_ego():
