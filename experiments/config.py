@@ -59,9 +59,10 @@ class RunConfig:
 
 def command_line() -> str:
     """The command that started this process, shell-quoted (for reports)."""
-    prog = Path(sys.argv[0]).name if sys.argv and sys.argv[0] else "ogrit-sim"
-    if prog.endswith("__main__.py") or prog == "-c":
-        prog = "ogrit-sim"
+    arg0 = Path(sys.argv[0]) if sys.argv and sys.argv[0] else Path("ogrit-sim")
+    prog = arg0.name
+    if prog.endswith("__main__.py") or prog == "-c" or (prog == "cli.py" and arg0.parent.name == "ogrit_sim"):
+        prog = "ogrit-sim"  # python -m ogrit_sim.cli is the same command
     return " ".join([prog] + [shlex.quote(a) for a in sys.argv[1:]])
 
 

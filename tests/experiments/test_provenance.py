@@ -19,3 +19,16 @@ def test_the_command_defaults_to_this_process():
     code = "from experiments.provenance import provenance; print(provenance(1)['command'])"
     out = subprocess.run([sys.executable, "-c", code, "--flag", "a b"], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "ogrit-sim --flag 'a b'"
+
+
+def test_python_dash_m_of_the_cli_is_named_as_the_command(monkeypatch):
+    from pathlib import Path
+
+    import ogrit_sim
+    from experiments.config import command_line
+
+    cli = str(Path(ogrit_sim.__file__).with_name("cli.py"))
+    monkeypatch.setattr(sys, "argv", [cli, "experiment", "stress", "--out", "x"])
+    assert command_line() == "ogrit-sim experiment stress --out x"
+    monkeypatch.setattr(sys, "argv", ["/elsewhere/cli.py", "run"])  # someone else's cli.py keeps its name
+    assert command_line() == "cli.py run"
