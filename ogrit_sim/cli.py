@@ -82,6 +82,17 @@ def main(argv: list[str] | None = None) -> int:
         return _run(argv, prog)
 
 
+def _named_scenarios(args) -> list[str] | None:
+    """The scenarios a command was given (``SCENARIO``, ``--scenario``, ``--scenarios A,B``); None: its defaults."""
+    given = getattr(args, "scenario", None)
+    if given is None:
+        given = getattr(args, "scenarios", None)
+    if given is None:
+        return None
+    items = given if isinstance(given, (list, tuple)) else str(given).split(",")
+    return [str(x).strip() for x in items if str(x).strip()] or None
+
+
 def _run(argv: list[str] | None, prog: list[str]) -> int:
     parser = build_parser()
     try:
@@ -98,9 +109,10 @@ def _run(argv: list[str] | None, prog: list[str]) -> int:
     before = os.environ.get(OVERLAY_ENV)
     try:
         if getattr(args, "overlay", None):
-            from recognizer.scenario import activate_overlays
+            from recognizer.scenario import activate_overlays, check_overlay_targets
 
-            activate_overlays(args.overlay)  # checked before the command writes anything
+            # checked before the command writes anything; an overlay for no scenario it runs is an error
+            check_overlay_targets(activate_overlays(args.overlay), _named_scenarios(args))
         return int(args.handler(args) or 0)
     except (OgritSimError, *_PATH_ERRORS) as e:
         if os.environ.get("OGRIT_SIM_DEBUG"):

@@ -21,7 +21,7 @@ import re
 import sys
 from dataclasses import dataclass, field, fields
 from pathlib import Path
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 from recognizer.errors import OgritSimError
 
 if sys.version_info >= (3, 11):
@@ -518,6 +518,8 @@ def parse_scenario(data: Mapping[str, Any], source: str = "<scenario>") -> Scena
         raise _err(source, "dataset", f"unknown dataset kind {sc.dataset!r} (known: {', '.join(DATASET_KINDS)})")
     if not sc.goals:
         raise _err(source, "goals", "a scenario needs at least one goal")
+    if len(sc.goals) > MAX_GOALS:
+        raise _err(source, "goals", f"{len(sc.goals)} goals: a scenario has at most {MAX_GOALS}")
     if not sc.network.strip():
         raise _err(source, "network", "empty network path")
     _check_values(sc, source)
@@ -564,9 +566,11 @@ def _turning(src, key, v, n_goals: int | None) -> tuple[tuple[str, tuple[float, 
         if not isinstance(table, Mapping) or not table:
             raise _err(src, k, "expected a table of goal index = share")
         shares: dict[int, float] = {}
+        limit = n_goals if n_goals is not None else MAX_GOALS
         for gi, share in table.items():
-            if not str(gi).isdigit() or (n_goals is not None and int(gi) >= n_goals):
-                raise _err(src, f"{k}.{gi}", f"not a goal index (0..{(n_goals or 1) - 1})")
+            text = str(gi)  # ASCII digits only ('²' is a digit to str.isdigit, not to int), and few of them
+            if not (text.isascii() and text.isdigit() and len(text) <= 6) or int(text) >= limit:
+                raise _err(src, f"{k}.{gi}", f"not a goal index (0..{limit - 1})")
             shares[int(gi)] = _number(src, f"{k}.{gi}", share)
         n = n_goals if n_goals is not None else max(shares) + 1
         out.append((str(entry), tuple(shares.get(i, 0.0) for i in range(n))))
@@ -620,6 +624,8 @@ def _read_toml(path: Path) -> dict[str, Any]:
 def read_overlay(path: str | Path) -> Overlay:
     """Read and check an overlay file (unknown table or key, or a value that is not a number: ScenarioError)."""
     p = Path(path)
+    if p.is_dir():
+        raise ScenarioError(f"{p}: is a folder, not an overlay file (TOML)")
     if not p.is_file():
         raise ScenarioError(f"{p}: overlay file does not exist")
     data = _read_toml(p)
@@ -679,6 +685,23 @@ def activate_overlays(paths) -> tuple[Overlay, ...]:
     return found
 
 
+def check_overlay_targets(overlays: Sequence[Overlay], scenarios: Sequence[str | Path] | None = None) -> None:
+    """Every overlay must be for a scenario the command runs (``scenarios``: the names or ``.toml`` paths it
+    was given), or, when the command runs its default scenarios (None), for a shipped scenario: an overlay
+    that applies to nothing is a ScenarioError naming it, not silently ignored."""
+    if not overlays:
+        return
+    if scenarios:
+        names = sorted({load_scenario(s, overlays=False).name for s in scenarios})
+    else:
+        names = list(scenario_names())
+    for ov in overlays:
+        if ov.scenario not in names:
+            runs = f"this command runs {', '.join(names)}" if scenarios else \
+                f"not a shipped scenario ({', '.join(names)})"
+            raise _err(f"overlay {ov.source}", "scenario", f"the overlay is for {ov.scenario!r}: {runs}")
+
+
 def active_overlays() -> tuple[str, ...]:
     """The overlay files :func:`load_scenario` applies (see :func:`activate_overlays`)."""
     import os
@@ -706,6 +729,9 @@ def scenario_path(name_or_path: str | Path) -> Path:
         raise ScenarioError(f"{p}: is a folder, not a scenario file (.toml)")
     return p
 
+
+MAX_GOALS = 1000
+"""Most goals a scenario (or an overlay's ``[turning."ENTRY"]`` table, read before its scenario) may index."""
 
 MAX_SCENARIO_BYTES = 4 * 1024 * 1024
 """Largest scenario (or overlay) file read [bytes] (the shipped ones are a few kB)."""

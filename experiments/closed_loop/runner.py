@@ -83,6 +83,8 @@ def check_settings(scenarios, cases, levels, policies, agents, episodes, seed, m
         raise ClosedLoopError(f"episodes must be an integer in [1, {MAX_EPISODES}], got {episodes!r}")
     if not 0 <= seed or seed + episodes > SEED_LIMIT:
         raise ClosedLoopError(f"seeds {seed}..{seed + episodes - 1} must lie in [0, 2**31)")
+    if models_dir is not None and not Path(models_dir).is_dir():
+        raise ClosedLoopError(f"--models-dir {models_dir}: not a folder (of MODEL.json files)")
     if recordings is not None and agents != "replay":
         raise ClosedLoopError("--recordings is for --agents replay")
     if recordings is not None and not Path(recordings).is_dir():
@@ -236,6 +238,10 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     from experiments.closed_loop.report import checks, table
     from experiments.config import command_line
 
+    if args.cases is not None and not _split(args.cases):
+        from experiments.closed_loop.models import ClosedLoopError
+
+        raise ClosedLoopError("no case given (--cases A,B; leave it out for every case of each scenario)")
     doc = run_closed_loop(args.out, scenarios=_split(args.scenarios or "bendplatz"), cases=_split(args.cases),
                           levels=_split(args.levels), policies=_split(args.policies), agents=args.agents,
                           episodes=args.episodes, seed=args.seed, models_dir=args.models_dir,

@@ -33,6 +33,7 @@ import math
 import os
 import re
 import sys
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -159,6 +160,11 @@ def _writable_ancestor(path: Path, shown: Path) -> None:
         raise argparse.ArgumentTypeError(f"{shown}: {anc} is a file, not a folder")
     if not os.access(anc, os.W_OK | os.X_OK):
         raise argparse.ArgumentTypeError(f"{shown}: folder {anc} is not writable")
+    try:  # os.access trusts the mode bits: root passes them, a read-only mount or /proc does not take files
+        with tempfile.TemporaryFile(dir=anc):  # (an unnamed file where the system has them: nothing to see)
+            pass
+    except OSError as e:
+        raise argparse.ArgumentTypeError(f"{shown}: cannot write into folder {anc} ({e.strerror or e})") from None
 
 
 def _os_checked(check):

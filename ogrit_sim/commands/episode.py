@@ -186,6 +186,8 @@ def find_episode_file(path: Path) -> Path:
         raise ViewerError(f"{path}: no such episode file or folder")
     if path.is_file():
         return path
+    if not path.is_dir():  # a device, a socket, a pipe
+        raise ViewerError(f"{path}: not an episode file (JSON) or a folder holding one")
     files = sorted(path.glob("*.json"))
     if not files:
         raise ViewerError(f"{path}: no episode file in this folder (experiment closed-loop writes one SEED.json "

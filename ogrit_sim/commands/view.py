@@ -90,6 +90,10 @@ def _view(args: argparse.Namespace) -> int:
         raise UserError("--simulate makes its own traffic: give no RECORDING")
     if not args.simulate and not args.recording:
         raise UserError("give a RECORDING (folder, NN_tracks.csv or .sqlite), or --simulate")
+    if args.rate is not None and not args.simulate:
+        raise UserError("--rate is the insertion rate of --simulate: a recording has its own traffic")
+    if args.simulate and args.take is not None:
+        raise UserError("--take names a recording in RECORDING: --simulate has none")
     path, n, egos = write_recording_view(args)
     print(f"{args.scenario}: {n} frames, {egos} ego(s), models {', '.join(p.stem for p in args.model) or 'none'}; "
           f"wrote {path}")

@@ -36,7 +36,7 @@ import numpy as np
 from ogrit_sim.recordings.model import (CLASS_MAP, VEHICLE_TRACK_CLASSES, Recording, RecordingError, Track,
                                         looks_parked)
 from ogrit_sim.recordings.table import read_table, write_csv_atomic
-from ogrit_sim.recordings.track import check_recording_id
+from ogrit_sim.recordings.track import MAX_GOAL_DISTANCE, check_recording_id, far_from_goals
 
 RECORDING_META = {
     "recordingId": "int", "locationId": "int", "frameRate": "float", "speedLimit": "float",
@@ -192,6 +192,14 @@ def read_ind(path: Path, scenario=None, *, recording_id: str | None = None,
         i = int(np.flatnonzero(t["recordingId"] != rid)[0])
         raise RecordingError(f"{tracks_p}: row {i + 2}: recordingId {t['recordingId'][i]} differs from "
                              f"{meta_p.name} ({rid})")
+    if scenario is not None:
+        far = far_from_goals(t["xCenter"], t["yCenter"], scenario.goal_points)
+        if far is not None:  # the right locationId, but the positions of another place or frame
+            i, dist = far
+            raise RecordingError(f"{tracks_p}: row {i + 2}: position ({t['xCenter'][i]:.1f}, {t['yCenter'][i]:.1f}) m "
+                                 f"is {dist:.0f} m from every goal of {scenario.name}, and half the positions are "
+                                 f"farther than {MAX_GOAL_DISTANCE:.0f} m: off the scenario's network (another place "
+                                 f"or coordinate frame?)")
     tracks = []
     if len(t["trackId"]):
         starts = _check_order(tracks_p, t["trackId"], t["frame"])

@@ -24,13 +24,12 @@ from recognizer.atomic import atomic_path
 from ogrit_sim.recordings.model import (CLASS_MAP, OPENDD_FRAME_PERIOD, Recording, RecordingError, Track,
                                         looks_parked)
 from ogrit_sim.recordings.table import header_check
-from ogrit_sim.recordings.track import check_recording_id
+from ogrit_sim.recordings.track import MAX_GOAL_DISTANCE, check_recording_id, far_from_goals
 
 COLUMNS = {"OBJID": "int", "CLASS": "str", "TIMESTAMP": "float", "UTM_X": "float", "UTM_Y": "float",
            "UTM_ANGLE": "float", "V": "float", "ACC": "float", "ACC_TAN": "float", "ACC_LAT": "float",
            "WIDTH": "float", "LENGTH": "float"}
 OPTIONAL = {"TRAILER_ID": "int"}
-MAX_GOAL_DISTANCE = 300.0  # [m] a take whose median position is farther than this from every goal is the wrong place
 _WRITE_CLASS = {"car": "Car", "truck_bus": "Heavy Vehicle", "bicycle": "Bicycle", "pedestrian": "Pedestrian"}
 _FILE_RE = re.compile(r"trajectories_(rdb\d+)_v3\.sqlite$")
 
@@ -124,16 +123,14 @@ def _is_number(v) -> bool:
 
 
 def _check_location(where: str, d: dict[str, np.ndarray], x: np.ndarray, y: np.ndarray, scenario) -> None:
-    """A take of another roundabout lies far from every goal of this one. Single rows may lie far
-    out on a long arm (rdb2 and rdb7 reach 400-600 m from their goals), so the test is on the
-    median position distance; the error names the first far row."""
-    goals = scenario.goal_points
-    dist = np.min(np.hypot(x[:, None] - goals[None, :, 0], y[:, None] - goals[None, :, 1]), axis=1)
-    if not len(dist) or np.median(dist) <= MAX_GOAL_DISTANCE:
+    """A take of another roundabout lies far from every goal of this one (:func:`far_from_goals`); the
+    error names the first far row."""
+    far = far_from_goals(x, y, scenario.goal_points)
+    if far is None:
         return
-    i = int(np.flatnonzero(dist > MAX_GOAL_DISTANCE)[0])
+    i, dist = far
     raise RecordingError(f"{where}: row {d['rowid'][i]}: position ({x[i]:.1f}, {y[i]:.1f}) m after subtracting "
-                         f"map_center_utm is {dist[i]:.0f} m from every goal of {scenario.name}, and half the "
+                         f"map_center_utm is {dist:.0f} m from every goal of {scenario.name}, and half the "
                          f"positions are farther than {MAX_GOAL_DISTANCE:.0f} m: a recording of another roundabout?")
 
 

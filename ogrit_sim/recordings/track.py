@@ -14,6 +14,25 @@ from dataclasses import dataclass
 import numpy as np
 from recognizer.errors import OgritSimError
 
+MAX_GOAL_DISTANCE = 300.0  # [m] a recording whose median position is farther than this from every goal is the wrong place
+_PLACE_SAMPLE = 100_000  # rows looked at for the median (evenly spaced)
+
+
+def far_from_goals(x: np.ndarray, y: np.ndarray, goals: np.ndarray) -> tuple[int, float] | None:
+    """(index of the first far row, its distance [m]) when the median distance of the positions ``x, y``
+    [m] (shape (N,)) to the nearest of ``goals`` (shape (G, 2)) exceeds :data:`MAX_GOAL_DISTANCE`: a
+    recording of another place or in another frame; None otherwise. Single rows may lie far out on a long
+    arm (rdb2 and rdb7 reach 400-600 m from their goals), so the test is on the median."""
+    if not len(x) or not len(goals):
+        return None
+    idx = np.linspace(0, len(x) - 1, min(len(x), _PLACE_SAMPLE)).astype(np.int64)
+    dist = np.min(np.hypot(x[idx, None] - goals[None, :, 0], y[idx, None] - goals[None, :, 1]), axis=1)
+    if np.median(dist) <= MAX_GOAL_DISTANCE:
+        return None
+    k = int(np.flatnonzero(dist > MAX_GOAL_DISTANCE)[0])
+    return int(idx[k]), float(dist[k])
+
+
 TRACK_CLASSES = ("car", "truck_bus", "bicycle", "pedestrian")
 VEHICLE_TRACK_CLASSES = ("car", "truck_bus")
 CLASS_MAP: dict[str, str] = {

@@ -26,13 +26,15 @@ from recognizer.frame import Frame
 
 MAX_DURATION = 600.0  # [s] the longest window a view holds
 DEFAULT_DURATION = 60.0  # [s]
+MAX_START = 86400.0  # [s] the latest window start: a simulation runs up to it first (simulate's longest run)
+MAX_RATE = 1e5  # [veh/h] the highest insertion rate simulated (simulate --rate's bound)
 SIMULATION_WARMUP = 30.0  # [s] simulated before a simulation's window starts, by default
 
 
 def check_window(start: float | None, duration: float | None) -> None:
-    """``start`` >= 0 and ``0 < duration <= MAX_DURATION``, both finite (None: the default)."""
-    if start is not None and not (math.isfinite(start) and start >= 0):
-        raise ViewerError(f"--start {start!r}: expected a finite time >= 0 [s]")
+    """``0 <= start <= MAX_START`` and ``0 < duration <= MAX_DURATION``, both finite (None: the default)."""
+    if start is not None and not (math.isfinite(start) and 0 <= start <= MAX_START):
+        raise ViewerError(f"--start {start!r}: expected a finite time in [0, {MAX_START:g}] s")
     if duration is not None and not (math.isfinite(duration) and 0 < duration <= MAX_DURATION):
         raise ViewerError(f"--duration {duration!r}: expected a finite number of seconds in (0, {MAX_DURATION:g}]")
 
@@ -74,8 +76,8 @@ def simulated_frames(scenario, *, seed: int, start: float | None = None, duratio
     from ogrit_sim.bridge import Simulation
 
     check_window(start, duration)
-    if rate is not None and not (math.isfinite(rate) and rate > 0):
-        raise ViewerError(f"--rate {rate!r}: expected a finite insertion rate > 0 [veh/h]")
+    if rate is not None and not (math.isfinite(rate) and 0 < rate <= MAX_RATE):
+        raise ViewerError(f"--rate {rate!r}: expected a finite insertion rate in (0, {MAX_RATE:g}] veh/h")
     s = SIMULATION_WARMUP if start is None else float(start)
     d = DEFAULT_DURATION if duration is None else float(duration)
     with warnings.catch_warnings():
@@ -90,4 +92,4 @@ def simulated_frames(scenario, *, seed: int, start: float | None = None, duratio
 
 
 __all__ = ["read", "recorded_frames", "simulated_frames", "recording_window", "check_window",
-           "MAX_DURATION", "DEFAULT_DURATION", "SIMULATION_WARMUP"]
+           "MAX_DURATION", "MAX_RATE", "MAX_START", "DEFAULT_DURATION", "SIMULATION_WARMUP"]

@@ -101,3 +101,41 @@ def test_car_sizes_follow_the_demand_table(tmp_path):
     lengths = [dict(v.vtype)["length"] for v in vehicles]
     assert min(lengths) >= 4.0 - 0.1 * 5 / 3 - 1e-9 and max(lengths) <= 4.0 + 0.1 * 5 / 3 + 1e-9
     assert sum(lengths) / len(lengths) == pytest.approx(4.0, abs=0.02)
+
+
+@pytest.mark.parametrize("index", ["10000000", "99999999999999999999", "\u00b2", "1000"])
+def test_a_turning_goal_index_is_bounded_before_its_scenario_is_known(tmp_path, index):
+    """An overlay is read before its scenario: a huge goal index made a tuple of that many shares (1e20: a
+    hang until memory ran out; 1e7: 80 MB accepted), a superscript digit passed str.isdigit and broke
+    int() (issue 24)."""
+    with pytest.raises(ScenarioError, match=r"not a goal index \(0\.\.999\)"):
+        read_overlay(_write(tmp_path, f'scenario = "heckstrasse"\n[turning.e0]\n"{index}" = 1.0\n'))
+
+
+def test_an_overlay_folder_is_named_a_folder(tmp_path):
+    (tmp_path / "o.toml").mkdir()
+    with pytest.raises(ScenarioError, match="is a folder, not an overlay file"):
+        read_overlay(tmp_path / "o.toml")
+
+
+def test_an_overlay_for_no_scenario_the_command_runs_is_refused(tmp_path, capsys):
+    """It applied to nothing, silently (issue 24): an unknown scenario, or another than the command's."""
+    from ogrit_sim.cli import main
+    from recognizer.scenario import check_overlay_targets
+
+    atl = read_overlay(_write(tmp_path, 'scenario = "atlantis"\n', "a.toml"))
+    bend = read_overlay(_write(tmp_path, 'scenario = "bendplatz"\n', "b.toml"))
+    with pytest.raises(ScenarioError, match="the overlay is for 'atlantis': not a shipped scenario"):
+        check_overlay_targets([atl])
+    with pytest.raises(ScenarioError, match="the overlay is for 'bendplatz': this command runs heckstrasse"):
+        check_overlay_targets([bend], ["heckstrasse"])
+    check_overlay_targets([bend], ["heckstrasse", "bendplatz"])
+    check_overlay_targets([bend])
+    out = tmp_path / "out"
+    for argv in (["simulate", "heckstrasse", "--duration", "5", "--seed", "0", "--overlay", atl.source],
+                 ["experiment", "closed-loop", "--overlay", bend.source, "--scenarios", "heckstrasse"],
+                 ["experiment", "within", "--overlay", atl.source]):
+        assert main([*argv, "--out", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and "the overlay is for" in err, err
+    assert not out.exists() and OVERLAY_ENV not in __import__("os").environ

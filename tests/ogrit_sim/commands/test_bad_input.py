@@ -321,3 +321,20 @@ def test_fast_failure_of_bad_files_is_fast(ind_dir, heck):
     with pytest.raises(RecordingError, match=r"row 30: column 'yCenter' is inf \(not finite\)"):
         read_recording(ind_dir, heck)
     assert time.perf_counter() - t < 1.0
+
+
+# ----------------------------------------------------------------------------- a recording off the network
+
+def test_a_recording_of_the_right_location_id_but_off_the_network_is_refused(tmp_path, heck, capsys):
+    """Every position 5 km east of Heckstrasse (another place, or another coordinate frame with the
+    right locationId): refused naming the tracks file and its first far row, not drawn or measured
+    off the map (issue 24; it was read without a word by view and realism)."""
+    far = tmp_path / "far"
+    write_recording(Recording.from_frames(_frames(centre=(5030.0, -20.0)), heck, 7), far)
+    with pytest.raises(RecordingError) as e:
+        read_recording(far, heck)
+    _one_line_error(e, r"07_tracks\.csv: row 2: position \(5030\.0, -20\.0\) m is \d+ m from every goal of "
+                       r"heckstrasse", "off the scenario's network")
+    out = tmp_path / "v.html"
+    code, err = _cli(capsys, "view", "heckstrasse", str(far), "--out", str(out))
+    assert code == 2 and err.count("\n") == 1 and "off the scenario's network" in err and not out.exists(), err

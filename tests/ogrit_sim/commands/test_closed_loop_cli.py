@@ -37,6 +37,10 @@ BAD_CLOSED_LOOP = [
     (["--recordings", "nowhere"], "--recordings is for --agents replay"),
     (["--agents", "replay", "--recordings", "nowhere"], "not a folder"),
     (["--executor", "cluster"], "invalid choice"),
+    # these three ran the whole sweep: a missing --models-dir trained quick models instead, ',' meant all cases
+    (["--models-dir", "/nonexistent/models"], "--models-dir /nonexistent/models: not a folder"),
+    (["--models-dir", __file__], "not a folder"),
+    (["--cases", ","], "no case given"),
 ]
 
 
@@ -77,6 +81,27 @@ def test_render_episode_refuses_what_it_cannot_write_before_running(tmp_path, ca
     _one_line_exit_2(capsys, ["render-episode", "bendplatz", "--out", str(tmp_path / "d.gif")], "is a folder")
     # a scenario whose ego has no road that must yield: one line (it was a traceback)
     _one_line_exit_2(capsys, ["render-episode", "rdb1", "--out", str(tmp_path / "r.gif")], "no minor route")
+
+
+def test_an_output_folder_that_takes_no_files_is_refused_before_the_episode_runs(tmp_path, capsys, monkeypatch):
+    """The mode bits can say "writable" where no file can be made (root, a read-only mount, /proc): the
+    episode ran to its end and failed writing, with matplotlib's warning as extra lines (issue 24)."""
+    import errno
+    import tempfile
+
+    def refuse(*a, **k):
+        raise OSError(errno.EROFS, "Read-only file system")
+
+    monkeypatch.setattr(tempfile, "TemporaryFile", refuse)
+    out = tmp_path / "e.gif"
+    _one_line_exit_2(capsys, ["render-episode", "bendplatz", "--out", str(out)],
+                     f"cannot write into folder {tmp_path} (Read-only file system)")
+    assert not out.exists()
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux's /proc")
+def test_proc_is_no_output_folder(capsys):
+    _one_line_exit_2(capsys, ["render-episode", "bendplatz", "--out", "/proc/e.gif"], "cannot write into folder /proc")
 
 
 hypothesis = pytest.importorskip("hypothesis")
