@@ -263,7 +263,16 @@ class Parser(argparse.ArgumentParser):
         self._negative_number_matcher = NEGATIVE_VALUE
 
     def error(self, message: str):
-        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+        self.exit(2, f"{self.prog}: error: {one_line(message)} (see '{self.prog} --help')\n")
+
+
+_LINE_BREAKS = str.maketrans({c: repr(c)[1:-1] for c in "\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029"})
+
+
+def one_line(text: str) -> str:
+    """``text`` with every character that breaks a line (for ``str.splitlines``: newline, the record and
+    group separators, U+2028, ...) written as its escape: a value typed back in an error stays one line."""
+    return text.translate(_LINE_BREAKS)
 
 
 def add_json_options(parser: argparse.ArgumentParser, what: str = "the results") -> None:

@@ -289,3 +289,13 @@ def test_docstring_examples(module):
 
     res = doctest.testmod(importlib.import_module(module))
     assert res.attempted > 0 and res.failed == 0
+
+
+@pytest.mark.parametrize("value", ["0\x1e0", "a\u2028b", "x\ny", "x\rfog", "\x1c", "q\x85"])
+def test_a_value_with_a_line_break_is_typed_back_on_one_line(tmp_path, capsys, value):
+    """argparse echoes the bad value: a record separator or U+2028 in it split the error line in two for
+    any reader that splits lines as Python does (issue 24; found by the generated stress flags)."""
+    assert main(["experiment", "stress", "--out", str(tmp_path / "s"), "--kinds", value]) == 2
+    err = capsys.readouterr().err
+    assert len(err.splitlines()) == 1 and "unknown occluder kind" in err, repr(err)
+    assert not (tmp_path / "s").exists()

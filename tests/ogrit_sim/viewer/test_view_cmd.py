@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import base64
 import json
+import os
 import re
 
 import pytest
@@ -65,6 +66,7 @@ def test_window_cut_at_the_recording_end(inputs, tmp_path):
     (["--duration", "601"], "--duration"),
     (["--simulate"], "give no RECORDING"),
     (["--out-gif"], "give a .html file name"),
+    (["--rate", "100"], "--rate is the insertion rate of --simulate"),
 ])
 def test_bad_input_one_line_exit_2_nothing_written(inputs, tmp_path, capsys, argv, message):
     out = tmp_path / "v.html"
@@ -77,6 +79,29 @@ def test_bad_input_one_line_exit_2_nothing_written(inputs, tmp_path, capsys, arg
     assert code == 2
     assert message in err and len(err.splitlines()) == 1, err
     assert not out.exists() and not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--start", "1e9"], "--start 1000000000.0: expected a finite time in [0, 86400] s"),  # simulated 1e9 s first
+    (["--rate", "1e9"], "expected a finite insertion rate in (0, 100000] veh/h"),  # SUMO inserting 1e9 veh/h
+    (["--take", "3"], "--take names a recording in RECORDING"),
+])
+def test_bad_simulate_flags_fail_before_sumo_starts(tmp_path, capsys, argv, message):
+    """These ran (and hung: a simulation up to --start, or 1e9 veh/h) before issue 24."""
+    out = tmp_path / "v.html"
+    assert main(["view", "heckstrasse", "--simulate", *argv, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1, err
+    assert not out.exists()
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs a POSIX FIFO")
+def test_an_episode_that_is_neither_file_nor_folder(tmp_path, capsys):
+    fifo = tmp_path / "pipe.json"
+    os.mkfifo(fifo)
+    assert main(["view", "--episode", str(fifo), "--out", str(tmp_path / "v.html")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "not an episode file (JSON) or a folder holding one" in err and len(err.splitlines()) == 1, err
 
 
 @pytest.mark.parametrize("argv, message", [
