@@ -18,6 +18,7 @@ seeded and asks a whole batch at once, so the same seed and ``--jobs`` give the 
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Mapping
@@ -55,21 +56,66 @@ class Trial:
     record: dict[str, Any]
 
 
-def load_trials(state: Path) -> list[Trial]:
-    """The finished trials in ``state/trials`` (a half-written file cannot exist: writes are atomic)."""
-    out = []
+def load_trials(state: Path, parameters=()) -> list[Trial]:
+    """The finished trials in ``state/trials`` (a half-written file cannot exist: writes are atomic). A file
+    that is not a trial of this search (corrupt, edited, a folder; params outside ``parameters``' intervals)
+    is a :class:`CalibrationStateError` naming it."""
+    bounds = {p.name: (p.low, p.high) for p in parameters}
+    out: dict[int, tuple[Trial, Path]] = {}
     for p in sorted((state / "trials").glob("*.json")):
-        r = json.loads(p.read_text(encoding="utf-8"))
-        out.append(Trial(int(r["number"]), {k: float(v) for k, v in r["params"].items()}, r.get("value"), r))
-    return out
+        t = _trial(p, bounds)
+        if t.number in out:
+            raise _not_a_trial(p, f"trial {t.number} is also in {out[t.number][1].name}")
+        out[t.number] = (t, p)
+    return [out[n][0] for n in sorted(out)]
+
+
+def _not_a_trial(path: Path, why: str) -> CalibrationStateError:
+    return CalibrationStateError(f"{path}: not a trial file of calibrate ({why}); delete it to run that trial again")
+
+
+def _finite(v) -> bool:
+    return not isinstance(v, bool) and isinstance(v, (int, float)) and math.isfinite(v)
+
+
+def _trial(path: Path, bounds: Mapping[str, tuple[float, float]]) -> Trial:
+    try:
+        r = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as e:  # a folder, unreadable, not UTF-8, not JSON
+        raise _not_a_trial(path, f"{type(e).__name__}: {e}") from None
+    if not isinstance(r, dict):
+        raise _not_a_trial(path, f"a JSON {type(r).__name__}, not an object")
+    n = r.get("number")
+    if not (_finite(n) and isinstance(n, int) and path.stem.isascii() and path.stem.isdigit() and n == int(path.stem)):
+        raise _not_a_trial(path, f"number {n!r} is not the file's {path.stem}")
+    params = r.get("params")
+    if not isinstance(params, dict) or (bounds and set(params) != set(bounds)):
+        raise _not_a_trial(path, f"params are not the searched {', '.join(bounds) or 'parameters'}")
+    for k, v in params.items():
+        lo, hi = bounds.get(k, (-math.inf, math.inf))
+        if not (_finite(v) and lo <= v <= hi):
+            raise _not_a_trial(path, f"params.{k} = {v!r} is not a number in [{lo:g}, {hi:g}]")
+    value = r.get("value")
+    if value is not None and not _finite(value):
+        raise _not_a_trial(path, f"value {value!r} is neither a finite number nor null")
+    if not isinstance(r.get("optuna_system_attrs", {}), dict):
+        raise _not_a_trial(path, "optuna_system_attrs is not an object")
+    return Trial(n, {k: float(v) for k, v in params.items()}, None if value is None else float(value), r)
 
 
 def check_setup(state: Path, setup: Mapping[str, Any]) -> None:
     """Write ``setup.json`` on the first run; on a resumed run it must equal ``setup``."""
     path = state / "setup.json"
     blob = json.loads(json.dumps(setup))  # the JSON form, to compare like with like
-    if path.is_file():
-        old = json.loads(path.read_text(encoding="utf-8"))
+    if path.exists():
+        try:
+            old = json.loads(path.read_text(encoding="utf-8"))
+            why = None if isinstance(old, dict) else f"a JSON {type(old).__name__}, not an object"
+        except (OSError, ValueError) as e:  # a folder, unreadable, not UTF-8, not JSON
+            why = f"{type(e).__name__}: {e}"
+        if why is not None:
+            raise CalibrationStateError(f"{path}: not a setup file of calibrate ({why}); delete {state} or choose "
+                                        f"another --out")
         diff = [k for k in SETUP_KEYS if old.get(k) != blob.get(k)]
         if diff:
             raise CalibrationStateError(f"{state} holds a calibration with another {diff[0]} (delete it or choose "
@@ -112,7 +158,7 @@ def search(setup: Mapping[str, Any], state: Path, *, budget: int, seed: int, exe
     dist = {p.name: optuna.distributions.FloatDistribution(p.low, p.high) for p in parameters}
     x0 = {p.name: min(max(float(setup["defaults"][p.name]), p.low), p.high) for p in parameters}
     study = optuna.create_study(direction="minimize", sampler=make_sampler(sampler, seed, x0, budget))
-    trials = load_trials(state)
+    trials = load_trials(state, parameters)
     for t in trials:
         state_ = optuna.trial.TrialState.COMPLETE if t.value is not None else optuna.trial.TrialState.FAIL
         study.add_trial(optuna.trial.create_trial(params=t.params, distributions=dist, value=t.value, state=state_,
