@@ -214,6 +214,9 @@ def _read_episode(path: Path) -> dict:
         raise ViewerError(f"{path}: not a readable episode file ({type(e).__name__}: {e})") from None
     key = rec.get("key") if isinstance(rec, dict) else None
     fmt = key.get("format") if isinstance(key, dict) else None
+    if isinstance(key, dict) and fmt != FORMAT and not isinstance(fmt, int):
+        raise ViewerError(f"{path}: not an episode file of experiment closed-loop (key.format {fmt!r} is not "
+                          f"a format number)")
     if isinstance(key, dict) and fmt != FORMAT and isinstance(fmt, int):
         raise ViewerError(f"{path}: an episode file of format {fmt}; view --episode reads format {FORMAT} "
                           f"(run experiment closed-loop again to write it)")
@@ -263,10 +266,15 @@ def _episode_job(rec: dict, path: Path, model_path: Path | None):
     from experiments.closed_loop import EpisodeJob, Settings
     from ogrit_sim.viewer import ViewerError
 
+    texts = [k for k in ("scenario", "case", "agents", "level", "policy") if not isinstance(rec[k], str)]
+    seed = rec["seed"]
+    if texts or isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2 ** 31:
+        why = f"{texts[0]} {rec[texts[0]]!r} is not a text" if texts else f"seed {seed!r} is not an integer in [0, 2**31)"
+        raise ViewerError(f"{path}: not an episode file of experiment closed-loop ({why})")
     try:
         settings = Settings(**rec["key"]["settings"])
-        return EpisodeJob(str(_run_folder(path) or path.parent), str(rec["scenario"]), str(rec["case"]),
-                          str(rec["agents"]), str(rec["level"]), str(rec["policy"]), int(rec["seed"]), settings,
+        return EpisodeJob(str(_run_folder(path) or path.parent), rec["scenario"], rec["case"], rec["agents"],
+                          rec["level"], rec["policy"], seed, settings,
                           None if model_path is None else str(model_path), rec["key"]["model_sha256"])
     except (TypeError, ValueError) as e:
         raise ViewerError(f"{path}: not an episode file of experiment closed-loop ({e})") from None
@@ -274,12 +282,16 @@ def _episode_job(rec: dict, path: Path, model_path: Path | None):
 
 def _differences(rec: dict, trace) -> list[str]:
     """What of the episode file's outcome the re-run does not reproduce."""
+    def number(v) -> float:  # a value the file holds that is no number differs from every outcome
+        return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else float("nan")
+
     out = [k for k in ("collision", "cleared") if k in rec and bool(rec[k]) != bool(trace.summary.get(k))]
-    if "time_to_clear_s" in rec and not abs(float(rec["time_to_clear_s"]) - float(
+    if "time_to_clear_s" in rec and not abs(number(rec["time_to_clear_s"]) - number(
             trace.summary.get("time_to_clear_s", float("nan")))) <= 1e-6:
         out.append("time_to_clear_s")
-    total = (rec.get("decisions") or {}).get("total")
-    if total is not None and int(total) != len(trace.decisions):
+    decisions = rec.get("decisions")
+    total = decisions.get("total") if isinstance(decisions, dict) else decisions
+    if total is not None and number(total) != len(trace.decisions):
         out.append("decisions")
     return out
 

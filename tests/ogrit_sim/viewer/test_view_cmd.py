@@ -227,3 +227,38 @@ def test_render_episode_format_checked(tmp_path, capsys):
     assert "give a .html file name" in capsys.readouterr().err
     assert main(["render-episode", "bendplatz", "--format", "gif", "--out", str(tmp_path / "e.html")]) == 2
     assert not list(tmp_path.iterdir())
+
+
+_EPISODE = {"scenario": "bendplatz", "case": "a", "agents": "reactive", "level": "full", "policy": "cautious",
+            "seed": 3, "key": {"format": 2, "settings": {"warmup": 5.0, "max_episode_seconds": 4.0,
+                                                        "decision_period": 0.2, "recordings": None},
+                               "model_sha256": None, "testbed": "0", "end_after_clearing": 2.0}}
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"seed": -1}, "seed -1 is not an integer in [0, 2**31)"),  # was gymnasium's traceback
+    ({"seed": 1.5}, "seed 1.5 is not an integer"),  # was run as seed 1
+    ({"seed": 10 ** 30}, "is not an integer in [0, 2**31)"),
+    ({"seed": True}, "seed True"),
+    ({"scenario": 5}, "scenario 5 is not a text"),
+    ({"key": {**_EPISODE["key"], "format": "2"}}, "key.format '2' is not a format number"),  # was read as format 2
+])
+def test_hostile_episode_values_are_one_line(tmp_path, capsys, change, message):
+    f = tmp_path / "3.json"
+    f.write_text(json.dumps({**_EPISODE, **change}))
+    out = tmp_path / "v.html"
+    assert main(["view", "--episode", str(f), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1 and "not an episode file" in err, err
+    assert not out.exists()
+
+
+@pytest.mark.sumo
+def test_an_episode_outcome_that_is_no_number_is_a_difference_not_a_traceback(tmp_path, capsys):
+    """The outcome is compared after the episode ran again: a ValueError there lost the run (issue 24)."""
+    f = tmp_path / "3.json"
+    f.write_text(json.dumps({**_EPISODE, "time_to_clear_s": "x", "decisions": [1], "collision": {"a": 1}}))
+    assert main(["view", "--episode", str(f), "--out", str(tmp_path / "v.html")]) == 0
+    err = capsys.readouterr().err
+    assert "differs from the episode file in collision, time_to_clear_s, decisions" in err, err
+    assert (tmp_path / "v.html").is_file()
