@@ -742,6 +742,9 @@ def load_scenario(name_or_path: str | Path | Scenario, *, overlays: bool = True)
     with the active overlays for it applied (:func:`activate_overlays`; ``overlays=False``: without them)."""
     if isinstance(name_or_path, Scenario):
         return name_or_path
+    if not isinstance(name_or_path, (str, Path)):
+        raise ScenarioError(f"expected a scenario name or a .toml path, got {type(name_or_path).__name__} "
+                            f"{name_or_path!r}"[:200])
     path = scenario_path(name_or_path)
     sc = parse_scenario(_read_toml(path), str(path))
     check_network(sc)

@@ -199,6 +199,12 @@ class GoalRecognitionEnv(EpisodeSetup, gym.Env):
         self.repeat = max(1, int(round(decision_period / self.step_length)))
         self.decision_period = self.repeat * self.step_length
         self.metadata = {**type(self).metadata, "render_fps": 1.0 / self.decision_period}
+        if model is not None:
+            from recognizer.models import GoalRecognitionModel
+
+            if not isinstance(model, GoalRecognitionModel):
+                raise EnvError(f"model must be a fitted recognizer model (recognizer.models.load_model(PATH)), "
+                               f"got {type(model).__name__}")
         self.model, self.render_mode, self.recording = model, render_mode, recording
         self.action_space = spaces.Box(ACTION_LOW, ACTION_HIGH, (1,), dtype=np.float32)
         lo = np.tile(np.array([0.0, -OBS_RANGE, -OBS_RANGE, -1.0, -1.0, 0.0], np.float32), (self.max_vehicles + 1, 1))

@@ -103,6 +103,7 @@ def test_occlusion_levels_hide_less_over_many_frames_and_seeds():
     ({"max_vehicles": 2.5}, "max_vehicles"), ({"occlusion": "some"}, "occlusion"), ({"agents": "robots"}, "agents"),
     ({"render_mode": "human"}, "render_mode"), ({"case": "zz"}, "case"), ({"agents": "replay"}, "replay"),
     ({"end_after_clearing": -2}, "end_after_clearing"),
+    ({"model": "ogrit.json"}, "model must be a fitted recognizer model"),  # failed only at reset() (issue 24)
 ])
 def test_constructor_checks_every_argument(kwargs, words):
     from ogrit_sim.env.environment import EnvError, GoalRecognitionEnv
@@ -112,6 +113,14 @@ def test_constructor_checks_every_argument(kwargs, words):
         GoalRecognitionEnv("heckstrasse", **kwargs)
     assert isinstance(e.value, ValueError)
     assert isinstance(e.value, EnvError) or "case" in words
+
+
+def test_a_scenario_of_the_wrong_type_is_a_scenario_error():
+    from ogrit_sim.env.environment import GoalRecognitionEnv
+    from recognizer.scenario import ScenarioError
+
+    with pytest.raises(ScenarioError, match="expected a scenario name or a .toml path, got int 5"):  # was a TypeError
+        GoalRecognitionEnv(5)
 
 
 def test_bad_actions_reset_options_and_step_after_the_end():
