@@ -30,6 +30,7 @@ Models of ``recognizer:MODEL`` policies: :mod:`experiments.closed_loop.models`.
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -116,6 +117,19 @@ def check_settings(scenarios, cases, levels, policies, agents, episodes, seed, m
     return scs, by_sc, parsed
 
 
+def _check_seconds(**seconds) -> None:
+    """``warmup`` in [0, 3600] s and ``max_episode_seconds`` in (0, 600] s (the CLI's bounds), before the
+    output folder is made (the environment would refuse them only inside the first episode)."""
+    from experiments.closed_loop.models import ClosedLoopError
+
+    for name, v in seconds.items():
+        lo_ok = (lambda x: x >= 0) if name == "warmup" else (lambda x: x > 0)
+        hi = 3600.0 if name == "warmup" else 600.0
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and lo_ok(v) and v <= hi):
+            raise ClosedLoopError(f"{name} must be a finite number of seconds {'in [0' if name == 'warmup' else 'in (0'}"
+                                  f", {hi:g}], got {v!r}")
+
+
 # --------------------------------------------------------------------------- the sweep
 
 def run_closed_loop(out, *, scenarios: Sequence[str] = ("bendplatz",), cases: Sequence[str] = (),
@@ -133,6 +147,7 @@ def run_closed_loop(out, *, scenarios: Sequence[str] = ("bendplatz",), cases: Se
 
     t0 = time.perf_counter()
     levels, policies, cases = _unique(levels), _unique(policies), _unique(cases)
+    _check_seconds(warmup=warmup, max_episode_seconds=max_episode_seconds)
     scs, by_sc, parsed = check_settings(list(scenarios), cases, levels, policies, agents, episodes, seed,
                                         models_dir, recordings)
     ex = make_executor(executor, workers=jobs, ray_address=ray_address)

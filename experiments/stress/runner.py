@@ -89,6 +89,9 @@ def check_bounds(*, levels: int, duration: float, warmup: float, jobs: int) -> N
     """OccluderError (one line, exit code 2) for a flag out of its bounds, before anything runs."""
     from experiments.stress.occluders import OccluderError
 
+    for name, v in (("levels", levels), ("jobs", jobs)):
+        if isinstance(v, bool) or not isinstance(v, int):
+            raise OccluderError(f"--{name} must be an integer, got {v!r}")
     for name, v, ok, bounds in (("levels", levels, 2 <= levels <= MAX_LEVELS, f"from 2 to {MAX_LEVELS}"),
                                 ("duration", duration, 0 < duration <= MAX_DURATION, f"in (0, {MAX_DURATION:g}] s"),
                                 ("warmup", warmup, 0 <= warmup <= MAX_WARMUP, f"in [0, {MAX_WARMUP:g}] s"),

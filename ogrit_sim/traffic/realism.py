@@ -53,6 +53,8 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
+from recognizer.errors import OgritSimError
+
 MOVING = 1.0  # [m/s] a sample at this speed or more is moving
 ACCEL_MIN = 0.1  # [m/s^2]
 BRAKING_MIN = 0.5  # [m/s^2] a braking sample decelerates at least this much
@@ -125,11 +127,19 @@ SHARE_NAMES: tuple[str, ...] = ("hard_braking", "stopped")
 
 
 def band(stat: str) -> Band:
-    """The :class:`Band` of statistic or share ``stat`` (KeyError when it has none)."""
+    """The :class:`Band` of statistic or share ``stat`` (:class:`UnknownStatisticError`, a KeyError, when it
+    has none)."""
     for b in BANDS:
         if b.stat == stat:
             return b
-    raise KeyError(stat)
+    raise UnknownStatisticError(f"no human reference band for {stat!r} (bands: {', '.join(b.stat for b in BANDS)})")
+
+
+class UnknownStatisticError(OgritSimError, KeyError):
+    """A statistic that has no band (one line, exit code 2 from the CLI)."""
+
+    def __str__(self) -> str:  # KeyError's own would quote the message
+        return str(self.args[0]) if self.args else ""
 
 
 # --------------------------------------------------------------------------- summaries
@@ -386,9 +396,11 @@ def checks(stats: Mapping[str, Mapping[str, Any]], shares: Mapping[str, Any]) ->
 
 def bands_json(names: Sequence[str] | None = None) -> dict[str, list[float]]:
     """``{name: [low, high]}`` of every band (or of ``names``), as ``realism.json`` carries them."""
+    for n in names or ():
+        band(n)  # an unknown name is an error, not left out
     return {b.stat: [b.low, b.high] for b in BANDS if names is None or b.stat in names}
 
 
-__all__ = ["BANDS", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "band", "bands_json",
+__all__ = ["BANDS", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "UnknownStatisticError", "band", "bands_json",
            "checks", "combine", "derivative", "following", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
            "runs", "step_jerk", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]

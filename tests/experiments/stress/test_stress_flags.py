@@ -44,3 +44,16 @@ def test_generated_stress_flags_never_trace_back(tmp_path, capsys, data, flag):
     err = capsys.readouterr().err.strip()
     assert rc == 2 and len(err.splitlines()) == 1 and "Traceback" not in err, (flag, value, err)
     assert not out.exists()
+
+
+@pytest.mark.parametrize("kwargs, words", [({"levels": 2.5}, "--levels must be an integer, got 2.5"),
+                                           ({"levels": True}, "--levels must be an integer"),
+                                           ({"jobs": 1.5}, "--jobs must be an integer, got 1.5")])
+def test_run_stress_refuses_counts_that_are_no_integers(tmp_path, kwargs, words):
+    """``levels=2.5`` passed the range check and started the extraction (issue 24)."""
+    from experiments.stress.occluders import OccluderError
+    from experiments.stress.runner import run_stress
+
+    with pytest.raises(OccluderError, match=words):
+        run_stress(tmp_path / "s", kinds=("parked",), models=("ogrit",), progress=False, **kwargs)
+    assert not (tmp_path / "s").exists()

@@ -4,6 +4,7 @@ before anything runs or is written (issue 24), also for generated flags (hypothe
 from __future__ import annotations
 
 import os
+import re
 
 import pytest
 
@@ -159,3 +160,17 @@ def _run_bad(argv):
         return main(argv)
     except SystemExit as e:  # pragma: no cover - main() returns argparse's exit code
         return e.code
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"warmup": -1}, "warmup must be a finite number of seconds in [0, 3600], got -1"),
+    ({"warmup": float("nan")}, "warmup must be"), ({"max_episode_seconds": float("nan")}, "max_episode_seconds must be"),
+    ({"max_episode_seconds": 0}, "in (0, 600]"), ({"max_episode_seconds": "40"}, "got '40'"),
+])
+def test_run_closed_loop_checks_its_seconds_before_making_the_folder(tmp_path, kwargs, words):
+    """The API made OUT and failed inside the first episode (the CLI checks these while parsing; issue 24)."""
+    from experiments.closed_loop import ClosedLoopError, run_closed_loop
+
+    with pytest.raises(ClosedLoopError, match=re.escape(words)):
+        run_closed_loop(tmp_path / "cl", policies=("blind",), episodes=1, log=lambda *a: None, **kwargs)
+    assert not (tmp_path / "cl").exists()

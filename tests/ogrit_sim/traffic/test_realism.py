@@ -208,3 +208,15 @@ def test_checks_and_combine():
     result = {bd.stat: ok for bd, _, ok in checks(both.stats(), both.shares)}
     assert result["lat_acc_junction"] is True and result["braking"] is True
     assert band("braking").holds(-4.5) is False and band("braking").holds(None) is None
+
+
+def test_a_statistic_without_a_band_is_a_typed_one_line_error():
+    """``band('nosuch')`` was a bare KeyError, ``bands_json(['nosuch'])`` an empty dict (issue 24)."""
+    from ogrit_sim.traffic import UnknownStatisticError, band, bands_json
+    from recognizer.errors import OgritSimError
+
+    for call in (lambda: band("nosuch"), lambda: bands_json(["speed", "nosuch"])):
+        with pytest.raises(UnknownStatisticError, match="no human reference band for 'nosuch' \\(bands: ") as e:
+            call()
+        assert isinstance(e.value, OgritSimError) and isinstance(e.value, KeyError) and "\n" not in str(e.value)
+    assert set(bands_json(["speed"])) == {"speed"}
