@@ -139,3 +139,56 @@ def test_an_overlay_for_no_scenario_the_command_runs_is_refused(tmp_path, capsys
         err = capsys.readouterr().err
         assert err.count("\n") == 1 and "the overlay is for" in err, err
     assert not out.exists() and OVERLAY_ENV not in __import__("os").environ
+
+
+# ----------------------------------------------------------------------------- generated overlays
+
+hypothesis = pytest.importorskip("hypothesis")
+from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+def _toml_value(v) -> str:
+    import json
+    import math
+
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float) and not math.isfinite(v):
+        return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf")
+    return json.dumps(v) if isinstance(v, str) else repr(v)
+
+
+_VALUES = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-(10 ** 20), 10 ** 20),
+                    st.booleans(), st.text(max_size=5), st.sampled_from([0, 1, 0.5, -1, 1e5, 1e300, 2]))
+_KEYS = {"demand": ["rate_veh_h", "truck_share", "speed", "car_length_mean"],
+         "drivers": ["tau", "speed_factor_mean", "accel", "reaction"], "entry_rates": ["e0", "e1", "zz", ""],
+         "weather": ["rain"]}
+_GOALS = st.one_of(st.integers(0, 5).map(str), st.sampled_from(["99999999999999999999", "\u00b2", "-1", "a", ""]))
+
+
+@settings(max_examples=int(__import__("os").environ.get("HYPOTHESIS_EXAMPLES", 80)), deadline=None,
+          derandomize=not __import__("os").environ.get("HYPOTHESIS_EXAMPLES"),
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(scenario=st.sampled_from(["heckstrasse", "heckstrasse", "bendplatz", ""]),
+       tables=st.dictionaries(st.sampled_from(sorted(_KEYS)),
+                              st.dictionaries(st.sampled_from(sum(_KEYS.values(), [])), _VALUES, max_size=3),
+                              max_size=3),
+       turning=st.dictionaries(st.sampled_from(["e0", "e1", "zz"]), st.dictionaries(_GOALS, _VALUES, max_size=3),
+                               max_size=2))
+def test_generated_overlays_apply_or_give_one_line(tmp_path, scenario, tables, turning):
+    """Any overlay of the scenario's tables with any values: a one-line ScenarioError naming the overlay,
+    or a scenario whose every checked value is in range (found the unbounded turning goal index)."""
+    lines = [f"scenario = {_toml_value(scenario)}"]
+    for t, kv in tables.items():
+        lines += [f"[{t}]"] + [f"{_toml_value(k)} = {_toml_value(v)}" for k, v in kv.items()]
+    for e, kv in turning.items():
+        lines += [f"[turning.{_toml_value(e)}]"] + [f"{_toml_value(k)} = {_toml_value(v)}" for k, v in kv.items()]
+    path = _write(tmp_path, "\n".join(lines) + "\n")
+    try:
+        sc = apply_overlay(load_scenario("heckstrasse"), read_overlay(path))
+    except ScenarioError as e:
+        assert "\n" not in str(e) and str(path) in str(e), str(e)
+    else:
+        assert 0 <= sc.demand.rate_veh_h <= 1e5 and 0 < sc.drivers.tau <= 10
+        assert all(len(s) == len(sc.goals) and 0 <= min(s) and max(s) <= 1 for _, s in sc.turning)
