@@ -30,6 +30,7 @@ Models of ``recognizer:MODEL`` policies: :mod:`experiments.closed_loop.models`.
 from __future__ import annotations
 
 import argparse
+import math
 import time
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -83,6 +84,8 @@ def check_settings(scenarios, cases, levels, policies, agents, episodes, seed, m
         raise ClosedLoopError(f"episodes must be an integer in [1, {MAX_EPISODES}], got {episodes!r}")
     if not 0 <= seed or seed + episodes > SEED_LIMIT:
         raise ClosedLoopError(f"seeds {seed}..{seed + episodes - 1} must lie in [0, 2**31)")
+    if models_dir is not None and not Path(models_dir).is_dir():
+        raise ClosedLoopError(f"--models-dir {models_dir}: not a folder (of MODEL.json files)")
     if recordings is not None and agents != "replay":
         raise ClosedLoopError("--recordings is for --agents replay")
     if recordings is not None and not Path(recordings).is_dir():
@@ -114,6 +117,19 @@ def check_settings(scenarios, cases, levels, policies, agents, episodes, seed, m
     return scs, by_sc, parsed
 
 
+def _check_seconds(**seconds) -> None:
+    """``warmup`` in [0, 3600] s and ``max_episode_seconds`` in (0, 600] s (the CLI's bounds), before the
+    output folder is made (the environment would refuse them only inside the first episode)."""
+    from experiments.closed_loop.models import ClosedLoopError
+
+    for name, v in seconds.items():
+        lo_ok = (lambda x: x >= 0) if name == "warmup" else (lambda x: x > 0)
+        hi = 3600.0 if name == "warmup" else 600.0
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not (math.isfinite(v) and lo_ok(v) and v <= hi):
+            raise ClosedLoopError(f"{name} must be a finite number of seconds {'in [0' if name == 'warmup' else 'in (0'}"
+                                  f", {hi:g}], got {v!r}")
+
+
 # --------------------------------------------------------------------------- the sweep
 
 def run_closed_loop(out, *, scenarios: Sequence[str] = ("bendplatz",), cases: Sequence[str] = (),
@@ -131,6 +147,7 @@ def run_closed_loop(out, *, scenarios: Sequence[str] = ("bendplatz",), cases: Se
 
     t0 = time.perf_counter()
     levels, policies, cases = _unique(levels), _unique(policies), _unique(cases)
+    _check_seconds(warmup=warmup, max_episode_seconds=max_episode_seconds)
     scs, by_sc, parsed = check_settings(list(scenarios), cases, levels, policies, agents, episodes, seed,
                                         models_dir, recordings)
     ex = make_executor(executor, workers=jobs, ray_address=ray_address)
@@ -236,6 +253,10 @@ def run(args: argparse.Namespace) -> dict[str, Any]:
     from experiments.closed_loop.report import checks, table
     from experiments.config import command_line
 
+    if args.cases is not None and not _split(args.cases):
+        from experiments.closed_loop.models import ClosedLoopError
+
+        raise ClosedLoopError("no case given (--cases A,B; leave it out for every case of each scenario)")
     doc = run_closed_loop(args.out, scenarios=_split(args.scenarios or "bendplatz"), cases=_split(args.cases),
                           levels=_split(args.levels), policies=_split(args.policies), agents=args.agents,
                           episodes=args.episodes, seed=args.seed, models_dir=args.models_dir,

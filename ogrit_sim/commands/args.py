@@ -33,6 +33,7 @@ import math
 import os
 import re
 import sys
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -159,6 +160,11 @@ def _writable_ancestor(path: Path, shown: Path) -> None:
         raise argparse.ArgumentTypeError(f"{shown}: {anc} is a file, not a folder")
     if not os.access(anc, os.W_OK | os.X_OK):
         raise argparse.ArgumentTypeError(f"{shown}: folder {anc} is not writable")
+    try:  # os.access trusts the mode bits: root passes them, a read-only mount or /proc does not take files
+        with tempfile.TemporaryFile(dir=anc):  # (an unnamed file where the system has them: nothing to see)
+            pass
+    except OSError as e:
+        raise argparse.ArgumentTypeError(f"{shown}: cannot write into folder {anc} ({e.strerror or e})") from None
 
 
 def _os_checked(check):
@@ -257,7 +263,16 @@ class Parser(argparse.ArgumentParser):
         self._negative_number_matcher = NEGATIVE_VALUE
 
     def error(self, message: str):
-        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+        self.exit(2, f"{self.prog}: error: {one_line(message)} (see '{self.prog} --help')\n")
+
+
+_LINE_BREAKS = str.maketrans({c: repr(c)[1:-1] for c in "\n\r\v\f\x1c\x1d\x1e\x85\u2028\u2029"})
+
+
+def one_line(text: str) -> str:
+    """``text`` with every character that breaks a line (for ``str.splitlines``: newline, the record and
+    group separators, U+2028, ...) written as its escape: a value typed back in an error stays one line."""
+    return text.translate(_LINE_BREAKS)
 
 
 def add_json_options(parser: argparse.ArgumentParser, what: str = "the results") -> None:

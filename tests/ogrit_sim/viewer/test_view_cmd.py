@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import base64
 import json
+import os
 import re
 
 import pytest
@@ -65,6 +66,7 @@ def test_window_cut_at_the_recording_end(inputs, tmp_path):
     (["--duration", "601"], "--duration"),
     (["--simulate"], "give no RECORDING"),
     (["--out-gif"], "give a .html file name"),
+    (["--rate", "100"], "--rate is the insertion rate of --simulate"),
 ])
 def test_bad_input_one_line_exit_2_nothing_written(inputs, tmp_path, capsys, argv, message):
     out = tmp_path / "v.html"
@@ -77,6 +79,29 @@ def test_bad_input_one_line_exit_2_nothing_written(inputs, tmp_path, capsys, arg
     assert code == 2
     assert message in err and len(err.splitlines()) == 1, err
     assert not out.exists() and not list(tmp_path.iterdir())
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--start", "1e9"], "--start 1000000000.0: expected a finite time in [0, 86400] s"),  # simulated 1e9 s first
+    (["--rate", "1e9"], "expected a finite insertion rate in (0, 100000] veh/h"),  # SUMO inserting 1e9 veh/h
+    (["--take", "3"], "--take names a recording in RECORDING"),
+])
+def test_bad_simulate_flags_fail_before_sumo_starts(tmp_path, capsys, argv, message):
+    """These ran (and hung: a simulation up to --start, or 1e9 veh/h) before issue 24."""
+    out = tmp_path / "v.html"
+    assert main(["view", "heckstrasse", "--simulate", *argv, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1, err
+    assert not out.exists()
+
+
+@pytest.mark.skipif(not hasattr(os, "mkfifo"), reason="needs a POSIX FIFO")
+def test_an_episode_that_is_neither_file_nor_folder(tmp_path, capsys):
+    fifo = tmp_path / "pipe.json"
+    os.mkfifo(fifo)
+    assert main(["view", "--episode", str(fifo), "--out", str(tmp_path / "v.html")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "not an episode file (JSON) or a folder holding one" in err and len(err.splitlines()) == 1, err
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -202,3 +227,38 @@ def test_render_episode_format_checked(tmp_path, capsys):
     assert "give a .html file name" in capsys.readouterr().err
     assert main(["render-episode", "bendplatz", "--format", "gif", "--out", str(tmp_path / "e.html")]) == 2
     assert not list(tmp_path.iterdir())
+
+
+_EPISODE = {"scenario": "bendplatz", "case": "a", "agents": "reactive", "level": "full", "policy": "cautious",
+            "seed": 3, "key": {"format": 2, "settings": {"warmup": 5.0, "max_episode_seconds": 4.0,
+                                                        "decision_period": 0.2, "recordings": None},
+                               "model_sha256": None, "testbed": "0", "end_after_clearing": 2.0}}
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"seed": -1}, "seed -1 is not an integer in [0, 2**31)"),  # was gymnasium's traceback
+    ({"seed": 1.5}, "seed 1.5 is not an integer"),  # was run as seed 1
+    ({"seed": 10 ** 30}, "is not an integer in [0, 2**31)"),
+    ({"seed": True}, "seed True"),
+    ({"scenario": 5}, "scenario 5 is not a text"),
+    ({"key": {**_EPISODE["key"], "format": "2"}}, "key.format '2' is not a format number"),  # was read as format 2
+])
+def test_hostile_episode_values_are_one_line(tmp_path, capsys, change, message):
+    f = tmp_path / "3.json"
+    f.write_text(json.dumps({**_EPISODE, **change}))
+    out = tmp_path / "v.html"
+    assert main(["view", "--episode", str(f), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and len(err.splitlines()) == 1 and "not an episode file" in err, err
+    assert not out.exists()
+
+
+@pytest.mark.sumo
+def test_an_episode_outcome_that_is_no_number_is_a_difference_not_a_traceback(tmp_path, capsys):
+    """The outcome is compared after the episode ran again: a ValueError there lost the run (issue 24)."""
+    f = tmp_path / "3.json"
+    f.write_text(json.dumps({**_EPISODE, "time_to_clear_s": "x", "decisions": [1], "collision": {"a": 1}}))
+    assert main(["view", "--episode", str(f), "--out", str(tmp_path / "v.html")]) == 0
+    err = capsys.readouterr().err
+    assert "differs from the episode file in collision, time_to_clear_s, decisions" in err, err
+    assert (tmp_path / "v.html").is_file()
