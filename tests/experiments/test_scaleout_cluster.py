@@ -1,10 +1,13 @@
 """A Ray cluster of three nodes on loopback (``ray.cluster_utils.Cluster``): a sweep of stress
-extraction jobs spread over two worker nodes gives the local pool's bytes, and killing one node
-mid-run loses nothing (its task is retried on the other)."""
+extraction jobs and a small closed-loop sweep, each spread over two worker nodes, give the local
+pool's bytes, and killing one node mid-run loses nothing (its tasks are retried on the other)."""
 
 from __future__ import annotations
 
+import functools
 import sys
+import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -58,19 +61,43 @@ def _listening(psutil) -> list[tuple[str, str]]:
     return out
 
 
-def test_a_three_node_loopback_cluster_gives_the_local_bytes_and_survives_a_lost_node(tmp_path):
+def kill_a_busy_node(cluster, nodes, marks: Path, killed: list) -> threading.Thread:
+    """A thread that removes (ungracefully) the node of ``nodes`` running an episode once another episode
+    has finished: the lost node's task must be retried on the other."""
+    from closed_loop_runs import running
+
+    def watch():
+        while not killed:
+            finished, busy = running(marks)
+            node = next((n for n in nodes if finished and n.node_id in busy), None)
+            if node is not None:
+                killed.append(node)
+                cluster.remove_node(node, allow_graceful=False)
+            time.sleep(0.02)
+
+    thread = threading.Thread(target=watch, name="kill-a-busy-node", daemon=True)
+    thread.start()
+    return thread
+
+
+def test_a_three_node_loopback_cluster_gives_the_local_bytes_and_survives_a_lost_node(tmp_path, monkeypatch):
     ray = pytest.importorskip("ray")
     psutil = pytest.importorskip("psutil")
     from ray.cluster_utils import Cluster
 
+    import closed_loop_runs
+    import experiments.closed_loop.jobs as episode_jobs
+    from closed_loop_runs import TINY_SWEEP, episode_files, run_marked, without_command
+    from experiments.closed_loop import run_closed_loop
     from experiments.data import RecordingCache, run_jobs
     from experiments.executors import make_executor
 
     assert not ray.is_initialized()
-    for d in ("marks_local", "marks_ray"):
+    for d in ("marks_local", "marks_ray", "marks_cl"):
         (tmp_path / d).mkdir()
     local = RecordingCache(tmp_path / "local")
     run_jobs(_jobs(tmp_path / "marks_local"), local, run_counted, progress=False)
+    run_closed_loop(tmp_path / "cl_local", **TINY_SWEEP)
 
     cluster = Cluster(initialize_head=True, enable_token_auth=False,
                       head_node_args={"num_cpus": 0, "node_ip_address": "127.0.0.1"})  # tasks on the workers
@@ -92,6 +119,18 @@ def test_a_three_node_loopback_cluster_gives_the_local_bytes_and_survives_a_lost
         dist = RecordingCache(tmp_path / "ray")
         ex = make_executor("ray", ray_address=cluster.address)  # the TCP check passes: the head listens
         run_jobs(_jobs(tmp_path / "marks_ray"), dist, run_counted, progress=False, executor=ex, on_done=kill_one)
+
+        # the closed loop: two worker nodes again, one lost while it runs an episode
+        workers.append(cluster.add_node(num_cpus=1, node_ip_address="127.0.0.1"))
+        cluster.wait_for_nodes()
+        ray.cloudpickle.register_pickle_by_value(closed_loop_runs)
+        monkeypatch.setattr(episode_jobs, "run_episode_job", functools.partial(run_marked, str(tmp_path / "marks_cl"),
+                                                                               None))
+        lost: list = []
+        watch = kill_a_busy_node(cluster, workers[1:], tmp_path / "marks_cl", lost)
+        run_closed_loop(tmp_path / "cl_ray", executor="ray", ray_address=cluster.address, **TINY_SWEEP)
+        lost.append(None)  # stops the watch
+        watch.join(timeout=10)
     finally:
         ray.shutdown()
         cluster.shutdown()
@@ -104,3 +143,13 @@ def test_a_three_node_loopback_cluster_gives_the_local_bytes_and_survives_a_lost
     for rel in files:
         assert (local.root / rel).read_bytes() == (dist.root / rel).read_bytes(), rel
     print(f"task starts on the cluster: {starts}")  # a ".1" is a retried task of the lost node
+
+    assert lost[0] in workers[1:]
+    cl_starts = closed_loop_runs.starts(tmp_path / "marks_cl")
+    assert len(cl_starts) > 4 and {s.rsplit(".", 1)[0] for s in cl_starts} == {  # the busy episode retried
+        "blind-5", "blind-6", "oracle-5", "oracle-6"}
+    assert without_command(tmp_path / "cl_local" / "closed_loop.json") == without_command(
+        tmp_path / "cl_ray" / "closed_loop.json")
+    a, b = episode_files(tmp_path / "cl_local"), episode_files(tmp_path / "cl_ray")
+    assert len(a) == 4 and a == b
+    print(f"episode starts on the cluster: {cl_starts}")
