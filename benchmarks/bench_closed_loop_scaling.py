@@ -25,6 +25,7 @@ import tempfile
 import time
 from pathlib import Path
 
+from benchexec import executor_session
 from benchjson import Figures, add_json_out
 
 
@@ -81,23 +82,11 @@ def main() -> None:
         for kind in a.executors:
             base = None
             for w in a.workers:
-                if kind == "ray":
-                    from experiments.executors import local_ray_options
-
-                    opts = local_ray_options(w)  # loopback only; sets the environment before Ray is imported
-                    import ray
-
-                    t0 = time.perf_counter()
-                    ray.init(**opts, include_dashboard=False, log_to_driver=False)
-                    print(f"{'':<8} (local Ray instance with {w} CPU(s) started in {time.perf_counter() - t0:.1f} s)")
                 out = root / f"{kind}-{w}"
-                try:
+                with executor_session(kind, w):
                     t0 = time.perf_counter()
                     run_closed_loop(out, executor=kind, jobs=w, **_sweep(a, models))
                     secs = time.perf_counter() - t0
-                finally:
-                    if kind == "ray":
-                        ray.shutdown()
                 base = base or secs
                 digest = _digest(out)
                 digests.add(digest)

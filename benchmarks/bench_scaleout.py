@@ -72,6 +72,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--repeat", type=int, default=1, help="runs per configuration; the best wall time is shown")
     ap.add_argument("--executors", nargs="+", default=["local", "ray"], choices=["local", "ray"])
+    from benchexec import executor_session
     from benchjson import Figures, add_json_out
 
     add_json_out(ap)
@@ -89,20 +90,8 @@ def main() -> None:
         for kind in a.executors:
             base = None
             for w in a.workers:
-                if kind == "ray":
-                    from experiments.executors import local_ray_options
-
-                    opts = local_ray_options(w)  # loopback only; sets the environment before Ray is imported
-                    import ray
-
-                    t0 = time.perf_counter()
-                    ray.init(**opts, include_dashboard=False, log_to_driver=False)
-                    print(f"{'':<8} (local Ray instance with {w} CPU(s) started in {time.perf_counter() - t0:.1f} s)")
-                try:
+                with executor_session(kind, w):
                     secs, digest, rows = _run(a, kind, w, Path(tmp))
-                finally:
-                    if kind == "ray":
-                        ray.shutdown()
                 base = base or secs
                 digests.add(digest)
                 print(f"{kind:<8} {w:>7} {secs:>8.2f} {base / secs:>7.2f}x {rows:>7}  {digest}")

@@ -141,9 +141,10 @@ def run(args) -> dict[str, Any]:
     b = best(trials)
     if b is None:
         raise _user_error(f"calibrate: every trial failed ({trials[-1].record.get('error')}); see {state}")
-    if not Path(args.out).is_file():  # every trial was resumed: write the overlay of the best
-        write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
-                                          _header(prov, trials, b)))
+    # the overlay of the best, written again now that every trial is in: while the search runs it is
+    # rewritten at each new best, when how many trials had finished depends on the order they finished in
+    write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
+                                      _header(prov, trials, b)))
     write_history(state, trials)
     return {"table": _table(sc, setup, trials, b, counted), "checks": _checks(trials, b),
             "footer": f"overlay in {args.out}; trials in {state}"}
