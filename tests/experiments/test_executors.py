@@ -377,6 +377,19 @@ def test_a_local_ray_instance_is_started_on_loopback(monkeypatch):
     assert "_node_ip_address" not in seen and seen["address"].startswith("127.0.0.1:")
 
 
+def test_a_calibration_search_on_ray_gives_the_trials_of_the_local_pool(local_ray, tmp_path):
+    """calibrate's search (CMA-ES, batches of 3 on 2 CPUs, a cheap stand-in trial) on Ray: the same trial
+    files, apart from their ``seconds``, as inline in this process."""
+    pytest.importorskip("optuna")
+    pytest.importorskip("cmaes")
+    import search_runs
+
+    local_ray.cloudpickle.register_pickle_by_value(search_runs)
+    inline, files_inline, _ = search_runs.run_search(tmp_path / "inline", search_runs.FinishingOrder(3), budget=12)
+    on_ray, files_ray, _ = search_runs.run_search(tmp_path / "ray", make_executor("ray", workers=3), budget=12)
+    assert len(files_ray) == 12 and files_ray == files_inline
+
+
 def test_every_socket_of_a_local_ray_instance_listens_on_loopback(local_ray):
     """psutil: every socket the instance's processes (this process's children: GCS, raylet, agents,
     workers) listen on is bound to a loopback address."""
