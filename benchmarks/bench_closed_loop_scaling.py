@@ -96,7 +96,7 @@ def main() -> None:
     same = len(digests) == 1
     print(f"CPU time of an episode's own run (reset and decisions): {min(cpu):.2f}-{max(cpu):.2f} s")
     print("same closed_loop.json in every run" if same else f"DIFFERENT closed_loop.json: {sorted(digests)}")
-    figs.add("CPU time of one episode (reset and decisions), mean of the fastest run", round(min(cpu), 2), "s")
+    figs.add("CPU time of one episode (reset and decisions; the lowest of the runs' means)", round(min(cpu), 2), "s")
     figs.add("the same closed_loop.json in every run (apart from its command)", "yes" if same else "NO", "")
     figs.write(a.json_out)
 
