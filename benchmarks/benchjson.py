@@ -48,6 +48,7 @@ class Figures:
 
     def __init__(self, benchmark: str, description: str, *, clock: str | None = None, seed: Any = None) -> None:
         self.benchmark, self.description, self.clock, self.seed = benchmark, description, clock, seed
+        self.load_average = round(os.getloadavg()[0], 2)  # when the figures are begun (the docs: "at the start"), not written
         self.rows: list[dict[str, Any]] = []
 
     def add(self, name: str, value: float | int | str | None, unit: str = "", target: str | None = None) -> None:
@@ -64,7 +65,7 @@ class Figures:
 
         cmd = command()
         return {"benchmark": self.benchmark, "description": self.description, "command": cmd, "clock": self.clock,
-                "load_average": round(os.getloadavg()[0], 2), "figures": self.rows,
+                "load_average": self.load_average, "figures": self.rows,
                 "provenance": provenance(self.seed, cmd)}
 
     def write(self, path: str | os.PathLike | None) -> None:
