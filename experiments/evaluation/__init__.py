@@ -2,7 +2,8 @@
 
 * :mod:`~experiments.evaluation.training`: the hyper-parameter searches and evaluation per scenario.
 * :mod:`~experiments.evaluation.metrics`: true-goal probability, accuracy and their standard errors.
-* :mod:`~experiments.evaluation.plots`: the paper's figure (true-goal probability against the fraction completed).
+* :mod:`~experiments.evaluation.plots`: the paper's figure (true-goal probability against the fraction completed)
+  and the learning curve's (against the minutes of training traffic).
 * :mod:`~experiments.evaluation.report`: tables and ``report.md``, rendered from ``metrics.json``.
 * :mod:`~experiments.evaluation.findings`: the paper's findings checked one by one (PASS/FAIL and why).
 * :mod:`~experiments.evaluation.model_cache`: trained models reused on a rerun, keyed by their inputs.
@@ -11,11 +12,12 @@
 from __future__ import annotations
 
 from experiments.evaluation.metrics import evaluate, per_query, query_metrics, scenario_metrics
-from experiments.evaluation.plots import model_style, save_figure, save_png_svg
+from experiments.evaluation.plots import draw_learning_curve, model_style, save_figure, save_learning_curve, save_png_svg
 from experiments.evaluation.report import overall_text, text_table, verify_text, write_report
 from experiments.evaluation.training import Selection, evaluate_models, fit_models
 from experiments.evaluation.findings import FINDINGS, Check, check_findings, findings_markdown
 from experiments.evaluation.model_cache import fit_or_reuse
 
 __all__ = ["Check", "FINDINGS", "Selection", "check_findings", "findings_markdown", "fit_or_reuse", "evaluate", "per_query", "query_metrics", "scenario_metrics", "model_style", "save_figure", "save_png_svg",
+           "draw_learning_curve", "save_learning_curve",
            "overall_text", "text_table", "verify_text", "write_report", "evaluate_models", "fit_models"]

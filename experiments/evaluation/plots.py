@@ -66,15 +66,21 @@ def draw_figure(documents: Sequence[dict], *, title: str | None = None):
         ax.set_xlabel("fraction of trajectory completed")
         ax.grid(True, alpha=0.3)
     axes[0].set_ylabel("true goal probability")
-    seen: dict[str, object] = {}  # every model's line once, in the order the panels draw them
-    for ax in axes:
-        for h, label in zip(*ax.get_legend_handles_labels()):
-            seen.setdefault(label, h)
-    if seen:  # outside the panels, so that it never hides a line
-        fig.legend(list(seen.values()), list(seen), loc="outside right center", fontsize="small")
+    legend_outside(fig, axes)
     if title:
         fig.suptitle(title)
     return fig
+
+
+def legend_outside(fig, axes) -> None:
+    """One legend for the figure, right of the panels (so that it never hides a line): every model's
+    line once, in the order the panels draw them."""
+    seen: dict[str, object] = {}
+    for ax in axes:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            seen.setdefault(label, h)
+    if seen:
+        fig.legend(list(seen.values()), list(seen), loc="outside right center", fontsize="small")
 
 
 def save_figure(documents: Sequence[dict], out_stem: str | Path, *, title: str | None = None) -> list[Path]:
@@ -91,3 +97,41 @@ def save_png_svg(fig, out_stem: str | Path, *, dpi: int) -> list[Path]:
             fig.savefig(tmp, format=ext, dpi=dpi)
         written.append(path)
     return written
+
+
+def draw_learning_curve(doc: dict):
+    """A matplotlib Figure of a ``learning_curve.json`` document: one panel per scenario, true-goal
+    probability against training minutes (log x), one line per model, a band of ± one standard
+    deviation over seeds."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import numpy as np
+    from matplotlib.figure import Figure
+
+    scenarios = list(doc["scenarios"].items())
+    n = max(len(scenarios), 1)
+    fig = Figure(figsize=(3.2 * n + 1.8, 3.2), constrained_layout=True)
+    axes = fig.subplots(1, n, sharey=True, squeeze=False)[0]
+    for ax, (sc, models) in zip(axes, scenarios):
+        for k, (model, pts) in enumerate(models.items()):
+            st = model_style(model, k)
+            x = np.array([p["train_minutes"] for p in pts], dtype=float)
+            y = np.array([p["true_goal_prob"] for p in pts], dtype=float)
+            sd = np.array([p.get("seed_sd") or 0.0 for p in pts], dtype=float)
+            ax.plot(x, y, color=st["color"], linestyle=st["linestyle"], label=st["label"], marker="o",
+                    markersize=3, linewidth=1.6)
+            ax.fill_between(x, y - sd, y + sd, color=st["color"], alpha=0.18, linewidth=0)
+        ax.set_xscale("log")
+        ax.set_title(str(sc).capitalize())
+        ax.set_ylim(0.0, 1.02)
+        ax.set_xlabel("training traffic [min]")
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("true goal probability")
+    legend_outside(fig, axes)
+    return fig
+
+
+def save_learning_curve(doc: dict, out_stem: str | Path) -> list[Path]:
+    """Draw a ``learning_curve.json`` document and write ``out_stem.png`` and ``.svg``."""
+    return save_png_svg(draw_learning_curve(doc), out_stem, dpi=150)

@@ -50,9 +50,12 @@ def contexts_for_test(cfg: "RunConfig", names: Sequence[str], models: dict):
     return context_for_jobs(flat, progress=cfg.progress)
 
 
-def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("train", "valid", "test")
-              ) -> dict[tuple[str, str], Samples]:
-    """Samples per (scenario, part), simulating / reading / extracting what is not cached."""
+def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("train", "valid", "test"), *,
+              extra_jobs: dict | None = None) -> dict[tuple[str, str], Samples]:
+    """Samples per (scenario, part), simulating / reading / extracting what is not cached.
+
+    ``extra_jobs``: more extraction jobs by key (e.g. the learning curve's longer training recordings of
+    each seed), extracted in the same pass (one executor, one queue) and returned under their keys."""
     from recognizer.scenario import load_scenario
 
     from recognizer.occlusion import warm_kernels
@@ -66,6 +69,7 @@ def load_data(cfg: RunConfig, names: Sequence[str], parts: Sequence[str] = ("tra
         generate_recordings(scs, cfg.traffic, cfg.out, n_jobs=cfg.n_jobs, limit=cfg.max_recordings,
                             progress=cfg.progress, executor=ex)
     jobs = jobs_for(scs, cfg.traffic, cfg.out, cfg.extraction, parts=parts, limit=cfg.max_recordings)
+    jobs = {**(extra_jobs or {}), **jobs}  # the extra ones first: the learning curve's are the long ones
     n = sum(len(v) for v in jobs.values())
     where = (f"{cfg.n_jobs} jobs" if cfg.executor == "local" else
              f"Ray cluster {cfg.ray_address}" if cfg.ray_address else f"local Ray instance, {cfg.n_jobs} CPUs")
