@@ -1,0 +1,105 @@
+"""``ogrit-sim experiment learning-curve``: the flags, the aggregation of a point, and one tiny run
+(one scenario, 0.5 and 1 training minutes, one seed, short recordings) checked against the
+``learning_curve.json`` contract, the nesting of its training sets, a rerun that computes nothing and
+``--per-scenario`` (with one scenario, training it alone is training it shared: the same numbers)."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from ogrit_sim.cli import main
+from experiments.runners import learning_curve as lc
+
+POINT_KEYS = {"train_minutes", "true_goal_prob", "sem", "seed_sd", "seeds", "queries"}
+
+
+@pytest.mark.parametrize("flags, message", [
+    (["--minutes", "0"], "--minutes"), (["--minutes", "5,5"], "each once"), (["--minutes", "five"], "--minutes"),
+    (["--minutes", "2000"], "--minutes"), (["--minutes", "nan"], "--minutes"), (["--seeds", "0"], "--seeds"),
+    (["--seeds", "21"], "--seeds"), (["--context-queries", "-1"], "--context-queries"),
+    (["--models", "ogrit,bogus"], "unknown model(s) bogus"), (["--scenarios", "atlantis"], "atlantis"),
+])
+def test_bad_flags_exit_2_with_one_line_before_anything_is_written(tmp_path, capsys, flags, message):
+    out = tmp_path / "lc"
+    assert main(["experiment", "learning-curve", "--out", str(out), "--quiet", *flags]) == 2
+    err = capsys.readouterr().err.strip()
+    assert message in err and "Traceback" not in err
+    assert not (out / "learning_curve.json").exists() and not (out / "cache").exists()
+
+
+def test_minutes_are_sorted_and_the_default_is_the_acceptance_curve():
+    assert lc.minutes_list("45,5,15") == (5.0, 15.0, 45.0)
+    assert lc.DEFAULT_MINUTES == (5.0, 15.0, 45.0, 135.0)
+
+
+def test_a_point_is_the_mean_over_seeds_with_the_query_sem_rms_and_the_seed_sd():
+    entries = [{"true_goal_prob": 0.6, "true_goal_prob_sem": 0.03, "n_samples": 400},
+               {"true_goal_prob": 0.8, "true_goal_prob_sem": 0.04, "n_samples": 400}]
+    p = lc.point(entries, 15.0)
+    assert set(p) == POINT_KEYS
+    assert p["true_goal_prob"] == pytest.approx(0.7)
+    assert p["sem"] == pytest.approx(np.sqrt((0.03 ** 2 + 0.04 ** 2) / 2))
+    assert p["seed_sd"] == pytest.approx(np.std([0.6, 0.8], ddof=1))
+    assert (p["seeds"], p["queries"]) == (2, 400)
+    assert lc.point(entries[:1], 5.0)["seed_sd"] == 0.0
+
+
+def test_each_amount_takes_the_same_share_of_every_training_recording():
+    from recognizer.scenario import load_scenario
+
+    bendplatz = load_scenario("bendplatz")  # nine training recordings
+    assert lc.recording_seconds(bendplatz, 45) == pytest.approx(300.0)
+    assert lc.recording_seconds(load_scenario("heckstrasse"), 45) == pytest.approx(2700.0)
+
+
+TINY = ["--scenarios", "heckstrasse", "--minutes", "0.5,1", "--seeds", "1", "--duration", "30", "--warmup", "10",
+        "--models", "ogrit,grit", "--jobs", "1", "--quiet"]
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(tmp_path, capsys):
+    out = tmp_path / "lc"
+    assert main(["experiment", "learning-curve", "--out", str(out), *TINY]) == 0
+    first = capsys.readouterr().out
+    doc = json.loads((out / "learning_curve.json").read_text())
+    assert (out / "learning_curve.png").stat().st_size > 0 and (out / "learning_curve.svg").exists()
+    assert set(doc["provenance"]) == {"command", "seed", "version", "commit"} and doc["training"] == "shared"
+    assert list(doc["scenarios"]) == ["heckstrasse"] and list(doc["scenarios"]["heckstrasse"]) == ["ogrit", "grit"]
+    for pts in doc["scenarios"]["heckstrasse"].values():
+        assert [p["train_minutes"] for p in pts] == [0.5, 1.0]
+        assert all(set(p) == POINT_KEYS and 0 <= p["true_goal_prob"] <= 1 and p["seeds"] == 1 for p in pts)
+        assert len({p["queries"] for p in pts}) == 1  # the same test queries at every amount
+    assert "training ogrit on" in first
+
+    # nested: the 0.5-minute training set is the first half of the 1-minute one (one recording, 30 of 60 s)
+    from recognizer.samples import Samples
+    from recognizer.scenario import load_scenario
+
+    full = Samples.read_parquet(out / "cache" / "heckstrasse" / "32-seed0.parquet")
+    sc = load_scenario("heckstrasse")
+    small, big = lc.training_set(full, sc, 0.5), lc.training_set(full, sc, 1.0)
+    key = lambda s: set(zip(s["ego_id"], s["target_id"], s["time"].round(6), s["goal_index"]))  # noqa: E731
+    assert 0 < len(small) < len(big) and key(small) <= key(big)
+    assert small["time"].max() <= 30.0 + 1e-9 < big["time"].max()
+    counts = [q["queries"][0] for q in doc["train_queries"]["heckstrasse"]]
+    assert counts[0] < counts[1]
+
+    # a rerun computes nothing: no extraction, no training, no scoring, the same document
+    cached = sorted(p for p in (out / "cache").rglob("*") if p.is_file())
+    stamps = {p: p.stat().st_mtime_ns for p in cached}
+    assert main(["experiment", "learning-curve", "--out", str(out), *TINY]) == 0
+    again = capsys.readouterr().out
+    assert "training ogrit on" not in again and "training grit on" not in again and "reusing" in again
+    assert sorted(p for p in (out / "cache").rglob("*") if p.is_file()) == cached
+    assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())
+    assert json.loads((out / "learning_curve.json").read_text())["scenarios"] == doc["scenarios"]
+
+    # --per-scenario with one scenario: trained alone = trained shared, the same curve
+    assert main(["experiment", "learning-curve", "--out", str(out), *TINY, "--per-scenario"]) == 0
+    alone = json.loads((out / "learning_curve.json").read_text())
+    assert alone["training"] == "per-scenario" and alone["scenarios"] == doc["scenarios"]
+    assert (out / "models" / "1min" / "seed0" / "heckstrasse" / "ogrit.json").exists()
