@@ -323,16 +323,84 @@ def render_realism(files: Docs) -> str:
 
 @renderer("learning-curve", "results", "Learning curve", "learning_curve.json")
 def render_learning_curve(files: Docs) -> str:
-    doc = files["learning_curve.json"]
-    parts = ["`ogrit-sim experiment learning-curve`: true-goal probability against the minutes of training "
-             "traffic (mean over seeds ± standard error).", ""]
-    for sc, models in doc["scenarios"].items():
+    key, doc = next(iter(files.items()))
+    st = doc.get("settings", {})
+    seeds = st.get("seeds")
+    shared = doc.get("training", "shared") == "shared"
+    parts = ["`ogrit-sim experiment learning-curve`: true-goal probability on the fixed test recordings against "
+             "the minutes of simulated training traffic per scenario, spread over the scenario's training recordings "
+             "(nested: a smaller amount is the first part of each recording of a larger one); "
+             + ("OGRIT's trees and the LSTM shared across the scenarios shown" if shared else
+                "every model trained on each scenario alone")
+             + (f"; {seeds} draw(s) of the training traffic (seeds {', '.join(map(str, st.get('train_seeds', [])))})"
+                if seeds else "")
+             + (f"; validation and test recordings of {st['valid_test_duration_s']:g} s"
+                if st.get("valid_test_duration_s") else "")
+             + (f"; IGP2 (which learns nothing) on a seeded subset of at most {st['max_context_queries']} test "
+                "queries per scenario" if st.get("max_context_queries") else "")
+             + ". Each cell: mean over seeds ± standard error over the test queries (the best in bold); "
+             "the spread over seeds is in the file (`seed_sd`). See [Experiments](guide/experiments.md#learning-curve).",
+             ""]
+    for sc, models in sorted(doc["scenarios"].items(), key=lambda kv: scenario_key(kv[0])):
         amounts = sorted({p["train_minutes"] for pts in models.values() for p in pts})
-        rows = [[f"{a:g}"] + [fmt(next((p["true_goal_prob"] for p in pts if p["train_minutes"] == a), None),
-                                  next((p.get("sem") for p in pts if p["train_minutes"] == a), None))
-                              for pts in models.values()] for a in amounts]
-        parts += [f"**{sc}**", "", table(["training minutes"] + [label(m) for m in models], rows), ""]
+        rows = []
+        for a in amounts:
+            got = {m: next((p for p in pts if p["train_minutes"] == a), None) for m, pts in models.items()}
+            best = max((p["true_goal_prob"] for p in got.values() if p), default=None)
+            cells = [("-" if p is None else (lambda c: f"**{c}**" if p["true_goal_prob"] == best else c)(
+                fmt(p["true_goal_prob"], p.get("sem")))) for p in got.values()]
+            queries = {p["queries"] for p in got.values() if p}
+            rows.append([f"{a:g}"] + cells + [", ".join(map(str, sorted(queries, reverse=True)))])
+        parts += [f"**{sc.capitalize()}**", "", table(["training minutes"] + [label(m) for m in models]
+                                                      + ["test queries"], rows), ""]
+    figure = Path(key).parent / "learning_curve.png"
+    if (DATA / figure).exists():
+        parts += [f"![true-goal probability against training minutes](data/{figure.as_posix()})", "",
+                  "*True-goal probability against the minutes of training traffic (log scale), one panel per "
+                  "scenario, one line per model, bands of ± one standard deviation over seeds.*", ""]
+    parts += ["What the curve shows (generated from the numbers above):", ""] + curve_findings(doc) + [""]
+    timing = doc.get("timing")
+    if timing:
+        parts += [f"*Time: the extraction jobs (simulation and queries) took {timing['extraction_s'] / 60:.0f} "
+                  f"minutes of worker time; the invocation that wrote the file ran {timing['wall_s_this_invocation'] / 60:.0f} "
+                  "minutes (wall, on a shared 2-core machine).*", ""]
     return "\n".join(parts + [made_by(doc), ""])
+
+
+def curve_findings(doc: dict) -> list[str]:
+    """Bullet lines: per amount, the model highest over the scenarios (mean of the scenario means) and
+    the margin to the next; OGRIT's margin over GRIT; and whether the LSTM is highest overall."""
+    import statistics
+
+    scen = doc["scenarios"]
+    amounts = sorted({p["train_minutes"] for models in scen.values() for pts in models.values() for p in pts})
+    lines, leader = [], None
+    for a in amounts:
+        mean: dict[str, list[float]] = {}
+        per: dict[str, str] = {}
+        for sc, models in scen.items():
+            got = {m: p["true_goal_prob"] for m, pts in models.items() for p in pts if p["train_minutes"] == a}
+            for m, v in got.items():
+                mean.setdefault(m, []).append(v)
+            if got:
+                per[sc] = max(got, key=got.get)
+        full = {m: statistics.fmean(v) for m, v in mean.items() if len(v) == len(scen)}
+        if not full:
+            continue
+        order = sorted(full, key=full.get, reverse=True)
+        leader = (a, order[0])
+        text = f"- {a:g} min: highest over the scenarios {label(order[0])} ({full[order[0]]:.3f})"
+        if len(order) > 1:
+            text += f", then {label(order[1])} ({full[order[1]]:.3f})"
+        if {"ogrit", "grit"} <= set(full):
+            text += f"; OGRIT - GRIT {full['ogrit'] - full['grit']:+.3f}"
+        text += "; highest per scenario: " + ", ".join(f"{sc.capitalize()} {label(m)}" for sc, m in
+                                                        sorted(per.items(), key=lambda kv: scenario_key(kv[0])))
+        lines.append(text + ".")
+    if leader is not None and any("lstm" in models for models in scen.values()):
+        lines.append(f"- The paper's \"LSTM highest overall\" {'holds' if leader[1] == 'lstm' else 'does not hold'} "
+                     f"at the largest amount here ({leader[0]:g} min per scenario).")
+    return lines
 
 
 @renderer("calibration", "results", "Calibration: parameter recovery", "calibration_recovery.json")
@@ -448,7 +516,7 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "stress": (("stress.json",), "stress/SCENARIO"),  # SCENARIO: the file's own "scenario"
     "closed-loop": (("closed_loop.json",), ""),
     "realism": (("realism.json",), ""),
-    "learning-curve": (("learning_curve.json",), ""),
+    "learning-curve": (("learning_curve.json", "learning_curve.png"), "learning_curve"),
     "bench": (("*.json",), "bench"),
 }
 FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"),
@@ -509,7 +577,10 @@ def refresh_from(kind: str, run: Path, data: Path = DATA) -> list[Path]:
     if sub:
         shutil.rmtree(data / sub, ignore_errors=True)
     for p in found:
-        _copy_json(p, data / sub / p.relative_to(run), run)
+        if p.suffix == ".json":
+            _copy_json(p, data / sub / p.relative_to(run), run)
+        else:  # a figure kept beside its file (learning_curve.png)
+            shutil.copyfile(p, data / sub / p.relative_to(run))
     if kind in FIGURES and (run / FIGURES[kind][0]).exists():
         shutil.copyfile(run / FIGURES[kind][0], data.parent / FIGURES[kind][1])
     return found

@@ -11,6 +11,8 @@ training traffic changes with the amount and the seed.
   needs, and an amount takes the first ``minutes * 60 / n_train`` seconds of each (every query whose
   time is at most that; a vehicle still driving at the cut keeps the true goal it reaches later), so
   the 15-minute set is part of the 45-minute one and nothing is simulated twice.
+  ``--simulate-minutes M`` simulates for ``M`` minutes whatever the amounts, so that runs with
+  different amounts up to ``M`` share the recordings (and the models of the amounts they share).
 * **Seeds.** ``--seeds N`` repeats the curve with the training traffic of seeds ``seed, seed+1, ...``
   (the recordings' SUMO seeds, :func:`experiments.data.sources.simulation_seed`); the test queries
   stay the same. A point is the mean over seeds of the mean true-goal probability, ``sem`` its
@@ -35,7 +37,6 @@ import argparse
 from typing import Any, Sequence
 
 from experiments.registry import register_experiment
-from ogrit_sim.commands.args import nonnegative_int
 
 DEFAULT_MINUTES = (5.0, 15.0, 45.0, 135.0)
 MAX_MINUTES = 1440.0  # [min] of training traffic per scenario, at most (a day)
@@ -75,16 +76,30 @@ def seeds_int(text: str) -> int:
     return n
 
 
+def queries_int(text: str) -> int:
+    """A number of test queries ``0 <= N <= 10**7`` (0: all of them)."""
+    try:
+        n = int(text)
+    except ValueError:
+        n = -1
+    if not 0 <= n <= 10 ** 7:
+        raise argparse.ArgumentTypeError(f"expected an integer 0 <= N <= 10000000 (0: all), got {text!r}")
+    return n
+
+
 def add_arguments(parser) -> None:
     parser.add_argument("--minutes", type=minutes_list, default=DEFAULT_MINUTES, metavar="M,M,...",
                         help="training traffic per scenario [simulated minutes], spread over the split's "
                              "training recordings (default 5,15,45,135)")
     parser.add_argument("--seeds", type=seeds_int, default=3, metavar="N",
                         help="training traffic drawn with N seeds (seed, seed+1, ...); test set fixed (default 3)")
+    parser.add_argument("--simulate-minutes", type=minutes_list, default=None, metavar="M",
+                        help="simulate M minutes of training traffic per scenario (at least the largest "
+                             "--minutes; default that): a later run with amounts up to M reuses the recordings")
     parser.add_argument("--per-scenario", action="store_true",
                         help="train every model on each scenario alone (default: OGRIT's trees and the LSTM "
                              "shared across --scenarios)")
-    parser.add_argument("--context-queries", type=nonnegative_int, default=CONTEXT_QUERIES, metavar="N",
+    parser.add_argument("--context-queries", type=queries_int, default=CONTEXT_QUERIES, metavar="N",
                         help=f"IGP2 on a seeded subset of at most N test queries per scenario, 0 = all "
                              f"(default {CONTEXT_QUERIES})")
 
@@ -99,9 +114,14 @@ def add_arguments(parser) -> None:
                      arguments=add_arguments)
 def run(args) -> dict[str, Any]:
     from experiments.config import run_config
+    from recognizer.errors import UserError
 
     cfg = run_config(args, max_context_queries=args.context_queries or None)
-    return run_learning_curve(cfg, minutes=args.minutes, seeds=args.seeds, per_scenario=args.per_scenario)
+    simulate = args.simulate_minutes
+    if simulate is not None and len(simulate) != 1:
+        raise UserError("--simulate-minutes: give one amount")
+    return run_learning_curve(cfg, minutes=args.minutes, seeds=args.seeds, per_scenario=args.per_scenario,
+                              simulate_minutes=simulate[0] if simulate else None)
 
 
 # --------------------------------------------------------------------------- data
@@ -153,7 +173,7 @@ def _score_key(model_file, test, cfg) -> str:
     import json
 
     from experiments.data import code_version
-    from experiments.evaluation.model_cache import samples_digest
+    from experiments.evaluation import samples_digest
 
     blob = {"model": hashlib.sha256(model_file.read_bytes()).hexdigest(), "test": samples_digest(test),
             "max_context_queries": cfg.max_context_queries, "seed": cfg.traffic.seed, "code": code_version()}
@@ -198,27 +218,35 @@ def scores(cfg, models: dict, folder, test, names: Sequence[str], contexts: dict
 # --------------------------------------------------------------------------- the curve
 
 def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds: int = 3,
-                       per_scenario: bool = False) -> dict[str, Any]:
-    """The learning curve (see the module docstring); the summary dict (``document``, ``table``)."""
+                       per_scenario: bool = False, simulate_minutes: float | None = None) -> dict[str, Any]:
+    """The learning curve (see the module docstring); the summary dict (``document``, ``table``).
+    ``simulate_minutes``: the training recordings are simulated for this many minutes per scenario
+    (default: the largest amount), so that a run with fewer minutes reuses a larger run's recordings."""
     from experiments.data import part_samples
     from experiments.evaluation import fit_or_reuse
     from experiments.runners.common import load_data
     from recognizer.errors import UserError
     from recognizer.scenario import load_scenario
 
+    import time
+
+    t0 = time.perf_counter()
     if cfg.traffic.kind != "simulated":
         raise UserError("the learning curve draws its training traffic: it needs simulated traffic")
     minutes = tuple(sorted(minutes))
+    longest = minutes[-1] if simulate_minutes is None else simulate_minutes
+    if longest < minutes[-1]:
+        raise UserError(f"--simulate-minutes {longest:g} is less than the largest --minutes {minutes[-1]:g}")
     names = tuple(cfg.scenarios)
     scs = [load_scenario(n) for n in names]
-    too_long = [f"{sc.name} ({recording_seconds(sc, minutes[-1]):.0f} s)" for sc in scs
-                if recording_seconds(sc, minutes[-1]) > 86_400.0]
+    too_long = [f"{sc.name} ({recording_seconds(sc, longest):.0f} s)" for sc in scs
+                if recording_seconds(sc, longest) > 86_400.0]
     if too_long:
-        raise UserError(f"--minutes {minutes[-1]:g}: training recordings longer than a day: {', '.join(too_long)}")
+        raise UserError(f"{longest:g} minutes: training recordings longer than a day: {', '.join(too_long)}")
     cfg.log(f"learning curve: {', '.join(names)}; {', '.join(f'{m:g}' for m in minutes)} training minutes per "
             f"scenario, {seeds} seed(s), models {', '.join(cfg.models)}"
             + (", each scenario alone" if per_scenario else ", shared across the scenarios"))
-    data = load_data(cfg, names, ("valid", "test"), extra_jobs=training_jobs(cfg, scs, minutes[-1], seeds))
+    data = load_data(cfg, names, ("valid", "test"), extra_jobs=training_jobs(cfg, scs, longest, seeds))
     valid, test = part_samples(data, "valid"), part_samples(data, "test")
     groups = [(sc,) for sc in names] if per_scenario else [names]
     by_name = {sc.name: sc for sc in scs}
@@ -242,13 +270,30 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
                 for sc, entries in scores(cfg, models, folder, pick(test), group, contexts).items():
                     for name, e in entries.items():
                         per_seed.setdefault((sc, name, m), []).append(e)
-    doc = curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs)
+    doc = curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs, longest)
+    doc["timing"] = {"extraction_s": extraction_seconds(cfg.out / "cache", names),
+                     "wall_s_this_invocation": round(time.perf_counter() - t0, 1)}
     from experiments.evaluation import save_learning_curve
     from recognizer.atomic import write_json
 
     write_json(cfg.out / "learning_curve.json", doc)
     save_learning_curve(doc, cfg.out / "learning_curve")
     return {"document": doc, "table": curve_table(doc), "checks": leaders(doc)}
+
+
+def extraction_seconds(cache, names: Sequence[str]) -> float:
+    """[s] the extraction jobs of ``names`` under ``cache`` took when they ran (each entry's manifest keeps
+    its job's time, so a resumed or repeated run still reports the work its data cost)."""
+    import json
+
+    total = 0.0
+    for sc in names:
+        for manifest in sorted((cache / sc).glob("*.json")):
+            try:
+                total += float(json.loads(manifest.read_text(encoding="utf-8")).get("seconds") or 0.0)
+            except (OSError, ValueError, AttributeError):
+                continue
+    return round(total, 1)
 
 
 def _in(samples, group):
@@ -274,7 +319,8 @@ def point(entries: list[dict], minutes: float) -> dict[str, Any]:
             "queries": int(entries[0]["n_samples"])}
 
 
-def curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs) -> dict[str, Any]:
+def curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs,
+                   simulated: float) -> dict[str, Any]:
     """The ``learning_curve.json`` document (DESIGN.md) plus the run's settings and provenance."""
     from experiments.runners.common import run_provenance
 
@@ -289,7 +335,7 @@ def curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scen
     return {
         "format": FORMAT, "scenarios": curve,
         "training": "per-scenario" if per_scenario else "shared",
-        "settings": {"minutes": list(minutes), "seeds": seeds,
+        "settings": {"minutes": list(minutes), "simulated_minutes": simulated, "seeds": seeds,
                      "train_seeds": [train_seed(t.seed, k) for k in range(seeds)],
                      "train_recordings": {sc.name: len(sc.split.of("train")) for sc in scs},
                      "test_recordings": {sc.name: len(sc.split.of("test")) for sc in scs},

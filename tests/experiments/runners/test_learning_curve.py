@@ -21,6 +21,8 @@ POINT_KEYS = {"train_minutes", "true_goal_prob", "sem", "seed_sd", "seeds", "que
     (["--minutes", "2000"], "--minutes"), (["--minutes", "nan"], "--minutes"), (["--seeds", "0"], "--seeds"),
     (["--seeds", "21"], "--seeds"), (["--context-queries", "-1"], "--context-queries"),
     (["--models", "ogrit,bogus"], "unknown model(s) bogus"), (["--scenarios", "atlantis"], "atlantis"),
+    (["--minutes", "5,15", "--simulate-minutes", "10"], "less than the largest"),
+    (["--simulate-minutes", "5,15"], "one amount"),
 ])
 def test_bad_flags_exit_2_with_one_line_before_anything_is_written(tmp_path, capsys, flags, message):
     out = tmp_path / "lc"
@@ -97,6 +99,14 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
     assert sorted(p for p in (out / "cache").rglob("*") if p.is_file()) == cached
     assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())
     assert json.loads((out / "learning_curve.json").read_text())["scenarios"] == doc["scenarios"]
+
+    # fewer minutes from the same recordings (--simulate-minutes): again nothing computed, the same point
+    assert main(["experiment", "learning-curve", "--out", str(out), *TINY[:3], "0.5", "--simulate-minutes", "1",
+                 *TINY[4:]]) == 0
+    assert "training ogrit on" not in capsys.readouterr().out
+    part = json.loads((out / "learning_curve.json").read_text())
+    assert part["scenarios"]["heckstrasse"]["ogrit"] == doc["scenarios"]["heckstrasse"]["ogrit"][:1]
+    assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())
 
     # --per-scenario with one scenario: trained alone = trained shared, the same curve
     assert main(["experiment", "learning-curve", "--out", str(out), *TINY, "--per-scenario"]) == 0
