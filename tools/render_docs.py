@@ -360,11 +360,37 @@ def render_learning_curve(files: Docs) -> str:
                   "scenario, one line per model, bands of ± one standard deviation over seeds.*", ""]
     parts += ["What the curve shows (generated from the numbers above):", ""] + curve_findings(doc) + [""]
     timing = doc.get("timing")
-    if timing:
-        parts += [f"*Time: the extraction jobs (simulation and queries) took {timing['extraction_s'] / 60:.0f} "
-                  f"minutes of worker time; the invocation that wrote the file ran {timing['wall_s_this_invocation'] / 60:.0f} "
-                  "minutes (wall, on a shared 2-core machine).*", ""]
+    if timing and timing.get("scenarios"):
+        parts += [curve_cost(doc), ""]
     return "\n".join(parts + [made_by(doc), ""])
+
+
+def curve_cost(doc: dict) -> str:
+    """What the run cost, and what the full acceptance curve and ``experiment paper`` would at its rate
+    (extraction worker seconds per simulated minute, per scenario; training and scoring not counted)."""
+    from experiments.runners.learning_curve import DEFAULT_MINUTES
+    from experiments.runners.paper import PAPER_DURATION
+    from recognizer.scenario import load_scenario
+
+    timing = doc["timing"]
+    cost = timing["scenarios"]
+    rate = {sc: c["extraction_s"] / c["simulated_min"] for sc, c in cost.items() if c.get("simulated_min")}
+    work = sum(c["extraction_s"] for c in cost.values())
+    st = doc.get("settings", {})
+    text = (f"*Cost: extracting its {sum(c['simulated_min'] for c in cost.values()):.0f} simulated minutes took "
+            f"{work / 60:.0f} minutes of worker time ({', '.join(f'{sc.capitalize()} {r:.1f} s' for sc, r in rate.items())} "
+            f"a simulated minute, every vehicle the ego, on a 2-core machine shared with other jobs: the load "
+            "inflates these times).")
+    if rate and st.get("valid_test_duration_s"):
+        held = {sc: sum(len(load_scenario(sc).split.of(p)) for p in ("valid", "test")) * st["valid_test_duration_s"]
+                / 60 for sc in rate}
+        full = sum(rate[sc] * (DEFAULT_MINUTES[-1] * 3 + held[sc]) for sc in rate)
+        paper = sum(rate[sc] * len(load_scenario(sc).split.all) * PAPER_DURATION / 60 for sc in rate)
+        text += (f" At these rates the curve of these scenarios to {DEFAULT_MINUTES[-1]:g} minutes with 3 seeds "
+                 f"needs about {full / 3600:.1f} hours of extraction worker time, and `experiment paper`'s within part "
+                 f"on them about {paper / 3600:.1f} hours "
+                 "(divide by the workers: 2 here, a Ray cluster's CPUs there).")
+    return text + "*"
 
 
 def curve_findings(doc: dict) -> list[str]:

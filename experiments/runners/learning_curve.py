@@ -271,7 +271,7 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
                     for name, e in entries.items():
                         per_seed.setdefault((sc, name, m), []).append(e)
     doc = curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs, longest)
-    doc["timing"] = {"extraction_s": extraction_seconds(cfg.out / "cache", names),
+    doc["timing"] = {"scenarios": extraction_cost(cfg.out / "cache", names), "jobs": cfg.n_jobs,
                      "wall_s_this_invocation": round(time.perf_counter() - t0, 1)}
     from experiments.evaluation import save_learning_curve
     from recognizer.atomic import write_json
@@ -281,19 +281,24 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
     return {"document": doc, "table": curve_table(doc), "checks": leaders(doc)}
 
 
-def extraction_seconds(cache, names: Sequence[str]) -> float:
-    """[s] the extraction jobs of ``names`` under ``cache`` took when they ran (each entry's manifest keeps
-    its job's time, so a resumed or repeated run still reports the work its data cost)."""
+def extraction_cost(cache, names: Sequence[str]) -> dict[str, dict[str, float]]:
+    """Per scenario of ``names``: ``extraction_s`` [s], what its extraction jobs under ``cache`` took when
+    they ran (each entry's manifest keeps its job's time, so a resumed or repeated run still reports the
+    work its data cost), and ``simulated_min`` [min], the traffic they simulated."""
     import json
 
-    total = 0.0
+    out = {}
     for sc in names:
+        secs = mins = 0.0
         for manifest in sorted((cache / sc).glob("*.json")):
             try:
-                total += float(json.loads(manifest.read_text(encoding="utf-8")).get("seconds") or 0.0)
-            except (OSError, ValueError, AttributeError):
+                meta = json.loads(manifest.read_text(encoding="utf-8"))
+                secs += float(meta.get("seconds") or 0.0)
+                mins += float(meta["inputs"]["source"]["duration"]) / 60.0
+            except (OSError, ValueError, KeyError, TypeError, AttributeError):
                 continue
-    return round(total, 1)
+        out[sc] = {"extraction_s": round(secs, 1), "simulated_min": round(mins, 2)}
+    return out
 
 
 def _in(samples, group):
