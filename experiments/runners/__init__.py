@@ -4,7 +4,8 @@
   :class:`~experiments.config.RunConfig` is in :mod:`experiments.config`).
 * :mod:`~experiments.runners.within`, :mod:`~experiments.runners.cross_dataset`,
   :mod:`~experiments.runners.speed`, :mod:`~experiments.runners.verify`,
-  :mod:`~experiments.runners.demo`: registered in :mod:`experiments.registry` (each module is
+  :mod:`~experiments.runners.demo`, :mod:`~experiments.runners.learning_curve` (true-goal probability against
+  minutes of training traffic), :mod:`~experiments.runners.paper` (the paper's scale): registered in :mod:`experiments.registry` (each module is
   found by its ``@register_experiment``; this package does not import them).
 """
 
