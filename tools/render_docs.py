@@ -323,7 +323,11 @@ def render_realism(files: Docs) -> str:
 
 @renderer("learning-curve", "results", "Learning curve", "learning_curve.json")
 def render_learning_curve(files: Docs) -> str:
-    key, doc = next(iter(files.items()))
+    """One block a ``learning_curve.json`` (e.g. a shared and a ``--per-scenario`` run)."""
+    return "\n".join(learning_curve_block(key, doc) for key, doc in sorted(files.items()))
+
+
+def learning_curve_block(key: str, doc: dict) -> str:
     st = doc.get("settings", {})
     seeds = st.get("seeds")
     shared = doc.get("training", "shared") == "shared"
@@ -418,8 +422,9 @@ def curve_findings(doc: dict) -> list[str]:
         text = f"- {a:g} min: highest over the scenarios {label(order[0])} ({full[order[0]]:.3f})"
         if len(order) > 1:
             text += f", then {label(order[1])} ({full[order[1]]:.3f})"
-        if {"ogrit", "grit"} <= set(full):
-            text += f"; OGRIT - GRIT {full['ogrit'] - full['grit']:+.3f}"
+        for a_, b_ in (("ogrit", "grit"), ("lstm", "ogrit")):
+            if {a_, b_} <= set(full):
+                text += f"; {label(a_)} - {label(b_)} {full[a_] - full[b_]:+.3f}"
         text += "; highest per scenario: " + ", ".join(f"{sc.capitalize()} {label(m)}" for sc, m in
                                                         sorted(per.items(), key=lambda kv: scenario_key(kv[0])))
         lines.append(text + ".")
