@@ -17,7 +17,8 @@ formats in DESIGN.md) is a few lines here and its file in ``docs/data``.
 ``--from-demo DIR`` copies the demo's ``SCENARIO/metrics.json``, ``selection.json`` and figure, and the
 ``speed.json`` / ``verify.json`` that ``experiment speed`` / ``experiment verify`` wrote into the same
 folder; ``--from KIND=DIR`` copies another run's files (``cross-dataset``, ``stress``, ``closed-loop``,
-``realism``, ``learning-curve``, and ``bench``: a folder of the benchmarks' ``--json-out`` files). Paths of
+``realism``, ``learning-curve``, and ``bench``: a folder of the benchmarks' ``--json-out`` files;
+``KIND/NAME=DIR`` keeps a second run of a kind beside the first, e.g. ``learning-curve/trees``). Paths of
 the machine that made them are rewritten to the run folder's name.
 """
 
@@ -331,10 +332,15 @@ def learning_curve_block(key: str, doc: dict) -> str:
     st = doc.get("settings", {})
     seeds = st.get("seeds")
     shared = doc.get("training", "shared") == "shared"
-    parts = ["`ogrit-sim experiment learning-curve`: true-goal probability on the fixed test recordings against "
+    models = list(dict.fromkeys(m for ms in doc["scenarios"].values() for m in ms))
+    amounts = sorted({p["train_minutes"] for ms in doc["scenarios"].values() for pts in ms.values() for p in pts})
+    parts = [f"### {', '.join(label(m) for m in models)} at {', '.join(f'{a:g}' for a in amounts)} training minutes",
+             "",
+             "`ogrit-sim experiment learning-curve`: true-goal probability on the fixed test recordings against "
              "the minutes of simulated training traffic per scenario, spread over the scenario's training recordings "
              "(nested: a smaller amount is the first part of each recording of a larger one); "
-             + ("OGRIT's trees and the LSTM shared across the scenarios shown" if shared else
+             + ("the models that share across scenarios (OGRIT's trees, the LSTM) trained on all the scenarios shown"
+                if shared else
                 "every model trained on each scenario alone")
              + (f"; {seeds} draw(s) of the training traffic (seeds {', '.join(map(str, st.get('train_seeds', [])))})"
                 if seeds else "")
@@ -597,12 +603,15 @@ def refresh_from_demo(run: Path, data: Path = DATA) -> list[Path]:
 
 def refresh_from(kind: str, run: Path, data: Path = DATA) -> list[Path]:
     """Copy the result files of a ``kind`` run (see :data:`FROM_KINDS`) into ``data``."""
+    kind, _, variant = kind.partition("/")  # KIND/NAME: a second run of a kind, kept beside the first
     if kind not in FROM_KINDS:
         raise SystemExit(f"--from {kind}=...: unknown kind (known: {', '.join(FROM_KINDS)})")
     patterns, sub = FROM_KINDS[kind]
     found = [p for pat in patterns for p in sorted(run.glob(pat))]
     if not found:
         raise SystemExit(f"--from {kind}={run}: no {' or '.join(patterns)} there")
+    if variant and sub:
+        sub = f"{sub}_{variant}"
     if "SCENARIO" in sub:  # one folder per scenario (stress): the file says which
         sub = sub.replace("SCENARIO", json.loads(found[0].read_text(encoding="utf-8"))["scenario"])
     if sub:
