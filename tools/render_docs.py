@@ -17,7 +17,7 @@ formats in DESIGN.md) is a few lines here and its file in ``docs/data``.
 ``--from-demo DIR`` copies the demo's ``SCENARIO/metrics.json``, ``selection.json`` and figure, and the
 ``speed.json`` / ``verify.json`` that ``experiment speed`` / ``experiment verify`` wrote into the same
 folder; ``--from KIND=DIR`` copies another run's files (``cross-dataset``, ``stress``, ``closed-loop``,
-``realism``, ``learning-curve``, and ``bench``: a folder of the benchmarks' ``--json-out`` files;
+``closed-loop-models``, ``realism``, ``learning-curve``, and ``bench``: a folder of the benchmarks' ``--json-out`` files;
 ``KIND/NAME=DIR`` keeps a second run of a kind beside the first, e.g. ``learning-curve/trees``). Paths of
 the machine that made them are rewritten to the run folder's name.
 """
@@ -282,6 +282,22 @@ def render_closed_loop(files: Docs) -> str:
              "`oracle_visible`, and the acceptance checks of issue 21.", "",
              markdown(doc, provenance_line=False), "", "![closed loop: safety against efficiency](closed_loop.png)",
              "", "*Unsafe rate against the time to clear the junction, one panel per case, 95 % intervals.*", ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
+@renderer("closed-loop-models", "results", "Closed loop: the recognizers compared",
+          "closed_loop_models/closed_loop.json")
+def render_closed_loop_models(files: Docs) -> str:
+    """The sweep of the registered recognizers (OGRIT at several thresholds) at full occlusion."""
+    from experiments.closed_loop.report import markdown
+
+    doc = files["closed_loop_models/closed_loop.json"]
+    parts = ["The recognizers as `recognizer:MODEL@T` policies on the same paired episodes, beside `naive` and "
+             "`oracle_visible` (see [Closed loop](guide/closed-loop.md#the-recognizers-compared)). The acceptance "
+             "checks below are the default sweep's; most do not apply to these policies.", "",
+             markdown(doc, provenance_line=False), "",
+             "![closed loop: the recognizers compared](closed_loop_models.png)", "",
+             "*Unsafe rate against the time to clear the junction, one panel per case, 95 % intervals.*", ""]
     return "\n".join(parts + [made_by(doc), ""])
 
 
@@ -552,12 +568,14 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "cross-dataset": (("*/metrics.json",), "cross_dataset"),
     "stress": (("stress.json",), "stress/SCENARIO"),  # SCENARIO: the file's own "scenario"
     "closed-loop": (("closed_loop.json",), ""),
+    "closed-loop-models": (("closed_loop.json",), "closed_loop_models"),  # the recognizers compared
     "realism": (("realism.json",), ""),
     "learning-curve": (("learning_curve.json", "learning_curve.png"), "learning_curve"),
     "bench": (("*.json",), "bench"),
 }
 FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"),
-           "closed-loop": ("closed_loop.png", "closed_loop.png")}  # stress: tools/stress_docs.py draws its figures
+           "closed-loop": ("closed_loop.png", "closed_loop.png"),
+           "closed-loop-models": ("closed_loop.png", "closed_loop_models.png")}  # stress: tools/stress_docs.py draws its figures
 
 
 def _scrub(obj: Any, run: Path) -> Any:
