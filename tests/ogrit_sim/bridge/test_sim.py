@@ -75,7 +75,7 @@ def test_command_line(tmp_path):
     cmd = sumo_command(net, seed=7, lateral_resolution=0.8, no_warnings=True)
     joined = " ".join(cmd)
     assert cmd[0].endswith("sumo") or cmd[0].endswith("sumo.exe")
-    for opt in ("--seed 7", "--step-length 0.04", "--no-step-log true", "--time-to-teleport 60.0",
+    for opt in ("--seed 7", "--step-length 0.04", "--no-step-log true", "--time-to-teleport 300.0",
                 "--collision.action warn", "--lateral-resolution 0.8", "--no-warnings true",
                 "--ignore-junction-blocker 10.0"):
         assert opt in joined
