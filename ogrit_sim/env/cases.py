@@ -379,6 +379,8 @@ def naive_exposures(road_map: RoadMap, junction: str, *, require_priority: bool 
     less, so naive yields needlessly (slower), never goes wrongly (unsafe); there naive can be unsafe
     only through what it cannot see, as ``oracle_visible`` can (the closed-loop guide's "naive").
     """
+    road_map.junction_type(junction)  # MapError naming an unknown junction (connections_at gives [] for it)
+
     def edge(lane: str) -> str:
         return lane.rsplit("_", 1)[0]
 

@@ -51,6 +51,10 @@ def test_straight_on_is_the_conservative_guess_wherever_the_ego_yields(name):
         assert loose and all(x.turn == "l" and not x.priority for x in loose)
     if name == "bendplatz":
         assert any(x.ego == ("e1", "e2r") and x.road == "e3" and x.to == "e2r" for x in loose)
+    from recognizer.map import MapError
+
+    with pytest.raises(MapError, match="unknown junction"):
+        naive_exposures(m, "nosuch")
 
 
 def test_case_errors_name_the_problem():
