@@ -382,7 +382,7 @@ def naive_exposures(road_map: RoadMap, junction: str, *, require_priority: bool 
     road_map.junction_type(junction)  # MapError naming an unknown junction (connections_at gives [] for it)
 
     def edge(lane: str) -> str:
-        return lane.rsplit("_", 1)[0]
+        return road_map.lane(lane).edge
 
     conns = [c for c in road_map.connections_at(junction) if c.via]
     by_road: dict[str, list[Connection]] = {}
