@@ -125,7 +125,7 @@ def test_a_three_node_loopback_cluster_gives_the_local_bytes_and_survives_a_lost
         cluster.wait_for_nodes()
         ray.cloudpickle.register_pickle_by_value(closed_loop_runs)
         monkeypatch.setattr(episode_jobs, "run_episode_job", functools.partial(run_marked, str(tmp_path / "marks_cl"),
-                                                                               None))
+                                                                               None, hold=2.0))
         lost: list = []
         watch = kill_a_busy_node(cluster, workers[1:], tmp_path / "marks_cl", lost)
         run_closed_loop(tmp_path / "cl_ray", executor="ray", ray_address=cluster.address, **TINY_SWEEP)

@@ -10,16 +10,19 @@ from __future__ import annotations
 import json
 import os
 import sys
+import time
 from pathlib import Path
 
 TINY_SWEEP = dict(cases=("a",), levels=("none",), policies=("blind", "oracle"), episodes=2, seed=5, warmup=15.0,
                   max_episode_seconds=25.0, log=lambda *a: None)  # Bendplatz: 4 episodes of about 1 s each
 
 
-def run_marked(marks: str, dies: tuple[str, int] | None, job):
+def run_marked(marks: str, dies: tuple[str, int] | None, job, hold: float = 0.0):
     """``run_episode_job(job)``, leaving a mark ``POLICY-SEED.N`` in ``marks`` at each start (N: the starts
     before; it holds the Ray node's id, on Ray, and the episode's file: :func:`running`); the first start of the
-    episode ``dies`` = (policy, seed) kills its worker process instead (as a crash or an out-of-memory kill would)."""
+    episode ``dies`` = (policy, seed) kills its worker process instead (as a crash or an out-of-memory kill would).
+    ``hold`` [s]: wait that long after the mark, so that a watcher who sees the mark without the episode's file
+    knows the task is still running (else it may finish before a node removal lands)."""
     from experiments.closed_loop.jobs import policy_slug, run_episode_job
 
     name = f"{policy_slug(job.policy)}-{job.seed}"
@@ -29,6 +32,8 @@ def run_marked(marks: str, dies: tuple[str, int] | None, job):
     (Path(marks) / f"{name}.{before}").write_text(json.dumps([node, str(job.path)]))
     if dies is not None and (job.policy, job.seed) == tuple(dies) and before == 0:
         os._exit(1)
+    if hold > 0.0:
+        time.sleep(hold)
     return run_episode_job(job)
 
 
