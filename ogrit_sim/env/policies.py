@@ -221,8 +221,9 @@ class Policy(ABC):
     def stop_point(self, scene: Scene) -> float | None:
         """Where the ego stops [m ahead], or None when it goes: the yield rule (module docstring)
         over :meth:`claims`. It stops at its stop line when it can; past the point where it can, it
-        stops as soon as it comfortably can, at the latest ``CONFLICT_STOP_MARGIN`` before the nearest
-        conflict area of a vehicle it accounts for (not a phantom) if it still can (braking at most
+        stops as soon as it comfortably can, ``CONFLICT_STOP_MARGIN`` before the nearest conflict area
+        it has not entered of a vehicle it accounts for (not a phantom), or nearer when it is closer than
+        that (a standing ego stays), if it can still stop before the area (braking at most
         ``HARD_DECEL``), else it goes on."""
         if not scene.ego_via or scene.cleared or not math.isfinite(scene.stop_distance):
             return None
@@ -237,14 +238,14 @@ class Policy(ABC):
             return d_c if brake <= d_c else None
         if scene.stop_distance > 0.0 and brake <= scene.stop_distance:
             return scene.stop_distance
-        real = [c for c in claims if not c.phantom]  # past the line it stops only for vehicles it sees
-        if not real:
-            return None
-        d_c = min(scene.ego_to(geo.conflict_point(scene.ego_via, c.via)[0]) for c in real) - CONFLICT_STOP_MARGIN
-        if brake > d_c:
-            return None
+        # past the line it stops only for vehicles it sees, before the conflict areas it has not entered
+        # (one its front is in already it clears: stopping there would block the other's path)
+        ahead = [d for c in claims if not c.phantom
+                 and (d := scene.ego_to(geo.conflict_point(scene.ego_via, c.via)[0])) > 0.0]
+        if not ahead or brake > min(ahead):
+            return None  # nothing ahead to stop for, or it can no longer stop before the area: it goes on
         soon = scene.ego_speed ** 2 / (2 * COMFORT_DECEL) + STOP_MARGIN  # no farther into the junction than need be
-        return min(d_c, max(soon, STOP_MARGIN))
+        return max(min(min(ahead) - CONFLICT_STOP_MARGIN, max(soon, STOP_MARGIN)), 0.0)
 
     def yields(self, scene: Scene) -> bool:
         """Whether the ego stops for something at ``scene`` (:meth:`stop_point`)."""

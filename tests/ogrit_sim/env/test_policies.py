@@ -108,6 +108,34 @@ def test_past_the_line_the_ego_stops_before_the_conflict_point_if_it_can(bend):
     assert s_e + 0.5 - CONFLICT_STOP_MARGIN < 13.0 ** 2 / 16 and oracle.stop_point(fast) is None
 
 
+def test_a_standing_ego_near_a_conflict_area_stays_until_the_vehicle_has_passed(bend):
+    """Found in the closed loop: an ego waiting inside the junction less than ``CONFLICT_STOP_MARGIN``
+    before a conflicting path's area drove into it (the margin made the room negative, read as "cannot
+    stop"), in front of a vehicle 15 m away; oracle_visible collided at full occlusion that way."""
+    from ogrit_sim.env.policies import CONFLICT_STOP_MARGIN, parse_policy
+
+    sc, geo = bend
+    oracle = parse_policy("oracle")
+    lane_len = geo.map.lane("e0_0").length
+    near = _target(geo, "7", "e0_0", lane_len - 12.0, 13.0, ("e0", "e2r"))
+    via = geo.junction_run(near.true_path, "j0")[1]
+    s_e = geo.conflict_point(_scene(sc, geo, [near]).ego_via, via)[0]
+    # its front this far before the area, standing or creeping (1.2 m/s: 0.09 m to stop at 8 m/s^2)
+    for gap, v in ((0.4, 0.0), (0.4, 1.2), (0.05, 0.0), (CONFLICT_STOP_MARGIN, 0.0), (CONFLICT_STOP_MARGIN, 1.2)):
+        scene = _scene(sc, geo, [near], speed=v, stop=0.0)
+        scene.ego_progress = s_e - gap
+        assert scene.ego_to(s_e) == pytest.approx(gap)
+        at = oracle.stop_point(scene)
+        assert at is not None and at <= gap, (gap, v, at)
+        assert oracle.acceleration(scene, at) <= 0.0  # it stands, or brakes to stand
+    late = _scene(sc, geo, [near], speed=1.2, stop=0.0)  # 0.05 m before it, 0.09 m to stop: it goes on
+    late.ego_progress = s_e - 0.05
+    assert oracle.stop_point(late) is None
+    inside = _scene(sc, geo, [near], speed=1.2, stop=0.0)  # its front already in the area: it clears it
+    inside.ego_progress = s_e + 0.3
+    assert oracle.stop_point(inside) is None
+
+
 def test_recognizer_policy_sums_the_conflicting_goals(bend):
     from recognizer.goals import generate_goals
 
