@@ -3,7 +3,8 @@
 For every scenario, imports the reference map (netconvert, its own frame, to a
 temporary folder) and prints, for the car lanes within 60 m of the goals' centroid:
 the median and 95th percentile distance [m] from reference lanes to ours and from
-ours to the reference, the goal distances to the nearest lane (ours and reference),
+ours to the reference (and the 95th percentiles from the normal lanes alone to every lane of
+the other, both ways: the junction-internal lanes follow the smoothed turn shapes), the goal distances to the nearest lane (ours and reference),
 whether the lanes per arm agree, the reference's roads we cover lane by lane (a
 reference normal lane counts as covered when its own p95 distance to ours is <= 1.5 m;
 junction-internal lanes, whose shapes SUMO computes itself, are listed when over 1.5 m
@@ -43,7 +44,8 @@ def main(argv: list[str]) -> int:
         print("../shared/reference is not present: nothing to compare against")
         return 1
     names = argv or list(PAPER_SCENARIOS)
-    head = (f"{'scenario':<12} {'ref->ours med/p95':>18} {'ours->ref med/p95':>18} {'goal max (ref)':>15} "
+    head = (f"{'scenario':<12} {'ref->ours med/p95':>18} {'ours->ref med/p95':>18} {'normal p95':>11} "
+            f"{'goal max (ref)':>15} "
             f"{'arms':>5} {'lanes':>6} {'entries':>8} {'routes':>7} {'ok':>3} {'s':>5}")
     print(head)
     print("-" * len(head))
@@ -59,6 +61,7 @@ def main(argv: list[str]) -> int:
             all_ok &= r["ok"]
             print(f"{name:<12} {r['f'].ref_to_ours_median:>8.2f} / {r['f'].ref_to_ours_p95:>5.2f}   "
                   f"{r['f'].ours_to_ref_median:>8.2f} / {r['f'].ours_to_ref_p95:>5.2f}   "
+                  f"{r['n'].ref_to_ours_p95:>4.2f}/{r['n'].ours_to_ref_p95:>4.2f}  "
                   f"{r['g_ours'].max():>6.2f} ({r['g_ref'].max():>5.2f}) {'yes' if r['arms_ok'] else 'NO':>5} "
                   f"{r['covered']:>2}/{r['lanes']:<3} {r['entries'] - len(r['entry_miss']):>3}/{r['entries']:<4} "
                   f"{r['routed']:>3}/{r['pairs']:<3} {'yes' if r['ok'] else 'NO':>3} {time.perf_counter() - t0:>5.1f}")
@@ -86,6 +89,7 @@ def _row(name: str, sc, ref: Path) -> dict:
 
     centre = sc.goal_points.mean(0)
     r: dict = {"f": fidelity(ref, sc.network_path, centre, area=MappedArea.of(ref))}
+    r["n"] = fidelity(ref, sc.network_path, centre, area=MappedArea.of(ref), internal=False)
     r["g_ours"] = goal_lane_distances(sc.network_path, sc.goal_points)
     r["g_ref"] = goal_lane_distances(ref, sc.goal_points)
     goals_ok = bool(np.all((r["g_ours"] <= 2.0) | (r["g_ours"] <= r["g_ref"] + 0.5)))

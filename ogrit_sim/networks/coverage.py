@@ -201,8 +201,9 @@ class Fidelity:
 
 
 def fidelity(ref_net: Path, our_net: Path, centre, radius: float = 60.0, step: float = 0.5,
-             area=None) -> Fidelity:
-    """Compare every car lane (normal and junction-internal) within ``radius`` [m] of ``centre`` and,
+             area=None, *, internal: bool = True) -> Fidelity:
+    """Compare every car lane (normal and junction-internal; ``internal=False``: from the normal
+    lanes only, to every lane of the other net) within ``radius`` [m] of ``centre`` and,
     when ``area`` is given (a :class:`MappedArea`, e.g. the reference's, or a scenario's
     ``recorded_area``), inside it: the networks' approaches may extend beyond the mapped area,
     where the reference has no lanes to compare with.
@@ -212,12 +213,13 @@ def fidelity(ref_net: Path, our_net: Path, centre, radius: float = 60.0, step: f
     against every reference lane, so a lane of ours counts as extra only where the
     reference has no geometry at all.
     """
-    ref_valid = [s for _, s, _ in lane_lines(ref_net)]
+    ref_valid = [s for _, s, is_int in lane_lines(ref_net) if internal or not is_int]
     ref_all = [s for _, s, _ in lane_lines(ref_net, max_gap=math.inf)]
-    ours = [s for _, s, _ in lane_lines(our_net)]
+    ours_all = lane_lines(our_net)
+    ours = [s for _, s, _ in ours_all]
     c = np.asarray(centre, dtype=float)
     a = directed_distances(ref_valid, ours, c, radius, step, area)
-    b = directed_distances(ours, ref_all, c, radius, step, area)
+    b = directed_distances([s for _, s, is_int in ours_all if internal or not is_int], ref_all, c, radius, step, area)
     return Fidelity(float(np.median(a)), float(np.percentile(a, 95)), float(np.median(b)),
                     float(np.percentile(b, 95)), int(a.size), int(b.size))
 

@@ -417,6 +417,29 @@ def test_fidelity_known_offset(tmp_path):
     assert not f.within(0.5, 1.5) and f.within(1.0, 1.0)
 
 
+def test_fidelity_of_the_normal_lanes_leaves_the_turn_shapes_out(tmp_path):
+    """The same left turn twice, once through a custom connection shape bowed past the corner: the
+    normal lanes agree exactly (``internal=False``), the junction lanes do not."""
+    for name, shape in (("a", None), ("b", "-10,0 -2,-2 2,2 0,10")):
+        d = tmp_path / "src" / name
+        d.mkdir(parents=True)
+        (d / f"{name}.nod.xml").write_text('<nodes><node id="p" x="-40" y="0"/><node id="m" x="0" y="0"/>'
+                                           '<node id="q" x="0" y="40"/></nodes>')
+        (d / f"{name}.edg.xml").write_text('<edges><edge id="e1" from="p" to="m" spreadType="center" '
+                                           'shape="-40,0 -10,0"/><edge id="e2" from="m" to="q" '
+                                           'spreadType="center" shape="0,10 0,40"/></edges>')
+        if shape:
+            (d / f"{name}.con.xml").write_text(f'<connections><connection from="e1" to="e2" fromLane="0" '
+                                               f'toLane="0" shape="{shape}"/></connections>')
+        build_network(name, src_root=tmp_path / "src", out_dir=tmp_path)
+    a, b = tmp_path / "a.net.xml", tmp_path / "b.net.xml"
+    every = fidelity(a, b, (0.0, 0.0), radius=30.0)
+    normal = fidelity(a, b, (0.0, 0.0), radius=30.0, internal=False)
+    assert every.ref_to_ours_p95 > 2.0 and every.ours_to_ref_p95 > 2.0  # the bowed turn is off the other's
+    assert normal.ref_to_ours_p95 == pytest.approx(0.0, abs=1e-6) and normal.ours_to_ref_p95 == pytest.approx(0.0, abs=1e-6)
+    assert normal.our_samples < every.our_samples
+
+
 @pytest.mark.parametrize("name", PAPER_SCENARIOS)
 def test_custom_junction_shapes_run_from_the_incoming_to_the_outgoing_road(name):
     """A connection shape given backwards puts vehicles metres off their lanes after the junction."""
