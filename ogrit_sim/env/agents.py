@@ -131,18 +131,29 @@ class ReplayTraffic(Traffic):
         self.replayer = Replayer(self.scenario, self.recording, seed=seed, check_lanes=False,
                                  extra_args=tuple(extra_args))
         self._frames = self.replayer.frames()
-        self._last = next(self._frames)  # the generator starts SUMO and replays the first frame
+        first = next(self._frames)  # the generator starts SUMO and replays the first frame
         self.simulation = self.replayer.simulation
+        self._last = self._on_sumo_clock(first)
         return self.simulation
 
     def step(self, want_frame: bool) -> Frame | None:
-        """The next replayed frame; None once the recording has ended (SUMO is closed then: :attr:`ended`)."""
+        """The next replayed frame, on SUMO's clock; None once the recording has ended (SUMO is closed
+        then: :attr:`ended`)."""
         try:
-            self._last = next(self._frames)
+            frame = next(self._frames)
         except StopIteration:
             self.ended, self.simulation = True, None
             return None
+        self._last = self._on_sumo_clock(frame)
         return self._last
+
+    def _on_sumo_clock(self, frame: Frame) -> Frame:
+        """``frame`` (the replayer's, stamped with the recording's time) at SUMO's time [s]: the episode's
+        clock, which SUMO's collision list and SSM device also use (a slot late in a recording
+        otherwise started the ego's clock a minute before its frames' and ended the episode at once)."""
+        import dataclasses
+
+        return dataclasses.replace(frame, time=float(self.simulation.traci.simulation.getTime()))
 
     def close(self) -> None:
         if self._frames is not None:

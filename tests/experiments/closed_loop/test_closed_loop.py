@@ -175,4 +175,26 @@ def test_replay_agents_on_a_recording(tmp_path):
                           max_episode_seconds=25.0, log=lambda *a: None)
     rows = [r for r in doc["rows"] if r["conflict"] == "all"]
     assert {r["agents"] for r in rows} == {"replay"} and all(r["episodes"] == 2 for r in rows)
-    assert all(r["time_to_clear_s"] is None or r["time_to_clear_s"] > 0 for r in rows)
+    assert all(r["time_to_clear_s"] is None or 0 < r["time_to_clear_s"] <= 25.0 for r in rows)
+    # a slot late in the recording: the episode's clock is SUMO's (it was the recording's, so the ego's
+    # time since entry started at the slot's recorded time and the episode ended at its first step)
+    import numpy as np
+
+    from experiments.closed_loop.jobs import EpisodeJob, Settings, episode_env
+    from experiments.closed_loop.replay import slots
+
+    found = slots(str((tmp_path / "recs").resolve()), "heckstrasse", "a")
+    late = max(range(len(found)), key=lambda k: found[k][1].frame)
+    assert found[late][1].frame / rec.frame_rate > 60.0
+    job = EpisodeJob(str(tmp_path / "late"), "heckstrasse", "a", "replay", "full", "blind", late,
+                     Settings(max_episode_seconds=25.0, recordings=str((tmp_path / "recs").resolve())))
+    env = episode_env(job, None, found[late])
+    try:
+        env.reset(seed=late)
+        assert env.time_since_start == 0.0
+        for k in range(1, 4):
+            _, _, term, trunc, info = env.step(np.array([0.0], np.float32))
+            assert not (term or trunc) and env.time_since_start == pytest.approx(0.2 * k)
+            assert info["time"] < 60.0  # SUMO's clock: the replay started a few seconds before the slot
+    finally:
+        env.close()
