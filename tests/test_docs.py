@@ -188,3 +188,17 @@ def test_the_api_pages_show_doctests_as_code():
     text = "Intro.\n\n    >>> x = [1][:, None]\n    >>> x\n    1\n\nAfter."
     assert mod.fence_doctests(text) == ("Intro.\n\n    ```pycon\n    >>> x = [1][:, None]\n    >>> x\n    1\n"
                                         "    ```\n\nAfter.")
+
+
+def test_refreshing_one_benchmark_keeps_the_others(rd, tmp_path):
+    """``--from bench=DIR`` with one benchmark's file replaces that file only (it had emptied the folder)."""
+    data = tmp_path / "docs" / "data"
+    (data / "bench").mkdir(parents=True)
+    for name in ("bench_a", "bench_b"):
+        (data / "bench" / f"{name}.json").write_text(json.dumps({"benchmark": name, "old": True}))
+    run = tmp_path / "runs"
+    run.mkdir()
+    (run / "bench_a.json").write_text(json.dumps({"benchmark": "bench_a", "old": False}))
+    rd.refresh_from("bench", run, data)
+    assert json.loads((data / "bench" / "bench_a.json").read_text())["old"] is False
+    assert json.loads((data / "bench" / "bench_b.json").read_text())["old"] is True

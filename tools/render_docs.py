@@ -573,6 +573,7 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "learning-curve": (("learning_curve.json", "learning_curve.png"), "learning_curve"),
     "bench": (("*.json",), "bench"),
 }
+MERGED_KINDS = ("bench",)  # a folder of independent files: the ones given replace theirs, the others stay
 FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"),
            "closed-loop": ("closed_loop.png", "closed_loop.png"),
            "closed-loop-models": ("closed_loop.png", "closed_loop_models.png")}  # stress: tools/stress_docs.py draws its figures
@@ -632,7 +633,7 @@ def refresh_from(kind: str, run: Path, data: Path = DATA) -> list[Path]:
         sub = f"{sub}_{variant}"
     if "SCENARIO" in sub:  # one folder per scenario (stress): the file says which
         sub = sub.replace("SCENARIO", json.loads(found[0].read_text(encoding="utf-8"))["scenario"])
-    if sub:
+    if sub and kind not in MERGED_KINDS:
         shutil.rmtree(data / sub, ignore_errors=True)
     for p in found:
         if p.suffix == ".json":
