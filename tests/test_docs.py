@@ -202,3 +202,17 @@ def test_refreshing_one_benchmark_keeps_the_others(rd, tmp_path):
     rd.refresh_from("bench", run, data)
     assert json.loads((data / "bench" / "bench_a.json").read_text())["old"] is False
     assert json.loads((data / "bench" / "bench_b.json").read_text())["old"] is True
+
+
+def test_the_learning_curve_page_says_when_more_data_calibrates_rather_than_sharpens(rd):
+    """A model whose true-goal probability falls while its cross-entropy falls too is better calibrated,
+    not worse: the generated finding says so, from the numbers."""
+    pts = lambda a, b: [{"train_minutes": 5.0, "true_goal_prob": a[0], "accuracy": a[1], "cross_entropy": a[2],  # noqa: E731
+                         "sem": 0.01, "seed_sd": 0.0, "seeds": 1, "queries": 100},
+                        {"train_minutes": 45.0, "true_goal_prob": b[0], "accuracy": b[1], "cross_entropy": b[2],
+                         "sem": 0.01, "seed_sd": 0.0, "seeds": 1, "queries": 100}]
+    doc = {"scenarios": {"bendplatz": {"ogrit": pts((0.68, 0.71, 0.73), (0.65, 0.72, 0.55)),
+                                       "grit": pts((0.60, 0.65, 0.90), (0.64, 0.70, 0.70))}}}
+    text = "\n".join(rd.curve_findings(doc))
+    assert "OGRIT from 5 to 45 min" in text and "better calibrated with more data" in text
+    assert "GRIT from 5 to 45 min" in text and "both scores improve" in text

@@ -379,6 +379,15 @@ def learning_curve_block(key: str, doc: dict) -> str:
             rows.append([f"{a:g}"] + cells + [", ".join(map(str, sorted(queries, reverse=True)))])
         parts += [f"**{sc.capitalize()}**", "", table(["training minutes"] + [label(m) for m in models]
                                                       + ["test queries"], rows), ""]
+        extra = [m for m, pts in models.items() if pts and all("cross_entropy" in p for p in pts)]
+        if extra:
+            rows = []
+            for a in amounts:
+                got = {m: next((p for p in models[m] if p["train_minutes"] == a), None) for m in extra}
+                rows.append([f"{a:g}"] + ["-" if p is None else f"{p['accuracy']:.3f} / {p['cross_entropy']:.3f}"
+                                          for p in got.values()])
+            parts += [f"*{sc.capitalize()}, accuracy / cross-entropy [nats] (lower is better):*", "",
+                      table(["training minutes"] + [label(m) for m in extra], rows), ""]
     figure = Path(key).parent / "learning_curve.png"
     if (DATA / figure).exists():
         parts += [f"![true-goal probability against training minutes](data/{figure.as_posix()})", "",
@@ -450,6 +459,24 @@ def curve_findings(doc: dict) -> list[str]:
         text += "; highest per scenario: " + ", ".join(f"{sc.capitalize()} {label(m)}" for sc, m in
                                                         sorted(per.items(), key=lambda kv: scenario_key(kv[0])))
         lines.append(text + ".")
+    for m in ("ogrit", "ogrit_oracle", "grit", "lstm"):  # the trend from the smallest to the largest amount
+        ends = []
+        for a in (amounts[0], amounts[-1]) if len(amounts) > 1 else ():
+            pts = [p for models in scen.values() for p in models.get(m, ()) if p["train_minutes"] == a]
+            if len(pts) == len(scen) and all("cross_entropy" in p for p in pts):
+                ends.append({k: statistics.fmean(p[k] for p in pts) for k in ("true_goal_prob", "accuracy",
+                                                                             "cross_entropy")})
+        if len(ends) == 2:
+            lo, hi = ends
+            lines.append(f"- {label(m)} from {amounts[0]:g} to {amounts[-1]:g} min (mean over the scenarios): "
+                         f"true-goal probability {lo['true_goal_prob']:.3f} -> {hi['true_goal_prob']:.3f}, accuracy "
+                         f"{lo['accuracy']:.3f} -> {hi['accuracy']:.3f}, cross-entropy {lo['cross_entropy']:.3f} -> "
+                         f"{hi['cross_entropy']:.3f} nats ("
+                         + ("better calibrated with more data: the true-goal probability, a linear score, rewards the "
+                            "sharper posteriors of less data" if hi["cross_entropy"] < lo["cross_entropy"]
+                            and hi["true_goal_prob"] < lo["true_goal_prob"] else
+                            "both scores improve" if hi["cross_entropy"] < lo["cross_entropy"] else
+                            "the cross-entropy does not improve") + ").")
     if leader is not None and any("lstm" in models for models in scen.values()):
         lines.append(f"- The paper's \"LSTM highest overall\" {'holds' if leader[1] == 'lstm' else 'does not hold'} "
                      f"at the largest amount here ({leader[0]:g} min per scenario).")

@@ -17,7 +17,8 @@ training traffic changes with the amount and the seed.
   (the recordings' SUMO seeds, :func:`experiments.data.sources.simulation_seed`); the test queries
   stay the same. A point is the mean over seeds of the mean true-goal probability, ``sem`` its
   standard error over the test queries (root mean square over seeds), ``seed_sd`` the standard
-  deviation of the per-seed means (0 for one seed).
+  deviation of the per-seed means (0 for one seed), and the means over seeds of the accuracy and
+  the cross-entropy [nats] (:data:`EXTRA_METRICS`).
 * **Sharing.** OGRIT's trees (and the LSTM) are shared across scenarios; the set of scenarios they see is
   ``--scenarios`` at every amount. ``--per-scenario`` trains every model on each scenario alone instead
   (GRIT's trees are per scenario anyway), so that the effect of sharing is measured against a run
@@ -44,6 +45,11 @@ MAX_AMOUNTS = 12
 MAX_SEEDS = 20
 CONTEXT_QUERIES = 500  # IGP2 on a seeded subset of at most this many test queries per scenario (as the demo)
 FORMAT = "ogrit-sim/learning_curve/1"
+EXTRA_METRICS = ("accuracy", "cross_entropy")
+"""Beside DESIGN.md's keys, each point holds these means over seeds (:mod:`experiments.evaluation.metrics`):
+the mean true-goal probability is a linear score, which a sharper posterior of the same accuracy raises,
+while the cross-entropy (log loss) is a proper one, lowest for calibrated posteriors; both are needed to
+tell a model that learns from one that grows more confident."""
 
 
 def minutes_list(text: str) -> tuple[float, ...]:
@@ -319,9 +325,14 @@ def point(entries: list[dict], minutes: float) -> dict[str, Any]:
 
     p = np.array([e["true_goal_prob"] for e in entries], dtype=float)
     sem = np.array([e.get("true_goal_prob_sem") or 0.0 for e in entries], dtype=float)
-    return {"train_minutes": minutes, "true_goal_prob": float(p.mean()), "sem": float(np.sqrt((sem ** 2).mean())),
-            "seed_sd": float(p.std(ddof=1)) if len(p) > 1 else 0.0, "seeds": int(len(p)),
-            "queries": int(entries[0]["n_samples"])}
+    out = {"train_minutes": minutes, "true_goal_prob": float(p.mean()), "sem": float(np.sqrt((sem ** 2).mean())),
+           "seed_sd": float(p.std(ddof=1)) if len(p) > 1 else 0.0, "seeds": int(len(p)),
+           "queries": int(entries[0]["n_samples"])}
+    for name in EXTRA_METRICS:  # the mean over seeds (entries of older score files may lack them)
+        vals = [e[name] for e in entries if isinstance(e.get(name), (int, float))]
+        if len(vals) == len(entries):
+            out[name] = float(np.mean(vals))
+    return out
 
 
 def curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs,

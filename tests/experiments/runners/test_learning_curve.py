@@ -49,6 +49,15 @@ def test_a_point_is_the_mean_over_seeds_with_the_query_sem_rms_and_the_seed_sd()
     assert lc.point(entries[:1], 5.0)["seed_sd"] == 0.0
 
 
+def test_a_point_carries_accuracy_and_cross_entropy_when_every_seed_has_them():
+    entries = [{"true_goal_prob": 0.6, "n_samples": 400, "accuracy": 0.7, "cross_entropy": 0.9},
+               {"true_goal_prob": 0.8, "n_samples": 400, "accuracy": 0.9, "cross_entropy": 0.5}]
+    p = lc.point(entries, 15.0)
+    assert p["accuracy"] == pytest.approx(0.8) and p["cross_entropy"] == pytest.approx(0.7)
+    entries[1].pop("cross_entropy")  # an older score file: the key is left out, not averaged over one seed
+    assert "cross_entropy" not in lc.point(entries, 15.0) and "accuracy" in lc.point(entries, 15.0)
+
+
 def test_each_amount_takes_the_same_share_of_every_training_recording():
     from recognizer.scenario import load_scenario
 
@@ -73,7 +82,7 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
     assert list(doc["scenarios"]) == ["heckstrasse"] and list(doc["scenarios"]["heckstrasse"]) == ["ogrit", "grit"]
     for pts in doc["scenarios"]["heckstrasse"].values():
         assert [p["train_minutes"] for p in pts] == [0.5, 1.0]
-        assert all(set(p) == POINT_KEYS and 0 <= p["true_goal_prob"] <= 1 and p["seeds"] == 1 for p in pts)
+        assert all(set(p) == POINT_KEYS | set(lc.EXTRA_METRICS) and 0 <= p["true_goal_prob"] <= 1 and p["seeds"] == 1 for p in pts)
         assert len({p["queries"] for p in pts}) == 1  # the same test queries at every amount
     assert "training ogrit on" in first
 
