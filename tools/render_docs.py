@@ -18,7 +18,7 @@ formats in DESIGN.md) is a few lines here and its file in ``docs/data``.
 ``speed.json`` / ``verify.json`` that ``experiment speed`` / ``experiment verify`` wrote into the same
 folder; ``--from KIND=DIR`` copies another run's files (``cross-dataset``, ``stress``, ``closed-loop``,
 ``closed-loop-models``, ``realism``, ``learning-curve``, and ``bench``: a folder of the benchmarks' ``--json-out`` files;
-``KIND/NAME=DIR`` keeps a second run of a kind beside the first, e.g. ``learning-curve/trees``). Paths of
+``KIND/NAME=DIR`` keeps a second run of a kind beside the first, e.g. ``learning-curve/per-scenario``). Paths of
 the machine that made them are rewritten to the run folder's name.
 """
 
