@@ -207,16 +207,9 @@ def _run(ex, todo, progress: bool) -> None:
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     """The experiment's own flags (the shared ones: ``ogrit-sim experiment closed-loop --help``)."""
-    from ogrit_sim.commands import finite_positive_float
+    from ogrit_sim.commands import bounded_int, finite_positive_float
 
-    def episodes(text: str) -> int:
-        try:
-            n = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected an integer in [1, {MAX_EPISODES}], got {text!r}") from None
-        if not 1 <= n <= MAX_EPISODES:
-            raise argparse.ArgumentTypeError(f"expected an integer in [1, {MAX_EPISODES}], got {text!r}")
-        return n
+    episodes = bounded_int(1, MAX_EPISODES, f"an integer in [1, {MAX_EPISODES}]", "episodes")
 
     def seconds(text: str) -> float:
         x = finite_positive_float(text)

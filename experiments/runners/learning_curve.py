@@ -73,24 +73,16 @@ def minutes_list(text: str) -> tuple[float, ...]:
 
 def seeds_int(text: str) -> int:
     """A number of seeds ``1 <= N <= MAX_SEEDS``."""
-    try:
-        n = int(text)
-    except ValueError:
-        n = 0
-    if not 1 <= n <= MAX_SEEDS:
-        raise argparse.ArgumentTypeError(f"expected an integer 1 <= N <= {MAX_SEEDS}, got {text!r}")
-    return n
+    from ogrit_sim.commands import bounded_int
+
+    return bounded_int(1, MAX_SEEDS, f"an integer 1 <= N <= {MAX_SEEDS}")(text)
 
 
 def queries_int(text: str) -> int:
     """A number of test queries ``0 <= N <= 10**7`` (0: all of them)."""
-    try:
-        n = int(text)
-    except ValueError:
-        n = -1
-    if not 0 <= n <= 10 ** 7:
-        raise argparse.ArgumentTypeError(f"expected an integer 0 <= N <= 10000000 (0: all), got {text!r}")
-    return n
+    from ogrit_sim.commands import bounded_int
+
+    return bounded_int(0, 10 ** 7, "an integer 0 <= N <= 10000000 (0: all)")(text)
 
 
 def add_arguments(parser) -> None:

@@ -375,13 +375,9 @@ def _kinds(text: str) -> tuple[str, ...]:
 
 
 def _levels(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        n = 0
-    if not 2 <= n <= MAX_LEVELS:
-        raise argparse.ArgumentTypeError(f"expected an integer from 2 (none and heavy) to {MAX_LEVELS}, got {text!r}")
-    return n
+    from ogrit_sim.commands import bounded_int
+
+    return bounded_int(2, MAX_LEVELS, f"an integer from 2 (none and heavy) to {MAX_LEVELS}")(text)
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:

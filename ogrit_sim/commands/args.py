@@ -139,6 +139,19 @@ def rate_veh_h(text: str) -> float:
     return _bounded(_number(text, what), 0.0, MAX_RATE, what, text, lo_open=True)
 
 
+def bounded_int(lo: int, hi: int, what: str, name: str = "bounded_int"):
+    """An argparse type: an integer ``lo <= N <= hi``; anything else is ``expected WHAT, got 'TEXT'``.
+
+    >>> bounded_int(1, 3, "an integer 1 <= N <= 3")("2")
+    2
+    """
+    def parse(text: str) -> int:
+        return _bounded(_integer(text, what), lo, hi, what, text)
+
+    parse.__name__ = parse.__qualname__ = name
+    return parse
+
+
 def jobs_int(text: str) -> int:
     """A number of parallel processes: ``1 <= N <= MAX_JOBS``."""
     what = f"an integer 1 <= N <= {MAX_JOBS} (4 a CPU of this machine)"

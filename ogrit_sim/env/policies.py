@@ -242,10 +242,11 @@ class Policy(ABC):
         # (one its front is in already it clears: stopping there would block the other's path)
         ahead = [d for c in claims if not c.phantom
                  and (d := scene.ego_to(geo.conflict_point(scene.ego_via, c.via)[0])) > 0.0]
-        if not ahead or brake > min(ahead):
+        nearest = min(ahead, default=None)
+        if nearest is None or brake > nearest:
             return None  # nothing ahead to stop for, or it can no longer stop before the area: it goes on
         soon = scene.ego_speed ** 2 / (2 * COMFORT_DECEL) + STOP_MARGIN  # no farther into the junction than need be
-        return max(min(min(ahead) - CONFLICT_STOP_MARGIN, max(soon, STOP_MARGIN)), 0.0)
+        return max(min(nearest - CONFLICT_STOP_MARGIN, max(soon, STOP_MARGIN)), 0.0)
 
     def yields(self, scene: Scene) -> bool:
         """Whether the ego stops for something at ``scene`` (:meth:`stop_point`)."""
