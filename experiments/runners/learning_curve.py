@@ -221,7 +221,6 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
     ``simulate_minutes``: the training recordings are simulated for this many minutes per scenario
     (default: the largest amount), so that a run with fewer minutes reuses a larger run's recordings."""
     from experiments.data import part_samples
-    from experiments.evaluation import fit_or_reuse
     from experiments.runners.common import load_data
     from recognizer.errors import UserError
     from recognizer.scenario import load_scenario
@@ -251,23 +250,18 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
     per_seed: dict[tuple[str, str, float], list[dict]] = {}
     train_queries: dict[str, dict[float, list[int]]] = {sc: {m: [] for m in minutes} for sc in names}
     contexts: dict = {}
-    for m in minutes:
-        for k in range(seeds):
-            sets = {sc: training_set(data[(sc, f"seed{k}")], by_name[sc], m) for sc in names}
+    points = [(m, k, group) for m in minutes for k in range(seeds) for group in groups]
+    if cfg.n_jobs > 1 and len(points) > 1:
+        train_points(cfg, scs, points, longest, seeds, per_scenario)
+    for m, k, group in points:
+        sets = {sc: training_set(data[(sc, f"seed{k}")], by_name[sc], m) for sc in names}
+        if group == groups[0]:
             for sc in names:
                 train_queries[sc][m].append(_n_queries(sets[sc]))
-            for group in groups:
-                folder = cfg.out / "models" / f"{m:g}min" / f"seed{k}" / ("/".join(group) if per_scenario else "")
-                pick = lambda s: s.select(_in(s, group)) if per_scenario else s  # noqa: E731
-                train = _concat([sets[sc] for sc in group])
-                cfg.log(f"{m:g} min, seed {k}{' (' + group[0] + ')' if per_scenario else ''}: "
-                        f"{_n_queries(train)} training queries")
-                models, _ = fit_or_reuse(cfg.models, train, pick(valid), folder=folder,
-                                         cache=cfg.out / "cache" / "models" / folder.relative_to(cfg.out / "models"),
-                                         log=cfg.log, progress=cfg.progress)
-                for sc, entries in scores(cfg, models, folder, pick(test), group, contexts).items():
-                    for name, e in entries.items():
-                        per_seed.setdefault((sc, name, m), []).append(e)
+        models, folder, pick = fit_point(cfg, sets, valid, m, k, group, per_scenario)
+        for sc, entries in scores(cfg, models, folder, pick(test), group, contexts).items():
+            for name, e in entries.items():
+                per_seed.setdefault((sc, name, m), []).append(e)
     doc = curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs, longest)
     doc["timing"] = {"scenarios": extraction_cost(cfg.out / "cache", names), "jobs": cfg.n_jobs,
                      "wall_s_this_invocation": round(time.perf_counter() - t0, 1)}
@@ -277,6 +271,68 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
     write_json(cfg.out / "learning_curve.json", doc)
     save_learning_curve(doc, cfg.out / "learning_curve")
     return {"document": doc, "table": curve_table(doc), "checks": leaders(doc)}
+
+
+def fit_point(cfg, sets: dict, valid, m: float, k: int, group: tuple[str, ...], per_scenario: bool):
+    """The models of one point (``m`` minutes, seed ``k``, scenario ``group``), trained on ``sets``
+    (scenario -> training samples) or reused from ``OUT/models``; (models, their folder, the function
+    that picks the group's rows of a samples table)."""
+    from experiments.evaluation import fit_or_reuse
+
+    folder = cfg.out / "models" / f"{m:g}min" / f"seed{k}" / ("/".join(group) if per_scenario else "")
+    pick = (lambda s: s.select(_in(s, group))) if per_scenario else (lambda s: s)
+    train = _concat([sets[sc] for sc in group])
+    cfg.log(f"{m:g} min, seed {k}{' (' + group[0] + ')' if per_scenario else ''}: "
+            f"{_n_queries(train)} training queries")
+    models, _ = fit_or_reuse(cfg.models, train, pick(valid), folder=folder,
+                             cache=cfg.out / "cache" / "models" / folder.relative_to(cfg.out / "models"),
+                             log=cfg.log, progress=cfg.progress)
+    return models, folder, pick
+
+
+def _quiet(_message: str) -> None:
+    """A worker's log (its lines would interleave with the main process's)."""
+
+
+def _train_point(item) -> float:
+    """Worker: train one point's models from the cached samples (:func:`train_points`); its CPU time [s]."""
+    import time
+    from dataclasses import replace
+
+    from experiments.data import build, part_samples
+    from recognizer.scenario import load_scenario
+
+    cfg, jobs, (m, k, group), per_scenario = item
+    t0 = time.process_time()
+    data = build(jobs, cfg.out, n_jobs=1, progress=False)  # every job is cached: this reads the samples
+    sets = {sc: training_set(data[(sc, f"seed{k}")], load_scenario(sc), m) for sc in group}
+    fit_point(replace(cfg, log=_quiet, progress=False), sets, part_samples(data, "valid"), m, k, group,
+              per_scenario)
+    return time.process_time() - t0
+
+
+def train_points(cfg, scs: Sequence, points: list, longest: float, seeds: int, per_scenario: bool) -> None:
+    """Train the points' models side by side on ``cfg.n_jobs`` local processes, the largest amounts
+    first, each worker reading its seed's samples from the cache; the curve's loop then reuses them
+    (:func:`~experiments.evaluation.fit_or_reuse` finds every model trained on the same samples).
+    Local processes whatever ``--executor`` says: the workers read ``OUT/cache`` and write
+    ``OUT/models``, which only this machine holds. A point trained before costs one read of its
+    samples."""
+    from dataclasses import replace
+
+    from experiments.data import jobs_for
+    from experiments.executors import LocalExecutor
+
+    valid_jobs = jobs_for(scs, cfg.traffic, cfg.out, cfg.extraction, parts=("valid",), limit=cfg.max_recordings)
+    train_jobs = training_jobs(cfg, scs, longest, seeds)
+    order = sorted(points, key=lambda p: -p[0])
+    worker_cfg = replace(cfg, log=_quiet, progress=False)
+    items = [(worker_cfg, {**{key: train_jobs[key] for key in train_jobs if key[1] == f"seed{k}" and key[0] in group},
+                           **valid_jobs}, (m, k, group), per_scenario) for m, k, group in order]
+    cfg.log(f"training {len(items)} points' models on {cfg.n_jobs} local processes, the largest amounts first")
+    for i, cpu in LocalExecutor(cfg.n_jobs).map_unordered(_train_point, items):
+        m, k, group = order[i]
+        cfg.log(f"trained {m:g} min, seed {k}{' (' + group[0] + ')' if per_scenario else ''}: {cpu:.0f} s CPU")
 
 
 def extraction_cost(cache, names: Sequence[str]) -> dict[str, dict[str, float]]:

@@ -4,6 +4,22 @@ As in the paper (LSTM 64 -> fully connected 725, missing feature = -1) and the
 authors' dev code (BCE, Adam lr 1e-3 halved on plateau, batch 10, <= 100 epochs,
 dropout 0.2, early stopping on a validation part).
 
+One departure from the authors' loop keeps its cost down without changing the network or its loss:
+**length-bucketed batches** (:func:`bucketed_batches`, standard practice for recurrent networks):
+each epoch shuffles the sequences, sorts every pool of :data:`BUCKET_POOL` batches by length and
+shuffles the batches, so a batch of 10 holds sequences of about one length. Random batches of these
+sequences (9 steps on average, up to ~200) are padded to 3.3 times their real steps, bucketed ones
+to about 1.06 times; training takes 0.4 of its former CPU time (the learning curve's 5 minutes a
+scenario: 159 -> 63 s; 45 minutes: 13.4 min, where the last learning-curve run spent about 30).
+Measured on that curve's 45 minutes (seed 0): the best validation loss is lower in 6 of the 7 goal
+types' networks, the test recordings' true-goal probability 0.006-0.015 lower in the four scenarios.
+
+``check_every`` (off by default) checks the monitored loss every that many training sequences instead
+of once an epoch, ``patience`` and ``lr_patience`` counting checks: cheaper on large data (45 minutes:
+4.7 min), but it stops earlier than the authors' protocol and the networks are worse for it (the test
+true-goal probability a further 0.002-0.03 lower at ``check_every=2000``), so the experiments keep one
+check an epoch.
+
 The input of a row is its sequence: the rows with the same (scenario, recording,
 ego_id, target_id, goal_index) at times <= its time, in time order
 (:func:`sequence_index`). Features are standardised with the training mean/std; a
@@ -45,10 +61,27 @@ MISSING_VALUE = -1.0  # network input of a missing feature (after standardisatio
 # anything is allocated): a network of the largest sizes holds 51 M float32 weights (202 MB)
 LIMITS = {"hidden_size": (1, 2048), "fc_size": (1, 16384), "num_threads": (1, 256), "epochs": (1, 100_000),
           "batch_size": (1, 1_000_000), "patience": (1, 100_000), "lr_patience": (1, 100_000),
+          "check_every": (1, 10 ** 9),
           "seed": (0, 2 ** 64 - 1)}
 """Integer parameter -> (lowest, highest) accepted (the paper: hidden 64, fc 725; torch seeds are < 2**64)."""
+BUCKET_POOL = 50
+"""Batches per pool sorted by length in :func:`bucketed_batches`."""
 MAX_NETWORKS = 64
 """Most networks (goal types) a model file may hold."""
+
+
+def bucketed_batches(lengths: np.ndarray, batch_size: int, rng: np.random.Generator) -> list[np.ndarray]:
+    """One epoch's batches of positions into ``lengths`` (every position once): the positions
+    shuffled, each pool of :data:`BUCKET_POOL` batches sorted by length (stable) and cut into
+    batches of ``batch_size``, the batches shuffled. A batch holds sequences of about one length,
+    so padding them costs little; which sequences meet in a batch is still random."""
+    perm = rng.permutation(len(lengths))
+    pool = BUCKET_POOL * batch_size
+    for a in range(0, len(perm), pool):
+        chunk = perm[a:a + pool]
+        perm[a:a + pool] = chunk[np.argsort(lengths[chunk], kind="stable")]
+    batches = [perm[b:b + batch_size] for b in range(0, len(perm), batch_size)]
+    return [batches[i] for i in rng.permutation(len(batches))]
 
 
 @register_model("lstm")
@@ -60,10 +93,13 @@ class LSTMModel(GoalRecognitionModel):
         hidden_size: LSTM cell size (paper: 64).
         fc_size: hidden units of the fully connected layer (paper: 725).
         dropout: dropout probability before and after the fully connected layer.
-        epochs: most epochs per goal type; ``patience`` epochs without a better
-            monitored loss stop training and the best epoch's weights are kept.
-        batch_size: sequences per Adam step; ``lr`` Adam's learning rate, halved when
-            the monitored loss has not improved for ``lr_patience`` epochs.
+        epochs: most epochs (passes over the training sequences) per goal type.
+        check_every: training sequences between two checks of the monitored loss (and at
+            each epoch's end); None: once an epoch, at its end (the authors' protocol).
+            ``patience`` checks without a better monitored loss stop training and the best
+            check's weights are kept.
+        batch_size: sequences per Adam step (length-bucketed); ``lr`` Adam's learning rate,
+            halved when the monitored loss has not improved for ``lr_patience`` checks.
         valid_fraction: fraction of the target trajectories (scenario, recording,
             target) held out to monitor (validation BCE); 0, or too few
             trajectories, monitors the training loss instead.
@@ -76,7 +112,8 @@ class LSTMModel(GoalRecognitionModel):
 
     def __init__(self, *, features: Sequence[str] | None = None, hidden_size: int = 64, fc_size: int = 725,
                  dropout: float = 0.2, epochs: int = 100, batch_size: int = 10, lr: float = 1e-3,
-                 patience: int = 10, lr_patience: int = 5, valid_fraction: float = 0.1, seed: int = 0,
+                 patience: int = 10, lr_patience: int = 5, check_every: int | None = None,
+                 valid_fraction: float = 0.1, seed: int = 0,
                  num_threads: int | None = 1, priors: Mapping[str, Sequence[float]] | None = None):
         super().__init__(priors=priors)
         self._keep_params(locals())
@@ -95,7 +132,7 @@ class LSTMModel(GoalRecognitionModel):
         _ = self.feature_list
         for pname, (lo, hi) in LIMITS.items():
             v = getattr(self, pname)
-            if pname == "num_threads" and v is None:
+            if pname in ("num_threads", "check_every") and v is None:
                 continue
             if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or not lo <= v <= hi:
                 raise LSTMError(f"lstm: {pname} must be an integer {lo} <= {pname} <= {hi}, got {v!r}")
@@ -178,45 +215,55 @@ class LSTMModel(GoalRecognitionModel):
 
     def _train_one(self, torch, net, train: "SequenceData", valid: "SequenceData | None", gtype: str,
                    rng: np.random.Generator) -> dict[str, Any]:
-        """Adam on masked per-step BCE; returns the training history of ``gtype``."""
+        """Adam on masked per-step BCE over length-bucketed batches, the monitored loss checked every
+        ``check_every`` sequences and at each epoch's end; returns the training history of ``gtype``."""
         seqs = train.sequences_of(gtype)
         vseqs = valid.sequences_of(gtype) if valid is not None else np.zeros(0, dtype=np.int64)
         monitor = "valid" if len(vseqs) else "train"
         opt = torch.optim.Adam(net.parameters(), lr=self.lr)
         sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=0.5, patience=self.lr_patience)
-        best, best_epoch, best_state, stale, epoch = np.inf, 0, None, 0, 0
+        best, best_check, best_state, stale, checks, seen, epoch = np.inf, 0, None, 0, 0, 0, 0
         from tqdm import tqdm
 
         bar = tqdm(total=self.epochs, desc=f"lstm {gtype}", unit="epoch", leave=False, disable=not show_progress())
+        total, count, since, stop = 0.0, 0, 0, False
         for epoch in range(1, self.epochs + 1):
             net.train()
-            perm = seqs[rng.permutation(len(seqs))]
-            total, count = 0.0, 0
-            for b in range(0, len(perm), self.batch_size):
-                x, y, m = train.batch(torch, perm[b:b + self.batch_size], gtype)
+            batches = bucketed_batches(train.index.lengths[seqs], self.batch_size, rng)
+            for i, b in enumerate(batches):
+                x, y, m = train.batch(torch, seqs[b], gtype)
                 opt.zero_grad()
                 loss_sum = bce_sum(torch, net(x), y, m)
                 (loss_sum / m.sum()).backward()
                 opt.step()
                 total, count = total + float(loss_sum.detach()), count + int(m.sum())
-            loss = valid.loss(torch, net, vseqs, gtype) if monitor == "valid" else total / max(count, 1)
-            sched.step(loss)
+                seen, since = seen + len(b), since + len(b)
+                if i + 1 < len(batches) and (self.check_every is None or since < self.check_every):
+                    continue
+                loss = valid.loss(torch, net, vseqs, gtype) if monitor == "valid" else total / max(count, 1)
+                net.train()
+                total, count, since, checks = 0.0, 0, 0, checks + 1
+                sched.step(loss)
+                bar.set_postfix_str(f"{monitor} loss {loss:.4f}", refresh=False)
+                if loss < best - 1e-7:
+                    best, best_check, stale = loss, checks, 0
+                    best_state = {k: v.detach().clone() for k, v in net.state_dict().items()}
+                else:
+                    stale += 1
+                    if stale >= self.patience:
+                        stop = True
+                        break
             bar.update(1)
-            bar.set_postfix_str(f"{monitor} loss {loss:.4f}", refresh=False)
-            if loss < best - 1e-7:
-                best, best_epoch, stale = loss, epoch, 0
-                best_state = {k: v.detach().clone() for k, v in net.state_dict().items()}
-            else:
-                stale += 1
-                if stale >= self.patience:
-                    break
+            if stop:
+                break
         bar.close()
         if best_state is not None:
             net.load_state_dict(best_state)
         if not all(bool(torch.isfinite(w).all()) for w in net.parameters()):
             raise LSTMError(f"lstm: training the network of goal type {gtype!r} diverged (non-finite weights); "
                             f"use a smaller lr than {self.lr:g}")
-        return {"epochs": epoch, "best_epoch": best_epoch, "best_loss": float(best) if np.isfinite(best) else None,
+        return {"epochs": epoch, "checks": checks, "best_check": best_check, "sequences_seen": int(seen),
+                "best_loss": float(best) if np.isfinite(best) else None,
                 "monitor": monitor, "n_sequences": int(len(seqs)), "n_valid_sequences": int(len(vseqs))}
 
     # ------------------------------------------------------------ prediction

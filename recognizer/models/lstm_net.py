@@ -139,6 +139,7 @@ class SequenceData:
     def loss(self, torch, net, seqs: np.ndarray, gtype: str) -> float:
         """Mean per-step BCE of ``net`` over ``seqs`` (evaluation mode, no gradient)."""
         total, count = 0.0, 0
+        seqs = seqs[np.argsort(self.index.lengths[seqs], kind="stable")]  # less padding; the sum is the same
         with torch.no_grad():
             for b in range(0, len(seqs), PREDICT_CHUNK):
                 x, y, m = self.batch(torch, seqs[b:b + PREDICT_CHUNK], gtype)

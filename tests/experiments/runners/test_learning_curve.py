@@ -117,6 +117,20 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
     assert part["scenarios"]["heckstrasse"]["ogrit"] == doc["scenarios"]["heckstrasse"]["ogrit"][:1]
     assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())
 
+    # --jobs 2: the points are trained side by side in worker processes (from the cached samples, the
+    # largest amount first); the main loop then reuses every model, and the curve is the same
+    import shutil
+
+    out2 = tmp_path / "lc2"
+    shutil.copytree(out / "cache" / "heckstrasse", out2 / "cache" / "heckstrasse")
+    jobs2 = [*TINY[:-2], "2", "--quiet"]
+    assert jobs2[-3] == "--jobs"
+    assert main(["experiment", "learning-curve", "--out", str(out2), *jobs2]) == 0
+    par = capsys.readouterr().out
+    assert "trained 1 min, seed 0" in par and "trained 0.5 min, seed 0" in par
+    assert "training ogrit on" not in par and par.count("ogrit: reusing") == 2
+    assert json.loads((out2 / "learning_curve.json").read_text())["scenarios"] == doc["scenarios"]
+
     # --per-scenario with one scenario: trained alone = trained shared, the same curve
     assert main(["experiment", "learning-curve", "--out", str(out), *TINY, "--per-scenario"]) == 0
     alone = json.loads((out / "learning_curve.json").read_text())

@@ -16,7 +16,8 @@ from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
 
 torch = pytest.importorskip("torch")
 
-from recognizer.models.lstm import MISSING_VALUE, LSTMError, LSTMModel, sequence_index  # noqa: E402
+from recognizer.models.lstm import (BUCKET_POOL, MISSING_VALUE, LSTMError, LSTMModel, bucketed_batches,  # noqa: E402
+                                    sequence_index)
 
 TINY = dict(hidden_size=8, fc_size=16, epochs=30, lr=1e-2, batch_size=10, seed=3)
 
@@ -79,7 +80,7 @@ def test_is_a_goal_recognition_model_with_paper_defaults():
 @pytest.mark.parametrize("params, word", [({"hidden_size": 0}, "hidden_size"), ({"lr": -1.0}, "lr"),
                                           ({"dropout": 1.0}, "dropout"), ({"seed": -2}, "seed"),
                                           ({"features": ["speed", "wingspan"]}, "wingspan"),
-                                          ({"epochs": 2.5}, "epochs")])
+                                          ({"epochs": 2.5}, "epochs"), ({"check_every": 0}, "check_every")])
 def test_bad_parameters_are_named(params, word):
     m = LSTMModel(**params)  # scikit-learn's convention: the constructor only stores ...
     with pytest.raises(LSTMError, match=word):
@@ -186,6 +187,38 @@ def test_one_network_per_goal_type():
     m = LSTMModel(**{**TINY, "epochs": 2}).fit(Samples.concat(parts))
     assert sorted(m.networks_) == ["exit-left", "exit-right"]
     assert all(h["epochs"] == 2 for h in m.history_.values())
+
+
+def test_bucketed_batches_take_every_sequence_once_and_pad_little():
+    rng = np.random.default_rng(0)
+    lengths = np.minimum(rng.geometric(0.1, size=2_345), 200)  # skewed, like the samples' sequences
+    batches = bucketed_batches(lengths, 10, np.random.default_rng(1))
+    flat = np.concatenate(batches)
+    assert sorted(flat.tolist()) == list(range(len(lengths)))  # each position once
+    assert all(len(b) == 10 for b in batches[:-1] if len(b) != len(lengths) % 10)
+    padded = sum(len(b) * int(lengths[b].max()) for b in batches) / lengths.sum()
+    random = sum(10 * int(lengths[p].max()) for p in np.array_split(rng.permutation(len(lengths)), 235))
+    assert padded < 1.2 < random / lengths.sum()  # bucketed: ~5 % padding; random batches: about double
+    # the batches are still shuffled: not in length order, and each epoch (rng draw) differs
+    firsts = [int(lengths[b].max()) for b in batches]
+    assert firsts != sorted(firsts)
+    again = bucketed_batches(lengths, 10, np.random.default_rng(2))
+    assert [b.tolist() for b in again] != [b.tolist() for b in batches]
+    assert BUCKET_POOL * 10 < len(lengths)  # more than one pool was sorted
+
+
+def test_validation_is_checked_every_check_every_sequences():
+    s = toy(40, seed=5)  # 80 sequences (two goals a target) of one goal type
+    m = LSTMModel(**{**TINY, "epochs": 3, "check_every": 20, "patience": 1000}).fit(s)
+    h = m.history_["straight-on"]
+    assert h["epochs"] == 3 and h["sequences_seen"] == 3 * h["n_sequences"]
+    per_epoch = -(-h["n_sequences"] // 20)  # a check every 20 sequences (2 batches), the last at the epoch's end
+    assert h["checks"] == 3 * per_epoch and 1 <= h["best_check"] <= h["checks"]
+    once = LSTMModel(**{**TINY, "epochs": 3, "patience": 1000}).fit(s).history_["straight-on"]
+    assert once["checks"] == 3  # by default once an epoch
+    # patience counts checks: with patience 1 training stops at the first check that is not better
+    short = LSTMModel(**{**TINY, "epochs": 50, "check_every": 10, "patience": 1}).fit(s).history_["straight-on"]
+    assert short["checks"] <= short["best_check"] + 1 and short["sequences_seen"] < 50 * short["n_sequences"]
 
 
 def test_same_seed_same_predictions_and_global_torch_state_untouched():
