@@ -2,10 +2,15 @@
 
 Usage: python benchmarks/bench_lstm.py [--rows 20000] [--epochs 3] [--seed 0]
                                         [--hidden 64] [--fc 725] [--threads 1]
+                                        [--samples FILE.parquet ...]
 
 The table imitates the extractor's output: targets observed for 4-30 s at 1 s steps by
 one or two egos, 3 goals per query over 3 goal types, all 19 schema features with
-indicators true 10-40 % of the time; the true goal's angle_to_goal is smaller. Training
+indicators true 10-40 % of the time; the true goal's angle_to_goal is smaller.
+``--samples`` trains on extracted samples instead (an experiment's
+``OUT/cache/SCENARIO/RECORDING.parquet`` files), whose sequences are far more skewed in
+length (the learning curve's: 9 steps on average, up to ~200); the padding that random and
+length-bucketed batches of 10 would carry is printed for the table. Training
 runs ``--epochs`` epochs (early stopping disabled) with the paper's network (LSTM 64,
 FC 725, batch 10) and prints seconds per epoch and the extrapolation to 100 epochs
 (the paper's maximum; early stopping usually ends sooner). Inference is timed for the
@@ -19,7 +24,7 @@ import time
 
 import numpy as np
 
-from recognizer.models.lstm import LSTMModel, sequence_index
+from recognizer.models.lstm import LSTMModel, bucketed_batches, sequence_index
 from recognizer.samples import COLUMNS, Samples
 from recognizer.schema import ALL_FEATURES, FEATURE_KIND, POSSIBLY_MISSING
 
@@ -64,20 +69,28 @@ def main() -> None:
     ap.add_argument("--hidden", type=int, default=64)
     ap.add_argument("--fc", type=int, default=725)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--samples", nargs="+", metavar="FILE", help="extracted samples (Parquet) instead of synthetic")
     args = ap.parse_args()
-    samples = synthetic(args.rows, args.seed)
+    samples = Samples.concat(Samples.read_parquet(f) for f in args.samples) if args.samples else \
+        synthetic(args.rows, args.seed)
     idx = sequence_index(samples)
     print(f"table: {len(samples)} rows, {len(np.unique(samples['sample_id']))} queries, {len(idx.lengths)} sequences "
           f"(mean length {idx.lengths.mean():.1f}, max {idx.lengths.max()})")
+    rng = np.random.default_rng(args.seed)
+    shuffled = rng.permutation(len(idx.lengths))
+    pad = {"random": [shuffled[b:b + 10] for b in range(0, len(shuffled), 10)],
+           "bucketed": bucketed_batches(idx.lengths, 10, rng)}
+    print("padded steps / real steps in batches of 10: " + ", ".join(
+        f"{k} {sum(len(b) * int(idx.lengths[b].max()) for b in v) / idx.lengths.sum():.2f}" for k, v in pad.items()))
     model = LSTMModel(hidden_size=args.hidden, fc_size=args.fc, epochs=args.epochs, patience=args.epochs + 1,
                       seed=args.seed, num_threads=args.threads)
     import torch  # noqa: F401  (import cost is not training time)
 
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     model.fit(samples)
-    fit_s = time.perf_counter() - t0
+    fit_s = time.process_time() - t0
     per_epoch = fit_s / args.epochs
-    print(f"fit: {fit_s:.2f} s for {args.epochs} epoch(s) x {len(model.networks_)} goal types = "
+    print(f"fit: {fit_s:.2f} s CPU for {args.epochs} epoch(s) x {len(model.networks_)} goal types = "
           f"{per_epoch:.2f} s/epoch -> {100 * per_epoch / 60:.1f} min for 100 epochs "
           f"(hidden {args.hidden}, fc {args.fc}, batch {model.batch_size}, {args.threads} thread(s))")
     model.likelihood(samples.select(np.arange(30)))  # warm-up

@@ -204,6 +204,25 @@ def test_refreshing_one_benchmark_keeps_the_others(rd, tmp_path):
     assert json.loads((data / "bench" / "bench_b.json").read_text())["old"] is True
 
 
+def test_the_learning_curve_page_pairs_the_findings_over_seeds(rd):
+    """With several seeds, each finding's difference is paired by seed (the models of a seed saw the same
+    traffic): its mean, its range over the seeds and how often it is positive, at the largest amount."""
+    pt = lambda a, seeds: {"train_minutes": a, "true_goal_prob": sum(seeds) / len(seeds), "sem": 0.01,  # noqa: E731
+                           "seed_sd": 0.0, "seeds": len(seeds), "queries": 100, "per_seed": seeds}
+    doc = {"scenarios": {"a": {"ogrit": [pt(5.0, [0.9, 0.9, 0.9]), pt(45.0, [0.70, 0.60, 0.65])],
+                               "lstm": [pt(5.0, [0.1, 0.1, 0.1]), pt(45.0, [0.72, 0.62, 0.60])]},
+                         "b": {"ogrit": [pt(5.0, [0.9, 0.9, 0.9]), pt(45.0, [0.80, 0.80, 0.80])],
+                               "lstm": [pt(5.0, [0.1, 0.1, 0.1]), pt(45.0, [0.84, 0.82, 0.80])]}}}
+    lines = rd.paired_over_seeds(doc["scenarios"], 45.0)
+    # seed means: ogrit 0.75, 0.70, 0.725; lstm 0.78, 0.72, 0.70 -> +0.03, +0.02, -0.025
+    assert lines == ["- LSTM - OGRIT at 45 min, paired over 3 seeds (mean over the scenarios): +0.008 "
+                     "(seeds -0.025 to +0.030; positive in 2 of 3)."]
+    assert lines[0] in "\n".join(rd.curve_findings(doc))
+    one = {sc: {m: [{**p, "per_seed": p["per_seed"][:1]} for p in pts] for m, pts in ms.items()}
+           for sc, ms in doc["scenarios"].items()}
+    assert rd.paired_over_seeds(one, 45.0) == []  # one seed: nothing to pair
+
+
 def test_the_learning_curve_page_says_when_more_data_calibrates_rather_than_sharpens(rd):
     """A model whose true-goal probability falls while its cross-entropy falls too is better calibrated,
     not worse: the generated finding says so, from the numbers."""

@@ -477,9 +477,42 @@ def curve_findings(doc: dict) -> list[str]:
                             and hi["true_goal_prob"] < lo["true_goal_prob"] else
                             "both scores improve" if hi["cross_entropy"] < lo["cross_entropy"] else
                             "the cross-entropy does not improve") + ").")
+    lines += paired_over_seeds(scen, amounts[-1]) if amounts else []
     if leader is not None and any("lstm" in models for models in scen.values()):
         lines.append(f"- The paper's \"LSTM highest overall\" {'holds' if leader[1] == 'lstm' else 'does not hold'} "
                      f"at the largest amount here ({leader[0]:g} min per scenario).")
+    return lines
+
+
+PAIRED_FINDINGS = (("ogrit", "grit"), ("ogrit_oracle", "ogrit"), ("ogrit", "igp2"), ("lstm", "ogrit"))
+"""The paper's findings as differences of two models (OGRIT above GRIT, close to OGRIT-Oracle, above IGP2;
+the LSTM highest)."""
+
+
+def paired_over_seeds(scen: dict, amount: float) -> list[str]:
+    """Bullet lines at ``amount``: for each pair of :data:`PAIRED_FINDINGS`, the difference of the
+    means over the scenarios, paired by seed (the models of one seed trained on the same traffic),
+    with its range over the seeds and in how many seeds it is positive; needs ``per_seed`` and more
+    than one seed."""
+    import statistics
+
+    def seed_means(m: str) -> list[float] | None:
+        pts = [p for models in scen.values() for p in models.get(m, ()) if p["train_minutes"] == amount]
+        if len(pts) != len(scen) or not all(len(p.get("per_seed") or ()) > 1 for p in pts):
+            return None
+        if len({len(p["per_seed"]) for p in pts}) != 1:
+            return None
+        return [statistics.fmean(v) for v in zip(*(p["per_seed"] for p in pts))]
+
+    lines = []
+    for a, b in PAIRED_FINDINGS:
+        xa, xb = seed_means(a), seed_means(b)
+        if xa is None or xb is None or len(xa) != len(xb):
+            continue
+        d = [u - v for u, v in zip(xa, xb)]
+        lines.append(f"- {label(a)} - {label(b)} at {amount:g} min, paired over {len(d)} seeds (mean over the "
+                     f"scenarios): {statistics.fmean(d):+.3f} (seeds {min(d):+.3f} to {max(d):+.3f}; positive in "
+                     f"{sum(x > 0 for x in d)} of {len(d)}).")
     return lines
 
 

@@ -17,8 +17,9 @@ training traffic changes with the amount and the seed.
   (the recordings' SUMO seeds, :func:`experiments.data.sources.simulation_seed`); the test queries
   stay the same. A point is the mean over seeds of the mean true-goal probability, ``sem`` its
   standard error over the test queries (root mean square over seeds), ``seed_sd`` the standard
-  deviation of the per-seed means (0 for one seed), and the means over seeds of the accuracy and
-  the cross-entropy [nats] (:data:`EXTRA_METRICS`).
+  deviation of the per-seed means (0 for one seed), ``per_seed`` the per-seed means (seed ``seed``
+  first: models are paired by seed, having trained on the same traffic), and the means over seeds of
+  the accuracy and the cross-entropy [nats] (:data:`EXTRA_METRICS`).
 * **Sharing.** OGRIT's trees (and the LSTM) are shared across scenarios; the set of scenarios they see is
   ``--scenarios`` at every amount. ``--per-scenario`` trains every model on each scenario alone instead
   (GRIT's trees are per scenario anyway), so that the effect of sharing is measured against a run
@@ -375,7 +376,7 @@ def point(entries: list[dict], minutes: float) -> dict[str, Any]:
     sem = np.array([e.get("true_goal_prob_sem") or 0.0 for e in entries], dtype=float)
     out = {"train_minutes": minutes, "true_goal_prob": float(p.mean()), "sem": float(np.sqrt((sem ** 2).mean())),
            "seed_sd": float(p.std(ddof=1)) if len(p) > 1 else 0.0, "seeds": int(len(p)),
-           "queries": int(entries[0]["n_samples"])}
+           "queries": int(entries[0]["n_samples"]), "per_seed": [float(v) for v in p]}
     for name in EXTRA_METRICS:  # the mean over seeds (entries of older score files may lack them)
         vals = [e[name] for e in entries if isinstance(e.get(name), (int, float))]
         if len(vals) == len(entries):

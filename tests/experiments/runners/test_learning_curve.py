@@ -13,7 +13,7 @@ import pytest
 from ogrit_sim.cli import main
 from experiments.runners import learning_curve as lc
 
-POINT_KEYS = {"train_minutes", "true_goal_prob", "sem", "seed_sd", "seeds", "queries"}
+POINT_KEYS = {"train_minutes", "true_goal_prob", "sem", "seed_sd", "seeds", "queries", "per_seed"}
 
 
 @pytest.mark.parametrize("flags, message", [
@@ -45,7 +45,7 @@ def test_a_point_is_the_mean_over_seeds_with_the_query_sem_rms_and_the_seed_sd()
     assert p["true_goal_prob"] == pytest.approx(0.7)
     assert p["sem"] == pytest.approx(np.sqrt((0.03 ** 2 + 0.04 ** 2) / 2))
     assert p["seed_sd"] == pytest.approx(np.std([0.6, 0.8], ddof=1))
-    assert (p["seeds"], p["queries"]) == (2, 400)
+    assert (p["seeds"], p["queries"]) == (2, 400) and p["per_seed"] == [0.6, 0.8]
     assert lc.point(entries[:1], 5.0)["seed_sd"] == 0.0
 
 
