@@ -204,6 +204,18 @@ def test_refreshing_one_benchmark_keeps_the_others(rd, tmp_path):
     assert json.loads((data / "bench" / "bench_b.json").read_text())["old"] is True
 
 
+def test_the_learning_curve_cost_line_says_what_training_took(rd):
+    doc = {"settings": {}, "training": "shared",
+           "timing": {"scenarios": {"bendplatz": {"extraction_s": 600.0, "simulated_min": 100.0}},
+                      "training_cpu_s": {"5": {"ogrit": 30.0, "lstm": 90.0}, "45": {"ogrit": 120.0, "lstm": 480.0}}}}
+    line = rd.curve_cost(doc)
+    assert "Bendplatz 6.0 s a simulated minute" in line
+    assert "Training took 2 CPU minutes at 5 min, 10 CPU minutes at 45 min (all seeds; the LSTM 75 %, 80 % of it)" \
+        in line
+    doc["timing"].pop("training_cpu_s")  # a file of an older version: no training sentence
+    assert "Training" not in rd.curve_cost(doc)
+
+
 def test_the_learning_curve_page_pairs_the_findings_over_seeds(rd):
     """With several seeds, each finding's difference is paired by seed (the models of a seed saw the same
     traffic): its mean, its range over the seeds and how often it is positive, at the largest amount."""

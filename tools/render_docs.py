@@ -425,6 +425,13 @@ def curve_cost(doc: dict) -> str:
                  f"needs about {full / 3600:.1f} hours of extraction worker time, and `experiment paper`'s within part "
                  f"on them about {paper / 3600:.1f} hours "
                  "(divide by the workers: 2 here, a Ray cluster's CPUs there).")
+    train = timing.get("training_cpu_s") or {}
+    if train:
+        total = {a: sum(v.values()) for a, v in train.items()}
+        text += (" Training took " + ", ".join(f"{total[a] / 60:.0f} CPU minutes at {a} min" for a in sorted(
+            total, key=float)) + f" (all seeds{', each scenario alone' if doc.get('training') == 'per-scenario' else ''}"
+                 + "; the LSTM " + ", ".join(f"{100 * train[a].get('lstm', 0.0) / total[a]:.0f} %" for a in sorted(
+                     total, key=float) if total[a] > 0) + " of it).")
     return text + "*"
 
 

@@ -4,7 +4,7 @@ Rerunning a finished ``demo`` or ``experiment within`` trains nothing: each mode
 ``FOLDER/NAME.json`` (the model file the run writes anyway) with a manifest
 ``CACHE/NAME.json``::
 
-    {"model": NAME, "hash": ..., "inputs": {...}, "model_sha256": ..., "selection": {...}}
+    {"model": NAME, "hash": ..., "inputs": {...}, "model_sha256": ..., "selection": {...}, "cpu_s": ...}
 
 The inputs are everything training reads: the model's name and extra parameters, the
 hyper-parameters shared from another model (OGRIT-Oracle takes OGRIT's), a digest of the training
@@ -12,13 +12,16 @@ and validation samples (every column), the version of the code that trains (the 
 a hash of the model, tree and training sources, plus torch's version) and the search space. A model is
 reused only when its manifest's hash equals the hash of the inputs and the model file's sha256 is
 the one recorded; otherwise it is trained again (with the model's own seed, so a retrained model
-equals the reused one) and both files are written atomically, the manifest last.
+equals the reused one) and both files are written atomically, the manifest last. ``cpu_s`` is the
+CPU time [s] its training took (hyper-parameter search included), so that a resumed run still reports
+what its models cost (:func:`training_cpu`).
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import time
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
@@ -121,13 +124,28 @@ def fit_or_reuse(names: Sequence[str], train: Samples, valid: Samples, *, folder
             continue
         n = len(np.unique(train["sample_id"])) if len(train) else 0
         log(f"training {name} on {n} queries ...")
+        t0 = time.process_time()
         with training_progress(progress):
             models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name))
+        cpu = time.process_time() - t0
         path = models[name].save(folder / f"{name}.json")
         write_json(cache / f"{name}.json", {"model": name, "hash": _hash(inputs), "inputs": inputs,
                                             "model_sha256": _file_sha256(Path(path)),
-                                            "selection": sel[name].to_dict()})
+                                            "selection": sel[name].to_dict(), "cpu_s": round(cpu, 3)})
     return {n: models[n] for n in names}, sel
 
 
-__all__ = ["fit_or_reuse", "samples_digest", "training_code_version"]
+def training_cpu(cache: str | Path) -> dict[str, float]:
+    """Model name -> the CPU time [s] its training took, from the manifests in ``cache`` (a folder
+    :func:`fit_or_reuse` wrote; manifests of older versions, without ``cpu_s``, are left out)."""
+    out: dict[str, float] = {}
+    for manifest in sorted(Path(cache).glob("*.json")):
+        try:
+            meta = json.loads(manifest.read_text(encoding="utf-8"))
+            out[str(meta["model"])] = float(meta["cpu_s"])
+        except (OSError, ValueError, KeyError, TypeError):
+            continue
+    return out
+
+
+__all__ = ["fit_or_reuse", "samples_digest", "training_code_version", "training_cpu"]

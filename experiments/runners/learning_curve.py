@@ -265,6 +265,7 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
                 per_seed.setdefault((sc, name, m), []).append(e)
     doc = curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs, longest)
     doc["timing"] = {"scenarios": extraction_cost(cfg.out / "cache", names), "jobs": cfg.n_jobs,
+                     "training_cpu_s": training_cost(cfg.out / "cache" / "models", points, per_scenario),
                      "wall_s_this_invocation": round(time.perf_counter() - t0, 1)}
     from experiments.evaluation import save_learning_curve
     from recognizer.atomic import write_json
@@ -354,6 +355,25 @@ def extraction_cost(cache, names: Sequence[str]) -> dict[str, dict[str, float]]:
                 continue
         out[sc] = {"extraction_s": round(secs, 1), "simulated_min": round(mins, 2)}
     return out
+
+
+def training_cost(cache, points: list, per_scenario: bool) -> dict[str, dict[str, float]]:
+    """Per amount (``"45"``) and model: the CPU seconds its training took, summed over the seeds (and
+    scenarios, ``--per-scenario``), from the model manifests under ``cache`` (``OUT/cache/models``), so a
+    resumed or repeated run still reports what its models cost. An amount some of whose models were
+    trained by a version that kept no time is left out."""
+    from experiments.evaluation.model_cache import training_cpu
+
+    out: dict[str, dict[str, float]] = {}
+    incomplete: set[str] = set()
+    for m, k, group in points:
+        key = f"{m:g}"
+        got = training_cpu(cache / f"{m:g}min" / f"seed{k}" / ("/".join(group) if per_scenario else ""))
+        if not got:
+            incomplete.add(key)
+        for name, secs in got.items():
+            out.setdefault(key, {})[name] = round(out.get(key, {}).get(name, 0.0) + secs, 3)
+    return {k: v for k, v in out.items() if k not in incomplete}
 
 
 def _in(samples, group):

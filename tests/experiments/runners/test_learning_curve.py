@@ -85,6 +85,9 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
         assert all(set(p) == POINT_KEYS | set(lc.EXTRA_METRICS) and 0 <= p["true_goal_prob"] <= 1 and p["seeds"] == 1 for p in pts)
         assert len({p["queries"] for p in pts}) == 1  # the same test queries at every amount
     assert "training ogrit on" in first
+    cost = doc["timing"]["training_cpu_s"]  # from the model manifests: a rerun reports the same
+    assert set(cost) == {"0.5", "1"} and all(set(v) == {"ogrit", "grit"} and min(v.values()) >= 0
+                                             for v in cost.values()) and sum(cost["1"].values()) > 0, cost
 
     # nested: the 0.5-minute training set is the first half of the 1-minute one (one recording, 30 of 60 s)
     from recognizer.samples import Samples
@@ -107,7 +110,8 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
     assert "training ogrit on" not in again and "training grit on" not in again and "reusing" in again
     assert sorted(p for p in (out / "cache").rglob("*") if p.is_file()) == cached
     assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())
-    assert json.loads((out / "learning_curve.json").read_text())["scenarios"] == doc["scenarios"]
+    rerun = json.loads((out / "learning_curve.json").read_text())
+    assert rerun["scenarios"] == doc["scenarios"] and rerun["timing"]["training_cpu_s"] == cost
 
     # fewer minutes from the same recordings (--simulate-minutes): again nothing computed, the same point
     assert main(["experiment", "learning-curve", "--out", str(out), *TINY[:3], "0.5", "--simulate-minutes", "1",
