@@ -142,10 +142,11 @@ FINDING_ANALYSIS = {  # (finding, scope of a FAIL) -> the analysis shown under i
         "[Heckstrasse: GRIT vs OGRIT](heckstrasse_analysis.md).",
     ("ogrit_above_igp2", "heckstrasse"): "The paper found IGP2 ahead at Heckstrasse too.",
     ("lstm_highest", "overall"):
-        "Not on our traffic. The LSTM is trained with the paper's settings (64 hidden, 725 fully connected, batch "
-        "10, lr 1e-3) and early stopping on the validation recordings, but on two 300 s recordings per split part: "
-        "far fewer trajectories than the datasets' hours, which is where a network of ~200k weights per goal type "
-        "loses most to small trees.",
+        "Not on the demo's data. The LSTM is trained with the paper's settings (64 hidden, 725 fully connected, "
+        "batch 10, lr 1e-3) and early stopping on the validation recordings, but on two 300 s recordings per split "
+        "part: far fewer trajectories than the datasets' hours, which is where a network of ~200k weights per goal "
+        "type loses most to small trees. With more training traffic it overtakes them: the "
+        "[learning curve](#learning-curve) says at which amount and by how much, paired over its draws.",
 }
 ORACLE_BELOW = ("OGRIT-Oracle below OGRIT ({where}) is variance: at Heckstrasse the gap changes sign over seeds and "
                 "every per-seed bootstrap interval (whole vehicles resampled) contains 0 "
@@ -195,7 +196,9 @@ def render_demo(files: Docs) -> str:
         parts += [""]
     checks = check_findings(docs)
     parts += ["## The paper's findings", "",
-              "The report's checks, one by one (`report.md` prints the same lines):", ""]
+              "The report's checks on the demo's data, one by one (`report.md` prints the same lines). The demo "
+              "is a quick check: at most two 300 s recordings per split part. The [learning curve](#learning-curve) "
+              "checks the same findings with more training traffic and several draws of it, paired by draw.", ""]
     for f in FINDINGS:
         mine = [c for c in checks if c.finding == f.key]
         if not mine:
