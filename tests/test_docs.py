@@ -204,6 +204,17 @@ def test_refreshing_one_benchmark_keeps_the_others(rd, tmp_path):
     assert json.loads((data / "bench" / "bench_b.json").read_text())["old"] is True
 
 
+def test_the_sharing_block_pairs_the_per_scenario_run_with_the_shared_one(rd):
+    pt = lambda a, seeds: {"train_minutes": a, "true_goal_prob": sum(seeds) / len(seeds), "per_seed": seeds}  # noqa: E731
+    shared = {"training": "shared", "scenarios": {"bendplatz": {"ogrit": [pt(5.0, [0.60, 0.70])],
+                                                                "grit": [pt(5.0, [0.50, 0.55])]}}}
+    alone = {"training": "per-scenario", "scenarios": {"bendplatz": {"ogrit": [pt(5.0, [0.65, 0.69])],
+                                                                     "grit": [pt(5.0, [0.50, 0.55])]}}}
+    text = rd.sharing_block(shared, alone)
+    assert "| Bendplatz | 5 | +0.020 (-0.010 to +0.050) | +0.000 (+0.000 to +0.000) |" in text
+    assert "| scenario | training minutes | OGRIT | GRIT |" in text
+
+
 def test_the_learning_curve_cost_line_says_what_training_took(rd):
     doc = {"settings": {}, "training": "shared",
            "timing": {"scenarios": {"bendplatz": {"extraction_s": 600.0, "simulated_min": 100.0}},

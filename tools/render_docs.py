@@ -344,7 +344,46 @@ def render_realism(files: Docs) -> str:
 @renderer("learning-curve", "results", "Learning curve", "learning_curve.json")
 def render_learning_curve(files: Docs) -> str:
     """One block a ``learning_curve.json`` (e.g. a shared and a ``--per-scenario`` run)."""
-    return "\n".join(learning_curve_block(key, doc) for key, doc in sorted(files.items()))
+    blocks = [learning_curve_block(key, doc) for key, doc in sorted(files.items())]
+    shared = [d for d in files.values() if d.get("training", "shared") == "shared"]
+    alone = [d for d in files.values() if d.get("training") == "per-scenario"]
+    if shared and alone:
+        blocks.append(sharing_block(shared[0], alone[0]))
+    return "\n".join(blocks)
+
+
+def sharing_block(shared: dict, alone: dict) -> str:
+    """What sharing across scenarios does: per scenario, for the models that share (OGRIT, OGRIT-Oracle, the
+    LSTM) and GRIT (per scenario in both runs: a check that the two runs saw the same traffic), the
+    per-scenario run minus the shared one at each amount both have, paired by seed (mean, range)."""
+    import statistics
+
+    lines = ["### Sharing across scenarios: each scenario alone minus shared", "",
+             "The two runs above differ only in `--per-scenario`; each cell is the mean true-goal probability of "
+             "the model trained on the scenario alone minus the one trained on all four, paired by draw of the "
+             "training traffic (mean, and the range over the draws). GRIT's trees are per scenario in both runs, "
+             "so its column is 0 when the runs saw the same traffic.", ""]
+    models = [m for m in ("ogrit", "ogrit_oracle", "lstm", "grit")
+              if all(m in alone["scenarios"].get(sc, {}) for sc in shared["scenarios"])
+              and all(m in ms for ms in shared["scenarios"].values())]
+    rows = []
+    for sc in sorted(shared["scenarios"], key=scenario_key):
+        if sc not in alone["scenarios"]:
+            continue
+        for a in sorted({p["train_minutes"] for p in shared["scenarios"][sc][models[0]]} if models else ()):
+            cells = []
+            for m in models:
+                p = next((x for x in shared["scenarios"][sc][m] if x["train_minutes"] == a), None)
+                q = next((x for x in alone["scenarios"][sc][m] if x["train_minutes"] == a), None)
+                if not p or not q or len(p.get("per_seed") or ()) != len(q.get("per_seed") or ()) \
+                        or not p.get("per_seed"):
+                    cells.append("-")
+                    continue
+                d = [y - x for x, y in zip(p["per_seed"], q["per_seed"])]
+                cells.append(f"{statistics.fmean(d):+.3f} ({min(d):+.3f} to {max(d):+.3f})")
+            rows.append([sc.capitalize(), f"{a:g}"] + cells)
+    lines += [table(["scenario", "training minutes"] + [label(m) for m in models], rows), ""]
+    return "\n".join(lines)
 
 
 def learning_curve_block(key: str, doc: dict) -> str:
