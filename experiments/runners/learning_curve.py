@@ -362,7 +362,7 @@ def training_cost(cache, points: list, per_scenario: bool) -> dict[str, dict[str
     scenarios, ``--per-scenario``), from the model manifests under ``cache`` (``OUT/cache/models``), so a
     resumed or repeated run still reports what its models cost. An amount some of whose models were
     trained by a version that kept no time is left out."""
-    from experiments.evaluation.model_cache import training_cpu
+    from experiments.evaluation import training_cpu
 
     out: dict[str, dict[str, float]] = {}
     incomplete: set[str] = set()
