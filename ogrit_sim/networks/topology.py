@@ -87,10 +87,11 @@ def route_exists(net, start_xy, goal_xy, max_dist: float = 2.0, *, turnarounds: 
 
 
 def roundabout_arms(net) -> tuple[list[tuple[float, float]], list[tuple[float, float]]]:
-    """Points [m] at the ends of the edges entering and the starts of those leaving the net's roundabouts."""
+    """Points [m] at the ends of the edges entering and the starts of those leaving the net's roundabouts,
+    in a fixed order (nodes by id: a set's order would change with the interpreter's hash seed)."""
     entries, exits = [], []
     for rb in net.getRoundabouts():
-        ring, nodes = set(rb.getEdges()), set(rb.getNodes())
+        ring, nodes = set(rb.getEdges()), sorted(set(rb.getNodes()))
         for nid in nodes:
             node = net.getNode(nid)
             for e in node.getIncoming():
