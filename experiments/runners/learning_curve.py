@@ -281,15 +281,20 @@ def fit_point(cfg, sets: dict, valid, m: float, k: int, group: tuple[str, ...], 
     that picks the group's rows of a samples table)."""
     from experiments.evaluation import fit_or_reuse
 
-    folder = cfg.out / "models" / f"{m:g}min" / f"seed{k}" / ("/".join(group) if per_scenario else "")
+    folder = cfg.out / "models" / point_folder(m, k, group, per_scenario)
     pick = (lambda s: s.select(_in(s, group))) if per_scenario else (lambda s: s)
     train = _concat([sets[sc] for sc in group])
     cfg.log(f"{m:g} min, seed {k}{' (' + group[0] + ')' if per_scenario else ''}: "
             f"{_n_queries(train)} training queries")
     models, _ = fit_or_reuse(cfg.models, train, pick(valid), folder=folder,
-                             cache=cfg.out / "cache" / "models" / folder.relative_to(cfg.out / "models"),
+                             cache=cfg.out / "cache" / "models" / point_folder(m, k, group, per_scenario),
                              log=cfg.log, progress=cfg.progress)
     return models, folder, pick
+
+
+def point_folder(m: float, k: int, group: tuple[str, ...], per_scenario: bool) -> str:
+    """A point's folder below ``OUT/models`` and ``OUT/cache/models``: ``MINUTESmin/seedK[/SCENARIO]``."""
+    return f"{m:g}min/seed{k}" + (f"/{'/'.join(group)}" if per_scenario else "")
 
 
 def _quiet(_message: str) -> None:
@@ -299,7 +304,6 @@ def _quiet(_message: str) -> None:
 def _train_point(item) -> float:
     """Worker: train one point's models from the cached samples (:func:`train_points`); its CPU time [s]."""
     import time
-    from dataclasses import replace
 
     from experiments.data import build, part_samples
     from recognizer.scenario import load_scenario
@@ -308,8 +312,7 @@ def _train_point(item) -> float:
     t0 = time.process_time()
     data = build(jobs, cfg.out, n_jobs=1, progress=False)  # every job is cached: this reads the samples
     sets = {sc: training_set(data[(sc, f"seed{k}")], load_scenario(sc), m) for sc in group}
-    fit_point(replace(cfg, log=_quiet, progress=False), sets, part_samples(data, "valid"), m, k, group,
-              per_scenario)
+    fit_point(cfg, sets, part_samples(data, "valid"), m, k, group, per_scenario)  # cfg: quiet (train_points)
     return time.process_time() - t0
 
 
@@ -368,7 +371,7 @@ def training_cost(cache, points: list, per_scenario: bool) -> dict[str, dict[str
     incomplete: set[str] = set()
     for m, k, group in points:
         key = f"{m:g}"
-        got = training_cpu(cache / f"{m:g}min" / f"seed{k}" / ("/".join(group) if per_scenario else ""))
+        got = training_cpu(cache / point_folder(m, k, group, per_scenario))
         if not got:
             incomplete.add(key)
         for name, secs in got.items():
