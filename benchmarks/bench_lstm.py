@@ -1,7 +1,7 @@
 """Training and inference speed of the LSTM baseline on a synthetic samples table.
 
 Usage: python benchmarks/bench_lstm.py [--rows 20000] [--epochs 3] [--seed 0]
-                                        [--hidden 64] [--fc 725] [--threads 1]
+                                        [--hidden 64] [--fc 725] [--threads 1] [--jobs 1]
                                         [--samples FILE.parquet ...]
 
 The table imitates the extractor's output: targets observed for 4-30 s at 1 s steps by
@@ -13,7 +13,9 @@ length (the learning curve's: 9 steps on average, up to ~200); the padding that 
 length-bucketed batches of 10 would carry is printed for the table. Training
 runs ``--epochs`` epochs (early stopping disabled) with the paper's network (LSTM 64,
 FC 725, batch 10) and prints seconds per epoch and the extrapolation to 100 epochs
-(the paper's maximum; early stopping usually ends sooner). Inference is timed for the
+(the paper's maximum; early stopping usually ends sooner). ``--jobs N`` trains the goal types'
+networks in N processes (``LSTMModel.fit(jobs=N)``): the wall time and the CPU time of this
+process and its training processes are both printed. Inference is timed for the
 whole table (per row) and for one query with a 10-step history (the online case).
 """
 
@@ -24,6 +26,7 @@ import time
 
 import numpy as np
 
+from experiments.evaluation import cpu_with_children
 from recognizer.models.lstm import LSTMModel, bucketed_batches, sequence_index
 from recognizer.samples import COLUMNS, Samples
 from recognizer.schema import ALL_FEATURES, FEATURE_KIND, POSSIBLY_MISSING
@@ -69,6 +72,7 @@ def main() -> None:
     ap.add_argument("--hidden", type=int, default=64)
     ap.add_argument("--fc", type=int, default=725)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=1, help="processes training the goal types side by side")
     ap.add_argument("--samples", nargs="+", metavar="FILE", help="extracted samples (Parquet) instead of synthetic")
     args = ap.parse_args()
     samples = Samples.concat(Samples.read_parquet(f) for f in args.samples) if args.samples else \
@@ -86,13 +90,14 @@ def main() -> None:
                       seed=args.seed, num_threads=args.threads)
     import torch  # noqa: F401  (import cost is not training time)
 
-    t0 = time.process_time()
-    model.fit(samples)
-    fit_s = time.process_time() - t0
+    t0, w0 = cpu_with_children(), time.perf_counter()
+    model.fit(samples, jobs=args.jobs)
+    fit_s, wall_s = cpu_with_children() - t0, time.perf_counter() - w0
     per_epoch = fit_s / args.epochs
     print(f"fit: {fit_s:.2f} s CPU for {args.epochs} epoch(s) x {len(model.networks_)} goal types = "
           f"{per_epoch:.2f} s/epoch -> {100 * per_epoch / 60:.1f} min for 100 epochs "
-          f"(hidden {args.hidden}, fc {args.fc}, batch {model.batch_size}, {args.threads} thread(s))")
+          f"(hidden {args.hidden}, fc {args.fc}, batch {model.batch_size}, {args.threads} thread(s)); "
+          f"{wall_s:.2f} s wall with {args.jobs} training process(es)")
     model.likelihood(samples.select(np.arange(30)))  # warm-up
     t0 = time.perf_counter()
     p = model.predict_proba(samples)

@@ -13,8 +13,8 @@ a hash of the model, tree and training sources, plus torch's version) and the se
 reused only when its manifest's hash equals the hash of the inputs and the model file's sha256 is
 the one recorded; otherwise it is trained again (with the model's own seed, so a retrained model
 equals the reused one) and both files are written atomically, the manifest last. ``cpu_s`` is the
-CPU time [s] its training took (hyper-parameter search included), so that a resumed run still reports
-what its models cost (:func:`training_cpu`).
+CPU time [s] its training took (hyper-parameter search and training processes included), so that a
+resumed run still reports what its models cost (:func:`training_cpu`).
 """
 
 from __future__ import annotations
@@ -97,12 +97,21 @@ def _reuse(name: str, inputs: Mapping[str, Any], folder: Path, cache: Path):
         return None
 
 
+def cpu_with_children() -> float:
+    """CPU time [s] of this process and of its finished child processes (a model's training processes)."""
+    import resource
+
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + kids.ru_utime + kids.ru_stime
+
+
 def fit_or_reuse(names: Sequence[str], train: Samples, valid: Samples, *, folder: str | Path,
                  cache: str | Path, params: Mapping[str, Mapping[str, Any]] | None = None,
-                 log: Callable[[str], Any] = print, progress: bool = False
+                 log: Callable[[str], Any] = print, progress: bool = False, jobs: int = 1
                  ) -> tuple[dict[str, Any], dict[str, Selection]]:
     """:func:`~experiments.evaluation.training.fit_models`, reusing each model whose inputs have not
-    changed (see the module docstring); every model ends up saved as ``folder/NAME.json``."""
+    changed (see the module docstring); every model ends up saved as ``folder/NAME.json``. ``jobs``:
+    processes a model may train with (not part of the inputs: the models do not depend on it)."""
     from recognizer.models import model_class
 
     folder, cache = Path(folder), Path(cache)
@@ -124,10 +133,10 @@ def fit_or_reuse(names: Sequence[str], train: Samples, valid: Samples, *, folder
             continue
         n = len(np.unique(train["sample_id"])) if len(train) else 0
         log(f"training {name} on {n} queries ...")
-        t0 = time.process_time()
+        t0 = cpu_with_children()
         with training_progress(progress):
-            models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name))
-        cpu = time.process_time() - t0
+            models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name), jobs=jobs)
+        cpu = cpu_with_children() - t0
         path = models[name].save(folder / f"{name}.json")
         write_json(cache / f"{name}.json", {"model": name, "hash": _hash(inputs), "inputs": inputs,
                                             "model_sha256": _file_sha256(Path(path)),

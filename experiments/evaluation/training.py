@@ -12,12 +12,17 @@ this module never switches on model names:
 * no grid: the model's defaults. Models that monitor validation data themselves (the LSTM's
   early stopping) get the validation samples in ``fit(train, valid=valid)``.
 
+``jobs`` (every function below): processes a model may train with, given to a model whose ``fit``
+takes a ``jobs`` argument (the LSTM trains its goal types' networks side by side); the trained
+models do not depend on it.
+
 Without validation samples the search space's defaults are used (OGRIT lambda = 1e-4, GRIT
 the authors' per-scenario values) and the selection says so.
 """
 
 from __future__ import annotations
 
+import inspect
 import itertools
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping, Sequence
@@ -64,8 +69,10 @@ def _check_train(name: str, train: Samples) -> None:
                             "longer recordings or more traffic are needed)")
 
 
-def _fit(name: str, params: Mapping[str, Any], train: Samples, valid: Samples):
-    return make_model(name, **params).fit(train, valid=valid if len(valid) else None)
+def _fit(name: str, params: Mapping[str, Any], train: Samples, valid: Samples, jobs: int = 1):
+    model = make_model(name, **params)
+    extra = {"jobs": jobs} if jobs > 1 and "jobs" in inspect.signature(model.fit).parameters else {}
+    return model.fit(train, valid=valid if len(valid) else None, **extra)
 
 
 def _combinations(grid: Mapping[str, Sequence[Any]]) -> list[dict[str, Any]]:
@@ -78,7 +85,7 @@ def _label(combo: Mapping[str, Any]) -> str:
 
 
 def fit_grid(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Sequence[Any]] | None = None,
-             params: Mapping[str, Any] | None = None):
+             params: Mapping[str, Any] | None = None, jobs: int = 1):
     """Fit ``name`` with its search-space grid (or ``grid``) searched on ``valid``; (model, Selection)."""
     _check_train(name, train)
     space = model_class(name).search_space()
@@ -87,10 +94,10 @@ def fit_grid(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Se
     if not len(valid) or not grid:
         chosen = {**params, **space.default} if grid else params
         note = space.note if grid else "defaults"
-        return _fit(name, chosen, train, valid), Selection(name, chosen, {}, note)
+        return _fit(name, chosen, train, valid, jobs), Selection(name, chosen, {}, note)
     best, scores = None, {}
     for combo in _combinations(grid):
-        model = _fit(name, {**params, **combo}, train, valid)
+        model = _fit(name, {**params, **combo}, train, valid, jobs)
         score = mean_true_goal_prob(valid, model.predict_proba(valid))
         scores[_label(combo)] = score
         if best is None or score > best[0] + 1e-12:
@@ -99,7 +106,7 @@ def fit_grid(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Se
 
 
 def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Sequence[Any]] | None = None,
-                     params: Mapping[str, Any] | None = None):
+                     params: Mapping[str, Any] | None = None, jobs: int = 1):
     """Fit ``name`` with each grid parameter chosen per scenario on that scenario's validation
     queries (the parameter becomes a dict scenario -> value); (model, Selection)."""
     _check_train(name, train)
@@ -108,7 +115,7 @@ def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping
     params = dict(params or {})
     scenarios = sorted(set(train["scenario"].tolist()))
     combos = _combinations(grid)
-    fitted = [(c, _fit(name, {**params, **c}, train, valid)) for c in combos] if len(valid) else []
+    fitted = [(c, _fit(name, {**params, **c}, train, valid, jobs)) for c in combos] if len(valid) else []
     chosen: dict[str, dict[str, Any]] = {k: {} for k in grid}
     scores: dict[str, dict[str, float]] = {sc: {} for sc in scenarios}
     for sc in scenarios:
@@ -124,7 +131,7 @@ def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping
         for k, v in best[1].items():
             chosen[k][sc] = v
     final = {**params, **{k: (v or space.default.get(k)) for k, v in chosen.items()}}
-    model = _fit(name, final, train, valid)
+    model = _fit(name, final, train, valid, jobs)
     note = "per scenario, chosen by validation true-goal prob"
     if any(not scores[sc] for sc in scenarios):
         note += "; " + (space.note or "scenarios without validation samples use the model's defaults")
@@ -132,7 +139,8 @@ def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping
 
 
 def fit_model(name: str, train: Samples, valid: Samples, *, chosen: Mapping[str, Selection] | None = None,
-              params: Mapping[str, Any] | None = None, grid: Mapping[str, Sequence[Any]] | None = None):
+              params: Mapping[str, Any] | None = None, grid: Mapping[str, Sequence[Any]] | None = None,
+              jobs: int = 1):
     """Fit one registered model with the search its class declares; (model, Selection)."""
     space = model_class(name).search_space()
     chosen = chosen or {}
@@ -141,16 +149,16 @@ def fit_model(name: str, train: Samples, valid: Samples, *, chosen: Mapping[str,
         shared = {k: src.params[k] for k in space.grid if k in src.params}
         _check_train(name, train)
         all_params = {**(params or {}), **shared}
-        return _fit(name, all_params, train, valid), Selection(
+        return _fit(name, all_params, train, valid, jobs), Selection(
             name, all_params, {}, f"{space.share_from}'s hyper-parameters (as in the paper)")
     if space.per_scenario:
-        return fit_per_scenario(name, train, valid, grid=grid, params=params)
-    return fit_grid(name, train, valid, grid=grid, params=params)
+        return fit_per_scenario(name, train, valid, grid=grid, params=params, jobs=jobs)
+    return fit_grid(name, train, valid, grid=grid, params=params, jobs=jobs)
 
 
 def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
                params: Mapping[str, Mapping[str, Any]] | None = None,
-               log: Callable[[str], Any] = print, progress: bool = False
+               log: Callable[[str], Any] = print, progress: bool = False, jobs: int = 1
                ) -> tuple[dict[str, Any], dict[str, Selection]]:
     """Fit every named model (``params``: extra constructor parameters per model name); a model that
     shares another's parameters is fitted after it. ``progress``: models that train for long show
@@ -163,7 +171,7 @@ def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,
     for name in order:
         log(f"training {name} on {len(np.unique(train['sample_id'])) if len(train) else 0} queries ...")
         with training_progress(progress):
-            models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name))
+            models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name), jobs=jobs)
     return {n: models[n] for n in names}, sel
 
 

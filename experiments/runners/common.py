@@ -152,7 +152,8 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
     data = load_data(cfg, names)
     train, valid, test = (part_samples(data, p) for p in ("train", "valid", "test"))
     models, sel = fit_or_reuse(cfg.models, train, valid, folder=cfg.out / "models",
-                               cache=cfg.out / "cache" / "models", log=cfg.log, progress=cfg.progress)
+                               cache=cfg.out / "cache" / "models", log=cfg.log, progress=cfg.progress,
+                               jobs=cfg.n_jobs)
     docs = evaluate_models(models, test, names, context=contexts_for_test(cfg, names, models),
                            max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
     checks = check_findings(docs)
@@ -175,7 +176,7 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
     names = [m for m in cfg.models if m != "grit"]  # GRIT's per-scenario trees cannot transfer
     models, sel = fit_or_reuse(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}},
                                folder=cfg.out / "models", cache=cfg.out / "cache" / "models", log=cfg.log,
-                               progress=cfg.progress)
+                               progress=cfg.progress, jobs=cfg.n_jobs)
     docs = evaluate_models(models, test, (CROSS_TEST,), context=contexts_for_test(cfg, (CROSS_TEST,), models),
                            max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
     notes = _traffic_notes(cfg) + ["OGRIT trained on angle_to_goal only (as in the paper); OGRIT-Oracle on every "

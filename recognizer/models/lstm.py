@@ -50,7 +50,8 @@ from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, Mod
                                     check_features, normalise_groups, row_priors, show_progress)
 from recognizer.models.files import load_model
 from recognizer.models.registry import register_model
-from recognizer.models.lstm_net import PREDICT_CHUNK, SequenceData, bce_sum, decode_tensors, network_class, torch_session
+from recognizer.models.lstm_net import (PREDICT_CHUNK, SequenceData, bce_sum, decode_tensors, network_class,
+                                        torch_module, torch_session)
 from recognizer.models.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, pad_sequences, sequence_index  # noqa: F401
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
@@ -82,6 +83,20 @@ def bucketed_batches(lengths: np.ndarray, batch_size: int, rng: np.random.Genera
         perm[a:a + pool] = chunk[np.argsort(lengths[chunk], kind="stable")]
     batches = [perm[b:b + batch_size] for b in range(0, len(perm), batch_size)]
     return [batches[i] for i in rng.permutation(len(batches))]
+
+
+_FIT_WORKER: dict[str, Any] = {}  # the model and data of a training process (LSTMModel.fit with jobs > 1)
+
+
+def _init_fit_worker(model: "LSTMModel", train_data: SequenceData, valid_data: SequenceData | None) -> None:
+    _FIT_WORKER.update(model=model, train=train_data, valid=valid_data)
+
+
+def _fit_goal_type_in_worker(gtype: str) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
+    """One goal type's network, trained in a worker process: (weights as arrays, history)."""
+    w = _FIT_WORKER
+    net, history = w["model"]._fit_goal_type(gtype, w["train"], w["valid"])
+    return {k: v.detach().cpu().numpy().copy() for k, v in net.state_dict().items()}, history
 
 
 @register_model("lstm")
@@ -178,10 +193,17 @@ class LSTMModel(GoalRecognitionModel):
         return mean, np.where(std > 1e-9, std, 1.0)
 
     # ------------------------------------------------------------ training
-    def fit(self, samples: Samples, *, valid: Samples | None = None) -> "LSTMModel":
+    def fit(self, samples: Samples, *, valid: Samples | None = None, jobs: int = 1) -> "LSTMModel":
         """Train one network per goal type on ``samples``; early stopping monitors ``valid``
-        when given, else a held-out ``valid_fraction`` of the training trajectories."""
+        when given, else a held-out ``valid_fraction`` of the training trajectories.
+
+        ``jobs``: processes that train the goal types' networks side by side (the largest
+        first). Each network has its own seed and ``num_threads``, so the weights are the same
+        for every ``jobs`` (tested); above 1 it pays off on large data (each process starts
+        torch, about 2 s)."""
         self.validate_params()
+        if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or not 1 <= jobs <= LIMITS["num_threads"][1]:
+            raise LSTMError(f"lstm: jobs must be an integer 1 <= jobs <= {LIMITS['num_threads'][1]}, got {jobs!r}")
         if not len(samples):
             raise LSTMError(f"lstm: cannot fit on an empty samples table ({samples.source})")
         if valid is not None and not len(valid):
@@ -191,16 +213,43 @@ class LSTMModel(GoalRecognitionModel):
         self.mean_, self.std_ = self._standardisation(samples)
         train_data = SequenceData.build(self, samples)
         valid_data = SequenceData.build(self, valid) if valid is not None else None
-        networks, history = {}, {}
-        for gtype in sorted(set(train_data.types.tolist())):
-            seed = int(np.random.SeedSequence([self.seed, zlib.crc32(gtype.encode())]).generate_state(1)[0])
-            with torch_session(seed, self.num_threads) as torch:
-                net = network_class()(len(self.feature_list), self.hidden_size, self.fc_size, self.dropout)
-                history[gtype] = self._train_one(torch, net, train_data, valid_data, gtype,
-                                                 np.random.default_rng(seed))
-            networks[gtype] = net.eval()
-        self.networks_, self.history_ = networks, history
+        types = sorted(set(train_data.types.tolist()))
+        if jobs > 1 and len(types) > 1:
+            fitted = self._fit_in_processes(types, train_data, valid_data, jobs)
+        else:
+            fitted = {g: self._fit_goal_type(g, train_data, valid_data) for g in types}
+        self.networks_ = {g: fitted[g][0] for g in types}
+        self.history_ = {g: fitted[g][1] for g in types}
         return self
+
+    def _fit_goal_type(self, gtype: str, train_data: SequenceData, valid_data: SequenceData | None):
+        """(network, history) of one goal type, seeded by the model's seed and the goal type."""
+        seed = int(np.random.SeedSequence([self.seed, zlib.crc32(gtype.encode())]).generate_state(1)[0])
+        with torch_session(seed, self.num_threads) as torch:
+            net = network_class()(len(self.feature_list), self.hidden_size, self.fc_size, self.dropout)
+            history = self._train_one(torch, net, train_data, valid_data, gtype, np.random.default_rng(seed))
+        return net.eval(), history
+
+    def _fit_in_processes(self, types: list[str], train_data: SequenceData, valid_data: SequenceData | None,
+                          jobs: int) -> dict[str, tuple[Any, dict]]:
+        """:meth:`_fit_goal_type` of every goal type in ``jobs`` spawned processes, the goal types
+        with the most training rows first; the weights come back as arrays."""
+        import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor
+
+        rows = {g: int((train_data.types == g).sum()) for g in types}
+        order = sorted(types, key=lambda g: -rows[g])
+        with ProcessPoolExecutor(max_workers=min(jobs, len(types)), mp_context=multiprocessing.get_context("spawn"),
+                                 initializer=_init_fit_worker, initargs=(self, train_data, valid_data)) as pool:
+            done = {g: pool.submit(_fit_goal_type_in_worker, g) for g in order}
+            results = {g: f.result() for g, f in done.items()}
+        torch = torch_module()
+        out = {}
+        for g, (state, history) in results.items():
+            net = network_class()(len(self.feature_list), self.hidden_size, self.fc_size, self.dropout)
+            net.load_state_dict({k: torch.from_numpy(v) for k, v in state.items()})
+            out[g] = (net.eval(), history)
+        return out
 
     def _split(self, samples: Samples) -> tuple[Samples, Samples | None]:
         """Hold out ``valid_fraction`` of the (scenario, recording, target) trajectories."""

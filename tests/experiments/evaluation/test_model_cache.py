@@ -86,3 +86,25 @@ def test_a_manifest_that_is_not_ours_retrains_not_a_traceback(tmp_path, manifest
         mp.setattr(model_cache, "fit_model", counting)
         models, _ = _fit(tmp_path, train, valid, names=("ogrit",))
     assert trained == ["ogrit"] and models["ogrit"].is_fitted()
+
+
+def test_training_processes_give_the_same_model_and_count_in_its_cpu_time(tmp_path):
+    pytest.importorskip("torch")
+    from recognizer.samples import Samples
+
+    def per_target(s):  # one target per query, so each query is a sequence of its own
+        cols = dict(s.columns)
+        cols["target_id"] = np.array([f"t{i}" for i in s["sample_id"]], dtype=object)
+        return Samples(cols)
+
+    train, valid = per_target(two_scenario_table(120, 0)), per_target(two_scenario_table(60, 1))
+    params = {"lstm": {"hidden_size": 8, "fc_size": 16, "epochs": 3}}
+    files, cpu = {}, {}
+    for jobs in (1, 2):
+        out = tmp_path / f"jobs{jobs}"
+        fit_or_reuse(["lstm"], train, valid, folder=out / "models", cache=out / "cache", params=params,
+                     log=lambda s: None, jobs=jobs)
+        files[jobs] = (out / "models" / "lstm.json").read_bytes()
+        cpu[jobs] = model_cache.training_cpu(out / "cache")["lstm"]
+    assert files[1] == files[2]  # two goal types trained in two processes: the same file
+    assert cpu[2] > 0.5 * cpu[1] > 0.0  # the processes' CPU time counts (this process alone spends ~none)

@@ -189,6 +189,25 @@ def test_one_network_per_goal_type():
     assert all(h["epochs"] == 2 for h in m.history_.values())
 
 
+def test_goal_types_trained_in_processes_give_the_same_weights():
+    parts = [toy(12, seed=1, gtype="exit-left", prefix="a"), toy(8, seed=2, gtype="exit-right", prefix="b"),
+             toy(6, seed=3, gtype="straight-on", prefix="c")]
+    s = Samples.concat(parts)
+    params = {**TINY, "epochs": 4}
+    one = LSTMModel(**params).fit(s)
+    two = LSTMModel(**params).fit(s, jobs=2)
+    assert sorted(two.networks_) == sorted(one.networks_) == ["exit-left", "exit-right", "straight-on"]
+    for g, net in one.networks_.items():
+        a, b = net.state_dict(), two.networks_[g].state_dict()
+        assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a), g
+        assert not two.networks_[g].training  # in evaluation mode, like a network trained here
+    assert two.history_ == one.history_
+    np.testing.assert_array_equal(two.likelihood(s), one.likelihood(s))
+    for bad in (0, -1, 1.5, True, 10 ** 6):
+        with pytest.raises(LSTMError, match="jobs"):
+            LSTMModel(**params).fit(s, jobs=bad)
+
+
 def test_bucketed_batches_take_every_sequence_once_and_pad_little():
     rng = np.random.default_rng(0)
     lengths = np.minimum(rng.geometric(0.1, size=2_345), 200)  # skewed, like the samples' sequences
