@@ -222,9 +222,20 @@ class FeatureExtractor:
         key = (target.id, target.time, target.x, target.y, lane_id)
         hit = self._s0_cache.get(key)
         if hit is None:
-            s, lat, _ = self.road_map.project(lane_id, (target.x, target.y))
-            hit = self._s0_cache[key] = (float(s), float(lat))
+            self._project_on((target, lane_id))
+            hit = self._s0_cache[key]
         return hit
+
+    def _project_on(self, *pairs: tuple[VehicleState, str]) -> None:
+        """Cache :meth:`_project` of each (target state, lane id) in one vectorised projection
+        (:meth:`RoadMap.project_each`: the same numbers whether projected alone or together)."""
+        todo = list(dict.fromkeys((st.id, st.time, st.x, st.y, lid) for st, lid in pairs))
+        todo = [k for k in todo if k not in self._s0_cache]
+        if not todo:
+            return
+        s, lat = self.road_map.project_each([k[4] for k in todo], np.array([k[2:4] for k in todo], dtype=float))
+        for k, a, b in zip(todo, s.tolist(), lat.tolist()):
+            self._s0_cache[k] = (a, b)
 
     def _goal_along(self, info, goal: Goal) -> float:
         """The goal's position [m] along its path midline (static: cached per path and goal point)."""
@@ -253,6 +264,8 @@ class FeatureExtractor:
         out[:, _COL["heading_change_1s"]] = self.heading_change_1s(history, target_id, t)
         first = history.first_state(target_id)
         scene = self.scene(history, t)
+        self._project_on(*((st, lid) for g in goals
+                           for lid in (g.lane_path[0], self.geometry.path(g.lane_path).midline_lanes[0])))
         self._defining[(target_id, st.time, tuple(g.lane_path for g in goals))] = \
             [self._base_row(out[i], st, first, g, scene) for i, g in enumerate(goals)]
         return out

@@ -65,6 +65,42 @@ def project_point(sd: ShapeData, p: np.ndarray) -> tuple[float, float, float]:
     return float(sd.s0[k] + t[k]), dist if cross >= 0 else -dist, float(sd.hd[k])
 
 
+class PackedShapes:
+    """The :class:`ShapeData` of several polylines as one set of arrays, to project many points,
+    each on its own polyline, in one vectorised pass (:meth:`project_each`)."""
+
+    def __init__(self, shapes: list[ShapeData]):
+        self.count = np.array([len(sd.seg) for sd in shapes], dtype=np.int64)
+        self.start = np.concatenate(([0], np.cumsum(self.count)[:-1])).astype(np.int64)
+        self.a = np.concatenate([sd.a for sd in shapes])
+        self.u = np.concatenate([sd.u for sd in shapes])
+        self.seg = np.concatenate([sd.seg for sd in shapes])
+        self.s0 = np.concatenate([sd.s0 for sd in shapes])
+
+    def project_each(self, which: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(s [m], signed lateral [m, + = left]) of the closest point of each p (n, 2) on polyline
+        ``which`` (n,) (indices into the packed list): :func:`project_polyline`'s numbers."""
+        which = np.asarray(which, dtype=np.int64)
+        n = len(which)
+        if not n:
+            return np.zeros(0), np.zeros(0)
+        count = self.count[which]
+        pt = np.repeat(np.arange(n), count)
+        first = np.repeat(np.cumsum(count) - count, count)
+        seg = np.repeat(self.start[which], count) + (np.arange(len(pt)) - first)
+        rel = p[pt] - self.a[seg]
+        u = self.u[seg]
+        t = np.clip((rel * u).sum(-1), 0.0, self.seg[seg])
+        closest = self.a[seg] + t[:, None] * u
+        dist = np.hypot(p[pt, 0] - closest[:, 0], p[pt, 1] - closest[:, 1])
+        best = np.minimum.reduceat(dist, np.cumsum(count) - count)
+        # the first segment at each point's minimum, as argmin picks it
+        at_min = np.flatnonzero(dist == best[pt])
+        k = at_min[np.concatenate(([True], pt[at_min][1:] != pt[at_min][:-1]))]
+        cross = u[k, 0] * rel[k, 1] - u[k, 1] * rel[k, 0]
+        return self.s0[seg[k]] + t[k], np.where(cross >= 0, 1.0, -1.0) * dist[k]
+
+
 def segment_at(sd: ShapeData, s: float) -> tuple[int, float]:
     s = min(max(float(s), 0.0), sd.length)
     k = int(np.searchsorted(sd.s0, s, side="right") - 1)

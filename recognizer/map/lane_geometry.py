@@ -56,9 +56,9 @@ def build_scene(road_map: RoadMap, frame: Frame) -> Scene:
         for i, cand in zip(miss, found):
             lane[i] = cand[0] if cand else ""
     s = np.zeros(len(f))
-    for ln in set(lane.tolist()) - {""}:
-        idx = np.flatnonzero(lane == ln)
-        s[idx] = road_map.project_many(ln, xy[idx])[0]
+    on = np.flatnonzero(lane != "")
+    if len(on):
+        s[on] = road_map.project_each(lane[on].tolist(), xy[on])[0]
     return Scene(float(frame.time), f.ids.astype(str).astype(object), xy, f.heading.copy(),
                  f.speed.copy(), lane, s)
 

@@ -29,8 +29,8 @@ import numpy as np
 from recognizer.angles import angle_diff  # noqa: F401  (re-exported: recognizer.map.road_map.angle_diff)
 from recognizer.map.graph import shortest_path
 from recognizer.map.netfile import NetworkFileError, read_net
-from recognizer.map.index import (SegmentIndex, ShapeData, heading_along, point_along, project_point,
-                                  project_polyline, simplified)
+from recognizer.map.index import (PackedShapes, SegmentIndex, ShapeData, heading_along, point_along,
+                                  project_point, project_polyline, simplified)
 from recognizer.map.lanes import MINOR_STATES, Connection, Lane, MapError  # noqa: F401  (re-exported)
 from recognizer.map.right_of_way import RightOfWay
 
@@ -327,6 +327,25 @@ class RoadMap(RightOfWay):
     def project_many(self, lane_id: str, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Vectorised :meth:`project` for points (n, 2); returns three (n,) arrays."""
         return project_polyline(self._shape_data(lane_id), np.asarray(xy, dtype=float).reshape(-1, 2))
+
+    def project_each(self, lane_ids, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(s along the lane [m], lateral offset [m, + = left]) of each point: point ``xy[i]`` (n, 2)
+        projected on lane ``lane_ids[i]``, in one vectorised pass (:meth:`project_many`'s numbers);
+        MapError for an unknown lane."""
+        packed, index = self._packed()
+        try:
+            which = np.fromiter((index[lid] for lid in lane_ids), dtype=np.int64, count=len(lane_ids))
+        except KeyError as e:
+            raise MapError(f"{self.path}: unknown lane {e.args[0]!r}") from None
+        return packed.project_each(which, np.asarray(xy, dtype=float).reshape(-1, 2))
+
+    def _packed(self) -> tuple[PackedShapes, dict[str, int]]:
+        """Every lane's segments packed for :meth:`project_each`, and lane id -> position (static: cached)."""
+        memo = self.memo("packed_shapes")
+        if not memo:
+            memo["packed"] = PackedShapes([self._shape_data(lid) for lid in self.lane_ids])
+            memo["index"] = {lid: i for i, lid in enumerate(self.lane_ids)}
+        return memo["packed"], memo["index"]
 
     def point_at(self, lane_id: str, s: float) -> tuple[float, float]:
         """Point [m] at distance ``s`` [m] along the lane (clamped to the lane)."""

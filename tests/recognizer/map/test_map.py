@@ -71,6 +71,20 @@ def test_projection_on_straight_lane(heck):
     assert heck.heading_at(lane_id, s) == pytest.approx(hd, abs=1e-9)
 
 
+def test_projecting_many_points_each_on_its_own_lane_gives_project_many_s_numbers(heck):
+    rng = np.random.default_rng(0)
+    lanes = [heck.lane_ids[i] for i in rng.integers(0, len(heck.lane_ids), 500)]
+    xy = np.array([heck.point_at(lid, rng.uniform(0.0, heck.lane(lid).length)) for lid in lanes])
+    xy += rng.normal(0.0, 2.0, xy.shape)  # off the centrelines, some beyond a lane's ends (clamped)
+    s, lat = heck.project_each(lanes, xy)
+    one = [heck.project_many(lid, xy[i:i + 1]) for i, lid in enumerate(lanes)]
+    np.testing.assert_array_equal(s, [o[0][0] for o in one])  # the same numbers, not merely close
+    np.testing.assert_array_equal(lat, [o[1][0] for o in one])
+    assert heck.project_each([], np.zeros((0, 2)))[0].shape == (0,)
+    with pytest.raises(MapError, match="unknown lane 'nope'"):
+        heck.project_each([lanes[0], "nope"], xy[:2])
+
+
 def test_point_at_clamps_and_roundtrips(heck):
     lane_id = heck.locate(*HECK_WEST_IN)
     lane = heck.lane(lane_id)
