@@ -347,9 +347,14 @@ def render_learning_curve(files: Docs) -> str:
     blocks = [learning_curve_block(key, doc) for key, doc in sorted(files.items())]
     shared = [d for d in files.values() if d.get("training", "shared") == "shared"]
     alone = [d for d in files.values() if d.get("training") == "per-scenario"]
-    if shared and alone:
-        blocks.append(sharing_block(shared[0], alone[0]))
+    if shared and alone:  # the shared run with the most amounts in common with the per-scenario one
+        blocks.append(sharing_block(max(shared, key=lambda d: len(_amounts(d) & _amounts(alone[0]))), alone[0]))
     return "\n".join(blocks)
+
+
+def _amounts(doc: dict) -> set[float]:
+    """The training amounts [min] of a learning-curve document."""
+    return {p["train_minutes"] for ms in doc["scenarios"].values() for pts in ms.values() for p in pts}
 
 
 def sharing_block(shared: dict, alone: dict) -> str:
@@ -409,6 +414,11 @@ def learning_curve_block(key: str, doc: dict) -> str:
              + ". Each cell: mean over seeds ± standard error over the test queries (the best in bold); "
              "the spread over seeds is in the file (`seed_sd`). See [Experiments](guide/experiments.md#learning-curve).",
              ""]
+    if len(amounts) == 1:
+        parts[-1:] = ["A run of one amount: its training recordings are simulated for that amount with the seeds "
+                      "above, so they are other traffic than a curve's recordings of the same seeds (a longer "
+                      "simulation draws other vehicles from its start), and its points compare with a curve's as "
+                      "further draws, not as the same traffic made longer.", ""]
     for sc, models in sorted(doc["scenarios"].items(), key=lambda kv: scenario_key(kv[0])):
         amounts = sorted({p["train_minutes"] for pts in models.values() for p in pts})
         rows = []
@@ -565,9 +575,48 @@ def paired_over_seeds(scen: dict, amount: float) -> list[str]:
     return lines
 
 
-@renderer("calibration", "results", "Calibration: parameter recovery", "calibration_recovery.json")
+@renderer("calibration", "results", "Calibration: parameter recovery", "calibration_recovery.json",
+          "calibration_sensitivity.json")
 def render_calibration(files: Docs) -> str:
-    doc = files["calibration_recovery.json"]
+    parts = [render_recovery(files["calibration_recovery.json"])] if "calibration_recovery.json" in files else []
+    if "calibration_sensitivity.json" in files:
+        parts.append(render_sensitivity(files["calibration_sensitivity.json"]))
+    return "\n".join(parts)
+
+
+def render_sensitivity(doc: dict) -> str:
+    """Which parameters a step of ``--step`` moves the objective by more than its noise
+    (``benchmarks/calibration_sensitivity.py``)."""
+    st = doc.get("settings", {})
+    step = 100 * st.get("step", 0.1)
+    parts = ["### Which parameters the objective can tell apart", "",
+             f"`benchmarks/calibration_sensitivity.py`: at the known parameters of the recovery run, each parameter "
+             f"{step:.0f} % below and above its known value, {st.get('seeds', '?')} trial seeds each (the recovery "
+             "run's trial length and recorded profile; the known parameters run with the same seeds, so each "
+             "difference is paired). A cell is the rise of the distance over the known parameters' (mean ± standard "
+             "error over the seeds); a parameter is *identifiable* when both steps raise it by more than two standard "
+             f"errors. One that is not cannot be recovered within {step:.0f} % by any search on this objective at "
+             "this trial length. *Moves most*: the statistics whose scaled W1 rises most (mean over both steps).", ""]
+    for name, sc in doc["scenarios"].items():
+        fl = sc["floor"]
+        rows = []
+        for param, dirs in sc["parameters"].items():
+            both = {k: (dirs["down"]["parts_mean"][k] + dirs["up"]["parts_mean"][k]) / 2
+                    for k in dirs["down"]["parts_mean"]}
+            top = sorted(both, key=both.get, reverse=True)[:2]
+            rows.append([param, fmt(sc["truth"][param])]
+                        + [f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up")]
+                        + ["yes" if dirs["identifiable"] else "**no**",
+                           ", ".join(f"{k} {both[k]:+.3f}" for k in top)])
+        parts += [f"**{name}**: {sc['trials']} trials; distance at the known parameters {fl['mean']:.3f} "
+                  f"(sd {fl['sd']:.3f} over the seeds).", "",
+                  table(["parameter", "known", f"-{step:.0f} %", f"+{step:.0f} %", "identifiable", "moves most"],
+                        rows), ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
+def render_recovery(doc: dict) -> str:
+    """The recovery benchmark's table (``benchmarks/calibration_recovery.py``)."""
     st = doc.get("settings", {})
     parts = [f"`benchmarks/calibration_recovery.py`: {st.get('truth_duration', '?'):g} s of each scenario simulated "
              "with known drivers and turning split, then `ogrit-sim calibrate` of the scenario's own parameters against "

@@ -1,0 +1,142 @@
+"""Which driver parameters the calibration's objective can tell apart (issue 23's recovery, explained).
+
+``calibration_recovery.py`` asks ``ogrit-sim calibrate`` to recover each parameter within 10 %. That
+is only possible where a 10 % error moves the objective by more than the trial-to-trial noise. This
+script measures it at the known parameters of a recovery run: for every fitted parameter it runs the
+objective's trial (:func:`experiments.calibration.objective.run_trial`, the recovery run's trial length,
+recorded profile and counted demand) with that parameter ``--step`` (10 %) above and below its known value,
+each with ``--seeds`` trial seeds, and the known parameters themselves with the same seeds (common random
+numbers: the pairs share their traffic draw). Per parameter and direction it prints the rise of the
+distance over the known parameters' (mean over seeds and its standard error) and whether it stands out of
+the noise (mean > 2 standard errors), and per statistic of the objective which parameters move it. A
+parameter whose 10 % steps do not stand out cannot be recovered within 10 % by any search on this objective
+at this trial length: the limit lies in the measurements, not in the optimiser.
+
+    python benchmarks/calibration_sensitivity.py --work DIR [--scenarios heckstrasse,neuweiler] [--step 0.1]
+        [--seeds 3] [--jobs 2] [--json-out FILE]
+
+``DIR`` is a ``calibration_recovery.py --work`` folder (its ``truth_SCENARIO.toml`` and
+``calibrated_SCENARIO.calibration/setup.json``); trials run on local processes.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+
+def trial_specs(name: str, work: Path, step: float, seeds: int) -> tuple[list[dict], dict]:
+    """The trials of one scenario: (specs, the known parameters); each spec's ``number`` encodes
+    (parameter or ``None``, direction, seed) in ``key``."""
+    from experiments.calibration.objective import PARAMETERS
+    from recognizer.scenario import apply_overlay, load_scenario, read_overlay
+
+    setup_path = work / f"calibrated_{name}.calibration" / "setup.json"
+    truth_path = work / f"truth_{name}.toml"
+    if not setup_path.is_file() or not truth_path.is_file():
+        raise SystemExit(f"{work}: no recovery run of {name} (run calibration_recovery.py --work {work} first)")
+    setup = json.loads(setup_path.read_text(encoding="utf-8"))
+    truth_sc = apply_overlay(load_scenario(name), read_overlay(truth_path))
+    truth = {p.name: float(getattr(truth_sc.drivers, p.name)) for p in PARAMETERS}
+    bounds = {p.name: (p.low, p.high) for p in PARAMETERS}
+    specs = []
+    for k in range(seeds):
+        cases = [(None, 0)] + [(p.name, d) for p in PARAMETERS for d in (-1, 1)]
+        for param, d in cases:
+            params = dict(truth)
+            if param is not None:
+                lo, hi = bounds[param]
+                params[param] = min(max(truth[param] * (1.0 + d * step), lo), hi)
+            specs.append({"scenario": name, "seed": int(setup["seed"]) + k, "duration": setup["duration"],
+                          "tables": setup["tables"], "recorded": setup["recorded"], "number": len(specs),
+                          "params": params, "key": (param, d, k)})
+    return specs, truth
+
+
+def summarise(specs: list[dict], results: dict[int, dict], seeds: int) -> dict:
+    """Per parameter and direction: the paired rise of the distance over the known parameters' (mean,
+    standard error over seeds, per statistic), and the noise of the known parameters' distance."""
+    base = {s["key"][2]: results[s["number"]] for s in specs if s["key"][0] is None}
+    floor = [base[k]["value"] for k in range(seeds)]
+    rows = {}
+    for s in specs:
+        param, d, k = s["key"]
+        if param is None:
+            continue
+        r, b = results[s["number"]], base[k]
+        row = rows.setdefault(param, {}).setdefault("up" if d > 0 else "down",
+                                                    {"value": s["params"][param], "rise": [], "parts": []})
+        row["rise"].append(r["value"] - b["value"])
+        row["parts"].append({st: r["parts"][st] - b["parts"][st] for st in b["parts"]})
+    for param, dirs in rows.items():
+        for row in dirs.values():
+            rise = row.pop("rise")
+            parts = row.pop("parts")
+            row["rise_mean"] = statistics.fmean(rise)
+            row["rise_sem"] = statistics.stdev(rise) / len(rise) ** 0.5 if len(rise) > 1 else float("nan")
+            row["stands_out"] = bool(row["rise_mean"] > 2 * row["rise_sem"]) if len(rise) > 1 else None
+            row["parts_mean"] = {st: statistics.fmean(p[st] for p in parts) for st in parts[0]}
+        dirs["identifiable"] = all(dirs[x]["stands_out"] for x in ("up", "down"))
+    return {"floor": {"values": floor, "mean": statistics.fmean(floor),
+                      "sd": statistics.stdev(floor) if len(floor) > 1 else float("nan")}, "parameters": rows}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--work", type=Path, required=True, help="a calibration_recovery.py --work folder")
+    ap.add_argument("--scenarios", default="heckstrasse,neuweiler")
+    ap.add_argument("--step", type=float, default=0.10, help="relative step of each parameter (the 10 %% tolerance)")
+    ap.add_argument("--seeds", type=int, default=3, help="trial seeds (the recovery run's seed and the next ones)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--json-out", type=Path, default=None)
+    args = ap.parse_args(argv)
+    if not 0 < args.step < 1 or args.seeds < 2 or args.jobs < 1:
+        ap.error("--step must lie in (0, 1), --seeds be >= 2 (a standard error needs two) and --jobs >= 1")
+    from experiments.calibration.objective import OBJECTIVE_STATS, run_trial
+    from experiments.executors import LocalExecutor
+
+    out = {}
+    for name in args.scenarios.split(","):
+        specs, truth = trial_specs(name, args.work, args.step, args.seeds)
+        t0 = time.perf_counter()
+        results = {}
+        for i, r in LocalExecutor(args.jobs).map_unordered(run_trial, [{k: v for k, v in s.items() if k != "key"}
+                                                                       for s in specs]):
+            if r.get("value") is None:
+                raise SystemExit(f"{name}: trial {i} failed: {r.get('error')}")
+            results[specs[i]["number"]] = r
+        summary = summarise(specs, results, args.seeds)
+        summary.update(truth=truth, wall_s=round(time.perf_counter() - t0, 1), trials=len(specs))
+        out[name] = summary
+        fl = summary["floor"]
+        print(f"\n{name}: {len(specs)} trials in {summary['wall_s']:.0f} s; distance at the known parameters "
+              f"{fl['mean']:.3f} (sd {fl['sd']:.3f} over {args.seeds} trial seeds)")
+        print(f"  {'parameter':18s} {'known':>7s}  rise of the distance for -{100 * args.step:.0f} % / "
+              f"+{100 * args.step:.0f} % (mean ± se over seeds)   identifiable at {100 * args.step:.0f} %")
+        for param, dirs in summary["parameters"].items():
+            cells = "   ".join(f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up"))
+            print(f"  {param:18s} {truth[param]:7.3g}  {cells}   {'yes' if dirs['identifiable'] else 'no'}")
+        print("  the statistics each parameter moves most (mean rise of its scaled W1 over both steps):")
+        for param, dirs in summary["parameters"].items():
+            both = {st: (dirs["down"]["parts_mean"][st] + dirs["up"]["parts_mean"][st]) / 2 for st in OBJECTIVE_STATS}
+            top = sorted(both, key=both.get, reverse=True)[:3]
+            print(f"    {param:18s} " + ", ".join(f"{st} {both[st]:+.3f}" for st in top))
+    if args.json_out:
+        from experiments.provenance import provenance
+        from recognizer.atomic import write_json
+
+        write_json(args.json_out, {"benchmark": "calibration_sensitivity", "scenarios": out,
+                                   "settings": {k: v for k, v in vars(args).items() if not isinstance(v, Path)},
+                                   "provenance": provenance(seed=0)})
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

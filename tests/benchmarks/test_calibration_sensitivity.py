@@ -1,0 +1,67 @@
+"""``benchmarks/calibration_sensitivity.py``: the paired rise of the distance per parameter step, and the
+verdict "identifiable" only when both steps stand out of the seed-to-seed noise."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def sens():
+    spec = importlib.util.spec_from_file_location("calibration_sensitivity", ROOT / "benchmarks" / "calibration_sensitivity.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _work(tmp_path: Path) -> Path:
+    """A recovery folder as calibration_recovery.py leaves it: the known overlay and the trial setup."""
+    (tmp_path / "truth_heckstrasse.toml").write_text(
+        'scenario = "heckstrasse"\n[drivers]\nspeed_factor_mean = 0.9\ntau = 1.4\n', encoding="utf-8")
+    state = tmp_path / "calibrated_heckstrasse.calibration"
+    state.mkdir()
+    (state / "setup.json").write_text(json.dumps({"seed": 7, "duration": 600.0, "tables": {}, "recorded": {}}))
+    return tmp_path
+
+
+def test_trials_step_each_parameter_both_ways_with_shared_seeds(sens, tmp_path):
+    from experiments.calibration.objective import PARAMETERS
+
+    specs, truth = sens.trial_specs("heckstrasse", _work(tmp_path), 0.1, 2)
+    assert truth["speed_factor_mean"] == 0.9 and truth["tau"] == 1.4
+    assert len(specs) == 2 * (1 + 2 * len(PARAMETERS))
+    assert {s["seed"] for s in specs} == {7, 8}  # the recovery run's trial seed and the next
+    up = next(s for s in specs if s["key"] == ("tau", 1, 1))
+    assert up["params"]["tau"] == pytest.approx(1.54) and up["seed"] == 8
+    assert {k: v for k, v in up["params"].items() if k != "tau"} == {k: v for k, v in truth.items() if k != "tau"}
+    low = next(s for s in specs if s["key"] == ("speed_factor_dev", -1, 0))  # clipped into the search interval
+    lo = next(p.low for p in PARAMETERS if p.name == "speed_factor_dev")
+    assert low["params"]["speed_factor_dev"] >= lo
+    with pytest.raises(SystemExit, match="no recovery run of neuweiler"):
+        sens.trial_specs("neuweiler", tmp_path, 0.1, 2)
+
+
+def test_a_parameter_is_identifiable_only_when_both_steps_rise_beyond_the_noise(sens, tmp_path):
+    specs, _ = sens.trial_specs("heckstrasse", _work(tmp_path), 0.1, 3)
+    base = {0: 3.0, 1: 5.0, 2: 4.0}  # the known parameters' distance moves a lot with the seed
+    rise = {"speed_factor_mean": {-1: (1.0, 1.2, 1.1), 1: (2.0, 2.1, 1.9)},  # clear, paired
+            "tau": {-1: (0.3, -0.2, 0.0), 1: (0.10, 0.12, 0.11)}}            # down: noise; up: clear
+    results = {}
+    for s in specs:
+        param, d, k = s["key"]
+        r = rise.get(param, {}).get(d, (0.0, 0.0, 0.0))[k] if param else 0.0
+        results[s["number"]] = {"value": base[k] + r, "parts": {"speed": r, "headway_s": r / 2}}
+    out = sens.summarise(specs, results, 3)
+    assert out["floor"]["mean"] == pytest.approx(4.0) and out["floor"]["sd"] == pytest.approx(1.0)
+    sf, tau = out["parameters"]["speed_factor_mean"], out["parameters"]["tau"]
+    assert sf["up"]["rise_mean"] == pytest.approx(2.0) and sf["down"]["rise_mean"] == pytest.approx(1.1)
+    assert sf["identifiable"] and not tau["identifiable"]
+    assert tau["up"]["stands_out"] and not tau["down"]["stands_out"]  # one clear direction is not enough
+    assert sf["up"]["parts_mean"]["headway_s"] == pytest.approx(1.0)
+    assert not out["parameters"]["accel"]["identifiable"]  # no rise at all
