@@ -215,6 +215,25 @@ def test_the_sharing_block_pairs_the_per_scenario_run_with_the_shared_one(rd):
     assert "| scenario | training minutes | OGRIT | GRIT |" in text
 
 
+def test_the_sharing_block_takes_the_shared_run_that_has_the_per_scenario_runs_amounts(rd):
+    """With a curve and a one-amount run both shared, the per-scenario run is compared with the curve
+    (the run with its amounts), and the one-amount run's block says what kind of run it is."""
+    pt = lambda a, seeds: {"train_minutes": a, "true_goal_prob": sum(seeds) / len(seeds), "sem": 0.01,  # noqa: E731
+                           "seed_sd": 0.0, "seeds": len(seeds), "queries": 100, "per_seed": seeds}
+    curve = {"training": "shared", "scenarios": {"bendplatz": {"ogrit": [pt(5.0, [0.60, 0.70]), pt(45.0, [0.7, 0.7])]}},
+             "provenance": PROV}
+    single = {"training": "shared", "scenarios": {"bendplatz": {"ogrit": [pt(135.0, [0.75, 0.75])]}},
+              "provenance": PROV}
+    alone = {"training": "per-scenario", "scenarios": {"bendplatz": {"ogrit": [pt(5.0, [0.65, 0.69]),
+                                                                               pt(45.0, [0.7, 0.7])]}},
+             "provenance": PROV}
+    files = {"learning_curve_at-135/learning_curve.json": single, "learning_curve/learning_curve.json": curve,
+             "learning_curve_per-scenario/learning_curve.json": alone}  # the one-amount run first
+    text = rd.render_learning_curve(files)
+    assert "| Bendplatz | 5 | +0.020 (-0.010 to +0.050) |" in text  # paired with the curve, not the 135 run
+    assert text.count("A run of one amount") == 1 and "at 135 training minutes" in text
+
+
 def test_the_learning_curve_cost_line_says_what_training_took(rd):
     doc = {"settings": {}, "training": "shared",
            "timing": {"scenarios": {"bendplatz": {"extraction_s": 600.0, "simulated_min": 100.0}},
