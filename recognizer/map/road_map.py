@@ -333,11 +333,14 @@ class RoadMap(RightOfWay):
         projected on lane ``lane_ids[i]``, in one vectorised pass (:meth:`project_many`'s numbers);
         MapError for an unknown lane."""
         packed, index = self._packed()
+        xy = np.asarray(xy, dtype=float).reshape(-1, 2)
+        if len(xy) != len(lane_ids):
+            raise MapError(f"{self.path}: project_each: {len(lane_ids)} lanes for {len(xy)} points")
         try:
             which = np.fromiter((index[lid] for lid in lane_ids), dtype=np.int64, count=len(lane_ids))
         except KeyError as e:
             raise MapError(f"{self.path}: unknown lane {e.args[0]!r}") from None
-        return packed.project_each(which, np.asarray(xy, dtype=float).reshape(-1, 2))
+        return packed.project_each(which, xy)
 
     def _packed(self) -> tuple[PackedShapes, dict[str, int]]:
         """Every lane's segments packed for :meth:`project_each`, and lane id -> position (static: cached)."""

@@ -83,6 +83,8 @@ def test_projecting_many_points_each_on_its_own_lane_gives_project_many_s_number
     assert heck.project_each([], np.zeros((0, 2)))[0].shape == (0,)
     with pytest.raises(MapError, match="unknown lane 'nope'"):
         heck.project_each([lanes[0], "nope"], xy[:2])
+    with pytest.raises(MapError, match="2 lanes for 3 points"):
+        heck.project_each(lanes[:2], xy[:3])
 
 
 def test_point_at_clamps_and_roundtrips(heck):
