@@ -32,6 +32,16 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 
+def recorded_profile(name: str, work: Path) -> dict:
+    """The objective's profile of the recovery run's recording (``WORK/recordings/NAME``), measured with
+    the current statistics: the run's ``setup.json`` holds the profile of the objective it ran with."""
+    from experiments.calibration.objective import profile
+    from experiments.calibration.runner import measure_recordings
+    from recognizer.scenario import load_scenario
+
+    return profile(measure_recordings(load_scenario(name), work / "recordings")[1].values)
+
+
 def trial_specs(name: str, work: Path, step: float, seeds: int) -> tuple[list[dict], dict]:
     """The trials of one scenario: (specs, the known parameters); each spec's ``number`` encodes
     (parameter or ``None``, direction, seed) in ``key``."""
@@ -43,6 +53,7 @@ def trial_specs(name: str, work: Path, step: float, seeds: int) -> tuple[list[di
     if not setup_path.is_file() or not truth_path.is_file():
         raise SystemExit(f"{work}: no recovery run of {name} (run calibration_recovery.py --work {work} first)")
     setup = json.loads(setup_path.read_text(encoding="utf-8"))
+    recorded = recorded_profile(name, work)
     truth_sc = apply_overlay(load_scenario(name), read_overlay(truth_path))
     truth = {p.name: float(getattr(truth_sc.drivers, p.name)) for p in PARAMETERS}
     bounds = {p.name: (p.low, p.high) for p in PARAMETERS}
@@ -55,7 +66,7 @@ def trial_specs(name: str, work: Path, step: float, seeds: int) -> tuple[list[di
                 lo, hi = bounds[param]
                 params[param] = min(max(truth[param] * (1.0 + d * step), lo), hi)
             specs.append({"scenario": name, "seed": int(setup["seed"]) + k, "duration": setup["duration"],
-                          "tables": setup["tables"], "recorded": setup["recorded"], "number": len(specs),
+                          "tables": setup["tables"], "recorded": recorded, "number": len(specs),
                           "params": params, "key": (param, d, k)})
     return specs, truth
 

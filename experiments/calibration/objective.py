@@ -7,7 +7,10 @@ scaled by the recorded sample's standard deviation so that every statistic weigh
 one side has no sample of adds ``MISSING_PENALTY``; both empty add 0.
 
 The statistics are those the fitted driver parameters shape (speeds, accelerations, braking,
-headways and gaps, turn speeds and lateral accelerations, stops); jerk (in real recordings mostly
+headways and gaps, turn speeds and lateral accelerations, stops), and four that isolate single
+car-following parameters (``benchmarks/calibration_sensitivity.py`` found the pooled ones blind to them):
+steady-following headways (the desired headway ``tau``), standstill gaps in queues (``min_gap``), the
+strongest braking before a stop (``decel``) and the strongest acceleration after one (``accel``); jerk (in real recordings mostly
 the tracker's noise), lane offsets, yaw rates and heading changes (the map's geometry) are left out.
 
 :data:`PARAMETERS` is the search space: ``[drivers]`` keys of the scenario file with their bounds.
@@ -26,7 +29,8 @@ import numpy as np
 QUANTILES = 200
 MISSING_PENALTY = 1.0
 OBJECTIVE_STATS = ("speed", "speed_junction", "lon_acc", "accel", "braking", "headway_s", "gap_m",
-                   "turn_peak_speed", "turn_max_lat_acc", "lat_acc_junction", "stop_duration", "stop_share")
+                   "turn_peak_speed", "turn_max_lat_acc", "lat_acc_junction", "stop_duration", "stop_share",
+                   "following_headway_s", "standstill_gap_m", "stop_approach_decel", "launch_accel")
 
 
 @dataclass(frozen=True)

@@ -58,7 +58,7 @@ def overlay_text(name: str, tables: dict[str, Any], header: list[str]) -> str:
     return "\n".join(lines)
 
 
-def _recorded(scenario, folder: Path, limit: int | None, quiet: bool):
+def measure_recordings(scenario, folder: Path, limit: int | None = None, quiet: bool = True):
     """(recordings, their realism measurement) of ``scenario`` in ``folder``."""
     from experiments.realism import recordings
     from ogrit_sim.traffic import NetworkZones, combine, measure
@@ -112,7 +112,7 @@ def run(args) -> dict[str, Any]:
     if not Path(args.recordings).is_dir():
         raise _user_error(f"--recordings {args.recordings}: no such folder")
     sc = load_scenario(args.scenario)
-    recs, real = _recorded(sc, Path(args.recordings), args.max_recordings, args.quiet)
+    recs, real = measure_recordings(sc, Path(args.recordings), args.max_recordings, args.quiet)
     counted = count(sc, recs)
     setup = setup_of(sc, args, counted, profile(real.values))
     state = state_dir(Path(args.out))
@@ -193,4 +193,4 @@ def _checks(trials, b) -> list[str]:
     return [f"realism distance {first.value:.4f} -> {b.value:.4f} ({drop:.0f} % lower) in {len(trials)} trials"]
 
 
-__all__ = ["add_arguments", "overlay_text", "run", "setup_of"]
+__all__ = ["add_arguments", "measure_recordings", "overlay_text", "run", "setup_of"]

@@ -30,6 +30,15 @@ no smoothing, so noise in a signal shows in its derivative):
   ``FOLLOW_LATERAL`` of the follower's axis, heading within ``FOLLOW_ANGLE``, at most
   ``FOLLOW_RANGE`` ahead; ``gap_m`` [m] = bumper-to-bumper distance, ``headway_s`` [s] = gap /
   follower speed, counted while the follower moves and the headway is at most ``FOLLOW_MAX_HEADWAY``.
+* Car following proper, from the same pairs: ``following_headway_s`` [s], the headways of *steady*
+  following (follower at ``STEADY_MIN_SPEED`` or faster, within ``STEADY_REL_SPEED`` of its leader's
+  speed, headway at most ``STEADY_MAX_HEADWAY``: the desired time headway, without free drivers far
+  behind); ``standstill_gap_m`` [m], the gaps of a stopped follower behind a stopped leader at most
+  ``STANDSTILL_MAX_GAP`` ahead (a queue: the standstill distance).
+* Per stop inside the track (as for ``stop_duration``): ``stop_approach_decel`` [m/s^2], the most
+  negative longitudinal acceleration in the ``STOP_WINDOW`` before the vehicle stops, and
+  ``launch_accel`` [m/s^2], the largest in the ``STOP_WINDOW`` after it moves off (a stop whose window
+  the track does not cover whole is left out).
 * ``stop_duration`` [s]: runs of speed < ``STOP_SPEED`` lasting at least ``STOP_MIN`` that begin
   and end inside the track (not cut by its start or end); ``stop_share``: per track (at least
   ``STOP_MIN_TRACK`` long) the share of its time spent stopped.
@@ -70,6 +79,11 @@ FOLLOW_MAX_HEADWAY = 6.0  # [s]
 STOP_SPEED = 0.3  # [m/s]
 STOP_MIN = 1.0  # [s]
 STOP_MIN_TRACK = 5.0  # [s]
+STOP_WINDOW = 5.0  # [s] before a stop (its approach) and after it (the launch)
+STEADY_MIN_SPEED = 5.0  # [m/s]
+STEADY_REL_SPEED = 1.0  # [m/s]
+STEADY_MAX_HEADWAY = 4.0  # [s]
+STANDSTILL_MAX_GAP = 10.0  # [m]
 JUMP_TOLERANCE = 1.0  # [m]
 VEHICLE_CLASSES = ("car", "truck_bus")
 
@@ -116,6 +130,10 @@ BANDS: tuple[Band, ...] = (
     Band("headway_s", "median", 0.8, 2.5, "s", "headway"),
     Band("gap_m", "median", 2.0, 25.0, "m", "headway"),
     Band("lane_offset_abs", "median", 0.05, 0.5, "m", "lane-keeping"),
+    Band("following_headway_s", "median", 0.8, 2.5, "s", "headway"),
+    Band("standstill_gap_m", "median", 1.0, 5.0, "m", "standstill"),
+    Band("stop_approach_decel", "median", -3.4, -1.0, "m/s^2", "braking"),
+    Band("launch_accel", "median", 1.0, 3.0, "m/s^2", "acceleration"),
     Band("stop_duration", "median", 1.0, 20.0, "s", "stops"),
     Band("stop_share", "median", 0.0, 0.4, "-", "stops"),
     Band("hard_braking", "share", 0.0, 0.01, "-", "braking"),
@@ -225,6 +243,23 @@ def stops(t: np.ndarray, speed: np.ndarray) -> tuple[np.ndarray, float]:
     return np.asarray([d for d in durations if d >= STOP_MIN]), float(slow.mean()) if len(t) else math.nan
 
 
+def stop_windows(t: np.ndarray, speed: np.ndarray, acc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per stop inside the track of at least ``STOP_MIN``: (the most negative ``acc`` [m/s^2] in the
+    ``STOP_WINDOW`` before it, the largest in the ``STOP_WINDOW`` after it); a stop whose window
+    reaches past the track's start or end gives no value for that window."""
+    slow = speed < STOP_SPEED
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    approach, launch = [], []
+    for a, b in runs(slow):
+        if a == 0 or b == len(t) or t[b - 1] - t[a] + dt < STOP_MIN:
+            continue
+        if t[a] - t[0] >= STOP_WINDOW:
+            approach.append(float(acc[(t >= t[a] - STOP_WINDOW) & (t < t[a])].min()))
+        if t[-1] - t[b] >= STOP_WINDOW:
+            launch.append(float(acc[(t >= t[b]) & (t <= t[b] + STOP_WINDOW)].max()))
+    return np.asarray(approach), np.asarray(launch)
+
+
 def track_gaps(frame: np.ndarray, x: np.ndarray, y: np.ndarray, speed: np.ndarray, rate: float) -> int:
     """Missing frames inside a track plus steps longer than its speed allows (see the module docstring)."""
     if len(frame) < 2:
@@ -248,17 +283,16 @@ def heading_change(frame: np.ndarray, heading: np.ndarray, rate: float, seconds:
 
 # --------------------------------------------------------------------------- following
 
-def following(frame: np.ndarray, track: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray,
-              speed: np.ndarray, length: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(gaps [m], time headways [s]) of every follower at the given rows, grouped by ``frame``.
-
-    All arrays (n,), one row per vehicle and frame; ``track`` tells vehicles apart. See the module
-    docstring for what counts as following.
-    """
+def leaders(frame: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray, speed: np.ndarray,
+            length: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(bumper-to-bumper gap [m], follower speed [m/s], leader speed [m/s]) of every row that has a vehicle
+    ahead (see the module docstring: within ``FOLLOW_LATERAL`` of its axis, heading within
+    ``FOLLOW_ANGLE``, at most ``FOLLOW_RANGE`` ahead), the rows grouped by ``frame``; all arrays (n,),
+    one row per vehicle and frame."""
     order = np.argsort(frame, kind="stable")
     f = frame[order]
     cuts = np.flatnonzero(np.diff(f)) + 1
-    gaps, headways = [], []
+    gaps, v_f, v_l = [], [], []
     for idx in np.split(order, cuts):
         if len(idx) < 2:
             continue
@@ -271,17 +305,41 @@ def following(frame: np.ndarray, track: np.ndarray, x: np.ndarray, y: np.ndarray
             & (np.abs(wrap(h[None, :] - h[:, None])) <= FOLLOW_ANGLE)
         lon = np.where(ok, lon, np.inf)
         j = np.argmin(lon, axis=1)
-        has = np.isfinite(lon[np.arange(len(idx)), j]) & (v >= MOVING)
-        if not has.any():
+        i = np.flatnonzero(np.isfinite(lon[np.arange(len(idx)), j]))
+        if not len(i):
             continue
-        i = np.flatnonzero(has)
-        gap = lon[i, j[i]] - (ln[i] + ln[j[i]]) / 2
-        hw = gap / v[i]
-        keep = (gap > 0) & (hw <= FOLLOW_MAX_HEADWAY)
-        gaps.append(gap[keep])
-        headways.append(hw[keep])
+        gaps.append(lon[i, j[i]] - (ln[i] + ln[j[i]]) / 2)
+        v_f.append(v[i])
+        v_l.append(v[j[i]])
     cat = lambda parts: np.concatenate(parts) if parts else np.zeros(0)  # noqa: E731
-    return cat(gaps), cat(headways)
+    return cat(gaps), cat(v_f), cat(v_l)
+
+
+def following(frame: np.ndarray, track: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray,
+              speed: np.ndarray, length: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(gaps [m], time headways [s]) of every moving follower at the given rows (:func:`leaders`),
+    headways at most ``FOLLOW_MAX_HEADWAY``. ``track`` tells vehicles apart (kept for callers; the
+    rows of one frame are distinct vehicles)."""
+    gap, v, _ = leaders(frame, x, y, heading, speed, length)
+    return _following(gap, v)
+
+
+def _following(gap: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    moving = v >= MOVING
+    gap, v = gap[moving], v[moving]
+    hw = gap / v
+    keep = (gap > 0) & (hw <= FOLLOW_MAX_HEADWAY)
+    return gap[keep], hw[keep]
+
+
+def car_following(gap: np.ndarray, v_follower: np.ndarray, v_leader: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(steady-following headways [s], standstill gaps [m]) of :func:`leaders`' pairs (see the module docstring)."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        hw = np.where(v_follower > 0, gap / np.maximum(v_follower, 1e-9), np.inf)
+    steady = (v_follower >= STEADY_MIN_SPEED) & (np.abs(v_follower - v_leader) <= STEADY_REL_SPEED) \
+        & (gap > 0) & (hw <= STEADY_MAX_HEADWAY)
+    queued = (v_follower < STOP_SPEED) & (v_leader < STOP_SPEED) & (gap > 0) & (gap <= STANDSTILL_MAX_GAP)
+    return hw[steady], gap[queued]
 
 
 # --------------------------------------------------------------------------- the statistics
@@ -343,6 +401,9 @@ def measure(tracks: Iterable, rate: float, in_junction: InJunction, lane_offset:
         vals["turn_peak_speed"].append(tpeak)
         durations, share = stops(t, v)
         vals["stop_duration"].append(durations)
+        approach, launch = stop_windows(t, v, a)
+        vals["stop_approach_decel"].append(approach)
+        vals["launch_accel"].append(launch)
         if t[-1] - t[0] >= STOP_MIN_TRACK:
             vals["stop_share"].append(np.array([share]))
         stopped_n += int(np.count_nonzero(v < STOP_SPEED))
@@ -358,10 +419,13 @@ def measure(tracks: Iterable, rate: float, in_junction: InJunction, lane_offset:
         rows["length"].append(np.full(int(sub.sum()), float(tr.length)))
     if rows["frame"]:
         cat = {k: np.concatenate(v) for k, v in rows.items()}
-        gap_m, headway = following(cat["frame"], cat["track"], cat["x"], cat["y"], cat["heading"], cat["speed"],
-                                   cat["length"])
+        gap, v_f, v_l = leaders(cat["frame"], cat["x"], cat["y"], cat["heading"], cat["speed"], cat["length"])
+        gap_m, headway = _following(gap, v_f)
         vals["gap_m"].append(gap_m)
         vals["headway_s"].append(headway)
+        steady, standstill = car_following(gap, v_f, v_l)
+        vals["following_headway_s"].append(steady)
+        vals["standstill_gap_m"].append(standstill)
     values = {name: (np.concatenate(parts) if parts else np.zeros(0)) for name, parts in vals.items()}
     braking = values["braking"]
     shares = {"hard_braking": _r(np.mean(braking <= HARD_BRAKING)) if len(braking) else None,
@@ -402,5 +466,5 @@ def bands_json(names: Sequence[str] | None = None) -> dict[str, list[float]]:
 
 
 __all__ = ["BANDS", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "UnknownStatisticError", "band", "bands_json",
-           "checks", "combine", "derivative", "following", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
-           "runs", "step_jerk", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]
+           "car_following", "checks", "combine", "derivative", "following", "leaders", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
+           "runs", "step_jerk", "stop_windows", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]

@@ -20,6 +20,12 @@ def sens():
     return mod
 
 
+@pytest.fixture(autouse=True)
+def _no_recording(sens, monkeypatch):
+    """The recorded profile is measured on the recovery run's recording; these folders have none."""
+    monkeypatch.setattr(sens, "recorded_profile", lambda name, work: {"measured": name})
+
+
 def _work(tmp_path: Path) -> Path:
     """A recovery folder as calibration_recovery.py leaves it: the known overlay and the trial setup."""
     (tmp_path / "truth_heckstrasse.toml").write_text(
@@ -37,6 +43,7 @@ def test_trials_step_each_parameter_both_ways_with_shared_seeds(sens, tmp_path):
     assert truth["speed_factor_mean"] == 0.9 and truth["tau"] == 1.4
     assert len(specs) == 2 * (1 + 2 * len(PARAMETERS))
     assert {s["seed"] for s in specs} == {7, 8}  # the recovery run's trial seed and the next
+    assert all(s["recorded"] == {"measured": "heckstrasse"} for s in specs)  # measured now, not setup.json's
     up = next(s for s in specs if s["key"] == ("tau", 1, 1))
     assert up["params"]["tau"] == pytest.approx(1.54) and up["seed"] == 8
     assert {k: v for k, v in up["params"].items() if k != "tau"} == {k: v for k, v in truth.items() if k != "tau"}

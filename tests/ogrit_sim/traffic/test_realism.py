@@ -8,9 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from ogrit_sim.traffic.realism import (BANDS, FOLLOW_MAX_HEADWAY, HARD_BRAKING, STAT_NAMES, Measured, band, checks,
-                                       combine, following, heading_change, measure, path_lateral_acceleration, runs,
-                                       stops, summary, track_gaps, turns, yaw_rate)
+from ogrit_sim.traffic.realism import (BANDS, FOLLOW_MAX_HEADWAY, HARD_BRAKING, STAT_NAMES, Measured, band,
+                                       car_following, checks, combine, following, heading_change, measure,
+                                       path_lateral_acceleration, runs, stop_windows, stops, summary, track_gaps, turns,
+                                       yaw_rate)
 
 RATE = 25.0  # [Hz]
 DESIGN_NAMES = ("lat_acc_junction", "turn_max_lat_acc", "turn_peak_speed", "jerk_abs", "braking", "speed",
@@ -220,3 +221,50 @@ def test_a_statistic_without_a_band_is_a_typed_one_line_error():
             call()
         assert isinstance(e.value, OgritSimError) and isinstance(e.value, KeyError) and "\n" not in str(e.value)
     assert set(bands_json(["speed"])) == {"speed"}
+
+
+def test_steady_following_headway_and_the_standstill_gap_of_a_queue():
+    """Steady following at 10 m/s, 15 m bumper to bumper: headway 1.5 s; the same pair stopped 2.5 m
+    apart is a queue. A follower closing in fast, or crawling, is not steady following."""
+    gap = np.array([15.0, 15.0, 2.5, 2.5, 15.0, 15.0, 30.0])
+    v_f = np.array([10.0, 10.0, 0.0, 0.1, 10.0, 3.0, 10.0])
+    v_l = np.array([10.0, 9.5, 0.0, 0.0, 7.0, 3.0, 10.0])
+    steady, standstill = car_following(gap, v_f, v_l)
+    assert steady.tolist() == pytest.approx([1.5, 1.5, 3.0])  # not: closing at 3 m/s, crawling at 3 m/s
+    assert car_following(np.array([45.0]), np.array([10.0]), np.array([10.0]))[0].size == 0  # 4.5 s: free, not following
+    assert standstill.tolist() == pytest.approx([2.5, 2.5])
+
+
+def test_car_following_through_measure_from_a_queue_that_moves_off():
+    """Two cars stand 2.5 m apart (bumper to bumper) for 4 s and drive off together at 1.5 m/s^2 up to
+    10 m/s: the queue gives standstill gaps of 2.5 m; at a constant 10 m/s (the leader 19.5 m ahead
+    centre to centre) the headway is 1.5 s."""
+    n_stop, n_acc, n_cruise = int(4 * RATE), int(10 / 1.5 * RATE), int(6 * RATE)
+    v = np.concatenate([np.zeros(n_stop), 1.5 * np.arange(1, n_acc + 1) / RATE, np.full(n_cruise, 10.0)])
+    v = np.minimum(v, 10.0)
+    x = np.concatenate([[0.0], np.cumsum((v[1:] + v[:-1]) / 2 / RATE)])
+    a = np.concatenate([[0.0], np.diff(v) * RATE])
+    n = len(v)
+    lead = T(np.arange(n), x + 7.0 + 12.5 * (v / 10.0), np.zeros(n), np.zeros(n), v, a)  # gap 2.5 m at rest, 15 m at 10 m/s
+    follow = T(np.arange(n), x, np.zeros(n), np.zeros(n), v, a)
+    m = measure([lead, follow], RATE, nowhere, no_offset)
+    st = m.stats()
+    queued = int(np.sum((v < 0.3) & (np.arange(n) % 5 == 0)))  # the 0.2 s samples of the two standing (and creeping)
+    assert st["standstill_gap_m"]["median"] == pytest.approx(2.5) and st["standstill_gap_m"]["n"] == queued >= n_stop // 5
+    assert st["following_headway_s"]["median"] == pytest.approx(1.5)
+
+
+def test_braking_before_a_stop_and_the_launch_after_it():
+    """6 s at 10 m/s, braking at -2.5 m/s^2 to a stop (4 s), 3 s stopped, then 1.8 m/s^2 for 5 s: the
+    approach window sees -2.5, the launch window 1.8; a stop at the start of a track has no approach."""
+    acc = np.concatenate([np.zeros(int(6 * RATE)), np.full(int(4 * RATE), -2.5), np.zeros(int(3 * RATE)),
+                          np.full(int(5 * RATE), 1.8), np.zeros(int(2 * RATE))])
+    v = np.maximum(10.0 + np.concatenate([[0.0], np.cumsum(acc[:-1]) / RATE]), 0.0)
+    v[int(10 * RATE):int(13 * RATE)] = 0.0
+    t = np.arange(len(v)) / RATE
+    approach, launch = stop_windows(t, v, acc)
+    assert approach.tolist() == pytest.approx([-2.5]) and launch.tolist() == pytest.approx([1.8])
+    late = int(8 * RATE)  # the track starts 2 s before its stop: its approach window is cut, so no value
+    approach, launch = stop_windows(t[late:], v[late:], acc[late:])
+    assert approach.size == 0 and launch.tolist() == pytest.approx([1.8])
+    assert stop_windows(t[:int(11 * RATE)], v[:int(11 * RATE)], acc[:int(11 * RATE)])[0].size == 0  # ends stopped
