@@ -71,9 +71,28 @@ def trial_specs(name: str, work: Path, step: float, seeds: int) -> tuple[list[di
     return specs, truth
 
 
+def noise_weights(recorded: dict) -> dict[str, float]:
+    """Per statistic, the factor that turns its part of the objective (W1 / recorded std) into W1 / its
+    split-half sampling noise (:func:`experiments.calibration.objective.split_half_noise`): the
+    inverse-noise weighting of the method of simulated moments. A statistic without a noise estimate
+    keeps weight 1."""
+    out = {}
+    for st, p in recorded.items():
+        noise = p.get("noise")
+        out[st] = p["std"] / noise if noise and p.get("std") else 1.0
+    return out
+
+
+def _mean_sem(xs: list[float]) -> tuple[float, float]:
+    return statistics.fmean(xs), (statistics.stdev(xs) / len(xs) ** 0.5 if len(xs) > 1 else float("nan"))
+
+
 def summarise(specs: list[dict], results: dict[int, dict], seeds: int) -> dict:
     """Per parameter and direction: the paired rise of the distance over the known parameters' (mean,
-    standard error over seeds, per statistic), and the noise of the known parameters' distance."""
+    standard error over seeds, per statistic), and the noise of the known parameters' distance. A
+    statistic *sees* a parameter when both steps raise its part by more than 2 standard errors; the
+    verdict is also given for the objective weighted by :func:`noise_weights` (the same trials)."""
+    weights = noise_weights(specs[0]["recorded"]) if specs and specs[0].get("recorded") else {}
     base = {s["key"][2]: results[s["number"]] for s in specs if s["key"][0] is None}
     floor = [base[k]["value"] for k in range(seeds)]
     rows = {}
@@ -90,13 +109,20 @@ def summarise(specs: list[dict], results: dict[int, dict], seeds: int) -> dict:
         for row in dirs.values():
             rise = row.pop("rise")
             parts = row.pop("parts")
-            row["rise_mean"] = statistics.fmean(rise)
-            row["rise_sem"] = statistics.stdev(rise) / len(rise) ** 0.5 if len(rise) > 1 else float("nan")
+            row["rise_mean"], row["rise_sem"] = _mean_sem(rise)
             row["stands_out"] = bool(row["rise_mean"] > 2 * row["rise_sem"]) if len(rise) > 1 else None
             row["parts_mean"] = {st: statistics.fmean(p[st] for p in parts) for st in parts[0]}
+            row["parts_sem"] = {st: _mean_sem([p[st] for p in parts])[1] for st in parts[0]}
+            weighted = [sum(weights.get(st, 1.0) * v for st, v in p.items()) for p in parts]
+            m, se = _mean_sem(weighted)
+            row["weighted"] = {"rise_mean": m, "rise_sem": se, "stands_out": bool(m > 2 * se) if len(rise) > 1 else None}
         dirs["identifiable"] = all(dirs[x]["stands_out"] for x in ("up", "down"))
+        dirs["identifiable_weighted"] = all(dirs[x]["weighted"]["stands_out"] for x in ("up", "down"))
+        dirs["seen_by"] = [st for st in dirs["up"]["parts_mean"]
+                           if all(dirs[x]["parts_mean"][st] > 2 * dirs[x]["parts_sem"][st] for x in ("up", "down"))]
     return {"floor": {"values": floor, "mean": statistics.fmean(floor),
-                      "sd": statistics.stdev(floor) if len(floor) > 1 else float("nan")}, "parameters": rows}
+                      "sd": statistics.stdev(floor) if len(floor) > 1 else float("nan")}, "parameters": rows,
+            "weights": weights}
 
 
 def main(argv=None) -> int:
@@ -134,6 +160,12 @@ def main(argv=None) -> int:
         for param, dirs in summary["parameters"].items():
             cells = "   ".join(f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up"))
             print(f"  {param:18s} {truth[param]:7.3g}  {cells}   {'yes' if dirs['identifiable'] else 'no'}")
+        print("  weighted by the inverse split-half noise of each statistic (the same trials):")
+        for param, dirs in summary["parameters"].items():
+            cells = "   ".join(f"{dirs[x]['weighted']['rise_mean']:+.2f} ± {dirs[x]['weighted']['rise_sem']:.2f}"
+                               for x in ("down", "up"))
+            print(f"  {param:18s} {cells}   {'yes' if dirs['identifiable_weighted'] else 'no'};"
+                  f" seen by: {', '.join(dirs['seen_by']) or 'no statistic'}")
         print("  the statistics each parameter moves most (mean rise of its scaled W1 over both steps):")
         for param, dirs in summary["parameters"].items():
             both = {st: (dirs["down"]["parts_mean"][st] + dirs["up"]["parts_mean"][st]) / 2 for st in OBJECTIVE_STATS}

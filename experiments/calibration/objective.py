@@ -27,6 +27,7 @@ from typing import Any, Mapping
 import numpy as np
 
 QUANTILES = 200
+NOISE_CHUNKS = 20
 MISSING_PENALTY = 1.0
 OBJECTIVE_STATS = ("speed", "speed_junction", "lon_acc", "accel", "braking", "headway_s", "gap_m",
                    "turn_peak_speed", "turn_max_lat_acc", "lat_acc_junction", "stop_duration", "stop_share",
@@ -61,14 +62,31 @@ def _levels() -> np.ndarray:
     return (np.arange(QUANTILES) + 0.5) / QUANTILES
 
 
+def split_half_noise(values: np.ndarray, chunks: int = NOISE_CHUNKS) -> float:
+    """The sampling noise of a statistic's W1 [its unit]: the W1 distance between two halves of its
+    samples, taken as alternate ones of ``chunks`` runs of consecutive samples (the samples come track
+    by track, so each half holds whole stretches of tracks and keeps their correlation); NaN with fewer
+    than two samples a chunk."""
+    v = np.asarray(values, float)
+    v = v[np.isfinite(v)]
+    if len(v) < 2 * chunks:
+        return math.nan
+    parts = np.array_split(v, chunks)
+    a, b = np.concatenate(parts[0::2]), np.concatenate(parts[1::2])
+    return float(np.mean(np.abs(np.quantile(a, _levels()) - np.quantile(b, _levels()))))
+
+
 def profile(values: Mapping[str, np.ndarray]) -> dict[str, dict[str, Any]]:
-    """Per objective statistic: its quantile function on the grid (None when empty) and its std."""
+    """Per objective statistic: its quantile function on the grid (None when empty), its std, its
+    sample count and its :func:`split_half_noise` (None when too few samples: JSON has no NaN)."""
     out = {}
     for name in OBJECTIVE_STATS:
         v = np.asarray(values.get(name, ()), float)
         v = v[np.isfinite(v)]
-        out[name] = ({"q": np.quantile(v, _levels()).tolist(), "std": float(v.std()), "n": int(len(v))}
-                     if len(v) else {"q": None, "std": 0.0, "n": 0})
+        noise = split_half_noise(v)
+        out[name] = ({"q": np.quantile(v, _levels()).tolist(), "std": float(v.std()), "n": int(len(v)),
+                      "noise": noise if math.isfinite(noise) else None}
+                     if len(v) else {"q": None, "std": 0.0, "n": 0, "noise": None})
     return out
 
 
@@ -122,5 +140,5 @@ def run_trial(spec: Mapping[str, Any]) -> dict[str, Any]:
     return out
 
 
-__all__ = ["MISSING_PENALTY", "OBJECTIVE_STATS", "PARAMETERS", "Parameter", "QUANTILES", "distance", "profile",
-           "run_trial", "trial_scenario"]
+__all__ = ["MISSING_PENALTY", "NOISE_CHUNKS", "OBJECTIVE_STATS", "PARAMETERS", "Parameter", "QUANTILES", "distance",
+           "profile", "run_trial", "split_half_noise", "trial_scenario"]

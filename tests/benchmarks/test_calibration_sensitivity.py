@@ -23,7 +23,11 @@ def sens():
 @pytest.fixture(autouse=True)
 def _no_recording(sens, monkeypatch):
     """The recorded profile is measured on the recovery run's recording; these folders have none."""
-    monkeypatch.setattr(sens, "recorded_profile", lambda name, work: {"measured": name})
+    monkeypatch.setattr(sens, "recorded_profile", lambda name, work: dict(PROFILE, measured={"std": 0.0, "of": name}))
+
+
+PROFILE = {"speed": {"std": 1.0, "noise": 0.5}, "headway_s": {"std": 1.0, "noise": 0.01}}
+"""A recorded profile's scales: ``headway_s`` is 50 times less noisy than ``speed`` for its spread."""
 
 
 def _work(tmp_path: Path) -> Path:
@@ -43,7 +47,7 @@ def test_trials_step_each_parameter_both_ways_with_shared_seeds(sens, tmp_path):
     assert truth["speed_factor_mean"] == 0.9 and truth["tau"] == 1.4
     assert len(specs) == 2 * (1 + 2 * len(PARAMETERS))
     assert {s["seed"] for s in specs} == {7, 8}  # the recovery run's trial seed and the next
-    assert all(s["recorded"] == {"measured": "heckstrasse"} for s in specs)  # measured now, not setup.json's
+    assert all(s["recorded"]["measured"]["of"] == "heckstrasse" for s in specs)  # measured now, not setup.json's
     up = next(s for s in specs if s["key"] == ("tau", 1, 1))
     assert up["params"]["tau"] == pytest.approx(1.54) and up["seed"] == 8
     assert {k: v for k, v in up["params"].items() if k != "tau"} == {k: v for k, v in truth.items() if k != "tau"}
@@ -59,12 +63,21 @@ def test_a_parameter_is_identifiable_only_when_both_steps_rise_beyond_the_noise(
     base = {0: 3.0, 1: 5.0, 2: 4.0}  # the known parameters' distance moves a lot with the seed
     rise = {"speed_factor_mean": {-1: (1.0, 1.2, 1.1), 1: (2.0, 2.1, 1.9)},  # clear, paired
             "tau": {-1: (0.3, -0.2, 0.0), 1: (0.10, 0.12, 0.11)}}            # down: noise; up: clear
+    drowned = {"speed": (0.5, -0.6, 0.1), "headway_s": (0.05, 0.06, 0.055)}  # min_gap: a quiet statistic sees it
     results = {}
     for s in specs:
         param, d, k = s["key"]
         r = rise.get(param, {}).get(d, (0.0, 0.0, 0.0))[k] if param else 0.0
-        results[s["number"]] = {"value": base[k] + r, "parts": {"speed": r, "headway_s": r / 2}}
+        parts = {"speed": r, "headway_s": r / 2}
+        if param == "min_gap":
+            parts = {st: v[k] for st, v in drowned.items()}
+            r = sum(parts.values())
+        results[s["number"]] = {"value": base[k] + r, "parts": parts}
     out = sens.summarise(specs, results, 3)
+    mg = out["parameters"]["min_gap"]
+    assert out["weights"]["speed"] == pytest.approx(2.0) and out["weights"]["headway_s"] == pytest.approx(100.0)
+    assert mg["seen_by"] == ["headway_s"] and not mg["identifiable"] and mg["identifiable_weighted"]
+    assert out["parameters"]["tau"]["seen_by"] == [] and out["parameters"]["speed_factor_mean"]["identifiable_weighted"]
     assert out["floor"]["mean"] == pytest.approx(4.0) and out["floor"]["sd"] == pytest.approx(1.0)
     sf, tau = out["parameters"]["speed_factor_mean"], out["parameters"]["tau"]
     assert sf["up"]["rise_mean"] == pytest.approx(2.0) and sf["down"]["rise_mean"] == pytest.approx(1.1)
