@@ -36,9 +36,10 @@ no smoothing, so noise in a signal shows in its derivative):
   behind); ``standstill_gap_m`` [m], the gaps of a stopped follower behind a stopped leader at most
   ``STANDSTILL_MAX_GAP`` ahead (a queue: the standstill distance).
 * Per stop inside the track (as for ``stop_duration``): ``stop_approach_decel`` [m/s^2], the most
-  negative longitudinal acceleration in the ``STOP_WINDOW`` before the vehicle stops, and
-  ``launch_accel`` [m/s^2], the largest in the ``STOP_WINDOW`` after it moves off (a stop whose window
-  the track does not cover whole is left out).
+  negative longitudinal acceleration in the ``STOP_WINDOW`` before the vehicle stops, when it drove at
+  ``STOP_FROM_SPEED`` or faster at the window's start (a stop from speed, not a queue's creep), and
+  ``launch_accel`` [m/s^2], the largest in the ``STOP_WINDOW`` after it moves off, when it drives at
+  ``STOP_FROM_SPEED`` or faster at the window's end (a window the track does not cover whole counts not).
 * ``stop_duration`` [s]: runs of speed < ``STOP_SPEED`` lasting at least ``STOP_MIN`` that begin
   and end inside the track (not cut by its start or end); ``stop_share``: per track (at least
   ``STOP_MIN_TRACK`` long) the share of its time spent stopped.
@@ -80,6 +81,7 @@ STOP_SPEED = 0.3  # [m/s]
 STOP_MIN = 1.0  # [s]
 STOP_MIN_TRACK = 5.0  # [s]
 STOP_WINDOW = 5.0  # [s] before a stop (its approach) and after it (the launch)
+STOP_FROM_SPEED = 5.0  # [m/s] the speed a stop's approach starts from / its launch reaches
 STEADY_MIN_SPEED = 5.0  # [m/s]
 STEADY_REL_SPEED = 1.0  # [m/s]
 STEADY_MAX_HEADWAY = 4.0  # [s]
@@ -245,8 +247,9 @@ def stops(t: np.ndarray, speed: np.ndarray) -> tuple[np.ndarray, float]:
 
 def stop_windows(t: np.ndarray, speed: np.ndarray, acc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per stop inside the track of at least ``STOP_MIN``: (the most negative ``acc`` [m/s^2] in the
-    ``STOP_WINDOW`` before it, the largest in the ``STOP_WINDOW`` after it); a stop whose window
-    reaches past the track's start or end gives no value for that window."""
+    ``STOP_WINDOW`` before it, the largest in the ``STOP_WINDOW`` after it); a window that reaches past
+    the track's start or end, or whose outer end is slower than ``STOP_FROM_SPEED`` (a creep in a
+    queue), gives no value."""
     slow = speed < STOP_SPEED
     dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
     approach, launch = [], []
@@ -254,9 +257,13 @@ def stop_windows(t: np.ndarray, speed: np.ndarray, acc: np.ndarray) -> tuple[np.
         if a == 0 or b == len(t) or t[b - 1] - t[a] + dt < STOP_MIN:
             continue
         if t[a] - t[0] >= STOP_WINDOW:
-            approach.append(float(acc[(t >= t[a] - STOP_WINDOW) & (t < t[a])].min()))
+            w = (t >= t[a] - STOP_WINDOW) & (t < t[a])
+            if speed[np.argmax(w)] >= STOP_FROM_SPEED:
+                approach.append(float(acc[w].min()))
         if t[-1] - t[b] >= STOP_WINDOW:
-            launch.append(float(acc[(t >= t[b]) & (t <= t[b] + STOP_WINDOW)].max()))
+            w = (t >= t[b]) & (t <= t[b] + STOP_WINDOW)
+            if speed[len(w) - 1 - np.argmax(w[::-1])] >= STOP_FROM_SPEED:
+                launch.append(float(acc[w].max()))
     return np.asarray(approach), np.asarray(launch)
 
 

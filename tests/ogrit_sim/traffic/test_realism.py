@@ -255,8 +255,9 @@ def test_car_following_through_measure_from_a_queue_that_moves_off():
 
 
 def test_braking_before_a_stop_and_the_launch_after_it():
-    """6 s at 10 m/s, braking at -2.5 m/s^2 to a stop (4 s), 3 s stopped, then 1.8 m/s^2 for 5 s: the
-    approach window sees -2.5, the launch window 1.8; a stop at the start of a track has no approach."""
+    """6 s at 10 m/s, braking at -2.5 m/s^2 to a stop (4 s), 3 s stopped, then 1.8 m/s^2 for 5 s (to 9 m/s):
+    the approach window sees -2.5, the launch window 1.8; a stop at the start of a track has no approach,
+    and a creep at 1 m/s between stops in a queue neither."""
     acc = np.concatenate([np.zeros(int(6 * RATE)), np.full(int(4 * RATE), -2.5), np.zeros(int(3 * RATE)),
                           np.full(int(5 * RATE), 1.8), np.zeros(int(2 * RATE))])
     v = np.maximum(10.0 + np.concatenate([[0.0], np.cumsum(acc[:-1]) / RATE]), 0.0)
@@ -268,3 +269,5 @@ def test_braking_before_a_stop_and_the_launch_after_it():
     approach, launch = stop_windows(t[late:], v[late:], acc[late:])
     assert approach.size == 0 and launch.tolist() == pytest.approx([1.8])
     assert stop_windows(t[:int(11 * RATE)], v[:int(11 * RATE)], acc[:int(11 * RATE)])[0].size == 0  # ends stopped
+    creep = np.concatenate([np.full(int(6 * RATE), 1.0), np.zeros(int(3 * RATE)), np.full(int(6 * RATE), 1.0)])
+    assert all(w.size == 0 for w in stop_windows(np.arange(len(creep)) / RATE, creep, np.zeros(len(creep))))  # a queue's creep
