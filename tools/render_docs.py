@@ -597,6 +597,11 @@ def render_sensitivity(doc: dict) -> str:
              "error over the seeds); a parameter is *identifiable* when both steps raise it by more than two standard "
              f"errors. One that is not cannot be recovered within {step:.0f} % by any search on this objective at "
              "this trial length. *Moves most*: the statistics whose scaled W1 rises most (mean over both steps).", ""]
+    weighted = all("identifiable_weighted" in d for sc in doc["scenarios"].values() for d in sc["parameters"].values())
+    if weighted:
+        parts += ["*Weighted*: the same trials, each statistic's W1 divided by its split-half sampling noise in the "
+                  "recording instead of its spread (the inverse-noise weighting of the method of simulated moments); "
+                  "*seen by*: the statistics that both steps raise by more than two standard errors on their own.", ""]
     for name, sc in doc["scenarios"].items():
         fl = sc["floor"]
         rows = []
@@ -604,14 +609,16 @@ def render_sensitivity(doc: dict) -> str:
             both = {k: (dirs["down"]["parts_mean"][k] + dirs["up"]["parts_mean"][k]) / 2
                     for k in dirs["down"]["parts_mean"]}
             top = sorted(both, key=both.get, reverse=True)[:2]
-            rows.append([param, fmt(sc["truth"][param])]
-                        + [f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up")]
-                        + ["yes" if dirs["identifiable"] else "**no**",
-                           ", ".join(f"{k} {both[k]:+.3f}" for k in top)])
+            row = [param, fmt(sc["truth"][param])] \
+                + [f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up")] \
+                + ["yes" if dirs["identifiable"] else "**no**", ", ".join(f"{k} {both[k]:+.3f}" for k in top)]
+            if weighted:
+                row += ["yes" if dirs["identifiable_weighted"] else "**no**", ", ".join(dirs["seen_by"]) or "-"]
+            rows.append(row)
+        head = ["parameter", "known", f"-{step:.0f} %", f"+{step:.0f} %", "identifiable", "moves most"] \
+            + (["weighted: identifiable", "seen by"] if weighted else [])
         parts += [f"**{name}**: {sc['trials']} trials; distance at the known parameters {fl['mean']:.3f} "
-                  f"(sd {fl['sd']:.3f} over the seeds).", "",
-                  table(["parameter", "known", f"-{step:.0f} %", f"+{step:.0f} %", "identifiable", "moves most"],
-                        rows), ""]
+                  f"(sd {fl['sd']:.3f} over the seeds).", "", table(head, rows), ""]
     return "\n".join(parts + [made_by(doc), ""])
 
 
