@@ -13,7 +13,7 @@ parameter whose 10 % steps do not stand out cannot be recovered within 10 % by a
 at this trial length: the limit lies in the measurements, not in the optimiser.
 
     python benchmarks/calibration_sensitivity.py --work DIR [--scenarios heckstrasse,neuweiler] [--step 0.1]
-        [--seeds 3] [--jobs 2] [--json-out FILE]
+        [--seeds 3] [--jobs 2] [--duration S] [--json-out FILE]
 
 ``DIR`` is a ``calibration_recovery.py --work`` folder (its ``truth_SCENARIO.toml`` and
 ``calibrated_SCENARIO.calibration/setup.json``); trials run on local processes.
@@ -42,9 +42,11 @@ def recorded_profile(name: str, work: Path) -> dict:
     return profile(measure_recordings(load_scenario(name), work / "recordings")[1].values)
 
 
-def trial_specs(name: str, work: Path, step: float, seeds: int) -> tuple[list[dict], dict]:
+def trial_specs(name: str, work: Path, step: float, seeds: int,
+                duration: float | None = None) -> tuple[list[dict], dict]:
     """The trials of one scenario: (specs, the known parameters); each spec's ``number`` encodes
-    (parameter or ``None``, direction, seed) in ``key``."""
+    (parameter or ``None``, direction, seed) in ``key``. ``duration`` [s]: the trials' length (None:
+    the recovery run's)."""
     from experiments.calibration.objective import PARAMETERS
     from recognizer.scenario import apply_overlay, load_scenario, read_overlay
 
@@ -65,7 +67,8 @@ def trial_specs(name: str, work: Path, step: float, seeds: int) -> tuple[list[di
             if param is not None:
                 lo, hi = bounds[param]
                 params[param] = min(max(truth[param] * (1.0 + d * step), lo), hi)
-            specs.append({"scenario": name, "seed": int(setup["seed"]) + k, "duration": setup["duration"],
+            specs.append({"scenario": name, "seed": int(setup["seed"]) + k,
+                          "duration": float(duration or setup["duration"]),
                           "tables": setup["tables"], "recorded": recorded, "number": len(specs),
                           "params": params, "key": (param, d, k)})
     return specs, truth
@@ -132,16 +135,20 @@ def main(argv=None) -> int:
     ap.add_argument("--step", type=float, default=0.10, help="relative step of each parameter (the 10 %% tolerance)")
     ap.add_argument("--seeds", type=int, default=3, help="trial seeds (the recovery run's seed and the next ones)")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--duration", type=float, default=None,
+                    help="[s] simulated per trial (default: the recovery run's trial length)")
     ap.add_argument("--json-out", type=Path, default=None)
     args = ap.parse_args(argv)
     if not 0 < args.step < 1 or args.seeds < 2 or args.jobs < 1:
         ap.error("--step must lie in (0, 1), --seeds be >= 2 (a standard error needs two) and --jobs >= 1")
+    if args.duration is not None and not 60.0 <= args.duration <= 86400.0:
+        ap.error("--duration must lie in [60, 86400] s")
     from experiments.calibration.objective import OBJECTIVE_STATS, run_trial
     from experiments.executors import LocalExecutor
 
     out = {}
     for name in args.scenarios.split(","):
-        specs, truth = trial_specs(name, args.work, args.step, args.seeds)
+        specs, truth = trial_specs(name, args.work, args.step, args.seeds, args.duration)
         t0 = time.perf_counter()
         results = {}
         for i, r in LocalExecutor(args.jobs).map_unordered(run_trial, [{k: v for k, v in s.items() if k != "key"}
@@ -150,10 +157,11 @@ def main(argv=None) -> int:
                 raise SystemExit(f"{name}: trial {i} failed: {r.get('error')}")
             results[specs[i]["number"]] = r
         summary = summarise(specs, results, args.seeds)
-        summary.update(truth=truth, wall_s=round(time.perf_counter() - t0, 1), trials=len(specs))
+        summary.update(truth=truth, wall_s=round(time.perf_counter() - t0, 1), trials=len(specs),
+                       duration=specs[0]["duration"])
         out[name] = summary
         fl = summary["floor"]
-        print(f"\n{name}: {len(specs)} trials in {summary['wall_s']:.0f} s; distance at the known parameters "
+        print(f"\n{name}: {len(specs)} trials of {summary['duration']:g} s in {summary['wall_s']:.0f} s; distance at the known parameters "
               f"{fl['mean']:.3f} (sd {fl['sd']:.3f} over {args.seeds} trial seeds)")
         print(f"  {'parameter':18s} {'known':>7s}  rise of the distance for -{100 * args.step:.0f} % / "
               f"+{100 * args.step:.0f} % (mean ± se over seeds)   identifiable at {100 * args.step:.0f} %")

@@ -617,7 +617,8 @@ def render_sensitivity(doc: dict) -> str:
             rows.append(row)
         head = ["parameter", "known", f"-{step:.0f} %", f"+{step:.0f} %", "identifiable", "moves most"] \
             + (["weighted: identifiable", "seen by"] if weighted else [])
-        parts += [f"**{name}**: {sc['trials']} trials; distance at the known parameters {fl['mean']:.3f} "
+        length = f" of {sc['duration']:g} s" if sc.get("duration") else ""
+        parts += [f"**{name}**: {sc['trials']} trials{length}; distance at the known parameters {fl['mean']:.3f} "
                   f"(sd {fl['sd']:.3f} over the seeds).", "", table(head, rows), ""]
     return "\n".join(parts + [made_by(doc), ""])
 

@@ -54,6 +54,8 @@ def test_trials_step_each_parameter_both_ways_with_shared_seeds(sens, tmp_path):
     low = next(s for s in specs if s["key"] == ("speed_factor_dev", -1, 0))  # clipped into the search interval
     lo = next(p.low for p in PARAMETERS if p.name == "speed_factor_dev")
     assert low["params"]["speed_factor_dev"] >= lo
+    assert {s["duration"] for s in specs} == {600.0}  # the recovery run's trial length, unless told
+    assert {s["duration"] for s in sens.trial_specs("heckstrasse", tmp_path, 0.1, 2, 1800.0)[0]} == {1800.0}
     with pytest.raises(SystemExit, match="no recovery run of neuweiler"):
         sens.trial_specs("neuweiler", tmp_path, 0.1, 2)
 
