@@ -232,6 +232,16 @@ def test_the_sharing_block_takes_the_shared_run_that_has_the_per_scenario_runs_a
     text = rd.render_learning_curve(files)
     assert "| Bendplatz | 5 | +0.020 (-0.010 to +0.050) |" in text  # paired with the curve, not the 135 run
     assert text.count("A run of one amount") == 1 and "at 135 training minutes" in text
+    # a longer curve on other recordings (simulated for 135 min) has the same amounts and more: the
+    # per-scenario run (simulated for 45) is still paired with the curve of its own recordings
+    longer = {"training": "shared", "settings": {"simulated_minutes": 135.0}, "provenance": PROV,
+              "scenarios": {"bendplatz": {"ogrit": [pt(5.0, [0.9, 0.9]), pt(45.0, [0.9, 0.9]), pt(135.0, [0.9, 0.9])]}}}
+    for d in (curve, alone):
+        d["settings"] = {"simulated_minutes": 45.0}
+    files = {"learning_curve_full/learning_curve.json": longer, "learning_curve/learning_curve.json": curve,
+             "learning_curve_per-scenario/learning_curve.json": alone}
+    text = rd.render_learning_curve(files)
+    assert "| Bendplatz | 5 | +0.020 (-0.010 to +0.050) |" in text and "the recordings simulated for 135 minutes" in text
 
 
 def test_the_learning_curve_cost_line_says_what_training_took(rd):

@@ -347,9 +347,16 @@ def render_learning_curve(files: Docs) -> str:
     blocks = [learning_curve_block(key, doc) for key, doc in sorted(files.items())]
     shared = [d for d in files.values() if d.get("training", "shared") == "shared"]
     alone = [d for d in files.values() if d.get("training") == "per-scenario"]
-    if shared and alone:  # the shared run with the most amounts in common with the per-scenario one
-        blocks.append(sharing_block(max(shared, key=lambda d: len(_amounts(d) & _amounts(alone[0]))), alone[0]))
+    if shared and alone:  # the shared run on the same recordings with the most amounts in common
+        same = [d for d in shared if _simulated(d) == _simulated(alone[0])] or shared
+        blocks.append(sharing_block(max(same, key=lambda d: len(_amounts(d) & _amounts(alone[0]))), alone[0]))
     return "\n".join(blocks)
+
+
+def _simulated(doc: dict) -> float | None:
+    """The minutes the training recordings of a learning-curve document were simulated for (which
+    traffic it trained on: two runs of other lengths drew other vehicles)."""
+    return doc.get("settings", {}).get("simulated_minutes")
 
 
 def _amounts(doc: dict) -> set[float]:
@@ -401,7 +408,9 @@ def learning_curve_block(key: str, doc: dict) -> str:
              "",
              "`ogrit-sim experiment learning-curve`: true-goal probability on the fixed test recordings against "
              "the minutes of simulated training traffic per scenario, spread over the scenario's training recordings "
-             "(nested: a smaller amount is the first part of each recording of a larger one); "
+             "(nested: a smaller amount is the first part of each recording of a larger one"
+             + (f"; the recordings simulated for {st['simulated_minutes']:g} minutes" if st.get("simulated_minutes") else "")
+             + "); "
              + ("the models that share across scenarios (OGRIT's trees, the LSTM) trained on all the scenarios shown"
                 if shared else
                 "every model trained on each scenario alone")
