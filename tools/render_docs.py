@@ -344,7 +344,8 @@ def render_realism(files: Docs) -> str:
 @renderer("learning-curve", "results", "Learning curve", "learning_curve.json")
 def render_learning_curve(files: Docs) -> str:
     """One block a ``learning_curve.json`` (e.g. a shared and a ``--per-scenario`` run)."""
-    blocks = [learning_curve_block(key, doc) for key, doc in sorted(files.items())]
+    order = lambda kv: (kv[1].get("training", "shared") != "shared", -len(_amounts(kv[1])), kv[0])  # noqa: E731
+    blocks = [learning_curve_block(key, doc) for key, doc in sorted(files.items(), key=order)]  # shared, longest first
     shared = [d for d in files.values() if d.get("training", "shared") == "shared"]
     alone = [d for d in files.values() if d.get("training") == "per-scenario"]
     if shared and alone:  # the shared run on the same recordings with the most amounts in common
