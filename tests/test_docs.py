@@ -287,3 +287,21 @@ def test_the_learning_curve_page_says_when_more_data_calibrates_rather_than_shar
     text = "\n".join(rd.curve_findings(doc))
     assert "OGRIT from 5 to 45 min" in text and "better calibrated with more data" in text
     assert "GRIT from 5 to 45 min" in text and "both scores improve" in text
+
+
+def test_a_second_sensitivity_run_is_rendered_after_the_first_without_its_introduction(rd):
+    """``calibration_sensitivity.json`` first with the explanation, a run of longer trials after it."""
+    dirs = lambda r: {"rise_mean": r, "rise_sem": 0.01, "stands_out": True, "parts_mean": {"speed": r},  # noqa: E731
+                      "parts_sem": {"speed": 0.01}, "weighted": {}}
+    run = lambda d: {"settings": {"step": 0.1, "seeds": 3}, "provenance": PROV,  # noqa: E731
+                     "scenarios": {"heckstrasse": {"trials": 51, "duration": d, "floor": {"mean": 5.0, "sd": 1.0},
+                                                   "truth": {"tau": 1.4},
+                                                   "parameters": {"tau": {"down": dirs(0.1), "up": dirs(0.2),
+                                                                          "identifiable": True,
+                                                                          "identifiable_weighted": False,
+                                                                          "seen_by": ["speed"]}}}}}
+    text = rd.render_calibration({"calibration_sensitivity_1800.json": run(1800.0),
+                                  "calibration_sensitivity.json": run(600.0)})
+    assert text.count("### Which parameters the objective can tell apart") == 1
+    assert text.index("51 trials of 600 s") < text.index("The same measurement with trials of 1800 s")
+    assert "| tau | 1.400 | +0.100 ± 0.010 | +0.200 ± 0.010 | yes | speed +0.150 | **no** | speed |" in text

@@ -586,19 +586,26 @@ def paired_over_seeds(scen: dict, amount: float) -> list[str]:
 
 
 @renderer("calibration", "results", "Calibration: parameter recovery", "calibration_recovery.json",
-          "calibration_sensitivity.json")
+          "calibration_sensitivity*.json")
 def render_calibration(files: Docs) -> str:
+    """The recovery table, then each sensitivity run (``calibration_sensitivity.json`` first, then the
+    others, e.g. ``calibration_sensitivity_1800.json`` with longer trials), the explanation once."""
     parts = [render_recovery(files["calibration_recovery.json"])] if "calibration_recovery.json" in files else []
-    if "calibration_sensitivity.json" in files:
-        parts.append(render_sensitivity(files["calibration_sensitivity.json"]))
+    runs = sorted((k for k in files if Path(k).name.startswith("calibration_sensitivity")),
+                  key=lambda k: (Path(k).name != "calibration_sensitivity.json", k))
+    parts += [render_sensitivity(files[k], intro=i == 0) for i, k in enumerate(runs)]
     return "\n".join(parts)
 
 
-def render_sensitivity(doc: dict) -> str:
+def render_sensitivity(doc: dict, intro: bool = True) -> str:
     """Which parameters a step of ``--step`` moves the objective by more than its noise
-    (``benchmarks/calibration_sensitivity.py``)."""
+    (``benchmarks/calibration_sensitivity.py``); ``intro``: with the heading and what the columns mean."""
     st = doc.get("settings", {})
     step = 100 * st.get("step", 0.1)
+    if not intro:
+        lengths = sorted({sc.get("duration") for sc in doc["scenarios"].values() if sc.get("duration")})
+        parts = [f"The same measurement with trials of {', '.join(f'{x:g}' for x in lengths) or '?'} s:", ""]
+        return "\n".join(parts + _sensitivity_tables(doc, step) + [made_by(doc), ""])
     parts = ["### Which parameters the objective can tell apart", "",
              f"`benchmarks/calibration_sensitivity.py`: at the known parameters of the recovery run, each parameter "
              f"{step:.0f} % below and above its known value, {st.get('seeds', '?')} trial seeds each (the recovery "
@@ -607,11 +614,20 @@ def render_sensitivity(doc: dict) -> str:
              "error over the seeds); a parameter is *identifiable* when both steps raise it by more than two standard "
              f"errors. One that is not cannot be recovered within {step:.0f} % by any search on this objective at "
              "this trial length. *Moves most*: the statistics whose scaled W1 rises most (mean over both steps).", ""]
-    weighted = all("identifiable_weighted" in d for sc in doc["scenarios"].values() for d in sc["parameters"].values())
-    if weighted:
+    if _weighted(doc):
         parts += ["*Weighted*: the same trials, each statistic's W1 divided by its split-half sampling noise in the "
                   "recording instead of its spread (the inverse-noise weighting of the method of simulated moments); "
                   "*seen by*: the statistics that both steps raise by more than two standard errors on their own.", ""]
+    return "\n".join(parts + _sensitivity_tables(doc, step) + [made_by(doc), ""])
+
+
+def _weighted(doc: dict) -> bool:
+    return all("identifiable_weighted" in d for sc in doc["scenarios"].values() for d in sc["parameters"].values())
+
+
+def _sensitivity_tables(doc: dict, step: float) -> list[str]:
+    """One table a scenario of a sensitivity run."""
+    weighted, parts = _weighted(doc), []
     for name, sc in doc["scenarios"].items():
         fl = sc["floor"]
         rows = []
@@ -630,7 +646,7 @@ def render_sensitivity(doc: dict) -> str:
         length = f" of {sc['duration']:g} s" if sc.get("duration") else ""
         parts += [f"**{name}**: {sc['trials']} trials{length}; distance at the known parameters {fl['mean']:.3f} "
                   f"(sd {fl['sd']:.3f} over the seeds).", "", table(head, rows), ""]
-    return "\n".join(parts + [made_by(doc), ""])
+    return parts
 
 
 def render_recovery(doc: dict) -> str:
