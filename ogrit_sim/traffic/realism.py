@@ -258,11 +258,11 @@ def stop_windows(t: np.ndarray, speed: np.ndarray, acc: np.ndarray) -> tuple[np.
             continue
         if t[a] - t[0] >= STOP_WINDOW:
             w = (t >= t[a] - STOP_WINDOW) & (t < t[a])
-            if speed[np.argmax(w)] >= STOP_FROM_SPEED:
+            if w.any() and speed[np.argmax(w)] >= STOP_FROM_SPEED:  # (empty across a gap in the frames)
                 approach.append(float(acc[w].min()))
         if t[-1] - t[b] >= STOP_WINDOW:
             w = (t >= t[b]) & (t <= t[b] + STOP_WINDOW)
-            if speed[len(w) - 1 - np.argmax(w[::-1])] >= STOP_FROM_SPEED:
+            if w.any() and speed[len(w) - 1 - np.argmax(w[::-1])] >= STOP_FROM_SPEED:
                 launch.append(float(acc[w].max()))
     return np.asarray(approach), np.asarray(launch)
 

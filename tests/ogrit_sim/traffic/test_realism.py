@@ -269,5 +269,8 @@ def test_braking_before_a_stop_and_the_launch_after_it():
     approach, launch = stop_windows(t[late:], v[late:], acc[late:])
     assert approach.size == 0 and launch.tolist() == pytest.approx([1.8])
     assert stop_windows(t[:int(11 * RATE)], v[:int(11 * RATE)], acc[:int(11 * RATE)])[0].size == 0  # ends stopped
+    gap = np.r_[0:int(2 * RATE), int(10 * RATE):len(t)]  # the frames jump from 2 s to the stop at 10 s: an empty window
+    approach, launch = stop_windows(t[gap], v[gap], acc[gap])
+    assert approach.size == 0 and launch.tolist() == pytest.approx([1.8])
     creep = np.concatenate([np.full(int(6 * RATE), 1.0), np.zeros(int(3 * RATE)), np.full(int(6 * RATE), 1.0)])
     assert all(w.size == 0 for w in stop_windows(np.arange(len(creep)) / RATE, creep, np.zeros(len(creep))))  # a queue's creep
