@@ -237,25 +237,29 @@ def turns(heading: np.ndarray, speed: np.ndarray, lat_acc: np.ndarray, in_juncti
     return np.asarray(max_lat), np.asarray(peak)
 
 
+def inner_stops(t: np.ndarray, speed: np.ndarray) -> list[tuple[int, int]]:
+    """The stops inside the track: ``(start, stop)`` index runs of speed < ``STOP_SPEED`` that begin and
+    end inside it (not cut by its start or end) and last at least ``STOP_MIN`` (the last sample's
+    period included)."""
+    dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    return [(a, b) for a, b in runs(speed < STOP_SPEED)
+            if a > 0 and b < len(t) and t[b - 1] - t[a] + dt >= STOP_MIN]
+
+
 def stops(t: np.ndarray, speed: np.ndarray) -> tuple[np.ndarray, float]:
     """(durations [s] of the stops inside the track, share of its time stopped)."""
-    slow = speed < STOP_SPEED
     dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
-    durations = [t[b - 1] - t[a] + dt for a, b in runs(slow) if a > 0 and b < len(t)]
-    return np.asarray([d for d in durations if d >= STOP_MIN]), float(slow.mean()) if len(t) else math.nan
+    durations = [t[b - 1] - t[a] + dt for a, b in inner_stops(t, speed)]
+    return np.asarray(durations), float((speed < STOP_SPEED).mean()) if len(t) else math.nan
 
 
 def stop_windows(t: np.ndarray, speed: np.ndarray, acc: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per stop inside the track of at least ``STOP_MIN``: (the most negative ``acc`` [m/s^2] in the
-    ``STOP_WINDOW`` before it, the largest in the ``STOP_WINDOW`` after it); a window that reaches past
-    the track's start or end, or whose outer end is slower than ``STOP_FROM_SPEED`` (a creep in a
-    queue), gives no value."""
-    slow = speed < STOP_SPEED
-    dt = float(np.median(np.diff(t))) if len(t) > 1 else 0.0
+    """Per stop of :func:`inner_stops`: (the most negative ``acc`` [m/s^2] in the ``STOP_WINDOW``
+    before it, the largest in the ``STOP_WINDOW`` after it); a window that reaches past the track's
+    start or end, or whose outer end is slower than ``STOP_FROM_SPEED`` (a creep in a queue), gives no
+    value."""
     approach, launch = [], []
-    for a, b in runs(slow):
-        if a == 0 or b == len(t) or t[b - 1] - t[a] + dt < STOP_MIN:
-            continue
+    for a, b in inner_stops(t, speed):
         if t[a] - t[0] >= STOP_WINDOW:
             w = (t >= t[a] - STOP_WINDOW) & (t < t[a])
             if w.any() and speed[np.argmax(w)] >= STOP_FROM_SPEED:  # (empty across a gap in the frames)
@@ -341,8 +345,7 @@ def _following(gap: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def car_following(gap: np.ndarray, v_follower: np.ndarray, v_leader: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(steady-following headways [s], standstill gaps [m]) of :func:`leaders`' pairs (see the module docstring)."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        hw = np.where(v_follower > 0, gap / np.maximum(v_follower, 1e-9), np.inf)
+    hw = gap / np.maximum(v_follower, 1e-9)  # (only read where the follower drives STEADY_MIN_SPEED or faster)
     steady = (v_follower >= STEADY_MIN_SPEED) & (np.abs(v_follower - v_leader) <= STEADY_REL_SPEED) \
         & (gap > 0) & (hw <= STEADY_MAX_HEADWAY)
     queued = (v_follower < STOP_SPEED) & (v_leader < STOP_SPEED) & (gap > 0) & (gap <= STANDSTILL_MAX_GAP)
@@ -474,4 +477,4 @@ def bands_json(names: Sequence[str] | None = None) -> dict[str, list[float]]:
 
 __all__ = ["BANDS", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "UnknownStatisticError", "band", "bands_json",
            "car_following", "checks", "combine", "derivative", "following", "leaders", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
-           "runs", "step_jerk", "stop_windows", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]
+           "inner_stops", "runs", "step_jerk", "stop_windows", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]
