@@ -87,3 +87,10 @@ def test_a_parameter_is_identifiable_only_when_both_steps_rise_beyond_the_noise(
     assert tau["up"]["stands_out"] and not tau["down"]["stands_out"]  # one clear direction is not enough
     assert sf["up"]["parts_mean"]["headway_s"] == pytest.approx(1.0)
     assert not out["parameters"]["accel"]["identifiable"]  # no rise at all
+
+
+@pytest.mark.parametrize("duration", ["5", "1e9", "nan"])
+def test_a_trial_length_out_of_bounds_is_a_usage_error(sens, tmp_path, duration, capsys):
+    with pytest.raises(SystemExit) as e:
+        sens.main(["--work", str(_work(tmp_path)), "--duration", duration])
+    assert e.value.code == 2 and "--duration must lie in [60, 86400] s" in capsys.readouterr().err
