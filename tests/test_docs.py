@@ -340,10 +340,17 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     for part in ("within", "cross-dataset"):
         (run / part / "bendplatz").mkdir(parents=True)
         (run / part / "bendplatz" / "metrics.json").write_text(json.dumps(doc))
+    timing = {"extraction": {"bendplatz": {"extraction_s": 5400.0, "simulated_min": 200.0, "recordings": 10},
+                             "heckstrasse": {"extraction_s": 1800.0, "simulated_min": 60.0, "recordings": 3}},
+              "jobs": 2, "executor": "local", "training_cpu_s": {"lstm": 7200.0, "ogrit": 300.0},
+              "wall_s_this_invocation": 5400.0, "wall_s_by_phase": {"extraction": 60.0, "training": 5040.0,
+                                                                    "evaluation": 300.0},
+              "provenance": {**PROV, "command": "ogrit-sim experiment paper --out paper-run"}}
+    (run / "timing.json").write_text(json.dumps({"parts": {"within": timing}}))
     data = tmp_path / "docs" / "data"
     rd.refresh_from("paper", run, data)
     assert sorted(p.relative_to(data).as_posix() for p in data.rglob("*.json")) == [
-        "paper/cross-dataset/bendplatz/metrics.json", "paper/within/bendplatz/metrics.json"]
+        "paper/cross-dataset/bendplatz/metrics.json", "paper/timing.json", "paper/within/bendplatz/metrics.json"]
     docs = {**rd.load(), **rd.load(data)}
     text = rd.render("results", docs)
     assert text.index("## At the datasets' scale: the paper preset") < text.index("## Within datasets: the demo")
@@ -351,3 +358,9 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     assert "0.612 ± 0.004" in block and "12345" in block
     assert "- FAIL bendplatz: OGRIT 0.612 > GRIT 0.634" in block
     assert "ogrit-sim experiment paper --out paper-run" in block
+    cost = next(line for line in block.splitlines() if line.startswith("*Cost of the within part"))
+    assert "on 2 workers (local)" in cost and "13 recordings (260 simulated minutes)" in cost
+    assert "2.00 hours of worker time (Bendplatz 27.0 s, Heckstrasse 30.0 s a simulated minute" in cost
+    assert "about 1.00 hours of wall time" in cost and "training took 125 CPU minutes (LSTM 120.0, OGRIT 5.0)" in cost
+    assert "ran 1.50 hours (extraction 1 min, training 84 min, evaluation 5 min)" in cost
+    assert "an earlier invocation had extracted the recordings" in cost

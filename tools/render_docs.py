@@ -176,7 +176,7 @@ def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
 
 
 @renderer("paper", "results", "At the datasets' scale: the paper preset", "paper/within/*/metrics.json",
-          "paper/cross-dataset/*/metrics.json")
+          "paper/cross-dataset/*/metrics.json", "paper/timing.json")
 def render_paper(files: Docs) -> str:
     """``ogrit-sim experiment paper`` (its ``within/`` and ``cross-dataset/`` metrics): the tables and the
     paper's findings checked on it, line by line; the demo below is the quick check."""
@@ -201,7 +201,37 @@ def render_paper(files: Docs) -> str:
     if cross:
         parts += ["Cross-dataset (trained on rdb1-7, tested on Neuweiler):", "", true_goal_table(cross), "",
                   made_by(cross[0]), ""]
+    timing = (files.get("paper/timing.json") or {}).get("parts") or {}
+    for part in ("within", "cross-dataset"):
+        if part in timing:
+            parts += [paper_cost(part, timing[part]), ""]
     return "\n".join(parts)
+
+
+def paper_cost(part: str, t: dict) -> str:
+    """What a part of the paper preset cost (``timing.json``, written by the run: the extraction jobs' worker
+    time from the cache, the models' training CPU time, the wall time of the invocation that finished it)."""
+    ext = t.get("extraction") or {}
+    work = sum(e["extraction_s"] for e in ext.values())
+    mins = sum(e["simulated_min"] for e in ext.values())
+    recs = sum(e.get("recordings", 0) for e in ext.values())
+    rates = ", ".join(f"{sc.capitalize()} {e['extraction_s'] / e['simulated_min']:.1f} s"
+                      for sc, e in ext.items() if e.get("simulated_min"))
+    train = t.get("training_cpu_s") or {}
+    phases = t.get("wall_s_by_phase") or {}
+    jobs = t.get("jobs") or 1
+    resumed = work > 0 and phases.get("extraction", 0.0) < 0.2 * work / jobs
+    text = (f"*Cost of the {part} part, on {jobs} workers ({t.get('executor', 'local')}): extracting its "
+            f"{recs} recordings ({mins:.0f} simulated minutes) took {work / 3600:.2f} hours of worker time "
+            f"({rates} a simulated minute, every vehicle the ego), so about {work / jobs / 3600:.2f} hours of wall "
+            f"time on {jobs} idle workers; training took {sum(train.values()) / 60:.0f} CPU minutes ("
+            + ", ".join(f"{label(k)} {v / 60:.1f}" for k, v in sorted(train.items(), key=lambda kv: -kv[1]))
+            + f"). The invocation that finished it ran {t.get('wall_s_this_invocation', 0) / 3600:.2f} hours ("
+            + ", ".join(f"{k} {v / 60:.0f} min" for k, v in phases.items()) + ")"
+            + ("; an earlier invocation had extracted the recordings, this one read them from the cache. "
+               if resumed else ". ")
+            + made_by(t).strip("*") + "*")
+    return text
 
 
 @renderer("demo", "results", "Within datasets: the demo", "demo/*/metrics.json", "demo/selection.json")
@@ -825,7 +855,7 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "closed-loop-models": (("closed_loop.json",), "closed_loop_models"),  # the recognizers compared
     "realism": (("realism.json",), ""),
     "fidelity": (("network_fidelity.json",), ""),
-    "paper": (("within/*/metrics.json", "cross-dataset/*/metrics.json"), "paper"),
+    "paper": (("within/*/metrics.json", "cross-dataset/*/metrics.json", "timing.json"), "paper"),
     "learning-curve": (("learning_curve.json", "learning_curve.png"), "learning_curve"),
     "bench": (("*.json",), "bench"),
 }

@@ -11,8 +11,8 @@
 
 from __future__ import annotations
 
-from experiments.data.cache import (code_version, file_digest, file_fingerprint, RecordingCache, run_jobs,
-    sources_digest)
+from experiments.data.cache import (code_version, extraction_cost, file_digest, file_fingerprint, RecordingCache,
+    run_jobs, sources_digest)
 from experiments.data.contexts import context_for_jobs
 from experiments.data.dataset import (build, generate_recordings, job_inputs, jobs_for, part_samples, recording_ids,
     Traffic)
@@ -26,4 +26,4 @@ __all__ = ["RecordingCache", "run_jobs", "context_for_jobs", "build", "generate_
            "part_samples", "recording_ids", "Traffic", "DatasetExtractor", "extract_samples",
            "ExtractionConfig", "ExtractionError", "sample_frame_indices", "simulated_frames",
            "SimulatedSource", "true_goal", "ResultCache", "run_result_jobs", "code_version", "file_digest",
-           "file_fingerprint", "sources_digest"]
+           "file_fingerprint", "sources_digest", "extraction_cost"]

@@ -203,6 +203,27 @@ def _run_one(compute: Callable[[Any], Samples], root: str, task: tuple[Job, Mapp
     return job.scenario, job.recording, seconds
 
 
+def extraction_cost(cache: str | Path, names: Sequence[str]) -> dict[str, dict[str, float]]:
+    """Per scenario of ``names``: ``extraction_s`` [s], what its extraction jobs under ``cache`` took when
+    they ran (each entry's manifest keeps its job's time, so a resumed or repeated run still reports the
+    work its data cost), ``simulated_min`` [min], the traffic they simulated, and ``recordings``, how many
+    entries there are."""
+    out = {}
+    for sc in names:
+        secs = mins = 0.0
+        n = 0
+        for manifest in sorted((Path(cache) / sc).glob("*.json")):
+            try:
+                meta = json.loads(manifest.read_text(encoding="utf-8"))
+                secs += float(meta.get("seconds") or 0.0)
+                mins += float(meta["inputs"]["source"]["duration"]) / 60.0
+                n += 1
+            except (OSError, ValueError, KeyError, TypeError, AttributeError):
+                continue
+        out[sc] = {"extraction_s": round(secs, 1), "simulated_min": round(mins, 2), "recordings": n}
+    return out
+
+
 def _progress(total: int, desc: str, enabled: bool):
     from tqdm import tqdm
 

@@ -19,6 +19,7 @@ a summary dict (and the console table in ``summary["table"]``).
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable, Sequence
@@ -144,16 +145,35 @@ def _traffic_notes(cfg: RunConfig) -> list[str]:
     return notes
 
 
+class PhaseClock:
+    """Wall time [s] of a runner's phases: each :meth:`mark` ends the running phase and starts the named one
+    (the first, ``extraction``, starts at construction)."""
+
+    def __init__(self, first: str = "extraction") -> None:
+        self._marks = [(first, time.perf_counter())]
+
+    def mark(self, phase: str) -> None:
+        self._marks.append((phase, time.perf_counter()))
+
+    def phases(self) -> dict[str, float]:
+        """Phase -> its wall time so far [s], the last one running until now."""
+        ends = [t for _, t in self._marks[1:]] + [time.perf_counter()]
+        return {name: round(end - t, 2) for (name, t), end in zip(self._marks, ends)}
+
+
 # --------------------------------------------------------------------------- within
 
 def run_within(cfg: RunConfig) -> dict[str, Any]:
     """The within-dataset experiment (see the module docstring)."""
     names = tuple(cfg.scenarios)
+    clock = PhaseClock()
     data = load_data(cfg, names)
     train, valid, test = (part_samples(data, p) for p in ("train", "valid", "test"))
+    clock.mark("training")
     models, sel = fit_or_reuse(cfg.models, train, valid, folder=cfg.out / "models",
                                cache=cfg.out / "cache" / "models", log=cfg.log, progress=cfg.progress,
                                jobs=cfg.n_jobs)
+    clock.mark("evaluation")
     docs = evaluate_models(models, test, names, context=contexts_for_test(cfg, names, models),
                            max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
     checks = check_findings(docs)
@@ -162,28 +182,32 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
                                     ("The paper's findings, checked", findings_markdown(checks))],
                           notes=_traffic_notes(cfg))
     return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()},
-            "checks": [c.line for c in checks], "table": table}
+            "checks": [c.line for c in checks], "table": table, "wall_s": clock.phases()}
 
 
 # --------------------------------------------------------------------------- cross-dataset
 
 def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
     """Train on rdb1..rdb7, evaluate on neuweiler; OGRIT uses angle_to_goal only."""
+    clock = PhaseClock()
     train_data = load_data(cfg, CROSS_TRAIN, ("train", "valid"))
     test_data = load_data(cfg, (CROSS_TEST,), ("test",))
     train, valid = part_samples(train_data, "train"), part_samples(train_data, "valid")
     test = part_samples(test_data, "test")
     names = [m for m in cfg.models if m != "grit"]  # GRIT's per-scenario trees cannot transfer
+    clock.mark("training")
     models, sel = fit_or_reuse(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}},
                                folder=cfg.out / "models", cache=cfg.out / "cache" / "models", log=cfg.log,
                                progress=cfg.progress, jobs=cfg.n_jobs)
+    clock.mark("evaluation")
     docs = evaluate_models(models, test, (CROSS_TEST,), context=contexts_for_test(cfg, (CROSS_TEST,), models),
                            max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
     notes = _traffic_notes(cfg) + ["OGRIT trained on angle_to_goal only (as in the paper); OGRIT-Oracle on every "
                                    "feature; GRIT is left out: its trees are per scenario and do not transfer"]
     table = write_results(cfg, "Cross-dataset generalisation (openDD -> neuweiler)", docs, selections=sel,
                           sections=[("Dataset", dataset_table({**train_data, **test_data}))], notes=notes)
-    return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()}, "table": table}
+    return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()}, "table": table,
+            "wall_s": clock.phases()}
 
 
 # --------------------------------------------------------------------------- verify

@@ -264,6 +264,8 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
             for name, e in entries.items():
                 per_seed.setdefault((sc, name, m), []).append(e)
     doc = curve_document(cfg, names, minutes, seeds, per_seed, train_queries, per_scenario, scs, longest)
+    from experiments.data import extraction_cost
+
     doc["timing"] = {"scenarios": extraction_cost(cfg.out / "cache", names), "jobs": cfg.n_jobs,
                      "training_cpu_s": training_cost(cfg.out / "cache" / "models", points, per_scenario),
                      "wall_s_this_invocation": round(time.perf_counter() - t0, 1)}
@@ -338,26 +340,6 @@ def train_points(cfg, scs: Sequence, points: list, longest: float, seeds: int, p
     for i, cpu in LocalExecutor(cfg.n_jobs).map_unordered(_train_point, items):
         m, k, group = order[i]
         cfg.log(f"trained {m:g} min, seed {k}{' (' + group[0] + ')' if per_scenario else ''}: {cpu:.0f} s CPU")
-
-
-def extraction_cost(cache, names: Sequence[str]) -> dict[str, dict[str, float]]:
-    """Per scenario of ``names``: ``extraction_s`` [s], what its extraction jobs under ``cache`` took when
-    they ran (each entry's manifest keeps its job's time, so a resumed or repeated run still reports the
-    work its data cost), and ``simulated_min`` [min], the traffic they simulated."""
-    import json
-
-    out = {}
-    for sc in names:
-        secs = mins = 0.0
-        for manifest in sorted((cache / sc).glob("*.json")):
-            try:
-                meta = json.loads(manifest.read_text(encoding="utf-8"))
-                secs += float(meta.get("seconds") or 0.0)
-                mins += float(meta["inputs"]["source"]["duration"]) / 60.0
-            except (OSError, ValueError, KeyError, TypeError, AttributeError):
-                continue
-        out[sc] = {"extraction_s": round(secs, 1), "simulated_min": round(mins, 2)}
-    return out
 
 
 def training_cost(cache, points: list, per_scenario: bool) -> dict[str, dict[str, float]]:
