@@ -336,7 +336,9 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     run = tmp_path / "paper-run"
     doc = {"scenario": "bendplatz", "provenance": {**PROV, "command": "ogrit-sim experiment paper --out paper-run"},
            "models": {"ogrit": {"true_goal_prob": 0.612, "true_goal_prob_sem": 0.004, "n_samples": 12345},
-                      "grit": {"true_goal_prob": 0.634, "true_goal_prob_sem": 0.004, "n_samples": 12345}}}
+                      "grit": {"true_goal_prob": 0.634, "true_goal_prob_sem": 0.004, "n_samples": 12345}},
+           "paired": {"ogrit-grit": {"diff": -0.022, "se": 0.01, "ci95": [-0.0416, -0.0024], "queries": 12345,
+                                     "vehicles": 321}}}
     for part in ("within", "cross-dataset"):
         (run / part / "bendplatz").mkdir(parents=True)
         (run / part / "bendplatz" / "metrics.json").write_text(json.dumps(doc))
@@ -358,6 +360,9 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     assert "0.612 ± 0.004" in block and "12345" in block
     assert "- FAIL bendplatz: OGRIT 0.612 > GRIT 0.634" in block
     assert "ogrit-sim experiment paper --out paper-run" in block
+    assert "| scenario | OGRIT - GRIT | target vehicles |" in block
+    assert "| Bendplatz | -0.022 [-0.042, -0.002] | 321 |" in block
+    assert "| mean of the scenarios | -0.022 [-0.042, -0.002] | - |" in block
     cost = next(line for line in block.splitlines() if line.startswith("*Cost of the within part"))
     assert "on 2 workers (local)" in cost and "13 recordings (260 simulated minutes)" in cost
     assert "2.00 hours of worker time (Bendplatz 27.0 s, Heckstrasse 30.0 s a simulated minute" in cost

@@ -135,6 +135,7 @@ def all_metrics_table(docs: list[dict]) -> str:
 
 # --------------------------------------------------------------------------- results
 
+
 FINDING_ANALYSIS = {  # (finding, scope of a FAIL) -> the analysis shown under it
     ("ogrit_above_grit", "heckstrasse"):
         "Heckstrasse's FAIL is noise: over five seeds neither model is systematically ahead there (OGRIT ahead in 2 "
@@ -193,6 +194,13 @@ def render_paper(files: Docs) -> str:
                   "best in bold):", "", true_goal_table(within), "", made_by(within[0]), "",
                   "All metrics:", "", all_metrics_table(within), ""]
         checks = check_findings(within)
+        from experiments.evaluation.findings import paired_table
+
+        pairs = paired_table(within)
+        if pairs:
+            parts += ["The findings as paired differences: two models on the same test queries (IGP2: on its "
+                      "subset), with a 95 % interval that counts each target vehicle once (its queries, seen by "
+                      "many egos at many times, are not independent):", "", pairs, ""]
         parts += ["### The paper's findings on this run", ""]
         for f in FINDINGS:
             mine = [c for c in checks if c.finding == f.key]

@@ -132,4 +132,59 @@ def findings_markdown(checks: Sequence[Check]) -> str:
     return "\n".join(parts).rstrip() or "-"
 
 
-__all__ = ["Check", "FINDINGS", "Finding", "check_findings", "findings_markdown"]
+PAIRED_COLUMNS = (("ogrit", "grit"), ("ogrit_oracle", "ogrit"), ("ogrit", "igp2"), ("lstm", "ogrit"))
+"""The paper's findings as paired differences A - B (the paired table's columns)."""
+
+
+def paired(doc: dict, a: str, b: str) -> dict | None:
+    """The paired difference A - B of a metrics document's ``paired`` block (stored as A-B or B-A)."""
+    pd = doc.get("paired") or {}
+    if f"{a}-{b}" in pd:
+        return pd[f"{a}-{b}"]
+    e = pd.get(f"{b}-{a}")
+    if e is None:
+        return None
+    ci = e.get("ci95")
+    return {**e, "diff": -e["diff"], "ci95": None if ci is None else [-ci[1], -ci[0]]}
+
+
+def paired_cell(e: dict | None) -> str:
+    if e is None:
+        return "-"
+    ci = e.get("ci95")
+    return f"{e['diff']:+.3f}" + (f" [{ci[0]:+.3f}, {ci[1]:+.3f}]" if ci else "")
+
+
+def paired_table(docs: list[dict]) -> str:
+    """Scenario rows x :data:`PAIRED_COLUMNS` of paired differences with their 95 % intervals, and a row
+    for the mean over the scenarios (their intervals combined as independent); "" when no document has
+    one of the columns' pairs."""
+    from experiments.evaluation.metrics import Z95
+    from experiments.evaluation.plots import model_style
+    from experiments.evaluation.report import markdown_table
+
+    def label(m: str) -> str:
+        return model_style(m)["label"]
+
+    cols = [(a, b) for a, b in PAIRED_COLUMNS if any(paired(d, a, b) for d in docs)]
+    if not cols:
+        return ""
+    rows = []
+    for d in docs:
+        rows.append([d["scenario"].capitalize()] + [paired_cell(paired(d, a, b)) for a, b in cols]
+                    + [str(max((paired(d, a, b) or {}).get("vehicles", 0) for a, b in cols))])
+    overall = []
+    for a, b in cols:
+        es = [paired(d, a, b) for d in docs]
+        if any(e is None or e.get("se") is None for e in es):
+            overall.append("-")
+            continue
+        mean = sum(e["diff"] for e in es) / len(es)
+        se = np.sqrt(sum(e["se"] ** 2 for e in es)) / len(es)
+        overall.append(paired_cell({"diff": mean, "ci95": [mean - Z95 * se, mean + Z95 * se]}))
+    rows.append(["mean of the scenarios"] + overall + ["-"])
+    return markdown_table(["scenario"] + [f"{label(a)} - {label(b)}" for a, b in cols] + ["target vehicles"], rows)
+
+
+__all__ = ["Check", "FINDINGS", "Finding", "PAIRED_COLUMNS", "check_findings", "findings_markdown", "paired",
+           "paired_table"]

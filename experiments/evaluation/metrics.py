@@ -25,6 +25,11 @@ A model's entry of ``metrics.json`` (:func:`summarize`) holds every metric and i
 ``{"fraction", "true_goal_prob", "sem", "n"}`` (``sem``: of the true-goal probability) followed by every
 other metric and its standard error (``accuracy``, ``accuracy_sem``, ``entropy``, ...).
 
+The document of a scenario also holds ``paired``: for every two models, the mean difference of their
+true-goal probabilities on the queries both scored (:func:`paired_differences`), with a standard error
+that treats each target vehicle as one cluster (its queries, seen by many egos at many times, are not
+independent, so the per-query standard error would be too small) and its 95 % interval.
+
 >>> import numpy as np
 >>> q = per_query(np.array([0, 0, 1, 1]), np.array([True, False, False, True]),
 ...               np.array([0.75, 0.25, 0.5, 0.5]), np.array([0.0, 0.0, 0.5, 0.5]))
@@ -176,6 +181,58 @@ def evaluate(samples: Samples, probs: np.ndarray, *, model: str = "model") -> di
     return summarize(query_metrics(samples, probs, model=model))
 
 
+Z95 = 1.959964  # two-sided 95 % quantile of the normal distribution
+
+
+def clustered_mean_se(values: np.ndarray, cluster: np.ndarray) -> tuple[float, float | None, int]:
+    """Mean of ``values``, its cluster-robust standard error (clusters ``cluster``: the sandwich estimator
+    ``G/(G-1) * sum_c (sum_{i in c} (v_i - mean))^2 / N^2``) and the number of clusters G; the standard
+    error is None with fewer than two clusters.
+
+    >>> m, se, g = clustered_mean_se(np.array([1.0, 1.0, 0.0, 0.0]), np.array(["a", "a", "b", "b"]))
+    >>> m, round(se, 3), g
+    (0.5, 0.5, 2)
+    """
+    v = np.asarray(values, dtype=float)
+    _, inv = np.unique(np.asarray(cluster), return_inverse=True)
+    g, n = int(inv.max()) + 1 if len(v) else 0, len(v)
+    if n == 0:
+        return float("nan"), None, 0
+    mean = float(v.mean())
+    if g < 2:
+        return mean, None, g
+    e = np.bincount(inv, weights=v - mean, minlength=g)
+    return mean, float(math.sqrt(g / (g - 1) * float(e @ e)) / n), g
+
+
+def paired_differences(samples: Samples, probs_by_model: dict[str, np.ndarray]) -> dict[str, dict]:
+    """``"A-B"`` -> the paired difference of A's and B's true-goal probability on the queries both scored
+    (a model evaluated on a subset, NaN elsewhere, pairs on its subset), for every two models in the order
+    given: ``diff``, ``se`` (target vehicles as clusters: :func:`clustered_mean_se`), ``ci95``, ``queries``
+    and ``vehicles``."""
+    q = {}
+    for m, p in probs_by_model.items():
+        p = np.asarray(p, dtype=float)
+        have = ~np.isnan(p)
+        q[m] = query_metrics(samples.select(have), p[have], model=m)
+    ids, first = np.unique(np.asarray(samples["sample_id"]), return_index=True)
+    vehicle = np.char.add(np.char.add(np.asarray(samples["recording"], dtype=str)[first], "/"),
+                          np.asarray(samples["target_id"], dtype=str)[first])  # aligned with ids (sorted)
+    names = list(probs_by_model)
+    out = {}
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            common, ia, ib = np.intersect1d(q[a].sample_id, q[b].sample_id, return_indices=True)
+            if len(common) == 0:
+                continue
+            d = q[a].true_goal_prob[ia] - q[b].true_goal_prob[ib]
+            mean, se, g = clustered_mean_se(d, vehicle[np.searchsorted(ids, common)])
+            out[f"{a}-{b}"] = {"diff": mean, "se": se,
+                               "ci95": None if se is None else [mean - Z95 * se, mean + Z95 * se],
+                               "queries": int(len(common)), "vehicles": g}
+    return out
+
+
 def scenario_metrics(scenario: str, samples: Samples, probs_by_model: dict[str, np.ndarray]) -> dict:
     """The ``metrics.json`` document of one scenario: ``{"scenario": ..., "models": {...}}``.
 
@@ -195,4 +252,7 @@ def scenario_metrics(scenario: str, samples: Samples, probs_by_model: dict[str, 
             out[m] = {**evaluate(sub.select(have), p[have], model=m),
                       "subset": f"a seeded subset of {int(len(np.unique(sub['sample_id'][have])))} of the "
                                 f"{int(len(np.unique(sub['sample_id'])))} test queries"}
-    return {"scenario": scenario, "models": out}
+    doc = {"scenario": scenario, "models": out}
+    if len(probs_by_model) > 1 and len(sub):
+        doc["paired"] = paired_differences(sub, {m: np.asarray(p, dtype=float)[mask] for m, p in probs_by_model.items()})
+    return doc

@@ -161,6 +161,17 @@ class PhaseClock:
         return {name: round(end - t, 2) for (name, t), end in zip(self._marks, ends)}
 
 
+def paired_section(docs: list[dict]) -> str:
+    """The report's table of the findings as paired differences (``paired`` of each metrics document)."""
+    from experiments.evaluation.findings import paired_table
+
+    text = paired_table(docs)
+    if not text:
+        return "-"
+    return ("Two models on the same test queries (IGP2: on its subset); 95 % intervals that count each target "
+            "vehicle once (its queries are not independent).\n\n" + text)
+
+
 # --------------------------------------------------------------------------- within
 
 def run_within(cfg: RunConfig) -> dict[str, Any]:
@@ -179,7 +190,8 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
     checks = check_findings(docs)
     table = write_results(cfg, "Goal recognition within datasets", docs, selections=sel,
                           sections=[("Dataset", dataset_table(data)),
-                                    ("The paper's findings, checked", findings_markdown(checks))],
+                                    ("The paper's findings, checked", findings_markdown(checks)),
+                                    ("The findings as paired differences", paired_section(docs))],
                           notes=_traffic_notes(cfg))
     return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()},
             "checks": [c.line for c in checks], "table": table, "wall_s": clock.phases()}

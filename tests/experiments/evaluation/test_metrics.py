@@ -140,3 +140,30 @@ def test_a_sequential_model_gets_whole_ego_target_sequences():
         assert keep[s["target_id"] == t].all()
     assert not keep[~np.isin(s["target_id"], list(chosen))].any()
     assert np.array_equal(keep, context_subset(s, 20, seed=1, whole_pairs=True))
+
+
+def test_paired_differences_cluster_a_vehicles_queries_and_pair_a_subset_on_its_queries():
+    """Two target vehicles of two queries each: model A beats B by 0.4 on one vehicle and 0 on the
+    other. The paired mean is 0.2; with the vehicles as clusters its standard error is that of two
+    independent observations (0.4 and 0), not of four."""
+    from experiments.evaluation.metrics import Z95, clustered_mean_se, paired_differences
+
+    s = _samples(np.repeat([0, 1, 2, 3], 2), np.tile([True, False], 4), np.zeros(8), scenario=["a"] * 8)
+    s = Samples({**{c: s[c] for c in s.columns}, "target_id": np.repeat(["v1", "v1", "v2", "v2"], 2)})
+    a = np.array([0.9, 0.1, 0.9, 0.1, 0.5, 0.5, 0.5, 0.5])
+    b = np.array([0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5])
+    half = np.array([0.7, 0.3, np.nan, np.nan, 0.5, 0.5, np.nan, np.nan])  # queries 0 and 2 only
+    got = paired_differences(s, {"a": a, "b": b, "sub": half})
+    assert list(got) == ["a-b", "a-sub", "b-sub"]
+    ab = got["a-b"]
+    assert ab["diff"] == pytest.approx(0.2) and ab["queries"] == 4 and ab["vehicles"] == 2
+    # per vehicle: mean differences 0.4 and 0.0 -> residual sums 2*(0.2) and 2*(-0.2); G/(G-1) = 2
+    assert ab["se"] == pytest.approx(math.sqrt(2 * (0.4 ** 2 + 0.4 ** 2)) / 4)
+    assert ab["ci95"] == pytest.approx([0.2 - Z95 * ab["se"], 0.2 + Z95 * ab["se"]])
+    assert got["a-sub"]["queries"] == 2 and got["a-sub"]["diff"] == pytest.approx((0.2 + 0.0) / 2)
+    assert got["b-sub"]["diff"] == pytest.approx((-0.2 + 0.0) / 2)
+    # one cluster: no standard error
+    assert clustered_mean_se(np.array([0.1, 0.3]), np.array(["x", "x"]))[1:] == (None, 1)
+    doc = scenario_metrics("a", s, {"a": a, "b": b})
+    assert doc["paired"]["a-b"]["diff"] == pytest.approx(0.2)
+    assert "paired" not in scenario_metrics("a", s, {"a": a})
