@@ -181,7 +181,7 @@ def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
 def render_paper(files: Docs) -> str:
     """``ogrit-sim experiment paper`` (its ``within/`` and ``cross-dataset/`` metrics): the tables and the
     paper's findings checked on it, line by line; the demo below is the quick check."""
-    from experiments.evaluation.findings import FINDINGS, check_findings
+    from experiments.evaluation.findings import FINDINGS, check_findings, paired_table
 
     within = metrics_docs({k: v for k, v in files.items() if k.startswith("paper/within/")})
     cross = metrics_docs({k: v for k, v in files.items() if k.startswith("paper/cross-dataset/")})
@@ -194,8 +194,6 @@ def render_paper(files: Docs) -> str:
                   "best in bold):", "", true_goal_table(within), "", made_by(within[0]), "",
                   "All metrics:", "", all_metrics_table(within), ""]
         checks = check_findings(within)
-        from experiments.evaluation.findings import paired_table
-
         pairs = paired_table(within)
         if pairs:
             parts += ["The findings as paired differences: two models on the same test queries (IGP2: on its "
