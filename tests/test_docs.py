@@ -358,7 +358,8 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     assert text.index("## At the datasets' scale: the paper preset") < text.index("## Within datasets: the demo")
     block = text.split("## At the datasets' scale: the paper preset")[1].split("\n## ")[0]
     assert "0.612 ± 0.004" in block and "12345" in block
-    assert "- FAIL bendplatz: OGRIT 0.612 > GRIT 0.634" in block
+    assert ("- FAIL bendplatz: OGRIT 0.612 > GRIT 0.634; paired ogrit - grit = -0.022 [-0.042, -0.002] over 321 "
+            "target vehicles (the interval excludes 0)") in block
     assert "ogrit-sim experiment paper --out paper-run" in block
     assert "| scenario | OGRIT - GRIT | target vehicles |" in block
     assert "| Bendplatz | -0.022 [-0.042, -0.002] | 321 |" in block

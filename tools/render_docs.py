@@ -181,7 +181,7 @@ def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
 def render_paper(files: Docs) -> str:
     """``ogrit-sim experiment paper`` (its ``within/`` and ``cross-dataset/`` metrics): the tables and the
     paper's findings checked on it, line by line; the demo below is the quick check."""
-    from experiments.evaluation.findings import FINDINGS, check_findings, paired_table
+    from experiments.evaluation.findings import FINDINGS, check_findings, evidence, paired_table
 
     within = metrics_docs({k: v for k, v in files.items() if k.startswith("paper/within/")})
     cross = metrics_docs({k: v for k, v in files.items() if k.startswith("paper/cross-dataset/")})
@@ -203,7 +203,8 @@ def render_paper(files: Docs) -> str:
         for f in FINDINGS:
             mine = [c for c in checks if c.finding == f.key]
             if mine:
-                parts += [f"**{f.title}.** *The paper:* {f.paper}", ""] + [f"- {c.line}" for c in mine] + [""]
+                parts += [f"**{f.title}.** *The paper:* {f.paper}", ""] + [f"- {c.line}{evidence(c, within)}"
+                                                                          for c in mine] + [""]
     if cross:
         parts += ["Cross-dataset (trained on rdb1-7, tested on Neuweiler):", "", true_goal_table(cross), "",
                   made_by(cross[0]), ""]

@@ -122,14 +122,67 @@ def check_findings(docs: Sequence[Mapping]) -> list[Check]:
     return out
 
 
-def findings_markdown(checks: Sequence[Check]) -> str:
-    """The report's section: each finding checked, what the paper says, then its PASS/FAIL lines."""
+def findings_markdown(checks: Sequence[Check], docs: Sequence[Mapping] = ()) -> str:
+    """The report's section: each finding checked, what the paper says, then its PASS/FAIL lines, each
+    with its paired difference when ``docs`` have one (:func:`evidence`)."""
     parts = []
     for f in FINDINGS:
         mine = [c for c in checks if c.finding == f.key]
         if mine:
-            parts += [f"**{f.title}.** {f.paper}", ""] + [f"- {c.markdown()}" for c in mine] + [""]
+            parts += [f"**{f.title}.** {f.paper}", ""] + [f"- {c.markdown()}{evidence(c, docs)}" for c in mine] + [""]
     return "\n".join(parts).rstrip() or "-"
+
+
+FINDING_PAIRS = {"ogrit_above_grit": ("ogrit", "grit"), "oracle_close": ("ogrit_oracle", "ogrit"),
+                 "ogrit_above_igp2": ("ogrit", "igp2")}
+"""The paired difference A - B that carries each per-scenario finding."""
+
+
+def combined(entries: Sequence[Mapping]) -> dict | None:
+    """The mean of per-scenario paired differences, its interval combining theirs as independent."""
+    from experiments.evaluation.metrics import Z95
+
+    if not entries or any(e is None or e.get("se") is None for e in entries):
+        return None
+    mean = float(np.mean([e["diff"] for e in entries]))
+    se = float(np.sqrt(sum(e["se"] ** 2 for e in entries)) / len(entries))
+    return {"diff": mean, "se": se, "ci95": [mean - Z95 * se, mean + Z95 * se],
+            "vehicles": int(sum(e.get("vehicles", 0) for e in entries))}
+
+
+def evidence(check: Check, docs: Sequence[Mapping]) -> str:
+    """``"; paired A - B = +d [lo, hi] over N target vehicles (...)"`` for a check, from the documents'
+    ``paired`` blocks ("" without them): per scenario the finding's pair; overall (the LSTM) the LSTM minus
+    each other model's mean over the scenarios, the closest first. Whether the 95 % interval excludes 0
+    says if the order is more than noise (for OGRIT-Oracle: whether the gap is within the tolerance)."""
+    def verdict(e: Mapping, tol: float | None = None) -> str:
+        lo, hi = e["ci95"]
+        if tol is not None:
+            return ("the whole interval within the tolerance" if hi <= tol else
+                    "the whole interval beyond the tolerance" if lo > tol else "the interval straddles the tolerance")
+        return "the interval excludes 0" if lo > 0 or hi < 0 else "the interval includes 0: no clear order"
+
+    def cell(e: Mapping) -> str:
+        return f"{e['diff']:+.3f} [{e['ci95'][0]:+.3f}, {e['ci95'][1]:+.3f}]"
+
+    if check.finding in FINDING_PAIRS:
+        doc = next((d for d in docs if d.get("scenario") == check.scope), None)
+        e = paired(doc, *FINDING_PAIRS[check.finding]) if doc else None
+        if not e or not e.get("ci95"):
+            return ""
+        a, b = FINDING_PAIRS[check.finding]
+        tol = OGRIT_ORACLE_TOLERANCE if check.finding == "oracle_close" else None
+        return f"; paired {a} - {b} = {cell(e)} over {e['vehicles']} target vehicles ({verdict(e, tol)})"
+    if check.finding == "lstm_highest":
+        others = sorted({m for d in docs for m in d.get("models", {})} - {"lstm"})
+        got = {m: combined([paired(d, "lstm", m) for d in docs]) for m in others}
+        got = {m: e for m, e in got.items() if e is not None}
+        if not got:
+            return ""
+        order = sorted(got, key=lambda m: got[m]["diff"])
+        return "; paired, mean over the scenarios: " + ", ".join(
+            f"lstm - {m} = {cell(got[m])} ({verdict(got[m])})" for m in order)
+    return ""
 
 
 PAIRED_COLUMNS = (("ogrit", "grit"), ("ogrit_oracle", "ogrit"), ("ogrit", "igp2"), ("lstm", "ogrit"))
@@ -159,7 +212,6 @@ def paired_table(docs: list[dict]) -> str:
     """Scenario rows x :data:`PAIRED_COLUMNS` of paired differences with their 95 % intervals, and a row
     for the mean over the scenarios (their intervals combined as independent); "" when no document has
     one of the columns' pairs."""
-    from experiments.evaluation.metrics import Z95
     from experiments.evaluation.plots import model_style
     from experiments.evaluation.report import markdown_table
 
@@ -175,16 +227,11 @@ def paired_table(docs: list[dict]) -> str:
                     + [str(max((paired(d, a, b) or {}).get("vehicles", 0) for a, b in cols))])
     overall = []
     for a, b in cols:
-        es = [paired(d, a, b) for d in docs]
-        if any(e is None or e.get("se") is None for e in es):
-            overall.append("-")
-            continue
-        mean = sum(e["diff"] for e in es) / len(es)
-        se = np.sqrt(sum(e["se"] ** 2 for e in es)) / len(es)
-        overall.append(paired_cell({"diff": mean, "ci95": [mean - Z95 * se, mean + Z95 * se]}))
+        e = combined([paired(d, a, b) for d in docs])
+        overall.append(paired_cell(e) if e else "-")
     rows.append(["mean of the scenarios"] + overall + ["-"])
     return markdown_table(["scenario"] + [f"{label(a)} - {label(b)}" for a, b in cols] + ["target vehicles"], rows)
 
 
-__all__ = ["Check", "FINDINGS", "Finding", "PAIRED_COLUMNS", "check_findings", "findings_markdown", "paired",
-           "paired_table"]
+__all__ = ["Check", "FINDINGS", "FINDING_PAIRS", "Finding", "PAIRED_COLUMNS", "check_findings", "combined", "evidence",
+           "findings_markdown", "paired", "paired_table"]

@@ -190,7 +190,7 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
     checks = check_findings(docs)
     table = write_results(cfg, "Goal recognition within datasets", docs, selections=sel,
                           sections=[("Dataset", dataset_table(data)),
-                                    ("The paper's findings, checked", findings_markdown(checks)),
+                                    ("The paper's findings, checked", findings_markdown(checks, docs)),
                                     ("The findings as paired differences", paired_section(docs))],
                           notes=_traffic_notes(cfg))
     return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()},

@@ -167,3 +167,38 @@ def test_paired_differences_cluster_a_vehicles_queries_and_pair_a_subset_on_its_
     doc = scenario_metrics("a", s, {"a": a, "b": b})
     assert doc["paired"]["a-b"]["diff"] == pytest.approx(0.2)
     assert "paired" not in scenario_metrics("a", s, {"a": a})
+
+
+def test_each_finding_carries_its_paired_difference_and_says_whether_it_is_more_than_noise():
+    from experiments.evaluation.findings import check_findings, combined, evidence, findings_markdown
+
+    def doc(sc, og, gr, ls, d_og_gr, d_ls_og, se):
+        return {"scenario": sc, "models": {"ogrit": {"true_goal_prob": og}, "grit": {"true_goal_prob": gr},
+                                           "ogrit_oracle": {"true_goal_prob": og + 0.01},
+                                           "lstm": {"true_goal_prob": ls}},
+                "paired": {"ogrit-grit": {"diff": d_og_gr, "se": se, "ci95": [d_og_gr - 1.96 * se, d_og_gr + 1.96 * se],
+                                          "vehicles": 100},
+                           "ogrit-ogrit_oracle": {"diff": -0.01, "se": 0.02, "ci95": [-0.0492, 0.0292], "vehicles": 100},
+                           "ogrit-lstm": {"diff": -d_ls_og, "se": se, "ci95": [-d_ls_og - 1.96 * se, -d_ls_og + 1.96 * se],
+                                          "vehicles": 100},
+                           "ogrit_oracle-lstm": {"diff": 0.0, "se": se, "ci95": [-1.96 * se, 1.96 * se], "vehicles": 100},
+                           "grit-lstm": {"diff": -0.2, "se": se, "ci95": [-0.2 - 1.96 * se, -0.2 + 1.96 * se],
+                                         "vehicles": 100}}}
+
+    docs = [doc("a", 0.7, 0.6, 0.75, 0.1, 0.05, 0.01), doc("b", 0.6, 0.59, 0.62, 0.01, 0.02, 0.01)]
+    checks = {(c.finding, c.scope): c for c in check_findings(docs)}
+    assert evidence(checks[("ogrit_above_grit", "a")], docs) == (
+        "; paired ogrit - grit = +0.100 [+0.080, +0.120] over 100 target vehicles (the interval excludes 0)")
+    assert evidence(checks[("ogrit_above_grit", "b")], docs).endswith("(the interval includes 0: no clear order)")
+    # OGRIT-Oracle - OGRIT, stored as ogrit - ogrit_oracle: its sign turned, judged against the tolerance
+    assert evidence(checks[("oracle_close", "a")], docs) == (
+        "; paired ogrit_oracle - ogrit = +0.010 [-0.029, +0.049] over 100 target vehicles "
+        "(the whole interval within the tolerance)")
+    lstm = evidence(checks[("lstm_highest", "overall")], docs)
+    assert lstm.startswith("; paired, mean over the scenarios: lstm - ogrit_oracle = +0.000")
+    assert "lstm - ogrit = +0.035" in lstm and "lstm - grit = +0.200" in lstm
+    both = combined([{"diff": 0.1, "se": 0.03}, {"diff": 0.0, "se": 0.04}])
+    assert both["diff"] == pytest.approx(0.05) and both["se"] == pytest.approx(0.025)
+    assert combined([{"diff": 0.1, "se": None}]) is None
+    assert "paired ogrit - grit" in findings_markdown(list(checks.values()), docs)
+    assert "paired" not in findings_markdown(list(checks.values()))
