@@ -163,7 +163,7 @@ class PhaseClock:
 
 def paired_section(docs: list[dict]) -> str:
     """The report's table of the findings as paired differences (``paired`` of each metrics document)."""
-    from experiments.evaluation.findings import paired_table
+    from experiments.evaluation import paired_table
 
     text = paired_table(docs)
     if not text:
