@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import shutil
 import sys
 from dataclasses import dataclass
@@ -453,6 +454,102 @@ def render_learning_curve(files: Docs) -> str:
     return "\n".join(blocks)
 
 
+@renderer("bendplatz-data", "results", "Bendplatz: more training recordings, a lower OGRIT?",
+          "demo/bendplatz/metrics.json", "learning_curve.json", "bendplatz_draws/*/*/bendplatz/metrics.json")
+def render_bendplatz_data(files: Docs) -> str:
+    """Why OGRIT scored lower at Bendplatz on its nine training recordings than the demo on two shared
+    across four scenarios (issue 28's question), from the demo, the learning curve (the same test queries,
+    three draws of the training traffic per amount) and the per-scenario run (sharing)."""
+    import statistics
+
+    demo = next((v for k, v in files.items() if k.endswith("demo/bendplatz/metrics.json")), None)
+    curves = [d for d in files.values() if "scenarios" in d and "bendplatz" in d.get("scenarios", {})]
+    shared = [d for d in curves if d.get("training", "shared") == "shared"]
+    alone = [d for d in curves if d.get("training") == "per-scenario"]
+    if not demo or "ogrit" not in demo.get("models", {}) or not shared:
+        return ""
+    curve = max(shared, key=lambda d: len(_amounts(d)))
+    pts = curve["scenarios"]["bendplatz"]["ogrit"]
+    d_og = demo["models"]["ogrit"]
+    same_test = all(p.get("queries") == d_og.get("n_samples") for p in pts)
+    draws = [x for p in pts for x in p.get("per_seed") or ()]
+    above = sum(x < d_og["true_goal_prob"] for x in draws)
+    lines = ["The demo's OGRIT at Bendplatz, trained on two 300 s recordings per split part and shared with the "
+             f"other three scenarios, scores {d_og['true_goal_prob']:.3f} on its {d_og['n_samples']} test queries. "
+             "Trained on more of Bendplatz's nine training recordings it scored lower in the runs that raised "
+             "the question. The learning curve separates the three candidate causes, the amount of data, the "
+             "sharing and the draw of the traffic"
+             + (", on the same test queries" if same_test else "") + ":", ""]
+    rows = [[f"{p['train_minutes']:g}", f"{p['true_goal_prob']:.3f}",
+             (f"{min(p['per_seed']):.3f} to {max(p['per_seed']):.3f}" if p.get("per_seed") else "-"),
+             (f"{p['seed_sd']:.3f}" if p.get("seed_sd") is not None else "-")] for p in pts]
+    lines += [table(["training minutes", "OGRIT, mean over draws", "the draws", "sd over draws"], rows), ""]
+    first, last = pts[0], pts[-1]
+    trend = "rises" if last["true_goal_prob"] > first["true_goal_prob"] else "falls"
+    lines.append(f"- **The amount:** the mean over draws {trend} from {first['true_goal_prob']:.3f} at "
+                 f"{first['train_minutes']:g} minutes to {last['true_goal_prob']:.3f} at {last['train_minutes']:g}"
+                 + (" minutes: more data does not lower it." if trend == "rises" else " minutes."))
+    diffs: list[float] = []
+    ref = next((d for d in shared if alone and _simulated(d) == _simulated(alone[0])), None)
+    if alone and ref:
+        for m in sorted(_amounts(alone[0]) & _amounts(ref)):
+            p = next(x for x in ref["scenarios"]["bendplatz"]["ogrit"] if x["train_minutes"] == m)
+            q = next(x for x in alone[0]["scenarios"]["bendplatz"]["ogrit"] if x["train_minutes"] == m)
+            if p.get("per_seed") and len(p["per_seed"]) == len(q.get("per_seed") or ()):
+                diffs += [b - a for a, b in zip(p["per_seed"], q["per_seed"])]
+    sds = [p["seed_sd"] for p in pts if p.get("seed_sd") is not None]
+    sem = statistics.fmean(p["sem"] for p in pts if p.get("sem")) if any(p.get("sem") for p in pts) else None
+    if diffs:
+        lines.append(f"- **The sharing:** Bendplatz alone minus shared, paired by draw: "
+                     f"{statistics.fmean(diffs):+.3f} ({min(diffs):+.3f} to {max(diffs):+.3f}) over "
+                     f"{len(diffs)} draws and amounts (the sharing table above).")
+    if draws and sds:
+        lines.append(f"- **The draw:** at one amount the draws' standard deviation reaches {max(sds):.3f}"
+                     + (f", {max(sds) / sem:.1f} times the test queries' standard error ({sem:.3f})" if sem else "")
+                     + f". The demo's one draw ({d_og['true_goal_prob']:.3f}) is above {above} of the curve's "
+                     f"{len(draws)} draws.")
+    pairs = draws_pairs(files)
+    if pairs:
+        rows = [[str(k), f"{two:.3f}", f"{whole:.3f}", f"{whole - two:+.3f}", str(n)] for k, (two, whole, n) in pairs.items()]
+        gaps = [whole - two for two, whole, _ in pairs.values()]
+        cmds = sorted({re.sub(r"--seed \d+", "--seed K", re.sub(r"seed\d+", "seedK", v["provenance"]["command"]))
+                       for k, v in files.items() if "bendplatz_draws/" in k and v.get("provenance")})
+        commits = sorted({v["provenance"]["commit"][:12] for k, v in files.items()
+                          if "bendplatz_draws/" in k and v.get("provenance", {}).get("commit")})
+        lines += ["", "The issue's own contrast, repeated over seeds: the demo's protocol (two 300 s recordings per "
+                  "split part) against the whole split (Bendplatz's nine training recordings), 300 s each, OGRIT "
+                  "shared across the four scenarios in both, on the same test recording within a seed (a seed draws "
+                  "every recording, the test one included):", "",
+                  table(["seed", "two recordings", "whole split", "whole - two", "test queries"], rows), "",
+                  f"- Whole split minus two recordings: {statistics.fmean(gaps):+.3f} on average, "
+                  f"{min(gaps):+.3f} to {max(gaps):+.3f}, positive in {sum(g > 0 for g in gaps)} of {len(gaps)} seeds.",
+                  "", "*Made by " + " and ".join(f"`{c}`" for c in cmds) + " for each seed K of the table (commit "
+                  + ", ".join(f"`{c}`" for c in commits) + "); OGRIT only.*"]
+    if trend == "rises" and diffs and max(abs(x) for x in diffs) <= 2 * max(sds or [0.0]) \
+            and (not pairs or statistics.fmean(w - t for t, w, _ in pairs.values()) > 0
+                 or min(w - t for t, w, _ in pairs.values()) < 0 < max(w - t for t, w, _ in pairs.values())):
+        lines += ["", "So neither more data nor training on Bendplatz alone lowers OGRIT there on average: which "
+                  "vehicles a run drew moves it by as much as the nine recordings' extra data, and one run on nine "
+                  "recordings against the demo's one run on two compares two draws, not two amounts."]
+    return "\n".join(lines + [""])
+
+
+def draws_pairs(files: Docs) -> dict[int, tuple[float, float, int]]:
+    """Seed -> (OGRIT at Bendplatz on two recordings per split part, on the whole split, test queries), from
+    ``bendplatz_draws/{two,all}/seedK/bendplatz/metrics.json``; seeds whose two runs differ in their test
+    queries are left out (not the same test recording)."""
+    got: dict[int, dict[str, tuple[float, int]]] = {}
+    for k, v in files.items():
+        parts = Path(k).parts
+        if "bendplatz_draws" in parts and "ogrit" in v.get("models", {}):
+            i = parts.index("bendplatz_draws")
+            kind, seed = parts[i + 1], int(parts[i + 2].removeprefix("seed"))
+            m = v["models"]["ogrit"]
+            got.setdefault(seed, {})[kind] = (m["true_goal_prob"], m["n_samples"])
+    return {k: (g["two"][0], g["all"][0], g["two"][1]) for k, g in sorted(got.items())
+            if {"two", "all"} <= set(g) and g["two"][1] == g["all"][1]}
+
+
 def _simulated(doc: dict) -> float | None:
     """The minutes the training recordings of a learning-curve document were simulated for (which
     traffic it trained on: two runs of other lengths drew other vehicles)."""
@@ -863,6 +960,7 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "realism": (("realism.json",), ""),
     "fidelity": (("network_fidelity.json",), ""),
     "paper": (("within/*/metrics.json", "cross-dataset/*/metrics.json", "timing.json"), "paper"),
+    "draws": (("all/*/bendplatz/metrics.json", "two/*/bendplatz/metrics.json"), "bendplatz_draws"),
     "learning-curve": (("learning_curve.json", "learning_curve.png"), "learning_curve"),
     "bench": (("*.json",), "bench"),
 }
