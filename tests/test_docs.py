@@ -370,3 +370,38 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     assert "about 1.00 hours of wall time" in cost and "training took 125 CPU minutes (LSTM 120.0, OGRIT 5.0)" in cost
     assert "ran 1.50 hours (extraction 1 min, training 84 min, evaluation 5 min)" in cost
     assert "an earlier invocation had extracted the recordings" in cost
+
+
+def test_bendplatz_more_data_block_pairs_the_seeds_and_draws_its_conclusion_from_the_numbers(rd, tmp_path):
+    """The block reads the demo, a learning curve (amounts x draws) and the seeds experiment
+    (``--from draws=DIR``); a seed whose two runs differ in test queries is left out, and the conclusion
+    ("neither more data nor ... lowers OGRIT") is drawn only when the numbers say so."""
+    def metrics(p, n, cmd):
+        return {"scenario": "bendplatz", "models": {"ogrit": {"true_goal_prob": p, "n_samples": n}},
+                "provenance": {**PROV, "command": cmd}}
+
+    run = tmp_path / "draws"
+    for seed, two, whole, n_two in ((0, 0.70, 0.66, 3000), (1, 0.60, 0.65, 4000), (2, 0.62, 0.64, 999)):
+        for kind, p, n in (("two", two, n_two), ("all", whole, 4000 if seed == 2 else n_two)):
+            f = run / kind / f"seed{seed}" / "bendplatz" / "metrics.json"
+            f.parent.mkdir(parents=True)
+            extra = "--max-recordings 2 " if kind == "two" else ""
+            f.write_text(json.dumps(metrics(p, n, f"ogrit-sim experiment within --out seed{seed} --seed {seed} "
+                                                  f"{extra}--models ogrit")))
+    data = tmp_path / "data"
+    rd.refresh_from("draws", run, data)
+    files = {"demo/bendplatz/metrics.json": metrics(0.70, 3000, "ogrit-sim demo"),
+             "lc/learning_curve.json": {"training": "shared", "scenarios": {"bendplatz": {"ogrit": [
+                 {"train_minutes": 5.0, "true_goal_prob": 0.62, "sem": 0.006, "seed_sd": 0.02,
+                  "per_seed": [0.60, 0.62, 0.64], "queries": 3000},
+                 {"train_minutes": 45.0, "true_goal_prob": 0.65, "sem": 0.006, "seed_sd": 0.01,
+                  "per_seed": [0.64, 0.65, 0.66], "queries": 3000}]}}},
+             **rd.load(data)}
+    assert rd.draws_pairs(files) == {0: (0.70, 0.66, 3000), 1: (0.60, 0.65, 4000)}
+    text = rd.render("results", files)
+    block = text.split("## Bendplatz: more training recordings, a lower OGRIT?")[1].split("\n## ")[0]
+    assert "| 0 | 0.700 | 0.660 | -0.040 | 3000 |" in block and "| 1 | 0.600 | 0.650 | +0.050 | 4000 |" in block
+    assert "+0.005 on average, -0.040 to +0.050, positive in 1 of 2 seeds" in block
+    assert "rises from 0.620 at 5 minutes to 0.650 at 45" in block and "above 6 of the curve's 6 draws" in block
+    assert "`ogrit-sim experiment within --out seedK --seed K --max-recordings 2 --models ogrit`" in block
+    assert "So neither more data nor training on Bendplatz alone lowers OGRIT" not in block  # no sharing run given
