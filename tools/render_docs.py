@@ -193,6 +193,10 @@ def render_paper(files: Docs) -> str:
     if within:
         parts += ["Within each scenario, mean true-goal probability ± standard error over the test queries (the "
                   "best in bold):", "", true_goal_table(within), "", made_by(within[0]), "",
+                  "![the paper preset: true-goal probability against the fraction of the trajectory completed]"
+                  "(paper_true_goal_prob.png)", "",
+                  "*Mean true-goal probability against the fraction of trajectory completed, with standard-error "
+                  "bands, one panel per scenario, one line per model.*", "",
                   "All metrics:", "", all_metrics_table(within), ""]
         checks = check_findings(within)
         pairs = paired_table(within)
@@ -967,7 +971,8 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
 MERGED_KINDS = ("bench",)  # a folder of independent files: the ones given replace theirs, the others stay
 FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"),
            "closed-loop": ("closed_loop.png", "closed_loop.png"),
-           "closed-loop-models": ("closed_loop.png", "closed_loop_models.png")}  # stress: tools/stress_docs.py draws its figures
+           "closed-loop-models": ("closed_loop.png", "closed_loop_models.png"),
+           "paper": ("within/true_goal_prob.png", "paper_true_goal_prob.png")}  # stress: tools/stress_docs.py draws its figures
 
 
 def _scrub(obj: Any, run: Path) -> Any:
