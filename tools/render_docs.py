@@ -526,7 +526,8 @@ def render_bendplatz_data(files: Docs) -> str:
                   "every recording, the test one included):", "",
                   table(["seed", "two recordings", "whole split", "whole - two", "test queries"], rows), "",
                   f"- Whole split minus two recordings: {statistics.fmean(gaps):+.3f} on average, "
-                  f"{min(gaps):+.3f} to {max(gaps):+.3f}, positive in {sum(g > 0 for g in gaps)} of {len(gaps)} seeds.",
+                  f"{min(gaps):+.3f} to {max(gaps):+.3f}, positive in {sum(g > 0 for g in gaps)} of {len(gaps)} seeds"
+                  + demo_seed_note(pairs, d_og),
                   "", "*Made by " + " and ".join(f"`{c}`" for c in cmds) + " for each seed K of the table (commit "
                   + ", ".join(f"`{c}`" for c in commits) + "); OGRIT only.*"]
     if trend == "rises" and diffs and max(abs(x) for x in diffs) <= 2 * max(sds or [0.0]) \
@@ -536,6 +537,20 @@ def render_bendplatz_data(files: Docs) -> str:
                   "vehicles a run drew moves it by as much as the nine recordings' extra data, and one run on nine "
                   "recordings against the demo's one run on two compares two draws, not two amounts."]
     return "\n".join(lines + [""])
+
+
+def demo_seed_note(pairs: dict[int, tuple[float, float, int]], demo: dict) -> str:
+    """The end of the seeds line: which seed's two-recording run is the demo's own draw (the same test
+    queries and score), and where it stands."""
+    k0 = next((k for k, (two, _, n) in pairs.items() if n == demo.get("n_samples")
+               and abs(two - demo["true_goal_prob"]) < 5e-4), None)
+    if k0 is None:
+        return "."
+    two, whole, _ = pairs[k0]
+    lower = [k for k, (t, w, _) in pairs.items() if w < t]
+    where = ("the only seed where the whole split scores lower." if lower == [k0]
+             else f"the whole split minus it is {whole - two:+.3f}.")
+    return f"; seed {k0}'s two-recording run is the demo's own draw (the same protocol and seed, {two:.3f}), and {where}"
 
 
 def draws_pairs(files: Docs) -> dict[int, tuple[float, float, int]]:
