@@ -353,7 +353,7 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     rd.refresh_from("paper", run, data)
     assert sorted(p.relative_to(data).as_posix() for p in data.rglob("*.json")) == [
         "paper/cross-dataset/bendplatz/metrics.json", "paper/timing.json", "paper/within/bendplatz/metrics.json"]
-    docs = {**rd.load(), **rd.load(data)}
+    docs = {**{k: v for k, v in rd.load().items() if not k.startswith("paper/")}, **rd.load(data)}
     text = rd.render("results", docs)
     assert text.index("## At the datasets' scale: the paper preset") < text.index("## Within datasets: the demo")
     block = text.split("## At the datasets' scale: the paper preset")[1].split("\n## ")[0]

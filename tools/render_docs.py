@@ -97,6 +97,11 @@ def made_by(doc: dict) -> str:
             f"commit `{commit}`).*")
 
 
+def made_by_all(docs: list[dict]) -> str:
+    """The provenance lines of several result files, each distinct line once (files of one run share one)."""
+    return "\n\n".join(dict.fromkeys(made_by(d) for d in docs))
+
+
 def scenario_key(name: str) -> tuple:
     return (SCENARIO_ORDER.index(name) if name in SCENARIO_ORDER else len(SCENARIO_ORDER), name)
 
@@ -178,7 +183,7 @@ def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
 
 
 @renderer("paper", "results", "At the datasets' scale: the paper preset", "paper/within/*/metrics.json",
-          "paper/cross-dataset/*/metrics.json", "paper/timing.json")
+          "paper/cross-dataset/*/metrics.json", "paper/timing.json", "learning_curve.json")
 def render_paper(files: Docs) -> str:
     """``ogrit-sim experiment paper`` (its ``within/`` and ``cross-dataset/`` metrics): the tables and the
     paper's findings checked on it, line by line; the demo below is the quick check."""
@@ -186,13 +191,17 @@ def render_paper(files: Docs) -> str:
 
     within = metrics_docs({k: v for k, v in files.items() if k.startswith("paper/within/")})
     cross = metrics_docs({k: v for k, v in files.items() if k.startswith("paper/cross-dataset/")})
+    if not within and not cross:
+        return ""
+    curves = [v for k, v in files.items() if k.endswith("learning_curve.json") and v.get("training", "shared") == "shared"]
+    curve = max(curves, key=lambda d: len(_amounts(d)), default=None)
     parts = ["`ogrit-sim experiment paper`: every recording of each scenario's split, 1200 s each, every vehicle the "
              "ego, the paper's five models (IGP2 on a seeded subset of 500 test queries per scenario; see "
              "[Experiments](guide/experiments.md#the-paper-preset)). The demo below is the quick check of the "
              "same protocol on a fraction of the traffic.", ""]
     if within:
         parts += ["Within each scenario, mean true-goal probability ± standard error over the test queries (the "
-                  "best in bold):", "", true_goal_table(within), "", made_by(within[0]), "",
+                  "best in bold):", "", true_goal_table(within), "", made_by_all(within), "",
                   "![the paper preset: true-goal probability against the fraction of the trajectory completed]"
                   "(paper_true_goal_prob.png)", "",
                   "*Mean true-goal probability against the fraction of trajectory completed, with standard-error "
@@ -210,14 +219,82 @@ def render_paper(files: Docs) -> str:
             if mine:
                 parts += [f"**{f.title}.** *The paper:* {f.paper}", ""] + [f"- {c.line}{evidence(c, within)}"
                                                                           for c in mine] + [""]
+                parts += [text + "\n" for text in paper_analysis(f.key, mine, within, curve)]
     if cross:
         parts += ["Cross-dataset (trained on rdb1-7, tested on Neuweiler):", "", true_goal_table(cross), "",
-                  made_by(cross[0]), ""]
+                  made_by_all(cross), ""]
+    else:
+        from experiments.config import CROSS_TRAIN
+        from experiments.runners.paper import PAPER_DURATION
+        from recognizer.scenario import load_scenario
+
+        n = sum(len(load_scenario(sc).split.of(p)) for sc in CROSS_TRAIN for p in ("train", "valid"))
+        parts += [f"The preset's cross-dataset part ({n} openDD recordings of {PAPER_DURATION:g} s for training and "
+                  "validation) has not run to its end at this scale; the [cross-dataset block](#cross-dataset-trained-on-opendd-"
+                  "tested-on-neuweiler) below is a run on one recording per split part.", ""]
     timing = (files.get("paper/timing.json") or {}).get("parts") or {}
     for part in ("within", "cross-dataset"):
         if part in timing:
             parts += [paper_cost(part, timing[part]), ""]
     return "\n".join(parts)
+
+
+def curve_gap(curve: dict | None, scenario: str, a: str, b: str) -> list[tuple[float, float]]:
+    """(training minutes, mean over draws of A - B) at ``scenario`` in a learning-curve document."""
+    if not curve or scenario not in curve.get("scenarios", {}):
+        return []
+    ms = curve["scenarios"][scenario]
+    if a not in ms or b not in ms:
+        return []
+    pb = {p["train_minutes"]: p["true_goal_prob"] for p in ms[b]}
+    return [(p["train_minutes"], p["true_goal_prob"] - pb[p["train_minutes"]]) for p in ms[a] if p["train_minutes"] in pb]
+
+
+def paper_analysis(finding: str, checks: list, docs: list[dict], curve: dict | None) -> list[str]:
+    """Where the paper-scale run differs from the paper, what the project's other runs say about why
+    (every number from the files: the run's paired differences, the learning curve's draws)."""
+    from experiments.evaluation.findings import paired
+
+    out = []
+    for c in checks:
+        doc = next((d for d in docs if d["scenario"] == c.scope), None)
+        if finding == "ogrit_above_grit" and not c.ok and doc:
+            e = paired(doc, "ogrit", "grit")
+            gaps = curve_gap(curve, c.scope, "ogrit", "grit")
+            text = (f"**{c.scope.capitalize()}: GRIT ahead.** "
+                    + (f"The paired interval ({e['ci95'][0]:+.3f} to {e['ci95'][1]:+.3f}) excludes 0. "
+                       if e and e.get("ci95") and e["ci95"][1] < 0 else ""))
+            if gaps:
+                text += ("The learning curve shows OGRIT's lead over GRIT at this junction shrinking as the training "
+                         "traffic grows (OGRIT - GRIT, mean over its draws: "
+                         + ", ".join(f"{g:+.3f} at {m:g} min" for m, g in gaps) + ")")
+                others = {sc: curve_gap(curve, sc, "ogrit", "grit")[-1][1] for sc in curve["scenarios"]
+                          if sc != c.scope and curve_gap(curve, sc, "ogrit", "grit")}
+                if others:
+                    text += (f"; at its largest amount it is " + ", ".join(f"{g:+.3f} at {sc.capitalize()}"
+                                                                          for sc, g in others.items()))
+                text += ". "
+            text += ("GRIT fits a tree per goal type for this one junction, with its own pruning strength; OGRIT's "
+                     "trees are shared by the four scenarios and pruned with one strength, and its own advantage, "
+                     "reading the indicators of occluded features, is small where the occluded features carry "
+                     "little goal information, as the stress tests measured at Bendplatz (its `hidden_information`, "
+                     "[Stress tests](guide/stress.md)). Sharing itself does not cost OGRIT here (trained on Bendplatz "
+                     "alone it scores the same, the sharing table below), so with enough of one junction's traffic "
+                     "its specialised trees catch up; that is a reading of these runs, not a measured cause.")
+            out.append(text)
+        if finding == "ogrit_above_igp2" and c.scope == "heckstrasse" and c.ok and doc:
+            e = paired(doc, "ogrit", "igp2")
+            if e and e.get("ci95"):
+                out.append(f"**Heckstrasse: OGRIT ahead of IGP2, where the paper found IGP2 ahead.** The paired "
+                           f"interval is {e['ci95'][0]:+.3f} to {e['ci95'][1]:+.3f}. IGP2 plans with the authors' "
+                           "cost weights on SUMO's drivers, which fit its model of driving less well than the "
+                           "recorded humans the weights were set for: the [Traffic guide](guide/traffic.md) shows "
+                           "IGP2 losing more than the trees when the simulated drivers became realistic.")
+        if finding == "lstm_highest" and c.ok:
+            out.append("At the datasets' scale the paper's ordering holds, unlike the demo's quick check below: the "
+                       "LSTM needs the hours of traffic the datasets have (the [learning curve](#learning-curve) "
+                       "shows where it overtakes the trees).")
+    return out
 
 
 def paper_cost(part: str, t: dict) -> str:
@@ -964,8 +1041,9 @@ def render(page: str, docs: Docs) -> str:
         if r.page != page:
             continue
         files = r.files(docs)
-        if files:
-            parts += [f"## {r.title}", "", r.render(files).rstrip(), ""]
+        body = r.render(files).rstrip() if files else ""
+        if body:  # a renderer with nothing of its own to show (only the files it reads beside) is left out
+            parts += [f"## {r.title}", "", body, ""]
     return "\n".join(parts).rstrip() + "\n"
 
 
