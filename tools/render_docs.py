@@ -183,7 +183,7 @@ def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
 
 
 @renderer("paper", "results", "At the datasets' scale: the paper preset", "paper/within/*/metrics.json",
-          "paper/cross-dataset/*/metrics.json", "paper/timing.json", "learning_curve.json")
+          "paper/cross-dataset/*/metrics.json", "paper/timing.json", "paper/*/selection.json", "learning_curve.json")
 def render_paper(files: Docs) -> str:
     """``ogrit-sim experiment paper`` (its ``within/`` and ``cross-dataset/`` metrics): the tables and the
     paper's findings checked on it, line by line; the demo below is the quick check."""
@@ -207,6 +207,10 @@ def render_paper(files: Docs) -> str:
                   "*Mean true-goal probability against the fraction of trajectory completed, with standard-error "
                   "bands, one panel per scenario, one line per model.*", "",
                   "All metrics:", "", all_metrics_table(within), ""]
+        sel = files.get("paper/within/selection.json")
+        if sel:
+            parts += ["Hyper-parameters chosen on the validation recordings: " + "; ".join(
+                f"{label(k)} `{json.dumps(v['params'], sort_keys=True)}`" for k, v in sel.items()) + ".", ""]
         checks = check_findings(within)
         pairs = paired_table(within)
         if pairs:
@@ -1056,7 +1060,8 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "closed-loop-models": (("closed_loop.json",), "closed_loop_models"),  # the recognizers compared
     "realism": (("realism.json",), ""),
     "fidelity": (("network_fidelity.json",), ""),
-    "paper": (("within/*/metrics.json", "cross-dataset/*/metrics.json", "timing.json"), "paper"),
+    "paper": (("within/*/metrics.json", "cross-dataset/*/metrics.json", "timing.json", "within/selection.json",
+               "cross-dataset/selection.json"), "paper"),
     "draws": (("all/*/bendplatz/metrics.json", "two/*/bendplatz/metrics.json"), "bendplatz_draws"),
     "learning-curve": (("learning_curve.json", "learning_curve.png"), "learning_curve"),
     "bench": (("*.json",), "bench"),
