@@ -50,7 +50,11 @@ FINDINGS = (
             "feature is missing, where GRIT only reads the features that are never missing.",
             {"heckstrasse": ("Heckstrasse's test recordings hold only 47-63 vehicles and over five seeds GRIT and "
                              "OGRIT trade places (OGRIT ahead in 2 of 5), so one seed's order is noise",
-                             "docs/heckstrasse_analysis.md")}),
+                             "docs/heckstrasse_analysis.md"),
+             "bendplatz": ("with hours of Bendplatz's traffic GRIT's trees, fitted and pruned for this one junction, "
+                           "catch up with OGRIT's shared ones (the learning curve's OGRIT - GRIT there shrinks to 0 "
+                           "at 135 minutes), and occluded features carry little goal information there",
+                           f"{RESULTS_PAGE}#at-the-datasets-scale-the-paper-preset")}),
     Finding("oracle_close", "OGRIT close to OGRIT-Oracle",
             f"OGRIT is close to OGRIT-Oracle, which sees every feature even when occluded (here: within "
             f"{OGRIT_ORACLE_TOLERANCE} true-goal probability).", {}),

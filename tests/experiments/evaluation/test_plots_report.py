@@ -64,14 +64,18 @@ def test_the_report_says_how_to_read_it_and_explains_each_finding():
     docs = [{"scenario": "heckstrasse", "models": {"ogrit": {"true_goal_prob": 0.79}, "grit": {"true_goal_prob": 0.80},
                                                    "lstm": {"true_goal_prob": 0.7}}},
             {"scenario": "bendplatz", "models": {"ogrit": {"true_goal_prob": 0.60}, "grit": {"true_goal_prob": 0.65},
-                                                 "lstm": {"true_goal_prob": 0.5}}}]
+                                                 "lstm": {"true_goal_prob": 0.5}}},
+            {"scenario": "frankenburg", "models": {"ogrit": {"true_goal_prob": 0.50}, "grit": {"true_goal_prob": 0.55},
+                                                   "lstm": {"true_goal_prob": 0.5}}}]
     checks = check_findings(docs)
     text = findings_markdown(checks)
     assert "**OGRIT above GRIT.** OGRIT's true-goal probability is above GRIT's" in text
-    heck, bend = (c for c in checks if c.finding == "ogrit_above_grit")
+    heck, bend, frank = (c for c in checks if c.finding == "ogrit_above_grit")
     assert not heck.ok and "Why: Heckstrasse's test recordings hold only 47-63 vehicles" in heck.markdown()
     assert "docs/heckstrasse_analysis.md" in heck.markdown()
-    assert "Why: this run differs from the runs the docs analyse" in bend.markdown()  # no analysis of that case
+    assert "Why: with hours of Bendplatz's traffic GRIT's trees" in bend.markdown()  # the paper preset's case
+    assert "docs/results.md#at-the-datasets-scale-the-paper-preset" in bend.markdown()
+    assert "Why: this run differs from the runs the docs analyse" in frank.markdown()  # no analysis of that case
     lstm = checks[-1]
     assert lstm.scope == "overall" and not lstm.ok and "docs/results.md#lstm-highest-overall" in lstm.markdown()
     report = render_report("Demo", _docs(), command="c", seeds={}, provenance={"version": "9.9", "commit": "abc"})
