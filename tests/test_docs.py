@@ -353,7 +353,11 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     rd.refresh_from("paper", run, data)
     assert sorted(p.relative_to(data).as_posix() for p in data.rglob("*.json")) == [
         "paper/cross-dataset/bendplatz/metrics.json", "paper/timing.json", "paper/within/bendplatz/metrics.json"]
-    docs = {**{k: v for k, v in rd.load().items() if not k.startswith("paper/")}, **rd.load(data)}
+    docs = {**{k: v for k, v in rd.load().items() if not k.startswith(("paper/", "paper_alone/"))}, **rd.load(data)}
+    docs["paper_alone/bendplatz/metrics.json"] = {  # OGRIT trained on Bendplatz alone, the same recordings
+        "scenario": "bendplatz", "provenance": {**PROV, "command": "ogrit-sim experiment within --scenarios bendplatz"},
+        "models": {"ogrit": {"true_goal_prob": 0.630, "n_samples": 12345}, "grit": {"true_goal_prob": 0.634, "n_samples": 12345}},
+        "paired": {"ogrit-grit": {"diff": -0.004, "se": 0.005, "ci95": [-0.0138, 0.0058], "vehicles": 321}}}
     text = rd.render("results", docs)
     assert text.index("## At the datasets' scale: the paper preset") < text.index("## Within datasets: the demo")
     block = text.split("## At the datasets' scale: the paper preset")[1].split("\n## ")[0]
@@ -361,6 +365,10 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     assert ("- FAIL bendplatz: OGRIT 0.612 > GRIT 0.634; paired ogrit - grit = -0.022 [-0.042, -0.002] over 321 "
             "target vehicles (the interval excludes 0)") in block
     assert "ogrit-sim experiment paper --out paper-run" in block
+    assert ("Trained on Bendplatz alone, on the same recordings (GRIT's score is the same to the last digit, so the "
+            "data are), OGRIT scores 0.630, +0.018 against the shared trees, and OGRIT - GRIT becomes -0.004 "
+            "[-0.014, +0.006] (no clear order). So at this scale sharing costs OGRIT 82% of its gap") in block
+    assert "*The alone run: made by `ogrit-sim experiment within --scenarios bendplatz`" in block
     assert "| scenario | OGRIT - GRIT | target vehicles |" in block
     assert "| Bendplatz | -0.022 [-0.042, -0.002] | 321 |" in block
     assert "| mean of the scenarios | -0.022 [-0.042, -0.002] | - |" in block

@@ -183,7 +183,8 @@ def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
 
 
 @renderer("paper", "results", "At the datasets' scale: the paper preset", "paper/within/*/metrics.json",
-          "paper/cross-dataset/*/metrics.json", "paper/timing.json", "paper/*/selection.json", "learning_curve.json")
+          "paper/cross-dataset/*/metrics.json", "paper/timing.json", "paper/*/selection.json", "learning_curve.json",
+          "paper_alone/*/metrics.json")
 def render_paper(files: Docs) -> str:
     """``ogrit-sim experiment paper`` (its ``within/`` and ``cross-dataset/`` metrics): the tables and the
     paper's findings checked on it, line by line; the demo below is the quick check."""
@@ -223,7 +224,8 @@ def render_paper(files: Docs) -> str:
             if mine:
                 parts += [f"**{f.title}.** *The paper:* {f.paper}", ""] + [f"- {c.line}{evidence(c, within)}"
                                                                           for c in mine] + [""]
-                parts += [text + "\n" for text in paper_analysis(f.key, mine, within, curve)]
+                alone = metrics_docs({k: v for k, v in files.items() if k.startswith("paper_alone/")})
+                parts += [text + "\n" for text in paper_analysis(f.key, mine, within, curve, alone)]
     if cross:
         parts += ["Cross-dataset (trained on rdb1-7, tested on Neuweiler):", "", true_goal_table(cross), "",
                   made_by_all(cross), ""]
@@ -254,9 +256,11 @@ def curve_gap(curve: dict | None, scenario: str, a: str, b: str) -> list[tuple[f
     return [(p["train_minutes"], p["true_goal_prob"] - pb[p["train_minutes"]]) for p in ms[a] if p["train_minutes"] in pb]
 
 
-def paper_analysis(finding: str, checks: list, docs: list[dict], curve: dict | None) -> list[str]:
+def paper_analysis(finding: str, checks: list, docs: list[dict], curve: dict | None,
+                   alone: list[dict] = ()) -> list[str]:
     """Where the paper-scale run differs from the paper, what the project's other runs say about why
-    (every number from the files: the run's paired differences, the learning curve's draws)."""
+    (every number from the files: the run's paired differences, the learning curve's draws, and ``alone``:
+    ``experiment within --scenarios S`` on the preset's own recordings, OGRIT trained on S alone)."""
     from experiments.evaluation.findings import paired
 
     out = []
@@ -279,12 +283,31 @@ def paper_analysis(finding: str, checks: list, docs: list[dict], curve: dict | N
                                                                           for sc, g in others.items()))
                 text += ". "
             text += ("GRIT fits a tree per goal type for this one junction, with its own pruning strength; OGRIT's "
-                     "trees are shared by the four scenarios and pruned with one strength, and its own advantage, "
-                     "reading the indicators of occluded features, is small where the occluded features carry "
-                     "little goal information, as the stress tests measured at Bendplatz (its `hidden_information`, "
-                     "[Stress tests](guide/stress.md)). Sharing itself does not cost OGRIT here (trained on Bendplatz "
-                     "alone it scores the same, the sharing table below), so with enough of one junction's traffic "
-                     "its specialised trees catch up; that is a reading of these runs, not a measured cause.")
+                     "trees are shared by the four scenarios and pruned with one strength. ")
+            solo = next((d for d in alone if d["scenario"] == c.scope and {"ogrit", "grit"} <= set(d["models"])), None)
+            og = doc["models"]["ogrit"]["true_goal_prob"]
+            if solo and abs(solo["models"]["grit"]["true_goal_prob"] - doc["models"]["grit"]["true_goal_prob"]) < 1e-9:
+                e2 = paired(solo, "ogrit", "grit")
+                o2 = solo["models"]["ogrit"]["true_goal_prob"]
+                text += (f"Trained on {c.scope.capitalize()} alone, on the same recordings (GRIT's score is the same "
+                         f"to the last digit, so the data are), OGRIT scores {o2:.3f}, {o2 - og:+.3f} against the "
+                         "shared trees"
+                         + (f", and OGRIT - GRIT becomes {e2['diff']:+.3f} [{e2['ci95'][0]:+.3f}, {e2['ci95'][1]:+.3f}]"
+                            f" ({'no clear order' if e2['ci95'][0] < 0 < e2['ci95'][1] else 'still a clear order'})"
+                            if e2 and e2.get("ci95") else "")
+                         + ". So at this scale sharing costs OGRIT "
+                         + (f"{(o2 - og) / (doc['models']['grit']['true_goal_prob'] - og):.0%} of its gap to GRIT "
+                            if doc['models']['grit']['true_goal_prob'] > og else "")
+                         + "at this junction, where the learning curve's per-scenario run (to 45 minutes, the "
+                         "sharing table below) found no cost. The rest of the gap is within the noise. OGRIT's own "
+                         "advantage, reading the indicators of occluded features, is small here: the stress tests "
+                         "found little goal information in Bendplatz's occluded features (`hidden_information`, "
+                         "[Stress tests](guide/stress.md)). " + made_by(solo).replace("*Made by", "*The alone run: made by"))
+            else:
+                text += ("Its own advantage, reading the indicators of occluded features, is small where the occluded "
+                         "features carry little goal information, as the stress tests measured at Bendplatz "
+                         "(`hidden_information`, [Stress tests](guide/stress.md)); that is a reading of these runs, "
+                         "not a measured cause.")
             out.append(text)
         if finding == "ogrit_above_igp2" and c.scope == "heckstrasse" and c.ok and doc:
             e = paired(doc, "ogrit", "igp2")
@@ -1063,6 +1086,7 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "paper": (("within/*/metrics.json", "cross-dataset/*/metrics.json", "timing.json", "within/selection.json",
                "cross-dataset/selection.json"), "paper"),
     "draws": (("all/*/bendplatz/metrics.json", "two/*/bendplatz/metrics.json"), "bendplatz_draws"),
+    "paper-alone": (("*/metrics.json",), "paper_alone"),
     "learning-curve": (("learning_curve.json", "learning_curve.png"), "learning_curve"),
     "bench": (("*.json",), "bench"),
 }

@@ -51,9 +51,9 @@ FINDINGS = (
             {"heckstrasse": ("Heckstrasse's test recordings hold only 47-63 vehicles and over five seeds GRIT and "
                              "OGRIT trade places (OGRIT ahead in 2 of 5), so one seed's order is noise",
                              "docs/heckstrasse_analysis.md"),
-             "bendplatz": ("with hours of Bendplatz's traffic GRIT's trees, fitted and pruned for this one junction, "
-                           "catch up with OGRIT's shared ones (the learning curve's OGRIT - GRIT there shrinks to 0 "
-                           "at 135 minutes), and occluded features carry little goal information there",
+             "bendplatz": ("with hours of Bendplatz's traffic, trees fitted for this one junction (GRIT's) do better "
+                           "than OGRIT's trees shared by four scenarios (OGRIT trained on Bendplatz alone closes much of "
+                           "the gap), and occluded features carry little goal information there",
                            f"{RESULTS_PAGE}#at-the-datasets-scale-the-paper-preset")}),
     Finding("oracle_close", "OGRIT close to OGRIT-Oracle",
             f"OGRIT is close to OGRIT-Oracle, which sees every feature even when occluded (here: within "

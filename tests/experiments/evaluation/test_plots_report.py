@@ -73,7 +73,7 @@ def test_the_report_says_how_to_read_it_and_explains_each_finding():
     heck, bend, frank = (c for c in checks if c.finding == "ogrit_above_grit")
     assert not heck.ok and "Why: Heckstrasse's test recordings hold only 47-63 vehicles" in heck.markdown()
     assert "docs/heckstrasse_analysis.md" in heck.markdown()
-    assert "Why: with hours of Bendplatz's traffic GRIT's trees" in bend.markdown()  # the paper preset's case
+    assert "Why: with hours of Bendplatz's traffic, trees fitted for this one junction" in bend.markdown()  # the paper preset's
     assert "docs/results.md#at-the-datasets-scale-the-paper-preset" in bend.markdown()
     assert "Why: this run differs from the runs the docs analyse" in frank.markdown()  # no analysis of that case
     lstm = checks[-1]
