@@ -219,12 +219,12 @@ def render_paper(files: Docs) -> str:
                       "subset), with a 95 % interval that counts each target vehicle once (its queries, seen by "
                       "many egos at many times, are not independent):", "", pairs, ""]
         parts += ["### The paper's findings on this run", ""]
+        alone = metrics_docs({k: v for k, v in files.items() if k.startswith("paper_alone/")})
         for f in FINDINGS:
             mine = [c for c in checks if c.finding == f.key]
             if mine:
                 parts += [f"**{f.title}.** *The paper:* {f.paper}", ""] + [f"- {c.line}{evidence(c, within)}"
                                                                           for c in mine] + [""]
-                alone = metrics_docs({k: v for k, v in files.items() if k.startswith("paper_alone/")})
                 parts += [text + "\n" for text in paper_analysis(f.key, mine, within, curve, alone)]
     if cross:
         parts += ["Cross-dataset (trained on rdb1-7, tested on Neuweiler):", "", true_goal_table(cross), "",
@@ -276,8 +276,8 @@ def paper_analysis(finding: str, checks: list, docs: list[dict], curve: dict | N
                 text += ("The learning curve shows OGRIT's lead over GRIT at this junction shrinking as the training "
                          "traffic grows (OGRIT - GRIT, mean over its draws: "
                          + ", ".join(f"{g:+.3f} at {m:g} min" for m, g in gaps) + ")")
-                others = {sc: curve_gap(curve, sc, "ogrit", "grit")[-1][1] for sc in curve["scenarios"]
-                          if sc != c.scope and curve_gap(curve, sc, "ogrit", "grit")}
+                others = {sc: g[-1][1] for sc in curve["scenarios"] if sc != c.scope
+                          and (g := curve_gap(curve, sc, "ogrit", "grit"))}
                 if others:
                     text += (f"; at its largest amount it is " + ", ".join(f"{g:+.3f} at {sc.capitalize()}"
                                                                           for sc, g in others.items()))
@@ -617,9 +617,9 @@ def render_bendplatz_data(files: Docs) -> str:
                      + f". The demo's one draw ({d_og['true_goal_prob']:.3f}) is above {above} of the curve's "
                      f"{len(draws)} draws.")
     pairs = draws_pairs(files)
+    gaps = [whole - two for two, whole, _ in pairs.values()]
     if pairs:
         rows = [[str(k), f"{two:.3f}", f"{whole:.3f}", f"{whole - two:+.3f}", str(n)] for k, (two, whole, n) in pairs.items()]
-        gaps = [whole - two for two, whole, _ in pairs.values()]
         cmds = sorted({re.sub(r"--seed \d+", "--seed K", re.sub(r"seed\d+", "seedK", v["provenance"]["command"]))
                        for k, v in files.items() if "bendplatz_draws/" in k and v.get("provenance")})
         commits = sorted({v["provenance"]["commit"][:12] for k, v in files.items()
@@ -635,8 +635,7 @@ def render_bendplatz_data(files: Docs) -> str:
                   "", "*Made by " + " and ".join(f"`{c}`" for c in cmds) + " for each seed K of the table (commit "
                   + ", ".join(f"`{c}`" for c in commits) + "); OGRIT only.*"]
     if trend == "rises" and diffs and max(abs(x) for x in diffs) <= 2 * max(sds or [0.0]) \
-            and (not pairs or statistics.fmean(w - t for t, w, _ in pairs.values()) > 0
-                 or min(w - t for t, w, _ in pairs.values()) < 0 < max(w - t for t, w, _ in pairs.values())):
+            and (not gaps or statistics.fmean(gaps) > 0 or min(gaps) < 0 < max(gaps)):
         lines += ["", "So neither more data nor training on Bendplatz alone lowers OGRIT there on average: which "
                   "vehicles a run drew moves it by as much as the nine recordings' extra data, and one run on nine "
                   "recordings against the demo's one run on two compares two draws, not two amounts."]
