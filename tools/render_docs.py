@@ -227,8 +227,7 @@ def render_paper(files: Docs) -> str:
                                                                           for c in mine] + [""]
                 parts += [text + "\n" for text in paper_analysis(f.key, mine, within, curve, alone)]
     if cross:
-        parts += ["Cross-dataset (trained on rdb1-7, tested on Neuweiler):", "", true_goal_table(cross), "",
-                  made_by_all(cross), ""]
+        parts += paper_cross(files, cross, within)
     else:
         from experiments.config import CROSS_TRAIN
         from experiments.runners.paper import PAPER_DURATION
@@ -243,6 +242,66 @@ def render_paper(files: Docs) -> str:
         if part in timing:
             parts += [paper_cost(part, timing[part]), ""]
     return "\n".join(parts)
+
+
+def paper_cross(files: Docs, cross: list[dict], within: list[dict]) -> list[str]:
+    """The preset's cross-dataset part: its table, figure, metrics and hyper-parameters, the paper's
+    cross-dataset findings checked on it with their paired intervals, and what generalising costs against
+    the within part on the same test recordings (IGP2, which learns nothing, as the control)."""
+    from experiments.evaluation.findings import CROSS_FINDINGS, check_cross_findings, evidence, paired_table
+
+    parts = ["### Across datasets: trained on openDD, tested on Neuweiler", "",
+             "The preset's cross-dataset part: trained and validated on every training and validation recording of "
+             "rdb1-7 (openDD), tested on Neuweiler's (rounD) test recordings; OGRIT on angle-to-goal only, as in the "
+             "paper, OGRIT-Oracle on every feature; GRIT is left out (its trees are per scenario). Mean true-goal "
+             "probability ± standard error over the test queries:", "", true_goal_table(cross), "", made_by_all(cross),
+             "", "![the paper preset across datasets: true-goal probability against the fraction of the trajectory "
+             "completed](paper_cross_true_goal_prob.png)", "",
+             "*Trained on openDD, tested on Neuweiler: mean true-goal probability against the fraction of trajectory "
+             "completed, with standard-error bands.*", "", "All metrics:", "", all_metrics_table(cross), ""]
+    sel = files.get("paper/cross-dataset/selection.json")
+    if sel:
+        parts += ["Hyper-parameters chosen on the openDD validation recordings: " + "; ".join(
+            f"{label(k)} `{json.dumps(v['params'], sort_keys=True)}`" for k, v in sel.items()) + ".", ""]
+    pairs = paired_table(cross)
+    if pairs:
+        parts += ["Paired differences on the same test queries, with vehicle-clustered 95 % intervals:", "", pairs, ""]
+    checks = check_cross_findings(cross)
+    for f in CROSS_FINDINGS:
+        mine = [c for c in checks if c.finding == f.key]
+        if mine:
+            parts += [f"**{f.title}.** *The paper:* {f.paper}", ""] + [f"- {c.line}{evidence(c, cross)}"
+                                                                      for c in mine] + [""]
+    parts += cross_cost(cross, within)
+    return parts
+
+
+def cross_cost(cross: list[dict], within: list[dict]) -> list[str]:
+    """One line: each model's true-goal probability on the test scenario trained across datasets minus
+    trained within it (the within part's same recordings), and whether IGP2, which learns nothing, is equal."""
+    rows = []
+    for c in cross:
+        w = next((d for d in within if d["scenario"] == c["scenario"]), None)
+        if not w:
+            continue
+        same = sorted(set(c["models"]) & set(w["models"]))
+        diffs = {m: c["models"][m]["true_goal_prob"] - w["models"][m]["true_goal_prob"] for m in same}
+        learned = [m for m in same if m != "igp2"]
+        if not learned:
+            continue
+        text = (f"**What crossing datasets costs at {c['scenario'].capitalize()}:** trained on openDD minus trained "
+                f"on {c['scenario'].capitalize()} itself (the within part above, the same test recordings): "
+                + ", ".join(f"{label(m)} {diffs[m]:+.3f}" for m in learned) + ".")
+        if "igp2" in diffs:
+            text += (" IGP2, which learns nothing, is the control: "
+                     + ("the same to the last digit, as in the paper, so the test queries are the same."
+                        if abs(diffs["igp2"]) < 1e-9 else f"it differs by {diffs['igp2']:+.3f}, so the test queries "
+                        "are not the same and the differences above mix data with generalisation."))
+        if "ogrit" in diffs:
+            text += (" OGRIT's is the cost of one feature (angle-to-goal) and an unseen junction together; the within "
+                     "part's OGRIT reads every feature.")
+        rows += [text, ""]
+    return rows
 
 
 def curve_gap(curve: dict | None, scenario: str, a: str, b: str) -> list[tuple[float, float]]:
@@ -871,13 +930,9 @@ def curve_findings(doc: dict) -> list[str]:
     return lines
 
 
-PAIRED_FINDINGS = (("ogrit", "grit"), ("ogrit_oracle", "ogrit"), ("ogrit", "igp2"), ("lstm", "ogrit"))
-"""The paper's findings as differences of two models (OGRIT above GRIT, close to OGRIT-Oracle, above IGP2;
-the LSTM highest)."""
-
-
 def paired_over_seeds(scen: dict, amount: float) -> list[str]:
-    """Bullet lines at ``amount``: for each pair of :data:`PAIRED_FINDINGS`, the difference of the
+    """Bullet lines at ``amount``: for each pair of ``findings.PAIRED_COLUMNS`` (the paper's findings as
+    differences of two models), the difference of the
     means over the scenarios, paired by seed (the models of one seed trained on the same traffic),
     with its range over the seeds and in how many seeds it is positive; needs ``per_seed`` and more
     than one seed."""
@@ -891,8 +946,10 @@ def paired_over_seeds(scen: dict, amount: float) -> list[str]:
             return None
         return [statistics.fmean(v) for v in zip(*(p["per_seed"] for p in pts))]
 
+    from experiments.evaluation.findings import PAIRED_COLUMNS
+
     lines = []
-    for a, b in PAIRED_FINDINGS:
+    for a, b in PAIRED_COLUMNS:
         xa, xb = seed_means(a), seed_means(b)
         if xa is None or xb is None or len(xa) != len(xb):
             continue
@@ -1090,10 +1147,11 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "bench": (("*.json",), "bench"),
 }
 MERGED_KINDS = ("bench",)  # a folder of independent files: the ones given replace theirs, the others stay
-FIGURES = {"cross-dataset": ("true_goal_prob.png", "cross_dataset.png"),
-           "closed-loop": ("closed_loop.png", "closed_loop.png"),
-           "closed-loop-models": ("closed_loop.png", "closed_loop_models.png"),
-           "paper": ("within/true_goal_prob.png", "paper_true_goal_prob.png")}  # stress: tools/stress_docs.py draws its figures
+FIGURES = {"cross-dataset": (("true_goal_prob.png", "cross_dataset.png"),),  # (in the run, in docs/) pairs
+           "closed-loop": (("closed_loop.png", "closed_loop.png"),),
+           "closed-loop-models": (("closed_loop.png", "closed_loop_models.png"),),
+           "paper": (("within/true_goal_prob.png", "paper_true_goal_prob.png"),
+                     ("cross-dataset/true_goal_prob.png", "paper_cross_true_goal_prob.png"))}  # stress: tools/stress_docs.py draws its figures
 
 
 def _scrub(obj: Any, run: Path) -> Any:
@@ -1157,8 +1215,9 @@ def refresh_from(kind: str, run: Path, data: Path = DATA) -> list[Path]:
             _copy_json(p, data / sub / p.relative_to(run), run)
         else:  # a figure kept beside its file (learning_curve.png)
             shutil.copyfile(p, data / sub / p.relative_to(run))
-    if kind in FIGURES and (run / FIGURES[kind][0]).exists():
-        shutil.copyfile(run / FIGURES[kind][0], data.parent / FIGURES[kind][1])
+    for src, dst in FIGURES.get(kind, ()):
+        if (run / src).exists():
+            shutil.copyfile(run / src, data.parent / dst)
     return found
 
 

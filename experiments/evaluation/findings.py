@@ -19,6 +19,8 @@ import numpy as np
 
 from experiments.config import OGRIT_ORACLE_TOLERANCE
 
+LATE_FRACTION = 0.6
+"""The fraction of the trajectory after which the paper finds the LSTM's lead largest (cross-dataset)."""
 RESULTS_PAGE = "docs/results.md"
 """The docs page (in the ogrit-sim repository) that analyses the findings on the demo's traffic."""
 
@@ -68,7 +70,18 @@ FINDINGS = (
                          "than the datasets' hours, where a network of ~200k weights per goal type loses to "
                          "small trees", f"{RESULTS_PAGE}#lstm-highest-overall")}),
 )
-FINDING = {f.key: f for f in FINDINGS}
+CROSS_FINDINGS = (
+    Finding("cross_lstm_above_ogrit", "LSTM above OGRIT across datasets",
+            "Trained on openDD and tested on Neuweiler (rounD), the LSTM is above OGRIT, especially once more "
+            f"than {LATE_FRACTION:g} of the trajectory is completed: it reads the whole history, OGRIT only the "
+            "current features (here angle-to-goal alone).", {}),
+    Finding("cross_ogrit_above_igp2", "OGRIT above IGP2 across datasets",
+            "OGRIT still achieves reasonable accuracy on the unseen dataset and significantly outperforms IGP2 "
+            "(here: its paired interval excludes 0 where the run has one).", {}),
+)
+"""The paper's cross-dataset findings (its Section "Cross-Dataset Generalisation"), checked by
+:func:`check_cross_findings` on the cross-dataset run's documents."""
+FINDING = {f.key: f for f in (*FINDINGS, *CROSS_FINDINGS)}
 
 
 @dataclass(frozen=True)
@@ -126,11 +139,55 @@ def check_findings(docs: Sequence[Mapping]) -> list[Check]:
     return out
 
 
+def fraction_gap(doc: Mapping, a: str, b: str, split: float = LATE_FRACTION) -> tuple[float, float] | None:
+    """(A - B before ``split``, A - B from ``split`` on): the difference of the two models' mean true-goal
+    probability over the queries before and after that fraction of the trajectory completed, from the
+    ``by_fraction`` bins (both models scored on the same queries, so the bins' counts weight both)."""
+    ms = doc.get("models", {})
+    if a not in ms or b not in ms:
+        return None
+    fa = {r["fraction"]: r for r in ms[a].get("by_fraction") or ()}
+    fb = {r["fraction"]: r for r in ms[b].get("by_fraction") or ()}
+    out = []
+    for early in (True, False):
+        keys = [f for f in fa if f in fb and (f < split - 1e-9) == early and fa[f].get("n")]
+        n = np.array([fa[f]["n"] for f in keys], dtype=float)
+        if not n.sum():
+            return None
+        d = np.array([fa[f]["true_goal_prob"] - fb[f]["true_goal_prob"] for f in keys])
+        out.append(float((n * d).sum() / n.sum()))
+    return out[0], out[1]
+
+
+def check_cross_findings(docs: Sequence[Mapping]) -> list[Check]:
+    """The paper's cross-dataset findings (:data:`CROSS_FINDINGS`) on each test scenario's document: the LSTM
+    above OGRIT (with the gap before and after :data:`LATE_FRACTION` of the trajectory), and OGRIT above IGP2,
+    significantly: the paired interval above 0 when the document has one, else the point estimate."""
+    out = []
+    for d in docs:
+        p, sc = _prob(d), d["scenario"]
+        if p.get("lstm") is not None and p.get("ogrit") is not None:
+            ok = p["lstm"] > p["ogrit"]
+            g = fraction_gap(d, "lstm", "ogrit")
+            late = (f"; LSTM - OGRIT {g[0]:+.3f} before {LATE_FRACTION:g} of the trajectory, {g[1]:+.3f} after"
+                    if g else "")
+            out.append(Check("cross_lstm_above_ogrit", sc, ok, f"{'PASS' if ok else 'FAIL'} {sc}: LSTM "
+                                                               f"{p['lstm']:.3f} > OGRIT {p['ogrit']:.3f}{late}"))
+        if p.get("ogrit") is not None and p.get("igp2") is not None:
+            e = paired(d, "ogrit", "igp2")
+            sig = e is not None and e.get("ci95") is not None
+            ok = e["ci95"][0] > 0 if sig else p["ogrit"] > p["igp2"]
+            out.append(Check("cross_ogrit_above_igp2", sc, ok,
+                             f"{'PASS' if ok else 'FAIL'} {sc}: OGRIT {p['ogrit']:.3f} > IGP2 {p['igp2']:.3f}"
+                             + ("" if sig else " (no paired interval in this run: the point estimates)")))
+    return out
+
+
 def findings_markdown(checks: Sequence[Check], docs: Sequence[Mapping] = ()) -> str:
     """The report's section: each finding checked, what the paper says, then its PASS/FAIL lines, each
     with its paired difference when ``docs`` have one (:func:`evidence`)."""
     parts = []
-    for f in FINDINGS:
+    for f in (*FINDINGS, *CROSS_FINDINGS):
         mine = [c for c in checks if c.finding == f.key]
         if mine:
             parts += [f"**{f.title}.** {f.paper}", ""] + [f"- {c.markdown()}{evidence(c, docs)}" for c in mine] + [""]
@@ -138,7 +195,8 @@ def findings_markdown(checks: Sequence[Check], docs: Sequence[Mapping] = ()) -> 
 
 
 FINDING_PAIRS = {"ogrit_above_grit": ("ogrit", "grit"), "oracle_close": ("ogrit_oracle", "ogrit"),
-                 "ogrit_above_igp2": ("ogrit", "igp2")}
+                 "ogrit_above_igp2": ("ogrit", "igp2"), "cross_lstm_above_ogrit": ("lstm", "ogrit"),
+                 "cross_ogrit_above_igp2": ("ogrit", "igp2")}
 """The paired difference A - B that carries each per-scenario finding."""
 
 
@@ -237,5 +295,6 @@ def paired_table(docs: list[dict]) -> str:
     return markdown_table(["scenario"] + [f"{label(a)} - {label(b)}" for a, b in cols] + ["target vehicles"], rows)
 
 
-__all__ = ["Check", "FINDINGS", "FINDING_PAIRS", "Finding", "PAIRED_COLUMNS", "check_findings", "combined", "evidence",
-           "findings_markdown", "paired", "paired_table"]
+__all__ = ["CROSS_FINDINGS", "Check", "FINDINGS", "FINDING_PAIRS", "Finding", "LATE_FRACTION", "PAIRED_COLUMNS",
+           "check_cross_findings", "check_findings", "combined", "evidence", "findings_markdown", "fraction_gap",
+           "paired", "paired_table"]

@@ -31,7 +31,7 @@ from experiments.config import CROSS_TEST, CROSS_TRAIN, WITHIN_SCENARIOS, RunCon
 from experiments.data import build, generate_recordings, jobs_for, part_samples
 from experiments.executors import make_executor
 from experiments.evaluation import save_figure
-from experiments.evaluation import check_findings, findings_markdown, overall_text, write_report
+from experiments.evaluation import check_cross_findings, check_findings, findings_markdown, overall_text, write_report
 from experiments.evaluation import evaluate_models, fit_or_reuse
 from experiments.provenance import provenance
 from recognizer.samples import Samples
@@ -216,10 +216,13 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
                            max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
     notes = _traffic_notes(cfg) + ["OGRIT trained on angle_to_goal only (as in the paper); OGRIT-Oracle on every "
                                    "feature; GRIT is left out: its trees are per scenario and do not transfer"]
+    checks = check_cross_findings(docs)
     table = write_results(cfg, "Cross-dataset generalisation (openDD -> neuweiler)", docs, selections=sel,
-                          sections=[("Dataset", dataset_table({**train_data, **test_data}))], notes=notes)
+                          sections=[("Dataset", dataset_table({**train_data, **test_data})),
+                                    ("The paper's findings, checked", findings_markdown(checks, docs)),
+                                    ("The findings as paired differences", paired_section(docs))], notes=notes)
     return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()}, "table": table,
-            "wall_s": clock.phases()}
+            "checks": [c.line for c in checks], "wall_s": clock.phases()}
 
 
 # --------------------------------------------------------------------------- verify

@@ -87,3 +87,33 @@ def test_the_legend_is_outside_the_panels():
     fig = draw_figure(_docs() * 2)
     assert all(ax.get_legend() is None for ax in fig.axes) and len(fig.legends) == 1
     assert [t.get_text() for t in fig.legends[0].get_texts()] == ["OGRIT", "OGRIT-Oracle", "GRIT"]
+
+
+def test_the_cross_dataset_findings_read_the_late_trajectory_and_need_a_significant_lead_over_igp2():
+    """The paper's cross-dataset findings: the LSTM above OGRIT, with its lead before and after 0.6 of the
+    trajectory from the count-weighted fraction bins; OGRIT above IGP2 only when the paired interval is
+    above 0 (a point lead inside the noise FAILs)."""
+    from experiments.evaluation.findings import check_cross_findings, findings_markdown, fraction_gap
+
+    def bins(probs):
+        return [{"fraction": f / 10, "true_goal_prob": p, "n": n} for f, (p, n) in enumerate(probs)]
+
+    early = [(0.5, 10)] * 6
+    doc = {"scenario": "neuweiler", "models": {
+        "ogrit": {"true_goal_prob": 0.40, "by_fraction": bins(early + [(0.6, 30), (0.6, 10)] + [(0.6, 10)] * 3)},
+        "lstm": {"true_goal_prob": 0.50, "by_fraction": bins([(0.52, 10)] * 6 + [(0.9, 30), (0.7, 10)] + [(0.6, 10)] * 3)},
+        "igp2": {"true_goal_prob": 0.38}},
+        "paired": {"ogrit-igp2": {"diff": 0.02, "se": 0.015, "ci95": [-0.009, 0.049], "vehicles": 40}}}
+    early_gap, late_gap = fraction_gap(doc, "lstm", "ogrit")
+    assert np.isclose(early_gap, 0.02) and np.isclose(late_gap, (30 * 0.3 + 10 * 0.1) / 70)
+    lstm, igp2 = check_cross_findings([doc])
+    assert lstm.ok and lstm.line == ("PASS neuweiler: LSTM 0.500 > OGRIT 0.400; LSTM - OGRIT +0.020 before 0.6 of "
+                                     "the trajectory, +0.143 after")
+    assert not igp2.ok  # ahead, but its interval includes 0: not "significantly"
+    doc["paired"]["ogrit-igp2"]["ci95"] = [0.001, 0.039]
+    assert check_cross_findings([doc])[1].ok
+    text = findings_markdown(check_cross_findings([doc]), [doc])
+    assert "**OGRIT above IGP2 across datasets.**" in text
+    assert "paired ogrit - igp2 = +0.020 [+0.001, +0.039] over 40 target vehicles (the interval excludes 0)" in text
+    del doc["paired"]  # an older run without intervals: the point estimates, said so
+    assert check_cross_findings([doc])[1].line.endswith("(no paired interval in this run: the point estimates)")
