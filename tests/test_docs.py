@@ -380,6 +380,51 @@ def test_the_paper_preset_is_rendered_from_its_run_with_the_findings_checked_on_
     assert "an earlier invocation had extracted the recordings" in cost
 
 
+def test_the_paper_presets_cross_dataset_part_checks_the_papers_findings_and_what_crossing_costs(rd, tmp_path):
+    """The cross-dataset part of ``--from paper=OUT``: its table and figure, the paper's two cross-dataset
+    findings checked with their evidence (the LSTM's lead after 0.6 of the trajectory; OGRIT above IGP2 only
+    with a paired interval above 0), and each model's cost of crossing against the within part at Neuweiler,
+    IGP2 the control that must not move."""
+    def bins(early, late):
+        return [{"fraction": f / 10, "true_goal_prob": early if f < 6 else late, "n": 10} for f in range(11)]
+
+    prov = {**PROV, "command": "ogrit-sim experiment paper --out paper-run"}
+    cross = {"scenario": "neuweiler", "provenance": prov, "models": {
+        "ogrit": {"true_goal_prob": 0.40, "true_goal_prob_sem": 0.01, "n_samples": 900, "by_fraction": bins(0.4, 0.4)},
+        "ogrit_oracle": {"true_goal_prob": 0.45, "true_goal_prob_sem": 0.01, "n_samples": 900},
+        "lstm": {"true_goal_prob": 0.50, "true_goal_prob_sem": 0.01, "n_samples": 900, "by_fraction": bins(0.45, 0.6)},
+        "igp2": {"true_goal_prob": 0.32, "true_goal_prob_sem": 0.01, "n_samples": 900}},
+        "paired": {"ogrit-igp2": {"diff": 0.08, "se": 0.02, "ci95": [0.041, 0.119], "vehicles": 60}}}
+    within = {"scenario": "neuweiler", "provenance": prov, "models": {
+        "ogrit": {"true_goal_prob": 0.634, "n_samples": 900}, "ogrit_oracle": {"true_goal_prob": 0.70, "n_samples": 900},
+        "lstm": {"true_goal_prob": 0.746, "n_samples": 900}, "igp2": {"true_goal_prob": 0.32, "n_samples": 900}}}
+    run = tmp_path / "paper-run"
+    for part, doc in (("within", within), ("cross-dataset", cross)):
+        (run / part / "neuweiler").mkdir(parents=True)
+        (run / part / "neuweiler" / "metrics.json").write_text(json.dumps(doc))
+    (run / "cross-dataset" / "true_goal_prob.png").write_bytes(b"\x89PNG cross")
+    (run / "cross-dataset" / "selection.json").write_text(json.dumps({"lstm": {"params": {"hidden": 64}}}))
+    data = tmp_path / "docs" / "data"
+    rd.refresh_from("paper", run, data)
+    assert (tmp_path / "docs" / "paper_cross_true_goal_prob.png").read_bytes() == b"\x89PNG cross"
+    docs = {**{k: v for k, v in rd.load().items() if not k.startswith(("paper/", "paper_alone/"))}, **rd.load(data)}
+    block = rd.render("results", docs).split("### Across datasets: trained on openDD, tested on Neuweiler")[1]
+    block = block.split("\n## ")[0]
+    assert "(paper_cross_true_goal_prob.png)" in block and 'LSTM `{"hidden": 64}`' in block
+    assert ("- PASS neuweiler: LSTM 0.500 > OGRIT 0.400; LSTM - OGRIT +0.050 before 0.6 of the trajectory, "
+            "+0.200 after") in block
+    assert ("- PASS neuweiler: OGRIT 0.400 > IGP2 0.320; paired ogrit - igp2 = +0.080 [+0.041, +0.119] over 60 "
+            "target vehicles (the interval excludes 0)") in block
+    cost = next(line for line in block.splitlines() if line.startswith("**What crossing datasets costs at Neuweiler"))
+    assert "LSTM -0.246, OGRIT -0.234, OGRIT-Oracle -0.250." in cost
+    assert "IGP2, which learns nothing, is the control: the same to the last digit" in cost
+    within["models"]["igp2"]["true_goal_prob"] = 0.35  # other test queries: the differences are not clean
+    docs["paper/within/neuweiler/metrics.json"] = within
+    cost = next(line for line in rd.render("results", docs).splitlines()
+                if line.startswith("**What crossing datasets costs at Neuweiler"))
+    assert "it differs by -0.030, so the test queries are not the same" in cost
+
+
 def test_bendplatz_more_data_block_pairs_the_seeds_and_draws_its_conclusion_from_the_numbers(rd, tmp_path):
     """The block reads the demo, a learning curve (amounts x draws) and the seeds experiment
     (``--from draws=DIR``); a seed whose two runs differ in test queries is left out, and the conclusion
