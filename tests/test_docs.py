@@ -408,8 +408,10 @@ def test_the_paper_presets_cross_dataset_part_checks_the_papers_findings_and_wha
     rd.refresh_from("paper", run, data)
     assert (tmp_path / "docs" / "paper_cross_true_goal_prob.png").read_bytes() == b"\x89PNG cross"
     docs = {**{k: v for k, v in rd.load().items() if not k.startswith(("paper/", "paper_alone/"))}, **rd.load(data)}
-    block = rd.render("results", docs).split("### Across datasets: trained on openDD, tested on Neuweiler")[1]
-    block = block.split("\n## ")[0]
+    page = rd.render("results", docs)
+    quick = page.split("## Cross-dataset: trained on openDD, tested on Neuweiler")[1].split("\n## ")[0]
+    assert "The quick check: the run at the datasets' scale is the paper preset's [cross-dataset part]" in quick
+    block = page.split("### Across datasets: trained on openDD, tested on Neuweiler")[1].split("\n## ")[0]
     assert "(paper_cross_true_goal_prob.png)" in block and 'LSTM `{"hidden": 64}`' in block
     assert ("- PASS neuweiler: LSTM 0.500 > OGRIT 0.400; LSTM - OGRIT +0.050 before 0.6 of the trajectory, "
             "+0.200 after") in block

@@ -445,13 +445,18 @@ def render_demo(files: Docs) -> str:
 
 
 @renderer("cross-dataset", "results", "Cross-dataset: trained on openDD, tested on Neuweiler",
-          "cross_dataset/*/metrics.json")
+          "cross_dataset/*/metrics.json", "paper/cross-dataset/*/metrics.json")
 def render_cross(files: Docs) -> str:
-    docs = metrics_docs(files)
+    docs = metrics_docs({k: v for k, v in files.items() if k.startswith("cross_dataset/")})
+    if not docs:
+        return ""
+    scale = any(k.startswith("paper/cross-dataset/") for k in files)
     return "\n".join([
         "`ogrit-sim experiment cross-dataset`: trained on rdb1-7 (openDD), tested on Neuweiler (rounD); OGRIT on "
         "angle-to-goal only, as in the paper, OGRIT-Oracle on every feature; GRIT is left out (its trees are per "
-        "scenario). IGP2 learns nothing, so it scores as within Neuweiler.", "",
+        "scenario). IGP2 learns nothing, so it scores as within Neuweiler."
+        + (" The quick check: the run at the datasets' scale is the paper preset's [cross-dataset part]"
+           "(#across-datasets-trained-on-opendd-tested-on-neuweiler) above." if scale else ""), "",
         true_goal_table(docs), "", made_by(docs[0]), "",
         "![cross-dataset: trained on openDD rdb1-7, tested on Neuweiler](cross_dataset.png)", ""])
 
