@@ -414,7 +414,7 @@ def test_the_paper_presets_cross_dataset_part_checks_the_papers_findings_and_wha
     block = page.split("### Across datasets: trained on openDD, tested on Neuweiler")[1].split("\n## ")[0]
     assert "(paper_cross_true_goal_prob.png)" in block and 'LSTM `{"hidden": 64}`' in block
     assert ("- PASS neuweiler: LSTM 0.500 > OGRIT 0.400; LSTM - OGRIT +0.050 before 0.6 of the trajectory, "
-            "+0.200 after") in block
+            "+0.200 after (the lead larger late, as in the paper)") in block
     assert ("- PASS neuweiler: OGRIT 0.400 > IGP2 0.320; paired ogrit - igp2 = +0.080 [+0.041, +0.119] over 60 "
             "target vehicles (the interval excludes 0)") in block
     cost = next(line for line in block.splitlines() if line.startswith("**What crossing datasets costs at Neuweiler"))

@@ -170,7 +170,8 @@ def check_cross_findings(docs: Sequence[Mapping]) -> list[Check]:
             ok = p["lstm"] > p["ogrit"]
             g = fraction_gap(d, "lstm", "ogrit")
             late = (f"; LSTM - OGRIT {g[0]:+.3f} before {LATE_FRACTION:g} of the trajectory, {g[1]:+.3f} after"
-                    if g else "")
+                    + (" (the lead larger late, as in the paper)" if g[1] > g[0] else
+                       " (the lead not larger late, unlike the paper)") if g else "")
             out.append(Check("cross_lstm_above_ogrit", sc, ok, f"{'PASS' if ok else 'FAIL'} {sc}: LSTM "
                                                                f"{p['lstm']:.3f} > OGRIT {p['ogrit']:.3f}{late}"))
         if p.get("ogrit") is not None and p.get("igp2") is not None:

@@ -108,8 +108,12 @@ def test_the_cross_dataset_findings_read_the_late_trajectory_and_need_a_signific
     assert np.isclose(early_gap, 0.02) and np.isclose(late_gap, (30 * 0.3 + 10 * 0.1) / 70)
     lstm, igp2 = check_cross_findings([doc])
     assert lstm.ok and lstm.line == ("PASS neuweiler: LSTM 0.500 > OGRIT 0.400; LSTM - OGRIT +0.020 before 0.6 of "
-                                     "the trajectory, +0.143 after")
+                                     "the trajectory, +0.143 after (the lead larger late, as in the paper)")
     assert not igp2.ok  # ahead, but its interval includes 0: not "significantly"
+    late_even = {**doc, "models": {**doc["models"], "lstm": {"true_goal_prob": 0.45, "by_fraction": bins(
+        [(0.6, 10)] * 6 + [(0.6, 30), (0.6, 10)] + [(0.6, 10)] * 3)}}}
+    assert check_cross_findings([late_even])[0].line.endswith(
+        "+0.100 before 0.6 of the trajectory, +0.000 after (the lead not larger late, unlike the paper)")
     doc["paired"]["ogrit-igp2"]["ci95"] = [0.001, 0.039]
     assert check_cross_findings([doc])[1].ok
     text = findings_markdown(check_cross_findings([doc]), [doc])
