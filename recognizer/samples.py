@@ -83,6 +83,24 @@ def _as(col: str, kind: str, v) -> np.ndarray:
     return np.asarray(v, dtype=kind)
 
 
+def _shared_strings(col) -> np.ndarray:
+    """An Arrow string column as an object array whose equal strings are one ``str`` object.
+
+    Arrow's own conversion makes a ``str`` object per row (about 60 bytes each, so the five string
+    columns cost ~900 bytes a row, three times the numeric ones: a paper-scale training set of 19 M
+    rows took 22 GB); dictionary-encoded, a row costs its 8-byte reference (a column holds a few
+    hundred distinct values: scenario, recording, vehicle ids, goal type)."""
+    import pyarrow as pa
+
+    if not len(col):
+        return np.zeros(0, dtype=object)
+    enc = col.combine_chunks().dictionary_encode() if isinstance(col, pa.ChunkedArray) else col.dictionary_encode()
+    if enc.null_count:  # a null is no string: left for the validation to name
+        return col.to_numpy(zero_copy_only=False)
+    values = np.array(enc.dictionary.to_pylist() + [None], dtype=object)[:-1]  # (an object array, even of one)
+    return values[enc.indices.to_numpy(zero_copy_only=False)]
+
+
 class Samples:
     """A validated, immutable-by-convention columnar table (see module docstring)."""
 
@@ -218,4 +236,5 @@ class Samples:
             t = pq.read_table(path)
         except (pa.ArrowInvalid, OSError) as e:
             raise SamplesError(f"{path}: not a readable Parquet samples file: {e}") from None
-        return cls({c: t.column(c).to_numpy(zero_copy_only=False) for c in t.column_names}, source=str(path))
+        return cls({c: _shared_strings(t.column(c)) if COLUMNS.get(c) == "str"
+                    else t.column(c).to_numpy(zero_copy_only=False) for c in t.column_names}, source=str(path))

@@ -180,6 +180,8 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
     clock = PhaseClock()
     data = load_data(cfg, names)
     train, valid, test = (part_samples(data, p) for p in ("train", "valid", "test"))
+    datasets = dataset_table(data)
+    del data  # the per-recording tables, a second copy of the parts (gigabytes at the paper's scale)
     clock.mark("training")
     models, sel = fit_or_reuse(cfg.models, train, valid, folder=cfg.out / "models",
                                cache=cfg.out / "cache" / "models", log=cfg.log, progress=cfg.progress,
@@ -189,7 +191,7 @@ def run_within(cfg: RunConfig) -> dict[str, Any]:
                            max_context_queries=cfg.max_context_queries, seed=cfg.traffic.seed, progress=cfg.progress)
     checks = check_findings(docs)
     table = write_results(cfg, "Goal recognition within datasets", docs, selections=sel,
-                          sections=[("Dataset", dataset_table(data)),
+                          sections=[("Dataset", datasets),
                                     ("The paper's findings, checked", findings_markdown(checks, docs)),
                                     ("The findings as paired differences", paired_section(docs))],
                           notes=_traffic_notes(cfg))
@@ -206,6 +208,8 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
     test_data = load_data(cfg, (CROSS_TEST,), ("test",))
     train, valid = part_samples(train_data, "train"), part_samples(train_data, "valid")
     test = part_samples(test_data, "test")
+    datasets = dataset_table({**train_data, **test_data})
+    del train_data, test_data  # the per-recording tables, a second copy of the parts (gigabytes at this scale)
     names = [m for m in cfg.models if m != "grit"]  # GRIT's per-scenario trees cannot transfer
     clock.mark("training")
     models, sel = fit_or_reuse(names, train, valid, params={"ogrit": {"features": ("angle_to_goal",)}},
@@ -218,7 +222,7 @@ def run_cross_dataset(cfg: RunConfig) -> dict[str, Any]:
                                    "feature; GRIT is left out: its trees are per scenario and do not transfer"]
     checks = check_cross_findings(docs)
     table = write_results(cfg, "Cross-dataset generalisation (openDD -> neuweiler)", docs, selections=sel,
-                          sections=[("Dataset", dataset_table({**train_data, **test_data})),
+                          sections=[("Dataset", datasets),
                                     ("The paper's findings, checked", findings_markdown(checks, docs)),
                                     ("The findings as paired differences", paired_section(docs))], notes=notes)
     return {"documents": docs, "selection": {k: v.to_dict() for k, v in sel.items()}, "table": table,

@@ -65,6 +65,9 @@ LIMITS = {"hidden_size": (1, 2048), "fc_size": (1, 16384), "num_threads": (1, 25
           "check_every": (1, 10 ** 9),
           "seed": (0, 2 ** 64 - 1)}
 """Integer parameter -> (lowest, highest) accepted (the paper: hidden 64, fc 725; torch seeds are < 2**64)."""
+ROW_CHUNK = 1 << 18
+"""Rows standardised at a time (:meth:`LSTMModel.inputs`, :meth:`LSTMModel._standardisation`): a
+paper-scale training table (15 M rows) needs no float64 copy of its feature matrix."""
 BUCKET_POOL = 50
 """Batches per pool sorted by length in :func:`bucketed_batches`."""
 MAX_NETWORKS = 64
@@ -88,8 +91,9 @@ def bucketed_batches(lengths: np.ndarray, batch_size: int, rng: np.random.Genera
 _FIT_WORKER: dict[str, Any] = {}  # the model and data of a training process (LSTMModel.fit with jobs > 1)
 
 
-def _init_fit_worker(model: "LSTMModel", train_data: SequenceData, valid_data: SequenceData | None) -> None:
-    _FIT_WORKER.update(model=model, train=train_data, valid=valid_data)
+def _init_fit_worker(model: "LSTMModel", train_dir: str, valid_dir: str | None) -> None:
+    _FIT_WORKER.update(model=model, train=SequenceData.open(train_dir),
+                       valid=SequenceData.open(valid_dir) if valid_dir else None)
 
 
 def _fit_goal_type_in_worker(gtype: str) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
@@ -169,12 +173,19 @@ class LSTMModel(GoalRecognitionModel):
         return out
 
     def inputs(self, samples: Samples) -> np.ndarray:
-        """Network input of every row (n_rows, n_features) float32: standardised, missing = -1."""
+        """Network input of every row (n_rows, n_features) float32: standardised, missing = -1.
+
+        Computed :data:`ROW_CHUNK` rows at a time into the float32 result (elementwise, so the same
+        values as on the whole table), so a paper-scale training table needs no float64 copies of it."""
         if getattr(self, "mean_", None) is None:
             raise LSTMError("lstm: the model is not fitted (call fit or load first)")
-        z = (samples.matrix(self.feature_list) - self.mean_) / self.std_
-        z[self.missing_mask(samples)] = MISSING_VALUE
-        return z.astype(np.float32)
+        out = np.empty((len(samples), len(self.feature_list)), dtype=np.float32)
+        for a in range(0, len(samples), ROW_CHUNK):
+            part = samples.select(slice(a, a + ROW_CHUNK))
+            z = (part.matrix(self.feature_list) - self.mean_) / self.std_
+            z[self.missing_mask(part)] = MISSING_VALUE
+            out[a:a + ROW_CHUNK] = z
+        return out
 
     def input_sequence(self, samples: Samples, row: int) -> np.ndarray:
         """The input sequence (steps, n_features) the network reads for row ``row``:
@@ -185,11 +196,19 @@ class LSTMModel(GoalRecognitionModel):
         return self.inputs(samples)[idx.order[idx.starts[idx.sequence[p]]:p + 1]]
 
     def _standardisation(self, samples: Samples) -> tuple[np.ndarray, np.ndarray]:
-        X = samples.matrix(self.feature_list)
-        present = ~self.missing_mask(samples)
-        n = np.maximum(present.sum(0), 1)
-        mean = np.where(present, X, 0.0).sum(0) / n
-        std = np.sqrt(np.where(present, (X - mean) ** 2, 0.0).sum(0) / n)
+        """(mean, std) of each feature over the rows where it is present, in two passes of
+        :data:`ROW_CHUNK` rows (each pass's sum carried into the next chunk's, in row order)."""
+        def column_sums(values) -> np.ndarray:
+            acc = np.zeros(len(self.feature_list))
+            for a in range(0, len(samples), ROW_CHUNK):
+                part = samples.select(slice(a, a + ROW_CHUNK))
+                acc = np.concatenate([acc[None], values(part.matrix(self.feature_list),
+                                                        ~self.missing_mask(part))]).sum(0)
+            return acc
+
+        n = np.maximum(column_sums(lambda X, present: present.astype(float)), 1)
+        mean = column_sums(lambda X, present: np.where(present, X, 0.0)) / n
+        std = np.sqrt(column_sums(lambda X, present: np.where(present, (X - mean) ** 2, 0.0)) / n)
         return mean, np.where(std > 1e-9, std, 1.0)
 
     # ------------------------------------------------------------ training
@@ -233,16 +252,22 @@ class LSTMModel(GoalRecognitionModel):
     def _fit_in_processes(self, types: list[str], train_data: SequenceData, valid_data: SequenceData | None,
                           jobs: int) -> dict[str, tuple[Any, dict]]:
         """:meth:`_fit_goal_type` of every goal type in ``jobs`` spawned processes, the goal types
-        with the most training rows first; the weights come back as arrays."""
+        with the most training rows first; the weights come back as arrays. The processes read the
+        data memory-mapped from a temporary folder (:meth:`SequenceData.open`): one copy for all."""
         import multiprocessing
+        import tempfile
         from concurrent.futures import ProcessPoolExecutor
 
         rows = {g: int((train_data.types == g).sum()) for g in types}
         order = sorted(types, key=lambda g: -rows[g])
-        with ProcessPoolExecutor(max_workers=min(jobs, len(types)), mp_context=multiprocessing.get_context("spawn"),
-                                 initializer=_init_fit_worker, initargs=(self, train_data, valid_data)) as pool:
-            done = {g: pool.submit(_fit_goal_type_in_worker, g) for g in order}
-            results = {g: f.result() for g, f in done.items()}
+        with tempfile.TemporaryDirectory(prefix="ogrit-lstm-") as tmp:
+            dirs = (str(train_data.save(Path(tmp) / "train")),
+                    str(valid_data.save(Path(tmp) / "valid")) if valid_data is not None else None)
+            with ProcessPoolExecutor(max_workers=min(jobs, len(types)),
+                                     mp_context=multiprocessing.get_context("spawn"),
+                                     initializer=_init_fit_worker, initargs=(self, *dirs)) as pool:
+                done = {g: pool.submit(_fit_goal_type_in_worker, g) for g in order}
+                results = {g: f.result() for g, f in done.items()}
         torch = torch_module()
         out = {}
         for g, (state, history) in results.items():

@@ -13,6 +13,7 @@ import binascii
 from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import lru_cache
+from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterator, Mapping
 
 import numpy as np
@@ -122,6 +123,24 @@ class SequenceData:
         o = idx.order
         return cls(idx, model.inputs(samples)[o], samples["label"][o].astype(np.float32),
                    samples["goal_type"].astype(str)[o])
+
+    FIELDS = ("x", "y", "types", "order", "starts", "lengths", "sequence")
+
+    def save(self, folder: str | Path) -> Path:
+        """Write the arrays to ``folder`` (one ``.npy`` each) for :meth:`open` in another process."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        for k in self.FIELDS:
+            np.save(folder / f"{k}.npy", getattr(self.index if k in SequenceIndex.__dataclass_fields__ else self, k))
+        return folder
+
+    @classmethod
+    def open(cls, folder: str | Path) -> "SequenceData":
+        """The data :meth:`save` wrote, memory-mapped read-only: processes that open the same folder
+        share one copy in the page cache (a paper-scale training set is 2.3 GB; pickled to each
+        training process it was a copy each)."""
+        a = {k: np.load(Path(folder) / f"{k}.npy", mmap_mode="r") for k in cls.FIELDS}
+        return cls(SequenceIndex(a["order"], a["starts"], a["lengths"], a["sequence"]), a["x"], a["y"], a["types"])
 
     def sequences_of(self, gtype: str) -> np.ndarray:
         """Sequences with at least one row of goal type ``gtype`` (sorted ids)."""

@@ -33,3 +33,16 @@ def test_select_concat_and_parquet_keep_them(tmp_path):
     assert back.has_seen and np.array_equal(back["seen_vehicle_in_front_dist"], s["seen_vehicle_in_front_dist"])
     with pytest.raises(SamplesError, match="with and without"):
         Samples.concat([s, make_samples([{}])])
+
+
+def test_a_parquet_table_holds_each_distinct_string_once(tmp_path):
+    """Read back, the string columns equal what was written, and rows with the same value share one ``str``
+    object (8 bytes a row, not ~60: a paper-scale training set otherwise took 22 GB)."""
+    rows = [{"ego_id": f"e{i % 3}", "target_id": f"t{i % 5}"} for i in range(40)]
+    s = make_samples(rows)
+    back = Samples.read_parquet(s.write_parquet(tmp_path / "s.parquet"))
+    for c in ("scenario", "recording", "ego_id", "target_id", "goal_type"):
+        assert back[c].dtype == object and back[c].tolist() == s[c].tolist()
+        assert all(type(v) is str for v in back[c])
+        assert len({id(v) for v in back[c]}) == len(set(s[c].tolist())), c
+    assert len(Samples.read_parquet(Samples.empty().write_parquet(tmp_path / "empty.parquet"))) == 0

@@ -152,6 +152,34 @@ def test_missing_features_are_fed_as_minus_one():
 
 
 # ----------------------------------------------------------------- learning
+def test_inputs_and_standardisation_in_row_chunks_equal_the_whole_table(monkeypatch):
+    """A table longer than ``ROW_CHUNK`` is standardised and fed chunk by chunk: the same mean, std and inputs
+    to the bit as the formulas on the whole table (so large training sets need no float64 copies)."""
+    import recognizer.models.lstm as lstm_mod
+
+    s = toy(40, seed=5)
+    ind = POSSIBLY_MISSING["vehicle_in_front_dist"]
+    cols = s.columns
+    cols[ind] = (np.arange(len(s)) % 3 == 0).astype(float)
+    cols["vehicle_in_front_dist"] = np.random.default_rng(1).uniform(0, 50, len(s))
+    s = Samples(cols)
+    m = LSTMModel(**TINY)
+    X, present = s.matrix(m.feature_list), ~m.missing_mask(s)
+    n = np.maximum(present.sum(0), 1)
+    mean = np.where(present, X, 0.0).sum(0) / n
+    std = np.sqrt(np.where(present, (X - mean) ** 2, 0.0).sum(0) / n)
+    std = np.where(std > 1e-9, std, 1.0)
+    z = (X - mean) / std
+    z[~present] = MISSING_VALUE
+    monkeypatch.setattr(lstm_mod, "ROW_CHUNK", 7)  # 320 rows: 46 chunks, the last one short
+    got_mean, got_std = m._standardisation(s)
+    assert np.array_equal(got_mean, mean) and np.array_equal(got_std, std)
+    m.mean_, m.std_ = got_mean, got_std
+    got = m.inputs(s)
+    assert got.dtype == np.float32 and np.array_equal(got, z.astype(np.float32))
+    assert (got[::3, m.feature_list.index("vehicle_in_front_dist")] == MISSING_VALUE).all()
+
+
 def test_learns_a_separable_toy_problem(toy_model):
     test = toy(10, seed=42, prefix="test")
     p = toy_model.predict_proba(test)
@@ -206,6 +234,25 @@ def test_goal_types_trained_in_processes_give_the_same_weights():
     for bad in (0, -1, 1.5, True, 10 ** 6):
         with pytest.raises(LSTMError, match="jobs"):
             LSTMModel(**params).fit(s, jobs=bad)
+
+
+def test_training_processes_read_one_memory_mapped_copy_of_the_data(tmp_path):
+    """What the training processes open (:meth:`SequenceData.open`) is what was built, read-only
+    memory maps, the same batches."""
+    from recognizer.models.lstm_net import SequenceData
+
+    s = toy(6, seed=4)
+    m = LSTMModel(**TINY)
+    m.mean_, m.std_ = m._standardisation(s)
+    d = SequenceData.build(m, s)
+    back = SequenceData.open(d.save(tmp_path / "train"))
+    for k in SequenceData.FIELDS:
+        ref = getattr(d.index, k) if hasattr(d.index, k) else getattr(d, k)
+        got = getattr(back.index, k) if hasattr(back.index, k) else getattr(back, k)
+        assert isinstance(got, np.memmap) and not got.flags.writeable and np.array_equal(got, ref), k
+    seqs = d.sequences_of("straight-on")
+    assert all(torch.equal(a, b) for a, b in zip(d.batch(torch, seqs, "straight-on"),
+                                                  back.batch(torch, seqs, "straight-on")))
 
 
 def test_bucketed_batches_take_every_sequence_once_and_pad_little():
