@@ -236,7 +236,8 @@ def render_paper(files: Docs) -> str:
         n = sum(len(load_scenario(sc).split.of(p)) for sc in CROSS_TRAIN for p in ("train", "valid"))
         parts += [f"The preset's cross-dataset part ({n} openDD recordings of {PAPER_DURATION:g} s for training and "
                   "validation) has not run to its end at this scale; the [cross-dataset block](#cross-dataset-trained-on-opendd-"
-                  "tested-on-neuweiler) below is a run on one recording per split part.", ""]
+                  "tested-on-neuweiler) below is a run on one recording per split part (what the part costs, and "
+                  "why: [Limitations](limitations.md#results)).", ""]
     timing = (files.get("paper/timing.json") or {}).get("parts") or {}
     for part in ("within", "cross-dataset"):
         if part in timing:
