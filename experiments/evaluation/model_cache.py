@@ -15,12 +15,18 @@ the one recorded; otherwise it is trained again (with the model's own seed, so a
 equals the reused one) and both files are written atomically, the manifest last. ``cpu_s`` is the
 CPU time [s] its training took (hyper-parameter search and training processes included), so that a
 resumed run still reports what its models cost (:func:`training_cpu`).
+
+A model whose ``fit`` takes a ``checkpoint`` folder (the LSTM) trains with
+``CACHE/checkpoints/NAME-HASH/`` (HASH: of the inputs above): a run killed while it trains resumes
+from the last finished epoch (an hours-long paper-scale network loses at most one epoch), ``cpu_s``
+then includes the CPU of the killed processes, and the folder is deleted once the model is saved.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import shutil
 import time
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
@@ -134,13 +140,16 @@ def fit_or_reuse(names: Sequence[str], train: Samples, valid: Samples, *, folder
         n = len(np.unique(train["sample_id"])) if len(train) else 0
         log(f"training {name} on {n} queries ...")
         t0 = cpu_with_children()
+        checkpoint = cache / "checkpoints" / f"{name}-{_hash(inputs)[:16]}"
         with training_progress(progress):
-            models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name), jobs=jobs)
-        cpu = cpu_with_children() - t0
+            models[name], sel[name] = fit_model(name, train, valid, chosen=sel, params=params.get(name), jobs=jobs,
+                                                checkpoint=checkpoint)
+        cpu = cpu_with_children() - t0 + float(getattr(models[name], "earlier_cpu_s", 0.0))
         path = models[name].save(folder / f"{name}.json")
         write_json(cache / f"{name}.json", {"model": name, "hash": _hash(inputs), "inputs": inputs,
                                             "model_sha256": _file_sha256(Path(path)),
                                             "selection": sel[name].to_dict(), "cpu_s": round(cpu, 3)})
+        shutil.rmtree(checkpoint, ignore_errors=True)  # the model is saved: its training state is not needed
     return {n: models[n] for n in names}, sel
 
 

@@ -25,6 +25,7 @@ from __future__ import annotations
 import inspect
 import itertools
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
@@ -69,9 +70,13 @@ def _check_train(name: str, train: Samples) -> None:
                             "longer recordings or more traffic are needed)")
 
 
-def _fit(name: str, params: Mapping[str, Any], train: Samples, valid: Samples, jobs: int = 1):
+def _fit(name: str, params: Mapping[str, Any], train: Samples, valid: Samples, jobs: int = 1,
+         checkpoint: str | Path | None = None):
     model = make_model(name, **params)
-    extra = {"jobs": jobs} if jobs > 1 and "jobs" in inspect.signature(model.fit).parameters else {}
+    accepts = inspect.signature(model.fit).parameters
+    extra = {"jobs": jobs} if jobs > 1 and "jobs" in accepts else {}
+    if checkpoint is not None and "checkpoint" in accepts:
+        extra["checkpoint"] = checkpoint
     return model.fit(train, valid=valid if len(valid) else None, **extra)
 
 
@@ -85,7 +90,7 @@ def _label(combo: Mapping[str, Any]) -> str:
 
 
 def fit_grid(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Sequence[Any]] | None = None,
-             params: Mapping[str, Any] | None = None, jobs: int = 1):
+             params: Mapping[str, Any] | None = None, jobs: int = 1, checkpoint: str | Path | None = None):
     """Fit ``name`` with its search-space grid (or ``grid``) searched on ``valid``; (model, Selection)."""
     _check_train(name, train)
     space = model_class(name).search_space()
@@ -94,10 +99,10 @@ def fit_grid(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Se
     if not len(valid) or not grid:
         chosen = {**params, **space.default} if grid else params
         note = space.note if grid else "defaults"
-        return _fit(name, chosen, train, valid, jobs), Selection(name, chosen, {}, note)
+        return _fit(name, chosen, train, valid, jobs, checkpoint), Selection(name, chosen, {}, note)
     best, scores = None, {}
     for combo in _combinations(grid):
-        model = _fit(name, {**params, **combo}, train, valid, jobs)
+        model = _fit(name, {**params, **combo}, train, valid, jobs, checkpoint)
         score = mean_true_goal_prob(valid, model.predict_proba(valid))
         scores[_label(combo)] = score
         if best is None or score > best[0] + 1e-12:
@@ -106,7 +111,7 @@ def fit_grid(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Se
 
 
 def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping[str, Sequence[Any]] | None = None,
-                     params: Mapping[str, Any] | None = None, jobs: int = 1):
+                     params: Mapping[str, Any] | None = None, jobs: int = 1, checkpoint: str | Path | None = None):
     """Fit ``name`` with each grid parameter chosen per scenario on that scenario's validation
     queries (the parameter becomes a dict scenario -> value); (model, Selection)."""
     _check_train(name, train)
@@ -115,7 +120,7 @@ def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping
     params = dict(params or {})
     scenarios = sorted(set(train["scenario"].tolist()))
     combos = _combinations(grid)
-    fitted = [(c, _fit(name, {**params, **c}, train, valid, jobs)) for c in combos] if len(valid) else []
+    fitted = [(c, _fit(name, {**params, **c}, train, valid, jobs, checkpoint)) for c in combos] if len(valid) else []
     chosen: dict[str, dict[str, Any]] = {k: {} for k in grid}
     scores: dict[str, dict[str, float]] = {sc: {} for sc in scenarios}
     for sc in scenarios:
@@ -131,7 +136,7 @@ def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping
         for k, v in best[1].items():
             chosen[k][sc] = v
     final = {**params, **{k: (v or space.default.get(k)) for k, v in chosen.items()}}
-    model = _fit(name, final, train, valid, jobs)
+    model = _fit(name, final, train, valid, jobs, checkpoint)
     note = "per scenario, chosen by validation true-goal prob"
     if any(not scores[sc] for sc in scenarios):
         note += "; " + (space.note or "scenarios without validation samples use the model's defaults")
@@ -140,8 +145,10 @@ def fit_per_scenario(name: str, train: Samples, valid: Samples, *, grid: Mapping
 
 def fit_model(name: str, train: Samples, valid: Samples, *, chosen: Mapping[str, Selection] | None = None,
               params: Mapping[str, Any] | None = None, grid: Mapping[str, Sequence[Any]] | None = None,
-              jobs: int = 1):
-    """Fit one registered model with the search its class declares; (model, Selection)."""
+              jobs: int = 1, checkpoint: str | Path | None = None):
+    """Fit one registered model with the search its class declares; (model, Selection).
+    ``checkpoint``: a folder for the training state of a model whose ``fit`` takes one (the LSTM
+    resumes a killed fit there; the trained model does not depend on it)."""
     space = model_class(name).search_space()
     chosen = chosen or {}
     if space.share_from and space.share_from in chosen:
@@ -149,11 +156,11 @@ def fit_model(name: str, train: Samples, valid: Samples, *, chosen: Mapping[str,
         shared = {k: src.params[k] for k in space.grid if k in src.params}
         _check_train(name, train)
         all_params = {**(params or {}), **shared}
-        return _fit(name, all_params, train, valid, jobs), Selection(
+        return _fit(name, all_params, train, valid, jobs, checkpoint), Selection(
             name, all_params, {}, f"{space.share_from}'s hyper-parameters (as in the paper)")
     if space.per_scenario:
-        return fit_per_scenario(name, train, valid, grid=grid, params=params, jobs=jobs)
-    return fit_grid(name, train, valid, grid=grid, params=params, jobs=jobs)
+        return fit_per_scenario(name, train, valid, grid=grid, params=params, jobs=jobs, checkpoint=checkpoint)
+    return fit_grid(name, train, valid, grid=grid, params=params, jobs=jobs, checkpoint=checkpoint)
 
 
 def fit_models(names: Sequence[str], train: Samples, valid: Samples, *,

@@ -40,6 +40,7 @@ imports, and fit/predict/load raise :class:`LSTMError`.
 from __future__ import annotations
 
 import base64
+import time
 import zlib
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -50,8 +51,9 @@ from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, Mod
                                     check_features, normalise_groups, row_priors, show_progress)
 from recognizer.models.files import load_model
 from recognizer.models.registry import register_model
-from recognizer.models.lstm_net import (PREDICT_CHUNK, SequenceData, bce_sum, decode_tensors, network_class,
-                                        torch_module, torch_session)
+from recognizer.models.lstm_net import (PREDICT_CHUNK, SequenceData, bce_sum, checkpoint_key, checkpoint_path,
+                                        data_fingerprint, decode_tensors, load_checkpoint, network_class,
+                                        save_checkpoint, torch_module, torch_session)
 from recognizer.models.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, pad_sequences, sequence_index  # noqa: F401
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
@@ -212,14 +214,22 @@ class LSTMModel(GoalRecognitionModel):
         return mean, np.where(std > 1e-9, std, 1.0)
 
     # ------------------------------------------------------------ training
-    def fit(self, samples: Samples, *, valid: Samples | None = None, jobs: int = 1) -> "LSTMModel":
+    def fit(self, samples: Samples, *, valid: Samples | None = None, jobs: int = 1,
+            checkpoint: str | Path | None = None) -> "LSTMModel":
         """Train one network per goal type on ``samples``; early stopping monitors ``valid``
         when given, else a held-out ``valid_fraction`` of the training trajectories.
 
         ``jobs``: processes that train the goal types' networks side by side (the largest
         first). Each network has its own seed and ``num_threads``, so the weights are the same
         for every ``jobs`` (tested); above 1 it pays off on large data (each process starts
-        torch, about 2 s)."""
+        torch, about 2 s).
+
+        ``checkpoint``: a folder where each network's whole training state (weights, Adam,
+        learning-rate schedule, both random generators, early stopping's counters, the best
+        weights so far) is written atomically at the end of every epoch. A fit killed part way
+        resumes there from its last finished epoch, and ends with the weights an uninterrupted
+        fit gives (tested); a checkpoint of other parameters or data is ignored with a warning.
+        The folder is left for the caller to delete (a paper-scale network trains for hours)."""
         self.validate_params()
         if isinstance(jobs, bool) or not isinstance(jobs, (int, np.integer)) or not 1 <= jobs <= LIMITS["num_threads"][1]:
             raise LSTMError(f"lstm: jobs must be an integer 1 <= jobs <= {LIMITS['num_threads'][1]}, got {jobs!r}")
@@ -232,6 +242,7 @@ class LSTMModel(GoalRecognitionModel):
         self.mean_, self.std_ = self._standardisation(samples)
         train_data = SequenceData.build(self, samples)
         valid_data = SequenceData.build(self, valid) if valid is not None else None
+        self._checkpoint = None if checkpoint is None else (str(checkpoint), data_fingerprint(train_data, valid_data))
         types = sorted(set(train_data.types.tolist()))
         if jobs > 1 and len(types) > 1:
             fitted = self._fit_in_processes(types, train_data, valid_data, jobs)
@@ -241,12 +252,22 @@ class LSTMModel(GoalRecognitionModel):
         self.history_ = {g: fitted[g][1] for g in types}
         return self
 
+    @property
+    def earlier_cpu_s(self) -> float:
+        """CPU time [s] that earlier, interrupted processes spent on the networks a checkpointed fit
+        resumed (0 for a fit that ran in one go)."""
+        return float(sum(h.get("earlier_cpu_s", 0.0) for h in getattr(self, "history_", {}).values()))
+
     def _fit_goal_type(self, gtype: str, train_data: SequenceData, valid_data: SequenceData | None):
         """(network, history) of one goal type, seeded by the model's seed and the goal type."""
         seed = int(np.random.SeedSequence([self.seed, zlib.crc32(gtype.encode())]).generate_state(1)[0])
+        ckpt = getattr(self, "_checkpoint", None)
+        if ckpt is not None:
+            key = checkpoint_key(self.get_params(), gtype, self.mean_, self.std_, ckpt[1])
+            ckpt = (checkpoint_path(ckpt[0], gtype, key), key)
         with torch_session(seed, self.num_threads) as torch:
             net = network_class()(len(self.feature_list), self.hidden_size, self.fc_size, self.dropout)
-            history = self._train_one(torch, net, train_data, valid_data, gtype, np.random.default_rng(seed))
+            history = self._train_one(torch, net, train_data, valid_data, gtype, np.random.default_rng(seed), ckpt)
         return net.eval(), history
 
     def _fit_in_processes(self, types: list[str], train_data: SequenceData, valid_data: SequenceData | None,
@@ -288,20 +309,34 @@ class LSTMModel(GoalRecognitionModel):
         return samples.select(~held[inv.ravel()]), samples.select(held[inv.ravel()])
 
     def _train_one(self, torch, net, train: "SequenceData", valid: "SequenceData | None", gtype: str,
-                   rng: np.random.Generator) -> dict[str, Any]:
+                   rng: np.random.Generator, ckpt: tuple[Path, str] | None = None) -> dict[str, Any]:
         """Adam on masked per-step BCE over length-bucketed batches, the monitored loss checked every
-        ``check_every`` sequences and at each epoch's end; returns the training history of ``gtype``."""
+        ``check_every`` sequences and at each epoch's end; returns the training history of ``gtype``.
+        ``ckpt``: (file, key) of the checkpoint resumed from and written at each epoch's end."""
         seqs = train.sequences_of(gtype)
         vseqs = valid.sequences_of(gtype) if valid is not None else np.zeros(0, dtype=np.int64)
         monitor = "valid" if len(vseqs) else "train"
         opt = torch.optim.Adam(net.parameters(), lr=self.lr)
         sched = torch.optim.lr_scheduler.ReduceLROnPlateau(opt, mode="min", factor=0.5, patience=self.lr_patience)
         best, best_check, best_state, stale, checks, seen, epoch = np.inf, 0, None, 0, 0, 0, 0
+        start, stop, cpu0, earlier_cpu = 0, False, time.process_time(), 0.0
+        saved = load_checkpoint(torch, *ckpt) if ckpt is not None else None
+        if saved is not None:  # resume after the last finished epoch, in the state it ended with
+            net.load_state_dict(saved["net"])
+            opt.load_state_dict(saved["opt"])
+            sched.load_state_dict(saved["sched"])
+            rng.bit_generator.state = saved["rng"]
+            torch.set_rng_state(saved["torch_rng"])
+            best, best_check, best_state, stale = saved["best"], saved["best_check"], saved["best_state"], saved["stale"]
+            checks, seen, start, stop, earlier_cpu = (saved["checks"], saved["seen"], saved["epoch"], saved["done"],
+                                                     saved["cpu_s"])
+            epoch = start
         from tqdm import tqdm
 
-        bar = tqdm(total=self.epochs, desc=f"lstm {gtype}", unit="epoch", leave=False, disable=not show_progress())
-        total, count, since, stop = 0.0, 0, 0, False
-        for epoch in range(1, self.epochs + 1):
+        bar = tqdm(total=self.epochs, initial=start, desc=f"lstm {gtype}", unit="epoch", leave=False,
+                   disable=not show_progress())
+        total, count, since = 0.0, 0, 0
+        for epoch in range(start + 1, self.epochs + 1) if not stop else ():
             net.train()
             batches = bucketed_batches(train.index.lengths[seqs], self.batch_size, rng)
             for i, b in enumerate(batches):
@@ -328,6 +363,13 @@ class LSTMModel(GoalRecognitionModel):
                         stop = True
                         break
             bar.update(1)
+            if ckpt is not None:  # total, count and since are 0 here: an epoch ends with a check
+                save_checkpoint(torch, *ckpt, {
+                    "net": net.state_dict(), "opt": opt.state_dict(), "sched": sched.state_dict(),
+                    "rng": rng.bit_generator.state, "torch_rng": torch.get_rng_state(), "best": float(best),
+                    "best_check": best_check, "best_state": best_state, "stale": stale, "checks": checks,
+                    "seen": int(seen), "epoch": epoch, "done": stop or epoch == self.epochs,
+                    "cpu_s": earlier_cpu + time.process_time() - cpu0})
             if stop:
                 break
         bar.close()
@@ -336,7 +378,8 @@ class LSTMModel(GoalRecognitionModel):
         if not all(bool(torch.isfinite(w).all()) for w in net.parameters()):
             raise LSTMError(f"lstm: training the network of goal type {gtype!r} diverged (non-finite weights); "
                             f"use a smaller lr than {self.lr:g}")
-        return {"epochs": epoch, "checks": checks, "best_check": best_check, "sequences_seen": int(seen),
+        history = {"resumed_after_epoch": start, "earlier_cpu_s": round(earlier_cpu, 3)} if saved is not None else {}
+        return {**history, "epochs": epoch, "checks": checks, "best_check": best_check, "sequences_seen": int(seen),
                 "best_loss": float(best) if np.isfinite(best) else None,
                 "monitor": monitor, "n_sequences": int(len(seqs)), "n_valid_sequences": int(len(vseqs))}
 

@@ -10,6 +10,9 @@ from __future__ import annotations
 
 import base64
 import binascii
+import hashlib
+import json
+import warnings
 from contextlib import contextmanager
 from dataclasses import dataclass
 from functools import lru_cache
@@ -18,6 +21,7 @@ from typing import TYPE_CHECKING, Any, Iterator, Mapping
 
 import numpy as np
 
+from recognizer.atomic import atomic_path
 from recognizer.models.base import ModelFileError
 from recognizer.models.sequences import LSTMError, SequenceIndex, pad_sequences, sequence_index
 from recognizer.samples import Samples
@@ -27,6 +31,8 @@ if TYPE_CHECKING:  # pragma: no cover
 
 PREDICT_CHUNK = 256
 """Sequences per inference batch."""
+CHECKPOINT_VERSION = 1
+"""Format of a training checkpoint (:func:`save_checkpoint`); a checkpoint of another one is not resumed."""
 
 
 def torch_module():
@@ -164,3 +170,65 @@ class SequenceData:
                 x, y, m = self.batch(torch, seqs[b:b + PREDICT_CHUNK], gtype)
                 total, count = total + float(bce_sum(torch, net.eval()(x), y, m)), count + int(m.sum())
         return total / max(count, 1)
+
+
+# ------------------------------------------------------------ training checkpoints
+
+
+def data_fingerprint(*datas: "SequenceData | None") -> str:
+    """sha256 of every array of the given data (None counts as absent): a checkpoint of training on
+    other data is never resumed. A paper-scale training set (1.7 GB) hashes in a few seconds."""
+    h = hashlib.sha256()
+    for data in datas:
+        h.update(b"none" if data is None else b"data")
+        if data is None:
+            continue
+        for k in SequenceData.FIELDS:
+            a = getattr(data.index if k in SequenceIndex.__dataclass_fields__ else data, k)
+            a = np.asarray(a)
+            a = a.astype(str) if a.dtype == object else a
+            h.update(f"{k}:{a.dtype.str}:{a.shape}".encode())
+            h.update(memoryview(np.ascontiguousarray(a)).cast("B"))
+    return h.hexdigest()
+
+
+def checkpoint_key(params: Mapping[str, Any], gtype: str, mean: np.ndarray, std: np.ndarray, data: str) -> str:
+    """The identity of one network's training: the model's parameters, the goal type, the
+    standardisation and the data's fingerprint (:func:`data_fingerprint`)."""
+    blob = json.dumps({"v": CHECKPOINT_VERSION, "params": {k: v for k, v in params.items() if k != "priors"},
+                       "gtype": gtype, "mean": np.asarray(mean, float).tolist(),
+                       "std": np.asarray(std, float).tolist(), "data": data}, sort_keys=True, default=str)
+    return hashlib.sha256(blob.encode()).hexdigest()
+
+
+def checkpoint_path(folder: str | Path, gtype: str, key: str) -> Path:
+    """The checkpoint file in ``folder`` of the training ``key`` (:func:`checkpoint_key`) of goal type
+    ``gtype``'s network: trainings of other parameters (a grid search) have their own files."""
+    safe = "".join(c if c.isalnum() or c in "-_" else "_" for c in gtype)
+    return Path(folder) / f"{safe}-{key[:16]}.pt"
+
+
+def save_checkpoint(torch, path: Path, key: str, state: Mapping[str, Any]) -> None:
+    """Write a training state atomically (a kill while writing leaves the previous checkpoint)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with atomic_path(path) as tmp:
+        torch.save({"version": CHECKPOINT_VERSION, "key": key, **state}, tmp)
+
+
+def load_checkpoint(torch, path: Path, key: str) -> dict[str, Any] | None:
+    """The training state at ``path`` when it is this training's (``key``), else None. A missing
+    file is None; an unreadable one or one of other training is None with a warning (training starts
+    over: a checkpoint only saves time, it is never needed for a correct result)."""
+    if not path.is_file():
+        return None
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # noqa: BLE001 - torch raises many types for a truncated or foreign file
+        warnings.warn(f"{path}: unreadable training checkpoint ({type(e).__name__}), training from the start",
+                      RuntimeWarning, stacklevel=2)
+        return None
+    if not isinstance(state, dict) or state.get("version") != CHECKPOINT_VERSION or state.get("key") != key:
+        warnings.warn(f"{path}: a checkpoint of other training (parameters, data or version), training from "
+                      "the start", RuntimeWarning, stacklevel=2)
+        return None
+    return state

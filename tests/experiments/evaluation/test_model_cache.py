@@ -88,15 +88,17 @@ def test_a_manifest_that_is_not_ours_retrains_not_a_traceback(tmp_path, manifest
     assert trained == ["ogrit"] and models["ogrit"].is_fitted()
 
 
-def test_training_processes_give_the_same_model_and_count_in_its_cpu_time(tmp_path):
-    pytest.importorskip("torch")
+def per_target(s):
+    """One target per query, so each query is a sequence of its own (as the LSTM needs)."""
     from recognizer.samples import Samples
 
-    def per_target(s):  # one target per query, so each query is a sequence of its own
-        cols = dict(s.columns)
-        cols["target_id"] = np.array([f"t{i}" for i in s["sample_id"]], dtype=object)
-        return Samples(cols)
+    cols = dict(s.columns)
+    cols["target_id"] = np.array([f"t{i}" for i in s["sample_id"]], dtype=object)
+    return Samples(cols)
 
+
+def test_training_processes_give_the_same_model_and_count_in_its_cpu_time(tmp_path):
+    pytest.importorskip("torch")
     train, valid = per_target(two_scenario_table(120, 0)), per_target(two_scenario_table(60, 1))
     params = {"lstm": {"hidden_size": 8, "fc_size": 16, "epochs": 3}}
     files, cpu = {}, {}
@@ -108,3 +110,49 @@ def test_training_processes_give_the_same_model_and_count_in_its_cpu_time(tmp_pa
         cpu[jobs] = model_cache.training_cpu(out / "cache")["lstm"]
     assert files[1] == files[2]  # two goal types trained in two processes: the same file
     assert cpu[2] > 0.5 * cpu[1] > 0.0  # the processes' CPU time counts (this process alone spends ~none)
+
+
+def test_a_run_killed_while_the_lstm_trains_resumes_its_last_epoch(tmp_path, monkeypatch):
+    """The LSTM trains with a checkpoint folder under the cache: a rerun after a kill resumes it,
+    gives the file an uninterrupted run writes (but for its resumption record), counts the killed
+    process's CPU, and deletes the checkpoint once the model is saved."""
+    pytest.importorskip("torch")
+    import json
+
+    import recognizer.models.lstm as lstm_mod
+
+    train, valid = per_target(two_scenario_table(120, 0)), per_target(two_scenario_table(60, 1))
+    params = {"lstm": {"hidden_size": 8, "fc_size": 16, "epochs": 4, "patience": 100}}
+    run = lambda out: fit_or_reuse(["lstm"], train, valid, folder=out / "models",  # noqa: E731
+                                   cache=out / "cache", params=params, log=lambda s: None)
+    whole = run(tmp_path / "whole")[0]["lstm"]
+    real, calls = lstm_mod.bucketed_batches, []
+
+    def killed_in_epoch_3(*a, **k):
+        calls.append(1)
+        if len(calls) == 3:
+            raise KeyboardInterrupt
+        return real(*a, **k)
+
+    monkeypatch.setattr(lstm_mod, "bucketed_batches", killed_in_epoch_3)
+    with pytest.raises(KeyboardInterrupt):
+        run(tmp_path / "killed")
+    ckpt = list((tmp_path / "killed" / "cache" / "checkpoints").glob("lstm-*/*.pt"))
+    assert len(ckpt) == 1  # the first goal type's network, after its second epoch
+    monkeypatch.setattr(lstm_mod, "bucketed_batches", real)
+    resumed = run(tmp_path / "killed")[0]["lstm"]
+    for g, net in whole.networks_.items():
+        a, b = net.state_dict(), resumed.networks_[g].state_dict()
+        assert all(torch_equal(a[k], b[k]) for k in a), g
+    first = sorted(whole.networks_)[0]
+    assert resumed.history_[first]["resumed_after_epoch"] == 2 and resumed.earlier_cpu_s > 0
+    meta = json.loads((tmp_path / "killed" / "cache" / "lstm.json").read_text())
+    assert meta["cpu_s"] >= resumed.earlier_cpu_s
+    assert not (tmp_path / "killed" / "cache" / "checkpoints").exists() or \
+        not any((tmp_path / "killed" / "cache" / "checkpoints").iterdir())
+
+
+def torch_equal(a, b) -> bool:
+    import torch
+
+    return bool(torch.equal(a, b))

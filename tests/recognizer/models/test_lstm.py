@@ -255,6 +255,90 @@ def test_training_processes_read_one_memory_mapped_copy_of_the_data(tmp_path):
                                                   back.batch(torch, seqs, "straight-on")))
 
 
+class _Killed(Exception):
+    pass
+
+
+def _kill_at_epoch(monkeypatch, epoch: int) -> None:
+    """Make the epoch ``epoch`` of every network raise (as a killed process would stop), once."""
+    import recognizer.models.lstm as lstm_mod
+
+    real, calls = lstm_mod.bucketed_batches, {"n": 0}
+
+    def batches(*a, **k):
+        calls["n"] += 1
+        if calls["n"] == epoch:
+            raise _Killed
+        return real(*a, **k)
+
+    monkeypatch.setattr(lstm_mod, "bucketed_batches", batches)
+
+
+def _same_weights(a: LSTMModel, b: LSTMModel) -> bool:
+    return a.networks_.keys() == b.networks_.keys() and all(
+        all(torch.equal(x, y) for x, y in zip(a.networks_[g].state_dict().values(),
+                                              b.networks_[g].state_dict().values())) for g in a.networks_)
+
+
+def test_a_killed_fit_resumes_from_its_checkpoint_to_the_uninterrupted_weights(tmp_path, monkeypatch):
+    """Killed in epoch 4, the fit resumes after epoch 3 (weights, Adam, the learning-rate schedule,
+    both generators, early stopping) and ends with the weights of a fit that ran in one go."""
+    s = toy(12, seed=21)
+    v = toy(6, seed=30, prefix="v")  # validation with the labels flipped: its loss rises every epoch, so
+    v = Samples({**v.columns, "label": ~v["label"].astype(bool)}, source="flipped")  # lr halves, training stops
+    params = {**TINY, "epochs": 8, "patience": 5, "lr_patience": 1}
+    whole = LSTMModel(**params).fit(s, valid=v, checkpoint=tmp_path / "whole")  # in one go
+    ref = whole.history_["straight-on"]
+    assert ref["epochs"] == 6 and ref["best_check"] == 1  # stopped early: the schedule and counters matter
+    _kill_at_epoch(monkeypatch, 4)
+    with pytest.raises(_Killed):
+        LSTMModel(**params).fit(s, valid=v, checkpoint=tmp_path / "ckpt")
+    files = list((tmp_path / "ckpt").glob("*.pt"))
+    assert len(files) == 1 and torch.load(files[0], weights_only=True)["epoch"] == 3
+    monkeypatch.undo()
+    resumed = LSTMModel(**params).fit(s, valid=v, checkpoint=tmp_path / "ckpt")
+    assert _same_weights(resumed, whole)  # the best weights (kept from before the kill here) ...
+    last = [torch.load(next((tmp_path / d).glob("*.pt")), weights_only=True) for d in ("whole", "ckpt")]
+    assert last[0]["epoch"] == last[1]["epoch"] == 6 and last[0]["done"] and last[1]["done"]
+    for k in last[0]["net"]:  # ... and the last epoch's, which every part of the state decides
+        assert torch.equal(last[0]["net"][k], last[1]["net"][k]), k
+    assert last[0]["opt"]["param_groups"][0]["lr"] == last[1]["opt"]["param_groups"][0]["lr"] == TINY["lr"] / 4
+    np.testing.assert_array_equal(resumed.likelihood(s), whole.likelihood(s))
+    h = resumed.history_["straight-on"]
+    assert h["resumed_after_epoch"] == 3 and h["earlier_cpu_s"] > 0 and resumed.earlier_cpu_s == h["earlier_cpu_s"]
+    assert {k: h[k] for k in ref} == ref  # the same epochs, checks, best check and loss
+    # a finished checkpoint gives the same network again without training
+    _kill_at_epoch(monkeypatch, 1)
+    again = LSTMModel(**params).fit(s, valid=v, checkpoint=tmp_path / "ckpt")
+    assert _same_weights(again, whole)
+
+
+def test_a_checkpoint_of_other_training_or_a_corrupt_one_is_not_resumed(tmp_path):
+    s = toy(8, seed=22)
+    params = {**TINY, "epochs": 2}
+    ref = LSTMModel(**params).fit(s)
+    LSTMModel(**{**params, "lr": 5e-3}).fit(s, checkpoint=tmp_path)  # other parameters: their own file
+    assert _same_weights(LSTMModel(**params).fit(s, checkpoint=tmp_path), ref)
+    assert len(list(tmp_path.glob("*.pt"))) == 2
+    other = toy(8, seed=23)  # other data: another key, trained from the start
+    assert _same_weights(LSTMModel(**params).fit(other, checkpoint=tmp_path), LSTMModel(**params).fit(other))
+    for f in tmp_path.glob("*.pt"):
+        f.write_bytes(f.read_bytes()[:100])  # truncated (killed without the atomic write)
+    with pytest.warns(RuntimeWarning, match="unreadable training checkpoint"):
+        assert _same_weights(LSTMModel(**params).fit(s, checkpoint=tmp_path), ref)
+
+
+def test_goal_types_trained_in_processes_resume_their_checkpoints(tmp_path):
+    parts = [toy(8, seed=1, gtype="exit-left", prefix="a"), toy(6, seed=2, gtype="exit-right", prefix="b")]
+    s = Samples.concat(parts)
+    params = {**TINY, "epochs": 3}
+    one = LSTMModel(**params).fit(s)
+    two = LSTMModel(**params).fit(s, jobs=2, checkpoint=tmp_path)
+    assert len(list(tmp_path.glob("*.pt"))) == 2 and _same_weights(one, two)
+    back = LSTMModel(**params).fit(s, jobs=2, checkpoint=tmp_path)  # both finished: nothing trains
+    assert _same_weights(one, back) and all(h["resumed_after_epoch"] == 3 for h in back.history_.values())
+
+
 def test_bucketed_batches_take_every_sequence_once_and_pad_little():
     rng = np.random.default_rng(0)
     lengths = np.minimum(rng.geometric(0.1, size=2_345), 200)  # skewed, like the samples' sequences
