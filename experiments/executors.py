@@ -13,7 +13,8 @@ made it, so nothing finished is lost when a task, a worker or the parent dies.
   time). With one worker or one item the tasks run inline, in this process. Workers
   exit when their parent dies, even by ``kill -9``: on Linux by
   ``prctl(PR_SET_PDEATHSIG, SIGKILL)``, on every platform by a daemon thread polling
-  ``os.getppid()`` every :data:`PARENT_POLL` seconds. multiprocessing's resource tracker
+  ``os.getppid()`` every :data:`~recognizer.processes.PARENT_POLL` seconds
+  (:func:`recognizer.processes.die_with_parent`). multiprocessing's resource tracker
   holds a pipe that only the parent and the workers write to, so it sees end-of-file
   and exits once they are gone.
 * ``ray``: one Ray task per item (``num_cpus=1``, so a worker process runs one
@@ -42,14 +43,12 @@ import concurrent.futures as cf
 import os
 import socket
 import sys
-import threading
-import time
 from typing import Any, Callable, Iterator, Protocol, Sequence
 
 from recognizer.errors import OgritSimError
+from recognizer.processes import PARENT_POLL, die_with_parent  # noqa: F401 - re-exported
 
 EXECUTORS = ("local", "ray")
-PARENT_POLL = 0.25  # [s] between checks of a local worker's parent
 RAY_MAX_RETRIES = 2  # re-runs of a Ray task whose worker process died
 LOOPBACK = "127.0.0.1"  # the node address of every local Ray instance
 RAY_LOCAL_ENV = {"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0"}  # read by Ray at import: node address = loopback
@@ -150,37 +149,6 @@ def _stop(pool: cf.ProcessPoolExecutor) -> None:
             proc.terminate()
     for proc in procs:
         proc.join(timeout=5)
-
-
-def die_with_parent(parent_pid: int, *, use_prctl: bool = True) -> None:
-    """Make this process exit when process ``parent_pid`` (its parent) dies.
-
-    Pool initializer. Linux: the kernel sends SIGKILL on the parent's death
-    (``PR_SET_PDEATHSIG``); everywhere: a daemon thread exits the process when
-    ``os.getppid()`` stops being ``parent_pid`` (the orphan was re-parented).
-    """
-    if use_prctl and sys.platform.startswith("linux"):
-        _pdeathsig()
-    if os.getppid() != parent_pid:  # the parent died before the watch started
-        os._exit(1)
-    threading.Thread(target=_watch_parent, args=(parent_pid,), name="die-with-parent", daemon=True).start()
-
-
-def _pdeathsig() -> None:
-    import ctypes
-    import signal
-
-    try:
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(1, int(signal.SIGKILL), 0, 0, 0)  # PR_SET_PDEATHSIG = 1
-    except (OSError, AttributeError):  # no prctl (exotic libc): the polling thread remains
-        pass
-
-
-def _watch_parent(parent_pid: int) -> None:
-    while os.getppid() == parent_pid:
-        time.sleep(PARENT_POLL)
-    os._exit(1)
 
 
 # --------------------------------------------------------------------------- Ray

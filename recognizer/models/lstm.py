@@ -40,6 +40,7 @@ imports, and fit/predict/load raise :class:`LSTMError`.
 from __future__ import annotations
 
 import base64
+import os
 import time
 import zlib
 from pathlib import Path
@@ -54,6 +55,7 @@ from recognizer.models.registry import register_model
 from recognizer.models.lstm_net import (PREDICT_CHUNK, SequenceData, bce_sum, checkpoint_key, checkpoint_path,
                                         data_fingerprint, decode_tensors, load_checkpoint, network_class,
                                         save_checkpoint, torch_module, torch_session)
+from recognizer.processes import die_with_parent
 from recognizer.models.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, pad_sequences, sequence_index  # noqa: F401
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
@@ -93,7 +95,8 @@ def bucketed_batches(lengths: np.ndarray, batch_size: int, rng: np.random.Genera
 _FIT_WORKER: dict[str, Any] = {}  # the model and data of a training process (LSTMModel.fit with jobs > 1)
 
 
-def _init_fit_worker(model: "LSTMModel", train_dir: str, valid_dir: str | None) -> None:
+def _init_fit_worker(parent_pid: int, model: "LSTMModel", train_dir: str, valid_dir: str | None) -> None:
+    die_with_parent(parent_pid)  # a killed fit leaves no network training for nobody
     _FIT_WORKER.update(model=model, train=SequenceData.open(train_dir),
                        valid=SequenceData.open(valid_dir) if valid_dir else None)
 
@@ -286,7 +289,7 @@ class LSTMModel(GoalRecognitionModel):
                     str(valid_data.save(Path(tmp) / "valid")) if valid_data is not None else None)
             with ProcessPoolExecutor(max_workers=min(jobs, len(types)),
                                      mp_context=multiprocessing.get_context("spawn"),
-                                     initializer=_init_fit_worker, initargs=(self, *dirs)) as pool:
+                                     initializer=_init_fit_worker, initargs=(os.getpid(), self, *dirs)) as pool:
                 done = {g: pool.submit(_fit_goal_type_in_worker, g) for g in order}
                 results = {g: f.result() for g, f in done.items()}
         torch = torch_module()

@@ -450,3 +450,31 @@ def test_cli_with_a_ray_address_nothing_listens_on_exits_2_within_seconds(tmp_pa
     assert len(lines) == 1 and f"127.0.0.1:{port}" in lines[0], r.stderr
     assert seconds < 20.0  # the check's own bound is 5 s; the rest is Python and the imports
     assert not out.exists() or not any(out.rglob("*"))
+
+
+def test_the_lstms_training_processes_exit_when_the_fit_is_killed(tmp_path):
+    """``LSTMModel.fit(jobs=2)`` trains in its own pool: killed by ``kill -9`` mid-training, its
+    workers go too (they would otherwise train for nobody and write the checkpoint beside a rerun's)."""
+    pytest.importorskip("torch")
+    fit = ("import sys; sys.path.insert(0, 'tests/recognizer/models'); from test_lstm import toy, TINY, LSTMModel; "
+           "from recognizer.samples import Samples; "
+           "s = Samples.concat([toy(30, seed=1, gtype='exit-left', prefix='a'), toy(30, seed=2, gtype='exit-right', "
+           "prefix='b')]); print('start', flush=True); "
+           "LSTMModel(**{**TINY, 'epochs': 100000, 'patience': 100000}).fit(s, jobs=2)")
+    env = {**os.environ, "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")])}
+    parent = subprocess.Popen([sys.executable, "-c", fit], stdout=subprocess.PIPE, env=env, text=True, cwd=ROOT)
+    workers: set[int] = set()
+    try:
+        assert parent.stdout.readline().strip() == "start"
+        end = time.monotonic() + 60
+        while len(workers) < 3 and time.monotonic() < end:  # two workers and the resource tracker
+            time.sleep(0.2)
+            workers = _descendants(parent.pid)
+        assert len(workers) >= 3, workers
+        time.sleep(1.0)  # the workers have started training
+        parent.send_signal(signal.SIGKILL)
+        parent.wait()
+        assert _wait_gone(workers, 5.0) == set()
+    finally:
+        parent.kill()
+        _kill(workers)
