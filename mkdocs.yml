@@ -96,6 +96,7 @@ nav:
       - recognizer.baselines.igp2: api/recognizer.baselines.igp2.md
       - recognizer.verification: api/recognizer.verification.md
       - recognizer.synthetic: api/recognizer.synthetic.md
+      - recognizer.runtime: api/recognizer.runtime.md
       - ogrit_sim: api/ogrit_sim.md
       - ogrit_sim.bridge: api/ogrit_sim.bridge.md
       - ogrit_sim.demand: api/ogrit_sim.demand.md

@@ -13,8 +13,8 @@ made it, so nothing finished is lost when a task, a worker or the parent dies.
   time). With one worker or one item the tasks run inline, in this process. Workers
   exit when their parent dies, even by ``kill -9``: on Linux by
   ``prctl(PR_SET_PDEATHSIG, SIGKILL)``, on every platform by a daemon thread polling
-  ``os.getppid()`` every :data:`~recognizer.processes.PARENT_POLL` seconds
-  (:func:`recognizer.processes.die_with_parent`). multiprocessing's resource tracker
+  ``os.getppid()`` every :data:`~recognizer.runtime.PARENT_POLL` seconds
+  (:func:`recognizer.runtime.die_with_parent`). multiprocessing's resource tracker
   holds a pipe that only the parent and the workers write to, so it sees end-of-file
   and exits once they are gone.
 * ``ray``: one Ray task per item (``num_cpus=1``, so a worker process runs one
@@ -46,7 +46,7 @@ import sys
 from typing import Any, Callable, Iterator, Protocol, Sequence
 
 from recognizer.errors import OgritSimError
-from recognizer.processes import PARENT_POLL, die_with_parent  # noqa: F401 - re-exported
+from recognizer.runtime import PARENT_POLL, die_with_parent  # noqa: F401 - re-exported
 
 EXECUTORS = ("local", "ray")
 RAY_MAX_RETRIES = 2  # re-runs of a Ray task whose worker process died

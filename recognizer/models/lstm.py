@@ -55,7 +55,7 @@ from recognizer.models.registry import register_model
 from recognizer.models.lstm_net import (PREDICT_CHUNK, SequenceData, bce_sum, checkpoint_key, checkpoint_path,
                                         data_fingerprint, decode_tensors, load_checkpoint, network_class,
                                         save_checkpoint, torch_module, torch_session)
-from recognizer.processes import die_with_parent
+from recognizer.runtime import die_with_parent
 from recognizer.models.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, pad_sequences, sequence_index  # noqa: F401
 from recognizer.samples import Samples
 from recognizer.schema import ALL_FEATURES, POSSIBLY_MISSING
