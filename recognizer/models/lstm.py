@@ -49,7 +49,8 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from recognizer.models.base import (UNSEEN_LIKELIHOOD, GoalRecognitionModel, ModelError, ModelFileError,
-                                    check_features, normalise_groups, row_priors, show_progress)
+                                    check_features, normalise_groups, row_priors, show_progress,
+                                    training_progress)
 from recognizer.models.files import load_model
 from recognizer.models.registry import register_model
 from recognizer.models.lstm_net import (PREDICT_CHUNK, SequenceData, bce_sum, checkpoint_key, checkpoint_path,
@@ -95,16 +96,18 @@ def bucketed_batches(lengths: np.ndarray, batch_size: int, rng: np.random.Genera
 _FIT_WORKER: dict[str, Any] = {}  # the model and data of a training process (LSTMModel.fit with jobs > 1)
 
 
-def _init_fit_worker(parent_pid: int, model: "LSTMModel", train_dir: str, valid_dir: str | None) -> None:
+def _init_fit_worker(parent_pid: int, progress: bool, model: "LSTMModel", train_dir: str,
+                     valid_dir: str | None) -> None:
     die_with_parent(parent_pid)  # a killed fit leaves no network training for nobody
-    _FIT_WORKER.update(model=model, train=SequenceData.open(train_dir),
+    _FIT_WORKER.update(progress=progress, model=model, train=SequenceData.open(train_dir),
                        valid=SequenceData.open(valid_dir) if valid_dir else None)
 
 
 def _fit_goal_type_in_worker(gtype: str) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
     """One goal type's network, trained in a worker process: (weights as arrays, history)."""
     w = _FIT_WORKER
-    net, history = w["model"]._fit_goal_type(gtype, w["train"], w["valid"])
+    with training_progress(w["progress"]):  # the parent's setting: an hours-long network shows its epochs
+        net, history = w["model"]._fit_goal_type(gtype, w["train"], w["valid"])
     return {k: v.detach().cpu().numpy().copy() for k, v in net.state_dict().items()}, history
 
 
@@ -289,7 +292,8 @@ class LSTMModel(GoalRecognitionModel):
                     str(valid_data.save(Path(tmp) / "valid")) if valid_data is not None else None)
             with ProcessPoolExecutor(max_workers=min(jobs, len(types)),
                                      mp_context=multiprocessing.get_context("spawn"),
-                                     initializer=_init_fit_worker, initargs=(os.getpid(), self, *dirs)) as pool:
+                                     initializer=_init_fit_worker,
+                                     initargs=(os.getpid(), show_progress(), self, *dirs)) as pool:
                 done = {g: pool.submit(_fit_goal_type_in_worker, g) for g in order}
                 results = {g: f.result() for g, f in done.items()}
         torch = torch_module()

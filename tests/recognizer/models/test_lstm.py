@@ -436,3 +436,17 @@ def test_corrupt_files_are_clear_errors(toy_model, tmp_path):
         (tmp_path / name).write_text(json.dumps(doc))
         with pytest.raises(ModelFileError, match=word):
             LSTMModel.load(tmp_path / name)
+
+
+def test_training_processes_show_progress_when_the_caller_does(capfd):
+    """An hours-long network trained in a worker shows its epochs, if the caller asked for progress."""
+    from recognizer.models import training_progress
+
+    parts = [toy(6, seed=1, gtype="exit-left", prefix="a"), toy(6, seed=2, gtype="exit-right", prefix="b")]
+    s = Samples.concat(parts)
+    LSTMModel(**{**TINY, "epochs": 2}).fit(s, jobs=2)
+    assert "lstm exit-left" not in capfd.readouterr().err  # a library call prints nothing
+    with training_progress(True):
+        LSTMModel(**{**TINY, "epochs": 2}).fit(s, jobs=2)
+    err = capfd.readouterr().err
+    assert "lstm exit-left" in err and "lstm exit-right" in err
