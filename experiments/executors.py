@@ -46,7 +46,7 @@ import sys
 from typing import Any, Callable, Iterator, Protocol, Sequence
 
 from recognizer.errors import OgritSimError
-from recognizer.runtime import PARENT_POLL, die_with_parent  # noqa: F401 - re-exported
+from recognizer.runtime import die_with_parent
 
 EXECUTORS = ("local", "ray")
 RAY_MAX_RETRIES = 2  # re-runs of a Ray task whose worker process died
