@@ -55,7 +55,7 @@ from recognizer.models.files import load_model
 from recognizer.models.registry import register_model
 from recognizer.models.lstm_net import (PREDICT_CHUNK, SequenceData, bce_sum, checkpoint_key, checkpoint_path,
                                         data_fingerprint, decode_tensors, load_checkpoint, network_class,
-                                        save_checkpoint, torch_module, torch_session)
+                                        save_checkpoint, shared_data, torch_module, torch_session)
 from recognizer.runtime import die_with_parent
 from recognizer.models.sequences import SEQUENCE_KEY, LSTMError, SequenceIndex, pad_sequences, sequence_index  # noqa: F401
 from recognizer.samples import Samples
@@ -280,16 +280,14 @@ class LSTMModel(GoalRecognitionModel):
                           jobs: int) -> dict[str, tuple[Any, dict]]:
         """:meth:`_fit_goal_type` of every goal type in ``jobs`` spawned processes, the goal types
         with the most training rows first; the weights come back as arrays. The processes read the
-        data memory-mapped from a temporary folder (:meth:`SequenceData.open`): one copy for all."""
+        data memory-mapped from one folder (:func:`~recognizer.models.lstm_net.shared_data`; in the
+        checkpoint folder when there is one, so that a resumed fit need not write it again)."""
         import multiprocessing
-        import tempfile
         from concurrent.futures import ProcessPoolExecutor
 
         rows = {g: int((train_data.types == g).sum()) for g in types}
         order = sorted(types, key=lambda g: -rows[g])
-        with tempfile.TemporaryDirectory(prefix="ogrit-lstm-") as tmp:
-            dirs = (str(train_data.save(Path(tmp) / "train")),
-                    str(valid_data.save(Path(tmp) / "valid")) if valid_data is not None else None)
+        with shared_data(train_data, valid_data, getattr(self, "_checkpoint", None)) as dirs:
             with ProcessPoolExecutor(max_workers=min(jobs, len(types)),
                                      mp_context=multiprocessing.get_context("spawn"),
                                      initializer=_init_fit_worker,

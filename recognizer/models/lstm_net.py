@@ -192,6 +192,44 @@ def data_fingerprint(*datas: "SequenceData | None") -> str:
     return h.hexdigest()
 
 
+DATA_SCRATCH = "ogrit-lstm-"
+"""Prefix of the temporary folder of a fit's memory-mapped data (:func:`shared_data`)."""
+
+
+@contextmanager
+def shared_data(train: "SequenceData", valid: "SequenceData | None",
+                checkpoint: tuple[str, str] | None = None) -> Iterator[tuple[str, str | None]]:
+    """Folders (train, valid or None) of the data saved for :meth:`SequenceData.open` in training
+    processes, for the block.
+
+    Without a checkpoint, a scratch folder of this process (removed after the block, or by the next
+    fit when this process was killed: :func:`recognizer.runtime.scratch_folder`). With one
+    (``checkpoint``: its folder and :func:`data_fingerprint`), ``FOLDER/data-FINGERPRINT``: kept when
+    the fit is killed, so that the resumed fit reads it instead of writing it again, and removed when
+    the block ends without an error.
+    """
+    import shutil
+
+    from recognizer.runtime import scratch_folder
+
+    def write(folder: Path) -> tuple[str, str | None]:
+        return (str(train.save(folder / "train")),
+                str(valid.save(folder / "valid")) if valid is not None else None)
+
+    if checkpoint is None:
+        with scratch_folder(DATA_SCRATCH) as tmp:
+            yield write(tmp)
+        return
+    folder = Path(checkpoint[0]) / f"data-{checkpoint[1][:16]}"
+    done = folder / "complete"
+    if not (done.is_file() and done.read_text() == checkpoint[1]):  # absent, or a write was killed
+        shutil.rmtree(folder, ignore_errors=True)
+        write(folder)
+        done.write_text(checkpoint[1])
+    yield str(folder / "train"), (str(folder / "valid") if valid is not None else None)
+    shutil.rmtree(folder, ignore_errors=True)
+
+
 def checkpoint_key(params: Mapping[str, Any], gtype: str, mean: np.ndarray, std: np.ndarray, data: str) -> str:
     """The identity of one network's training: the model's parameters, the goal type, the
     standardisation and the data's fingerprint (:func:`data_fingerprint`)."""

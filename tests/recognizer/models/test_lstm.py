@@ -337,6 +337,45 @@ def test_goal_types_trained_in_processes_resume_their_checkpoints(tmp_path):
     assert len(list(tmp_path.glob("*.pt"))) == 2 and _same_weights(one, two)
     back = LSTMModel(**params).fit(s, jobs=2, checkpoint=tmp_path)  # both finished: nothing trains
     assert _same_weights(one, back) and all(h["resumed_after_epoch"] == 3 for h in back.history_.values())
+    assert not list(tmp_path.glob("data-*"))  # the processes' data went with the finished fit
+
+
+def test_the_training_processes_data_is_kept_for_a_resume_and_removed_after_the_fit(tmp_path, monkeypatch):
+    """In a checkpoint folder the memory-mapped data outlives a killed fit (the resume reads it, not
+    writes it again) and goes with a finished one; a fit without one leaves nothing in the temp folder."""
+    from recognizer.models import lstm_net
+    from recognizer.models.lstm_net import SequenceData, data_fingerprint, shared_data
+
+    parts = [toy(8, seed=1, gtype="exit-left", prefix="a"), toy(6, seed=2, gtype="exit-right", prefix="b")]
+    model = LSTMModel(**TINY)
+    model.mean_, model.std_ = model._standardisation(Samples.concat(parts))
+    train, valid = SequenceData.build(model, parts[0]), SequenceData.build(model, parts[1])
+    key = (str(tmp_path), data_fingerprint(train, valid))
+    with pytest.raises(KeyboardInterrupt):
+        with shared_data(train, valid, key) as (tr, va):
+            raise KeyboardInterrupt  # the fit stops: its data stays for the resume
+    folder = tmp_path / f"data-{key[1][:16]}"
+    assert (folder / "complete").read_text() == key[1]
+    written = (folder / "train" / "x.npy").stat().st_mtime_ns
+
+    def no_write(*a, **k):
+        raise AssertionError("the resume wrote the data again")
+    with monkeypatch.context() as m:
+        m.setattr(SequenceData, "save", no_write)
+        with shared_data(train, valid, key) as (tr, va):
+            back = SequenceData.open(tr)
+            np.testing.assert_array_equal(back.x, train.x)
+            assert va is not None and (folder / "train" / "x.npy").stat().st_mtime_ns == written
+    assert not folder.exists()  # the block ended: the fit is done with it
+    (folder / "train").mkdir(parents=True)  # a write killed before it completed is written again
+    with shared_data(train, None, key) as (tr, va):
+        assert va is None and SequenceData.open(tr).x.shape == train.x.shape
+    monkeypatch.setattr(lstm_net, "DATA_SCRATCH", "ogrit-lstm-test-")
+    import tempfile
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path / "tmp"))
+    (tmp_path / "tmp").mkdir()
+    two = LSTMModel(**{**TINY, "epochs": 2}).fit(Samples.concat(parts), jobs=2)
+    assert set(two.networks_) == {"exit-left", "exit-right"} and not list((tmp_path / "tmp").iterdir())
 
 
 def test_bucketed_batches_take_every_sequence_once_and_pad_little():
