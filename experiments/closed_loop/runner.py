@@ -9,7 +9,7 @@ goal is drawn 50/50 between a conflicting and a non-conflicting one) at each occ
 vehicle, so the policies are compared on paired episodes (:mod:`experiments.closed_loop.stats`).
 
 Safety is measured by SUMO's own instruments (:mod:`ogrit_sim.env.safety`): an episode is *unsafe*
-on a collision (SUMO's check on junctions too, the box overlap as a cross-check), or against a vehicle
+on a collision (SUMO's check on junctions too, the bent bodies' overlap as a cross-check), or against a vehicle
 whose true path conflicts with the ego's when SUMO's SSM device on the ego measures TTC < 1.5 s,
 PET < 1.0 s or DRAC > 3.4 m/s^2; collisions are classified by fault as nuPlan does. Efficiency is
 the time to clear the junction [s] from the ego's entry (an episode that never clears counts with its

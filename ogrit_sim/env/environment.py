@@ -30,7 +30,7 @@ row i   the i-th nearest *visible* vehicle: ``[1, dx, dy, cos dh, sin dh, speed]
 **Reward** = sum of the named terms in ``info["rewards"]``: ``progress`` = distance driven
 [m] / 100, ``arrived`` = 1 when the ego reaches the end of its route, ``time`` = -0.01 per
 step, ``collision`` = -1 when the ego collides (SUMO's collision check, junctions included, or
-the box-overlap cross-check).
+the body-overlap cross-check).
 
 **Info**: ``rewards``, ``time`` [s], ``route_goal``, ``hidden_ids``, ``crashed``,
 ``ego_acceleration`` (its mean over the decision period [m/s^2]), ``cleared`` (the ego is past
@@ -328,7 +328,7 @@ class GoalRecognitionEnv(EpisodeSetup, gym.Env):
 
     def _simulate(self, a: float):
         """Drive ``repeat`` SUMO steps at acceleration ``a``; returns (frame, arrived, distance [m]).
-        SUMO's collision list is read every step, the frame (and the box cross-check) at the end."""
+        SUMO's collision list is read every step, the frame (and the body cross-check) at the end."""
         i = self._frame.index(EGO_ID)
         v0, x0, y0 = float(self._frame.speed[i]), float(self._frame.x[i]), float(self._frame.y[i])
         api = self._sim.traci

@@ -2,7 +2,8 @@
 
 :class:`EpisodeMeter` is fed by :class:`ogrit_sim.env.environment.GoalRecognitionEnv`: every SUMO
 step (:meth:`EpisodeMeter.on_step`: SUMO's collision list) and every decision frame
-(:meth:`EpisodeMeter.on_decision`: the box-overlap cross-check, which vehicles' true paths conflict
+(:meth:`EpisodeMeter.on_decision`: the body-overlap cross-check on bodies bent along the paths the
+vehicles took (:class:`~ogrit_sim.env.safety.Footprints`), which vehicles' true paths conflict
 with the ego's, the braking of vehicles with right of way over the ego, whether the scripted
 vehicle is hidden, when the ego and the scripted vehicle reach their conflict point).
 :meth:`EpisodeMeter.finish` reads the ego's SSM file and returns the episode's record (a plain
@@ -16,10 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from ogrit_sim.env.safety import at_fault, collides, committed, frame_rows, read_ssm, unsafe
+from ogrit_sim.env.safety import Footprints, at_fault, committed, frame_rows, read_ssm, unsafe
 
 NEAR_JUNCTION = 80.0  # [m] vehicles this close to the ego's junction are checked for conflicting paths
 CLOSE = 15.0  # [m] boxes whose centres are farther apart cannot overlap (vehicles up to 12 m long)
+TRAILED = 60.0  # [m] the bodies of vehicles this close to the ego follow their trails (:class:`Footprints`)
 
 
 def _none_if_inf(x: float) -> float | None:
@@ -33,6 +35,8 @@ class EpisodeMeter:
         self.env = env
         self.sumo_collisions: list[dict[str, Any]] = []
         self.box_collision: dict[str, Any] | None = None
+        self.footprints = Footprints()
+        self._decisions = 0
         self.conflicting: dict[str, bool] = {}  # vehicle id -> its true path conflicts with the ego's
         self.priority: set[str] = set()  # ... and it has right of way over the ego
         self.braking = 0.0  # [m/s^2] the lowest acceleration of a watched priority vehicle
@@ -59,18 +63,23 @@ class EpisodeMeter:
         return hit
 
     def on_decision(self, frame, occlusion) -> bool:
-        """The decision frame's measures; True when the ego's box overlaps another's."""
+        """The decision frame's measures; True when the ego's body overlaps another's."""
         env = self.env
         i = frame.index("ego")
-        others = np.flatnonzero((np.arange(len(frame)) != i)
-                                & (np.hypot(frame.x - frame.x[i], frame.y - frame.y[i]) < CLOSE))
-        rows = frame_rows(frame, others)
-        ego = frame_rows(frame, i)
-        hit = collides(ego, rows)
+        dist = np.hypot(frame.x - frame.x[i], frame.y - frame.y[i])
+        near = np.flatnonzero(dist < TRAILED)
+        fp = self.footprints
+        fp.update(frame.ids[near], frame.x[near], frame.y[near], frame.heading[near], frame.length[near])
+        self._decisions += 1
+        if self._decisions % 25 == 0:
+            fp.forget(frame.ids[near])
+        others = np.flatnonzero((np.arange(len(frame)) != i) & (dist < CLOSE))
+        hit = fp.overlap("ego", float(frame.length[i]), float(frame.width[i]), frame.ids[others].tolist(),
+                         frame.length[others], frame.width[others])
         if hit.any() and self.box_collision is None:
             k = int(others[np.flatnonzero(hit)[0]])
             self.box_collision = {"time": float(frame.time), "other": str(frame.ids[k]),
-                                  "at_fault": bool(at_fault(ego, frame_rows(frame, k)))}
+                                  "at_fault": bool(at_fault(frame_rows(frame, i), frame_rows(frame, k)))}
         if env.ego_via:
             self._paths(frame)
         if self.committed_at is None and (env.ego_via or env.cleared_after is not None):
@@ -129,7 +138,7 @@ class EpisodeMeter:
 
     # ------------------------------------------------------------------ the record
     def finish(self, ssm_file) -> dict[str, Any]:
-        """The episode's record: ``collision`` (SUMO's or the box check), ``at_fault_collision``,
+        """The episode's record: ``collision`` (SUMO's or the body check), ``at_fault_collision``,
         ``collisions`` (SUMO's list), ``box_collision``, ``encounters`` (SSM, each with
         ``conflicting``), ``unsafe`` (SSM values counted from ``committed_at_s``, see
         :mod:`ogrit_sim.env.safety`), ``min_ttc_s``, ``min_pet_s``, ``max_drac_mps2`` (against
@@ -170,4 +179,4 @@ class EpisodeMeter:
         return out
 
 
-__all__ = ["EpisodeMeter", "NEAR_JUNCTION", "CLOSE"]
+__all__ = ["EpisodeMeter", "NEAR_JUNCTION", "CLOSE", "TRAILED"]

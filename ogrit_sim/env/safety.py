@@ -1,4 +1,4 @@
-"""Safety of the ego, measured by SUMO's own instruments, with a box-overlap cross-check.
+"""Safety of the ego, measured by SUMO's own instruments, with a body-overlap cross-check.
 
 * **SSM device** on the ego (:func:`ssm_arguments`): SUMO's surrogate safety measures per
   encounter with another vehicle: minimum time to collision (TTC), maximum deceleration rate
@@ -6,8 +6,9 @@
   (crossing, merging, following, ... from the lanes and the junction's foe matrix;
   :data:`ENCOUNTER_TYPES`), written to a file that :func:`read_ssm` parses per foe.
 * **Collisions**: SUMO's own check with ``--collision.check-junctions`` (on junction-internal
-  lanes too), read every step with ``simulation.getCollisions()``; :func:`collides` is the
-  project's exact box-overlap test of the frame (separating axes) as a cross-check.
+  lanes too), read every step with ``simulation.getCollisions()``; :class:`Footprints` is the
+  project's cross-check at each decision frame: the overlap of the vehicles' bodies bent along the
+  paths their fronts took, as SUMO draws them (:func:`collides` is the straight boxes' exact test).
 * **Fault** as nuPlan assigns it (:func:`at_fault`): a collision is not the ego's fault when the
   ego stood still or was hit from behind (the other vehicle's front against the ego's rear half,
   driving the same way).
@@ -191,6 +192,86 @@ def collides(ego: np.ndarray, others: np.ndarray) -> np.ndarray:
     return ~sep
 
 
+TRAIL_POINTS = 40  # front positions kept a vehicle (12 m of body at 0.3 m apart)
+TRAIL_MIN_STEP = 0.25  # [m] a front that moved less replaces the trail's newest point
+TRAIL_JUMP = 1.0  # [m] a sideways move this large (an instantaneous lane change, a teleport) restarts the trail
+
+
+class Footprints:
+    """The cross-check's vehicle bodies, bent as SUMO bends them: the path the front bumper took.
+
+    SUMO draws a vehicle along its lanes, from its front position back ``length`` along the lanes it
+    came by (its "further lanes"), so a vehicle in a curve is a curved strip. A straight box drawn back
+    from the front along the heading cuts the curve's chord instead, and at Frankenburg the straight
+    boxes of vehicles passing each other in opposite curves overlapped by 0.1-0.3 m where SUMO's
+    junction check, on the bent bodies, saw nothing: 6 of 8 "collisions" of 120 episodes, two of them
+    the oracle's. Here a vehicle's body is its front's trail (one point a frame, :meth:`update`), cut
+    at its length and extended straight back along the oldest heading where the trail is shorter,
+    widened to its width (``shapely``'s buffer with flat ends). A straight trail gives exactly the box
+    of :func:`collides`. A sideways jump of the front (SUMO's instantaneous lane change without the
+    sublane model) restarts the trail, as SUMO redraws the vehicle on its new lane.
+    """
+
+    def __init__(self) -> None:
+        self._trails: dict[str, list[tuple[float, float, float]]] = {}  # id -> [(x, y, heading)], newest last
+
+    def update(self, ids, x, y, heading, length) -> None:
+        """Append the fronts of vehicles ``ids`` (box centres ``x, y`` [m], ``heading`` [rad], ``length`` [m])."""
+        fx = np.asarray(x, float) + np.cos(heading) * np.asarray(length, float) / 2
+        fy = np.asarray(y, float) + np.sin(heading) * np.asarray(length, float) / 2
+        for vid, px, py, h in zip(np.asarray(ids).tolist(), fx.tolist(), fy.tolist(), np.asarray(heading, float).tolist()):
+            trail = self._trails.setdefault(str(vid), [])
+            if trail:
+                lx, ly, _ = trail[-1]
+                dx, dy = px - lx, py - ly
+                if abs(-dx * math.sin(h) + dy * math.cos(h)) > TRAIL_JUMP or dx * math.cos(h) + dy * math.sin(h) < -0.05:
+                    trail.clear()  # jumped sideways or moved back: no trail to follow
+                elif dx * dx + dy * dy < TRAIL_MIN_STEP ** 2:
+                    trail.pop()
+            trail.append((px, py, h))
+            if len(trail) > TRAIL_POINTS:
+                del trail[0]
+
+    def centreline(self, vid: str, length: float) -> np.ndarray:
+        """(k, 2) the body's centre line of ``vid`` [m], front first, ``length`` [m] long."""
+        trail = self._trails[str(vid)]
+        pts = [np.array(trail[-1][:2])]
+        left = float(length)
+        for px, py, _ in reversed(trail[:-1]):
+            step = math.hypot(px - pts[-1][0], py - pts[-1][1])
+            if step >= left:
+                pts.append(pts[-1] + (np.array([px, py]) - pts[-1]) * (left / step))
+                return np.array(pts)
+            pts.append(np.array([px, py]))
+            left -= step
+        h = trail[0][2]
+        pts.append(pts[-1] - left * np.array([math.cos(h), math.sin(h)]))
+        return np.array(pts)
+
+    def body(self, vid: str, length: float, width: float):
+        """``vid``'s body: a ``shapely`` polygon."""
+        import shapely
+
+        return shapely.buffer(shapely.LineString(self.centreline(vid, length)), width / 2, cap_style="flat",
+                              join_style="round", quad_segs=4)
+
+    def overlap(self, vid: str, length: float, width: float, others, lengths, widths) -> np.ndarray:
+        """(m,) bool: the body of ``vid`` overlaps the body of each of ``others``."""
+        import shapely
+
+        if not len(others):
+            return np.zeros(0, bool)
+        mine = self.body(vid, length, width)
+        theirs = [self.body(o, lo, wo) for o, lo, wo in zip(others, np.asarray(lengths).tolist(), np.asarray(widths).tolist())]
+        return np.asarray(shapely.intersects(mine, theirs), bool)
+
+    def forget(self, keep) -> None:
+        """Drop the trails of vehicles not in ``keep``."""
+        keep = set(map(str, keep))
+        for vid in [v for v in self._trails if v not in keep]:
+            del self._trails[vid]
+
+
 def frame_rows(frame, rows: np.ndarray | int | None = None) -> np.ndarray:
     """(n, 6) rows ``x, y, heading, speed, length, width`` of a :class:`recognizer.frame.Frame`
     ((6,) for one row number)."""
@@ -202,4 +283,4 @@ def frame_rows(frame, rows: np.ndarray | int | None = None) -> np.ndarray:
 
 
 __all__ = ["committed", "Encounter", "ENCOUNTER_TYPES", "UNSAFE_TTC", "UNSAFE_PET", "UNSAFE_DRAC", "ssm_arguments", "read_ssm",
-           "at_fault", "unsafe", "collides", "frame_rows"]
+           "at_fault", "unsafe", "collides", "frame_rows", "Footprints"]

@@ -101,3 +101,47 @@ def roundabout_arms(net) -> tuple[list[tuple[float, float]], list[tuple[float, f
                 if e.getID() not in ring and e.getFunction() != "internal":
                     exits.append(tuple(e.getLane(0).getShape()[0][:2]))
     return entries, exits
+
+
+# --------------------------------------------------------------------------- lanes that overlap unguarded
+
+CAR_WIDTH = 1.8  # [m] SUMO's passenger car
+
+
+def unguarded_overlaps(net, width: float = CAR_WIDTH, min_area: float = 0.05) -> list[dict]:
+    """The pairs of junction-internal lanes on which two vehicles ``width`` [m] wide, each on its lane's
+    centre line, overlap (by more than ``min_area`` [m^2]) although the junction's logic does not make
+    their links foes. SUMO's drivers do not yield to each other there, and its collision check on
+    junctions (``--collision.check-junctions``), which looks at foe lanes, does not look, so the two
+    vehicles drive through each other unseen. netconvert decides foes by the links' directions (two
+    opposite straight or left-turn links, a right turn and the opposite left turn into the same road
+    pass each other), not by how far apart the lanes are. Pairs sharing their from- or to-lane (a
+    diverge, a merge) and lanes of one internal edge (side by side) are left out. ``net``: a sumolib
+    net read with ``withInternal=True, withFoes=True``.
+
+    Returns ``[{"junction", "a", "b", "overlap_m2", "gap_m"}]`` (``gap_m``: the lanes' centre lines'
+    least distance [m]), the largest overlap first.
+    """
+    import itertools
+
+    import shapely
+
+    out = []
+    for node in net.getNodes():
+        conns = [c for e in node.getIncoming() for ln in e.getLanes() for c in ln.getOutgoing() if c.getViaLaneID()]
+        line = {c: shapely.LineString(np.asarray(net.getLane(c.getViaLaneID()).getShape())[:, :2]) for c in conns}
+        body = {c: ln.buffer(width / 2, cap_style="flat") for c, ln in line.items()}
+        for a, b in itertools.combinations(conns, 2):
+            if a.getFromLane() == b.getFromLane() or a.getToLane() == b.getToLane():
+                continue
+            va, vb = a.getViaLaneID(), b.getViaLaneID()
+            if va.rsplit("_", 1)[0] == vb.rsplit("_", 1)[0]:
+                continue
+            ia, ib = node.getLinkIndex(a), node.getLinkIndex(b)
+            if ia < 0 or ib < 0 or node.areFoes(ia, ib) or node.areFoes(ib, ia):
+                continue
+            overlap = float(body[a].intersection(body[b]).area)
+            if overlap > min_area:
+                out.append({"junction": node.getID(), "a": va, "b": vb, "overlap_m2": round(overlap, 2),
+                            "gap_m": round(float(line[a].distance(line[b])), 2)})
+    return sorted(out, key=lambda r: -r["overlap_m2"])

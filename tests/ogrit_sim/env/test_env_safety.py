@@ -101,3 +101,68 @@ def test_ssm_arguments_equip_only_the_ego():
 ])
 def test_nuplan_fault(ego, other, fault):
     assert at_fault(np.array(ego, float), np.array(other, float)) is fault
+
+
+# ----------------------------------------------------------------- bent bodies
+def _drive_arc(fp, vid, centre, radius, start, sweep, length, frames=12, ccw=True):
+    """Feed ``frames`` frames of ``vid``'s front along a circular arc (centre, radius [m], from angle
+    ``start`` over ``sweep`` [rad]); returns its last (x, y, heading) box row."""
+    for a in np.linspace(start, start + sweep, frames):
+        front = np.array(centre) + radius * np.array([math.cos(a), math.sin(a)])
+        h = a + (math.pi / 2 if ccw else -math.pi / 2)
+        c = front - length / 2 * np.array([math.cos(h), math.sin(h)])
+        fp.update([vid], [c[0]], [c[1]], [h], [length])
+    return c[0], c[1], h
+
+
+def test_bodies_bend_along_the_path_their_fronts_took():
+    """Two vehicles in concentric curves, a lane apart, going opposite ways (Frankenburg's case): the
+    straight boxes overlap (the bus's chord cuts into the car's lane) but the bodies, bent as SUMO
+    draws them, 0.35 m apart, do not; 0.5 m closer (0.15 m into each other) they do."""
+    from ogrit_sim.env.safety import Footprints
+
+    fp = Footprints()
+    car = _drive_arc(fp, "car", (0, 0), 12.0, 0.0, 1.2, 4.5)
+    bus = _drive_arc(fp, "bus", (0, 0), 14.5, 2.0, -1.2, 12.0, ccw=False)
+    rows = np.array([[*car, 5.0, 4.5, 1.8], [*bus, 5.0, 12.0, 2.5]])
+    assert collides(rows[0], rows[1:]).tolist() == [True]  # the straight boxes: a false collision
+    assert fp.overlap("car", 4.5, 1.8, ["bus"], [12.0], [2.5]).tolist() == [False]
+    line = fp.centreline("bus", 12.0)
+    assert np.hypot(*np.diff(line, axis=0).T).sum() == pytest.approx(12.0)
+    assert np.allclose(np.hypot(line[:, 0], line[:, 1]), 14.5, atol=0.05)  # on the bus's curve
+    fp2 = Footprints()
+    _drive_arc(fp2, "car", (0, 0), 12.0, 0.0, 1.2, 4.5)
+    _drive_arc(fp2, "bus", (0, 0), 14.0, 2.0, -1.2, 12.0, ccw=False)
+    assert fp2.overlap("car", 4.5, 1.8, ["bus"], [12.0], [2.5]).tolist() == [True]
+
+
+def test_a_straight_trail_is_the_straight_box():
+    from ogrit_sim.env.safety import Footprints
+
+    rng = np.random.default_rng(4)
+    for _ in range(200):
+        fp = Footprints()
+        a = np.array([0.0, 0.0, rng.uniform(-3, 3), 5.0, 4.5, 1.8])
+        b = np.array([*rng.uniform(-5, 5, 2), rng.uniform(-3, 3), 5.0, rng.uniform(3, 12), rng.uniform(1.5, 2.6)])
+        for r, vid in ((a, "a"), (b, "b")):
+            for back in (3.0, 1.5, 0.0):  # three frames driving straight along the heading
+                d = back * np.array([math.cos(r[2]), math.sin(r[2])])
+                fp.update([vid], [r[0] - d[0]], [r[1] - d[1]], [r[2]], [r[4]])
+        assert fp.overlap("a", 4.5, 1.8, ["b"], [b[4]], [b[5]])[0] == collides(a, b[None])[0]
+
+
+def test_a_sideways_jump_restarts_the_trail():
+    """SUMO's instantaneous lane change (no sublane model) redraws the vehicle on its new lane: the
+    body is straight there, not a diagonal back to the old lane."""
+    from ogrit_sim.env.safety import Footprints
+
+    fp = Footprints()
+    for x in (0.0, 2.0, 4.0):
+        fp.update(["v"], [x], [0.0], [0.0], [4.5])
+    fp.update(["v"], [6.0], [3.2], [0.0], [4.5])
+    line = fp.centreline("v", 4.5)
+    assert np.allclose(line[:, 1], 3.2) and line[0, 0] == pytest.approx(8.25) and line[-1, 0] == pytest.approx(3.75)
+    fp.update(["v"], [6.1], [3.2], [0.0], [4.5])  # a standing vehicle's trail does not fill with points
+    assert len(fp._trails["v"]) == 1
+    fp.forget(["w"])
+    assert "v" not in fp._trails

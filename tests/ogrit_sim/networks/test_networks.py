@@ -12,7 +12,7 @@ from ogrit_sim.networks.build import DanglingLinkWarning, NetworkBuildError, bui
 from ogrit_sim.networks.coverage import (MappedArea, drop_reversals, fidelity, forward_shape, goal_lane_distances,
                                    lane_coverage, lane_crossings, sample_lines, unmatched_crossings)
 from ogrit_sim.networks.coverage import entry_routes
-from ogrit_sim.networks.topology import lanes_near, roundabout_arms, route_exists, turnaround_links
+from ogrit_sim.networks.topology import lanes_near, roundabout_arms, route_exists, turnaround_links, unguarded_overlaps
 from recognizer.paths import networks_dir
 from recognizer.scenario import PAPER_SCENARIOS, load_scenario
 
@@ -484,3 +484,31 @@ def test_no_lane_turns_back_on_itself(name):
             a = np.arctan2(d[:, 1], d[:, 0])
             turn = np.abs((np.diff(a) + np.pi) % (2 * np.pi) - np.pi)
             assert turn.max() <= math.radians(120), f"{name}: lane {ln.getID()} turns back"
+
+
+@pytest.mark.parametrize("name", PAPER_SCENARIOS)
+def test_cars_on_links_that_are_not_foes_do_not_overlap_except_at_frankenburg(name):
+    """Two cars on the centre lines of junction links that SUMO's junction logic does not make foes
+    (its drivers do not yield, its junction collision check does not look) must not overlap. They do at
+    Frankenburg, as in the reference map (whose imported links cross): its through road's two
+    directions pass 0.75 m apart, centre to centre, in the junction, and the ego's right turn e0 -> e1
+    passes the opposite left turn 1.7 m apart (the closed loop's grazes there; docs/guide/closed-loop.md).
+    A change of any network that adds such a pair fails here."""
+    net = sumolib.net.readNet(str(load_scenario(name).network_path), withInternal=True, withFoes=True)
+    found = unguarded_overlaps(net)
+    if name != "frankenburg":
+        assert found == []
+        return
+    pairs = {frozenset((r["a"], r["b"])): r for r in found}
+    through = pairs[frozenset((":j0_4_0", ":j0_10_0"))]  # e1r -> e3 and e3r -> e1
+    assert through == found[0] and through["gap_m"] == pytest.approx(0.75, abs=0.05)
+    assert pairs[frozenset((":j0_6_0", ":j0_5_0"))]["gap_m"] == pytest.approx(1.7, abs=0.05)
+    assert len(found) == 4 and all(r["gap_m"] < 1.8 for r in found)
+    node = net.getNode("j0")
+    conn = {c.getViaLaneID(): c for e in node.getIncoming() for ln in e.getLanes() for c in ln.getOutgoing()}
+    a, b = node.getLinkIndex(conn[":j0_6_0"]), node.getLinkIndex(conn[":j0_5_0"])
+    assert not node.areFoes(a, b) and not node.areFoes(b, a)
+    # a link pair SUMO does make foes is not reported, however close: e0 -> e2r crosses e1r -> e3
+    a, b = node.getLinkIndex(conn[":j0_7_0"]), node.getLinkIndex(conn[":j0_4_0"])
+    assert node.areFoes(a, b) or node.areFoes(b, a)
+    assert frozenset((":j0_7_0", ":j0_4_0")) not in pairs
