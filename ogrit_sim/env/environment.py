@@ -328,7 +328,8 @@ class GoalRecognitionEnv(EpisodeSetup, gym.Env):
 
     def _simulate(self, a: float):
         """Drive ``repeat`` SUMO steps at acceleration ``a``; returns (frame, arrived, distance [m]).
-        SUMO's collision list is read every step, the frame (and the body cross-check) at the end."""
+        SUMO's collision list (and the paths of the vehicles near the ego) is read every step, the
+        frame (and the body cross-check) at the end."""
         i = self._frame.index(EGO_ID)
         v0, x0, y0 = float(self._frame.speed[i]), float(self._frame.x[i]), float(self._frame.y[i])
         api = self._sim.traci
@@ -338,7 +339,7 @@ class GoalRecognitionEnv(EpisodeSetup, gym.Env):
             frame = self._traffic.step(k == self.repeat)
             if self._traffic.ended:
                 break
-            crashed |= self.meter.on_step(api)
+            crashed |= self.meter.on_step(api, k == self.repeat)
             if EGO_ID in api.simulation.getArrivedIDList():
                 arrived = True
                 break

@@ -1,9 +1,10 @@
 """What an episode measures: collisions, SSM encounters, the braking the ego forces, the scripted vehicle.
 
 :class:`EpisodeMeter` is fed by :class:`ogrit_sim.env.environment.GoalRecognitionEnv`: every SUMO
-step (:meth:`EpisodeMeter.on_step`: SUMO's collision list) and every decision frame
-(:meth:`EpisodeMeter.on_decision`: the body-overlap cross-check on bodies bent along the paths the
-vehicles took (:class:`~ogrit_sim.env.safety.Footprints`), which vehicles' true paths conflict
+step (:meth:`EpisodeMeter.on_step`: SUMO's collision list, the paths the fronts of the ego and the
+vehicles near it take and, at the step that ends a decision period, the cross-check: the overlap of
+their bodies bent along those paths, :class:`~ogrit_sim.env.safety.Footprints`) and every decision frame
+(:meth:`EpisodeMeter.on_decision`: the parked cars' boxes, which vehicles' true paths conflict
 with the ego's, the braking of vehicles with right of way over the ego, whether the scripted
 vehicle is hidden, when the ego and the scripted vehicle reach their conflict point).
 :meth:`EpisodeMeter.finish` reads the ego's SSM file and returns the episode's record (a plain
@@ -17,11 +18,11 @@ from typing import Any
 
 import numpy as np
 
-from ogrit_sim.env.safety import Footprints, at_fault, committed, frame_rows, read_ssm, unsafe
+from ogrit_sim.env.safety import Footprints, at_fault, collides, committed, frame_rows, read_ssm, unsafe
 
 NEAR_JUNCTION = 80.0  # [m] vehicles this close to the ego's junction are checked for conflicting paths
 CLOSE = 15.0  # [m] boxes whose centres are farther apart cannot overlap (vehicles up to 12 m long)
-TRAILED = 60.0  # [m] the bodies of vehicles this close to the ego follow their trails (:class:`Footprints`)
+TRAILED = 25.0  # [m] the bodies of vehicles this close to the ego at a decision are followed (:class:`Footprints`)
 
 
 def _none_if_inf(x: float) -> float | None:
@@ -35,7 +36,8 @@ class EpisodeMeter:
         self.env = env
         self.sumo_collisions: list[dict[str, Any]] = []
         self.box_collision: dict[str, Any] | None = None
-        self.footprints = Footprints()
+        self.footprints = Footprints()  # the vehicles' bodies, followed every SUMO step
+        self._watch: dict[str, tuple[float, float]] = {}  # id -> (length, width) [m] of the vehicles followed
         self._decisions = 0
         self.conflicting: dict[str, bool] = {}  # vehicle id -> its true path conflicts with the ego's
         self.priority: set[str] = set()  # ... and it has right of way over the ego
@@ -47,8 +49,9 @@ class EpisodeMeter:
         self.scripted_at: float | None = None
 
     # ------------------------------------------------------------------ feeding
-    def on_step(self, api) -> bool:
-        """SUMO's collisions of the ego after a step; True when there is one."""
+    def on_step(self, api, decision: bool = True) -> bool:
+        """SUMO's collisions of the ego after a step, and (``decision``: the step ends a decision period)
+        the body cross-check; True when there is one."""
         hit = False
         for c in api.simulation.getCollisions():
             if "ego" not in (c.collider, c.victim):
@@ -60,24 +63,53 @@ class EpisodeMeter:
             self.sumo_collisions.append({"time": float(api.simulation.getTime()), "other": str(other),
                                          "type": str(c.type), "lane": str(c.lane), "ego_speed": ego_speed,
                                          "at_fault": not (rear or ego_speed < 0.5)})
-        return hit
+        return self._bodies(api, decision) or hit
+
+    def _bodies(self, api, check: bool) -> bool:
+        """Extend the trails of the watched vehicles (those near the ego at the last decision) from
+        SUMO's front positions after this step; with ``check``, True when the ego's body overlaps another's."""
+        if "ego" not in self._watch:
+            return False
+        present = set(api.vehicle.getIDList())
+        ids = [v for v in self._watch if v in present]
+        xy = [api.vehicle.getPosition(v) for v in ids]
+        heading = [math.pi / 2 - math.radians(api.vehicle.getAngle(v)) for v in ids]
+        self.footprints.update(ids, [p[0] for p in xy], [p[1] for p in xy], heading)
+        if not check or "ego" not in present:
+            return False
+        e = ids.index("ego")
+        size = self._watch
+        reach = size["ego"][0] + 0.5  # fronts farther apart than both lengths: the bodies cannot meet
+        near = [k for k in range(len(ids)) if k != e and math.dist(xy[k], xy[e]) < reach + size[ids[k]][0]]
+        if not near:
+            return False
+        hit = self.footprints.overlap("ego", *size["ego"], [ids[k] for k in near],
+                                      [size[ids[k]][0] for k in near], [size[ids[k]][1] for k in near])
+        if hit.any() and self.box_collision is None:
+            k = near[int(np.flatnonzero(hit)[0])]
+            rows = [np.array([*(np.asarray(xy[j]) - size[ids[j]][0] / 2 * np.array([math.cos(heading[j]), math.sin(heading[j])])),
+                              heading[j], api.vehicle.getSpeed(ids[j]), *size[ids[j]]]) for j in (e, k)]
+            self.box_collision = {"time": float(api.simulation.getTime()), "other": str(ids[k]),
+                                  "at_fault": bool(at_fault(*rows))}
+        return bool(hit.any())
 
     def on_decision(self, frame, occlusion) -> bool:
-        """The decision frame's measures; True when the ego's body overlaps another's."""
+        """The decision frame's measures (and which vehicles' bodies to follow until the next one);
+        True when the ego's box overlaps a parked car's."""
         env = self.env
         i = frame.index("ego")
         dist = np.hypot(frame.x - frame.x[i], frame.y - frame.y[i])
-        near = np.flatnonzero(dist < TRAILED)
-        fp = self.footprints
-        fp.update(frame.ids[near], frame.x[near], frame.y[near], frame.heading[near], frame.length[near])
+        parked = frame.cls == "parked"
+        near = np.flatnonzero((dist < TRAILED) & ~parked)
+        self._watch = {str(v): (float(ln), float(w)) for v, ln, w in
+                       zip(frame.ids[near], frame.length[near], frame.width[near])}
         self._decisions += 1
         if self._decisions % 25 == 0:
-            fp.forget(frame.ids[near])
-        others = np.flatnonzero((np.arange(len(frame)) != i) & (dist < CLOSE))
-        hit = fp.overlap("ego", float(frame.length[i]), float(frame.width[i]), frame.ids[others].tolist(),
-                         frame.length[others], frame.width[others])
+            self.footprints.forget(self._watch)
+        cars = np.flatnonzero(parked & (dist < CLOSE))
+        hit = collides(frame_rows(frame, i), frame_rows(frame, cars))  # parked cars stand straight
         if hit.any() and self.box_collision is None:
-            k = int(others[np.flatnonzero(hit)[0]])
+            k = int(cars[np.flatnonzero(hit)[0]])
             self.box_collision = {"time": float(frame.time), "other": str(frame.ids[k]),
                                   "at_fault": bool(at_fault(frame_rows(frame, i), frame_rows(frame, k)))}
         if env.ego_via:

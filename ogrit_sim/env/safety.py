@@ -192,8 +192,8 @@ def collides(ego: np.ndarray, others: np.ndarray) -> np.ndarray:
     return ~sep
 
 
-TRAIL_POINTS = 40  # front positions kept a vehicle (12 m of body at 0.3 m apart)
-TRAIL_MIN_STEP = 0.25  # [m] a front that moved less replaces the trail's newest point
+TRAIL_POINTS = 60  # front positions kept a vehicle (12 m of body at 0.2 m apart)
+TRAIL_MIN_STEP = 0.2  # [m] the trail's points are this far apart (the newest moves with the front until then)
 TRAIL_JUMP = 1.0  # [m] a sideways move this large (an instantaneous lane change, a teleport) restarts the trail
 
 
@@ -201,12 +201,12 @@ class Footprints:
     """The cross-check's vehicle bodies, bent as SUMO bends them: the path the front bumper took.
 
     SUMO draws a vehicle along its lanes, from its front position back ``length`` along the lanes it
-    came by (its "further lanes"), so a vehicle in a curve is a curved strip. A straight box drawn back
-    from the front along the heading cuts the curve's chord instead, and at Frankenburg the straight
-    boxes of vehicles passing each other in opposite curves overlapped by 0.1-0.3 m where SUMO's
-    junction check, on the bent bodies, saw nothing: 6 of 8 "collisions" of 120 episodes, two of them
-    the oracle's. Here a vehicle's body is its front's trail (one point a frame, :meth:`update`), cut
-    at its length and extended straight back along the oldest heading where the trail is shorter,
+    came by, so a vehicle in a curve is a curved strip. A straight box drawn back from the front along
+    SUMO's angle (the chord from the back to the front) cuts the curve instead: at Frankenburg the
+    straight boxes of vehicles passing each other in opposite curves overlapped where their bodies did
+    not. Here a vehicle's body is its front's trail (a point a SUMO step, :meth:`update`; at the 0.2 s
+    of a decision the chords between the points were as far off the curve as the overlaps were deep),
+    cut at its length and extended straight back along the oldest heading where the trail is shorter,
     widened to its width (``shapely``'s buffer with flat ends). A straight trail gives exactly the box
     of :func:`collides`. A sideways jump of the front (SUMO's instantaneous lane change without the
     sublane model) restarts the trail, as SUMO redraws the vehicle on its new lane.
@@ -215,38 +215,34 @@ class Footprints:
     def __init__(self) -> None:
         self._trails: dict[str, list[tuple[float, float, float]]] = {}  # id -> [(x, y, heading)], newest last
 
-    def update(self, ids, x, y, heading, length) -> None:
-        """Append the fronts of vehicles ``ids`` (box centres ``x, y`` [m], ``heading`` [rad], ``length`` [m])."""
-        fx = np.asarray(x, float) + np.cos(heading) * np.asarray(length, float) / 2
-        fy = np.asarray(y, float) + np.sin(heading) * np.asarray(length, float) / 2
-        for vid, px, py, h in zip(np.asarray(ids).tolist(), fx.tolist(), fy.tolist(), np.asarray(heading, float).tolist()):
+    def update(self, ids, x, y, heading) -> None:
+        """Append the front bumpers ``x, y`` [m] of vehicles ``ids``, heading ``heading`` [rad]."""
+        for vid, px, py, h in zip(ids, x, y, heading):
             trail = self._trails.setdefault(str(vid), [])
             if trail:
                 lx, ly, _ = trail[-1]
                 dx, dy = px - lx, py - ly
-                if abs(-dx * math.sin(h) + dy * math.cos(h)) > TRAIL_JUMP or dx * math.cos(h) + dy * math.sin(h) < -0.05:
+                c, s = math.cos(h), math.sin(h)
+                if abs(-dx * s + dy * c) > TRAIL_JUMP or dx * c + dy * s < -0.05:
                     trail.clear()  # jumped sideways or moved back: no trail to follow
-                elif dx * dx + dy * dy < TRAIL_MIN_STEP ** 2:
-                    trail.pop()
-            trail.append((px, py, h))
+                elif len(trail) > 1 and math.hypot(px - trail[-2][0], py - trail[-2][1]) < TRAIL_MIN_STEP:
+                    trail.pop()  # the newest point moves on until it is TRAIL_MIN_STEP past the one before
+            trail.append((float(px), float(py), float(h)))
             if len(trail) > TRAIL_POINTS:
                 del trail[0]
 
     def centreline(self, vid: str, length: float) -> np.ndarray:
         """(k, 2) the body's centre line of ``vid`` [m], front first, ``length`` [m] long."""
         trail = self._trails[str(vid)]
-        pts = [np.array(trail[-1][:2])]
-        left = float(length)
-        for px, py, _ in reversed(trail[:-1]):
-            step = math.hypot(px - pts[-1][0], py - pts[-1][1])
-            if step >= left:
-                pts.append(pts[-1] + (np.array([px, py]) - pts[-1]) * (left / step))
-                return np.array(pts)
-            pts.append(np.array([px, py]))
-            left -= step
-        h = trail[0][2]
-        pts.append(pts[-1] - left * np.array([math.cos(h), math.sin(h)]))
-        return np.array(pts)
+        pts = np.array(trail, float)[::-1]
+        along = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts[:, :2], axis=0).T))])
+        k = int(np.searchsorted(along, length))  # the first point at least ``length`` back
+        if k < len(pts):
+            f = (length - along[k - 1]) / max(along[k] - along[k - 1], 1e-12)
+            end = pts[k - 1, :2] + f * (pts[k, :2] - pts[k - 1, :2])
+            return np.vstack([pts[:k, :2], end])
+        h = pts[-1, 2]  # the trail is shorter than the body: straight on back along its oldest heading
+        return np.vstack([pts[:, :2], pts[-1, :2] - (length - along[-1]) * np.array([math.cos(h), math.sin(h)])])
 
     def body(self, vid: str, length: float, width: float):
         """``vid``'s body: a ``shapely`` polygon."""
@@ -256,20 +252,54 @@ class Footprints:
                               join_style="round", quad_segs=4)
 
     def overlap(self, vid: str, length: float, width: float, others, lengths, widths) -> np.ndarray:
-        """(m,) bool: the body of ``vid`` overlaps the body of each of ``others``."""
+        """(m,) bool: the body of ``vid`` overlaps the body of each of ``others``. The bodies' chord
+        boxes, widened by how far each body bends off its chord, are tested first (:func:`collides`);
+        only the pairs whose boxes overlap are tested exactly (``shapely``)."""
         import shapely
 
         if not len(others):
             return np.zeros(0, bool)
-        mine = self.body(vid, length, width)
-        theirs = [self.body(o, lo, wo) for o, lo, wo in zip(others, np.asarray(lengths).tolist(), np.asarray(widths).tolist())]
-        return np.asarray(shapely.intersects(mine, theirs), bool)
+        lines = [self.centreline(v, ln) for v, ln in zip([vid, *others], [length, *lengths])]
+        boxes = [_chord_box(line, w) for line, w in zip(lines, [width, *widths])]
+        out = np.array([_boxes_overlap(boxes[0], b) for b in boxes[1:]])
+        if out.any():
+            def body(line, w):
+                return shapely.buffer(shapely.LineString(line), w / 2, cap_style="flat", join_style="round", quad_segs=4)
+            mine = body(lines[0], width)
+            k = np.flatnonzero(out)
+            out[k] = shapely.intersects(mine, [body(lines[j + 1], widths[j]) for j in k.tolist()])
+        return out
 
     def forget(self, keep) -> None:
         """Drop the trails of vehicles not in ``keep``."""
         keep = set(map(str, keep))
         for vid in [v for v in self._trails if v not in keep]:
             del self._trails[vid]
+
+
+def _chord_box(line: np.ndarray, width: float) -> tuple[float, float, float, float, float]:
+    """The box (``x, y, heading, length, width``) of the chord from ``line``'s last point to its
+    first, widened on each side by the line's farthest distance from the chord and lengthened by
+    ``width`` (a flat end square to a bent line's end juts past the chord's end): it holds the body."""
+    d = line[0] - line[-1]
+    n = float(np.hypot(*d))
+    u = d / n if n > 0 else np.array([1.0, 0.0])
+    bulge = float(np.abs((line - line[-1]) @ np.array([-u[1], u[0]])).max())
+    mid = (line[0] + line[-1]) / 2
+    return float(mid[0]), float(mid[1]), math.atan2(u[1], u[0]), n + width, width + 2 * bulge
+
+
+def _boxes_overlap(a, b) -> bool:
+    """Two boxes (``x, y, heading, length, width``) overlap: :func:`collides` for one pair, in scalars
+    (a SUMO step's few pairs cost less so than numpy's overhead on tiny arrays)."""
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    ca, sa, cb, sb = math.cos(a[2]), math.sin(a[2]), math.cos(b[2]), math.sin(b[2])
+    for ux, uy in ((ca, sa), (-sa, ca), (cb, sb), (-sb, cb)):
+        ra = a[3] / 2 * abs(ca * ux + sa * uy) + a[4] / 2 * abs(-sa * ux + ca * uy)
+        rb = b[3] / 2 * abs(cb * ux + sb * uy) + b[4] / 2 * abs(-sb * ux + cb * uy)
+        if abs(dx * ux + dy * uy) > ra + rb:
+            return False
+    return True
 
 
 def frame_rows(frame, rows: np.ndarray | int | None = None) -> np.ndarray:

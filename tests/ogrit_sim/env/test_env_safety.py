@@ -104,15 +104,17 @@ def test_nuplan_fault(ego, other, fault):
 
 
 # ----------------------------------------------------------------- bent bodies
-def _drive_arc(fp, vid, centre, radius, start, sweep, length, frames=12, ccw=True):
-    """Feed ``frames`` frames of ``vid``'s front along a circular arc (centre, radius [m], from angle
-    ``start`` over ``sweep`` [rad]); returns its last (x, y, heading) box row."""
+def _drive_arc(fp, vid, centre, radius, start, sweep, length, frames=40, ccw=True):
+    """Feed ``frames`` SUMO steps of ``vid``'s front along a circular arc (centre, radius [m], from angle
+    ``start`` over ``sweep`` [rad]); returns SUMO's straight box (x, y, heading) at the end: the chord
+    from the back (``length`` back along the arc) to the front."""
     for a in np.linspace(start, start + sweep, frames):
         front = np.array(centre) + radius * np.array([math.cos(a), math.sin(a)])
-        h = a + (math.pi / 2 if ccw else -math.pi / 2)
-        c = front - length / 2 * np.array([math.cos(h), math.sin(h)])
-        fp.update([vid], [c[0]], [c[1]], [h], [length])
-    return c[0], c[1], h
+        fp.update([vid], [front[0]], [front[1]], [a + (math.pi / 2 if ccw else -math.pi / 2)])
+    b = a - np.sign(sweep) * length / radius
+    back = np.array(centre) + radius * np.array([math.cos(b), math.sin(b)])
+    mid = (front + back) / 2
+    return mid[0], mid[1], math.atan2(front[1] - back[1], front[0] - back[0])
 
 
 def test_bodies_bend_along_the_path_their_fronts_took():
@@ -146,8 +148,8 @@ def test_a_straight_trail_is_the_straight_box():
         b = np.array([*rng.uniform(-5, 5, 2), rng.uniform(-3, 3), 5.0, rng.uniform(3, 12), rng.uniform(1.5, 2.6)])
         for r, vid in ((a, "a"), (b, "b")):
             for back in (3.0, 1.5, 0.0):  # three frames driving straight along the heading
-                d = back * np.array([math.cos(r[2]), math.sin(r[2])])
-                fp.update([vid], [r[0] - d[0]], [r[1] - d[1]], [r[2]], [r[4]])
+                f = r[:2] + (r[4] / 2 - back) * np.array([math.cos(r[2]), math.sin(r[2])])
+                fp.update([vid], [f[0]], [f[1]], [r[2]])
         assert fp.overlap("a", 4.5, 1.8, ["b"], [b[4]], [b[5]])[0] == collides(a, b[None])[0]
 
 
@@ -158,11 +160,46 @@ def test_a_sideways_jump_restarts_the_trail():
 
     fp = Footprints()
     for x in (0.0, 2.0, 4.0):
-        fp.update(["v"], [x], [0.0], [0.0], [4.5])
-    fp.update(["v"], [6.0], [3.2], [0.0], [4.5])
+        fp.update(["v"], [x], [0.0], [0.0])
+    fp.update(["v"], [6.0], [3.2], [0.0])
     line = fp.centreline("v", 4.5)
-    assert np.allclose(line[:, 1], 3.2) and line[0, 0] == pytest.approx(8.25) and line[-1, 0] == pytest.approx(3.75)
-    fp.update(["v"], [6.1], [3.2], [0.0], [4.5])  # a standing vehicle's trail does not fill with points
-    assert len(fp._trails["v"]) == 1
+    assert np.allclose(line[:, 1], 3.2) and line[0, 0] == pytest.approx(6.0) and line[-1, 0] == pytest.approx(1.5)
+    for x in np.arange(6.05, 8.0, 0.05):  # creeping 0.05 m a step: points 0.2 m apart, none left behind
+        fp.update(["v"], [x], [3.2], [0.0])
+    pts = np.array(fp._trails["v"])[:, 0]
+    assert pts[-1] == pytest.approx(7.95) and np.all(np.diff(pts)[:-1] >= 0.2 - 1e-9) and np.diff(pts).max() < 0.25
+    for _ in range(50):  # a standing vehicle's trail does not fill with points
+        fp.update(["v"], [7.95], [3.2], [0.0])
+    assert len(fp._trails["v"]) == len(pts)
     fp.forget(["w"])
     assert "v" not in fp._trails
+
+
+def test_the_chord_box_prefilter_never_drops_an_overlap():
+    """The exact test of every pair equals the prefiltered one, over random bent bodies."""
+    import shapely
+
+    from ogrit_sim.env.safety import Footprints
+
+    rng = np.random.default_rng(7)
+    touching = 0
+    for _ in range(300):
+        fp = Footprints()
+        for vid in ("a", "b"):
+            r, a0 = rng.uniform(5, 30), rng.uniform(-np.pi, np.pi)
+            c = rng.uniform(-6, 6, 2) - r * np.array([math.cos(a0), math.sin(a0)])
+            _drive_arc(fp, vid, c, r, a0 - rng.uniform(0.3, 1.2), rng.uniform(0.3, 1.2), 5.0, ccw=bool(rng.integers(2)))
+        exact = bool(shapely.intersects(fp.body("a", 4.5, 1.8), fp.body("b", 10.0, 2.5)))
+        assert fp.overlap("a", 4.5, 1.8, ["b"], [10.0], [2.5]).tolist() == [exact]
+        touching += exact
+    assert 30 < touching < 270  # both outcomes tested
+
+
+def test_the_scalar_box_test_is_collides():
+    from ogrit_sim.env.safety import _boxes_overlap
+
+    rng = np.random.default_rng(11)
+    for _ in range(500):
+        a = np.array([0, 0, rng.uniform(-3, 3), 0, rng.uniform(3, 12), rng.uniform(1.5, 3)])
+        b = np.array([*rng.uniform(-8, 8, 2), rng.uniform(-3, 3), 0, rng.uniform(3, 12), rng.uniform(1.5, 3)])
+        assert _boxes_overlap(a[[0, 1, 2, 4, 5]], b[[0, 1, 2, 4, 5]]) == collides(a, b[None])[0]
