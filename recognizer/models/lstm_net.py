@@ -33,6 +33,9 @@ PREDICT_CHUNK = 256
 """Sequences per inference batch."""
 CHECKPOINT_VERSION = 1
 """Format of a training checkpoint (:func:`save_checkpoint`); a checkpoint of another one is not resumed."""
+CHECKPOINT_FIELDS = ("net", "opt", "sched", "rng", "torch_rng", "best", "best_check", "best_state", "stale",
+                     "checks", "seen", "epoch", "done", "cpu_s")
+"""What a training checkpoint holds besides its version and key (the state an epoch ends with)."""
 
 
 def torch_module():
@@ -268,5 +271,10 @@ def load_checkpoint(torch, path: Path, key: str) -> dict[str, Any] | None:
     if not isinstance(state, dict) or state.get("version") != CHECKPOINT_VERSION or state.get("key") != key:
         warnings.warn(f"{path}: a checkpoint of other training (parameters, data or version), training from "
                       "the start", RuntimeWarning, stacklevel=2)
+        return None
+    missing = [k for k in CHECKPOINT_FIELDS if k not in state]
+    if missing:
+        warnings.warn(f"{path}: a training checkpoint without {', '.join(missing)}, training from the start",
+                      RuntimeWarning, stacklevel=2)
         return None
     return state

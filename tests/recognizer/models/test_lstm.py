@@ -326,6 +326,13 @@ def test_a_checkpoint_of_other_training_or_a_corrupt_one_is_not_resumed(tmp_path
         f.write_bytes(f.read_bytes()[:100])  # truncated (killed without the atomic write)
     with pytest.warns(RuntimeWarning, match="unreadable training checkpoint"):
         assert _same_weights(LSTMModel(**params).fit(s, checkpoint=tmp_path), ref)
+    for f in tmp_path.glob("*.pt"):  # this training's key and version, but a field short
+        if f.stat().st_size > 100:  # the one the fit above wrote again (the other data's stays cut)
+            state = torch.load(f, weights_only=True)
+            del state["stale"]
+            torch.save(state, f)
+    with pytest.warns(RuntimeWarning, match="without stale"):
+        assert _same_weights(LSTMModel(**params).fit(s, checkpoint=tmp_path), ref)
 
 
 def test_goal_types_trained_in_processes_resume_their_checkpoints(tmp_path):
