@@ -37,10 +37,11 @@ def _build(args) -> int:
 
 
 def _import(args) -> int:
-    from ogrit_sim.networks import DanglingLinkWarning, import_opendrive
+    from ogrit_sim.networks import DanglingLinkWarning, UnguardedOverlapWarning, import_opendrive
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", DanglingLinkWarning)
+        warnings.simplefilter("always", UnguardedOverlapWarning)
         res = import_opendrive(args.xodr, args.out)
     for w in caught:
         print(f"warning: {w.message}")

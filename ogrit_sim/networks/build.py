@@ -61,6 +61,11 @@ class DanglingLinkWarning(UserWarning):
     """An imported OpenDRIVE map links to roads that are not in the file; the links were dropped."""
 
 
+class UnguardedOverlapWarning(UserWarning):
+    """A network has junction links on which two cars overlap although SUMO does not make the links
+    foes (:func:`ogrit_sim.networks.topology.unguarded_overlaps`): its vehicles drive through each other there."""
+
+
 @dataclass(frozen=True)
 class ImportResult:
     """Outcome of :func:`import_opendrive`: the written net and the unknown roads whose links were dropped."""
@@ -159,8 +164,10 @@ def import_opendrive(xodr: Path, out: Path, *, extra_args: tuple[str, ...] = ())
     """Convert an OpenDRIVE map to ``out`` (a ``.net.xml``) in the map's own frame.
 
     Links to roads that are not in the file (common in RoadRunner exports) are
-    dropped with a :class:`DanglingLinkWarning` naming those roads; any other
-    netconvert error raises :class:`NetworkBuildError`.
+    dropped with a :class:`DanglingLinkWarning` naming those roads; junction links
+    that pass closer than a car's width without being foes are named in an
+    :class:`UnguardedOverlapWarning`; any other netconvert error raises
+    :class:`NetworkBuildError`.
     """
     xodr, out = Path(xodr), Path(out)
     if not xodr.is_file():
@@ -185,9 +192,25 @@ def import_opendrive(xodr: Path, out: Path, *, extra_args: tuple[str, ...] = ())
             warnings.warn(f"{xodr}: dropped links to roads that are not in the file: {', '.join(dropped)}",
                           DanglingLinkWarning, stacklevel=2)
         _check_frame(tmp, str(xodr))
+        _warn_unguarded(tmp, str(xodr))
         os.chmod(tmp, 0o644)
     msgs = tuple(ln.strip() for ln in proc.stderr.splitlines() if ln.strip().startswith(("Error", "Warning")))
     return ImportResult(out, dropped, msgs)
+
+
+def _warn_unguarded(net_path: Path, name: str) -> None:
+    """:class:`UnguardedOverlapWarning` naming the network's unguarded link pairs, if it has any."""
+    import sumolib
+
+    from ogrit_sim.networks.topology import CAR_WIDTH, unguarded_overlaps
+
+    found = unguarded_overlaps(sumolib.net.readNet(str(net_path), withInternal=True, withFoes=True))
+    if found:
+        pairs = ", ".join(f"{r['a']} / {r['b']} ({r['gap_m']:.2f} m)" for r in found[:4])
+        warnings.warn(f"{name}: {len(found)} pair(s) of junction links pass closer than a car's width "
+                      f"({CAR_WIDTH:g} m, centre line to centre line) and are not foes, so SUMO's vehicles drive "
+                      f"through each other there: {pairs}{' ...' if len(found) > 4 else ''}",
+                      UnguardedOverlapWarning, stacklevel=3)
 
 
 def _natural(s: str):

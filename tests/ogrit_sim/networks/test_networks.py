@@ -8,7 +8,8 @@ import warnings
 import numpy as np
 import pytest
 
-from ogrit_sim.networks.build import DanglingLinkWarning, NetworkBuildError, build_network, import_opendrive
+from ogrit_sim.networks.build import (DanglingLinkWarning, NetworkBuildError, UnguardedOverlapWarning, build_network,
+                                     import_opendrive)
 from ogrit_sim.networks.coverage import (MappedArea, drop_reversals, fidelity, forward_shape, goal_lane_distances,
                                    lane_coverage, lane_crossings, sample_lines, unmatched_crossings)
 from ogrit_sim.networks.coverage import entry_routes
@@ -326,7 +327,8 @@ def test_crossings_see_a_missing_lane(tmp_path):
 
 def test_import_rdb1_warns_about_dangling_roads(shared_reference, tmp_path):
     out = tmp_path / "rdb1.net.xml"
-    with pytest.warns(DanglingLinkWarning, match=r"1, 3, 11, 23, 44"):
+    with pytest.warns(DanglingLinkWarning, match=r"1, 3, 11, 23, 44"), \
+            pytest.warns(UnguardedOverlapWarning, match=r"21 pair\(s\) of junction links"):
         res = import_opendrive(shared_reference / "ogrit_maps" / "rdb1.xodr", out)
     assert res.dropped_roads == ("1", "3", "11", "23", "44")
     net = sumolib.net.readNet(str(out))
@@ -344,7 +346,9 @@ def test_import_cli_heckstrasse(shared_reference, tmp_path, capsys):
 
     assert _import(A) == 0
     out = capsys.readouterr().out
-    assert "wrote" in out and "warning" not in out and A.out.exists()  # heckstrasse has no dangling links
+    assert "wrote" in out and "dropped links" not in out and A.out.exists()  # heckstrasse has no dangling links
+    # but two links of its junction cluster pass closer than a car's width unguarded (ours does not)
+    assert "warning: " in out and "2 pair(s) of junction links pass closer than a car's width" in out
 
 
 def test_build_cli_out_dir(tmp_path, capsys):
