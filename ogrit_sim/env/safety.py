@@ -195,6 +195,7 @@ def collides(ego: np.ndarray, others: np.ndarray) -> np.ndarray:
 TRAIL_POINTS = 60  # front positions kept a vehicle (12 m of body at 0.2 m apart)
 TRAIL_MIN_STEP = 0.2  # [m] the trail's points are this far apart (the newest moves with the front until then)
 TRAIL_JUMP = 1.0  # [m] a sideways move this large (an instantaneous lane change, a teleport) restarts the trail
+TRAIL_LEAP = 5.0  # [m] so does a move ahead this large (125 m/s at SUMO's 0.04 s steps: a teleport)
 
 
 class Footprints:
@@ -223,8 +224,8 @@ class Footprints:
                 lx, ly, _ = trail[-1]
                 dx, dy = px - lx, py - ly
                 c, s = math.cos(h), math.sin(h)
-                if abs(-dx * s + dy * c) > TRAIL_JUMP or dx * c + dy * s < -0.05:
-                    trail.clear()  # jumped sideways or moved back: no trail to follow
+                if abs(-dx * s + dy * c) > TRAIL_JUMP or not -0.05 < dx * c + dy * s < TRAIL_LEAP:
+                    trail.clear()  # jumped sideways, back or far ahead (a teleport): no trail to follow
                 elif len(trail) > 1 and math.hypot(px - trail[-2][0], py - trail[-2][1]) < TRAIL_MIN_STEP:
                     trail.pop()  # the newest point moves on until it is TRAIL_MIN_STEP past the one before
             trail.append((float(px), float(py), float(h)))

@@ -171,6 +171,8 @@ def test_a_sideways_jump_restarts_the_trail():
     for _ in range(50):  # a standing vehicle's trail does not fill with points
         fp.update(["v"], [7.95], [3.2], [0.0])
     assert len(fp._trails["v"]) == len(pts)
+    fp.update(["v"], [40.0], [3.7], [0.0])  # a teleport 32 m on: the body is straight back along its heading,
+    assert np.allclose(fp.centreline("v", 4.5), [[40.0, 3.7], [35.5, 3.7]])  # not towards where it was
     fp.forget(["w"])
     assert "v" not in fp._trails
 
