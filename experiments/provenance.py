@@ -3,7 +3,8 @@
 ``{"command": ..., "seed": ..., "version": ..., "commit": ...}``: the command line that made it
 (shell-quoted), the seed of its random sources, the package version and the git commit of the
 checkout it ran from (``"<sha>-dirty"`` when tracked files were modified, ``None`` outside a git
-checkout, e.g. a wheel install). The docs' results and performance pages are rendered from
+checkout, e.g. a wheel install), read once a process: ``ogrit-sim`` reads it when a command starts,
+so an hours-long run is not labelled with a commit made while it ran. The docs' results and performance pages are rendered from
 result files and show their provenance, so a number can always be traced to the run that made it.
 
 >>> p = provenance(seed=3, command="ogrit-sim demo --out d")

@@ -108,6 +108,9 @@ def _run(argv: list[str] | None, prog: list[str]) -> int:
         return 0
     before = os.environ.get(OVERLAY_ENV)
     try:
+        from experiments.provenance import git_commit
+
+        git_commit()  # the result files' commit is the checkout's when the command starts, not when it ends
         if getattr(args, "overlay", None):
             from recognizer.scenario import activate_overlays, check_overlay_targets
 

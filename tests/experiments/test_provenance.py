@@ -32,3 +32,15 @@ def test_python_dash_m_of_the_cli_is_named_as_the_command(monkeypatch):
     assert command_line() == "ogrit-sim experiment stress --out x"
     monkeypatch.setattr(sys, "argv", ["/elsewhere/cli.py", "run"])  # someone else's cli.py keeps its name
     assert command_line() == "cli.py run"
+
+
+def test_the_cli_reads_the_commit_when_a_command_starts(tmp_path, capsys):
+    """A long run's result files name the checkout it started from: the commit is read once, at the
+    command's start (here a command that fails on its arguments, after the start)."""
+    from ogrit_sim.cli import main
+
+    git_commit.cache_clear()
+    assert main(["experiment", "closed-loop", "--out", str(tmp_path / "o"), "--policies", "nobody"]) == 2
+    assert git_commit.cache_info().currsize == 1 and git_commit.cache_info().misses == 1
+    provenance(seed=0)
+    assert git_commit.cache_info().misses == 1  # the result file's provenance reuses it
