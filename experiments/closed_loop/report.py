@@ -210,17 +210,19 @@ def markdown(doc: dict[str, Any], *, provenance_line: bool = True) -> str:
             groups.setdefault((r["scenario"], r["case"], r["agents"]), []).append(r)
     for (sc, case, agents), rows in groups.items():
         out += [f"**{sc}, case {case}, {agents} agents** ({rows[0]['episodes']} paired episodes per row)", "",
-                "| level | policy | unsafe [95 % CI] | collisions (at fault) | time to clear [s] | vs oracle_visible [s] "
-                "| false go | false yield | hidden |",
-                "|---|---|---|---|---|---|---|---|---|"]
+                "| level | policy | unsafe [95 % CI] | collisions (at fault) | seen only by SUMO / cross-check "
+                "| time to clear [s] | vs oracle_visible [s] | false go | false yield | hidden |",
+                "|---|---|---|---|---|---|---|---|---|---|"]
         for r in rows:
             ci = r.get("unsafe_ci")  # (our runs write it; DESIGN.md does not require it)
             d = r.get("time_to_clear_diff_s")
             diff = "–" if not d else format(d["diff"], "+.1f")
+            seen = r.get("collisions_seen_only_by")  # (older result files have not got it)
+            seen = "–" if seen is None else f"{seen['sumo']} / {seen['cross_check']}"
             out.append(
                 f"| {r['level']} | `{r['policy']}` | {fmt(r['unsafe_rate'], '.2f')}"
                 f"{'' if ci is None else f' [{ci[0]:.2f}, {ci[1]:.2f}]'} | {r['collisions']} ({r['at_fault_collisions']}) "
-                f"| {fmt(r['time_to_clear_s'], '.1f')} ± {fmt(r['time_to_clear_se_s'], '.1f')} "
+                f"| {seen} | {fmt(r['time_to_clear_s'], '.1f')} ± {fmt(r['time_to_clear_se_s'], '.1f')} "
                 f"| {diff} | {fmt(r['false_go_rate'], '.3f')} "
                 f"| {fmt(r['false_yield_rate'], '.3f')} | {fmt(r['hidden_share'], '.2f')} |")
         out.append("")

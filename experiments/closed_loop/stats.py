@@ -98,6 +98,9 @@ def summarize(records: Sequence[dict]) -> dict[str, Any]:
     return {"episodes": n, "unsafe": int(sum(unsafe)), "unsafe_rate": (sum(unsafe) / n) if n else None,
             "unsafe_ci": list(ci) if ci else None, "collisions": int(sum(col)),
             "at_fault_collisions": int(sum(bool(r["at_fault_collision"]) for r in records)),
+            "collisions_seen_only_by": {  # SUMO's check, or the project's body cross-check, alone
+                "sumo": int(sum(bool(r["collisions"]) and r.get("box_collision") is None for r in records)),
+                "cross_check": int(sum(not r["collisions"] and r.get("box_collision") is not None for r in records))},
             "time_to_clear_s": float(t.mean()) if len(t) else None, "time_to_clear_se_s": se,
             "time_to_clear_ci_s": ([float(t.mean()) - Z95 * se, float(t.mean()) + Z95 * se] if se else None),
             "cleared": int(sum(bool(r["cleared"]) for r in records)),

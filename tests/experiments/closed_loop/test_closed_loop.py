@@ -27,8 +27,11 @@ def test_wilson_mcnemar_and_bootstrap_on_known_numbers():
 
 
 def _rec(seed, *, unsafe=False, collision=False, fault=False, t=10.0, conflict=True, hidden=0.5, deciding=10,
-         go=0, yld=0, cleared=True):
+         go=0, yld=0, cleared=True, seen="both"):
+    sumo = [{"time": t, "other": "1"}] if collision and seen in ("both", "sumo") else []
+    body = {"time": t, "other": "1", "at_fault": fault} if collision and seen in ("both", "cross") else None
     return {"seed": seed, "unsafe": unsafe or collision, "collision": collision, "at_fault_collision": fault,
+            "collisions": sumo, "box_collision": body,
             "time_to_clear_s": t, "cleared": cleared, "min_ttc_s": 1.2 if unsafe else None, "min_pet_s": None,
             "priority_braking_mps2": -1.0, "scripted": {"conflict": conflict, "hidden_share": hidden},
             "decisions": {"total": deciding + 5, "deciding": deciding, "false_go": go, "false_yield": yld}}
@@ -40,6 +43,9 @@ def test_summarize_known_records():
     m = summarize([_rec(0, t=4.0), _rec(1, unsafe=True, t=6.0), _rec(2, t=8.0, cleared=False),
                    _rec(3, collision=True, fault=True, t=1.0, go=2)])
     assert (m["episodes"], m["unsafe"], m["collisions"], m["at_fault_collisions"], m["cleared"]) == (4, 2, 1, 1, 3)
+    assert m["collisions_seen_only_by"] == {"sumo": 0, "cross_check": 0}  # seen by both
+    seen = summarize([_rec(k, collision=True, seen=w) for k, w in enumerate(("both", "sumo", "cross", "cross"))])
+    assert seen["collisions"] == 4 and seen["collisions_seen_only_by"] == {"sumo": 1, "cross_check": 2}
     assert m["unsafe_rate"] == 0.5 and m["time_to_clear_s"] == 6.0  # the collision is left out of the time
     assert m["time_to_clear_se_s"] == pytest.approx(2.0 / 3 ** 0.5)
     assert m["false_go_rate"] == pytest.approx(2 / 40) and m["false_yield_rate"] == 0.0
