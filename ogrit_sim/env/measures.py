@@ -79,8 +79,9 @@ class EpisodeMeter:
             return False
         e = ids.index("ego")
         size = self._watch
-        reach = size["ego"][0] + 0.5  # fronts farther apart than both lengths: the bodies cannot meet
-        near = [k for k in range(len(ids)) if k != e and math.dist(xy[k], xy[e]) < reach + size[ids[k]][0]]
+        le, we = size["ego"]  # a body lies within its length plus half its width of its front, so fronts
+        near = [k for k in range(len(ids)) if k != e  # farther apart than both of that cannot meet
+                and math.dist(xy[k], xy[e]) <= le + we / 2 + size[ids[k]][0] + size[ids[k]][1] / 2]
         if not near:
             return False
         hit = self.footprints.overlap("ego", *size["ego"], [ids[k] for k in near],
