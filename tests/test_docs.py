@@ -425,6 +425,14 @@ def test_the_paper_presets_cross_dataset_part_checks_the_papers_findings_and_wha
     cost = next(line for line in rd.render("results", docs).splitlines()
                 if line.startswith("**What crossing datasets costs at Neuweiler"))
     assert "it differs by -0.030, so the test queries are not the same" in cost
+    for doc, p in ((within, 0.323), (cross, 0.32)):  # IGP2 on two seeded subsets of the same 900 queries
+        doc["models"]["igp2"].update(true_goal_prob=p, true_goal_prob_sem=0.01, subset="a seeded subset of 500")
+    docs["paper/within/neuweiler/metrics.json"] = within
+    docs["paper/cross-dataset/neuweiler/metrics.json"] = cross
+    cost = next(line for line in rd.render("results", docs).splitlines()
+                if line.startswith("**What crossing datasets costs at Neuweiler"))
+    assert ("it differs by -0.003, within twice its standard error (0.014). It is scored on a seeded subset of the "
+            "queries") in cost and "scored on all 900 test queries in both parts" in cost
 
 
 def test_bendplatz_more_data_block_pairs_the_seeds_and_draws_its_conclusion_from_the_numbers(rd, tmp_path):

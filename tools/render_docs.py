@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import re
 import shutil
 import sys
@@ -277,6 +278,26 @@ def paper_cross(files: Docs, cross: list[dict], within: list[dict]) -> list[str]
     return parts
 
 
+def _igp2_control(cross: dict, within: dict, diff: float) -> str:
+    """What IGP2's difference between the two parts says about their test queries."""
+    a, b = within["models"]["igp2"], cross["models"]["igp2"]
+    if abs(diff) < 1e-9:
+        return "the same to the last digit, as in the paper, so the test queries are the same."
+    n = {m: (within["models"][m].get("n_samples"), cross["models"][m].get("n_samples"))
+         for m in set(within["models"]) & set(cross["models"]) if m != "igp2"}
+    same_count = bool(n) and all(x == y and x is not None for x, y in n.values())
+    se = math.hypot(a.get("true_goal_prob_sem") or 0.0, b.get("true_goal_prob_sem") or 0.0)
+    if a.get("subset") and b.get("subset") and same_count and abs(diff) <= 2 * se:
+        count = next(iter(n.values()))[0]
+        return (f"it differs by {diff:+.3f}, within twice its standard error ({se:.3f}). It is scored on a seeded "
+                "subset of the queries, and the within part draws its scenarios' subsets in turn from one generator, "
+                f"so its {cross['scenario'].capitalize()} subset is another one of the same test queries. The other "
+                f"models are scored on all {count} test queries in both parts, so their differences above are what "
+                "crossing datasets costs.")
+    return (f"it differs by {diff:+.3f}, so the test queries are not the same and the differences above mix data "
+            "with generalisation.")
+
+
 def cross_cost(cross: list[dict], within: list[dict]) -> list[str]:
     """One line: each model's true-goal probability on the test scenario trained across datasets minus
     trained within it (the within part's same recordings), and whether IGP2, which learns nothing, is equal."""
@@ -294,10 +315,7 @@ def cross_cost(cross: list[dict], within: list[dict]) -> list[str]:
                 f"on {c['scenario'].capitalize()} itself (the within part above, the same test recordings): "
                 + ", ".join(f"{label(m)} {diffs[m]:+.3f}" for m in learned) + ".")
         if "igp2" in diffs:
-            text += (" IGP2, which learns nothing, is the control: "
-                     + ("the same to the last digit, as in the paper, so the test queries are the same."
-                        if abs(diffs["igp2"]) < 1e-9 else f"it differs by {diffs['igp2']:+.3f}, so the test queries "
-                        "are not the same and the differences above mix data with generalisation."))
+            text += " IGP2, which learns nothing, is the control: " + _igp2_control(c, w, diffs["igp2"])
         if "ogrit" in diffs:
             text += (" OGRIT's is the cost of one feature (angle-to-goal) and an unseen junction together; the within "
                      "part's OGRIT reads every feature.")
