@@ -9,7 +9,7 @@
 
 from __future__ import annotations
 
-from ogrit_sim.bridge.simulation import Simulation, SimulationError
+from ogrit_sim.bridge.simulation import Simulation, SimulationError, from_sumo_pose, to_sumo_pose
 from ogrit_sim.bridge.sumo_home import sumo_binary
 
-__all__ = ["Simulation", "SimulationError", "sumo_binary"]
+__all__ = ["Simulation", "SimulationError", "from_sumo_pose", "sumo_binary", "to_sumo_pose"]

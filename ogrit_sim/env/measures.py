@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from ogrit_sim.bridge import from_sumo_pose
 from ogrit_sim.env.safety import Footprints, at_fault, collides, committed, frame_rows, read_ssm, unsafe
 
 NEAR_JUNCTION = 80.0  # [m] vehicles this close to the ego's junction are checked for conflicting paths
@@ -73,8 +74,8 @@ class EpisodeMeter:
         present = set(api.vehicle.getIDList())
         ids = [v for v in self._watch if v in present]
         xy = [api.vehicle.getPosition(v) for v in ids]
-        heading = [math.pi / 2 - math.radians(api.vehicle.getAngle(v)) for v in ids]
-        self.footprints.update(ids, [p[0] for p in xy], [p[1] for p in xy], heading)
+        angle = [api.vehicle.getAngle(v) for v in ids]  # [deg] SUMO's, clockwise from north
+        self.footprints.update(ids, [p[0] for p in xy], [p[1] for p in xy], [math.pi / 2 - math.radians(a) for a in angle])
         if not check or "ego" not in present:
             return False
         e = ids.index("ego")
@@ -88,8 +89,8 @@ class EpisodeMeter:
                                       [size[ids[k]][0] for k in near], [size[ids[k]][1] for k in near])
         if hit.any() and self.box_collision is None:
             k = near[int(np.flatnonzero(hit)[0])]
-            rows = [np.array([*(np.asarray(xy[j]) - size[ids[j]][0] / 2 * np.array([math.cos(heading[j]), math.sin(heading[j])])),
-                              heading[j], api.vehicle.getSpeed(ids[j]), *size[ids[j]]]) for j in (e, k)]
+            rows = [np.array([*from_sumo_pose(*xy[j], angle[j], size[ids[j]][0]), api.vehicle.getSpeed(ids[j]),
+                              *size[ids[j]]]) for j in (e, k)]
             self.box_collision = {"time": float(api.simulation.getTime()), "other": str(ids[k]),
                                   "at_fault": bool(at_fault(*rows))}
         return bool(hit.any())

@@ -247,14 +247,11 @@ class Footprints:
 
     def body(self, vid: str, length: float, width: float):
         """``vid``'s body: a ``shapely`` polygon."""
-        import shapely
-
-        return shapely.buffer(shapely.LineString(self.centreline(vid, length)), width / 2, cap_style="flat",
-                              join_style="round", quad_segs=4)
+        return _widened(self.centreline(vid, length), width)
 
     def overlap(self, vid: str, length: float, width: float, others, lengths, widths) -> np.ndarray:
         """(m,) bool: the body of ``vid`` overlaps the body of each of ``others``. The bodies' chord
-        boxes, widened by how far each body bends off its chord, are tested first (:func:`collides`);
+        boxes, widened by how far each body bends off its chord, are tested first (:func:`_boxes_overlap`);
         only the pairs whose boxes overlap are tested exactly (``shapely``)."""
         import shapely
 
@@ -264,11 +261,8 @@ class Footprints:
         boxes = [_chord_box(line, w) for line, w in zip(lines, [width, *widths])]
         out = np.array([_boxes_overlap(boxes[0], b) for b in boxes[1:]])
         if out.any():
-            def body(line, w):
-                return shapely.buffer(shapely.LineString(line), w / 2, cap_style="flat", join_style="round", quad_segs=4)
-            mine = body(lines[0], width)
             k = np.flatnonzero(out)
-            out[k] = shapely.intersects(mine, [body(lines[j + 1], widths[j]) for j in k.tolist()])
+            out[k] = shapely.intersects(_widened(lines[0], width), [_widened(lines[j + 1], widths[j]) for j in k.tolist()])
         return out
 
     def forget(self, keep) -> None:
@@ -276,6 +270,13 @@ class Footprints:
         keep = set(map(str, keep))
         for vid in [v for v in self._trails if v not in keep]:
             del self._trails[vid]
+
+
+def _widened(line: np.ndarray, width: float):
+    """The polygon of centre line ``line`` [m] widened to ``width`` [m]: flat ends, round joints."""
+    import shapely
+
+    return shapely.buffer(shapely.LineString(line), width / 2, cap_style="flat", join_style="round", quad_segs=4)
 
 
 def _chord_box(line: np.ndarray, width: float) -> tuple[float, float, float, float, float]:
