@@ -1,9 +1,11 @@
 """One simulated run of a scenario's traffic as a recording, with SUMO's own counts of what went wrong.
 
 :func:`simulate_recording` runs the scenario's demand from an empty network (as ``ogrit-sim simulate``
-does: libsumo, one step per frame of the scenario's dataset, parked vehicles left out) and returns
-the :class:`~ogrit_sim.recordings.Recording` of its tracks with the teleports and collisions SUMO
-counted. :func:`ogrit_sim.traffic.realism.measure` then reads the tracks; calibration (issue 23)
+does: libsumo, one step per frame of the scenario's dataset, parked vehicles left out, the tracks
+clipped to the scenario's ``recorded_area`` as a drone's are) and returns the
+:class:`~ogrit_sim.recordings.Recording` of its tracks with the teleports and collisions SUMO counted
+(over the whole network). The clip matters: compared unclipped, the simulated side of a realism or
+calibration comparison held the free approaches beyond the drone's view that the recorded side lacks. :func:`ogrit_sim.traffic.realism.measure` then reads the tracks; calibration (issue 23)
 calls the same function with a perturbed scenario.
 """
 
@@ -13,7 +15,7 @@ import warnings
 from dataclasses import dataclass
 from typing import Callable
 
-from recognizer.scenario import Scenario
+from recognizer.scenario import Scenario, clip_to_recorded_area
 
 
 @dataclass(frozen=True)
@@ -66,7 +68,7 @@ def simulate_recording(scenario: Scenario, *, duration: float, seed: int, rate: 
                 yield frame
 
         rid = f"sim_{seed}" if scenario.dataset == "opendd" else str(90 + seed % 10)
-        rec = Recording.from_frames(frames(), scenario, rid)
+        rec = Recording.from_frames(clip_to_recorded_area(frames(), scenario), scenario, rid)
     return SimulatedRun(rec, counts["teleports"], counts["collisions"], counts["departed"], float(duration))
 
 
