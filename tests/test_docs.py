@@ -316,6 +316,26 @@ def test_a_second_sensitivity_run_is_rendered_after_the_first_without_its_introd
     assert "| tau | 1.400 | +0.100 ± 0.010 | +0.200 ± 0.010 | yes | speed +0.150 | **no** | speed |" in text
 
 
+def test_a_second_recovery_run_is_rendered_after_the_first_without_its_introduction(rd):
+    """``calibration_recovery.json`` first with the explanation, a run of longer trials after it, each with its
+    own table; a run's settings name its trial length."""
+    def run(d, tau):
+        p = {"name": "tau", "truth": 1.4, "default": 1.0, "calibrated": tau, "rel_error": abs(tau - 1.4) / 1.4,
+             "ok": abs(tau - 1.4) / 1.4 <= 0.1}
+        return {"settings": {"budget": 60, "duration": d, "truth_duration": 1800.0, "sampler": "cmaes", "jobs": 2},
+                "provenance": PROV, "rows": [{"scenario": "heckstrasse", "trials": 60, "wall_s": 100.0,
+                                              "trial_seconds": 190.0, "distance_default": 10.0,
+                                              "distance_calibrated": 6.0, "distance_truth": 5.5, "drop": 0.4,
+                                              "drop_at_truth": 0.45, "parameters": [p], "turning": []}]}
+
+    text = rd.render_calibration({"calibration_recovery_1800.json": run(1800.0, 1.45),
+                                  "calibration_recovery.json": run(600.0, 1.7)})
+    assert text.count("`benchmarks/calibration_recovery.py`:") == 1
+    assert text.index("60 trials of 600 s") < text.index("The same recovery with 60 trials of 1800 s")
+    assert text.index("| tau | 1.400 | 1.000 | 1.700 | 21.4 % | **no** |") \
+        < text.index("| tau | 1.400 | 1.000 | 1.450 | 3.6 % | yes |")
+
+
 def test_the_fidelity_table_shows_each_commit_beside_the_current_networks(rd):
     docs = rd.load()
     doc = docs["network_fidelity.json"]

@@ -984,15 +984,17 @@ def paired_over_seeds(scen: dict, amount: float) -> list[str]:
     return lines
 
 
-@renderer("calibration", "results", "Calibration: parameter recovery", "calibration_recovery.json",
+@renderer("calibration", "results", "Calibration: parameter recovery", "calibration_recovery*.json",
           "calibration_sensitivity*.json")
 def render_calibration(files: Docs) -> str:
-    """The recovery table, then each sensitivity run (``calibration_sensitivity.json`` first, then the
-    others, e.g. ``calibration_sensitivity_1800.json`` with longer trials), the explanation once."""
-    parts = [render_recovery(files["calibration_recovery.json"])] if "calibration_recovery.json" in files else []
-    runs = sorted((k for k in files if Path(k).name.startswith("calibration_sensitivity")),
-                  key=lambda k: (Path(k).name != "calibration_sensitivity.json", k))
-    parts += [render_sensitivity(files[k], intro=i == 0) for i, k in enumerate(runs)]
+    """Each recovery run, then each sensitivity run (of each kind the file without a suffix first, then the
+    others, e.g. ``calibration_recovery_1800.json`` with longer trials), the explanations once."""
+    def kind(prefix: str) -> list[str]:
+        return sorted((k for k in files if Path(k).name.startswith(prefix)),
+                      key=lambda k: (Path(k).name != f"{prefix}.json", k))
+
+    parts = [render_recovery(files[k], intro=i == 0) for i, k in enumerate(kind("calibration_recovery"))]
+    parts += [render_sensitivity(files[k], intro=i == 0) for i, k in enumerate(kind("calibration_sensitivity"))]
     return "\n".join(parts)
 
 
@@ -1048,9 +1050,13 @@ def _sensitivity_tables(doc: dict, step: float) -> list[str]:
     return parts
 
 
-def render_recovery(doc: dict) -> str:
-    """The recovery benchmark's table (``benchmarks/calibration_recovery.py``)."""
+def render_recovery(doc: dict, intro: bool = True) -> str:
+    """The recovery benchmark's table (``benchmarks/calibration_recovery.py``); ``intro``: with what it does
+    and what the columns mean (else one line naming the run's trial length)."""
     st = doc.get("settings", {})
+    if not intro:
+        parts = [f"The same recovery with {st.get('budget', '?')} trials of {st.get('duration', '?'):g} s:", ""]
+        return "\n".join(parts + _recovery_tables(doc) + [made_by(doc), ""])
     parts = [f"`benchmarks/calibration_recovery.py`: {st.get('truth_duration', '?'):g} s of each scenario simulated "
              "with known drivers and turning split, then `ogrit-sim calibrate` of the scenario's own parameters against "
              f"it ({st.get('budget', '?')} trials of {st.get('duration', '?'):g} s, sampler {st.get('sampler', '?')}, "
@@ -1058,6 +1064,12 @@ def render_recovery(doc: dict) -> str:
              "10 %, turning shares within 0.03, the distance 80 % lower, at most 15 minutes. *Distance at the known "
              "parameters* is the floor the recording's own sampling noise sets; *drawn* is the split the known "
              "recording really drew at that entry (of so many vehicles), which counting recovers.", ""]
+    return "\n".join(parts + _recovery_tables(doc) + [made_by(doc), ""])
+
+
+def _recovery_tables(doc: dict) -> list[str]:
+    """One table a scenario of a recovery run."""
+    parts = []
     for r in doc["rows"]:
         rows = [[p["name"], fmt(p["truth"]), fmt(p["default"]), fmt(p["calibrated"]), f"{100 * p['rel_error']:.1f} %",
                  "yes" if p["ok"] else "**no**"] for p in r["parameters"]]
@@ -1070,7 +1082,7 @@ def render_recovery(doc: dict) -> str:
                   f"{100 * r['drop']:.0f} % lower; at the known parameters {fmt(r.get('distance_truth'))} "
                   f"({100 * (r.get('drop_at_truth') or 0):.0f} % lower).", "",
                   table(["parameter", "truth", "scenario", "calibrated", "error", "within"], rows), ""]
-    return "\n".join(parts + [made_by(doc), ""])
+    return parts
 
 
 # --------------------------------------------------------------------------- performance
