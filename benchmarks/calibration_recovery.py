@@ -2,16 +2,17 @@
 
 For each scenario: simulate ``--truth-duration`` s (default 30 min) of its traffic with known,
 non-default drivers and turning split (:data:`TRUTH`, seed ``--truth-seed``) and write it as a
-recording; calibrate the scenario's own parameters against that recording (``--budget`` trials of
-``--duration`` s, ``--jobs`` at a time); then report, per parameter, the truth, the scenario's
+recording; calibrate the scenario's own parameters against that recording (``--objective``, default
+``moments``; ``--budget`` trials of ``--duration`` s, ``--jobs`` at a time); then report, per parameter, the truth, the scenario's
 default, the recovered value and its relative error (turning shares: the absolute error), the
-realism distance of the default and of the calibrated parameters (trial 1 and the best trial) and
+realism distance of the default and of the calibrated parameters (trial 1 and the best trial), the
+objective's value at both and at the known parameters, and
 the wall time of the calibration (of this invocation: a resumed calibration counts only the trials it ran;
 ``trial_seconds`` sums every trial's own time). Draws the recorded, default and calibrated distributions side by side
 (``--figure-dir``, ``calibration_recovery_SCENARIO.png``, the figure of ``docs/guide/calibration.md``).
 
     python benchmarks/calibration_recovery.py [--scenarios heckstrasse,neuweiler] [--budget 60] [--jobs 2]
-        [--duration 600] [--truth-duration 1800] [--work DIR] [--figure-dir DIR] [--json-out PATH]
+        [--objective moments|distributions] [--sampler cmaes|tpe] [--duration 600] [--truth-duration 1800] [--work DIR] [--figure-dir DIR] [--json-out PATH]
 
 Acceptance (issue 23): every parameter within 10 %, turning shares within 0.03, the distance 80 % lower,
 60 trials within 15 minutes on 2 cores.
@@ -60,7 +61,8 @@ def run_one(name: str, args, work: Path) -> dict:
     t0 = time.perf_counter()
     rc = cli(["calibrate", name, "--recordings", str(work / "recordings"), "--out", str(out), "--budget",
               str(args.budget), "--duration", str(args.duration), "--jobs", str(args.jobs), "--seed", str(args.seed),
-              "--sampler", args.sampler] + (["--quiet"] if args.quiet else []))
+              "--objective", args.objective] + (["--sampler", args.sampler] if args.objective == "distributions" else [])
+             + (["--quiet"] if args.quiet else []))
     wall = time.perf_counter() - t0
     if rc:
         raise SystemExit(f"calibrate {name} failed ({rc})")
@@ -70,7 +72,8 @@ def run_one(name: str, args, work: Path) -> dict:
 
     true_sc = apply_overlay(base, read_overlay(truth))
     cal = apply_overlay(base, read_overlay(out))
-    history = json.loads((out.with_name(out.stem + ".calibration") / "history.json").read_text())["trials"]
+    hdoc = json.loads((out.with_name(out.stem + ".calibration") / "history.json").read_text())
+    history = hdoc["trials"]
     from experiments.calibration.objective import PARAMETERS
 
     params = []
@@ -91,10 +94,13 @@ def run_one(name: str, args, work: Path) -> dict:
                                "ok": abs(c - s) <= SHARE_TOL, "realised": round(r, 4),
                                "abs_error_realised": round(abs(c - r), 4),
                                "vehicles": realised[entry]["n"]})
-    before = history[0]["value"]
-    after = min(h["value"] for h in history if h["value"] is not None)
+    done = [h for h in history if h["value"] is not None]
+    best_trial = next((h for h in history if h["number"] == hdoc.get("answer")), None) \
+        or min(done, key=lambda h: (h["value"], h["number"]))  # the overlay's trial
+    before, after = history[0]["distance"], best_trial["distance"]
     drop = 1.0 - after / before if before else 0.0
-    floor = _truth_distance(out, true_sc)
+    at_truth = _at_truth(out, true_sc)
+    floor = at_truth.get("distance")
     fig = _figure(name, base, cal, work, args) if args.figure_dir else None
     trial_s = sum(h["seconds"] or 0.0 for h in history)
     return {"scenario": name, "trials": len(history), "wall_s": round(wall, 1), "trial_seconds": round(trial_s, 1), "distance_default": before,
@@ -102,7 +108,9 @@ def run_one(name: str, args, work: Path) -> dict:
             "drop_at_truth": round(1.0 - floor / before, 4) if before and floor is not None else None,
             "wall_ok": wall <= WALL_MAX, "parameters": params, "turning": shares,
             "rate_veh_h": {"truth": true_sc.demand.rate_veh_h, "counted": cal.demand.rate_veh_h},
-            "figure": fig.name if fig else None}
+            "figure": fig.name if fig else None, "objective": args.objective,
+            "objective_default": history[0]["value"], "objective_calibrated": best_trial["value"],
+            "objective_truth": at_truth.get("value")}
 
 
 def _realised_shares(true_sc, args) -> dict[str, dict]:
@@ -125,16 +133,15 @@ def _realised_shares(true_sc, args) -> dict[str, dict]:
     return out
 
 
-def _truth_distance(out: Path, true_sc) -> float | None:
-    """The objective at the known parameters (the same trial seed and duration): the floor that the recording's
-    own sampling noise sets, below which no calibration can go."""
+def _at_truth(out: Path, true_sc) -> dict:
+    """The trial at the known parameters (the same trial seed and duration): its realism distance is the floor
+    that the recording's own sampling noise sets, below which no calibration can go; its value the objective's."""
     from experiments.calibration.objective import PARAMETERS, run_trial
 
     setup = json.loads((out.with_name(out.stem + ".calibration") / "setup.json").read_text())
-    spec = {"scenario": true_sc.name, "seed": setup["seed"], "duration": setup["duration"], "tables": setup["tables"],
-            "recorded": setup["recorded"], "number": -1,
+    spec = {**setup["trial"], "scenario": true_sc.name, "number": -1,
             "params": {p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS}}
-    return run_trial(spec)["value"]
+    return run_trial(spec)
 
 
 def _figure(name: str, base, cal, work: Path, args) -> Path:
@@ -170,7 +177,8 @@ def main(argv=None) -> int:
     ap.add_argument("--truth-duration", type=float, default=1800.0, help="[s] of the known recording")
     ap.add_argument("--truth-seed", type=int, default=101)
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--sampler", choices=("cmaes", "tpe"), default="cmaes")
+    ap.add_argument("--objective", choices=("moments", "distributions"), default="moments")
+    ap.add_argument("--sampler", choices=("cmaes", "tpe"), default="cmaes", help="with --objective distributions")
     ap.add_argument("--work", type=Path, default=None, help="folder of the recordings and trials (resumable)")
     ap.add_argument("--figure-dir", type=Path, default=None)
     ap.add_argument("--json-out", type=Path, default=None)

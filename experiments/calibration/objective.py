@@ -116,8 +116,14 @@ def trial_scenario(scenario, params: Mapping[str, float], tables: Mapping[str, A
 def run_trial(spec: Mapping[str, Any]) -> dict[str, Any]:
     """One trial: simulate ``spec["duration"]`` s of the scenario with the trial's parameters (seed
     ``spec["seed"]``, the same every trial: common random numbers), measure it and return
-    ``{"number", "params", "value", "parts", "teleports", "vehicles", "seconds"}`` (``value`` None and
-    ``error`` set when the run failed)."""
+    ``{"number", "params", "value", "distance", "parts", "moments", "residuals", "teleports", "vehicles",
+    "seconds"}`` (``value`` None and ``error`` set when the run failed).
+
+    ``distance`` is the distributions' distance (:func:`distance`, ``parts`` per statistic) to
+    ``spec["recorded"]``; ``moments`` the trial's :func:`~experiments.calibration.moments.measure_moments`
+    values and, with ``spec["recorded_moments"]``, ``residuals`` against them. ``value``, what the search
+    minimises, is the distance, or with ``spec["objective"] == "moments"`` the sum of squared residuals."""
+    from experiments.calibration.moments import measure_moments, objective, residuals
     from ogrit_sim.traffic import NetworkZones, measure, simulate_recording
     from recognizer.scenario import load_scenario
 
@@ -129,9 +135,15 @@ def run_trial(spec: Mapping[str, Any]) -> dict[str, Any]:
         zones = NetworkZones.from_net(sc.network_path)
         rec = run.recording
         m = measure(rec.tracks, rec.frame_rate, zones.in_junction, zones.lane_offset)
-        value, parts = distance(profile(m.values), spec["recorded"])
-        out.update(value=value, parts={k: round(v, 6) for k, v in parts.items()}, teleports=run.teleports,
-                   vehicles=m.vehicles)
+        dist, parts = distance(profile(m.values), spec["recorded"])
+        moments = measure_moments(m.values, sc.demand.speed_limit)
+        out.update(value=dist, distance=dist, parts={k: round(v, 6) for k, v in parts.items()},
+                   moments=moments, teleports=run.teleports, vehicles=m.vehicles)
+        if spec.get("recorded_moments") is not None:
+            r = residuals(moments, spec["recorded_moments"])
+            out["residuals"] = [round(float(x), 6) for x in r]
+            if spec.get("objective") == "moments":
+                out["value"] = objective(r)
     except Exception as e:  # a failed run is a failed trial, not a failed calibration
         out.update(value=None, error=f"{type(e).__name__}: {e}")
     out["seconds"] = round(time.perf_counter() - t0, 2)

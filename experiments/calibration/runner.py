@@ -35,8 +35,13 @@ def add_arguments(parser) -> None:
                         help="the overlay to write (TOML); the trials go to FILE's stem + .calibration/")
     parser.add_argument("--budget", type=positive_int, default=60, metavar="N",
                         help="trials in all, resumed ones included (default: 60)")
-    parser.add_argument("--sampler", choices=("cmaes", "tpe"), default="cmaes",
-                        help="Optuna's CMA-ES, started at the scenario's own drivers, or TPE (default: cmaes)")
+    parser.add_argument("--objective", choices=("moments", "distributions"), default="moments",
+                        help="moments: least squares on one statistic per parameter, in units of the recordings' "
+                             "own sampling error; distributions: the sixteen statistics' scaled W1 distances, "
+                             "searched by an Optuna sampler (default: moments)")
+    parser.add_argument("--sampler", choices=("cmaes", "tpe"), default=None,
+                        help="with --objective distributions: Optuna's CMA-ES, started at the scenario's own "
+                             "drivers, or TPE (default: cmaes)")
 
 
 def overlay_text(name: str, tables: dict[str, Any], header: list[str]) -> str:
@@ -71,31 +76,37 @@ def measure_recordings(scenario, folder: Path, limit: int | None = None, quiet: 
     return recs, combine([measure(r.tracks, r.frame_rate, zones.in_junction, zones.lane_offset) for r in recs])
 
 
-def setup_of(scenario, args, counted, recorded_profile) -> dict[str, Any]:
+def setup_of(scenario, args, counted, recorded_profile, recorded_moments=None) -> dict[str, Any]:
     """What every trial compares against (``setup.json``; see :mod:`experiments.calibration.search`)."""
     from experiments.calibration.objective import PARAMETERS
 
     defaults = {p.name: getattr(scenario.drivers, p.name) for p in PARAMETERS}
     tables = counted.overlay_tables()
-    return {"scenario": scenario.name, "seed": args.seed, "duration": args.duration, "sampler": args.sampler,
-            "tables": tables,
-            "recorded": recorded_profile, "parameters": [[p.name, p.low, p.high] for p in PARAMETERS],
-            "defaults": defaults,
+    objective = getattr(args, "objective", "distributions")
+    sampler = "least_squares" if objective == "moments" else (args.sampler or "cmaes")
+    return {"scenario": scenario.name, "seed": args.seed, "duration": args.duration, "sampler": sampler,
+            "objective": objective, "tables": tables,
+            "recorded": recorded_profile, "recorded_moments": recorded_moments,
+            "parameters": [[p.name, p.low, p.high] for p in PARAMETERS], "defaults": defaults,
             "trial": {"scenario": str(args.scenario), "seed": args.seed, "duration": args.duration,
-                      "tables": tables, "recorded": recorded_profile}}
+                      "tables": tables, "recorded": recorded_profile, "recorded_moments": recorded_moments,
+                      "objective": objective}}
 
 
 @register_experiment("calibrate", help="fit the simulated drivers of a scenario to your own recordings",
                      description="Count the demand (arrival rate per entry, turning shares, class mix, car sizes) "
-                                 "from your inD/rounD/openDD recordings of a scenario and search the driver "
-                                 "parameters (Optuna CMA-ES, or TPE with --sampler; --budget short SUMO runs) that bring the simulated "
-                                 "distributions of 'ogrit-sim realism' closest to the recorded ones. Writes a "
+                                 "from your inD/rounD/openDD recordings of a scenario and fit the driver "
+                                 "parameters (--budget short SUMO runs) to them: by least squares on one statistic "
+                                 "per parameter (--objective moments, the default), or by an Optuna sampler on the "
+                                 "distributions of 'ogrit-sim realism' (--objective distributions). Writes a "
                                  "scenario overlay for --overlay; resumable.",
                      flags=("jobs", "seed", "executor", "ray_address", "quiet", "recordings", "duration",
                             "max_recordings"),
                      defaults={"duration": 600.0}, command=True)
 def run(args) -> dict[str, Any]:
     from experiments.calibration.counts import count
+    from experiments.calibration.metamodel import fit
+    from experiments.calibration.moments import MIN_SAMPLES, MOMENTS, measure_moments
     from experiments.calibration.objective import PARAMETERS, profile, run_trial
     from experiments.calibration.search import (SETUP_KEYS, best, check_setup, import_optuna, search, state_dir,
                                                 write_history)
@@ -104,9 +115,13 @@ def run(args) -> dict[str, Any]:
     from recognizer.atomic import write_text
     from recognizer.scenario import load_scenario
 
-    import_optuna()  # the missing extra is named before anything runs
-    if args.sampler == "cmaes":
-        _check_cmaes()
+    if args.objective == "distributions":
+        import_optuna()  # the missing extra is named before anything runs
+        if (args.sampler or "cmaes") == "cmaes":
+            _check_cmaes()
+    elif args.sampler is not None:
+        raise _user_error(f"--sampler {args.sampler} chooses the search of --objective distributions; "
+                          "--objective moments fits by least squares")
     if args.recordings is None:
         raise _user_error("calibrate needs --recordings DIR (your recordings of the scenario's place)")
     if not Path(args.recordings).is_dir():
@@ -114,7 +129,11 @@ def run(args) -> dict[str, Any]:
     sc = load_scenario(args.scenario)
     recs, real = measure_recordings(sc, Path(args.recordings), args.max_recordings, args.quiet)
     counted = count(sc, recs)
-    setup = setup_of(sc, args, counted, profile(real.values))
+    moments = measure_moments(real.values, sc.demand.speed_limit)
+    if args.objective == "moments" and all(m["value"] is None for m in moments.values()):
+        raise _user_error(f"{sc.name}: the recordings hold too few samples for any moment (at least "
+                          f"{MIN_SAMPLES} samples of a statistic); give more recordings")
+    setup = setup_of(sc, args, counted, profile(real.values), moments)
     state = state_dir(Path(args.out))
     state.mkdir(parents=True, exist_ok=True)
     check_setup(state, {k: setup[k] for k in SETUP_KEYS})
@@ -128,7 +147,7 @@ def run(args) -> dict[str, Any]:
         write_history(state, trials)
         if b is not None and b is trial:
             write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
-                                              _header(prov, trials, b)))
+                                              _header(prov, trials, b, setup["objective"])))
         if not args.quiet:
             v = "failed" if trial.value is None else f"{trial.value:.4f}"
             print(f"  trial {trial.number + 1}/{args.budget}: {v}  (best {b.value:.4f} at trial {b.number + 1}" if b
@@ -136,17 +155,23 @@ def run(args) -> dict[str, Any]:
                   f"; {trial.record.get('seconds', 0):.0f} s, {time.perf_counter() - t0:.0f} s in all)",
                   sep="", file=sys.stderr, flush=True)
 
-    trials = search(setup, state, budget=args.budget, seed=args.seed, executor=executor, trial_fn=run_trial,
-                    on_trial=on_trial, parameters=PARAMETERS, sampler=args.sampler)
-    b = best(trials)
+    if args.objective == "moments":
+        trials, b = fit(setup, state, budget=args.budget, executor=executor, trial_fn=run_trial, on_trial=on_trial,
+                        parameters=PARAMETERS, moment_names=[m.name for m in MOMENTS])
+        if b is None or b.value is None:  # the budget ran out before the final trial, or it failed
+            b = best(trials)
+    else:
+        trials = search(setup, state, budget=args.budget, seed=args.seed, executor=executor, trial_fn=run_trial,
+                        on_trial=on_trial, parameters=PARAMETERS, sampler=args.sampler or "cmaes")
+        b = best(trials)
     if b is None:
         raise _user_error(f"calibrate: every trial failed ({trials[-1].record.get('error')}); see {state}")
     # the overlay of the best, written again now that every trial is in: while the search runs it is
     # rewritten at each new best, when how many trials had finished depends on the order they finished in
     write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
-                                      _header(prov, trials, b)))
-    write_history(state, trials)
-    return {"table": _table(sc, setup, trials, b, counted), "checks": _checks(trials, b),
+                                      _header(prov, trials, b, setup["objective"])))
+    write_history(state, trials, answer=b.number)
+    return {"table": _table(sc, setup, trials, b, counted, state), "checks": _checks(trials, b, setup["objective"]),
             "footer": f"overlay in {args.out}; trials in {state}"}
 
 
@@ -167,30 +192,68 @@ def _user_error(msg: str):
     return UserError(msg)
 
 
-def _header(prov: dict, trials, b) -> list[str]:
-    first = next((t for t in trials if t.number == 0), None)
-    before = f"{first.value:.4f}" if first is not None and first.value is not None else "?"
+def _distance(t) -> float | None:
+    """A trial's realism distance (the distributions' objective; trials of before it was recorded apart: its value)."""
+    return t.record.get("distance", t.value)
+
+
+def _header(prov: dict, trials, b, objective: str) -> list[str]:
     return ["ogrit-sim scenario overlay written by 'ogrit-sim calibrate'",
             f"command: {prov['command']}", f"version {prov['version']}, commit {prov['commit']}, seed {prov['seed']}",
-            f"realism distance: {before} with the scenario's own drivers (trial 1), {b.value:.4f} here "
-            f"(trial {b.number + 1} of {len(trials)})"]
+            f"objective: {objective}"] + _checks(trials, b, objective)
 
 
-def _table(sc, setup, trials, b, counted) -> str:
-    rows = [("parameter", "scenario", "calibrated")]
-    rows += [(k, f"{setup['defaults'][k]:.4g}", f"{v:.4g}") for k, v in b.params.items()]
-    rows.append(("rate_veh_h (counted)", f"{sc.demand.rate_veh_h:.4g}", f"{sum(counted.entry_rates.values()):.4g}"))
-    rows.append(("truck_share (counted)", f"{sc.demand.truck_share:.3g}", f"{counted.truck_share:.3g}"))
-    w = [max(len(r[i]) for r in rows) for i in range(3)]
-    return "\n".join("  ".join(c.ljust(w[i]) for i, c in enumerate(r)) for r in rows)
+def _table(sc, setup, trials, b, counted, state=None) -> str:
+    """The parameters before and after; with the moments' metamodel, how far a 10 % step of each moves the
+    moments (the last round's slopes), in the moments' standard errors (below 2: the recordings do not inform it)."""
+    model = None
+    if state is not None and setup.get("objective") == "moments":
+        from experiments.calibration.metamodel import read_metamodel
+
+        model = read_metamodel(state)
+    head = ("parameter", "scenario", "calibrated") + (("10 % step moves the moments by [se]",) if model else ())
+    rows = [head]
+    moved = {}
+    if model:
+        import numpy as np
+
+        from experiments.calibration.moments import identifiability
+
+        slopes = np.array([[np.nan if v is None else v for v in row] for row in model["slopes"]], float)
+        se = np.array([np.nan if v is None else v for v in model["se"]], float)
+        use = np.all(np.isfinite(slopes), axis=1) & np.isfinite(se) & (se > 0)
+        steps = 0.1 * np.abs(np.asarray(model["centre"], float))
+        moved = dict(zip(model["parameters"], identifiability(slopes[use] / se[use, None], steps)))
+    for k, v in b.params.items():
+        row = (k, f"{setup['defaults'][k]:.4g}", f"{v:.4g}")
+        rows.append(row + ((f"{moved[k]:.1f}" + ("" if moved[k] >= 2 else " (not informed)"),) if k in moved else
+                           (("-",) if model else ())))
+    pad = ("",) if model else ()
+    rows.append(("rate_veh_h (counted)", f"{sc.demand.rate_veh_h:.4g}", f"{sum(counted.entry_rates.values()):.4g}") + pad)
+    rows.append(("truck_share (counted)", f"{sc.demand.truck_share:.3g}", f"{counted.truck_share:.3g}") + pad)
+    w = [max(len(r[i]) for r in rows) for i in range(len(head))]
+    return "\n".join("  ".join(c.ljust(w[i]) for i, c in enumerate(r)).rstrip() for r in rows)
 
 
-def _checks(trials, b) -> list[str]:
-    first = next((t for t in trials if t.number == 0), None)
-    if first is None or first.value is None:
-        return [f"realism distance {b.value:.4f} (best of {len(trials)} trials)"]
-    drop = 100.0 * (1.0 - b.value / first.value) if first.value > 0 else 0.0
-    return [f"realism distance {first.value:.4f} -> {b.value:.4f} ({drop:.0f} % lower) in {len(trials)} trials"]
+def _checks(trials, b, objective: str = "distributions", first=None) -> list[str]:
+    """The objective and the realism distance, with the scenario's own drivers (trial 1) and calibrated."""
+    first = first if first is not None else next((t for t in trials if t.number == 0), None)
+    out = []
+
+    def line(what: str, before, after) -> str:
+        if before is None:
+            return f"{what} {after:.4f} (best of {len(trials)} trials)"
+        drop = 100.0 * (1.0 - after / before) if before > 0 else 0.0
+        return f"{what}: {before:.4f} with the scenario's own drivers (trial 1) -> {after:.4f} calibrated " \
+               f"(trial {b.number + 1} of {len(trials)}, {drop:.0f} % lower)"
+
+    f_ok = first is not None and first.value is not None
+    if objective == "moments":
+        out.append(line("moments' squared residuals [se^2]", first.value if f_ok else None, b.value))
+    d_b = _distance(b)
+    if d_b is not None:
+        out.append(line("realism distance", _distance(first) if f_ok else None, d_b))
+    return out
 
 
 __all__ = ["add_arguments", "measure_recordings", "overlay_text", "run", "setup_of"]

@@ -26,7 +26,8 @@ from typing import Any, Callable, Mapping
 from recognizer.atomic import write_json
 from recognizer.errors import UserError
 
-SETUP_KEYS = ("scenario", "seed", "duration", "sampler", "tables", "recorded", "parameters")
+SETUP_KEYS = ("scenario", "seed", "duration", "sampler", "objective", "tables", "recorded", "recorded_moments",
+              "parameters")
 
 
 class CalibrationStateError(UserError):
@@ -187,15 +188,18 @@ def best(trials: list[Trial]) -> Trial | None:
     return min(done, key=lambda t: (t.value, t.number)) if done else None
 
 
-def write_history(state: Path, trials: list[Trial]) -> None:
-    """``history.json``: every trial in number order, with the best value so far."""
+def write_history(state: Path, trials: list[Trial], answer: int | None = None) -> None:
+    """``history.json``: every trial in number order, with the best value so far and its realism distance
+    (the value itself with ``--objective distributions``); ``answer``: the number of the trial whose
+    parameters the overlay holds, once the calibration has ended."""
     rows, best_v = [], None
     for t in sorted(trials, key=lambda t: t.number):
         if t.value is not None and (best_v is None or t.value < best_v):
             best_v = t.value
-        rows.append({"number": t.number, "value": t.value, "best": best_v, "params": t.params,
+        rows.append({"number": t.number, "value": t.value, "best": best_v, "distance": t.record.get("distance", t.value),
+                     "params": t.params,
                      "seconds": t.record.get("seconds"), "error": t.record.get("error")})
-    write_json(state / "history.json", {"trials": rows})
+    write_json(state / "history.json", {"trials": rows, **({"answer": answer} if answer is not None else {})})
 
 
 __all__ = ["CMA_SIGMA0", "CalibrationStateError", "SAMPLERS", "Trial", "make_sampler", "best", "check_setup", "import_optuna", "load_trials", "search",

@@ -10,11 +10,11 @@
 from __future__ import annotations
 
 from ogrit_sim.traffic.flow import check_flow, FlowReport
-from ogrit_sim.traffic.realism import (BANDS, SHARE_NAMES, STAT_NAMES, Band, Measured, UnknownStatisticError, band, bands_json, checks,
+from ogrit_sim.traffic.realism import (BANDS, CALIBRATION_SAMPLES, SHARE_NAMES, STAT_NAMES, Band, Measured, UnknownStatisticError, band, bands_json, checks,
                                        combine, is_vehicle, measure, summary)
 from ogrit_sim.traffic.runs import SimulatedRun, dataset_step, simulate_recording
 from ogrit_sim.traffic.zones import NetworkZones
 
-__all__ = ["check_flow", "FlowReport", "BANDS", "SHARE_NAMES", "STAT_NAMES", "Band", "Measured", "UnknownStatisticError", "band", "bands_json",
+__all__ = ["check_flow", "FlowReport", "BANDS", "CALIBRATION_SAMPLES", "SHARE_NAMES", "STAT_NAMES", "Band", "Measured", "UnknownStatisticError", "band", "bands_json",
            "checks", "combine", "is_vehicle", "measure", "summary", "SimulatedRun", "dataset_step", "simulate_recording",
            "NetworkZones"]

@@ -40,6 +40,11 @@ no smoothing, so noise in a signal shows in its derivative):
   ``STOP_FROM_SPEED`` or faster at the window's start (a stop from speed, not a queue's creep), and
   ``launch_accel`` [m/s^2], the largest in the ``STOP_WINDOW`` after it moves off, when it drives at
   ``STOP_FROM_SPEED`` or faster at the window's end (a window the track does not cover whole counts not).
+* ``free_speed`` [m/s], one a track: its highest speed among its moving samples (every ``FOLLOW_PERIOD``)
+  outside junctions with no vehicle ahead within ``FREE_HEADWAY`` (or none within ``FOLLOW_RANGE``), for tracks with
+  at least ``FREE_MIN_SAMPLES`` such samples: the speed the driver chooses when nothing holds it back, the
+  observable side of SUMO's ``speedFactor``. It has no human band (it depends on the place's speed limit),
+  so it is one of :data:`CALIBRATION_SAMPLES`, measured for calibration, not in :data:`STAT_NAMES`.
 * ``stop_duration`` [s]: runs of speed < ``STOP_SPEED`` lasting at least ``STOP_MIN`` that begin
   and end inside the track (not cut by its start or end); ``stop_share``: per track (at least
   ``STOP_MIN_TRACK`` long) the share of its time spent stopped.
@@ -86,6 +91,8 @@ STEADY_MIN_SPEED = 5.0  # [m/s]
 STEADY_REL_SPEED = 1.0  # [m/s]
 STEADY_MAX_HEADWAY = 4.0  # [s]
 STANDSTILL_MAX_GAP = 10.0  # [m]
+FREE_HEADWAY = 5.0  # [s] a sample with no vehicle ahead this close in time (or none in FOLLOW_RANGE) drives free
+FREE_MIN_SAMPLES = 5  # free samples (every FOLLOW_PERIOD) a track needs for its free speed
 JUMP_TOLERANCE = 1.0  # [m]
 VEHICLE_CLASSES = ("car", "truck_bus")
 
@@ -144,6 +151,8 @@ BANDS: tuple[Band, ...] = (
 
 STAT_NAMES: tuple[str, ...] = tuple(b.stat for b in BANDS if b.quantity != "share")
 SHARE_NAMES: tuple[str, ...] = ("hard_braking", "stopped")
+CALIBRATION_SAMPLES: tuple[str, ...] = ("free_speed",)
+"""Samples :func:`measure` takes beside the banded statistics, for calibration (no human band)."""
 
 
 def band(stat: str) -> Band:
@@ -300,10 +309,17 @@ def leaders(frame: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray
     ahead (see the module docstring: within ``FOLLOW_LATERAL`` of its axis, heading within
     ``FOLLOW_ANGLE``, at most ``FOLLOW_RANGE`` ahead), the rows grouped by ``frame``; all arrays (n,),
     one row per vehicle and frame."""
+    _, gap, v_f, v_l = leader_rows(frame, x, y, heading, speed, length)
+    return gap, v_f, v_l
+
+
+def leader_rows(frame: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray, speed: np.ndarray,
+                length: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`leaders` with, first, the index of each follower's row in the given arrays (n,) int."""
     order = np.argsort(frame, kind="stable")
     f = frame[order]
     cuts = np.flatnonzero(np.diff(f)) + 1
-    gaps, v_f, v_l = [], [], []
+    rows, gaps, v_f, v_l = [], [], [], []
     for idx in np.split(order, cuts):
         if len(idx) < 2:
             continue
@@ -319,11 +335,29 @@ def leaders(frame: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray
         i = np.flatnonzero(np.isfinite(lon[np.arange(len(idx)), j]))
         if not len(i):
             continue
+        rows.append(idx[i])
         gaps.append(lon[i, j[i]] - (ln[i] + ln[j[i]]) / 2)
         v_f.append(v[i])
         v_l.append(v[j[i]])
     cat = lambda parts: np.concatenate(parts) if parts else np.zeros(0)  # noqa: E731
-    return cat(gaps), cat(v_f), cat(v_l)
+    return (np.concatenate(rows) if rows else np.zeros(0, int)), cat(gaps), cat(v_f), cat(v_l)
+
+
+def free_speeds(track: np.ndarray, speed: np.ndarray, outside: np.ndarray, follower: np.ndarray,
+                gap: np.ndarray) -> np.ndarray:
+    """Per track (in order of first appearance in ``track``), its ``free_speed`` [m/s] (see the module
+    docstring): rows (n,) of ``track`` ids, ``speed`` [m/s] and ``outside`` (not in a junction, bool); the
+    :func:`leader_rows` ``follower`` indices with their ``gap`` [m]."""
+    free = np.asarray(outside, bool) & (speed >= MOVING)
+    held = gap < FREE_HEADWAY * speed[follower]
+    free[follower[held]] = False
+    ids, first = np.unique(track, return_index=True)
+    out = []
+    for n in ids[np.argsort(first)]:
+        m = free & (track == n)
+        if np.count_nonzero(m) >= FREE_MIN_SAMPLES:
+            out.append(float(speed[m].max()))
+    return np.asarray(out)
 
 
 def following(frame: np.ndarray, track: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray,
@@ -380,7 +414,9 @@ def measure(tracks: Iterable, rate: float, in_junction: InJunction, lane_offset:
     stopped_n = samples_n = gaps = vehicles = 0
     first, last = math.inf, -math.inf
     k_follow = max(1, int(round(FOLLOW_PERIOD * rate)))
-    rows: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "track", "x", "y", "heading", "speed", "length")}
+    vals.update({name: [] for name in CALIBRATION_SAMPLES})
+    rows: dict[str, list[np.ndarray]] = {k: [] for k in ("frame", "track", "x", "y", "heading", "speed", "length",
+                                                         "outside")}
     for n, tr in enumerate(tracks):
         if not is_vehicle(tr):
             continue
@@ -426,10 +462,13 @@ def measure(tracks: Iterable, rate: float, in_junction: InJunction, lane_offset:
         for key, arr in (("frame", fr), ("x", x), ("y", y), ("heading", h), ("speed", v)):
             rows[key].append(arr[sub])
         rows["track"].append(np.full(int(sub.sum()), n))
+        rows["outside"].append(~junction[sub])
         rows["length"].append(np.full(int(sub.sum()), float(tr.length)))
     if rows["frame"]:
         cat = {k: np.concatenate(v) for k, v in rows.items()}
-        gap, v_f, v_l = leaders(cat["frame"], cat["x"], cat["y"], cat["heading"], cat["speed"], cat["length"])
+        follower, gap, v_f, v_l = leader_rows(cat["frame"], cat["x"], cat["y"], cat["heading"], cat["speed"],
+                                              cat["length"])
+        vals["free_speed"].append(free_speeds(cat["track"], cat["speed"], cat["outside"], follower, gap))
         gap_m, headway = _following(gap, v_f)
         vals["gap_m"].append(gap_m)
         vals["headway_s"].append(headway)
@@ -475,6 +514,6 @@ def bands_json(names: Sequence[str] | None = None) -> dict[str, list[float]]:
     return {b.stat: [b.low, b.high] for b in BANDS if names is None or b.stat in names}
 
 
-__all__ = ["BANDS", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "UnknownStatisticError", "band", "bands_json",
+__all__ = ["BANDS", "CALIBRATION_SAMPLES", "Band", "InJunction", "LaneOffset", "Measured", "SHARE_NAMES", "STAT_NAMES", "UnknownStatisticError", "band", "bands_json",
            "car_following", "checks", "combine", "derivative", "following", "leaders", "heading_change", "is_vehicle", "measure", "path_lateral_acceleration",
            "inner_stops", "runs", "step_jerk", "stop_windows", "stops", "summary", "track_gaps", "turns", "wrap", "yaw_rate"]

@@ -1,0 +1,177 @@
+"""The moments fit: a sequential linear metamodel of the moments (:mod:`~experiments.calibration.moments`)
+over the driver parameters, solved by bounded linear least squares.
+
+Each *round* runs a Latin-hypercube design of trials around the current centre (the scenario's own
+drivers first), ``DESIGN_RADIUS`` of each parameter's interval to either side, halved each round;
+regresses every moment on the parameters over the round's trials (ordinary least squares, a moment a
+trial lacks left out of its own regression); and moves the centre to the parameters whose predicted
+moments come closest to the recorded ones, in units of each moment's standard error (``scipy.optimize
+.lsq_linear`` within the intervals, with a ridge of ``RIDGE`` toward the scenario's own drivers: a prior
+of a quarter interval's deviation, so that a parameter no moment moves stays where it is instead of
+wandering with the noise of the slopes). The last trial of the budget is run at the final
+centre: it is the calibration's answer and the overlay's parameters.
+
+Why a regression over many trials and not a finite-difference Jacobian (``least_squares``) or a
+black-box sampler: a trial's moments carry the sampling noise of one short run, and any change of a
+parameter redraws which vehicles queue or stop from speed, so two trials 10 % apart differ by noise as
+much as by slope; a solver that accepts the luckiest point then takes its next Jacobian there (tried:
+on Heckstrasse with 600 s trials it crept 0.035 of the speed factor's 0.1 in 40 trials). A regression
+over a round's trials averages that noise out, and its slopes tell which parameters the recordings
+inform (:func:`~experiments.calibration.moments.identifiability`). No library does this sequential
+design for a simulator (SciPy gives the LHS and the bounded solve), hence the forty lines below.
+
+Resuming: the designs are seeded and the trials share one seed, so a resumed calibration replays the
+fit from the start, and each trial it asks for that is already in ``STATE/trials`` (the same
+parameters to the last bit) is read instead of run. ``STATE/metamodel.json`` holds the newest round's
+slopes (rewritten atomically).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import warnings
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+from experiments.calibration.search import Trial, load_trials
+from recognizer.atomic import write_json
+
+ROUNDS = 3
+DESIGN_RADIUS = 0.25  # of each parameter's interval, to either side of the centre, in the first round
+RIDGE = 4.0  # [se] the cost of a parameter a whole interval from the scenario's own value (a prior of sd interval / 4)
+
+
+class _BudgetSpent(Exception):
+    pass
+
+
+def _key(params: Mapping[str, float], names) -> tuple[float, ...]:
+    return tuple(float(params[n]) for n in names)
+
+
+def design(centre: np.ndarray, radius: np.ndarray, lo: np.ndarray, hi: np.ndarray, n: int, seed: int) -> np.ndarray:
+    """(n, p) points: the centre, then a seeded Latin hypercube of ``n - 1`` points within ``centre +- radius``,
+    clipped to [lo, hi]."""
+    from scipy.stats import qmc
+
+    pts = [centre]
+    if n > 1:
+        u = qmc.LatinHypercube(d=len(centre), seed=seed).random(n - 1)
+        pts += list(np.clip(centre + (2 * u - 1) * radius, lo, hi))
+    return np.array(pts, float)
+
+
+def regress(x: np.ndarray, y: np.ndarray, origin: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per moment k: (intercept (m,) at ``origin``, slopes (m, p)) of the ordinary least-squares fit
+    ``y[:, k] ~ a_k + b_k (x - origin)`` over the rows where ``y[:, k]`` is finite (NaN where there are
+    fewer than two rows more than coefficients); ``x`` (t, p), ``y`` (t, m)."""
+    t, p = x.shape
+    a, b = np.full(y.shape[1], np.nan), np.full((y.shape[1], p), np.nan)
+    for k in range(y.shape[1]):
+        ok = np.isfinite(y[:, k])
+        if np.count_nonzero(ok) < p + 3:
+            continue
+        A = np.column_stack([np.ones(np.count_nonzero(ok)), x[ok] - origin])
+        coef, *_ = np.linalg.lstsq(A, y[ok, k], rcond=None)
+        a[k], b[k] = coef[0], coef[1:]
+    return a, b
+
+
+def solve(a: np.ndarray, b: np.ndarray, target: np.ndarray, se: np.ndarray, centre: np.ndarray, lo: np.ndarray,
+          hi: np.ndarray, prior: np.ndarray) -> np.ndarray:
+    """The parameters in [lo, hi] whose predicted moments ``a + b (x - centre)`` come closest to ``target`` in
+    units of ``se`` (moments with no target or no model left out), plus a ridge of :data:`RIDGE` per interval
+    toward ``prior`` (the scenario's own drivers)."""
+    from scipy.optimize import lsq_linear
+
+    use = np.isfinite(target) & np.isfinite(a) & np.all(np.isfinite(b), axis=1) & (se > 0)
+    width = hi - lo
+    A = np.vstack([b[use] / se[use, None], RIDGE * np.diag(1.0 / width)])
+    rhs = np.concatenate([(target[use] - a[use]) / se[use], RIDGE * (prior - centre) / width])
+    res = lsq_linear(A, rhs, bounds=(lo - centre, hi - centre))
+    return np.clip(centre + res.x, lo, hi)
+
+
+def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Callable,
+        on_trial: Callable[[Trial, list[Trial]], None], parameters, moment_names) -> tuple[list[Trial], Trial | None]:
+    """Run the rounds (``budget - 1`` trials split evenly over :data:`ROUNDS`) and the final trial; returns
+    every trial and the final one (None when the budget ran out first, e.g. on a resumed run with a lower
+    budget). ``setup["recorded_moments"]`` are the targets, ``setup["defaults"]`` the first centre."""
+    names = [p.name for p in parameters]
+    lo = np.array([p.low for p in parameters], float)
+    hi = np.array([p.high for p in parameters], float)
+    width = hi - lo
+    rec = setup["recorded_moments"]
+    target = np.array([np.nan if rec[m]["value"] is None else rec[m]["value"] for m in moment_names])
+    rec_se = np.array([np.nan if rec[m]["se"] is None else rec[m]["se"] for m in moment_names])
+    centre = prior = np.clip(np.array([float(setup["defaults"][n]) for n in names]), lo, hi)
+    trials = load_trials(state, parameters)
+    known: dict[tuple[float, ...], Trial] = {_key(t.params, names): t for t in trials}
+    (state / "trials").mkdir(parents=True, exist_ok=True)
+
+    def run(points: np.ndarray) -> list[Trial]:
+        want = [_key(dict(zip(names, map(float, p))), names) for p in points]
+        need = list(dict.fromkeys(k for k in want if k not in known))
+        room = budget - len(trials)
+        specs = [{**setup["trial"], "number": len(trials) + i, "params": dict(zip(names, k))}
+                 for i, k in enumerate(need[:max(room, 0)])]
+        for i, result in executor.map_unordered(trial_fn, specs) if specs else ():
+            n = specs[i]["number"]
+            write_json(state / "trials" / f"{n:05d}.json", result)
+            trial = Trial(n, dict(specs[i]["params"]), result["value"], result)
+            trials.append(trial)
+            known[_key(trial.params, names)] = trial
+            on_trial(trial, trials)
+        if len(need) > room:
+            raise _BudgetSpent
+        return [known[k] for k in want]
+
+    def moments_of(t: Trial) -> tuple[np.ndarray, np.ndarray]:
+        m = t.record.get("moments") or {}
+        val = np.array([np.nan if (m.get(k) or {}).get("value") is None else m[k]["value"] for k in moment_names])
+        se = np.array([np.nan if (m.get(k) or {}).get("se") is None else m[k]["se"] for k in moment_names])
+        return val, se
+
+    per_round = max(len(names) + 2, (budget - 1) // ROUNDS)
+    final = None
+    try:
+        for r in range(ROUNDS):
+            pts = design(centre, DESIGN_RADIUS * width * 0.5 ** r, lo, hi, per_round, seed=r)
+            done = [t for t in run(pts) if t.value is not None]
+            x = np.array([_key(t.params, names) for t in done]).reshape(-1, len(names))
+            vals = [moments_of(t) for t in done]
+            y = np.array([v for v, _ in vals]).reshape(-1, len(target))
+            sim_se = np.array([s for _, s in vals]).reshape(-1, len(target))
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", RuntimeWarning)  # a moment no trial has: an all-NaN column
+                typical = np.nanmedian(sim_se, axis=0) if len(sim_se) else np.full(len(target), np.nan)
+            se = np.hypot(rec_se, np.where(np.isfinite(typical), typical, 0.0))
+            a, b = regress(x, y, centre)
+            write_json(state / "metamodel.json", {"round": r, "parameters": names, "moments": list(moment_names),
+                                                  "centre": centre.tolist(), "intercept": _json(a),
+                                                  "slopes": _json(b), "se": _json(se)})
+            centre = solve(a, b, target, se, centre, lo, hi, prior)
+        final = run(centre[None])[0]
+    except _BudgetSpent:
+        pass
+    return sorted(trials, key=lambda t: t.number), final
+
+
+def _json(a: np.ndarray) -> list:
+    """An array as nested lists, NaN as None (JSON has no NaN)."""
+    return [_json(v) if np.ndim(v) else (float(v) if math.isfinite(v) else None) for v in a]
+
+
+def read_metamodel(state) -> dict[str, Any] | None:
+    """``STATE/metamodel.json`` (None when no round has finished, or the file is not one)."""
+    try:
+        doc = json.loads((state / "metamodel.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    keys = ("parameters", "moments", "centre", "slopes", "se")
+    return doc if isinstance(doc, dict) and all(k in doc for k in keys) else None
+
+
+__all__ = ["DESIGN_RADIUS", "RIDGE", "ROUNDS", "design", "fit", "read_metamodel", "regress", "solve"]
