@@ -139,8 +139,8 @@ def _at_truth(out: Path, true_sc) -> dict:
     from experiments.calibration.objective import PARAMETERS, run_trial
 
     setup = json.loads((out.with_name(out.stem + ".calibration") / "setup.json").read_text())
-    spec = {**setup["trial"], "scenario": true_sc.name, "number": -1,
-            "params": {p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS}}
+    spec = {k: setup.get(k) for k in ("seed", "duration", "tables", "recorded", "recorded_moments", "objective")}
+    spec.update(scenario=true_sc.name, number=-1, params={p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS})
     return run_trial(spec)
 
 

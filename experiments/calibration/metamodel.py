@@ -1,7 +1,7 @@
 """The moments fit: a sequential linear metamodel of the moments (:mod:`~experiments.calibration.moments`)
 over the driver parameters, solved by bounded linear least squares.
 
-Each *round* runs a Latin-hypercube design of trials around the current centre (the scenario's own
+Each *round* runs a Latin-hypercube design of ``ROUND_TRIALS`` trials around the current centre (the scenario's own
 drivers first), ``DESIGN_RADIUS`` of each parameter's interval to either side, halved each round;
 regresses every moment on the parameters over the round's trials (ordinary least squares, a moment a
 trial lacks left out of its own regression); and moves the centre to the parameters whose predicted
@@ -38,7 +38,7 @@ import numpy as np
 from experiments.calibration.search import Trial, load_trials
 from recognizer.atomic import write_json
 
-ROUNDS = 3
+ROUND_TRIALS = 19  # trials a round: the regression's 9 coefficients and as many again to average the noise
 DESIGN_RADIUS = 0.25  # of each parameter's interval, to either side of the centre, in the first round
 RIDGE = 4.0  # [se] the cost of a parameter a whole interval from the scenario's own value (a prior of sd interval / 4)
 
@@ -66,12 +66,12 @@ def design(centre: np.ndarray, radius: np.ndarray, lo: np.ndarray, hi: np.ndarra
 def regress(x: np.ndarray, y: np.ndarray, origin: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Per moment k: (intercept (m,) at ``origin``, slopes (m, p)) of the ordinary least-squares fit
     ``y[:, k] ~ a_k + b_k (x - origin)`` over the rows where ``y[:, k]`` is finite (NaN where there are
-    fewer than two rows more than coefficients); ``x`` (t, p), ``y`` (t, m)."""
+    fewer rows than coefficients plus one); ``x`` (t, p), ``y`` (t, m)."""
     t, p = x.shape
     a, b = np.full(y.shape[1], np.nan), np.full((y.shape[1], p), np.nan)
     for k in range(y.shape[1]):
         ok = np.isfinite(y[:, k])
-        if np.count_nonzero(ok) < p + 3:
+        if np.count_nonzero(ok) < p + 2:
             continue
         A = np.column_stack([np.ones(np.count_nonzero(ok)), x[ok] - origin])
         coef, *_ = np.linalg.lstsq(A, y[ok, k], rcond=None)
@@ -96,9 +96,10 @@ def solve(a: np.ndarray, b: np.ndarray, target: np.ndarray, se: np.ndarray, cent
 
 def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Callable,
         on_trial: Callable[[Trial, list[Trial]], None], parameters, moment_names) -> tuple[list[Trial], Trial | None]:
-    """Run the rounds (``budget - 1`` trials split evenly over :data:`ROUNDS`) and the final trial; returns
-    every trial and the final one (None when the budget ran out first, e.g. on a resumed run with a lower
-    budget). ``setup["recorded_moments"]`` are the targets, ``setup["defaults"]`` the first centre."""
+    """Run as many rounds of :data:`ROUND_TRIALS` as ``budget - 1`` holds (at least one) and the final trial;
+    returns every trial and the final one (None when the budget ran out first). The rounds do not depend on
+    the budget, so a calibration resumed with a larger one continues with more rounds.
+    ``setup["recorded_moments"]`` are the targets, ``setup["defaults"]`` the first centre."""
     names = [p.name for p in parameters]
     lo = np.array([p.low for p in parameters], float)
     hi = np.array([p.high for p in parameters], float)
@@ -134,11 +135,10 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
         se = np.array([np.nan if (m.get(k) or {}).get("se") is None else m[k]["se"] for k in moment_names])
         return val, se
 
-    per_round = max(len(names) + 2, (budget - 1) // ROUNDS)
     final = None
     try:
-        for r in range(ROUNDS):
-            pts = design(centre, DESIGN_RADIUS * width * 0.5 ** r, lo, hi, per_round, seed=r)
+        for r in range(max(1, (budget - 1) // ROUND_TRIALS)):
+            pts = design(centre, DESIGN_RADIUS * width * 0.5 ** r, lo, hi, ROUND_TRIALS, seed=r)
             done = [t for t in run(pts) if t.value is not None]
             x = np.array([_key(t.params, names) for t in done]).reshape(-1, len(names))
             vals = [moments_of(t) for t in done]
@@ -174,4 +174,4 @@ def read_metamodel(state) -> dict[str, Any] | None:
     return doc if isinstance(doc, dict) and all(k in doc for k in keys) else None
 
 
-__all__ = ["DESIGN_RADIUS", "RIDGE", "ROUNDS", "design", "fit", "read_metamodel", "regress", "solve"]
+__all__ = ["DESIGN_RADIUS", "RIDGE", "ROUND_TRIALS", "design", "fit", "read_metamodel", "regress", "solve"]

@@ -83,7 +83,7 @@ def setup_of(scenario, args, counted, recorded_profile, recorded_moments=None) -
     defaults = {p.name: getattr(scenario.drivers, p.name) for p in PARAMETERS}
     tables = counted.overlay_tables()
     objective = getattr(args, "objective", "distributions")
-    sampler = "least_squares" if objective == "moments" else (args.sampler or "cmaes")
+    sampler = "metamodel" if objective == "moments" else (args.sampler or "cmaes")
     return {"scenario": scenario.name, "seed": args.seed, "duration": args.duration, "sampler": sampler,
             "objective": objective, "tables": tables,
             "recorded": recorded_profile, "recorded_moments": recorded_moments,

@@ -45,12 +45,12 @@ def test_counts_resume_and_recovery_direction(recorded, tmp_path, capsys):
     assert counted.car_length == pytest.approx(4.5, abs=0.1)
 
     out = tmp_path / "calibrated.toml"
-    assert _calibrate(recorded, out, 4) == 0
+    assert _calibrate(recorded, out, 4, "--objective", "distributions") == 0
     state = tmp_path / "calibrated.calibration"
     first = {p.name: p.read_text() for p in (state / "trials").glob("*.json")}
     assert sorted(first) == [f"{i:05d}.json" for i in range(4)]
     # a resumed run keeps the finished trials and only runs the missing ones
-    assert _calibrate(recorded, out, 10) == 0
+    assert _calibrate(recorded, out, 10, "--objective", "distributions") == 0
     after = {p.name: p.read_text() for p in (state / "trials").glob("*.json")}
     assert len(after) == 10 and all(after[k] == v for k, v in first.items())
     history = json.loads((state / "history.json").read_text())["trials"]
@@ -70,14 +70,46 @@ def test_counts_resume_and_recovery_direction(recorded, tmp_path, capsys):
     cal = apply_overlay(base, read_overlay(out))
     best = min(h["value"] for h in history)
     assert best < history[0]["value"]
-    assert "realism distance" in out.read_text().splitlines()[3] and f"{best:.4f} here" in out.read_text()
+    assert out.read_text().splitlines()[3] == "# objective: distributions"
+    assert "realism distance" in out.read_text().splitlines()[4] and f"-> {best:.4f} calibrated" in out.read_text()
     assert cal.turning and dict(cal.turning)["e0"][0] == pytest.approx(counted.turning["e0"][0], abs=1e-3)
     assert main(["simulate", "heckstrasse", "--duration", "5", "--seed", "1", "--out", str(tmp_path / "sim"),
                  "--overlay", str(out), "--quiet"]) == 0
 
     # another setup in the same state folder is refused
-    code = _calibrate(recorded, out, 10, "--seed", "4")
+    code = _calibrate(recorded, out, 10, "--objective", "distributions", "--seed", "4")
     assert code == 2 and "holds a calibration with another seed" in capsys.readouterr().err
+    code = _calibrate(recorded, out, 10)  # the default objective, moments
+    assert code == 2 and "holds a calibration with another sampler" in capsys.readouterr().err
+
+
+@pytest.mark.sumo
+@pytest.mark.slow
+def test_the_moments_fit_resumes_to_the_same_answer_and_moves_toward_the_truth(recorded, tmp_path, capsys):
+    """The default objective: a killed fit (budget 12 stops it inside its first round) resumed to 39 trials (two
+    rounds of 19 and the answer) gives the trials and overlay of an uninterrupted one; its answer is the last
+    trial, moved from the scenario's speed factor (1.0) toward the recording's (0.75), which the free speeds see."""
+    from recognizer.scenario import apply_overlay, load_scenario, read_overlay
+
+    a, b = tmp_path / "a.toml", tmp_path / "b.toml"
+    assert _calibrate(recorded, a, 12) == 0
+    first = {p.name: p.read_text() for p in (tmp_path / "a.calibration" / "trials").glob("*.json")}
+    assert len(first) == 12
+    assert _calibrate(recorded, a, 39) == 0
+    assert _calibrate(recorded, b, 39) == 0
+    ta = {p.name: json.loads(p.read_text())["params"] for p in (tmp_path / "a.calibration" / "trials").glob("*.json")}
+    tb = {p.name: json.loads(p.read_text())["params"] for p in (tmp_path / "b.calibration" / "trials").glob("*.json")}
+    assert len(ta) == 39 and ta == tb
+    assert all((tmp_path / "a.calibration" / "trials" / k).read_text() == v for k, v in first.items())
+    history = json.loads((tmp_path / "a.calibration" / "history.json").read_text())
+    assert history["answer"] == 38 and history["trials"][0]["params"]["speed_factor_mean"] == 1.0
+    body = lambda p: [ln for ln in p.read_text().splitlines() if not ln.startswith("# command")]  # noqa: E731
+    assert body(a) == body(b)
+    cal = apply_overlay(load_scenario("heckstrasse"), read_overlay(a))
+    assert cal.drivers.speed_factor_mean == pytest.approx(ta["00038.json"]["speed_factor_mean"], abs=1e-4)
+    assert abs(cal.drivers.speed_factor_mean - 0.75) < 0.5 * abs(1.0 - 0.75)
+    assert "# objective: moments" in a.read_text()
+    capsys.readouterr()
 
 
 def _err(capsys, argv):
@@ -93,6 +125,7 @@ def test_bad_input_is_one_line_exit_2(recorded, tmp_path, capsys):
     cases = [
         (base + ["--recordings", str(recorded / "rec"), "--budget", "0"], "expected an integer >= 1"),
         (base + ["--budget", "2"], "calibrate needs --recordings"),
+        (base + ["--recordings", str(recorded / "rec"), "--sampler", "tpe"], "--objective moments fits by"),
         (base + ["--recordings", str(tmp_path / "none")], "no such folder"),
         (["calibrate", "bendplatz", "--out", str(out), "--recordings", str(recorded / "rec" / "heckstrasse")],
          "does not match scenario bendplatz"),

@@ -274,3 +274,37 @@ def test_braking_before_a_stop_and_the_launch_after_it():
     assert approach.size == 0 and launch.tolist() == pytest.approx([1.8])
     creep = np.concatenate([np.full(int(6 * RATE), 1.0), np.zeros(int(3 * RATE)), np.full(int(6 * RATE), 1.0)])
     assert all(w.size == 0 for w in stop_windows(np.arange(len(creep)) / RATE, creep, np.zeros(len(creep))))  # a queue's creep
+
+
+def test_a_free_speed_is_read_only_where_nothing_holds_the_driver_back():
+    """Per track, its top speed outside junctions while moving with nobody within 5 s ahead: a follower 2 s
+    behind its leader gives none; a track's junction samples (here faster) and stops do not count."""
+    from ogrit_sim.traffic.realism import FREE_MIN_SAMPLES, free_speeds
+
+    n = 10
+    track = np.repeat([0, 1, 2], n)
+    speed = np.concatenate([np.full(n, 10.0), np.full(n, 10.0), np.r_[np.linspace(8.0, 12.0, n - 3), [0.0, 15.0, 15.0]]])
+    outside = np.ones(3 * n, bool)
+    outside[-2:] = False  # track 2's last two samples lie in the junction
+    follower = np.arange(n, 2 * n)  # track 1's rows follow track 0 at 20 m: 2 s at 10 m/s
+    gap = np.full(n, 20.0)
+    got = free_speeds(track, speed, outside, follower, gap)
+    assert got == pytest.approx([10.0, 12.0])  # track 0; track 1 none; track 2 its outside top, not 15
+    far = free_speeds(track, speed, outside, follower, np.full(n, 60.0))  # 6 s behind: free
+    assert far == pytest.approx([10.0, 10.0, 12.0])
+    few = free_speeds(track[:FREE_MIN_SAMPLES - 1], speed[:FREE_MIN_SAMPLES - 1], outside[:FREE_MIN_SAMPLES - 1],
+                      np.zeros(0, int), np.zeros(0))
+    assert few.size == 0
+
+
+def test_measure_takes_the_free_speeds_beside_the_banded_statistics():
+    """A leader accelerating from 8 m/s and a follower 2 s behind it at 11 m/s, on one line: the leader's free
+    speed is its top speed, the follower has none; in a junction everywhere, neither has one."""
+    from ogrit_sim.traffic.realism import CALIBRATION_SAMPLES
+
+    assert "free_speed" in CALIBRATION_SAMPLES and "free_speed" not in STAT_NAMES
+    leader, follower = line_track(30.0, 8.0, acc=0.3), line_track(0.0, 11.0)
+    follower.x = leader.x - 22.0 - 4.5  # 22 m bumper to bumper, 2 s at 11 m/s
+    m = measure([leader, follower], RATE, nowhere, no_offset)
+    assert m.values["free_speed"] == pytest.approx([float(leader.lon_velocity.max())], abs=0.1)
+    assert measure([leader, follower], RATE, everywhere, no_offset).values["free_speed"].size == 0

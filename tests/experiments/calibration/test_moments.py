@@ -1,0 +1,89 @@
+"""The moments of the calibration and the metamodel fit on known numbers (no SUMO)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from experiments.calibration.metamodel import design, regress, solve
+from experiments.calibration.moments import (MIN_SAMPLES, MISSING, MOMENTS, NAMES, block_bootstrap_se, identifiability,
+                                             measure_moments, residuals)
+
+
+def test_every_fitted_parameter_has_one_moment():
+    from experiments.calibration.objective import PARAMETERS
+
+    assert sorted(m.parameter for m in MOMENTS) == sorted(p.name for p in PARAMETERS)
+    assert len(set(NAMES)) == len(NAMES)
+
+
+def test_the_block_bootstrap_gives_the_standard_error_of_a_mean_and_of_a_median():
+    rng = np.random.default_rng(0)
+    v = rng.normal(5.0, 2.0, 4000)
+    se_mean = block_bootstrap_se(v, np.mean)
+    assert se_mean == pytest.approx(2.0 / math.sqrt(4000), rel=0.25)
+    # the median's: sqrt(pi / 2) times the mean's for a normal sample
+    assert block_bootstrap_se(v, np.median) == pytest.approx(math.sqrt(math.pi / 2) * 2.0 / math.sqrt(4000), rel=0.3)
+    assert block_bootstrap_se(v, np.mean) == se_mean  # seeded
+    assert math.isnan(block_bootstrap_se(v[:1], np.mean))
+
+
+def test_correlated_samples_get_the_error_of_their_blocks_not_of_their_count():
+    """A queue's standstill gaps repeat one value for many samples: 20 queues of 300 samples each hold 20
+    values' worth of information, not 6000 (a jackknife of the median would say ~0 here)."""
+    rng = np.random.default_rng(1)
+    v = np.repeat(rng.normal(2.0, 0.5, 20), 300)
+    se = block_bootstrap_se(v, np.median)
+    assert se > 0.5 / math.sqrt(20) * 0.6  # near the 20 values' error, far above 6000 samples' (0.006)
+
+
+def test_moments_are_read_from_the_samples_in_the_speed_factors_units():
+    rng = np.random.default_rng(2)
+    values = {"free_speed": 13.89 * rng.normal(0.9, 0.05, 300), "launch_accel": rng.normal(1.9, 0.3, 50),
+              "stop_approach_decel": -rng.normal(2.0, 0.4, 50), "following_headway_s": rng.normal(1.6, 0.4, 500),
+              "standstill_gap_m": rng.normal(2.2, 0.3, 200), "turn_max_lat_acc": rng.normal(2.5, 0.4, 100),
+              "stop_duration": np.full(5, 10.0)}
+    m = measure_moments(values, 13.89)
+    assert m["free_speed"]["value"] == pytest.approx(0.9, abs=0.01)
+    assert m["free_speed_sd"]["value"] == pytest.approx(0.05, abs=0.01)
+    assert m["approach"]["value"] == pytest.approx(2.0, abs=0.15)  # braking, positive
+    assert m["wait"] == {"value": None, "se": None, "n": 5} and 5 < MIN_SAMPLES
+    assert all(m[k]["se"] > 0 for k in NAMES if m[k]["value"] is not None)
+    with pytest.raises(ValueError, match="speed limit"):
+        measure_moments(values, float("nan"))
+
+
+def test_a_residual_is_the_difference_in_both_sides_standard_errors():
+    rec = {k: {"value": 1.0, "se": 0.3, "n": 100} for k in NAMES}
+    rec["wait"] = {"value": None, "se": None, "n": 3}  # the recordings lack it: nothing to match
+    sim = {k: {"value": 1.5, "se": 0.4, "n": 100} for k in NAMES}
+    sim["turn"] = {"value": None, "se": None, "n": 2}  # the trial lacks it
+    r = dict(zip(NAMES, residuals(sim, rec)))
+    assert r["headway"] == pytest.approx(0.5 / 0.5) and r["wait"] == 0.0 and r["turn"] == MISSING
+
+
+def test_the_regression_recovers_a_linear_map_and_the_solve_inverts_it():
+    lo, hi = np.array([0.0, 0.0, 0.0]), np.array([2.0, 2.0, 2.0])
+    centre = np.array([1.0, 1.0, 1.0])
+    x = design(centre, np.array([0.5, 0.5, 0.5]), lo, hi, 19, seed=0)
+    assert np.array_equal(x[0], centre) and np.all((x >= lo) & (x <= hi))
+    assert np.array_equal(x, design(centre, np.array([0.5, 0.5, 0.5]), lo, hi, 19, seed=0))  # seeded
+    B = np.array([[2.0, 0.0, 0.0], [0.5, 1.0, 0.0]])  # two moments; the third parameter moves neither
+    y = (x - centre) @ B.T + np.array([3.0, 1.0])
+    y[4, 1] = np.nan  # a trial that lacks a moment is left out of that moment's regression only
+    a, b = regress(x, y, centre)
+    assert a == pytest.approx([3.0, 1.0]) and b == pytest.approx(B)
+    target = np.array([3.4, 1.3])  # reached at x = (1.2, 1.2, *)
+    se = np.array([0.01, 0.01])
+    got = solve(a, b, target, se, centre, lo, hi, prior=centre)
+    assert got[:2] == pytest.approx([1.2, 1.2], abs=1e-3)
+    assert got[2] == pytest.approx(1.0)  # unidentified: stays at the prior
+    # the bounds hold: a target beyond them ends on them
+    assert solve(a, b, np.array([30.0, 1.0]), se, centre, lo, hi, prior=centre)[0] == pytest.approx(2.0)
+
+
+def test_identifiability_is_a_steps_effect_in_standard_errors():
+    J = np.array([[4.0, 0.0], [3.0, 0.1]])  # [se per unit]
+    assert identifiability(J, np.array([0.1, 0.1])) == pytest.approx([0.5, 0.01])
