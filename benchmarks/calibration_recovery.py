@@ -12,7 +12,8 @@ the wall time of the calibration (of this invocation: a resumed calibration coun
 (``--figure-dir``, ``calibration_recovery_SCENARIO.png``, the figure of ``docs/guide/calibration.md``).
 
     python benchmarks/calibration_recovery.py [--scenarios heckstrasse,neuweiler] [--budget 60] [--jobs 2]
-        [--objective moments|distributions] [--sampler cmaes|tpe] [--duration 600] [--truth-duration 1800] [--work DIR] [--figure-dir DIR] [--json-out PATH]
+        [--objective moments|distributions] [--sampler cmaes|tpe] [--duration 1800] [--truth-duration 1800]
+        [--truth-drivers KEY=V,...] [--work DIR] [--figure-dir DIR] [--json-out PATH]
 
 Acceptance (issue 23): every parameter within 10 %, turning shares within 0.03, the distance 80 % lower,
 60 trials within 15 minutes on 2 cores.
@@ -37,10 +38,11 @@ TRUTH_TURNING = {"heckstrasse": {"e0": {0: 0.6, 1: 0.4}}, "neuweiler": {"e3": {0
 SHARE_TOL, PARAM_TOL, DROP_MIN, WALL_MAX = 0.03, 0.10, 0.80, 900.0
 
 
-def truth_overlay(name: str, path: Path) -> Path:
+def truth_overlay(name: str, path: Path, drivers: dict | None = None) -> Path:
+    """The known parameters' overlay: :data:`TRUTH_DRIVERS` with ``drivers`` over them, and the turning split."""
     from experiments.calibration.runner import overlay_text
 
-    tables = {"drivers": TRUTH_DRIVERS,
+    tables = {"drivers": {**TRUTH_DRIVERS, **(drivers or {})},
               "turning": {e: {str(g): s for g, s in sh.items()} for e, sh in TRUTH_TURNING.get(name, {}).items()}}
     path.write_text(overlay_text(name, tables, ["the known parameters of the recovery benchmark"]), encoding="utf-8")
     return path
@@ -50,7 +52,7 @@ def run_one(name: str, args, work: Path) -> dict:
     from ogrit_sim.cli import main as cli
     from recognizer.scenario import load_scenario
 
-    truth = truth_overlay(name, work / f"truth_{name}.toml")
+    truth = truth_overlay(name, work / f"truth_{name}.toml", args.truth_drivers)
     rec_dir = work / "recordings" / name
     if not any(rec_dir.glob("*_tracks.csv")) and not any(rec_dir.glob("*.sqlite")):
         rc = cli(["simulate", name, "--duration", str(args.truth_duration), "--seed", str(args.truth_seed),
@@ -168,14 +170,29 @@ def _figure(name: str, base, cal, work: Path, args) -> Path:
     return target
 
 
+def _drivers(text: str) -> dict[str, float]:
+    from experiments.calibration.objective import PARAMETERS
+
+    out = {}
+    for item in filter(None, text.split(",")):
+        key, _, value = item.partition("=")
+        if key not in {p.name for p in PARAMETERS}:
+            raise argparse.ArgumentTypeError(f"{key!r} is not a fitted parameter ({', '.join(p.name for p in PARAMETERS)})")
+        out[key] = float(value)
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--scenarios", default="heckstrasse,neuweiler")
     ap.add_argument("--budget", type=int, default=60)
     ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--duration", type=float, default=600.0, help="[s] simulated per trial")
+    ap.add_argument("--duration", type=float, default=1800.0, help="[s] simulated per trial")
     ap.add_argument("--truth-duration", type=float, default=1800.0, help="[s] of the known recording")
     ap.add_argument("--truth-seed", type=int, default=101)
+    ap.add_argument("--truth-drivers", type=_drivers, default={}, metavar="KEY=V,...",
+                    help="known parameters over TRUTH_DRIVERS, e.g. accel=2.4,min_gap=2.5 (every fitted parameter "
+                         "off the scenario's own value: the calibration's prior then helps none)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--objective", choices=("moments", "distributions"), default="moments")
     ap.add_argument("--sampler", choices=("cmaes", "tpe"), default="cmaes", help="with --objective distributions")

@@ -322,7 +322,8 @@ def test_a_second_recovery_run_is_rendered_after_the_first_without_its_introduct
     def run(d, tau):
         p = {"name": "tau", "truth": 1.4, "default": 1.0, "calibrated": tau, "rel_error": abs(tau - 1.4) / 1.4,
              "ok": abs(tau - 1.4) / 1.4 <= 0.1}
-        return {"settings": {"budget": 60, "duration": d, "truth_duration": 1800.0, "sampler": "cmaes", "jobs": 2},
+        return {"settings": {"budget": 60, "duration": d, "truth_duration": 1800.0, "sampler": "cmaes", "jobs": 2,
+                             **({"objective": "moments"} if d == 1800.0 else {})},
                 "provenance": PROV, "rows": [{"scenario": "heckstrasse", "trials": 60, "wall_s": 100.0,
                                               "trial_seconds": 190.0, "distance_default": 10.0,
                                               "distance_calibrated": 6.0, "distance_truth": 5.5, "drop": 0.4,
@@ -331,7 +332,8 @@ def test_a_second_recovery_run_is_rendered_after_the_first_without_its_introduct
     text = rd.render_calibration({"calibration_recovery_1800.json": run(1800.0, 1.45),
                                   "calibration_recovery.json": run(600.0, 1.7)})
     assert text.count("`benchmarks/calibration_recovery.py`:") == 1
-    assert text.index("60 trials of 600 s") < text.index("The same recovery with 60 trials of 1800 s")
+    assert text.index("60 trials of 600 s, objective distributions (sampler cmaes)") \
+        < text.index("The same recovery with objective moments (metamodel), 60 trials of 1800 s")
     assert text.index("| tau | 1.400 | 1.000 | 1.700 | 21.4 % | **no** |") \
         < text.index("| tau | 1.400 | 1.000 | 1.450 | 3.6 % | yes |")
 

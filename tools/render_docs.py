@@ -1055,16 +1055,24 @@ def render_recovery(doc: dict, intro: bool = True) -> str:
     and what the columns mean (else one line naming the run's trial length)."""
     st = doc.get("settings", {})
     if not intro:
-        parts = [f"The same recovery with {st.get('budget', '?')} trials of {st.get('duration', '?'):g} s:", ""]
+        parts = [f"The same recovery with {_recovery_search(st)}, {st.get('budget', '?')} trials of "
+                 f"{st.get('duration', '?'):g} s:", ""]
         return "\n".join(parts + _recovery_tables(doc) + [made_by(doc), ""])
     parts = [f"`benchmarks/calibration_recovery.py`: {st.get('truth_duration', '?'):g} s of each scenario simulated "
              "with known drivers and turning split, then `ogrit-sim calibrate` of the scenario's own parameters against "
-             f"it ({st.get('budget', '?')} trials of {st.get('duration', '?'):g} s, sampler {st.get('sampler', '?')}, "
+             f"it ({st.get('budget', '?')} trials of {st.get('duration', '?'):g} s, {_recovery_search(st)}, "
              f"{st.get('jobs', '?')} jobs; see [Calibration](guide/calibration.md)). Acceptance: each parameter within "
              "10 %, turning shares within 0.03, the distance 80 % lower, at most 15 minutes. *Distance at the known "
              "parameters* is the floor the recording's own sampling noise sets; *drawn* is the split the known "
              "recording really drew at that entry (of so many vehicles), which counting recovers.", ""]
     return "\n".join(parts + _recovery_tables(doc) + [made_by(doc), ""])
+
+
+def _recovery_search(settings: dict) -> str:
+    """How a recovery run searched: its objective (files of before ``--objective``: distributions) and sampler."""
+    objective = settings.get("objective", "distributions")
+    return "objective moments (metamodel)" if objective == "moments" else \
+        f"objective distributions (sampler {settings.get('sampler', '?')})"
 
 
 def _recovery_tables(doc: dict) -> list[str]:

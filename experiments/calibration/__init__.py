@@ -3,10 +3,15 @@
 * :mod:`~experiments.calibration.runner`: the command (registered as ``calibrate``), the overlay it writes.
 * :mod:`~experiments.calibration.counts`: what is counted from the tracks (arrival rates, turning shares,
   class mix, car sizes).
-* :mod:`~experiments.calibration.objective`: the searched parameters and the distance of the distributions.
-* :mod:`~experiments.calibration.search`: Optuna's TPE over the executor, resumable trial files.
+* :mod:`~experiments.calibration.objective`: the fitted parameters, one trial, the distance of the distributions.
+* :mod:`~experiments.calibration.moments`: one statistic per parameter and its sampling error (the default
+  objective, ``--objective moments``).
+* :mod:`~experiments.calibration.metamodel`: the moments' fit, a sequential linear metamodel over the executor.
+* :mod:`~experiments.calibration.search`: Optuna's CMA-ES or TPE for ``--objective distributions``; the
+  resumable trial files both fits share.
 
-Optuna is the ``calibrate`` extra: ``pip install 'ogrit-sim[calibrate]'``.
+Optuna is the ``calibrate`` extra (``pip install 'ogrit-sim[calibrate]'``), needed by ``--objective
+distributions`` only.
 """
 
 from __future__ import annotations

@@ -7,15 +7,20 @@ overlay (``--overlay calibrated.toml`` on ``simulate``, ``demo``, ``experiment .
    and measures every realism statistic on them;
 2. *counts* the demand from the tracks (:mod:`experiments.calibration.counts`): arrival rate per entry,
    turning shares, class mix, car sizes; these are not searched;
-3. *searches* the driver parameters (:data:`~experiments.calibration.objective.PARAMETERS`) with
-   Optuna's TPE, ``--budget`` trials, each a ``--duration`` s SUMO run with the counted demand, scored
-   by the scaled Wasserstein distance of its distributions to the recorded ones
-   (:mod:`~experiments.calibration.objective`), ``--jobs`` at a time on the executor;
+3. *fits* the driver parameters (:data:`~experiments.calibration.objective.PARAMETERS`), ``--budget``
+   trials, each a ``--duration`` s SUMO run with the counted demand, ``--jobs`` at a time on the
+   executor: with ``--objective moments`` (the default) one statistic per parameter in units of its
+   sampling error (:mod:`~experiments.calibration.moments`), by a sequential linear metamodel
+   (:mod:`~experiments.calibration.metamodel`); with ``--objective distributions`` the scaled
+   Wasserstein distance of sixteen distributions (:mod:`~experiments.calibration.objective`), by an
+   Optuna sampler (:mod:`~experiments.calibration.search`, ``--sampler``);
 4. after every trial prints a progress line, rewrites ``STATE/history.json`` and, when the trial is the
-   best so far, the overlay ``--out`` (atomically). A killed run resumes from its finished trials.
+   best so far, the overlay ``--out`` (atomically); at the end writes the answer's overlay. A killed run
+   resumes from its finished trials.
 
 The overlay carries the counted ``[demand]``, ``[entry_rates]`` and ``[turning."ENTRY"]`` tables and the
-fitted ``[drivers]``, with the provenance and both distances in its header comments.
+fitted ``[drivers]``, with the provenance, the objective and its values before and after in its header
+comments.
 """
 
 from __future__ import annotations
@@ -102,7 +107,7 @@ def setup_of(scenario, args, counted, recorded_profile, recorded_moments=None) -
                                  "scenario overlay for --overlay; resumable.",
                      flags=("jobs", "seed", "executor", "ray_address", "quiet", "recordings", "duration",
                             "max_recordings"),
-                     defaults={"duration": 600.0}, command=True)
+                     defaults={"duration": 1800.0}, command=True)
 def run(args) -> dict[str, Any]:
     from experiments.calibration.counts import count
     from experiments.calibration.metamodel import fit
