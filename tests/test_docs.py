@@ -329,8 +329,11 @@ def test_a_second_recovery_run_is_rendered_after_the_first_without_its_introduct
                                               "distance_calibrated": 6.0, "distance_truth": 5.5, "drop": 0.4,
                                               "drop_at_truth": 0.45, "parameters": [p], "turning": []}]}
 
+    off = run(1800.0, 1.45)
+    off["settings"]["truth_drivers"] = {"accel": 2.4}
     text = rd.render_calibration({"calibration_recovery_1800.json": run(1800.0, 1.45),
-                                  "calibration_recovery.json": run(600.0, 1.7)})
+                                  "calibration_recovery.json": run(600.0, 1.7), "calibration_recovery_off.json": off})
+    assert "60 trials of 1800 s, and known drivers further off the scenario's (`accel` 2.4):" in text
     assert text.count("`benchmarks/calibration_recovery.py`:") == 1
     assert text.index("60 trials of 600 s, objective distributions (sampler cmaes)") \
         < text.index("The same recovery with objective moments (metamodel), 60 trials of 1800 s")

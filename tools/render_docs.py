@@ -1055,8 +1055,11 @@ def render_recovery(doc: dict, intro: bool = True) -> str:
     and what the columns mean (else one line naming the run's trial length)."""
     st = doc.get("settings", {})
     if not intro:
+        known = st.get("truth_drivers") or {}
+        also = f", and known drivers further off the scenario's ({', '.join(f'`{k}` {v:g}' for k, v in known.items())})" \
+            if known else ""
         parts = [f"The same recovery with {_recovery_search(st)}, {st.get('budget', '?')} trials of "
-                 f"{st.get('duration', '?'):g} s:", ""]
+                 f"{st.get('duration', '?'):g} s{also}:", ""]
         return "\n".join(parts + _recovery_tables(doc) + [made_by(doc), ""])
     parts = [f"`benchmarks/calibration_recovery.py`: {st.get('truth_duration', '?'):g} s of each scenario simulated "
              "with known drivers and turning split, then `ogrit-sim calibrate` of the scenario's own parameters against "
@@ -1088,7 +1091,10 @@ def _recovery_tables(doc: dict) -> list[str]:
                   f"({r['wall_s']:.0f} s wall in this invocation); realism distance "
                   f"{r['distance_default']:.3f} (scenario's drivers) -> {r['distance_calibrated']:.3f} (calibrated), "
                   f"{100 * r['drop']:.0f} % lower; at the known parameters {fmt(r.get('distance_truth'))} "
-                  f"({100 * (r.get('drop_at_truth') or 0):.0f} % lower).", "",
+                  f"({100 * (r.get('drop_at_truth') or 0):.0f} % lower)."
+                  + (f" The moments' squared residuals [se²]: {fmt(r['objective_default'])} -> "
+                     f"{fmt(r['objective_calibrated'])}, at the known parameters {fmt(r.get('objective_truth'))}."
+                     if r.get("objective") == "moments" else ""), "",
                   table(["parameter", "truth", "scenario", "calibrated", "error", "within"], rows), ""]
     return parts
 

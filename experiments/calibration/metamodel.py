@@ -8,8 +8,11 @@ trial lacks left out of its own regression); and moves the centre to the paramet
 moments come closest to the recorded ones, in units of each moment's standard error (``scipy.optimize
 .lsq_linear`` within the intervals, with a ridge of ``RIDGE`` toward the scenario's own drivers: a prior
 of a quarter interval's deviation, so that a parameter no moment moves stays where it is instead of
-wandering with the noise of the slopes). The last trial of the budget is run at the final
-centre: it is the calibration's answer and the overlay's parameters.
+wandering with the noise of the slopes). Each new centre is run first: when its moments are further from
+the recorded ones than the best centre's so far (a regression misled by noise, e.g. a queue statistic
+whose slope came out with the wrong sign), the round is designed around the best centre instead. The
+last trial of the budget is run at the final centre; the answer (the overlay's parameters) is the best of
+the centres run, in the sum of squared residuals.
 
 Why a regression over many trials and not a finite-difference Jacobian (``least_squares``) or a
 black-box sampler: a trial's moments carry the sampling noise of one short run, and any change of a
@@ -97,7 +100,7 @@ def solve(a: np.ndarray, b: np.ndarray, target: np.ndarray, se: np.ndarray, cent
 def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Callable,
         on_trial: Callable[[Trial, list[Trial]], None], parameters, moment_names) -> tuple[list[Trial], Trial | None]:
     """Run as many rounds of :data:`ROUND_TRIALS` as ``budget - 1`` holds (at least one) and the final trial;
-    returns every trial and the final one (None when the budget ran out first). The rounds do not depend on
+    returns every trial and the answer: the best of the centres run (None when the budget ran out first). The rounds do not depend on
     the budget, so a calibration resumed with a larger one continues with more rounds.
     ``setup["recorded_moments"]`` are the targets, ``setup["defaults"]`` the first centre."""
     names = [p.name for p in parameters]
@@ -135,9 +138,18 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
         se = np.array([np.nan if (m.get(k) or {}).get("se") is None else m[k]["se"] for k in moment_names])
         return val, se
 
+    def worse(t: Trial, than: Trial) -> bool:
+        return (math.inf if t.value is None else t.value) > (math.inf if than.value is None else than.value)
+
+    best: tuple[Trial, np.ndarray] | None = None  # the best centre run so far, and its parameters
     final = None
     try:
         for r in range(max(1, (budget - 1) // ROUND_TRIALS)):
+            step = run(centre[None])[0]  # the new centre first: a step that made the moments worse is undone
+            if best is not None and worse(step, best[0]):
+                centre = best[1]
+            else:
+                best = (step, centre)
             pts = design(centre, DESIGN_RADIUS * width * 0.5 ** r, lo, hi, ROUND_TRIALS, seed=r)
             done = [t for t in run(pts) if t.value is not None]
             x = np.array([_key(t.params, names) for t in done]).reshape(-1, len(names))
@@ -153,7 +165,8 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
                                                   "centre": centre.tolist(), "intercept": _json(a),
                                                   "slopes": _json(b), "se": _json(se)})
             centre = solve(a, b, target, se, centre, lo, hi, prior)
-        final = run(centre[None])[0]
+        step = run(centre[None])[0]
+        final = step if best is None or not worse(step, best[0]) else best[0]
     except _BudgetSpent:
         pass
     return sorted(trials, key=lambda t: t.number), final

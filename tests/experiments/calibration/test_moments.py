@@ -87,3 +87,55 @@ def test_the_regression_recovers_a_linear_map_and_the_solve_inverts_it():
 def test_identifiability_is_a_steps_effect_in_standard_errors():
     J = np.array([[4.0, 0.0], [3.0, 0.1]])  # [se per unit]
     assert identifiability(J, np.array([0.1, 0.1])) == pytest.approx([0.5, 0.01])
+
+
+class _Inline:
+    """The executor's interface, run in this process."""
+
+    workers = 2
+
+    def map_unordered(self, fn, specs):
+        return [(i, fn(s)) for i, s in enumerate(specs)]
+
+
+_TRUE = {"speed_factor_mean": 0.9, "speed_factor_dev": 0.06, "accel": 2.3, "decel": 2.1, "tau": 1.3,
+         "min_gap": 2.4, "turn_lat_acc": 2.7, "gap_acceptance": 1.2}
+
+
+def _linear_trial(spec):
+    """A stand-in for a SUMO trial: each moment a linear map of the parameters (with cross terms), exact."""
+    from experiments.calibration.moments import NAMES, objective, residuals
+    from experiments.calibration.objective import PARAMETERS
+
+    x = np.array([spec["params"][p.name] for p in PARAMETERS])
+    mix = np.eye(len(x)) + 0.2 * np.eye(len(x), k=1)  # every moment also moves with the next parameter
+    values = mix @ x
+    sim = {k: {"value": float(v), "se": 0.01, "n": 100} for k, v in zip(NAMES, values)}
+    r = residuals(sim, spec["recorded_moments"])
+    return {"number": spec["number"], "params": dict(spec["params"]), "value": objective(r), "moments": sim,
+            "residuals": [float(v) for v in r]}
+
+
+def test_the_metamodel_fit_finds_the_parameters_of_a_linear_simulator_and_resumes(tmp_path):
+    """Three rounds of 19 trials and the answer: a linear 'simulator' is inverted to within 1 % of each interval
+    (the ridge's pull toward the defaults: the prior costs 4 se an interval, the moments' error is 0.01); a
+    rerun reads every trial and gives the same answer."""
+    from experiments.calibration.metamodel import fit
+    from experiments.calibration.moments import NAMES
+    from experiments.calibration.objective import PARAMETERS
+
+    recorded = _linear_trial({"number": -1, "params": _TRUE,
+                              "recorded_moments": {k: {"value": 0.0, "se": 1.0, "n": 1} for k in NAMES}})["moments"]
+    defaults = {"speed_factor_mean": 1.0, "speed_factor_dev": 0.1, "accel": 2.0, "decel": 2.5, "tau": 1.0,
+                "min_gap": 2.0, "turn_lat_acc": 3.0, "gap_acceptance": 1.0}
+    setup = {"defaults": defaults, "recorded_moments": recorded, "trial": {"recorded_moments": recorded}}
+    seen = []
+    trials, answer = fit(setup, tmp_path, budget=60, executor=_Inline(), trial_fn=_linear_trial,
+                         on_trial=lambda t, ts: seen.append(t.number), parameters=PARAMETERS, moment_names=NAMES)
+    assert len(trials) == 58 and seen == list(range(58)) and answer is not None
+    for p in PARAMETERS:
+        assert answer.params[p.name] == pytest.approx(_TRUE[p.name], abs=0.01 * (p.high - p.low)), p.name
+    again, answer2 = fit(setup, tmp_path, budget=60, executor=_Inline(), trial_fn=_linear_trial,
+                         on_trial=lambda t, ts: pytest.fail("a finished trial was run again"), parameters=PARAMETERS,
+                         moment_names=NAMES)
+    assert answer2.number == answer.number and len(again) == 58
