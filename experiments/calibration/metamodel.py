@@ -8,11 +8,14 @@ trial lacks left out of its own regression); and moves the centre to the paramet
 moments come closest to the recorded ones, in units of each moment's standard error (``scipy.optimize
 .lsq_linear`` within the intervals, with a ridge of ``RIDGE`` toward the scenario's own drivers: a prior
 of a quarter interval's deviation, so that a parameter no moment moves stays where it is instead of
-wandering with the noise of the slopes). Each new centre is run first: when its moments are further from
-the recorded ones than the best centre's so far (a regression misled by noise, e.g. a queue statistic
-whose slope came out with the wrong sign), the round is designed around the best centre instead. The
-last trial of the budget is run at the final centre; the answer (the overlay's parameters) is the best of
-the centres run, in the sum of squared residuals.
+wandering with the noise of the slopes). Each new centre is run first: when its squared residuals exceed
+the previous centre's by more than their noise (``REJECT_SD`` = 2 standard deviations of the
+difference of two chi-square sums over the matched moments: 11.3 for eight), the regression was misled
+(e.g. a queue statistic whose slope came out with the wrong sign) and the round is designed around the
+previous centre instead. The last trial of the budget is run at the final centre, and that centre is the
+answer (the overlay's parameters) unless it is so much worse. Picking the lowest sum among the centres
+would pick the luckiest draw: one trial's sum carries noise of that size (tried: at Neuweiler it picked a
+centre with 11.2 over the final one with 19.4, whose parameters were closer to the truth in 5 of 8).
 
 Why a regression over many trials and not a finite-difference Jacobian (``least_squares``) or a
 black-box sampler: a trial's moments carry the sampling noise of one short run, and any change of a
@@ -43,6 +46,7 @@ from recognizer.atomic import write_json
 
 ROUND_TRIALS = 19  # trials a round: the regression's 9 coefficients and as many again to average the noise
 DESIGN_RADIUS = 0.25  # of each parameter's interval, to either side of the centre, in the first round
+REJECT_SD = 2.0  # a new centre is undone when it is this many noise sds worse than the previous one
 RIDGE = 4.0  # [se] the cost of a parameter a whole interval from the scenario's own value (a prior of sd interval / 4)
 
 
@@ -100,7 +104,8 @@ def solve(a: np.ndarray, b: np.ndarray, target: np.ndarray, se: np.ndarray, cent
 def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Callable,
         on_trial: Callable[[Trial, list[Trial]], None], parameters, moment_names) -> tuple[list[Trial], Trial | None]:
     """Run as many rounds of :data:`ROUND_TRIALS` as ``budget - 1`` holds (at least one) and the final trial;
-    returns every trial and the answer: the best of the centres run (None when the budget ran out first). The rounds do not depend on
+    returns every trial and the answer: the final centre's trial, or the best centre's when the final one is
+    worse beyond the noise than the last accepted one (None when the budget ran out first). The rounds do not depend on
     the budget, so a calibration resumed with a larger one continues with more rounds.
     ``setup["recorded_moments"]`` are the targets, ``setup["defaults"]`` the first centre."""
     names = [p.name for p in parameters]
@@ -138,10 +143,17 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
         se = np.array([np.nan if (m.get(k) or {}).get("se") is None else m[k]["se"] for k in moment_names])
         return val, se
 
-    def worse(t: Trial, than: Trial) -> bool:
-        return (math.inf if t.value is None else t.value) > (math.inf if than.value is None else than.value)
+    matched = int(np.count_nonzero(np.isfinite(target)))
+    margin = REJECT_SD * math.sqrt(2.0 * 2.0 * matched)  # sd of the difference of two chi-square(matched) sums
 
-    best: tuple[Trial, np.ndarray] | None = None  # the best centre run so far, and its parameters
+    def worse(t: Trial, than: Trial) -> bool:
+        """``t``'s squared residuals exceed ``than``'s by more than their noise (:data:`REJECT_SD` standard
+        deviations of the difference of two independent chi-square sums of the matched moments)."""
+        if t.value is None:
+            return than.value is not None
+        return than.value is not None and t.value > than.value + margin
+
+    best: tuple[Trial, np.ndarray] | None = None  # the last accepted centre's trial and parameters
     final = None
     try:
         for r in range(max(1, (budget - 1) // ROUND_TRIALS)):
@@ -166,7 +178,7 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
                                                   "slopes": _json(b), "se": _json(se)})
             centre = solve(a, b, target, se, centre, lo, hi, prior)
         step = run(centre[None])[0]
-        final = step if best is None or not worse(step, best[0]) else best[0]
+        final = best[0] if best is not None and worse(step, best[0]) else step
     except _BudgetSpent:
         pass
     return sorted(trials, key=lambda t: t.number), final
@@ -187,4 +199,4 @@ def read_metamodel(state) -> dict[str, Any] | None:
     return doc if isinstance(doc, dict) and all(k in doc for k in keys) else None
 
 
-__all__ = ["DESIGN_RADIUS", "RIDGE", "ROUND_TRIALS", "design", "fit", "read_metamodel", "regress", "solve"]
+__all__ = ["DESIGN_RADIUS", "REJECT_SD", "RIDGE", "ROUND_TRIALS", "design", "fit", "read_metamodel", "regress", "solve"]
