@@ -25,11 +25,10 @@ the following samples frame by frame, so a block keeps the correlation of a trac
 jackknife would not do: it is inconsistent for a median, and a queue's standstill gaps repeat one
 value). Measured on both sides, the residual of a moment is ``(simulated - recorded) / sqrt(se_sim^2 +
 se_rec^2)``, the difference in units of its own sampling error; the objective is the sum of their
-squares (:func:`residuals`), which ``scipy.optimize.least_squares`` minimises
-(:mod:`~experiments.calibration.least_squares`). Parameters and moments are not one-to-one (the speed
-factor moves the turns' lateral acceleration, ``tau`` the approach braking): the least-squares fit
-takes the whole Jacobian, which is also how each parameter's identifiability is read
-(:func:`identifiability`).
+squares (:func:`objective`), which the metamodel fit lowers (:mod:`~experiments.calibration.metamodel`).
+Parameters and moments are not one-to-one (the speed factor moves the turns' lateral acceleration,
+``tau`` the approach braking): the metamodel regresses every moment on every parameter, and its slopes
+are also how each parameter's identifiability is read (:func:`identifiability`).
 """
 
 from __future__ import annotations
@@ -152,7 +151,7 @@ def objective(r: np.ndarray) -> float:
 
 def identifiability(jac: np.ndarray, steps: np.ndarray) -> np.ndarray:
     """Per parameter, how far a step of ``steps`` (n,) [its unit] moves the moments: the norm of its
-    Jacobian column (m, n) [se per unit] times the step, in the moments' standard errors. Below 2 a step is
+    column of the slopes ``jac`` (m, n) [se per unit] times the step, in the moments' standard errors. Below 2 a step is
     lost in the recordings' own noise."""
     return np.linalg.norm(np.asarray(jac, float), axis=0) * np.abs(np.asarray(steps, float))
 
