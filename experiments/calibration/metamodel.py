@@ -41,7 +41,7 @@ from typing import Any, Callable, Mapping
 
 import numpy as np
 
-from experiments.calibration.search import Trial, load_trials
+from experiments.calibration.search import Trial, load_trials, save_trial
 from recognizer.atomic import write_json
 
 ROUND_TRIALS = 19  # trials a round: the regression's 9 coefficients and as many again to average the noise
@@ -127,10 +127,7 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
         specs = [{**setup["trial"], "number": len(trials) + i, "params": dict(zip(names, k))}
                  for i, k in enumerate(need[:max(room, 0)])]
         for i, result in executor.map_unordered(trial_fn, specs) if specs else ():
-            n = specs[i]["number"]
-            write_json(state / "trials" / f"{n:05d}.json", result)
-            trial = Trial(n, dict(specs[i]["params"]), result["value"], result)
-            trials.append(trial)
+            trial = save_trial(state, specs[i], result, trials)
             known[_key(trial.params, names)] = trial
             on_trial(trial, trials)
         if len(need) > room:

@@ -42,6 +42,7 @@ import numpy as np
 CHUNKS = 20
 BOOTSTRAP = 200
 MIN_SAMPLES = 10  # a moment of fewer samples has no standard error: it is left out (its parameter unread)
+MISSING = 10.0  # [se] the residual of a moment the simulation has too few samples of
 SE_FLOOR = 1e-3  # a moment's standard error is at least this share of its value's magnitude (a constant sample)
 
 
@@ -140,8 +141,6 @@ def residuals(sim: Mapping[str, Mapping[str, Any]], rec: Mapping[str, Mapping[st
         r[k] = (a["value"] - b["value"]) / math.hypot(a["se"], b["se"])
     return r
 
-
-MISSING = 10.0  # [se] the residual of a moment the simulation has too few samples of
 
 
 def objective(r: np.ndarray) -> float:

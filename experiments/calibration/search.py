@@ -104,6 +104,16 @@ def _trial(path: Path, bounds: Mapping[str, tuple[float, float]]) -> Trial:
     return Trial(n, {k: float(v) for k, v in params.items()}, None if value is None else float(value), r)
 
 
+def save_trial(state: Path, spec: Mapping[str, Any], result: Mapping[str, Any], trials: list[Trial]) -> Trial:
+    """Write a finished trial's ``result`` to ``state/trials/NNNNN.json`` (atomically) and append it to
+    ``trials``; the number and parameters are the ``spec``'s."""
+    n = spec["number"]
+    write_json(state / "trials" / f"{n:05d}.json", result)
+    trial = Trial(n, dict(spec["params"]), result["value"], dict(result))
+    trials.append(trial)
+    return trial
+
+
 def check_setup(state: Path, setup: Mapping[str, Any]) -> None:
     """Write ``setup.json`` on the first run; on a resumed run it must equal ``setup``."""
     path = state / "setup.json"
@@ -171,14 +181,10 @@ def search(setup: Mapping[str, Any], state: Path, *, budget: int, seed: int, exe
         batch = [study.ask(dist) for _ in range(min(executor.workers, budget - len(trials)))]
         specs = [{**setup["trial"], "number": len(trials) + i, "params": dict(t.params)} for i, t in enumerate(batch)]
         for i, result in executor.map_unordered(trial_fn, specs):
-            n = specs[i]["number"]
             frozen = study.tell(batch[i], result["value"], state=None if result["value"] is not None
                                 else optuna.trial.TrialState.FAIL)
             result = {**result, "optuna_system_attrs": dict(frozen.system_attrs)}
-            write_json(state / "trials" / f"{n:05d}.json", result)
-            trial = Trial(n, dict(specs[i]["params"]), result["value"], result)
-            trials.append(trial)
-            on_trial(trial, trials)
+            on_trial(save_trial(state, specs[i], result, trials), trials)
     return sorted(trials, key=lambda t: t.number)
 
 

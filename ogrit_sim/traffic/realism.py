@@ -351,13 +351,12 @@ def free_speeds(track: np.ndarray, speed: np.ndarray, outside: np.ndarray, follo
     free = np.asarray(outside, bool) & (speed >= MOVING)
     held = gap < FREE_HEADWAY * speed[follower]
     free[follower[held]] = False
-    ids, first = np.unique(track, return_index=True)
-    out = []
-    for n in ids[np.argsort(first)]:
-        m = free & (track == n)
-        if np.count_nonzero(m) >= FREE_MIN_SAMPLES:
-            out.append(float(speed[m].max()))
-    return np.asarray(out)
+    ids, first, inverse = np.unique(track, return_index=True, return_inverse=True)
+    count = np.bincount(inverse[free], minlength=len(ids))
+    top = np.full(len(ids), -np.inf)
+    np.maximum.at(top, inverse[free], speed[free])
+    order = np.argsort(first)
+    return top[order][count[order] >= FREE_MIN_SAMPLES]
 
 
 def following(frame: np.ndarray, track: np.ndarray, x: np.ndarray, y: np.ndarray, heading: np.ndarray,
