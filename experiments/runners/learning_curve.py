@@ -226,9 +226,12 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
     from recognizer.errors import UserError
     from recognizer.scenario import load_scenario
 
+    import os
     import time
 
     t0 = time.perf_counter()
+    started_empty = not (cfg.out / "cache").exists() and not (cfg.out / "models").exists()
+    load_at_start = round(os.getloadavg()[0], 2) if hasattr(os, "getloadavg") else None
     if cfg.traffic.kind != "simulated":
         raise UserError("the learning curve draws its training traffic: it needs simulated traffic")
     minutes = tuple(sorted(minutes))
@@ -268,13 +271,26 @@ def run_learning_curve(cfg, *, minutes: Sequence[float] = DEFAULT_MINUTES, seeds
 
     doc["timing"] = {"scenarios": extraction_cost(cfg.out / "cache", names), "jobs": cfg.n_jobs,
                      "training_cpu_s": training_cost(cfg.out / "cache" / "models", points, per_scenario),
-                     "wall_s_this_invocation": round(time.perf_counter() - t0, 1)}
+                     "wall_s_this_invocation": round(time.perf_counter() - t0, 1),
+                     "cpu_s_this_invocation": _cpu_seconds(), "started_empty": started_empty,
+                     "load_average_at_start": load_at_start}
     from experiments.evaluation import save_learning_curve
     from recognizer.atomic import write_json
 
     write_json(cfg.out / "learning_curve.json", doc)
     save_learning_curve(doc, cfg.out / "learning_curve")
     return {"document": doc, "table": curve_table(doc), "checks": leaders(doc)}
+
+
+def _cpu_seconds() -> float | None:
+    """CPU time [s] (user + system) of this process and of its finished child processes (the extraction
+    and training workers, waited for when their pools closed); None where the OS does not say."""
+    try:
+        import resource
+    except ImportError:  # not a POSIX system
+        return None
+    me, kids = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+    return round(me.ru_utime + me.ru_stime + kids.ru_utime + kids.ru_stime, 1)
 
 
 def fit_point(cfg, sets: dict, valid, m: float, k: int, group: tuple[str, ...], per_scenario: bool):
