@@ -263,6 +263,13 @@ def test_the_learning_curve_cost_line_says_what_training_took(rd):
         in line
     doc["timing"].pop("training_cpu_s")  # a file of an older version: no training sentence
     assert "Training" not in rd.curve_cost(doc)
+    assert "shared with other jobs: the load inflates these times" in line and "empty cache" not in line
+    doc["timing"].update(started_empty=True, wall_s_this_invocation=4200.0, cpu_s_this_invocation=8040.0, jobs=2,
+                         load_average_at_start=0.12)  # a run that computed everything, on an idle machine
+    line = rd.curve_cost(doc)
+    assert line.startswith("*Cost: this invocation made the whole run from an empty cache in 70 minutes wall on 2 jobs "
+                           "(134 CPU minutes, its workers' included). Extracting its 100 simulated minutes took 10 ")
+    assert "load average 0.12 when the run began" in line and "inflates" not in line
 
 
 def test_the_learning_curve_page_pairs_the_findings_over_seeds(rd):
@@ -339,6 +346,12 @@ def test_a_second_recovery_run_is_rendered_after_the_first_without_its_introduct
         < text.index("The same recovery with objective moments (metamodel), 60 trials of 1800 s")
     assert text.index("| tau | 1.400 | 1.000 | 1.700 | 21.4 % | **no** |") \
         < text.index("| tau | 1.400 | 1.000 | 1.450 | 3.6 % | yes |")
+    assert "independent run" not in text  # files of before the evaluation have none
+    off["rows"][0]["eval"] = {"duration": 7200.0, "seed": 1000, "drop": 0.62, "drop_at_truth": 0.69, "drop_ok": False,
+                              "distance": {"default": 9.432, "calibrated": 3.563, "truth": 2.906}}
+    text = rd.render_calibration({"calibration_recovery_off.json": off})
+    assert ("On an independent run of 7200 s (seed 1000, which no trial used): 9.432 -> 3.563, 62 % lower; "
+            "at the known parameters 2.906 (69 % lower).") in text
 
 
 def test_the_fidelity_table_shows_each_commit_beside_the_current_networks(rd):

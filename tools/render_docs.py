@@ -875,10 +875,18 @@ def curve_cost(doc: dict) -> str:
     rate = {sc: c["extraction_s"] / c["simulated_min"] for sc, c in cost.items() if c.get("simulated_min")}
     work = sum(c["extraction_s"] for c in cost.values())
     st = doc.get("settings", {})
-    text = (f"*Cost: extracting its {sum(c['simulated_min'] for c in cost.values()):.0f} simulated minutes took "
-            f"{work / 60:.0f} minutes of worker time ({', '.join(f'{sc.capitalize()} {r:.1f} s' for sc, r in rate.items())} "
-            f"a simulated minute, every vehicle the ego, on a 2-core machine shared with other jobs: the load "
-            "inflates these times).")
+    load = timing.get("load_average_at_start")
+    where = f"load average {load:g} when the run began" if load is not None else \
+        "on a 2-core machine shared with other jobs: the load inflates these times"
+    text = "*Cost: "
+    if timing.get("started_empty"):
+        cpu = timing.get("cpu_s_this_invocation")
+        text += (f"this invocation made the whole run from an empty cache in {timing['wall_s_this_invocation'] / 60:.0f} "
+                 f"minutes wall on {timing.get('jobs', '?')} jobs"
+                 + (f" ({cpu / 60:.0f} CPU minutes, its workers' included)" if cpu is not None else "") + ". ")
+    text += (f"Extracting its {sum(c['simulated_min'] for c in cost.values()):.0f} simulated minutes took "
+             f"{work / 60:.0f} minutes of worker time ({', '.join(f'{sc.capitalize()} {r:.1f} s' for sc, r in rate.items())} "
+             f"a simulated minute, every vehicle the ego, {where}).")
     if rate and st.get("valid_test_duration_s"):
         held = {sc: sum(len(load_scenario(sc).split.of(p)) for p in ("valid", "test")) * st["valid_test_duration_s"]
                 / 60 for sc in rate}
@@ -1078,6 +1086,16 @@ def _recovery_search(settings: dict) -> str:
         f"objective distributions (sampler {settings.get('sampler', '?')})"
 
 
+def _recovery_eval(ev: dict | None) -> str:
+    """The sentence of a recovery row's independent evaluation run (files of before it: none)."""
+    if not ev:
+        return ""
+    d = ev["distance"]
+    return (f" On an independent run of {ev['duration']:g} s (seed {ev['seed']}, which no trial used): "
+            f"{fmt(d.get('default'))} -> {fmt(d.get('calibrated'))}, {100 * (ev.get('drop') or 0):.0f} % lower; at the "
+            f"known parameters {fmt(d.get('truth'))} ({100 * (ev.get('drop_at_truth') or 0):.0f} % lower).")
+
+
 def _recovery_tables(doc: dict) -> list[str]:
     """One table a scenario of a recovery run."""
     parts = []
@@ -1094,7 +1112,7 @@ def _recovery_tables(doc: dict) -> list[str]:
                   f"({100 * (r.get('drop_at_truth') or 0):.0f} % lower)."
                   + (f" The moments' squared residuals [se²]: {fmt(r['objective_default'])} -> "
                      f"{fmt(r['objective_calibrated'])}, at the known parameters {fmt(r.get('objective_truth'))}."
-                     if r.get("objective") == "moments" else ""), "",
+                     if r.get("objective") == "moments" else "") + _recovery_eval(r.get("eval")), "",
                   table(["parameter", "truth", "scenario", "calibrated", "error", "within"], rows), ""]
     return parts
 

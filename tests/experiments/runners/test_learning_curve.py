@@ -88,6 +88,8 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
     cost = doc["timing"]["training_cpu_s"]  # from the model manifests: a rerun reports the same
     assert set(cost) == {"0.5", "1"} and all(set(v) == {"ogrit", "grit"} and min(v.values()) >= 0
                                              for v in cost.values()) and sum(cost["1"].values()) > 0, cost
+    t = doc["timing"]  # the first run computed everything: its CPU time holds its workers' (extraction, training)
+    assert t["started_empty"] is True and t["cpu_s_this_invocation"] >= sum(sum(v.values()) for v in cost.values())
 
     # nested: the 0.5-minute training set is the first half of the 1-minute one (one recording, 30 of 60 s)
     from recognizer.samples import Samples
@@ -112,6 +114,7 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
     assert all(p.stat().st_mtime_ns == t for p, t in stamps.items())
     rerun = json.loads((out / "learning_curve.json").read_text())
     assert rerun["scenarios"] == doc["scenarios"] and rerun["timing"]["training_cpu_s"] == cost
+    assert rerun["timing"]["started_empty"] is False  # it found the first run's cache
 
     # fewer minutes from the same recordings (--simulate-minutes): again nothing computed, the same point
     assert main(["experiment", "learning-curve", "--out", str(out), *TINY[:3], "0.5", "--simulate-minutes", "1",
