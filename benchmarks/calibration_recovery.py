@@ -8,12 +8,21 @@ default, the recovered value and its relative error (turning shares: the absolut
 realism distance of the default and of the calibrated parameters (trial 1 and the best trial), the
 objective's value at both and at the known parameters, and
 the wall time of the calibration (of this invocation: a resumed calibration counts only the trials it ran;
-``trial_seconds`` sums every trial's own time). Draws the recorded, default and calibrated distributions side by side
+``trial_seconds`` sums every trial's own time).
+
+The trials' distances come from the trials' own seed and length: the search chose the calibrated
+parameters on them, so their drop is measured on the draw it was fitted to. ``--eval-duration`` (default
+7200 s) and ``--eval-seed`` (default 1000, a seed no trial uses) measure the realism distance of the
+scenario's drivers, the calibrated and the known parameters once more, each on one independent run of
+that length against the same recording: the ``eval`` block, whose drop is the out-of-sample one (and
+whose run at the known parameters is the floor the recording's own sampling noise sets, with the
+simulation's noise made small). ``--eval-duration 0`` leaves it out. Draws the recorded, default and calibrated distributions side by side
 (``--figure-dir``, ``calibration_recovery_SCENARIO.png``, the figure of ``docs/guide/calibration.md``).
 
     python benchmarks/calibration_recovery.py [--scenarios heckstrasse,neuweiler] [--budget 60] [--jobs 2]
         [--objective moments|distributions] [--sampler cmaes|tpe] [--duration 1800] [--truth-duration 1800]
-        [--truth-drivers KEY=V,...] [--work DIR] [--figure-dir DIR] [--json-out PATH]
+        [--truth-drivers KEY=V,...] [--eval-duration 7200] [--eval-seed 1000] [--work DIR] [--figure-dir DIR]
+        [--json-out PATH]
 
 Acceptance (issue 23): every parameter within 10 %, turning shares within 0.03, the distance 80 % lower,
 60 trials within 15 minutes on 2 cores.
@@ -103,6 +112,8 @@ def run_one(name: str, args, work: Path) -> dict:
     drop = 1.0 - after / before if before else 0.0
     at_truth = _at_truth(out, true_sc)
     floor = at_truth.get("distance")
+    evaluation = _evaluate(out, {"default": base, "calibrated": cal, "truth": true_sc}, args) \
+        if args.eval_duration > 0 else None
     fig = _figure(name, base, cal, work, args) if args.figure_dir else None
     trial_s = sum(h["seconds"] or 0.0 for h in history)
     return {"scenario": name, "trials": len(history), "wall_s": round(wall, 1), "trial_seconds": round(trial_s, 1), "distance_default": before,
@@ -112,7 +123,7 @@ def run_one(name: str, args, work: Path) -> dict:
             "rate_veh_h": {"truth": true_sc.demand.rate_veh_h, "counted": cal.demand.rate_veh_h},
             "figure": fig.name if fig else None, "objective": args.objective,
             "objective_default": history[0]["value"], "objective_calibrated": best_trial["value"],
-            "objective_truth": at_truth.get("value")}
+            "objective_truth": at_truth.get("value"), "eval": evaluation}
 
 
 def _realised_shares(true_sc, args) -> dict[str, dict]:
@@ -144,6 +155,35 @@ def _at_truth(out: Path, true_sc) -> dict:
     spec = {k: setup.get(k) for k in ("seed", "duration", "tables", "recorded", "recorded_moments", "objective")}
     spec.update(scenario=true_sc.name, number=-1, params={p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS})
     return run_trial(spec)
+
+
+def _evaluate(out: Path, scenarios: dict, args) -> dict:
+    """The realism distance of each of ``scenarios`` (label -> scenario: the drivers that differ) on one
+    independent run of ``--eval-duration`` s (seed ``--eval-seed``) against the recording, with the counted
+    demand and turning split of the calibration (its ``setup.json``); ``--jobs`` runs at a time. Returns
+    ``{"duration", "seed", "distance": {label: d}, "drop", "drop_at_truth"}`` (the drops from ``default``)."""
+    from experiments.calibration.objective import PARAMETERS, run_trial
+    from experiments.executors import make_executor
+
+    setup = json.loads((out.with_name(out.stem + ".calibration") / "setup.json").read_text())
+    labels = list(scenarios)
+    specs = [{**{k: setup.get(k) for k in ("tables", "recorded", "recorded_moments", "objective")},
+              "scenario": sc.name, "number": -2 - i, "seed": args.eval_seed, "duration": args.eval_duration,
+              "params": {p.name: getattr(sc.drivers, p.name) for p in PARAMETERS}}
+             for i, sc in enumerate(scenarios.values())]
+    dist: dict[str, float | None] = {}
+    for i, r in make_executor("local", workers=min(args.jobs, len(specs))).map_unordered(run_trial, specs):
+        if r.get("error"):
+            raise SystemExit(f"evaluation run {labels[i]} failed: {r['error']}")
+        dist[labels[i]] = r["distance"]
+    before = dist.get("default")
+
+    def drop(label: str) -> float | None:
+        return round(1.0 - dist[label] / before, 4) if before and dist.get(label) is not None else None
+
+    return {"duration": args.eval_duration, "seed": args.eval_seed, "distance": {k: dist[k] for k in labels},
+            "drop": drop("calibrated"), "drop_ok": (drop("calibrated") or 0.0) >= DROP_MIN,
+            "drop_at_truth": drop("truth")}
 
 
 def _figure(name: str, base, cal, work: Path, args) -> Path:
@@ -194,6 +234,9 @@ def main(argv=None) -> int:
                     help="known parameters over TRUTH_DRIVERS, e.g. accel=2.4,min_gap=2.5 (every fitted parameter "
                          "off the scenario's own value: the calibration's prior then helps none)")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--eval-duration", type=float, default=7200.0,
+                    help="[s] of the independent run of each parameter set that measures the drop (0: none)")
+    ap.add_argument("--eval-seed", type=int, default=1000, help="seed of those runs (no trial uses it)")
     ap.add_argument("--objective", choices=("moments", "distributions"), default="moments")
     ap.add_argument("--sampler", choices=("cmaes", "tpe"), default="cmaes", help="with --objective distributions")
     ap.add_argument("--work", type=Path, default=None, help="folder of the recordings and trials (resumable)")
@@ -201,6 +244,8 @@ def main(argv=None) -> int:
     ap.add_argument("--json-out", type=Path, default=None)
     ap.add_argument("--quiet", action="store_true")
     args = ap.parse_args(argv)
+    if args.eval_duration < 0 or args.eval_seed == args.seed:
+        ap.error("--eval-duration must be >= 0 and --eval-seed differ from --seed (the trials' seed)")
     work = args.work or Path(tempfile.mkdtemp(prefix="ogrit-calibration-"))
     work.mkdir(parents=True, exist_ok=True)
     rows = [run_one(name, args, work) for name in args.scenarios.split(",")]
@@ -215,6 +260,12 @@ def main(argv=None) -> int:
             print(f"  turning {s['entry']} -> goal {s['goal']}: truth {s['truth']:.3f}  counted {s['calibrated']:.3f}"
                   f"  error {s['abs_error']:.3f}  {'ok' if s['ok'] else 'MISS'}; drawn in the recording "
                   f"{s['realised']:.3f} ({s['vehicles']} vehicles), error {s['abs_error_realised']:.3f}")
+        ev = r.get("eval")
+        if ev:
+            d = ev["distance"]
+            print(f"  independent run of {ev['duration']:g} s (seed {ev['seed']}): distance {d['default']:.3f} -> "
+                  f"{d['calibrated']:.3f} ({100 * (ev['drop'] or 0):.0f} % lower); at the known parameters "
+                  f"{d['truth']:.3f} ({100 * (ev['drop_at_truth'] or 0):.0f} % lower)")
         print(f"  trial time summed {r['trial_seconds']:.0f} s ({r['trial_seconds'] / max(r['trials'], 1):.1f} s a trial)")
         print(f"  rate: truth {r['rate_veh_h']['truth']:.0f} veh/h, counted {r['rate_veh_h']['counted']:.0f} veh/h")
     if args.json_out:
