@@ -7,25 +7,20 @@ no MkDocs.)
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import re
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from scripts import load_script
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("recognizer", "ogrit_sim", "experiments")
 
 
 def _render_docs():
-    spec = importlib.util.spec_from_file_location("render_docs", ROOT / "tools" / "render_docs.py")
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules["render_docs"] = mod  # (its dataclasses look their module up)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("tools/render_docs.py", register=True)  # (its dataclasses look their module up)
 
 
 @pytest.fixture(scope="module")
@@ -96,8 +91,6 @@ def _tracked_text_files() -> list[Path]:
     except (OSError, subprocess.CalledProcessError):
         pytest.skip("not a git checkout")
     return [f for f in files if f.is_file() and f.suffix not in (".png", ".svg", ".gif", ".parquet")]
-
-
 
 
 def test_no_file_names_a_path_of_this_machine_or_speaks_of_landings():
@@ -189,11 +182,8 @@ def test_refreshing_from_a_run_rewrites_the_machines_paths(rd, tmp_path):
 
 
 def test_the_api_pages_show_doctests_as_code():
-    spec = importlib.util.spec_from_file_location("griffe_doctests", ROOT / "docs" / "hooks" / "griffe_doctests.py")
-    if importlib.util.find_spec("griffe") is None:
-        pytest.skip("griffe (the docs extra) is not installed")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    pytest.importorskip("griffe", reason="griffe (the docs extra) is not installed")
+    mod = load_script("docs/hooks/griffe_doctests.py")
     text = "Intro.\n\n    >>> x = [1][:, None]\n    >>> x\n    1\n\nAfter."
     assert mod.fence_doctests(text) == ("Intro.\n\n    ```pycon\n    >>> x = [1][:, None]\n    >>> x\n    1\n"
                                         "    ```\n\nAfter.")

@@ -884,7 +884,7 @@ def curve_cost(doc: dict) -> str:
         text += (f"this invocation made the whole run from an empty cache in {timing['wall_s_this_invocation'] / 60:.0f} "
                  f"minutes wall on {timing.get('jobs', '?')} jobs"
                  + (f" ({cpu / 60:.0f} CPU minutes, its workers' included)" if cpu is not None else "") + ". ")
-    text += (f"Extracting its {sum(c['simulated_min'] for c in cost.values()):.0f} simulated minutes took "
+    text += (f"{'E' if timing.get('started_empty') else 'e'}xtracting its {sum(c['simulated_min'] for c in cost.values()):.0f} simulated minutes took "
              f"{work / 60:.0f} minutes of worker time ({', '.join(f'{sc.capitalize()} {r:.1f} s' for sc, r in rate.items())} "
              f"a simulated minute, every vehicle the ego, {where}).")
     if rate and st.get("valid_test_duration_s"):

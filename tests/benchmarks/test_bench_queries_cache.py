@@ -4,7 +4,6 @@ the cache is this user's folder (0700) and the format is npz loaded with ``allow
 
 from __future__ import annotations
 
-import importlib.util
 import os
 import pickle
 import stat
@@ -13,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from scripts import load_script
 
 from recognizer.frame import Frame
 
@@ -23,10 +23,7 @@ ROOT = Path(__file__).resolve().parents[2]
 def bench(monkeypatch, tmp_path):
     monkeypatch.delenv("OGRIT_SIM_CACHE", raising=False)
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "xdg"))
-    spec = importlib.util.spec_from_file_location("bench_queries", ROOT / "benchmarks" / "bench_queries.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("benchmarks/bench_queries.py")
 
 
 def _frames() -> list[Frame]:

@@ -5,21 +5,16 @@ computed from those runs."""
 from __future__ import annotations
 
 import argparse
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
+from scripts import load_script
 
 
 @pytest.fixture(scope="module")
 def rec():
-    spec = importlib.util.spec_from_file_location("calibration_recovery", ROOT / "benchmarks" / "calibration_recovery.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("benchmarks/calibration_recovery.py")
 
 
 def _calibration(tmp_path: Path) -> Path:

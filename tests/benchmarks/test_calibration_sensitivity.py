@@ -3,21 +3,16 @@ verdict "identifiable" only when both steps stand out of the seed-to-seed noise.
 
 from __future__ import annotations
 
-import importlib.util
 import json
 from pathlib import Path
 
 import pytest
-
-ROOT = Path(__file__).resolve().parents[2]
+from scripts import load_script
 
 
 @pytest.fixture(scope="module")
 def sens():
-    spec = importlib.util.spec_from_file_location("calibration_sensitivity", ROOT / "benchmarks" / "calibration_sensitivity.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("benchmarks/calibration_sensitivity.py")
 
 
 @pytest.fixture(autouse=True)

@@ -3,12 +3,12 @@ error (the measuring itself needs the reference maps of ``../shared`` and is the
 
 from __future__ import annotations
 
-import importlib.util
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from scripts import load_script
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -16,10 +16,7 @@ ROOT = Path(__file__).resolve().parents[2]
 @pytest.fixture(scope="module")
 def nf():
     sys.path.insert(0, str(ROOT / "benchmarks"))  # (its benchjson import, as when run as a script)
-    spec = importlib.util.spec_from_file_location("network_fidelity", ROOT / "benchmarks" / "network_fidelity.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("benchmarks/network_fidelity.py")
 
 
 def _head() -> str:

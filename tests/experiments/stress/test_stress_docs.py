@@ -2,18 +2,13 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
-from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[3]
+from scripts import load_script
 
 
 def _tool():
-    spec = importlib.util.spec_from_file_location("stress_docs", ROOT / "tools" / "stress_docs.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
+    return load_script("tools/stress_docs.py")
 
 
 def test_the_page_shows_what_the_result_files_hold():
