@@ -878,15 +878,16 @@ def curve_cost(doc: dict) -> str:
     load = timing.get("load_average_at_start")
     where = f"load average {load:g} when the run began" if load is not None else \
         "on a 2-core machine shared with other jobs: the load inflates these times"
-    text = "*Cost: "
+    extraction = (f"extracting its {sum(c['simulated_min'] for c in cost.values()):.0f} simulated minutes took "
+                  f"{work / 60:.0f} minutes of worker time ({', '.join(f'{sc.capitalize()} {r:.1f} s' for sc, r in rate.items())} "
+                  f"a simulated minute, every vehicle the ego, {where}).")
     if timing.get("started_empty"):
         cpu = timing.get("cpu_s_this_invocation")
-        text += (f"this invocation made the whole run from an empty cache in {timing['wall_s_this_invocation'] / 60:.0f} "
-                 f"minutes wall on {timing.get('jobs', '?')} jobs"
-                 + (f" ({cpu / 60:.0f} CPU minutes, its workers' included)" if cpu is not None else "") + ". ")
-    text += (f"{'E' if timing.get('started_empty') else 'e'}xtracting its {sum(c['simulated_min'] for c in cost.values()):.0f} simulated minutes took "
-             f"{work / 60:.0f} minutes of worker time ({', '.join(f'{sc.capitalize()} {r:.1f} s' for sc, r in rate.items())} "
-             f"a simulated minute, every vehicle the ego, {where}).")
+        text = (f"*Cost: this invocation made the whole run from an empty cache in "
+                f"{timing['wall_s_this_invocation'] / 60:.0f} minutes wall on {timing.get('jobs', '?')} jobs"
+                + (f" ({cpu / 60:.0f} CPU minutes, its workers' included)" if cpu is not None else "") + ". " + extraction[0].upper() + extraction[1:])
+    else:
+        text = "*Cost: " + extraction
     if rate and st.get("valid_test_duration_s"):
         held = {sc: sum(len(load_scenario(sc).split.of(p)) for p in ("valid", "test")) * st["valid_test_duration_s"]
                 / 60 for sc in rate}

@@ -142,9 +142,8 @@ def residuals(sim: Mapping[str, Mapping[str, Any]], rec: Mapping[str, Mapping[st
     return r
 
 
-
 def objective(r: np.ndarray) -> float:
-    """The sum of squared residuals (what least squares minimises)."""
+    """The sum of squared residuals (what the metamodel fit lowers)."""
     return float(np.sum(np.square(r)))
 
 
