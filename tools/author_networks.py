@@ -34,6 +34,7 @@ Usage::
 
     python tools/author_networks.py [NAME ...] [--out networks/src] [--build]
     python tools/author_networks.py NAME ... --extend-only [--build]   # extend the committed sources once
+    python tools/author_networks.py NAME ... --separate-only [--build]   # keep unguarded links apart
 
 The written sources are committed; ``ogrit-sim networks build`` turns them into nets.
 """
@@ -52,8 +53,8 @@ import numpy as np
 from author_plain import (MAJOR, MINOR, RING_SPEED, SPEED, Plain, centreline,  # tools/ is on sys.path (script)
                           fmt_shape, reference_plain, shape_of)
 from author_rings import rebuild_ring
-from author_turns import (merge_pass_through, narrow_wide_lanes, smooth_broken_edges, tidy_connection_shapes,
-                          write_turn_speeds)
+from author_turns import (merge_pass_through, narrow_wide_lanes, separate_unguarded, smooth_broken_edges,
+                          tidy_connection_shapes, write_turn_speeds)
 from ogrit_sim.networks.build import build_network
 from recognizer.paths import networks_dir
 from recognizer.scenario import PAPER_SCENARIOS, load_scenario
@@ -444,6 +445,7 @@ def author(name: str, out_root: Path, tmp: Path) -> Path:
     attach_connection_shapes(out_root, name, tmp)
     narrow_wide_lanes(out_root, name, tmp)
     tidy_connection_shapes(out_root, name, tmp)
+    separate_unguarded(out_root, name, tmp)
     write_turn_speeds(out_root, name, tmp)
     return out_root / name
 
@@ -455,6 +457,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--build", action="store_true", help="also build the nets into the networks folder")
     ap.add_argument("--extend-only", action="store_true",
                     help="only extend the approaches of the existing sources (once: it extends again if rerun)")
+    ap.add_argument("--separate-only", action="store_true",
+                    help="only leave the shapes of unguarded overlapping junction links of the existing sources to "
+                         "netconvert and write the turn speeds again (a no-op where there are none)")
     args = ap.parse_args(argv)
     out_root = args.out or networks_dir() / "src"
     with tempfile.TemporaryDirectory() as t:
@@ -465,6 +470,12 @@ def main(argv: list[str] | None = None) -> int:
                 moved = extend_approaches(p)
                 p.write(d, name)
                 print(f"{name}: extended the roads at {', '.join(moved)} by {APPROACH_EXTENSION:g} m in {d}")
+            elif args.separate_only:
+                dropped = separate_unguarded(out_root, name, Path(t))
+                if dropped:
+                    write_turn_speeds(out_root, name, Path(t))
+                print(f"{name}: left {len(dropped)} connection shape(s) to netconvert"
+                      + (f" ({', '.join(f'{a}->{b}' for a, b in dropped)})" if dropped else ""))
             else:
                 d = author(name, out_root, Path(t))
                 print(f"{name}: wrote {d}")

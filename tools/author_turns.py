@@ -17,6 +17,9 @@ read the lane ends and the internal lanes netconvert made, then edit ``NAME.con.
   than ``SPIKE_TURN``: stubs of other lanes the reference import leaves at a shape's ends, which made
   vehicles jump) and is smoothed (:func:`recognizer.map.turns.smooth_path`, ends kept, joining
   the incoming and outgoing lanes without a kink).
+* :func:`separate_unguarded`: the custom shapes of junction links that pass closer than a car's
+  width without being foes (the reference's crossing lanes) are left to netconvert, which keeps
+  them apart;
 * :func:`write_turn_speeds`: every connection netconvert builds is written out explicitly (the same
   lanes; :func:`explicit_connections`), a ring lane going on to the same lane of the next ring edge
   along the ring's own arc (:func:`ring_arcs`),
@@ -267,6 +270,46 @@ def tidy_connection_shapes(out_root: Path, name: str, tmp: Path) -> None:
     con.write_text(_TAG.sub(tidy, con.read_text(encoding="utf-8")), encoding="utf-8")
 
 
+def separate_unguarded(out_root: Path, name: str, tmp: Path) -> list[tuple[str, str]]:
+    """Give netconvert back the shapes of the junction links that pass too close without being foes.
+
+    A custom connection shape follows the reference's internal lane, and where the reference's links
+    of one junction cross or touch although its logic does not make them foes (Frankenburg's through
+    road: its two directions' lanes cross inside the junction), two SUMO vehicles drive through each
+    other unseen (:func:`ogrit_sim.networks.topology.unguarded_overlaps`). netconvert's own shapes run
+    from lane end to lane start and keep the lanes of such links apart, so the custom shapes of the
+    two links of the pair that overlaps most are dropped, then the network is built again and the
+    next pair still found is taken (a dropped shape often frees the other pairs of its link). Returns the ``(from, to)``
+    edge pairs whose shape was dropped; raises ``RuntimeError`` when a pair remains that has no custom
+    shape left to drop (the lanes themselves are too close)."""
+    import sumolib
+
+    from ogrit_sim.networks.topology import unguarded_overlaps
+
+    con = out_root / name / f"{name}.con.xml"
+    dropped: list[tuple[str, str]] = []
+    while True:
+        net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)), withInternal=True,
+                                  withFoes=True)
+        found = unguarded_overlaps(net)
+        if not found:
+            return dropped
+        links = {c.getViaLaneID(): c for n in net.getNodes() for e in n.getIncoming() for ln in e.getLanes()
+                 for c in ln.getOutgoing() if c.getViaLaneID()}
+        keys = {(c.getFrom().getID(), c.getTo().getID(), str(c.getFromLane().getIndex()),
+                 str(c.getToLane().getIndex())) for r in found[:1] for c in (links[r["a"]], links[r["b"]])}
+        text = con.read_text(encoding="utf-8")
+        tags = [_TAG.sub(lambda m: re.sub(r' shape="[^"]*"', "", m.group(0)), t)
+                if (a := _attrs(t)) and (a["from"], a["to"], a["fromLane"], a["toLane"]) in keys else t
+                for t in _TAG.findall(text)]
+        gone = [(a["from"], a["to"]) for old, t in zip(_TAG.findall(text), tags) if old != t for a in [_attrs(t)]]
+        if not gone:
+            raise RuntimeError(f"{name}: junction links pass closer than a car's width without a custom shape "
+                               f"to drop: {found}")
+        _rewrite(con, text, tags)
+        dropped += gone
+
+
 def _ring_edges(net) -> set[str]:
     return {e for r in net.getRoundabouts() for e in r.getEdges()}
 
@@ -368,8 +411,11 @@ def write_turn_speeds(out_root: Path, name: str, tmp: Path, lat_acc: float = TUR
 
     explicit_connections(out_root, name, tmp)
     ring_arcs(out_root, name, tmp)
-    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)), withInternal=True)
     con = out_root / name / f"{name}.con.xml"
+    # the speeds of an earlier run go first: built with them, an internal lane's speed (the limit
+    # below) would be the cap itself, and a rerun would drop every cap as "at the lane's speed"
+    con.write_text(re.sub(r' speed="[^"]*"', "", con.read_text(encoding="utf-8")), encoding="utf-8")
+    net = sumolib.net.readNet(str(build_network(name, src_root=out_root, out_dir=tmp)), withInternal=True)
     text = con.read_text(encoding="utf-8")
     given = _tags(text)
     lines = []

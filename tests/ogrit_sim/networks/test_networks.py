@@ -491,28 +491,32 @@ def test_no_lane_turns_back_on_itself(name):
 
 
 @pytest.mark.parametrize("name", PAPER_SCENARIOS)
-def test_cars_on_links_that_are_not_foes_do_not_overlap_except_at_frankenburg(name):
+def test_cars_on_links_that_are_not_foes_do_not_overlap(name):
     """Two cars on the centre lines of junction links that SUMO's junction logic does not make foes
-    (its drivers do not yield, its junction collision check does not look) must not overlap. They do at
-    Frankenburg, as in the reference map (whose imported links cross): its through road's two
-    directions pass 0.75 m apart, centre to centre, in the junction, and the ego's right turn e0 -> e1
-    passes the opposite left turn 1.7 m apart (the closed loop's grazes there; docs/guide/closed-loop.md).
-    A change of any network that adds such a pair fails here."""
+    (its drivers do not yield, its junction collision check does not look) must not overlap. Frankenburg's
+    reference map has such links (its imported links cross; the sources followed them until 0.2, with the
+    through road's two directions 0.75 m apart in the junction): its through links and the ego's right
+    turn e0 -> e1 with the opposite left turn now run on netconvert's own shapes
+    (``tools/author_turns.py::separate_unguarded``). A change of any network that adds such a pair fails here."""
     net = sumolib.net.readNet(str(load_scenario(name).network_path), withInternal=True, withFoes=True)
-    found = unguarded_overlaps(net)
+    assert unguarded_overlaps(net) == []
     if name != "frankenburg":
-        assert found == []
         return
-    pairs = {frozenset((r["a"], r["b"])): r for r in found}
-    through = pairs[frozenset((":j0_4_0", ":j0_10_0"))]  # e1r -> e3 and e3r -> e1
-    assert through == found[0] and through["gap_m"] == pytest.approx(0.75, abs=0.05)
-    assert pairs[frozenset((":j0_6_0", ":j0_5_0"))]["gap_m"] == pytest.approx(1.7, abs=0.05)
-    assert len(found) == 4 and all(r["gap_m"] < 1.8 for r in found)
+    lane = {v: np.asarray(net.getLane(v).getShape())[:, :2] for v in (":j0_4_0", ":j0_10_0", ":j0_5_0", ":j0_6_0")}
+
+    def gap(a: str, b: str) -> float:
+        return min(float(np.hypot(*(lane[b] - p).T).min()) for p in lane[a])
+
+    assert gap(":j0_4_0", ":j0_10_0") > 2.5  # e1r -> e3 and e3r -> e1: the road's two directions
+    assert gap(":j0_6_0", ":j0_5_0") > 1.8  # e0 -> e1 and e1r -> e0r pass each other clear
     node = net.getNode("j0")
     conn = {c.getViaLaneID(): c for e in node.getIncoming() for ln in e.getLanes() for c in ln.getOutgoing()}
     a, b = node.getLinkIndex(conn[":j0_6_0"]), node.getLinkIndex(conn[":j0_5_0"])
-    assert not node.areFoes(a, b) and not node.areFoes(b, a)
+    assert not node.areFoes(a, b) and not node.areFoes(b, a)  # they are not foes: only the distance keeps them apart
     # a link pair SUMO does make foes is not reported, however close: e0 -> e2r crosses e1r -> e3
     a, b = node.getLinkIndex(conn[":j0_7_0"]), node.getLinkIndex(conn[":j0_4_0"])
     assert node.areFoes(a, b) or node.areFoes(b, a)
-    assert frozenset((":j0_7_0", ":j0_4_0")) not in pairs
+    import shapely
+
+    cross = [shapely.LineString(np.asarray(net.getLane(v).getShape())[:, :2]) for v in (":j0_7_0", ":j0_4_0")]
+    assert cross[0].intersects(cross[1])
