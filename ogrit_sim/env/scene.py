@@ -8,7 +8,7 @@ the other's: vehicles there would touch (entry and exit along both paths, cached
 *conflict point* of a path is its entry). A vehicle's *path* is a lane sequence starting at its lane (a goal's
 ``lane_path``, or its true SUMO route); :meth:`JunctionGeometry.to_conflict` gives the
 distance [m] along it to the conflict point with the ego's path (None when the path does not
-cross the ego's junction, does not conflict, or is already past the point).
+cross the ego's junction, does not conflict, or has left the conflict area; negative inside it).
 
 A :class:`Scene` is the ego's view at one decision: the ego's junction path, its distance to
 the stop line or its progress along the path, and the targets (every moving vehicle within
@@ -35,6 +35,7 @@ AREA_CLEARANCE = 2.5  # [m] centrelines closer than this: vehicles on the two pa
 AREA_STEP = 0.25  # [m] sampling of the paths for the conflict area
 UPSTREAM = 120.0  # [m] how far the approaches of conflicting paths are traced back (phantom vehicles)
 SCENE_RADIUS = 150.0  # [m] a scene holds the vehicles this close to the ego's junction
+PASSED = 20.0  # [m] a vehicle's front this far beyond a conflict area's exit has left it (longer than any vehicle)
 LEVELS = ("none", "buildings", "full")
 
 
@@ -196,13 +197,18 @@ class JunctionGeometry:
 
     def to_conflict(self, lane_path: tuple[str, ...], s: float, ego_via: tuple[str, ...],
                     junction: str) -> tuple[float, tuple[str, ...]] | None:
-        """(distance [m] from position ``s`` [m] on ``lane_path``'s first lane to the conflict point
-        with ``ego_via``, the path's internal lanes at the junction), or None (see the module docstring)."""
+        """(distance [m] from the front at position ``s`` [m] on ``lane_path``'s first lane to the
+        conflict point with ``ego_via``, the path's internal lanes at the junction), or None (see the
+        module docstring). The distance is negative for a vehicle inside the conflict area; it stays a
+        claim until its front is ``PASSED`` beyond the area's exit, so that the yield rule, which knows
+        its length, decides when its rear has left (a vehicle merging slowly into the ego's exit lane
+        fills the area for several seconds after it entered)."""
         run = self.junction_run(lane_path, junction) if lane_path else None
         if run is None or not self.conflicts(ego_via, run[1]):
             return None
-        d = run[0] + self.conflict_point(ego_via, run[1])[1] - s
-        return (d, run[1]) if d > -2.0 else None
+        _, _, t_in, t_out = self.conflict_area(ego_via, run[1])
+        d = run[0] + t_in - s
+        return (d, run[1]) if d + (t_out - t_in) > -PASSED else None
 
     def route_path(self, lane: str, edges: tuple[str, ...], junction: str) -> tuple[str, ...]:
         """The lane sequence from ``lane`` along the route ``edges`` (from ``lane``'s road on) through

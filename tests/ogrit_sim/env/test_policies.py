@@ -32,10 +32,10 @@ def _target(geo, vid, lane, s, speed, route, visible=True):
     return t
 
 
-def _scene(sc, geo, targets, *, speed=8.0, stop=20.0):
+def _scene(sc, geo, targets, *, speed=8.0, stop=20.0, via=None):
     from ogrit_sim.env.scene import Scene
 
-    via = _via(geo, "e1_0", "e3r")  # the minor road straight across (case a)
+    via = via or _via(geo, "e1_0", "e3r")  # default: the minor road straight across (case a)
     return Scene(time=0.0, ego_speed=speed, ego_via=via, stop_distance=stop, cleared=False, speed_limit=13.89,
                  junction_speed=min(geo.map.lane(v).speed for v in via), targets=targets, geometry=geo,
                  road_map=geo.map, scenario=sc, junction="j0", privileged=True)
@@ -134,6 +134,32 @@ def test_a_standing_ego_near_a_conflict_area_stays_until_the_vehicle_has_passed(
     inside = _scene(sc, geo, [near], speed=1.2, stop=0.0)  # its front already in the area: it clears it
     inside.ego_progress = s_e + 0.3
     assert oracle.stop_point(inside) is None
+
+
+def test_a_vehicle_inside_a_merge_area_is_yielded_to_until_its_rear_has_left(bend):
+    """Found in the closed loop (Frankenburg, case a): a slow right-turner merging into the ego's exit lane
+    was dropped from the claims 2 m after it entered the merge area, which runs to the paths' end, and
+    the oracle drove into it at 12.5 m/s. A claim now lasts until the yield rule finds its rear gone."""
+    from ogrit_sim.env.policies import CLEAR_MARGIN, claim_on, conflicting_in_time, parse_policy
+
+    sc, geo = bend
+    oracle, naive = parse_policy("oracle"), parse_policy("naive")
+    right = _via(geo, "e1_0", "e2r")  # the ego turns right from the minor road ...
+    major = _via(geo, "e0_0", "e2r")  # ... into the lane the major road's straight runs on
+    a_in, a_out, b_in, b_out = geo.conflict_area(right, major)
+    assert b_out - b_in > 6.0  # a merge: the area runs to the end of both paths
+    for inside in (0.5, 3.0, 6.0):  # the merging vehicle's front this far into the area, at 2 m/s
+        t = _target(geo, "5", major[0], b_in + inside - 2.25, 2.0, ("e0", "e2r"))
+        scene = _scene(sc, geo, [t], via=right)
+        c = claim_on(scene, t, t.true_path)
+        assert c is not None and c.distance == pytest.approx(-inside, abs=0.05), inside
+        assert conflicting_in_time(scene, c)
+        assert oracle.stop_point(scene) == pytest.approx(20.0) and naive.yields(scene)
+    # a claim whose rear is CLEAR_MARGIN past the area's exit no longer holds the ego
+    t = _target(geo, "5", major[0], b_in - 2.25, 2.0, ("e0", "e2r"))
+    c = claim_on(_scene(sc, geo, [t], via=right), t, t.true_path)
+    gone = type(c)(c.vehicle, c.via, -(b_out - b_in) - 4.5 - CLEAR_MARGIN - 0.1, 2.0, 4.5, c.priority)
+    assert not conflicting_in_time(_scene(sc, geo, [t], via=right), gone)
 
 
 def test_recognizer_policy_sums_the_conflicting_goals(bend):
