@@ -279,9 +279,9 @@ def separate_unguarded(out_root: Path, name: str, tmp: Path) -> list[tuple[str, 
     other unseen (:func:`ogrit_sim.networks.topology.unguarded_overlaps`). netconvert's own shapes run
     from lane end to lane start and keep the lanes of such links apart, so the custom shapes of the
     two links of the pair that overlaps most are dropped, then the network is built again and the
-    next pair still found is taken (a dropped shape often frees the other pairs of its link). Returns the ``(from, to)``
-    edge pairs whose shape was dropped; raises ``RuntimeError`` when a pair remains that has no custom
-    shape left to drop (the lanes themselves are too close)."""
+    next pair still found is taken (a dropped shape often frees the other pairs of its link). Returns
+    the ``(from, to)`` edge pairs whose shape was dropped; raises ``RuntimeError`` when the pair that
+    overlaps most has no custom shape left to drop (the lanes themselves are too close)."""
     import sumolib
 
     from ogrit_sim.networks.topology import unguarded_overlaps
