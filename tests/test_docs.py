@@ -168,6 +168,16 @@ def test_a_result_kind_is_rendered_when_its_file_is_there_and_left_out_when_not(
     assert f"## {kind.title}" in text and "ogrit-sim experiment x --out x" in text
 
 
+@pytest.mark.parametrize("folder, title", [("closed_loop_models", "Closed loop: the recognizers compared"),
+                                           ("closed_loop_places", "Closed loop: the other places")])
+def test_the_closed_loops_wider_sweeps_render_from_their_own_folders(rd, folder, title):
+    docs = {k: v for k, v in rd.load().items() if not k.startswith(f"{folder}/")}
+    assert f"## {title}" not in rd.render("results", docs)
+    text = rd.render("results", {**docs, f"{folder}/closed_loop.json": DESIGN_FORMATS["closed_loop.json"]})
+    section = text.split(f"## {title}", 1)[1].split("\n## ", 1)[0]
+    assert "`recognizer:ogrit@0.4`" in section and "ogrit-sim experiment x --out x" in section
+
+
 def test_refreshing_from_a_run_rewrites_the_machines_paths(rd, tmp_path):
     run = tmp_path / "my-demo"
     (run / "bendplatz").mkdir(parents=True)

@@ -17,7 +17,7 @@ formats in DESIGN.md) is a few lines here and its file in ``docs/data``.
 ``--from-demo DIR`` copies the demo's ``SCENARIO/metrics.json``, ``selection.json`` and figure, and the
 ``speed.json`` / ``verify.json`` that ``experiment speed`` / ``experiment verify`` wrote into the same
 folder; ``--from KIND=DIR`` copies another run's files (``cross-dataset``, ``stress``, ``closed-loop``,
-``closed-loop-models``, ``realism``, ``learning-curve``, ``fidelity`` (``network_fidelity.py --json-out``),
+``closed-loop-models``, ``closed-loop-places``, ``realism``, ``learning-curve``, ``fidelity`` (``network_fidelity.py --json-out``),
 ``paper`` (``experiment paper``'s ``within/`` and ``cross-dataset/`` metrics), and ``bench``: a folder of the benchmarks' ``--json-out`` files;
 ``KIND/NAME=DIR`` keeps a second run of a kind beside the first, e.g. ``learning-curve/per-scenario``). Paths of
 the machine that made them are rewritten to the run folder's name.
@@ -559,6 +559,21 @@ def render_closed_loop_models(files: Docs) -> str:
              "checks below are the default sweep's; most do not apply to these policies.", "",
              markdown(doc, provenance_line=False), "",
              "![closed loop: the recognizers compared](closed_loop_models.png)", "",
+             "*Unsafe rate against the time to clear the junction, one panel per case, 95 % intervals.*", ""]
+    return "\n".join(parts + [made_by(doc), ""])
+
+
+@renderer("closed-loop-places", "results", "Closed loop: the other places",
+          "closed_loop_places/closed_loop.json")
+def render_closed_loop_places(files: Docs) -> str:
+    """The catalogue's cases at the other places (a wider sweep than the default command's)."""
+    from experiments.closed_loop.report import markdown
+
+    doc = files["closed_loop_places/closed_loop.json"]
+    parts = ["The cases of the other places' scenario files with the policies that need no model, a wider sweep "
+             "than the default command's (see [Closed loop](guide/closed-loop.md#results)).", "",
+             markdown(doc, provenance_line=False), "",
+             "![closed loop: the other places](closed_loop_places.png)", "",
              "*Unsafe rate against the time to clear the junction, one panel per case, 95 % intervals.*", ""]
     return "\n".join(parts + [made_by(doc), ""])
 
@@ -1206,6 +1221,7 @@ FROM_KINDS = {  # --from KIND=DIR: files copied (glob under DIR) -> folder under
     "stress": (("stress.json",), "stress/SCENARIO"),  # SCENARIO: the file's own "scenario"
     "closed-loop": (("closed_loop.json",), ""),
     "closed-loop-models": (("closed_loop.json",), "closed_loop_models"),  # the recognizers compared
+    "closed-loop-places": (("closed_loop.json",), "closed_loop_places"),  # the other places' cases
     "realism": (("realism.json",), ""),
     "fidelity": (("network_fidelity.json",), ""),
     "paper": (("within/*/metrics.json", "cross-dataset/*/metrics.json", "timing.json", "within/selection.json",
@@ -1219,6 +1235,7 @@ MERGED_KINDS = ("bench",)  # a folder of independent files: the ones given repla
 FIGURES = {"cross-dataset": (("true_goal_prob.png", "cross_dataset.png"),),  # (in the run, in docs/) pairs
            "closed-loop": (("closed_loop.png", "closed_loop.png"),),
            "closed-loop-models": (("closed_loop.png", "closed_loop_models.png"),),
+           "closed-loop-places": (("closed_loop.png", "closed_loop_places.png"),),
            "paper": (("within/true_goal_prob.png", "paper_true_goal_prob.png"),
                      ("cross-dataset/true_goal_prob.png", "paper_cross_true_goal_prob.png"))}  # stress: tools/stress_docs.py draws its figures
 
