@@ -16,7 +16,12 @@ at this trial length: the limit lies in the measurements, not in the optimiser.
         [--seeds 3] [--jobs 2] [--duration S] [--json-out FILE]
 
 ``DIR`` is a ``calibration_recovery.py --work`` folder (its ``truth_SCENARIO.toml`` and
-``calibrated_SCENARIO.calibration/setup.json``); trials run on local processes.
+``calibrated_SCENARIO.calibration/setup.json``); trials run on local processes. The objective is the
+recovery run's (its ``setup.json``): the distributions' distance (sixteen scaled W1), or for a run of
+``--objective moments`` (the default of ``calibrate``) the sum of squared residuals of the moments
+(:mod:`experiments.calibration.moments`, in units of their sampling error [se]). For the moments it also
+gives each moment's paired *shift* [se] per step: how many of its standard errors a 10 % step moves it.
+A parameter whose own moment a step shifts by less than about 2 se is lost in the recording's noise.
 """
 
 from __future__ import annotations
@@ -42,6 +47,17 @@ def recorded_profile(name: str, work: Path) -> dict:
     return profile(measure_recordings(load_scenario(name), work / "recordings")[1].values)
 
 
+def recorded_moments(name: str, work: Path) -> dict:
+    """The moments of the recovery run's recording (``WORK/recordings/NAME``), measured with the current
+    statistics, as ``calibrate --objective moments`` measures them."""
+    from experiments.calibration.moments import measure_moments
+    from experiments.calibration.runner import measure_recordings
+    from recognizer.scenario import load_scenario
+
+    sc = load_scenario(name)
+    return measure_moments(measure_recordings(sc, work / "recordings")[1].values, sc.demand.speed_limit)
+
+
 def trial_specs(name: str, work: Path, step: float, seeds: int,
                 duration: float | None = None) -> tuple[list[dict], dict]:
     """The trials of one scenario: (specs, the known parameters); each spec's ``number`` encodes
@@ -56,6 +72,9 @@ def trial_specs(name: str, work: Path, step: float, seeds: int,
         raise SystemExit(f"{work}: no recovery run of {name} (run calibration_recovery.py --work {work} first)")
     setup = json.loads(setup_path.read_text(encoding="utf-8"))
     recorded = recorded_profile(name, work)
+    objective = setup.get("objective", "distributions")  # files of before --objective: distributions
+    extra = {"objective": "moments", "recorded_moments": recorded_moments(name, work)} if objective == "moments" \
+        else {}
     truth_sc = apply_overlay(load_scenario(name), read_overlay(truth_path))
     truth = {p.name: float(getattr(truth_sc.drivers, p.name)) for p in PARAMETERS}
     bounds = {p.name: (p.low, p.high) for p in PARAMETERS}
@@ -70,8 +89,19 @@ def trial_specs(name: str, work: Path, step: float, seeds: int,
             specs.append({"scenario": name, "seed": int(setup["seed"]) + k,
                           "duration": float(duration or setup["duration"]),
                           "tables": setup["tables"], "recorded": recorded, "number": len(specs),
-                          "params": params, "key": (param, d, k)})
+                          "params": params, "key": (param, d, k), **extra})
     return specs, truth
+
+
+def moment_parts(result: dict) -> dict:
+    """A moments trial's result with ``parts`` its squared residual per moment (what its ``value`` sums)
+    and ``shifts`` the signed residuals [se]; a distributions trial's unchanged."""
+    from experiments.calibration.moments import NAMES
+
+    if result.get("residuals") is None:
+        return result
+    r = [float(x) for x in result["residuals"]]
+    return {**result, "parts": {n: x * x for n, x in zip(NAMES, r)}, "shifts": dict(zip(NAMES, r))}
 
 
 def noise_weights(recorded: dict) -> dict[str, float]:
@@ -95,7 +125,8 @@ def summarise(specs: list[dict], results: dict[int, dict], seeds: int) -> dict:
     standard error over seeds, per statistic), and the noise of the known parameters' distance. A
     statistic *sees* a parameter when both steps raise its part by more than 2 standard errors; the
     verdict is also given for the objective weighted by :func:`noise_weights` (the same trials)."""
-    weights = noise_weights(specs[0]["recorded"]) if specs and specs[0].get("recorded") else {}
+    moments = bool(specs) and specs[0].get("objective") == "moments"
+    weights = noise_weights(specs[0]["recorded"]) if specs and specs[0].get("recorded") and not moments else {}
     base = {s["key"][2]: results[s["number"]] for s in specs if s["key"][0] is None}
     floor = [base[k]["value"] for k in range(seeds)]
     rows = {}
@@ -108,6 +139,8 @@ def summarise(specs: list[dict], results: dict[int, dict], seeds: int) -> dict:
                                                     {"value": s["params"][param], "rise": [], "parts": []})
         row["rise"].append(r["value"] - b["value"])
         row["parts"].append({st: r["parts"][st] - b["parts"][st] for st in b["parts"]})
+        if moments:
+            row.setdefault("shifts", []).append({m: r["shifts"][m] - b["shifts"][m] for m in b["shifts"]})
     for param, dirs in rows.items():
         for row in dirs.values():
             rise = row.pop("rise")
@@ -116,16 +149,26 @@ def summarise(specs: list[dict], results: dict[int, dict], seeds: int) -> dict:
             row["stands_out"] = bool(row["rise_mean"] > 2 * row["rise_sem"]) if len(rise) > 1 else None
             row["parts_mean"] = {st: statistics.fmean(p[st] for p in parts) for st in parts[0]}
             row["parts_sem"] = {st: _mean_sem([p[st] for p in parts])[1] for st in parts[0]}
+            if moments:
+                shifts = row.pop("shifts")
+                row["shift_mean"] = {m: statistics.fmean(x[m] for x in shifts) for m in shifts[0]}
+                row["shift_sem"] = {m: _mean_sem([x[m] for x in shifts])[1] for m in shifts[0]}
+                continue
             weighted = [sum(weights.get(st, 1.0) * v for st, v in p.items()) for p in parts]
             m, se = _mean_sem(weighted)
             row["weighted"] = {"rise_mean": m, "rise_sem": se, "stands_out": bool(m > 2 * se) if len(rise) > 1 else None}
         dirs["identifiable"] = all(dirs[x]["stands_out"] for x in ("up", "down"))
-        dirs["identifiable_weighted"] = all(dirs[x]["weighted"]["stands_out"] for x in ("up", "down"))
+        if moments:
+            from experiments.calibration.moments import MOMENTS
+
+            dirs["own_moment"] = next((m.name for m in MOMENTS if m.parameter == param), None)
+        else:
+            dirs["identifiable_weighted"] = all(dirs[x]["weighted"]["stands_out"] for x in ("up", "down"))
         dirs["seen_by"] = [st for st in dirs["up"]["parts_mean"]
                            if all(dirs[x]["parts_mean"][st] > 2 * dirs[x]["parts_sem"][st] for x in ("up", "down"))]
     return {"floor": {"values": floor, "mean": statistics.fmean(floor),
                       "sd": statistics.stdev(floor) if len(floor) > 1 else float("nan")}, "parameters": rows,
-            "weights": weights}
+            "weights": weights, "objective": "moments" if moments else "distributions"}
 
 
 def main(argv=None) -> int:
@@ -155,19 +198,32 @@ def main(argv=None) -> int:
                                                                        for s in specs]):
             if r.get("value") is None:
                 raise SystemExit(f"{name}: trial {i} failed: {r.get('error')}")
-            results[specs[i]["number"]] = r
+            results[specs[i]["number"]] = moment_parts(r)
         summary = summarise(specs, results, args.seeds)
         summary.update(truth=truth, wall_s=round(time.perf_counter() - t0, 1), trials=len(specs),
                        duration=specs[0]["duration"])
         out[name] = summary
         fl = summary["floor"]
-        print(f"\n{name}: {len(specs)} trials of {summary['duration']:g} s in {summary['wall_s']:.0f} s; distance at the known parameters "
-              f"{fl['mean']:.3f} (sd {fl['sd']:.3f} over {args.seeds} trial seeds)")
-        print(f"  {'parameter':18s} {'known':>7s}  rise of the distance for -{100 * args.step:.0f} % / "
+        moments = summary["objective"] == "moments"
+        what = "the moments' objective [se^2]" if moments else "distance"
+        print(f"\n{name}: {len(specs)} trials of {summary['duration']:g} s in {summary['wall_s']:.0f} s; {what} at the "
+              f"known parameters {fl['mean']:.3f} (sd {fl['sd']:.3f} over {args.seeds} trial seeds)")
+        print(f"  {'parameter':18s} {'known':>7s}  rise of the {what} for -{100 * args.step:.0f} % / "
               f"+{100 * args.step:.0f} % (mean ± se over seeds)   identifiable at {100 * args.step:.0f} %")
         for param, dirs in summary["parameters"].items():
             cells = "   ".join(f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up"))
-            print(f"  {param:18s} {truth[param]:7.3g}  {cells}   {'yes' if dirs['identifiable'] else 'no'}")
+            own = dirs.get("own_moment")
+            shift = f"   its moment {own} shifts {dirs['down']['shift_mean'][own]:+.2f} / " \
+                f"{dirs['up']['shift_mean'][own]:+.2f} se" if own else ""
+            print(f"  {param:18s} {truth[param]:7.3g}  {cells}   {'yes' if dirs['identifiable'] else 'no'}{shift}")
+        if moments:
+            print("  the moments each parameter shifts most (paired shift of the residual [se], -step / +step):")
+            for param, dirs in summary["parameters"].items():
+                top = sorted(dirs["up"]["shift_mean"], key=lambda m: -abs(dirs["up"]["shift_mean"][m]
+                                                                          - dirs["down"]["shift_mean"][m]))[:3]
+                print(f"    {param:18s} " + ", ".join(f"{m} {dirs['down']['shift_mean'][m]:+.2f} / "
+                                                       f"{dirs['up']['shift_mean'][m]:+.2f}" for m in top))
+            continue
         print("  weighted by the inverse split-half noise of each statistic (the same trials):")
         for param, dirs in summary["parameters"].items():
             cells = "   ".join(f"{dirs[x]['weighted']['rise_mean']:+.2f} ± {dirs[x]['weighted']['rise_sem']:.2f}"

@@ -323,6 +323,28 @@ def test_a_second_sensitivity_run_is_rendered_after_the_first_without_its_introd
     assert "| tau | 1.400 | +0.100 ± 0.010 | +0.200 ± 0.010 | yes | speed +0.150 | **no** | speed |" in text
 
 
+def test_a_sensitivity_run_of_the_moments_renders_with_its_own_explanation_and_shifts(rd):
+    """A run of the moments' objective: its own heading and columns (the shift of the parameter's own moment
+    [se]), after the distributions' runs, whatever the order of the files."""
+    def dirs(r, shift):
+        return {"rise_mean": r, "rise_sem": 0.5, "stands_out": r > 1.0, "parts_mean": {"headway": r, "turn": 0.1},
+                "parts_sem": {"headway": 0.5, "turn": 0.1}, "shift_mean": {"headway": shift, "turn": 0.0},
+                "shift_sem": {"headway": 0.1, "turn": 0.1}}
+    sc = {"trials": 51, "duration": 1800.0, "floor": {"mean": 7.5, "sd": 2.0}, "truth": {"tau": 1.4},
+          "objective": "moments", "parameters": {"tau": {"down": dirs(9.0, -3.0), "up": dirs(8.0, 2.9), "identifiable": True,
+                                 "own_moment": "headway", "seen_by": ["headway"]}}}
+    moments = {"settings": {"step": 0.1, "seeds": 3}, "provenance": PROV, "scenarios": {"heckstrasse": sc}}
+    old = {"settings": {"step": 0.1, "seeds": 3}, "provenance": PROV,
+           "scenarios": {"heckstrasse": {"trials": 51, "duration": 600.0, "floor": {"mean": 5.0, "sd": 1.0},
+                                         "truth": {"tau": 1.4}, "parameters": {}}}}
+    text = rd.render_calibration({"calibration_sensitivity_moments.json": moments, "calibration_sensitivity.json": old})
+    assert text.index("### Which parameters the objective can tell apart") \
+        < text.index("#### The default objective: the moments")
+    assert "objective at the known parameters 7.50 se² (sd 2.00 over the seeds)" in text
+    assert "| tau | 1.400 | +9.00 ± 0.50 | +8.00 ± 0.50 | yes | headway -3.00 / +2.90 | headway +8.50, turn +0.10 |" \
+        in text
+
+
 def test_a_second_recovery_run_is_rendered_after_the_first_without_its_introduction(rd):
     """``calibration_recovery.json`` first with the explanation, a run of longer trials after it, each with its
     own table; a run's settings name its trial length."""

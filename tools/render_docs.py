@@ -1027,6 +1027,8 @@ def render_sensitivity(doc: dict, intro: bool = True) -> str:
     (``benchmarks/calibration_sensitivity.py``); ``intro``: with the heading and what the columns mean."""
     st = doc.get("settings", {})
     step = 100 * st.get("step", 0.1)
+    if _of_moments(doc):
+        return render_moments_sensitivity(doc, step)
     if not intro:
         lengths = sorted({sc.get("duration") for sc in doc["scenarios"].values() if sc.get("duration")})
         parts = [f"The same measurement with trials of {', '.join(f'{x:g}' for x in lengths) or '?'} s:", ""]
@@ -1044,6 +1046,44 @@ def render_sensitivity(doc: dict, intro: bool = True) -> str:
                   "recording instead of its spread (the inverse-noise weighting of the method of simulated moments); "
                   "*seen by*: the statistics that both steps raise by more than two standard errors on their own.", ""]
     return "\n".join(parts + _sensitivity_tables(doc, step) + [made_by(doc), ""])
+
+
+def _of_moments(doc: dict) -> bool:
+    """Whether a sensitivity run measured the moments' objective (files of before: the distributions')."""
+    return bool(doc["scenarios"]) and all(sc.get("objective") == "moments" for sc in doc["scenarios"].values())
+
+
+def render_moments_sensitivity(doc: dict, step: float) -> str:
+    """The sensitivity run of the default objective, the moments: per parameter the paired rise of the sum of
+    squared residuals, and how far each step shifts the moment made for it, in its standard errors."""
+    st = doc.get("settings", {})
+    parts = ["#### The default objective: the moments", "",
+             f"The same measurement of `--objective moments` (a recovery run of the moments; {st.get('seeds', '?')} "
+             "trial seeds, paired). A cell is the rise of the moments' objective, the sum of squared residuals "
+             "[se²], over the known parameters'. *Its moment*: the moment made for the parameter, and how far "
+             f"the −{step:.0f} % / +{step:.0f} % step shifts it, in its standard errors (the recording's and the "
+             "trial's combined; mean over the seeds). A shift within ±2 se is inside the sampling noise: no fit "
+             "can place the parameter better than that step. *Moves most*: the moments whose squared residual "
+             "rises most (mean over both steps).", ""]
+    for name, sc in doc["scenarios"].items():
+        fl = sc["floor"]
+        rows = []
+        for param, dirs in sc["parameters"].items():
+            both = {k: (dirs["down"]["parts_mean"][k] + dirs["up"]["parts_mean"][k]) / 2
+                    for k in dirs["down"]["parts_mean"]}
+            top = sorted(both, key=both.get, reverse=True)[:2]
+            own = dirs.get("own_moment")
+            shift = "-" if own is None else \
+                f"{own} {dirs['down']['shift_mean'][own]:+.2f} / {dirs['up']['shift_mean'][own]:+.2f}"
+            rows.append([param, fmt(sc["truth"][param])]
+                        + [f"{dirs[x]['rise_mean']:+.2f} ± {dirs[x]['rise_sem']:.2f}" for x in ("down", "up")]
+                        + ["yes" if dirs["identifiable"] else "**no**", shift,
+                           ", ".join(f"{k} {both[k]:+.2f}" for k in top)])
+        head = ["parameter", "known", f"-{step:.0f} %", f"+{step:.0f} %", "identifiable", "its moment [se]",
+                "moves most"]
+        parts += [f"**{name}**: {sc['trials']} trials of {sc['duration']:g} s; objective at the known parameters "
+                  f"{fl['mean']:.2f} se² (sd {fl['sd']:.2f} over the seeds).", "", table(head, rows), ""]
+    return "\n".join(parts + [made_by(doc), ""])
 
 
 def _weighted(doc: dict) -> bool:

@@ -89,3 +89,54 @@ def test_a_trial_length_out_of_bounds_is_a_usage_error(sens, tmp_path, duration,
     with pytest.raises(SystemExit) as e:
         sens.main(["--work", str(_work(tmp_path)), "--duration", duration])
     assert e.value.code == 2 and "--duration must lie in [60, 86400] s" in capsys.readouterr().err
+
+
+def _moments_work(tmp_path: Path) -> Path:
+    """A recovery folder of ``--objective moments``."""
+    work = _work(tmp_path)
+    setup = work / "calibrated_heckstrasse.calibration" / "setup.json"
+    setup.write_text(json.dumps({"seed": 7, "duration": 1800.0, "tables": {}, "recorded": {},
+                                 "objective": "moments"}))
+    return work
+
+
+def test_a_moments_run_is_measured_on_its_own_objective_with_each_moments_shift(sens, tmp_path, monkeypatch):
+    """With a moments recovery run each trial is asked for the moments' objective (the recording's moments
+    measured now), the parts are the squared residuals and each step's paired shift of every moment [se]
+    is given, with the moment made for the parameter named."""
+    from experiments.calibration.moments import NAMES
+
+    recorded = {n: {"value": 1.0, "se": 0.1, "n": 50} for n in NAMES}
+    monkeypatch.setattr(sens, "recorded_moments", lambda name, work: recorded)
+    specs, _ = sens.trial_specs("heckstrasse", _moments_work(tmp_path), 0.1, 3)
+    assert {s["objective"] for s in specs} == {"moments"} and specs[0]["recorded_moments"] is recorded
+    base = {0: 0.5, 1: -0.5, 2: 0.0}  # the headway residual at the known parameters, seed by seed
+    results = {}
+    for s in specs:
+        param, d, k = s["key"]
+        r = dict.fromkeys(NAMES, 0.0)
+        r["headway"] = base[k] + (3.0 * d if param == "tau" else 0.0)  # tau's 10 % moves its moment 3 se
+        if param == "min_gap":
+            r["standstill"] = base[k] + 0.5 * d  # min_gap's moves its own half a standard error
+        res = [r[n] for n in NAMES]
+        results[s["number"]] = sens.moment_parts({"value": float(sum(x * x for x in res)), "residuals": res,
+                                                  "parts": {"speed": 9.9}})
+    out = sens.summarise(specs, results, 3)
+    assert out["objective"] == "moments" and out["weights"] == {}
+    tau, mg = out["parameters"]["tau"], out["parameters"]["min_gap"]
+    assert tau["own_moment"] == "headway" and mg["own_moment"] == "standstill"
+    assert tau["down"]["shift_mean"]["headway"] == pytest.approx(-3.0)
+    assert tau["up"]["shift_mean"]["headway"] == pytest.approx(3.0)
+    assert tau["up"]["shift_sem"]["headway"] == pytest.approx(0.0)  # paired: the seed's draw cancels
+    assert tau["identifiable"] and tau["seen_by"] == ["headway"]
+    assert "speed" not in tau["up"]["parts_mean"]  # the distributions' parts are replaced by the moments'
+    assert tau["up"]["rise_mean"] == pytest.approx(9.0)  # (r + 3)^2 - r^2 = 9 + 6 r, r's mean 0
+    assert mg["up"]["shift_mean"]["standstill"] == pytest.approx(0.5) and not mg["identifiable"]
+    assert "identifiable_weighted" not in tau
+
+
+def test_a_distributions_run_keeps_its_objective(sens, tmp_path):
+    specs, _ = sens.trial_specs("heckstrasse", _work(tmp_path), 0.1, 2)  # setup.json without "objective"
+    assert all("objective" not in s and "recorded_moments" not in s for s in specs)
+    r = {"value": 1.0, "parts": {"speed": 1.0}}
+    assert sens.moment_parts(r) is r
