@@ -528,3 +528,27 @@ def test_bendplatz_more_data_block_pairs_the_seeds_and_draws_its_conclusion_from
     assert "rises from 0.620 at 5 minutes to 0.650 at 45" in block and "above 6 of the curve's 6 draws" in block
     assert "`ogrit-sim experiment within --out seedK --seed K --max-recordings 2 --models ogrit`" in block
     assert "So neither more data nor training on Bendplatz alone lowers OGRIT" not in block  # no sharing run given
+
+
+def test_a_failed_finding_of_the_demo_shows_its_analysis_and_this_runs_own_interval(rd):
+    """Bendplatz's OGRIT-Oracle - OGRIT beyond the tolerance: the page gives the seeds' analysis and the run's
+    paired interval (OGRIT-Oracle - OGRIT, the stored ogrit - ogrit_oracle turned round); a FAIL without a
+    paired block gets the analysis alone; the report's one-line why names the analysis page."""
+    from experiments.evaluation.findings import check_findings
+
+    def doc(paired):
+        d = {"scenario": "bendplatz", "models": {"ogrit": {"true_goal_prob": 0.60},
+                                                 "ogrit_oracle": {"true_goal_prob": 0.66}}}
+        if paired:
+            d["paired"] = {"ogrit-ogrit_oracle": {"diff": -0.06, "se": 0.03, "ci95": [-0.12, 0.0], "vehicles": 60}}
+        return d
+
+    for with_paired in (True, False):
+        docs = [doc(with_paired)]
+        checks = [c for c in check_findings(docs) if c.finding == "oracle_close"]
+        assert [c.ok for c in checks] == [False]
+        (text,) = rd._analysis("oracle_close", checks, docs)
+        assert text.startswith("Bendplatz's FAIL is variance") and "heckstrasse_analysis.md#4-" in text
+        assert ("This run: paired ogrit_oracle - ogrit = +0.060 [+0.000, +0.120] over 60 target vehicles"
+                in text) is with_paired
+        assert "analysis: `docs/heckstrasse_analysis.md`" in checks[0].markdown()

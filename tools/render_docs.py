@@ -149,6 +149,12 @@ FINDING_ANALYSIS = {  # (finding, scope of a FAIL) -> the analysis shown under i
         "of 5), each test recording holding only 47-63 vehicles. Where GRIT wins, its one-split per-goal tree gives "
         "the wrong alternative a much lower likelihood; the analysis, with an ablation of GRIT's differences, is in "
         "[Heckstrasse: GRIT vs OGRIT](heckstrasse_analysis.md).",
+    ("oracle_close", "bendplatz"):
+        "Bendplatz's FAIL is variance: over five seeds of the demo's settings (code 122326b) OGRIT-Oracle - OGRIT "
+        "there is +0.054, +0.002, +0.017, -0.029 and -0.045 (mean +0.000), every interval resampling whole test "
+        "vehicles contains 0, and only seed 0, the demo's, is beyond the tolerance; its lambda was chosen on "
+        "validation scores 0.002 apart, and at the grid's strongest pruning its gap is +0.030 "
+        "([Heckstrasse analysis, section 4](heckstrasse_analysis.md#4-bendplatzs-ogrit-oracle-ogrit-in-the-demo-of-122326b-variance-too)).",
     ("ogrit_above_igp2", "heckstrasse"): "The paper found IGP2 ahead at Heckstrasse too.",
     ("lstm_highest", "overall"):
         "Not on the demo's data. The LSTM is trained with the paper's settings (64 hidden, 725 fully connected, "
@@ -167,11 +173,16 @@ IGP2_NOTE = ("IGP2 is weakest at Neuweiler, near uniform over the roundabout's e
 
 def _analysis(finding: str, checks: list, docs: list[dict]) -> list[str]:
     """What the page says under a finding's lines: each FAIL's analysis (or its one-sentence why)."""
+    from experiments.evaluation.findings import evidence
+
     out = []
     for c in checks:
         if not c.ok:
             text = FINDING_ANALYSIS.get((finding, c.scope))
             out.append(text if text else f"{c.scope}: {c.markdown().split('Why: ', 1)[-1]}.")
+            paired = evidence(c, docs).removeprefix("; ")  # this run's own interval, when it has one
+            if paired:
+                out[-1] += f" This run: {paired}."
     if finding == "oracle_close":
         below = [d["scenario"] for d in docs if {"ogrit", "ogrit_oracle"} <= set(d["models"])
                  and d["models"]["ogrit_oracle"]["true_goal_prob"] < d["models"]["ogrit"]["true_goal_prob"]]

@@ -59,7 +59,10 @@ FINDINGS = (
                            f"{RESULTS_PAGE}#at-the-datasets-scale-the-paper-preset")}),
     Finding("oracle_close", "OGRIT close to OGRIT-Oracle",
             f"OGRIT is close to OGRIT-Oracle, which sees every feature even when occluded (here: within "
-            f"{OGRIT_ORACLE_TOLERANCE} true-goal probability).", {}),
+            f"{OGRIT_ORACLE_TOLERANCE} true-goal probability).",
+            {"bendplatz": ("over five seeds of the demo's settings Bendplatz's OGRIT-Oracle - OGRIT averages 0 and "
+                           "changes sign, every interval of whole test vehicles containing 0, so one seed beyond the "
+                           "tolerance is a tail draw of some 60 test vehicles", "docs/heckstrasse_analysis.md")}),
     Finding("ogrit_above_igp2", "OGRIT above IGP2",
             "OGRIT is above IGP2 (inverse planning), except possibly at Heckstrasse.",
             {"heckstrasse": ("the paper found IGP2 ahead at Heckstrasse too", f"{RESULTS_PAGE}#ogrit-above-igp2")}),
@@ -225,8 +228,8 @@ def evidence(check: Check, docs: Sequence[Mapping]) -> str:
                     "the whole interval beyond the tolerance" if lo > tol else "the interval straddles the tolerance")
         return "the interval excludes 0" if lo > 0 or hi < 0 else "the interval includes 0: no clear order"
 
-    def cell(e: Mapping) -> str:
-        return f"{e['diff']:+.3f} [{e['ci95'][0]:+.3f}, {e['ci95'][1]:+.3f}]"
+    def cell(e: Mapping) -> str:  # (+ 0.0: a bound turned round from 0 is 0, not -0)
+        return f"{e['diff'] + 0.0:+.3f} [{e['ci95'][0] + 0.0:+.3f}, {e['ci95'][1] + 0.0:+.3f}]"
 
     if check.finding in FINDING_PAIRS:
         doc = next((d for d in docs if d.get("scenario") == check.scope), None)
