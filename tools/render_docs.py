@@ -1080,21 +1080,25 @@ def render_moments_sensitivity(doc: dict, step: float) -> str:
         fl = sc["floor"]
         rows = []
         for param, dirs in sc["parameters"].items():
-            both = {k: (dirs["down"]["parts_mean"][k] + dirs["up"]["parts_mean"][k]) / 2
-                    for k in dirs["down"]["parts_mean"]}
-            top = sorted(both, key=both.get, reverse=True)[:2]
             own = dirs.get("own_moment")
             shift = "-" if own is None else \
                 f"{own} {dirs['down']['shift_mean'][own]:+.2f} / {dirs['up']['shift_mean'][own]:+.2f}"
             rows.append([param, fmt(sc["truth"][param])]
                         + [f"{dirs[x]['rise_mean']:+.2f} ± {dirs[x]['rise_sem']:.2f}" for x in ("down", "up")]
                         + ["yes" if dirs["identifiable"] else "**no**", shift,
-                           ", ".join(f"{k} {both[k]:+.2f}" for k in top)])
+                           ", ".join(f"{k} {v:+.2f}" for k, v in _moves_most(dirs))])
         head = ["parameter", "known", f"-{step:.0f} %", f"+{step:.0f} %", "identifiable", "its moment [se]",
                 "moves most"]
         parts += [f"**{name}**: {sc['trials']} trials of {sc['duration']:g} s; objective at the known parameters "
                   f"{fl['mean']:.2f} se² (sd {fl['sd']:.2f} over the seeds).", "", table(head, rows), ""]
     return "\n".join(parts + [made_by(doc), ""])
+
+
+def _moves_most(dirs: dict, n: int = 2) -> list[tuple[str, float]]:
+    """The ``n`` parts of the objective (statistics or moments) a parameter's steps raise most: (name, mean rise
+    over both steps), largest first."""
+    both = {k: (dirs["down"]["parts_mean"][k] + dirs["up"]["parts_mean"][k]) / 2 for k in dirs["down"]["parts_mean"]}
+    return [(k, both[k]) for k in sorted(both, key=both.get, reverse=True)[:n]]
 
 
 def _weighted(doc: dict) -> bool:
@@ -1108,12 +1112,9 @@ def _sensitivity_tables(doc: dict, step: float) -> list[str]:
         fl = sc["floor"]
         rows = []
         for param, dirs in sc["parameters"].items():
-            both = {k: (dirs["down"]["parts_mean"][k] + dirs["up"]["parts_mean"][k]) / 2
-                    for k in dirs["down"]["parts_mean"]}
-            top = sorted(both, key=both.get, reverse=True)[:2]
             row = [param, fmt(sc["truth"][param])] \
                 + [f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up")] \
-                + ["yes" if dirs["identifiable"] else "**no**", ", ".join(f"{k} {both[k]:+.3f}" for k in top)]
+                + ["yes" if dirs["identifiable"] else "**no**", ", ".join(f"{k} {v:+.3f}" for k, v in _moves_most(dirs))]
             if weighted:
                 row += ["yes" if dirs["identifiable_weighted"] else "**no**", ", ".join(dirs["seen_by"]) or "-"]
             rows.append(row)
