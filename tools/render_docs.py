@@ -1114,7 +1114,8 @@ def _sensitivity_tables(doc: dict, step: float) -> list[str]:
         for param, dirs in sc["parameters"].items():
             row = [param, fmt(sc["truth"][param])] \
                 + [f"{dirs[x]['rise_mean']:+.3f} ± {dirs[x]['rise_sem']:.3f}" for x in ("down", "up")] \
-                + ["yes" if dirs["identifiable"] else "**no**", ", ".join(f"{k} {v:+.3f}" for k, v in _moves_most(dirs))]
+                + ["yes" if dirs["identifiable"] else "**no**",
+                   ", ".join(f"{k} {v:+.3f}" for k, v in _moves_most(dirs))]
             if weighted:
                 row += ["yes" if dirs["identifiable_weighted"] else "**no**", ", ".join(dirs["seen_by"]) or "-"]
             rows.append(row)
