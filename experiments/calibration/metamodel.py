@@ -26,6 +26,15 @@ over a round's trials averages that noise out, and its slopes tell which paramet
 inform (:func:`~experiments.calibration.moments.identifiability`). No library does this sequential
 design for a simulator (SciPy gives the LHS and the bounded solve), hence the forty lines below.
 
+Every trial's parameters lie on a grid of :data:`DECIMALS` decimals, the precision at which the overlay writes
+``[drivers]``, so the overlay's parameters are the answer trial's exactly (:func:`on_grid`: the design's points
+and each new centre are rounded). Without it the fit took another path on another machine: the last bits of
+its least squares depend on the BLAS kernel the CPU selects (OpenBLAS's ``OPENBLAS_CORETYPE=SkylakeX`` or
+``Sandybridge`` instead of this machine's Haswell kernel moved Neuweiler's first new centre by 1.4e-15 of an
+interval), and SUMO's run depends on a parameter's last bit (that centre, run, gave squared residuals of 22.0
+instead of 27.1). Rounded, two machines part only when a centre falls within rounding error of a grid line's
+midpoint.
+
 Resuming: the designs are seeded and the trials share one seed, so a resumed calibration replays the
 fit from the start, and each trial it asks for that is already in ``STATE/trials`` (the same
 parameters to the last bit) is read instead of run. ``STATE/metamodel.json`` holds the newest round's
@@ -48,10 +57,18 @@ ROUND_TRIALS = 19  # trials a round: the regression's 9 coefficients and as many
 DESIGN_RADIUS = 0.25  # of each parameter's interval, to either side of the centre, in the first round
 REJECT_SD = 2.0  # a new centre is undone when it is this many noise sds worse than the previous one
 RIDGE = 4.0  # [se] the cost of a parameter a whole interval from the scenario's own value (a prior of sd interval / 4)
+DECIMALS = 4  # every trial's parameters are rounded to this many decimals (the overlay's precision)
 
 
 class _BudgetSpent(Exception):
     pass
+
+
+def on_grid(x) -> np.ndarray:
+    """``x`` rounded to :data:`DECIMALS` decimals, each value by Python's correctly rounded :func:`round` (the
+    same bits on every machine, and the same values the overlay writes)."""
+    a = np.asarray(x, float)
+    return np.array([round(float(v), DECIMALS) for v in a.ravel()], float).reshape(a.shape)
 
 
 def _key(params: Mapping[str, float], names) -> tuple[float, ...]:
@@ -115,13 +132,14 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
     rec = setup["recorded_moments"]
     target = np.array([np.nan if rec[m]["value"] is None else rec[m]["value"] for m in moment_names])
     rec_se = np.array([np.nan if rec[m]["se"] is None else rec[m]["se"] for m in moment_names])
-    centre = prior = np.clip(np.array([float(setup["defaults"][n]) for n in names]), lo, hi)
+    prior = np.clip(np.array([float(setup["defaults"][n]) for n in names]), lo, hi)
+    centre = on_grid(prior)
     trials = load_trials(state, parameters)
     known: dict[tuple[float, ...], Trial] = {_key(t.params, names): t for t in trials}
     (state / "trials").mkdir(parents=True, exist_ok=True)
 
     def run(points: np.ndarray) -> list[Trial]:
-        want = [_key(dict(zip(names, map(float, p))), names) for p in points]
+        want = [_key(dict(zip(names, map(float, p))), names) for p in on_grid(points)]
         need = list(dict.fromkeys(k for k in want if k not in known))
         room = budget - len(trials)
         specs = [{**setup["trial"], "number": len(trials) + i, "params": dict(zip(names, k))}
@@ -173,7 +191,7 @@ def fit(setup: Mapping[str, Any], state, *, budget: int, executor, trial_fn: Cal
             write_json(state / "metamodel.json", {"round": r, "parameters": names, "moments": list(moment_names),
                                                   "centre": centre.tolist(), "intercept": _json(a),
                                                   "slopes": _json(b), "se": _json(se)})
-            centre = solve(a, b, target, se, centre, lo, hi, prior)
+            centre = on_grid(solve(a, b, target, se, centre, lo, hi, prior))
         step = run(centre[None])[0]
         final = best[0] if best is not None and worse(step, best[0]) else step
     except _BudgetSpent:
@@ -196,4 +214,5 @@ def read_metamodel(state) -> dict[str, Any] | None:
     return doc if isinstance(doc, dict) and all(k in doc for k in keys) else None
 
 
-__all__ = ["DESIGN_RADIUS", "REJECT_SD", "RIDGE", "ROUND_TRIALS", "design", "fit", "read_metamodel", "regress", "solve"]
+__all__ = ["DECIMALS", "DESIGN_RADIUS", "REJECT_SD", "RIDGE", "ROUND_TRIALS", "design", "fit", "on_grid", "read_metamodel",
+           "regress", "solve"]

@@ -93,9 +93,17 @@ def setup_of(scenario, args, counted, recorded_profile, recorded_moments=None) -
             "objective": objective, "tables": tables,
             "recorded": recorded_profile, "recorded_moments": recorded_moments,
             "parameters": [[p.name, p.low, p.high] for p in PARAMETERS], "defaults": defaults,
+            "param_decimals": _decimals(objective),
             "trial": {"scenario": str(args.scenario), "seed": args.seed, "duration": args.duration,
                       "tables": tables, "recorded": recorded_profile, "recorded_moments": recorded_moments,
                       "objective": objective}}
+
+
+def _decimals(objective: str) -> int | None:
+    """The decimals a moments fit rounds its trials' parameters to (None: the Optuna search does not round)."""
+    from experiments.calibration.metamodel import DECIMALS
+
+    return DECIMALS if objective == "moments" else None
 
 
 @register_experiment("calibrate", help="fit the simulated drivers of a scenario to your own recordings",
@@ -188,7 +196,11 @@ def _check_cmaes() -> None:
 
 
 def _rounded(params: dict[str, float]) -> dict[str, float]:
-    return {k: round(float(v), 4) for k, v in params.items()}
+    """The overlay's ``[drivers]``: each parameter to :data:`~experiments.calibration.metamodel.DECIMALS`
+    decimals (a moments fit's trials lie on that grid already, so its answer is written as it was run)."""
+    from experiments.calibration.metamodel import DECIMALS
+
+    return {k: round(float(v), DECIMALS) for k, v in params.items()}
 
 
 def _user_error(msg: str):

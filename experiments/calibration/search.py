@@ -5,7 +5,8 @@ every finished trial in a file of its own.
 State folder ``STATE`` (``OUT`` without its suffix, plus ``.calibration/``)::
 
     setup.json            what the trials compare against (scenario, seed, duration, counted tables,
-                          the recorded profile); a resumed run must have the same
+                          the recorded profile, the decimals of a moments fit's parameters); a resumed
+                          run must have the same
     trials/NNNNN.json     one finished trial: params, value, per-statistic parts, seconds
     history.json          every trial's value and the best so far, rewritten after each trial
 
@@ -27,7 +28,7 @@ from recognizer.atomic import write_json
 from recognizer.errors import UserError
 
 SETUP_KEYS = ("scenario", "seed", "duration", "sampler", "objective", "tables", "recorded", "recorded_moments",
-              "parameters")
+              "parameters", "param_decimals")
 
 
 class CalibrationStateError(UserError):

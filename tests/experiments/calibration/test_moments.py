@@ -132,10 +132,81 @@ def test_the_metamodel_fit_finds_the_parameters_of_a_linear_simulator_and_resume
     seen = []
     trials, answer = fit(setup, tmp_path, budget=60, executor=_Inline(), trial_fn=_linear_trial,
                          on_trial=lambda t, ts: seen.append(t.number), parameters=PARAMETERS, moment_names=NAMES)
-    assert len(trials) == 58 and seen == list(range(58)) and answer is not None
+    # 3 rounds of a centre and 18 new design points, and the final centre: 58 trials, fewer when a new centre
+    # rounds onto a point already run (this exact simulator's last two centres do); no point is run twice
+    points = [tuple(t.params.values()) for t in trials]
+    assert 54 <= len(trials) <= 58 and len(set(points)) == len(points) and seen == list(range(len(trials)))
+    assert answer is not None
     for p in PARAMETERS:
         assert answer.params[p.name] == pytest.approx(_TRUE[p.name], abs=0.01 * (p.high - p.low)), p.name
     again, answer2 = fit(setup, tmp_path, budget=60, executor=_Inline(), trial_fn=_linear_trial,
                          on_trial=lambda t, ts: pytest.fail("a finished trial was run again"), parameters=PARAMETERS,
                          moment_names=NAMES)
-    assert answer2.number == answer.number and len(again) == 58
+    assert answer2.number == answer.number and len(again) == len(trials)
+
+
+def _bit_sensitive_trial(spec):
+    """:func:`_linear_trial` plus noise drawn from the parameters' bits, as SUMO's run depends on a parameter's
+    last bit: two points one ulp apart give moments 0.05 apart."""
+    import zlib
+
+    from experiments.calibration.moments import objective, residuals
+    from experiments.calibration.objective import PARAMETERS
+
+    out = _linear_trial(spec)
+    x = np.array([spec["params"][p.name] for p in PARAMETERS])
+    noise = np.random.default_rng(zlib.crc32(x.tobytes())).normal(0.0, 0.05, len(out["moments"]))
+    for (k, m), e in zip(out["moments"].items(), noise):
+        m["value"] += float(e)
+    r = residuals(out["moments"], spec["recorded_moments"])
+    return {**out, "value": objective(r), "residuals": [float(v) for v in r]}
+
+
+def test_the_fits_path_does_not_depend_on_the_last_bits_of_its_least_squares(tmp_path, monkeypatch):
+    """Every trial lies on the grid of DECIMALS decimals, so a solve that differs in its last bits (another
+    machine's BLAS kernel: measured 1.4e-15 of an interval) runs the same trials and gives the same answer with
+    a simulator whose runs depend on every bit; unrounded, the two fits part at the first new centre."""
+    from experiments.calibration import metamodel
+    from experiments.calibration.moments import NAMES
+    from experiments.calibration.objective import PARAMETERS
+
+    recorded = _linear_trial({"number": -1, "params": _TRUE,
+                              "recorded_moments": {k: {"value": 0.0, "se": 1.0, "n": 1} for k in NAMES}})["moments"]
+    defaults = {"speed_factor_mean": 1.0, "speed_factor_dev": 0.1, "accel": 2.0, "decel": 2.5, "tau": 1.0,
+                "min_gap": 2.0, "turn_lat_acc": 3.0, "gap_acceptance": 1.0}
+    setup = {"defaults": defaults, "recorded_moments": recorded, "trial": {"recorded_moments": recorded}}
+    solve = metamodel.solve
+
+    def runs(folder, ulps):
+        def nudged(*a, **k):  # the same solve, a few ulps off (another machine's floating point)
+            x = solve(*a, **k)
+            for _ in range(ulps):
+                x = np.nextafter(x, np.inf)
+            return x
+
+        monkeypatch.setattr(metamodel, "solve", nudged)
+        trials, answer = metamodel.fit(setup, folder, budget=60, executor=_Inline(), trial_fn=_bit_sensitive_trial,
+                                       on_trial=lambda t, ts: None, parameters=PARAMETERS, moment_names=NAMES)
+        return [tuple(t.params.values()) for t in trials], answer
+
+    here, answer = runs(tmp_path / "a", 0)
+    there, answer2 = runs(tmp_path / "b", 3)
+    assert len(here) == 58 and here == there and answer.params == answer2.params
+    for point in here:  # on the grid: what the overlay writes is what was run
+        assert all(v == round(v, metamodel.DECIMALS) for v in point)
+    monkeypatch.setattr(metamodel, "on_grid", lambda x: np.asarray(x, float))  # without the grid: another path
+    assert runs(tmp_path / "c", 0)[0] != runs(tmp_path / "d", 3)[0]
+
+
+def test_a_moments_calibration_from_before_the_grid_is_not_resumed(tmp_path):
+    """A state folder whose setup lacks ``param_decimals`` (trials off the grid) is refused with a one-line
+    error, not resumed into trials that no longer match."""
+    import json
+
+    from experiments.calibration.search import CalibrationStateError, SETUP_KEYS, check_setup
+
+    setup = {k: None for k in SETUP_KEYS} | {"objective": "moments", "param_decimals": 4}
+    old = {k: v for k, v in setup.items() if k != "param_decimals"}
+    (tmp_path / "setup.json").write_text(json.dumps(old), encoding="utf-8")
+    with pytest.raises(CalibrationStateError, match="another param_decimals"):
+        check_setup(tmp_path, setup)
