@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from calibration_fakes import TRUE, Inline, bit_sensitive_trial, linear_setup, linear_trial
 
 from experiments.calibration.metamodel import design, regress, solve
 from experiments.calibration.moments import (MIN_SAMPLES, MISSING, MOMENTS, NAMES, block_bootstrap_se, identifiability,
@@ -89,33 +90,6 @@ def test_identifiability_is_a_steps_effect_in_standard_errors():
     assert identifiability(J, np.array([0.1, 0.1])) == pytest.approx([0.5, 0.01])
 
 
-class _Inline:
-    """The executor's interface, run in this process."""
-
-    workers = 2
-
-    def map_unordered(self, fn, specs):
-        return [(i, fn(s)) for i, s in enumerate(specs)]
-
-
-_TRUE = {"speed_factor_mean": 0.9, "speed_factor_dev": 0.06, "accel": 2.3, "decel": 2.1, "tau": 1.3,
-         "min_gap": 2.4, "turn_lat_acc": 2.7, "gap_acceptance": 1.2}
-
-
-def _linear_trial(spec):
-    """A stand-in for a SUMO trial: each moment a linear map of the parameters (with cross terms), exact."""
-    from experiments.calibration.moments import NAMES, objective, residuals
-    from experiments.calibration.objective import PARAMETERS
-
-    x = np.array([spec["params"][p.name] for p in PARAMETERS])
-    mix = np.eye(len(x)) + 0.2 * np.eye(len(x), k=1)  # every moment also moves with the next parameter
-    values = mix @ x
-    sim = {k: {"value": float(v), "se": 0.01, "n": 100} for k, v in zip(NAMES, values)}
-    r = residuals(sim, spec["recorded_moments"])
-    return {"number": spec["number"], "params": dict(spec["params"]), "value": objective(r), "moments": sim,
-            "residuals": [float(v) for v in r]}
-
-
 def test_the_metamodel_fit_finds_the_parameters_of_a_linear_simulator_and_resumes(tmp_path):
     """Three rounds of 19 trials and the answer: a linear 'simulator' is inverted to within 1 % of each interval
     (the ridge's pull toward the defaults: the prior costs 4 se an interval, the moments' error is 0.01); a
@@ -124,13 +98,9 @@ def test_the_metamodel_fit_finds_the_parameters_of_a_linear_simulator_and_resume
     from experiments.calibration.moments import NAMES
     from experiments.calibration.objective import PARAMETERS
 
-    recorded = _linear_trial({"number": -1, "params": _TRUE,
-                              "recorded_moments": {k: {"value": 0.0, "se": 1.0, "n": 1} for k in NAMES}})["moments"]
-    defaults = {"speed_factor_mean": 1.0, "speed_factor_dev": 0.1, "accel": 2.0, "decel": 2.5, "tau": 1.0,
-                "min_gap": 2.0, "turn_lat_acc": 3.0, "gap_acceptance": 1.0}
-    setup = {"defaults": defaults, "recorded_moments": recorded, "trial": {"recorded_moments": recorded}}
+    setup = linear_setup()
     seen = []
-    trials, answer = fit(setup, tmp_path, budget=60, executor=_Inline(), trial_fn=_linear_trial,
+    trials, answer = fit(setup, tmp_path, budget=60, executor=Inline(), trial_fn=linear_trial,
                          on_trial=lambda t, ts: seen.append(t.number), parameters=PARAMETERS, moment_names=NAMES)
     # 3 rounds of a centre and 18 new design points, and the final centre: 58 trials, fewer when a new centre
     # rounds onto a point already run (this exact simulator's last two centres do); no point is run twice
@@ -138,28 +108,11 @@ def test_the_metamodel_fit_finds_the_parameters_of_a_linear_simulator_and_resume
     assert 54 <= len(trials) <= 58 and len(set(points)) == len(points) and seen == list(range(len(trials)))
     assert answer is not None
     for p in PARAMETERS:
-        assert answer.params[p.name] == pytest.approx(_TRUE[p.name], abs=0.01 * (p.high - p.low)), p.name
-    again, answer2 = fit(setup, tmp_path, budget=60, executor=_Inline(), trial_fn=_linear_trial,
+        assert answer.params[p.name] == pytest.approx(TRUE[p.name], abs=0.01 * (p.high - p.low)), p.name
+    again, answer2 = fit(setup, tmp_path, budget=60, executor=Inline(), trial_fn=linear_trial,
                          on_trial=lambda t, ts: pytest.fail("a finished trial was run again"), parameters=PARAMETERS,
                          moment_names=NAMES)
     assert answer2.number == answer.number and len(again) == len(trials)
-
-
-def _bit_sensitive_trial(spec):
-    """:func:`_linear_trial` plus noise drawn from the parameters' bits, as SUMO's run depends on a parameter's
-    last bit: two points one ulp apart give moments 0.05 apart."""
-    import zlib
-
-    from experiments.calibration.moments import objective, residuals
-    from experiments.calibration.objective import PARAMETERS
-
-    out = _linear_trial(spec)
-    x = np.array([spec["params"][p.name] for p in PARAMETERS])
-    noise = np.random.default_rng(zlib.crc32(x.tobytes())).normal(0.0, 0.05, len(out["moments"]))
-    for (k, m), e in zip(out["moments"].items(), noise):
-        m["value"] += float(e)
-    r = residuals(out["moments"], spec["recorded_moments"])
-    return {**out, "value": objective(r), "residuals": [float(v) for v in r]}
 
 
 def test_the_fits_path_does_not_depend_on_the_last_bits_of_its_least_squares(tmp_path, monkeypatch):
@@ -170,11 +123,7 @@ def test_the_fits_path_does_not_depend_on_the_last_bits_of_its_least_squares(tmp
     from experiments.calibration.moments import NAMES
     from experiments.calibration.objective import PARAMETERS
 
-    recorded = _linear_trial({"number": -1, "params": _TRUE,
-                              "recorded_moments": {k: {"value": 0.0, "se": 1.0, "n": 1} for k in NAMES}})["moments"]
-    defaults = {"speed_factor_mean": 1.0, "speed_factor_dev": 0.1, "accel": 2.0, "decel": 2.5, "tau": 1.0,
-                "min_gap": 2.0, "turn_lat_acc": 3.0, "gap_acceptance": 1.0}
-    setup = {"defaults": defaults, "recorded_moments": recorded, "trial": {"recorded_moments": recorded}}
+    setup = linear_setup()
     solve = metamodel.solve
 
     def runs(folder, ulps):
@@ -185,7 +134,7 @@ def test_the_fits_path_does_not_depend_on_the_last_bits_of_its_least_squares(tmp
             return x
 
         monkeypatch.setattr(metamodel, "solve", nudged)
-        trials, answer = metamodel.fit(setup, folder, budget=60, executor=_Inline(), trial_fn=_bit_sensitive_trial,
+        trials, answer = metamodel.fit(setup, folder, budget=60, executor=Inline(), trial_fn=bit_sensitive_trial,
                                        on_trial=lambda t, ts: None, parameters=PARAMETERS, moment_names=NAMES)
         return [tuple(t.params.values()) for t in trials], answer
 
