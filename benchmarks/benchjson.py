@@ -5,7 +5,7 @@ A benchmark collects its figures in a :class:`Figures` and writes them when ``--
     {"benchmark": "bench_tree", "description": "...", "command": "python benchmarks/bench_tree.py --rows 100000",
      "clock": "wall" | "cpu" | null,
      "figures": [{"name": "fit, 100000 rows", "value": 1.4, "unit": "s", "target": "<= 30 s"}, ...],
-     "provenance": {"command": ..., "seed": ..., "version": ..., "commit": ...}}
+     "provenance": {"command": ..., "seed": ..., "version": ..., "commit": ..., "machine": {...}}}
 
 The docs' performance page (``tools/render_docs.py``) renders these files from ``docs/data/bench/``;
 ``--json-out`` itself is left out of the recorded command.

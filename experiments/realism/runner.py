@@ -11,7 +11,7 @@ and are drawn beside the simulated ones. Writes ``OUT/realism.json``::
                               "stats": {NAME: {"median": ..., "p5": ..., "p95": ..., "p99": ..., "n": ...}},
                               "bands": {NAME: [low, high]}, "shares": {"hard_braking": ..., "stopped": ...}},
                    "SCENARIO:recorded": {"source": "recorded", ...}},
-     "provenance": {"command": ..., "seed": ..., "version": ..., "commit": ...}}
+     "provenance": {"command": ..., "seed": ..., "version": ..., "commit": ..., "machine": {...}}}
 
 (the recorded entry of a scenario is keyed ``SCENARIO:recorded``; with ``--overlay`` the scenario is
 simulated with the overlay (``SCENARIO``) and without it (``SCENARIO:default``, source ``default``),

@@ -31,7 +31,7 @@ Writes ``OUT/stress.json`` (the format of DESIGN.md, with additions)::
                          "indicator_effect": {"diff", "se", "n"}, "vs_ogrit": {"diff", "se", "n"},
                          "vs_ogrit_visible": {...}, "vs_ogrit_seen_differs": {...},
                          "hidden_information": {"diff", "se", "n"}   (grit_unaware only)}}}, ...]},
-     "provenance": {"command", "seed", "version", "commit"}}      (levels increasing)
+     "provenance": {"command", "seed", "version", "commit", "machine"}}  (levels increasing)
 
 (floats rounded to 6 decimals) and ``OUT/stress.png|svg`` (:mod:`experiments.stress.figure`).
 """

@@ -80,7 +80,7 @@ def test_document_on_hand_made_episodes(tmp_path):
     assert by[("blind", "all")]["time_to_clear_diff_s"]["diff"] == pytest.approx(expect)
     t = [x for x in doc["tests"] if {x["a"], x["b"]} == {"blind", "oracle"} and x["metric"] == "unsafe"][0]
     assert t["p_value"] == pytest.approx(2 * 0.5 ** 10) and abs(t["diff"]) == 0.5
-    assert {"command", "seed", "version", "commit"} == set(doc["provenance"])
+    assert {"command", "seed", "version", "commit", "machine"} == set(doc["provenance"])
     lines = checks(doc)
     assert any(line.startswith("PASS") and "blind" in line for line in lines)  # 50 % >= 40 %
     assert any(line.startswith("PASS") and "oracle (full) <= 0.03" in line for line in lines)

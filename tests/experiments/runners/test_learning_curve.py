@@ -78,7 +78,7 @@ def test_a_tiny_curve_follows_the_contract_nests_its_training_sets_and_resumes(t
     first = capsys.readouterr().out
     doc = json.loads((out / "learning_curve.json").read_text())
     assert (out / "learning_curve.png").stat().st_size > 0 and (out / "learning_curve.svg").exists()
-    assert set(doc["provenance"]) == {"command", "seed", "version", "commit"} and doc["training"] == "shared"
+    assert set(doc["provenance"]) == {"command", "seed", "version", "commit", "machine"} and doc["training"] == "shared"
     assert list(doc["scenarios"]) == ["heckstrasse"] and list(doc["scenarios"]["heckstrasse"]) == ["ogrit", "grit"]
     for pts in doc["scenarios"]["heckstrasse"].values():
         assert [p["train_minutes"] for p in pts] == [0.5, 1.0]

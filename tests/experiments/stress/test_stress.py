@@ -190,7 +190,7 @@ def test_run_stress_writes_the_documented_format_and_reuses_the_cache(tmp_path):
     on_disk = json.loads((tmp_path / "stress.json").read_text())
     assert on_disk == json.loads(json.dumps(doc))
     assert set(on_disk) == {"scenario", "threshold", "kinds", "provenance"} and on_disk["scenario"] == "bendplatz"
-    assert set(on_disk["provenance"]) == {"command", "seed", "version", "commit"}
+    assert set(on_disk["provenance"]) == {"command", "seed", "version", "commit", "machine"}
     assert list(on_disk["kinds"]) == ["range", "dropout"]
     for kind, entries in on_disk["kinds"].items():
         assert [e["level"] for e in entries] == sorted(e["level"] for e in entries) and len(entries) == 2

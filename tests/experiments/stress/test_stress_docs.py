@@ -18,6 +18,6 @@ def test_the_page_shows_what_the_result_files_hold():
     assert {name for _, name, _, _ in blocks} == {"bendplatz", "neuweiler"}
     for _, name, _, _ in blocks:
         doc = json.loads(tool.result_file(name).read_text(encoding="utf-8"))
-        assert doc["scenario"] == name and set(doc["provenance"]) == {"command", "seed", "version", "commit"}
+        assert doc["scenario"] == name and {"command", "seed", "version", "commit"} <= set(doc["provenance"])
         assert tool.figure_file(name).exists()
     assert tool.render(page) == page, "docs/guide/stress.md is stale: run python tools/stress_docs.py"
