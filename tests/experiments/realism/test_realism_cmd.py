@@ -37,7 +37,7 @@ def test_realism_json_figure_and_recordings(tmp_path, capsys, recordings):
     doc = json.loads((out / "realism.json").read_text())
     assert sorted(doc) == ["provenance", "scenarios"] and sorted(doc["scenarios"]) == ["heckstrasse",
                                                                                        "heckstrasse:recorded"]
-    assert sorted(doc["provenance"]) == ["command", "commit", "seed", "version"] and doc["provenance"]["seed"] == 1
+    assert sorted(doc["provenance"]) == ["command", "commit", "machine", "seed", "version"] and doc["provenance"]["seed"] == 1
     sim, rec = doc["scenarios"]["heckstrasse"], doc["scenarios"]["heckstrasse:recorded"]
     assert sim["source"] == "simulated" and rec["source"] == "recorded"
     for entry in (sim, rec):
