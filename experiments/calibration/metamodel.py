@@ -28,12 +28,13 @@ design for a simulator (SciPy gives the LHS and the bounded solve), hence the fo
 
 Every trial's parameters lie on a grid of :data:`DECIMALS` decimals, the precision at which the overlay writes
 ``[drivers]``, so the overlay's parameters are the answer trial's exactly (:func:`on_grid`: the design's points
-and each new centre are rounded). Without it the fit took another path on another machine: the last bits of
-its least squares depend on the BLAS kernel the CPU selects (OpenBLAS's ``OPENBLAS_CORETYPE=SkylakeX`` or
-``Sandybridge`` instead of this machine's Haswell kernel moved Neuweiler's first new centre by 1.4e-15 of an
-interval), and SUMO's run depends on a parameter's last bit (that centre, run, gave squared residuals of 22.0
-instead of 27.1). Rounded, two machines part only when a centre falls within rounding error of a grid line's
-midpoint.
+and each new centre are rounded). Without it the fit took another path on another machine: its last bits
+depend on the CPU (numpy's ``exp`` and ``log`` without AVX-512 move every trial's value in the 13th digit; the
+BLAS kernel OpenBLAS selects moves the least squares: ``OPENBLAS_CORETYPE=SkylakeX`` or ``Sandybridge``
+instead of this machine's Haswell kernel moved Neuweiler's first new centre by 1.4e-15 of an interval), and
+SUMO's run depends on a parameter's last bit (that centre, run, gave squared residuals of 22.0 instead of
+27.1). Rounded, two machines part only when a centre falls within rounding error of a grid line's midpoint
+(with numpy's AVX-512 paths off, Neuweiler's recovery ran the same 58 trials).
 
 Resuming: the designs are seeded and the trials share one seed, so a resumed calibration replays the
 fit from the start, and each trial it asks for that is already in ``STATE/trials`` (the same
