@@ -27,6 +27,7 @@ A parameter whose own moment a step shifts by less than about 2 se is lost in th
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import statistics
 import sys
@@ -37,25 +38,32 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 
+@functools.lru_cache(maxsize=4)
+def _recorded(name: str, work: Path):
+    """(scenario, the realism samples of the recovery run's recording ``WORK/recordings/NAME``), measured once
+    for both :func:`recorded_profile` and :func:`recorded_moments`."""
+    from experiments.calibration.runner import measure_recordings
+    from recognizer.scenario import load_scenario
+
+    sc = load_scenario(name)
+    return sc, measure_recordings(sc, work / "recordings")[1].values
+
+
 def recorded_profile(name: str, work: Path) -> dict:
     """The objective's profile of the recovery run's recording (``WORK/recordings/NAME``), measured with
     the current statistics: the run's ``setup.json`` holds the profile of the objective it ran with."""
     from experiments.calibration.objective import profile
-    from experiments.calibration.runner import measure_recordings
-    from recognizer.scenario import load_scenario
 
-    return profile(measure_recordings(load_scenario(name), work / "recordings")[1].values)
+    return profile(_recorded(name, work)[1])
 
 
 def recorded_moments(name: str, work: Path) -> dict:
     """The moments of the recovery run's recording (``WORK/recordings/NAME``), measured with the current
     statistics, as ``calibrate --objective moments`` measures them."""
     from experiments.calibration.moments import measure_moments
-    from experiments.calibration.runner import measure_recordings
-    from recognizer.scenario import load_scenario
 
-    sc = load_scenario(name)
-    return measure_moments(measure_recordings(sc, work / "recordings")[1].values, sc.demand.speed_limit)
+    sc, values = _recorded(name, work)
+    return measure_moments(values, sc.demand.speed_limit)
 
 
 def trial_specs(name: str, work: Path, step: float, seeds: int,

@@ -1,3 +1,6 @@
+import json
+import os
+import platform
 import subprocess
 import sys
 
@@ -49,8 +52,6 @@ def test_the_cli_reads_the_commit_when_a_command_starts(tmp_path, capsys):
 def test_the_machine_names_the_simd_numpys_exp_and_log_run_on():
     """``machine`` says what the last digits depend on: with numpy's AVX-512 paths switched off, exp and log run
     on X86_V3 and give other last bits (so the demo's OGRIT scores differ in the fourth digit)."""
-    import os
-
     code = ("import hashlib, json, numpy as np; from experiments.provenance import provenance; "
             "x = np.random.default_rng(0).normal(0, 10, 100003); "
             "y = np.concatenate([np.exp(x / 10), np.log(np.abs(x) + 1)]); "
@@ -61,10 +62,8 @@ def test_the_machine_names_the_simd_numpys_exp_and_log_run_on():
         if off:
             env["NPY_DISABLE_CPU_FEATURES"] = off
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env)
-        runs[label] = __import__("json").loads(out.stdout.strip().splitlines()[-1])
+        runs[label] = json.loads(out.stdout.strip().splitlines()[-1])
     (m, bits), (m3, bits3) = runs["default"], runs["v3"]
-    import platform
-
     assert m["arch"] == (platform.machine() or None) and m["numpy_simd"]
     if m["numpy_simd"] == "X86_V4":  # an AVX-512 machine: the switch moves exp/log to AVX2, and their bits
         assert m3["numpy_simd"] == "X86_V3" and bits3 != bits
