@@ -12,11 +12,14 @@ the wall time of the calibration (of this invocation: a resumed calibration coun
 
 The trials' distances come from the trials' own seed and length: the search chose the calibrated
 parameters on them, so their drop is measured on the draw it was fitted to. ``--eval-duration`` (default
-7200 s) and ``--eval-seed`` (default 1000, a seed no trial uses) measure the realism distance of the
-scenario's drivers, the calibrated and the known parameters once more, each on one independent run of
-that length against the same recording: the ``eval`` block, whose drop is the out-of-sample one (and
-whose run at the known parameters is the floor the recording's own sampling noise sets, with the
-simulation's noise made small). ``--eval-duration 0`` leaves it out. Draws the recorded, default and calibrated distributions side by side
+7200 s) and ``--eval-seed`` (default 1000, a seed no trial uses) are ``calibrate``'s ``--check-duration``
+and ``--check-seed``: its check (:mod:`experiments.calibration.check`) runs the scenario's drivers and the
+calibrated ones once more on one independent run of that length against the same recording, and the
+benchmark runs the known parameters on the same run: the ``eval`` block, whose drop is the out-of-sample
+one (whose run at the known parameters is the floor the recording's own sampling noise sets, with the
+simulation's noise made small), with each run's teleports and the check's verdict. ``wall_s`` is the
+whole command, ``fit_wall_s`` the same without the check (the acceptance's 60 trials). ``--eval-duration 0``
+leaves it out (no check). Draws the recorded, default and calibrated distributions side by side
 (``--figure-dir``, ``calibration_recovery_SCENARIO.png``, the figure of ``docs/guide/calibration.md``).
 
     python benchmarks/calibration_recovery.py [--scenarios heckstrasse,neuweiler] [--budget 60] [--jobs 2]
@@ -72,7 +75,9 @@ def run_one(name: str, args, work: Path) -> dict:
     t0 = time.perf_counter()
     rc = cli(["calibrate", name, "--recordings", str(work / "recordings"), "--out", str(out), "--budget",
               str(args.budget), "--duration", str(args.duration), "--jobs", str(args.jobs), "--seed", str(args.seed),
-              "--objective", args.objective] + (["--sampler", args.sampler] if args.objective == "distributions" else [])
+              "--objective", args.objective, "--check-duration", str(args.eval_duration),
+              "--check-seed", str(args.eval_seed)]
+             + (["--sampler", args.sampler] if args.objective == "distributions" else [])
              + (["--quiet"] if args.quiet else []))
     wall = time.perf_counter() - t0
     if rc:
@@ -112,14 +117,15 @@ def run_one(name: str, args, work: Path) -> dict:
     drop = 1.0 - after / before if before else 0.0
     at_truth = _at_truth(out, true_sc)
     floor = at_truth.get("distance")
-    evaluation = _evaluate(out, {"default": base, "calibrated": cal, "truth": true_sc}, args) \
-        if args.eval_duration > 0 else None
+    evaluation = _evaluate(out, true_sc, args) if args.eval_duration > 0 else None
     fig = _figure(name, base, cal, work, args) if args.figure_dir else None
     trial_s = sum(h["seconds"] or 0.0 for h in history)
-    return {"scenario": name, "trials": len(history), "wall_s": round(wall, 1), "trial_seconds": round(trial_s, 1), "distance_default": before,
+    fit_wall = wall - (evaluation["check_wall_s"] if evaluation else 0.0)  # the trials' part of the command's time
+    return {"scenario": name, "trials": len(history), "wall_s": round(wall, 1), "fit_wall_s": round(fit_wall, 1),
+            "trial_seconds": round(trial_s, 1), "distance_default": before,
             "distance_calibrated": after, "distance_truth": floor, "drop": round(drop, 4), "drop_ok": drop >= DROP_MIN,
             "drop_at_truth": round(1.0 - floor / before, 4) if before and floor is not None else None,
-            "wall_ok": wall <= WALL_MAX, "parameters": params, "turning": shares,
+            "wall_ok": fit_wall <= WALL_MAX, "parameters": params, "turning": shares,
             "rate_veh_h": {"truth": true_sc.demand.rate_veh_h, "counted": cal.demand.rate_veh_h},
             "figure": fig.name if fig else None, "objective": args.objective,
             "objective_default": history[0]["value"], "objective_calibrated": best_trial["value"],
@@ -157,33 +163,38 @@ def _at_truth(out: Path, true_sc) -> dict:
     return run_trial(spec)
 
 
-def _evaluate(out: Path, scenarios: dict, args) -> dict:
-    """The realism distance of each of ``scenarios`` (label -> scenario: the drivers that differ) on one
-    independent run of ``--eval-duration`` s (seed ``--eval-seed``) against the recording, with the counted
-    demand and turning split of the calibration (its ``setup.json``); ``--jobs`` runs at a time. Returns
-    ``{"duration", "seed", "distance": {label: d}, "drop", "drop_at_truth"}`` (the drops from ``default``)."""
+def _evaluate(out: Path, true_sc, args) -> dict:
+    """The out-of-sample block: ``calibrate``'s own check (:mod:`experiments.calibration.check`: the scenario's
+    drivers and the calibrated ones on one independent run of ``--eval-duration`` s, seed ``--eval-seed``, read
+    from ``STATE/check.json``) and the known parameters on the same run. Returns ``{"duration", "seed",
+    "distance": {label: d}, "teleports": {label: n}, "drop", "drop_ok", "drop_at_truth", "holds", "verdict",
+    "check_wall_s"}`` (the drops from ``default``; ``holds``/``verdict``: the check's)."""
+    from experiments.calibration.check import run_check, verdict
     from experiments.calibration.objective import PARAMETERS, run_trial
     from experiments.executors import make_executor
 
-    setup = json.loads((out.with_name(out.stem + ".calibration") / "setup.json").read_text())
-    labels = list(scenarios)
-    specs = [{**{k: setup.get(k) for k in ("tables", "recorded", "recorded_moments", "objective")},
-              "scenario": sc.name, "number": -2 - i, "seed": args.eval_seed, "duration": args.eval_duration,
-              "params": {p.name: getattr(sc.drivers, p.name) for p in PARAMETERS}}
-             for i, sc in enumerate(scenarios.values())]
-    dist: dict[str, float | None] = {}
-    for i, r in make_executor("local", workers=min(args.jobs, len(specs))).map_unordered(run_trial, specs):
+    state = out.with_name(out.stem + ".calibration")
+    setup = json.loads((state / "setup.json").read_text())
+    check = json.loads((state / "check.json").read_text())
+    if (check["duration"], check["seed"]) != (args.eval_duration, args.eval_seed):
+        raise SystemExit(f"{state / 'check.json'} holds a check of {check['duration']:g} s, seed {check['seed']}")
+    holds, lines = verdict(check, setup["objective"])
+    truth = run_check(setup, {"truth": {p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS}},
+                      args.eval_duration, args.eval_seed, make_executor("local"), run_trial)
+    runs = {**check["runs"], **truth["runs"]}
+    for label, r in runs.items():
         if r.get("error"):
-            raise SystemExit(f"evaluation run {labels[i]} failed: {r['error']}")
-        dist[labels[i]] = r["distance"]
-    before = dist.get("default")
+            raise SystemExit(f"evaluation run {label} failed: {r['error']}")
+    dist = {k: runs[k]["distance"] for k in ("default", "calibrated", "truth")}
+    before = dist["default"]
 
     def drop(label: str) -> float | None:
         return round(1.0 - dist[label] / before, 4) if before and dist.get(label) is not None else None
 
-    return {"duration": args.eval_duration, "seed": args.eval_seed, "distance": {k: dist[k] for k in labels},
+    return {"duration": args.eval_duration, "seed": args.eval_seed, "distance": dist,
+            "teleports": {k: runs[k].get("teleports") for k in dist},
             "drop": drop("calibrated"), "drop_ok": (drop("calibrated") or 0.0) >= DROP_MIN,
-            "drop_at_truth": drop("truth")}
+            "drop_at_truth": drop("truth"), "holds": holds, "verdict": lines[-1], "check_wall_s": check["wall_s"]}
 
 
 def _figure(name: str, base, cal, work: Path, args) -> Path:
@@ -250,7 +261,7 @@ def main(argv=None) -> int:
     work.mkdir(parents=True, exist_ok=True)
     rows = [run_one(name, args, work) for name in args.scenarios.split(",")]
     for r in rows:
-        print(f"\n{r['scenario']}: {r['trials']} trials in {r['wall_s']:.0f} s; realism distance "
+        print(f"\n{r['scenario']}: {r['trials']} trials in {r['fit_wall_s']:.0f} s; realism distance "
               f"{r['distance_default']:.3f} -> {r['distance_calibrated']:.3f} ({100 * r['drop']:.0f} % lower); at the "
               f"known parameters {r['distance_truth']:.3f} ({100 * (r['drop_at_truth'] or 0):.0f} % lower)")
         for p in r["parameters"]:
@@ -265,7 +276,9 @@ def main(argv=None) -> int:
             d = ev["distance"]
             print(f"  independent run of {ev['duration']:g} s (seed {ev['seed']}): distance {d['default']:.3f} -> "
                   f"{d['calibrated']:.3f} ({100 * (ev['drop'] or 0):.0f} % lower); at the known parameters "
-                  f"{d['truth']:.3f} ({100 * (ev['drop_at_truth'] or 0):.0f} % lower)")
+                  f"{d['truth']:.3f} ({100 * (ev['drop_at_truth'] or 0):.0f} % lower); teleports "
+                  + ", ".join(f"{k} {n}" for k, n in ev["teleports"].items()) + f"; {ev['verdict']} "
+                  f"({ev['check_wall_s']:.0f} s of the command's {r['wall_s']:.0f} s)")
         print(f"  trial time summed {r['trial_seconds']:.0f} s ({r['trial_seconds'] / max(r['trials'], 1):.1f} s a trial)")
         print(f"  rate: truth {r['rate_veh_h']['truth']:.0f} veh/h, counted {r['rate_veh_h']['counted']:.0f} veh/h")
     if args.json_out:

@@ -374,6 +374,19 @@ def test_a_second_recovery_run_is_rendered_after_the_first_without_its_introduct
     text = rd.render_calibration({"calibration_recovery_off.json": off})
     assert ("On an independent run of 7200 s (seed 1000, which no trial used): 9.432 -> 3.563, 62 % lower; "
             "at the known parameters 2.906 (69 % lower).") in text
+    assert "teleported" not in text and "s more for the check" not in text  # files of before calibrate's check
+    # with calibrate's check: each run's teleports, the verdict (bold when it fails) and the check's time apart
+    off["rows"][0]["eval"].update(teleports={"default": 8, "calibrated": 32, "truth": 3}, holds=False,
+                                  verdict="check over 7200 s (seed 1000): teleports 8 -> 32; FAILED: the calibrated "
+                                          "drivers jam: 32 vehicles teleported (stuck in a queue) against 8 (p = 9.1e-05)")
+    off["rows"][0].update(wall_s=340.0, fit_wall_s=100.0)
+    text = rd.render_calibration({"calibration_recovery_off.json": off})
+    assert ("Vehicles teleported there (stuck in a queue): default 8, calibrated 32, truth 3. `calibrate`'s check: "
+            "**FAILED: the calibrated drivers jam: 32 vehicles teleported (stuck in a queue) against 8 (p = 9.1e-05)**."
+            in text)
+    assert "(100 s wall in this invocation, 240 s more for the check)" in text
+    off["rows"][0]["eval"]["verdict"] = "check over 7200 s (seed 1000): teleports 8 -> 9; holds"
+    assert "`calibrate`'s check: holds." in rd.render_calibration({"calibration_recovery_off.json": off})
 
 
 def test_the_fidelity_table_shows_each_commit_beside_the_current_networks(rd):

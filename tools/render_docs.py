@@ -1162,7 +1162,15 @@ def _recovery_eval(ev: dict | None) -> str:
     d = ev["distance"]
     return (f" On an independent run of {ev['duration']:g} s (seed {ev['seed']}, which no trial used): "
             f"{fmt(d.get('default'))} -> {fmt(d.get('calibrated'))}, {100 * (ev.get('drop') or 0):.0f} % lower; at the "
-            f"known parameters {fmt(d.get('truth'))} ({100 * (ev.get('drop_at_truth') or 0):.0f} % lower).")
+            f"known parameters {fmt(d.get('truth'))} ({100 * (ev.get('drop_at_truth') or 0):.0f} % lower)."
+            + (" Vehicles teleported there (stuck in a queue): " + ", ".join(f"{k} {n}" for k, n in ev["teleports"].items())
+               + f". `calibrate`'s check: {_check_verdict(ev['verdict'])}." if ev.get("teleports") else ""))
+
+
+def _check_verdict(line: str) -> str:
+    """The verdict of a check line (``check over ... : teleports a -> b; holds`` or ``...; FAILED: why``)."""
+    v = line.split("; ", 1)[1] if "; " in line else line
+    return "holds" if v == "holds" else f"**{v}**"
 
 
 def _recovery_tables(doc: dict) -> list[str]:
@@ -1174,8 +1182,10 @@ def _recovery_tables(doc: dict) -> list[str]:
         rows += [[f"turning {t['entry']} -> goal {t['goal']}", fmt(t["truth"]), "-", fmt(t["calibrated"]),
                   f"{t['abs_error']:.3f} (drawn {fmt(t.get('realised'))} of {t.get('vehicles', '?')}: "
                   f"{fmt(t.get('abs_error_realised'))})", "yes" if t["ok"] else "**no**"] for t in r["turning"]]
+        wall = f"{r['wall_s']:.0f} s wall in this invocation" if "fit_wall_s" not in r else \
+            f"{r['fit_wall_s']:.0f} s wall in this invocation, {r['wall_s'] - r['fit_wall_s']:.0f} s more for the check"
         parts += [f"**{r['scenario']}**: {r['trials']} trials, {r.get('trial_seconds', 0):.0f} s of trials summed "
-                  f"({r['wall_s']:.0f} s wall in this invocation); realism distance "
+                  f"({wall}); realism distance "
                   f"{r['distance_default']:.3f} (scenario's drivers) -> {r['distance_calibrated']:.3f} (calibrated), "
                   f"{100 * r['drop']:.0f} % lower; at the known parameters {fmt(r.get('distance_truth'))} "
                   f"({100 * (r.get('drop_at_truth') or 0):.0f} % lower)."

@@ -9,6 +9,8 @@
 * :mod:`~experiments.calibration.metamodel`: the moments' fit, a sequential linear metamodel over the executor.
 * :mod:`~experiments.calibration.search`: Optuna's CMA-ES or TPE for ``--objective distributions``; the
   resumable trial files both fits share.
+* :mod:`~experiments.calibration.check`: the answer against the scenario's own drivers on a longer run with
+  another seed (``--check-duration``): does it do better there, and does it jam.
 
 Optuna is the ``calibrate`` extra (``pip install 'ogrit-sim[calibrate]'``), needed by ``--objective
 distributions`` only.

@@ -16,7 +16,11 @@ overlay (``--overlay calibrated.toml`` on ``simulate``, ``demo``, ``experiment .
    Optuna sampler (:mod:`~experiments.calibration.search`, ``--sampler``);
 4. after every trial prints a progress line, rewrites ``STATE/history.json`` and, when the trial is the
    best so far, the overlay ``--out`` (atomically); at the end writes the answer's overlay. A killed run
-   resumes from its finished trials.
+   resumes from its finished trials;
+5. *checks* the answer (:mod:`~experiments.calibration.check`): the scenario's own and the calibrated drivers
+   once more on one longer run with another seed (``--check-duration``, ``--check-seed``); the overlay's
+   header and the command's checks say whether the calibration holds there (``FAILED`` and why, when
+   the calibrated drivers do worse or jam).
 
 The overlay carries the counted ``[demand]``, ``[entry_rates]`` and ``[turning."ENTRY"]`` tables and the
 fitted ``[drivers]``, with the provenance, the objective and its values before and after in its header
@@ -31,7 +35,7 @@ from pathlib import Path
 from typing import Any
 
 from experiments.registry import register_experiment
-from ogrit_sim.commands import out_file, positive_int
+from ogrit_sim.commands import out_file, positive_int, seed_int, warmup_s
 
 
 def add_arguments(parser) -> None:
@@ -47,6 +51,12 @@ def add_arguments(parser) -> None:
     parser.add_argument("--sampler", choices=("cmaes", "tpe"), default=None,
                         help="with --objective distributions: Optuna's CMA-ES, started at the scenario's own "
                              "drivers, or TPE (default: cmaes)")
+    parser.add_argument("--check-duration", type=warmup_s, default=None, metavar="S",
+                        help="[s] the check: the scenario's own and the calibrated drivers once more on one run this "
+                             "long with another seed; the calibration holds if the calibrated ones do better there "
+                             "and jam no more (default: 4 x --duration; 0: no check)")
+    parser.add_argument("--check-seed", type=seed_int, default=None, metavar="N",
+                        help="seed of the check's runs (default: --seed + 1000; not the trials' seed)")
 
 
 def overlay_text(name: str, tables: dict[str, Any], header: list[str]) -> str:
@@ -112,7 +122,8 @@ def _decimals(objective: str) -> int | None:
                                  "parameters (--budget short SUMO runs) to them: by least squares on one statistic "
                                  "per parameter (--objective moments, the default), or by an Optuna sampler on the "
                                  "distributions of 'ogrit-sim realism' (--objective distributions). Writes a "
-                                 "scenario overlay for --overlay; resumable.",
+                                 "scenario overlay for --overlay, then checks it against the scenario's own drivers "
+                                 "on a longer run with another seed (--check-duration); resumable.",
                      flags=("jobs", "seed", "executor", "ray_address", "quiet", "recordings", "duration",
                             "max_recordings"),
                      defaults={"duration": 1800.0}, command=True)
@@ -135,6 +146,7 @@ def run(args) -> dict[str, Any]:
     elif args.sampler is not None:
         raise _user_error(f"--sampler {args.sampler} chooses the search of --objective distributions; "
                           "--objective moments fits by least squares")
+    check_duration, check_seed = _check_args(args)
     if args.recordings is None:
         raise _user_error("calibrate needs --recordings DIR (your recordings of the scenario's place)")
     if not Path(args.recordings).is_dir():
@@ -184,8 +196,54 @@ def run(args) -> dict[str, Any]:
     write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
                                       _header(prov, trials, b, setup["objective"])))
     write_history(state, trials, answer=b.number)
-    return {"table": _table(sc, setup, trials, b, counted, state), "checks": _checks(trials, b, setup["objective"]),
-            "footer": f"overlay in {args.out}; trials in {state}"}
+    checked = []
+    if check_duration > 0:
+        checked = _check(setup, trials, b, check_duration, check_seed, executor, state, args.quiet)
+        write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
+                                          _header(prov, trials, b, setup["objective"]) + checked))
+    return {"table": _table(sc, setup, trials, b, counted, state),
+            "checks": _checks(trials, b, setup["objective"]) + checked,
+            "footer": f"overlay in {args.out}; trials in {state}" + ("; check in "
+                                                                     f"{state / 'check.json'}" if checked else "")}
+
+
+def _check_args(args) -> tuple[float, int]:
+    """(the check's length [s], 0: none; its seed), from ``--check-duration`` / ``--check-seed`` and their defaults."""
+    from experiments.calibration.check import CHECK_FACTOR, CHECK_SEED_OFFSET
+
+    duration = getattr(args, "check_duration", None)
+    if duration is None:
+        from ogrit_sim.commands.args import MAX_DURATION
+
+        duration = min(CHECK_FACTOR * args.duration, MAX_DURATION)
+    seed = getattr(args, "check_seed", None)
+    seed = (args.seed + CHECK_SEED_OFFSET) % 2 ** 31 if seed is None else seed
+    if duration > 0 and seed == args.seed:
+        raise _user_error(f"--check-seed {seed} is the trials' seed: the check needs a run the fit has not seen")
+    return float(duration), int(seed)
+
+
+def _check(setup, trials, b, duration: float, seed: int, executor, state: Path, quiet: bool) -> list[str]:
+    """Run :mod:`~experiments.calibration.check` on the answer ``b`` (the scenario's own drivers: trial 1's
+    parameters) and return its lines (the verdict's last)."""
+    from experiments.calibration.check import run_check, verdict
+    from experiments.calibration.objective import run_trial
+
+    first = next((t for t in trials if t.number == 0), None)
+    own = _rounded(first.params) if first is not None else _rounded(setup["defaults"])
+    if not quiet:
+        print(f"  check: the scenario's own and the calibrated drivers on {duration:g} s, seed {seed}",
+              file=sys.stderr, flush=True)
+
+    def on_run(label, r) -> None:
+        if not quiet:
+            v = "failed" if r.get("value") is None else f"{r['value']:.4f}"
+            print(f"  check run {label}: {v} ({r.get('teleports')} teleports; {r.get('seconds', 0):.0f} s)",
+                  file=sys.stderr, flush=True)
+
+    res = run_check(setup, {"default": own, "calibrated": _rounded(b.params)}, duration, seed, executor, run_trial,
+                    state, on_run)
+    return verdict(res, setup["objective"])[1]
 
 
 def _check_cmaes() -> None:

@@ -5,7 +5,7 @@ JSON output options every command shares; they are exported here for the experim
 """
 
 from ogrit_sim.commands.args import (OVERLAY_FLAG, Parser, add_json_options, bounded_int, emit_json,
-                                     finite_positive_float, out_file, positive_int, seed_int)
+                                     finite_positive_float, out_file, positive_int, seed_int, warmup_s)
 
 __all__ = ["OVERLAY_FLAG", "Parser", "add_json_options", "bounded_int", "emit_json", "finite_positive_float", "out_file",
-           "positive_int", "seed_int"]
+           "positive_int", "seed_int", "warmup_s"]

@@ -1,6 +1,6 @@
-"""``benchmarks/calibration_recovery.py``'s independent evaluation: each parameter set run once more on a
-seed no trial uses, against the calibration's own recorded profile and counted tables, and the drops
-computed from those runs."""
+"""``benchmarks/calibration_recovery.py``'s independent evaluation: ``calibrate``'s own check (the scenario's
+and the calibrated drivers on a seed no trial uses) and the known parameters on the same run, against the
+calibration's own recorded profile and counted tables, and the drops computed from those runs."""
 
 from __future__ import annotations
 
@@ -17,49 +17,65 @@ def rec():
     return load_script("benchmarks/calibration_recovery.py")
 
 
-def _calibration(tmp_path: Path) -> Path:
+TRIAL = {"scenario": "heckstrasse", "seed": 0, "duration": 1800.0, "tables": {"demand": {"rate_veh_h": 650.0}},
+         "recorded": {"speed": {"q": [1.0]}}, "recorded_moments": None, "objective": "moments"}
+
+
+def _run(tau: float, value: float, distance: float, teleports: int, **extra) -> dict:
+    return {"params": {"tau": tau}, "duration": 7200.0, "seed": 1000, "value": value, "distance": distance,
+            "teleports": teleports, "vehicles": 900, "seconds": 50.0, **extra}
+
+
+def _calibration(tmp_path: Path, calibrated_teleports: int = 3, **extra) -> Path:
+    """A finished calibration's state as ``calibrate --check-duration 7200 --check-seed 1000`` leaves it."""
     out = tmp_path / "calibrated_heckstrasse.toml"
     state = tmp_path / "calibrated_heckstrasse.calibration"
-    state.mkdir()
-    (state / "setup.json").write_text(json.dumps({"seed": 0, "duration": 1800.0, "tables": {"demand": {"rate_veh_h": 650.0}},
-                                                  "recorded": {"speed": {"q": [1.0]}}, "recorded_moments": None,
-                                                  "objective": "moments"}))
+    state.mkdir(parents=True)
+    (state / "setup.json").write_text(json.dumps({**TRIAL, "trial": TRIAL}))
+    (state / "check.json").write_text(json.dumps({"duration": 7200.0, "seed": 1000, "wall_s": 61.0, "runs": {
+        "default": _run(1.0, 40.0, 10.0, 2, **extra), "calibrated": _run(1.2, 4.0, 3.0, calibrated_teleports)}}))
     return out
 
 
-def test_the_evaluation_runs_each_parameter_set_on_an_unused_seed_and_measures_the_drop(rec, tmp_path, monkeypatch):
+def test_the_evaluation_is_calibrates_check_and_the_known_parameters_on_the_same_run(rec, tmp_path, monkeypatch):
     from experiments.calibration import objective
     from recognizer.scenario import Overlay, apply_overlay, load_scenario
 
     seen = []
 
-    def fake_trial(spec):  # the distance a parameter set would reach, by its tau
+    def fake_trial(spec):  # the known parameters' run: the only one the benchmark makes itself
         seen.append(spec)
-        return {"distance": {1.0: 10.0, 1.2: 3.0, 1.4: 2.5}[round(spec["params"]["tau"], 1)]}
+        return {"value": 1.0, "distance": 2.5, "teleports": 2}
 
     monkeypatch.setattr(objective, "run_trial", fake_trial)
     base = load_scenario("heckstrasse")
-    with_tau = lambda tau: apply_overlay(base, Overlay("<test>", base.name, {"drivers": {"tau": tau}}))  # noqa: E731
+    truth = apply_overlay(base, Overlay("<test>", base.name, {"drivers": {"tau": 1.4}}))
     args = argparse.Namespace(eval_duration=7200.0, eval_seed=1000, jobs=1)
-    ev = rec._evaluate(_calibration(tmp_path), {"default": with_tau(1.0), "calibrated": with_tau(1.2),
-                                                 "truth": with_tau(1.4)}, args)
+    ev = rec._evaluate(_calibration(tmp_path), truth, args)
     assert ev["distance"] == {"default": 10.0, "calibrated": 3.0, "truth": 2.5}
+    assert ev["teleports"] == {"default": 2, "calibrated": 3, "truth": 2}
     assert ev["drop"] == pytest.approx(0.7) and ev["drop_at_truth"] == pytest.approx(0.75) and not ev["drop_ok"]
-    assert {s["seed"] for s in seen} == {1000} and {s["duration"] for s in seen} == {7200.0}
-    # against what the trials were compared with: the calibration's recorded profile and counted tables
-    assert all(s["recorded"] == {"speed": {"q": [1.0]}} and s["tables"]["demand"]["rate_veh_h"] == 650.0 for s in seen)
-    assert sorted(s["params"]["tau"] for s in seen) == [1.0, 1.2, 1.4]
-    assert all(s["params"]["speed_factor_mean"] == base.drivers.speed_factor_mean for s in seen)
+    assert ev["holds"] and ev["verdict"].endswith("teleports 2 -> 3; holds") and ev["check_wall_s"] == 61.0
+    # the known parameters on the check's seed and length, against the calibration's recorded profile and tables
+    assert len(seen) == 1 and seen[0]["seed"] == 1000 and seen[0]["duration"] == 7200.0
+    assert seen[0]["recorded"] == {"speed": {"q": [1.0]}} and seen[0]["tables"]["demand"]["rate_veh_h"] == 650.0
+    assert seen[0]["params"]["tau"] == 1.4 and seen[0]["params"]["speed_factor_mean"] == base.drivers.speed_factor_mean
+    # a calibrated run that jams: the check's verdict is carried
+    ev = rec._evaluate(_calibration(tmp_path / "jam", calibrated_teleports=30), truth, args)
+    assert not ev["holds"] and "FAILED: the calibrated drivers jam: 30 vehicles teleported" in ev["verdict"]
 
 
-def test_a_failed_evaluation_run_stops_the_benchmark(rec, tmp_path, monkeypatch):
+def test_a_failed_or_other_evaluation_run_stops_the_benchmark(rec, tmp_path, monkeypatch):
     from experiments.calibration import objective
     from recognizer.scenario import load_scenario
 
-    monkeypatch.setattr(objective, "run_trial", lambda spec: {"distance": None, "error": "RuntimeError: SUMO died"})
-    args = argparse.Namespace(eval_duration=60.0, eval_seed=1000, jobs=1)
-    with pytest.raises(SystemExit, match="evaluation run default failed: RuntimeError: SUMO died"):
-        rec._evaluate(_calibration(tmp_path), {"default": load_scenario("heckstrasse")}, args)
+    monkeypatch.setattr(objective, "run_trial", lambda spec: {"value": None, "error": "RuntimeError: SUMO died"})
+    args = argparse.Namespace(eval_duration=7200.0, eval_seed=1000, jobs=1)
+    with pytest.raises(SystemExit, match="evaluation run truth failed: RuntimeError: SUMO died"):
+        rec._evaluate(_calibration(tmp_path), load_scenario("heckstrasse"), args)
+    with pytest.raises(SystemExit, match="holds a check of 7200 s, seed 1000"):
+        rec._evaluate(_calibration(tmp_path / "b"), load_scenario("heckstrasse"),
+                      argparse.Namespace(eval_duration=3600.0, eval_seed=1000, jobs=1))
 
 
 def test_the_evaluation_seed_must_not_be_the_trials(rec, capsys):

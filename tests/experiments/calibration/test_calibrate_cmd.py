@@ -110,6 +110,12 @@ def test_the_moments_fit_resumes_to_the_same_answer_and_moves_toward_the_truth(r
     assert cal.drivers.speed_factor_mean == pytest.approx(ta[f"{answer:05d}.json"]["speed_factor_mean"], abs=1e-4)
     assert abs(cal.drivers.speed_factor_mean - 0.75) < 0.5 * abs(1.0 - 0.75)
     assert "# objective: moments" in a.read_text()
+    # the check: both drivers once more on 4 x 150 s with seed 3 + 1000, its verdict the header's last line
+    check = json.loads((tmp_path / "a.calibration" / "check.json").read_text())
+    assert (check["duration"], check["seed"]) == (600.0, 1003) and sorted(check["runs"]) == ["calibrated", "default"]
+    assert check["runs"]["calibrated"]["params"] == ta[f"{answer:05d}.json"]
+    verdict = [ln for ln in a.read_text().splitlines() if ln.startswith("# check over 600 s (seed 1003): teleports")]
+    assert len(verdict) == 1 and (verdict[0].endswith("; holds") or "FAILED" in verdict[0])
     capsys.readouterr()
 
 
@@ -131,6 +137,10 @@ def test_bad_input_is_one_line_exit_2(recorded, tmp_path, capsys):
         (["calibrate", "bendplatz", "--out", str(out), "--recordings", str(recorded / "rec" / "heckstrasse")],
          "does not match scenario bendplatz"),
     ]
+    cases += [(base + ["--recordings", str(recorded / "rec"), "--seed", "5", "--check-seed", "5"],
+               "--check-seed 5 is the trials' seed"),
+              (base + ["--recordings", str(recorded / "rec"), "--check-duration", "-1"],
+               "expected a number of seconds 0 <= S")]
     bad = tmp_path / "bad.toml"
     bad.write_text('scenario = "heckstrasse"\n[drivers]\nreaction = 1\n')
     cases.append((base + ["--recordings", str(recorded / "rec"), "--overlay", str(bad)], "drivers.reaction': unknown key"))
