@@ -40,11 +40,22 @@ JAM_ALPHA = 0.01
 RUN_KEYS = ("value", "distance", "teleports", "vehicles", "seconds", "error")
 
 
+TRIAL_KEYS = ("scenario", "tables", "recorded", "recorded_moments", "objective")
+"""What a check run shares with the trials (the rest of a trial's spec is its own)."""
+
+
 def check_specs(setup: Mapping[str, Any], param_sets: Mapping[str, Mapping[str, float]], duration: float,
                 seed: int) -> dict[str, dict[str, Any]]:
     """label -> the :func:`~experiments.calibration.objective.run_trial` spec of that parameter set's check run:
-    the trials' spec (scenario, counted tables, recorded statistics, objective) with ``duration`` [s] and ``seed``."""
-    return {label: {**setup["trial"], "number": -1 - i, "params": {k: float(v) for k, v in params.items()},
+    the trials' scenario, counted tables, recorded statistics and objective (:data:`TRIAL_KEYS` of ``setup``'s
+    ``"trial"`` spec, or of ``setup`` itself when it is a ``setup.json``, which has no ``"trial"``) with
+    ``duration`` [s] and ``seed``."""
+    trial = setup.get("trial") or setup
+    missing = [k for k in TRIAL_KEYS if k not in trial]
+    if missing:
+        raise ValueError(f"the calibration's setup has no {missing[0]!r}: not a setup of calibrate")
+    base = {k: trial[k] for k in TRIAL_KEYS}
+    return {label: {**base, "number": -1 - i, "params": {k: float(v) for k, v in params.items()},
                     "duration": float(duration), "seed": int(seed)}
             for i, (label, params) in enumerate(param_sets.items())}
 
@@ -135,4 +146,4 @@ def _drop(before: float, after: float) -> str:
     return f"{d:.0f} % lower" if d >= 0 else f"{-d:.0f} % higher"
 
 
-__all__ = ["CHECK_FACTOR", "CHECK_SEED_OFFSET", "JAM_ALPHA", "check_specs", "jam_p", "run_check", "verdict"]
+__all__ = ["CHECK_FACTOR", "CHECK_SEED_OFFSET", "JAM_ALPHA", "TRIAL_KEYS", "check_specs", "jam_p", "run_check", "verdict"]

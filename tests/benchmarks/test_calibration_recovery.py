@@ -31,7 +31,9 @@ def _calibration(tmp_path: Path, calibrated_teleports: int = 3, **extra) -> Path
     out = tmp_path / "calibrated_heckstrasse.toml"
     state = tmp_path / "calibrated_heckstrasse.calibration"
     state.mkdir(parents=True)
-    (state / "setup.json").write_text(json.dumps({**TRIAL, "trial": TRIAL}))
+    # setup.json as calibrate writes it (its SETUP_KEYS: no "trial" spec)
+    (state / "setup.json").write_text(json.dumps({**TRIAL, "sampler": "metamodel", "parameters": [],
+                                                  "param_decimals": 4}))
     (state / "check.json").write_text(json.dumps({"duration": 7200.0, "seed": 1000, "wall_s": 61.0, "runs": {
         "default": _run(1.0, 40.0, 10.0, 2, **extra), "calibrated": _run(1.2, 4.0, 3.0, calibrated_teleports)}}))
     return out

@@ -37,6 +37,13 @@ def test_the_check_runs_both_parameter_sets_on_its_own_seed_and_length():
         assert s["params"] == want and s["duration"] == 600.0 and s["seed"] == 1003
         assert s["objective"] == "moments" and s["scenario"] == "heckstrasse"  # the trials' comparison
     assert SETUP["trial"]["seed"] == 3 and SETUP["trial"]["duration"] == 150.0  # the trials' spec untouched
+    # a setup.json (what calibrate writes: no "trial" spec) gives the same runs
+    from experiments.calibration.search import SETUP_KEYS
+
+    as_written = {k: SETUP["trial"].get(k) for k in SETUP_KEYS}
+    assert check_specs(as_written, {"default": DEFAULTS, "calibrated": TRUE}, 600.0, 1003) == specs
+    with pytest.raises(ValueError, match="has no 'recorded_moments': not a setup of calibrate"):
+        check_specs({"scenario": "heckstrasse", "tables": {}, "recorded": {}}, {"default": DEFAULTS}, 600.0, 1003)
 
 
 def test_a_calibration_that_does_better_and_does_not_jam_holds():
