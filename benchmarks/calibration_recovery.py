@@ -173,15 +173,27 @@ def _evaluate(out: Path, true_sc, args) -> dict:
     from experiments.calibration.objective import PARAMETERS, run_trial
     from experiments.executors import make_executor
 
+    from recognizer.scenario import apply_overlay, load_scenario, read_overlay
+
     state = out.with_name(out.stem + ".calibration")
     setup = json.loads((state / "setup.json").read_text())
-    check = json.loads((state / "check.json").read_text())
-    if (check["duration"], check["seed"]) != (args.eval_duration, args.eval_seed):
-        raise SystemExit(f"{state / 'check.json'} holds a check of {check['duration']:g} s, seed {check['seed']}")
-    holds, lines = verdict(check, setup["objective"])
-    truth = run_check(setup, {"truth": {p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS}},
-                      args.eval_duration, args.eval_seed, make_executor("local"), run_trial)
-    runs = {**check["runs"], **truth["runs"]}
+    sets = {"truth": {p.name: getattr(true_sc.drivers, p.name) for p in PARAMETERS}}
+    cal = apply_overlay(load_scenario(true_sc.name), read_overlay(out))
+    answer = {p.name: float(getattr(cal.drivers, p.name)) for p in PARAMETERS}
+    check = json.loads((state / "check.json").read_text()) if (state / "check.json").exists() else None
+    if check is not None and check["runs"].get("calibrated", {}).get("params") == answer:
+        if (check["duration"], check["seed"]) != (args.eval_duration, args.eval_seed):
+            raise SystemExit(f"{state / 'check.json'} holds a check of {check['duration']:g} s, seed {check['seed']}")
+        holds, lines = verdict(check, setup["objective"])
+    else:  # calibrate checks nothing when its answer is the scenario's own drivers: run them here
+        first = json.loads((state / "history.json").read_text())["trials"][0]["params"]  # trial 1: the scenario's
+        if {k: round(float(v), 4) for k, v in first.items()} != answer:
+            raise SystemExit(f"{state / 'check.json'} is missing or holds the check of another answer than {out}'s")
+        sets = {"default": first, "calibrated": answer, **sets}
+        check, holds, lines = {"runs": {}, "wall_s": 0.0}, True, ["none: the answer is the scenario's own drivers"]
+    more = run_check(setup, sets, args.eval_duration, args.eval_seed,
+                     make_executor("local", workers=min(args.jobs, len(sets))), run_trial)
+    runs = {**check["runs"], **more["runs"]}
     for label, r in runs.items():
         if r.get("error"):
             raise SystemExit(f"evaluation run {label} failed: {r['error']}")

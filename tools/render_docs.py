@@ -1170,7 +1170,7 @@ def _recovery_eval(ev: dict | None) -> str:
 def _check_verdict(line: str) -> str:
     """The verdict of a check line (``check over ... : teleports a -> b; holds`` or ``...; FAILED: why``)."""
     v = line.split("; ", 1)[1] if "; " in line else line
-    return "holds" if v == "holds" else f"**{v}**"
+    return f"**{v}**" if v.startswith("FAILED") else v
 
 
 def _recovery_tables(doc: dict) -> list[str]:

@@ -117,7 +117,7 @@ def verdict(check: Mapping[str, Any], objective: str) -> tuple[bool, list[str]]:
     tb, tc = int(base.get("teleports") or 0), int(cal.get("teleports") or 0)
     why = []
     if not cal["value"] < base["value"]:
-        why.append(f"the calibrated drivers' {what.split(' [')[0]} is not lower than the scenario's own")
+        why.append(f"the {what.split(' [')[0]} is not lower with the calibrated drivers than with the scenario's own")
     p = jam_p(tb, tc)
     if p < JAM_ALPHA:
         why.append(f"the calibrated drivers jam: {tc} vehicles teleported (stuck in a queue) against {tb} "

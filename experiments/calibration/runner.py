@@ -204,7 +204,8 @@ def run(args) -> dict[str, Any]:
     return {"table": _table(sc, setup, trials, b, counted, state),
             "checks": _checks(trials, b, setup["objective"]) + checked,
             "footer": f"overlay in {args.out}; trials in {state}" + ("; check in "
-                                                                     f"{state / 'check.json'}" if checked else "")}
+                                                                     f"{state / 'check.json'}" if checked and
+                                                                     (state / "check.json").exists() else "")}
 
 
 def _check_args(args) -> tuple[float, int]:
@@ -231,6 +232,8 @@ def _check(setup, trials, b, duration: float, seed: int, executor, state: Path, 
 
     first = next((t for t in trials if t.number == 0), None)
     own = _rounded(first.params) if first is not None else _rounded(setup["defaults"])
+    if own == _rounded(b.params):
+        return [f"check over {duration:g} s: none, the answer is the scenario's own drivers (trial 1)"]
     if not quiet:
         print(f"  check: the scenario's own and the calibrated drivers on {duration:g} s, seed {seed}",
               file=sys.stderr, flush=True)

@@ -21,8 +21,17 @@ TRIAL = {"scenario": "heckstrasse", "seed": 0, "duration": 1800.0, "tables": {"d
          "recorded": {"speed": {"q": [1.0]}}, "recorded_moments": None, "objective": "moments"}
 
 
+def _drivers(tau: float) -> dict:
+    """Heckstrasse's fitted drivers with ``tau`` changed, as a check run's ``params``."""
+    from experiments.calibration.objective import PARAMETERS
+    from recognizer.scenario import load_scenario
+
+    d = load_scenario("heckstrasse").drivers
+    return {p.name: float(tau if p.name == "tau" else getattr(d, p.name)) for p in PARAMETERS}
+
+
 def _run(tau: float, value: float, distance: float, teleports: int, **extra) -> dict:
-    return {"params": {"tau": tau}, "duration": 7200.0, "seed": 1000, "value": value, "distance": distance,
+    return {"params": _drivers(tau), "duration": 7200.0, "seed": 1000, "value": value, "distance": distance,
             "teleports": teleports, "vehicles": 900, "seconds": 50.0, **extra}
 
 
@@ -36,6 +45,7 @@ def _calibration(tmp_path: Path, calibrated_teleports: int = 3, **extra) -> Path
                                                   "param_decimals": 4}))
     (state / "check.json").write_text(json.dumps({"duration": 7200.0, "seed": 1000, "wall_s": 61.0, "runs": {
         "default": _run(1.0, 40.0, 10.0, 2, **extra), "calibrated": _run(1.2, 4.0, 3.0, calibrated_teleports)}}))
+    out.write_text('scenario = "heckstrasse"\n[drivers]\ntau = 1.2\n')  # the answer: the check's calibrated run
     return out
 
 
@@ -65,6 +75,30 @@ def test_the_evaluation_is_calibrates_check_and_the_known_parameters_on_the_same
     # a calibrated run that jams: the check's verdict is carried
     ev = rec._evaluate(_calibration(tmp_path / "jam", calibrated_teleports=30), truth, args)
     assert not ev["holds"] and "FAILED: the calibrated drivers jam: 30 vehicles teleported" in ev["verdict"]
+
+
+def test_without_a_check_the_benchmark_runs_both_drivers_itself(rec, tmp_path, monkeypatch):
+    """``calibrate`` checks nothing when its answer is the scenario's own drivers: the benchmark then runs them."""
+    from experiments.calibration import objective
+    from recognizer.scenario import load_scenario
+
+    seen = []
+    monkeypatch.setattr(objective, "run_trial", lambda spec: seen.append(spec) or
+                        {"value": 1.0, "distance": 4.0, "teleports": 0})
+    out = _calibration(tmp_path)
+    (out.with_name(out.stem + ".calibration") / "check.json").unlink()
+    out.write_text('scenario = "heckstrasse"\n')
+    history = out.with_name(out.stem + ".calibration") / "history.json"
+    history.write_text(json.dumps({"trials": [{"number": 0, "params": _drivers(1.0), "value": 1.0}], "answer": 0}))
+    base = load_scenario("heckstrasse")
+    ev = rec._evaluate(out, base, argparse.Namespace(eval_duration=7200.0, eval_seed=1000, jobs=1))
+    assert sorted(sp["params"].get("tau") for sp in seen) == [1.0, 1.0, base.drivers.tau]
+    assert len(seen) == 3 and ev["holds"] and ev["verdict"] == "none: the answer is the scenario's own drivers"
+    assert ev["distance"] == {"default": 4.0, "calibrated": 4.0, "truth": 4.0} and ev["check_wall_s"] == 0.0
+    # a check.json of another answer (the overlay's drivers moved since) is refused, not reported
+    out.write_text('scenario = "heckstrasse"\n[drivers]\ntau = 1.3\n')
+    with pytest.raises(SystemExit, match="is missing or holds the check of another answer"):
+        rec._evaluate(out, base, argparse.Namespace(eval_duration=7200.0, eval_seed=1000, jobs=1))
 
 
 def test_a_failed_or_other_evaluation_run_stops_the_benchmark(rec, tmp_path, monkeypatch):

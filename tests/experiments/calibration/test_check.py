@@ -64,7 +64,7 @@ def test_a_calibration_that_jams_or_does_worse_fails():
     worse = {**DEFAULTS, "tau": 2.0}
     ok, lines = verdict(run_check(SETUP, {"default": DEFAULTS, "calibrated": worse}, 600.0, 1003, Inline(),
                                   Jamming()), "distributions")
-    assert not ok and "is not lower than the scenario's own" in lines[-1] and "% higher" in lines[0]
+    assert not ok and "FAILED: the realism distance is not lower with the calibrated drivers than with the scenario's own" in lines[-1] and "% higher" in lines[0]
     assert len(lines) == 2  # the distributions' value is the realism distance: not said twice
 
 
