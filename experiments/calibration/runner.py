@@ -196,16 +196,15 @@ def run(args) -> dict[str, Any]:
     write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
                                       _header(prov, trials, b, setup["objective"])))
     write_history(state, trials, answer=b.number)
-    checked = []
+    footer = f"overlay in {args.out}; trials in {state}"
+    checked: list[str] = []
     if check_duration > 0:
-        checked = _check(setup, trials, b, check_duration, check_seed, executor, state, args.quiet)
+        checked, ran = _check(setup, trials, b, check_duration, check_seed, executor, state, args.quiet)
         write_text(args.out, overlay_text(sc.name, {**setup["tables"], "drivers": _rounded(b.params)},
                                           _header(prov, trials, b, setup["objective"]) + checked))
+        footer += f"; check in {state / 'check.json'}" if ran else ""
     return {"table": _table(sc, setup, trials, b, counted, state),
-            "checks": _checks(trials, b, setup["objective"]) + checked,
-            "footer": f"overlay in {args.out}; trials in {state}" + ("; check in "
-                                                                     f"{state / 'check.json'}" if checked and
-                                                                     (state / "check.json").exists() else "")}
+            "checks": _checks(trials, b, setup["objective"]) + checked, "footer": footer}
 
 
 def _check_args(args) -> tuple[float, int]:
@@ -224,16 +223,17 @@ def _check_args(args) -> tuple[float, int]:
     return float(duration), int(seed)
 
 
-def _check(setup, trials, b, duration: float, seed: int, executor, state: Path, quiet: bool) -> list[str]:
-    """Run :mod:`~experiments.calibration.check` on the answer ``b`` (the scenario's own drivers: trial 1's
-    parameters) and return its lines (the verdict's last)."""
+def _check(setup, trials, b, duration: float, seed: int, executor, state: Path,
+           quiet: bool) -> tuple[list[str], bool]:
+    """Run :mod:`~experiments.calibration.check` on the answer ``b`` against the scenario's own drivers (trial 1's
+    parameters); returns (its lines, the verdict's last; whether it ran: not when ``b`` is those drivers)."""
     from experiments.calibration.check import run_check, verdict
     from experiments.calibration.objective import run_trial
 
     first = next((t for t in trials if t.number == 0), None)
     own = _rounded(first.params) if first is not None else _rounded(setup["defaults"])
     if own == _rounded(b.params):
-        return [f"check over {duration:g} s: none, the answer is the scenario's own drivers (trial 1)"]
+        return [f"check over {duration:g} s: none, the answer is the scenario's own drivers (trial 1)"], False
     if not quiet:
         print(f"  check: the scenario's own and the calibrated drivers on {duration:g} s, seed {seed}",
               file=sys.stderr, flush=True)
@@ -246,7 +246,7 @@ def _check(setup, trials, b, duration: float, seed: int, executor, state: Path, 
 
     res = run_check(setup, {"default": own, "calibrated": _rounded(b.params)}, duration, seed, executor, run_trial,
                     state, on_run)
-    return verdict(res, setup["objective"])[1]
+    return verdict(res, setup["objective"])[1], True
 
 
 def _check_cmaes() -> None:

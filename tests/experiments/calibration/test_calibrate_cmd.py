@@ -119,6 +119,16 @@ def test_the_moments_fit_resumes_to_the_same_answer_and_moves_toward_the_truth(r
     capsys.readouterr()
 
 
+@pytest.mark.sumo
+def test_an_answer_that_is_the_scenarios_own_drivers_has_nothing_to_check(recorded, tmp_path, capsys):
+    out = tmp_path / "one.toml"
+    assert _calibrate(recorded, out, 1) == 0  # one trial: the scenario's own drivers
+    text = capsys.readouterr()
+    line = "check over 600 s: none, the answer is the scenario's own drivers (trial 1)"
+    assert line in text.out and f"# {line}" in out.read_text() and "check in" not in text.out
+    assert not (tmp_path / "one.calibration" / "check.json").exists()
+
+
 def _err(capsys, argv):
     code = main(argv)
     err = capsys.readouterr().err.strip()
