@@ -213,7 +213,7 @@ def _check_args(args) -> tuple[float, int]:
 
     duration = getattr(args, "check_duration", None)
     if duration is None:
-        from ogrit_sim.commands.args import MAX_DURATION
+        from ogrit_sim.commands import MAX_DURATION
 
         duration = min(CHECK_FACTOR * args.duration, MAX_DURATION)
     seed = getattr(args, "check_seed", None)

@@ -4,8 +4,8 @@
 JSON output options every command shares; they are exported here for the experiments' own flags.
 """
 
-from ogrit_sim.commands.args import (OVERLAY_FLAG, Parser, add_json_options, bounded_int, emit_json,
+from ogrit_sim.commands.args import (MAX_DURATION, OVERLAY_FLAG, Parser, add_json_options, bounded_int, emit_json,
                                      finite_positive_float, out_file, positive_int, seed_int, warmup_s)
 
-__all__ = ["OVERLAY_FLAG", "Parser", "add_json_options", "bounded_int", "emit_json", "finite_positive_float", "out_file",
-           "positive_int", "seed_int", "warmup_s"]
+__all__ = ["MAX_DURATION", "OVERLAY_FLAG", "Parser", "add_json_options", "bounded_int", "emit_json",
+           "finite_positive_float", "out_file", "positive_int", "seed_int", "warmup_s"]
