@@ -38,8 +38,7 @@ CHECK_SEED_OFFSET = 1000
 JAM_ALPHA = 0.01
 """The one-sided level at which more teleports in the calibrated run than in the default's count as a jam."""
 RUN_KEYS = ("value", "distance", "teleports", "vehicles", "seconds", "error")
-
-
+"""What a check run keeps of its trial's result."""
 TRIAL_KEYS = ("scenario", "tables", "recorded", "recorded_moments", "objective")
 """What a check run shares with the trials (the rest of a trial's spec is its own)."""
 
@@ -108,7 +107,8 @@ def verdict(check: Mapping[str, Any], objective: str) -> tuple[bool, list[str]]:
     for label, r in (("the scenario's own drivers", base), ("the calibrated drivers", cal)):
         if r.get("value") is None:
             return False, [f"{head}: FAILED: the run of {label} failed ({r.get('error', 'no value')})"]
-    what = "moments' squared residuals [se^2]" if objective == "moments" else "realism distance"
+    name = "moments' squared residuals" if objective == "moments" else "realism distance"
+    what = f"{name} [se^2]" if objective == "moments" else name
     lines = [f"{head}: {what} {base['value']:.4f} with the scenario's own drivers -> {cal['value']:.4f} calibrated "
              f"({_drop(base['value'], cal['value'])})"]
     if objective == "moments" and base.get("distance") is not None and cal.get("distance") is not None:
@@ -117,7 +117,7 @@ def verdict(check: Mapping[str, Any], objective: str) -> tuple[bool, list[str]]:
     tb, tc = int(base.get("teleports") or 0), int(cal.get("teleports") or 0)
     why = []
     if not cal["value"] < base["value"]:
-        why.append(f"the {what.split(' [')[0]} is not lower with the calibrated drivers than with the scenario's own")
+        why.append(f"the {name} is not lower with the calibrated drivers than with the scenario's own")
     p = jam_p(tb, tc)
     if p < JAM_ALPHA:
         why.append(f"the calibrated drivers jam: {tc} vehicles teleported (stuck in a queue) against {tb} "
